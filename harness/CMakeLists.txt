@@ -1,0 +1,38 @@
+# One library per pipeline stage; the runner sequences them, the CLI owns stdout and exit codes.
+shadecheck_module(shadecheck_core core)
+target_link_libraries(shadecheck_core PUBLIC glm::glm)
+
+shadecheck_module(shadecheck_scene scene)
+target_link_libraries(shadecheck_scene PUBLIC shadecheck_core)
+
+shadecheck_module(shadecheck_cases cases)
+target_link_libraries(shadecheck_cases PUBLIC shadecheck_scene shadecheck_reference
+                                              tomlplusplus::tomlplusplus)
+
+shadecheck_module(shadecheck_compile compile)
+target_link_libraries(shadecheck_compile PUBLIC shadecheck_core
+                      PRIVATE glslang::glslang glslang::SPIRV
+                              glslang::glslang-default-resource-limits SPIRV-Tools-static)
+
+shadecheck_module(shadecheck_render render)
+target_link_libraries(shadecheck_render PUBLIC shadecheck_compile PRIVATE PkgConfig::OSMESA)
+
+shadecheck_module(shadecheck_compare compare)
+target_link_libraries(shadecheck_compare PUBLIC shadecheck_reference)
+
+shadecheck_module(shadecheck_report report)
+target_link_libraries(shadecheck_report PUBLIC shadecheck_compare nlohmann_json::nlohmann_json
+                                        PRIVATE PNG::PNG)
+
+shadecheck_module(shadecheck_runner runner)
+target_link_libraries(shadecheck_runner PUBLIC shadecheck_cases shadecheck_compile
+                                               shadecheck_render shadecheck_compare
+                                               shadecheck_report)
+
+add_executable(shadecheck cli/main.cc)
+shadecheck_warnings(shadecheck)
+target_link_libraries(shadecheck PRIVATE shadecheck_runner CLI11::CLI11)
+# The binary lives at build/shadecheck, as the README's commands say.
+set_target_properties(shadecheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(shadecheck PRIVATE
+                           SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

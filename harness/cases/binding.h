@@ -1,0 +1,42 @@
+// A shader's binding file (shaders/NAME.toml): which scene quantity feeds which uniform.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "harness/core/mesh.h"
+#include "harness/core/result.h"
+
+namespace shadecheck {
+
+/// Where something was written, for `path:line:col:` messages.
+struct SourcePos {
+  std::string path;
+  int line = 0;
+  int column = 0;
+};
+
+/// `path:line:col: message`.
+std::string At(const SourcePos& where, std::string_view message);
+
+/// The parsed binding file of one shader.
+struct ShaderBinding {
+  std::string name;           // shader name, the file's stem ("directional")
+  std::string path;           // the binding file, as given
+  std::string vertex_file;    // stage sources, relative to the shaders folder
+  std::string fragment_file;
+  std::string model;          // reference model name (reference::ModelNames())
+  std::map<std::string, Attribute, std::less<>> attributes;  // vertex input -> mesh attribute
+  std::map<std::string, std::string, std::less<>> uniforms;  // uniform -> quantity name
+  std::map<std::string, SourcePos, std::less<>> uniform_pos;  // where each uniform was bound
+};
+
+/// Parses one binding file; unknown keys, attributes and quantities are errors with line:col.
+Result<ShaderBinding> LoadBinding(const std::filesystem::path& file);
+
+/// Every `*.toml` binding file directly in `dir`, by shader name.
+Result<std::map<std::string, ShaderBinding, std::less<>>> LoadBindings(
+    const std::filesystem::path& dir);
+
+}  // namespace shadecheck

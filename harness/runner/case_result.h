@@ -1,0 +1,47 @@
+// What running one case produced; the report writers read these, nothing else.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/compare/comparator.h"
+
+namespace shadecheck {
+
+/// Case status; ordered so that std::max of two keeps the worse.
+enum class CaseStatus { kPass, kFail, kError };
+
+/// "pass", "fail", "error".
+std::string_view StatusName(CaseStatus status);
+
+/// One case's outcome.
+struct CaseResult {
+  std::string id;      // stable case id
+  std::string shader;  // shader name
+  std::string path;    // case file
+  CaseStatus status = CaseStatus::kError;
+  std::string message;  // for kError: `path:line:col: what is wrong`; else empty
+  std::optional<CompareResult> comparison;  // present unless kError
+  // Images, kept for failing cases only (row 0 at the bottom).
+  int width = 0;
+  int height = 0;
+  std::vector<float> expected;  // width * height * 4
+  std::vector<float> actual;    // width * height * 4
+};
+
+/// Versions of the parts under test, recorded in every report.
+struct Environment {
+  std::string renderer;        // GL_RENDERER
+  std::string gl_version;      // GL_VERSION (contains Mesa's version)
+  std::string glslang_version;
+  std::string spirv_tools_version;
+};
+
+/// A whole run.
+struct RunResult {
+  Environment environment;
+  std::vector<CaseResult> cases;  // in case-id order
+};
+
+}  // namespace shadecheck

@@ -1,0 +1,45 @@
+// The reference's view of a shader: its vertex and fragment stages as C++ in double, no GL.
+#pragma once
+
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "harness/core/mesh.h"
+#include "harness/core/result.h"
+#include "harness/core/value.h"
+
+namespace shadecheck::reference {
+
+/// How a varying component is interpolated across a triangle (GLSL qualifiers).
+enum class Interpolation { kSmooth, kFlat, kNoPerspective };
+
+/// One shader's lighting formula, written independently of its GLSL text.
+/// The rasteriser calls Vertex() once per mesh vertex and Fragment() once per covered pixel.
+class ShaderModel {
+ public:
+  virtual ~ShaderModel() = default;
+
+  /// The shader name this models ("directional").
+  virtual std::string_view name() const = 0;
+
+  /// Interpolation of each scalar varying component, in the order Vertex() writes them.
+  virtual const std::vector<Interpolation>& varyings() const = 0;
+
+  /// The vertex stage: writes varyings().size() values to `varyings_out`, returns gl_Position.
+  virtual glm::dvec4 Vertex(const Vertex& in, double* varyings_out) const = 0;
+
+  /// The fragment stage on interpolated varyings; returns the RGBA written to the colour buffer.
+  virtual glm::dvec4 Fragment(const double* varyings) const = 0;
+};
+
+/// Builds the model `name` from the uniform values the GPU receives (already rounded to float).
+/// Fails naming the uniform when one the formula needs is missing or has the wrong type.
+Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms);
+
+/// Names MakeModel accepts, sorted.
+std::vector<std::string_view> ModelNames();
+
+}  // namespace shadecheck::reference
