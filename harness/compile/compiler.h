@@ -1,0 +1,48 @@
+// GLSL to validated SPIR-V with glslang and SPIRV-Tools, for client OpenGL 4.5.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "harness/compile/shader_interface.h"
+#include "harness/core/result.h"
+
+namespace shadecheck {
+
+/// One stage's source and the path it came from (used in messages).
+struct StageSource {
+  std::string path;
+  std::string text;
+};
+
+/// A linked, validated program.
+struct CompiledProgram {
+  std::vector<std::uint32_t> vertex_spirv;
+  std::vector<std::uint32_t> fragment_spirv;
+  ShaderInterface interface;
+};
+
+/// glslang's process-wide state lives as long as one of these; create one per process.
+class Compiler {
+ public:
+  Compiler();
+  ~Compiler();
+  Compiler(const Compiler&) = delete;
+  Compiler& operator=(const Compiler&) = delete;
+
+  /// Parses both stages for OpenGL (SPIR-V 1.0), links them in one program, assigns locations
+  /// and bindings across the program, emits and validates SPIR-V, and reflects the interface.
+  /// Errors read `PATH:LINE: error: glslang's message`, one line per diagnostic.
+  Result<CompiledProgram> Compile(const StageSource& vertex, const StageSource& fragment) const;
+
+  /// "glslang 12.0.0".
+  static std::string GlslangVersion();
+  /// SPIRV-Tools' version string.
+  static std::string SpirvToolsVersion();
+};
+
+/// Reads `path` into a StageSource; fails naming the file if it cannot be read.
+Result<StageSource> ReadStage(const std::string& path);
+
+}  // namespace shadecheck
