@@ -1,0 +1,136 @@
+// The shadecheck command line. The only place that prints or chooses an exit code.
+#include <fnmatch.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "harness/cases/binding.h"
+#include "harness/cases/case_file.h"
+#include "harness/compile/compiler.h"
+#include "harness/render/renderer.h"
+#include "harness/report/report_writer.h"
+#include "harness/runner/runner.h"
+
+namespace shadecheck {
+namespace {
+
+// Exit codes: all passed; a case failed or erred; bad input or usage.
+constexpr int kExitPass = 0;
+constexpr int kExitFail = 1;
+constexpr int kExitBadInput = 2;
+
+namespace fs = std::filesystem;
+
+struct RunArgs {
+  std::string cases;
+  std::string shaders;
+  std::string filter;
+  std::string report_dir;
+};
+
+// The folder holding this executable (build/), where the default report folder lives.
+fs::path ExecutableDir() {
+  std::error_code error;
+  const fs::path self = fs::canonical("/proc/self/exe", error);
+  return error ? fs::current_path() : self.parent_path();
+}
+
+std::string CaseLine(const CaseResult& result) {
+  char metrics[96] = "";
+  if (result.comparison) {
+    std::snprintf(metrics, sizeof metrics, "  max %.3g  over %lld", result.comparison->max_abs_error,
+                  static_cast<long long>(result.comparison->over_tolerance));
+  }
+  std::string tag = result.status == CaseStatus::kPass   ? "PASS "
+                    : result.status == CaseStatus::kFail ? "FAIL "
+                                                         : "ERROR";
+  std::string line = tag + " " + result.id + metrics;
+  if (result.status == CaseStatus::kError) line += "\n      " + result.message;
+  return line;
+}
+
+int Run(const RunArgs& args) {
+  const fs::path project = SHADECHECK_SOURCE_DIR;
+  auto bindings = LoadBindings(project / "shaders");
+  if (!bindings) {
+    std::cerr << "error: " << bindings.error().message << "\n";
+    return kExitBadInput;
+  }
+  auto cases = LoadCases(args.cases.empty() ? project / "cases" : fs::path(args.cases), *bindings);
+  if (!cases) {
+    std::cerr << "error: " << cases.error().message << "\n";
+    return kExitBadInput;
+  }
+  Suite suite;
+  suite.bindings = std::move(*bindings);
+  suite.shader_sources = args.shaders.empty() ? project / "shaders" : fs::path(args.shaders);
+  if (!fs::is_directory(suite.shader_sources)) {
+    std::cerr << "error: " << suite.shader_sources.string() << ": no such shader folder\n";
+    return kExitBadInput;
+  }
+  for (CaseSpec& spec : *cases) {
+    if (args.filter.empty() || fnmatch(args.filter.c_str(), spec.id.c_str(), 0) == 0) {
+      suite.cases.push_back(std::move(spec));
+    }
+  }
+  if (suite.cases.empty()) {
+    std::cerr << "error: no case matches --filter '" << args.filter << "'\n";
+    return kExitBadInput;
+  }
+
+  auto renderer = CreateOsMesaRenderer();
+  if (!renderer) {
+    std::cerr << "error: " << renderer.error().message << "\n";
+    return kExitBadInput;
+  }
+  const Compiler compiler;
+  Runner runner(compiler, **renderer);
+  const RunResult run = runner.Run(suite, [](const CaseResult& result) {
+    std::cout << CaseLine(result) << std::endl;
+  });
+
+  const fs::path report_dir =
+      args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
+  if (auto written = WriteReport(run, report_dir); !written) {
+    std::cerr << "error: " << written.error().message << "\n";
+    return kExitBadInput;
+  }
+
+  int passed = 0, failed = 0, errors = 0;
+  for (const CaseResult& result : run.cases) {
+    (result.status == CaseStatus::kPass   ? passed
+     : result.status == CaseStatus::kFail ? failed
+                                          : errors)++;
+  }
+  std::cout << passed << " passed, " << failed << " failed";
+  if (errors > 0) std::cout << ", " << errors << " errors";
+  std::cout << "\nreport: " << (report_dir / "report.json").string() << "\n";
+  return failed + errors > 0 ? kExitFail : kExitPass;
+}
+
+}  // namespace
+}  // namespace shadecheck
+
+int main(int argc, char** argv) {
+  CLI::App app{"shadecheck: verifies GLSL lighting shaders pixel by pixel against a C++ reference"};
+  app.require_subcommand(1);
+  shadecheck::RunArgs run_args;
+  CLI::App* run = app.add_subcommand("run", "Run the case suite and write the report");
+  run->add_option("--cases", run_args.cases, "Case folder (default: the project's cases/)");
+  run->add_option("--shaders", run_args.shaders,
+                  "Take shader sources from this folder (binding files stay the project's)");
+  run->add_option("--filter", run_args.filter, "Only case ids matching this glob (directional/*)");
+  run->add_option("--report-dir", run_args.report_dir, "Report folder (default: build/report)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : shadecheck::kExitBadInput;
+  }
+  if (*run) return shadecheck::Run(run_args);
+  return shadecheck::kExitBadInput;
+}

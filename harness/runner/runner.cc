@@ -1,0 +1,199 @@
+#include "harness/runner/runner.h"
+
+#include "harness/scene/mesh_builder.h"
+#include "harness/scene/quantities.h"
+#include "reference/rasterizer.h"
+
+namespace shadecheck {
+namespace {
+
+// The binding-file value that keeps a uniform's initialiser.
+constexpr std::string_view kInitializer = "initializer";
+
+// An override of a different but convertible type: an integer literal for a float uniform, or
+// an integral float for an int uniform.
+std::optional<Value> Coerce(const Value& value, ValueType type) {
+  if (value.type == type) return value;
+  if (value.type == ValueType::kInt && type == ValueType::kFloat) return Value::Float(value.v[0]);
+  if (value.type == ValueType::kFloat && type == ValueType::kInt &&
+      value.v[0] == static_cast<double>(static_cast<int>(value.v[0]))) {
+    return Value::Int(static_cast<int>(value.v[0]));
+  }
+  return std::nullopt;
+}
+
+std::string Describe(const UniformInfo& u) { return "'" + u.name + "' (" + u.type_name + ")"; }
+
+CaseResult ErrorResult(const CaseSpec& spec, std::string message) {
+  CaseResult result;
+  result.id = spec.id;
+  result.shader = spec.shader;
+  result.path = spec.path;
+  result.status = CaseStatus::kError;
+  result.message = std::move(message);
+  return result;
+}
+
+std::vector<float> ToFloats(const std::vector<glm::dvec4>& rgba) {
+  std::vector<float> out;
+  out.reserve(rgba.size() * 4);
+  for (const glm::dvec4& p : rgba) {
+    out.insert(out.end(), {static_cast<float>(p.r), static_cast<float>(p.g),
+                           static_cast<float>(p.b), static_cast<float>(p.a)});
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
+                                         const ShaderInterface& interface, const CaseSpec& spec,
+                                         const ValueMap& quantities) {
+  ResolvedUniforms out;
+  // What the binding file gives, whether or not the program kept the uniform alive.
+  for (const auto& [uniform, quantity] : binding.uniforms) {
+    if (quantity == kInitializer) continue;
+    const auto found = quantities.find(quantity);
+    if (found == quantities.end()) {
+      return Fail(At(binding.uniform_pos.at(uniform),
+                     "uniform '" + uniform + "' is bound to '" + quantity + "', which case " +
+                         spec.id + " does not define (its scene has no light?)"));
+    }
+    out.reference[uniform] = found->second;
+  }
+  for (const auto& [uniform, override_value] : spec.overrides) {
+    out.reference[uniform] = override_value.value;
+  }
+
+  for (const UniformInfo& u : interface.uniforms) {
+    if (!u.type) {
+      return Fail(binding.path + ": shader uniform " + Describe(u) +
+                  " has a type shadecheck cannot set");
+    }
+    const auto override_value = spec.overrides.find(u.name);
+    const auto bound = binding.uniforms.find(u.name);
+    Value value;
+    if (override_value != spec.overrides.end()) {
+      const auto coerced = Coerce(override_value->second.value, *u.type);
+      if (!coerced) {
+        return Fail(At(override_value->second.where,
+                       "uniform " + Describe(u) + " cannot take a " +
+                           std::string(TypeName(override_value->second.value.type))));
+      }
+      value = *coerced;
+    } else if (bound != binding.uniforms.end() && bound->second != kInitializer) {
+      value = out.reference.at(u.name);
+      if (value.type != *u.type) {
+        return Fail(At(binding.uniform_pos.at(u.name),
+                       "uniform " + Describe(u) + " is bound to '" + bound->second +
+                           "', which is a " + std::string(TypeName(value.type))));
+      }
+    } else if (u.initializer) {
+      value = *u.initializer;
+    } else {
+      return Fail(binding.path + ": uniform " + Describe(u) +
+                  " has no value: bind it in [uniforms], set it in the case's [uniforms], or "
+                  "give it an initialiser in the shader");
+    }
+    value = value.RoundedToFloat();
+    out.program[u.name] = value;
+    out.reference[u.name] = value;
+  }
+  for (auto& [name, value] : out.reference) value = value.RoundedToFloat();
+  return out;
+}
+
+Runner::Runner(const Compiler& compiler, Renderer& renderer)
+    : compiler_(compiler), renderer_(renderer) {}
+
+const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBinding& binding) {
+  auto& slot = programs_[binding.name];
+  if (slot) return *slot;
+  slot = std::make_unique<Program>();
+  const auto vertex = ReadStage((suite.shader_sources / binding.vertex_file).string());
+  const auto fragment = ReadStage((suite.shader_sources / binding.fragment_file).string());
+  if (!vertex) {
+    slot->compiled = std::unexpected(vertex.error());
+  } else if (!fragment) {
+    slot->compiled = std::unexpected(fragment.error());
+  } else {
+    slot->compiled = compiler_.Compile(*vertex, *fragment);
+  }
+  if (slot->compiled) {
+    slot->handle = renderer_.LoadProgram(*slot->compiled);
+  } else {
+    slot->handle = std::unexpected(slot->compiled.error());
+  }
+  return *slot;
+}
+
+CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec) {
+  const auto binding_it = suite.bindings.find(spec.shader);
+  if (binding_it == suite.bindings.end()) {
+    return ErrorResult(spec, spec.path + ": unknown shader '" + spec.shader + "'");
+  }
+  const ShaderBinding& binding = binding_it->second;
+  const Program& program = ProgramFor(suite, binding);
+  if (!program.handle) return ErrorResult(spec, program.handle.error().message);
+  const ShaderInterface& interface = program.compiled->interface;
+
+  std::vector<AttributeBinding> attributes;
+  for (const InputInfo& input : interface.inputs) {
+    const auto attribute = binding.attributes.find(input.name);
+    if (attribute == binding.attributes.end()) {
+      return ErrorResult(spec, binding.path + ": vertex input '" + input.name +
+                                   "' has no entry in [attributes]");
+    }
+    attributes.push_back({input.location, attribute->second});
+  }
+
+  const Scene& scene = spec.scene;
+  std::vector<Mesh> meshes;
+  meshes.reserve(scene.objects.size());
+  std::vector<DrawCall> draws;
+  reference::ReferenceImage expected =
+      reference::ClearedImage(scene.width, scene.height, scene.clear_color);
+  for (const Object& object : scene.objects) {
+    auto uniforms = ResolveUniforms(binding, interface, spec, ComputeQuantities(scene, object));
+    if (!uniforms) return ErrorResult(spec, uniforms.error().message);
+    auto model = reference::MakeModel(binding.model, uniforms->reference);
+    if (!model) return ErrorResult(spec, binding.path + ": " + model.error().message);
+    meshes.push_back(BuildMesh(object.quad));
+    if (auto drawn = reference::Draw(**model, meshes.back(), expected); !drawn) {
+      return ErrorResult(spec, spec.path + ": " + drawn.error().message);
+    }
+    draws.push_back(DrawCall{&meshes.back(), std::move(uniforms->program), attributes});
+  }
+
+  auto actual = renderer_.Render(*program.handle, {scene.width, scene.height, scene.clear_color,
+                                                   /*depth_test=*/false},
+                                 draws);
+  if (!actual) return ErrorResult(spec, actual.error().message);
+
+  CaseResult result;
+  result.id = spec.id;
+  result.shader = spec.shader;
+  result.path = spec.path;
+  result.comparison = Compare(expected, *actual);
+  result.status = result.comparison->passed ? CaseStatus::kPass : CaseStatus::kFail;
+  if (result.status == CaseStatus::kFail) {
+    result.width = scene.width;
+    result.height = scene.height;
+    result.expected = ToFloats(expected.rgba);
+    result.actual = std::move(*actual);
+  }
+  return result;
+}
+
+RunResult Runner::Run(const Suite& suite, const std::function<void(const CaseResult&)>& on_case) {
+  RunResult run;
+  run.environment = Environment{renderer_.gl_renderer(), renderer_.gl_version(),
+                                Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
+  for (const CaseSpec& spec : suite.cases) {
+    run.cases.push_back(RunCase(suite, spec));
+    if (on_case) on_case(run.cases.back());
+  }
+  return run;
+}
+
+}  // namespace shadecheck

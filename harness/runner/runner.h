@@ -1,0 +1,61 @@
+// Sequences the stages for every case: case -> compile -> render -> reference -> compare.
+// The stages exchange plain data; only the runner knows their order.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "harness/cases/binding.h"
+#include "harness/cases/case_file.h"
+#include "harness/compile/compiler.h"
+#include "harness/render/renderer.h"
+#include "harness/runner/case_result.h"
+
+namespace shadecheck {
+
+/// The shaders and cases of one run.
+struct Suite {
+  std::map<std::string, ShaderBinding, std::less<>> bindings;  // by shader name
+  std::filesystem::path shader_sources;  // folder the .vert/.frag files are read from
+  std::vector<CaseSpec> cases;           // in run order
+};
+
+/// The uniform values of one draw: what the GPU is given and what the reference reads.
+struct ResolvedUniforms {
+  ValueMap program;    // uniforms the linked program has, rounded to float
+  ValueMap reference;  // every bound, overridden or initialised uniform, rounded to float
+};
+
+/// Resolves every uniform of `interface` for one object of `spec`'s scene: the case's override,
+/// else the binding's quantity, else the shader's initialiser; fails naming the uniform when none
+/// applies or the types differ.
+Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
+                                         const ShaderInterface& interface, const CaseSpec& spec,
+                                         const ValueMap& quantities);
+
+/// Runs suites on one compiler and renderer; compiles each program once and reuses it.
+class Runner {
+ public:
+  Runner(const Compiler& compiler, Renderer& renderer);
+
+  /// Runs every case of `suite` in order, calling `on_case` after each (for progress output).
+  RunResult Run(const Suite& suite, const std::function<void(const CaseResult&)>& on_case);
+
+ private:
+  struct Program {
+    Result<CompiledProgram> compiled = Fail("not compiled");
+    Result<ProgramHandle> handle = Fail("not loaded");
+  };
+
+  const Program& ProgramFor(const Suite& suite, const ShaderBinding& binding);
+  CaseResult RunCase(const Suite& suite, const CaseSpec& spec);
+
+  const Compiler& compiler_;
+  Renderer& renderer_;
+  std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;
+};
+
+}  // namespace shadecheck
