@@ -19,23 +19,32 @@ struct CompareConfig {
 };
 
 /// Result of comparing one image; pixel coordinates have row 0 at the bottom.
+/// Invariants: compared + excluded = width * height, non_finite <= over_tolerance <= compared.
 struct CompareResult {
-  bool passed = false;
+  bool passed = false;              // over_tolerance == 0 (and the sizes matched)
   std::int64_t compared = 0;        // pixels compared (not excluded)
   std::int64_t excluded = 0;        // pixels within rasterisation uncertainty of an edge
   std::int64_t over_tolerance = 0;  // compared pixels with some channel over tolerance
   std::int64_t non_finite = 0;      // pixels with a NaN or Inf channel (always failures)
-  double fraction_over = 0.0;       // over_tolerance / compared
-  double max_abs_error = 0.0;       // over compared pixels and channels
-  int max_x = -1;                   // pixel of max_abs_error
+  double fraction_over = 0.0;       // over_tolerance / compared, 0 if nothing was compared
+  double max_abs_error = 0.0;       // over compared pixels and channels; +inf if non-finite
+  int max_x = -1;                   // pixel of max_abs_error; -1 if none above 0 or size mismatch
   int max_y = -1;
-  int max_channel = -1;  // 0..3 = R, G, B, A
-  double rmse = 0.0;     // over compared pixels and all four channels
-  std::vector<float> error_map;  // width * height: max channel error, NaN where excluded
+  int max_channel = -1;  // 0..3 = R, G, B, A; -1 if no error above 0
+  double rmse = 0.0;     // over compared pixels with finite errors, all four channels
+  double abs_tolerance = kAbsTolerance;  // the CompareConfig::abs_tolerance used
+  std::vector<float> error_map;          // width * height: max channel error, NaN where excluded
 };
 
 /// Compares `actual` (width * height * 4 floats, RGBA, row 0 at the bottom) with `expected`.
-/// A size mismatch fails every pixel.
+/// Each channel's error is |actual - expected|; a pixel is over tolerance if some channel's error
+/// exceeds config.abs_tolerance. kEmpty pixels are compared against the clear colour `expected`
+/// holds; kUncertain pixels are excluded (NaN in error_map). A NaN or Inf actual channel fails its
+/// pixel even where kUncertain: the error is +inf (max_abs_error, error_map), the pixel counts in
+/// non_finite and over_tolerance, and is left out of rmse so that rmse stays finite. The first
+/// pixel in scan order (rows from the bottom, left to right) with the largest error is max_x/y.
+/// A size mismatch (actual.size() != width * height * 4, or `expected` inconsistent) fails: every
+/// pixel compared and over tolerance, fraction_over 1, max_abs_error and rmse +inf, error_map +inf.
 CompareResult Compare(const reference::ReferenceImage& expected, const std::vector<float>& actual,
                       const CompareConfig& config = {});
 

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "harness/compare/comparator.h"
@@ -12,8 +13,18 @@ namespace shadecheck {
 /// Case status; ordered so that std::max of two keeps the worse.
 enum class CaseStatus { kPass, kFail, kError };
 
-/// "pass", "fail", "error".
-std::string_view StatusName(CaseStatus status);
+/// "pass", "fail", "error": the spelling in reports.
+constexpr std::string_view StatusName(CaseStatus status) {
+  switch (status) {
+    case CaseStatus::kPass:
+      return "pass";
+    case CaseStatus::kFail:
+      return "fail";
+    case CaseStatus::kError:
+      return "error";
+  }
+  return "?";
+}
 
 /// One case's outcome.
 struct CaseResult {

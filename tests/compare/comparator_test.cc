@@ -1,0 +1,193 @@
+#include "harness/compare/comparator.h"
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+namespace shadecheck {
+namespace {
+
+using reference::Coverage;
+using reference::ReferenceImage;
+
+constexpr double kTolerance = 1.0 / 1024.0;  // exactly representable, far above float rounding
+const glm::dvec4 kClearColor(0.0, 0.0, 0.0, 1.0);
+const glm::dvec4 kGrey(0.5, 0.5, 0.5, 1.0);
+
+// A width x height reference of one colour and coverage, built by hand (no rasteriser).
+ReferenceImage Uniform(int width, int height, const glm::dvec4& color, Coverage coverage) {
+  ReferenceImage image;
+  image.width = width;
+  image.height = height;
+  const auto pixels = static_cast<std::size_t>(width * height);
+  image.rgba.assign(pixels, color);
+  image.coverage.assign(pixels, coverage);
+  return image;
+}
+
+// The float image a perfect renderer would return for `image`.
+std::vector<float> Pixels(const ReferenceImage& image) {
+  std::vector<float> rgba;
+  for (const glm::dvec4& color : image.rgba) {
+    for (int c = 0; c < 4; ++c) {
+      rgba.push_back(static_cast<float>(color[c]));
+    }
+  }
+  return rgba;
+}
+
+float& Channel(std::vector<float>& rgba, const ReferenceImage& image, int x, int y, int c) {
+  return rgba[static_cast<std::size_t>(((y * image.width) + x) * 4 + c)];
+}
+
+CompareConfig Config() { return CompareConfig{.abs_tolerance = kTolerance}; }
+
+TEST(CompareTest, ExactMatch) {
+  const ReferenceImage expected = Uniform(3, 2, kGrey, Coverage::kCovered);
+  const CompareResult result = Compare(expected, Pixels(expected), Config());
+  EXPECT_TRUE(result.passed);
+  EXPECT_EQ(result.compared, 6);
+  EXPECT_EQ(result.excluded, 0);
+  EXPECT_EQ(result.over_tolerance, 0);
+  EXPECT_EQ(result.non_finite, 0);
+  EXPECT_EQ(result.fraction_over, 0.0);
+  EXPECT_EQ(result.max_abs_error, 0.0);
+  EXPECT_EQ(result.max_x, -1);
+  EXPECT_EQ(result.max_channel, -1);
+  EXPECT_EQ(result.rmse, 0.0);
+  EXPECT_EQ(result.abs_tolerance, kTolerance);
+  EXPECT_EQ(result.error_map, std::vector<float>(6, 0.0f));
+}
+
+TEST(CompareTest, WithinTolerancePasses) {
+  const ReferenceImage expected = Uniform(2, 2, kGrey, Coverage::kCovered);
+  std::vector<float> actual = Pixels(expected);
+  Channel(actual, expected, 1, 1, 2) = static_cast<float>(0.5 + kTolerance);  // exactly at it
+  const CompareResult result = Compare(expected, actual, Config());
+  EXPECT_TRUE(result.passed);
+  EXPECT_EQ(result.over_tolerance, 0);
+  EXPECT_EQ(result.max_abs_error, kTolerance);
+}
+
+TEST(CompareTest, OverToleranceFails) {
+  const ReferenceImage expected = Uniform(4, 3, kGrey, Coverage::kCovered);
+  std::vector<float> actual = Pixels(expected);
+  Channel(actual, expected, 0, 0, 0) = 0.5f + 0.01f;
+  Channel(actual, expected, 2, 1, 1) = 0.5f - 0.25f;  // the largest error
+  Channel(actual, expected, 3, 2, 3) = 1.0f - 0.125f;
+  const CompareResult result = Compare(expected, actual, Config());
+  EXPECT_FALSE(result.passed);
+  EXPECT_EQ(result.compared, 12);
+  EXPECT_EQ(result.over_tolerance, 3);
+  EXPECT_DOUBLE_EQ(result.fraction_over, 3.0 / 12.0);
+  EXPECT_EQ(result.max_abs_error, 0.25);
+  EXPECT_EQ(result.max_x, 2);
+  EXPECT_EQ(result.max_y, 1);
+  EXPECT_EQ(result.max_channel, 1);
+  EXPECT_EQ(result.error_map[static_cast<std::size_t>(1 * 4 + 2)], 0.25f);
+}
+
+TEST(CompareTest, NaNAlwaysFails) {
+  const ReferenceImage expected = Uniform(2, 1, kGrey, Coverage::kCovered);
+  std::vector<float> actual = Pixels(expected);
+  Channel(actual, expected, 1, 0, 2) = std::numeric_limits<float>::quiet_NaN();
+  const CompareResult result =
+      Compare(expected, actual, CompareConfig{.abs_tolerance = std::numeric_limits<double>::max()});
+  EXPECT_FALSE(result.passed);
+  EXPECT_EQ(result.non_finite, 1);
+  EXPECT_EQ(result.over_tolerance, 1);
+  EXPECT_EQ(result.max_abs_error, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(result.max_x, 1);
+  EXPECT_EQ(result.max_y, 0);
+  EXPECT_EQ(result.max_channel, 2);
+  EXPECT_EQ(result.error_map[1], std::numeric_limits<float>::infinity());
+}
+
+TEST(CompareTest, InfAlwaysFails) {
+  const ReferenceImage expected = Uniform(2, 1, kGrey, Coverage::kCovered);
+  std::vector<float> actual = Pixels(expected);
+  Channel(actual, expected, 0, 0, 3) = -std::numeric_limits<float>::infinity();
+  const CompareResult result = Compare(expected, actual, Config());
+  EXPECT_FALSE(result.passed);
+  EXPECT_EQ(result.non_finite, 1);
+  EXPECT_EQ(result.over_tolerance, 1);
+  EXPECT_EQ(result.max_abs_error, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(result.max_channel, 3);
+}
+
+TEST(CompareTest, NonFiniteFailsEvenWhereUncertain) {
+  const ReferenceImage expected = Uniform(2, 1, kGrey, Coverage::kUncertain);
+  std::vector<float> actual = Pixels(expected);
+  Channel(actual, expected, 0, 0, 0) = std::numeric_limits<float>::quiet_NaN();
+  const CompareResult result = Compare(expected, actual, Config());
+  EXPECT_FALSE(result.passed);
+  EXPECT_EQ(result.compared, 1);
+  EXPECT_EQ(result.excluded, 1);
+  EXPECT_EQ(result.non_finite, 1);
+}
+
+TEST(CompareTest, UncertainPixelsExcluded) {
+  ReferenceImage expected = Uniform(3, 1, kGrey, Coverage::kCovered);
+  expected.coverage[1] = Coverage::kUncertain;
+  std::vector<float> actual = Pixels(expected);
+  Channel(actual, expected, 1, 0, 0) = 0.0f;  // the edge pixel stayed clear
+  const CompareResult result = Compare(expected, actual, Config());
+  EXPECT_TRUE(result.passed);
+  EXPECT_EQ(result.compared, 2);
+  EXPECT_EQ(result.excluded, 1);
+  EXPECT_EQ(result.max_abs_error, 0.0);
+  EXPECT_TRUE(std::isnan(result.error_map[1]));
+  EXPECT_EQ(result.error_map[0], 0.0f);
+}
+
+TEST(CompareTest, EmptyPixelsCompareAgainstClearColour) {
+  const ReferenceImage expected = Uniform(2, 2, kClearColor, Coverage::kEmpty);
+  std::vector<float> actual = Pixels(expected);
+  Channel(actual, expected, 1, 0, 1) = 0.5f;  // something drawn where nothing should be
+  const CompareResult result = Compare(expected, actual, Config());
+  EXPECT_FALSE(result.passed);
+  EXPECT_EQ(result.compared, 4);
+  EXPECT_EQ(result.over_tolerance, 1);
+  EXPECT_EQ(result.max_x, 1);
+  EXPECT_EQ(result.max_y, 0);
+}
+
+TEST(CompareTest, SizeMismatchFails) {
+  const ReferenceImage expected = Uniform(3, 2, kGrey, Coverage::kCovered);
+  std::vector<float> actual = Pixels(expected);
+  actual.resize(actual.size() - 4);
+  const CompareResult result = Compare(expected, actual, Config());
+  EXPECT_FALSE(result.passed);
+  EXPECT_EQ(result.compared, 6);
+  EXPECT_EQ(result.over_tolerance, 6);
+  EXPECT_EQ(result.fraction_over, 1.0);
+  EXPECT_EQ(result.max_abs_error, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(result.error_map.size(), 6u);
+}
+
+TEST(CompareTest, RmseOfKnownDifference) {
+  // Errors 0.5 (R of pixel 0) and 0.25 (B of pixel 1), the other six channels exact:
+  // sqrt((0.5^2 + 0.25^2) / (2 pixels * 4 channels)) = sqrt(0.3125 / 8) = sqrt(0.0390625).
+  const ReferenceImage expected = Uniform(2, 1, kGrey, Coverage::kCovered);
+  std::vector<float> actual = Pixels(expected);
+  Channel(actual, expected, 0, 0, 0) = 1.0f;
+  Channel(actual, expected, 1, 0, 2) = 0.25f;
+  const CompareResult result = Compare(expected, actual, Config());
+  EXPECT_DOUBLE_EQ(result.rmse, 0.19764235376052372);
+}
+
+TEST(CompareTest, RmseLeavesOutNonFinitePixels) {
+  const ReferenceImage expected = Uniform(2, 1, kGrey, Coverage::kCovered);
+  std::vector<float> actual = Pixels(expected);
+  Channel(actual, expected, 0, 0, 0) = 1.0f;  // error 0.5 in the one finite pixel
+  Channel(actual, expected, 1, 0, 0) = std::numeric_limits<float>::infinity();
+  const CompareResult result = Compare(expected, actual, Config());
+  EXPECT_DOUBLE_EQ(result.rmse, 0.25);  // sqrt(0.25 / 4)
+}
+
+}  // namespace
+}  // namespace shadecheck
