@@ -1,0 +1,52 @@
+#include "reference/ambient_model.h"
+
+#include <vector>
+
+#include "reference/lighting.h"
+#include "reference/uniform_reader.h"
+
+namespace shadecheck::reference {
+namespace {
+
+/// ambient.frag's body: the surface colour (all four channels) times the ambient light, saturated.
+template <typename T>
+glm::vec<4, T> ShadeAmbient(const glm::vec<4, T>& color, const glm::vec<4, T>& ambient) {
+  return Saturate(Modulate(color, ambient));
+}
+
+class AmbientModel final : public ShaderModel {
+ public:
+  AmbientModel(const glm::dmat4& mvp, const glm::dvec4& ambient) : mvp_(mvp), ambient_(ambient) {}
+
+  std::string_view name() const override { return kAmbientModelName; }
+
+  const std::vector<Interpolation>& varyings() const override { return varyings_; }
+
+  glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
+    for (int i = 0; i < kAmbientVaryingCount; ++i) varyings_out[i] = in.color[i];
+    return mvp_ * glm::dvec4(in.position);
+  }
+
+  glm::dvec4 Fragment(const double* varyings) const override {
+    const glm::dvec4 color(varyings[0], varyings[1], varyings[2], varyings[3]);
+    return ShadeAmbient(color, ambient_);
+  }
+
+ private:
+  glm::dmat4 mvp_;
+  glm::dvec4 ambient_;
+  std::vector<Interpolation> varyings_ =
+      std::vector<Interpolation>(kAmbientVaryingCount, Interpolation::kSmooth);
+};
+
+}  // namespace
+
+Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uniforms) {
+  UniformReader in(kAmbientModelName, uniforms);
+  const glm::dmat4 mvp = in.Mat4("MVPMatrix");
+  const glm::dvec4 ambient = in.Vec4("Ambient");
+  if (in.error()) return std::unexpected(*in.error());
+  return std::make_unique<AmbientModel>(mvp, ambient);
+}
+
+}  // namespace shadecheck::reference

@@ -1,0 +1,21 @@
+// The reference model of shaders/ambient.{vert,frag}: FragColor = min(Color * Ambient, 1).
+#pragma once
+
+#include <memory>
+
+#include "harness/core/result.h"
+#include "harness/core/value.h"
+#include "reference/model.h"
+
+namespace shadecheck::reference {
+
+/// The name MakeModel knows the ambient model by.
+inline constexpr std::string_view kAmbientModelName = "ambient";
+
+/// Varyings of the ambient model: the vertex colour's r, g, b, a, all smooth.
+inline constexpr int kAmbientVaryingCount = 4;
+
+/// The ambient model from uniforms MVPMatrix (mat4) and Ambient (vec4).
+Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uniforms);
+
+}  // namespace shadecheck::reference

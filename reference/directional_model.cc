@@ -1,0 +1,88 @@
+#include "reference/directional_model.h"
+
+#include <vector>
+
+#include "reference/lighting.h"
+#include "reference/uniform_reader.h"
+
+namespace shadecheck::reference {
+namespace {
+
+/// Offset of the normal in the varyings, after the four colour channels.
+constexpr int kNormalVarying = 4;
+
+/// The fragment stage's uniforms.
+template <typename T>
+struct DirectionalLight {
+  glm::vec<3, T> ambient;
+  glm::vec<3, T> light_color;
+  glm::vec<3, T> light_direction;  // toward the light, eye space
+  glm::vec<3, T> half_vector;
+  T shininess;
+  T strength;
+};
+
+/// directional.frag's body, in its order of operations. The normal is used as interpolated (not
+/// renormalised), the specular term is not gated by the diffuse one, alpha passes through.
+template <typename T>
+glm::vec<4, T> ShadeDirectional(const DirectionalLight<T>& light, const glm::vec<4, T>& color,
+                                const glm::vec<3, T>& normal) {
+  const T diffuse = LambertDiffuse(normal, light.light_direction);
+  const T specular = BlinnPhongSpecular(normal, light.half_vector, light.shininess);
+  const glm::vec<3, T> scattered = light.ambient + light.light_color * diffuse;
+  const glm::vec<3, T> reflected = light.light_color * specular * light.strength;
+  const glm::vec<3, T> rgb = Saturate(Modulate(glm::vec<3, T>(color), scattered) + reflected);
+  return glm::vec<4, T>(rgb, color.w);
+}
+
+class DirectionalModel final : public ShaderModel {
+ public:
+  DirectionalModel(const glm::dmat4& mvp, const glm::dmat3& normal_matrix,
+                   const DirectionalLight<double>& light)
+      : mvp_(mvp), normal_matrix_(normal_matrix), light_(light) {}
+
+  std::string_view name() const override { return kDirectionalModelName; }
+
+  const std::vector<Interpolation>& varyings() const override { return varyings_; }
+
+  glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
+    for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = in.color[i];
+    const glm::dvec3 normal = Normalize(normal_matrix_ * glm::dvec3(in.normal));
+    for (int i = 0; i < 3; ++i) varyings_out[kNormalVarying + i] = normal[i];
+    return mvp_ * glm::dvec4(in.position);
+  }
+
+  glm::dvec4 Fragment(const double* varyings) const override {
+    const glm::dvec4 color(varyings[0], varyings[1], varyings[2], varyings[3]);
+    const glm::dvec3 normal(varyings[kNormalVarying], varyings[kNormalVarying + 1],
+                            varyings[kNormalVarying + 2]);
+    return ShadeDirectional(light_, color, normal);
+  }
+
+ private:
+  glm::dmat4 mvp_;
+  glm::dmat3 normal_matrix_;
+  DirectionalLight<double> light_;
+  std::vector<Interpolation> varyings_ =
+      std::vector<Interpolation>(kDirectionalVaryingCount, Interpolation::kSmooth);
+};
+
+}  // namespace
+
+Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& uniforms) {
+  UniformReader in(kDirectionalModelName, uniforms);
+  const glm::dmat4 mvp = in.Mat4("MVPMatrix");
+  const glm::dmat3 normal_matrix = in.Mat3("NormalMatrix");
+  const DirectionalLight<double> light{
+      .ambient = in.Vec3("Ambient"),
+      .light_color = in.Vec3("LightColor"),
+      .light_direction = in.Vec3("LightDirection"),
+      .half_vector = in.Vec3("HalfVector"),
+      .shininess = in.Float("Shininess"),
+      .strength = in.Float("Strength"),
+  };
+  if (in.error()) return std::unexpected(*in.error());
+  return std::make_unique<DirectionalModel>(mvp, normal_matrix, light);
+}
+
+}  // namespace shadecheck::reference

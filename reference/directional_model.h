@@ -1,0 +1,23 @@
+// The reference model of shaders/directional.{vert,frag}: ambient plus Lambert diffuse plus
+// Blinn-Phong specular from one directional light, saturated at 1, alpha passed through.
+#pragma once
+
+#include <memory>
+
+#include "harness/core/result.h"
+#include "harness/core/value.h"
+#include "reference/model.h"
+
+namespace shadecheck::reference {
+
+/// The name MakeModel knows the directional model by.
+inline constexpr std::string_view kDirectionalModelName = "directional";
+
+/// Varyings of the directional model: Color r, g, b, a then the eye-space Normal x, y, z, smooth.
+inline constexpr int kDirectionalVaryingCount = 7;
+
+/// The directional model from uniforms MVPMatrix (mat4), NormalMatrix (mat3), LightDirection,
+/// HalfVector, Ambient, LightColor (vec3), Shininess and Strength (float).
+Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& uniforms);
+
+}  // namespace shadecheck::reference
