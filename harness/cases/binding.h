@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 
 #include "harness/core/mesh.h"
 #include "harness/core/result.h"
@@ -20,6 +21,9 @@ struct SourcePos {
 /// `path:line:col: message`.
 std::string At(const SourcePos& where, std::string_view message);
 
+/// The quantity name that keeps a uniform at the shader's own initialiser value.
+inline constexpr std::string_view kInitializer = "initializer";
+
 /// The parsed binding file of one shader.
 struct ShaderBinding {
   std::string name;           // shader name, the file's stem ("directional")
@@ -28,7 +32,7 @@ struct ShaderBinding {
   std::string fragment_file;
   std::string model;          // reference model name (reference::ModelNames())
   std::map<std::string, Attribute, std::less<>> attributes;  // vertex input -> mesh attribute
-  std::map<std::string, std::string, std::less<>> uniforms;  // uniform -> quantity name
+  std::map<std::string, std::string, std::less<>> uniforms;  // uniform -> quantity or kInitializer
   std::map<std::string, SourcePos, std::less<>> uniform_pos;  // where each uniform was bound
 };
 

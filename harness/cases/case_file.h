@@ -17,8 +17,8 @@ namespace shadecheck {
 
 /// A uniform value a case sets by name, overriding its binding.
 struct UniformOverride {
-  Value value;  // type inferred from the TOML: integer -> kInt, float -> kFloat, array of n -> vecn/mat
-  SourcePos where;
+  Value value;  // integer -> kInt, float -> kFloat, array of 2/3/4 -> vecN, 9 -> mat3, 16 -> mat4
+  SourcePos where;  // the value in the case file (or in its [sweep])
 };
 
 /// One runnable case: a sweep expands one file into several.
@@ -30,14 +30,20 @@ struct CaseSpec {
   Scene scene;
   std::map<std::string, UniformOverride, std::less<>> overrides;
   std::vector<std::pair<std::string, std::string>> params;  // sweep parameter -> value as printed
+  SourcePos where;  // the file's `shader` key, where errors about the whole case point
 };
+
+/// Unit world direction towards a light `elevation_degrees` above the quad's plane (z = 0; 90 is
+/// +z) and `azimuth_degrees` around +z from +x towards +y: (cos el cos az, cos el sin az, sin el).
+glm::dvec3 DirectionFromAngles(double elevation_degrees, double azimuth_degrees);
 
 /// Parses one case file against the known shaders.
 Result<std::vector<CaseSpec>> LoadCaseFile(
     const std::filesystem::path& file, const std::filesystem::path& root,
     const std::map<std::string, ShaderBinding, std::less<>>& bindings);
 
-/// Every `*.toml` under `dir` (recursively), cases sorted by id; the first bad file fails it all.
+/// Every `*.toml` under `dir` (recursively), cases sorted by id without its parameters, a sweep's
+/// cases in expansion order; the first bad file (in path order) or a duplicate id fails it all.
 Result<std::vector<CaseSpec>> LoadCases(
     const std::filesystem::path& dir,
     const std::map<std::string, ShaderBinding, std::less<>>& bindings);

@@ -7,9 +7,6 @@
 namespace shadecheck {
 namespace {
 
-// The binding-file value that keeps a uniform's initialiser.
-constexpr std::string_view kInitializer = "initializer";
-
 // An override of a different but convertible type: an integer literal for a float uniform, or
 // an integral float for an int uniform.
 std::optional<Value> Coerce(const Value& value, ValueType type) {

@@ -1,0 +1,179 @@
+#include "harness/cases/binding.h"
+
+#include <algorithm>
+#include <array>
+#include <optional>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "harness/cases/toml_fields.h"
+#include "harness/scene/quantities.h"
+#include "reference/model.h"
+
+namespace shadecheck {
+namespace {
+
+constexpr std::string_view kBindingKeys[] = {"vertex", "fragment", "model", "attributes",
+                                             "uniforms"};
+
+constexpr std::string_view kAttributeNames[] = {"position", "normal", "color"};
+constexpr Attribute kAttributes[] = {Attribute::kPosition, Attribute::kNormal, Attribute::kColor};
+
+std::string JoinNames(std::span<const std::string_view> names) {
+  std::string out;
+  for (std::string_view n : names) out += (out.empty() ? "" : ", ") + std::string(n);
+  return out;
+}
+
+// The string at `key` of the binding's top level; absent keys are an error at 1:1.
+Result<std::pair<std::string, SourcePos>> RequiredString(const std::string& path,
+                                                         const toml::table& root,
+                                                         std::string_view key) {
+  const toml::node* node = root.get(key);
+  if (node == nullptr) {
+    return Fail(At(SourcePos{path, 1, 1}, "missing key '" + std::string(key) + "'"));
+  }
+  const SourcePos pos = PosIn(path, node->source());
+  const auto* s = node->as_string();
+  if (s == nullptr) {
+    return Fail(
+        At(pos, std::string(key) + " must be a string, not " + std::string(Describe(*node))));
+  }
+  if (s->get().empty()) return Fail(At(pos, std::string(key) + " must not be empty"));
+  return std::pair{s->get(), pos};
+}
+
+// A stage file named by the binding must sit next to it.
+Result<void> CheckStageFile(const std::filesystem::path& binding_file, std::string_view key,
+                            const std::string& name, const SourcePos& pos) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(binding_file.parent_path() / name, ec)) {
+    return Fail(
+        At(pos, std::string(key) + " file '" + name + "' does not exist next to the binding file"));
+  }
+  return {};
+}
+
+// The table at `key`, or nullptr when absent; anything but a table is an error.
+Result<const toml::table*> OptionalTable(const std::string& path, const toml::table& root,
+                                         std::string_view key) {
+  const toml::node* node = root.get(key);
+  if (node == nullptr) return nullptr;
+  if (const toml::table* t = node->as_table()) return t;
+  return Fail(At(PosIn(path, node->source()),
+                 std::string(key) + " must be a table, not " + std::string(Describe(*node))));
+}
+
+}  // namespace
+
+std::string At(const SourcePos& where, std::string_view message) {
+  std::string out = where.path;
+  if (where.line > 0) {
+    out += ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+  }
+  out += ": ";
+  out += message;
+  return out;
+}
+
+Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
+  const std::string path = file.string();
+  auto root = ParseTomlFile(file);
+  if (!root) return std::unexpected(root.error());
+  if (auto ok = CheckKeys(path, *root, kBindingKeys, ""); !ok) return std::unexpected(ok.error());
+
+  ShaderBinding binding;
+  binding.name = file.stem().string();
+  binding.path = path;
+
+  for (std::string_view key : {std::string_view("vertex"), std::string_view("fragment")}) {
+    auto stage = RequiredString(path, *root, key);
+    if (!stage) return std::unexpected(stage.error());
+    if (auto ok = CheckStageFile(file, key, stage->first, stage->second); !ok) {
+      return std::unexpected(ok.error());
+    }
+    (key == "vertex" ? binding.vertex_file : binding.fragment_file) = stage->first;
+  }
+
+  auto model = RequiredString(path, *root, "model");
+  if (!model) return std::unexpected(model.error());
+  const std::vector<std::string_view> models = reference::ModelNames();
+  if (std::find(models.begin(), models.end(), model->first) == models.end()) {
+    return Fail(At(model->second,
+                   "unknown model '" + model->first + "' (known: " + JoinNames(models) + ")"));
+  }
+  binding.model = model->first;
+
+  auto attributes = OptionalTable(path, *root, "attributes");
+  if (!attributes) return std::unexpected(attributes.error());
+  if (*attributes == nullptr) return Fail(At(SourcePos{path, 1, 1}, "missing table [attributes]"));
+  bool has_position = false;
+  for (const toml::key* key : KeysInFileOrder(**attributes)) {
+    const toml::node& node = *(*attributes)->get(key->str());
+    const SourcePos pos = PosIn(path, node.source());
+    const std::string name = "attributes." + std::string(key->str());
+    const auto* s = node.as_string();
+    if (s == nullptr) {
+      return Fail(At(pos, name + " must be a string, not " + std::string(Describe(node))));
+    }
+    const auto* it = std::find(std::begin(kAttributeNames), std::end(kAttributeNames), s->get());
+    if (it == std::end(kAttributeNames)) {
+      return Fail(At(
+          pos, name + " must be " + QuoteOptions(kAttributeNames) + ", not \"" + s->get() + "\""));
+    }
+    const Attribute attribute = kAttributes[it - std::begin(kAttributeNames)];
+    has_position = has_position || attribute == Attribute::kPosition;
+    binding.attributes.emplace(std::string(key->str()), attribute);
+  }
+  if (!has_position) {
+    return Fail(At(PosIn(path, (*attributes)->source()),
+                   "no shader input is bound to \"position\" in [attributes]"));
+  }
+
+  auto uniforms = OptionalTable(path, *root, "uniforms");
+  if (!uniforms) return std::unexpected(uniforms.error());
+  if (*uniforms != nullptr) {
+    for (const toml::key* key : KeysInFileOrder(**uniforms)) {
+      const toml::node& node = *(*uniforms)->get(key->str());
+      const SourcePos pos = PosIn(path, node.source());
+      const std::string uniform(key->str());
+      const auto* s = node.as_string();
+      if (s == nullptr) {
+        return Fail(At(
+            pos, "uniforms." + uniform + " must be a string, not " + std::string(Describe(node))));
+      }
+      if (s->get() != kInitializer && FindQuantity(s->get()) == nullptr) {
+        return Fail(At(pos, "unknown quantity '" + s->get() + "' for uniform '" + uniform + "'"));
+      }
+      binding.uniforms.emplace(uniform, s->get());
+      binding.uniform_pos.emplace(uniform, PosIn(path, key->source()));
+    }
+  }
+  return binding;
+}
+
+Result<std::map<std::string, ShaderBinding, std::less<>>> LoadBindings(
+    const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return Fail(dir.string() + ": no such folder");
+  std::vector<std::filesystem::path> files;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code type_ec;
+    if (it->path().extension() == ".toml" && it->is_regular_file(type_ec)) {
+      files.push_back(it->path());
+    }
+  }
+  if (ec) return Fail(dir.string() + ": cannot list folder: " + ec.message());
+  std::sort(files.begin(), files.end());
+  std::map<std::string, ShaderBinding, std::less<>> bindings;
+  for (const std::filesystem::path& file : files) {
+    auto binding = LoadBinding(file);
+    if (!binding) return std::unexpected(binding.error());
+    std::string name = binding->name;
+    bindings.emplace(std::move(name), *std::move(binding));
+  }
+  return bindings;
+}
+
+}  // namespace shadecheck

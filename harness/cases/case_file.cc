@@ -1,0 +1,907 @@
+#include "harness/cases/case_file.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <span>
+#include <sstream>
+#include <system_error>
+#include <tuple>
+
+#include <toml++/toml.h>
+
+#include "harness/cases/toml_fields.h"
+
+// Returns the error of a Result<void> expression from the enclosing function.
+#define SHADECHECK_RETURN_IF_ERROR(expr)                     \
+  if (auto shadecheck_status_ = (expr); !shadecheck_status_) \
+  return std::unexpected(std::move(shadecheck_status_.error()))
+
+namespace shadecheck {
+namespace {
+
+constexpr int kMaxImageSize = 4096;            // pixels per side; larger only slows the comparison
+constexpr int kMaxTessellation = 1024;         // cells per side: at most two million triangles
+constexpr std::size_t kMaxSweepCases = 10000;  // cases one file may expand to, against typos
+constexpr double kMinUpSine = 1e-9;            // |view x up| / |up| below this counts as parallel
+constexpr int kIdDigits = 6;                   // significant digits of a swept float in an id ...
+constexpr int kMaxIdDigits = 17;               // ... raised up to this until the values differ
+
+constexpr std::string_view kTopKeys[] = {"shader",   "description", "ambient", "image",
+                                         "camera",   "model",       "quad",    "light",
+                                         "material", "uniforms",    "sweep"};
+constexpr std::string_view kImageKeys[] = {"width", "height", "clear_color"};
+constexpr std::string_view kCameraKeys[] = {"projection", "eye",         "target", "up",
+                                            "fov_y",      "half_height", "near",   "far"};
+constexpr std::string_view kModelKeys[] = {"translate", "rotate", "scale"};
+constexpr std::string_view kQuadKeys[] = {"size",  "tessellation", "normals", "amplitude",
+                                          "color", "color_a",      "color_b"};
+constexpr std::string_view kLightKeys[] = {"kind",    "direction", "elevation",
+                                           "azimuth", "color",     "position"};
+constexpr std::string_view kMaterialKeys[] = {"shininess", "strength"};
+constexpr std::string_view kRangeKeys[] = {"from", "to", "steps"};
+
+// The tables of a case file and their keys; [uniforms] takes its keys from the binding.
+struct SectionSchema {
+  std::string_view name;
+  std::span<const std::string_view> keys;
+};
+constexpr SectionSchema kSections[] = {{"image", kImageKeys}, {"camera", kCameraKeys},
+                                       {"model", kModelKeys}, {"quad", kQuadKeys},
+                                       {"light", kLightKeys}, {"material", kMaterialKeys}};
+
+template <typename E>
+struct Choice {
+  std::string_view name;
+  E value;
+};
+constexpr Choice<Projection> kProjections[] = {{"orthographic", Projection::kOrthographic},
+                                               {"perspective", Projection::kPerspective}};
+constexpr Choice<NormalField> kNormalFields[] = {{"flat", NormalField::kFlat},
+                                                 {"cap", NormalField::kCap}};
+constexpr Choice<ColorField> kColorFields[] = {{"constant", ColorField::kConstant},
+                                               {"gradient", ColorField::kGradient},
+                                               {"checker", ColorField::kChecker}};
+constexpr Choice<LightKind> kLightKinds[] = {{"directional", LightKind::kDirectional},
+                                             {"point", LightKind::kPoint},
+                                             {"spot", LightKind::kSpot}};
+
+// Allowed values of a number; the message names the constraint.
+struct Bounds {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+  bool nonzero = false;
+};
+constexpr Bounds kAnyNumber{};
+constexpr Bounds kPositive{.lo = 0.0, .lo_open = true};
+constexpr Bounds kNonNegative{.lo = 0.0};
+constexpr Bounds kUnitInterval{.lo = 0.0, .hi = 1.0};
+constexpr Bounds kNonZero{.nonzero = true};
+
+// One value of a case file, or the swept value that replaces it.
+struct Field {
+  const toml::node* node = nullptr;
+  SourcePos pos;     // where to blame the value
+  std::string name;  // dotted key for messages: "quad.size"
+};
+
+// Swept values by dotted key ("material.shininess"), for one expanded case.
+using Overrides = std::map<std::string, Field, std::less<>>;
+
+// One table of a case file (possibly absent), seen through the sweep's overrides.
+class Section {
+ public:
+  Section(std::string name, const toml::table* table, SourcePos pos, const Overrides* overrides)
+      : name_(std::move(name)), table_(table), pos_(std::move(pos)), overrides_(overrides) {}
+
+  // The dotted key of `key` in this section.
+  std::string Dotted(std::string_view key) const {
+    return name_.empty() ? std::string(key) : name_ + "." + std::string(key);
+  }
+
+  // The value of `key`: the sweep's if it sweeps it, else the file's, else none.
+  std::optional<Field> Get(std::string_view key) const {
+    std::string dotted = Dotted(key);
+    if (overrides_ != nullptr) {
+      if (auto it = overrides_->find(dotted); it != overrides_->end()) return it->second;
+    }
+    if (table_ != nullptr) {
+      if (const toml::node* node = table_->get(key)) {
+        return Field{node, PosIn(pos_.path, node->source()), std::move(dotted)};
+      }
+    }
+    return std::nullopt;
+  }
+
+  // Where the first present of `keys` is written, else the section itself.
+  SourcePos PosOf(std::initializer_list<std::string_view> keys) const {
+    for (std::string_view key : keys) {
+      if (std::optional<Field> field = Get(key)) return field->pos;
+    }
+    return pos_;
+  }
+
+  const SourcePos& pos() const { return pos_; }
+
+ private:
+  std::string name_;
+  const toml::table* table_;
+  SourcePos pos_;
+  const Overrides* overrides_;
+};
+
+std::string Quote(std::string_view s) { return "'" + std::string(s) + "'"; }
+
+// The element `i` of `field`, an array.
+Field Element(const Field& field, std::size_t i) {
+  const toml::node& node = (*field.node->as_array())[i];
+  SourcePos pos = node.source().begin.line > 0 ? PosIn(field.pos.path, node.source()) : field.pos;
+  return Field{&node, std::move(pos), field.name + "[" + std::to_string(i) + "]"};
+}
+
+Result<double> ToNumber(const Field& f) {
+  if (const auto* i = f.node->as_integer()) return static_cast<double>(i->get());
+  const auto* x = f.node->as_floating_point();
+  if (x == nullptr) {
+    return Fail(At(f.pos, f.name + " must be a number, not " + std::string(Describe(*f.node))));
+  }
+  if (!std::isfinite(x->get())) {
+    return Fail(At(f.pos, f.name + " must be finite, got " + FormatNumber(x->get())));
+  }
+  return x->get();
+}
+
+Result<std::int64_t> ToInteger(const Field& f) {
+  const auto* i = f.node->as_integer();
+  if (i == nullptr) {
+    return Fail(At(f.pos, f.name + " must be an integer, not " + std::string(Describe(*f.node))));
+  }
+  return i->get();
+}
+
+Result<std::string> ToString(const Field& f) {
+  const auto* s = f.node->as_string();
+  if (s == nullptr) {
+    return Fail(At(f.pos, f.name + " must be a string, not " + std::string(Describe(*f.node))));
+  }
+  return s->get();
+}
+
+Result<void> CheckBounds(const Field& f, double x, const Bounds& b) {
+  if (b.nonzero && x == 0.0) return Fail(At(f.pos, f.name + " must not be zero"));
+  const bool below = b.lo_open ? !(x > b.lo) : !(x >= b.lo);
+  const bool above = b.hi_open ? !(x < b.hi) : !(x <= b.hi);
+  if (!below && !above) return {};
+  std::string rule;
+  if (std::isinf(b.hi) && b.lo == 0.0) {
+    rule = b.lo_open ? "must be positive" : "must not be negative";
+  } else {
+    rule = std::string("must be in ") + (b.lo_open ? "(" : "[") + FormatNumber(b.lo) + ", " +
+           FormatNumber(b.hi) + (b.hi_open ? ")" : "]");
+  }
+  return Fail(At(f.pos, f.name + " " + rule + ", got " + FormatNumber(x)));
+}
+
+// An array of exactly `n` elements.
+Result<const toml::array*> ToArray(const Field& f, std::size_t n, std::string_view of) {
+  const std::string what =
+      f.name + " must be an array of " + std::to_string(n) + " " + std::string(of);
+  const toml::array* a = f.node->as_array();
+  if (a == nullptr) return Fail(At(f.pos, what + ", not " + std::string(Describe(*f.node))));
+  if (a->size() != n) return Fail(At(f.pos, what + ", got " + std::to_string(a->size())));
+  return a;
+}
+
+template <int N>
+Result<glm::vec<N, double>> ToVector(const Field& f, const Bounds& bounds) {
+  auto a = ToArray(f, N, "numbers");
+  if (!a) return std::unexpected(a.error());
+  glm::vec<N, double> out(0.0);
+  for (int i = 0; i < N; ++i) {
+    const Field element = Element(f, static_cast<std::size_t>(i));
+    auto x = ToNumber(element);
+    if (!x) return std::unexpected(x.error());
+    SHADECHECK_RETURN_IF_ERROR(CheckBounds(element, *x, bounds));
+    out[i] = *x;
+  }
+  return out;
+}
+
+// The readers below leave `*out` at its default when the key is absent.
+
+Result<void> ReadNumber(const Section& s, std::string_view key, const Bounds& bounds, double* out) {
+  const std::optional<Field> f = s.Get(key);
+  if (!f) return {};
+  auto x = ToNumber(*f);
+  if (!x) return std::unexpected(x.error());
+  SHADECHECK_RETURN_IF_ERROR(CheckBounds(*f, *x, bounds));
+  *out = *x;
+  return {};
+}
+
+Result<int> ToBoundedInt(const Field& f, int lo, int hi) {
+  auto i = ToInteger(f);
+  if (!i) return std::unexpected(i.error());
+  if (*i < lo || *i > hi) {
+    return Fail(At(f.pos, f.name + " must be in [" + std::to_string(lo) + ", " +
+                              std::to_string(hi) + "], got " + std::to_string(*i)));
+  }
+  return static_cast<int>(*i);
+}
+
+Result<void> ReadInt(const Section& s, std::string_view key, int lo, int hi, int* out) {
+  const std::optional<Field> f = s.Get(key);
+  if (!f) return {};
+  auto i = ToBoundedInt(*f, lo, hi);
+  if (!i) return std::unexpected(i.error());
+  *out = *i;
+  return {};
+}
+
+template <int N>
+Result<void> ReadVector(const Section& s, std::string_view key, const Bounds& bounds,
+                        glm::vec<N, double>* out) {
+  const std::optional<Field> f = s.Get(key);
+  if (!f) return {};
+  auto v = ToVector<N>(*f, bounds);
+  if (!v) return std::unexpected(v.error());
+  *out = *v;
+  return {};
+}
+
+template <typename E, std::size_t M>
+Result<void> ReadChoice(const Section& s, std::string_view key, const Choice<E> (&choices)[M],
+                        E* out) {
+  const std::optional<Field> f = s.Get(key);
+  if (!f) return {};
+  auto name = ToString(*f);
+  if (!name) return std::unexpected(name.error());
+  std::array<std::string_view, M> names;
+  for (std::size_t i = 0; i < M; ++i) {
+    if (choices[i].name == *name) {
+      *out = choices[i].value;
+      return {};
+    }
+    names[i] = choices[i].name;
+  }
+  return Fail(At(f->pos, f->name + " must be " + QuoteOptions(names) + ", not \"" + *name + "\""));
+}
+
+Result<void> ReadImage(const Section& s, Scene* scene) {
+  SHADECHECK_RETURN_IF_ERROR(ReadInt(s, "width", 1, kMaxImageSize, &scene->width));
+  SHADECHECK_RETURN_IF_ERROR(ReadInt(s, "height", 1, kMaxImageSize, &scene->height));
+  return ReadVector<4>(s, "clear_color", kUnitInterval, &scene->clear_color);
+}
+
+Result<void> ReadCamera(const Section& s, Camera* c) {
+  SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "projection", kProjections, &c->projection));
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "eye", kAnyNumber, &c->eye));
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "target", kAnyNumber, &c->target));
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "up", kAnyNumber, &c->up));
+  SHADECHECK_RETURN_IF_ERROR(ReadNumber(
+      s, "fov_y", {.lo = 0.0, .hi = 180.0, .lo_open = true, .hi_open = true}, &c->fov_y_degrees));
+  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "half_height", kPositive, &c->half_height));
+  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "near", kAnyNumber, &c->near));
+  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "far", kAnyNumber, &c->far));
+  if (c->projection == Projection::kPerspective && !(c->near > 0.0)) {
+    return Fail(
+        At(s.PosOf({"near", "projection"}),
+           "camera.near must be positive for a perspective camera, got " + FormatNumber(c->near)));
+  }
+  if (!(c->far > c->near)) {
+    return Fail(At(s.PosOf({"far", "near"}), "camera.far (" + FormatNumber(c->far) +
+                                                 ") must be greater than camera.near (" +
+                                                 FormatNumber(c->near) + ")"));
+  }
+  const glm::dvec3 view = c->target - c->eye;
+  if (view == glm::dvec3(0.0)) {
+    return Fail(At(s.PosOf({"target", "eye"}), "camera.target must differ from camera.eye"));
+  }
+  if (!(glm::length(glm::cross(glm::normalize(view), c->up)) > kMinUpSine * glm::length(c->up))) {
+    return Fail(At(s.PosOf({"up", "target", "eye"}),
+                   "camera.up must not be zero or parallel to the view direction"));
+  }
+  return {};
+}
+
+Result<void> ReadModel(const Section& s, Transform* t) {
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "translate", kAnyNumber, &t->translate));
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "rotate", kAnyNumber, &t->rotate_degrees));
+  return ReadVector<3>(s, "scale", kNonZero, &t->scale);
+}
+
+Result<void> ReadQuad(const Section& s, Quad* q) {
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<2>(s, "size", kPositive, &q->size));
+  if (const std::optional<Field> f = s.Get("tessellation")) {
+    auto a = ToArray(*f, 2, "integers");
+    if (!a) return std::unexpected(a.error());
+    auto x = ToBoundedInt(Element(*f, 0), 1, kMaxTessellation);
+    if (!x) return std::unexpected(x.error());
+    auto y = ToBoundedInt(Element(*f, 1), 1, kMaxTessellation);
+    if (!y) return std::unexpected(y.error());
+    q->tessellation_x = *x;
+    q->tessellation_y = *y;
+  }
+  SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "normals", kNormalFields, &q->normal_field));
+  SHADECHECK_RETURN_IF_ERROR(
+      ReadNumber(s, "amplitude", {.lo = 0.0, .hi = 1.0, .hi_open = true}, &q->amplitude));
+  SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "color", kColorFields, &q->color_field));
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<4>(s, "color_a", kUnitInterval, &q->color_a));
+  return ReadVector<4>(s, "color_b", kUnitInterval, &q->color_b);
+}
+
+Result<void> ReadLight(const Section& s, Light* light) {
+  SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "kind", kLightKinds, &light->kind));
+  const std::optional<Field> direction = s.Get("direction");
+  const std::optional<Field> elevation = s.Get("elevation");
+  const std::optional<Field> azimuth = s.Get("azimuth");
+  if (direction) {
+    if (elevation || azimuth) {
+      return Fail(At(s.PosOf({"elevation", "azimuth"}),
+                     "give light.direction or light.elevation and light.azimuth, not both"));
+    }
+    auto d = ToVector<3>(*direction, kAnyNumber);
+    if (!d) return std::unexpected(d.error());
+    if (*d == glm::dvec3(0.0)) return Fail(At(direction->pos, "light.direction must not be zero"));
+    light->direction = glm::normalize(*d);
+  } else if (elevation || azimuth) {
+    if (!elevation) return Fail(At(azimuth->pos, "light.azimuth needs light.elevation"));
+    double el = 0.0;
+    double az = 0.0;
+    SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "elevation", {.lo = -90.0, .hi = 90.0}, &el));
+    SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "azimuth", kAnyNumber, &az));
+    light->direction = DirectionFromAngles(el, az);
+  }
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "color", kNonNegative, &light->color));
+  return ReadVector<3>(s, "position", kAnyNumber, &light->position);
+}
+
+Result<void> ReadMaterial(const Section& s, Material* m) {
+  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "shininess", kNonNegative, &m->shininess));
+  return ReadNumber(s, "strength", kNonNegative, &m->strength);
+}
+
+// A uniform override: integer -> int, float -> float, flat arrays -> vecN / mat3 / mat4 and
+// arrays of 3 or 4 columns -> mat3 / mat4.
+Result<Value> ToUniformValue(const Field& f) {
+  if (const auto* i = f.node->as_integer()) {
+    if (i->get() < std::numeric_limits<std::int32_t>::min() ||
+        i->get() > std::numeric_limits<std::int32_t>::max()) {
+      return Fail(At(f.pos, f.name + " must fit a 32-bit int, got " + std::to_string(i->get())));
+    }
+    return Value::Int(static_cast<int>(i->get()));
+  }
+  if (f.node->is_floating_point()) {
+    auto x = ToNumber(f);
+    if (!x) return std::unexpected(x.error());
+    return Value::Float(*x);
+  }
+  const toml::array* a = f.node->as_array();
+  if (a == nullptr) {
+    return Fail(At(f.pos, f.name + " must be a number or an array of numbers, not " +
+                              std::string(Describe(*f.node))));
+  }
+  Value out;
+  if (!a->empty() && (*a)[0].is_array()) {
+    const std::size_t n = a->size();
+    const std::string shape =
+        f.name + " must have 3 columns of 3 numbers (mat3) or 4 columns of 4 numbers (mat4)";
+    if (n != 3 && n != 4) return Fail(At(f.pos, shape));
+    out.type = n == 3 ? ValueType::kMat3 : ValueType::kMat4;
+    for (std::size_t c = 0; c < n; ++c) {
+      const Field column = Element(f, c);
+      const toml::array* col = column.node->as_array();
+      if (col == nullptr || col->size() != n) return Fail(At(column.pos, shape));
+      for (std::size_t r = 0; r < n; ++r) {
+        auto x = ToNumber(Element(column, r));
+        if (!x) return std::unexpected(x.error());
+        out.v[c * n + r] = *x;
+      }
+    }
+    return out;
+  }
+  switch (a->size()) {
+    case 2:
+      out.type = ValueType::kVec2;
+      break;
+    case 3:
+      out.type = ValueType::kVec3;
+      break;
+    case 4:
+      out.type = ValueType::kVec4;
+      break;
+    case 9:
+      out.type = ValueType::kMat3;
+      break;
+    case 16:
+      out.type = ValueType::kMat4;
+      break;
+    default:
+      return Fail(At(f.pos, f.name +
+                                " must have 2, 3, 4, 9 or 16 numbers (vec2, vec3, vec4, mat3 or "
+                                "mat4), got " +
+                                std::to_string(a->size())));
+  }
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    auto x = ToNumber(Element(f, i));
+    if (!x) return std::unexpected(x.error());
+    out.v[i] = *x;
+  }
+  return out;
+}
+
+std::string BoundUniforms(const ShaderBinding& binding) {
+  if (binding.uniforms.empty()) return "it binds no uniforms";
+  std::string out = "bound: ";
+  bool first = true;
+  for (const auto& [name, quantity] : binding.uniforms) {
+    out += (first ? "" : ", ") + name;
+    first = false;
+  }
+  return out;
+}
+
+// Everything of one case file that does not depend on the sweep.
+struct CaseInput {
+  std::string path;
+  const toml::table* root = nullptr;
+  const ShaderBinding* binding = nullptr;
+  std::map<std::string_view, const toml::table*> tables;  // present sections by name
+  const toml::node* lights = nullptr;                     // the `light` array, or nullptr
+};
+
+SourcePos FileStart(const std::string& path) { return SourcePos{path, 1, 1}; }
+
+Section SectionOf(const CaseInput& in, std::string_view name, const Overrides& overrides) {
+  const auto it = in.tables.find(name);
+  const toml::table* table = it == in.tables.end() ? nullptr : it->second;
+  return Section(std::string(name), table,
+                 table != nullptr ? PosIn(in.path, table->source()) : FileStart(in.path),
+                 &overrides);
+}
+
+// The scene and overrides of one expanded case.
+Result<void> ReadCase(const CaseInput& in, const Overrides& overrides, CaseSpec* out) {
+  const Section top("", in.root, FileStart(in.path), &overrides);
+  Scene& scene = out->scene;
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<4>(top, "ambient", kNonNegative, &scene.ambient));
+  SHADECHECK_RETURN_IF_ERROR(ReadImage(SectionOf(in, "image", overrides), &scene));
+  SHADECHECK_RETURN_IF_ERROR(ReadCamera(SectionOf(in, "camera", overrides), &scene.camera));
+  Object object;
+  SHADECHECK_RETURN_IF_ERROR(ReadModel(SectionOf(in, "model", overrides), &object.model));
+  SHADECHECK_RETURN_IF_ERROR(ReadQuad(SectionOf(in, "quad", overrides), &object.quad));
+  scene.objects.push_back(object);
+  SHADECHECK_RETURN_IF_ERROR(ReadMaterial(SectionOf(in, "material", overrides), &scene.material));
+
+  if (in.lights == nullptr) {
+    Light light;
+    SHADECHECK_RETURN_IF_ERROR(
+        ReadLight(Section("light", nullptr, FileStart(in.path), &overrides), &light));
+    scene.lights.push_back(light);
+  } else {
+    const toml::array& lights = *in.lights->as_array();
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      const toml::table& table = *lights[i].as_table();
+      Light light;
+      SHADECHECK_RETURN_IF_ERROR(ReadLight(
+          Section("light", &table, PosIn(in.path, table.source()), i == 0 ? &overrides : nullptr),
+          &light));
+      scene.lights.push_back(light);
+    }
+  }
+
+  const Section uniforms = SectionOf(in, "uniforms", overrides);
+  std::set<std::string, std::less<>> names;
+  if (auto it = in.tables.find("uniforms"); it != in.tables.end()) {
+    for (const auto& [key, node] : *it->second) names.emplace(key.str());
+  }
+  for (const auto& [path, field] : overrides) {
+    if (path.starts_with("uniforms.")) {
+      names.insert(path.substr(std::string_view("uniforms.").size()));
+    }
+  }
+  for (const std::string& name : names) {
+    const Field f = *uniforms.Get(name);
+    auto value = ToUniformValue(f);
+    if (!value) return std::unexpected(value.error());
+    out->overrides[name] = UniformOverride{*value, f.pos};
+  }
+
+  if (scene.lights.empty()) {
+    for (const auto& [uniform, quantity] : in.binding->uniforms) {
+      if (!quantity.starts_with("light.") || out->overrides.contains(uniform)) continue;
+      return Fail(At(PosIn(in.path, in.lights->source()),
+                     "shader '" + in.binding->name + "' binds " + uniform + " to " + quantity +
+                         ", which needs a [[light]]"));
+    }
+  }
+  return {};
+}
+
+// True when `path` names one value a sweep may set.
+bool IsSweepable(std::string_view path, const ShaderBinding& binding) {
+  if (path == "ambient") return true;
+  const std::size_t dot = path.find('.');
+  if (dot == std::string_view::npos) return false;
+  const std::string_view section = path.substr(0, dot);
+  const std::string_view key = path.substr(dot + 1);
+  if (section == "uniforms") return binding.uniforms.contains(key);
+  for (const SectionSchema& schema : kSections) {
+    if (schema.name == section) {
+      return std::find(schema.keys.begin(), schema.keys.end(), key) != schema.keys.end();
+    }
+  }
+  return false;
+}
+
+bool IsRange(const toml::table& table) {
+  return table.contains("from") || table.contains("to") || table.contains("steps");
+}
+
+// One key of [sweep]: its dotted path and the TOML value listing or ranging its values.
+struct SweepEntry {
+  std::string path;
+  const toml::key* key;
+  const toml::node* node;
+};
+
+// Flattens [sweep], so that both `"material.shininess" = ...` and `material.shininess = ...`
+// (a nested table in TOML) name the key material.shininess.
+void CollectSweepEntries(const toml::table& table, const std::string& prefix,
+                         std::vector<SweepEntry>* out) {
+  for (const auto& [key, node] : table) {
+    std::string path =
+        prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+    if (const toml::table* sub = node.as_table(); sub != nullptr && !IsRange(*sub)) {
+      CollectSweepEntries(*sub, path, out);
+    } else {
+      out->push_back(SweepEntry{std::move(path), &key, &node});
+    }
+  }
+}
+
+// One swept key with its values, in the order they expand.
+struct Axis {
+  std::string path;
+  std::vector<Field> values;
+  std::vector<std::string> printed;  // as the id shows them
+};
+
+std::string PrintValue(const toml::node& node, int digits) {
+  if (const auto* i = node.as_integer()) return std::to_string(i->get());
+  if (const auto* x = node.as_floating_point()) return FormatNumber(x->get(), digits);
+  if (const auto* s = node.as_string()) return s->get();
+  if (const auto* a = node.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      out += (i > 0 ? "," : "") + PrintValue((*a)[i], digits);
+    }
+    return out + "]";
+  }
+  if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
+  std::ostringstream out;
+  node.visit([&out](const auto& n) { out << n; });
+  return out.str();
+}
+
+// Prints the axis' values with as few digits as keeps them apart; equal values are an error.
+Result<void> PrintAxis(Axis* axis) {
+  for (int digits = kIdDigits; digits <= kMaxIdDigits; ++digits) {
+    axis->printed.clear();
+    for (const Field& f : axis->values) axis->printed.push_back(PrintValue(*f.node, digits));
+    std::set<std::string_view> seen;
+    std::size_t repeat = 0;
+    for (std::size_t i = 0; i < axis->printed.size() && repeat == 0; ++i) {
+      if (!seen.insert(axis->printed[i]).second) repeat = i;
+    }
+    if (repeat == 0) return {};
+    if (digits == kMaxIdDigits) {
+      return Fail(At(axis->values[repeat].pos,
+                     "sweep '" + axis->path + "' repeats the value " + axis->printed[repeat]));
+    }
+  }
+  return {};
+}
+
+// The values of `entry`: an array lists them, a table { from, to, steps } spaces them evenly
+// (inclusive); those are made here and kept alive by `owned`.
+Result<Axis> ReadAxis(const std::string& path, const SweepEntry& entry,
+                      std::vector<std::unique_ptr<toml::node>>* owned) {
+  Axis axis{entry.path, {}, {}};
+  const SourcePos pos = PosIn(path, entry.node->source());
+  const std::string name = "sweep '" + entry.path + "'";
+  if (const toml::array* list = entry.node->as_array()) {
+    if (list->empty()) return Fail(At(pos, name + " lists no values"));
+    const Field whole{entry.node, pos, entry.path};
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      Field element = Element(whole, i);
+      element.name = entry.path;
+      axis.values.push_back(std::move(element));
+    }
+    return axis;
+  }
+  const toml::table* range = entry.node->as_table();
+  if (range == nullptr) {
+    return Fail(At(pos, name + " must be an array of values or a table { from, to, steps }, not " +
+                            std::string(Describe(*entry.node))));
+  }
+  SHADECHECK_RETURN_IF_ERROR(CheckKeys(path, *range, kRangeKeys, name));
+  for (std::string_view key : kRangeKeys) {
+    if (!range->contains(key)) return Fail(At(pos, name + " needs from, to and steps"));
+  }
+  const auto field = [&](std::string_view key) {
+    const toml::node* node = range->get(key);
+    return Field{node, PosIn(path, node->source()), name + ": " + std::string(key)};
+  };
+  auto from = ToNumber(field("from"));
+  if (!from) return std::unexpected(from.error());
+  auto to = ToNumber(field("to"));
+  if (!to) return std::unexpected(to.error());
+  auto steps = ToBoundedInt(field("steps"), 2, static_cast<int>(kMaxSweepCases));
+  if (!steps) return std::unexpected(steps.error());
+  std::vector<double> values;
+  bool integral = range->get("from")->is_integer() && range->get("to")->is_integer();
+  for (int i = 0; i < *steps; ++i) {
+    const double t = static_cast<double>(i) / static_cast<double>(*steps - 1);
+    values.push_back(std::lerp(*from, *to, t));
+    integral = integral && values.back() == std::trunc(values.back());
+  }
+  for (double x : values) {
+    if (integral) {
+      owned->push_back(std::make_unique<toml::value<std::int64_t>>(static_cast<std::int64_t>(x)));
+    } else {
+      owned->push_back(std::make_unique<toml::value<double>>(x));
+    }
+    axis.values.push_back(Field{owned->back().get(), pos, entry.path});
+  }
+  return axis;
+}
+
+Result<std::vector<Axis>> ReadSweep(const CaseInput& in, const toml::table& sweep,
+                                    std::vector<std::unique_ptr<toml::node>>* owned) {
+  std::vector<SweepEntry> entries;
+  CollectSweepEntries(sweep, "", &entries);
+  std::stable_sort(entries.begin(), entries.end(), [](const SweepEntry& a, const SweepEntry& b) {
+    return std::tie(a.key->source().begin.line, a.key->source().begin.column) <
+           std::tie(b.key->source().begin.line, b.key->source().begin.column);
+  });
+  std::vector<Axis> axes;
+  std::size_t cases = 1;
+  for (const SweepEntry& entry : entries) {
+    const SourcePos key_pos = PosIn(in.path, entry.key->source());
+    if (!IsSweepable(entry.path, *in.binding)) {
+      return Fail(At(key_pos, "unknown sweep key " + Quote(entry.path)));
+    }
+    if (entry.path.starts_with("light.") && in.lights != nullptr &&
+        in.lights->as_array()->empty()) {
+      return Fail(At(key_pos, "sweep key " + Quote(entry.path) + " needs a [[light]]"));
+    }
+    auto axis = ReadAxis(in.path, entry, owned);
+    if (!axis) return std::unexpected(axis.error());
+    SHADECHECK_RETURN_IF_ERROR(PrintAxis(&*axis));
+    cases *= axis->values.size();
+    if (cases > kMaxSweepCases) {
+      return Fail(
+          At(key_pos, "sweep expands to more than " + std::to_string(kMaxSweepCases) + " cases"));
+    }
+    axes.push_back(*std::move(axis));
+  }
+  return axes;
+}
+
+// The table at `key` of the case file, or nullptr when absent.
+Result<const toml::table*> OptionalTable(const std::string& path, const toml::table& root,
+                                         std::string_view key) {
+  const toml::node* node = root.get(key);
+  if (node == nullptr) return nullptr;
+  if (const toml::table* table = node->as_table()) return table;
+  return Fail(At(PosIn(path, node->source()),
+                 std::string(key) + " must be a table, not " + std::string(Describe(*node))));
+}
+
+// The `light` array of tables, or nullptr when absent.
+Result<const toml::node*> Lights(const std::string& path, const toml::table& root) {
+  const toml::node* node = root.get("light");
+  if (node == nullptr) return nullptr;
+  const SourcePos pos = PosIn(path, node->source());
+  const toml::array* lights = node->as_array();
+  if (lights == nullptr) {
+    return Fail(At(
+        pos, "light must be an array of tables ([[light]]), not " + std::string(Describe(*node))));
+  }
+  for (std::size_t i = 0; i < lights->size(); ++i) {
+    const toml::node& light = (*lights)[i];
+    if (!light.is_table()) {
+      return Fail(At(
+          PosIn(path, light.source()),
+          "light[" + std::to_string(i) + "] must be a table, not " + std::string(Describe(light))));
+    }
+    SHADECHECK_RETURN_IF_ERROR(CheckKeys(path, *light.as_table(), kLightKeys, "[[light]]"));
+  }
+  return node;
+}
+
+// The case name: the path under `root` without ".toml", less a first folder named `shader`.
+Result<std::string> CaseName(const std::filesystem::path& file, const std::filesystem::path& root,
+                             std::string_view shader, const std::string& path) {
+  std::filesystem::path relative =
+      file.lexically_normal().lexically_relative(root.lexically_normal());
+  if (relative.empty() || *relative.begin() == "..") {
+    std::error_code ec;
+    relative = std::filesystem::relative(file, root, ec);
+  }
+  if (relative.empty() || *relative.begin() == "..") relative = file.filename();
+  relative.replace_extension();
+  std::vector<std::string> parts;
+  for (const std::filesystem::path& part : relative) parts.push_back(part.string());
+  if (parts.size() >= 2 && parts.front() == shader) parts.erase(parts.begin());
+  std::string name;
+  for (const std::string& part : parts) name += (name.empty() ? "" : "/") + part;
+  if (name.find_first_of("[],= \t") != std::string::npos) {
+    return Fail(At(FileStart(path),
+                   "case name " + Quote(name) + " must not contain spaces, '[', ']', ',' or '='"));
+  }
+  return name;
+}
+
+std::string BaseId(const std::string& id) { return id.substr(0, id.find('[')); }
+
+}  // namespace
+
+glm::dvec3 DirectionFromAngles(double elevation_degrees, double azimuth_degrees) {
+  // Exact at multiples of 90 degrees, so that axis-aligned lights stay exactly axis-aligned.
+  const auto sin_cos = [](double degrees) -> std::pair<double, double> {
+    const double r = std::remainder(degrees, 360.0);
+    if (r == 0.0) return {0.0, 1.0};
+    if (r == 90.0) return {1.0, 0.0};
+    if (r == -90.0) return {-1.0, 0.0};
+    if (r == 180.0 || r == -180.0) return {0.0, -1.0};
+    const double radians = r * std::numbers::pi / 180.0;
+    return {std::sin(radians), std::cos(radians)};
+  };
+  const auto [sin_el, cos_el] = sin_cos(elevation_degrees);
+  const auto [sin_az, cos_az] = sin_cos(azimuth_degrees);
+  return {cos_el * cos_az, cos_el * sin_az, sin_el};
+}
+
+Result<std::vector<CaseSpec>> LoadCaseFile(
+    const std::filesystem::path& file, const std::filesystem::path& root,
+    const std::map<std::string, ShaderBinding, std::less<>>& bindings) {
+  CaseInput in;
+  in.path = file.string();
+  auto doc = ParseTomlFile(file);
+  if (!doc) return std::unexpected(doc.error());
+  in.root = &*doc;
+  SHADECHECK_RETURN_IF_ERROR(CheckKeys(in.path, *doc, kTopKeys, ""));
+
+  CaseSpec spec;
+  spec.path = in.path;
+  const auto shader_entry = doc->find("shader");
+  if (shader_entry == doc->end()) return Fail(At(FileStart(in.path), "missing key 'shader'"));
+  spec.where = PosIn(in.path, shader_entry->first.source());
+  const toml::node& shader_node = shader_entry->second;
+  auto shader = ToString(Field{&shader_node, PosIn(in.path, shader_node.source()), "shader"});
+  if (!shader) return std::unexpected(shader.error());
+  const auto binding = bindings.find(*shader);
+  if (binding == bindings.end()) {
+    std::string known;
+    for (const auto& [name, b] : bindings) known += (known.empty() ? "" : ", ") + name;
+    return Fail(At(
+        PosIn(in.path, shader_node.source()),
+        "unknown shader " + Quote(*shader) + " (known: " + (known.empty() ? "none" : known) + ")"));
+  }
+  in.binding = &binding->second;
+  spec.shader = *shader;
+
+  if (const toml::node* description = doc->get("description")) {
+    auto text = ToString(Field{description, PosIn(in.path, description->source()), "description"});
+    if (!text) return std::unexpected(text.error());
+    spec.description = *text;
+  }
+
+  for (const SectionSchema& schema : kSections) {
+    if (schema.name == "light") continue;
+    auto table = OptionalTable(in.path, *doc, schema.name);
+    if (!table) return std::unexpected(table.error());
+    if (*table == nullptr) continue;
+    SHADECHECK_RETURN_IF_ERROR(
+        CheckKeys(in.path, **table, schema.keys, "[" + std::string(schema.name) + "]"));
+    in.tables.emplace(schema.name, *table);
+  }
+  auto uniforms = OptionalTable(in.path, *doc, "uniforms");
+  if (!uniforms) return std::unexpected(uniforms.error());
+  if (*uniforms != nullptr) {
+    for (const toml::key* key : KeysInFileOrder(**uniforms)) {
+      if (in.binding->uniforms.contains(key->str())) continue;
+      return Fail(At(PosIn(in.path, key->source()), "unknown uniform " + Quote(key->str()) +
+                                                        " for shader " + Quote(spec.shader) + " (" +
+                                                        BoundUniforms(*in.binding) + ")"));
+    }
+    in.tables.emplace("uniforms", *uniforms);
+  }
+  auto lights = Lights(in.path, *doc);
+  if (!lights) return std::unexpected(lights.error());
+  in.lights = *lights;
+
+  auto name = CaseName(file, root, spec.shader, in.path);
+  if (!name) return std::unexpected(name.error());
+  const std::string base_id = spec.shader + "/" + *name;
+
+  std::vector<std::unique_ptr<toml::node>> owned;
+  std::vector<Axis> axes;
+  auto sweep = OptionalTable(in.path, *doc, "sweep");
+  if (!sweep) return std::unexpected(sweep.error());
+  if (*sweep != nullptr) {
+    auto read = ReadSweep(in, **sweep, &owned);
+    if (!read) return std::unexpected(read.error());
+    axes = *std::move(read);
+  }
+
+  // The cartesian product, the first swept key varying slowest.
+  std::vector<CaseSpec> cases;
+  std::vector<std::size_t> index(axes.size(), 0);
+  while (true) {
+    CaseSpec expanded = spec;
+    Overrides overrides;
+    std::string params;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      overrides.emplace(axes[a].path, axes[a].values[index[a]]);
+      expanded.params.emplace_back(axes[a].path, axes[a].printed[index[a]]);
+      params += (a > 0 ? "," : "") + axes[a].path + "=" + axes[a].printed[index[a]];
+    }
+    expanded.id = axes.empty() ? base_id : base_id + "[" + params + "]";
+    SHADECHECK_RETURN_IF_ERROR(ReadCase(in, overrides, &expanded));
+    cases.push_back(std::move(expanded));
+    std::size_t a = axes.size();
+    while (a > 0 && ++index[a - 1] == axes[a - 1].values.size()) index[--a] = 0;
+    if (a == 0) break;
+  }
+  return cases;
+}
+
+Result<std::vector<CaseSpec>> LoadCases(
+    const std::filesystem::path& dir,
+    const std::map<std::string, ShaderBinding, std::less<>>& bindings) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return Fail(dir.string() + ": no such folder");
+  std::vector<std::filesystem::path> files;
+  for (std::filesystem::recursive_directory_iterator it(dir, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    std::error_code type_ec;
+    if (it->path().extension() == ".toml" && it->is_regular_file(type_ec)) {
+      files.push_back(it->path());
+    }
+  }
+  if (ec) return Fail(dir.string() + ": cannot list folder: " + ec.message());
+  std::sort(files.begin(), files.end());
+
+  std::vector<CaseSpec> cases;
+  std::map<std::string, std::string, std::less<>> file_of_id;
+  for (const std::filesystem::path& file : files) {
+    auto loaded = LoadCaseFile(file, dir, bindings);
+    if (!loaded) return std::unexpected(loaded.error());
+    for (CaseSpec& spec : *loaded) {
+      const auto [it, inserted] = file_of_id.emplace(spec.id, spec.path);
+      if (!inserted) {
+        return Fail(
+            At(spec.where, "case id " + Quote(spec.id) + " is also the id of " + it->second));
+      }
+      cases.push_back(std::move(spec));
+    }
+  }
+  std::stable_sort(cases.begin(), cases.end(), [](const CaseSpec& a, const CaseSpec& b) {
+    return BaseId(a.id) < BaseId(b.id);
+  });
+  return cases;
+}
+
+}  // namespace shadecheck

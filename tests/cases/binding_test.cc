@@ -1,0 +1,270 @@
+#include "harness/cases/binding.h"
+
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "harness/scene/quantities.h"
+#include "reference/model.h"
+#include "tests/cases/temp_folder.h"
+
+namespace shadecheck {
+namespace {
+
+using ::testing::Contains;
+using ::testing::HasSubstr;
+using ::testing::Key;
+using ::testing::Pair;
+using ::testing::UnorderedElementsAre;
+
+const std::filesystem::path kShadersDir = std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders";
+
+// reference::ModelNames() as the message lists them, so that new models keep the test passing.
+std::string KnownModels() {
+  std::string known;
+  for (std::string_view name : reference::ModelNames()) {
+    known += (known.empty() ? "" : ", ") + std::string(name);
+  }
+  return known;
+}
+
+// A folder with the stage files a binding names, so that only the binding text varies.
+class BindingTest : public ::testing::Test {
+ protected:
+  BindingTest() {
+    folder_.Write("s.vert", "");
+    folder_.Write("s.frag", "");
+  }
+
+  std::filesystem::path Write(std::string_view text) { return folder_.Write("s.toml", text); }
+
+  // The error of loading `text`, with the binding file's path left out.
+  std::string ErrorOf(std::string_view text) {
+    const std::filesystem::path file = Write(text);
+    auto binding = LoadBinding(file);
+    if (binding) return "loaded";
+    const std::string prefix = file.string();
+    const std::string& message = binding.error().message;
+    return message.starts_with(prefix) ? message.substr(prefix.size()) : message;
+  }
+
+  TempFolder folder_;
+};
+
+constexpr std::string_view kValid = R"(vertex = "s.vert"
+fragment = "s.frag"
+model = "directional"
+
+[attributes]
+VertexPosition = "position"
+
+[uniforms]
+MVPMatrix = "mvp"
+)";
+
+TEST(At, FormatsPathLineAndColumn) {
+  EXPECT_EQ(At(SourcePos{"cases/x.toml", 4, 1}, "unknown key 'colour' in [quad]"),
+            "cases/x.toml:4:1: unknown key 'colour' in [quad]");
+}
+
+TEST(At, LeavesOutAnUnknownLine) {
+  EXPECT_EQ(At(SourcePos{"cases/x.toml", 0, 0}, "cannot open file"),
+            "cases/x.toml: cannot open file");
+}
+
+TEST(LoadBinding, ReadsTheRealAmbientBinding) {
+  const std::filesystem::path file = kShadersDir / "ambient.toml";
+  auto binding = LoadBinding(file);
+  ASSERT_TRUE(binding) << binding.error().message;
+  EXPECT_EQ(binding->name, "ambient");
+  EXPECT_EQ(binding->path, file.string());
+  EXPECT_EQ(binding->vertex_file, "ambient.vert");
+  EXPECT_EQ(binding->fragment_file, "ambient.frag");
+  EXPECT_EQ(binding->model, "ambient");
+  EXPECT_THAT(binding->attributes,
+              UnorderedElementsAre(Pair("VertexPosition", Attribute::kPosition),
+                                   Pair("VertexColor", Attribute::kColor)));
+  EXPECT_THAT(binding->uniforms,
+              UnorderedElementsAre(Pair("MVPMatrix", "mvp"), Pair("Ambient", "ambient")));
+}
+
+TEST(LoadBinding, ReadsTheRealDirectionalBinding) {
+  auto binding = LoadBinding(kShadersDir / "directional.toml");
+  ASSERT_TRUE(binding) << binding.error().message;
+  EXPECT_EQ(binding->model, "directional");
+  EXPECT_EQ(binding->attributes.at("VertexNormal"), Attribute::kNormal);
+  EXPECT_EQ(binding->uniforms.size(), 8u);
+  EXPECT_EQ(binding->uniforms.at("NormalMatrix"), "normal_matrix");
+  EXPECT_EQ(binding->uniforms.at("LightDirection"), "light.direction_eye");
+  EXPECT_EQ(binding->uniforms.at("Shininess"), "material.shininess");
+}
+
+TEST_F(BindingTest, RecordsWhereEachUniformIsBound) {
+  auto binding = LoadBinding(Write(kValid));
+  ASSERT_TRUE(binding) << binding.error().message;
+  const SourcePos& pos = binding->uniform_pos.at("MVPMatrix");
+  EXPECT_EQ(pos.path, binding->path);
+  EXPECT_EQ(pos.line, 9);
+  EXPECT_EQ(pos.column, 1);
+}
+
+TEST_F(BindingTest, NamesTheBindingAfterTheFileStem) {
+  auto binding = LoadBinding(Write(kValid));
+  ASSERT_TRUE(binding) << binding.error().message;
+  EXPECT_EQ(binding->name, "s");
+}
+
+TEST_F(BindingTest, KeepsTheInitializerMarker) {
+  auto binding = LoadBinding(Write(std::string(kValid) + "Gain = \"initializer\"\n"));
+  ASSERT_TRUE(binding) << binding.error().message;
+  EXPECT_EQ(binding->uniforms.at("Gain"), kInitializer);
+}
+
+TEST_F(BindingTest, AllowsNoUniformsTable) {
+  auto binding = LoadBinding(Write(R"(vertex = "s.vert"
+fragment = "s.frag"
+model = "ambient"
+[attributes]
+P = "position"
+)"));
+  ASSERT_TRUE(binding) << binding.error().message;
+  EXPECT_TRUE(binding->uniforms.empty());
+}
+
+TEST_F(BindingTest, UnknownTopLevelKeyIsAnError) {
+  EXPECT_EQ(ErrorOf(R"(vertex = "s.vert"
+fragment = "s.frag"
+geometry = "s.geom"
+model = "ambient"
+[attributes]
+P = "position"
+)"),
+            ":3:1: unknown key 'geometry'");
+}
+
+TEST_F(BindingTest, UnknownAttributeMeaningIsAnError) {
+  EXPECT_EQ(ErrorOf(R"(vertex = "s.vert"
+fragment = "s.frag"
+model = "ambient"
+[attributes]
+VertexPosition = "position"
+VertexUv = "uv"
+)"),
+            ":6:12: attributes.VertexUv must be \"position\", \"normal\" or \"color\", not \"uv\"");
+}
+
+TEST_F(BindingTest, UnknownQuantityIsAnError) {
+  EXPECT_EQ(ErrorOf(std::string(kValid) + "Ambient = \"ambience\"\n"),
+            ":10:11: unknown quantity 'ambience' for uniform 'Ambient'");
+}
+
+TEST_F(BindingTest, QuantityOfTheWrongTypeIsAnError) {
+  EXPECT_EQ(ErrorOf(std::string(kValid) + "Ambient = 0.2\n"),
+            ":10:11: uniforms.Ambient must be a string, not a float");
+}
+
+TEST_F(BindingTest, UnknownModelIsAnError) {
+  EXPECT_EQ(ErrorOf(R"(vertex = "s.vert"
+fragment = "s.frag"
+model = "phong"
+[attributes]
+P = "position"
+)"),
+            ":3:9: unknown model 'phong' (known: " + KnownModels() + ")");
+}
+
+TEST_F(BindingTest, MissingStageKeyIsAnError) {
+  EXPECT_EQ(ErrorOf(R"(fragment = "s.frag"
+model = "ambient"
+[attributes]
+P = "position"
+)"),
+            ":1:1: missing key 'vertex'");
+}
+
+TEST_F(BindingTest, MissingStageFileIsAnError) {
+  EXPECT_EQ(ErrorOf(R"(vertex = "s.vert"
+fragment = "t.frag"
+model = "ambient"
+[attributes]
+P = "position"
+)"),
+            ":2:12: fragment file 't.frag' does not exist next to the binding file");
+}
+
+TEST_F(BindingTest, MissingAttributesTableIsAnError) {
+  EXPECT_EQ(ErrorOf(R"(vertex = "s.vert"
+fragment = "s.frag"
+model = "ambient"
+)"),
+            ":1:1: missing table [attributes]");
+}
+
+TEST_F(BindingTest, NoPositionAttributeIsAnError) {
+  EXPECT_EQ(ErrorOf(R"(vertex = "s.vert"
+fragment = "s.frag"
+model = "ambient"
+[attributes]
+VertexColor = "color"
+)"),
+            ":4:1: no shader input is bound to \"position\" in [attributes]");
+}
+
+TEST_F(BindingTest, TomlSyntaxErrorReportsTomlsPositionAndDescription) {
+  EXPECT_EQ(ErrorOf("vertex = \"s.vert\nfragment = \"s.frag\"\n"),
+            ":1:17: Error while parsing string: unescaped control characters other than TAB "
+            "(U+0009) are explicitly prohibited");
+}
+
+TEST_F(BindingTest, UnreadableFileIsAnError) {
+  const std::filesystem::path file = folder_.root() / "missing.toml";
+  auto binding = LoadBinding(file);
+  ASSERT_FALSE(binding);
+  EXPECT_EQ(binding.error().message, file.string() + ": cannot open file");
+}
+
+TEST(LoadBindings, FindsTheRealShaders) {
+  auto bindings = LoadBindings(kShadersDir);
+  ASSERT_TRUE(bindings) << bindings.error().message;
+  EXPECT_THAT(*bindings, Contains(Key("ambient")));
+  EXPECT_THAT(*bindings, Contains(Key("directional")));
+  EXPECT_EQ(bindings->at("directional").name, "directional");
+}
+
+TEST_F(BindingTest, LoadBindingsSkipsFilesThatAreNotToml) {
+  Write(kValid);
+  auto bindings = LoadBindings(folder_.root());
+  ASSERT_TRUE(bindings) << bindings.error().message;
+  EXPECT_THAT(*bindings, UnorderedElementsAre(Key("s")));
+}
+
+TEST_F(BindingTest, LoadBindingsFailsOnABadFile) {
+  Write(kValid);
+  const std::filesystem::path bad = folder_.Write("t.toml", "model = 1\n");
+  auto bindings = LoadBindings(folder_.root());
+  ASSERT_FALSE(bindings);
+  EXPECT_EQ(bindings.error().message, bad.string() + ":1:1: missing key 'vertex'");
+}
+
+TEST(LoadBindings, MissingFolderIsAnError) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "shadecheck-no-such";
+  auto bindings = LoadBindings(dir);
+  ASSERT_FALSE(bindings);
+  EXPECT_EQ(bindings.error().message, dir.string() + ": no such folder");
+}
+
+TEST(Docs, ListEveryQuantityABindingMayName) {
+  std::ifstream in(std::filesystem::path(SHADECHECK_SOURCE_DIR) / "docs" / "cases.md");
+  const std::string docs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const QuantityInfo& q : QuantityCatalogue()) {
+    EXPECT_THAT(docs, HasSubstr("| `" + std::string(q.name) + "` | " +
+                                std::string(TypeName(q.type)) + " | "))
+        << "docs/cases.md does not list the quantity " << q.name;
+  }
+}
+
+}  // namespace
+}  // namespace shadecheck

@@ -1,0 +1,74 @@
+#include "harness/cases/toml_fields.h"
+
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace shadecheck {
+namespace {
+
+using ::testing::ElementsAre;
+
+toml::table Parse(std::string_view text) { return toml::parse(text, std::string_view("t.toml")); }
+
+TEST(FormatNumber, ShortestRoundTrip) {
+  EXPECT_EQ(FormatNumber(0.1), "0.1");
+  EXPECT_EQ(FormatNumber(-80.0), "-80");
+  EXPECT_EQ(FormatNumber(1.0 / 3.0), "0.3333333333333333");
+}
+
+TEST(FormatNumber, NegativeZeroPrintsAsZero) {
+  EXPECT_EQ(FormatNumber(-0.0), "0");
+  EXPECT_EQ(FormatNumber(-0.0, 6), "0");
+}
+
+TEST(FormatNumber, LimitsSignificantDigits) {
+  EXPECT_EQ(FormatNumber(-62.22222222222222, 6), "-62.2222");
+  EXPECT_EQ(FormatNumber(0.5, 6), "0.5");
+}
+
+TEST(FormatNumber, PrintsIntegralValuesWithoutExponent) {
+  EXPECT_EQ(FormatNumber(1234567.0, 6), "1234567");
+  EXPECT_EQ(FormatNumber(512.0, 6), "512");
+}
+
+TEST(QuoteOptions, JoinsWithCommasAndOr) {
+  constexpr std::string_view kThree[] = {"a", "b", "c"};
+  constexpr std::string_view kTwo[] = {"a", "b"};
+  EXPECT_EQ(QuoteOptions(kThree), "\"a\", \"b\" or \"c\"");
+  EXPECT_EQ(QuoteOptions(kTwo), "\"a\" or \"b\"");
+}
+
+TEST(Describe, NamesTheKindWithItsArticle) {
+  const toml::table t = Parse("i = 1\nf = 1.5\ns = 'x'\na = []\n");
+  EXPECT_EQ(Describe(*t.get("i")), "an integer");
+  EXPECT_EQ(Describe(*t.get("f")), "a float");
+  EXPECT_EQ(Describe(*t.get("s")), "a string");
+  EXPECT_EQ(Describe(*t.get("a")), "an array");
+}
+
+TEST(KeysInFileOrder, FollowsTheFileNotTheAlphabet) {
+  const toml::table t = Parse("zeta = 1\nalpha = 2\nmid = 3\n");
+  std::vector<std::string> keys;
+  for (const toml::key* key : KeysInFileOrder(t)) keys.emplace_back(key->str());
+  EXPECT_THAT(keys, ElementsAre("zeta", "alpha", "mid"));
+}
+
+TEST(CheckKeys, NamesTheFirstUnknownKeyInFileOrder) {
+  const toml::table t = Parse("width = 1\nzz = 2\naa = 3\n");
+  constexpr std::string_view kAllowed[] = {"width"};
+  auto ok = CheckKeys("t.toml", t, kAllowed, "[image]");
+  ASSERT_FALSE(ok);
+  EXPECT_EQ(ok.error().message, "t.toml:2:1: unknown key 'zz' in [image]");
+}
+
+TEST(CheckKeys, AcceptsKnownKeys) {
+  const toml::table t = Parse("width = 1\n");
+  constexpr std::string_view kAllowed[] = {"width", "height"};
+  EXPECT_TRUE(CheckKeys("t.toml", t, kAllowed, ""));
+}
+
+}  // namespace
+}  // namespace shadecheck
