@@ -104,7 +104,7 @@ Runner::Runner(const Compiler& compiler, Renderer& renderer)
     : compiler_(compiler), renderer_(renderer) {}
 
 const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBinding& binding) {
-  auto& slot = programs_[binding.name];
+  auto& slot = programs_[(suite.shader_sources / binding.name).string()];
   if (slot) return *slot;
   slot = std::make_unique<Program>();
   const auto vertex = ReadStage((suite.shader_sources / binding.vertex_file).string());

@@ -55,7 +55,7 @@ class Runner {
 
   const Compiler& compiler_;
   Renderer& renderer_;
-  std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;
+  std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by source folder/name
 };
 
 }  // namespace shadecheck
