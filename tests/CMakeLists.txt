@@ -24,3 +24,7 @@ shadecheck_test(compare shadecheck_compare)
 shadecheck_test(report shadecheck_report)
 shadecheck_test(runner shadecheck_runner)
 shadecheck_test(e2e shadecheck_runner)
+
+# The CLI tests run the real binary.
+target_compile_definitions(e2e_tests PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")
+add_dependencies(e2e_tests shadecheck)

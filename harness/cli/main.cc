@@ -53,21 +53,32 @@ std::string CaseLine(const CaseResult& result) {
   return line;
 }
 
+// The project folder, relative to the working directory where that is shorter, so messages read
+// `cases/x.toml:3:1: ...` when run from the project root.
+fs::path ProjectDir() {
+  std::error_code error;
+  const fs::path relative = fs::proximate(SHADECHECK_SOURCE_DIR, error);
+  return error ? fs::path(SHADECHECK_SOURCE_DIR) : relative;
+}
+
 int Run(const RunArgs& args) {
-  const fs::path project = SHADECHECK_SOURCE_DIR;
-  auto bindings = LoadBindings(project / "shaders");
+  const fs::path project = ProjectDir();
+  auto bindings = LoadBindings((project / "shaders").lexically_normal());
   if (!bindings) {
-    std::cerr << "error: " << bindings.error().message << "\n";
+    std::cerr << bindings.error().message << "\n";
     return kExitBadInput;
   }
-  auto cases = LoadCases(args.cases.empty() ? project / "cases" : fs::path(args.cases), *bindings);
+  auto cases = LoadCases(
+      args.cases.empty() ? (project / "cases").lexically_normal() : fs::path(args.cases),
+      *bindings);
   if (!cases) {
-    std::cerr << "error: " << cases.error().message << "\n";
+    std::cerr << cases.error().message << "\n";
     return kExitBadInput;
   }
   Suite suite;
   suite.bindings = std::move(*bindings);
-  suite.shader_sources = args.shaders.empty() ? project / "shaders" : fs::path(args.shaders);
+  suite.shader_sources =
+      args.shaders.empty() ? (project / "shaders").lexically_normal() : fs::path(args.shaders);
   if (!fs::is_directory(suite.shader_sources)) {
     std::cerr << "error: " << suite.shader_sources.string() << ": no such shader folder\n";
     return kExitBadInput;

@@ -1,0 +1,165 @@
+// The shadecheck command as a user runs it: output lines, exit codes, report files.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/cases/temp_folder.h"
+
+namespace shadecheck {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const fs::path kProject = SHADECHECK_SOURCE_DIR;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string Slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string Quote(const std::string& s) { return "'" + s + "'"; }
+
+// Runs `shadecheck ARGS` from the project root, capturing stdout and stderr.
+Outcome Shadecheck(const TempFolder& scratch, const std::string& args) {
+  const fs::path err = scratch.root() / "stderr.txt";
+  const std::string command = "cd " + Quote(kProject.string()) + " && " +
+                              Quote(SHADECHECK_BINARY) + " " + args + " 2>" + Quote(err.string());
+  Outcome outcome;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return outcome;
+  char buffer[4096];
+  size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) outcome.out.append(buffer, n);
+  const int status = pclose(pipe);
+  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  outcome.err = Slurp(err);
+  return outcome;
+}
+
+TEST(Cli, PassingRunPrintsOneLinePerCaseAndExitsZero) {
+  const TempFolder scratch;
+  const fs::path report = scratch.root() / "report";
+  const Outcome o =
+      Shadecheck(scratch, "run --filter 'ambient/basic' --report-dir " + Quote(report.string()));
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("PASS  ambient/basic  max "));
+  EXPECT_THAT(o.out, HasSubstr("\n1 passed, 0 failed\n"));
+  const auto json = nlohmann::json::parse(Slurp(report / "report.json"));
+  ASSERT_EQ(json["cases"].size(), 1u);
+  EXPECT_EQ(json["cases"][0]["id"], "ambient/basic");
+  EXPECT_EQ(json["cases"][0]["status"], "pass");
+  EXPECT_THAT(json["environment"]["gl_version"].get<std::string>(), HasSubstr("Mesa"));
+}
+
+TEST(Cli, FailingShaderExitsOneAndWritesImages) {
+  const TempFolder scratch;
+  for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
+    if (entry.is_regular_file()) fs::copy_file(entry.path(), scratch.root() / entry.path().filename());
+  }
+  std::string frag = Slurp(kProject / "shaders" / "directional.frag");
+  const std::string clamped = "max(0.0, dot(Normal, LightDirection))";
+  frag.replace(frag.find(clamped), clamped.size(), "dot(Normal, LightDirection)");
+  scratch.Write("directional.frag", frag);
+  const fs::path report = scratch.root() / "report";
+  const Outcome o = Shadecheck(scratch, "run --filter 'directional/backlit' --shaders " +
+                                            Quote(scratch.root().string()) + " --report-dir " +
+                                            Quote(report.string()));
+  EXPECT_EQ(o.exit_code, 1) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("FAIL  directional/backlit  max "));
+  EXPECT_THAT(o.out, HasSubstr("\n0 passed, 1 failed\n"));
+  const auto json = nlohmann::json::parse(Slurp(report / "report.json"));
+  EXPECT_EQ(json["cases"][0]["status"], "fail");
+  for (const char* kind : {"expected", "actual", "heatmap"}) {
+    EXPECT_TRUE(fs::exists(report / json["cases"][0]["images"][kind].get<std::string>())) << kind;
+  }
+}
+
+TEST(Cli, CompileErrorIsReportedWithFileAndLine) {
+  const TempFolder scratch;
+  for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
+    if (entry.is_regular_file()) fs::copy_file(entry.path(), scratch.root() / entry.path().filename());
+  }
+  scratch.Write("ambient.frag", "#version 330 core\nout vec4 FragColor;\nvoid main() {\n"
+                                "  FragColor = vec4(1.0) +;\n}\n");
+  const Outcome o = Shadecheck(scratch, "run --filter 'ambient/basic' --shaders " +
+                                            Quote(scratch.root().string()) + " --report-dir " +
+                                            Quote((scratch.root() / "r").string()));
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_THAT(o.out, HasSubstr("ERROR ambient/basic"));
+  EXPECT_THAT(o.out, HasSubstr((scratch.root() / "ambient.frag").string() + ":4: error: "));
+  EXPECT_THAT(o.out, HasSubstr("\n0 passed, 0 failed, 1 errors\n"));
+}
+
+TEST(Cli, UnknownKeyInACaseFileExitsTwoAndRunsNothing) {
+  const TempFolder scratch;
+  scratch.Write("cases/ambient/good.toml", "shader = \"ambient\"\n");
+  scratch.Write("cases/ambient/x.toml", "shader = \"ambient\"\n[quad]\ncolour = \"red\"\n");
+  const fs::path report = scratch.root() / "report";
+  const Outcome o = Shadecheck(scratch, "run --cases " + Quote((scratch.root() / "cases").string()) +
+                                            " --report-dir " + Quote(report.string()));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.err, (scratch.root() / "cases/ambient/x.toml").string() +
+                       ":3:1: unknown key 'colour' in [quad]\n");
+  EXPECT_EQ(o.out, "");
+  EXPECT_FALSE(fs::exists(report));
+}
+
+TEST(Cli, UnknownShaderExitsTwo) {
+  const TempFolder scratch;
+  scratch.Write("cases/x.toml", "shader = \"phong_typo\"\n");
+  const Outcome o = Shadecheck(scratch, "run --cases " + Quote((scratch.root() / "cases").string()));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr((scratch.root() / "cases/x.toml").string() + ":1:"));
+  EXPECT_THAT(o.err, HasSubstr("phong_typo"));
+}
+
+TEST(Cli, UnknownUniformExitsTwo) {
+  const TempFolder scratch;
+  scratch.Write("cases/x.toml", "shader = \"ambient\"\n[uniforms]\nAmbiant = [1, 1, 1, 1]\n");
+  const Outcome o = Shadecheck(scratch, "run --cases " + Quote((scratch.root() / "cases").string()));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr((scratch.root() / "cases/x.toml").string() +
+                               ":3:1: unknown uniform 'Ambiant'"));
+}
+
+TEST(Cli, FilterMatchingNothingExitsTwo) {
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "run --filter 'nothing/*'");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.err, "error: no case matches --filter 'nothing/*'\n");
+}
+
+TEST(Cli, UsageErrorExitsTwo) {
+  const TempFolder scratch;
+  EXPECT_EQ(Shadecheck(scratch, "run --no-such-flag").exit_code, 2);
+  EXPECT_EQ(Shadecheck(scratch, "").exit_code, 2);
+  EXPECT_EQ(Shadecheck(scratch, "--help").exit_code, 0);
+}
+
+TEST(Cli, MissingShaderFolderExitsTwo) {
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "run --shaders " + Quote((scratch.root() / "nope").string()));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("no such shader folder"));
+  EXPECT_THAT(o.out, Not(HasSubstr("PASS")));
+}
+
+}  // namespace
+}  // namespace shadecheck
