@@ -300,6 +300,7 @@ nlohmann::ordered_json ReportJson(const RunResult& run) {
   report["schema_version"] = kReportSchemaVersion;
 
   nlohmann::ordered_json environment;
+  environment["backend"] = run.environment.backend;
   environment["renderer"] = run.environment.renderer;
   environment["gl_version"] = run.environment.gl_version;
   environment["glslang_version"] = run.environment.glslang_version;

@@ -43,6 +43,7 @@ struct CaseResult {
 
 /// Versions of the parts under test, recorded in every report.
 struct Environment {
+  std::string backend;         // Renderer::name(): "osmesa"
   std::string renderer;        // GL_RENDERER
   std::string gl_version;      // GL_VERSION (contains Mesa's version)
   std::string glslang_version;

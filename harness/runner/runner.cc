@@ -184,7 +184,7 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec) {
 
 RunResult Runner::Run(const Suite& suite, const std::function<void(const CaseResult&)>& on_case) {
   RunResult run;
-  run.environment = Environment{renderer_.gl_renderer(), renderer_.gl_version(),
+  run.environment = Environment{renderer_.name(), renderer_.gl_renderer(), renderer_.gl_version(),
                                 Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
   for (const CaseSpec& spec : suite.cases) {
     run.cases.push_back(RunCase(suite, spec));

@@ -5,15 +5,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/support/gl_session.h"
+
 namespace shadecheck {
 namespace {
 
 using ::testing::HasSubstr;
 
-const Compiler& TheCompiler() {
-  static const Compiler compiler;
-  return compiler;
-}
+using testing::TheCompiler;
 
 Result<CompiledProgram> CompileShaderFiles(const std::string& name) {
   const std::string dir = std::string(SHADECHECK_SOURCE_DIR) + "/shaders/";

@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/support/gl_session.h"
+
 #include "harness/runner/runner.h"
 #include "tests/cases/temp_folder.h"
 
@@ -17,20 +19,8 @@ using ::testing::HasSubstr;
 
 const fs::path kProject = SHADECHECK_SOURCE_DIR;
 
-// One compiler and one GL context for the whole test binary, as in a real run.
-const Compiler& TheCompiler() {
-  static const Compiler compiler;
-  return compiler;
-}
-
-Renderer& TheRenderer() {
-  static std::unique_ptr<Renderer> renderer = [] {
-    auto created = CreateOsMesaRenderer();
-    if (!created) ADD_FAILURE() << created.error().message;
-    return created ? std::move(*created) : nullptr;
-  }();
-  return *renderer;
-}
+using testing::TheCompiler;
+using testing::TheRenderer;
 
 std::string ReadFile(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);

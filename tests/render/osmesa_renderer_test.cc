@@ -1,23 +1,14 @@
 #include <gtest/gtest.h>
 
+#include "tests/support/gl_session.h"
+
 #include "harness/render/renderer.h"
 
 namespace shadecheck {
 namespace {
 
-const Compiler& TheCompiler() {
-  static const Compiler compiler;
-  return compiler;
-}
-
-Renderer& TheRenderer() {
-  static std::unique_ptr<Renderer> renderer = [] {
-    auto created = CreateOsMesaRenderer();
-    EXPECT_TRUE(created) << created.error().message;
-    return created ? std::move(*created) : nullptr;
-  }();
-  return *renderer;
-}
+using testing::TheCompiler;
+using testing::TheRenderer;
 
 // A full-viewport quad as two triangles (clip space = object space).
 Mesh FullScreenQuad() {

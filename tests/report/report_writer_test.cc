@@ -101,7 +101,8 @@ CaseResult ErrorCase() {
 
 RunResult SampleRun() {
   RunResult run;
-  run.environment = {.renderer = "llvmpipe (LLVM 15.0.6, 256 bits)",
+  run.environment = {.backend = "osmesa",
+                     .renderer = "llvmpipe (LLVM 15.0.6, 256 bits)",
                      .gl_version = "4.5 (Core Profile) Mesa 22.3.6",
                      .glslang_version = "11:11.13.0",
                      .spirv_tools_version = "v2022.4"};
@@ -241,7 +242,7 @@ TEST(ReportJsonTest, KeysInDocumentedOrder) {
   run.cases = {PassingCase(), ErrorCase()};
   const std::string expected =
       R"j({"schema_version":1,)j"
-      R"j("environment":{"renderer":"llvmpipe (LLVM 15.0.6, 256 bits)",)j"
+      R"j("environment":{"backend":"osmesa","renderer":"llvmpipe (LLVM 15.0.6, 256 bits)",)j"
       R"j("gl_version":"4.5 (Core Profile) Mesa 22.3.6","glslang_version":"11:11.13.0",)j"
       R"j("spirv_tools_version":"v2022.4"},)j"
       R"j("summary":{"passed":1,"failed":0,"errors":1,"total":2},)j"
