@@ -29,7 +29,8 @@ target_link_libraries(shadecheck_runner PUBLIC shadecheck_cases shadecheck_compi
                                                shadecheck_render shadecheck_compare
                                                shadecheck_report)
 
-add_executable(shadecheck cli/main.cc)
+file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cc)
+add_executable(shadecheck ${cli_sources})
 shadecheck_warnings(shadecheck)
 target_link_libraries(shadecheck PRIVATE shadecheck_runner CLI11::CLI11)
 # The binary lives at build/shadecheck, as the README's commands say.

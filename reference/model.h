@@ -1,7 +1,9 @@
 // The reference's view of a shader: its vertex and fragment stages as C++ in double, no GL.
 #pragma once
 
+#include <map>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -35,9 +37,16 @@ class ShaderModel {
   virtual glm::dvec4 Fragment(const double* varyings) const = 0;
 };
 
-/// Builds the model `name` from the uniform values the GPU receives (already rounded to float).
-/// Fails naming the uniform when one the formula needs is missing or has the wrong type.
-Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms);
+/// Named switches that make a model follow the intended lighting instead of the shader's literal
+/// semantics (for the lecture-defect cases), e.g. {"renormalize_normal", "true"}.
+using ModelOptions = std::map<std::string, std::string, std::less<>>;
+
+/// Builds the model `name` from the uniform values the GPU receives (already rounded to float)
+/// and the scene's quantities (under "scene.NAME", e.g. "scene.model_view").
+/// Fails naming the uniform when one the formula needs is missing or has the wrong type, and
+/// naming the option when `options` holds one the model does not know or a bad value.
+Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms,
+                                               const ModelOptions& options = {});
 
 /// Names MakeModel accepts, sorted.
 std::vector<std::string_view> ModelNames();

@@ -24,7 +24,8 @@ constexpr std::array kModels = {
 
 }  // namespace
 
-Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms) {
+Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms,
+                                               const ModelOptions& /*options*/) {
   for (const ModelEntry& entry : kModels) {
     if (entry.name == name) return entry.make(uniforms);
   }

@@ -186,7 +186,8 @@ std::string TriangleName(std::size_t index) { return "triangle " + std::to_strin
 
 }  // namespace
 
-ReferenceImage ClearedImage(int width, int height, const glm::dvec4& clear_color) {
+ReferenceImage ClearedImage(int width, int height, const glm::dvec4& clear_color,
+                            std::optional<double> /*clear_depth*/) {
   ReferenceImage image;
   image.width = std::max(width, 0);
   image.height = std::max(height, 0);
@@ -196,7 +197,8 @@ ReferenceImage ClearedImage(int width, int height, const glm::dvec4& clear_color
   return image;
 }
 
-Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& image) {
+Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& image,
+                  const DrawState& /*state*/) {
   const std::size_t image_pixels =
       static_cast<std::size_t>(std::max(image.width, 0)) * std::max(image.height, 0);
   if (image.rgba.size() != image_pixels || image.coverage.size() != image_pixels) {

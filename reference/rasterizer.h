@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -30,13 +31,25 @@ struct ReferenceImage {
   int height = 0;
   std::vector<glm::dvec4> rgba;      // width * height, the expected colour (clear colour if empty)
   std::vector<Coverage> coverage;    // width * height
+  std::vector<double> depth;         // width * height window depths in [0, 1]; empty: no depth test
+  std::int64_t depth_ties = 0;       // pixels made kUncertain because two depths were too close
 };
 
-/// A width x height image cleared to `clear_color`, every pixel kEmpty.
-ReferenceImage ClearedImage(int width, int height, const glm::dvec4& clear_color);
+/// Fixed-function state of a draw that the reference must mirror.
+struct DrawState {
+  bool depth_test = false;       // GL_LESS against ReferenceImage::depth
+  bool provoking_first = false;  // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION); GL's default is last
+};
 
-/// Draws `mesh` through `model` into `image` (one glDrawElements: later triangles overwrite).
+/// A width x height image cleared to `clear_color`, every pixel kEmpty. With `clear_depth`, a
+/// depth buffer cleared to it (glClearDepth) is allocated for depth-tested draws.
+ReferenceImage ClearedImage(int width, int height, const glm::dvec4& clear_color,
+                            std::optional<double> clear_depth = std::nullopt);
+
+/// Draws `mesh` through `model` into `image` (one glDrawElements: later triangles overwrite,
+/// unless the depth test rejects them).
 /// Fails if a triangle crosses the camera plane (w <= 0), which the reference does not clip.
-Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& image);
+Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& image,
+                  const DrawState& state = {});
 
 }  // namespace shadecheck::reference

@@ -34,7 +34,7 @@ struct CaseResult {
   CaseStatus status = CaseStatus::kError;
   std::string message;  // for kError: `path:line:col: what is wrong`; else empty
   std::optional<CompareResult> comparison;  // present unless kError
-  // Images, kept for failing cases only (row 0 at the bottom).
+  // Images, kept for failing cases (or all, see Runner::set_keep_images); row 0 at the bottom.
   int width = 0;
   int height = 0;
   std::vector<float> expected;  // width * height * 4

@@ -173,7 +173,7 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec) {
   result.path = spec.path;
   result.comparison = Compare(expected, *actual);
   result.status = result.comparison->passed ? CaseStatus::kPass : CaseStatus::kFail;
-  if (result.status == CaseStatus::kFail) {
+  if (result.status == CaseStatus::kFail || keep_images_) {
     result.width = scene.width;
     result.height = scene.height;
     result.expected = ToFloats(expected.rgba);

@@ -44,6 +44,10 @@ class Runner {
   /// Runs every case of `suite` in order, calling `on_case` after each (for progress output).
   RunResult Run(const Suite& suite, const std::function<void(const CaseResult&)>& on_case);
 
+  /// Keep the expected and actual images of every case, not only of failing ones (for
+  /// comparing two shaders' outputs, as the mutation check does).
+  void set_keep_images(bool keep) { keep_images_ = keep; }
+
  private:
   struct Program {
     Result<CompiledProgram> compiled = Fail("not compiled");
@@ -55,6 +59,7 @@ class Runner {
 
   const Compiler& compiler_;
   Renderer& renderer_;
+  bool keep_images_ = false;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by source folder/name
 };
 

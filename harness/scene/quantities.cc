@@ -1,6 +1,7 @@
 #include "harness/scene/quantities.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -35,6 +36,16 @@ const std::vector<QuantityInfo>& QuantityCatalogue() {
          "normalize(light.direction_eye + eye_direction)"},
         {"light.position_eye", ValueType::kVec3, "the first light's position in eye space"},
         {"light.position_world", ValueType::kVec3, "the first light's position in world space"},
+        {"light.position_object", ValueType::kVec3,
+         "the first light's position in the object's model space"},
+        {"light.constant_attenuation", ValueType::kFloat, "the first light's constant coefficient"},
+        {"light.linear_attenuation", ValueType::kFloat, "the first light's linear coefficient"},
+        {"light.quadratic_attenuation", ValueType::kFloat,
+         "the first light's quadratic coefficient"},
+        {"light.cone_direction_eye", ValueType::kVec3,
+         "unit eye-space axis of the first light's spot cone, from the light outwards"},
+        {"light.spot_cos_cutoff", ValueType::kFloat, "cosine of the spot cone's half-angle"},
+        {"light.spot_exponent", ValueType::kFloat, "the spot's fall-off exponent"},
         {"material.shininess", ValueType::kFloat, "the specular exponent"},
         {"material.strength", ValueType::kFloat, "the specular multiplier"},
     };
@@ -94,12 +105,29 @@ ValueMap ComputeQuantities(const Scene& scene, const Object& object) {
   q["material.strength"] = Value::Float(scene.material.strength);
   if (!scene.lights.empty()) {
     const Light& light = scene.lights.front();
-    const glm::dvec3 to_light = glm::normalize(glm::dmat3(view) * light.direction);
+    // The light's own space to eye space ("Light Position and Transforms"); an object-space
+    // light follows the first object.
+    const glm::dmat4 light_model =
+        light.space == LightSpace::kObject && !scene.objects.empty()
+            ? ModelMatrix(scene.objects.front().model)
+            : glm::dmat4(1.0);
+    const glm::dmat4 to_eye = light.space == LightSpace::kEye ? glm::dmat4(1.0) : view * light_model;
+    const glm::dvec3 to_light = glm::normalize(glm::dmat3(to_eye) * light.direction);
+    const glm::dvec4 position_eye = to_eye * glm::dvec4(light.position, 1.0);
     q["light.color"] = Value::Vec3(light.color);
     q["light.direction_eye"] = Value::Vec3(to_light);
     q["light.half_vector_eye"] = Value::Vec3(glm::normalize(to_light + kEyeDirection));
-    q["light.position_world"] = Value::Vec3(light.position);
-    q["light.position_eye"] = Value::Vec3(glm::dvec3(view * glm::dvec4(light.position, 1.0)));
+    q["light.position_eye"] = Value::Vec3(glm::dvec3(position_eye));
+    q["light.position_world"] = Value::Vec3(glm::dvec3(glm::inverse(view) * position_eye));
+    q["light.position_object"] =
+        Value::Vec3(glm::dvec3(glm::inverse(model_view) * position_eye));
+    q["light.constant_attenuation"] = Value::Float(light.attenuation.x);
+    q["light.linear_attenuation"] = Value::Float(light.attenuation.y);
+    q["light.quadratic_attenuation"] = Value::Float(light.attenuation.z);
+    q["light.cone_direction_eye"] =
+        Value::Vec3(glm::normalize(glm::dmat3(to_eye) * light.cone_direction));
+    q["light.spot_cos_cutoff"] = Value::Float(std::cos(glm::radians(light.cutoff_degrees)));
+    q["light.spot_exponent"] = Value::Float(light.exponent);
   }
   return q;
 }

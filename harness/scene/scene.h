@@ -64,13 +64,28 @@ struct Object {
 /// What kind of light.
 enum class LightKind { kDirectional, kPoint, kSpot };
 
+/// The space a light's position and directions are given in ("Light Position and Transforms").
+enum class LightSpace {
+  kObject,  // the first object's model space: the light moves with the object
+  kWorld,   // the scene: fixed while the camera moves
+  kEye,     // the camera's: moves with the camera
+};
+
 /// A light source; the ambient term is the scene's, not a light's.
 struct Light {
   LightKind kind = LightKind::kDirectional;
-  glm::dvec3 direction{0.0, 0.0, 1.0};  // world space, from the surface towards the light
-  glm::dvec3 position{0.0, 0.0, 5.0};   // world space; point and spot only
+  LightSpace space = LightSpace::kWorld;
+  glm::dvec3 direction{0.0, 0.0, 1.0};  // directional: from the surface towards the light
+  glm::dvec3 position{0.0, 0.0, 5.0};   // point and spot
   glm::dvec3 color{1.0};
+  glm::dvec3 attenuation{1.0, 0.0, 0.0};  // constant, linear, quadratic coefficients
+  glm::dvec3 cone_direction{0.0, 0.0, -1.0};  // spot: the cone's axis, from the light outwards
+  double cutoff_degrees = 30.0;  // spot: half-angle of the cone
+  double exponent = 1.0;         // spot: fall-off exponent inside the cone
 };
+
+/// Which vertex of a triangle gives a flat varying its value (glProvokingVertex).
+enum class ProvokingVertex { kLast, kFirst };
 
 /// Surface material.
 struct Material {
@@ -88,6 +103,9 @@ struct Scene {
   std::vector<Light> lights;
   glm::dvec4 ambient{0.2, 0.2, 0.2, 1.0};  // ambient light, RGBA
   Material material;
+  bool depth_test = false;   // GL_DEPTH_TEST with GL_LESS and a 24-bit depth buffer
+  double clear_depth = 1.0;  // glClearDepth, in [0, 1]
+  ProvokingVertex provoking_vertex = ProvokingVertex::kLast;  // GL's default is the last
 };
 
 }  // namespace shadecheck

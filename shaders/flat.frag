@@ -1,0 +1,13 @@
+#version 330 core
+
+flat in vec4 Color;
+
+out vec4 FragColor;
+
+void main()
+
+{
+
+    FragColor = Color;
+
+}
