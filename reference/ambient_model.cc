@@ -41,8 +41,9 @@ class AmbientModel final : public ShaderModel {
 
 }  // namespace
 
-Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uniforms) {
-  UniformReader in(kAmbientModelName, uniforms);
+Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uniforms,
+                                                      const ModelOptions& options) {
+  UniformReader in(kAmbientModelName, uniforms, options);
   const glm::dmat4 mvp = in.Mat4("MVPMatrix");
   const glm::dvec4 ambient = in.Vec4("Ambient");
   if (in.error()) return std::unexpected(*in.error());

@@ -15,7 +15,8 @@ inline constexpr std::string_view kAmbientModelName = "ambient";
 /// Varyings of the ambient model: the vertex colour's r, g, b, a, all smooth.
 inline constexpr int kAmbientVaryingCount = 4;
 
-/// The ambient model from uniforms MVPMatrix (mat4) and Ambient (vec4).
-Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uniforms);
+/// The ambient model from uniforms MVPMatrix (mat4) and Ambient (vec4); it takes no options.
+Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uniforms,
+                                                      const ModelOptions& options = {});
 
 }  // namespace shadecheck::reference

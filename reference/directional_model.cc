@@ -22,13 +22,24 @@ struct DirectionalLight {
   T strength;
 };
 
-/// directional.frag's body, in its order of operations. The normal is used as interpolated (not
-/// renormalised), the specular term is not gated by the diffuse one, alpha passes through.
+/// Where the model leaves the shader's literal semantics for the intended lighting.
+struct DirectionalSwitches {
+  bool renormalize_normal = false;  // renormalise the interpolated normal
+  bool gate_specular = false;       // no specular where the diffuse is 0
+};
+
+/// directional.frag's body, in its order of operations. As the shader writes it (all switches
+/// off) the normal is used as interpolated (not renormalised), the specular term is not gated
+/// by the diffuse one; alpha passes through.
 template <typename T>
-glm::vec<4, T> ShadeDirectional(const DirectionalLight<T>& light, const glm::vec<4, T>& color,
-                                const glm::vec<3, T>& normal) {
+glm::vec<4, T> ShadeDirectional(const DirectionalLight<T>& light,
+                                const DirectionalSwitches& switches, const glm::vec<4, T>& color,
+                                const glm::vec<3, T>& interpolated) {
+  const glm::vec<3, T> normal =
+      switches.renormalize_normal ? Normalize(interpolated) : interpolated;
   const T diffuse = LambertDiffuse(normal, light.light_direction);
-  const T specular = BlinnPhongSpecular(normal, light.half_vector, light.shininess);
+  T specular = BlinnPhongSpecular(normal, light.half_vector, light.shininess);
+  if (switches.gate_specular) specular = GateSpecular(diffuse, specular);
   const glm::vec<3, T> scattered = light.ambient + light.light_color * diffuse;
   const glm::vec<3, T> reflected = light.light_color * specular * light.strength;
   const glm::vec<3, T> rgb = Saturate(Modulate(glm::vec<3, T>(color), scattered) + reflected);
@@ -38,8 +49,8 @@ glm::vec<4, T> ShadeDirectional(const DirectionalLight<T>& light, const glm::vec
 class DirectionalModel final : public ShaderModel {
  public:
   DirectionalModel(const glm::dmat4& mvp, const glm::dmat3& normal_matrix,
-                   const DirectionalLight<double>& light)
-      : mvp_(mvp), normal_matrix_(normal_matrix), light_(light) {}
+                   const DirectionalLight<double>& light, const DirectionalSwitches& switches)
+      : mvp_(mvp), normal_matrix_(normal_matrix), light_(light), switches_(switches) {}
 
   std::string_view name() const override { return kDirectionalModelName; }
 
@@ -56,21 +67,27 @@ class DirectionalModel final : public ShaderModel {
     const glm::dvec4 color(varyings[0], varyings[1], varyings[2], varyings[3]);
     const glm::dvec3 normal(varyings[kNormalVarying], varyings[kNormalVarying + 1],
                             varyings[kNormalVarying + 2]);
-    return ShadeDirectional(light_, color, normal);
+    return ShadeDirectional(light_, switches_, color, normal);
   }
 
  private:
   glm::dmat4 mvp_;
   glm::dmat3 normal_matrix_;
   DirectionalLight<double> light_;
+  DirectionalSwitches switches_;
   std::vector<Interpolation> varyings_ =
       std::vector<Interpolation>(kDirectionalVaryingCount, Interpolation::kSmooth);
 };
 
 }  // namespace
 
-Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& uniforms) {
-  UniformReader in(kDirectionalModelName, uniforms);
+Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& uniforms,
+                                                          const ModelOptions& options) {
+  UniformReader in(kDirectionalModelName, uniforms, options);
+  const DirectionalSwitches switches{
+      .renormalize_normal = in.Flag("renormalize_normal"),
+      .gate_specular = in.Flag("gate_specular"),
+  };
   const glm::dmat4 mvp = in.Mat4("MVPMatrix");
   const glm::dmat3 normal_matrix = in.Mat3("NormalMatrix");
   const DirectionalLight<double> light{
@@ -82,7 +99,7 @@ Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& unifor
       .strength = in.Float("Strength"),
   };
   if (in.error()) return std::unexpected(*in.error());
-  return std::make_unique<DirectionalModel>(mvp, normal_matrix, light);
+  return std::make_unique<DirectionalModel>(mvp, normal_matrix, light, switches);
 }
 
 }  // namespace shadecheck::reference

@@ -17,7 +17,10 @@ inline constexpr std::string_view kDirectionalModelName = "directional";
 inline constexpr int kDirectionalVaryingCount = 7;
 
 /// The directional model from uniforms MVPMatrix (mat4), NormalMatrix (mat3), LightDirection,
-/// HalfVector, Ambient, LightColor (vec3), Shininess and Strength (float).
-Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& uniforms);
+/// HalfVector, Ambient, LightColor (vec3), Shininess and Strength (float). Options (default
+/// first): renormalize_normal "false" | "true" renormalises the interpolated normal per fragment;
+/// gate_specular "false" | "true" drops the specular where the diffuse is 0.
+Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& uniforms,
+                                                          const ModelOptions& options = {});
 
 }  // namespace shadecheck::reference

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -24,6 +25,8 @@ constexpr double kPixelCentre = 0.5;
 constexpr double kBoundsSlack = 1e-9;
 /// Marks a pixel whose centre no triangle of the current draw covers.
 constexpr std::size_t kNoTriangle = std::numeric_limits<std::size_t>::max();
+/// The largest GL_DEPTH_COMPONENT24 value: a window depth d is stored as round(d * kDepthMax).
+constexpr double kDepthMax = 16777215.0;
 
 /// A sample position relative to the pixel centre, in pixels.
 struct SampleOffset {
@@ -45,6 +48,7 @@ struct WindowVertex {
   double x;          // pixels from the left edge
   double y;          // pixels from the bottom edge
   double z_ndc;      // clip z / w; inside the depth range when in [-1, 1]
+  double depth;      // window depth (z_ndc + 1) / 2, glDepthRange(0, 1)
   double w;          // clip w; the reference draws only triangles with w > 0 at every vertex
   double inverse_w;  // 1 / clip w, for perspective-correct interpolation
 };
@@ -93,23 +97,35 @@ bool InsideOf(const Edge& edge, double value) {
 /// One triangle set up for rasterisation, its vertices ordered counter-clockwise on screen.
 struct Triangle {
   std::array<std::uint32_t, 3> vertex;  // mesh vertex indices
-  std::uint32_t provoking;              // the last vertex in index order, for flat varyings
-  std::array<Edge, 3> edge;             // edge[i] lies opposite vertex[i]
+  std::uint32_t provoking;   // the first or last vertex in index order, for flat varyings
+  std::array<Edge, 3> edge;  // edge[i] lies opposite vertex[i]
   std::array<double, 3> z_ndc;
   std::array<double, 3> inverse_w;
   double min_x, max_x, min_y, max_y;  // bounding box, window coordinates
+  // Window depth is the plane depth_origin + depth_dx·(x - origin_x) + depth_dy·(y - origin_y),
+  // screen-linear as GL interpolates it, through the vertex in index order first.
+  double origin_x, origin_y, depth_origin;
+  double depth_dx, depth_dy;  // window depth per pixel
+  double depth_slope;         // |depth_dx| + |depth_dy|; infinite if the plane is not computable
+  double depth_error;         // how far llvmpipe's depth of a fragment may lie from DepthAt
+
+  double DepthAt(double x, double y) const {
+    return depth_origin + depth_dx * (x - origin_x) + depth_dy * (y - origin_y);
+  }
 };
 
 /// Sets up the triangle of indices `i0, i1, i2`; false if it has zero area (GL draws nothing).
+/// The provoking vertex is `i0` if `provoking_first`, else `i2`: index order, whatever the
+/// reordering for orientation.
 bool SetUpTriangle(const std::vector<WindowVertex>& window, std::uint32_t i0, std::uint32_t i1,
-                   std::uint32_t i2, Triangle& out) {
+                   std::uint32_t i2, bool provoking_first, Triangle& out) {
   std::array<std::uint32_t, 3> v = {i0, i1, i2};
   // Orientation from the same canonical edge function the coverage test uses.
   const double area = MakeEdge(window[i1], window[i2])(window[i0].x, window[i0].y);
   if (area == 0 || std::isnan(area)) return false;
   if (area < 0) std::swap(v[1], v[2]);
   out.vertex = v;
-  out.provoking = i2;
+  out.provoking = provoking_first ? i0 : i2;
   for (int i = 0; i < 3; ++i) {
     const WindowVertex& p = window[v[i]];
     out.edge[i] = MakeEdge(window[v[(i + 1) % 3]], window[v[(i + 2) % 3]]);
@@ -123,6 +139,27 @@ bool SetUpTriangle(const std::vector<WindowVertex>& window, std::uint32_t i0, st
   out.max_x = std::max({a.x, b.x, c.x});
   out.min_y = std::min({a.y, b.y, c.y});
   out.max_y = std::max({a.y, b.y, c.y});
+
+  const double ab_x = b.x - a.x;
+  const double ab_y = b.y - a.y;
+  const double ac_x = c.x - a.x;
+  const double ac_y = c.y - a.y;
+  const double ab_depth = b.depth - a.depth;
+  const double ac_depth = c.depth - a.depth;
+  const double cross = ab_x * ac_y - ac_x * ab_y;
+  out.origin_x = a.x;
+  out.origin_y = a.y;
+  out.depth_origin = a.depth;
+  out.depth_dx = (ab_depth * ac_y - ac_depth * ab_y) / cross;
+  out.depth_dy = (ab_x * ac_depth - ac_x * ab_depth) / cross;
+  out.depth_slope = std::abs(out.depth_dx) + std::abs(out.depth_dy);
+  if (!std::isfinite(out.depth_slope)) {
+    // A sliver whose plane rounds to nothing: its depth is unknown, so every test with it ties.
+    out.depth_dx = 0;
+    out.depth_dy = 0;
+    out.depth_slope = std::numeric_limits<double>::infinity();
+  }
+  out.depth_error = kFragmentDepthError + out.depth_slope * kDepthSlopeErrorPixels;
   return true;
 }
 
@@ -184,21 +221,307 @@ int LastPixel(double high, int size) {
 /// The triangle number `index` in messages.
 std::string TriangleName(std::size_t index) { return "triangle " + std::to_string(index); }
 
+// The depth test. The coverage samples stand for the places the GPU's one sample may take
+// relative to the geometry; call each a world. In world s exactly the triangles covering sample s
+// produce a fragment, at their depth plane's value at the pixel centre (llvmpipe interpolates
+// depth from the float vertex positions at the true centre; snapping moves only the edges).
+// Each world runs GL_LESS in draw order on bounds [low, high] of the stored depth: a fragment of
+// depth d ± e passes for certain below low by more than kDepthStep, fails for certain above high
+// by more than kDepthStep, and otherwise ties: the world is undecided and low drops to d - e.
+// After the draw a pixel no world changed in keeps its state. It is kCovered only if in every
+// world a fragment of this draw certainly won and the winners continue one surface (their depths
+// agree within the band plus the slope across the samples, as the two triangles of a shared edge
+// do), so a partial coverage matters only where it could win, and a silhouette in front of an
+// earlier triangle of the same draw is uncertain too. Otherwise it is kUncertain. Colour and depth
+// are the centre world's, its ties decided as GL would in exact arithmetic.
+
+/// One pixel's worlds during a depth-tested draw, set from the image when a triangle first
+/// reaches the pixel.
+struct PixelWorlds {
+  std::array<double, kSampleCount> low;  // bounds of the stored depth in each world
+  std::array<double, kSampleCount> high;
+  std::array<float, kSampleCount> slope;  // depth slope of the world's winner, if it won certainly
+  double depth;                           // the centre world's depth, as GL in exact arithmetic
+  std::uint8_t changed;  // worlds in which a fragment of this draw passed or may have passed
+  std::uint8_t tied;     // worlds whose outcome is undecidable
+};
+
+/// The 24-bit value GL stores for window depth `depth`.
+double Quantised(double depth) { return std::round(depth * kDepthMax); }
+
+/// Whether the winners of all worlds continue the centre world's surface: within the band of
+/// their errors plus their depth change across the samples' reach of the centre.
+bool ContinuesOneSurface(const PixelWorlds& p) {
+  const double centre = 0.5 * (p.low[0] + p.high[0]);
+  const double centre_error = 0.5 * (p.high[0] - p.low[0]);
+  for (int s = 1; s < kSampleCount; ++s) {
+    const double depth = 0.5 * (p.low[s] + p.high[s]);
+    const double error = 0.5 * (p.high[s] - p.low[s]);
+    const double reach = (static_cast<double>(p.slope[0]) + p.slope[s]) * kEdgeUncertaintyPixels;
+    if (!(std::abs(depth - centre) <= kDepthStep + centre_error + error + reach)) return false;
+  }
+  return true;
+}
+
+/// Runs the fragment stage at pixel centres, setting each winning triangle up once per run.
+class FragmentStage {
+ public:
+  FragmentStage(const ShaderModel& model, const Mesh& mesh, const std::vector<WindowVertex>& window,
+                const std::vector<double>& vertex_varyings, bool provoking_first, int width)
+      : model_(model),
+        modes_(model.varyings()),
+        mesh_(mesh),
+        window_(window),
+        vertex_varyings_(vertex_varyings),
+        provoking_first_(provoking_first),
+        width_(static_cast<std::size_t>(width)),
+        fragment_varyings_(modes_.size()) {}
+
+  /// The colour triangle `t` shades at the centre of `pixel`, which it covers.
+  glm::dvec4 Shade(std::size_t t, std::size_t pixel) {
+    if (t != set_up_) {
+      SetUpTriangle(window_, mesh_.indices[3 * t], mesh_.indices[3 * t + 1],
+                    mesh_.indices[3 * t + 2], provoking_first_, triangle_);
+      set_up_ = t;
+    }
+    const double centre_x = static_cast<double>(pixel % width_) + kPixelCentre;
+    const double centre_y = static_cast<double>(pixel / width_) + kPixelCentre;
+    Covers(triangle_, centre_x, centre_y, barycentric_);
+    Interpolate(triangle_, barycentric_, modes_, vertex_varyings_, fragment_varyings_.data());
+    return model_.Fragment(fragment_varyings_.data());
+  }
+
+ private:
+  const ShaderModel& model_;
+  const std::vector<Interpolation>& modes_;
+  const Mesh& mesh_;
+  const std::vector<WindowVertex>& window_;
+  const std::vector<double>& vertex_varyings_;
+  bool provoking_first_;
+  std::size_t width_;
+  std::vector<double> fragment_varyings_;
+  std::array<double, 3> barycentric_{};
+  Triangle triangle_{};
+  std::size_t set_up_ = kNoTriangle;
+};
+
+/// Pixels from (x_first, y_first) to (x_last, y_last) inclusive.
+struct PixelRange {
+  int x_first, x_last, y_first, y_last;
+};
+
+/// The pixels whose samples may fall inside `triangle`, clamped to the image.
+PixelRange Reach(const Triangle& triangle, int width, int height) {
+  return {FirstPixel(triangle.min_x, width), LastPixel(triangle.max_x, width),
+          FirstPixel(triangle.min_y, height), LastPixel(triangle.max_y, height)};
+}
+
+/// The mask of the samples of the pixel centred at (centre_x, centre_y) that `triangle` covers.
+std::uint8_t SampleMask(const Triangle& triangle, double centre_x, double centre_y,
+                        std::array<double, 3>& barycentric) {
+  std::uint8_t mask = 0;
+  for (int s = 0; s < kSampleCount; ++s) {
+    if (Covers(triangle, centre_x + kSamples[s].dx, centre_y + kSamples[s].dy, barycentric)) {
+      mask = static_cast<std::uint8_t>(mask | (1 << s));
+    }
+  }
+  return mask;
+}
+
+/// Flat varyings are constant per triangle and jump across the edges between triangles, so a
+/// pixel whose samples fall in triangles with different flat values could show either: it is
+/// uncertain like a silhouette. Tells whether triangles `a` and `b` give the same flat values.
+class FlatValues {
+ public:
+  FlatValues(const Mesh& mesh, const std::vector<Interpolation>& modes,
+             const std::vector<double>& vertex_varyings, bool provoking_first)
+      : mesh_(mesh), vertex_varyings_(vertex_varyings), count_(modes.size()),
+        provoking_(provoking_first ? 0 : 2) {
+    for (std::size_t i = 0; i < modes.size(); ++i) {
+      if (modes[i] == Interpolation::kFlat) flat_.push_back(i);
+    }
+  }
+
+  /// Whether the model has any flat varying.
+  bool any() const { return !flat_.empty(); }
+
+  /// Whether triangles `a` and `b` give every flat varying the same value.
+  bool Same(std::size_t a, std::size_t b) const {
+    if (a == b) return true;
+    const double* va = Provoking(a);
+    const double* vb = Provoking(b);
+    for (std::size_t i : flat_) {
+      if (va[i] != vb[i]) return false;
+    }
+    return true;
+  }
+
+ private:
+  const double* Provoking(std::size_t t) const {
+    return vertex_varyings_.data() + mesh_.indices[3 * t + provoking_] * count_;
+  }
+
+  const Mesh& mesh_;
+  const std::vector<double>& vertex_varyings_;
+  std::size_t count_;
+  int provoking_;
+  std::vector<std::size_t> flat_;
+};
+
+/// A draw without the depth test: later triangles overwrite; a pixel is kCovered where the
+/// draw's triangles together cover all its samples, kUncertain where they cover some, or where
+/// its samples fall in triangles whose flat varyings differ.
+void DrawOverwriting(const Mesh& mesh, const std::vector<WindowVertex>& window,
+                     bool provoking_first, const FlatValues& flat, FragmentStage& fragments,
+                     ReferenceImage& image) {
+  const int width = image.width;
+  const int height = image.height;
+  const std::size_t pixels = static_cast<std::size_t>(width) * height;
+  const std::size_t triangle_count = mesh.indices.size() / 3;
+  std::vector<std::uint8_t> samples_covered(pixels, 0);
+  std::vector<std::size_t> centre_triangle(pixels, kNoTriangle);
+  // Only with flat varyings: per pixel, whether its samples lie in triangles of different values.
+  std::vector<std::uint8_t> flat_jump(flat.any() ? pixels : 0, 0);
+  std::vector<std::size_t> sample_triangle(flat.any() ? pixels : 0, kNoTriangle);
+  std::array<double, 3> barycentric;
+  Triangle triangle;
+  for (std::size_t t = 0; t < triangle_count; ++t) {
+    if (!SetUpTriangle(window, mesh.indices[3 * t], mesh.indices[3 * t + 1],
+                       mesh.indices[3 * t + 2], provoking_first, triangle)) {
+      continue;
+    }
+    const PixelRange range = Reach(triangle, width, height);
+    for (int y = range.y_first; y <= range.y_last; ++y) {
+      const double centre_y = y + kPixelCentre;
+      for (int x = range.x_first; x <= range.x_last; ++x) {
+        const std::uint8_t mask = SampleMask(triangle, x + kPixelCentre, centre_y, barycentric);
+        const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
+        samples_covered[pixel] = static_cast<std::uint8_t>(samples_covered[pixel] | mask);
+        if (mask & kCentreBit) centre_triangle[pixel] = t;
+        if (flat.any() && mask != 0) {
+          std::size_t& seen = sample_triangle[pixel];
+          if (seen != kNoTriangle && !flat.Same(seen, t)) flat_jump[pixel] = 1;
+          seen = t;
+        }
+      }
+    }
+  }
+
+  // Fragment stage, once per pixel whose centre is covered, with the winning triangle.
+  for (std::size_t pixel = 0; pixel < pixels; ++pixel) {
+    const std::uint8_t mask = samples_covered[pixel];
+    if (mask == 0) continue;
+    const std::size_t t = centre_triangle[pixel];
+    if (t != kNoTriangle) image.rgba[pixel] = fragments.Shade(t, pixel);
+    const bool jump = flat.any() && flat_jump[pixel];
+    image.coverage[pixel] =
+        mask == kAllSamples && !jump ? Coverage::kCovered : Coverage::kUncertain;
+  }
+}
+
+/// A draw with the depth test (GL_LESS, depth writes on), as the comment above PixelWorlds says.
+void DrawDepthTested(const Mesh& mesh, const std::vector<WindowVertex>& window,
+                     bool provoking_first, FragmentStage& fragments, ReferenceImage& image) {
+  const int width = image.width;
+  const int height = image.height;
+  const std::size_t pixels = static_cast<std::size_t>(width) * height;
+  const std::size_t triangle_count = mesh.indices.size() / 3;
+  std::vector<std::uint8_t> touched(pixels, 0);
+  std::vector<std::size_t> centre_triangle(pixels, kNoTriangle);
+  // Uninitialised: only pixels a triangle reaches are set up, and only they are read.
+  const auto worlds = std::make_unique_for_overwrite<PixelWorlds[]>(pixels);
+  std::array<double, 3> barycentric;
+  Triangle triangle;
+  for (std::size_t t = 0; t < triangle_count; ++t) {
+    if (!SetUpTriangle(window, mesh.indices[3 * t], mesh.indices[3 * t + 1],
+                       mesh.indices[3 * t + 2], provoking_first, triangle)) {
+      continue;
+    }
+    const double error = triangle.depth_error;
+    const float slope = static_cast<float>(triangle.depth_slope);
+    const PixelRange range = Reach(triangle, width, height);
+    for (int y = range.y_first; y <= range.y_last; ++y) {
+      const double centre_y = y + kPixelCentre;
+      for (int x = range.x_first; x <= range.x_last; ++x) {
+        const double centre_x = x + kPixelCentre;
+        const std::uint8_t mask = SampleMask(triangle, centre_x, centre_y, barycentric);
+        if (mask == 0) continue;
+        const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
+        PixelWorlds& p = worlds[pixel];
+        if (!touched[pixel]) {
+          touched[pixel] = 1;
+          p.low.fill(image.depth_bounds[pixel].low);
+          p.high.fill(image.depth_bounds[pixel].high);
+          p.slope.fill(0.0f);
+          p.depth = image.depth[pixel];
+          p.changed = 0;
+          p.tied = 0;
+        }
+        const double depth = triangle.DepthAt(centre_x, centre_y);
+        for (int s = 0; s < kSampleCount; ++s) {
+          const auto bit = static_cast<std::uint8_t>(1 << s);
+          if (!(mask & bit)) continue;
+          if (p.low[s] - (depth + error) > kDepthStep) {  // nearer than anything stored: passes
+            p.low[s] = depth - error;
+            p.high[s] = depth + error;
+            p.slope[s] = slope;
+            p.changed = static_cast<std::uint8_t>(p.changed | bit);
+            p.tied = static_cast<std::uint8_t>(p.tied & ~bit);
+            if (s == 0) {
+              centre_triangle[pixel] = t;
+              p.depth = depth;
+            }
+          } else if (!((depth - error) - p.high[s] > kDepthStep)) {  // not surely behind: a tie
+            p.low[s] = std::min(p.low[s], depth - error);
+            p.changed = static_cast<std::uint8_t>(p.changed | bit);
+            p.tied = static_cast<std::uint8_t>(p.tied | bit);
+            if (s == 0 && Quantised(depth) < Quantised(p.depth)) {
+              centre_triangle[pixel] = t;
+              p.depth = depth;
+            }
+          }
+        }
+      }
+    }
+  }
+
+  // Each pixel's outcome; the fragment stage runs once per pixel whose centre world this draw won.
+  for (std::size_t pixel = 0; pixel < pixels; ++pixel) {
+    if (!touched[pixel]) continue;
+    const PixelWorlds& p = worlds[pixel];
+    if (p.changed == 0) continue;
+    const std::size_t t = centre_triangle[pixel];
+    if (t != kNoTriangle) image.rgba[pixel] = fragments.Shade(t, pixel);
+    image.depth[pixel] = p.depth;
+    DepthBounds& bounds = image.depth_bounds[pixel];
+    bounds.low = *std::min_element(p.low.begin(), p.low.end());
+    bounds.high = *std::max_element(p.high.begin(), p.high.end());
+    const bool certain = p.tied == 0 && p.changed == kAllSamples && ContinuesOneSurface(p);
+    image.coverage[pixel] = certain ? Coverage::kCovered : Coverage::kUncertain;
+    if (p.tied != 0) ++image.depth_ties;
+  }
+}
+
 }  // namespace
 
 ReferenceImage ClearedImage(int width, int height, const glm::dvec4& clear_color,
-                            std::optional<double> /*clear_depth*/) {
+                            std::optional<double> clear_depth) {
   ReferenceImage image;
   image.width = std::max(width, 0);
   image.height = std::max(height, 0);
   const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
   image.rgba.assign(pixels, clear_color);
   image.coverage.assign(pixels, Coverage::kEmpty);
+  if (clear_depth) {
+    const double depth = std::clamp(*clear_depth, 0.0, 1.0);  // glClearDepth clamps
+    image.depth.assign(pixels, depth);
+    image.depth_bounds.assign(pixels, DepthBounds{depth, depth});
+  }
   return image;
 }
 
 Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& image,
-                  const DrawState& /*state*/) {
+                  const DrawState& state) {
   const std::size_t image_pixels =
       static_cast<std::size_t>(std::max(image.width, 0)) * std::max(image.height, 0);
   if (image.rgba.size() != image_pixels || image.coverage.size() != image_pixels) {
@@ -206,7 +529,18 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
                 std::to_string(image.height) + " but holds " + std::to_string(image.rgba.size()) +
                 " colours and " + std::to_string(image.coverage.size()) + " coverage values");
   }
-  const std::size_t triangle_count = mesh.indices.size() / 3;
+  if (state.depth_test) {
+    if (image.depth.empty()) {
+      return Fail(
+          "depth test needs an image with a depth buffer (ClearedImage with a clear depth)");
+    }
+    if (image.depth.size() != image_pixels || image.depth_bounds.size() != image_pixels) {
+      return Fail("the reference image is " + std::to_string(image.width) + "x" +
+                  std::to_string(image.height) + " but holds " +
+                  std::to_string(image.depth.size()) + " depths and " +
+                  std::to_string(image.depth_bounds.size()) + " depth bounds");
+    }
+  }
   if (mesh.indices.size() % 3 != 0) {
     return Fail("the mesh has " + std::to_string(mesh.indices.size()) +
                 " indices, not a multiple of 3");
@@ -227,9 +561,15 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
   const double half_height = 0.5 * image.height;
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
     const glm::dvec4 p = model.Vertex(mesh.vertices[v], vertex_varyings.data() + v * varying_count);
-    window[v] = WindowVertex{(p.x / p.w + 1) * half_width, (p.y / p.w + 1) * half_height, p.z / p.w,
-                             p.w, 1 / p.w};
+    const double z_ndc = p.z / p.w;
+    window[v] = WindowVertex{(p.x / p.w + 1) * half_width,
+                             (p.y / p.w + 1) * half_height,
+                             z_ndc,
+                             0.5 * z_ndc + 0.5,
+                             p.w,
+                             1 / p.w};
   }
+  const std::size_t triangle_count = mesh.indices.size() / 3;
   for (std::size_t t = 0; t < triangle_count; ++t) {
     for (int k = 0; k < 3; ++k) {
       const WindowVertex& vertex = window[mesh.indices[3 * t + k]];
@@ -243,60 +583,12 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
     }
   }
 
-  // Coverage: which samples the draw's triangles cover, and the last triangle over each centre.
-  const int width = image.width;
-  const int height = image.height;
-  const std::size_t pixels = static_cast<std::size_t>(width) * height;
-  std::vector<std::uint8_t> samples_covered(pixels, 0);
-  std::vector<std::size_t> centre_triangle(pixels, kNoTriangle);
-  std::array<double, 3> barycentric;
-  Triangle triangle;
-  for (std::size_t t = 0; t < triangle_count; ++t) {
-    if (!SetUpTriangle(window, mesh.indices[3 * t], mesh.indices[3 * t + 1],
-                       mesh.indices[3 * t + 2], triangle)) {
-      continue;
-    }
-    const int x_first = FirstPixel(triangle.min_x, width);
-    const int x_last = LastPixel(triangle.max_x, width);
-    const int y_first = FirstPixel(triangle.min_y, height);
-    const int y_last = LastPixel(triangle.max_y, height);
-    for (int y = y_first; y <= y_last; ++y) {
-      const double centre_y = y + kPixelCentre;
-      for (int x = x_first; x <= x_last; ++x) {
-        const double centre_x = x + kPixelCentre;
-        std::uint8_t mask = 0;
-        for (int s = 0; s < kSampleCount; ++s) {
-          if (Covers(triangle, centre_x + kSamples[s].dx, centre_y + kSamples[s].dy, barycentric)) {
-            mask = static_cast<std::uint8_t>(mask | (1 << s));
-          }
-        }
-        const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
-        samples_covered[pixel] = static_cast<std::uint8_t>(samples_covered[pixel] | mask);
-        if (mask & kCentreBit) centre_triangle[pixel] = t;
-      }
-    }
-  }
-
-  // Fragment stage, once per pixel whose centre is covered, with the winning triangle.
-  std::vector<double> fragment_varyings(varying_count);
-  std::size_t set_up = kNoTriangle;
-  for (std::size_t pixel = 0; pixel < pixels; ++pixel) {
-    const std::uint8_t mask = samples_covered[pixel];
-    if (mask == 0) continue;
-    const std::size_t t = centre_triangle[pixel];
-    if (t != kNoTriangle) {
-      if (t != set_up) {
-        SetUpTriangle(window, mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2],
-                      triangle);
-        set_up = t;
-      }
-      const double centre_x = static_cast<double>(pixel % width) + kPixelCentre;
-      const double centre_y = static_cast<double>(pixel / width) + kPixelCentre;
-      Covers(triangle, centre_x, centre_y, barycentric);
-      Interpolate(triangle, barycentric, modes, vertex_varyings, fragment_varyings.data());
-      image.rgba[pixel] = model.Fragment(fragment_varyings.data());
-    }
-    image.coverage[pixel] = mask == kAllSamples ? Coverage::kCovered : Coverage::kUncertain;
+  FragmentStage fragments(model, mesh, window, vertex_varyings, state.provoking_first, image.width);
+  if (state.depth_test) {
+    DrawDepthTested(mesh, window, state.provoking_first, fragments, image);
+  } else {
+    const FlatValues flat(mesh, modes, vertex_varyings, state.provoking_first);
+    DrawOverwriting(mesh, window, state.provoking_first, flat, fragments, image);
   }
   return {};
 }

@@ -18,26 +18,58 @@ namespace shadecheck::reference {
 /// snaps vertices to 1/256 pixel, and float vertex transforms move them by about 1e-4 pixel.
 inline constexpr double kEdgeUncertaintyPixels = 1.0 / 128.0;
 
+/// One step of the GL_DEPTH_COMPONENT24 depth buffer, in window depth.
+inline constexpr double kDepthStep = 1.0 / 16777215.0;  // 1 / (2^24 - 1)
+
+/// How far llvmpipe's float window depth of one fragment may lie from the reference's, on a
+/// triangle of constant depth: 5·2^-24. Interpolation: NUMERICS.md measures affine varyings
+/// within 1.9·2^-24 of the largest vertex value, and window depth is in [0, 1], so 2·2^-24.
+/// Vertex transform: a float gl_Position from one matrix-vector product and its divide by w leave
+/// z_ndc in [-1, 1] within about 4 ulp (4·2^-24), halved by the viewport's z/2 + 1/2, whose two
+/// roundings add up to 2^-24 more: 3·2^-24.
+inline constexpr double kFragmentDepthError = 5.0 / 16777216.0;
+
+/// Window depths closer than this to a cleared depth are undecidable for GL_LESS: one 24-bit step
+/// (depths less than a step apart may quantise to one value, and GL_LESS then fails) plus one
+/// fragment's kFragmentDepthError, about 6·2^-24. Between two fragments the band is kDepthStep
+/// plus the error of each (11·2^-24 for constant depths).
+inline constexpr double kDepthUncertainty = kDepthStep + kFragmentDepthError;
+
+/// A sloped triangle's fragments err by its depth slope (|dz/dx| + |dz/dy|, per pixel) times
+/// this many pixels more: llvmpipe evaluates the depth plane from the framebuffer origin in
+/// float, a few roundings of terms up to slope·(x + y), about 4·2^-24·(x + y) px (4.9e-4 px for
+/// images up to 1024 x 1024), at vertices that float transforms move by about 1e-4 px.
+inline constexpr double kDepthSlopeErrorPixels = 1.0 / 1024.0;
+
 /// What the reference knows about one pixel.
 enum class Coverage : std::uint8_t {
   kEmpty,      // no triangle covers it: the clear colour
   kCovered,    // covered, and stays covered if the centre moves by kEdgeUncertaintyPixels
-  kUncertain,  // within kEdgeUncertaintyPixels of a silhouette edge: excluded from comparison
+  kUncertain,  // near a silhouette edge or of undecidable depth order: excluded from comparison
+};
+
+/// Where the GPU's stored depth of a pixel may lie, in window depth before quantisation.
+struct DepthBounds {
+  double low;
+  double high;
+
+  bool operator==(const DepthBounds&) const = default;
 };
 
 /// A reference image; row 0 is the bottom row, as glReadPixels returns it.
 struct ReferenceImage {
   int width = 0;
   int height = 0;
-  std::vector<glm::dvec4> rgba;      // width * height, the expected colour (clear colour if empty)
-  std::vector<Coverage> coverage;    // width * height
-  std::vector<double> depth;         // width * height window depths in [0, 1]; empty: no depth test
-  std::int64_t depth_ties = 0;       // pixels made kUncertain because two depths were too close
+  std::vector<glm::dvec4> rgba;    // width * height, the expected colour (clear colour if empty)
+  std::vector<Coverage> coverage;  // width * height
+  std::vector<double> depth;       // width * height window depths in [0, 1]; empty: no buffer
+  std::vector<DepthBounds> depth_bounds;  // width * height with `depth`: what the GPU may hold
+  std::int64_t depth_ties = 0;  // summed over draws, pixels a draw left kUncertain on a depth tie
 };
 
 /// Fixed-function state of a draw that the reference must mirror.
 struct DrawState {
-  bool depth_test = false;       // GL_LESS against ReferenceImage::depth
+  bool depth_test = false;       // GL_LESS against ReferenceImage::depth, writing it on a pass
   bool provoking_first = false;  // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION); GL's default is last
 };
 
@@ -47,8 +79,12 @@ ReferenceImage ClearedImage(int width, int height, const glm::dvec4& clear_color
                             std::optional<double> clear_depth = std::nullopt);
 
 /// Draws `mesh` through `model` into `image` (one glDrawElements: later triangles overwrite,
-/// unless the depth test rejects them).
-/// Fails if a triangle crosses the camera plane (w <= 0), which the reference does not clip.
+/// unless the depth test rejects them). With the depth test, a pixel becomes kUncertain where the
+/// depth order is undecidable (kDepthUncertainty against a cleared depth; between fragments the
+/// errors of both, kFragmentDepthError and kDepthSlopeErrorPixels) or where a fragment that could
+/// win may or may not cover it; rasterizer.cc describes the model.
+/// Fails if a triangle crosses the camera plane (w <= 0), which the reference does not clip, and
+/// if the depth test is on but `image` has no depth buffer.
 Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& image,
                   const DrawState& state = {});
 

@@ -1,21 +1,28 @@
 #include "reference/uniform_reader.h"
 
+#include <cstddef>
+
 namespace shadecheck::reference {
 
-UniformReader::UniformReader(std::string_view model, const ValueMap& uniforms)
-    : model_(model), uniforms_(uniforms) {}
+UniformReader::UniformReader(std::string_view model, const ValueMap& uniforms,
+                             const ModelOptions& options)
+    : model_(model), uniforms_(uniforms), options_(options) {}
 
 Value UniformReader::Read(std::string_view name, ValueType type) {
   const auto found = uniforms_.find(name);
   if (found != uniforms_.end() && found->second.type == type) return found->second;
-  if (!error_) {
-    error_ = Error{"reference model '" + model_ + "' needs uniform '" + std::string(name) + "' (" +
-                   std::string(TypeName(type)) + ")"};
+  if (!uniform_error_) {
+    uniform_error_ = Error{"reference model '" + model_ + "' needs uniform '" + std::string(name) +
+                           "' (" + std::string(TypeName(type)) + ")"};
   }
   return Value{type, {}};
 }
 
 double UniformReader::Float(std::string_view name) { return Read(name, ValueType::kFloat).v[0]; }
+
+int UniformReader::Int(std::string_view name) {
+  return static_cast<int>(Read(name, ValueType::kInt).v[0]);
+}
 
 glm::dvec3 UniformReader::Vec3(std::string_view name) {
   return Read(name, ValueType::kVec3).AsVec3();
@@ -31,6 +38,47 @@ glm::dmat3 UniformReader::Mat3(std::string_view name) {
 
 glm::dmat4 UniformReader::Mat4(std::string_view name) {
   return Read(name, ValueType::kMat4).AsMat4();
+}
+
+int UniformReader::Choice(std::string_view name, std::initializer_list<std::string_view> choices) {
+  known_options_.emplace(name);
+  const auto given = options_.find(name);
+  if (given == options_.end()) return 0;
+  int index = 0;
+  for (const std::string_view choice : choices) {
+    if (given->second == choice) return index;
+    ++index;
+  }
+  if (!option_error_) {
+    std::string takes;
+    std::size_t i = 0;
+    for (const std::string_view choice : choices) {
+      if (i > 0) takes += i + 1 == choices.size() ? " or " : ", ";
+      takes += "\"" + std::string(choice) + "\"";
+      ++i;
+    }
+    option_error_ = Error{"option '" + std::string(name) + "' of reference model '" + model_ +
+                          "' takes " + takes + ", not \"" + given->second + "\""};
+  }
+  return 0;
+}
+
+bool UniformReader::Flag(std::string_view name) { return Choice(name, {"false", "true"}) == 1; }
+
+std::optional<Error> UniformReader::error() const {
+  if (option_error_) return option_error_;
+  for (const auto& [name, value] : options_) {
+    if (known_options_.contains(name)) continue;
+    std::string known;
+    for (const std::string& option : known_options_) {
+      if (!known.empty()) known += ", ";
+      known += option;
+    }
+    if (known.empty()) known = "none";
+    return Error{"reference model '" + model_ + "' has no option '" + name +
+                 "' (options: " + known + ")"};
+  }
+  return uniform_error_;
 }
 
 }  // namespace shadecheck::reference

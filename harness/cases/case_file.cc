@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
@@ -34,28 +35,37 @@ constexpr double kMinUpSine = 1e-9;            // |view x up| / |up| below this 
 constexpr int kIdDigits = 6;                   // significant digits of a swept float in an id ...
 constexpr int kMaxIdDigits = 17;               // ... raised up to this until the values differ
 
-constexpr std::string_view kTopKeys[] = {"shader",   "description", "ambient", "image",
-                                         "camera",   "model",       "quad",    "light",
-                                         "material", "uniforms",    "sweep"};
+constexpr std::string_view kTopKeys[] = {
+    "shader", "description", "ambient", "image",  "camera",    "model",  "quad",     "object",
+    "light",  "material",    "depth",   "raster", "reference", "expect", "uniforms", "sweep"};
 constexpr std::string_view kImageKeys[] = {"width", "height", "clear_color"};
 constexpr std::string_view kCameraKeys[] = {"projection", "eye",         "target", "up",
                                             "fov_y",      "half_height", "near",   "far"};
 constexpr std::string_view kModelKeys[] = {"translate", "rotate", "scale"};
 constexpr std::string_view kQuadKeys[] = {"size",  "tessellation", "normals", "amplitude",
                                           "color", "color_a",      "color_b"};
-constexpr std::string_view kLightKeys[] = {"kind",    "direction", "elevation",
-                                           "azimuth", "color",     "position"};
+constexpr std::string_view kObjectKeys[] = {"model", "quad"};
+constexpr std::string_view kLightKeys[] = {"kind",           "space",  "direction", "elevation",
+                                           "azimuth",        "color",  "position",  "attenuation",
+                                           "cone_direction", "cutoff", "exponent"};
 constexpr std::string_view kMaterialKeys[] = {"shininess", "strength"};
+constexpr std::string_view kDepthKeys[] = {"test", "clear"};
+constexpr std::string_view kRasterKeys[] = {"provoking_vertex"};
+constexpr std::string_view kExpectKeys[] = {"status", "reason"};
 constexpr std::string_view kRangeKeys[] = {"from", "to", "steps"};
 
-// The tables of a case file and their keys; [uniforms] takes its keys from the binding.
+// The sweepable tables of a case file and their keys; [uniforms] takes its keys from the
+// binding, [[object]] holds [model] and [quad] per object, [reference] and [expect] are per file.
 struct SectionSchema {
   std::string_view name;
   std::span<const std::string_view> keys;
 };
 constexpr SectionSchema kSections[] = {{"image", kImageKeys}, {"camera", kCameraKeys},
                                        {"model", kModelKeys}, {"quad", kQuadKeys},
-                                       {"light", kLightKeys}, {"material", kMaterialKeys}};
+                                       {"light", kLightKeys}, {"material", kMaterialKeys},
+                                       {"depth", kDepthKeys}, {"raster", kRasterKeys}};
+// The tables of one [[object]], each like its top-level namesake.
+constexpr SectionSchema kObjectSections[] = {{"model", kModelKeys}, {"quad", kQuadKeys}};
 
 template <typename E>
 struct Choice {
@@ -72,6 +82,11 @@ constexpr Choice<ColorField> kColorFields[] = {{"constant", ColorField::kConstan
 constexpr Choice<LightKind> kLightKinds[] = {{"directional", LightKind::kDirectional},
                                              {"point", LightKind::kPoint},
                                              {"spot", LightKind::kSpot}};
+constexpr Choice<LightSpace> kLightSpaces[] = {
+    {"world", LightSpace::kWorld}, {"object", LightSpace::kObject}, {"eye", LightSpace::kEye}};
+constexpr Choice<ProvokingVertex> kProvokingVertices[] = {{"last", ProvokingVertex::kLast},
+                                                          {"first", ProvokingVertex::kFirst}};
+constexpr Choice<bool> kExpectStatuses[] = {{"pass", false}, {"xfail", true}};
 
 // Allowed values of a number; the message names the constraint.
 struct Bounds {
@@ -176,6 +191,14 @@ Result<std::string> ToString(const Field& f) {
   return s->get();
 }
 
+Result<bool> ToBool(const Field& f) {
+  const auto* b = f.node->as_boolean();
+  if (b == nullptr) {
+    return Fail(At(f.pos, f.name + " must be a boolean, not " + std::string(Describe(*f.node))));
+  }
+  return b->get();
+}
+
 Result<void> CheckBounds(const Field& f, double x, const Bounds& b) {
   if (b.nonzero && x == 0.0) return Fail(At(f.pos, f.name + " must not be zero"));
   const bool below = b.lo_open ? !(x > b.lo) : !(x >= b.lo);
@@ -225,6 +248,15 @@ Result<void> ReadNumber(const Section& s, std::string_view key, const Bounds& bo
   if (!x) return std::unexpected(x.error());
   SHADECHECK_RETURN_IF_ERROR(CheckBounds(*f, *x, bounds));
   *out = *x;
+  return {};
+}
+
+Result<void> ReadBool(const Section& s, std::string_view key, bool* out) {
+  const std::optional<Field> f = s.Get(key);
+  if (!f) return {};
+  auto b = ToBool(*f);
+  if (!b) return std::unexpected(b.error());
+  *out = *b;
   return {};
 }
 
@@ -339,8 +371,17 @@ Result<void> ReadQuad(const Section& s, Quad* q) {
   return ReadVector<4>(s, "color_b", kUnitInterval, &q->color_b);
 }
 
+// A direction of 3 numbers, not all zero, normalised.
+Result<glm::dvec3> ToDirection(const Field& f) {
+  auto d = ToVector<3>(f, kAnyNumber);
+  if (!d) return std::unexpected(d.error());
+  if (*d == glm::dvec3(0.0)) return Fail(At(f.pos, f.name + " must not be zero"));
+  return glm::normalize(*d);
+}
+
 Result<void> ReadLight(const Section& s, Light* light) {
   SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "kind", kLightKinds, &light->kind));
+  SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "space", kLightSpaces, &light->space));
   const std::optional<Field> direction = s.Get("direction");
   const std::optional<Field> elevation = s.Get("elevation");
   const std::optional<Field> azimuth = s.Get("azimuth");
@@ -349,10 +390,9 @@ Result<void> ReadLight(const Section& s, Light* light) {
       return Fail(At(s.PosOf({"elevation", "azimuth"}),
                      "give light.direction or light.elevation and light.azimuth, not both"));
     }
-    auto d = ToVector<3>(*direction, kAnyNumber);
+    auto d = ToDirection(*direction);
     if (!d) return std::unexpected(d.error());
-    if (*d == glm::dvec3(0.0)) return Fail(At(direction->pos, "light.direction must not be zero"));
-    light->direction = glm::normalize(*d);
+    light->direction = *d;
   } else if (elevation || azimuth) {
     if (!elevation) return Fail(At(azimuth->pos, "light.azimuth needs light.elevation"));
     double el = 0.0;
@@ -362,12 +402,31 @@ Result<void> ReadLight(const Section& s, Light* light) {
     light->direction = DirectionFromAngles(el, az);
   }
   SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "color", kNonNegative, &light->color));
-  return ReadVector<3>(s, "position", kAnyNumber, &light->position);
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "position", kAnyNumber, &light->position));
+  // Any coefficients: the defect cases need a negative linear term or all three zero.
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "attenuation", kAnyNumber, &light->attenuation));
+  if (const std::optional<Field> cone = s.Get("cone_direction")) {
+    auto d = ToDirection(*cone);
+    if (!d) return std::unexpected(d.error());
+    light->cone_direction = *d;
+  }
+  SHADECHECK_RETURN_IF_ERROR(
+      ReadNumber(s, "cutoff", {.lo = 0.0, .hi = 180.0}, &light->cutoff_degrees));
+  return ReadNumber(s, "exponent", kNonNegative, &light->exponent);
 }
 
 Result<void> ReadMaterial(const Section& s, Material* m) {
   SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "shininess", kNonNegative, &m->shininess));
   return ReadNumber(s, "strength", kNonNegative, &m->strength);
+}
+
+Result<void> ReadDepth(const Section& s, Scene* scene) {
+  SHADECHECK_RETURN_IF_ERROR(ReadBool(s, "test", &scene->depth_test));
+  return ReadNumber(s, "clear", kUnitInterval, &scene->clear_depth);
+}
+
+Result<void> ReadRaster(const Section& s, Scene* scene) {
+  return ReadChoice(s, "provoking_vertex", kProvokingVertices, &scene->provoking_vertex);
 }
 
 // A uniform override: integer -> int, float -> float, flat arrays -> vecN / mat3 / mat4 and
@@ -450,16 +509,26 @@ std::string BoundUniforms(const ShaderBinding& binding) {
   return out;
 }
 
+// One [[object]] of a case file.
+struct ObjectInput {
+  SourcePos pos;                                          // its [[object]] table
+  std::map<std::string_view, const toml::table*> tables;  // its present [model] and [quad]
+};
+
 // Everything of one case file that does not depend on the sweep.
 struct CaseInput {
   std::string path;
   const toml::table* root = nullptr;
   const ShaderBinding* binding = nullptr;
   std::map<std::string_view, const toml::table*> tables;  // present sections by name
-  const toml::node* lights = nullptr;                     // the `light` array, or nullptr
+  std::vector<ObjectInput> objects;    // [[object]] in file order; empty: top-level [model], [quad]
+  const toml::node* lights = nullptr;  // the `light` array, or nullptr
 };
 
 SourcePos FileStart(const std::string& path) { return SourcePos{path, 1, 1}; }
+
+// "object.N", object N's name in messages and sweeps (object.N.model.scale).
+std::string ObjectName(std::size_t n) { return "object." + std::to_string(n); }
 
 Section SectionOf(const CaseInput& in, std::string_view name, const Overrides& overrides) {
   const auto it = in.tables.find(name);
@@ -476,11 +545,29 @@ Result<void> ReadCase(const CaseInput& in, const Overrides& overrides, CaseSpec*
   SHADECHECK_RETURN_IF_ERROR(ReadVector<4>(top, "ambient", kNonNegative, &scene.ambient));
   SHADECHECK_RETURN_IF_ERROR(ReadImage(SectionOf(in, "image", overrides), &scene));
   SHADECHECK_RETURN_IF_ERROR(ReadCamera(SectionOf(in, "camera", overrides), &scene.camera));
-  Object object;
-  SHADECHECK_RETURN_IF_ERROR(ReadModel(SectionOf(in, "model", overrides), &object.model));
-  SHADECHECK_RETURN_IF_ERROR(ReadQuad(SectionOf(in, "quad", overrides), &object.quad));
-  scene.objects.push_back(object);
+  if (in.objects.empty()) {
+    Object object;
+    SHADECHECK_RETURN_IF_ERROR(ReadModel(SectionOf(in, "model", overrides), &object.model));
+    SHADECHECK_RETURN_IF_ERROR(ReadQuad(SectionOf(in, "quad", overrides), &object.quad));
+    scene.objects.push_back(object);
+  }
+  for (std::size_t i = 0; i < in.objects.size(); ++i) {
+    const ObjectInput& input = in.objects[i];
+    // Named object.N.model and object.N.quad, as messages and sweeps call them.
+    const auto section = [&](std::string_view name) {
+      const auto it = input.tables.find(name);
+      const toml::table* table = it == input.tables.end() ? nullptr : it->second;
+      return Section(ObjectName(i) + "." + std::string(name), table,
+                     table != nullptr ? PosIn(in.path, table->source()) : input.pos, &overrides);
+    };
+    Object object;
+    SHADECHECK_RETURN_IF_ERROR(ReadModel(section("model"), &object.model));
+    SHADECHECK_RETURN_IF_ERROR(ReadQuad(section("quad"), &object.quad));
+    scene.objects.push_back(object);
+  }
   SHADECHECK_RETURN_IF_ERROR(ReadMaterial(SectionOf(in, "material", overrides), &scene.material));
+  SHADECHECK_RETURN_IF_ERROR(ReadDepth(SectionOf(in, "depth", overrides), &scene));
+  SHADECHECK_RETURN_IF_ERROR(ReadRaster(SectionOf(in, "raster", overrides), &scene));
 
   if (in.lights == nullptr) {
     Light light;
@@ -527,20 +614,41 @@ Result<void> ReadCase(const CaseInput& in, const Overrides& overrides, CaseSpec*
   return {};
 }
 
-// True when `path` names one value a sweep may set.
-bool IsSweepable(std::string_view path, const ShaderBinding& binding) {
-  if (path == "ambient") return true;
+// True when `path` is SECTION.KEY for a KEY of one of `schemas`.
+bool InSchemas(std::string_view path, std::span<const SectionSchema> schemas) {
   const std::size_t dot = path.find('.');
   if (dot == std::string_view::npos) return false;
   const std::string_view section = path.substr(0, dot);
   const std::string_view key = path.substr(dot + 1);
-  if (section == "uniforms") return binding.uniforms.contains(key);
-  for (const SectionSchema& schema : kSections) {
+  for (const SectionSchema& schema : schemas) {
     if (schema.name == section) {
       return std::find(schema.keys.begin(), schema.keys.end(), key) != schema.keys.end();
     }
   }
   return false;
+}
+
+// For a path "object.N.REST" (N in decimal without leading zeros): N and REST.
+std::optional<std::pair<std::size_t, std::string_view>> SplitObjectPath(std::string_view path) {
+  constexpr std::string_view kPrefix = "object.";
+  if (!path.starts_with(kPrefix)) return std::nullopt;
+  const std::string_view rest = path.substr(kPrefix.size());
+  const std::size_t dot = rest.find('.');
+  if (dot == std::string_view::npos || dot == 0 || (rest[0] == '0' && dot > 1)) return std::nullopt;
+  std::size_t n = 0;
+  const auto [end, ec] = std::from_chars(rest.data(), rest.data() + dot, n);
+  if (ec != std::errc() || end != rest.data() + dot) return std::nullopt;
+  return std::pair{n, rest.substr(dot + 1)};
+}
+
+// True when `path` names one value a sweep may set.
+bool IsSweepable(std::string_view path, const ShaderBinding& binding) {
+  if (path == "ambient") return true;
+  if (const auto object = SplitObjectPath(path)) return InSchemas(object->second, kObjectSections);
+  if (path.starts_with("uniforms.")) {
+    return binding.uniforms.contains(path.substr(std::string_view("uniforms.").size()));
+  }
+  return InSchemas(path, kSections);
 }
 
 bool IsRange(const toml::table& table) {
@@ -685,6 +793,18 @@ Result<std::vector<Axis>> ReadSweep(const CaseInput& in, const toml::table& swee
         in.lights->as_array()->empty()) {
       return Fail(At(key_pos, "sweep key " + Quote(entry.path) + " needs a [[light]]"));
     }
+    if (const auto object = SplitObjectPath(entry.path);
+        object && object->first >= in.objects.size()) {
+      return Fail(At(key_pos, "sweep key " + Quote(entry.path) + " needs at least " +
+                                  std::to_string(object->first + 1) +
+                                  " [[object]] tables, the file has " +
+                                  std::to_string(in.objects.size())));
+    }
+    if (!in.objects.empty() && InSchemas(entry.path, kObjectSections)) {
+      return Fail(At(key_pos, "sweep key " + Quote(entry.path) +
+                                  " does not apply to a file with [[object]]; sweep " +
+                                  Quote("object.N." + entry.path)));
+    }
     auto axis = ReadAxis(in.path, entry, owned);
     if (!axis) return std::unexpected(axis.error());
     SHADECHECK_RETURN_IF_ERROR(PrintAxis(&*axis));
@@ -728,6 +848,98 @@ Result<const toml::node*> Lights(const std::string& path, const toml::table& roo
     SHADECHECK_RETURN_IF_ERROR(CheckKeys(path, *light.as_table(), kLightKeys, "[[light]]"));
   }
   return node;
+}
+
+// The `object` array of tables with each object's tables; empty when absent.
+Result<std::vector<ObjectInput>> Objects(const std::string& path, const toml::table& root) {
+  std::vector<ObjectInput> objects;
+  const toml::node* node = root.get("object");
+  if (node == nullptr) return objects;
+  const SourcePos pos = PosIn(path, node->source());
+  const toml::array* array = node->as_array();
+  if (array == nullptr) {
+    return Fail(At(pos, "object must be an array of tables ([[object]]), not " +
+                            std::string(Describe(*node))));
+  }
+  if (array->empty()) return Fail(At(pos, "object must not be empty"));
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& element = (*array)[i];
+    const std::string name = ObjectName(i);
+    const toml::table* table = element.as_table();
+    if (table == nullptr) {
+      return Fail(At(PosIn(path, element.source()),
+                     name + " must be a table, not " + std::string(Describe(element))));
+    }
+    SHADECHECK_RETURN_IF_ERROR(CheckKeys(path, *table, kObjectKeys, "[[object]]"));
+    ObjectInput object{PosIn(path, table->source()), {}};
+    for (const SectionSchema& schema : kObjectSections) {
+      const toml::node* sub = table->get(schema.name);
+      if (sub == nullptr) continue;
+      const toml::table* sub_table = sub->as_table();
+      if (sub_table == nullptr) {
+        return Fail(At(PosIn(path, sub->source()), name + "." + std::string(schema.name) +
+                                                       " must be a table, not " +
+                                                       std::string(Describe(*sub))));
+      }
+      SHADECHECK_RETURN_IF_ERROR(
+          CheckKeys(path, *sub_table, schema.keys, "[object." + std::string(schema.name) + "]"));
+      object.tables.emplace(schema.name, sub_table);
+    }
+    objects.push_back(std::move(object));
+  }
+  return objects;
+}
+
+// [reference]: every option's value as a string, and where its key is written.
+Result<void> ReadReference(const std::string& path, const toml::table& table, CaseSpec* spec) {
+  ProvokingVertex convention = ProvokingVertex::kLast;
+  SHADECHECK_RETURN_IF_ERROR(ReadChoice(Section("reference", &table, FileStart(path), nullptr),
+                                        kProvokingVertexOption, kProvokingVertices, &convention));
+  for (const toml::key* key : KeysInFileOrder(table)) {
+    const toml::node& node = *table.get(key->str());
+    const Field f{&node, PosIn(path, node.source()), "reference." + std::string(key->str())};
+    std::string value;
+    if (const auto* text = node.as_string()) {
+      value = text->get();
+    } else if (const auto* b = node.as_boolean()) {
+      value = b->get() ? "true" : "false";
+    } else if (const auto* i = node.as_integer()) {
+      value = std::to_string(i->get());
+    } else if (node.is_floating_point()) {
+      auto x = ToNumber(f);
+      if (!x) return std::unexpected(x.error());
+      value = FormatNumber(*x);
+    } else {
+      return Fail(At(f.pos, f.name + " must be a string, a boolean or a number, not " +
+                                std::string(Describe(node))));
+    }
+    spec->reference_options.emplace(key->str(), std::move(value));
+    spec->reference_option_pos.emplace(key->str(), PosIn(path, key->source()));
+  }
+  return {};
+}
+
+// [expect]: whether the case is expected to fail, and why.
+Result<void> ReadExpect(const Section& s, CaseSpec* spec) {
+  SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "status", kExpectStatuses, &spec->expect_xfail));
+  const std::optional<Field> reason = s.Get("reason");
+  if (!spec->expect_xfail) {
+    if (reason) return Fail(At(reason->pos, "expect.reason needs expect.status = \"xfail\""));
+    return {};
+  }
+  if (!reason) {
+    return Fail(At(s.PosOf({"status"}), "expect.status = \"xfail\" needs expect.reason"));
+  }
+  auto text = ToString(*reason);
+  if (!text) return std::unexpected(text.error());
+  if (text->find_first_not_of(" \t") == std::string::npos) {
+    return Fail(At(reason->pos, "expect.reason must not be empty"));
+  }
+  if (text->find_first_of("\r\n") != std::string::npos) {
+    return Fail(At(reason->pos, "expect.reason must be one line"));
+  }
+  spec->expect_reason = *std::move(text);
+  return {};
 }
 
 // The case name: the path under `root` without ".toml", less a first folder named `shader`.
@@ -828,9 +1040,40 @@ Result<std::vector<CaseSpec>> LoadCaseFile(
     }
     in.tables.emplace("uniforms", *uniforms);
   }
+  auto objects = Objects(in.path, *doc);
+  if (!objects) return std::unexpected(objects.error());
+  in.objects = *std::move(objects);
+  if (!in.objects.empty()) {
+    for (const SectionSchema& schema : kObjectSections) {
+      const auto it = in.tables.find(schema.name);
+      if (it == in.tables.end()) continue;
+      const std::string name(schema.name);
+      const std::string message = "top-level [" + name +
+                                  "] and [[object]] exclude each other; give each [[object]] its "
+                                  "own [object." +
+                                  name + "]";
+      return Fail(At(PosIn(in.path, it->second->source()), message));
+    }
+  }
   auto lights = Lights(in.path, *doc);
   if (!lights) return std::unexpected(lights.error());
   in.lights = *lights;
+
+  auto reference = OptionalTable(in.path, *doc, "reference");
+  if (!reference) return std::unexpected(reference.error());
+  if (*reference != nullptr) {
+    SHADECHECK_RETURN_IF_ERROR(ReadReference(in.path, **reference, &spec));
+  }
+  auto expect = OptionalTable(in.path, *doc, "expect");
+  if (!expect) return std::unexpected(expect.error());
+  if (*expect != nullptr) {
+    SHADECHECK_RETURN_IF_ERROR(CheckKeys(in.path, **expect, kExpectKeys, "[expect]"));
+  }
+  SHADECHECK_RETURN_IF_ERROR(ReadExpect(
+      Section("expect", *expect,
+              *expect != nullptr ? PosIn(in.path, (*expect)->source()) : FileStart(in.path),
+              nullptr),
+      &spec));
 
   auto name = CaseName(file, root, spec.shader, in.path);
   if (!name) return std::unexpected(name.error());

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "harness/core/result.h"
 #include "harness/core/value.h"
 #include "harness/scene/scene.h"
+#include "reference/model.h"
 
 namespace shadecheck {
 
@@ -31,7 +33,15 @@ struct CaseSpec {
   std::map<std::string, UniformOverride, std::less<>> overrides;
   std::vector<std::pair<std::string, std::string>> params;  // sweep parameter -> value as printed
   SourcePos where;  // the file's `shader` key, where errors about the whole case point
+  reference::ModelOptions reference_options;  // [reference]: bools "true"/"false", numbers shortest
+  std::map<std::string, SourcePos, std::less<>> reference_option_pos;  // each option's key
+  bool expect_xfail = false;  // [expect] status = "xfail": the case is known to fail
+  std::string expect_reason;  // why, one line; empty unless expect_xfail
 };
+
+/// The [reference] option the runner consumes itself ("first" or "last", validated on load): the
+/// provoking-vertex convention the reference assumes, which may differ from [raster]'s.
+inline constexpr std::string_view kProvokingVertexOption = "provoking_vertex";
 
 /// Unit world direction towards a light `elevation_degrees` above the quad's plane (z = 0; 90 is
 /// +z) and `azimuth_degrees` around +z from +x towards +y: (cos el cos az, cos el sin az, sin el).

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 struct RunArgs {
   std::string cases;
-  std::string shaders;
+  std::vector<std::string> shaders;
   std::string filter;
   std::string report_dir;
 };
@@ -45,11 +45,12 @@ std::string CaseLine(const CaseResult& result) {
     std::snprintf(metrics, sizeof metrics, "  max %.3g  over %lld", result.comparison->max_abs_error,
                   static_cast<long long>(result.comparison->over_tolerance));
   }
-  std::string tag = result.status == CaseStatus::kPass   ? "PASS "
-                    : result.status == CaseStatus::kFail ? "FAIL "
-                                                         : "ERROR";
+  std::string tag = result.status == CaseStatus::kPass    ? "PASS "
+                    : result.status == CaseStatus::kXfail ? "XFAIL"
+                    : result.status == CaseStatus::kFail  ? "FAIL "
+                                                          : "ERROR";
   std::string line = tag + " " + result.id + metrics;
-  if (result.status == CaseStatus::kError) line += "\n      " + result.message;
+  if (!result.message.empty()) line += "\n      " + result.message;
   return line;
 }
 
@@ -78,10 +79,13 @@ int Run(const RunArgs& args) {
   Suite suite;
   suite.bindings = std::move(*bindings);
   suite.shader_sources =
-      args.shaders.empty() ? (project / "shaders").lexically_normal() : fs::path(args.shaders);
-  if (!fs::is_directory(suite.shader_sources)) {
-    std::cerr << "error: " << suite.shader_sources.string() << ": no such shader folder\n";
-    return kExitBadInput;
+      args.shaders.empty() ? (project / "shaders").lexically_normal() : fs::path(args.shaders[0]);
+  for (size_t i = 1; i < args.shaders.size(); ++i) suite.fallback_sources.push_back(args.shaders[i]);
+  for (const std::string& folder : args.shaders) {
+    if (!fs::is_directory(folder)) {
+      std::cerr << "error: " << folder << ": no such shader folder\n";
+      return kExitBadInput;
+    }
   }
   for (CaseSpec& spec : *cases) {
     if (args.filter.empty() || fnmatch(args.filter.c_str(), spec.id.c_str(), 0) == 0) {
@@ -111,13 +115,15 @@ int Run(const RunArgs& args) {
     return kExitBadInput;
   }
 
-  int passed = 0, failed = 0, errors = 0;
+  int passed = 0, failed = 0, xfail = 0, errors = 0;
   for (const CaseResult& result : run.cases) {
-    (result.status == CaseStatus::kPass   ? passed
-     : result.status == CaseStatus::kFail ? failed
-                                          : errors)++;
+    (result.status == CaseStatus::kPass    ? passed
+     : result.status == CaseStatus::kXfail ? xfail
+     : result.status == CaseStatus::kFail  ? failed
+                                           : errors)++;
   }
   std::cout << passed << " passed, " << failed << " failed";
+  if (xfail > 0) std::cout << ", " << xfail << " xfail";
   if (errors > 0) std::cout << ", " << errors << " errors";
   std::cout << "\nreport: " << (report_dir / "report.json").string() << "\n";
   return failed + errors > 0 ? kExitFail : kExitPass;
@@ -133,7 +139,8 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "Run the case suite and write the report");
   run->add_option("--cases", run_args.cases, "Case folder (default: the project's cases/)");
   run->add_option("--shaders", run_args.shaders,
-                  "Take shader sources from this folder (binding files stay the project's)");
+                  "Take shader sources from this folder (binding files stay the project's); "
+                  "repeat it to fall back to later folders for files the first lacks");
   run->add_option("--filter", run_args.filter, "Only case ids matching this glob (directional/*)");
   run->add_option("--report-dir", run_args.report_dir, "Report folder (default: build/report)");
   try {

@@ -203,7 +203,9 @@ class OsMesaRenderer final : public Renderer {
 
     glClearColor(static_cast<float>(frame.clear_color.r), static_cast<float>(frame.clear_color.g),
                  static_cast<float>(frame.clear_color.b), static_cast<float>(frame.clear_color.a));
-    glClearDepth(1.0);
+    glClearDepth(frame.clear_depth);
+    glProvokingVertex(frame.provoking_first ? GL_FIRST_VERTEX_CONVENTION
+                                            : GL_LAST_VERTEX_CONVENTION);
     glClear(GL_COLOR_BUFFER_BIT | (frame.depth_test ? GL_DEPTH_BUFFER_BIT : 0));
     if (frame.depth_test) {
       glEnable(GL_DEPTH_TEST);

@@ -39,6 +39,8 @@ struct FrameSetup {
   int height = 0;  // pixels
   glm::dvec4 clear_color{0.0};
   bool depth_test = false;  // allocates a depth attachment and enables GL_DEPTH_TEST (LESS)
+  double clear_depth = 1.0;  // glClearDepth, with depth_test
+  bool provoking_first = false;  // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION); default last
 };
 
 /// Identifies a program loaded into a renderer.

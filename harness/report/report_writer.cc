@@ -78,7 +78,8 @@ struct AvailableImages {
 
 AvailableImages ImagesOf(const CaseResult& result) {
   AvailableImages images;
-  if (result.status != CaseStatus::kFail || result.width <= 0 || result.height <= 0) {
+  if ((result.status != CaseStatus::kFail && result.status != CaseStatus::kXfail) ||
+      result.width <= 0 || result.height <= 0) {
     return images;
   }
   const std::size_t pixels = PixelCount(result.width, result.height);
@@ -142,8 +143,10 @@ nlohmann::ordered_json CaseJson(const CaseResult& result, std::string_view stem)
     json["message"] = result.message;
     return json;
   }
+  if (!result.message.empty()) json["message"] = result.message;
   if (result.comparison.has_value()) {
     json["metrics"] = MetricsJson(*result.comparison);
+    json["metrics"]["depth_ties"] = result.depth_ties;
   }
   const AvailableImages available = ImagesOf(result);
   if (available.any()) {
@@ -314,6 +317,7 @@ nlohmann::ordered_json ReportJson(const RunResult& run) {
   nlohmann::ordered_json summary;
   summary["passed"] = count(CaseStatus::kPass);
   summary["failed"] = count(CaseStatus::kFail);
+  summary["xfail"] = count(CaseStatus::kXfail);
   summary["errors"] = count(CaseStatus::kError);
   summary["total"] = run.cases.size();
   report["summary"] = std::move(summary);

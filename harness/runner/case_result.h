@@ -1,6 +1,7 @@
 // What running one case produced; the report writers read these, nothing else.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -11,13 +12,20 @@
 namespace shadecheck {
 
 /// Case status; ordered so that std::max of two keeps the worse.
-enum class CaseStatus { kPass, kFail, kError };
+enum class CaseStatus {
+  kPass,
+  kXfail,  // failed, as its case file expects ([expect] status = "xfail")
+  kFail,   // failed, or passed although expected to fail
+  kError,
+};
 
 /// "pass", "fail", "error": the spelling in reports.
 constexpr std::string_view StatusName(CaseStatus status) {
   switch (status) {
     case CaseStatus::kPass:
       return "pass";
+    case CaseStatus::kXfail:
+      return "xfail";
     case CaseStatus::kFail:
       return "fail";
     case CaseStatus::kError:
@@ -32,8 +40,10 @@ struct CaseResult {
   std::string shader;  // shader name
   std::string path;    // case file
   CaseStatus status = CaseStatus::kError;
-  std::string message;  // for kError: `path:line:col: what is wrong`; else empty
+  std::string message;  // kError: `path:line:col: what is wrong`; kXfail: the expected reason;
+                        // kFail of an xfail case: why its pass is unexpected; else empty
   std::optional<CompareResult> comparison;  // present unless kError
+  std::int64_t depth_ties = 0;  // pixels excluded because two depths were within uncertainty
   // Images, kept for failing cases (or all, see Runner::set_keep_images); row 0 at the bottom.
   int width = 0;
   int height = 0;

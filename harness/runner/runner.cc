@@ -41,6 +41,38 @@ std::vector<float> ToFloats(const std::vector<glm::dvec4>& rgba) {
   return out;
 }
 
+// The reference option the runner consumes itself: the provoking vertex the reference assumes.
+constexpr std::string_view kProvokingOption = "provoking_vertex";
+
+struct Reference {
+  reference::ModelOptions options;  // for the model
+  reference::DrawState state;
+};
+
+// Splits a case's [reference] options into the model's and the rasteriser's.
+Result<Reference> ReferenceSetup(const CaseSpec& spec) {
+  Reference out;
+  out.state.depth_test = spec.scene.depth_test;
+  out.state.provoking_first = spec.scene.provoking_vertex == ProvokingVertex::kFirst;
+  for (const auto& [name, value] : spec.reference_options) {
+    if (name != kProvokingOption) {
+      out.options[name] = value;
+      continue;
+    }
+    out.state.provoking_first = value == "first";
+  }
+  return out;
+}
+
+// A model's complaint about an option, located at that option in the case file.
+std::string LocateModelError(const CaseSpec& spec, const ShaderBinding& binding,
+                             const std::string& message) {
+  for (const auto& [name, where] : spec.reference_option_pos) {
+    if (message.find("option '" + name + "'") != std::string::npos) return At(where, message);
+  }
+  return binding.path + ": " + message;
+}
+
 }  // namespace
 
 Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
@@ -100,6 +132,16 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
   return out;
 }
 
+std::filesystem::path FindSource(const Suite& suite, const std::string& file) {
+  for (const std::filesystem::path& folder : suite.fallback_sources) {
+    if (!std::filesystem::exists(suite.shader_sources / file) &&
+        std::filesystem::exists(folder / file)) {
+      return folder / file;
+    }
+  }
+  return suite.shader_sources / file;
+}
+
 Runner::Runner(const Compiler& compiler, Renderer& renderer)
     : compiler_(compiler), renderer_(renderer) {}
 
@@ -107,8 +149,8 @@ const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBindin
   auto& slot = programs_[(suite.shader_sources / binding.name).string()];
   if (slot) return *slot;
   slot = std::make_unique<Program>();
-  const auto vertex = ReadStage((suite.shader_sources / binding.vertex_file).string());
-  const auto fragment = ReadStage((suite.shader_sources / binding.fragment_file).string());
+  const auto vertex = ReadStage(FindSource(suite, binding.vertex_file).string());
+  const auto fragment = ReadStage(FindSource(suite, binding.fragment_file).string());
   if (!vertex) {
     slot->compiled = std::unexpected(vertex.error());
   } else if (!fragment) {
@@ -144,27 +186,41 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec) {
     attributes.push_back({input.location, attribute->second});
   }
 
+  auto setup = ReferenceSetup(spec);
+  if (!setup) return ErrorResult(spec, setup.error().message);
+
   const Scene& scene = spec.scene;
   std::vector<Mesh> meshes;
   meshes.reserve(scene.objects.size());
   std::vector<DrawCall> draws;
-  reference::ReferenceImage expected =
-      reference::ClearedImage(scene.width, scene.height, scene.clear_color);
+  reference::ReferenceImage expected = reference::ClearedImage(
+      scene.width, scene.height, scene.clear_color,
+      scene.depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
   for (const Object& object : scene.objects) {
-    auto uniforms = ResolveUniforms(binding, interface, spec, ComputeQuantities(scene, object));
+    const ValueMap quantities = ComputeQuantities(scene, object);
+    auto uniforms = ResolveUniforms(binding, interface, spec, quantities);
     if (!uniforms) return ErrorResult(spec, uniforms.error().message);
-    auto model = reference::MakeModel(binding.model, uniforms->reference);
-    if (!model) return ErrorResult(spec, binding.path + ": " + model.error().message);
+    // The reference may also read the scene itself (the defect options need it).
+    for (const auto& [name, value] : quantities) {
+      uniforms->reference["scene." + name] = value.RoundedToFloat();
+    }
+    auto model = reference::MakeModel(binding.model, uniforms->reference, setup->options);
+    if (!model) return ErrorResult(spec, LocateModelError(spec, binding, model.error().message));
     meshes.push_back(BuildMesh(object.quad));
-    if (auto drawn = reference::Draw(**model, meshes.back(), expected); !drawn) {
+    if (auto drawn = reference::Draw(**model, meshes.back(), expected, setup->state); !drawn) {
       return ErrorResult(spec, spec.path + ": " + drawn.error().message);
     }
     draws.push_back(DrawCall{&meshes.back(), std::move(uniforms->program), attributes});
   }
 
-  auto actual = renderer_.Render(*program.handle, {scene.width, scene.height, scene.clear_color,
-                                                   /*depth_test=*/false},
-                                 draws);
+  FrameSetup frame;
+  frame.width = scene.width;
+  frame.height = scene.height;
+  frame.clear_color = scene.clear_color;
+  frame.depth_test = scene.depth_test;
+  frame.clear_depth = scene.clear_depth;
+  frame.provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst;
+  auto actual = renderer_.Render(*program.handle, frame, draws);
   if (!actual) return ErrorResult(spec, actual.error().message);
 
   CaseResult result;
@@ -172,8 +228,18 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec) {
   result.shader = spec.shader;
   result.path = spec.path;
   result.comparison = Compare(expected, *actual);
-  result.status = result.comparison->passed ? CaseStatus::kPass : CaseStatus::kFail;
-  if (result.status == CaseStatus::kFail || keep_images_) {
+  result.depth_ties = expected.depth_ties;
+  const bool passed = result.comparison->passed;
+  if (!spec.expect_xfail) {
+    result.status = passed ? CaseStatus::kPass : CaseStatus::kFail;
+  } else if (passed) {
+    result.status = CaseStatus::kFail;
+    result.message = "expected to fail (" + spec.expect_reason + ") but passed";
+  } else {
+    result.status = CaseStatus::kXfail;
+    result.message = spec.expect_reason;
+  }
+  if (result.status != CaseStatus::kPass || keep_images_) {
     result.width = scene.width;
     result.height = scene.height;
     result.expected = ToFloats(expected.rgba);

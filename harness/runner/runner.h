@@ -20,6 +20,7 @@ namespace shadecheck {
 struct Suite {
   std::map<std::string, ShaderBinding, std::less<>> bindings;  // by shader name
   std::filesystem::path shader_sources;  // folder the .vert/.frag files are read from
+  std::vector<std::filesystem::path> fallback_sources;  // searched in order for files it lacks
   std::vector<CaseSpec> cases;           // in run order
 };
 
@@ -35,6 +36,9 @@ struct ResolvedUniforms {
 Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
                                          const ShaderInterface& interface, const CaseSpec& spec,
                                          const ValueMap& quantities);
+
+/// Where `file` is read from: the suite's shader folder, else the first fallback that has it.
+std::filesystem::path FindSource(const Suite& suite, const std::string& file);
 
 /// Runs suites on one compiler and renderer; compiles each program once and reuses it.
 class Runner {

@@ -169,11 +169,11 @@ TEST_F(BindingTest, QuantityOfTheWrongTypeIsAnError) {
 TEST_F(BindingTest, UnknownModelIsAnError) {
   EXPECT_EQ(ErrorOf(R"(vertex = "s.vert"
 fragment = "s.frag"
-model = "phong"
+model = "toon"
 [attributes]
 P = "position"
 )"),
-            ":3:9: unknown model 'phong' (known: " + KnownModels() + ")");
+            ":3:9: unknown model 'toon' (known: " + KnownModels() + ")");
 }
 
 TEST_F(BindingTest, MissingStageKeyIsAnError) {

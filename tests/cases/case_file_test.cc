@@ -16,6 +16,7 @@ namespace {
 
 using ::testing::ElementsAre;
 using ::testing::IsEmpty;
+using ::testing::Not;
 using ::testing::Pair;
 
 using Bindings = std::map<std::string, ShaderBinding, std::less<>>;
@@ -117,6 +118,31 @@ TEST_F(CaseFileTest, MinimalFileHasOneLightFacingTheQuad) {
   EXPECT_EQ(c.scene.lights[0].kind, LightKind::kDirectional);
   EXPECT_EQ(c.scene.lights[0].direction, glm::dvec3(0.0, 0.0, 1.0));
   EXPECT_EQ(c.scene.lights[0].color, glm::dvec3(1.0));
+}
+
+TEST_F(CaseFileTest, MinimalFileLightIsAnUnattenuatedWorldLightWithTheDefaultCone) {
+  const Light l = LoadOne("shader = \"directional\"\n").scene.lights.at(0);
+  EXPECT_EQ(l.space, LightSpace::kWorld);
+  EXPECT_EQ(l.position, glm::dvec3(0.0, 0.0, 5.0));
+  EXPECT_EQ(l.attenuation, glm::dvec3(1.0, 0.0, 0.0));
+  EXPECT_EQ(l.cone_direction, glm::dvec3(0.0, 0.0, -1.0));
+  EXPECT_EQ(l.cutoff_degrees, 30.0);
+  EXPECT_EQ(l.exponent, 1.0);
+}
+
+TEST_F(CaseFileTest, MinimalFileHasNoDepthTestAndTheLastProvokingVertex) {
+  const CaseSpec c = LoadOne("shader = \"directional\"\n");
+  EXPECT_FALSE(c.scene.depth_test);
+  EXPECT_EQ(c.scene.clear_depth, 1.0);
+  EXPECT_EQ(c.scene.provoking_vertex, ProvokingVertex::kLast);
+}
+
+TEST_F(CaseFileTest, MinimalFileHasNoReferenceOptionsAndExpectsAPass) {
+  const CaseSpec c = LoadOne("shader = \"directional\"\n");
+  EXPECT_THAT(c.reference_options, IsEmpty());
+  EXPECT_THAT(c.reference_option_pos, IsEmpty());
+  EXPECT_FALSE(c.expect_xfail);
+  EXPECT_EQ(c.expect_reason, "");
 }
 
 TEST_F(CaseFileTest, RecordsWhereTheShaderKeyIs) {
@@ -310,6 +336,251 @@ MVPMatrix = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0.5, 0, 0, 1]]
   EXPECT_EQ(m.AsMat4()[3], glm::dvec4(0.5, 0.0, 0.0, 1.0));  // translation column
 }
 
+// --- Objects --------------------------------------------------------------------------------
+
+TEST_F(CaseFileTest, ObjectsAreKeptInTheOrderWritten) {
+  const CaseSpec c = LoadOne(R"(shader = "directional"
+[[object]]
+model = { translate = [0, 0, -1] }
+[[object]]
+model = { translate = [0.5, 0, 0] }
+[[object]]
+model = { translate = [-0.5, 0, 0] }
+)");
+  ASSERT_EQ(c.scene.objects.size(), 3u);
+  EXPECT_EQ(c.scene.objects[0].model.translate, glm::dvec3(0.0, 0.0, -1.0));
+  EXPECT_EQ(c.scene.objects[1].model.translate, glm::dvec3(0.5, 0.0, 0.0));
+  EXPECT_EQ(c.scene.objects[2].model.translate, glm::dvec3(-0.5, 0.0, 0.0));
+}
+
+TEST_F(CaseFileTest, EmptyObjectIsTheDefaultQuadAtTheOrigin) {
+  const CaseSpec c = LoadOne("shader = \"directional\"\n[[object]]\n[[object]]\n");
+  ASSERT_EQ(c.scene.objects.size(), 2u);
+  const Object defaults;
+  EXPECT_EQ(c.scene.objects[1].model.translate, defaults.model.translate);
+  EXPECT_EQ(c.scene.objects[1].model.scale, defaults.model.scale);
+  EXPECT_EQ(c.scene.objects[1].quad.size, defaults.quad.size);
+  EXPECT_EQ(c.scene.objects[1].quad.color_a, defaults.quad.color_a);
+}
+
+TEST_F(CaseFileTest, ObjectTablesTakeTheKeysOfTheTopLevelOnes) {
+  const CaseSpec c = LoadOne(R"(shader = "directional"
+[[object]]
+[object.model]
+rotate = [0, 0, 45]
+scale = [2, 1, 1]
+[object.quad]
+size = [1, 0.5]
+tessellation = [4, 2]
+color = "gradient"
+color_a = [1, 0, 0, 1]
+color_b = [0, 0, 1, 1]
+)");
+  ASSERT_EQ(c.scene.objects.size(), 1u);
+  const Object& o = c.scene.objects[0];
+  EXPECT_EQ(o.model.rotate_degrees, glm::dvec3(0.0, 0.0, 45.0));
+  EXPECT_EQ(o.model.scale, glm::dvec3(2.0, 1.0, 1.0));
+  EXPECT_EQ(o.quad.size, glm::dvec2(1.0, 0.5));
+  EXPECT_EQ(o.quad.tessellation_x, 4);
+  EXPECT_EQ(o.quad.tessellation_y, 2);
+  EXPECT_EQ(o.quad.color_field, ColorField::kGradient);
+  EXPECT_EQ(o.quad.color_b, glm::dvec4(0.0, 0.0, 1.0, 1.0));
+}
+
+TEST_F(CaseFileTest, ObjectTablesMayBeWrittenAsDottedKeys) {
+  const CaseSpec c = LoadOne(R"(shader = "directional"
+[[object]]
+model.translate = [0.4, 0, -0.8]
+quad.size = [1, 1.6]
+)");
+  ASSERT_EQ(c.scene.objects.size(), 1u);
+  EXPECT_EQ(c.scene.objects[0].model.translate, glm::dvec3(0.4, 0.0, -0.8));
+  EXPECT_EQ(c.scene.objects[0].quad.size, glm::dvec2(1.0, 1.6));
+}
+
+TEST_F(CaseFileTest, TwoOverlappingObjectsWithTheDepthTest) {
+  const CaseSpec c = LoadOne(R"(shader = "directional"
+[depth]
+test = true
+
+[[object]]                      # drawn first, in front
+[object.model]
+translate = [0, 0, 0.5]
+[object.quad]
+color_a = [0, 1, 0, 1]
+
+[[object]]                      # drawn second, behind: the depth test hides it
+[object.model]
+translate = [0.5, 0.5, -0.5]
+[object.quad]
+color_a = [1, 0, 0, 1]
+)");
+  EXPECT_TRUE(c.scene.depth_test);
+  EXPECT_EQ(c.scene.clear_depth, 1.0);
+  ASSERT_EQ(c.scene.objects.size(), 2u);
+  EXPECT_EQ(c.scene.objects[0].model.translate, glm::dvec3(0.0, 0.0, 0.5));
+  EXPECT_EQ(c.scene.objects[0].quad.color_a, glm::dvec4(0.0, 1.0, 0.0, 1.0));
+  EXPECT_EQ(c.scene.objects[1].model.translate, glm::dvec3(0.5, 0.5, -0.5));
+  EXPECT_EQ(c.scene.objects[1].quad.color_a, glm::dvec4(1.0, 0.0, 0.0, 1.0));
+}
+
+// --- Depth and raster -----------------------------------------------------------------------
+
+TEST_F(CaseFileTest, DepthSetsTheTestAndTheClearDepth) {
+  const CaseSpec c = LoadOne("shader = \"directional\"\n[depth]\ntest = true\nclear = 0.75\n");
+  EXPECT_TRUE(c.scene.depth_test);
+  EXPECT_EQ(c.scene.clear_depth, 0.75);
+}
+
+TEST_F(CaseFileTest, DepthClearMayBeGivenWithoutTheTest) {
+  const CaseSpec c = LoadOne("shader = \"directional\"\n[depth]\nclear = 0\n");
+  EXPECT_FALSE(c.scene.depth_test);
+  EXPECT_EQ(c.scene.clear_depth, 0.0);
+}
+
+TEST_F(CaseFileTest, RasterSetsTheFirstProvokingVertex) {
+  const CaseSpec c = LoadOne("shader = \"directional\"\n[raster]\nprovoking_vertex = \"first\"\n");
+  EXPECT_EQ(c.scene.provoking_vertex, ProvokingVertex::kFirst);
+}
+
+TEST_F(CaseFileTest, RasterAcceptsTheLastProvokingVertex) {
+  const CaseSpec c = LoadOne("shader = \"directional\"\n[raster]\nprovoking_vertex = \"last\"\n");
+  EXPECT_EQ(c.scene.provoking_vertex, ProvokingVertex::kLast);
+}
+
+// --- Lights: space, attenuation, cone -------------------------------------------------------
+
+TEST_F(CaseFileTest, LightSpaceIsReadPerLight) {
+  const CaseSpec c = LoadOne(R"(shader = "directional"
+[[light]]
+space = "object"
+[[light]]
+space = "eye"
+[[light]]
+space = "world"
+)");
+  ASSERT_EQ(c.scene.lights.size(), 3u);
+  EXPECT_EQ(c.scene.lights[0].space, LightSpace::kObject);
+  EXPECT_EQ(c.scene.lights[1].space, LightSpace::kEye);
+  EXPECT_EQ(c.scene.lights[2].space, LightSpace::kWorld);
+}
+
+TEST_F(CaseFileTest, LightAttenuationIsConstantLinearQuadratic) {
+  const CaseSpec c = LoadOne(R"(shader = "directional"
+[[light]]
+kind = "point"
+position = [0, 1, 2]
+attenuation = [0.5, 0.25, 0.125]
+)");
+  EXPECT_EQ(c.scene.lights.at(0).attenuation, glm::dvec3(0.5, 0.25, 0.125));
+  EXPECT_EQ(c.scene.lights.at(0).position, glm::dvec3(0.0, 1.0, 2.0));
+}
+
+TEST_F(CaseFileTest, LightAttenuationMayHaveANegativeLinearTerm) {
+  const CaseSpec c = LoadOne("shader = \"directional\"\n[[light]]\nattenuation = [1, -0.5, 0]\n");
+  EXPECT_EQ(c.scene.lights.at(0).attenuation, glm::dvec3(1.0, -0.5, 0.0));
+}
+
+TEST_F(CaseFileTest, LightAttenuationMayBeAllZero) {
+  const CaseSpec c = LoadOne("shader = \"directional\"\n[[light]]\nattenuation = [0, 0, 0]\n");
+  EXPECT_EQ(c.scene.lights.at(0).attenuation, glm::dvec3(0.0));
+}
+
+TEST_F(CaseFileTest, SpotConeDirectionIsNormalised) {
+  const CaseSpec c = LoadOne(R"(shader = "directional"
+[[light]]
+kind = "spot"
+cone_direction = [0, -3, -4]
+)");
+  const glm::dvec3 d = c.scene.lights.at(0).cone_direction;
+  EXPECT_EQ(d.x, 0.0);
+  EXPECT_DOUBLE_EQ(d.y, -0.6);
+  EXPECT_DOUBLE_EQ(d.z, -0.8);
+}
+
+TEST_F(CaseFileTest, SpotCutoffAndExponentAreRead) {
+  const CaseSpec c = LoadOne(R"(shader = "directional"
+[[light]]
+kind = "spot"
+cutoff = 12.5
+exponent = 0
+)");
+  EXPECT_EQ(c.scene.lights.at(0).cutoff_degrees, 12.5);
+  EXPECT_EQ(c.scene.lights.at(0).exponent, 0.0);
+}
+
+TEST_F(CaseFileTest, SpotCutoffMayBeAHalfTurn) {
+  const CaseSpec c =
+      LoadOne("shader = \"directional\"\n[[light]]\nkind = \"spot\"\ncutoff = 180\n");
+  EXPECT_EQ(c.scene.lights.at(0).cutoff_degrees, 180.0);
+}
+
+// --- Reference options and expectations -----------------------------------------------------
+
+TEST_F(CaseFileTest, ReferenceOptionsAreKeptAsStrings) {
+  const CaseSpec c = LoadOne(R"(shader = "directional"
+[reference]
+renormalize_normal = true
+gate_specular = false
+normal_transform = "inverse_transpose"
+count = 3
+scale = 0.5
+whole = 2.0
+)");
+  EXPECT_THAT(c.reference_options, ElementsAre(Pair("count", "3"), Pair("gate_specular", "false"),
+                                               Pair("normal_transform", "inverse_transpose"),
+                                               Pair("renormalize_normal", "true"),
+                                               Pair("scale", "0.5"), Pair("whole", "2")));
+}
+
+TEST_F(CaseFileTest, ReferenceOptionRecordsWhereItsKeyIs) {
+  const CaseSpec c = LoadOne(R"(shader = "directional"
+[reference]
+gate_specular = true
+  renormalize_normal = false
+)");
+  ASSERT_EQ(c.reference_option_pos.size(), 2u);
+  const SourcePos& pos = c.reference_option_pos.at("renormalize_normal");
+  EXPECT_EQ(pos.path, c.path);
+  EXPECT_EQ(pos.line, 4);
+  EXPECT_EQ(pos.column, 3);
+}
+
+TEST_F(CaseFileTest, ReferenceProvokingVertexIsKeptForTheRunner) {
+  const CaseSpec c =
+      LoadOne("shader = \"directional\"\n[reference]\nprovoking_vertex = \"first\"\n");
+  EXPECT_THAT(c.reference_options, ElementsAre(Pair(std::string(kProvokingVertexOption), "first")));
+  EXPECT_EQ(c.scene.provoking_vertex, ProvokingVertex::kLast);  // the GPU's stays [raster]'s
+}
+
+TEST_F(CaseFileTest, ReferenceOptionsApplyToEverySweptCase) {
+  auto cases = Load("x.toml", R"(shader = "directional"
+[reference]
+renormalize_normal = true
+[sweep]
+"material.shininess" = [8, 64]
+)");
+  ASSERT_TRUE(cases) << cases.error().message;
+  ASSERT_EQ(cases->size(), 2u);
+  EXPECT_EQ(cases->at(1).reference_options.at("renormalize_normal"), "true");
+}
+
+TEST_F(CaseFileTest, ExpectXfailKeepsTheReason) {
+  const CaseSpec c = LoadOne(R"(shader = "directional"
+[expect]
+status = "xfail"
+reason = "the slide's shader never renormalises the interpolated normal"
+)");
+  EXPECT_TRUE(c.expect_xfail);
+  EXPECT_EQ(c.expect_reason, "the slide's shader never renormalises the interpolated normal");
+}
+
+TEST_F(CaseFileTest, ExpectPassIsTheDefaultWrittenOut) {
+  const CaseSpec c = LoadOne("shader = \"directional\"\n[expect]\nstatus = \"pass\"\n");
+  EXPECT_FALSE(c.expect_xfail);
+  EXPECT_EQ(c.expect_reason, "");
+}
+
 // --- Sweeps ---------------------------------------------------------------------------------
 
 TEST_F(CaseFileTest, SweepListGivesOneCasePerValueInOrder) {
@@ -398,6 +669,65 @@ elevation = 20
   EXPECT_EQ(cases->at(0).scene.lights.at(1).direction, DirectionFromAngles(20.0, 0.0));
 }
 
+TEST_F(CaseFileTest, SweepOfAnObjectChangesOnlyThatObject) {
+  auto cases = Load("x.toml", R"(shader = "directional"
+[[object]]
+[[object]]
+[sweep]
+"object.1.model.translate" = [[0, 0, -1], [0, 0, 1]]
+)");
+  ASSERT_TRUE(cases) << cases.error().message;
+  ASSERT_EQ(cases->size(), 2u);
+  EXPECT_EQ((*cases)[1].id, "directional/x[object.1.model.translate=[0,0,1]]");
+  EXPECT_EQ((*cases)[1].scene.objects.at(0).model.translate, glm::dvec3(0.0));
+  EXPECT_EQ((*cases)[1].scene.objects.at(1).model.translate, glm::dvec3(0.0, 0.0, 1.0));
+}
+
+TEST_F(CaseFileTest, SweepAcceptsAnUnquotedObjectPath) {
+  auto cases = Load("x.toml", R"(shader = "directional"
+[[object]]
+[sweep]
+object.0.quad.normals = ["flat", "cap"]
+)");
+  ASSERT_TRUE(cases) << cases.error().message;
+  ASSERT_EQ(cases->size(), 2u);
+  EXPECT_EQ((*cases)[1].id, "directional/x[object.0.quad.normals=cap]");
+  EXPECT_EQ((*cases)[1].scene.objects.at(0).quad.normal_field, NormalField::kCap);
+}
+
+TEST_F(CaseFileTest, SweepOfTheDepthTestPrintsBooleans) {
+  auto cases =
+      Load("x.toml", "shader = \"directional\"\n[sweep]\n\"depth.test\" = [false, true]\n");
+  ASSERT_TRUE(cases) << cases.error().message;
+  ASSERT_EQ(cases->size(), 2u);
+  EXPECT_EQ((*cases)[0].id, "directional/x[depth.test=false]");
+  EXPECT_TRUE((*cases)[1].scene.depth_test);
+}
+
+TEST_F(CaseFileTest, SweepOfTheProvokingVertex) {
+  auto cases = Load("x.toml", R"(shader = "directional"
+[sweep]
+"raster.provoking_vertex" = ["last", "first"]
+)");
+  ASSERT_TRUE(cases) << cases.error().message;
+  ASSERT_EQ(cases->size(), 2u);
+  EXPECT_EQ((*cases)[1].id, "directional/x[raster.provoking_vertex=first]");
+  EXPECT_EQ((*cases)[1].scene.provoking_vertex, ProvokingVertex::kFirst);
+}
+
+TEST_F(CaseFileTest, SweepOfTheSpotCutoff) {
+  auto cases = Load("x.toml", R"(shader = "directional"
+[[light]]
+kind = "spot"
+[sweep]
+"light.cutoff" = { from = 10, to = 30, steps = 3 }
+)");
+  ASSERT_TRUE(cases) << cases.error().message;
+  ASSERT_EQ(cases->size(), 3u);
+  EXPECT_EQ((*cases)[1].id, "directional/x[light.cutoff=20]");
+  EXPECT_EQ((*cases)[1].scene.lights.at(0).cutoff_degrees, 20.0);
+}
+
 // --- Ids ------------------------------------------------------------------------------------
 
 TEST_F(CaseFileTest, IdDropsAFolderNamedLikeTheShader) {
@@ -477,6 +807,14 @@ Shininess = 4.0
   EXPECT_EQ(cases->at(0).id, "directional/backlit");
 }
 
+TEST_F(CaseFileTest, EveryCaseFileOfTheProjectLoads) {
+  auto bindings = LoadBindings(std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders");
+  ASSERT_TRUE(bindings) << bindings.error().message;
+  auto cases = LoadCases(std::filesystem::path(SHADECHECK_SOURCE_DIR) / "cases", *bindings);
+  ASSERT_TRUE(cases) << cases.error().message;
+  EXPECT_THAT(*cases, Not(IsEmpty()));
+}
+
 // The ```toml block after `heading` in docs/cases.md.
 std::string DocsExample(std::string_view heading) {
   std::ifstream in(std::filesystem::path(SHADECHECK_SOURCE_DIR) / "docs" / "cases.md");
@@ -500,6 +838,22 @@ TEST_F(CaseFileTest, TheDocsCompleteExampleLoads) {
   ASSERT_EQ(cases->size(), 8u);
   EXPECT_EQ(cases->front().id, "directional/tilted_cap[material.shininess=8,light.azimuth=0]");
   EXPECT_EQ(cases->back().id, "directional/tilted_cap[material.shininess=64,light.azimuth=90]");
+}
+
+TEST_F(CaseFileTest, TheDocsDepthExampleLoads) {
+  auto bindings = LoadBindings(std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders");
+  ASSERT_TRUE(bindings) << bindings.error().message;
+  const std::string example = DocsExample("### Two objects and the depth test");
+  ASSERT_FALSE(example.empty());
+  folder_.Write("smooth/depth_overlap.toml", example);
+  auto cases = LoadCases(folder_.root(), *bindings);
+  ASSERT_TRUE(cases) << cases.error().message;
+  ASSERT_EQ(cases->size(), 1u);
+  const Scene& scene = cases->at(0).scene;
+  EXPECT_EQ(cases->at(0).id, "smooth/depth_overlap");
+  EXPECT_TRUE(scene.depth_test);
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_GT(scene.objects[0].model.translate.z, scene.objects[1].model.translate.z);
 }
 
 // --- Errors ---------------------------------------------------------------------------------
@@ -611,6 +965,213 @@ TEST_F(CaseFileTest, UniformOfNoGlslShapeIsAnError) {
 TEST_F(CaseFileTest, TomlSyntaxErrorIsReportedAtTomlsPosition) {
   EXPECT_EQ(ErrorOf("shader = \"directional\"\n[quad\n"),
             ":2:6: Error while parsing table header: expected ']', saw '\\n'");
+}
+
+TEST_F(CaseFileTest, TopLevelModelWithObjectsIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[model]\nscale = [2, 2, 2]\n[[object]]\n"),
+            ":2:1: top-level [model] and [[object]] exclude each other; give each [[object]] its "
+            "own [object.model]");
+}
+
+TEST_F(CaseFileTest, TopLevelQuadWithObjectsIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[[object]]\n[quad]\nsize = [1, 1]\n"),
+            ":3:1: top-level [quad] and [[object]] exclude each other; give each [[object]] its "
+            "own [object.quad]");
+}
+
+TEST_F(CaseFileTest, EmptyObjectListIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\nobject = []\n"), ":2:10: object must not be empty");
+}
+
+TEST_F(CaseFileTest, SingleObjectTableIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[object]\nmodel = {}\n"),
+            ":2:1: object must be an array of tables ([[object]]), not a table");
+}
+
+TEST_F(CaseFileTest, ObjectThatIsNotATableIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\nobject = [{}, 3]\n"),
+            ":2:15: object.1 must be a table, not an integer");
+}
+
+TEST_F(CaseFileTest, UnknownKeyInAnObjectIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[[object]]\nlight = {}\n"),
+            ":3:1: unknown key 'light' in [[object]]");
+}
+
+TEST_F(CaseFileTest, UnknownKeyInAnObjectsQuadIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[[object]]\n[object.quad]\ncolour = \"checker\"\n"),
+            ":4:1: unknown key 'colour' in [object.quad]");
+}
+
+TEST_F(CaseFileTest, ObjectModelThatIsNotATableIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[[object]]\nmodel = [1, 2, 3]\n"),
+            ":3:9: object.0.model must be a table, not an array");
+}
+
+TEST_F(CaseFileTest, BadObjectValueNamesTheObject) {
+  EXPECT_EQ(ErrorOf(R"(shader = "directional"
+[[object]]
+[[object]]
+[object.model]
+scale = [1, 0, 1]
+)"),
+            ":5:13: object.1.model.scale[1] must not be zero");
+}
+
+TEST_F(CaseFileTest, DepthTestThatIsNotABooleanIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[depth]\ntest = 1\n"),
+            ":3:8: depth.test must be a boolean, not an integer");
+}
+
+TEST_F(CaseFileTest, DepthClearOutsideTheUnitIntervalIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[depth]\nclear = 1.5\n"),
+            ":3:9: depth.clear must be in [0, 1], got 1.5");
+}
+
+TEST_F(CaseFileTest, UnknownKeyInDepthIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[depth]\nfunc = \"less\"\n"),
+            ":3:1: unknown key 'func' in [depth]");
+}
+
+TEST_F(CaseFileTest, UnknownProvokingVertexIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[raster]\nprovoking_vertex = \"middle\"\n"),
+            ":3:20: raster.provoking_vertex must be \"last\" or \"first\", not \"middle\"");
+}
+
+TEST_F(CaseFileTest, UnknownLightSpaceIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[[light]]\nspace = \"camera\"\n"),
+            ":3:9: light.space must be \"world\", \"object\" or \"eye\", not \"camera\"");
+}
+
+TEST_F(CaseFileTest, AttenuationOfTwoNumbersIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[[light]]\nattenuation = [1, 0]\n"),
+            ":3:15: light.attenuation must be an array of 3 numbers, got 2");
+}
+
+TEST_F(CaseFileTest, ZeroConeDirectionIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[[light]]\ncone_direction = [0, 0, 0]\n"),
+            ":3:18: light.cone_direction must not be zero");
+}
+
+TEST_F(CaseFileTest, CutoffBeyondAHalfTurnIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[[light]]\ncutoff = 190\n"),
+            ":3:10: light.cutoff must be in [0, 180], got 190");
+}
+
+TEST_F(CaseFileTest, NegativeCutoffIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[[light]]\ncutoff = -1\n"),
+            ":3:10: light.cutoff must be in [0, 180], got -1");
+}
+
+TEST_F(CaseFileTest, NegativeSpotExponentIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[[light]]\nexponent = -2\n"),
+            ":3:12: light.exponent must not be negative, got -2");
+}
+
+TEST_F(CaseFileTest, ReferenceOptionOfAnotherTypeIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[reference]\nfog_space = [\"eye\"]\n"),
+            ":3:13: reference.fog_space must be a string, a boolean or a number, not an array");
+}
+
+TEST_F(CaseFileTest, ReferenceOptionThatIsInfiniteIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[reference]\nlimit = inf\n"),
+            ":3:9: reference.limit must be finite, got inf");
+}
+
+TEST_F(CaseFileTest, ReferenceProvokingVertexOtherThanFirstOrLastIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[reference]\nprovoking_vertex = \"middle\"\n"),
+            ":3:20: reference.provoking_vertex must be \"last\" or \"first\", not \"middle\"");
+}
+
+TEST_F(CaseFileTest, ReferenceProvokingVertexThatIsNotAStringIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[reference]\nprovoking_vertex = true\n"),
+            ":3:20: reference.provoking_vertex must be a string, not a boolean");
+}
+
+TEST_F(CaseFileTest, ReferenceThatIsNotATableIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\nreference = \"phong\"\n"),
+            ":2:13: reference must be a table, not a string");
+}
+
+TEST_F(CaseFileTest, XfailWithoutAReasonIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[expect]\nstatus = \"xfail\"\n"),
+            ":3:10: expect.status = \"xfail\" needs expect.reason");
+}
+
+TEST_F(CaseFileTest, EmptyReasonIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[expect]\nstatus = \"xfail\"\nreason = \" \"\n"),
+            ":4:10: expect.reason must not be empty");
+}
+
+TEST_F(CaseFileTest, ReasonOfTwoLinesIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[expect]\nstatus = \"xfail\"\nreason = \"a\\nb\"\n"),
+            ":4:10: expect.reason must be one line");
+}
+
+TEST_F(CaseFileTest, ReasonThatIsNotAStringIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[expect]\nstatus = \"xfail\"\nreason = 3\n"),
+            ":4:10: expect.reason must be a string, not an integer");
+}
+
+TEST_F(CaseFileTest, ReasonWithoutXfailIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[expect]\nreason = \"flaky\"\n"),
+            ":3:10: expect.reason needs expect.status = \"xfail\"");
+}
+
+TEST_F(CaseFileTest, UnknownExpectStatusIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[expect]\nstatus = \"fail\"\n"),
+            ":3:10: expect.status must be \"pass\" or \"xfail\", not \"fail\"");
+}
+
+TEST_F(CaseFileTest, UnknownKeyInExpectIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[expect]\nstatus = \"xfail\"\nwhy = \"x\"\n"),
+            ":4:1: unknown key 'why' in [expect]");
+}
+
+TEST_F(CaseFileTest, SweepOfAMissingObjectIsAnError) {
+  EXPECT_EQ(ErrorOf(R"(shader = "directional"
+[[object]]
+[sweep]
+"object.1.model.translate" = [[0, 0, 0], [1, 0, 0]]
+)"),
+            ":4:1: sweep key 'object.1.model.translate' needs at least 2 [[object]] tables, the "
+            "file has 1");
+}
+
+TEST_F(CaseFileTest, SweepOfAnObjectInAFileWithoutObjectsIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[sweep]\n\"object.0.quad.amplitude\" = [0, 0.5]\n"),
+            ":3:1: sweep key 'object.0.quad.amplitude' needs at least 1 [[object]] tables, the "
+            "file has 0");
+}
+
+TEST_F(CaseFileTest, SweepOfTheTopLevelModelInAFileWithObjectsIsAnError) {
+  EXPECT_EQ(
+      ErrorOf("shader = \"directional\"\n[[object]]\n[sweep]\n\"model.scale\" = [[1, 1, 1]]\n"),
+      ":4:1: sweep key 'model.scale' does not apply to a file with [[object]]; sweep "
+      "'object.N.model.scale'");
+}
+
+TEST_F(CaseFileTest, SweepOfAnObjectNumberWithALeadingZeroIsUnknown) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[[object]]\n[sweep]\n\"object.00.quad.size\" = [[1, "
+                    "1]]\n"),
+            ":4:1: unknown sweep key 'object.00.quad.size'");
+}
+
+TEST_F(CaseFileTest, SweepOfAnObjectWithoutItsNumberIsUnknown) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[[object]]\n[sweep]\n\"object.quad.size\" = [[1, "
+                    "1]]\n"),
+            ":4:1: unknown sweep key 'object.quad.size'");
+}
+
+TEST_F(CaseFileTest, SweepOfAReferenceOptionIsUnknown) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[sweep]\n\"reference.gate_specular\" = [true, "
+                    "false]\n"),
+            ":3:1: unknown sweep key 'reference.gate_specular'");
+}
+
+TEST_F(CaseFileTest, SweepOfTheExpectationIsUnknown) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[sweep]\n\"expect.status\" = [\"pass\"]\n"),
+            ":3:1: unknown sweep key 'expect.status'");
 }
 
 TEST_F(CaseFileTest, UnknownSweepKeyIsAnError) {

@@ -35,7 +35,7 @@ RunResult RunCaseFile(const fs::path& file, const fs::path& sources) {
   EXPECT_TRUE(bindings) << bindings.error().message;
   auto cases = LoadCaseFile(kProject / "cases" / file, kProject / "cases", *bindings);
   EXPECT_TRUE(cases) << cases.error().message;
-  Suite suite{*bindings, sources, *cases};
+  Suite suite{*bindings, sources, {}, *cases};
   Runner runner(TheCompiler(), TheRenderer());
   return runner.Run(suite, nullptr);
 }

@@ -31,8 +31,8 @@ Vertex Facing(glm::vec4 color) {
 }
 
 // The fragment colour of `vertex` shaded with its own varyings (no interpolation).
-glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex) {
-  const auto model = MakeDirectionalModel(uniforms);
+glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const ModelOptions& options = {}) {
+  const auto model = MakeDirectionalModel(uniforms, options);
   EXPECT_TRUE(model) << model.error().message;
   std::vector<double> varyings((*model)->varyings().size());
   (*model)->Vertex(vertex, varyings.data());
@@ -132,6 +132,53 @@ TEST(DirectionalModelTest, InterpolatedNormalIsNotRenormalised) {
   ASSERT_TRUE(model);
   const double varyings[kDirectionalVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.8};
   EXPECT_EQ((*model)->Fragment(varyings).r, 0.8);
+}
+
+TEST(DirectionalModelTest, RenormalizeNormalOptionRenormalisesTheInterpolatedNormal) {
+  // The varying (0,0,0.8) of the test above renormalised to (0,0,1): diffuse 1.
+  const auto model = MakeDirectionalModel(BaseUniforms(), {{"renormalize_normal", "true"}});
+  ASSERT_TRUE(model) << model.error().message;
+  const double varyings[kDirectionalVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.8};
+  EXPECT_EQ((*model)->Fragment(varyings).r, 1.0);
+}
+
+TEST(DirectionalModelTest, GateSpecularOptionDropsTheSpecularWhereTheDiffuseIsZero) {
+  // The back-lit surface above: diffuse 0, so the gated specular is 0 instead of 0.8.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["LightDirection"] = Value::Vec3({0.0, 0.0, -1.0});
+  uniforms["HalfVector"] = Value::Vec3({0.0, 0.6, 0.8});
+  uniforms["Strength"] = Value::Float(1.0);
+  const glm::dvec4 color =
+      Shade(uniforms, Facing(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)), {{"gate_specular", "true"}});
+  EXPECT_EQ(color.r, 0.0);
+}
+
+TEST(DirectionalModelTest, GateSpecularOptionKeepsTheSpecularWhereThereIsDiffuse) {
+  // N·L = 1, N·H = 0.8, Shininess 2, Strength 0.5 on a black surface: 0.8^2 · 0.5 = 0.32, gated
+  // or not.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["HalfVector"] = Value::Vec3({0.0, 0.6, 0.8});
+  uniforms["Shininess"] = Value::Float(2.0);
+  uniforms["Strength"] = Value::Float(0.5);
+  const glm::dvec4 color =
+      Shade(uniforms, Facing(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)), {{"gate_specular", "true"}});
+  EXPECT_NEAR(color.r, 0.32, kTolerance);
+}
+
+TEST(DirectionalModelTest, UnknownOptionIsAnErrorListingTheOptions) {
+  const auto model = MakeDirectionalModel(BaseUniforms(), {{"normal_transform", "model_view"}});
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message,
+            "reference model 'directional' has no option 'normal_transform' (options: "
+            "gate_specular, renormalize_normal)");
+}
+
+TEST(DirectionalModelTest, OptionValueOtherThanFalseOrTrueIsAnError) {
+  const auto model = MakeDirectionalModel(BaseUniforms(), {{"gate_specular", "yes"}});
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message,
+            "option 'gate_specular' of reference model 'directional' takes \"false\" or "
+            "\"true\", not \"yes\"");
 }
 
 TEST(DirectionalModelTest, VaryingsAreColourThenNormal) {

@@ -41,6 +41,96 @@ TEST(LightingTest, BlinnPhongSpecularOfAHalfVectorFacingAwayIsZero) {
   EXPECT_EQ(BlinnPhongSpecular(glm::dvec3(0, 0, 1), glm::dvec3(0, 0, -1), 16.0), 0.0);
 }
 
+TEST(LightingTest, LengthIsTheSquareRootOfTheDot) {
+  // sqrt(2·2 + 3·3 + 6·6) = sqrt(49) = 7.
+  EXPECT_EQ(Length(glm::dvec3(2, 3, 6)), 7.0);
+}
+
+TEST(LightingTest, ReflectMirrorsAboutTheNormal) {
+  // I = (1,-1,0), N = (0,1,0): I - 2·(N·I)·N = (1,-1,0) - 2·(-1)·(0,1,0) = (1,1,0).
+  EXPECT_EQ(Reflect(glm::dvec3(1, -1, 0), glm::dvec3(0, 1, 0)), glm::dvec3(1, 1, 0));
+}
+
+TEST(LightingTest, PhongSpecularRaisesTheReflectedCosineToTheShininess) {
+  // R·V = 0.8, 0.8^2 = 0.64.
+  EXPECT_NEAR(PhongSpecular(glm::dvec3(0, 0, 1), glm::dvec3(0, 0.6, 0.8), 2.0), 0.64, kTolerance);
+}
+
+TEST(LightingTest, PhongSpecularOfAReflectionFacingAwayIsZero) {
+  // max(-1, 0) = 0 and pow(0, 128) = 0.
+  EXPECT_EQ(PhongSpecular(glm::dvec3(0, 0, 1), glm::dvec3(0, 0, -1), 128.0), 0.0);
+}
+
+TEST(LightingTest, GateSpecularDropsTheSpecularWhereTheDiffuseIsZero) {
+  EXPECT_EQ(GateSpecular(0.0, 0.5), 0.0);
+}
+
+TEST(LightingTest, GateSpecularKeepsTheSpecularWhereThereIsDiffuse) {
+  EXPECT_EQ(GateSpecular(0.25, 0.5), 0.5);
+}
+
+TEST(LightingTest, DistanceAttenuationIsTheReciprocalOfTheQuadratic) {
+  // d = 2, c = 1, l = 0.5, q = 0.25: 1 / (1 + 0.5·2 + 0.25·2·2) = 1 / 3.
+  EXPECT_EQ(DistanceAttenuation(1.0, 0.5, 0.25, 2.0), 1.0 / 3.0);
+}
+
+TEST(LightingTest, SpotAttenuationInsideTheConeIsScaledBySpotCosToTheExponent) {
+  // 0.8 >= cutoff 0.5: 0.5 · 0.8^2 = 0.32.
+  EXPECT_NEAR(SpotAttenuation(0.5, 0.8, 0.5, 2.0), 0.32, kTolerance);
+}
+
+TEST(LightingTest, SpotAttenuationOutsideTheConeIsZero) {
+  // 0.4 < cutoff 0.5.
+  EXPECT_EQ(SpotAttenuation(0.5, 0.4, 0.5, 2.0), 0.0);
+}
+
+TEST(LightingTest, SpotAttenuationAtTheCutoffIsInside) {
+  // spot_cos = cutoff is not below it: 0.5 · 0.5^1 = 0.25.
+  EXPECT_EQ(SpotAttenuation(0.5, 0.5, 0.5, 1.0), 0.25);
+}
+
+TEST(LightingTest, SmoothstepIsCubicBetweenTheEdges) {
+  // t = (1 - 0) / (4 - 0) = 0.25: 0.25 · 0.25 · (3 - 0.5) = 0.15625.
+  EXPECT_EQ(Smoothstep(0.0, 4.0, 1.0), 0.15625);
+}
+
+TEST(LightingTest, SmoothstepClampsOutsideTheEdges) {
+  EXPECT_EQ(Smoothstep(0.0, 4.0, -1.0), 0.0);
+  EXPECT_EQ(Smoothstep(0.0, 4.0, 5.0), 1.0);
+}
+
+TEST(LightingTest, FogAtZeroDistanceLeavesTheColour) {
+  // exp(-0) = 1: c·1 + fog·(1 - 1) = c.
+  const glm::dvec4 color(1, 0.5, 0, 1);
+  EXPECT_EQ(Fog(color, glm::dvec4(0.5, 0.5, 0.5, 0), 0.0, -5.0), color);
+}
+
+TEST(LightingTest, FogAboveBothLayersLeavesTheColour) {
+  // height 2: smoothstep(0, 6, -1) = smoothstep(0, 4, 0) = 0, so both densities are 0.
+  const glm::dvec4 color(1, 0.5, 0, 1);
+  EXPECT_EQ(Fog(color, glm::dvec4(0.5, 0.5, 0.5, 0), 0.5, 2.0), color);
+}
+
+TEST(LightingTest, FogAtFullDensityExtinguishesAndInScattersAllFourChannels) {
+  // height -5: de = 25 · smoothstep(0, 6, 6) = 25, di = 45 · smoothstep(0, 4, 7) = 45; distance
+  // 0.02: extinction e^-0.5 = 0.6065306597126334, in-scattering e^-0.9 = 0.4065696597405991.
+  // r = 1 · 0.60653 + 0.5 · (1 - 0.40657) = 0.9032458298423338, b = 0 + 0.29671517012970045,
+  // a = 1 · 0.60653 + 0 · 0.59343.
+  const glm::dvec4 fogged = Fog(glm::dvec4(1, 0.5, 0, 1), glm::dvec4(0.5, 0.5, 0.5, 0), 0.02, -5.0);
+  EXPECT_NEAR(fogged.r, 0.9032458298423338, kTolerance);
+  EXPECT_NEAR(fogged.b, 0.29671517012970045, kTolerance);
+  EXPECT_NEAR(fogged.a, 0.6065306597126334, kTolerance);
+}
+
+TEST(LightingTest, FogDensitiesRiseBelowTheirLayersAndAreNotSaturated) {
+  // height -1: de = 25 · smoothstep(0, 6, 2) = 25 · (1/3)^2 · (3 - 2/3) = 175/27,
+  // di = 45 · smoothstep(0, 4, 3) = 45 · 0.75^2 · 1.5 = 37.96875. Distance 0.1:
+  // r = e^-0.648148 + 0.5 · (1 - e^-3.796875) = 0.5230134238924947 + 0.5 · 0.977559210135627
+  // = 1.011793028960308, above 1.
+  const glm::dvec4 fogged = Fog(glm::dvec4(1, 0.5, 0, 1), glm::dvec4(0.5, 0.5, 0.5, 0), 0.1, -1.0);
+  EXPECT_NEAR(fogged.r, 1.011793028960308, kTolerance);
+}
+
 TEST(LightingTest, ModulateMultipliesPerComponent) {
   EXPECT_EQ(Modulate(glm::dvec4(0.5, 0.25, 1, 2), glm::dvec4(0.5, 2, 0, 0.5)),
             glm::dvec4(0.25, 0.5, 0, 1));
@@ -53,7 +143,7 @@ TEST(LightingTest, SaturateClampsAboveOneOnly) {
 }  // namespace
 
 // A scalar that is not a built-in type, standing in for the interval type: the terms must find
-// its sqrt, pow, min and max by argument-dependent lookup.
+// its sqrt, pow, exp, min, max and abs by argument-dependent lookup.
 namespace other_scalar {
 
 struct Scalar {
@@ -66,10 +156,15 @@ Scalar operator+(Scalar a, Scalar b) { return Scalar(a.v + b.v); }
 Scalar operator-(Scalar a, Scalar b) { return Scalar(a.v - b.v); }
 Scalar operator*(Scalar a, Scalar b) { return Scalar(a.v * b.v); }
 Scalar operator/(Scalar a, Scalar b) { return Scalar(a.v / b.v); }
+Scalar operator-(Scalar a) { return Scalar(-a.v); }
+bool operator<(Scalar a, Scalar b) { return a.v < b.v; }
+bool operator==(Scalar a, Scalar b) { return a.v == b.v; }
 Scalar sqrt(Scalar a) { return Scalar(std::sqrt(a.v)); }
 Scalar pow(Scalar a, Scalar b) { return Scalar(std::pow(a.v, b.v)); }
+Scalar exp(Scalar a) { return Scalar(std::exp(a.v)); }
 Scalar min(Scalar a, Scalar b) { return Scalar(std::fmin(a.v, b.v)); }
 Scalar max(Scalar a, Scalar b) { return Scalar(std::fmax(a.v, b.v)); }
+Scalar abs(Scalar a) { return Scalar(std::fabs(a.v)); }
 
 }  // namespace other_scalar
 
@@ -84,6 +179,27 @@ TEST(LightingTest, TermsEvaluateInAnotherScalarType) {
   EXPECT_EQ(LambertDiffuse(normal, light).v, 0.8);
   EXPECT_NEAR(BlinnPhongSpecular(normal, light, Scalar(2)).v, 0.64, kTolerance);
   EXPECT_EQ(Saturate(Modulate(Vec3(Scalar(3)), Vec3(Scalar(0.5)))).x.v, 1.0);
+}
+
+TEST(LightingTest, LaterTermsEvaluateInAnotherScalarType) {
+  using other_scalar::Scalar;
+  using Vec3 = glm::vec<3, Scalar>;
+  using Vec4 = glm::vec<4, Scalar>;
+  const Vec3 up(Scalar(0), Scalar(0), Scalar(1));
+  // Same values as the double tests above.
+  EXPECT_EQ(Length(Vec3(Scalar(2), Scalar(3), Scalar(6))).v, 7.0);
+  EXPECT_EQ(
+      Reflect(Vec3(Scalar(1), Scalar(-1), Scalar(0)), Vec3(Scalar(0), Scalar(1), Scalar(0))).y.v,
+      1.0);
+  EXPECT_NEAR(PhongSpecular(up, Vec3(Scalar(0), Scalar(0.6), Scalar(0.8)), Scalar(2)).v, 0.64,
+              kTolerance);
+  EXPECT_EQ(GateSpecular(Scalar(0), Scalar(0.5)).v, 0.0);
+  EXPECT_EQ(DistanceAttenuation(Scalar(1), Scalar(0.5), Scalar(0.25), Scalar(2)).v, 1.0 / 3.0);
+  EXPECT_EQ(SpotAttenuation(Scalar(0.5), Scalar(0.4), Scalar(0.5), Scalar(2)).v, 0.0);
+  EXPECT_EQ(Smoothstep(Scalar(0), Scalar(4), Scalar(1)).v, 0.15625);
+  const Vec4 fogged = Fog(Vec4(Scalar(1), Scalar(0.5), Scalar(0), Scalar(1)), Vec4(Scalar(0.5)),
+                          Scalar(0.02), Scalar(-5));
+  EXPECT_NEAR(fogged.x.v, 0.9032458298423338, kTolerance);
 }
 
 }  // namespace

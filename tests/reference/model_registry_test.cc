@@ -1,3 +1,4 @@
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -10,7 +11,9 @@ namespace shadecheck::reference {
 namespace {
 
 TEST(ModelRegistryTest, ModelNamesAreSorted) {
-  EXPECT_EQ(ModelNames(), (std::vector<std::string_view>{"ambient", "directional"}));
+  EXPECT_EQ(ModelNames(),
+            (std::vector<std::string_view>{"ambient", "directional", "flat", "fog", "gouraud",
+                                           "phong", "point", "point_vertex", "smooth", "spot"}));
 }
 
 TEST(ModelRegistryTest, MakeModelBuildsTheModelOfThatName) {
@@ -29,10 +32,34 @@ TEST(ModelRegistryTest, MakeModelPassesOnTheModelsError) {
   EXPECT_EQ(model.error().message, "reference model 'ambient' needs uniform 'MVPMatrix' (mat4)");
 }
 
-TEST(ModelRegistryTest, UnknownModelIsAnErrorListingTheKnownNames) {
-  const auto model = MakeModel("phong", ValueMap{});
+TEST(ModelRegistryTest, MakeModelPassesOnTheOptions) {
+  const ValueMap uniforms = {
+      {"MVPMatrix", Value::Mat4(glm::dmat4(1.0))},
+      {"Ambient", Value::Vec4(glm::dvec4(1.0))},
+  };
+  const auto model = MakeModel("ambient", uniforms, {{"renormalize_normal", "true"}});
   ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message, "unknown reference model 'phong' (known: ambient, directional)");
+  EXPECT_EQ(model.error().message,
+            "reference model 'ambient' has no option 'renormalize_normal' (options: none)");
+}
+
+TEST(ModelRegistryTest, EveryNamedModelIsBuiltUnderItsName) {
+  // Each model's own error names it, so an empty uniform map tells which model was built.
+  for (const std::string_view name : ModelNames()) {
+    const auto model = MakeModel(name, ValueMap{});
+    ASSERT_FALSE(model) << name;
+    EXPECT_TRUE(model.error().message.starts_with("reference model '" + std::string(name) +
+                                                  "' needs uniform "))
+        << model.error().message;
+  }
+}
+
+TEST(ModelRegistryTest, UnknownModelIsAnErrorListingTheKnownNames) {
+  const auto model = MakeModel("toon", ValueMap{});
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message,
+            "unknown reference model 'toon' (known: ambient, directional, flat, fog, gouraud, "
+            "phong, point, point_vertex, smooth, spot)");
 }
 
 }  // namespace

@@ -68,6 +68,22 @@ Mesh FullQuad(glm::vec4 color) {
   return mesh;
 }
 
+// The window quad (0,0)-(kSize,kSize) at normalised depth `z_ndc`, in one colour.
+Mesh DepthQuad(glm::vec4 color, double z_ndc) {
+  Mesh mesh = FullQuad(color);
+  for (Vertex& vertex : mesh.vertices) vertex.position.z = static_cast<float>(z_ndc);
+  return mesh;
+}
+
+// The triangle (0,0), (kSize,0), (0,kSize) at normalised depth `z_ndc`: its hypotenuse passes
+// through the centres of the pixels with x + y = 7, which it does not cover.
+Mesh DepthTriangle(glm::vec4 color, double z_ndc) {
+  return Triangles({AtWindow(0, 0, 1, color, z_ndc), AtWindow(kSize, 0, 1, color, z_ndc),
+                    AtWindow(0, kSize, 1, color, z_ndc)});
+}
+
+constexpr DrawState kDepthTested{/*depth_test=*/true, /*provoking_first=*/false};
+
 // The coverage as a picture, top row first: '#' covered, '?' uncertain, '.' empty.
 std::string Picture(const ReferenceImage& image) {
   std::string out;
@@ -99,6 +115,24 @@ TEST(RasterizerTest, ClearedImageIsTheClearColourAndEmpty) {
   EXPECT_EQ(image.height, 2);
   EXPECT_EQ(image.rgba, std::vector<glm::dvec4>(6, clear));
   EXPECT_EQ(image.coverage, std::vector<Coverage>(6, Coverage::kEmpty));
+}
+
+TEST(RasterizerTest, ClearedImageHasNoDepthBufferUnlessAsked) {
+  const ReferenceImage image = ClearedImage(3, 2, kClearColor);
+  EXPECT_TRUE(image.depth.empty());
+  EXPECT_TRUE(image.depth_bounds.empty());
+}
+
+TEST(RasterizerTest, ClearedImageWithAClearDepthHoldsItEverywhere) {
+  const ReferenceImage image = ClearedImage(3, 2, kClearColor, 0.5);
+  EXPECT_EQ(image.depth, std::vector<double>(6, 0.5));
+  EXPECT_EQ(image.depth_bounds, std::vector<DepthBounds>(6, DepthBounds{0.5, 0.5}));
+  EXPECT_EQ(image.depth_ties, 0);
+}
+
+TEST(RasterizerTest, ClearDepthIsClampedToTheDepthRange) {
+  EXPECT_EQ(ClearedImage(1, 1, kClearColor, 2.0).depth, std::vector<double>(1, 1.0));
+  EXPECT_EQ(ClearedImage(1, 1, kClearColor, -1.0).depth, std::vector<double>(1, 0.0));
 }
 
 TEST(RasterizerTest, RightTriangleCoversExactlyThePixelCentresInside) {
@@ -269,6 +303,33 @@ TEST(RasterizerTest, FlatVaryingTakesTheLastVertexOfTheTriangle) {
   EXPECT_EQ(image.rgba[At(3, 1)].b, 0.75);
 }
 
+// Vertices 0, 1, 2 at window (0,0), (8,0), (0,8) with flat b = 0.25, 0.5, 0.75, drawn in index
+// order 2, 1, 0: clockwise, so the rasteriser reorders it; the first vertex in index order is
+// mesh vertex 2 and the last is mesh vertex 0, neither of which is first or last by vertex
+// number, position or the counter-clockwise order.
+Mesh ReversedTriangle() {
+  Mesh mesh = Triangles({AtWindow(0, 0, 1, glm::vec4(0.0f, 0.0f, 0.25f, 1.0f)),
+                         AtWindow(kSize, 0, 1, glm::vec4(0.0f, 0.0f, 0.5f, 1.0f)),
+                         AtWindow(0, kSize, 1, glm::vec4(0.0f, 0.0f, 0.75f, 1.0f))});
+  mesh.indices = {2, 1, 0};
+  return mesh;
+}
+
+TEST(RasterizerTest, ProvokingVertexLastByDefault) {
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
+  ASSERT_TRUE(Draw(model, ReversedTriangle(), image));
+  EXPECT_EQ(image.rgba[At(3, 1)].b, 0.25);
+}
+
+TEST(RasterizerTest, ProvokingVertexFirstWhenAsked) {
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
+  ASSERT_TRUE(Draw(model, ReversedTriangle(), image,
+                   DrawState{/*depth_test=*/false, /*provoking_first=*/true}));
+  EXPECT_EQ(image.rgba[At(3, 1)].b, 0.75);
+}
+
 TEST(RasterizerTest, FragmentsOutsideTheDepthRangeAreDiscarded) {
   // z_ndc = -2, 2, -2 at window (0,0), (8,0), (0,8): z_ndc = -2 + x/2 is in [-1, 1] for
   // x in [2, 6], so on row 0 the pixels 2..5 are covered and 1 and 6 are clipped.
@@ -298,6 +359,222 @@ TEST(RasterizerTest, DepthClipIsInClipSpaceWhateverTheW) {
   EXPECT_EQ(image.coverage[At(2, 0)], Coverage::kCovered);
   EXPECT_EQ(image.coverage[At(5, 0)], Coverage::kCovered);
   EXPECT_EQ(image.coverage[At(6, 0)], Coverage::kEmpty);
+}
+
+TEST(RasterizerTest, NearerDrawWinsWhicheverOrder) {
+  // Window depths 0.25 (near) and 0.75 (far).
+  const Mesh near = DepthQuad(glm::vec4(0.25f), -0.5);
+  const Mesh far = DepthQuad(glm::vec4(0.75f), 0.5);
+  TestModel model;
+  ReferenceImage near_first = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  ASSERT_TRUE(Draw(model, near, near_first, kDepthTested));
+  ASSERT_TRUE(Draw(model, far, near_first, kDepthTested));
+  ReferenceImage far_first = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  ASSERT_TRUE(Draw(model, far, far_first, kDepthTested));
+  ASSERT_TRUE(Draw(model, near, far_first, kDepthTested));
+  EXPECT_EQ(near_first.rgba,
+            std::vector<glm::dvec4>(kSize * kSize, glm::dvec4(0.25, 0.25, 0.25, 1)));
+  EXPECT_EQ(near_first.coverage, std::vector<Coverage>(kSize * kSize, Coverage::kCovered));
+  EXPECT_EQ(near_first.depth, std::vector<double>(kSize * kSize, 0.25));
+  EXPECT_EQ(far_first.rgba, near_first.rgba);
+  EXPECT_EQ(far_first.coverage, near_first.coverage);
+  EXPECT_EQ(far_first.depth, near_first.depth);
+  EXPECT_EQ(far_first.depth_bounds, near_first.depth_bounds);
+  EXPECT_EQ(far_first.depth_ties, 0);
+  EXPECT_EQ(near_first.depth_ties, 0);
+}
+
+TEST(RasterizerTest, WithoutTheDepthTestTheLaterDrawWins) {
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  ASSERT_TRUE(Draw(model, DepthQuad(glm::vec4(0.25f), -0.5), image));
+  ASSERT_TRUE(Draw(model, DepthQuad(glm::vec4(0.75f), 0.5), image));
+  EXPECT_EQ(image.rgba, std::vector<glm::dvec4>(kSize * kSize, glm::dvec4(0.75, 0.75, 0.75, 1)));
+}
+
+TEST(RasterizerTest, WithoutTheDepthTestNoDepthIsWritten) {
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  ASSERT_TRUE(Draw(model, DepthQuad(glm::vec4(0.25f), -0.5), image));
+  EXPECT_EQ(image.depth, std::vector<double>(kSize * kSize, 1.0));
+  EXPECT_EQ(image.depth_bounds, std::vector<DepthBounds>(kSize * kSize, DepthBounds{1.0, 1.0}));
+}
+
+TEST(RasterizerTest, ClearDepthRejectsFartherFragments) {
+  TestModel model;
+  ReferenceImage farther = ClearedImage(kSize, kSize, kClearColor, 0.5);
+  ASSERT_TRUE(Draw(model, DepthQuad(glm::vec4(0.75f), 0.5), farther, kDepthTested));
+  EXPECT_EQ(farther.coverage, std::vector<Coverage>(kSize * kSize, Coverage::kEmpty));
+  EXPECT_EQ(farther.rgba, std::vector<glm::dvec4>(kSize * kSize, kClearColor));
+  EXPECT_EQ(farther.depth, std::vector<double>(kSize * kSize, 0.5));
+  ReferenceImage nearer = ClearedImage(kSize, kSize, kClearColor, 0.5);
+  ASSERT_TRUE(Draw(model, DepthQuad(glm::vec4(0.75f), -0.5), nearer, kDepthTested));
+  EXPECT_EQ(nearer.coverage, std::vector<Coverage>(kSize * kSize, Coverage::kCovered));
+  EXPECT_EQ(nearer.rgba, std::vector<glm::dvec4>(kSize * kSize, glm::dvec4(0.75, 0.75, 0.75, 1)));
+  EXPECT_EQ(nearer.depth, std::vector<double>(kSize * kSize, 0.25));
+}
+
+TEST(RasterizerTest, EqualDepthsAreUncertainAndCounted) {
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  ASSERT_TRUE(Draw(model, DepthQuad(glm::vec4(0.25f), 0.0), image, kDepthTested));
+  ASSERT_TRUE(Draw(model, DepthQuad(glm::vec4(0.75f), 0.0), image, kDepthTested));
+  EXPECT_EQ(image.depth_ties, kSize * kSize);
+  EXPECT_EQ(image.coverage, std::vector<Coverage>(kSize * kSize, Coverage::kUncertain));
+  EXPECT_EQ(image.depth, std::vector<double>(kSize * kSize, 0.5));
+}
+
+TEST(RasterizerTest, DepthWithinUncertaintyIsTie) {
+  // Window depth 0.5 - 0.9·kDepthUncertainty against a cleared 0.5: z_ndc = 2·depth - 1.
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor, 0.5);
+  ASSERT_TRUE(
+      Draw(model, DepthQuad(glm::vec4(0.75f), -1.8 * kDepthUncertainty), image, kDepthTested));
+  EXPECT_EQ(image.depth_ties, kSize * kSize);
+  EXPECT_EQ(image.coverage, std::vector<Coverage>(kSize * kSize, Coverage::kUncertain));
+}
+
+TEST(RasterizerTest, JustBeyondUncertaintyIsDecided) {
+  // Window depths 0.5 ∓ 1.1·kDepthUncertainty against a cleared 0.5: the nearer is drawn, the
+  // farther rejected.
+  TestModel model;
+  ReferenceImage nearer = ClearedImage(kSize, kSize, kClearColor, 0.5);
+  ASSERT_TRUE(
+      Draw(model, DepthQuad(glm::vec4(0.75f), -2.2 * kDepthUncertainty), nearer, kDepthTested));
+  EXPECT_EQ(nearer.depth_ties, 0);
+  EXPECT_EQ(nearer.coverage, std::vector<Coverage>(kSize * kSize, Coverage::kCovered));
+  ReferenceImage farther = ClearedImage(kSize, kSize, kClearColor, 0.5);
+  ASSERT_TRUE(
+      Draw(model, DepthQuad(glm::vec4(0.75f), 2.2 * kDepthUncertainty), farther, kDepthTested));
+  EXPECT_EQ(farther.depth_ties, 0);
+  EXPECT_EQ(farther.coverage, std::vector<Coverage>(kSize * kSize, Coverage::kEmpty));
+}
+
+TEST(RasterizerTest, BetweenTwoFragmentsTheBandHoldsTheErrorOfBoth) {
+  // A quad at window depth 0.5, then one nearer by kDepthUncertainty + kFragmentDepthError / 2:
+  // beyond the band against a cleared depth, within the band against another fragment.
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  ASSERT_TRUE(Draw(model, DepthQuad(glm::vec4(0.25f), 0.0), image, kDepthTested));
+  ASSERT_TRUE(Draw(model, DepthQuad(glm::vec4(0.75f), -2 * kDepthUncertainty - kFragmentDepthError),
+                   image, kDepthTested));
+  EXPECT_EQ(image.depth_ties, kSize * kSize);
+  EXPECT_EQ(image.coverage, std::vector<Coverage>(kSize * kSize, Coverage::kUncertain));
+}
+
+TEST(RasterizerTest, DepthIsScreenLinearNotPerspective) {
+  // Window (0,0), (8,0), (0,8) with clip w 1, 4, 1 and window depth 0.25, 0.75, 0.5. At pixel
+  // (3,1) the screen barycentrics are 6/16, 7/16, 3/16: depth (1.5 + 5.25 + 1.5) / 16 = 0.515625
+  // (perspective-correct interpolation would give 17.25/43).
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  ASSERT_TRUE(Draw(model,
+                   Triangles({AtWindow(0, 0, 1, glm::vec4(0.5f), -0.5),
+                              AtWindow(kSize, 0, 4, glm::vec4(0.5f), 0.5),
+                              AtWindow(0, kSize, 1, glm::vec4(0.5f), 0.0)}),
+                   image, kDepthTested));
+  EXPECT_EQ(image.coverage[At(3, 1)], Coverage::kCovered);
+  EXPECT_EQ(image.depth[At(3, 1)], 0.515625);
+}
+
+TEST(RasterizerTest, HiddenSilhouetteChangesNothing) {
+  // A farther triangle whose hypotenuse runs through pixel centres, behind a nearer quad.
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  ASSERT_TRUE(Draw(model, DepthQuad(glm::vec4(0.25f), -0.5), image, kDepthTested));
+  ASSERT_TRUE(Draw(model, DepthTriangle(glm::vec4(0.75f), 0.5), image, kDepthTested));
+  EXPECT_EQ(image.coverage, std::vector<Coverage>(kSize * kSize, Coverage::kCovered));
+  EXPECT_EQ(image.rgba, std::vector<glm::dvec4>(kSize * kSize, glm::dvec4(0.25, 0.25, 0.25, 1)));
+}
+
+TEST(RasterizerTest, VisibleSilhouetteIsUncertain) {
+  // As above with the triangle in front: its hypotenuse's pixels may show either.
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  ASSERT_TRUE(Draw(model, DepthQuad(glm::vec4(0.25f), 0.5), image, kDepthTested));
+  ASSERT_TRUE(Draw(model, DepthTriangle(glm::vec4(0.75f), -0.5), image, kDepthTested));
+  EXPECT_EQ(Picture(image),
+            "?#######\n"
+            "#?######\n"
+            "##?#####\n"
+            "###?####\n"
+            "####?###\n"
+            "#####?##\n"
+            "######?#\n"
+            "#######?\n");
+  EXPECT_EQ(image.rgba[At(1, 1)].r, 0.75);
+  EXPECT_EQ(image.rgba[At(6, 6)].r, 0.25);
+  EXPECT_EQ(image.depth_ties, 0);
+}
+
+TEST(RasterizerTest, UncertainSilhouetteBoundsTheDepthOfEitherOutcome) {
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  ASSERT_TRUE(Draw(model, DepthQuad(glm::vec4(0.25f), 0.5), image, kDepthTested));
+  ASSERT_TRUE(Draw(model, DepthTriangle(glm::vec4(0.75f), -0.5), image, kDepthTested));
+  EXPECT_EQ(image.depth[At(3, 4)], 0.75);  // the centre is outside the triangle
+  EXPECT_EQ(image.depth_bounds[At(3, 4)].low, 0.25 - kFragmentDepthError);
+  EXPECT_EQ(image.depth_bounds[At(3, 4)].high, 0.75 + kFragmentDepthError);
+}
+
+TEST(RasterizerTest, SilhouetteOverAnEarlierTriangleOfTheSameDrawIsUncertain) {
+  // One mesh: the far quad, then the near triangle.
+  Mesh mesh = DepthQuad(glm::vec4(0.25f), 0.5);
+  const Mesh near = DepthTriangle(glm::vec4(0.75f), -0.5);
+  for (const Vertex& vertex : near.vertices) {
+    mesh.indices.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
+    mesh.vertices.push_back(vertex);
+  }
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  ASSERT_TRUE(Draw(model, mesh, image, kDepthTested));
+  EXPECT_EQ(Picture(image),
+            "?#######\n"
+            "#?######\n"
+            "##?#####\n"
+            "###?####\n"
+            "####?###\n"
+            "#####?##\n"
+            "######?#\n"
+            "#######?\n");
+}
+
+TEST(RasterizerTest, CreaseThroughThePixelSamplesIsCovered) {
+  // Two triangles share the vertical edge x = 4.5 + 1/256, just right of pixel 4's centre and
+  // left of its right samples, with depth slopes 0.25 / 20.5 and -0.25 / 11.5 per pixel (a
+  // ridge): their depths extrapolated to the centre differ by about 1.3e-4, far beyond the depth
+  // band but within what the slopes allow across the samples.
+  constexpr double kRidgeX = 4.5 + 1.0 / 256.0;
+  const glm::vec4 grey(0.5f);
+  Mesh mesh;
+  mesh.vertices = {AtWindow(-16, 4, 1, grey, -0.5), AtWindow(kRidgeX, -8, 1, grey, 0.0),
+                   AtWindow(kRidgeX, 16, 1, grey, 0.0), AtWindow(16, 4, 1, grey, -0.5)};
+  mesh.indices = {0, 1, 2, 1, 3, 2};
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  ASSERT_TRUE(Draw(model, mesh, image, kDepthTested));
+  EXPECT_EQ(image.coverage, std::vector<Coverage>(kSize * kSize, Coverage::kCovered));
+  EXPECT_EQ(image.depth_ties, 0);
+}
+
+TEST(RasterizerTest, DepthTestWithoutDepthBufferIsAnError) {
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
+  const auto drawn = Draw(model, FullQuad(glm::vec4(0.5f)), image, kDepthTested);
+  ASSERT_FALSE(drawn);
+  EXPECT_EQ(drawn.error().message,
+            "depth test needs an image with a depth buffer (ClearedImage with a clear depth)");
+  EXPECT_EQ(image.coverage, std::vector<Coverage>(kSize * kSize, Coverage::kEmpty));
+}
+
+TEST(RasterizerTest, DepthBufferWhoseSizeDoesNotMatchIsAnError) {
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor, 1.0);
+  image.depth_bounds.pop_back();
+  const auto drawn = Draw(model, FullQuad(glm::vec4(0.5f)), image, kDepthTested);
+  ASSERT_FALSE(drawn);
+  EXPECT_EQ(drawn.error().message,
+            "the reference image is 8x8 but holds 64 depths and 63 depth bounds");
 }
 
 TEST(RasterizerTest, TriangleCrossingTheCameraPlaneIsAnError) {

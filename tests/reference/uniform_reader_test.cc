@@ -46,5 +46,95 @@ TEST(UniformReaderTest, KeepsTheFirstError) {
   EXPECT_EQ(in.error()->message, "reference model 'ambient' needs uniform 'MVPMatrix' (mat4)");
 }
 
+TEST(UniformReaderTest, ReadsAnInt) {
+  const ValueMap uniforms = {{"enable_fog", Value::Int(1)}};
+  UniformReader in("fog", uniforms);
+  EXPECT_EQ(in.Int("enable_fog"), 1);
+  EXPECT_FALSE(in.error());
+}
+
+TEST(UniformReaderTest, FloatForAnIntIsAnError) {
+  const ValueMap uniforms = {{"enable_fog", Value::Float(1.0)}};
+  UniformReader in("fog", uniforms);
+  EXPECT_EQ(in.Int("enable_fog"), 0);
+  ASSERT_TRUE(in.error());
+  EXPECT_EQ(in.error()->message, "reference model 'fog' needs uniform 'enable_fog' (int)");
+}
+
+TEST(UniformReaderTest, OptionNotGivenTakesTheFirstChoice) {
+  const ValueMap uniforms;
+  UniformReader in("gouraud", uniforms);
+  EXPECT_EQ(in.Choice("normal_transform", {"model_view", "inverse_transpose"}), 0);
+  EXPECT_FALSE(in.error());
+}
+
+TEST(UniformReaderTest, OptionGivenTakesTheIndexOfItsValue) {
+  const ValueMap uniforms;
+  const ModelOptions options = {{"normal_transform", "inverse_transpose"}};
+  UniformReader in("gouraud", uniforms, options);
+  EXPECT_EQ(in.Choice("normal_transform", {"model_view", "inverse_transpose"}), 1);
+  EXPECT_FALSE(in.error());
+}
+
+TEST(UniformReaderTest, FlagIsFalseUnlessTrue) {
+  const ValueMap uniforms;
+  const ModelOptions options = {{"gate_specular", "true"}};
+  UniformReader in("directional", uniforms, options);
+  EXPECT_FALSE(in.Flag("renormalize_normal"));
+  EXPECT_TRUE(in.Flag("gate_specular"));
+  EXPECT_FALSE(in.error());
+}
+
+TEST(UniformReaderTest, OptionValueNotAChoiceIsAnErrorListingTheChoices) {
+  const ValueMap uniforms;
+  const ModelOptions options = {{"normal_transform", "foo"}};
+  UniformReader in("gouraud", uniforms, options);
+  EXPECT_EQ(in.Choice("normal_transform", {"model_view", "inverse_transpose"}), 0);
+  ASSERT_TRUE(in.error());
+  EXPECT_EQ(in.error()->message,
+            "option 'normal_transform' of reference model 'gouraud' takes \"model_view\" or "
+            "\"inverse_transpose\", not \"foo\"");
+}
+
+TEST(UniformReaderTest, ThreeChoicesAreListedWithCommas) {
+  const ValueMap uniforms;
+  const ModelOptions options = {{"space", "clip"}};
+  UniformReader in("test", uniforms, options);
+  in.Choice("space", {"object", "eye", "world"});
+  ASSERT_TRUE(in.error());
+  EXPECT_EQ(in.error()->message,
+            "option 'space' of reference model 'test' takes \"object\", \"eye\" or \"world\", "
+            "not \"clip\"");
+}
+
+TEST(UniformReaderTest, OptionNeverReadIsAnErrorListingTheReadOnes) {
+  const ValueMap uniforms;
+  const ModelOptions options = {{"x", "true"}};
+  UniformReader in("directional", uniforms, options);
+  in.Flag("renormalize_normal");
+  in.Flag("gate_specular");
+  ASSERT_TRUE(in.error());
+  EXPECT_EQ(in.error()->message,
+            "reference model 'directional' has no option 'x' (options: gate_specular, "
+            "renormalize_normal)");
+}
+
+TEST(UniformReaderTest, OptionOfAModelWithoutOptionsIsAnError) {
+  const ValueMap uniforms;
+  const ModelOptions options = {{"x", "true"}};
+  UniformReader in("ambient", uniforms, options);
+  ASSERT_TRUE(in.error());
+  EXPECT_EQ(in.error()->message, "reference model 'ambient' has no option 'x' (options: none)");
+}
+
+TEST(UniformReaderTest, OptionErrorComesBeforeAUniformError) {
+  const ValueMap uniforms;
+  const ModelOptions options = {{"x", "true"}};
+  UniformReader in("ambient", uniforms, options);
+  in.Mat4("MVPMatrix");
+  ASSERT_TRUE(in.error());
+  EXPECT_EQ(in.error()->message, "reference model 'ambient' has no option 'x' (options: none)");
+}
+
 }  // namespace
 }  // namespace shadecheck::reference

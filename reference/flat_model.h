@@ -1,0 +1,24 @@
+// The reference model of shaders/flat.{vert,frag}: FragColor = Color, unlit, the colour varying
+// declared flat (each triangle takes its provoking vertex's colour).
+#pragma once
+
+#include <memory>
+
+#include "harness/core/result.h"
+#include "harness/core/value.h"
+#include "reference/model.h"
+#include "reference/vertex_colour_model.h"
+
+namespace shadecheck::reference {
+
+/// The name MakeModel knows the flat model by.
+inline constexpr std::string_view kFlatModelName = "flat";
+
+/// Varyings of the flat model: the vertex colour's r, g, b, a, all flat.
+inline constexpr int kFlatVaryingCount = kVertexColourVaryingCount;
+
+/// The flat model from uniform MVPMatrix (mat4); it takes no options.
+Result<std::unique_ptr<ShaderModel>> MakeFlatModel(const ValueMap& uniforms,
+                                                   const ModelOptions& options = {});
+
+}  // namespace shadecheck::reference

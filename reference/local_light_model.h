@@ -1,0 +1,92 @@
+// What the lecture's point-light shaders share: point.frag and spot.frag run the same body per
+// fragment (spot adds its cone), point_vertex computes the same light vectors per vertex and runs
+// the same body on their interpolated values.
+#pragma once
+
+#include <memory>
+#include <string_view>
+
+#include <glm/glm.hpp>
+
+#include "harness/core/result.h"
+#include "harness/core/value.h"
+#include "reference/lighting.h"
+#include "reference/model.h"
+#include "reference/uniform_reader.h"
+
+namespace shadecheck::reference {
+
+/// The point-light body's light colours and material.
+template <typename T>
+struct PointLightMaterial {
+  glm::vec<3, T> ambient;
+  glm::vec<3, T> light_color;
+  T shininess;
+  T strength;
+};
+
+/// A point light as the shaders receive it, eye space.
+template <typename T>
+struct PointLight {
+  glm::vec<3, T> position;
+  glm::vec<3, T> eye_direction;  // toward the eye
+  T constant_attenuation;
+  T linear_attenuation;
+  T quadratic_attenuation;
+};
+
+/// The light as seen from one surface point.
+template <typename T>
+struct LightVectors {
+  glm::vec<3, T> direction;    // toward the light, unit
+  glm::vec<3, T> half_vector;  // between the light and eye directions, unit
+  T attenuation;
+};
+
+/// point.frag's (and point_vertex.vert's) light vectors at `surface`: LightPosition - surface
+/// divided by its length, the attenuation at that length, normalize(direction + EyeDirection).
+template <typename T>
+LightVectors<T> PointLightVectors(const PointLight<T>& light, const glm::vec<3, T>& surface) {
+  const glm::vec<3, T> to_light = light.position - surface;
+  const T distance = Length(to_light);
+  const glm::vec<3, T> direction = to_light / distance;
+  const T attenuation = DistanceAttenuation(light.constant_attenuation, light.linear_attenuation,
+                                            light.quadratic_attenuation, distance);
+  return {direction, Normalize(direction + light.eye_direction), attenuation};
+}
+
+/// The point-light body from its light vectors on, in the shaders' order of operations: Lambert
+/// diffuse, Blinn-Phong specular times Strength but none where the diffuse is 0, both
+/// attenuated, saturated at 1; the normal is used as given, alpha passes through.
+template <typename T>
+glm::vec<4, T> ShadePointLight(const PointLightMaterial<T>& material, const LightVectors<T>& light,
+                               const glm::vec<4, T>& color, const glm::vec<3, T>& normal) {
+  const T diffuse = LambertDiffuse(normal, light.direction);
+  const T specular =
+      GateSpecular(diffuse, BlinnPhongSpecular(normal, light.half_vector, material.shininess) *
+                                material.strength);
+  const glm::vec<3, T> scattered =
+      material.ambient + material.light_color * diffuse * light.attenuation;
+  const glm::vec<3, T> reflected = material.light_color * specular * light.attenuation;
+  const glm::vec<3, T> rgb = Saturate(Modulate(glm::vec<3, T>(color), scattered) + reflected);
+  return glm::vec<4, T>(rgb, color.w);
+}
+
+/// Reads Ambient, LightColor (vec3), Shininess and Strength (float).
+PointLightMaterial<double> ReadPointLightMaterial(UniformReader& in);
+
+/// Reads LightPosition, EyeDirection (vec3), ConstantAttenuation, LinearAttenuation and
+/// QuadraticAttenuation (float).
+PointLight<double> ReadPointLight(UniformReader& in);
+
+/// Varyings of the point and spot models: Color r, g, b, a, the eye-space Normal x, y, z, then
+/// the eye-space Position x, y, z, w, all smooth.
+inline constexpr int kLocalLightVaryingCount = 11;
+
+/// The point model (`spot` false) or the spot model (`spot` true), named `name`; see
+/// MakePointModel and MakeSpotModel.
+Result<std::unique_ptr<ShaderModel>> MakeLocalLightModel(std::string_view name, bool spot,
+                                                         const ValueMap& uniforms,
+                                                         const ModelOptions& options);
+
+}  // namespace shadecheck::reference

@@ -1,0 +1,10 @@
+#include "reference/point_model.h"
+
+namespace shadecheck::reference {
+
+Result<std::unique_ptr<ShaderModel>> MakePointModel(const ValueMap& uniforms,
+                                                    const ModelOptions& options) {
+  return MakeLocalLightModel(kPointModelName, /*spot=*/false, uniforms, options);
+}
+
+}  // namespace shadecheck::reference

@@ -1,0 +1,24 @@
+// The reference model of shaders/smooth.{vert,frag}: FragColor = Color, unlit, the colour
+// varying smooth (interpolated across the triangle).
+#pragma once
+
+#include <memory>
+
+#include "harness/core/result.h"
+#include "harness/core/value.h"
+#include "reference/model.h"
+#include "reference/vertex_colour_model.h"
+
+namespace shadecheck::reference {
+
+/// The name MakeModel knows the smooth model by.
+inline constexpr std::string_view kSmoothModelName = "smooth";
+
+/// Varyings of the smooth model: the vertex colour's r, g, b, a, all smooth.
+inline constexpr int kSmoothVaryingCount = kVertexColourVaryingCount;
+
+/// The smooth model from uniform MVPMatrix (mat4); it takes no options.
+Result<std::unique_ptr<ShaderModel>> MakeSmoothModel(const ValueMap& uniforms,
+                                                     const ModelOptions& options = {});
+
+}  // namespace shadecheck::reference

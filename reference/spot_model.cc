@@ -1,0 +1,10 @@
+#include "reference/spot_model.h"
+
+namespace shadecheck::reference {
+
+Result<std::unique_ptr<ShaderModel>> MakeSpotModel(const ValueMap& uniforms,
+                                                   const ModelOptions& options) {
+  return MakeLocalLightModel(kSpotModelName, /*spot=*/true, uniforms, options);
+}
+
+}  // namespace shadecheck::reference

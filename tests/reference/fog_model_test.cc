@@ -1,0 +1,203 @@
+#include "reference/fog_model.h"
+
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+namespace shadecheck::reference {
+namespace {
+
+constexpr double kTolerance = 1e-15;  // a few ULP of values near 1; the arithmetic is in double
+
+// The surface colour of the tests.
+constexpr glm::vec4 kColor(1.0f, 0.5f, 0.0f, 1.0f);
+
+// VP the identity (ptloc = vPos), fog on, a grey fog of alpha 0.
+ValueMap BaseUniforms() {
+  return {
+      {"VP", Value::Mat4(glm::dmat4(1.0))},
+      {"enable_fog", Value::Int(1)},
+      {"fog_color", Value::Vec4({0.5, 0.5, 0.5, 0.0})},
+  };
+}
+
+// A translation by `t`.
+glm::dmat4 Translation(const glm::dvec3& t) {
+  glm::dmat4 m(1.0);
+  m[3] = glm::dvec4(t, 1.0);
+  return m;
+}
+
+// A vertex of colour kColor at `position` (w = 1).
+Vertex At(glm::vec3 position) { return Vertex{glm::vec4(position, 1.0f), glm::vec3(0.0f), kColor}; }
+
+// The fragment colour of `vertex` shaded with its own varyings (no interpolation).
+glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const ModelOptions& options = {}) {
+  const auto model = MakeFogModel(uniforms, options);
+  EXPECT_TRUE(model) << model.error().message;
+  std::vector<double> varyings((*model)->varyings().size());
+  (*model)->Vertex(vertex, varyings.data());
+  return (*model)->Fragment(varyings.data());
+}
+
+// At ptloc (0, -5, ±1/64) both densities are full (de = 25 · smoothstep(0, 6, 6) = 25,
+// di = 45 · smoothstep(0, 4, 7) = 45), so the red channel is 1 · e^-(25/64) + 0.5 ·
+// (1 - e^-(45/64)) = 0.676633846161729 + 0.5 · 0.5049641030738015. (1/64 is exact in float.)
+constexpr float kNearDepth = 1.0f / 64.0f;
+constexpr double kFullDensityRed = 0.9291158976986297;
+
+TEST(FogModelTest, FogExtinguishesAndInScattersTheColour) {
+  EXPECT_NEAR(Shade(BaseUniforms(), At({0.0f, -5.0f, kNearDepth})).r, kFullDensityRed, kTolerance);
+}
+
+TEST(FogModelTest, DistanceIsTheMagnitudeOfClipZ) {
+  // length(ptloc.z) of z = -1/64 is 1/64: the same fog as above.
+  EXPECT_NEAR(Shade(BaseUniforms(), At({0.0f, -5.0f, -kNearDepth})).r, kFullDensityRed, kTolerance);
+}
+
+TEST(FogModelTest, HeightIsClipY) {
+  // ptloc.y = 2 is above both layers (smoothstep(0, 6, -1) = smoothstep(0, 4, 0) = 0): no fog at
+  // any distance.
+  EXPECT_EQ(Shade(BaseUniforms(), At({0.0f, 2.0f, 0.5f})), glm::dvec4(kColor));
+}
+
+TEST(FogModelTest, AlphaIsFoggedToo) {
+  // Alpha 1 · e^-(25/64) + fog alpha 0 · (1 - e^-(45/64)) = 0.676633846161729.
+  EXPECT_NEAR(Shade(BaseUniforms(), At({0.0f, -5.0f, kNearDepth})).a, 0.676633846161729,
+              kTolerance);
+}
+
+TEST(FogModelTest, FarAwayTheColourIsTheFogColour) {
+  // Distance 10 at full density: extinction e^-250 leaves 1e-109 of the colour, in-scattering
+  // 1 - e^-450 rounds to 1: rgb = 0.5 exactly.
+  const glm::dvec4 color = Shade(BaseUniforms(), At({0.0f, -5.0f, 10.0f}));
+  EXPECT_EQ(color.r, 0.5);
+  EXPECT_EQ(color.g, 0.5);
+  EXPECT_EQ(color.b, 0.5);
+}
+
+TEST(FogModelTest, EnableFogZeroLeavesTheColourUnchanged) {
+  ValueMap uniforms = BaseUniforms();
+  uniforms["enable_fog"] = Value::Int(0);
+  EXPECT_EQ(Shade(uniforms, At({0.0f, -5.0f, kNearDepth})), glm::dvec4(kColor));
+}
+
+TEST(FogModelTest, EnableFogOtherThanOneLeavesTheColourUnchanged) {
+  // The shader tests enable_fog == 1, so 2 is off too.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["enable_fog"] = Value::Int(2);
+  EXPECT_EQ(Shade(uniforms, At({0.0f, -5.0f, kNearDepth})), glm::dvec4(kColor));
+}
+
+TEST(FogModelTest, VaryingsAreColourThenPtloc) {
+  // VP translates the origin to ptloc (1,2,3,1).
+  ValueMap uniforms = BaseUniforms();
+  uniforms["VP"] = Value::Mat4(Translation({1.0, 2.0, 3.0}));
+  const auto model = MakeFogModel(uniforms);
+  ASSERT_TRUE(model);
+  std::vector<double> varyings(kFogVaryingCount);
+  (*model)->Vertex(At({0.0f, 0.0f, 0.0f}), varyings.data());
+  EXPECT_EQ(varyings, (std::vector<double>{1.0, 0.5, 0.0, 1.0, 1.0, 2.0, 3.0, 1.0}));
+}
+
+TEST(FogModelTest, PositionIsPtloc) {
+  ValueMap uniforms = BaseUniforms();
+  uniforms["VP"] = Value::Mat4(Translation({1.0, 2.0, 3.0}));
+  const auto model = MakeFogModel(uniforms);
+  ASSERT_TRUE(model);
+  std::vector<double> varyings(kFogVaryingCount);
+  EXPECT_EQ((*model)->Vertex(At({1.0f, 1.0f, 1.0f}), varyings.data()),
+            glm::dvec4(2.0, 3.0, 4.0, 1.0));
+}
+
+TEST(FogModelTest, AllVaryingsAreSmooth) {
+  const auto model = MakeFogModel(BaseUniforms());
+  ASSERT_TRUE(model);
+  EXPECT_EQ((*model)->varyings(),
+            std::vector<Interpolation>(kFogVaryingCount, Interpolation::kSmooth));
+}
+
+// Scene quantities of a camera 1/64 in front of a point lowered to world height -5: model
+// translates by (0,-5,0), view by (0,5,-1/64), model-view by (0,0,-1/64).
+ValueMap EyeSpaceUniforms() {
+  ValueMap uniforms = BaseUniforms();
+  uniforms["scene.model"] = Value::Mat4(Translation({0.0, -5.0, 0.0}));
+  uniforms["scene.model_view"] = Value::Mat4(Translation({0.0, 0.0, -kNearDepth}));
+  return uniforms;
+}
+
+TEST(FogModelTest, EyeSpaceVaryingsAreColourEyePositionThenWorldHeight) {
+  const auto model = MakeFogModel(EyeSpaceUniforms(), {{"fog_space", "eye"}});
+  ASSERT_TRUE(model) << model.error().message;
+  std::vector<double> varyings(kFogVaryingCount);
+  (*model)->Vertex(At({0.0f, 0.0f, 0.0f}), varyings.data());
+  EXPECT_EQ(varyings, (std::vector<double>{1.0, 0.5, 0.0, 1.0, 0.0, 0.0, -1.0 / 64.0, -5.0}));
+}
+
+TEST(FogModelTest, EyeSpaceOptionTakesDistanceFromTheEyeAndHeightFromTheWorld) {
+  // ptloc = (0,0,0,1) would give no fog (z = 0); eye distance 1/64 and world height -5 give
+  // the full-density fog.
+  const glm::dvec4 color =
+      Shade(EyeSpaceUniforms(), At({0.0f, 0.0f, 0.0f}), {{"fog_space", "eye"}});
+  EXPECT_NEAR(color.r, kFullDensityRed, kTolerance);
+}
+
+TEST(FogModelTest, ClipSpaceIgnoresTheSceneTransforms) {
+  // The same vertex as above without the option: ptloc.z = 0, no fog.
+  EXPECT_EQ(Shade(EyeSpaceUniforms(), At({0.0f, 0.0f, 0.0f})), glm::dvec4(kColor));
+}
+
+TEST(FogModelTest, EyeSpaceOptionNeedsTheSceneTransforms) {
+  const auto model = MakeFogModel(BaseUniforms(), {{"fog_space", "eye"}});
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message, "reference model 'fog' needs uniform 'scene.model' (mat4)");
+}
+
+TEST(FogModelTest, ClipSpaceNeedsNoSceneQuantity) {
+  // BaseUniforms has no scene.model or scene.model_view.
+  const auto model = MakeFogModel(BaseUniforms(), {{"fog_space", "clip"}});
+  EXPECT_TRUE(model) << model.error().message;
+}
+
+TEST(FogModelTest, IsNamedFog) {
+  const auto model = MakeFogModel(BaseUniforms());
+  ASSERT_TRUE(model);
+  EXPECT_EQ((*model)->name(), "fog");
+}
+
+TEST(FogModelTest, EnableFogOfTheWrongTypeIsAnErrorNamingIt) {
+  // fog.frag declares `uniform int enable_fog`.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["enable_fog"] = Value::Float(1.0);
+  const auto model = MakeFogModel(uniforms);
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message, "reference model 'fog' needs uniform 'enable_fog' (int)");
+}
+
+TEST(FogModelTest, MissingUniformIsAnErrorNamingIt) {
+  ValueMap uniforms = BaseUniforms();
+  uniforms.erase("fog_color");
+  const auto model = MakeFogModel(uniforms);
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message, "reference model 'fog' needs uniform 'fog_color' (vec4)");
+}
+
+TEST(FogModelTest, BadOptionValueIsAnErrorListingTheChoices) {
+  const auto model = MakeFogModel(BaseUniforms(), {{"fog_space", "world"}});
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message,
+            "option 'fog_space' of reference model 'fog' takes \"clip\" or \"eye\", not "
+            "\"world\"");
+}
+
+TEST(FogModelTest, UnknownOptionIsAnErrorListingTheOptions) {
+  const auto model = MakeFogModel(BaseUniforms(), {{"fog_distance", "eye"}});
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message,
+            "reference model 'fog' has no option 'fog_distance' (options: fog_space)");
+}
+
+}  // namespace
+}  // namespace shadecheck::reference

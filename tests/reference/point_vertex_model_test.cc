@@ -1,0 +1,216 @@
+#include "reference/point_vertex_model.h"
+
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+namespace shadecheck::reference {
+namespace {
+
+constexpr int kAttenuationVarying = 13;  // after colour, normal, light direction, half vector
+
+// Identity transforms; a white light at (0,0,2), straight above the origin, unattenuated
+// (constant 1); the eye along +z; no ambient; specular off (Strength 0).
+ValueMap BaseUniforms() {
+  return {
+      {"MVPMatrix", Value::Mat4(glm::dmat4(1.0))},
+      {"NormalMatrix", Value::Mat3(glm::dmat3(1.0))},
+      {"LightPosition", Value::Vec3({0.0, 0.0, 2.0})},
+      {"EyeDirection", Value::Vec3({0.0, 0.0, 1.0})},
+      {"ConstantAttenuation", Value::Float(1.0)},
+      {"LinearAttenuation", Value::Float(0.0)},
+      {"QuadraticAttenuation", Value::Float(0.0)},
+      {"Ambient", Value::Vec3({0.0, 0.0, 0.0})},
+      {"LightColor", Value::Vec3({1.0, 1.0, 1.0})},
+      {"Shininess", Value::Float(1.0)},
+      {"Strength", Value::Float(0.0)},
+  };
+}
+
+// A translation by `t`.
+glm::dmat4 Translation(const glm::dvec3& t) {
+  glm::dmat4 m(1.0);
+  m[3] = glm::dvec4(t, 1.0);
+  return m;
+}
+
+// A vertex at `position` (w = 1) with normal (0,0,1) and colour `color`.
+Vertex Facing(glm::vec4 color, glm::vec3 position = glm::vec3(0.0f)) {
+  return Vertex{glm::vec4(position, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f), color};
+}
+
+// The varyings the vertex stage writes for `vertex`.
+std::vector<double> VaryingsOf(const ValueMap& uniforms, const Vertex& vertex,
+                               const ModelOptions& options = {}) {
+  const auto model = MakePointVertexModel(uniforms, options);
+  EXPECT_TRUE(model) << model.error().message;
+  std::vector<double> varyings(kPointVertexVaryingCount);
+  (*model)->Vertex(vertex, varyings.data());
+  return varyings;
+}
+
+// The varyings of a white fragment: colour 1, then `normal`, `light_direction`, `half_vector`
+// and `attenuation`.
+std::vector<double> FragmentVaryings(const glm::dvec3& normal, const glm::dvec3& light_direction,
+                                     const glm::dvec3& half_vector, double attenuation) {
+  return {1.0,
+          1.0,
+          1.0,
+          1.0,
+          normal.x,
+          normal.y,
+          normal.z,
+          light_direction.x,
+          light_direction.y,
+          light_direction.z,
+          half_vector.x,
+          half_vector.y,
+          half_vector.z,
+          attenuation};
+}
+
+TEST(PointVertexModelTest, VaryingsAreColourNormalLightDirectionHalfVectorThenAttenuation) {
+  // Light 2 above the origin: LightDirection (0,0,2)/2 = (0,0,1), HalfVector
+  // normalize((0,0,1) + (0,0,1)) = (0,0,1); c = 1, l = 0.5, q = 0.25: 1 / (1 + 1 + 1) = 1/3.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["LinearAttenuation"] = Value::Float(0.5);
+  uniforms["QuadraticAttenuation"] = Value::Float(0.25);
+  EXPECT_EQ(VaryingsOf(uniforms, Facing(glm::vec4(0.25f, 0.5f, 0.75f, 1.0f))),
+            (std::vector<double>{0.25, 0.5, 0.75, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0,
+                                 1.0 / 3.0}));
+}
+
+TEST(PointVertexModelTest, AllVaryingsAreSmooth) {
+  const auto model = MakePointVertexModel(BaseUniforms());
+  ASSERT_TRUE(model);
+  EXPECT_EQ((*model)->varyings(),
+            std::vector<Interpolation>(kPointVertexVaryingCount, Interpolation::kSmooth));
+}
+
+TEST(PointVertexModelTest, FragmentAttenuatesTheDiffuse) {
+  // N·L = 1, attenuation 0.5: a white surface gets 1 · (0 + 1 · 1 · 0.5) = 0.5.
+  const auto model = MakePointVertexModel(BaseUniforms());
+  ASSERT_TRUE(model);
+  const std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {0, 0, 1}, {0, 0, 1}, 0.5);
+  EXPECT_EQ((*model)->Fragment(varyings.data()).r, 0.5);
+}
+
+TEST(PointVertexModelTest, FragmentAttenuatesTheSpecular) {
+  // Black surface, N·L = 1, N·H = 0.8, Shininess 2, Strength 0.5, attenuation 0.5:
+  // 0.8^2 · 0.5 · 0.5 = 0.16.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["Shininess"] = Value::Float(2.0);
+  uniforms["Strength"] = Value::Float(0.5);
+  const auto model = MakePointVertexModel(uniforms);
+  ASSERT_TRUE(model);
+  std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {0, 0, 1}, {0, 0.6, 0.8}, 0.5);
+  varyings[0] = varyings[1] = varyings[2] = 0.0;
+  EXPECT_NEAR((*model)->Fragment(varyings.data()).r, 0.16, 1e-15);
+}
+
+TEST(PointVertexModelTest, NoSpecularWhereTheDiffuseIsZero) {
+  // LightDirection (1,0,0) in the surface's plane: N·L = 0; N·H = 0.8 with Strength 1 would add
+  // 0.8 to the black surface, the gate keeps it 0.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["Strength"] = Value::Float(1.0);
+  const auto model = MakePointVertexModel(uniforms);
+  ASSERT_TRUE(model);
+  std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {1, 0, 0}, {0, 0.6, 0.8}, 1.0);
+  varyings[0] = varyings[1] = varyings[2] = 0.0;
+  EXPECT_EQ((*model)->Fragment(varyings.data()).r, 0.0);
+}
+
+TEST(PointVertexModelTest, InterpolatedLightDirectionIsNotRenormalised) {
+  // Halfway between light directions (0.6,0,0.8) and (-0.6,0,0.8) the varying is (0,0,0.8):
+  // diffuse 0.8 (renormalising would give 1).
+  const auto model = MakePointVertexModel(BaseUniforms());
+  ASSERT_TRUE(model);
+  const std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {0, 0, 0.8}, {0, 0, 1}, 1.0);
+  EXPECT_EQ((*model)->Fragment(varyings.data()).r, 0.8);
+}
+
+TEST(PointVertexModelTest, LightVectorIsFromTheObjectSpacePosition) {
+  // The shader subtracts the object-space (0,0,1) from LightPosition (0,0,2), whatever the
+  // model-view: distance 1, and with c = 0, l = 1 attenuation 1.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["ConstantAttenuation"] = Value::Float(0.0);
+  uniforms["LinearAttenuation"] = Value::Float(1.0);
+  uniforms["scene.model_view"] = Value::Mat4(Translation({0.0, 0.0, -1.0}));
+  const std::vector<double> varyings =
+      VaryingsOf(uniforms, Facing(glm::vec4(1.0f), glm::vec3(0.0f, 0.0f, 1.0f)));
+  EXPECT_EQ(varyings[kAttenuationVarying], 1.0);
+}
+
+TEST(PointVertexModelTest, EyePositionOptionTakesTheLightVectorFromTheEyeSpacePosition) {
+  // scene.model_view moves (0,0,1) to the eye-space origin, 2 from the light: attenuation 1/2.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["ConstantAttenuation"] = Value::Float(0.0);
+  uniforms["LinearAttenuation"] = Value::Float(1.0);
+  uniforms["scene.model_view"] = Value::Mat4(Translation({0.0, 0.0, -1.0}));
+  const std::vector<double> varyings =
+      VaryingsOf(uniforms, Facing(glm::vec4(1.0f), glm::vec3(0.0f, 0.0f, 1.0f)),
+                 {{"light_vector_from", "eye_position"}});
+  EXPECT_EQ(varyings[kAttenuationVarying], 0.5);
+}
+
+TEST(PointVertexModelTest, EyePositionOptionNeedsTheSceneModelView) {
+  const auto model = MakePointVertexModel(BaseUniforms(), {{"light_vector_from", "eye_position"}});
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message,
+            "reference model 'point_vertex' needs uniform 'scene.model_view' (mat4)");
+}
+
+TEST(PointVertexModelTest, ObjectPositionNeedsNoSceneQuantity) {
+  // BaseUniforms has no scene.model_view.
+  const auto model =
+      MakePointVertexModel(BaseUniforms(), {{"light_vector_from", "object_position"}});
+  EXPECT_TRUE(model) << model.error().message;
+}
+
+TEST(PointVertexModelTest, PositionIsTheMvpTimesTheVertexPosition) {
+  // A translation by (1,2,3) moves (1,1,1,1) to (2,3,4,1).
+  ValueMap uniforms = BaseUniforms();
+  uniforms["MVPMatrix"] = Value::Mat4(Translation({1.0, 2.0, 3.0}));
+  const auto model = MakePointVertexModel(uniforms);
+  ASSERT_TRUE(model);
+  std::vector<double> varyings(kPointVertexVaryingCount);
+  EXPECT_EQ((*model)->Vertex(Facing(glm::vec4(1.0f), glm::vec3(1.0f)), varyings.data()),
+            glm::dvec4(2.0, 3.0, 4.0, 1.0));
+}
+
+TEST(PointVertexModelTest, IsNamedPointVertex) {
+  const auto model = MakePointVertexModel(BaseUniforms());
+  ASSERT_TRUE(model);
+  EXPECT_EQ((*model)->name(), "point_vertex");
+}
+
+TEST(PointVertexModelTest, MissingUniformIsAnErrorNamingIt) {
+  ValueMap uniforms = BaseUniforms();
+  uniforms.erase("EyeDirection");
+  const auto model = MakePointVertexModel(uniforms);
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message,
+            "reference model 'point_vertex' needs uniform 'EyeDirection' (vec3)");
+}
+
+TEST(PointVertexModelTest, BadOptionValueIsAnErrorListingTheChoices) {
+  const auto model =
+      MakePointVertexModel(BaseUniforms(), {{"light_vector_from", "world_position"}});
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message,
+            "option 'light_vector_from' of reference model 'point_vertex' takes "
+            "\"object_position\" or \"eye_position\", not \"world_position\"");
+}
+
+TEST(PointVertexModelTest, UnknownOptionIsAnErrorListingTheOptions) {
+  const auto model = MakePointVertexModel(BaseUniforms(), {{"renormalize_normal", "true"}});
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message,
+            "reference model 'point_vertex' has no option 'renormalize_normal' (options: "
+            "light_vector_from)");
+}
+
+}  // namespace
+}  // namespace shadecheck::reference

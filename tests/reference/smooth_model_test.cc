@@ -1,0 +1,66 @@
+#include "reference/smooth_model.h"
+
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+namespace shadecheck::reference {
+namespace {
+
+// Identity MVP.
+ValueMap Uniforms() { return {{"MVPMatrix", Value::Mat4(glm::dmat4(1.0))}}; }
+
+TEST(SmoothModelTest, VertexColourPassesThroughUnlit) {
+  // No light, no saturation: (0.25, 0.5, 0.75, 0.125) comes out as it went in.
+  const auto model = MakeSmoothModel(Uniforms());
+  ASSERT_TRUE(model) << model.error().message;
+  std::vector<double> varyings(kSmoothVaryingCount);
+  (*model)->Vertex(Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f),
+                          glm::vec4(0.25f, 0.5f, 0.75f, 0.125f)},
+                   varyings.data());
+  EXPECT_EQ((*model)->Fragment(varyings.data()), glm::dvec4(0.25, 0.5, 0.75, 0.125));
+}
+
+TEST(SmoothModelTest, VaryingsAreTheFourColourChannelsSmooth) {
+  const auto model = MakeSmoothModel(Uniforms());
+  ASSERT_TRUE(model);
+  EXPECT_EQ((*model)->varyings(),
+            std::vector<Interpolation>(kSmoothVaryingCount, Interpolation::kSmooth));
+}
+
+TEST(SmoothModelTest, PositionIsTheMvpTimesTheVertexPosition) {
+  // Scaling by 2 maps (1, 2, 3, 1) to (2, 4, 6, 1).
+  glm::dmat4 mvp(2.0);
+  mvp[3][3] = 1.0;
+  const auto model = MakeSmoothModel({{"MVPMatrix", Value::Mat4(mvp)}});
+  ASSERT_TRUE(model);
+  std::vector<double> varyings(kSmoothVaryingCount);
+  EXPECT_EQ(
+      (*model)->Vertex(Vertex{glm::vec4(1.0f, 2.0f, 3.0f, 1.0f), glm::vec3(0.0f), glm::vec4(1.0f)},
+                       varyings.data()),
+      glm::dvec4(2.0, 4.0, 6.0, 1.0));
+}
+
+TEST(SmoothModelTest, IsNamedSmooth) {
+  const auto model = MakeSmoothModel(Uniforms());
+  ASSERT_TRUE(model);
+  EXPECT_EQ((*model)->name(), "smooth");
+}
+
+TEST(SmoothModelTest, MissingMvpIsAnErrorNamingIt) {
+  const auto model = MakeSmoothModel(ValueMap{});
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message, "reference model 'smooth' needs uniform 'MVPMatrix' (mat4)");
+}
+
+TEST(SmoothModelTest, AnyOptionIsAnError) {
+  const auto model = MakeSmoothModel(Uniforms(), {{"renormalize_normal", "true"}});
+  ASSERT_FALSE(model);
+  EXPECT_EQ(model.error().message,
+            "reference model 'smooth' has no option 'renormalize_normal' (options: none)");
+}
+
+}  // namespace
+}  // namespace shadecheck::reference
