@@ -57,11 +57,12 @@ void CopyShadersWithEdit(const TempFolder& folder, const std::string& file,
 
 class LectureCase : public ::testing::TestWithParam<fs::path> {};
 
-TEST_P(LectureCase, EveryCaseOfTheFilePasses) {
+// Passes, or fails as its case file expects ([expect] xfail: the lecture's defects).
+TEST_P(LectureCase, EveryCaseOfTheFileMeetsItsExpectation) {
   const RunResult run = RunCaseFile(GetParam(), kProject / "shaders");
   ASSERT_FALSE(run.cases.empty());
   for (const CaseResult& result : run.cases) {
-    EXPECT_EQ(result.status, CaseStatus::kPass)
+    EXPECT_TRUE(result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail)
         << result.id << ": " << result.message
         << (result.comparison ? " max error " + std::to_string(result.comparison->max_abs_error) +
                                     ", over " + std::to_string(result.comparison->over_tolerance)
