@@ -29,10 +29,14 @@ target_link_libraries(shadecheck_runner PUBLIC shadecheck_cases shadecheck_compi
                                                shadecheck_render shadecheck_compare
                                                shadecheck_report)
 
+shadecheck_module(shadecheck_mutate mutate)
+target_link_libraries(shadecheck_mutate PUBLIC shadecheck_runner)
+
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cc)
 add_executable(shadecheck ${cli_sources})
 shadecheck_warnings(shadecheck)
 target_link_libraries(shadecheck PRIVATE shadecheck_runner CLI11::CLI11)
+target_link_libraries(shadecheck PRIVATE shadecheck_mutate)
 # The binary lives at build/shadecheck, as the README's commands say.
 set_target_properties(shadecheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(shadecheck PRIVATE

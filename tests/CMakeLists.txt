@@ -24,7 +24,10 @@ shadecheck_test(compare shadecheck_compare)
 shadecheck_test(report shadecheck_report)
 shadecheck_test(runner shadecheck_runner)
 shadecheck_test(e2e shadecheck_runner)
+shadecheck_test(mutate shadecheck_mutate)
 
 # The CLI tests run the real binary.
 target_compile_definitions(e2e_tests PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")
 add_dependencies(e2e_tests shadecheck)
+# The mutation check runs end to end too.
+target_link_libraries(e2e_tests PRIVATE shadecheck_mutate)

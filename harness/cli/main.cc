@@ -9,6 +9,8 @@
 #include <CLI/CLI.hpp>
 
 #include "harness/cases/binding.h"
+#include "harness/cli/cli_common.h"
+#include "harness/cli/mutate_command.h"
 #include "harness/cases/case_file.h"
 #include "harness/compile/compiler.h"
 #include "harness/render/renderer.h"
@@ -18,11 +20,6 @@
 namespace shadecheck {
 namespace {
 
-// Exit codes: all passed; a case failed or erred; bad input or usage.
-constexpr int kExitPass = 0;
-constexpr int kExitFail = 1;
-constexpr int kExitBadInput = 2;
-
 namespace fs = std::filesystem;
 
 struct RunArgs {
@@ -30,6 +27,7 @@ struct RunArgs {
   std::vector<std::string> shaders;
   std::string filter;
   std::string report_dir;
+  bool all_images = false;
 };
 
 // The folder holding this executable (build/), where the default report folder lives.
@@ -52,14 +50,6 @@ std::string CaseLine(const CaseResult& result) {
   std::string line = tag + " " + result.id + metrics;
   if (!result.message.empty()) line += "\n      " + result.message;
   return line;
-}
-
-// The project folder, relative to the working directory where that is shorter, so messages read
-// `cases/x.toml:3:1: ...` when run from the project root.
-fs::path ProjectDir() {
-  std::error_code error;
-  const fs::path relative = fs::proximate(SHADECHECK_SOURCE_DIR, error);
-  return error ? fs::path(SHADECHECK_SOURCE_DIR) : relative;
 }
 
 int Run(const RunArgs& args) {
@@ -104,6 +94,7 @@ int Run(const RunArgs& args) {
   }
   const Compiler compiler;
   Runner runner(compiler, **renderer);
+  runner.set_keep_images(args.all_images);
   const RunResult run = runner.Run(suite, [](const CaseResult& result) {
     std::cout << CaseLine(result) << std::endl;
   });
@@ -143,6 +134,10 @@ int main(int argc, char** argv) {
                   "repeat it to fall back to later folders for files the first lacks");
   run->add_option("--filter", run_args.filter, "Only case ids matching this glob (directional/*)");
   run->add_option("--report-dir", run_args.report_dir, "Report folder (default: build/report)");
+  run->add_flag("--all-images", run_args.all_images,
+                "Write expected, actual and heat-map images of every case, not only failing ones");
+  shadecheck::MutateArgs mutate_args;
+  shadecheck::AddMutateCommand(app, mutate_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -150,5 +145,6 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : shadecheck::kExitBadInput;
   }
   if (*run) return shadecheck::Run(run_args);
+  if (app.got_subcommand("mutate")) return shadecheck::RunMutateCommand(mutate_args);
   return shadecheck::kExitBadInput;
 }

@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <map>
+#include <set>
 
 #include "harness/render/renderer.h"
 
@@ -190,8 +191,16 @@ class OsMesaRenderer final : public Renderer {
       return std::unexpected(ok.error());
     }
     const ProgramHandle handle = next_handle_++;
-    programs_[handle] = LoadedProgram{program, &compiled.interface, {}};
+    programs_[handle] = LoadedProgram{program, &compiled.interface, {}, ActiveLocations(program)};
     return handle;
+  }
+
+  void UnloadProgram(ProgramHandle handle) override {
+    const auto found = programs_.find(handle);
+    if (found == programs_.end()) return;
+    for (auto& [index, buffer] : found->second.block_buffers) glDeleteBuffers(1, &buffer);
+    glDeleteProgram(found->second.gl_program);
+    programs_.erase(found);
   }
 
   Result<std::vector<float>> Render(ProgramHandle handle, const FrameSetup& frame,
@@ -239,7 +248,25 @@ class OsMesaRenderer final : public Renderer {
     GLuint gl_program = 0;
     const ShaderInterface* interface = nullptr;
     std::map<int, GLuint> block_buffers;  // block index -> uniform buffer
+    std::set<int> active_locations;       // default-block uniform locations the driver kept
   };
+
+  // The locations of the uniforms the linked program kept. glslang reflects every uniform its
+  // code names; Mesa drops those that cannot affect the output, and setting one of those is
+  // GL_INVALID_OPERATION. Locations only: a SPIR-V program carries no names in GL.
+  static std::set<int> ActiveLocations(GLuint program) {
+    std::set<int> locations;
+    GLint count = 0;
+    glGetProgramInterfaceiv(program, GL_UNIFORM, GL_ACTIVE_RESOURCES, &count);
+    for (GLint i = 0; i < count; ++i) {
+      const GLenum property = GL_LOCATION;
+      GLint location = -1;
+      glGetProgramResourceiv(program, GL_UNIFORM, static_cast<GLuint>(i), 1, &property, 1,
+                             nullptr, &location);
+      if (location >= 0) locations.insert(location);
+    }
+    return locations;
+  }
 
   static std::string String(GLenum name) {
     const auto* s = reinterpret_cast<const char*>(glGetString(name));
@@ -315,6 +342,8 @@ class OsMesaRenderer final : public Renderer {
         WriteStd140(bytes, info->offset, value);
         continue;
       }
+      // A uniform the driver removed cannot change the image: nothing to set.
+      if (program.active_locations.count(info->location) == 0) continue;
       SetDefaultBlockUniform(info->location, value);
       if (auto ok = CheckGl("setting uniform '" + name + "' (" +
                             std::string(TypeName(value.type)) + ", location " +

@@ -4,7 +4,8 @@
 //   1. Create it (one GL context, made current on the calling thread, reused for every case).
 //   2. LoadProgram() once per shader program: SPIR-V in, a handle out.
 //   3. Render() per case: set uniforms and vertex buffers, draw, read back RGBA32F.
-//   4. Destroy it; programs die with it.
+//   4. UnloadProgram() when a program is no longer needed (the mutation check loads hundreds).
+//   5. Destroy it; programs still loaded die with it.
 #pragma once
 
 #include <memory>
@@ -58,8 +59,12 @@ class Renderer {
   /// GL_VERSION of the context ("4.5 (Core Profile) Mesa 22.3.6").
   virtual std::string gl_version() const = 0;
 
-  /// Loads both stages through GL_ARB_gl_spirv and links them; `program` must outlive the handle.
+  /// Loads both stages through GL_ARB_gl_spirv and links them; `program` must outlive the handle
+  /// (until UnloadProgram).
   virtual Result<ProgramHandle> LoadProgram(const CompiledProgram& program) = 0;
+
+  /// Frees a loaded program; the handle is invalid afterwards. Unknown handles are ignored.
+  virtual void UnloadProgram(ProgramHandle program) = 0;
 
   /// Draws `draws` in order into a fresh RGBA32F framebuffer and reads it back:
   /// width * height * 4 floats, row 0 at the bottom.

@@ -78,8 +78,8 @@ struct AvailableImages {
 
 AvailableImages ImagesOf(const CaseResult& result) {
   AvailableImages images;
-  if ((result.status != CaseStatus::kFail && result.status != CaseStatus::kXfail) ||
-      result.width <= 0 || result.height <= 0) {
+  // The runner keeps images of failing cases (and of all with `run --all-images`).
+  if (result.status == CaseStatus::kError || result.width <= 0 || result.height <= 0) {
     return images;
   }
   const std::size_t pixels = PixelCount(result.width, result.height);

@@ -145,6 +145,12 @@ std::filesystem::path FindSource(const Suite& suite, const std::string& file) {
 Runner::Runner(const Compiler& compiler, Renderer& renderer)
     : compiler_(compiler), renderer_(renderer) {}
 
+Runner::~Runner() {
+  for (const auto& [key, program] : programs_) {
+    if (program->handle) renderer_.UnloadProgram(*program->handle);
+  }
+}
+
 const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBinding& binding) {
   auto& slot = programs_[(suite.shader_sources / binding.name).string()];
   if (slot) return *slot;

@@ -44,6 +44,10 @@ std::filesystem::path FindSource(const Suite& suite, const std::string& file);
 class Runner {
  public:
   Runner(const Compiler& compiler, Renderer& renderer);
+  /// Unloads the programs it loaded into the renderer.
+  ~Runner();
+  Runner(const Runner&) = delete;
+  Runner& operator=(const Runner&) = delete;
 
   /// Runs every case of `suite` in order, calling `on_case` after each (for progress output).
   RunResult Run(const Suite& suite, const std::function<void(const CaseResult&)>& on_case);

@@ -359,15 +359,27 @@ TEST_F(ReportFolderTest, WritesThreeImagesForFailingCase) {
 }
 
 TEST_F(ReportFolderTest, WritesNoImagesForPassingCase) {
+  // The runner drops a passing case's images unless asked to keep them.
   RunResult run = SampleRun();
   run.cases = {PassingCase()};
-  run.cases[0].width = kWidth;  // even with images at hand
+  ASSERT_TRUE(WriteReport(run, dir_));
+  EXPECT_TRUE(fs::is_directory(dir_ / "images"));
+  EXPECT_TRUE(fs::is_empty(dir_ / "images"));
+}
+
+TEST_F(ReportFolderTest, WritesImagesOfPassingCaseThatKeptThem) {
+  // `run --all-images`: the runner keeps every case's images, and the report writes them.
+  RunResult run = SampleRun();
+  run.cases = {PassingCase()};
+  run.cases[0].width = kWidth;
   run.cases[0].height = kHeight;
   run.cases[0].expected = RowCodedImage();
   run.cases[0].actual = RowCodedImage();
   ASSERT_TRUE(WriteReport(run, dir_));
-  EXPECT_TRUE(fs::is_directory(dir_ / "images"));
-  EXPECT_TRUE(fs::is_empty(dir_ / "images"));
+  const auto json = ReportJson(run);
+  ASSERT_TRUE(json["cases"][0].contains("images"));
+  EXPECT_TRUE(fs::exists(dir_ / json["cases"][0]["images"]["expected"].get<std::string>()));
+  EXPECT_TRUE(fs::exists(dir_ / json["cases"][0]["images"]["actual"].get<std::string>()));
 }
 
 TEST_F(ReportFolderTest, UnwritablePathIsError) {

@@ -1,0 +1,24 @@
+// What the shadecheck subcommands share: exit codes and where the project's files are.
+#pragma once
+
+#include <filesystem>
+#include <system_error>
+
+namespace shadecheck {
+
+/// Exit code: everything passed (or scored) as required.
+inline constexpr int kExitPass = 0;
+/// Exit code: a case failed or erred, or a mutation score is below the minimum.
+inline constexpr int kExitFail = 1;
+/// Exit code: bad input or usage; nothing was judged.
+inline constexpr int kExitBadInput = 2;
+
+/// The project folder, relative to the working directory where that is shorter, so messages
+/// read `cases/x.toml:3:1: ...` when run from the project root.
+inline std::filesystem::path ProjectDir() {
+  std::error_code error;
+  const std::filesystem::path relative = std::filesystem::proximate(SHADECHECK_SOURCE_DIR, error);
+  return error ? std::filesystem::path(SHADECHECK_SOURCE_DIR) : relative;
+}
+
+}  // namespace shadecheck

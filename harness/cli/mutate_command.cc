@@ -1,0 +1,128 @@
+#include "harness/cli/mutate_command.h"
+
+#include "harness/cli/cli_common.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "harness/cases/binding.h"
+#include "harness/cases/case_file.h"
+#include "harness/compile/compiler.h"
+#include "harness/mutate/mutation_run.h"
+#include "harness/mutate/mutator.h"
+#include "harness/render/renderer.h"
+#include "harness/runner/runner.h"
+
+namespace shadecheck {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Summary(const MutationResult& result) {
+  const auto score = result.Score();
+  char percent[32] = "n/a";
+  if (score) std::snprintf(percent, sizeof percent, "%.1f%%", *score * 100.0);
+  return result.shader + ": " + std::to_string(result.Count(MutantStatus::kKilled)) + " killed, " +
+         std::to_string(result.Count(MutantStatus::kSurvived)) + " survived, " +
+         std::to_string(result.Count(MutantStatus::kEquivalent)) + " equivalent, " +
+         std::to_string(result.Count(MutantStatus::kStillborn)) + " stillborn of " +
+         std::to_string(result.outcomes.size()) + ": score " + percent;
+}
+
+std::string MutantLine(const MutantOutcome& outcome) {
+  const Mutant& m = outcome.mutant;
+  return "  " + std::string(MutantStatusName(outcome.status)) + "  " + m.file + ":" +
+         std::to_string(m.line) + ":" + std::to_string(m.column) + "  " + m.op + "  " +
+         m.description;
+}
+
+}  // namespace
+
+void AddMutateCommand(CLI::App& app, MutateArgs& args) {
+  CLI::App* mutate = app.add_subcommand(
+      "mutate", "Mutation check: run each shader's cases on mutants of it and score the kills");
+  mutate->add_option("--shader", args.shader, "Only this shader (default: every one with cases)");
+  mutate->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  mutate
+      ->add_option("--min-score", args.min_score,
+                   "Exit 1 if a shader's score (0..1, killed / scored) is below this")
+      ->check(CLI::Range(0.0, 1.0));
+  std::string operators = "Operators:";
+  for (const auto& op : MutationOperators()) {
+    operators += "\n  " + std::string(op->name()) + ": " + std::string(op->summary());
+  }
+  mutate->footer(operators);
+}
+
+int RunMutateCommand(const MutateArgs& args) {
+  const fs::path project = ProjectDir();
+  auto bindings = LoadBindings((project / "shaders").lexically_normal());
+  if (!bindings) {
+    std::cerr << bindings.error().message << "\n";
+    return kExitBadInput;
+  }
+  const fs::path case_dir =
+      args.cases.empty() ? (project / "cases").lexically_normal() : fs::path(args.cases);
+  auto cases = LoadCases(case_dir, *bindings);
+  if (!cases) {
+    std::cerr << cases.error().message << "\n";
+    return kExitBadInput;
+  }
+  Suite suite;
+  suite.bindings = std::move(*bindings);
+  suite.shader_sources = (project / "shaders").lexically_normal();
+  suite.cases = std::move(*cases);
+
+  std::vector<std::string> shaders = ShadersWithCases(suite);
+  if (!args.shader.empty()) {
+    if (!suite.bindings.contains(args.shader)) {
+      std::cerr << "error: unknown shader '" << args.shader << "' (no "
+                << (suite.shader_sources / (args.shader + ".toml")).string() << ")\n";
+      return kExitBadInput;
+    }
+    if (std::find(shaders.begin(), shaders.end(), args.shader) == shaders.end()) {
+      std::cerr << "error: shader '" << args.shader << "' has no cases under " << case_dir.string()
+                << "\n";
+      return kExitBadInput;
+    }
+    shaders = {args.shader};
+  }
+  if (shaders.empty()) {
+    std::cerr << "error: no cases under " << case_dir.string() << "\n";
+    return kExitBadInput;
+  }
+
+  auto renderer = CreateOsMesaRenderer();
+  if (!renderer) {
+    std::cerr << "error: " << renderer.error().message << "\n";
+    return kExitBadInput;
+  }
+  const Compiler compiler;
+  int exit_code = kExitPass;
+  for (const std::string& shader : shaders) {
+    const auto result = MutateShader(suite, shader, compiler, **renderer);
+    if (!result) {
+      std::cerr << "error: " << result.error().message << "\n";
+      exit_code = std::max(exit_code, kExitBadInput);
+      continue;
+    }
+    std::cout << Summary(*result) << "\n";
+    for (const MutantStatus listed : {MutantStatus::kSurvived, MutantStatus::kEquivalent}) {
+      for (const MutantOutcome& outcome : result->outcomes) {
+        if (outcome.status == listed) std::cout << MutantLine(outcome) << "\n";
+      }
+    }
+    std::cout << std::flush;
+    const auto score = result->Score();
+    if (score && *score < args.min_score) exit_code = std::max(exit_code, kExitFail);
+  }
+  return exit_code;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,27 @@
+// `shadecheck mutate`: the mutation check of the cases (harness/mutate/mutation_run.h).
+#pragma once
+
+#include <string>
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace shadecheck {
+
+/// The options of `shadecheck mutate`.
+struct MutateArgs {
+  std::string shader;      // empty: every shader that has cases
+  std::string cases;       // case folder; empty: the project's cases/
+  double min_score = 0.0;  // 0..1: exit 1 if a shader scores below it; 0 never fails
+};
+
+/// Adds the `mutate` subcommand to `app`; parsing fills `args`.
+void AddMutateCommand(CLI::App& app, MutateArgs& args);
+
+/// Runs the check; prints per shader `NAME: K killed, S survived, E equivalent, B stillborn of
+/// N: score P%` and one line per survivor and equivalent mutant. Exit code: 0, 1 if a shader
+/// scores below args.min_score, 2 on bad input.
+int RunMutateCommand(const MutateArgs& args);
+
+}  // namespace shadecheck

@@ -1,0 +1,239 @@
+// The mutation check end to end through real glslang and OSMesa on the project's cases.
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "harness/mutate/mutation_run.h"
+#include "harness/mutate/mutator.h"
+#include "tests/cases/temp_folder.h"
+#include "tests/support/gl_session.h"
+
+namespace shadecheck {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+using testing::TheCompiler;
+using testing::TheRenderer;
+
+const fs::path kProject = SHADECHECK_SOURCE_DIR;
+
+// The score every lecture shader's cases should reach: at most one scored mutant in twenty
+// may survive (issue 5's target for a suite strong enough to catch wrong shaders).
+constexpr double kMinScore = 0.95;
+
+std::string ReadFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The project's bindings and every case under cases/, on shader sources from `sources`.
+Suite ProjectSuite(const fs::path& sources = kProject / "shaders") {
+  auto bindings = LoadBindings(kProject / "shaders");
+  EXPECT_TRUE(bindings) << bindings.error().message;
+  if (!bindings) return {};
+  auto cases = LoadCases(kProject / "cases", *bindings);
+  EXPECT_TRUE(cases) << cases.error().message;
+  Suite suite;
+  suite.bindings = std::move(*bindings);
+  suite.shader_sources = sources;
+  if (cases) suite.cases = std::move(*cases);
+  return suite;
+}
+
+// The generated mutant of directional.frag by `op` at `line` (the first, if several).
+Mutant DirectionalMutant(const std::string& op, int line) {
+  const std::vector<std::string> only{op};
+  auto mutants = MutateStage(Stage::kFragment, "directional.frag",
+                             ReadFile(kProject / "shaders" / "directional.frag"), only);
+  EXPECT_TRUE(mutants) << mutants.error().message;
+  if (mutants) {
+    for (const Mutant& m : *mutants) {
+      if (m.line == line) return m;
+    }
+  }
+  ADD_FAILURE() << "no " << op << " mutant on line " << line;
+  return {};
+}
+
+// A hand-made mutant: directional.frag with `from` replaced by `to`.
+Mutant EditedDirectional(const std::string& from, const std::string& to) {
+  Mutant m;
+  m.stage = Stage::kFragment;
+  m.file = "directional.frag";
+  m.op = "by-hand";
+  m.text = ReadFile(kProject / "shaders" / "directional.frag");
+  const size_t at = m.text.find(from);
+  EXPECT_NE(at, std::string::npos) << "'" << from << "' not in directional.frag";
+  if (at != std::string::npos) m.text.replace(at, from.size(), to);
+  return m;
+}
+
+MutantOutcome RunOne(const Mutant& mutant) {
+  const Mutant mutants[] = {mutant};
+  auto result = RunMutants(ProjectSuite(), "directional", mutants, TheCompiler(), TheRenderer());
+  EXPECT_TRUE(result) << result.error().message;
+  if (!result || result->outcomes.size() != 1) return {};
+  return result->outcomes.front();
+}
+
+TEST(Mutation, RemovingTheDiffuseClampIsKilledByABackLitCase) {
+  const Mutant mutant = DirectionalMutant("remove-clamp", 27);
+  ASSERT_EQ(mutant.description,
+            "line 27: max(0.0, dot(Normal, LightDirection)) \u2192 dot(Normal, LightDirection)");
+  const MutantOutcome outcome = RunOne(mutant);
+  EXPECT_EQ(outcome.status, MutantStatus::kKilled) << outcome.detail;
+  EXPECT_THAT(outcome.case_id, StartsWith("directional/"));
+  EXPECT_THAT(outcome.detail, StartsWith("fail: max error "));
+}
+
+TEST(Mutation, SwappingTheArgumentsOfMaxIsEquivalent) {
+  const Mutant mutant = DirectionalMutant("swap-arguments", 27);
+  ASSERT_EQ(mutant.description,
+            "line 27: max(0.0, dot(Normal, LightDirection)) \u2192 "
+            "max(dot(Normal, LightDirection), 0.0)");
+  EXPECT_EQ(RunOne(mutant).status, MutantStatus::kEquivalent);
+}
+
+TEST(Mutation, ARewriteWithTheSameOutputIsEquivalentWhateverItsText) {
+  // No operator makes this one: equivalence is judged on the images, not on the text.
+  const MutantOutcome outcome = RunOne(EditedDirectional(
+      "max(0.0, dot(Normal, LightDirection))", "max(dot(LightDirection, Normal), 0.0) * 1.0"));
+  EXPECT_EQ(outcome.status, MutantStatus::kEquivalent) << outcome.detail;
+}
+
+TEST(Mutation, AChangeWithinTheToleranceSurvives) {
+  // 2^-20 is far below the comparison tolerance (2^-13), yet changes every pixel's bits.
+  const MutantOutcome outcome = RunOne(EditedDirectional(
+      "FragColor = vec4(rgb, Color.a);", "FragColor = vec4(rgb + 1.0 / 1048576.0, Color.a);"));
+  EXPECT_EQ(outcome.status, MutantStatus::kSurvived) << outcome.detail;
+}
+
+TEST(Mutation, AMutantThatDoesNotCompileIsStillborn) {
+  const MutantOutcome outcome =
+      RunOne(EditedDirectional("float diffuse = max(0.0, dot(Normal, LightDirection));",
+                               "float diffuse = max(0.0, dot(Normal, LightDirection))"));
+  EXPECT_EQ(outcome.status, MutantStatus::kStillborn);
+  EXPECT_THAT(outcome.detail, HasSubstr("directional.frag:29: error: "));
+}
+
+TEST(Mutation, AMutantThatCompilesButErrsAtRunTimeIsKilled) {
+  // The program links, but the binding gives the new uniform no value: every case errs.
+  Mutant mutant =
+      EditedDirectional("uniform float Strength;", "uniform float Strength;\nuniform float Extra;");
+  const std::string use = "* specular * Strength;";
+  mutant.text.replace(mutant.text.find(use), use.size(), "* specular * Strength * Extra;");
+  const MutantOutcome with_uniform = RunOne(mutant);
+  EXPECT_EQ(with_uniform.status, MutantStatus::kKilled);
+  EXPECT_THAT(with_uniform.detail, StartsWith("error: "));
+  EXPECT_THAT(with_uniform.detail, HasSubstr("uniform 'Extra' (float) has no value"));
+}
+
+TEST(Mutation, AnOriginalThatFailsItsCasesIsAnError) {
+  const TempFolder folder;
+  for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
+    if (entry.is_regular_file())
+      fs::copy_file(entry.path(), folder.root() / entry.path().filename());
+  }
+  std::string text = ReadFile(kProject / "shaders" / "directional.frag");
+  const std::string clamped = "max(0.0, dot(Normal, LightDirection))";
+  text.replace(text.find(clamped), clamped.size(), "dot(Normal, LightDirection)");
+  folder.Write("directional.frag", text);
+  auto result =
+      MutateShader(ProjectSuite(folder.root()), "directional", TheCompiler(), TheRenderer());
+  ASSERT_FALSE(result);
+  EXPECT_THAT(result.error().message,
+              StartsWith("directional: the original shader does not pass case directional/"));
+}
+
+TEST(Mutation, UnknownShaderIsAnError) {
+  auto result = MutateShader(ProjectSuite(), "toon", TheCompiler(), TheRenderer());
+  ASSERT_FALSE(result);
+  EXPECT_EQ(result.error().message, "unknown shader 'toon'");
+}
+
+TEST(Mutation, ShaderWithoutCasesIsAnError) {
+  Suite suite = ProjectSuite();
+  std::erase_if(suite.cases, [](const CaseSpec& spec) { return spec.shader == "ambient"; });
+  auto result = MutateShader(suite, "ambient", TheCompiler(), TheRenderer());
+  ASSERT_FALSE(result);
+  EXPECT_EQ(result.error().message, "shader 'ambient' has no cases");
+}
+
+TEST(Mutation, ScratchFoldersAreRemoved) {
+  RunOne(DirectionalMutant("nudge-constant", 37));
+  const std::string ours = "shadecheck-mutate-" + std::to_string(::getpid()) + "-";
+  for (const auto& entry : fs::directory_iterator(fs::temp_directory_path())) {
+    EXPECT_THAT(entry.path().filename().string(), ::testing::Not(StartsWith(ours)));
+  }
+}
+
+TEST(MutationScore, KilledOverGeneratedLessStillbornAndEquivalent) {
+  MutationResult result;
+  for (const MutantStatus status :
+       {MutantStatus::kKilled, MutantStatus::kKilled, MutantStatus::kKilled,
+        MutantStatus::kSurvived, MutantStatus::kEquivalent, MutantStatus::kStillborn}) {
+    result.outcomes.push_back({Mutant{}, status, "", ""});
+  }
+  EXPECT_EQ(result.Count(MutantStatus::kKilled), 3);
+  ASSERT_TRUE(result.Score());
+  EXPECT_DOUBLE_EQ(*result.Score(), 0.75);
+}
+
+TEST(MutationScore, NoScoredMutantHasNoScore) {
+  MutationResult result;
+  result.outcomes.push_back({Mutant{}, MutantStatus::kEquivalent, "", ""});
+  EXPECT_FALSE(result.Score());
+}
+
+// (b) Every shader with cases, one test each: its cases must kill nearly every mutant.
+class ShaderMutation : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShaderMutation, CasesKillNearlyEveryMutant) {
+  auto result = MutateShader(ProjectSuite(), GetParam(), TheCompiler(), TheRenderer());
+  ASSERT_TRUE(result) << result.error().message;
+  std::string survivors;
+  for (const MutantOutcome& outcome : result->outcomes) {
+    if (outcome.status != MutantStatus::kSurvived) continue;
+    survivors += "\n  " + outcome.mutant.file + ":" + std::to_string(outcome.mutant.line) + ":" +
+                 std::to_string(outcome.mutant.column) + "  " + outcome.mutant.op + "  " +
+                 outcome.mutant.description;
+  }
+  ASSERT_TRUE(result->Score()) << "no scored mutant";
+  EXPECT_GE(*result->Score(), kMinScore)
+      << result->Count(MutantStatus::kKilled) << " killed, "
+      << result->Count(MutantStatus::kSurvived) << " survived, "
+      << result->Count(MutantStatus::kEquivalent) << " equivalent, "
+      << result->Count(MutantStatus::kStillborn) << " stillborn of " << result->outcomes.size()
+      << "; survivors:" << survivors;
+}
+
+std::vector<std::string> ShadersWithProjectCases() {
+  auto bindings = LoadBindings(kProject / "shaders");
+  if (!bindings) return {};
+  auto cases = LoadCases(kProject / "cases", *bindings);
+  if (!cases) return {};
+  Suite suite;
+  suite.cases = std::move(*cases);
+  return ShadersWithCases(suite);
+}
+
+std::string ShaderName(const ::testing::TestParamInfo<std::string>& param) { return param.param; }
+
+INSTANTIATE_TEST_SUITE_P(Shaders, ShaderMutation, ::testing::ValuesIn(ShadersWithProjectCases()),
+                         ShaderName);
+
+}  // namespace
+}  // namespace shadecheck
