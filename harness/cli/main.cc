@@ -10,6 +10,7 @@
 
 #include "harness/cases/binding.h"
 #include "harness/cli/cli_common.h"
+#include "harness/cli/list_command.h"
 #include "harness/cli/mutate_command.h"
 #include "harness/cases/case_file.h"
 #include "harness/compile/compiler.h"
@@ -138,6 +139,8 @@ int main(int argc, char** argv) {
                 "Write expected, actual and heat-map images of every case, not only failing ones");
   shadecheck::MutateArgs mutate_args;
   shadecheck::AddMutateCommand(app, mutate_args);
+  shadecheck::ListArgs list_args;
+  shadecheck::AddListCommand(app, list_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -146,5 +149,6 @@ int main(int argc, char** argv) {
   }
   if (*run) return shadecheck::Run(run_args);
   if (app.got_subcommand("mutate")) return shadecheck::RunMutateCommand(mutate_args);
+  if (app.got_subcommand("list")) return shadecheck::RunListCommand(list_args);
   return shadecheck::kExitBadInput;
 }

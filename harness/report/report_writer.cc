@@ -138,6 +138,7 @@ nlohmann::ordered_json CaseJson(const CaseResult& result, std::string_view stem)
   json["id"] = result.id;
   json["shader"] = result.shader;
   json["path"] = result.path;
+  if (!result.description.empty()) json["description"] = result.description;
   json["status"] = StatusName(result.status);
   if (result.status == CaseStatus::kError) {
     json["message"] = result.message;

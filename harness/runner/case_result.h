@@ -39,6 +39,7 @@ struct CaseResult {
   std::string id;      // stable case id
   std::string shader;  // shader name
   std::string path;    // case file
+  std::string description;  // the case file's description
   CaseStatus status = CaseStatus::kError;
   std::string message;  // kError: `path:line:col: what is wrong`; kXfail: the expected reason;
                         // kFail of an xfail case: why its pass is unexpected; else empty

@@ -26,6 +26,7 @@ CaseResult ErrorResult(const CaseSpec& spec, std::string message) {
   result.id = spec.id;
   result.shader = spec.shader;
   result.path = spec.path;
+  result.description = spec.description;
   result.status = CaseStatus::kError;
   result.message = std::move(message);
   return result;
@@ -233,6 +234,7 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec) {
   result.id = spec.id;
   result.shader = spec.shader;
   result.path = spec.path;
+  result.description = spec.description;
   result.comparison = Compare(expected, *actual);
   result.depth_ties = expected.depth_ties;
   const bool passed = result.comparison->passed;

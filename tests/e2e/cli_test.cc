@@ -163,3 +163,32 @@ TEST(Cli, MissingShaderFolderExitsTwo) {
 
 }  // namespace
 }  // namespace shadecheck
+
+namespace shadecheck {
+namespace {
+
+TEST(Cli, SuiteDocIsTheOutputOfList) {
+  // docs/suite.md is generated: regenerate it with `build/shadecheck list > docs/suite.md`.
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "list");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_EQ(o.out, Slurp(kProject / "docs" / "suite.md"))
+      << "docs/suite.md is stale: run build/shadecheck list > docs/suite.md";
+}
+
+TEST(Cli, MutatePrintsTheScoreAndTheEquivalents) {
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "mutate --shader ambient --min-score 0.95");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("ambient: "));
+  EXPECT_THAT(o.out, HasSubstr(" killed, "));
+  EXPECT_THAT(o.out, HasSubstr(": score "));
+}
+
+TEST(Cli, MutateUnknownShaderExitsTwo) {
+  const TempFolder scratch;
+  EXPECT_EQ(Shadecheck(scratch, "mutate --shader no_such_shader").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace shadecheck
