@@ -1,0 +1,590 @@
+// An interval scalar for the lighting templates of reference/lighting.h: a value is the set of
+// floats a conforming GLSL implementation may return for it, kept as [lo, hi] in double (both ends
+// are floats or infinities) plus flags. Each operation maps its input intervals to every result
+// GLSL 4.60 section 4.7.1 allows (the table in the project's NUMERICS.md): the exact result range,
+// evaluated in double and enclosed outward, widened by the operation's error in float ULPs, its
+// ends then rounded to floats. This is the dEQP builtin-precision approach (tcuInterval) applied
+// to whole lighting formulas.
+//
+// Rules that hold for every operation:
+// - `undefined`: some value in the inputs makes GLSL call the result undefined (pow(x < 0, y),
+//   pow(0, y <= 0), log of x <= 0, sqrt of x < 0, inversesqrt of x <= 0, division by an interval
+//   holding 0, smoothstep with edge0 >= edge1, clamp with minVal > maxVal). An undefined interval
+//   is unbounded, may be NaN and stays undefined through every later operation.
+// - `may_be_nan`: the result may be NaN without being undefined (inf - inf, 0 * inf, a division
+//   by |b| outside [2^-126, 2^126], where GLSL requires nothing). GLSL need not propagate a NaN, so
+//   such an interval is unbounded too, and so is anything computed from it.
+// - Denormals may be flushed to zero anywhere: an interval reaching into the float denormal range
+//   (-2^-126, 2^-126) also holds 0, so a denormal input acts as 0 as well.
+// - a * b + c is covered whether the GPU fuses it or not (outward rounding of the product only
+//   widens), so every template written with + and * also admits FMA.
+// - Comparisons answer kTrue, kFalse or kEither; Select of kEither is the union of both branches.
+//   There is deliberately no bool operator< or operator==: a branch on an interval must go
+//   through Select.
+#pragma once
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+
+#include <glm/glm.hpp>
+
+namespace shadecheck::reference {
+
+// GLSL 4.60 section 4.7.1 error bounds for float (highp) results, in float ULPs of the result
+// unless noted. + - * are correctly rounded: that is realised exactly by rounding the exact result
+// outward to the floats either side of it, which also admits the directed rounding that the
+// "rounding mode within 1 ULP" clause allows.
+
+/// + - *: correctly rounded (half an ULP from round-to-nearest; done by outward rounding).
+inline constexpr double kCorrectlyRoundedUlps = 0.5;
+/// a / b: 2.5 ULP while |b| lies in [kDivisorMin, kDivisorMax].
+inline constexpr double kDivisionUlps = 2.5;
+/// Smallest |b| for which a / b keeps kDivisionUlps; below it GLSL requires nothing.
+inline constexpr double kDivisorMin = 0x1p-126;
+/// Largest |b| for which a / b keeps kDivisionUlps; above it GLSL requires nothing.
+inline constexpr double kDivisorMax = 0x1p126;
+/// exp2(x): (3 + 2|x|) ULP, the constant part.
+inline constexpr double kExp2Ulps = 3.0;
+/// exp2(x): (3 + 2|x|) ULP, the part per unit of |x|.
+inline constexpr double kExp2UlpsPerUnit = 2.0;
+/// exp2(x): an allowance beyond GLSL's bound, measured, not a GLSL rule. llvmpipe reduces the
+/// argument as f = x - floor(x) in float; for x in (-0.2, 0) rounding f (in [0.8, 1)) costs up to
+/// 0.35 ULP of the result on top of its polynomial's 3.03: measured 3.39 ULP at x = -0.066 where
+/// GLSL allows 3.13 (and exp, through exp2, 3.39 at x = -0.0505).
+inline constexpr double kExp2ArgumentReductionUlps = 0.5;
+/// |x| counted in exp2's error at most: beyond 150 the float result is 0 or inf anyway, and the
+/// literal bound's growth on a denormal result has no meaning (llvmpipe clamps x to [-127, 129]).
+inline constexpr double kExp2ArgumentCap = 150.0;
+/// log(x), log2(x): 3 ULP for x outside [kLogAbsoluteLow, kLogAbsoluteHigh].
+inline constexpr double kLogUlps = 3.0;
+/// log(x), log2(x): absolute error 2^-21 for x inside [kLogAbsoluteLow, kLogAbsoluteHigh].
+inline constexpr double kLogAbsoluteError = 0x1p-21;
+/// Lower end of the range where log's error is absolute.
+inline constexpr double kLogAbsoluteLow = 0.5;
+/// Upper end of the range where log's error is absolute.
+inline constexpr double kLogAbsoluteHigh = 2.0;
+/// inversesqrt(x): 2 ULP (sqrt inherits 1.0 / inversesqrt(x): this, then kDivisionUlps).
+inline constexpr double kInverseSqrtUlps = 2.0;
+/// Relative error allowed for the double evaluation of exp2, log, log2, sqrt and division
+/// (glibc's are within 1 double ULP, 2^-52; this is 4 of them).
+inline constexpr double kDoubleEvalError = 0x1p-50;
+
+/// The answer of a comparison between intervals: true for every pair of values, false for every
+/// pair, or either (the GPU may take both branches: Select unions them).
+enum class Decision : std::uint8_t { kTrue, kFalse, kEither };
+
+class Interval;
+namespace internal {
+struct IntervalAccess;
+}  // namespace internal
+
+// The operations the templates find by argument-dependent lookup (declared ahead for the hidden
+// friends below).
+inline Interval Sqrt(const Interval& x);
+inline Interval Pow(const Interval& x, const Interval& y);
+inline Interval Exp(const Interval& x);
+inline Interval Min(const Interval& a, const Interval& b);
+inline Interval Max(const Interval& a, const Interval& b);
+inline Interval Abs(const Interval& x);
+
+/// Every float a conforming GPU may produce for one scalar: [lo, hi], both floats or infinities.
+class Interval {
+ public:
+  /// Trivial, as a double: Interval() and Interval{} are [0, 0], `Interval x;` is indeterminate
+  /// (glm keeps vector components in unions, which need a trivial default constructor).
+  constexpr Interval() = default;
+  /// As Exact; lets the templates write T(0).
+  constexpr explicit Interval(double value);
+
+  /// A float input (a point); a double that is not a float is enclosed as by RoundedToFloat.
+  static constexpr Interval Exact(double value);
+  /// A double result stored as float: the floats either side of `value` (half an ULP each side).
+  static constexpr Interval RoundedToFloat(double value);
+  /// Every float in [low, high] (low <= high), ends rounded outward to floats.
+  static constexpr Interval Bounds(double low, double high);
+  /// A result GLSL leaves undefined.
+  static constexpr Interval Undefined();
+
+  /// Lowest possible value (-inf when unbounded below).
+  constexpr double lo() const { return lo_; }
+  /// Highest possible value (+inf when unbounded above).
+  constexpr double hi() const { return hi_; }
+  /// Whether GLSL leaves the result undefined for some of the inputs.
+  constexpr bool undefined() const { return (flags_ & kUndefinedFlag) != 0; }
+  /// Whether the GPU may produce NaN (also true of an undefined interval).
+  constexpr bool may_be_nan() const { return (flags_ & kMayBeNanFlag) != 0; }
+  /// hi - lo; +inf when unbounded.
+  constexpr double Width() const { return hi_ - lo_; }
+  /// (lo + hi) / 2; NaN when unbounded both ways.
+  constexpr double Mid() const { return 0.5 * lo_ + 0.5 * hi_; }
+
+ private:
+  friend struct internal::IntervalAccess;
+  static constexpr std::uint8_t kUndefinedFlag = 1;
+  static constexpr std::uint8_t kMayBeNanFlag = 2;
+
+  constexpr Interval(double low, double high, std::uint8_t flags)
+      : lo_(low), hi_(high), flags_(flags) {}
+
+  // Lower-case hooks for lighting.h's `using std::sqrt; sqrt(x)`: hidden friends, found only by
+  // argument-dependent lookup, so they never hide std::sqrt from code in this namespace.
+  friend Interval sqrt(const Interval& x) { return Sqrt(x); }
+  friend Interval pow(const Interval& x, const Interval& y) { return Pow(x, y); }
+  friend Interval exp(const Interval& x) { return Exp(x); }
+  friend Interval min(const Interval& a, const Interval& b) { return Min(a, b); }
+  friend Interval max(const Interval& a, const Interval& b) { return Max(a, b); }
+  friend Interval abs(const Interval& x) { return Abs(x); }
+
+  double lo_;
+  double hi_;
+  std::uint8_t flags_;
+};
+
+/// Three interval components, with glm's component-wise operators.
+using IntervalVec3 = glm::vec<3, Interval>;
+
+namespace internal {
+
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+inline constexpr double kMaxFloat = std::numeric_limits<float>::max();
+inline constexpr double kMinNormalFloat = std::numeric_limits<float>::min();           // 2^-126
+inline constexpr double kMinDenormalFloat = std::numeric_limits<float>::denorm_min();  // 2^-149
+
+/// Builds intervals for the operations, which keep the invariants themselves.
+struct IntervalAccess {
+  static constexpr Interval Make(double low, double high, std::uint8_t flags = 0) {
+    return Interval(low, high, flags);
+  }
+  static constexpr std::uint8_t Flags(const Interval& x) { return x.flags_; }
+  static constexpr std::uint8_t Flags(const Interval& a, const Interval& b) {
+    return static_cast<std::uint8_t>(a.flags_ | b.flags_);
+  }
+  /// Unbounded, may be NaN, defined: what GLSL leaves unconstrained.
+  static constexpr Interval Anything() {
+    return Interval(-kInfinity, kInfinity, Interval::kMayBeNanFlag);
+  }
+  /// The result of an operation on flagged inputs: undefined stays undefined, else anything.
+  static constexpr Interval Propagated(std::uint8_t flags) {
+    return (flags & Interval::kUndefinedFlag) != 0 ? Interval::Undefined() : Anything();
+  }
+};
+
+/// `f` stepped down one float when `step` (branch-free: the float order as a signed integer
+/// order, -0 just below +0). With `step`, f is not -inf.
+constexpr float StepFloatDown(float f, bool step) {
+  const auto bits = std::bit_cast<std::int32_t>(f);
+  const std::int32_t order = bits ^ ((bits >> 31) & 0x7fffffff);
+  const std::int32_t stepped = order - static_cast<std::int32_t>(step);
+  return std::bit_cast<float>(stepped ^ ((stepped >> 31) & 0x7fffffff));
+}
+
+/// The largest float <= s + e, where e is the rounding error of the double s (0 when s is
+/// exact, NaN when s is infinite); -inf and +inf stand for values beyond the float range.
+constexpr double FloatDown(double s, double e = 0) {
+  const float f = static_cast<float>(s);
+  const double back = f;
+  return StepFloatDown(f, (back > s) | ((back == s) & (e < 0)));
+}
+
+/// The smallest float >= s + e, as FloatDown.
+constexpr double FloatUp(double s, double e = 0) { return -FloatDown(-s, -e); }
+
+/// a + b = s + e exactly (Knuth's TwoSum).
+struct ExactSum {
+  double s;
+  double e;
+};
+constexpr ExactSum TwoSum(double a, double b) {
+  const double s = a + b;
+  const double b_part = s - a;
+  return {s, (a - (s - b_part)) + (b - b_part)};
+}
+
+/// The gap between floats at `magnitude` (>= 0, finite): 2^(e - 23) for a normal float of
+/// exponent e, 2^-149 in the denormal range, 2^104 beyond the largest float.
+inline double FloatUlp(double magnitude) {
+  if (!(magnitude >= kMinNormalFloat)) return kMinDenormalFloat;
+  const auto bits = std::bit_cast<std::uint64_t>(std::min(magnitude, kMaxFloat));
+  return std::bit_cast<double>(((bits >> 52) - 23) << 52);
+}
+
+/// [low, high] with 0 added when it reaches into the float denormal range.
+constexpr Interval Flushed(double low, double high) {
+  if (low < kMinNormalFloat && high > -kMinNormalFloat) {
+    low = std::min(low, 0.0);
+    high = std::max(high, 0.0);
+  }
+  return IntervalAccess::Make(low, high);
+}
+
+/// A correctly rounded result whose exact range is [low.s + low.e, high.s + high.e].
+constexpr Interval RoundedOutward(ExactSum low, ExactSum high) {
+  return Flushed(FloatDown(low.s, low.e), FloatUp(high.s, high.e));
+}
+
+/// Every float within `ulps` float ULPs (or `absolute`, whichever is larger) of [low, high], the
+/// exact range as evaluated in double (to within kDoubleEvalError). The ULP is that of the larger
+/// end; with one end infinite, that of twice the finite end (the next binade, where the ULP at
+/// most doubles; farther points stay farther). Ends beyond the float range become infinite.
+inline Interval WithError(double low, double high, double ulps, double absolute = 0) {
+  const bool low_finite = std::isfinite(low);
+  const bool high_finite = std::isfinite(high);
+  double magnitude = 0;
+  if (low_finite && high_finite) {
+    magnitude = std::max(std::fabs(low), std::fabs(high));
+  } else if (low_finite) {
+    magnitude = 2 * std::fabs(low);
+  } else if (high_finite) {
+    magnitude = 2 * std::fabs(high);
+  }
+  const double error = std::max(ulps * FloatUlp(magnitude), absolute);
+  if (low_finite) low -= error + std::fabs(low) * kDoubleEvalError;
+  if (high_finite) high += error + std::fabs(high) * kDoubleEvalError;
+  // Inward: every float the band admits is inside it.
+  low = low < -kMaxFloat ? -kInfinity : FloatUp(low);
+  high = high > kMaxFloat ? kInfinity : FloatDown(high);
+  return Flushed(low, high);
+}
+
+/// a + b for operands that are not flagged and cannot meet as inf - inf.
+constexpr Interval SumOfBounded(const Interval& a, const Interval& b) {
+  return RoundedOutward(TwoSum(a.lo(), b.lo()), TwoSum(a.hi(), b.hi()));
+}
+
+/// `x` with its lower end raised to 0 (for functions whose values are never negative).
+constexpr Interval NonNegative(const Interval& x) {
+  return IntervalAccess::Make(std::max(x.lo(), 0.0), std::max(x.hi(), 0.0),
+                              IntervalAccess::Flags(x));
+}
+
+/// log or log2 over x in [low, high] (low >= 0), `value_low`/`value_high` its exact ends: 3 ULP
+/// where x may lie outside [0.5, 2], absolute 2^-21 where it may lie inside.
+inline Interval LogBand(double low, double high, double value_low, double value_high) {
+  const double ulps = (low < kLogAbsoluteLow || high > kLogAbsoluteHigh) ? kLogUlps : 0.0;
+  const double absolute =
+      (low <= kLogAbsoluteHigh && high >= kLogAbsoluteLow) ? kLogAbsoluteError : 0.0;
+  return WithError(value_low, value_high, ulps, absolute);
+}
+
+}  // namespace internal
+
+constexpr Interval Interval::Bounds(double low, double high) {
+  if (low != low || high != high) return internal::IntervalAccess::Anything();
+  return internal::Flushed(internal::FloatDown(low), internal::FloatUp(high));
+}
+constexpr Interval Interval::Exact(double value) { return Bounds(value, value); }
+constexpr Interval Interval::RoundedToFloat(double value) { return Bounds(value, value); }
+constexpr Interval Interval::Undefined() {
+  return Interval(-internal::kInfinity, internal::kInfinity, kUndefinedFlag | kMayBeNanFlag);
+}
+constexpr Interval::Interval(double value) : Interval(Exact(value)) {}
+
+/// log2(e) as the floats either side of it: an implementation may multiply by either.
+inline constexpr Interval kLog2E = Interval::Bounds(std::numbers::log2e, std::numbers::log2e);
+
+// ---- Exact operations -------------------------------------------------------------------------
+
+/// -x, exact.
+constexpr Interval operator-(const Interval& x) {
+  return internal::IntervalAccess::Make(-x.hi(), -x.lo(), internal::IntervalAccess::Flags(x));
+}
+
+/// The union of two intervals (and of their flags).
+constexpr Interval Hull(const Interval& a, const Interval& b) {
+  return internal::IntervalAccess::Make(std::min(a.lo(), b.lo()), std::max(a.hi(), b.hi()),
+                                        internal::IntervalAccess::Flags(a, b));
+}
+
+/// GLSL min, exact.
+inline Interval Min(const Interval& a, const Interval& b) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
+  return internal::Flushed(std::min(a.lo(), b.lo()), std::min(a.hi(), b.hi()));
+}
+
+/// GLSL max, exact.
+inline Interval Max(const Interval& a, const Interval& b) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
+  return internal::Flushed(std::max(a.lo(), b.lo()), std::max(a.hi(), b.hi()));
+}
+
+/// GLSL abs, exact.
+inline Interval Abs(const Interval& x) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
+  if (x.lo() >= 0) return x;
+  if (x.hi() <= 0) return -x;
+  return IntervalAccess::Make(0, std::max(-x.lo(), x.hi()));
+}
+
+/// GLSL clamp(x, min_value, max_value) = min(max(x, min_value), max_value); undefined where
+/// min_value > max_value.
+inline Interval Clamp(const Interval& x, const Interval& min_value, const Interval& max_value) {
+  if (min_value.hi() > max_value.lo()) return Interval::Undefined();
+  return Min(Max(x, min_value), max_value);
+}
+
+// ---- Correctly rounded arithmetic -------------------------------------------------------------
+
+/// a + b, correctly rounded.
+inline Interval operator+(const Interval& a, const Interval& b) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
+  if (std::isnan(a.lo() + b.hi()) || std::isnan(a.hi() + b.lo())) {
+    return IntervalAccess::Anything();  // inf - inf
+  }
+  return internal::SumOfBounded(a, b);
+}
+
+/// a - b, correctly rounded.
+inline Interval operator-(const Interval& a, const Interval& b) { return a + -b; }
+
+/// a * b, correctly rounded (the product of two floats is exact in double).
+inline Interval operator*(const Interval& a, const Interval& b) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
+  const double p0 = a.lo() * b.lo();
+  const double p1 = a.lo() * b.hi();
+  const double p2 = a.hi() * b.lo();
+  const double p3 = a.hi() * b.hi();
+  if (std::isnan(p0) || std::isnan(p1) || std::isnan(p2) || std::isnan(p3)) {
+    return IntervalAccess::Anything();  // 0 * inf
+  }
+  return internal::RoundedOutward({std::min(std::min(p0, p1), std::min(p2, p3)), 0},
+                                  {std::max(std::max(p0, p1), std::max(p2, p3)), 0});
+}
+
+/// x * x where both operands are the same value: never negative, tighter than x * x across 0.
+inline Interval Square(const Interval& x) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
+  const double low = x.lo() * x.lo();
+  const double high = x.hi() * x.hi();
+  if (x.lo() >= 0) return internal::RoundedOutward({low, 0}, {high, 0});
+  if (x.hi() <= 0) return internal::RoundedOutward({high, 0}, {low, 0});
+  return internal::RoundedOutward({0, 0}, {std::max(low, high), 0});
+}
+
+// ---- Operations with an error in ULPs ---------------------------------------------------------
+
+/// a / b within kDivisionUlps; undefined where b may be 0, anything where |b| may leave
+/// [kDivisorMin, kDivisorMax].
+inline Interval operator/(const Interval& a, const Interval& b) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
+  if (b.lo() <= 0 && b.hi() >= 0) return Interval::Undefined();
+  const bool positive = b.lo() > 0;
+  const double divisor_min = positive ? b.lo() : -b.hi();
+  const double divisor_max = positive ? b.hi() : -b.lo();
+  if (divisor_min < kDivisorMin || divisor_max > kDivisorMax) return IntervalAccess::Anything();
+  const double q0 = a.lo() / b.lo();
+  const double q1 = a.lo() / b.hi();
+  const double q2 = a.hi() / b.lo();
+  const double q3 = a.hi() / b.hi();
+  return internal::WithError(std::min(std::min(q0, q1), std::min(q2, q3)),
+                             std::max(std::max(q0, q1), std::max(q2, q3)), kDivisionUlps);
+}
+
+/// GLSL exp2 within (3 + 2|x|) ULP (|x| counted up to kExp2ArgumentCap) plus
+/// kExp2ArgumentReductionUlps; never negative.
+inline Interval Exp2(const Interval& x) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
+  const double argument =
+      std::min(std::max(std::fabs(x.lo()), std::fabs(x.hi())), kExp2ArgumentCap);
+  return internal::NonNegative(
+      internal::WithError(std::exp2(x.lo()), std::exp2(x.hi()),
+                          kExp2Ulps + kExp2ArgumentReductionUlps + kExp2UlpsPerUnit * argument));
+}
+
+/// GLSL exp, modelled as exp2(x * log2(e)) with exp2's bound, as llvmpipe computes it (a float
+/// product by either float neighbour of log2(e)); exp's literal (3 + 2|x|) ULP would flake:
+/// llvmpipe was measured 3.39 ULP off at x = -0.0505, where it allows 3.10. The band contains the
+/// literal one, as |x * log2(e)| > |x|.
+inline Interval Exp(const Interval& x) { return Exp2(x * kLog2E); }
+
+/// GLSL log2: 3 ULP outside [0.5, 2], absolute 2^-21 inside; undefined where x may be <= 0.
+inline Interval Log2(const Interval& x) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
+  if (x.lo() <= 0) return Interval::Undefined();
+  return internal::LogBand(x.lo(), x.hi(), std::log2(x.lo()), std::log2(x.hi()));
+}
+
+/// GLSL log (natural): as Log2's bounds; undefined where x may be <= 0.
+inline Interval Log(const Interval& x) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
+  if (x.lo() <= 0) return Interval::Undefined();
+  return internal::LogBand(x.lo(), x.hi(), std::log(x.lo()), std::log(x.hi()));
+}
+
+/// GLSL inversesqrt within 2 ULP; undefined where x may be <= 0.
+inline Interval InverseSqrt(const Interval& x) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
+  if (x.lo() <= 0) return Interval::Undefined();
+  return internal::NonNegative(
+      internal::WithError(1 / std::sqrt(x.hi()), 1 / std::sqrt(x.lo()), kInverseSqrtUlps));
+}
+
+/// GLSL sqrt, inherited from 1.0 / inversesqrt(x); sqrt(0) = 0, sqrt(inf) = inf; undefined where
+/// x may be < 0.
+inline Interval Sqrt(const Interval& x) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
+  if (x.lo() < 0) return Interval::Undefined();
+  if (x.hi() == 0) return Interval();
+  if (x.lo() == internal::kInfinity) return x;
+  // The positive finite floats of x (a denormal one unflushed included), through 1 / inversesqrt:
+  // there the reciprocal lies in [2^-64, 2^75], inside the division's range.
+  const double low = std::max(x.lo(), internal::kMinDenormalFloat);
+  const double high = std::min(x.hi(), internal::kMaxFloat);
+  const Interval reciprocal =
+      internal::WithError(1 / std::sqrt(high), 1 / std::sqrt(low), kInverseSqrtUlps);
+  const Interval root =
+      internal::WithError(1 / reciprocal.hi(), 1 / reciprocal.lo(), kDivisionUlps);
+  return IntervalAccess::Make(x.lo() == 0 ? 0.0 : root.lo(),
+                              x.hi() == internal::kInfinity ? x.hi() : root.hi());
+}
+
+/// GLSL pow, inherited from exp2(y * log2(x)); pow(0, y > 0) = 0 (llvmpipe forces it, the formula
+/// tends to it); undefined where x may be < 0, or x may be 0 while y may be <= 0.
+inline Interval Pow(const Interval& x, const Interval& y) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(x, y)) return IntervalAccess::Propagated(flags);
+  if (x.lo() < 0) return Interval::Undefined();
+  const bool may_be_zero = x.lo() == 0;
+  if (may_be_zero && y.lo() <= 0) return Interval::Undefined();
+  if (x.hi() == 0) return Interval();
+  // log2 over the positive floats of x; where x may be 0 (or a denormal) it reaches -inf.
+  const Interval log2_x = internal::LogBand(
+      x.lo(), x.hi(), may_be_zero ? -internal::kInfinity : std::log2(x.lo()), std::log2(x.hi()));
+  const Interval result = Exp2(y * log2_x);
+  return may_be_zero ? Hull(result, Interval()) : result;
+}
+
+/// GLSL mix(x, y, a) = x * (1 - a) + y * a.
+inline Interval Mix(const Interval& x, const Interval& y, const Interval& a) {
+  return x * (Interval(1) - a) + y * a;
+}
+
+/// GLSL smoothstep: t = clamp((x - edge0) / (edge1 - edge0), 0, 1), then t * t * (3 - 2 * t);
+/// undefined where edge0 >= edge1 may hold.
+inline Interval Smoothstep(const Interval& edge0, const Interval& edge1, const Interval& x) {
+  if (edge0.hi() >= edge1.lo()) return Interval::Undefined();
+  const Interval t = Clamp((x - edge0) / (edge1 - edge0), Interval(0), Interval(1));
+  return t * t * (Interval(3) - Interval(2) * t);
+}
+
+// ---- Vectors ----------------------------------------------------------------------------------
+
+/// p + q + r in every order GLSL may sum them (the union of the three).
+inline Interval SumInAnyOrder(const Interval& p, const Interval& q, const Interval& r) {
+  using internal::IntervalAccess;
+  const bool finite = std::isfinite(p.lo() + p.hi() + q.lo() + q.hi() + r.lo() + r.hi());
+  if (IntervalAccess::Flags(p, q) != 0 || IntervalAccess::Flags(r) != 0 || !finite) {
+    return Hull(Hull((p + q) + r, (p + r) + q), (q + r) + p);
+  }
+  // Finite, unflagged operands: a partial sum may overflow to one infinity, never meet the other.
+  using internal::SumOfBounded;
+  const Interval first = SumOfBounded(SumOfBounded(p, q), r);
+  const Interval second = SumOfBounded(SumOfBounded(p, r), q);
+  const Interval third = SumOfBounded(SumOfBounded(q, r), p);
+  return IntervalAccess::Make(std::min(std::min(first.lo(), second.lo()), third.lo()),
+                              std::max(std::max(first.hi(), second.hi()), third.hi()));
+}
+
+/// dot(v, v) as a sum of squares (both operands the same value): never negative, and bounded
+/// where the product of two independent intervals would not be.
+inline Interval DotSelf(const IntervalVec3& v) {
+  return SumInAnyOrder(Square(v.x), Square(v.y), Square(v.z));
+}
+
+/// GLSL dot: the sum of products in every order; the same object twice is DotSelf.
+inline Interval Dot(const IntervalVec3& a, const IntervalVec3& b) {
+  if (&a == &b) return DotSelf(a);
+  return SumInAnyOrder(a.x * b.x, a.y * b.y, a.z * b.z);
+}
+
+/// GLSL length = sqrt(dot(v, v)).
+inline Interval Length(const IntervalVec3& v) { return Sqrt(DotSelf(v)); }
+
+/// GLSL normalize = v / length(v); undefined where the length may be 0 (a zero vector, or one
+/// whose squares underflow to denormals).
+inline IntervalVec3 Normalize(const IntervalVec3& v) {
+  const Interval length = Length(v);
+  return IntervalVec3(v.x / length, v.y / length, v.z / length);
+}
+
+// ---- Comparisons and branches -----------------------------------------------------------------
+
+/// a < b.
+inline Decision Less(const Interval& a, const Interval& b) {
+  if (internal::IntervalAccess::Flags(a, b) != 0) return Decision::kEither;
+  if (a.hi() < b.lo()) return Decision::kTrue;
+  if (a.lo() >= b.hi()) return Decision::kFalse;
+  return Decision::kEither;
+}
+
+/// a <= b.
+inline Decision LessEqual(const Interval& a, const Interval& b) {
+  if (internal::IntervalAccess::Flags(a, b) != 0) return Decision::kEither;
+  if (a.hi() <= b.lo()) return Decision::kTrue;
+  if (a.lo() > b.hi()) return Decision::kFalse;
+  return Decision::kEither;
+}
+
+/// a > b.
+inline Decision Greater(const Interval& a, const Interval& b) { return Less(b, a); }
+
+/// a >= b.
+inline Decision GreaterEqual(const Interval& a, const Interval& b) { return LessEqual(b, a); }
+
+/// a == b (-0 equals 0).
+inline Decision Equal(const Interval& a, const Interval& b) {
+  if (internal::IntervalAccess::Flags(a, b) != 0) return Decision::kEither;
+  if (a.lo() == a.hi() && b.lo() == b.hi() && a.lo() == b.lo()) return Decision::kTrue;
+  if (a.hi() < b.lo() || b.hi() < a.lo()) return Decision::kFalse;
+  return Decision::kEither;
+}
+
+/// a != b.
+inline Decision NotEqual(const Interval& a, const Interval& b) {
+  switch (Equal(a, b)) {
+    case Decision::kTrue:
+      return Decision::kFalse;
+    case Decision::kFalse:
+      return Decision::kTrue;
+    case Decision::kEither:
+      break;
+  }
+  return Decision::kEither;
+}
+
+/// `if_true` or `if_false` as `condition` says; both (their union) when it says either.
+constexpr Interval Select(Decision condition, const Interval& if_true, const Interval& if_false) {
+  switch (condition) {
+    case Decision::kTrue:
+      return if_true;
+    case Decision::kFalse:
+      return if_false;
+    case Decision::kEither:
+      break;
+  }
+  return Hull(if_true, if_false);
+}
+
+/// Whether the GPU's float output `value` is one the band admits (NaN only where it may be NaN).
+inline bool Contains(const Interval& band, float value) {
+  if (band.undefined()) return true;
+  if (std::isnan(value)) return band.may_be_nan();
+  return band.lo() <= value && value <= band.hi();
+}
+
+}  // namespace shadecheck::reference
