@@ -8,6 +8,9 @@
 namespace shadecheck::reference {
 namespace {
 
+// The AsInterval overloads of lighting.h and the shared headers, beside this file's own.
+using reference::AsInterval;
+
 /// Offset of the normal in the varyings, after the four colour channels.
 constexpr int kNormalVarying = 4;
 
@@ -21,6 +24,18 @@ struct DirectionalLight {
   T shininess;
   T strength;
 };
+
+/// The light as interval points.
+DirectionalLight<Interval> AsInterval(const DirectionalLight<double>& light) {
+  return {
+      .ambient = AsInterval(light.ambient),
+      .light_color = AsInterval(light.light_color),
+      .light_direction = AsInterval(light.light_direction),
+      .half_vector = AsInterval(light.half_vector),
+      .shininess = AsInterval(light.shininess),
+      .strength = AsInterval(light.strength),
+  };
+}
 
 /// Where the model leaves the shader's literal semantics for the intended lighting.
 struct DirectionalSwitches {
@@ -46,34 +61,62 @@ glm::vec<4, T> ShadeDirectional(const DirectionalLight<T>& light,
   return glm::vec<4, T>(rgb, color.w);
 }
 
+/// directional.vert for `in`: writes the colour and the normalised eye-space normal.
+template <typename T>
+void DirectionalVertex(const glm::mat<3, 3, T>& normal_matrix, const Vertex& in, T* varyings_out) {
+  for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = T(in.color[i]);
+  const glm::vec<3, T> normal = Normalize(MatVec(normal_matrix, glm::vec<3, T>(in.normal)));
+  for (int i = 0; i < 3; ++i) varyings_out[kNormalVarying + i] = normal[i];
+}
+
+/// directional.frag on the interpolated colour and normal.
+template <typename T>
+glm::vec<4, T> DirectionalFragment(const DirectionalLight<T>& light,
+                                   const DirectionalSwitches& switches, const T* varyings) {
+  const glm::vec<4, T> color(varyings[0], varyings[1], varyings[2], varyings[3]);
+  const glm::vec<3, T> normal(varyings[kNormalVarying], varyings[kNormalVarying + 1],
+                              varyings[kNormalVarying + 2]);
+  return ShadeDirectional(light, switches, color, normal);
+}
+
 class DirectionalModel final : public ShaderModel {
  public:
   DirectionalModel(const glm::dmat4& mvp, const glm::dmat3& normal_matrix,
                    const DirectionalLight<double>& light, const DirectionalSwitches& switches)
-      : mvp_(mvp), normal_matrix_(normal_matrix), light_(light), switches_(switches) {}
+      : mvp_(mvp),
+        normal_matrix_(normal_matrix),
+        light_(light),
+        normal_matrix_band_(AsInterval(normal_matrix)),
+        light_band_(AsInterval(light)),
+        switches_(switches) {}
 
   std::string_view name() const override { return kDirectionalModelName; }
 
   const std::vector<Interpolation>& varyings() const override { return varyings_; }
 
   glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
-    for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = in.color[i];
-    const glm::dvec3 normal = Normalize(normal_matrix_ * glm::dvec3(in.normal));
-    for (int i = 0; i < 3; ++i) varyings_out[kNormalVarying + i] = normal[i];
+    DirectionalVertex(normal_matrix_, in, varyings_out);
     return mvp_ * glm::dvec4(in.position);
   }
 
   glm::dvec4 Fragment(const double* varyings) const override {
-    const glm::dvec4 color(varyings[0], varyings[1], varyings[2], varyings[3]);
-    const glm::dvec3 normal(varyings[kNormalVarying], varyings[kNormalVarying + 1],
-                            varyings[kNormalVarying + 2]);
-    return ShadeDirectional(light_, switches_, color, normal);
+    return DirectionalFragment(light_, switches_, varyings);
+  }
+
+  void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
+    DirectionalVertex(normal_matrix_band_, in, varyings_out);
+  }
+
+  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+    return DirectionalFragment(light_band_, switches_, varyings);
   }
 
  private:
   glm::dmat4 mvp_;
   glm::dmat3 normal_matrix_;
   DirectionalLight<double> light_;
+  glm::mat<3, 3, Interval> normal_matrix_band_;  // the uniforms as interval points
+  DirectionalLight<Interval> light_band_;
   DirectionalSwitches switches_;
   std::vector<Interpolation> varyings_ =
       std::vector<Interpolation>(kDirectionalVaryingCount, Interpolation::kSmooth);

@@ -9,14 +9,42 @@
 namespace shadecheck::reference {
 namespace {
 
+// The AsInterval overloads of lighting.h and the shared headers, beside this file's own.
+using reference::AsInterval;
+
 /// Offset of the fog position in the varyings, after the four colour channels.
 constexpr int kFogPositionVarying = 4;
 
 /// The model and model-view transforms of fog_space "eye".
+template <typename T>
 struct EyeSpace {
-  glm::dmat4 model;
-  glm::dmat4 model_view;
+  glm::mat<4, 4, T> model;
+  glm::mat<4, 4, T> model_view;
 };
+
+/// The uniforms and scene quantities of fog.{vert,frag}, as T.
+template <typename T>
+struct FogUniforms {
+  glm::mat<4, 4, T> view_projection;
+  int enable_fog;  // an int uniform, compared exactly
+  glm::vec<4, T> fog_color;
+  std::optional<EyeSpace<T>> eye_space;  // set: fog measured in eye and world space
+};
+
+/// The uniforms as interval points.
+FogUniforms<Interval> AsInterval(const FogUniforms<double>& uniforms) {
+  std::optional<EyeSpace<Interval>> eye_space;
+  if (uniforms.eye_space) {
+    eye_space = EyeSpace<Interval>{.model = AsInterval(uniforms.eye_space->model),
+                                   .model_view = AsInterval(uniforms.eye_space->model_view)};
+  }
+  return {
+      .view_projection = AsInterval(uniforms.view_projection),
+      .enable_fog = uniforms.enable_fog,
+      .fog_color = AsInterval(uniforms.fog_color),
+      .eye_space = eye_space,
+  };
+}
 
 /// fog.frag's main(): fog(Color) where enable_fog == 1, else Color. fog() takes `distance` and
 /// `height` from the fog position, clip-space ptloc (|ptloc.z|, GLSL's length of a float, and
@@ -31,44 +59,60 @@ glm::vec<4, T> ShadeFog(int enable_fog, const glm::vec<4, T>& fog_color, bool ey
   return Fog(color, fog_color, distance, height);
 }
 
+/// fog.vert for `in`: writes the colour and the fog position, returns ptloc (gl_Position).
+template <typename T>
+glm::vec<4, T> FogVertex(const FogUniforms<T>& uniforms, const Vertex& in, T* varyings_out) {
+  for (int i = 0; i < kFogPositionVarying; ++i) varyings_out[i] = T(in.color[i]);
+  const glm::vec<4, T> position(in.position);
+  const glm::vec<4, T> ptloc = MatVec(uniforms.view_projection, position);
+  const std::optional<EyeSpace<T>>& eye_space = uniforms.eye_space;
+  const glm::vec<4, T> fog_position =
+      eye_space ? glm::vec<4, T>(glm::vec<3, T>(MatVec(eye_space->model_view, position)),
+                                 MatVec(eye_space->model, position).y)
+                : ptloc;
+  for (int i = 0; i < 4; ++i) varyings_out[kFogPositionVarying + i] = fog_position[i];
+  return ptloc;
+}
+
+/// fog.frag on the interpolated colour and fog position.
+template <typename T>
+glm::vec<4, T> FogFragment(const FogUniforms<T>& uniforms, const T* varyings) {
+  const glm::vec<4, T> color(varyings[0], varyings[1], varyings[2], varyings[3]);
+  const glm::vec<4, T> fog_position(
+      varyings[kFogPositionVarying], varyings[kFogPositionVarying + 1],
+      varyings[kFogPositionVarying + 2], varyings[kFogPositionVarying + 3]);
+  return ShadeFog(uniforms.enable_fog, uniforms.fog_color, uniforms.eye_space.has_value(), color,
+                  fog_position);
+}
+
 class FogModel final : public ShaderModel {
  public:
-  FogModel(const glm::dmat4& view_projection, int enable_fog, const glm::dvec4& fog_color,
-           const std::optional<EyeSpace>& eye_space)
-      : view_projection_(view_projection),
-        enable_fog_(enable_fog),
-        fog_color_(fog_color),
-        eye_space_(eye_space) {}
+  explicit FogModel(const FogUniforms<double>& uniforms)
+      : uniforms_(uniforms), bands_(AsInterval(uniforms)) {}
 
   std::string_view name() const override { return kFogModelName; }
 
   const std::vector<Interpolation>& varyings() const override { return varyings_; }
 
   glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
-    for (int i = 0; i < kFogPositionVarying; ++i) varyings_out[i] = in.color[i];
-    const glm::dvec4 position(in.position);
-    const glm::dvec4 ptloc = view_projection_ * position;
-    const glm::dvec4 fog_position = eye_space_
-                                        ? glm::dvec4(glm::dvec3(eye_space_->model_view * position),
-                                                     (eye_space_->model * position).y)
-                                        : ptloc;
-    for (int i = 0; i < 4; ++i) varyings_out[kFogPositionVarying + i] = fog_position[i];
-    return ptloc;
+    return FogVertex(uniforms_, in, varyings_out);
   }
 
   glm::dvec4 Fragment(const double* varyings) const override {
-    const glm::dvec4 color(varyings[0], varyings[1], varyings[2], varyings[3]);
-    const glm::dvec4 fog_position(varyings[kFogPositionVarying], varyings[kFogPositionVarying + 1],
-                                  varyings[kFogPositionVarying + 2],
-                                  varyings[kFogPositionVarying + 3]);
-    return ShadeFog(enable_fog_, fog_color_, eye_space_.has_value(), color, fog_position);
+    return FogFragment(uniforms_, varyings);
+  }
+
+  void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
+    FogVertex(bands_, in, varyings_out);
+  }
+
+  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+    return FogFragment(bands_, varyings);
   }
 
  private:
-  glm::dmat4 view_projection_;
-  int enable_fog_;
-  glm::dvec4 fog_color_;
-  std::optional<EyeSpace> eye_space_;  // set: fog measured in eye and world space
+  FogUniforms<double> uniforms_;
+  FogUniforms<Interval> bands_;  // the same uniforms as interval points
   std::vector<Interpolation> varyings_ =
       std::vector<Interpolation>(kFogVaryingCount, Interpolation::kSmooth);
 };
@@ -82,13 +126,18 @@ Result<std::unique_ptr<ShaderModel>> MakeFogModel(const ValueMap& uniforms,
   const glm::dmat4 view_projection = in.Mat4("VP");
   const int enable_fog = in.Int("enable_fog");
   const glm::dvec4 fog_color = in.Vec4("fog_color");
-  std::optional<EyeSpace> eye_space;
+  std::optional<EyeSpace<double>> eye_space;
   if (eye) {
-    eye_space =
-        EyeSpace{.model = in.Mat4("scene.model"), .model_view = in.Mat4("scene.model_view")};
+    eye_space = EyeSpace<double>{.model = in.Mat4("scene.model"),
+                                 .model_view = in.Mat4("scene.model_view")};
   }
   if (in.error()) return std::unexpected(*in.error());
-  return std::make_unique<FogModel>(view_projection, enable_fog, fog_color, eye_space);
+  return std::make_unique<FogModel>(FogUniforms<double>{
+      .view_projection = view_projection,
+      .enable_fog = enable_fog,
+      .fog_color = fog_color,
+      .eye_space = eye_space,
+  });
 }
 
 }  // namespace shadecheck::reference

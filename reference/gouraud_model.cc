@@ -18,41 +18,59 @@ glm::vec<3, T> ShadeGouraud(const AlbedoMaterial<T>& material, const glm::vec<3,
   return ambient + terms.diffuse + terms.specular;
 }
 
+/// gouraud.vert's uniforms, as T.
+template <typename T>
+struct GouraudUniforms {
+  SuperBibleUniforms<T> transforms;
+  glm::vec<3, T> ambient;
+};
+
+/// gouraud.vert for `in`: writes the lit colour's r, g, b to `varyings_out`, returns the eye-space
+/// quantities (gl_Position is the projection of their position).
+template <typename T>
+EyeSpaceVertex<T> GouraudVertex(const GouraudUniforms<T>& uniforms, const Vertex& in,
+                                T* varyings_out) {
+  const EyeSpaceVertex<T> eye = ToEyeSpace(uniforms.transforms, in);
+  const glm::vec<3, T> color = ShadeGouraud(uniforms.transforms.material, uniforms.ambient,
+                                            eye.normal, eye.to_light, eye.to_eye);
+  for (int i = 0; i < kGouraudVaryingCount; ++i) varyings_out[i] = color[i];
+  return eye;
+}
+
+/// gouraud.frag: the interpolated colour with alpha 1.
+template <typename T>
+glm::vec<4, T> GouraudFragment(const T* varyings) {
+  return {varyings[0], varyings[1], varyings[2], T(1)};
+}
+
 class GouraudModel final : public ShaderModel {
  public:
-  GouraudModel(const glm::dmat4& model_view, const glm::dmat4& projection,
-               const glm::dmat3& normal_transform, const glm::dvec3& light_position,
-               const AlbedoMaterial<double>& material, const glm::dvec3& ambient)
-      : model_view_(model_view),
-        projection_(projection),
-        normal_transform_(normal_transform),
-        light_position_(light_position),
-        material_(material),
-        ambient_(ambient) {}
+  explicit GouraudModel(const GouraudUniforms<double>& uniforms)
+      : uniforms_(uniforms),
+        bands_{AsInterval(uniforms.transforms), AsInterval(uniforms.ambient)} {}
 
   std::string_view name() const override { return kGouraudModelName; }
 
   const std::vector<Interpolation>& varyings() const override { return varyings_; }
 
   glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
-    const EyeSpaceVertex eye = ToEyeSpace(model_view_, normal_transform_, light_position_, in);
-    const glm::dvec3 color =
-        ShadeGouraud(material_, ambient_, eye.normal, eye.to_light, eye.to_eye);
-    for (int i = 0; i < kGouraudVaryingCount; ++i) varyings_out[i] = color[i];
-    return projection_ * eye.position;
+    const EyeSpaceVertex<double> eye = GouraudVertex(uniforms_, in, varyings_out);
+    return uniforms_.transforms.projection * eye.position;
   }
 
-  glm::dvec4 Fragment(const double* varyings) const override {
-    return {varyings[0], varyings[1], varyings[2], 1.0};
+  glm::dvec4 Fragment(const double* varyings) const override { return GouraudFragment(varyings); }
+
+  void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
+    GouraudVertex(bands_, in, varyings_out);
+  }
+
+  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+    return GouraudFragment(varyings);
   }
 
  private:
-  glm::dmat4 model_view_;
-  glm::dmat4 projection_;
-  glm::dmat3 normal_transform_;
-  glm::dvec3 light_position_;
-  AlbedoMaterial<double> material_;
-  glm::dvec3 ambient_;
+  GouraudUniforms<double> uniforms_;
+  GouraudUniforms<Interval> bands_;  // the same uniforms as interval points
   std::vector<Interpolation> varyings_ =
       std::vector<Interpolation>(kGouraudVaryingCount, Interpolation::kSmooth);
 };
@@ -69,8 +87,14 @@ Result<std::unique_ptr<ShaderModel>> MakeGouraudModel(const ValueMap& uniforms,
   const glm::dvec3 ambient = in.Vec3("ambient");
   const glm::dmat3 normal_transform = ReadNormalTransform(in, model_view);
   if (in.error()) return std::unexpected(*in.error());
-  return std::make_unique<GouraudModel>(model_view, projection, normal_transform, light_position,
-                                        material, ambient);
+  return std::make_unique<GouraudModel>(GouraudUniforms<double>{
+      .transforms = {.model_view = model_view,
+                     .projection = projection,
+                     .normal_transform = normal_transform,
+                     .light_position = light_position,
+                     .material = material},
+      .ambient = ambient,
+  });
 }
 
 }  // namespace shadecheck::reference

@@ -567,8 +567,12 @@ inline Decision NotEqual(const Interval& a, const Interval& b) {
   return Decision::kEither;
 }
 
+/// Undecided branches (Select on Decision::kEither) taken on this thread. The rasteriser reads it
+/// around each pixel's fragment stage: a pixel that took one is ambiguous (both branches allowed).
+inline thread_local long t_undecided_selects = 0;
+
 /// `if_true` or `if_false` as `condition` says; both (their union) when it says either.
-constexpr Interval Select(Decision condition, const Interval& if_true, const Interval& if_false) {
+inline Interval Select(Decision condition, const Interval& if_true, const Interval& if_false) {
   switch (condition) {
     case Decision::kTrue:
       return if_true;
@@ -577,6 +581,7 @@ constexpr Interval Select(Decision condition, const Interval& if_true, const Int
     case Decision::kEither:
       break;
   }
+  ++t_undecided_selects;
   return Hull(if_true, if_false);
 }
 

@@ -1,16 +1,104 @@
 // Lighting terms, each written once over the scalar type T so that the same formula evaluates in
-// double now and in an interval type later. Only +, -, *, / (and unary -), the comparisons < and ==
-// of the shaders' branches, and unqualified sqrt, pow, exp, min, max, abs are used on T (std:: for
-// double, found by argument-dependent lookup for another type); glm's own dot/normalize are avoided
-// because they accept IEEE types only.
+// double for the value and in Interval (reference/interval.h) for the band GLSL allows. Only +, -,
+// *, / (and unary -), Less and Equal with Select for the shaders' branches, and unqualified sqrt,
+// pow, exp, min, max, abs are used on T (std:: for double, found by argument-dependent lookup for
+// another type); glm's own dot/normalize are avoided because they accept IEEE types only. For an
+// Interval, interval.h's Dot, Normalize, Length and Smoothstep (non-templates) are chosen over the
+// templates below, as better matches.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <glm/glm.hpp>
 
+#include "reference/interval.h"
+
 namespace shadecheck::reference {
+
+// ---- Branches -----------------------------------------------------------------------------------
+// The shaders' `if`s on a computed value are written Select(Less(a, b), x, y) so that the same
+// template takes both branches of an undecided interval comparison; in double they are the plain
+// comparison and choice (both branches are evaluated, only the chosen one counts).
+
+/// a < b in double.
+inline bool Less(double a, double b) { return a < b; }
+
+/// a == b in double (-0 equals 0).
+inline bool Equal(double a, double b) { return a == b; }
+
+/// `if_true` where `condition`, else `if_false`, in double.
+inline double Select(bool condition, double if_true, double if_false) {
+  return condition ? if_true : if_false;
+}
+
+// ---- Uniforms and attributes as intervals -------------------------------------------------------
+// The GPU receives uniforms and vertex attributes as floats, exactly: each becomes an
+// Interval::Exact point (a double that is not a float is enclosed by the floats either side).
+
+/// `value` as an interval point.
+inline Interval AsInterval(double value) { return Interval::Exact(value); }
+
+/// `v` per component as interval points.
+template <glm::length_t L, typename U>
+glm::vec<L, Interval> AsInterval(const glm::vec<L, U>& v) {
+  glm::vec<L, Interval> out;
+  for (glm::length_t i = 0; i < L; ++i) out[i] = Interval::Exact(static_cast<double>(v[i]));
+  return out;
+}
+
+/// `m` per element as interval points.
+template <glm::length_t C, glm::length_t R>
+glm::mat<C, R, Interval> AsInterval(const glm::mat<C, R, double>& m) {
+  glm::mat<C, R, Interval> out;
+  for (glm::length_t i = 0; i < C; ++i) out[i] = AsInterval(m[i]);
+  return out;
+}
+
+// ---- Matrix times vector ------------------------------------------------------------------------
+
+/// p + q + r + s in every order GLSL may sum them: the union over the 15 summation trees (12 chains
+/// ((a + b) + c) + d, 3 pairs (a + b) + (c + d)).
+inline Interval SumInAnyOrder(const Interval& p, const Interval& q, const Interval& r,
+                              const Interval& s) {
+  const Interval t[4] = {p, q, r, s};
+  // The pairs {i, j} and their complements {k, l}.
+  constexpr int kPairs[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
+                                {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+  Interval out = (t[0] + t[1]) + (t[2] + t[3]);
+  for (const auto& pair : kPairs) {
+    const Interval first = t[pair[0]] + t[pair[1]];
+    out = Hull(out, (first + t[pair[2]]) + t[pair[3]]);
+    out = Hull(out, (first + t[pair[3]]) + t[pair[2]]);
+    if (pair[0] == 0) out = Hull(out, first + (t[pair[2]] + t[pair[3]]));
+  }
+  return out;
+}
+
+/// GLSL mat * vec for a square matrix (column-major, m[column][row]): in double glm's product
+/// (its order of operations, unchanged); for an interval each component is the row's dot product
+/// with `v` summed in every order, as GLSL does not fix the order.
+template <glm::length_t N, typename T>
+glm::vec<N, T> MatVec(const glm::mat<N, N, T>& m, const glm::vec<N, T>& v) {
+  if constexpr (std::is_floating_point_v<T>) {
+    return m * v;
+  } else {
+    static_assert(N == 3 || N == 4, "GLSL mat3 * vec3 or mat4 * vec4");
+    glm::vec<N, T> out;
+    for (glm::length_t row = 0; row < N; ++row) {
+      if constexpr (N == 3) {
+        out[row] = SumInAnyOrder(m[0][row] * v[0], m[1][row] * v[1], m[2][row] * v[2]);
+      } else {
+        out[row] =
+            SumInAnyOrder(m[0][row] * v[0], m[1][row] * v[1], m[2][row] * v[2], m[3][row] * v[3]);
+      }
+    }
+    return out;
+  }
+}
+
+// ---- Lighting terms -----------------------------------------------------------------------------
 
 /// GLSL dot: the sum of products, in x, y, z order.
 template <typename T>
@@ -81,11 +169,11 @@ T PhongSpecular(const glm::vec<3, T>& reflected, const glm::vec<3, T>& to_eye, c
 
 /// The point shaders' "no specular where there is no diffuse": 0 where diffuse == 0, else
 /// `specular`. The caller computes `specular` whatever the diffuse (the shader only where it is
-/// not 0); the value is the same, only the selected one counts.
+/// not 0); only the selected one counts: an interval decided equal to 0 gives exactly 0, the
+/// specular's band (an undefined pow(0, 0) included) does not enter it.
 template <typename T>
 T GateSpecular(const T& diffuse, const T& specular) {
-  if (diffuse == T(0)) return T(0);
-  return specular;
+  return Select(Equal(diffuse, T(0)), T(0), specular);
 }
 
 /// Distance attenuation 1 / (constant + linear·d + quadratic·d·d), `distance` d to the light.
@@ -95,12 +183,18 @@ T DistanceAttenuation(const T& constant, const T& linear, const T& quadratic, co
 }
 
 /// The spot cone: 0 outside (spot_cos < cos_cutoff), else attenuation · spot_cos^exponent;
-/// `spot_cos` is the cosine between the cone's axis and the direction from the light.
+/// `spot_cos` is the cosine between the cone's axis and the direction from the light. The pow
+/// is computed either way; only the selected branch counts (outside, decided, gives exactly 0).
+/// The lit branch runs only where spot_cos >= cos_cutoff, so its pow sees max(spot_cos, cutoff):
+/// the same value in double, and for an interval the part of spot_cos the branch can see (an
+/// undecided edge must not make the pixel undefined through a pow of values that branch never
+/// gets).
 template <typename T>
 T SpotAttenuation(const T& attenuation, const T& spot_cos, const T& cos_cutoff, const T& exponent) {
+  using std::max;
   using std::pow;
-  if (spot_cos < cos_cutoff) return T(0);
-  return attenuation * pow(spot_cos, exponent);
+  return Select(Less(spot_cos, cos_cutoff), T(0),
+                attenuation * pow(max(spot_cos, cos_cutoff), exponent));
 }
 
 /// GLSL smoothstep: t = clamp((x - edge0) / (edge1 - edge0), 0, 1), then t·t·(3 - 2·t);

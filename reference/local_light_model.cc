@@ -7,6 +7,9 @@
 namespace shadecheck::reference {
 namespace {
 
+// The AsInterval overloads of lighting.h and the shared headers, beside this file's own.
+using reference::AsInterval;
+
 /// Offsets in the varyings: Color at 0, Normal after it, Position after that.
 constexpr int kNormalVarying = 4;
 constexpr int kPositionVarying = 7;
@@ -18,6 +21,39 @@ struct SpotCone {
   T cos_cutoff;              // SpotCosCutoff
   T exponent;                // SpotExponent
 };
+
+/// The cone as interval points.
+SpotCone<Interval> AsInterval(const SpotCone<double>& cone) {
+  return {
+      .direction = AsInterval(cone.direction),
+      .cos_cutoff = AsInterval(cone.cos_cutoff),
+      .exponent = AsInterval(cone.exponent),
+  };
+}
+
+/// The uniforms of point.{vert,frag} and spot.{vert,frag} the varyings and fragments depend on,
+/// as T (MVPMatrix, for gl_Position only, is kept apart in double).
+template <typename T>
+struct LocalLightUniforms {
+  glm::mat<4, 4, T> model_view;
+  glm::mat<3, 3, T> normal_matrix;
+  PointLightMaterial<T> material;
+  PointLight<T> light;
+  std::optional<SpotCone<T>> cone;
+};
+
+/// The uniforms as interval points.
+LocalLightUniforms<Interval> AsInterval(const LocalLightUniforms<double>& uniforms) {
+  std::optional<SpotCone<Interval>> cone;
+  if (uniforms.cone) cone = AsInterval(*uniforms.cone);
+  return {
+      .model_view = AsInterval(uniforms.model_view),
+      .normal_matrix = AsInterval(uniforms.normal_matrix),
+      .material = AsInterval(uniforms.material),
+      .light = AsInterval(uniforms.light),
+      .cone = cone,
+  };
+}
 
 /// point.frag's body, or spot.frag's with `cone`, at eye-space `position`. As the shaders write
 /// it the interpolated normal is used as is; `renormalize_normal` renormalises it first.
@@ -36,19 +72,39 @@ glm::vec<4, T> ShadeLocalLight(const PointLightMaterial<T>& material, const Poin
   return ShadePointLight(material, vectors, color, normal);
 }
 
+/// point.vert / spot.vert for `in`: writes the colour, the normalised eye-space normal and the
+/// eye-space position.
+template <typename T>
+void LocalLightVertex(const LocalLightUniforms<T>& uniforms, const Vertex& in, T* varyings_out) {
+  for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = T(in.color[i]);
+  const glm::vec<3, T> normal =
+      Normalize(MatVec(uniforms.normal_matrix, glm::vec<3, T>(in.normal)));
+  for (int i = 0; i < 3; ++i) varyings_out[kNormalVarying + i] = normal[i];
+  const glm::vec<4, T> position = MatVec(uniforms.model_view, glm::vec<4, T>(in.position));
+  for (int i = 0; i < 4; ++i) varyings_out[kPositionVarying + i] = position[i];
+}
+
+/// point.frag / spot.frag on the interpolated colour, normal and position.
+template <typename T>
+glm::vec<4, T> LocalLightFragment(const LocalLightUniforms<T>& uniforms, bool renormalize_normal,
+                                  const T* varyings) {
+  const glm::vec<4, T> color(varyings[0], varyings[1], varyings[2], varyings[3]);
+  const glm::vec<3, T> normal(varyings[kNormalVarying], varyings[kNormalVarying + 1],
+                              varyings[kNormalVarying + 2]);
+  const glm::vec<4, T> position(varyings[kPositionVarying], varyings[kPositionVarying + 1],
+                                varyings[kPositionVarying + 2], varyings[kPositionVarying + 3]);
+  return ShadeLocalLight(uniforms.material, uniforms.light, uniforms.cone, renormalize_normal,
+                         color, normal, position);
+}
+
 class LocalLightModel final : public ShaderModel {
  public:
-  LocalLightModel(std::string_view name, const glm::dmat4& mvp, const glm::dmat4& model_view,
-                  const glm::dmat3& normal_matrix, const PointLightMaterial<double>& material,
-                  const PointLight<double>& light, const std::optional<SpotCone<double>>& cone,
-                  bool renormalize_normal)
+  LocalLightModel(std::string_view name, const glm::dmat4& mvp,
+                  const LocalLightUniforms<double>& uniforms, bool renormalize_normal)
       : name_(name),
         mvp_(mvp),
-        model_view_(model_view),
-        normal_matrix_(normal_matrix),
-        material_(material),
-        light_(light),
-        cone_(cone),
+        uniforms_(uniforms),
+        bands_(AsInterval(uniforms)),
         renormalize_normal_(renormalize_normal) {}
 
   std::string_view name() const override { return name_; }
@@ -56,31 +112,27 @@ class LocalLightModel final : public ShaderModel {
   const std::vector<Interpolation>& varyings() const override { return varyings_; }
 
   glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
-    for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = in.color[i];
-    const glm::dvec3 normal = Normalize(normal_matrix_ * glm::dvec3(in.normal));
-    for (int i = 0; i < 3; ++i) varyings_out[kNormalVarying + i] = normal[i];
-    const glm::dvec4 position = model_view_ * glm::dvec4(in.position);
-    for (int i = 0; i < 4; ++i) varyings_out[kPositionVarying + i] = position[i];
+    LocalLightVertex(uniforms_, in, varyings_out);
     return mvp_ * glm::dvec4(in.position);
   }
 
   glm::dvec4 Fragment(const double* varyings) const override {
-    const glm::dvec4 color(varyings[0], varyings[1], varyings[2], varyings[3]);
-    const glm::dvec3 normal(varyings[kNormalVarying], varyings[kNormalVarying + 1],
-                            varyings[kNormalVarying + 2]);
-    const glm::dvec4 position(varyings[kPositionVarying], varyings[kPositionVarying + 1],
-                              varyings[kPositionVarying + 2], varyings[kPositionVarying + 3]);
-    return ShadeLocalLight(material_, light_, cone_, renormalize_normal_, color, normal, position);
+    return LocalLightFragment(uniforms_, renormalize_normal_, varyings);
+  }
+
+  void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
+    LocalLightVertex(bands_, in, varyings_out);
+  }
+
+  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+    return LocalLightFragment(bands_, renormalize_normal_, varyings);
   }
 
  private:
   std::string name_;
   glm::dmat4 mvp_;
-  glm::dmat4 model_view_;
-  glm::dmat3 normal_matrix_;
-  PointLightMaterial<double> material_;
-  PointLight<double> light_;
-  std::optional<SpotCone<double>> cone_;
+  LocalLightUniforms<double> uniforms_;
+  LocalLightUniforms<Interval> bands_;  // the same uniforms as interval points
   bool renormalize_normal_;
   std::vector<Interpolation> varyings_ =
       std::vector<Interpolation>(kLocalLightVaryingCount, Interpolation::kSmooth);
@@ -126,8 +178,15 @@ Result<std::unique_ptr<ShaderModel>> MakeLocalLightModel(std::string_view name, 
     };
   }
   if (in.error()) return std::unexpected(*in.error());
-  return std::make_unique<LocalLightModel>(name, mvp, model_view, normal_matrix, material, light,
-                                           cone, renormalize_normal);
+  return std::make_unique<LocalLightModel>(name, mvp,
+                                           LocalLightUniforms<double>{
+                                               .model_view = model_view,
+                                               .normal_matrix = normal_matrix,
+                                               .material = material,
+                                               .light = light,
+                                               .cone = cone,
+                                           },
+                                           renormalize_normal);
 }
 
 }  // namespace shadecheck::reference

@@ -10,6 +10,7 @@
 
 #include "harness/core/result.h"
 #include "harness/core/value.h"
+#include "reference/interval.h"
 #include "reference/lighting.h"
 #include "reference/model.h"
 #include "reference/uniform_reader.h"
@@ -70,6 +71,27 @@ glm::vec<4, T> ShadePointLight(const PointLightMaterial<T>& material, const Ligh
   const glm::vec<3, T> reflected = material.light_color * specular * light.attenuation;
   const glm::vec<3, T> rgb = Saturate(Modulate(glm::vec<3, T>(color), scattered) + reflected);
   return glm::vec<4, T>(rgb, color.w);
+}
+
+/// The material as interval points.
+inline PointLightMaterial<Interval> AsInterval(const PointLightMaterial<double>& material) {
+  return {
+      .ambient = AsInterval(material.ambient),
+      .light_color = AsInterval(material.light_color),
+      .shininess = AsInterval(material.shininess),
+      .strength = AsInterval(material.strength),
+  };
+}
+
+/// The light as interval points.
+inline PointLight<Interval> AsInterval(const PointLight<double>& light) {
+  return {
+      .position = AsInterval(light.position),
+      .eye_direction = AsInterval(light.eye_direction),
+      .constant_attenuation = AsInterval(light.constant_attenuation),
+      .linear_attenuation = AsInterval(light.linear_attenuation),
+      .quadratic_attenuation = AsInterval(light.quadratic_attenuation),
+  };
 }
 
 /// Reads Ambient, LightColor (vec3), Shininess and Strength (float).

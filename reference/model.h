@@ -12,8 +12,12 @@
 #include "harness/core/mesh.h"
 #include "harness/core/result.h"
 #include "harness/core/value.h"
+#include "reference/interval.h"
 
 namespace shadecheck::reference {
+
+/// An RGBA band.
+using IntervalVec4 = glm::vec<4, Interval>;
 
 /// How a varying component is interpolated across a triangle (GLSL qualifiers).
 enum class Interpolation { kSmooth, kFlat, kNoPerspective };
@@ -35,6 +39,14 @@ class ShaderModel {
 
   /// The fragment stage on interpolated varyings; returns the RGBA written to the colour buffer.
   virtual glm::dvec4 Fragment(const double* varyings) const = 0;
+
+  /// The vertex stage in intervals: the same formula, with each varying bounding every value a
+  /// conforming GPU may compute (GLSL 4.60 section 4.7.1) from the same float inputs.
+  virtual void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const = 0;
+
+  /// The fragment stage in intervals on interpolated varying bands: the band of each channel.
+  /// Undecided comparisons go through Select (counted in t_undecided_selects).
+  virtual IntervalVec4 FragmentBand(const Interval* varyings) const = 0;
 };
 
 /// Named switches that make a model follow the intended lighting instead of the shader's literal

@@ -22,46 +22,61 @@ glm::vec<4, T> ShadePhong(const AlbedoMaterial<T>& material, const glm::vec<3, T
 }
 
 /// The three components at `varyings[offset]`.
-glm::dvec3 Vec3At(const double* varyings, int offset) {
+template <typename T>
+glm::vec<3, T> Vec3At(const T* varyings, int offset) {
   return {varyings[offset], varyings[offset + 1], varyings[offset + 2]};
+}
+
+/// phong.vert for `in`: writes N, L and V to `varyings_out`, returns the eye-space quantities
+/// (gl_Position is the projection of their position).
+template <typename T>
+EyeSpaceVertex<T> PhongVertex(const SuperBibleUniforms<T>& uniforms, const Vertex& in,
+                              T* varyings_out) {
+  const EyeSpaceVertex<T> eye = ToEyeSpace(uniforms, in);
+  for (int i = 0; i < 3; ++i) {
+    varyings_out[i] = eye.normal[i];
+    varyings_out[kToLightVarying + i] = eye.to_light[i];
+    varyings_out[kToEyeVarying + i] = eye.to_eye[i];
+  }
+  return eye;
+}
+
+/// phong.frag on the interpolated N, L and V.
+template <typename T>
+glm::vec<4, T> PhongFragment(const AlbedoMaterial<T>& material, const T* varyings) {
+  return ShadePhong(material, Vec3At(varyings, 0), Vec3At(varyings, kToLightVarying),
+                    Vec3At(varyings, kToEyeVarying));
 }
 
 class PhongModel final : public ShaderModel {
  public:
-  PhongModel(const glm::dmat4& model_view, const glm::dmat4& projection,
-             const glm::dmat3& normal_transform, const glm::dvec3& light_position,
-             const AlbedoMaterial<double>& material)
-      : model_view_(model_view),
-        projection_(projection),
-        normal_transform_(normal_transform),
-        light_position_(light_position),
-        material_(material) {}
+  explicit PhongModel(const SuperBibleUniforms<double>& uniforms)
+      : uniforms_(uniforms), bands_(AsInterval(uniforms)) {}
 
   std::string_view name() const override { return kPhongModelName; }
 
   const std::vector<Interpolation>& varyings() const override { return varyings_; }
 
   glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
-    const EyeSpaceVertex eye = ToEyeSpace(model_view_, normal_transform_, light_position_, in);
-    for (int i = 0; i < 3; ++i) {
-      varyings_out[i] = eye.normal[i];
-      varyings_out[kToLightVarying + i] = eye.to_light[i];
-      varyings_out[kToEyeVarying + i] = eye.to_eye[i];
-    }
-    return projection_ * eye.position;
+    const EyeSpaceVertex<double> eye = PhongVertex(uniforms_, in, varyings_out);
+    return uniforms_.projection * eye.position;
   }
 
   glm::dvec4 Fragment(const double* varyings) const override {
-    return ShadePhong(material_, Vec3At(varyings, 0), Vec3At(varyings, kToLightVarying),
-                      Vec3At(varyings, kToEyeVarying));
+    return PhongFragment(uniforms_.material, varyings);
+  }
+
+  void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
+    PhongVertex(bands_, in, varyings_out);
+  }
+
+  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+    return PhongFragment(bands_.material, varyings);
   }
 
  private:
-  glm::dmat4 model_view_;
-  glm::dmat4 projection_;
-  glm::dmat3 normal_transform_;
-  glm::dvec3 light_position_;
-  AlbedoMaterial<double> material_;
+  SuperBibleUniforms<double> uniforms_;
+  SuperBibleUniforms<Interval> bands_;  // the same uniforms as interval points
   std::vector<Interpolation> varyings_ =
       std::vector<Interpolation>(kPhongVaryingCount, Interpolation::kSmooth);
 };
@@ -77,8 +92,13 @@ Result<std::unique_ptr<ShaderModel>> MakePhongModel(const ValueMap& uniforms,
   const AlbedoMaterial<double> material = ReadAlbedoMaterial(in);
   const glm::dmat3 normal_transform = ReadNormalTransform(in, model_view);
   if (in.error()) return std::unexpected(*in.error());
-  return std::make_unique<PhongModel>(model_view, projection, normal_transform, light_position,
-                                      material);
+  return std::make_unique<PhongModel>(SuperBibleUniforms<double>{
+      .model_view = model_view,
+      .projection = projection,
+      .normal_transform = normal_transform,
+      .light_position = light_position,
+      .material = material,
+  });
 }
 
 }  // namespace shadecheck::reference

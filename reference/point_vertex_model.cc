@@ -9,6 +9,9 @@
 namespace shadecheck::reference {
 namespace {
 
+// The AsInterval overloads of lighting.h and the shared headers, beside this file's own.
+using reference::AsInterval;
+
 /// Offsets in the varyings: Color at 0, then Normal, LightDirection, HalfVector, Attenuation.
 constexpr int kNormalVarying = 4;
 constexpr int kLightDirectionVarying = 7;
@@ -16,59 +19,96 @@ constexpr int kHalfVectorVarying = 10;
 constexpr int kAttenuationVarying = 13;
 
 /// The three components at `varyings[offset]`.
-glm::dvec3 Vec3At(const double* varyings, int offset) {
+template <typename T>
+glm::vec<3, T> Vec3At(const T* varyings, int offset) {
   return {varyings[offset], varyings[offset + 1], varyings[offset + 2]};
+}
+
+/// The uniforms the varyings and fragments depend on, as T (MVPMatrix, for gl_Position only, is
+/// kept apart in double).
+template <typename T>
+struct PointVertexUniforms {
+  glm::mat<3, 3, T> normal_matrix;
+  PointLight<T> light;
+  PointLightMaterial<T> material;
+  std::optional<glm::mat<4, 4, T>> model_view;  // set: the light vector from the eye position
+};
+
+/// The uniforms as interval points.
+PointVertexUniforms<Interval> AsInterval(const PointVertexUniforms<double>& uniforms) {
+  std::optional<glm::mat<4, 4, Interval>> model_view;
+  if (uniforms.model_view) model_view = AsInterval(*uniforms.model_view);
+  return {
+      .normal_matrix = AsInterval(uniforms.normal_matrix),
+      .light = AsInterval(uniforms.light),
+      .material = AsInterval(uniforms.material),
+      .model_view = model_view,
+  };
+}
+
+/// point_vertex.vert for `in`: writes the colour, the normalised normal, and the light vectors.
+template <typename T>
+void PointVertexVertex(const PointVertexUniforms<T>& uniforms, const Vertex& in, T* varyings_out) {
+  for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = T(in.color[i]);
+  const glm::vec<3, T> normal =
+      Normalize(MatVec(uniforms.normal_matrix, glm::vec<3, T>(in.normal)));
+  // The shader subtracts vec3(VertexPosition), an object-space point, from the eye-space
+  // LightPosition; with a model-view given, the eye-space position instead.
+  const glm::vec<4, T> position(in.position);
+  const glm::vec<3, T> surface = uniforms.model_view
+                                     ? glm::vec<3, T>(MatVec(*uniforms.model_view, position))
+                                     : glm::vec<3, T>(position);
+  const LightVectors<T> light = PointLightVectors(uniforms.light, surface);
+  for (int i = 0; i < 3; ++i) {
+    varyings_out[kNormalVarying + i] = normal[i];
+    varyings_out[kLightDirectionVarying + i] = light.direction[i];
+    varyings_out[kHalfVectorVarying + i] = light.half_vector[i];
+  }
+  varyings_out[kAttenuationVarying] = light.attenuation;
+}
+
+/// point_vertex.frag on the interpolated varyings.
+template <typename T>
+glm::vec<4, T> PointVertexFragment(const PointLightMaterial<T>& material, const T* varyings) {
+  const glm::vec<4, T> color(varyings[0], varyings[1], varyings[2], varyings[3]);
+  const LightVectors<T> light{
+      .direction = Vec3At(varyings, kLightDirectionVarying),
+      .half_vector = Vec3At(varyings, kHalfVectorVarying),
+      .attenuation = varyings[kAttenuationVarying],
+  };
+  return ShadePointLight(material, light, color, Vec3At(varyings, kNormalVarying));
 }
 
 class PointVertexModel final : public ShaderModel {
  public:
-  PointVertexModel(const glm::dmat4& mvp, const glm::dmat3& normal_matrix,
-                   const PointLight<double>& light, const PointLightMaterial<double>& material,
-                   const std::optional<glm::dmat4>& model_view)
-      : mvp_(mvp),
-        normal_matrix_(normal_matrix),
-        light_(light),
-        material_(material),
-        model_view_(model_view) {}
+  PointVertexModel(const glm::dmat4& mvp, const PointVertexUniforms<double>& uniforms)
+      : mvp_(mvp), uniforms_(uniforms), bands_(AsInterval(uniforms)) {}
 
   std::string_view name() const override { return kPointVertexModelName; }
 
   const std::vector<Interpolation>& varyings() const override { return varyings_; }
 
   glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
-    for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = in.color[i];
-    const glm::dvec3 normal = Normalize(normal_matrix_ * glm::dvec3(in.normal));
-    // The shader subtracts vec3(VertexPosition), an object-space point, from the eye-space
-    // LightPosition; with a model-view given, the eye-space position instead.
-    const glm::dvec4 position = glm::dvec4(in.position);
-    const glm::dvec3 surface =
-        model_view_ ? glm::dvec3(*model_view_ * position) : glm::dvec3(position);
-    const LightVectors<double> light = PointLightVectors(light_, surface);
-    for (int i = 0; i < 3; ++i) {
-      varyings_out[kNormalVarying + i] = normal[i];
-      varyings_out[kLightDirectionVarying + i] = light.direction[i];
-      varyings_out[kHalfVectorVarying + i] = light.half_vector[i];
-    }
-    varyings_out[kAttenuationVarying] = light.attenuation;
-    return mvp_ * position;
+    PointVertexVertex(uniforms_, in, varyings_out);
+    return mvp_ * glm::dvec4(in.position);
   }
 
   glm::dvec4 Fragment(const double* varyings) const override {
-    const glm::dvec4 color(varyings[0], varyings[1], varyings[2], varyings[3]);
-    const LightVectors<double> light{
-        .direction = Vec3At(varyings, kLightDirectionVarying),
-        .half_vector = Vec3At(varyings, kHalfVectorVarying),
-        .attenuation = varyings[kAttenuationVarying],
-    };
-    return ShadePointLight(material_, light, color, Vec3At(varyings, kNormalVarying));
+    return PointVertexFragment(uniforms_.material, varyings);
+  }
+
+  void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
+    PointVertexVertex(bands_, in, varyings_out);
+  }
+
+  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+    return PointVertexFragment(bands_.material, varyings);
   }
 
  private:
   glm::dmat4 mvp_;
-  glm::dmat3 normal_matrix_;
-  PointLight<double> light_;
-  PointLightMaterial<double> material_;
-  std::optional<glm::dmat4> model_view_;  // set: the light vector from the eye-space position
+  PointVertexUniforms<double> uniforms_;
+  PointVertexUniforms<Interval> bands_;  // the same uniforms as interval points
   std::vector<Interpolation> varyings_ =
       std::vector<Interpolation>(kPointVertexVaryingCount, Interpolation::kSmooth);
 };
@@ -87,7 +127,12 @@ Result<std::unique_ptr<ShaderModel>> MakePointVertexModel(const ValueMap& unifor
   std::optional<glm::dmat4> model_view;
   if (from_eye_position) model_view = in.Mat4("scene.model_view");
   if (in.error()) return std::unexpected(*in.error());
-  return std::make_unique<PointVertexModel>(mvp, normal_matrix, light, material, model_view);
+  return std::make_unique<PointVertexModel>(mvp, PointVertexUniforms<double>{
+                                                     .normal_matrix = normal_matrix,
+                                                     .light = light,
+                                                     .material = material,
+                                                     .model_view = model_view,
+                                                 });
 }
 
 }  // namespace shadecheck::reference

@@ -267,15 +267,21 @@ bool ContinuesOneSurface(const PixelWorlds& p) {
 class FragmentStage {
  public:
   FragmentStage(const ShaderModel& model, const Mesh& mesh, const std::vector<WindowVertex>& window,
-                const std::vector<double>& vertex_varyings, bool provoking_first, int width)
+                const std::vector<double>& vertex_varyings,
+                const std::vector<Interval>& vertex_bands, bool provoking_first, int width,
+                int height)
       : model_(model),
         modes_(model.varyings()),
         mesh_(mesh),
         window_(window),
         vertex_varyings_(vertex_varyings),
+        vertex_bands_(vertex_bands),
         provoking_first_(provoking_first),
         width_(static_cast<std::size_t>(width)),
-        fragment_varyings_(modes_.size()) {}
+        position_error_(kSnapPixels + kWindowPositionUlps * 0x1p-24 * std::max(width, height)),
+        fragment_varyings_(modes_.size()),
+        fragment_bands_(modes_.size()),
+        widening_(modes_.size()) {}
 
   /// The colour triangle `t` shades at the centre of `pixel`, which it covers.
   glm::dvec4 Shade(std::size_t t, std::size_t pixel) {
@@ -291,18 +297,123 @@ class FragmentStage {
     return model_.Fragment(fragment_varyings_.data());
   }
 
+  /// The band of the pixel Shade(t, pixel) just shaded (same triangle, same barycentrics).
+  PixelBand ShadeBand() {
+    if (band_set_up_ != set_up_) {
+      SetUpWidening();
+      band_set_up_ = set_up_;
+    }
+    InterpolateBands();
+    t_undecided_selects = 0;
+    const IntervalVec4 band = model_.FragmentBand(fragment_bands_.data());
+    PixelBand out;
+    out.ambiguous = t_undecided_selects != 0;
+    for (int c = 0; c < 4; ++c) {
+      out.lo[static_cast<std::size_t>(c)] = static_cast<float>(band[c].lo());
+      out.hi[static_cast<std::size_t>(c)] = static_cast<float>(band[c].hi());
+      out.undefined = out.undefined || band[c].undefined();
+      out.may_be_nan = out.may_be_nan || band[c].may_be_nan();
+    }
+    return out;
+  }
+
  private:
   const ShaderModel& model_;
   const std::vector<Interpolation>& modes_;
   const Mesh& mesh_;
   const std::vector<WindowVertex>& window_;
+  // How far, in pixels, the GPU's float window position of a vertex may lie from the reference's
+  // double one: the float MVP product, the divide by w and the viewport each lose a few ULPs of
+  // the clip coordinates; 8 ULPs of the larger image dimension bounds their sum.
+  static constexpr double kWindowPositionUlps = 8.0;
+  // llvmpipe snaps window positions to 1/256 pixel (its rasteriser's fixed point) and sets up
+  // the attribute planes from the snapped vertices, so a vertex may also move by half a step.
+  static constexpr double kSnapPixels = 1.0 / 512.0;
+
+  // Per varying of the current triangle: how much its interpolated value may move when the
+  // vertices move by position_error_ (its screen gradient, times the perspective's stretch),
+  // plus llvmpipe's interpolation error.
+  void SetUpWidening() {
+    std::array<const WindowVertex*, 3> p;
+    for (int i = 0; i < 3; ++i) p[i] = &window_[triangle_.vertex[i]];
+    const double det =
+        (p[1]->x - p[0]->x) * (p[2]->y - p[0]->y) - (p[2]->x - p[0]->x) * (p[1]->y - p[0]->y);
+    const double w_min = std::min({p[0]->w, p[1]->w, p[2]->w});
+    const double w_max = std::max({p[0]->w, p[1]->w, p[2]->w});
+    const double stretch = w_max / w_min;  // perspective-correct gradients differ by at most this
+    const std::size_t count = modes_.size();
+    for (std::size_t k = 0; k < count; ++k) {
+      if (modes_[k] == Interpolation::kFlat) {
+        widening_[k] = 0.0;
+        continue;
+      }
+      std::array<double, 3> v;
+      double largest = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        const Interval& band = vertex_bands_[triangle_.vertex[i] * count + k];
+        v[i] = vertex_varyings_[triangle_.vertex[i] * count + k];
+        largest = std::max({largest, std::abs(band.lo()), std::abs(band.hi())});
+      }
+      const double dx =
+          ((v[1] - v[0]) * (p[2]->y - p[0]->y) - (v[2] - v[0]) * (p[1]->y - p[0]->y)) / det;
+      const double dy =
+          ((v[2] - v[0]) * (p[1]->x - p[0]->x) - (v[1] - v[0]) * (p[2]->x - p[0]->x)) / det;
+      const double gradient = (std::abs(dx) + std::abs(dy)) * stretch;
+      const double interpolation = modes_[k] == Interpolation::kSmooth
+                                       ? kPerspectiveInterpolationError
+                                       : kAffineInterpolationError;
+      widening_[k] = gradient * position_error_ + interpolation * 0x1p-24 * largest;
+    }
+  }
+
+  // The varying bands at the current barycentrics: the exact weights applied to the vertex
+  // bands, widened as SetUpWidening says.
+  void InterpolateBands() {
+    const std::size_t count = modes_.size();
+    std::array<double, 3> perspective;
+    for (int i = 0; i < 3; ++i) perspective[i] = barycentric_[i] * triangle_.inverse_w[i];
+    const double sum = perspective[0] + perspective[1] + perspective[2];
+    for (int i = 0; i < 3; ++i) perspective[i] /= sum;
+    for (std::size_t k = 0; k < count; ++k) {
+      if (modes_[k] == Interpolation::kFlat) {
+        fragment_bands_[k] = vertex_bands_[triangle_.provoking * count + k];
+        continue;
+      }
+      const std::array<double, 3>& weight =
+          modes_[k] == Interpolation::kSmooth ? perspective : barycentric_;
+      double lo = 0.0, hi = 0.0;
+      bool undefined = false, nan = false;
+      for (int i = 0; i < 3; ++i) {
+        const Interval& band = vertex_bands_[triangle_.vertex[i] * count + k];
+        undefined = undefined || band.undefined();
+        nan = nan || band.may_be_nan();
+        lo += weight[i] * band.lo();
+        hi += weight[i] * band.hi();
+      }
+      if (undefined) {
+        fragment_bands_[k] = Interval::Undefined();
+      } else if (nan || !std::isfinite(lo) || !std::isfinite(hi)) {
+        fragment_bands_[k] = Interval::Bounds(-INFINITY, INFINITY);
+      } else {
+        // The double sums themselves round: a relative 2^-50 covers them.
+        const double slack = widening_[k] + (std::abs(lo) + std::abs(hi)) * 0x1p-50;
+        fragment_bands_[k] = Interval::Bounds(lo - slack, hi + slack);
+      }
+    }
+  }
+
   const std::vector<double>& vertex_varyings_;
+  const std::vector<Interval>& vertex_bands_;
   bool provoking_first_;
   std::size_t width_;
+  double position_error_;  // pixels
   std::vector<double> fragment_varyings_;
+  std::vector<Interval> fragment_bands_;
+  std::vector<double> widening_;
   std::array<double, 3> barycentric_{};
   Triangle triangle_{};
   std::size_t set_up_ = kNoTriangle;
+  std::size_t band_set_up_ = kNoTriangle;
 };
 
 /// Pixels from (x_first, y_first) to (x_last, y_last) inclusive.
@@ -335,7 +446,9 @@ class FlatValues {
  public:
   FlatValues(const Mesh& mesh, const std::vector<Interpolation>& modes,
              const std::vector<double>& vertex_varyings, bool provoking_first)
-      : mesh_(mesh), vertex_varyings_(vertex_varyings), count_(modes.size()),
+      : mesh_(mesh),
+        vertex_varyings_(vertex_varyings),
+        count_(modes.size()),
         provoking_(provoking_first ? 0 : 2) {
     for (std::size_t i = 0; i < modes.size(); ++i) {
       if (modes[i] == Interpolation::kFlat) flat_.push_back(i);
@@ -412,7 +525,10 @@ void DrawOverwriting(const Mesh& mesh, const std::vector<WindowVertex>& window,
     const std::uint8_t mask = samples_covered[pixel];
     if (mask == 0) continue;
     const std::size_t t = centre_triangle[pixel];
-    if (t != kNoTriangle) image.rgba[pixel] = fragments.Shade(t, pixel);
+    if (t != kNoTriangle) {
+      image.rgba[pixel] = fragments.Shade(t, pixel);
+      if (!image.bands.empty()) image.bands[pixel] = fragments.ShadeBand();
+    }
     const bool jump = flat.any() && flat_jump[pixel];
     image.coverage[pixel] =
         mask == kAllSamples && !jump ? Coverage::kCovered : Coverage::kUncertain;
@@ -491,7 +607,10 @@ void DrawDepthTested(const Mesh& mesh, const std::vector<WindowVertex>& window,
     const PixelWorlds& p = worlds[pixel];
     if (p.changed == 0) continue;
     const std::size_t t = centre_triangle[pixel];
-    if (t != kNoTriangle) image.rgba[pixel] = fragments.Shade(t, pixel);
+    if (t != kNoTriangle) {
+      image.rgba[pixel] = fragments.Shade(t, pixel);
+      if (!image.bands.empty()) image.bands[pixel] = fragments.ShadeBand();
+    }
     image.depth[pixel] = p.depth;
     DepthBounds& bounds = image.depth_bounds[pixel];
     bounds.low = *std::min_element(p.low.begin(), p.low.end());
@@ -583,7 +702,26 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
     }
   }
 
-  FragmentStage fragments(model, mesh, window, vertex_varyings, state.provoking_first, image.width);
+  std::vector<Interval> vertex_bands;
+  if (state.bands) {
+    vertex_bands.resize(mesh.vertices.size() * varying_count);
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+      model.VertexBand(mesh.vertices[v], vertex_bands.data() + v * varying_count);
+    }
+    if (image.bands.empty()) {
+      // What earlier draws and the clear left is exact: the clear colour is a float.
+      image.bands.resize(image_pixels);
+      for (std::size_t i = 0; i < image_pixels; ++i) {
+        for (int c = 0; c < 4; ++c) {
+          const auto value = static_cast<float>(image.rgba[i][c]);
+          image.bands[i].lo[static_cast<std::size_t>(c)] = value;
+          image.bands[i].hi[static_cast<std::size_t>(c)] = value;
+        }
+      }
+    }
+  }
+  FragmentStage fragments(model, mesh, window, vertex_varyings, vertex_bands, state.provoking_first,
+                          image.width, image.height);
   if (state.depth_test) {
     DrawDepthTested(mesh, window, state.provoking_first, fragments, image);
   } else {

@@ -2,6 +2,7 @@
 // interpolation, near/far clipping per pixel. The same triangles the GPU draws.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -56,6 +57,20 @@ struct DepthBounds {
   bool operator==(const DepthBounds&) const = default;
 };
 
+/// The accepted values of one pixel: per channel [lo, hi] (floats or infinities), and why.
+struct PixelBand {
+  std::array<float, 4> lo{};
+  std::array<float, 4> hi{};
+  bool undefined = false;   // GLSL leaves some result undefined here: anything is accepted
+  bool may_be_nan = false;  // NaN is an accepted output
+  bool ambiguous = false;   // an undecidable comparison: both branches are in the band
+};
+
+/// Relative error of a varying llvmpipe interpolates, as a multiple of 2^-24 of the largest
+/// magnitude among the triangle's vertex values (NUMERICS.md, measured; GLSL sets no bound).
+inline constexpr double kAffineInterpolationError = 2.0;       // measured <= 1.9
+inline constexpr double kPerspectiveInterpolationError = 4.0;  // measured <= 3.9
+
 /// A reference image; row 0 is the bottom row, as glReadPixels returns it.
 struct ReferenceImage {
   int width = 0;
@@ -65,12 +80,15 @@ struct ReferenceImage {
   std::vector<double> depth;       // width * height window depths in [0, 1]; empty: no buffer
   std::vector<DepthBounds> depth_bounds;  // width * height with `depth`: what the GPU may hold
   std::int64_t depth_ties = 0;  // summed over draws, pixels a draw left kUncertain on a depth tie
+  std::vector<PixelBand> bands;  // width * height with DrawState::bands; else empty
 };
 
 /// Fixed-function state of a draw that the reference must mirror.
 struct DrawState {
-  bool depth_test = false;       // GL_LESS against ReferenceImage::depth, writing it on a pass
-  bool provoking_first = false;  // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION); GL's default is last
+  bool depth_test = false;  // GL_LESS against ReferenceImage::depth, writing it on a pass
+  bool provoking_first =
+      false;           // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION); GL's default is last
+  bool bands = false;  // also evaluate each shaded pixel's band (ShaderModel::*Band)
 };
 
 /// A width x height image cleared to `clear_color`, every pixel kEmpty. With `clear_depth`, a

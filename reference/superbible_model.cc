@@ -2,17 +2,6 @@
 
 namespace shadecheck::reference {
 
-EyeSpaceVertex ToEyeSpace(const glm::dmat4& model_view, const glm::dmat3& normal_transform,
-                          const glm::dvec3& light_position, const Vertex& vertex) {
-  const glm::dvec4 position = model_view * glm::dvec4(vertex.position);
-  return {
-      .position = position,
-      .normal = normal_transform * glm::dvec3(vertex.normal),
-      .to_light = light_position - glm::dvec3(position),
-      .to_eye = -glm::dvec3(position),
-  };
-}
-
 AlbedoMaterial<double> ReadAlbedoMaterial(UniformReader& in) {
   return {
       .diffuse_albedo = in.Vec3("diffuse_albedo"),

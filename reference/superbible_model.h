@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "harness/core/mesh.h"
+#include "reference/interval.h"
 #include "reference/lighting.h"
 #include "reference/uniform_reader.h"
 
@@ -40,16 +41,65 @@ PhongTerms<T> PhongReflection(const AlbedoMaterial<T>& material, const glm::vec<
 }
 
 /// The vertex stage's eye-space quantities, none normalised.
+template <typename T>
 struct EyeSpaceVertex {
-  glm::dvec4 position;  // P = mv_matrix · position
-  glm::dvec3 normal;    // the normal transform · normal
-  glm::dvec3 to_light;  // L = light_pos - P.xyz
-  glm::dvec3 to_eye;    // V = -P.xyz
+  glm::vec<4, T> position;  // P = mv_matrix · position
+  glm::vec<3, T> normal;    // the normal transform · normal
+  glm::vec<3, T> to_light;  // L = light_pos - P.xyz
+  glm::vec<3, T> to_eye;    // V = -P.xyz
 };
 
-/// The vertex stage of both examples for `vertex`, its normal transformed by `normal_transform`.
-EyeSpaceVertex ToEyeSpace(const glm::dmat4& model_view, const glm::dmat3& normal_transform,
-                          const glm::dvec3& light_position, const Vertex& vertex);
+/// The vertex stage of both examples for `vertex`, its normal transformed by `normal_transform`
+/// (vertex attributes are floats, exact in T).
+template <typename T>
+EyeSpaceVertex<T> ToEyeSpace(const glm::mat<4, 4, T>& model_view,
+                             const glm::mat<3, 3, T>& normal_transform,
+                             const glm::vec<3, T>& light_position, const Vertex& vertex) {
+  const glm::vec<4, T> position = MatVec(model_view, glm::vec<4, T>(vertex.position));
+  return {
+      .position = position,
+      .normal = MatVec(normal_transform, glm::vec<3, T>(vertex.normal)),
+      .to_light = light_position - glm::vec<3, T>(position),
+      .to_eye = -glm::vec<3, T>(position),
+  };
+}
+
+/// The albedos as interval points.
+inline AlbedoMaterial<Interval> AsInterval(const AlbedoMaterial<double>& material) {
+  return {
+      .diffuse_albedo = AsInterval(material.diffuse_albedo),
+      .specular_albedo = AsInterval(material.specular_albedo),
+      .specular_power = AsInterval(material.specular_power),
+  };
+}
+
+/// The uniforms gouraud and phong transform and light with, as T.
+template <typename T>
+struct SuperBibleUniforms {
+  glm::mat<4, 4, T> model_view;
+  glm::mat<4, 4, T> projection;
+  glm::mat<3, 3, T> normal_transform;
+  glm::vec<3, T> light_position;
+  AlbedoMaterial<T> material;
+};
+
+/// The uniforms as interval points.
+inline SuperBibleUniforms<Interval> AsInterval(const SuperBibleUniforms<double>& uniforms) {
+  return {
+      .model_view = AsInterval(uniforms.model_view),
+      .projection = AsInterval(uniforms.projection),
+      .normal_transform = AsInterval(uniforms.normal_transform),
+      .light_position = AsInterval(uniforms.light_position),
+      .material = AsInterval(uniforms.material),
+  };
+}
+
+/// The eye-space vertex under `uniforms`.
+template <typename T>
+EyeSpaceVertex<T> ToEyeSpace(const SuperBibleUniforms<T>& uniforms, const Vertex& vertex) {
+  return ToEyeSpace(uniforms.model_view, uniforms.normal_transform, uniforms.light_position,
+                    vertex);
+}
 
 /// Reads diffuse_albedo, specular_albedo (vec3) and specular_power (float).
 AlbedoMaterial<double> ReadAlbedoMaterial(UniformReader& in);

@@ -8,6 +8,18 @@
 namespace shadecheck::reference {
 namespace {
 
+/// flat.vert / smooth.vert for `in`: writes the colour.
+template <typename T>
+void VertexColourVertex(const Vertex& in, T* varyings_out) {
+  for (int i = 0; i < kVertexColourVaryingCount; ++i) varyings_out[i] = T(in.color[i]);
+}
+
+/// flat.frag / smooth.frag: the interpolated colour.
+template <typename T>
+glm::vec<4, T> VertexColourFragment(const T* varyings) {
+  return {varyings[0], varyings[1], varyings[2], varyings[3]};
+}
+
 class VertexColourModel final : public ShaderModel {
  public:
   VertexColourModel(std::string_view name, Interpolation interpolation, const glm::dmat4& mvp)
@@ -18,12 +30,20 @@ class VertexColourModel final : public ShaderModel {
   const std::vector<Interpolation>& varyings() const override { return varyings_; }
 
   glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
-    for (int i = 0; i < kVertexColourVaryingCount; ++i) varyings_out[i] = in.color[i];
+    VertexColourVertex(in, varyings_out);
     return mvp_ * glm::dvec4(in.position);
   }
 
   glm::dvec4 Fragment(const double* varyings) const override {
-    return {varyings[0], varyings[1], varyings[2], varyings[3]};
+    return VertexColourFragment(varyings);
+  }
+
+  void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
+    VertexColourVertex(in, varyings_out);
+  }
+
+  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+    return VertexColourFragment(varyings);
   }
 
  private:

@@ -51,7 +51,7 @@ constexpr std::string_view kLightKeys[] = {"kind",           "space",  "directio
 constexpr std::string_view kMaterialKeys[] = {"shininess", "strength"};
 constexpr std::string_view kDepthKeys[] = {"test", "clear"};
 constexpr std::string_view kRasterKeys[] = {"provoking_vertex"};
-constexpr std::string_view kExpectKeys[] = {"status", "reason"};
+constexpr std::string_view kExpectKeys[] = {"status", "reason", "pixels"};
 constexpr std::string_view kRangeKeys[] = {"from", "to", "steps"};
 
 // The sweepable tables of a case file and their keys; [uniforms] takes its keys from the
@@ -87,6 +87,11 @@ constexpr Choice<LightSpace> kLightSpaces[] = {
 constexpr Choice<ProvokingVertex> kProvokingVertices[] = {{"last", ProvokingVertex::kLast},
                                                           {"first", ProvokingVertex::kFirst}};
 constexpr Choice<bool> kExpectStatuses[] = {{"pass", false}, {"xfail", true}};
+constexpr Choice<PixelExpectation> kPixelExpectations[] = {
+    {"any", PixelExpectation::kAny},
+    {"defined", PixelExpectation::kDefined},
+    {"ambiguous", PixelExpectation::kAmbiguous},
+    {"undefined", PixelExpectation::kUndefined}};
 
 // Allowed values of a number; the message names the constraint.
 struct Bounds {
@@ -922,6 +927,7 @@ Result<void> ReadReference(const std::string& path, const toml::table& table, Ca
 // [expect]: whether the case is expected to fail, and why.
 Result<void> ReadExpect(const Section& s, CaseSpec* spec) {
   SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "status", kExpectStatuses, &spec->expect_xfail));
+  SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "pixels", kPixelExpectations, &spec->expect_pixels));
   const std::optional<Field> reason = s.Get("reason");
   if (!spec->expect_xfail) {
     if (reason) return Fail(At(reason->pos, "expect.reason needs expect.status = \"xfail\""));

@@ -23,6 +23,14 @@ struct UniformOverride {
   SourcePos where;  // the value in the case file (or in its [sweep])
 };
 
+/// What a case expects of its pixels' bands beyond passing ([expect] pixels; the hard cases).
+enum class PixelExpectation {
+  kAny,        // no expectation (the default)
+  kDefined,    // no pixel ambiguous or undefined
+  kAmbiguous,  // some pixel ambiguous (both branches allowed), none undefined
+  kUndefined,  // some pixel undefined, flagged
+};
+
 /// One runnable case: a sweep expands one file into several.
 struct CaseSpec {
   std::string id;           // "directional/backlit" or "directional/backlit[material.shininess=8]"
@@ -37,6 +45,7 @@ struct CaseSpec {
   std::map<std::string, SourcePos, std::less<>> reference_option_pos;  // each option's key
   bool expect_xfail = false;  // [expect] status = "xfail": the case is known to fail
   std::string expect_reason;  // why, one line; empty unless expect_xfail
+  PixelExpectation expect_pixels = PixelExpectation::kAny;  // [expect] pixels
 };
 
 /// The [reference] option the runner consumes itself ("first" or "last", validated on load): the

@@ -2,6 +2,7 @@
 #include <fnmatch.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -29,6 +30,7 @@ struct RunArgs {
   std::string filter;
   std::string report_dir;
   bool all_images = false;
+  bool strict = false;
 };
 
 // The folder holding this executable (build/), where the default report folder lives.
@@ -39,10 +41,16 @@ fs::path ExecutableDir() {
 }
 
 std::string CaseLine(const CaseResult& result) {
-  char metrics[96] = "";
+  char metrics[160] = "";
   if (result.comparison) {
-    std::snprintf(metrics, sizeof metrics, "  max %.3g  over %lld", result.comparison->max_abs_error,
-                  static_cast<long long>(result.comparison->over_tolerance));
+    const CompareResult& c = *result.comparison;
+    std::snprintf(metrics, sizeof metrics, "  max %.3g  over %lld", c.max_abs_error,
+                  static_cast<long long>(c.over_tolerance));
+    if (c.ambiguous > 0 || c.undefined > 0) {
+      std::snprintf(metrics + std::strlen(metrics), sizeof metrics - std::strlen(metrics),
+                    "  ambiguous %lld  undefined %lld", static_cast<long long>(c.ambiguous),
+                    static_cast<long long>(c.undefined));
+    }
   }
   std::string tag = result.status == CaseStatus::kPass    ? "PASS "
                     : result.status == CaseStatus::kXfail ? "XFAIL"
@@ -96,6 +104,7 @@ int Run(const RunArgs& args) {
   const Compiler compiler;
   Runner runner(compiler, **renderer);
   runner.set_keep_images(args.all_images);
+  runner.set_strict(args.strict);
   const RunResult run = runner.Run(suite, [](const CaseResult& result) {
     std::cout << CaseLine(result) << std::endl;
   });
@@ -137,6 +146,8 @@ int main(int argc, char** argv) {
   run->add_option("--report-dir", run_args.report_dir, "Report folder (default: build/report)");
   run->add_flag("--all-images", run_args.all_images,
                 "Write expected, actual and heat-map images of every case, not only failing ones");
+  run->add_flag("--strict", run_args.strict,
+                "Fail pixels whose value GLSL leaves undefined (pow(0, 0), normalize(0), ...)");
   shadecheck::MutateArgs mutate_args;
   shadecheck::AddMutateCommand(app, mutate_args);
   shadecheck::ListArgs list_args;

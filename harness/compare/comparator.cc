@@ -41,6 +41,88 @@ bool AllFinite(const float* rgba) {
   return std::all_of(rgba, rgba + kChannels, [](float v) { return std::isfinite(v); });
 }
 
+// Float ULP at `value`: the gap to the next float away from zero (the smallest normal ULP for 0).
+double FloatUlp(double value) {
+  const float f = std::abs(static_cast<float>(value));
+  if (!std::isfinite(f)) return kInfinity;
+  return static_cast<double>(std::nextafter(f, std::numeric_limits<float>::infinity()) - f);
+}
+
+// The q-quantile of `values` (reordered), 0 if empty.
+double Quantile(std::vector<double>& values, double q) {
+  if (values.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
+// The gate with bands: each compared pixel's channels inside its band. Replaces the tolerance
+// verdict (over_tolerance, non_finite, error_map) and adds the band statistics.
+void JudgeByBands(const reference::ReferenceImage& expected, const std::vector<float>& actual,
+                  const CompareConfig& config, CompareResult& result) {
+  result.used_bands = true;
+  result.over_tolerance = 0;
+  result.non_finite = 0;
+  result.worst.margin = kInfinity;
+  std::vector<double> widths;
+  std::vector<double> widths_ulps;
+  widths.reserve(PixelCount(expected) * kChannels);
+  widths_ulps.reserve(PixelCount(expected) * kChannels);
+  for (int y = 0; y < expected.height; ++y) {
+    for (int x = 0; x < expected.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(expected.width) +
+                            static_cast<std::size_t>(x);
+      const float* pixel = actual.data() + i * kChannels;
+      const bool actual_finite = AllFinite(pixel);
+      if (expected.coverage[i] == reference::Coverage::kUncertain && actual_finite) continue;
+      const reference::PixelBand& band = expected.bands[i];
+      if (band.ambiguous) ++result.ambiguous;
+      if (band.undefined) {
+        ++result.undefined;
+        if (config.strict) ++result.over_tolerance;
+        result.error_map[i] = config.strict ? std::numeric_limits<float>::infinity() : 0.0f;
+        continue;
+      }
+      double excess = 0.0;
+      bool inside = true;
+      for (int c = 0; c < kChannels; ++c) {
+        const auto ch = static_cast<std::size_t>(c);
+        const double lo = band.lo[ch];
+        const double hi = band.hi[ch];
+        const double value = pixel[c];
+        const double reference = expected.rgba[i][c];
+        double margin;
+        if (std::isnan(value)) {
+          ++result.non_finite;
+          margin = band.may_be_nan ? 0.0 : -kInfinity;
+        } else {
+          if (std::isinf(value)) ++result.non_finite;
+          margin = std::min(value - lo, hi - value);
+        }
+        if (margin < 0) {
+          inside = false;
+          excess = std::max(excess, -margin);
+        }
+        if (std::isfinite(hi - lo)) {
+          widths.push_back(hi - lo);
+          widths_ulps.push_back((hi - lo) / FloatUlp(reference));
+        }
+        if (margin < result.worst.margin) {
+          result.worst = WorstPixel{x, y, c, reference, lo, hi, value, margin};
+        }
+      }
+      if (!inside) ++result.over_tolerance;
+      result.error_map[i] = static_cast<float>(excess);
+    }
+  }
+  result.band_median = Quantile(widths, 0.5);
+  result.band_p99 = Quantile(widths, 0.99);
+  result.band_median_ulps = Quantile(widths_ulps, 0.5);
+  result.band_p99_ulps = Quantile(widths_ulps, 0.99);
+  if (!std::isfinite(result.worst.margin)) result.worst = WorstPixel{};
+  result.abs_tolerance = 0.0;  // no tolerance: the heat-map shows the excess over the band
+}
+
 }  // namespace
 
 CompareResult Compare(const reference::ReferenceImage& expected, const std::vector<float>& actual,
@@ -101,6 +183,9 @@ CompareResult Compare(const reference::ReferenceImage& expected, const std::vect
 
   if (rmse_pixels > 0) {
     result.rmse = std::sqrt(sum_squares / static_cast<double>(rmse_pixels * kChannels));
+  }
+  if (!expected.bands.empty() && expected.bands.size() == PixelCount(expected)) {
+    JudgeByBands(expected, actual, config, result);
   }
   if (result.compared > 0) {
     result.fraction_over =

@@ -15,7 +15,20 @@ inline constexpr double kAbsTolerance = 1.0 / 8192.0;
 
 /// What to accept.
 struct CompareConfig {
-  double abs_tolerance = kAbsTolerance;
+  double abs_tolerance = kAbsTolerance;  // only for images without bands
+  bool strict = false;  // with bands: pixels whose value GLSL leaves undefined fail (a lint)
+};
+
+/// The pixel closest to (or furthest beyond) the edge of its band.
+struct WorstPixel {
+  int x = -1;
+  int y = -1;
+  int channel = -1;
+  double expected = 0.0;  // the reference's double value
+  double lo = 0.0;        // the band
+  double hi = 0.0;
+  double actual = 0.0;
+  double margin = 0.0;  // distance from actual to the nearer band edge; negative outside
 };
 
 /// Result of comparing one image; pixel coordinates have row 0 at the bottom.
@@ -33,7 +46,17 @@ struct CompareResult {
   int max_channel = -1;  // 0..3 = R, G, B, A; -1 if no error above 0
   double rmse = 0.0;     // over compared pixels with finite errors, all four channels
   double abs_tolerance = kAbsTolerance;  // the CompareConfig::abs_tolerance used
-  std::vector<float> error_map;          // width * height: max channel error, NaN where excluded
+  std::vector<float> error_map;          // width * height: max channel error, NaN where excluded;
+                                         // with bands, how far outside its band (0 inside)
+  // With bands (ReferenceImage::bands) the gate is: every compared pixel inside its band.
+  bool used_bands = false;
+  std::int64_t ambiguous = 0;  // compared pixels where a comparison could go either way
+  std::int64_t undefined = 0;  // compared pixels whose value GLSL leaves undefined
+  double band_median = 0.0;    // band width over defined pixels' channels, framebuffer units
+  double band_p99 = 0.0;
+  double band_median_ulps = 0.0;  // the same in float ULPs of the reference value
+  double band_p99_ulps = 0.0;
+  WorstPixel worst;  // the smallest margin among defined pixels
 };
 
 /// Compares `actual` (width * height * 4 floats, RGBA, row 0 at the bottom) with `expected`.

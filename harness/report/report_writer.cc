@@ -130,6 +130,25 @@ nlohmann::ordered_json MetricsJson(const CompareResult& comparison) {
   }
   metrics["rmse"] = FiniteOrNull(comparison.rmse);
   metrics["tolerance"] = comparison.abs_tolerance;
+  if (comparison.used_bands) {
+    metrics["ambiguous"] = comparison.ambiguous;
+    metrics["undefined"] = comparison.undefined;
+    metrics["band_median"] = comparison.band_median;
+    metrics["band_p99"] = comparison.band_p99;
+    metrics["band_median_ulps"] = comparison.band_median_ulps;
+    metrics["band_p99_ulps"] = comparison.band_p99_ulps;
+    const WorstPixel& w = comparison.worst;
+    if (w.x >= 0) {
+      nlohmann::ordered_json worst;
+      worst["pixel"] = {w.x, w.y};
+      worst["channel"] = ChannelName(w.channel);
+      worst["expected"] = w.expected;
+      worst["band"] = {FiniteOrNull(w.lo), FiniteOrNull(w.hi)};
+      worst["actual"] = FiniteOrNull(w.actual);
+      worst["margin"] = FiniteOrNull(w.margin);
+      metrics["worst"] = std::move(worst);
+    }
+  }
   return metrics;
 }
 

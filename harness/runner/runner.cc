@@ -54,6 +54,7 @@ struct Reference {
 Result<Reference> ReferenceSetup(const CaseSpec& spec) {
   Reference out;
   out.state.depth_test = spec.scene.depth_test;
+  out.state.bands = true;  // the verdict comes from each pixel's band
   out.state.provoking_first = spec.scene.provoking_vertex == ProvokingVertex::kFirst;
   for (const auto& [name, value] : spec.reference_options) {
     if (name != kProvokingOption) {
@@ -63,6 +64,28 @@ Result<Reference> ReferenceSetup(const CaseSpec& spec) {
     out.state.provoking_first = value == "first";
   }
   return out;
+}
+
+// Why a passing comparison does not meet the case's [expect] pixels, if it does not.
+std::optional<std::string> UnmetPixelExpectation(PixelExpectation expectation,
+                                                 const CompareResult& c) {
+  switch (expectation) {
+    case PixelExpectation::kAny:
+      return std::nullopt;
+    case PixelExpectation::kDefined:
+      if (c.ambiguous + c.undefined == 0) return std::nullopt;
+      return "expected every pixel defined and decided, found " + std::to_string(c.ambiguous) +
+             " ambiguous and " + std::to_string(c.undefined) + " undefined";
+    case PixelExpectation::kAmbiguous:
+      if (c.ambiguous > 0 && c.undefined == 0) return std::nullopt;
+      return "expected ambiguous pixels and none undefined, found " +
+             std::to_string(c.ambiguous) + " ambiguous and " + std::to_string(c.undefined) +
+             " undefined";
+    case PixelExpectation::kUndefined:
+      if (c.undefined > 0) return std::nullopt;
+      return std::string("expected undefined pixels (flagged), found none");
+  }
+  return std::nullopt;
 }
 
 // A model's complaint about an option, located at that option in the case file.
@@ -235,9 +258,15 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec) {
   result.shader = spec.shader;
   result.path = spec.path;
   result.description = spec.description;
-  result.comparison = Compare(expected, *actual);
+  result.comparison = Compare(expected, *actual, compare_config_);
   result.depth_ties = expected.depth_ties;
-  const bool passed = result.comparison->passed;
+  bool passed = result.comparison->passed;
+  if (passed) {
+    if (auto unmet = UnmetPixelExpectation(spec.expect_pixels, *result.comparison)) {
+      passed = false;
+      result.message = *unmet;
+    }
+  }
   if (!spec.expect_xfail) {
     result.status = passed ? CaseStatus::kPass : CaseStatus::kFail;
   } else if (passed) {

@@ -56,6 +56,9 @@ class Runner {
   /// comparing two shaders' outputs, as the mutation check does).
   void set_keep_images(bool keep) { keep_images_ = keep; }
 
+  /// Make pixels whose value GLSL leaves undefined fail (`run --strict`, a lint for graders).
+  void set_strict(bool strict) { compare_config_.strict = strict; }
+
  private:
   struct Program {
     Result<CompiledProgram> compiled = Fail("not compiled");
@@ -68,6 +71,7 @@ class Runner {
   const Compiler& compiler_;
   Renderer& renderer_;
   bool keep_images_ = false;
+  CompareConfig compare_config_;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by source folder/name
 };
 

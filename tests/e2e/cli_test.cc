@@ -1,6 +1,4 @@
 // The shadecheck command as a user runs it: output lines, exit codes, report files.
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cases/temp_folder.h"
+#include "tests/support/cli_runner.h"
 
 namespace shadecheck {
 namespace {
@@ -21,36 +20,12 @@ using ::testing::Not;
 
 const fs::path kProject = SHADECHECK_SOURCE_DIR;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using testing::Outcome;
+using testing::Quote;
+using testing::Slurp;
 
-std::string Slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string Quote(const std::string& s) { return "'" + s + "'"; }
-
-// Runs `shadecheck ARGS` from the project root, capturing stdout and stderr.
 Outcome Shadecheck(const TempFolder& scratch, const std::string& args) {
-  const fs::path err = scratch.root() / "stderr.txt";
-  const std::string command = "cd " + Quote(kProject.string()) + " && " +
-                              Quote(SHADECHECK_BINARY) + " " + args + " 2>" + Quote(err.string());
-  Outcome outcome;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  char buffer[4096];
-  size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) outcome.out.append(buffer, n);
-  const int status = pclose(pipe);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  outcome.err = Slurp(err);
-  return outcome;
+  return testing::RunShadecheck(scratch.root(), args);
 }
 
 TEST(Cli, PassingRunPrintsOneLinePerCaseAndExitsZero) {

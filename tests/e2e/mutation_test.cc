@@ -114,11 +114,21 @@ TEST(Mutation, ARewriteWithTheSameOutputIsEquivalentWhateverItsText) {
   EXPECT_EQ(outcome.status, MutantStatus::kEquivalent) << outcome.detail;
 }
 
-TEST(Mutation, AChangeWithinTheToleranceSurvives) {
-  // 2^-20 is far below the comparison tolerance (2^-13), yet changes every pixel's bits.
+TEST(Mutation, AChangeWithinTheBandSurvives) {
+  // One float ULP more diffuse (x * (1 + 2^-23)) changes some pixels' bits but stays inside
+  // every band (saturated pixels stay at 1).
+  const MutantOutcome outcome =
+      RunOne(EditedDirectional("vec3 scatteredLight = Ambient + LightColor * diffuse;",
+                               "vec3 scatteredLight = Ambient + LightColor * (diffuse * 1.00000012);"));
+  EXPECT_EQ(outcome.status, MutantStatus::kSurvived) << outcome.detail;
+}
+
+TEST(Mutation, AChangeOfTwoToTheMinusTwentyIsKilled) {
+  // 2^-20 (about 1e-6) was within the old fixed tolerance (2^-13); the bands from GLSL's
+  // precision rules are a few ULPs wide, so it now fails.
   const MutantOutcome outcome = RunOne(EditedDirectional(
       "FragColor = vec4(rgb, Color.a);", "FragColor = vec4(rgb + 1.0 / 1048576.0, Color.a);"));
-  EXPECT_EQ(outcome.status, MutantStatus::kSurvived) << outcome.detail;
+  EXPECT_EQ(outcome.status, MutantStatus::kKilled) << outcome.detail;
 }
 
 TEST(Mutation, AMutantThatDoesNotCompileIsStillborn) {

@@ -1,5 +1,7 @@
 #include "reference/ambient_model.h"
 
+#include <cmath>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -17,14 +19,60 @@ ValueMap Uniforms(const glm::dvec4& ambient) {
   };
 }
 
-// The fragment colour of a vertex of colour `color`, shaded with its own varyings.
+// Widest band, in float ULPs of the value, of a channel of the examples below: the colour times
+// the ambient is one correctly rounded product, a point where it is a float (measured: 0 here).
+constexpr double kBandUlps = 1;
+
+// Whether `band` holds the double `value` (an undefined band holds anything).
+bool Holds(const Interval& band, double value) {
+  return band.undefined() || (band.lo() <= value && value <= band.hi());
+}
+
+// `band`'s width in float ULPs of `value`.
+double UlpsOf(const Interval& band, double value) {
+  return band.Width() / internal::FloatUlp(std::fabs(value));
+}
+
+// Expects `bands` to hold `values` and, unless `undecided`, to be defined and within kBandUlps.
+void ExpectBandsHold(const Interval* bands, const double* values, int count, bool undecided) {
+  for (int i = 0; i < count; ++i) {
+    EXPECT_TRUE(Holds(bands[i], values[i]))
+        << i << ": " << values[i] << " outside [" << bands[i].lo() << ", " << bands[i].hi() << "]";
+    if (undecided) continue;
+    EXPECT_FALSE(bands[i].undefined()) << i;
+    EXPECT_LE(UlpsOf(bands[i], values[i]), kBandUlps) << i << ": " << values[i];
+  }
+}
+
+// The colour of `vertex` shaded by `model` with its own varyings (no interpolation). The interval
+// stages run on the same vertex: each varying band and the colour band hold the double value.
+glm::dvec4 ShadeBoth(const ShaderModel& model, const Vertex& vertex) {
+  const int count = static_cast<int>(model.varyings().size());
+  std::vector<double> varyings(count);
+  std::vector<Interval> bands(count);
+  model.Vertex(vertex, varyings.data());
+  model.VertexBand(vertex, bands.data());
+  ExpectBandsHold(bands.data(), varyings.data(), count, false);
+  const glm::dvec4 color = model.Fragment(varyings.data());
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = model.FragmentBand(bands.data());
+  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
+  return color;
+}
+
+// The colour band of `vertex` shaded by `model` with its own varying bands (no interpolation).
+IntervalVec4 ShadeBand(const ShaderModel& model, const Vertex& vertex) {
+  std::vector<Interval> bands(model.varyings().size());
+  model.VertexBand(vertex, bands.data());
+  return model.FragmentBand(bands.data());
+}
+
+// The fragment colour of a vertex of colour `color`, shaded with its own varyings; the bands are
+// checked to hold it (ShadeBoth).
 glm::dvec4 Shade(const ValueMap& uniforms, const glm::vec4& color) {
   const auto model = MakeAmbientModel(uniforms);
   EXPECT_TRUE(model) << model.error().message;
-  std::vector<double> varyings((*model)->varyings().size());
-  (*model)->Vertex(Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f), color},
-                   varyings.data());
-  return (*model)->Fragment(varyings.data());
+  return ShadeBoth(**model, Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f), color});
 }
 
 TEST(AmbientModelTest, ColourIsModulatedByTheAmbientLight) {
@@ -45,6 +93,33 @@ TEST(AmbientModelTest, ProductSaturatesAtOne) {
   const glm::dvec4 color =
       Shade(Uniforms({2.0, 2.0, 2.0, 2.0}), glm::vec4(0.75f, 0.25f, 0.5f, 1.0f));
   EXPECT_EQ(color, glm::dvec4(1.0, 0.5, 1.0, 1.0));
+}
+
+TEST(AmbientModelTest, BandOfAnExactProductIsAPoint) {
+  // (0.5, 0.25, 1, 1) · (0.5, 0.5, 0.5, 1): each product of floats is a float, which GLSL's
+  // correctly rounded * must return.
+  const auto model = MakeAmbientModel(Uniforms({0.5, 0.5, 0.5, 1.0}));
+  ASSERT_TRUE(model);
+  const IntervalVec4 band =
+      ShadeBand(**model, Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f),
+                                glm::vec4(0.5f, 0.25f, 1.0f, 1.0f)});
+  const glm::dvec4 expected(0.25, 0.125, 0.5, 1.0);
+  for (glm::length_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(band[i].lo(), expected[i]) << i;
+    EXPECT_EQ(band[i].hi(), expected[i]) << i;
+  }
+}
+
+TEST(AmbientModelTest, BandOfARoundedProductIsItsTwoFloats) {
+  // 0.1f · 0.3f is not a float: the band is the two floats either side of the exact product.
+  const auto model = MakeAmbientModel(Uniforms(glm::dvec4(0.3f)));
+  ASSERT_TRUE(model);
+  const IntervalVec4 band = ShadeBand(
+      **model, Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f), glm::vec4(0.1f)});
+  const double product = static_cast<double>(0.1f) * static_cast<double>(0.3f);
+  EXPECT_LT(band.r.lo(), product);
+  EXPECT_GT(band.r.hi(), product);
+  EXPECT_EQ(UlpsOf(band.r, product), 1.0);
 }
 
 TEST(AmbientModelTest, VaryingsAreTheFourColourChannelsSmooth) {

@@ -1,5 +1,7 @@
 #include "reference/directional_model.h"
 
+#include <cmath>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -30,13 +32,85 @@ Vertex Facing(glm::vec4 color) {
   return Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f), color};
 }
 
-// The fragment colour of `vertex` shaded with its own varyings (no interpolation).
+// Widest band, in float ULPs of the value, of a varying or channel of the examples below where no
+// comparison is undecided: measured 60, at 0.32 = 0.8^2 · 0.5 (pow's exp2(y · log2 x) with log2's
+// absolute 2^-21 and exp2's 3.5 + 2|x| ULPs, on an N·H carrying the vertex normalize's 12 ULPs);
+// diffuse only, 23 (0.4).
+constexpr double kBandUlps = 64;
+
+// Whether `band` holds the double `value` (an undefined band holds anything).
+bool Holds(const Interval& band, double value) {
+  return band.undefined() || (band.lo() <= value && value <= band.hi());
+}
+
+// `band`'s width in float ULPs of `value`; of 1 where `value` is below the float normal range
+// (0, or a value a float flushes to 0: its own ULP is a denormal's, and a colour channel's scale
+// is 1: fog's 1 - exp(-0) is 0 give or take exp's ULPs of 1).
+double UlpsOf(const Interval& band, double value) {
+  const double magnitude = std::fabs(value);
+  return band.Width() / internal::FloatUlp(magnitude < 0x1p-126 ? 1.0 : magnitude);
+}
+
+// Expects `bands` to hold `values` and, unless `undecided`, to be defined and within kBandUlps.
+void ExpectBandsHold(const Interval* bands, const double* values, int count, bool undecided) {
+  for (int i = 0; i < count; ++i) {
+    EXPECT_TRUE(Holds(bands[i], values[i]))
+        << i << ": " << values[i] << " outside [" << bands[i].lo() << ", " << bands[i].hi() << "]";
+    if (undecided) continue;
+    EXPECT_FALSE(bands[i].undefined()) << i;
+    EXPECT_LE(UlpsOf(bands[i], values[i]), kBandUlps) << i << ": " << values[i];
+  }
+}
+
+// The fragment band of `model` on the double `varyings` as interval points, expected to hold
+// the double fragment colour.
+IntervalVec4 FragmentBand(const ShaderModel& model, const double* varyings) {
+  std::vector<Interval> bands(model.varyings().size());
+  for (std::size_t i = 0; i < bands.size(); ++i) bands[i] = Interval::Exact(varyings[i]);
+  const glm::dvec4 color = model.Fragment(varyings);
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = model.FragmentBand(bands.data());
+  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
+  return band;
+}
+
+// The colour of `vertex` shaded by `model` with its own varyings (no interpolation). The interval
+// stages run on the same vertex: each varying band and the colour band hold the double value.
+glm::dvec4 ShadeBoth(const ShaderModel& model, const Vertex& vertex) {
+  const int count = static_cast<int>(model.varyings().size());
+  std::vector<double> varyings(count);
+  std::vector<Interval> bands(count);
+  model.Vertex(vertex, varyings.data());
+  model.VertexBand(vertex, bands.data());
+  ExpectBandsHold(bands.data(), varyings.data(), count, false);
+  const glm::dvec4 color = model.Fragment(varyings.data());
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = model.FragmentBand(bands.data());
+  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
+  return color;
+}
+
+// The colour band of `vertex` shaded by `model` with its own varying bands (no interpolation).
+IntervalVec4 ShadeBand(const ShaderModel& model, const Vertex& vertex) {
+  std::vector<Interval> bands(model.varyings().size());
+  model.VertexBand(vertex, bands.data());
+  return model.FragmentBand(bands.data());
+}
+
+// The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
+// are checked to hold it (ShadeBoth).
 glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const ModelOptions& options = {}) {
   const auto model = MakeDirectionalModel(uniforms, options);
   EXPECT_TRUE(model) << model.error().message;
-  std::vector<double> varyings((*model)->varyings().size());
-  (*model)->Vertex(vertex, varyings.data());
-  return (*model)->Fragment(varyings.data());
+  return ShadeBoth(**model, vertex);
+}
+
+// The colour band of `vertex` shaded with its own varying bands.
+IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex,
+                       const ModelOptions& options = {}) {
+  const auto model = MakeDirectionalModel(uniforms, options);
+  EXPECT_TRUE(model) << model.error().message;
+  return ShadeBand(**model, vertex);
 }
 
 TEST(DirectionalModelTest, DiffuseIsTheCosineBetweenNormalAndLight) {
@@ -132,6 +206,7 @@ TEST(DirectionalModelTest, InterpolatedNormalIsNotRenormalised) {
   ASSERT_TRUE(model);
   const double varyings[kDirectionalVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.8};
   EXPECT_EQ((*model)->Fragment(varyings).r, 0.8);
+  FragmentBand(**model, varyings);
 }
 
 TEST(DirectionalModelTest, RenormalizeNormalOptionRenormalisesTheInterpolatedNormal) {
@@ -140,6 +215,7 @@ TEST(DirectionalModelTest, RenormalizeNormalOptionRenormalisesTheInterpolatedNor
   ASSERT_TRUE(model) << model.error().message;
   const double varyings[kDirectionalVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.8};
   EXPECT_EQ((*model)->Fragment(varyings).r, 1.0);
+  FragmentBand(**model, varyings);
 }
 
 TEST(DirectionalModelTest, GateSpecularOptionDropsTheSpecularWhereTheDiffuseIsZero) {
@@ -163,6 +239,50 @@ TEST(DirectionalModelTest, GateSpecularOptionKeepsTheSpecularWhereThereIsDiffuse
   const glm::dvec4 color =
       Shade(uniforms, Facing(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)), {{"gate_specular", "true"}});
   EXPECT_NEAR(color.r, 0.32, kTolerance);
+}
+
+TEST(DirectionalModelTest, BandOfALitPixelIsAFewUlpsWide) {
+  // The diffuse example: N·L = 0.8, rgb 0.4; the band is the floats GLSL allows around it.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["LightDirection"] = Value::Vec3({0.0, 0.6, 0.8});
+  const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)));
+  EXPECT_TRUE(Holds(band.r, 0.4));
+  EXPECT_GT(band.r.Width(), 0.0);
+  EXPECT_LE(UlpsOf(band.r, 0.4), kBandUlps);
+  EXPECT_EQ(band.a.lo(), 1.0);  // alpha passes through exactly
+  EXPECT_EQ(band.a.hi(), 1.0);
+}
+
+TEST(DirectionalModelTest, ShininessZeroOnABackLitNormalGivesAnUndefinedBand) {
+  // N·H = -1 clamps to 0 and pow(0, 0) is undefined in GLSL (std::pow gives 1): the specular,
+  // and with it every lit channel, is undefined; alpha is not.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["HalfVector"] = Value::Vec3({0.0, 0.0, -1.0});
+  uniforms["Shininess"] = Value::Float(0.0);
+  uniforms["Strength"] = Value::Float(1.0);
+  const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)));
+  EXPECT_TRUE(band.r.undefined());
+  EXPECT_TRUE(band.g.undefined());
+  EXPECT_TRUE(band.b.undefined());
+  EXPECT_FALSE(band.a.undefined());
+}
+
+TEST(DirectionalModelTest, GatedSpecularKeepsAnUndefinedPowOutOfADecidedBand) {
+  // Back-lit (N·L = -1, diffuse exactly 0) with N·H = -1 and Shininess 0: the gate decides
+  // diffuse == 0, so the undefined pow(0, 0) is not taken; ambient 0.25 on a 0.5 surface.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["LightDirection"] = Value::Vec3({0.0, 0.0, -1.0});
+  uniforms["HalfVector"] = Value::Vec3({0.0, 0.0, -1.0});
+  uniforms["Ambient"] = Value::Vec3({0.25, 0.25, 0.25});
+  uniforms["Shininess"] = Value::Float(0.0);
+  uniforms["Strength"] = Value::Float(1.0);
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band =
+      ShadeBand(uniforms, Facing(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)), {{"gate_specular", "true"}});
+  EXPECT_EQ(t_undecided_selects, undecided);
+  EXPECT_FALSE(band.r.undefined());
+  EXPECT_EQ(band.r.lo(), 0.125);
+  EXPECT_EQ(band.r.hi(), 0.125);
 }
 
 TEST(DirectionalModelTest, UnknownOptionIsAnErrorListingTheOptions) {

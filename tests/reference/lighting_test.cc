@@ -140,10 +140,113 @@ TEST(LightingTest, SaturateClampsAboveOneOnly) {
   EXPECT_EQ(Saturate(glm::dvec3(1.5, 0.5, -0.5)), glm::dvec3(1.0, 0.5, -0.5));
 }
 
+TEST(LightingTest, MatVecInDoubleIsGlmsProduct) {
+  // The same operations in the same order: bit for bit the product the models always used.
+  glm::dmat4 m4;
+  glm::dmat3 m3;
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) m4[c][r] = 0.1 * (c + 1) + 0.37 * r - 0.05 * c * r;
+  }
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r) m3[c][r] = 0.3 * (c - 1) + 0.11 * r + 0.01;
+  }
+  const glm::dvec4 v4(0.7, -1.3, 2.9, 1.0);
+  const glm::dvec3 v3(-0.2, 0.9, 1.7);
+  EXPECT_EQ(MatVec(m4, v4), m4 * v4);
+  EXPECT_EQ(MatVec(m3, v3), m3 * v3);
+}
+
+TEST(LightingTest, MatVecOfIntervalsIsEachRowsDotInAnyOrder) {
+  // Row 0 of the product is 1 + 2^-24 + 2^-24 - 1, which float sums to 0 from the left
+  // ((1 + 2^-24) rounds to 1, twice) and to 2^-23 pairing the small terms first: both are in.
+  glm::dmat4 m(0.0);
+  m[0][0] = 1.0;
+  m[1][0] = 0x1p-24;
+  m[2][0] = 0x1p-24;
+  m[3][0] = -1.0;
+  const glm::vec<4, Interval> product = MatVec(AsInterval(m), AsInterval(glm::dvec4(1.0)));
+  EXPECT_LE(product.x.lo(), 0.0);
+  EXPECT_GE(product.x.hi(), 0x1p-23);
+  EXPECT_EQ(product.y.lo(), 0.0);  // the zero rows are exact
+  EXPECT_EQ(product.y.hi(), 0.0);
+}
+
+TEST(LightingTest, MatVecOfIntervalsIsExactWhereTheProductIs) {
+  // A translation of a float point: every product and sum is exact.
+  glm::dmat4 m(1.0);
+  m[3] = glm::dvec4(1.0, 2.0, 3.0, 1.0);
+  const glm::vec<4, Interval> moved =
+      MatVec(AsInterval(m), AsInterval(glm::dvec4(0.5, 0.25, -1.0, 1.0)));
+  const glm::dvec4 expected(1.5, 2.25, 2.0, 1.0);
+  for (glm::length_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(moved[i].lo(), expected[i]) << i;
+    EXPECT_EQ(moved[i].hi(), expected[i]) << i;
+  }
+  const glm::vec<3, Interval> scaled =
+      MatVec(AsInterval(glm::dmat3(2.0)), AsInterval(glm::dvec3(0.0, 0.5, 1.0)));
+  EXPECT_EQ(scaled.z.lo(), 2.0);
+  EXPECT_EQ(scaled.z.hi(), 2.0);
+}
+
+TEST(LightingTest, SumOfFourInAnyOrderHoldsEveryOrder) {
+  // 2^24 + 1 + 1 + ... : from the left each 1 is lost to rounding; (1 + 1) + 2^24 is exact.
+  const Interval big(0x1p24);
+  const Interval one(1.0);
+  const Interval sum = SumInAnyOrder(big, one, one, -big);
+  EXPECT_LE(sum.lo(), 0.0);
+  EXPECT_GE(sum.hi(), 2.0);
+  EXPECT_TRUE(SumInAnyOrder(one, one, one, Interval::Undefined()).undefined());
+}
+
+TEST(LightingTest, GateSpecularOfADecidedZeroDiffuseIsExactlyZero) {
+  // The pow(0, 0) of a back-facing half vector is undefined, but not taken.
+  const long undecided = t_undecided_selects;
+  const Interval gated = GateSpecular(Interval(0), Interval::Undefined());
+  EXPECT_EQ(t_undecided_selects, undecided);
+  EXPECT_FALSE(gated.undefined());
+  EXPECT_EQ(gated.lo(), 0.0);
+  EXPECT_EQ(gated.hi(), 0.0);
+}
+
+TEST(LightingTest, GateSpecularOfAPositiveDiffuseIsTheSpecular) {
+  const Interval specular = Interval::Bounds(0.25, 0.5);
+  const Interval gated = GateSpecular(Interval::Bounds(0.5, 0.75), specular);
+  EXPECT_EQ(gated.lo(), 0.25);
+  EXPECT_EQ(gated.hi(), 0.5);
+}
+
+TEST(LightingTest, GateSpecularOfADiffuseThatMayBeZeroTakesBothBranches) {
+  const long undecided = t_undecided_selects;
+  const Interval gated = GateSpecular(Interval::Bounds(0.0, 0x1p-20), Interval(0.5));
+  EXPECT_EQ(t_undecided_selects, undecided + 1);
+  EXPECT_EQ(gated.lo(), 0.0);
+  EXPECT_EQ(gated.hi(), 0.5);
+}
+
+TEST(LightingTest, SpotAttenuationOfADecidedOutsideIgnoresAnUndefinedPow) {
+  // spot_cos -1 is below the cutoff 0: the lit branch's pow (of -1 or of the cutoff 0, to the
+  // exponent 0) is undefined, but the shader never evaluates it.
+  const Interval outside = SpotAttenuation(Interval(1), Interval(-1), Interval(0), Interval(0));
+  EXPECT_FALSE(outside.undefined());
+  EXPECT_EQ(outside.lo(), 0.0);
+  EXPECT_EQ(outside.hi(), 0.0);
+}
+
+TEST(LightingTest, SpotAttenuationAtTheCutoffTakesBothBranches) {
+  // spot_cos within a few ULPs of the cutoff 1: inside (about 1) and outside (0) are both allowed.
+  const long undecided = t_undecided_selects;
+  const Interval edge = SpotAttenuation(Interval(1), Interval::Bounds(1 - 0x1p-23, 1 + 0x1p-22),
+                                        Interval(1), Interval(1));
+  EXPECT_EQ(t_undecided_selects, undecided + 1);
+  EXPECT_EQ(edge.lo(), 0.0);
+  EXPECT_GE(edge.hi(), 1.0);
+}
+
 }  // namespace
 
 // A scalar that is not a built-in type, standing in for the interval type: the terms must find
-// its sqrt, pow, exp, min, max and abs by argument-dependent lookup.
+// its sqrt, pow, exp, min, max, abs and its branches Less, Equal and Select by argument-dependent
+// lookup.
 namespace other_scalar {
 
 struct Scalar {
@@ -157,8 +260,11 @@ Scalar operator-(Scalar a, Scalar b) { return Scalar(a.v - b.v); }
 Scalar operator*(Scalar a, Scalar b) { return Scalar(a.v * b.v); }
 Scalar operator/(Scalar a, Scalar b) { return Scalar(a.v / b.v); }
 Scalar operator-(Scalar a) { return Scalar(-a.v); }
-bool operator<(Scalar a, Scalar b) { return a.v < b.v; }
-bool operator==(Scalar a, Scalar b) { return a.v == b.v; }
+bool Less(Scalar a, Scalar b) { return a.v < b.v; }
+bool Equal(Scalar a, Scalar b) { return a.v == b.v; }
+Scalar Select(bool condition, Scalar if_true, Scalar if_false) {
+  return condition ? if_true : if_false;
+}
 Scalar sqrt(Scalar a) { return Scalar(std::sqrt(a.v)); }
 Scalar pow(Scalar a, Scalar b) { return Scalar(std::pow(a.v, b.v)); }
 Scalar exp(Scalar a) { return Scalar(std::exp(a.v)); }

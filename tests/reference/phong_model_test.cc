@@ -1,5 +1,7 @@
 #include "reference/phong_model.h"
 
+#include <cmath>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -29,13 +31,86 @@ Vertex InFront(glm::vec3 normal = glm::vec3(0.0f, 0.0f, 1.0f)) {
   return Vertex{glm::vec4(0.0f, 0.0f, -2.0f, 1.0f), normal, glm::vec4(1.0f)};
 }
 
-// The fragment colour of `vertex` shaded with its own varyings (no interpolation).
+// Widest band, in float ULPs of the value, of a varying or channel of the examples below: measured
+// 283, at the specular 0.64 = (R·V)^2: reflect(-L, N) = -L + 2·(N·L)·N cancels (R.z = 1.6 - 0.8),
+// so the 40-ULP band of N·L (both vectors normalised) becomes 136 ULPs of R.z, 160 of R·V, and
+// squaring doubles it; interval arithmetic also takes L and N, each used twice, as independent.
+// Diffuse only, 42.
+constexpr double kBandUlps = 320;
+
+// Whether `band` holds the double `value` (an undefined band holds anything).
+bool Holds(const Interval& band, double value) {
+  return band.undefined() || (band.lo() <= value && value <= band.hi());
+}
+
+// `band`'s width in float ULPs of `value`; of 1 where `value` is below the float normal range
+// (0, or a value a float flushes to 0: its own ULP is a denormal's, and a colour channel's scale
+// is 1: fog's 1 - exp(-0) is 0 give or take exp's ULPs of 1).
+double UlpsOf(const Interval& band, double value) {
+  const double magnitude = std::fabs(value);
+  return band.Width() / internal::FloatUlp(magnitude < 0x1p-126 ? 1.0 : magnitude);
+}
+
+// Expects `bands` to hold `values` and, unless `undecided`, to be defined and within kBandUlps.
+void ExpectBandsHold(const Interval* bands, const double* values, int count, bool undecided) {
+  for (int i = 0; i < count; ++i) {
+    EXPECT_TRUE(Holds(bands[i], values[i]))
+        << i << ": " << values[i] << " outside [" << bands[i].lo() << ", " << bands[i].hi() << "]";
+    if (undecided) continue;
+    EXPECT_FALSE(bands[i].undefined()) << i;
+    EXPECT_LE(UlpsOf(bands[i], values[i]), kBandUlps) << i << ": " << values[i];
+  }
+}
+
+// The fragment band of `model` on the double `varyings` as interval points, expected to hold
+// the double fragment colour.
+IntervalVec4 FragmentBand(const ShaderModel& model, const double* varyings) {
+  std::vector<Interval> bands(model.varyings().size());
+  for (std::size_t i = 0; i < bands.size(); ++i) bands[i] = Interval::Exact(varyings[i]);
+  const glm::dvec4 color = model.Fragment(varyings);
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = model.FragmentBand(bands.data());
+  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
+  return band;
+}
+
+// The colour of `vertex` shaded by `model` with its own varyings (no interpolation). The interval
+// stages run on the same vertex: each varying band and the colour band hold the double value.
+glm::dvec4 ShadeBoth(const ShaderModel& model, const Vertex& vertex) {
+  const int count = static_cast<int>(model.varyings().size());
+  std::vector<double> varyings(count);
+  std::vector<Interval> bands(count);
+  model.Vertex(vertex, varyings.data());
+  model.VertexBand(vertex, bands.data());
+  ExpectBandsHold(bands.data(), varyings.data(), count, false);
+  const glm::dvec4 color = model.Fragment(varyings.data());
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = model.FragmentBand(bands.data());
+  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
+  return color;
+}
+
+// The colour band of `vertex` shaded by `model` with its own varying bands (no interpolation).
+IntervalVec4 ShadeBand(const ShaderModel& model, const Vertex& vertex) {
+  std::vector<Interval> bands(model.varyings().size());
+  model.VertexBand(vertex, bands.data());
+  return model.FragmentBand(bands.data());
+}
+
+// The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
+// are checked to hold it (ShadeBoth).
 glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const ModelOptions& options = {}) {
   const auto model = MakePhongModel(uniforms, options);
   EXPECT_TRUE(model) << model.error().message;
-  std::vector<double> varyings((*model)->varyings().size());
-  (*model)->Vertex(vertex, varyings.data());
-  return (*model)->Fragment(varyings.data());
+  return ShadeBoth(**model, vertex);
+}
+
+// The colour band of `vertex` shaded with its own varying bands.
+IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex,
+                       const ModelOptions& options = {}) {
+  const auto model = MakePhongModel(uniforms, options);
+  EXPECT_TRUE(model) << model.error().message;
+  return ShadeBand(**model, vertex);
 }
 
 // mv_matrix scaling by (1, 3, 1), as in the lecture's non-uniform-scale defect.
@@ -102,6 +177,22 @@ TEST(PhongModelTest, InterpolatedVectorsAreNormalisedPerFragment) {
   ASSERT_TRUE(model);
   const double varyings[kPhongVaryingCount] = {0.0, 0.0, 0.5, 0.0, 0.0, 3.0, 0.0, 0.0, 5.0};
   EXPECT_EQ((*model)->Fragment(varyings).r, 0.5);
+  FragmentBand(**model, varyings);
+}
+
+TEST(PhongModelTest, BandOfALitPixelIsAFewUlpsWide) {
+  // The specular example: R·V = 0.8 squared, times the albedo 1: r = 0.64, per fragment.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["light_pos"] = Value::Vec3({0.0, 1.2, -0.4});
+  uniforms["diffuse_albedo"] = Value::Vec3({0.0, 0.0, 0.0});
+  uniforms["specular_albedo"] = Value::Vec3({1.0, 0.5, 0.25});
+  uniforms["specular_power"] = Value::Float(2.0);
+  const IntervalVec4 band = ShadeBand(uniforms, InFront());
+  EXPECT_TRUE(Holds(band.r, 0.64));
+  EXPECT_GT(band.r.Width(), 0.0);
+  EXPECT_LE(UlpsOf(band.r, 0.64), kBandUlps);
+  EXPECT_EQ(band.a.lo(), 1.0);  // alpha is the literal 1
+  EXPECT_EQ(band.a.hi(), 1.0);
 }
 
 TEST(PhongModelTest, NormalsAreTransformedByMat3OfTheModelView) {

@@ -1,5 +1,7 @@
 #include "reference/point_model.h"
 
+#include <cmath>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -42,13 +44,85 @@ Vertex Facing(glm::vec4 color) {
   return Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f), color};
 }
 
-// The fragment colour of `vertex` shaded with its own varyings (no interpolation).
+// Widest band, in float ULPs of the value, of a varying or channel of the examples below where no
+// comparison is undecided: measured 224 (ULPs of the binade below 0.125, the double value being
+// just under it), at the specular (N·H)^2 · 0.5 · 1/2 with H = normalize(L + E) of an L already
+// divided by its length; diffuse only, 49 (0.4), attenuated 1/3, 55.
+constexpr double kBandUlps = 256;
+
+// Whether `band` holds the double `value` (an undefined band holds anything).
+bool Holds(const Interval& band, double value) {
+  return band.undefined() || (band.lo() <= value && value <= band.hi());
+}
+
+// `band`'s width in float ULPs of `value`; of 1 where `value` is below the float normal range
+// (0, or a value a float flushes to 0: its own ULP is a denormal's, and a colour channel's scale
+// is 1: fog's 1 - exp(-0) is 0 give or take exp's ULPs of 1).
+double UlpsOf(const Interval& band, double value) {
+  const double magnitude = std::fabs(value);
+  return band.Width() / internal::FloatUlp(magnitude < 0x1p-126 ? 1.0 : magnitude);
+}
+
+// Expects `bands` to hold `values` and, unless `undecided`, to be defined and within kBandUlps.
+void ExpectBandsHold(const Interval* bands, const double* values, int count, bool undecided) {
+  for (int i = 0; i < count; ++i) {
+    EXPECT_TRUE(Holds(bands[i], values[i]))
+        << i << ": " << values[i] << " outside [" << bands[i].lo() << ", " << bands[i].hi() << "]";
+    if (undecided) continue;
+    EXPECT_FALSE(bands[i].undefined()) << i;
+    EXPECT_LE(UlpsOf(bands[i], values[i]), kBandUlps) << i << ": " << values[i];
+  }
+}
+
+// The fragment band of `model` on the double `varyings` as interval points, expected to hold
+// the double fragment colour.
+IntervalVec4 FragmentBand(const ShaderModel& model, const double* varyings) {
+  std::vector<Interval> bands(model.varyings().size());
+  for (std::size_t i = 0; i < bands.size(); ++i) bands[i] = Interval::Exact(varyings[i]);
+  const glm::dvec4 color = model.Fragment(varyings);
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = model.FragmentBand(bands.data());
+  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
+  return band;
+}
+
+// The colour of `vertex` shaded by `model` with its own varyings (no interpolation). The interval
+// stages run on the same vertex: each varying band and the colour band hold the double value.
+glm::dvec4 ShadeBoth(const ShaderModel& model, const Vertex& vertex) {
+  const int count = static_cast<int>(model.varyings().size());
+  std::vector<double> varyings(count);
+  std::vector<Interval> bands(count);
+  model.Vertex(vertex, varyings.data());
+  model.VertexBand(vertex, bands.data());
+  ExpectBandsHold(bands.data(), varyings.data(), count, false);
+  const glm::dvec4 color = model.Fragment(varyings.data());
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = model.FragmentBand(bands.data());
+  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
+  return color;
+}
+
+// The colour band of `vertex` shaded by `model` with its own varying bands (no interpolation).
+IntervalVec4 ShadeBand(const ShaderModel& model, const Vertex& vertex) {
+  std::vector<Interval> bands(model.varyings().size());
+  model.VertexBand(vertex, bands.data());
+  return model.FragmentBand(bands.data());
+}
+
+// The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
+// are checked to hold it (ShadeBoth).
 glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const ModelOptions& options = {}) {
   const auto model = MakePointModel(uniforms, options);
   EXPECT_TRUE(model) << model.error().message;
-  std::vector<double> varyings((*model)->varyings().size());
-  (*model)->Vertex(vertex, varyings.data());
-  return (*model)->Fragment(varyings.data());
+  return ShadeBoth(**model, vertex);
+}
+
+// The colour band of `vertex` shaded with its own varying bands.
+IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex,
+                       const ModelOptions& options = {}) {
+  const auto model = MakePointModel(uniforms, options);
+  EXPECT_TRUE(model) << model.error().message;
+  return ShadeBand(**model, vertex);
 }
 
 TEST(PointModelTest, DiffuseIsTheCosineTowardTheLight) {
@@ -129,6 +203,7 @@ TEST(PointModelTest, InterpolatedNormalIsNotRenormalised) {
   const double varyings[kPointVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0,
                                                0.8, 0.0, 0.0, 0.0, 1.0};
   EXPECT_EQ((*model)->Fragment(varyings).r, 0.8);
+  FragmentBand(**model, varyings);
 }
 
 TEST(PointModelTest, RenormalizeNormalOptionRenormalisesTheInterpolatedNormal) {
@@ -138,6 +213,59 @@ TEST(PointModelTest, RenormalizeNormalOptionRenormalisesTheInterpolatedNormal) {
   const double varyings[kPointVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0,
                                                0.8, 0.0, 0.0, 0.0, 1.0};
   EXPECT_EQ((*model)->Fragment(varyings).r, 1.0);
+  FragmentBand(**model, varyings);
+}
+
+TEST(PointModelTest, BandOfALitPixelIsAFewUlpsWide) {
+  // The specular example: N·H = 1/sqrt(2) squared, times 0.5 and 1/2: 0.125, no diffuse colour.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["EyeDirection"] = Value::Vec3({0.0, 1.0, 0.0});
+  uniforms["Shininess"] = Value::Float(2.0);
+  uniforms["Strength"] = Value::Float(0.5);
+  uniforms["ConstantAttenuation"] = Value::Float(2.0);
+  const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
+  EXPECT_TRUE(Holds(band.r, 0.125));
+  EXPECT_GT(band.r.Width(), 0.0);
+  EXPECT_LE(UlpsOf(band.r, 0.125), kBandUlps);
+  EXPECT_EQ(band.a.lo(), 1.0);  // alpha passes through exactly
+  EXPECT_EQ(band.a.hi(), 1.0);
+}
+
+TEST(PointModelTest, GateAtADiffuseOfExactlyZeroIsDecidedAndLeavesExactlyTheAmbient) {
+  // The light below the surface's plane, at (2,0,-1): N·L < 0 for every value GLSL allows, so
+  // the diffuse is exactly 0 and the gate decided: the specular is not taken, not even its
+  // undefined pow(0, 0) (EyeDirection (0,0,-1) puts H below the plane too, Shininess 0).
+  // Ambient 0.25 on a white surface, unlit by the light: exactly 0.25.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["LightPosition"] = Value::Vec3({2.0, 0.0, -1.0});
+  uniforms["EyeDirection"] = Value::Vec3({0.0, 0.0, -1.0});
+  uniforms["Ambient"] = Value::Vec3({0.25, 0.25, 0.25});
+  uniforms["Shininess"] = Value::Float(0.0);
+  uniforms["Strength"] = Value::Float(1.0);
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(1.0f)));
+  EXPECT_EQ(t_undecided_selects, undecided);
+  for (glm::length_t i = 0; i < 3; ++i) {
+    EXPECT_FALSE(band[i].undefined()) << i;
+    EXPECT_EQ(band[i].lo(), 0.25) << i;
+    EXPECT_EQ(band[i].hi(), 0.25) << i;
+  }
+  EXPECT_EQ(Shade(uniforms, Facing(glm::vec4(1.0f))).r, 0.25);
+}
+
+TEST(PointModelTest, GateAtALightInTheSurfacesPlaneIsUndecided) {
+  // NoSpecularWhereTheDiffuseIsZero's light at (2,0,0): the direction's z is 0 / distance, which
+  // GLSL's 2.5-ULP division may return as a denormal 2^-148 (unflushed): N·L may be a tiny
+  // positive, so the gate may take the specular (N·H = 1/sqrt(2), Strength 1). The band spans
+  // both branches and the select counts as undecided.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["LightPosition"] = Value::Vec3({2.0, 0.0, 0.0});
+  uniforms["Strength"] = Value::Float(1.0);
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
+  EXPECT_GT(t_undecided_selects, undecided);
+  EXPECT_EQ(band.r.lo(), 0.0);
+  EXPECT_GT(band.r.hi(), 0.7);
 }
 
 TEST(PointModelTest, VaryingsAreColourNormalThenEyeSpacePosition) {

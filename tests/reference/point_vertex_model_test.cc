@@ -1,5 +1,7 @@
 #include "reference/point_vertex_model.h"
 
+#include <cmath>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -41,13 +43,62 @@ Vertex Facing(glm::vec4 color, glm::vec3 position = glm::vec3(0.0f)) {
   return Vertex{glm::vec4(position, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f), color};
 }
 
-// The varyings the vertex stage writes for `vertex`.
+// Widest band, in float ULPs of the value, of a varying or channel of the examples below: measured
+// 78, the lit pixel of BandOfALitPixelIsAFewUlpsWide (diffuse and a squared specular, both times
+// the attenuation); the vertex stage's varyings, 35 at most (the half vector).
+constexpr double kBandUlps = 96;
+
+// Whether `band` holds the double `value` (an undefined band holds anything).
+bool Holds(const Interval& band, double value) {
+  return band.undefined() || (band.lo() <= value && value <= band.hi());
+}
+
+// `band`'s width in float ULPs of `value`.
+double UlpsOf(const Interval& band, double value) {
+  return band.Width() / internal::FloatUlp(std::fabs(value));
+}
+
+// Expects `bands` to hold `values` and, unless `undecided`, to be defined and within kBandUlps.
+void ExpectBandsHold(const Interval* bands, const double* values, int count, bool undecided) {
+  for (int i = 0; i < count; ++i) {
+    EXPECT_TRUE(Holds(bands[i], values[i]))
+        << i << ": " << values[i] << " outside [" << bands[i].lo() << ", " << bands[i].hi() << "]";
+    if (undecided) continue;
+    EXPECT_FALSE(bands[i].undefined()) << i;
+    EXPECT_LE(UlpsOf(bands[i], values[i]), kBandUlps) << i << ": " << values[i];
+  }
+}
+
+// The fragment band of `model` on the double `varyings` as interval points, expected to hold
+// the double fragment colour.
+IntervalVec4 FragmentBand(const ShaderModel& model, const double* varyings) {
+  std::vector<Interval> bands(model.varyings().size());
+  for (std::size_t i = 0; i < bands.size(); ++i) bands[i] = Interval::Exact(varyings[i]);
+  const glm::dvec4 color = model.Fragment(varyings);
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = model.FragmentBand(bands.data());
+  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
+  return band;
+}
+
+// The colour band of `vertex` shaded by `model` with its own varying bands (no interpolation).
+IntervalVec4 ShadeBand(const ShaderModel& model, const Vertex& vertex) {
+  std::vector<Interval> bands(model.varyings().size());
+  model.VertexBand(vertex, bands.data());
+  return model.FragmentBand(bands.data());
+}
+
+// The varyings the vertex stage writes for `vertex`; the interval stage's bands are checked to
+// hold them.
 std::vector<double> VaryingsOf(const ValueMap& uniforms, const Vertex& vertex,
                                const ModelOptions& options = {}) {
   const auto model = MakePointVertexModel(uniforms, options);
   EXPECT_TRUE(model) << model.error().message;
   std::vector<double> varyings(kPointVertexVaryingCount);
+  std::vector<Interval> bands(kPointVertexVaryingCount);
   (*model)->Vertex(vertex, varyings.data());
+  (*model)->VertexBand(vertex, bands.data());
+  ExpectBandsHold(bands.data(), varyings.data(), kPointVertexVaryingCount, false);
   return varyings;
 }
 
@@ -95,6 +146,7 @@ TEST(PointVertexModelTest, FragmentAttenuatesTheDiffuse) {
   ASSERT_TRUE(model);
   const std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {0, 0, 1}, {0, 0, 1}, 0.5);
   EXPECT_EQ((*model)->Fragment(varyings.data()).r, 0.5);
+  FragmentBand(**model, varyings.data());
 }
 
 TEST(PointVertexModelTest, FragmentAttenuatesTheSpecular) {
@@ -108,6 +160,7 @@ TEST(PointVertexModelTest, FragmentAttenuatesTheSpecular) {
   std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {0, 0, 1}, {0, 0.6, 0.8}, 0.5);
   varyings[0] = varyings[1] = varyings[2] = 0.0;
   EXPECT_NEAR((*model)->Fragment(varyings.data()).r, 0.16, 1e-15);
+  FragmentBand(**model, varyings.data());
 }
 
 TEST(PointVertexModelTest, NoSpecularWhereTheDiffuseIsZero) {
@@ -120,6 +173,41 @@ TEST(PointVertexModelTest, NoSpecularWhereTheDiffuseIsZero) {
   std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {1, 0, 0}, {0, 0.6, 0.8}, 1.0);
   varyings[0] = varyings[1] = varyings[2] = 0.0;
   EXPECT_EQ((*model)->Fragment(varyings.data()).r, 0.0);
+  FragmentBand(**model, varyings.data());
+}
+
+TEST(PointVertexModelTest, BandOfALitPixelIsAFewUlpsWide) {
+  // Light at (0,1.2,1.6), distance 2: L = (0,0.6,0.8), H = normalize(L + (0,0,1)) =
+  // (0,1,3)/sqrt(10), attenuation 1/3 (c = 1, l = 0.5, q = 0.25); N·L = 0.8, N·H = 3/sqrt(10),
+  // Shininess 2, Strength 0.5 on a 0.5 grey: (0.5 · 0.8 + 0.9 · 0.5) / 3 = 0.28333333333333333.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["LightPosition"] = Value::Vec3({0.0, 1.2, 1.6});
+  uniforms["LinearAttenuation"] = Value::Float(0.5);
+  uniforms["QuadraticAttenuation"] = Value::Float(0.25);
+  uniforms["Shininess"] = Value::Float(2.0);
+  uniforms["Strength"] = Value::Float(0.5);
+  const auto model = MakePointVertexModel(uniforms);
+  ASSERT_TRUE(model);
+  const IntervalVec4 band = ShadeBand(**model, Facing(glm::vec4(0.5f)));
+  EXPECT_TRUE(Holds(band.r, 0.28333333333333333));
+  EXPECT_GT(band.r.Width(), 0.0);
+  EXPECT_LE(UlpsOf(band.r, 0.28333333333333333), kBandUlps);
+}
+
+TEST(PointVertexModelTest, GateAtAnInterpolatedDiffuseOfExactlyZeroIsDecided) {
+  // NoSpecularWhereTheDiffuseIsZero's varyings: N = (0,0,1), L = (1,0,0) give N·L = 0 exactly
+  // (products of floats with 0), so the gate is decided and the band is exactly 0.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["Strength"] = Value::Float(1.0);
+  const auto model = MakePointVertexModel(uniforms);
+  ASSERT_TRUE(model);
+  std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {1, 0, 0}, {0, 0.6, 0.8}, 1.0);
+  varyings[0] = varyings[1] = varyings[2] = 0.0;
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = FragmentBand(**model, varyings.data());
+  EXPECT_EQ(t_undecided_selects, undecided);
+  EXPECT_EQ(band.r.lo(), 0.0);
+  EXPECT_EQ(band.r.hi(), 0.0);
 }
 
 TEST(PointVertexModelTest, InterpolatedLightDirectionIsNotRenormalised) {
@@ -129,6 +217,7 @@ TEST(PointVertexModelTest, InterpolatedLightDirectionIsNotRenormalised) {
   ASSERT_TRUE(model);
   const std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {0, 0, 0.8}, {0, 0, 1}, 1.0);
   EXPECT_EQ((*model)->Fragment(varyings.data()).r, 0.8);
+  FragmentBand(**model, varyings.data());
 }
 
 TEST(PointVertexModelTest, LightVectorIsFromTheObjectSpacePosition) {

@@ -31,6 +31,12 @@ class TestModel final : public ShaderModel {
     ++fragment_calls;
     return {varyings[0], varyings[1], varyings[2], 1.0};
   }
+  void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
+    for (int i = 0; i < 3; ++i) varyings_out[i] = Interval::Exact(in.color[i]);
+  }
+  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+    return {varyings[0], varyings[1], varyings[2], Interval(1)};
+  }
 
   mutable int vertex_calls = 0;
   mutable int fragment_calls = 0;

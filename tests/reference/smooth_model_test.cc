@@ -23,6 +23,23 @@ TEST(SmoothModelTest, VertexColourPassesThroughUnlit) {
   EXPECT_EQ((*model)->Fragment(varyings.data()), glm::dvec4(0.25, 0.5, 0.75, 0.125));
 }
 
+TEST(SmoothModelTest, BandsAreTheVertexColourExactly) {
+  // The colour is a vertex attribute, a float, passed through: a point at every stage.
+  const auto model = MakeSmoothModel(Uniforms());
+  ASSERT_TRUE(model) << model.error().message;
+  const glm::vec4 color(0.25f, 0.5f, 0.75f, 0.1f);
+  std::vector<Interval> varyings(kSmoothVaryingCount);
+  (*model)->VertexBand(Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f), color},
+                       varyings.data());
+  const IntervalVec4 band = (*model)->FragmentBand(varyings.data());
+  for (glm::length_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(varyings[i].lo(), color[i]) << i;
+    EXPECT_EQ(varyings[i].hi(), color[i]) << i;
+    EXPECT_EQ(band[i].lo(), color[i]) << i;
+    EXPECT_EQ(band[i].hi(), color[i]) << i;
+  }
+}
+
 TEST(SmoothModelTest, VaryingsAreTheFourColourChannelsSmooth) {
   const auto model = MakeSmoothModel(Uniforms());
   ASSERT_TRUE(model);

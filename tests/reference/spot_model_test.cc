@@ -1,5 +1,7 @@
 #include "reference/spot_model.h"
 
+#include <cmath>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -39,13 +41,83 @@ Vertex Facing(glm::vec4 color) {
   return Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f), color};
 }
 
-// The fragment colour of `vertex` shaded with its own varyings (no interpolation).
+// Widest band, in float ULPs of the value, of a varying or channel of the examples below where no
+// comparison is undecided: measured 104, at 0.64 = 0.8^2 (pow of spotCos = L·(-axis) with L
+// divided by its length); exponent 1, 71 (0.8 / 3).
+constexpr double kBandUlps = 128;
+
+// Whether `band` holds the double `value` (an undefined band holds anything).
+bool Holds(const Interval& band, double value) {
+  return band.undefined() || (band.lo() <= value && value <= band.hi());
+}
+
+// `band`'s width in float ULPs of `value`; of 1 where `value` is below the float normal range
+// (0, or a value a float flushes to 0: its own ULP is a denormal's, and a colour channel's scale
+// is 1: fog's 1 - exp(-0) is 0 give or take exp's ULPs of 1).
+double UlpsOf(const Interval& band, double value) {
+  const double magnitude = std::fabs(value);
+  return band.Width() / internal::FloatUlp(magnitude < 0x1p-126 ? 1.0 : magnitude);
+}
+
+// Expects `bands` to hold `values` and, unless `undecided`, to be defined and within kBandUlps.
+void ExpectBandsHold(const Interval* bands, const double* values, int count, bool undecided) {
+  for (int i = 0; i < count; ++i) {
+    EXPECT_TRUE(Holds(bands[i], values[i]))
+        << i << ": " << values[i] << " outside [" << bands[i].lo() << ", " << bands[i].hi() << "]";
+    if (undecided) continue;
+    EXPECT_FALSE(bands[i].undefined()) << i;
+    EXPECT_LE(UlpsOf(bands[i], values[i]), kBandUlps) << i << ": " << values[i];
+  }
+}
+
+// The fragment band of `model` on the double `varyings` as interval points, expected to hold
+// the double fragment colour.
+IntervalVec4 FragmentBand(const ShaderModel& model, const double* varyings) {
+  std::vector<Interval> bands(model.varyings().size());
+  for (std::size_t i = 0; i < bands.size(); ++i) bands[i] = Interval::Exact(varyings[i]);
+  const glm::dvec4 color = model.Fragment(varyings);
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = model.FragmentBand(bands.data());
+  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
+  return band;
+}
+
+// The colour of `vertex` shaded by `model` with its own varyings (no interpolation). The interval
+// stages run on the same vertex: each varying band and the colour band hold the double value.
+glm::dvec4 ShadeBoth(const ShaderModel& model, const Vertex& vertex) {
+  const int count = static_cast<int>(model.varyings().size());
+  std::vector<double> varyings(count);
+  std::vector<Interval> bands(count);
+  model.Vertex(vertex, varyings.data());
+  model.VertexBand(vertex, bands.data());
+  ExpectBandsHold(bands.data(), varyings.data(), count, false);
+  const glm::dvec4 color = model.Fragment(varyings.data());
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = model.FragmentBand(bands.data());
+  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
+  return color;
+}
+
+// The colour band of `vertex` shaded by `model` with its own varying bands (no interpolation).
+IntervalVec4 ShadeBand(const ShaderModel& model, const Vertex& vertex) {
+  std::vector<Interval> bands(model.varyings().size());
+  model.VertexBand(vertex, bands.data());
+  return model.FragmentBand(bands.data());
+}
+
+// The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
+// are checked to hold it (ShadeBoth).
 glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex) {
   const auto model = MakeSpotModel(uniforms);
   EXPECT_TRUE(model) << model.error().message;
-  std::vector<double> varyings((*model)->varyings().size());
-  (*model)->Vertex(vertex, varyings.data());
-  return (*model)->Fragment(varyings.data());
+  return ShadeBoth(**model, vertex);
+}
+
+// The colour band of `vertex` shaded with its own varying bands.
+IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex) {
+  const auto model = MakeSpotModel(uniforms);
+  EXPECT_TRUE(model) << model.error().message;
+  return ShadeBand(**model, vertex);
 }
 
 TEST(SpotModelTest, InsideTheConeTheLightIsScaledBySpotCosToTheExponent) {
@@ -97,6 +169,61 @@ TEST(SpotModelTest, ConeScalesTheDistanceAttenuation) {
   EXPECT_NEAR(color.r, 0.8 / 3.0, kTolerance);
 }
 
+TEST(SpotModelTest, BandInsideTheConeIsAFewUlpsWide) {
+  // The first example, 0.64, well inside the cone: the comparison is decided.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["ConeDirection"] = Value::Vec3({0.0, -0.6, -0.8});
+  uniforms["SpotExponent"] = Value::Float(2.0);
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(1.0f)));
+  EXPECT_EQ(t_undecided_selects, undecided);
+  EXPECT_TRUE(Holds(band.r, 0.64));
+  EXPECT_GT(band.r.Width(), 0.0);
+  EXPECT_LE(UlpsOf(band.r, 0.64), kBandUlps);
+}
+
+TEST(SpotModelTest, ConeEdgeAtTheCutoffGivesABandSpanningBothBranches) {
+  // SpotCosEqualToTheCutoffIsInside: spotCos is 1 = SpotCosCutoff in exact arithmetic, but GLSL
+  // may compute it a few ULPs either side: inside (1) and outside (0) are both allowed.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["SpotCosCutoff"] = Value::Float(1.0);
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(1.0f)));
+  EXPECT_GT(t_undecided_selects, undecided);
+  EXPECT_FALSE(band.r.undefined());
+  EXPECT_LE(band.r.lo(), 0.0);
+  EXPECT_GE(band.r.hi(), 1.0);
+}
+
+TEST(SpotModelTest, OutsideTheConeTheBandIsExactlyTheAmbient) {
+  // OutsideTheConeOnlyAmbientRemains: spotCos 0.8 is below 0.9 for every value GLSL allows, so
+  // the cone is decided and the band is the ambient 0.25 exactly.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["ConeDirection"] = Value::Vec3({0.0, -0.6, -0.8});
+  uniforms["SpotCosCutoff"] = Value::Float(0.9);
+  uniforms["Ambient"] = Value::Vec3({0.25, 0.25, 0.25});
+  uniforms["Strength"] = Value::Float(1.0);
+  const long undecided = t_undecided_selects;
+  const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(1.0f)));
+  EXPECT_EQ(t_undecided_selects, undecided);
+  EXPECT_EQ(band.r.lo(), 0.25);
+  EXPECT_EQ(band.r.hi(), 0.25);
+}
+
+TEST(SpotModelTest, DecidedOutsideKeepsAnUndefinedPowOut) {
+  // ConeIsMeasuredAlongTheDirectionFromTheLight with cutoff 0 and exponent 0: spotCos = -1 is
+  // outside for every value GLSL allows, and the lit branch's pow (of -1 or 0, to the 0th) is
+  // undefined, but the shader never evaluates it outside the cone: the band is exactly 0.
+  ValueMap uniforms = BaseUniforms();
+  uniforms["ConeDirection"] = Value::Vec3({0.0, 0.0, 1.0});
+  uniforms["SpotCosCutoff"] = Value::Float(0.0);
+  uniforms["SpotExponent"] = Value::Float(0.0);
+  const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(1.0f)));
+  EXPECT_FALSE(band.r.undefined());
+  EXPECT_EQ(band.r.lo(), 0.0);
+  EXPECT_EQ(band.r.hi(), 0.0);
+}
+
 TEST(SpotModelTest, InterpolatedNormalIsNotRenormalised) {
   // Normal varying (0,0,0.8), L = (0,0,1) on the cone's axis: diffuse 0.8.
   const auto model = MakeSpotModel(BaseUniforms());
@@ -104,6 +231,7 @@ TEST(SpotModelTest, InterpolatedNormalIsNotRenormalised) {
   const double varyings[kSpotVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0,
                                               0.8, 0.0, 0.0, 0.0, 1.0};
   EXPECT_EQ((*model)->Fragment(varyings).r, 0.8);
+  FragmentBand(**model, varyings);
 }
 
 TEST(SpotModelTest, RenormalizeNormalOptionRenormalisesTheInterpolatedNormal) {
@@ -113,6 +241,7 @@ TEST(SpotModelTest, RenormalizeNormalOptionRenormalisesTheInterpolatedNormal) {
   const double varyings[kSpotVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0,
                                               0.8, 0.0, 0.0, 0.0, 1.0};
   EXPECT_EQ((*model)->Fragment(varyings).r, 1.0);
+  FragmentBand(**model, varyings);
 }
 
 TEST(SpotModelTest, AllVaryingsAreSmooth) {

@@ -1,0 +1,50 @@
+// Runs the real shadecheck binary from the project root, as a user would.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace shadecheck::testing {
+
+/// What one run printed and returned.
+struct Outcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// The whole of `file`.
+inline std::string Slurp(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// `s` in single quotes for the shell.
+inline std::string Quote(const std::string& s) { return "'" + s + "'"; }
+
+/// Runs `ENV shadecheck ARGS` in the project root; stderr goes through `scratch_dir`.
+inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std::string& args,
+                             const std::string& env = "") {
+  const std::filesystem::path err = scratch_dir / "stderr.txt";
+  const std::string command = "cd " + Quote(SHADECHECK_SOURCE_DIR) + " && " + env + " " +
+                              Quote(SHADECHECK_BINARY) + " " + args + " 2>" + Quote(err.string());
+  Outcome outcome;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return outcome;
+  char buffer[4096];
+  size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) outcome.out.append(buffer, n);
+  const int status = pclose(pipe);
+  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  outcome.err = Slurp(err);
+  return outcome;
+}
+
+}  // namespace shadecheck::testing
