@@ -297,6 +297,13 @@ class FragmentStage {
     return model_.Fragment(fragment_varyings_.data());
   }
 
+  /// The screen-space barycentrics of the last Shade().
+  const std::array<double, 3>& barycentric() const { return barycentric_; }
+  /// The interpolated varyings of the last Shade().
+  const std::vector<double>& varyings() const { return fragment_varyings_; }
+  /// The interpolated varying bands of the last ShadeBand().
+  const std::vector<Interval>& varying_bands() const { return fragment_bands_; }
+
   /// The band of the pixel Shade(t, pixel) just shaded (same triangle, same barycentrics).
   PixelBand ShadeBand() {
     if (band_set_up_ != set_up_) {
@@ -621,6 +628,55 @@ void DrawDepthTested(const Mesh& mesh, const std::vector<WindowVertex>& window,
   }
 }
 
+/// The vertex stage's outputs for every mesh vertex, in window coordinates.
+struct VertexStageOutput {
+  std::vector<WindowVertex> window;
+  std::vector<double> varyings;  // varyings().size() per vertex
+  std::vector<Interval> bands;   // the same as bands, when asked for
+};
+
+/// Vertex stage, perspective divide, viewport transform; fails on a vertex the reference cannot
+/// place (w <= 0, non-finite).
+Result<VertexStageOutput> RunVertexStage(const ShaderModel& model, const Mesh& mesh, int width,
+                                         int height, bool bands) {
+  const std::size_t varying_count = model.varyings().size();
+  VertexStageOutput out;
+  out.varyings.resize(mesh.vertices.size() * varying_count);
+  out.window.resize(mesh.vertices.size());
+  const double half_width = 0.5 * width;
+  const double half_height = 0.5 * height;
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    const glm::dvec4 p = model.Vertex(mesh.vertices[v], out.varyings.data() + v * varying_count);
+    const double z_ndc = p.z / p.w;
+    out.window[v] = WindowVertex{(p.x / p.w + 1) * half_width,
+                                 (p.y / p.w + 1) * half_height,
+                                 z_ndc,
+                                 0.5 * z_ndc + 0.5,
+                                 p.w,
+                                 1 / p.w};
+  }
+  const std::size_t triangle_count = mesh.indices.size() / 3;
+  for (std::size_t t = 0; t < triangle_count; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const WindowVertex& vertex = out.window[mesh.indices[3 * t + k]];
+      if (!(vertex.w > 0)) {
+        return Fail(TriangleName(t) +
+                    " crosses the camera plane (w <= 0); the reference does not clip it");
+      }
+      if (!std::isfinite(vertex.x) || !std::isfinite(vertex.y) || !std::isfinite(vertex.z_ndc)) {
+        return Fail(TriangleName(t) + " has a vertex with a non-finite clip position");
+      }
+    }
+  }
+  if (bands) {
+    out.bands.resize(mesh.vertices.size() * varying_count);
+    for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+      model.VertexBand(mesh.vertices[v], out.bands.data() + v * varying_count);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 ReferenceImage ClearedImage(int width, int height, const glm::dvec4& clear_color,
@@ -671,43 +727,10 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
     }
   }
 
-  // Vertex stage, perspective divide, viewport transform.
+  auto stage = RunVertexStage(model, mesh, image.width, image.height, state.bands);
+  if (!stage) return std::unexpected(stage.error());
   const std::vector<Interpolation>& modes = model.varyings();
-  const std::size_t varying_count = modes.size();
-  std::vector<double> vertex_varyings(mesh.vertices.size() * varying_count);
-  std::vector<WindowVertex> window(mesh.vertices.size());
-  const double half_width = 0.5 * image.width;
-  const double half_height = 0.5 * image.height;
-  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
-    const glm::dvec4 p = model.Vertex(mesh.vertices[v], vertex_varyings.data() + v * varying_count);
-    const double z_ndc = p.z / p.w;
-    window[v] = WindowVertex{(p.x / p.w + 1) * half_width,
-                             (p.y / p.w + 1) * half_height,
-                             z_ndc,
-                             0.5 * z_ndc + 0.5,
-                             p.w,
-                             1 / p.w};
-  }
-  const std::size_t triangle_count = mesh.indices.size() / 3;
-  for (std::size_t t = 0; t < triangle_count; ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const WindowVertex& vertex = window[mesh.indices[3 * t + k]];
-      if (!(vertex.w > 0)) {
-        return Fail(TriangleName(t) +
-                    " crosses the camera plane (w <= 0); the reference does not clip it");
-      }
-      if (!std::isfinite(vertex.x) || !std::isfinite(vertex.y) || !std::isfinite(vertex.z_ndc)) {
-        return Fail(TriangleName(t) + " has a vertex with a non-finite clip position");
-      }
-    }
-  }
-
-  std::vector<Interval> vertex_bands;
   if (state.bands) {
-    vertex_bands.resize(mesh.vertices.size() * varying_count);
-    for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
-      model.VertexBand(mesh.vertices[v], vertex_bands.data() + v * varying_count);
-    }
     if (image.bands.empty()) {
       // What earlier draws and the clear left is exact: the clear colour is a float.
       image.bands.resize(image_pixels);
@@ -720,15 +743,46 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
       }
     }
   }
-  FragmentStage fragments(model, mesh, window, vertex_varyings, vertex_bands, state.provoking_first,
-                          image.width, image.height);
+  FragmentStage fragments(model, mesh, stage->window, stage->varyings, stage->bands,
+                          state.provoking_first, image.width, image.height);
   if (state.depth_test) {
-    DrawDepthTested(mesh, window, state.provoking_first, fragments, image);
+    DrawDepthTested(mesh, stage->window, state.provoking_first, fragments, image);
   } else {
-    const FlatValues flat(mesh, modes, vertex_varyings, state.provoking_first);
-    DrawOverwriting(mesh, window, state.provoking_first, flat, fragments, image);
+    const FlatValues flat(mesh, modes, stage->varyings, state.provoking_first);
+    DrawOverwriting(mesh, stage->window, state.provoking_first, flat, fragments, image);
   }
   return {};
+}
+
+Result<std::optional<PixelTrace>> TracePixel(const ShaderModel& model, const Mesh& mesh, int width,
+                                             int height, const DrawState& state, int x, int y) {
+  auto stage = RunVertexStage(model, mesh, width, height, /*bands=*/true);
+  if (!stage) return std::unexpected(stage.error());
+  const double centre_x = x + kPixelCentre;
+  const double centre_y = y + kPixelCentre;
+  // The last triangle covering the centre: the one GL's later overwrite leaves (no depth test).
+  std::optional<std::size_t> covering;
+  std::array<double, 3> barycentric{};
+  Triangle triangle;
+  for (std::size_t t = 0; t < mesh.indices.size() / 3; ++t) {
+    if (!SetUpTriangle(stage->window, mesh.indices[3 * t], mesh.indices[3 * t + 1],
+                       mesh.indices[3 * t + 2], state.provoking_first, triangle)) {
+      continue;
+    }
+    if (Covers(triangle, centre_x, centre_y, barycentric)) covering = t;
+  }
+  if (!covering) return std::optional<PixelTrace>();
+  FragmentStage fragments(model, mesh, stage->window, stage->varyings, stage->bands,
+                          state.provoking_first, width, height);
+  const std::size_t pixel = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + x;
+  PixelTrace trace;
+  trace.triangle = *covering;
+  trace.value = fragments.Shade(*covering, pixel);
+  trace.band = fragments.ShadeBand();
+  trace.barycentric = fragments.barycentric();
+  trace.varyings = fragments.varyings();
+  trace.varying_bands = fragments.varying_bands();
+  return std::optional<PixelTrace>(std::move(trace));
 }
 
 }  // namespace shadecheck::reference

@@ -91,6 +91,16 @@ struct DrawState {
   bool bands = false;  // also evaluate each shaded pixel's band (ShaderModel::*Band)
 };
 
+/// What the reference computes at one pixel centre (for `shadecheck explain`).
+struct PixelTrace {
+  std::size_t triangle = 0;               // index of the covering triangle in the mesh
+  std::array<double, 3> barycentric{};    // screen-space, of the triangle's vertices
+  std::vector<double> varyings;           // interpolated, as varyings() orders them
+  std::vector<Interval> varying_bands;    // their bands
+  glm::dvec4 value{0.0};                  // the fragment stage's output
+  PixelBand band;                         // its band
+};
+
 /// A width x height image cleared to `clear_color`, every pixel kEmpty. With `clear_depth`, a
 /// depth buffer cleared to it (glClearDepth) is allocated for depth-tested draws.
 ReferenceImage ClearedImage(int width, int height, const glm::dvec4& clear_color,
@@ -105,5 +115,10 @@ ReferenceImage ClearedImage(int width, int height, const glm::dvec4& clear_color
 /// if the depth test is on but `image` has no depth buffer.
 Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& image,
                   const DrawState& state = {});
+
+/// The reference's values at the centre of pixel (x, y) for the last triangle of `mesh` that
+/// covers it (ignoring the depth test); nullopt if none does.
+Result<std::optional<PixelTrace>> TracePixel(const ShaderModel& model, const Mesh& mesh, int width,
+                                             int height, const DrawState& state, int x, int y);
 
 }  // namespace shadecheck::reference

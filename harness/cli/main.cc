@@ -11,6 +11,7 @@
 
 #include "harness/cases/binding.h"
 #include "harness/cli/cli_common.h"
+#include "harness/cli/explain_command.h"
 #include "harness/cli/list_command.h"
 #include "harness/cli/mutate_command.h"
 #include "harness/cases/case_file.h"
@@ -152,6 +153,8 @@ int main(int argc, char** argv) {
   shadecheck::AddMutateCommand(app, mutate_args);
   shadecheck::ListArgs list_args;
   shadecheck::AddListCommand(app, list_args);
+  shadecheck::ExplainArgs explain_args;
+  shadecheck::AddExplainCommand(app, explain_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -161,5 +164,6 @@ int main(int argc, char** argv) {
   if (*run) return shadecheck::Run(run_args);
   if (app.got_subcommand("mutate")) return shadecheck::RunMutateCommand(mutate_args);
   if (app.got_subcommand("list")) return shadecheck::RunListCommand(list_args);
+  if (app.got_subcommand("explain")) return shadecheck::RunExplainCommand(explain_args);
   return shadecheck::kExitBadInput;
 }

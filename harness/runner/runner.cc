@@ -196,7 +196,7 @@ const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBindin
   return *slot;
 }
 
-CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec) {
+CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplanation* explain) {
   const auto binding_it = suite.bindings.find(spec.shader);
   if (binding_it == suite.bindings.end()) {
     return ErrorResult(spec, spec.path + ": unknown shader '" + spec.shader + "'");
@@ -240,6 +240,15 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec) {
     if (auto drawn = reference::Draw(**model, meshes.back(), expected, setup->state); !drawn) {
       return ErrorResult(spec, spec.path + ": " + drawn.error().message);
     }
+    if (explain != nullptr) {
+      auto trace = reference::TracePixel(**model, meshes.back(), scene.width, scene.height,
+                                         setup->state, explain->x, explain->y);
+      if (trace && *trace) {
+        explain->object = static_cast<int>(meshes.size()) - 1;
+        explain->trace = **trace;
+        explain->uniforms = uniforms->reference;
+      }
+    }
     draws.push_back(DrawCall{&meshes.back(), std::move(uniforms->program), attributes});
   }
 
@@ -252,6 +261,15 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec) {
   frame.provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst;
   auto actual = renderer_.Render(*program.handle, frame, draws);
   if (!actual) return ErrorResult(spec, actual.error().message);
+
+  if (explain != nullptr) {
+    const std::size_t i =
+        static_cast<std::size_t>(explain->y) * static_cast<std::size_t>(scene.width) + explain->x;
+    explain->coverage = expected.coverage[i];
+    explain->expected = expected.rgba[i];
+    if (!expected.bands.empty()) explain->band = expected.bands[i];
+    for (std::size_t c = 0; c < 4; ++c) explain->actual[c] = (*actual)[i * 4 + c];
+  }
 
   CaseResult result;
   result.id = spec.id;
@@ -283,6 +301,22 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec) {
     result.actual = std::move(*actual);
   }
   return result;
+}
+
+Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spec, int x, int y) {
+  if (x < 0 || y < 0 || x >= spec.scene.width || y >= spec.scene.height) {
+    return Fail("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside case " +
+                spec.id + "'s " + std::to_string(spec.scene.width) + " x " +
+                std::to_string(spec.scene.height) + " image");
+  }
+  PixelExplanation explanation;
+  explanation.x = x;
+  explanation.y = y;
+  explanation.result = RunCase(suite, spec, &explanation);
+  if (explanation.result.status == CaseStatus::kError) {
+    return Fail(explanation.result.message);
+  }
+  return explanation;
 }
 
 RunResult Runner::Run(const Suite& suite, const std::function<void(const CaseResult&)>& on_case) {

@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <functional>
+#include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,20 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
 /// Where `file` is read from: the suite's shader folder, else the first fallback that has it.
 std::filesystem::path FindSource(const Suite& suite, const std::string& file);
 
+/// One pixel of one case, seen by the reference and the GPU (`shadecheck explain`).
+struct PixelExplanation {
+  CaseResult result;  // the case's verdict as `run` gives it
+  int x = 0;          // the pixel, row 0 at the bottom
+  int y = 0;
+  reference::Coverage coverage = reference::Coverage::kEmpty;
+  std::optional<reference::PixelBand> band;  // the reference's band at the pixel, if computed
+  glm::dvec4 expected{0.0};                  // the reference's value at the pixel
+  std::array<float, 4> actual{};             // what the GPU wrote
+  int object = -1;                           // the last object whose triangles cover the centre
+  std::optional<reference::PixelTrace> trace;  // that object's fragment, traced
+  ValueMap uniforms;                           // that object's uniforms, as the reference read them
+};
+
 /// Runs suites on one compiler and renderer; compiles each program once and reuses it.
 class Runner {
  public:
@@ -51,6 +67,9 @@ class Runner {
 
   /// Runs every case of `suite` in order, calling `on_case` after each (for progress output).
   RunResult Run(const Suite& suite, const std::function<void(const CaseResult&)>& on_case);
+
+  /// Runs one case and explains pixel (x, y) of it.
+  Result<PixelExplanation> Explain(const Suite& suite, const CaseSpec& spec, int x, int y);
 
   /// Keep the expected and actual images of every case, not only of failing ones (for
   /// comparing two shaders' outputs, as the mutation check does).
@@ -66,7 +85,8 @@ class Runner {
   };
 
   const Program& ProgramFor(const Suite& suite, const ShaderBinding& binding);
-  CaseResult RunCase(const Suite& suite, const CaseSpec& spec);
+  CaseResult RunCase(const Suite& suite, const CaseSpec& spec,
+                     PixelExplanation* explain = nullptr);
 
   const Compiler& compiler_;
   Renderer& renderer_;

@@ -191,3 +191,118 @@ TEST(CompareTest, RmseLeavesOutNonFinitePixels) {
 
 }  // namespace
 }  // namespace shadecheck
+
+namespace shadecheck {
+namespace {
+
+using reference::PixelBand;
+
+// `image` with every pixel's band [value - half_width, value + half_width] per channel.
+ReferenceImage WithBands(ReferenceImage image, float half_width) {
+  for (const glm::dvec4& color : image.rgba) {
+    PixelBand band;
+    for (int c = 0; c < 4; ++c) {
+      band.lo[static_cast<std::size_t>(c)] = static_cast<float>(color[c]) - half_width;
+      band.hi[static_cast<std::size_t>(c)] = static_cast<float>(color[c]) + half_width;
+    }
+    image.bands.push_back(band);
+  }
+  return image;
+}
+
+ReferenceImage GreyWithBands(float half_width) {
+  ReferenceImage image;
+  image.width = 2;
+  image.height = 2;
+  image.rgba.assign(4, glm::dvec4(0.5, 0.5, 0.5, 1.0));
+  image.coverage.assign(4, reference::Coverage::kCovered);
+  return WithBands(image, half_width);
+}
+
+TEST(CompareBandsTest, InsideTheBandPasses) {
+  const ReferenceImage expected = GreyWithBands(0.001f);
+  std::vector<float> actual(16, 0.5f);
+  for (std::size_t i = 3; i < 16; i += 4) actual[i] = 1.0f;
+  actual[0] = 0.5009f;
+  const CompareResult r = Compare(expected, actual);
+  EXPECT_TRUE(r.passed);
+  EXPECT_TRUE(r.used_bands);
+  EXPECT_EQ(r.abs_tolerance, 0.0);
+  EXPECT_NEAR(r.worst.margin, 0.0001, 1e-6);
+  EXPECT_EQ(r.worst.x, 0);
+  EXPECT_EQ(r.worst.channel, 0);
+}
+
+TEST(CompareBandsTest, JustOutsideTheBandFailsWhateverTheTolerance) {
+  const ReferenceImage expected = GreyWithBands(0.0001f);
+  std::vector<float> actual(16, 0.5f);
+  for (std::size_t i = 3; i < 16; i += 4) actual[i] = 1.0f;
+  actual[4] = 0.5002f;  // pixel 1, red: 1e-4 beyond a band far inside the old tolerance
+  const CompareResult r = Compare(expected, actual, CompareConfig{1.0, false});
+  EXPECT_FALSE(r.passed);
+  EXPECT_EQ(r.over_tolerance, 1);
+  EXPECT_LT(r.worst.margin, 0.0);
+  EXPECT_EQ(r.worst.x, 1);
+  EXPECT_GT(r.error_map[1], 0.0f);
+  EXPECT_EQ(r.error_map[0], 0.0f);
+}
+
+TEST(CompareBandsTest, UndefinedPixelIsCountedAndPassesUnlessStrict) {
+  ReferenceImage expected = GreyWithBands(0.0f);
+  expected.bands[2].undefined = true;
+  std::vector<float> actual(16, 0.5f);
+  for (std::size_t i = 3; i < 16; i += 4) actual[i] = 1.0f;
+  actual[8] = std::numeric_limits<float>::quiet_NaN();  // pixel 2: NaN, as llvmpipe may give
+  const CompareResult lenient = Compare(expected, actual);
+  EXPECT_TRUE(lenient.passed);
+  EXPECT_EQ(lenient.undefined, 1);
+  const CompareResult strict = Compare(expected, actual, CompareConfig{kAbsTolerance, true});
+  EXPECT_FALSE(strict.passed);
+  EXPECT_EQ(strict.over_tolerance, 1);
+}
+
+TEST(CompareBandsTest, NanFailsUnlessTheBandAdmitsIt) {
+  ReferenceImage expected = GreyWithBands(0.1f);
+  std::vector<float> actual(16, 0.5f);
+  for (std::size_t i = 3; i < 16; i += 4) actual[i] = 1.0f;
+  actual[0] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FALSE(Compare(expected, actual).passed);
+  expected.bands[0].may_be_nan = true;
+  EXPECT_TRUE(Compare(expected, actual).passed);
+}
+
+TEST(CompareBandsTest, AmbiguousPixelsAreCounted) {
+  ReferenceImage expected = GreyWithBands(0.1f);
+  expected.bands[3].ambiguous = true;
+  std::vector<float> actual(16, 0.5f);
+  for (std::size_t i = 3; i < 16; i += 4) actual[i] = 1.0f;
+  const CompareResult r = Compare(expected, actual);
+  EXPECT_TRUE(r.passed);
+  EXPECT_EQ(r.ambiguous, 1);
+}
+
+TEST(CompareBandsTest, BandWidthStatistics) {
+  // Every channel's band is 2 * 2^-10 wide: 2^-9, which is 2^-9 / ULP(0.5) = 2^-9 / 2^-24 ULPs
+  // for the grey channels and 2^-9 / 2^-23 for alpha = 1.
+  const ReferenceImage expected = GreyWithBands(1.0f / 1024.0f);
+  std::vector<float> actual(16, 0.5f);
+  for (std::size_t i = 3; i < 16; i += 4) actual[i] = 1.0f;
+  const CompareResult r = Compare(expected, actual);
+  EXPECT_DOUBLE_EQ(r.band_median, 1.0 / 512.0);
+  EXPECT_DOUBLE_EQ(r.band_p99, 1.0 / 512.0);
+  EXPECT_DOUBLE_EQ(r.band_median_ulps, 32768.0);
+}
+
+TEST(CompareBandsTest, UncertainPixelsAreExcludedWithBandsToo) {
+  ReferenceImage expected = GreyWithBands(0.0f);
+  expected.coverage[1] = reference::Coverage::kUncertain;
+  std::vector<float> actual(16, 0.5f);
+  for (std::size_t i = 3; i < 16; i += 4) actual[i] = 1.0f;
+  actual[4] = 0.9f;
+  const CompareResult r = Compare(expected, actual);
+  EXPECT_TRUE(r.passed);
+  EXPECT_EQ(r.excluded, 1);
+}
+
+}  // namespace
+}  // namespace shadecheck

@@ -167,3 +167,33 @@ TEST(Cli, MutateUnknownShaderExitsTwo) {
 
 }  // namespace
 }  // namespace shadecheck
+
+namespace shadecheck {
+namespace {
+
+TEST(Cli, ExplainShowsTheBandsBesideTheShadersOutput) {
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "explain directional/head_on --pixel 32,32");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("coverage: covered"));
+  EXPECT_THAT(o.out, HasSubstr("interpolated varyings (value, band):"));
+  EXPECT_THAT(o.out, HasSubstr("  Shininess = float(32)"));
+  EXPECT_THAT(o.out, HasSubstr("inside, margin"));
+}
+
+TEST(Cli, ExplainOfAnUndefinedPixelSaysSo) {
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "explain directional/hard/pow_zero_to_zero --pixel 32,32");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("pixel flags: undefined"));
+}
+
+TEST(Cli, ExplainRejectsABadPixelAndAnUnknownCase) {
+  const TempFolder scratch;
+  EXPECT_EQ(Shadecheck(scratch, "explain directional/head_on --pixel 32").exit_code, 2);
+  EXPECT_EQ(Shadecheck(scratch, "explain directional/head_on --pixel 500,5").exit_code, 2);
+  EXPECT_EQ(Shadecheck(scratch, "explain no/such_case --pixel 1,1").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace shadecheck

@@ -1,0 +1,186 @@
+#include "harness/cli/explain_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "harness/cases/binding.h"
+#include "harness/cases/case_file.h"
+#include "harness/cli/cli_common.h"
+#include "harness/runner/runner.h"
+
+namespace shadecheck {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kChannelNames[] = {"r", "g", "b", "a"};
+
+std::string Number(double x) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.9g", x);
+  return text;
+}
+
+std::string BandText(double lo, double hi) { return "[" + Number(lo) + ", " + Number(hi) + "]"; }
+
+std::string BandText(const reference::Interval& band) {
+  if (band.undefined()) return "undefined";
+  std::string text = BandText(band.lo(), band.hi());
+  if (band.may_be_nan()) text += " or NaN";
+  return text;
+}
+
+std::string ValueText(const Value& value) {
+  std::string text = std::string(TypeName(value.type)) + "(";
+  for (int i = 0; i < ComponentCount(value.type); ++i) {
+    if (i > 0) text += ", ";
+    text += Number(value.v[static_cast<std::size_t>(i)]);
+  }
+  return text + ")";
+}
+
+std::string_view CoverageText(reference::Coverage coverage) {
+  switch (coverage) {
+    case reference::Coverage::kEmpty:
+      return "empty (the clear colour)";
+    case reference::Coverage::kCovered:
+      return "covered";
+    case reference::Coverage::kUncertain:
+      return "uncertain (near a silhouette, a flat-colour edge or a depth tie): excluded";
+  }
+  return "?";
+}
+
+std::string_view InterpolationText(reference::Interpolation mode) {
+  switch (mode) {
+    case reference::Interpolation::kSmooth:
+      return "smooth";
+    case reference::Interpolation::kFlat:
+      return "flat";
+    case reference::Interpolation::kNoPerspective:
+      return "noperspective";
+  }
+  return "?";
+}
+
+}  // namespace
+
+void AddExplainCommand(CLI::App& app, ExplainArgs& args) {
+  CLI::App* explain = app.add_subcommand(
+      "explain", "Show the reference's values and bands at one pixel beside the shader's output");
+  explain->add_option("case", args.case_id, "Case id, as reports print it")->required();
+  explain->add_option("--pixel", args.pixel, "X,Y with row 0 at the bottom")->required();
+  explain->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  explain->add_option("--shaders", args.shaders,
+                      "Shader source folder(s), first wins (default: the project's shaders/)");
+}
+
+int RunExplainCommand(const ExplainArgs& args) {
+  int x = 0, y = 0;
+  char comma = 0;
+  std::istringstream pixel(args.pixel);
+  if (!(pixel >> x >> comma >> y) || comma != ',' || !pixel.eof()) {
+    std::cerr << "error: --pixel takes X,Y (two integers), not '" << args.pixel << "'\n";
+    return kExitBadInput;
+  }
+  const fs::path project = ProjectDir();
+  auto bindings = LoadBindings((project / "shaders").lexically_normal());
+  if (!bindings) {
+    std::cerr << bindings.error().message << "\n";
+    return kExitBadInput;
+  }
+  auto cases = LoadCases(
+      args.cases.empty() ? (project / "cases").lexically_normal() : fs::path(args.cases), *bindings);
+  if (!cases) {
+    std::cerr << cases.error().message << "\n";
+    return kExitBadInput;
+  }
+  const CaseSpec* spec = nullptr;
+  for (const CaseSpec& c : *cases) {
+    if (c.id == args.case_id) spec = &c;
+  }
+  if (spec == nullptr) {
+    std::cerr << "error: no case has the id '" << args.case_id << "'\n";
+    return kExitBadInput;
+  }
+  Suite suite;
+  suite.bindings = *bindings;
+  suite.shader_sources =
+      args.shaders.empty() ? (project / "shaders").lexically_normal() : fs::path(args.shaders[0]);
+  for (std::size_t i = 1; i < args.shaders.size(); ++i) {
+    suite.fallback_sources.push_back(args.shaders[i]);
+  }
+
+  auto renderer = CreateOsMesaRenderer();
+  if (!renderer) {
+    std::cerr << "error: " << renderer.error().message << "\n";
+    return kExitBadInput;
+  }
+  const Compiler compiler;
+  Runner runner(compiler, **renderer);
+  auto explained = runner.Explain(suite, *spec, x, y);
+  if (!explained) {
+    std::cerr << "error: " << explained.error().message << "\n";
+    return kExitBadInput;
+  }
+  const PixelExplanation& e = *explained;
+  std::cout << "case " << spec->id << " (" << spec->path << "), pixel (" << x << ", " << y
+            << "), row 0 at the bottom\n"
+            << "case verdict: " << StatusName(e.result.status) << "\n"
+            << "coverage: " << CoverageText(e.coverage) << "\n";
+  if (e.trace) {
+    const reference::PixelTrace& t = *e.trace;
+    std::cout << "fragment of object " << e.object << ", triangle " << t.triangle
+              << ", barycentric (" << Number(t.barycentric[0]) << ", " << Number(t.barycentric[1])
+              << ", " << Number(t.barycentric[2]) << ")\n\nuniforms the reference read:\n";
+    for (const auto& [name, value] : e.uniforms) {
+      if (name.starts_with("scene.")) continue;
+      std::cout << "  " << name << " = " << ValueText(value) << "\n";
+    }
+    const auto& binding = suite.bindings.at(spec->shader);
+    auto model = reference::MakeModel(binding.model, e.uniforms, {});
+    std::cout << "\ninterpolated varyings (value, band):\n";
+    for (std::size_t k = 0; k < t.varyings.size(); ++k) {
+      const std::string_view mode =
+          model ? InterpolationText((*model)->varyings()[k]) : std::string_view("?");
+      std::cout << "  [" << k << "] " << mode << "  " << Number(t.varyings[k]) << "  "
+                << BandText(t.varying_bands[k]) << "\n";
+    }
+  } else {
+    std::cout << "no triangle covers the pixel centre: the clear colour is expected\n";
+  }
+  std::cout << "\nchannel  reference          band                              shader         "
+               "verdict\n";
+  bool inside = true;
+  for (std::size_t c = 0; c < 4; ++c) {
+    const double actual = e.actual[c];
+    std::string band = "-";
+    std::string verdict = "-";
+    if (e.band) {
+      const double lo = e.band->lo[c];
+      const double hi = e.band->hi[c];
+      band = e.band->undefined ? std::string("undefined") : BandText(lo, hi);
+      const bool ok = e.band->undefined || (std::isnan(actual) ? e.band->may_be_nan
+                                                                : lo <= actual && actual <= hi);
+      const double margin = std::min(actual - lo, hi - actual);
+      verdict = ok ? "inside, margin " + Number(margin) : "OUTSIDE by " + Number(-margin);
+      inside = inside && ok;
+    }
+    std::printf("  %-6s %-18s %-33s %-14s %s\n", kChannelNames[c],
+                Number(e.expected[static_cast<int>(c)]).c_str(), band.c_str(),
+                Number(actual).c_str(), verdict.c_str());
+  }
+  std::fflush(stdout);
+  if (e.band) {
+    std::cout << "pixel flags: " << (e.band->ambiguous ? "ambiguous " : "")
+              << (e.band->undefined ? "undefined " : "")
+              << (!e.band->ambiguous && !e.band->undefined ? "none" : "") << "\n";
+  }
+  const bool excluded = e.coverage == reference::Coverage::kUncertain;
+  return excluded || inside ? kExitPass : kExitFail;
+}
+
+}  // namespace shadecheck
