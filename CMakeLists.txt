@@ -28,6 +28,12 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_subdirectory(reference)
 add_subdirectory(harness)
 
+option(SHADECHECK_BUILD_BENCH "Build the benchmarks" ON)
+if(SHADECHECK_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
 if(SHADECHECK_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

@@ -1,0 +1,390 @@
+// What the reference's interval band costs against its double value, and how tight the band is.
+//
+// Run from the project root after a Release build:
+//   build/bench/reference_bench
+// The defaults are --benchmark_min_time=0.05 --benchmark_repetitions=5 (times are medians of the
+// 5 repetitions); --benchmark_* flags given on the command line override them. About 30 s on a
+// 2-core machine. Everything runs single-threaded, on the main thread.
+//
+// Per model (spot, directional, phong, fog), on one 512 x 512 scene built here (a perspective
+// camera on a rotated quad tessellated 64 x 64 with cap normals of amplitude 0.5, under a spot
+// light that the directional and phong models see as a direction and a position):
+//   BM_Reference_Double/MODEL    reference::Draw with DrawState::bands = false
+//   BM_Reference_Interval/MODEL  reference::Draw with DrawState::bands = true (the double value
+//                                plus the band: the interval cost comes on top of the double)
+// both over the whole image, with time per image pixel as the counter `time/px`. After the
+// benchmarks a table gives the median times, their ratio, and the band width over the covered
+// pixels' 4 channels (undefined pixels skipped): absolute, and in float ULPs of the double value.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include <unistd.h>
+
+#include <glm/glm.hpp>
+
+#include "harness/cases/binding.h"
+#include "harness/core/mesh.h"
+#include "harness/core/result.h"
+#include "harness/core/value.h"
+#include "harness/scene/mesh_builder.h"
+#include "harness/scene/quantities.h"
+#include "harness/scene/scene.h"
+#include "reference/model.h"
+#include "reference/rasterizer.h"
+
+namespace shadecheck::bench {
+namespace {
+
+constexpr int kImageSize = 512;
+constexpr double kImagePixels = static_cast<double>(kImageSize) * kImageSize;
+constexpr std::string_view kModels[] = {"spot", "directional", "phong", "fog"};
+
+/// The one scene every model draws.
+Scene BenchScene() {
+  Scene scene;
+  scene.width = kImageSize;
+  scene.height = kImageSize;
+  scene.camera.projection = Projection::kPerspective;
+  scene.camera.eye = {0.0, 0.8, 3.2};
+  scene.camera.fov_y_degrees = 45.0;
+  scene.camera.near = 1.0;
+  scene.camera.far = 10.0;
+
+  Object object;
+  object.model.rotate_degrees = {-30.0, 20.0, 0.0};
+  object.quad.size = {2.5, 2.5};
+  object.quad.tessellation_x = 64;
+  object.quad.tessellation_y = 64;
+  object.quad.normal_field = NormalField::kCap;
+  object.quad.amplitude = 0.5;
+  object.quad.color_field = ColorField::kGradient;
+  object.quad.color_a = {0.9, 0.4, 0.2, 1.0};
+  object.quad.color_b = {0.2, 0.6, 0.9, 1.0};
+  scene.objects.push_back(object);
+
+  // A spot aimed at the quad's centre; its direction towards the light is the directional
+  // model's light, its position the phong model's.
+  Light light;
+  light.kind = LightKind::kSpot;
+  light.position = {-0.8, 1.2, 2.0};
+  light.direction = glm::normalize(light.position);
+  light.cone_direction = -glm::normalize(light.position);
+  light.cutoff_degrees = 30.0;
+  light.exponent = 4.0;
+  light.attenuation = {0.6, 0.15, 0.05};
+  scene.lights.push_back(light);
+  scene.material.shininess = 32.0;
+  scene.material.strength = 1.0;
+  return scene;
+}
+
+/// The shader's own initialiser of `uniform`, for binding entries "initializer" (copied from the
+/// GLSL text of shaders/NAME.*); nullopt if the shader has none listed here.
+std::optional<Value> Initializer(std::string_view shader, std::string_view uniform) {
+  if (shader == "gouraud" || shader == "phong") {
+    if (uniform == "light_pos") return Value::Vec3({100.0, 100.0, 100.0});
+    if (uniform == "diffuse_albedo") return Value::Vec3({0.5, 0.2, 0.7});
+    if (uniform == "specular_albedo") return Value::Vec3(glm::dvec3(0.7));
+    if (uniform == "specular_power") return Value::Float(128.0);
+  }
+  if (shader == "gouraud" && uniform == "ambient") return Value::Vec3(glm::dvec3(0.1));
+  if (shader == "fog") {
+    if (uniform == "enable_fog") return Value::Int(1);
+    if (uniform == "fog_color") return Value::Vec4({0.7, 0.8, 0.9, 0.0});
+  }
+  return std::nullopt;
+}
+
+/// One model's scene, mesh and reference model.
+struct ModelSetup {
+  std::string name;
+  Scene scene;
+  Mesh mesh;
+  std::unique_ptr<reference::ShaderModel> model;
+};
+
+/// The setup of shader `shader`: its binding file's uniforms resolved from the scene's
+/// quantities (or the shader's initialisers), rounded to float, plus every quantity as
+/// "scene.NAME", as the runner gives them.
+Result<ModelSetup> MakeSetup(std::string_view shader) {
+  ModelSetup setup;
+  setup.name = std::string(shader);
+  setup.scene = BenchScene();
+  const Object& object = setup.scene.objects.front();
+
+  const std::filesystem::path file =
+      std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders" / (setup.name + ".toml");
+  auto binding = LoadBinding(file);
+  if (!binding) return std::unexpected(binding.error());
+
+  const ValueMap quantities = ComputeQuantities(setup.scene, object);
+  ValueMap uniforms;
+  for (const auto& [uniform, quantity] : binding->uniforms) {
+    if (quantity == kInitializer) {
+      const std::optional<Value> value = Initializer(shader, uniform);
+      if (!value) return Fail(setup.name + ": no initialiser known for uniform '" + uniform + "'");
+      uniforms[uniform] = value->RoundedToFloat();
+      continue;
+    }
+    const auto found = quantities.find(quantity);
+    if (found == quantities.end()) {
+      return Fail(setup.name + ": uniform '" + uniform + "' is bound to '" + quantity +
+                  "', which the scene does not define");
+    }
+    uniforms[uniform] = found->second.RoundedToFloat();
+  }
+  for (const auto& [name, value] : quantities) uniforms["scene." + name] = value.RoundedToFloat();
+
+  auto model = reference::MakeModel(binding->model, uniforms);
+  if (!model) return std::unexpected(model.error());
+  setup.model = std::move(*model);
+  setup.mesh = BuildMesh(object.quad);
+  return setup;
+}
+
+reference::ReferenceImage ClearedFor(const Scene& scene) {
+  return reference::ClearedImage(scene.width, scene.height, scene.clear_color);
+}
+
+reference::DrawState StateFor(const Scene& scene, bool bands) {
+  return {.depth_test = false,
+          .provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst,
+          .bands = bands};
+}
+
+/// One Draw of the whole image per iteration, into an image kept across repetitions (drawn once
+/// before timing, so its pages and band storage exist; a redraw overwrites the same pixels).
+void BM_Reference(benchmark::State& state, const ModelSetup* setup, bool bands,
+                  reference::ReferenceImage* image) {
+  const reference::DrawState draw = StateFor(setup->scene, bands);
+  if (image->rgba.empty()) {
+    *image = ClearedFor(setup->scene);
+    if (auto drawn = reference::Draw(*setup->model, setup->mesh, *image, draw); !drawn) {
+      state.SkipWithError(drawn.error().message.c_str());
+      return;
+    }
+  }
+  for (auto _ : state) {
+    auto drawn = reference::Draw(*setup->model, setup->mesh, *image, draw);
+    benchmark::DoNotOptimize(drawn);
+    benchmark::ClobberMemory();
+  }
+  const double pixels = static_cast<double>(state.iterations()) * kImagePixels;
+  state.counters["time/px"] = benchmark::Counter(
+      pixels, static_cast<benchmark::Counter::Flags>(benchmark::Counter::kIsRate |
+                                                     benchmark::Counter::kInvert));
+  state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
+}
+
+/// The console output, plus each benchmark's median real time in ms: the "median" aggregate of
+/// the repetitions, or (without aggregates) the median of the runs reported.
+class MedianCollector : public benchmark::ConsoleReporter {
+ public:
+  /// Coloured on a terminal, plain into a pipe or file.
+  MedianCollector() : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_ColorTabular : OO_Tabular) {}
+
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.error_occurred) continue;
+      const double ms = run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit) *
+                        1e3;
+      const std::string& name = run.run_name.function_name;
+      if (run.run_type == Run::RT_Aggregate) {
+        if (run.aggregate_name == "median") medians_[name] = ms;
+      } else {
+        samples_[name].push_back(ms);
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+
+  /// The median time of `name` in ms and the number of runs it is the median of.
+  std::optional<std::pair<double, std::size_t>> Median(const std::string& name) const {
+    const auto samples = samples_.find(name);
+    const std::size_t count = samples == samples_.end() ? 0 : samples->second.size();
+    if (const auto found = medians_.find(name); found != medians_.end()) {
+      return std::pair(found->second, count);
+    }
+    if (count == 0) return std::nullopt;
+    std::vector<double> sorted = samples->second;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t n = sorted.size();
+    const double median = n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    return std::pair(median, count);
+  }
+
+ private:
+  std::map<std::string, double> medians_;
+  std::map<std::string, std::vector<double>> samples_;
+};
+
+/// The gap between floats at |value|: 2^(e - 23) for a normal float of exponent e, 2^-149 in
+/// the denormal range.
+double FloatUlpAt(double value) {
+  const double magnitude = std::fabs(value);
+  if (!(magnitude >= 0x1p-126)) return 0x1p-149;
+  int exponent = 0;
+  std::frexp(magnitude, &exponent);  // magnitude = m * 2^exponent, m in [0.5, 1)
+  return std::ldexp(1.0, exponent - 24);
+}
+
+/// The `q` quantile of sorted `values` by nearest rank; NaN when empty.
+double Quantile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size())));
+  return sorted[std::min(sorted.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+/// Band widths over the covered (not kUncertain) pixels' 4 channels, undefined pixels skipped.
+struct BandStats {
+  std::size_t covered = 0;    // kCovered pixels
+  std::size_t undefined = 0;  // of them, undefined (skipped)
+  std::size_t ambiguous = 0;  // of the rest, ambiguous
+  std::size_t unbounded = 0;  // channels whose band is unbounded (counted as infinite width)
+  double median = 0, p99 = 0, max = 0;  // absolute width
+  double median_ulps = 0, p99_ulps = 0;  // width in float ULPs of the double value
+};
+
+Result<BandStats> MeasureBands(const ModelSetup& setup) {
+  reference::ReferenceImage image = ClearedFor(setup.scene);
+  if (auto drawn = reference::Draw(*setup.model, setup.mesh, image, StateFor(setup.scene, true));
+      !drawn) {
+    return std::unexpected(drawn.error());
+  }
+  BandStats stats;
+  std::vector<double> widths, ulps;
+  for (std::size_t pixel = 0; pixel < image.coverage.size(); ++pixel) {
+    if (image.coverage[pixel] != reference::Coverage::kCovered) continue;
+    ++stats.covered;
+    const reference::PixelBand& band = image.bands[pixel];
+    if (band.undefined) {
+      ++stats.undefined;
+      continue;
+    }
+    if (band.ambiguous) ++stats.ambiguous;
+    for (std::size_t c = 0; c < 4; ++c) {
+      const double width = static_cast<double>(band.hi[c]) - static_cast<double>(band.lo[c]);
+      if (!std::isfinite(width)) ++stats.unbounded;
+      widths.push_back(width);
+      ulps.push_back(width / FloatUlpAt(image.rgba[pixel][static_cast<glm::length_t>(c)]));
+    }
+  }
+  std::sort(widths.begin(), widths.end());
+  std::sort(ulps.begin(), ulps.end());
+  stats.median = Quantile(widths, 0.5);
+  stats.p99 = Quantile(widths, 0.99);
+  stats.max = Quantile(widths, 1.0);
+  stats.median_ulps = Quantile(ulps, 0.5);
+  stats.p99_ulps = Quantile(ulps, 0.99);
+  return stats;
+}
+
+std::string DoubleName(std::string_view model) {
+  return "BM_Reference_Double/" + std::string(model);
+}
+std::string IntervalName(std::string_view model) {
+  return "BM_Reference_Interval/" + std::string(model);
+}
+
+void PrintTable(const std::vector<ModelSetup>& setups, const MedianCollector& times) {
+  std::size_t repetitions = 0;
+  for (const ModelSetup& setup : setups) {
+    for (const std::string& name : {DoubleName(setup.name), IntervalName(setup.name)}) {
+      if (const auto median = times.Median(name)) repetitions = std::max(repetitions, median->second);
+    }
+  }
+  std::printf("\nReference band cost and tightness: %dx%d image, perspective camera, 64x64 cap quad "
+              "(amplitude 0.5)\n",
+              kImageSize, kImageSize);
+  std::printf("Machine: %u hardware threads; every measurement is single-threaded (main thread).\n",
+              std::thread::hardware_concurrency());
+  std::printf("Times: wall clock per whole-image Draw, median of %zu repetitions; interval = "
+              "Draw with bands (double value + band).\n",
+              repetitions);
+  std::printf("Band width: hi - lo over covered pixels' 4 channels, undefined pixels skipped; ULPs "
+              "are float ULPs of the double value.\n\n");
+  std::printf("%-12s %10s %12s %7s %12s %12s %10s %10s %8s %6s %6s %6s\n", "model", "double ms",
+              "interval ms", "ratio", "band median", "band p99", "ulp median", "ulp p99",
+              "covered", "undef", "ambig", "unbnd");
+  for (const ModelSetup& setup : setups) {
+    const auto double_ms = times.Median(DoubleName(setup.name));
+    const auto interval_ms = times.Median(IntervalName(setup.name));
+    const auto stats = MeasureBands(setup);
+    if (!stats) {
+      std::printf("%-12s error: %s\n", setup.name.c_str(), stats.error().message.c_str());
+      continue;
+    }
+    char double_text[32] = "-", interval_text[32] = "-", ratio_text[32] = "-";
+    if (double_ms) std::snprintf(double_text, sizeof double_text, "%.2f", double_ms->first);
+    if (interval_ms) std::snprintf(interval_text, sizeof interval_text, "%.2f", interval_ms->first);
+    if (double_ms && interval_ms) {
+      std::snprintf(ratio_text, sizeof ratio_text, "%.1f", interval_ms->first / double_ms->first);
+    }
+    std::printf("%-12s %10s %12s %7s %12.3g %12.3g %10.3g %10.3g %8zu %6zu %6zu %6zu\n",
+                setup.name.c_str(), double_text, interval_text, ratio_text, stats->median,
+                stats->p99, stats->median_ulps, stats->p99_ulps, stats->covered, stats->undefined,
+                stats->ambiguous, stats->unbounded);
+  }
+  std::printf("\n(covered: pixels of %d fully covered; undef: undefined pixels skipped; ambig: "
+              "pixels with an undecided branch; unbnd: channels with an unbounded band)\n",
+              kImageSize * kImageSize);
+}
+
+}  // namespace
+}  // namespace shadecheck::bench
+
+int main(int argc, char** argv) {
+  using namespace shadecheck::bench;
+  // The defaults go ahead of the command line's flags, which override them.
+  std::string min_time = "--benchmark_min_time=0.05";
+  std::string repetitions = "--benchmark_repetitions=5";
+  std::vector<char*> args = {argv[0], min_time.data(), repetitions.data()};
+  for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
+  int count = static_cast<int>(args.size());
+  args.push_back(nullptr);
+  benchmark::Initialize(&count, args.data());
+  if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;
+
+  std::vector<ModelSetup> setups;
+  for (std::string_view name : kModels) {
+    auto setup = MakeSetup(name);
+    if (!setup) {
+      std::fprintf(stderr, "reference_bench: %s\n", setup.error().message.c_str());
+      return 1;
+    }
+    setups.push_back(std::move(*setup));
+  }
+  // One image per benchmark, kept across its repetitions.
+  std::vector<shadecheck::reference::ReferenceImage> images(2 * setups.size());
+  for (std::size_t i = 0; i < setups.size(); ++i) {
+    benchmark::RegisterBenchmark(DoubleName(setups[i].name).c_str(), BM_Reference, &setups[i],
+                                 false, &images[2 * i])
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(IntervalName(setups[i].name).c_str(), BM_Reference, &setups[i],
+                                 true, &images[2 * i + 1])
+        ->Unit(benchmark::kMillisecond);
+  }
+
+  MedianCollector reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  images.clear();
+  PrintTable(setups, reporter);
+  benchmark::Shutdown();
+  return 0;
+}
