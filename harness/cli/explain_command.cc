@@ -9,6 +9,7 @@
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
 #include "harness/cli/cli_common.h"
+#include "harness/cli/suite_loader.h"
 #include "harness/runner/runner.h"
 
 namespace shadecheck {
@@ -86,32 +87,19 @@ int RunExplainCommand(const ExplainArgs& args) {
     std::cerr << "error: --pixel takes X,Y (two integers), not '" << args.pixel << "'\n";
     return kExitBadInput;
   }
-  const fs::path project = ProjectDir();
-  auto bindings = LoadBindings((project / "shaders").lexically_normal());
-  if (!bindings) {
-    std::cerr << bindings.error().message << "\n";
+  auto loaded = LoadSuite(args.cases, args.shaders);
+  if (!loaded) {
+    std::cerr << loaded.error().message << "\n";
     return kExitBadInput;
   }
-  auto cases = LoadCases(
-      args.cases.empty() ? (project / "cases").lexically_normal() : fs::path(args.cases), *bindings);
-  if (!cases) {
-    std::cerr << cases.error().message << "\n";
-    return kExitBadInput;
-  }
+  Suite suite = std::move(*loaded);
   const CaseSpec* spec = nullptr;
-  for (const CaseSpec& c : *cases) {
+  for (const CaseSpec& c : suite.cases) {
     if (c.id == args.case_id) spec = &c;
   }
   if (spec == nullptr) {
     std::cerr << "error: no case has the id '" << args.case_id << "'\n";
     return kExitBadInput;
-  }
-  Suite suite;
-  suite.bindings = *bindings;
-  suite.shader_sources =
-      args.shaders.empty() ? (project / "shaders").lexically_normal() : fs::path(args.shaders[0]);
-  for (std::size_t i = 1; i < args.shaders.size(); ++i) {
-    suite.fallback_sources.push_back(args.shaders[i]);
   }
 
   auto renderer = CreateOsMesaRenderer();

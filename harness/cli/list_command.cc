@@ -8,6 +8,7 @@
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
 #include "harness/cli/cli_common.h"
+#include "harness/cli/suite_loader.h"
 
 namespace shadecheck {
 namespace {
@@ -28,19 +29,13 @@ void AddListCommand(CLI::App& app, ListArgs& args) {
 }
 
 int RunListCommand(const ListArgs& args) {
-  const std::filesystem::path project = ProjectDir();
-  auto bindings = LoadBindings((project / "shaders").lexically_normal());
-  if (!bindings) {
-    std::cerr << bindings.error().message << "\n";
+  auto suite = LoadSuite(args.cases, {});
+  if (!suite) {
+    std::cerr << suite.error().message << "\n";
     return kExitBadInput;
   }
-  auto cases = LoadCases(
-      args.cases.empty() ? (project / "cases").lexically_normal() : std::filesystem::path(args.cases),
-      *bindings);
-  if (!cases) {
-    std::cerr << cases.error().message << "\n";
-    return kExitBadInput;
-  }
+  const auto& bindings = suite->bindings;
+  const std::vector<CaseSpec>* cases = &suite->cases;
   std::map<std::string, int> count;
   std::map<std::string, int> xfail;
   for (const CaseSpec& spec : *cases) {
@@ -56,7 +51,7 @@ int RunListCommand(const ListArgs& args) {
                "## Shaders\n\n"
                "| shader | vertex | fragment | reference model | cases | of which xfail |\n"
                "|---|---|---|---|---|---|\n";
-  for (const auto& [name, binding] : *bindings) {
+  for (const auto& [name, binding] : bindings) {
     std::cout << "| " << name << " | `" << binding.vertex_file << "` | `" << binding.fragment_file
               << "` | " << binding.model << " | " << count[name] << " | " << xfail[name]
               << " |\n";

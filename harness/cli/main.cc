@@ -14,6 +14,7 @@
 #include "harness/cli/explain_command.h"
 #include "harness/cli/list_command.h"
 #include "harness/cli/mutate_command.h"
+#include "harness/cli/suite_loader.h"
 #include "harness/cases/case_file.h"
 #include "harness/compile/compiler.h"
 #include "harness/render/renderer.h"
@@ -63,31 +64,15 @@ std::string CaseLine(const CaseResult& result) {
 }
 
 int Run(const RunArgs& args) {
-  const fs::path project = ProjectDir();
-  auto bindings = LoadBindings((project / "shaders").lexically_normal());
-  if (!bindings) {
-    std::cerr << bindings.error().message << "\n";
+  auto loaded = LoadSuite(args.cases, args.shaders);
+  if (!loaded) {
+    std::cerr << loaded.error().message << "\n";
     return kExitBadInput;
   }
-  auto cases = LoadCases(
-      args.cases.empty() ? (project / "cases").lexically_normal() : fs::path(args.cases),
-      *bindings);
-  if (!cases) {
-    std::cerr << cases.error().message << "\n";
-    return kExitBadInput;
-  }
-  Suite suite;
-  suite.bindings = std::move(*bindings);
-  suite.shader_sources =
-      args.shaders.empty() ? (project / "shaders").lexically_normal() : fs::path(args.shaders[0]);
-  for (size_t i = 1; i < args.shaders.size(); ++i) suite.fallback_sources.push_back(args.shaders[i]);
-  for (const std::string& folder : args.shaders) {
-    if (!fs::is_directory(folder)) {
-      std::cerr << "error: " << folder << ": no such shader folder\n";
-      return kExitBadInput;
-    }
-  }
-  for (CaseSpec& spec : *cases) {
+  Suite suite = std::move(*loaded);
+  std::vector<CaseSpec> cases = std::move(suite.cases);
+  suite.cases.clear();
+  for (CaseSpec& spec : cases) {
     if (args.filter.empty() || fnmatch(args.filter.c_str(), spec.id.c_str(), 0) == 0) {
       suite.cases.push_back(std::move(spec));
     }

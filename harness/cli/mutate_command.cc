@@ -1,6 +1,7 @@
 #include "harness/cli/mutate_command.h"
 
 #include "harness/cli/cli_common.h"
+#include "harness/cli/suite_loader.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -61,23 +62,13 @@ void AddMutateCommand(CLI::App& app, MutateArgs& args) {
 }
 
 int RunMutateCommand(const MutateArgs& args) {
-  const fs::path project = ProjectDir();
-  auto bindings = LoadBindings((project / "shaders").lexically_normal());
-  if (!bindings) {
-    std::cerr << bindings.error().message << "\n";
+  auto loaded = LoadSuite(args.cases, {});
+  if (!loaded) {
+    std::cerr << loaded.error().message << "\n";
     return kExitBadInput;
   }
-  const fs::path case_dir =
-      args.cases.empty() ? (project / "cases").lexically_normal() : fs::path(args.cases);
-  auto cases = LoadCases(case_dir, *bindings);
-  if (!cases) {
-    std::cerr << cases.error().message << "\n";
-    return kExitBadInput;
-  }
-  Suite suite;
-  suite.bindings = std::move(*bindings);
-  suite.shader_sources = (project / "shaders").lexically_normal();
-  suite.cases = std::move(*cases);
+  Suite suite = std::move(*loaded);
+  const fs::path case_dir = CaseFolder(args.cases);
 
   std::vector<std::string> shaders = ShadersWithCases(suite);
   if (!args.shader.empty()) {

@@ -1,0 +1,32 @@
+#include "harness/cli/suite_loader.h"
+
+#include "harness/cases/binding.h"
+#include "harness/cases/case_file.h"
+#include "harness/cli/cli_common.h"
+
+namespace shadecheck {
+
+namespace fs = std::filesystem;
+
+fs::path CaseFolder(const std::string& cases) {
+  return cases.empty() ? (ProjectDir() / "cases").lexically_normal() : fs::path(cases);
+}
+
+Result<Suite> LoadSuite(const std::string& cases, const std::vector<std::string>& shaders) {
+  const fs::path project_shaders = (ProjectDir() / "shaders").lexically_normal();
+  auto bindings = LoadBindings(project_shaders);
+  if (!bindings) return std::unexpected(bindings.error());
+  auto loaded = LoadCases(CaseFolder(cases), *bindings);
+  if (!loaded) return std::unexpected(loaded.error());
+  for (const std::string& folder : shaders) {
+    if (!fs::is_directory(folder)) return Fail("error: " + folder + ": no such shader folder");
+  }
+  Suite suite;
+  suite.bindings = std::move(*bindings);
+  suite.cases = std::move(*loaded);
+  suite.shader_sources = shaders.empty() ? project_shaders : fs::path(shaders[0]);
+  for (std::size_t i = 1; i < shaders.size(); ++i) suite.fallback_sources.push_back(shaders[i]);
+  return suite;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,22 @@
+// Loading what every subcommand starts from: the project's binding files, a case folder and the
+// shader source folders.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "harness/core/result.h"
+#include "harness/runner/runner.h"
+
+namespace shadecheck {
+
+/// The case folder a subcommand reads: `cases`, or the project's cases/ when empty.
+std::filesystem::path CaseFolder(const std::string& cases);
+
+/// The project's bindings (binding files stay the project's), every case under CaseFolder(cases),
+/// unfiltered, and the shader folders: the first of `shaders` (the project's shaders/ when empty),
+/// falling back to the others in order. An error's message is what the CLI prints as it is.
+Result<Suite> LoadSuite(const std::string& cases, const std::vector<std::string>& shaders);
+
+}  // namespace shadecheck
