@@ -8,6 +8,8 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "tests/support/band_check.h"
+
 namespace shadecheck::reference {
 namespace {
 
@@ -22,57 +24,17 @@ ValueMap Uniforms(const glm::dvec4& ambient) {
 // Widest band, in float ULPs of the value, of a channel of the examples below: the colour times
 // the ambient is one correctly rounded product, a point where it is a float (measured: 0 here).
 constexpr double kBandUlps = 1;
-
-// Whether `band` holds the double `value` (an undefined band holds anything).
-bool Holds(const Interval& band, double value) {
-  return band.undefined() || (band.lo() <= value && value <= band.hi());
-}
-
-// `band`'s width in float ULPs of `value`.
-double UlpsOf(const Interval& band, double value) {
-  return band.Width() / internal::FloatUlp(std::fabs(value));
-}
-
-// Expects `bands` to hold `values` and, unless `undecided`, to be defined and within kBandUlps.
-void ExpectBandsHold(const Interval* bands, const double* values, int count, bool undecided) {
-  for (int i = 0; i < count; ++i) {
-    EXPECT_TRUE(Holds(bands[i], values[i]))
-        << i << ": " << values[i] << " outside [" << bands[i].lo() << ", " << bands[i].hi() << "]";
-    if (undecided) continue;
-    EXPECT_FALSE(bands[i].undefined()) << i;
-    EXPECT_LE(UlpsOf(bands[i], values[i]), kBandUlps) << i << ": " << values[i];
-  }
-}
-
-// The colour of `vertex` shaded by `model` with its own varyings (no interpolation). The interval
-// stages run on the same vertex: each varying band and the colour band hold the double value.
-glm::dvec4 ShadeBoth(const ShaderModel& model, const Vertex& vertex) {
-  const int count = static_cast<int>(model.varyings().size());
-  std::vector<double> varyings(count);
-  std::vector<Interval> bands(count);
-  model.Vertex(vertex, varyings.data());
-  model.VertexBand(vertex, bands.data());
-  ExpectBandsHold(bands.data(), varyings.data(), count, false);
-  const glm::dvec4 color = model.Fragment(varyings.data());
-  const long undecided = t_undecided_selects;
-  const IntervalVec4 band = model.FragmentBand(bands.data());
-  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
-  return color;
-}
-
-// The colour band of `vertex` shaded by `model` with its own varying bands (no interpolation).
-IntervalVec4 ShadeBand(const ShaderModel& model, const Vertex& vertex) {
-  std::vector<Interval> bands(model.varyings().size());
-  model.VertexBand(vertex, bands.data());
-  return model.FragmentBand(bands.data());
-}
+constexpr testing::BandCheck kBands{kBandUlps, false};
+using testing::Holds;
+using testing::ShadeBand;
+using testing::UlpsOf;
 
 // The fragment colour of a vertex of colour `color`, shaded with its own varyings; the bands are
 // checked to hold it (ShadeBoth).
 glm::dvec4 Shade(const ValueMap& uniforms, const glm::vec4& color) {
   const auto model = MakeAmbientModel(uniforms);
   EXPECT_TRUE(model) << model.error().message;
-  return ShadeBoth(**model, Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f), color});
+  return kBands.ShadeBoth(**model, Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f), color});
 }
 
 TEST(AmbientModelTest, ColourIsModulatedByTheAmbientLight) {

@@ -8,6 +8,8 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "tests/support/band_check.h"
+
 namespace shadecheck::reference {
 namespace {
 
@@ -39,60 +41,17 @@ Vertex At(glm::vec3 position) { return Vertex{glm::vec4(position, 1.0f), glm::ve
 // 25 (0.929, eye-space fog: the length's sqrt on top of the two exponentials' 3.5 + 2|x| ULPs);
 // clip-space full density 18.
 constexpr double kBandUlps = 32;
-
-// Whether `band` holds the double `value` (an undefined band holds anything).
-bool Holds(const Interval& band, double value) {
-  return band.undefined() || (band.lo() <= value && value <= band.hi());
-}
-
-// `band`'s width in float ULPs of `value`; of 1 where `value` is below the float normal range
-// (0, or a value a float flushes to 0: its own ULP is a denormal's, and a colour channel's scale
-// is 1: fog's 1 - exp(-0) is 0 give or take exp's ULPs of 1).
-double UlpsOf(const Interval& band, double value) {
-  const double magnitude = std::fabs(value);
-  return band.Width() / internal::FloatUlp(magnitude < 0x1p-126 ? 1.0 : magnitude);
-}
-
-// Expects `bands` to hold `values` and, unless `undecided`, to be defined and within kBandUlps.
-void ExpectBandsHold(const Interval* bands, const double* values, int count, bool undecided) {
-  for (int i = 0; i < count; ++i) {
-    EXPECT_TRUE(Holds(bands[i], values[i]))
-        << i << ": " << values[i] << " outside [" << bands[i].lo() << ", " << bands[i].hi() << "]";
-    if (undecided) continue;
-    EXPECT_FALSE(bands[i].undefined()) << i;
-    EXPECT_LE(UlpsOf(bands[i], values[i]), kBandUlps) << i << ": " << values[i];
-  }
-}
-
-// The colour of `vertex` shaded by `model` with its own varyings (no interpolation). The interval
-// stages run on the same vertex: each varying band and the colour band hold the double value.
-glm::dvec4 ShadeBoth(const ShaderModel& model, const Vertex& vertex) {
-  const int count = static_cast<int>(model.varyings().size());
-  std::vector<double> varyings(count);
-  std::vector<Interval> bands(count);
-  model.Vertex(vertex, varyings.data());
-  model.VertexBand(vertex, bands.data());
-  ExpectBandsHold(bands.data(), varyings.data(), count, false);
-  const glm::dvec4 color = model.Fragment(varyings.data());
-  const long undecided = t_undecided_selects;
-  const IntervalVec4 band = model.FragmentBand(bands.data());
-  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
-  return color;
-}
-
-// The colour band of `vertex` shaded by `model` with its own varying bands (no interpolation).
-IntervalVec4 ShadeBand(const ShaderModel& model, const Vertex& vertex) {
-  std::vector<Interval> bands(model.varyings().size());
-  model.VertexBand(vertex, bands.data());
-  return model.FragmentBand(bands.data());
-}
+constexpr testing::BandCheck kBands{kBandUlps};
+using testing::Holds;
+using testing::ShadeBand;
+using testing::UlpsOf;
 
 // The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
 // are checked to hold it (ShadeBoth).
 glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const ModelOptions& options = {}) {
   const auto model = MakeFogModel(uniforms, options);
   EXPECT_TRUE(model) << model.error().message;
-  return ShadeBoth(**model, vertex);
+  return kBands.ShadeBoth(**model, vertex);
 }
 
 // The colour band of `vertex` shaded with its own varying bands.

@@ -8,6 +8,8 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "tests/support/band_check.h"
+
 namespace shadecheck::reference {
 namespace {
 
@@ -47,46 +49,10 @@ Vertex Facing(glm::vec4 color, glm::vec3 position = glm::vec3(0.0f)) {
 // 78, the lit pixel of BandOfALitPixelIsAFewUlpsWide (diffuse and a squared specular, both times
 // the attenuation); the vertex stage's varyings, 35 at most (the half vector).
 constexpr double kBandUlps = 96;
-
-// Whether `band` holds the double `value` (an undefined band holds anything).
-bool Holds(const Interval& band, double value) {
-  return band.undefined() || (band.lo() <= value && value <= band.hi());
-}
-
-// `band`'s width in float ULPs of `value`.
-double UlpsOf(const Interval& band, double value) {
-  return band.Width() / internal::FloatUlp(std::fabs(value));
-}
-
-// Expects `bands` to hold `values` and, unless `undecided`, to be defined and within kBandUlps.
-void ExpectBandsHold(const Interval* bands, const double* values, int count, bool undecided) {
-  for (int i = 0; i < count; ++i) {
-    EXPECT_TRUE(Holds(bands[i], values[i]))
-        << i << ": " << values[i] << " outside [" << bands[i].lo() << ", " << bands[i].hi() << "]";
-    if (undecided) continue;
-    EXPECT_FALSE(bands[i].undefined()) << i;
-    EXPECT_LE(UlpsOf(bands[i], values[i]), kBandUlps) << i << ": " << values[i];
-  }
-}
-
-// The fragment band of `model` on the double `varyings` as interval points, expected to hold
-// the double fragment colour.
-IntervalVec4 FragmentBand(const ShaderModel& model, const double* varyings) {
-  std::vector<Interval> bands(model.varyings().size());
-  for (std::size_t i = 0; i < bands.size(); ++i) bands[i] = Interval::Exact(varyings[i]);
-  const glm::dvec4 color = model.Fragment(varyings);
-  const long undecided = t_undecided_selects;
-  const IntervalVec4 band = model.FragmentBand(bands.data());
-  ExpectBandsHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
-  return band;
-}
-
-// The colour band of `vertex` shaded by `model` with its own varying bands (no interpolation).
-IntervalVec4 ShadeBand(const ShaderModel& model, const Vertex& vertex) {
-  std::vector<Interval> bands(model.varyings().size());
-  model.VertexBand(vertex, bands.data());
-  return model.FragmentBand(bands.data());
-}
+constexpr testing::BandCheck kBands{kBandUlps, false};
+using testing::Holds;
+using testing::ShadeBand;
+using testing::UlpsOf;
 
 // The varyings the vertex stage writes for `vertex`; the interval stage's bands are checked to
 // hold them.
@@ -98,7 +64,7 @@ std::vector<double> VaryingsOf(const ValueMap& uniforms, const Vertex& vertex,
   std::vector<Interval> bands(kPointVertexVaryingCount);
   (*model)->Vertex(vertex, varyings.data());
   (*model)->VertexBand(vertex, bands.data());
-  ExpectBandsHold(bands.data(), varyings.data(), kPointVertexVaryingCount, false);
+  kBands.ExpectHold(bands.data(), varyings.data(), kPointVertexVaryingCount, false);
   return varyings;
 }
 
@@ -146,7 +112,7 @@ TEST(PointVertexModelTest, FragmentAttenuatesTheDiffuse) {
   ASSERT_TRUE(model);
   const std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {0, 0, 1}, {0, 0, 1}, 0.5);
   EXPECT_EQ((*model)->Fragment(varyings.data()).r, 0.5);
-  FragmentBand(**model, varyings.data());
+  kBands.FragmentBand(**model, varyings.data());
 }
 
 TEST(PointVertexModelTest, FragmentAttenuatesTheSpecular) {
@@ -160,7 +126,7 @@ TEST(PointVertexModelTest, FragmentAttenuatesTheSpecular) {
   std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {0, 0, 1}, {0, 0.6, 0.8}, 0.5);
   varyings[0] = varyings[1] = varyings[2] = 0.0;
   EXPECT_NEAR((*model)->Fragment(varyings.data()).r, 0.16, 1e-15);
-  FragmentBand(**model, varyings.data());
+  kBands.FragmentBand(**model, varyings.data());
 }
 
 TEST(PointVertexModelTest, NoSpecularWhereTheDiffuseIsZero) {
@@ -173,7 +139,7 @@ TEST(PointVertexModelTest, NoSpecularWhereTheDiffuseIsZero) {
   std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {1, 0, 0}, {0, 0.6, 0.8}, 1.0);
   varyings[0] = varyings[1] = varyings[2] = 0.0;
   EXPECT_EQ((*model)->Fragment(varyings.data()).r, 0.0);
-  FragmentBand(**model, varyings.data());
+  kBands.FragmentBand(**model, varyings.data());
 }
 
 TEST(PointVertexModelTest, BandOfALitPixelIsAFewUlpsWide) {
@@ -204,7 +170,7 @@ TEST(PointVertexModelTest, GateAtAnInterpolatedDiffuseOfExactlyZeroIsDecided) {
   std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {1, 0, 0}, {0, 0.6, 0.8}, 1.0);
   varyings[0] = varyings[1] = varyings[2] = 0.0;
   const long undecided = t_undecided_selects;
-  const IntervalVec4 band = FragmentBand(**model, varyings.data());
+  const IntervalVec4 band = kBands.FragmentBand(**model, varyings.data());
   EXPECT_EQ(t_undecided_selects, undecided);
   EXPECT_EQ(band.r.lo(), 0.0);
   EXPECT_EQ(band.r.hi(), 0.0);
@@ -217,7 +183,7 @@ TEST(PointVertexModelTest, InterpolatedLightDirectionIsNotRenormalised) {
   ASSERT_TRUE(model);
   const std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {0, 0, 0.8}, {0, 0, 1}, 1.0);
   EXPECT_EQ((*model)->Fragment(varyings.data()).r, 0.8);
-  FragmentBand(**model, varyings.data());
+  kBands.FragmentBand(**model, varyings.data());
 }
 
 TEST(PointVertexModelTest, LightVectorIsFromTheObjectSpacePosition) {

@@ -16,17 +16,19 @@ inline bool Holds(const Interval& band, double value) {
   return band.undefined() || (band.lo() <= value && value <= band.hi());
 }
 
-/// `band`'s width in float ULPs of `value`; of 1 where `value` is below the float normal range
-/// (0, or a value a float flushes to 0: its own ULP is a denormal's, and a colour channel's scale
-/// is 1: fog's 1 - exp(-0) is 0 give or take exp's ULPs of 1).
-inline double UlpsOf(const Interval& band, double value) {
+/// `band`'s width in float ULPs of `value`; with `near_zero_against_one`, of 1 where `value` is
+/// below the float normal range (0, or a value a float flushes to 0: its own ULP is a denormal's,
+/// and a colour channel's scale is 1: fog's 1 - exp(-0) is 0 give or take exp's ULPs of 1).
+inline double UlpsOf(const Interval& band, double value, bool near_zero_against_one = true) {
   const double magnitude = std::fabs(value);
-  return band.Width() / internal::FloatUlp(magnitude < 0x1p-126 ? 1.0 : magnitude);
+  const bool tiny = near_zero_against_one && magnitude < 0x1p-126;
+  return band.Width() / internal::FloatUlp(tiny ? 1.0 : magnitude);
 }
 
 /// Band checks of one model's examples, with the widest band (float ULPs) they may have.
 struct BandCheck {
   double max_ulps;
+  bool near_zero_against_one = true;  // see UlpsOf; false measures near-zero values strictly
 
   /// Expects `bands` to hold `values` and, unless `undecided`, to be defined and within max_ulps.
   void ExpectHold(const Interval* bands, const double* values, int count, bool undecided) const {
@@ -36,7 +38,8 @@ struct BandCheck {
           << "]";
       if (undecided) continue;
       EXPECT_FALSE(bands[i].undefined()) << i;
-      EXPECT_LE(UlpsOf(bands[i], values[i]), max_ulps) << i << ": " << values[i];
+      EXPECT_LE(UlpsOf(bands[i], values[i], near_zero_against_one), max_ulps)
+          << i << ": " << values[i];
     }
   }
 
