@@ -51,7 +51,7 @@ struct Reference {
 };
 
 // Splits a case's [reference] options into the model's and the rasteriser's.
-Result<Reference> ReferenceSetup(const CaseSpec& spec) {
+Reference ReferenceSetup(const CaseSpec& spec) {
   Reference out;
   out.state.depth_test = spec.scene.depth_test;
   out.state.bands = true;  // the verdict comes from each pixel's band
@@ -216,8 +216,7 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
     attributes.push_back({input.location, attribute->second});
   }
 
-  auto setup = ReferenceSetup(spec);
-  if (!setup) return ErrorResult(spec, setup.error().message);
+  const Reference setup = ReferenceSetup(spec);
 
   const Scene& scene = spec.scene;
   std::vector<Mesh> meshes;
@@ -234,15 +233,15 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
     for (const auto& [name, value] : quantities) {
       uniforms->reference["scene." + name] = value.RoundedToFloat();
     }
-    auto model = reference::MakeModel(binding.model, uniforms->reference, setup->options);
+    auto model = reference::MakeModel(binding.model, uniforms->reference, setup.options);
     if (!model) return ErrorResult(spec, LocateModelError(spec, binding, model.error().message));
     meshes.push_back(BuildMesh(object.quad));
-    if (auto drawn = reference::Draw(**model, meshes.back(), expected, setup->state); !drawn) {
+    if (auto drawn = reference::Draw(**model, meshes.back(), expected, setup.state); !drawn) {
       return ErrorResult(spec, spec.path + ": " + drawn.error().message);
     }
     if (explain != nullptr) {
       auto trace = reference::TracePixel(**model, meshes.back(), scene.width, scene.height,
-                                         setup->state, explain->x, explain->y);
+                                         setup.state, explain->x, explain->y);
       if (trace && *trace) {
         explain->object = static_cast<int>(meshes.size()) - 1;
         explain->trace = **trace;

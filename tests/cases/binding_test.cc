@@ -9,7 +9,7 @@
 
 #include "harness/scene/quantities.h"
 #include "reference/model.h"
-#include "tests/cases/temp_folder.h"
+#include "tests/support/temp_folder.h"
 
 namespace shadecheck {
 namespace {

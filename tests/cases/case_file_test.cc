@@ -9,7 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tests/cases/temp_folder.h"
+#include "tests/support/temp_folder.h"
 
 namespace shadecheck {
 namespace {

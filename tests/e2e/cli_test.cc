@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "tests/cases/temp_folder.h"
+#include "tests/support/temp_folder.h"
 #include "tests/support/cli_runner.h"
 
 namespace shadecheck {

@@ -13,7 +13,7 @@
 
 #include "harness/mutate/mutation_run.h"
 #include "harness/mutate/mutator.h"
-#include "tests/cases/temp_folder.h"
+#include "tests/support/temp_folder.h"
 #include "tests/support/gl_session.h"
 
 namespace shadecheck {

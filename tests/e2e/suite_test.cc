@@ -9,7 +9,7 @@
 #include "tests/support/gl_session.h"
 
 #include "harness/runner/runner.h"
-#include "tests/cases/temp_folder.h"
+#include "tests/support/temp_folder.h"
 
 namespace shadecheck {
 namespace {
