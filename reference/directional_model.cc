@@ -39,8 +39,9 @@ DirectionalLight<Interval> AsInterval(const DirectionalLight<double>& light) {
 
 /// Where the model leaves the shader's literal semantics for the intended lighting.
 struct DirectionalSwitches {
-  bool renormalize_normal = false;  // renormalise the interpolated normal
-  bool gate_specular = false;       // no specular where the diffuse is 0
+  bool renormalize_normal = false;       // renormalise the interpolated normal
+  bool gate_specular = false;            // no specular where the diffuse is 0
+  EffectSet effects = EffectSet::All();  // the terms simulated
 };
 
 /// directional.frag's body, in its order of operations. As the shader writes it (all switches
@@ -52,12 +53,24 @@ glm::vec<4, T> ShadeDirectional(const DirectionalLight<T>& light,
                                 const glm::vec<3, T>& interpolated) {
   const glm::vec<3, T> normal =
       switches.renormalize_normal ? Normalize(interpolated) : interpolated;
-  const T diffuse = LambertDiffuse(normal, light.light_direction);
-  T specular = BlinnPhongSpecular(normal, light.half_vector, light.shininess);
-  if (switches.gate_specular) specular = GateSpecular(diffuse, specular);
-  const glm::vec<3, T> scattered = light.ambient + light.light_color * diffuse;
-  const glm::vec<3, T> reflected = light.light_color * specular * light.strength;
-  const glm::vec<3, T> rgb = Saturate(Modulate(glm::vec<3, T>(color), scattered) + reflected);
+  const EffectSet& effects = switches.effects;
+  const bool has_diffuse = effects.Has(Effect::kDiffuse);
+  const bool has_specular = effects.Has(Effect::kSpecular);
+  glm::vec<3, T> scattered(T(0));
+  bool started = false;
+  if (effects.Has(Effect::kAmbient)) AddTerm(scattered, started, AmbientTerm(light.ambient));
+  T diffuse = T(0);
+  if (has_diffuse) {
+    diffuse = LambertDiffuse(normal, light.light_direction);
+    AddTerm(scattered, started, light.light_color * diffuse);
+  }
+  glm::vec<3, T> rgb = Modulate(glm::vec<3, T>(color), scattered);
+  if (has_specular) {
+    T specular = BlinnPhongSpecular(normal, light.half_vector, light.shininess);
+    if (switches.gate_specular) specular = GateSpecular(diffuse, specular);
+    rgb = rgb + light.light_color * specular * light.strength;
+  }
+  if (effects.Has(Effect::kSaturation)) rgb = Saturate(rgb);
   return glm::vec<4, T>(rgb, color.w);
 }
 
@@ -130,6 +143,7 @@ Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& unifor
   const DirectionalSwitches switches{
       .renormalize_normal = in.Flag("renormalize_normal"),
       .gate_specular = in.Flag("gate_specular"),
+      .effects = in.Effects(),
   };
   const glm::dmat4 mvp = in.Mat4("MVPMatrix");
   const glm::dmat3 normal_matrix = in.Mat3("NormalMatrix");

@@ -29,6 +29,7 @@ struct FogUniforms {
   int enable_fog;  // an int uniform, compared exactly
   glm::vec<4, T> fog_color;
   std::optional<EyeSpace<T>> eye_space;  // set: fog measured in eye and world space
+  bool fog = true;                       // the fog effect is simulated
 };
 
 /// The uniforms as interval points.
@@ -43,6 +44,7 @@ FogUniforms<Interval> AsInterval(const FogUniforms<double>& uniforms) {
       .enable_fog = uniforms.enable_fog,
       .fog_color = AsInterval(uniforms.fog_color),
       .eye_space = eye_space,
+      .fog = uniforms.fog,
   };
 }
 
@@ -81,8 +83,9 @@ glm::vec<4, T> FogFragment(const FogUniforms<T>& uniforms, const T* varyings) {
   const glm::vec<4, T> fog_position(
       varyings[kFogPositionVarying], varyings[kFogPositionVarying + 1],
       varyings[kFogPositionVarying + 2], varyings[kFogPositionVarying + 3]);
-  return ShadeFog(uniforms.enable_fog, uniforms.fog_color, uniforms.eye_space.has_value(), color,
-                  fog_position);
+  // Without the fog effect the set-up gives enable_fog 0: the shader passes the colour through.
+  return ShadeFog(uniforms.fog ? uniforms.enable_fog : 0, uniforms.fog_color,
+                  uniforms.eye_space.has_value(), color, fog_position);
 }
 
 class FogModel final : public ShaderModel {
@@ -131,12 +134,14 @@ Result<std::unique_ptr<ShaderModel>> MakeFogModel(const ValueMap& uniforms,
     eye_space = EyeSpace<double>{.model = in.Mat4("scene.model"),
                                  .model_view = in.Mat4("scene.model_view")};
   }
+  const bool fog = in.Effects().Has(Effect::kFog);
   if (in.error()) return std::unexpected(*in.error());
   return std::make_unique<FogModel>(FogUniforms<double>{
       .view_projection = view_projection,
       .enable_fog = enable_fog,
       .fog_color = fog_color,
       .eye_space = eye_space,
+      .fog = fog,
   });
 }
 

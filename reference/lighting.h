@@ -13,6 +13,7 @@
 
 #include <glm/glm.hpp>
 
+#include "reference/effects.h"
 #include "reference/interval.h"
 
 namespace shadecheck::reference {
@@ -147,6 +148,7 @@ glm::vec<L, T> Modulate(const glm::vec<L, T>& color, const glm::vec<L, T>& light
 /// Lambert's diffuse factor max(0, N·L); `to_light` points from the surface toward the light.
 template <typename T>
 T LambertDiffuse(const glm::vec<3, T>& normal, const glm::vec<3, T>& to_light) {
+  CountEvaluation(Effect::kDiffuse);
   return ClampedCosine(normal, to_light);
 }
 
@@ -156,6 +158,7 @@ template <typename T>
 T BlinnPhongSpecular(const glm::vec<3, T>& normal, const glm::vec<3, T>& half_vector,
                      const T& shininess) {
   using std::pow;
+  CountEvaluation(Effect::kSpecular);
   return pow(ClampedCosine(normal, half_vector), shininess);
 }
 
@@ -164,6 +167,7 @@ T BlinnPhongSpecular(const glm::vec<3, T>& normal, const glm::vec<3, T>& half_ve
 template <typename T>
 T PhongSpecular(const glm::vec<3, T>& reflected, const glm::vec<3, T>& to_eye, const T& shininess) {
   using std::pow;
+  CountEvaluation(Effect::kSpecular);
   return pow(ClampedCosine(reflected, to_eye), shininess);
 }
 
@@ -179,6 +183,7 @@ T GateSpecular(const T& diffuse, const T& specular) {
 /// Distance attenuation 1 / (constant + linear·d + quadratic·d·d), `distance` d to the light.
 template <typename T>
 T DistanceAttenuation(const T& constant, const T& linear, const T& quadratic, const T& distance) {
+  CountEvaluation(Effect::kAttenuation);
   return T(1) / (constant + linear * distance + quadratic * distance * distance);
 }
 
@@ -193,6 +198,7 @@ template <typename T>
 T SpotAttenuation(const T& attenuation, const T& spot_cos, const T& cos_cutoff, const T& exponent) {
   using std::max;
   using std::pow;
+  CountEvaluation(Effect::kSpotCone);
   return Select(Less(spot_cos, cos_cutoff), T(0),
                 attenuation * pow(max(spot_cos, cos_cutoff), exponent));
 }
@@ -214,6 +220,7 @@ template <typename T>
 glm::vec<4, T> Fog(const glm::vec<4, T>& color, const glm::vec<4, T>& fog_color, const T& distance,
                    const T& height) {
   using std::exp;
+  CountEvaluation(Effect::kFog);
   const T extinction_density = T(25) * Smoothstep(T(0), T(6), T(1) - height);
   const T inscattering_density = T(45) * Smoothstep(T(0), T(4), T(2) - height);
   const T extinction = exp(-distance * extinction_density);
@@ -225,10 +232,27 @@ glm::vec<4, T> Fog(const glm::vec<4, T>& color, const glm::vec<4, T>& fog_color,
   return out;
 }
 
+/// `ambient`, counted as the ambient term's evaluation.
+template <typename V>
+const V& AmbientTerm(const V& ambient) {
+  CountEvaluation(Effect::kAmbient);
+  return ambient;
+}
+
+/// Adds `term` to `sum` as the shader does (`sum + term`), or starts the sum with it when
+/// `*started` is false: an absent effect's term is never evaluated, and under its set-up the
+/// GPU's is exactly 0, which leaves its sum unchanged.
+template <typename V>
+void AddTerm(V& sum, bool& started, const V& term) {
+  sum = started ? sum + term : term;
+  started = true;
+}
+
 /// min(x, 1) per component: the shaders' "saturate at white"; there is no lower clamp.
 template <glm::length_t L, typename T>
 glm::vec<L, T> Saturate(const glm::vec<L, T>& x) {
   using std::min;
+  CountEvaluation(Effect::kSaturation);
   glm::vec<L, T> out = x;
   for (glm::length_t i = 0; i < L; ++i) out[i] = min(x[i], T(1));
   return out;

@@ -60,16 +60,19 @@ LocalLightUniforms<Interval> AsInterval(const LocalLightUniforms<double>& unifor
 template <typename T>
 glm::vec<4, T> ShadeLocalLight(const PointLightMaterial<T>& material, const PointLight<T>& light,
                                const std::optional<SpotCone<T>>& cone, bool renormalize_normal,
-                               const glm::vec<4, T>& color, const glm::vec<3, T>& interpolated,
-                               const glm::vec<4, T>& position) {
-  LightVectors<T> vectors = PointLightVectors(light, glm::vec<3, T>(position));
-  if (cone) {
+                               EffectSet effects, const glm::vec<4, T>& color,
+                               const glm::vec<3, T>& interpolated, const glm::vec<4, T>& position) {
+  LightVectors<T> vectors = PointLightVectors(light, glm::vec<3, T>(position), effects);
+  if (cone && effects.Has(Effect::kSpotCone) && effects.Has(Effect::kDiffuse)) {
     const T spot_cos = Dot(vectors.direction, -cone->direction);
     vectors.attenuation =
         SpotAttenuation(vectors.attenuation, spot_cos, cone->cos_cutoff, cone->exponent);
   }
   const glm::vec<3, T> normal = renormalize_normal ? Normalize(interpolated) : interpolated;
-  return ShadePointLight(material, vectors, color, normal);
+  // The cone's factor rides on the attenuation: multiplied in with the cone even where the
+  // distance attenuation itself is absent (then the factor alone).
+  return ShadePointLight(material, vectors, color, normal,
+                         cone ? EffectSet(effects).Add(Effect::kAttenuation) : effects);
 }
 
 /// point.vert / spot.vert for `in`: writes the colour, the normalised eye-space normal and the
@@ -87,25 +90,27 @@ void LocalLightVertex(const LocalLightUniforms<T>& uniforms, const Vertex& in, T
 /// point.frag / spot.frag on the interpolated colour, normal and position.
 template <typename T>
 glm::vec<4, T> LocalLightFragment(const LocalLightUniforms<T>& uniforms, bool renormalize_normal,
-                                  const T* varyings) {
+                                  EffectSet effects, const T* varyings) {
   const glm::vec<4, T> color(varyings[0], varyings[1], varyings[2], varyings[3]);
   const glm::vec<3, T> normal(varyings[kNormalVarying], varyings[kNormalVarying + 1],
                               varyings[kNormalVarying + 2]);
   const glm::vec<4, T> position(varyings[kPositionVarying], varyings[kPositionVarying + 1],
                                 varyings[kPositionVarying + 2], varyings[kPositionVarying + 3]);
   return ShadeLocalLight(uniforms.material, uniforms.light, uniforms.cone, renormalize_normal,
-                         color, normal, position);
+                         effects, color, normal, position);
 }
 
 class LocalLightModel final : public ShaderModel {
  public:
   LocalLightModel(std::string_view name, const glm::dmat4& mvp,
-                  const LocalLightUniforms<double>& uniforms, bool renormalize_normal)
+                  const LocalLightUniforms<double>& uniforms, bool renormalize_normal,
+                  EffectSet effects)
       : name_(name),
         mvp_(mvp),
         uniforms_(uniforms),
         bands_(AsInterval(uniforms)),
-        renormalize_normal_(renormalize_normal) {}
+        renormalize_normal_(renormalize_normal),
+        effects_(effects) {}
 
   std::string_view name() const override { return name_; }
 
@@ -117,7 +122,7 @@ class LocalLightModel final : public ShaderModel {
   }
 
   glm::dvec4 Fragment(const double* varyings) const override {
-    return LocalLightFragment(uniforms_, renormalize_normal_, varyings);
+    return LocalLightFragment(uniforms_, renormalize_normal_, effects_, varyings);
   }
 
   void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
@@ -125,7 +130,7 @@ class LocalLightModel final : public ShaderModel {
   }
 
   IntervalVec4 FragmentBand(const Interval* varyings) const override {
-    return LocalLightFragment(bands_, renormalize_normal_, varyings);
+    return LocalLightFragment(bands_, renormalize_normal_, effects_, varyings);
   }
 
  private:
@@ -134,6 +139,7 @@ class LocalLightModel final : public ShaderModel {
   LocalLightUniforms<double> uniforms_;
   LocalLightUniforms<Interval> bands_;  // the same uniforms as interval points
   bool renormalize_normal_;
+  EffectSet effects_;  // the terms simulated
   std::vector<Interpolation> varyings_ =
       std::vector<Interpolation>(kLocalLightVaryingCount, Interpolation::kSmooth);
 };
@@ -164,6 +170,7 @@ Result<std::unique_ptr<ShaderModel>> MakeLocalLightModel(std::string_view name, 
                                                          const ModelOptions& options) {
   UniformReader in(name, uniforms, options);
   const bool renormalize_normal = in.Flag("renormalize_normal");
+  const EffectSet effects = in.Effects();
   const glm::dmat4 mvp = in.Mat4("MVPMatrix");
   const glm::dmat4 model_view = in.Mat4("MVMatrix");
   const glm::dmat3 normal_matrix = in.Mat3("NormalMatrix");
@@ -186,7 +193,7 @@ Result<std::unique_ptr<ShaderModel>> MakeLocalLightModel(std::string_view name, 
                                                .light = light,
                                                .cone = cone,
                                            },
-                                           renormalize_normal);
+                                           renormalize_normal, effects);
 }
 
 }  // namespace shadecheck::reference

@@ -46,30 +46,53 @@ struct LightVectors {
 
 /// point.frag's (and point_vertex.vert's) light vectors at `surface`: LightPosition - surface
 /// divided by its length, the attenuation at that length, normalize(direction + EyeDirection).
+/// Of `effects`, without diffuse nothing is computed; without specular no half vector, without
+/// attenuation none (1, which ConstantAttenuation 1 and the others 0 give the GPU).
 template <typename T>
-LightVectors<T> PointLightVectors(const PointLight<T>& light, const glm::vec<3, T>& surface) {
+LightVectors<T> PointLightVectors(const PointLight<T>& light, const glm::vec<3, T>& surface,
+                                  EffectSet effects = EffectSet::All()) {
+  LightVectors<T> out{glm::vec<3, T>(T(0)), glm::vec<3, T>(T(0)), T(1)};
+  if (!effects.Has(Effect::kDiffuse)) return out;
   const glm::vec<3, T> to_light = light.position - surface;
   const T distance = Length(to_light);
-  const glm::vec<3, T> direction = to_light / distance;
-  const T attenuation = DistanceAttenuation(light.constant_attenuation, light.linear_attenuation,
-                                            light.quadratic_attenuation, distance);
-  return {direction, Normalize(direction + light.eye_direction), attenuation};
+  out.direction = to_light / distance;
+  if (effects.Has(Effect::kAttenuation)) {
+    out.attenuation = DistanceAttenuation(light.constant_attenuation, light.linear_attenuation,
+                                          light.quadratic_attenuation, distance);
+  }
+  if (effects.Has(Effect::kSpecular)) {
+    out.half_vector = Normalize(out.direction + light.eye_direction);
+  }
+  return out;
 }
 
 /// The point-light body from its light vectors on, in the shaders' order of operations: Lambert
 /// diffuse, Blinn-Phong specular times Strength but none where the diffuse is 0, both
 /// attenuated, saturated at 1; the normal is used as given, alpha passes through.
+/// Only the terms of `effects` are evaluated; an absent attenuation is not multiplied in.
 template <typename T>
 glm::vec<4, T> ShadePointLight(const PointLightMaterial<T>& material, const LightVectors<T>& light,
-                               const glm::vec<4, T>& color, const glm::vec<3, T>& normal) {
-  const T diffuse = LambertDiffuse(normal, light.direction);
-  const T specular =
-      GateSpecular(diffuse, BlinnPhongSpecular(normal, light.half_vector, material.shininess) *
-                                material.strength);
-  const glm::vec<3, T> scattered =
-      material.ambient + material.light_color * diffuse * light.attenuation;
-  const glm::vec<3, T> reflected = material.light_color * specular * light.attenuation;
-  const glm::vec<3, T> rgb = Saturate(Modulate(glm::vec<3, T>(color), scattered) + reflected);
+                               const glm::vec<4, T>& color, const glm::vec<3, T>& normal,
+                               EffectSet effects = EffectSet::All()) {
+  const bool attenuated = effects.Has(Effect::kAttenuation);
+  glm::vec<3, T> scattered(T(0));
+  bool started = false;
+  if (effects.Has(Effect::kAmbient)) AddTerm(scattered, started, AmbientTerm(material.ambient));
+  T diffuse = T(0);
+  if (effects.Has(Effect::kDiffuse)) {
+    diffuse = LambertDiffuse(normal, light.direction);
+    const glm::vec<3, T> lit = material.light_color * diffuse;
+    AddTerm(scattered, started, attenuated ? lit * light.attenuation : lit);
+  }
+  glm::vec<3, T> rgb = Modulate(glm::vec<3, T>(color), scattered);
+  if (effects.Has(Effect::kSpecular)) {
+    const T specular =
+        GateSpecular(diffuse, BlinnPhongSpecular(normal, light.half_vector, material.shininess) *
+                                  material.strength);
+    const glm::vec<3, T> reflected = material.light_color * specular;
+    rgb = rgb + (attenuated ? reflected * light.attenuation : reflected);
+  }
+  if (effects.Has(Effect::kSaturation)) rgb = Saturate(rgb);
   return glm::vec<4, T>(rgb, color.w);
 }
 

@@ -12,6 +12,7 @@
 #include "harness/core/mesh.h"
 #include "harness/core/result.h"
 #include "harness/core/value.h"
+#include "reference/effects.h"
 #include "reference/interval.h"
 
 namespace shadecheck::reference {
@@ -53,12 +54,26 @@ class ShaderModel {
 /// semantics (for the lecture-defect cases), e.g. {"renormalize_normal", "true"}.
 using ModelOptions = std::map<std::string, std::string, std::less<>>;
 
+/// The option through which MakeModel hands a model its effects (a comma-separated list of
+/// effect names); reserved: case files cannot set it.
+inline constexpr std::string_view kEffectsOption = "effects";
+
 /// Builds the model `name` from the uniform values the GPU receives (already rounded to float)
-/// and the scene's quantities (under "scene.NAME", e.g. "scene.model_view").
+/// and the scene's quantities (under "scene.NAME", e.g. "scene.model_view"), simulating the
+/// terms of `effects` only (those the model implements; see ImplementedEffects).
 /// Fails naming the uniform when one the formula needs is missing or has the wrong type, and
 /// naming the option when `options` holds one the model does not know or a bad value.
 Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms,
-                                               const ModelOptions& options = {});
+                                               const ModelOptions& options = {},
+                                               EffectSet effects = EffectSet::All());
+
+/// The effects model `name`'s formula implements; fails for an unknown model.
+Result<EffectSet> ImplementedEffects(std::string_view name);
+
+/// The effects of ImplementedEffects(name) that no render set-up can switch off (the SuperBible
+/// shaders light from their own albedos, a spot shader always applies its cone): simulated
+/// whatever the scene declares.
+Result<EffectSet> RequiredEffects(std::string_view name);
 
 /// Names MakeModel accepts, sorted.
 std::vector<std::string_view> ModelNames();

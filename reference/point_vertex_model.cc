@@ -32,6 +32,7 @@ struct PointVertexUniforms {
   PointLight<T> light;
   PointLightMaterial<T> material;
   std::optional<glm::mat<4, 4, T>> model_view;  // set: the light vector from the eye position
+  EffectSet effects;                            // the terms simulated
 };
 
 /// The uniforms as interval points.
@@ -43,6 +44,7 @@ PointVertexUniforms<Interval> AsInterval(const PointVertexUniforms<double>& unif
       .light = AsInterval(uniforms.light),
       .material = AsInterval(uniforms.material),
       .model_view = model_view,
+      .effects = uniforms.effects,
   };
 }
 
@@ -58,7 +60,7 @@ void PointVertexVertex(const PointVertexUniforms<T>& uniforms, const Vertex& in,
   const glm::vec<3, T> surface = uniforms.model_view
                                      ? glm::vec<3, T>(MatVec(*uniforms.model_view, position))
                                      : glm::vec<3, T>(position);
-  const LightVectors<T> light = PointLightVectors(uniforms.light, surface);
+  const LightVectors<T> light = PointLightVectors(uniforms.light, surface, uniforms.effects);
   for (int i = 0; i < 3; ++i) {
     varyings_out[kNormalVarying + i] = normal[i];
     varyings_out[kLightDirectionVarying + i] = light.direction[i];
@@ -67,16 +69,20 @@ void PointVertexVertex(const PointVertexUniforms<T>& uniforms, const Vertex& in,
   varyings_out[kAttenuationVarying] = light.attenuation;
 }
 
-/// point_vertex.frag on the interpolated varyings.
+/// point_vertex.frag on the interpolated varyings. The attenuation arrives as a varying: it is
+/// multiplied in even where the vertex stage had none to compute (the interpolated 1 is the GPU's
+/// too, within the interpolation error).
 template <typename T>
-glm::vec<4, T> PointVertexFragment(const PointLightMaterial<T>& material, const T* varyings) {
+glm::vec<4, T> PointVertexFragment(const PointLightMaterial<T>& material, EffectSet effects,
+                                   const T* varyings) {
   const glm::vec<4, T> color(varyings[0], varyings[1], varyings[2], varyings[3]);
   const LightVectors<T> light{
       .direction = Vec3At(varyings, kLightDirectionVarying),
       .half_vector = Vec3At(varyings, kHalfVectorVarying),
       .attenuation = varyings[kAttenuationVarying],
   };
-  return ShadePointLight(material, light, color, Vec3At(varyings, kNormalVarying));
+  return ShadePointLight(material, light, color, Vec3At(varyings, kNormalVarying),
+                         EffectSet(effects).Add(Effect::kAttenuation));
 }
 
 class PointVertexModel final : public ShaderModel {
@@ -94,7 +100,7 @@ class PointVertexModel final : public ShaderModel {
   }
 
   glm::dvec4 Fragment(const double* varyings) const override {
-    return PointVertexFragment(uniforms_.material, varyings);
+    return PointVertexFragment(uniforms_.material, uniforms_.effects, varyings);
   }
 
   void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
@@ -102,7 +108,7 @@ class PointVertexModel final : public ShaderModel {
   }
 
   IntervalVec4 FragmentBand(const Interval* varyings) const override {
-    return PointVertexFragment(bands_.material, varyings);
+    return PointVertexFragment(bands_.material, bands_.effects, varyings);
   }
 
  private:
@@ -126,12 +132,14 @@ Result<std::unique_ptr<ShaderModel>> MakePointVertexModel(const ValueMap& unifor
   const PointLightMaterial<double> material = ReadPointLightMaterial(in);
   std::optional<glm::dmat4> model_view;
   if (from_eye_position) model_view = in.Mat4("scene.model_view");
+  const EffectSet effects = in.Effects();
   if (in.error()) return std::unexpected(*in.error());
   return std::make_unique<PointVertexModel>(mvp, PointVertexUniforms<double>{
                                                      .normal_matrix = normal_matrix,
                                                      .light = light,
                                                      .material = material,
                                                      .model_view = model_view,
+                                                     .effects = effects,
                                                  });
 }
 

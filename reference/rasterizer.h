@@ -79,7 +79,7 @@ struct ReferenceImage {
   std::vector<Coverage> coverage;  // width * height
   std::vector<double> depth;       // width * height window depths in [0, 1]; empty: no buffer
   std::vector<DepthBounds> depth_bounds;  // width * height with `depth`: what the GPU may hold
-  std::int64_t depth_ties = 0;  // summed over draws, pixels a draw left kUncertain on a depth tie
+  std::int64_t depth_ties = 0;   // summed over draws, pixels a draw left kUncertain on a depth tie
   std::vector<PixelBand> bands;  // width * height with DrawState::bands; else empty
 };
 
@@ -93,12 +93,12 @@ struct DrawState {
 
 /// What the reference computes at one pixel centre (for `shadecheck explain`).
 struct PixelTrace {
-  std::size_t triangle = 0;               // index of the covering triangle in the mesh
-  std::array<double, 3> barycentric{};    // screen-space, of the triangle's vertices
-  std::vector<double> varyings;           // interpolated, as varyings() orders them
-  std::vector<Interval> varying_bands;    // their bands
-  glm::dvec4 value{0.0};                  // the fragment stage's output
-  PixelBand band;                         // its band
+  std::size_t triangle = 0;             // index of the covering triangle in the mesh
+  std::array<double, 3> barycentric{};  // screen-space, of the triangle's vertices
+  std::vector<double> varyings;         // interpolated, as varyings() orders them
+  std::vector<Interval> varying_bands;  // their bands
+  glm::dvec4 value{0.0};                // the fragment stage's output
+  PixelBand band;                       // its band
 };
 
 /// A width x height image cleared to `clear_color`, every pixel kEmpty. With `clear_depth`, a

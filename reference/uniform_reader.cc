@@ -65,12 +65,34 @@ int UniformReader::Choice(std::string_view name, std::initializer_list<std::stri
 
 bool UniformReader::Flag(std::string_view name) { return Choice(name, {"false", "true"}) == 1; }
 
+EffectSet UniformReader::Effects() {
+  known_options_.emplace(kEffectsOption);
+  const auto given = options_.find(kEffectsOption);
+  if (given == options_.end()) return EffectSet::All();
+  EffectSet effects;
+  std::string_view rest = given->second;
+  while (!rest.empty()) {
+    const std::size_t comma = rest.find(',');
+    const std::string_view name = rest.substr(0, comma);
+    rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+    if (name.empty()) continue;
+    if (const std::optional<Effect> effect = EffectNamed(name)) {
+      effects.Add(*effect);
+    } else if (!option_error_) {
+      option_error_ =
+          Error{"reference model '" + model_ + "' has no effect '" + std::string(name) + "'"};
+    }
+  }
+  return effects;
+}
+
 std::optional<Error> UniformReader::error() const {
   if (option_error_) return option_error_;
   for (const auto& [name, value] : options_) {
     if (known_options_.contains(name)) continue;
     std::string known;
     for (const std::string& option : known_options_) {
+      if (option == kEffectsOption) continue;  // reserved for MakeModel
       if (!known.empty()) known += ", ";
       known += option;
     }

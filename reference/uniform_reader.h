@@ -12,6 +12,7 @@
 
 #include "harness/core/result.h"
 #include "harness/core/value.h"
+#include "reference/effects.h"
 #include "reference/model.h"
 
 namespace shadecheck::reference {
@@ -43,6 +44,10 @@ class UniformReader {
   int Choice(std::string_view name, std::initializer_list<std::string_view> choices);
   /// The option `name` taking "false" (the default) or "true".
   bool Flag(std::string_view name);
+
+  /// The effects to simulate, as MakeModel passes them (option kEffectsOption, every effect
+  /// when absent); a name that is not an effect records an error.
+  EffectSet Effects();
 
   /// The first failure: an option's bad value, else an option given but never read by Choice or
   /// Flag ("reference model 'M' has no option 'N' (options: a, b)"), else a uniform's failed read.

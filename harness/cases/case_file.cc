@@ -35,9 +35,10 @@ constexpr double kMinUpSine = 1e-9;            // |view x up| / |up| below this 
 constexpr int kIdDigits = 6;                   // significant digits of a swept float in an id ...
 constexpr int kMaxIdDigits = 17;               // ... raised up to this until the values differ
 
-constexpr std::string_view kTopKeys[] = {
-    "shader", "description", "ambient", "image",  "camera",    "model",  "quad",     "object",
-    "light",  "material",    "depth",   "raster", "reference", "expect", "uniforms", "sweep"};
+constexpr std::string_view kTopKeys[] = {"shader", "description", "ambient",   "image",  "camera",
+                                         "model",  "quad",        "object",    "light",  "material",
+                                         "depth",  "raster",      "reference", "expect", "uniforms",
+                                         "sweep",  "fog"};
 constexpr std::string_view kImageKeys[] = {"width", "height", "clear_color"};
 constexpr std::string_view kCameraKeys[] = {"projection", "eye",         "target", "up",
                                             "fov_y",      "half_height", "near",   "far"};
@@ -548,6 +549,7 @@ Result<void> ReadCase(const CaseInput& in, const Overrides& overrides, CaseSpec*
   const Section top("", in.root, FileStart(in.path), &overrides);
   Scene& scene = out->scene;
   SHADECHECK_RETURN_IF_ERROR(ReadVector<4>(top, "ambient", kNonNegative, &scene.ambient));
+  SHADECHECK_RETURN_IF_ERROR(ReadBool(top, "fog", &scene.fog));
   SHADECHECK_RETURN_IF_ERROR(ReadImage(SectionOf(in, "image", overrides), &scene));
   SHADECHECK_RETURN_IF_ERROR(ReadCamera(SectionOf(in, "camera", overrides), &scene.camera));
   if (in.objects.empty()) {
@@ -579,6 +581,7 @@ Result<void> ReadCase(const CaseInput& in, const Overrides& overrides, CaseSpec*
     SHADECHECK_RETURN_IF_ERROR(
         ReadLight(Section("light", nullptr, FileStart(in.path), &overrides), &light));
     scene.lights.push_back(light);
+    scene.default_light = true;
   } else {
     const toml::array& lights = *in.lights->as_array();
     for (std::size_t i = 0; i < lights.size(); ++i) {

@@ -119,6 +119,9 @@ int RunExplainCommand(const ExplainArgs& args) {
             << "), row 0 at the bottom\n"
             << "case verdict: " << StatusName(e.result.status) << "\n"
             << "coverage: " << CoverageText(e.coverage) << "\n";
+  std::cout << "effects simulated:";
+  for (const std::string& effect : e.result.effects) std::cout << " " << effect;
+  std::cout << "\n";
   if (e.trace) {
     const reference::PixelTrace& t = *e.trace;
     std::cout << "fragment of object " << e.object << ", triangle " << t.triangle
@@ -151,8 +154,8 @@ int RunExplainCommand(const ExplainArgs& args) {
       const double lo = e.band->lo[c];
       const double hi = e.band->hi[c];
       band = e.band->undefined ? std::string("undefined") : BandText(lo, hi);
-      const bool ok = e.band->undefined || (std::isnan(actual) ? e.band->may_be_nan
-                                                                : lo <= actual && actual <= hi);
+      const bool ok = e.band->undefined ||
+                      (std::isnan(actual) ? e.band->may_be_nan : lo <= actual && actual <= hi);
       const double margin = std::min(actual - lo, hi - actual);
       verdict = ok ? "inside, margin " + Number(margin) : "OUTSIDE by " + Number(-margin);
       inside = inside && ok;

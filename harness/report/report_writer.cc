@@ -158,6 +158,7 @@ nlohmann::ordered_json CaseJson(const CaseResult& result, std::string_view stem)
   json["shader"] = result.shader;
   json["path"] = result.path;
   if (!result.description.empty()) json["description"] = result.description;
+  if (!result.effects.empty()) json["effects"] = result.effects;
   json["status"] = StatusName(result.status);
   if (result.status == CaseStatus::kError) {
     json["message"] = result.message;

@@ -36,10 +36,11 @@ constexpr std::string_view StatusName(CaseStatus status) {
 
 /// One case's outcome.
 struct CaseResult {
-  std::string id;      // stable case id
-  std::string shader;  // shader name
-  std::string path;    // case file
-  std::string description;  // the case file's description
+  std::string id;                    // stable case id
+  std::string shader;                // shader name
+  std::string path;                  // case file
+  std::string description;           // the case file's description
+  std::vector<std::string> effects;  // the effects simulated, reference and set-up alike
   CaseStatus status = CaseStatus::kError;
   std::string message;  // kError: `path:line:col: what is wrong`; kXfail: the expected reason;
                         // kFail of an xfail case: why its pass is unexpected; else empty
@@ -54,9 +55,9 @@ struct CaseResult {
 
 /// Versions of the parts under test, recorded in every report.
 struct Environment {
-  std::string backend;         // Renderer::name(): "osmesa"
-  std::string renderer;        // GL_RENDERER
-  std::string gl_version;      // GL_VERSION (contains Mesa's version)
+  std::string backend;     // Renderer::name(): "osmesa"
+  std::string renderer;    // GL_RENDERER
+  std::string gl_version;  // GL_VERSION (contains Mesa's version)
   std::string glslang_version;
   std::string spirv_tools_version;
 };

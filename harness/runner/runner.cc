@@ -1,5 +1,7 @@
 #include "harness/runner/runner.h"
 
+#include "harness/runner/effects.h"
+
 #include "harness/scene/mesh_builder.h"
 #include "harness/scene/quantities.h"
 #include "reference/rasterizer.h"
@@ -78,9 +80,8 @@ std::optional<std::string> UnmetPixelExpectation(PixelExpectation expectation,
              " ambiguous and " + std::to_string(c.undefined) + " undefined";
     case PixelExpectation::kAmbiguous:
       if (c.ambiguous > 0 && c.undefined == 0) return std::nullopt;
-      return "expected ambiguous pixels and none undefined, found " +
-             std::to_string(c.ambiguous) + " ambiguous and " + std::to_string(c.undefined) +
-             " undefined";
+      return "expected ambiguous pixels and none undefined, found " + std::to_string(c.ambiguous) +
+             " ambiguous and " + std::to_string(c.undefined) + " undefined";
     case PixelExpectation::kUndefined:
       if (c.undefined > 0) return std::nullopt;
       return std::string("expected undefined pixels (flagged), found none");
@@ -137,9 +138,9 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
     } else if (bound != binding.uniforms.end() && bound->second != kInitializer) {
       value = out.reference.at(u.name);
       if (value.type != *u.type) {
-        return Fail(At(binding.uniform_pos.at(u.name),
-                       "uniform " + Describe(u) + " is bound to '" + bound->second +
-                           "', which is a " + std::string(TypeName(value.type))));
+        return Fail(At(binding.uniform_pos.at(u.name), "uniform " + Describe(u) + " is bound to '" +
+                                                           bound->second + "', which is a " +
+                                                           std::string(TypeName(value.type))));
       }
     } else if (u.initializer) {
       value = *u.initializer;
@@ -210,21 +211,26 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   for (const InputInfo& input : interface.inputs) {
     const auto attribute = binding.attributes.find(input.name);
     if (attribute == binding.attributes.end()) {
-      return ErrorResult(spec, binding.path + ": vertex input '" + input.name +
-                                   "' has no entry in [attributes]");
+      return ErrorResult(
+          spec, binding.path + ": vertex input '" + input.name + "' has no entry in [attributes]");
     }
     attributes.push_back({input.location, attribute->second});
   }
 
   const Reference setup = ReferenceSetup(spec);
+  const auto effects = CaseEffects(spec, binding);
+  if (!effects) return ErrorResult(spec, effects.error().message);
+  const reference::EffectSet model_effects =
+      *effects - reference::EffectSet{reference::Effect::kDepthTest};
+  const bool depth_test = effects->Has(reference::Effect::kDepthTest);
 
   const Scene& scene = spec.scene;
   std::vector<Mesh> meshes;
   meshes.reserve(scene.objects.size());
   std::vector<DrawCall> draws;
-  reference::ReferenceImage expected = reference::ClearedImage(
-      scene.width, scene.height, scene.clear_color,
-      scene.depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
+  reference::ReferenceImage expected =
+      reference::ClearedImage(scene.width, scene.height, scene.clear_color,
+                              depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
   for (const Object& object : scene.objects) {
     const ValueMap quantities = ComputeQuantities(scene, object);
     auto uniforms = ResolveUniforms(binding, interface, spec, quantities);
@@ -233,7 +239,8 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
     for (const auto& [name, value] : quantities) {
       uniforms->reference["scene." + name] = value.RoundedToFloat();
     }
-    auto model = reference::MakeModel(binding.model, uniforms->reference, setup.options);
+    auto model =
+        reference::MakeModel(binding.model, uniforms->reference, setup.options, model_effects);
     if (!model) return ErrorResult(spec, LocateModelError(spec, binding, model.error().message));
     meshes.push_back(BuildMesh(object.quad));
     if (auto drawn = reference::Draw(**model, meshes.back(), expected, setup.state); !drawn) {
@@ -255,7 +262,7 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   frame.width = scene.width;
   frame.height = scene.height;
   frame.clear_color = scene.clear_color;
-  frame.depth_test = scene.depth_test;
+  frame.depth_test = depth_test;
   frame.clear_depth = scene.clear_depth;
   frame.provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst;
   auto actual = renderer_.Render(*program.handle, frame, draws);
@@ -275,6 +282,7 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   result.shader = spec.shader;
   result.path = spec.path;
   result.description = spec.description;
+  for (const std::string_view effect : effects->Names()) result.effects.emplace_back(effect);
   result.comparison = Compare(expected, *actual, compare_config_);
   result.depth_ties = expected.depth_ties;
   bool passed = result.comparison->passed;

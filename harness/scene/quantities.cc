@@ -29,7 +29,8 @@ const std::vector<QuantityInfo>& QuantityCatalogue() {
         {"ambient.rgb", ValueType::kVec3, "the scene's ambient light, RGB"},
         {"eye_direction", ValueType::kVec3,
          "eye-space direction towards a distant viewer, (0, 0, 1)"},
-        {"light.color", ValueType::kVec3, "the first light's colour"},
+        {"fog.enabled", ValueType::kInt, "1 where the scene declares fog = true, else 0"},
+        {"light.color", ValueType::kVec3, "the first light's colour (black without a light)"},
         {"light.direction_eye", ValueType::kVec3,
          "unit eye-space direction from the surface towards the first light"},
         {"light.half_vector_eye", ValueType::kVec3,
@@ -103,15 +104,20 @@ ValueMap ComputeQuantities(const Scene& scene, const Object& object) {
   q["eye_direction"] = Value::Vec3(kEyeDirection);
   q["material.shininess"] = Value::Float(scene.material.shininess);
   q["material.strength"] = Value::Float(scene.material.strength);
-  if (!scene.lights.empty()) {
-    const Light& light = scene.lights.front();
+  q["fog.enabled"] = Value::Int(scene.fog ? 1 : 0);
+  {
+    // A scene without lights is lit by a black one: its quantities exist, and the terms it feeds
+    // (diffuse, specular, attenuation) are exactly 0 on the GPU, so the reference skips them.
+    Light dark;
+    dark.color = glm::dvec3(0.0);
+    const Light& light = scene.lights.empty() ? dark : scene.lights.front();
     // The light's own space to eye space ("Light Position and Transforms"); an object-space
     // light follows the first object.
-    const glm::dmat4 light_model =
-        light.space == LightSpace::kObject && !scene.objects.empty()
-            ? ModelMatrix(scene.objects.front().model)
-            : glm::dmat4(1.0);
-    const glm::dmat4 to_eye = light.space == LightSpace::kEye ? glm::dmat4(1.0) : view * light_model;
+    const glm::dmat4 light_model = light.space == LightSpace::kObject && !scene.objects.empty()
+                                       ? ModelMatrix(scene.objects.front().model)
+                                       : glm::dmat4(1.0);
+    const glm::dmat4 to_eye =
+        light.space == LightSpace::kEye ? glm::dmat4(1.0) : view * light_model;
     const glm::dvec3 to_light = glm::normalize(glm::dmat3(to_eye) * light.direction);
     const glm::dvec4 position_eye = to_eye * glm::dvec4(light.position, 1.0);
     q["light.color"] = Value::Vec3(light.color);
@@ -119,8 +125,7 @@ ValueMap ComputeQuantities(const Scene& scene, const Object& object) {
     q["light.half_vector_eye"] = Value::Vec3(glm::normalize(to_light + kEyeDirection));
     q["light.position_eye"] = Value::Vec3(glm::dvec3(position_eye));
     q["light.position_world"] = Value::Vec3(glm::dvec3(glm::inverse(view) * position_eye));
-    q["light.position_object"] =
-        Value::Vec3(glm::dvec3(glm::inverse(model_view) * position_eye));
+    q["light.position_object"] = Value::Vec3(glm::dvec3(glm::inverse(model_view) * position_eye));
     q["light.constant_attenuation"] = Value::Float(light.attenuation.x);
     q["light.linear_attenuation"] = Value::Float(light.attenuation.y);
     q["light.quadratic_attenuation"] = Value::Float(light.attenuation.z);

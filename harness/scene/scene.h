@@ -103,6 +103,8 @@ struct Scene {
   std::vector<Light> lights;
   glm::dvec4 ambient{0.2, 0.2, 0.2, 1.0};  // ambient light, RGBA
   Material material;
+  bool default_light = false;  // lights holds the default light: the case file has no [[light]]
+  bool fog = false;          // the fog shader's fog (its enable_fog uniform)
   bool depth_test = false;   // GL_DEPTH_TEST with GL_LESS and a 24-bit depth buffer
   double clear_depth = 1.0;  // glClearDepth, in [0, 1]
   ProvokingVertex provoking_vertex = ProvokingVertex::kLast;  // GL's default is the last

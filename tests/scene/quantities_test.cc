@@ -65,12 +65,20 @@ TEST(Quantities, HalfVectorBisectsLightAndEye) {
   EXPECT_NEAR(h.z, std::sqrt(0.5), 1e-12);
 }
 
-TEST(Quantities, NoLightMeansNoLightQuantities) {
+TEST(Quantities, NoLightMeansABlackLight) {
   Scene scene = OneQuadScene();
   scene.lights.clear();
   const ValueMap q = ComputeQuantities(scene, scene.objects[0]);
-  EXPECT_EQ(q.count("light.direction_eye"), 0u);
-  EXPECT_EQ(q.count("mvp"), 1u);
+  EXPECT_EQ(q.at("light.color").AsVec3(), glm::dvec3(0.0));
+  EXPECT_EQ(q.at("light.constant_attenuation").v[0], 1.0);
+  EXPECT_EQ(q.count("light.direction_eye"), 1u);
+}
+
+TEST(Quantities, FogEnabledFollowsTheScene) {
+  Scene scene = OneQuadScene();
+  EXPECT_EQ(ComputeQuantities(scene, scene.objects[0]).at("fog.enabled").v[0], 0);
+  scene.fog = true;
+  EXPECT_EQ(ComputeQuantities(scene, scene.objects[0]).at("fog.enabled").v[0], 1);
 }
 
 TEST(Quantities, MvpMapsTheQuadCornerToClipSpace) {
