@@ -12,7 +12,10 @@
 //   BM_Reference_Double/MODEL    reference::Draw with DrawState::bands = false
 //   BM_Reference_Interval/MODEL  reference::Draw with DrawState::bands = true (the double value
 //                                plus the band: the interval cost comes on top of the double)
-// both over the whole image, with time per image pixel as the counter `time/px`. After the
+// both over the whole image, with time per image pixel as the counter `time/px`; and the
+// effect ladder BM_Reference_{Double,Interval}/effects/N_STEP, the same scene simulating more
+// effects step by step (ambient, + diffuse, + specular, + attenuation, + spot cone; fog alone and
+// without fog on the fog model). After the
 // benchmarks a table gives the median times, their ratio, and the band width over the covered
 // pixels' 4 channels (undefined pixels skipped): absolute, and in float ULPs of the double value.
 
@@ -24,6 +27,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <memory>
@@ -113,7 +117,8 @@ std::optional<Value> Initializer(std::string_view shader, std::string_view unifo
 
 /// One model's scene, mesh and reference model.
 struct ModelSetup {
-  std::string name;
+  std::string name;    // the benchmark's label: the model's name, or an effect step's
+  std::string shader;  // the shader and its reference model
   Scene scene;
   Mesh mesh;
   std::unique_ptr<reference::ShaderModel> model;
@@ -122,14 +127,17 @@ struct ModelSetup {
 /// The setup of shader `shader`: its binding file's uniforms resolved from the scene's
 /// quantities (or the shader's initialisers), rounded to float, plus every quantity as
 /// "scene.NAME", as the runner gives them.
-Result<ModelSetup> MakeSetup(std::string_view shader) {
+Result<ModelSetup> MakeSetup(std::string_view shader,
+                             reference::EffectSet effects = reference::EffectSet::All(),
+                             std::string_view label = {}) {
   ModelSetup setup;
-  setup.name = std::string(shader);
+  setup.name = std::string(label.empty() ? shader : label);
+  setup.shader = std::string(shader);
   setup.scene = BenchScene();
   const Object& object = setup.scene.objects.front();
 
   const std::filesystem::path file =
-      std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders" / (setup.name + ".toml");
+      std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders" / (setup.shader + ".toml");
   auto binding = LoadBinding(file);
   if (!binding) return std::unexpected(binding.error());
 
@@ -138,20 +146,21 @@ Result<ModelSetup> MakeSetup(std::string_view shader) {
   for (const auto& [uniform, quantity] : binding->uniforms) {
     if (quantity == kInitializer) {
       const std::optional<Value> value = Initializer(shader, uniform);
-      if (!value) return Fail(setup.name + ": no initialiser known for uniform '" + uniform + "'");
+      if (!value)
+        return Fail(setup.shader + ": no initialiser known for uniform '" + uniform + "'");
       uniforms[uniform] = value->RoundedToFloat();
       continue;
     }
     const auto found = quantities.find(quantity);
     if (found == quantities.end()) {
-      return Fail(setup.name + ": uniform '" + uniform + "' is bound to '" + quantity +
+      return Fail(setup.shader + ": uniform '" + uniform + "' is bound to '" + quantity +
                   "', which the scene does not define");
     }
     uniforms[uniform] = found->second.RoundedToFloat();
   }
   for (const auto& [name, value] : quantities) uniforms["scene." + name] = value.RoundedToFloat();
 
-  auto model = reference::MakeModel(binding->model, uniforms);
+  auto model = reference::MakeModel(binding->model, uniforms, {}, effects);
   if (!model) return std::unexpected(model.error());
   setup.model = std::move(*model);
   setup.mesh = BuildMesh(object.quad);
@@ -186,9 +195,9 @@ void BM_Reference(benchmark::State& state, const ModelSetup* setup, bool bands,
     benchmark::ClobberMemory();
   }
   const double pixels = static_cast<double>(state.iterations()) * kImagePixels;
-  state.counters["time/px"] = benchmark::Counter(
-      pixels, static_cast<benchmark::Counter::Flags>(benchmark::Counter::kIsRate |
-                                                     benchmark::Counter::kInvert));
+  state.counters["time/px"] =
+      benchmark::Counter(pixels, static_cast<benchmark::Counter::Flags>(
+                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert));
   state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
 }
 
@@ -202,8 +211,8 @@ class MedianCollector : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
       if (run.error_occurred) continue;
-      const double ms = run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit) *
-                        1e3;
+      const double ms =
+          run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit) * 1e3;
       const std::string& name = run.run_name.function_name;
       if (run.run_type == Run::RT_Aggregate) {
         if (run.aggregate_name == "median") medians_[name] = ms;
@@ -257,7 +266,7 @@ struct BandStats {
   std::size_t undefined = 0;  // of them, undefined (skipped)
   std::size_t ambiguous = 0;  // of the rest, ambiguous
   std::size_t unbounded = 0;  // channels whose band is unbounded (counted as infinite width)
-  double median = 0, p99 = 0, max = 0;  // absolute width
+  double median = 0, p99 = 0, max = 0;   // absolute width
   double median_ulps = 0, p99_ulps = 0;  // width in float ULPs of the double value
 };
 
@@ -306,22 +315,26 @@ void PrintTable(const std::vector<ModelSetup>& setups, const MedianCollector& ti
   std::size_t repetitions = 0;
   for (const ModelSetup& setup : setups) {
     for (const std::string& name : {DoubleName(setup.name), IntervalName(setup.name)}) {
-      if (const auto median = times.Median(name)) repetitions = std::max(repetitions, median->second);
+      if (const auto median = times.Median(name))
+        repetitions = std::max(repetitions, median->second);
     }
   }
-  std::printf("\nReference band cost and tightness: %dx%d image, perspective camera, 64x64 cap quad "
-              "(amplitude 0.5)\n",
-              kImageSize, kImageSize);
+  std::printf(
+      "\nReference band cost and tightness: %dx%d image, perspective camera, 64x64 cap quad "
+      "(amplitude 0.5)\n",
+      kImageSize, kImageSize);
   std::printf("Machine: %u hardware threads; every measurement is single-threaded (main thread).\n",
               std::thread::hardware_concurrency());
-  std::printf("Times: wall clock per whole-image Draw, median of %zu repetitions; interval = "
-              "Draw with bands (double value + band).\n",
-              repetitions);
-  std::printf("Band width: hi - lo over covered pixels' 4 channels, undefined pixels skipped; ULPs "
-              "are float ULPs of the double value.\n\n");
+  std::printf(
+      "Times: wall clock per whole-image Draw, median of %zu repetitions; interval = "
+      "Draw with bands (double value + band).\n",
+      repetitions);
+  std::printf(
+      "Band width: hi - lo over covered pixels' 4 channels, undefined pixels skipped; ULPs "
+      "are float ULPs of the double value.\n\n");
   std::printf("%-12s %10s %12s %7s %12s %12s %10s %10s %8s %6s %6s %6s\n", "model", "double ms",
-              "interval ms", "ratio", "band median", "band p99", "ulp median", "ulp p99",
-              "covered", "undef", "ambig", "unbnd");
+              "interval ms", "ratio", "band median", "band p99", "ulp median", "ulp p99", "covered",
+              "undef", "ambig", "unbnd");
   for (const ModelSetup& setup : setups) {
     const auto double_ms = times.Median(DoubleName(setup.name));
     const auto interval_ms = times.Median(IntervalName(setup.name));
@@ -341,9 +354,52 @@ void PrintTable(const std::vector<ModelSetup>& setups, const MedianCollector& ti
                 stats->p99, stats->median_ulps, stats->p99_ulps, stats->covered, stats->undefined,
                 stats->ambiguous, stats->unbounded);
   }
-  std::printf("\n(covered: pixels of %d fully covered; undef: undefined pixels skipped; ambig: "
-              "pixels with an undecided branch; unbnd: channels with an unbounded band)\n",
-              kImageSize * kImageSize);
+  std::printf(
+      "\n(covered: pixels of %d fully covered; undef: undefined pixels skipped; ambig: "
+      "pixels with an undecided branch; unbnd: channels with an unbounded band)\n",
+      kImageSize * kImageSize);
+}
+
+/// The effect ladder: the reference's cost as a scene declares more effects. Ambient to
+/// attenuation on the point model, the spot cone on the spot model (which has everything), fog on
+/// the fog model (its own formula, on the colour alone).
+struct EffectStep {
+  std::string_view label;
+  std::string_view model;
+  reference::EffectSet effects;
+};
+
+std::vector<EffectStep> EffectSteps() {
+  using enum reference::Effect;
+  const reference::EffectSet base{kAmbient, kSaturation, kSmooth};
+  return {
+      {"effects/1_ambient", "point", base},
+      {"effects/2_+diffuse", "point", base | reference::EffectSet{kDiffuse}},
+      {"effects/3_+specular", "point", base | reference::EffectSet{kDiffuse, kSpecular}},
+      {"effects/4_+attenuation", "point",
+       base | reference::EffectSet{kDiffuse, kSpecular, kAttenuation}},
+      {"effects/5_+spot_cone", "spot",
+       base | reference::EffectSet{kDiffuse, kSpecular, kAttenuation, kSpotCone}},
+      {"effects/6_fog_only", "fog", reference::EffectSet{kFog, kSmooth}},
+      {"effects/6_no_fog", "fog", reference::EffectSet{kSmooth}},
+  };
+}
+
+void PrintEffectTable(const MedianCollector& times) {
+  std::printf(
+      "\nReference cost per effect (same scene and image; time per image pixel, median):\n");
+  std::printf("%-24s %-6s %-72s %12s %14s\n", "step", "model", "effects simulated", "double ns/px",
+              "interval ns/px");
+  for (const EffectStep& step : EffectSteps()) {
+    const auto double_ms = times.Median(DoubleName(step.label));
+    const auto interval_ms = times.Median(IntervalName(step.label));
+    auto per_pixel = [](const std::optional<std::pair<double, std::size_t>>& ms) {
+      return ms ? ms->first * 1e6 / kImagePixels : std::numeric_limits<double>::quiet_NaN();
+    };
+    std::printf("%-24s %-6s %-72s %12.1f %14.1f\n", std::string(step.label).c_str(),
+                std::string(step.model).c_str(), step.effects.Describe().c_str(),
+                per_pixel(double_ms), per_pixel(interval_ms));
+  }
 }
 
 }  // namespace
@@ -370,6 +426,15 @@ int main(int argc, char** argv) {
     }
     setups.push_back(std::move(*setup));
   }
+  const std::size_t model_count = setups.size();
+  for (const EffectStep& step : EffectSteps()) {
+    auto setup = MakeSetup(step.model, step.effects, step.label);
+    if (!setup) {
+      std::fprintf(stderr, "reference_bench: %s\n", setup.error().message.c_str());
+      return 1;
+    }
+    setups.push_back(std::move(*setup));
+  }
   // One image per benchmark, kept across its repetitions.
   std::vector<shadecheck::reference::ReferenceImage> images(2 * setups.size());
   for (std::size_t i = 0; i < setups.size(); ++i) {
@@ -384,7 +449,10 @@ int main(int argc, char** argv) {
   MedianCollector reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   images.clear();
-  PrintTable(setups, reporter);
+  PrintTable(std::vector<ModelSetup>(std::make_move_iterator(setups.begin()),
+                                     std::make_move_iterator(setups.begin() + model_count)),
+             reporter);
+  PrintEffectTable(reporter);
   benchmark::Shutdown();
   return 0;
 }
