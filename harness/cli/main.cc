@@ -14,6 +14,7 @@
 #include "harness/cli/explain_command.h"
 #include "harness/cli/list_command.h"
 #include "harness/cli/mutate_command.h"
+#include "harness/cli/tradeoff_command.h"
 #include "harness/cli/suite_loader.h"
 #include "harness/cases/case_file.h"
 #include "harness/compile/compiler.h"
@@ -136,6 +137,8 @@ int main(int argc, char** argv) {
                 "Fail pixels whose value GLSL leaves undefined (pow(0, 0), normalize(0), ...)");
   shadecheck::MutateArgs mutate_args;
   shadecheck::AddMutateCommand(app, mutate_args);
+  shadecheck::TradeoffArgs tradeoff_args;
+  shadecheck::AddTradeoffCommand(app, tradeoff_args);
   shadecheck::ListArgs list_args;
   shadecheck::AddListCommand(app, list_args);
   shadecheck::ExplainArgs explain_args;
@@ -148,6 +151,7 @@ int main(int argc, char** argv) {
   }
   if (*run) return shadecheck::Run(run_args);
   if (app.got_subcommand("mutate")) return shadecheck::RunMutateCommand(mutate_args);
+  if (app.got_subcommand("tradeoff")) return shadecheck::RunTradeoffCommand(tradeoff_args);
   if (app.got_subcommand("list")) return shadecheck::RunListCommand(list_args);
   if (app.got_subcommand("explain")) return shadecheck::RunExplainCommand(explain_args);
   return shadecheck::kExitBadInput;

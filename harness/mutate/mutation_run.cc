@@ -116,7 +116,8 @@ std::vector<std::string> ShadersWithCases(const Suite& suite) {
 
 Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,
                                   std::span<const Mutant> mutants, const Compiler& compiler,
-                                  Renderer& renderer, const MutantCallback& on_mutant) {
+                                  Renderer& renderer, const MutantCallback& on_mutant,
+                                  const HarnessPrecision& precision) {
   const auto binding_it = suite.bindings.find(shader);
   if (binding_it == suite.bindings.end()) {
     return Fail("unknown shader '" + std::string(shader) + "'");
@@ -134,6 +135,7 @@ Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,
   }
   Runner baseline_runner(compiler, renderer);
   baseline_runner.set_keep_images(true);
+  baseline_runner.set_precision(precision);
   const RunResult baseline = baseline_runner.Run(original, nullptr);
   for (const CaseResult& result : baseline.cases) {
     if (result.status != CaseStatus::kPass && result.status != CaseStatus::kXfail) {
@@ -189,6 +191,7 @@ Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,
       // 4. and 5. Killed at the first case whose status differs; else compare the images.
       Runner runner(compiler, renderer);
       runner.set_keep_images(true);
+      runner.set_precision(precision);
       bool identical = true;
       outcome.status = MutantStatus::kEquivalent;
       for (size_t i = 0; i < single_cases.size(); ++i) {
@@ -215,7 +218,8 @@ Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,
 
 Result<MutationResult> MutateShader(const Suite& suite, std::string_view shader,
                                     const Compiler& compiler, Renderer& renderer,
-                                    const MutantCallback& on_mutant) {
+                                    const MutantCallback& on_mutant,
+                                    const HarnessPrecision& precision) {
   const auto binding = suite.bindings.find(shader);
   if (binding == suite.bindings.end()) {
     return Fail("unknown shader '" + std::string(shader) + "'");
@@ -229,7 +233,7 @@ Result<MutationResult> MutateShader(const Suite& suite, std::string_view shader,
   if (!fragment_mutants) return std::unexpected(fragment_mutants.error());
   mutants->insert(mutants->end(), std::make_move_iterator(fragment_mutants->begin()),
                   std::make_move_iterator(fragment_mutants->end()));
-  return RunMutants(suite, shader, *mutants, compiler, renderer, on_mutant);
+  return RunMutants(suite, shader, *mutants, compiler, renderer, on_mutant, precision);
 }
 
 }  // namespace shadecheck

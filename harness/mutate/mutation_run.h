@@ -78,14 +78,17 @@ std::vector<std::string> ShadersWithCases(const Suite& suite);
 
 /// Runs `suite`'s cases of `shader` on each of `mutants` (made from the stage sources in
 /// suite.shader_sources). Fails if the shader is unknown, has no cases, its sources cannot be
-/// read or scratch files written, or the original does not pass its own cases.
+/// read or scratch files written, or the original does not pass its own cases. Every Runner
+/// looks with `precision`.
 Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,
                                   std::span<const Mutant> mutants, const Compiler& compiler,
-                                  Renderer& renderer, const MutantCallback& on_mutant = nullptr);
+                                  Renderer& renderer, const MutantCallback& on_mutant = nullptr,
+                                  const HarnessPrecision& precision = {});
 
 /// Every mutant of `shader`'s two stages (vertex first; see MutateStage), run by RunMutants.
 Result<MutationResult> MutateShader(const Suite& suite, std::string_view shader,
                                     const Compiler& compiler, Renderer& renderer,
-                                    const MutantCallback& on_mutant = nullptr);
+                                    const MutantCallback& on_mutant = nullptr,
+                                    const HarnessPrecision& precision = {});
 
 }  // namespace shadecheck

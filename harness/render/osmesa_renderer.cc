@@ -292,14 +292,15 @@ class OsMesaRenderer final : public Renderer {
   Result<void> PrepareFramebuffer(const FrameSetup& frame) {
     if (frame.width <= 0 || frame.height <= 0) return Fail("render: empty framebuffer");
     const bool same = fbo_ != 0 && fb_width_ == frame.width && fb_height_ == frame.height &&
-                      (depth_rb_ != 0) == frame.depth_test;
+                      (depth_rb_ != 0) == frame.depth_test && fb_unorm8_ == frame.unorm8;
     if (!same) {
       ReleaseFramebuffer();
       glGenFramebuffers(1, &fbo_);
       glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
       glGenRenderbuffers(1, &color_rb_);
       glBindRenderbuffer(GL_RENDERBUFFER, color_rb_);
-      glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, frame.width, frame.height);
+      glRenderbufferStorage(GL_RENDERBUFFER, frame.unorm8 ? GL_RGBA8 : GL_RGBA32F, frame.width,
+                            frame.height);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb_);
       if (frame.depth_test) {
         glGenRenderbuffers(1, &depth_rb_);
@@ -315,6 +316,7 @@ class OsMesaRenderer final : public Renderer {
       }
       fb_width_ = frame.width;
       fb_height_ = frame.height;
+      fb_unorm8_ = frame.unorm8;
     }
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glViewport(0, 0, frame.width, frame.height);
@@ -411,6 +413,7 @@ class OsMesaRenderer final : public Renderer {
   GLuint depth_rb_ = 0;
   int fb_width_ = 0;
   int fb_height_ = 0;
+  bool fb_unorm8_ = false;
   std::map<ProgramHandle, LoadedProgram> programs_;
   ProgramHandle next_handle_ = 1;
 };

@@ -42,6 +42,7 @@ struct FrameSetup {
   bool depth_test = false;  // allocates a depth attachment and enables GL_DEPTH_TEST (LESS)
   double clear_depth = 1.0;  // glClearDepth, with depth_test
   bool provoking_first = false;  // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION); default last
+  bool unorm8 = false;  // an RGBA8 colour buffer instead of RGBA32F (read back as floats k/255)
 };
 
 /// Identifies a program loaded into a renderer.

@@ -1,5 +1,6 @@
 #include "harness/runner/runner.h"
 
+#include "harness/compare/precision.h"
 #include "harness/scene/mesh_builder.h"
 #include "harness/scene/quantities.h"
 #include "reference/rasterizer.h"
@@ -216,7 +217,8 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
     attributes.push_back({input.location, attribute->second});
   }
 
-  const Reference setup = ReferenceSetup(spec);
+  Reference setup = ReferenceSetup(spec);
+  setup.state.bands = precision_.bands;
 
   const Scene& scene = spec.scene;
   std::vector<Mesh> meshes;
@@ -258,6 +260,13 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   frame.depth_test = scene.depth_test;
   frame.clear_depth = scene.clear_depth;
   frame.provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst;
+  frame.unorm8 = precision_.unorm8;
+  CompareConfig compare_config = compare_config_;
+  if (precision_.unorm8) {
+    QuantizeToUnorm8(expected);
+    compare_config.abs_tolerance += 1.0 / kUnorm8Max;  // without bands: either rounding
+  }
+  KeepProbes(expected, precision_.probes);
   auto actual = renderer_.Render(*program.handle, frame, draws);
   if (!actual) return ErrorResult(spec, actual.error().message);
 
@@ -275,7 +284,7 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   result.shader = spec.shader;
   result.path = spec.path;
   result.description = spec.description;
-  result.comparison = Compare(expected, *actual, compare_config_);
+  result.comparison = Compare(expected, *actual, compare_config);
   result.depth_ties = expected.depth_ties;
   bool passed = result.comparison->passed;
   if (passed) {

@@ -56,6 +56,14 @@ struct PixelExplanation {
   ValueMap uniforms;                           // that object's uniforms, as the reference read them
 };
 
+/// How closely the harness looks; the defaults are `run`'s. Coarser settings are cheaper and
+/// miss more (`shadecheck tradeoff` measures both).
+struct HarnessPrecision {
+  bool unorm8 = false;  // an RGBA8 framebuffer, the reference quantised (QuantizeToUnorm8)
+  int probes = 0;       // compare only this many pixels (KeepProbes); 0: every pixel
+  bool bands = true;    // interval bands; false: the double value within kAbsTolerance
+};
+
 /// Runs suites on one compiler and renderer; compiles each program once and reuses it.
 class Runner {
  public:
@@ -78,6 +86,9 @@ class Runner {
   /// Make pixels whose value GLSL leaves undefined fail (`run --strict`, a lint for graders).
   void set_strict(bool strict) { compare_config_.strict = strict; }
 
+  /// Look coarser than `run` does (the tradeoff's measurements).
+  void set_precision(const HarnessPrecision& precision) { precision_ = precision; }
+
  private:
   struct Program {
     Result<CompiledProgram> compiled = Fail("not compiled");
@@ -92,6 +103,7 @@ class Runner {
   Renderer& renderer_;
   bool keep_images_ = false;
   CompareConfig compare_config_;
+  HarnessPrecision precision_;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by source folder/name
 };
 

@@ -27,12 +27,19 @@ glm::dvec4 VertexColor(const Quad& quad, int i, int j, double u) {
 
 }  // namespace
 
+double CapRadius(const Quad& quad) {
+  return quad.amplitude > 0.0 ? glm::length(quad.size * 0.5) / quad.amplitude : 0.0;
+}
+
+double CapHeight(double x, double y, double radius) {
+  return std::sqrt(std::max(0.0, radius * radius - x * x - y * y)) - radius;
+}
+
 Mesh BuildMesh(const Quad& quad) {
   const int nx = std::max(1, quad.tessellation_x);
   const int ny = std::max(1, quad.tessellation_y);
-  const glm::dvec2 half = quad.size * 0.5;
-  const double half_diagonal = glm::length(half);
-  const double radius = quad.amplitude > 0.0 ? half_diagonal / quad.amplitude : 0.0;
+  const double radius = CapRadius(quad);
+  const bool cap = quad.normal_field == NormalField::kCap && quad.amplitude > 0.0;
 
   Mesh mesh;
   mesh.vertices.reserve(static_cast<size_t>((nx + 1) * (ny + 1)));
@@ -42,13 +49,11 @@ Mesh BuildMesh(const Quad& quad) {
       const double v = static_cast<double>(j) / ny;
       const double x = (u - 0.5) * quad.size.x;
       const double y = (v - 0.5) * quad.size.y;
-      glm::dvec3 normal(0.0, 0.0, 1.0);
-      if (quad.normal_field == NormalField::kCap && quad.amplitude > 0.0) {
-        normal = CapNormal(x, y, radius);
-      }
+      const glm::dvec3 normal = cap ? CapNormal(x, y, radius) : glm::dvec3(0.0, 0.0, 1.0);
+      const double z = cap && quad.curved ? CapHeight(x, y, radius) : 0.0;
       // Checker colours are per cell; a vertex takes the colour of the cell to its upper right.
       const glm::dvec4 color = VertexColor(quad, std::min(i, nx - 1), std::min(j, ny - 1), u);
-      mesh.vertices.push_back(Vertex{glm::vec4(glm::dvec4(x, y, 0.0, 1.0)),
+      mesh.vertices.push_back(Vertex{glm::vec4(glm::dvec4(x, y, z, 1.0)),
                                      glm::vec3(normal), glm::vec4(color)});
     }
   }

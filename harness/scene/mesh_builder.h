@@ -10,4 +10,11 @@ namespace shadecheck {
 /// counter-clockwise seen from +z. Normals and colours follow the quad's fields.
 Mesh BuildMesh(const Quad& quad);
 
+/// Radius of the sphere whose normals kCap gives: half the quad's diagonal over its amplitude.
+double CapRadius(const Quad& quad);
+
+/// z of a curved cap at (x, y): on the sphere of CapRadius centred at (0, 0, -radius), so the
+/// quad's centre stays at the origin and the corners bend back to z < 0.
+double CapHeight(double x, double y, double radius);
+
 }  // namespace shadecheck

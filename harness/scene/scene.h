@@ -50,6 +50,7 @@ struct Quad {
   int tessellation_y = 1;     // cells along y (>= 1)
   NormalField normal_field = NormalField::kFlat;
   double amplitude = 0.0;  // kCap only, in [0, 1)
+  bool curved = false;     // kCap only: vertices on the cap's sphere (CapHeight), not at z = 0
   ColorField color_field = ColorField::kConstant;
   glm::dvec4 color_a{1.0};
   glm::dvec4 color_b{1.0};

@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "tests/support/gl_session.h"
@@ -139,6 +141,33 @@ TEST(OsMesaRenderer, ClearsToTheClearColourOutsideGeometry) {
   ASSERT_TRUE(pixels) << pixels.error().message;
   EXPECT_FLOAT_EQ((*pixels)[0], 0.1f);
   EXPECT_FLOAT_EQ((*pixels)[3], 0.4f);
+}
+
+TEST(OsMesaRenderer, Unorm8FramebufferQuantisesAndClamps) {
+  const StageSource fs{"q.frag", "#version 330 core\nout vec4 FragColor;\n"
+                                 "void main() { FragColor = vec4(0.3, 1.5, -0.2, 0.5); }\n"};
+  auto program = TheCompiler().Compile({"q.vert", kVertex}, fs);
+  ASSERT_TRUE(program) << program.error().message;
+  auto handle = TheRenderer().LoadProgram(*program);
+  ASSERT_TRUE(handle) << handle.error().message;
+  const Mesh mesh = FullScreenQuad();
+  DrawCall draw{&mesh, {{"Offset", Value::Vec4({0, 0, 0, 0})}}, {{0, Attribute::kPosition}}};
+  FrameSetup frame{2, 2, {0, 0, 0, 0}, false};
+  frame.unorm8 = true;
+  auto pixels = TheRenderer().Render(*handle, frame, {draw});
+  ASSERT_TRUE(pixels) << pixels.error().message;
+  // 0.3 * 255 = 76.5 is stored as 76 or 77; 1.5 and -0.2 clamp to 1 and 0.
+  const float red = (*pixels)[0] * 255.0f;
+  EXPECT_FLOAT_EQ(red, std::round(red));
+  EXPECT_NEAR((*pixels)[0], 0.3, 0.5 / 255.0 + 1e-6);
+  EXPECT_FLOAT_EQ((*pixels)[1], 1.0f);
+  EXPECT_FLOAT_EQ((*pixels)[2], 0.0f);
+  // The same renderer goes back to float for the next frame.
+  frame.unorm8 = false;
+  auto floats = TheRenderer().Render(*handle, frame, {draw});
+  ASSERT_TRUE(floats) << floats.error().message;
+  EXPECT_FLOAT_EQ((*floats)[0], 0.3f);
+  EXPECT_FLOAT_EQ((*floats)[1], 1.5f);
 }
 
 }  // namespace

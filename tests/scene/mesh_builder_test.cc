@@ -1,5 +1,7 @@
 #include "harness/scene/mesh_builder.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace shadecheck {
@@ -36,6 +38,35 @@ TEST(MeshBuilder, CapNormalsTiltBySineAmplitudeAtCorners) {
   EXPECT_NEAR(std::sqrt(n.x * n.x + n.y * n.y), 0.5, 1e-6);
   EXPECT_LT(n.x, 0.0f);
   EXPECT_LT(n.y, 0.0f);
+}
+
+TEST(MeshBuilder, CurvedCapVerticesLieOnTheSphereOfTheirNormals) {
+  Quad quad;
+  quad.normal_field = NormalField::kCap;
+  quad.amplitude = 0.5;
+  quad.curved = true;
+  quad.tessellation_x = 4;
+  quad.tessellation_y = 4;
+  const Mesh mesh = BuildMesh(quad);
+  const double radius = CapRadius(quad);
+  EXPECT_DOUBLE_EQ(radius, std::sqrt(2.0) / 0.5);
+  const glm::dvec3 centre(0.0, 0.0, -radius);
+  for (const Vertex& v : mesh.vertices) {
+    const glm::dvec3 p(v.position);
+    EXPECT_NEAR(glm::length(p - centre), radius, 1e-6);
+    const glm::dvec3 radial = (p - centre) / radius;
+    EXPECT_NEAR(glm::length(radial - glm::dvec3(v.normal)), 0.0, 1e-6);
+  }
+  // The centre vertex (2, 2) stays at the origin; the corners bend back.
+  EXPECT_FLOAT_EQ(mesh.vertices[2 * 5 + 2].position.z, 0.0f);
+  EXPECT_LT(mesh.vertices[0].position.z, -0.1f);
+}
+
+TEST(MeshBuilder, FlatCapKeepsVerticesInThePlane) {
+  Quad quad;
+  quad.normal_field = NormalField::kCap;
+  quad.amplitude = 0.5;
+  for (const Vertex& v : BuildMesh(quad).vertices) EXPECT_EQ(v.position.z, 0.0f);
 }
 
 TEST(MeshBuilder, GradientRunsFromLeftToRight) {

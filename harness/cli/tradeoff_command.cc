@@ -1,0 +1,135 @@
+#include "harness/cli/tradeoff_command.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "harness/cli/cli_common.h"
+#include "harness/cli/suite_loader.h"
+#include "harness/compile/compiler.h"
+#include "harness/mutate/mutation_run.h"
+#include "harness/render/renderer.h"
+#include "harness/tradeoff/harness_cost.h"
+#include "harness/tradeoff/outputs.h"
+#include "harness/tradeoff/sweep.h"
+
+namespace shadecheck {
+namespace {
+
+namespace fs = std::filesystem;
+
+// --quick measures the harness's cost on the smallest shader only (six mutants), in seconds;
+// otherwise every shader with cases is measured (about a minute per variant).
+const std::vector<std::string> kQuickCostShaders = {"flat"};
+
+fs::path DefaultOut() {
+  std::error_code error;
+  const fs::path self = fs::canonical("/proc/self/exe", error);
+  return (error ? fs::current_path() : self.parent_path()) / "tradeoff";
+}
+
+std::string Command(const TradeoffArgs& args) {
+  std::string command = "build/shadecheck tradeoff";
+  if (args.quick) command += " --quick";
+  if (args.threads != 1) command += " --threads " + std::to_string(args.threads);
+  if (args.repetitions != 5) command += " --repetitions " + std::to_string(args.repetitions);
+  if (!args.harness_cost) command += " --no-harness-cost";
+  if (!args.out.empty()) command += " --out " + args.out;
+  return command;
+}
+
+}  // namespace
+
+void AddTradeoffCommand(CLI::App& app, TradeoffArgs& args) {
+  CLI::App* tradeoff = app.add_subcommand(
+      "tradeoff",
+      "Accuracy against time: shading models against the ideal image, and the harness's own "
+      "accuracy against the mutants it misses");
+  tradeoff->add_option("--out", args.out, "Output folder (default: build/tradeoff)");
+  tradeoff->add_flag("--quick", args.quick,
+                     "Three points at 128x128 and one shader's mutation check (seconds)");
+  tradeoff->add_option("--threads", args.threads, "LP_NUM_THREADS for llvmpipe (default 1)")
+      ->check(CLI::Range(0, 64));
+  tradeoff->add_option("--repetitions", args.repetitions, "Timed renders per point (default 5)")
+      ->check(CLI::Range(5, 1000));
+  tradeoff->add_flag("!--no-harness-cost", args.harness_cost,
+                     "Skip measuring the harness's own accuracy (the mutation check)");
+}
+
+int RunTradeoffCommand(const TradeoffArgs& args) {
+  // llvmpipe reads its thread count when the context is created: fix it before.
+  setenv("LP_NUM_THREADS", std::to_string(args.threads).c_str(), 1);
+  auto loaded = LoadSuite("", {});
+  if (!loaded) {
+    std::cerr << loaded.error().message << "\n";
+    return kExitBadInput;
+  }
+  auto renderer = CreateOsMesaRenderer();
+  if (!renderer) {
+    std::cerr << "error: " << renderer.error().message << "\n";
+    return kExitBadInput;
+  }
+  const Compiler compiler;
+
+  tradeoff::SweepOptions options;
+  options.points = tradeoff::DefaultSweepPoints(args.quick);
+  options.repetitions = args.repetitions;
+  std::cout << "LP_NUM_THREADS=" << args.threads << ", median of " << args.repetitions
+            << " renders per point\n";
+  // The shading models as intended: the corrected variants where the lecture's have a defect
+  // (docs/lecture-defects.md), the lecture's elsewhere.
+  const fs::path shaders = ProjectDir() / "shaders";
+  auto corrected = LoadSuite("", {(shaders / "fixed").string(), shaders.string()});
+  if (!corrected) {
+    std::cerr << corrected.error().message << "\n";
+    return kExitBadInput;
+  }
+  auto rows = tradeoff::RunSweep(*corrected, options, compiler, **renderer,
+                                 [](const tradeoff::SweepRow& row) {
+                                   std::printf("%-12s %5d² %3dx%-3d  %8.3f ms  rmse %.3g  max %.3g\n",
+                                               row.shader.c_str(), row.size, row.tessellation,
+                                               row.tessellation, row.render_seconds * 1000.0,
+                                               row.error.rmse, row.error.max_abs);
+                                   std::fflush(stdout);
+                                 });
+  if (!rows) {
+    std::cerr << "error: " << rows.error().message << "\n";
+    return kExitBadInput;
+  }
+
+  std::vector<tradeoff::VariantCost> costs;
+  if (args.harness_cost) {
+    const std::vector<std::string> cost_shaders =
+        args.quick ? kQuickCostShaders : ShadersWithCases(*loaded);
+    auto measured = tradeoff::MeasureHarnessCost(
+        *loaded, cost_shaders, tradeoff::DefaultVariants(), compiler, **renderer,
+        [](const tradeoff::VariantCost& cost) {
+          std::printf("%-30s suite %.3g s  mutate %.3g s  missed %d of %d\n",
+                      cost.variant.c_str(), cost.suite_seconds, cost.mutate_seconds, cost.missed,
+                      cost.scored);
+          std::fflush(stdout);
+        });
+    if (!measured) {
+      std::cerr << "error: " << measured.error().message << "\n";
+      return kExitBadInput;
+    }
+    costs = std::move(*measured);
+  }
+
+  const fs::path out = args.out.empty() ? DefaultOut() : fs::path(args.out);
+  tradeoff::RunNotes notes{Command(args), args.threads, args.repetitions,
+                           (*renderer)->gl_renderer(), (*renderer)->gl_version()};
+  if (auto ok = tradeoff::WriteOutputs(out, *rows, options.shaders, costs, notes); !ok) {
+    std::cerr << "error: " << ok.error().message << "\n";
+    return kExitBadInput;
+  }
+  std::cout << "wrote " << (out / "index.md").string() << "\n";
+  return kExitPass;
+}
+
+}  // namespace shadecheck

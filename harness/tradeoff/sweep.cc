@@ -1,0 +1,251 @@
+#include "harness/tradeoff/sweep.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+
+#include "harness/scene/mesh_builder.h"
+#include "harness/scene/quantities.h"
+#include "reference/model.h"
+#include "reference/rasterizer.h"
+
+namespace shadecheck::tradeoff {
+namespace {
+
+// The cap's surface colour: unsaturated, so the point formula's clamp at 1 is reached only in
+// the highlight.
+constexpr glm::dvec4 kSurfaceColor{0.8, 0.6, 0.4, 1.0};
+// A light about one unit above the cap's upper right quarter: near enough that its direction
+// and distance change across the quad.
+constexpr glm::dvec3 kLightPosition{0.5, 0.5, 1.0};
+// Quadratic fall-off, mild, so that attenuation varies across the quad without darkening it.
+constexpr glm::dvec3 kAttenuation{1.0, 0.0, 0.2};
+// The full sweep: tessellations 1 ... kMaxTessellation, sizes kMinSize ... kMaxSize (powers of 2).
+constexpr int kMaxTessellation = 256;
+constexpr int kMinSize = 128;
+constexpr int kMaxSize = 1024;
+
+bool IsSuperBible(std::string_view shader) { return shader == "gouraud" || shader == "phong"; }
+
+Result<glm::dvec3> Vec3Of(const ValueMap& values, const std::string& name) {
+  const auto found = values.find(name);
+  if (found == values.end()) return Fail("tradeoff: no value for '" + name + "'");
+  return found->second.AsVec3();
+}
+
+Result<double> FloatOf(const ValueMap& values, const std::string& name) {
+  const auto found = values.find(name);
+  if (found == values.end()) return Fail("tradeoff: no value for '" + name + "'");
+  return found->second.v[0];
+}
+
+Result<Lighting> SuperBibleFrom(const ValueMap& uniforms, bool with_ambient) {
+  SuperBibleLighting l;
+  auto light = Vec3Of(uniforms, "light_pos");
+  auto diffuse = Vec3Of(uniforms, "diffuse_albedo");
+  auto specular = Vec3Of(uniforms, "specular_albedo");
+  auto power = FloatOf(uniforms, "specular_power");
+  if (!light) return std::unexpected(light.error());
+  if (!diffuse) return std::unexpected(diffuse.error());
+  if (!specular) return std::unexpected(specular.error());
+  if (!power) return std::unexpected(power.error());
+  l.light_position = *light;
+  l.diffuse_albedo = *diffuse;
+  l.specular_albedo = *specular;
+  l.specular_power = *power;
+  if (with_ambient) {
+    auto ambient = Vec3Of(uniforms, "ambient");
+    if (!ambient) return std::unexpected(ambient.error());
+    l.ambient = *ambient;
+  }
+  return l;
+}
+
+// The point formula with the scene's quantities as the GPU receives them (rounded to float).
+Lighting PointFrom(const ValueMap& quantities, const glm::dvec4& color) {
+  const auto get = [&quantities](const char* name) {
+    return quantities.at(name).RoundedToFloat();
+  };
+  PointLighting l;
+  l.ambient = get("ambient.rgb").AsVec3();
+  l.light_color = get("light.color").AsVec3();
+  l.light_position = get("light.position_eye").AsVec3();
+  l.eye_direction = get("eye_direction").AsVec3();
+  l.shininess = get("material.shininess").v[0];
+  l.strength = get("material.strength").v[0];
+  l.attenuation = {get("light.constant_attenuation").v[0], get("light.linear_attenuation").v[0],
+                   get("light.quadratic_attenuation").v[0]};
+  l.color = glm::dvec4(glm::vec4(color));
+  return l;
+}
+
+double Median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+}  // namespace
+
+Scene TradeoffScene(int size, int tessellation) {
+  Scene scene;
+  scene.width = size;
+  scene.height = size;
+  Object object;
+  object.quad.tessellation_x = tessellation;
+  object.quad.tessellation_y = tessellation;
+  object.quad.normal_field = NormalField::kCap;
+  object.quad.amplitude = kCapAmplitude;
+  object.quad.curved = true;
+  object.quad.color_a = kSurfaceColor;
+  object.quad.color_b = kSurfaceColor;
+  scene.objects.push_back(object);
+  Light light;
+  light.kind = LightKind::kPoint;
+  light.position = kLightPosition;
+  light.attenuation = kAttenuation;
+  scene.lights.push_back(light);
+  return scene;
+}
+
+Result<ModelDraw> PrepareDraw(const ShaderBinding& binding, const ShaderInterface& interface,
+                              int size, int tessellation) {
+  if (std::find(kShadingModels.begin(), kShadingModels.end(), binding.name) ==
+      kShadingModels.end()) {
+    return Fail("tradeoff: shader '" + binding.name + "' is not a shading model it compares");
+  }
+  ModelDraw draw;
+  draw.scene = TradeoffScene(size, tessellation);
+  const Object& object = draw.scene.objects.front();
+  const ValueMap quantities = ComputeQuantities(draw.scene, object);
+  CaseSpec spec;
+  spec.id = "tradeoff/" + binding.name;
+  spec.shader = binding.name;
+  spec.path = binding.path;
+  spec.scene = draw.scene;
+  auto uniforms = ResolveUniforms(binding, interface, spec, quantities);
+  if (!uniforms) return std::unexpected(uniforms.error());
+  for (const auto& [name, value] : quantities) {
+    uniforms->reference["scene." + name] = value.RoundedToFloat();
+  }
+  for (const InputInfo& input : interface.inputs) {
+    const auto attribute = binding.attributes.find(input.name);
+    if (attribute == binding.attributes.end()) {
+      return Fail(binding.path + ": vertex input '" + input.name + "' has no entry in [attributes]");
+    }
+    draw.attributes.push_back({input.location, attribute->second});
+  }
+  draw.mesh = BuildMesh(object.quad);
+  if (IsSuperBible(binding.name)) {
+    auto lighting = SuperBibleFrom(uniforms->reference, binding.name == "gouraud");
+    if (!lighting) return std::unexpected(lighting.error());
+    draw.lighting = *lighting;
+  } else {
+    draw.lighting = PointFrom(quantities, object.quad.color_a);
+  }
+  if (binding.name == "flat") {
+    const glm::dmat4 model_view = quantities.at("model_view").AsMat4();
+    for (Vertex& vertex : draw.mesh.vertices) {
+      const SurfacePoint p =
+          CapSurfacePoint(object.quad, model_view, vertex.position.x, vertex.position.y);
+      vertex.color = glm::vec4(Shade(draw.lighting, p.position, p.normal));
+    }
+  }
+  draw.program_uniforms = std::move(uniforms->program);
+  draw.reference_uniforms = std::move(uniforms->reference);
+  return draw;
+}
+
+Result<ErrorStats> ReferenceError(const ModelDraw& draw, const ShaderBinding& binding,
+                                  const IdealImage& ideal) {
+  auto model = reference::MakeModel(binding.model, draw.reference_uniforms);
+  if (!model) return std::unexpected(model.error());
+  reference::ReferenceImage image =
+      reference::ClearedImage(draw.scene.width, draw.scene.height, draw.scene.clear_color);
+  if (auto drawn = reference::Draw(**model, draw.mesh, image); !drawn) {
+    return std::unexpected(drawn.error());
+  }
+  return ErrorAgainstIdeal(ideal, std::span<const glm::dvec4>(image.rgba));
+}
+
+std::vector<SweepPoint> DefaultSweepPoints(bool quick) {
+  if (quick) return {{128, 1}, {128, 4}, {128, 16}};
+  std::vector<SweepPoint> points;
+  for (int size = kMinSize; size <= kMaxSize; size *= 2) {
+    for (int n = 1; n <= kMaxTessellation; n *= 2) points.push_back({size, n});
+  }
+  return points;
+}
+
+Result<std::vector<SweepRow>> RunSweep(const Suite& suite, const SweepOptions& options,
+                                       const Compiler& compiler, Renderer& renderer,
+                                       const std::function<void(const SweepRow&)>& on_row) {
+  std::vector<SweepRow> rows;
+  for (const std::string& shader : options.shaders) {
+    const auto binding = suite.bindings.find(shader);
+    if (binding == suite.bindings.end()) {
+      return Fail("tradeoff: unknown shader '" + shader + "'");
+    }
+    const auto vertex = ReadStage(FindSource(suite, binding->second.vertex_file).string());
+    if (!vertex) return std::unexpected(vertex.error());
+    const auto fragment = ReadStage(FindSource(suite, binding->second.fragment_file).string());
+    if (!fragment) return std::unexpected(fragment.error());
+    const auto compiled = compiler.Compile(*vertex, *fragment);
+    if (!compiled) return std::unexpected(compiled.error());
+    const auto handle = renderer.LoadProgram(*compiled);
+    if (!handle) return std::unexpected(handle.error());
+
+    std::map<int, IdealImage> ideals;  // by size: the lighting does not depend on tessellation
+    for (const SweepPoint& point : options.points) {
+      auto draw = PrepareDraw(binding->second, compiled->interface, point.size,
+                              point.tessellation);
+      if (!draw) {
+        renderer.UnloadProgram(*handle);
+        return std::unexpected(draw.error());
+      }
+      if (!ideals.contains(point.size)) {
+        auto ideal = RenderIdeal(draw->scene, draw->lighting);
+        if (!ideal) {
+          renderer.UnloadProgram(*handle);
+          return std::unexpected(ideal.error());
+        }
+        ideals.emplace(point.size, std::move(*ideal));
+      }
+      FrameSetup frame;
+      frame.width = point.size;
+      frame.height = point.size;
+      frame.clear_color = draw->scene.clear_color;
+      const std::vector<DrawCall> calls = {
+          DrawCall{&draw->mesh, draw->program_uniforms, draw->attributes}};
+      auto image = renderer.Render(*handle, frame, calls);  // also warms the caches up
+      if (!image) {
+        renderer.UnloadProgram(*handle);
+        return std::unexpected(image.error());
+      }
+      std::vector<double> seconds;
+      for (int r = 0; r < std::max(1, options.repetitions); ++r) {
+        const auto start = std::chrono::steady_clock::now();
+        const auto again = renderer.Render(*handle, frame, calls);
+        seconds.push_back(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        if (!again) {
+          renderer.UnloadProgram(*handle);
+          return std::unexpected(again.error());
+        }
+      }
+      SweepRow row;
+      row.shader = shader;
+      row.size = point.size;
+      row.tessellation = point.tessellation;
+      row.triangles = static_cast<std::int64_t>(draw->mesh.indices.size() / 3);
+      row.render_seconds = Median(seconds);
+      row.error = ErrorAgainstIdeal(ideals.at(point.size), std::span<const float>(*image));
+      rows.push_back(row);
+      if (on_row) on_row(row);
+    }
+    renderer.UnloadProgram(*handle);
+  }
+  return rows;
+}
+
+}  // namespace shadecheck::tradeoff

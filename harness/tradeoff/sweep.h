@@ -1,0 +1,95 @@
+// Accuracy against time: the same curved cap under a near point light, drawn by each shading
+// model at each tessellation and image size, timed on the GPU and compared with the ideal.
+//
+// Per shading model (a shader of the suite):
+//   1. Compile it and load it into the renderer once.
+//   2. Per image size, ray-cast the ideal image of its lighting formula (ideal_reference.h).
+//   3. Per (size, tessellation): build the mesh and uniforms, render once for the image, then
+//      `repetitions` more times for the median time; compare the image with the ideal.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "harness/compile/compiler.h"
+#include "harness/core/mesh.h"
+#include "harness/core/result.h"
+#include "harness/core/value.h"
+#include "harness/render/renderer.h"
+#include "harness/runner/runner.h"
+#include "harness/tradeoff/ideal_reference.h"
+
+namespace shadecheck::tradeoff {
+
+/// The shading models compared, coarsest first.
+inline const std::vector<std::string> kShadingModels = {"flat", "gouraud", "point_vertex",
+                                                        "point", "phong"};
+
+/// Sine of the cap's tilt at the quad's corners: 37 degrees, curved enough for a coarse mesh to
+/// show its facets, flat enough that the near light reaches every corner.
+inline constexpr double kCapAmplitude = 0.6;
+
+/// The tradeoff scene: a curved 2 x 2 cap tessellated `tessellation` x `tessellation`, seen
+/// head-on by an orthographic camera in a `size` x `size` image, under a point light about one
+/// unit above its upper right quarter. The quad's edges fall between pixel centres at every
+/// power-of-two size, so the mesh and the ideal cover the same pixels.
+Scene TradeoffScene(int size, int tessellation);
+
+/// The GPU's draw of one shading model and the ideal it approximates.
+struct ModelDraw {
+  Scene scene;
+  Mesh mesh;
+  ValueMap program_uniforms;    // what the GPU receives
+  ValueMap reference_uniforms;  // what the reference model reads (with "scene.*" quantities)
+  std::vector<AttributeBinding> attributes;
+  Lighting lighting;  // the formula the ideal evaluates
+};
+
+/// Builds `binding`'s draw of TradeoffScene(size, tessellation). Flat's lecture shader only
+/// passes a colour on: its vertex colours are the point-light formula at each vertex (in double).
+/// Fails if the shader is none of kShadingModels or a uniform cannot be resolved.
+Result<ModelDraw> PrepareDraw(const ShaderBinding& binding, const ShaderInterface& interface,
+                              int size, int tessellation);
+
+/// The reference's own image of `draw` (reference/, the tessellated mesh, in double) against the
+/// ideal: how much of the error is the shading model's, not the GPU's.
+Result<ErrorStats> ReferenceError(const ModelDraw& draw, const ShaderBinding& binding,
+                                  const IdealImage& ideal);
+
+/// One (image size, tessellation) of the sweep.
+struct SweepPoint {
+  int size = 0;          // pixels, square
+  int tessellation = 0;  // cells per side
+};
+
+/// What to sweep.
+struct SweepOptions {
+  std::vector<std::string> shaders = kShadingModels;
+  std::vector<SweepPoint> points;
+  int repetitions = 5;  // timed renders per point; the median is kept
+};
+
+/// The sweep's grid: every tessellation 1, 2, 4, ... 256 at every size 128², 256², 512², 1024²
+/// (a minute or two on llvmpipe); `quick`: tessellations 1, 4, 16 at 128² only.
+std::vector<SweepPoint> DefaultSweepPoints(bool quick);
+
+/// One measurement.
+struct SweepRow {
+  std::string shader;
+  int size = 0;
+  int tessellation = 0;
+  std::int64_t triangles = 0;
+  double render_seconds = 0.0;  // median over the repetitions
+  ErrorStats error;             // the GPU's image against the ideal
+};
+
+/// Runs the sweep, calling `on_row` after each measurement; fails on the first shader that does
+/// not compile, load or render.
+Result<std::vector<SweepRow>> RunSweep(const Suite& suite, const SweepOptions& options,
+                                       const Compiler& compiler, Renderer& renderer,
+                                       const std::function<void(const SweepRow&)>& on_row = {});
+
+}  // namespace shadecheck::tradeoff
