@@ -7,3 +7,10 @@ target_compile_definitions(reference_bench PRIVATE SHADECHECK_SOURCE_DIR="${PROJ
 # The binary lives at build/bench/reference_bench, as the file's comment says.
 set_target_properties(reference_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                  ${PROJECT_BINARY_DIR}/bench)
+
+# Per-pixel cost of render, reference, ideal and compare on the tradeoff scene.
+add_executable(pipeline_bench pipeline_bench.cc)
+shadecheck_warnings(pipeline_bench)
+target_link_libraries(pipeline_bench PRIVATE shadecheck_tradeoff benchmark::benchmark)
+target_compile_definitions(pipeline_bench PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(pipeline_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

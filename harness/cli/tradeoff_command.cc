@@ -37,7 +37,8 @@ std::string Command(const TradeoffArgs& args) {
   std::string command = "build/shadecheck tradeoff";
   if (args.quick) command += " --quick";
   if (args.threads != 1) command += " --threads " + std::to_string(args.threads);
-  if (args.repetitions != 5) command += " --repetitions " + std::to_string(args.repetitions);
+  if (args.repetitions != TradeoffArgs{}.repetitions)
+    command += " --repetitions " + std::to_string(args.repetitions);
   if (!args.harness_cost) command += " --no-harness-cost";
   if (!args.out.empty()) command += " --out " + args.out;
   return command;
@@ -55,7 +56,9 @@ void AddTradeoffCommand(CLI::App& app, TradeoffArgs& args) {
                      "Three points at 128x128 and one shader's mutation check (seconds)");
   tradeoff->add_option("--threads", args.threads, "LP_NUM_THREADS for llvmpipe (default 1)")
       ->check(CLI::Range(0, 64));
-  tradeoff->add_option("--repetitions", args.repetitions, "Timed renders per point (default 5)")
+  tradeoff
+      ->add_option("--repetitions", args.repetitions,
+                   "Timed renders per point, at least 5 (default 9)")
       ->check(CLI::Range(5, 1000));
   tradeoff->add_flag("!--no-harness-cost", args.harness_cost,
                      "Skip measuring the harness's own accuracy (the mutation check)");
@@ -89,14 +92,13 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
     std::cerr << corrected.error().message << "\n";
     return kExitBadInput;
   }
-  auto rows = tradeoff::RunSweep(*corrected, options, compiler, **renderer,
-                                 [](const tradeoff::SweepRow& row) {
-                                   std::printf("%-12s %5d² %3dx%-3d  %8.3f ms  rmse %.3g  max %.3g\n",
-                                               row.shader.c_str(), row.size, row.tessellation,
-                                               row.tessellation, row.render_seconds * 1000.0,
-                                               row.error.rmse, row.error.max_abs);
-                                   std::fflush(stdout);
-                                 });
+  auto rows = tradeoff::RunSweep(
+      *corrected, options, compiler, **renderer, [](const tradeoff::SweepRow& row) {
+        std::printf("%-12s %5d² %3dx%-3d  %8.3f ms  rmse %.3g  max %.3g\n", row.shader.c_str(),
+                    row.size, row.tessellation, row.tessellation, row.render_seconds * 1000.0,
+                    row.error.rmse, row.error.max_abs);
+        std::fflush(stdout);
+      });
   if (!rows) {
     std::cerr << "error: " << rows.error().message << "\n";
     return kExitBadInput;
@@ -109,9 +111,8 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
     auto measured = tradeoff::MeasureHarnessCost(
         *loaded, cost_shaders, tradeoff::DefaultVariants(), compiler, **renderer,
         [](const tradeoff::VariantCost& cost) {
-          std::printf("%-30s suite %.3g s  mutate %.3g s  missed %d of %d\n",
-                      cost.variant.c_str(), cost.suite_seconds, cost.mutate_seconds, cost.missed,
-                      cost.scored);
+          std::printf("%-30s suite %.3g s  mutate %.3g s  missed %d of %d\n", cost.variant.c_str(),
+                      cost.suite_seconds, cost.mutate_seconds, cost.missed, cost.scored);
           std::fflush(stdout);
         });
     if (!measured) {

@@ -13,10 +13,10 @@ namespace shadecheck {
 
 /// The options of `shadecheck tradeoff`.
 struct TradeoffArgs {
-  std::string out;          // output folder; empty: build/tradeoff
-  bool quick = false;       // a few points and one shader's mutation check (the e2e test)
-  int threads = 1;          // LP_NUM_THREADS for every render
-  int repetitions = 5;      // timed renders per point (median kept)
+  std::string out;           // output folder; empty: build/tradeoff
+  bool quick = false;        // a few points and one shader's mutation check (the e2e test)
+  int threads = 1;           // LP_NUM_THREADS for every render
+  int repetitions = 9;       // timed renders per point (median kept)
   bool harness_cost = true;  // also measure the harness's own accuracy (the mutation check)
 };
 

@@ -21,7 +21,8 @@ void QuantizeToUnorm8(reference::ReferenceImage& image) {
       // NaN ends (an undefined band) stay as they are; infinities clamp like any value.
       if (std::isnan(band.lo[c]) || std::isnan(band.hi[c])) continue;
       // One float ulp more each side: the driver's k / 255 in float may round the other way.
-      const float lo = static_cast<float>(std::floor(Clamp01(band.lo[c]) * kUnorm8Max) / kUnorm8Max);
+      const float lo =
+          static_cast<float>(std::floor(Clamp01(band.lo[c]) * kUnorm8Max) / kUnorm8Max);
       const float hi = static_cast<float>(std::ceil(Clamp01(band.hi[c]) * kUnorm8Max) / kUnorm8Max);
       band.lo[c] = std::nextafter(lo, -1.0f);
       band.hi[c] = std::nextafter(hi, 2.0f);

@@ -53,8 +53,8 @@ Mesh BuildMesh(const Quad& quad) {
       const double z = cap && quad.curved ? CapHeight(x, y, radius) : 0.0;
       // Checker colours are per cell; a vertex takes the colour of the cell to its upper right.
       const glm::dvec4 color = VertexColor(quad, std::min(i, nx - 1), std::min(j, ny - 1), u);
-      mesh.vertices.push_back(Vertex{glm::vec4(glm::dvec4(x, y, z, 1.0)),
-                                     glm::vec3(normal), glm::vec4(color)});
+      mesh.vertices.push_back(
+          Vertex{glm::vec4(glm::dvec4(x, y, z, 1.0)), glm::vec3(normal), glm::vec4(color)});
     }
   }
   mesh.indices.reserve(static_cast<size_t>(nx * ny * 6));

@@ -42,24 +42,31 @@ Result<std::vector<VariantCost>> MeasureHarnessCost(
   for (const PrecisionVariant& variant : variants) {
     VariantCost cost;
     cost.variant = variant.name;
+    // The mutation check needs cases the original passes: under a coarser look, those it gets
+    // wrong (counted in cases_wrong) are left out, and the rest measure the mutants.
+    Suite checkable = measured;
+    checkable.cases.clear();
     {
       Runner runner(compiler, renderer);
       runner.set_precision(variant.precision);
       const auto start = std::chrono::steady_clock::now();
       const RunResult run = runner.Run(measured, nullptr);
       cost.suite_seconds = SecondsSince(start);
-      for (const CaseResult& result : run.cases) {
+      for (std::size_t i = 0; i < run.cases.size(); ++i) {
+        const CaseStatus status = run.cases[i].status;
         ++cost.cases;
-        const bool as_expected =
-            result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail;
-        cost.cases_wrong += as_expected ? 0 : 1;
+        if (status == CaseStatus::kPass || status == CaseStatus::kXfail) {
+          checkable.cases.push_back(measured.cases[i]);
+        } else {
+          ++cost.cases_wrong;
+        }
       }
     }
     const bool yardstick = costs.empty();
     for (const std::string& shader : shaders) {
       const auto start = std::chrono::steady_clock::now();
       const auto result =
-          MutateShader(measured, shader, compiler, renderer, nullptr, variant.precision);
+          MutateShader(checkable, shader, compiler, renderer, nullptr, variant.precision);
       cost.mutate_seconds += SecondsSince(start);
       if (!result) {
         if (yardstick) return std::unexpected(result.error());

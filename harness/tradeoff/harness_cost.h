@@ -20,7 +20,7 @@ inline constexpr int kProbes = 5;
 
 /// One way of looking, named for the table.
 struct PrecisionVariant {
-  std::string name;         // "float, every pixel, interval" ...
+  std::string name;  // "float, every pixel, interval" ...
   HarnessPrecision precision;
 };
 
@@ -31,18 +31,20 @@ std::vector<PrecisionVariant> DefaultVariants();
 /// What one variant costs and misses over the measured shaders.
 struct VariantCost {
   std::string variant;
-  double suite_seconds = 0.0;   // the shaders' cases run once with the original shaders
-  double mutate_seconds = 0.0;  // the mutation check of the shaders
-  int cases = 0;                // cases run
-  int cases_wrong = 0;          // cases of the original shaders not as their files expect
-  int scored = 0;               // mutants the first variant scores (neither stillborn nor
-                                // equivalent): the ones that should be caught
-  int missed = 0;               // of those, the ones this variant does not kill
+  double suite_seconds = 0.0;           // the shaders' cases run once with the original shaders
+  double mutate_seconds = 0.0;          // the mutation check of the shaders
+  int cases = 0;                        // cases run
+  int cases_wrong = 0;                  // cases of the original shaders not as their files expect
+  int scored = 0;                       // mutants the first variant scores (neither stillborn nor
+                                        // equivalent): the ones that should be caught
+  int missed = 0;                       // of those, the ones this variant does not kill
   std::vector<std::string> unmeasured;  // shaders whose mutation check could not run, and why
+                                        // (no case left that the original gets right)
 };
 
-/// Runs `suite`'s cases of each of `shaders`, then their mutation check, once per variant (the
-/// first is the yardstick for `scored`), calling `on_variant` after each.
+/// Runs `suite`'s cases of each of `shaders`, then their mutation check on the cases the
+/// original shaders still get right, once per variant (the first is the yardstick for
+/// `scored`), calling `on_variant` after each.
 Result<std::vector<VariantCost>> MeasureHarnessCost(
     const Suite& suite, std::span<const std::string> shaders,
     const std::vector<PrecisionVariant>& variants, const Compiler& compiler, Renderer& renderer,

@@ -10,7 +10,8 @@
 namespace shadecheck::tradeoff {
 namespace {
 
-glm::dvec4 ShadePoint(const PointLighting& l, const glm::dvec3& position, const glm::dvec3& normal) {
+glm::dvec4 ShadePoint(const PointLighting& l, const glm::dvec3& position,
+                      const glm::dvec3& normal) {
   glm::dvec3 to_light = l.light_position - position;
   const double distance = glm::length(to_light);
   to_light /= distance;
@@ -58,8 +59,8 @@ class ErrorAccumulator {
     if (pixels_ == 0) return stats;
     stats.max_abs = max_abs_;
     stats.rmse = std::sqrt(sum_squares_ / (3.0 * static_cast<double>(pixels_)));
-    stats.psnr = stats.rmse > 0.0 ? -20.0 * std::log10(stats.rmse)
-                                  : std::numeric_limits<double>::infinity();
+    stats.psnr =
+        stats.rmse > 0.0 ? -20.0 * std::log10(stats.rmse) : std::numeric_limits<double>::infinity();
     stats.fraction_over = static_cast<double>(over_) / static_cast<double>(pixels_);
     return stats;
   }
@@ -93,8 +94,7 @@ std::optional<SurfacePoint> CastPixel(const Scene& scene, int x, int y) {
   const Object& object = scene.objects.front();
   const glm::dmat4 model_view = ViewMatrix(scene.camera) * ModelMatrix(object.model);
   const glm::dmat4 clip_to_object = glm::inverse(
-      ProjectionMatrix(scene.camera, static_cast<double>(scene.width) / scene.height) *
-      model_view);
+      ProjectionMatrix(scene.camera, static_cast<double>(scene.width) / scene.height) * model_view);
   const glm::dvec2 ndc((x + 0.5) / scene.width * 2.0 - 1.0, (y + 0.5) / scene.height * 2.0 - 1.0);
   const glm::dvec4 near = clip_to_object * glm::dvec4(ndc, -1.0, 1.0);
   const glm::dvec4 far = clip_to_object * glm::dvec4(ndc, 1.0, 1.0);
@@ -123,8 +123,9 @@ std::optional<SurfacePoint> CastPixel(const Scene& scene, int x, int y) {
 
 Result<IdealImage> RenderIdeal(const Scene& scene, const Lighting& lighting) {
   if (scene.objects.size() != 1 || !IsCurvedCap(scene.objects.front().quad)) {
-    return Fail("ideal reference: the scene must hold one curved cap (normal_field cap, "
-                "amplitude in (0, 1), curved)");
+    return Fail(
+        "ideal reference: the scene must hold one curved cap (normal_field cap, "
+        "amplitude in (0, 1), curved)");
   }
   if (scene.width <= 0 || scene.height <= 0) return Fail("ideal reference: empty image");
   IdealImage image;

@@ -28,6 +28,15 @@ std::string SweepCsv(const std::vector<SweepRow>& rows);
 /// The rows as a markdown table.
 std::string SweepTable(const std::vector<SweepRow>& rows);
 
+/// The yardstick model and its meshes for Conclusions().
+inline constexpr std::string_view kYardstick = "phong";
+inline const std::vector<int> kYardstickTessellations = {1, 4, 16};
+
+/// Sentences in numbers, at PlotSize: per yardstick mesh T (kYardstickTessellations) and other
+/// model, the coarsest mesh whose RMSE is at most phong's at T x T, and its render time as a
+/// multiple of phong's there; or that no measured mesh gets there.
+std::string Conclusions(const std::vector<SweepRow>& rows);
+
 /// One line per variant: variant, suite_s, mutate_s, cases, cases_wrong, scored, missed.
 std::string CostCsv(const std::vector<VariantCost>& costs);
 

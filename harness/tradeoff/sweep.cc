@@ -63,9 +63,7 @@ Result<Lighting> SuperBibleFrom(const ValueMap& uniforms, bool with_ambient) {
 
 // The point formula with the scene's quantities as the GPU receives them (rounded to float).
 Lighting PointFrom(const ValueMap& quantities, const glm::dvec4& color) {
-  const auto get = [&quantities](const char* name) {
-    return quantities.at(name).RoundedToFloat();
-  };
+  const auto get = [&quantities](const char* name) { return quantities.at(name).RoundedToFloat(); };
   PointLighting l;
   l.ambient = get("ambient.rgb").AsVec3();
   l.light_color = get("light.color").AsVec3();
@@ -131,7 +129,8 @@ Result<ModelDraw> PrepareDraw(const ShaderBinding& binding, const ShaderInterfac
   for (const InputInfo& input : interface.inputs) {
     const auto attribute = binding.attributes.find(input.name);
     if (attribute == binding.attributes.end()) {
-      return Fail(binding.path + ": vertex input '" + input.name + "' has no entry in [attributes]");
+      return Fail(binding.path + ": vertex input '" + input.name +
+                  "' has no entry in [attributes]");
     }
     draw.attributes.push_back({input.location, attribute->second});
   }
@@ -197,8 +196,7 @@ Result<std::vector<SweepRow>> RunSweep(const Suite& suite, const SweepOptions& o
 
     std::map<int, IdealImage> ideals;  // by size: the lighting does not depend on tessellation
     for (const SweepPoint& point : options.points) {
-      auto draw = PrepareDraw(binding->second, compiled->interface, point.size,
-                              point.tessellation);
+      auto draw = PrepareDraw(binding->second, compiled->interface, point.size, point.tessellation);
       if (!draw) {
         renderer.UnloadProgram(*handle);
         return std::unexpected(draw.error());

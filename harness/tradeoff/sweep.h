@@ -25,8 +25,8 @@
 namespace shadecheck::tradeoff {
 
 /// The shading models compared, coarsest first.
-inline const std::vector<std::string> kShadingModels = {"flat", "gouraud", "point_vertex",
-                                                        "point", "phong"};
+inline const std::vector<std::string> kShadingModels = {"flat", "gouraud", "point_vertex", "point",
+                                                        "phong"};
 
 /// Sine of the cap's tilt at the quad's corners: 37 degrees, curved enough for a coarse mesh to
 /// show its facets, flat enough that the near light reaches every corner.

@@ -38,7 +38,7 @@ TEST(TradeoffCli, QuickRunWritesTheTablesAndThePlot) {
   const auto run =
       testing::RunShadecheck(scratch.root(), "tradeoff --quick --out " + testing::Quote(out));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_THAT(run.out, HasSubstr("LP_NUM_THREADS=1, median of 5 renders per point"));
+  EXPECT_THAT(run.out, HasSubstr("LP_NUM_THREADS=1, median of 9 renders per point"));
 
   const std::string csv = testing::Slurp(out / "tradeoff.csv");
   const auto rmse = Rmse(csv);

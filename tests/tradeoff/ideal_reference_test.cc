@@ -26,12 +26,10 @@ TEST(IdealReference, AnalyticNormalIsPerpendicularToFiniteDifferenceTangents) {
   for (const double x : {-0.9, -0.3, 0.0, 0.5, 0.95}) {
     for (const double y : {-0.8, 0.0, 0.4, 0.99}) {
       const SurfacePoint p = CapSurfacePoint(quad, identity, x, y);
-      const glm::dvec3 along_x =
-          CapSurfacePoint(quad, identity, x + kStep, y).position -
-          CapSurfacePoint(quad, identity, x - kStep, y).position;
-      const glm::dvec3 along_y =
-          CapSurfacePoint(quad, identity, x, y + kStep).position -
-          CapSurfacePoint(quad, identity, x, y - kStep).position;
+      const glm::dvec3 along_x = CapSurfacePoint(quad, identity, x + kStep, y).position -
+                                 CapSurfacePoint(quad, identity, x - kStep, y).position;
+      const glm::dvec3 along_y = CapSurfacePoint(quad, identity, x, y + kStep).position -
+                                 CapSurfacePoint(quad, identity, x, y - kStep).position;
       const glm::dvec3 numeric = glm::normalize(glm::cross(along_x, along_y));
       EXPECT_NEAR(glm::length(p.normal), 1.0, 1e-12);
       EXPECT_NEAR(glm::length(numeric - p.normal), 0.0, 1e-8) << "at " << x << ", " << y;

@@ -32,18 +32,18 @@ TEST(Outputs, CsvHasAHeaderAndOneLinePerRow) {
 }
 
 TEST(Outputs, PlotShowsTheSizeWithTheMostTessellations) {
-  EXPECT_EQ(PlotSize({Row("phong", 128, 1, 0.1), Row("phong", 512, 1, 0.1),
-                      Row("phong", 512, 2, 0.1)}),
-            512);
-  EXPECT_EQ(PlotSize({Row("phong", 128, 1, 0.1), Row("phong", 128, 2, 0.1),
-                      Row("phong", 256, 1, 0.1)}),
-            256);
+  EXPECT_EQ(
+      PlotSize({Row("phong", 128, 1, 0.1), Row("phong", 512, 1, 0.1), Row("phong", 512, 2, 0.1)}),
+      512);
+  EXPECT_EQ(
+      PlotSize({Row("phong", 128, 1, 0.1), Row("phong", 128, 2, 0.1), Row("phong", 256, 1, 0.1)}),
+      256);
 }
 
 TEST(Outputs, PlotDataHasOneBlockPerShaderInOrder) {
-  const std::string data = PlotData(
-      {Row("point", 256, 1, 0.1), Row("phong", 256, 1, 0.2), Row("phong", 512, 1, 0.3)},
-      {"phong", "point"});
+  const std::string data =
+      PlotData({Row("point", 256, 1, 0.1), Row("phong", 256, 1, 0.2), Row("phong", 512, 1, 0.3)},
+               {"phong", "point"});
   EXPECT_EQ(data,
             "# phong at 256x256: render_ms rmse tessellation\n1.5 0.2 1\n\n\n"
             "# point at 256x256: render_ms rmse tessellation\n1.5 0.1 1\n\n\n");
@@ -52,10 +52,23 @@ TEST(Outputs, PlotDataHasOneBlockPerShaderInOrder) {
 TEST(Outputs, ScriptDrawsLogAxesAndOneLinePerShader) {
   const std::string script = PlotScript("d.dat", {"flat", "phong"}, 256, "p.png", "p.svg");
   EXPECT_THAT(script, HasSubstr("set logscale xy\n"));
-  EXPECT_THAT(script, HasSubstr("'d.dat' index 0 using 1:2 with linespoints lw 2 pt 7 title 'flat'"));
-  EXPECT_THAT(script, HasSubstr("'d.dat' index 1 using 1:2 with linespoints lw 2 pt 7 title 'phong'"));
+  EXPECT_THAT(script,
+              HasSubstr("'d.dat' index 0 using 1:2 with linespoints lw 2 pt 7 title 'flat'"));
+  EXPECT_THAT(script,
+              HasSubstr("'d.dat' index 1 using 1:2 with linespoints lw 2 pt 7 title 'phong'"));
   EXPECT_THAT(script, HasSubstr("set output 'p.png'"));
   EXPECT_THAT(script, HasSubstr("set terminal svg"));
+}
+
+TEST(Outputs, ConclusionsNameTheCoarsestMeshThatMatchesPhong) {
+  std::vector<SweepRow> rows = {Row("phong", 256, 1, 0.04),    Row("gouraud", 256, 1, 0.2),
+                                Row("gouraud", 256, 4, 0.05),  Row("gouraud", 256, 8, 0.03),
+                                Row("gouraud", 256, 16, 0.01), Row("flat", 256, 16, 0.1)};
+  rows[3].render_seconds = 0.003;  // gouraud 8x8: twice phong's 1.5 ms
+  EXPECT_EQ(Conclusions(rows),
+            "- Phong with 1×1 quads at 256²: RMSE 0.04 in 1.5 ms.\n"
+            "  - gouraud needs 8×8 quads (RMSE 0.03), at 2.00× Phong's time.\n"
+            "  - flat does not reach it with up to 16×16 quads.\n");
 }
 
 TEST(Outputs, CostTableGivesTimesRelativeToTheFirst) {
