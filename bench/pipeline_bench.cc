@@ -12,7 +12,8 @@
 //   BM_Reference/interval reference::Draw with the bands
 //   BM_Ideal              tradeoff::RenderIdeal (a ray cast per pixel)
 //   BM_Compare            Compare of the GPU's image against the banded reference
-// each with time per image pixel as the counter `time/px`; ratios between them are what to read.
+// each with wall-clock time per image pixel as the counter `time/px` (real time: llvmpipe
+// rasterises on its own thread); ratios between them are what to read.
 
 #include <benchmark/benchmark.h>
 
@@ -173,13 +174,19 @@ int main(int argc, char** argv) {
   the_setup = &setup;
   std::printf("LP_NUM_THREADS=%s; point shader, %d x %d image, %d x %d cells\n",
               std::getenv("LP_NUM_THREADS"), kImageSize, kImageSize, kTessellation, kTessellation);
-  benchmark::RegisterBenchmark("BM_Render", BM_Render)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_Render", BM_Render)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark("BM_Reference/double", BM_Reference, false)
-      ->Unit(benchmark::kMillisecond);
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark("BM_Reference/interval", BM_Reference, true)
-      ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_Ideal", BM_Ideal)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_Compare", BM_Compare)->Unit(benchmark::kMillisecond);
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("BM_Ideal", BM_Ideal)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("BM_Compare", BM_Compare)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   the_setup = nullptr;

@@ -59,6 +59,7 @@ Result<std::vector<VariantCost>> MeasureHarnessCost(
           checkable.cases.push_back(measured.cases[i]);
         } else {
           ++cost.cases_wrong;
+          cost.wrong_cases.push_back(run.cases[i].id);
         }
       }
     }

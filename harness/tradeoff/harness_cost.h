@@ -31,15 +31,16 @@ std::vector<PrecisionVariant> DefaultVariants();
 /// What one variant costs and misses over the measured shaders.
 struct VariantCost {
   std::string variant;
-  double suite_seconds = 0.0;           // the shaders' cases run once with the original shaders
-  double mutate_seconds = 0.0;          // the mutation check of the shaders
-  int cases = 0;                        // cases run
-  int cases_wrong = 0;                  // cases of the original shaders not as their files expect
-  int scored = 0;                       // mutants the first variant scores (neither stillborn nor
-                                        // equivalent): the ones that should be caught
-  int missed = 0;                       // of those, the ones this variant does not kill
-  std::vector<std::string> unmeasured;  // shaders whose mutation check could not run, and why
-                                        // (no case left that the original gets right)
+  double suite_seconds = 0.0;            // the shaders' cases run once with the original shaders
+  double mutate_seconds = 0.0;           // the mutation check of the shaders
+  int cases = 0;                         // cases run
+  int cases_wrong = 0;                   // cases of the original shaders not as their files expect
+  std::vector<std::string> wrong_cases;  // their ids
+  int scored = 0;                        // mutants the first variant scores (neither stillborn nor
+                                         // equivalent): the ones that should be caught
+  int missed = 0;                        // of those, the ones this variant does not kill
+  std::vector<std::string> unmeasured;   // shaders whose mutation check could not run, and why
+                                         // (no case left that the original gets right)
 };
 
 /// Runs `suite`'s cases of each of `shaders`, then their mutation check on the cases the

@@ -159,6 +159,12 @@ std::string CostTable(const std::vector<VariantCost>& costs) {
            std::to_string(c.missed) + " of " + std::to_string(c.scored) + " |\n";
   }
   for (const VariantCost& c : costs) {
+    if (c.wrong_cases.empty()) continue;
+    out += "\nCases wrong with " + c.variant + ":";
+    for (const std::string& id : c.wrong_cases) out += " `" + id + "`";
+    out += "\n";
+  }
+  for (const VariantCost& c : costs) {
     for (const std::string& why : c.unmeasured) {
       out += "\n" + c.variant + ": mutation check not run: " + why + "\n";
     }

@@ -72,10 +72,11 @@ TEST(Outputs, ConclusionsNameTheCoarsestMeshThatMatchesPhong) {
 }
 
 TEST(Outputs, CostTableGivesTimesRelativeToTheFirst) {
-  VariantCost full{"float", 2.0, 10.0, 4, 0, 8, 0, {}};
-  VariantCost probes{"probes", 1.0, 5.0, 4, 0, 8, 3, {}};
+  VariantCost full{"float", 2.0, 10.0, 4, 0, {}, 8, 0, {}};
+  VariantCost probes{"probes", 1.0, 5.0, 4, 1, {"a/b"}, 8, 3, {}};
   const std::string table = CostTable({full, probes});
-  EXPECT_THAT(table, HasSubstr("| probes | 1 | 0.50 | 5 | 0.50 | 0 of 4 | 3 of 8 |"));
+  EXPECT_THAT(table, HasSubstr("| probes | 1 | 0.50 | 5 | 0.50 | 1 of 4 | 3 of 8 |"));
+  EXPECT_THAT(table, HasSubstr("\nCases wrong with probes: `a/b`\n"));
 }
 
 }  // namespace
