@@ -32,11 +32,14 @@ target_link_libraries(shadecheck_runner PUBLIC shadecheck_cases shadecheck_compi
 shadecheck_module(shadecheck_mutate mutate)
 target_link_libraries(shadecheck_mutate PUBLIC shadecheck_runner)
 
+shadecheck_module(shadecheck_grade grade)
+target_link_libraries(shadecheck_grade PUBLIC shadecheck_runner)
+
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cc)
 add_executable(shadecheck ${cli_sources})
 shadecheck_warnings(shadecheck)
 target_link_libraries(shadecheck PRIVATE shadecheck_runner CLI11::CLI11)
-target_link_libraries(shadecheck PRIVATE shadecheck_mutate)
+target_link_libraries(shadecheck PRIVATE shadecheck_mutate shadecheck_grade)
 # The binary lives at build/shadecheck, as the README's commands say.
 set_target_properties(shadecheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(shadecheck PRIVATE

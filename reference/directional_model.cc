@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "reference/lighting.h"
+#include "reference/lighting_variant.h"
 #include "reference/uniform_reader.h"
 
 namespace shadecheck::reference {
@@ -41,6 +42,7 @@ DirectionalLight<Interval> AsInterval(const DirectionalLight<double>& light) {
 struct DirectionalSwitches {
   bool renormalize_normal = false;  // renormalise the interpolated normal
   bool gate_specular = false;       // no specular where the diffuse is 0
+  LightingVariant variant;          // one term altered (grade's feedback)
 };
 
 /// directional.frag's body, in its order of operations. As the shader writes it (all switches
@@ -52,10 +54,18 @@ glm::vec<4, T> ShadeDirectional(const DirectionalLight<T>& light,
                                 const glm::vec<3, T>& interpolated) {
   const glm::vec<3, T> normal =
       switches.renormalize_normal ? Normalize(interpolated) : interpolated;
-  const T diffuse = LambertDiffuse(normal, light.light_direction);
-  T specular = BlinnPhongSpecular(normal, light.half_vector, light.shininess);
+  const LightingVariant& variant = switches.variant;
+  const glm::vec<3, T> to_light =
+      variant.reversed_light ? -light.light_direction : light.light_direction;
+  const T diffuse = VariantDiffuse(variant, normal, to_light);
+  // The eye direction the half vector implies: L mirrored about H (for Phong's R·V).
+  const T twice_cosine = T(2) * Dot(light.half_vector, to_light);
+  const glm::vec<3, T> to_eye = light.half_vector * twice_cosine - to_light;
+  T specular =
+      VariantSpecular(variant, normal, to_light, light.half_vector, to_eye, light.shininess);
   if (switches.gate_specular) specular = GateSpecular(diffuse, specular);
-  const glm::vec<3, T> scattered = light.ambient + light.light_color * diffuse;
+  const glm::vec<3, T> ambient = variant.no_ambient ? glm::vec<3, T>(T(0)) : light.ambient;
+  const glm::vec<3, T> scattered = ambient + light.light_color * diffuse;
   const glm::vec<3, T> reflected = light.light_color * specular * light.strength;
   const glm::vec<3, T> rgb = Saturate(Modulate(glm::vec<3, T>(color), scattered) + reflected);
   return glm::vec<4, T>(rgb, color.w);
@@ -63,9 +73,12 @@ glm::vec<4, T> ShadeDirectional(const DirectionalLight<T>& light,
 
 /// directional.vert for `in`: writes the colour and the normalised eye-space normal.
 template <typename T>
-void DirectionalVertex(const glm::mat<3, 3, T>& normal_matrix, const Vertex& in, T* varyings_out) {
+void DirectionalVertex(const glm::mat<3, 3, T>& normal_matrix, const DirectionalSwitches& switches,
+                       const Vertex& in, T* varyings_out) {
   for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = T(in.color[i]);
-  const glm::vec<3, T> normal = Normalize(MatVec(normal_matrix, glm::vec<3, T>(in.normal)));
+  const glm::vec<3, T> transformed = MatVec(normal_matrix, glm::vec<3, T>(in.normal));
+  const glm::vec<3, T> normal =
+      switches.variant.unnormalized_normal ? transformed : Normalize(transformed);
   for (int i = 0; i < 3; ++i) varyings_out[kNormalVarying + i] = normal[i];
 }
 
@@ -95,7 +108,7 @@ class DirectionalModel final : public ShaderModel {
   const std::vector<Interpolation>& varyings() const override { return varyings_; }
 
   glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
-    DirectionalVertex(normal_matrix_, in, varyings_out);
+    DirectionalVertex(normal_matrix_, switches_, in, varyings_out);
     return mvp_ * glm::dvec4(in.position);
   }
 
@@ -104,7 +117,7 @@ class DirectionalModel final : public ShaderModel {
   }
 
   void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
-    DirectionalVertex(normal_matrix_band_, in, varyings_out);
+    DirectionalVertex(normal_matrix_band_, switches_, in, varyings_out);
   }
 
   IntervalVec4 FragmentBand(const Interval* varyings) const override {
@@ -130,6 +143,15 @@ Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& unifor
   const DirectionalSwitches switches{
       .renormalize_normal = in.Flag("renormalize_normal"),
       .gate_specular = in.Flag("gate_specular"),
+      .variant =
+          {
+              .no_ambient = in.Flag(kNoAmbientVariant),
+              .no_specular = in.Flag(kNoSpecularVariant),
+              .unclamped_diffuse = in.Flag(kUnclampedDiffuseVariant),
+              .phong_specular = in.Flag(kPhongSpecularVariant),
+              .reversed_light = in.Flag(kReversedLightVariant),
+              .unnormalized_normal = in.Flag(kUnnormalizedNormalVariant),
+          },
   };
   const glm::dmat4 mvp = in.Mat4("MVPMatrix");
   const glm::dmat3 normal_matrix = in.Mat3("NormalMatrix");

@@ -60,25 +60,32 @@ LocalLightUniforms<Interval> AsInterval(const LocalLightUniforms<double>& unifor
 template <typename T>
 glm::vec<4, T> ShadeLocalLight(const PointLightMaterial<T>& material, const PointLight<T>& light,
                                const std::optional<SpotCone<T>>& cone, bool renormalize_normal,
-                               const glm::vec<4, T>& color, const glm::vec<3, T>& interpolated,
+                               const LightingVariant& variant, const glm::vec<4, T>& color,
+                               const glm::vec<3, T>& interpolated,
                                const glm::vec<4, T>& position) {
   LightVectors<T> vectors = PointLightVectors(light, glm::vec<3, T>(position));
+  if (variant.no_attenuation) vectors.attenuation = T(1);
+  if (variant.reversed_light) {
+    vectors.direction = -vectors.direction;
+    vectors.half_vector = Normalize(vectors.direction + light.eye_direction);
+  }
   if (cone) {
     const T spot_cos = Dot(vectors.direction, -cone->direction);
     vectors.attenuation =
         SpotAttenuation(vectors.attenuation, spot_cos, cone->cos_cutoff, cone->exponent);
   }
   const glm::vec<3, T> normal = renormalize_normal ? Normalize(interpolated) : interpolated;
-  return ShadePointLight(material, vectors, color, normal);
+  return ShadePointLight(material, vectors, color, normal, variant);
 }
 
 /// point.vert / spot.vert for `in`: writes the colour, the normalised eye-space normal and the
 /// eye-space position.
 template <typename T>
-void LocalLightVertex(const LocalLightUniforms<T>& uniforms, const Vertex& in, T* varyings_out) {
+void LocalLightVertex(const LocalLightUniforms<T>& uniforms, const LightingVariant& variant,
+                      const Vertex& in, T* varyings_out) {
   for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = T(in.color[i]);
-  const glm::vec<3, T> normal =
-      Normalize(MatVec(uniforms.normal_matrix, glm::vec<3, T>(in.normal)));
+  const glm::vec<3, T> transformed = MatVec(uniforms.normal_matrix, glm::vec<3, T>(in.normal));
+  const glm::vec<3, T> normal = variant.unnormalized_normal ? transformed : Normalize(transformed);
   for (int i = 0; i < 3; ++i) varyings_out[kNormalVarying + i] = normal[i];
   const glm::vec<4, T> position = MatVec(uniforms.model_view, glm::vec<4, T>(in.position));
   for (int i = 0; i < 4; ++i) varyings_out[kPositionVarying + i] = position[i];
@@ -87,45 +94,47 @@ void LocalLightVertex(const LocalLightUniforms<T>& uniforms, const Vertex& in, T
 /// point.frag / spot.frag on the interpolated colour, normal and position.
 template <typename T>
 glm::vec<4, T> LocalLightFragment(const LocalLightUniforms<T>& uniforms, bool renormalize_normal,
-                                  const T* varyings) {
+                                  const LightingVariant& variant, const T* varyings) {
   const glm::vec<4, T> color(varyings[0], varyings[1], varyings[2], varyings[3]);
   const glm::vec<3, T> normal(varyings[kNormalVarying], varyings[kNormalVarying + 1],
                               varyings[kNormalVarying + 2]);
   const glm::vec<4, T> position(varyings[kPositionVarying], varyings[kPositionVarying + 1],
                                 varyings[kPositionVarying + 2], varyings[kPositionVarying + 3]);
   return ShadeLocalLight(uniforms.material, uniforms.light, uniforms.cone, renormalize_normal,
-                         color, normal, position);
+                         variant, color, normal, position);
 }
 
 class LocalLightModel final : public ShaderModel {
  public:
   LocalLightModel(std::string_view name, const glm::dmat4& mvp,
-                  const LocalLightUniforms<double>& uniforms, bool renormalize_normal)
+                  const LocalLightUniforms<double>& uniforms, bool renormalize_normal,
+                  const LightingVariant& variant)
       : name_(name),
         mvp_(mvp),
         uniforms_(uniforms),
         bands_(AsInterval(uniforms)),
-        renormalize_normal_(renormalize_normal) {}
+        renormalize_normal_(renormalize_normal),
+        variant_(variant) {}
 
   std::string_view name() const override { return name_; }
 
   const std::vector<Interpolation>& varyings() const override { return varyings_; }
 
   glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
-    LocalLightVertex(uniforms_, in, varyings_out);
+    LocalLightVertex(uniforms_, variant_, in, varyings_out);
     return mvp_ * glm::dvec4(in.position);
   }
 
   glm::dvec4 Fragment(const double* varyings) const override {
-    return LocalLightFragment(uniforms_, renormalize_normal_, varyings);
+    return LocalLightFragment(uniforms_, renormalize_normal_, variant_, varyings);
   }
 
   void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
-    LocalLightVertex(bands_, in, varyings_out);
+    LocalLightVertex(bands_, variant_, in, varyings_out);
   }
 
   IntervalVec4 FragmentBand(const Interval* varyings) const override {
-    return LocalLightFragment(bands_, renormalize_normal_, varyings);
+    return LocalLightFragment(bands_, renormalize_normal_, variant_, varyings);
   }
 
  private:
@@ -134,6 +143,7 @@ class LocalLightModel final : public ShaderModel {
   LocalLightUniforms<double> uniforms_;
   LocalLightUniforms<Interval> bands_;  // the same uniforms as interval points
   bool renormalize_normal_;
+  LightingVariant variant_;
   std::vector<Interpolation> varyings_ =
       std::vector<Interpolation>(kLocalLightVaryingCount, Interpolation::kSmooth);
 };
@@ -164,6 +174,15 @@ Result<std::unique_ptr<ShaderModel>> MakeLocalLightModel(std::string_view name, 
                                                          const ModelOptions& options) {
   UniformReader in(name, uniforms, options);
   const bool renormalize_normal = in.Flag("renormalize_normal");
+  const LightingVariant variant{
+      .no_ambient = in.Flag(kNoAmbientVariant),
+      .no_specular = in.Flag(kNoSpecularVariant),
+      .unclamped_diffuse = in.Flag(kUnclampedDiffuseVariant),
+      .phong_specular = in.Flag(kPhongSpecularVariant),
+      .no_attenuation = in.Flag(kNoAttenuationVariant),
+      .reversed_light = in.Flag(kReversedLightVariant),
+      .unnormalized_normal = in.Flag(kUnnormalizedNormalVariant),
+  };
   const glm::dmat4 mvp = in.Mat4("MVPMatrix");
   const glm::dmat4 model_view = in.Mat4("MVMatrix");
   const glm::dmat3 normal_matrix = in.Mat3("NormalMatrix");
@@ -186,7 +205,7 @@ Result<std::unique_ptr<ShaderModel>> MakeLocalLightModel(std::string_view name, 
                                                .light = light,
                                                .cone = cone,
                                            },
-                                           renormalize_normal);
+                                           renormalize_normal, variant);
 }
 
 }  // namespace shadecheck::reference

@@ -12,6 +12,7 @@
 #include "harness/core/value.h"
 #include "reference/interval.h"
 #include "reference/lighting.h"
+#include "reference/lighting_variant.h"
 #include "reference/model.h"
 #include "reference/uniform_reader.h"
 
@@ -58,16 +59,23 @@ LightVectors<T> PointLightVectors(const PointLight<T>& light, const glm::vec<3, 
 
 /// The point-light body from its light vectors on, in the shaders' order of operations: Lambert
 /// diffuse, Blinn-Phong specular times Strength but none where the diffuse is 0, both
-/// attenuated, saturated at 1; the normal is used as given, alpha passes through.
+/// attenuated, saturated at 1; the normal is used as given, alpha passes through. `variant`
+/// alters its ambient, diffuse and specular terms (Phong's R·V takes the eye direction the half
+/// vector implies, L mirrored about H).
 template <typename T>
 glm::vec<4, T> ShadePointLight(const PointLightMaterial<T>& material, const LightVectors<T>& light,
-                               const glm::vec<4, T>& color, const glm::vec<3, T>& normal) {
-  const T diffuse = LambertDiffuse(normal, light.direction);
+                               const glm::vec<4, T>& color, const glm::vec<3, T>& normal,
+                               const LightingVariant& variant = {}) {
+  const T diffuse = VariantDiffuse(variant, normal, light.direction);
+  const glm::vec<3, T> to_eye =
+      light.half_vector * (T(2) * Dot(light.half_vector, light.direction)) - light.direction;
   const T specular =
-      GateSpecular(diffuse, BlinnPhongSpecular(normal, light.half_vector, material.shininess) *
+      GateSpecular(diffuse, VariantSpecular(variant, normal, light.direction, light.half_vector,
+                                            to_eye, material.shininess) *
                                 material.strength);
-  const glm::vec<3, T> scattered =
-      material.ambient + material.light_color * diffuse * light.attenuation;
+  const glm::vec<3, T> ambient =
+      variant.no_ambient ? glm::vec<3, T>(T(0)) : material.ambient;
+  const glm::vec<3, T> scattered = ambient + material.light_color * diffuse * light.attenuation;
   const glm::vec<3, T> reflected = material.light_color * specular * light.attenuation;
   const glm::vec<3, T> rgb = Saturate(Modulate(glm::vec<3, T>(color), scattered) + reflected);
   return glm::vec<4, T>(rgb, color.w);

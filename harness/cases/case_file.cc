@@ -1126,6 +1126,8 @@ Result<std::vector<CaseSpec>> LoadCases(
   for (std::filesystem::recursive_directory_iterator it(dir, ec), end; !ec && it != end;
        it.increment(ec)) {
     std::error_code type_ec;
+    // The rubric beside the cases (`shadecheck grade`, docs/grading.md) is not a case file.
+    if (it->path() == dir / kRubricFile) continue;
     if (it->path().extension() == ".toml" && it->is_regular_file(type_ec)) {
       files.push_back(it->path());
     }

@@ -61,7 +61,10 @@ Result<std::vector<CaseSpec>> LoadCaseFile(
     const std::filesystem::path& file, const std::filesystem::path& root,
     const std::map<std::string, ShaderBinding, std::less<>>& bindings);
 
-/// Every `*.toml` under `dir` (recursively), cases sorted by id without its parameters, a sweep's
+/// The grading rubric's file name in a case folder, which LoadCases skips (docs/grading.md).
+inline constexpr std::string_view kRubricFile = "rubric.toml";
+
+/// Every `*.toml` under `dir` (recursively) but `dir`/kRubricFile, cases sorted by id without its parameters, a sweep's
 /// cases in expansion order; the first bad file (in path order) or a duplicate id fails it all.
 Result<std::vector<CaseSpec>> LoadCases(
     const std::filesystem::path& dir,

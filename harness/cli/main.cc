@@ -12,6 +12,7 @@
 #include "harness/cases/binding.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/explain_command.h"
+#include "harness/cli/grade_command.h"
 #include "harness/cli/list_command.h"
 #include "harness/cli/mutate_command.h"
 #include "harness/cli/suite_loader.h"
@@ -140,6 +141,9 @@ int main(int argc, char** argv) {
   shadecheck::AddListCommand(app, list_args);
   shadecheck::ExplainArgs explain_args;
   shadecheck::AddExplainCommand(app, explain_args);
+  shadecheck::GradeArgs grade_args;
+  shadecheck::GradeWorkerArgs grade_worker_args;
+  shadecheck::AddGradeCommand(app, grade_args, grade_worker_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -150,5 +154,9 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("mutate")) return shadecheck::RunMutateCommand(mutate_args);
   if (app.got_subcommand("list")) return shadecheck::RunListCommand(list_args);
   if (app.got_subcommand("explain")) return shadecheck::RunExplainCommand(explain_args);
+  if (app.got_subcommand("grade")) return shadecheck::RunGradeCommand(grade_args);
+  if (app.got_subcommand("grade-worker")) {
+    return shadecheck::RunGradeWorkerCommand(grade_worker_args);
+  }
   return shadecheck::kExitBadInput;
 }

@@ -99,7 +99,8 @@ std::vector<std::string> UniqueStems(const RunResult& run) {
   std::vector<std::string> stems;
   std::set<std::string> taken;
   for (const CaseResult& result : run.cases) {
-    const std::string base = ImageStem(result.id);
+    const std::string base =
+        ImageStem(result.submission.empty() ? result.id : result.submission + "/" + result.id);
     std::string stem = base;
     for (int n = 2; taken.contains(stem); ++n) {
       stem = base + "-" + std::to_string(n);
@@ -155,6 +156,7 @@ nlohmann::ordered_json MetricsJson(const CompareResult& comparison) {
 nlohmann::ordered_json CaseJson(const CaseResult& result, std::string_view stem) {
   nlohmann::ordered_json json;
   json["id"] = result.id;
+  if (!result.submission.empty()) json["submission"] = result.submission;
   json["shader"] = result.shader;
   json["path"] = result.path;
   if (!result.description.empty()) json["description"] = result.description;
@@ -339,6 +341,12 @@ nlohmann::ordered_json ReportJson(const RunResult& run) {
   summary["failed"] = count(CaseStatus::kFail);
   summary["xfail"] = count(CaseStatus::kXfail);
   summary["errors"] = count(CaseStatus::kError);
+  // grade's statuses, only in reports that have them (a run's report keeps its keys).
+  for (const auto& [key, status] : {std::pair{"timeouts", CaseStatus::kTimeout},
+                                    std::pair{"crashes", CaseStatus::kCrash},
+                                    std::pair{"missing", CaseStatus::kMissing}}) {
+    if (count(status) > 0) summary[key] = count(status);
+  }
   summary["total"] = run.cases.size();
   report["summary"] = std::move(summary);
 

@@ -17,9 +17,12 @@ enum class CaseStatus {
   kXfail,  // failed, as its case file expects ([expect] status = "xfail")
   kFail,   // failed, or passed although expected to fail
   kError,
+  kTimeout,  // grade: the case did not finish within its wall-clock or CPU-time limit
+  kCrash,    // grade: the worker running the case died (a signal in Mesa or glslang)
+  kMissing,  // grade: the submission has no file of the case's shader
 };
 
-/// "pass", "fail", "error": the spelling in reports.
+/// "pass", "fail", "error", "timeout", ...: the spelling in reports.
 constexpr std::string_view StatusName(CaseStatus status) {
   switch (status) {
     case CaseStatus::kPass:
@@ -30,6 +33,12 @@ constexpr std::string_view StatusName(CaseStatus status) {
       return "fail";
     case CaseStatus::kError:
       return "error";
+    case CaseStatus::kTimeout:
+      return "timeout";
+    case CaseStatus::kCrash:
+      return "crash";
+    case CaseStatus::kMissing:
+      return "missing";
   }
   return "?";
 }
@@ -37,13 +46,15 @@ constexpr std::string_view StatusName(CaseStatus status) {
 /// One case's outcome.
 struct CaseResult {
   std::string id;      // stable case id
+  std::string submission;  // the submission folder as given on the command line; empty for run
   std::string shader;  // shader name
   std::string path;    // case file
   std::string description;  // the case file's description
   CaseStatus status = CaseStatus::kError;
   std::string message;  // kError: `path:line:col: what is wrong`; kXfail: the expected reason;
-                        // kFail of an xfail case: why its pass is unexpected; else empty
-  std::optional<CompareResult> comparison;  // present unless kError
+                        // kFail of an xfail case: why its pass is unexpected; grade's kFail: the
+                        // feedback; kTimeout, kCrash, kMissing: what happened; else empty
+  std::optional<CompareResult> comparison;  // present for kPass, kXfail and kFail
   std::int64_t depth_ties = 0;  // pixels excluded because two depths were within uncertainty
   // Images, kept for failing cases (or all, see Runner::set_keep_images); row 0 at the bottom.
   int width = 0;

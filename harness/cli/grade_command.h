@@ -1,0 +1,48 @@
+// `shadecheck grade`: grades submission folders in isolated worker processes
+// (harness/grade/grader.h), scores them by the rubric and writes the report folder; and the
+// hidden `grade-worker` subcommand those workers run.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace shadecheck {
+
+/// The options of `shadecheck grade`.
+struct GradeArgs {
+  std::vector<std::string> submissions;  // folders, as given
+  std::string cases;                     // case folder; empty: the project's cases/
+  std::string filter;                    // only case ids matching this glob; empty: all
+  std::string report_dir;                // empty: build/report
+  int jobs = 1;                          // workers at once
+  double timeout = 0.0;                  // seconds per case; 0: the default
+  bool no_feedback = false;              // skip the lighting-variant feedback on failures
+};
+
+/// The options of `shadecheck grade-worker` (started by grade, not by people).
+struct GradeWorkerArgs {
+  std::string submission;
+  std::string cases;
+  double cpu_seconds = 0.0;
+  bool no_feedback = false;
+  std::vector<std::string> case_ids;  // in the order to run
+};
+
+/// Adds `grade` and the hidden `grade-worker` to `app`; parsing fills the args.
+void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_args);
+
+/// Grades; prints progress (a bar on a terminal, else one line per case), a score line per
+/// submission and `N passed, N failed, ...`. Exit code: 0 when every case of every submission
+/// is pass or xfail, 1 otherwise, 2 on bad input (case files, rubric, options) or an unwritable
+/// report folder.
+int RunGradeCommand(const GradeArgs& args);
+
+/// The worker: runs the cases, talking to the grader over file descriptor 3. Exit code 0, or
+/// 2 with a message on stderr.
+int RunGradeWorkerCommand(const GradeWorkerArgs& args);
+
+}  // namespace shadecheck

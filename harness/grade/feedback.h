@@ -1,0 +1,35 @@
+// Feedback a student can act on: a failing case evaluated against the reference with one lighting
+// term altered at a time (reference/lighting_variant.h), naming the variant that matches best.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "harness/cases/case_file.h"
+#include "harness/runner/case_result.h"
+#include "harness/runner/runner.h"
+
+namespace shadecheck {
+
+/// One altered term: the model option switching it and how the feedback names it.
+struct FeedbackVariant {
+  std::string_view option;       // a reference model option, "variant_no_attenuation"
+  std::string_view description;  // completes "the reference ...": "without attenuation"
+};
+
+/// The variants, in the order they are tried (the first of equally good ones is named).
+std::span<const FeedbackVariant> FeedbackVariants();
+
+/// The share of compared pixels inside their band, 0 when nothing was compared.
+double MatchedFraction(const CompareResult& comparison);
+
+/// For `result`, a failing run of `spec` (alone in `suite`, which `runner` ran it from): reruns it
+/// against each variant the case's model knows and describes the best match, e.g. "closest:
+/// the reference without attenuation matches 98% of pixels (the reference itself: 40%)".
+/// nullopt when `result` has no comparison.
+std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite,
+                                           const CaseSpec& spec, const CaseResult& result);
+
+}  // namespace shadecheck

@@ -1,0 +1,443 @@
+#include "harness/grade/grader.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <list>
+#include <optional>
+#include <set>
+
+#include "harness/cases/toml_fields.h"
+#include "harness/grade/worker_protocol.h"
+
+namespace shadecheck {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+/// A worker's start (OSMesa, LLVM, the case files) before its first case; not the case's time.
+constexpr double kStartupSeconds = 30.0;
+/// How much of a worker's stderr is kept to explain its death.
+constexpr std::size_t kStderrTail = 2048;
+constexpr std::size_t kReadChunk = 1 << 16;
+constexpr int kExecFailed = 127;  // the worker's exit code when the binary cannot be started
+
+std::string Seconds(double s) { return FormatNumber(s, 3) + " s"; }
+
+CaseResult Placeholder(const CaseSpec& spec, const std::string& submission) {
+  CaseResult result;
+  result.id = spec.id;
+  result.submission = submission;
+  result.shader = spec.shader;
+  result.path = spec.path;
+  result.description = spec.description;
+  result.status = CaseStatus::kError;
+  result.message = "not run";
+  return result;
+}
+
+// "SIGSEGV" for SIGSEGV.
+std::string SignalName(int signal) {
+  const char* abbreviation = ::sigabbrev_np(signal);
+  return abbreviation != nullptr ? std::string("SIG") + abbreviation
+                                 : "signal " + std::to_string(signal);
+}
+
+// The last non-empty line of a worker's stderr, for a crash message.
+std::string LastLine(const std::string& text) {
+  std::size_t end = text.find_last_not_of("\r\n");
+  if (end == std::string::npos) return "";
+  const std::size_t begin = text.rfind('\n', end);
+  return text.substr(begin == std::string::npos ? 0 : begin + 1,
+                     end - (begin == std::string::npos ? 0 : begin + 1) + 1);
+}
+
+// One running worker process.
+struct Worker {
+  std::size_t plan = 0;
+  std::vector<std::size_t> pending;  // result indices it runs, in order
+  std::size_t next = 0;              // pending[next] is in flight
+  pid_t pid = -1;
+  int messages = -1;  // read end of its message pipe
+  int errors = -1;    // read end of its stderr
+  MessageReader reader;
+  std::string stderr_tail;
+  bool started = false;  // said hello
+  bool messages_closed = false;
+  bool timed_out = false;  // killed by the grader
+  std::optional<std::string> protocol_error;
+  Clock::time_point deadline;
+};
+
+void CloseFd(int& fd) {
+  if (fd >= 0) ::close(fd);
+  fd = -1;
+}
+
+Clock::time_point After(double seconds) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(seconds));
+}
+
+class Scheduler {
+ public:
+  Scheduler(GradeRun& run, const GradeConfig& config,
+            const std::function<void(const SubmissionPlan&, const CaseResult&)>& on_case)
+      : run_(run), config_(config), on_case_(on_case) {}
+
+  void Run() {
+    for (std::size_t p = 0; p < run_.submissions.size(); ++p) {
+      const SubmissionPlan& plan = run_.submissions[p];
+      std::set<std::size_t> runs(plan.to_run.begin(), plan.to_run.end());
+      for (std::size_t i = 0; i < plan.results.size(); ++i) {
+        if (!runs.contains(i)) Emit(p, i);
+      }
+      if (!plan.to_run.empty()) queue_.push_back(p);
+    }
+    while (Busy()) {
+      StartRestarts();
+      while (static_cast<int>(workers_.size()) < std::max(1, config_.jobs) && !queue_.empty()) {
+        const std::size_t p = queue_.front();
+        queue_.pop_front();
+        Start(p, run_.submissions[p].to_run);
+      }
+      Wait();
+    }
+  }
+
+ private:
+  void Emit(std::size_t plan, std::size_t index) {
+    if (on_case_) on_case_(run_.submissions[plan], run_.submissions[plan].results[index]);
+  }
+
+  void Finalize(std::size_t plan, std::size_t index, CaseStatus status, std::string message) {
+    CaseResult& result = run_.submissions[plan].results[index];
+    result.status = status;
+    result.message = std::move(message);
+    result.comparison.reset();
+    Emit(plan, index);
+  }
+
+  void Start(std::size_t plan, std::vector<std::size_t> pending) {
+    Worker& worker = workers_.emplace_back();
+    worker.plan = plan;
+    worker.pending = std::move(pending);
+    worker.deadline = After(kStartupSeconds + config_.timeout_seconds);
+    const SubmissionPlan& submission = run_.submissions[plan];
+    std::vector<std::string> ids;
+    for (std::size_t index : worker.pending) ids.push_back(submission.results[index].id);
+    const std::vector<std::string> command = WorkerCommand(config_, submission.submission, ids);
+
+    int message_pipe[2];
+    int error_pipe[2];
+    if (::pipe2(message_pipe, O_CLOEXEC) != 0) {
+      worker.protocol_error = std::string("cannot create a pipe: ") + std::strerror(errno);
+      return;
+    }
+    if (::pipe2(error_pipe, O_CLOEXEC) != 0) {
+      worker.protocol_error = std::string("cannot create a pipe: ") + std::strerror(errno);
+      ::close(message_pipe[0]);
+      ::close(message_pipe[1]);
+      return;
+    }
+    std::vector<char*> argv;
+    for (const std::string& arg : command) argv.push_back(const_cast<char*>(arg.c_str()));
+    argv.push_back(nullptr);
+    const std::string threads = std::to_string(std::max(1, config_.llvmpipe_threads));
+
+    // The grader holds no GL context and runs no threads, so a plain fork before exec is safe.
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::dup2(message_pipe[1], kWorkerMessageFd);
+      ::fcntl(kWorkerMessageFd, F_SETFD, 0);  // dup2 onto itself would keep O_CLOEXEC
+      ::dup2(error_pipe[1], STDERR_FILENO);
+      const int null = ::open("/dev/null", O_RDWR);
+      if (null >= 0) {
+        ::dup2(null, STDIN_FILENO);
+        ::dup2(null, STDOUT_FILENO);
+      }
+      const rlimit address_space{config_.address_space, config_.address_space};
+      ::setrlimit(RLIMIT_AS, &address_space);
+      const rlimit no_core{0, 0};  // a crashing shader leaves no core file behind
+      ::setrlimit(RLIMIT_CORE, &no_core);
+      ::setenv("LP_NUM_THREADS", threads.c_str(), 1);
+      ::execv(argv[0], argv.data());
+      ::_exit(kExecFailed);
+    }
+    ::close(message_pipe[1]);
+    ::close(error_pipe[1]);
+    if (pid < 0) {
+      worker.protocol_error = std::string("cannot start a worker: ") + std::strerror(errno);
+      ::close(message_pipe[0]);
+      ::close(error_pipe[0]);
+      return;
+    }
+    worker.pid = pid;
+    worker.messages = message_pipe[0];
+    worker.errors = error_pipe[0];
+    ::fcntl(worker.messages, F_SETFL, O_NONBLOCK);
+    ::fcntl(worker.errors, F_SETFL, O_NONBLOCK);
+  }
+
+  // Reads what `fd` has; false at end of file or on an error.
+  static bool Drain(int fd, std::string& into) {
+    char buffer[kReadChunk];
+    while (true) {
+      const ssize_t n = ::read(fd, buffer, sizeof buffer);
+      if (n > 0) {
+        into.append(buffer, static_cast<std::size_t>(n));
+        continue;
+      }
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;
+      return false;
+    }
+  }
+
+  void HandleMessages(Worker& worker, const std::string& bytes) {
+    worker.reader.Append(bytes.data(), bytes.size());
+    while (!worker.protocol_error) {
+      auto message = worker.reader.Next();
+      if (!message) {
+        worker.protocol_error = message.error().message;
+        return;
+      }
+      if (!*message) return;
+      const nlohmann::json& m = **message;
+      if (m.contains("hello")) {
+        auto environment = ParseHello(m);
+        if (!environment) {
+          worker.protocol_error = environment.error().message;
+          return;
+        }
+        if (!have_environment_) run_.environment = *environment;
+        have_environment_ = true;
+        worker.started = true;
+        worker.deadline = After(config_.timeout_seconds);
+        continue;
+      }
+      auto result = ParseResult(m);
+      if (!result) {
+        worker.protocol_error = result.error().message;
+        return;
+      }
+      SubmissionPlan& plan = run_.submissions[worker.plan];
+      if (worker.next >= worker.pending.size() ||
+          plan.results[worker.pending[worker.next]].id != result->id) {
+        worker.protocol_error = "worker sent a result for an unexpected case " + result->id;
+        return;
+      }
+      const std::size_t index = worker.pending[worker.next++];
+      result->submission = plan.submission;
+      plan.results[index] = std::move(*result);
+      Emit(worker.plan, index);
+      worker.deadline = After(config_.timeout_seconds);
+    }
+  }
+
+  void Wait() {
+    std::vector<pollfd> fds;
+    Clock::time_point earliest = Clock::time_point::max();
+    for (Worker& worker : workers_) {
+      if (worker.messages >= 0) fds.push_back({worker.messages, POLLIN, 0});
+      if (worker.errors >= 0) fds.push_back({worker.errors, POLLIN, 0});
+      earliest = std::min(earliest, worker.deadline);
+    }
+    int timeout_ms = 0;
+    const Clock::time_point now = Clock::now();
+    if (earliest > now) {
+      timeout_ms = static_cast<int>(
+          std::chrono::duration_cast<std::chrono::milliseconds>(earliest - now).count() + 1);
+    }
+    if (!fds.empty()) ::poll(fds.data(), fds.size(), timeout_ms);
+
+    for (auto it = workers_.begin(); it != workers_.end();) {
+      Worker& worker = *it;
+      if (worker.errors >= 0) {
+        std::string text;
+        const bool open = Drain(worker.errors, text);
+        worker.stderr_tail += text;
+        if (worker.stderr_tail.size() > kStderrTail) {
+          worker.stderr_tail.erase(0, worker.stderr_tail.size() - kStderrTail);
+        }
+        if (!open) CloseFd(worker.errors);
+      }
+      if (worker.messages >= 0) {
+        std::string bytes;
+        const bool open = Drain(worker.messages, bytes);
+        HandleMessages(worker, bytes);
+        if (!open) worker.messages_closed = true;
+      }
+      const bool finished = worker.pid < 0 || worker.messages_closed || worker.protocol_error;
+      if (!finished && Clock::now() >= worker.deadline) {
+        worker.timed_out = true;
+      }
+      if (finished || worker.timed_out) {
+        End(worker);
+        it = workers_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
+  // Reaps `worker`, settles its case in flight and starts a fresh worker for the rest.
+  void End(Worker& worker) {
+    int status = 0;
+    bool reaped = false;
+    if (worker.pid > 0) {
+      if (worker.timed_out || worker.protocol_error) ::kill(worker.pid, SIGKILL);
+      while (::waitpid(worker.pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      reaped = true;
+      if (worker.errors >= 0) {
+        std::string text;
+        Drain(worker.errors, text);
+        worker.stderr_tail += text;
+      }
+    }
+    CloseFd(worker.messages);
+    CloseFd(worker.errors);
+    if (worker.next >= worker.pending.size()) return;
+
+    const std::string last_line = LastLine(worker.stderr_tail);
+    const std::string said = last_line.empty() ? "" : " (it said: " + last_line + ")";
+    CaseStatus verdict = CaseStatus::kCrash;
+    std::string message;
+    if (worker.timed_out) {
+      verdict = CaseStatus::kTimeout;
+      message = worker.started ? "did not finish within " + Seconds(config_.timeout_seconds) +
+                                     " (wall clock); the worker was killed"
+                               : "the worker did not start within " +
+                                     Seconds(kStartupSeconds + config_.timeout_seconds);
+    } else if (worker.protocol_error) {
+      message = "the worker broke the protocol: " + *worker.protocol_error;
+    } else if (reaped && WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU) {
+      verdict = CaseStatus::kTimeout;
+      message = "used more than its CPU-time limit of " + Seconds(CpuSeconds()) +
+                "; the worker was stopped (SIGXCPU)";
+    } else if (reaped && WIFSIGNALED(status)) {
+      message = "the worker died of " + SignalName(WTERMSIG(status)) + " running this case" + said;
+    } else if (reaped && WIFEXITED(status) && WEXITSTATUS(status) == kExecFailed &&
+               !worker.started) {
+      message = "cannot start the worker " + config_.worker_binary;
+    } else if (reaped && WIFEXITED(status)) {
+      message = "the worker exited with code " + std::to_string(WEXITSTATUS(status)) +
+                " running this case" + said;
+    } else {
+      message = "the worker could not be started";
+    }
+
+    const SubmissionPlan& plan = run_.submissions[worker.plan];
+    if (!worker.started && verdict == CaseStatus::kCrash) {
+      // Nothing of the submission ran: a fresh worker would fail the same way.
+      for (std::size_t i = worker.next; i < worker.pending.size(); ++i) {
+        Finalize(worker.plan, worker.pending[i], verdict, message);
+      }
+      return;
+    }
+    const std::size_t in_flight = worker.pending[worker.next];
+    const std::string shader = plan.results[in_flight].shader;
+    const std::string id = plan.results[in_flight].id;
+    Finalize(worker.plan, in_flight, verdict, message);
+    std::vector<std::size_t> rest;
+    for (std::size_t i = worker.next + 1; i < worker.pending.size(); ++i) {
+      const std::size_t index = worker.pending[i];
+      if (verdict == CaseStatus::kTimeout && plan.results[index].shader == shader) {
+        Finalize(worker.plan, index, CaseStatus::kTimeout,
+                 "not run: " + id + " of the same shader timed out");
+      } else {
+        rest.push_back(index);
+      }
+    }
+    if (!rest.empty()) restart_.push_back({worker.plan, std::move(rest)});
+  }
+
+  double CpuSeconds() const {
+    return config_.cpu_seconds > 0.0
+               ? config_.cpu_seconds
+               : config_.timeout_seconds * std::max(1, config_.llvmpipe_threads);
+  }
+
+ public:
+  // Workers to restart after End (started by the loop, not while iterating workers_).
+  void StartRestarts() {
+    for (auto& [plan, pending] : restart_) Start(plan, std::move(pending));
+    restart_.clear();
+  }
+
+  bool Busy() const { return !queue_.empty() || !workers_.empty() || !restart_.empty(); }
+
+ private:
+  GradeRun& run_;
+  const GradeConfig& config_;
+  const std::function<void(const SubmissionPlan&, const CaseResult&)>& on_case_;
+  std::deque<std::size_t> queue_;
+  std::list<Worker> workers_;
+  std::vector<std::pair<std::size_t, std::vector<std::size_t>>> restart_;
+  bool have_environment_ = false;
+};
+
+}  // namespace
+
+SubmissionPlan PlanSubmission(const Suite& suite, const std::string& submission) {
+  SubmissionPlan plan;
+  plan.submission = submission;
+  std::error_code error;
+  const bool folder = fs::is_directory(submission, error);
+  for (const CaseSpec& spec : suite.cases) {
+    CaseResult result = Placeholder(spec, submission);
+    const auto binding = suite.bindings.find(spec.shader);
+    if (!folder) {
+      result.status = CaseStatus::kMissing;
+      result.message = submission + ": no such submission folder";
+    } else if (binding != suite.bindings.end() &&
+               !fs::exists(fs::path(submission) / binding->second.vertex_file, error) &&
+               !fs::exists(fs::path(submission) / binding->second.fragment_file, error)) {
+      result.status = CaseStatus::kMissing;
+      result.message = "the submission has neither " + binding->second.vertex_file + " nor " +
+                       binding->second.fragment_file;
+    } else {
+      plan.to_run.push_back(plan.results.size());
+    }
+    plan.results.push_back(std::move(result));
+  }
+  return plan;
+}
+
+std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::string& submission,
+                                       const std::vector<std::string>& case_ids) {
+  const double cpu = config.cpu_seconds > 0.0
+                         ? config.cpu_seconds
+                         : config.timeout_seconds * std::max(1, config.llvmpipe_threads);
+  std::vector<std::string> command = {config.worker_binary, "grade-worker",
+                                      "--submission",       submission,
+                                      "--cpu-seconds",      FormatNumber(cpu)};
+  if (!config.cases.empty()) command.insert(command.end(), {"--cases", config.cases});
+  if (!config.feedback) command.push_back("--no-feedback");
+  command.push_back("--");
+  command.insert(command.end(), case_ids.begin(), case_ids.end());
+  return command;
+}
+
+GradeRun Grade(std::vector<SubmissionPlan> plans, const GradeConfig& config,
+               const std::function<void(const SubmissionPlan&, const CaseResult&)>& on_case) {
+  GradeRun run;
+  run.submissions = std::move(plans);
+  Scheduler scheduler(run, config, on_case);
+  scheduler.Run();
+  return run;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,67 @@
+// `shadecheck grade`'s scheduler: each submission's cases run in a child worker process (the
+// shadecheck binary re-executed as `grade-worker`), under a wall-clock timeout per case and
+// CPU-time and address-space limits; a case whose worker hangs or dies ends as kTimeout or
+// kCrash and the submission's remaining cases go on in a fresh worker.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "harness/runner/case_result.h"
+#include "harness/runner/runner.h"
+
+namespace shadecheck {
+
+/// Wall-clock time one case may take in its worker, by default (`grade --timeout`).
+inline constexpr double kDefaultCaseTimeoutSeconds = 10.0;
+/// Address space a worker may map (RLIMIT_AS): llvmpipe and LLVM map ~0.5 GiB; room for a large
+/// compile, while a runaway allocation fails long before the machine swaps.
+inline constexpr std::uint64_t kDefaultWorkerAddressSpace = std::uint64_t{4} << 30;
+
+/// One submission's cases: every case of the suite, in its order.
+struct SubmissionPlan {
+  std::string submission;           // the folder as given on the command line
+  std::vector<CaseResult> results;  // kMissing ones are final; the others are filled by Grade
+  std::vector<std::size_t> to_run;  // indices into `results` a worker runs, in order
+};
+
+/// Plans `submission` over `suite`'s cases: the cases of a shader the folder has neither the
+/// vertex nor the fragment file of are kMissing; a folder that does not exist (or is not a
+/// folder) makes every case kMissing, saying so. A stage it lacks falls back to the lecture's.
+SubmissionPlan PlanSubmission(const Suite& suite, const std::string& submission);
+
+/// How the workers are started and limited.
+struct GradeConfig {
+  std::string worker_binary;  // the shadecheck executable
+  std::string cases;          // the --cases folder the workers load (empty: the project's)
+  int jobs = 1;               // workers running at once
+  double timeout_seconds = kDefaultCaseTimeoutSeconds;
+  double cpu_seconds = 0.0;  // CPU time per case (RLIMIT_CPU); 0: timeout_seconds * threads
+  std::uint64_t address_space = kDefaultWorkerAddressSpace;  // bytes, RLIMIT_AS
+  int llvmpipe_threads = 1;  // LP_NUM_THREADS of each worker
+  bool feedback = true;      // workers describe failures (harness/grade/feedback.h)
+};
+
+/// Every submission graded.
+struct GradeRun {
+  Environment environment;  // from the first worker that started; empty if none ran
+  std::vector<SubmissionPlan> submissions;  // in the order given, every result final
+};
+
+/// The command line of a worker for `submission` running `case_ids`, as Grade starts it.
+std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::string& submission,
+                                       const std::vector<std::string>& case_ids);
+
+/// Runs every plan's to_run cases in workers, config.jobs at a time, calling `on_case` (from
+/// this thread) as each result becomes final, kMissing ones included. A case that outlives its
+/// timeout is kTimeout and its worker killed, and so are the submission's later cases of the
+/// same shader (a loop that never ends once rarely ends the next time); a worker that dies
+/// makes its case kCrash naming the signal (SIGXCPU: kTimeout). Never fails: whatever goes
+/// wrong with a worker is that submission's cases' status.
+GradeRun Grade(std::vector<SubmissionPlan> plans, const GradeConfig& config,
+               const std::function<void(const SubmissionPlan&, const CaseResult&)>& on_case);
+
+}  // namespace shadecheck

@@ -1,0 +1,130 @@
+#include "harness/grade/rubric.h"
+
+#include <fnmatch.h>
+
+#include <array>
+#include <string_view>
+
+#include "harness/cases/toml_fields.h"
+
+namespace shadecheck {
+namespace {
+
+constexpr std::string_view kPointsTable = "points";
+constexpr int kScoreDigits = 6;  // gradebook numbers: enough for any rubric a person writes
+
+/// The statuses in the gradebook's column order.
+constexpr std::array kColumns = {CaseStatus::kPass,    CaseStatus::kXfail, CaseStatus::kFail,
+                                 CaseStatus::kError,   CaseStatus::kTimeout, CaseStatus::kCrash,
+                                 CaseStatus::kMissing};
+
+bool Matches(const std::string& glob, const std::string& id) {
+  return ::fnmatch(glob.c_str(), id.c_str(), 0) == 0;
+}
+
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+}  // namespace
+
+Result<Rubric> LoadRubric(const std::filesystem::path& file,
+                          const std::vector<std::string>& case_ids) {
+  auto parsed = ParseTomlFile(file);
+  if (!parsed) return std::unexpected(parsed.error());
+  const std::string path = file.string();
+  constexpr std::array<std::string_view, 1> kAllowed = {kPointsTable};
+  if (auto checked = CheckKeys(path, *parsed, kAllowed, ""); !checked) {
+    return std::unexpected(checked.error());
+  }
+  const toml::table* points = parsed->get_as<toml::table>(kPointsTable);
+  if (points == nullptr) {
+    if (parsed->contains(kPointsTable)) {
+      return Fail(At(PosIn(path, parsed->get(kPointsTable)->source()),
+                     "'points' must be a table of \"glob\" = points"));
+    }
+    return Fail(path + ": no [points] table");
+  }
+  Rubric rubric;
+  for (const toml::key* key : KeysInFileOrder(*points)) {
+    const toml::node& node = *points->get(key->str());
+    const SourcePos where = PosIn(path, key->source());
+    const std::optional<double> value = node.is_number() ? node.value<double>() : std::nullopt;
+    if (!value) {
+      return Fail(At(PosIn(path, node.source()), "points of '" + std::string(key->str()) +
+                                                     "' must be a number, not " +
+                                                     std::string(Describe(node))));
+    }
+    if (!(*value > 0.0)) {
+      return Fail(At(PosIn(path, node.source()),
+                     "points of '" + std::string(key->str()) + "' must be positive"));
+    }
+    RubricEntry entry{std::string(key->str()), *value, where};
+    bool matched = false;
+    for (const std::string& id : case_ids) matched = matched || Matches(entry.glob, id);
+    if (!matched) return Fail(At(where, "'" + entry.glob + "' matches no case"));
+    rubric.entries.push_back(std::move(entry));
+  }
+  return rubric;
+}
+
+Rubric OnePointEach(const std::vector<std::string>& case_ids) {
+  Rubric rubric;
+  if (!case_ids.empty()) {
+    rubric.entries.push_back({"*", static_cast<double>(case_ids.size()), {}});
+  }
+  return rubric;
+}
+
+std::map<std::string, double> CasePoints(const Rubric& rubric,
+                                         const std::vector<std::string>& case_ids) {
+  std::map<std::string, double> points;
+  for (const RubricEntry& entry : rubric.entries) {
+    std::vector<const std::string*> matched;
+    for (const std::string& id : case_ids) {
+      if (Matches(entry.glob, id)) matched.push_back(&id);
+    }
+    for (const std::string* id : matched) {
+      points[*id] += entry.points / static_cast<double>(matched.size());
+    }
+  }
+  return points;
+}
+
+Score ScoreOf(const std::map<std::string, double>& points, const std::vector<CaseResult>& results) {
+  Score score;
+  for (const CaseResult& result : results) {
+    ++score.counts[result.status];
+    const auto found = points.find(result.id);
+    if (found == points.end()) continue;
+    score.possible += found->second;
+    if (result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail) {
+      score.earned += found->second;
+    }
+  }
+  return score;
+}
+
+std::string GradebookCsv(const std::vector<std::pair<std::string, Score>>& scores) {
+  std::string csv = "submission,score,possible";
+  for (const CaseStatus status : kColumns) csv += "," + std::string(StatusName(status));
+  csv += "\r\n";
+  for (const auto& [submission, score] : scores) {
+    csv += CsvField(submission) + "," + FormatNumber(score.earned, kScoreDigits) + "," +
+           FormatNumber(score.possible, kScoreDigits);
+    for (const CaseStatus status : kColumns) {
+      const auto found = score.counts.find(status);
+      csv += "," + std::to_string(found == score.counts.end() ? 0 : found->second);
+    }
+    csv += "\r\n";
+  }
+  return csv;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,52 @@
+// One lighting term altered at a time: what a shader may have done instead of the intended
+// formula. The grader's feedback (harness/grade/feedback.h) evaluates the reference with each and
+// names the one matching a failing shader's output best. All off: the shader's formula.
+#pragma once
+
+#include <string_view>
+
+#include <glm/glm.hpp>
+
+#include "reference/lighting.h"
+
+namespace shadecheck::reference {
+
+/// The model options switching one term each ("true" / "false"); a model reads those it has.
+inline constexpr std::string_view kNoAmbientVariant = "variant_no_ambient";
+inline constexpr std::string_view kNoSpecularVariant = "variant_no_specular";
+inline constexpr std::string_view kUnclampedDiffuseVariant = "variant_unclamped_diffuse";
+inline constexpr std::string_view kPhongSpecularVariant = "variant_phong_specular";
+inline constexpr std::string_view kNoAttenuationVariant = "variant_no_attenuation";
+inline constexpr std::string_view kReversedLightVariant = "variant_reversed_light";
+inline constexpr std::string_view kUnnormalizedNormalVariant = "variant_unnormalized_normal";
+
+/// The altered terms.
+struct LightingVariant {
+  bool no_ambient = false;           // no ambient term
+  bool no_specular = false;          // no specular term
+  bool unclamped_diffuse = false;    // N·L instead of max(0, N·L)
+  bool phong_specular = false;       // max(R·V, 0)^s instead of max(N·H, 0)^s
+  bool no_attenuation = false;       // attenuation 1 (local lights)
+  bool reversed_light = false;       // the light vector points away from the light
+  bool unnormalized_normal = false;  // the vertex stage does not normalise the normal
+};
+
+/// The diffuse factor under `variant`: Lambert's, or the unclamped cosine.
+template <typename T>
+T VariantDiffuse(const LightingVariant& variant, const glm::vec<3, T>& normal,
+                 const glm::vec<3, T>& to_light) {
+  return variant.unclamped_diffuse ? Dot(normal, to_light) : LambertDiffuse(normal, to_light);
+}
+
+/// The specular factor under `variant`: Blinn-Phong's on `half_vector`, Phong's on the reflected
+/// light and `to_eye`, or none.
+template <typename T>
+T VariantSpecular(const LightingVariant& variant, const glm::vec<3, T>& normal,
+                  const glm::vec<3, T>& to_light, const glm::vec<3, T>& half_vector,
+                  const glm::vec<3, T>& to_eye, const T& shininess) {
+  if (variant.no_specular) return T(0);
+  if (variant.phong_specular) return PhongSpecular(Reflect(-to_light, normal), to_eye, shininess);
+  return BlinnPhongSpecular(normal, half_vector, shininess);
+}
+
+}  // namespace shadecheck::reference
