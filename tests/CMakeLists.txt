@@ -25,6 +25,7 @@ shadecheck_test(report shadecheck_report)
 shadecheck_test(runner shadecheck_runner)
 shadecheck_test(e2e shadecheck_runner)
 shadecheck_test(mutate shadecheck_mutate)
+shadecheck_test(grade shadecheck_grade)
 
 # The CLI tests run the real binary.
 target_compile_definitions(e2e_tests PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")

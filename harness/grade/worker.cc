@@ -3,6 +3,9 @@
 #include <sys/resource.h>
 
 #include <cmath>
+#include <fstream>
+#include <regex>
+#include <string>
 
 #include "harness/grade/feedback.h"
 #include "harness/grade/worker_protocol.h"
@@ -32,6 +35,30 @@ void LimitCpu(double budget) {
   ::setrlimit(RLIMIT_CPU, &limit);
 }
 
+// An error about a uniform ("uniform 'Shininess' (int) is bound to ...", located in the binding
+// file) located where the submission's own file of `spec`'s shader declares it, so the student
+// sees their line: "sub/directional.frag:13: error: uniform ...". Unchanged if not found.
+std::string LocateInSubmission(const Suite& suite, const CaseSpec& spec,
+                               const std::string& message) {
+  static const std::regex kUniform("uniform '([A-Za-z_][A-Za-z0-9_]*)'");
+  std::smatch match;
+  if (!std::regex_search(message, match, kUniform)) return message;
+  const auto binding = suite.bindings.find(spec.shader);
+  if (binding == suite.bindings.end()) return message;
+  const std::regex declaration("\\buniform\\s+\\w+\\s+" + match[1].str() + "\\b");
+  for (const std::string& file : {binding->second.vertex_file, binding->second.fragment_file}) {
+    const std::filesystem::path path = suite.shader_sources / file;
+    std::ifstream in(path);
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+      if (std::regex_search(line, declaration)) {
+        return path.string() + ":" + std::to_string(number) + ": error: " + message;
+      }
+    }
+  }
+  return message;
+}
+
 }  // namespace
 
 Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int out_fd) {
@@ -50,6 +77,9 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
     one.cases = {spec};
     RunResult run = runner.Run(one, nullptr);
     CaseResult& result = run.cases.at(0);
+    if (result.status == CaseStatus::kError) {
+      result.message = LocateInSubmission(suite, spec, result.message);
+    }
     if (options.feedback && result.status == CaseStatus::kFail && !spec.expect_xfail) {
       if (auto described = DescribeFailure(runner, one, spec, result)) {
         result.message = result.message.empty() ? *described : result.message + "; " + *described;

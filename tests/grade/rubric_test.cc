@@ -1,0 +1,92 @@
+#include "harness/grade/rubric.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/support/temp_folder.h"
+
+namespace shadecheck {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::vector<std::string> kIds = {"directional/a", "directional/b", "point/a"};
+
+Result<Rubric> Load(const TempFolder& folder, std::string_view text) {
+  return LoadRubric(folder.Write("rubric.toml", text), kIds);
+}
+
+TEST(Rubric, GroupPointsAreSharedByItsCases) {
+  const TempFolder folder;
+  auto rubric = Load(folder, "[points]\n\"directional/*\" = 10\n\"point/a\" = 3\n");
+  ASSERT_TRUE(rubric) << rubric.error().message;
+  const auto points = CasePoints(*rubric, kIds);
+  EXPECT_DOUBLE_EQ(points.at("directional/a"), 5.0);
+  EXPECT_DOUBLE_EQ(points.at("directional/b"), 5.0);
+  EXPECT_DOUBLE_EQ(points.at("point/a"), 3.0);
+}
+
+TEST(Rubric, OverlappingGlobsAddUp) {
+  const TempFolder folder;
+  auto rubric = Load(folder, "[points]\n\"*\" = 3\n\"point/*\" = 2\n");
+  ASSERT_TRUE(rubric) << rubric.error().message;
+  const auto points = CasePoints(*rubric, kIds);
+  EXPECT_DOUBLE_EQ(points.at("directional/a"), 1.0);
+  EXPECT_DOUBLE_EQ(points.at("point/a"), 3.0);
+}
+
+TEST(Rubric, GlobMatchingNothingIsAnErrorAtItsLine) {
+  const TempFolder folder;
+  auto rubric = Load(folder, "[points]\n\"directional/*\" = 1\n\"spot/*\" = 2\n");
+  ASSERT_FALSE(rubric);
+  EXPECT_EQ(rubric.error().message,
+            (folder.root() / "rubric.toml").string() + ":3:1: 'spot/*' matches no case");
+}
+
+TEST(Rubric, UnknownKeyIsAnErrorAtItsLine) {
+  const TempFolder folder;
+  auto rubric = Load(folder, "[points]\n\"point/a\" = 1\n[bonus]\nx = 1\n");
+  ASSERT_FALSE(rubric);
+  EXPECT_EQ(rubric.error().message,
+            (folder.root() / "rubric.toml").string() + ":3:2: unknown key 'bonus'");
+}
+
+TEST(Rubric, NonPositiveOrTextPointsAreErrors) {
+  const TempFolder folder;
+  auto zero = Load(folder, "[points]\n\"point/a\" = 0\n");
+  ASSERT_FALSE(zero);
+  EXPECT_THAT(zero.error().message, HasSubstr(":2:13: points of 'point/a' must be positive"));
+  auto text = Load(folder, "[points]\n\"point/a\" = \"ten\"\n");
+  ASSERT_FALSE(text);
+  EXPECT_THAT(text.error().message,
+              HasSubstr(":2:13: points of 'point/a' must be a number, not a string"));
+}
+
+TEST(Rubric, ScoreCountsPassAndXfailOnly) {
+  const auto points = CasePoints(OnePointEach(kIds), kIds);
+  std::vector<CaseResult> results(3);
+  results[0].id = "directional/a";
+  results[0].status = CaseStatus::kPass;
+  results[1].id = "directional/b";
+  results[1].status = CaseStatus::kTimeout;
+  results[2].id = "point/a";
+  results[2].status = CaseStatus::kXfail;
+  const Score score = ScoreOf(points, results);
+  EXPECT_DOUBLE_EQ(score.earned, 2.0);
+  EXPECT_DOUBLE_EQ(score.possible, 3.0);
+  EXPECT_EQ(score.counts.at(CaseStatus::kTimeout), 1);
+}
+
+TEST(Rubric, GradebookQuotesSubmissionsAndCountsEveryStatus) {
+  Score score;
+  score.earned = 2.5;
+  score.possible = 10;
+  score.counts[CaseStatus::kPass] = 2;
+  score.counts[CaseStatus::kCrash] = 1;
+  EXPECT_EQ(GradebookCsv({{"a, \"b\"", score}}),
+            "submission,score,possible,pass,xfail,fail,error,timeout,crash,missing\r\n"
+            "\"a, \"\"b\"\"\",2.5,10,2,0,0,0,0,1,0\r\n");
+}
+
+}  // namespace
+}  // namespace shadecheck
