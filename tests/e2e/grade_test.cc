@@ -293,5 +293,135 @@ TEST(Grade, BadRubricIsAnErrorAtItsLine) {
               HasSubstr((cases / "rubric.toml").string() + ":3:1: 'spot/*' matches no case"));
 }
 
+// A class of 30: lecture copies, the corrected shaders, mutants, partial and hostile submissions,
+// graded on a case folder of three cases (two directional, one point) with its own rubric.
+TEST(Grade, ClassOfThirtyGetsEveryStatusScoreAndGradebookRow) {
+  const TempFolder scratch;
+  const fs::path cases = scratch.root() / "cases";
+  for (const std::string c : {"directional/backlit", "directional/head_on", "point/near"}) {
+    fs::create_directories((cases / c).parent_path());
+    fs::copy_file(kProject / "cases" / (c + ".toml"), cases / (c + ".toml"));
+  }
+  scratch.Write("cases/rubric.toml", "[points]\n\"directional/*\" = 6\n\"point/*\" = 4\n");
+
+  std::vector<fs::path> lecture;
+  for (int i = 1; i <= 13; ++i) lecture.push_back(LectureCopy(scratch, "student" + std::to_string(i)));
+  const fs::path fixed = LectureCopy(scratch, "fixed");
+  for (const auto& entry : fs::directory_iterator(kProject / "shaders" / "fixed")) {
+    fs::copy_file(entry.path(), fixed / entry.path().filename(),
+                  fs::copy_options::overwrite_existing);
+  }
+  const auto mutant = [&](const std::string& name, const std::string& file,
+                          const std::string& from, const std::string& to) {
+    const fs::path folder = LectureCopy(scratch, name);
+    scratch.Write(name + "/" + file, Replace(Lecture(file), from, to));
+    return folder;
+  };
+  const std::string clamped = "max(0.0, dot(Normal, LightDirection))";
+  const fs::path unclamped =
+      mutant("unclamped", "directional.frag", clamped, "dot(Normal, LightDirection)");
+  const fs::path reversed =
+      mutant("reversed", "directional.frag", clamped, "max(0.0, dot(Normal, -LightDirection))");
+  const fs::path no_specular =
+      mutant("no_specular", "directional.frag", "LightColor * specular * Strength", "vec3(0.0)");
+  const std::string point = Lecture("point.frag");
+  const std::size_t from = point.find("    float attenuation = 1.0 /");
+  const std::size_t to = point.find("lightDistance);", from) + std::string("lightDistance);").size();
+  const fs::path no_attenuation = LectureCopy(scratch, "no_attenuation");
+  scratch.Write("no_attenuation/point.frag",
+                point.substr(0, from) + "    float attenuation = 1.0;" + point.substr(to));
+  const fs::path only_directional =
+      Submission(scratch, "only_directional", {{"directional.frag", Lecture("directional.frag")},
+                                               {"directional.vert", Lecture("directional.vert")}});
+  const fs::path only_point = Submission(scratch, "only_point", {{"point.vert", Lecture("point.vert")}});
+  std::string typed_frag = Replace(Lecture("directional.frag"), "uniform float Shininess;",
+                                   "uniform int Shininess;");
+  typed_frag = Replace(typed_frag, "pow(specular, Shininess)", "pow(specular, float(Shininess))");
+  const std::map<std::string, std::string> kHostile = {
+      {"syntax", Replace(Lecture("directional.frag"), "float diffuse = max", "float diffuse = max(")},
+      {"loop", EndlessLoop()},
+      {"crash", StackBreaker()},
+      {"nan", DirectionalWith("    FragColor = vec4(rgb * (0.0 / (Strength - Strength)), Color.a);")},
+      {"empty", ""},
+      {"garbage", BinaryGarbage(4096)},
+      {"typed", typed_frag},
+  };
+  std::map<std::string, fs::path> hostile;
+  for (const auto& [name, text] : kHostile) {
+    hostile[name] = LectureCopy(scratch, name);
+    scratch.Write(name + "/directional.frag", text);
+  }
+  std::string padding;
+  while (padding.size() < (std::size_t{10} << 20)) padding += "    // " + std::string(72, '.') + "\n";
+  const fs::path big = LectureCopy(scratch, "big");
+  scratch.Write("big/directional.frag",
+                Replace(Lecture("directional.frag"), "void main() {", "void main() {\n" + padding));
+  const fs::path spaced = LectureCopy(scratch, "with space");
+  const fs::path nowhere = scratch.root() / "nowhere";
+
+  std::vector<fs::path> all = lecture;
+  for (const fs::path& p : {fixed, unclamped, reversed, no_specular, no_attenuation,
+                            only_directional, only_point, big, spaced, nowhere}) {
+    all.push_back(p);
+  }
+  for (const auto& [name, folder] : hostile) all.push_back(folder);
+  ASSERT_EQ(all.size(), 30u);
+
+  const Graded g = Grade(scratch, all,
+                         "--cases " + Quote(cases.string()) + " -j 2 --timeout " +
+                             std::string(kShortTimeout));
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  ASSERT_EQ(g.report["cases"].size(), 90u);
+  ASSERT_EQ(g.report["grades"].size(), 30u);
+
+  const std::vector<std::string> kIds = {"directional/backlit", "directional/head_on", "point/near"};
+  const auto expect_statuses = [&](const fs::path& s, const std::vector<std::string>& statuses) {
+    for (std::size_t i = 0; i < kIds.size(); ++i) {
+      EXPECT_EQ(StatusOf(g, s, kIds[i]), statuses[i]) << s << " " << kIds[i];
+    }
+  };
+  const auto expect_row = [&](const fs::path& s, const std::string& row) {
+    EXPECT_THAT(g.gradebook, HasSubstr("\n" + s.string() + "," + row + "\r\n")) << s;
+  };
+  for (const fs::path& s : lecture) {
+    expect_statuses(s, {"pass", "pass", "pass"});
+    expect_row(s, "10,10,3,0,0,0,0,0,0");
+  }
+  expect_statuses(spaced, {"pass", "pass", "pass"});
+  expect_statuses(big, {"pass", "pass", "pass"});
+  EXPECT_EQ(StatusOf(g, fixed, "directional/backlit"), "fail");
+  EXPECT_THAT(MessageOf(g, fixed, "directional/backlit"), HasSubstr("closest: the reference "));
+  expect_statuses(unclamped, {"fail", "pass", "pass"});
+  EXPECT_THAT(MessageOf(g, unclamped, "directional/backlit"),
+              HasSubstr("the reference without max(0, N·L) on the diffuse term matches"));
+  expect_statuses(reversed, {"fail", "fail", "pass"});
+  EXPECT_THAT(MessageOf(g, reversed, "directional/head_on"),
+              HasSubstr("the reference with the light vector reversed matches"));
+  expect_row(reversed, "4,10,1,0,2,0,0,0,0");
+  expect_statuses(no_specular, {"fail", "fail", "pass"});
+  EXPECT_THAT(MessageOf(g, no_specular, "directional/head_on"),
+              HasSubstr("the reference without the specular term matches"));
+  expect_statuses(no_attenuation, {"pass", "pass", "fail"});
+  EXPECT_THAT(MessageOf(g, no_attenuation, "point/near"),
+              HasSubstr("the reference without attenuation matches"));
+  expect_row(no_attenuation, "6,10,2,0,1,0,0,0,0");
+  expect_statuses(only_directional, {"pass", "pass", "missing"});
+  expect_row(only_directional, "6,10,2,0,0,0,0,0,1");
+  expect_statuses(only_point, {"missing", "missing", "pass"});
+  expect_row(only_point, "4,10,1,0,0,0,0,0,2");
+  expect_statuses(nowhere, {"missing", "missing", "missing"});
+  expect_row(nowhere, "0,10,0,0,0,0,0,0,3");
+  expect_statuses(hostile["syntax"], {"error", "error", "pass"});
+  expect_statuses(hostile["loop"], {"timeout", "timeout", "pass"});
+  expect_row(hostile["loop"], "4,10,1,0,0,0,2,0,0");
+  expect_statuses(hostile["crash"], {"crash", "crash", "pass"});
+  expect_row(hostile["crash"], "4,10,1,0,0,0,0,2,0");
+  expect_statuses(hostile["nan"], {"fail", "fail", "pass"});
+  expect_statuses(hostile["empty"], {"error", "error", "pass"});
+  expect_statuses(hostile["garbage"], {"error", "error", "pass"});
+  expect_statuses(hostile["typed"], {"error", "error", "pass"});
+  EXPECT_THAT(g.outcome.out, HasSubstr("score " + nowhere.string() + ": 0 / 10"));
+}
+
 }  // namespace
 }  // namespace shadecheck
