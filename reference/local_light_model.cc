@@ -61,8 +61,7 @@ template <typename T>
 glm::vec<4, T> ShadeLocalLight(const PointLightMaterial<T>& material, const PointLight<T>& light,
                                const std::optional<SpotCone<T>>& cone, bool renormalize_normal,
                                const LightingVariant& variant, const glm::vec<4, T>& color,
-                               const glm::vec<3, T>& interpolated,
-                               const glm::vec<4, T>& position) {
+                               const glm::vec<3, T>& interpolated, const glm::vec<4, T>& position) {
   LightVectors<T> vectors = PointLightVectors(light, glm::vec<3, T>(position));
   if (variant.no_attenuation) vectors.attenuation = T(1);
   if (variant.reversed_light) {

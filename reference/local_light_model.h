@@ -73,8 +73,7 @@ glm::vec<4, T> ShadePointLight(const PointLightMaterial<T>& material, const Ligh
       GateSpecular(diffuse, VariantSpecular(variant, normal, light.direction, light.half_vector,
                                             to_eye, material.shininess) *
                                 material.strength);
-  const glm::vec<3, T> ambient =
-      variant.no_ambient ? glm::vec<3, T>(T(0)) : material.ambient;
+  const glm::vec<3, T> ambient = variant.no_ambient ? glm::vec<3, T>(T(0)) : material.ambient;
   const glm::vec<3, T> scattered = ambient + material.light_color * diffuse * light.attenuation;
   const glm::vec<3, T> reflected = material.light_color * specular * light.attenuation;
   const glm::vec<3, T> rgb = Saturate(Modulate(glm::vec<3, T>(color), scattered) + reflected);

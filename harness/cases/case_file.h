@@ -64,8 +64,9 @@ Result<std::vector<CaseSpec>> LoadCaseFile(
 /// The grading rubric's file name in a case folder, which LoadCases skips (docs/grading.md).
 inline constexpr std::string_view kRubricFile = "rubric.toml";
 
-/// Every `*.toml` under `dir` (recursively) but `dir`/kRubricFile, cases sorted by id without its parameters, a sweep's
-/// cases in expansion order; the first bad file (in path order) or a duplicate id fails it all.
+/// Every `*.toml` under `dir` (recursively) but `dir`/kRubricFile, cases sorted by id without its
+/// parameters, a sweep's cases in expansion order; the first bad file (in path order) or a
+/// duplicate id fails it all.
 Result<std::vector<CaseSpec>> LoadCases(
     const std::filesystem::path& dir,
     const std::map<std::string, ShaderBinding, std::less<>>& bindings);

@@ -93,8 +93,7 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
   grade->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
   grade->add_option("--filter", args.filter, "Only case ids matching this glob (directional/*)");
   grade->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
-  grade->add_option("-j,--jobs", args.jobs, "Workers running at once")
-      ->check(CLI::PositiveNumber);
+  grade->add_option("-j,--jobs", args.jobs, "Workers running at once")->check(CLI::PositiveNumber);
   grade->add_option("--timeout", args.timeout, "Wall-clock seconds per case (default 10)")
       ->check(CLI::PositiveNumber);
   grade->add_flag("--no-feedback", args.no_feedback,
@@ -170,8 +169,8 @@ int RunGradeCommand(const GradeArgs& args) {
   std::size_t done = 0;
   std::map<CaseStatus, int> counts;
   std::map<std::string, std::size_t> finished_per_plan;
-  const GradeRun run = Grade(
-      std::move(plans), config, [&](const SubmissionPlan& plan, const CaseResult& result) {
+  const GradeRun run =
+      Grade(std::move(plans), config, [&](const SubmissionPlan& plan, const CaseResult& result) {
         ++done;
         ++counts[result.status];
         if (terminal) {
@@ -230,7 +229,9 @@ int RunGradeWorkerCommand(const GradeWorkerArgs& args) {
     cases.push_back(*found->second);
   }
   suite.cases = std::move(cases);
-  const WorkerOptions options{.cpu_seconds = args.cpu_seconds, .feedback = !args.no_feedback};
+  const WorkerOptions options{.cpu_seconds = args.cpu_seconds,
+                              .feedback = !args.no_feedback,
+                              .lecture_sources = project_shaders};
   if (auto served = ServeWorker(suite, options, kWorkerMessageFd); !served) {
     std::cerr << "error: " << served.error().message << "\n";
     return kExitBadInput;

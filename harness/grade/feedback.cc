@@ -40,8 +40,8 @@ double MatchedFraction(const CompareResult& c) {
   return static_cast<double>(c.compared - c.over_tolerance) / static_cast<double>(c.compared);
 }
 
-std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite,
-                                           const CaseSpec& spec, const CaseResult& result) {
+std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, const CaseSpec& spec,
+                                           const CaseResult& result) {
   if (!result.comparison) return std::nullopt;
   const double base = MatchedFraction(*result.comparison);
   const FeedbackVariant* best = nullptr;

@@ -29,7 +29,7 @@ double MatchedFraction(const CompareResult& comparison);
 /// against each variant the case's model knows and describes the best match, e.g. "closest:
 /// the reference without attenuation matches 98% of pixels (the reference itself: 40%)".
 /// nullopt when `result` has no comparison.
-std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite,
-                                           const CaseSpec& spec, const CaseResult& result);
+std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, const CaseSpec& spec,
+                                           const CaseResult& result);
 
 }  // namespace shadecheck

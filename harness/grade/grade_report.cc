@@ -17,8 +17,8 @@ constexpr int kJsonIndent = 2;  // as report_writer's
 constexpr std::string_view kReportFile = "report.json";
 constexpr std::string_view kTemporarySuffix = ".tmp";
 
-constexpr std::array kStatuses = {CaseStatus::kPass,    CaseStatus::kXfail, CaseStatus::kFail,
-                                  CaseStatus::kError,   CaseStatus::kTimeout, CaseStatus::kCrash,
+constexpr std::array kStatuses = {CaseStatus::kPass,   CaseStatus::kXfail,   CaseStatus::kFail,
+                                  CaseStatus::kError,  CaseStatus::kTimeout, CaseStatus::kCrash,
                                   CaseStatus::kMissing};
 
 Result<void> WriteAtomically(const fs::path& file, const std::string& text) {
@@ -31,7 +31,8 @@ Result<void> WriteAtomically(const fs::path& file, const std::string& text) {
   }
   std::error_code error;
   fs::rename(temporary, file, error);
-  if (error) return Fail(file.string() + ": cannot rename the temporary file to it: " + error.message());
+  if (error)
+    return Fail(file.string() + ": cannot rename the temporary file to it: " + error.message());
   return {};
 }
 

@@ -86,8 +86,8 @@ void CloseFd(int& fd) {
 }
 
 Clock::time_point After(double seconds) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(seconds));
+  return Clock::now() +
+         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 
 class Scheduler {
@@ -421,9 +421,8 @@ std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::str
   const double cpu = config.cpu_seconds > 0.0
                          ? config.cpu_seconds
                          : config.timeout_seconds * std::max(1, config.llvmpipe_threads);
-  std::vector<std::string> command = {config.worker_binary, "grade-worker",
-                                      "--submission",       submission,
-                                      "--cpu-seconds",      FormatNumber(cpu)};
+  std::vector<std::string> command = {config.worker_binary, "grade-worker",  "--submission",
+                                      submission,           "--cpu-seconds", FormatNumber(cpu)};
   if (!config.cases.empty()) command.insert(command.end(), {"--cases", config.cases});
   if (!config.feedback) command.push_back("--no-feedback");
   command.push_back("--");

@@ -41,13 +41,13 @@ struct GradeConfig {
   double timeout_seconds = kDefaultCaseTimeoutSeconds;
   double cpu_seconds = 0.0;  // CPU time per case (RLIMIT_CPU); 0: timeout_seconds * threads
   std::uint64_t address_space = kDefaultWorkerAddressSpace;  // bytes, RLIMIT_AS
-  int llvmpipe_threads = 1;  // LP_NUM_THREADS of each worker
-  bool feedback = true;      // workers describe failures (harness/grade/feedback.h)
+  int llvmpipe_threads = 1;                                  // LP_NUM_THREADS of each worker
+  bool feedback = true;  // workers describe failures (harness/grade/feedback.h)
 };
 
 /// Every submission graded.
 struct GradeRun {
-  Environment environment;  // from the first worker that started; empty if none ran
+  Environment environment;                  // from the first worker that started; empty if none ran
   std::vector<SubmissionPlan> submissions;  // in the order given, every result final
 };
 

@@ -14,8 +14,8 @@ constexpr std::string_view kPointsTable = "points";
 constexpr int kScoreDigits = 6;  // gradebook numbers: enough for any rubric a person writes
 
 /// The statuses in the gradebook's column order.
-constexpr std::array kColumns = {CaseStatus::kPass,    CaseStatus::kXfail, CaseStatus::kFail,
-                                 CaseStatus::kError,   CaseStatus::kTimeout, CaseStatus::kCrash,
+constexpr std::array kColumns = {CaseStatus::kPass,   CaseStatus::kXfail,   CaseStatus::kFail,
+                                 CaseStatus::kError,  CaseStatus::kTimeout, CaseStatus::kCrash,
                                  CaseStatus::kMissing};
 
 bool Matches(const std::string& glob, const std::string& id) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <regex>
 #include <string>
 
@@ -59,6 +61,80 @@ std::string LocateInSubmission(const Suite& suite, const CaseSpec& spec,
   return message;
 }
 
+// The interface check of failing cases: the first uniform of the lecture's program of a shader
+// that the submission's program lacks or types differently, per shader.
+class InterfaceCheck {
+ public:
+  InterfaceCheck(const Compiler& compiler, const Suite& suite, std::filesystem::path lecture)
+      : compiler_(compiler), suite_(suite), lecture_(std::move(lecture)) {}
+
+  /// What is wrong with the submission's interface of `spec`'s shader, if anything.
+  std::optional<std::string> Check(const CaseSpec& spec) {
+    if (lecture_.empty()) return std::nullopt;
+    const auto found = checked_.find(spec.shader);
+    if (found != checked_.end()) return found->second;
+    std::optional<std::string>& verdict = checked_[spec.shader];
+    const auto binding = suite_.bindings.find(spec.shader);
+    if (binding == suite_.bindings.end()) return verdict;
+    const ShaderBinding& b = binding->second;
+    const auto program =
+        [this, &b](const std::filesystem::path& vertex,
+                   const std::filesystem::path& fragment) -> std::optional<ShaderInterface> {
+      const auto v = ReadStage(vertex.string());
+      const auto f = ReadStage(fragment.string());
+      if (!v || !f) return std::nullopt;
+      auto compiled = compiler_.Compile(*v, *f);
+      if (!compiled) return std::nullopt;
+      return compiled->interface;
+    };
+    const auto lecture = program(lecture_ / b.vertex_file, lecture_ / b.fragment_file);
+    const auto submitted =
+        program(FindSource(suite_, b.vertex_file), FindSource(suite_, b.fragment_file));
+    if (!lecture || !submitted) return verdict;
+    std::string files;
+    for (const std::string& file : {b.vertex_file, b.fragment_file}) {
+      const std::filesystem::path path = suite_.shader_sources / file;
+      if (!std::filesystem::exists(path)) continue;
+      files += (files.empty() ? "" : " + ") + path.string();
+    }
+    for (const UniformInfo& expected : lecture->uniforms) {
+      const UniformInfo* actual = submitted->FindUniform(expected.name);
+      if (actual == nullptr && !Declares(b, expected.name)) {
+        verdict = files + ": error: no uniform '" + expected.name + "' (" + expected.type_name +
+                  "), which the lecture's " + b.name +
+                  " shader has: declare it as the lecture does";
+        break;
+      }
+      if (actual != nullptr && actual->type_name != expected.type_name) {
+        verdict = files + ": error: uniform '" + expected.name + "' is a " + actual->type_name +
+                  ", the lecture's " + b.name + " shader has a " + expected.type_name;
+        break;
+      }
+    }
+    return verdict;
+  }
+
+ private:
+  // Whether the stage sources the submission is graded with declare uniform `name` (one left
+  // unused, which the compiler drops, is the submission's choice).
+  bool Declares(const ShaderBinding& b, const std::string& name) const {
+    const std::regex declaration("\\buniform\\s+\\w+\\s+" + name + "\\b");
+    for (const std::string& file : {b.vertex_file, b.fragment_file}) {
+      std::ifstream in(FindSource(suite_, file));
+      std::string line;
+      while (std::getline(in, line)) {
+        if (std::regex_search(line, declaration)) return true;
+      }
+    }
+    return false;
+  }
+
+  const Compiler& compiler_;
+  const Suite& suite_;
+  std::filesystem::path lecture_;
+  std::map<std::string, std::optional<std::string>, std::less<>> checked_;
+};
+
 }  // namespace
 
 Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int out_fd) {
@@ -71,6 +147,7 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
                                 Compiler::SpirvToolsVersion()};
   if (auto sent = WriteMessage(out_fd, HelloMessage(environment)); !sent) return sent;
 
+  InterfaceCheck interface(compiler, suite, options.lecture_sources);
   Suite one = suite;
   for (const CaseSpec& spec : suite.cases) {
     LimitCpu(options.cpu_seconds);
@@ -79,6 +156,16 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
     CaseResult& result = run.cases.at(0);
     if (result.status == CaseStatus::kError) {
       result.message = LocateInSubmission(suite, spec, result.message);
+    }
+    if (result.status == CaseStatus::kFail && !spec.expect_xfail) {
+      if (auto mismatch = interface.Check(spec)) {
+        result.status = CaseStatus::kError;
+        result.message = *mismatch;
+        result.comparison.reset();
+        result.width = result.height = 0;
+        result.expected.clear();
+        result.actual.clear();
+      }
     }
     if (options.feedback && result.status == CaseStatus::kFail && !spec.expect_xfail) {
       if (auto described = DescribeFailure(runner, one, spec, result)) {

@@ -2,6 +2,8 @@
 // own OSMesa context, reporting each over a pipe (harness/grade/worker_protocol.h).
 #pragma once
 
+#include <filesystem>
+
 #include "harness/core/result.h"
 #include "harness/runner/runner.h"
 
@@ -9,14 +11,18 @@ namespace shadecheck {
 
 /// How a worker runs its cases.
 struct WorkerOptions {
-  double cpu_seconds = 0.0;  // CPU time each case may use (RLIMIT_CPU), 0 for no limit
-  bool feedback = true;      // describe failures with the closest lighting variant
+  double cpu_seconds = 0.0;               // CPU time each case may use (RLIMIT_CPU), 0 for no limit
+  bool feedback = true;                   // describe failures with the closest lighting variant
+  std::filesystem::path lecture_sources;  // the lecture's shaders, for the interface check
 };
 
 /// Runs `suite`'s cases in order on one renderer and compiler (programs compiled once), writing a
 /// hello and then one result per case to `out_fd`. Before each case it raises the process's
 /// CPU-time limit to what it has used plus options.cpu_seconds, so a shader that loops forever
-/// ends the process with SIGXCPU. Fails if the renderer cannot start or the pipe breaks.
+/// ends the process with SIGXCPU. A failing case whose program lacks a uniform the lecture's
+/// program of the shader has (options.lecture_sources) and its sources do not declare, or that
+/// it types differently, is an error naming it. Fails if the renderer cannot start or the pipe
+/// breaks.
 Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int out_fd);
 
 }  // namespace shadecheck

@@ -42,8 +42,7 @@ json ComparisonJson(const CompareResult& c) {
       {"used_bands", c.used_bands},
       {"ambiguous", c.ambiguous},
       {"undefined", c.undefined},
-      {"bands",
-       {c.band_median, c.band_p99, c.band_median_ulps, c.band_p99_ulps}},
+      {"bands", {c.band_median, c.band_p99, c.band_median_ulps, c.band_p99_ulps}},
       {"worst",
        {c.worst.x, c.worst.y, c.worst.channel, c.worst.expected, c.worst.lo, c.worst.hi,
         c.worst.actual, c.worst.margin}},
@@ -119,8 +118,8 @@ Result<std::optional<json>> MessageReader::Next() {
 }
 
 json HelloMessage(const Environment& e) {
-  return json{{"hello",
-               {e.backend, e.renderer, e.gl_version, e.glslang_version, e.spirv_tools_version}}};
+  return json{
+      {"hello", {e.backend, e.renderer, e.gl_version, e.glslang_version, e.spirv_tools_version}}};
 }
 
 json ResultMessage(const CaseResult& r) {

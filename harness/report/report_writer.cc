@@ -342,9 +342,9 @@ nlohmann::ordered_json ReportJson(const RunResult& run) {
   summary["xfail"] = count(CaseStatus::kXfail);
   summary["errors"] = count(CaseStatus::kError);
   // grade's statuses, only in reports that have them (a run's report keeps its keys).
-  for (const auto& [key, status] : {std::pair{"timeouts", CaseStatus::kTimeout},
-                                    std::pair{"crashes", CaseStatus::kCrash},
-                                    std::pair{"missing", CaseStatus::kMissing}}) {
+  for (const auto& [key, status] :
+       {std::pair{"timeouts", CaseStatus::kTimeout}, std::pair{"crashes", CaseStatus::kCrash},
+        std::pair{"missing", CaseStatus::kMissing}}) {
     if (count(status) > 0) summary[key] = count(status);
   }
   summary["total"] = run.cases.size();

@@ -84,7 +84,8 @@ fs::path LectureCopy(const TempFolder& scratch, const std::string& name) {
   fs::create_directories(folder);
   for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
     const std::string ext = entry.path().extension().string();
-    if (ext == ".vert" || ext == ".frag") fs::copy_file(entry.path(), folder / entry.path().filename());
+    if (ext == ".vert" || ext == ".frag")
+      fs::copy_file(entry.path(), folder / entry.path().filename());
   }
   return folder;
 }
@@ -149,8 +150,8 @@ TEST(Grade, SyntaxErrorIsErrorAtTheSubmissionsLine) {
   const TempFolder scratch;
   const fs::path bad = Submission(
       scratch, "syntax",
-      {{"directional.frag", Replace(Lecture("directional.frag"), "float diffuse = max",
-                                    "float diffuse = max(")}});
+      {{"directional.frag",
+        Replace(Lecture("directional.frag"), "float diffuse = max", "float diffuse = max(")}});
   const fs::path good = LectureCopy(scratch, "good");
   const Graded g = GradeDirectional(scratch, {bad, good});
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
@@ -164,11 +165,12 @@ TEST(Grade, EndlessLoopTimesOutAndTheRunGoesOn) {
   const TempFolder scratch;
   const fs::path loop = Submission(scratch, "loop", {{"directional.frag", EndlessLoop()}});
   const fs::path good = LectureCopy(scratch, "good");
-  const Graded g = GradeDirectional(scratch, {loop, good},
-                                    "--timeout " + std::string(kShortTimeout));
+  const Graded g =
+      GradeDirectional(scratch, {loop, good}, "--timeout " + std::string(kShortTimeout));
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
   EXPECT_EQ(StatusOf(g, loop, "directional/back_facing"), "timeout");
-  EXPECT_THAT(MessageOf(g, loop, "directional/back_facing"), HasSubstr("did not finish within 2 s"));
+  EXPECT_THAT(MessageOf(g, loop, "directional/back_facing"),
+              HasSubstr("did not finish within 2 s"));
   EXPECT_EQ(StatusOf(g, loop, "directional/backlit"), "timeout");
   EXPECT_EQ(StatusOf(g, good, "directional/back_facing"), "pass");
   EXPECT_EQ(StatusOf(g, good, "directional/backlit"), "pass");
@@ -247,8 +249,8 @@ TEST(Grade, TenMegabyteFileIsGradedLikeAnyOther) {
 
 TEST(Grade, UniformOfWrongTypeIsErrorAtTheSubmissionsDeclaration) {
   const TempFolder scratch;
-  std::string frag = Replace(Lecture("directional.frag"), "uniform float Shininess;",
-                             "uniform int Shininess;");
+  std::string frag =
+      Replace(Lecture("directional.frag"), "uniform float Shininess;", "uniform int Shininess;");
   frag = Replace(frag, "pow(specular, Shininess)", "pow(specular, float(Shininess))");
   const fs::path typed = Submission(scratch, "typed", {{"directional.frag", frag}});
   const Graded g = GradeDirectional(scratch, {typed});
@@ -256,6 +258,20 @@ TEST(Grade, UniformOfWrongTypeIsErrorAtTheSubmissionsDeclaration) {
   EXPECT_THAT(MessageOf(g, typed, "directional/backlit"),
               HasSubstr((typed / "directional.frag").string() +
                         ":13: error: shaders/directional.toml:18:1: uniform 'Shininess' (int)"));
+}
+
+TEST(Grade, RequiredUniformMissingIsErrorNamingIt) {
+  const TempFolder scratch;
+  const fs::path fixed_light = Submission(
+      scratch, "fixed_light",
+      {{"directional.frag", Replace(Lecture("directional.frag"), "uniform vec3 LightDirection;",
+                                    "const vec3 LightDirection = vec3(0.0, 0.0, 1.0);")}});
+  const Graded g = GradeDirectional(scratch, {fixed_light});
+  EXPECT_EQ(StatusOf(g, fixed_light, "directional/backlit"), "error");
+  EXPECT_THAT(MessageOf(g, fixed_light, "directional/backlit"),
+              HasSubstr((fixed_light / "directional.frag").string() +
+                        ": error: no uniform 'LightDirection' (vec3), which the lecture's "
+                        "directional shader has"));
 }
 
 TEST(Grade, PathWithSpacesIsGradedAndReportedAsGiven) {
@@ -273,7 +289,8 @@ TEST(Grade, MissingFolderIsReportedAndTheRestIsGraded) {
   const fs::path good = LectureCopy(scratch, "good");
   const Graded g = GradeDirectional(scratch, {nowhere, good});
   EXPECT_EQ(g.outcome.exit_code, 1);
-  EXPECT_THAT(g.outcome.err, HasSubstr("error: " + nowhere.string() + ": no such submission folder"));
+  EXPECT_THAT(g.outcome.err,
+              HasSubstr("error: " + nowhere.string() + ": no such submission folder"));
   EXPECT_EQ(StatusOf(g, nowhere, "directional/backlit"), "missing");
   EXPECT_EQ(StatusOf(g, good, "directional/backlit"), "pass");
   EXPECT_THAT(g.gradebook, HasSubstr(nowhere.string() + ",0,10,0,0,0,0,0,0,2\r\n"));
@@ -305,14 +322,15 @@ TEST(Grade, ClassOfThirtyGetsEveryStatusScoreAndGradebookRow) {
   scratch.Write("cases/rubric.toml", "[points]\n\"directional/*\" = 6\n\"point/*\" = 4\n");
 
   std::vector<fs::path> lecture;
-  for (int i = 1; i <= 13; ++i) lecture.push_back(LectureCopy(scratch, "student" + std::to_string(i)));
+  for (int i = 1; i <= 13; ++i)
+    lecture.push_back(LectureCopy(scratch, "student" + std::to_string(i)));
   const fs::path fixed = LectureCopy(scratch, "fixed");
   for (const auto& entry : fs::directory_iterator(kProject / "shaders" / "fixed")) {
     fs::copy_file(entry.path(), fixed / entry.path().filename(),
                   fs::copy_options::overwrite_existing);
   }
-  const auto mutant = [&](const std::string& name, const std::string& file,
-                          const std::string& from, const std::string& to) {
+  const auto mutant = [&](const std::string& name, const std::string& file, const std::string& from,
+                          const std::string& to) {
     const fs::path folder = LectureCopy(scratch, name);
     scratch.Write(name + "/" + file, Replace(Lecture(file), from, to));
     return folder;
@@ -326,22 +344,26 @@ TEST(Grade, ClassOfThirtyGetsEveryStatusScoreAndGradebookRow) {
       mutant("no_specular", "directional.frag", "LightColor * specular * Strength", "vec3(0.0)");
   const std::string point = Lecture("point.frag");
   const std::size_t from = point.find("    float attenuation = 1.0 /");
-  const std::size_t to = point.find("lightDistance);", from) + std::string("lightDistance);").size();
+  const std::size_t to =
+      point.find("lightDistance);", from) + std::string("lightDistance);").size();
   const fs::path no_attenuation = LectureCopy(scratch, "no_attenuation");
   scratch.Write("no_attenuation/point.frag",
                 point.substr(0, from) + "    float attenuation = 1.0;" + point.substr(to));
-  const fs::path only_directional =
-      Submission(scratch, "only_directional", {{"directional.frag", Lecture("directional.frag")},
-                                               {"directional.vert", Lecture("directional.vert")}});
-  const fs::path only_point = Submission(scratch, "only_point", {{"point.vert", Lecture("point.vert")}});
-  std::string typed_frag = Replace(Lecture("directional.frag"), "uniform float Shininess;",
-                                   "uniform int Shininess;");
+  const fs::path only_directional = Submission(scratch, "only_directional",
+                                               {{"directional.frag", Lecture("directional.frag")},
+                                                {"directional.vert", Lecture("directional.vert")}});
+  const fs::path only_point =
+      Submission(scratch, "only_point", {{"point.vert", Lecture("point.vert")}});
+  std::string typed_frag =
+      Replace(Lecture("directional.frag"), "uniform float Shininess;", "uniform int Shininess;");
   typed_frag = Replace(typed_frag, "pow(specular, Shininess)", "pow(specular, float(Shininess))");
   const std::map<std::string, std::string> kHostile = {
-      {"syntax", Replace(Lecture("directional.frag"), "float diffuse = max", "float diffuse = max(")},
+      {"syntax",
+       Replace(Lecture("directional.frag"), "float diffuse = max", "float diffuse = max(")},
       {"loop", EndlessLoop()},
       {"crash", StackBreaker()},
-      {"nan", DirectionalWith("    FragColor = vec4(rgb * (0.0 / (Strength - Strength)), Color.a);")},
+      {"nan",
+       DirectionalWith("    FragColor = vec4(rgb * (0.0 / (Strength - Strength)), Color.a);")},
       {"empty", ""},
       {"garbage", BinaryGarbage(4096)},
       {"typed", typed_frag},
@@ -352,7 +374,8 @@ TEST(Grade, ClassOfThirtyGetsEveryStatusScoreAndGradebookRow) {
     scratch.Write(name + "/directional.frag", text);
   }
   std::string padding;
-  while (padding.size() < (std::size_t{10} << 20)) padding += "    // " + std::string(72, '.') + "\n";
+  while (padding.size() < (std::size_t{10} << 20))
+    padding += "    // " + std::string(72, '.') + "\n";
   const fs::path big = LectureCopy(scratch, "big");
   scratch.Write("big/directional.frag",
                 Replace(Lecture("directional.frag"), "void main() {", "void main() {\n" + padding));
@@ -367,14 +390,15 @@ TEST(Grade, ClassOfThirtyGetsEveryStatusScoreAndGradebookRow) {
   for (const auto& [name, folder] : hostile) all.push_back(folder);
   ASSERT_EQ(all.size(), 30u);
 
-  const Graded g = Grade(scratch, all,
-                         "--cases " + Quote(cases.string()) + " -j 2 --timeout " +
-                             std::string(kShortTimeout));
+  const Graded g =
+      Grade(scratch, all,
+            "--cases " + Quote(cases.string()) + " -j 2 --timeout " + std::string(kShortTimeout));
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
   ASSERT_EQ(g.report["cases"].size(), 90u);
   ASSERT_EQ(g.report["grades"].size(), 30u);
 
-  const std::vector<std::string> kIds = {"directional/backlit", "directional/head_on", "point/near"};
+  const std::vector<std::string> kIds = {"directional/backlit", "directional/head_on",
+                                         "point/near"};
   const auto expect_statuses = [&](const fs::path& s, const std::vector<std::string>& statuses) {
     for (std::size_t i = 0; i < kIds.size(); ++i) {
       EXPECT_EQ(StatusOf(g, s, kIds[i]), statuses[i]) << s << " " << kIds[i];

@@ -237,7 +237,9 @@ TEST(DirectionalModelTest, UnknownOptionIsAnErrorListingTheOptions) {
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
             "reference model 'directional' has no option 'normal_transform' (options: "
-            "gate_specular, renormalize_normal)");
+            "gate_specular, renormalize_normal, variant_no_ambient, variant_no_specular, "
+            "variant_phong_specular, variant_reversed_light, variant_unclamped_diffuse, "
+            "variant_unnormalized_normal)");
 }
 
 TEST(DirectionalModelTest, OptionValueOtherThanFalseOrTrueIsAnError) {

@@ -266,7 +266,10 @@ TEST(PointModelTest, UnknownOptionIsAnErrorListingTheOptions) {
   const auto model = MakePointModel(BaseUniforms(), {{"gate_specular", "true"}});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
-            "reference model 'point' has no option 'gate_specular' (options: renormalize_normal)");
+            "reference model 'point' has no option 'gate_specular' (options: renormalize_normal, "
+            "variant_no_ambient, variant_no_attenuation, variant_no_specular, "
+            "variant_phong_specular, variant_reversed_light, variant_unclamped_diffuse, "
+            "variant_unnormalized_normal)");
 }
 
 TEST(PointModelTest, OptionValueOtherThanFalseOrTrueIsAnError) {

@@ -216,7 +216,10 @@ TEST(SpotModelTest, UnknownOptionIsAnErrorListingTheOptions) {
   const auto model = MakeSpotModel(BaseUniforms(), {{"cone", "soft"}});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
-            "reference model 'spot' has no option 'cone' (options: renormalize_normal)");
+            "reference model 'spot' has no option 'cone' (options: renormalize_normal, "
+            "variant_no_ambient, variant_no_attenuation, variant_no_specular, "
+            "variant_phong_specular, variant_reversed_light, variant_unclamped_diffuse, "
+            "variant_unnormalized_normal)");
 }
 
 }  // namespace
