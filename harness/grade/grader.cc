@@ -354,9 +354,10 @@ class Scheduler {
     std::vector<std::size_t> rest;
     for (std::size_t i = worker.next + 1; i < worker.pending.size(); ++i) {
       const std::size_t index = worker.pending[i];
-      if (verdict == CaseStatus::kTimeout && plan.results[index].shader == shader) {
-        Finalize(worker.plan, index, CaseStatus::kTimeout,
-                 "not run: " + id + " of the same shader timed out");
+      if (plan.results[index].shader == shader) {
+        Finalize(worker.plan, index, verdict,
+                 "not run: " + id + " of the same shader " +
+                     (verdict == CaseStatus::kTimeout ? "timed out" : "crashed"));
       } else {
         rest.push_back(index);
       }
@@ -421,9 +422,11 @@ std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::str
   const double cpu = config.cpu_seconds > 0.0
                          ? config.cpu_seconds
                          : config.timeout_seconds * std::max(1, config.llvmpipe_threads);
-  std::vector<std::string> command = {config.worker_binary, "grade-worker",  "--submission",
-                                      submission,           "--cpu-seconds", FormatNumber(cpu)};
-  if (!config.cases.empty()) command.insert(command.end(), {"--cases", config.cases});
+  // NAME=VALUE, so that a folder starting with '-' is not read as an option.
+  std::vector<std::string> command = {config.worker_binary, "grade-worker",
+                                      "--submission=" + submission,
+                                      "--cpu-seconds=" + FormatNumber(cpu)};
+  if (!config.cases.empty()) command.push_back("--cases=" + config.cases);
   if (!config.feedback) command.push_back("--no-feedback");
   command.push_back("--");
   command.insert(command.end(), case_ids.begin(), case_ids.end());

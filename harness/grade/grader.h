@@ -57,10 +57,11 @@ std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::str
 
 /// Runs every plan's to_run cases in workers, config.jobs at a time, calling `on_case` (from
 /// this thread) as each result becomes final, kMissing ones included. A case that outlives its
-/// timeout is kTimeout and its worker killed, and so are the submission's later cases of the
-/// same shader (a loop that never ends once rarely ends the next time); a worker that dies
-/// makes its case kCrash naming the signal (SIGXCPU: kTimeout). Never fails: whatever goes
-/// wrong with a worker is that submission's cases' status.
+/// timeout is kTimeout and its worker killed; a worker that dies makes its case kCrash naming the
+/// signal (SIGXCPU: kTimeout). Either way the submission's later cases of the same shader get the
+/// same status without running (a program that hangs or crashes the toolchain once does so again,
+/// and each would cost a timeout or a restart); its other cases go on in a fresh worker. Never
+/// fails: whatever goes wrong with a worker is that submission's cases' status.
 GradeRun Grade(std::vector<SubmissionPlan> plans, const GradeConfig& config,
                const std::function<void(const SubmissionPlan&, const CaseResult&)>& on_case);
 

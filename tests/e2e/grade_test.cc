@@ -182,10 +182,11 @@ TEST(Grade, ToolchainCrashIsCrashNamingTheSignal) {
   const fs::path good = LectureCopy(scratch, "good");
   const Graded g = GradeDirectional(scratch, {crash, good});
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
-  EXPECT_EQ(StatusOf(g, crash, "directional/backlit"), "crash");
-  EXPECT_THAT(MessageOf(g, crash, "directional/backlit"), HasSubstr("died of SIGSEGV"));
-  // Each case runs in a fresh worker after a crash, and crashes again on its own.
   EXPECT_EQ(StatusOf(g, crash, "directional/back_facing"), "crash");
+  EXPECT_THAT(MessageOf(g, crash, "directional/back_facing"), HasSubstr("died of SIGSEGV"));
+  EXPECT_EQ(StatusOf(g, crash, "directional/backlit"), "crash");
+  EXPECT_EQ(MessageOf(g, crash, "directional/backlit"),
+            "not run: directional/back_facing of the same shader crashed");
   EXPECT_EQ(StatusOf(g, good, "directional/backlit"), "pass");
 }
 
