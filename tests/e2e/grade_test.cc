@@ -26,8 +26,9 @@ using testing::Slurp;
 const fs::path kProject = SHADECHECK_SOURCE_DIR;
 /// The directional cases the hostile tests run: two, so each test takes about a second.
 constexpr std::string_view kDirectionalFilter = "directional/b*";
-/// Short enough for ctest, long enough for a loaded machine to compile a shader.
-constexpr std::string_view kShortTimeout = "2";
+/// Short enough for ctest, long enough for a case on a loaded machine (ctest -j2 beside other
+/// builds made 2 s time out lecture cases).
+constexpr std::string_view kShortTimeout = "5";
 /// Terms in a sum that glslang's recursive passes overflow the stack on.
 constexpr int kStackBreakingTerms = 30000;
 
@@ -170,7 +171,7 @@ TEST(Grade, EndlessLoopTimesOutAndTheRunGoesOn) {
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
   EXPECT_EQ(StatusOf(g, loop, "directional/back_facing"), "timeout");
   EXPECT_THAT(MessageOf(g, loop, "directional/back_facing"),
-              HasSubstr("did not finish within 2 s"));
+              HasSubstr("did not finish within 5 s"));
   EXPECT_EQ(StatusOf(g, loop, "directional/backlit"), "timeout");
   EXPECT_EQ(StatusOf(g, good, "directional/back_facing"), "pass");
   EXPECT_EQ(StatusOf(g, good, "directional/backlit"), "pass");

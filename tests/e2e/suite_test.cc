@@ -76,7 +76,7 @@ TEST_P(LectureCase, EveryCaseOfTheFileMeetsItsExpectation) {
 std::vector<fs::path> CaseFiles() {
   std::vector<fs::path> files;
   for (const auto& entry : fs::recursive_directory_iterator(kProject / "cases")) {
-    if (entry.path().extension() == ".toml") {
+    if (entry.path().extension() == ".toml" && entry.path() != kProject / "cases" / kRubricFile) {
       files.push_back(fs::relative(entry.path(), kProject / "cases"));
     }
   }
