@@ -60,9 +60,17 @@ LocalLightUniforms<Interval> AsInterval(const LocalLightUniforms<double>& unifor
 template <typename T>
 glm::vec<4, T> ShadeLocalLight(const PointLightMaterial<T>& material, const PointLight<T>& light,
                                const std::optional<SpotCone<T>>& cone, bool renormalize_normal,
-                               EffectSet effects, const glm::vec<4, T>& color,
-                               const glm::vec<3, T>& interpolated, const glm::vec<4, T>& position) {
+                               EffectSet effects, const LightingVariant& variant,
+                               const glm::vec<4, T>& color, const glm::vec<3, T>& interpolated,
+                               const glm::vec<4, T>& position) {
   LightVectors<T> vectors = PointLightVectors(light, glm::vec<3, T>(position), effects);
+  if (variant.no_attenuation) vectors.attenuation = T(1);
+  if (variant.reversed_light) {
+    vectors.direction = -vectors.direction;
+    if (effects.Has(Effect::kSpecular)) {
+      vectors.half_vector = Normalize(vectors.direction + light.eye_direction);
+    }
+  }
   if (cone && effects.Has(Effect::kSpotCone) && effects.Has(Effect::kDiffuse)) {
     const T spot_cos = Dot(vectors.direction, -cone->direction);
     vectors.attenuation =
@@ -72,16 +80,17 @@ glm::vec<4, T> ShadeLocalLight(const PointLightMaterial<T>& material, const Poin
   // The cone's factor rides on the attenuation: multiplied in with the cone even where the
   // distance attenuation itself is absent (then the factor alone).
   return ShadePointLight(material, vectors, color, normal,
-                         cone ? EffectSet(effects).Add(Effect::kAttenuation) : effects);
+                         cone ? EffectSet(effects).Add(Effect::kAttenuation) : effects, variant);
 }
 
 /// point.vert / spot.vert for `in`: writes the colour, the normalised eye-space normal and the
 /// eye-space position.
 template <typename T>
-void LocalLightVertex(const LocalLightUniforms<T>& uniforms, const Vertex& in, T* varyings_out) {
+void LocalLightVertex(const LocalLightUniforms<T>& uniforms, const LightingVariant& variant,
+                      const Vertex& in, T* varyings_out) {
   for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = T(in.color[i]);
-  const glm::vec<3, T> normal =
-      Normalize(MatVec(uniforms.normal_matrix, glm::vec<3, T>(in.normal)));
+  const glm::vec<3, T> transformed = MatVec(uniforms.normal_matrix, glm::vec<3, T>(in.normal));
+  const glm::vec<3, T> normal = variant.unnormalized_normal ? transformed : Normalize(transformed);
   for (int i = 0; i < 3; ++i) varyings_out[kNormalVarying + i] = normal[i];
   const glm::vec<4, T> position = MatVec(uniforms.model_view, glm::vec<4, T>(in.position));
   for (int i = 0; i < 4; ++i) varyings_out[kPositionVarying + i] = position[i];
@@ -90,47 +99,49 @@ void LocalLightVertex(const LocalLightUniforms<T>& uniforms, const Vertex& in, T
 /// point.frag / spot.frag on the interpolated colour, normal and position.
 template <typename T>
 glm::vec<4, T> LocalLightFragment(const LocalLightUniforms<T>& uniforms, bool renormalize_normal,
-                                  EffectSet effects, const T* varyings) {
+                                  EffectSet effects, const LightingVariant& variant,
+                                  const T* varyings) {
   const glm::vec<4, T> color(varyings[0], varyings[1], varyings[2], varyings[3]);
   const glm::vec<3, T> normal(varyings[kNormalVarying], varyings[kNormalVarying + 1],
                               varyings[kNormalVarying + 2]);
   const glm::vec<4, T> position(varyings[kPositionVarying], varyings[kPositionVarying + 1],
                                 varyings[kPositionVarying + 2], varyings[kPositionVarying + 3]);
   return ShadeLocalLight(uniforms.material, uniforms.light, uniforms.cone, renormalize_normal,
-                         effects, color, normal, position);
+                         effects, variant, color, normal, position);
 }
 
 class LocalLightModel final : public ShaderModel {
  public:
   LocalLightModel(std::string_view name, const glm::dmat4& mvp,
                   const LocalLightUniforms<double>& uniforms, bool renormalize_normal,
-                  EffectSet effects)
+                  EffectSet effects, const LightingVariant& variant)
       : name_(name),
         mvp_(mvp),
         uniforms_(uniforms),
         bands_(AsInterval(uniforms)),
         renormalize_normal_(renormalize_normal),
-        effects_(effects) {}
+        effects_(effects),
+        variant_(variant) {}
 
   std::string_view name() const override { return name_; }
 
   const std::vector<Interpolation>& varyings() const override { return varyings_; }
 
   glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
-    LocalLightVertex(uniforms_, in, varyings_out);
+    LocalLightVertex(uniforms_, variant_, in, varyings_out);
     return mvp_ * glm::dvec4(in.position);
   }
 
   glm::dvec4 Fragment(const double* varyings) const override {
-    return LocalLightFragment(uniforms_, renormalize_normal_, effects_, varyings);
+    return LocalLightFragment(uniforms_, renormalize_normal_, effects_, variant_, varyings);
   }
 
   void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
-    LocalLightVertex(bands_, in, varyings_out);
+    LocalLightVertex(bands_, variant_, in, varyings_out);
   }
 
   IntervalVec4 FragmentBand(const Interval* varyings) const override {
-    return LocalLightFragment(bands_, renormalize_normal_, effects_, varyings);
+    return LocalLightFragment(bands_, renormalize_normal_, effects_, variant_, varyings);
   }
 
  private:
@@ -140,6 +151,7 @@ class LocalLightModel final : public ShaderModel {
   LocalLightUniforms<Interval> bands_;  // the same uniforms as interval points
   bool renormalize_normal_;
   EffectSet effects_;  // the terms simulated
+  LightingVariant variant_;
   std::vector<Interpolation> varyings_ =
       std::vector<Interpolation>(kLocalLightVaryingCount, Interpolation::kSmooth);
 };
@@ -171,6 +183,15 @@ Result<std::unique_ptr<ShaderModel>> MakeLocalLightModel(std::string_view name, 
   UniformReader in(name, uniforms, options);
   const bool renormalize_normal = in.Flag("renormalize_normal");
   const EffectSet effects = in.Effects();
+  const LightingVariant variant{
+      .no_ambient = in.Flag(kNoAmbientVariant),
+      .no_specular = in.Flag(kNoSpecularVariant),
+      .unclamped_diffuse = in.Flag(kUnclampedDiffuseVariant),
+      .phong_specular = in.Flag(kPhongSpecularVariant),
+      .no_attenuation = in.Flag(kNoAttenuationVariant),
+      .reversed_light = in.Flag(kReversedLightVariant),
+      .unnormalized_normal = in.Flag(kUnnormalizedNormalVariant),
+  };
   const glm::dmat4 mvp = in.Mat4("MVPMatrix");
   const glm::dmat4 model_view = in.Mat4("MVMatrix");
   const glm::dmat3 normal_matrix = in.Mat3("NormalMatrix");
@@ -193,7 +214,7 @@ Result<std::unique_ptr<ShaderModel>> MakeLocalLightModel(std::string_view name, 
                                                .light = light,
                                                .cone = cone,
                                            },
-                                           renormalize_normal, effects);
+                                           renormalize_normal, effects, variant);
 }
 
 }  // namespace shadecheck::reference

@@ -12,6 +12,7 @@
 #include "harness/core/value.h"
 #include "reference/interval.h"
 #include "reference/lighting.h"
+#include "reference/lighting_variant.h"
 #include "reference/model.h"
 #include "reference/uniform_reader.h"
 
@@ -68,26 +69,37 @@ LightVectors<T> PointLightVectors(const PointLight<T>& light, const glm::vec<3, 
 
 /// The point-light body from its light vectors on, in the shaders' order of operations: Lambert
 /// diffuse, Blinn-Phong specular times Strength but none where the diffuse is 0, both
-/// attenuated, saturated at 1; the normal is used as given, alpha passes through.
-/// Only the terms of `effects` are evaluated; an absent attenuation is not multiplied in.
+/// attenuated, saturated at 1; the normal is used as given, alpha passes through. Only the terms
+/// of `effects` are evaluated (an absent attenuation is not multiplied in); `variant` alters the
+/// ambient, diffuse and specular terms (Phong's R·V takes the eye direction the half vector
+/// implies, L mirrored about H).
 template <typename T>
 glm::vec<4, T> ShadePointLight(const PointLightMaterial<T>& material, const LightVectors<T>& light,
                                const glm::vec<4, T>& color, const glm::vec<3, T>& normal,
-                               EffectSet effects = EffectSet::All()) {
+                               EffectSet effects = EffectSet::All(),
+                               const LightingVariant& variant = {}) {
   const bool attenuated = effects.Has(Effect::kAttenuation);
   glm::vec<3, T> scattered(T(0));
   bool started = false;
-  if (effects.Has(Effect::kAmbient)) AddTerm(scattered, started, AmbientTerm(material.ambient));
+  if (effects.Has(Effect::kAmbient) && !variant.no_ambient) {
+    AddTerm(scattered, started, AmbientTerm(material.ambient));
+  }
   T diffuse = T(0);
   if (effects.Has(Effect::kDiffuse)) {
-    diffuse = LambertDiffuse(normal, light.direction);
+    diffuse = VariantDiffuse(variant, normal, light.direction);
     const glm::vec<3, T> lit = material.light_color * diffuse;
     AddTerm(scattered, started, attenuated ? lit * light.attenuation : lit);
   }
   glm::vec<3, T> rgb = Modulate(glm::vec<3, T>(color), scattered);
-  if (effects.Has(Effect::kSpecular)) {
+  if (effects.Has(Effect::kSpecular) && !variant.no_specular) {
+    glm::vec<3, T> to_eye(T(0));
+    if (variant.phong_specular) {
+      to_eye =
+          light.half_vector * (T(2) * Dot(light.half_vector, light.direction)) - light.direction;
+    }
     const T specular =
-        GateSpecular(diffuse, BlinnPhongSpecular(normal, light.half_vector, material.shininess) *
+        GateSpecular(diffuse, VariantSpecular(variant, normal, light.direction, light.half_vector,
+                                              to_eye, material.shininess) *
                                   material.strength);
     const glm::vec<3, T> reflected = material.light_color * specular;
     rgb = rgb + (attenuated ? reflected * light.attenuation : reflected);
