@@ -1,5 +1,6 @@
 #include "harness/cases/case_file.h"
 
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -18,6 +19,7 @@
 
 #include <toml++/toml.h>
 
+#include "harness/cases/expectations.h"
 #include "harness/cases/toml_fields.h"
 
 // Returns the error of a Result<void> expression from the enclosing function.
@@ -1126,6 +1128,8 @@ Result<std::vector<CaseSpec>> LoadCases(
   for (std::filesystem::recursive_directory_iterator it(dir, ec), end; !ec && it != end;
        it.increment(ec)) {
     std::error_code type_ec;
+    // The expectations file sits beside the cases but is not one (harness/cases/expectations.h).
+    if (it->path() == dir / kExpectationsFileName) continue;
     if (it->path().extension() == ".toml" && it->is_regular_file(type_ec)) {
       files.push_back(it->path());
     }

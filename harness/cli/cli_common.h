@@ -13,6 +13,13 @@ inline constexpr int kExitFail = 1;
 /// Exit code: bad input or usage; nothing was judged.
 inline constexpr int kExitBadInput = 2;
 
+/// The folder holding the shadecheck executable (build/), where the default report folder lives.
+inline std::filesystem::path ExecutableDir() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe", error);
+  return error ? std::filesystem::current_path() : self.parent_path();
+}
+
 /// The project folder, relative to the working directory where that is shorter, so messages
 /// read `cases/x.toml:3:1: ...` when run from the project root.
 inline std::filesystem::path ProjectDir() {

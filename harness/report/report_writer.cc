@@ -12,6 +12,9 @@
 #include <system_error>
 #include <utility>
 
+#include "harness/report/html_writer.h"
+#include "harness/report/junit_writer.h"
+
 namespace shadecheck {
 namespace {
 
@@ -20,8 +23,6 @@ namespace fs = std::filesystem;
 constexpr int kChannels = 4;        // RGBA
 constexpr double kMaxByte = 255.0;  // 8-bit PNG channels
 constexpr int kJsonIndent = 2;      // report.json is read by people too
-constexpr std::string_view kReportFile = "report.json";
-constexpr std::string_view kImagesFolder = "images";
 constexpr std::string_view kTemporarySuffix = ".tmp";  // beside its target, renamed over it
 constexpr mode_t kFileMode = 0644;
 
@@ -94,20 +95,10 @@ std::string ImageFile(std::string_view stem, std::string_view kind) {
   return std::string(kImagesFolder) + "/" + std::string(stem) + "." + std::string(kind) + ".png";
 }
 
-// One stem per case, in run order; a stem taken by an earlier case gets "-2", "-3", ...
-std::vector<std::string> UniqueStems(const RunResult& run) {
-  std::vector<std::string> stems;
-  std::set<std::string> taken;
-  for (const CaseResult& result : run.cases) {
-    const std::string base = ImageStem(result.id);
-    std::string stem = base;
-    for (int n = 2; taken.contains(stem); ++n) {
-      stem = base + "-" + std::to_string(n);
-    }
-    taken.insert(stem);
-    stems.push_back(std::move(stem));
-  }
-  return stems;
+std::vector<std::string> StemNames(const RunResult& run) {
+  std::vector<std::string> names;
+  for (const CaseResult& result : run.cases) names.push_back(StemName(result.submission, result.id));
+  return names;
 }
 
 nlohmann::ordered_json MetricsJson(const CompareResult& comparison) {
@@ -150,80 +141,6 @@ nlohmann::ordered_json MetricsJson(const CompareResult& comparison) {
     }
   }
   return metrics;
-}
-
-nlohmann::ordered_json CaseJson(const CaseResult& result, std::string_view stem) {
-  nlohmann::ordered_json json;
-  json["id"] = result.id;
-  json["shader"] = result.shader;
-  json["path"] = result.path;
-  if (!result.description.empty()) json["description"] = result.description;
-  json["status"] = StatusName(result.status);
-  if (result.status == CaseStatus::kError) {
-    json["message"] = result.message;
-    return json;
-  }
-  if (!result.message.empty()) json["message"] = result.message;
-  if (result.comparison.has_value()) {
-    json["metrics"] = MetricsJson(*result.comparison);
-    json["metrics"]["depth_ties"] = result.depth_ties;
-  }
-  const AvailableImages available = ImagesOf(result);
-  if (available.any()) {
-    nlohmann::ordered_json images = nlohmann::ordered_json::object();
-    if (available.expected) {
-      images["expected"] = ImageFile(stem, "expected");
-    }
-    if (available.actual) {
-      images["actual"] = ImageFile(stem, "actual");
-    }
-    if (available.heatmap) {
-      images["heatmap"] = ImageFile(stem, "heatmap");
-    }
-    json["images"] = std::move(images);
-  }
-  return json;
-}
-
-// Writes `bytes` to `file` through `file`.tmp, fsync and rename: `file` is whole or absent.
-Result<void> WriteFileAtomically(const fs::path& file, std::string_view bytes) {
-  fs::path temporary = file;
-  temporary += kTemporarySuffix;
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, kFileMode);
-  if (fd < 0) {
-    return Fail(SystemError(temporary, "cannot create file", errno));
-  }
-  std::size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0 && errno == EINTR) {
-      continue;
-    }
-    if (n < 0) {
-      const int error_number = errno;
-      ::close(fd);
-      ::unlink(temporary.c_str());
-      return Fail(SystemError(temporary, "cannot write", error_number));
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    const int error_number = errno;
-    ::close(fd);
-    ::unlink(temporary.c_str());
-    return Fail(SystemError(temporary, "cannot sync", error_number));
-  }
-  if (::close(fd) != 0) {
-    const int error_number = errno;
-    ::unlink(temporary.c_str());
-    return Fail(SystemError(temporary, "cannot close", error_number));
-  }
-  if (::rename(temporary.c_str(), file.c_str()) != 0) {
-    const int error_number = errno;
-    ::unlink(temporary.c_str());
-    return Fail(SystemError(file, "cannot rename the temporary file to it", error_number));
-  }
-  return {};
 }
 
 // Encodes 8-bit RGBA rows, top row first, as PNG and writes them to `file`.
@@ -290,65 +207,275 @@ Result<void> CreateFolder(const fs::path& dir) {
   return {};
 }
 
-Result<void> WriteCaseImages(const CaseResult& result, std::string_view stem, const fs::path& dir) {
+}  // namespace
+
+nlohmann::ordered_json CaseJson(const ReportCase& reported) {
+  const CaseResult& result = reported.result;
+  nlohmann::ordered_json json;
+  json["id"] = result.id;
+  json["submission"] = result.submission;
+  json["shader"] = result.shader;
+  json["path"] = result.path;
+  if (!result.description.empty()) json["description"] = result.description;
+  json["status"] = StatusName(result.status);
+  if (result.status == CaseStatus::kError || result.status == CaseStatus::kSkip) {
+    json["message"] = result.message;
+    return json;
+  }
+  if (!result.message.empty()) json["message"] = result.message;
+  if (result.comparison.has_value()) {
+    json["metrics"] = MetricsJson(*result.comparison);
+    json["metrics"]["depth_ties"] = result.depth_ties;
+  }
+  if (reported.images.any()) {
+    nlohmann::ordered_json images = nlohmann::ordered_json::object();
+    if (!reported.images.expected.empty()) images["expected"] = reported.images.expected;
+    if (!reported.images.actual.empty()) images["actual"] = reported.images.actual;
+    if (!reported.images.heatmap.empty()) images["heatmap"] = reported.images.heatmap;
+    json["images"] = std::move(images);
+  }
+  return json;
+}
+
+std::string_view ChangeKindName(ChangeKind kind) {
+  switch (kind) {
+    case ChangeKind::kNewFailure:
+      return "new_failure";
+    case ChangeKind::kFix:
+      return "fix";
+    case ChangeKind::kChangedStatus:
+      return "changed_status";
+    case ChangeKind::kChangedError:
+      return "changed_error";
+  }
+  return "?";
+}
+
+nlohmann::ordered_json RegressionJson(const Regression& regression) {
+  nlohmann::ordered_json json;
+  json["path"] = regression.baseline;
+  for (ChangeKind kind : {ChangeKind::kNewFailure, ChangeKind::kFix, ChangeKind::kChangedStatus,
+                          ChangeKind::kChangedError}) {
+    json[std::string(ChangeKindName(kind)) + "s"] =
+        std::count_if(regression.changes.begin(), regression.changes.end(),
+                      [kind](const Change& change) { return change.kind == kind; });
+  }
+  nlohmann::ordered_json changes = nlohmann::ordered_json::array();
+  for (const Change& change : regression.changes) {
+    nlohmann::ordered_json entry;
+    entry["id"] = change.id;
+    entry["submission"] = change.submission;
+    entry["kind"] = ChangeKindName(change.kind);
+    const auto side = [](std::optional<CaseStatus> status, std::optional<double> error) {
+      if (!status) return nlohmann::ordered_json(nullptr);
+      nlohmann::ordered_json state;
+      state["status"] = StatusName(*status);
+      if (error) state["max_abs_error"] = FiniteOrNull(*error);
+      return state;
+    };
+    entry["before"] = side(change.before, change.before_error);
+    entry["after"] = side(change.after, change.after_error);
+    changes.push_back(std::move(entry));
+  }
+  json["changes"] = std::move(changes);
+  return json;
+}
+
+nlohmann::ordered_json ReportJson(const Report& report) {
+  nlohmann::ordered_json json;
+  json["schema_version"] = kReportSchemaVersion;
+
+  nlohmann::ordered_json environment;
+  environment["backend"] = report.environment.backend;
+  environment["renderer"] = report.environment.renderer;
+  environment["gl_version"] = report.environment.gl_version;
+  environment["glslang_version"] = report.environment.glslang_version;
+  environment["spirv_tools_version"] = report.environment.spirv_tools_version;
+  json["environment"] = std::move(environment);
+
+  if (report.shard) {
+    nlohmann::ordered_json shard;
+    shard["index"] = report.shard->index;
+    shard["total"] = report.shard->total;
+    shard["run_cases"] = report.shard->run_cases;
+    json["shard"] = std::move(shard);
+  }
+
+  const StatusCounts counts = CountStatuses(report);
+  nlohmann::ordered_json summary;
+  summary["passed"] = counts.passed;
+  summary["failed"] = counts.failed;
+  summary["xfail"] = counts.xfail;
+  summary["errors"] = counts.errors;
+  summary["skipped"] = counts.skipped;
+  summary["total"] = report.cases.size();
+  json["summary"] = std::move(summary);
+
+  if (report.regression) json["baseline"] = RegressionJson(*report.regression);
+
+  nlohmann::ordered_json cases = nlohmann::ordered_json::array();
+  for (const ReportCase& reported : report.cases) cases.push_back(CaseJson(reported));
+  json["cases"] = std::move(cases);
+  return json;
+}
+
+nlohmann::ordered_json ReportJson(const RunResult& run) {
+  Report report;
+  report.environment = run.environment;
+  const std::vector<std::string> stems = UniqueStems(StemNames(run));
+  for (std::size_t i = 0; i < run.cases.size(); ++i) {
+    report.cases.push_back(ToReportCase(run.cases[i], PlannedImages(run.cases[i], stems[i])));
+  }
+  return ReportJson(report);
+}
+
+StatusCounts CountStatuses(const Report& report) {
+  StatusCounts counts;
+  for (const ReportCase& reported : report.cases) {
+    switch (reported.result.status) {
+      case CaseStatus::kSkip:
+        ++counts.skipped;
+        break;
+      case CaseStatus::kPass:
+        ++counts.passed;
+        break;
+      case CaseStatus::kXfail:
+        ++counts.xfail;
+        break;
+      case CaseStatus::kFail:
+        ++counts.failed;
+        break;
+      case CaseStatus::kError:
+        ++counts.errors;
+        break;
+    }
+  }
+  return counts;
+}
+
+std::string StemName(std::string_view submission, std::string_view id) {
+  return submission.empty() ? std::string(id) : std::string(submission) + "/" + std::string(id);
+}
+
+std::vector<std::string> UniqueStems(const std::vector<std::string>& names) {
+  std::vector<std::string> stems;
+  std::set<std::string> taken;
+  for (const std::string& name : names) {
+    const std::string base = ImageStem(name);
+    std::string stem = base;
+    for (int n = 2; taken.contains(stem); ++n) {
+      stem = base + "-" + std::to_string(n);
+    }
+    taken.insert(stem);
+    stems.push_back(std::move(stem));
+  }
+  return stems;
+}
+
+CaseImages PlannedImages(const CaseResult& result, std::string_view stem) {
   const AvailableImages available = ImagesOf(result);
-  if (available.expected) {
-    if (auto written = WritePng(dir / ImageFile(stem, "expected"), result.width, result.height,
-                                result.expected);
+  CaseImages images;
+  if (available.expected) images.expected = ImageFile(stem, "expected");
+  if (available.actual) images.actual = ImageFile(stem, "actual");
+  if (available.heatmap) images.heatmap = ImageFile(stem, "heatmap");
+  return images;
+}
+
+ReportCase ToReportCase(CaseResult result, CaseImages images) {
+  result.width = 0;
+  result.height = 0;
+  result.expected = {};
+  result.actual = {};
+  if (result.comparison) result.comparison->error_map = {};
+  return ReportCase{std::move(result), std::move(images)};
+}
+
+Result<CaseImages> WriteCaseImages(const CaseResult& result, std::string_view stem,
+                                   const fs::path& dir) {
+  const CaseImages images = PlannedImages(result, stem);
+  if (!images.any()) return images;
+  if (auto created = CreateFolder(dir / kImagesFolder); !created) {
+    return std::unexpected(created.error());
+  }
+  if (!images.expected.empty()) {
+    if (auto written = WritePng(dir / images.expected, result.width, result.height, result.expected);
         !written) {
-      return written;
+      return std::unexpected(written.error());
     }
   }
-  if (available.actual) {
-    if (auto written =
-            WritePng(dir / ImageFile(stem, "actual"), result.width, result.height, result.actual);
+  if (!images.actual.empty()) {
+    if (auto written = WritePng(dir / images.actual, result.width, result.height, result.actual);
         !written) {
-      return written;
+      return std::unexpected(written.error());
     }
   }
-  if (available.heatmap) {
-    if (auto written = WriteHeatmap(dir / ImageFile(stem, "heatmap"), result.width, result.height,
+  if (!images.heatmap.empty()) {
+    if (auto written = WriteHeatmap(dir / images.heatmap, result.width, result.height,
                                     result.comparison->error_map, result.comparison->abs_tolerance);
         !written) {
-      return written;
+      return std::unexpected(written.error());
     }
+  }
+  return images;
+}
+
+Result<void> WriteFileAtomically(const fs::path& file, std::string_view bytes) {
+  fs::path temporary = file;
+  temporary += kTemporarySuffix;
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, kFileMode);
+  if (fd < 0) {
+    return Fail(SystemError(temporary, "cannot create file", errno));
+  }
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) {
+      continue;
+    }
+    if (n < 0) {
+      const int error_number = errno;
+      ::close(fd);
+      ::unlink(temporary.c_str());
+      return Fail(SystemError(temporary, "cannot write", error_number));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    const int error_number = errno;
+    ::close(fd);
+    ::unlink(temporary.c_str());
+    return Fail(SystemError(temporary, "cannot sync", error_number));
+  }
+  if (::close(fd) != 0) {
+    const int error_number = errno;
+    ::unlink(temporary.c_str());
+    return Fail(SystemError(temporary, "cannot close", error_number));
+  }
+  if (::rename(temporary.c_str(), file.c_str()) != 0) {
+    const int error_number = errno;
+    ::unlink(temporary.c_str());
+    return Fail(SystemError(file, "cannot rename the temporary file to it", error_number));
   }
   return {};
 }
 
-}  // namespace
-
-nlohmann::ordered_json ReportJson(const RunResult& run) {
-  nlohmann::ordered_json report;
-  report["schema_version"] = kReportSchemaVersion;
-
-  nlohmann::ordered_json environment;
-  environment["backend"] = run.environment.backend;
-  environment["renderer"] = run.environment.renderer;
-  environment["gl_version"] = run.environment.gl_version;
-  environment["glslang_version"] = run.environment.glslang_version;
-  environment["spirv_tools_version"] = run.environment.spirv_tools_version;
-  report["environment"] = std::move(environment);
-
-  const auto count = [&run](CaseStatus status) {
-    return std::count_if(run.cases.begin(), run.cases.end(),
-                         [status](const CaseResult& result) { return result.status == status; });
-  };
-  nlohmann::ordered_json summary;
-  summary["passed"] = count(CaseStatus::kPass);
-  summary["failed"] = count(CaseStatus::kFail);
-  summary["xfail"] = count(CaseStatus::kXfail);
-  summary["errors"] = count(CaseStatus::kError);
-  summary["total"] = run.cases.size();
-  report["summary"] = std::move(summary);
-
-  const std::vector<std::string> stems = UniqueStems(run);
-  nlohmann::ordered_json cases = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < run.cases.size(); ++i) {
-    cases.push_back(CaseJson(run.cases[i], stems[i]));
+Result<void> WriteReportFiles(const Report& report, const fs::path& dir) {
+  if (auto created = CreateFolder(dir); !created) {
+    return created;
   }
-  report["cases"] = std::move(cases);
-  return report;
+  if (auto created = CreateFolder(dir / kImagesFolder); !created) {
+    return created;
+  }
+  if (auto written = WriteFileAtomically(dir / kHtmlReportFile, HtmlReport(report)); !written) {
+    return written;
+  }
+  if (auto written = WriteFileAtomically(dir / kJunitFile, JunitXml(report)); !written) {
+    return written;
+  }
+  const std::string text =
+      ReportJson(report).dump(kJsonIndent, ' ', false, nlohmann::json::error_handler_t::replace) +
+      "\n";
+  return WriteFileAtomically(dir / kReportFile, text);
 }
 
 Result<void> WritePng(const fs::path& file, int width, int height, const std::vector<float>& rgba) {
@@ -394,19 +521,15 @@ Result<void> WriteReport(const RunResult& run, const fs::path& dir) {
   if (auto created = CreateFolder(dir); !created) {
     return created;
   }
-  if (auto created = CreateFolder(dir / kImagesFolder); !created) {
-    return created;
-  }
-  const std::vector<std::string> stems = UniqueStems(run);
+  Report report;
+  report.environment = run.environment;
+  const std::vector<std::string> stems = UniqueStems(StemNames(run));
   for (std::size_t i = 0; i < run.cases.size(); ++i) {
-    if (auto written = WriteCaseImages(run.cases[i], stems[i], dir); !written) {
-      return written;
-    }
+    auto images = WriteCaseImages(run.cases[i], stems[i], dir);
+    if (!images) return std::unexpected(images.error());
+    report.cases.push_back(ToReportCase(run.cases[i], *images));
   }
-  const std::string text =
-      ReportJson(run).dump(kJsonIndent, ' ', false, nlohmann::json::error_handler_t::replace) +
-      "\n";
-  return WriteFileAtomically(dir / kReportFile, text);
+  return WriteReportFiles(report, dir);
 }
 
 std::string ImageStem(std::string_view case_id) {

@@ -13,15 +13,18 @@ namespace shadecheck {
 
 /// Case status; ordered so that std::max of two keeps the worse.
 enum class CaseStatus {
+  kSkip,  // not run: listed under [[skip]] in cases/expectations.toml
   kPass,
   kXfail,  // failed, as its case file expects ([expect] status = "xfail")
   kFail,   // failed, or passed although expected to fail
   kError,
 };
 
-/// "pass", "fail", "error": the spelling in reports.
+/// "skip", "pass", "xfail", "fail", "error": the spelling in reports.
 constexpr std::string_view StatusName(CaseStatus status) {
   switch (status) {
+    case CaseStatus::kSkip:
+      return "skip";
     case CaseStatus::kPass:
       return "pass";
     case CaseStatus::kXfail:
@@ -37,11 +40,12 @@ constexpr std::string_view StatusName(CaseStatus status) {
 /// One case's outcome.
 struct CaseResult {
   std::string id;      // stable case id
+  std::string submission;  // the submission folder as given on the command line; empty for run
   std::string shader;  // shader name
   std::string path;    // case file
   std::string description;  // the case file's description
   CaseStatus status = CaseStatus::kError;
-  std::string message;  // kError: `path:line:col: what is wrong`; kXfail: the expected reason;
+  std::string message;  // kError: `path:line:col: what is wrong`; kXfail, kSkip: the reason;
                         // kFail of an xfail case: why its pass is unexpected; else empty
   std::optional<CompareResult> comparison;  // present unless kError
   std::int64_t depth_ties = 0;  // pixels excluded because two depths were within uncertainty

@@ -1,0 +1,103 @@
+#include "harness/cli/merge_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "harness/cli/cli_common.h"
+#include "harness/report/baseline.h"
+#include "harness/report/merge.h"
+#include "harness/report/report_reader.h"
+#include "harness/report/report_writer.h"
+
+namespace shadecheck {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The folder a report's image paths are relative to.
+fs::path FolderOf(const std::string& given) {
+  std::error_code error;
+  return fs::is_directory(given, error) ? fs::path(given) : fs::path(given).parent_path();
+}
+
+// Copies `relative` from folder `from` to folder `to` (atomically), unless they are one folder.
+Result<void> CopyImage(const fs::path& from, const fs::path& to, const std::string& relative) {
+  std::error_code error;
+  if (fs::exists(to / relative, error) && fs::equivalent(from / relative, to / relative, error)) {
+    return {};
+  }
+  std::ifstream in(from / relative, std::ios::binary);
+  if (!in) return Fail((from / relative).string() + ": cannot open the image the report names");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  fs::create_directories((to / relative).parent_path(), error);
+  return WriteFileAtomically(to / relative, bytes.str());
+}
+
+}  // namespace
+
+void AddMergeCommand(CLI::App& app, MergeArgs& args) {
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Combine shard reports into one report folder (every format regenerated)");
+  merge->add_option("reports", args.reports, "report.json files, or report folders")->required();
+  merge->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
+  merge->add_option("--baseline", args.baseline,
+                    "Compare the merged report with an earlier report.json");
+}
+
+int RunMergeCommand(const MergeArgs& args) {
+  std::vector<Report> reports;
+  for (const std::string& given : args.reports) {
+    auto read = ReadReport(given);
+    if (!read) {
+      std::cerr << read.error().message << "\n";
+      return kExitBadInput;
+    }
+    reports.push_back(std::move(*read));
+  }
+  auto merged = MergeReports(reports, args.reports);
+  if (!merged) {
+    std::cerr << merged.error().message << "\n";
+    return kExitBadInput;
+  }
+  const fs::path report_dir =
+      args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    for (const ReportCase& reported : reports[i].cases) {
+      for (const std::string* image :
+           {&reported.images.expected, &reported.images.actual, &reported.images.heatmap}) {
+        if (image->empty()) continue;
+        if (auto copied = CopyImage(FolderOf(args.reports[i]), report_dir, *image); !copied) {
+          std::cerr << "error: " << copied.error().message << "\n";
+          return kExitBadInput;
+        }
+      }
+    }
+  }
+  if (!args.baseline.empty()) {
+    auto baseline = ReadReport(args.baseline);
+    if (!baseline) {
+      std::cerr << baseline.error().message << "\n";
+      return kExitBadInput;
+    }
+    merged->regression = CompareWithBaseline(*baseline, *merged, args.baseline);
+  }
+  if (auto written = WriteReportFiles(*merged, report_dir); !written) {
+    std::cerr << "error: " << written.error().message << "\n";
+    return kExitBadInput;
+  }
+  const StatusCounts counts = CountStatuses(*merged);
+  std::cout << "merged " << reports.size() << " reports: " << counts.passed << " passed, "
+            << counts.failed << " failed";
+  if (counts.xfail > 0) std::cout << ", " << counts.xfail << " xfail";
+  if (counts.errors > 0) std::cout << ", " << counts.errors << " errors";
+  if (counts.skipped > 0) std::cout << ", " << counts.skipped << " skipped";
+  std::cout << "\nreport: " << (report_dir / kReportFile).string() << "\n";
+  return counts.failed + counts.errors > 0 ? kExitFail : kExitPass;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,317 @@
+#include "harness/cli/run_command.h"
+
+#include <fnmatch.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "harness/cases/expectations.h"
+#include "harness/cli/cli_common.h"
+#include "harness/cli/suite_loader.h"
+#include "harness/compile/compiler.h"
+#include "harness/render/renderer.h"
+#include "harness/report/baseline.h"
+#include "harness/report/journal.h"
+#include "harness/report/report_reader.h"
+#include "harness/report/report_writer.h"
+#include "harness/runner/runner.h"
+#include "harness/runner/shard.h"
+
+namespace shadecheck {
+namespace {
+
+namespace fs = std::filesystem;
+
+volatile std::sig_atomic_t g_interrupted = 0;
+
+// First SIGINT/SIGTERM: finish the case in flight, then stop. A second one ends the process.
+extern "C" void OnInterrupt(int signal_number) {
+  if (g_interrupted != 0) {
+    std::signal(signal_number, SIG_DFL);
+    std::raise(signal_number);
+    return;
+  }
+  g_interrupted = 1;
+}
+
+std::string CaseLine(const CaseResult& result) {
+  char metrics[160] = "";
+  if (result.comparison) {
+    const CompareResult& c = *result.comparison;
+    std::snprintf(metrics, sizeof metrics, "  max %.3g  over %lld", c.max_abs_error,
+                  static_cast<long long>(c.over_tolerance));
+    if (c.ambiguous > 0 || c.undefined > 0) {
+      std::snprintf(metrics + std::strlen(metrics), sizeof metrics - std::strlen(metrics),
+                    "  ambiguous %lld  undefined %lld", static_cast<long long>(c.ambiguous),
+                    static_cast<long long>(c.undefined));
+    }
+  }
+  std::string tag = result.status == CaseStatus::kPass    ? "PASS "
+                    : result.status == CaseStatus::kXfail ? "XFAIL"
+                    : result.status == CaseStatus::kFail  ? "FAIL "
+                    : result.status == CaseStatus::kSkip  ? "SKIP "
+                                                          : "ERROR";
+  std::string line = tag + " " + result.id + metrics;
+  if (!result.message.empty()) line += "\n      " + result.message;
+  return line;
+}
+
+std::optional<std::string> GetEnv(const std::string& name) {
+  const char* value = std::getenv(name.c_str());
+  if (value == nullptr) return std::nullopt;
+  return std::string(value);
+}
+
+std::string ErrorText(std::optional<double> error) {
+  if (!error) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", *error);
+  return text;
+}
+
+void PrintRegression(const Regression& regression) {
+  constexpr const char* kTags[] = {"NEW FAILURE", "FIXED      ", "STATUS     ", "ERROR      "};
+  int counts[4] = {};
+  std::cout << "against " << regression.baseline << ":\n";
+  for (const Change& change : regression.changes) {
+    const int kind = static_cast<int>(change.kind);
+    ++counts[kind];
+    std::cout << "  " << kTags[kind] << " " << StemName(change.submission, change.id) << "  "
+              << (change.before ? std::string(StatusName(*change.before)) : "absent") << " -> "
+              << StatusName(change.after);
+    if (change.kind == ChangeKind::kChangedError || change.before_error || change.after_error) {
+      std::cout << "  max " << ErrorText(change.before_error) << " -> "
+                << ErrorText(change.after_error);
+    }
+    std::cout << "\n";
+  }
+  std::cout << "  " << counts[0] << " new failures, " << counts[1] << " fixed, " << counts[2]
+            << " other status changes, " << counts[3] << " changed errors\n";
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, RunArgs& args) {
+  CLI::App* run = app.add_subcommand("run", "Run the case suite and write the report");
+  run->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  run->add_option("--shaders", args.shaders,
+                  "Take shader sources from this folder (binding files stay the project's); "
+                  "repeat it to fall back to later folders for files the first lacks");
+  run->add_option("--filter", args.filter, "Only case ids matching this glob (directional/*)");
+  run->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
+  run->add_flag("--all-images", args.all_images,
+                "Write expected, actual and heat-map images of every case, not only failing ones");
+  run->add_flag("--strict", args.strict,
+                "Fail pixels whose value GLSL leaves undefined (pow(0, 0), normalize(0), ...)");
+  run->add_flag("--resume", args.resume,
+                "Continue an interrupted run: keep the cases in the report folder's journal and "
+                "run the rest");
+  run->add_option("--baseline", args.baseline,
+                  "Compare with an earlier report.json: new failures, fixes, changed errors");
+  run->add_option("--shard", args.shard,
+                  "Run slice I of N (I/N, from 0), or N with the index from GTEST_SHARD_INDEX or "
+                  "JOB_COMPLETION_INDEX (docs/scaling.md)");
+}
+
+int RunRunCommand(const RunArgs& args) {
+  auto loaded = LoadSuite(args.cases, args.shaders);
+  if (!loaded) {
+    std::cerr << loaded.error().message << "\n";
+    return kExitBadInput;
+  }
+  Suite suite = std::move(*loaded);
+  auto expectations = LoadExpectations(CaseFolder(args.cases) / kExpectationsFileName);
+  if (!expectations) {
+    std::cerr << expectations.error().message << "\n";
+    return kExitBadInput;
+  }
+  if (auto checked = CheckExpectations(*expectations, suite.cases); !checked) {
+    std::cerr << checked.error().message << "\n";
+    return kExitBadInput;
+  }
+  ApplyExpectedFailures(*expectations, suite.cases);
+
+  std::vector<CaseSpec> cases;
+  for (CaseSpec& spec : suite.cases) {
+    if (args.filter.empty() || fnmatch(args.filter.c_str(), spec.id.c_str(), 0) == 0) {
+      cases.push_back(std::move(spec));
+    }
+  }
+  suite.cases.clear();
+  if (cases.empty()) {
+    std::cerr << "error: no case matches --filter '" << args.filter << "'\n";
+    return kExitBadInput;
+  }
+
+  // The plan: every case's stem over the whole run, then this shard's slice of it.
+  std::vector<WorkItem> items;
+  std::vector<std::string> stem_names;
+  for (const CaseSpec& spec : cases) {
+    items.push_back(WorkItem{"", spec.id});
+    stem_names.push_back(StemName("", spec.id));
+  }
+  const std::vector<std::string> stems = UniqueStems(stem_names);
+  auto shard = ResolveShard(args.shard, GetEnv);
+  if (!shard) {
+    std::cerr << shard.error().message << "\n";
+    return kExitBadInput;
+  }
+  std::vector<std::size_t> plan;
+  if (*shard) {
+    plan = ShardIndices(items, **shard);
+  } else {
+    for (std::size_t i = 0; i < items.size(); ++i) plan.push_back(i);
+  }
+
+  std::optional<Report> baseline;
+  if (!args.baseline.empty()) {
+    auto read = ReadReport(args.baseline);
+    if (!read) {
+      std::cerr << read.error().message << "\n";
+      return kExitBadInput;
+    }
+    baseline = std::move(*read);
+  }
+
+  const fs::path report_dir =
+      args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
+  std::map<std::string, ReportCase> resumed;
+  std::optional<Environment> journal_environment;
+  if (args.resume) {
+    auto journal = ReadJournal(report_dir);
+    if (!journal) {
+      std::cerr << journal.error().message << "\n";
+      return kExitBadInput;
+    }
+    journal_environment = journal->environment;
+    std::map<std::string, std::size_t> planned;
+    for (std::size_t i : plan) planned.emplace(items[i].case_id, i);
+    for (ReportCase& reported : journal->cases) {
+      if (!planned.contains(reported.result.id)) {
+        std::cerr << (report_dir / kJournalFile).string() << ": case '" << reported.result.id
+                  << "' is not part of this run; resume with the same --cases, --filter and "
+                     "--shard\n";
+        return kExitBadInput;
+      }
+      resumed.insert_or_assign(reported.result.id, std::move(reported));
+    }
+  }
+
+  auto renderer = CreateOsMesaRenderer();
+  if (!renderer) {
+    std::cerr << "error: " << renderer.error().message << "\n";
+    return kExitBadInput;
+  }
+  const Environment environment{(*renderer)->name(), (*renderer)->gl_renderer(),
+                                (*renderer)->gl_version(), Compiler::GlslangVersion(),
+                                Compiler::SpirvToolsVersion()};
+  if (journal_environment && !(journal_environment->renderer == environment.renderer &&
+                               journal_environment->gl_version == environment.gl_version &&
+                               journal_environment->glslang_version ==
+                                   environment.glslang_version &&
+                               journal_environment->spirv_tools_version ==
+                                   environment.spirv_tools_version &&
+                               journal_environment->backend == environment.backend)) {
+    std::cerr << (report_dir / kJournalFile).string()
+              << ": written with a different renderer or compiler (" << journal_environment->renderer
+              << ", " << journal_environment->gl_version
+              << "); run again without --resume\n";
+    return kExitBadInput;
+  }
+
+  RemoveStaleTemporaries(report_dir);
+  JournalContents kept{environment, {}};
+  for (std::size_t i : plan) {
+    if (auto it = resumed.find(items[i].case_id); it != resumed.end()) {
+      kept.cases.push_back(it->second);
+    }
+  }
+  auto journal = JournalWriter::Create(report_dir, kept);
+  if (!journal) {
+    std::cerr << "error: " << journal.error().message << "\n";
+    return kExitBadInput;
+  }
+  if (!resumed.empty()) {
+    std::cout << "resuming: " << resumed.size() << " of " << plan.size()
+              << " cases from the journal\n";
+  }
+
+  const Compiler compiler;
+  Runner runner(compiler, **renderer);
+  runner.set_keep_images(args.all_images);
+  runner.set_strict(args.strict);
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+
+  Report report;
+  report.environment = environment;
+  if (*shard) {
+    report.shard = ShardInfo{(*shard)->index, (*shard)->total, static_cast<int>(items.size())};
+  }
+  Suite one = suite;
+  for (std::size_t i : plan) {
+    const CaseSpec& spec = cases[i];
+    if (auto it = resumed.find(spec.id); it != resumed.end()) {
+      report.cases.push_back(std::move(it->second));
+      continue;
+    }
+    if (g_interrupted != 0) break;
+    CaseResult result;
+    if (auto reason = SkipReason(*expectations, spec.id)) {
+      result.id = spec.id;
+      result.shader = spec.shader;
+      result.path = spec.path;
+      result.description = spec.description;
+      result.status = CaseStatus::kSkip;
+      result.message = *reason;
+    } else {
+      one.cases = {spec};
+      result = std::move(runner.Run(one, nullptr).cases.front());
+    }
+    auto images = WriteCaseImages(result, stems[i], report_dir);
+    if (!images) {
+      std::cerr << "error: " << images.error().message << "\n";
+      return kExitBadInput;
+    }
+    std::cout << CaseLine(result) << std::endl;
+    ReportCase reported = ToReportCase(std::move(result), *images);
+    if (auto appended = journal->Append(reported); !appended) {
+      std::cerr << "error: " << appended.error().message << "\n";
+      return kExitBadInput;
+    }
+    report.cases.push_back(std::move(reported));
+  }
+  if (g_interrupted != 0 && report.cases.size() < plan.size()) {
+    std::cerr << "interrupted after " << report.cases.size() << " of " << plan.size()
+              << " cases; continue with the same command and --resume\n";
+    return kExitInterrupted;
+  }
+
+  if (baseline) {
+    report.regression = CompareWithBaseline(*baseline, report, args.baseline);
+    PrintRegression(*report.regression);
+  }
+  if (auto written = WriteReportFiles(report, report_dir); !written) {
+    std::cerr << "error: " << written.error().message << "\n";
+    return kExitBadInput;
+  }
+
+  const StatusCounts counts = CountStatuses(report);
+  std::cout << counts.passed << " passed, " << counts.failed << " failed";
+  if (counts.xfail > 0) std::cout << ", " << counts.xfail << " xfail";
+  if (counts.errors > 0) std::cout << ", " << counts.errors << " errors";
+  if (counts.skipped > 0) std::cout << ", " << counts.skipped << " skipped";
+  if (report.shard) std::cout << " (shard " << ShardName(**shard) << ")";
+  std::cout << "\nreport: " << (report_dir / kReportFile).string() << "\n";
+  return counts.failed + counts.errors > 0 ? kExitFail : kExitPass;
+}
+
+}  // namespace shadecheck

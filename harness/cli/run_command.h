@@ -1,0 +1,38 @@
+// `shadecheck run`: the case suite through the pipeline, into the report folder, with expected
+// failures and skips, sharding, a crash-safe journal, --resume and --baseline.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace shadecheck {
+
+/// Exit code of a run stopped by SIGINT or SIGTERM: finished cases are in the journal.
+inline constexpr int kExitInterrupted = 130;
+
+/// The options of `shadecheck run`.
+struct RunArgs {
+  std::string cases;                 // case folder; empty: the project's cases/
+  std::vector<std::string> shaders;  // shader folders, first wins
+  std::string filter;                // glob over case ids
+  std::string report_dir;            // empty: build/report
+  bool all_images = false;
+  bool strict = false;
+  bool resume = false;                // continue the journal in report_dir
+  std::string baseline;               // an earlier report.json to compare with
+  std::optional<std::string> shard;  // "I/N" or "N" (index from the environment)
+};
+
+/// Adds the `run` subcommand to `app`; parsing fills `args`.
+void AddRunCommand(CLI::App& app, RunArgs& args);
+
+/// Runs the suite and writes the reports. Exit code 0 when nothing is unexpected, 1 when a case
+/// fails or errs unexpectedly, 2 on bad input, kExitInterrupted when interrupted.
+int RunRunCommand(const RunArgs& args);
+
+}  // namespace shadecheck

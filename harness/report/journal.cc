@@ -1,0 +1,137 @@
+#include "harness/report/journal.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/report/report_reader.h"
+#include "harness/report/report_writer.h"
+
+namespace shadecheck {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kJournalVersion = 1;  // the header's "journal" value; bumped with the line format
+constexpr std::string_view kTemporarySuffix = ".tmp";
+
+std::string Line(const nlohmann::ordered_json& json) {
+  return json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+std::string HeaderLine(const Environment& environment) {
+  nlohmann::ordered_json header;
+  header["journal"] = kJournalVersion;
+  nlohmann::ordered_json env;
+  env["backend"] = environment.backend;
+  env["renderer"] = environment.renderer;
+  env["gl_version"] = environment.gl_version;
+  env["glslang_version"] = environment.glslang_version;
+  env["spirv_tools_version"] = environment.spirv_tools_version;
+  header["environment"] = std::move(env);
+  return Line(header);
+}
+
+}  // namespace
+
+Result<JournalContents> ReadJournal(const fs::path& dir) {
+  const fs::path file = dir / kJournalFile;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Fail(file.string() + ": no journal to resume from (run without --resume first)");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  JournalContents contents;
+  std::size_t begin = 0;
+  int line = 0;
+  while (begin < text.size()) {
+    const std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) break;  // torn last line: the case in flight
+    ++line;
+    const std::string where = file.string() + ":" + std::to_string(line);
+    nlohmann::json json;
+    try {
+      json = nlohmann::json::parse(text.substr(begin, end - begin));
+    } catch (const nlohmann::json::parse_error& e) {
+      return Fail(where + ": not JSON: " + e.what());
+    }
+    if (line == 1) {
+      if (!json.is_object() || !json.contains("journal") || json["journal"] != kJournalVersion) {
+        return Fail(where + ": not a shadecheck journal header (version " +
+                    std::to_string(kJournalVersion) + ")");
+      }
+      auto environment = EnvironmentFromJson(json.value("environment", nlohmann::json()), where);
+      if (!environment) return std::unexpected(environment.error());
+      contents.environment = std::move(*environment);
+    } else {
+      auto reported = CaseFromJson(json, where);
+      if (!reported) return std::unexpected(reported.error());
+      contents.cases.push_back(std::move(*reported));
+    }
+    begin = end + 1;
+  }
+  if (line == 0) return Fail(file.string() + ": empty journal (no header line)");
+  return contents;
+}
+
+void RemoveStaleTemporaries(const fs::path& dir) {
+  for (const fs::path& folder : {dir, dir / kImagesFolder}) {
+    std::error_code error;
+    for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+      if (it->path().extension() == kTemporarySuffix) {
+        std::error_code ignored;
+        fs::remove(it->path(), ignored);
+      }
+    }
+  }
+}
+
+Result<JournalWriter> JournalWriter::Create(const fs::path& dir, const JournalContents& contents) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) return Fail(dir.string() + ": cannot create folder: " + error.message());
+  std::string text = HeaderLine(contents.environment);
+  for (const ReportCase& reported : contents.cases) text += Line(CaseJson(reported));
+  const fs::path file = dir / kJournalFile;
+  if (auto written = WriteFileAtomically(file, text); !written) {
+    return std::unexpected(written.error());
+  }
+  const int fd = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) {
+    return Fail(file.string() + ": cannot open for appending: " +
+                std::generic_category().message(errno));
+  }
+  return JournalWriter(file, fd);
+}
+
+JournalWriter::JournalWriter(JournalWriter&& other) noexcept
+    : file_(std::move(other.file_)), fd_(other.fd_) {
+  other.fd_ = -1;
+}
+
+JournalWriter::~JournalWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+Result<void> JournalWriter::Append(const ReportCase& reported) {
+  const std::string line = Line(CaseJson(reported));
+  // One write(2) with O_APPEND: the kernel has the whole line once it returns.
+  std::size_t written = 0;
+  while (written < line.size()) {
+    const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      return Fail(file_.string() + ": cannot append: " + std::generic_category().message(errno));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  return {};
+}
+
+}  // namespace shadecheck

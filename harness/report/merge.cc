@@ -1,0 +1,106 @@
+#include "harness/report/merge.h"
+
+#include <map>
+#include <set>
+
+#include "harness/report/report_writer.h"
+
+namespace shadecheck {
+namespace {
+
+bool SameEnvironment(const Environment& a, const Environment& b) {
+  return a.backend == b.backend && a.renderer == b.renderer && a.gl_version == b.gl_version &&
+         a.glslang_version == b.glslang_version && a.spirv_tools_version == b.spirv_tools_version;
+}
+
+// The shards' cases in the run's order: case k of the run is case k / total of shard k % total.
+// A case and the report it came from.
+using Source = std::pair<const ReportCase*, std::size_t>;
+
+Result<std::vector<Source>> Interleave(const std::vector<Report>& reports,
+                                                  const std::vector<std::string>& names) {
+  const ShardInfo first = *reports[0].shard;
+  std::map<int, std::size_t> by_index;
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    const ShardInfo& shard = *reports[i].shard;
+    if (shard.total != first.total || shard.run_cases != first.run_cases) {
+      return Fail("error: " + names[i] + " is shard " + std::to_string(shard.index) + " of " +
+                  std::to_string(shard.total) + " with " + std::to_string(shard.run_cases) +
+                  " cases, but " + names[0] + " is one of " + std::to_string(first.total) +
+                  " with " + std::to_string(first.run_cases) + ": not shards of one run");
+    }
+    auto [it, inserted] = by_index.emplace(shard.index, i);
+    if (!inserted) {
+      return Fail("error: " + names[i] + " and " + names[it->second] + " are both shard " +
+                  std::to_string(shard.index) + " of " + std::to_string(shard.total));
+    }
+    const int expected = first.run_cases > shard.index
+                             ? (first.run_cases - shard.index + first.total - 1) / first.total
+                             : 0;
+    if (static_cast<int>(reports[i].cases.size()) != expected) {
+      return Fail("error: " + names[i] + " holds " + std::to_string(reports[i].cases.size()) +
+                  " cases; shard " + std::to_string(shard.index) + " of " +
+                  std::to_string(shard.total) + " of " + std::to_string(first.run_cases) +
+                  " cases has " + std::to_string(expected) + " (an interrupted shard? resume it)");
+    }
+  }
+  for (int index = 0; index < first.total; ++index) {
+    if (!by_index.contains(index)) {
+      return Fail("error: shard " + std::to_string(index) + " of " + std::to_string(first.total) +
+                  " is missing");
+    }
+  }
+  std::vector<Source> cases;
+  for (int k = 0; k < first.run_cases; ++k) {
+    const std::size_t report = by_index[k % first.total];
+    cases.emplace_back(&reports[report].cases[static_cast<std::size_t>(k / first.total)], report);
+  }
+  return cases;
+}
+
+}  // namespace
+
+Result<Report> MergeReports(const std::vector<Report>& reports,
+                            const std::vector<std::string>& names) {
+  if (reports.empty()) return Fail("error: no reports to merge");
+  Report merged;
+  merged.environment = reports[0].environment;
+  std::size_t sharded = 0;
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    if (!SameEnvironment(reports[i].environment, merged.environment)) {
+      return Fail("error: " + names[i] + " was run on " + reports[i].environment.renderer + ", " +
+                  reports[i].environment.gl_version + "; " + names[0] + " on " +
+                  merged.environment.renderer + ", " + merged.environment.gl_version +
+                  ": results of different environments do not merge");
+    }
+    sharded += reports[i].shard.has_value();
+  }
+  std::vector<Source> cases;
+  if (sharded == reports.size()) {
+    auto interleaved = Interleave(reports, names);
+    if (!interleaved) return std::unexpected(interleaved.error());
+    cases = std::move(*interleaved);
+  } else if (sharded > 0) {
+    return Fail("error: some reports are shards and some are not; merge the shards of one run "
+                "first");
+  } else {
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+      for (const ReportCase& reported : reports[i].cases) cases.emplace_back(&reported, i);
+    }
+  }
+  std::map<std::string, std::pair<nlohmann::ordered_json, std::size_t>> seen;  // json, report
+  for (const auto& [reported, report] : cases) {
+    nlohmann::ordered_json json = CaseJson(*reported);
+    auto [it, inserted] = seen.try_emplace(CaseKey(reported->result), json, report);
+    if (inserted) {
+      merged.cases.push_back(*reported);
+    } else if (it->second.first != json) {
+      return Fail("error: case '" + StemName(reported->result.submission, reported->result.id) +
+                  "' has different results in " + names[it->second.second] + " and " +
+                  names[report]);
+    }
+  }
+  return merged;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,218 @@
+#include "harness/report/report_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "harness/report/report_writer.h"
+
+namespace shadecheck {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr int kOldestReadableSchema = 1;  // version 1 lacks `submission` and `skip`, else alike
+
+using Json = nlohmann::json;
+
+// A field read failed; nlohmann's exceptions are turned into this at the entry points.
+struct FieldError {
+  std::string message;
+};
+
+const Json& Field(const Json& object, const char* key) {
+  if (!object.is_object() || !object.contains(key)) {
+    throw FieldError{"missing '" + std::string(key) + "'"};
+  }
+  return object.at(key);
+}
+
+std::string String(const Json& object, const char* key) {
+  const Json& value = Field(object, key);
+  if (!value.is_string()) throw FieldError{"'" + std::string(key) + "' is not a string"};
+  return value.get<std::string>();
+}
+
+std::string OptionalString(const Json& object, const char* key) {
+  return object.contains(key) ? String(object, key) : std::string();
+}
+
+std::int64_t Integer(const Json& object, const char* key) {
+  const Json& value = Field(object, key);
+  if (!value.is_number_integer()) throw FieldError{"'" + std::string(key) + "' is not an integer"};
+  return value.get<std::int64_t>();
+}
+
+// A number; null stands for +inf (or, for `nan_for_null`, an unknown value).
+double Number(const Json& value, const std::string& key, double null_value = kInfinity) {
+  if (value.is_null()) return null_value;
+  if (!value.is_number()) throw FieldError{"'" + key + "' is not a number"};
+  return value.get<double>();
+}
+
+int ChannelIndex(const Json& value, const std::string& key) {
+  if (value.is_null()) return -1;
+  static constexpr std::string_view kNames[] = {"r", "g", "b", "a"};
+  if (value.is_string()) {
+    for (int c = 0; c < 4; ++c) {
+      if (value.get<std::string>() == kNames[c]) return c;
+    }
+  }
+  throw FieldError{"'" + key + "' is not \"r\", \"g\", \"b\", \"a\" or null"};
+}
+
+// [x, y] or null (-1, -1).
+std::pair<int, int> Pixel(const Json& value, const std::string& key) {
+  if (value.is_null()) return {-1, -1};
+  if (!value.is_array() || value.size() != 2 || !value[0].is_number_integer() ||
+      !value[1].is_number_integer()) {
+    throw FieldError{"'" + key + "' is not [x, y] or null"};
+  }
+  return {value[0].get<int>(), value[1].get<int>()};
+}
+
+CompareResult MetricsFromJson(const Json& m) {
+  CompareResult c;
+  c.compared = Integer(m, "compared");
+  c.excluded = Integer(m, "excluded");
+  c.over_tolerance = Integer(m, "over_tolerance");
+  c.non_finite = Integer(m, "non_finite");
+  c.fraction_over = Number(Field(m, "fraction_over"), "fraction_over");
+  c.max_abs_error = Number(Field(m, "max_abs_error"), "max_abs_error");
+  std::tie(c.max_x, c.max_y) = Pixel(Field(m, "max_pixel"), "max_pixel");
+  c.max_channel = ChannelIndex(Field(m, "max_channel"), "max_channel");
+  c.rmse = Number(Field(m, "rmse"), "rmse");
+  c.abs_tolerance = Number(Field(m, "tolerance"), "tolerance");
+  c.passed = c.over_tolerance == 0;
+  c.used_bands = m.contains("ambiguous");
+  if (c.used_bands) {
+    c.ambiguous = Integer(m, "ambiguous");
+    c.undefined = Integer(m, "undefined");
+    c.band_median = Number(Field(m, "band_median"), "band_median");
+    c.band_p99 = Number(Field(m, "band_p99"), "band_p99");
+    c.band_median_ulps = Number(Field(m, "band_median_ulps"), "band_median_ulps");
+    c.band_p99_ulps = Number(Field(m, "band_p99_ulps"), "band_p99_ulps");
+    if (m.contains("worst")) {
+      const Json& w = m.at("worst");
+      std::tie(c.worst.x, c.worst.y) = Pixel(Field(w, "pixel"), "worst.pixel");
+      c.worst.channel = ChannelIndex(Field(w, "channel"), "worst.channel");
+      c.worst.expected = Number(Field(w, "expected"), "worst.expected");
+      const Json& band = Field(w, "band");
+      if (!band.is_array() || band.size() != 2) throw FieldError{"'worst.band' is not [lo, hi]"};
+      c.worst.lo = Number(band[0], "worst.band", -kInfinity);
+      c.worst.hi = Number(band[1], "worst.band");
+      c.worst.actual = Number(Field(w, "actual"), "worst.actual",
+                              std::numeric_limits<double>::quiet_NaN());
+      c.worst.margin = Number(Field(w, "margin"), "worst.margin", -kInfinity);
+    }
+  }
+  return c;
+}
+
+ReportCase CaseFromJsonOrThrow(const Json& json) {
+  if (!json.is_object()) throw FieldError{"a case is not an object"};
+  ReportCase reported;
+  CaseResult& r = reported.result;
+  r.id = String(json, "id");
+  r.submission = OptionalString(json, "submission");
+  r.shader = String(json, "shader");
+  r.path = String(json, "path");
+  r.description = OptionalString(json, "description");
+  const std::string status = String(json, "status");
+  const auto parsed = StatusFromName(status);
+  if (!parsed) throw FieldError{"case '" + r.id + "': unknown status '" + status + "'"};
+  r.status = *parsed;
+  r.message = OptionalString(json, "message");
+  if (json.contains("metrics")) {
+    const Json& metrics = json.at("metrics");
+    r.comparison = MetricsFromJson(metrics);
+    r.depth_ties = metrics.contains("depth_ties") ? Integer(metrics, "depth_ties") : 0;
+  }
+  if (json.contains("images")) {
+    const Json& images = json.at("images");
+    reported.images.expected = OptionalString(images, "expected");
+    reported.images.actual = OptionalString(images, "actual");
+    reported.images.heatmap = OptionalString(images, "heatmap");
+  }
+  return reported;
+}
+
+Environment EnvironmentOrThrow(const Json& json) {
+  return Environment{String(json, "backend"), String(json, "renderer"), String(json, "gl_version"),
+                     String(json, "glslang_version"), String(json, "spirv_tools_version")};
+}
+
+}  // namespace
+
+std::optional<CaseStatus> StatusFromName(std::string_view name) {
+  for (CaseStatus s : {CaseStatus::kSkip, CaseStatus::kPass, CaseStatus::kXfail, CaseStatus::kFail,
+                       CaseStatus::kError}) {
+    if (StatusName(s) == name) return s;
+  }
+  return std::nullopt;
+}
+
+Result<ReportCase> CaseFromJson(const nlohmann::json& json, const std::string& where) {
+  try {
+    return CaseFromJsonOrThrow(json);
+  } catch (const FieldError& e) {
+    return Fail(where + ": " + e.message);
+  } catch (const nlohmann::json::exception& e) {
+    return Fail(where + ": " + e.what());
+  }
+}
+
+Result<Environment> EnvironmentFromJson(const nlohmann::json& json, const std::string& where) {
+  try {
+    return EnvironmentOrThrow(json);
+  } catch (const FieldError& e) {
+    return Fail(where + ": environment: " + e.message);
+  }
+}
+
+Result<Report> ReadReport(const std::filesystem::path& given) {
+  std::error_code error;
+  const std::filesystem::path file =
+      std::filesystem::is_directory(given, error) ? given / kReportFile : given;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Fail(file.string() + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string where = file.string();
+  Json json;
+  try {
+    json = Json::parse(text.str());
+  } catch (const Json::parse_error& e) {
+    return Fail(where + ": not JSON: " + e.what());
+  }
+  Report report;
+  try {
+    const std::int64_t version = Integer(json, "schema_version");
+    if (version < kOldestReadableSchema || version > kReportSchemaVersion) {
+      return Fail(where + ": schema_version " + std::to_string(version) + " is not one this build reads (" +
+                  std::to_string(kOldestReadableSchema) + " to " +
+                  std::to_string(kReportSchemaVersion) + ")");
+    }
+    report.environment = EnvironmentOrThrow(Field(json, "environment"));
+    if (json.contains("shard")) {
+      const Json& shard = json.at("shard");
+      report.shard = ShardInfo{static_cast<int>(Integer(shard, "index")),
+                               static_cast<int>(Integer(shard, "total")),
+                               static_cast<int>(Integer(shard, "run_cases"))};
+    }
+    const Json& cases = Field(json, "cases");
+    if (!cases.is_array()) throw FieldError{"'cases' is not an array"};
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      auto reported = CaseFromJson(cases[i], where + ": cases[" + std::to_string(i) + "]");
+      if (!reported) return std::unexpected(reported.error());
+      report.cases.push_back(std::move(*reported));
+    }
+  } catch (const FieldError& e) {
+    return Fail(where + ": " + e.message);
+  } catch (const Json::exception& e) {
+    return Fail(where + ": " + e.what());
+  }
+  return report;
+}
+
+}  // namespace shadecheck
