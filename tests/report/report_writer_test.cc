@@ -164,7 +164,7 @@ using Rgba = std::array<std::uint8_t, 4>;
 
 TEST(ReportJsonTest, SummaryCountsStatuses) {
   const nlohmann::ordered_json report = ReportJson(SampleRun());
-  EXPECT_EQ(report["schema_version"], 1);
+  EXPECT_EQ(report["schema_version"], 2);
   EXPECT_EQ(report["summary"]["passed"], 1);
   EXPECT_EQ(report["summary"]["failed"], 1);
   EXPECT_EQ(report["summary"]["errors"], 1);
@@ -241,17 +241,17 @@ TEST(ReportJsonTest, KeysInDocumentedOrder) {
   RunResult run = SampleRun();
   run.cases = {PassingCase(), ErrorCase()};
   const std::string expected =
-      R"j({"schema_version":1,)j"
+      R"j({"schema_version":2,)j"
       R"j("environment":{"backend":"osmesa","renderer":"llvmpipe (LLVM 15.0.6, 256 bits)",)j"
       R"j("gl_version":"4.5 (Core Profile) Mesa 22.3.6","glslang_version":"11:11.13.0",)j"
       R"j("spirv_tools_version":"v2022.4"},)j"
-      R"j("summary":{"passed":1,"failed":0,"xfail":0,"errors":1,"total":2},)j"
+      R"j("summary":{"passed":1,"failed":0,"xfail":0,"errors":1,"skipped":0,"total":2},)j"
       R"j("cases":[)j"
-      R"j({"id":"directional/lit","shader":"lambert","path":"cases/directional/lit.toml",)j"
+      R"j({"id":"directional/lit","submission":"","shader":"lambert","path":"cases/directional/lit.toml",)j"
       R"j("status":"pass","metrics":{"compared":6,"excluded":0,"over_tolerance":0,)j"
       R"j("non_finite":0,"fraction_over":0.0,"max_abs_error":0.0,"max_pixel":null,)j"
       R"j("max_channel":null,"rmse":0.0,"tolerance":0.0009765625,"depth_ties":0}},)j"
-      R"j({"id":"broken","shader":"phong","path":"cases/broken.toml","status":"error",)j"
+      R"j({"id":"broken","submission":"","shader":"phong","path":"cases/broken.toml","status":"error",)j"
       R"j("message":"cases/broken.toml:3:1: unknown key 'foo'"}]})j";
   EXPECT_EQ(ReportJson(run).dump(), expected);
 }
