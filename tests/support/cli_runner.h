@@ -33,7 +33,11 @@ inline std::string Quote(const std::string& s) { return "'" + s + "'"; }
 inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std::string& args,
                              const std::string& env = "") {
   const std::filesystem::path err = scratch_dir / "stderr.txt";
-  const std::string command = "cd " + Quote(SHADECHECK_SOURCE_DIR) + " && " + env + " " +
+  // Sharding variables of the test's own environment must not slice the run under test.
+  const std::string command = "cd " + Quote(SHADECHECK_SOURCE_DIR) +
+                              " && env -u GTEST_SHARD_INDEX -u GTEST_TOTAL_SHARDS "
+                              "-u JOB_COMPLETION_INDEX -u SHADECHECK_TOTAL_SHARDS " +
+                              env + " " +
                               Quote(SHADECHECK_BINARY) + " " + args + " 2>" + Quote(err.string());
   Outcome outcome;
   FILE* pipe = popen(command.c_str(), "r");

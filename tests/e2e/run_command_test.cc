@@ -1,0 +1,313 @@
+// `shadecheck run` over the real pipeline: interrupted and resumed runs, shards merged back,
+// baselines and the expectations file. Every comparison is with an uninterrupted real run.
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <set>
+#include <thread>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/cli_runner.h"
+#include "tests/support/process.h"
+#include "tests/support/temp_folder.h"
+
+namespace shadecheck {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::Outcome;
+using testing::Process;
+using testing::Quote;
+using testing::Slurp;
+
+const fs::path kProject = SHADECHECK_SOURCE_DIR;
+// The journal lines (header included) to wait for before interrupting a run: well into the
+// suite of about 125 cases, far from its end.
+constexpr int kLinesBeforeKill = 20;
+// How long a run may take to reach them before the test gives up (a hang, not a timing check).
+constexpr auto kGiveUpAfter = std::chrono::seconds(60);
+
+Outcome Shadecheck(const TempFolder& scratch, const std::string& args) {
+  return testing::RunShadecheck(scratch.root(), args);
+}
+
+int CountLines(const fs::path& file) {
+  const std::string text = Slurp(file);
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+std::set<std::string> Files(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (entry.is_regular_file()) names.insert(fs::relative(entry.path(), dir).string());
+  }
+  return names;
+}
+
+// The report files of `actual` equal those of `expected`, byte for byte; images too.
+void ExpectSameReports(const fs::path& expected, const fs::path& actual) {
+  for (const char* file : {"report.json", "junit.xml", "report.html"}) {
+    ASSERT_TRUE(fs::exists(actual / file)) << file;
+    EXPECT_TRUE(Slurp(expected / file) == Slurp(actual / file)) << file << " differs";
+  }
+  std::set<std::string> expected_files = Files(expected);
+  std::set<std::string> actual_files = Files(actual);
+  expected_files.erase("journal.jsonl");
+  actual_files.erase("journal.jsonl");
+  EXPECT_EQ(actual_files, expected_files);
+  for (const std::string& file : expected_files) {
+    if (file.starts_with("images/")) {
+      EXPECT_TRUE(Slurp(expected / file) == Slurp(actual / file)) << file << " differs";
+    }
+  }
+}
+
+// Starts a whole-suite run into `report`, interrupts it with `signal_number` once the journal
+// holds kLinesBeforeKill lines, and returns its exit code.
+int InterruptedRun(const TempFolder& scratch, const fs::path& report, int signal_number) {
+  Process run({"run", "--report-dir", report.string()}, scratch.root() / "out.txt",
+              scratch.root() / "err.txt");
+  const auto give_up = std::chrono::steady_clock::now() + kGiveUpAfter;
+  while (CountLines(report / "journal.jsonl") < kLinesBeforeKill &&
+         std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  run.Signal(signal_number);
+  return run.Wait();
+}
+
+TEST(RunCommand, ResumeAfterSigkillGivesTheUninterruptedReport) {
+  const TempFolder scratch;
+  const fs::path whole = scratch.root() / "whole";
+  const fs::path cut = scratch.root() / "cut";
+  ASSERT_EQ(Shadecheck(scratch, "run --report-dir " + Quote(whole.string())).exit_code, 0);
+  const int total = nlohmann::json::parse(Slurp(whole / "report.json"))["summary"]["total"];
+
+  EXPECT_EQ(InterruptedRun(scratch, cut, SIGKILL), 128 + SIGKILL);
+  EXPECT_FALSE(fs::exists(cut / "report.json"));
+  const int journaled = CountLines(cut / "journal.jsonl") - 1;
+  ASSERT_GE(journaled, kLinesBeforeKill - 1);
+  ASSERT_LT(journaled, total) << "the run ended before it was killed: the test proves nothing";
+
+  const Outcome resumed = Shadecheck(scratch, "run --resume --report-dir " + Quote(cut.string()));
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_THAT(resumed.out, HasSubstr("resuming: " + std::to_string(journaled) + " of " +
+                                     std::to_string(total) + " cases from the journal"));
+  ExpectSameReports(whole, cut);
+}
+
+TEST(RunCommand, ResumeAfterSigintGivesTheUninterruptedReport) {
+  const TempFolder scratch;
+  const fs::path whole = scratch.root() / "whole";
+  const fs::path cut = scratch.root() / "cut";
+  ASSERT_EQ(Shadecheck(scratch, "run --report-dir " + Quote(whole.string())).exit_code, 0);
+  const int total = nlohmann::json::parse(Slurp(whole / "report.json"))["summary"]["total"];
+
+  EXPECT_EQ(InterruptedRun(scratch, cut, SIGINT), 130);
+  EXPECT_THAT(Slurp(scratch.root() / "err.txt"),
+              HasSubstr("; continue with the same command and --resume"));
+  const int journaled = CountLines(cut / "journal.jsonl") - 1;
+  ASSERT_LT(journaled, total) << "the run ended before it was interrupted";
+
+  const Outcome resumed = Shadecheck(scratch, "run --resume --report-dir " + Quote(cut.string()));
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  ExpectSameReports(whole, cut);
+}
+
+TEST(RunCommand, ResumeOfAFinishedRunRunsNothing) {
+  const TempFolder scratch;
+  const fs::path report = scratch.root() / "r";
+  ASSERT_EQ(Shadecheck(scratch, "run --filter 'ambient/*' --report-dir " + Quote(report.string()))
+                .exit_code,
+            0);
+  const std::string first = Slurp(report / "report.json");
+  const Outcome again =
+      Shadecheck(scratch, "run --resume --filter 'ambient/*' --report-dir " + Quote(report.string()));
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_THAT(again.out, Not(HasSubstr("PASS ")));
+  EXPECT_EQ(Slurp(report / "report.json"), first);
+}
+
+TEST(RunCommand, ResumeWithADifferentFilterIsBadInput) {
+  const TempFolder scratch;
+  const fs::path report = scratch.root() / "r";
+  ASSERT_EQ(Shadecheck(scratch, "run --filter 'ambient/*' --report-dir " + Quote(report.string()))
+                .exit_code,
+            0);
+  const Outcome o = Shadecheck(scratch, "run --resume --filter 'spot/*' --report-dir " +
+                                            Quote(report.string()));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("journal.jsonl: case 'ambient/basic' is not part of this run"));
+}
+
+TEST(RunCommand, ResumeWithoutJournalIsBadInput) {
+  const TempFolder scratch;
+  const Outcome o =
+      Shadecheck(scratch, "run --resume --report-dir " + Quote((scratch.root() / "r").string()));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("no journal to resume from"));
+}
+
+TEST(RunCommand, ThreeShardProcessesMergeIntoTheSingleRunsReport) {
+  const TempFolder scratch;
+  const fs::path whole = scratch.root() / "whole";
+  ASSERT_EQ(Shadecheck(scratch, "run --report-dir " + Quote(whole.string())).exit_code, 0);
+  // The three ways of naming a shard, each in its own process, all at once.
+  const fs::path s0 = scratch.root() / "s0", s1 = scratch.root() / "s1", s2 = scratch.root() / "s2";
+  Process p0({"run", "--shard", "0/3", "--report-dir", s0.string()}, scratch.root() / "o0",
+             scratch.root() / "e0");
+  Process p1({"run", "--report-dir", s1.string()}, scratch.root() / "o1", scratch.root() / "e1",
+             {"GTEST_SHARD_INDEX=1", "GTEST_TOTAL_SHARDS=3"});
+  Process p2({"run", "--shard", "3", "--report-dir", s2.string()}, scratch.root() / "o2",
+             scratch.root() / "e2", {"JOB_COMPLETION_INDEX=2"});
+  EXPECT_EQ(p0.Wait(), 0) << Slurp(scratch.root() / "e0");
+  EXPECT_EQ(p1.Wait(), 0) << Slurp(scratch.root() / "e1");
+  EXPECT_EQ(p2.Wait(), 0) << Slurp(scratch.root() / "e2");
+  const auto shard1 = nlohmann::json::parse(Slurp(s1 / "report.json"));
+  EXPECT_EQ(shard1["shard"]["index"], 1);
+  EXPECT_EQ(shard1["shard"]["total"], 3);
+
+  const fs::path merged = scratch.root() / "merged";
+  const Outcome o = Shadecheck(scratch, "merge " + Quote((s2 / "report.json").string()) + " " +
+                                            Quote(s0.string()) + " " + Quote(s1.string()) +
+                                            " --report-dir " + Quote(merged.string()));
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("merged 3 reports: "));
+  ExpectSameReports(whole, merged);
+}
+
+TEST(RunCommand, MergeOfTwoOfThreeShardsIsBadInput) {
+  const TempFolder scratch;
+  const fs::path s0 = scratch.root() / "s0", s1 = scratch.root() / "s1";
+  ASSERT_EQ(Shadecheck(scratch, "run --filter 'ambient/*' --shard 0/3 --report-dir " +
+                                    Quote(s0.string()))
+                .exit_code,
+            0);
+  ASSERT_EQ(Shadecheck(scratch, "run --filter 'ambient/*' --shard 1/3 --report-dir " +
+                                    Quote(s1.string()))
+                .exit_code,
+            0);
+  const Outcome o = Shadecheck(scratch, "merge " + Quote(s0.string()) + " " + Quote(s1.string()) +
+                                            " --report-dir " + Quote((scratch.root() / "m").string()));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.err, "error: shard 2 of 3 is missing\n");
+}
+
+TEST(RunCommand, BadShardIsBadInput) {
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "run --shard 3/3");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.err, "error: --shard '3/3': the index must be below the total (shards count from 0)\n");
+}
+
+// A copy of the project's shaders with directional.frag's diffuse term unclamped.
+fs::path BrokenShaders(const TempFolder& scratch) {
+  const fs::path dir = scratch.root() / "broken";
+  fs::create_directories(dir);
+  for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
+    if (entry.is_regular_file()) fs::copy_file(entry.path(), dir / entry.path().filename());
+  }
+  std::string frag = Slurp(kProject / "shaders" / "directional.frag");
+  const std::string clamped = "max(0.0, dot(Normal, LightDirection))";
+  frag.replace(frag.find(clamped), clamped.size(), "dot(Normal, LightDirection)");
+  scratch.Write("broken/directional.frag", frag);
+  return dir;
+}
+
+TEST(RunCommand, BaselineReportsNewFailuresAndFixes) {
+  const TempFolder scratch;
+  const fs::path good = scratch.root() / "good";
+  const fs::path bad = scratch.root() / "bad";
+  const std::string filter = " --filter 'directional/backlit*'";
+  ASSERT_EQ(Shadecheck(scratch, "run" + filter + " --report-dir " + Quote(good.string())).exit_code, 0);
+  const Outcome broken =
+      Shadecheck(scratch, "run" + filter + " --shaders " + Quote(BrokenShaders(scratch).string()) +
+                              " --report-dir " + Quote(bad.string()) + " --baseline " +
+                              Quote((good / "report.json").string()));
+  EXPECT_EQ(broken.exit_code, 1);
+  EXPECT_THAT(broken.out, HasSubstr("  NEW FAILURE directional/backlit  pass -> fail  max "));
+  const auto json = nlohmann::json::parse(Slurp(bad / "report.json"));
+  EXPECT_GE(json["baseline"]["new_failures"], 1);
+  EXPECT_EQ(json["baseline"]["changes"][0]["kind"], "new_failure");
+  EXPECT_EQ(json["baseline"]["changes"][0]["before"]["status"], "pass");
+
+  const Outcome fixed = Shadecheck(scratch, "run" + filter + " --report-dir " +
+                                                Quote((scratch.root() / "fixed").string()) +
+                                                " --baseline " + Quote((bad / "report.json").string()));
+  EXPECT_EQ(fixed.exit_code, 0);
+  EXPECT_THAT(fixed.out, HasSubstr("  FIXED       directional/backlit  fail -> pass  max "));
+  EXPECT_THAT(fixed.out, HasSubstr(" 0 new failures, "));
+}
+
+TEST(RunCommand, MissingBaselineIsBadInput) {
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "run --baseline " + Quote((scratch.root() / "no.json").string()));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.err, (scratch.root() / "no.json").string() + ": cannot open file\n");
+}
+
+// A case folder holding the project's cases of `shader` and `expectations` as expectations.toml.
+fs::path CasesWith(const TempFolder& scratch, const std::string& expectations,
+                   const std::string& shader = "ambient") {
+  const fs::path dir = scratch.root() / "cases";
+  fs::create_directories(dir);
+  fs::copy(kProject / "cases" / shader, dir / shader, fs::copy_options::recursive);
+  scratch.Write("cases/expectations.toml", expectations);
+  return dir;
+}
+
+TEST(RunCommand, SkipsAndExpectedFailuresFromTheExpectationsFile) {
+  const TempFolder scratch;
+  const fs::path cases = CasesWith(scratch,
+                                   "[[skip]]\ncase = \"ambient/basic\"\nreason = \"too plain\"\n");
+  const fs::path report = scratch.root() / "r";
+  const Outcome o = Shadecheck(scratch, "run --cases " + Quote(cases.string()) + " --report-dir " +
+                                            Quote(report.string()));
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("SKIP  ambient/basic\n      too plain\n"));
+  EXPECT_THAT(o.out, HasSubstr(", 1 skipped\n"));
+  const auto json = nlohmann::json::parse(Slurp(report / "report.json"));
+  EXPECT_EQ(json["summary"]["skipped"], 1);
+  EXPECT_EQ(json["cases"][0]["status"], "skip");
+  EXPECT_THAT(Slurp(report / "junit.xml"), HasSubstr("<skipped message=\"too plain\"/>"));
+}
+
+TEST(RunCommand, ExpectedFailureThatPassesIsUnexpected) {
+  const TempFolder scratch;
+  const fs::path cases =
+      CasesWith(scratch, "[[fail]]\ncase = \"ambient/b*\"\nreason = \"Mesa bug 1234\"\n");
+  const Outcome o = Shadecheck(scratch, "run --cases " + Quote(cases.string()) + " --report-dir " +
+                                            Quote((scratch.root() / "r").string()));
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_THAT(o.out, HasSubstr("FAIL  ambient/basic"));
+  EXPECT_THAT(o.out, HasSubstr("expected to fail (Mesa bug 1234) but passed"));
+}
+
+TEST(RunCommand, ExpectedFailureOfABrokenShaderIsXfail) {
+  const TempFolder scratch;
+  const fs::path cases = CasesWith(
+      scratch, "[[fail]]\ncase = \"directional/backlit\"\nreason = \"diffuse unclamped\"\n",
+      "directional");
+  const Outcome o = Shadecheck(scratch, "run --filter 'directional/backlit' --shaders " +
+                                            Quote(BrokenShaders(scratch).string()) + " --cases " +
+                                            Quote(cases.string()) + " --report-dir " +
+                                            Quote((scratch.root() / "r").string()));
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("XFAIL directional/backlit  max "));
+  EXPECT_THAT(o.out, HasSubstr("\n      diffuse unclamped\n"));
+}
+
+TEST(RunCommand, BadExpectationsFileIsBadInputWithFileAndLine) {
+  const TempFolder scratch;
+  const fs::path cases = CasesWith(scratch, "[[fail]]\ncase = \"ambient/nothing\"\nreason = \"x\"\n");
+  const Outcome o = Shadecheck(scratch, "run --cases " + Quote(cases.string()));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.err, (cases / "expectations.toml").string() + ":2:8: 'ambient/nothing' matches no case\n");
+}
+
+}  // namespace
+}  // namespace shadecheck
