@@ -24,8 +24,9 @@ Result<std::string> RequiredString(const std::string& path, const toml::table& e
   }
   const auto* text = node->as_string();
   if (text == nullptr) {
-    return Fail(At(PosIn(path, node->source()), "'" + std::string(key) + "' must be a string, not " +
-                                                    std::string(Describe(*node))));
+    return Fail(
+        At(PosIn(path, node->source()),
+           "'" + std::string(key) + "' must be a string, not " + std::string(Describe(*node))));
   }
   if (text->get().empty()) {
     return Fail(At(PosIn(path, node->source()), "'" + std::string(key) + "' is empty"));
@@ -115,7 +116,8 @@ Result<void> CheckExpectations(const Expectations& expectations,
     const Expectation* fail = FirstMatch(expectations.fails, spec.id);
     const Expectation* skip = FirstMatch(expectations.skips, spec.id);
     if (fail != nullptr && skip != nullptr) {
-      return Fail(At(skip->where, "case '" + spec.id + "' is skipped here and expected to fail at line " +
+      return Fail(At(skip->where, "case '" + spec.id +
+                                      "' is skipped here and expected to fail at line " +
                                       std::to_string(fail->where.line) + "; list it once"));
     }
   }

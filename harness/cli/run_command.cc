@@ -213,16 +213,15 @@ int RunRunCommand(const RunArgs& args) {
   const Environment environment{(*renderer)->name(), (*renderer)->gl_renderer(),
                                 (*renderer)->gl_version(), Compiler::GlslangVersion(),
                                 Compiler::SpirvToolsVersion()};
-  if (journal_environment && !(journal_environment->renderer == environment.renderer &&
-                               journal_environment->gl_version == environment.gl_version &&
-                               journal_environment->glslang_version ==
-                                   environment.glslang_version &&
-                               journal_environment->spirv_tools_version ==
-                                   environment.spirv_tools_version &&
-                               journal_environment->backend == environment.backend)) {
+  if (journal_environment &&
+      !(journal_environment->renderer == environment.renderer &&
+        journal_environment->gl_version == environment.gl_version &&
+        journal_environment->glslang_version == environment.glslang_version &&
+        journal_environment->spirv_tools_version == environment.spirv_tools_version &&
+        journal_environment->backend == environment.backend)) {
     std::cerr << (report_dir / kJournalFile).string()
-              << ": written with a different renderer or compiler (" << journal_environment->renderer
-              << ", " << journal_environment->gl_version
+              << ": written with a different renderer or compiler ("
+              << journal_environment->renderer << ", " << journal_environment->gl_version
               << "); run again without --resume\n";
     return kExitBadInput;
   }

@@ -23,8 +23,8 @@ struct RunArgs {
   std::string report_dir;            // empty: build/report
   bool all_images = false;
   bool strict = false;
-  bool resume = false;                // continue the journal in report_dir
-  std::string baseline;               // an earlier report.json to compare with
+  bool resume = false;               // continue the journal in report_dir
+  std::string baseline;              // an earlier report.json to compare with
   std::optional<std::string> shard;  // "I/N" or "N" (index from the environment)
 };
 

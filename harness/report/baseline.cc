@@ -54,7 +54,8 @@ Regression CompareWithBaseline(const Report& baseline, const Report& current,
       change.kind = ChangeKind::kNewFailure;
     } else if (before == nullptr) {
       continue;  // a new case that passes, xfails or is skipped: nothing to act on
-    } else if (was_unexpected && (now.status == CaseStatus::kPass || now.status == CaseStatus::kXfail)) {
+    } else if (was_unexpected &&
+               (now.status == CaseStatus::kPass || now.status == CaseStatus::kXfail)) {
       change.kind = ChangeKind::kFix;
     } else if (before->status != now.status) {
       change.kind = ChangeKind::kChangedStatus;

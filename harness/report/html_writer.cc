@@ -48,7 +48,8 @@ std::string Anchor(std::size_t index) { return "case-" + std::to_string(index); 
 
 bool HasDetails(const ReportCase& reported) {
   const CaseStatus status = reported.result.status;
-  return status == CaseStatus::kFail || status == CaseStatus::kXfail || status == CaseStatus::kError;
+  return status == CaseStatus::kFail || status == CaseStatus::kXfail ||
+         status == CaseStatus::kError;
 }
 
 std::string Row(const ReportCase& reported, std::size_t index) {
@@ -79,7 +80,8 @@ std::string Figure(std::string_view path, std::string_view caption) {
 std::string Details(const ReportCase& reported, std::size_t index) {
   const CaseResult& r = reported.result;
   std::string html = "<div class=\"detail\" id=\"" + Anchor(index) + "\" data-case=\"" + Esc(r.id) +
-                     "\">\n<h3>" + Esc(r.id) + " — " + std::string(StatusName(r.status)) + "</h3>\n";
+                     "\">\n<h3>" + Esc(r.id) + " — " + std::string(StatusName(r.status)) +
+                     "</h3>\n";
   html += "<p>" + Esc(r.path) + (r.description.empty() ? "" : ": " + Esc(r.description)) + "</p>\n";
   if (!r.message.empty()) html += "<p class=\"message\">" + Esc(r.message) + "</p>\n";
   html += Figure(reported.images.expected, "expected") + Figure(reported.images.actual, "actual") +
@@ -114,8 +116,9 @@ std::string RegressionSection(const Regression& regression) {
   constexpr std::string_view kKinds[] = {"new failure", "fix", "changed status", "changed error"};
   std::string html = "<h2>Against " + Esc(regression.baseline) + "</h2>\n";
   if (regression.changes.empty()) return html + "<p>No changes.</p>\n";
-  html += "<table class=\"baseline\"><tr><th>case</th><th>change</th><th>before</th><th>after</th>"
-          "</tr>\n";
+  html +=
+      "<table class=\"baseline\"><tr><th>case</th><th>change</th><th>before</th><th>after</th>"
+      "</tr>\n";
   for (const Change& change : regression.changes) {
     const auto side = [](std::optional<CaseStatus> status, std::optional<double> error) {
       if (!status) return std::string("absent");
@@ -124,7 +127,8 @@ std::string RegressionSection(const Regression& regression) {
       return text;
     };
     html += "<tr>" + Cell(StemName(change.submission, change.id)) +
-            Cell(kKinds[static_cast<int>(change.kind)]) + Cell(side(change.before, change.before_error)) +
+            Cell(kKinds[static_cast<int>(change.kind)]) +
+            Cell(side(change.before, change.before_error)) +
             Cell(side(change.after, change.after_error)) + "</tr>\n";
   }
   return html + "</table>\n";
@@ -162,9 +166,10 @@ std::string HtmlReport(const Report& report) {
   for (const std::string& submission : submissions) {
     html += "<section class=\"submission\" data-submission=\"" + Esc(submission) + "\">\n<h2>" +
             (submission.empty() ? std::string("Cases") : Esc(submission)) + "</h2>\n";
-    html += "<table class=\"cases\">\n<tr><th>case</th><th>status</th><th>max error</th>"
-            "<th>pixels outside</th><th>compared</th><th>fraction outside</th>"
-            "<th>worst margin</th></tr>\n";
+    html +=
+        "<table class=\"cases\">\n<tr><th>case</th><th>status</th><th>max error</th>"
+        "<th>pixels outside</th><th>compared</th><th>fraction outside</th>"
+        "<th>worst margin</th></tr>\n";
     for (std::size_t i : by_submission[submission]) html += Row(report.cases[i], i);
     html += "</table>\n";
     for (std::size_t i : by_submission[submission]) {

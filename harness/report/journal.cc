@@ -104,8 +104,8 @@ Result<JournalWriter> JournalWriter::Create(const fs::path& dir, const JournalCo
   }
   const int fd = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) {
-    return Fail(file.string() + ": cannot open for appending: " +
-                std::generic_category().message(errno));
+    return Fail(file.string() +
+                ": cannot open for appending: " + std::generic_category().message(errno));
   }
   return JournalWriter(file, fd);
 }

@@ -40,15 +40,15 @@ std::string FailureDetails(const ReportCase& reported) {
   if (reported.result.comparison) {
     const WorstPixel& w = reported.result.comparison->worst;
     if (w.x >= 0) {
-      text << "worst pixel (" << w.x << ", " << w.y << ") channel " << "rgba"[w.channel % 4]
-           << ": actual " << ReadableNumber(w.actual, 9) << ", expected "
+      text << "worst pixel (" << w.x << ", " << w.y << ") channel "
+           << "rgba"[w.channel % 4] << ": actual " << ReadableNumber(w.actual, 9) << ", expected "
            << ReadableNumber(w.expected, 9) << ", band [" << ReadableNumber(w.lo, 9) << ", "
            << ReadableNumber(w.hi, 9) << "], margin " << ReadableNumber(w.margin) << "\n";
     }
   }
-  for (const auto& [kind, path] :
-       {std::pair{"expected", &reported.images.expected}, std::pair{"actual", &reported.images.actual},
-        std::pair{"heatmap", &reported.images.heatmap}}) {
+  for (const auto& [kind, path] : {std::pair{"expected", &reported.images.expected},
+                                   std::pair{"actual", &reported.images.actual},
+                                   std::pair{"heatmap", &reported.images.heatmap}}) {
     if (!path->empty()) text << kind << ": " << *path << "\n";
   }
   return text.str();
@@ -62,10 +62,12 @@ std::string TestCase(const ReportCase& reported) {
     case CaseStatus::kPass:
       return xml + "/>\n";
     case CaseStatus::kSkip:
-      return xml + ">\n      <skipped" + XmlAttribute("message", result.message) + "/>\n    </testcase>\n";
+      return xml + ">\n      <skipped" + XmlAttribute("message", result.message) +
+             "/>\n    </testcase>\n";
     case CaseStatus::kXfail:
       return xml + ">\n      <skipped" + XmlAttribute("type", "xfail") +
-             XmlAttribute("message", "expected failure: " + result.message) + "/>\n    </testcase>\n";
+             XmlAttribute("message", "expected failure: " + result.message) +
+             "/>\n    </testcase>\n";
     case CaseStatus::kFail:
       return xml + ">\n      <failure" + XmlAttribute("type", "fail") +
              XmlAttribute("message", FailureSummary(result)) + ">" +
@@ -91,8 +93,10 @@ struct Counts {
     skipped += status == CaseStatus::kSkip || status == CaseStatus::kXfail;
   }
   std::string Attributes() const {
-    return XmlAttribute("tests", std::to_string(tests)) + XmlAttribute("failures", std::to_string(failures)) +
-           XmlAttribute("errors", std::to_string(errors)) + XmlAttribute("skipped", std::to_string(skipped));
+    return XmlAttribute("tests", std::to_string(tests)) +
+           XmlAttribute("failures", std::to_string(failures)) +
+           XmlAttribute("errors", std::to_string(errors)) +
+           XmlAttribute("skipped", std::to_string(skipped));
   }
 };
 
@@ -114,14 +118,17 @@ std::string JunitXml(const Report& report) {
   const Environment& env = report.environment;
   for (const std::string& submission : submissions) {
     Counts counts;
-    for (const ReportCase* reported : by_submission[submission]) counts.Add(reported->result.status);
+    for (const ReportCase* reported : by_submission[submission])
+      counts.Add(reported->result.status);
     xml += "  <testsuite" + XmlAttribute("name", submission.empty() ? kRunSuiteName : submission) +
            counts.Attributes() + ">\n    <properties>\n";
     for (const auto& [name, value] :
          {std::pair{"backend", &env.backend}, std::pair{"renderer", &env.renderer},
-          std::pair{"gl_version", &env.gl_version}, std::pair{"glslang_version", &env.glslang_version},
+          std::pair{"gl_version", &env.gl_version},
+          std::pair{"glslang_version", &env.glslang_version},
           std::pair{"spirv_tools_version", &env.spirv_tools_version}}) {
-      xml += "      <property" + XmlAttribute("name", name) + XmlAttribute("value", *value) + "/>\n";
+      xml +=
+          "      <property" + XmlAttribute("name", name) + XmlAttribute("value", *value) + "/>\n";
     }
     xml += "    </properties>\n";
     for (const ReportCase* reported : by_submission[submission]) xml += TestCase(*reported);

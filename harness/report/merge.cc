@@ -18,7 +18,7 @@ bool SameEnvironment(const Environment& a, const Environment& b) {
 using Source = std::pair<const ReportCase*, std::size_t>;
 
 Result<std::vector<Source>> Interleave(const std::vector<Report>& reports,
-                                                  const std::vector<std::string>& names) {
+                                       const std::vector<std::string>& names) {
   const ShardInfo first = *reports[0].shard;
   std::map<int, std::size_t> by_index;
   for (std::size_t i = 0; i < reports.size(); ++i) {
@@ -81,8 +81,9 @@ Result<Report> MergeReports(const std::vector<Report>& reports,
     if (!interleaved) return std::unexpected(interleaved.error());
     cases = std::move(*interleaved);
   } else if (sharded > 0) {
-    return Fail("error: some reports are shards and some are not; merge the shards of one run "
-                "first");
+    return Fail(
+        "error: some reports are shards and some are not; merge the shards of one run "
+        "first");
   } else {
     for (std::size_t i = 0; i < reports.size(); ++i) {
       for (const ReportCase& reported : reports[i].cases) cases.emplace_back(&reported, i);

@@ -65,9 +65,9 @@ struct Regression {
 /// A whole report.
 struct Report {
   Environment environment;
-  std::optional<ShardInfo> shard;          // a sharded run's slice
-  std::optional<Regression> regression;    // run --baseline
-  std::vector<ReportCase> cases;           // in run order
+  std::optional<ShardInfo> shard;        // a sharded run's slice
+  std::optional<Regression> regression;  // run --baseline
+  std::vector<ReportCase> cases;         // in run order
 };
 
 /// The key a case is known by across journals, shards and baselines.

@@ -101,8 +101,8 @@ CompareResult MetricsFromJson(const Json& m) {
       if (!band.is_array() || band.size() != 2) throw FieldError{"'worst.band' is not [lo, hi]"};
       c.worst.lo = Number(band[0], "worst.band", -kInfinity);
       c.worst.hi = Number(band[1], "worst.band");
-      c.worst.actual = Number(Field(w, "actual"), "worst.actual",
-                              std::numeric_limits<double>::quiet_NaN());
+      c.worst.actual =
+          Number(Field(w, "actual"), "worst.actual", std::numeric_limits<double>::quiet_NaN());
       c.worst.margin = Number(Field(w, "margin"), "worst.margin", -kInfinity);
     }
   }
@@ -189,9 +189,9 @@ Result<Report> ReadReport(const std::filesystem::path& given) {
   try {
     const std::int64_t version = Integer(json, "schema_version");
     if (version < kOldestReadableSchema || version > kReportSchemaVersion) {
-      return Fail(where + ": schema_version " + std::to_string(version) + " is not one this build reads (" +
-                  std::to_string(kOldestReadableSchema) + " to " +
-                  std::to_string(kReportSchemaVersion) + ")");
+      return Fail(where + ": schema_version " + std::to_string(version) +
+                  " is not one this build reads (" + std::to_string(kOldestReadableSchema) +
+                  " to " + std::to_string(kReportSchemaVersion) + ")");
     }
     report.environment = EnvironmentOrThrow(Field(json, "environment"));
     if (json.contains("shard")) {

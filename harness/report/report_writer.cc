@@ -20,9 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kChannels = 4;        // RGBA
-constexpr double kMaxByte = 255.0;  // 8-bit PNG channels
-constexpr int kJsonIndent = 2;      // report.json is read by people too
+constexpr int kChannels = 4;                           // RGBA
+constexpr double kMaxByte = 255.0;                     // 8-bit PNG channels
+constexpr int kJsonIndent = 2;                         // report.json is read by people too
 constexpr std::string_view kTemporarySuffix = ".tmp";  // beside its target, renamed over it
 constexpr mode_t kFileMode = 0644;
 
@@ -97,7 +97,8 @@ std::string ImageFile(std::string_view stem, std::string_view kind) {
 
 std::vector<std::string> StemNames(const RunResult& run) {
   std::vector<std::string> names;
-  for (const CaseResult& result : run.cases) names.push_back(StemName(result.submission, result.id));
+  for (const CaseResult& result : run.cases)
+    names.push_back(StemName(result.submission, result.id));
   return names;
 }
 
@@ -254,12 +255,14 @@ std::string_view ChangeKindName(ChangeKind kind) {
 nlohmann::ordered_json RegressionJson(const Regression& regression) {
   nlohmann::ordered_json json;
   json["path"] = regression.baseline;
-  for (ChangeKind kind : {ChangeKind::kNewFailure, ChangeKind::kFix, ChangeKind::kChangedStatus,
-                          ChangeKind::kChangedError}) {
-    json[std::string(ChangeKindName(kind)) + "s"] =
-        std::count_if(regression.changes.begin(), regression.changes.end(),
-                      [kind](const Change& change) { return change.kind == kind; });
-  }
+  const auto count = [&regression](ChangeKind kind) {
+    return std::count_if(regression.changes.begin(), regression.changes.end(),
+                         [kind](const Change& change) { return change.kind == kind; });
+  };
+  json["new_failures"] = count(ChangeKind::kNewFailure);
+  json["fixes"] = count(ChangeKind::kFix);
+  json["changed_statuses"] = count(ChangeKind::kChangedStatus);
+  json["changed_errors"] = count(ChangeKind::kChangedError);
   nlohmann::ordered_json changes = nlohmann::ordered_json::array();
   for (const Change& change : regression.changes) {
     nlohmann::ordered_json entry;
@@ -398,7 +401,8 @@ Result<CaseImages> WriteCaseImages(const CaseResult& result, std::string_view st
     return std::unexpected(created.error());
   }
   if (!images.expected.empty()) {
-    if (auto written = WritePng(dir / images.expected, result.width, result.height, result.expected);
+    if (auto written =
+            WritePng(dir / images.expected, result.width, result.height, result.expected);
         !written) {
       return std::unexpected(written.error());
     }

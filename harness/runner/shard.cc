@@ -87,7 +87,8 @@ Result<std::optional<Shard>> ResolveShard(const std::optional<std::string>& flag
       if (auto value = env(name)) {
         auto n = ParseVariable(name, *value);
         if (!n) return std::unexpected(n.error());
-        if (*n < 1) return Fail("error: " + std::string(name) + "='" + *value + "': must be 1 or more");
+        if (*n < 1)
+          return Fail("error: " + std::string(name) + "='" + *value + "': must be 1 or more");
         total = *n;
         total_name = name;
         break;

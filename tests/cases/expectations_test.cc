@@ -61,8 +61,8 @@ TEST(LoadExpectationsTest, UnknownKeyIsError) {
   const TempFolder scratch;
   const auto loaded = Load(scratch, "[[skip]]\ncase = \"a\"\nreason = \"r\"\nwhy = \"x\"\n");
   ASSERT_FALSE(loaded);
-  EXPECT_EQ(loaded.error().message,
-            (scratch.root() / "expectations.toml").string() + ":4:1: unknown key 'why' in [[skip]]");
+  EXPECT_EQ(loaded.error().message, (scratch.root() / "expectations.toml").string() +
+                                        ":4:1: unknown key 'why' in [[skip]]");
 }
 
 TEST(LoadExpectationsTest, WrongTypeIsError) {
@@ -79,8 +79,8 @@ TEST(LoadExpectationsTest, SamePatternTwiceIsError) {
                            "[[fail]]\ncase = \"a\"\nreason = \"r\"\n"
                            "[[skip]]\ncase = \"a\"\nreason = \"s\"\n");
   ASSERT_FALSE(loaded);
-  EXPECT_EQ(loaded.error().message,
-            (scratch.root() / "expectations.toml").string() + ":5:8: 'a' is already listed at line 2");
+  EXPECT_EQ(loaded.error().message, (scratch.root() / "expectations.toml").string() +
+                                        ":5:8: 'a' is already listed at line 2");
 }
 
 TEST(CheckExpectationsTest, PatternMatchingNoCaseIsError) {

@@ -41,8 +41,9 @@ std::string DumpDom(const fs::path& page, const fs::path& profile, const fs::pat
       std::string(kChromium) +
       " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
       " --disable-background-networking --disable-component-update --disable-sync"
-      " --virtual-time-budget=10000 --user-data-dir=" + Quote(profile.string()) +
-      " --dump-dom " + Quote("file://" + fs::absolute(page).string()) + " 2>" + Quote(log.string());
+      " --virtual-time-budget=10000 --user-data-dir=" +
+      Quote(profile.string()) + " --dump-dom " + Quote("file://" + fs::absolute(page).string()) +
+      " 2>" + Quote(log.string());
   std::string dom;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return dom;
@@ -81,8 +82,8 @@ TEST(ReportHtml, EveryImageLoadsAndEveryCaseHasARowInChromium) {
   page.insert(page.rfind("</body>"), kProbe);
   scratch.Write("report with space/probe.html", page);
   fs::create_directories(scratch.root() / "profile");
-  const std::string dom = DumpDom(report / "probe.html", scratch.root() / "profile",
-                                  scratch.root() / "chromium.log");
+  const std::string dom =
+      DumpDom(report / "probe.html", scratch.root() / "profile", scratch.root() / "chromium.log");
   const std::string open = "<pre id=\"image-probe\">";
   const std::size_t begin = dom.find(open);
   ASSERT_NE(begin, std::string::npos)

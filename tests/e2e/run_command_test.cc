@@ -125,8 +125,8 @@ TEST(RunCommand, ResumeOfAFinishedRunRunsNothing) {
                 .exit_code,
             0);
   const std::string first = Slurp(report / "report.json");
-  const Outcome again =
-      Shadecheck(scratch, "run --resume --filter 'ambient/*' --report-dir " + Quote(report.string()));
+  const Outcome again = Shadecheck(
+      scratch, "run --resume --filter 'ambient/*' --report-dir " + Quote(report.string()));
   EXPECT_EQ(again.exit_code, 0) << again.err;
   EXPECT_THAT(again.out, Not(HasSubstr("PASS ")));
   EXPECT_EQ(Slurp(report / "report.json"), first);
@@ -138,8 +138,8 @@ TEST(RunCommand, ResumeWithADifferentFilterIsBadInput) {
   ASSERT_EQ(Shadecheck(scratch, "run --filter 'ambient/*' --report-dir " + Quote(report.string()))
                 .exit_code,
             0);
-  const Outcome o = Shadecheck(scratch, "run --resume --filter 'spot/*' --report-dir " +
-                                            Quote(report.string()));
+  const Outcome o =
+      Shadecheck(scratch, "run --resume --filter 'spot/*' --report-dir " + Quote(report.string()));
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_THAT(o.err, HasSubstr("journal.jsonl: case 'ambient/basic' is not part of this run"));
 }
@@ -183,16 +183,17 @@ TEST(RunCommand, ThreeShardProcessesMergeIntoTheSingleRunsReport) {
 TEST(RunCommand, MergeOfTwoOfThreeShardsIsBadInput) {
   const TempFolder scratch;
   const fs::path s0 = scratch.root() / "s0", s1 = scratch.root() / "s1";
-  ASSERT_EQ(Shadecheck(scratch, "run --filter 'ambient/*' --shard 0/3 --report-dir " +
-                                    Quote(s0.string()))
-                .exit_code,
-            0);
-  ASSERT_EQ(Shadecheck(scratch, "run --filter 'ambient/*' --shard 1/3 --report-dir " +
-                                    Quote(s1.string()))
-                .exit_code,
-            0);
-  const Outcome o = Shadecheck(scratch, "merge " + Quote(s0.string()) + " " + Quote(s1.string()) +
-                                            " --report-dir " + Quote((scratch.root() / "m").string()));
+  ASSERT_EQ(
+      Shadecheck(scratch, "run --filter 'ambient/*' --shard 0/3 --report-dir " + Quote(s0.string()))
+          .exit_code,
+      0);
+  ASSERT_EQ(
+      Shadecheck(scratch, "run --filter 'ambient/*' --shard 1/3 --report-dir " + Quote(s1.string()))
+          .exit_code,
+      0);
+  const Outcome o =
+      Shadecheck(scratch, "merge " + Quote(s0.string()) + " " + Quote(s1.string()) +
+                              " --report-dir " + Quote((scratch.root() / "m").string()));
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_EQ(o.err, "error: shard 2 of 3 is missing\n");
 }
@@ -201,7 +202,8 @@ TEST(RunCommand, BadShardIsBadInput) {
   const TempFolder scratch;
   const Outcome o = Shadecheck(scratch, "run --shard 3/3");
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_EQ(o.err, "error: --shard '3/3': the index must be below the total (shards count from 0)\n");
+  EXPECT_EQ(o.err,
+            "error: --shard '3/3': the index must be below the total (shards count from 0)\n");
 }
 
 // A copy of the project's shaders with directional.frag's diffuse term unclamped.
@@ -223,7 +225,8 @@ TEST(RunCommand, BaselineReportsNewFailuresAndFixes) {
   const fs::path good = scratch.root() / "good";
   const fs::path bad = scratch.root() / "bad";
   const std::string filter = " --filter 'directional/backlit*'";
-  ASSERT_EQ(Shadecheck(scratch, "run" + filter + " --report-dir " + Quote(good.string())).exit_code, 0);
+  ASSERT_EQ(Shadecheck(scratch, "run" + filter + " --report-dir " + Quote(good.string())).exit_code,
+            0);
   const Outcome broken =
       Shadecheck(scratch, "run" + filter + " --shaders " + Quote(BrokenShaders(scratch).string()) +
                               " --report-dir " + Quote(bad.string()) + " --baseline " +
@@ -235,9 +238,9 @@ TEST(RunCommand, BaselineReportsNewFailuresAndFixes) {
   EXPECT_EQ(json["baseline"]["changes"][0]["kind"], "new_failure");
   EXPECT_EQ(json["baseline"]["changes"][0]["before"]["status"], "pass");
 
-  const Outcome fixed = Shadecheck(scratch, "run" + filter + " --report-dir " +
-                                                Quote((scratch.root() / "fixed").string()) +
-                                                " --baseline " + Quote((bad / "report.json").string()));
+  const Outcome fixed = Shadecheck(
+      scratch, "run" + filter + " --report-dir " + Quote((scratch.root() / "fixed").string()) +
+                   " --baseline " + Quote((bad / "report.json").string()));
   EXPECT_EQ(fixed.exit_code, 0);
   EXPECT_THAT(fixed.out, HasSubstr("  FIXED       directional/backlit  fail -> pass  max "));
   EXPECT_THAT(fixed.out, HasSubstr(" 0 new failures, "));
@@ -245,7 +248,8 @@ TEST(RunCommand, BaselineReportsNewFailuresAndFixes) {
 
 TEST(RunCommand, MissingBaselineIsBadInput) {
   const TempFolder scratch;
-  const Outcome o = Shadecheck(scratch, "run --baseline " + Quote((scratch.root() / "no.json").string()));
+  const Outcome o =
+      Shadecheck(scratch, "run --baseline " + Quote((scratch.root() / "no.json").string()));
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_EQ(o.err, (scratch.root() / "no.json").string() + ": cannot open file\n");
 }
@@ -262,11 +266,11 @@ fs::path CasesWith(const TempFolder& scratch, const std::string& expectations,
 
 TEST(RunCommand, SkipsAndExpectedFailuresFromTheExpectationsFile) {
   const TempFolder scratch;
-  const fs::path cases = CasesWith(scratch,
-                                   "[[skip]]\ncase = \"ambient/basic\"\nreason = \"too plain\"\n");
+  const fs::path cases =
+      CasesWith(scratch, "[[skip]]\ncase = \"ambient/basic\"\nreason = \"too plain\"\n");
   const fs::path report = scratch.root() / "r";
-  const Outcome o = Shadecheck(scratch, "run --cases " + Quote(cases.string()) + " --report-dir " +
-                                            Quote(report.string()));
+  const Outcome o = Shadecheck(
+      scratch, "run --cases " + Quote(cases.string()) + " --report-dir " + Quote(report.string()));
   EXPECT_EQ(o.exit_code, 0) << o.err;
   EXPECT_THAT(o.out, HasSubstr("SKIP  ambient/basic\n      too plain\n"));
   EXPECT_THAT(o.out, HasSubstr(", 1 skipped\n"));
@@ -303,10 +307,12 @@ TEST(RunCommand, ExpectedFailureOfABrokenShaderIsXfail) {
 
 TEST(RunCommand, BadExpectationsFileIsBadInputWithFileAndLine) {
   const TempFolder scratch;
-  const fs::path cases = CasesWith(scratch, "[[fail]]\ncase = \"ambient/nothing\"\nreason = \"x\"\n");
+  const fs::path cases =
+      CasesWith(scratch, "[[fail]]\ncase = \"ambient/nothing\"\nreason = \"x\"\n");
   const Outcome o = Shadecheck(scratch, "run --cases " + Quote(cases.string()));
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_EQ(o.err, (cases / "expectations.toml").string() + ":2:8: 'ambient/nothing' matches no case\n");
+  EXPECT_EQ(o.err,
+            (cases / "expectations.toml").string() + ":2:8: 'ambient/nothing' matches no case\n");
 }
 
 }  // namespace

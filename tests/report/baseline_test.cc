@@ -36,11 +36,13 @@ TEST(ErrorChangedTest, InfinityAgainstFiniteCounts) {
 }
 
 TEST(CompareWithBaselineTest, NewFailureFixAndChangedError) {
-  const Report before = Of({SampleCase("a/x", CaseStatus::kPass), SampleCase("a/y", CaseStatus::kFail),
-                            SampleCase("a/z", CaseStatus::kFail), SampleCase("a/w", CaseStatus::kPass)});
-  Report after = Of({SampleCase("a/x", CaseStatus::kFail), SampleCase("a/y", CaseStatus::kPass),
-                     SampleCase("a/z", CaseStatus::kFail), SampleCase("a/w", CaseStatus::kPass),
-                     SampleCase("a/new", CaseStatus::kError), SampleCase("a/new2", CaseStatus::kPass)});
+  const Report before =
+      Of({SampleCase("a/x", CaseStatus::kPass), SampleCase("a/y", CaseStatus::kFail),
+          SampleCase("a/z", CaseStatus::kFail), SampleCase("a/w", CaseStatus::kPass)});
+  Report after =
+      Of({SampleCase("a/x", CaseStatus::kFail), SampleCase("a/y", CaseStatus::kPass),
+          SampleCase("a/z", CaseStatus::kFail), SampleCase("a/w", CaseStatus::kPass),
+          SampleCase("a/new", CaseStatus::kError), SampleCase("a/new2", CaseStatus::kPass)});
   after.cases[2].result.comparison->max_abs_error = 0.75;  // was 0.25
   const Regression r = CompareWithBaseline(before, after, "old/report.json");
   EXPECT_EQ(r.baseline, "old/report.json");
@@ -68,8 +70,7 @@ TEST(CompareWithBaselineTest, FailToErrorIsAStatusChange) {
 TEST(CompareWithBaselineTest, SubmissionsAreKeptApart) {
   Report before = Of({SampleCase("a/x", CaseStatus::kPass)});
   before.cases[0].result.submission = "zoe";
-  const Regression r =
-      CompareWithBaseline(before, Of({SampleCase("a/x", CaseStatus::kFail)}), "b");
+  const Regression r = CompareWithBaseline(before, Of({SampleCase("a/x", CaseStatus::kFail)}), "b");
   ASSERT_EQ(r.changes.size(), 1u);
   EXPECT_FALSE(r.changes[0].before.has_value());
 }

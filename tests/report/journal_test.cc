@@ -58,8 +58,8 @@ TEST(JournalTest, BadMiddleLineNamesItsLine) {
   std::ofstream(scratch.root() / kJournalFile, std::ios::app) << "{\"id\": 3}\n";
   const auto read = ReadJournal(scratch.root());
   ASSERT_FALSE(read);
-  EXPECT_EQ(read.error().message, (scratch.root() / kJournalFile).string() +
-                                      ":2: 'id' is not a string");
+  EXPECT_EQ(read.error().message,
+            (scratch.root() / kJournalFile).string() + ":2: 'id' is not a string");
 }
 
 TEST(JournalTest, MissingJournalSaysSo) {

@@ -42,8 +42,9 @@ TEST(JunitXmlTest, ErrorSkipAndXfail) {
   EXPECT_THAT(xml, HasSubstr("<error type=\"error\" message=\"shaders/spot.frag:3:7: &#39;x&#39; : "
                              "undeclared identifier\">"));
   EXPECT_THAT(xml, HasSubstr("<skipped message=\"too slow on llvmpipe\"/>"));
-  EXPECT_THAT(xml, HasSubstr("<skipped type=\"xfail\" message=\"expected failure: the lecture&#39;s "
-                             "defect\"/>"));
+  EXPECT_THAT(xml,
+              HasSubstr("<skipped type=\"xfail\" message=\"expected failure: the lecture&#39;s "
+                        "defect\"/>"));
 }
 
 TEST(JunitXmlTest, EscapesMarkupAndBadBytes) {

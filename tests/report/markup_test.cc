@@ -14,13 +14,20 @@ TEST(EscapeMarkupTest, KeepsValidUtf8) {
 }
 
 TEST(XmlSafeTextTest, ReplacesInvalidUtf8) {
-  EXPECT_EQ(XmlSafeText("a\xff" "b\xc3"), "a\xEF\xBF\xBD" "b\xEF\xBF\xBD");
+  EXPECT_EQ(XmlSafeText("a\xff"
+                        "b\xc3"),
+            "a\xEF\xBF\xBD"
+            "b\xEF\xBF\xBD");
   EXPECT_EQ(XmlSafeText("\xc0\xaf"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // overlong '/'
 }
 
 TEST(XmlSafeTextTest, ReplacesControlCharactersButKeepsWhitespace) {
-  EXPECT_EQ(XmlSafeText(std::string("a\x01" "b\tc\nd\re\0f", 11)),
-            "a\xEF\xBF\xBD" "b\tc\nd\re\xEF\xBF\xBD" "f");
+  EXPECT_EQ(XmlSafeText(std::string("a\x01"
+                                    "b\tc\nd\re\0f",
+                                    11)),
+            "a\xEF\xBF\xBD"
+            "b\tc\nd\re\xEF\xBF\xBD"
+            "f");
 }
 
 TEST(XmlSafeTextTest, ReplacesSurrogatesAndNonCharacters) {

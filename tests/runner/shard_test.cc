@@ -45,13 +45,15 @@ TEST(ResolveShardTest, NothingAsked) {
 }
 
 TEST(ResolveShardTest, FlagWinsOverEnvironment) {
-  const auto shard = ResolveShard("2/5", Env({{"GTEST_SHARD_INDEX", "0"}, {"GTEST_TOTAL_SHARDS", "2"}}));
+  const auto shard =
+      ResolveShard("2/5", Env({{"GTEST_SHARD_INDEX", "0"}, {"GTEST_TOTAL_SHARDS", "2"}}));
   ASSERT_TRUE(shard);
   EXPECT_EQ(**shard, (Shard{2, 5}));
 }
 
 TEST(ResolveShardTest, GoogleTestVariables) {
-  const auto shard = ResolveShard(std::nullopt, Env({{"GTEST_SHARD_INDEX", "1"}, {"GTEST_TOTAL_SHARDS", "3"}}));
+  const auto shard =
+      ResolveShard(std::nullopt, Env({{"GTEST_SHARD_INDEX", "1"}, {"GTEST_TOTAL_SHARDS", "3"}}));
   ASSERT_TRUE(shard);
   EXPECT_EQ(**shard, (Shard{1, 3}));
 }
@@ -63,15 +65,15 @@ TEST(ResolveShardTest, KubernetesIndexWithTotalFromFlag) {
 }
 
 TEST(ResolveShardTest, KubernetesIndexWithTotalFromVariable) {
-  const auto shard =
-      ResolveShard(std::nullopt, Env({{"JOB_COMPLETION_INDEX", "0"}, {"SHADECHECK_TOTAL_SHARDS", "2"}}));
+  const auto shard = ResolveShard(
+      std::nullopt, Env({{"JOB_COMPLETION_INDEX", "0"}, {"SHADECHECK_TOTAL_SHARDS", "2"}}));
   ASSERT_TRUE(shard);
   EXPECT_EQ(**shard, (Shard{0, 2}));
 }
 
 TEST(ResolveShardTest, GoogleTestIndexBeforeKubernetes) {
-  const auto shard = ResolveShard(
-      "3", Env({{"GTEST_SHARD_INDEX", "1"}, {"JOB_COMPLETION_INDEX", "2"}}));
+  const auto shard =
+      ResolveShard("3", Env({{"GTEST_SHARD_INDEX", "1"}, {"JOB_COMPLETION_INDEX", "2"}}));
   ASSERT_TRUE(shard);
   EXPECT_EQ(**shard, (Shard{1, 3}));
 }
@@ -93,7 +95,8 @@ TEST(ResolveShardTest, TotalWithoutIndexIsError) {
 }
 
 TEST(ResolveShardTest, IndexNotBelowTotalIsError) {
-  const auto shard = ResolveShard(std::nullopt, Env({{"GTEST_SHARD_INDEX", "3"}, {"GTEST_TOTAL_SHARDS", "3"}}));
+  const auto shard =
+      ResolveShard(std::nullopt, Env({{"GTEST_SHARD_INDEX", "3"}, {"GTEST_TOTAL_SHARDS", "3"}}));
   ASSERT_FALSE(shard);
   EXPECT_EQ(shard.error().message,
             "error: shard index 3 (GTEST_SHARD_INDEX) is not below the number of shards 3 "

@@ -37,8 +37,8 @@ inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std
   const std::string command = "cd " + Quote(SHADECHECK_SOURCE_DIR) +
                               " && env -u GTEST_SHARD_INDEX -u GTEST_TOTAL_SHARDS "
                               "-u JOB_COMPLETION_INDEX -u SHADECHECK_TOTAL_SHARDS " +
-                              env + " " +
-                              Quote(SHADECHECK_BINARY) + " " + args + " 2>" + Quote(err.string());
+                              env + " " + Quote(SHADECHECK_BINARY) + " " + args + " 2>" +
+                              Quote(err.string());
   Outcome outcome;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return outcome;

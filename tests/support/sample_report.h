@@ -57,9 +57,9 @@ inline ReportCase SampleCase(const std::string& id, CaseStatus status) {
     case CaseStatus::kFail:
       r.comparison = SampleFailingComparison();
       r.message = status == CaseStatus::kXfail ? "the lecture's defect" : "";
-      reported.images = CaseImages{"images/" + r.shader + ".expected.png",
-                                   "images/" + r.shader + ".actual.png",
-                                   "images/" + r.shader + ".heatmap.png"};
+      reported.images =
+          CaseImages{"images/" + r.shader + ".expected.png", "images/" + r.shader + ".actual.png",
+                     "images/" + r.shader + ".heatmap.png"};
       break;
     case CaseStatus::kError:
       r.message = "shaders/" + r.shader + ".frag:3:7: 'x' : undeclared identifier";
