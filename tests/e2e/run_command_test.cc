@@ -244,6 +244,10 @@ TEST(RunCommand, BaselineReportsNewFailuresAndFixes) {
   EXPECT_EQ(fixed.exit_code, 0);
   EXPECT_THAT(fixed.out, HasSubstr("  FIXED       directional/backlit  fail -> pass  max "));
   EXPECT_THAT(fixed.out, HasSubstr(" 0 new failures, "));
+  const auto fixed_json = nlohmann::json::parse(Slurp(scratch.root() / "fixed" / "report.json"));
+  EXPECT_EQ(fixed_json["baseline"]["new_failures"], 0);
+  EXPECT_GE(fixed_json["baseline"]["fixes"], 1);
+  EXPECT_EQ(fixed_json["baseline"]["changes"][0]["kind"], "fix");
 }
 
 TEST(RunCommand, MissingBaselineIsBadInput) {
