@@ -32,12 +32,6 @@ namespace fs = std::filesystem;
 
 constexpr int kBarWidth = 30;  // characters of the terminal progress bar
 
-fs::path ExecutableDir() {
-  std::error_code error;
-  const fs::path self = fs::canonical("/proc/self/exe", error);
-  return error ? fs::current_path() : self.parent_path();
-}
-
 std::string Tag(CaseStatus status) {
   std::string tag(StatusName(status));
   std::transform(tag.begin(), tag.end(), tag.begin(), ::toupper);

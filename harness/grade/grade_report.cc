@@ -14,27 +14,10 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kJsonIndent = 2;  // as report_writer's
-constexpr std::string_view kReportFile = "report.json";
-constexpr std::string_view kTemporarySuffix = ".tmp";
 
-constexpr std::array kStatuses = {CaseStatus::kPass,   CaseStatus::kXfail,   CaseStatus::kFail,
+constexpr std::array kStatuses = {CaseStatus::kSkip, CaseStatus::kPass,   CaseStatus::kXfail,   CaseStatus::kFail,
                                   CaseStatus::kError,  CaseStatus::kTimeout, CaseStatus::kCrash,
                                   CaseStatus::kMissing};
-
-Result<void> WriteAtomically(const fs::path& file, const std::string& text) {
-  const fs::path temporary = file.string() + std::string(kTemporarySuffix);
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) return Fail(temporary.string() + ": cannot write");
-  }
-  std::error_code error;
-  fs::rename(temporary, file, error);
-  if (error)
-    return Fail(file.string() + ": cannot rename the temporary file to it: " + error.message());
-  return {};
-}
 
 }  // namespace
 
@@ -64,8 +47,8 @@ Result<void> WriteGradeReport(const RunResult& run,
   report["grades"] = GradesJson(scores);
   const std::string text =
       report.dump(kJsonIndent, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-  if (auto written = WriteAtomically(dir / kReportFile, text); !written) return written;
-  return WriteAtomically(dir / kGradebookFile, GradebookCsv(scores));
+  if (auto written = WriteFileAtomically(dir / kReportFile, text); !written) return written;
+  return WriteFileAtomically(dir / kGradebookFile, GradebookCsv(scores));
 }
 
 }  // namespace shadecheck

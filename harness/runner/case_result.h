@@ -13,6 +13,7 @@ namespace shadecheck {
 
 /// Case status; ordered so that std::max of two keeps the worse.
 enum class CaseStatus {
+  kSkip,  // not run: listed under [[skip]] in cases/expectations.toml
   kPass,
   kXfail,  // failed, as its case file expects ([expect] status = "xfail")
   kFail,   // failed, or passed although expected to fail
@@ -22,9 +23,11 @@ enum class CaseStatus {
   kMissing,  // grade: the submission has no file of the case's shader
 };
 
-/// "pass", "fail", "error", "timeout", ...: the spelling in reports.
+/// "skip", "pass", "xfail", "fail", "error", "timeout", ...: the spelling in reports.
 constexpr std::string_view StatusName(CaseStatus status) {
   switch (status) {
+    case CaseStatus::kSkip:
+      return "skip";
     case CaseStatus::kPass:
       return "pass";
     case CaseStatus::kXfail:
@@ -52,7 +55,7 @@ struct CaseResult {
   std::string description;           // the case file's description
   std::vector<std::string> effects;  // the effects simulated, reference and set-up alike
   CaseStatus status = CaseStatus::kError;
-  std::string message;  // kError: `path:line:col: what is wrong`; kXfail: the expected reason;
+  std::string message;  // kError: `path:line:col: what is wrong`; kXfail, kSkip: the reason;
                         // kFail of an xfail case: why its pass is unexpected; grade's kFail: the
                         // feedback; kTimeout, kCrash, kMissing: what happened; else empty
   std::optional<CompareResult> comparison;  // present for kPass, kXfail and kFail
