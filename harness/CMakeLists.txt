@@ -15,7 +15,16 @@ target_link_libraries(shadecheck_compile PUBLIC shadecheck_core
                               glslang::glslang-default-resource-limits SPIRV-Tools-static)
 
 shadecheck_module(shadecheck_render render)
-target_link_libraries(shadecheck_render PUBLIC shadecheck_compile PRIVATE PkgConfig::OSMESA)
+target_link_libraries(shadecheck_render PUBLIC shadecheck_compile)
+target_include_directories(shadecheck_render PRIVATE ${SHADECHECK_GLCOREARB_DIR})
+if(OSMESA_FOUND)
+  target_link_libraries(shadecheck_render PRIVATE PkgConfig::OSMESA)
+  target_compile_definitions(shadecheck_render PRIVATE SHADECHECK_HAVE_OSMESA=1)
+endif()
+if(EGL_FOUND)
+  target_link_libraries(shadecheck_render PRIVATE PkgConfig::EGL)
+  target_compile_definitions(shadecheck_render PRIVATE SHADECHECK_HAVE_EGL=1)
+endif()
 
 shadecheck_module(shadecheck_compare compare)
 target_link_libraries(shadecheck_compare PUBLIC shadecheck_reference)

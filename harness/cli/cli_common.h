@@ -2,7 +2,12 @@
 #pragma once
 
 #include <filesystem>
+#include <iterator>
+#include <string>
 #include <system_error>
+#include <vector>
+
+#include "harness/render/renderer.h"
 
 namespace shadecheck {
 
@@ -12,6 +17,15 @@ inline constexpr int kExitPass = 0;
 inline constexpr int kExitFail = 1;
 /// Exit code: bad input or usage; nothing was judged.
 inline constexpr int kExitBadInput = 2;
+
+/// Help text of every subcommand's --renderer option.
+inline constexpr const char* kRendererHelp =
+    "GL back end: osmesa (default) or egl (Mesa's llvmpipe without OSMesa, docs/renderers.md)";
+
+/// The values --renderer accepts.
+inline std::vector<std::string> RendererNames() {
+  return {std::begin(kRendererNames), std::end(kRendererNames)};
+}
 
 /// The project folder, relative to the working directory where that is shorter, so messages
 /// read `cases/x.toml:3:1: ...` when run from the project root.

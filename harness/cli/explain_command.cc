@@ -75,6 +75,8 @@ void AddExplainCommand(CLI::App& app, ExplainArgs& args) {
   explain->add_option("case", args.case_id, "Case id, as reports print it")->required();
   explain->add_option("--pixel", args.pixel, "X,Y with row 0 at the bottom")->required();
   explain->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  explain->add_option("--renderer", args.renderer, kRendererHelp)
+      ->check(CLI::IsMember(RendererNames()));
   explain->add_option("--shaders", args.shaders,
                       "Shader source folder(s), first wins (default: the project's shaders/)");
 }
@@ -102,7 +104,7 @@ int RunExplainCommand(const ExplainArgs& args) {
     return kExitBadInput;
   }
 
-  auto renderer = CreateOsMesaRenderer();
+  auto renderer = CreateRenderer(args.renderer);
   if (!renderer) {
     std::cerr << "error: " << renderer.error().message << "\n";
     return kExitBadInput;
@@ -151,8 +153,8 @@ int RunExplainCommand(const ExplainArgs& args) {
       const double lo = e.band->lo[c];
       const double hi = e.band->hi[c];
       band = e.band->undefined ? std::string("undefined") : BandText(lo, hi);
-      const bool ok = e.band->undefined || (std::isnan(actual) ? e.band->may_be_nan
-                                                                : lo <= actual && actual <= hi);
+      const bool ok = e.band->undefined ||
+                      (std::isnan(actual) ? e.band->may_be_nan : lo <= actual && actual <= hi);
       const double margin = std::min(actual - lo, hi - actual);
       verdict = ok ? "inside, margin " + Number(margin) : "OUTSIDE by " + Number(-margin);
       inside = inside && ok;

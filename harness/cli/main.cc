@@ -33,7 +33,16 @@ struct RunArgs {
   std::string report_dir;
   bool all_images = false;
   bool strict = false;
+  std::string renderer = "osmesa";  // a name CreateRenderer knows
+  std::string frontend = "spirv";   // spirv, glsl or both
 };
+
+// The front ends of `--frontend`: SPIR-V first under `both`, so its image gives the verdict.
+std::vector<Frontend> Frontends(const std::string& frontend) {
+  if (frontend == "glsl") return {Frontend::kGlsl};
+  if (frontend == "both") return {Frontend::kSpirv, Frontend::kGlsl};
+  return {Frontend::kSpirv};
+}
 
 // The folder holding this executable (build/), where the default report folder lives.
 fs::path ExecutableDir() {
@@ -54,10 +63,11 @@ std::string CaseLine(const CaseResult& result) {
                     static_cast<long long>(c.undefined));
     }
   }
-  std::string tag = result.status == CaseStatus::kPass    ? "PASS "
-                    : result.status == CaseStatus::kXfail ? "XFAIL"
-                    : result.status == CaseStatus::kFail  ? "FAIL "
-                                                          : "ERROR";
+  std::string tag = result.status == CaseStatus::kPass       ? "PASS "
+                    : result.status == CaseStatus::kXfail    ? "XFAIL"
+                    : result.status == CaseStatus::kFail     ? "FAIL "
+                    : result.status == CaseStatus::kDisagree ? "DISAGREE"
+                                                             : "ERROR";
   std::string line = tag + " " + result.id + metrics;
   if (!result.message.empty()) line += "\n      " + result.message;
   return line;
@@ -82,7 +92,7 @@ int Run(const RunArgs& args) {
     return kExitBadInput;
   }
 
-  auto renderer = CreateOsMesaRenderer();
+  auto renderer = CreateRenderer(args.renderer);
   if (!renderer) {
     std::cerr << "error: " << renderer.error().message << "\n";
     return kExitBadInput;
@@ -91,9 +101,9 @@ int Run(const RunArgs& args) {
   Runner runner(compiler, **renderer);
   runner.set_keep_images(args.all_images);
   runner.set_strict(args.strict);
-  const RunResult run = runner.Run(suite, [](const CaseResult& result) {
-    std::cout << CaseLine(result) << std::endl;
-  });
+  runner.set_frontends(Frontends(args.frontend));
+  const RunResult run = runner.Run(
+      suite, [](const CaseResult& result) { std::cout << CaseLine(result) << std::endl; });
 
   const fs::path report_dir =
       args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
@@ -102,18 +112,20 @@ int Run(const RunArgs& args) {
     return kExitBadInput;
   }
 
-  int passed = 0, failed = 0, xfail = 0, errors = 0;
+  int passed = 0, failed = 0, xfail = 0, disagree = 0, errors = 0;
   for (const CaseResult& result : run.cases) {
-    (result.status == CaseStatus::kPass    ? passed
-     : result.status == CaseStatus::kXfail ? xfail
-     : result.status == CaseStatus::kFail  ? failed
-                                           : errors)++;
+    (result.status == CaseStatus::kPass       ? passed
+     : result.status == CaseStatus::kXfail    ? xfail
+     : result.status == CaseStatus::kFail     ? failed
+     : result.status == CaseStatus::kDisagree ? disagree
+                                              : errors)++;
   }
   std::cout << passed << " passed, " << failed << " failed";
   if (xfail > 0) std::cout << ", " << xfail << " xfail";
+  if (disagree > 0) std::cout << ", " << disagree << " disagree";
   if (errors > 0) std::cout << ", " << errors << " errors";
   std::cout << "\nreport: " << (report_dir / "report.json").string() << "\n";
-  return failed + errors > 0 ? kExitFail : kExitPass;
+  return failed + disagree + errors > 0 ? kExitFail : kExitPass;
 }
 
 }  // namespace
@@ -134,6 +146,12 @@ int main(int argc, char** argv) {
                 "Write expected, actual and heat-map images of every case, not only failing ones");
   run->add_flag("--strict", run_args.strict,
                 "Fail pixels whose value GLSL leaves undefined (pow(0, 0), normalize(0), ...)");
+  run->add_option("--renderer", run_args.renderer, shadecheck::kRendererHelp)
+      ->check(CLI::IsMember(shadecheck::RendererNames()));
+  run->add_option("--frontend", run_args.frontend,
+                  "Compile path: spirv (glslang, default), glsl (Mesa's own compiler) or both "
+                  "(each case through both; differing verdicts are 'disagree')")
+      ->check(CLI::IsMember({"spirv", "glsl", "both"}));
   shadecheck::MutateArgs mutate_args;
   shadecheck::AddMutateCommand(app, mutate_args);
   shadecheck::ListArgs list_args;

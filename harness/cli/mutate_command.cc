@@ -50,6 +50,8 @@ void AddMutateCommand(CLI::App& app, MutateArgs& args) {
       "mutate", "Mutation check: run each shader's cases on mutants of it and score the kills");
   mutate->add_option("--shader", args.shader, "Only this shader (default: every one with cases)");
   mutate->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  mutate->add_option("--renderer", args.renderer, kRendererHelp)
+      ->check(CLI::IsMember(RendererNames()));
   mutate
       ->add_option("--min-score", args.min_score,
                    "Exit 1 if a shader's score (0..1, killed / scored) is below this")
@@ -89,7 +91,7 @@ int RunMutateCommand(const MutateArgs& args) {
     return kExitBadInput;
   }
 
-  auto renderer = CreateOsMesaRenderer();
+  auto renderer = CreateRenderer(args.renderer);
   if (!renderer) {
     std::cerr << "error: " << renderer.error().message << "\n";
     return kExitBadInput;

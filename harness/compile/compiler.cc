@@ -360,6 +360,8 @@ Result<CompiledProgram> Compiler::Compile(const StageSource& vertex,
     return Fail(vertex.path + " + " + fragment.path + ": error: reflection failed");
   }
   out.interface = Reflect(program, initializers);
+  out.vertex_source = vertex;
+  out.fragment_source = fragment;
   return out;
 }
 

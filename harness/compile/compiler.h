@@ -21,6 +21,8 @@ struct CompiledProgram {
   std::vector<std::uint32_t> vertex_spirv;
   std::vector<std::uint32_t> fragment_spirv;
   ShaderInterface interface;
+  StageSource vertex_source;  // what it was compiled from (the GLSL front end compiles it again)
+  StageSource fragment_source;
 };
 
 /// glslang's process-wide state lives as long as one of these; create one per process.

@@ -1,8 +1,9 @@
-// The render stage's interface: what varies between GL back ends (OSMesa now, EGL later).
+// The render stage's interface: what varies between GL back ends (OSMesa, EGL).
 //
 // Life cycle of a Renderer:
-//   1. Create it (one GL context, made current on the calling thread, reused for every case).
-//   2. LoadProgram() once per shader program: SPIR-V in, a handle out.
+//   1. Create it (one GL context, reused for every case; each call makes it current on the
+//      calling thread, so two renderers can take turns on one thread).
+//   2. LoadProgram() once per shader program and front end: SPIR-V or GLSL in, a handle out.
 //   3. Render() per case: set uniforms and vertex buffers, draw, read back RGBA32F.
 //   4. UnloadProgram() when a program is no longer needed (the mutation check loads hundreds).
 //   5. Destroy it; programs still loaded die with it.
@@ -10,6 +11,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -39,10 +41,21 @@ struct FrameSetup {
   int width = 0;   // pixels
   int height = 0;  // pixels
   glm::dvec4 clear_color{0.0};
-  bool depth_test = false;  // allocates a depth attachment and enables GL_DEPTH_TEST (LESS)
-  double clear_depth = 1.0;  // glClearDepth, with depth_test
+  bool depth_test = false;       // allocates a depth attachment and enables GL_DEPTH_TEST (LESS)
+  double clear_depth = 1.0;      // glClearDepth, with depth_test
   bool provoking_first = false;  // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION); default last
 };
+
+/// Which compiler turns a program's GLSL into what the driver runs.
+enum class Frontend {
+  kSpirv,  // glslang's SPIR-V through GL_ARB_gl_spirv (the default)
+  kGlsl,   // the GLSL text through Mesa's own compiler, uniforms looked up by name
+};
+
+/// "spirv", "glsl": the spelling on the command line and in reports.
+constexpr std::string_view FrontendName(Frontend frontend) {
+  return frontend == Frontend::kSpirv ? "spirv" : "glsl";
+}
 
 /// Identifies a program loaded into a renderer.
 using ProgramHandle = int;
@@ -52,16 +65,21 @@ class Renderer {
  public:
   virtual ~Renderer() = default;
 
-  /// Back-end name as on the command line ("osmesa").
+  /// Back-end name as on the command line ("osmesa", "egl").
   virtual std::string name() const = 0;
   /// GL_RENDERER of the context ("llvmpipe (LLVM 15.0.6, 256 bits)").
   virtual std::string gl_renderer() const = 0;
   /// GL_VERSION of the context ("4.5 (Core Profile) Mesa 22.3.6").
   virtual std::string gl_version() const = 0;
 
-  /// Loads both stages through GL_ARB_gl_spirv and links them; `program` must outlive the handle
-  /// (until UnloadProgram).
-  virtual Result<ProgramHandle> LoadProgram(const CompiledProgram& program) = 0;
+  /// Loads both stages through `frontend` and links them: kSpirv from the SPIR-V, kGlsl from the
+  /// sources (compile errors read `path:line:col: error: Mesa's message`); either way uniforms
+  /// and inputs are those reflected in `program`, which must outlive the handle (UnloadProgram).
+  virtual Result<ProgramHandle> LoadProgram(const CompiledProgram& program, Frontend frontend) = 0;
+  /// LoadProgram through SPIR-V.
+  Result<ProgramHandle> LoadProgram(const CompiledProgram& program) {
+    return LoadProgram(program, Frontend::kSpirv);
+  }
 
   /// Frees a loaded program; the handle is invalid afterwards. Unknown handles are ignored.
   virtual void UnloadProgram(ProgramHandle program) = 0;
@@ -74,5 +92,15 @@ class Renderer {
 
 /// The OSMesa back end (Mesa's llvmpipe, offscreen, core profile 4.5).
 Result<std::unique_ptr<Renderer>> CreateOsMesaRenderer();
+
+/// The EGL back end (Mesa's llvmpipe as EGL's software device, no surface, core profile 4.5).
+Result<std::unique_ptr<Renderer>> CreateEglRenderer();
+
+/// The back ends `CreateRenderer` knows, the default first.
+inline constexpr std::string_view kRendererNames[] = {"osmesa", "egl"};
+
+/// The back end called `name` ("osmesa" or "egl"); fails naming what is missing when it is
+/// unavailable on this machine or in this build.
+Result<std::unique_ptr<Renderer>> CreateRenderer(std::string_view name);
 
 }  // namespace shadecheck

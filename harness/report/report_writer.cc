@@ -324,6 +324,7 @@ nlohmann::ordered_json ReportJson(const RunResult& run) {
 
   nlohmann::ordered_json environment;
   environment["backend"] = run.environment.backend;
+  environment["frontend"] = run.environment.frontend;
   environment["renderer"] = run.environment.renderer;
   environment["gl_version"] = run.environment.gl_version;
   environment["glslang_version"] = run.environment.glslang_version;
@@ -338,6 +339,7 @@ nlohmann::ordered_json ReportJson(const RunResult& run) {
   summary["passed"] = count(CaseStatus::kPass);
   summary["failed"] = count(CaseStatus::kFail);
   summary["xfail"] = count(CaseStatus::kXfail);
+  summary["disagree"] = count(CaseStatus::kDisagree);
   summary["errors"] = count(CaseStatus::kError);
   summary["total"] = run.cases.size();
   report["summary"] = std::move(summary);

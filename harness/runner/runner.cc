@@ -1,5 +1,6 @@
 #include "harness/runner/runner.h"
 
+#include "harness/compare/verdict_diff.h"
 #include "harness/scene/mesh_builder.h"
 #include "harness/scene/quantities.h"
 #include "reference/rasterizer.h"
@@ -78,9 +79,8 @@ std::optional<std::string> UnmetPixelExpectation(PixelExpectation expectation,
              " ambiguous and " + std::to_string(c.undefined) + " undefined";
     case PixelExpectation::kAmbiguous:
       if (c.ambiguous > 0 && c.undefined == 0) return std::nullopt;
-      return "expected ambiguous pixels and none undefined, found " +
-             std::to_string(c.ambiguous) + " ambiguous and " + std::to_string(c.undefined) +
-             " undefined";
+      return "expected ambiguous pixels and none undefined, found " + std::to_string(c.ambiguous) +
+             " ambiguous and " + std::to_string(c.undefined) + " undefined";
     case PixelExpectation::kUndefined:
       if (c.undefined > 0) return std::nullopt;
       return std::string("expected undefined pixels (flagged), found none");
@@ -95,6 +95,18 @@ std::string LocateModelError(const CaseSpec& spec, const ShaderBinding& binding,
     if (message.find("option '" + name + "'") != std::string::npos) return At(where, message);
   }
   return binding.path + ": " + message;
+}
+
+// "spirv and glsl disagree at 3 pixels: (1, 2) (5, 2) (7, 9)".
+std::string DisagreementMessage(const std::vector<Frontend>& frontends, const VerdictDiff& diff) {
+  std::string message = std::string(FrontendName(frontends[0])) + " and " +
+                        std::string(FrontendName(frontends[1])) + " disagree at " +
+                        std::to_string(diff.pixels) + (diff.pixels == 1 ? " pixel:" : " pixels:");
+  for (const PixelPosition& p : diff.first) {
+    message += " (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")";
+  }
+  if (diff.pixels > static_cast<std::int64_t>(diff.first.size())) message += " ...";
+  return message;
 }
 
 }  // namespace
@@ -137,9 +149,9 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
     } else if (bound != binding.uniforms.end() && bound->second != kInitializer) {
       value = out.reference.at(u.name);
       if (value.type != *u.type) {
-        return Fail(At(binding.uniform_pos.at(u.name),
-                       "uniform " + Describe(u) + " is bound to '" + bound->second +
-                           "', which is a " + std::string(TypeName(value.type))));
+        return Fail(At(binding.uniform_pos.at(u.name), "uniform " + Describe(u) + " is bound to '" +
+                                                           bound->second + "', which is a " +
+                                                           std::string(TypeName(value.type))));
       }
     } else if (u.initializer) {
       value = *u.initializer;
@@ -171,7 +183,9 @@ Runner::Runner(const Compiler& compiler, Renderer& renderer)
 
 Runner::~Runner() {
   for (const auto& [key, program] : programs_) {
-    if (program->handle) renderer_.UnloadProgram(*program->handle);
+    for (const auto& handle : program->handles) {
+      if (handle) renderer_.UnloadProgram(*handle);
+    }
   }
 }
 
@@ -188,10 +202,12 @@ const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBindin
   } else {
     slot->compiled = compiler_.Compile(*vertex, *fragment);
   }
-  if (slot->compiled) {
-    slot->handle = renderer_.LoadProgram(*slot->compiled);
-  } else {
-    slot->handle = std::unexpected(slot->compiled.error());
+  for (const Frontend frontend : frontends_) {
+    if (slot->compiled) {
+      slot->handles.push_back(renderer_.LoadProgram(*slot->compiled, frontend));
+    } else {
+      slot->handles.push_back(std::unexpected(slot->compiled.error()));
+    }
   }
   return *slot;
 }
@@ -203,15 +219,17 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   }
   const ShaderBinding& binding = binding_it->second;
   const Program& program = ProgramFor(suite, binding);
-  if (!program.handle) return ErrorResult(spec, program.handle.error().message);
+  for (const auto& handle : program.handles) {
+    if (!handle) return ErrorResult(spec, handle.error().message);
+  }
   const ShaderInterface& interface = program.compiled->interface;
 
   std::vector<AttributeBinding> attributes;
   for (const InputInfo& input : interface.inputs) {
     const auto attribute = binding.attributes.find(input.name);
     if (attribute == binding.attributes.end()) {
-      return ErrorResult(spec, binding.path + ": vertex input '" + input.name +
-                                   "' has no entry in [attributes]");
+      return ErrorResult(
+          spec, binding.path + ": vertex input '" + input.name + "' has no entry in [attributes]");
     }
     attributes.push_back({input.location, attribute->second});
   }
@@ -258,7 +276,7 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   frame.depth_test = scene.depth_test;
   frame.clear_depth = scene.clear_depth;
   frame.provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst;
-  auto actual = renderer_.Render(*program.handle, frame, draws);
+  auto actual = renderer_.Render(*program.handles.front(), frame, draws);
   if (!actual) return ErrorResult(spec, actual.error().message);
 
   if (explain != nullptr) {
@@ -277,6 +295,14 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   result.description = spec.description;
   result.comparison = Compare(expected, *actual, compare_config_);
   result.depth_ties = expected.depth_ties;
+  std::optional<VerdictDiff> disagreement;
+  if (program.handles.size() > 1) {
+    auto other = renderer_.Render(*program.handles[1], frame, draws);
+    if (!other) return ErrorResult(spec, other.error().message);
+    VerdictDiff diff = CompareVerdicts(*result.comparison,
+                                       Compare(expected, *other, compare_config_), scene.width);
+    if (diff.pixels > 0) disagreement = std::move(diff);
+  }
   bool passed = result.comparison->passed;
   if (passed) {
     if (auto unmet = UnmetPixelExpectation(spec.expect_pixels, *result.comparison)) {
@@ -292,6 +318,10 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   } else {
     result.status = CaseStatus::kXfail;
     result.message = spec.expect_reason;
+  }
+  if (disagreement) {
+    result.status = CaseStatus::kDisagree;
+    result.message = DisagreementMessage(frontends_, *disagreement);
   }
   if (result.status != CaseStatus::kPass || keep_images_) {
     result.width = scene.width;
@@ -320,7 +350,12 @@ Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spe
 
 RunResult Runner::Run(const Suite& suite, const std::function<void(const CaseResult&)>& on_case) {
   RunResult run;
-  run.environment = Environment{renderer_.name(), renderer_.gl_renderer(), renderer_.gl_version(),
+  std::string frontend;
+  for (const Frontend f : frontends_) {
+    frontend += (frontend.empty() ? "" : "+") + std::string(FrontendName(f));
+  }
+  run.environment = Environment{renderer_.name(),           frontend,
+                                renderer_.gl_renderer(),    renderer_.gl_version(),
                                 Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
   for (const CaseSpec& spec : suite.cases) {
     run.cases.push_back(RunCase(suite, spec));

@@ -23,7 +23,7 @@ struct Suite {
   std::map<std::string, ShaderBinding, std::less<>> bindings;  // by shader name
   std::filesystem::path shader_sources;  // folder the .vert/.frag files are read from
   std::vector<std::filesystem::path> fallback_sources;  // searched in order for files it lacks
-  std::vector<CaseSpec> cases;           // in run order
+  std::vector<CaseSpec> cases;                          // in run order
 };
 
 /// The uniform values of one draw: what the GPU is given and what the reference reads.
@@ -48,10 +48,10 @@ struct PixelExplanation {
   int x = 0;          // the pixel, row 0 at the bottom
   int y = 0;
   reference::Coverage coverage = reference::Coverage::kEmpty;
-  std::optional<reference::PixelBand> band;  // the reference's band at the pixel, if computed
-  glm::dvec4 expected{0.0};                  // the reference's value at the pixel
-  std::array<float, 4> actual{};             // what the GPU wrote
-  int object = -1;                           // the last object whose triangles cover the centre
+  std::optional<reference::PixelBand> band;    // the reference's band at the pixel, if computed
+  glm::dvec4 expected{0.0};                    // the reference's value at the pixel
+  std::array<float, 4> actual{};               // what the GPU wrote
+  int object = -1;                             // the last object whose triangles cover the centre
   std::optional<reference::PixelTrace> trace;  // that object's fragment, traced
   ValueMap uniforms;                           // that object's uniforms, as the reference read them
 };
@@ -75,22 +75,27 @@ class Runner {
   /// comparing two shaders' outputs, as the mutation check does).
   void set_keep_images(bool keep) { keep_images_ = keep; }
 
+  /// The front ends programs are loaded through (default: SPIR-V alone). The first gives the
+  /// verdict; a second renders every case again, and a pixel one passes and the other fails
+  /// makes the case kDisagree (`run --frontend both`). Set before the first run.
+  void set_frontends(std::vector<Frontend> frontends) { frontends_ = std::move(frontends); }
+
   /// Make pixels whose value GLSL leaves undefined fail (`run --strict`, a lint for graders).
   void set_strict(bool strict) { compare_config_.strict = strict; }
 
  private:
   struct Program {
     Result<CompiledProgram> compiled = Fail("not compiled");
-    Result<ProgramHandle> handle = Fail("not loaded");
+    std::vector<Result<ProgramHandle>> handles;  // one per front end, in frontends_ order
   };
 
   const Program& ProgramFor(const Suite& suite, const ShaderBinding& binding);
-  CaseResult RunCase(const Suite& suite, const CaseSpec& spec,
-                     PixelExplanation* explain = nullptr);
+  CaseResult RunCase(const Suite& suite, const CaseSpec& spec, PixelExplanation* explain = nullptr);
 
   const Compiler& compiler_;
   Renderer& renderer_;
   bool keep_images_ = false;
+  std::vector<Frontend> frontends_{Frontend::kSpirv};
   CompareConfig compare_config_;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by source folder/name
 };

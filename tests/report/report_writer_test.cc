@@ -102,6 +102,7 @@ CaseResult ErrorCase() {
 RunResult SampleRun() {
   RunResult run;
   run.environment = {.backend = "osmesa",
+                     .frontend = "spirv",
                      .renderer = "llvmpipe (LLVM 15.0.6, 256 bits)",
                      .gl_version = "4.5 (Core Profile) Mesa 22.3.6",
                      .glslang_version = "11:11.13.0",
@@ -242,10 +243,11 @@ TEST(ReportJsonTest, KeysInDocumentedOrder) {
   run.cases = {PassingCase(), ErrorCase()};
   const std::string expected =
       R"j({"schema_version":1,)j"
-      R"j("environment":{"backend":"osmesa","renderer":"llvmpipe (LLVM 15.0.6, 256 bits)",)j"
+      R"j("environment":{"backend":"osmesa","frontend":"spirv",)j"
+      R"j("renderer":"llvmpipe (LLVM 15.0.6, 256 bits)",)j"
       R"j("gl_version":"4.5 (Core Profile) Mesa 22.3.6","glslang_version":"11:11.13.0",)j"
       R"j("spirv_tools_version":"v2022.4"},)j"
-      R"j("summary":{"passed":1,"failed":0,"xfail":0,"errors":1,"total":2},)j"
+      R"j("summary":{"passed":1,"failed":0,"xfail":0,"disagree":0,"errors":1,"total":2},)j"
       R"j("cases":[)j"
       R"j({"id":"directional/lit","shader":"lambert","path":"cases/directional/lit.toml",)j"
       R"j("status":"pass","metrics":{"compared":6,"excluded":0,"over_tolerance":0,)j"
