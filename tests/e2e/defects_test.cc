@@ -29,25 +29,34 @@ std::vector<fs::path> DefectFiles() {
   return files;
 }
 
-RunResult RunDefect(const fs::path& file, const fs::path& sources,
+RunResult RunDefect(Renderer& renderer, const fs::path& file, const fs::path& sources,
                     std::vector<fs::path> fallbacks) {
   auto bindings = LoadBindings(kProject / "shaders");
   EXPECT_TRUE(bindings) << bindings.error().message;
   auto cases = LoadCaseFile(kProject / "cases" / file, kProject / "cases", *bindings);
   EXPECT_TRUE(cases) << cases.error().message;
   Suite suite{*bindings, sources, std::move(fallbacks), *cases};
-  Runner runner(testing::TheCompiler(), testing::TheRenderer());
+  Runner runner(testing::TheCompiler(), renderer);
   return runner.Run(suite, nullptr);
 }
 
-std::string TestName(const ::testing::TestParamInfo<fs::path>& info) {
-  return fs::path(info.param).stem().string();
+// A defect case file and a renderer name.
+class DefectCase : public ::testing::TestWithParam<std::tuple<fs::path, std::string>> {
+ protected:
+  void SetUp() override {
+    renderer_ = testing::RendererForTest(std::get<1>(GetParam()));
+    if (renderer_ == nullptr) GTEST_SKIP() << std::get<1>(GetParam()) << " is not available";
+  }
+  const fs::path& file() const { return std::get<0>(GetParam()); }
+  Renderer* renderer_ = nullptr;
+};
+
+std::string TestName(const ::testing::TestParamInfo<DefectCase::ParamType>& info) {
+  return fs::path(std::get<0>(info.param)).stem().string() + "_" + std::get<1>(info.param);
 }
 
-class DefectCase : public ::testing::TestWithParam<fs::path> {};
-
 TEST_P(DefectCase, LectureShaderFailsAsExpected) {
-  const RunResult run = RunDefect(GetParam(), kProject / "shaders", {});
+  const RunResult run = RunDefect(*renderer_, file(), kProject / "shaders", {});
   ASSERT_FALSE(run.cases.empty());
   for (const CaseResult& result : run.cases) {
     EXPECT_EQ(result.status, CaseStatus::kXfail) << result.id << ": " << result.message;
@@ -57,9 +66,9 @@ TEST_P(DefectCase, LectureShaderFailsAsExpected) {
 }
 
 TEST_P(DefectCase, FixedShaderPasses) {
-  if (GetParam() == kSetUpDefect) GTEST_SKIP() << "a set-up defect: no shader fixes it";
+  if (file() == kSetUpDefect) GTEST_SKIP() << "a set-up defect: no shader fixes it";
   const RunResult run =
-      RunDefect(GetParam(), kProject / "shaders" / "fixed", {kProject / "shaders"});
+      RunDefect(*renderer_, file(), kProject / "shaders" / "fixed", {kProject / "shaders"});
   ASSERT_FALSE(run.cases.empty());
   for (const CaseResult& result : run.cases) {
     ASSERT_TRUE(result.comparison) << result.id << ": " << result.message;
@@ -68,11 +77,15 @@ TEST_P(DefectCase, FixedShaderPasses) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Lecture, DefectCase, ::testing::ValuesIn(DefectFiles()), TestName);
+INSTANTIATE_TEST_SUITE_P(Lecture, DefectCase,
+                         ::testing::Combine(::testing::ValuesIn(DefectFiles()),
+                                            ::testing::ValuesIn(testing::RendererNames())),
+                         TestName);
 
 TEST(DefectCase, SetUpDefectIsFixedByTheProvokingVertexConvention) {
   // The same scene with glProvokingVertex(GL_FIRST_VERTEX_CONVENTION), as the slide assumes.
-  const RunResult run = RunDefect("flat/first_vertex.toml", kProject / "shaders", {});
+  const RunResult run =
+      RunDefect(testing::TheRenderer(), "flat/first_vertex.toml", kProject / "shaders", {});
   ASSERT_EQ(run.cases.size(), 1u);
   EXPECT_EQ(run.cases[0].status, CaseStatus::kPass) << run.cases[0].message;
 }

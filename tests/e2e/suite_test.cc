@@ -1,4 +1,5 @@
-// End to end through real glslang and OSMesa: the lecture cases pass, wrong shaders do not.
+// End to end through real glslang and each GL back end: the lecture cases pass, wrong shaders
+// do not.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,7 +21,6 @@ using ::testing::HasSubstr;
 const fs::path kProject = SHADECHECK_SOURCE_DIR;
 
 using testing::TheCompiler;
-using testing::TheRenderer;
 
 std::string ReadFile(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -30,20 +30,20 @@ std::string ReadFile(const fs::path& file) {
 }
 
 // The project's cases of `file` (relative to cases/), run on shader sources from `sources`.
-RunResult RunCaseFile(const fs::path& file, const fs::path& sources) {
+RunResult RunCaseFile(Renderer& renderer, const fs::path& file, const fs::path& sources) {
   auto bindings = LoadBindings(kProject / "shaders");
   EXPECT_TRUE(bindings) << bindings.error().message;
   auto cases = LoadCaseFile(kProject / "cases" / file, kProject / "cases", *bindings);
   EXPECT_TRUE(cases) << cases.error().message;
   Suite suite{*bindings, sources, {}, *cases};
-  Runner runner(TheCompiler(), TheRenderer());
+  Runner runner(TheCompiler(), renderer);
   return runner.Run(suite, nullptr);
 }
 
 // A copy of the project's shaders in a scratch folder (made on first use), with one file's
 // text replaced; edits accumulate.
-void CopyShadersWithEdit(const TempFolder& folder, const std::string& file,
-                         const std::string& from, const std::string& to) {
+void CopyShadersWithEdit(const TempFolder& folder, const std::string& file, const std::string& from,
+                         const std::string& to) {
   for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
     const fs::path copy = folder.root() / entry.path().filename();
     if (entry.is_regular_file() && !fs::exists(copy)) fs::copy_file(entry.path(), copy);
@@ -55,11 +55,19 @@ void CopyShadersWithEdit(const TempFolder& folder, const std::string& file,
   folder.Write(file, text);
 }
 
-class LectureCase : public ::testing::TestWithParam<fs::path> {};
+// A case file (relative to cases/) and a renderer name.
+class LectureCase : public ::testing::TestWithParam<std::tuple<fs::path, std::string>> {
+ protected:
+  void SetUp() override {
+    renderer_ = testing::RendererForTest(std::get<1>(GetParam()));
+    if (renderer_ == nullptr) GTEST_SKIP() << std::get<1>(GetParam()) << " is not available";
+  }
+  Renderer* renderer_ = nullptr;
+};
 
 // Passes, or fails as its case file expects ([expect] xfail: the lecture's defects).
 TEST_P(LectureCase, EveryCaseOfTheFileMeetsItsExpectation) {
-  const RunResult run = RunCaseFile(GetParam(), kProject / "shaders");
+  const RunResult run = RunCaseFile(*renderer_, std::get<0>(GetParam()), kProject / "shaders");
   ASSERT_FALSE(run.cases.empty());
   for (const CaseResult& result : run.cases) {
     EXPECT_TRUE(result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail)
@@ -84,21 +92,27 @@ std::vector<fs::path> CaseFiles() {
   return files;
 }
 
-std::string TestName(const ::testing::TestParamInfo<fs::path>& info) {
-  std::string name = fs::path(info.param).replace_extension().string();
-  for (char& c : name) {
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  }
-  return name;
+std::string TestName(const ::testing::TestParamInfo<LectureCase::ParamType>& info) {
+  return testing::TestNamePart(fs::path(std::get<0>(info.param)).replace_extension().string() +
+                               "_" + std::get<1>(info.param));
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, LectureCase, ::testing::ValuesIn(CaseFiles()), TestName);
+INSTANTIATE_TEST_SUITE_P(Cases, LectureCase,
+                         ::testing::Combine(::testing::ValuesIn(CaseFiles()),
+                                            ::testing::ValuesIn(testing::RendererNames())),
+                         TestName);
 
-TEST(WrongShader, DirectionalWithoutClampedDiffuseFailsBackLitCases) {
+// A wrong shader on each renderer.
+class WrongShader : public testing::RendererTest {};
+
+INSTANTIATE_TEST_SUITE_P(Renderers, WrongShader, ::testing::ValuesIn(testing::RendererNames()),
+                         testing::RendererParamName);
+
+TEST_P(WrongShader, DirectionalWithoutClampedDiffuseFailsBackLitCases) {
   const TempFolder folder;
   CopyShadersWithEdit(folder, "directional.frag", "max(0.0, dot(Normal, LightDirection))",
                       "dot(Normal, LightDirection)");
-  const RunResult run = RunCaseFile("directional/backlit.toml", folder.root());
+  const RunResult run = RunCaseFile(renderer(), "directional/backlit.toml", folder.root());
   ASSERT_EQ(run.cases.size(), 1u);
   EXPECT_EQ(run.cases[0].status, CaseStatus::kFail);
   ASSERT_TRUE(run.cases[0].comparison);
@@ -107,38 +121,39 @@ TEST(WrongShader, DirectionalWithoutClampedDiffuseFailsBackLitCases) {
   EXPECT_EQ(run.cases[0].actual.size(), run.cases[0].expected.size());
 }
 
-TEST(WrongShader, DirectionalWithoutClampedDiffusePassesFullyLitCase) {
+TEST_P(WrongShader, DirectionalWithoutClampedDiffusePassesFullyLitCase) {
   // Where N.L > 0 everywhere, the clamp changes nothing: the case cannot tell them apart.
   const TempFolder folder;
   CopyShadersWithEdit(folder, "directional.frag", "max(0.0, dot(Normal, LightDirection))",
                       "dot(Normal, LightDirection)");
-  const RunResult run = RunCaseFile("directional/head_on.toml", folder.root());
+  const RunResult run = RunCaseFile(renderer(), "directional/head_on.toml", folder.root());
   ASSERT_EQ(run.cases.size(), 1u);
   EXPECT_EQ(run.cases[0].status, CaseStatus::kPass);
 }
 
-TEST(WrongShader, SpecularWithoutStrengthFailsHighlights) {
+TEST_P(WrongShader, SpecularWithoutStrengthFailsHighlights) {
   const TempFolder folder;
   CopyShadersWithEdit(folder, "directional.frag", "specular * Strength", "specular");
-  const RunResult run = RunCaseFile("directional/overexposed.toml", folder.root());
+  const RunResult run = RunCaseFile(renderer(), "directional/overexposed.toml", folder.root());
   ASSERT_EQ(run.cases.size(), 1u);
   EXPECT_EQ(run.cases[0].status, CaseStatus::kFail);
 }
 
-TEST(WrongShader, AmbientWithoutSaturationFailsOverexposedCase) {
+TEST_P(WrongShader, AmbientWithoutSaturationFailsOverexposedCase) {
   const TempFolder folder;
   CopyShadersWithEdit(folder, "ambient.frag", "min(Color * scatteredLight, vec4(1.0))",
                       "Color * scatteredLight");
-  const RunResult run = RunCaseFile("ambient/overexposed.toml", folder.root());
+  const RunResult run = RunCaseFile(renderer(), "ambient/overexposed.toml", folder.root());
   ASSERT_EQ(run.cases.size(), 1u);
   EXPECT_EQ(run.cases[0].status, CaseStatus::kFail);
 }
 
-TEST(WrongShader, SyntaxErrorIsAnErrorWithItsLine) {
+TEST_P(WrongShader, SyntaxErrorIsAnErrorWithItsLine) {
   const TempFolder folder;
-  CopyShadersWithEdit(folder, "directional.frag", "float diffuse = max(0.0, dot(Normal, LightDirection));",
+  CopyShadersWithEdit(folder, "directional.frag",
+                      "float diffuse = max(0.0, dot(Normal, LightDirection));",
                       "float diffuse = max(0.0, dot(Normal, LightDirection))");
-  const RunResult run = RunCaseFile("directional/head_on.toml", folder.root());
+  const RunResult run = RunCaseFile(renderer(), "directional/head_on.toml", folder.root());
   ASSERT_EQ(run.cases.size(), 1u);
   EXPECT_EQ(run.cases[0].status, CaseStatus::kError);
   // The statement missing its ';' is on line 27; glslang reports the next token, on line 29.
@@ -147,12 +162,12 @@ TEST(WrongShader, SyntaxErrorIsAnErrorWithItsLine) {
   EXPECT_FALSE(run.cases[0].comparison);
 }
 
-TEST(WrongShader, MissingUniformValueIsAnErrorNamingIt) {
+TEST_P(WrongShader, MissingUniformValueIsAnErrorNamingIt) {
   const TempFolder folder;
   CopyShadersWithEdit(folder, "directional.frag", "uniform float Strength;",
                       "uniform float Strength;\nuniform float Extra;");
   CopyShadersWithEdit(folder, "directional.frag", "* Strength;", "* Strength * Extra;");
-  const RunResult run = RunCaseFile("directional/head_on.toml", folder.root());
+  const RunResult run = RunCaseFile(renderer(), "directional/head_on.toml", folder.root());
   ASSERT_EQ(run.cases.size(), 1u);
   EXPECT_EQ(run.cases[0].status, CaseStatus::kError);
   EXPECT_THAT(run.cases[0].message, HasSubstr("uniform 'Extra' (float) has no value"));

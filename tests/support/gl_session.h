@@ -1,7 +1,9 @@
 // One glslang process and one GL context per renderer and test binary, as in a real run.
 #pragma once
 
+#include <cctype>
 #include <cstdio>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <string>
@@ -42,22 +44,45 @@ inline Renderer& TheRenderer() {
   return *renderer;
 }
 
-/// The renderer names end-to-end tests run on: both back ends where both are built.
+/// The renderer names end-to-end tests run on: every back end; those that cannot create a
+/// context here are skipped (RendererForTest).
 inline std::vector<std::string> RendererNames() {
   return {std::begin(kRendererNames), std::end(kRendererNames)};
 }
 
-/// A test parametrised by renderer name: renderer() is that back end; the test is skipped,
-/// saying why, where the back end cannot create a context here (OSMesa must always work).
+/// The renderer `name` for a test, or nullptr: then the test should GTEST_SKIP(). OSMesa must
+/// work (its absence fails the test); another back end's absence is printed with the reason.
+inline Renderer* RendererForTest(std::string_view name) {
+  std::string why;
+  Renderer* renderer = FindRenderer(name, &why);
+  if (renderer != nullptr) return renderer;
+  if (name == "osmesa") {
+    ADD_FAILURE() << why;
+  } else {
+    std::fprintf(stderr, "skipping on %s: %s\n", std::string(name).c_str(), why.c_str());
+  }
+  return nullptr;
+}
+
+/// "egl", "ambient_basic_egl": a parameter turned into a test-name part.
+inline std::string TestNamePart(std::string text) {
+  for (char& c : text) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return text;
+}
+
+/// Names a renderer-parametrised test after its renderer ("osmesa", "egl").
+inline std::string RendererParamName(const ::testing::TestParamInfo<std::string>& param) {
+  return param.param;
+}
+
+/// A test parametrised by renderer name; renderer() is that back end (skipped when absent).
 class RendererTest : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
-    std::string why;
-    renderer_ = FindRenderer(GetParam(), &why);
-    if (renderer_ != nullptr) return;
-    if (GetParam() == "osmesa") FAIL() << why;
-    std::fprintf(stderr, "skipping on %s: %s\n", GetParam().c_str(), why.c_str());
-    GTEST_SKIP() << why;
+    renderer_ = RendererForTest(GetParam());
+    if (renderer_ == nullptr) GTEST_SKIP() << GetParam() << " is not available here";
   }
   Renderer& renderer() { return *renderer_; }
 

@@ -1,0 +1,105 @@
+// The two GL back ends and the two compile paths agree on the lecture suite: OSMesa and EGL
+// images bit for bit (one llvmpipe under both), glslang's SPIR-V and Mesa's GLSL compiler on
+// every pixel's verdict (`run --frontend both`).
+#include <cstring>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "harness/runner/runner.h"
+#include "tests/support/gl_session.h"
+
+namespace shadecheck {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kProject = SHADECHECK_SOURCE_DIR;
+
+Suite LectureSuite() {
+  auto bindings = LoadBindings(kProject / "shaders");
+  EXPECT_TRUE(bindings) << bindings.error().message;
+  if (!bindings) return {};
+  auto cases = LoadCases(kProject / "cases", *bindings);
+  EXPECT_TRUE(cases) << cases.error().message;
+  Suite suite;
+  suite.bindings = std::move(*bindings);
+  suite.shader_sources = kProject / "shaders";
+  if (cases) suite.cases = std::move(*cases);
+  return suite;
+}
+
+// Every case of the lecture suite on `renderer` through `frontends`, images kept.
+RunResult RunLecture(Renderer& renderer, std::vector<Frontend> frontends) {
+  Runner runner(testing::TheCompiler(), renderer);
+  runner.set_keep_images(true);
+  runner.set_frontends(std::move(frontends));
+  return runner.Run(LectureSuite(), nullptr);
+}
+
+// Pixels (not channels) whose four floats differ in any bit.
+std::int64_t DifferingPixels(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.size() != b.size()) return -1;
+  std::int64_t differing = 0;
+  for (size_t i = 0; i < a.size(); i += 4) {
+    if (std::memcmp(&a[i], &b[i], 4 * sizeof(float)) != 0) ++differing;
+  }
+  return differing;
+}
+
+TEST(RendererAgreement, OsMesaAndEglImagesAreBitIdenticalOnEveryLectureCase) {
+  Renderer* egl = testing::RendererForTest("egl");
+  if (egl == nullptr) GTEST_SKIP() << "EGL cannot create a context here";
+  const RunResult osmesa_run = RunLecture(testing::TheRenderer(), {Frontend::kSpirv});
+  const RunResult egl_run = RunLecture(*egl, {Frontend::kSpirv});
+  ASSERT_EQ(osmesa_run.cases.size(), egl_run.cases.size());
+  ASSERT_FALSE(osmesa_run.cases.empty());
+  for (size_t i = 0; i < osmesa_run.cases.size(); ++i) {
+    const CaseResult& a = osmesa_run.cases[i];
+    const CaseResult& b = egl_run.cases[i];
+    ASSERT_EQ(a.id, b.id);
+    EXPECT_EQ(a.status, b.status) << a.id;
+    ASSERT_FALSE(a.actual.empty()) << a.id << ": " << a.message;
+    EXPECT_EQ(DifferingPixels(a.actual, b.actual), 0) << a.id;
+  }
+}
+
+class FrontendAgreement : public testing::RendererTest {};
+
+INSTANTIATE_TEST_SUITE_P(Renderers, FrontendAgreement,
+                         ::testing::ValuesIn(testing::RendererNames()), testing::RendererParamName);
+
+// `--frontend both` on the lecture suite: every case meets its expectation, none disagrees.
+TEST_P(FrontendAgreement, BothFrontendsPassTheLectureSuiteWithoutDisagreement) {
+  const RunResult run = RunLecture(renderer(), {Frontend::kSpirv, Frontend::kGlsl});
+  ASSERT_FALSE(run.cases.empty());
+  EXPECT_EQ(run.environment.frontend, "spirv+glsl");
+  for (const CaseResult& result : run.cases) {
+    EXPECT_TRUE(result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail)
+        << result.id << ": " << StatusName(result.status) << " " << result.message;
+  }
+}
+
+// The GLSL front end alone gives every lecture case the same status as SPIR-V; how many images
+// are bit-identical is printed (docs/renderers.md quotes it).
+TEST_P(FrontendAgreement, GlslFrontendGivesTheSameStatusesAsSpirv) {
+  const RunResult spirv = RunLecture(renderer(), {Frontend::kSpirv});
+  const RunResult glsl = RunLecture(renderer(), {Frontend::kGlsl});
+  ASSERT_EQ(spirv.cases.size(), glsl.cases.size());
+  int identical = 0;
+  std::int64_t differing_pixels = 0;
+  for (size_t i = 0; i < spirv.cases.size(); ++i) {
+    EXPECT_EQ(spirv.cases[i].status, glsl.cases[i].status) << spirv.cases[i].id;
+    const std::int64_t differing = DifferingPixels(spirv.cases[i].actual, glsl.cases[i].actual);
+    ASSERT_GE(differing, 0) << spirv.cases[i].id;
+    if (differing == 0) ++identical;
+    differing_pixels += differing;
+  }
+  std::printf(
+      "%s: %d of %zu lecture cases render bit-identically through spirv and glsl; "
+      "%lld pixels differ in all\n",
+      GetParam().c_str(), identical, spirv.cases.size(), static_cast<long long>(differing_pixels));
+}
+
+}  // namespace
+}  // namespace shadecheck

@@ -1,0 +1,27 @@
+#include <gtest/gtest.h>
+
+#include "harness/render/renderer.h"
+
+namespace shadecheck {
+namespace {
+
+TEST(CreateRenderer, UnknownNameIsAnErrorListingTheKnownOnes) {
+  auto renderer = CreateRenderer("vulkan");
+  ASSERT_FALSE(renderer);
+  EXPECT_EQ(renderer.error().message, "render: unknown renderer 'vulkan' (osmesa or egl)");
+}
+
+TEST(CreateRenderer, OsMesaIsTheDefaultAndCreatesItsBackEnd) {
+  EXPECT_EQ(kRendererNames[0], "osmesa");
+  auto renderer = CreateRenderer("osmesa");
+  ASSERT_TRUE(renderer) << renderer.error().message;
+  EXPECT_EQ((*renderer)->name(), "osmesa");
+}
+
+TEST(FrontendName, SpellsTheCommandLineValues) {
+  EXPECT_EQ(FrontendName(Frontend::kSpirv), "spirv");
+  EXPECT_EQ(FrontendName(Frontend::kGlsl), "glsl");
+}
+
+}  // namespace
+}  // namespace shadecheck
