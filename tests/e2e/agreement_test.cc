@@ -1,6 +1,8 @@
 // The two GL back ends and the two compile paths agree on the lecture suite: OSMesa and EGL
 // images bit for bit (one llvmpipe under both), glslang's SPIR-V and Mesa's GLSL compiler on
 // every pixel's verdict (`run --frontend both`).
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 
@@ -35,6 +37,14 @@ RunResult RunLecture(Renderer& renderer, std::vector<Frontend> frontends) {
   runner.set_keep_images(true);
   runner.set_frontends(std::move(frontends));
   return runner.Run(LectureSuite(), nullptr);
+}
+
+// How many floats apart two finite floats of one sign are (0 when equal).
+std::int64_t UlpDistance(float a, float b) {
+  std::int32_t ia = 0, ib = 0;
+  std::memcpy(&ia, &a, sizeof a);
+  std::memcpy(&ib, &b, sizeof b);
+  return std::abs(static_cast<std::int64_t>(ia) - static_cast<std::int64_t>(ib));
 }
 
 // Pixels (not channels) whose four floats differ in any bit.
@@ -88,17 +98,33 @@ TEST_P(FrontendAgreement, GlslFrontendGivesTheSameStatusesAsSpirv) {
   ASSERT_EQ(spirv.cases.size(), glsl.cases.size());
   int identical = 0;
   std::int64_t differing_pixels = 0;
+  std::int64_t max_ulps = 0;  // over channels of one sign
+  double max_abs = 0.0;       // framebuffer units
+  std::string worst_case;     // where max_abs is
   for (size_t i = 0; i < spirv.cases.size(); ++i) {
-    EXPECT_EQ(spirv.cases[i].status, glsl.cases[i].status) << spirv.cases[i].id;
-    const std::int64_t differing = DifferingPixels(spirv.cases[i].actual, glsl.cases[i].actual);
-    ASSERT_GE(differing, 0) << spirv.cases[i].id;
+    const CaseResult& a = spirv.cases[i];
+    const CaseResult& b = glsl.cases[i];
+    EXPECT_EQ(a.status, b.status) << a.id;
+    const std::int64_t differing = DifferingPixels(a.actual, b.actual);
+    ASSERT_GE(differing, 0) << a.id;
     if (differing == 0) ++identical;
     differing_pixels += differing;
+    for (size_t c = 0; c < a.actual.size(); ++c) {
+      if (std::signbit(a.actual[c]) == std::signbit(b.actual[c])) {
+        max_ulps = std::max(max_ulps, UlpDistance(a.actual[c], b.actual[c]));
+      }
+      const double abs = std::abs(static_cast<double>(a.actual[c]) - b.actual[c]);
+      if (abs > max_abs) {
+        max_abs = abs;
+        worst_case = a.id;
+      }
+    }
   }
   std::printf(
-      "%s: %d of %zu lecture cases render bit-identically through spirv and glsl; "
-      "%lld pixels differ in all\n",
-      GetParam().c_str(), identical, spirv.cases.size(), static_cast<long long>(differing_pixels));
+      "%s: %d of %zu lecture cases render bit-identically through spirv and glsl; %lld pixels "
+      "differ in all, by at most %lld ULPs in a channel and %.3g at most (%s)\n",
+      GetParam().c_str(), identical, spirv.cases.size(), static_cast<long long>(differing_pixels),
+      static_cast<long long>(max_ulps), max_abs, worst_case.c_str());
 }
 
 }  // namespace
