@@ -17,12 +17,14 @@ target_link_libraries(shadecheck_compile PUBLIC shadecheck_core
 shadecheck_module(shadecheck_render render)
 target_link_libraries(shadecheck_render PUBLIC shadecheck_compile)
 target_include_directories(shadecheck_render PRIVATE ${SHADECHECK_GLCOREARB_DIR})
+# Headers only: both libraries are opened at run time (dlopen), each in its own symbol scope.
+target_link_libraries(shadecheck_render PRIVATE ${CMAKE_DL_LIBS})
 if(OSMESA_FOUND)
-  target_link_libraries(shadecheck_render PRIVATE PkgConfig::OSMESA)
+  target_include_directories(shadecheck_render PRIVATE ${OSMESA_INCLUDE_DIRS})
   target_compile_definitions(shadecheck_render PRIVATE SHADECHECK_HAVE_OSMESA=1)
 endif()
 if(EGL_FOUND)
-  target_link_libraries(shadecheck_render PRIVATE PkgConfig::EGL)
+  target_include_directories(shadecheck_render PRIVATE ${EGL_INCLUDE_DIRS})
   target_compile_definitions(shadecheck_render PRIVATE SHADECHECK_HAVE_EGL=1)
 endif()
 

@@ -6,11 +6,60 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <dlfcn.h>
+
 #include <cstdio>
 #include <cstring>
 
 namespace shadecheck {
 namespace {
+
+// libEGL (GLVND) is opened at run time with its own symbol scope, not linked: its libGLdispatch
+// and OSMesa's libglapi define the same _glapi_* symbols, and with both in the global scope one
+// library's state is written through the other's and Mesa crashes.
+constexpr const char* kEglLibrary = "libEGL.so.1";
+
+// The EGL entry points used, named without the "egl" prefix.
+#define SHADECHECK_EGL_FUNCTIONS(X) \
+  X(BindAPI)                        \
+  X(ChooseConfig)                   \
+  X(CreateContext)                  \
+  X(DestroyContext)                 \
+  X(GetCurrentContext)              \
+  X(GetError)                       \
+  X(GetProcAddress)                 \
+  X(Initialize)                     \
+  X(MakeCurrent)                    \
+  X(QueryString)                    \
+  X(Terminate)
+
+struct EglApi {
+#define SHADECHECK_EGL_MEMBER(name) decltype(&egl##name) name = nullptr;
+  SHADECHECK_EGL_FUNCTIONS(SHADECHECK_EGL_MEMBER)
+#undef SHADECHECK_EGL_MEMBER
+};
+
+// libEGL, opened once per process and never closed.
+const Result<EglApi>& LoadEgl() {
+  static const Result<EglApi> api = []() -> Result<EglApi> {
+    void* library = dlopen(kEglLibrary, RTLD_NOW | RTLD_LOCAL);
+    if (library == nullptr) {
+      return Fail(std::string("render: cannot load ") + kEglLibrary + " (" + dlerror() +
+                  "); install the Debian package libegl1, or use --renderer osmesa");
+    }
+    EglApi out;
+#define SHADECHECK_EGL_LOAD(name)                                               \
+  out.name = reinterpret_cast<decltype(out.name)>(dlsym(library, "egl" #name)); \
+  if (out.name == nullptr) return Fail(std::string(kEglLibrary) + " lacks egl" #name);
+    SHADECHECK_EGL_FUNCTIONS(SHADECHECK_EGL_LOAD)
+#undef SHADECHECK_EGL_LOAD
+    return out;
+  }();
+  return api;
+}
+
+// The loaded entry points; only called after LoadEgl() succeeded.
+const EglApi& Egl() { return *LoadEgl(); }
 
 // What to install when EGL finds no Mesa driver: the GLVND vendor library and the DRI drivers.
 constexpr const char* kMesaEglPackages = "libegl-mesa0 and libgl1-mesa-dri";
@@ -27,47 +76,47 @@ bool HasExtension(const char* list, std::string_view name) {
 
 std::string EglErrorText() {
   char text[32];
-  std::snprintf(text, sizeof text, "EGL error 0x%04x", static_cast<unsigned>(eglGetError()));
+  std::snprintf(text, sizeof text, "EGL error 0x%04x", static_cast<unsigned>(Egl().GetError()));
   return text;
 }
 
 template <typename Proc>
 Proc EglProc(const char* name) {
-  return reinterpret_cast<Proc>(eglGetProcAddress(name));
+  return reinterpret_cast<Proc>(Egl().GetProcAddress(name));
 }
 
 class EglRenderer final : public GlContextRenderer {
  public:
   ~EglRenderer() override {
-    if (display_ == EGL_NO_DISPLAY) return;
-    if (context_ != EGL_NO_CONTEXT) {
-      ReleaseGl();
-      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-      eglDestroyContext(display_, context_);
-    }
-    eglTerminate(display_);
+    if (context_ == EGL_NO_CONTEXT) return;
+    ReleaseGl();
+    Egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    Egl().DestroyContext(display_, context_);
+    // The display is not terminated: EGL hands every renderer the same display for the device,
+    // and terminating it would end the other renderers' contexts too.
   }
 
   Result<void> Init() {
+    if (const auto& api = LoadEgl(); !api) return std::unexpected(api.error());
     const auto display = SoftwareDisplay();
     if (!display) return std::unexpected(display.error());
     display_ = *display;
-    if (eglInitialize(display_, nullptr, nullptr) != EGL_TRUE) {
+    if (Egl().Initialize(display_, nullptr, nullptr) != EGL_TRUE) {
       return Fail("render: eglInitialize failed (" + EglErrorText() +
                   "); are the Debian packages " + kMesaEglPackages + " installed?");
     }
-    const char* extensions = eglQueryString(display_, EGL_EXTENSIONS);
+    const char* extensions = Egl().QueryString(display_, EGL_EXTENSIONS);
     if (!HasExtension(extensions, "EGL_KHR_surfaceless_context")) {
       return Fail("render: the EGL display lacks EGL_KHR_surfaceless_context");
     }
-    if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
-      return Fail("render: eglBindAPI(EGL_OPENGL_API) failed (" + EglErrorText() + ")");
+    if (Egl().BindAPI(EGL_OPENGL_API) != EGL_TRUE) {
+      return Fail("render: Egl().BindAPI(EGL_OPENGL_API) failed (" + EglErrorText() + ")");
     }
     EGLConfig config = EGL_NO_CONFIG_KHR;
     if (!HasExtension(extensions, "EGL_KHR_no_config_context")) {
       const EGLint wanted[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
       EGLint count = 0;
-      if (eglChooseConfig(display_, wanted, &config, 1, &count) != EGL_TRUE || count < 1) {
+      if (Egl().ChooseConfig(display_, wanted, &config, 1, &count) != EGL_TRUE || count < 1) {
         return Fail("render: no EGL config renders desktop OpenGL (" + EglErrorText() + ")");
       }
     }
@@ -78,12 +127,12 @@ class EglRenderer final : public GlContextRenderer {
                                  EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                  EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                  EGL_NONE};
-    context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, attributes);
+    context_ = Egl().CreateContext(display_, config, EGL_NO_CONTEXT, attributes);
     if (context_ == EGL_NO_CONTEXT) {
       return Fail("render: eglCreateContext failed to create a core 4.5 context (" +
                   EglErrorText() + ")");
     }
-    if (auto ok = InitGl(reinterpret_cast<GlProcLoader>(&eglGetProcAddress)); !ok) return ok;
+    if (auto ok = InitGl(reinterpret_cast<GlProcLoader>(Egl().GetProcAddress)); !ok) return ok;
     if (gl_renderer().find("llvmpipe") == std::string::npos) {
       return Fail("render: EGL's software device runs on '" + gl_renderer() + "', not llvmpipe");
     }
@@ -96,10 +145,10 @@ class EglRenderer final : public GlContextRenderer {
   Result<void> MakeCurrent() override {
     // GLVND skips binding what it thinks is bound already, but OSMesa may have taken Mesa's
     // dispatch since: release first.
-    if (eglGetCurrentContext() == context_) {
-      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (Egl().GetCurrentContext() == context_) {
+      Egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
-    if (eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) != EGL_TRUE) {
+    if (Egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) != EGL_TRUE) {
       return Fail("render: eglMakeCurrent without a surface failed (" + EglErrorText() + ")");
     }
     return {};
@@ -109,7 +158,7 @@ class EglRenderer final : public GlContextRenderer {
   // Mesa's software EGL device (EGL_MESA_device_software), which is llvmpipe whatever GPUs the
   // machine has; else the surfaceless platform, which is llvmpipe where there is no GPU.
   static Result<EGLDisplay> SoftwareDisplay() {
-    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    const char* client = Egl().QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (client == nullptr) {
       return Fail("render: EGL has no client extensions (" + EglErrorText() +
                   "); is the Debian package libegl1 installed?");

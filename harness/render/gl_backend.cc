@@ -40,6 +40,7 @@ namespace shadecheck {
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                         \
   X(PFNGLENABLEPROC, Enable)                                     \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)   \
+  X(PFNGLFINISHPROC, Finish)                                     \
   X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer)   \
   X(PFNGLGENBUFFERSPROC, GenBuffers)                             \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                   \
@@ -193,6 +194,7 @@ class GlBackend {
   explicit GlBackend(GlApi api) : gl_(api) {}
 
   ~GlBackend() {
+    Unbind();
     for (auto& [handle, program] : programs_) DeleteProgram(program);
     ReleaseFramebuffer();
     if (vao_ != 0) gl_.DeleteVertexArrays(1, &vao_);
@@ -253,6 +255,25 @@ class GlBackend {
 
   Result<std::vector<float>> Render(ProgramHandle handle, const FrameSetup& frame,
                                     const std::vector<DrawCall>& draws) {
+    auto pixels = Draw(handle, frame, draws);
+    Unbind();
+    return pixels;
+  }
+
+ private:
+  // Leaves nothing bound between calls, also after a failed draw.
+  void Unbind() {
+    gl_.UseProgram(0);
+    gl_.BindVertexArray(0);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, 0);
+    gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    gl_.BindBuffer(GL_UNIFORM_BUFFER, 0);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, 0);
+  }
+
+  Result<std::vector<float>> Draw(ProgramHandle handle, const FrameSetup& frame,
+                                  const std::vector<DrawCall>& draws) {
     const auto found = programs_.find(handle);
     if (found == programs_.end()) return Fail("render: unknown program handle");
     LoadedProgram& program = found->second;
@@ -292,7 +313,6 @@ class GlBackend {
     return pixels;
   }
 
- private:
   // Where one reflected uniform goes in this program; neither a location nor a block when the
   // driver removed it (it cannot change the image, and setting it would be an error).
   struct UniformSlot {

@@ -18,6 +18,17 @@ TEST(CreateRenderer, OsMesaIsTheDefaultAndCreatesItsBackEnd) {
   EXPECT_EQ((*renderer)->name(), "osmesa");
 }
 
+TEST(CreateRenderer, EachBackEndCanBeDestroyedAndCreatedAgain) {
+  for (const std::string_view name : kRendererNames) {
+    for (int round = 0; round < 2; ++round) {
+      auto renderer = CreateRenderer(name);
+      if (!renderer && name != "osmesa") break;  // EGL unavailable here: egl_renderer_test says why
+      ASSERT_TRUE(renderer) << renderer.error().message;
+      EXPECT_EQ((*renderer)->name(), name);
+    }
+  }
+}
+
 TEST(FrontendName, SpellsTheCommandLineValues) {
   EXPECT_EQ(FrontendName(Frontend::kSpirv), "spirv");
   EXPECT_EQ(FrontendName(Frontend::kGlsl), "glsl");

@@ -24,16 +24,22 @@ inline const Compiler& TheCompiler() {
 }
 
 /// The binary's renderer called `name`, or nullptr with the reason in `why` if it cannot be
-/// created; created once.
+/// created; created once and never destroyed: Mesa tears its global state down in exit handlers
+/// registered while it runs, and a context destroyed after those crashes.
 inline Renderer* FindRenderer(std::string_view name, std::string* why = nullptr) {
-  static std::map<std::string, Result<std::unique_ptr<Renderer>>, std::less<>> renderers;
-  auto found = renderers.find(name);
-  if (found == renderers.end()) found = renderers.emplace(name, CreateRenderer(name)).first;
+  static auto* renderers = new std::map<std::string, Result<Renderer*>, std::less<>>();
+  auto found = renderers->find(name);
+  if (found == renderers->end()) {
+    auto created = CreateRenderer(name);
+    Result<Renderer*> kept = created ? Result<Renderer*>(created->release())
+                                     : Result<Renderer*>(std::unexpected(created.error()));
+    found = renderers->emplace(name, std::move(kept)).first;
+  }
   if (!found->second) {
     if (why != nullptr) *why = found->second.error().message;
     return nullptr;
   }
-  return found->second->get();
+  return *found->second;
 }
 
 /// The binary's OSMesa renderer; a failure to create it fails the test that asked.
