@@ -15,8 +15,8 @@ namespace shadecheck {
 namespace {
 
 // libEGL (GLVND) is opened at run time with its own symbol scope, not linked: its libGLdispatch
-// and OSMesa's libglapi define the same _glapi_* symbols, and with both in the global scope one
-// library's state is written through the other's and Mesa crashes.
+// and OSMesa's libglapi export the same _glapi_* symbols, and in one global scope one library
+// could bind to the other's.
 constexpr const char* kEglLibrary = "libEGL.so.1";
 
 // The EGL entry points used, named without the "egl" prefix.
@@ -50,7 +50,7 @@ const Result<EglApi>& LoadEgl() {
     EglApi out;
 #define SHADECHECK_EGL_LOAD(name)                                               \
   out.name = reinterpret_cast<decltype(out.name)>(dlsym(library, "egl" #name)); \
-  if (out.name == nullptr) return Fail(std::string(kEglLibrary) + " lacks egl" #name);
+  if (out.name == nullptr) return Fail("render: " + std::string(kEglLibrary) + " lacks egl" #name);
     SHADECHECK_EGL_FUNCTIONS(SHADECHECK_EGL_LOAD)
 #undef SHADECHECK_EGL_LOAD
     return out;
@@ -152,6 +152,10 @@ class EglRenderer final : public GlContextRenderer {
       return Fail("render: eglMakeCurrent without a surface failed (" + EglErrorText() + ")");
     }
     return {};
+  }
+
+  void ReleaseCurrent() override {
+    Egl().MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   }
 
  private:

@@ -629,7 +629,7 @@ namespace {
 // The renderer whose context this thread last made current. OSMesa and EGL share Mesa's
 // dispatch (libglapi), so binding one changes what the other's entry points reach, even where
 // the other's own "current context" still names it.
-thread_local const GlContextRenderer* current_renderer = nullptr;
+thread_local GlContextRenderer* current_renderer = nullptr;
 
 }  // namespace
 
@@ -640,6 +640,7 @@ GlContextRenderer::~GlContextRenderer() {
 
 Result<void> GlContextRenderer::Activate() {
   if (current_renderer == this) return {};
+  if (current_renderer != nullptr) current_renderer->ReleaseCurrent();
   current_renderer = nullptr;
   if (auto ok = MakeCurrent(); !ok) return ok;
   current_renderer = this;

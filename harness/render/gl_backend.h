@@ -37,6 +37,9 @@ class GlContextRenderer : public Renderer {
   /// Binds the subclass's context to the calling thread, even if its library believes it is
   /// bound already (another renderer may have bound its own since).
   virtual Result<void> MakeCurrent() = 0;
+  /// Unbinds the subclass's context from the calling thread (before another renderer binds its
+  /// own, so that neither library flushes the other's context).
+  virtual void ReleaseCurrent() = 0;
   /// Makes the context current, fetches the entry points through `loader` and creates the
   /// shared GL objects. Subclasses call it last when they are created.
   Result<void> InitGl(GlProcLoader loader);

@@ -9,8 +9,8 @@ namespace shadecheck {
 namespace {
 
 // libOSMesa is opened at run time with its own symbol scope, not linked: its libglapi and
-// GLVND's libGLdispatch (under libEGL) define the same _glapi_* symbols, and with both in the
-// global scope one library's state is written through the other's and Mesa crashes.
+// GLVND's libGLdispatch (under libEGL) export the same _glapi_* symbols, and in one global scope
+// one library could bind to the other's.
 constexpr const char* kOsMesaLibrary = "libOSMesa.so.8";
 
 // The entry points of libOSMesa, opened once per process and never closed.
@@ -88,6 +88,8 @@ class OsMesaRenderer final : public GlContextRenderer {
     }
     return {};
   }
+
+  void ReleaseCurrent() override { api_->make_current(nullptr, nullptr, 0, 0, 0); }
 
  private:
   const OsMesaApi* api_ = nullptr;
