@@ -153,8 +153,8 @@ int RunExplainCommand(const ExplainArgs& args) {
       const double lo = e.band->lo[c];
       const double hi = e.band->hi[c];
       band = e.band->undefined ? std::string("undefined") : BandText(lo, hi);
-      const bool ok = e.band->undefined ||
-                      (std::isnan(actual) ? e.band->may_be_nan : lo <= actual && actual <= hi);
+      const bool ok = e.band->undefined || (std::isnan(actual) ? e.band->may_be_nan
+                                                                : lo <= actual && actual <= hi);
       const double margin = std::min(actual - lo, hi - actual);
       verdict = ok ? "inside, margin " + Number(margin) : "OUTSIDE by " + Number(-margin);
       inside = inside && ok;

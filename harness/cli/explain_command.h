@@ -15,7 +15,7 @@ namespace shadecheck {
 struct ExplainArgs {
   std::string case_id;               // as reports print it
   std::string pixel;                 // "X,Y", row 0 at the bottom
-  std::string renderer = "osmesa";   // a name CreateRenderer knows
+  std::string renderer = "osmesa";  // a name CreateRenderer knows
   std::string cases;                 // case folder; empty: the project's cases/
   std::vector<std::string> shaders;  // shader folders, first wins; empty: the project's shaders/
 };

@@ -102,8 +102,9 @@ int Run(const RunArgs& args) {
   runner.set_keep_images(args.all_images);
   runner.set_strict(args.strict);
   runner.set_frontends(Frontends(args.frontend));
-  const RunResult run = runner.Run(
-      suite, [](const CaseResult& result) { std::cout << CaseLine(result) << std::endl; });
+  const RunResult run = runner.Run(suite, [](const CaseResult& result) {
+    std::cout << CaseLine(result) << std::endl;
+  });
 
   const fs::path report_dir =
       args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);

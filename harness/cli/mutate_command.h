@@ -11,10 +11,10 @@ namespace shadecheck {
 
 /// The options of `shadecheck mutate`.
 struct MutateArgs {
-  std::string shader;               // empty: every shader that has cases
+  std::string shader;      // empty: every shader that has cases
   std::string renderer = "osmesa";  // a name CreateRenderer knows
-  std::string cases;                // case folder; empty: the project's cases/
-  double min_score = 0.0;           // 0..1: exit 1 if a shader scores below it; 0 never fails
+  std::string cases;       // case folder; empty: the project's cases/
+  double min_score = 0.0;  // 0..1: exit 1 if a shader scores below it; 0 never fails
 };
 
 /// Adds the `mutate` subcommand to `app`; parsing fills `args`.

@@ -14,8 +14,8 @@ namespace shadecheck {
 /// Case status; ordered so that std::max of two keeps the worse.
 enum class CaseStatus {
   kPass,
-  kXfail,     // failed, as its case file expects ([expect] status = "xfail")
-  kFail,      // failed, or passed although expected to fail
+  kXfail,  // failed, as its case file expects ([expect] status = "xfail")
+  kFail,   // failed, or passed although expected to fail
   kDisagree,  // `--frontend both`: the two front ends' images get different pixel verdicts
   kError,
 };
@@ -39,9 +39,9 @@ constexpr std::string_view StatusName(CaseStatus status) {
 
 /// One case's outcome.
 struct CaseResult {
-  std::string id;           // stable case id
-  std::string shader;       // shader name
-  std::string path;         // case file
+  std::string id;      // stable case id
+  std::string shader;  // shader name
+  std::string path;    // case file
   std::string description;  // the case file's description
   CaseStatus status = CaseStatus::kError;
   std::string message;  // kError: `path:line:col: what is wrong`; kXfail: the expected reason;
@@ -58,10 +58,10 @@ struct CaseResult {
 
 /// Versions of the parts under test, recorded in every report.
 struct Environment {
-  std::string backend;     // Renderer::name(): "osmesa"
-  std::string frontend;    // "spirv", "glsl", or "spirv+glsl" (`--frontend both`)
-  std::string renderer;    // GL_RENDERER
-  std::string gl_version;  // GL_VERSION (contains Mesa's version)
+  std::string backend;         // Renderer::name(): "osmesa"
+  std::string frontend;        // "spirv", "glsl", or "spirv+glsl" (`--frontend both`)
+  std::string renderer;        // GL_RENDERER
+  std::string gl_version;      // GL_VERSION (contains Mesa's version)
   std::string glslang_version;
   std::string spirv_tools_version;
 };

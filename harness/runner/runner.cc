@@ -79,8 +79,9 @@ std::optional<std::string> UnmetPixelExpectation(PixelExpectation expectation,
              " ambiguous and " + std::to_string(c.undefined) + " undefined";
     case PixelExpectation::kAmbiguous:
       if (c.ambiguous > 0 && c.undefined == 0) return std::nullopt;
-      return "expected ambiguous pixels and none undefined, found " + std::to_string(c.ambiguous) +
-             " ambiguous and " + std::to_string(c.undefined) + " undefined";
+      return "expected ambiguous pixels and none undefined, found " +
+             std::to_string(c.ambiguous) + " ambiguous and " + std::to_string(c.undefined) +
+             " undefined";
     case PixelExpectation::kUndefined:
       if (c.undefined > 0) return std::nullopt;
       return std::string("expected undefined pixels (flagged), found none");
@@ -149,9 +150,9 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
     } else if (bound != binding.uniforms.end() && bound->second != kInitializer) {
       value = out.reference.at(u.name);
       if (value.type != *u.type) {
-        return Fail(At(binding.uniform_pos.at(u.name), "uniform " + Describe(u) + " is bound to '" +
-                                                           bound->second + "', which is a " +
-                                                           std::string(TypeName(value.type))));
+        return Fail(At(binding.uniform_pos.at(u.name),
+                       "uniform " + Describe(u) + " is bound to '" + bound->second +
+                           "', which is a " + std::string(TypeName(value.type))));
       }
     } else if (u.initializer) {
       value = *u.initializer;
@@ -228,8 +229,8 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   for (const InputInfo& input : interface.inputs) {
     const auto attribute = binding.attributes.find(input.name);
     if (attribute == binding.attributes.end()) {
-      return ErrorResult(
-          spec, binding.path + ": vertex input '" + input.name + "' has no entry in [attributes]");
+      return ErrorResult(spec, binding.path + ": vertex input '" + input.name +
+                                   "' has no entry in [attributes]");
     }
     attributes.push_back({input.location, attribute->second});
   }
@@ -299,8 +300,8 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   if (program.handles.size() > 1) {
     auto other = renderer_.Render(*program.handles[1], frame, draws);
     if (!other) return ErrorResult(spec, other.error().message);
-    VerdictDiff diff = CompareVerdicts(*result.comparison,
-                                       Compare(expected, *other, compare_config_), scene.width);
+    VerdictDiff diff = CompareVerdicts(
+        *result.comparison, Compare(expected, *other, compare_config_), scene.width);
     if (diff.pixels > 0) disagreement = std::move(diff);
   }
   bool passed = result.comparison->passed;

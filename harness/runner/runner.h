@@ -23,7 +23,7 @@ struct Suite {
   std::map<std::string, ShaderBinding, std::less<>> bindings;  // by shader name
   std::filesystem::path shader_sources;  // folder the .vert/.frag files are read from
   std::vector<std::filesystem::path> fallback_sources;  // searched in order for files it lacks
-  std::vector<CaseSpec> cases;                          // in run order
+  std::vector<CaseSpec> cases;           // in run order
 };
 
 /// The uniform values of one draw: what the GPU is given and what the reference reads.
@@ -48,10 +48,10 @@ struct PixelExplanation {
   int x = 0;          // the pixel, row 0 at the bottom
   int y = 0;
   reference::Coverage coverage = reference::Coverage::kEmpty;
-  std::optional<reference::PixelBand> band;    // the reference's band at the pixel, if computed
-  glm::dvec4 expected{0.0};                    // the reference's value at the pixel
-  std::array<float, 4> actual{};               // what the GPU wrote
-  int object = -1;                             // the last object whose triangles cover the centre
+  std::optional<reference::PixelBand> band;  // the reference's band at the pixel, if computed
+  glm::dvec4 expected{0.0};                  // the reference's value at the pixel
+  std::array<float, 4> actual{};             // what the GPU wrote
+  int object = -1;                           // the last object whose triangles cover the centre
   std::optional<reference::PixelTrace> trace;  // that object's fragment, traced
   ValueMap uniforms;                           // that object's uniforms, as the reference read them
 };
@@ -90,7 +90,8 @@ class Runner {
   };
 
   const Program& ProgramFor(const Suite& suite, const ShaderBinding& binding);
-  CaseResult RunCase(const Suite& suite, const CaseSpec& spec, PixelExplanation* explain = nullptr);
+  CaseResult RunCase(const Suite& suite, const CaseSpec& spec,
+                     PixelExplanation* explain = nullptr);
 
   const Compiler& compiler_;
   Renderer& renderer_;
