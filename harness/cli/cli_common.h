@@ -2,7 +2,12 @@
 #pragma once
 
 #include <filesystem>
+#include <iterator>
+#include <string>
 #include <system_error>
+#include <vector>
+
+#include "harness/render/renderer.h"
 
 namespace shadecheck {
 
@@ -18,6 +23,15 @@ inline std::filesystem::path ExecutableDir() {
   std::error_code error;
   const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe", error);
   return error ? std::filesystem::current_path() : self.parent_path();
+}
+
+/// Help text of every subcommand's --renderer option.
+inline constexpr const char* kRendererHelp =
+    "GL back end: osmesa (default) or egl (Mesa's llvmpipe without OSMesa, docs/renderers.md)";
+
+/// The values --renderer accepts.
+inline std::vector<std::string> RendererNames() {
+  return {std::begin(kRendererNames), std::end(kRendererNames)};
 }
 
 /// The project folder, relative to the working directory where that is shorter, so messages

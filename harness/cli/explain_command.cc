@@ -75,6 +75,8 @@ void AddExplainCommand(CLI::App& app, ExplainArgs& args) {
   explain->add_option("case", args.case_id, "Case id, as reports print it")->required();
   explain->add_option("--pixel", args.pixel, "X,Y with row 0 at the bottom")->required();
   explain->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  explain->add_option("--renderer", args.renderer, kRendererHelp)
+      ->check(CLI::IsMember(RendererNames()));
   explain->add_option("--shaders", args.shaders,
                       "Shader source folder(s), first wins (default: the project's shaders/)");
 }
@@ -102,7 +104,7 @@ int RunExplainCommand(const ExplainArgs& args) {
     return kExitBadInput;
   }
 
-  auto renderer = CreateOsMesaRenderer();
+  auto renderer = CreateRenderer(args.renderer);
   if (!renderer) {
     std::cerr << "error: " << renderer.error().message << "\n";
     return kExitBadInput;

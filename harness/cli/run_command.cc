@@ -42,6 +42,13 @@ extern "C" void OnInterrupt(int signal_number) {
   g_interrupted = 1;
 }
 
+// The front ends of `--frontend`: SPIR-V first under `both`, so its image gives the verdict.
+std::vector<Frontend> Frontends(const std::string& frontend) {
+  if (frontend == "glsl") return {Frontend::kGlsl};
+  if (frontend == "both") return {Frontend::kSpirv, Frontend::kGlsl};
+  return {Frontend::kSpirv};
+}
+
 std::string CaseLine(const CaseResult& result) {
   char metrics[160] = "";
   if (result.comparison) {
@@ -54,11 +61,12 @@ std::string CaseLine(const CaseResult& result) {
                     static_cast<long long>(c.undefined));
     }
   }
-  std::string tag = result.status == CaseStatus::kPass    ? "PASS "
-                    : result.status == CaseStatus::kXfail ? "XFAIL"
-                    : result.status == CaseStatus::kFail  ? "FAIL "
-                    : result.status == CaseStatus::kSkip  ? "SKIP "
-                                                          : "ERROR";
+  std::string tag = result.status == CaseStatus::kPass       ? "PASS "
+                    : result.status == CaseStatus::kXfail    ? "XFAIL"
+                    : result.status == CaseStatus::kFail     ? "FAIL "
+                    : result.status == CaseStatus::kSkip     ? "SKIP "
+                    : result.status == CaseStatus::kDisagree ? "DISAGREE"
+                                                             : "ERROR";
   std::string line = tag + " " + result.id + metrics;
   if (!result.message.empty()) line += "\n      " + result.message;
   return line;
@@ -111,6 +119,12 @@ void AddRunCommand(CLI::App& app, RunArgs& args) {
                 "Write expected, actual and heat-map images of every case, not only failing ones");
   run->add_flag("--strict", args.strict,
                 "Fail pixels whose value GLSL leaves undefined (pow(0, 0), normalize(0), ...)");
+  run->add_option("--renderer", args.renderer, kRendererHelp)
+      ->check(CLI::IsMember(RendererNames()));
+  run->add_option("--frontend", args.frontend,
+                  "Compile path: spirv (glslang, default), glsl (Mesa's own compiler) or both "
+                  "(each case through both; differing verdicts are 'disagree')")
+      ->check(CLI::IsMember({"spirv", "glsl", "both"}));
   run->add_flag("--resume", args.resume,
                 "Continue an interrupted run: keep the cases in the report folder's journal and "
                 "run the rest");
@@ -205,20 +219,22 @@ int RunRunCommand(const RunArgs& args) {
     }
   }
 
-  auto renderer = CreateOsMesaRenderer();
+  auto renderer = CreateRenderer(args.renderer);
   if (!renderer) {
     std::cerr << "error: " << renderer.error().message << "\n";
     return kExitBadInput;
   }
-  const Environment environment{(*renderer)->name(), (*renderer)->gl_renderer(),
-                                (*renderer)->gl_version(), Compiler::GlslangVersion(),
-                                Compiler::SpirvToolsVersion()};
+  const std::vector<Frontend> frontends = Frontends(args.frontend);
+  const Environment environment{(*renderer)->name(),        FrontendsName(frontends),
+                                (*renderer)->gl_renderer(), (*renderer)->gl_version(),
+                                Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
   if (journal_environment &&
       !(journal_environment->renderer == environment.renderer &&
         journal_environment->gl_version == environment.gl_version &&
         journal_environment->glslang_version == environment.glslang_version &&
         journal_environment->spirv_tools_version == environment.spirv_tools_version &&
-        journal_environment->backend == environment.backend)) {
+        journal_environment->backend == environment.backend &&
+        journal_environment->frontend == environment.frontend)) {
     std::cerr << (report_dir / kJournalFile).string()
               << ": written with a different renderer or compiler ("
               << journal_environment->renderer << ", " << journal_environment->gl_version
@@ -247,6 +263,7 @@ int RunRunCommand(const RunArgs& args) {
   Runner runner(compiler, **renderer);
   runner.set_keep_images(args.all_images);
   runner.set_strict(args.strict);
+  runner.set_frontends(frontends);
   std::signal(SIGINT, OnInterrupt);
   std::signal(SIGTERM, OnInterrupt);
 
@@ -306,11 +323,12 @@ int RunRunCommand(const RunArgs& args) {
   const StatusCounts counts = CountStatuses(report);
   std::cout << counts.passed << " passed, " << counts.failed << " failed";
   if (counts.xfail > 0) std::cout << ", " << counts.xfail << " xfail";
+  if (counts.disagree > 0) std::cout << ", " << counts.disagree << " disagree";
   if (counts.errors > 0) std::cout << ", " << counts.errors << " errors";
   if (counts.skipped > 0) std::cout << ", " << counts.skipped << " skipped";
   if (report.shard) std::cout << " (shard " << ShardName(**shard) << ")";
   std::cout << "\nreport: " << (report_dir / kReportFile).string() << "\n";
-  return counts.failed + counts.errors > 0 ? kExitFail : kExitPass;
+  return counts.failed + counts.disagree + counts.errors > 0 ? kExitFail : kExitPass;
 }
 
 }  // namespace shadecheck

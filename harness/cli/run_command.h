@@ -26,6 +26,8 @@ struct RunArgs {
   bool resume = false;               // continue the journal in report_dir
   std::string baseline;              // an earlier report.json to compare with
   std::optional<std::string> shard;  // "I/N" or "N" (index from the environment)
+  std::string renderer = "osmesa";   // a name CreateRenderer knows
+  std::string frontend = "spirv";    // spirv, glsl or both
 };
 
 /// Adds the `run` subcommand to `app`; parsing fills `args`.

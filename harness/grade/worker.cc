@@ -142,9 +142,9 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
   if (!renderer) return std::unexpected(renderer.error());
   const Compiler compiler;
   Runner runner(compiler, **renderer);
-  const Environment environment{(*renderer)->name(), (*renderer)->gl_renderer(),
-                                (*renderer)->gl_version(), Compiler::GlslangVersion(),
-                                Compiler::SpirvToolsVersion()};
+  const Environment environment{(*renderer)->name(),        FrontendsName({Frontend::kSpirv}),
+                                (*renderer)->gl_renderer(), (*renderer)->gl_version(),
+                                Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
   if (auto sent = WriteMessage(out_fd, HelloMessage(environment)); !sent) return sent;
 
   InterfaceCheck interface(compiler, suite, options.lecture_sources);

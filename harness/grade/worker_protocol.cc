@@ -118,8 +118,9 @@ Result<std::optional<json>> MessageReader::Next() {
 }
 
 json HelloMessage(const Environment& e) {
-  return json{
-      {"hello", {e.backend, e.renderer, e.gl_version, e.glslang_version, e.spirv_tools_version}}};
+  return json{{"hello",
+               {e.backend, e.frontend, e.renderer, e.gl_version, e.glslang_version,
+                e.spirv_tools_version}}};
 }
 
 json ResultMessage(const CaseResult& r) {
@@ -128,6 +129,7 @@ json ResultMessage(const CaseResult& r) {
       {"shader", r.shader},
       {"path", r.path},
       {"description", r.description},
+      {"effects", r.effects},
       {"status", static_cast<int>(r.status)},
       {"message", r.message},
       {"depth_ties", r.depth_ties},
@@ -142,7 +144,7 @@ json ResultMessage(const CaseResult& r) {
 Result<Environment> ParseHello(const json& message) {
   try {
     const json& h = message.at("hello");
-    return Environment{h.at(0), h.at(1), h.at(2), h.at(3), h.at(4)};
+    return Environment{h.at(0), h.at(1), h.at(2), h.at(3), h.at(4), h.at(5)};
   } catch (const json::exception& e) {
     return Fail(std::string("malformed worker hello: ") + e.what());
   }
@@ -156,6 +158,7 @@ Result<CaseResult> ParseResult(const json& message) {
     r.shader = j.at("shader");
     r.path = j.at("path");
     r.description = j.at("description");
+    r.effects = j.at("effects").get<std::vector<std::string>>();
     const int status = j.at("status");
     if (status < static_cast<int>(CaseStatus::kPass) ||
         status > static_cast<int>(CaseStatus::kMissing)) {

@@ -30,6 +30,7 @@ std::string HeaderLine(const Environment& environment) {
   header["journal"] = kJournalVersion;
   nlohmann::ordered_json env;
   env["backend"] = environment.backend;
+  env["frontend"] = environment.frontend;
   env["renderer"] = environment.renderer;
   env["gl_version"] = environment.gl_version;
   env["glslang_version"] = environment.glslang_version;

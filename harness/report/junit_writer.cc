@@ -69,6 +69,7 @@ std::string TestCase(const ReportCase& reported) {
              XmlAttribute("message", "expected failure: " + result.message) +
              "/>\n    </testcase>\n";
     case CaseStatus::kFail:
+    case CaseStatus::kDisagree:  // the two compile paths' verdicts differ: a failure to look at
       return xml + ">\n      <failure" + XmlAttribute("type", "fail") +
              XmlAttribute("message", FailureSummary(result)) + ">" +
              EscapeMarkup(FailureDetails(reported)) + "</failure>\n    </testcase>\n";
@@ -91,7 +92,7 @@ struct Counts {
 
   void Add(CaseStatus status) {
     ++tests;
-    failures += status == CaseStatus::kFail;
+    failures += status == CaseStatus::kFail || status == CaseStatus::kDisagree;
     errors += status == CaseStatus::kError || status == CaseStatus::kTimeout ||
               status == CaseStatus::kCrash || status == CaseStatus::kMissing;
     skipped += status == CaseStatus::kSkip || status == CaseStatus::kXfail;
@@ -127,8 +128,8 @@ std::string JunitXml(const Report& report) {
     xml += "  <testsuite" + XmlAttribute("name", submission.empty() ? kRunSuiteName : submission) +
            counts.Attributes() + ">\n    <properties>\n";
     for (const auto& [name, value] :
-         {std::pair{"backend", &env.backend}, std::pair{"renderer", &env.renderer},
-          std::pair{"gl_version", &env.gl_version},
+         {std::pair{"backend", &env.backend}, std::pair{"frontend", &env.frontend},
+          std::pair{"renderer", &env.renderer}, std::pair{"gl_version", &env.gl_version},
           std::pair{"glslang_version", &env.glslang_version},
           std::pair{"spirv_tools_version", &env.spirv_tools_version}}) {
       xml +=

@@ -145,7 +145,8 @@ ReportCase CaseFromJsonOrThrow(const Json& json) {
 }
 
 Environment EnvironmentOrThrow(const Json& json) {
-  return Environment{String(json, "backend"), String(json, "renderer"), String(json, "gl_version"),
+  return Environment{String(json, "backend"),         OptionalString(json, "frontend"),
+                     String(json, "renderer"),        String(json, "gl_version"),
                      String(json, "glslang_version"), String(json, "spirv_tools_version")};
 }
 
@@ -154,7 +155,7 @@ Environment EnvironmentOrThrow(const Json& json) {
 std::optional<CaseStatus> StatusFromName(std::string_view name) {
   for (CaseStatus s : {CaseStatus::kSkip, CaseStatus::kPass, CaseStatus::kXfail, CaseStatus::kFail,
                        CaseStatus::kError, CaseStatus::kTimeout, CaseStatus::kCrash,
-                       CaseStatus::kMissing}) {
+                       CaseStatus::kMissing, CaseStatus::kDisagree}) {
     if (StatusName(s) == name) return s;
   }
   return std::nullopt;

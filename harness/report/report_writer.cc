@@ -292,6 +292,7 @@ nlohmann::ordered_json ReportJson(const Report& report) {
 
   nlohmann::ordered_json environment;
   environment["backend"] = report.environment.backend;
+  environment["frontend"] = report.environment.frontend;
   environment["renderer"] = report.environment.renderer;
   environment["gl_version"] = report.environment.gl_version;
   environment["glslang_version"] = report.environment.glslang_version;
@@ -311,6 +312,7 @@ nlohmann::ordered_json ReportJson(const Report& report) {
   summary["passed"] = counts.passed;
   summary["failed"] = counts.failed;
   summary["xfail"] = counts.xfail;
+  summary["disagree"] = counts.disagree;
   summary["errors"] = counts.errors;
   summary["skipped"] = counts.skipped;
   // grade's statuses, only in reports that have them (a run's report keeps its keys).
@@ -356,6 +358,9 @@ StatusCounts CountStatuses(const Report& report) {
         break;
       case CaseStatus::kError:
         ++counts.errors;
+        break;
+      case CaseStatus::kDisagree:
+        ++counts.disagree;
         break;
       case CaseStatus::kTimeout:
         ++counts.timeouts;

@@ -31,6 +31,7 @@ struct StatusCounts {
   std::int64_t passed = 0;
   std::int64_t failed = 0;
   std::int64_t xfail = 0;
+  std::int64_t disagree = 0;  // --frontend both
   std::int64_t errors = 0;
   std::int64_t skipped = 0;
   std::int64_t timeouts = 0;  // grade only, as the two below

@@ -17,13 +17,14 @@ enum class CaseStatus {
   kPass,
   kXfail,  // failed, as its case file expects ([expect] status = "xfail")
   kFail,   // failed, or passed although expected to fail
+  kDisagree,  // `--frontend both`: the two front ends' images get different pixel verdicts
   kError,
   kTimeout,  // grade: the case did not finish within its wall-clock or CPU-time limit
   kCrash,    // grade: the worker running the case died (a signal in Mesa or glslang)
   kMissing,  // grade: the submission has no file of the case's shader
 };
 
-/// "skip", "pass", "xfail", "fail", "error", "timeout", ...: the spelling in reports.
+/// "skip", "pass", "xfail", "fail", "disagree", "error", "timeout", ...: the spelling in reports.
 constexpr std::string_view StatusName(CaseStatus status) {
   switch (status) {
     case CaseStatus::kSkip:
@@ -34,6 +35,8 @@ constexpr std::string_view StatusName(CaseStatus status) {
       return "xfail";
     case CaseStatus::kFail:
       return "fail";
+    case CaseStatus::kDisagree:
+      return "disagree";
     case CaseStatus::kError:
       return "error";
     case CaseStatus::kTimeout:
@@ -57,8 +60,9 @@ struct CaseResult {
   CaseStatus status = CaseStatus::kError;
   std::string message;  // kError: `path:line:col: what is wrong`; kXfail, kSkip: the reason;
                         // kFail of an xfail case: why its pass is unexpected; grade's kFail: the
-                        // feedback; kTimeout, kCrash, kMissing: what happened; else empty
-  std::optional<CompareResult> comparison;  // present for kPass, kXfail and kFail
+                        // feedback; kTimeout, kCrash, kMissing: what happened; kDisagree: the
+                        // count and first positions of the disagreeing pixels; else empty
+  std::optional<CompareResult> comparison;  // present for kPass, kXfail, kFail and kDisagree
   std::int64_t depth_ties = 0;  // pixels excluded because two depths were within uncertainty
   // Images, kept for failing cases (or all, see Runner::set_keep_images); row 0 at the bottom.
   int width = 0;
@@ -69,9 +73,10 @@ struct CaseResult {
 
 /// Versions of the parts under test, recorded in every report.
 struct Environment {
-  std::string backend;     // Renderer::name(): "osmesa"
-  std::string renderer;    // GL_RENDERER
-  std::string gl_version;  // GL_VERSION (contains Mesa's version)
+  std::string backend;         // Renderer::name(): "osmesa"
+  std::string frontend;        // "spirv", "glsl", or "spirv+glsl" (`--frontend both`)
+  std::string renderer;        // GL_RENDERER
+  std::string gl_version;      // GL_VERSION (contains Mesa's version)
   std::string glslang_version;
   std::string spirv_tools_version;
 };

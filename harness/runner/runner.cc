@@ -1,6 +1,7 @@
 #include "harness/runner/runner.h"
 
 #include "harness/compare/precision.h"
+#include "harness/compare/verdict_diff.h"
 #include "harness/runner/effects.h"
 #include "harness/scene/mesh_builder.h"
 #include "harness/scene/quantities.h"
@@ -98,6 +99,18 @@ std::string LocateModelError(const CaseSpec& spec, const ShaderBinding& binding,
   return binding.path + ": " + message;
 }
 
+// "spirv and glsl disagree at 3 pixels: (1, 2) (5, 2) (7, 9)".
+std::string DisagreementMessage(const std::vector<Frontend>& frontends, const VerdictDiff& diff) {
+  std::string message = std::string(FrontendName(frontends[0])) + " and " +
+                        std::string(FrontendName(frontends[1])) + " disagree at " +
+                        std::to_string(diff.pixels) + (diff.pixels == 1 ? " pixel:" : " pixels:");
+  for (const PixelPosition& p : diff.first) {
+    message += " (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")";
+  }
+  if (diff.pixels > static_cast<std::int64_t>(diff.first.size())) message += " ...";
+  return message;
+}
+
 }  // namespace
 
 Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
@@ -167,12 +180,21 @@ std::filesystem::path FindSource(const Suite& suite, const std::string& file) {
   return suite.shader_sources / file;
 }
 
+std::string FrontendsName(const std::vector<Frontend>& frontends) {
+  std::string name;
+  for (const Frontend f : frontends)
+    name += (name.empty() ? "" : "+") + std::string(FrontendName(f));
+  return name;
+}
+
 Runner::Runner(const Compiler& compiler, Renderer& renderer)
     : compiler_(compiler), renderer_(renderer) {}
 
 Runner::~Runner() {
   for (const auto& [key, program] : programs_) {
-    if (program->handle) renderer_.UnloadProgram(*program->handle);
+    for (const auto& handle : program->handles) {
+      if (handle) renderer_.UnloadProgram(*handle);
+    }
   }
 }
 
@@ -189,10 +211,12 @@ const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBindin
   } else {
     slot->compiled = compiler_.Compile(*vertex, *fragment);
   }
-  if (slot->compiled) {
-    slot->handle = renderer_.LoadProgram(*slot->compiled);
-  } else {
-    slot->handle = std::unexpected(slot->compiled.error());
+  for (const Frontend frontend : frontends_) {
+    if (slot->compiled) {
+      slot->handles.push_back(renderer_.LoadProgram(*slot->compiled, frontend));
+    } else {
+      slot->handles.push_back(std::unexpected(slot->compiled.error()));
+    }
   }
   return *slot;
 }
@@ -204,7 +228,9 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   }
   const ShaderBinding& binding = binding_it->second;
   const Program& program = ProgramFor(suite, binding);
-  if (!program.handle) return ErrorResult(spec, program.handle.error().message);
+  for (const auto& handle : program.handles) {
+    if (!handle) return ErrorResult(spec, handle.error().message);
+  }
   const ShaderInterface& interface = program.compiled->interface;
 
   std::vector<AttributeBinding> attributes;
@@ -273,7 +299,7 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
     compare_config.abs_tolerance += 1.0 / kUnorm8Max;  // without bands: either rounding
   }
   KeepProbes(expected, precision_.probes);
-  auto actual = renderer_.Render(*program.handle, frame, draws);
+  auto actual = renderer_.Render(*program.handles.front(), frame, draws);
   if (!actual) return ErrorResult(spec, actual.error().message);
 
   if (explain != nullptr) {
@@ -293,6 +319,14 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   for (const std::string_view effect : effects->Names()) result.effects.emplace_back(effect);
   result.comparison = Compare(expected, *actual, compare_config);
   result.depth_ties = expected.depth_ties;
+  std::optional<VerdictDiff> disagreement;
+  if (program.handles.size() > 1) {
+    auto other = renderer_.Render(*program.handles[1], frame, draws);
+    if (!other) return ErrorResult(spec, other.error().message);
+    VerdictDiff diff = CompareVerdicts(*result.comparison,
+                                       Compare(expected, *other, compare_config_), scene.width);
+    if (diff.pixels > 0) disagreement = std::move(diff);
+  }
   bool passed = result.comparison->passed;
   if (passed) {
     if (auto unmet = UnmetPixelExpectation(spec.expect_pixels, *result.comparison)) {
@@ -308,6 +342,10 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
   } else {
     result.status = CaseStatus::kXfail;
     result.message = spec.expect_reason;
+  }
+  if (disagreement) {
+    result.status = CaseStatus::kDisagree;
+    result.message = DisagreementMessage(frontends_, *disagreement);
   }
   if (result.status != CaseStatus::kPass || keep_images_) {
     result.width = scene.width;
@@ -336,7 +374,8 @@ Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spe
 
 RunResult Runner::Run(const Suite& suite, const std::function<void(const CaseResult&)>& on_case) {
   RunResult run;
-  run.environment = Environment{renderer_.name(), renderer_.gl_renderer(), renderer_.gl_version(),
+  run.environment = Environment{renderer_.name(),           FrontendsName(frontends_),
+                                renderer_.gl_renderer(),    renderer_.gl_version(),
                                 Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
   for (const CaseSpec& spec : suite.cases) {
     run.cases.push_back(RunCase(suite, spec));

@@ -64,6 +64,9 @@ struct HarnessPrecision {
   bool bands = true;    // interval bands; false: the double value within kAbsTolerance
 };
 
+/// The front ends' names joined by '+' ("spirv+glsl"), as Environment::frontend holds them.
+std::string FrontendsName(const std::vector<Frontend>& frontends);
+
 /// Runs suites on one compiler and renderer; compiles each program once and reuses it.
 class Runner {
  public:
@@ -83,6 +86,11 @@ class Runner {
   /// comparing two shaders' outputs, as the mutation check does).
   void set_keep_images(bool keep) { keep_images_ = keep; }
 
+  /// The front ends programs are loaded through (default: SPIR-V alone). The first gives the
+  /// verdict; a second renders every case again, and a pixel one passes and the other fails
+  /// makes the case kDisagree (`run --frontend both`). Set before the first run.
+  void set_frontends(std::vector<Frontend> frontends) { frontends_ = std::move(frontends); }
+
   /// Make pixels whose value GLSL leaves undefined fail (`run --strict`, a lint for graders).
   void set_strict(bool strict) { compare_config_.strict = strict; }
 
@@ -92,7 +100,7 @@ class Runner {
  private:
   struct Program {
     Result<CompiledProgram> compiled = Fail("not compiled");
-    Result<ProgramHandle> handle = Fail("not loaded");
+    std::vector<Result<ProgramHandle>> handles;  // one per front end, in frontends_ order
   };
 
   const Program& ProgramFor(const Suite& suite, const ShaderBinding& binding);
@@ -101,6 +109,7 @@ class Runner {
   const Compiler& compiler_;
   Renderer& renderer_;
   bool keep_images_ = false;
+  std::vector<Frontend> frontends_{Frontend::kSpirv};
   CompareConfig compare_config_;
   HarnessPrecision precision_;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by source folder/name

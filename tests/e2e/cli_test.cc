@@ -195,5 +195,37 @@ TEST(Cli, ExplainRejectsABadPixelAndAnUnknownCase) {
   EXPECT_EQ(Shadecheck(scratch, "explain no/such_case --pixel 1,1").exit_code, 2);
 }
 
+TEST(Cli, RendererAndFrontendAreRecordedInTheReport) {
+  const TempFolder scratch;
+  const fs::path report = scratch.root() / "report";
+  const Outcome o = Shadecheck(scratch,
+                               "run --renderer egl --frontend both --filter 'ambient/*' "
+                               "--report-dir " +
+                                   Quote(report.string()));
+  if (o.exit_code == 2 && o.err.find("render:") != std::string::npos) {
+    GTEST_SKIP() << "EGL cannot create a context here: " << o.err;
+  }
+  EXPECT_EQ(o.exit_code, 0) << o.out << o.err;
+  EXPECT_THAT(o.out, Not(HasSubstr("DISAGREE")));
+  const auto json = nlohmann::json::parse(Slurp(report / "report.json"));
+  EXPECT_EQ(json["environment"]["backend"], "egl");
+  EXPECT_EQ(json["environment"]["frontend"], "spirv+glsl");
+  EXPECT_EQ(json["summary"]["disagree"], 0);
+}
+
+TEST(Cli, UnknownRendererIsAUsageError) {
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "run --renderer vulkan");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("--renderer"));
+}
+
+TEST(Cli, UnknownFrontendIsAUsageError) {
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "run --frontend hlsl");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("--frontend"));
+}
+
 }  // namespace
 }  // namespace shadecheck

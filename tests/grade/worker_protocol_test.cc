@@ -35,7 +35,7 @@ CaseResult Failing() {
 TEST(WorkerProtocol, ResultRoundTripsThroughAPipe) {
   int fds[2];
   ASSERT_EQ(::pipe(fds), 0);
-  ASSERT_TRUE(WriteMessage(fds[1], HelloMessage({"osmesa", "llvmpipe", "4.5", "g", "s"})));
+  ASSERT_TRUE(WriteMessage(fds[1], HelloMessage({"osmesa", "spirv", "llvmpipe", "4.5", "g", "s"})));
   ASSERT_TRUE(WriteMessage(fds[1], ResultMessage(Failing())));
   ::close(fds[1]);
   MessageReader reader;

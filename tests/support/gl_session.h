@@ -1,7 +1,14 @@
-// One glslang process and one OSMesa context per test binary, as in a real run.
+// One glslang process and one GL context per renderer and test binary, as in a real run.
 #pragma once
 
+#include <cctype>
+#include <cstdio>
+#include <iterator>
+#include <map>
 #include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -16,14 +23,77 @@ inline const Compiler& TheCompiler() {
   return compiler;
 }
 
-/// The binary's renderer; a failure to create it fails the test that asked first.
+/// The binary's renderer called `name`, or nullptr with the reason in `why` if it cannot be
+/// created; created once and never destroyed: Mesa tears its global state down in exit handlers
+/// registered while it runs, and a context destroyed after those crashes.
+inline Renderer* FindRenderer(std::string_view name, std::string* why = nullptr) {
+  static auto* renderers = new std::map<std::string, Result<Renderer*>, std::less<>>();
+  auto found = renderers->find(name);
+  if (found == renderers->end()) {
+    auto created = CreateRenderer(name);
+    Result<Renderer*> kept = created ? Result<Renderer*>(created->release())
+                                     : Result<Renderer*>(std::unexpected(created.error()));
+    found = renderers->emplace(name, std::move(kept)).first;
+  }
+  if (!found->second) {
+    if (why != nullptr) *why = found->second.error().message;
+    return nullptr;
+  }
+  return *found->second;
+}
+
+/// The binary's OSMesa renderer; a failure to create it fails the test that asked.
 inline Renderer& TheRenderer() {
-  static std::unique_ptr<Renderer> renderer = [] {
-    auto created = CreateOsMesaRenderer();
-    if (!created) ADD_FAILURE() << created.error().message;
-    return created ? std::move(*created) : nullptr;
-  }();
+  std::string why;
+  Renderer* renderer = FindRenderer("osmesa", &why);
+  if (renderer == nullptr) ADD_FAILURE() << why;
   return *renderer;
 }
+
+/// The renderer names end-to-end tests run on: every back end; those that cannot create a
+/// context here are skipped (RendererForTest).
+inline std::vector<std::string> RendererNames() {
+  return {std::begin(kRendererNames), std::end(kRendererNames)};
+}
+
+/// The renderer `name` for a test, or nullptr: then the test should GTEST_SKIP(). OSMesa must
+/// work (its absence fails the test); another back end's absence is printed with the reason.
+inline Renderer* RendererForTest(std::string_view name) {
+  std::string why;
+  Renderer* renderer = FindRenderer(name, &why);
+  if (renderer != nullptr) return renderer;
+  if (name == "osmesa") {
+    ADD_FAILURE() << why;
+  } else {
+    std::fprintf(stderr, "skipping on %s: %s\n", std::string(name).c_str(), why.c_str());
+  }
+  return nullptr;
+}
+
+/// "egl", "ambient_basic_egl": a parameter turned into a test-name part.
+inline std::string TestNamePart(std::string text) {
+  for (char& c : text) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return text;
+}
+
+/// Names a renderer-parametrised test after its renderer ("osmesa", "egl").
+inline std::string RendererParamName(const ::testing::TestParamInfo<std::string>& param) {
+  return param.param;
+}
+
+/// A test parametrised by renderer name; renderer() is that back end (skipped when absent).
+class RendererTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    renderer_ = RendererForTest(GetParam());
+    if (renderer_ == nullptr) GTEST_SKIP() << GetParam() << " is not available here";
+  }
+  Renderer& renderer() { return *renderer_; }
+
+ private:
+  Renderer* renderer_ = nullptr;
+};
 
 }  // namespace shadecheck::testing

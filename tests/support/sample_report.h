@@ -67,6 +67,10 @@ inline ReportCase SampleCase(const std::string& id, CaseStatus status) {
     case CaseStatus::kSkip:
       r.message = "too slow on llvmpipe";
       break;
+    case CaseStatus::kDisagree:
+      r.comparison = SampleFailingComparison();
+      r.message = "spirv and glsl disagree at 1 pixels: (0, 0)";
+      break;
     case CaseStatus::kTimeout:
     case CaseStatus::kCrash:
     case CaseStatus::kMissing:
@@ -79,7 +83,7 @@ inline ReportCase SampleCase(const std::string& id, CaseStatus status) {
 /// One case per status, in run order.
 inline Report SampleReport() {
   Report report;
-  report.environment = Environment{"osmesa", "llvmpipe (LLVM 15.0.6, 256 bits)",
+  report.environment = Environment{"osmesa", "spirv", "llvmpipe (LLVM 15.0.6, 256 bits)",
                                    "4.5 (Core Profile) Mesa 22.3.6", "11:11.13.0", "v2022.4"};
   report.cases = {SampleCase("ambient/basic", CaseStatus::kPass),
                   SampleCase("directional/backlit", CaseStatus::kFail),
