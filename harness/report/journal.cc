@@ -28,14 +28,7 @@ std::string Line(const nlohmann::ordered_json& json) {
 std::string HeaderLine(const Environment& environment) {
   nlohmann::ordered_json header;
   header["journal"] = kJournalVersion;
-  nlohmann::ordered_json env;
-  env["backend"] = environment.backend;
-  env["frontend"] = environment.frontend;
-  env["renderer"] = environment.renderer;
-  env["gl_version"] = environment.gl_version;
-  env["glslang_version"] = environment.glslang_version;
-  env["spirv_tools_version"] = environment.spirv_tools_version;
-  header["environment"] = std::move(env);
+  header["environment"] = EnvironmentJson(environment);
   return Line(header);
 }
 

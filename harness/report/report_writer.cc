@@ -210,6 +210,17 @@ Result<void> CreateFolder(const fs::path& dir) {
 
 }  // namespace
 
+nlohmann::ordered_json EnvironmentJson(const Environment& environment) {
+  nlohmann::ordered_json json;
+  json["backend"] = environment.backend;
+  json["frontend"] = environment.frontend;
+  json["renderer"] = environment.renderer;
+  json["gl_version"] = environment.gl_version;
+  json["glslang_version"] = environment.glslang_version;
+  json["spirv_tools_version"] = environment.spirv_tools_version;
+  return json;
+}
+
 nlohmann::ordered_json CaseJson(const ReportCase& reported) {
   const CaseResult& result = reported.result;
   nlohmann::ordered_json json;
@@ -290,14 +301,7 @@ nlohmann::ordered_json ReportJson(const Report& report) {
   nlohmann::ordered_json json;
   json["schema_version"] = kReportSchemaVersion;
 
-  nlohmann::ordered_json environment;
-  environment["backend"] = report.environment.backend;
-  environment["frontend"] = report.environment.frontend;
-  environment["renderer"] = report.environment.renderer;
-  environment["gl_version"] = report.environment.gl_version;
-  environment["glslang_version"] = report.environment.glslang_version;
-  environment["spirv_tools_version"] = report.environment.spirv_tools_version;
-  json["environment"] = std::move(environment);
+  json["environment"] = EnvironmentJson(report.environment);
 
   if (report.shard) {
     nlohmann::ordered_json shard;

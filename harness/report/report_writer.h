@@ -52,6 +52,9 @@ nlohmann::ordered_json ReportJson(const RunResult& run);
 /// One case entry of report.json (also one line of the journal).
 nlohmann::ordered_json CaseJson(const ReportCase& reported);
 
+/// The versions of the parts under test as report.json and the journal record them.
+nlohmann::ordered_json EnvironmentJson(const Environment& environment);
+
 /// The name a case's image stem is made from: `id`, or `submission/id` for a submission's case.
 std::string StemName(std::string_view submission, std::string_view id);
 
