@@ -27,11 +27,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <iterator>
 #include <limits>
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -311,7 +311,7 @@ std::string IntervalName(std::string_view model) {
   return "BM_Reference_Interval/" + std::string(model);
 }
 
-void PrintTable(const std::vector<ModelSetup>& setups, const MedianCollector& times) {
+void PrintTable(std::span<const ModelSetup> setups, const MedianCollector& times) {
   std::size_t repetitions = 0;
   for (const ModelSetup& setup : setups) {
     for (const std::string& name : {DoubleName(setup.name), IntervalName(setup.name)}) {
@@ -449,9 +449,7 @@ int main(int argc, char** argv) {
   MedianCollector reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   images.clear();
-  PrintTable(std::vector<ModelSetup>(std::make_move_iterator(setups.begin()),
-                                     std::make_move_iterator(setups.begin() + model_count)),
-             reporter);
+  PrintTable(std::span<const ModelSetup>(setups).first(model_count), reporter);
   PrintEffectTable(reporter);
   benchmark::Shutdown();
   return 0;

@@ -30,30 +30,23 @@ constexpr std::array<std::pair<std::string_view, Effect>, 9> kQuantityEffects = 
 constexpr EffectSet kLightingEffects = {Effect::kAmbient,     Effect::kDiffuse,  Effect::kSpecular,
                                         Effect::kAttenuation, Effect::kSpotCone, Effect::kFog};
 
-}  // namespace
-
-std::optional<Effect> QuantityEffect(std::string_view quantity) {
-  if (quantity.starts_with("fog.")) return Effect::kFog;
-  for (const auto& [prefix, effect] : kQuantityEffects) {
-    if (quantity.starts_with(prefix)) return effect;
-  }
-  return std::nullopt;
-}
-
-EffectSet DeclaredEffects(const CaseSpec& spec, const ShaderBinding& binding) {
+/// DeclaredEffects, counting the default light (of a file without [[light]]) or not.
+EffectSet Declared(const CaseSpec& spec, const ShaderBinding& binding, bool with_default_light) {
   const Scene& scene = spec.scene;
   EffectSet declared;
   if (scene.ambient.r != 0 || scene.ambient.g != 0 || scene.ambient.b != 0) {
     declared.Add(Effect::kAmbient);
   }
-  for (const Light& light : scene.lights) {
-    if (light.color == glm::dvec3(0.0)) continue;
-    declared.Add(Effect::kDiffuse);
-    if (scene.material.strength != 0) declared.Add(Effect::kSpecular);
-    if (light.kind != LightKind::kDirectional && light.attenuation != glm::dvec3(1.0, 0.0, 0.0)) {
-      declared.Add(Effect::kAttenuation);
+  if (with_default_light || !scene.default_light) {
+    for (const Light& light : scene.lights) {
+      if (light.color == glm::dvec3(0.0)) continue;
+      declared.Add(Effect::kDiffuse);
+      if (scene.material.strength != 0) declared.Add(Effect::kSpecular);
+      if (light.kind != LightKind::kDirectional && light.attenuation != glm::dvec3(1.0, 0.0, 0.0)) {
+        declared.Add(Effect::kAttenuation);
+      }
+      if (light.kind == LightKind::kSpot) declared.Add(Effect::kSpotCone);
     }
-    if (light.kind == LightKind::kSpot) declared.Add(Effect::kSpotCone);
   }
   if (scene.fog) declared.Add(Effect::kFog);
   if (scene.depth_test) declared.Add(Effect::kDepthTest);
@@ -65,6 +58,20 @@ EffectSet DeclaredEffects(const CaseSpec& spec, const ShaderBinding& binding) {
   return declared;
 }
 
+}  // namespace
+
+std::optional<Effect> QuantityEffect(std::string_view quantity) {
+  if (quantity.starts_with("fog.")) return Effect::kFog;
+  for (const auto& [prefix, effect] : kQuantityEffects) {
+    if (quantity.starts_with(prefix)) return effect;
+  }
+  return std::nullopt;
+}
+
+EffectSet DeclaredEffects(const CaseSpec& spec, const ShaderBinding& binding) {
+  return Declared(spec, binding, /*with_default_light=*/true);
+}
+
 Result<EffectSet> CaseEffects(const CaseSpec& spec, const ShaderBinding& binding) {
   auto implemented = reference::ImplementedEffects(binding.model);
   if (!implemented) return std::unexpected(implemented.error());
@@ -74,12 +81,8 @@ Result<EffectSet> CaseEffects(const CaseSpec& spec, const ShaderBinding& binding
   // The defaults every scene has (an ambient light; a white directional light where the file has
   // no [[light]]) light the shaders that implement them and are no declaration the others must
   // honour.
-  EffectSet explicit_effects = declared - EffectSet{Effect::kAmbient};
-  if (spec.scene.default_light) {
-    CaseSpec without_default = spec;
-    without_default.scene.lights.clear();
-    explicit_effects = DeclaredEffects(without_default, binding) - EffectSet{Effect::kAmbient};
-  }
+  const EffectSet explicit_effects =
+      Declared(spec, binding, /*with_default_light=*/false) - EffectSet{Effect::kAmbient};
   const EffectSet unsupported = (explicit_effects & kLightingEffects) - *implemented;
   if (!unsupported.empty()) {
     return Fail(spec.path + ": the scene declares " + unsupported.Describe() + ", which shader '" +
