@@ -1,6 +1,7 @@
 // The shadecheck command line. The only place that prints or chooses an exit code.
 #include <fnmatch.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "harness/cli/explain_command.h"
 #include "harness/cli/list_command.h"
 #include "harness/cli/mutate_command.h"
+#include "harness/cli/run_profile.h"
 #include "harness/cli/suite_loader.h"
 #include "harness/cases/case_file.h"
 #include "harness/compile/compiler.h"
@@ -33,6 +35,8 @@ struct RunArgs {
   std::string report_dir;
   bool all_images = false;
   bool strict = false;
+  bool profile = false;  // print the stage table and write it into report.json
+  int threads = 0;       // reference threads; 0: one per core
 };
 
 // The folder holding this executable (build/), where the default report folder lives.
@@ -82,6 +86,8 @@ int Run(const RunArgs& args) {
     return kExitBadInput;
   }
 
+  const int threads = args.threads > 0 ? args.threads : DefaultRunThreads();
+  const std::string llvmpipe_threads = ChooseLlvmpipeThreads(threads);
   auto renderer = CreateOsMesaRenderer();
   if (!renderer) {
     std::cerr << "error: " << renderer.error().message << "\n";
@@ -91,16 +97,20 @@ int Run(const RunArgs& args) {
   Runner runner(compiler, **renderer);
   runner.set_keep_images(args.all_images);
   runner.set_strict(args.strict);
-  const RunResult run = runner.Run(suite, [](const CaseResult& result) {
-    std::cout << CaseLine(result) << std::endl;
-  });
+  runner.set_threads(threads);
+  RunResult run = runner.Run(
+      suite, [](const CaseResult& result) { std::cout << CaseLine(result) << std::endl; });
+  run.profiled = args.profile;
 
   const fs::path report_dir =
       args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
+  const auto write_start = std::chrono::steady_clock::now();
   if (auto written = WriteReport(run, report_dir); !written) {
     std::cerr << "error: " << written.error().message << "\n";
     return kExitBadInput;
   }
+  const auto report_write = std::chrono::steady_clock::now() - write_start;
+  if (args.profile) std::cout << ProfileTable(run, report_write, llvmpipe_threads);
 
   int passed = 0, failed = 0, xfail = 0, errors = 0;
   for (const CaseResult& result : run.cases) {
@@ -134,6 +144,12 @@ int main(int argc, char** argv) {
                 "Write expected, actual and heat-map images of every case, not only failing ones");
   run->add_flag("--strict", run_args.strict,
                 "Fail pixels whose value GLSL leaves undefined (pow(0, 0), normalize(0), ...)");
+  run->add_flag("--profile", run_args.profile,
+                "Print the time per stage (and write it into report.json's `profile`)");
+  run->add_option("--threads", run_args.threads,
+                  "Threads computing references (default: one per core); verdicts do not depend "
+                  "on it")
+      ->check(CLI::Range(1, 256));
   shadecheck::MutateArgs mutate_args;
   shadecheck::AddMutateCommand(app, mutate_args);
   shadecheck::ListArgs list_args;

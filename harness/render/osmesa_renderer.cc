@@ -2,6 +2,7 @@
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 
+#include <chrono>
 #include <cstring>
 #include <map>
 #include <set>
@@ -157,6 +158,7 @@ class OsMesaRenderer final : public Renderer {
   std::string name() const override { return "osmesa"; }
   std::string gl_renderer() const override { return renderer_; }
   std::string gl_version() const override { return version_; }
+  RenderTimes last_render_times() const override { return times_; }
 
   Result<ProgramHandle> LoadProgram(const CompiledProgram& compiled) override {
     const GLuint program = glCreateProgram();
@@ -208,6 +210,7 @@ class OsMesaRenderer final : public Renderer {
     const auto found = programs_.find(handle);
     if (found == programs_.end()) return Fail("render: unknown program handle");
     LoadedProgram& program = found->second;
+    const auto start = std::chrono::steady_clock::now();
     if (auto ok = PrepareFramebuffer(frame); !ok) return std::unexpected(ok.error());
 
     glClearColor(static_cast<float>(frame.clear_color.r), static_cast<float>(frame.clear_color.g),
@@ -236,10 +239,14 @@ class OsMesaRenderer final : public Renderer {
       if (auto ok = CheckGl("glDrawElements"); !ok) return std::unexpected(ok.error());
     }
 
+    // glReadPixels would wait for llvmpipe's draw anyway; finishing first splits the two times.
+    glFinish();
+    const auto drawn = std::chrono::steady_clock::now();
     std::vector<float> pixels(static_cast<size_t>(frame.width) * frame.height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, frame.width, frame.height, GL_RGBA, GL_FLOAT, pixels.data());
     if (auto ok = CheckGl("glReadPixels"); !ok) return std::unexpected(ok.error());
+    times_ = {drawn - start, std::chrono::steady_clock::now() - drawn};
     return pixels;
   }
 
@@ -411,6 +418,7 @@ class OsMesaRenderer final : public Renderer {
   GLuint depth_rb_ = 0;
   int fb_width_ = 0;
   int fb_height_ = 0;
+  RenderTimes times_;
   std::map<ProgramHandle, LoadedProgram> programs_;
   ProgramHandle next_handle_ = 1;
 };

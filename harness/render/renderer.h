@@ -8,6 +8,7 @@
 //   5. Destroy it; programs still loaded die with it.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,6 +45,12 @@ struct FrameSetup {
   bool provoking_first = false;  // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION); default last
 };
 
+/// How long the last Render() spent drawing and reading back.
+struct RenderTimes {
+  std::chrono::nanoseconds draw{0};      // clear, uniforms, buffers, draws, up to glFinish
+  std::chrono::nanoseconds readback{0};  // glReadPixels after glFinish
+};
+
 /// Identifies a program loaded into a renderer.
 using ProgramHandle = int;
 
@@ -70,6 +77,9 @@ class Renderer {
   /// width * height * 4 floats, row 0 at the bottom.
   virtual Result<std::vector<float>> Render(ProgramHandle program, const FrameSetup& frame,
                                             const std::vector<DrawCall>& draws) = 0;
+
+  /// The split of the last Render()'s time; zero for a back end that does not measure it.
+  virtual RenderTimes last_render_times() const { return {}; }
 };
 
 /// The OSMesa back end (Mesa's llvmpipe, offscreen, core profile 4.5).

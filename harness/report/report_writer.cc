@@ -1,5 +1,7 @@
 #include "harness/report/report_writer.h"
 
+#include "harness/report/profile_json.h"
+
 #include <fcntl.h>
 #include <png.h>
 #include <unistd.h>
@@ -348,6 +350,7 @@ nlohmann::ordered_json ReportJson(const RunResult& run) {
     cases.push_back(CaseJson(run.cases[i], stems[i]));
   }
   report["cases"] = std::move(cases);
+  if (run.profiled) report["profile"] = ProfileJson(run);
   return report;
 }
 

@@ -1,6 +1,7 @@
 // What running one case produced; the report writers read these, nothing else.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -34,6 +35,33 @@ constexpr std::string_view StatusName(CaseStatus status) {
   return "?";
 }
 
+/// Time spent in each stage (steady_clock), for one case or summed over a run.
+struct StageTimes {
+  using Duration = std::chrono::nanoseconds;
+  Duration compile{0};    // glslang, SPIR-V validation, the driver's link; a program's first case
+  Duration setup{0};      // uniforms resolved, reference models and meshes built
+  Duration render{0};     // uniforms, vertex buffers, draws and glFinish (llvmpipe's draw)
+  Duration readback{0};   // glReadPixels of the finished frame
+  Duration reference{0};  // reference::Draw: vertex stage, rasterisation, values and bands
+  Duration compare{0};    // Compare and the case's verdict
+  Duration report{0};     // keeping images and the per-case callback (progress output)
+
+  /// The sum of the seven stages.
+  Duration Sum() const {
+    return compile + setup + render + readback + reference + compare + report;
+  }
+  StageTimes& operator+=(const StageTimes& other) {
+    compile += other.compile;
+    setup += other.setup;
+    render += other.render;
+    readback += other.readback;
+    reference += other.reference;
+    compare += other.compare;
+    report += other.report;
+    return *this;
+  }
+};
+
 /// One case's outcome.
 struct CaseResult {
   std::string id;      // stable case id
@@ -50,6 +78,7 @@ struct CaseResult {
   int height = 0;
   std::vector<float> expected;  // width * height * 4
   std::vector<float> actual;    // width * height * 4
+  StageTimes times;  // where this case's time went
 };
 
 /// Versions of the parts under test, recorded in every report.
@@ -64,7 +93,11 @@ struct Environment {
 /// A whole run.
 struct RunResult {
   Environment environment;
-  std::vector<CaseResult> cases;  // in case-id order
+  std::vector<CaseResult> cases;     // in case-id order
+  StageTimes totals;                 // the cases' times summed (stages overlap across threads)
+  std::chrono::nanoseconds wall{0};  // Runner::Run from start to end
+  int threads = 1;                   // threads that computed references (Runner::set_threads)
+  bool profiled = false;             // report.json carries the times (`run --profile`)
 };
 
 }  // namespace shadecheck

@@ -1,5 +1,11 @@
 #include "harness/runner/runner.h"
 
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+
 #include "harness/scene/mesh_builder.h"
 #include "harness/scene/quantities.h"
 #include "reference/rasterizer.h"
@@ -78,9 +84,8 @@ std::optional<std::string> UnmetPixelExpectation(PixelExpectation expectation,
              " ambiguous and " + std::to_string(c.undefined) + " undefined";
     case PixelExpectation::kAmbiguous:
       if (c.ambiguous > 0 && c.undefined == 0) return std::nullopt;
-      return "expected ambiguous pixels and none undefined, found " +
-             std::to_string(c.ambiguous) + " ambiguous and " + std::to_string(c.undefined) +
-             " undefined";
+      return "expected ambiguous pixels and none undefined, found " + std::to_string(c.ambiguous) +
+             " ambiguous and " + std::to_string(c.undefined) + " undefined";
     case PixelExpectation::kUndefined:
       if (c.undefined > 0) return std::nullopt;
       return std::string("expected undefined pixels (flagged), found none");
@@ -137,9 +142,9 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
     } else if (bound != binding.uniforms.end() && bound->second != kInitializer) {
       value = out.reference.at(u.name);
       if (value.type != *u.type) {
-        return Fail(At(binding.uniform_pos.at(u.name),
-                       "uniform " + Describe(u) + " is bound to '" + bound->second +
-                           "', which is a " + std::string(TypeName(value.type))));
+        return Fail(At(binding.uniform_pos.at(u.name), "uniform " + Describe(u) + " is bound to '" +
+                                                           bound->second + "', which is a " +
+                                                           std::string(TypeName(value.type))));
       }
     } else if (u.initializer) {
       value = *u.initializer;
@@ -196,86 +201,149 @@ const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBindin
   return *slot;
 }
 
-CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplanation* explain) {
+// One case between its stages. The draws point into `meshes`, so it is never moved.
+struct Runner::PreparedCase {
+  const CaseSpec* spec = nullptr;
+  std::optional<CaseResult> error;  // set if the case erred before it could be judged
+  const Program* program = nullptr;
+  Reference setup;
+  std::vector<Mesh> meshes;                                     // one per object, reserved up front
+  std::vector<std::unique_ptr<reference::ShaderModel>> models;  // one per object
+  std::vector<ValueMap> reference_uniforms;                     // one per object, for explain
+  std::vector<DrawCall> draws;
+  FrameSetup frame;
+  Result<reference::ReferenceImage> expected = Fail("reference not computed");
+  Result<std::vector<float>> actual = Fail("not rendered");
+  StageTimes times;
+};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const CaseSpec& spec) {
+  auto prepared = std::make_unique<PreparedCase>();
+  PreparedCase& p = *prepared;
+  p.spec = &spec;
   const auto binding_it = suite.bindings.find(spec.shader);
   if (binding_it == suite.bindings.end()) {
-    return ErrorResult(spec, spec.path + ": unknown shader '" + spec.shader + "'");
+    p.error = ErrorResult(spec, spec.path + ": unknown shader '" + spec.shader + "'");
+    return prepared;
   }
   const ShaderBinding& binding = binding_it->second;
+  const bool compiled_before = programs_.contains((suite.shader_sources / binding.name).string());
+  const auto compile_start = Clock::now();
   const Program& program = ProgramFor(suite, binding);
-  if (!program.handle) return ErrorResult(spec, program.handle.error().message);
+  if (!compiled_before) p.times.compile = Clock::now() - compile_start;
+  if (!program.handle) {
+    p.error = ErrorResult(spec, program.handle.error().message);
+    return prepared;
+  }
+  p.program = &program;
   const ShaderInterface& interface = program.compiled->interface;
 
   std::vector<AttributeBinding> attributes;
   for (const InputInfo& input : interface.inputs) {
     const auto attribute = binding.attributes.find(input.name);
     if (attribute == binding.attributes.end()) {
-      return ErrorResult(spec, binding.path + ": vertex input '" + input.name +
-                                   "' has no entry in [attributes]");
+      p.error = ErrorResult(
+          spec, binding.path + ": vertex input '" + input.name + "' has no entry in [attributes]");
+      return prepared;
     }
     attributes.push_back({input.location, attribute->second});
   }
 
-  const Reference setup = ReferenceSetup(spec);
-
+  const auto setup_start = Clock::now();
+  p.setup = ReferenceSetup(spec);
   const Scene& scene = spec.scene;
-  std::vector<Mesh> meshes;
-  meshes.reserve(scene.objects.size());
-  std::vector<DrawCall> draws;
-  reference::ReferenceImage expected = reference::ClearedImage(
-      scene.width, scene.height, scene.clear_color,
-      scene.depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
+  p.meshes.reserve(scene.objects.size());
   for (const Object& object : scene.objects) {
     const ValueMap quantities = ComputeQuantities(scene, object);
     auto uniforms = ResolveUniforms(binding, interface, spec, quantities);
-    if (!uniforms) return ErrorResult(spec, uniforms.error().message);
+    if (!uniforms) {
+      p.error = ErrorResult(spec, uniforms.error().message);
+      return prepared;
+    }
     // The reference may also read the scene itself (the defect options need it).
     for (const auto& [name, value] : quantities) {
       uniforms->reference["scene." + name] = value.RoundedToFloat();
     }
-    auto model = reference::MakeModel(binding.model, uniforms->reference, setup.options);
-    if (!model) return ErrorResult(spec, LocateModelError(spec, binding, model.error().message));
-    meshes.push_back(BuildMesh(object.quad));
-    if (auto drawn = reference::Draw(**model, meshes.back(), expected, setup.state); !drawn) {
-      return ErrorResult(spec, spec.path + ": " + drawn.error().message);
+    auto model = reference::MakeModel(binding.model, uniforms->reference, p.setup.options);
+    if (!model) {
+      p.error = ErrorResult(spec, LocateModelError(spec, binding, model.error().message));
+      return prepared;
     }
-    if (explain != nullptr) {
-      auto trace = reference::TracePixel(**model, meshes.back(), scene.width, scene.height,
-                                         setup.state, explain->x, explain->y);
-      if (trace && *trace) {
-        explain->object = static_cast<int>(meshes.size()) - 1;
-        explain->trace = **trace;
-        explain->uniforms = uniforms->reference;
-      }
+    p.models.push_back(std::move(*model));
+    p.meshes.push_back(BuildMesh(object.quad));
+    p.reference_uniforms.push_back(uniforms->reference);
+    p.draws.push_back(DrawCall{&p.meshes.back(), std::move(uniforms->program), attributes});
+  }
+  p.times.setup = Clock::now() - setup_start;
+
+  p.frame.width = scene.width;
+  p.frame.height = scene.height;
+  p.frame.clear_color = scene.clear_color;
+  p.frame.depth_test = scene.depth_test;
+  p.frame.clear_depth = scene.clear_depth;
+  p.frame.provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst;
+  return prepared;
+}
+
+namespace {
+
+// The reference image of a prepared case: every object drawn in order. Pure: any thread.
+Result<reference::ReferenceImage> DrawReference(
+    const CaseSpec& spec, const reference::DrawState& state,
+    const std::vector<std::unique_ptr<reference::ShaderModel>>& models,
+    const std::vector<Mesh>& meshes) {
+  const Scene& scene = spec.scene;
+  reference::ReferenceImage expected = reference::ClearedImage(
+      scene.width, scene.height, scene.clear_color,
+      scene.depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    if (auto drawn = reference::Draw(*models[i], meshes[i], expected, state); !drawn) {
+      return Fail(spec.path + ": " + drawn.error().message);
     }
-    draws.push_back(DrawCall{&meshes.back(), std::move(uniforms->program), attributes});
   }
+  return expected;
+}
 
-  FrameSetup frame;
-  frame.width = scene.width;
-  frame.height = scene.height;
-  frame.clear_color = scene.clear_color;
-  frame.depth_test = scene.depth_test;
-  frame.clear_depth = scene.clear_depth;
-  frame.provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst;
-  auto actual = renderer_.Render(*program.handle, frame, draws);
-  if (!actual) return ErrorResult(spec, actual.error().message);
+}  // namespace
 
-  if (explain != nullptr) {
-    const std::size_t i =
-        static_cast<std::size_t>(explain->y) * static_cast<std::size_t>(scene.width) + explain->x;
-    explain->coverage = expected.coverage[i];
-    explain->expected = expected.rgba[i];
-    if (!expected.bands.empty()) explain->band = expected.bands[i];
-    for (std::size_t c = 0; c < 4; ++c) explain->actual[c] = (*actual)[i * 4 + c];
+void Runner::Render(PreparedCase& p) {
+  const auto start = Clock::now();
+  p.actual = renderer_.Render(*p.program->handle, p.frame, p.draws);
+  const StageTimes::Duration total = Clock::now() - start;
+  p.times.readback = std::min(renderer_.last_render_times().readback, total);
+  p.times.render = total - p.times.readback;
+}
+
+CaseResult Runner::Finish(PreparedCase& p) {
+  const CaseSpec& spec = *p.spec;
+  if (p.error) {
+    p.error->times = p.times;
+    return std::move(*p.error);
   }
-
+  if (!p.expected) {
+    CaseResult error = ErrorResult(spec, p.expected.error().message);
+    error.times = p.times;
+    return error;
+  }
+  if (!p.actual) {
+    CaseResult error = ErrorResult(spec, p.actual.error().message);
+    error.times = p.times;
+    return error;
+  }
+  const reference::ReferenceImage& expected = *p.expected;
+  const auto compare_start = Clock::now();
   CaseResult result;
   result.id = spec.id;
   result.shader = spec.shader;
   result.path = spec.path;
   result.description = spec.description;
-  result.comparison = Compare(expected, *actual, compare_config_);
+  result.comparison = Compare(expected, *p.actual, compare_config_);
   result.depth_ties = expected.depth_ties;
   bool passed = result.comparison->passed;
   if (passed) {
@@ -293,12 +361,16 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
     result.status = CaseStatus::kXfail;
     result.message = spec.expect_reason;
   }
+  const auto report_start = Clock::now();
+  p.times.compare = report_start - compare_start;
   if (result.status != CaseStatus::kPass || keep_images_) {
-    result.width = scene.width;
-    result.height = scene.height;
+    result.width = spec.scene.width;
+    result.height = spec.scene.height;
     result.expected = ToFloats(expected.rgba);
-    result.actual = std::move(*actual);
+    result.actual = std::move(*p.actual);
   }
+  p.times.report = Clock::now() - report_start;
+  result.times = p.times;
   return result;
 }
 
@@ -311,7 +383,29 @@ Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spe
   PixelExplanation explanation;
   explanation.x = x;
   explanation.y = y;
-  explanation.result = RunCase(suite, spec, &explanation);
+  const std::unique_ptr<PreparedCase> p = Prepare(suite, spec);
+  if (!p->error) {
+    p->expected = DrawReference(spec, p->setup.state, p->models, p->meshes);
+    for (std::size_t i = 0; i < p->models.size(); ++i) {
+      auto trace = reference::TracePixel(*p->models[i], p->meshes[i], spec.scene.width,
+                                         spec.scene.height, p->setup.state, x, y);
+      if (trace && *trace) {
+        explanation.object = static_cast<int>(i);
+        explanation.trace = **trace;
+        explanation.uniforms = p->reference_uniforms[i];
+      }
+    }
+    Render(*p);
+    if (p->expected && p->actual) {
+      const std::size_t i =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(spec.scene.width) + x;
+      explanation.coverage = p->expected->coverage[i];
+      explanation.expected = p->expected->rgba[i];
+      if (!p->expected->bands.empty()) explanation.band = p->expected->bands[i];
+      for (std::size_t c = 0; c < 4; ++c) explanation.actual[c] = (*p->actual)[i * 4 + c];
+    }
+  }
+  explanation.result = Finish(*p);
   if (explanation.result.status == CaseStatus::kError) {
     return Fail(explanation.result.message);
   }
@@ -319,13 +413,88 @@ Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spe
 }
 
 RunResult Runner::Run(const Suite& suite, const std::function<void(const CaseResult&)>& on_case) {
+  const auto run_start = Clock::now();
   RunResult run;
   run.environment = Environment{renderer_.name(), renderer_.gl_renderer(), renderer_.gl_version(),
                                 Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
-  for (const CaseSpec& spec : suite.cases) {
-    run.cases.push_back(RunCase(suite, spec));
-    if (on_case) on_case(run.cases.back());
+  run.threads = threads_;
+  const std::size_t count = suite.cases.size();
+  // Cases are prepared this far ahead of the one being rendered, so that the other threads have
+  // references to compute; it bounds the images alive at once (a few MB each at 256 x 256).
+  const std::size_t lookahead = 2 * static_cast<std::size_t>(threads_);
+
+  std::vector<std::unique_ptr<PreparedCase>> slots(count);
+  std::vector<char> done(count, 0);  // guarded by `mutex`
+  std::deque<std::size_t> queue;     // cases whose reference nobody has started; by `mutex`
+  bool stop = false;                 // by `mutex`
+  std::mutex mutex;
+  std::condition_variable changed;
+
+  const auto compute = [&](std::size_t i) {
+    PreparedCase& p = *slots[i];
+    const auto start = Clock::now();
+    p.expected = DrawReference(*p.spec, p.setup.state, p.models, p.meshes);
+    p.times.reference += Clock::now() - start;
+    const std::lock_guard lock(mutex);
+    done[i] = 1;
+    changed.notify_all();
+  };
+  std::vector<std::jthread> workers;
+  for (int w = 1; w < threads_; ++w) {
+    workers.emplace_back([&] {
+      std::unique_lock lock(mutex);
+      for (;;) {
+        changed.wait(lock, [&] { return stop || !queue.empty(); });
+        if (queue.empty()) return;
+        const std::size_t i = queue.front();
+        queue.pop_front();
+        lock.unlock();
+        compute(i);
+        lock.lock();
+      }
+    });
   }
+
+  std::size_t next_prepared = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    for (; next_prepared < count && next_prepared <= i + lookahead; ++next_prepared) {
+      slots[next_prepared] = Prepare(suite, suite.cases[next_prepared]);
+      if (slots[next_prepared]->error) continue;
+      const std::lock_guard lock(mutex);
+      queue.push_back(next_prepared);
+      changed.notify_one();
+    }
+    PreparedCase& p = *slots[i];
+    if (!p.error) {
+      Render(p);
+      // Help with the queued references until this case's is done.
+      std::unique_lock lock(mutex);
+      while (!done[i]) {
+        if (queue.empty()) {
+          changed.wait(lock);
+          continue;
+        }
+        const std::size_t j = queue.front();
+        queue.pop_front();
+        lock.unlock();
+        compute(j);
+        lock.lock();
+      }
+    }
+    run.cases.push_back(Finish(p));
+    slots[i].reset();
+    const auto report_start = Clock::now();
+    if (on_case) on_case(run.cases.back());
+    run.cases.back().times.report += Clock::now() - report_start;
+    run.totals += run.cases.back().times;
+  }
+  {
+    const std::lock_guard lock(mutex);
+    stop = true;
+    changed.notify_all();
+  }
+  workers.clear();  // joins
+  run.wall = Clock::now() - run_start;
   return run;
 }
 

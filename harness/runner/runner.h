@@ -4,8 +4,10 @@
 
 #include <filesystem>
 #include <functional>
+#include <algorithm>
 #include <array>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,19 +80,28 @@ class Runner {
   /// Make pixels whose value GLSL leaves undefined fail (`run --strict`, a lint for graders).
   void set_strict(bool strict) { compare_config_.strict = strict; }
 
+  /// Threads that compute references, the calling thread included (>= 1; 1 by default). GL stays
+  /// on the calling thread; verdicts do not depend on the count.
+  void set_threads(int threads) { threads_ = std::max(threads, 1); }
+
  private:
   struct Program {
     Result<CompiledProgram> compiled = Fail("not compiled");
     Result<ProgramHandle> handle = Fail("not loaded");
   };
+  struct PreparedCase;
 
   const Program& ProgramFor(const Suite& suite, const ShaderBinding& binding);
-  CaseResult RunCase(const Suite& suite, const CaseSpec& spec,
-                     PixelExplanation* explain = nullptr);
+  // The stages of one case, in order: Prepare on the GL thread (compiles on first use), the
+  // reference on any thread, Render on the GL thread, Finish on any thread.
+  std::unique_ptr<PreparedCase> Prepare(const Suite& suite, const CaseSpec& spec);
+  void Render(PreparedCase& prepared);
+  CaseResult Finish(PreparedCase& prepared);
 
   const Compiler& compiler_;
   Renderer& renderer_;
   bool keep_images_ = false;
+  int threads_ = 1;
   CompareConfig compare_config_;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by source folder/name
 };

@@ -1,0 +1,86 @@
+#include "harness/cli/run_profile.h"
+
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "harness/report/profile_json.h"
+
+namespace shadecheck {
+namespace {
+
+// LP_NUM_THREADS when the run's reference threads already occupy every core: a 256 x 256 draw is
+// a fraction of a millisecond, so llvmpipe's rasteriser threads would only add hand-offs
+// (docs/performance.md measures 0, 1 and 2).
+constexpr int kLlvmpipeThreadsWhenBusy = 0;
+
+// KiB per MiB, for getrusage's ru_maxrss (KiB on Linux).
+constexpr double kKibPerMib = 1024.0;
+
+}  // namespace
+
+int DefaultRunThreads() {
+  const unsigned cores = std::thread::hardware_concurrency();
+  return cores == 0 ? 1 : static_cast<int>(cores);
+}
+
+std::string ChooseLlvmpipeThreads(int reference_threads) {
+  if (const char* set = std::getenv("LP_NUM_THREADS"); set != nullptr) return set;
+  const int cores = DefaultRunThreads();
+  const int chosen =
+      reference_threads >= cores ? kLlvmpipeThreadsWhenBusy : cores - reference_threads;
+  const std::string value = std::to_string(chosen);
+  setenv("LP_NUM_THREADS", value.c_str(), 0);
+  return value;
+}
+
+std::string ProfileTable(const RunResult& run, std::chrono::nanoseconds report_write,
+                         const std::string& llvmpipe_threads) {
+  const StageTimes& t = run.totals;
+  const std::vector<std::pair<const char*, StageTimes::Duration>> rows = {
+      {"compile", t.compile},
+      {"setup", t.setup},
+      {"render", t.render},
+      {"readback", t.readback},
+      {"reference", t.reference},
+      {"compare", t.compare},
+      {"report", t.report + report_write}};
+  const double sum = Milliseconds(t.Sum() + report_write);
+  const double cases = run.cases.empty() ? 1.0 : static_cast<double>(run.cases.size());
+  std::string out;
+  char line[160];
+  std::snprintf(line, sizeof line, "%-10s %10s %7s %12s\n", "stage", "total ms", "share",
+                "per case ms");
+  out += line;
+  for (const auto& [name, duration] : rows) {
+    const double ms = Milliseconds(duration);
+    std::snprintf(line, sizeof line, "%-10s %10.1f %6.1f%% %12.3f\n", name, ms,
+                  sum > 0 ? 100.0 * ms / sum : 0.0, ms / cases);
+    out += line;
+  }
+  std::snprintf(line, sizeof line, "%-10s %10.1f %6.1f%% %12.3f\n", "sum", sum, 100.0, sum / cases);
+  out += line;
+  const double wall = Milliseconds(run.wall + report_write);
+  std::snprintf(line, sizeof line,
+                "wall %.1f ms for %zu cases (%.3f ms per case); %d reference threads, "
+                "LP_NUM_THREADS=%s\n",
+                wall, run.cases.size(), wall / cases, run.threads, llvmpipe_threads.c_str());
+  out += line;
+  const double overhead = sum - Milliseconds(t.render) - Milliseconds(t.reference);
+  std::snprintf(line, sizeof line,
+                "harness overhead (all but render and reference): %.1f ms, %.1f%% of the sum\n",
+                overhead, sum > 0 ? 100.0 * overhead / sum : 0.0);
+  out += line;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::snprintf(line, sizeof line, "peak resident memory %.1f MB\n",
+                static_cast<double>(usage.ru_maxrss) / kKibPerMib);
+  out += line;
+  return out;
+}
+
+}  // namespace shadecheck
