@@ -12,6 +12,7 @@
 
 #include "harness/cases/binding.h"
 #include "harness/cli/cli_common.h"
+#include "harness/cli/dump_command.h"
 #include "harness/cli/explain_command.h"
 #include "harness/cli/list_command.h"
 #include "harness/cli/mutate_command.h"
@@ -156,6 +157,8 @@ int main(int argc, char** argv) {
   shadecheck::AddListCommand(app, list_args);
   shadecheck::ExplainArgs explain_args;
   shadecheck::AddExplainCommand(app, explain_args);
+  shadecheck::DumpArgs dump_args;
+  shadecheck::AddDumpCommand(app, dump_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -166,5 +169,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("mutate")) return shadecheck::RunMutateCommand(mutate_args);
   if (app.got_subcommand("list")) return shadecheck::RunListCommand(list_args);
   if (app.got_subcommand("explain")) return shadecheck::RunExplainCommand(explain_args);
+  if (app.got_subcommand("dump")) return shadecheck::RunDumpCommand(dump_args);
   return shadecheck::kExitBadInput;
 }

@@ -1,0 +1,182 @@
+#include "harness/cli/dump_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "harness/cli/cli_common.h"
+#include "harness/cli/suite_loader.h"
+#include "harness/scene/mesh_builder.h"
+#include "harness/scene/quantities.h"
+#include "reference/rasterizer.h"
+
+namespace shadecheck {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// A probe's band must be at most this wide on every channel: a wider band (a sharp highlight,
+// an ill-conditioned pow) has no single expected value for a fixed-tolerance probe.
+constexpr float kMaxProbeBand = 1.0f / 1024.0f;
+
+// The values of `value` as the shader_test `uniform` command takes them (GL's column order).
+Json Components(const Value& value) {
+  Json out = Json::array();
+  for (int i = 0; i < ComponentCount(value.type); ++i) out.push_back(value.v[i]);
+  return out;
+}
+
+std::string_view AttributeName(Attribute attribute) {
+  switch (attribute) {
+    case Attribute::kPosition:
+      return "position";
+    case Attribute::kNormal:
+      return "normal";
+    case Attribute::kColor:
+      return "color";
+  }
+  return "?";
+}
+
+// Why a case cannot be written as one shader_test draw, or empty.
+std::string Unsupported(const CaseSpec& spec) {
+  if (spec.scene.objects.size() != 1) return "more than one object";
+  if (spec.scene.depth_test) return "depth test";
+  if (spec.scene.provoking_vertex == ProvokingVertex::kFirst) return "first provoking vertex";
+  return "";
+}
+
+Result<Json> DumpCase(const Suite& suite, const CaseSpec& spec, const Compiler& compiler,
+                      int probes) {
+  Json out;
+  out["id"] = spec.id;
+  out["shader"] = spec.shader;
+  const ShaderBinding& binding = suite.bindings.at(spec.shader);
+  auto vertex = ReadStage(FindSource(suite, binding.vertex_file).string());
+  if (!vertex) return std::unexpected(vertex.error());
+  auto fragment = ReadStage(FindSource(suite, binding.fragment_file).string());
+  if (!fragment) return std::unexpected(fragment.error());
+  out["vertex_source"] = vertex->text;
+  out["fragment_source"] = fragment->text;
+  const std::string unsupported = Unsupported(spec);
+  out["unsupported"] = unsupported;
+  if (!unsupported.empty()) return out;
+
+  auto compiled = compiler.Compile(*vertex, *fragment);
+  if (!compiled) return std::unexpected(compiled.error());
+  const Scene& scene = spec.scene;
+  const Object& object = scene.objects.front();
+  const ValueMap quantities = ComputeQuantities(scene, object);
+  auto uniforms = ResolveUniforms(binding, compiled->interface, spec, quantities);
+  if (!uniforms) return std::unexpected(uniforms.error());
+  for (const auto& [name, value] : quantities) {
+    uniforms->reference["scene." + name] = value.RoundedToFloat();
+  }
+  reference::ModelOptions options;
+  for (const auto& [name, value] : spec.reference_options) {
+    if (name != kProvokingVertexOption) options[name] = value;
+  }
+  auto model = reference::MakeModel(binding.model, uniforms->reference, options);
+  if (!model) return std::unexpected(model.error());
+  const Mesh mesh = BuildMesh(object.quad);
+  reference::ReferenceImage image =
+      reference::ClearedImage(scene.width, scene.height, scene.clear_color);
+  reference::DrawState state;
+  state.bands = true;
+  if (auto drawn = reference::Draw(**model, mesh, image, state); !drawn) {
+    return Fail(spec.path + ": " + drawn.error().message);
+  }
+
+  out["width"] = scene.width;
+  out["height"] = scene.height;
+  out["clear_color"] = {scene.clear_color.r, scene.clear_color.g, scene.clear_color.b,
+                        scene.clear_color.a};
+  Json program_uniforms = Json::array();
+  for (const auto& [name, value] : uniforms->program) {
+    program_uniforms.push_back({{"name", name},
+                                {"type", std::string(TypeName(value.type))},
+                                {"values", Components(value)}});
+  }
+  out["uniforms"] = std::move(program_uniforms);
+  Json attributes = Json::array();
+  for (const InputInfo& input : compiled->interface.inputs) {
+    const auto found = binding.attributes.find(input.name);
+    if (found == binding.attributes.end()) continue;
+    attributes.push_back({{"name", input.name}, {"attribute", AttributeName(found->second)}});
+  }
+  out["attributes"] = std::move(attributes);
+  // GL_TRIANGLES without indices: the vertices in index order.
+  Json vertices = Json::array();
+  for (std::uint32_t index : mesh.indices) {
+    const Vertex& v = mesh.vertices[index];
+    vertices.push_back({{"position", {v.position.x, v.position.y, v.position.z, v.position.w}},
+                        {"normal", {v.normal.x, v.normal.y, v.normal.z}},
+                        {"color", {v.color.r, v.color.g, v.color.b, v.color.a}}});
+  }
+  out["vertices"] = std::move(vertices);
+
+  // Probes on an n x n grid of the image, each moved to the next pixel whose band is decided.
+  Json probe_list = Json::array();
+  const int n = std::max(1, static_cast<int>(std::lround(std::sqrt(std::max(probes, 1)))));
+  const std::size_t pixels = static_cast<std::size_t>(scene.width) * scene.height;
+  for (int gy = 0; gy < n; ++gy) {
+    for (int gx = 0; gx < n; ++gx) {
+      const int x0 = (2 * gx + 1) * scene.width / (2 * n);
+      const int y0 = (2 * gy + 1) * scene.height / (2 * n);
+      for (std::size_t step = 0; step < pixels; ++step) {
+        const std::size_t i = (static_cast<std::size_t>(y0) * scene.width + x0 + step) % pixels;
+        const reference::PixelBand& band = image.bands[i];
+        bool narrow = image.coverage[i] != reference::Coverage::kUncertain && !band.undefined &&
+                      !band.ambiguous && !band.may_be_nan;
+        for (int c = 0; c < 4 && narrow; ++c) narrow = band.hi[c] - band.lo[c] <= kMaxProbeBand;
+        if (!narrow) continue;
+        const glm::dvec4 rgba = image.rgba[i];
+        probe_list.push_back({{"x", static_cast<int>(i % scene.width)},
+                              {"y", static_cast<int>(i / scene.width)},
+                              {"rgba", {rgba.r, rgba.g, rgba.b, rgba.a}}});
+        break;
+      }
+    }
+  }
+  out["probes"] = std::move(probe_list);
+  return out;
+}
+
+}  // namespace
+
+void AddDumpCommand(CLI::App& app, DumpArgs& args) {
+  CLI::App* dump = app.add_subcommand("dump", "");  // hidden: bench/piglit/README.md
+  dump->group("");
+  dump->add_option("case_ids", args.case_ids, "Case ids")->required();
+  dump->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  dump->add_option("--probes", args.probes, "Probe pixels per case")->check(CLI::Range(1, 4096));
+}
+
+int RunDumpCommand(const DumpArgs& args) {
+  auto suite = LoadSuite(args.cases, {});
+  if (!suite) {
+    std::cerr << suite.error().message << "\n";
+    return kExitBadInput;
+  }
+  const Compiler compiler;
+  for (const std::string& id : args.case_ids) {
+    const auto found = std::find_if(suite->cases.begin(), suite->cases.end(),
+                                    [&id](const CaseSpec& spec) { return spec.id == id; });
+    if (found == suite->cases.end()) {
+      std::cerr << "error: no case '" << id << "'\n";
+      return kExitBadInput;
+    }
+    auto dumped = DumpCase(*suite, *found, compiler, args.probes);
+    if (!dumped) {
+      std::cerr << dumped.error().message << "\n";
+      return kExitBadInput;
+    }
+    std::cout << dumped->dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  }
+  return kExitPass;
+}
+
+}  // namespace shadecheck
