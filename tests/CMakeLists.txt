@@ -31,3 +31,12 @@ target_compile_definitions(e2e_tests PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:sh
 add_dependencies(e2e_tests shadecheck)
 # The mutation check runs end to end too.
 target_link_libraries(e2e_tests PRIVATE shadecheck_mutate)
+
+# bench/piglit/compare.py's converter, run on one case (skipped without piglit's shader_runner).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME bench_piglit_compare
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench/piglit/compare_test.py
+                   ${PROJECT_BINARY_DIR})
+  set_tests_properties(bench_piglit_compare PROPERTIES SKIP_RETURN_CODE 77 LABELS bench)
+endif()
