@@ -52,7 +52,7 @@ std::string ProfileTable(const RunResult& run, std::chrono::nanoseconds report_w
   const double sum = Milliseconds(t.Sum() + report_write);
   const double cases = run.cases.empty() ? 1.0 : static_cast<double>(run.cases.size());
   std::string out;
-  char line[160];
+  char line[200];
   std::snprintf(line, sizeof line, "%-10s %10s %7s %12s\n", "stage", "total ms", "share",
                 "per case ms");
   out += line;
@@ -77,8 +77,14 @@ std::string ProfileTable(const RunResult& run, std::chrono::nanoseconds report_w
   out += line;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  std::snprintf(line, sizeof line, "peak resident memory %.1f MB\n",
-                static_cast<double>(usage.ru_maxrss) / kKibPerMib);
+  const auto seconds = [](const timeval& time) {
+    return static_cast<double>(time.tv_sec) + static_cast<double>(time.tv_usec) * 1e-6;
+  };
+  std::snprintf(line, sizeof line,
+                "process CPU time %.2f s (user %.2f, sys %.2f; every thread, llvmpipe's too); "
+                "peak resident memory %.1f MB\n",
+                seconds(usage.ru_utime) + seconds(usage.ru_stime), seconds(usage.ru_utime),
+                seconds(usage.ru_stime), static_cast<double>(usage.ru_maxrss) / kKibPerMib);
   out += line;
   return out;
 }

@@ -18,7 +18,7 @@ std::string ChooseLlvmpipeThreads(int reference_threads);
 
 /// The `--profile` table: per stage its total, share of the stage sum and mean per case, then the
 /// report files' writing time `report_write`, the wall time, the harness overhead (all but
-/// llvmpipe's draw and the reference) and the peak resident memory of this process.
+/// llvmpipe's draw and the reference), and this process's CPU time and peak resident memory.
 std::string ProfileTable(const RunResult& run, std::chrono::nanoseconds report_write,
                          const std::string& llvmpipe_threads);
 

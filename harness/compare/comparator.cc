@@ -1,9 +1,13 @@
 #include "harness/compare/comparator.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 namespace shadecheck {
 namespace {
@@ -42,18 +46,28 @@ bool AllFinite(const float* rgba) {
 }
 
 // Float ULP at `value`: the gap to the next float away from zero (the smallest normal ULP for 0).
+// The next float of a finite non-negative float is the one whose bits are one higher (the largest
+// float's is infinity), as std::nextafter gives, without its cost per channel.
 double FloatUlp(double value) {
   const float f = std::abs(static_cast<float>(value));
   if (!std::isfinite(f)) return kInfinity;
-  return static_cast<double>(std::nextafter(f, std::numeric_limits<float>::infinity()) - f);
+  const float next = std::bit_cast<float>(std::bit_cast<std::uint32_t>(f) + 1u);
+  return static_cast<double>(next - f);
 }
 
-// The q-quantile of `values` (reordered), 0 if empty.
-double Quantile(std::vector<double>& values, double q) {
-  if (values.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-  return values[k];
+// The median and the 99th percentile of `values` (reordered), 0 if empty. After the median's
+// nth_element every later element is at least the median, so the percentile (a later rank) is
+// searched among those only: the same values as two nth_elements over everything.
+std::pair<double, double> MedianAndP99(std::vector<double>& values) {
+  if (values.empty()) return {0.0, 0.0};
+  const auto rank = [&values](double q) {
+    return static_cast<std::ptrdiff_t>(q * static_cast<double>(values.size() - 1));
+  };
+  const auto median = values.begin() + rank(0.5);
+  const auto p99 = values.begin() + rank(0.99);
+  std::nth_element(values.begin(), median, values.end());
+  std::nth_element(median, p99, values.end());
+  return {*median, *p99};
 }
 
 // The gate with bands: each compared pixel's channels inside its band. Replaces the tolerance
@@ -115,10 +129,8 @@ void JudgeByBands(const reference::ReferenceImage& expected, const std::vector<f
       result.error_map[i] = static_cast<float>(excess);
     }
   }
-  result.band_median = Quantile(widths, 0.5);
-  result.band_p99 = Quantile(widths, 0.99);
-  result.band_median_ulps = Quantile(widths_ulps, 0.5);
-  result.band_p99_ulps = Quantile(widths_ulps, 0.99);
+  std::tie(result.band_median, result.band_p99) = MedianAndP99(widths);
+  std::tie(result.band_median_ulps, result.band_p99_ulps) = MedianAndP99(widths_ulps);
   if (!std::isfinite(result.worst.margin)) result.worst = WorstPixel{};
   result.abs_tolerance = 0.0;  // no tolerance: the heat-map shows the excess over the band
 }
