@@ -66,8 +66,9 @@ std::pair<double, double> MedianAndP99(std::vector<double>& values) {
   const auto median = values.begin() + rank(0.5);
   const auto p99 = values.begin() + rank(0.99);
   std::nth_element(values.begin(), median, values.end());
+  const double median_value = *median;  // the second nth_element may move it
   std::nth_element(median, p99, values.end());
-  return {*median, *p99};
+  return {median_value, *p99};
 }
 
 // The gate with bands: each compared pixel's channels inside its band. Replaces the tolerance

@@ -293,6 +293,31 @@ TEST(CompareBandsTest, BandWidthStatistics) {
   EXPECT_DOUBLE_EQ(r.band_median_ulps, 32768.0);
 }
 
+TEST(CompareBandsTest, MedianAndP99OfDistinctBandWidths) {
+  // 100 pixels, channel widths k * 2^-20 for k = 1..400 in a scrambled order: over the 400
+  // widths the median (rank 199) is 200 * 2^-20 and the 99th percentile (rank 395) 396 * 2^-20.
+  ReferenceImage expected;
+  expected.width = 10;
+  expected.height = 10;
+  expected.rgba.assign(100, glm::dvec4(0.5, 0.5, 0.5, 0.5));
+  expected.coverage.assign(100, reference::Coverage::kCovered);
+  for (int pixel = 0; pixel < 100; ++pixel) {
+    PixelBand band;
+    for (int c = 0; c < 4; ++c) {
+      const int k = (pixel * 4 + c) * 37 % 400 + 1;  // 37 is prime to 400: a permutation
+      band.lo[static_cast<std::size_t>(c)] = 0.5f;
+      band.hi[static_cast<std::size_t>(c)] = 0.5f + static_cast<float>(k) * 0x1p-20f;
+    }
+    expected.bands.push_back(band);
+  }
+  const std::vector<float> actual(400, 0.5f);
+  const CompareResult r = Compare(expected, actual);
+  EXPECT_DOUBLE_EQ(r.band_median, 200 * 0x1p-20);
+  EXPECT_DOUBLE_EQ(r.band_p99, 396 * 0x1p-20);
+  EXPECT_DOUBLE_EQ(r.band_median_ulps, 200 * 0x1p-20 / 0x1p-24);
+  EXPECT_DOUBLE_EQ(r.band_p99_ulps, 396 * 0x1p-20 / 0x1p-24);
+}
+
 TEST(CompareBandsTest, UncertainPixelsAreExcludedWithBandsToo) {
   ReferenceImage expected = GreyWithBands(0.0f);
   expected.coverage[1] = reference::Coverage::kUncertain;
