@@ -19,9 +19,9 @@ constexpr const char* kFilter = "'directional/elevation*'";
 
 TEST(RunProfile, PrintsEveryStageAndWritesTheProfileIntoTheReport) {
   const TempFolder scratch;
-  const auto outcome = RunShadecheck(
-      scratch.root(), std::string("run --profile --threads 2 --filter ") + kFilter +
-                          " --report-dir " + Quote(scratch.root().string()));
+  const auto outcome =
+      RunShadecheck(scratch.root(), std::string("run --profile --threads 2 --filter ") + kFilter +
+                                        " --report-dir " + Quote(scratch.root().string()));
   ASSERT_EQ(outcome.exit_code, 0) << outcome.out << outcome.err;
   for (const char* stage : {"compile", "setup", "render", "readback", "reference", "compare",
                             "report", "sum", "harness overhead", "peak resident memory"}) {
@@ -41,9 +41,9 @@ TEST(RunProfile, PrintsEveryStageAndWritesTheProfileIntoTheReport) {
 
 TEST(RunProfile, WithoutTheFlagTheReportHasNoTimes) {
   const TempFolder scratch;
-  const auto outcome = RunShadecheck(scratch.root(), std::string("run --filter ") + kFilter +
-                                                         " --report-dir " +
-                                                         Quote(scratch.root().string()));
+  const auto outcome =
+      RunShadecheck(scratch.root(), std::string("run --filter ") + kFilter + " --report-dir " +
+                                        Quote(scratch.root().string()));
   ASSERT_EQ(outcome.exit_code, 0) << outcome.out << outcome.err;
   EXPECT_THAT(outcome.out, Not(HasSubstr("harness overhead")));
   EXPECT_THAT(Slurp(scratch.root() / "report.json"), Not(HasSubstr("\"profile\"")));
