@@ -1,7 +1,5 @@
 #include "harness/report/report_writer.h"
 
-#include "harness/report/profile_json.h"
-
 #include <fcntl.h>
 #include <png.h>
 #include <unistd.h>
@@ -13,6 +11,8 @@
 #include <set>
 #include <system_error>
 #include <utility>
+
+#include "harness/report/profile_json.h"
 
 namespace shadecheck {
 namespace {
