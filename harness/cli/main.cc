@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "harness/cli/cli_common.h"
+#include "harness/cli/dump_command.h"
 #include "harness/cli/explain_command.h"
 #include "harness/cli/grade_command.h"
 #include "harness/cli/list_command.h"
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
   shadecheck::GradeArgs grade_args;
   shadecheck::GradeWorkerArgs grade_worker_args;
   shadecheck::AddGradeCommand(app, grade_args, grade_worker_args);
+  shadecheck::DumpArgs dump_args;
+  shadecheck::AddDumpCommand(app, dump_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -40,6 +43,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("tradeoff")) return shadecheck::RunTradeoffCommand(tradeoff_args);
   if (app.got_subcommand("list")) return shadecheck::RunListCommand(list_args);
   if (app.got_subcommand("explain")) return shadecheck::RunExplainCommand(explain_args);
+  if (app.got_subcommand("dump")) return shadecheck::RunDumpCommand(dump_args);
   if (app.got_subcommand("grade")) return shadecheck::RunGradeCommand(grade_args);
   if (app.got_subcommand("grade-worker")) {
     return shadecheck::RunGradeWorkerCommand(grade_worker_args);

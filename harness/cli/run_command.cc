@@ -2,6 +2,7 @@
 
 #include <fnmatch.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -15,11 +16,13 @@
 
 #include "harness/cases/expectations.h"
 #include "harness/cli/cli_common.h"
+#include "harness/cli/run_profile.h"
 #include "harness/cli/suite_loader.h"
 #include "harness/compile/compiler.h"
 #include "harness/render/renderer.h"
 #include "harness/report/baseline.h"
 #include "harness/report/journal.h"
+#include "harness/report/profile_json.h"
 #include "harness/report/report_reader.h"
 #include "harness/report/report_writer.h"
 #include "harness/runner/runner.h"
@@ -130,6 +133,12 @@ void AddRunCommand(CLI::App& app, RunArgs& args) {
                 "run the rest");
   run->add_option("--baseline", args.baseline,
                   "Compare with an earlier report.json: new failures, fixes, changed errors");
+  run->add_flag("--profile", args.profile,
+                "Print the time per stage (and write it into report.json's `profile`)");
+  run->add_option("--threads", args.threads,
+                  "Threads computing references (default: one per core); verdicts do not depend "
+                  "on it")
+      ->check(CLI::Range(1, 256));
   run->add_option("--shard", args.shard,
                   "Run slice I of N (I/N, from 0), or N with the index from GTEST_SHARD_INDEX or "
                   "JOB_COMPLETION_INDEX (docs/scaling.md)");
@@ -219,6 +228,8 @@ int RunRunCommand(const RunArgs& args) {
     }
   }
 
+  const int threads = args.threads > 0 ? args.threads : DefaultRunThreads();
+  const std::string llvmpipe_threads = ChooseLlvmpipeThreads(threads);  // before the context
   auto renderer = CreateRenderer(args.renderer);
   if (!renderer) {
     std::cerr << "error: " << renderer.error().message << "\n";
@@ -264,46 +275,69 @@ int RunRunCommand(const RunArgs& args) {
   runner.set_keep_images(args.all_images);
   runner.set_strict(args.strict);
   runner.set_frontends(frontends);
+  runner.set_threads(threads);
+  std::optional<std::string> failure;  // the first report file that could not be written
+  runner.set_cancel([&failure] { return g_interrupted != 0 || failure.has_value(); });
   std::signal(SIGINT, OnInterrupt);
   std::signal(SIGTERM, OnInterrupt);
 
-  Report report;
-  report.environment = environment;
-  if (*shard) {
-    report.shard = ShardInfo{(*shard)->index, (*shard)->total, static_cast<int>(items.size())};
-  }
-  Suite one = suite;
+  // Each case ends up here once, from the journal, as a skip or from the runner.
+  std::map<std::string, ReportCase> finished = std::move(resumed);
+  const auto record = [&](CaseResult& result, std::size_t i) {
+    if (failure) return;
+    auto images = WriteCaseImages(result, stems[i], report_dir);
+    if (!images) {
+      failure = images.error().message;
+      return;
+    }
+    std::cout << CaseLine(result) << std::endl;
+    // The pixels are in the files now; the runner keeps the rest (the profile reads its times).
+    result.expected = {};
+    result.actual = {};
+    if (result.comparison) result.comparison->error_map = {};
+    ReportCase reported = ToReportCase(result, *images);
+    if (auto appended = journal->Append(reported); !appended) {
+      failure = appended.error().message;
+      return;
+    }
+    finished.insert_or_assign(reported.result.id, std::move(reported));
+  };
+  Suite torun = suite;
+  std::vector<std::size_t> torun_items;  // item index of each of torun's cases
   for (std::size_t i : plan) {
     const CaseSpec& spec = cases[i];
-    if (auto it = resumed.find(spec.id); it != resumed.end()) {
-      report.cases.push_back(std::move(it->second));
-      continue;
-    }
-    if (g_interrupted != 0) break;
-    CaseResult result;
+    if (finished.contains(spec.id)) continue;
     if (auto reason = SkipReason(*expectations, spec.id)) {
+      CaseResult result;
       result.id = spec.id;
       result.shader = spec.shader;
       result.path = spec.path;
       result.description = spec.description;
       result.status = CaseStatus::kSkip;
       result.message = *reason;
-    } else {
-      one.cases = {spec};
-      result = std::move(runner.Run(one, nullptr).cases.front());
+      record(result, i);
+      continue;
     }
-    auto images = WriteCaseImages(result, stems[i], report_dir);
-    if (!images) {
-      std::cerr << "error: " << images.error().message << "\n";
-      return kExitBadInput;
+    torun.cases.push_back(spec);
+    torun_items.push_back(i);
+  }
+  std::size_t next = 0;
+  RunResult run =
+      runner.Run(torun, [&](CaseResult& result) { record(result, torun_items[next++]); });
+  if (failure) {
+    std::cerr << "error: " << *failure << "\n";
+    return kExitBadInput;
+  }
+
+  Report report;
+  report.environment = environment;
+  if (*shard) {
+    report.shard = ShardInfo{(*shard)->index, (*shard)->total, static_cast<int>(items.size())};
+  }
+  for (std::size_t i : plan) {
+    if (auto it = finished.find(cases[i].id); it != finished.end()) {
+      report.cases.push_back(std::move(it->second));
     }
-    std::cout << CaseLine(result) << std::endl;
-    ReportCase reported = ToReportCase(std::move(result), *images);
-    if (auto appended = journal->Append(reported); !appended) {
-      std::cerr << "error: " << appended.error().message << "\n";
-      return kExitBadInput;
-    }
-    report.cases.push_back(std::move(reported));
   }
   if (g_interrupted != 0 && report.cases.size() < plan.size()) {
     std::cerr << "interrupted after " << report.cases.size() << " of " << plan.size()
@@ -315,9 +349,16 @@ int RunRunCommand(const RunArgs& args) {
     report.regression = CompareWithBaseline(*baseline, report, args.baseline);
     PrintRegression(*report.regression);
   }
+  run.profiled = args.profile;
+  if (args.profile) report.profile = ProfileJson(run);
+  const auto write_start = std::chrono::steady_clock::now();
   if (auto written = WriteReportFiles(report, report_dir); !written) {
     std::cerr << "error: " << written.error().message << "\n";
     return kExitBadInput;
+  }
+  if (args.profile) {
+    std::cout << ProfileTable(run, std::chrono::steady_clock::now() - write_start,
+                              llvmpipe_threads);
   }
 
   const StatusCounts counts = CountStatuses(report);

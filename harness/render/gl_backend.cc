@@ -2,6 +2,7 @@
 
 #include <GL/glcorearb.h>
 
+#include <chrono>
 #include <cstring>
 #include <map>
 #include <regex>
@@ -253,6 +254,8 @@ class GlBackend {
     programs_.erase(found);
   }
 
+  RenderTimes last_render_times() const { return times_; }
+
   Result<std::vector<float>> Render(ProgramHandle handle, const FrameSetup& frame,
                                     const std::vector<DrawCall>& draws) {
     auto pixels = Draw(handle, frame, draws);
@@ -277,6 +280,7 @@ class GlBackend {
     const auto found = programs_.find(handle);
     if (found == programs_.end()) return Fail("render: unknown program handle");
     LoadedProgram& program = found->second;
+    const auto start = std::chrono::steady_clock::now();
     if (auto ok = PrepareFramebuffer(frame); !ok) return std::unexpected(ok.error());
 
     gl_.ClearColor(static_cast<float>(frame.clear_color.r), static_cast<float>(frame.clear_color.g),
@@ -306,10 +310,14 @@ class GlBackend {
       if (auto ok = CheckGl("glDrawElements"); !ok) return std::unexpected(ok.error());
     }
 
+    // glReadPixels would wait for llvmpipe's draw anyway; finishing first splits the two times.
+    gl_.Finish();
+    const auto drawn = std::chrono::steady_clock::now();
     std::vector<float> pixels(static_cast<size_t>(frame.width) * frame.height * 4);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl_.ReadPixels(0, 0, frame.width, frame.height, GL_RGBA, GL_FLOAT, pixels.data());
     if (auto ok = CheckGl("glReadPixels"); !ok) return std::unexpected(ok.error());
+    times_ = {drawn - start, std::chrono::steady_clock::now() - drawn};
     return pixels;
   }
 
@@ -625,6 +633,7 @@ class GlBackend {
   bool fb_unorm8_ = false;
   std::map<ProgramHandle, LoadedProgram> programs_;
   ProgramHandle next_handle_ = 1;
+  RenderTimes times_;  // of the last Draw
 };
 
 namespace {
@@ -680,6 +689,10 @@ Result<std::vector<float>> GlContextRenderer::Render(ProgramHandle program, cons
                                                      const std::vector<DrawCall>& draws) {
   if (auto ok = Activate(); !ok) return std::unexpected(ok.error());
   return gl_->Render(program, frame, draws);
+}
+
+RenderTimes GlContextRenderer::last_render_times() const {
+  return gl_ ? gl_->last_render_times() : RenderTimes{};
 }
 
 }  // namespace shadecheck

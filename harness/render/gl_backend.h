@@ -31,6 +31,7 @@ class GlContextRenderer : public Renderer {
   void UnloadProgram(ProgramHandle program) override;
   Result<std::vector<float>> Render(ProgramHandle program, const FrameSetup& frame,
                                     const std::vector<DrawCall>& draws) override;
+  RenderTimes last_render_times() const override;
 
  protected:
   GlContextRenderer();

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "harness/runner/case_result.h"
 
 namespace shadecheck {
@@ -68,6 +70,7 @@ struct Report {
   std::optional<ShardInfo> shard;        // a sharded run's slice
   std::optional<Regression> regression;  // run --baseline
   std::vector<ReportCase> cases;         // in run order
+  nlohmann::ordered_json profile;        // run --profile's stage times; null when not profiled
 };
 
 /// The key a case is known by across journals, shards and baselines.

@@ -14,6 +14,7 @@
 
 #include "harness/report/html_writer.h"
 #include "harness/report/junit_writer.h"
+#include "harness/report/profile_json.h"
 
 namespace shadecheck {
 namespace {
@@ -327,6 +328,7 @@ nlohmann::ordered_json ReportJson(const Report& report) {
   json["summary"] = std::move(summary);
 
   if (report.regression) json["baseline"] = RegressionJson(*report.regression);
+  if (!report.profile.is_null()) json["profile"] = report.profile;
 
   nlohmann::ordered_json cases = nlohmann::ordered_json::array();
   for (const ReportCase& reported : report.cases) cases.push_back(CaseJson(reported));
@@ -341,6 +343,7 @@ nlohmann::ordered_json ReportJson(const RunResult& run) {
   for (std::size_t i = 0; i < run.cases.size(); ++i) {
     report.cases.push_back(ToReportCase(run.cases[i], PlannedImages(run.cases[i], stems[i])));
   }
+  if (run.profiled) report.profile = ProfileJson(run);
   return ReportJson(report);
 }
 

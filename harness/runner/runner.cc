@@ -1,5 +1,11 @@
 #include "harness/runner/runner.h"
 
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+
 #include "harness/compare/precision.h"
 #include "harness/compare/verdict_diff.h"
 #include "harness/runner/effects.h"
@@ -221,110 +227,167 @@ const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBindin
   return *slot;
 }
 
-CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplanation* explain) {
+// One case between its stages. The draws point into `meshes`, so it is never moved.
+struct Runner::PreparedCase {
+  const CaseSpec* spec = nullptr;
+  std::optional<CaseResult> error;  // set if the case erred before it could be judged
+  const Program* program = nullptr;
+  Reference setup;
+  std::vector<std::string> effects;  // the case's effect names, for the report
+  std::vector<Mesh> meshes;          // one per object, reserved up front
+  std::vector<std::unique_ptr<reference::ShaderModel>> models;  // one per object
+  std::vector<ValueMap> reference_uniforms;                     // one per object, for explain
+  std::vector<DrawCall> draws;
+  FrameSetup frame;
+  Result<reference::ReferenceImage> expected = Fail("reference not computed");
+  Result<std::vector<float>> actual = Fail("not rendered");
+  std::optional<Result<std::vector<float>>> other;  // the second front end's image, if any
+  StageTimes times;
+};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const CaseSpec& spec) {
+  auto prepared = std::make_unique<PreparedCase>();
+  PreparedCase& p = *prepared;
+  p.spec = &spec;
+  const auto fail = [&](std::string message) {
+    p.error = ErrorResult(spec, std::move(message));
+    return std::move(prepared);
+  };
   const auto binding_it = suite.bindings.find(spec.shader);
   if (binding_it == suite.bindings.end()) {
-    return ErrorResult(spec, spec.path + ": unknown shader '" + spec.shader + "'");
+    return fail(spec.path + ": unknown shader '" + spec.shader + "'");
   }
   const ShaderBinding& binding = binding_it->second;
+  const bool compiled_before = programs_.contains((suite.shader_sources / binding.name).string());
+  const auto compile_start = Clock::now();
   const Program& program = ProgramFor(suite, binding);
+  if (!compiled_before) p.times.compile = Clock::now() - compile_start;
   for (const auto& handle : program.handles) {
-    if (!handle) return ErrorResult(spec, handle.error().message);
+    if (!handle) return fail(handle.error().message);
   }
+  p.program = &program;
   const ShaderInterface& interface = program.compiled->interface;
 
   std::vector<AttributeBinding> attributes;
   for (const InputInfo& input : interface.inputs) {
     const auto attribute = binding.attributes.find(input.name);
     if (attribute == binding.attributes.end()) {
-      return ErrorResult(
-          spec, binding.path + ": vertex input '" + input.name + "' has no entry in [attributes]");
+      return fail(binding.path + ": vertex input '" + input.name +
+                  "' has no entry in [attributes]");
     }
     attributes.push_back({input.location, attribute->second});
   }
 
-  Reference setup = ReferenceSetup(spec);
-  setup.state.bands = precision_.bands;
+  const auto setup_start = Clock::now();
+  p.setup = ReferenceSetup(spec);
+  p.setup.state.bands = precision_.bands;
   const auto effects = CaseEffects(spec, binding);
-  if (!effects) return ErrorResult(spec, effects.error().message);
+  if (!effects) return fail(effects.error().message);
+  for (const std::string_view effect : effects->Names()) p.effects.emplace_back(effect);
   const reference::EffectSet model_effects =
       *effects - reference::EffectSet{reference::Effect::kDepthTest};
-  const bool depth_test = effects->Has(reference::Effect::kDepthTest);
+  p.setup.state.depth_test = effects->Has(reference::Effect::kDepthTest);
 
   const Scene& scene = spec.scene;
-  std::vector<Mesh> meshes;
-  meshes.reserve(scene.objects.size());
-  std::vector<DrawCall> draws;
-  reference::ReferenceImage expected =
-      reference::ClearedImage(scene.width, scene.height, scene.clear_color,
-                              depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
+  p.meshes.reserve(scene.objects.size());
   for (const Object& object : scene.objects) {
     const ValueMap quantities = ComputeQuantities(scene, object);
     auto uniforms = ResolveUniforms(binding, interface, spec, quantities);
-    if (!uniforms) return ErrorResult(spec, uniforms.error().message);
+    if (!uniforms) return fail(uniforms.error().message);
     // The reference may also read the scene itself (the defect options need it).
     for (const auto& [name, value] : quantities) {
       uniforms->reference["scene." + name] = value.RoundedToFloat();
     }
     auto model =
-        reference::MakeModel(binding.model, uniforms->reference, setup.options, model_effects);
-    if (!model) return ErrorResult(spec, LocateModelError(spec, binding, model.error().message));
-    meshes.push_back(BuildMesh(object.quad));
-    if (auto drawn = reference::Draw(**model, meshes.back(), expected, setup.state); !drawn) {
-      return ErrorResult(spec, spec.path + ": " + drawn.error().message);
-    }
-    if (explain != nullptr) {
-      auto trace = reference::TracePixel(**model, meshes.back(), scene.width, scene.height,
-                                         setup.state, explain->x, explain->y);
-      if (trace && *trace) {
-        explain->object = static_cast<int>(meshes.size()) - 1;
-        explain->trace = **trace;
-        explain->uniforms = uniforms->reference;
+        reference::MakeModel(binding.model, uniforms->reference, p.setup.options, model_effects);
+    if (!model) return fail(LocateModelError(spec, binding, model.error().message));
+    p.models.push_back(std::move(*model));
+    p.meshes.push_back(BuildMesh(object.quad));
+    p.reference_uniforms.push_back(uniforms->reference);
+    p.draws.push_back(DrawCall{&p.meshes.back(), std::move(uniforms->program), attributes});
+  }
+
+  p.frame.width = scene.width;
+  p.frame.height = scene.height;
+  p.frame.clear_color = scene.clear_color;
+  p.frame.depth_test = p.setup.state.depth_test;
+  p.frame.clear_depth = scene.clear_depth;
+  p.frame.provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst;
+  p.frame.unorm8 = precision_.unorm8;
+  p.times.setup = Clock::now() - setup_start;
+  return prepared;
+}
+
+void Runner::ComputeReference(PreparedCase& p) const {
+  const auto start = Clock::now();
+  const Scene& scene = p.spec->scene;
+  reference::ReferenceImage expected = reference::ClearedImage(
+      scene.width, scene.height, scene.clear_color,
+      p.setup.state.depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
+  p.expected = [&]() -> Result<reference::ReferenceImage> {
+    for (std::size_t i = 0; i < p.models.size(); ++i) {
+      if (auto drawn = reference::Draw(*p.models[i], p.meshes[i], expected, p.setup.state);
+          !drawn) {
+        return Fail(p.spec->path + ": " + drawn.error().message);
       }
     }
-    draws.push_back(DrawCall{&meshes.back(), std::move(uniforms->program), attributes});
-  }
+    if (precision_.unorm8) QuantizeToUnorm8(expected);
+    KeepProbes(expected, precision_.probes);
+    return std::move(expected);
+  }();
+  p.times.reference += Clock::now() - start;
+}
 
-  FrameSetup frame;
-  frame.width = scene.width;
-  frame.height = scene.height;
-  frame.clear_color = scene.clear_color;
-  frame.depth_test = depth_test;
-  frame.clear_depth = scene.clear_depth;
-  frame.provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst;
-  frame.unorm8 = precision_.unorm8;
+void Runner::Render(PreparedCase& p) {
+  const auto start = Clock::now();
+  p.actual = renderer_.Render(*p.program->handles.front(), p.frame, p.draws);
+  StageTimes::Duration readback = renderer_.last_render_times().readback;
+  if (p.program->handles.size() > 1) {
+    p.other = renderer_.Render(*p.program->handles[1], p.frame, p.draws);
+    readback += renderer_.last_render_times().readback;
+  }
+  const StageTimes::Duration total = Clock::now() - start;
+  p.times.readback = std::min(readback, total);
+  p.times.render = total - p.times.readback;
+}
+
+CaseResult Runner::Finish(PreparedCase& p) {
+  const CaseSpec& spec = *p.spec;
+  const auto erred = [&](std::string message) {
+    CaseResult error = ErrorResult(spec, std::move(message));
+    error.times = p.times;
+    return error;
+  };
+  if (p.error) {
+    p.error->times = p.times;
+    return std::move(*p.error);
+  }
+  if (!p.expected) return erred(p.expected.error().message);
+  if (!p.actual) return erred(p.actual.error().message);
+  if (p.other && !*p.other) return erred(p.other->error().message);
+  const reference::ReferenceImage& expected = *p.expected;
+  const auto compare_start = Clock::now();
   CompareConfig compare_config = compare_config_;
-  if (precision_.unorm8) {
-    QuantizeToUnorm8(expected);
-    compare_config.abs_tolerance += 1.0 / kUnorm8Max;  // without bands: either rounding
-  }
-  KeepProbes(expected, precision_.probes);
-  auto actual = renderer_.Render(*program.handles.front(), frame, draws);
-  if (!actual) return ErrorResult(spec, actual.error().message);
-
-  if (explain != nullptr) {
-    const std::size_t i =
-        static_cast<std::size_t>(explain->y) * static_cast<std::size_t>(scene.width) + explain->x;
-    explain->coverage = expected.coverage[i];
-    explain->expected = expected.rgba[i];
-    if (!expected.bands.empty()) explain->band = expected.bands[i];
-    for (std::size_t c = 0; c < 4; ++c) explain->actual[c] = (*actual)[i * 4 + c];
-  }
+  if (precision_.unorm8) compare_config.abs_tolerance += 1.0 / kUnorm8Max;  // either rounding
 
   CaseResult result;
   result.id = spec.id;
   result.shader = spec.shader;
   result.path = spec.path;
   result.description = spec.description;
-  for (const std::string_view effect : effects->Names()) result.effects.emplace_back(effect);
-  result.comparison = Compare(expected, *actual, compare_config);
+  result.effects = std::move(p.effects);
+  result.comparison = Compare(expected, *p.actual, compare_config);
   result.depth_ties = expected.depth_ties;
   std::optional<VerdictDiff> disagreement;
-  if (program.handles.size() > 1) {
-    auto other = renderer_.Render(*program.handles[1], frame, draws);
-    if (!other) return ErrorResult(spec, other.error().message);
-    VerdictDiff diff = CompareVerdicts(*result.comparison,
-                                       Compare(expected, *other, compare_config_), scene.width);
+  if (p.other) {
+    VerdictDiff diff = CompareVerdicts(
+        *result.comparison, Compare(expected, **p.other, compare_config), spec.scene.width);
     if (diff.pixels > 0) disagreement = std::move(diff);
   }
   bool passed = result.comparison->passed;
@@ -347,12 +410,16 @@ CaseResult Runner::RunCase(const Suite& suite, const CaseSpec& spec, PixelExplan
     result.status = CaseStatus::kDisagree;
     result.message = DisagreementMessage(frontends_, *disagreement);
   }
+  const auto report_start = Clock::now();
+  p.times.compare = report_start - compare_start;
   if (result.status != CaseStatus::kPass || keep_images_) {
-    result.width = scene.width;
-    result.height = scene.height;
+    result.width = spec.scene.width;
+    result.height = spec.scene.height;
     result.expected = ToFloats(expected.rgba);
-    result.actual = std::move(*actual);
+    result.actual = std::move(*p.actual);
   }
+  p.times.report = Clock::now() - report_start;
+  result.times = p.times;
   return result;
 }
 
@@ -365,22 +432,118 @@ Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spe
   PixelExplanation explanation;
   explanation.x = x;
   explanation.y = y;
-  explanation.result = RunCase(suite, spec, &explanation);
+  const std::unique_ptr<PreparedCase> p = Prepare(suite, spec);
+  if (!p->error) {
+    ComputeReference(*p);
+    for (std::size_t i = 0; i < p->models.size(); ++i) {
+      auto trace = reference::TracePixel(*p->models[i], p->meshes[i], spec.scene.width,
+                                         spec.scene.height, p->setup.state, x, y);
+      if (trace && *trace) {
+        explanation.object = static_cast<int>(i);
+        explanation.trace = **trace;
+        explanation.uniforms = p->reference_uniforms[i];
+      }
+    }
+    Render(*p);
+    if (p->expected && p->actual) {
+      const std::size_t i =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(spec.scene.width) + x;
+      explanation.coverage = p->expected->coverage[i];
+      explanation.expected = p->expected->rgba[i];
+      if (!p->expected->bands.empty()) explanation.band = p->expected->bands[i];
+      for (std::size_t c = 0; c < 4; ++c) explanation.actual[c] = (*p->actual)[i * 4 + c];
+    }
+  }
+  explanation.result = Finish(*p);
   if (explanation.result.status == CaseStatus::kError) {
     return Fail(explanation.result.message);
   }
   return explanation;
 }
 
-RunResult Runner::Run(const Suite& suite, const std::function<void(const CaseResult&)>& on_case) {
+RunResult Runner::Run(const Suite& suite, const std::function<void(CaseResult&)>& on_case) {
+  const auto run_start = Clock::now();
   RunResult run;
   run.environment = Environment{renderer_.name(),           FrontendsName(frontends_),
                                 renderer_.gl_renderer(),    renderer_.gl_version(),
                                 Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
-  for (const CaseSpec& spec : suite.cases) {
-    run.cases.push_back(RunCase(suite, spec));
-    if (on_case) on_case(run.cases.back());
+  run.threads = threads_;
+  const std::size_t count = suite.cases.size();
+  // Cases are prepared this far ahead of the one being rendered, so that the other threads have
+  // references to compute; it bounds the images alive at once (a few MB each at 256 x 256).
+  const std::size_t lookahead = 2 * static_cast<std::size_t>(threads_);
+
+  std::vector<std::unique_ptr<PreparedCase>> slots(count);
+  std::vector<char> done(count, 0);  // guarded by `mutex`
+  std::deque<std::size_t> queue;     // cases whose reference nobody has started; by `mutex`
+  bool stop = false;                 // by `mutex`
+  std::mutex mutex;
+  std::condition_variable changed;
+
+  const auto compute = [&](std::size_t i) {
+    ComputeReference(*slots[i]);
+    const std::lock_guard lock(mutex);
+    done[i] = 1;
+    changed.notify_all();
+  };
+  std::vector<std::jthread> workers;
+  for (int w = 1; w < threads_; ++w) {
+    workers.emplace_back([&] {
+      std::unique_lock lock(mutex);
+      for (;;) {
+        changed.wait(lock, [&] { return stop || !queue.empty(); });
+        if (queue.empty()) return;
+        const std::size_t i = queue.front();
+        queue.pop_front();
+        lock.unlock();
+        compute(i);
+        lock.lock();
+      }
+    });
   }
+
+  std::size_t next_prepared = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (cancelled_ && cancelled_()) break;
+    for (; next_prepared < count && next_prepared <= i + lookahead; ++next_prepared) {
+      slots[next_prepared] = Prepare(suite, suite.cases[next_prepared]);
+      if (slots[next_prepared]->error) continue;
+      const std::lock_guard lock(mutex);
+      queue.push_back(next_prepared);
+      changed.notify_one();
+    }
+    PreparedCase& p = *slots[i];
+    if (!p.error) {
+      Render(p);
+      // Help with the queued references until this case's is done.
+      std::unique_lock lock(mutex);
+      while (!done[i]) {
+        if (queue.empty()) {
+          changed.wait(lock);
+          continue;
+        }
+        const std::size_t j = queue.front();
+        queue.pop_front();
+        lock.unlock();
+        compute(j);
+        lock.lock();
+      }
+    }
+    run.cases.push_back(Finish(p));
+    slots[i].reset();
+    const auto report_start = Clock::now();
+    if (on_case) on_case(run.cases.back());
+    run.cases.back().times.report += Clock::now() - report_start;
+    run.totals += run.cases.back().times;
+  }
+  {
+    const std::lock_guard lock(mutex);
+    stop = true;
+    queue.clear();  // a cancelled run's cases not started
+    changed.notify_all();
+  }
+  workers.clear();  // joins
+  run.wall = Clock::now() - run_start;
   return run;
 }
 

@@ -2,10 +2,12 @@
 // The stages exchange plain data; only the runner knows their order.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <functional>
-#include <array>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,8 +78,10 @@ class Runner {
   Runner(const Runner&) = delete;
   Runner& operator=(const Runner&) = delete;
 
-  /// Runs every case of `suite` in order, calling `on_case` after each (for progress output).
-  RunResult Run(const Suite& suite, const std::function<void(const CaseResult&)>& on_case);
+  /// Runs every case of `suite` in order, calling `on_case` after each in that order (progress
+  /// output, a journal; it may move the images out of the result it is given). References are
+  /// computed on set_threads() threads while the GL thread renders.
+  RunResult Run(const Suite& suite, const std::function<void(CaseResult&)>& on_case);
 
   /// Runs one case and explains pixel (x, y) of it.
   Result<PixelExplanation> Explain(const Suite& suite, const CaseSpec& spec, int x, int y);
@@ -97,14 +101,29 @@ class Runner {
   /// Look coarser than `run` does (the tradeoff's measurements).
   void set_precision(const HarnessPrecision& precision) { precision_ = precision; }
 
+  /// Threads that compute references, the calling thread included (>= 1; 1 by default). GL stays
+  /// on the calling thread; verdicts do not depend on the count.
+  void set_threads(int threads) { threads_ = std::max(threads, 1); }
+
+  /// Asked before each case is rendered; once it returns true, Run returns the cases finished so
+  /// far (an interrupted `run`).
+  void set_cancel(std::function<bool()> cancelled) { cancelled_ = std::move(cancelled); }
+
  private:
   struct Program {
     Result<CompiledProgram> compiled = Fail("not compiled");
     std::vector<Result<ProgramHandle>> handles;  // one per front end, in frontends_ order
   };
 
+  struct PreparedCase;
+
   const Program& ProgramFor(const Suite& suite, const ShaderBinding& binding);
-  CaseResult RunCase(const Suite& suite, const CaseSpec& spec, PixelExplanation* explain = nullptr);
+  // The stages of one case, in order: Prepare on the GL thread (compiles on first use), the
+  // reference (ComputeReference) on any thread, Render on the GL thread, Finish on any thread.
+  std::unique_ptr<PreparedCase> Prepare(const Suite& suite, const CaseSpec& spec);
+  void ComputeReference(PreparedCase& prepared) const;
+  void Render(PreparedCase& prepared);
+  CaseResult Finish(PreparedCase& prepared);
 
   const Compiler& compiler_;
   Renderer& renderer_;
@@ -112,6 +131,8 @@ class Runner {
   std::vector<Frontend> frontends_{Frontend::kSpirv};
   CompareConfig compare_config_;
   HarnessPrecision precision_;
+  int threads_ = 1;
+  std::function<bool()> cancelled_;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by source folder/name
 };
 

@@ -25,8 +25,10 @@ using testing::Quote;
 using testing::Slurp;
 
 const fs::path kProject = SHADECHECK_SOURCE_DIR;
-// The journal lines (header included) to wait for before interrupting a run: well into the
-// suite of about 125 cases, far from its end.
+// The cases the interrupted runs run: one shader's 50, so that the test stays short.
+constexpr const char* kInterruptedCases = "directional/*";
+// The journal lines (header included) to wait for before interrupting a run: well into those
+// cases, far from their end.
 constexpr int kLinesBeforeKill = 20;
 // How long a run may take to reach them before the test gives up (a hang, not a timing check).
 constexpr auto kGiveUpAfter = std::chrono::seconds(60);
@@ -66,11 +68,11 @@ void ExpectSameReports(const fs::path& expected, const fs::path& actual) {
   }
 }
 
-// Starts a whole-suite run into `report`, interrupts it with `signal_number` once the journal
-// holds kLinesBeforeKill lines, and returns its exit code.
+// Starts a run of kInterruptedCases into `report`, interrupts it with `signal_number` once the
+// journal holds kLinesBeforeKill lines, and returns its exit code.
 int InterruptedRun(const TempFolder& scratch, const fs::path& report, int signal_number) {
-  Process run({"run", "--report-dir", report.string()}, scratch.root() / "out.txt",
-              scratch.root() / "err.txt");
+  Process run({"run", "--filter", kInterruptedCases, "--report-dir", report.string()},
+              scratch.root() / "out.txt", scratch.root() / "err.txt");
   const auto give_up = std::chrono::steady_clock::now() + kGiveUpAfter;
   while (CountLines(report / "journal.jsonl") < kLinesBeforeKill &&
          std::chrono::steady_clock::now() < give_up) {
@@ -84,7 +86,10 @@ TEST(RunCommand, ResumeAfterSigkillGivesTheUninterruptedReport) {
   const TempFolder scratch;
   const fs::path whole = scratch.root() / "whole";
   const fs::path cut = scratch.root() / "cut";
-  ASSERT_EQ(Shadecheck(scratch, "run --report-dir " + Quote(whole.string())).exit_code, 0);
+  ASSERT_EQ(Shadecheck(scratch, std::string("run --filter '") + kInterruptedCases +
+                                    "' --report-dir " + Quote(whole.string()))
+                .exit_code,
+            0);
   const int total = nlohmann::json::parse(Slurp(whole / "report.json"))["summary"]["total"];
 
   EXPECT_EQ(InterruptedRun(scratch, cut, SIGKILL), 128 + SIGKILL);
@@ -93,7 +98,9 @@ TEST(RunCommand, ResumeAfterSigkillGivesTheUninterruptedReport) {
   ASSERT_GE(journaled, kLinesBeforeKill - 1);
   ASSERT_LT(journaled, total) << "the run ended before it was killed: the test proves nothing";
 
-  const Outcome resumed = Shadecheck(scratch, "run --resume --report-dir " + Quote(cut.string()));
+  const Outcome resumed =
+      Shadecheck(scratch, std::string("run --resume --filter '") + kInterruptedCases +
+                              "' --report-dir " + Quote(cut.string()));
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_THAT(resumed.out, HasSubstr("resuming: " + std::to_string(journaled) + " of " +
                                      std::to_string(total) + " cases from the journal"));
@@ -104,7 +111,10 @@ TEST(RunCommand, ResumeAfterSigintGivesTheUninterruptedReport) {
   const TempFolder scratch;
   const fs::path whole = scratch.root() / "whole";
   const fs::path cut = scratch.root() / "cut";
-  ASSERT_EQ(Shadecheck(scratch, "run --report-dir " + Quote(whole.string())).exit_code, 0);
+  ASSERT_EQ(Shadecheck(scratch, std::string("run --filter '") + kInterruptedCases +
+                                    "' --report-dir " + Quote(whole.string()))
+                .exit_code,
+            0);
   const int total = nlohmann::json::parse(Slurp(whole / "report.json"))["summary"]["total"];
 
   EXPECT_EQ(InterruptedRun(scratch, cut, SIGINT), 130);
@@ -113,7 +123,9 @@ TEST(RunCommand, ResumeAfterSigintGivesTheUninterruptedReport) {
   const int journaled = CountLines(cut / "journal.jsonl") - 1;
   ASSERT_LT(journaled, total) << "the run ended before it was interrupted";
 
-  const Outcome resumed = Shadecheck(scratch, "run --resume --report-dir " + Quote(cut.string()));
+  const Outcome resumed =
+      Shadecheck(scratch, std::string("run --resume --filter '") + kInterruptedCases +
+                              "' --report-dir " + Quote(cut.string()));
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
   ExpectSameReports(whole, cut);
 }
