@@ -297,6 +297,9 @@ class FragmentStage {
     return model_.Fragment(fragment_varyings_.data());
   }
 
+  /// Scalar varying components per fragment.
+  std::size_t varying_count() const { return modes_.size(); }
+
   /// The screen-space barycentrics of the last Shade().
   const std::array<double, 3>& barycentric() const { return barycentric_; }
   /// The interpolated varyings of the last Shade().
@@ -305,14 +308,25 @@ class FragmentStage {
   const std::vector<Interval>& varying_bands() const { return fragment_bands_; }
 
   /// The band of the pixel Shade(t, pixel) just shaded (same triangle, same barycentrics).
-  PixelBand ShadeBand() {
+  PixelBand ShadeBand() { return BandOf(ShadeBoxes().data()); }
+
+  /// The varying bands of the pixel Shade(t, pixel) just shaded (its inputs' boxes).
+  const std::vector<Interval>& ShadeBoxes() {
     if (band_set_up_ != set_up_) {
       SetUpWidening();
       band_set_up_ = set_up_;
     }
     InterpolateBands();
+    return fragment_bands_;
+  }
+
+  /// The fragment stage's value at varyings `varyings` (any point of some pixel's boxes).
+  glm::dvec4 ValueAt(const double* varyings) const { return model_.Fragment(varyings); }
+
+  /// The fragment stage's band over the varying boxes `boxes`, with its flags.
+  PixelBand BandOf(const Interval* boxes) const {
     t_undecided_selects = 0;
-    const IntervalVec4 band = model_.FragmentBand(fragment_bands_.data());
+    const IntervalVec4 band = model_.FragmentBand(boxes);
     PixelBand out;
     out.ambiguous = t_undecided_selects != 0;
     for (int c = 0; c < 4; ++c) {
@@ -488,11 +502,177 @@ class FlatValues {
   std::vector<std::size_t> flat_;
 };
 
+/// Runs the fragment stage for the pixels a draw's winning triangles shade, and their bands. With
+/// the GPU's image (DrawState::actual) a pixel's band is first tried cheaply: its value at two
+/// corners of its varying boxes bounds part of the band from inside (each corner is an input the
+/// band covers), and where the GPU's colour lies within that part the pixel passes without its
+/// band being computed. Pixels are taken in runs of kRun; a run's boxes are joined and their
+/// band computed once: if no comparison in it is undecided and nothing in it undefined, the same
+/// holds for each pixel's smaller boxes (interval evaluation is inclusion-isotone), so the cleared
+/// pixels' ambiguous and undefined flags are exact too.
+class PixelShader {
+ public:
+  PixelShader(FragmentStage& fragments, ReferenceImage& image, const DrawState& state)
+      : fragments_(fragments),
+        image_(image),
+        actual_(state.actual != nullptr && state.actual->size() == image.rgba.size() * 4 &&
+                        !image.bands.empty()
+                    ? state.actual->data()
+                    : nullptr),
+        sample_(state.band_sample) {}
+
+  /// Queues `pixel`, shaded by triangle `t`.
+  void Add(std::size_t pixel, std::size_t t) {
+    jobs_.push_back({pixel, t});
+    if (jobs_.size() == kRun) Flush();
+  }
+
+  /// Shades the queued pixels.
+  void Flush() {
+    if (jobs_.empty()) return;
+    if (image_.bands.empty()) {
+      for (const Job& job : jobs_)
+        image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.pixel);
+    } else if (actual_ == nullptr) {
+      for (const Job& job : jobs_) {
+        image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.pixel);
+        image_.bands[job.pixel] = fragments_.ShadeBand();
+      }
+    } else {
+      FlushChecked();
+    }
+    jobs_.clear();
+  }
+
+ private:
+  // Pixels whose boxes are joined for the flags; a compromise between the joined band's cost
+  // per pixel and how much of the image a straddled decision sends to the full band.
+  static constexpr std::size_t kRun = 32;
+  // The double evaluation's own error, relative: far below a float's 2^-24 (the corner values
+  // approximate the exact values the band contains).
+  static constexpr double kDoubleSlack = 0x1p-30;
+
+  struct Job {
+    std::size_t pixel;
+    std::size_t triangle;
+  };
+
+  void FlushChecked() {
+    const std::size_t count = fragments_.varying_count();
+    boxes_.resize(jobs_.size() * count);
+    centres_.resize(jobs_.size() * count);
+    joined_.assign(count, Interval());
+    bool any_box = false;
+    bool flagged = false;  // some box undefined or holding NaN
+    for (std::size_t j = 0; j < jobs_.size(); ++j) {
+      image_.rgba[jobs_[j].pixel] = fragments_.Shade(jobs_[j].triangle, jobs_[j].pixel);
+      const std::vector<Interval>& boxes = fragments_.ShadeBoxes();
+      std::copy(boxes.begin(), boxes.end(), boxes_.begin() + j * count);
+      std::copy(fragments_.varyings().begin(), fragments_.varyings().end(),
+                centres_.begin() + j * count);
+      for (std::size_t k = 0; k < count; ++k) {
+        flagged = flagged || boxes[k].may_be_nan();
+        joined_[k] = any_box ? Join(joined_[k], boxes[k]) : boxes[k];
+      }
+      any_box = true;
+    }
+    bool decided = !flagged;
+    if (decided) {
+      const PixelBand joined = fragments_.BandOf(joined_.data());
+      decided = !joined.ambiguous && !joined.undefined && !joined.may_be_nan;
+    }
+    if (decided) Directions(count);
+    for (std::size_t j = 0; j < jobs_.size(); ++j) {
+      const std::size_t pixel = jobs_[j].pixel;
+      if (decided && !Sampled(pixel) && Cleared(j, count)) continue;
+      fragments_.Shade(jobs_[j].triangle, pixel);
+      image_.bands[pixel] = fragments_.ShadeBand();
+    }
+  }
+
+  static Interval Join(const Interval& a, const Interval& b) {
+    return Interval::Bounds(std::min(a.lo(), b.lo()), std::max(a.hi(), b.hi()));
+  }
+
+  // Pixels whose full band is always computed, for the band statistics (every band_sample-th
+  // pixel in x and y).
+  bool Sampled(std::size_t pixel) const {
+    if (sample_ <= 1) return sample_ == 1;
+    const auto width = static_cast<std::size_t>(image_.width);
+    return (pixel % width) % static_cast<std::size_t>(sample_) == 0 &&
+           (pixel / width) % static_cast<std::size_t>(sample_) == 0;
+  }
+
+  // For each varying, which end of its box raises the colour (the sum of R, G and B) at the
+  // run's first pixel: +1 the upper end, -1 the lower, 0 neither.
+  void Directions(std::size_t count) {
+    direction_.assign(count, 0);
+    corner_.assign(centres_.begin(), centres_.begin() + count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const Interval& box = boxes_[k];
+      if (!(box.hi() > box.lo())) continue;
+      corner_[k] = box.hi();
+      const glm::dvec4 up = fragments_.ValueAt(corner_.data());
+      corner_[k] = box.lo();
+      const glm::dvec4 down = fragments_.ValueAt(corner_.data());
+      corner_[k] = centres_[k];
+      const double rise = (up.r + up.g + up.b) - (down.r + down.g + down.b);
+      direction_[k] = rise > 0 ? 1 : rise < 0 ? -1 : 0;
+    }
+  }
+
+  // Whether the GPU's colour at job j lies between the value and the two corner values; if so,
+  // writes the pixel's band as that inner part, marked cleared.
+  bool Cleared(std::size_t j, std::size_t count) {
+    const std::size_t pixel = jobs_[j].pixel;
+    const float* gpu = actual_ + pixel * 4;
+    const Interval* boxes = boxes_.data() + j * count;
+    high_.resize(count);
+    low_.resize(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const bool up = direction_[k] >= 0;
+      high_[k] = up ? boxes[k].hi() : boxes[k].lo();
+      low_[k] = up ? boxes[k].lo() : boxes[k].hi();
+    }
+    const glm::dvec4 value = image_.rgba[pixel];
+    const glm::dvec4 high = fragments_.ValueAt(high_.data());
+    const glm::dvec4 low = fragments_.ValueAt(low_.data());
+    PixelBand band;
+    for (int c = 0; c < 4; ++c) {
+      const double g = gpu[c];
+      const auto ch = static_cast<std::size_t>(c);
+      if (g == value[c]) {  // the value itself: the band holds it
+        band.lo[ch] = band.hi[ch] = gpu[c];
+        continue;
+      }
+      const double lo = std::min({value[c], high[c], low[c]});
+      const double hi = std::max({value[c], high[c], low[c]});
+      const double slack = kDoubleSlack * std::max(std::abs(lo), std::abs(hi));
+      if (!(g >= lo + slack && g <= hi - slack)) return false;  // NaN too
+      band.lo[ch] = band.hi[ch] = gpu[c];
+    }
+    band.cleared = true;
+    image_.bands[pixel] = band;
+    return true;
+  }
+
+  FragmentStage& fragments_;
+  ReferenceImage& image_;
+  const float* actual_;  // the GPU's image, or null: every band computed
+  int sample_;
+  std::vector<Job> jobs_;
+  std::vector<Interval> boxes_;   // kRun x varyings
+  std::vector<double> centres_;   // the interpolated varyings, kRun x varyings
+  std::vector<Interval> joined_;  // the run's boxes joined
+  std::vector<int> direction_;
+  std::vector<double> corner_, high_, low_;
+};
+
 /// A draw without the depth test: later triangles overwrite; a pixel is kCovered where the
 /// draw's triangles together cover all its samples, kUncertain where they cover some, or where
 /// its samples fall in triangles whose flat varyings differ.
 void DrawOverwriting(const Mesh& mesh, const std::vector<WindowVertex>& window,
-                     bool provoking_first, const FlatValues& flat, FragmentStage& fragments,
+                     bool provoking_first, const FlatValues& flat, PixelShader& shader,
                      ReferenceImage& image) {
   const int width = image.width;
   const int height = image.height;
@@ -532,10 +712,7 @@ void DrawOverwriting(const Mesh& mesh, const std::vector<WindowVertex>& window,
     const std::uint8_t mask = samples_covered[pixel];
     if (mask == 0) continue;
     const std::size_t t = centre_triangle[pixel];
-    if (t != kNoTriangle) {
-      image.rgba[pixel] = fragments.Shade(t, pixel);
-      if (!image.bands.empty()) image.bands[pixel] = fragments.ShadeBand();
-    }
+    if (t != kNoTriangle) shader.Add(pixel, t);
     const bool jump = flat.any() && flat_jump[pixel];
     image.coverage[pixel] =
         mask == kAllSamples && !jump ? Coverage::kCovered : Coverage::kUncertain;
@@ -544,7 +721,7 @@ void DrawOverwriting(const Mesh& mesh, const std::vector<WindowVertex>& window,
 
 /// A draw with the depth test (GL_LESS, depth writes on), as the comment above PixelWorlds says.
 void DrawDepthTested(const Mesh& mesh, const std::vector<WindowVertex>& window,
-                     bool provoking_first, FragmentStage& fragments, ReferenceImage& image) {
+                     bool provoking_first, PixelShader& shader, ReferenceImage& image) {
   const int width = image.width;
   const int height = image.height;
   const std::size_t pixels = static_cast<std::size_t>(width) * height;
@@ -614,10 +791,7 @@ void DrawDepthTested(const Mesh& mesh, const std::vector<WindowVertex>& window,
     const PixelWorlds& p = worlds[pixel];
     if (p.changed == 0) continue;
     const std::size_t t = centre_triangle[pixel];
-    if (t != kNoTriangle) {
-      image.rgba[pixel] = fragments.Shade(t, pixel);
-      if (!image.bands.empty()) image.bands[pixel] = fragments.ShadeBand();
-    }
+    if (t != kNoTriangle) shader.Add(pixel, t);
     image.depth[pixel] = p.depth;
     DepthBounds& bounds = image.depth_bounds[pixel];
     bounds.low = *std::min_element(p.low.begin(), p.low.end());
@@ -745,12 +919,15 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
   }
   FragmentStage fragments(model, mesh, stage->window, stage->varyings, stage->bands,
                           state.provoking_first, image.width, image.height);
+  PixelShader shader(fragments, image, state);
   if (state.depth_test) {
-    DrawDepthTested(mesh, stage->window, state.provoking_first, fragments, image);
+    DrawDepthTested(mesh, stage->window, state.provoking_first, shader, image);
   } else {
     const FlatValues flat(mesh, modes, stage->varyings, state.provoking_first);
-    DrawOverwriting(mesh, stage->window, state.provoking_first, flat, fragments, image);
+    DrawOverwriting(mesh, stage->window, state.provoking_first, flat, shader, image);
   }
+  shader.Flush();
+  image.band_sample = state.actual != nullptr ? state.band_sample : 0;
   return {};
 }
 

@@ -64,6 +64,8 @@ struct PixelBand {
   bool undefined = false;   // GLSL leaves some result undefined here: anything is accepted
   bool may_be_nan = false;  // NaN is an accepted output
   bool ambiguous = false;   // an undecidable comparison: both branches are in the band
+  bool cleared = false;     // not computed: the GPU's colour (lo = hi) lies inside it (Draw's
+                            // cheap check, DrawState::actual)
 };
 
 /// Relative error of a varying llvmpipe interpolates, as a multiple of 2^-24 of the largest
@@ -81,7 +83,13 @@ struct ReferenceImage {
   std::vector<DepthBounds> depth_bounds;  // width * height with `depth`: what the GPU may hold
   std::int64_t depth_ties = 0;   // summed over draws, pixels a draw left kUncertain on a depth tie
   std::vector<PixelBand> bands;  // width * height with DrawState::bands; else empty
+  int band_sample = 0;  // with cleared bands: every pixel whose x and y are multiples of this has
+                        // its band computed (the band statistics come from those)
 };
+
+/// With the cheap check, one pixel in this many in x and in y has its band computed all the same,
+/// so that the band statistics describe the image (1 in 16 pixels).
+inline constexpr int kBandSample = 4;
 
 /// Fixed-function state of a draw that the reference must mirror.
 struct DrawState {
@@ -89,6 +97,11 @@ struct DrawState {
   bool provoking_first =
       false;           // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION); GL's default is last
   bool bands = false;  // also evaluate each shaded pixel's band (ShaderModel::*Band)
+  // With bands: the GPU's image (width * height * 4 floats). A pixel whose colour it proves inside
+  // the band cheaply gets a cleared band (PixelBand::cleared) instead of the computed one; its
+  // verdict and flags are those the computed band would give.
+  const std::vector<float>* actual = nullptr;
+  int band_sample = kBandSample;  // with `actual`: ReferenceImage::band_sample
 };
 
 /// What the reference computes at one pixel centre (for `shadecheck explain`).

@@ -135,6 +135,9 @@ void AddRunCommand(CLI::App& app, RunArgs& args) {
                   "Compare with an earlier report.json: new failures, fixes, changed errors");
   run->add_flag("--profile", args.profile,
                 "Print the time per stage (and write it into report.json's `profile`)");
+  run->add_flag("--all-bands", args.all_bands,
+                "Compute every pixel's band instead of clearing pixels with the cheap check first "
+                "(same verdicts; band statistics from every pixel, not a sample)");
   run->add_option("--threads", args.threads,
                   "Threads computing references (default: one per core); verdicts do not depend "
                   "on it")
@@ -276,6 +279,7 @@ int RunRunCommand(const RunArgs& args) {
   runner.set_strict(args.strict);
   runner.set_frontends(frontends);
   runner.set_threads(threads);
+  runner.set_exhaustive_bands(args.all_bands);
   std::optional<std::string> failure;  // the first report file that could not be written
   runner.set_cancel([&failure] { return g_interrupted != 0 || failure.has_value(); });
   std::signal(SIGINT, OnInterrupt);

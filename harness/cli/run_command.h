@@ -28,6 +28,7 @@ struct RunArgs {
   std::optional<std::string> shard;  // "I/N" or "N" (index from the environment)
   std::string renderer = "osmesa";   // a name CreateRenderer knows
   std::string frontend = "spirv";    // spirv, glsl or both
+  bool all_bands = false;            // every pixel's band, no cheap check
   bool profile = false;              // print the stage table and write it into report.json
   int threads = 0;                   // reference threads; 0: one per core
 };

@@ -75,6 +75,19 @@ std::string ProfileTable(const RunResult& run, std::chrono::nanoseconds report_w
                 "harness overhead (all but render and reference): %.1f ms, %.1f%% of the sum\n",
                 overhead, sum > 0 ? 100.0 * overhead / sum : 0.0);
   out += line;
+  long long compared = 0, cleared = 0;
+  for (const CaseResult& result : run.cases) {
+    if (!result.comparison) continue;
+    compared += result.comparison->compared;
+    cleared += result.comparison->cleared;
+  }
+  std::snprintf(
+      line, sizeof line,
+      "bands: %lld of %lld compared pixels cleared by the cheap check (%.1f%%), the "
+      "rest computed\n",
+      cleared, compared,
+      compared > 0 ? 100.0 * static_cast<double>(cleared) / static_cast<double>(compared) : 0.0);
+  out += line;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const auto seconds = [](const timeval& time) {

@@ -71,6 +71,12 @@ std::pair<double, double> MedianAndP99(std::vector<double>& values) {
   return {median_value, *p99};
 }
 
+// Whether pixel (x, y) is one whose band width enters the statistics: all of them, unless the
+// reference cleared bands cheaply; then the sample it computed whatever the check said.
+bool InSample(const reference::ReferenceImage& image, int x, int y) {
+  return image.band_sample <= 1 || (x % image.band_sample == 0 && y % image.band_sample == 0);
+}
+
 // The gate with bands: each compared pixel's channels inside its band. Replaces the tolerance
 // verdict (over_tolerance, non_finite, error_map) and adds the band statistics.
 void JudgeByBands(const reference::ReferenceImage& expected, const std::vector<float>& actual,
@@ -92,12 +98,16 @@ void JudgeByBands(const reference::ReferenceImage& expected, const std::vector<f
       if (expected.coverage[i] == reference::Coverage::kUncertain && actual_finite) continue;
       const reference::PixelBand& band = expected.bands[i];
       if (band.ambiguous) ++result.ambiguous;
+      if (band.cleared) ++result.cleared;
       if (band.undefined) {
         ++result.undefined;
         if (config.strict) ++result.over_tolerance;
         result.error_map[i] = config.strict ? std::numeric_limits<float>::infinity() : 0.0f;
         continue;
       }
+      // A cleared band is not the band (only a point of it): no width, no margin. With cleared
+      // bands the statistics come from the sample of computed ones.
+      const bool measured = !band.cleared && InSample(expected, x, y);
       double excess = 0.0;
       bool inside = true;
       for (int c = 0; c < kChannels; ++c) {
@@ -118,11 +128,11 @@ void JudgeByBands(const reference::ReferenceImage& expected, const std::vector<f
           inside = false;
           excess = std::max(excess, -margin);
         }
-        if (std::isfinite(hi - lo)) {
+        if (measured && std::isfinite(hi - lo)) {
           widths.push_back(hi - lo);
           widths_ulps.push_back((hi - lo) / FloatUlp(reference));
         }
-        if (margin < result.worst.margin) {
+        if (!band.cleared && margin < result.worst.margin) {
           result.worst = WorstPixel{x, y, c, reference, lo, hi, value, margin};
         }
       }

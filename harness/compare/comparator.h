@@ -52,11 +52,14 @@ struct CompareResult {
   bool used_bands = false;
   std::int64_t ambiguous = 0;  // compared pixels where a comparison could go either way
   std::int64_t undefined = 0;  // compared pixels whose value GLSL leaves undefined
-  double band_median = 0.0;    // band width over defined pixels' channels, framebuffer units
+  std::int64_t cleared = 0;    // compared pixels the reference's cheap check cleared (no band)
+  // The band statistics are over defined pixels' channels; where the reference cleared pixels
+  // cheaply (ReferenceImage::band_sample), over its sample of computed bands.
+  double band_median = 0.0;  // band width, framebuffer units
   double band_p99 = 0.0;
   double band_median_ulps = 0.0;  // the same in float ULPs of the reference value
   double band_p99_ulps = 0.0;
-  WorstPixel worst;  // the smallest margin among defined pixels
+  WorstPixel worst;  // the smallest margin among defined pixels whose band was computed
 };
 
 /// Compares `actual` (width * height * 4 floats, RGBA, row 0 at the bottom) with `expected`.

@@ -324,16 +324,24 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
   return prepared;
 }
 
+bool Runner::ChecksCheaply() const {
+  // The cheap check judges against one image at full precision; a second front end's image, an
+  // 8-bit framebuffer or probes need every band.
+  return !exhaustive_bands_ && frontends_.size() == 1 && precision_.bands && !precision_.unorm8 &&
+         precision_.probes == 0;
+}
+
 void Runner::ComputeReference(PreparedCase& p) const {
   const auto start = Clock::now();
+  reference::DrawState state = p.setup.state;
+  if (ChecksCheaply() && p.actual) state.actual = &*p.actual;
   const Scene& scene = p.spec->scene;
   reference::ReferenceImage expected = reference::ClearedImage(
       scene.width, scene.height, scene.clear_color,
       p.setup.state.depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
   p.expected = [&]() -> Result<reference::ReferenceImage> {
     for (std::size_t i = 0; i < p.models.size(); ++i) {
-      if (auto drawn = reference::Draw(*p.models[i], p.meshes[i], expected, p.setup.state);
-          !drawn) {
+      if (auto drawn = reference::Draw(*p.models[i], p.meshes[i], expected, state); !drawn) {
         return Fail(p.spec->path + ": " + drawn.error().message);
       }
     }
@@ -505,16 +513,18 @@ RunResult Runner::Run(const Suite& suite, const std::function<void(CaseResult&)>
   std::size_t next_prepared = 0;
   for (std::size_t i = 0; i < count; ++i) {
     if (cancelled_ && cancelled_()) break;
+    // Cases ahead are prepared and rendered here, then their references queued: the reference
+    // reads the rendered image (the cheap check).
     for (; next_prepared < count && next_prepared <= i + lookahead; ++next_prepared) {
       slots[next_prepared] = Prepare(suite, suite.cases[next_prepared]);
       if (slots[next_prepared]->error) continue;
+      Render(*slots[next_prepared]);
       const std::lock_guard lock(mutex);
       queue.push_back(next_prepared);
       changed.notify_one();
     }
     PreparedCase& p = *slots[i];
     if (!p.error) {
-      Render(p);
       // Help with the queued references until this case's is done.
       std::unique_lock lock(mutex);
       while (!done[i]) {

@@ -105,6 +105,11 @@ class Runner {
   /// on the calling thread; verdicts do not depend on the count.
   void set_threads(int threads) { threads_ = std::max(threads, 1); }
 
+  /// Compute every pixel's band (`run --all-bands`). By default a pixel whose rendered colour a
+  /// cheap check proves inside its band is not given its band (reference::DrawState::actual):
+  /// the verdicts and pixel counts are the same, the band statistics come from a sample.
+  void set_exhaustive_bands(bool exhaustive) { exhaustive_bands_ = exhaustive; }
+
   /// Asked before each case is rendered; once it returns true, Run returns the cases finished so
   /// far (an interrupted `run`).
   void set_cancel(std::function<bool()> cancelled) { cancelled_ = std::move(cancelled); }
@@ -122,6 +127,7 @@ class Runner {
   // reference (ComputeReference) on any thread, Render on the GL thread, Finish on any thread.
   std::unique_ptr<PreparedCase> Prepare(const Suite& suite, const CaseSpec& spec);
   void ComputeReference(PreparedCase& prepared) const;
+  bool ChecksCheaply() const;
   void Render(PreparedCase& prepared);
   CaseResult Finish(PreparedCase& prepared);
 
@@ -132,6 +138,7 @@ class Runner {
   CompareConfig compare_config_;
   HarnessPrecision precision_;
   int threads_ = 1;
+  bool exhaustive_bands_ = false;
   std::function<bool()> cancelled_;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by source folder/name
 };
