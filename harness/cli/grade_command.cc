@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -24,6 +25,9 @@
 #include "harness/grade/rubric.h"
 #include "harness/grade/worker.h"
 #include "harness/grade/worker_protocol.h"
+#include "harness/report/journal.h"
+#include "harness/report/report_writer.h"
+#include "harness/runner/shard.h"
 
 namespace shadecheck {
 namespace {
@@ -78,6 +82,17 @@ std::string ScoreLine(const std::string& submission, const Score& score) {
          FormatNumber(score.possible, 4) + "  (" + Totals(score.counts) + ")";
 }
 
+// The key a (submission, case) pair is known by in this command.
+std::string PairKey(const std::string& submission, const std::string& id) {
+  return submission + "\n" + id;
+}
+
+bool SameEnvironment(const Environment& a, const Environment& b) {
+  return a.backend == b.backend && a.frontend == b.frontend && a.renderer == b.renderer &&
+         a.gl_version == b.gl_version && a.glslang_version == b.glslang_version &&
+         a.spirv_tools_version == b.spirv_tools_version;
+}
+
 }  // namespace
 
 void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_args) {
@@ -92,6 +107,12 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
       ->check(CLI::PositiveNumber);
   grade->add_flag("--no-feedback", args.no_feedback,
                   "Do not try lighting variants on failing cases");
+  grade->add_flag("--resume", args.resume,
+                  "Continue an interrupted grade run: keep the cases in the report folder's "
+                  "journal and grade the rest");
+  grade->add_option("--shard", args.shard,
+                    "Grade slice I of N of the (submission, case) pairs (I/N, from 0), or N with "
+                    "the index from GTEST_SHARD_INDEX or JOB_COMPLETION_INDEX (docs/scaling.md)");
 
   CLI::App* worker = app.add_subcommand("grade-worker", "");
   worker->group("");  // hidden: started by grade
@@ -138,6 +159,35 @@ int RunGradeCommand(const GradeArgs& args) {
     rubric = OnePointEach(ids);
   }
   const std::map<std::string, double> points = CasePoints(rubric, ids);
+  const auto points_of = [&points](const std::string& id) -> std::optional<double> {
+    const auto found = points.find(id);
+    if (found == points.end()) return std::nullopt;
+    return found->second;
+  };
+
+  std::set<std::string> given;
+  for (const std::string& submission : args.submissions) {
+    if (!given.insert(submission).second) {
+      std::cerr << "error: " << submission << ": submission given twice\n";
+      return kExitBadInput;
+    }
+  }
+  auto shard = ResolveShard(args.shard, ProcessEnv);
+  if (!shard) {
+    std::cerr << shard.error().message << "\n";
+    return kExitBadInput;
+  }
+  const fs::path report_dir =
+      args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
+  std::optional<JournalContents> journaled;
+  if (args.resume) {
+    auto read = ReadJournal(report_dir);
+    if (!read) {
+      std::cerr << read.error().message << "\n";
+      return kExitBadInput;
+    }
+    journaled = std::move(*read);
+  }
 
   std::vector<SubmissionPlan> plans;
   for (const std::string& submission : args.submissions) {
@@ -146,6 +196,81 @@ int RunGradeCommand(const GradeArgs& args) {
                 << ": no such submission folder; its cases are graded missing\n";
     }
     plans.push_back(PlanSubmission(suite, submission));
+  }
+
+  // The plan: every (submission, case) pair in order, image stems over all of them, then this
+  // shard's slice (docs/scaling.md).
+  const std::size_t per_submission = suite.cases.size();
+  std::vector<WorkItem> items;
+  std::vector<std::string> stem_names;
+  for (const SubmissionPlan& plan : plans) {
+    for (const CaseResult& result : plan.results) {
+      items.push_back(WorkItem{plan.submission, result.id});
+      stem_names.push_back(StemName(plan.submission, result.id));
+    }
+  }
+  const std::vector<std::string> stems = UniqueStems(stem_names);
+  std::vector<std::size_t> selected;
+  if (*shard) {
+    selected = ShardIndices(items, **shard);
+  } else {
+    for (std::size_t i = 0; i < items.size(); ++i) selected.push_back(i);
+  }
+  std::map<std::string, std::size_t> index_of;  // PairKey -> position in items, this run's
+  for (std::size_t i : selected)
+    index_of.emplace(PairKey(items[i].submission, items[i].case_id), i);
+
+  // Results so far by position in items: the journal's when resuming, then as cases finish.
+  std::vector<std::optional<ReportCase>> finished(items.size());
+  Environment journal_environment;
+  std::size_t resumed = 0;
+  if (journaled) {
+    journal_environment = journaled->environment;
+    for (ReportCase& reported : journaled->cases) {
+      const auto found = index_of.find(PairKey(reported.result.submission, reported.result.id));
+      if (found == index_of.end()) {
+        std::cerr << (report_dir / kJournalFile).string() << ": case '"
+                  << StemName(reported.result.submission, reported.result.id)
+                  << "' is not part of this run; resume with the same submissions, --cases, "
+                     "--filter and --shard\n";
+        return kExitBadInput;
+      }
+      reported.points = points_of(reported.result.id);  // the rubric as it is now
+      if (!finished[found->second]) ++resumed;
+      finished[found->second] = std::move(reported);
+    }
+  }
+  for (std::size_t p = 0; p < plans.size(); ++p) {
+    KeepResults(plans[p], [&](std::size_t i) {
+      const std::size_t at = p * per_submission + i;
+      return index_of.contains(PairKey(items[at].submission, items[at].case_id)) && !finished[at];
+    });
+  }
+
+  // The journal: the kept cases now, each finished one at once. Its header names the versions
+  // under test, which only a worker knows: until one says hello it is written without them.
+  RemoveStaleTemporaries(report_dir);
+  const auto journal_contents = [&](const Environment& environment) {
+    JournalContents contents{environment, {}};
+    for (std::size_t i : selected) {
+      if (finished[i]) contents.cases.push_back(*finished[i]);
+    }
+    return contents;
+  };
+  std::optional<JournalWriter> journal;
+  if (auto created = JournalWriter::Create(report_dir, journal_contents(journal_environment));
+      created) {
+    journal.emplace(std::move(*created));
+  } else {
+    std::cerr << "error: " << created.error().message << "\n";
+    return kExitBadInput;
+  }
+  bool journal_knows_environment = !journal_environment.backend.empty();
+  std::optional<Environment> other_environment;  // a worker's, unlike the resumed journal's
+  std::optional<std::string> write_error;        // the first failure to write the report folder
+  if (resumed > 0) {
+    std::cout << "resuming: " << resumed << " of " << selected.size()
+              << " cases from the journal\n";
   }
 
   GradeConfig config;
@@ -159,41 +284,89 @@ int RunGradeCommand(const GradeArgs& args) {
   config.feedback = !args.no_feedback;
 
   const bool terminal = ::isatty(STDOUT_FILENO) != 0;
-  const std::size_t total = plans.size() * suite.cases.size();
-  std::size_t done = 0;
+  const std::size_t total = selected.size();
+  std::size_t done = resumed;
   std::map<CaseStatus, int> counts;
-  std::map<std::string, std::size_t> finished_per_plan;
-  const GradeRun run =
-      Grade(std::move(plans), config, [&](const SubmissionPlan& plan, const CaseResult& result) {
-        ++done;
-        ++counts[result.status];
-        if (terminal) {
-          const std::size_t filled = total == 0 ? kBarWidth : done * kBarWidth / total;
-          std::cout << "\r[" << std::string(filled, '#') << std::string(kBarWidth - filled, '.')
-                    << "] " << done << "/" << total << "  " << Totals(counts) << "\x1b[K"
-                    << std::flush;
-        } else {
-          std::cout << CaseLine(plan, result) << std::endl;
-        }
-      });
-  if (terminal) std::cout << "\n";
-
-  RunResult report;
-  report.environment = run.environment;
-  std::vector<std::pair<std::string, Score>> scores;
-  for (const SubmissionPlan& plan : run.submissions) {
-    report.cases.insert(report.cases.end(), plan.results.begin(), plan.results.end());
-    scores.emplace_back(plan.submission, ScoreOf(points, plan.results));
-    std::cout << ScoreLine(plan.submission, scores.back().second) << "\n";
+  for (const std::optional<ReportCase>& reported : finished) {
+    if (reported) ++counts[reported->result.status];
   }
-  const fs::path report_dir =
-      args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
-  if (auto written = WriteGradeReport(report, scores, report_dir); !written) {
+  GradeCallbacks callbacks;
+  callbacks.on_environment = [&](const Environment& environment) {
+    if (journal_knows_environment) {
+      if (!SameEnvironment(journal_environment, environment)) other_environment = environment;
+      return;
+    }
+    auto recreated = JournalWriter::Create(report_dir, journal_contents(environment));
+    if (!recreated) {
+      if (!write_error) write_error = recreated.error().message;
+      return;
+    }
+    journal.reset();
+    journal.emplace(std::move(*recreated));
+    journal_environment = environment;
+    journal_knows_environment = true;
+  };
+  callbacks.on_case = [&](const SubmissionPlan& plan, const CaseResult& result) {
+    const std::size_t i = index_of.at(PairKey(plan.submission, result.id));
+    // Images go to the report folder now, so that the grader holds none (docs/grading.md).
+    auto images = WriteCaseImages(result, stems[i], report_dir);
+    if (!images && !write_error) write_error = images.error().message;
+    ReportCase reported = ToReportCase(result, images ? *images : CaseImages{});
+    reported.points = points_of(result.id);
+    if (!write_error && !other_environment) {
+      if (auto appended = journal->Append(reported); !appended) {
+        write_error = appended.error().message;
+      }
+    }
+    finished[i] = std::move(reported);
+    ++done;
+    ++counts[result.status];
+    if (terminal) {
+      const std::size_t filled = total == 0 ? kBarWidth : done * kBarWidth / total;
+      std::cout << "\r[" << std::string(filled, '#') << std::string(kBarWidth - filled, '.') << "] "
+                << done << "/" << total << "  " << Totals(counts) << "\x1b[K" << std::flush;
+    } else {
+      std::cout << CaseLine(plan, result) << std::endl;
+    }
+  };
+  const GradeRun run = Grade(std::move(plans), config, callbacks);
+  if (terminal) std::cout << "\n";
+  if (other_environment) {
+    std::cerr << (report_dir / kJournalFile).string()
+              << ": written with a different renderer or compiler (" << journal_environment.renderer
+              << ", " << journal_environment.gl_version << "); grade again without --resume\n";
+    return kExitBadInput;
+  }
+  if (write_error) {
+    std::cerr << "error: " << *write_error << "\n";
+    return kExitBadInput;
+  }
+
+  Report report;
+  report.graded = true;
+  report.environment = run.environment.backend.empty() ? journal_environment : run.environment;
+  if (*shard) {
+    report.shard = ShardInfo{(*shard)->index, (*shard)->total, static_cast<int>(items.size())};
+  }
+  for (std::size_t i : selected) {
+    if (!finished[i]) {  // Grade reports every result it is given; this is a bug, said plainly
+      std::cerr << "error: no result for " << StemName(items[i].submission, items[i].case_id)
+                << "\n";
+      return kExitBadInput;
+    }
+    report.cases.push_back(std::move(*finished[i]));
+  }
+  for (const auto& [submission, score] : ScoresOf(report)) {
+    std::cout << ScoreLine(submission, score) << "\n";
+  }
+  if (auto written = WriteGradeReportFiles(report, report_dir); !written) {
     std::cerr << "error: " << written.error().message << "\n";
     return kExitBadInput;
   }
-  std::cout << Totals(counts) << "\n";
-  std::cout << "report: " << (report_dir / "report.json").string() << "\n";
+  std::cout << Totals(counts);
+  if (*shard) std::cout << " (shard " << ShardName(**shard) << ")";
+  std::cout << "\n";
+  std::cout << "report: " << (report_dir / kReportFile).string() << "\n";
   std::cout << "gradebook: " << (report_dir / kGradebookFile).string() << "\n";
   for (const auto& [status, count] : counts) {
     if (status != CaseStatus::kPass && status != CaseStatus::kXfail && count > 0) {

@@ -3,6 +3,7 @@
 // hidden `grade-worker` subcommand those workers run.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct GradeArgs {
   int jobs = 1;                          // workers at once
   double timeout = 0.0;                  // seconds per case; 0: the default
   bool no_feedback = false;              // skip the lighting-variant feedback on failures
+  bool resume = false;                   // keep the journal's cases, grade the rest
+  std::optional<std::string> shard;      // `--shard` as given (docs/scaling.md)
 };
 
 /// The options of `shadecheck grade-worker` (started by grade, not by people).

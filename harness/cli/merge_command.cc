@@ -1,5 +1,6 @@
 #include "harness/cli/merge_command.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -7,7 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "harness/cli/baseline_console.h"
 #include "harness/cli/cli_common.h"
+#include "harness/grade/grade_report.h"
 #include "harness/report/baseline.h"
 #include "harness/report/merge.h"
 #include "harness/report/report_reader.h"
@@ -85,19 +88,33 @@ int RunMergeCommand(const MergeArgs& args) {
       return kExitBadInput;
     }
     merged->regression = CompareWithBaseline(*baseline, *merged, args.baseline);
+    PrintRegression(*merged->regression, std::cout);
   }
-  if (auto written = WriteReportFiles(*merged, report_dir); !written) {
+  // Grade shards get their scores and gradebook back, computed from the merged cases' points.
+  const Result<void> written = merged->graded ? WriteGradeReportFiles(*merged, report_dir)
+                                              : WriteReportFiles(*merged, report_dir);
+  if (!written) {
     std::cerr << "error: " << written.error().message << "\n";
     return kExitBadInput;
   }
   const StatusCounts counts = CountStatuses(*merged);
   std::cout << "merged " << reports.size() << " reports: " << counts.passed << " passed, "
             << counts.failed << " failed";
-  if (counts.xfail > 0) std::cout << ", " << counts.xfail << " xfail";
-  if (counts.errors > 0) std::cout << ", " << counts.errors << " errors";
-  if (counts.skipped > 0) std::cout << ", " << counts.skipped << " skipped";
+  const std::pair<std::int64_t, const char*> kOthers[] = {
+      {counts.xfail, " xfail"},     {counts.disagree, " disagree"}, {counts.errors, " errors"},
+      {counts.skipped, " skipped"}, {counts.timeouts, " timeouts"}, {counts.crashes, " crashes"},
+      {counts.missing, " missing"},
+  };
+  for (const auto& [count, name] : kOthers) {
+    if (count > 0) std::cout << ", " << count << name;
+  }
   std::cout << "\nreport: " << (report_dir / kReportFile).string() << "\n";
-  return counts.failed + counts.errors > 0 ? kExitFail : kExitPass;
+  if (merged->graded) {
+    std::cout << "gradebook: " << (report_dir / kGradebookFile).string() << "\n";
+  }
+  const std::int64_t unexpected = counts.failed + counts.disagree + counts.errors +
+                                  counts.timeouts + counts.crashes + counts.missing;
+  return unexpected > 0 ? kExitFail : kExitPass;
 }
 
 }  // namespace shadecheck

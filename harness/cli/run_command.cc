@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "harness/cases/expectations.h"
+#include "harness/cli/baseline_console.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/suite_loader.h"
 #include "harness/compile/compiler.h"
@@ -70,39 +71,6 @@ std::string CaseLine(const CaseResult& result) {
   std::string line = tag + " " + result.id + metrics;
   if (!result.message.empty()) line += "\n      " + result.message;
   return line;
-}
-
-std::optional<std::string> GetEnv(const std::string& name) {
-  const char* value = std::getenv(name.c_str());
-  if (value == nullptr) return std::nullopt;
-  return std::string(value);
-}
-
-std::string ErrorText(std::optional<double> error) {
-  if (!error) return "-";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", *error);
-  return text;
-}
-
-void PrintRegression(const Regression& regression) {
-  constexpr const char* kTags[] = {"NEW FAILURE", "FIXED      ", "STATUS     ", "ERROR      "};
-  int counts[4] = {};
-  std::cout << "against " << regression.baseline << ":\n";
-  for (const Change& change : regression.changes) {
-    const int kind = static_cast<int>(change.kind);
-    ++counts[kind];
-    std::cout << "  " << kTags[kind] << " " << StemName(change.submission, change.id) << "  "
-              << (change.before ? std::string(StatusName(*change.before)) : "absent") << " -> "
-              << StatusName(change.after);
-    if (change.kind == ChangeKind::kChangedError || change.before_error || change.after_error) {
-      std::cout << "  max " << ErrorText(change.before_error) << " -> "
-                << ErrorText(change.after_error);
-    }
-    std::cout << "\n";
-  }
-  std::cout << "  " << counts[0] << " new failures, " << counts[1] << " fixed, " << counts[2]
-            << " other status changes, " << counts[3] << " changed errors\n";
 }
 
 }  // namespace
@@ -173,7 +141,7 @@ int RunRunCommand(const RunArgs& args) {
     stem_names.push_back(StemName("", spec.id));
   }
   const std::vector<std::string> stems = UniqueStems(stem_names);
-  auto shard = ResolveShard(args.shard, GetEnv);
+  auto shard = ResolveShard(args.shard, ProcessEnv);
   if (!shard) {
     std::cerr << shard.error().message << "\n";
     return kExitBadInput;
@@ -313,7 +281,7 @@ int RunRunCommand(const RunArgs& args) {
 
   if (baseline) {
     report.regression = CompareWithBaseline(*baseline, report, args.baseline);
-    PrintRegression(*report.regression);
+    PrintRegression(*report.regression, std::cout);
   }
   if (auto written = WriteReportFiles(report, report_dir); !written) {
     std::cerr << "error: " << written.error().message << "\n";

@@ -1,11 +1,11 @@
 #include "harness/grade/grade_report.h"
 
 #include <array>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
+#include <map>
 #include <system_error>
 
+#include "harness/report/html_writer.h"
+#include "harness/report/junit_writer.h"
 #include "harness/report/report_writer.h"
 
 namespace shadecheck {
@@ -15,9 +15,9 @@ namespace fs = std::filesystem;
 
 constexpr int kJsonIndent = 2;  // as report_writer's
 
-constexpr std::array kStatuses = {CaseStatus::kSkip, CaseStatus::kPass,   CaseStatus::kXfail,   CaseStatus::kFail,
-                                  CaseStatus::kError,  CaseStatus::kTimeout, CaseStatus::kCrash,
-                                  CaseStatus::kMissing};
+constexpr std::array kStatuses = {CaseStatus::kSkip,  CaseStatus::kPass,   CaseStatus::kXfail,
+                                  CaseStatus::kFail,  CaseStatus::kError,  CaseStatus::kTimeout,
+                                  CaseStatus::kCrash, CaseStatus::kMissing};
 
 }  // namespace
 
@@ -39,16 +39,43 @@ nlohmann::ordered_json GradesJson(const std::vector<std::pair<std::string, Score
   return grades;
 }
 
-Result<void> WriteGradeReport(const RunResult& run,
-                              const std::vector<std::pair<std::string, Score>>& scores,
-                              const fs::path& dir) {
-  if (auto written = WriteReport(run, dir); !written) return written;
-  nlohmann::ordered_json report = ReportJson(run);
-  report["grades"] = GradesJson(scores);
+std::vector<std::pair<std::string, Score>> ScoresOf(const Report& report) {
+  std::vector<std::pair<std::string, Score>> scores;
+  std::map<std::string, std::size_t> position;
+  for (const ReportCase& reported : report.cases) {
+    const CaseResult& result = reported.result;
+    const auto [it, inserted] = position.try_emplace(result.submission, scores.size());
+    if (inserted) scores.emplace_back(result.submission, Score{});
+    Score& score = scores[it->second].second;
+    ++score.counts[result.status];
+    if (!reported.points) continue;
+    score.possible += *reported.points;
+    if (result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail) {
+      score.earned += *reported.points;
+    }
+  }
+  return scores;
+}
+
+Result<void> WriteGradeReportFiles(const Report& report, const fs::path& dir) {
+  std::error_code error;
+  fs::create_directories(dir / kImagesFolder, error);
+  if (error) return Fail(dir.string() + ": cannot create folder: " + error.message());
+  const std::vector<std::pair<std::string, Score>> scores = ScoresOf(report);
+  if (auto written = WriteFileAtomically(dir / kHtmlReportFile, HtmlReport(report)); !written) {
+    return written;
+  }
+  if (auto written = WriteFileAtomically(dir / kJunitFile, JunitXml(report)); !written) {
+    return written;
+  }
+  if (auto written = WriteFileAtomically(dir / kGradebookFile, GradebookCsv(scores)); !written) {
+    return written;
+  }
+  nlohmann::ordered_json json = ReportJson(report);
+  json["grades"] = GradesJson(scores);
   const std::string text =
-      report.dump(kJsonIndent, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-  if (auto written = WriteFileAtomically(dir / kReportFile, text); !written) return written;
-  return WriteFileAtomically(dir / kGradebookFile, GradebookCsv(scores));
+      json.dump(kJsonIndent, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  return WriteFileAtomically(dir / kReportFile, text);
 }
 
 }  // namespace shadecheck

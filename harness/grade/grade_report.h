@@ -11,7 +11,7 @@
 
 #include "harness/core/result.h"
 #include "harness/grade/rubric.h"
-#include "harness/runner/case_result.h"
+#include "harness/report/report.h"
 
 namespace shadecheck {
 
@@ -21,11 +21,13 @@ inline constexpr std::string_view kGradebookFile = "gradebook.csv";
 /// report.json's `grades`: per submission its score, points possible and cases per status.
 nlohmann::ordered_json GradesJson(const std::vector<std::pair<std::string, Score>>& scores);
 
-/// Writes `run` (cases of every submission, each with its `submission`) as WriteReport does, then
-/// report.json again with `grades` added, and gradebook.csv; each file through a temporary name
-/// and a rename.
-Result<void> WriteGradeReport(const RunResult& run,
-                              const std::vector<std::pair<std::string, Score>>& scores,
-                              const std::filesystem::path& dir);
+/// Each submission's score over `report`'s cases (their `points`, summed in case order), in the
+/// order the submissions first appear; the same for a whole run and its merged shards.
+std::vector<std::pair<std::string, Score>> ScoresOf(const Report& report);
+
+/// Writes report.html, junit.xml, gradebook.csv and last report.json with `grades` (ScoresOf) of
+/// `report` into `dir` (created if missing), each through a temporary name and a rename. The
+/// images are expected to be there already (written as the cases finished).
+Result<void> WriteGradeReportFiles(const Report& report, const std::filesystem::path& dir);
 
 }  // namespace shadecheck

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -92,9 +93,8 @@ Clock::time_point After(double seconds) {
 
 class Scheduler {
  public:
-  Scheduler(GradeRun& run, const GradeConfig& config,
-            const std::function<void(const SubmissionPlan&, const CaseResult&)>& on_case)
-      : run_(run), config_(config), on_case_(on_case) {}
+  Scheduler(GradeRun& run, const GradeConfig& config, const GradeCallbacks& callbacks)
+      : run_(run), config_(config), callbacks_(callbacks) {}
 
   void Run() {
     for (std::size_t p = 0; p < run_.submissions.size(); ++p) {
@@ -117,8 +117,15 @@ class Scheduler {
   }
 
  private:
+  // Reports a final result, then frees its pixels: the caller has written what it needs.
   void Emit(std::size_t plan, std::size_t index) {
-    if (on_case_) on_case_(run_.submissions[plan], run_.submissions[plan].results[index]);
+    CaseResult& result = run_.submissions[plan].results[index];
+    if (callbacks_.on_case) callbacks_.on_case(run_.submissions[plan], result);
+    result.width = 0;
+    result.height = 0;
+    result.expected = {};
+    result.actual = {};
+    if (result.comparison) result.comparison->error_map = {};
   }
 
   void Finalize(std::size_t plan, std::size_t index, CaseStatus status, std::string message) {
@@ -157,8 +164,12 @@ class Scheduler {
     const std::string threads = std::to_string(std::max(1, config_.llvmpipe_threads));
 
     // The grader holds no GL context and runs no threads, so a plain fork before exec is safe.
+    const pid_t grader = ::getpid();
     const pid_t pid = ::fork();
     if (pid == 0) {
+      // A grader killed outright (SIGKILL, then `grade --resume`) takes its workers with it.
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != grader) ::_exit(kExecFailed);
       ::dup2(message_pipe[1], kWorkerMessageFd);
       ::fcntl(kWorkerMessageFd, F_SETFD, 0);  // dup2 onto itself would keep O_CLOEXEC
       ::dup2(error_pipe[1], STDERR_FILENO);
@@ -221,8 +232,11 @@ class Scheduler {
           worker.protocol_error = environment.error().message;
           return;
         }
-        if (!have_environment_) run_.environment = *environment;
-        have_environment_ = true;
+        if (!have_environment_) {
+          run_.environment = *environment;
+          have_environment_ = true;
+          if (callbacks_.on_environment) callbacks_.on_environment(run_.environment);
+        }
         worker.started = true;
         worker.deadline = After(config_.timeout_seconds);
         continue;
@@ -383,7 +397,7 @@ class Scheduler {
  private:
   GradeRun& run_;
   const GradeConfig& config_;
-  const std::function<void(const SubmissionPlan&, const CaseResult&)>& on_case_;
+  const GradeCallbacks& callbacks_;
   std::deque<std::size_t> queue_;
   std::list<Worker> workers_;
   std::vector<std::pair<std::size_t, std::vector<std::size_t>>> restart_;
@@ -433,11 +447,24 @@ std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::str
   return command;
 }
 
+void KeepResults(SubmissionPlan& plan, const std::function<bool(std::size_t index)>& keep) {
+  const std::set<std::size_t> runs(plan.to_run.begin(), plan.to_run.end());
+  std::vector<CaseResult> results;
+  std::vector<std::size_t> to_run;
+  for (std::size_t i = 0; i < plan.results.size(); ++i) {
+    if (!keep(i)) continue;
+    if (runs.contains(i)) to_run.push_back(results.size());
+    results.push_back(std::move(plan.results[i]));
+  }
+  plan.results = std::move(results);
+  plan.to_run = std::move(to_run);
+}
+
 GradeRun Grade(std::vector<SubmissionPlan> plans, const GradeConfig& config,
-               const std::function<void(const SubmissionPlan&, const CaseResult&)>& on_case) {
+               const GradeCallbacks& callbacks) {
   GradeRun run;
   run.submissions = std::move(plans);
-  Scheduler scheduler(run, config, on_case);
+  Scheduler scheduler(run, config, callbacks);
   scheduler.Run();
   return run;
 }

@@ -45,24 +45,37 @@ struct GradeConfig {
   bool feedback = true;  // workers describe failures (harness/grade/feedback.h)
 };
 
+/// Keeps the results of `plan` that `keep` accepts (by index), in order, and renumbers to_run:
+/// a shard's or a resumed run's share of the submission.
+void KeepResults(SubmissionPlan& plan, const std::function<bool(std::size_t index)>& keep);
+
 /// Every submission graded.
 struct GradeRun {
   Environment environment;                  // from the first worker that started; empty if none ran
-  std::vector<SubmissionPlan> submissions;  // in the order given, every result final
+  std::vector<SubmissionPlan> submissions;  // in the order given, every result final, no pixels
+};
+
+/// What Grade reports as it goes, both called from Grade's thread.
+struct GradeCallbacks {
+  /// A result became final (kMissing ones included). Its pixel data (a failing case's images) is
+  /// there only during the call: Grade drops it afterwards, so a class's run holds no images.
+  std::function<void(const SubmissionPlan&, const CaseResult&)> on_case;
+  /// The first worker said hello: the versions it runs. Called once, before its first result.
+  std::function<void(const Environment&)> on_environment;
 };
 
 /// The command line of a worker for `submission` running `case_ids`, as Grade starts it.
 std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::string& submission,
                                        const std::vector<std::string>& case_ids);
 
-/// Runs every plan's to_run cases in workers, config.jobs at a time, calling `on_case` (from
-/// this thread) as each result becomes final, kMissing ones included. A case that outlives its
+/// Runs every plan's to_run cases in workers, config.jobs at a time, calling `callbacks.on_case`
+/// as each result becomes final, kMissing ones included. A case that outlives its
 /// timeout is kTimeout and its worker killed; a worker that dies makes its case kCrash naming the
 /// signal (SIGXCPU: kTimeout). Either way the submission's later cases of the same shader get the
 /// same status without running (a program that hangs or crashes the toolchain once does so again,
 /// and each would cost a timeout or a restart); its other cases go on in a fresh worker. Never
 /// fails: whatever goes wrong with a worker is that submission's cases' status.
 GradeRun Grade(std::vector<SubmissionPlan> plans, const GradeConfig& config,
-               const std::function<void(const SubmissionPlan&, const CaseResult&)>& on_case);
+               const GradeCallbacks& callbacks);
 
 }  // namespace shadecheck

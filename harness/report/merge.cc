@@ -74,7 +74,13 @@ Result<Report> MergeReports(const std::vector<Report>& reports,
                   ": results of different environments do not merge");
     }
     sharded += reports[i].shard.has_value();
+    if (reports[i].graded != reports[0].graded) {
+      return Fail("error: " + names[i] + " and " + names[0] +
+                  " are not both grade reports (report.json with grades): grade and run reports "
+                  "do not merge");
+    }
   }
+  merged.graded = reports[0].graded;
   std::vector<Source> cases;
   if (sharded == reports.size()) {
     auto interleaved = Interleave(reports, names);

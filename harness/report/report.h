@@ -26,6 +26,8 @@ struct CaseImages {
 struct ReportCase {
   CaseResult result;
   CaseImages images;
+  std::optional<double> points;  // grade: what the case is worth (cases/rubric.toml); nullopt:
+                                 // a run's case, or one no rubric glob matches
 };
 
 /// Which slice of a sharded run a report holds (docs/scaling.md).
@@ -68,6 +70,7 @@ struct Report {
   std::optional<ShardInfo> shard;        // a sharded run's slice
   std::optional<Regression> regression;  // run --baseline
   std::vector<ReportCase> cases;         // in run order
+  bool graded = false;  // a grade report: report.json has `grades`, the folder a gradebook.csv
 };
 
 /// The key a case is known by across journals, shards and baselines.

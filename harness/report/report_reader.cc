@@ -130,6 +130,11 @@ ReportCase CaseFromJsonOrThrow(const Json& json) {
   if (!parsed) throw FieldError{"case '" + r.id + "': unknown status '" + status + "'"};
   r.status = *parsed;
   r.message = OptionalString(json, "message");
+  if (json.contains("points")) {
+    const Json& points = json.at("points");
+    if (!points.is_number()) throw FieldError{"case '" + r.id + "': points is not a number"};
+    reported.points = points.get<double>();
+  }
   if (json.contains("metrics")) {
     const Json& metrics = json.at("metrics");
     r.comparison = MetricsFromJson(metrics);
@@ -203,6 +208,7 @@ Result<Report> ReadReport(const std::filesystem::path& given) {
                   " to " + std::to_string(kReportSchemaVersion) + ")");
     }
     report.environment = EnvironmentOrThrow(Field(json, "environment"));
+    report.graded = json.contains("grades");
     if (json.contains("shard")) {
       const Json& shard = json.at("shard");
       report.shard = ShardInfo{static_cast<int>(Integer(shard, "index")),

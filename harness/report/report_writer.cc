@@ -231,6 +231,7 @@ nlohmann::ordered_json CaseJson(const ReportCase& reported) {
   if (!result.description.empty()) json["description"] = result.description;
   if (!result.effects.empty()) json["effects"] = result.effects;
   json["status"] = StatusName(result.status);
+  if (reported.points) json["points"] = *reported.points;
   if (!result.comparison.has_value() && result.status != CaseStatus::kPass &&
       result.status != CaseStatus::kFail && result.status != CaseStatus::kXfail) {
     json["message"] = result.message;
@@ -414,7 +415,7 @@ ReportCase ToReportCase(CaseResult result, CaseImages images) {
   result.expected = {};
   result.actual = {};
   if (result.comparison) result.comparison->error_map = {};
-  return ReportCase{std::move(result), std::move(images)};
+  return ReportCase{std::move(result), std::move(images), std::nullopt};
 }
 
 Result<CaseImages> WriteCaseImages(const CaseResult& result, std::string_view stem,

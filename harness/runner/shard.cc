@@ -1,6 +1,7 @@
 #include "harness/runner/shard.h"
 
 #include <charconv>
+#include <cstdlib>
 #include <system_error>
 
 namespace shadecheck {
@@ -54,6 +55,12 @@ Result<ShardFlag> ParseShardFlag(const std::string& text) {
     flag.index = *index;
   }
   return flag;
+}
+
+std::optional<std::string> ProcessEnv(const std::string& name) {
+  const char* value = std::getenv(name.c_str());
+  if (value == nullptr) return std::nullopt;
+  return std::string(value);
 }
 
 Result<std::optional<Shard>> ResolveShard(const std::optional<std::string>& flag,

@@ -41,6 +41,9 @@ Result<ShardFlag> ParseShardFlag(const std::string& text);
 /// The environment a shard is chosen from: returns a variable's value, or nullopt when unset.
 using EnvLookup = std::function<std::optional<std::string>(const std::string& name)>;
 
+/// The process's own environment (getenv), as `run` and `grade` look shards up in it.
+std::optional<std::string> ProcessEnv(const std::string& name);
+
 /// The shard to run, by the precedence in docs/scaling.md: `--shard I/N` alone; else the index
 /// from GTEST_SHARD_INDEX, else JOB_COMPLETION_INDEX, and the total from `--shard N`, else
 /// GTEST_TOTAL_SHARDS, else SHADECHECK_TOTAL_SHARDS; nullopt when nothing asks for sharding.

@@ -1,7 +1,10 @@
 // `shadecheck grade` as a grader runs it, through real glslang and OSMesa: hostile submissions
 // each get their status (or a clear error) and never stop the rest of the run.
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 #include <map>
 #include <random>
 #include <string>
@@ -12,14 +15,18 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/cli_runner.h"
+#include "tests/support/process.h"
+#include "tests/support/report_folders.h"
 #include "tests/support/temp_folder.h"
 
 namespace shadecheck {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ExpectSameReportFolders;
 using ::testing::HasSubstr;
 using testing::Outcome;
+using testing::Process;
 using testing::Quote;
 using testing::Slurp;
 
@@ -447,6 +454,178 @@ TEST(Grade, ClassOfThirtyGetsEveryStatusScoreAndGradebookRow) {
   expect_statuses(hostile["garbage"], {"error", "error", "pass"});
   expect_statuses(hostile["typed"], {"error", "error", "pass"});
   EXPECT_THAT(g.outcome.out, HasSubstr("score " + nowhere.string() + ": 0 / 10"));
+}
+
+// A small class for the shard and resume tests: a pass, a fail with images and feedback, a compile
+// error, a submission lacking the directional files and a folder that does not exist.
+std::vector<fs::path> SmallClass(const TempFolder& scratch) {
+  const fs::path unclamped = LectureCopy(scratch, "unclamped");
+  scratch.Write("unclamped/directional.frag",
+                Replace(Lecture("directional.frag"), "max(0.0, dot(Normal, LightDirection))",
+                        "dot(Normal, LightDirection)"));
+  const fs::path syntax = Submission(
+      scratch, "syntax",
+      {{"directional.frag",
+        Replace(Lecture("directional.frag"), "float diffuse = max", "float diffuse = max(")}});
+  const fs::path only_point =
+      Submission(scratch, "only_point", {{"point.vert", Lecture("point.vert")}});
+  return {LectureCopy(scratch, "good"), unclamped, syntax, only_point, scratch.root() / "nowhere"};
+}
+
+// `grade` of `submissions` into `report` with `options`, as the argument list Process takes.
+std::vector<std::string> GradeArgs(const std::vector<fs::path>& submissions, const fs::path& report,
+                                   const std::vector<std::string>& options) {
+  std::vector<std::string> args = {"grade"};
+  for (const fs::path& s : submissions) args.push_back(s.string());
+  args.insert(args.end(), {"--report-dir", report.string()});
+  args.insert(args.end(), options.begin(), options.end());
+  return args;
+}
+
+std::string ShellArgs(const std::vector<std::string>& args) {
+  std::string line;
+  for (const std::string& arg : args) line += " " + Quote(arg);
+  return line;
+}
+
+// The closing `N passed, N failed, ...` line of grade's output (the one before `report:`).
+std::string TotalsLine(const std::string& out) {
+  const std::size_t report = out.find("\nreport: ");
+  if (report == std::string::npos) return "(no totals line)";
+  const std::size_t begin = out.rfind('\n', report - 1);
+  return out.substr(begin + 1, report - begin - 1);
+}
+
+TEST(Grade, ThreeShardProcessesMergeIntoTheSingleGradeRunsReport) {
+  const TempFolder scratch;
+  const std::vector<fs::path> submissions = SmallClass(scratch);
+  const std::vector<std::string> filter = {"--filter", std::string(kDirectionalFilter)};
+  const fs::path whole = scratch.root() / "whole";
+  const Outcome single =
+      testing::RunShadecheck(scratch.root(), ShellArgs(GradeArgs(submissions, whole, filter)));
+  ASSERT_EQ(single.exit_code, 1) << single.err;
+  ASSERT_EQ(nlohmann::json::parse(Slurp(whole / "report.json"))["cases"].size(), 10u);
+
+  // The three ways of naming a shard, each in its own process, all at once.
+  const fs::path s0 = scratch.root() / "s0", s1 = scratch.root() / "s1", s2 = scratch.root() / "s2";
+  std::vector<std::string> shard0 = filter;
+  shard0.insert(shard0.end(), {"--shard", "0/3"});
+  std::vector<std::string> shard2 = filter;
+  shard2.insert(shard2.end(), {"--shard", "3"});
+  Process p0(GradeArgs(submissions, s0, shard0), scratch.root() / "o0", scratch.root() / "e0");
+  Process p1(GradeArgs(submissions, s1, filter), scratch.root() / "o1", scratch.root() / "e1",
+             {"GTEST_SHARD_INDEX=1", "GTEST_TOTAL_SHARDS=3"});
+  Process p2(GradeArgs(submissions, s2, shard2), scratch.root() / "o2", scratch.root() / "e2",
+             {"JOB_COMPLETION_INDEX=2"});
+  EXPECT_EQ(p0.Wait(), 1) << Slurp(scratch.root() / "e0");
+  EXPECT_EQ(p1.Wait(), 1) << Slurp(scratch.root() / "e1");
+  EXPECT_EQ(p2.Wait(), 1) << Slurp(scratch.root() / "e2");
+  const auto shard1 = nlohmann::json::parse(Slurp(s1 / "report.json"));
+  EXPECT_EQ(shard1["shard"]["index"], 1);
+  EXPECT_EQ(shard1["shard"]["total"], 3);
+  EXPECT_EQ(shard1["cases"].size(), 3u);  // pairs 1, 4 and 7 of 10
+  EXPECT_THAT(Slurp(scratch.root() / "o1"), HasSubstr(" (shard 1/3)\n"));
+
+  const fs::path merged = scratch.root() / "merged";
+  const Outcome o = testing::RunShadecheck(
+      scratch.root(), "merge " + Quote((s2 / "report.json").string()) + " " + Quote(s0.string()) +
+                          " " + Quote(s1.string()) + " --report-dir " + Quote(merged.string()));
+  EXPECT_EQ(o.exit_code, 1) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("merged 3 reports: " + TotalsLine(single.out) + "\n"));
+  ExpectSameReportFolders(whole, merged);
+}
+
+TEST(Grade, BadShardIsBadInput) {
+  const TempFolder scratch;
+  const Graded g = GradeDirectional(scratch, {LectureCopy(scratch, "good")}, "--shard 2/2");
+  EXPECT_EQ(g.outcome.exit_code, 2);
+  EXPECT_EQ(g.outcome.err,
+            "error: --shard '2/2': the index must be below the total (shards count from 0)\n");
+}
+
+// The journal lines (header included) to wait for before killing the grade run: past the 2
+// missing cases journaled at its start and well into its 30 pairs.
+constexpr int kLinesBeforeKill = 12;
+// How long a run may take to reach them before the test gives up (a hang, not a timing check).
+constexpr auto kGiveUpAfter = std::chrono::seconds(120);
+// Cases 'back*', 'coarse*' and 'fine*' of the directional shader: 6 per submission.
+constexpr std::string_view kResumeFilter = "directional/[bcf]*";
+
+int CountLines(const fs::path& file) {
+  const std::string text = Slurp(file);
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(Grade, ResumeAfterSigkillGivesTheUninterruptedReport) {
+  const TempFolder scratch;
+  const std::vector<fs::path> submissions = SmallClass(scratch);
+  const std::vector<std::string> options = {"--filter", std::string(kResumeFilter)};
+  const fs::path whole = scratch.root() / "whole";
+  const fs::path cut = scratch.root() / "cut";
+  ASSERT_EQ(
+      testing::RunShadecheck(scratch.root(), ShellArgs(GradeArgs(submissions, whole, options)))
+          .exit_code,
+      1);
+  const int total = nlohmann::json::parse(Slurp(whole / "report.json"))["summary"]["total"];
+  ASSERT_EQ(total, 30);
+
+  {
+    Process run(GradeArgs(submissions, cut, options), scratch.root() / "out.txt",
+                scratch.root() / "err.txt");
+    const auto give_up = std::chrono::steady_clock::now() + kGiveUpAfter;
+    while (CountLines(cut / "journal.jsonl") < kLinesBeforeKill &&
+           std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    run.Signal(SIGKILL);
+    EXPECT_EQ(run.Wait(), 128 + SIGKILL);
+  }
+  EXPECT_FALSE(fs::exists(cut / "report.json"));
+  const int journaled = CountLines(cut / "journal.jsonl") - 1;
+  ASSERT_GE(journaled, kLinesBeforeKill - 1);
+  ASSERT_LT(journaled, total) << "the run ended before it was killed: the test proves nothing";
+  // Images are written as each case finishes: every journaled case's are there already.
+  int with_images = 0;
+  std::ifstream journal(cut / "journal.jsonl");
+  std::string line;
+  std::getline(journal, line);  // the header
+  while (std::getline(journal, line)) {
+    const nlohmann::json c = nlohmann::json::parse(line);
+    if (!c.contains("images")) continue;
+    ++with_images;
+    for (const auto& [kind, path] : c["images"].items()) {
+      EXPECT_TRUE(fs::exists(cut / path.get<std::string>())) << path;
+    }
+  }
+
+  std::vector<std::string> resume = options;
+  resume.push_back("--resume");
+  const Outcome resumed =
+      testing::RunShadecheck(scratch.root(), ShellArgs(GradeArgs(submissions, cut, resume)));
+  EXPECT_EQ(resumed.exit_code, 1) << resumed.err;
+  EXPECT_THAT(resumed.out, HasSubstr("resuming: " + std::to_string(journaled) + " of " +
+                                     std::to_string(total) + " cases from the journal"));
+  ExpectSameReportFolders(whole, cut);
+  RecordProperty("journaled_cases_with_images", with_images);
+}
+
+TEST(Grade, ResumeWithOtherSubmissionsIsBadInput) {
+  const TempFolder scratch;
+  const fs::path good = LectureCopy(scratch, "good");
+  const fs::path other = LectureCopy(scratch, "other");
+  ASSERT_EQ(GradeDirectional(scratch, {good}).outcome.exit_code, 0);
+  const Graded g = GradeDirectional(scratch, {other}, "--resume");
+  EXPECT_EQ(g.outcome.exit_code, 2);
+  EXPECT_THAT(g.outcome.err, HasSubstr("journal.jsonl: case '" + good.string() +
+                                       "/directional/back_facing' is not part of this run"));
+}
+
+TEST(Grade, SubmissionGivenTwiceIsBadInput) {
+  const TempFolder scratch;
+  const fs::path good = LectureCopy(scratch, "good");
+  const Graded g = GradeDirectional(scratch, {good, good});
+  EXPECT_EQ(g.outcome.exit_code, 2);
+  EXPECT_EQ(g.outcome.err, "error: " + good.string() + ": submission given twice\n");
 }
 
 }  // namespace
