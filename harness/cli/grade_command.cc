@@ -1,9 +1,12 @@
 #include "harness/cli/grade_command.h"
 
 #include <fnmatch.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -80,6 +83,43 @@ std::string Totals(const std::map<CaseStatus, int>& counts) {
 std::string ScoreLine(const std::string& submission, const Score& score) {
   return "score " + submission + ": " + FormatNumber(score.earned, 4) + " / " +
          FormatNumber(score.possible, 4) + "  (" + Totals(score.counts) + ")";
+}
+
+// The worker's last words when it dies of a fault right after an allocation failed (errno is
+// ENOMEM): almost always the address-space limit, which the grader then names in the crash
+// message. Built before any case runs; the handler only write(2)s it.
+char g_out_of_memory[160] = "";
+std::size_t g_out_of_memory_size = 0;
+constexpr std::size_t kAltStackBytes = 64 * 1024;  // room for the handler when the stack overflowed
+alignas(16) char g_alt_stack[kAltStackBytes];
+constexpr double kBytesPerGiB = 1024.0 * 1024.0 * 1024.0;
+
+extern "C" void OnFatalSignal(int signal_number) {
+  if (errno == ENOMEM && g_out_of_memory_size > 0) {
+    [[maybe_unused]] const ssize_t n =
+        ::write(STDERR_FILENO, g_out_of_memory, g_out_of_memory_size);
+  }
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
+
+void ReportFatalSignalsAfterFailedAllocations() {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return;
+  const int size = std::snprintf(
+      g_out_of_memory, sizeof g_out_of_memory,
+      "\nerror: out of memory: an allocation failed under the worker's address-space limit of "
+      "%s GiB\n",
+      FormatNumber(static_cast<double>(limit.rlim_cur) / kBytesPerGiB, 3).c_str());
+  if (size <= 0) return;
+  g_out_of_memory_size = std::min(static_cast<std::size_t>(size), sizeof g_out_of_memory - 1);
+  const stack_t alternate{.ss_sp = g_alt_stack, .ss_flags = 0, .ss_size = sizeof g_alt_stack};
+  ::sigaltstack(&alternate, nullptr);
+  struct sigaction action {};
+  action.sa_handler = OnFatalSignal;
+  action.sa_flags = SA_ONSTACK | SA_RESETHAND;
+  sigemptyset(&action.sa_mask);
+  for (const int fatal : {SIGSEGV, SIGBUS, SIGABRT}) ::sigaction(fatal, &action, nullptr);
 }
 
 // The key a (submission, case) pair is known by in this command.
@@ -377,6 +417,7 @@ int RunGradeCommand(const GradeArgs& args) {
 }
 
 int RunGradeWorkerCommand(const GradeWorkerArgs& args) {
+  ReportFatalSignalsAfterFailedAllocations();
   const fs::path project_shaders = (ProjectDir() / "shaders").lexically_normal();
   auto loaded = LoadSuite(args.cases, {args.submission, project_shaders.string()});
   if (!loaded) {

@@ -123,9 +123,9 @@ class Scheduler {
     if (callbacks_.on_case) callbacks_.on_case(run_.submissions[plan], result);
     result.width = 0;
     result.height = 0;
-    result.expected = {};
-    result.actual = {};
-    if (result.comparison) result.comparison->error_map = {};
+    result.expected = std::vector<float>();  // not `= {}`, which keeps the capacity
+    result.actual = std::vector<float>();
+    if (result.comparison) result.comparison->error_map = std::vector<float>();
   }
 
   void Finalize(std::size_t plan, std::size_t index, CaseStatus status, std::string message) {

@@ -412,9 +412,9 @@ CaseImages PlannedImages(const CaseResult& result, std::string_view stem) {
 ReportCase ToReportCase(CaseResult result, CaseImages images) {
   result.width = 0;
   result.height = 0;
-  result.expected = {};
-  result.actual = {};
-  if (result.comparison) result.comparison->error_map = {};
+  result.expected = std::vector<float>();  // not `= {}`, which keeps the capacity
+  result.actual = std::vector<float>();
+  if (result.comparison) result.comparison->error_map = std::vector<float>();
   return ReportCase{std::move(result), std::move(images), std::nullopt};
 }
 

@@ -38,6 +38,9 @@ constexpr std::string_view kDirectionalFilter = "directional/b*";
 constexpr std::string_view kShortTimeout = "5";
 /// Terms in a sum that glslang's recursive passes overflow the stack on.
 constexpr int kStackBreakingTerms = 30000;
+/// Floats of a local array Mesa allocates about 8 bytes each for when it loads the program:
+/// twice the workers' 4 GiB address-space limit (with no limit it maps 8 GiB and goes on).
+constexpr std::string_view kHugeArrayFloats = "1000000000";
 
 std::string Lecture(const std::string& file) { return Slurp(kProject / "shaders" / file); }
 
@@ -68,6 +71,14 @@ std::string StackBreaker() {
   std::string sum = "Strength";
   for (int i = 0; i < kStackBreakingTerms; ++i) sum += " + Strength";
   return DirectionalWith("    float t = " + sum + ";\n    FragColor = vec4(rgb + t, Color.a);");
+}
+
+std::string HugeArray() {
+  const std::string n(kHugeArrayFloats);
+  return DirectionalWith("    float big[" + n + "];\n" +
+                         "    for (int i = 0; i < int(Strength) + 3; i++) big[i * 7919 % " + n +
+                         "] = float(i);\n" + "    FragColor = vec4(rgb + big[int(Shininess) % " +
+                         n + "] * 0.0, Color.a);");
 }
 
 std::string BinaryGarbage(std::size_t size) {
@@ -196,6 +207,23 @@ TEST(Grade, ToolchainCrashIsCrashNamingTheSignal) {
   EXPECT_EQ(MessageOf(g, crash, "directional/backlit"),
             "not run: directional/back_facing of the same shader crashed");
   EXPECT_EQ(StatusOf(g, good, "directional/backlit"), "pass");
+}
+
+TEST(Grade, AllocationBeyondTheAddressSpaceLimitIsCrashSayingSo) {
+  const TempFolder scratch;
+  const fs::path hog = LectureCopy(scratch, "hog");
+  scratch.Write("hog/directional.frag", HugeArray());
+  const fs::path good = LectureCopy(scratch, "good");
+  const Graded g = Grade(scratch, {hog, good}, "--filter '*/back_facing'");
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  EXPECT_EQ(StatusOf(g, hog, "directional/back_facing"), "crash");
+  EXPECT_THAT(MessageOf(g, hog, "directional/back_facing"),
+              HasSubstr("(it said: error: out of memory: an allocation failed under the worker's "
+                        "address-space limit of 4 GiB)"));
+  // Its other shaders go on in a fresh worker, and the next submission is graded as ever.
+  EXPECT_EQ(StatusOf(g, hog, "point/back_facing"), "pass");
+  EXPECT_EQ(StatusOf(g, good, "directional/back_facing"), "pass");
+  EXPECT_EQ(g.report["grades"].size(), 2u);
 }
 
 TEST(Grade, NanOutputFails) {
@@ -543,13 +571,13 @@ TEST(Grade, BadShardIsBadInput) {
             "error: --shard '2/2': the index must be below the total (shards count from 0)\n");
 }
 
-// The journal lines (header included) to wait for before killing the grade run: past the 2
-// missing cases journaled at its start and well into its 30 pairs.
-constexpr int kLinesBeforeKill = 12;
+// The journal lines (header included) to wait for before killing the grade run: past the 64
+// missing cases journaled at its start, and about halfway through the 96 that run.
+constexpr int kLinesBeforeKill = 110;
 // How long a run may take to reach them before the test gives up (a hang, not a timing check).
 constexpr auto kGiveUpAfter = std::chrono::seconds(120);
-// Cases 'back*', 'coarse*' and 'fine*' of the directional shader: 6 per submission.
-constexpr std::string_view kResumeFilter = "directional/[bcf]*";
+// Every directional case: 32 per submission, 160 pairs for the small class.
+constexpr std::string_view kResumeFilter = "directional/*";
 
 int CountLines(const fs::path& file) {
   const std::string text = Slurp(file);
@@ -567,7 +595,7 @@ TEST(Grade, ResumeAfterSigkillGivesTheUninterruptedReport) {
           .exit_code,
       1);
   const int total = nlohmann::json::parse(Slurp(whole / "report.json"))["summary"]["total"];
-  ASSERT_EQ(total, 30);
+  ASSERT_EQ(total, 160);
 
   {
     Process run(GradeArgs(submissions, cut, options), scratch.root() / "out.txt",
@@ -598,6 +626,9 @@ TEST(Grade, ResumeAfterSigkillGivesTheUninterruptedReport) {
     }
   }
 
+  // The kill lands among unclamped's cases (graded after good's 32), whose backlit fails.
+  EXPECT_GT(with_images, 0);
+
   std::vector<std::string> resume = options;
   resume.push_back("--resume");
   const Outcome resumed =
@@ -606,7 +637,6 @@ TEST(Grade, ResumeAfterSigkillGivesTheUninterruptedReport) {
   EXPECT_THAT(resumed.out, HasSubstr("resuming: " + std::to_string(journaled) + " of " +
                                      std::to_string(total) + " cases from the journal"));
   ExpectSameReportFolders(whole, cut);
-  RecordProperty("journaled_cases_with_images", with_images);
 }
 
 TEST(Grade, ResumeWithOtherSubmissionsIsBadInput) {

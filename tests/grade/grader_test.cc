@@ -79,7 +79,8 @@ TEST(Grader, WorkerKilledBySignalMakesItsCasesCrashNamingTheSignal) {
   int reported = 0;
   const GradeRun run =
       Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config,
-            {.on_case = [&](const SubmissionPlan&, const CaseResult&) { ++reported; }});
+            {.on_case = [&](const SubmissionPlan&, const CaseResult&) { ++reported; },
+             .on_environment = nullptr});
   EXPECT_EQ(reported, 4);
   const std::vector<CaseResult>& results = run.submissions[0].results;
   EXPECT_EQ(results[0].status, CaseStatus::kMissing);
@@ -159,9 +160,9 @@ TEST(Grader, ImagesAreSeenByOnCaseAndNotKeptAfterwards) {
   const CaseResult& kept = run.submissions[0].results[0];
   EXPECT_EQ(kept.status, CaseStatus::kFail);
   EXPECT_EQ(kept.width, 0);
-  EXPECT_TRUE(kept.expected.empty());
-  EXPECT_TRUE(kept.actual.empty());
-  EXPECT_TRUE(kept.comparison->error_map.empty());
+  EXPECT_EQ(kept.expected.capacity(), 0u);  // freed, not only emptied
+  EXPECT_EQ(kept.actual.capacity(), 0u);
+  EXPECT_EQ(kept.comparison->error_map.capacity(), 0u);
   EXPECT_EQ(run.environment.renderer, "llvmpipe");
 }
 

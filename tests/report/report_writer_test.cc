@@ -267,6 +267,26 @@ TEST(ReportJsonTest, CollidingStemsGetSuffixes) {
   EXPECT_EQ(cases[1]["images"]["heatmap"], "images/point_a_x_1_-2.heatmap.png");
 }
 
+TEST(ToReportCaseTest, FreesThePixelDataAndKeepsTheRest) {
+  CaseResult result;
+  result.id = "point/near";
+  result.status = CaseStatus::kFail;
+  result.width = 2;
+  result.height = 1;
+  result.expected.assign(8, 0.5f);
+  result.actual.assign(8, 0.25f);
+  result.comparison = CompareResult{};
+  result.comparison->error_map.assign(2, 0.25f);
+  result.comparison->max_abs_error = 0.25;
+  const ReportCase reported = ToReportCase(result, CaseImages{"e.png", "a.png", "h.png"});
+  EXPECT_EQ(reported.result.width, 0);
+  EXPECT_EQ(reported.result.expected.capacity(), 0u);  // freed, not only emptied
+  EXPECT_EQ(reported.result.actual.capacity(), 0u);
+  EXPECT_EQ(reported.result.comparison->error_map.capacity(), 0u);
+  EXPECT_EQ(reported.result.comparison->max_abs_error, 0.25);
+  EXPECT_EQ(reported.images.heatmap, "h.png");
+}
+
 TEST(ImageStemTest, KeepsAllowedCharacters) { EXPECT_EQ(ImageStem("Spot-1.v2_b"), "Spot-1.v2_b"); }
 
 TEST(ImageStemTest, ReplacesOtherCharacters) {
