@@ -64,12 +64,16 @@ Result<Report> MergeReports(const std::vector<Report>& reports,
                             const std::vector<std::string>& names) {
   if (reports.empty()) return Fail("error: no reports to merge");
   Report merged;
-  merged.environment = reports[0].environment;
+  // A grade shard in which nothing ran (every case missing) knows no environment: any will do.
+  std::size_t first = 0;
+  while (first + 1 < reports.size() && reports[first].environment.backend.empty()) ++first;
+  merged.environment = reports[first].environment;
   std::size_t sharded = 0;
   for (std::size_t i = 0; i < reports.size(); ++i) {
-    if (!SameEnvironment(reports[i].environment, merged.environment)) {
+    if (!reports[i].environment.backend.empty() &&
+        !SameEnvironment(reports[i].environment, merged.environment)) {
       return Fail("error: " + names[i] + " was run on " + reports[i].environment.renderer + ", " +
-                  reports[i].environment.gl_version + "; " + names[0] + " on " +
+                  reports[i].environment.gl_version + "; " + names[first] + " on " +
                   merged.environment.renderer + ", " + merged.environment.gl_version +
                   ": results of different environments do not merge");
     }

@@ -75,5 +75,37 @@ TEST(MergeReportsTest, DifferentEnvironmentsAreError) {
   EXPECT_EQ(merged.error().message.rfind("error: b was run on ", 0), 0u);
 }
 
+TEST(MergeReportsTest, ShardThatRanNothingTakesTheOthersEnvironment) {
+  Report empty = ShardOf(0, 2);  // a grade shard of missing cases only: no worker said hello
+  empty.environment = Environment{};
+  const auto merged = MergeReports({empty, ShardOf(1, 2)}, {"a", "b"});
+  ASSERT_TRUE(merged) << merged.error().message;
+  EXPECT_EQ(ReportJson(*merged), ReportJson(SampleReport()));
+}
+
+TEST(MergeReportsTest, GradeAndRunReportsAreError) {
+  Report graded = SampleReport();
+  graded.graded = true;
+  const auto merged = MergeReports({graded, SampleReport()}, {"a", "b"});
+  ASSERT_FALSE(merged);
+  EXPECT_EQ(merged.error().message,
+            "error: b and a are not both grade reports (report.json with grades): grade and run "
+            "reports do not merge");
+}
+
+TEST(MergeReportsTest, PointsTravelWithTheirCases) {
+  Report whole = SampleReport();
+  for (ReportCase& reported : whole.cases) reported.points = 2.5;
+  Report first = whole, second = whole;
+  first.shard = ShardInfo{0, 2, 5};
+  second.shard = ShardInfo{1, 2, 5};
+  first.cases = {whole.cases[0], whole.cases[2], whole.cases[4]};
+  second.cases = {whole.cases[1], whole.cases[3]};
+  const auto merged = MergeReports({second, first}, {"b", "a"});
+  ASSERT_TRUE(merged) << merged.error().message;
+  EXPECT_EQ(merged->cases[3].points, 2.5);
+  EXPECT_EQ(ReportJson(*merged), ReportJson(whole));
+}
+
 }  // namespace
 }  // namespace shadecheck

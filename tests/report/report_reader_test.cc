@@ -28,6 +28,25 @@ TEST(ReportReaderTest, ReadsBackWhatWasWritten) {
   EXPECT_EQ(ReportJson(*read), ReportJson(report));
 }
 
+TEST(ReportReaderTest, ReadsBackPointsAndWhetherItIsAGradeReport) {
+  const TempFolder scratch;
+  Report report = SampleReport();
+  report.cases[2].points = 10.0 / 3.0;
+  ASSERT_TRUE(WriteReportFiles(report, scratch.root()));
+  const auto plain = ReadReport(scratch.root());
+  ASSERT_TRUE(plain) << plain.error().message;
+  EXPECT_FALSE(plain->graded);
+  EXPECT_EQ(plain->cases[2].points, 10.0 / 3.0);  // exactly: the shortest round-tripping digits
+  EXPECT_EQ(plain->cases[1].points, std::nullopt);
+  scratch.Write("graded/report.json",
+                R"({"schema_version": 2, "environment": {"backend": "", "renderer": "", )"
+                R"("gl_version": "", "glslang_version": "", "spirv_tools_version": ""}, )"
+                R"("cases": [], "grades": []})");
+  const auto graded = ReadReport(scratch.root() / "graded");
+  ASSERT_TRUE(graded) << graded.error().message;
+  EXPECT_TRUE(graded->graded);
+}
+
 TEST(ReportReaderTest, MissingKeyNamesFileAndCase) {
   const TempFolder scratch;
   const auto file = scratch.Write(
