@@ -232,6 +232,7 @@ nlohmann::ordered_json CaseJson(const ReportCase& reported) {
   if (!result.description.empty()) json["description"] = result.description;
   if (!result.effects.empty()) json["effects"] = result.effects;
   json["status"] = StatusName(result.status);
+  if (reported.points) json["points"] = *reported.points;
   if (!result.comparison.has_value() && result.status != CaseStatus::kPass &&
       result.status != CaseStatus::kFail && result.status != CaseStatus::kXfail) {
     json["message"] = result.message;
@@ -414,10 +415,10 @@ CaseImages PlannedImages(const CaseResult& result, std::string_view stem) {
 ReportCase ToReportCase(CaseResult result, CaseImages images) {
   result.width = 0;
   result.height = 0;
-  result.expected = {};
-  result.actual = {};
-  if (result.comparison) result.comparison->error_map = {};
-  return ReportCase{std::move(result), std::move(images)};
+  result.expected = std::vector<float>();  // not `= {}`, which keeps the capacity
+  result.actual = std::vector<float>();
+  if (result.comparison) result.comparison->error_map = std::vector<float>();
+  return ReportCase{std::move(result), std::move(images), std::nullopt};
 }
 
 Result<CaseImages> WriteCaseImages(const CaseResult& result, std::string_view stem,
