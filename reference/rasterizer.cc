@@ -24,6 +24,9 @@ constexpr double kPixelCentre = 0.5;
 /// arithmetic (1e-13 px at 4096 px), so a sample exactly on a vertex's x or y is never skipped.
 constexpr double kBoundsSlack = 1e-9;
 /// Marks a pixel whose centre no triangle of the current draw covers.
+// |z_ndc| of every vertex at most this: a point's z_ndc, a convex combination computed with a few
+// roundings, cannot leave [-1, 1] (Triangle::z_inside).
+constexpr double kZInside = 1.0 - 0x1p-20;
 constexpr std::size_t kNoTriangle = std::numeric_limits<std::size_t>::max();
 /// The largest GL_DEPTH_COMPONENT24 value: a window depth d is stored as round(d * kDepthMax).
 constexpr double kDepthMax = 16777215.0;
@@ -100,6 +103,7 @@ struct Triangle {
   std::uint32_t provoking;   // the first or last vertex in index order, for flat varyings
   std::array<Edge, 3> edge;  // edge[i] lies opposite vertex[i]
   std::array<double, 3> z_ndc;
+  bool z_inside;  // every z_ndc well inside [-1, 1]: so is every point's, no test needed
   std::array<double, 3> inverse_w;
   double min_x, max_x, min_y, max_y;  // bounding box, window coordinates
   // Window depth is the plane depth_origin + depth_dx·(x - origin_x) + depth_dy·(y - origin_y),
@@ -130,6 +134,7 @@ bool SetUpTriangle(const std::vector<WindowVertex>& window, std::uint32_t i0, st
     const WindowVertex& p = window[v[i]];
     out.edge[i] = MakeEdge(window[v[(i + 1) % 3]], window[v[(i + 2) % 3]]);
     out.z_ndc[i] = p.z_ndc;
+    out.z_inside = (i == 0 || out.z_inside) && std::abs(p.z_ndc) <= kZInside;
     out.inverse_w[i] = p.inverse_w;
   }
   const WindowVertex& a = window[i0];
@@ -177,6 +182,14 @@ bool Covers(const Triangle& triangle, double x, double y, std::array<double, 3>&
   const double z = barycentric[0] * triangle.z_ndc[0] + barycentric[1] * triangle.z_ndc[1] +
                    barycentric[2] * triangle.z_ndc[2];
   return z >= -1 && z <= 1;
+}
+
+/// Whether (x, y) is inside the three edges of `triangle` (Covers without the depth clip).
+bool InsideEdges(const Triangle& triangle, double x, double y) {
+  for (int i = 0; i < 3; ++i) {
+    if (!InsideOf(triangle.edge[i], triangle.edge[i](x, y))) return false;
+  }
+  return true;
 }
 
 /// Interpolates the varyings at screen-space `barycentric` into `out`.
@@ -453,7 +466,10 @@ std::uint8_t SampleMask(const Triangle& triangle, double centre_x, double centre
                         std::array<double, 3>& barycentric) {
   std::uint8_t mask = 0;
   for (int s = 0; s < kSampleCount; ++s) {
-    if (Covers(triangle, centre_x + kSamples[s].dx, centre_y + kSamples[s].dy, barycentric)) {
+    const double x = centre_x + kSamples[s].dx;
+    const double y = centre_y + kSamples[s].dy;
+    // Without a depth to clip, the edges decide alone (Covers would say the same).
+    if (triangle.z_inside ? InsideEdges(triangle, x, y) : Covers(triangle, x, y, barycentric)) {
       mask = static_cast<std::uint8_t>(mask | (1 << s));
     }
   }

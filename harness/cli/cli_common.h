@@ -1,6 +1,8 @@
 // What the shadecheck subcommands share: exit codes and where the project's files are.
 #pragma once
 
+#include <malloc.h>
+
 #include <filesystem>
 #include <iterator>
 #include <string>
@@ -10,6 +12,17 @@
 #include "harness/render/renderer.h"
 
 namespace shadecheck {
+
+/// Large allocations below this come from the heap and stay there when freed: each case
+/// allocates images of a few MB (256 x 256 pixels of colours, bands, coverage), and getting them
+/// from the kernel afresh costs a page fault per page and zeroing (docs/performance.md).
+inline constexpr int kMmapThresholdBytes = 256 << 20;
+
+/// Makes freed memory reused instead of returned to the kernel (call first in main).
+inline void KeepFreedMemory() {
+  mallopt(M_MMAP_THRESHOLD, kMmapThresholdBytes);
+  mallopt(M_TRIM_THRESHOLD, 2 * kMmapThresholdBytes);
+}
 
 /// Exit code: everything passed (or scored) as required.
 inline constexpr int kExitPass = 0;
