@@ -10,6 +10,7 @@
 
 #include "harness/runner/runner.h"
 #include "tests/support/gl_session.h"
+#include "tests/support/project_suite.h"
 
 namespace shadecheck {
 namespace {
@@ -18,18 +19,7 @@ namespace fs = std::filesystem;
 
 const fs::path kProject = SHADECHECK_SOURCE_DIR;
 
-Suite LectureSuite() {
-  auto bindings = LoadBindings(kProject / "shaders");
-  EXPECT_TRUE(bindings) << bindings.error().message;
-  if (!bindings) return {};
-  auto cases = LoadCases(kProject / "cases", *bindings);
-  EXPECT_TRUE(cases) << cases.error().message;
-  Suite suite;
-  suite.bindings = std::move(*bindings);
-  suite.shader_sources = kProject / "shaders";
-  if (cases) suite.cases = std::move(*cases);
-  return suite;
-}
+Suite LectureSuite() { return testing::ProjectSuite(); }
 
 // Every case of the lecture suite on `renderer` through `frontends`, images kept.
 RunResult RunLecture(Renderer& renderer, std::vector<Frontend> frontends) {

@@ -3,32 +3,17 @@
 // the pixels the check cannot clear (Runner::set_exhaustive_bands).
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 
 #include <gtest/gtest.h>
 
 #include "harness/runner/runner.h"
 #include "tests/support/gl_session.h"
+#include "tests/support/project_suite.h"
 
 namespace shadecheck {
 namespace {
 
-namespace fs = std::filesystem;
-
-const fs::path kProject = SHADECHECK_SOURCE_DIR;
-
-Suite LectureSuite() {
-  auto bindings = LoadBindings(kProject / "shaders");
-  EXPECT_TRUE(bindings) << bindings.error().message;
-  if (!bindings) return {};
-  auto cases = LoadCases(kProject / "cases", *bindings);
-  EXPECT_TRUE(cases) << cases.error().message;
-  Suite suite;
-  suite.bindings = std::move(*bindings);
-  suite.shader_sources = kProject / "shaders";
-  if (cases) suite.cases = std::move(*cases);
-  return suite;
-}
+Suite LectureSuite() { return testing::ProjectSuite(); }
 
 RunResult RunSuite(const Suite& suite, bool exhaustive) {
   Runner runner(testing::TheCompiler(), testing::TheRenderer());

@@ -46,7 +46,8 @@ TEST(Cli, PassingRunPrintsOneLinePerCaseAndExitsZero) {
 TEST(Cli, FailingShaderExitsOneAndWritesImages) {
   const TempFolder scratch;
   for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
-    if (entry.is_regular_file()) fs::copy_file(entry.path(), scratch.root() / entry.path().filename());
+    if (entry.is_regular_file())
+      fs::copy_file(entry.path(), scratch.root() / entry.path().filename());
   }
   std::string frag = Slurp(kProject / "shaders" / "directional.frag");
   const std::string clamped = "max(0.0, dot(Normal, LightDirection))";
@@ -69,10 +70,12 @@ TEST(Cli, FailingShaderExitsOneAndWritesImages) {
 TEST(Cli, CompileErrorIsReportedWithFileAndLine) {
   const TempFolder scratch;
   for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
-    if (entry.is_regular_file()) fs::copy_file(entry.path(), scratch.root() / entry.path().filename());
+    if (entry.is_regular_file())
+      fs::copy_file(entry.path(), scratch.root() / entry.path().filename());
   }
-  scratch.Write("ambient.frag", "#version 330 core\nout vec4 FragColor;\nvoid main() {\n"
-                                "  FragColor = vec4(1.0) +;\n}\n");
+  scratch.Write("ambient.frag",
+                "#version 330 core\nout vec4 FragColor;\nvoid main() {\n"
+                "  FragColor = vec4(1.0) +;\n}\n");
   const Outcome o = Shadecheck(scratch, "run --filter 'ambient/basic' --shaders " +
                                             Quote(scratch.root().string()) + " --report-dir " +
                                             Quote((scratch.root() / "r").string()));
@@ -87,8 +90,9 @@ TEST(Cli, UnknownKeyInACaseFileExitsTwoAndRunsNothing) {
   scratch.Write("cases/ambient/good.toml", "shader = \"ambient\"\n");
   scratch.Write("cases/ambient/x.toml", "shader = \"ambient\"\n[quad]\ncolour = \"red\"\n");
   const fs::path report = scratch.root() / "report";
-  const Outcome o = Shadecheck(scratch, "run --cases " + Quote((scratch.root() / "cases").string()) +
-                                            " --report-dir " + Quote(report.string()));
+  const Outcome o =
+      Shadecheck(scratch, "run --cases " + Quote((scratch.root() / "cases").string()) +
+                              " --report-dir " + Quote(report.string()));
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_EQ(o.err, (scratch.root() / "cases/ambient/x.toml").string() +
                        ":3:1: unknown key 'colour' in [quad]\n");
@@ -99,7 +103,8 @@ TEST(Cli, UnknownKeyInACaseFileExitsTwoAndRunsNothing) {
 TEST(Cli, UnknownShaderExitsTwo) {
   const TempFolder scratch;
   scratch.Write("cases/x.toml", "shader = \"phong_typo\"\n");
-  const Outcome o = Shadecheck(scratch, "run --cases " + Quote((scratch.root() / "cases").string()));
+  const Outcome o =
+      Shadecheck(scratch, "run --cases " + Quote((scratch.root() / "cases").string()));
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_THAT(o.err, HasSubstr((scratch.root() / "cases/x.toml").string() + ":1:"));
   EXPECT_THAT(o.err, HasSubstr("phong_typo"));
@@ -108,7 +113,8 @@ TEST(Cli, UnknownShaderExitsTwo) {
 TEST(Cli, UnknownUniformExitsTwo) {
   const TempFolder scratch;
   scratch.Write("cases/x.toml", "shader = \"ambient\"\n[uniforms]\nAmbiant = [1, 1, 1, 1]\n");
-  const Outcome o = Shadecheck(scratch, "run --cases " + Quote((scratch.root() / "cases").string()));
+  const Outcome o =
+      Shadecheck(scratch, "run --cases " + Quote((scratch.root() / "cases").string()));
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_THAT(o.err, HasSubstr((scratch.root() / "cases/x.toml").string() +
                                ":3:1: unknown uniform 'Ambiant'"));
@@ -130,7 +136,8 @@ TEST(Cli, UsageErrorExitsTwo) {
 
 TEST(Cli, MissingShaderFolderExitsTwo) {
   const TempFolder scratch;
-  const Outcome o = Shadecheck(scratch, "run --shaders " + Quote((scratch.root() / "nope").string()));
+  const Outcome o =
+      Shadecheck(scratch, "run --shaders " + Quote((scratch.root() / "nope").string()));
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_THAT(o.err, HasSubstr("no such shader folder"));
   EXPECT_THAT(o.out, Not(HasSubstr("PASS")));

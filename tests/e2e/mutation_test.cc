@@ -15,6 +15,7 @@
 #include "harness/mutate/mutator.h"
 #include "tests/support/temp_folder.h"
 #include "tests/support/gl_session.h"
+#include "tests/support/project_suite.h"
 
 namespace shadecheck {
 namespace {
@@ -39,19 +40,7 @@ std::string ReadFile(const fs::path& file) {
   return text.str();
 }
 
-// The project's bindings and every case under cases/, on shader sources from `sources`.
-Suite ProjectSuite(const fs::path& sources = kProject / "shaders") {
-  auto bindings = LoadBindings(kProject / "shaders");
-  EXPECT_TRUE(bindings) << bindings.error().message;
-  if (!bindings) return {};
-  auto cases = LoadCases(kProject / "cases", *bindings);
-  EXPECT_TRUE(cases) << cases.error().message;
-  Suite suite;
-  suite.bindings = std::move(*bindings);
-  suite.shader_sources = sources;
-  if (cases) suite.cases = std::move(*cases);
-  return suite;
-}
+using testing::ProjectSuite;
 
 // The generated mutant of directional.frag by `op` at `line` (the first, if several).
 Mutant DirectionalMutant(const std::string& op, int line) {
@@ -117,9 +106,9 @@ TEST(Mutation, ARewriteWithTheSameOutputIsEquivalentWhateverItsText) {
 TEST(Mutation, AChangeWithinTheBandSurvives) {
   // One float ULP more diffuse (x * (1 + 2^-23)) changes some pixels' bits but stays inside
   // every band (saturated pixels stay at 1).
-  const MutantOutcome outcome =
-      RunOne(EditedDirectional("vec3 scatteredLight = Ambient + LightColor * diffuse;",
-                               "vec3 scatteredLight = Ambient + LightColor * (diffuse * 1.00000012);"));
+  const MutantOutcome outcome = RunOne(
+      EditedDirectional("vec3 scatteredLight = Ambient + LightColor * diffuse;",
+                        "vec3 scatteredLight = Ambient + LightColor * (diffuse * 1.00000012);"));
   EXPECT_EQ(outcome.status, MutantStatus::kSurvived) << outcome.detail;
 }
 

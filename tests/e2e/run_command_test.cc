@@ -12,6 +12,7 @@
 
 #include "tests/support/cli_runner.h"
 #include "tests/support/process.h"
+#include "tests/support/report_folders.h"
 #include "tests/support/temp_folder.h"
 
 namespace shadecheck {
@@ -40,32 +41,6 @@ Outcome Shadecheck(const TempFolder& scratch, const std::string& args) {
 int CountLines(const fs::path& file) {
   const std::string text = Slurp(file);
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-}
-
-std::set<std::string> Files(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-    if (entry.is_regular_file()) names.insert(fs::relative(entry.path(), dir).string());
-  }
-  return names;
-}
-
-// The report files of `actual` equal those of `expected`, byte for byte; images too.
-void ExpectSameReports(const fs::path& expected, const fs::path& actual) {
-  for (const char* file : {"report.json", "junit.xml", "report.html"}) {
-    ASSERT_TRUE(fs::exists(actual / file)) << file;
-    EXPECT_TRUE(Slurp(expected / file) == Slurp(actual / file)) << file << " differs";
-  }
-  std::set<std::string> expected_files = Files(expected);
-  std::set<std::string> actual_files = Files(actual);
-  expected_files.erase("journal.jsonl");
-  actual_files.erase("journal.jsonl");
-  EXPECT_EQ(actual_files, expected_files);
-  for (const std::string& file : expected_files) {
-    if (file.starts_with("images/")) {
-      EXPECT_TRUE(Slurp(expected / file) == Slurp(actual / file)) << file << " differs";
-    }
-  }
 }
 
 // Starts a run of kInterruptedCases into `report`, interrupts it with `signal_number` once the
@@ -104,7 +79,7 @@ TEST(RunCommand, ResumeAfterSigkillGivesTheUninterruptedReport) {
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_THAT(resumed.out, HasSubstr("resuming: " + std::to_string(journaled) + " of " +
                                      std::to_string(total) + " cases from the journal"));
-  ExpectSameReports(whole, cut);
+  testing::ExpectSameReportFolders(whole, cut);
 }
 
 TEST(RunCommand, ResumeAfterSigintGivesTheUninterruptedReport) {
@@ -127,7 +102,7 @@ TEST(RunCommand, ResumeAfterSigintGivesTheUninterruptedReport) {
       Shadecheck(scratch, std::string("run --resume --filter '") + kInterruptedCases +
                               "' --report-dir " + Quote(cut.string()));
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
-  ExpectSameReports(whole, cut);
+  testing::ExpectSameReportFolders(whole, cut);
 }
 
 TEST(RunCommand, ResumeOfAFinishedRunRunsNothing) {
@@ -189,7 +164,7 @@ TEST(RunCommand, ThreeShardProcessesMergeIntoTheSingleRunsReport) {
                                             " --report-dir " + Quote(merged.string()));
   EXPECT_EQ(o.exit_code, 0) << o.err;
   EXPECT_THAT(o.out, HasSubstr("merged 3 reports: "));
-  ExpectSameReports(whole, merged);
+  testing::ExpectSameReportFolders(whole, merged);
 }
 
 TEST(RunCommand, MergeOfTwoOfThreeShardsIsBadInput) {
