@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/broken_shaders.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/process.h"
 #include "tests/support/report_folders.h"
@@ -193,19 +194,7 @@ TEST(RunCommand, BadShardIsBadInput) {
             "error: --shard '3/3': the index must be below the total (shards count from 0)\n");
 }
 
-// A copy of the project's shaders with directional.frag's diffuse term unclamped.
-fs::path BrokenShaders(const TempFolder& scratch) {
-  const fs::path dir = scratch.root() / "broken";
-  fs::create_directories(dir);
-  for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
-    if (entry.is_regular_file()) fs::copy_file(entry.path(), dir / entry.path().filename());
-  }
-  std::string frag = Slurp(kProject / "shaders" / "directional.frag");
-  const std::string clamped = "max(0.0, dot(Normal, LightDirection))";
-  frag.replace(frag.find(clamped), clamped.size(), "dot(Normal, LightDirection)");
-  scratch.Write("broken/directional.frag", frag);
-  return dir;
-}
+using testing::BrokenShaders;
 
 TEST(RunCommand, BaselineReportsNewFailuresAndFixes) {
   const TempFolder scratch;
