@@ -17,7 +17,9 @@
 // effects step by step (ambient, + diffuse, + specular, + attenuation, + spot cone; fog alone and
 // without fog on the fog model). After the
 // benchmarks a table gives the median times, their ratio, and the band width over the covered
-// pixels' 4 channels (undefined pixels skipped): absolute, and in float ULPs of the double value.
+// pixels' 4 channels (undefined pixels skipped): absolute, and in float ULPs of the double value;
+// and, as "arith", the same ULP widths drawn with DrawState::exact_interpolation (the varyings
+// without interpolation and position error: what the stages' arithmetic alone contributes).
 
 #include <benchmark/benchmark.h>
 
@@ -171,10 +173,11 @@ reference::ReferenceImage ClearedFor(const Scene& scene) {
   return reference::ClearedImage(scene.width, scene.height, scene.clear_color);
 }
 
-reference::DrawState StateFor(const Scene& scene, bool bands) {
+reference::DrawState StateFor(const Scene& scene, bool bands, bool exact_interpolation = false) {
   return {.depth_test = false,
           .provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst,
-          .bands = bands};
+          .bands = bands,
+          .exact_interpolation = exact_interpolation};
 }
 
 /// One Draw of the whole image per iteration, into an image kept across repetitions (drawn once
@@ -270,9 +273,12 @@ struct BandStats {
   double median_ulps = 0, p99_ulps = 0;  // width in float ULPs of the double value
 };
 
-Result<BandStats> MeasureBands(const ModelSetup& setup) {
+/// With `exact_interpolation`, the bands of DrawState::exact_interpolation: the stages'
+/// arithmetic alone, without the interpolation and position error of the varyings.
+Result<BandStats> MeasureBands(const ModelSetup& setup, bool exact_interpolation = false) {
   reference::ReferenceImage image = ClearedFor(setup.scene);
-  if (auto drawn = reference::Draw(*setup.model, setup.mesh, image, StateFor(setup.scene, true));
+  if (auto drawn = reference::Draw(*setup.model, setup.mesh, image,
+                                   StateFor(setup.scene, true, exact_interpolation));
       !drawn) {
     return std::unexpected(drawn.error());
   }
@@ -331,16 +337,21 @@ void PrintTable(std::span<const ModelSetup> setups, const MedianCollector& times
       repetitions);
   std::printf(
       "Band width: hi - lo over covered pixels' 4 channels, undefined pixels skipped; ULPs "
-      "are float ULPs of the double value.\n\n");
-  std::printf("%-12s %10s %12s %7s %12s %12s %10s %10s %8s %6s %6s %6s\n", "model", "double ms",
-              "interval ms", "ratio", "band median", "band p99", "ulp median", "ulp p99", "covered",
-              "undef", "ambig", "unbnd");
+      "are float ULPs of the double value.\n");
+  std::printf(
+      "arith: the median and p99 in ULPs without the varyings' interpolation and position "
+      "error (DrawState::exact_interpolation), the arithmetic's share alone.\n\n");
+  std::printf("%-12s %10s %12s %7s %12s %12s %10s %10s %10s %10s %8s %6s %6s %6s\n", "model",
+              "double ms", "interval ms", "ratio", "band median", "band p99", "ulp median",
+              "ulp p99", "arith med", "arith p99", "covered", "undef", "ambig", "unbnd");
   for (const ModelSetup& setup : setups) {
     const auto double_ms = times.Median(DoubleName(setup.name));
     const auto interval_ms = times.Median(IntervalName(setup.name));
     const auto stats = MeasureBands(setup);
-    if (!stats) {
-      std::printf("%-12s error: %s\n", setup.name.c_str(), stats.error().message.c_str());
+    const auto arithmetic = MeasureBands(setup, /*exact_interpolation=*/true);
+    if (!stats || !arithmetic) {
+      std::printf("%-12s error: %s\n", setup.name.c_str(),
+                  (stats ? arithmetic : stats).error().message.c_str());
       continue;
     }
     char double_text[32] = "-", interval_text[32] = "-", ratio_text[32] = "-";
@@ -349,10 +360,11 @@ void PrintTable(std::span<const ModelSetup> setups, const MedianCollector& times
     if (double_ms && interval_ms) {
       std::snprintf(ratio_text, sizeof ratio_text, "%.1f", interval_ms->first / double_ms->first);
     }
-    std::printf("%-12s %10s %12s %7s %12.3g %12.3g %10.3g %10.3g %8zu %6zu %6zu %6zu\n",
-                setup.name.c_str(), double_text, interval_text, ratio_text, stats->median,
-                stats->p99, stats->median_ulps, stats->p99_ulps, stats->covered, stats->undefined,
-                stats->ambiguous, stats->unbounded);
+    std::printf(
+        "%-12s %10s %12s %7s %12.3g %12.3g %10.3g %10.3g %10.3g %10.3g %8zu %6zu %6zu %6zu\n",
+        setup.name.c_str(), double_text, interval_text, ratio_text, stats->median, stats->p99,
+        stats->median_ulps, stats->p99_ulps, arithmetic->median_ulps, arithmetic->p99_ulps,
+        stats->covered, stats->undefined, stats->ambiguous, stats->unbounded);
   }
   std::printf(
       "\n(covered: pixels of %d fully covered; undef: undefined pixels skipped; ambig: "

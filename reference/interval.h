@@ -348,11 +348,24 @@ inline Interval operator-(const Interval& a, const Interval& b) { return a + -b;
 inline Interval operator*(const Interval& a, const Interval& b) {
   using internal::IntervalAccess;
   if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
+  // A point operand (a uniform, a literal) needs two products; finite ends cannot give 0 * inf.
+  const bool finite = std::isfinite(a.lo()) && std::isfinite(a.hi()) && std::isfinite(b.lo()) &&
+                      std::isfinite(b.hi());
+  if (finite && b.lo() == b.hi()) {
+    const double p0 = a.lo() * b.lo();
+    const double p1 = a.hi() * b.lo();
+    return internal::RoundedOutward({std::min(p0, p1), 0}, {std::max(p0, p1), 0});
+  }
+  if (finite && a.lo() == a.hi()) {
+    const double p0 = a.lo() * b.lo();
+    const double p1 = a.lo() * b.hi();
+    return internal::RoundedOutward({std::min(p0, p1), 0}, {std::max(p0, p1), 0});
+  }
   const double p0 = a.lo() * b.lo();
   const double p1 = a.lo() * b.hi();
   const double p2 = a.hi() * b.lo();
   const double p3 = a.hi() * b.hi();
-  if (std::isnan(p0) || std::isnan(p1) || std::isnan(p2) || std::isnan(p3)) {
+  if (!finite && (std::isnan(p0) || std::isnan(p1) || std::isnan(p2) || std::isnan(p3))) {
     return IntervalAccess::Anything();  // 0 * inf
   }
   return internal::RoundedOutward({std::min(std::min(p0, p1), std::min(p2, p3)), 0},
@@ -515,11 +528,213 @@ inline Interval Dot(const IntervalVec3& a, const IntervalVec3& b) {
 /// GLSL length = sqrt(dot(v, v)).
 inline Interval Length(const IntervalVec3& v) { return Sqrt(DotSelf(v)); }
 
-/// GLSL normalize = v / length(v); undefined where the length may be 0 (a zero vector, or one
-/// whose squares underflow to denormals).
-inline IntervalVec3 Normalize(const IntervalVec3& v) {
+/// v / length, `length` being Length(v) of the same v: Normalize's correlated form.
+inline IntervalVec3 Normalize(const IntervalVec3& v);
+inline IntervalVec3 DivideByOwnLength(const IntervalVec3& v, const Interval& /*length*/) {
+  return Normalize(v);
+}
+
+/// v / length(v) evaluated operation by operation, each component's numerator independent of
+/// the length: undefined where the length may be 0 (a zero vector, or one whose squares
+/// underflow to denormals). Normalize's fallback.
+inline IntervalVec3 NormalizeComponentwise(const IntervalVec3& v) {
   const Interval length = Length(v);
   return IntervalVec3(v.x / length, v.y / length, v.z / length);
+}
+
+namespace internal {
+
+/// Bounds on dot(v, v) for the correlated forms below: inside them no partial sum is denormal
+/// or infinite, a denormal square (flushed or not) moves the sum by under 2^-66 of it, and the
+/// length lies well inside the division's [2^-126, 2^126].
+inline constexpr double kCorrelatedSquaresMin = 0x1p-60;
+/// See kCorrelatedSquaresMin.
+inline constexpr double kCorrelatedSquaresMax = 0x1p60;
+/// Relative slack for the double evaluation of the correlated forms' bounds (a few dozen double
+/// roundings of 2^-53 each).
+inline constexpr double kCorrelatedSlack = 0x1p-44;
+
+/// Normalize takes the correlated form where some component's box is at least
+/// sqrt(kCorrelatedBoxMin) = 2^-22 of |v| wide: below that the box hardly moves the result and
+/// the operation-by-operation form, which rounds each operation to the neighbouring floats
+/// rather than within an ULP of a moving exact value, is the tighter (both are sound).
+inline constexpr double kCorrelatedBoxMin = 0x1p-44;
+
+/// The squares of the value in [lo, hi] nearest 0 and farthest from it.
+struct SquareRange {
+  double nearest;
+  double farthest;
+};
+inline SquareRange SquaresOf(const Interval& x) {
+  const double low = x.lo() * x.lo();
+  const double high = x.hi() * x.hi();
+  const double nearest = (x.lo() <= 0 && x.hi() >= 0) ? 0.0 : std::min(low, high);
+  return {nearest, std::max(low, high)};
+}
+
+/// What the correlated forms know of length(v) over a box of v: |v|^2 in [near, far] exactly,
+/// and length / |v| in [ratio_low, ratio_high] for every v of the box (the GPU's dot, each
+/// square and sum within one float ULP at its largest magnitude; inversesqrt within 2 ULP;
+/// 1 / inversesqrt within 2.5 ULP).
+struct LengthRatio {
+  bool valid = false;  // false: a flagged or unbounded component, or |v|^2 out of range
+  SquareRange squares[3];
+  double near = 0;
+  double far = 0;
+  double ratio_low = 0;
+  double ratio_high = 0;
+};
+
+inline LengthRatio LengthRatioOf(const IntervalVec3& v) {
+  LengthRatio out;
+  if (IntervalAccess::Flags(v.x, v.y) != 0 || IntervalAccess::Flags(v.z) != 0) return out;
+  double squares_error = 0;  // the three squares' rounding at most
+  for (int i = 0; i < 3; ++i) {
+    out.squares[i] = SquaresOf(v[i]);
+    out.near += out.squares[i].nearest;
+    out.far += out.squares[i].farthest;
+  }
+  // Not finite (an unbounded component) fails the test too.
+  if (!(out.near >= kCorrelatedSquaresMin && out.far <= kCorrelatedSquaresMax)) return out;
+  for (int i = 0; i < 3; ++i) squares_error += FloatUlp(out.squares[i].farthest);
+  // Both partial sums are at most |v|^2 (non-negative terms); denormal squares flushed or not.
+  const double dot_error =
+      squares_error + 2 * FloatUlp(out.far * (1 + kCorrelatedSlack)) + 3 * kMinNormalFloat;
+  const double dot_relative = dot_error / out.near;
+  // inversesqrt of the dot, r in [1 / sqrt(far (1 + d)), 1 / sqrt(near (1 - d))].
+  const double r_high = 1 / std::sqrt(out.near * (1 - dot_relative));
+  const double r_low = 1 / std::sqrt(out.far * (1 + dot_relative));
+  const double r_relative = kInverseSqrtUlps * FloatUlp(r_high * (1 + 0x1p-18)) / r_low;
+  // length = 1 / r, at most 1 / (r_low (1 - r_relative)).
+  const double length_high = 1 / (r_low * (1 - r_relative));
+  const double length_low = 1 / (r_high * (1 + r_relative));
+  const double length_relative = kDivisionUlps * FloatUlp(length_high * (1 + 0x1p-18)) / length_low;
+  out.ratio_low = std::sqrt(1 - dot_relative) * (1 - length_relative) / (1 + r_relative) *
+                  (1 - kCorrelatedSlack);
+  out.ratio_high = std::sqrt(1 + dot_relative) * (1 + length_relative) / (1 - r_relative) *
+                   (1 + kCorrelatedSlack);
+  out.valid = true;
+  return out;
+}
+
+/// The exact range end of c / sqrt(c * c + s) for c = `end` and s, the other squares' sum, in
+/// [s_near, s_far]: the maximum (`upper`) or the minimum.
+inline double UnitComponentAt(double end, double s_near, double s_far, bool upper) {
+  if (end == 0) return 0.0;
+  // c > 0: larger for smaller s; c < 0: larger (nearer 0) for larger s.
+  const bool use_near = (end > 0) == upper;
+  return end / std::sqrt(end * end + (use_near ? s_near : s_far));
+}
+
+}  // namespace internal
+
+/// GLSL normalize = v / length(v) with the length computed from the same v (numerator and
+/// denominator move together): component i is (v_i / |v|) / (length / |v|), the ratio shared by
+/// the components (LengthRatioOf), then divided within 2.5 ULP. v_i / |v| increases with v_i
+/// and, for v_i > 0, decreases with every other v_j^2 (increases for v_i < 0), so its exact
+/// range over the box is at corners chosen per component. A box narrower than
+/// kCorrelatedBoxMin and v outside LengthRatioOf's range (tiny, huge, unbounded or flagged)
+/// take NormalizeComponentwise: undefined where the length may be 0.
+inline IntervalVec3 Normalize(const IntervalVec3& v) {
+  const internal::LengthRatio length = internal::LengthRatioOf(v);
+  if (!length.valid) return NormalizeComponentwise(v);
+  const double widest = std::max({v.x.Width(), v.y.Width(), v.z.Width()});
+  if (widest * widest < internal::kCorrelatedBoxMin * length.near) {
+    return NormalizeComponentwise(v);
+  }
+  IntervalVec3 out;
+  for (int i = 0; i < 3; ++i) {
+    const internal::SquareRange& j = length.squares[(i + 1) % 3];
+    const internal::SquareRange& k = length.squares[(i + 2) % 3];
+    const double others_near = j.nearest + k.nearest;
+    const double others_far = j.farthest + k.farthest;
+    const double low = internal::UnitComponentAt(v[i].lo(), others_near, others_far, false);
+    const double high = internal::UnitComponentAt(v[i].hi(), others_near, others_far, true);
+    // Divided by the ratio, then the quotient's 2.5 ULP (of its larger end; denormal
+    // quotients' ULP is 2^-149).
+    out[i] = internal::WithError(std::min(low / length.ratio_low, low / length.ratio_high),
+                                 std::max(high / length.ratio_low, high / length.ratio_high),
+                                 kDivisionUlps, kDivisionUlps * internal::kMinDenormalFloat);
+  }
+  return out;
+}
+
+/// The values both of two enclosures of one result admit (each holds every possible result,
+/// so their intersection does too); a flagged one gives the other.
+inline Interval Intersect(const Interval& a, const Interval& b) {
+  using internal::IntervalAccess;
+  if (IntervalAccess::Flags(a) != 0) return b;
+  if (IntervalAccess::Flags(b) != 0) return a;
+  return internal::Flushed(std::max(a.lo(), b.lo()), std::min(a.hi(), b.hi()));
+}
+
+/// dot(a, unit) where `unit` is Normalize(source) of the same `source`: the naive Dot(a, unit)
+/// intersected with a mean-value form. The exact h = a . source / |source| over the boxes of
+/// `a` and `source` lies within its value at their centres plus each partial derivative's range
+/// times the box's radius (dh/da_j = n_j, dh/dv_j = (a_j - h n_j) / |v|: where a is near
+/// parallel to the source, moving the source barely moves the cosine, which a dot of
+/// independent components cannot see). The GPU's result is (|v| / length) h plus the quotients'
+/// 2.5 ULP times a, each product's and both sums' rounding (one float ULP at their largest
+/// magnitude), denormals flushed. Outside LengthRatioOf's range it is the naive Dot.
+inline Interval DotWithUnit(const IntervalVec3& a, const IntervalVec3& source,
+                            const IntervalVec3& unit) {
+  using internal::FloatUlp;
+  using internal::IntervalAccess;
+  const Interval naive = Dot(a, unit);
+  if (IntervalAccess::Flags(naive) != 0 || !std::isfinite(naive.Width())) return naive;
+  const internal::LengthRatio length = internal::LengthRatioOf(source);
+  if (!length.valid) return naive;
+  double centre_a[3], centre_v[3];
+  double a_magnitude[3], n_magnitude[3];
+  for (int i = 0; i < 3; ++i) {
+    if (IntervalAccess::Flags(a[i], unit[i]) != 0) return naive;
+    centre_a[i] = a[i].Mid();
+    centre_v[i] = source[i].Mid();
+    a_magnitude[i] = std::max(std::fabs(a[i].lo()), std::fabs(a[i].hi()));
+    n_magnitude[i] = std::max(std::fabs(unit[i].lo()), std::fabs(unit[i].hi()));
+    if (!(a_magnitude[i] <= 0x1p60)) return naive;
+  }
+  const double centre_length =
+      std::sqrt(centre_v[0] * centre_v[0] + centre_v[1] * centre_v[1] + centre_v[2] * centre_v[2]);
+  double centre_products = 0;
+  double centre_magnitude = 0;  // sum |a_i v_i| at the centre, for the double rounding
+  for (int i = 0; i < 3; ++i) {
+    centre_products += centre_a[i] * centre_v[i];
+    centre_magnitude += std::fabs(centre_a[i] * centre_v[i]);
+  }
+  const double centre_value = centre_products / centre_length;
+  const double length_min = std::sqrt(length.near);
+  const double h_magnitude = std::max(std::fabs(naive.lo()), std::fabs(naive.hi()));
+  double deviation = internal::kCorrelatedSlack * centre_magnitude / centre_length;
+  double terms_magnitude = 0;  // sum |a_i n_i| at most
+  double quotient_and_product_error = 0;
+  for (int j = 0; j < 3; ++j) {
+    const Interval& n = unit[j];
+    const double p0 = naive.lo() * n.lo(), p1 = naive.lo() * n.hi();
+    const double p2 = naive.hi() * n.lo(), p3 = naive.hi() * n.hi();
+    const double product_low = std::min({p0, p1, p2, p3});
+    const double product_high = std::max({p0, p1, p2, p3});
+    const double numerator =
+        std::max(std::fabs(a[j].lo() - product_high), std::fabs(a[j].hi() - product_low)) +
+        internal::kCorrelatedSlack * (a_magnitude[j] + h_magnitude * n_magnitude[j]);
+    deviation +=
+        n_magnitude[j] * 0.5 * a[j].Width() +
+        numerator / (length_min * (1 - internal::kCorrelatedSlack)) * 0.5 * source[j].Width();
+    const double term = n_magnitude[j] * a_magnitude[j];
+    terms_magnitude += term;
+    quotient_and_product_error +=
+        kDivisionUlps * FloatUlp(n_magnitude[j]) * a_magnitude[j] + FloatUlp(term);
+  }
+  const double exact_low = centre_value - deviation;
+  const double exact_high = centre_value + deviation;
+  const double rounding = quotient_and_product_error +
+                          2 * FloatUlp(terms_magnitude * (1 + internal::kCorrelatedSlack)) +
+                          5 * internal::kMinNormalFloat;
+  const double ratio_low = 1 / length.ratio_high;
+  const double ratio_high = 1 / length.ratio_low;
+  const double low = std::min(ratio_low * exact_low, ratio_high * exact_low) - rounding;
+  const double high = std::max(ratio_low * exact_high, ratio_high * exact_high) + rounding;
+  return Intersect(naive, internal::WithError(low, high, 0));
 }
 
 // ---- Comparisons and branches -----------------------------------------------------------------

@@ -115,6 +115,13 @@ glm::vec<3, T> Normalize(const glm::vec<3, T>& v) {
   return glm::vec<3, T>(v.x / length, v.y / length, v.z / length);
 }
 
+/// v / length where `length` is Length(v) of the same v, as the point shaders write
+/// `lightDirection / lightDistance`; for an interval, Normalize's correlated form.
+template <typename T>
+glm::vec<3, T> DivideByOwnLength(const glm::vec<3, T>& v, const T& length) {
+  return v / length;
+}
+
 /// GLSL length of a vec3, sqrt(dot(v, v)).
 template <typename T>
 T Length(const glm::vec<3, T>& v) {
@@ -130,11 +137,29 @@ glm::vec<3, T> Reflect(const glm::vec<3, T>& incident, const glm::vec<3, T>& nor
                         incident.z - twice_cosine * normal.z);
 }
 
+/// dot(a, unit) where `unit` = Normalize(source) (or DivideByOwnLength) of the same `source`:
+/// in double the plain dot; for an interval, interval.h's DotWithUnit sees the correlation.
+template <typename T>
+T DotWithUnit(const glm::vec<3, T>& a, const glm::vec<3, T>& /*source*/,
+              const glm::vec<3, T>& unit) {
+  return Dot(a, unit);
+}
+
 /// max(0, a·b): the cosine between two unit directions, clamped at the horizon.
 template <typename T>
 T ClampedCosine(const glm::vec<3, T>& a, const glm::vec<3, T>& b) {
   using std::max;
   return max(T(0), Dot(a, b));
+}
+
+/// PhongSpecular with `to_eye` = Normalize(source) of the same `source` (DotWithUnit).
+template <typename T>
+T PhongSpecularOfUnit(const glm::vec<3, T>& reflected, const glm::vec<3, T>& source,
+                      const glm::vec<3, T>& to_eye, const T& shininess) {
+  using std::max;
+  using std::pow;
+  CountEvaluation(Effect::kSpecular);
+  return pow(max(T(0), DotWithUnit(reflected, source, to_eye)), shininess);
 }
 
 /// Surface colour modulated by light, per component (`Color * Ambient` in the ambient shader).
@@ -152,6 +177,15 @@ T LambertDiffuse(const glm::vec<3, T>& normal, const glm::vec<3, T>& to_light) {
   return ClampedCosine(normal, to_light);
 }
 
+/// LambertDiffuse with `to_light` = Normalize(source) of the same `source` (DotWithUnit).
+template <typename T>
+T LambertDiffuseOfUnit(const glm::vec<3, T>& normal, const glm::vec<3, T>& source,
+                       const glm::vec<3, T>& to_light) {
+  using std::max;
+  CountEvaluation(Effect::kDiffuse);
+  return max(T(0), DotWithUnit(normal, source, to_light));
+}
+
 /// Blinn-Phong's specular factor max(0, N·H)^shininess. pow(0, s) is 0 for s > 0; pow(0, 0) is
 /// undefined in GLSL (llvmpipe gives 0) and std::pow gives 1.
 template <typename T>
@@ -160,6 +194,16 @@ T BlinnPhongSpecular(const glm::vec<3, T>& normal, const glm::vec<3, T>& half_ve
   using std::pow;
   CountEvaluation(Effect::kSpecular);
   return pow(ClampedCosine(normal, half_vector), shininess);
+}
+
+/// BlinnPhongSpecular with `half_vector` = Normalize(source) of the same `source`.
+template <typename T>
+T BlinnPhongSpecularOfUnit(const glm::vec<3, T>& normal, const glm::vec<3, T>& source,
+                           const glm::vec<3, T>& half_vector, const T& shininess) {
+  using std::max;
+  using std::pow;
+  CountEvaluation(Effect::kSpecular);
+  return pow(max(T(0), DotWithUnit(normal, source, half_vector)), shininess);
 }
 
 /// Phong's specular factor max(R·V, 0)^shininess, R the light direction reflected about the

@@ -38,6 +38,14 @@ T VariantDiffuse(const LightingVariant& variant, const glm::vec<3, T>& normal,
   return variant.unclamped_diffuse ? Dot(normal, to_light) : LambertDiffuse(normal, to_light);
 }
 
+/// VariantDiffuse with `to_light` = Normalize(source) of the same `source` (DotWithUnit).
+template <typename T>
+T VariantDiffuseOfUnit(const LightingVariant& variant, const glm::vec<3, T>& normal,
+                       const glm::vec<3, T>& source, const glm::vec<3, T>& to_light) {
+  return variant.unclamped_diffuse ? DotWithUnit(normal, source, to_light)
+                                   : LambertDiffuseOfUnit(normal, source, to_light);
+}
+
 /// The specular factor under `variant`: Blinn-Phong's on `half_vector`, Phong's on the reflected
 /// light and `to_eye`, or none.
 template <typename T>
@@ -47,6 +55,18 @@ T VariantSpecular(const LightingVariant& variant, const glm::vec<3, T>& normal,
   if (variant.no_specular) return T(0);
   if (variant.phong_specular) return PhongSpecular(Reflect(-to_light, normal), to_eye, shininess);
   return BlinnPhongSpecular(normal, half_vector, shininess);
+}
+
+/// VariantSpecular with `half_vector` = Normalize(half_source) of the same `half_source`.
+template <typename T>
+T VariantSpecularOfUnit(const LightingVariant& variant, const glm::vec<3, T>& normal,
+                        const glm::vec<3, T>& to_light, const glm::vec<3, T>& half_source,
+                        const glm::vec<3, T>& half_vector, const glm::vec<3, T>& to_eye,
+                        const T& shininess) {
+  if (variant.no_specular || variant.phong_specular) {
+    return VariantSpecular(variant, normal, to_light, half_vector, to_eye, shininess);
+  }
+  return BlinnPhongSpecularOfUnit(normal, half_source, half_vector, shininess);
 }
 
 }  // namespace shadecheck::reference

@@ -66,13 +66,16 @@ glm::vec<4, T> ShadeLocalLight(const PointLightMaterial<T>& material, const Poin
   LightVectors<T> vectors = PointLightVectors(light, glm::vec<3, T>(position), effects);
   if (variant.no_attenuation) vectors.attenuation = T(1);
   if (variant.reversed_light) {
+    // -(v / length(v)) is (-v) / length(-v): the same floats (negation is exact).
     vectors.direction = -vectors.direction;
+    vectors.to_light = -vectors.to_light;
     if (effects.Has(Effect::kSpecular)) {
-      vectors.half_vector = Normalize(vectors.direction + light.eye_direction);
+      vectors.half_source = vectors.direction + light.eye_direction;
+      vectors.half_vector = Normalize(vectors.half_source);
     }
   }
   if (cone && effects.Has(Effect::kSpotCone) && effects.Has(Effect::kDiffuse)) {
-    const T spot_cos = Dot(vectors.direction, -cone->direction);
+    const T spot_cos = DotWithUnit(-cone->direction, vectors.to_light, vectors.direction);
     vectors.attenuation =
         SpotAttenuation(vectors.attenuation, spot_cos, cone->cos_cutoff, cone->exponent);
   }

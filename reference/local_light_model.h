@@ -43,6 +43,12 @@ struct LightVectors {
   glm::vec<3, T> direction;    // toward the light, unit
   glm::vec<3, T> half_vector;  // between the light and eye directions, unit
   T attenuation;
+  // With `normalized_here`, `direction` = DivideByOwnLength(to_light) and `half_vector` =
+  // Normalize(half_source), computed in this stage (DotWithUnit may use the correlation);
+  // without (interpolated vectors), the two sources are unused.
+  bool normalized_here = false;
+  glm::vec<3, T> to_light{};
+  glm::vec<3, T> half_source{};
 };
 
 /// point.frag's (and point_vertex.vert's) light vectors at `surface`: LightPosition - surface
@@ -52,17 +58,21 @@ struct LightVectors {
 template <typename T>
 LightVectors<T> PointLightVectors(const PointLight<T>& light, const glm::vec<3, T>& surface,
                                   EffectSet effects = EffectSet::All()) {
-  LightVectors<T> out{glm::vec<3, T>(T(0)), glm::vec<3, T>(T(0)), T(1)};
+  LightVectors<T> out{
+      .direction = glm::vec<3, T>(T(0)), .half_vector = glm::vec<3, T>(T(0)), .attenuation = T(1)};
   if (!effects.Has(Effect::kDiffuse)) return out;
   const glm::vec<3, T> to_light = light.position - surface;
   const T distance = Length(to_light);
-  out.direction = to_light / distance;
+  out.direction = DivideByOwnLength(to_light, distance);
+  out.normalized_here = true;
+  out.to_light = to_light;
   if (effects.Has(Effect::kAttenuation)) {
     out.attenuation = DistanceAttenuation(light.constant_attenuation, light.linear_attenuation,
                                           light.quadratic_attenuation, distance);
   }
   if (effects.Has(Effect::kSpecular)) {
-    out.half_vector = Normalize(out.direction + light.eye_direction);
+    out.half_source = out.direction + light.eye_direction;
+    out.half_vector = Normalize(out.half_source);
   }
   return out;
 }
@@ -86,7 +96,9 @@ glm::vec<4, T> ShadePointLight(const PointLightMaterial<T>& material, const Ligh
   }
   T diffuse = T(0);
   if (effects.Has(Effect::kDiffuse)) {
-    diffuse = VariantDiffuse(variant, normal, light.direction);
+    diffuse = light.normalized_here
+                  ? VariantDiffuseOfUnit(variant, normal, light.to_light, light.direction)
+                  : VariantDiffuse(variant, normal, light.direction);
     const glm::vec<3, T> lit = material.light_color * diffuse;
     AddTerm(scattered, started, attenuated ? lit * light.attenuation : lit);
   }
@@ -97,10 +109,13 @@ glm::vec<4, T> ShadePointLight(const PointLightMaterial<T>& material, const Ligh
       to_eye =
           light.half_vector * (T(2) * Dot(light.half_vector, light.direction)) - light.direction;
     }
-    const T specular =
-        GateSpecular(diffuse, VariantSpecular(variant, normal, light.direction, light.half_vector,
-                                              to_eye, material.shininess) *
-                                  material.strength);
+    const T shaded =
+        light.normalized_here
+            ? VariantSpecularOfUnit(variant, normal, light.direction, light.half_source,
+                                    light.half_vector, to_eye, material.shininess)
+            : VariantSpecular(variant, normal, light.direction, light.half_vector, to_eye,
+                              material.shininess);
+    const T specular = GateSpecular(diffuse, shaded * material.strength);
     const glm::vec<3, T> reflected = material.light_color * specular;
     rgb = rgb + (attenuated ? reflected * light.attenuation : reflected);
   }

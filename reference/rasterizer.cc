@@ -269,7 +269,7 @@ class FragmentStage {
   FragmentStage(const ShaderModel& model, const Mesh& mesh, const std::vector<WindowVertex>& window,
                 const std::vector<double>& vertex_varyings,
                 const std::vector<Interval>& vertex_bands, bool provoking_first, int width,
-                int height)
+                int height, bool exact_interpolation = false)
       : model_(model),
         modes_(model.varyings()),
         mesh_(mesh),
@@ -277,11 +277,15 @@ class FragmentStage {
         vertex_varyings_(vertex_varyings),
         vertex_bands_(vertex_bands),
         provoking_first_(provoking_first),
+        exact_interpolation_(exact_interpolation),
         width_(static_cast<std::size_t>(width)),
-        position_error_(kSnapPixels + kWindowPositionUlps * 0x1p-24 * std::max(width, height)),
+        position_error_(kWindowPositionUlps * 0x1p-24 * std::max(width, height)),
+        snap_reach_(kDiagonal * (kSnapPixels + position_error_)),
         fragment_varyings_(modes_.size()),
         fragment_bands_(modes_.size()),
-        widening_(modes_.size()) {}
+        widening_(modes_.size()),
+        edge_widening_(modes_.size()),
+        gradient_(modes_.size()) {}
 
   /// The colour triangle `t` shades at the centre of `pixel`, which it covers.
   glm::dvec4 Shade(std::size_t t, std::size_t pixel) {
@@ -293,6 +297,8 @@ class FragmentStage {
     const double centre_x = static_cast<double>(pixel % width_) + kPixelCentre;
     const double centre_y = static_cast<double>(pixel / width_) + kPixelCentre;
     Covers(triangle_, centre_x, centre_y, barycentric_);
+    centre_x_ = centre_x;
+    centre_y_ = centre_y;
     Interpolate(triangle_, barycentric_, modes_, vertex_varyings_, fragment_varyings_.data());
     return model_.Fragment(fragment_varyings_.data());
   }
@@ -331,18 +337,23 @@ class FragmentStage {
   const std::vector<WindowVertex>& window_;
   // How far, in pixels, the GPU's float window position of a vertex may lie from the reference's
   // double one: the float MVP product, the divide by w and the viewport each lose a few ULPs of
-  // the clip coordinates; 8 ULPs of the larger image dimension bounds their sum.
+  // the clip coordinates; 8 ULPs of the larger image dimension bounds their sum (and the
+  // roundings of llvmpipe's plane evaluation from the framebuffer origin, a few ULPs of x and y).
   static constexpr double kWindowPositionUlps = 8.0;
-  // llvmpipe snaps window positions to 1/256 pixel (its rasteriser's fixed point) and sets up
-  // the attribute planes from the snapped vertices, so a vertex may also move by half a step.
+  // llvmpipe snaps window positions to 1/256 pixel for coverage only (half a step per coordinate
+  // at most); its attribute planes come from the unsnapped float vertices (lp_setup_tri.c passes
+  // them to the setup function). So snapping matters only where it can move a triangle's edge
+  // across a pixel centre: there the neighbouring triangle's plane may shade the pixel.
   static constexpr double kSnapPixels = 1.0 / 512.0;
+  // Euclidean length of a per-coordinate displacement bound: an edge moves at most this many
+  // times the bound perpendicular to itself.
+  static constexpr double kDiagonal = 1.4142135623730951;
 
-  // Per varying of the current triangle: how much its interpolated value may move when the
-  // vertices move by position_error_ (its screen gradient, times the perspective's stretch),
-  // plus llvmpipe's interpolation error.
-  void SetUpWidening() {
+  // Per varying of triangle `t` (set up into `triangle`): its screen gradient |da/dx| + |da/dy|
+  // times the perspective's stretch, into `gradient`.
+  void TriangleGradients(const Triangle& triangle, double* gradient) const {
     std::array<const WindowVertex*, 3> p;
-    for (int i = 0; i < 3; ++i) p[i] = &window_[triangle_.vertex[i]];
+    for (int i = 0; i < 3; ++i) p[i] = &window_[triangle.vertex[i]];
     const double det =
         (p[1]->x - p[0]->x) * (p[2]->y - p[0]->y) - (p[2]->x - p[0]->x) * (p[1]->y - p[0]->y);
     const double w_min = std::min({p[0]->w, p[1]->w, p[2]->w});
@@ -351,26 +362,114 @@ class FragmentStage {
     const std::size_t count = modes_.size();
     for (std::size_t k = 0; k < count; ++k) {
       if (modes_[k] == Interpolation::kFlat) {
-        widening_[k] = 0.0;
+        gradient[k] = 0.0;
         continue;
       }
       std::array<double, 3> v;
-      double largest = 0.0;
-      for (int i = 0; i < 3; ++i) {
-        const Interval& band = vertex_bands_[triangle_.vertex[i] * count + k];
-        v[i] = vertex_varyings_[triangle_.vertex[i] * count + k];
-        largest = std::max({largest, std::abs(band.lo()), std::abs(band.hi())});
-      }
+      for (int i = 0; i < 3; ++i) v[i] = vertex_varyings_[triangle.vertex[i] * count + k];
       const double dx =
           ((v[1] - v[0]) * (p[2]->y - p[0]->y) - (v[2] - v[0]) * (p[1]->y - p[0]->y)) / det;
       const double dy =
           ((v[2] - v[0]) * (p[1]->x - p[0]->x) - (v[1] - v[0]) * (p[2]->x - p[0]->x)) / det;
-      const double gradient = (std::abs(dx) + std::abs(dy)) * stretch;
-      const double interpolation = modes_[k] == Interpolation::kSmooth
-                                       ? kPerspectiveInterpolationError
-                                       : kAffineInterpolationError;
-      widening_[k] = gradient * position_error_ + interpolation * 0x1p-24 * largest;
+      gradient[k] = (std::abs(dx) + std::abs(dy)) * stretch;
     }
+  }
+
+  // The largest magnitude of varying `k` in the bands of `triangle`'s vertices.
+  double LargestVertexValue(const Triangle& triangle, std::size_t k) const {
+    const std::size_t count = modes_.size();
+    double largest = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const Interval& band = vertex_bands_[triangle.vertex[i] * count + k];
+      largest = std::max({largest, std::abs(band.lo()), std::abs(band.hi())});
+    }
+    return largest;
+  }
+
+  // Per mesh vertex and varying, the largest gradient (and vertex value) of the triangles around it
+  // (computed once per draw): any triangle that llvmpipe's snapping may let shade a pixel of the
+  // current one shares a vertex with it.
+  void SetUpVertexGradients() {
+    const std::size_t count = modes_.size();
+    vertex_gradients_.assign(mesh_.vertices.size() * count, 0.0);
+    vertex_largest_.assign(mesh_.vertices.size() * count, 0.0);
+    std::vector<double> gradient(count);
+    std::vector<double> largest(count);
+    Triangle triangle;
+    for (std::size_t t = 0; t < mesh_.indices.size() / 3; ++t) {
+      if (!SetUpTriangle(window_, mesh_.indices[3 * t], mesh_.indices[3 * t + 1],
+                         mesh_.indices[3 * t + 2], provoking_first_, triangle)) {
+        continue;
+      }
+      TriangleGradients(triangle, gradient.data());
+      for (std::size_t k = 0; k < count; ++k) largest[k] = LargestVertexValue(triangle, k);
+      for (int i = 0; i < 3; ++i) {
+        double* around = vertex_gradients_.data() + triangle.vertex[i] * count;
+        double* around_largest = vertex_largest_.data() + triangle.vertex[i] * count;
+        for (std::size_t k = 0; k < count; ++k) {
+          around[k] = std::max(around[k], gradient[k]);
+          around_largest[k] = std::max(around_largest[k], largest[k]);
+        }
+      }
+    }
+    vertex_gradients_ready_ = true;
+  }
+
+  // Per varying of the current triangle: how much its interpolated value may move when the
+  // vertices move by position_error_ (its screen gradient, times the perspective's stretch),
+  // plus llvmpipe's interpolation error; and, for pixels within snap_reach_ of an edge, how much
+  // more a neighbouring triangle's plane may differ there (both planes agree on the shared edge,
+  // so by at most the sum of their gradients times the distance).
+  void SetUpWidening() {
+    if (!vertex_gradients_ready_) SetUpVertexGradients();
+    const std::size_t count = modes_.size();
+    TriangleGradients(triangle_, gradient_.data());
+    for (int i = 0; i < 3; ++i) {
+      const Edge& edge = triangle_.edge[static_cast<std::size_t>(i)];
+      inverse_edge_length_[static_cast<std::size_t>(i)] = 1.0 / std::hypot(edge.dx, edge.dy);
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+      if (modes_[k] == Interpolation::kFlat) {
+        widening_[k] = 0.0;
+        edge_widening_[k] = 0.0;
+        continue;
+      }
+      const double largest = LargestVertexValue(triangle_, k);
+      double around = 0.0;
+      double around_largest = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        const std::size_t vertex = triangle_.vertex[i];
+        around = std::max(around, vertex_gradients_[vertex * count + k]);
+        around_largest = std::max(around_largest, vertex_largest_[vertex * count + k]);
+      }
+      const double interpolation =
+          (modes_[k] == Interpolation::kSmooth ? kPerspectiveInterpolationError
+                                               : kAffineInterpolationError) *
+          0x1p-24;
+      if (exact_interpolation_) {
+        widening_[k] = 0.0;
+        edge_widening_[k] = 0.0;
+        continue;
+      }
+      widening_[k] = gradient_[k] * position_error_ + interpolation * largest;
+      // A neighbour's value: ours plus both gradients times the distance to the shared edge,
+      // with the neighbour's own widening (its gradient and its vertices' largest value).
+      edge_widening_[k] = (gradient_[k] + around) * snap_reach_ + around * position_error_ +
+                          interpolation * around_largest;
+    }
+  }
+
+  // Whether the pixel centre (x, y) lies within snap_reach_ of an edge of the current triangle,
+  // where snapping (or the float positions) may give the pixel to a neighbouring triangle.
+  bool NearEdge(double x, double y) const {
+    for (int i = 0; i < 3; ++i) {
+      const Edge& edge = triangle_.edge[static_cast<std::size_t>(i)];
+      const double distance =
+          std::abs(edge(x, y)) * inverse_edge_length_[static_cast<std::size_t>(i)];
+      // The slack covers the rounding of the distance itself (relative 2^-50 of pixel sizes).
+      if (!(distance > snap_reach_ * (1 + 0x1p-40))) return true;
+    }
+    return false;
   }
 
   // The varying bands at the current barycentrics: the exact weights applied to the vertex
@@ -381,6 +480,7 @@ class FragmentStage {
     for (int i = 0; i < 3; ++i) perspective[i] = barycentric_[i] * triangle_.inverse_w[i];
     const double sum = perspective[0] + perspective[1] + perspective[2];
     for (int i = 0; i < 3; ++i) perspective[i] /= sum;
+    const bool near_edge = NearEdge(centre_x_, centre_y_);
     for (std::size_t k = 0; k < count; ++k) {
       if (modes_[k] == Interpolation::kFlat) {
         fragment_bands_[k] = vertex_bands_[triangle_.provoking * count + k];
@@ -403,7 +503,8 @@ class FragmentStage {
         fragment_bands_[k] = Interval::Bounds(-INFINITY, INFINITY);
       } else {
         // The double sums themselves round: a relative 2^-50 covers them.
-        const double slack = widening_[k] + (std::abs(lo) + std::abs(hi)) * 0x1p-50;
+        const double slack = widening_[k] + (near_edge ? edge_widening_[k] : 0.0) +
+                             (std::abs(lo) + std::abs(hi)) * 0x1p-50;
         fragment_bands_[k] = Interval::Bounds(lo - slack, hi + slack);
       }
     }
@@ -412,11 +513,21 @@ class FragmentStage {
   const std::vector<double>& vertex_varyings_;
   const std::vector<Interval>& vertex_bands_;
   bool provoking_first_;
+  bool exact_interpolation_;  // DrawState::exact_interpolation
   std::size_t width_;
   double position_error_;  // pixels
+  double snap_reach_;      // pixels: how far an edge llvmpipe rasterises may lie from ours
   std::vector<double> fragment_varyings_;
   std::vector<Interval> fragment_bands_;
-  std::vector<double> widening_;
+  std::vector<double> widening_;          // per varying, everywhere in the current triangle
+  std::vector<double> edge_widening_;     // per varying, more within snap_reach_ of an edge
+  std::vector<double> gradient_;          // per varying, the current triangle's
+  std::vector<double> vertex_gradients_;  // per vertex and varying, see SetUpVertexGradients
+  std::vector<double> vertex_largest_;    // per vertex and varying, see SetUpVertexGradients
+  bool vertex_gradients_ready_ = false;
+  std::array<double, 3> inverse_edge_length_{};
+  double centre_x_ = 0.0;  // the pixel centre of the last Shade()
+  double centre_y_ = 0.0;
   std::array<double, 3> barycentric_{};
   Triangle triangle_{};
   std::size_t set_up_ = kNoTriangle;
@@ -744,7 +855,8 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
     }
   }
   FragmentStage fragments(model, mesh, stage->window, stage->varyings, stage->bands,
-                          state.provoking_first, image.width, image.height);
+                          state.provoking_first, image.width, image.height,
+                          state.exact_interpolation);
   if (state.depth_test) {
     DrawDepthTested(mesh, stage->window, state.provoking_first, fragments, image);
   } else {

@@ -89,6 +89,10 @@ struct DrawState {
   bool provoking_first =
       false;           // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION); GL's default is last
   bool bands = false;  // also evaluate each shaded pixel's band (ShaderModel::*Band)
+  // Diagnostics only (reference_bench's share of the band widths): varying bands without
+  // llvmpipe's interpolation error and without the vertices' position error, so the band is the
+  // vertex and fragment stages' arithmetic alone. Not a band to judge a GPU by.
+  bool exact_interpolation = false;
 };
 
 /// What the reference computes at one pixel centre (for `shadecheck explain`).

@@ -36,8 +36,9 @@ PhongTerms<T> PhongReflection(const AlbedoMaterial<T>& material, const glm::vec<
   const glm::vec<3, T> l = Normalize(to_light);
   const glm::vec<3, T> v = Normalize(to_eye);
   const glm::vec<3, T> reflected = Reflect(-l, n);
-  return {LambertDiffuse(n, l) * material.diffuse_albedo,
-          PhongSpecular(reflected, v, material.specular_power) * material.specular_albedo};
+  return {LambertDiffuseOfUnit(n, to_light, l) * material.diffuse_albedo,
+          PhongSpecularOfUnit(reflected, to_eye, v, material.specular_power) *
+              material.specular_albedo};
 }
 
 /// The vertex stage's eye-space quantities, none normalised.

@@ -472,6 +472,134 @@ TEST(IntervalVectorTest, NormalizeOfAHugeVectorIsUnbounded) {
   EXPECT_EQ(x.Width(), kInfinity);
 }
 
+/// A float `steps` ULPs away from `x` (negative: down).
+float StepFloat(float x, int steps) {
+  for (int i = 0; i < std::abs(steps); ++i) {
+    x = std::nextafter(x, steps > 0 ? std::numeric_limits<float>::infinity()
+                                    : -std::numeric_limits<float>::infinity());
+  }
+  return x;
+}
+
+TEST(IntervalVectorTest, NormalizeContainsFloatResultsOverItsInputBox) {
+  // Random boxes of a few hundred ULPs; at random floats v in each, normalize as a GPU may
+  // compute it: the squares summed in each order, 1 / inversesqrt or sqrt, v / length or
+  // v * inversesqrt, each inversesqrt and quotient also moved by up to 2 ULPs.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<float> component(-2.0f, 2.0f);
+  std::uniform_int_distribution<int> radius(0, 400);
+  std::uniform_int_distribution<int> ulps(-2, 2);
+  for (int box = 0; box < 2000; ++box) {
+    glm::vec3 low, high;
+    for (int i = 0; i < 3; ++i) {
+      const float centre = component(random);
+      low[i] = StepFloat(centre, -radius(random));
+      high[i] = StepFloat(centre, radius(random));
+    }
+    const IntervalVec3 v(Of(low.x, high.x), Of(low.y, high.y), Of(low.z, high.z));
+    const IntervalVec3 unit = Normalize(v);
+    if (unit.x.undefined()) continue;
+    for (int sample = 0; sample < 20; ++sample) {
+      glm::vec3 p;
+      for (int i = 0; i < 3; ++i) {
+        p[i] = std::uniform_real_distribution<float>(low[i], high[i])(random);
+      }
+      const float orders[3] = {(p.x * p.x + p.y * p.y) + p.z * p.z,
+                               (p.x * p.x + p.z * p.z) + p.y * p.y,
+                               (p.y * p.y + p.z * p.z) + p.x * p.x};
+      for (const float dot : orders) {
+        const float inverse = StepFloat(1.0f / std::sqrt(dot), ulps(random));
+        const float length = StepFloat(1.0f / inverse, ulps(random));
+        for (int i = 0; i < 3; ++i) {
+          const float divided = StepFloat(p[i] / length, ulps(random));
+          const float multiplied = p[i] * inverse;
+          ASSERT_TRUE(Contains(unit[i], divided)) << box << " " << i << " " << divided;
+          ASSERT_TRUE(Contains(unit[i], multiplied)) << box << " " << i << " " << multiplied;
+        }
+      }
+    }
+  }
+}
+
+TEST(IntervalVectorTest, NormalizeIsTighterThanComponentwiseDivision) {
+  // v = (0.6, 0, 0.8) +- 2^-20: moving v_x moves the length the same way, which the
+  // componentwise form ignores.
+  const double e = 0x1p-20;
+  const IntervalVec3 v(Of(0.6 - e, 0.6 + e), Of(-e, e), Of(0.8 - e, 0.8 + e));
+  const IntervalVec3 tight = Normalize(v);
+  const IntervalVec3 loose = NormalizeComponentwise(v);
+  EXPECT_TRUE(Contains(tight.x, 0.6f));
+  EXPECT_TRUE(Contains(tight.z, 0.8f));
+  EXPECT_LT(tight.x.Width(), 0.75 * loose.x.Width());
+  EXPECT_LT(tight.z.Width(), 0.6 * loose.z.Width());
+}
+
+TEST(IntervalVectorTest, NormalizeOfAnUnboundedComponentIsComponentwise) {
+  const IntervalVec3 v(Of(1, kInfinity), Interval(0), Interval(0));
+  const IntervalVec3 unit = Normalize(v);
+  const IntervalVec3 loose = NormalizeComponentwise(v);
+  EXPECT_EQ(unit.x.lo(), loose.x.lo());
+  EXPECT_EQ(unit.x.hi(), loose.x.hi());
+  EXPECT_EQ(unit.x.may_be_nan(), loose.x.may_be_nan());
+}
+
+TEST(IntervalVectorTest, DotWithUnitContainsFloatResultsOverItsInputBoxes) {
+  // dot(a, normalize(v)) for random float a and v in random boxes, normalised and summed as a
+  // GPU may (NormalizeContainsFloatResultsOverItsInputBox's variations, the products summed in
+  // each order).
+  std::mt19937 random(12);
+  std::uniform_real_distribution<float> component(-2.0f, 2.0f);
+  std::uniform_int_distribution<int> radius(0, 400);
+  std::uniform_int_distribution<int> ulps(-2, 2);
+  for (int box = 0; box < 2000; ++box) {
+    glm::vec3 low, high, a_low, a_high;
+    for (int i = 0; i < 3; ++i) {
+      const float centre = component(random);
+      low[i] = StepFloat(centre, -radius(random));
+      high[i] = StepFloat(centre, radius(random));
+      const float a_centre = component(random);
+      a_low[i] = StepFloat(a_centre, -radius(random) / 4);
+      a_high[i] = StepFloat(a_centre, radius(random) / 4);
+    }
+    const IntervalVec3 v(Of(low.x, high.x), Of(low.y, high.y), Of(low.z, high.z));
+    const IntervalVec3 a(Of(a_low.x, a_high.x), Of(a_low.y, a_high.y), Of(a_low.z, a_high.z));
+    const IntervalVec3 unit = Normalize(v);
+    const Interval dot = DotWithUnit(a, v, unit);
+    if (dot.undefined()) continue;
+    for (int sample = 0; sample < 20; ++sample) {
+      glm::vec3 p, q;
+      for (int i = 0; i < 3; ++i) {
+        p[i] = std::uniform_real_distribution<float>(low[i], high[i])(random);
+        q[i] = std::uniform_real_distribution<float>(a_low[i], a_high[i])(random);
+      }
+      const float squares = (p.x * p.x + p.y * p.y) + p.z * p.z;
+      const float length =
+          StepFloat(1.0f / StepFloat(1.0f / std::sqrt(squares), ulps(random)), ulps(random));
+      glm::vec3 n;
+      for (int i = 0; i < 3; ++i) n[i] = StepFloat(p[i] / length, ulps(random));
+      const float orders[3] = {(q.x * n.x + q.y * n.y) + q.z * n.z,
+                               (q.x * n.x + q.z * n.z) + q.y * n.y,
+                               (q.y * n.y + q.z * n.z) + q.x * n.x};
+      for (const float result : orders) {
+        ASSERT_TRUE(Contains(dot, result)) << box << " " << result;
+      }
+    }
+  }
+}
+
+TEST(IntervalVectorTest, DotWithUnitSeesThatACosineNearOneBarelyMoves) {
+  // a = (0.6, 0, 0.8), v = 2 a +- 2^-18: the cosine is 1 minus second-order terms, while the
+  // naive dot adds each component's box.
+  const double e = 0x1p-18;
+  const IntervalVec3 a(Interval::Exact(0.6f), Interval(0), Interval::Exact(0.8f));
+  const IntervalVec3 v(Of(1.2 - e, 1.2 + e), Of(-e, e), Of(1.6 - e, 1.6 + e));
+  const IntervalVec3 unit = Normalize(v);
+  const Interval tight = DotWithUnit(a, v, unit);
+  const Interval naive = Dot(a, unit);
+  EXPECT_TRUE(Contains(tight, 1.0f));
+  EXPECT_LT(tight.Width(), 0.5 * naive.Width());
+}
+
 // ---- Comparisons and branches -----------------------------------------------------------------
 
 TEST(IntervalDecisionTest, LessOfDisjointIntervalsIsDecided) {

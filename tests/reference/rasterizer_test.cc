@@ -1,5 +1,6 @@
 #include "reference/rasterizer.h"
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -294,6 +295,45 @@ TEST(RasterizerTest, NoPerspectiveVaryingIsScreenLinear) {
   ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
   ASSERT_TRUE(Draw(model, InterpolationTriangle(), image));
   EXPECT_DOUBLE_EQ(image.rgba[At(3, 1)].g, 7.0 / 16.0);
+}
+
+// The window quad as two triangles sharing the diagonal (0,0)-(8,8): r rises as (x - y) / 8 in
+// the lower-right one (|dr/dx| + |dr/dy| = 1/4) and is 0 in the upper-left one.
+Mesh CreasedQuad() {
+  Mesh mesh;
+  mesh.vertices = {AtWindow(0, 0), AtWindow(kSize, 0, 1, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f)),
+                   AtWindow(kSize, kSize), AtWindow(0, kSize)};
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  return mesh;
+}
+
+TEST(RasterizerTest, SnappingWidensTheBandOnlyNearAnEdge) {
+  // Pixel (3, 3)'s centre lies on the diagonal, where llvmpipe's snapped edge may hand it to
+  // either triangle: its band holds both planes' extrapolation over the snap reach (both
+  // gradients, 1/4 + 0, times at least sqrt(2) / 512 px each side). Pixel (6, 1), 1.5 px and
+  // more from every edge, keeps the float-position and interpolation error alone (under 1e-5).
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
+  ASSERT_TRUE(Draw(model, CreasedQuad(), image, DrawState{.bands = true}));
+  const PixelBand& edge = image.bands[At(3, 3)];
+  const PixelBand& inside = image.bands[At(6, 1)];
+  EXPECT_GE(edge.hi[0] - edge.lo[0], 2 * 0.25 * std::sqrt(2.0) / 512);
+  EXPECT_LT(inside.hi[0] - inside.lo[0], 1e-5);
+  EXPECT_LE(inside.lo[0], image.rgba[At(6, 1)].r);
+  EXPECT_GE(inside.hi[0], image.rgba[At(6, 1)].r);
+}
+
+TEST(RasterizerTest, ExactInterpolationLeavesTheVaryingsAsTheirVertexBandsGive) {
+  // A diagnostic: without interpolation and position error, r = 5/8 at (6, 1) is known to the
+  // double sums' rounding, within the floats either side of it.
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
+  ASSERT_TRUE(
+      Draw(model, CreasedQuad(), image, DrawState{.bands = true, .exact_interpolation = true}));
+  const PixelBand& inside = image.bands[At(6, 1)];
+  EXPECT_LE(inside.lo[0], 0.625f);
+  EXPECT_GE(inside.hi[0], 0.625f);
+  EXPECT_LE(inside.hi[0] - inside.lo[0], 2 * 0x1p-24);
 }
 
 TEST(RasterizerTest, FlatVaryingTakesTheLastVertexOfTheTriangle) {
