@@ -348,24 +348,11 @@ inline Interval operator-(const Interval& a, const Interval& b) { return a + -b;
 inline Interval operator*(const Interval& a, const Interval& b) {
   using internal::IntervalAccess;
   if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
-  // A point operand (a uniform, a literal) needs two products; finite ends cannot give 0 * inf.
-  const bool finite = std::isfinite(a.lo()) && std::isfinite(a.hi()) && std::isfinite(b.lo()) &&
-                      std::isfinite(b.hi());
-  if (finite && b.lo() == b.hi()) {
-    const double p0 = a.lo() * b.lo();
-    const double p1 = a.hi() * b.lo();
-    return internal::RoundedOutward({std::min(p0, p1), 0}, {std::max(p0, p1), 0});
-  }
-  if (finite && a.lo() == a.hi()) {
-    const double p0 = a.lo() * b.lo();
-    const double p1 = a.lo() * b.hi();
-    return internal::RoundedOutward({std::min(p0, p1), 0}, {std::max(p0, p1), 0});
-  }
   const double p0 = a.lo() * b.lo();
   const double p1 = a.lo() * b.hi();
   const double p2 = a.hi() * b.lo();
   const double p3 = a.hi() * b.hi();
-  if (!finite && (std::isnan(p0) || std::isnan(p1) || std::isnan(p2) || std::isnan(p3))) {
+  if (std::isnan(p0) || std::isnan(p1) || std::isnan(p2) || std::isnan(p3)) {
     return IntervalAccess::Anything();  // 0 * inf
   }
   return internal::RoundedOutward({std::min(std::min(p0, p1), std::min(p2, p3)), 0},
@@ -573,22 +560,27 @@ inline SquareRange SquaresOf(const Interval& x) {
 }
 
 /// What the correlated forms know of length(v) over a box of v: |v|^2 in [near, far] exactly,
-/// and length / |v| in [ratio_low, ratio_high] for every v of the box (the GPU's dot, each
+/// and |v| / length in [quotient_low, quotient_high] for every v of the box (the GPU's dot, each
 /// square and sum within one float ULP at its largest magnitude; inversesqrt within 2 ULP;
-/// 1 / inversesqrt within 2.5 ULP).
+/// 1 / inversesqrt within 2.5 ULP). Computed with two square roots and a division: the
+/// second-order bounds sqrt(1 + x) <= 1 + x / 2, sqrt(1 - x) >= 1 - x / 2 - x^2,
+/// 1 / (1 + x) >= 1 - x and 1 / (1 - x) <= 1 + x + 2 x^2 (0 <= x <= 2^-10) replace the rest.
 struct LengthRatio {
-  bool valid = false;  // false: a flagged or unbounded component, or |v|^2 out of range
+  bool valid = false;  // false: flagged or unbounded components, |v|^2 out of range, or wide
   SquareRange squares[3];
   double near = 0;
   double far = 0;
-  double ratio_low = 0;
-  double ratio_high = 0;
+  double inverse_min = 0;  // 1 / sqrt(near)
+  double quotient_low = 0;
+  double quotient_high = 0;
 };
+
+/// The largest relative error LengthRatioOf's second-order bounds take.
+inline constexpr double kLengthRatioRelativeMax = 0x1p-10;
 
 inline LengthRatio LengthRatioOf(const IntervalVec3& v) {
   LengthRatio out;
   if (IntervalAccess::Flags(v.x, v.y) != 0 || IntervalAccess::Flags(v.z) != 0) return out;
-  double squares_error = 0;  // the three squares' rounding at most
   for (int i = 0; i < 3; ++i) {
     out.squares[i] = SquaresOf(v[i]);
     out.near += out.squares[i].nearest;
@@ -596,23 +588,32 @@ inline LengthRatio LengthRatioOf(const IntervalVec3& v) {
   }
   // Not finite (an unbounded component) fails the test too.
   if (!(out.near >= kCorrelatedSquaresMin && out.far <= kCorrelatedSquaresMax)) return out;
-  for (int i = 0; i < 3; ++i) squares_error += FloatUlp(out.squares[i].farthest);
+  const double length_max = std::sqrt(out.far);
+  out.inverse_min = 1 / std::sqrt(out.near);
+  constexpr double kSlack = 1 + kCorrelatedSlack;
   // Both partial sums are at most |v|^2 (non-negative terms); denormal squares flushed or not.
-  const double dot_error =
-      squares_error + 2 * FloatUlp(out.far * (1 + kCorrelatedSlack)) + 3 * kMinNormalFloat;
-  const double dot_relative = dot_error / out.near;
-  // inversesqrt of the dot, r in [1 / sqrt(far (1 + d)), 1 / sqrt(near (1 - d))].
-  const double r_high = 1 / std::sqrt(out.near * (1 - dot_relative));
-  const double r_low = 1 / std::sqrt(out.far * (1 + dot_relative));
-  const double r_relative = kInverseSqrtUlps * FloatUlp(r_high * (1 + 0x1p-18)) / r_low;
-  // length = 1 / r, at most 1 / (r_low (1 - r_relative)).
-  const double length_high = 1 / (r_low * (1 - r_relative));
-  const double length_low = 1 / (r_high * (1 + r_relative));
-  const double length_relative = kDivisionUlps * FloatUlp(length_high * (1 + 0x1p-18)) / length_low;
-  out.ratio_low = std::sqrt(1 - dot_relative) * (1 - length_relative) / (1 + r_relative) *
-                  (1 - kCorrelatedSlack);
-  out.ratio_high = std::sqrt(1 + dot_relative) * (1 + length_relative) / (1 - r_relative) *
-                   (1 + kCorrelatedSlack);
+  const double dot_error = FloatUlp(out.squares[0].farthest) + FloatUlp(out.squares[1].farthest) +
+                           FloatUlp(out.squares[2].farthest) + 2 * FloatUlp(out.far * kSlack) +
+                           3 * kMinNormalFloat;
+  // The dot is |v|^2 (1 +- d).
+  const double d = dot_error * out.inverse_min * out.inverse_min * kSlack;
+  // inversesqrt r = dot^(-1/2) (1 +- r_rel): r <= (1 + d) / |v|min, 1 / r <= (1 + d) |v|max.
+  const double r_rel = kInverseSqrtUlps * FloatUlp(out.inverse_min * (1 + d) * kSlack) *
+                       length_max * (1 + d) * kSlack;
+  // length = (1 / r)(1 +- l_rel), at most (1 + d)(1 + 2 r_rel)|v|max, at least
+  // (1 - d)(1 - r_rel)|v|min.
+  const double l_rel = kDivisionUlps * FloatUlp(length_max * (1 + d) * (1 + 2 * r_rel) * kSlack) *
+                       out.inverse_min * (1 + 2 * d + 2 * r_rel) * kSlack;
+  if (!(d <= kLengthRatioRelativeMax && r_rel <= kLengthRatioRelativeMax &&
+        l_rel <= kLengthRatioRelativeMax)) {
+    return out;
+  }
+  // length / |v| = sqrt(1 +- d) (1 +- l_rel) / (1 +- r_rel), and |v| / length its reciprocal.
+  const double ratio_high = (1 + d / 2) * (1 + l_rel) * (1 + 2 * r_rel) * kSlack;
+  const double ratio_low = (1 - d / 2 - d * d) * (1 - l_rel) * (1 - r_rel) * (1 - kCorrelatedSlack);
+  const double below = 1 - ratio_low;
+  out.quotient_low = (2 - ratio_high) * (1 - kCorrelatedSlack);
+  out.quotient_high = (1 + below + 2 * below * below) * kSlack;
   out.valid = true;
   return out;
 }
@@ -636,12 +637,13 @@ inline double UnitComponentAt(double end, double s_near, double s_far, bool uppe
 /// kCorrelatedBoxMin and v outside LengthRatioOf's range (tiny, huge, unbounded or flagged)
 /// take NormalizeComponentwise: undefined where the length may be 0.
 inline IntervalVec3 Normalize(const IntervalVec3& v) {
+  // The narrow test first: a narrow box skips LengthRatioOf's square roots.
+  const double widest = std::max({v.x.Width(), v.y.Width(), v.z.Width()});
+  const double near = internal::SquaresOf(v.x).nearest + internal::SquaresOf(v.y).nearest +
+                      internal::SquaresOf(v.z).nearest;
+  if (!(widest * widest >= internal::kCorrelatedBoxMin * near)) return NormalizeComponentwise(v);
   const internal::LengthRatio length = internal::LengthRatioOf(v);
   if (!length.valid) return NormalizeComponentwise(v);
-  const double widest = std::max({v.x.Width(), v.y.Width(), v.z.Width()});
-  if (widest * widest < internal::kCorrelatedBoxMin * length.near) {
-    return NormalizeComponentwise(v);
-  }
   IntervalVec3 out;
   for (int i = 0; i < 3; ++i) {
     const internal::SquareRange& j = length.squares[(i + 1) % 3];
@@ -650,10 +652,10 @@ inline IntervalVec3 Normalize(const IntervalVec3& v) {
     const double others_far = j.farthest + k.farthest;
     const double low = internal::UnitComponentAt(v[i].lo(), others_near, others_far, false);
     const double high = internal::UnitComponentAt(v[i].hi(), others_near, others_far, true);
-    // Divided by the ratio, then the quotient's 2.5 ULP (of its larger end; denormal
-    // quotients' ULP is 2^-149).
-    out[i] = internal::WithError(std::min(low / length.ratio_low, low / length.ratio_high),
-                                 std::max(high / length.ratio_low, high / length.ratio_high),
+    // Times |v| / length, then the quotient's 2.5 ULP (of its larger end; denormal quotients'
+    // ULP is 2^-149).
+    out[i] = internal::WithError(std::min(low * length.quotient_low, low * length.quotient_high),
+                                 std::max(high * length.quotient_low, high * length.quotient_high),
                                  kDivisionUlps, kDivisionUlps * internal::kMinDenormalFloat);
   }
   return out;
@@ -703,7 +705,6 @@ inline Interval DotWithUnit(const IntervalVec3& a, const IntervalVec3& source,
     centre_magnitude += std::fabs(centre_a[i] * centre_v[i]);
   }
   const double centre_value = centre_products / centre_length;
-  const double length_min = std::sqrt(length.near);
   const double h_magnitude = std::max(std::fabs(naive.lo()), std::fabs(naive.hi()));
   double deviation = internal::kCorrelatedSlack * centre_magnitude / centre_length;
   double terms_magnitude = 0;  // sum |a_i n_i| at most
@@ -717,9 +718,9 @@ inline Interval DotWithUnit(const IntervalVec3& a, const IntervalVec3& source,
     const double numerator =
         std::max(std::fabs(a[j].lo() - product_high), std::fabs(a[j].hi() - product_low)) +
         internal::kCorrelatedSlack * (a_magnitude[j] + h_magnitude * n_magnitude[j]);
-    deviation +=
-        n_magnitude[j] * 0.5 * a[j].Width() +
-        numerator / (length_min * (1 - internal::kCorrelatedSlack)) * 0.5 * source[j].Width();
+    deviation += n_magnitude[j] * 0.5 * a[j].Width() + numerator * length.inverse_min *
+                                                           (1 + internal::kCorrelatedSlack) * 0.5 *
+                                                           source[j].Width();
     const double term = n_magnitude[j] * a_magnitude[j];
     terms_magnitude += term;
     quotient_and_product_error +=
@@ -730,8 +731,8 @@ inline Interval DotWithUnit(const IntervalVec3& a, const IntervalVec3& source,
   const double rounding = quotient_and_product_error +
                           2 * FloatUlp(terms_magnitude * (1 + internal::kCorrelatedSlack)) +
                           5 * internal::kMinNormalFloat;
-  const double ratio_low = 1 / length.ratio_high;
-  const double ratio_high = 1 / length.ratio_low;
+  const double ratio_low = length.quotient_low;
+  const double ratio_high = length.quotient_high;
   const double low = std::min(ratio_low * exact_low, ratio_high * exact_low) - rounding;
   const double high = std::max(ratio_low * exact_high, ratio_high * exact_high) + rounding;
   return Intersect(naive, internal::WithError(low, high, 0));

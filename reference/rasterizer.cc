@@ -280,11 +280,9 @@ class FragmentStage {
         exact_interpolation_(exact_interpolation),
         width_(static_cast<std::size_t>(width)),
         position_error_(kWindowPositionUlps * 0x1p-24 * std::max(width, height)),
-        snap_reach_(kDiagonal * (kSnapPixels + position_error_)),
+        snap_step_(kSnapPixels + position_error_),
         fragment_varyings_(modes_.size()),
         fragment_bands_(modes_.size()),
-        widening_(modes_.size()),
-        edge_widening_(modes_.size()),
         gradient_(modes_.size()) {}
 
   /// The colour triangle `t` shades at the centre of `pixel`, which it covers.
@@ -345,8 +343,7 @@ class FragmentStage {
   // them to the setup function). So snapping matters only where it can move a triangle's edge
   // across a pixel centre: there the neighbouring triangle's plane may shade the pixel.
   static constexpr double kSnapPixels = 1.0 / 512.0;
-  // Euclidean length of a per-coordinate displacement bound: an edge moves at most this many
-  // times the bound perpendicular to itself.
+  // Euclidean length of a per-coordinate displacement bound: how far a point moves at most.
   static constexpr double kDiagonal = 1.4142135623730951;
 
   // Per varying of triangle `t` (set up into `triangle`): its screen gradient |da/dx| + |da/dy|
@@ -401,6 +398,12 @@ class FragmentStage {
                          mesh_.indices[3 * t + 2], provoking_first_, triangle)) {
         continue;
       }
+      for (int i = 0; i < 3; ++i) {
+        edge_triangles_.emplace_back(
+            EdgeKey(mesh_.indices[3 * t + static_cast<std::size_t>(i)],
+                    mesh_.indices[3 * t + static_cast<std::size_t>(i + 1) % 3]),
+            t);
+      }
       TriangleGradients(triangle, gradient.data());
       for (std::size_t k = 0; k < count; ++k) largest[k] = LargestVertexValue(triangle, k);
       for (int i = 0; i < 3; ++i) {
@@ -412,26 +415,43 @@ class FragmentStage {
         }
       }
     }
+    std::sort(edge_triangles_.begin(), edge_triangles_.end());
     vertex_gradients_ready_ = true;
   }
 
   // Per varying of the current triangle: how much its interpolated value may move when the
   // vertices move by position_error_ (its screen gradient, times the perspective's stretch),
-  // plus llvmpipe's interpolation error; and, for pixels within snap_reach_ of an edge, how much
+  // plus llvmpipe's interpolation error; and, for pixels SnapDistance finds near an edge, how much
   // more a neighbouring triangle's plane may differ there (both planes agree on the shared edge,
-  // so by at most the sum of their gradients times the distance).
+  // so by at most the sum of their gradients times the distance). Kept in widening_cache_, a
+  // direct-mapped cache of kWideningCacheSlots triangles: the pixel loop returns to the
+  // triangles of the row below every row.
   void SetUpWidening() {
     if (!vertex_gradients_ready_) SetUpVertexGradients();
     const std::size_t count = modes_.size();
-    TriangleGradients(triangle_, gradient_.data());
     for (int i = 0; i < 3; ++i) {
       const Edge& edge = triangle_.edge[static_cast<std::size_t>(i)];
-      inverse_edge_length_[static_cast<std::size_t>(i)] = 1.0 / std::hypot(edge.dx, edge.dy);
+      // Each end moves by at most snap_step_ per coordinate, so the edge moves by at most
+      // (|nx| + |ny|) snap_step_ across itself, n its unit normal: (|dx| + |dy|) / length.
+      edge_reach_[static_cast<std::size_t>(i)] =
+          (std::abs(edge.dx) + std::abs(edge.dy)) * snap_step_;
     }
+    if (widening_tags_.empty()) {
+      widening_tags_.assign(kWideningCacheSlots, kNoTriangle);
+      widening_cache_.resize(kWideningCacheSlots * 3 * count);
+    }
+    const std::size_t slot = set_up_ % kWideningCacheSlots;
+    widening_ = widening_cache_.data() + slot * 3 * count;
+    edge_widening_ = widening_ + count;
+    edge_gradient_ = edge_widening_ + count;
+    if (widening_tags_[slot] == set_up_) return;
+    widening_tags_[slot] = set_up_;
+    TriangleGradients(triangle_, gradient_.data());
     for (std::size_t k = 0; k < count; ++k) {
-      if (modes_[k] == Interpolation::kFlat) {
+      if (modes_[k] == Interpolation::kFlat || exact_interpolation_) {
         widening_[k] = 0.0;
         edge_widening_[k] = 0.0;
+        edge_gradient_[k] = 0.0;
         continue;
       }
       const double largest = LargestVertexValue(triangle_, k);
@@ -446,30 +466,78 @@ class FragmentStage {
           (modes_[k] == Interpolation::kSmooth ? kPerspectiveInterpolationError
                                                : kAffineInterpolationError) *
           0x1p-24;
-      if (exact_interpolation_) {
-        widening_[k] = 0.0;
-        edge_widening_[k] = 0.0;
-        continue;
-      }
       widening_[k] = gradient_[k] * position_error_ + interpolation * largest;
       // A neighbour's value: ours plus both gradients times the distance to the shared edge,
       // with the neighbour's own widening (its gradient and its vertices' largest value).
-      edge_widening_[k] = (gradient_[k] + around) * snap_reach_ + around * position_error_ +
-                          interpolation * around_largest;
+      edge_gradient_[k] = gradient_[k] + around;
+      edge_widening_[k] = around * position_error_ + interpolation * around_largest;
     }
   }
 
-  // Whether the pixel centre (x, y) lies within snap_reach_ of an edge of the current triangle,
-  // where snapping (or the float positions) may give the pixel to a neighbouring triangle.
-  bool NearEdge(double x, double y) const {
+  // The key of the mesh edge between vertices `a` and `b`, either way round.
+  static std::uint64_t EdgeKey(std::uint32_t a, std::uint32_t b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(a) << 32) | b;
+  }
+
+  // The distance from (x, y) to the line through window vertices `a` and `b`, in pixels.
+  double LineDistance(std::uint32_t a, std::uint32_t b, double x, double y) const {
+    const WindowVertex& p = window_[a];
+    const WindowVertex& q = window_[b];
+    const double dx = q.x - p.x;
+    const double dy = q.y - p.y;
+    return std::abs(dx * (y - p.y) - dy * (x - p.x)) / std::hypot(dx, dy);
+  }
+
+  // Whether the disc of radius `radius` around (x, y) meets triangle `t`'s edge lines other than
+  // the one between `a` and `b`, or holds one of its vertices.
+  bool DiscMeetsOtherEdges(std::size_t t, std::uint32_t a, std::uint32_t b, double x, double y,
+                           double radius) const {
+    const std::uint32_t* v = &mesh_.indices[3 * t];
     for (int i = 0; i < 3; ++i) {
-      const Edge& edge = triangle_.edge[static_cast<std::size_t>(i)];
-      const double distance =
-          std::abs(edge(x, y)) * inverse_edge_length_[static_cast<std::size_t>(i)];
-      // The slack covers the rounding of the distance itself (relative 2^-50 of pixel sizes).
-      if (!(distance > snap_reach_ * (1 + 0x1p-40))) return true;
+      const std::uint32_t u = v[i];
+      const std::uint32_t w = v[(i + 1) % 3];
+      if (std::hypot(window_[u].x - x, window_[u].y - y) <= radius) return true;
+      if (EdgeKey(u, w) == EdgeKey(a, b)) continue;
+      if (!(LineDistance(u, w, x, y) > radius)) return true;
     }
     return false;
+  }
+
+  // How far, in pixels, the varyings of the pixel centre (x, y) may be extrapolated from another
+  // triangle's plane (the distance to where that plane agrees with the current one), or 0 if
+  // no other triangle can shade it. It can where the centre lies within an edge's reach
+  // (|edge(x, y)| <= reach times the length): llvmpipe's snapped edge may cross it. If the disc of
+  // radius reach_max (how far any point of a triangle may move) around it meets only the current
+  // triangle and the one across that edge, only that one can, and its plane agrees with ours on
+  // the edge's line: the distance to it. Otherwise any triangle within reach_max may: reach_max.
+  double SnapDistance(double x, double y) const {
+    const double reach_max = kDiagonal * snap_step_ * (1 + 0x1p-40);
+    int near = 0;
+    int near_edge = 0;
+    for (int i = 0; i < 3; ++i) {
+      const Edge& edge = triangle_.edge[static_cast<std::size_t>(i)];
+      // The slack covers the rounding of the comparison itself (relative 2^-50 of pixel sizes).
+      if (!(std::abs(edge(x, y)) > edge_reach_[static_cast<std::size_t>(i)] * (1 + 0x1p-40))) {
+        ++near;
+        near_edge = i;
+      }
+    }
+    if (near == 0) return 0.0;
+    if (near > 1) return reach_max;
+    const std::uint32_t a = triangle_.vertex[static_cast<std::size_t>(near_edge + 1) % 3];
+    const std::uint32_t b = triangle_.vertex[static_cast<std::size_t>(near_edge + 2) % 3];
+    const auto [first, last] =
+        std::equal_range(edge_triangles_.begin(), edge_triangles_.end(),
+                         std::pair<std::uint64_t, std::size_t>(EdgeKey(a, b), 0),
+                         [](const auto& l, const auto& r) { return l.first < r.first; });
+    if (last - first != 2) return reach_max;  // a boundary or non-manifold edge
+    const std::size_t other = first->second == set_up_ ? (first + 1)->second : first->second;
+    if (DiscMeetsOtherEdges(set_up_, a, b, x, y, reach_max) ||
+        DiscMeetsOtherEdges(other, a, b, x, y, reach_max)) {
+      return reach_max;
+    }
+    return LineDistance(a, b, x, y) * (1 + 0x1p-40);
   }
 
   // The varying bands at the current barycentrics: the exact weights applied to the vertex
@@ -480,7 +548,7 @@ class FragmentStage {
     for (int i = 0; i < 3; ++i) perspective[i] = barycentric_[i] * triangle_.inverse_w[i];
     const double sum = perspective[0] + perspective[1] + perspective[2];
     for (int i = 0; i < 3; ++i) perspective[i] /= sum;
-    const bool near_edge = NearEdge(centre_x_, centre_y_);
+    const double snap_distance = SnapDistance(centre_x_, centre_y_);
     for (std::size_t k = 0; k < count; ++k) {
       if (modes_[k] == Interpolation::kFlat) {
         fragment_bands_[k] = vertex_bands_[triangle_.provoking * count + k];
@@ -503,8 +571,10 @@ class FragmentStage {
         fragment_bands_[k] = Interval::Bounds(-INFINITY, INFINITY);
       } else {
         // The double sums themselves round: a relative 2^-50 covers them.
-        const double slack = widening_[k] + (near_edge ? edge_widening_[k] : 0.0) +
-                             (std::abs(lo) + std::abs(hi)) * 0x1p-50;
+        const double slack =
+            widening_[k] +
+            (snap_distance > 0 ? edge_gradient_[k] * snap_distance + edge_widening_[k] : 0.0) +
+            (std::abs(lo) + std::abs(hi)) * 0x1p-50;
         fragment_bands_[k] = Interval::Bounds(lo - slack, hi + slack);
       }
     }
@@ -516,17 +586,24 @@ class FragmentStage {
   bool exact_interpolation_;  // DrawState::exact_interpolation
   std::size_t width_;
   double position_error_;  // pixels
-  double snap_reach_;      // pixels: how far an edge llvmpipe rasterises may lie from ours
+  double snap_step_;  // pixels: how far a vertex llvmpipe rasterises may lie from ours, per axis
   std::vector<double> fragment_varyings_;
   std::vector<Interval> fragment_bands_;
-  std::vector<double> widening_;          // per varying, everywhere in the current triangle
-  std::vector<double> edge_widening_;     // per varying, more within snap_reach_ of an edge
-  std::vector<double> gradient_;          // per varying, the current triangle's
+  // Triangles whose widening SetUpWidening keeps at once (a slot is triangle % this).
+  static constexpr std::size_t kWideningCacheSlots = 256;
+  std::vector<double> widening_cache_;      // per slot: widening_, edge_widening_, edge_gradient_
+  std::vector<std::size_t> widening_tags_;  // per slot: its triangle, or kNoTriangle
+  double* widening_ = nullptr;              // per varying, everywhere in the current triangle
+  double* edge_widening_ = nullptr;  // per varying, the neighbour's own widening near an edge
+  double* edge_gradient_ = nullptr;  // per varying, both gradients (times the reach near an edge)
+  std::vector<double> gradient_;     // per varying, the current triangle's
   std::vector<double> vertex_gradients_;  // per vertex and varying, see SetUpVertexGradients
   std::vector<double> vertex_largest_;    // per vertex and varying, see SetUpVertexGradients
   bool vertex_gradients_ready_ = false;
-  std::array<double, 3> inverse_edge_length_{};
-  double centre_x_ = 0.0;  // the pixel centre of the last Shade()
+  // Per drawn triangle's edge: its EdgeKey and the triangle, sorted (see SnapDistance).
+  std::vector<std::pair<std::uint64_t, std::size_t>> edge_triangles_;
+  std::array<double, 3> edge_reach_{};  // per edge: how far it may move, times its length
+  double centre_x_ = 0.0;               // the pixel centre of the last Shade()
   double centre_y_ = 0.0;
   std::array<double, 3> barycentric_{};
   Triangle triangle_{};

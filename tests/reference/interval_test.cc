@@ -522,16 +522,17 @@ TEST(IntervalVectorTest, NormalizeContainsFloatResultsOverItsInputBox) {
 }
 
 TEST(IntervalVectorTest, NormalizeIsTighterThanComponentwiseDivision) {
-  // v = (0.6, 0, 0.8) +- 2^-20: moving v_x moves the length the same way, which the
-  // componentwise form ignores.
-  const double e = 0x1p-20;
+  // v = (0.6, 0, 0.8) +- e, e = 2^-16 far above the rounding: moving v_x moves the length the
+  // same way. To first order the correlated x spans (1 - 0.36 + 0.48) e = 1.12 e against the
+  // componentwise e + 0.6 (0.6 + 0.8) e = 1.84 e (ratio 0.61), z 0.84 e against 2.12 e (0.40).
+  const double e = 0x1p-16;
   const IntervalVec3 v(Of(0.6 - e, 0.6 + e), Of(-e, e), Of(0.8 - e, 0.8 + e));
   const IntervalVec3 tight = Normalize(v);
   const IntervalVec3 loose = NormalizeComponentwise(v);
   EXPECT_TRUE(Contains(tight.x, 0.6f));
   EXPECT_TRUE(Contains(tight.z, 0.8f));
-  EXPECT_LT(tight.x.Width(), 0.75 * loose.x.Width());
-  EXPECT_LT(tight.z.Width(), 0.6 * loose.z.Width());
+  EXPECT_LT(tight.x.Width(), 0.65 * loose.x.Width());
+  EXPECT_LT(tight.z.Width(), 0.45 * loose.z.Width());
 }
 
 TEST(IntervalVectorTest, NormalizeOfAnUnboundedComponentIsComponentwise) {

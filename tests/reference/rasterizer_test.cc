@@ -297,42 +297,47 @@ TEST(RasterizerTest, NoPerspectiveVaryingIsScreenLinear) {
   EXPECT_DOUBLE_EQ(image.rgba[At(3, 1)].g, 7.0 / 16.0);
 }
 
-// The window quad as two triangles sharing the diagonal (0,0)-(8,8): r rises as (x - y) / 8 in
-// the lower-right one (|dr/dx| + |dr/dy| = 1/4) and is 0 in the upper-left one.
+// The window quad as two triangles sharing the near-diagonal from (0, 1/1024) to (8, 8): r rises
+// from 0 to 1 toward (8, 0) in the lower-right one (|dr/dx| + |dr/dy| about 1/4) and is 0 in the
+// upper-left one.
 Mesh CreasedQuad() {
   Mesh mesh;
-  mesh.vertices = {AtWindow(0, 0), AtWindow(kSize, 0, 1, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f)),
-                   AtWindow(kSize, kSize), AtWindow(0, kSize)};
+  mesh.vertices = {AtWindow(0, 1.0 / 1024),
+                   AtWindow(kSize, 0, 1, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f)), AtWindow(kSize, kSize),
+                   AtWindow(0, kSize)};
   mesh.indices = {0, 1, 2, 0, 2, 3};
   return mesh;
 }
 
-TEST(RasterizerTest, SnappingWidensTheBandOnlyNearAnEdge) {
-  // Pixel (3, 3)'s centre lies on the diagonal, where llvmpipe's snapped edge may hand it to
-  // either triangle: its band holds both planes' extrapolation over the snap reach (both
-  // gradients, 1/4 + 0, times at least sqrt(2) / 512 px each side). Pixel (6, 1), 1.5 px and
-  // more from every edge, keeps the float-position and interpolation error alone (under 1e-5).
+TEST(RasterizerTest, SnappingWidensTheBandOnlyNearAnEdgeByTheDistanceToIt) {
+  // Pixel (3, 3)'s centre lies 4.5 / 1024 / |(8, 8 - 1/1024)| = 3.9e-4 px below the shared edge,
+  // within llvmpipe's snap reach: the upper triangle may shade it, its plane agreeing with ours
+  // on the edge, so the band holds both extrapolated over that distance: (1/4 + 1/4) times it
+  // each side (not times the whole reach, 2.8e-3 px). Pixel (6, 1), 1 px and more from every
+  // edge, keeps the float-position and interpolation error alone (under 1e-5).
   TestModel model;
   ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
   ASSERT_TRUE(Draw(model, CreasedQuad(), image, DrawState{.bands = true}));
+  const double distance = 4.5 / 1024 / std::hypot(8.0, 8.0 - 1.0 / 1024);
   const PixelBand& edge = image.bands[At(3, 3)];
   const PixelBand& inside = image.bands[At(6, 1)];
-  EXPECT_GE(edge.hi[0] - edge.lo[0], 2 * 0.25 * std::sqrt(2.0) / 512);
+  EXPECT_GE(edge.hi[0] - edge.lo[0], 0.99 * 2 * 0.5 * distance);
+  EXPECT_LE(edge.hi[0] - edge.lo[0], 1.01 * 2 * 0.5 * distance + 1e-5);
   EXPECT_LT(inside.hi[0] - inside.lo[0], 1e-5);
   EXPECT_LE(inside.lo[0], image.rgba[At(6, 1)].r);
   EXPECT_GE(inside.hi[0], image.rgba[At(6, 1)].r);
 }
 
 TEST(RasterizerTest, ExactInterpolationLeavesTheVaryingsAsTheirVertexBandsGive) {
-  // A diagnostic: without interpolation and position error, r = 5/8 at (6, 1) is known to the
-  // double sums' rounding, within the floats either side of it.
+  // A diagnostic: without interpolation and position error, r at (6, 1) is known to the double
+  // sums' rounding, within the floats either side of it.
   TestModel model;
   ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
   ASSERT_TRUE(
       Draw(model, CreasedQuad(), image, DrawState{.bands = true, .exact_interpolation = true}));
   const PixelBand& inside = image.bands[At(6, 1)];
-  EXPECT_LE(inside.lo[0], 0.625f);
-  EXPECT_GE(inside.hi[0], 0.625f);
+  EXPECT_LE(inside.lo[0], image.rgba[At(6, 1)].r);
+  EXPECT_GE(inside.hi[0], image.rgba[At(6, 1)].r);
   EXPECT_LE(inside.hi[0] - inside.lo[0], 2 * 0x1p-24);
 }
 
