@@ -356,6 +356,7 @@ class FragmentStage {
     const double w_min = std::min({p[0]->w, p[1]->w, p[2]->w});
     const double w_max = std::max({p[0]->w, p[1]->w, p[2]->w});
     const double stretch = w_max / w_min;  // perspective-correct gradients differ by at most this
+    const double scale = stretch / std::abs(det);
     const std::size_t count = modes_.size();
     for (std::size_t k = 0; k < count; ++k) {
       if (modes_[k] == Interpolation::kFlat) {
@@ -364,11 +365,9 @@ class FragmentStage {
       }
       std::array<double, 3> v;
       for (int i = 0; i < 3; ++i) v[i] = vertex_varyings_[triangle.vertex[i] * count + k];
-      const double dx =
-          ((v[1] - v[0]) * (p[2]->y - p[0]->y) - (v[2] - v[0]) * (p[1]->y - p[0]->y)) / det;
-      const double dy =
-          ((v[2] - v[0]) * (p[1]->x - p[0]->x) - (v[1] - v[0]) * (p[2]->x - p[0]->x)) / det;
-      gradient[k] = (std::abs(dx) + std::abs(dy)) * stretch;
+      const double dx = (v[1] - v[0]) * (p[2]->y - p[0]->y) - (v[2] - v[0]) * (p[1]->y - p[0]->y);
+      const double dy = (v[2] - v[0]) * (p[1]->x - p[0]->x) - (v[1] - v[0]) * (p[2]->x - p[0]->x);
+      gradient[k] = (std::abs(dx) + std::abs(dy)) * scale;
     }
   }
 
@@ -383,40 +382,29 @@ class FragmentStage {
     return largest;
   }
 
-  // Per mesh vertex and varying, the largest gradient (and vertex value) of the triangles around it
-  // (computed once per draw): any triangle that llvmpipe's snapping may let shade a pixel of the
-  // current one shares a vertex with it.
-  void SetUpVertexGradients() {
+  // Per varying, the largest gradient and vertex value over the draw's triangles (computed once
+  // per draw): a bound for any triangle that llvmpipe's snapping may let shade a pixel of the
+  // current one.
+  void SetUpDrawMaxima() {
     const std::size_t count = modes_.size();
-    vertex_gradients_.assign(mesh_.vertices.size() * count, 0.0);
-    vertex_largest_.assign(mesh_.vertices.size() * count, 0.0);
+    draw_gradient_.assign(count, 0.0);
+    draw_largest_.assign(count, 0.0);
     std::vector<double> gradient(count);
-    std::vector<double> largest(count);
-    Triangle triangle;
+    // Only the vertices matter for the gradients; a triangle of zero area is not drawn.
+    Triangle triangle{};
     for (std::size_t t = 0; t < mesh_.indices.size() / 3; ++t) {
-      if (!SetUpTriangle(window_, mesh_.indices[3 * t], mesh_.indices[3 * t + 1],
-                         mesh_.indices[3 * t + 2], provoking_first_, triangle)) {
-        continue;
-      }
-      for (int i = 0; i < 3; ++i) {
-        edge_triangles_.emplace_back(
-            EdgeKey(mesh_.indices[3 * t + static_cast<std::size_t>(i)],
-                    mesh_.indices[3 * t + static_cast<std::size_t>(i + 1) % 3]),
-            t);
-      }
+      for (std::size_t i = 0; i < 3; ++i) triangle.vertex[i] = mesh_.indices[3 * t + i];
+      const WindowVertex& a = window_[triangle.vertex[0]];
+      const WindowVertex& b = window_[triangle.vertex[1]];
+      const WindowVertex& c = window_[triangle.vertex[2]];
+      if (!((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y) != 0)) continue;
       TriangleGradients(triangle, gradient.data());
-      for (std::size_t k = 0; k < count; ++k) largest[k] = LargestVertexValue(triangle, k);
-      for (int i = 0; i < 3; ++i) {
-        double* around = vertex_gradients_.data() + triangle.vertex[i] * count;
-        double* around_largest = vertex_largest_.data() + triangle.vertex[i] * count;
-        for (std::size_t k = 0; k < count; ++k) {
-          around[k] = std::max(around[k], gradient[k]);
-          around_largest[k] = std::max(around_largest[k], largest[k]);
-        }
+      for (std::size_t k = 0; k < count; ++k) {
+        draw_gradient_[k] = std::max(draw_gradient_[k], gradient[k]);
+        draw_largest_[k] = std::max(draw_largest_[k], LargestVertexValue(triangle, k));
       }
     }
-    std::sort(edge_triangles_.begin(), edge_triangles_.end());
-    vertex_gradients_ready_ = true;
+    draw_maxima_ready_ = true;
   }
 
   // Per varying of the current triangle: how much its interpolated value may move when the
@@ -427,7 +415,7 @@ class FragmentStage {
   // direct-mapped cache of kWideningCacheSlots triangles: the pixel loop returns to the
   // triangles of the row below every row.
   void SetUpWidening() {
-    if (!vertex_gradients_ready_) SetUpVertexGradients();
+    if (!draw_maxima_ready_) SetUpDrawMaxima();
     const std::size_t count = modes_.size();
     for (int i = 0; i < 3; ++i) {
       const Edge& edge = triangle_.edge[static_cast<std::size_t>(i)];
@@ -455,13 +443,8 @@ class FragmentStage {
         continue;
       }
       const double largest = LargestVertexValue(triangle_, k);
-      double around = 0.0;
-      double around_largest = 0.0;
-      for (int i = 0; i < 3; ++i) {
-        const std::size_t vertex = triangle_.vertex[i];
-        around = std::max(around, vertex_gradients_[vertex * count + k]);
-        around_largest = std::max(around_largest, vertex_largest_[vertex * count + k]);
-      }
+      const double around = draw_gradient_[k];
+      const double around_largest = draw_largest_[k];
       const double interpolation =
           (modes_[k] == Interpolation::kSmooth ? kPerspectiveInterpolationError
                                                : kAffineInterpolationError) *
@@ -472,6 +455,24 @@ class FragmentStage {
       edge_gradient_[k] = gradient_[k] + around;
       edge_widening_[k] = around * position_error_ + interpolation * around_largest;
     }
+  }
+
+  // Every drawn triangle's edges with the triangle, sorted by EdgeKey (once per draw, at the
+  // first pixel near an edge).
+  void SetUpEdgeTriangles() {
+    Triangle triangle;
+    edge_triangles_.reserve(mesh_.indices.size());
+    for (std::size_t t = 0; t < mesh_.indices.size() / 3; ++t) {
+      if (!SetUpTriangle(window_, mesh_.indices[3 * t], mesh_.indices[3 * t + 1],
+                         mesh_.indices[3 * t + 2], provoking_first_, triangle)) {
+        continue;
+      }
+      for (std::size_t i = 0; i < 3; ++i) {
+        edge_triangles_.emplace_back(
+            EdgeKey(mesh_.indices[3 * t + i], mesh_.indices[3 * t + (i + 1) % 3]), t);
+      }
+    }
+    std::sort(edge_triangles_.begin(), edge_triangles_.end());
   }
 
   // The key of the mesh edge between vertices `a` and `b`, either way round.
@@ -511,7 +512,7 @@ class FragmentStage {
   // radius reach_max (how far any point of a triangle may move) around it meets only the current
   // triangle and the one across that edge, only that one can, and its plane agrees with ours on
   // the edge's line: the distance to it. Otherwise any triangle within reach_max may: reach_max.
-  double SnapDistance(double x, double y) const {
+  double SnapDistance(double x, double y) {
     const double reach_max = kDiagonal * snap_step_ * (1 + 0x1p-40);
     int near = 0;
     int near_edge = 0;
@@ -525,6 +526,7 @@ class FragmentStage {
     }
     if (near == 0) return 0.0;
     if (near > 1) return reach_max;
+    if (edge_triangles_.empty()) SetUpEdgeTriangles();
     const std::uint32_t a = triangle_.vertex[static_cast<std::size_t>(near_edge + 1) % 3];
     const std::uint32_t b = triangle_.vertex[static_cast<std::size_t>(near_edge + 2) % 3];
     const auto [first, last] =
@@ -594,12 +596,12 @@ class FragmentStage {
   std::vector<double> widening_cache_;      // per slot: widening_, edge_widening_, edge_gradient_
   std::vector<std::size_t> widening_tags_;  // per slot: its triangle, or kNoTriangle
   double* widening_ = nullptr;              // per varying, everywhere in the current triangle
-  double* edge_widening_ = nullptr;  // per varying, the neighbour's own widening near an edge
-  double* edge_gradient_ = nullptr;  // per varying, both gradients (times the reach near an edge)
-  std::vector<double> gradient_;     // per varying, the current triangle's
-  std::vector<double> vertex_gradients_;  // per vertex and varying, see SetUpVertexGradients
-  std::vector<double> vertex_largest_;    // per vertex and varying, see SetUpVertexGradients
-  bool vertex_gradients_ready_ = false;
+  double* edge_widening_ = nullptr;    // per varying, the neighbour's own widening near an edge
+  double* edge_gradient_ = nullptr;    // per varying, both gradients (times the reach near an edge)
+  std::vector<double> gradient_;       // per varying, the current triangle's
+  std::vector<double> draw_gradient_;  // per varying, see SetUpDrawMaxima
+  std::vector<double> draw_largest_;   // per varying, see SetUpDrawMaxima
+  bool draw_maxima_ready_ = false;
   // Per drawn triangle's edge: its EdgeKey and the triangle, sorted (see SnapDistance).
   std::vector<std::pair<std::uint64_t, std::size_t>> edge_triangles_;
   std::array<double, 3> edge_reach_{};  // per edge: how far it may move, times its length
