@@ -282,7 +282,7 @@ class FragmentStage {
   FragmentStage(const ShaderModel& model, const Mesh& mesh, const std::vector<WindowVertex>& window,
                 const std::vector<double>& vertex_varyings,
                 const std::vector<Interval>& vertex_bands, bool provoking_first, int width,
-                int height)
+                int height, bool exact_interpolation = false)
       : model_(model),
         modes_(model.varyings()),
         mesh_(mesh),
@@ -290,11 +290,13 @@ class FragmentStage {
         vertex_varyings_(vertex_varyings),
         vertex_bands_(vertex_bands),
         provoking_first_(provoking_first),
+        exact_interpolation_(exact_interpolation),
         width_(static_cast<std::size_t>(width)),
-        position_error_(kSnapPixels + kWindowPositionUlps * 0x1p-24 * std::max(width, height)),
+        position_error_(kWindowPositionUlps * 0x1p-24 * std::max(width, height)),
+        snap_step_(kSnapPixels + position_error_),
         fragment_varyings_(modes_.size()),
         fragment_bands_(modes_.size()),
-        widening_(modes_.size()) {}
+        gradient_(modes_.size()) {}
 
   /// The colour triangle `t` shades at the centre of `pixel`, which it covers.
   glm::dvec4 Shade(std::size_t t, std::size_t pixel) {
@@ -306,6 +308,8 @@ class FragmentStage {
     const double centre_x = static_cast<double>(pixel % width_) + kPixelCentre;
     const double centre_y = static_cast<double>(pixel / width_) + kPixelCentre;
     Covers(triangle_, centre_x, centre_y, barycentric_);
+    centre_x_ = centre_x;
+    centre_y_ = centre_y;
     Interpolate(triangle_, barycentric_, modes_, vertex_varyings_, fragment_varyings_.data());
     return model_.Fragment(fragment_varyings_.data());
   }
@@ -358,46 +362,211 @@ class FragmentStage {
   const std::vector<WindowVertex>& window_;
   // How far, in pixels, the GPU's float window position of a vertex may lie from the reference's
   // double one: the float MVP product, the divide by w and the viewport each lose a few ULPs of
-  // the clip coordinates; 8 ULPs of the larger image dimension bounds their sum.
+  // the clip coordinates; 8 ULPs of the larger image dimension bounds their sum (and the
+  // roundings of llvmpipe's plane evaluation from the framebuffer origin, a few ULPs of x and y).
   static constexpr double kWindowPositionUlps = 8.0;
-  // llvmpipe snaps window positions to 1/256 pixel (its rasteriser's fixed point) and sets up
-  // the attribute planes from the snapped vertices, so a vertex may also move by half a step.
+  // llvmpipe snaps window positions to 1/256 pixel for coverage only (half a step per coordinate
+  // at most); its attribute planes come from the unsnapped float vertices (lp_setup_tri.c passes
+  // them to the setup function). So snapping matters only where it can move a triangle's edge
+  // across a pixel centre: there the neighbouring triangle's plane may shade the pixel.
   static constexpr double kSnapPixels = 1.0 / 512.0;
+  // Euclidean length of a per-coordinate displacement bound: how far a point moves at most.
+  static constexpr double kDiagonal = 1.4142135623730951;
 
-  // Per varying of the current triangle: how much its interpolated value may move when the
-  // vertices move by position_error_ (its screen gradient, times the perspective's stretch),
-  // plus llvmpipe's interpolation error.
-  void SetUpWidening() {
+  // Per varying of triangle `t` (set up into `triangle`): its screen gradient |da/dx| + |da/dy|
+  // times the perspective's stretch, into `gradient`.
+  void TriangleGradients(const Triangle& triangle, double* gradient) const {
     std::array<const WindowVertex*, 3> p;
-    for (int i = 0; i < 3; ++i) p[i] = &window_[triangle_.vertex[i]];
+    for (int i = 0; i < 3; ++i) p[i] = &window_[triangle.vertex[i]];
     const double det =
         (p[1]->x - p[0]->x) * (p[2]->y - p[0]->y) - (p[2]->x - p[0]->x) * (p[1]->y - p[0]->y);
     const double w_min = std::min({p[0]->w, p[1]->w, p[2]->w});
     const double w_max = std::max({p[0]->w, p[1]->w, p[2]->w});
     const double stretch = w_max / w_min;  // perspective-correct gradients differ by at most this
+    const double scale = stretch / std::abs(det);
     const std::size_t count = modes_.size();
     for (std::size_t k = 0; k < count; ++k) {
       if (modes_[k] == Interpolation::kFlat) {
-        widening_[k] = 0.0;
+        gradient[k] = 0.0;
         continue;
       }
       std::array<double, 3> v;
-      double largest = 0.0;
-      for (int i = 0; i < 3; ++i) {
-        const Interval& band = vertex_bands_[triangle_.vertex[i] * count + k];
-        v[i] = vertex_varyings_[triangle_.vertex[i] * count + k];
-        largest = std::max({largest, std::abs(band.lo()), std::abs(band.hi())});
-      }
-      const double dx =
-          ((v[1] - v[0]) * (p[2]->y - p[0]->y) - (v[2] - v[0]) * (p[1]->y - p[0]->y)) / det;
-      const double dy =
-          ((v[2] - v[0]) * (p[1]->x - p[0]->x) - (v[1] - v[0]) * (p[2]->x - p[0]->x)) / det;
-      const double gradient = (std::abs(dx) + std::abs(dy)) * stretch;
-      const double interpolation = modes_[k] == Interpolation::kSmooth
-                                       ? kPerspectiveInterpolationError
-                                       : kAffineInterpolationError;
-      widening_[k] = gradient * position_error_ + interpolation * 0x1p-24 * largest;
+      for (int i = 0; i < 3; ++i) v[i] = vertex_varyings_[triangle.vertex[i] * count + k];
+      const double dx = (v[1] - v[0]) * (p[2]->y - p[0]->y) - (v[2] - v[0]) * (p[1]->y - p[0]->y);
+      const double dy = (v[2] - v[0]) * (p[1]->x - p[0]->x) - (v[1] - v[0]) * (p[2]->x - p[0]->x);
+      gradient[k] = (std::abs(dx) + std::abs(dy)) * scale;
     }
+  }
+
+  // The largest magnitude of varying `k` in the bands of `triangle`'s vertices.
+  double LargestVertexValue(const Triangle& triangle, std::size_t k) const {
+    const std::size_t count = modes_.size();
+    double largest = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const Interval& band = vertex_bands_[triangle.vertex[i] * count + k];
+      largest = std::max({largest, std::abs(band.lo()), std::abs(band.hi())});
+    }
+    return largest;
+  }
+
+  // Per varying, the largest gradient and vertex value over the draw's triangles (computed once
+  // per draw): a bound for any triangle that llvmpipe's snapping may let shade a pixel of the
+  // current one.
+  void SetUpDrawMaxima() {
+    const std::size_t count = modes_.size();
+    draw_gradient_.assign(count, 0.0);
+    draw_largest_.assign(count, 0.0);
+    std::vector<double> gradient(count);
+    // Only the vertices matter for the gradients; a triangle of zero area is not drawn.
+    Triangle triangle{};
+    for (std::size_t t = 0; t < mesh_.indices.size() / 3; ++t) {
+      for (std::size_t i = 0; i < 3; ++i) triangle.vertex[i] = mesh_.indices[3 * t + i];
+      const WindowVertex& a = window_[triangle.vertex[0]];
+      const WindowVertex& b = window_[triangle.vertex[1]];
+      const WindowVertex& c = window_[triangle.vertex[2]];
+      if (!((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y) != 0)) continue;
+      TriangleGradients(triangle, gradient.data());
+      for (std::size_t k = 0; k < count; ++k) {
+        draw_gradient_[k] = std::max(draw_gradient_[k], gradient[k]);
+        draw_largest_[k] = std::max(draw_largest_[k], LargestVertexValue(triangle, k));
+      }
+    }
+    draw_maxima_ready_ = true;
+  }
+
+  // Per varying of the current triangle: how much its interpolated value may move when the
+  // vertices move by position_error_ (its screen gradient, times the perspective's stretch),
+  // plus llvmpipe's interpolation error; and, for pixels SnapDistance finds near an edge, how much
+  // more a neighbouring triangle's plane may differ there (both planes agree on the shared edge,
+  // so by at most the sum of their gradients times the distance). Kept in widening_cache_, a
+  // direct-mapped cache of kWideningCacheSlots triangles: the pixel loop returns to the
+  // triangles of the row below every row.
+  void SetUpWidening() {
+    if (!draw_maxima_ready_) SetUpDrawMaxima();
+    const std::size_t count = modes_.size();
+    for (int i = 0; i < 3; ++i) {
+      const Edge& edge = triangle_.edge[static_cast<std::size_t>(i)];
+      // Each end moves by at most snap_step_ per coordinate, so the edge moves by at most
+      // (|nx| + |ny|) snap_step_ across itself, n its unit normal: (|dx| + |dy|) / length.
+      edge_reach_[static_cast<std::size_t>(i)] =
+          (std::abs(edge.dx) + std::abs(edge.dy)) * snap_step_;
+    }
+    if (widening_tags_.empty()) {
+      widening_tags_.assign(kWideningCacheSlots, kNoTriangle);
+      widening_cache_.resize(kWideningCacheSlots * 3 * count);
+    }
+    const std::size_t slot = set_up_ % kWideningCacheSlots;
+    widening_ = widening_cache_.data() + slot * 3 * count;
+    edge_widening_ = widening_ + count;
+    edge_gradient_ = edge_widening_ + count;
+    if (widening_tags_[slot] == set_up_) return;
+    widening_tags_[slot] = set_up_;
+    TriangleGradients(triangle_, gradient_.data());
+    for (std::size_t k = 0; k < count; ++k) {
+      if (modes_[k] == Interpolation::kFlat || exact_interpolation_) {
+        widening_[k] = 0.0;
+        edge_widening_[k] = 0.0;
+        edge_gradient_[k] = 0.0;
+        continue;
+      }
+      const double largest = LargestVertexValue(triangle_, k);
+      const double around = draw_gradient_[k];
+      const double around_largest = draw_largest_[k];
+      const double interpolation =
+          (modes_[k] == Interpolation::kSmooth ? kPerspectiveInterpolationError
+                                               : kAffineInterpolationError) *
+          0x1p-24;
+      widening_[k] = gradient_[k] * position_error_ + interpolation * largest;
+      // A neighbour's value: ours plus both gradients times the distance to the shared edge,
+      // with the neighbour's own widening (its gradient and its vertices' largest value).
+      edge_gradient_[k] = gradient_[k] + around;
+      edge_widening_[k] = around * position_error_ + interpolation * around_largest;
+    }
+  }
+
+  // Every drawn triangle's edges with the triangle, sorted by EdgeKey (once per draw, at the
+  // first pixel near an edge).
+  void SetUpEdgeTriangles() {
+    Triangle triangle;
+    edge_triangles_.reserve(mesh_.indices.size());
+    for (std::size_t t = 0; t < mesh_.indices.size() / 3; ++t) {
+      if (!SetUpTriangle(window_, mesh_.indices[3 * t], mesh_.indices[3 * t + 1],
+                         mesh_.indices[3 * t + 2], provoking_first_, triangle)) {
+        continue;
+      }
+      for (std::size_t i = 0; i < 3; ++i) {
+        edge_triangles_.emplace_back(
+            EdgeKey(mesh_.indices[3 * t + i], mesh_.indices[3 * t + (i + 1) % 3]), t);
+      }
+    }
+    std::sort(edge_triangles_.begin(), edge_triangles_.end());
+  }
+
+  // The key of the mesh edge between vertices `a` and `b`, either way round.
+  static std::uint64_t EdgeKey(std::uint32_t a, std::uint32_t b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(a) << 32) | b;
+  }
+
+  // The distance from (x, y) to the line through window vertices `a` and `b`, in pixels.
+  double LineDistance(std::uint32_t a, std::uint32_t b, double x, double y) const {
+    const WindowVertex& p = window_[a];
+    const WindowVertex& q = window_[b];
+    const double dx = q.x - p.x;
+    const double dy = q.y - p.y;
+    return std::abs(dx * (y - p.y) - dy * (x - p.x)) / std::hypot(dx, dy);
+  }
+
+  // Whether the disc of radius `radius` around (x, y) meets triangle `t`'s edge lines other than
+  // the one between `a` and `b`, or holds one of its vertices.
+  bool DiscMeetsOtherEdges(std::size_t t, std::uint32_t a, std::uint32_t b, double x, double y,
+                           double radius) const {
+    const std::uint32_t* v = &mesh_.indices[3 * t];
+    for (int i = 0; i < 3; ++i) {
+      const std::uint32_t u = v[i];
+      const std::uint32_t w = v[(i + 1) % 3];
+      if (std::hypot(window_[u].x - x, window_[u].y - y) <= radius) return true;
+      if (EdgeKey(u, w) == EdgeKey(a, b)) continue;
+      if (!(LineDistance(u, w, x, y) > radius)) return true;
+    }
+    return false;
+  }
+
+  // How far, in pixels, the varyings of the pixel centre (x, y) may be extrapolated from another
+  // triangle's plane (the distance to where that plane agrees with the current one), or 0 if
+  // no other triangle can shade it. It can where the centre lies within an edge's reach
+  // (|edge(x, y)| <= reach times the length): llvmpipe's snapped edge may cross it. If the disc of
+  // radius reach_max (how far any point of a triangle may move) around it meets only the current
+  // triangle and the one across that edge, only that one can, and its plane agrees with ours on
+  // the edge's line: the distance to it. Otherwise any triangle within reach_max may: reach_max.
+  double SnapDistance(double x, double y) {
+    const double reach_max = kDiagonal * snap_step_ * (1 + 0x1p-40);
+    int near = 0;
+    int near_edge = 0;
+    for (int i = 0; i < 3; ++i) {
+      const Edge& edge = triangle_.edge[static_cast<std::size_t>(i)];
+      // The slack covers the rounding of the comparison itself (relative 2^-50 of pixel sizes).
+      if (!(std::abs(edge(x, y)) > edge_reach_[static_cast<std::size_t>(i)] * (1 + 0x1p-40))) {
+        ++near;
+        near_edge = i;
+      }
+    }
+    if (near == 0) return 0.0;
+    if (near > 1) return reach_max;
+    if (edge_triangles_.empty()) SetUpEdgeTriangles();
+    const std::uint32_t a = triangle_.vertex[static_cast<std::size_t>(near_edge + 1) % 3];
+    const std::uint32_t b = triangle_.vertex[static_cast<std::size_t>(near_edge + 2) % 3];
+    const auto [first, last] =
+        std::equal_range(edge_triangles_.begin(), edge_triangles_.end(),
+                         std::pair<std::uint64_t, std::size_t>(EdgeKey(a, b), 0),
+                         [](const auto& l, const auto& r) { return l.first < r.first; });
+    if (last - first != 2) return reach_max;  // a boundary or non-manifold edge
+    const std::size_t other = first->second == set_up_ ? (first + 1)->second : first->second;
+    if (DiscMeetsOtherEdges(set_up_, a, b, x, y, reach_max) ||
+        DiscMeetsOtherEdges(other, a, b, x, y, reach_max)) {
+      return reach_max;
+    }
+    return LineDistance(a, b, x, y) * (1 + 0x1p-40);
   }
 
   // The varying bands at the current barycentrics: the exact weights applied to the vertex
@@ -408,6 +577,7 @@ class FragmentStage {
     for (int i = 0; i < 3; ++i) perspective[i] = barycentric_[i] * triangle_.inverse_w[i];
     const double sum = perspective[0] + perspective[1] + perspective[2];
     for (int i = 0; i < 3; ++i) perspective[i] /= sum;
+    const double snap_distance = SnapDistance(centre_x_, centre_y_);
     for (std::size_t k = 0; k < count; ++k) {
       if (modes_[k] == Interpolation::kFlat) {
         fragment_bands_[k] = vertex_bands_[triangle_.provoking * count + k];
@@ -430,7 +600,10 @@ class FragmentStage {
         fragment_bands_[k] = Interval::Bounds(-INFINITY, INFINITY);
       } else {
         // The double sums themselves round: a relative 2^-50 covers them.
-        const double slack = widening_[k] + (std::abs(lo) + std::abs(hi)) * 0x1p-50;
+        const double slack =
+            widening_[k] +
+            (snap_distance > 0 ? edge_gradient_[k] * snap_distance + edge_widening_[k] : 0.0) +
+            (std::abs(lo) + std::abs(hi)) * 0x1p-50;
         fragment_bands_[k] = Interval::Bounds(lo - slack, hi + slack);
       }
     }
@@ -439,11 +612,28 @@ class FragmentStage {
   const std::vector<double>& vertex_varyings_;
   const std::vector<Interval>& vertex_bands_;
   bool provoking_first_;
+  bool exact_interpolation_;  // DrawState::exact_interpolation
   std::size_t width_;
   double position_error_;  // pixels
+  double snap_step_;  // pixels: how far a vertex llvmpipe rasterises may lie from ours, per axis
   std::vector<double> fragment_varyings_;
   std::vector<Interval> fragment_bands_;
-  std::vector<double> widening_;
+  // Triangles whose widening SetUpWidening keeps at once (a slot is triangle % this).
+  static constexpr std::size_t kWideningCacheSlots = 256;
+  std::vector<double> widening_cache_;      // per slot: widening_, edge_widening_, edge_gradient_
+  std::vector<std::size_t> widening_tags_;  // per slot: its triangle, or kNoTriangle
+  double* widening_ = nullptr;              // per varying, everywhere in the current triangle
+  double* edge_widening_ = nullptr;    // per varying, the neighbour's own widening near an edge
+  double* edge_gradient_ = nullptr;    // per varying, both gradients (times the reach near an edge)
+  std::vector<double> gradient_;       // per varying, the current triangle's
+  std::vector<double> draw_gradient_;  // per varying, see SetUpDrawMaxima
+  std::vector<double> draw_largest_;   // per varying, see SetUpDrawMaxima
+  bool draw_maxima_ready_ = false;
+  // Per drawn triangle's edge: its EdgeKey and the triangle, sorted (see SnapDistance).
+  std::vector<std::pair<std::uint64_t, std::size_t>> edge_triangles_;
+  std::array<double, 3> edge_reach_{};  // per edge: how far it may move, times its length
+  double centre_x_ = 0.0;               // the pixel centre of the last Shade()
+  double centre_y_ = 0.0;
   std::array<double, 3> barycentric_{};
   Triangle triangle_{};
   std::size_t set_up_ = kNoTriangle;
@@ -934,7 +1124,8 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
     }
   }
   FragmentStage fragments(model, mesh, stage->window, stage->varyings, stage->bands,
-                          state.provoking_first, image.width, image.height);
+                          state.provoking_first, image.width, image.height,
+                          state.exact_interpolation);
   PixelShader shader(fragments, image, state);
   if (state.depth_test) {
     DrawDepthTested(mesh, stage->window, state.provoking_first, shader, image);

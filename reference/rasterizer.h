@@ -102,6 +102,10 @@ struct DrawState {
   // verdict and flags are those the computed band would give.
   const std::vector<float>* actual = nullptr;
   int band_sample = kBandSample;  // with `actual`: ReferenceImage::band_sample
+  // Diagnostics only (reference_bench's share of the band widths): varying bands without
+  // llvmpipe's interpolation error and without the vertices' position error, so the band is the
+  // vertex and fragment stages' arithmetic alone. Not a band to judge a GPU by.
+  bool exact_interpolation = false;
 };
 
 /// What the reference computes at one pixel centre (for `shadecheck explain`).

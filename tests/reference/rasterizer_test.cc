@@ -1,5 +1,6 @@
 #include "reference/rasterizer.h"
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -294,6 +295,50 @@ TEST(RasterizerTest, NoPerspectiveVaryingIsScreenLinear) {
   ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
   ASSERT_TRUE(Draw(model, InterpolationTriangle(), image));
   EXPECT_DOUBLE_EQ(image.rgba[At(3, 1)].g, 7.0 / 16.0);
+}
+
+// The window quad as two triangles sharing the near-diagonal from (0, 1/1024) to (8, 8): r rises
+// from 0 to 1 toward (8, 0) in the lower-right one (|dr/dx| + |dr/dy| about 1/4) and is 0 in the
+// upper-left one.
+Mesh CreasedQuad() {
+  Mesh mesh;
+  mesh.vertices = {AtWindow(0, 1.0 / 1024),
+                   AtWindow(kSize, 0, 1, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f)), AtWindow(kSize, kSize),
+                   AtWindow(0, kSize)};
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  return mesh;
+}
+
+TEST(RasterizerTest, SnappingWidensTheBandOnlyNearAnEdgeByTheDistanceToIt) {
+  // Pixel (3, 3)'s centre lies 4.5 / 1024 / |(8, 8 - 1/1024)| = 3.9e-4 px below the shared edge,
+  // within llvmpipe's snap reach: the upper triangle may shade it, its plane agreeing with ours
+  // on the edge, so the band holds both extrapolated over that distance: (1/4 + 1/4) times it
+  // each side (not times the whole reach, 2.8e-3 px). Pixel (6, 1), 1 px and more from every
+  // edge, keeps the float-position and interpolation error alone (under 1e-5).
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
+  ASSERT_TRUE(Draw(model, CreasedQuad(), image, DrawState{.bands = true}));
+  const double distance = 4.5 / 1024 / std::hypot(8.0, 8.0 - 1.0 / 1024);
+  const PixelBand& edge = image.bands[At(3, 3)];
+  const PixelBand& inside = image.bands[At(6, 1)];
+  EXPECT_GE(edge.hi[0] - edge.lo[0], 0.99 * 2 * 0.5 * distance);
+  EXPECT_LE(edge.hi[0] - edge.lo[0], 1.01 * 2 * 0.5 * distance + 1e-5);
+  EXPECT_LT(inside.hi[0] - inside.lo[0], 1e-5);
+  EXPECT_LE(inside.lo[0], image.rgba[At(6, 1)].r);
+  EXPECT_GE(inside.hi[0], image.rgba[At(6, 1)].r);
+}
+
+TEST(RasterizerTest, ExactInterpolationLeavesTheVaryingsAsTheirVertexBandsGive) {
+  // A diagnostic: without interpolation and position error, r at (6, 1) is known to the double
+  // sums' rounding, within the floats either side of it.
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
+  ASSERT_TRUE(
+      Draw(model, CreasedQuad(), image, DrawState{.bands = true, .exact_interpolation = true}));
+  const PixelBand& inside = image.bands[At(6, 1)];
+  EXPECT_LE(inside.lo[0], image.rgba[At(6, 1)].r);
+  EXPECT_GE(inside.hi[0], image.rgba[At(6, 1)].r);
+  EXPECT_LE(inside.hi[0] - inside.lo[0], 2 * 0x1p-24);
 }
 
 TEST(RasterizerTest, FlatVaryingTakesTheLastVertexOfTheTriangle) {
