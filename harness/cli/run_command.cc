@@ -280,13 +280,7 @@ int RunRunCommand(const RunArgs& args) {
     const CaseSpec& spec = cases[i];
     if (finished.contains(spec.id)) continue;
     if (auto reason = SkipReason(*expectations, spec.id)) {
-      CaseResult result;
-      result.id = spec.id;
-      result.shader = spec.shader;
-      result.path = spec.path;
-      result.description = spec.description;
-      result.status = CaseStatus::kSkip;
-      result.message = *reason;
+      CaseResult result = CaseResultFor(spec, CaseStatus::kSkip, *reason);
       record(result, i);
       continue;
     }

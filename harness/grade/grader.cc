@@ -37,14 +37,8 @@ constexpr int kExecFailed = 127;  // the worker's exit code when the binary cann
 std::string Seconds(double s) { return FormatNumber(s, 3) + " s"; }
 
 CaseResult Placeholder(const CaseSpec& spec, const std::string& submission) {
-  CaseResult result;
-  result.id = spec.id;
+  CaseResult result = CaseResultFor(spec, CaseStatus::kError, "not run");
   result.submission = submission;
-  result.shader = spec.shader;
-  result.path = spec.path;
-  result.description = spec.description;
-  result.status = CaseStatus::kError;
-  result.message = "not run";
   return result;
 }
 

@@ -31,14 +31,7 @@ std::optional<Value> Coerce(const Value& value, ValueType type) {
 std::string Describe(const UniformInfo& u) { return "'" + u.name + "' (" + u.type_name + ")"; }
 
 CaseResult ErrorResult(const CaseSpec& spec, std::string message) {
-  CaseResult result;
-  result.id = spec.id;
-  result.shader = spec.shader;
-  result.path = spec.path;
-  result.description = spec.description;
-  result.status = CaseStatus::kError;
-  result.message = std::move(message);
-  return result;
+  return CaseResultFor(spec, CaseStatus::kError, std::move(message));
 }
 
 std::vector<float> ToFloats(const std::vector<glm::dvec4>& rgba) {
@@ -184,6 +177,17 @@ std::filesystem::path FindSource(const Suite& suite, const std::string& file) {
     }
   }
   return suite.shader_sources / file;
+}
+
+CaseResult CaseResultFor(const CaseSpec& spec, CaseStatus status, std::string message) {
+  CaseResult result;
+  result.id = spec.id;
+  result.shader = spec.shader;
+  result.path = spec.path;
+  result.description = spec.description;
+  result.status = status;
+  result.message = std::move(message);
+  return result;
 }
 
 std::string FrontendsName(const std::vector<Frontend>& frontends) {
@@ -384,11 +388,7 @@ CaseResult Runner::Finish(PreparedCase& p) {
   CompareConfig compare_config = compare_config_;
   if (precision_.unorm8) compare_config.abs_tolerance += 1.0 / kUnorm8Max;  // either rounding
 
-  CaseResult result;
-  result.id = spec.id;
-  result.shader = spec.shader;
-  result.path = spec.path;
-  result.description = spec.description;
+  CaseResult result = CaseResultFor(spec, CaseStatus::kFail);  // the status is decided below
   result.effects = std::move(p.effects);
   result.comparison = Compare(expected, *p.actual, compare_config);
   result.depth_ties = expected.depth_ties;

@@ -66,6 +66,10 @@ struct HarnessPrecision {
   bool bands = true;    // interval bands; false: the double value within kAbsTolerance
 };
 
+/// A result for `spec` carrying its identity (id, shader, path, description), `status` and
+/// `message`, and nothing judged yet: every status that needs no comparison starts from it.
+CaseResult CaseResultFor(const CaseSpec& spec, CaseStatus status, std::string message = {});
+
 /// The front ends' names joined by '+' ("spirv+glsl"), as Environment::frontend holds them.
 std::string FrontendsName(const std::vector<Frontend>& frontends);
 
