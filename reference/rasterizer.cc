@@ -67,6 +67,7 @@ struct Edge {
   double dy;
   double sign;     // +1 or -1
   bool inclusive;  // a top or left edge: a sample exactly on it is inside
+  double norm1;    // |dx| + |dy|: how fast the edge function can change per pixel of x or y
 
   double operator()(double x, double y) const {
     return sign * (dx * (y - origin_y) - dy * (x - origin_x));
@@ -89,7 +90,10 @@ Edge MakeEdge(const WindowVertex& a, const WindowVertex& b) {
   const bool flip = Precedes(b, a);
   const WindowVertex& origin = flip ? b : a;
   const WindowVertex& end = flip ? a : b;
-  return Edge{origin.x, origin.y, end.x - origin.x, end.y - origin.y, flip ? -1.0 : 1.0, inclusive};
+  const double dx = end.x - origin.x;
+  const double dy = end.y - origin.y;
+  return Edge{
+      origin.x, origin.y, dx, dy, flip ? -1.0 : 1.0, inclusive, std::abs(dx) + std::abs(dy)};
 }
 
 /// Whether a point with edge-function value `value` is on the inside of `edge`.
@@ -170,8 +174,8 @@ bool SetUpTriangle(const std::vector<WindowVertex>& window, std::uint32_t i0, st
 
 /// Whether the triangle covers window point (x, y) (inside all edges and the depth range); if
 /// so, `barycentric` holds its screen-space barycentric coordinates.
-bool Covers(const Triangle& triangle, double x, double y, std::array<double, 3>& barycentric) {
-  std::array<double, 3> e;
+bool Covers(const Triangle& triangle, double x, double y, std::array<double, 3>& barycentric,
+            std::array<double, 3>& e) {
   for (int i = 0; i < 3; ++i) {
     e[i] = triangle.edge[i](x, y);
     if (!InsideOf(triangle.edge[i], e[i])) return false;
@@ -182,6 +186,12 @@ bool Covers(const Triangle& triangle, double x, double y, std::array<double, 3>&
   const double z = barycentric[0] * triangle.z_ndc[0] + barycentric[1] * triangle.z_ndc[1] +
                    barycentric[2] * triangle.z_ndc[2];
   return z >= -1 && z <= 1;
+}
+
+/// Covers, without the edge values.
+bool Covers(const Triangle& triangle, double x, double y, std::array<double, 3>& barycentric) {
+  std::array<double, 3> e;
+  return Covers(triangle, x, y, barycentric, e);
 }
 
 /// Whether (x, y) is inside the three edges of `triangle` (Covers without the depth clip).
@@ -296,6 +306,9 @@ class FragmentStage {
         snap_step_(kSnapPixels + position_error_),
         fragment_varyings_(modes_.size()),
         fragment_bands_(modes_.size()),
+        raw_lo_(modes_.size()),
+        raw_hi_(modes_.size()),
+        kind_(modes_.size()),
         gradient_(modes_.size()) {}
 
   /// The colour triangle `t` shades at the centre of `pixel`, which it covers.
@@ -307,7 +320,7 @@ class FragmentStage {
     }
     const double centre_x = static_cast<double>(pixel % width_) + kPixelCentre;
     const double centre_y = static_cast<double>(pixel / width_) + kPixelCentre;
-    Covers(triangle_, centre_x, centre_y, barycentric_);
+    Covers(triangle_, centre_x, centre_y, barycentric_, centre_edges_);
     centre_x_ = centre_x;
     centre_y_ = centre_y;
     Interpolate(triangle_, barycentric_, modes_, vertex_varyings_, fragment_varyings_.data());
@@ -329,12 +342,34 @@ class FragmentStage {
 
   /// The varying bands of the pixel Shade(t, pixel) just shaded (its inputs' boxes).
   const std::vector<Interval>& ShadeBoxes() {
-    if (band_set_up_ != set_up_) {
-      SetUpWidening();
-      band_set_up_ = set_up_;
+    PrepareBands();
+    InterpolateBands(raw_lo_.data(), raw_hi_.data());
+    const std::size_t count = modes_.size();
+    for (std::size_t k = 0; k < count; ++k) {
+      switch (kind_[k]) {
+        case BoxKind::kBounds:
+          fragment_bands_[k] = Interval::Bounds(raw_lo_[k], raw_hi_[k]);
+          break;
+        case BoxKind::kFlat:
+          fragment_bands_[k] = vertex_bands_[triangle_.provoking * count + k];
+          break;
+        case BoxKind::kUndefined:
+          fragment_bands_[k] = Interval::Undefined();
+          break;
+        case BoxKind::kUnbounded:
+          fragment_bands_[k] = Interval::Bounds(-INFINITY, INFINITY);
+          break;
+      }
     }
-    InterpolateBands();
     return fragment_bands_;
+  }
+
+  /// The boxes of ShadeBoxes before their ends are rounded outward to floats (so inside them),
+  /// into `lo` and `hi` (varying_count() each); false, leaving them unspecified, if some box is
+  /// undefined, may be NaN or is unbounded.
+  bool ShadeRawBoxes(double* lo, double* hi) {
+    PrepareBands();
+    return InterpolateBands(lo, hi);
   }
 
   /// The fragment stage's value at varyings `varyings` (any point of some pixel's boxes).
@@ -539,14 +574,15 @@ class FragmentStage {
   // radius reach_max (how far any point of a triangle may move) around it meets only the current
   // triangle and the one across that edge, only that one can, and its plane agrees with ours on
   // the edge's line: the distance to it. Otherwise any triangle within reach_max may: reach_max.
-  double SnapDistance(double x, double y) {
+  // `edges` holds the edge functions' values at (x, y), as Covers computes them.
+  double SnapDistance(double x, double y, const std::array<double, 3>& edges) {
     const double reach_max = kDiagonal * snap_step_ * (1 + 0x1p-40);
     int near = 0;
     int near_edge = 0;
     for (int i = 0; i < 3; ++i) {
-      const Edge& edge = triangle_.edge[static_cast<std::size_t>(i)];
+      const auto e = static_cast<std::size_t>(i);
       // The slack covers the rounding of the comparison itself (relative 2^-50 of pixel sizes).
-      if (!(std::abs(edge(x, y)) > edge_reach_[static_cast<std::size_t>(i)] * (1 + 0x1p-40))) {
+      if (!(std::abs(edges[e]) > edge_reach_[e] * (1 + 0x1p-40))) {
         ++near;
         near_edge = i;
       }
@@ -569,18 +605,41 @@ class FragmentStage {
     return LineDistance(a, b, x, y) * (1 + 0x1p-40);
   }
 
+  // How InterpolateBands found a varying's box.
+  enum class BoxKind : std::uint8_t {
+    kBounds,     // [lo, hi], to be rounded outward to floats
+    kFlat,       // the provoking vertex's band as it is
+    kUndefined,  // some vertex band is undefined
+    kUnbounded,  // some vertex band may be NaN, or the sum overflowed
+  };
+
+  void PrepareBands() {
+    if (band_set_up_ != set_up_) {
+      SetUpWidening();
+      band_set_up_ = set_up_;
+    }
+  }
+
   // The varying bands at the current barycentrics: the exact weights applied to the vertex
-  // bands, widened as SetUpWidening says.
-  void InterpolateBands() {
+  // bands, widened as SetUpWidening says, into lo and hi and kind_ (BoxKind; for kFlat lo and hi
+  // are the vertex band's ends). True if every box is kBounds or a kFlat one that is finite and
+  // cannot be NaN.
+  bool InterpolateBands(double* lo_out, double* hi_out) {
+    bool ordinary = true;
     const std::size_t count = modes_.size();
     std::array<double, 3> perspective;
     for (int i = 0; i < 3; ++i) perspective[i] = barycentric_[i] * triangle_.inverse_w[i];
     const double sum = perspective[0] + perspective[1] + perspective[2];
     for (int i = 0; i < 3; ++i) perspective[i] /= sum;
-    const double snap_distance = SnapDistance(centre_x_, centre_y_);
+    const double snap_distance = SnapDistance(centre_x_, centre_y_, centre_edges_);
     for (std::size_t k = 0; k < count; ++k) {
       if (modes_[k] == Interpolation::kFlat) {
-        fragment_bands_[k] = vertex_bands_[triangle_.provoking * count + k];
+        const Interval& band = vertex_bands_[triangle_.provoking * count + k];
+        kind_[k] = BoxKind::kFlat;
+        lo_out[k] = band.lo();
+        hi_out[k] = band.hi();
+        ordinary =
+            ordinary && !band.may_be_nan() && std::isfinite(band.lo()) && std::isfinite(band.hi());
         continue;
       }
       const std::array<double, 3>& weight =
@@ -595,18 +654,23 @@ class FragmentStage {
         hi += weight[i] * band.hi();
       }
       if (undefined) {
-        fragment_bands_[k] = Interval::Undefined();
+        kind_[k] = BoxKind::kUndefined;
+        ordinary = false;
       } else if (nan || !std::isfinite(lo) || !std::isfinite(hi)) {
-        fragment_bands_[k] = Interval::Bounds(-INFINITY, INFINITY);
+        kind_[k] = BoxKind::kUnbounded;
+        ordinary = false;
       } else {
         // The double sums themselves round: a relative 2^-50 covers them.
         const double slack =
             widening_[k] +
             (snap_distance > 0 ? edge_gradient_[k] * snap_distance + edge_widening_[k] : 0.0) +
             (std::abs(lo) + std::abs(hi)) * 0x1p-50;
-        fragment_bands_[k] = Interval::Bounds(lo - slack, hi + slack);
+        kind_[k] = BoxKind::kBounds;
+        lo_out[k] = lo - slack;
+        hi_out[k] = hi + slack;
       }
     }
+    return ordinary;
   }
 
   const std::vector<double>& vertex_varyings_;
@@ -618,6 +682,8 @@ class FragmentStage {
   double snap_step_;  // pixels: how far a vertex llvmpipe rasterises may lie from ours, per axis
   std::vector<double> fragment_varyings_;
   std::vector<Interval> fragment_bands_;
+  std::vector<double> raw_lo_, raw_hi_;  // ShadeBoxes' boxes before rounding
+  std::vector<BoxKind> kind_;            // per varying, of the last InterpolateBands
   // Triangles whose widening SetUpWidening keeps at once (a slot is triangle % this).
   static constexpr std::size_t kWideningCacheSlots = 256;
   std::vector<double> widening_cache_;      // per slot: widening_, edge_widening_, edge_gradient_
@@ -631,8 +697,9 @@ class FragmentStage {
   bool draw_maxima_ready_ = false;
   // Per drawn triangle's edge: its EdgeKey and the triangle, sorted (see SnapDistance).
   std::vector<std::pair<std::uint64_t, std::size_t>> edge_triangles_;
-  std::array<double, 3> edge_reach_{};  // per edge: how far it may move, times its length
-  double centre_x_ = 0.0;               // the pixel centre of the last Shade()
+  std::array<double, 3> edge_reach_{};    // per edge: how far it may move, times its length
+  double centre_x_ = 0.0;                 // the pixel centre of the last Shade()
+  std::array<double, 3> centre_edges_{};  // the edge functions there
   double centre_y_ = 0.0;
   std::array<double, 3> barycentric_{};
   Triangle triangle_{};
@@ -654,6 +721,23 @@ PixelRange Reach(const Triangle& triangle, int width, int height) {
 /// The mask of the samples of the pixel centred at (centre_x, centre_y) that `triangle` covers.
 std::uint8_t SampleMask(const Triangle& triangle, double centre_x, double centre_y,
                         std::array<double, 3>& barycentric) {
+  if (triangle.z_inside) {
+    // Decided at the centre where every edge is farther from it than a sample can reach: a sample
+    // moves an edge function by at most kEdgeUncertaintyPixels (|dx| + |dy|), and the computed
+    // values differ from the exact ones by far less than 2^-46 (|dx| + |dy|) times the distance
+    // from the edge's origin (a few roundings of products of such terms), so every sample's
+    // computed value has the centre's sign, strictly.
+    bool inside = true;
+    for (const Edge& edge : triangle.edge) {
+      const double e = edge(centre_x, centre_y);
+      const double reach = edge.norm1 * (kEdgeUncertaintyPixels +
+                                         0x1p-46 * (std::abs(centre_x - edge.origin_x) +
+                                                    std::abs(centre_y - edge.origin_y) + 1.0));
+      if (e < -reach) return 0;
+      inside = inside && e > reach;
+    }
+    if (inside) return kAllSamples;
+  }
   std::uint8_t mask = 0;
   for (int s = 0; s < kSampleCount; ++s) {
     const double x = centre_x + kSamples[s].dx;
@@ -725,7 +809,11 @@ class PixelShader {
                         !image.bands.empty()
                     ? state.actual->data()
                     : nullptr),
-        sample_(state.band_sample) {}
+        sample_(state.band_sample > 0 ? state.band_sample
+                                      : BandSampleFor(image.width, image.height)) {}
+
+  /// ReferenceImage::band_sample of the draw.
+  int sample() const { return sample_; }
 
   /// Queues `pixel`, shaded by triangle `t`.
   void Add(std::size_t pixel, std::size_t t) {
@@ -765,39 +853,42 @@ class PixelShader {
 
   void FlushChecked() {
     const std::size_t count = fragments_.varying_count();
-    boxes_.resize(jobs_.size() * count);
-    centres_.resize(jobs_.size() * count);
-    joined_.assign(count, Interval());
-    bool any_box = false;
-    bool flagged = false;  // some box undefined or holding NaN
-    for (std::size_t j = 0; j < jobs_.size(); ++j) {
+    const std::size_t n = jobs_.size();
+    box_lo_.resize(n * count);
+    box_hi_.resize(n * count);
+    centres_.resize(n * count);
+    joined_lo_.assign(count, INFINITY);
+    joined_hi_.assign(count, -INFINITY);
+    bool ordinary = true;  // every box bounded, defined and free of NaN
+    for (std::size_t j = 0; j < n; ++j) {
       image_.rgba[jobs_[j].pixel] = fragments_.Shade(jobs_[j].triangle, jobs_[j].pixel);
-      const std::vector<Interval>& boxes = fragments_.ShadeBoxes();
-      std::copy(boxes.begin(), boxes.end(), boxes_.begin() + j * count);
+      double* lo = box_lo_.data() + j * count;
+      double* hi = box_hi_.data() + j * count;
+      ordinary = fragments_.ShadeRawBoxes(lo, hi) && ordinary;
       std::copy(fragments_.varyings().begin(), fragments_.varyings().end(),
-                centres_.begin() + j * count);
+                centres_.begin() + static_cast<std::ptrdiff_t>(j * count));
       for (std::size_t k = 0; k < count; ++k) {
-        flagged = flagged || boxes[k].may_be_nan();
-        joined_[k] = any_box ? Join(joined_[k], boxes[k]) : boxes[k];
+        joined_lo_[k] = std::min(joined_lo_[k], lo[k]);
+        joined_hi_[k] = std::max(joined_hi_[k], hi[k]);
       }
-      any_box = true;
     }
-    bool decided = !flagged;
+    bool decided = ordinary;
     if (decided) {
+      // Rounding outward is monotone: the joined box rounded is the join of the rounded boxes.
+      joined_.resize(count);
+      for (std::size_t k = 0; k < count; ++k) {
+        joined_[k] = Interval::Bounds(joined_lo_[k], joined_hi_[k]);
+      }
       const PixelBand joined = fragments_.BandOf(joined_.data());
       decided = !joined.ambiguous && !joined.undefined && !joined.may_be_nan;
     }
-    if (decided) Directions(count);
-    for (std::size_t j = 0; j < jobs_.size(); ++j) {
+    directions_ready_ = false;
+    for (std::size_t j = 0; j < n; ++j) {
       const std::size_t pixel = jobs_[j].pixel;
       if (decided && !Sampled(pixel) && Cleared(j, count)) continue;
       fragments_.Shade(jobs_[j].triangle, pixel);
       image_.bands[pixel] = fragments_.ShadeBand();
     }
-  }
-
-  static Interval Join(const Interval& a, const Interval& b) {
-    return Interval::Bounds(std::min(a.lo(), b.lo()), std::max(a.hi(), b.hi()));
   }
 
   // Pixels whose full band is always computed, for the band statistics (every band_sample-th
@@ -809,57 +900,100 @@ class PixelShader {
            (pixel / width) % static_cast<std::size_t>(sample_) == 0;
   }
 
-  // For each varying, which end of its box raises the colour (the sum of R, G and B) at the
-  // run's first pixel: +1 the upper end, -1 the lower, 0 neither.
-  void Directions(std::size_t count) {
+  // For each varying, which end of its box raises the colour (the sum of R, G and B) at job j,
+  // against its value: +1 the upper end, -1 the lower, 0 neither.
+  void Directions(std::size_t j, std::size_t count) {
     direction_.assign(count, 0);
-    corner_.assign(centres_.begin(), centres_.begin() + count);
+    const double* centre = centres_.data() + j * count;
+    const double* lo = box_lo_.data() + j * count;
+    const double* hi = box_hi_.data() + j * count;
+    corner_.assign(centre, centre + count);
+    const glm::dvec4 value = image_.rgba[jobs_[j].pixel];
+    const double level = value.r + value.g + value.b;
     for (std::size_t k = 0; k < count; ++k) {
-      const Interval& box = boxes_[k];
-      if (!(box.hi() > box.lo())) continue;
-      corner_[k] = box.hi();
+      if (!(hi[k] > lo[k])) continue;
+      corner_[k] = hi[k];
       const glm::dvec4 up = fragments_.ValueAt(corner_.data());
-      corner_[k] = box.lo();
-      const glm::dvec4 down = fragments_.ValueAt(corner_.data());
-      corner_[k] = centres_[k];
-      const double rise = (up.r + up.g + up.b) - (down.r + down.g + down.b);
+      double rise = (up.r + up.g + up.b) - level;
+      if (rise == 0) {
+        corner_[k] = lo[k];
+        const glm::dvec4 down = fragments_.ValueAt(corner_.data());
+        rise = level - (down.r + down.g + down.b);
+      }
+      corner_[k] = centre[k];
       direction_[k] = rise > 0 ? 1 : rise < 0 ? -1 : 0;
     }
   }
 
-  // Whether the GPU's colour at job j lies between the value and the two corner values; if so,
-  // writes the pixel's band as that inner part, marked cleared.
+  // Whether every channel of the GPU's colour `gpu` lies in the floats the band must hold given
+  // that it holds the exact values approximated by [low, high] (each to kDoubleSlack): the band's
+  // ends are floats, so below the exact low end it reaches at least the float under it.
+  static bool WithinHull(const float* gpu, const glm::dvec4& low, const glm::dvec4& high) {
+    for (int c = 0; c < 4; ++c) {
+      const double g = gpu[c];
+      const double l = low[c];
+      const double h = high[c];
+      if (!std::isfinite(g) || !std::isfinite(l) || !std::isfinite(h)) return false;
+      const double slack = kDoubleSlack * std::max(std::abs(l), std::abs(h));
+      if (!(g >= internal::FloatDown(l + slack) && g <= internal::FloatUp(h - slack))) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Whether the GPU's colour at job j lies in the floats around the value and two corner values
+  // of its boxes (the corners evaluated only if the value's own floats do not hold it); if so,
+  // writes the pixel's band as the GPU's colour, marked cleared. The corners' directions are
+  // kept from pixel to pixel (the colour's slopes change slowly across a draw), and found afresh
+  // at a pixel whose corners do not clear it.
   bool Cleared(std::size_t j, std::size_t count) {
     const std::size_t pixel = jobs_[j].pixel;
     const float* gpu = actual_ + pixel * 4;
-    const Interval* boxes = boxes_.data() + j * count;
+    const glm::dvec4 value = image_.rgba[pixel];
+    bool inside = WithinHull(gpu, value, value);
+    if (!inside) {
+      const bool fresh = directions_ready_ || !directions_found_;
+      if (fresh && !directions_ready_) FindDirections(j, count);
+      inside = CornersHold(j, count, gpu, value);
+      if (!inside && !fresh) {
+        FindDirections(j, count);
+        inside = CornersHold(j, count, gpu, value);
+      }
+    }
+    if (!inside) return false;
+    PixelBand band;
+    for (std::size_t c = 0; c < 4; ++c) band.lo[c] = band.hi[c] = gpu[c];
+    band.cleared = true;
+    image_.bands[pixel] = band;
+    return true;
+  }
+
+  void FindDirections(std::size_t j, std::size_t count) {
+    Directions(j, count);
+    directions_ready_ = true;
+    directions_found_ = true;
+  }
+
+  // Whether the GPU's colour `gpu` at job j, of value `value`, lies in the floats around the value
+  // and the corners of its boxes that direction_ gives, the one toward the GPU's colour first.
+  bool CornersHold(std::size_t j, std::size_t count, const float* gpu, const glm::dvec4& value) {
+    const double* lo = box_lo_.data() + j * count;
+    const double* hi = box_hi_.data() + j * count;
     high_.resize(count);
     low_.resize(count);
     for (std::size_t k = 0; k < count; ++k) {
       const bool up = direction_[k] >= 0;
-      high_[k] = up ? boxes[k].hi() : boxes[k].lo();
-      low_[k] = up ? boxes[k].lo() : boxes[k].hi();
+      high_[k] = up ? hi[k] : lo[k];
+      low_[k] = up ? lo[k] : hi[k];
     }
-    const glm::dvec4 value = image_.rgba[pixel];
-    const glm::dvec4 high = fragments_.ValueAt(high_.data());
-    const glm::dvec4 low = fragments_.ValueAt(low_.data());
-    PixelBand band;
-    for (int c = 0; c < 4; ++c) {
-      const double g = gpu[c];
-      const auto ch = static_cast<std::size_t>(c);
-      if (g == value[c]) {  // the value itself: the band holds it
-        band.lo[ch] = band.hi[ch] = gpu[c];
-        continue;
-      }
-      const double lo = std::min({value[c], high[c], low[c]});
-      const double hi = std::max({value[c], high[c], low[c]});
-      const double slack = kDoubleSlack * std::max(std::abs(lo), std::abs(hi));
-      if (!(g >= lo + slack && g <= hi - slack)) return false;  // NaN too
-      band.lo[ch] = band.hi[ch] = gpu[c];
-    }
-    band.cleared = true;
-    image_.bands[pixel] = band;
-    return true;
+    // Often the corner toward the GPU's colour alone holds every channel.
+    const bool below = (gpu[0] - value.r) + (gpu[1] - value.g) + (gpu[2] - value.b) < 0;
+    const glm::dvec4 first = fragments_.ValueAt(below ? low_.data() : high_.data());
+    if (WithinHull(gpu, glm::min(value, first), glm::max(value, first))) return true;
+    const glm::dvec4 second = fragments_.ValueAt(below ? high_.data() : low_.data());
+    return WithinHull(gpu, glm::min(glm::min(value, first), second),
+                      glm::max(glm::max(value, first), second));
   }
 
   FragmentStage& fragments_;
@@ -867,10 +1001,13 @@ class PixelShader {
   const float* actual_;  // the GPU's image, or null: every band computed
   int sample_;
   std::vector<Job> jobs_;
-  std::vector<Interval> boxes_;   // kRun x varyings
-  std::vector<double> centres_;   // the interpolated varyings, kRun x varyings
-  std::vector<Interval> joined_;  // the run's boxes joined
+  std::vector<double> box_lo_, box_hi_;        // the unrounded boxes, kRun x varyings
+  std::vector<double> centres_;                // the interpolated varyings, kRun x varyings
+  std::vector<double> joined_lo_, joined_hi_;  // the run's boxes joined
+  std::vector<Interval> joined_;               // and rounded
   std::vector<int> direction_;
+  bool directions_ready_ = false;  // direction_ was found in the current run
+  bool directions_found_ = false;  // direction_ was found in this draw
   std::vector<double> corner_, high_, low_;
 };
 
@@ -1059,6 +1196,11 @@ Result<VertexStageOutput> RunVertexStage(const ShaderModel& model, const Mesh& m
 
 }  // namespace
 
+int BandSampleFor(int width, int height) {
+  const double pixels = static_cast<double>(std::max(width, 0)) * std::max(height, 0);
+  return std::max(1, static_cast<int>(std::sqrt(pixels / kBandSamplePixels)));
+}
+
 ReferenceImage ClearedImage(int width, int height, const glm::dvec4& clear_color,
                             std::optional<double> clear_depth) {
   ReferenceImage image;
@@ -1134,7 +1276,7 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
     DrawOverwriting(mesh, stage->window, state.provoking_first, flat, shader, image);
   }
   shader.Flush();
-  image.band_sample = state.actual != nullptr ? state.band_sample : 0;
+  image.band_sample = state.actual != nullptr ? shader.sample() : 0;
   return {};
 }
 

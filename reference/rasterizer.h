@@ -87,9 +87,13 @@ struct ReferenceImage {
                         // its band computed (the band statistics come from those)
 };
 
-/// With the cheap check, one pixel in this many in x and in y has its band computed all the same,
-/// so that the band statistics describe the image (1 in 16 pixels).
-inline constexpr int kBandSample = 4;
+/// With the cheap check, pixels on a grid have their bands computed all the same, so that the
+/// band statistics describe the image: the grid's step is as coarse as leaves at least this many
+/// of them (enough for a median and a 99th percentile; 1 in 64 pixels of a 256 x 256 image).
+inline constexpr int kBandSamplePixels = 1024;
+
+/// The step of that grid for a width x height image (1: every pixel, for images below 2048).
+int BandSampleFor(int width, int height);
 
 /// Fixed-function state of a draw that the reference must mirror.
 struct DrawState {
@@ -101,7 +105,7 @@ struct DrawState {
   // the band cheaply gets a cleared band (PixelBand::cleared) instead of the computed one; its
   // verdict and flags are those the computed band would give.
   const std::vector<float>* actual = nullptr;
-  int band_sample = kBandSample;  // with `actual`: ReferenceImage::band_sample
+  int band_sample = 0;  // with `actual`: ReferenceImage::band_sample; 0: BandSampleFor the image
   // Diagnostics only (reference_bench's share of the band widths): varying bands without
   // llvmpipe's interpolation error and without the vertices' position error, so the band is the
   // vertex and fragment stages' arithmetic alone. Not a band to judge a GPU by.

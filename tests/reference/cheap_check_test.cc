@@ -93,7 +93,7 @@ TEST(CheapCheck, ClearedPixelsAreInsideTheirBandsAndTheOthersGetTheirBands) {
     SCOPED_TRACE("spread " + std::to_string(spread));
     const std::vector<float> gpu = Perturbed(exhaustive, spread, 7);
     const ReferenceImage cheap = DrawWith(&gpu);
-    EXPECT_EQ(cheap.band_sample, kBandSample);
+    EXPECT_EQ(cheap.band_sample, BandSampleFor(kSize, kSize));
     std::int64_t cleared = 0, outside = 0;
     for (std::size_t i = 0; i < cheap.bands.size(); ++i) {
       const PixelBand& band = cheap.bands[i];
@@ -104,7 +104,8 @@ TEST(CheapCheck, ClearedPixelsAreInsideTheirBandsAndTheOthersGetTheirBands) {
       if (band.cleared) {
         ++cleared;
         const std::size_t x = i % kSize, y = i / kSize;
-        EXPECT_FALSE(x % kBandSample == 0 && y % kBandSample == 0) << "sampled pixel " << i;
+        const auto step = static_cast<std::size_t>(cheap.band_sample);
+        EXPECT_FALSE(x % step == 0 && y % step == 0) << "sampled pixel " << i;
       } else {
         EXPECT_EQ(band.lo, exhaustive.bands[i].lo) << i;
         EXPECT_EQ(band.hi, exhaustive.bands[i].hi) << i;
@@ -116,6 +117,57 @@ TEST(CheapCheck, ClearedPixelsAreInsideTheirBandsAndTheOthersGetTheirBands) {
     }
     if (spread == 1.5) {
       EXPECT_GT(outside, 0) << "the test should put pixels outside";
+    }
+  }
+}
+
+// Each channel the float just below or just above the exhaustive draw's value, at random: both
+// lie in any band holding the value (its ends are floats), and the check clears them from the
+// value alone.
+TEST(CheapCheck, TheFloatsEitherSideOfTheValueAreClearedAndInsideTheBand) {
+  const ReferenceImage exhaustive = DrawWith(nullptr);
+  std::mt19937 random(3);
+  std::bernoulli_distribution up(0.5);
+  std::vector<float> gpu;
+  for (const glm::dvec4& value : exhaustive.rgba) {
+    for (int c = 0; c < 4; ++c) {
+      const auto nearest = static_cast<float>(value[c]);
+      const bool above = up(random);
+      float f = nearest;
+      if (above && f < value[c]) f = std::nextafter(f, INFINITY);
+      if (!above && f > value[c]) f = std::nextafter(f, -INFINITY);
+      gpu.push_back(f);
+    }
+  }
+  const ReferenceImage cheap = DrawWith(&gpu);
+  const auto step = static_cast<std::size_t>(cheap.band_sample);
+  std::int64_t eligible = 0, cleared = 0;  // shaded pixels off the sample grid
+  for (std::size_t i = 0; i < cheap.bands.size(); ++i) {
+    EXPECT_TRUE(Inside(exhaustive.bands[i], gpu.data() + 4 * i)) << "pixel " << i;
+    const std::size_t x = i % kSize, y = i / kSize;
+    if (exhaustive.coverage[i] == Coverage::kEmpty || (x % step == 0 && y % step == 0)) continue;
+    ++eligible;
+    cleared += cheap.bands[i].cleared ? 1 : 0;
+  }
+  EXPECT_GT(eligible, 0);
+  EXPECT_GE(cleared, eligible * 9 / 10);
+}
+
+TEST(CheapCheck, TheSampleGridLeavesEnoughPixelsAndNoMore) {
+  EXPECT_EQ(BandSampleFor(256, 256), 8);
+  EXPECT_EQ(BandSampleFor(16, 16), 1);
+  for (const int size : {1, 31, 32, 33, 64, 100, 255, 256, 1000, 4096}) {
+    for (const int other : {1, 17, 64, 256, 999}) {
+      const int step = BandSampleFor(size, other);
+      const auto grid = [&](int s) {
+        return static_cast<std::int64_t>((size + s - 1) / s) * ((other + s - 1) / s);
+      };
+      const std::int64_t pixels = static_cast<std::int64_t>(size) * other;
+      EXPECT_GE(grid(step), std::min<std::int64_t>(pixels, kBandSamplePixels))
+          << size << "x" << other;
+      if (step > 1) {
+        EXPECT_LT(grid(step + 1), 2 * kBandSamplePixels) << size << "x" << other;
+      }
     }
   }
 }
