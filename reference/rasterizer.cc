@@ -202,15 +202,22 @@ bool InsideEdges(const Triangle& triangle, double x, double y) {
   return true;
 }
 
-/// Interpolates the varyings at screen-space `barycentric` into `out`.
-void Interpolate(const Triangle& triangle, const std::array<double, 3>& barycentric,
-                 const std::vector<Interpolation>& modes,
-                 const std::vector<double>& vertex_varyings, double* out) {
-  const std::size_t count = modes.size();
+/// The perspective-correct weights of the vertices at screen-space `barycentric`.
+std::array<double, 3> PerspectiveWeights(const Triangle& triangle,
+                                         const std::array<double, 3>& barycentric) {
   std::array<double, 3> perspective;
   for (int i = 0; i < 3; ++i) perspective[i] = barycentric[i] * triangle.inverse_w[i];
   const double perspective_sum = perspective[0] + perspective[1] + perspective[2];
   for (int i = 0; i < 3; ++i) perspective[i] /= perspective_sum;
+  return perspective;
+}
+
+/// Interpolates the varyings at screen-space `barycentric` (perspective-correct weights
+/// `perspective`) into `out`.
+void Interpolate(const Triangle& triangle, const std::array<double, 3>& barycentric,
+                 const std::array<double, 3>& perspective, const std::vector<Interpolation>& modes,
+                 const std::vector<double>& vertex_varyings, double* out) {
+  const std::size_t count = modes.size();
   std::array<const double*, 3> at;
   for (int i = 0; i < 3; ++i) at[i] = vertex_varyings.data() + triangle.vertex[i] * count;
   const double* provoking = vertex_varyings.data() + triangle.provoking * count;
@@ -323,7 +330,9 @@ class FragmentStage {
     Covers(triangle_, centre_x, centre_y, barycentric_, centre_edges_);
     centre_x_ = centre_x;
     centre_y_ = centre_y;
-    Interpolate(triangle_, barycentric_, modes_, vertex_varyings_, fragment_varyings_.data());
+    perspective_ = PerspectiveWeights(triangle_, barycentric_);
+    Interpolate(triangle_, barycentric_, perspective_, modes_, vertex_varyings_,
+                fragment_varyings_.data());
     return model_.Fragment(fragment_varyings_.data());
   }
 
@@ -489,13 +498,21 @@ class FragmentStage {
     if (widening_tags_.empty()) {
       widening_tags_.assign(kWideningCacheSlots, kNoTriangle);
       widening_cache_.resize(kWideningCacheSlots * 3 * count);
+      planes_cache_.resize(kWideningCacheSlots * count);
+      planes_ordinary_cache_.resize(kWideningCacheSlots);
     }
     const std::size_t slot = set_up_ % kWideningCacheSlots;
     widening_ = widening_cache_.data() + slot * 3 * count;
     edge_widening_ = widening_ + count;
     edge_gradient_ = edge_widening_ + count;
-    if (widening_tags_[slot] == set_up_) return;
+    planes_ = planes_cache_.data() + slot * count;
+    if (widening_tags_[slot] == set_up_) {
+      planes_ordinary_ = planes_ordinary_cache_[slot] != 0;
+      return;
+    }
     widening_tags_[slot] = set_up_;
+    SetUpPlanes();
+    planes_ordinary_cache_[slot] = planes_ordinary_ ? 1 : 0;
     TriangleGradients(triangle_, gradient_.data());
     for (std::size_t k = 0; k < count; ++k) {
       if (modes_[k] == Interpolation::kFlat || exact_interpolation_) {
@@ -613,6 +630,14 @@ class FragmentStage {
     kUnbounded,  // some vertex band may be NaN, or the sum overflowed
   };
 
+  // One varying's vertex band ends, for InterpolateBands.
+  struct VaryingPlane {
+    std::array<double, 3> lo;  // per vertex (kFlat: the provoking vertex's, first)
+    std::array<double, 3> hi;
+    BoxKind kind;  // kBounds, kFlat, kUndefined or kUnbounded (before the sums overflow)
+    bool smooth;   // perspective-correct weights, else screen-space ones
+  };
+
   void PrepareBands() {
     if (band_set_up_ != set_up_) {
       SetUpWidening();
@@ -625,52 +650,67 @@ class FragmentStage {
   // are the vertex band's ends). True if every box is kBounds or a kFlat one that is finite and
   // cannot be NaN.
   bool InterpolateBands(double* lo_out, double* hi_out) {
-    bool ordinary = true;
+    bool ordinary = planes_ordinary_;
     const std::size_t count = modes_.size();
-    std::array<double, 3> perspective;
-    for (int i = 0; i < 3; ++i) perspective[i] = barycentric_[i] * triangle_.inverse_w[i];
-    const double sum = perspective[0] + perspective[1] + perspective[2];
-    for (int i = 0; i < 3; ++i) perspective[i] /= sum;
     const double snap_distance = SnapDistance(centre_x_, centre_y_, centre_edges_);
     for (std::size_t k = 0; k < count; ++k) {
-      if (modes_[k] == Interpolation::kFlat) {
-        const Interval& band = vertex_bands_[triangle_.provoking * count + k];
-        kind_[k] = BoxKind::kFlat;
-        lo_out[k] = band.lo();
-        hi_out[k] = band.hi();
-        ordinary =
-            ordinary && !band.may_be_nan() && std::isfinite(band.lo()) && std::isfinite(band.hi());
+      const VaryingPlane& plane = planes_[k];
+      kind_[k] = plane.kind;
+      if (plane.kind == BoxKind::kFlat) {
+        lo_out[k] = plane.lo[0];
+        hi_out[k] = plane.hi[0];
         continue;
       }
-      const std::array<double, 3>& weight =
-          modes_[k] == Interpolation::kSmooth ? perspective : barycentric_;
-      double lo = 0.0, hi = 0.0;
+      if (plane.kind != BoxKind::kBounds) continue;
+      const std::array<double, 3>& w = plane.smooth ? perspective_ : barycentric_;
+      const double lo = ((0.0 + w[0] * plane.lo[0]) + w[1] * plane.lo[1]) + w[2] * plane.lo[2];
+      const double hi = ((0.0 + w[0] * plane.hi[0]) + w[1] * plane.hi[1]) + w[2] * plane.hi[2];
+      const double magnitude = std::abs(lo) + std::abs(hi);
+      if (!(magnitude <= std::numeric_limits<double>::max())) {  // overflowed, or NaN
+        kind_[k] = BoxKind::kUnbounded;
+        ordinary = false;
+        continue;
+      }
+      // The double sums themselves round: a relative 2^-50 covers them.
+      const double slack =
+          (snap_distance > 0
+               ? widening_[k] + (edge_gradient_[k] * snap_distance + edge_widening_[k])
+               : widening_[k]) +
+          magnitude * 0x1p-50;
+      lo_out[k] = lo - slack;
+      hi_out[k] = hi + slack;
+    }
+    return ordinary;
+  }
+
+  // Per varying of the current triangle, its vertex bands' ends and what InterpolateBands makes
+  // of them, into planes_ (set up with the widening, cached with it).
+  void SetUpPlanes() {
+    const std::size_t count = modes_.size();
+    planes_ordinary_ = true;
+    for (std::size_t k = 0; k < count; ++k) {
+      VaryingPlane& plane = planes_[k];
+      plane.smooth = modes_[k] == Interpolation::kSmooth;
+      if (modes_[k] == Interpolation::kFlat) {
+        const Interval& band = vertex_bands_[triangle_.provoking * count + k];
+        plane.kind = BoxKind::kFlat;
+        plane.lo[0] = band.lo();
+        plane.hi[0] = band.hi();
+        planes_ordinary_ = planes_ordinary_ && !band.may_be_nan() && std::isfinite(band.lo()) &&
+                           std::isfinite(band.hi());
+        continue;
+      }
       bool undefined = false, nan = false;
-      for (int i = 0; i < 3; ++i) {
+      for (std::size_t i = 0; i < 3; ++i) {
         const Interval& band = vertex_bands_[triangle_.vertex[i] * count + k];
         undefined = undefined || band.undefined();
         nan = nan || band.may_be_nan();
-        lo += weight[i] * band.lo();
-        hi += weight[i] * band.hi();
+        plane.lo[i] = band.lo();
+        plane.hi[i] = band.hi();
       }
-      if (undefined) {
-        kind_[k] = BoxKind::kUndefined;
-        ordinary = false;
-      } else if (nan || !std::isfinite(lo) || !std::isfinite(hi)) {
-        kind_[k] = BoxKind::kUnbounded;
-        ordinary = false;
-      } else {
-        // The double sums themselves round: a relative 2^-50 covers them.
-        const double slack =
-            widening_[k] +
-            (snap_distance > 0 ? edge_gradient_[k] * snap_distance + edge_widening_[k] : 0.0) +
-            (std::abs(lo) + std::abs(hi)) * 0x1p-50;
-        kind_[k] = BoxKind::kBounds;
-        lo_out[k] = lo - slack;
-        hi_out[k] = hi + slack;
-      }
+      plane.kind = undefined ? BoxKind::kUndefined : nan ? BoxKind::kUnbounded : BoxKind::kBounds;
+      planes_ordinary_ = planes_ordinary_ && plane.kind == BoxKind::kBounds;
     }
-    return ordinary;
   }
 
   const std::vector<double>& vertex_varyings_;
@@ -682,8 +722,12 @@ class FragmentStage {
   double snap_step_;  // pixels: how far a vertex llvmpipe rasterises may lie from ours, per axis
   std::vector<double> fragment_varyings_;
   std::vector<Interval> fragment_bands_;
-  std::vector<double> raw_lo_, raw_hi_;  // ShadeBoxes' boxes before rounding
-  std::vector<BoxKind> kind_;            // per varying, of the last InterpolateBands
+  std::vector<double> raw_lo_, raw_hi_;              // ShadeBoxes' boxes before rounding
+  std::vector<BoxKind> kind_;                        // per varying, of the last InterpolateBands
+  std::vector<VaryingPlane> planes_cache_;           // per slot and varying (SetUpPlanes)
+  std::vector<std::uint8_t> planes_ordinary_cache_;  // per slot
+  VaryingPlane* planes_ = nullptr;                   // per varying, of the current triangle
+  bool planes_ordinary_ = true;  // every plane kBounds, or kFlat finite and not NaN
   // Triangles whose widening SetUpWidening keeps at once (a slot is triangle % this).
   static constexpr std::size_t kWideningCacheSlots = 256;
   std::vector<double> widening_cache_;      // per slot: widening_, edge_widening_, edge_gradient_
@@ -702,6 +746,7 @@ class FragmentStage {
   std::array<double, 3> centre_edges_{};  // the edge functions there
   double centre_y_ = 0.0;
   std::array<double, 3> barycentric_{};
+  std::array<double, 3> perspective_{};  // PerspectiveWeights of barycentric_
   Triangle triangle_{};
   std::size_t set_up_ = kNoTriangle;
   std::size_t band_set_up_ = kNoTriangle;
@@ -842,6 +887,8 @@ class PixelShader {
   // Pixels whose boxes are joined for the flags; a compromise between the joined band's cost
   // per pixel and how much of the image a straddled decision sends to the full band.
   static constexpr std::size_t kRun = 32;
+  // The fewest jobs Settle splits further.
+  static constexpr std::size_t kMinRun = 4;
   // The double evaluation's own error, relative: far below a float's 2^-24 (the corner values
   // approximate the exact values the band contains).
   static constexpr double kDoubleSlack = 0x1p-30;
@@ -872,23 +919,56 @@ class PixelShader {
         joined_hi_[k] = std::max(joined_hi_[k], hi[k]);
       }
     }
-    bool decided = ordinary;
-    if (decided) {
-      // Rounding outward is monotone: the joined box rounded is the join of the rounded boxes.
-      joined_.resize(count);
-      for (std::size_t k = 0; k < count; ++k) {
-        joined_[k] = Interval::Bounds(joined_lo_[k], joined_hi_[k]);
-      }
-      const PixelBand joined = fragments_.BandOf(joined_.data());
-      decided = !joined.ambiguous && !joined.undefined && !joined.may_be_nan;
-    }
     directions_ready_ = false;
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::size_t pixel = jobs_[j].pixel;
-      if (decided && !Sampled(pixel) && Cleared(j, count)) continue;
-      fragments_.Shade(jobs_[j].triangle, pixel);
-      image_.bands[pixel] = fragments_.ShadeBand();
+    if (ordinary) {
+      Settle(0, n, count, true);
+    } else {
+      for (std::size_t j = 0; j < n; ++j) ComputeBand(j);
     }
+  }
+
+  // Jobs [first, last): if the band of their joined boxes decides every comparison and holds
+  // nothing undefined, each job off the sample grid that the cheap check clears is cleared and
+  // the others get their bands; if not, each half is settled alike down to kMinRun jobs (a
+  // straddled decision, such as the spot cone's edge, is usually a pixel or two of the run), and
+  // below that every job gets its band. `joined` says whether joined_lo_/joined_hi_ already
+  // hold the join of these jobs' boxes.
+  void Settle(std::size_t first, std::size_t last, std::size_t count, bool joined) {
+    if (!joined) {
+      joined_lo_.assign(count, INFINITY);
+      joined_hi_.assign(count, -INFINITY);
+      for (std::size_t j = first; j < last; ++j) {
+        const double* lo = box_lo_.data() + j * count;
+        const double* hi = box_hi_.data() + j * count;
+        for (std::size_t k = 0; k < count; ++k) {
+          joined_lo_[k] = std::min(joined_lo_[k], lo[k]);
+          joined_hi_[k] = std::max(joined_hi_[k], hi[k]);
+        }
+      }
+    }
+    // Rounding outward is monotone: the joined box rounded is the join of the rounded boxes.
+    joined_.resize(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      joined_[k] = Interval::Bounds(joined_lo_[k], joined_hi_[k]);
+    }
+    const PixelBand band = fragments_.BandOf(joined_.data());
+    if (!band.ambiguous && !band.undefined && !band.may_be_nan) {
+      for (std::size_t j = first; j < last; ++j) {
+        if (Sampled(jobs_[j].pixel) || !Cleared(j, count)) ComputeBand(j);
+      }
+    } else if (last - first > kMinRun) {
+      const std::size_t middle = first + (last - first) / 2;
+      Settle(first, middle, count, false);
+      Settle(middle, last, count, false);
+    } else {
+      for (std::size_t j = first; j < last; ++j) ComputeBand(j);
+    }
+  }
+
+  // Job j's full band.
+  void ComputeBand(std::size_t j) {
+    fragments_.Shade(jobs_[j].triangle, jobs_[j].pixel);
+    image_.bands[jobs_[j].pixel] = fragments_.ShadeBand();
   }
 
   // Pixels whose full band is always computed, for the band statistics (every band_sample-th

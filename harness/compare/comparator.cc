@@ -97,17 +97,22 @@ void JudgeByBands(const reference::ReferenceImage& expected, const std::vector<f
       const bool actual_finite = AllFinite(pixel);
       if (expected.coverage[i] == reference::Coverage::kUncertain && actual_finite) continue;
       const reference::PixelBand& band = expected.bands[i];
+      if (band.cleared) {
+        // The GPU's own colour, proven inside (so finite, neither ambiguous nor undefined): no
+        // width, no margin.
+        ++result.cleared;
+        result.error_map[i] = 0.0f;
+        continue;
+      }
       if (band.ambiguous) ++result.ambiguous;
-      if (band.cleared) ++result.cleared;
       if (band.undefined) {
         ++result.undefined;
         if (config.strict) ++result.over_tolerance;
         result.error_map[i] = config.strict ? std::numeric_limits<float>::infinity() : 0.0f;
         continue;
       }
-      // A cleared band is not the band (only a point of it): no width, no margin. With cleared
-      // bands the statistics come from the sample of computed ones.
-      const bool measured = !band.cleared && InSample(expected, x, y);
+      // With cleared bands the statistics come from the sample of computed ones.
+      const bool measured = InSample(expected, x, y);
       double excess = 0.0;
       bool inside = true;
       for (int c = 0; c < kChannels; ++c) {
@@ -132,7 +137,7 @@ void JudgeByBands(const reference::ReferenceImage& expected, const std::vector<f
           widths.push_back(hi - lo);
           widths_ulps.push_back((hi - lo) / FloatUlp(reference));
         }
-        if (!band.cleared && margin < result.worst.margin) {
+        if (margin < result.worst.margin) {
           result.worst = WorstPixel{x, y, c, reference, lo, hi, value, margin};
         }
       }
