@@ -384,6 +384,16 @@ class FragmentStage {
   /// The fragment stage's value at varyings `varyings` (any point of some pixel's boxes).
   glm::dvec4 ValueAt(const double* varyings) const { return model_.Fragment(varyings); }
 
+  /// Whether the band over every box a pixel of the triangle of the last Shade() may get decides
+  /// every comparison and holds nothing undefined or NaN: then so does each of its pixels' bands
+  /// (their boxes lie inside). Computed once per triangle and draw.
+  bool TriangleDecided() {
+    if (decided_.empty()) decided_.assign(mesh_.indices.size() / 3, kUnknown);
+    std::int8_t& decided = decided_[set_up_];
+    if (decided == kUnknown) decided = TriangleBoxes() && BandDecides(triangle_boxes_) ? 1 : 0;
+    return decided == 1;
+  }
+
   /// The fragment stage's band over the varying boxes `boxes`, with its flags.
   PixelBand BandOf(const Interval* boxes) const {
     t_undecided_selects = 0;
@@ -622,6 +632,42 @@ class FragmentStage {
     return LineDistance(a, b, x, y) * (1 + 0x1p-40);
   }
 
+  static constexpr std::int8_t kUnknown = -1;
+
+  // Whether the band over `boxes` decides every comparison and holds nothing undefined or NaN.
+  bool BandDecides(const std::vector<Interval>& boxes) const {
+    const PixelBand band = BandOf(boxes.data());
+    return !band.ambiguous && !band.undefined && !band.may_be_nan;
+  }
+
+  // Into triangle_boxes_, per varying, a box holding the box InterpolateBands gives any pixel the
+  // current triangle shades: its weights are convex, so the interpolated ends lie between the
+  // vertices' (to within the double rounding of the weights and sums, far below 2^-44 of the
+  // largest magnitude), and the slack is at most the near-edge one at the greatest snap
+  // distance. False if some box is not ordinary or not finite.
+  bool TriangleBoxes() {
+    PrepareBands();
+    if (!planes_ordinary_) return false;
+    const std::size_t count = modes_.size();
+    triangle_boxes_.resize(count);
+    const double reach_max = kDiagonal * snap_step_ * (1 + 0x1p-30);
+    for (std::size_t k = 0; k < count; ++k) {
+      const VaryingPlane& plane = planes_[k];
+      if (plane.kind == BoxKind::kFlat) {
+        triangle_boxes_[k] = Interval::Bounds(plane.lo[0], plane.hi[0]);
+        continue;
+      }
+      const double lo = std::min({plane.lo[0], plane.lo[1], plane.lo[2]});
+      const double hi = std::max({plane.hi[0], plane.hi[1], plane.hi[2]});
+      const double largest = std::max(std::abs(lo), std::abs(hi));
+      if (!(largest <= 0x1p1000)) return false;
+      const double slack = widening_[k] + (edge_gradient_[k] * reach_max + edge_widening_[k]) +
+                           largest * (0x1p-49 + 0x1p-44);
+      triangle_boxes_[k] = Interval::Bounds(lo - slack, hi + slack);
+    }
+    return true;
+  }
+
   // How InterpolateBands found a varying's box.
   enum class BoxKind : std::uint8_t {
     kBounds,     // [lo, hi], to be rounded outward to floats
@@ -724,6 +770,8 @@ class FragmentStage {
   std::vector<Interval> fragment_bands_;
   std::vector<double> raw_lo_, raw_hi_;              // ShadeBoxes' boxes before rounding
   std::vector<BoxKind> kind_;                        // per varying, of the last InterpolateBands
+  std::vector<Interval> triangle_boxes_;             // per varying, see TriangleBoxes
+  std::vector<std::int8_t> decided_;                 // per triangle: TriangleDecided, or kUnknown
   std::vector<VaryingPlane> planes_cache_;           // per slot and varying (SetUpPlanes)
   std::vector<std::uint8_t> planes_ordinary_cache_;  // per slot
   VaryingPlane* planes_ = nullptr;                   // per varying, of the current triangle
@@ -898,52 +946,66 @@ class PixelShader {
     std::size_t triangle;
   };
 
+  // The run's pixels: values first; a pixel of a triangle whose whole band decides everything
+  // (TriangleDecided) is cleared from its value if it can be, without its boxes; the other pixels
+  // get their boxes, and those in such triangles go to the corners, the rest to Settle.
   void FlushChecked() {
     const std::size_t count = fragments_.varying_count();
     const std::size_t n = jobs_.size();
     box_lo_.resize(n * count);
     box_hi_.resize(n * count);
     centres_.resize(n * count);
-    joined_lo_.assign(count, INFINITY);
-    joined_hi_.assign(count, -INFINITY);
-    bool ordinary = true;  // every box bounded, defined and free of NaN
+    in_decided_.resize(n);
+    pending_.clear();
+    directions_ready_ = false;
+    bool ordinary = true;  // every box of the pending jobs bounded, defined and free of NaN
     for (std::size_t j = 0; j < n; ++j) {
-      image_.rgba[jobs_[j].pixel] = fragments_.Shade(jobs_[j].triangle, jobs_[j].pixel);
-      double* lo = box_lo_.data() + j * count;
-      double* hi = box_hi_.data() + j * count;
-      ordinary = fragments_.ShadeRawBoxes(lo, hi) && ordinary;
+      const std::size_t pixel = jobs_[j].pixel;
+      const glm::dvec4 value = fragments_.Shade(jobs_[j].triangle, pixel);
+      image_.rgba[pixel] = value;
+      const bool sampled = Sampled(pixel);
+      in_decided_[j] = !sampled && fragments_.TriangleDecided();
+      if (in_decided_[j] && WithinHull(actual_ + pixel * 4, value, value)) {
+        MarkCleared(j);
+        continue;
+      }
+      if (sampled) {
+        image_.bands[pixel] = fragments_.ShadeBand();
+        continue;
+      }
+      const bool boxes_ordinary =
+          fragments_.ShadeRawBoxes(box_lo_.data() + j * count, box_hi_.data() + j * count);
       std::copy(fragments_.varyings().begin(), fragments_.varyings().end(),
                 centres_.begin() + static_cast<std::ptrdiff_t>(j * count));
-      for (std::size_t k = 0; k < count; ++k) {
-        joined_lo_[k] = std::min(joined_lo_[k], lo[k]);
-        joined_hi_[k] = std::max(joined_hi_[k], hi[k]);
+      if (in_decided_[j]) {
+        if (!CornersClear(j, count)) ComputeBand(j);
+        continue;
       }
+      ordinary = ordinary && boxes_ordinary;
+      pending_.push_back(j);
     }
-    directions_ready_ = false;
+    if (pending_.empty()) return;
     if (ordinary) {
-      Settle(0, n, count, true);
+      Settle(0, pending_.size(), count);
     } else {
-      for (std::size_t j = 0; j < n; ++j) ComputeBand(j);
+      for (const std::size_t j : pending_) ComputeBand(j);
     }
   }
 
-  // Jobs [first, last): if the band of their joined boxes decides every comparison and holds
-  // nothing undefined, each job off the sample grid that the cheap check clears is cleared and
-  // the others get their bands; if not, each half is settled alike down to kMinRun jobs (a
-  // straddled decision, such as the spot cone's edge, is usually a pixel or two of the run), and
-  // below that every job gets its band. `joined` says whether joined_lo_/joined_hi_ already
-  // hold the join of these jobs' boxes.
-  void Settle(std::size_t first, std::size_t last, std::size_t count, bool joined) {
-    if (!joined) {
-      joined_lo_.assign(count, INFINITY);
-      joined_hi_.assign(count, -INFINITY);
-      for (std::size_t j = first; j < last; ++j) {
-        const double* lo = box_lo_.data() + j * count;
-        const double* hi = box_hi_.data() + j * count;
-        for (std::size_t k = 0; k < count; ++k) {
-          joined_lo_[k] = std::min(joined_lo_[k], lo[k]);
-          joined_hi_[k] = std::max(joined_hi_[k], hi[k]);
-        }
+  // Pending jobs [first, last) (indices into pending_): if the band of their joined boxes decides
+  // every comparison and holds nothing undefined, each one that the cheap check clears is
+  // cleared and the others get their bands; if not, each half is settled alike down to kMinRun
+  // jobs (a straddled decision, such as the spot cone's edge, is usually a pixel or two of the
+  // run), and below that every job gets its band.
+  void Settle(std::size_t first, std::size_t last, std::size_t count) {
+    joined_lo_.assign(count, INFINITY);
+    joined_hi_.assign(count, -INFINITY);
+    for (std::size_t p = first; p < last; ++p) {
+      const double* lo = box_lo_.data() + pending_[p] * count;
+      const double* hi = box_hi_.data() + pending_[p] * count;
+      for (std::size_t k = 0; k < count; ++k) {
+        joined_lo_[k] = std::min(joined_lo_[k], lo[k]);
+        joined_hi_[k] = std::max(joined_hi_[k], hi[k]);
       }
     }
     // Rounding outward is monotone: the joined box rounded is the join of the rounded boxes.
@@ -953,16 +1015,32 @@ class PixelShader {
     }
     const PixelBand band = fragments_.BandOf(joined_.data());
     if (!band.ambiguous && !band.undefined && !band.may_be_nan) {
-      for (std::size_t j = first; j < last; ++j) {
-        if (Sampled(jobs_[j].pixel) || !Cleared(j, count)) ComputeBand(j);
+      for (std::size_t p = first; p < last; ++p) {
+        const std::size_t j = pending_[p];
+        const std::size_t pixel = jobs_[j].pixel;
+        if (WithinHull(actual_ + pixel * 4, image_.rgba[pixel], image_.rgba[pixel])) {
+          MarkCleared(j);
+        } else if (!CornersClear(j, count)) {
+          ComputeBand(j);
+        }
       }
     } else if (last - first > kMinRun) {
       const std::size_t middle = first + (last - first) / 2;
-      Settle(first, middle, count, false);
-      Settle(middle, last, count, false);
+      Settle(first, middle, count);
+      Settle(middle, last, count);
     } else {
-      for (std::size_t j = first; j < last; ++j) ComputeBand(j);
+      for (std::size_t p = first; p < last; ++p) ComputeBand(pending_[p]);
     }
+  }
+
+  // Job j's band as the GPU's colour, marked cleared.
+  void MarkCleared(std::size_t j) {
+    const std::size_t pixel = jobs_[j].pixel;
+    const float* gpu = actual_ + pixel * 4;
+    PixelBand band;
+    for (std::size_t c = 0; c < 4; ++c) band.lo[c] = band.hi[c] = gpu[c];
+    band.cleared = true;
+    image_.bands[pixel] = band;
   }
 
   // Job j's full band.
@@ -1022,31 +1100,23 @@ class PixelShader {
     return true;
   }
 
-  // Whether the GPU's colour at job j lies in the floats around the value and two corner values
-  // of its boxes (the corners evaluated only if the value's own floats do not hold it); if so,
-  // writes the pixel's band as the GPU's colour, marked cleared. The corners' directions are
-  // kept from pixel to pixel (the colour's slopes change slowly across a draw), and found afresh
-  // at a pixel whose corners do not clear it.
-  bool Cleared(std::size_t j, std::size_t count) {
+  // Whether the GPU's colour at job j (with its boxes set) lies in the floats around its value and
+  // two corner values of its boxes; if so, marks it cleared. The corners' directions are kept
+  // from pixel to pixel (the colour's slopes change slowly across a draw), and found afresh at a
+  // pixel whose corners do not clear it.
+  bool CornersClear(std::size_t j, std::size_t count) {
     const std::size_t pixel = jobs_[j].pixel;
     const float* gpu = actual_ + pixel * 4;
     const glm::dvec4 value = image_.rgba[pixel];
-    bool inside = WithinHull(gpu, value, value);
-    if (!inside) {
-      const bool fresh = directions_ready_ || !directions_found_;
-      if (fresh && !directions_ready_) FindDirections(j, count);
+    const bool fresh = directions_ready_ || !directions_found_;
+    if (fresh && !directions_ready_) FindDirections(j, count);
+    bool inside = CornersHold(j, count, gpu, value);
+    if (!inside && !fresh) {
+      FindDirections(j, count);
       inside = CornersHold(j, count, gpu, value);
-      if (!inside && !fresh) {
-        FindDirections(j, count);
-        inside = CornersHold(j, count, gpu, value);
-      }
     }
-    if (!inside) return false;
-    PixelBand band;
-    for (std::size_t c = 0; c < 4; ++c) band.lo[c] = band.hi[c] = gpu[c];
-    band.cleared = true;
-    image_.bands[pixel] = band;
-    return true;
+    if (inside) MarkCleared(j);
+    return inside;
   }
 
   void FindDirections(std::size_t j, std::size_t count) {
@@ -1084,6 +1154,8 @@ class PixelShader {
   std::vector<double> box_lo_, box_hi_;        // the unrounded boxes, kRun x varyings
   std::vector<double> centres_;                // the interpolated varyings, kRun x varyings
   std::vector<double> joined_lo_, joined_hi_;  // the run's boxes joined
+  std::vector<std::uint8_t> in_decided_;       // per job: off the sample, its triangle decided
+  std::vector<std::size_t> pending_;           // the jobs Settle takes
   std::vector<Interval> joined_;               // and rounded
   std::vector<int> direction_;
   bool directions_ready_ = false;  // direction_ was found in the current run

@@ -9,6 +9,8 @@
 #include <tuple>
 #include <utility>
 
+#include <glm/gtc/type_ptr.hpp>
+
 namespace shadecheck {
 namespace {
 
@@ -120,7 +122,7 @@ void JudgeByBands(const reference::ReferenceImage& expected, const std::vector<f
         const double lo = band.lo[ch];
         const double hi = band.hi[ch];
         const double value = pixel[c];
-        const double reference = expected.rgba[i][c];
+        const double reference = glm::value_ptr(expected.rgba[i])[c];  // glm's [] is a switch
         double margin;
         if (std::isnan(value)) {
           ++result.non_finite;
@@ -169,6 +171,7 @@ CompareResult Compare(const reference::ReferenceImage& expected, const std::vect
       const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(expected.width) +
                             static_cast<std::size_t>(x);
       const float* pixel = actual.data() + i * kChannels;
+      const double* wanted = glm::value_ptr(expected.rgba[i]);  // glm's [] is a switch
       const bool actual_finite = AllFinite(pixel);
       if (expected.coverage[i] == reference::Coverage::kUncertain && actual_finite) {
         ++result.excluded;
@@ -184,7 +187,7 @@ CompareResult Compare(const reference::ReferenceImage& expected, const std::vect
       double pixel_squares = 0.0;
       bool errors_finite = true;
       for (int c = 0; c < kChannels; ++c) {
-        double error = std::abs(static_cast<double>(pixel[c]) - expected.rgba[i][c]);
+        double error = std::abs(static_cast<double>(pixel[c]) - wanted[c]);
         if (!std::isfinite(error)) {
           error = kInfinity;
           errors_finite = false;
