@@ -179,6 +179,28 @@ CompareResult Compare(const reference::ReferenceImage& expected, const std::vect
         continue;
       }
       ++result.compared;
+      // The usual pixel, every error finite: the same as the loop below, without its branches.
+      const double e0 = std::abs(static_cast<double>(pixel[0]) - wanted[0]);
+      const double e1 = std::abs(static_cast<double>(pixel[1]) - wanted[1]);
+      const double e2 = std::abs(static_cast<double>(pixel[2]) - wanted[2]);
+      const double e3 = std::abs(static_cast<double>(pixel[3]) - wanted[3]);
+      if (e0 + e1 + e2 + e3 <= std::numeric_limits<double>::max()) {  // false on inf and NaN
+        const double pixel_error = std::max(std::max(e0, e1), std::max(e2, e3));
+        if (pixel_error > result.max_abs_error) {  // the first channel reaching it, as below
+          result.max_abs_error = pixel_error;
+          result.max_x = x;
+          result.max_y = y;
+          result.max_channel = e0 == pixel_error   ? 0
+                               : e1 == pixel_error ? 1
+                               : e2 == pixel_error ? 2
+                                                   : 3;
+        }
+        if (pixel_error > config.abs_tolerance) ++result.over_tolerance;
+        sum_squares += ((e0 * e0 + e1 * e1) + e2 * e2) + e3 * e3;
+        ++rmse_pixels;
+        result.error_map[i] = static_cast<float>(pixel_error);
+        continue;
+      }
       if (!actual_finite) {
         ++result.non_finite;
       }
