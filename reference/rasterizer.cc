@@ -108,6 +108,9 @@ struct Triangle {
   std::array<Edge, 3> edge;  // edge[i] lies opposite vertex[i]
   std::array<double, 3> z_ndc;
   bool z_inside;  // every z_ndc well inside [-1, 1]: so is every point's, no test needed
+  // Per edge, how far from it (in edge-function units) a pixel centre of the triangle's reach
+  // must lie for all its samples to be on its side (SampleMask's shortcut).
+  std::array<double, 3> sample_reach;
   std::array<double, 3> inverse_w;
   double min_x, max_x, min_y, max_y;  // bounding box, window coordinates
   // Window depth is the plane depth_origin + depth_dx·(x - origin_x) + depth_dy·(y - origin_y),
@@ -148,6 +151,14 @@ bool SetUpTriangle(const std::vector<WindowVertex>& window, std::uint32_t i0, st
   out.max_x = std::max({a.x, b.x, c.x});
   out.min_y = std::min({a.y, b.y, c.y});
   out.max_y = std::max({a.y, b.y, c.y});
+  // A sample moves an edge function by at most kEdgeUncertaintyPixels (|dx| + |dy|); the computed
+  // values differ from the exact ones by far less than 2^-46 (|dx| + |dy|) times the distance from
+  // the edge's origin (a vertex), which for centres of pixels the triangle may reach is at most
+  // the bounding box's width plus height plus a few pixels.
+  const double span = (out.max_x - out.min_x) + (out.max_y - out.min_y) + 4.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    out.sample_reach[i] = out.edge[i].norm1 * (kEdgeUncertaintyPixels + 0x1p-46 * span);
+  }
 
   const double ab_x = b.x - a.x;
   const double ab_y = b.y - a.y;
@@ -812,25 +823,8 @@ PixelRange Reach(const Triangle& triangle, int width, int height) {
 }
 
 /// The mask of the samples of the pixel centred at (centre_x, centre_y) that `triangle` covers.
-std::uint8_t SampleMask(const Triangle& triangle, double centre_x, double centre_y,
-                        std::array<double, 3>& barycentric) {
-  if (triangle.z_inside) {
-    // Decided at the centre where every edge is farther from it than a sample can reach: a sample
-    // moves an edge function by at most kEdgeUncertaintyPixels (|dx| + |dy|), and the computed
-    // values differ from the exact ones by far less than 2^-46 (|dx| + |dy|) times the distance
-    // from the edge's origin (a few roundings of products of such terms), so every sample's
-    // computed value has the centre's sign, strictly.
-    bool inside = true;
-    for (const Edge& edge : triangle.edge) {
-      const double e = edge(centre_x, centre_y);
-      const double reach = edge.norm1 * (kEdgeUncertaintyPixels +
-                                         0x1p-46 * (std::abs(centre_x - edge.origin_x) +
-                                                    std::abs(centre_y - edge.origin_y) + 1.0));
-      if (e < -reach) return 0;
-      inside = inside && e > reach;
-    }
-    if (inside) return kAllSamples;
-  }
+std::uint8_t SampleMaskOfEachSample(const Triangle& triangle, double centre_x, double centre_y,
+                                    std::array<double, 3>& barycentric) {
   std::uint8_t mask = 0;
   for (int s = 0; s < kSampleCount; ++s) {
     const double x = centre_x + kSamples[s].dx;
@@ -841,6 +835,22 @@ std::uint8_t SampleMask(const Triangle& triangle, double centre_x, double centre
     }
   }
   return mask;
+}
+
+/// SampleMaskOfEachSample, decided at the centre where every edge is farther from it than a sample
+/// can reach (Triangle::sample_reach): then every sample's computed edge value has the centre's
+/// sign, strictly.
+inline std::uint8_t SampleMask(const Triangle& triangle, double centre_x, double centre_y,
+                               std::array<double, 3>& barycentric) {
+  if (triangle.z_inside) {
+    const double e0 = triangle.edge[0](centre_x, centre_y);
+    const double e1 = triangle.edge[1](centre_x, centre_y);
+    const double e2 = triangle.edge[2](centre_x, centre_y);
+    const std::array<double, 3>& reach = triangle.sample_reach;
+    if (e0 < -reach[0] || e1 < -reach[1] || e2 < -reach[2]) return 0;
+    if (e0 > reach[0] && e1 > reach[1] && e2 > reach[2]) return kAllSamples;
+  }
+  return SampleMaskOfEachSample(triangle, centre_x, centre_y, barycentric);
 }
 
 /// Flat varyings are constant per triangle and jump across the edges between triangles, so a
