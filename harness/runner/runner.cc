@@ -478,8 +478,10 @@ RunResult Runner::Run(const Suite& suite, const std::function<void(CaseResult&)>
   run.threads = threads_;
   const std::size_t count = suite.cases.size();
   // Cases are prepared this far ahead of the one being rendered, so that the other threads have
-  // references to compute; it bounds the images alive at once (a few MB each at 256 x 256).
-  const std::size_t lookahead = 2 * static_cast<std::size_t>(threads_);
+  // references to compute, also while this thread waits for a new program's first draw (llvmpipe
+  // generates its code then: tens of ms without a shader cache, several cases' references). It
+  // bounds the images alive at once (a few MB each at 256 x 256).
+  const std::size_t lookahead = 6 * static_cast<std::size_t>(threads_);
 
   std::vector<std::unique_ptr<PreparedCase>> slots(count);
   std::vector<char> done(count, 0);  // guarded by `mutex`
