@@ -153,11 +153,11 @@ Result<void> WritePngBytes(const fs::path& file, int width, int height,
   image.width = static_cast<png_uint_32>(width);
   image.height = static_cast<png_uint_32>(height);
   image.format = PNG_FORMAT_RGBA;
-  png_alloc_size_t size = 0;
-  if (png_image_write_to_memory(&image, nullptr, &size, 0, rows.data(), 0, nullptr) == 0) {
-    return Fail(file.string() + ": cannot encode PNG: " + image.message);
-  }
-  std::string encoded(size, '\0');
+  // Report images favour encoding time over size (a few failing cases' images per run).
+  image.flags = PNG_IMAGE_FLAG_FAST;
+  // Encoded once into a buffer of libpng's bound (asking for the size first encodes twice).
+  std::string encoded(PNG_IMAGE_PNG_SIZE_MAX(image), '\0');
+  png_alloc_size_t size = encoded.size();
   if (png_image_write_to_memory(&image, encoded.data(), &size, 0, rows.data(), 0, nullptr) == 0) {
     return Fail(file.string() + ": cannot encode PNG: " + image.message);
   }
