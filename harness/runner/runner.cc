@@ -246,6 +246,9 @@ struct Runner::PreparedCase {
   Result<reference::ReferenceImage> expected = Fail("reference not computed");
   Result<std::vector<float>> actual = Fail("not rendered");
   std::optional<Result<std::vector<float>>> other;  // the second front end's image, if any
+  // The images compared (CompareImages), on the reference's thread once both images exist.
+  std::optional<CompareResult> comparison;
+  std::optional<CompareResult> other_comparison;  // with `other`
   StageTimes times;
 };
 
@@ -354,6 +357,17 @@ void Runner::ComputeReference(PreparedCase& p) const {
     return std::move(expected);
   }();
   p.times.reference += Clock::now() - start;
+  CompareImages(p);
+}
+
+void Runner::CompareImages(PreparedCase& p) const {
+  if (!p.expected || !p.actual || (p.other && !*p.other)) return;
+  const auto start = Clock::now();
+  CompareConfig config = compare_config_;
+  if (precision_.unorm8) config.abs_tolerance += 1.0 / kUnorm8Max;  // either rounding
+  p.comparison = Compare(*p.expected, *p.actual, config);
+  if (p.other) p.other_comparison = Compare(*p.expected, **p.other, config);
+  p.times.compare += Clock::now() - start;
 }
 
 void Runner::Render(PreparedCase& p) {
@@ -384,18 +398,16 @@ CaseResult Runner::Finish(PreparedCase& p) {
   if (!p.actual) return erred(p.actual.error().message);
   if (p.other && !*p.other) return erred(p.other->error().message);
   const reference::ReferenceImage& expected = *p.expected;
+  if (!p.comparison) CompareImages(p);  // the reference ran before the render (Explain)
   const auto compare_start = Clock::now();
-  CompareConfig compare_config = compare_config_;
-  if (precision_.unorm8) compare_config.abs_tolerance += 1.0 / kUnorm8Max;  // either rounding
 
   CaseResult result = CaseResultFor(spec, CaseStatus::kFail);  // the status is decided below
   result.effects = std::move(p.effects);
-  result.comparison = Compare(expected, *p.actual, compare_config);
+  result.comparison = std::move(p.comparison);
   result.depth_ties = expected.depth_ties;
   std::optional<VerdictDiff> disagreement;
   if (p.other) {
-    VerdictDiff diff = CompareVerdicts(
-        *result.comparison, Compare(expected, **p.other, compare_config), spec.scene.width);
+    VerdictDiff diff = CompareVerdicts(*result.comparison, *p.other_comparison, spec.scene.width);
     if (diff.pixels > 0) disagreement = std::move(diff);
   }
   bool passed = result.comparison->passed;
@@ -419,7 +431,7 @@ CaseResult Runner::Finish(PreparedCase& p) {
     result.message = DisagreementMessage(frontends_, *disagreement);
   }
   const auto report_start = Clock::now();
-  p.times.compare = report_start - compare_start;
+  p.times.compare += report_start - compare_start;
   if (result.status != CaseStatus::kPass || keep_images_) {
     result.width = spec.scene.width;
     result.height = spec.scene.height;

@@ -129,8 +129,10 @@ class Runner {
   const Program& ProgramFor(const Suite& suite, const ShaderBinding& binding);
   // The stages of one case, in order: Prepare on the GL thread (compiles on first use), the
   // reference (ComputeReference) on any thread, Render on the GL thread, Finish on any thread.
+  // Run renders first, so the reference's thread also compares the images.
   std::unique_ptr<PreparedCase> Prepare(const Suite& suite, const CaseSpec& spec);
-  void ComputeReference(PreparedCase& prepared) const;
+  void ComputeReference(PreparedCase& prepared) const;  // then CompareImages, if rendered
+  void CompareImages(PreparedCase& prepared) const;
   bool ChecksCheaply() const;
   void Render(PreparedCase& prepared);
   CaseResult Finish(PreparedCase& prepared);
