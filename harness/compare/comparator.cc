@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <tuple>
 #include <utility>
 
@@ -79,79 +80,81 @@ bool InSample(const reference::ReferenceImage& image, int x, int y) {
   return image.band_sample <= 1 || (x % image.band_sample == 0 && y % image.band_sample == 0);
 }
 
-// The gate with bands: each compared pixel's channels inside its band. Replaces the tolerance
-// verdict (over_tolerance, non_finite, error_map) and adds the band statistics.
-void JudgeByBands(const reference::ReferenceImage& expected, const std::vector<float>& actual,
-                  const CompareConfig& config, CompareResult& result) {
-  result.used_bands = true;
-  result.over_tolerance = 0;
-  result.non_finite = 0;
-  result.worst.margin = kInfinity;
-  std::vector<double> widths;
-  std::vector<double> widths_ulps;
-  widths.reserve(PixelCount(expected) * kChannels);
-  widths_ulps.reserve(PixelCount(expected) * kChannels);
-  for (int y = 0; y < expected.height; ++y) {
-    for (int x = 0; x < expected.width; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(expected.width) +
-                            static_cast<std::size_t>(x);
-      const float* pixel = actual.data() + i * kChannels;
-      const bool actual_finite = AllFinite(pixel);
-      if (expected.coverage[i] == reference::Coverage::kUncertain && actual_finite) continue;
-      const reference::PixelBand& band = expected.bands[i];
-      if (band.cleared) {
-        // The GPU's own colour, proven inside (so finite, neither ambiguous nor undefined): no
-        // width, no margin.
-        ++result.cleared;
-        result.error_map[i] = 0.0f;
-        continue;
-      }
-      if (band.ambiguous) ++result.ambiguous;
-      if (band.undefined) {
-        ++result.undefined;
-        if (config.strict) ++result.over_tolerance;
-        result.error_map[i] = config.strict ? std::numeric_limits<float>::infinity() : 0.0f;
-        continue;
-      }
-      // With cleared bands the statistics come from the sample of computed ones.
-      const bool measured = InSample(expected, x, y);
-      double excess = 0.0;
-      bool inside = true;
-      for (int c = 0; c < kChannels; ++c) {
-        const auto ch = static_cast<std::size_t>(c);
-        const double lo = band.lo[ch];
-        const double hi = band.hi[ch];
-        const double value = pixel[c];
-        const double reference = glm::value_ptr(expected.rgba[i])[c];  // glm's [] is a switch
-        double margin;
-        if (std::isnan(value)) {
-          ++result.non_finite;
-          margin = band.may_be_nan ? 0.0 : -kInfinity;
-        } else {
-          if (std::isinf(value)) ++result.non_finite;
-          margin = std::min(value - lo, hi - value);
-        }
-        if (margin < 0) {
-          inside = false;
-          excess = std::max(excess, -margin);
-        }
-        if (measured && std::isfinite(hi - lo)) {
-          widths.push_back(hi - lo);
-          widths_ulps.push_back((hi - lo) / FloatUlp(reference));
-        }
-        if (margin < result.worst.margin) {
-          result.worst = WorstPixel{x, y, c, reference, lo, hi, value, margin};
-        }
-      }
-      if (!inside) ++result.over_tolerance;
-      result.error_map[i] = static_cast<float>(excess);
-    }
+// The gate with bands for one compared pixel: its channels inside its band. Replaces the
+// tolerance verdict (over_tolerance, non_finite, error_map) and gathers the band statistics.
+class BandJudge {
+ public:
+  BandJudge(const reference::ReferenceImage& expected, const CompareConfig& config,
+            CompareResult& result)
+      : expected_(expected), config_(config), result_(result) {
+    result.used_bands = true;
+    result.worst.margin = kInfinity;
   }
-  std::tie(result.band_median, result.band_p99) = MedianAndP99(widths);
-  std::tie(result.band_median_ulps, result.band_p99_ulps) = MedianAndP99(widths_ulps);
-  if (!std::isfinite(result.worst.margin)) result.worst = WorstPixel{};
-  result.abs_tolerance = 0.0;  // no tolerance: the heat-map shows the excess over the band
-}
+
+  void Judge(std::size_t i, int x, int y, const float* pixel, const double* wanted) {
+    const reference::PixelBand& band = expected_.bands[i];
+    if (band.cleared) {
+      // The GPU's own colour, proven inside (so finite, neither ambiguous nor undefined): no
+      // width, no margin.
+      ++result_.cleared;
+      result_.error_map[i] = 0.0f;
+      return;
+    }
+    if (band.ambiguous) ++result_.ambiguous;
+    if (band.undefined) {
+      ++result_.undefined;
+      if (config_.strict) ++result_.over_tolerance;
+      result_.error_map[i] = config_.strict ? std::numeric_limits<float>::infinity() : 0.0f;
+      return;
+    }
+    // With cleared bands the statistics come from the sample of computed ones.
+    const bool measured = InSample(expected_, x, y);
+    double excess = 0.0;
+    bool inside = true;
+    for (int c = 0; c < kChannels; ++c) {
+      const auto ch = static_cast<std::size_t>(c);
+      const double lo = band.lo[ch];
+      const double hi = band.hi[ch];
+      const double value = pixel[c];
+      const double reference = wanted[c];
+      double margin;
+      if (std::isnan(value)) {
+        ++result_.non_finite;
+        margin = band.may_be_nan ? 0.0 : -kInfinity;
+      } else {
+        if (std::isinf(value)) ++result_.non_finite;
+        margin = std::min(value - lo, hi - value);
+      }
+      if (margin < 0) {
+        inside = false;
+        excess = std::max(excess, -margin);
+      }
+      if (measured && std::isfinite(hi - lo)) {
+        widths_.push_back(hi - lo);
+        widths_ulps_.push_back((hi - lo) / FloatUlp(reference));
+      }
+      if (margin < result_.worst.margin) {
+        result_.worst = WorstPixel{x, y, c, reference, lo, hi, value, margin};
+      }
+    }
+    if (!inside) ++result_.over_tolerance;
+    result_.error_map[i] = static_cast<float>(excess);
+  }
+
+  void Finish() {
+    std::tie(result_.band_median, result_.band_p99) = MedianAndP99(widths_);
+    std::tie(result_.band_median_ulps, result_.band_p99_ulps) = MedianAndP99(widths_ulps_);
+    if (!std::isfinite(result_.worst.margin)) result_.worst = WorstPixel{};
+    result_.abs_tolerance = 0.0;  // no tolerance: the heat-map shows the excess over the band
+  }
+
+ private:
+  const reference::ReferenceImage& expected_;
+  const CompareConfig& config_;
+  CompareResult& result_;
+  std::vector<double> widths_;
+  std::vector<double> widths_ulps_;
+};
 
 }  // namespace
 
@@ -163,6 +166,11 @@ CompareResult Compare(const reference::ReferenceImage& expected, const std::vect
   CompareResult result;
   result.abs_tolerance = config.abs_tolerance;
   result.error_map.resize(PixelCount(expected));
+  // With bands they judge each pixel (BandJudge), in the same pass as the error statistics.
+  std::optional<BandJudge> bands;
+  if (!expected.bands.empty() && expected.bands.size() == PixelCount(expected)) {
+    bands.emplace(expected, config, result);
+  }
 
   double sum_squares = 0.0;      // over pixels with finite errors
   std::int64_t rmse_pixels = 0;  // pixels in sum_squares
@@ -179,13 +187,15 @@ CompareResult Compare(const reference::ReferenceImage& expected, const std::vect
         continue;
       }
       ++result.compared;
+      double pixel_error = 0.0;  // max over channels
+      bool errors_finite = true;
       // The usual pixel, every error finite: the same as the loop below, without its branches.
       const double e0 = std::abs(static_cast<double>(pixel[0]) - wanted[0]);
       const double e1 = std::abs(static_cast<double>(pixel[1]) - wanted[1]);
       const double e2 = std::abs(static_cast<double>(pixel[2]) - wanted[2]);
       const double e3 = std::abs(static_cast<double>(pixel[3]) - wanted[3]);
       if (e0 + e1 + e2 + e3 <= std::numeric_limits<double>::max()) {  // false on inf and NaN
-        const double pixel_error = std::max(std::max(e0, e1), std::max(e2, e3));
+        pixel_error = std::max(std::max(e0, e1), std::max(e2, e3));
         if (pixel_error > result.max_abs_error) {  // the first channel reaching it, as below
           result.max_abs_error = pixel_error;
           result.max_x = x;
@@ -195,41 +205,36 @@ CompareResult Compare(const reference::ReferenceImage& expected, const std::vect
                                : e2 == pixel_error ? 2
                                                    : 3;
         }
-        if (pixel_error > config.abs_tolerance) ++result.over_tolerance;
         sum_squares += ((e0 * e0 + e1 * e1) + e2 * e2) + e3 * e3;
         ++rmse_pixels;
-        result.error_map[i] = static_cast<float>(pixel_error);
+      } else {
+        double pixel_squares = 0.0;
+        for (int c = 0; c < kChannels; ++c) {
+          double error = std::abs(static_cast<double>(pixel[c]) - wanted[c]);
+          if (!std::isfinite(error)) {
+            error = kInfinity;
+            errors_finite = false;
+          }
+          pixel_squares += error * error;
+          pixel_error = std::max(pixel_error, error);
+          if (error > result.max_abs_error) {
+            result.max_abs_error = error;
+            result.max_x = x;
+            result.max_y = y;
+            result.max_channel = c;
+          }
+        }
+        if (errors_finite) {
+          sum_squares += pixel_squares;
+          ++rmse_pixels;
+        }
+      }
+      if (bands) {
+        bands->Judge(i, x, y, pixel, wanted);
         continue;
       }
-      if (!actual_finite) {
-        ++result.non_finite;
-      }
-
-      double pixel_error = 0.0;  // max over channels
-      double pixel_squares = 0.0;
-      bool errors_finite = true;
-      for (int c = 0; c < kChannels; ++c) {
-        double error = std::abs(static_cast<double>(pixel[c]) - wanted[c]);
-        if (!std::isfinite(error)) {
-          error = kInfinity;
-          errors_finite = false;
-        }
-        pixel_squares += error * error;
-        pixel_error = std::max(pixel_error, error);
-        if (error > result.max_abs_error) {
-          result.max_abs_error = error;
-          result.max_x = x;
-          result.max_y = y;
-          result.max_channel = c;
-        }
-      }
-      if (!errors_finite || pixel_error > config.abs_tolerance) {
-        ++result.over_tolerance;
-      }
-      if (errors_finite) {
-        sum_squares += pixel_squares;
-        ++rmse_pixels;
-      }
+      if (!actual_finite) ++result.non_finite;
+      if (!errors_finite || pixel_error > config.abs_tolerance) ++result.over_tolerance;
       result.error_map[i] = static_cast<float>(pixel_error);
     }
   }
@@ -237,9 +242,7 @@ CompareResult Compare(const reference::ReferenceImage& expected, const std::vect
   if (rmse_pixels > 0) {
     result.rmse = std::sqrt(sum_squares / static_cast<double>(rmse_pixels * kChannels));
   }
-  if (!expected.bands.empty() && expected.bands.size() == PixelCount(expected)) {
-    JudgeByBands(expected, actual, config, result);
-  }
+  if (bands) bands->Finish();
   if (result.compared > 0) {
     result.fraction_over =
         static_cast<double>(result.over_tolerance) / static_cast<double>(result.compared);
