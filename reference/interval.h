@@ -182,12 +182,41 @@ constexpr float StepFloatDown(float f, bool step) {
   return std::bit_cast<float>(stepped ^ ((stepped >> 31) & 0x7fffffff));
 }
 
-/// The largest float <= s + e, where e is the rounding error of the double s (0 when s is
-/// exact, NaN when s is infinite); -inf and +inf stand for values beyond the float range.
-constexpr double FloatDown(double s, double e = 0) {
+/// FloatDown for every s: through the nearest float, stepped down when above s + e.
+constexpr double FloatDownGeneral(double s, double e = 0) {
   const float f = static_cast<float>(s);
   const double back = f;
   return StepFloatDown(f, (back > s) | ((back == s) & (e < 0)));
+}
+
+/// Bit patterns of |s| for which FloatDown takes its fast path: [2^-125, largest float).
+inline constexpr std::uint64_t kFloatDownFastLow = std::bit_cast<std::uint64_t>(0x1p-125);
+/// See kFloatDownFastLow (exclusive).
+inline constexpr std::uint64_t kFloatDownFastHigh = std::bit_cast<std::uint64_t>(kMaxFloat);
+/// The double mantissa bits a float lacks (52 - 23).
+inline constexpr int kDoubleOnlyMantissaBits = 29;
+
+/// The largest float <= s + e, where e is the rounding error of the double s (0 when s is
+/// exact, NaN when s is infinite; |e| <= half a double ULP of s); -inf and +inf stand for values
+/// beyond the float range. Fast path for 2^-125 <= |s| < the largest float: t = s with the
+/// mantissa bits a float lacks cleared is the float toward 0, s - t is exact (Sterbenz), and
+/// (s - t) + e has the sign of s + e - t (a nonzero s - t is at least a double ULP of s, twice
+/// |e|); below 0 the result is one float below t (-2^29 on the bits of a positive t, +2^29 on a
+/// negative one's), never leaving the normal range. Every other s takes FloatDownGeneral; both
+/// give the same float.
+constexpr double FloatDown(double s, double e = 0) {
+  const auto bits = std::bit_cast<std::uint64_t>(s);
+  const std::uint64_t magnitude = bits & ~(std::uint64_t{1} << 63);
+  if (magnitude - kFloatDownFastLow < kFloatDownFastHigh - kFloatDownFastLow) [[likely]] {
+    const std::uint64_t mask = (std::uint64_t{1} << kDoubleOnlyMantissaBits) - 1;
+    const std::uint64_t toward_zero = bits & ~mask;
+    const double t = std::bit_cast<double>(toward_zero);
+    const bool step = (s - t) + e < 0;
+    const std::uint64_t one = mask + 1;
+    const std::uint64_t stepped = (bits >> 63) != 0 ? toward_zero + one : toward_zero - one;
+    return std::bit_cast<double>(step ? stepped : toward_zero);
+  }
+  return FloatDownGeneral(s, e);
 }
 
 /// The smallest float >= s + e, as FloatDown.
@@ -578,7 +607,7 @@ struct LengthRatio {
 /// The largest relative error LengthRatioOf's second-order bounds take.
 inline constexpr double kLengthRatioRelativeMax = 0x1p-10;
 
-inline LengthRatio LengthRatioOf(const IntervalVec3& v) {
+inline LengthRatio ComputeLengthRatio(const IntervalVec3& v) {
   LengthRatio out;
   if (IntervalAccess::Flags(v.x, v.y) != 0 || IntervalAccess::Flags(v.z) != 0) return out;
   for (int i = 0; i < 3; ++i) {
@@ -615,6 +644,42 @@ inline LengthRatio LengthRatioOf(const IntervalVec3& v) {
   out.quotient_low = (2 - ratio_high) * (1 - kCorrelatedSlack);
   out.quotient_high = (1 + below + 2 * below * below) * kSlack;
   out.valid = true;
+  return out;
+}
+
+/// Whether `a` and `b` are the same interval bit for bit (ends and flags; -0 is not 0).
+inline bool SameBits(const Interval& a, const Interval& b) {
+  return std::bit_cast<std::uint64_t>(a.lo()) == std::bit_cast<std::uint64_t>(b.lo()) &&
+         std::bit_cast<std::uint64_t>(a.hi()) == std::bit_cast<std::uint64_t>(b.hi()) &&
+         IntervalAccess::Flags(a) == IntervalAccess::Flags(b);
+}
+
+/// The last vectors ComputeLengthRatio ran on, on this thread, with their results: a fragment
+/// asks for the same v in Normalize and in each DotWithUnit of its unit vector.
+struct LengthRatioCache {
+  /// Entries kept: a point light's fragment alternates between its light and half vectors.
+  static constexpr int kEntries = 2;
+  IntervalVec3 keys[kEntries];
+  LengthRatio values[kEntries];  // invalid (never matched against) until filled
+  int next = 0;
+};
+inline thread_local LengthRatioCache t_length_ratio_cache{};
+
+/// ComputeLengthRatio(v), the cached result when v is bit for bit one of the last vectors (the
+/// function depends on v's ends and flags alone, so the result is the same).
+inline LengthRatio LengthRatioOf(const IntervalVec3& v) {
+  LengthRatioCache& cache = t_length_ratio_cache;
+  for (int i = 0; i < LengthRatioCache::kEntries; ++i) {
+    const IntervalVec3& key = cache.keys[i];
+    if (SameBits(key.x, v.x) && SameBits(key.y, v.y) && SameBits(key.z, v.z) &&
+        cache.values[i].valid) {
+      return cache.values[i];
+    }
+  }
+  const LengthRatio out = ComputeLengthRatio(v);
+  cache.keys[cache.next] = v;
+  cache.values[cache.next] = out;
+  cache.next = (cache.next + 1) % LengthRatioCache::kEntries;
   return out;
 }
 

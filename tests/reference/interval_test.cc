@@ -1,6 +1,11 @@
 #include "reference/interval.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <utility>
+#include <vector>
 #include <limits>
 #include <random>
 #include <type_traits>
@@ -68,6 +73,60 @@ TEST(IntervalTest, RoundedToFloatMatchesNextafterOnRandomDoubles) {
     const bool flushes = below < kMinNormal && above > -kMinNormal;
     ASSERT_EQ(x.lo(), flushes ? std::min<double>(below, 0) : below) << value;
     ASSERT_EQ(x.hi(), flushes ? std::max<double>(above, 0) : above) << value;
+  }
+}
+
+/// Doubles over the whole range with the edges mixed in: 0, -0, denormals of float and double,
+/// floats, the ends of FloatDown's fast range, the largest float, infinities and NaN.
+double EdgeOrRandomDouble(std::mt19937_64& random) {
+  static constexpr double kEdges[] = {0.0,
+                                      -0.0,
+                                      0x1p-149,
+                                      0x1p-140,
+                                      0x1p-1074,
+                                      kMinNormal,
+                                      0x1p-125,
+                                      0x1p-125 - 0x1p-180,
+                                      1.0,
+                                      0.1,
+                                      kMaxFloat,
+                                      kMaxFloat - 0x1p80,
+                                      kMaxFloat + 0x1p80,
+                                      0x1p128,
+                                      1e300,
+                                      kInfinity,
+                                      std::numeric_limits<double>::quiet_NaN()};
+  std::uniform_int_distribution<int> pick(0, 3);
+  std::uniform_int_distribution<std::size_t> edge(0, std::size(kEdges) - 1);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-160, 132);
+  const double sign = pick(random) < 2 ? 1.0 : -1.0;
+  switch (pick(random)) {
+    case 0:
+      return sign * kEdges[edge(random)];
+    case 1:  // a float: products and sums of floats are often floats
+      return static_cast<float>(std::ldexp(mantissa(random), exponent(random) % 120));
+    default:
+      return std::ldexp(mantissa(random), exponent(random));
+  }
+}
+
+TEST(IntervalTest, FloatDownFastPathMatchesTheGeneralPath) {
+  std::mt19937_64 random(20261213);
+  for (int i = 0; i < 400000; ++i) {
+    const double a = EdgeOrRandomDouble(random);
+    const double b = i % 3 == 0 ? 0.0 : EdgeOrRandomDouble(random) * 0x1p-30;
+    const internal::ExactSum sum = internal::TwoSum(a, b);
+    for (const auto& [s, e] :
+         {std::pair(sum.s, sum.e), std::pair(a, 0.0), std::pair(-sum.s, -sum.e)}) {
+      const double fast = internal::FloatDown(s, e);
+      const double general = internal::FloatDownGeneral(s, e);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(fast), std::bit_cast<std::uint64_t>(general))
+          << std::hexfloat << s << " + " << e;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(internal::FloatUp(s, e)),
+                std::bit_cast<std::uint64_t>(-internal::FloatDownGeneral(-s, -e)))
+          << std::hexfloat << s << " + " << e;
+    }
   }
 }
 
@@ -533,6 +592,53 @@ TEST(IntervalVectorTest, NormalizeIsTighterThanComponentwiseDivision) {
   EXPECT_TRUE(Contains(tight.z, 0.8f));
   EXPECT_LT(tight.x.Width(), 0.65 * loose.x.Width());
   EXPECT_LT(tight.z.Width(), 0.45 * loose.z.Width());
+}
+
+/// Whether `a` and `b` hold the same LengthRatio, bit for bit (an invalid one means nothing but
+/// its flag).
+bool SameLengthRatio(const internal::LengthRatio& a, const internal::LengthRatio& b) {
+  if (!a.valid || !b.valid) return a.valid == b.valid;
+  auto same = [](double x, double y) {
+    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+  };
+  bool squares_same = true;
+  for (int i = 0; i < 3; ++i) {
+    squares_same = squares_same && same(a.squares[i].nearest, b.squares[i].nearest) &&
+                   same(a.squares[i].farthest, b.squares[i].farthest);
+  }
+  return a.valid == b.valid && squares_same && same(a.near, b.near) && same(a.far, b.far) &&
+         same(a.inverse_min, b.inverse_min) && same(a.quotient_low, b.quotient_low) &&
+         same(a.quotient_high, b.quotient_high);
+}
+
+TEST(IntervalVectorTest, LengthRatioOfRemembersOnlyTheSameVector) {
+  // A few vectors asked in random order (the cache holds two): each answer is the computed one,
+  // also for vectors differing from a cached one in a single end, a flag or the sign of a zero.
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> component(-2.0, 2.0);
+  std::uniform_real_distribution<double> width(0.0, 1e-5);
+  std::vector<IntervalVec3> vectors;
+  for (int i = 0; i < 6; ++i) {
+    IntervalVec3 v;
+    for (int c = 0; c < 3; ++c) {
+      const double low = static_cast<float>(component(random));
+      v[c] = Of(low, low + width(random));
+    }
+    vectors.push_back(v);
+    IntervalVec3 moved = v;
+    moved.y = Of(v.y.lo(), std::nextafter(static_cast<float>(v.y.hi()), 10.0f));
+    vectors.push_back(moved);
+    IntervalVec3 flagged = v;
+    flagged.z = v.z / Of(-1, 1);  // undefined
+    vectors.push_back(flagged);
+  }
+  vectors.push_back(IntervalVec3(Interval(0.0), Interval(1.0), Interval(0.0)));
+  vectors.push_back(IntervalVec3(Interval::Exact(-0.0), Interval(1.0), Interval(0.0)));
+  std::uniform_int_distribution<std::size_t> pick(0, vectors.size() - 1);
+  for (int i = 0; i < 2000; ++i) {
+    const IntervalVec3& v = vectors[pick(random)];
+    ASSERT_TRUE(SameLengthRatio(internal::LengthRatioOf(v), internal::ComputeLengthRatio(v))) << i;
+  }
 }
 
 TEST(IntervalVectorTest, NormalizeOfAnUnboundedComponentIsComponentwise) {
