@@ -373,10 +373,10 @@ inline Interval operator+(const Interval& a, const Interval& b) {
 /// a - b, correctly rounded.
 inline Interval operator-(const Interval& a, const Interval& b) { return a + -b; }
 
-/// a * b, correctly rounded (the product of two floats is exact in double).
-inline Interval operator*(const Interval& a, const Interval& b) {
-  using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
+namespace internal {
+
+/// a * b for unflagged operands, from all four products of the ends (the general path).
+inline Interval ProductOfUnflagged(const Interval& a, const Interval& b) {
   const double p0 = a.lo() * b.lo();
   const double p1 = a.lo() * b.hi();
   const double p2 = a.hi() * b.lo();
@@ -384,8 +384,23 @@ inline Interval operator*(const Interval& a, const Interval& b) {
   if (std::isnan(p0) || std::isnan(p1) || std::isnan(p2) || std::isnan(p3)) {
     return IntervalAccess::Anything();  // 0 * inf
   }
-  return internal::RoundedOutward({std::min(std::min(p0, p1), std::min(p2, p3)), 0},
-                                  {std::max(std::max(p0, p1), std::max(p2, p3)), 0});
+  return RoundedOutward({std::min(std::min(p0, p1), std::min(p2, p3)), 0},
+                        {std::max(std::max(p0, p1), std::max(p2, p3)), 0});
+}
+
+}  // namespace internal
+
+/// a * b, correctly rounded (the product of two floats is exact in double).
+inline Interval operator*(const Interval& a, const Interval& b) {
+  using internal::IntervalAccess;
+  if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
+  if (a.lo() > 0 && b.lo() > 0) {
+    // Both positive (the lighting's usual case), the same interval as ProductOfUnflagged: the
+    // exact products grow with each end, so lo * lo and hi * hi are the extremes; no 0 meets an
+    // infinity and no product is a -0 (or underflows: floats' products are exact in double).
+    return internal::RoundedOutward({a.lo() * b.lo(), 0}, {a.hi() * b.hi(), 0});
+  }
+  return internal::ProductOfUnflagged(a, b);
 }
 
 /// x * x where both operands are the same value: never negative, tighter than x * x across 0.
@@ -747,19 +762,12 @@ inline Interval DotWithUnit(const IntervalVec3& a, const IntervalVec3& source,
                             const IntervalVec3& unit) {
   using internal::FloatUlp;
   using internal::IntervalAccess;
-  const Interval naive = Dot(a, unit);
-  if (IntervalAccess::Flags(naive) != 0 || !std::isfinite(naive.Width())) return naive;
-  const internal::LengthRatio length = internal::LengthRatioOf(source);
-  if (!length.valid) return naive;
+  // The centre's value first (used only where the form applies): its square root and divisions
+  // then run while the naive dot is computed.
   double centre_a[3], centre_v[3];
-  double a_magnitude[3], n_magnitude[3];
   for (int i = 0; i < 3; ++i) {
-    if (IntervalAccess::Flags(a[i], unit[i]) != 0) return naive;
     centre_a[i] = a[i].Mid();
     centre_v[i] = source[i].Mid();
-    a_magnitude[i] = std::max(std::fabs(a[i].lo()), std::fabs(a[i].hi()));
-    n_magnitude[i] = std::max(std::fabs(unit[i].lo()), std::fabs(unit[i].hi()));
-    if (!(a_magnitude[i] <= 0x1p60)) return naive;
   }
   const double centre_length =
       std::sqrt(centre_v[0] * centre_v[0] + centre_v[1] * centre_v[1] + centre_v[2] * centre_v[2]);
@@ -770,8 +778,19 @@ inline Interval DotWithUnit(const IntervalVec3& a, const IntervalVec3& source,
     centre_magnitude += std::fabs(centre_a[i] * centre_v[i]);
   }
   const double centre_value = centre_products / centre_length;
-  const double h_magnitude = std::max(std::fabs(naive.lo()), std::fabs(naive.hi()));
   double deviation = internal::kCorrelatedSlack * centre_magnitude / centre_length;
+  const Interval naive = Dot(a, unit);
+  if (IntervalAccess::Flags(naive) != 0 || !std::isfinite(naive.Width())) return naive;
+  const internal::LengthRatio length = internal::LengthRatioOf(source);
+  if (!length.valid) return naive;
+  double a_magnitude[3], n_magnitude[3];
+  for (int i = 0; i < 3; ++i) {
+    if (IntervalAccess::Flags(a[i], unit[i]) != 0) return naive;
+    a_magnitude[i] = std::max(std::fabs(a[i].lo()), std::fabs(a[i].hi()));
+    n_magnitude[i] = std::max(std::fabs(unit[i].lo()), std::fabs(unit[i].hi()));
+    if (!(a_magnitude[i] <= 0x1p60)) return naive;
+  }
+  const double h_magnitude = std::max(std::fabs(naive.lo()), std::fabs(naive.hi()));
   double terms_magnitude = 0;  // sum |a_i n_i| at most
   double quotient_and_product_error = 0;
   for (int j = 0; j < 3; ++j) {

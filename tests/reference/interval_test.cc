@@ -174,6 +174,41 @@ TEST(IntervalTest, UndefinedStaysUndefinedThroughLaterOperations) {
 
 // ---- Arithmetic -------------------------------------------------------------------------------
 
+/// Whether `a` and `b` are the same interval bit for bit (ends, -0 included, and flags).
+bool SameInterval(const Interval& a, const Interval& b) {
+  return std::bit_cast<std::uint64_t>(a.lo()) == std::bit_cast<std::uint64_t>(b.lo()) &&
+         std::bit_cast<std::uint64_t>(a.hi()) == std::bit_cast<std::uint64_t>(b.hi()) &&
+         a.undefined() == b.undefined() && a.may_be_nan() == b.may_be_nan();
+}
+
+/// An interval of two edge-or-random ends (NaN ends replaced by 1), half of them positive.
+Interval EdgeOrRandomInterval(std::mt19937_64& random) {
+  double low = EdgeOrRandomDouble(random);
+  double high = EdgeOrRandomDouble(random);
+  if (std::isnan(low)) low = 1;
+  if (std::isnan(high)) high = 1;
+  if (random() % 2 == 0) {
+    low = std::fabs(low);
+    high = std::fabs(high);
+  }
+  if (random() % 8 == 0) high = low;  // a point
+  return Interval::Bounds(std::min(low, high), std::max(low, high));
+}
+
+TEST(IntervalArithmeticTest, ProductFastPathMatchesTheGeneralPath) {
+  std::mt19937_64 random(31);
+  int positive = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const Interval a = EdgeOrRandomInterval(random);
+    const Interval b = EdgeOrRandomInterval(random);
+    if (a.lo() > 0 && b.lo() > 0) ++positive;
+    ASSERT_TRUE(SameInterval(a * b, internal::ProductOfUnflagged(a, b)))
+        << std::hexfloat << "[" << a.lo() << ", " << a.hi() << "] * [" << b.lo() << ", " << b.hi()
+        << "]";
+  }
+  EXPECT_GT(positive, 20000);  // the fast path was exercised
+}
+
 TEST(IntervalArithmeticTest, AdditionWithAFloatSumIsExact) {
   const Interval sum = Interval(0.5) + Interval(0.25);
   EXPECT_EQ(sum.lo(), 0.75);
