@@ -1,6 +1,7 @@
 #include "harness/compare/comparator.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -109,6 +110,7 @@ class BandJudge {
     }
     // With cleared bands the statistics come from the sample of computed ones.
     const bool measured = InSample(expected_, x, y);
+    if (!measured && InsideEveryChannel(band, pixel, i, x, y, wanted)) return;
     double excess = 0.0;
     bool inside = true;
     for (int c = 0; c < kChannels; ++c) {
@@ -139,6 +141,36 @@ class BandJudge {
     }
     if (!inside) ++result_.over_tolerance;
     result_.error_map[i] = static_cast<float>(excess);
+  }
+
+  // The usual computed band: every channel finite and inside, so no excess and no non-finite
+  // count; only the worst margin to keep (the first channel reaching the pixel's smallest, as
+  // the loop in Judge would). False, having changed nothing, otherwise.
+  bool InsideEveryChannel(const reference::PixelBand& band, const float* pixel, std::size_t i,
+                          int x, int y, const double* wanted) {
+    std::array<double, kChannels> margin;
+    for (std::size_t c = 0; c < kChannels; ++c) {
+      const double value = pixel[c];
+      margin[c] = std::min(value - band.lo[c], band.hi[c] - value);
+    }
+    // NaN (from a NaN value) and negative margins fail; infinite values give -inf or NaN.
+    if (!(margin[0] >= 0 && margin[1] >= 0 && margin[2] >= 0 && margin[3] >= 0) ||
+        !(std::abs(pixel[0]) + std::abs(pixel[1]) + std::abs(pixel[2]) + std::abs(pixel[3]) <=
+          std::numeric_limits<float>::max())) {
+      return false;
+    }
+    const double smallest =
+        std::min(std::min(margin[0], margin[1]), std::min(margin[2], margin[3]));
+    if (smallest < result_.worst.margin) {
+      const int c = margin[0] == smallest   ? 0
+                    : margin[1] == smallest ? 1
+                    : margin[2] == smallest ? 2
+                                            : 3;
+      const auto ch = static_cast<std::size_t>(c);
+      result_.worst = WorstPixel{x, y, c, wanted[c], band.lo[ch], band.hi[ch], pixel[c], smallest};
+    }
+    result_.error_map[i] = 0.0f;
+    return true;
   }
 
   void Finish() {
