@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
 #include <utility>
+
+#include <glm/gtc/type_ptr.hpp>
 
 namespace shadecheck::reference {
 namespace {
@@ -1097,17 +1101,25 @@ class PixelShader {
   // that it holds the exact values approximated by [low, high] (each to kDoubleSlack): the band's
   // ends are floats, so below the exact low end it reaches at least the float under it.
   static bool WithinHull(const float* gpu, const glm::dvec4& low, const glm::dvec4& high) {
+    const double* lows = glm::value_ptr(low);  // glm's [] is a switch
+    const double* highs = glm::value_ptr(high);
     for (int c = 0; c < 4; ++c) {
-      const double g = gpu[c];
-      const double l = low[c];
-      const double h = high[c];
+      const float g = gpu[c];
+      const double l = lows[c];
+      const double h = highs[c];
       if (!std::isfinite(g) || !std::isfinite(l) || !std::isfinite(h)) return false;
       const double slack = kDoubleSlack * std::max(std::abs(l), std::abs(h));
-      if (!(g >= internal::FloatDown(l + slack) && g <= internal::FloatUp(h - slack))) {
-        return false;
-      }
+      // g >= FloatDown(x) exactly when the float after g exceeds x (no float lies between g and
+      // it), and g <= FloatUp(y) when the float before g is below y.
+      if (!(FloatAfter(g) > l + slack && -FloatAfter(-g) < h - slack)) return false;
     }
     return true;
+  }
+
+  // The smallest float above finite `g` (-0 counts as +0; above the largest float, +inf).
+  static double FloatAfter(float g) {
+    const auto bits = std::bit_cast<std::int32_t>(g + 0.0f);
+    return std::bit_cast<float>(bits >= 0 ? bits + 1 : bits - 1);
   }
 
   // Whether the GPU's colour at job j (with its boxes set) lies in the floats around its value and

@@ -92,7 +92,7 @@ struct ReferenceImage {
 /// of them (enough for a median and a 99th percentile; 1 in 64 pixels of a 256 x 256 image).
 inline constexpr int kBandSamplePixels = 1024;
 
-/// The step of that grid for a width x height image (1: every pixel, for images below 2048).
+/// The step of that grid for a width x height image (1: every pixel, below 4096 pixels).
 int BandSampleFor(int width, int height);
 
 /// Fixed-function state of a draw that the reference must mirror.
