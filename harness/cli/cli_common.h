@@ -2,7 +2,10 @@
 #pragma once
 
 #include <malloc.h>
+#include <unistd.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iterator>
 #include <string>
@@ -22,6 +25,24 @@ inline constexpr int kMmapThresholdBytes = 256 << 20;
 inline void KeepFreedMemory() {
   mallopt(M_MMAP_THRESHOLD, kMmapThresholdBytes);
   mallopt(M_TRIM_THRESHOLD, 2 * kMmapThresholdBytes);
+}
+
+/// The glibc tunable that makes malloc ask for transparent huge pages (madvise), read only when a
+/// process starts.
+inline constexpr const char* kHugePagesTunable = "glibc.malloc.hugetlb=1";
+
+/// Restarts the process with kHugePagesTunable added to GLIBC_TUNABLES, unless some
+/// glibc.malloc.hugetlb value is set already (call first in main). A case's images are a few MB
+/// each; in 4 KiB pages the first cases' fresh memory cost a page fault per page (about 3 ms per
+/// 256 x 256 case here, docs/performance.md), in 2 MiB pages one per 2 MiB. Where the kernel has
+/// no transparent huge pages the tunable does nothing; if the restart fails, the run goes on.
+inline void UseHugePages(char** argv) {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (tunables != nullptr && std::strstr(tunables, "glibc.malloc.hugetlb") != nullptr) return;
+  std::string value = kHugePagesTunable;
+  if (tunables != nullptr && *tunables != '\0') value = std::string(tunables) + ":" + value;
+  if (::setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+  ::execv("/proc/self/exe", argv);
 }
 
 /// Exit code: everything passed (or scored) as required.

@@ -12,6 +12,7 @@
 #include "harness/cli/tradeoff_command.h"
 
 int main(int argc, char** argv) {
+  shadecheck::UseHugePages(argv);
   shadecheck::KeepFreedMemory();
   CLI::App app{"shadecheck: verifies GLSL lighting shaders pixel by pixel against a C++ reference"};
   app.require_subcommand(1);
