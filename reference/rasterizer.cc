@@ -900,13 +900,14 @@ class FlatValues {
 };
 
 /// Runs the fragment stage for the pixels a draw's winning triangles shade, and their bands. With
-/// the GPU's image (DrawState::actual) a pixel's band is first tried cheaply: its value at two
-/// corners of its varying boxes bounds part of the band from inside (each corner is an input the
-/// band covers), and where the GPU's colour lies within that part the pixel passes without its
-/// band being computed. Pixels are taken in runs of kRun; a run's boxes are joined and their
-/// band computed once: if no comparison in it is undecided and nothing in it undefined, the same
-/// holds for each pixel's smaller boxes (interval evaluation is inclusion-isotone), so the cleared
-/// pixels' ambiguous and undefined flags are exact too.
+/// the GPU's image (DrawState::actual) a pixel's band is first tried cheaply: the band holds the
+/// floats either side of the pixel's value, and of its value at two corners of its varying boxes
+/// (each corner is an input the band covers), and where the GPU's colour lies among those the
+/// pixel passes without its band being computed. Only pixels whose flags are proven by a band over
+/// a box holding theirs are eligible: their triangle's (TriangleDecided), or else their run's of
+/// up to kRun pixels, settled by halves (Settle). If no comparison in that band is undecided and
+/// nothing in it undefined, the same holds for each pixel's smaller boxes (interval evaluation is
+/// inclusion-isotone), so the cleared pixels' ambiguous and undefined flags are exact too.
 class PixelShader {
  public:
   PixelShader(FragmentStage& fragments, ReferenceImage& image, const DrawState& state)
@@ -969,7 +970,6 @@ class PixelShader {
     box_lo_.resize(n * count);
     box_hi_.resize(n * count);
     centres_.resize(n * count);
-    in_decided_.resize(n);
     pending_.clear();
     directions_ready_ = false;
     bool ordinary = true;  // every box of the pending jobs bounded, defined and free of NaN
@@ -978,8 +978,8 @@ class PixelShader {
       const glm::dvec4 value = fragments_.Shade(jobs_[j].triangle, pixel);
       image_.rgba[pixel] = value;
       const bool sampled = Sampled(pixel);
-      in_decided_[j] = !sampled && fragments_.TriangleDecided();
-      if (in_decided_[j] && WithinHull(actual_ + pixel * 4, value, value)) {
+      const bool in_decided = !sampled && fragments_.TriangleDecided();
+      if (in_decided && WithinHull(actual_ + pixel * 4, value, value)) {
         MarkCleared(j);
         continue;
       }
@@ -991,7 +991,7 @@ class PixelShader {
           fragments_.ShadeRawBoxes(box_lo_.data() + j * count, box_hi_.data() + j * count);
       std::copy(fragments_.varyings().begin(), fragments_.varyings().end(),
                 centres_.begin() + static_cast<std::ptrdiff_t>(j * count));
-      if (in_decided_[j]) {
+      if (in_decided) {
         if (!CornersClear(j, count)) ComputeBand(j);
         continue;
       }
@@ -1176,7 +1176,6 @@ class PixelShader {
   std::vector<double> box_lo_, box_hi_;        // the unrounded boxes, kRun x varyings
   std::vector<double> centres_;                // the interpolated varyings, kRun x varyings
   std::vector<double> joined_lo_, joined_hi_;  // the run's boxes joined
-  std::vector<std::uint8_t> in_decided_;       // per job: off the sample, its triangle decided
   std::vector<std::size_t> pending_;           // the jobs Settle takes
   std::vector<Interval> joined_;               // and rounded
   std::vector<int> direction_;
