@@ -14,8 +14,8 @@
 namespace shadecheck {
 namespace {
 
-constexpr std::string_view kBindingKeys[] = {"vertex", "fragment", "model", "attributes",
-                                             "uniforms"};
+constexpr std::string_view kBindingKeys[] = {"vertex",     "fragment", "model",
+                                             "attributes", "uniforms", "corrections"};
 
 constexpr std::string_view kAttributeNames[] = {"position", "normal", "color"};
 constexpr Attribute kAttributes[] = {Attribute::kPosition, Attribute::kNormal, Attribute::kColor};
@@ -148,6 +148,24 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
       }
       binding.uniforms.emplace(uniform, s->get());
       binding.uniform_pos.emplace(uniform, PosIn(path, key->source()));
+    }
+  }
+
+  auto corrections = OptionalTable(path, *root, "corrections");
+  if (!corrections) return std::unexpected(corrections.error());
+  if (*corrections != nullptr) {
+    for (const toml::key* key : KeysInFileOrder(**corrections)) {
+      const toml::node& node = *(*corrections)->get(key->str());
+      const SourcePos pos = PosIn(path, node.source());
+      const std::string name = "corrections." + std::string(key->str());
+      const auto* s = node.as_string();
+      if (s == nullptr) {
+        return Fail(At(pos, name + " must be the option's value in the corrected formula (a "
+                                   "string), not " +
+                                std::string(Describe(node))));
+      }
+      if (s->get().empty()) return Fail(At(pos, name + " must not be empty"));
+      binding.corrections.emplace(std::string(key->str()), s->get());
     }
   }
   return binding;

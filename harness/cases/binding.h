@@ -34,6 +34,9 @@ struct ShaderBinding {
   std::map<std::string, Attribute, std::less<>> attributes;  // vertex input -> mesh attribute
   std::map<std::string, std::string, std::less<>> uniforms;  // uniform -> quantity or kInitializer
   std::map<std::string, SourcePos, std::less<>> uniform_pos;  // where each uniform was bound
+  // The corrections of the lecture's defects in this shader (docs/lecture-defects.md): reference
+  // option -> its value in the corrected formula. `grade` accepts any combination of them.
+  std::map<std::string, std::string, std::less<>> corrections;
 };
 
 /// Parses one binding file; unknown keys, attributes and quantities are errors with line:col.

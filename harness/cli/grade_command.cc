@@ -23,6 +23,7 @@
 #include "harness/cases/toml_fields.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/suite_loader.h"
+#include "harness/grade/formulas.h"
 #include "harness/grade/grade_report.h"
 #include "harness/grade/grader.h"
 #include "harness/grade/rubric.h"
@@ -55,7 +56,8 @@ std::string CaseLine(const SubmissionPlan& plan, const CaseResult& result) {
                   static_cast<long long>(result.comparison->over_tolerance));
     line += metrics;
   }
-  if (!result.message.empty() && result.status != CaseStatus::kPass) {
+  if (!result.message.empty() &&
+      (result.status != CaseStatus::kPass || result.matched == kFixedFormula)) {
     line += "\n        " + result.message;
   }
   return line;
@@ -160,6 +162,8 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
   worker->add_option("--cases", worker_args.cases);
   worker->add_option("--cpu-seconds", worker_args.cpu_seconds);
   worker->add_flag("--no-feedback", worker_args.no_feedback);
+  worker->add_option("--initializers", worker_args.initializers);
+  worker->add_option("--accept", worker_args.accept);
   worker->add_option("case_ids", worker_args.case_ids);
 }
 
@@ -189,7 +193,9 @@ int RunGradeCommand(const GradeArgs& args) {
     auto all = LoadSuite(args.cases, {});
     std::vector<std::string> all_ids;
     for (const CaseSpec& spec : all->cases) all_ids.push_back(spec.id);
-    auto read = LoadRubric(rubric_file, all_ids);
+    std::vector<std::string> shaders;
+    for (const auto& [name, binding] : all->bindings) shaders.push_back(name);
+    auto read = LoadRubric(rubric_file, all_ids, shaders);
     if (!read) {
       std::cerr << read.error().message << "\n";
       return kExitBadInput;
@@ -322,6 +328,10 @@ int RunGradeCommand(const GradeArgs& args) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   config.llvmpipe_threads = std::max(1, cores / std::max(1, args.jobs));
   config.feedback = !args.no_feedback;
+  config.initializers_graded = rubric.initializers_graded;
+  for (const auto& [name, binding] : suite.bindings) {
+    config.formulas[name] = AcceptedFormulas(rubric, name);
+  }
 
   const bool terminal = ::isatty(STDOUT_FILENO) != 0;
   const std::size_t total = selected.size();
@@ -396,8 +406,15 @@ int RunGradeCommand(const GradeArgs& args) {
     }
     report.cases.push_back(std::move(*finished[i]));
   }
+  // Each submission's notes once (a changed initialiser is noted by every case it affects).
+  std::map<std::string, std::set<std::string>> notes;
+  for (const ReportCase& reported : report.cases) {
+    notes[reported.result.submission].insert(reported.result.notes.begin(),
+                                              reported.result.notes.end());
+  }
   for (const auto& [submission, score] : ScoresOf(report)) {
     std::cout << ScoreLine(submission, score) << "\n";
+    for (const std::string& note : notes[submission]) std::cout << "  note: " << note << "\n";
   }
   if (auto written = WriteGradeReportFiles(report, report_dir); !written) {
     std::cerr << "error: " << written.error().message << "\n";
@@ -437,9 +454,24 @@ int RunGradeWorkerCommand(const GradeWorkerArgs& args) {
     cases.push_back(*found->second);
   }
   suite.cases = std::move(cases);
-  const WorkerOptions options{.cpu_seconds = args.cpu_seconds,
-                              .feedback = !args.no_feedback,
-                              .lecture_sources = project_shaders};
+  WorkerOptions options;
+  options.cpu_seconds = args.cpu_seconds;
+  options.feedback = !args.no_feedback;
+  options.lecture_sources = project_shaders;
+  options.initializers_graded = args.initializers == "graded";
+  for (const std::string& accept : args.accept) {  // SHADER=FORMULA,FORMULA
+    const std::size_t equals = accept.find('=');
+    if (equals == std::string::npos) {
+      std::cerr << "error: --accept '" << accept << "' is not SHADER=FORMULA,...\n";
+      return kExitBadInput;
+    }
+    std::vector<std::string>& formulas = options.formulas[accept.substr(0, equals)];
+    for (std::size_t at = equals + 1; at <= accept.size();) {
+      const std::size_t comma = std::min(accept.find(',', at), accept.size());
+      formulas.push_back(accept.substr(at, comma - at));
+      at = comma + 1;
+    }
+  }
   if (auto served = ServeWorker(suite, options, kWorkerMessageFd); !served) {
     std::cerr << "error: " << served.error().message << "\n";
     return kExitBadInput;

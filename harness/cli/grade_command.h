@@ -32,6 +32,8 @@ struct GradeWorkerArgs {
   std::string cases;
   double cpu_seconds = 0.0;
   bool no_feedback = false;
+  std::string initializers;           // "graded", or empty: ignored
+  std::vector<std::string> accept;    // SHADER=FORMULA,FORMULA (harness/grade/formulas.h)
   std::vector<std::string> case_ids;  // in the order to run
 };
 

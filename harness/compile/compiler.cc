@@ -4,6 +4,7 @@
 #include <bit>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include <glslang/MachineIndependent/iomapper.h>
@@ -363,6 +364,16 @@ Result<CompiledProgram> Compiler::Compile(const StageSource& vertex,
   out.vertex_source = vertex;
   out.fragment_source = fragment;
   return out;
+}
+
+int UniformDeclarationLine(const StageSource& source, std::string_view name) {
+  const std::regex declaration("\\buniform\\s+\\w+\\s+" + std::string(name) + "\\b");
+  std::istringstream in(source.text);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (std::regex_search(line, declaration)) return number;
+  }
+  return 0;
 }
 
 Result<StageSource> ReadStage(const std::string& path) {

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "harness/compile/shader_interface.h"
@@ -43,6 +44,10 @@ class Compiler {
   /// SPIRV-Tools' version string.
   static std::string SpirvToolsVersion();
 };
+
+/// The 1-based line of `source` that declares uniform `name` (`uniform vec3 name ...`), the first
+/// if several do; 0 if none does (a block member, or no such uniform).
+int UniformDeclarationLine(const StageSource& source, std::string_view name);
 
 /// Reads `path` into a StageSource; fails naming the file if it cannot be read.
 Result<StageSource> ReadStage(const std::string& path);

@@ -1,5 +1,7 @@
 #include "harness/core/value.h"
 
+#include <charconv>
+
 namespace shadecheck {
 
 int ComponentCount(ValueType type) {
@@ -80,6 +82,29 @@ Value Value::RoundedToFloat() const {
   if (type == ValueType::kInt) return out;
   for (double& x : out.v) x = static_cast<double>(static_cast<float>(x));
   return out;
+}
+
+namespace {
+
+// The shortest float spelling of `x` that reads back the same, with a point ("128.0").
+std::string FloatSpelling(double x) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(x));
+  std::string out(buffer, ec == std::errc() ? end : buffer);
+  if (out.find_first_of(".eEn") == std::string::npos) out += ".0";  // n: inf, nan
+  return out;
+}
+
+}  // namespace
+
+std::string GlslSpelling(const Value& value) {
+  if (value.type == ValueType::kInt) return std::to_string(static_cast<long long>(value.v[0]));
+  if (value.type == ValueType::kFloat) return FloatSpelling(value.v[0]);
+  std::string out = std::string(TypeName(value.type)) + "(";
+  for (int i = 0; i < ComponentCount(value.type); ++i) {
+    out += (i > 0 ? ", " : "") + FloatSpelling(value.v[static_cast<std::size_t>(i)]);
+  }
+  return out + ")";
 }
 
 }  // namespace shadecheck

@@ -38,7 +38,14 @@ struct Value {
 
   /// The value as the GPU receives it: every component rounded to float (ints stay exact).
   Value RoundedToFloat() const;
+
+  /// Same type and components (all 16, the unused ones zero).
+  bool operator==(const Value&) const = default;
 };
+
+/// The value as GLSL writes it, each component the shortest float that reads back the same:
+/// "vec3(0.9, 0.9, 0.1)", "128.0", "1".
+std::string GlslSpelling(const Value& value);
 
 /// Uniform (or scene quantity) values by name.
 using ValueMap = std::map<std::string, Value, std::less<>>;

@@ -436,6 +436,12 @@ std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::str
                                       "--cpu-seconds=" + FormatNumber(cpu)};
   if (!config.cases.empty()) command.push_back("--cases=" + config.cases);
   if (!config.feedback) command.push_back("--no-feedback");
+  if (config.initializers_graded) command.push_back("--initializers=graded");
+  for (const auto& [shader, formulas] : config.formulas) {
+    std::string joined;
+    for (const std::string& f : formulas) joined += (joined.empty() ? "" : ",") + f;
+    command.push_back("--accept=" + shader + "=" + joined);
+  }
   command.push_back("--");
   command.insert(command.end(), case_ids.begin(), case_ids.end());
   return command;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct GradeConfig {
   std::uint64_t address_space = kDefaultWorkerAddressSpace;  // bytes, RLIMIT_AS
   int llvmpipe_threads = 1;                                  // LP_NUM_THREADS of each worker
   bool feedback = true;  // workers describe failures (harness/grade/feedback.h)
+  // The formulas each shader's cases may match (harness/grade/formulas.h), by shader name;
+  // a shader not listed accepts the lecture's and the fixed ones.
+  std::map<std::string, std::vector<std::string>, std::less<>> formulas;
+  bool initializers_graded = false;  // a changed initialiser fails the case (rubric.toml)
 };
 
 /// Keeps the results of `plan` that `keep` accepts (by index), in order, and renumbers to_run:

@@ -2,15 +2,20 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <array>
 #include <string_view>
 
 #include "harness/cases/toml_fields.h"
+#include "harness/grade/formulas.h"
 
 namespace shadecheck {
 namespace {
 
 constexpr std::string_view kPointsTable = "points";
+constexpr std::string_view kFormulasTable = "formulas";
+constexpr std::string_view kInitializersKey = "initializers";
+constexpr std::array<std::string_view, 2> kInitializerPolicies = {"ignored", "graded"};
 constexpr int kScoreDigits = 6;  // gradebook numbers: enough for any rubric a person writes
 
 /// The statuses in the gradebook's column order.
@@ -35,11 +40,13 @@ std::string CsvField(const std::string& text) {
 }  // namespace
 
 Result<Rubric> LoadRubric(const std::filesystem::path& file,
-                          const std::vector<std::string>& case_ids) {
+                          const std::vector<std::string>& case_ids,
+                          const std::vector<std::string>& shaders) {
   auto parsed = ParseTomlFile(file);
   if (!parsed) return std::unexpected(parsed.error());
   const std::string path = file.string();
-  constexpr std::array<std::string_view, 1> kAllowed = {kPointsTable};
+  constexpr std::array<std::string_view, 3> kAllowed = {kPointsTable, kFormulasTable,
+                                                        kInitializersKey};
   if (auto checked = CheckKeys(path, *parsed, kAllowed, ""); !checked) {
     return std::unexpected(checked.error());
   }
@@ -71,7 +78,66 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
     if (!matched) return Fail(At(where, "'" + entry.glob + "' matches no case"));
     rubric.entries.push_back(std::move(entry));
   }
+
+  if (const toml::node* node = parsed->get(kInitializersKey)) {
+    const auto* policy = node->as_string();
+    if (policy == nullptr || std::find(kInitializerPolicies.begin(), kInitializerPolicies.end(),
+                                       policy->get()) == kInitializerPolicies.end()) {
+      return Fail(At(PosIn(path, node->source()),
+                     "initializers must be " + QuoteOptions(kInitializerPolicies)));
+    }
+    rubric.initializers_graded = policy->get() == "graded";
+  }
+
+  if (const toml::node* node = parsed->get(kFormulasTable)) {
+    const toml::table* formulas = node->as_table();
+    if (formulas == nullptr) {
+      return Fail(At(PosIn(path, node->source()),
+                     "'formulas' must be a table of \"shader glob\" = [formula names]"));
+    }
+    for (const toml::key* key : KeysInFileOrder(*formulas)) {
+      const toml::node& value = *formulas->get(key->str());
+      FormulaRule rule{std::string(key->str()), {}, PosIn(path, key->source())};
+      const std::string what = "formulas of '" + rule.glob + "'";
+      const toml::array* names = value.as_array();
+      if (names == nullptr || names->empty()) {
+        return Fail(At(PosIn(path, value.source()),
+                       what + " must be a non-empty array of " + QuoteOptions(FormulaNames())));
+      }
+      for (const toml::node& name : *names) {
+        const auto* s = name.as_string();
+        const auto names_known = FormulaNames();
+        if (s == nullptr ||
+            std::find(names_known.begin(), names_known.end(), s->get()) == names_known.end()) {
+          return Fail(At(PosIn(path, name.source()),
+                         what + " must each be " + QuoteOptions(FormulaNames())));
+        }
+        if (std::find(rule.formulas.begin(), rule.formulas.end(), s->get()) !=
+            rule.formulas.end()) {
+          return Fail(At(PosIn(path, name.source()), what + ": \"" + s->get() + "\" twice"));
+        }
+        rule.formulas.push_back(s->get());
+      }
+      if (!shaders.empty() && std::none_of(shaders.begin(), shaders.end(), [&](const auto& s) {
+            return Matches(rule.glob, s);
+          })) {
+        return Fail(At(rule.where, "'" + rule.glob + "' matches no shader"));
+      }
+      rubric.formulas.push_back(std::move(rule));
+    }
+  }
   return rubric;
+}
+
+std::vector<std::string> AcceptedFormulas(const Rubric& rubric, std::string_view shader) {
+  const std::string name(shader);
+  for (const FormulaRule& rule : rubric.formulas) {
+    if (rule.glob == name) return rule.formulas;
+  }
+  for (const FormulaRule& rule : rubric.formulas) {
+    if (Matches(rule.glob, name)) return rule.formulas;
+  }
+  return {std::string(kLectureFormula), std::string(kFixedFormula)};
 }
 
 Rubric OnePointEach(const std::vector<std::string>& case_ids) {
@@ -104,9 +170,9 @@ Score ScoreOf(const std::map<std::string, double>& points, const std::vector<Cas
     const auto found = points.find(result.id);
     if (found == points.end()) continue;
     score.possible += found->second;
-    if (result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail) {
-      score.earned += found->second;
-    }
+    // Under grade an expected failure is judged by the accepted formulas (pass or fail); an
+    // xfail from elsewhere (a merged run report) earns nothing: it only says the output is wrong.
+    if (result.status == CaseStatus::kPass) score.earned += found->second;
   }
   return score;
 }

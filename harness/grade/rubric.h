@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "harness/cases/binding.h"
@@ -20,16 +21,31 @@ struct RubricEntry {
   SourcePos where;  // the key in the rubric file
 };
 
-/// The rubric's entries in file order.
-struct Rubric {
-  std::vector<RubricEntry> entries;
+/// One `"shader glob" = ["lecture", "fixed"]` line of the rubric's [formulas].
+struct FormulaRule {
+  std::string glob;  // fnmatch(3) pattern over shader names
+  std::vector<std::string> formulas;  // harness/grade/formulas.h's names, in file order
+  SourcePos where;
 };
 
-/// Reads `file`: one [points] table of glob = positive number. Fails with `path:line:col: ...`
-/// on a syntax error, an unknown key or table, a value that is not a positive number, or a glob
-/// matching none of `case_ids`.
+/// The rubric: points, the formulas accepted per shader, and whether initialisers count.
+struct Rubric {
+  std::vector<RubricEntry> entries;   // in file order
+  std::vector<FormulaRule> formulas;  // in file order; none: every shader accepts both
+  bool initializers_graded = false;   // `initializers = "graded"`; default "ignored"
+};
+
+/// Reads `file`: a [points] table of glob = positive number, an optional [formulas] table of
+/// shader glob = formula names, an optional `initializers = "ignored" | "graded"`. Fails with
+/// `path:line:col: ...` on a syntax error, an unknown key or table, a value that is not a positive
+/// number, a glob matching none of `case_ids` (or of `shaders`), or an unknown formula.
 Result<Rubric> LoadRubric(const std::filesystem::path& file,
-                          const std::vector<std::string>& case_ids);
+                          const std::vector<std::string>& case_ids,
+                          const std::vector<std::string>& shaders = {});
+
+/// The formulas `rubric` accepts for `shader`: the [formulas] key equal to its name, else the
+/// first glob in file order matching it, else both ("lecture" and "fixed").
+std::vector<std::string> AcceptedFormulas(const Rubric& rubric, std::string_view shader);
 
 /// The rubric when the case folder has none: one point per case.
 Rubric OnePointEach(const std::vector<std::string>& case_ids);
@@ -41,7 +57,7 @@ std::map<std::string, double> CasePoints(const Rubric& rubric,
 
 /// A submission's score and its cases per status.
 struct Score {
-  double earned = 0.0;    // points of its pass and xfail cases
+  double earned = 0.0;    // points of its pass cases
   double possible = 0.0;  // points of all its cases
   std::map<CaseStatus, int> counts;
 };

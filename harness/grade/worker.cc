@@ -10,6 +10,7 @@
 #include <string>
 
 #include "harness/grade/feedback.h"
+#include "harness/grade/formulas.h"
 #include "harness/grade/worker_protocol.h"
 
 namespace shadecheck {
@@ -135,6 +136,50 @@ class InterfaceCheck {
   std::map<std::string, std::optional<std::string>, std::less<>> checked_;
 };
 
+// The formulas `options` accepts for `shader`.
+std::vector<std::string> AcceptedFor(const WorkerOptions& options, const std::string& shader) {
+  const auto found = options.formulas.find(shader);
+  if (found != options.formulas.end()) return found->second;
+  return {std::string(kLectureFormula), std::string(kFixedFormula)};
+}
+
+// A case's result under grade, and the formula's case it was judged by.
+struct Judged {
+  CaseResult result;
+  CaseSpec spec;
+};
+
+// `spec` judged by each formula the grader accepts, in order, until one passes: that result,
+// naming the formula; else the first formula's, which the feedback then describes.
+Judged JudgeByFormulas(Runner& runner, const Suite& suite, const CaseSpec& spec,
+                       const WorkerOptions& options) {
+  std::vector<CaseFormula> formulas;
+  if (const auto binding = suite.bindings.find(spec.shader); binding != suite.bindings.end()) {
+    formulas = FormulasFor(spec, binding->second, AcceptedFor(options, spec.shader));
+  }
+  if (formulas.empty()) formulas.push_back({std::string(kLectureFormula), {}, spec});
+  Suite one = suite;
+  std::optional<Judged> first;
+  for (CaseFormula& formula : formulas) {
+    one.cases = {formula.spec};
+    RunResult run = runner.Run(one, nullptr);
+    CaseResult& result = run.cases.at(0);
+    if (result.status == CaseStatus::kPass) {
+      result.matched = formula.name;
+      result.corrections = std::move(formula.corrections);
+      if (formula.name == kFixedFormula) {
+        std::string made;
+        for (const std::string& c : result.corrections) made += (made.empty() ? "" : ", ") + c;
+        result.message = "matches the lecture's formula corrected (" + made + ")";
+      }
+      return {std::move(result), std::move(formula.spec)};
+    }
+    if (!first) first = Judged{std::move(result), formula.spec};
+    if (first->result.status != CaseStatus::kFail) break;  // an error no formula mends
+  }
+  return std::move(*first);
+}
+
 }  // namespace
 
 Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int out_fd) {
@@ -148,16 +193,16 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
   if (auto sent = WriteMessage(out_fd, HelloMessage(environment)); !sent) return sent;
 
   InterfaceCheck interface(compiler, suite, options.lecture_sources);
+  runner.set_initializers_graded(options.initializers_graded);
   Suite one = suite;
-  for (const CaseSpec& spec : suite.cases) {
+  for (const CaseSpec& case_spec : suite.cases) {
     LimitCpu(options.cpu_seconds);
+    auto [result, spec] = JudgeByFormulas(runner, suite, case_spec, options);
     one.cases = {spec};
-    RunResult run = runner.Run(one, nullptr);
-    CaseResult& result = run.cases.at(0);
     if (result.status == CaseStatus::kError) {
       result.message = LocateInSubmission(suite, spec, result.message);
     }
-    if (result.status == CaseStatus::kFail && !spec.expect_xfail) {
+    if (result.status == CaseStatus::kFail) {
       if (auto mismatch = interface.Check(spec)) {
         result.status = CaseStatus::kError;
         result.message = *mismatch;
@@ -167,7 +212,7 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
         result.actual.clear();
       }
     }
-    if (options.feedback && result.status == CaseStatus::kFail && !spec.expect_xfail) {
+    if (options.feedback && result.status == CaseStatus::kFail) {
       if (auto described = DescribeFailure(runner, one, spec, result)) {
         result.message = result.message.empty() ? *described : result.message + "; " + *described;
       }

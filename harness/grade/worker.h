@@ -3,6 +3,9 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "harness/core/result.h"
 #include "harness/runner/runner.h"
@@ -14,6 +17,10 @@ struct WorkerOptions {
   double cpu_seconds = 0.0;               // CPU time each case may use (RLIMIT_CPU), 0 for no limit
   bool feedback = true;                   // describe failures with the closest lighting variant
   std::filesystem::path lecture_sources;  // the lecture's shaders, for the interface check
+  // The formulas each shader's cases may match (harness/grade/formulas.h), by shader name; a
+  // shader not listed accepts both.
+  std::map<std::string, std::vector<std::string>, std::less<>> formulas;
+  bool initializers_graded = false;  // a changed initialiser fails the case
 };
 
 /// Runs `suite`'s cases in order on one renderer and compiler (programs compiled once), writing a

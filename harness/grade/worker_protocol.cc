@@ -132,6 +132,9 @@ json ResultMessage(const CaseResult& r) {
       {"effects", r.effects},
       {"status", static_cast<int>(r.status)},
       {"message", r.message},
+      {"matched", r.matched},
+      {"corrections", r.corrections},
+      {"notes", r.notes},
       {"depth_ties", r.depth_ties},
       {"size", {r.width, r.height}},
       {"expected", Floats(r.expected)},
@@ -166,6 +169,9 @@ Result<CaseResult> ParseResult(const json& message) {
     }
     r.status = static_cast<CaseStatus>(status);
     r.message = j.at("message");
+    r.matched = j.at("matched");
+    r.corrections = j.at("corrections").get<std::vector<std::string>>();
+    r.notes = j.at("notes").get<std::vector<std::string>>();
     r.depth_ties = j.at("depth_ties");
     r.width = j.at("size").at(0);
     r.height = j.at("size").at(1);

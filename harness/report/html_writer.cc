@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <string_view>
 #include <vector>
 
@@ -58,7 +59,9 @@ std::string Row(const ReportCase& reported, std::size_t index) {
   std::string row = "<tr class=\"case status-" + status + "\" data-case=\"" + Esc(r.id) + "\">";
   row += HasDetails(reported) ? "<td><a href=\"#" + Anchor(index) + "\">" + Esc(r.id) + "</a></td>"
                               : Cell(r.id);
-  row += "<td class=\"status\">" + status + "</td>";
+  // Under grade, which accepted formula a pass matched (docs/grading.md#accepted-formulas).
+  const std::string matched = r.matched.empty() ? "" : " <span class=\"matched\">(" + Esc(r.matched) + ")</span>";
+  row += "<td class=\"status\">" + status + matched + "</td>";
   if (r.comparison) {
     const CompareResult& c = *r.comparison;
     row += Cell(Number(c.max_abs_error, 3), true) + Cell(std::to_string(c.over_tolerance), true) +
@@ -166,6 +169,11 @@ std::string HtmlReport(const Report& report) {
   for (const std::string& submission : submissions) {
     html += "<section class=\"submission\" data-submission=\"" + Esc(submission) + "\">\n<h2>" +
             (submission.empty() ? std::string("Cases") : Esc(submission)) + "</h2>\n";
+    std::set<std::string> notes;  // once each, though every case of the shader carries them
+    for (std::size_t i : by_submission[submission]) {
+      notes.insert(report.cases[i].result.notes.begin(), report.cases[i].result.notes.end());
+    }
+    for (const std::string& note : notes) html += "<p class=\"note\">note: " + Esc(note) + "</p>\n";
     html +=
         "<table class=\"cases\">\n<tr><th>case</th><th>status</th><th>max error</th>"
         "<th>pixels outside</th><th>compared</th><th>fraction outside</th>"

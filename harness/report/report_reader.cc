@@ -109,6 +109,22 @@ CompareResult MetricsFromJson(const Json& m) {
   return c;
 }
 
+// The array of strings at `key`, empty when absent.
+std::vector<std::string> OptionalStrings(const Json& json, std::string_view key,
+                                         const std::string& id) {
+  std::vector<std::string> out;
+  const auto found = json.find(key);
+  if (found == json.end()) return out;
+  if (!found->is_array()) throw FieldError{"case '" + id + "': " + std::string(key) + " is not an array"};
+  for (const Json& item : *found) {
+    if (!item.is_string()) {
+      throw FieldError{"case '" + id + "': an item of " + std::string(key) + " is not a string"};
+    }
+    out.push_back(item.get<std::string>());
+  }
+  return out;
+}
+
 ReportCase CaseFromJsonOrThrow(const Json& json) {
   if (!json.is_object()) throw FieldError{"a case is not an object"};
   ReportCase reported;
@@ -118,18 +134,15 @@ ReportCase CaseFromJsonOrThrow(const Json& json) {
   r.shader = String(json, "shader");
   r.path = String(json, "path");
   r.description = OptionalString(json, "description");
-  if (const auto effects = json.find("effects"); effects != json.end()) {
-    if (!effects->is_array()) throw FieldError{"case '" + r.id + "': effects is not an array"};
-    for (const Json& effect : *effects) {
-      if (!effect.is_string()) throw FieldError{"case '" + r.id + "': an effect is not a string"};
-      r.effects.push_back(effect.get<std::string>());
-    }
-  }
+  r.effects = OptionalStrings(json, "effects", r.id);
   const std::string status = String(json, "status");
   const auto parsed = StatusFromName(status);
   if (!parsed) throw FieldError{"case '" + r.id + "': unknown status '" + status + "'"};
   r.status = *parsed;
   r.message = OptionalString(json, "message");
+  r.matched = OptionalString(json, "matched");
+  r.corrections = OptionalStrings(json, "corrections", r.id);
+  r.notes = OptionalStrings(json, "notes", r.id);
   if (json.contains("points")) {
     const Json& points = json.at("points");
     if (!points.is_number()) throw FieldError{"case '" + r.id + "': points is not a number"};

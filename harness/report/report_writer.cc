@@ -233,6 +233,9 @@ nlohmann::ordered_json CaseJson(const ReportCase& reported) {
   if (!result.effects.empty()) json["effects"] = result.effects;
   json["status"] = StatusName(result.status);
   if (reported.points) json["points"] = *reported.points;
+  if (!result.matched.empty()) json["matched"] = result.matched;
+  if (!result.corrections.empty()) json["corrections"] = result.corrections;
+  if (!result.notes.empty()) json["notes"] = result.notes;
   if (!result.comparison.has_value() && result.status != CaseStatus::kPass &&
       result.status != CaseStatus::kFail && result.status != CaseStatus::kXfail) {
     json["message"] = result.message;

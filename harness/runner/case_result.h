@@ -91,6 +91,13 @@ struct CaseResult {
                         // feedback; kTimeout, kCrash, kMissing: what happened; kDisagree: the
                         // count and first positions of the disagreeing pixels; else empty
   std::optional<CompareResult> comparison;  // present for kPass, kXfail, kFail and kDisagree
+  // Grade: the accepted formula the output lies in ("lecture", "fixed"; docs/grading.md), with
+  // the corrections the fixed one makes ("renormalize_normal"); empty when none or under run.
+  std::string matched;
+  std::vector<std::string> corrections;
+  // What the shader's author should know that the verdict does not judge, e.g. "alice/phong.frag:
+  // 23: uniform 'diffuse_albedo' is initialised to ..., the lecture's ..."; each one line.
+  std::vector<std::string> notes;
   std::int64_t depth_ties = 0;  // pixels excluded because two depths were within uncertainty
   // Images, kept for failing cases (or all, see Runner::set_keep_images); row 0 at the bottom.
   int width = 0;

@@ -110,15 +110,59 @@ std::string DisagreementMessage(const std::vector<Frontend>& frontends, const Ve
   return message;
 }
 
+// Where `vertex` or `fragment` declares uniform `name`: "path:line", or both paths if neither
+// does on a line of its own.
+std::string DeclarationSite(const StageSource& vertex, const StageSource& fragment,
+                            std::string_view name) {
+  for (const StageSource* stage : {&vertex, &fragment}) {
+    if (const int line = UniformDeclarationLine(*stage, name); line > 0) {
+      return stage->path + ":" + std::to_string(line);
+    }
+  }
+  return vertex.path + " + " + fragment.path;
+}
+
+// "alice/phong.frag:23: uniform 'diffuse_albedo' is initialised to vec3(0.9, 0.9, 0.1), by
+// shaders/phong.frag:23 to vec3(0.5, 0.2, 0.7): the cases test the latter".
+std::string InitializerNote(const ChangedInitializer& changed, const CompiledProgram& program,
+                            const StageSource& own_vertex, const StageSource& own_fragment) {
+  return DeclarationSite(program.vertex_source, program.fragment_source, changed.uniform) +
+         ": uniform '" + changed.uniform + "' is initialised to " +
+         GlslSpelling(changed.submitted) + ", by " +
+         DeclarationSite(own_vertex, own_fragment, changed.uniform) + " to " +
+         GlslSpelling(changed.expected) + ": the cases test the latter";
+}
+
 }  // namespace
+
+ValueMap InitializersOf(const ShaderInterface& interface) {
+  ValueMap out;
+  for (const UniformInfo& u : interface.uniforms) {
+    if (u.initializer) out[u.name] = u.initializer->RoundedToFloat();
+  }
+  return out;
+}
 
 Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
                                          const ShaderInterface& interface, const CaseSpec& spec,
-                                         const ValueMap& quantities) {
+                                         const ValueMap& quantities,
+                                         const ValueMap* expected_initializers) {
+  const ValueMap own = expected_initializers == nullptr ? InitializersOf(interface) : ValueMap{};
+  const ValueMap& initializers = expected_initializers == nullptr ? own : *expected_initializers;
   ResolvedUniforms out;
-  // What the binding file gives, whether or not the program kept the uniform alive.
+  // What the binding file gives, whether or not the program kept the uniform alive: a
+  // submission that drops a lecture uniform is still judged with the lecture's value.
   for (const auto& [uniform, quantity] : binding.uniforms) {
-    if (quantity == kInitializer) continue;
+    if (quantity == kInitializer) {
+      const auto found = initializers.find(uniform);
+      if (found == initializers.end()) {
+        return Fail(At(binding.uniform_pos.at(uniform),
+                       "uniform '" + uniform + "' is bound to its initialiser, but " +
+                           binding.name + "'s own shader gives it none"));
+      }
+      out.reference[uniform] = found->second;
+      continue;
+    }
     const auto found = quantities.find(quantity);
     if (found == quantities.end()) {
       return Fail(At(binding.uniform_pos.at(uniform),
@@ -147,12 +191,16 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
                            std::string(TypeName(override_value->second.value.type))));
       }
       value = *coerced;
-    } else if (bound != binding.uniforms.end() && bound->second != kInitializer) {
+    } else if (bound != binding.uniforms.end()) {
       value = out.reference.at(u.name);
       if (value.type != *u.type) {
-        return Fail(At(binding.uniform_pos.at(u.name), "uniform " + Describe(u) + " is bound to '" +
-                                                           bound->second + "', which is a " +
-                                                           std::string(TypeName(value.type))));
+        return Fail(At(binding.uniform_pos.at(u.name),
+                       "uniform " + Describe(u) + " is bound to '" + bound->second +
+                           "', which is a " + std::string(TypeName(value.type))));
+      }
+      if (bound->second == kInitializer && u.initializer &&
+          u.initializer->RoundedToFloat() != value) {
+        out.changed_initializers.push_back({u.name, u.initializer->RoundedToFloat(), value});
       }
     } else if (u.initializer) {
       value = *u.initializer;
@@ -177,6 +225,41 @@ std::filesystem::path FindSource(const Suite& suite, const std::string& file) {
     }
   }
   return suite.shader_sources / file;
+}
+
+const Runner::OwnShader& Runner::OwnShaderFor(const Suite& suite, const ShaderBinding& binding,
+                                              const Program& program) {
+  const auto [slot, inserted] = own_shaders_.try_emplace(binding.path);
+  OwnShader& own = slot->second;
+  if (!inserted) return own;
+  const std::filesystem::path folder = std::filesystem::path(binding.path).parent_path();
+  const auto own_file = [&](const std::string& file) { return (folder / file).lexically_normal(); };
+  const auto is_own = [&](const std::string& file) {
+    return own_file(file) == FindSource(suite, file).lexically_normal();
+  };
+  if (program.compiled && is_own(binding.vertex_file) && is_own(binding.fragment_file)) {
+    own.initializers = InitializersOf(program.compiled->interface);
+    own.vertex = program.compiled->vertex_source;
+    own.fragment = program.compiled->fragment_source;
+    return own;
+  }
+  auto vertex = ReadStage(own_file(binding.vertex_file).string());
+  auto fragment = ReadStage(own_file(binding.fragment_file).string());
+  if (!vertex || !fragment) {
+    own.initializers = std::unexpected(vertex ? fragment.error() : vertex.error());
+    return own;
+  }
+  auto compiled = compiler_.Compile(*vertex, *fragment);
+  if (!compiled) {
+    own.initializers = Fail(binding.path + ": its own shader, which gives the initialisers the "
+                                           "cases test, does not compile: " +
+                            compiled.error().message);
+    return own;
+  }
+  own.initializers = InitializersOf(compiled->interface);
+  own.vertex = std::move(*vertex);
+  own.fragment = std::move(*fragment);
+  return own;
 }
 
 CaseResult CaseResultFor(const CaseSpec& spec, CaseStatus status, std::string message) {
@@ -238,6 +321,8 @@ struct Runner::PreparedCase {
   const Program* program = nullptr;
   Reference setup;
   std::vector<std::string> effects;  // the case's effect names, for the report
+  std::vector<std::string> notes;    // CaseResult::notes: the changed initialisers
+  std::vector<std::string> changed_uniforms;  // their uniforms
   std::vector<Mesh> meshes;          // one per object, reserved up front
   std::vector<std::unique_ptr<reference::ShaderModel>> models;  // one per object
   std::vector<ValueMap> reference_uniforms;                     // one per object, for explain
@@ -301,12 +386,27 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
       *effects - reference::EffectSet{reference::Effect::kDepthTest};
   p.setup.state.depth_test = effects->Has(reference::Effect::kDepthTest);
 
+  // Uniforms kept at their initialisers take the binding's own shader's (the lecture's) values.
+  const OwnShader* own = nullptr;
+  if (std::any_of(binding.uniforms.begin(), binding.uniforms.end(),
+                  [](const auto& bound) { return bound.second == kInitializer; })) {
+    own = &OwnShaderFor(suite, binding, program);
+    if (!own->initializers) return fail(own->initializers.error().message);
+  }
+
   const Scene& scene = spec.scene;
   p.meshes.reserve(scene.objects.size());
   for (const Object& object : scene.objects) {
     const ValueMap quantities = ComputeQuantities(scene, object);
-    auto uniforms = ResolveUniforms(binding, interface, spec, quantities);
+    auto uniforms = ResolveUniforms(binding, interface, spec, quantities,
+                                    own != nullptr ? &*own->initializers : nullptr);
     if (!uniforms) return fail(uniforms.error().message);
+    if (p.meshes.empty()) {  // the case's overrides are the same for every object
+      for (const ChangedInitializer& changed : uniforms->changed_initializers) {
+        p.notes.push_back(InitializerNote(changed, *program.compiled, own->vertex, own->fragment));
+        p.changed_uniforms.push_back(changed.uniform);
+      }
+    }
     // The reference may also read the scene itself (the defect options need it).
     for (const auto& [name, value] : quantities) {
       uniforms->reference["scene." + name] = value.RoundedToFloat();
@@ -429,6 +529,16 @@ CaseResult Runner::Finish(PreparedCase& p) {
   if (disagreement) {
     result.status = CaseStatus::kDisagree;
     result.message = DisagreementMessage(frontends_, *disagreement);
+  }
+  result.notes = std::move(p.notes);
+  if (initializers_graded_ && !p.changed_uniforms.empty() &&
+      (result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail)) {
+    result.status = CaseStatus::kFail;
+    std::string uniforms;
+    for (const std::string& u : p.changed_uniforms) uniforms += (uniforms.empty() ? "'" : ", '") + u + "'";
+    result.message = "the shader initialises " + uniforms +
+                     " otherwise than the lecture, and the rubric grades initialisers (" +
+                     result.notes.front() + ")";
   }
   const auto report_start = Clock::now();
   p.times.compare += report_start - compare_start;

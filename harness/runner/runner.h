@@ -28,18 +28,34 @@ struct Suite {
   std::vector<CaseSpec> cases;                          // in run order
 };
 
+/// A uniform the binding keeps at its shader's initialiser (kInitializer) whose initialiser in
+/// the program under test differs from the one in the binding's own shader (the lecture's): the
+/// lecture's value is the one tested, for the GPU and the reference alike.
+struct ChangedInitializer {
+  std::string uniform;
+  Value submitted;  // the program's initialiser, rounded to float
+  Value expected;   // the binding's own shader's, rounded to float
+};
+
 /// The uniform values of one draw: what the GPU is given and what the reference reads.
 struct ResolvedUniforms {
   ValueMap program;    // uniforms the linked program has, rounded to float
   ValueMap reference;  // every bound, overridden or initialised uniform, rounded to float
+  std::vector<ChangedInitializer> changed_initializers;  // in uniform-name order
 };
 
+/// The initialisers of `interface`'s uniforms (`uniform vec3 x = vec3(1.0);`), by name.
+ValueMap InitializersOf(const ShaderInterface& interface);
+
 /// Resolves every uniform of `interface` for one object of `spec`'s scene: the case's override,
-/// else the binding's quantity, else the shader's initialiser; fails naming the uniform when none
-/// applies or the types differ.
+/// else the binding's quantity; a uniform bound to kInitializer takes `expected_initializers`'
+/// value (the binding's own shader's, so that a submission's initialiser changes nothing tested;
+/// nullptr: `interface` is that shader's); any other uniform, its initialiser in `interface`.
+/// Fails naming the uniform when none applies or the types differ.
 Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
                                          const ShaderInterface& interface, const CaseSpec& spec,
-                                         const ValueMap& quantities);
+                                         const ValueMap& quantities,
+                                         const ValueMap* expected_initializers = nullptr);
 
 /// Where `file` is read from: the suite's shader folder, else the first fallback that has it.
 std::filesystem::path FindSource(const Suite& suite, const std::string& file);
@@ -99,6 +115,11 @@ class Runner {
   /// makes the case kDisagree (`run --frontend both`). Set before the first run.
   void set_frontends(std::vector<Frontend> frontends) { frontends_ = std::move(frontends); }
 
+  /// Make a case fail when the program initialises a uniform bound to its initialiser otherwise
+  /// than the binding's own shader (`initializers = "graded"` in a rubric). Either way the case
+  /// tests the binding's shader's value, and CaseResult::notes says what differs.
+  void set_initializers_graded(bool graded) { initializers_graded_ = graded; }
+
   /// Make pixels whose value GLSL leaves undefined fail (`run --strict`, a lint for graders).
   void set_strict(bool strict) { compare_config_.strict = strict; }
 
@@ -126,7 +147,17 @@ class Runner {
 
   struct PreparedCase;
 
+  // The binding's own shader (the files beside its binding file: the lecture's), compiled for
+  // its initialisers; its sources name where it declares them.
+  struct OwnShader {
+    Result<ValueMap> initializers = Fail("not compiled");
+    StageSource vertex;
+    StageSource fragment;
+  };
+
   const Program& ProgramFor(const Suite& suite, const ShaderBinding& binding);
+  const OwnShader& OwnShaderFor(const Suite& suite, const ShaderBinding& binding,
+                                const Program& program);
   // The stages of one case, in order: Prepare on the GL thread (compiles on first use), the
   // reference (ComputeReference) on any thread, Render on the GL thread, Finish on any thread.
   // Run renders first, so the reference's thread also compares the images.
@@ -146,7 +177,9 @@ class Runner {
   int threads_ = 1;
   bool exhaustive_bands_ = false;
   std::function<bool()> cancelled_;
+  bool initializers_graded_ = false;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by source folder/name
+  std::map<std::string, OwnShader, std::less<>> own_shaders_;  // by binding file
 };
 
 }  // namespace shadecheck

@@ -102,6 +102,26 @@ TEST(LoadBinding, ReadsTheRealDirectionalBinding) {
   EXPECT_EQ(binding->uniforms.at("Shininess"), "material.shininess");
 }
 
+TEST(LoadBinding, RealDirectionalBindingCorrectsDefectsThreeAndFour) {
+  auto binding = LoadBinding(kShadersDir / "directional.toml");
+  ASSERT_TRUE(binding) << binding.error().message;
+  EXPECT_THAT(binding->corrections, UnorderedElementsAre(Pair("renormalize_normal", "true"),
+                                                         Pair("gate_specular", "true")));
+}
+
+TEST_F(BindingTest, ReadsCorrectionsAsOptionAndValue) {
+  auto binding = LoadBinding(
+      Write(std::string(kValid) + "[corrections]\nrenormalize_normal = \"true\"\n"));
+  ASSERT_TRUE(binding) << binding.error().message;
+  EXPECT_THAT(binding->corrections, UnorderedElementsAre(Pair("renormalize_normal", "true")));
+}
+
+TEST_F(BindingTest, CorrectionThatIsNoStringIsAnErrorAtIt) {
+  EXPECT_EQ(ErrorOf(std::string(kValid) + "[corrections]\nrenormalize_normal = true\n"),
+            ":11:22: corrections.renormalize_normal must be the option's value in the corrected "
+            "formula (a string), not a boolean");
+}
+
 TEST_F(BindingTest, RecordsWhereEachUniformIsBound) {
   auto binding = LoadBinding(Write(kValid));
   ASSERT_TRUE(binding) << binding.error().message;

@@ -62,7 +62,7 @@ TEST(Rubric, NonPositiveOrTextPointsAreErrors) {
               HasSubstr(":2:13: points of 'point/a' must be a number, not a string"));
 }
 
-TEST(Rubric, ScoreCountsPassAndXfailOnly) {
+TEST(Rubric, ScoreCountsPassOnly) {
   const auto points = CasePoints(OnePointEach(kIds), kIds);
   std::vector<CaseResult> results(3);
   results[0].id = "directional/a";
@@ -70,11 +70,73 @@ TEST(Rubric, ScoreCountsPassAndXfailOnly) {
   results[1].id = "directional/b";
   results[1].status = CaseStatus::kTimeout;
   results[2].id = "point/a";
-  results[2].status = CaseStatus::kXfail;
+  results[2].status = CaseStatus::kXfail;  // wrong output, as expected: no points
   const Score score = ScoreOf(points, results);
-  EXPECT_DOUBLE_EQ(score.earned, 2.0);
+  EXPECT_DOUBLE_EQ(score.earned, 1.0);
   EXPECT_DOUBLE_EQ(score.possible, 3.0);
   EXPECT_EQ(score.counts.at(CaseStatus::kTimeout), 1);
+}
+
+const std::vector<std::string> kShaders = {"directional", "point", "spot"};
+
+Result<Rubric> LoadWithShaders(const TempFolder& folder, std::string_view text) {
+  return LoadRubric(folder.Write("rubric.toml", text), kIds, kShaders);
+}
+
+TEST(Rubric, EveryShaderAcceptsTheLectureAndTheFixedFormulasByDefault) {
+  const TempFolder folder;
+  auto rubric = LoadWithShaders(folder, "[points]\n\"*\" = 1\n");
+  ASSERT_TRUE(rubric) << rubric.error().message;
+  EXPECT_THAT(AcceptedFormulas(*rubric, "spot"), ::testing::ElementsAre("lecture", "fixed"));
+  EXPECT_FALSE(rubric->initializers_graded);
+}
+
+TEST(Rubric, ExactShaderNameBeatsAGlobWrittenBeforeIt) {
+  const TempFolder folder;
+  auto rubric = LoadWithShaders(folder,
+                                "[points]\n\"*\" = 1\n[formulas]\n\"*\" = [\"fixed\"]\n"
+                                "spot = [\"lecture\"]\n");
+  ASSERT_TRUE(rubric) << rubric.error().message;
+  EXPECT_THAT(AcceptedFormulas(*rubric, "spot"), ::testing::ElementsAre("lecture"));
+  EXPECT_THAT(AcceptedFormulas(*rubric, "point"), ::testing::ElementsAre("fixed"));
+}
+
+TEST(Rubric, UnknownFormulaIsAnErrorAtIt) {
+  const TempFolder folder;
+  auto rubric = LoadWithShaders(
+      folder, "[points]\n\"*\" = 1\n[formulas]\nspot = [\"lecture\", \"corrected\"]\n");
+  ASSERT_FALSE(rubric);
+  EXPECT_EQ(rubric.error().message, (folder.root() / "rubric.toml").string() +
+                                        ":4:20: formulas of 'spot' must each be \"lecture\" or "
+                                        "\"fixed\"");
+}
+
+TEST(Rubric, FormulaGlobMatchingNoShaderIsAnErrorAtItsLine) {
+  const TempFolder folder;
+  auto rubric =
+      LoadWithShaders(folder, "[points]\n\"*\" = 1\n[formulas]\nphong = [\"lecture\"]\n");
+  ASSERT_FALSE(rubric);
+  EXPECT_EQ(rubric.error().message,
+            (folder.root() / "rubric.toml").string() + ":4:1: 'phong' matches no shader");
+}
+
+TEST(Rubric, EmptyFormulaListIsAnError) {
+  const TempFolder folder;
+  auto rubric = LoadWithShaders(folder, "[points]\n\"*\" = 1\n[formulas]\nspot = []\n");
+  ASSERT_FALSE(rubric);
+  EXPECT_THAT(rubric.error().message,
+              HasSubstr(":4:8: formulas of 'spot' must be a non-empty array of"));
+}
+
+TEST(Rubric, InitializersAreGradedOrIgnoredAndNothingElse) {
+  const TempFolder folder;
+  auto graded = LoadWithShaders(folder, "initializers = \"graded\"\n[points]\n\"*\" = 1\n");
+  ASSERT_TRUE(graded) << graded.error().message;
+  EXPECT_TRUE(graded->initializers_graded);
+  auto other = LoadWithShaders(folder, "initializers = \"strict\"\n[points]\n\"*\" = 1\n");
+  ASSERT_FALSE(other);
+  EXPECT_EQ(other.error().message, (folder.root() / "rubric.toml").string() +
+                                       ":1:16: initializers must be \"ignored\" or \"graded\"");
 }
 
 TEST(Rubric, GradebookQuotesSubmissionsAndCountsEveryStatus) {

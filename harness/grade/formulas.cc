@@ -1,0 +1,79 @@
+#include "harness/grade/formulas.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstddef>
+
+namespace shadecheck {
+namespace {
+
+constexpr std::array<std::string_view, 2> kFormulaNames = {kLectureFormula, kFixedFormula};
+
+bool Accepts(std::span<const std::string> accepted, std::string_view name) {
+  return std::find(accepted.begin(), accepted.end(), name) != accepted.end();
+}
+
+}  // namespace
+
+std::span<const std::string_view> FormulaNames() { return kFormulaNames; }
+
+std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& binding,
+                                     std::span<const std::string> accepted) {
+  CaseSpec lecture = spec;
+  lecture.expect_xfail = false;
+  lecture.expect_reason.clear();
+  if (spec.expect_xfail) {
+    lecture.reference_options.clear();
+    lecture.reference_option_pos.clear();
+  }
+  for (const auto& [option, value] : binding.corrections) lecture.reference_options.erase(option);
+
+  std::vector<CaseFormula> formulas;
+  const auto add = [&formulas](std::string_view name, std::vector<std::string> corrections,
+                               CaseSpec formula_spec) {
+    for (const CaseFormula& f : formulas) {
+      if (f.spec.reference_options == formula_spec.reference_options) return;
+    }
+    formulas.push_back({std::string(name), std::move(corrections), std::move(formula_spec)});
+  };
+  if (Accepts(accepted, kLectureFormula)) add(kLectureFormula, {}, lecture);
+  if (!Accepts(accepted, kFixedFormula)) return formulas;
+  if (binding.corrections.empty() && !spec.expect_xfail) {
+    if (formulas.empty()) add(kLectureFormula, {}, lecture);  // no defect: the lecture's is right
+    return formulas;
+  }
+
+  // Every non-empty combination of the corrections, fewest first, then in binding order.
+  const std::vector<std::pair<std::string, std::string>> corrections(binding.corrections.begin(),
+                                                                     binding.corrections.end());
+  const std::size_t n = corrections.size();
+  std::vector<std::size_t> subsets;
+  for (std::size_t mask = 1; mask < (std::size_t{1} << n); ++mask) subsets.push_back(mask);
+  std::stable_sort(subsets.begin(), subsets.end(), [](std::size_t a, std::size_t b) {
+    return std::popcount(a) < std::popcount(b);
+  });
+  for (const std::size_t mask : subsets) {
+    CaseSpec fixed = lecture;
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < n; ++i) {
+      if ((mask >> i & 1U) == 0) continue;
+      fixed.reference_options[corrections[i].first] = corrections[i].second;
+      names.push_back(corrections[i].first);
+    }
+    add(kFixedFormula, std::move(names), std::move(fixed));
+  }
+  if (spec.expect_xfail) {
+    CaseSpec as_written = spec;
+    as_written.expect_xfail = false;
+    as_written.expect_reason.clear();
+    std::vector<std::string> names;
+    for (const auto& [option, value] : spec.reference_options) names.push_back(option);
+    add(kFixedFormula, std::move(names), std::move(as_written));
+  }
+  // A shader without defects has no fixed variant: its formula is the lecture's.
+  if (formulas.empty()) add(kLectureFormula, {}, lecture);
+  return formulas;
+}
+
+}  // namespace shadecheck

@@ -1,0 +1,208 @@
+// The grade a class gets, as a grader relies on it: every submission of tests/submissions/ graded in
+// one run beside a copy of the lecture's shaders, each judged as tests/submissions/expected.toml
+// says; the corrected shaders of shaders/fixed/ earn full points, alone or together; a rubric
+// that grades initialisers fails a changed one, naming it.
+#include <fnmatch.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_folder.h"
+
+namespace shadecheck {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::Quote;
+using testing::Slurp;
+
+const fs::path kProject = SHADECHECK_SOURCE_DIR;
+const fs::path kSubmissions = kProject / "tests" / "submissions";
+constexpr double kPointsPerShader = 10.0;  // cases/rubric.toml
+
+struct Graded {
+  testing::Outcome outcome;
+  nlohmann::json report;
+};
+
+Graded Grade(const TempFolder& scratch, const std::vector<fs::path>& submissions,
+             const std::string& options = "") {
+  std::string args = "grade -j 2";
+  for (const fs::path& s : submissions) args += " " + Quote(s.string());
+  const fs::path report = scratch.root() / "report";
+  args += " --report-dir " + Quote(report.string()) + " " + options;
+  Graded graded;
+  graded.outcome = testing::RunShadecheck(scratch.root(), args);
+  const std::string json = Slurp(report / "report.json");
+  if (!json.empty()) graded.report = nlohmann::json::parse(json);
+  return graded;
+}
+
+// The report's cases of `submission`.
+std::vector<nlohmann::json> CasesOf(const Graded& graded, const fs::path& submission) {
+  std::vector<nlohmann::json> cases;
+  for (const nlohmann::json& c : graded.report["cases"]) {
+    if (c["submission"] == submission.string()) cases.push_back(c);
+  }
+  return cases;
+}
+
+double ScoreOf(const Graded& graded, const fs::path& submission) {
+  for (const nlohmann::json& g : graded.report["grades"]) {
+    if (g["submission"] == submission.string()) return g["score"].get<double>();
+  }
+  ADD_FAILURE() << "no grade for " << submission;
+  return -1.0;
+}
+
+// Fails the test for each case of `shader` that `submission` did not pass, and if it had none.
+void ExpectShaderPasses(const Graded& graded, const fs::path& submission,
+                        const std::string& shader) {
+  int cases = 0;
+  for (const nlohmann::json& c : CasesOf(graded, submission)) {
+    if (c["shader"] != shader) continue;
+    ++cases;
+    EXPECT_EQ(c["status"], "pass") << submission << " " << c["id"] << ": " << c.value("message", "");
+  }
+  EXPECT_GT(cases, 0) << submission << " has no case of " << shader;
+}
+
+// A folder `name` under `scratch` with copies of `files` (paths in the project).
+fs::path CopyOf(const TempFolder& scratch, const std::string& name,
+                const std::vector<fs::path>& files) {
+  const fs::path folder = scratch.root() / name;
+  fs::create_directories(folder);
+  for (const fs::path& file : files) fs::copy_file(kProject / file, folder / file.filename());
+  return folder;
+}
+
+fs::path LectureCopy(const TempFolder& scratch) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
+    const std::string ext = entry.path().extension().string();
+    if (ext == ".vert" || ext == ".frag") files.push_back(fs::relative(entry.path(), kProject));
+  }
+  return CopyOf(scratch, "lecture", files);
+}
+
+TEST(SubmissionSet, EachSubmissionGetsWhatItsExpectationSays) {
+  const TempFolder scratch;
+  const fs::path lecture = LectureCopy(scratch);
+  const toml::table expected = toml::parse_file((kSubmissions / "expected.toml").string());
+  std::vector<fs::path> submissions = {lecture};
+  for (const auto& [name, entry] : expected) submissions.push_back(kSubmissions / name.str());
+  const Graded graded = Grade(scratch, submissions);
+  ASSERT_TRUE(graded.report.contains("grades")) << graded.outcome.err;
+
+  EXPECT_DOUBLE_EQ(ScoreOf(graded, lecture), 10 * kPointsPerShader);
+  for (const nlohmann::json& c : CasesOf(graded, lecture)) {
+    EXPECT_EQ(c["status"], "pass") << c["id"] << ": " << c.value("message", "");
+    EXPECT_EQ(c["matched"], "lecture") << c["id"];
+  }
+
+  for (const auto& [name, node] : expected) {
+    const fs::path submission = kSubmissions / name.str();
+    const toml::table& entry = *node.as_table();
+    SCOPED_TRACE(std::string(name.str()) + ": " + entry["why"].value_or(""));
+    if (const toml::array* shaders = entry["pass"].as_array()) {
+      for (const toml::node& shader : *shaders) {
+        ExpectShaderPasses(graded, submission, *shader.value<std::string>());
+      }
+    }
+    if (const toml::array* failing = entry["fail"].as_array()) {
+      for (const toml::node& id : *failing) {
+        bool found = false;
+        for (const nlohmann::json& c : CasesOf(graded, submission)) {
+          if (c["id"] != *id.value<std::string>()) continue;
+          found = true;
+          EXPECT_EQ(c["status"], "fail") << c["id"];
+        }
+        EXPECT_TRUE(found) << *id.value<std::string>();
+      }
+    }
+    if (const auto note = entry["note"].value<std::string>()) {
+      EXPECT_THAT(graded.outcome.out, HasSubstr("  note: " + (submission / "").string()));
+      EXPECT_THAT(graded.outcome.out, HasSubstr(*note));
+    }
+    if (const auto score = entry["score"].value<double>()) {
+      EXPECT_DOUBLE_EQ(ScoreOf(graded, submission), *score);
+    }
+  }
+}
+
+TEST(SubmissionSet, CorrectedShadersEarnFullPointsAloneAndTogether) {
+  const TempFolder scratch;
+  const fs::path fixed = kProject / "shaders" / "fixed";
+  // Each corrected file on its own, the lecture's other stage beside it; fog's two stages only
+  // link together (the corrected vertex stage writes other varyings).
+  std::vector<fs::path> submissions = {fixed};
+  std::map<fs::path, std::string> shader_of;
+  for (const std::string_view file : {"directional.frag", "point.frag", "spot.frag", "gouraud.vert",
+                                 "phong.vert", "point_vertex.vert"}) {
+    const fs::path alone =
+        CopyOf(scratch, "alone_" + std::string(file), {fs::path("shaders/fixed") / file});
+    submissions.push_back(alone);
+    shader_of[alone] = fs::path(file).stem().string();
+  }
+  const fs::path fog = CopyOf(scratch, "fog", {"shaders/fixed/fog.vert", "shaders/fixed/fog.frag"});
+  submissions.push_back(fog);
+  shader_of[fog] = "fog";
+  const Graded graded = Grade(scratch, submissions);
+  ASSERT_TRUE(graded.report.contains("grades")) << graded.outcome.err;
+
+  for (const auto& [submission, shader] : shader_of) {
+    ExpectShaderPasses(graded, submission, shader);
+    EXPECT_DOUBLE_EQ(ScoreOf(graded, submission), kPointsPerShader) << submission;
+  }
+  for (const char* shader :
+       {"directional", "fog", "gouraud", "phong", "point", "point_vertex", "spot"}) {
+    ExpectShaderPasses(graded, fixed, shader);
+  }
+  EXPECT_DOUBLE_EQ(ScoreOf(graded, fixed), 7 * kPointsPerShader);
+  // The defect cases pass by the corrected formula, and say so.
+  bool defect_seen = false;
+  for (const nlohmann::json& c : CasesOf(graded, fixed)) {
+    if (c["id"] != "spot/defects/spot_unnormalised_normal") continue;
+    defect_seen = true;
+    EXPECT_EQ(c["matched"], "fixed");
+    EXPECT_EQ(c["corrections"], nlohmann::json::array({"renormalize_normal"}));
+  }
+  EXPECT_TRUE(defect_seen);
+}
+
+TEST(SubmissionSet, RubricGradingInitialisersFailsAChangedOneNamingTheUniform) {
+  const TempFolder scratch;
+  // The phong cases with a rubric that grades initialisers.
+  const fs::path cases = scratch.root() / "cases";
+  fs::create_directories(cases / "phong");
+  for (const auto& entry : fs::directory_iterator(kProject / "cases" / "phong")) {
+    fs::copy_file(entry.path(), cases / "phong" / entry.path().filename());
+  }
+  scratch.Write("cases/rubric.toml", "initializers = \"graded\"\n[points]\n\"phong/*\" = 10\n");
+  const fs::path lecture = LectureCopy(scratch);
+  const fs::path changed = kSubmissions / "diffuse_initialiser";
+  const Graded graded = Grade(scratch, {lecture, changed}, "--cases " + Quote(cases.string()));
+  ASSERT_TRUE(graded.report.contains("grades")) << graded.outcome.err;
+  EXPECT_DOUBLE_EQ(ScoreOf(graded, lecture), 10.0);
+  int failed = 0;
+  for (const nlohmann::json& c : CasesOf(graded, changed)) {
+    if (c["status"] != "fail") continue;
+    ++failed;
+    EXPECT_THAT(c["message"].get<std::string>(),
+                HasSubstr("the shader initialises 'diffuse_albedo' otherwise than the lecture"));
+  }
+  EXPECT_GT(failed, 0);
+  EXPECT_LT(ScoreOf(graded, changed), 10.0);
+}
+
+}  // namespace
+}  // namespace shadecheck

@@ -1,0 +1,101 @@
+#include "harness/grade/formulas.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace shadecheck {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::Pair;
+
+const std::vector<std::string> kBoth = {"lecture", "fixed"};
+
+ShaderBinding Directional() {
+  ShaderBinding binding;
+  binding.name = "directional";
+  binding.corrections = {{"gate_specular", "true"}, {"renormalize_normal", "true"}};
+  return binding;
+}
+
+CaseSpec DefectCase() {
+  CaseSpec spec;
+  spec.id = "directional/defects/directional_ungated_specular";
+  spec.shader = "directional";
+  spec.reference_options = {{"gate_specular", "true"}};
+  spec.expect_xfail = true;
+  spec.expect_reason = "lecture defect 4";
+  return spec;
+}
+
+std::vector<std::string> Names(const std::vector<CaseFormula>& formulas) {
+  std::vector<std::string> names;
+  for (const CaseFormula& f : formulas) {
+    std::string name = f.name;
+    for (const std::string& c : f.corrections) name += " " + c;
+    names.push_back(name);
+  }
+  return names;
+}
+
+TEST(Formulas, PlainCaseIsTheLecturesThenEveryCombinationOfCorrectionsFewestFirst) {
+  CaseSpec spec;
+  spec.shader = "directional";
+  const auto formulas = FormulasFor(spec, Directional(), kBoth);
+  EXPECT_THAT(Names(formulas),
+              ElementsAre("lecture", "fixed gate_specular", "fixed renormalize_normal",
+                          "fixed gate_specular renormalize_normal"));
+  EXPECT_TRUE(formulas[0].spec.reference_options.empty());
+  EXPECT_THAT(formulas[3].spec.reference_options,
+              ElementsAre(Pair("gate_specular", "true"), Pair("renormalize_normal", "true")));
+}
+
+TEST(Formulas, DefectCaseUnderTheLecturesFormulaDropsItsOptionsAndIsExpectedToPass) {
+  const auto formulas = FormulasFor(DefectCase(), Directional(), kBoth);
+  ASSERT_FALSE(formulas.empty());
+  EXPECT_EQ(formulas[0].name, "lecture");
+  EXPECT_TRUE(formulas[0].spec.reference_options.empty());
+  for (const CaseFormula& f : formulas) EXPECT_FALSE(f.spec.expect_xfail) << f.name;
+  // The case as written (the gate) is one of the fixed formulas, not repeated.
+  EXPECT_THAT(Names(formulas),
+              ElementsAre("lecture", "fixed gate_specular", "fixed renormalize_normal",
+                          "fixed gate_specular renormalize_normal"));
+}
+
+TEST(Formulas, OnlyFixedAcceptedLeavesTheLecturesOut) {
+  const auto formulas = FormulasFor(DefectCase(), Directional(), std::vector<std::string>{"fixed"});
+  EXPECT_THAT(Names(formulas), ElementsAre("fixed gate_specular", "fixed renormalize_normal",
+                                           "fixed gate_specular renormalize_normal"));
+}
+
+TEST(Formulas, OnlyLectureAcceptedIsTheLecturesAlone) {
+  const auto formulas =
+      FormulasFor(DefectCase(), Directional(), std::vector<std::string>{"lecture"});
+  EXPECT_THAT(Names(formulas), ElementsAre("lecture"));
+}
+
+TEST(Formulas, DefectCaseWhoseOptionIsNoCorrectionKeepsItAsAFixedFormula) {
+  // flat_first_vertex: the slide's claim (the first vertex's colour), which no shader controls.
+  ShaderBinding flat;
+  flat.name = "flat";
+  CaseSpec spec;
+  spec.shader = "flat";
+  spec.reference_options = {{"provoking_vertex", "first"}};
+  spec.expect_xfail = true;
+  const auto formulas = FormulasFor(spec, flat, kBoth);
+  EXPECT_THAT(Names(formulas), ElementsAre("lecture", "fixed provoking_vertex"));
+  EXPECT_TRUE(formulas[0].spec.reference_options.empty());
+}
+
+TEST(Formulas, ShaderWithoutDefectsIsJudgedByTheLecturesWhateverIsAccepted) {
+  ShaderBinding ambient;
+  ambient.name = "ambient";
+  CaseSpec spec;
+  spec.shader = "ambient";
+  EXPECT_THAT(Names(FormulasFor(spec, ambient, kBoth)), ElementsAre("lecture"));
+  EXPECT_THAT(Names(FormulasFor(spec, ambient, std::vector<std::string>{"fixed"})),
+              ElementsAre("lecture"));
+}
+
+}  // namespace
+}  // namespace shadecheck
