@@ -18,7 +18,9 @@
 //   (-2^-126, 2^-126) also holds 0, so a denormal input acts as 0 as well.
 // - a * b + c is covered whether the GPU fuses it or not (outward rounding of the product only
 //   widens), so every template written with + and * also admits FMA.
-// - Comparisons answer kTrue, kFalse or kEither; Select of kEither is the union of both branches.
+// - Comparisons answer kTrue, kFalse or kEither; Select of kEither is the hull of both branches,
+//   or one of them when ForcedBranches says so: the rasteriser evaluates an ambiguous pixel once
+//   per combination of branches, and its band is the union of those bands (not their hull).
 //   There is deliberately no bool operator< or operator==: a branch on an interval must go
 //   through Select.
 #pragma once
@@ -869,9 +871,45 @@ inline Decision NotEqual(const Interval& a, const Interval& b) {
 
 /// Undecided branches (Select on Decision::kEither) taken on this thread. The rasteriser reads it
 /// around each pixel's fragment stage: a pixel that took one is ambiguous (both branches allowed).
+/// Its value before a Select is that Select's index among the evaluation's undecided ones (the
+/// rasteriser resets it to 0 before each evaluation), which ForcedBranches keys on.
 inline thread_local long t_undecided_selects = 0;
 
-/// `if_true` or `if_false` as `condition` says; both (their union) when it says either.
+/// Undecided selects ForcedBranches can force in one evaluation: 2^this branch combinations at
+/// most. The lecture's shaders meet at most two per fragment (the spot cone, the specular gate).
+inline constexpr int kMaxForcedSelects = 4;
+
+/// Which branch the first `count` undecided Selects of an evaluation take: bit i of `choices`
+/// set, the i-th (in order of appearance, counted by t_undecided_selects) takes `if_true`, else
+/// `if_false`. The ones after them take the hull of both. Count 0: every one takes the hull.
+struct BranchChoices {
+  std::uint32_t choices = 0;
+  int count = 0;  // <= kMaxForcedSelects
+};
+
+namespace internal {
+/// The choices in force on this thread (see ForcedBranches); none by default.
+inline thread_local BranchChoices t_forced_branches{};
+}  // namespace internal
+
+/// Forces the undecided Selects of the evaluations on this thread while it lives (the rasteriser
+/// evaluates an ambiguous pixel once per branch combination, ShadeBand). Reset
+/// t_undecided_selects to 0 before each evaluation it is to key on.
+class ForcedBranches {
+ public:
+  explicit ForcedBranches(BranchChoices choices) : saved_(internal::t_forced_branches) {
+    internal::t_forced_branches = choices;
+  }
+  ~ForcedBranches() { internal::t_forced_branches = saved_; }
+  ForcedBranches(const ForcedBranches&) = delete;
+  ForcedBranches& operator=(const ForcedBranches&) = delete;
+
+ private:
+  BranchChoices saved_;
+};
+
+/// `if_true` or `if_false` as `condition` says; when it says either, the hull of both, or the
+/// branch ForcedBranches forces (the caller then unions the combinations' bands).
 inline Interval Select(Decision condition, const Interval& if_true, const Interval& if_false) {
   switch (condition) {
     case Decision::kTrue:
@@ -881,7 +919,9 @@ inline Interval Select(Decision condition, const Interval& if_true, const Interv
     case Decision::kEither:
       break;
   }
-  ++t_undecided_selects;
+  const long index = t_undecided_selects++;
+  const BranchChoices& forced = internal::t_forced_branches;
+  if (index < forced.count) return ((forced.choices >> index) & 1u) != 0 ? if_true : if_false;
   return Hull(if_true, if_false);
 }
 

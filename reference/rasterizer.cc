@@ -361,8 +361,11 @@ class FragmentStage {
   /// The interpolated varying bands of the last ShadeBand().
   const std::vector<Interval>& varying_bands() const { return fragment_bands_; }
 
-  /// The band of the pixel Shade(t, pixel) just shaded (same triangle, same barycentrics).
-  PixelBand ShadeBand() { return BandOf(ShadeBoxes().data()); }
+  /// The band of the pixel Shade(t, pixel) just shaded (same triangle, same barycentrics); at an
+  /// ambiguous pixel its branch combinations' bands go to `branches` (BandWithBranches).
+  PixelBand ShadeBand(std::vector<BranchBand>& branches) {
+    return BandWithBranches(ShadeBoxes().data(), branches);
+  }
 
   /// The varying bands of the pixel Shade(t, pixel) just shaded (its inputs' boxes).
   const std::vector<Interval>& ShadeBoxes() {
@@ -407,6 +410,36 @@ class FragmentStage {
     std::int8_t& decided = decided_[set_up_];
     if (decided == kUnknown) decided = TriangleBoxes() && BandDecides(triangle_boxes_) ? 1 : 0;
     return decided == 1;
+  }
+
+  /// The fragment stage's band over the varying boxes `boxes`, with its flags. Where it is
+  /// ambiguous, the stage is evaluated again per combination of branches of its undecided selects
+  /// (ForcedBranches, depth first in order of appearance, if_true first), their bands go to
+  /// `branches` (cleared first) and the result is their hull with their flags, the GPU's colour
+  /// to lie in one of them. More than kMaxForcedSelects undecided selects on some path: the hull
+  /// of both branches at each, PixelBand::hulled, `branches` empty. Anything else: BandOf.
+  PixelBand BandWithBranches(const Interval* boxes, std::vector<BranchBand>& branches) const {
+    branches.clear();
+    PixelBand hull = BandOf(boxes);
+    if (!hull.ambiguous) return hull;
+    if (!ForceBranches(boxes, BranchChoices{}, branches)) {
+      branches.clear();
+      hull.hulled = true;
+      return hull;
+    }
+    PixelBand out;
+    out.ambiguous = true;
+    out.lo.fill(INFINITY);
+    out.hi.fill(-INFINITY);
+    for (const BranchBand& branch : branches) {
+      for (std::size_t c = 0; c < 4; ++c) {
+        out.lo[c] = std::min(out.lo[c], branch.band.lo[c]);
+        out.hi[c] = std::max(out.hi[c], branch.band.hi[c]);
+      }
+      out.undefined = out.undefined || branch.band.undefined;
+      out.may_be_nan = out.may_be_nan || branch.band.may_be_nan;
+    }
+    return out;
   }
 
   /// The fragment stage's band over the varying boxes `boxes`, with its flags.
@@ -648,6 +681,32 @@ class FragmentStage {
   }
 
   static constexpr std::int8_t kUnknown = -1;
+
+  // Both branches of the undecided select after the `forced` ones (which an evaluation with
+  // `forced` met): each evaluated with it forced too; one that meets no further undecided select
+  // is a combination (into `out`), one that does is branched again. False when a path needs more
+  // than kMaxForcedSelects. An evaluation forcing a prefix of choices meets at least as many
+  // undecided selects as it forces: up to the last forced one it computes what its parent did.
+  bool ForceBranches(const Interval* boxes, BranchChoices forced,
+                     std::vector<BranchBand>& out) const {
+    if (forced.count == kMaxForcedSelects) return false;
+    for (const std::uint32_t branch : {1u, 0u}) {
+      const BranchChoices next{forced.choices | (branch << forced.count), forced.count + 1};
+      PixelBand band;
+      long met = 0;
+      {
+        const ForcedBranches scope(next);
+        band = BandOf(boxes);
+        met = t_undecided_selects;
+      }
+      if (met > next.count) {
+        if (!ForceBranches(boxes, next, out)) return false;
+      } else {
+        out.push_back(BranchBand{next, band});
+      }
+    }
+    return true;
+  }
 
   // Whether the band over `boxes` decides every comparison and holds nothing undefined or NaN.
   bool BandDecides(const std::vector<Interval>& boxes) const {
@@ -918,7 +977,8 @@ class PixelShader {
                     ? state.actual->data()
                     : nullptr),
         sample_(state.band_sample > 0 ? state.band_sample
-                                      : BandSampleFor(image.width, image.height)) {}
+                                      : BandSampleFor(image.width, image.height)),
+        grid_(state.band_grid) {}
 
   /// ReferenceImage::band_sample of the draw.
   int sample() const { return sample_; }
@@ -937,8 +997,9 @@ class PixelShader {
         image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.pixel);
     } else if (actual_ == nullptr) {
       for (const Job& job : jobs_) {
+        if (!OnGrid(job.pixel)) continue;
         image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.pixel);
-        image_.bands[job.pixel] = fragments_.ShadeBand();
+        StoreBand(job.pixel);
       }
     } else {
       FlushChecked();
@@ -984,7 +1045,7 @@ class PixelShader {
         continue;
       }
       if (sampled) {
-        image_.bands[pixel] = fragments_.ShadeBand();
+        StoreBand(pixel);
         continue;
       }
       const bool boxes_ordinary =
@@ -1060,7 +1121,25 @@ class PixelShader {
   // Job j's full band.
   void ComputeBand(std::size_t j) {
     fragments_.Shade(jobs_[j].triangle, jobs_[j].pixel);
-    image_.bands[jobs_[j].pixel] = fragments_.ShadeBand();
+    StoreBand(jobs_[j].pixel);
+  }
+
+  // The band of `pixel`, just shaded, into the image, its branch bands (if any) beside it.
+  void StoreBand(std::size_t pixel) {
+    PixelBand band = fragments_.ShadeBand(branches_);
+    if (!branches_.empty()) {
+      image_.branch_bands.push_back(branches_);
+      band.branches = static_cast<std::uint32_t>(image_.branch_bands.size());
+    }
+    image_.bands[pixel] = band;
+  }
+
+  // Whether `pixel` is shaded at all (DrawState::band_grid).
+  bool OnGrid(std::size_t pixel) const {
+    if (grid_ <= 1) return true;
+    const auto width = static_cast<std::size_t>(image_.width);
+    const auto step = static_cast<std::size_t>(grid_);
+    return (pixel % width) % step == 0 && (pixel / width) % step == 0;
   }
 
   // Pixels whose full band is always computed, for the band statistics (every band_sample-th
@@ -1172,6 +1251,7 @@ class PixelShader {
   ReferenceImage& image_;
   const float* actual_;  // the GPU's image, or null: every band computed
   int sample_;
+  int grid_;  // DrawState::band_grid
   std::vector<Job> jobs_;
   std::vector<double> box_lo_, box_hi_;        // the unrounded boxes, kRun x varyings
   std::vector<double> centres_;                // the interpolated varyings, kRun x varyings
@@ -1182,6 +1262,7 @@ class PixelShader {
   bool directions_ready_ = false;  // direction_ was found in the current run
   bool directions_found_ = false;  // direction_ was found in this draw
   std::vector<double> corner_, high_, low_;
+  std::vector<BranchBand> branches_;  // StoreBand's, reused
 };
 
 /// A draw without the depth test: later triangles overwrite; a pixel is kCovered where the
@@ -1369,6 +1450,36 @@ Result<VertexStageOutput> RunVertexStage(const ShaderModel& model, const Mesh& m
 
 }  // namespace
 
+const std::vector<BranchBand>& BranchBandsOf(const ReferenceImage& image, const PixelBand& band) {
+  static const std::vector<BranchBand> kNone;
+  if (band.branches == 0 || band.branches > image.branch_bands.size()) return kNone;
+  return image.branch_bands[band.branches - 1];
+}
+
+namespace {
+
+// Every channel of `rgba` in `band`'s [lo, hi] (NaN where it may be NaN); anything if undefined.
+bool ChannelsHold(const PixelBand& band, const float* rgba) {
+  if (band.undefined) return true;
+  for (std::size_t c = 0; c < 4; ++c) {
+    const float value = rgba[c];
+    const bool inside =
+        std::isnan(value) ? band.may_be_nan : band.lo[c] <= value && value <= band.hi[c];
+    if (!inside) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool BandHolds(const ReferenceImage& image, const PixelBand& band, const float* rgba) {
+  if (band.branches == 0) return ChannelsHold(band, rgba);
+  if (band.undefined) return true;
+  const std::vector<BranchBand>& branches = BranchBandsOf(image, band);
+  return std::any_of(branches.begin(), branches.end(),
+                     [rgba](const BranchBand& b) { return ChannelsHold(b.band, rgba); });
+}
+
 int BandSampleFor(int width, int height) {
   const double pixels = static_cast<double>(std::max(width, 0)) * std::max(height, 0);
   return std::max(1, static_cast<int>(std::sqrt(pixels / kBandSamplePixels)));
@@ -1477,7 +1588,7 @@ Result<std::optional<PixelTrace>> TracePixel(const ShaderModel& model, const Mes
   PixelTrace trace;
   trace.triangle = *covering;
   trace.value = fragments.Shade(*covering, pixel);
-  trace.band = fragments.ShadeBand();
+  trace.band = fragments.ShadeBand(trace.branches);
   trace.barycentric = fragments.barycentric();
   trace.varyings = fragments.varyings();
   trace.varying_bands = fragments.varying_bands();

@@ -66,6 +66,18 @@ struct PixelBand {
   bool ambiguous = false;   // an undecidable comparison: both branches are in the band
   bool cleared = false;     // not computed: the GPU's colour (lo = hi) lies inside it (Draw's
                             // cheap check, DrawState::actual)
+  bool hulled = false;      // ambiguous with more than kMaxForcedSelects undecided selects: the
+                            // band is the hull of the branches, not their union
+  // Ambiguous, not hulled: 1 + the index in ReferenceImage::branch_bands of the bands of its
+  // branch combinations (lo and hi are then their hull); the GPU's colour must lie in one of
+  // them, all channels in the same. 0: none (lo and hi are the band).
+  std::uint32_t branches = 0;
+};
+
+/// The band of one combination of branches at an ambiguous pixel.
+struct BranchBand {
+  BranchChoices choices;  // the undecided selects, in order of appearance, and the branch of each
+  PixelBand band;         // its band (ambiguous, never with branches of its own)
 };
 
 /// Relative error of a varying llvmpipe interpolates, as a multiple of 2^-24 of the largest
@@ -83,6 +95,8 @@ struct ReferenceImage {
   std::vector<DepthBounds> depth_bounds;  // width * height with `depth`: what the GPU may hold
   std::int64_t depth_ties = 0;   // summed over draws, pixels a draw left kUncertain on a depth tie
   std::vector<PixelBand> bands;  // width * height with DrawState::bands; else empty
+  // Per ambiguous pixel with PixelBand::branches, the bands of its branch combinations.
+  std::vector<std::vector<BranchBand>> branch_bands;
   int band_sample = 0;  // with cleared bands: every pixel whose x and y are multiples of this has
                         // its band computed (the band statistics come from those)
 };
@@ -106,6 +120,10 @@ struct DrawState {
   // verdict and flags are those the computed band would give.
   const std::vector<float>* actual = nullptr;
   int band_sample = 0;  // with `actual`: ReferenceImage::band_sample; 0: BandSampleFor the image
+  // With bands and without `actual`, > 1: only pixels whose x and y are multiples of this are
+  // shaded (colour and band); the others keep what the image held. For questions a sample of
+  // bands answers (harness/runner/definedness.h); not an image to judge a GPU by.
+  int band_grid = 0;
   // Diagnostics only (reference_bench's share of the band widths): varying bands without
   // llvmpipe's interpolation error and without the vertices' position error, so the band is the
   // vertex and fragment stages' arithmetic alone. Not a band to judge a GPU by.
@@ -119,8 +137,16 @@ struct PixelTrace {
   std::vector<double> varyings;         // interpolated, as varyings() orders them
   std::vector<Interval> varying_bands;  // their bands
   glm::dvec4 value{0.0};                // the fragment stage's output
-  PixelBand band;                       // its band
+  PixelBand band;                       // its band (branches: see `branches`)
+  std::vector<BranchBand> branches;     // at an ambiguous pixel, its branch combinations' bands
 };
+
+/// The branch bands of `band`, a band of `image` (empty unless it has PixelBand::branches).
+const std::vector<BranchBand>& BranchBandsOf(const ReferenceImage& image, const PixelBand& band);
+
+/// Whether `rgba` (4 floats) lies in `band`: every channel in [lo, hi] (NaN where it may be NaN),
+/// or anything where undefined; with branches, every channel in one same branch band of `image`.
+bool BandHolds(const ReferenceImage& image, const PixelBand& band, const float* rgba);
 
 /// A width x height image cleared to `clear_color`, every pixel kEmpty. With `clear_depth`, a
 /// depth buffer cleared to it (glClearDepth) is allocated for depth-tested draws.

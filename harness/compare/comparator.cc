@@ -110,19 +110,24 @@ class BandJudge {
     }
     // With cleared bands the statistics come from the sample of computed ones.
     const bool measured = InSample(expected_, x, y);
-    if (!measured && InsideEveryChannel(band, pixel, i, x, y, wanted)) return;
+    // An ambiguous pixel's band is the union of its branch combinations' (PixelBand::branches):
+    // it is judged by the one the GPU's colour fits best; its width is their hull's.
+    const reference::PixelBand& judged = band.branches != 0 ? BestBranch(band, pixel) : band;
+    if (!measured && band.branches == 0 && InsideEveryChannel(band, pixel, i, x, y, wanted)) {
+      return;
+    }
     double excess = 0.0;
     bool inside = true;
     for (int c = 0; c < kChannels; ++c) {
       const auto ch = static_cast<std::size_t>(c);
-      const double lo = band.lo[ch];
-      const double hi = band.hi[ch];
+      const double lo = judged.lo[ch];
+      const double hi = judged.hi[ch];
       const double value = pixel[c];
       const double reference = wanted[c];
       double margin;
       if (std::isnan(value)) {
         ++result_.non_finite;
-        margin = band.may_be_nan ? 0.0 : -kInfinity;
+        margin = judged.may_be_nan ? 0.0 : -kInfinity;
       } else {
         if (std::isinf(value)) ++result_.non_finite;
         margin = std::min(value - lo, hi - value);
@@ -131,9 +136,10 @@ class BandJudge {
         inside = false;
         excess = std::max(excess, -margin);
       }
-      if (measured && std::isfinite(hi - lo)) {
-        widths_.push_back(hi - lo);
-        widths_ulps_.push_back((hi - lo) / FloatUlp(reference));
+      const double width = static_cast<double>(band.hi[ch]) - band.lo[ch];
+      if (measured && std::isfinite(width)) {
+        widths_.push_back(width);
+        widths_ulps_.push_back(width / FloatUlp(reference));
       }
       if (margin < result_.worst.margin) {
         result_.worst = WorstPixel{x, y, c, reference, lo, hi, value, margin};
@@ -171,6 +177,29 @@ class BandJudge {
     }
     result_.error_map[i] = 0.0f;
     return true;
+  }
+
+  // The branch band of ambiguous `band` (with branches) whose smallest channel margin for the
+  // GPU's colour `pixel` is the largest: the one holding it if any does, else the nearest.
+  const reference::PixelBand& BestBranch(const reference::PixelBand& band, const float* pixel) {
+    const std::vector<reference::BranchBand>& branches = reference::BranchBandsOf(expected_, band);
+    const reference::PixelBand* best = &band;
+    double best_margin = -kInfinity;
+    for (const reference::BranchBand& branch : branches) {
+      double smallest = kInfinity;
+      for (std::size_t c = 0; c < kChannels; ++c) {
+        const double value = pixel[c];
+        const double margin =
+            std::isnan(value) ? (branch.band.may_be_nan ? 0.0 : -kInfinity)
+                              : std::min(value - branch.band.lo[c], branch.band.hi[c] - value);
+        smallest = std::min(smallest, margin);
+      }
+      if (best == &band || smallest > best_margin) {
+        best = &branch.band;
+        best_margin = smallest;
+      }
+    }
+    return *best;
   }
 
   void Finish() {

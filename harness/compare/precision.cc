@@ -10,23 +10,28 @@ namespace {
 
 double Clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 
+// `band` widened to every 8-bit value its floats may store as.
+void QuantizeBand(reference::PixelBand& band) {
+  for (int c = 0; c < 4; ++c) {
+    // NaN ends (an undefined band) stay as they are; infinities clamp like any value.
+    if (std::isnan(band.lo[c]) || std::isnan(band.hi[c])) continue;
+    // One float ulp more each side: the driver's k / 255 in float may round the other way.
+    const float lo = static_cast<float>(std::floor(Clamp01(band.lo[c]) * kUnorm8Max) / kUnorm8Max);
+    const float hi = static_cast<float>(std::ceil(Clamp01(band.hi[c]) * kUnorm8Max) / kUnorm8Max);
+    band.lo[c] = std::nextafter(lo, -1.0f);
+    band.hi[c] = std::nextafter(hi, 2.0f);
+  }
+}
+
 }  // namespace
 
 void QuantizeToUnorm8(reference::ReferenceImage& image) {
   for (glm::dvec4& pixel : image.rgba) {
     for (int c = 0; c < 4; ++c) pixel[c] = std::round(Clamp01(pixel[c]) * kUnorm8Max) / kUnorm8Max;
   }
-  for (reference::PixelBand& band : image.bands) {
-    for (int c = 0; c < 4; ++c) {
-      // NaN ends (an undefined band) stay as they are; infinities clamp like any value.
-      if (std::isnan(band.lo[c]) || std::isnan(band.hi[c])) continue;
-      // One float ulp more each side: the driver's k / 255 in float may round the other way.
-      const float lo =
-          static_cast<float>(std::floor(Clamp01(band.lo[c]) * kUnorm8Max) / kUnorm8Max);
-      const float hi = static_cast<float>(std::ceil(Clamp01(band.hi[c]) * kUnorm8Max) / kUnorm8Max);
-      band.lo[c] = std::nextafter(lo, -1.0f);
-      band.hi[c] = std::nextafter(hi, 2.0f);
-    }
+  for (reference::PixelBand& band : image.bands) QuantizeBand(band);
+  for (std::vector<reference::BranchBand>& branches : image.branch_bands) {
+    for (reference::BranchBand& branch : branches) QuantizeBand(branch.band);
   }
 }
 

@@ -715,5 +715,100 @@ TEST(RasterizerTest, FragmentStageRunsOncePerCoveredPixel) {
   EXPECT_EQ(model.fragment_calls, kSize * kSize);
 }
 
+namespace union_bands {
+
+// r is 0.5 at every vertex (smooth: interpolation widens it a little either way), and each of the
+// first `selects` channels of a fragment is `r < 0.5 ? 0 : 1`, an undecided comparison at every
+// pixel; the other channels are 0, alpha 1.
+class StepModel final : public ShaderModel {
+ public:
+  explicit StepModel(int selects) : selects_(selects) {}
+  std::string_view name() const override { return "step"; }
+  const std::vector<Interpolation>& varyings() const override { return varyings_; }
+  glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
+    varyings_out[0] = 0.5;
+    return glm::dvec4(in.position);
+  }
+  glm::dvec4 Fragment(const double* varyings) const override {
+    glm::dvec4 out(0.0, 0.0, 0.0, 1.0);
+    for (int c = 0; c < selects_; ++c) out[c % 3] = varyings[0] < 0.5 ? 0.0 : 1.0;
+    return out;
+  }
+  void VertexBand(const shadecheck::Vertex&, Interval* varyings_out) const override {
+    varyings_out[0] = Interval::Exact(0.5);
+  }
+  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+    IntervalVec4 out{Interval(0), Interval(0), Interval(0), Interval(1)};
+    for (int c = 0; c < selects_; ++c) {
+      out[c % 3] = Select(Less(varyings[0], Interval(0.5)), Interval(0), Interval(1));
+    }
+    return out;
+  }
+
+ private:
+  int selects_;
+  std::vector<Interpolation> varyings_ = {Interpolation::kSmooth};
+};
+
+ReferenceImage DrawSteps(int selects) {
+  StepModel model(selects);
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
+  EXPECT_TRUE(Draw(model, FullQuad(glm::vec4(0.0f)), image, DrawState{.bands = true}));
+  return image;
+}
+
+TEST(RasterizerUnionBandTest, AnAmbiguousPixelsBandIsTheUnionOfItsBranchesNotTheirHull) {
+  const ReferenceImage image = DrawSteps(1);
+  const PixelBand& band = image.bands[At(6, 1)];
+  ASSERT_TRUE(band.ambiguous);
+  EXPECT_FALSE(band.hulled);
+  EXPECT_EQ(band.lo[0], 0.0f);  // lo and hi: the branches' hull
+  EXPECT_EQ(band.hi[0], 1.0f);
+  const std::vector<BranchBand>& branches = BranchBandsOf(image, band);
+  ASSERT_EQ(branches.size(), 2u);
+  EXPECT_EQ(branches[0].choices.count, 1);
+  EXPECT_EQ(branches[0].choices.choices, 1u);  // the true branch first: r < 0.5, so 0
+  EXPECT_EQ(branches[0].band.hi[0], 0.0f);
+  EXPECT_EQ(branches[1].band.lo[0], 1.0f);
+  const float lit[4] = {1.0f, 0.0f, 0.0f, 1.0f};
+  const float unlit[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+  const float between[4] = {0.5f, 0.0f, 0.0f, 1.0f};
+  EXPECT_TRUE(BandHolds(image, band, lit));
+  EXPECT_TRUE(BandHolds(image, band, unlit));
+  EXPECT_FALSE(BandHolds(image, band, between));
+}
+
+TEST(RasterizerUnionBandTest, EveryChannelMustLieInTheSameBranchCombination) {
+  // Two comparisons: four combinations, (r, g) in {0, 1}^2; each is a colour some GPU may give.
+  const ReferenceImage image = DrawSteps(2);
+  const PixelBand& band = image.bands[At(2, 5)];
+  EXPECT_EQ(BranchBandsOf(image, band).size(), 4u);
+  const float mixed[4] = {1.0f, 0.0f, 0.0f, 1.0f};
+  const float half[4] = {1.0f, 0.5f, 0.0f, 1.0f};
+  EXPECT_TRUE(BandHolds(image, band, mixed));
+  EXPECT_FALSE(BandHolds(image, band, half));
+}
+
+TEST(RasterizerUnionBandTest, BeyondTheForcedSelectsTheBandFallsBackToTheHullFlagged) {
+  const ReferenceImage image = DrawSteps(kMaxForcedSelects + 1);
+  const PixelBand& band = image.bands[At(6, 1)];
+  EXPECT_TRUE(band.ambiguous);
+  EXPECT_TRUE(band.hulled);
+  EXPECT_EQ(band.branches, 0u);
+  const float between[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+  EXPECT_TRUE(BandHolds(image, band, between));
+}
+
+TEST(RasterizerUnionBandTest, TheTraceCarriesTheBranches) {
+  StepModel model(1);
+  auto trace = TracePixel(model, FullQuad(glm::vec4(0.0f)), kSize, kSize, DrawState{}, 3, 3);
+  ASSERT_TRUE(trace);
+  ASSERT_TRUE(*trace);
+  EXPECT_TRUE((*trace)->band.ambiguous);
+  EXPECT_EQ((*trace)->branches.size(), 2u);
+}
+
+}  // namespace union_bands
+
 }  // namespace
 }  // namespace shadecheck::reference
