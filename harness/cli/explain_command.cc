@@ -167,8 +167,39 @@ int RunExplainCommand(const ExplainArgs& args) {
                 Number(actual).c_str(), verdict.c_str());
   }
   std::fflush(stdout);
+  if (e.band && !e.branches.empty()) {
+    // The table shows the hull; the band is the union of the branches' (docs/numerics.md).
+    std::cout << "\nthe band is the union of " << e.branches.size()
+              << " branch combinations' bands (undecided comparisons in order of appearance), "
+                 "all four channels in one of them:\n";
+    bool held = false;
+    for (const reference::BranchBand& branch : e.branches) {
+      std::string name;
+      for (int i = 0; i < branch.choices.count; ++i) {
+        const bool taken = ((branch.choices.choices >> i) & 1u) != 0;
+        name += (i > 0 ? ", " : "") + std::string("comparison ") + std::to_string(i + 1) +
+                (taken ? " true" : " false");
+      }
+      std::cout << "  " << name << ":";
+      bool holds = !branch.band.undefined;
+      for (std::size_t c = 0; c < 4; ++c) {
+        const double actual = e.actual[c];
+        const double lo = branch.band.lo[c];
+        const double hi = branch.band.hi[c];
+        std::cout << " " << kChannelNames[c] << " " << BandText(lo, hi);
+        holds = holds && (std::isnan(actual) ? branch.band.may_be_nan : lo <= actual && actual <= hi);
+      }
+      std::cout << (branch.band.undefined ? "  undefined" : "")
+                << (holds || branch.band.undefined ? "  holds the shader's colour\n"
+                                                   : "  does not hold it\n");
+      held = held || holds || branch.band.undefined;
+    }
+    inside = held;
+    std::cout << "pixel verdict: " << (held ? "inside the union" : "OUTSIDE every branch") << "\n";
+  }
   if (e.band) {
     std::cout << "pixel flags: " << (e.band->ambiguous ? "ambiguous " : "")
+              << (e.band->hulled ? "hulled (too many undecided comparisons: their hull) " : "")
               << (e.band->undefined ? "undefined " : "")
               << (!e.band->ambiguous && !e.band->undefined ? "none" : "") << "\n";
   }
