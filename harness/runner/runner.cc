@@ -8,9 +8,8 @@
 
 #include "harness/compare/precision.h"
 #include "harness/compare/verdict_diff.h"
-#include "harness/runner/effects.h"
-#include "harness/scene/mesh_builder.h"
-#include "harness/scene/quantities.h"
+#include "harness/runner/case_reference.h"
+#include "harness/runner/definedness.h"
 #include "reference/rasterizer.h"
 
 namespace shadecheck {
@@ -44,30 +43,6 @@ std::vector<float> ToFloats(const std::vector<glm::dvec4>& rgba) {
   return out;
 }
 
-// The reference option the runner consumes itself: the provoking vertex the reference assumes.
-constexpr std::string_view kProvokingOption = "provoking_vertex";
-
-struct Reference {
-  reference::ModelOptions options;  // for the model
-  reference::DrawState state;
-};
-
-// Splits a case's [reference] options into the model's and the rasteriser's.
-Reference ReferenceSetup(const CaseSpec& spec) {
-  Reference out;
-  out.state.depth_test = spec.scene.depth_test;
-  out.state.bands = true;  // the verdict comes from each pixel's band
-  out.state.provoking_first = spec.scene.provoking_vertex == ProvokingVertex::kFirst;
-  for (const auto& [name, value] : spec.reference_options) {
-    if (name != kProvokingOption) {
-      out.options[name] = value;
-      continue;
-    }
-    out.state.provoking_first = value == "first";
-  }
-  return out;
-}
-
 // Why a passing comparison does not meet the case's [expect] pixels, if it does not.
 std::optional<std::string> UnmetPixelExpectation(PixelExpectation expectation,
                                                  const CompareResult& c) {
@@ -87,15 +62,6 @@ std::optional<std::string> UnmetPixelExpectation(PixelExpectation expectation,
       return std::string("expected undefined pixels (flagged), found none");
   }
   return std::nullopt;
-}
-
-// A model's complaint about an option, located at that option in the case file.
-std::string LocateModelError(const CaseSpec& spec, const ShaderBinding& binding,
-                             const std::string& message) {
-  for (const auto& [name, where] : spec.reference_option_pos) {
-    if (message.find("option '" + name + "'") != std::string::npos) return At(where, message);
-  }
-  return binding.path + ": " + message;
 }
 
 // "spirv and glsl disagree at 3 pixels: (1, 2) (5, 2) (7, 9)".
@@ -236,11 +202,7 @@ struct Runner::PreparedCase {
   const CaseSpec* spec = nullptr;
   std::optional<CaseResult> error;  // set if the case erred before it could be judged
   const Program* program = nullptr;
-  Reference setup;
-  std::vector<std::string> effects;  // the case's effect names, for the report
-  std::vector<Mesh> meshes;          // one per object, reserved up front
-  std::vector<std::unique_ptr<reference::ShaderModel>> models;  // one per object
-  std::vector<ValueMap> reference_uniforms;                     // one per object, for explain
+  CaseReference reference;  // its meshes never move once the draws point into them
   std::vector<DrawCall> draws;
   FrameSetup frame;
   Result<reference::ReferenceImage> expected = Fail("reference not computed");
@@ -292,38 +254,20 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
   }
 
   const auto setup_start = Clock::now();
-  p.setup = ReferenceSetup(spec);
-  p.setup.state.bands = precision_.bands;
-  const auto effects = CaseEffects(spec, binding);
-  if (!effects) return fail(effects.error().message);
-  for (const std::string_view effect : effects->Names()) p.effects.emplace_back(effect);
-  const reference::EffectSet model_effects =
-      *effects - reference::EffectSet{reference::Effect::kDepthTest};
-  p.setup.state.depth_test = effects->Has(reference::Effect::kDepthTest);
-
-  const Scene& scene = spec.scene;
-  p.meshes.reserve(scene.objects.size());
-  for (const Object& object : scene.objects) {
-    const ValueMap quantities = ComputeQuantities(scene, object);
-    auto uniforms = ResolveUniforms(binding, interface, spec, quantities);
-    if (!uniforms) return fail(uniforms.error().message);
-    // The reference may also read the scene itself (the defect options need it).
-    for (const auto& [name, value] : quantities) {
-      uniforms->reference["scene." + name] = value.RoundedToFloat();
-    }
-    auto model =
-        reference::MakeModel(binding.model, uniforms->reference, p.setup.options, model_effects);
-    if (!model) return fail(LocateModelError(spec, binding, model.error().message));
-    p.models.push_back(std::move(*model));
-    p.meshes.push_back(BuildMesh(object.quad));
-    p.reference_uniforms.push_back(uniforms->reference);
-    p.draws.push_back(DrawCall{&p.meshes.back(), std::move(uniforms->program), attributes});
+  auto reference = BuildCaseReference(binding, interface, spec);
+  if (!reference) return fail(reference.error().message);
+  p.reference = std::move(*reference);
+  p.reference.state.bands = precision_.bands;
+  for (std::size_t i = 0; i < p.reference.meshes.size(); ++i) {
+    p.draws.push_back(DrawCall{&p.reference.meshes[i],
+                               std::move(p.reference.program_uniforms[i]), attributes});
   }
 
+  const Scene& scene = spec.scene;
   p.frame.width = scene.width;
   p.frame.height = scene.height;
   p.frame.clear_color = scene.clear_color;
-  p.frame.depth_test = p.setup.state.depth_test;
+  p.frame.depth_test = p.reference.state.depth_test;
   p.frame.clear_depth = scene.clear_depth;
   p.frame.provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst;
   p.frame.unorm8 = precision_.unorm8;
@@ -340,21 +284,14 @@ bool Runner::ChecksCheaply() const {
 
 void Runner::ComputeReference(PreparedCase& p) const {
   const auto start = Clock::now();
-  reference::DrawState state = p.setup.state;
+  reference::DrawState state = p.reference.state;
   if (ChecksCheaply() && p.actual) state.actual = &*p.actual;
-  const Scene& scene = p.spec->scene;
-  reference::ReferenceImage expected = reference::ClearedImage(
-      scene.width, scene.height, scene.clear_color,
-      p.setup.state.depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
   p.expected = [&]() -> Result<reference::ReferenceImage> {
-    for (std::size_t i = 0; i < p.models.size(); ++i) {
-      if (auto drawn = reference::Draw(*p.models[i], p.meshes[i], expected, state); !drawn) {
-        return Fail(p.spec->path + ": " + drawn.error().message);
-      }
-    }
-    if (precision_.unorm8) QuantizeToUnorm8(expected);
-    KeepProbes(expected, precision_.probes);
-    return std::move(expected);
+    auto expected = DrawCaseReference(p.reference, *p.spec, state);
+    if (!expected) return expected;
+    if (precision_.unorm8) QuantizeToUnorm8(*expected);
+    KeepProbes(*expected, precision_.probes);
+    return expected;
   }();
   p.times.reference += Clock::now() - start;
   CompareImages(p);
@@ -402,13 +339,23 @@ CaseResult Runner::Finish(PreparedCase& p) {
   const auto compare_start = Clock::now();
 
   CaseResult result = CaseResultFor(spec, CaseStatus::kFail);  // the status is decided below
-  result.effects = std::move(p.effects);
+  result.effects = std::move(p.reference.effects);
   result.comparison = std::move(p.comparison);
   result.depth_ties = expected.depth_ties;
   std::optional<VerdictDiff> disagreement;
   if (p.other) {
     VerdictDiff diff = CompareVerdicts(*result.comparison, *p.other_comparison, spec.scene.width);
     if (diff.pixels > 0) disagreement = std::move(diff);
+  }
+  // The rule that a case has a defined pixel (definedness.h), checked here too, for suites that
+  // skip the check at load; where it fails, line 1 of the file is blamed.
+  if (precision_.bands && precision_.probes == 0 && !spec.informational &&
+      !HasDefinedPixel(expected)) {
+    result.status = CaseStatus::kError;
+    result.message = At(SourcePos{spec.path, 1, 1}, kNoDefinedPixel);
+    p.times.compare += Clock::now() - compare_start;
+    result.times = p.times;
+    return result;
   }
   bool passed = result.comparison->passed;
   if (passed) {
@@ -455,13 +402,14 @@ Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spe
   const std::unique_ptr<PreparedCase> p = Prepare(suite, spec);
   if (!p->error) {
     ComputeReference(*p);
-    for (std::size_t i = 0; i < p->models.size(); ++i) {
-      auto trace = reference::TracePixel(*p->models[i], p->meshes[i], spec.scene.width,
-                                         spec.scene.height, p->setup.state, x, y);
+    for (std::size_t i = 0; i < p->reference.models.size(); ++i) {
+      auto trace = reference::TracePixel(*p->reference.models[i], p->reference.meshes[i],
+                                         spec.scene.width, spec.scene.height, p->reference.state,
+                                         x, y);
       if (trace && *trace) {
         explanation.object = static_cast<int>(i);
         explanation.trace = **trace;
-        explanation.uniforms = p->reference_uniforms[i];
+        explanation.uniforms = p->reference.reference_uniforms[i];
       }
     }
     Render(*p);
@@ -470,7 +418,10 @@ Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spe
           static_cast<std::size_t>(y) * static_cast<std::size_t>(spec.scene.width) + x;
       explanation.coverage = p->expected->coverage[i];
       explanation.expected = p->expected->rgba[i];
-      if (!p->expected->bands.empty()) explanation.band = p->expected->bands[i];
+      if (!p->expected->bands.empty()) {
+        explanation.band = p->expected->bands[i];
+        explanation.branches = reference::BranchBandsOf(*p->expected, *explanation.band);
+      }
       for (std::size_t c = 0; c < 4; ++c) explanation.actual[c] = (*p->actual)[i * 4 + c];
     }
   }

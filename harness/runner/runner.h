@@ -51,6 +51,7 @@ struct PixelExplanation {
   int y = 0;
   reference::Coverage coverage = reference::Coverage::kEmpty;
   std::optional<reference::PixelBand> band;    // the reference's band at the pixel, if computed
+  std::vector<reference::BranchBand> branches;  // at an ambiguous pixel, the band's parts
   glm::dvec4 expected{0.0};                    // the reference's value at the pixel
   std::array<float, 4> actual{};               // what the GPU wrote
   int object = -1;                             // the last object whose triangles cover the centre

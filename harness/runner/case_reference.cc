@@ -1,0 +1,83 @@
+#include "harness/runner/case_reference.h"
+
+#include <optional>
+#include <string_view>
+#include <utility>
+
+#include "harness/runner/effects.h"
+#include "harness/runner/runner.h"
+#include "harness/scene/mesh_builder.h"
+#include "harness/scene/quantities.h"
+
+namespace shadecheck {
+namespace {
+
+// A model's complaint about an option, located at that option in the case file.
+std::string LocateModelError(const CaseSpec& spec, const ShaderBinding& binding,
+                             const std::string& message) {
+  for (const auto& [name, where] : spec.reference_option_pos) {
+    if (message.find("option '" + name + "'") != std::string::npos) return At(where, message);
+  }
+  return binding.path + ": " + message;
+}
+
+}  // namespace
+
+Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
+                                         const ShaderInterface& interface, const CaseSpec& spec) {
+  CaseReference out;
+  // The case's [reference] options, but the one the rasteriser takes: the provoking vertex.
+  reference::ModelOptions options;
+  out.state.bands = true;  // the verdict comes from each pixel's band
+  out.state.provoking_first = spec.scene.provoking_vertex == ProvokingVertex::kFirst;
+  for (const auto& [name, value] : spec.reference_options) {
+    if (name != kProvokingVertexOption) {
+      options[name] = value;
+      continue;
+    }
+    out.state.provoking_first = value == "first";
+  }
+  const auto effects = CaseEffects(spec, binding);
+  if (!effects) return std::unexpected(effects.error());
+  for (const std::string_view effect : effects->Names()) out.effects.emplace_back(effect);
+  const reference::EffectSet model_effects =
+      *effects - reference::EffectSet{reference::Effect::kDepthTest};
+  out.state.depth_test = effects->Has(reference::Effect::kDepthTest);
+
+  const Scene& scene = spec.scene;
+  out.meshes.reserve(scene.objects.size());
+  for (const Object& object : scene.objects) {
+    const ValueMap quantities = ComputeQuantities(scene, object);
+    auto uniforms = ResolveUniforms(binding, interface, spec, quantities);
+    if (!uniforms) return std::unexpected(uniforms.error());
+    // The reference may also read the scene itself (the defect options need it).
+    for (const auto& [name, value] : quantities) {
+      uniforms->reference["scene." + name] = value.RoundedToFloat();
+    }
+    auto model = reference::MakeModel(binding.model, uniforms->reference, options, model_effects);
+    if (!model) return Fail(LocateModelError(spec, binding, model.error().message));
+    out.models.push_back(std::move(*model));
+    out.meshes.push_back(BuildMesh(object.quad));
+    out.reference_uniforms.push_back(std::move(uniforms->reference));
+    out.program_uniforms.push_back(std::move(uniforms->program));
+  }
+  return out;
+}
+
+Result<reference::ReferenceImage> DrawCaseReference(const CaseReference& reference,
+                                                    const CaseSpec& spec,
+                                                    const reference::DrawState& state) {
+  const Scene& scene = spec.scene;
+  reference::ReferenceImage image = reference::ClearedImage(
+      scene.width, scene.height, scene.clear_color,
+      state.depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
+  for (std::size_t i = 0; i < reference.models.size(); ++i) {
+    if (auto drawn = reference::Draw(*reference.models[i], reference.meshes[i], image, state);
+        !drawn) {
+      return Fail(spec.path + ": " + drawn.error().message);
+    }
+  }
+  return image;
+}
+
+}  // namespace shadecheck
