@@ -40,7 +40,7 @@ constexpr int kMaxIdDigits = 17;               // ... raised up to this until th
 constexpr std::string_view kTopKeys[] = {"shader", "description", "ambient",   "image",  "camera",
                                          "model",  "quad",        "object",    "light",  "material",
                                          "depth",  "raster",      "reference", "expect", "uniforms",
-                                         "sweep",  "fog"};
+                                         "sweep",  "fog",         "points"};
 constexpr std::string_view kImageKeys[] = {"width", "height", "clear_color"};
 constexpr std::string_view kCameraKeys[] = {"projection", "eye",         "target", "up",
                                             "fov_y",      "half_height", "near",   "far"};
@@ -1031,6 +1031,19 @@ Result<std::vector<CaseSpec>> LoadCaseFile(
     spec.description = *text;
   }
 
+  if (const auto points = doc->find("points"); points != doc->end()) {
+    // Only 0: a case's points come from the rubric; 0 keeps it out of every score.
+    const SourcePos where = PosIn(in.path, points->second.source());
+    auto value = ToNumber(Field{&points->second, where, "points"});
+    if (!value) return std::unexpected(value.error());
+    if (*value != 0.0) {
+      return Fail(At(where, "points may only be 0 (an informational case, in no score); a "
+                            "case's points come from the rubric (docs/grading.md)"));
+    }
+    spec.informational = true;
+    spec.informational_where = PosIn(in.path, points->first.source());
+  }
+
   for (const SectionSchema& schema : kSections) {
     if (schema.name == "light") continue;
     auto table = OptionalTable(in.path, *doc, schema.name);
@@ -1120,6 +1133,14 @@ Result<std::vector<CaseSpec>> LoadCaseFile(
     if (a == 0) break;
   }
   return cases;
+}
+
+std::set<std::string, std::less<>> InformationalIds(const std::vector<CaseSpec>& cases) {
+  std::set<std::string, std::less<>> ids;
+  for (const CaseSpec& spec : cases) {
+    if (spec.informational) ids.insert(spec.id);
+  }
+  return ids;
 }
 
 Result<std::vector<CaseSpec>> LoadCases(

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -46,6 +47,10 @@ struct CaseSpec {
   bool expect_xfail = false;  // [expect] status = "xfail": the case is known to fail
   std::string expect_reason;  // why, one line; empty unless expect_xfail
   PixelExpectation expect_pixels = PixelExpectation::kAny;  // [expect] pixels
+  // `points = 0`: informational, in no score, and exempt from the rule that a case has a defined
+  // pixel (harness/runner/definedness.h).
+  bool informational = false;
+  SourcePos informational_where;  // its `points` key
 };
 
 /// The [reference] option the runner consumes itself ("first" or "last", validated on load): the
@@ -60,6 +65,9 @@ glm::dvec3 DirectionFromAngles(double elevation_degrees, double azimuth_degrees)
 Result<std::vector<CaseSpec>> LoadCaseFile(
     const std::filesystem::path& file, const std::filesystem::path& root,
     const std::map<std::string, ShaderBinding, std::less<>>& bindings);
+
+/// The ids of the informational cases (`points = 0`) among `cases`.
+std::set<std::string, std::less<>> InformationalIds(const std::vector<CaseSpec>& cases);
 
 /// The grading rubric's file name in a case folder, which LoadCases skips (docs/grading.md).
 inline constexpr std::string_view kRubricFile = "rubric.toml";

@@ -181,6 +181,11 @@ int RunGradeCommand(const GradeArgs& args) {
   }
   std::vector<std::string> ids;
   for (const CaseSpec& spec : suite.cases) ids.push_back(spec.id);
+  // Before any worker starts: no case gives points for output the shader does not control.
+  if (auto defined = CheckCasesDefinedAtLoad(suite, suite.cases); !defined) {
+    std::cerr << defined.error().message << "\n";
+    return kExitBadInput;
+  }
 
   const fs::path rubric_file = CaseFolder(args.cases) / kRubricFile;
   Rubric rubric;
@@ -198,7 +203,7 @@ int RunGradeCommand(const GradeArgs& args) {
   } else {
     rubric = OnePointEach(ids);
   }
-  const std::map<std::string, double> points = CasePoints(rubric, ids);
+  const std::map<std::string, double> points = CasePoints(rubric, ids, InformationalIds(suite));
   const auto points_of = [&points](const std::string& id) -> std::optional<double> {
     const auto found = points.find(id);
     if (found == points.end()) return std::nullopt;

@@ -34,6 +34,10 @@ int RunListCommand(const ListArgs& args) {
     std::cerr << suite.error().message << "\n";
     return kExitBadInput;
   }
+  if (auto defined = CheckCasesDefinedAtLoad(*suite, suite->cases); !defined) {
+    std::cerr << defined.error().message << "\n";
+    return kExitBadInput;
+  }
   const auto& bindings = suite->bindings;
   const std::vector<CaseSpec>* cases = &suite->cases;
   std::map<std::string, int> count;
@@ -63,6 +67,7 @@ int RunListCommand(const ListArgs& args) {
   for (const CaseSpec& spec : *cases) {
     std::cout << "| `" << Cell(spec.id) << "` | "
               << (spec.expect_xfail ? "xfail: " + Cell(spec.expect_reason) : std::string("pass"))
+              << (spec.informational ? " (informational: 0 points)" : "")
               << " | " << Cell(spec.description) << " |\n";
   }
   std::cout << "\n" << cases->size() << " cases.\n";

@@ -145,6 +145,12 @@ int RunRunCommand(const RunArgs& args) {
     return kExitBadInput;
   }
 
+  // No case passes for output the shader does not control (harness/runner/definedness.h).
+  if (auto defined = CheckCasesDefinedAtLoad(suite, cases); !defined) {
+    std::cerr << defined.error().message << "\n";
+    return kExitBadInput;
+  }
+
   // The plan: every case's stem over the whole run, then this shard's slice of it.
   std::vector<WorkItem> items;
   std::vector<std::string> stem_names;

@@ -1,8 +1,13 @@
 #include "harness/cli/suite_loader.h"
 
+#include <algorithm>
+#include <thread>
+
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
 #include "harness/cli/cli_common.h"
+#include "harness/compile/compiler.h"
+#include "harness/runner/definedness.h"
 
 namespace shadecheck {
 
@@ -27,6 +32,12 @@ Result<Suite> LoadSuite(const std::string& cases, const std::vector<std::string>
   suite.shader_sources = shaders.empty() ? project_shaders : fs::path(shaders[0]);
   for (std::size_t i = 1; i < shaders.size(); ++i) suite.fallback_sources.push_back(shaders[i]);
   return suite;
+}
+
+Result<void> CheckCasesDefinedAtLoad(const Suite& suite, const std::vector<CaseSpec>& cases) {
+  const Compiler compiler;
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return CheckCasesDefined(suite, compiler, cases, threads);
 }
 
 }  // namespace shadecheck

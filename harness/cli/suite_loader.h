@@ -19,4 +19,8 @@ std::filesystem::path CaseFolder(const std::string& cases);
 /// falling back to the others in order. An error's message is what the CLI prints as it is.
 Result<Suite> LoadSuite(const std::string& cases, const std::vector<std::string>& shaders);
 
+/// CheckCasesDefined (harness/runner/definedness.h) on `cases` of `suite`, with a compiler of its
+/// own and a thread per core: the check `grade`, `run` and `list` make when they load a suite.
+Result<void> CheckCasesDefinedAtLoad(const Suite& suite, const std::vector<CaseSpec>& cases);
+
 }  // namespace shadecheck

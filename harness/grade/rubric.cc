@@ -97,6 +97,16 @@ std::map<std::string, double> CasePoints(const Rubric& rubric,
   return points;
 }
 
+std::map<std::string, double> CasePoints(const Rubric& rubric,
+                                         const std::vector<std::string>& case_ids,
+                                         const std::set<std::string, std::less<>>& informational) {
+  std::vector<std::string> scored;
+  for (const std::string& id : case_ids) {
+    if (!informational.contains(id)) scored.push_back(id);
+  }
+  return CasePoints(rubric, scored);
+}
+
 Score ScoreOf(const std::map<std::string, double>& points, const std::vector<CaseResult>& results) {
   Score score;
   for (const CaseResult& result : results) {

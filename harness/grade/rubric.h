@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,13 @@ Rubric OnePointEach(const std::vector<std::string>& case_ids);
 /// over entries; cases no entry matches are absent (they count towards no score).
 std::map<std::string, double> CasePoints(const Rubric& rubric,
                                          const std::vector<std::string>& case_ids);
+
+/// CasePoints over the cases of `case_ids` not in `informational` (cases with `points = 0` in
+/// their file, docs/cases.md): those get no points, whatever globs match them, and take no share
+/// of an entry's points.
+std::map<std::string, double> CasePoints(const Rubric& rubric,
+                                         const std::vector<std::string>& case_ids,
+                                         const std::set<std::string, std::less<>>& informational);
 
 /// A submission's score and its cases per status.
 struct Score {

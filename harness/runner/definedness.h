@@ -1,0 +1,48 @@
+// The rule that a case gives points only for output the shader controls: some pixel of its
+// reference has a defined band (docs/cases.md, "Definedness"). A case none of whose pixels is
+// defined accepts anything, a constant colour included; it must declare itself informational
+// (`points = 0`) or be refused.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "harness/cases/binding.h"
+#include "harness/cases/case_file.h"
+#include "harness/compile/compiler.h"
+#include "harness/core/result.h"
+#include "harness/runner/case_reference.h"
+#include "harness/runner/runner.h"
+#include "reference/rasterizer.h"
+
+namespace shadecheck {
+
+/// Pixels per side of the sparse grid a case's bands are first evaluated on (CaseIsDefined):
+/// 64 bands for any image size, and a case with defined pixels almost always has some there.
+inline constexpr int kDefinednessGridSide = 8;
+
+/// "no pixel of this case is defined", the message's text after `path:line:col: `.
+inline constexpr std::string_view kNoDefinedPixel = "no pixel of this case is defined";
+
+/// Whether pixel `i` of `image` (with bands) is defined: kCovered, and its band neither undefined
+/// nor unbounded both ways in every channel (a band the cheap check cleared is defined: the check
+/// clears only pixels whose flags it proves defined).
+bool IsDefinedPixel(const reference::ReferenceImage& image, std::size_t i);
+
+/// Whether some pixel of `image` whose x and y are multiples of `grid` (>= 1) is defined.
+bool HasDefinedPixel(const reference::ReferenceImage& image, int grid = 1);
+
+/// Whether `reference` (of `spec`) has a defined pixel: bands on a kDefinednessGridSide grid
+/// first, every pixel only if none of those is. No GPU: the reference alone.
+Result<bool> CaseIsDefined(const CaseReference& reference, const CaseSpec& spec);
+
+/// Checks `cases` of `suite` on `threads` threads (>= 1), the reference alone, each shader
+/// compiled once from the suite's sources: fails with the first case in order that is not
+/// informational and has no defined pixel, `path:line:col: no pixel of this case is defined`
+/// at the [uniforms] value without which it would have one (else line 1). A case whose shader
+/// does not compile or whose reference cannot be built passes here: running it reports that.
+Result<void> CheckCasesDefined(const Suite& suite, const Compiler& compiler,
+                               const std::vector<CaseSpec>& cases, int threads);
+
+}  // namespace shadecheck
