@@ -154,6 +154,44 @@ std::string MessageOf(const Graded& graded, const fs::path& submission, const st
   return c.is_null() || !c.contains("message") ? "" : c["message"].get<std::string>();
 }
 
+// A submission of the lecture's vertex shaders and, for each of its fragment shaders, one that
+// writes `color` whatever the inputs.
+fs::path ConstantColour(const TempFolder& scratch, const std::string& name,
+                        const std::string& color) {
+  const fs::path folder = LectureCopy(scratch, name);
+  for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
+    if (entry.path().extension() != ".frag") continue;
+    scratch.Write(name + "/" + entry.path().filename().string(),
+                  "#version 330 core\nout vec4 FragColor;\nvoid main() { FragColor = " + color +
+                      "; }\n");
+  }
+  return folder;
+}
+
+TEST(Grade, AConstantColourPassesNoCaseOfAnyShader) {
+  // Output the shader does not control earns nothing: no case passes a shader that ignores its
+  // inputs, and no case whose every pixel is undefined carries points (docs/grading.md). The xfail
+  // cases (the lecture's defects) fail as expected for any shader that differs, so a constant
+  // colour is xfail there; those are the only cases that may earn it points.
+  const TempFolder scratch;
+  const fs::path magenta = ConstantColour(scratch, "magenta", "vec4(1.0, 0.0, 1.0, 1.0)");
+  const fs::path grey = ConstantColour(scratch, "grey", "vec4(0.5)");
+  const Graded g = Grade(scratch, {magenta, grey}, "--no-feedback");
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  ASSERT_TRUE(g.report.contains("cases")) << g.outcome.err;
+  std::size_t cases = 0;
+  for (const nlohmann::json& c : g.report["cases"]) {
+    if (!c.contains("points")) continue;  // informational (points = 0): in no score
+    ++cases;
+    const std::string id = c["id"].get<std::string>();
+    const std::string status = c["status"].get<std::string>();
+    EXPECT_NE(status, "pass") << c["submission"] << " " << id;
+    EXPECT_TRUE(status == "fail" || status == "xfail")
+        << c["submission"] << " " << id << ": " << status;
+  }
+  EXPECT_GT(cases, 100u);
+}
+
 TEST(Grade, LectureCopyPassesAndExitsZero) {
   const TempFolder scratch;
   const fs::path good = LectureCopy(scratch, "good");
