@@ -64,15 +64,16 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
   return out;
 }
 
-Result<reference::ReferenceImage> DrawCaseReference(const CaseReference& reference,
+Result<reference::ReferenceImage> DrawCaseReference(const CaseReference& case_reference,
                                                     const CaseSpec& spec,
                                                     const reference::DrawState& state) {
   const Scene& scene = spec.scene;
   reference::ReferenceImage image = reference::ClearedImage(
       scene.width, scene.height, scene.clear_color,
       state.depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
-  for (std::size_t i = 0; i < reference.models.size(); ++i) {
-    if (auto drawn = reference::Draw(*reference.models[i], reference.meshes[i], image, state);
+  for (std::size_t i = 0; i < case_reference.models.size(); ++i) {
+    if (auto drawn = reference::Draw(*case_reference.models[i], case_reference.meshes[i], image,
+                                     state);
         !drawn) {
       return Fail(spec.path + ": " + drawn.error().message);
     }

@@ -34,7 +34,7 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
 
 /// Every object of `reference` drawn in order with `state` into a cleared image of `spec`'s
 /// scene; fails with `spec.path: ` and the rasteriser's message.
-Result<reference::ReferenceImage> DrawCaseReference(const CaseReference& reference,
+Result<reference::ReferenceImage> DrawCaseReference(const CaseReference& case_reference,
                                                     const CaseSpec& spec,
                                                     const reference::DrawState& state);
 

@@ -22,9 +22,9 @@ SourcePos Culprit(const ShaderBinding& binding, const ShaderInterface& interface
   for (const auto& [name, where] : overrides) {
     CaseSpec without = spec;
     without.overrides.erase(name);
-    auto reference = BuildCaseReference(binding, interface, without);
-    if (!reference) continue;
-    if (auto defined = CaseIsDefined(*reference, without); defined && *defined) return where;
+    auto built = BuildCaseReference(binding, interface, without);
+    if (!built) continue;
+    if (auto defined = CaseIsDefined(*built, without); defined && *defined) return where;
   }
   return SourcePos{spec.path, 1, 1};
 }
@@ -35,9 +35,9 @@ std::optional<std::string> CheckCase(const ShaderBinding& binding,
                                      const CaseSpec& spec) {
   // A case whose reference cannot be built is the run's to report (an error of that case).
   if (spec.informational || !program) return std::nullopt;
-  auto reference = BuildCaseReference(binding, program->interface, spec);
-  if (!reference) return std::nullopt;
-  auto defined = CaseIsDefined(*reference, spec);
+  auto built = BuildCaseReference(binding, program->interface, spec);
+  if (!built) return std::nullopt;
+  auto defined = CaseIsDefined(*built, spec);
   if (!defined || *defined) return std::nullopt;
   return At(Culprit(binding, program->interface, spec), kNoDefinedPixel);
 }
@@ -67,15 +67,15 @@ bool HasDefinedPixel(const reference::ReferenceImage& image, int grid) {
   return false;
 }
 
-Result<bool> CaseIsDefined(const CaseReference& reference, const CaseSpec& spec) {
-  reference::DrawState state = reference.state;
+Result<bool> CaseIsDefined(const CaseReference& case_reference, const CaseSpec& spec) {
+  reference::DrawState state = case_reference.state;
   state.bands = true;
   state.actual = nullptr;
   const int side = std::max(spec.scene.width, spec.scene.height);
   const int grid = std::max(1, side / kDefinednessGridSide);
   for (const int step : {grid, 1}) {
     state.band_grid = step;
-    auto image = DrawCaseReference(reference, spec, state);
+    auto image = DrawCaseReference(case_reference, spec, state);
     if (!image) return std::unexpected(image.error());
     if (HasDefinedPixel(*image, step)) return true;
     if (step == 1) break;

@@ -33,9 +33,9 @@ bool IsDefinedPixel(const reference::ReferenceImage& image, std::size_t i);
 /// Whether some pixel of `image` whose x and y are multiples of `grid` (>= 1) is defined.
 bool HasDefinedPixel(const reference::ReferenceImage& image, int grid = 1);
 
-/// Whether `reference` (of `spec`) has a defined pixel: bands on a kDefinednessGridSide grid
+/// Whether `case_reference` (of `spec`) has a defined pixel: bands on a kDefinednessGridSide grid
 /// first, every pixel only if none of those is. No GPU: the reference alone.
-Result<bool> CaseIsDefined(const CaseReference& reference, const CaseSpec& spec);
+Result<bool> CaseIsDefined(const CaseReference& case_reference, const CaseSpec& spec);
 
 /// Checks `cases` of `suite` on `threads` threads (>= 1), the reference alone, each shader
 /// compiled once from the suite's sources: fails with the first case in order that is not

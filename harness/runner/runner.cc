@@ -254,9 +254,9 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
   }
 
   const auto setup_start = Clock::now();
-  auto reference = BuildCaseReference(binding, interface, spec);
-  if (!reference) return fail(reference.error().message);
-  p.reference = std::move(*reference);
+  auto built = BuildCaseReference(binding, interface, spec);
+  if (!built) return fail(built.error().message);
+  p.reference = std::move(*built);
   p.reference.state.bands = precision_.bands;
   for (std::size_t i = 0; i < p.reference.meshes.size(); ++i) {
     p.draws.push_back(DrawCall{&p.reference.meshes[i],
