@@ -202,7 +202,7 @@ struct Runner::PreparedCase {
   const CaseSpec* spec = nullptr;
   std::optional<CaseResult> error;  // set if the case erred before it could be judged
   const Program* program = nullptr;
-  CaseReference reference;  // its meshes never move once the draws point into them
+  CaseReference case_reference;  // its meshes never move once the draws point into them
   std::vector<DrawCall> draws;
   FrameSetup frame;
   Result<reference::ReferenceImage> expected = Fail("reference not computed");
@@ -256,18 +256,18 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
   const auto setup_start = Clock::now();
   auto built = BuildCaseReference(binding, interface, spec);
   if (!built) return fail(built.error().message);
-  p.reference = std::move(*built);
-  p.reference.state.bands = precision_.bands;
-  for (std::size_t i = 0; i < p.reference.meshes.size(); ++i) {
-    p.draws.push_back(DrawCall{&p.reference.meshes[i],
-                               std::move(p.reference.program_uniforms[i]), attributes});
+  p.case_reference = std::move(*built);
+  p.case_reference.state.bands = precision_.bands;
+  for (std::size_t i = 0; i < p.case_reference.meshes.size(); ++i) {
+    p.draws.push_back(DrawCall{&p.case_reference.meshes[i],
+                               std::move(p.case_reference.program_uniforms[i]), attributes});
   }
 
   const Scene& scene = spec.scene;
   p.frame.width = scene.width;
   p.frame.height = scene.height;
   p.frame.clear_color = scene.clear_color;
-  p.frame.depth_test = p.reference.state.depth_test;
+  p.frame.depth_test = p.case_reference.state.depth_test;
   p.frame.clear_depth = scene.clear_depth;
   p.frame.provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst;
   p.frame.unorm8 = precision_.unorm8;
@@ -284,10 +284,10 @@ bool Runner::ChecksCheaply() const {
 
 void Runner::ComputeReference(PreparedCase& p) const {
   const auto start = Clock::now();
-  reference::DrawState state = p.reference.state;
+  reference::DrawState state = p.case_reference.state;
   if (ChecksCheaply() && p.actual) state.actual = &*p.actual;
   p.expected = [&]() -> Result<reference::ReferenceImage> {
-    auto expected = DrawCaseReference(p.reference, *p.spec, state);
+    auto expected = DrawCaseReference(p.case_reference, *p.spec, state);
     if (!expected) return expected;
     if (precision_.unorm8) QuantizeToUnorm8(*expected);
     KeepProbes(*expected, precision_.probes);
@@ -339,7 +339,7 @@ CaseResult Runner::Finish(PreparedCase& p) {
   const auto compare_start = Clock::now();
 
   CaseResult result = CaseResultFor(spec, CaseStatus::kFail);  // the status is decided below
-  result.effects = std::move(p.reference.effects);
+  result.effects = std::move(p.case_reference.effects);
   result.comparison = std::move(p.comparison);
   result.depth_ties = expected.depth_ties;
   std::optional<VerdictDiff> disagreement;
@@ -402,14 +402,14 @@ Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spe
   const std::unique_ptr<PreparedCase> p = Prepare(suite, spec);
   if (!p->error) {
     ComputeReference(*p);
-    for (std::size_t i = 0; i < p->reference.models.size(); ++i) {
-      auto trace = reference::TracePixel(*p->reference.models[i], p->reference.meshes[i],
-                                         spec.scene.width, spec.scene.height, p->reference.state,
-                                         x, y);
+    for (std::size_t i = 0; i < p->case_reference.models.size(); ++i) {
+      const CaseReference& drawn = p->case_reference;
+      auto trace = reference::TracePixel(*drawn.models[i], drawn.meshes[i], spec.scene.width,
+                                         spec.scene.height, drawn.state, x, y);
       if (trace && *trace) {
         explanation.object = static_cast<int>(i);
         explanation.trace = **trace;
-        explanation.uniforms = p->reference.reference_uniforms[i];
+        explanation.uniforms = drawn.reference_uniforms[i];
       }
     }
     Render(*p);
