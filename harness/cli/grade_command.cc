@@ -203,7 +203,7 @@ int RunGradeCommand(const GradeArgs& args) {
   } else {
     rubric = OnePointEach(ids);
   }
-  const std::map<std::string, double> points = CasePoints(rubric, ids, InformationalIds(suite));
+  const std::map<std::string, double> points = CasePoints(rubric, ids, InformationalIds(suite.cases));
   const auto points_of = [&points](const std::string& id) -> std::optional<double> {
     const auto found = points.find(id);
     if (found == points.end()) return std::nullopt;
