@@ -154,6 +154,44 @@ std::string MessageOf(const Graded& graded, const fs::path& submission, const st
   return c.is_null() || !c.contains("message") ? "" : c["message"].get<std::string>();
 }
 
+// A submission of the lecture's vertex shaders and, for each of its fragment shaders, one that
+// writes `color` whatever the inputs.
+fs::path ConstantColour(const TempFolder& scratch, const std::string& name,
+                        const std::string& color) {
+  const fs::path folder = LectureCopy(scratch, name);
+  for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
+    if (entry.path().extension() != ".frag") continue;
+    scratch.Write(name + "/" + entry.path().filename().string(),
+                  "#version 330 core\nout vec4 FragColor;\nvoid main() { FragColor = " + color +
+                      "; }\n");
+  }
+  return folder;
+}
+
+TEST(Grade, AConstantColourScoresNothingOnAnyShader) {
+  // Output the shader does not control earns nothing: no case passes a shader that ignores its
+  // inputs, no case whose every pixel is undefined carries points, and the lecture-defect cases
+  // (xfail under run) are judged by the accepted formulas, which a constant colour matches none of.
+  const TempFolder scratch;
+  const fs::path magenta = ConstantColour(scratch, "magenta", "vec4(1.0, 0.0, 1.0, 1.0)");
+  const fs::path grey = ConstantColour(scratch, "grey", "vec4(0.5)");
+  const Graded g = Grade(scratch, {magenta, grey}, "--no-feedback");
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  ASSERT_TRUE(g.report.contains("cases")) << g.outcome.err;
+  std::size_t cases = 0;
+  for (const nlohmann::json& c : g.report["cases"]) {
+    if (!c.contains("points")) continue;  // informational (points = 0): in no score
+    ++cases;
+    EXPECT_NE(c["status"], "pass") << c["submission"] << " " << c["id"];
+  }
+  EXPECT_GT(cases, 600u);
+  ASSERT_EQ(g.report["grades"].size(), 2u);
+  for (const nlohmann::json& grade : g.report["grades"]) {
+    EXPECT_EQ(grade["score"], 0) << grade["submission"];
+    EXPECT_EQ(grade["possible"], 100) << grade["submission"];
+  }
+}
+
 TEST(Grade, LectureCopyPassesAndExitsZero) {
   const TempFolder scratch;
   const fs::path good = LectureCopy(scratch, "good");
@@ -450,8 +488,10 @@ TEST(Grade, ClassOfThirtyGetsEveryStatusScoreAndGradebookRow) {
   }
   expect_statuses(spaced, {"pass", "pass", "pass"});
   expect_statuses(big, {"pass", "pass", "pass"});
-  EXPECT_EQ(StatusOf(g, fixed, "directional/backlit"), "fail");
-  EXPECT_THAT(MessageOf(g, fixed, "directional/backlit"), HasSubstr("closest: the reference "));
+  // The corrected shader gates its specular (defect 4): it passes by the fixed formula.
+  EXPECT_EQ(StatusOf(g, fixed, "directional/backlit"), "pass");
+  EXPECT_THAT(MessageOf(g, fixed, "directional/backlit"),
+              HasSubstr("matches the lecture's formula corrected (gate_specular"));
   expect_statuses(unclamped, {"fail", "pass", "pass"});
   EXPECT_THAT(MessageOf(g, unclamped, "directional/backlit"),
               HasSubstr("the reference without max(0, N·L) on the diffuse term matches"));
@@ -571,12 +611,12 @@ TEST(Grade, BadShardIsBadInput) {
             "error: --shard '2/2': the index must be below the total (shards count from 0)\n");
 }
 
-// The journal lines (header included) to wait for before killing the grade run: past the 100
-// missing cases journaled at its start, and about halfway through the 150 that run.
-constexpr int kLinesBeforeKill = 175;
+// The journal lines (header included) to wait for before killing the grade run: past the 102
+// missing cases journaled at its start, and about halfway through the 153 that run.
+constexpr int kLinesBeforeKill = 180;
 // How long a run may take to reach them before the test gives up (a hang, not a timing check).
 constexpr auto kGiveUpAfter = std::chrono::seconds(120);
-// Every directional case: 50 per submission, 250 pairs for the small class.
+// Every directional case: 51 per submission, 255 pairs for the small class.
 constexpr std::string_view kResumeFilter = "directional/*";
 
 int CountLines(const fs::path& file) {
@@ -595,7 +635,7 @@ TEST(Grade, ResumeAfterSigkillGivesTheUninterruptedReport) {
           .exit_code,
       1);
   const int total = nlohmann::json::parse(Slurp(whole / "report.json"))["summary"]["total"];
-  ASSERT_EQ(total, 250);
+  ASSERT_EQ(total, 255);
 
   {
     Process run(GradeArgs(submissions, cut, options), scratch.root() / "out.txt",
