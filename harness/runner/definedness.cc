@@ -85,15 +85,18 @@ Result<bool> CaseIsDefined(const CaseReference& case_reference, const CaseSpec& 
 
 Result<void> CheckCasesDefined(const Suite& suite, const Compiler& compiler,
                                const std::vector<CaseSpec>& cases, int threads) {
-  // Each shader the cases use, compiled once here (glslang on this thread).
+  // Each shader the cases use, compiled once here (glslang on this thread): the binding's own
+  // files (the lecture's), whatever folder the run takes its shaders from, since whether a case
+  // has a defined pixel is the case's property, not a submission's.
   std::map<std::string, Result<CompiledProgram>, std::less<>> programs;
   for (const CaseSpec& spec : cases) {
     const auto binding = suite.bindings.find(spec.shader);
     if (spec.informational || programs.contains(spec.shader) || binding == suite.bindings.end()) {
       continue;
     }
-    const auto vertex = ReadStage(FindSource(suite, binding->second.vertex_file).string());
-    const auto fragment = ReadStage(FindSource(suite, binding->second.fragment_file).string());
+    const std::filesystem::path own = std::filesystem::path(binding->second.path).parent_path();
+    const auto vertex = ReadStage((own / binding->second.vertex_file).string());
+    const auto fragment = ReadStage((own / binding->second.fragment_file).string());
     if (!vertex) {
       programs.emplace(spec.shader, std::unexpected(vertex.error()));
     } else if (!fragment) {
