@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -12,6 +11,8 @@
 #include <glslang/SPIRV/GlslangToSpv.h>
 #include <glslang/build_info.h>
 #include <spirv-tools/libspirv.hpp>
+
+#include "harness/compile/line_directives.h"
 
 namespace shadecheck {
 namespace {
@@ -55,10 +56,13 @@ EShMessages Messages() { return static_cast<EShMessages>(EShMsgSpvRules | EShMsg
 
 // glslang's log reads "ERROR: path:12: 'x' : undeclared identifier"; the harness's messages read
 // "path:12: error: 'x' : undeclared identifier". Lines without a location get `fallback_path`.
+// A message glslang continues on further lines ("Recursion detected:", then the calls) keeps
+// them, each as a line of its own with the same location.
 std::string FormatLog(std::string_view log, std::string_view fallback_path) {
   std::istringstream in{std::string(log)};
   std::string line;
   std::string out;
+  std::string continued;  // the location of the error the next unprefixed line continues
   while (std::getline(in, line)) {
     std::string_view severity;
     std::string_view rest = line;
@@ -68,6 +72,17 @@ std::string FormatLog(std::string_view log, std::string_view fallback_path) {
         rest.remove_prefix(prefix.size());
       }
     }
+    if (severity.empty() && !continued.empty()) {
+      while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.remove_prefix(1);
+      while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\r')) rest.remove_suffix(1);
+      if (rest.empty()) {
+        continued.clear();  // a blank line ends the message
+      } else {
+        out += "\n" + continued + ": error: " + std::string(rest);
+      }
+      continue;
+    }
+    continued.clear();
     if (severity.empty() || severity == "warning") continue;
     if (rest.find("compilation errors") != std::string_view::npos ||
         rest.find("compilation terminated") != std::string_view::npos) {
@@ -90,6 +105,7 @@ std::string FormatLog(std::string_view log, std::string_view fallback_path) {
     while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\r')) rest.remove_suffix(1);
     if (!out.empty()) out += '\n';
     out += location + ": " + std::string(severity) + ": " + std::string(rest);
+    continued = location;
   }
   if (out.empty()) out = std::string(fallback_path) + ": error: " + std::string(log);
   return out;
@@ -311,9 +327,12 @@ Result<CompiledProgram> Compiler::Compile(const StageSource& vertex,
   glslang::TShader fs(EShLangFragment);
   const StageSource* sources[] = {&vertex, &fragment};
   glslang::TShader* shaders[] = {&vs, &fs};
+  // What glslang parses: the sources without #line, so that its messages locate the real line.
+  const std::string texts[] = {WithoutLineDirectives(vertex.text),
+                               WithoutLineDirectives(fragment.text)};
   for (int i = 0; i < 2; ++i) {
-    const char* text = sources[i]->text.c_str();
-    const int length = static_cast<int>(sources[i]->text.size());
+    const char* text = texts[i].c_str();
+    const int length = static_cast<int>(texts[i].size());
     const char* name = sources[i]->path.c_str();
     glslang::TShader& shader = *shaders[i];
     const EShLanguage stage = i == 0 ? EShLangVertex : EShLangFragment;
@@ -360,17 +379,9 @@ Result<CompiledProgram> Compiler::Compile(const StageSource& vertex,
     return Fail(vertex.path + " + " + fragment.path + ": error: reflection failed");
   }
   out.interface = Reflect(program, initializers);
-  out.vertex_source = vertex;
-  out.fragment_source = fragment;
+  out.vertex_source = {vertex.path, texts[0]};  // both front ends compile the same text
+  out.fragment_source = {fragment.path, texts[1]};
   return out;
-}
-
-Result<StageSource> ReadStage(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Fail(path + ": error: cannot read the shader file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return StageSource{path, text.str()};
 }
 
 }  // namespace shadecheck

@@ -6,15 +6,10 @@
 #include <vector>
 
 #include "harness/compile/shader_interface.h"
+#include "harness/compile/stage_file.h"
 #include "harness/core/result.h"
 
 namespace shadecheck {
-
-/// One stage's source and the path it came from (used in messages).
-struct StageSource {
-  std::string path;
-  std::string text;
-};
 
 /// A linked, validated program.
 struct CompiledProgram {
@@ -43,8 +38,5 @@ class Compiler {
   /// SPIRV-Tools' version string.
   static std::string SpirvToolsVersion();
 };
-
-/// Reads `path` into a StageSource; fails naming the file if it cannot be read.
-Result<StageSource> ReadStage(const std::string& path);
 
 }  // namespace shadecheck

@@ -153,10 +153,42 @@ TEST(Compiler, LinkErrorNamesBothStages) {
   EXPECT_THAT(program.error().message, HasSubstr("y.vert + y.frag: error: "));
 }
 
-TEST(Compiler, MissingFileIsAnError) {
-  auto stage = ReadStage("no/such/file.frag");
-  ASSERT_FALSE(stage);
-  EXPECT_EQ(stage.error().message, "no/such/file.frag: error: cannot read the shader file");
+TEST(Compiler, LineDirectiveNamingAnotherFileDoesNotMoveTheError) {
+  const StageSource fs{"alice/x.frag",
+                       "#version 330 core\n"
+                       "#extension GL_GOOGLE_cpp_style_line_directive : enable\n"
+                       "#line 12 \"shaders/ambient.vert\"\n"
+                       "layout(location = 0) out vec4 FragColor;\n"
+                       "void main() { FragColor = vec4(Colour); }\n"};
+  auto program = TheCompiler().Compile({"ok.vert", kPassThroughVertex}, fs);
+  ASSERT_FALSE(program);
+  EXPECT_EQ(program.error().message, "alice/x.frag:5: error: 'Colour' : undeclared identifier");
+}
+
+TEST(Compiler, LineDirectiveWithASourceNumberDoesNotMoveTheError) {
+  const StageSource fs{"alice/x.frag",
+                       "#version 330 core\n"
+                       "layout(location = 0) out vec4 FragColor;\n"
+                       "#line 500 3\n"
+                       "void main() { FragColor = vec4(Colour); }\n"};
+  auto program = TheCompiler().Compile({"ok.vert", kPassThroughVertex}, fs);
+  ASSERT_FALSE(program);
+  EXPECT_EQ(program.error().message, "alice/x.frag:4: error: 'Colour' : undeclared identifier");
+}
+
+TEST(Compiler, RecursionErrorKeepsTheFunctionsNamed) {
+  const StageSource fs{"r.frag",
+                       "#version 330 core\n"
+                       "layout(location = 0) out vec4 FragColor;\n"
+                       "float g(float x);\n"
+                       "float f(float x) { return g(x) + 1.0; }\n"
+                       "float g(float x) { return f(x) * 0.5; }\n"
+                       "void main() { FragColor = vec4(f(1.0)); }\n"};
+  auto program = TheCompiler().Compile({"ok.vert", kPassThroughVertex}, fs);
+  ASSERT_FALSE(program);
+  EXPECT_EQ(program.error().message,
+            "ok.vert + r.frag: error: Linking fragment stage: Recursion detected:\n"
+            "ok.vert + r.frag: error: f(f1; calling g(f1;");
 }
 
 }  // namespace

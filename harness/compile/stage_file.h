@@ -1,0 +1,29 @@
+// Reading a shader file that may come from a hostile submission: only a regular file inside the
+// folder that holds it, never blocking, never more than a bounded size.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "harness/core/result.h"
+
+namespace shadecheck {
+
+/// One stage's source and the path it came from (used in messages).
+struct StageSource {
+  std::string path;
+  std::string text;
+};
+
+/// Largest shader file read, in bytes: the lecture's are under 3 KB and a 10 MB one is graded
+/// like any other (tests/e2e/grade_test.cc), while 100 MB would cost seconds to read and minutes
+/// in glslang's preprocessor before the case's timeout could help.
+inline constexpr std::uint64_t kMaxShaderFileBytes = std::uint64_t{16} << 20;
+
+/// Reads `path` into a StageSource. The file must be a regular file inside its folder (the path's
+/// parent, resolved): a symbolic link may lead elsewhere in that folder, not out of it. A FIFO, a
+/// device, a socket or a folder is refused without being opened for reading, so nothing blocks; a
+/// file over kMaxShaderFileBytes is refused without being read. Fails `path: error: why`.
+Result<StageSource> ReadStage(const std::string& path);
+
+}  // namespace shadecheck
