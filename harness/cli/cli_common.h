@@ -4,6 +4,7 @@
 #include <malloc.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -51,6 +52,28 @@ inline constexpr int kExitPass = 0;
 inline constexpr int kExitFail = 1;
 /// Exit code: bad input or usage; nothing was judged.
 inline constexpr int kExitBadInput = 2;
+/// Exit code when SIGINT or SIGTERM stopped a run (128 + SIGINT, as a shell reports it).
+inline constexpr int kExitInterrupted = 130;
+
+/// Set by the first SIGINT or SIGTERM after CatchInterrupts().
+inline volatile std::sig_atomic_t g_interrupted = 0;
+
+/// First SIGINT/SIGTERM: sets g_interrupted, and the command stops where it safely can. A second
+/// one ends the process.
+extern "C" inline void OnInterrupt(int signal_number) {
+  if (g_interrupted != 0) {
+    std::signal(signal_number, SIG_DFL);
+    std::raise(signal_number);
+    return;
+  }
+  g_interrupted = 1;
+}
+
+/// Installs OnInterrupt for SIGINT and SIGTERM.
+inline void CatchInterrupts() {
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+}
 
 /// The folder holding the shadecheck executable (build/), where the default report folder lives.
 inline std::filesystem::path ExecutableDir() {

@@ -34,18 +34,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-volatile std::sig_atomic_t g_interrupted = 0;
-
-// First SIGINT/SIGTERM: finish the case in flight, then stop. A second one ends the process.
-extern "C" void OnInterrupt(int signal_number) {
-  if (g_interrupted != 0) {
-    std::signal(signal_number, SIG_DFL);
-    std::raise(signal_number);
-    return;
-  }
-  g_interrupted = 1;
-}
-
 // The front ends of `--frontend`: SPIR-V first under `both`, so its image gives the verdict.
 std::vector<Frontend> Frontends(const std::string& frontend) {
   if (frontend == "glsl") return {Frontend::kGlsl};
@@ -201,6 +189,11 @@ int RunRunCommand(const RunArgs& args) {
 
   const int threads = args.threads > 0 ? args.threads : DefaultRunThreads();
   const std::string llvmpipe_threads = ChooseLlvmpipeThreads(threads);  // before the context
+  // A driver that crashes while its context is made would take the run with it: try it apart.
+  if (auto probed = ProbeRenderer(args.renderer); !probed) {
+    std::cerr << "error: " << probed.error().message << "\n";
+    return kExitBadInput;
+  }
   auto renderer = CreateRenderer(args.renderer);
   if (!renderer) {
     std::cerr << "error: " << renderer.error().message << "\n";
@@ -210,18 +203,12 @@ int RunRunCommand(const RunArgs& args) {
   const Environment environment{(*renderer)->name(),        FrontendsName(frontends),
                                 (*renderer)->gl_renderer(), (*renderer)->gl_version(),
                                 Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
-  if (journal_environment &&
-      !(journal_environment->renderer == environment.renderer &&
-        journal_environment->gl_version == environment.gl_version &&
-        journal_environment->glslang_version == environment.glslang_version &&
-        journal_environment->spirv_tools_version == environment.spirv_tools_version &&
-        journal_environment->backend == environment.backend &&
-        journal_environment->frontend == environment.frontend)) {
-    std::cerr << (report_dir / kJournalFile).string()
-              << ": written with a different renderer or compiler ("
-              << journal_environment->renderer << ", " << journal_environment->gl_version
-              << "); run again without --resume\n";
-    return kExitBadInput;
+  if (journal_environment) {
+    if (const auto differs = EnvironmentDifference(*journal_environment, environment)) {
+      std::cerr << (report_dir / kJournalFile).string() << ": " << *differs
+                << "; run again without --resume\n";
+      return kExitBadInput;
+    }
   }
 
   RemoveStaleTemporaries(report_dir);
@@ -250,8 +237,7 @@ int RunRunCommand(const RunArgs& args) {
   runner.set_exhaustive_bands(args.all_bands);
   std::optional<std::string> failure;  // the first report file that could not be written
   runner.set_cancel([&failure] { return g_interrupted != 0 || failure.has_value(); });
-  std::signal(SIGINT, OnInterrupt);
-  std::signal(SIGTERM, OnInterrupt);
+  CatchInterrupts();  // the case in flight finishes, then the run stops
 
   // Each case ends up here once, from the journal, as a skip or from the runner.
   std::map<std::string, ReportCase> finished = std::move(resumed);

@@ -12,9 +12,6 @@ class App;
 
 namespace shadecheck {
 
-/// Exit code of a run stopped by SIGINT or SIGTERM: finished cases are in the journal.
-inline constexpr int kExitInterrupted = 130;
-
 /// The options of `shadecheck run`.
 struct RunArgs {
   std::string cases;                 // case folder; empty: the project's cases/

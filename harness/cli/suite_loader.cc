@@ -19,7 +19,13 @@ Result<Suite> LoadSuite(const std::string& cases, const std::vector<std::string>
   auto loaded = LoadCases(CaseFolder(cases), *bindings);
   if (!loaded) return std::unexpected(loaded.error());
   for (const std::string& folder : shaders) {
-    if (!fs::is_directory(folder)) return Fail("error: " + folder + ": no such shader folder");
+    std::error_code error;
+    if (!fs::is_directory(folder, error)) {
+      return Fail("error: " + folder + ": no such shader folder" +
+                  (error && error != std::errc::no_such_file_or_directory
+                       ? " (" + error.message() + ")"
+                       : ""));
+    }
   }
   Suite suite;
   suite.bindings = std::move(*bindings);

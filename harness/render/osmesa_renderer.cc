@@ -5,6 +5,9 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
+#include <cstdlib>
+#include <string>
+
 namespace shadecheck {
 namespace {
 
@@ -73,7 +76,11 @@ class OsMesaRenderer final : public GlContextRenderer {
                               0};
     context_ = api_->create_context_attribs(attributes, nullptr);
     if (context_ == nullptr) {
-      return Fail("render: OSMesaCreateContextAttribs failed to create a core 4.5 context");
+      const char* driver = std::getenv("GALLIUM_DRIVER");
+      return Fail("render: OSMesaCreateContextAttribs failed to create a core 4.5 context" +
+                  (driver == nullptr ? std::string()
+                                     : std::string(" (GALLIUM_DRIVER=") + driver +
+                                           ": that driver may lack OpenGL 4.5; llvmpipe has it)"));
     }
     return InitGl(reinterpret_cast<GlProcLoader>(api_->get_proc_address));
   }

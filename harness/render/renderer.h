@@ -114,4 +114,10 @@ inline constexpr std::string_view kRendererNames[] = {"osmesa", "egl"};
 /// unavailable on this machine or in this build.
 Result<std::unique_ptr<Renderer>> CreateRenderer(std::string_view name);
 
+/// Creates the back end `name` once in a child process and drops it: a driver that crashes while
+/// its context is made (OSMesa with GALLIUM_DRIVER naming no installed driver dies of SIGSEGV in
+/// OSMesaCreateContextAttribs) then fails here, naming the signal and GALLIUM_DRIVER, instead of
+/// killing the caller. Fails as CreateRenderer would otherwise. Call while single-threaded.
+Result<void> ProbeRenderer(std::string_view name);
+
 }  // namespace shadecheck

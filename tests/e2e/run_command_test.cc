@@ -1,8 +1,11 @@
 // `shadecheck run` over the real pipeline: interrupted and resumed runs, shards merged back,
 // baselines and the expectations file. Every comparison is with an uninterrupted real run.
+#include <sys/stat.h>
+
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <thread>
 
@@ -293,6 +296,69 @@ TEST(RunCommand, BadExpectationsFileIsBadInputWithFileAndLine) {
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_EQ(o.err,
             (cases / "expectations.toml").string() + ":2:8: 'ambient/nothing' matches no case\n");
+}
+
+TEST(RunCommand, MissingGlDriverIsBadInputNamingIt) {
+  const TempFolder scratch;
+  const fs::path report = scratch.root() / "report";
+  const Outcome outcome = testing::RunShadecheck(
+      scratch.root(), "run --filter directional/backlit --report-dir " + Quote(report.string()),
+      "GALLIUM_DRIVER=nonexistent");
+  EXPECT_EQ(outcome.exit_code, 2);
+  EXPECT_EQ(outcome.err,
+            "error: render: creating the osmesa context crashed with SIGSEGV: "
+            "GALLIUM_DRIVER=nonexistent may name no Gallium driver of this Mesa: unset it, or "
+            "name an installed one such as llvmpipe\n");
+  EXPECT_FALSE(fs::exists(report / "report.json"));
+}
+
+TEST(RunCommand, ResumeWithAJournalWithoutEnvironmentIsBadInput) {
+  const TempFolder scratch;
+  const fs::path report = scratch.root() / "report";
+  const std::string args =
+      "run --filter directional/backlit --report-dir " + Quote(report.string());
+  ASSERT_EQ(Shadecheck(scratch, args).exit_code, 0);
+  const fs::path journal = report / "journal.jsonl";
+  std::string text = Slurp(journal);
+  nlohmann::json header = nlohmann::json::parse(text.substr(0, text.find('\n')));
+  for (auto& [key, value] : header["environment"].items()) value = "";
+  text.replace(0, text.find('\n'), header.dump());
+  std::ofstream(journal, std::ios::binary) << text;
+  const Outcome outcome = Shadecheck(scratch, args + " --resume");
+  EXPECT_EQ(outcome.exit_code, 2);
+  EXPECT_EQ(outcome.err, journal.string() +
+                             ": the journal records no renderer or compiler; run again without "
+                             "--resume\n");
+}
+
+TEST(RunCommand, ShaderFolderWithAFifoIsErrorNotAHang) {
+  const TempFolder scratch;
+  const fs::path mine = scratch.root() / "mine";
+  fs::create_directories(mine);
+  ASSERT_EQ(::mkfifo((mine / "directional.frag").c_str(), 0644), 0);
+  const Outcome outcome = Shadecheck(
+      scratch, "run --filter directional/backlit --shaders " + Quote(mine.string()) +
+                   " --shaders shaders --report-dir " + Quote((scratch.root() / "r").string()));
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_THAT(outcome.out,
+              HasSubstr("ERROR directional/backlit\n      " + (mine / "directional.frag").string() +
+                        ": error: the shader file is a FIFO (named pipe)\n"));
+}
+
+TEST(RunCommand, ShaderLinkLeadingOutOfTheShaderFolderIsError) {
+  const TempFolder scratch;
+  const fs::path mine = scratch.root() / "mine";
+  fs::create_directories(mine);
+  fs::create_symlink(kProject / "shaders" / "directional.frag", mine / "directional.frag");
+  const Outcome outcome = Shadecheck(
+      scratch, "run --filter directional/backlit --shaders " + Quote(mine.string()) +
+                   " --shaders shaders --report-dir " + Quote((scratch.root() / "r").string()));
+  EXPECT_EQ(outcome.exit_code, 1);
+  EXPECT_THAT(outcome.out,
+              HasSubstr((mine / "directional.frag").string() +
+                        ": error: the shader file is a symbolic link leading outside its folder " +
+                        mine.string() + " (to " +
+                        fs::canonical(kProject / "shaders" / "directional.frag").string() + ")"));
 }
 
 }  // namespace

@@ -79,5 +79,27 @@ TEST(JournalTest, StaleTemporariesAreRemoved) {
   EXPECT_TRUE(std::filesystem::exists(kept));
 }
 
+const Environment kHere{
+    "osmesa",         "spirv",  "llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Mesa 22.3.6)",
+    "glslang 12.0.0", "v2022.4"};
+
+TEST(JournalTest, SameEnvironmentHasNoDifference) {
+  EXPECT_EQ(EnvironmentDifference(kHere, kHere), std::nullopt);
+}
+
+TEST(JournalTest, EnvironmentDifferenceNamesEachDifferingPart) {
+  Environment journal = kHere;
+  journal.renderer = "softpipe";
+  journal.glslang_version = "glslang 11.0.0";
+  EXPECT_EQ(EnvironmentDifference(journal, kHere),
+            "renderer 'softpipe' in the journal, 'llvmpipe (LLVM 15.0.6, 256 bits)' here; "
+            "glslang 'glslang 11.0.0' in the journal, 'glslang 12.0.0' here");
+}
+
+TEST(JournalTest, EmptyEnvironmentIsADifference) {
+  EXPECT_EQ(EnvironmentDifference(Environment{}, kHere),
+            "the journal records no renderer or compiler");
+}
+
 }  // namespace
 }  // namespace shadecheck
