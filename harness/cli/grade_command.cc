@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -25,6 +27,7 @@
 #include "harness/cli/suite_loader.h"
 #include "harness/grade/grade_report.h"
 #include "harness/grade/grader.h"
+#include "harness/grade/preflight.h"
 #include "harness/grade/rubric.h"
 #include "harness/grade/worker.h"
 #include "harness/grade/worker_protocol.h"
@@ -38,6 +41,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kBarWidth = 30;  // characters of the terminal progress bar
+constexpr int kScoreDigits = 6;  // significant digits of a score line, as in the gradebook
 
 std::string Tag(CaseStatus status) {
   std::string tag(StatusName(status));
@@ -81,8 +85,8 @@ std::string Totals(const std::map<CaseStatus, int>& counts) {
 }
 
 std::string ScoreLine(const std::string& submission, const Score& score) {
-  return "score " + submission + ": " + FormatNumber(score.earned, 4) + " / " +
-         FormatNumber(score.possible, 4) + "  (" + Totals(score.counts) + ")";
+  return "score " + submission + ": " + FormatNumber(score.earned, kScoreDigits) + " / " +
+         FormatNumber(score.possible, kScoreDigits) + "  (" + Totals(score.counts) + ")";
 }
 
 // The worker's last words when it dies of a fault right after an allocation failed (errno is
@@ -127,10 +131,20 @@ std::string PairKey(const std::string& submission, const std::string& id) {
   return submission + "\n" + id;
 }
 
-bool SameEnvironment(const Environment& a, const Environment& b) {
-  return a.backend == b.backend && a.frontend == b.frontend && a.renderer == b.renderer &&
-         a.gl_version == b.gl_version && a.glslang_version == b.glslang_version &&
-         a.spirv_tools_version == b.spirv_tools_version;
+// --timeout's check: a finite number of seconds above 0 and at most kMaxCaseTimeoutSeconds.
+CLI::Validator TimeoutSeconds() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double seconds = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !std::isfinite(seconds) || seconds <= 0.0 ||
+            seconds > kMaxCaseTimeoutSeconds) {
+          return "'" + text + "' is not a number of seconds above 0 and at most " +
+                 FormatNumber(kMaxCaseTimeoutSeconds);
+        }
+        return "";
+      },
+      "SECONDS");
 }
 
 }  // namespace
@@ -144,7 +158,7 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
   grade->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
   grade->add_option("-j,--jobs", args.jobs, "Workers running at once")->check(CLI::PositiveNumber);
   grade->add_option("--timeout", args.timeout, "Wall-clock seconds per case (default 10)")
-      ->check(CLI::PositiveNumber);
+      ->check(TimeoutSeconds());
   grade->add_flag("--no-feedback", args.no_feedback,
                   "Do not try lighting variants on failing cases");
   grade->add_flag("--resume", args.resume,
@@ -170,6 +184,7 @@ int RunGradeCommand(const GradeArgs& args) {
     return kExitBadInput;
   }
   Suite suite = std::move(*loaded);
+  const std::vector<CaseSpec> all_cases = suite.cases;  // before --filter
   if (!args.filter.empty()) {
     std::erase_if(suite.cases, [&args](const CaseSpec& spec) {
       return ::fnmatch(args.filter.c_str(), spec.id.c_str(), 0) != 0;
@@ -186,9 +201,8 @@ int RunGradeCommand(const GradeArgs& args) {
   Rubric rubric;
   if (fs::exists(rubric_file)) {
     // Globs are checked against every case, so that --filter does not make a rubric invalid.
-    auto all = LoadSuite(args.cases, {});
     std::vector<std::string> all_ids;
-    for (const CaseSpec& spec : all->cases) all_ids.push_back(spec.id);
+    for (const CaseSpec& spec : all_cases) all_ids.push_back(spec.id);
     auto read = LoadRubric(rubric_file, all_ids);
     if (!read) {
       std::cerr << read.error().message << "\n";
@@ -205,10 +219,12 @@ int RunGradeCommand(const GradeArgs& args) {
     return found->second;
   };
 
-  std::set<std::string> given;
+  std::map<std::string, std::string> given;  // SubmissionIdentity -> the folder as first given
   for (const std::string& submission : args.submissions) {
-    if (!given.insert(submission).second) {
-      std::cerr << "error: " << submission << ": submission given twice\n";
+    const auto [first, inserted] = given.try_emplace(SubmissionIdentity(submission), submission);
+    if (!inserted) {
+      std::cerr << "error: " << submission << ": submission given twice"
+                << (first->second == submission ? "" : " (as " + first->second + ")") << "\n";
       return kExitBadInput;
     }
   }
@@ -231,11 +247,12 @@ int RunGradeCommand(const GradeArgs& args) {
 
   std::vector<SubmissionPlan> plans;
   for (const std::string& submission : args.submissions) {
-    if (!fs::is_directory(submission)) {
-      std::cerr << "error: " << submission
-                << ": no such submission folder; its cases are graded missing\n";
-    }
     plans.push_back(PlanSubmission(suite, submission));
+    const SubmissionPlan& plan = plans.back();
+    if (!plan.problem.empty()) {
+      std::cerr << "error: " << plan.problem << "; its cases are graded "
+                << StatusName(plan.results.front().status) << "\n";
+    }
   }
 
   // The plan: every (submission, case) pair in order, image stems over all of them, then this
@@ -262,10 +279,8 @@ int RunGradeCommand(const GradeArgs& args) {
 
   // Results so far by position in items: the journal's when resuming, then as cases finish.
   std::vector<std::optional<ReportCase>> finished(items.size());
-  Environment journal_environment;
   std::size_t resumed = 0;
   if (journaled) {
-    journal_environment = journaled->environment;
     for (ReportCase& reported : journaled->cases) {
       const auto found = index_of.find(PairKey(reported.result.submission, reported.result.id));
       if (found == index_of.end()) {
@@ -287,32 +302,6 @@ int RunGradeCommand(const GradeArgs& args) {
     });
   }
 
-  // The journal: the kept cases now, each finished one at once. Its header names the versions
-  // under test, which only a worker knows: until one says hello it is written without them.
-  RemoveStaleTemporaries(report_dir);
-  const auto journal_contents = [&](const Environment& environment) {
-    JournalContents contents{environment, {}};
-    for (std::size_t i : selected) {
-      if (finished[i]) contents.cases.push_back(*finished[i]);
-    }
-    return contents;
-  };
-  std::optional<JournalWriter> journal;
-  if (auto created = JournalWriter::Create(report_dir, journal_contents(journal_environment));
-      created) {
-    journal.emplace(std::move(*created));
-  } else {
-    std::cerr << "error: " << created.error().message << "\n";
-    return kExitBadInput;
-  }
-  bool journal_knows_environment = !journal_environment.backend.empty();
-  std::optional<Environment> other_environment;  // a worker's, unlike the resumed journal's
-  std::optional<std::string> write_error;        // the first failure to write the report folder
-  if (resumed > 0) {
-    std::cout << "resuming: " << resumed << " of " << selected.size()
-              << " cases from the journal\n";
-  }
-
   GradeConfig config;
   config.worker_binary = fs::canonical("/proc/self/exe").string();
   config.cases = args.cases;
@@ -322,6 +311,58 @@ int RunGradeCommand(const GradeArgs& args) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   config.llvmpipe_threads = std::max(1, cores / std::max(1, args.jobs));
   config.feedback = !args.no_feedback;
+  CatchInterrupts();  // the workers are stopped, finished cases are in the journal
+  const auto stop = [] { return g_interrupted != 0; };
+
+  // The machine first: the lecture's own shaders on one case, in a worker, as submissions run.
+  // If that fails the fault is the machine's, and nobody is charged (docs/grading.md).
+  const CaseSpec* check = PreflightCase(suite.cases, all_cases);
+  if (check == nullptr) {
+    std::cerr << "error: no case the lecture's shaders are expected to pass, to check this "
+                 "machine with\n";
+    return kExitBadInput;
+  }
+  const std::string lecture = (ProjectDir() / "shaders").lexically_normal().string();
+  const auto machine = RunPreflight(*check, lecture, config, stop);
+  if (!machine) {
+    if (machine.error().message == kPreflightStopped) {
+      std::cerr << "interrupted before any case was graded; nothing was written\n";
+      return kExitInterrupted;
+    }
+    std::cerr << machine.error().message << "\n";
+    return kExitBadInput;
+  }
+  const Environment& environment = *machine;
+  if (const std::string warning = RendererWarning(environment); !warning.empty()) {
+    std::cerr << warning << "\n";
+  }
+  std::cout << "checked: the lecture's shaders pass " << check->id << " on " << environment.renderer
+            << " (" << environment.gl_version << ")\n";
+  if (journaled) {
+    if (const auto differs = EnvironmentDifference(journaled->environment, environment)) {
+      std::cerr << (report_dir / kJournalFile).string() << ": " << *differs
+                << "; grade again without --resume\n";
+      return kExitBadInput;
+    }
+  }
+
+  // The journal: the kept cases now, each finished one at once.
+  RemoveStaleTemporaries(report_dir);
+  JournalContents kept{environment, {}};
+  for (std::size_t i : selected) {
+    if (finished[i]) kept.cases.push_back(*finished[i]);
+  }
+  auto journal = JournalWriter::Create(report_dir, kept);
+  if (!journal) {
+    std::cerr << "error: " << journal.error().message << "\n";
+    return kExitBadInput;
+  }
+  std::optional<Environment> other_environment;  // a worker's, unlike the preflight's
+  std::optional<std::string> write_error;        // the first failure to write the report folder
+  if (resumed > 0) {
+    std::cout << "resuming: " << resumed << " of " << selected.size()
+              << " cases from the journal\n";
+  }
 
   const bool terminal = ::isatty(STDOUT_FILENO) != 0;
   const std::size_t total = selected.size();
@@ -331,21 +372,10 @@ int RunGradeCommand(const GradeArgs& args) {
     if (reported) ++counts[reported->result.status];
   }
   GradeCallbacks callbacks;
-  callbacks.on_environment = [&](const Environment& environment) {
-    if (journal_knows_environment) {
-      if (!SameEnvironment(journal_environment, environment)) other_environment = environment;
-      return;
-    }
-    auto recreated = JournalWriter::Create(report_dir, journal_contents(environment));
-    if (!recreated) {
-      if (!write_error) write_error = recreated.error().message;
-      return;
-    }
-    journal.reset();
-    journal.emplace(std::move(*recreated));
-    journal_environment = environment;
-    journal_knows_environment = true;
+  callbacks.on_environment = [&](const Environment& worker) {
+    if (EnvironmentDifference(environment, worker)) other_environment = worker;
   };
+  callbacks.stop = stop;
   callbacks.on_case = [&](const SubmissionPlan& plan, const CaseResult& result) {
     const std::size_t i = index_of.at(PairKey(plan.submission, result.id));
     // Images go to the report folder now, so that the grader holds none (docs/grading.md).
@@ -371,10 +401,15 @@ int RunGradeCommand(const GradeArgs& args) {
   };
   const GradeRun run = Grade(std::move(plans), config, callbacks);
   if (terminal) std::cout << "\n";
+  if (run.interrupted) {
+    std::cerr << "interrupted after " << done << " of " << total
+              << " cases; continue with the same command and --resume\n";
+    return kExitInterrupted;
+  }
   if (other_environment) {
-    std::cerr << (report_dir / kJournalFile).string()
-              << ": written with a different renderer or compiler (" << journal_environment.renderer
-              << ", " << journal_environment.gl_version << "); grade again without --resume\n";
+    std::cerr << "error: a worker runs other parts than the machine's check ("
+              << *EnvironmentDifference(environment, *other_environment)
+              << "); the journal stops at its first case; grade again\n";
     return kExitBadInput;
   }
   if (write_error) {
@@ -384,7 +419,7 @@ int RunGradeCommand(const GradeArgs& args) {
 
   Report report;
   report.graded = true;
-  report.environment = run.environment.backend.empty() ? journal_environment : run.environment;
+  report.environment = environment;
   if (*shard) {
     report.shard = ShardInfo{(*shard)->index, (*shard)->total, static_cast<int>(items.size())};
   }

@@ -1,6 +1,7 @@
 #include "harness/grade/grade_report.h"
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <system_error>
 
@@ -39,6 +40,11 @@ nlohmann::ordered_json GradesJson(const std::vector<std::pair<std::string, Score
   return grades;
 }
 
+double RoundScore(double points) {
+  const double scale = std::pow(10.0, kScoreDecimals);
+  return std::round(points * scale) / scale;
+}
+
 std::vector<std::pair<std::string, Score>> ScoresOf(const Report& report) {
   std::vector<std::pair<std::string, Score>> scores;
   std::map<std::string, std::size_t> position;
@@ -53,6 +59,10 @@ std::vector<std::pair<std::string, Score>> ScoresOf(const Report& report) {
     if (result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail) {
       score.earned += *reported.points;
     }
+  }
+  for (auto& [submission, score] : scores) {
+    score.earned = RoundScore(score.earned);
+    score.possible = RoundScore(score.possible);
   }
   return scores;
 }

@@ -21,8 +21,17 @@ inline constexpr std::string_view kGradebookFile = "gradebook.csv";
 /// report.json's `grades`: per submission its score, points possible and cases per status.
 nlohmann::ordered_json GradesJson(const std::vector<std::pair<std::string, Score>>& scores);
 
-/// Each submission's score over `report`'s cases (their `points`, summed in case order), in the
-/// order the submissions first appear; the same for a whole run and its merged shards.
+/// Decimal places a score (earned and possible) is rounded to: shares of points are fractions
+/// like 10/3 whose sums carry binary noise (9.999999999999996); a millionth of a point is below
+/// any rubric's meaning and far above that noise (docs/grading.md).
+inline constexpr int kScoreDecimals = 6;
+
+/// `points` rounded to kScoreDecimals places.
+double RoundScore(double points);
+
+/// Each submission's score over `report`'s cases (their `points`, summed in case order, the sums
+/// rounded by RoundScore), in the order the submissions first appear; the same for a whole run
+/// and its merged shards.
 std::vector<std::pair<std::string, Score>> ScoresOf(const Report& report);
 
 /// Writes report.html, junit.xml, gradebook.csv and last report.json with `grades` (ScoresOf) of

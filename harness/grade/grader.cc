@@ -15,6 +15,7 @@
 #include <deque>
 #include <filesystem>
 #include <list>
+#include <map>
 #include <optional>
 #include <set>
 
@@ -40,6 +41,24 @@ CaseResult Placeholder(const CaseSpec& spec, const std::string& submission) {
   CaseResult result = CaseResultFor(spec, CaseStatus::kError, "not run");
   result.submission = submission;
   return result;
+}
+
+// "a regular file" for a submission path that is one.
+std::string KindOfFile(fs::file_type type) {
+  switch (type) {
+    case fs::file_type::regular:
+      return "a regular file";
+    case fs::file_type::fifo:
+      return "a FIFO (named pipe)";
+    case fs::file_type::character:
+      return "a character device";
+    case fs::file_type::block:
+      return "a block device";
+    case fs::file_type::socket:
+      return "a socket";
+    default:
+      return "a file of another kind";
+  }
 }
 
 // "SIGSEGV" for SIGSEGV.
@@ -100,6 +119,10 @@ class Scheduler {
       if (!plan.to_run.empty()) queue_.push_back(p);
     }
     while (Busy()) {
+      if (callbacks_.stop && callbacks_.stop()) {
+        StopAll();
+        return;
+      }
       StartRestarts();
       while (static_cast<int>(workers_.size()) < std::max(1, config_.jobs) && !queue_.empty()) {
         const std::size_t p = queue_.front();
@@ -114,6 +137,12 @@ class Scheduler {
   // Reports a final result, then frees its pixels: the caller has written what it needs.
   void Emit(std::size_t plan, std::size_t index) {
     CaseResult& result = run_.submissions[plan].results[index];
+    if (const auto retried = retried_.find({plan, index}); retried != retried_.end()) {
+      result.retried = true;
+      const std::string note = "retried in a fresh worker: the first one was killed by " +
+                               SignalName(retried->second) + ", which the grader did not send";
+      result.message = result.message.empty() ? note : result.message + "; " + note;
+    }
     if (callbacks_.on_case) callbacks_.on_case(run_.submissions[plan], result);
     result.width = 0;
     result.height = 0;
@@ -164,6 +193,9 @@ class Scheduler {
       // A grader killed outright (SIGKILL, then `grade --resume`) takes its workers with it.
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);
       if (::getppid() != grader) ::_exit(kExecFailed);
+      // Its own process group: a Ctrl-C at the terminal reaches the grader, which stops the
+      // workers itself, and not the workers, whose death would read as the submission's crash.
+      ::setpgid(0, 0);
       ::dup2(message_pipe[1], kWorkerMessageFd);
       ::fcntl(kWorkerMessageFd, F_SETFD, 0);  // dup2 onto itself would keep O_CLOEXEC
       ::dup2(error_pipe[1], STDERR_FILENO);
@@ -300,6 +332,23 @@ class Scheduler {
     }
   }
 
+  // Kills and reaps every worker, reporting nothing more: the run was stopped.
+  void StopAll() {
+    for (Worker& worker : workers_) {
+      if (worker.pid > 0) {
+        ::kill(worker.pid, SIGKILL);
+        while (::waitpid(worker.pid, nullptr, 0) < 0 && errno == EINTR) {
+        }
+      }
+      CloseFd(worker.messages);
+      CloseFd(worker.errors);
+    }
+    workers_.clear();
+    restart_.clear();
+    queue_.clear();
+    run_.interrupted = true;
+  }
+
   // Reaps `worker`, settles its case in flight and starts a fresh worker for the rest.
   void End(Worker& worker) {
     int status = 0;
@@ -318,6 +367,21 @@ class Scheduler {
     CloseFd(worker.messages);
     CloseFd(worker.errors);
     if (worker.next >= worker.pending.size()) return;
+
+    const SubmissionPlan& plan = run_.submissions[worker.plan];
+    const std::size_t in_flight = worker.pending[worker.next];
+    const bool from_outside =
+        reaped && WIFSIGNALED(status) && !worker.timed_out && !worker.protocol_error &&
+        std::ranges::find(kOutsideSignals, WTERMSIG(status)) != std::end(kOutsideSignals);
+    if (from_outside && !retried_.contains({worker.plan, in_flight})) {
+      // Not the submission's fault: the same cases again in a fresh worker, once.
+      retried_[{worker.plan, in_flight}] = WTERMSIG(status);
+      restart_.push_back(
+          {worker.plan, std::vector<std::size_t>(
+                            worker.pending.begin() + static_cast<std::ptrdiff_t>(worker.next),
+                            worker.pending.end())});
+      return;
+    }
 
     const std::string last_line = LastLine(worker.stderr_tail);
     const std::string said = last_line.empty() ? "" : " (it said: " + last_line + ")";
@@ -347,7 +411,6 @@ class Scheduler {
       message = "the worker could not be started";
     }
 
-    const SubmissionPlan& plan = run_.submissions[worker.plan];
     if (!worker.started && verdict == CaseStatus::kCrash) {
       // Nothing of the submission ran: a fresh worker would fail the same way.
       for (std::size_t i = worker.next; i < worker.pending.size(); ++i) {
@@ -355,7 +418,6 @@ class Scheduler {
       }
       return;
     }
-    const std::size_t in_flight = worker.pending[worker.next];
     const std::string shader = plan.results[in_flight].shader;
     const std::string id = plan.results[in_flight].id;
     Finalize(worker.plan, in_flight, verdict, message);
@@ -395,6 +457,8 @@ class Scheduler {
   std::deque<std::size_t> queue_;
   std::list<Worker> workers_;
   std::vector<std::pair<std::size_t, std::vector<std::size_t>>> restart_;
+  // (plan, result index) of cases run again after a signal from outside -> that signal.
+  std::map<std::pair<std::size_t, std::size_t>, int> retried_;
   bool have_environment_ = false;
 };
 
@@ -404,16 +468,27 @@ SubmissionPlan PlanSubmission(const Suite& suite, const std::string& submission)
   SubmissionPlan plan;
   plan.submission = submission;
   std::error_code error;
-  const bool folder = fs::is_directory(submission, error);
+  CaseStatus unusable = CaseStatus::kError;  // the status of every case when `problem` is set
+  const fs::file_status status = fs::status(submission, error);
+  if (status.type() == fs::file_type::not_found) {
+    unusable = CaseStatus::kMissing;
+    plan.problem = submission + ": no such submission folder";
+  } else if (error) {
+    plan.problem = submission + ": cannot open the submission folder: " + error.message();
+  } else if (status.type() != fs::file_type::directory) {
+    plan.problem = submission + ": " + KindOfFile(status.type()) + ", not a submission folder";
+  } else if (::access(submission.c_str(), R_OK | X_OK) != 0) {
+    plan.problem = submission + ": cannot read the submission folder: " + std::strerror(errno);
+  }
   for (const CaseSpec& spec : suite.cases) {
     CaseResult result = Placeholder(spec, submission);
     const auto binding = suite.bindings.find(spec.shader);
-    if (!folder) {
-      result.status = CaseStatus::kMissing;
-      result.message = submission + ": no such submission folder";
+    if (!plan.problem.empty()) {
+      result.status = unusable;
+      result.message = plan.problem;
     } else if (binding != suite.bindings.end() &&
-               !fs::exists(fs::path(submission) / binding->second.vertex_file, error) &&
-               !fs::exists(fs::path(submission) / binding->second.fragment_file, error)) {
+               !HasSourceEntry(fs::path(submission) / binding->second.vertex_file) &&
+               !HasSourceEntry(fs::path(submission) / binding->second.fragment_file)) {
       result.status = CaseStatus::kMissing;
       result.message = "the submission has neither " + binding->second.vertex_file + " nor " +
                        binding->second.fragment_file;
@@ -423,6 +498,15 @@ SubmissionPlan PlanSubmission(const Suite& suite, const std::string& submission)
     plan.results.push_back(std::move(result));
   }
   return plan;
+}
+
+std::string SubmissionIdentity(const std::string& submission) {
+  std::error_code error;
+  fs::path path = fs::canonical(submission, error);
+  if (error) path = fs::absolute(submission, error).lexically_normal();
+  if (error) path = fs::path(submission).lexically_normal();
+  if (!path.has_filename() && path.has_relative_path()) path = path.parent_path();
+  return path.string();
 }
 
 std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::string& submission,

@@ -4,6 +4,7 @@
 // kCrash and the submission's remaining cases go on in a fresh worker.
 #pragma once
 
+#include <csignal>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -17,6 +18,9 @@ namespace shadecheck {
 
 /// Wall-clock time one case may take in its worker, by default (`grade --timeout`).
 inline constexpr double kDefaultCaseTimeoutSeconds = 10.0;
+/// The longest `grade --timeout`: an hour is far beyond any honest case (milliseconds), and
+/// keeps every deadline within the range of the steady clock.
+inline constexpr double kMaxCaseTimeoutSeconds = 3600.0;
 /// Address space a worker may map (RLIMIT_AS): llvmpipe and LLVM map ~0.5 GiB; room for a large
 /// compile, while a runaway allocation fails long before the machine swaps.
 inline constexpr std::uint64_t kDefaultWorkerAddressSpace = std::uint64_t{4} << 30;
@@ -26,12 +30,20 @@ struct SubmissionPlan {
   std::string submission;           // the folder as given on the command line
   std::vector<CaseResult> results;  // kMissing ones are final; the others are filled by Grade
   std::vector<std::size_t> to_run;  // indices into `results` a worker runs, in order
+  std::string problem;  // why the folder cannot be graded ("alice: no such ..."); empty if it can
 };
 
 /// Plans `submission` over `suite`'s cases: the cases of a shader the folder has neither the
-/// vertex nor the fragment file of are kMissing; a folder that does not exist (or is not a
-/// folder) makes every case kMissing, saying so. A stage it lacks falls back to the lecture's.
+/// vertex nor the fragment file of are kMissing; a stage it lacks falls back to the lecture's.
+/// A folder that does not exist (a dangling link included) makes every case kMissing; one that
+/// cannot be graded (a symbolic-link loop, a regular file, an unreadable folder) makes every case
+/// kError; either way `problem` and each case's message say why. Never throws.
 SubmissionPlan PlanSubmission(const Suite& suite, const std::string& submission);
+
+/// The folder `submission` names, so that two spellings of one folder compare equal (`alice`,
+/// `alice/`, `./alice`, a symbolic link to it): its canonical path where it resolves, else its
+/// absolute path lexically normalised, without a trailing separator. Never throws.
+std::string SubmissionIdentity(const std::string& submission);
 
 /// How the workers are started and limited.
 struct GradeConfig {
@@ -53,6 +65,7 @@ void KeepResults(SubmissionPlan& plan, const std::function<bool(std::size_t inde
 struct GradeRun {
   Environment environment;                  // from the first worker that started; empty if none ran
   std::vector<SubmissionPlan> submissions;  // in the order given, every result final, no pixels
+  bool interrupted = false;  // GradeCallbacks::stop said so: the results not reported are not final
 };
 
 /// What Grade reports as it goes, both called from Grade's thread.
@@ -62,7 +75,15 @@ struct GradeCallbacks {
   std::function<void(const SubmissionPlan&, const CaseResult&)> on_case;
   /// The first worker said hello: the versions it runs. Called once, before its first result.
   std::function<void(const Environment&)> on_environment;
+  /// Asked whenever a worker's event or a signal wakes Grade; true ends the run at once: the
+  /// workers are killed and their cases in flight, and those not started, are not reported.
+  std::function<bool()> stop;
 };
+
+/// Signals that come from outside the worker, not from the program it runs: a worker that dies
+/// of one the grader did not send is retried once (SIGSEGV, SIGABRT, SIGXCPU, ... are the
+/// program's and are not).
+inline constexpr int kOutsideSignals[] = {SIGKILL, SIGTERM, SIGINT, SIGHUP};
 
 /// The command line of a worker for `submission` running `case_ids`, as Grade starts it.
 std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::string& submission,
@@ -73,8 +94,11 @@ std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::str
 /// timeout is kTimeout and its worker killed; a worker that dies makes its case kCrash naming the
 /// signal (SIGXCPU: kTimeout). Either way the submission's later cases of the same shader get the
 /// same status without running (a program that hangs or crashes the toolchain once does so again,
-/// and each would cost a timeout or a restart); its other cases go on in a fresh worker. Never
-/// fails: whatever goes wrong with a worker is that submission's cases' status.
+/// and each would cost a timeout or a restart); its other cases go on in a fresh worker. A
+/// worker killed by a signal the grader did not send (kOutsideSignals: the OOM killer's SIGKILL,
+/// an operator's) is no fault of the submission: its case in flight and the rest run again in a
+/// fresh worker, once; the case is marked `retried` and its message says so. Never fails:
+/// whatever goes wrong with a worker is that submission's cases' status.
 GradeRun Grade(std::vector<SubmissionPlan> plans, const GradeConfig& config,
                const GradeCallbacks& callbacks);
 

@@ -3,10 +3,10 @@
 #include <sys/resource.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "harness/grade/feedback.h"
@@ -37,6 +37,13 @@ void LimitCpu(double budget) {
   ::setrlimit(RLIMIT_CPU, &limit);
 }
 
+// The text of the shader file `path` as ReadStage reads it (never a FIFO, never outside its
+// folder); empty if it cannot be read.
+std::string TextOf(const std::filesystem::path& path) {
+  auto stage = ReadStage(path.string());
+  return stage ? std::move(stage->text) : std::string();
+}
+
 // An error about a uniform ("uniform 'Shininess' (int) is bound to ...", located in the binding
 // file) located where the submission's own file of `spec`'s shader declares it, so the student
 // sees their line: "sub/directional.frag:13: error: uniform ...". Unchanged if not found.
@@ -50,7 +57,7 @@ std::string LocateInSubmission(const Suite& suite, const CaseSpec& spec,
   const std::regex declaration("\\buniform\\s+\\w+\\s+" + match[1].str() + "\\b");
   for (const std::string& file : {binding->second.vertex_file, binding->second.fragment_file}) {
     const std::filesystem::path path = suite.shader_sources / file;
-    std::ifstream in(path);
+    std::istringstream in(TextOf(path));
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
       if (std::regex_search(line, declaration)) {
@@ -94,7 +101,7 @@ class InterfaceCheck {
     std::string files;
     for (const std::string& file : {b.vertex_file, b.fragment_file}) {
       const std::filesystem::path path = suite_.shader_sources / file;
-      if (!std::filesystem::exists(path)) continue;
+      if (!HasSourceEntry(path)) continue;
       files += (files.empty() ? "" : " + ") + path.string();
     }
     for (const UniformInfo& expected : lecture->uniforms) {
@@ -120,7 +127,7 @@ class InterfaceCheck {
   bool Declares(const ShaderBinding& b, const std::string& name) const {
     const std::regex declaration("\\buniform\\s+\\w+\\s+" + name + "\\b");
     for (const std::string& file : {b.vertex_file, b.fragment_file}) {
-      std::ifstream in(FindSource(suite_, file));
+      std::istringstream in(TextOf(FindSource(suite_, file)));
       std::string line;
       while (std::getline(in, line)) {
         if (std::regex_search(line, declaration)) return true;

@@ -130,6 +130,12 @@ ReportCase CaseFromJsonOrThrow(const Json& json) {
   if (!parsed) throw FieldError{"case '" + r.id + "': unknown status '" + status + "'"};
   r.status = *parsed;
   r.message = OptionalString(json, "message");
+  if (json.contains("retried")) {
+    if (!json.at("retried").is_boolean()) {
+      throw FieldError{"case '" + r.id + "': retried is not true or false"};
+    }
+    r.retried = json.at("retried").get<bool>();
+  }
   if (json.contains("points")) {
     const Json& points = json.at("points");
     if (!points.is_number()) throw FieldError{"case '" + r.id + "': points is not a number"};

@@ -233,6 +233,7 @@ nlohmann::ordered_json CaseJson(const ReportCase& reported) {
   if (!result.effects.empty()) json["effects"] = result.effects;
   json["status"] = StatusName(result.status);
   if (reported.points) json["points"] = *reported.points;
+  if (result.retried) json["retried"] = true;
   if (!result.comparison.has_value() && result.status != CaseStatus::kPass &&
       result.status != CaseStatus::kFail && result.status != CaseStatus::kXfail) {
     json["message"] = result.message;

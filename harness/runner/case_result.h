@@ -90,6 +90,8 @@ struct CaseResult {
                         // kFail of an xfail case: why its pass is unexpected; grade's kFail: the
                         // feedback; kTimeout, kCrash, kMissing: what happened; kDisagree: the
                         // count and first positions of the disagreeing pixels; else empty
+  bool retried =
+      false;  // grade: run again in a fresh worker after a signal the grader did not send
   std::optional<CompareResult> comparison;  // present for kPass, kXfail, kFail and kDisagree
   std::int64_t depth_ties = 0;  // pixels excluded because two depths were within uncertainty
   // Images, kept for failing cases (or all, see Runner::set_keep_images); row 0 at the bottom.

@@ -171,12 +171,17 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
 
 std::filesystem::path FindSource(const Suite& suite, const std::string& file) {
   for (const std::filesystem::path& folder : suite.fallback_sources) {
-    if (!std::filesystem::exists(suite.shader_sources / file) &&
-        std::filesystem::exists(folder / file)) {
+    if (!HasSourceEntry(suite.shader_sources / file) && HasSourceEntry(folder / file)) {
       return folder / file;
     }
   }
   return suite.shader_sources / file;
+}
+
+bool HasSourceEntry(const std::filesystem::path& path) {
+  std::error_code error;
+  return std::filesystem::symlink_status(path, error).type() !=
+         std::filesystem::file_type::not_found;
 }
 
 CaseResult CaseResultFor(const CaseSpec& spec, CaseStatus status, std::string message) {

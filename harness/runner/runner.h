@@ -41,8 +41,13 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
                                          const ShaderInterface& interface, const CaseSpec& spec,
                                          const ValueMap& quantities);
 
-/// Where `file` is read from: the suite's shader folder, else the first fallback that has it.
+/// Where `file` is read from: the suite's shader folder, else the first fallback that has it
+/// (HasSourceEntry: a folder's dangling link or FIFO is its file, which ReadStage then refuses).
 std::filesystem::path FindSource(const Suite& suite, const std::string& file);
+
+/// Whether `path` names a file of any kind, a dangling or looping symbolic link included, or
+/// cannot be looked at: never a reason to take another folder's file instead. Never throws.
+bool HasSourceEntry(const std::filesystem::path& path);
 
 /// One pixel of one case, seen by the reference and the GPU (`shadecheck explain`).
 struct PixelExplanation {

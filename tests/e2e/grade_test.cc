@@ -1,11 +1,16 @@
 // `shadecheck grade` as a grader runs it, through real glslang and OSMesa: hostile submissions
 // each get their status (or a clear error) and never stop the rest of the run.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <thread>
 #include <map>
+#include <sstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -116,13 +121,13 @@ struct Graded {
 };
 
 Graded Grade(const TempFolder& scratch, const std::vector<fs::path>& submissions,
-             const std::string& options) {
+             const std::string& options, const std::string& env = "") {
   std::string args = "grade";
   for (const fs::path& s : submissions) args += " " + Quote(s.string());
   const fs::path report = scratch.root() / "report";
   args += " --report-dir " + Quote(report.string()) + " " + options;
   Graded graded;
-  graded.outcome = testing::RunShadecheck(scratch.root(), args);
+  graded.outcome = testing::RunShadecheck(scratch.root(), args, env);
   const std::string json = Slurp(report / "report.json");
   if (!json.empty()) graded.report = nlohmann::json::parse(json);
   graded.gradebook = Slurp(report / "gradebook.csv");
@@ -656,6 +661,277 @@ TEST(Grade, SubmissionGivenTwiceIsBadInput) {
   const Graded g = GradeDirectional(scratch, {good, good});
   EXPECT_EQ(g.outcome.exit_code, 2);
   EXPECT_EQ(g.outcome.err, "error: " + good.string() + ": submission given twice\n");
+}
+
+TEST(Grade, SameFolderSpelledDifferentlyIsGivenTwice) {
+  const TempFolder scratch;
+  const fs::path good = LectureCopy(scratch, "good");
+  fs::create_directory_symlink("good", scratch.root() / "link");
+  for (const fs::path& again :
+       {fs::path(good.string() + "/"), scratch.root() / "." / "good", scratch.root() / "link"}) {
+    const Graded g = GradeDirectional(scratch, {good, again});
+    EXPECT_EQ(g.outcome.exit_code, 2);
+    EXPECT_EQ(g.outcome.err,
+              "error: " + again.string() + ": submission given twice (as " + good.string() + ")\n");
+  }
+}
+
+TEST(Grade, TimeoutThatIsNotAPositiveFiniteNumberIsBadInput) {
+  const TempFolder scratch;
+  const fs::path good = LectureCopy(scratch, "good");
+  for (const std::string timeout : {"nan", "inf", "-1", "0", "1e9"}) {
+    const Graded g = GradeDirectional(scratch, {good}, "--timeout " + timeout);
+    EXPECT_EQ(g.outcome.exit_code, 2) << timeout;
+    EXPECT_THAT(g.outcome.err, HasSubstr("--timeout: '" + timeout +
+                                         "' is not a number of seconds above 0 and at most 3600"));
+    EXPECT_TRUE(g.report.is_null()) << timeout;
+  }
+}
+
+/// The one case the hostile-file tests grade.
+constexpr std::string_view kOneCase = "--filter directional/backlit";
+
+TEST(Grade, SymlinkLoopFolderIsErrorAndTheRestIsGraded) {
+  const TempFolder scratch;
+  const fs::path loop = scratch.root() / "loop";
+  fs::create_directory_symlink("loop", loop);
+  const fs::path good = LectureCopy(scratch, "good");
+  const Graded g = Grade(scratch, {loop, good}, std::string(kOneCase));
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  const std::string why =
+      loop.string() + ": cannot open the submission folder: Too many levels of symbolic links";
+  EXPECT_THAT(g.outcome.err, HasSubstr("error: " + why + "; its cases are graded error\n"));
+  EXPECT_EQ(StatusOf(g, loop, "directional/backlit"), "error");
+  EXPECT_EQ(MessageOf(g, loop, "directional/backlit"), why);
+  EXPECT_EQ(StatusOf(g, good, "directional/backlit"), "pass");
+}
+
+TEST(Grade, RegularFileGivenAsFolderIsError) {
+  const TempFolder scratch;
+  const fs::path file = scratch.Write("alice.zip", "PK");
+  const Graded g = Grade(scratch, {file}, std::string(kOneCase));
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  EXPECT_EQ(StatusOf(g, file, "directional/backlit"), "error");
+  EXPECT_EQ(MessageOf(g, file, "directional/backlit"),
+            file.string() + ": a regular file, not a submission folder");
+}
+
+TEST(Grade, ShaderLinkLeadingOutsideTheFolderIsErrorAndNothingOutsideIsRead) {
+  const TempFolder scratch;
+  const fs::path good = LectureCopy(scratch, "good");  // its directional.frag would pass
+  const fs::path sneaky = Submission(scratch, "sneaky", {});
+  fs::create_symlink("../good/directional.frag", sneaky / "directional.frag");
+  const Graded g = Grade(scratch, {sneaky}, std::string(kOneCase));
+  EXPECT_EQ(StatusOf(g, sneaky, "directional/backlit"), "error");
+  EXPECT_EQ(MessageOf(g, sneaky, "directional/backlit"),
+            (sneaky / "directional.frag").string() +
+                ": error: the shader file is a symbolic link leading outside its folder " +
+                sneaky.string() + " (to " + fs::canonical(good / "directional.frag").string() +
+                ")");
+}
+
+TEST(Grade, DanglingShaderLinkIsErrorNotTheLecturesFile) {
+  const TempFolder scratch;
+  const fs::path broken = Submission(scratch, "broken", {});
+  fs::create_symlink("nowhere.frag", broken / "directional.frag");
+  const Graded g = Grade(scratch, {broken}, std::string(kOneCase));
+  EXPECT_EQ(StatusOf(g, broken, "directional/backlit"), "error");
+  EXPECT_EQ(MessageOf(g, broken, "directional/backlit"),
+            (broken / "directional.frag").string() +
+                ": error: cannot read the shader file: No such file or directory");
+}
+
+TEST(Grade, FifoShaderIsErrorWithoutWaiting) {
+  const TempFolder scratch;
+  const fs::path piped = Submission(scratch, "piped", {});
+  ASSERT_EQ(::mkfifo((piped / "directional.frag").c_str(), 0644), 0);
+  const Graded g = Grade(scratch, {piped}, std::string(kOneCase) + " --timeout 5");
+  EXPECT_EQ(StatusOf(g, piped, "directional/backlit"), "error");  // not a timeout
+  EXPECT_EQ(
+      MessageOf(g, piped, "directional/backlit"),
+      (piped / "directional.frag").string() + ": error: the shader file is a FIFO (named pipe)");
+}
+
+TEST(Grade, FolderAsShaderFileIsError) {
+  const TempFolder scratch;
+  const fs::path odd = Submission(scratch, "odd", {});
+  fs::create_directories(odd / "directional.frag");
+  const Graded g = Grade(scratch, {odd}, std::string(kOneCase));
+  EXPECT_EQ(StatusOf(g, odd, "directional/backlit"), "error");
+  EXPECT_EQ(MessageOf(g, odd, "directional/backlit"),
+            (odd / "directional.frag").string() + ": error: the shader file is a folder");
+}
+
+TEST(Grade, HundredMegabyteShaderIsRefusedUnread) {
+  const TempFolder scratch;
+  const fs::path huge = Submission(scratch, "huge", {{"directional.frag", ""}});
+  ASSERT_EQ(::truncate((huge / "directional.frag").c_str(), off_t{100} << 20), 0);  // sparse
+  const Graded g = Grade(scratch, {huge}, std::string(kOneCase));
+  EXPECT_EQ(StatusOf(g, huge, "directional/backlit"), "error");
+  EXPECT_EQ(MessageOf(g, huge, "directional/backlit"),
+            (huge / "directional.frag").string() +
+                ": error: the shader file has 104857600 bytes, more than the 16777216 a shader "
+                "file may have");
+}
+
+TEST(Grade, LineDirectiveCannotPutTheErrorOnTheLecturesFile) {
+  const TempFolder scratch;
+  const std::string frag =
+      Replace(Lecture("directional.frag"), "float diffuse = max",
+              "\n#extension GL_GOOGLE_cpp_style_line_directive : enable\n#line 12 "
+              "\"shaders/ambient.vert\"\nfloat diffuse = max(");
+  const fs::path blame = Submission(scratch, "blame", {{"directional.frag", frag}});
+  const Graded g = Grade(scratch, {blame}, std::string(kOneCase));
+  EXPECT_EQ(StatusOf(g, blame, "directional/backlit"), "error");
+  // Line 27 of the lecture's file, moved down by the three lines inserted before it.
+  EXPECT_THAT(MessageOf(g, blame, "directional/backlit"),
+              ::testing::StartsWith((blame / "directional.frag").string() + ":30: error: "));
+  EXPECT_THAT(MessageOf(g, blame, "directional/backlit"),
+              ::testing::Not(HasSubstr("ambient.vert")));
+}
+
+TEST(Grade, MissingGlDriverStopsBeforeChargingAnyone) {
+  const TempFolder scratch;
+  const fs::path good = LectureCopy(scratch, "good");
+  const Graded g = Grade(scratch, {good}, std::string(kOneCase), "GALLIUM_DRIVER=nonexistent");
+  EXPECT_EQ(g.outcome.exit_code, 2);
+  EXPECT_THAT(g.outcome.err,
+              HasSubstr("error: this machine cannot grade: the lecture's own shaders (shaders) "
+                        "do not pass "));
+  EXPECT_THAT(g.outcome.err, HasSubstr("; nobody was graded or charged\n"));
+  EXPECT_TRUE(g.report.is_null());
+  EXPECT_EQ(g.gradebook, "");
+  EXPECT_FALSE(fs::exists(scratch.root() / "report" / "journal.jsonl"));
+}
+
+// The journal's header line replaced by `header`.
+void RewriteJournalHeader(const fs::path& journal, const std::string& header) {
+  std::string text = Slurp(journal);
+  text.replace(0, text.find('\n'), header);
+  std::ofstream(journal, std::ios::binary) << text;
+}
+
+TEST(Grade, ResumeWithAJournalOfAnotherRendererIsRefusedBeforeGrading) {
+  const TempFolder scratch;
+  const fs::path good = LectureCopy(scratch, "good");
+  const Graded first = Grade(scratch, {good}, std::string(kOneCase));
+  ASSERT_EQ(first.outcome.exit_code, 0) << first.outcome.err;
+  const std::string renderer = first.report["environment"]["renderer"];
+  const fs::path journal = scratch.root() / "report" / "journal.jsonl";
+  std::string header = Slurp(journal).substr(0, Slurp(journal).find('\n'));
+  header = Replace(header, "\"renderer\":\"" + renderer + "\"", "\"renderer\":\"softpipe\"");
+  RewriteJournalHeader(journal, header);
+  const Graded g = Grade(scratch, {good}, std::string(kOneCase) + " --resume");
+  EXPECT_EQ(g.outcome.exit_code, 2);
+  EXPECT_EQ(g.outcome.err, journal.string() + ": renderer 'softpipe' in the journal, '" + renderer +
+                               "' here; grade again without --resume\n");
+}
+
+TEST(Grade, ResumeWithAJournalWithoutEnvironmentIsRefused) {
+  const TempFolder scratch;
+  const fs::path good = LectureCopy(scratch, "good");
+  ASSERT_EQ(Grade(scratch, {good}, std::string(kOneCase)).outcome.exit_code, 0);
+  const fs::path journal = scratch.root() / "report" / "journal.jsonl";
+  std::string header = Slurp(journal).substr(0, Slurp(journal).find('\n'));
+  const nlohmann::json parsed = nlohmann::json::parse(header);
+  nlohmann::json emptied = parsed;
+  for (auto& [key, value] : emptied["environment"].items()) value = "";
+  RewriteJournalHeader(journal, emptied.dump());
+  const Graded g = Grade(scratch, {good}, std::string(kOneCase) + " --resume");
+  EXPECT_EQ(g.outcome.exit_code, 2);
+  EXPECT_EQ(g.outcome.err, journal.string() +
+                               ": the journal records no renderer or compiler; grade again "
+                               "without --resume\n");
+}
+
+// The children of process `pid` (from /proc), and their command lines.
+std::map<pid_t, std::string> ChildrenOf(pid_t pid) {
+  std::map<pid_t, std::string> children;
+  std::error_code error;
+  for (const auto& task : fs::directory_iterator("/proc/" + std::to_string(pid) + "/task", error)) {
+    std::istringstream ids(Slurp(task.path() / "children"));
+    pid_t child = 0;
+    while (ids >> child) {
+      std::string command = Slurp("/proc/" + std::to_string(child) + "/cmdline");
+      std::replace(command.begin(), command.end(), '\0', ' ');
+      children[child] = command;
+    }
+  }
+  return children;
+}
+
+// Waits for a child of `pid` whose command line has `needle`; its pid, or 0 on giving up.
+pid_t WaitForChild(pid_t pid, const std::string& needle) {
+  const auto give_up = std::chrono::steady_clock::now() + kGiveUpAfter;
+  while (std::chrono::steady_clock::now() < give_up) {
+    for (const auto& [child, command] : ChildrenOf(pid)) {
+      if (command.find(needle) != std::string::npos) return child;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  return 0;
+}
+
+TEST(Grade, WorkerKilledFromOutsideIsRetriedAndItsCasePassesSayingSo) {
+  const TempFolder scratch;
+  const fs::path good = LectureCopy(scratch, "good");
+  const fs::path report = scratch.root() / "report";
+  Process run(GradeArgs({good}, report, {"--filter", "directional/b*"}), scratch.root() / "out.txt",
+              scratch.root() / "err.txt");
+  // The worker of the submission, not the machine check's (which runs shaders/).
+  const pid_t worker = WaitForChild(run.pid(), "--submission=" + good.string());
+  ASSERT_GT(worker, 0);
+  ::kill(worker, SIGKILL);  // as the OOM killer or an operator would
+  EXPECT_EQ(run.Wait(), 0) << Slurp(scratch.root() / "err.txt");
+  const nlohmann::json json = nlohmann::json::parse(Slurp(report / "report.json"));
+  int retried = 0;
+  for (const nlohmann::json& c : json["cases"]) {
+    EXPECT_EQ(c["status"], "pass") << c.dump();
+    if (!c.contains("retried")) continue;
+    ++retried;
+    EXPECT_EQ(c["retried"], true);
+    EXPECT_EQ(c["message"],
+              "retried in a fresh worker: the first one was killed by SIGKILL, "
+              "which the grader did not send");
+  }
+  EXPECT_EQ(retried, 1);
+}
+
+TEST(Grade, SigintStopsTheWorkersKeepsTheJournalAndSaysHowToResume) {
+  const TempFolder scratch;
+  const std::vector<fs::path> submissions = SmallClass(scratch);
+  const fs::path report = scratch.root() / "report";
+  const std::vector<std::string> options = {"--filter", std::string(kResumeFilter)};
+  std::map<pid_t, std::string> workers;
+  {
+    Process run(GradeArgs(submissions, report, options), scratch.root() / "out.txt",
+                scratch.root() / "err.txt");
+    const auto give_up = std::chrono::steady_clock::now() + kGiveUpAfter;
+    while (CountLines(report / "journal.jsonl") < 40 &&
+           std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    workers = ChildrenOf(run.pid());
+    ASSERT_FALSE(workers.empty()) << "no worker running: the test proves nothing";
+    run.Signal(SIGINT);
+    EXPECT_EQ(run.Wait(), 130);
+  }
+  EXPECT_THAT(Slurp(scratch.root() / "err.txt"),
+              ::testing::MatchesRegex("interrupted after [0-9]+ of 250 cases; continue with the "
+                                      "same command and --resume\n"));
+  EXPECT_FALSE(fs::exists(report / "report.json"));
+  for (const auto& [pid, command] : workers) {
+    EXPECT_NE(Slurp("/proc/" + std::to_string(pid) + "/cmdline"), command) << "still running";
+  }
+  // Every journaled case is final: nothing the interrupt cut short is charged as a crash.
+  const std::string journal = Slurp(report / "journal.jsonl");
+  EXPECT_EQ(journal.find("\"crash\""), std::string::npos);
+  std::vector<std::string> resume = options;
+  resume.push_back("--resume");
+  const Outcome resumed =
+      testing::RunShadecheck(scratch.root(), ShellArgs(GradeArgs(submissions, report, resume)));
+  EXPECT_EQ(resumed.exit_code, 1) << resumed.err;
+  EXPECT_EQ(nlohmann::json::parse(Slurp(report / "report.json"))["summary"]["total"], 250);
 }
 
 }  // namespace

@@ -3,13 +3,22 @@
 #include "harness/grade/grader.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "harness/grade/worker_protocol.h"
+#include "tests/support/stand_in_worker.h"
 #include "tests/support/temp_folder.h"
 
 namespace shadecheck {
@@ -17,6 +26,9 @@ namespace {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using testing::Script;
+
+namespace fs = std::filesystem;
 
 Suite TwoShaders() {
   Suite suite;
@@ -34,6 +46,11 @@ Suite TwoShaders() {
     }
   }
   return suite;
+}
+
+std::string ReadAll(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 TEST(Grader, CasesOfShadersWithoutFilesAreMissing) {
@@ -54,6 +71,70 @@ TEST(Grader, FolderThatDoesNotExistMakesEveryCaseMissing) {
   EXPECT_EQ(plan.results[3].message, "no/such/folder: no such submission folder");
 }
 
+TEST(Grader, SymlinkLoopFolderMakesEveryCaseErrorSayingWhy) {
+  const TempFolder folder;
+  const fs::path loop = folder.root() / "loop";
+  fs::create_symlink("loop", loop);
+  const SubmissionPlan plan = PlanSubmission(TwoShaders(), loop.string());
+  EXPECT_TRUE(plan.to_run.empty());
+  EXPECT_EQ(
+      plan.problem,
+      loop.string() + ": cannot open the submission folder: Too many levels of symbolic links");
+  EXPECT_EQ(plan.results[3].status, CaseStatus::kError);
+  EXPECT_EQ(plan.results[3].message, plan.problem);
+}
+
+TEST(Grader, RegularFileAsFolderMakesEveryCaseError) {
+  const TempFolder folder;
+  const fs::path file = folder.Write("alice", "not a folder");
+  const SubmissionPlan plan = PlanSubmission(TwoShaders(), file.string());
+  EXPECT_TRUE(plan.to_run.empty());
+  EXPECT_EQ(plan.results[0].status, CaseStatus::kError);
+  EXPECT_EQ(plan.results[0].message, file.string() + ": a regular file, not a submission folder");
+}
+
+TEST(Grader, UnreadableFolderMakesEveryCaseError) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root reads folders whatever their mode";
+  const TempFolder folder;
+  folder.Write("sub/point.frag", "");
+  const fs::path sub = folder.root() / "sub";
+  fs::permissions(sub, fs::perms::none);
+  const SubmissionPlan plan = PlanSubmission(TwoShaders(), sub.string());
+  fs::permissions(sub, fs::perms::owner_all);
+  EXPECT_EQ(plan.results[2].status, CaseStatus::kError);
+  EXPECT_EQ(plan.results[2].message,
+            sub.string() + ": cannot read the submission folder: Permission denied");
+}
+
+TEST(Grader, DanglingShaderLinkIsTheSubmissionsFileNotMissing) {
+  const TempFolder folder;
+  fs::create_directories(folder.root() / "sub");
+  fs::create_symlink("nowhere.frag", folder.root() / "sub" / "point.frag");
+  const SubmissionPlan plan = PlanSubmission(TwoShaders(), (folder.root() / "sub").string());
+  EXPECT_THAT(plan.to_run, ElementsAre(2, 3));  // run, so that ReadStage names the broken link
+}
+
+TEST(Grader, SpellingsOfOneFolderHaveOneIdentity) {
+  const TempFolder folder;
+  fs::create_directories(folder.root() / "alice");
+  fs::create_symlink("alice", folder.root() / "link");
+  const std::string alice = (folder.root() / "alice").string();
+  const std::string identity = SubmissionIdentity(alice);
+  EXPECT_EQ(SubmissionIdentity(alice + "/"), identity);
+  EXPECT_EQ(SubmissionIdentity((folder.root() / "." / "alice").string()), identity);
+  EXPECT_EQ(SubmissionIdentity((folder.root() / "link").string()), identity);
+  EXPECT_NE(SubmissionIdentity((folder.root() / "bob").string()), identity);
+}
+
+TEST(Grader, MissingAndLoopingFoldersHaveIdentitiesWithoutThrowing) {
+  const TempFolder folder;
+  fs::create_symlink("loop", folder.root() / "loop");
+  const std::string loop = (folder.root() / "loop").string();
+  EXPECT_EQ(SubmissionIdentity(loop + "/"), SubmissionIdentity(loop));
+  const std::string missing = (folder.root() / "missing").string();
+  EXPECT_EQ(SubmissionIdentity(missing + "/"), missing);
+}
+
 TEST(Grader, WorkerCommandPassesValuesAttachedToTheirOptions) {
   GradeConfig config;
   config.worker_binary = "shadecheck";
@@ -62,13 +143,6 @@ TEST(Grader, WorkerCommandPassesValuesAttachedToTheirOptions) {
   EXPECT_THAT(WorkerCommand(config, "-odd", {"point/a"}),
               ElementsAre("shadecheck", "grade-worker", "--submission=-odd", "--cpu-seconds=6",
                           "--", "point/a"));
-}
-
-// A stand-in worker: a shell script `body`.
-std::string Script(const TempFolder& folder, const std::string& body) {
-  const auto path = folder.Write("worker.sh", "#!/bin/sh\n" + body + "\n");
-  ::chmod(path.c_str(), 0755);
-  return path.string();
 }
 
 TEST(Grader, WorkerKilledBySignalMakesItsCasesCrashNamingTheSignal) {
@@ -112,8 +186,15 @@ TEST(Grader, KeepResultsKeepsTheChosenCasesAndRenumbersTheOnesToRun) {
   EXPECT_THAT(plan.to_run, ElementsAre(2));
 }
 
+// The messages a worker sends for a failing point/a with images, as the real one does; their file.
+std::string FailingPointMessages(const TempFolder& folder);
+
 // A stand-in worker that sends a hello and a failing case with images, as the real one does.
 std::string ReplayingWorker(const TempFolder& folder) {
+  return Script(folder, "cat '" + FailingPointMessages(folder) + "' >&3");
+}
+
+std::string FailingPointMessages(const TempFolder& folder) {
   CaseResult failed;
   failed.id = "point/a";
   failed.shader = "point";
@@ -132,7 +213,7 @@ std::string ReplayingWorker(const TempFolder& folder) {
     EXPECT_TRUE(WriteMessage(fd, ResultMessage(failed)));
     ::close(fd);
   }
-  return Script(folder, "cat '" + messages.string() + "' >&3");
+  return messages.string();
 }
 
 TEST(Grader, ImagesAreSeenByOnCaseAndNotKeptAfterwards) {
@@ -164,6 +245,82 @@ TEST(Grader, ImagesAreSeenByOnCaseAndNotKeptAfterwards) {
   EXPECT_EQ(kept.actual.capacity(), 0u);
   EXPECT_EQ(kept.comparison->error_map.capacity(), 0u);
   EXPECT_EQ(run.environment.renderer, "llvmpipe");
+}
+
+TEST(Grader, WorkerKilledFromOutsideIsRetriedOnceAndSaysSo) {
+  const TempFolder folder;
+  folder.Write("sub/point.frag", "");
+  const fs::path first = folder.root() / "first-worker-ran";
+  GradeConfig config;
+  // The first worker is killed as the OOM killer would; the second one runs the case.
+  config.worker_binary = Script(folder, "if [ -e '" + first.string() + "' ]; then cat '" +
+                                            FailingPointMessages(folder) + "' >&3; else touch '" +
+                                            first.string() + "'; kill -KILL $$; fi");
+  SubmissionPlan plan = PlanSubmission(TwoShaders(), (folder.root() / "sub").string());
+  KeepResults(plan, [](std::size_t i) { return i == 2; });  // point/a only
+  const GradeRun run = Grade({std::move(plan)}, config, {});
+  const CaseResult& result = run.submissions[0].results[0];
+  EXPECT_EQ(result.status, CaseStatus::kFail);
+  EXPECT_TRUE(result.retried);
+  EXPECT_EQ(result.message,
+            "retried in a fresh worker: the first one was killed by SIGKILL, which the grader "
+            "did not send");
+}
+
+TEST(Grader, WorkerKilledFromOutsideTwiceIsCrashSayingItWasRetried) {
+  const TempFolder folder;
+  folder.Write("sub/point.frag", "");
+  GradeConfig config;
+  config.worker_binary = Script(folder, "kill -KILL $$");
+  const GradeRun run =
+      Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
+  const CaseResult& in_flight = run.submissions[0].results[2];
+  EXPECT_EQ(in_flight.status, CaseStatus::kCrash);
+  EXPECT_TRUE(in_flight.retried);
+  EXPECT_EQ(in_flight.message,
+            "the worker died of SIGKILL running this case; retried in a fresh worker: the first "
+            "one was killed by SIGKILL, which the grader did not send");
+  EXPECT_FALSE(run.submissions[0].results[3].retried);
+  EXPECT_EQ(run.submissions[0].results[3].status, CaseStatus::kCrash);
+}
+
+TEST(Grader, SegfaultIsNotRetried) {
+  const TempFolder folder;
+  folder.Write("sub/point.frag", "");
+  const fs::path count = folder.root() / "starts";
+  GradeConfig config;
+  config.worker_binary = Script(folder, "echo x >> '" + count.string() + "'; kill -SEGV $$");
+  const GradeRun run =
+      Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
+  EXPECT_EQ(run.submissions[0].results[2].status, CaseStatus::kCrash);
+  EXPECT_FALSE(run.submissions[0].results[2].retried);
+  EXPECT_EQ(ReadAll(count), "x\n");  // one worker started, not two
+}
+
+volatile std::sig_atomic_t g_alarm = 0;
+extern "C" void OnAlarm(int) { g_alarm = 1; }
+
+TEST(Grader, StopKillsTheWorkersAndReportsNothingInFlight) {
+  const TempFolder folder;
+  folder.Write("sub/point.frag", "");
+  const fs::path pid_file = folder.root() / "pid";
+  GradeConfig config;
+  config.worker_binary = Script(folder, "echo $$ > '" + pid_file.string() + "'; exec sleep 60");
+  std::vector<std::string> reported;
+  g_alarm = 0;
+  std::signal(SIGALRM, OnAlarm);
+  ::alarm(1);  // a signal wakes Grade as SIGINT would
+  const GradeRun run = Grade(
+      {PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config,
+      {.on_case = [&](const SubmissionPlan&, const CaseResult& r) { reported.push_back(r.id); },
+       .on_environment = nullptr,
+       .stop = [] { return g_alarm != 0; }});
+  std::signal(SIGALRM, SIG_DFL);
+  EXPECT_TRUE(run.interrupted);
+  EXPECT_THAT(reported, ElementsAre("directional/a", "directional/b"));  // the missing ones
+  const pid_t worker = std::stoi(ReadAll(pid_file));
+  EXPECT_EQ(::kill(worker, 0), -1);  // killed and reaped
+  EXPECT_EQ(errno, ESRCH);
 }
 
 }  // namespace

@@ -57,6 +57,9 @@ class Process {
     }
   }
 
+  /// The process's id.
+  pid_t pid() const { return pid_; }
+
   /// Sends `signal_number` to the process.
   void Signal(int signal_number) const { ::kill(pid_, signal_number); }
 
