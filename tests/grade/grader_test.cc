@@ -154,7 +154,8 @@ TEST(Grader, WorkerKilledBySignalMakesItsCasesCrashNamingTheSignal) {
   const GradeRun run =
       Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config,
             {.on_case = [&](const SubmissionPlan&, const CaseResult&) { ++reported; },
-             .on_environment = nullptr});
+             .on_environment = nullptr,
+             .stop = nullptr});
   EXPECT_EQ(reported, 4);
   const std::vector<CaseResult>& results = run.submissions[0].results;
   EXPECT_EQ(results[0].status, CaseStatus::kMissing);
@@ -235,7 +236,8 @@ TEST(Grader, ImagesAreSeenByOnCaseAndNotKeptAfterwards) {
                               .on_environment =
                                   [&](const Environment& environment) {
                                     events.push_back("hello " + environment.renderer);
-                                  }});
+                                  },
+                              .stop = nullptr});
   EXPECT_THAT(events, ElementsAre("hello llvmpipe", "case point/a"));
   EXPECT_EQ(pixels_seen, 18u);
   const CaseResult& kept = run.submissions[0].results[0];
