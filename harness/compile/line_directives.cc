@@ -99,13 +99,14 @@ class Scanner {
         SkipSpaceAndComments();
         continue;
       }
-      if (c != '\0') ++at_;
+      if (at_ >= text_.size()) return;  // a continuation ended the text
+      ++at_;                            // any other character, a NUL byte included
     }
   }
 
   // Spaces over [begin, end), newlines kept so that every later line keeps its number.
   void Blank(std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
+    for (std::size_t i = begin; i < end && i < text_.size(); ++i) {
       if (text_[i] != '\n') text_[i] = ' ';
     }
   }

@@ -33,5 +33,10 @@ TEST(LineDirectives, DirectiveAfterCodeOnItsLineIsNoDirective) {
   EXPECT_EQ(WithoutLineDirectives(source), source);
 }
 
+TEST(LineDirectives, NulBytesAndATrailingBackslashEndTheScan) {
+  const std::string garbage("a\0b\n#line 3\n\\", 13);
+  EXPECT_EQ(WithoutLineDirectives(garbage), std::string("a\0b\n       \n\\", 13));
+}
+
 }  // namespace
 }  // namespace shadecheck

@@ -897,6 +897,9 @@ TEST(Grade, WorkerKilledFromOutsideIsRetriedAndItsCasePassesSayingSo) {
   EXPECT_EQ(retried, 1);
 }
 
+/// Journal lines before the SIGINT: the header, the small class's 100 missing cases, 29 graded.
+constexpr int kSigintAfterLines = 130;
+
 TEST(Grade, SigintStopsTheWorkersKeepsTheJournalAndSaysHowToResume) {
   const TempFolder scratch;
   const std::vector<fs::path> submissions = SmallClass(scratch);
@@ -906,19 +909,20 @@ TEST(Grade, SigintStopsTheWorkersKeepsTheJournalAndSaysHowToResume) {
   {
     Process run(GradeArgs(submissions, report, options), scratch.root() / "out.txt",
                 scratch.root() / "err.txt");
+    // The header and the 100 missing cases come at once; wait for graded ones, with a worker.
     const auto give_up = std::chrono::steady_clock::now() + kGiveUpAfter;
-    while (CountLines(report / "journal.jsonl") < 40 &&
+    while ((CountLines(report / "journal.jsonl") < kSigintAfterLines || workers.empty()) &&
            std::chrono::steady_clock::now() < give_up) {
       std::this_thread::sleep_for(std::chrono::microseconds(200));
+      workers = ChildrenOf(run.pid());
     }
-    workers = ChildrenOf(run.pid());
     ASSERT_FALSE(workers.empty()) << "no worker running: the test proves nothing";
     run.Signal(SIGINT);
     EXPECT_EQ(run.Wait(), 130);
   }
   EXPECT_THAT(Slurp(scratch.root() / "err.txt"),
-              ::testing::MatchesRegex("interrupted after [0-9]+ of 250 cases; continue with the "
-                                      "same command and --resume\n"));
+              ::testing::ContainsRegex("\ninterrupted after [0-9]+ of 250 cases; continue with "
+                                       "the same command and --resume\n$"));
   EXPECT_FALSE(fs::exists(report / "report.json"));
   for (const auto& [pid, command] : workers) {
     EXPECT_NE(Slurp("/proc/" + std::to_string(pid) + "/cmdline"), command) << "still running";
