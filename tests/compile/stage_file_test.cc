@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/as_nobody.h"
 #include "tests/support/temp_folder.h"
 
 namespace shadecheck {
@@ -108,14 +109,14 @@ TEST(StageFile, FolderIsRefused) {
 }
 
 TEST(StageFile, UnreadableFileIsAnErrorSayingWhy) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root reads files whatever their mode";
   const TempFolder scratch;
   const fs::path file = scratch.Write("sub/a.frag", kShader);
   fs::permissions(file, fs::perms::none);
-  auto stage = ReadStage(file.string());
-  ASSERT_FALSE(stage);
-  EXPECT_EQ(stage.error().message,
-            file.string() + ": error: cannot read the shader file: Permission denied");
+  const std::string message = testing::AsNobody([&file] {
+    auto stage = ReadStage(file.string());
+    return stage ? std::string("(read)") : stage.error().message;
+  });
+  EXPECT_EQ(message, file.string() + ": error: cannot read the shader file: Permission denied");
 }
 
 TEST(StageFile, HugeFileIsRefusedUnread) {

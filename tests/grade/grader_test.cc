@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "harness/grade/worker_protocol.h"
+#include "tests/support/as_nobody.h"
 #include "tests/support/stand_in_worker.h"
 #include "tests/support/temp_folder.h"
 
@@ -94,16 +95,17 @@ TEST(Grader, RegularFileAsFolderMakesEveryCaseError) {
 }
 
 TEST(Grader, UnreadableFolderMakesEveryCaseError) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root reads folders whatever their mode";
   const TempFolder folder;
   folder.Write("sub/point.frag", "");
   const fs::path sub = folder.root() / "sub";
   fs::permissions(sub, fs::perms::none);
-  const SubmissionPlan plan = PlanSubmission(TwoShaders(), sub.string());
+  const std::string message = testing::AsNobody([&sub] {
+    const SubmissionPlan plan = PlanSubmission(TwoShaders(), sub.string());
+    return std::string(StatusName(plan.results[2].status)) + " " + plan.results[2].message;
+  });
   fs::permissions(sub, fs::perms::owner_all);
-  EXPECT_EQ(plan.results[2].status, CaseStatus::kError);
-  EXPECT_EQ(plan.results[2].message,
-            sub.string() + ": cannot read the submission folder: Permission denied");
+  EXPECT_EQ(message,
+            "error " + sub.string() + ": cannot read the submission folder: Permission denied");
 }
 
 TEST(Grader, DanglingShaderLinkIsTheSubmissionsFileNotMissing) {
