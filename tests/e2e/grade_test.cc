@@ -352,6 +352,28 @@ TEST(Grade, BadRubricIsAnErrorAtItsLine) {
               HasSubstr((cases / "rubric.toml").string() + ":3:1: 'spot/*' matches no case"));
 }
 
+TEST(Grade, ScoresAreRoundedWhereSharesSumToBinaryNoise) {
+  const TempFolder scratch;
+  const fs::path cases = scratch.root() / "cases";
+  fs::create_directories(cases / "directional");
+  std::string rubric = "[points]\n";
+  for (const std::string name : {"back_facing", "backlit", "head_on"}) {
+    fs::copy_file(kProject / "cases" / "directional" / (name + ".toml"),
+                  cases / "directional" / (name + ".toml"));
+    rubric += "\"directional/" + name + "\" = 0.1\n";  // 0.1 + 0.1 + 0.1 is 0.30000000000000004
+  }
+  scratch.Write("cases/rubric.toml", rubric);
+  const fs::path good = LectureCopy(scratch, "good");
+  const Graded g = Grade(scratch, {good}, "--cases " + Quote(cases.string()));
+  EXPECT_EQ(g.outcome.exit_code, 0) << g.outcome.err;
+  EXPECT_EQ(g.report["grades"][0]["score"].get<double>(), 0.3);
+  EXPECT_EQ(g.report["grades"][0]["possible"].get<double>(), 0.3);
+  EXPECT_THAT(Slurp(scratch.root() / "report" / "report.json"),
+              HasSubstr("\"score\": 0.3,\n      \"possible\": 0.3,"));
+  EXPECT_THAT(g.gradebook, HasSubstr(good.string() + ",0.3,0.3,3,0,0,0,0,0,0\r\n"));
+  EXPECT_THAT(g.outcome.out, HasSubstr("score " + good.string() + ": 0.3 / 0.3  ("));
+}
+
 // A class of 30: lecture copies, the corrected shaders, mutants, partial and hostile submissions,
 // graded on a case folder of three cases (two directional, one point) with its own rubric.
 TEST(Grade, ClassOfThirtyGetsEveryStatusScoreAndGradebookRow) {
