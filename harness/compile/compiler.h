@@ -7,15 +7,10 @@
 #include <vector>
 
 #include "harness/compile/shader_interface.h"
+#include "harness/compile/stage_file.h"
 #include "harness/core/result.h"
 
 namespace shadecheck {
-
-/// One stage's source and the path it came from (used in messages).
-struct StageSource {
-  std::string path;
-  std::string text;
-};
 
 /// A linked, validated program.
 struct CompiledProgram {
@@ -48,8 +43,5 @@ class Compiler {
 /// The 1-based line of `source` that declares uniform `name` (`uniform vec3 name ...`), the first
 /// if several do; 0 if none does (a block member, or no such uniform).
 int UniformDeclarationLine(const StageSource& source, std::string_view name);
-
-/// Reads `path` into a StageSource; fails naming the file if it cannot be read.
-Result<StageSource> ReadStage(const std::string& path);
 
 }  // namespace shadecheck

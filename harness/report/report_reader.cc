@@ -143,6 +143,12 @@ ReportCase CaseFromJsonOrThrow(const Json& json) {
   r.matched = OptionalString(json, "matched");
   r.corrections = OptionalStrings(json, "corrections", r.id);
   r.notes = OptionalStrings(json, "notes", r.id);
+  if (json.contains("retried")) {
+    if (!json.at("retried").is_boolean()) {
+      throw FieldError{"case '" + r.id + "': retried is not true or false"};
+    }
+    r.retried = json.at("retried").get<bool>();
+  }
   if (json.contains("points")) {
     const Json& points = json.at("points");
     if (!points.is_number()) throw FieldError{"case '" + r.id + "': points is not a number"};

@@ -90,6 +90,8 @@ struct CaseResult {
                         // kFail of an xfail case: why its pass is unexpected; grade's kFail: the
                         // feedback; kTimeout, kCrash, kMissing: what happened; kDisagree: the
                         // count and first positions of the disagreeing pixels; else empty
+  bool retried =
+      false;  // grade: run again in a fresh worker after a signal the grader did not send
   std::optional<CompareResult> comparison;  // present for kPass, kXfail, kFail and kDisagree
   // Grade: the accepted formula the output lies in ("lecture", "fixed"; docs/grading.md), with
   // the corrections the fixed one makes ("renormalize_normal"); empty when none or under run.
