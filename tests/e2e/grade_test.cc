@@ -645,6 +645,7 @@ constexpr int kLinesBeforeKill = 180;
 constexpr auto kGiveUpAfter = std::chrono::seconds(120);
 // Every directional case: 51 per submission, 255 pairs for the small class.
 constexpr std::string_view kResumeFilter = "directional/*";
+constexpr int kSmallClassPairs = 255;
 
 int CountLines(const fs::path& file) {
   const std::string text = Slurp(file);
@@ -662,7 +663,7 @@ TEST(Grade, ResumeAfterSigkillGivesTheUninterruptedReport) {
           .exit_code,
       1);
   const int total = nlohmann::json::parse(Slurp(whole / "report.json"))["summary"]["total"];
-  ASSERT_EQ(total, 255);
+  ASSERT_EQ(total, kSmallClassPairs);
 
   {
     Process run(GradeArgs(submissions, cut, options), scratch.root() / "out.txt",
@@ -983,7 +984,8 @@ TEST(Grade, SigintStopsTheWorkersKeepsTheJournalAndSaysHowToResume) {
     EXPECT_EQ(run.Wait(), 130);
   }
   EXPECT_THAT(Slurp(scratch.root() / "err.txt"),
-              ::testing::ContainsRegex("\ninterrupted after [0-9]+ of 250 cases; continue with "
+              ::testing::ContainsRegex("\ninterrupted after [0-9]+ of " + std::to_string(kSmallClassPairs) +
+                                        " cases; continue with "
                                        "the same command and --resume\n$"));
   EXPECT_FALSE(fs::exists(report / "report.json"));
   for (const auto& [pid, command] : workers) {
@@ -997,7 +999,7 @@ TEST(Grade, SigintStopsTheWorkersKeepsTheJournalAndSaysHowToResume) {
   const Outcome resumed =
       testing::RunShadecheck(scratch.root(), ShellArgs(GradeArgs(submissions, report, resume)));
   EXPECT_EQ(resumed.exit_code, 1) << resumed.err;
-  EXPECT_EQ(nlohmann::json::parse(Slurp(report / "report.json"))["summary"]["total"], 250);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(report / "report.json"))["summary"]["total"], kSmallClassPairs);
 }
 
 }  // namespace

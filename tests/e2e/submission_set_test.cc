@@ -3,8 +3,12 @@
 // says; the corrected shaders of shaders/fixed/ earn full points, alone or together; a rubric
 // that grades initialisers fails a changed one, naming it.
 #include <fnmatch.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -28,6 +32,7 @@ using testing::Slurp;
 const fs::path kProject = SHADECHECK_SOURCE_DIR;
 const fs::path kSubmissions = kProject / "tests" / "submissions";
 constexpr double kPointsPerShader = 10.0;  // cases/rubric.toml
+constexpr off_t kHugeShaderBytes = off_t{100} << 20;  // past the 16 MiB a shader file may have
 
 struct Graded {
   testing::Outcome outcome;
@@ -94,14 +99,52 @@ fs::path LectureCopy(const TempFolder& scratch) {
   return CopyOf(scratch, "lecture", files);
 }
 
+// What git cannot hold, made in `folder` (a copy of the set's entry, or where it would be).
+void Make(const std::string& what, const fs::path& folder) {
+  if (what == "fifo") {
+    fs::create_directories(folder);
+    ASSERT_EQ(::mkfifo((folder / "directional.frag").c_str(), 0644), 0);
+  } else if (what == "huge") {
+    fs::create_directories(folder);
+    std::ofstream(folder / "directional.frag").put('\n');
+    ASSERT_EQ(::truncate((folder / "directional.frag").c_str(), kHugeShaderBytes), 0);  // sparse
+  } else if (what == "loop") {
+    fs::create_directory_symlink(folder.filename(), folder);
+  } else if (what == "file") {
+    std::ofstream(folder) << "PK";
+  } else {
+    FAIL() << "unknown make = \"" << what << "\"";
+  }
+}
+
+bool Matches(const std::string& glob, const std::string& text) {
+  return ::fnmatch(glob.c_str(), text.c_str(), 0) == 0;
+}
+
+std::vector<std::string> Strings(const toml::table& entry, std::string_view key) {
+  std::vector<std::string> out;
+  if (const toml::array* items = entry[key].as_array()) {
+    for (const toml::node& item : *items) out.push_back(*item.value<std::string>());
+  }
+  return out;
+}
+
 TEST(SubmissionSet, EachSubmissionGetsWhatItsExpectationSays) {
   const TempFolder scratch;
   const fs::path lecture = LectureCopy(scratch);
+  // The set copied as it is (links stay links), then what git cannot hold made beside it.
+  const fs::path set = scratch.root() / "set";
+  fs::copy(kSubmissions, set, fs::copy_options::recursive | fs::copy_options::copy_symlinks);
   const toml::table expected = toml::parse_file((kSubmissions / "expected.toml").string());
   std::vector<fs::path> submissions = {lecture};
-  for (const auto& [name, entry] : expected) submissions.push_back(kSubmissions / name.str());
+  for (const auto& [name, node] : expected) {
+    const fs::path submission = set / name.str();
+    if (const auto what = (*node.as_table())["make"].value<std::string>()) Make(*what, submission);
+    submissions.push_back(submission);
+  }
   const Graded graded = Grade(scratch, submissions);
   ASSERT_TRUE(graded.report.contains("grades")) << graded.outcome.err;
+  EXPECT_EQ(graded.outcome.exit_code, 1) << graded.outcome.err;
 
   EXPECT_DOUBLE_EQ(ScoreOf(graded, lecture), 10 * kPointsPerShader);
   for (const nlohmann::json& c : CasesOf(graded, lecture)) {
@@ -110,24 +153,30 @@ TEST(SubmissionSet, EachSubmissionGetsWhatItsExpectationSays) {
   }
 
   for (const auto& [name, node] : expected) {
-    const fs::path submission = kSubmissions / name.str();
+    const fs::path submission = set / name.str();
     const toml::table& entry = *node.as_table();
     SCOPED_TRACE(std::string(name.str()) + ": " + entry["why"].value_or(""));
-    if (const toml::array* shaders = entry["pass"].as_array()) {
-      for (const toml::node& shader : *shaders) {
-        ExpectShaderPasses(graded, submission, *shader.value<std::string>());
-      }
+    const std::vector<nlohmann::json> cases = CasesOf(graded, submission);
+    EXPECT_FALSE(cases.empty());
+    for (const std::string& shader : Strings(entry, "pass")) {
+      ExpectShaderPasses(graded, submission, shader);
     }
-    if (const toml::array* failing = entry["fail"].as_array()) {
-      for (const toml::node& id : *failing) {
-        bool found = false;
-        for (const nlohmann::json& c : CasesOf(graded, submission)) {
-          if (c["id"] != *id.value<std::string>()) continue;
-          found = true;
-          EXPECT_EQ(c["status"], "fail") << c["id"];
-        }
-        EXPECT_TRUE(found) << *id.value<std::string>();
+    for (const std::string& id : Strings(entry, "fail")) {
+      const auto found = std::find_if(cases.begin(), cases.end(),
+                                      [&](const nlohmann::json& c) { return c["id"] == id; });
+      ASSERT_NE(found, cases.end()) << id;
+      EXPECT_EQ((*found)["status"], "fail") << id;
+    }
+    const std::string message = entry["message"].value_or("");
+    for (const std::string& shaders : Strings(entry, "error")) {
+      int errors = 0;
+      for (const nlohmann::json& c : cases) {
+        if (!Matches(shaders, c["shader"].get<std::string>())) continue;
+        ++errors;
+        EXPECT_EQ(c["status"], "error") << c["id"];
+        EXPECT_THAT(c.value("message", ""), HasSubstr(message)) << c["id"];
       }
+      EXPECT_GT(errors, 0) << shaders;
     }
     if (const auto note = entry["note"].value<std::string>()) {
       EXPECT_THAT(graded.outcome.out, HasSubstr("  note: " + (submission / "").string()));

@@ -1,0 +1,1 @@
+../red_book_directional/directional.frag
