@@ -160,8 +160,9 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
       const std::string name = "corrections." + std::string(key->str());
       const auto* s = node.as_string();
       if (s == nullptr) {
-        return Fail(At(pos, name + " must be the option's value in the corrected formula (a "
-                                   "string), not " +
+        return Fail(At(pos, name +
+                                " must be the option's value in the corrected formula (a "
+                                "string), not " +
                                 std::string(Describe(node))));
       }
       if (s->get().empty()) return Fail(At(pos, name + " must not be empty"));

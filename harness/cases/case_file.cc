@@ -1037,8 +1037,9 @@ Result<std::vector<CaseSpec>> LoadCaseFile(
     auto value = ToNumber(Field{&points->second, where, "points"});
     if (!value) return std::unexpected(value.error());
     if (*value != 0.0) {
-      return Fail(At(where, "points may only be 0 (an informational case, in no score); a "
-                            "case's points come from the rubric (docs/grading.md)"));
+      return Fail(At(where,
+                     "points may only be 0 (an informational case, in no score); a "
+                     "case's points come from the rubric (docs/grading.md)"));
     }
     spec.informational = true;
     spec.informational_where = PosIn(in.path, points->first.source());

@@ -187,7 +187,8 @@ int RunExplainCommand(const ExplainArgs& args) {
         const double lo = branch.band.lo[c];
         const double hi = branch.band.hi[c];
         std::cout << " " << kChannelNames[c] << " " << BandText(lo, hi);
-        holds = holds && (std::isnan(actual) ? branch.band.may_be_nan : lo <= actual && actual <= hi);
+        holds =
+            holds && (std::isnan(actual) ? branch.band.may_be_nan : lo <= actual && actual <= hi);
       }
       std::cout << (branch.band.undefined ? "  undefined" : "")
                 << (holds || branch.band.undefined ? "  holds the shader's colour\n"

@@ -223,7 +223,8 @@ int RunGradeCommand(const GradeArgs& args) {
   } else {
     rubric = OnePointEach(ids);
   }
-  const std::map<std::string, double> points = CasePoints(rubric, ids, InformationalIds(suite.cases));
+  const std::map<std::string, double> points =
+      CasePoints(rubric, ids, InformationalIds(suite.cases));
   const auto points_of = [&points](const std::string& id) -> std::optional<double> {
     const auto found = points.find(id);
     if (found == points.end()) return std::nullopt;
@@ -450,7 +451,7 @@ int RunGradeCommand(const GradeArgs& args) {
   std::map<std::string, std::set<std::string>> notes;
   for (const ReportCase& reported : report.cases) {
     notes[reported.result.submission].insert(reported.result.notes.begin(),
-                                              reported.result.notes.end());
+                                             reported.result.notes.end());
   }
   for (const auto& [submission, score] : ScoresOf(report)) {
     std::cout << ScoreLine(submission, score) << "\n";

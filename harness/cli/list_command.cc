@@ -67,8 +67,8 @@ int RunListCommand(const ListArgs& args) {
   for (const CaseSpec& spec : *cases) {
     std::cout << "| `" << Cell(spec.id) << "` | "
               << (spec.expect_xfail ? "xfail: " + Cell(spec.expect_reason) : std::string("pass"))
-              << (spec.informational ? " (informational: 0 points)" : "")
-              << " | " << Cell(spec.description) << " |\n";
+              << (spec.informational ? " (informational: 0 points)" : "") << " | "
+              << Cell(spec.description) << " |\n";
   }
   std::cout << "\n" << cases->size() << " cases.\n";
   return kExitPass;

@@ -189,9 +189,9 @@ class BandJudge {
       double smallest = kInfinity;
       for (std::size_t c = 0; c < kChannels; ++c) {
         const double value = pixel[c];
-        const double margin =
-            std::isnan(value) ? (branch.band.may_be_nan ? 0.0 : -kInfinity)
-                              : std::min(value - branch.band.lo[c], branch.band.hi[c] - value);
+        const double margin = std::isnan(value)
+                                  ? (branch.band.may_be_nan ? 0.0 : -kInfinity)
+                                  : std::min(value - branch.band.lo[c], branch.band.hi[c] - value);
         smallest = std::min(smallest, margin);
       }
       if (best == &band || smallest > best_margin) {

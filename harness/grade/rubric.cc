@@ -118,9 +118,8 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
         }
         rule.formulas.push_back(s->get());
       }
-      if (!shaders.empty() && std::none_of(shaders.begin(), shaders.end(), [&](const auto& s) {
-            return Matches(rule.glob, s);
-          })) {
+      if (!shaders.empty() && std::none_of(shaders.begin(), shaders.end(),
+                                           [&](const auto& s) { return Matches(rule.glob, s); })) {
         return Fail(At(rule.where, "'" + rule.glob + "' matches no shader"));
       }
       rubric.formulas.push_back(std::move(rule));

@@ -24,7 +24,7 @@ struct RubricEntry {
 
 /// One `"shader glob" = ["lecture", "fixed"]` line of the rubric's [formulas].
 struct FormulaRule {
-  std::string glob;  // fnmatch(3) pattern over shader names
+  std::string glob;                   // fnmatch(3) pattern over shader names
   std::vector<std::string> formulas;  // harness/grade/formulas.h's names, in file order
   SourcePos where;
 };

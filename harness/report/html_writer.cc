@@ -60,7 +60,8 @@ std::string Row(const ReportCase& reported, std::size_t index) {
   row += HasDetails(reported) ? "<td><a href=\"#" + Anchor(index) + "\">" + Esc(r.id) + "</a></td>"
                               : Cell(r.id);
   // Under grade, which accepted formula a pass matched (docs/grading.md#accepted-formulas).
-  const std::string matched = r.matched.empty() ? "" : " <span class=\"matched\">(" + Esc(r.matched) + ")</span>";
+  const std::string matched =
+      r.matched.empty() ? "" : " <span class=\"matched\">(" + Esc(r.matched) + ")</span>";
   row += "<td class=\"status\">" + status + matched + "</td>";
   if (r.comparison) {
     const CompareResult& c = *r.comparison;

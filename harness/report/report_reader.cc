@@ -115,7 +115,8 @@ std::vector<std::string> OptionalStrings(const Json& json, std::string_view key,
   std::vector<std::string> out;
   const auto found = json.find(key);
   if (found == json.end()) return out;
-  if (!found->is_array()) throw FieldError{"case '" + id + "': " + std::string(key) + " is not an array"};
+  if (!found->is_array())
+    throw FieldError{"case '" + id + "': " + std::string(key) + " is not an array"};
   for (const Json& item : *found) {
     if (!item.is_string()) {
       throw FieldError{"case '" + id + "': an item of " + std::string(key) + " is not a string"};

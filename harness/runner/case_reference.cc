@@ -74,8 +74,8 @@ Result<reference::ReferenceImage> DrawCaseReference(const CaseReference& case_re
       scene.width, scene.height, scene.clear_color,
       state.depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
   for (std::size_t i = 0; i < case_reference.models.size(); ++i) {
-    if (auto drawn = reference::Draw(*case_reference.models[i], case_reference.meshes[i], image,
-                                     state);
+    if (auto drawn =
+            reference::Draw(*case_reference.models[i], case_reference.meshes[i], image, state);
         !drawn) {
       return Fail(spec.path + ": " + drawn.error().message);
     }

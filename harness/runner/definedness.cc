@@ -31,8 +31,7 @@ SourcePos Culprit(const ShaderBinding& binding, const ShaderInterface& interface
 
 // The error for one case, if it has one.
 std::optional<std::string> CheckCase(const ShaderBinding& binding,
-                                     const Result<CompiledProgram>& program,
-                                     const CaseSpec& spec) {
+                                     const Result<CompiledProgram>& program, const CaseSpec& spec) {
   // A case whose reference cannot be built is the run's to report (an error of that case).
   if (spec.informational || !program) return std::nullopt;
   auto built = BuildCaseReference(binding, program->interface, spec);

@@ -160,9 +160,9 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
     } else if (bound != binding.uniforms.end()) {
       value = out.reference.at(u.name);
       if (value.type != *u.type) {
-        return Fail(At(binding.uniform_pos.at(u.name),
-                       "uniform " + Describe(u) + " is bound to '" + bound->second +
-                           "', which is a " + std::string(TypeName(value.type))));
+        return Fail(At(binding.uniform_pos.at(u.name), "uniform " + Describe(u) + " is bound to '" +
+                                                           bound->second + "', which is a " +
+                                                           std::string(TypeName(value.type))));
       }
       if (bound->second == kInitializer && u.initializer &&
           u.initializer->RoundedToFloat() != value) {
@@ -222,8 +222,9 @@ const Runner::OwnShader& Runner::OwnShaderFor(const Suite& suite, const ShaderBi
   }
   auto compiled = compiler_.Compile(*vertex, *fragment);
   if (!compiled) {
-    own.initializers = Fail(binding.path + ": its own shader, which gives the initialisers the "
-                                           "cases test, does not compile: " +
+    own.initializers = Fail(binding.path +
+                            ": its own shader, which gives the initialisers the "
+                            "cases test, does not compile: " +
                             compiled.error().message);
     return own;
   }
@@ -290,8 +291,8 @@ struct Runner::PreparedCase {
   const CaseSpec* spec = nullptr;
   std::optional<CaseResult> error;  // set if the case erred before it could be judged
   const Program* program = nullptr;
-  CaseReference case_reference;  // its meshes never move once the draws point into them
-  std::vector<std::string> notes;    // CaseResult::notes: the changed initialisers
+  CaseReference case_reference;    // its meshes never move once the draws point into them
+  std::vector<std::string> notes;  // CaseResult::notes: the changed initialisers
   std::vector<std::string> changed_uniforms;  // their uniforms
   std::vector<DrawCall> draws;
   FrameSetup frame;
@@ -351,8 +352,8 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
     own = &OwnShaderFor(suite, binding, program);
     if (!own->initializers) return fail(own->initializers.error().message);
   }
-  auto built = BuildCaseReference(binding, interface, spec,
-                                  own != nullptr ? &*own->initializers : nullptr);
+  auto built =
+      BuildCaseReference(binding, interface, spec, own != nullptr ? &*own->initializers : nullptr);
   if (!built) return fail(built.error().message);
   p.case_reference = std::move(*built);
   p.case_reference.state.bands = precision_.bands;
@@ -484,7 +485,8 @@ CaseResult Runner::Finish(PreparedCase& p) {
       (result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail)) {
     result.status = CaseStatus::kFail;
     std::string uniforms;
-    for (const std::string& u : p.changed_uniforms) uniforms += (uniforms.empty() ? "'" : ", '") + u + "'";
+    for (const std::string& u : p.changed_uniforms)
+      uniforms += (uniforms.empty() ? "'" : ", '") + u + "'";
     result.message = "the shader initialises " + uniforms +
                      " otherwise than the lecture, and the rubric grades initialisers (" +
                      result.notes.front() + ")";

@@ -185,7 +185,7 @@ class Runner {
   std::function<bool()> cancelled_;
   bool initializers_graded_ = false;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by source folder/name
-  std::map<std::string, OwnShader, std::less<>> own_shaders_;  // by binding file
+  std::map<std::string, OwnShader, std::less<>> own_shaders_;              // by binding file
 };
 
 }  // namespace shadecheck

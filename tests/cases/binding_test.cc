@@ -110,8 +110,8 @@ TEST(LoadBinding, RealDirectionalBindingCorrectsDefectsThreeAndFour) {
 }
 
 TEST_F(BindingTest, ReadsCorrectionsAsOptionAndValue) {
-  auto binding = LoadBinding(
-      Write(std::string(kValid) + "[corrections]\nrenormalize_normal = \"true\"\n"));
+  auto binding =
+      LoadBinding(Write(std::string(kValid) + "[corrections]\nrenormalize_normal = \"true\"\n"));
   ASSERT_TRUE(binding) << binding.error().message;
   EXPECT_THAT(binding->corrections, UnorderedElementsAre(Pair("renormalize_normal", "true")));
 }

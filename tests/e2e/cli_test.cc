@@ -190,7 +190,8 @@ TEST(Cli, ExplainShowsTheBandsBesideTheShadersOutput) {
 
 TEST(Cli, ExplainOfAnUndefinedPixelSaysSo) {
   const TempFolder scratch;
-  const Outcome o = Shadecheck(scratch, "explain directional/hard/normalize_all_zero --pixel 32,32");
+  const Outcome o =
+      Shadecheck(scratch, "explain directional/hard/normalize_all_zero --pixel 32,32");
   EXPECT_EQ(o.exit_code, 0) << o.err;
   EXPECT_THAT(o.out, HasSubstr("pixel flags: undefined"));
 }

@@ -166,9 +166,9 @@ fs::path ConstantColour(const TempFolder& scratch, const std::string& name,
   const fs::path folder = LectureCopy(scratch, name);
   for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
     if (entry.path().extension() != ".frag") continue;
-    scratch.Write(name + "/" + entry.path().filename().string(),
-                  "#version 330 core\nout vec4 FragColor;\nvoid main() { FragColor = " + color +
-                      "; }\n");
+    scratch.Write(
+        name + "/" + entry.path().filename().string(),
+        "#version 330 core\nout vec4 FragColor;\nvoid main() { FragColor = " + color + "; }\n");
   }
   return folder;
 }
@@ -983,10 +983,11 @@ TEST(Grade, SigintStopsTheWorkersKeepsTheJournalAndSaysHowToResume) {
     run.Signal(SIGINT);
     EXPECT_EQ(run.Wait(), 130);
   }
-  EXPECT_THAT(Slurp(scratch.root() / "err.txt"),
-              ::testing::ContainsRegex("\ninterrupted after [0-9]+ of " + std::to_string(kSmallClassPairs) +
-                                        " cases; continue with "
-                                       "the same command and --resume\n$"));
+  EXPECT_THAT(
+      Slurp(scratch.root() / "err.txt"),
+      ::testing::ContainsRegex("\ninterrupted after [0-9]+ of " + std::to_string(kSmallClassPairs) +
+                               " cases; continue with "
+                               "the same command and --resume\n$"));
   EXPECT_FALSE(fs::exists(report / "report.json"));
   for (const auto& [pid, command] : workers) {
     EXPECT_NE(Slurp("/proc/" + std::to_string(pid) + "/cmdline"), command) << "still running";
@@ -999,7 +1000,8 @@ TEST(Grade, SigintStopsTheWorkersKeepsTheJournalAndSaysHowToResume) {
   const Outcome resumed =
       testing::RunShadecheck(scratch.root(), ShellArgs(GradeArgs(submissions, report, resume)));
   EXPECT_EQ(resumed.exit_code, 1) << resumed.err;
-  EXPECT_EQ(nlohmann::json::parse(Slurp(report / "report.json"))["summary"]["total"], kSmallClassPairs);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(report / "report.json"))["summary"]["total"],
+            kSmallClassPairs);
 }
 
 }  // namespace

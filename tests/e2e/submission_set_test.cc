@@ -1,5 +1,5 @@
-// The grade a class gets, as a grader relies on it: every submission of tests/submissions/ graded in
-// one run beside a copy of the lecture's shaders, each judged as tests/submissions/expected.toml
+// The grade a class gets, as a grader relies on it: every submission of tests/submissions/ graded
+// in one run beside a copy of the lecture's shaders, each judged as tests/submissions/expected.toml
 // says; the corrected shaders of shaders/fixed/ earn full points, alone or together; a rubric
 // that grades initialisers fails a changed one, naming it.
 #include <fnmatch.h>
@@ -31,7 +31,7 @@ using testing::Slurp;
 
 const fs::path kProject = SHADECHECK_SOURCE_DIR;
 const fs::path kSubmissions = kProject / "tests" / "submissions";
-constexpr double kPointsPerShader = 10.0;  // cases/rubric.toml
+constexpr double kPointsPerShader = 10.0;             // cases/rubric.toml
 constexpr off_t kHugeShaderBytes = off_t{100} << 20;  // past the 16 MiB a shader file may have
 
 struct Graded {
@@ -76,7 +76,8 @@ void ExpectShaderPasses(const Graded& graded, const fs::path& submission,
   for (const nlohmann::json& c : CasesOf(graded, submission)) {
     if (c["shader"] != shader) continue;
     ++cases;
-    EXPECT_EQ(c["status"], "pass") << submission << " " << c["id"] << ": " << c.value("message", "");
+    EXPECT_EQ(c["status"], "pass")
+        << submission << " " << c["id"] << ": " << c.value("message", "");
   }
   EXPECT_GT(cases, 0) << submission << " has no case of " << shader;
 }
@@ -196,7 +197,7 @@ TEST(SubmissionSet, CorrectedShadersEarnFullPointsAloneAndTogether) {
   std::vector<fs::path> submissions = {fixed};
   std::map<fs::path, std::string> shader_of;
   for (const std::string_view file : {"directional.frag", "point.frag", "spot.frag", "gouraud.vert",
-                                 "phong.vert", "point_vertex.vert"}) {
+                                      "phong.vert", "point_vertex.vert"}) {
     const fs::path alone =
         CopyOf(scratch, "alone_" + std::string(file), {fs::path("shaders/fixed") / file});
     submissions.push_back(alone);

@@ -24,10 +24,10 @@ const fs::path kProject = SHADECHECK_SOURCE_DIR;
 constexpr std::string_view kTerminator = "point/hard/terminator";
 
 testing::Outcome RunTerminator(const TempFolder& scratch, const fs::path& shaders) {
-  return testing::RunShadecheck(
-      scratch.root(), "run --filter '" + std::string(kTerminator) + "' --shaders " +
-                          Quote(shaders.string()) + " --report-dir " +
-                          Quote((scratch.root() / "report").string()));
+  return testing::RunShadecheck(scratch.root(), "run --filter '" + std::string(kTerminator) +
+                                                    "' --shaders " + Quote(shaders.string()) +
+                                                    " --report-dir " +
+                                                    Quote((scratch.root() / "report").string()));
 }
 
 TEST(UnionBand, TheLecturesShaderPassesAtTheTerminator) {

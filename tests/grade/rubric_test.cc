@@ -113,8 +113,7 @@ TEST(Rubric, UnknownFormulaIsAnErrorAtIt) {
 
 TEST(Rubric, FormulaGlobMatchingNoShaderIsAnErrorAtItsLine) {
   const TempFolder folder;
-  auto rubric =
-      LoadWithShaders(folder, "[points]\n\"*\" = 1\n[formulas]\nphong = [\"lecture\"]\n");
+  auto rubric = LoadWithShaders(folder, "[points]\n\"*\" = 1\n[formulas]\nphong = [\"lecture\"]\n");
   ASSERT_FALSE(rubric);
   EXPECT_EQ(rubric.error().message,
             (folder.root() / "rubric.toml").string() + ":4:1: 'phong' matches no shader");

@@ -101,13 +101,14 @@ TEST(DefinednessTest, ACaseWithoutADefinedPixelIsRefusedAtTheKeyThatMakesItSo) {
 
 TEST(DefinednessTest, WithoutAKeyToBlameLineOneIs) {
   TempFolder cases;
-  const std::string file = cases.Write("point/dark.toml",
-                                       "shader = \"point\"\n"
-                                       "\n"
-                                       "[[light]]\n"
-                                       "kind = \"point\"\n"
-                                       "position = [0.0, 0.0, 1.0]\n"
-                                       "attenuation = [0.0, 0.0, 0.0]\n")
+  const std::string file = cases
+                               .Write("point/dark.toml",
+                                      "shader = \"point\"\n"
+                                      "\n"
+                                      "[[light]]\n"
+                                      "kind = \"point\"\n"
+                                      "position = [0.0, 0.0, 1.0]\n"
+                                      "attenuation = [0.0, 0.0, 0.0]\n")
                                .string();
   const Suite suite = SuiteOf(cases);
   const Compiler compiler;
