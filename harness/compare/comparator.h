@@ -4,13 +4,13 @@
 #include <cstdint>
 #include <vector>
 
-#include "reference/rasterizer.h"
+#include "reference/image.h"
 
 namespace shadecheck {
 
-/// Accepted |actual - expected| per channel. Until the error-bound model (issue 4) replaces it,
-/// this is the one tolerance: 2^-13, 32x float's unit roundoff at 1.0 and 1/32 of an 8-bit step,
-/// room for the few ULPs each op of a lighting formula may lose, amplified by pow's exponent.
+/// Accepted |actual - expected| per channel for images without bands (the tradeoff's coarser
+/// harnesses; `run` judges by each pixel's band): 2^-13, 32x float's unit roundoff at 1.0 and
+/// 1/32 of an 8-bit step, room for the few ULPs each op of a lighting formula may lose.
 inline constexpr double kAbsTolerance = 1.0 / 8192.0;
 
 /// What to accept.

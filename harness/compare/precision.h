@@ -2,7 +2,7 @@
 // (`shadecheck tradeoff`): an 8-bit framebuffer and a handful of probe pixels.
 #pragma once
 
-#include "reference/rasterizer.h"
+#include "reference/image.h"
 
 namespace shadecheck {
 

@@ -17,6 +17,7 @@
 #include "harness/compile/compiler.h"
 #include "harness/render/renderer.h"
 #include "harness/runner/case_result.h"
+#include "reference/rasterizer.h"
 
 namespace shadecheck {
 
