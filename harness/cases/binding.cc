@@ -55,27 +55,7 @@ Result<void> CheckStageFile(const std::filesystem::path& binding_file, std::stri
   return {};
 }
 
-// The table at `key`, or nullptr when absent; anything but a table is an error.
-Result<const toml::table*> OptionalTable(const std::string& path, const toml::table& root,
-                                         std::string_view key) {
-  const toml::node* node = root.get(key);
-  if (node == nullptr) return nullptr;
-  if (const toml::table* t = node->as_table()) return t;
-  return Fail(At(PosIn(path, node->source()),
-                 std::string(key) + " must be a table, not " + std::string(Describe(*node))));
-}
-
 }  // namespace
-
-std::string At(const SourcePos& where, std::string_view message) {
-  std::string out = where.path;
-  if (where.line > 0) {
-    out += ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
-  }
-  out += ": ";
-  out += message;
-  return out;
-}
 
 Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
   const std::string path = file.string();

@@ -11,16 +11,6 @@
 
 namespace shadecheck {
 
-/// Where something was written, for `path:line:col:` messages.
-struct SourcePos {
-  std::string path;
-  int line = 0;
-  int column = 0;
-};
-
-/// `path:line:col: message`.
-std::string At(const SourcePos& where, std::string_view message);
-
 /// The quantity name that keeps a uniform at the shader's own initialiser value.
 inline constexpr std::string_view kInitializer = "initializer";
 

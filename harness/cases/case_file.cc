@@ -828,16 +828,6 @@ Result<std::vector<Axis>> ReadSweep(const CaseInput& in, const toml::table& swee
   return axes;
 }
 
-// The table at `key` of the case file, or nullptr when absent.
-Result<const toml::table*> OptionalTable(const std::string& path, const toml::table& root,
-                                         std::string_view key) {
-  const toml::node* node = root.get(key);
-  if (node == nullptr) return nullptr;
-  if (const toml::table* table = node->as_table()) return table;
-  return Fail(At(PosIn(path, node->source()),
-                 std::string(key) + " must be a table, not " + std::string(Describe(*node))));
-}
-
 // The `light` array of tables, or nullptr when absent.
 Result<const toml::node*> Lights(const std::string& path, const toml::table& root) {
   const toml::node* node = root.get("light");

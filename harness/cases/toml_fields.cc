@@ -91,6 +91,15 @@ Result<void> CheckKeys(const std::string& path, const toml::table& table,
   return {};
 }
 
+Result<const toml::table*> OptionalTable(const std::string& path, const toml::table& root,
+                                         std::string_view key) {
+  const toml::node* node = root.get(key);
+  if (node == nullptr) return nullptr;
+  if (const toml::table* table = node->as_table()) return table;
+  return Fail(At(PosIn(path, node->source()),
+                 std::string(key) + " must be a table, not " + std::string(Describe(*node))));
+}
+
 std::string FormatNumber(double x) {
   if (x == 0.0) return "0";
   return ToChars(x, std::chars_format::general, 0);

@@ -9,7 +9,6 @@
 
 #include <toml++/toml.h>
 
-#include "harness/cases/binding.h"
 #include "harness/core/result.h"
 
 namespace shadecheck {
@@ -27,6 +26,11 @@ std::string_view Describe(const toml::node& node);
 /// `unknown key 'k'`, followed by ` in CONTEXT` unless `context` is empty.
 Result<void> CheckKeys(const std::string& path, const toml::table& table,
                        std::span<const std::string_view> allowed, std::string_view context);
+
+/// The table at `key` of `root`, or nullptr when absent; anything but a table is an error
+/// (`path:line:col: KEY must be a table, not ...`).
+Result<const toml::table*> OptionalTable(const std::string& path, const toml::table& root,
+                                         std::string_view key);
 
 /// The keys of `table` in the order the file writes them (toml++ iterates them sorted).
 std::vector<const toml::key*> KeysInFileOrder(const toml::table& table);

@@ -3,6 +3,7 @@
 
 #include <expected>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace shadecheck {
@@ -19,5 +20,15 @@ using Result = std::expected<T, Error>;
 inline std::unexpected<Error> Fail(std::string message) {
   return std::unexpected<Error>(Error{std::move(message)});
 }
+
+/// Where something was written, for `path:line:col:` messages.
+struct SourcePos {
+  std::string path;
+  int line = 0;
+  int column = 0;
+};
+
+/// `path:line:col: message` (`path: message` when the line is unknown, 0).
+std::string At(const SourcePos& where, std::string_view message);
 
 }  // namespace shadecheck
