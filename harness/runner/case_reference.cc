@@ -25,7 +25,7 @@ std::string LocateModelError(const CaseSpec& spec, const ShaderBinding& binding,
 
 Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
                                          const ShaderInterface& interface, const CaseSpec& spec,
-                                         const ValueMap* expected_initializers) {
+                                         const CaseReferenceOptions& build) {
   CaseReference out;
   // The case's [reference] options, but the one the rasteriser takes: the provoking vertex.
   reference::ModelOptions options;
@@ -38,7 +38,13 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
     }
     out.state.provoking_first = value == "first";
   }
-  const auto effects = CaseEffects(spec, binding);
+  Result<reference::EffectSet> effects = Fail("no effects");
+  if (build.effects) {
+    effects = *build.effects - reference::EffectSet{reference::Effect::kDepthTest};
+    if (spec.scene.depth_test) effects->Add(reference::Effect::kDepthTest);
+  } else {
+    effects = CaseEffects(spec, binding);
+  }
   if (!effects) return std::unexpected(effects.error());
   for (const std::string_view effect : effects->Names()) out.effects.emplace_back(effect);
   const reference::EffectSet model_effects =
@@ -49,7 +55,8 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
   out.meshes.reserve(scene.objects.size());
   for (const Object& object : scene.objects) {
     const ValueMap quantities = ComputeQuantities(scene, object);
-    auto uniforms = ResolveUniforms(binding, interface, spec, quantities, expected_initializers);
+    auto uniforms =
+        ResolveUniforms(binding, interface, spec, quantities, build.expected_initializers);
     if (!uniforms) return std::unexpected(uniforms.error());
     if (out.meshes.empty()) out.changed_initializers = std::move(uniforms->changed_initializers);
     // The reference may also read the scene itself (the defect options need it).
@@ -64,6 +71,30 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
     out.program_uniforms.push_back(std::move(uniforms->program));
   }
   return out;
+}
+
+Result<std::vector<AttributeBinding>> BindAttributes(const ShaderBinding& binding,
+                                                     const ShaderInterface& interface) {
+  std::vector<AttributeBinding> attributes;
+  for (const InputInfo& input : interface.inputs) {
+    const auto attribute = binding.attributes.find(input.name);
+    if (attribute == binding.attributes.end()) {
+      return Fail(binding.path + ": vertex input '" + input.name +
+                  "' has no entry in [attributes]");
+    }
+    attributes.push_back({input.location, attribute->second});
+  }
+  return attributes;
+}
+
+std::vector<DrawCall> DrawCallsOf(const CaseReference& case_reference,
+                                  const std::vector<AttributeBinding>& attributes) {
+  std::vector<DrawCall> draws;
+  for (std::size_t i = 0; i < case_reference.meshes.size(); ++i) {
+    draws.push_back(
+        DrawCall{&case_reference.meshes[i], case_reference.program_uniforms[i], attributes});
+  }
+  return draws;
 }
 
 Result<reference::ReferenceImage> DrawCaseReference(const CaseReference& case_reference,

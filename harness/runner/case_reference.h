@@ -1,8 +1,11 @@
-// Turning a case into what the reference draws: a model and a mesh per object of its scene, and
-// the draw state. The runner, explain and the definedness check all start from it.
+// Turning a case into a draw: for the reference a model and a mesh per object of its scene and
+// the draw state, for the GPU the uniforms, attributes and draw calls of the same objects. Every
+// caller that draws a case (the runner, explain, the definedness check, dump, the tradeoff and
+// the benchmarks) assembles it here, so that they all draw what `run` judges by.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,7 +15,9 @@
 #include "harness/core/mesh.h"
 #include "harness/core/result.h"
 #include "harness/core/value.h"
+#include "harness/render/renderer.h"
 #include "harness/runner/runner.h"
+#include "reference/effects.h"
 #include "reference/model.h"
 #include "reference/rasterizer.h"
 
@@ -31,12 +36,32 @@ struct CaseReference {
   std::vector<ChangedInitializer> changed_initializers;
 };
 
+/// How BuildCaseReference departs from `run`'s draw of a case; the defaults are `run`'s.
+struct CaseReferenceOptions {
+  // The initialisers uniforms bound to kInitializer take (ResolveUniforms); nullptr: those of
+  // the interface drawn, which is right for a caller that compiles the binding's own shader.
+  const ValueMap* expected_initializers = nullptr;
+  // The effects to simulate instead of CaseEffects' (the tradeoff and the benchmarks weigh
+  // whole formulas on scenes no case file declares); the depth test still as the scene says.
+  std::optional<reference::EffectSet> effects;
+};
+
 /// The models and meshes of `spec`'s objects for the shader `binding` whose linked program has
-/// `interface`, uniforms resolved as ResolveUniforms does with `expected_initializers`; fails
-/// with the case's effect, uniform or model error.
+/// `interface`, uniforms resolved as ResolveUniforms does; fails with the case's effect, uniform
+/// or model error.
 Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
                                          const ShaderInterface& interface, const CaseSpec& spec,
-                                         const ValueMap* expected_initializers = nullptr);
+                                         const CaseReferenceOptions& options = {});
+
+/// The mesh attribute `binding` gives each vertex input of `interface`, in the interface's order
+/// (one per input); fails naming the first input the binding's [attributes] leave out.
+Result<std::vector<AttributeBinding>> BindAttributes(const ShaderBinding& binding,
+                                                     const ShaderInterface& interface);
+
+/// The GPU's draw of each object of `case_reference`, in order, with its program uniforms and
+/// `attributes`. The draws point into its meshes: it must outlive them and not move.
+std::vector<DrawCall> DrawCallsOf(const CaseReference& case_reference,
+                                  const std::vector<AttributeBinding>& attributes);
 
 /// Every object of `reference` drawn in order with `state` into a cleared image of `spec`'s
 /// scene; fails with `spec.path: ` and the rasteriser's message.

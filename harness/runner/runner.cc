@@ -334,15 +334,8 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
   p.program = &program;
   const ShaderInterface& interface = program.compiled->interface;
 
-  std::vector<AttributeBinding> attributes;
-  for (const InputInfo& input : interface.inputs) {
-    const auto attribute = binding.attributes.find(input.name);
-    if (attribute == binding.attributes.end()) {
-      return fail(binding.path + ": vertex input '" + input.name +
-                  "' has no entry in [attributes]");
-    }
-    attributes.push_back({input.location, attribute->second});
-  }
+  const auto attributes = BindAttributes(binding, interface);
+  if (!attributes) return fail(attributes.error().message);
 
   const auto setup_start = Clock::now();
   // Uniforms kept at their initialisers take the binding's own shader's (the lecture's) values.
@@ -353,7 +346,9 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
     if (!own->initializers) return fail(own->initializers.error().message);
   }
   auto built =
-      BuildCaseReference(binding, interface, spec, own != nullptr ? &*own->initializers : nullptr);
+      BuildCaseReference(binding, interface, spec,
+                         {.expected_initializers = own != nullptr ? &*own->initializers : nullptr,
+                          .effects = std::nullopt});
   if (!built) return fail(built.error().message);
   p.case_reference = std::move(*built);
   p.case_reference.state.bands = precision_.bands;
@@ -361,10 +356,7 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
     p.notes.push_back(InitializerNote(changed, *program.compiled, own->vertex, own->fragment));
     p.changed_uniforms.push_back(changed.uniform);
   }
-  for (std::size_t i = 0; i < p.case_reference.meshes.size(); ++i) {
-    p.draws.push_back(DrawCall{&p.case_reference.meshes[i],
-                               std::move(p.case_reference.program_uniforms[i]), attributes});
-  }
+  p.draws = DrawCallsOf(p.case_reference, *attributes);
 
   const Scene& scene = spec.scene;
   p.frame.width = scene.width;
