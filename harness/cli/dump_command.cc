@@ -9,8 +9,7 @@
 
 #include "harness/cli/cli_common.h"
 #include "harness/cli/suite_loader.h"
-#include "harness/scene/mesh_builder.h"
-#include "harness/scene/quantities.h"
+#include "harness/runner/case_reference.h"
 #include "reference/rasterizer.h"
 
 namespace shadecheck {
@@ -67,47 +66,36 @@ Result<Json> DumpCase(const Suite& suite, const CaseSpec& spec, const Compiler& 
 
   auto compiled = compiler.Compile(*vertex, *fragment);
   if (!compiled) return std::unexpected(compiled.error());
+  // The draw `run` judges the case by, effects included. The program is the binding's own
+  // shader, so its initialisers are the ones the cases test.
+  const ShaderInterface& interface = compiled->interface;
+  const auto attributes = BindAttributes(binding, interface);
+  if (!attributes) return std::unexpected(attributes.error());
+  auto built = BuildCaseReference(binding, interface, spec);
+  if (!built) return std::unexpected(built.error());
+  auto drawn = DrawCaseReference(*built, spec, built->state);
+  if (!drawn) return std::unexpected(drawn.error());
+  const reference::ReferenceImage& image = *drawn;
   const Scene& scene = spec.scene;
-  const Object& object = scene.objects.front();
-  const ValueMap quantities = ComputeQuantities(scene, object);
-  auto uniforms = ResolveUniforms(binding, compiled->interface, spec, quantities);
-  if (!uniforms) return std::unexpected(uniforms.error());
-  for (const auto& [name, value] : quantities) {
-    uniforms->reference["scene." + name] = value.RoundedToFloat();
-  }
-  reference::ModelOptions options;
-  for (const auto& [name, value] : spec.reference_options) {
-    if (name != kProvokingVertexOption) options[name] = value;
-  }
-  auto model = reference::MakeModel(binding.model, uniforms->reference, options);
-  if (!model) return std::unexpected(model.error());
-  const Mesh mesh = BuildMesh(object.quad);
-  reference::ReferenceImage image =
-      reference::ClearedImage(scene.width, scene.height, scene.clear_color);
-  reference::DrawState state;
-  state.bands = true;
-  if (auto drawn = reference::Draw(**model, mesh, image, state); !drawn) {
-    return Fail(spec.path + ": " + drawn.error().message);
-  }
+  const Mesh& mesh = built->meshes.front();
 
   out["width"] = scene.width;
   out["height"] = scene.height;
   out["clear_color"] = {scene.clear_color.r, scene.clear_color.g, scene.clear_color.b,
                         scene.clear_color.a};
   Json program_uniforms = Json::array();
-  for (const auto& [name, value] : uniforms->program) {
+  for (const auto& [name, value] : built->program_uniforms.front()) {
     program_uniforms.push_back({{"name", name},
                                 {"type", std::string(TypeName(value.type))},
                                 {"values", Components(value)}});
   }
   out["uniforms"] = std::move(program_uniforms);
-  Json attributes = Json::array();
-  for (const InputInfo& input : compiled->interface.inputs) {
-    const auto found = binding.attributes.find(input.name);
-    if (found == binding.attributes.end()) continue;
-    attributes.push_back({{"name", input.name}, {"attribute", AttributeName(found->second)}});
+  Json attribute_list = Json::array();
+  for (std::size_t i = 0; i < attributes->size(); ++i) {
+    attribute_list.push_back({{"name", interface.inputs[i].name},
+                              {"attribute", AttributeName((*attributes)[i].attribute)}});
   }
-  out["attributes"] = std::move(attributes);
+  out["attributes"] = std::move(attribute_list);
   // GL_TRIANGLES without indices: the vertices in index order.
   Json vertices = Json::array();
   for (std::uint32_t index : mesh.indices) {
