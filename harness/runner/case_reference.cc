@@ -40,7 +40,9 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
   }
   Result<reference::EffectSet> effects = Fail("no effects");
   if (build.effects) {
-    effects = *build.effects - reference::EffectSet{reference::Effect::kDepthTest};
+    effects = reference::ImplementedEffects(binding.model);
+    if (!effects) return std::unexpected(effects.error());
+    *effects = (*effects & *build.effects) - reference::EffectSet{reference::Effect::kDepthTest};
     if (spec.scene.depth_test) effects->Add(reference::Effect::kDepthTest);
   } else {
     effects = CaseEffects(spec, binding);

@@ -42,7 +42,8 @@ struct CaseReferenceOptions {
   // the interface drawn, which is right for a caller that compiles the binding's own shader.
   const ValueMap* expected_initializers = nullptr;
   // The effects to simulate instead of CaseEffects' (the tradeoff and the benchmarks weigh
-  // whole formulas on scenes no case file declares); the depth test still as the scene says.
+  // whole formulas on scenes no case file declares): those of them the binding's model
+  // implements; the depth test still as the scene says.
   std::optional<reference::EffectSet> effects;
 };
 

@@ -6,7 +6,7 @@
 
 #include "harness/scene/mesh_builder.h"
 #include "harness/scene/quantities.h"
-#include "reference/model.h"
+#include "reference/effects.h"
 #include "reference/rasterizer.h"
 
 namespace shadecheck::tradeoff {
@@ -106,6 +106,15 @@ Scene TradeoffScene(int size, int tessellation) {
   return scene;
 }
 
+CaseSpec TradeoffCase(const ShaderBinding& binding, int size, int tessellation) {
+  CaseSpec spec;
+  spec.id = "tradeoff/" + binding.name;
+  spec.shader = binding.name;
+  spec.path = binding.path;
+  spec.scene = TradeoffScene(size, tessellation);
+  return spec;
+}
+
 Result<ModelDraw> PrepareDraw(const ShaderBinding& binding, const ShaderInterface& interface,
                               int size, int tessellation) {
   if (std::find(kShadingModels.begin(), kShadingModels.end(), binding.name) ==
@@ -113,30 +122,21 @@ Result<ModelDraw> PrepareDraw(const ShaderBinding& binding, const ShaderInterfac
     return Fail("tradeoff: shader '" + binding.name + "' is not a shading model it compares");
   }
   ModelDraw draw;
-  draw.scene = TradeoffScene(size, tessellation);
-  const Object& object = draw.scene.objects.front();
-  const ValueMap quantities = ComputeQuantities(draw.scene, object);
-  CaseSpec spec;
-  spec.id = "tradeoff/" + binding.name;
-  spec.shader = binding.name;
-  spec.path = binding.path;
-  spec.scene = draw.scene;
-  auto uniforms = ResolveUniforms(binding, interface, spec, quantities);
-  if (!uniforms) return std::unexpected(uniforms.error());
-  for (const auto& [name, value] : quantities) {
-    uniforms->reference["scene." + name] = value.RoundedToFloat();
-  }
-  for (const InputInfo& input : interface.inputs) {
-    const auto attribute = binding.attributes.find(input.name);
-    if (attribute == binding.attributes.end()) {
-      return Fail(binding.path + ": vertex input '" + input.name +
-                  "' has no entry in [attributes]");
-    }
-    draw.attributes.push_back({input.location, attribute->second});
-  }
-  draw.mesh = BuildMesh(object.quad);
+  draw.spec = TradeoffCase(binding, size, tessellation);
+  // Every term of each formula: the shading models are compared whole.
+  auto built = BuildCaseReference(
+      binding, interface, draw.spec,
+      {.expected_initializers = nullptr, .effects = reference::EffectSet::All()});
+  if (!built) return std::unexpected(built.error());
+  draw.reference = std::move(*built);
+  auto attributes = BindAttributes(binding, interface);
+  if (!attributes) return std::unexpected(attributes.error());
+  draw.attributes = std::move(*attributes);
+  const Object& object = draw.spec.scene.objects.front();
+  const ValueMap quantities = ComputeQuantities(draw.spec.scene, object);
   if (IsSuperBible(binding.name)) {
-    auto lighting = SuperBibleFrom(uniforms->reference, binding.name == "gouraud");
+    auto lighting =
+        SuperBibleFrom(draw.reference.reference_uniforms.front(), binding.name == "gouraud");
     if (!lighting) return std::unexpected(lighting.error());
     draw.lighting = *lighting;
   } else {
@@ -144,27 +144,21 @@ Result<ModelDraw> PrepareDraw(const ShaderBinding& binding, const ShaderInterfac
   }
   if (binding.name == "flat") {
     const glm::dmat4 model_view = quantities.at("model_view").AsMat4();
-    for (Vertex& vertex : draw.mesh.vertices) {
+    for (Vertex& vertex : draw.reference.meshes.front().vertices) {
       const SurfacePoint p =
           CapSurfacePoint(object.quad, model_view, vertex.position.x, vertex.position.y);
       vertex.color = glm::vec4(Shade(draw.lighting, p.position, p.normal));
     }
   }
-  draw.program_uniforms = std::move(uniforms->program);
-  draw.reference_uniforms = std::move(uniforms->reference);
   return draw;
 }
 
-Result<ErrorStats> ReferenceError(const ModelDraw& draw, const ShaderBinding& binding,
-                                  const IdealImage& ideal) {
-  auto model = reference::MakeModel(binding.model, draw.reference_uniforms);
-  if (!model) return std::unexpected(model.error());
-  reference::ReferenceImage image =
-      reference::ClearedImage(draw.scene.width, draw.scene.height, draw.scene.clear_color);
-  if (auto drawn = reference::Draw(**model, draw.mesh, image); !drawn) {
-    return std::unexpected(drawn.error());
-  }
-  return ErrorAgainstIdeal(ideal, std::span<const glm::dvec4>(image.rgba));
+Result<ErrorStats> ReferenceError(const ModelDraw& draw, const IdealImage& ideal) {
+  reference::DrawState state = draw.reference.state;
+  state.bands = false;  // the double value alone
+  auto image = DrawCaseReference(draw.reference, draw.spec, state);
+  if (!image) return std::unexpected(image.error());
+  return ErrorAgainstIdeal(ideal, std::span<const glm::dvec4>(image->rgba));
 }
 
 std::vector<SweepPoint> DefaultSweepPoints(bool quick) {
@@ -196,13 +190,14 @@ Result<std::vector<SweepRow>> RunSweep(const Suite& suite, const SweepOptions& o
 
     std::map<int, IdealImage> ideals;  // by size: the lighting does not depend on tessellation
     for (const SweepPoint& point : options.points) {
-      auto draw = PrepareDraw(binding->second, compiled->interface, point.size, point.tessellation);
+      const auto draw =
+          PrepareDraw(binding->second, compiled->interface, point.size, point.tessellation);
       if (!draw) {
         renderer.UnloadProgram(*handle);
         return std::unexpected(draw.error());
       }
       if (!ideals.contains(point.size)) {
-        auto ideal = RenderIdeal(draw->scene, draw->lighting);
+        auto ideal = RenderIdeal(draw->spec.scene, draw->lighting);
         if (!ideal) {
           renderer.UnloadProgram(*handle);
           return std::unexpected(ideal.error());
@@ -212,9 +207,8 @@ Result<std::vector<SweepRow>> RunSweep(const Suite& suite, const SweepOptions& o
       FrameSetup frame;
       frame.width = point.size;
       frame.height = point.size;
-      frame.clear_color = draw->scene.clear_color;
-      const std::vector<DrawCall> calls = {
-          DrawCall{&draw->mesh, draw->program_uniforms, draw->attributes}};
+      frame.clear_color = draw->spec.scene.clear_color;
+      const std::vector<DrawCall> calls = DrawCallsOf(draw->reference, draw->attributes);
       auto image = renderer.Render(*handle, frame, calls);  // also warms the caches up
       if (!image) {
         renderer.UnloadProgram(*handle);
@@ -235,7 +229,7 @@ Result<std::vector<SweepRow>> RunSweep(const Suite& suite, const SweepOptions& o
       row.shader = shader;
       row.size = point.size;
       row.tessellation = point.tessellation;
-      row.triangles = static_cast<std::int64_t>(draw->mesh.indices.size() / 3);
+      row.triangles = static_cast<std::int64_t>(draw->reference.meshes.front().indices.size() / 3);
       row.render_seconds = Median(seconds);
       row.error = ErrorAgainstIdeal(ideals.at(point.size), std::span<const float>(*image));
       rows.push_back(row);

@@ -19,6 +19,7 @@
 #include "harness/core/result.h"
 #include "harness/core/value.h"
 #include "harness/render/renderer.h"
+#include "harness/runner/case_reference.h"
 #include "harness/runner/runner.h"
 #include "harness/tradeoff/ideal_reference.h"
 
@@ -38,26 +39,28 @@ inline constexpr double kCapAmplitude = 0.6;
 /// power-of-two size, so the mesh and the ideal cover the same pixels.
 Scene TradeoffScene(int size, int tessellation);
 
-/// The GPU's draw of one shading model and the ideal it approximates.
+/// The tradeoff's draw as a case of no file: TradeoffScene(size, tessellation) under the id
+/// "tradeoff/NAME", read by `binding`'s shader, with no overrides and no [reference] options.
+CaseSpec TradeoffCase(const ShaderBinding& binding, int size, int tessellation);
+
+/// One shading model's draw (the GPU's and the reference's) and the ideal it approximates.
 struct ModelDraw {
-  Scene scene;
-  Mesh mesh;
-  ValueMap program_uniforms;    // what the GPU receives
-  ValueMap reference_uniforms;  // what the reference model reads (with "scene.*" quantities)
+  CaseSpec spec;            // TradeoffCase
+  CaseReference reference;  // its one object: mesh, model, uniforms (BuildCaseReference)
   std::vector<AttributeBinding> attributes;
   Lighting lighting;  // the formula the ideal evaluates
 };
 
-/// Builds `binding`'s draw of TradeoffScene(size, tessellation). Flat's lecture shader only
-/// passes a colour on: its vertex colours are the point-light formula at each vertex (in double).
-/// Fails if the shader is none of kShadingModels or a uniform cannot be resolved.
+/// Builds `binding`'s draw of TradeoffCase(binding, size, tessellation), simulating every effect
+/// of the shader's formula. Flat's lecture shader only passes a colour on: its vertex colours are
+/// the point-light formula at each vertex (in double). Fails if the shader is none of
+/// kShadingModels or a uniform cannot be resolved.
 Result<ModelDraw> PrepareDraw(const ShaderBinding& binding, const ShaderInterface& interface,
                               int size, int tessellation);
 
 /// The reference's own image of `draw` (reference/, the tessellated mesh, in double) against the
 /// ideal: how much of the error is the shading model's, not the GPU's.
-Result<ErrorStats> ReferenceError(const ModelDraw& draw, const ShaderBinding& binding,
-                                  const IdealImage& ideal);
+Result<ErrorStats> ReferenceError(const ModelDraw& draw, const IdealImage& ideal);
 
 /// One (image size, tessellation) of the sweep.
 struct SweepPoint {

@@ -37,9 +37,9 @@ Loaded Load(const std::string& shader) {
 double ReferenceRmse(const Loaded& loaded, int tessellation) {
   auto draw = PrepareDraw(loaded.binding, loaded.program.interface, 64, tessellation);
   EXPECT_TRUE(draw) << draw.error().message;
-  auto ideal = RenderIdeal(draw->scene, draw->lighting);
+  auto ideal = RenderIdeal(draw->spec.scene, draw->lighting);
   EXPECT_TRUE(ideal) << ideal.error().message;
-  auto error = ReferenceError(*draw, loaded.binding, *ideal);
+  auto error = ReferenceError(*draw, *ideal);
   EXPECT_TRUE(error) << error.error().message;
   return error->rmse;
 }
@@ -67,11 +67,12 @@ TEST(Sweep, FlatColoursAreThePointFormulaAtEachVertex) {
   const Loaded loaded = Load("flat");
   auto draw = PrepareDraw(loaded.binding, loaded.program.interface, 32, 2);
   ASSERT_TRUE(draw) << draw.error().message;
-  ASSERT_EQ(draw->mesh.vertices.size(), 9u);
+  ASSERT_EQ(draw->reference.meshes.front().vertices.size(), 9u);
   // The centre vertex lies on the eye axis at the origin; the point formula there, in float.
   const glm::dvec4 centre = Shade(draw->lighting, {0.0, 0.0, -3.0}, {0.0, 0.0, 1.0});
-  EXPECT_FLOAT_EQ(draw->mesh.vertices[4].color.r, static_cast<float>(centre.r));
-  EXPECT_NE(draw->mesh.vertices[0].color.r, draw->mesh.vertices[4].color.r);
+  EXPECT_FLOAT_EQ(draw->reference.meshes.front().vertices[4].color.r, static_cast<float>(centre.r));
+  EXPECT_NE(draw->reference.meshes.front().vertices[0].color.r,
+            draw->reference.meshes.front().vertices[4].color.r);
 }
 
 TEST(Sweep, RejectsAShaderItDoesNotCompare) {
