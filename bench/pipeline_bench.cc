@@ -29,9 +29,9 @@
 #include "harness/compare/comparator.h"
 #include "harness/compile/compiler.h"
 #include "harness/render/renderer.h"
+#include "harness/runner/case_reference.h"
 #include "harness/tradeoff/ideal_reference.h"
 #include "harness/tradeoff/sweep.h"
-#include "reference/model.h"
 #include "reference/rasterizer.h"
 
 namespace shadecheck::bench {
@@ -47,8 +47,7 @@ struct Setup {
   CompiledProgram program;
   ProgramHandle handle = 0;
   ShaderBinding binding;
-  tradeoff::ModelDraw draw;
-  std::unique_ptr<reference::ShaderModel> model;
+  tradeoff::ModelDraw draw;          // the GPU's draw and the reference's model
   reference::ReferenceImage banded;  // the reference with bands, for BM_Compare
   std::vector<float> actual;         // the GPU's image, for BM_Compare
 };
@@ -71,8 +70,7 @@ FrameSetup Frame() {
 
 void BM_Render(benchmark::State& state) {
   Setup& s = *the_setup;
-  const std::vector<DrawCall> calls = {
-      DrawCall{&s.draw.mesh, s.draw.program_uniforms, s.draw.attributes}};
+  const std::vector<DrawCall> calls = DrawCallsOf(s.draw.reference, s.draw.attributes);
   for (auto _ : state) {
     auto pixels = s.renderer->Render(s.handle, Frame(), calls);
     if (!pixels) state.SkipWithError(pixels.error().message.c_str());
@@ -83,12 +81,10 @@ void BM_Render(benchmark::State& state) {
 
 void BM_Reference(benchmark::State& state, bool bands) {
   Setup& s = *the_setup;
-  reference::DrawState draw_state;
+  reference::DrawState draw_state = s.draw.reference.state;
   draw_state.bands = bands;
   for (auto _ : state) {
-    reference::ReferenceImage image =
-        reference::ClearedImage(kImageSize, kImageSize, glm::dvec4(0));
-    auto drawn = reference::Draw(*s.model, s.draw.mesh, image, draw_state);
+    auto drawn = DrawCaseReference(s.draw.reference, s.draw.spec, draw_state);
     benchmark::DoNotOptimize(drawn);
     benchmark::ClobberMemory();
   }
@@ -98,7 +94,7 @@ void BM_Reference(benchmark::State& state, bool bands) {
 void BM_Ideal(benchmark::State& state) {
   Setup& s = *the_setup;
   for (auto _ : state) {
-    auto ideal = tradeoff::RenderIdeal(s.draw.scene, s.draw.lighting);
+    auto ideal = tradeoff::RenderIdeal(s.draw.spec.scene, s.draw.lighting);
     benchmark::DoNotOptimize(ideal);
   }
   PerPixel(state);
@@ -135,17 +131,10 @@ std::optional<std::string> Prepare(Setup& s) {
   auto draw = tradeoff::PrepareDraw(s.binding, s.program.interface, kImageSize, kTessellation);
   if (!draw) return draw.error().message;
   s.draw = std::move(*draw);
-  auto model = reference::MakeModel(s.binding.model, s.draw.reference_uniforms);
-  if (!model) return model.error().message;
-  s.model = std::move(*model);
-  s.banded = reference::ClearedImage(kImageSize, kImageSize, glm::dvec4(0));
-  reference::DrawState banded;
-  banded.bands = true;
-  if (auto drawn = reference::Draw(*s.model, s.draw.mesh, s.banded, banded); !drawn) {
-    return drawn.error().message;
-  }
-  const std::vector<DrawCall> calls = {
-      DrawCall{&s.draw.mesh, s.draw.program_uniforms, s.draw.attributes}};
+  auto banded = DrawCaseReference(s.draw.reference, s.draw.spec, s.draw.reference.state);
+  if (!banded) return banded.error().message;
+  s.banded = std::move(*banded);
+  const std::vector<DrawCall> calls = DrawCallsOf(s.draw.reference, s.draw.attributes);
   auto actual = s.renderer->Render(s.handle, Frame(), calls);
   if (!actual) return actual.error().message;
   s.actual = std::move(*actual);

@@ -45,11 +45,11 @@
 #include <glm/glm.hpp>
 
 #include "harness/cases/binding.h"
+#include "harness/cases/case_file.h"
+#include "harness/compile/compiler.h"
 #include "harness/core/mesh.h"
 #include "harness/core/result.h"
-#include "harness/core/value.h"
-#include "harness/scene/mesh_builder.h"
-#include "harness/scene/quantities.h"
+#include "harness/runner/case_reference.h"
 #include "harness/scene/scene.h"
 #include "reference/model.h"
 #include "reference/rasterizer.h"
@@ -100,23 +100,6 @@ Scene BenchScene() {
   return scene;
 }
 
-/// The shader's own initialiser of `uniform`, for binding entries "initializer" (copied from the
-/// GLSL text of shaders/NAME.*); nullopt if the shader has none listed here.
-std::optional<Value> Initializer(std::string_view shader, std::string_view uniform) {
-  if (shader == "gouraud" || shader == "phong") {
-    if (uniform == "light_pos") return Value::Vec3({100.0, 100.0, 100.0});
-    if (uniform == "diffuse_albedo") return Value::Vec3({0.5, 0.2, 0.7});
-    if (uniform == "specular_albedo") return Value::Vec3(glm::dvec3(0.7));
-    if (uniform == "specular_power") return Value::Float(128.0);
-  }
-  if (shader == "gouraud" && uniform == "ambient") return Value::Vec3(glm::dvec3(0.1));
-  if (shader == "fog") {
-    if (uniform == "enable_fog") return Value::Int(1);
-    if (uniform == "fog_color") return Value::Vec4({0.7, 0.8, 0.9, 0.0});
-  }
-  return std::nullopt;
-}
-
 /// One model's scene, mesh and reference model.
 struct ModelSetup {
   std::string name;    // the benchmark's label: the model's name, or an effect step's
@@ -126,46 +109,36 @@ struct ModelSetup {
   std::unique_ptr<reference::ShaderModel> model;
 };
 
-/// The setup of shader `shader`: its binding file's uniforms resolved from the scene's
-/// quantities (or the shader's initialisers), rounded to float, plus every quantity as
-/// "scene.NAME", as the runner gives them.
-Result<ModelSetup> MakeSetup(std::string_view shader,
+/// The setup of shader `shader` (shaders/NAME.toml, its own GLSL compiled by `compiler` for its
+/// interface and initialisers) drawing BenchScene() as `run` draws a case, simulating `effects`.
+Result<ModelSetup> MakeSetup(const Compiler& compiler, std::string_view shader,
                              reference::EffectSet effects = reference::EffectSet::All(),
                              std::string_view label = {}) {
   ModelSetup setup;
   setup.name = std::string(label.empty() ? shader : label);
   setup.shader = std::string(shader);
   setup.scene = BenchScene();
-  const Object& object = setup.scene.objects.front();
 
-  const std::filesystem::path file =
-      std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders" / (setup.shader + ".toml");
-  auto binding = LoadBinding(file);
+  const std::filesystem::path shaders = std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders";
+  auto binding = LoadBinding(shaders / (setup.shader + ".toml"));
   if (!binding) return std::unexpected(binding.error());
+  const auto vertex = ReadStage((shaders / binding->vertex_file).string());
+  if (!vertex) return std::unexpected(vertex.error());
+  const auto fragment = ReadStage((shaders / binding->fragment_file).string());
+  if (!fragment) return std::unexpected(fragment.error());
+  const auto program = compiler.Compile(*vertex, *fragment);
+  if (!program) return std::unexpected(program.error());
 
-  const ValueMap quantities = ComputeQuantities(setup.scene, object);
-  ValueMap uniforms;
-  for (const auto& [uniform, quantity] : binding->uniforms) {
-    if (quantity == kInitializer) {
-      const std::optional<Value> value = Initializer(shader, uniform);
-      if (!value)
-        return Fail(setup.shader + ": no initialiser known for uniform '" + uniform + "'");
-      uniforms[uniform] = value->RoundedToFloat();
-      continue;
-    }
-    const auto found = quantities.find(quantity);
-    if (found == quantities.end()) {
-      return Fail(setup.shader + ": uniform '" + uniform + "' is bound to '" + quantity +
-                  "', which the scene does not define");
-    }
-    uniforms[uniform] = found->second.RoundedToFloat();
-  }
-  for (const auto& [name, value] : quantities) uniforms["scene." + name] = value.RoundedToFloat();
-
-  auto model = reference::MakeModel(binding->model, uniforms, {}, effects);
-  if (!model) return std::unexpected(model.error());
-  setup.model = std::move(*model);
-  setup.mesh = BuildMesh(object.quad);
+  CaseSpec spec;
+  spec.id = "reference_bench/" + setup.name;
+  spec.shader = setup.shader;
+  spec.path = binding->path;
+  spec.scene = setup.scene;
+  auto built = BuildCaseReference(*binding, program->interface, spec,
+                                  {.expected_initializers = nullptr, .effects = effects});
+  if (!built) return std::unexpected(built.error());
+  setup.model = std::move(built->models.front());
+  setup.mesh = std::move(built->meshes.front());
   return setup;
 }
 
@@ -429,9 +402,10 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;
 
+  const shadecheck::Compiler compiler;
   std::vector<ModelSetup> setups;
   for (std::string_view name : kModels) {
-    auto setup = MakeSetup(name);
+    auto setup = MakeSetup(compiler, name);
     if (!setup) {
       std::fprintf(stderr, "reference_bench: %s\n", setup.error().message.c_str());
       return 1;
@@ -440,7 +414,7 @@ int main(int argc, char** argv) {
   }
   const std::size_t model_count = setups.size();
   for (const EffectStep& step : EffectSteps()) {
-    auto setup = MakeSetup(step.model, step.effects, step.label);
+    auto setup = MakeSetup(compiler, step.model, step.effects, step.label);
     if (!setup) {
       std::fprintf(stderr, "reference_bench: %s\n", setup.error().message.c_str());
       return 1;
