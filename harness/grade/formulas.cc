@@ -18,6 +18,8 @@ bool Accepts(std::span<const std::string> accepted, std::string_view name) {
 
 std::span<const std::string_view> FormulaNames() { return kFormulaNames; }
 
+std::vector<std::string> DefaultFormulas() { return {kFormulaNames.begin(), kFormulaNames.end()}; }
+
 std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& binding,
                                      std::span<const std::string> accepted) {
   CaseSpec lecture = spec;
@@ -39,10 +41,6 @@ std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& 
   };
   if (Accepts(accepted, kLectureFormula)) add(kLectureFormula, {}, lecture);
   if (!Accepts(accepted, kFixedFormula)) return formulas;
-  if (binding.corrections.empty() && !spec.expect_xfail) {
-    if (formulas.empty()) add(kLectureFormula, {}, lecture);  // no defect: the lecture's is right
-    return formulas;
-  }
 
   // Every non-empty combination of the corrections, fewest first, then in binding order.
   const std::vector<std::pair<std::string, std::string>> corrections(binding.corrections.begin(),

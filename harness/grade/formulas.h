@@ -21,6 +21,9 @@ inline constexpr std::string_view kFixedFormula = "fixed";
 /// The formula names a rubric may accept, in the order they are tried.
 std::span<const std::string_view> FormulaNames();
 
+/// What a shader accepts when the rubric does not say: every formula, in FormulaNames' order.
+std::vector<std::string> DefaultFormulas();
+
 /// One formula a case is judged by.
 struct CaseFormula {
   std::string name;                      // kLectureFormula or kFixedFormula

@@ -136,7 +136,7 @@ std::vector<std::string> AcceptedFormulas(const Rubric& rubric, std::string_view
   for (const FormulaRule& rule : rubric.formulas) {
     if (Matches(rule.glob, name)) return rule.formulas;
   }
-  return {std::string(kLectureFormula), std::string(kFixedFormula)};
+  return DefaultFormulas();
 }
 
 Rubric OnePointEach(const std::vector<std::string>& case_ids) {

@@ -6,7 +6,6 @@
 #include <map>
 #include <optional>
 #include <regex>
-#include <sstream>
 #include <string>
 
 #include "harness/grade/feedback.h"
@@ -55,15 +54,10 @@ std::string LocateInSubmission(const Suite& suite, const CaseSpec& spec,
   if (!std::regex_search(message, match, kUniform)) return message;
   const auto binding = suite.bindings.find(spec.shader);
   if (binding == suite.bindings.end()) return message;
-  const std::regex declaration("\\buniform\\s+\\w+\\s+" + match[1].str() + "\\b");
   for (const std::string& file : {binding->second.vertex_file, binding->second.fragment_file}) {
     const std::filesystem::path path = suite.shader_sources / file;
-    std::istringstream in(TextOf(path));
-    std::string line;
-    for (int number = 1; std::getline(in, line); ++number) {
-      if (std::regex_search(line, declaration)) {
-        return path.string() + ":" + std::to_string(number) + ": error: " + message;
-      }
+    if (const int line = UniformDeclarationLine({path.string(), TextOf(path)}, match[1].str())) {
+      return path.string() + ":" + std::to_string(line) + ": error: " + message;
     }
   }
   return message;
@@ -126,13 +120,9 @@ class InterfaceCheck {
   // Whether the stage sources the submission is graded with declare uniform `name` (one left
   // unused, which the compiler drops, is the submission's choice).
   bool Declares(const ShaderBinding& b, const std::string& name) const {
-    const std::regex declaration("\\buniform\\s+\\w+\\s+" + name + "\\b");
     for (const std::string& file : {b.vertex_file, b.fragment_file}) {
-      std::istringstream in(TextOf(FindSource(suite_, file)));
-      std::string line;
-      while (std::getline(in, line)) {
-        if (std::regex_search(line, declaration)) return true;
-      }
+      const std::filesystem::path path = FindSource(suite_, file);
+      if (UniformDeclarationLine({path.string(), TextOf(path)}, name) > 0) return true;
     }
     return false;
   }
@@ -146,8 +136,7 @@ class InterfaceCheck {
 // The formulas `options` accepts for `shader`.
 std::vector<std::string> AcceptedFor(const WorkerOptions& options, const std::string& shader) {
   const auto found = options.formulas.find(shader);
-  if (found != options.formulas.end()) return found->second;
-  return {std::string(kLectureFormula), std::string(kFixedFormula)};
+  return found != options.formulas.end() ? found->second : DefaultFormulas();
 }
 
 // A case's result under grade, and the formula's case it was judged by.
@@ -157,15 +146,15 @@ struct Judged {
 };
 
 // `spec` judged by each formula the grader accepts, in order, until one passes: that result,
-// naming the formula; else the first formula's, which the feedback then describes.
-Judged JudgeByFormulas(Runner& runner, const Suite& suite, const CaseSpec& spec,
+// naming the formula; else the first formula's, which the feedback then describes. `one` is the
+// suite the case runs in alone (its cases are replaced).
+Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
                        const WorkerOptions& options) {
   std::vector<CaseFormula> formulas;
-  if (const auto binding = suite.bindings.find(spec.shader); binding != suite.bindings.end()) {
+  if (const auto binding = one.bindings.find(spec.shader); binding != one.bindings.end()) {
     formulas = FormulasFor(spec, binding->second, AcceptedFor(options, spec.shader));
   }
   if (formulas.empty()) formulas.push_back({std::string(kLectureFormula), {}, spec});
-  Suite one = suite;
   std::optional<Judged> first;
   for (CaseFormula& formula : formulas) {
     one.cases = {formula.spec};
@@ -202,9 +191,10 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
   InterfaceCheck interface(compiler, suite, options.lecture_sources);
   runner.set_initializers_graded(options.initializers_graded);
   Suite one = suite;
+  one.cases.clear();  // each case runs alone in it
   for (const CaseSpec& case_spec : suite.cases) {
     LimitCpu(options.cpu_seconds);
-    auto [result, spec] = JudgeByFormulas(runner, suite, case_spec, options);
+    auto [result, spec] = JudgeByFormulas(runner, one, case_spec, options);
     one.cases = {spec};
     if (result.status == CaseStatus::kError) {
       result.message = LocateInSubmission(suite, spec, result.message);

@@ -38,10 +38,12 @@ bool HasDefinedPixel(const reference::ReferenceImage& image, int grid = 1);
 Result<bool> CaseIsDefined(const CaseReference& case_reference, const CaseSpec& spec);
 
 /// Checks `cases` of `suite` on `threads` threads (>= 1), the reference alone, each shader
-/// compiled once from the suite's sources: fails with the first case in order that is not
-/// informational and has no defined pixel, `path:line:col: no pixel of this case is defined`
-/// at the [uniforms] value without which it would have one (else line 1). A case whose shader
-/// does not compile or whose reference cannot be built passes here: running it reports that.
+/// compiled once from its binding's own files (the lecture's, whatever folder the run takes its
+/// shaders from: whether a case has a defined pixel is the case's property): fails with the first
+/// case in order that is not informational and has no defined pixel, `path:line:col: no pixel of
+/// this case is defined` at the [uniforms] value without which it would have one (else line 1). A
+/// case whose shader does not compile or whose reference cannot be built passes here: running it
+/// reports that.
 Result<void> CheckCasesDefined(const Suite& suite, const Compiler& compiler,
                                const std::vector<CaseSpec>& cases, int threads);
 

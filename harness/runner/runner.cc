@@ -292,8 +292,7 @@ struct Runner::PreparedCase {
   std::optional<CaseResult> error;  // set if the case erred before it could be judged
   const Program* program = nullptr;
   CaseReference case_reference;    // its meshes never move once the draws point into them
-  std::vector<std::string> notes;  // CaseResult::notes: the changed initialisers
-  std::vector<std::string> changed_uniforms;  // their uniforms
+  std::vector<std::string> notes;  // CaseResult::notes: case_reference's changed initialisers
   std::vector<DrawCall> draws;
   FrameSetup frame;
   Result<reference::ReferenceImage> expected = Fail("reference not computed");
@@ -354,7 +353,6 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
   p.case_reference.state.bands = precision_.bands;
   for (const ChangedInitializer& changed : p.case_reference.changed_initializers) {
     p.notes.push_back(InitializerNote(changed, *program.compiled, own->vertex, own->fragment));
-    p.changed_uniforms.push_back(changed.uniform);
   }
   p.draws = DrawCallsOf(p.case_reference, *attributes);
 
@@ -473,12 +471,14 @@ CaseResult Runner::Finish(PreparedCase& p) {
     result.message = DisagreementMessage(frontends_, *disagreement);
   }
   result.notes = std::move(p.notes);
-  if (initializers_graded_ && !p.changed_uniforms.empty() &&
+  const std::vector<ChangedInitializer>& changed = p.case_reference.changed_initializers;
+  if (initializers_graded_ && !changed.empty() &&
       (result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail)) {
     result.status = CaseStatus::kFail;
     std::string uniforms;
-    for (const std::string& u : p.changed_uniforms)
-      uniforms += (uniforms.empty() ? "'" : ", '") + u + "'";
+    for (const ChangedInitializer& c : changed) {
+      uniforms += (uniforms.empty() ? "'" : ", '") + c.uniform + "'";
+    }
     result.message = "the shader initialises " + uniforms +
                      " otherwise than the lecture, and the rubric grades initialisers (" +
                      result.notes.front() + ")";
