@@ -15,6 +15,8 @@ include(cmake/shadecheck_warnings.cmake)
 
 # Every dependency is a Debian 12 package; scripts/deps installs them.
 find_package(PkgConfig REQUIRED)
+# glslang's CMake package names Threads::Threads without finding it.
+find_package(Threads REQUIRED)
 find_package(SPIRV-Tools REQUIRED)
 find_package(SPIRV-Tools-opt REQUIRED)
 find_package(glslang REQUIRED)
