@@ -36,6 +36,7 @@ if(NOT SHADECHECK_GLCOREARB_DIR)
   message(FATAL_ERROR "GL/glcorearb.h not found: install libgl-dev")
 endif()
 
+add_subdirectory(core)
 add_subdirectory(reference)
 add_subdirectory(harness)
 

@@ -1,7 +1,4 @@
 # One library per pipeline stage; the runner sequences them, the CLI owns stdout and exit codes.
-shadecheck_module(shadecheck_core core)
-target_link_libraries(shadecheck_core PUBLIC glm::glm)
-
 shadecheck_module(shadecheck_scene scene)
 target_link_libraries(shadecheck_scene PUBLIC shadecheck_core)
 

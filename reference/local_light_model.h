@@ -8,8 +8,8 @@
 
 #include <glm/glm.hpp>
 
-#include "harness/core/result.h"
-#include "harness/core/value.h"
+#include "core/result.h"
+#include "core/value.h"
 #include "reference/interval.h"
 #include "reference/lighting.h"
 #include "reference/lighting_variant.h"

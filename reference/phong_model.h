@@ -5,8 +5,8 @@
 
 #include <memory>
 
-#include "harness/core/result.h"
-#include "harness/core/value.h"
+#include "core/result.h"
+#include "core/value.h"
 #include "reference/model.h"
 
 namespace shadecheck::reference {

@@ -9,8 +9,8 @@
 
 #include <glm/glm.hpp>
 
-#include "harness/core/mesh.h"
-#include "harness/core/result.h"
+#include "core/mesh.h"
+#include "core/result.h"
 #include "reference/image.h"
 #include "reference/model.h"
 

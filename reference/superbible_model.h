@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "harness/core/mesh.h"
+#include "core/mesh.h"
 #include "reference/interval.h"
 #include "reference/lighting.h"
 #include "reference/uniform_reader.h"

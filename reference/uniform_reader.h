@@ -10,8 +10,8 @@
 
 #include <glm/glm.hpp>
 
-#include "harness/core/result.h"
-#include "harness/core/value.h"
+#include "core/result.h"
+#include "core/value.h"
 #include "reference/effects.h"
 #include "reference/model.h"
 

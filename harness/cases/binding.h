@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "harness/core/mesh.h"
-#include "harness/core/result.h"
+#include "core/mesh.h"
+#include "core/result.h"
 
 namespace shadecheck {
 

@@ -22,11 +22,6 @@
 #include "harness/cases/expectations.h"
 #include "harness/cases/toml_fields.h"
 
-// Returns the error of a Result<void> expression from the enclosing function.
-#define SHADECHECK_RETURN_IF_ERROR(expr)                     \
-  if (auto shadecheck_status_ = (expr); !shadecheck_status_) \
-  return std::unexpected(std::move(shadecheck_status_.error()))
-
 namespace shadecheck {
 namespace {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "harness/cases/binding.h"
-#include "harness/core/result.h"
-#include "harness/core/value.h"
+#include "core/result.h"
+#include "core/value.h"
 #include "harness/scene/scene.h"
 #include "reference/model.h"
 

@@ -11,7 +11,7 @@
 
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
-#include "harness/core/result.h"
+#include "core/result.h"
 
 namespace shadecheck {
 

@@ -9,7 +9,7 @@
 
 #include <toml++/toml.h>
 
-#include "harness/core/result.h"
+#include "core/result.h"
 
 namespace shadecheck {
 

@@ -8,7 +8,7 @@
 
 #include "harness/compile/shader_interface.h"
 #include "harness/compile/stage_file.h"
-#include "harness/core/result.h"
+#include "core/result.h"
 
 namespace shadecheck {
 

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "harness/core/value.h"
+#include "core/value.h"
 
 namespace shadecheck {
 

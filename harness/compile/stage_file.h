@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "harness/core/result.h"
+#include "core/result.h"
 
 namespace shadecheck {
 

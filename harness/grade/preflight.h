@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "harness/cases/case_file.h"
-#include "harness/core/result.h"
+#include "core/result.h"
 #include "harness/grade/grader.h"
 
 namespace shadecheck {

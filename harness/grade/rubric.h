@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "harness/cases/binding.h"
-#include "harness/core/result.h"
+#include "core/result.h"
 #include "harness/runner/case_result.h"
 
 namespace shadecheck {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/core/result.h"
+#include "core/result.h"
 #include "harness/runner/runner.h"
 
 namespace shadecheck {

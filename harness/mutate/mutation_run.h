@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "harness/compile/compiler.h"
-#include "harness/core/result.h"
+#include "core/result.h"
 #include "harness/mutate/mutator.h"
 #include "harness/render/renderer.h"
 #include "harness/runner/runner.h"

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "harness/core/result.h"
+#include "core/result.h"
 
 namespace shadecheck {
 

@@ -18,9 +18,9 @@
 #include <glm/glm.hpp>
 
 #include "harness/compile/compiler.h"
-#include "harness/core/mesh.h"
-#include "harness/core/result.h"
-#include "harness/core/value.h"
+#include "core/mesh.h"
+#include "core/result.h"
+#include "core/value.h"
 
 namespace shadecheck {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/core/result.h"
+#include "core/result.h"
 #include "harness/report/report.h"
 
 namespace shadecheck {

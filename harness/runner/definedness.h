@@ -11,7 +11,7 @@
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
 #include "harness/compile/compiler.h"
-#include "harness/core/result.h"
+#include "core/result.h"
 #include "harness/runner/case_reference.h"
 #include "harness/runner/runner.h"
 #include "reference/rasterizer.h"

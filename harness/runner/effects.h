@@ -8,7 +8,7 @@
 
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
-#include "harness/core/result.h"
+#include "core/result.h"
 #include "reference/effects.h"
 
 namespace shadecheck {

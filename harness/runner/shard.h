@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/core/result.h"
+#include "core/result.h"
 
 namespace shadecheck {
 

@@ -1,7 +1,7 @@
 // Tessellates a scene object's quad into the triangles both the GPU and the reference draw.
 #pragma once
 
-#include "harness/core/mesh.h"
+#include "core/mesh.h"
 #include "harness/scene/scene.h"
 
 namespace shadecheck {

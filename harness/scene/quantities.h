@@ -4,8 +4,8 @@
 #include <string_view>
 #include <vector>
 
-#include "harness/core/result.h"
-#include "harness/core/value.h"
+#include "core/result.h"
+#include "core/value.h"
 #include "harness/scene/scene.h"
 
 namespace shadecheck {

@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-#include "harness/core/result.h"
+#include "core/result.h"
 #include "harness/scene/scene.h"
 
 namespace shadecheck::tradeoff {

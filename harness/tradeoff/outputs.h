@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/core/result.h"
+#include "core/result.h"
 #include "harness/tradeoff/harness_cost.h"
 #include "harness/tradeoff/sweep.h"
 

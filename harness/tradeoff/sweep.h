@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "harness/compile/compiler.h"
-#include "harness/core/mesh.h"
-#include "harness/core/result.h"
-#include "harness/core/value.h"
+#include "core/mesh.h"
+#include "core/result.h"
+#include "core/value.h"
 #include "harness/render/renderer.h"
 #include "harness/runner/case_reference.h"
 #include "harness/runner/runner.h"

@@ -1,4 +1,4 @@
-#include "harness/core/result.h"
+#include "core/result.h"
 
 namespace shadecheck {
 

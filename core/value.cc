@@ -1,4 +1,4 @@
-#include "harness/core/value.h"
+#include "core/value.h"
 
 #include <charconv>
 

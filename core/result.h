@@ -32,3 +32,8 @@ struct SourcePos {
 std::string At(const SourcePos& where, std::string_view message);
 
 }  // namespace shadecheck
+
+/// Returns the error of a `Result<void>` expression from the enclosing function.
+#define SHADECHECK_RETURN_IF_ERROR(expr)                     \
+  if (auto shadecheck_status_ = (expr); !shadecheck_status_) \
+  return std::unexpected(std::move(shadecheck_status_.error()))
