@@ -28,14 +28,18 @@ endif()
 shadecheck_module(shadecheck_compare compare)
 target_link_libraries(shadecheck_compare PUBLIC shadecheck_reference)
 
+# What a case's run produced (CaseResult) and with which parts (Environment): the runner writes
+# them, the report and the grader read them.
+shadecheck_module(shadecheck_results results)
+target_link_libraries(shadecheck_results PUBLIC shadecheck_compare)
+
 shadecheck_module(shadecheck_report report)
-target_link_libraries(shadecheck_report PUBLIC shadecheck_compare nlohmann_json::nlohmann_json
+target_link_libraries(shadecheck_report PUBLIC shadecheck_results nlohmann_json::nlohmann_json
                                         PRIVATE PNG::PNG)
 
 shadecheck_module(shadecheck_runner runner)
 target_link_libraries(shadecheck_runner PUBLIC shadecheck_cases shadecheck_compile
-                                               shadecheck_render shadecheck_compare
-                                               shadecheck_report)
+                                               shadecheck_render shadecheck_results)
 
 shadecheck_module(shadecheck_mutate mutate)
 target_link_libraries(shadecheck_mutate PUBLIC shadecheck_runner)
@@ -46,13 +50,18 @@ shadecheck_module(shadecheck_tradeoff tradeoff)
 target_link_libraries(shadecheck_tradeoff PUBLIC shadecheck_mutate)
 target_compile_definitions(shadecheck_tradeoff PRIVATE SHADECHECK_GNUPLOT="${GNUPLOT_EXECUTABLE}")
 shadecheck_module(shadecheck_grade grade)
-target_link_libraries(shadecheck_grade PUBLIC shadecheck_runner)
+target_link_libraries(shadecheck_grade PUBLIC shadecheck_runner shadecheck_report)
+
+# What `run` and `grade` share around their cases: plan, resume, journal, report, console lines.
+shadecheck_module(shadecheck_session session)
+target_link_libraries(shadecheck_session PUBLIC shadecheck_runner shadecheck_report shadecheck_grade)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cc)
 add_executable(shadecheck ${cli_sources})
 shadecheck_warnings(shadecheck)
 target_link_libraries(shadecheck PRIVATE shadecheck_runner CLI11::CLI11)
-target_link_libraries(shadecheck PRIVATE shadecheck_mutate shadecheck_tradeoff shadecheck_grade)
+target_link_libraries(shadecheck PRIVATE shadecheck_mutate shadecheck_tradeoff shadecheck_grade
+                                         shadecheck_session)
 # The binary lives at build/shadecheck, as the README's commands say.
 set_target_properties(shadecheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(shadecheck PRIVATE

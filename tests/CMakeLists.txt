@@ -27,6 +27,7 @@ shadecheck_test(e2e shadecheck_runner)
 shadecheck_test(mutate shadecheck_mutate)
 shadecheck_test(tradeoff shadecheck_tradeoff)
 shadecheck_test(grade shadecheck_grade)
+shadecheck_test(session shadecheck_session)
 
 # The CLI tests run the real binary.
 target_compile_definitions(e2e_tests PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")

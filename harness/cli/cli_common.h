@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "harness/render/renderer.h"
+#include "harness/session/console.h"  // the exit codes
 
 namespace shadecheck {
 
@@ -45,15 +46,6 @@ inline void UseHugePages(char** argv) {
   if (::setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
   ::execv("/proc/self/exe", argv);
 }
-
-/// Exit code: everything passed (or scored) as required.
-inline constexpr int kExitPass = 0;
-/// Exit code: a case failed or erred, or a mutation score is below the minimum.
-inline constexpr int kExitFail = 1;
-/// Exit code: bad input or usage; nothing was judged.
-inline constexpr int kExitBadInput = 2;
-/// Exit code when SIGINT or SIGTERM stopped a run (128 + SIGINT, as a shell reports it).
-inline constexpr int kExitInterrupted = 130;
 
 /// Set by the first SIGINT or SIGTERM after CatchInterrupts().
 inline volatile std::sig_atomic_t g_interrupted = 0;

@@ -1,6 +1,5 @@
 #include "harness/cli/grade_command.h"
 
-#include <fnmatch.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -35,6 +34,8 @@
 #include "harness/report/journal.h"
 #include "harness/report/report_writer.h"
 #include "harness/runner/shard.h"
+#include "harness/session/console.h"
+#include "harness/session/session.h"
 
 namespace shadecheck {
 namespace {
@@ -44,51 +45,11 @@ namespace fs = std::filesystem;
 constexpr int kBarWidth = 30;  // characters of the terminal progress bar
 constexpr int kScoreDigits = 6;  // significant digits of a score line, as in the gradebook
 
-std::string Tag(CaseStatus status) {
-  std::string tag(StatusName(status));
-  std::transform(tag.begin(), tag.end(), tag.begin(), ::toupper);
-  tag.resize(std::max<std::size_t>(tag.size(), 7), ' ');
-  return tag;
-}
-
-std::string CaseLine(const SubmissionPlan& plan, const CaseResult& result) {
-  std::string line = Tag(result.status) + " " + plan.submission + "  " + result.id;
-  if (result.comparison) {
-    char metrics[96];
-    std::snprintf(metrics, sizeof metrics, "  max %.3g  over %lld",
-                  result.comparison->max_abs_error,
-                  static_cast<long long>(result.comparison->over_tolerance));
-    line += metrics;
-  }
-  if (!result.message.empty() &&
-      (result.status != CaseStatus::kPass || result.matched == kFixedFormula)) {
-    line += "\n        " + result.message;
-  }
-  return line;
-}
-
-// `N passed, N failed` and the other statuses there are.
-std::string Totals(const std::map<CaseStatus, int>& counts) {
-  const auto count = [&counts](CaseStatus s) {
-    const auto found = counts.find(s);
-    return found == counts.end() ? 0 : found->second;
-  };
-  std::string line = std::to_string(count(CaseStatus::kPass)) + " passed, " +
-                     std::to_string(count(CaseStatus::kFail)) + " failed";
-  const std::pair<CaseStatus, const char*> kOthers[] = {
-      {CaseStatus::kXfail, " xfail"},      {CaseStatus::kError, " errors"},
-      {CaseStatus::kTimeout, " timeouts"}, {CaseStatus::kCrash, " crashes"},
-      {CaseStatus::kMissing, " missing"},
-  };
-  for (const auto& [status, name] : kOthers) {
-    if (count(status) > 0) line += ", " + std::to_string(count(status)) + name;
-  }
-  return line;
-}
-
 std::string ScoreLine(const std::string& submission, const Score& score) {
+  StatusCounts counts;
+  for (const auto& [status, count] : score.counts) counts.Add(status, count);
   return "score " + submission + ": " + FormatNumber(score.earned, kScoreDigits) + " / " +
-         FormatNumber(score.possible, kScoreDigits) + "  (" + Totals(score.counts) + ")";
+         FormatNumber(score.possible, kScoreDigits) + "  (" + TotalsLine(counts) + ")";
 }
 
 // The worker's last words when it dies of a fault right after an allocation failed (errno is
@@ -126,11 +87,6 @@ void ReportFatalSignalsAfterFailedAllocations() {
   action.sa_flags = SA_ONSTACK | SA_RESETHAND;
   sigemptyset(&action.sa_mask);
   for (const int fatal : {SIGSEGV, SIGBUS, SIGABRT}) ::sigaction(fatal, &action, nullptr);
-}
-
-// The key a (submission, case) pair is known by in this command.
-std::string PairKey(const std::string& submission, const std::string& id) {
-  return submission + "\n" + id;
 }
 
 // --timeout's check: a finite number of seconds above 0 and at most kMaxCaseTimeoutSeconds.
@@ -189,15 +145,12 @@ int RunGradeCommand(const GradeArgs& args) {
   }
   Suite suite = std::move(*loaded);
   const std::vector<CaseSpec> all_cases = suite.cases;  // before --filter
-  if (!args.filter.empty()) {
-    std::erase_if(suite.cases, [&args](const CaseSpec& spec) {
-      return ::fnmatch(args.filter.c_str(), spec.id.c_str(), 0) != 0;
-    });
-    if (suite.cases.empty()) {
-      std::cerr << "error: no case matches --filter '" << args.filter << "'\n";
-      return kExitBadInput;
-    }
+  auto selected_cases = SelectCases(std::move(suite.cases), args.filter);
+  if (!selected_cases) {
+    std::cerr << selected_cases.error().message << "\n";
+    return kExitBadInput;
   }
+  suite.cases = std::move(*selected_cases);
   std::vector<std::string> ids;
   for (const CaseSpec& spec : suite.cases) ids.push_back(spec.id);
   // Before any worker starts: no case gives points for output the shader does not control.
@@ -247,16 +200,6 @@ int RunGradeCommand(const GradeArgs& args) {
   }
   const fs::path report_dir =
       args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
-  std::optional<JournalContents> journaled;
-  if (args.resume) {
-    auto read = ReadJournal(report_dir);
-    if (!read) {
-      std::cerr << read.error().message << "\n";
-      return kExitBadInput;
-    }
-    journaled = std::move(*read);
-  }
-
   std::vector<SubmissionPlan> plans;
   for (const std::string& submission : args.submissions) {
     plans.push_back(PlanSubmission(suite, submission));
@@ -270,47 +213,30 @@ int RunGradeCommand(const GradeArgs& args) {
   // The plan: every (submission, case) pair in order, image stems over all of them, then this
   // shard's slice (docs/scaling.md).
   const std::size_t per_submission = suite.cases.size();
-  std::vector<WorkItem> items;
-  std::vector<std::string> stem_names;
-  for (const SubmissionPlan& plan : plans) {
-    for (const CaseResult& result : plan.results) {
-      items.push_back(WorkItem{plan.submission, result.id});
-      stem_names.push_back(StemName(plan.submission, result.id));
-    }
+  std::vector<CaseKey> keys;
+  for (const SubmissionPlan& submission : plans) {
+    for (const CaseResult& result : submission.results) keys.push_back(KeyOf(result));
   }
-  const std::vector<std::string> stems = UniqueStems(stem_names);
-  std::vector<std::size_t> selected;
-  if (*shard) {
-    selected = ShardIndices(items, **shard);
-  } else {
-    for (std::size_t i = 0; i < items.size(); ++i) selected.push_back(i);
-  }
-  std::map<std::string, std::size_t> index_of;  // PairKey -> position in items, this run's
-  for (std::size_t i : selected)
-    index_of.emplace(PairKey(items[i].submission, items[i].case_id), i);
+  const SessionPlan plan = PlanSession(std::move(keys), *shard);
 
-  // Results so far by position in items: the journal's when resuming, then as cases finish.
-  std::vector<std::optional<ReportCase>> finished(items.size());
-  std::size_t resumed = 0;
-  if (journaled) {
-    for (ReportCase& reported : journaled->cases) {
-      const auto found = index_of.find(PairKey(reported.result.submission, reported.result.id));
-      if (found == index_of.end()) {
-        std::cerr << (report_dir / kJournalFile).string() << ": case '"
-                  << StemName(reported.result.submission, reported.result.id)
-                  << "' is not part of this run; resume with the same submissions, --cases, "
-                     "--filter and --shard\n";
-        return kExitBadInput;
-      }
-      reported.points = points_of(reported.result.id);  // the rubric as it is now
-      if (!finished[found->second]) ++resumed;
-      finished[found->second] = std::move(reported);
+  // Results so far by position in the plan: the journal's when resuming, then as cases finish.
+  std::optional<Resumed> resumed;
+  if (args.resume) {
+    auto read = ResumeSession(report_dir, plan, "submissions, --cases, --filter and --shard");
+    if (!read) {
+      std::cerr << read.error().message << "\n";
+      return kExitBadInput;
+    }
+    resumed = std::move(*read);
+    for (std::optional<ReportCase>& reported : resumed->finished) {
+      if (reported) reported->points = points_of(reported->result.id);  // the rubric as it is now
     }
   }
+  Finished finished = resumed ? std::move(resumed->finished) : Finished(plan.items.size());
   for (std::size_t p = 0; p < plans.size(); ++p) {
     KeepResults(plans[p], [&](std::size_t i) {
       const std::size_t at = p * per_submission + i;
-      return index_of.contains(PairKey(items[at].submission, items[at].case_id)) && !finished[at];
+      return plan.Find(plan.items[at]).has_value() && !finished[at];
     });
   }
 
@@ -354,48 +280,39 @@ int RunGradeCommand(const GradeArgs& args) {
   }
   std::cout << "checked: the lecture's shaders pass " << check->id << " on " << environment.renderer
             << " (" << environment.gl_version << ")\n";
-  if (journaled) {
-    if (const auto differs = EnvironmentDifference(journaled->environment, environment)) {
-      std::cerr << (report_dir / kJournalFile).string() << ": " << *differs
-                << "; grade again without --resume\n";
+  if (resumed) {
+    if (auto same = CheckResumedEnvironment(*resumed, environment, report_dir, "grade"); !same) {
+      std::cerr << same.error().message << "\n";
       return kExitBadInput;
     }
   }
 
   // The journal: the kept cases now, each finished one at once.
-  RemoveStaleTemporaries(report_dir);
-  JournalContents kept{environment, {}};
-  for (std::size_t i : selected) {
-    if (finished[i]) kept.cases.push_back(*finished[i]);
-  }
-  auto journal = JournalWriter::Create(report_dir, kept);
+  auto journal = OpenSessionJournal(report_dir, environment, plan, finished);
   if (!journal) {
     std::cerr << "error: " << journal.error().message << "\n";
     return kExitBadInput;
   }
   std::optional<Environment> other_environment;  // a worker's, unlike the preflight's
   std::optional<std::string> write_error;        // the first failure to write the report folder
-  if (resumed > 0) {
-    std::cout << "resuming: " << resumed << " of " << selected.size()
-              << " cases from the journal\n";
-  }
+  const std::size_t total = plan.selected.size();
+  std::size_t done = resumed ? resumed->count : 0;
+  if (done > 0) std::cout << ResumingLine(done, total) << "\n";
 
   const bool terminal = ::isatty(STDOUT_FILENO) != 0;
-  const std::size_t total = selected.size();
-  std::size_t done = resumed;
-  std::map<CaseStatus, int> counts;
+  StatusCounts counts;
   for (const std::optional<ReportCase>& reported : finished) {
-    if (reported) ++counts[reported->result.status];
+    if (reported) counts.Add(reported->result.status);
   }
   GradeCallbacks callbacks;
   callbacks.on_environment = [&](const Environment& worker) {
     if (EnvironmentDifference(environment, worker)) other_environment = worker;
   };
   callbacks.stop = stop;
-  callbacks.on_case = [&](const SubmissionPlan& plan, const CaseResult& result) {
-    const std::size_t i = index_of.at(PairKey(plan.submission, result.id));
+  callbacks.on_case = [&](const SubmissionPlan&, const CaseResult& result) {
+    const std::size_t i = *plan.Find(KeyOf(result));
     // Images go to the report folder now, so that the grader holds none (docs/grading.md).
-    auto images = WriteCaseImages(result, stems[i], report_dir);
+    auto images = WriteCaseImages(result, plan.stems[i], report_dir);
     if (!images && !write_error) write_error = images.error().message;
     ReportCase reported = ToReportCase(result, images ? *images : CaseImages{});
     reported.points = points_of(result.id);
@@ -406,20 +323,19 @@ int RunGradeCommand(const GradeArgs& args) {
     }
     finished[i] = std::move(reported);
     ++done;
-    ++counts[result.status];
+    counts.Add(result.status);
     if (terminal) {
       const std::size_t filled = total == 0 ? kBarWidth : done * kBarWidth / total;
       std::cout << "\r[" << std::string(filled, '#') << std::string(kBarWidth - filled, '.') << "] "
-                << done << "/" << total << "  " << Totals(counts) << "\x1b[K" << std::flush;
+                << done << "/" << total << "  " << TotalsLine(counts) << "\x1b[K" << std::flush;
     } else {
-      std::cout << CaseLine(plan, result) << std::endl;
+      std::cout << CaseLine(result, CaseLineStyle::kGrade) << std::endl;
     }
   };
   const GradeRun run = Grade(std::move(plans), config, callbacks);
   if (terminal) std::cout << "\n";
   if (run.interrupted) {
-    std::cerr << "interrupted after " << done << " of " << total
-              << " cases; continue with the same command and --resume\n";
+    std::cerr << InterruptedLine(done, total) << "\n";
     return kExitInterrupted;
   }
   if (other_environment) {
@@ -433,20 +349,13 @@ int RunGradeCommand(const GradeArgs& args) {
     return kExitBadInput;
   }
 
-  Report report;
+  // Grade reports every result it is given; a missing one is a bug, said plainly.
+  if (const auto missing = FirstMissingResult(plan, finished)) {
+    std::cerr << "error: no result for " << *missing << "\n";
+    return kExitBadInput;
+  }
+  Report report = AssembleReport(plan, finished, environment);
   report.graded = true;
-  report.environment = environment;
-  if (*shard) {
-    report.shard = ShardInfo{(*shard)->index, (*shard)->total, static_cast<int>(items.size())};
-  }
-  for (std::size_t i : selected) {
-    if (!finished[i]) {  // Grade reports every result it is given; this is a bug, said plainly
-      std::cerr << "error: no result for " << StemName(items[i].submission, items[i].case_id)
-                << "\n";
-      return kExitBadInput;
-    }
-    report.cases.push_back(std::move(*finished[i]));
-  }
   // Each submission's notes once (a changed initialiser is noted by every case it affects).
   std::map<std::string, std::set<std::string>> notes;
   for (const ReportCase& reported : report.cases) {
@@ -461,17 +370,12 @@ int RunGradeCommand(const GradeArgs& args) {
     std::cerr << "error: " << written.error().message << "\n";
     return kExitBadInput;
   }
-  std::cout << Totals(counts);
+  std::cout << TotalsLine(counts);
   if (*shard) std::cout << " (shard " << ShardName(**shard) << ")";
   std::cout << "\n";
   std::cout << "report: " << (report_dir / kReportFile).string() << "\n";
   std::cout << "gradebook: " << (report_dir / kGradebookFile).string() << "\n";
-  for (const auto& [status, count] : counts) {
-    if (status != CaseStatus::kPass && status != CaseStatus::kXfail && count > 0) {
-      return kExitFail;
-    }
-  }
-  return kExitPass;
+  return ExitCodeOf(counts);
 }
 
 int RunGradeWorkerCommand(const GradeWorkerArgs& args) {

@@ -98,23 +98,12 @@ int RunMergeCommand(const MergeArgs& args) {
     return kExitBadInput;
   }
   const StatusCounts counts = CountStatuses(*merged);
-  std::cout << "merged " << reports.size() << " reports: " << counts.passed << " passed, "
-            << counts.failed << " failed";
-  const std::pair<std::int64_t, const char*> kOthers[] = {
-      {counts.xfail, " xfail"},     {counts.disagree, " disagree"}, {counts.errors, " errors"},
-      {counts.skipped, " skipped"}, {counts.timeouts, " timeouts"}, {counts.crashes, " crashes"},
-      {counts.missing, " missing"},
-  };
-  for (const auto& [count, name] : kOthers) {
-    if (count > 0) std::cout << ", " << count << name;
-  }
+  std::cout << "merged " << reports.size() << " reports: " << TotalsLine(counts);
   std::cout << "\nreport: " << (report_dir / kReportFile).string() << "\n";
   if (merged->graded) {
     std::cout << "gradebook: " << (report_dir / kGradebookFile).string() << "\n";
   }
-  const std::int64_t unexpected = counts.failed + counts.disagree + counts.errors +
-                                  counts.timeouts + counts.crashes + counts.missing;
-  return unexpected > 0 ? kExitFail : kExitPass;
+  return ExitCodeOf(counts);
 }
 
 }  // namespace shadecheck

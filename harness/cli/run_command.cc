@@ -1,15 +1,10 @@
 #include "harness/cli/run_command.h"
 
-#include <fnmatch.h>
-
 #include <chrono>
 #include <csignal>
-#include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -28,6 +23,8 @@
 #include "harness/report/report_writer.h"
 #include "harness/runner/runner.h"
 #include "harness/runner/shard.h"
+#include "harness/session/console.h"
+#include "harness/session/session.h"
 
 namespace shadecheck {
 namespace {
@@ -39,29 +36,6 @@ std::vector<Frontend> Frontends(const std::string& frontend) {
   if (frontend == "glsl") return {Frontend::kGlsl};
   if (frontend == "both") return {Frontend::kSpirv, Frontend::kGlsl};
   return {Frontend::kSpirv};
-}
-
-std::string CaseLine(const CaseResult& result) {
-  char metrics[160] = "";
-  if (result.comparison) {
-    const CompareResult& c = *result.comparison;
-    std::snprintf(metrics, sizeof metrics, "  max %.3g  over %lld", c.max_abs_error,
-                  static_cast<long long>(c.over_tolerance));
-    if (c.ambiguous > 0 || c.undefined > 0) {
-      std::snprintf(metrics + std::strlen(metrics), sizeof metrics - std::strlen(metrics),
-                    "  ambiguous %lld  undefined %lld", static_cast<long long>(c.ambiguous),
-                    static_cast<long long>(c.undefined));
-    }
-  }
-  std::string tag = result.status == CaseStatus::kPass       ? "PASS "
-                    : result.status == CaseStatus::kXfail    ? "XFAIL"
-                    : result.status == CaseStatus::kFail     ? "FAIL "
-                    : result.status == CaseStatus::kSkip     ? "SKIP "
-                    : result.status == CaseStatus::kDisagree ? "DISAGREE"
-                                                             : "ERROR";
-  std::string line = tag + " " + result.id + metrics;
-  if (!result.message.empty()) line += "\n      " + result.message;
-  return line;
 }
 
 }  // namespace
@@ -121,17 +95,13 @@ int RunRunCommand(const RunArgs& args) {
   }
   ApplyExpectedFailures(*expectations, suite.cases);
 
-  std::vector<CaseSpec> cases;
-  for (CaseSpec& spec : suite.cases) {
-    if (args.filter.empty() || fnmatch(args.filter.c_str(), spec.id.c_str(), 0) == 0) {
-      cases.push_back(std::move(spec));
-    }
-  }
+  auto selected = SelectCases(std::move(suite.cases), args.filter);
   suite.cases.clear();
-  if (cases.empty()) {
-    std::cerr << "error: no case matches --filter '" << args.filter << "'\n";
+  if (!selected) {
+    std::cerr << selected.error().message << "\n";
     return kExitBadInput;
   }
+  const std::vector<CaseSpec> cases = std::move(*selected);
 
   // No case passes for output the shader does not control (harness/runner/definedness.h).
   if (auto defined = CheckCasesDefinedAtLoad(suite, cases); !defined) {
@@ -139,25 +109,14 @@ int RunRunCommand(const RunArgs& args) {
     return kExitBadInput;
   }
 
-  // The plan: every case's stem over the whole run, then this shard's slice of it.
-  std::vector<WorkItem> items;
-  std::vector<std::string> stem_names;
-  for (const CaseSpec& spec : cases) {
-    items.push_back(WorkItem{"", spec.id});
-    stem_names.push_back(StemName("", spec.id));
-  }
-  const std::vector<std::string> stems = UniqueStems(stem_names);
   auto shard = ResolveShard(args.shard, ProcessEnv);
   if (!shard) {
     std::cerr << shard.error().message << "\n";
     return kExitBadInput;
   }
-  std::vector<std::size_t> plan;
-  if (*shard) {
-    plan = ShardIndices(items, **shard);
-  } else {
-    for (std::size_t i = 0; i < items.size(); ++i) plan.push_back(i);
-  }
+  std::vector<CaseKey> keys;
+  for (const CaseSpec& spec : cases) keys.push_back(CaseKey{"", spec.id});
+  const SessionPlan plan = PlanSession(std::move(keys), *shard);  // plan.items[i] is cases[i]
 
   std::optional<Report> baseline;
   if (!args.baseline.empty()) {
@@ -171,26 +130,14 @@ int RunRunCommand(const RunArgs& args) {
 
   const fs::path report_dir =
       args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
-  std::map<std::string, ReportCase> resumed;
-  std::optional<Environment> journal_environment;
+  std::optional<Resumed> resumed;
   if (args.resume) {
-    auto journal = ReadJournal(report_dir);
-    if (!journal) {
-      std::cerr << journal.error().message << "\n";
+    auto read = ResumeSession(report_dir, plan, "--cases, --filter and --shard");
+    if (!read) {
+      std::cerr << read.error().message << "\n";
       return kExitBadInput;
     }
-    journal_environment = journal->environment;
-    std::map<std::string, std::size_t> planned;
-    for (std::size_t i : plan) planned.emplace(items[i].case_id, i);
-    for (ReportCase& reported : journal->cases) {
-      if (!planned.contains(reported.result.id)) {
-        std::cerr << (report_dir / kJournalFile).string() << ": case '" << reported.result.id
-                  << "' is not part of this run; resume with the same --cases, --filter and "
-                     "--shard\n";
-        return kExitBadInput;
-      }
-      resumed.insert_or_assign(reported.result.id, std::move(reported));
-    }
+    resumed = std::move(*read);
   }
 
   const int threads = args.threads > 0 ? args.threads : DefaultRunThreads();
@@ -209,29 +156,22 @@ int RunRunCommand(const RunArgs& args) {
   const Environment environment{(*renderer)->name(),        FrontendsName(frontends),
                                 (*renderer)->gl_renderer(), (*renderer)->gl_version(),
                                 Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
-  if (journal_environment) {
-    if (const auto differs = EnvironmentDifference(*journal_environment, environment)) {
-      std::cerr << (report_dir / kJournalFile).string() << ": " << *differs
-                << "; run again without --resume\n";
+  if (resumed) {
+    if (auto same = CheckResumedEnvironment(*resumed, environment, report_dir, "run"); !same) {
+      std::cerr << same.error().message << "\n";
       return kExitBadInput;
     }
   }
 
-  RemoveStaleTemporaries(report_dir);
-  JournalContents kept{environment, {}};
-  for (std::size_t i : plan) {
-    if (auto it = resumed.find(items[i].case_id); it != resumed.end()) {
-      kept.cases.push_back(it->second);
-    }
-  }
-  auto journal = JournalWriter::Create(report_dir, kept);
+  // Each case ends up here once, from the journal, as a skip or from the runner.
+  Finished finished = resumed ? std::move(resumed->finished) : Finished(plan.items.size());
+  auto journal = OpenSessionJournal(report_dir, environment, plan, finished);
   if (!journal) {
     std::cerr << "error: " << journal.error().message << "\n";
     return kExitBadInput;
   }
-  if (!resumed.empty()) {
-    std::cout << "resuming: " << resumed.size() << " of " << plan.size()
-              << " cases from the journal\n";
+  if (resumed && resumed->count > 0) {
+    std::cout << ResumingLine(resumed->count, plan.selected.size()) << "\n";
   }
 
   const Compiler compiler;
@@ -245,16 +185,14 @@ int RunRunCommand(const RunArgs& args) {
   runner.set_cancel([&failure] { return g_interrupted != 0 || failure.has_value(); });
   CatchInterrupts();  // the case in flight finishes, then the run stops
 
-  // Each case ends up here once, from the journal, as a skip or from the runner.
-  std::map<std::string, ReportCase> finished = std::move(resumed);
   const auto record = [&](CaseResult& result, std::size_t i) {
     if (failure) return;
-    auto images = WriteCaseImages(result, stems[i], report_dir);
+    auto images = WriteCaseImages(result, plan.stems[i], report_dir);
     if (!images) {
       failure = images.error().message;
       return;
     }
-    std::cout << CaseLine(result) << std::endl;
+    std::cout << CaseLine(result, CaseLineStyle::kRun) << std::endl;
     // The pixels are in the files now; the runner keeps the rest (the profile reads its times).
     result.expected = std::vector<float>();  // not `= {}`, which keeps the capacity
     result.actual = std::vector<float>();
@@ -264,13 +202,13 @@ int RunRunCommand(const RunArgs& args) {
       failure = appended.error().message;
       return;
     }
-    finished.insert_or_assign(reported.result.id, std::move(reported));
+    finished[i] = std::move(reported);
   };
   Suite torun = suite;
   std::vector<std::size_t> torun_items;  // item index of each of torun's cases
-  for (std::size_t i : plan) {
+  for (std::size_t i : plan.selected) {
     const CaseSpec& spec = cases[i];
-    if (finished.contains(spec.id)) continue;
+    if (finished[i]) continue;
     if (auto reason = SkipReason(*expectations, spec.id)) {
       CaseResult result = CaseResultFor(spec, CaseStatus::kSkip, *reason);
       record(result, i);
@@ -287,19 +225,9 @@ int RunRunCommand(const RunArgs& args) {
     return kExitBadInput;
   }
 
-  Report report;
-  report.environment = environment;
-  if (*shard) {
-    report.shard = ShardInfo{(*shard)->index, (*shard)->total, static_cast<int>(items.size())};
-  }
-  for (std::size_t i : plan) {
-    if (auto it = finished.find(cases[i].id); it != finished.end()) {
-      report.cases.push_back(std::move(it->second));
-    }
-  }
-  if (g_interrupted != 0 && report.cases.size() < plan.size()) {
-    std::cerr << "interrupted after " << report.cases.size() << " of " << plan.size()
-              << " cases; continue with the same command and --resume\n";
+  Report report = AssembleReport(plan, finished, environment);
+  if (g_interrupted != 0 && report.cases.size() < plan.selected.size()) {
+    std::cerr << InterruptedLine(report.cases.size(), plan.selected.size()) << "\n";
     return kExitInterrupted;
   }
 
@@ -320,14 +248,10 @@ int RunRunCommand(const RunArgs& args) {
   }
 
   const StatusCounts counts = CountStatuses(report);
-  std::cout << counts.passed << " passed, " << counts.failed << " failed";
-  if (counts.xfail > 0) std::cout << ", " << counts.xfail << " xfail";
-  if (counts.disagree > 0) std::cout << ", " << counts.disagree << " disagree";
-  if (counts.errors > 0) std::cout << ", " << counts.errors << " errors";
-  if (counts.skipped > 0) std::cout << ", " << counts.skipped << " skipped";
+  std::cout << TotalsLine(counts);
   if (report.shard) std::cout << " (shard " << ShardName(**shard) << ")";
   std::cout << "\nreport: " << (report_dir / kReportFile).string() << "\n";
-  return counts.failed + counts.disagree + counts.errors > 0 ? kExitFail : kExitPass;
+  return ExitCodeOf(counts);
 }
 
 }  // namespace shadecheck

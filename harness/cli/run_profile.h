@@ -4,7 +4,7 @@
 #include <chrono>
 #include <string>
 
-#include "harness/runner/case_result.h"
+#include "harness/results/case_result.h"
 
 namespace shadecheck {
 

@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "harness/cases/case_file.h"
-#include "harness/runner/case_result.h"
+#include "harness/results/case_result.h"
 #include "harness/runner/runner.h"
 
 namespace shadecheck {

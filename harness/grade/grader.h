@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/runner/case_result.h"
+#include "harness/results/case_result.h"
 #include "harness/runner/runner.h"
 
 namespace shadecheck {

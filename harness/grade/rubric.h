@@ -11,7 +11,7 @@
 
 #include "harness/cases/binding.h"
 #include "core/result.h"
-#include "harness/runner/case_result.h"
+#include "harness/results/case_result.h"
 
 namespace shadecheck {
 

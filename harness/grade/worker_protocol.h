@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/result.h"
-#include "harness/runner/case_result.h"
+#include "harness/results/case_result.h"
 
 namespace shadecheck {
 

@@ -30,15 +30,15 @@ bool ErrorChanged(double before, double after) {
 
 Regression CompareWithBaseline(const Report& baseline, const Report& current,
                                const std::string& baseline_path) {
-  std::map<std::string, const CaseResult*> before_by_key;
+  std::map<CaseKey, const CaseResult*> before_by_key;
   for (const ReportCase& reported : baseline.cases) {
-    before_by_key.emplace(CaseKey(reported.result), &reported.result);
+    before_by_key.emplace(KeyOf(reported.result), &reported.result);
   }
   Regression regression;
   regression.baseline = baseline_path;
   for (const ReportCase& reported : current.cases) {
     const CaseResult& now = reported.result;
-    const auto it = before_by_key.find(CaseKey(now));
+    const auto it = before_by_key.find(KeyOf(now));
     const CaseResult* before = it == before_by_key.end() ? nullptr : it->second;
     Change change;
     change.submission = now.submission;

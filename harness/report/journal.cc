@@ -74,30 +74,6 @@ Result<JournalContents> ReadJournal(const fs::path& dir) {
   return contents;
 }
 
-std::optional<std::string> EnvironmentDifference(const Environment& journal,
-                                                 const Environment& here) {
-  if (journal.backend.empty() && journal.renderer.empty() && journal.glslang_version.empty()) {
-    return "the journal records no renderer or compiler";
-  }
-  const std::pair<const char*, std::string Environment::*> kFields[] = {
-      {"back end", &Environment::backend},
-      {"front end", &Environment::frontend},
-      {"renderer", &Environment::renderer},
-      {"GL version", &Environment::gl_version},
-      {"glslang", &Environment::glslang_version},
-      {"SPIRV-Tools", &Environment::spirv_tools_version},
-  };
-  std::string differences;
-  for (const auto& [name, field] : kFields) {
-    if (journal.*field == here.*field) continue;
-    if (!differences.empty()) differences += "; ";
-    differences +=
-        std::string(name) + " '" + journal.*field + "' in the journal, '" + here.*field + "' here";
-  }
-  if (differences.empty()) return std::nullopt;
-  return differences;
-}
-
 void RemoveStaleTemporaries(const fs::path& dir) {
   for (const fs::path& folder : {dir, dir / kImagesFolder}) {
     std::error_code error;

@@ -27,13 +27,6 @@ struct JournalContents {
 /// other bad line is an error `journal.jsonl:LINE: what is wrong`.
 Result<JournalContents> ReadJournal(const std::filesystem::path& dir);
 
-/// What differs between the environment a journal records and `here`, the one this machine
-/// runs ("renderer 'softpipe' in the journal, 'llvmpipe (LLVM 15.0.6, 256 bits)' here", "the
-/// journal records no renderer or compiler"), or nothing when they are the same: a resumed run
-/// may only add cases judged by the same parts as the journal's.
-std::optional<std::string> EnvironmentDifference(const Environment& journal,
-                                                 const Environment& here);
-
 /// Removes the `*.tmp` files an interrupted write left in `dir` and `dir`/images.
 void RemoveStaleTemporaries(const std::filesystem::path& dir);
 

@@ -8,11 +8,6 @@
 namespace shadecheck {
 namespace {
 
-bool SameEnvironment(const Environment& a, const Environment& b) {
-  return a.backend == b.backend && a.renderer == b.renderer && a.gl_version == b.gl_version &&
-         a.glslang_version == b.glslang_version && a.spirv_tools_version == b.spirv_tools_version;
-}
-
 // The shards' cases in the run's order: case k of the run is case k / total of shard k % total.
 // A case and the report it came from.
 using Source = std::pair<const ReportCase*, std::size_t>;
@@ -70,12 +65,14 @@ Result<Report> MergeReports(const std::vector<Report>& reports,
   merged.environment = reports[first].environment;
   std::size_t sharded = 0;
   for (std::size_t i = 0; i < reports.size(); ++i) {
-    if (!reports[i].environment.backend.empty() &&
-        !SameEnvironment(reports[i].environment, merged.environment)) {
+    if (!reports[i].environment.backend.empty() && reports[i].environment != merged.environment) {
       return Fail("error: " + names[i] + " was run on " + reports[i].environment.renderer + ", " +
                   reports[i].environment.gl_version + "; " + names[first] + " on " +
                   merged.environment.renderer + ", " + merged.environment.gl_version +
-                  ": results of different environments do not merge");
+                  ": results of different environments do not merge (" +
+                  *EnvironmentDifference(reports[i].environment, merged.environment,
+                                         "in " + names[i], "in " + names[first]) +
+                  ")");
     }
     sharded += reports[i].shard.has_value();
     if (reports[i].graded != reports[0].graded) {
@@ -99,10 +96,10 @@ Result<Report> MergeReports(const std::vector<Report>& reports,
       for (const ReportCase& reported : reports[i].cases) cases.emplace_back(&reported, i);
     }
   }
-  std::map<std::string, std::pair<nlohmann::ordered_json, std::size_t>> seen;  // json, report
+  std::map<CaseKey, std::pair<nlohmann::ordered_json, std::size_t>> seen;  // json, report
   for (const auto& [reported, report] : cases) {
     nlohmann::ordered_json json = CaseJson(*reported);
-    auto [it, inserted] = seen.try_emplace(CaseKey(reported->result), json, report);
+    auto [it, inserted] = seen.try_emplace(KeyOf(reported->result), json, report);
     if (inserted) {
       merged.cases.push_back(*reported);
     } else if (it->second.first != json) {

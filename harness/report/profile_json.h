@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/runner/case_result.h"
+#include "harness/results/case_result.h"
 
 namespace shadecheck {
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/runner/case_result.h"
+#include "harness/results/case_result.h"
 
 namespace shadecheck {
 
@@ -75,10 +75,5 @@ struct Report {
   nlohmann::ordered_json profile;        // run --profile's stage times; null when not profiled
   bool graded = false;  // a grade report: report.json has `grades`, the folder a gradebook.csv
 };
-
-/// The key a case is known by across journals, shards and baselines.
-inline std::string CaseKey(const CaseResult& result) {
-  return result.submission.empty() ? result.id : result.submission + "\n" + result.id;
-}
 
 }  // namespace shadecheck

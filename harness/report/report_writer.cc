@@ -352,39 +352,41 @@ nlohmann::ordered_json ReportJson(const RunResult& run) {
   return ReportJson(report);
 }
 
+void StatusCounts::Add(CaseStatus status, std::int64_t n) {
+  switch (status) {
+    case CaseStatus::kSkip:
+      skipped += n;
+      break;
+    case CaseStatus::kPass:
+      passed += n;
+      break;
+    case CaseStatus::kXfail:
+      xfail += n;
+      break;
+    case CaseStatus::kFail:
+      failed += n;
+      break;
+    case CaseStatus::kError:
+      errors += n;
+      break;
+    case CaseStatus::kDisagree:
+      disagree += n;
+      break;
+    case CaseStatus::kTimeout:
+      timeouts += n;
+      break;
+    case CaseStatus::kCrash:
+      crashes += n;
+      break;
+    case CaseStatus::kMissing:
+      missing += n;
+      break;
+  }
+}
+
 StatusCounts CountStatuses(const Report& report) {
   StatusCounts counts;
-  for (const ReportCase& reported : report.cases) {
-    switch (reported.result.status) {
-      case CaseStatus::kSkip:
-        ++counts.skipped;
-        break;
-      case CaseStatus::kPass:
-        ++counts.passed;
-        break;
-      case CaseStatus::kXfail:
-        ++counts.xfail;
-        break;
-      case CaseStatus::kFail:
-        ++counts.failed;
-        break;
-      case CaseStatus::kError:
-        ++counts.errors;
-        break;
-      case CaseStatus::kDisagree:
-        ++counts.disagree;
-        break;
-      case CaseStatus::kTimeout:
-        ++counts.timeouts;
-        break;
-      case CaseStatus::kCrash:
-        ++counts.crashes;
-        break;
-      case CaseStatus::kMissing:
-        ++counts.missing;
-        break;
-    }
-  }
+  for (const ReportCase& reported : report.cases) counts.Add(reported.result.status);
   return counts;
 }
 

@@ -13,7 +13,7 @@
 
 #include "core/result.h"
 #include "harness/report/report.h"
-#include "harness/runner/case_result.h"
+#include "harness/results/case_result.h"
 
 namespace shadecheck {
 
@@ -37,6 +37,9 @@ struct StatusCounts {
   std::int64_t timeouts = 0;  // grade only, as the two below
   std::int64_t crashes = 0;
   std::int64_t missing = 0;
+
+  /// Counts `n` more cases of `status`.
+  void Add(CaseStatus status, std::int64_t n = 1);
 };
 
 /// Counts the cases of `report` by status.

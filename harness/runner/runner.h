@@ -14,20 +14,13 @@
 
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
+#include "harness/cases/suite.h"
 #include "harness/compile/compiler.h"
 #include "harness/render/renderer.h"
-#include "harness/runner/case_result.h"
+#include "harness/results/case_result.h"
 #include "reference/rasterizer.h"
 
 namespace shadecheck {
-
-/// The shaders and cases of one run.
-struct Suite {
-  std::map<std::string, ShaderBinding, std::less<>> bindings;  // by shader name
-  std::filesystem::path shader_sources;  // folder the .vert/.frag files are read from
-  std::vector<std::filesystem::path> fallback_sources;  // searched in order for files it lacks
-  std::vector<CaseSpec> cases;                          // in run order
-};
 
 /// A uniform the binding keeps at its shader's initialiser (kInitializer) whose initialiser in
 /// the program under test differs from the one in the binding's own shader (the lecture's): the

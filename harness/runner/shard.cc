@@ -28,7 +28,7 @@ Result<int> ParseVariable(const std::string& name, const std::string& value) {
 
 }  // namespace
 
-std::vector<std::size_t> ShardIndices(const std::vector<WorkItem>& items, Shard shard) {
+std::vector<std::size_t> ShardIndices(const std::vector<CaseKey>& items, Shard shard) {
   std::vector<std::size_t> indices;
   if (shard.total <= 0 || shard.index < 0) return indices;
   for (std::size_t k = static_cast<std::size_t>(shard.index); k < items.size();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/result.h"
+#include "harness/results/case_result.h"
 
 namespace shadecheck {
 
@@ -20,15 +21,9 @@ struct Shard {
   bool operator==(const Shard&) const = default;
 };
 
-/// One unit of work: a case of a submission (`submission` empty for `run`).
-struct WorkItem {
-  std::string submission;
-  std::string case_id;
-};
-
 /// Positions in `items` (the run's order) that `shard` runs: every total-th from `index` on, so
 /// slices interleave and item k always lands in shard k mod total.
-std::vector<std::size_t> ShardIndices(const std::vector<WorkItem>& items, Shard shard);
+std::vector<std::size_t> ShardIndices(const std::vector<CaseKey>& items, Shard shard);
 
 /// Parses `--shard` text: "I/N" (both given) or "N" (the index comes from the environment).
 struct ShardFlag {

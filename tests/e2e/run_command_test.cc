@@ -61,7 +61,18 @@ int InterruptedRun(const TempFolder& scratch, const fs::path& report, int signal
   return run.Wait();
 }
 
-TEST(RunCommand, ResumeAfterSigkillGivesTheUninterruptedReport) {
+// How a run is interrupted, and what it leaves behind.
+struct Interruption {
+  int signal_number;
+  int exit_code;     // the interrupted run's
+  const char* said;  // on its stderr; empty: nothing (SIGKILL leaves no last words)
+  const char* name;
+};
+
+class InterruptedRunTest : public ::testing::TestWithParam<Interruption> {};
+
+TEST_P(InterruptedRunTest, ResumeGivesTheUninterruptedReport) {
+  const Interruption& interruption = GetParam();
   const TempFolder scratch;
   const fs::path whole = scratch.root() / "whole";
   const fs::path cut = scratch.root() / "cut";
@@ -71,11 +82,12 @@ TEST(RunCommand, ResumeAfterSigkillGivesTheUninterruptedReport) {
             0);
   const int total = nlohmann::json::parse(Slurp(whole / "report.json"))["summary"]["total"];
 
-  EXPECT_EQ(InterruptedRun(scratch, cut, SIGKILL), 128 + SIGKILL);
+  EXPECT_EQ(InterruptedRun(scratch, cut, interruption.signal_number), interruption.exit_code);
+  EXPECT_THAT(Slurp(scratch.root() / "err.txt"), HasSubstr(interruption.said));
   EXPECT_FALSE(fs::exists(cut / "report.json"));
   const int journaled = CountLines(cut / "journal.jsonl") - 1;
   ASSERT_GE(journaled, kLinesBeforeKill - 1);
-  ASSERT_LT(journaled, total) << "the run ended before it was killed: the test proves nothing";
+  ASSERT_LT(journaled, total) << "the run ended before it was interrupted: the test proves nothing";
 
   const Outcome resumed =
       Shadecheck(scratch, std::string("run --resume --filter '") + kInterruptedCases +
@@ -86,28 +98,12 @@ TEST(RunCommand, ResumeAfterSigkillGivesTheUninterruptedReport) {
   testing::ExpectSameReportFolders(whole, cut);
 }
 
-TEST(RunCommand, ResumeAfterSigintGivesTheUninterruptedReport) {
-  const TempFolder scratch;
-  const fs::path whole = scratch.root() / "whole";
-  const fs::path cut = scratch.root() / "cut";
-  ASSERT_EQ(Shadecheck(scratch, std::string("run --filter '") + kInterruptedCases +
-                                    "' --report-dir " + Quote(whole.string()))
-                .exit_code,
-            0);
-  const int total = nlohmann::json::parse(Slurp(whole / "report.json"))["summary"]["total"];
-
-  EXPECT_EQ(InterruptedRun(scratch, cut, SIGINT), 130);
-  EXPECT_THAT(Slurp(scratch.root() / "err.txt"),
-              HasSubstr("; continue with the same command and --resume"));
-  const int journaled = CountLines(cut / "journal.jsonl") - 1;
-  ASSERT_LT(journaled, total) << "the run ended before it was interrupted";
-
-  const Outcome resumed =
-      Shadecheck(scratch, std::string("run --resume --filter '") + kInterruptedCases +
-                              "' --report-dir " + Quote(cut.string()));
-  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
-  testing::ExpectSameReportFolders(whole, cut);
-}
+INSTANTIATE_TEST_SUITE_P(
+    RunCommand, InterruptedRunTest,
+    ::testing::Values(Interruption{SIGKILL, 128 + SIGKILL, "", "sigkill"},
+                      Interruption{SIGINT, 130, "; continue with the same command and --resume",
+                                   "sigint"}),
+    [](const ::testing::TestParamInfo<Interruption>& param) { return param.param.name; });
 
 TEST(RunCommand, ResumeOfAFinishedRunRunsNothing) {
   const TempFolder scratch;

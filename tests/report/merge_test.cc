@@ -75,6 +75,19 @@ TEST(MergeReportsTest, DifferentEnvironmentsAreError) {
   EXPECT_EQ(merged.error().message.rfind("error: b was run on ", 0), 0u);
 }
 
+// Shards of one run share its --frontend: a glsl shard's verdicts are not the spirv run's.
+TEST(MergeReportsTest, DifferentFrontEndsAreError) {
+  Report other = SampleReport();
+  other.environment.frontend = SampleReport().environment.frontend == "glsl" ? "spirv" : "glsl";
+  const auto merged = MergeReports({SampleReport(), other}, {"a", "b"});
+  ASSERT_FALSE(merged);
+  EXPECT_NE(merged.error().message.find("do not merge (front end '" + other.environment.frontend +
+                                        "' in b, '" + SampleReport().environment.frontend +
+                                        "' in a)"),
+            std::string::npos)
+      << merged.error().message;
+}
+
 TEST(MergeReportsTest, ShardThatRanNothingTakesTheOthersEnvironment) {
   Report empty = ShardOf(0, 2);  // a grade shard of missing cases only: no worker said hello
   empty.environment = Environment{};

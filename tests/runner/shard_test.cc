@@ -7,9 +7,9 @@
 namespace shadecheck {
 namespace {
 
-std::vector<WorkItem> Items(int n) {
-  std::vector<WorkItem> items;
-  for (int i = 0; i < n; ++i) items.push_back(WorkItem{"", "case" + std::to_string(i)});
+std::vector<CaseKey> Items(int n) {
+  std::vector<CaseKey> items;
+  for (int i = 0; i < n; ++i) items.push_back(CaseKey{"", "case" + std::to_string(i)});
   return items;
 }
 

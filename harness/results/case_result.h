@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "harness/compare/comparator.h"
+#include "harness/results/environment.h"
 
 namespace shadecheck {
 
@@ -109,15 +110,17 @@ struct CaseResult {
   StageTimes times;  // where this case's time went
 };
 
-/// Versions of the parts under test, recorded in every report.
-struct Environment {
-  std::string backend;         // Renderer::name(): "osmesa"
-  std::string frontend;        // "spirv", "glsl", or "spirv+glsl" (`--frontend both`)
-  std::string renderer;        // GL_RENDERER
-  std::string gl_version;      // GL_VERSION (contains Mesa's version)
-  std::string glslang_version;
-  std::string spirv_tools_version;
+/// The key a case is known by across plans, journals, shards, merges and baselines: one case of
+/// one submission (`submission` empty outside `grade`).
+struct CaseKey {
+  std::string submission;
+  std::string case_id;
+
+  auto operator<=>(const CaseKey&) const = default;
 };
+
+/// The key of `result`.
+inline CaseKey KeyOf(const CaseResult& result) { return {result.submission, result.id}; }
 
 /// A whole run.
 struct RunResult {

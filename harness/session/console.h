@@ -1,0 +1,43 @@
+// What `run`, `grade` and `merge` print about cases, and the exit code their statuses give: one
+// line per case, the totals line, and the lines of an interrupted or resumed session.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "harness/report/report_writer.h"
+#include "harness/results/case_result.h"
+
+namespace shadecheck {
+
+/// Exit code: everything passed (or scored) as required.
+inline constexpr int kExitPass = 0;
+/// Exit code: a case failed or erred, or a mutation score is below the minimum.
+inline constexpr int kExitFail = 1;
+/// Exit code: bad input or usage; nothing was judged.
+inline constexpr int kExitBadInput = 2;
+/// Exit code when SIGINT or SIGTERM stopped a run (128 + SIGINT, as a shell reports it).
+inline constexpr int kExitInterrupted = 130;
+
+/// How a case line reads: `run`'s (the id, every message, the ambiguous and undefined pixel
+/// counts) or `grade`'s (the submission and the id, the message of a case that did not pass or
+/// passed by a corrected formula only).
+enum class CaseLineStyle { kRun, kGrade };
+
+/// `PASS  directional/basic  max 1.2e-07  over 0`, and the message on the next line.
+std::string CaseLine(const CaseResult& result, CaseLineStyle style);
+
+/// `N passed, N failed`, then the other statuses there are (`, N xfail`, `, N disagree`,
+/// `, N errors`, `, N skipped`, `, N timeouts`, `, N crashes`, `, N missing`).
+std::string TotalsLine(const StatusCounts& counts);
+
+/// kExitPass when every case passed, xfailed or was skipped, else kExitFail.
+int ExitCodeOf(const StatusCounts& counts);
+
+/// `resuming: N of M cases from the journal`.
+std::string ResumingLine(std::size_t resumed, std::size_t total);
+
+/// `interrupted after N of M cases; continue with the same command and --resume`.
+std::string InterruptedLine(std::size_t done, std::size_t total);
+
+}  // namespace shadecheck
