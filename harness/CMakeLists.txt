@@ -65,4 +65,5 @@ target_link_libraries(shadecheck PRIVATE shadecheck_mutate shadecheck_tradeoff s
 # The binary lives at build/shadecheck, as the README's commands say.
 set_target_properties(shadecheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(shadecheck PRIVATE
-                           SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                           SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SHADECHECK_VERSION="${PROJECT_VERSION}")

@@ -1,7 +1,15 @@
 // The shadecheck command line. The only place that prints or chooses an exit code.
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <string_view>
+#include <functional>
+#include <utility>
+
 #include <CLI/CLI.hpp>
 
 #include "harness/cli/cli_common.h"
+#include "harness/compile/compiler.h"
 #include "harness/cli/dump_command.h"
 #include "harness/cli/explain_command.h"
 #include "harness/cli/grade_command.h"
@@ -11,11 +19,48 @@
 #include "harness/cli/run_command.h"
 #include "harness/cli/tradeoff_command.h"
 
+namespace shadecheck {
+namespace {
+
+constexpr const char* kExitCodesHelp =
+    "\nExit codes: 0 every case passed (or was an expected failure or skipped), 1 a case failed, "
+    "disagreed, erred, timed out, crashed or was missing (or a mutation score is below its "
+    "minimum), 2 bad input or usage (nothing was judged), 130 interrupted (continue with "
+    "--resume).";
+
+// `shadecheck --version`: this tool's version and those of the parts that judge a case. The GL
+// context is made in a child first (ProbeRenderer), so a broken driver is reported, not fatal.
+int PrintVersions() {
+  std::cout << "shadecheck " << SHADECHECK_VERSION << "\n"
+            << Compiler::GlslangVersion() << "\n"     // "glslang 12.0.0"
+            << Compiler::SpirvToolsVersion() << "\n";  // "SPIRV-Tools v2023.1 ..."
+  const std::string_view backend = kRendererNames[0];
+  if (auto probed = ProbeRenderer(backend); !probed) {
+    std::cout << "renderer: none (" << probed.error().message << ")\n";
+    return kExitPass;
+  }
+  auto renderer = CreateRenderer(backend);
+  if (!renderer) {
+    std::cout << "renderer: none (" << renderer.error().message << ")\n";
+    return kExitPass;
+  }
+  std::cout << "GL " << (*renderer)->gl_version() << " (" << backend << ")\n"
+            << "renderer " << (*renderer)->gl_renderer() << "\n";
+  return kExitPass;
+}
+
+}  // namespace
+}  // namespace shadecheck
+
 int main(int argc, char** argv) {
   shadecheck::UseHugePages(argv);
   shadecheck::KeepFreedMemory();
   CLI::App app{"shadecheck: verifies GLSL lighting shaders pixel by pixel against a C++ reference"};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  app.footer(shadecheck::kExitCodesHelp);
+  bool version = false;
+  app.add_flag("--version", version,
+               "Print the version of shadecheck, glslang, SPIRV-Tools, Mesa and the renderer");
   shadecheck::RunArgs run_args;
   shadecheck::AddRunCommand(app, run_args);
   shadecheck::MergeArgs merge_args;
@@ -33,11 +78,31 @@ int main(int argc, char** argv) {
   shadecheck::AddGradeCommand(app, grade_args, grade_worker_args);
   shadecheck::DumpArgs dump_args;
   shadecheck::AddDumpCommand(app, dump_args);
+  // A first word that is no subcommand is a misspelt one: say which, not "A subcommand is
+  // required".
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;  // the listed ones: grade's hidden worker is not for users
+    for (const CLI::App* sub : std::as_const(app).get_subcommands(std::function<bool(const CLI::App*)>{})) {
+      known = known || sub->get_name() == argv[1];
+      if (!sub->get_group().empty()) names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "error: unknown subcommand '" << argv[1] << "' (the subcommands: " << names
+                << ")\n";
+      return shadecheck::kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : shadecheck::kExitBadInput;
+  }
+  if (version) return shadecheck::PrintVersions();
+  if (app.get_subcommands().empty()) {
+    std::cerr << "error: a subcommand is required\n" << app.help();
+    return shadecheck::kExitBadInput;
   }
   if (app.got_subcommand("run")) return shadecheck::RunRunCommand(run_args);
   if (app.got_subcommand("merge")) return shadecheck::RunMergeCommand(merge_args);

@@ -28,6 +28,41 @@ Outcome Shadecheck(const TempFolder& scratch, const std::string& args) {
   return testing::RunShadecheck(scratch.root(), args);
 }
 
+TEST(Cli, VersionNamesEveryPartThatJudgesACase) {
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "--version");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, ::testing::StartsWith("shadecheck "));
+  EXPECT_THAT(o.out, HasSubstr("\nglslang "));
+  EXPECT_THAT(o.out, HasSubstr("\nSPIRV-Tools v"));
+  EXPECT_THAT(o.out, HasSubstr(" Mesa "));
+  EXPECT_THAT(o.out, HasSubstr("\nrenderer llvmpipe"));
+  EXPECT_THAT(o.out, Not(HasSubstr("glslang glslang")));  // each version string once
+}
+
+TEST(Cli, AMisspeltSubcommandIsNamed) {
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "rnu --filter 'ambient/*'");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("error: unknown subcommand 'rnu' (the subcommands: run, "));
+  EXPECT_THAT(o.err, Not(HasSubstr("grade-worker")));  // started by grade, not for users
+  const Outcome none = Shadecheck(scratch, "");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_THAT(none.err, HasSubstr("error: a subcommand is required"));
+}
+
+TEST(Cli, HelpEndsWithTheExitCodes) {
+  const TempFolder scratch;
+  for (const std::string help : {"--help", "run --help", "grade --help"}) {
+    const Outcome o = Shadecheck(scratch, help);
+    EXPECT_EQ(o.exit_code, 0) << help;
+    const std::size_t codes = o.out.rfind("Exit codes: 0 ");
+    ASSERT_NE(codes, std::string::npos) << help << ":\n" << o.out;
+    EXPECT_THAT(o.out.substr(codes), HasSubstr(", 2 bad input or usage")) << help;
+    EXPECT_EQ(o.out.find('\n', codes), o.out.size() - 1) << help << ": not the last line";
+  }
+}
+
 TEST(Cli, PassingRunPrintsOneLinePerCaseAndExitsZero) {
   const TempFolder scratch;
   const fs::path report = scratch.root() / "report";
