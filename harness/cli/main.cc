@@ -32,7 +32,7 @@ constexpr const char* kExitCodesHelp =
 // context is made in a child first (ProbeRenderer), so a broken driver is reported, not fatal.
 int PrintVersions() {
   std::cout << "shadecheck " << SHADECHECK_VERSION << "\n"
-            << Compiler::GlslangVersion() << "\n"     // "glslang 12.0.0"
+            << Compiler::GlslangVersion() << "\n"      // "glslang 12.0.0"
             << Compiler::SpirvToolsVersion() << "\n";  // "SPIRV-Tools v2023.1 ..."
   const std::string_view backend = kRendererNames[0];
   if (auto probed = ProbeRenderer(backend); !probed) {
@@ -83,7 +83,8 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     std::string names;  // the listed ones: grade's hidden worker is not for users
-    for (const CLI::App* sub : std::as_const(app).get_subcommands(std::function<bool(const CLI::App*)>{})) {
+    for (const CLI::App* sub :
+         std::as_const(app).get_subcommands(std::function<bool(const CLI::App*)>{})) {
       known = known || sub->get_name() == argv[1];
       if (!sub->get_group().empty()) names += (names.empty() ? "" : ", ") + sub->get_name();
     }
