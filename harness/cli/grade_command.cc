@@ -35,6 +35,7 @@
 #include "harness/report/report_writer.h"
 #include "harness/runner/shard.h"
 #include "harness/session/console.h"
+#include "harness/session/folder_lock.h"
 #include "harness/session/session.h"
 
 namespace shadecheck {
@@ -200,6 +201,12 @@ int RunGradeCommand(const GradeArgs& args) {
   }
   const fs::path report_dir =
       args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
+  // One writer per report folder, from before the journal is read to the last report file.
+  auto folder_lock = FolderLock::Acquire(report_dir);
+  if (!folder_lock) {
+    std::cerr << folder_lock.error().message << "\n";
+    return kExitBadInput;
+  }
   std::vector<SubmissionPlan> plans;
   for (const std::string& submission : args.submissions) {
     plans.push_back(PlanSubmission(suite, submission));

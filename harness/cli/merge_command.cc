@@ -15,6 +15,7 @@
 #include "harness/report/merge.h"
 #include "harness/report/report_reader.h"
 #include "harness/report/report_writer.h"
+#include "harness/session/folder_lock.h"
 
 namespace shadecheck {
 namespace {
@@ -69,6 +70,11 @@ int RunMergeCommand(const MergeArgs& args) {
   }
   const fs::path report_dir =
       args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
+  auto folder_lock = FolderLock::Acquire(report_dir);  // one writer per report folder
+  if (!folder_lock) {
+    std::cerr << folder_lock.error().message << "\n";
+    return kExitBadInput;
+  }
   for (std::size_t i = 0; i < reports.size(); ++i) {
     for (const ReportCase& reported : reports[i].cases) {
       for (const std::string* image :

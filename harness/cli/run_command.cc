@@ -24,6 +24,7 @@
 #include "harness/runner/runner.h"
 #include "harness/runner/shard.h"
 #include "harness/session/console.h"
+#include "harness/session/folder_lock.h"
 #include "harness/session/session.h"
 
 namespace shadecheck {
@@ -130,6 +131,12 @@ int RunRunCommand(const RunArgs& args) {
 
   const fs::path report_dir =
       args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
+  // One writer per report folder, from before the journal is read to the last report file.
+  auto folder_lock = FolderLock::Acquire(report_dir);
+  if (!folder_lock) {
+    std::cerr << folder_lock.error().message << "\n";
+    return kExitBadInput;
+  }
   std::optional<Resumed> resumed;
   if (args.resume) {
     auto read = ResumeSession(report_dir, plan, "--cases, --filter and --shard");

@@ -105,6 +105,40 @@ INSTANTIATE_TEST_SUITE_P(
                                    "sigint"}),
     [](const ::testing::TestParamInfo<Interruption>& param) { return param.param.name; });
 
+// Two runs into one report folder would interleave its journal and reports: the second is
+// refused at once, and the first finishes as if alone.
+TEST(RunCommand, ASecondRunIntoTheSameReportFolderIsRefused) {
+  const TempFolder scratch;
+  const fs::path report = scratch.root() / "r";
+  Process first({"run", "--filter", kInterruptedCases, "--report-dir", report.string()},
+                scratch.root() / "out.txt", scratch.root() / "err.txt");
+  const auto give_up = std::chrono::steady_clock::now() + kGiveUpAfter;
+  while (CountLines(report / "journal.jsonl") < 2 && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  first.Signal(SIGSTOP);  // still holding the folder, however fast the machine
+  const Outcome second =
+      Shadecheck(scratch, "run --filter 'ambient/basic' --report-dir " + Quote(report.string()));
+  first.Signal(SIGCONT);
+  const int first_exit = first.Wait();
+  EXPECT_EQ(second.exit_code, 2) << second.out;
+  EXPECT_THAT(second.err, HasSubstr("error: " + report.string() + " is being written by process " +
+                                    std::to_string(first.pid()) + ";"));
+  EXPECT_THAT(second.err, HasSubstr("; wait for it or choose another --report-dir"));
+  EXPECT_EQ(first_exit, 0) << Slurp(scratch.root() / "err.txt");
+  const auto json = nlohmann::json::parse(Slurp(report / "report.json"));
+  EXPECT_GT(json["summary"]["total"].get<int>(), 2);
+  EXPECT_EQ(json["summary"]["failed"], 0);
+  for (const auto& reported : json["cases"]) {  // the first run's cases, none of the second's
+    EXPECT_EQ(reported["id"].get<std::string>().rfind("directional/", 0), 0u) << reported["id"];
+  }
+  // Once the first is done the folder is free again.
+  EXPECT_EQ(
+      Shadecheck(scratch, "run --filter 'ambient/basic' --report-dir " + Quote(report.string()))
+          .exit_code,
+      0);
+}
+
 TEST(RunCommand, ResumeOfAFinishedRunRunsNothing) {
   const TempFolder scratch;
   const fs::path report = scratch.root() / "r";
