@@ -1,5 +1,5 @@
-// Mutant generation on GLSL source text: a small tokenizer and expression parser find the
-// expressions inside function bodies, and each operator rewrites one site at a time.
+// Mutant generation on GLSL source text: the expressions inside function bodies, as
+// glsl_parser.h parses them, each operator rewriting one site at a time.
 //
 // Only function bodies are mutated: comments, preprocessor lines, global declarations (uniforms,
 // inputs, blocks, initialisers) and the types and names of local declarations stay as written.
@@ -41,7 +41,7 @@ struct Mutant {
 inline constexpr double kNudgeRelative = 0.05;  // 5 % of the constant's magnitude
 inline constexpr double kNudgeAbsolute = 0.05;  // at least this much, so 0.0 and 0.001 move too
 
-/// The parsed expressions of one stage's function bodies; defined in mutator.cc.
+/// The parsed expressions of one stage's function bodies; defined in glsl_parser.h.
 class StageSyntax;
 
 /// One rewrite of the original source: replace [offset, offset + length) by `replacement`.
