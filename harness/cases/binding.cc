@@ -26,24 +26,6 @@ std::string JoinNames(std::span<const std::string_view> names) {
   return out;
 }
 
-// The string at `key` of the binding's top level; absent keys are an error at 1:1.
-Result<std::pair<std::string, SourcePos>> RequiredString(const std::string& path,
-                                                         const toml::table& root,
-                                                         std::string_view key) {
-  const toml::node* node = root.get(key);
-  if (node == nullptr) {
-    return Fail(At(SourcePos{path, 1, 1}, "missing key '" + std::string(key) + "'"));
-  }
-  const SourcePos pos = PosIn(path, node->source());
-  const auto* s = node->as_string();
-  if (s == nullptr) {
-    return Fail(
-        At(pos, std::string(key) + " must be a string, not " + std::string(Describe(*node))));
-  }
-  if (s->get().empty()) return Fail(At(pos, std::string(key) + " must not be empty"));
-  return std::pair{s->get(), pos};
-}
-
 // A stage file named by the binding must sit next to it.
 Result<void> CheckStageFile(const std::filesystem::path& binding_file, std::string_view key,
                             const std::string& name, const SourcePos& pos) {
@@ -68,7 +50,7 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
   binding.path = path;
 
   for (std::string_view key : {std::string_view("vertex"), std::string_view("fragment")}) {
-    auto stage = RequiredString(path, *root, key);
+    auto stage = RequiredString(path, *root, key, RequiredStringWording::kBinding);
     if (!stage) return std::unexpected(stage.error());
     if (auto ok = CheckStageFile(file, key, stage->first, stage->second); !ok) {
       return std::unexpected(ok.error());
@@ -76,7 +58,7 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
     (key == "vertex" ? binding.vertex_file : binding.fragment_file) = stage->first;
   }
 
-  auto model = RequiredString(path, *root, "model");
+  auto model = RequiredString(path, *root, "model", RequiredStringWording::kBinding);
   if (!model) return std::unexpected(model.error());
   const std::vector<std::string_view> models = reference::ModelNames();
   if (std::find(models.begin(), models.end(), model->first) == models.end()) {

@@ -1,36 +1,29 @@
 #include "harness/cases/case_file.h"
 
-
 #include <algorithm>
-#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
 #include <set>
 #include <span>
-#include <sstream>
 #include <system_error>
-#include <tuple>
 
 #include <toml++/toml.h>
 
 #include "harness/cases/expectations.h"
+#include "harness/cases/sweep.h"
 #include "harness/cases/toml_fields.h"
 
 namespace shadecheck {
 namespace {
 
-constexpr int kMaxImageSize = 4096;            // pixels per side; larger only slows the comparison
-constexpr int kMaxTessellation = 1024;         // cells per side: at most two million triangles
-constexpr std::size_t kMaxSweepCases = 10000;  // cases one file may expand to, against typos
-constexpr double kMinUpSine = 1e-9;            // |view x up| / |up| below this counts as parallel
-constexpr int kIdDigits = 6;                   // significant digits of a swept float in an id ...
-constexpr int kMaxIdDigits = 17;               // ... raised up to this until the values differ
+constexpr int kMaxImageSize = 4096;     // pixels per side; larger only slows the comparison
+constexpr int kMaxTessellation = 1024;  // cells per side: at most two million triangles
+constexpr double kMinUpSine = 1e-9;     // |view x up| / |up| below this counts as parallel
 
 constexpr std::string_view kTopKeys[] = {"shader", "description", "ambient",   "image",  "camera",
                                          "model",  "quad",        "object",    "light",  "material",
@@ -50,7 +43,6 @@ constexpr std::string_view kMaterialKeys[] = {"shininess", "strength"};
 constexpr std::string_view kDepthKeys[] = {"test", "clear"};
 constexpr std::string_view kRasterKeys[] = {"provoking_vertex"};
 constexpr std::string_view kExpectKeys[] = {"status", "reason", "pixels"};
-constexpr std::string_view kRangeKeys[] = {"from", "to", "steps"};
 
 // The sweepable tables of a case file and their keys; [uniforms] takes its keys from the
 // binding, [[object]] holds [model] and [quad] per object, [reference] and [expect] are per file.
@@ -65,11 +57,6 @@ constexpr SectionSchema kSections[] = {{"image", kImageKeys}, {"camera", kCamera
 // The tables of one [[object]], each like its top-level namesake.
 constexpr SectionSchema kObjectSections[] = {{"model", kModelKeys}, {"quad", kQuadKeys}};
 
-template <typename E>
-struct Choice {
-  std::string_view name;
-  E value;
-};
 constexpr Choice<Projection> kProjections[] = {{"orthographic", Projection::kOrthographic},
                                                {"perspective", Projection::kPerspective}};
 constexpr Choice<NormalField> kNormalFields[] = {{"flat", NormalField::kFlat},
@@ -91,225 +78,7 @@ constexpr Choice<PixelExpectation> kPixelExpectations[] = {
     {"ambiguous", PixelExpectation::kAmbiguous},
     {"undefined", PixelExpectation::kUndefined}};
 
-// Allowed values of a number; the message names the constraint.
-struct Bounds {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;
-  bool hi_open = false;
-  bool nonzero = false;
-};
-constexpr Bounds kAnyNumber{};
-constexpr Bounds kPositive{.lo = 0.0, .lo_open = true};
-constexpr Bounds kNonNegative{.lo = 0.0};
-constexpr Bounds kUnitInterval{.lo = 0.0, .hi = 1.0};
-constexpr Bounds kNonZero{.nonzero = true};
-
-// One value of a case file, or the swept value that replaces it.
-struct Field {
-  const toml::node* node = nullptr;
-  SourcePos pos;     // where to blame the value
-  std::string name;  // dotted key for messages: "quad.size"
-};
-
-// Swept values by dotted key ("material.shininess"), for one expanded case.
-using Overrides = std::map<std::string, Field, std::less<>>;
-
-// One table of a case file (possibly absent), seen through the sweep's overrides.
-class Section {
- public:
-  Section(std::string name, const toml::table* table, SourcePos pos, const Overrides* overrides)
-      : name_(std::move(name)), table_(table), pos_(std::move(pos)), overrides_(overrides) {}
-
-  // The dotted key of `key` in this section.
-  std::string Dotted(std::string_view key) const {
-    return name_.empty() ? std::string(key) : name_ + "." + std::string(key);
-  }
-
-  // The value of `key`: the sweep's if it sweeps it, else the file's, else none.
-  std::optional<Field> Get(std::string_view key) const {
-    std::string dotted = Dotted(key);
-    if (overrides_ != nullptr) {
-      if (auto it = overrides_->find(dotted); it != overrides_->end()) return it->second;
-    }
-    if (table_ != nullptr) {
-      if (const toml::node* node = table_->get(key)) {
-        return Field{node, PosIn(pos_.path, node->source()), std::move(dotted)};
-      }
-    }
-    return std::nullopt;
-  }
-
-  // Where the first present of `keys` is written, else the section itself.
-  SourcePos PosOf(std::initializer_list<std::string_view> keys) const {
-    for (std::string_view key : keys) {
-      if (std::optional<Field> field = Get(key)) return field->pos;
-    }
-    return pos_;
-  }
-
-  const SourcePos& pos() const { return pos_; }
-
- private:
-  std::string name_;
-  const toml::table* table_;
-  SourcePos pos_;
-  const Overrides* overrides_;
-};
-
 std::string Quote(std::string_view s) { return "'" + std::string(s) + "'"; }
-
-// The element `i` of `field`, an array.
-Field Element(const Field& field, std::size_t i) {
-  const toml::node& node = (*field.node->as_array())[i];
-  SourcePos pos = node.source().begin.line > 0 ? PosIn(field.pos.path, node.source()) : field.pos;
-  return Field{&node, std::move(pos), field.name + "[" + std::to_string(i) + "]"};
-}
-
-Result<double> ToNumber(const Field& f) {
-  if (const auto* i = f.node->as_integer()) return static_cast<double>(i->get());
-  const auto* x = f.node->as_floating_point();
-  if (x == nullptr) {
-    return Fail(At(f.pos, f.name + " must be a number, not " + std::string(Describe(*f.node))));
-  }
-  if (!std::isfinite(x->get())) {
-    return Fail(At(f.pos, f.name + " must be finite, got " + FormatNumber(x->get())));
-  }
-  return x->get();
-}
-
-Result<std::int64_t> ToInteger(const Field& f) {
-  const auto* i = f.node->as_integer();
-  if (i == nullptr) {
-    return Fail(At(f.pos, f.name + " must be an integer, not " + std::string(Describe(*f.node))));
-  }
-  return i->get();
-}
-
-Result<std::string> ToString(const Field& f) {
-  const auto* s = f.node->as_string();
-  if (s == nullptr) {
-    return Fail(At(f.pos, f.name + " must be a string, not " + std::string(Describe(*f.node))));
-  }
-  return s->get();
-}
-
-Result<bool> ToBool(const Field& f) {
-  const auto* b = f.node->as_boolean();
-  if (b == nullptr) {
-    return Fail(At(f.pos, f.name + " must be a boolean, not " + std::string(Describe(*f.node))));
-  }
-  return b->get();
-}
-
-Result<void> CheckBounds(const Field& f, double x, const Bounds& b) {
-  if (b.nonzero && x == 0.0) return Fail(At(f.pos, f.name + " must not be zero"));
-  const bool below = b.lo_open ? !(x > b.lo) : !(x >= b.lo);
-  const bool above = b.hi_open ? !(x < b.hi) : !(x <= b.hi);
-  if (!below && !above) return {};
-  std::string rule;
-  if (std::isinf(b.hi) && b.lo == 0.0) {
-    rule = b.lo_open ? "must be positive" : "must not be negative";
-  } else {
-    rule = std::string("must be in ") + (b.lo_open ? "(" : "[") + FormatNumber(b.lo) + ", " +
-           FormatNumber(b.hi) + (b.hi_open ? ")" : "]");
-  }
-  return Fail(At(f.pos, f.name + " " + rule + ", got " + FormatNumber(x)));
-}
-
-// An array of exactly `n` elements.
-Result<const toml::array*> ToArray(const Field& f, std::size_t n, std::string_view of) {
-  const std::string what =
-      f.name + " must be an array of " + std::to_string(n) + " " + std::string(of);
-  const toml::array* a = f.node->as_array();
-  if (a == nullptr) return Fail(At(f.pos, what + ", not " + std::string(Describe(*f.node))));
-  if (a->size() != n) return Fail(At(f.pos, what + ", got " + std::to_string(a->size())));
-  return a;
-}
-
-template <int N>
-Result<glm::vec<N, double>> ToVector(const Field& f, const Bounds& bounds) {
-  auto a = ToArray(f, N, "numbers");
-  if (!a) return std::unexpected(a.error());
-  glm::vec<N, double> out(0.0);
-  for (int i = 0; i < N; ++i) {
-    const Field element = Element(f, static_cast<std::size_t>(i));
-    auto x = ToNumber(element);
-    if (!x) return std::unexpected(x.error());
-    SHADECHECK_RETURN_IF_ERROR(CheckBounds(element, *x, bounds));
-    out[i] = *x;
-  }
-  return out;
-}
-
-// The readers below leave `*out` at its default when the key is absent.
-
-Result<void> ReadNumber(const Section& s, std::string_view key, const Bounds& bounds, double* out) {
-  const std::optional<Field> f = s.Get(key);
-  if (!f) return {};
-  auto x = ToNumber(*f);
-  if (!x) return std::unexpected(x.error());
-  SHADECHECK_RETURN_IF_ERROR(CheckBounds(*f, *x, bounds));
-  *out = *x;
-  return {};
-}
-
-Result<void> ReadBool(const Section& s, std::string_view key, bool* out) {
-  const std::optional<Field> f = s.Get(key);
-  if (!f) return {};
-  auto b = ToBool(*f);
-  if (!b) return std::unexpected(b.error());
-  *out = *b;
-  return {};
-}
-
-Result<int> ToBoundedInt(const Field& f, int lo, int hi) {
-  auto i = ToInteger(f);
-  if (!i) return std::unexpected(i.error());
-  if (*i < lo || *i > hi) {
-    return Fail(At(f.pos, f.name + " must be in [" + std::to_string(lo) + ", " +
-                              std::to_string(hi) + "], got " + std::to_string(*i)));
-  }
-  return static_cast<int>(*i);
-}
-
-Result<void> ReadInt(const Section& s, std::string_view key, int lo, int hi, int* out) {
-  const std::optional<Field> f = s.Get(key);
-  if (!f) return {};
-  auto i = ToBoundedInt(*f, lo, hi);
-  if (!i) return std::unexpected(i.error());
-  *out = *i;
-  return {};
-}
-
-template <int N>
-Result<void> ReadVector(const Section& s, std::string_view key, const Bounds& bounds,
-                        glm::vec<N, double>* out) {
-  const std::optional<Field> f = s.Get(key);
-  if (!f) return {};
-  auto v = ToVector<N>(*f, bounds);
-  if (!v) return std::unexpected(v.error());
-  *out = *v;
-  return {};
-}
-
-template <typename E, std::size_t M>
-Result<void> ReadChoice(const Section& s, std::string_view key, const Choice<E> (&choices)[M],
-                        E* out) {
-  const std::optional<Field> f = s.Get(key);
-  if (!f) return {};
-  auto name = ToString(*f);
-  if (!name) return std::unexpected(name.error());
-  std::array<std::string_view, M> names;
-  for (std::size_t i = 0; i < M; ++i) {
-    if (choices[i].name == *name) {
-      *out = choices[i].value;
-      return {};
-    }
-    names[i] = choices[i].name;
-  }
-  return Fail(At(f->pos, f->name + " must be " + QuoteOptions(names) + ", not \"" + *name + "\""));
-}
 
 Result<void> ReadImage(const Section& s, Scene* scene) {
   SHADECHECK_RETURN_IF_ERROR(ReadInt(s, "width", 1, kMaxImageSize, &scene->width));
@@ -656,171 +425,26 @@ bool IsSweepable(std::string_view path, const ShaderBinding& binding) {
   return InSchemas(path, kSections);
 }
 
-bool IsRange(const toml::table& table) {
-  return table.contains("from") || table.contains("to") || table.contains("steps");
-}
-
-// One key of [sweep]: its dotted path and the TOML value listing or ranging its values.
-struct SweepEntry {
-  std::string path;
-  const toml::key* key;
-  const toml::node* node;
-};
-
-// Flattens [sweep], so that both `"material.shininess" = ...` and `material.shininess = ...`
-// (a nested table in TOML) name the key material.shininess.
-void CollectSweepEntries(const toml::table& table, const std::string& prefix,
-                         std::vector<SweepEntry>* out) {
-  for (const auto& [key, node] : table) {
-    std::string path =
-        prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
-    if (const toml::table* sub = node.as_table(); sub != nullptr && !IsRange(*sub)) {
-      CollectSweepEntries(*sub, path, out);
-    } else {
-      out->push_back(SweepEntry{std::move(path), &key, &node});
-    }
+// Whether the swept key `path` (written at `key_pos`) may be swept in the case file `in`.
+Result<void> CheckSweepKey(const CaseInput& in, const std::string& path, const SourcePos& key_pos) {
+  if (!IsSweepable(path, *in.binding)) {
+    return Fail(At(key_pos, "unknown sweep key " + Quote(path)));
   }
-}
-
-// One swept key with its values, in the order they expand.
-struct Axis {
-  std::string path;
-  std::vector<Field> values;
-  std::vector<std::string> printed;  // as the id shows them
-};
-
-std::string PrintValue(const toml::node& node, int digits) {
-  if (const auto* i = node.as_integer()) return std::to_string(i->get());
-  if (const auto* x = node.as_floating_point()) return FormatNumber(x->get(), digits);
-  if (const auto* s = node.as_string()) return s->get();
-  if (const auto* a = node.as_array()) {
-    std::string out = "[";
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      out += (i > 0 ? "," : "") + PrintValue((*a)[i], digits);
-    }
-    return out + "]";
+  if (path.starts_with("light.") && in.lights != nullptr && in.lights->as_array()->empty()) {
+    return Fail(At(key_pos, "sweep key " + Quote(path) + " needs a [[light]]"));
   }
-  if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
-  std::ostringstream out;
-  node.visit([&out](const auto& n) { out << n; });
-  return out.str();
-}
-
-// Prints the axis' values with as few digits as keeps them apart; equal values are an error.
-Result<void> PrintAxis(Axis* axis) {
-  for (int digits = kIdDigits; digits <= kMaxIdDigits; ++digits) {
-    axis->printed.clear();
-    for (const Field& f : axis->values) axis->printed.push_back(PrintValue(*f.node, digits));
-    std::set<std::string_view> seen;
-    std::size_t repeat = 0;
-    for (std::size_t i = 0; i < axis->printed.size() && repeat == 0; ++i) {
-      if (!seen.insert(axis->printed[i]).second) repeat = i;
-    }
-    if (repeat == 0) return {};
-    if (digits == kMaxIdDigits) {
-      return Fail(At(axis->values[repeat].pos,
-                     "sweep '" + axis->path + "' repeats the value " + axis->printed[repeat]));
-    }
+  if (const auto object = SplitObjectPath(path); object && object->first >= in.objects.size()) {
+    return Fail(At(key_pos, "sweep key " + Quote(path) + " needs at least " +
+                                std::to_string(object->first + 1) +
+                                " [[object]] tables, the file has " +
+                                std::to_string(in.objects.size())));
+  }
+  if (!in.objects.empty() && InSchemas(path, kObjectSections)) {
+    return Fail(At(key_pos, "sweep key " + Quote(path) +
+                                " does not apply to a file with [[object]]; sweep " +
+                                Quote("object.N." + path)));
   }
   return {};
-}
-
-// The values of `entry`: an array lists them, a table { from, to, steps } spaces them evenly
-// (inclusive); those are made here and kept alive by `owned`.
-Result<Axis> ReadAxis(const std::string& path, const SweepEntry& entry,
-                      std::vector<std::unique_ptr<toml::node>>* owned) {
-  Axis axis{entry.path, {}, {}};
-  const SourcePos pos = PosIn(path, entry.node->source());
-  const std::string name = "sweep '" + entry.path + "'";
-  if (const toml::array* list = entry.node->as_array()) {
-    if (list->empty()) return Fail(At(pos, name + " lists no values"));
-    const Field whole{entry.node, pos, entry.path};
-    for (std::size_t i = 0; i < list->size(); ++i) {
-      Field element = Element(whole, i);
-      element.name = entry.path;
-      axis.values.push_back(std::move(element));
-    }
-    return axis;
-  }
-  const toml::table* range = entry.node->as_table();
-  if (range == nullptr) {
-    return Fail(At(pos, name + " must be an array of values or a table { from, to, steps }, not " +
-                            std::string(Describe(*entry.node))));
-  }
-  SHADECHECK_RETURN_IF_ERROR(CheckKeys(path, *range, kRangeKeys, name));
-  for (std::string_view key : kRangeKeys) {
-    if (!range->contains(key)) return Fail(At(pos, name + " needs from, to and steps"));
-  }
-  const auto field = [&](std::string_view key) {
-    const toml::node* node = range->get(key);
-    return Field{node, PosIn(path, node->source()), name + ": " + std::string(key)};
-  };
-  auto from = ToNumber(field("from"));
-  if (!from) return std::unexpected(from.error());
-  auto to = ToNumber(field("to"));
-  if (!to) return std::unexpected(to.error());
-  auto steps = ToBoundedInt(field("steps"), 2, static_cast<int>(kMaxSweepCases));
-  if (!steps) return std::unexpected(steps.error());
-  std::vector<double> values;
-  bool integral = range->get("from")->is_integer() && range->get("to")->is_integer();
-  for (int i = 0; i < *steps; ++i) {
-    const double t = static_cast<double>(i) / static_cast<double>(*steps - 1);
-    values.push_back(std::lerp(*from, *to, t));
-    integral = integral && values.back() == std::trunc(values.back());
-  }
-  for (double x : values) {
-    if (integral) {
-      owned->push_back(std::make_unique<toml::value<std::int64_t>>(static_cast<std::int64_t>(x)));
-    } else {
-      owned->push_back(std::make_unique<toml::value<double>>(x));
-    }
-    axis.values.push_back(Field{owned->back().get(), pos, entry.path});
-  }
-  return axis;
-}
-
-Result<std::vector<Axis>> ReadSweep(const CaseInput& in, const toml::table& sweep,
-                                    std::vector<std::unique_ptr<toml::node>>* owned) {
-  std::vector<SweepEntry> entries;
-  CollectSweepEntries(sweep, "", &entries);
-  std::stable_sort(entries.begin(), entries.end(), [](const SweepEntry& a, const SweepEntry& b) {
-    return std::tie(a.key->source().begin.line, a.key->source().begin.column) <
-           std::tie(b.key->source().begin.line, b.key->source().begin.column);
-  });
-  std::vector<Axis> axes;
-  std::size_t cases = 1;
-  for (const SweepEntry& entry : entries) {
-    const SourcePos key_pos = PosIn(in.path, entry.key->source());
-    if (!IsSweepable(entry.path, *in.binding)) {
-      return Fail(At(key_pos, "unknown sweep key " + Quote(entry.path)));
-    }
-    if (entry.path.starts_with("light.") && in.lights != nullptr &&
-        in.lights->as_array()->empty()) {
-      return Fail(At(key_pos, "sweep key " + Quote(entry.path) + " needs a [[light]]"));
-    }
-    if (const auto object = SplitObjectPath(entry.path);
-        object && object->first >= in.objects.size()) {
-      return Fail(At(key_pos, "sweep key " + Quote(entry.path) + " needs at least " +
-                                  std::to_string(object->first + 1) +
-                                  " [[object]] tables, the file has " +
-                                  std::to_string(in.objects.size())));
-    }
-    if (!in.objects.empty() && InSchemas(entry.path, kObjectSections)) {
-      return Fail(At(key_pos, "sweep key " + Quote(entry.path) +
-                                  " does not apply to a file with [[object]]; sweep " +
-                                  Quote("object.N." + entry.path)));
-    }
-    auto axis = ReadAxis(in.path, entry, owned);
-    if (!axis) return std::unexpected(axis.error());
-    SHADECHECK_RETURN_IF_ERROR(PrintAxis(&*axis));
-    cases *= axis->values.size();
-    if (cases > kMaxSweepCases) {
-      return Fail(
-          At(key_pos, "sweep expands to more than " + std::to_string(kMaxSweepCases) + " cases"));
-    }
-    axes.push_back(*std::move(axis));
-  }
-  return axes;
 }
 
 // The `light` array of tables, or nullptr when absent.
@@ -1090,33 +714,29 @@ Result<std::vector<CaseSpec>> LoadCaseFile(
   const std::string base_id = spec.shader + "/" + *name;
 
   std::vector<std::unique_ptr<toml::node>> owned;
-  std::vector<Axis> axes;
+  std::vector<SweepAxis> axes;
   auto sweep = OptionalTable(in.path, *doc, "sweep");
   if (!sweep) return std::unexpected(sweep.error());
   if (*sweep != nullptr) {
-    auto read = ReadSweep(in, **sweep, &owned);
+    const SweepKeyCheck check = [&in](const std::string& path, const SourcePos& key_pos) {
+      return CheckSweepKey(in, path, key_pos);
+    };
+    auto read = ReadSweep(in.path, **sweep, check, &owned);
     if (!read) return std::unexpected(read.error());
     axes = *std::move(read);
   }
 
-  // The cartesian product, the first swept key varying slowest.
   std::vector<CaseSpec> cases;
-  std::vector<std::size_t> index(axes.size(), 0);
-  while (true) {
+  for (const SweepPoint& point : ExpandSweep(axes)) {
     CaseSpec expanded = spec;
-    Overrides overrides;
+    expanded.params = point.params;
     std::string params;
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      overrides.emplace(axes[a].path, axes[a].values[index[a]]);
-      expanded.params.emplace_back(axes[a].path, axes[a].printed[index[a]]);
-      params += (a > 0 ? "," : "") + axes[a].path + "=" + axes[a].printed[index[a]];
+    for (std::size_t a = 0; a < point.params.size(); ++a) {
+      params += (a > 0 ? "," : "") + point.params[a].first + "=" + point.params[a].second;
     }
     expanded.id = axes.empty() ? base_id : base_id + "[" + params + "]";
-    SHADECHECK_RETURN_IF_ERROR(ReadCase(in, overrides, &expanded));
+    SHADECHECK_RETURN_IF_ERROR(ReadCase(in, point.overrides, &expanded));
     cases.push_back(std::move(expanded));
-    std::size_t a = axes.size();
-    while (a > 0 && ++index[a - 1] == axes[a - 1].values.size()) index[--a] = 0;
-    if (a == 0) break;
   }
   return cases;
 }

@@ -14,26 +14,6 @@ namespace {
 constexpr std::array<std::string_view, 2> kTopKeys = {"fail", "skip"};
 constexpr std::array<std::string_view, 2> kEntryKeys = {"case", "reason"};
 
-// A required non-empty string key of an entry.
-Result<std::string> RequiredString(const std::string& path, const toml::table& entry,
-                                   std::string_view key, std::string_view context) {
-  const toml::node* node = entry.get(key);
-  if (node == nullptr) {
-    return Fail(At(PosIn(path, entry.source()),
-                   std::string(context) + " has no '" + std::string(key) + "'"));
-  }
-  const auto* text = node->as_string();
-  if (text == nullptr) {
-    return Fail(
-        At(PosIn(path, node->source()),
-           "'" + std::string(key) + "' must be a string, not " + std::string(Describe(*node))));
-  }
-  if (text->get().empty()) {
-    return Fail(At(PosIn(path, node->source()), "'" + std::string(key) + "' is empty"));
-  }
-  return text->get();
-}
-
 Result<std::vector<Expectation>> ParseList(const std::string& path, const toml::table& root,
                                            std::string_view key) {
   std::vector<Expectation> list;
@@ -50,11 +30,13 @@ Result<std::vector<Expectation>> ParseList(const std::string& path, const toml::
     if (auto keys = CheckKeys(path, entry, kEntryKeys, context); !keys) {
       return std::unexpected(keys.error());
     }
-    auto pattern = RequiredString(path, entry, "case", context);
+    auto pattern =
+        RequiredString(path, entry, "case", RequiredStringWording::kExpectations, context);
     if (!pattern) return std::unexpected(pattern.error());
-    auto reason = RequiredString(path, entry, "reason", context);
+    auto reason =
+        RequiredString(path, entry, "reason", RequiredStringWording::kExpectations, context);
     if (!reason) return std::unexpected(reason.error());
-    list.push_back(Expectation{*pattern, *reason, PosIn(path, entry.get("case")->source())});
+    list.push_back(Expectation{pattern->first, reason->first, pattern->second});
   }
   return list;
 }

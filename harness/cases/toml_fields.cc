@@ -100,6 +100,30 @@ Result<const toml::table*> OptionalTable(const std::string& path, const toml::ta
                  std::string(key) + " must be a table, not " + std::string(Describe(*node))));
 }
 
+Result<std::pair<std::string, SourcePos>> RequiredString(const std::string& path,
+                                                         const toml::table& table,
+                                                         std::string_view key,
+                                                         RequiredStringWording wording,
+                                                         std::string_view context) {
+  const bool binding = wording == RequiredStringWording::kBinding;
+  const toml::node* node = table.get(key);
+  if (node == nullptr) {
+    if (binding) {
+      return Fail(At(SourcePos{path, 1, 1}, "missing key '" + std::string(key) + "'"));
+    }
+    return Fail(At(PosIn(path, table.source()),
+                   std::string(context) + " has no '" + std::string(key) + "'"));
+  }
+  const SourcePos pos = PosIn(path, node->source());
+  const std::string name = binding ? std::string(key) : "'" + std::string(key) + "'";
+  const auto* s = node->as_string();
+  if (s == nullptr) {
+    return Fail(At(pos, name + " must be a string, not " + std::string(Describe(*node))));
+  }
+  if (s->get().empty()) return Fail(At(pos, name + (binding ? " must not be empty" : " is empty")));
+  return std::pair{s->get(), pos};
+}
+
 std::string FormatNumber(double x) {
   if (x == 0.0) return "0";
   return ToChars(x, std::chars_format::general, 0);
@@ -120,6 +144,110 @@ std::string QuoteOptions(std::span<const std::string_view> options) {
     out += "\"" + std::string(options[i]) + "\"";
   }
   return out;
+}
+
+Field Element(const Field& field, std::size_t i) {
+  const toml::node& node = (*field.node->as_array())[i];
+  SourcePos pos = node.source().begin.line > 0 ? PosIn(field.pos.path, node.source()) : field.pos;
+  return Field{&node, std::move(pos), field.name + "[" + std::to_string(i) + "]"};
+}
+
+Result<double> ToNumber(const Field& f) {
+  if (const auto* i = f.node->as_integer()) return static_cast<double>(i->get());
+  const auto* x = f.node->as_floating_point();
+  if (x == nullptr) {
+    return Fail(At(f.pos, f.name + " must be a number, not " + std::string(Describe(*f.node))));
+  }
+  if (!std::isfinite(x->get())) {
+    return Fail(At(f.pos, f.name + " must be finite, got " + FormatNumber(x->get())));
+  }
+  return x->get();
+}
+
+Result<std::int64_t> ToInteger(const Field& f) {
+  const auto* i = f.node->as_integer();
+  if (i == nullptr) {
+    return Fail(At(f.pos, f.name + " must be an integer, not " + std::string(Describe(*f.node))));
+  }
+  return i->get();
+}
+
+Result<std::string> ToString(const Field& f) {
+  const auto* s = f.node->as_string();
+  if (s == nullptr) {
+    return Fail(At(f.pos, f.name + " must be a string, not " + std::string(Describe(*f.node))));
+  }
+  return s->get();
+}
+
+Result<bool> ToBool(const Field& f) {
+  const auto* b = f.node->as_boolean();
+  if (b == nullptr) {
+    return Fail(At(f.pos, f.name + " must be a boolean, not " + std::string(Describe(*f.node))));
+  }
+  return b->get();
+}
+
+Result<void> CheckBounds(const Field& f, double x, const Bounds& b) {
+  if (b.nonzero && x == 0.0) return Fail(At(f.pos, f.name + " must not be zero"));
+  const bool below = b.lo_open ? !(x > b.lo) : !(x >= b.lo);
+  const bool above = b.hi_open ? !(x < b.hi) : !(x <= b.hi);
+  if (!below && !above) return {};
+  std::string rule;
+  if (std::isinf(b.hi) && b.lo == 0.0) {
+    rule = b.lo_open ? "must be positive" : "must not be negative";
+  } else {
+    rule = std::string("must be in ") + (b.lo_open ? "(" : "[") + FormatNumber(b.lo) + ", " +
+           FormatNumber(b.hi) + (b.hi_open ? ")" : "]");
+  }
+  return Fail(At(f.pos, f.name + " " + rule + ", got " + FormatNumber(x)));
+}
+
+Result<const toml::array*> ToArray(const Field& f, std::size_t n, std::string_view of) {
+  const std::string what =
+      f.name + " must be an array of " + std::to_string(n) + " " + std::string(of);
+  const toml::array* a = f.node->as_array();
+  if (a == nullptr) return Fail(At(f.pos, what + ", not " + std::string(Describe(*f.node))));
+  if (a->size() != n) return Fail(At(f.pos, what + ", got " + std::to_string(a->size())));
+  return a;
+}
+
+Result<void> ReadNumber(const Section& s, std::string_view key, const Bounds& bounds, double* out) {
+  const std::optional<Field> f = s.Get(key);
+  if (!f) return {};
+  auto x = ToNumber(*f);
+  if (!x) return std::unexpected(x.error());
+  SHADECHECK_RETURN_IF_ERROR(CheckBounds(*f, *x, bounds));
+  *out = *x;
+  return {};
+}
+
+Result<void> ReadBool(const Section& s, std::string_view key, bool* out) {
+  const std::optional<Field> f = s.Get(key);
+  if (!f) return {};
+  auto b = ToBool(*f);
+  if (!b) return std::unexpected(b.error());
+  *out = *b;
+  return {};
+}
+
+Result<int> ToBoundedInt(const Field& f, int lo, int hi) {
+  auto i = ToInteger(f);
+  if (!i) return std::unexpected(i.error());
+  if (*i < lo || *i > hi) {
+    return Fail(At(f.pos, f.name + " must be in [" + std::to_string(lo) + ", " +
+                              std::to_string(hi) + "], got " + std::to_string(*i)));
+  }
+  return static_cast<int>(*i);
+}
+
+Result<void> ReadInt(const Section& s, std::string_view key, int lo, int hi, int* out) {
+  const std::optional<Field> f = s.Get(key);
+  if (!f) return {};
+  auto i = ToBoundedInt(*f, lo, hi);
+  if (!i) return std::unexpected(i.error());
+  *out = *i;
+  return {};
 }
 
 }  // namespace shadecheck

@@ -70,5 +70,37 @@ TEST(CheckKeys, AcceptsKnownKeys) {
   EXPECT_TRUE(CheckKeys("t.toml", t, kAllowed, ""));
 }
 
+TEST(RequiredString, GivesTheStringAndWhereItIsWritten) {
+  const toml::table t = Parse("k = 'v'\n");
+  const auto s = RequiredString("t.toml", t, "k", RequiredStringWording::kBinding);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->first, "v");
+  EXPECT_EQ(s->second.line, 1);
+  EXPECT_EQ(s->second.column, 5);
+}
+
+TEST(RequiredString, BindingWordingNamesTheKeyBare) {
+  const toml::table t = Parse("n = 1\ne = ''\n");
+  constexpr RequiredStringWording kWording = RequiredStringWording::kBinding;
+  EXPECT_EQ(RequiredString("t.toml", t, "k", kWording).error().message,
+            "t.toml:1:1: missing key 'k'");
+  EXPECT_EQ(RequiredString("t.toml", t, "n", kWording).error().message,
+            "t.toml:1:5: n must be a string, not an integer");
+  EXPECT_EQ(RequiredString("t.toml", t, "e", kWording).error().message,
+            "t.toml:2:5: e must not be empty");
+}
+
+TEST(RequiredString, ExpectationsWordingQuotesTheKeyAndNamesTheTable) {
+  const toml::table t = Parse("[[fail]]\nn = 1\ne = ''\n");
+  const toml::table& entry = *(*t.get("fail")->as_array())[0].as_table();
+  constexpr RequiredStringWording kWording = RequiredStringWording::kExpectations;
+  EXPECT_EQ(RequiredString("t.toml", entry, "k", kWording, "[[fail]]").error().message,
+            "t.toml:1:1: [[fail]] has no 'k'");
+  EXPECT_EQ(RequiredString("t.toml", entry, "n", kWording, "[[fail]]").error().message,
+            "t.toml:2:5: 'n' must be a string, not an integer");
+  EXPECT_EQ(RequiredString("t.toml", entry, "e", kWording, "[[fail]]").error().message,
+            "t.toml:3:5: 'e' is empty");
+}
+
 }  // namespace
 }  // namespace shadecheck
