@@ -19,7 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kJournalVersion = 1;  // the header's "journal" value; bumped with the line format
-constexpr std::string_view kTemporarySuffix = ".tmp";
 
 std::string Line(const nlohmann::ordered_json& json) {
   return json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
@@ -96,18 +95,6 @@ std::optional<std::string> EnvironmentDifference(const Environment& journal,
   }
   if (differences.empty()) return std::nullopt;
   return differences;
-}
-
-void RemoveStaleTemporaries(const fs::path& dir) {
-  for (const fs::path& folder : {dir, dir / kImagesFolder}) {
-    std::error_code error;
-    for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
-      if (it->path().extension() == kTemporarySuffix) {
-        std::error_code ignored;
-        fs::remove(it->path(), ignored);
-      }
-    }
-  }
 }
 
 Result<JournalWriter> JournalWriter::Create(const fs::path& dir, const JournalContents& contents) {

@@ -34,9 +34,6 @@ Result<JournalContents> ReadJournal(const std::filesystem::path& dir);
 std::optional<std::string> EnvironmentDifference(const Environment& journal,
                                                  const Environment& here);
 
-/// Removes the `*.tmp` files an interrupted write left in `dir` and `dir`/images.
-void RemoveStaleTemporaries(const std::filesystem::path& dir);
-
 /// Appends cases to a journal; each Append is one write(2), so a killed process leaves whole
 /// lines behind (and at most a torn last one).
 class JournalWriter {

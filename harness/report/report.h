@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,12 @@
 #include "harness/runner/case_result.h"
 
 namespace shadecheck {
+
+/// The files of a report folder (docs/report.md).
+inline constexpr std::string_view kReportFile = "report.json";
+inline constexpr std::string_view kJunitFile = "junit.xml";
+inline constexpr std::string_view kHtmlReportFile = "report.html";
+inline constexpr std::string_view kImagesFolder = "images";
 
 /// Paths of a case's PNGs relative to the report folder, `/`-separated; empty when absent.
 struct CaseImages {
