@@ -27,13 +27,6 @@ struct JournalContents {
 /// other bad line is an error `journal.jsonl:LINE: what is wrong`.
 Result<JournalContents> ReadJournal(const std::filesystem::path& dir);
 
-/// What differs between the environment a journal records and `here`, the one this machine
-/// runs ("renderer 'softpipe' in the journal, 'llvmpipe (LLVM 15.0.6, 256 bits)' here", "the
-/// journal records no renderer or compiler"), or nothing when they are the same: a resumed run
-/// may only add cases judged by the same parts as the journal's.
-std::optional<std::string> EnvironmentDifference(const Environment& journal,
-                                                 const Environment& here);
-
 /// Appends cases to a journal; each Append is one write(2), so a killed process leaves whole
 /// lines behind (and at most a torn last one).
 class JournalWriter {

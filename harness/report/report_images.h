@@ -11,7 +11,7 @@
 
 #include "core/result.h"
 #include "harness/report/report.h"
-#include "harness/runner/case_result.h"
+#include "harness/results/case_result.h"
 
 namespace shadecheck {
 

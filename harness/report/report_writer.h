@@ -14,7 +14,7 @@
 #include "harness/report/report.h"
 #include "harness/report/report_images.h"
 #include "harness/report/report_json.h"
-#include "harness/runner/case_result.h"
+#include "harness/results/case_result.h"
 
 namespace shadecheck {
 
