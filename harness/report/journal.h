@@ -27,9 +27,6 @@ struct JournalContents {
 /// other bad line is an error `journal.jsonl:LINE: what is wrong`.
 Result<JournalContents> ReadJournal(const std::filesystem::path& dir);
 
-/// Removes the `*.tmp` files an interrupted write left in `dir` and `dir`/images.
-void RemoveStaleTemporaries(const std::filesystem::path& dir);
-
 /// Appends cases to a journal; each Append is one write(2), so a killed process leaves whole
 /// lines behind (and at most a torn last one).
 class JournalWriter {
