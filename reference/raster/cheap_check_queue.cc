@@ -1,0 +1,254 @@
+#include "reference/raster/cheap_check_queue.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace shadecheck::reference::raster {
+
+void CheapCheckQueue::Flush() {
+  if (jobs_.empty()) return;
+  if (image_.bands.empty()) {
+    for (const Job& job : jobs_) image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.pixel);
+  } else if (actual_ == nullptr) {
+    for (const Job& job : jobs_) {
+      if (!OnGrid(job.pixel)) continue;
+      image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.pixel);
+      StoreBand(job.pixel);
+    }
+  } else {
+    FlushChecked();
+  }
+  jobs_.clear();
+}
+
+// The run's pixels: values first; a pixel of a triangle whose whole band decides everything
+// (TriangleDecided) is cleared from its value if it can be, without its boxes; the other pixels
+// get their boxes, and those in such triangles go to the corners, the rest to Settle.
+void CheapCheckQueue::FlushChecked() {
+  const std::size_t count = fragments_.varying_count();
+  const std::size_t n = jobs_.size();
+  box_lo_.resize(n * count);
+  box_hi_.resize(n * count);
+  centres_.resize(n * count);
+  pending_.clear();
+  directions_ready_ = false;
+  bool ordinary = true;  // every box of the pending jobs bounded, defined and free of NaN
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t pixel = jobs_[j].pixel;
+    const glm::dvec4 value = fragments_.Shade(jobs_[j].triangle, pixel);
+    image_.rgba[pixel] = value;
+    const bool sampled = Sampled(pixel);
+    const bool in_decided = !sampled && fragments_.TriangleDecided();
+    if (in_decided && WithinHull(actual_ + pixel * 4, value, value)) {
+      MarkCleared(j);
+      continue;
+    }
+    if (sampled) {
+      StoreBand(pixel);
+      continue;
+    }
+    const bool boxes_ordinary =
+        fragments_.ShadeRawBoxes(box_lo_.data() + j * count, box_hi_.data() + j * count);
+    std::copy(fragments_.varyings().begin(), fragments_.varyings().end(),
+              centres_.begin() + static_cast<std::ptrdiff_t>(j * count));
+    if (in_decided) {
+      if (!CornersClear(j, count)) ComputeBand(j);
+      continue;
+    }
+    ordinary = ordinary && boxes_ordinary;
+    pending_.push_back(j);
+  }
+  if (pending_.empty()) return;
+  if (ordinary) {
+    Settle(0, pending_.size(), count);
+  } else {
+    for (const std::size_t j : pending_) ComputeBand(j);
+  }
+}
+
+// Pending jobs [first, last) (indices into pending_): if the band of their joined boxes decides
+// every comparison and holds nothing undefined, each one that the cheap check clears is
+// cleared and the others get their bands; if not, each half is settled alike down to kMinRun
+// jobs (a straddled decision, such as the spot cone's edge, is usually a pixel or two of the
+// run), and below that every job gets its band.
+void CheapCheckQueue::Settle(std::size_t first, std::size_t last, std::size_t count) {
+  joined_lo_.assign(count, INFINITY);
+  joined_hi_.assign(count, -INFINITY);
+  for (std::size_t p = first; p < last; ++p) {
+    const double* lo = box_lo_.data() + pending_[p] * count;
+    const double* hi = box_hi_.data() + pending_[p] * count;
+    for (std::size_t k = 0; k < count; ++k) {
+      joined_lo_[k] = std::min(joined_lo_[k], lo[k]);
+      joined_hi_[k] = std::max(joined_hi_[k], hi[k]);
+    }
+  }
+  // Rounding outward is monotone: the joined box rounded is the join of the rounded boxes.
+  joined_.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    joined_[k] = Interval::Bounds(joined_lo_[k], joined_hi_[k]);
+  }
+  const PixelBand band = fragments_.BandOf(joined_.data());
+  if (!band.ambiguous && !band.undefined && !band.may_be_nan) {
+    for (std::size_t p = first; p < last; ++p) {
+      const std::size_t j = pending_[p];
+      const std::size_t pixel = jobs_[j].pixel;
+      if (WithinHull(actual_ + pixel * 4, image_.rgba[pixel], image_.rgba[pixel])) {
+        MarkCleared(j);
+      } else if (!CornersClear(j, count)) {
+        ComputeBand(j);
+      }
+    }
+  } else if (last - first > kMinRun) {
+    const std::size_t middle = first + (last - first) / 2;
+    Settle(first, middle, count);
+    Settle(middle, last, count);
+  } else {
+    for (std::size_t p = first; p < last; ++p) ComputeBand(pending_[p]);
+  }
+}
+
+// Job j's band as the GPU's colour, marked cleared.
+void CheapCheckQueue::MarkCleared(std::size_t j) {
+  const std::size_t pixel = jobs_[j].pixel;
+  const float* gpu = actual_ + pixel * 4;
+  PixelBand band;
+  for (std::size_t c = 0; c < 4; ++c) band.lo[c] = band.hi[c] = gpu[c];
+  band.cleared = true;
+  image_.bands[pixel] = band;
+}
+
+// Job j's full band.
+void CheapCheckQueue::ComputeBand(std::size_t j) {
+  fragments_.Shade(jobs_[j].triangle, jobs_[j].pixel);
+  StoreBand(jobs_[j].pixel);
+}
+
+// The band of `pixel`, just shaded, into the image, its branch bands (if any) beside it.
+void CheapCheckQueue::StoreBand(std::size_t pixel) {
+  PixelBand band = fragments_.ShadeBand(branches_);
+  if (!branches_.empty()) {
+    image_.branch_bands.push_back(branches_);
+    band.branches = static_cast<std::uint32_t>(image_.branch_bands.size());
+  }
+  image_.bands[pixel] = band;
+}
+
+// Whether `pixel` is shaded at all (DrawState::band_grid).
+bool CheapCheckQueue::OnGrid(std::size_t pixel) const {
+  if (grid_ <= 1) return true;
+  const auto width = static_cast<std::size_t>(image_.width);
+  const auto step = static_cast<std::size_t>(grid_);
+  return (pixel % width) % step == 0 && (pixel / width) % step == 0;
+}
+
+// Pixels whose full band is always computed, for the band statistics (every band_sample-th
+// pixel in x and y).
+bool CheapCheckQueue::Sampled(std::size_t pixel) const {
+  if (sample_ <= 1) return sample_ == 1;
+  const auto width = static_cast<std::size_t>(image_.width);
+  return (pixel % width) % static_cast<std::size_t>(sample_) == 0 &&
+         (pixel / width) % static_cast<std::size_t>(sample_) == 0;
+}
+
+// For each varying, which end of its box raises the colour (the sum of R, G and B) at job j,
+// against its value: +1 the upper end, -1 the lower, 0 neither.
+void CheapCheckQueue::Directions(std::size_t j, std::size_t count) {
+  direction_.assign(count, 0);
+  const double* centre = centres_.data() + j * count;
+  const double* lo = box_lo_.data() + j * count;
+  const double* hi = box_hi_.data() + j * count;
+  corner_.assign(centre, centre + count);
+  const glm::dvec4 value = image_.rgba[jobs_[j].pixel];
+  const double level = value.r + value.g + value.b;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (!(hi[k] > lo[k])) continue;
+    corner_[k] = hi[k];
+    const glm::dvec4 up = fragments_.ValueAt(corner_.data());
+    double rise = (up.r + up.g + up.b) - level;
+    if (rise == 0) {
+      corner_[k] = lo[k];
+      const glm::dvec4 down = fragments_.ValueAt(corner_.data());
+      rise = level - (down.r + down.g + down.b);
+    }
+    corner_[k] = centre[k];
+    direction_[k] = rise > 0 ? 1 : rise < 0 ? -1 : 0;
+  }
+}
+
+// Whether every channel of the GPU's colour `gpu` lies in the floats the band must hold given
+// that it holds the exact values approximated by [low, high] (each to kDoubleSlack): the band's
+// ends are floats, so below the exact low end it reaches at least the float under it.
+bool CheapCheckQueue::WithinHull(const float* gpu, const glm::dvec4& low, const glm::dvec4& high) {
+  const double* lows = glm::value_ptr(low);  // glm's [] is a switch
+  const double* highs = glm::value_ptr(high);
+  for (int c = 0; c < 4; ++c) {
+    const float g = gpu[c];
+    const double l = lows[c];
+    const double h = highs[c];
+    if (!std::isfinite(g) || !std::isfinite(l) || !std::isfinite(h)) return false;
+    const double slack = kDoubleSlack * std::max(std::abs(l), std::abs(h));
+    // g >= FloatDown(x) exactly when the float after g exceeds x (no float lies between g and
+    // it), and g <= FloatUp(y) when the float before g is below y.
+    if (!(FloatAfter(g) > l + slack && -FloatAfter(-g) < h - slack)) return false;
+  }
+  return true;
+}
+
+// The smallest float above finite `g` (-0 counts as +0; above the largest float, +inf).
+double CheapCheckQueue::FloatAfter(float g) {
+  const auto bits = std::bit_cast<std::int32_t>(g + 0.0f);
+  return std::bit_cast<float>(bits >= 0 ? bits + 1 : bits - 1);
+}
+
+// Whether the GPU's colour at job j (with its boxes set) lies in the floats around its value and
+// two corner values of its boxes; if so, marks it cleared. The corners' directions are kept
+// from pixel to pixel (the colour's slopes change slowly across a draw), and found afresh at a
+// pixel whose corners do not clear it.
+bool CheapCheckQueue::CornersClear(std::size_t j, std::size_t count) {
+  const std::size_t pixel = jobs_[j].pixel;
+  const float* gpu = actual_ + pixel * 4;
+  const glm::dvec4 value = image_.rgba[pixel];
+  const bool fresh = directions_ready_ || !directions_found_;
+  if (fresh && !directions_ready_) FindDirections(j, count);
+  bool inside = CornersHold(j, count, gpu, value);
+  if (!inside && !fresh) {
+    FindDirections(j, count);
+    inside = CornersHold(j, count, gpu, value);
+  }
+  if (inside) MarkCleared(j);
+  return inside;
+}
+
+void CheapCheckQueue::FindDirections(std::size_t j, std::size_t count) {
+  Directions(j, count);
+  directions_ready_ = true;
+  directions_found_ = true;
+}
+
+// Whether the GPU's colour `gpu` at job j, of value `value`, lies in the floats around the value
+// and the corners of its boxes that direction_ gives, the one toward the GPU's colour first.
+bool CheapCheckQueue::CornersHold(std::size_t j, std::size_t count, const float* gpu,
+                                  const glm::dvec4& value) {
+  const double* lo = box_lo_.data() + j * count;
+  const double* hi = box_hi_.data() + j * count;
+  high_.resize(count);
+  low_.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const bool up = direction_[k] >= 0;
+    high_[k] = up ? hi[k] : lo[k];
+    low_[k] = up ? lo[k] : hi[k];
+  }
+  // Often the corner toward the GPU's colour alone holds every channel.
+  const bool below = (gpu[0] - value.r) + (gpu[1] - value.g) + (gpu[2] - value.b) < 0;
+  const glm::dvec4 first = fragments_.ValueAt(below ? low_.data() : high_.data());
+  if (WithinHull(gpu, glm::min(value, first), glm::max(value, first))) return true;
+  const glm::dvec4 second = fragments_.ValueAt(below ? high_.data() : low_.data());
+  return WithinHull(gpu, glm::min(glm::min(value, first), second),
+                    glm::max(glm::max(value, first), second));
+}
+
+}  // namespace shadecheck::reference::raster

@@ -1,0 +1,100 @@
+// Internal to the rasteriser (reference/rasterizer.cc): the cheap check, a queue of the pixels a
+// draw's winning triangles shade, whose colours and bands it computes in runs, clearing a pixel
+// without its band where the GPU's colour is proven inside it.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "reference/image.h"
+#include "reference/interval.h"
+#include "reference/raster/fragment_stage.h"
+#include "reference/rasterizer.h"
+
+namespace shadecheck::reference::raster {
+
+/// Runs the fragment stage for the pixels a draw's winning triangles shade, and their bands. With
+/// the GPU's image (DrawState::actual) a pixel's band is first tried cheaply: the band holds the
+/// floats either side of the pixel's value, and of its value at two corners of its varying boxes
+/// (each corner is an input the band covers), and where the GPU's colour lies among those the
+/// pixel passes without its band being computed. Only pixels whose flags are proven by a band over
+/// a box holding theirs are eligible: their triangle's (TriangleDecided), or else their run's of
+/// up to kRun pixels, settled by halves (Settle). If no comparison in that band is undecided and
+/// nothing in it undefined, the same holds for each pixel's smaller boxes (interval evaluation is
+/// inclusion-isotone), so the cleared pixels' ambiguous and undefined flags are exact too.
+class CheapCheckQueue {
+ public:
+  CheapCheckQueue(FragmentStage& fragments, ReferenceImage& image, const DrawState& state)
+      : fragments_(fragments),
+        image_(image),
+        actual_(state.actual != nullptr && state.actual->size() == image.rgba.size() * 4 &&
+                        !image.bands.empty()
+                    ? state.actual->data()
+                    : nullptr),
+        sample_(state.band_sample > 0 ? state.band_sample
+                                      : BandSampleFor(image.width, image.height)),
+        grid_(state.band_grid) {}
+
+  /// ReferenceImage::band_sample of the draw.
+  int sample() const { return sample_; }
+
+  /// Queues `pixel`, shaded by triangle `t`.
+  void Add(std::size_t pixel, std::size_t t) {
+    jobs_.push_back({pixel, t});
+    if (jobs_.size() == kRun) Flush();
+  }
+
+  /// Shades the queued pixels.
+  void Flush();
+
+ private:
+  // Pixels whose boxes are joined for the flags; a compromise between the joined band's cost
+  // per pixel and how much of the image a straddled decision sends to the full band.
+  static constexpr std::size_t kRun = 32;
+  // The fewest jobs Settle splits further.
+  static constexpr std::size_t kMinRun = 4;
+  // The double evaluation's own error, relative: far below a float's 2^-24 (the corner values
+  // approximate the exact values the band contains).
+  static constexpr double kDoubleSlack = 0x1p-30;
+
+  struct Job {
+    std::size_t pixel;
+    std::size_t triangle;
+  };
+
+  // The helpers below are described where cheap_check_queue.cc defines them.
+  void FlushChecked();
+  void Settle(std::size_t first, std::size_t last, std::size_t count);
+  void MarkCleared(std::size_t j);
+  void ComputeBand(std::size_t j);
+  void StoreBand(std::size_t pixel);
+  bool OnGrid(std::size_t pixel) const;
+  bool Sampled(std::size_t pixel) const;
+  void Directions(std::size_t j, std::size_t count);
+  static bool WithinHull(const float* gpu, const glm::dvec4& low, const glm::dvec4& high);
+  static double FloatAfter(float g);
+  bool CornersClear(std::size_t j, std::size_t count);
+  void FindDirections(std::size_t j, std::size_t count);
+  bool CornersHold(std::size_t j, std::size_t count, const float* gpu, const glm::dvec4& value);
+
+  FragmentStage& fragments_;
+  ReferenceImage& image_;
+  const float* actual_;  // the GPU's image, or null: every band computed
+  int sample_;
+  int grid_;  // DrawState::band_grid
+  std::vector<Job> jobs_;
+  std::vector<double> box_lo_, box_hi_;        // the unrounded boxes, kRun x varyings
+  std::vector<double> centres_;                // the interpolated varyings, kRun x varyings
+  std::vector<double> joined_lo_, joined_hi_;  // the run's boxes joined
+  std::vector<std::size_t> pending_;           // the jobs Settle takes
+  std::vector<Interval> joined_;               // and rounded
+  std::vector<int> direction_;
+  bool directions_ready_ = false;  // direction_ was found in the current run
+  bool directions_found_ = false;  // direction_ was found in this draw
+  std::vector<double> corner_, high_, low_;
+  std::vector<BranchBand> branches_;  // StoreBand's, reused
+};
+
+}  // namespace shadecheck::reference::raster
