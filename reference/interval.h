@@ -1,7 +1,7 @@
 // An interval scalar for the lighting templates of reference/lighting.h: a value is the set of
 // floats a conforming GLSL implementation may return for it, kept as [lo, hi] in double (both ends
 // are floats or infinities) plus flags. Each operation maps its input intervals to every result
-// GLSL 4.60 section 4.7.1 allows (the table in the project's NUMERICS.md): the exact result range,
+// GLSL 4.60 section 4.7.1 allows (the table in docs/numerics.md): the exact result range,
 // evaluated in double and enclosed outward, widened by the operation's error in float ULPs, its
 // ends then rounded to floats. This is the dEQP builtin-precision approach (tcuInterval) applied
 // to whole lighting formulas.

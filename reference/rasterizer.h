@@ -24,7 +24,7 @@ inline constexpr double kEdgeUncertaintyPixels = 1.0 / 128.0;
 inline constexpr double kDepthStep = 1.0 / 16777215.0;  // 1 / (2^24 - 1)
 
 /// How far llvmpipe's float window depth of one fragment may lie from the reference's, on a
-/// triangle of constant depth: 5·2^-24. Interpolation: NUMERICS.md measures affine varyings
+/// triangle of constant depth: 5·2^-24. Interpolation: docs/numerics.md measures affine varyings
 /// within 1.9·2^-24 of the largest vertex value, and window depth is in [0, 1], so 2·2^-24.
 /// Vertex transform: a float gl_Position from one matrix-vector product and its divide by w leave
 /// z_ndc in [-1, 1] within about 4 ulp (4·2^-24), halved by the viewport's z/2 + 1/2, whose two
@@ -44,7 +44,7 @@ inline constexpr double kDepthUncertainty = kDepthStep + kFragmentDepthError;
 inline constexpr double kDepthSlopeErrorPixels = 1.0 / 1024.0;
 
 /// Relative error of a varying llvmpipe interpolates, as a multiple of 2^-24 of the largest
-/// magnitude among the triangle's vertex values (NUMERICS.md, measured; GLSL sets no bound).
+/// magnitude among the triangle's vertex values (docs/numerics.md, measured; GLSL sets no bound).
 inline constexpr double kAffineInterpolationError = 2.0;       // measured <= 1.9
 inline constexpr double kPerspectiveInterpolationError = 4.0;  // measured <= 3.9
 
