@@ -49,7 +49,7 @@ class AmbientModel final : public ShaderModel {
     AmbientVertex(in, varyings_out);
   }
 
-  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+  IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* /*log*/) const override {
     return AmbientFragment(ambient_band_, varyings);
   }
 

@@ -48,11 +48,11 @@ struct DirectionalSwitches {
 
 /// directional.frag's body, in its order of operations. As the shader writes it (all switches
 /// off) the normal is used as interpolated (not renormalised), the specular term is not gated
-/// by the diffuse one; alpha passes through.
+/// by the diffuse one; alpha passes through. `log` counts and forces the gate (GateSpecular).
 template <typename T>
 glm::vec<4, T> ShadeDirectional(const DirectionalLight<T>& light,
                                 const DirectionalSwitches& switches, const glm::vec<4, T>& color,
-                                const glm::vec<3, T>& interpolated) {
+                                const glm::vec<3, T>& interpolated, SelectLog* log) {
   const glm::vec<3, T> normal =
       switches.renormalize_normal ? Normalize(interpolated) : interpolated;
   const EffectSet& effects = switches.effects;
@@ -78,7 +78,7 @@ glm::vec<4, T> ShadeDirectional(const DirectionalLight<T>& light,
     }
     T specular =
         VariantSpecular(variant, normal, to_light, light.half_vector, to_eye, light.shininess);
-    if (switches.gate_specular) specular = GateSpecular(diffuse, specular);
+    if (switches.gate_specular) specular = GateSpecular(diffuse, specular, log);
     rgb = rgb + light.light_color * specular * light.strength;
   }
   if (effects.Has(Effect::kSaturation)) rgb = Saturate(rgb);
@@ -99,11 +99,12 @@ void DirectionalVertex(const glm::mat<3, 3, T>& normal_matrix, const Directional
 /// directional.frag on the interpolated colour and normal.
 template <typename T>
 glm::vec<4, T> DirectionalFragment(const DirectionalLight<T>& light,
-                                   const DirectionalSwitches& switches, const T* varyings) {
+                                   const DirectionalSwitches& switches, const T* varyings,
+                                   SelectLog* log = nullptr) {
   const glm::vec<4, T> color(varyings[0], varyings[1], varyings[2], varyings[3]);
   const glm::vec<3, T> normal(varyings[kNormalVarying], varyings[kNormalVarying + 1],
                               varyings[kNormalVarying + 2]);
-  return ShadeDirectional(light, switches, color, normal);
+  return ShadeDirectional(light, switches, color, normal, log);
 }
 
 class DirectionalModel final : public ShaderModel {
@@ -134,8 +135,8 @@ class DirectionalModel final : public ShaderModel {
     DirectionalVertex(normal_matrix_band_, switches_, in, varyings_out);
   }
 
-  IntervalVec4 FragmentBand(const Interval* varyings) const override {
-    return DirectionalFragment(light_band_, switches_, varyings);
+  IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* log) const override {
+    return DirectionalFragment(light_band_, switches_, varyings, log);
   }
 
  private:

@@ -109,7 +109,7 @@ class FogModel final : public ShaderModel {
     FogVertex(bands_, in, varyings_out);
   }
 
-  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+  IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* /*log*/) const override {
     return FogFragment(bands_, varyings);
   }
 

@@ -64,7 +64,7 @@ class GouraudModel final : public ShaderModel {
     GouraudVertex(bands_, in, varyings_out);
   }
 
-  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+  IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* /*log*/) const override {
     return GouraudFragment(varyings);
   }
 

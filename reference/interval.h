@@ -19,10 +19,15 @@
 // - a * b + c is covered whether the GPU fuses it or not (outward rounding of the product only
 //   widens), so every template written with + and * also admits FMA.
 // - Comparisons answer kTrue, kFalse or kEither; Select of kEither is the hull of both branches,
-//   or one of them when ForcedBranches says so: the rasteriser evaluates an ambiguous pixel once
-//   per combination of branches, and its band is the union of those bands (not their hull).
-//   There is deliberately no bool operator< or operator==: a branch on an interval must go
-//   through Select.
+//   or one of them when the evaluation's SelectLog forces it: the rasteriser evaluates an
+//   ambiguous pixel once per combination of branches, and its band is the union of those bands
+//   (not their hull). There is deliberately no bool operator< or operator==: a branch on an
+//   interval must go through Select.
+// - `undecided`: a Select of kEither took part in the value (it is the hull of both branches, or
+//   a forced one). It bounds nothing, and every operation carries it from its operands to its
+//   result, so a band says itself whether it allows both branches of some comparison (an
+//   ambiguous pixel). Comparisons do not carry it: a decided comparison of an undecided value
+//   decides the same for every branch it came from.
 #pragma once
 
 #include <algorithm>
@@ -119,6 +124,10 @@ class Interval {
   constexpr bool undefined() const { return (flags_ & kUndefinedFlag) != 0; }
   /// Whether the GPU may produce NaN (also true of an undefined interval).
   constexpr bool may_be_nan() const { return (flags_ & kMayBeNanFlag) != 0; }
+  /// Whether an undecided comparison took part in the value: a Select of Decision::kEither made
+  /// it or one of its operands. Unlike undefined and may_be_nan it bounds nothing: the interval
+  /// holds every value all the same, and the operations carry the flag from their operands.
+  constexpr bool undecided() const { return (flags_ & kUndecidedFlag) != 0; }
   /// hi - lo; +inf when unbounded.
   constexpr double Width() const { return hi_ - lo_; }
   /// (lo + hi) / 2; NaN when unbounded both ways.
@@ -128,6 +137,9 @@ class Interval {
   friend struct internal::IntervalAccess;
   static constexpr std::uint8_t kUndefinedFlag = 1;
   static constexpr std::uint8_t kMayBeNanFlag = 2;
+  static constexpr std::uint8_t kUndecidedFlag = 4;
+  // The flags that say something of the values (the operations' early returns test these).
+  static constexpr std::uint8_t kValueFlags = kUndefinedFlag | kMayBeNanFlag;
 
   constexpr Interval(double low, double high, std::uint8_t flags)
       : lo_(low), hi_(high), flags_(flags) {}
@@ -161,9 +173,32 @@ struct IntervalAccess {
   static constexpr Interval Make(double low, double high, std::uint8_t flags = 0) {
     return Interval(low, high, flags);
   }
-  static constexpr std::uint8_t Flags(const Interval& x) { return x.flags_; }
+  /// The value flags (undefined, may be NaN), without the undecided one.
+  static constexpr std::uint8_t Flags(const Interval& x) {
+    return static_cast<std::uint8_t>(x.flags_ & Interval::kValueFlags);
+  }
   static constexpr std::uint8_t Flags(const Interval& a, const Interval& b) {
+    return static_cast<std::uint8_t>((a.flags_ | b.flags_) & Interval::kValueFlags);
+  }
+  /// Every flag, the undecided one included (for results that keep their operands' flags).
+  static constexpr std::uint8_t AllFlags(const Interval& x) { return x.flags_; }
+  static constexpr std::uint8_t AllFlags(const Interval& a, const Interval& b) {
     return static_cast<std::uint8_t>(a.flags_ | b.flags_);
+  }
+  /// `result` with the undecided flag added where one of `operands` has it.
+  template <typename... Operands>
+  static constexpr Interval Marked(const Interval& result, const Operands&... operands) {
+    const auto undecided =
+        static_cast<std::uint8_t>((operands.flags_ | ...) & Interval::kUndecidedFlag);
+    return Interval(result.lo_, result.hi_, static_cast<std::uint8_t>(result.flags_ | undecided));
+  }
+  /// `x` marked undecided.
+  static constexpr Interval Undecided(const Interval& x) {
+    return Interval(x.lo_, x.hi_, static_cast<std::uint8_t>(x.flags_ | Interval::kUndecidedFlag));
+  }
+  /// `x` without the undecided flag.
+  static constexpr Interval Decided(const Interval& x) {
+    return Interval(x.lo_, x.hi_, static_cast<std::uint8_t>(x.flags_ & Interval::kValueFlags));
   }
   /// Unbounded, may be NaN, defined: what GLSL leaves unconstrained.
   static constexpr Interval Anything() {
@@ -174,6 +209,13 @@ struct IntervalAccess {
     return (flags & Interval::kUndefinedFlag) != 0 ? Interval::Undefined() : Anything();
   }
 };
+
+/// `result` with the undecided flag of `operands` (IntervalAccess::Marked): every operation's
+/// result carries its operands' undecided flag.
+template <typename... Operands>
+constexpr Interval Marked(const Interval& result, const Operands&... operands) {
+  return IntervalAccess::Marked(result, operands...);
+}
 
 /// `f` stepped down one float when `step` (branch-free: the float order as a signed integer
 /// order, -0 just below +0). With `step`, f is not -inf.
@@ -321,42 +363,48 @@ inline constexpr Interval kLog2E = Interval::Bounds(std::numbers::log2e, std::nu
 
 /// -x, exact.
 constexpr Interval operator-(const Interval& x) {
-  return internal::IntervalAccess::Make(-x.hi(), -x.lo(), internal::IntervalAccess::Flags(x));
+  return internal::IntervalAccess::Make(-x.hi(), -x.lo(), internal::IntervalAccess::AllFlags(x));
 }
 
 /// The union of two intervals (and of their flags).
 constexpr Interval Hull(const Interval& a, const Interval& b) {
   return internal::IntervalAccess::Make(std::min(a.lo(), b.lo()), std::max(a.hi(), b.hi()),
-                                        internal::IntervalAccess::Flags(a, b));
+                                        internal::IntervalAccess::AllFlags(a, b));
 }
 
 /// GLSL min, exact.
 inline Interval Min(const Interval& a, const Interval& b) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
-  return internal::Flushed(std::min(a.lo(), b.lo()), std::min(a.hi(), b.hi()));
+  if (const auto flags = IntervalAccess::Flags(a, b))
+    return internal::Marked(IntervalAccess::Propagated(flags), a, b);
+  return internal::Marked(internal::Flushed(std::min(a.lo(), b.lo()), std::min(a.hi(), b.hi())), a,
+                          b);
 }
 
 /// GLSL max, exact.
 inline Interval Max(const Interval& a, const Interval& b) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
-  return internal::Flushed(std::max(a.lo(), b.lo()), std::max(a.hi(), b.hi()));
+  if (const auto flags = IntervalAccess::Flags(a, b))
+    return internal::Marked(IntervalAccess::Propagated(flags), a, b);
+  return internal::Marked(internal::Flushed(std::max(a.lo(), b.lo()), std::max(a.hi(), b.hi())), a,
+                          b);
 }
 
 /// GLSL abs, exact.
 inline Interval Abs(const Interval& x) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
+  if (const auto flags = IntervalAccess::Flags(x))
+    return internal::Marked(IntervalAccess::Propagated(flags), x);
   if (x.lo() >= 0) return x;
   if (x.hi() <= 0) return -x;
-  return IntervalAccess::Make(0, std::max(-x.lo(), x.hi()));
+  return internal::Marked(IntervalAccess::Make(0, std::max(-x.lo(), x.hi())), x);
 }
 
 /// GLSL clamp(x, min_value, max_value) = min(max(x, min_value), max_value); undefined where
 /// min_value > max_value.
 inline Interval Clamp(const Interval& x, const Interval& min_value, const Interval& max_value) {
-  if (min_value.hi() > max_value.lo()) return Interval::Undefined();
+  if (min_value.hi() > max_value.lo())
+    return internal::Marked(Interval::Undefined(), x, min_value, max_value);
   return Min(Max(x, min_value), max_value);
 }
 
@@ -365,11 +413,12 @@ inline Interval Clamp(const Interval& x, const Interval& min_value, const Interv
 /// a + b, correctly rounded.
 inline Interval operator+(const Interval& a, const Interval& b) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
+  if (const auto flags = IntervalAccess::Flags(a, b))
+    return internal::Marked(IntervalAccess::Propagated(flags), a, b);
   if (std::isnan(a.lo() + b.hi()) || std::isnan(a.hi() + b.lo())) {
-    return IntervalAccess::Anything();  // inf - inf
+    return internal::Marked(IntervalAccess::Anything(), a, b);  // inf - inf
   }
-  return internal::SumOfBounded(a, b);
+  return internal::Marked(internal::SumOfBounded(a, b), a, b);
 }
 
 /// a - b, correctly rounded.
@@ -395,25 +444,28 @@ inline Interval ProductOfUnflagged(const Interval& a, const Interval& b) {
 /// a * b, correctly rounded (the product of two floats is exact in double).
 inline Interval operator*(const Interval& a, const Interval& b) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
+  if (const auto flags = IntervalAccess::Flags(a, b))
+    return internal::Marked(IntervalAccess::Propagated(flags), a, b);
   if (a.lo() > 0 && b.lo() > 0) {
     // Both positive (the lighting's usual case), the same interval as ProductOfUnflagged: the
     // exact products grow with each end, so lo * lo and hi * hi are the extremes; no 0 meets an
     // infinity and no product is a -0 (or underflows: floats' products are exact in double).
-    return internal::RoundedOutward({a.lo() * b.lo(), 0}, {a.hi() * b.hi(), 0});
+    return internal::Marked(internal::RoundedOutward({a.lo() * b.lo(), 0}, {a.hi() * b.hi(), 0}), a,
+                            b);
   }
-  return internal::ProductOfUnflagged(a, b);
+  return internal::Marked(internal::ProductOfUnflagged(a, b), a, b);
 }
 
 /// x * x where both operands are the same value: never negative, tighter than x * x across 0.
 inline Interval Square(const Interval& x) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
+  if (const auto flags = IntervalAccess::Flags(x))
+    return internal::Marked(IntervalAccess::Propagated(flags), x);
   const double low = x.lo() * x.lo();
   const double high = x.hi() * x.hi();
-  if (x.lo() >= 0) return internal::RoundedOutward({low, 0}, {high, 0});
-  if (x.hi() <= 0) return internal::RoundedOutward({high, 0}, {low, 0});
-  return internal::RoundedOutward({0, 0}, {std::max(low, high), 0});
+  if (x.lo() >= 0) return internal::Marked(internal::RoundedOutward({low, 0}, {high, 0}), x);
+  if (x.hi() <= 0) return internal::Marked(internal::RoundedOutward({high, 0}, {low, 0}), x);
+  return internal::Marked(internal::RoundedOutward({0, 0}, {std::max(low, high), 0}), x);
 }
 
 // ---- Operations with an error in ULPs ---------------------------------------------------------
@@ -422,30 +474,37 @@ inline Interval Square(const Interval& x) {
 /// [kDivisorMin, kDivisorMax].
 inline Interval operator/(const Interval& a, const Interval& b) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(a, b)) return IntervalAccess::Propagated(flags);
-  if (b.lo() <= 0 && b.hi() >= 0) return Interval::Undefined();
+  if (const auto flags = IntervalAccess::Flags(a, b))
+    return internal::Marked(IntervalAccess::Propagated(flags), a, b);
+  if (b.lo() <= 0 && b.hi() >= 0) return internal::Marked(Interval::Undefined(), a, b);
   const bool positive = b.lo() > 0;
   const double divisor_min = positive ? b.lo() : -b.hi();
   const double divisor_max = positive ? b.hi() : -b.lo();
-  if (divisor_min < kDivisorMin || divisor_max > kDivisorMax) return IntervalAccess::Anything();
+  if (divisor_min < kDivisorMin || divisor_max > kDivisorMax)
+    return internal::Marked(IntervalAccess::Anything(), a, b);
   const double q0 = a.lo() / b.lo();
   const double q1 = a.lo() / b.hi();
   const double q2 = a.hi() / b.lo();
   const double q3 = a.hi() / b.hi();
-  return internal::WithError(std::min(std::min(q0, q1), std::min(q2, q3)),
-                             std::max(std::max(q0, q1), std::max(q2, q3)), kDivisionUlps);
+  return internal::Marked(
+      internal::WithError(std::min(std::min(q0, q1), std::min(q2, q3)),
+                          std::max(std::max(q0, q1), std::max(q2, q3)), kDivisionUlps),
+      a, b);
 }
 
 /// GLSL exp2 within (3 + 2|x|) ULP (|x| counted up to kExp2ArgumentCap) plus
 /// kExp2ArgumentReductionUlps; never negative.
 inline Interval Exp2(const Interval& x) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
+  if (const auto flags = IntervalAccess::Flags(x))
+    return internal::Marked(IntervalAccess::Propagated(flags), x);
   const double argument =
       std::min(std::max(std::fabs(x.lo()), std::fabs(x.hi())), kExp2ArgumentCap);
-  return internal::NonNegative(
-      internal::WithError(std::exp2(x.lo()), std::exp2(x.hi()),
-                          kExp2Ulps + kExp2ArgumentReductionUlps + kExp2UlpsPerUnit * argument));
+  return internal::Marked(
+      internal::NonNegative(internal::WithError(
+          std::exp2(x.lo()), std::exp2(x.hi()),
+          kExp2Ulps + kExp2ArgumentReductionUlps + kExp2UlpsPerUnit * argument)),
+      x);
 }
 
 /// GLSL exp, modelled as exp2(x * log2(e)) with exp2's bound, as llvmpipe computes it (a float
@@ -457,35 +516,41 @@ inline Interval Exp(const Interval& x) { return Exp2(x * kLog2E); }
 /// GLSL log2: 3 ULP outside [0.5, 2], absolute 2^-21 inside; undefined where x may be <= 0.
 inline Interval Log2(const Interval& x) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
-  if (x.lo() <= 0) return Interval::Undefined();
-  return internal::LogBand(x.lo(), x.hi(), std::log2(x.lo()), std::log2(x.hi()));
+  if (const auto flags = IntervalAccess::Flags(x))
+    return internal::Marked(IntervalAccess::Propagated(flags), x);
+  if (x.lo() <= 0) return internal::Marked(Interval::Undefined(), x);
+  return internal::Marked(internal::LogBand(x.lo(), x.hi(), std::log2(x.lo()), std::log2(x.hi())),
+                          x);
 }
 
 /// GLSL log (natural): as Log2's bounds; undefined where x may be <= 0.
 inline Interval Log(const Interval& x) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
-  if (x.lo() <= 0) return Interval::Undefined();
-  return internal::LogBand(x.lo(), x.hi(), std::log(x.lo()), std::log(x.hi()));
+  if (const auto flags = IntervalAccess::Flags(x))
+    return internal::Marked(IntervalAccess::Propagated(flags), x);
+  if (x.lo() <= 0) return internal::Marked(Interval::Undefined(), x);
+  return internal::Marked(internal::LogBand(x.lo(), x.hi(), std::log(x.lo()), std::log(x.hi())), x);
 }
 
 /// GLSL inversesqrt within 2 ULP; undefined where x may be <= 0.
 inline Interval InverseSqrt(const Interval& x) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
-  if (x.lo() <= 0) return Interval::Undefined();
-  return internal::NonNegative(
-      internal::WithError(1 / std::sqrt(x.hi()), 1 / std::sqrt(x.lo()), kInverseSqrtUlps));
+  if (const auto flags = IntervalAccess::Flags(x))
+    return internal::Marked(IntervalAccess::Propagated(flags), x);
+  if (x.lo() <= 0) return internal::Marked(Interval::Undefined(), x);
+  return internal::Marked(internal::NonNegative(internal::WithError(
+                              1 / std::sqrt(x.hi()), 1 / std::sqrt(x.lo()), kInverseSqrtUlps)),
+                          x);
 }
 
 /// GLSL sqrt, inherited from 1.0 / inversesqrt(x); sqrt(0) = 0, sqrt(inf) = inf; undefined where
 /// x may be < 0.
 inline Interval Sqrt(const Interval& x) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(x)) return IntervalAccess::Propagated(flags);
-  if (x.lo() < 0) return Interval::Undefined();
-  if (x.hi() == 0) return Interval();
+  if (const auto flags = IntervalAccess::Flags(x))
+    return internal::Marked(IntervalAccess::Propagated(flags), x);
+  if (x.lo() < 0) return internal::Marked(Interval::Undefined(), x);
+  if (x.hi() == 0) return internal::Marked(Interval(), x);
   if (x.lo() == internal::kInfinity) return x;
   // The positive finite floats of x (a denormal one unflushed included), through 1 / inversesqrt:
   // there the reciprocal lies in [2^-64, 2^75], inside the division's range.
@@ -495,24 +560,26 @@ inline Interval Sqrt(const Interval& x) {
       internal::WithError(1 / std::sqrt(high), 1 / std::sqrt(low), kInverseSqrtUlps);
   const Interval root =
       internal::WithError(1 / reciprocal.hi(), 1 / reciprocal.lo(), kDivisionUlps);
-  return IntervalAccess::Make(x.lo() == 0 ? 0.0 : root.lo(),
-                              x.hi() == internal::kInfinity ? x.hi() : root.hi());
+  return internal::Marked(IntervalAccess::Make(x.lo() == 0 ? 0.0 : root.lo(),
+                                               x.hi() == internal::kInfinity ? x.hi() : root.hi()),
+                          x);
 }
 
 /// GLSL pow, inherited from exp2(y * log2(x)); pow(0, y > 0) = 0 (llvmpipe forces it, the formula
 /// tends to it); undefined where x may be < 0, or x may be 0 while y may be <= 0.
 inline Interval Pow(const Interval& x, const Interval& y) {
   using internal::IntervalAccess;
-  if (const auto flags = IntervalAccess::Flags(x, y)) return IntervalAccess::Propagated(flags);
-  if (x.lo() < 0) return Interval::Undefined();
+  if (const auto flags = IntervalAccess::Flags(x, y))
+    return internal::Marked(IntervalAccess::Propagated(flags), x, y);
+  if (x.lo() < 0) return internal::Marked(Interval::Undefined(), x, y);
   const bool may_be_zero = x.lo() == 0;
-  if (may_be_zero && y.lo() <= 0) return Interval::Undefined();
-  if (x.hi() == 0) return Interval();
+  if (may_be_zero && y.lo() <= 0) return internal::Marked(Interval::Undefined(), x, y);
+  if (x.hi() == 0) return internal::Marked(Interval(), x, y);
   // log2 over the positive floats of x; where x may be 0 (or a denormal) it reaches -inf.
   const Interval log2_x = internal::LogBand(
       x.lo(), x.hi(), may_be_zero ? -internal::kInfinity : std::log2(x.lo()), std::log2(x.hi()));
   const Interval result = Exp2(y * log2_x);
-  return may_be_zero ? Hull(result, Interval()) : result;
+  return internal::Marked(may_be_zero ? Hull(result, Interval()) : result, x, y);
 }
 
 /// GLSL mix(x, y, a) = x * (1 - a) + y * a.
@@ -523,7 +590,7 @@ inline Interval Mix(const Interval& x, const Interval& y, const Interval& a) {
 /// GLSL smoothstep: t = clamp((x - edge0) / (edge1 - edge0), 0, 1), then t * t * (3 - 2 * t);
 /// undefined where edge0 >= edge1 may hold.
 inline Interval Smoothstep(const Interval& edge0, const Interval& edge1, const Interval& x) {
-  if (edge0.hi() >= edge1.lo()) return Interval::Undefined();
+  if (edge0.hi() >= edge1.lo()) return internal::Marked(Interval::Undefined(), edge0, edge1, x);
   const Interval t = Clamp((x - edge0) / (edge1 - edge0), Interval(0), Interval(1));
   return t * t * (Interval(3) - Interval(2) * t);
 }
@@ -542,8 +609,10 @@ inline Interval SumInAnyOrder(const Interval& p, const Interval& q, const Interv
   const Interval first = SumOfBounded(SumOfBounded(p, q), r);
   const Interval second = SumOfBounded(SumOfBounded(p, r), q);
   const Interval third = SumOfBounded(SumOfBounded(q, r), p);
-  return IntervalAccess::Make(std::min(std::min(first.lo(), second.lo()), third.lo()),
-                              std::max(std::max(first.hi(), second.hi()), third.hi()));
+  return internal::Marked(
+      IntervalAccess::Make(std::min(std::min(first.lo(), second.lo()), third.lo()),
+                           std::max(std::max(first.hi(), second.hi()), third.hi())),
+      p, q, r);
 }
 
 /// dot(v, v) as a sum of squares (both operands the same value): never negative, and bounded
@@ -664,7 +733,7 @@ inline LengthRatio ComputeLengthRatio(const IntervalVec3& v) {
   return out;
 }
 
-/// Whether `a` and `b` are the same interval bit for bit (ends and flags; -0 is not 0).
+/// Whether `a` and `b` are the same interval bit for bit (ends and value flags; -0 is not 0).
 inline bool SameBits(const Interval& a, const Interval& b) {
   return std::bit_cast<std::uint64_t>(a.lo()) == std::bit_cast<std::uint64_t>(b.lo()) &&
          std::bit_cast<std::uint64_t>(a.hi()) == std::bit_cast<std::uint64_t>(b.hi()) &&
@@ -736,9 +805,11 @@ inline IntervalVec3 Normalize(const IntervalVec3& v) {
     const double high = internal::UnitComponentAt(v[i].hi(), others_near, others_far, true);
     // Times |v| / length, then the quotient's 2.5 ULP (of its larger end; denormal quotients'
     // ULP is 2^-149).
-    out[i] = internal::WithError(std::min(low * length.quotient_low, low * length.quotient_high),
-                                 std::max(high * length.quotient_low, high * length.quotient_high),
-                                 kDivisionUlps, kDivisionUlps * internal::kMinDenormalFloat);
+    out[i] = internal::Marked(
+        internal::WithError(std::min(low * length.quotient_low, low * length.quotient_high),
+                            std::max(high * length.quotient_low, high * length.quotient_high),
+                            kDivisionUlps, kDivisionUlps * internal::kMinDenormalFloat),
+        v.x, v.y, v.z);
   }
   return out;
 }
@@ -747,9 +818,10 @@ inline IntervalVec3 Normalize(const IntervalVec3& v) {
 /// so their intersection does too); a flagged one gives the other.
 inline Interval Intersect(const Interval& a, const Interval& b) {
   using internal::IntervalAccess;
-  if (IntervalAccess::Flags(a) != 0) return b;
-  if (IntervalAccess::Flags(b) != 0) return a;
-  return internal::Flushed(std::max(a.lo(), b.lo()), std::min(a.hi(), b.hi()));
+  if (IntervalAccess::Flags(a) != 0) return internal::Marked(b, a);
+  if (IntervalAccess::Flags(b) != 0) return internal::Marked(a, b);
+  return internal::Marked(internal::Flushed(std::max(a.lo(), b.lo()), std::min(a.hi(), b.hi())), a,
+                          b);
 }
 
 /// dot(a, unit) where `unit` is Normalize(source) of the same `source`: the naive Dot(a, unit)
@@ -781,7 +853,8 @@ inline Interval DotWithUnit(const IntervalVec3& a, const IntervalVec3& source,
   }
   const double centre_value = centre_products / centre_length;
   double deviation = internal::kCorrelatedSlack * centre_magnitude / centre_length;
-  const Interval naive = Dot(a, unit);
+  // Marked with the source's flag too: the form below reads the source itself.
+  const Interval naive = internal::Marked(Dot(a, unit), source.x, source.y, source.z);
   if (IntervalAccess::Flags(naive) != 0 || !std::isfinite(naive.Width())) return naive;
   const internal::LengthRatio length = internal::LengthRatioOf(source);
   if (!length.valid) return naive;
@@ -869,47 +942,42 @@ inline Decision NotEqual(const Interval& a, const Interval& b) {
   return Decision::kEither;
 }
 
-/// Undecided branches (Select on Decision::kEither) taken on this thread. The rasteriser reads it
-/// around each pixel's fragment stage: a pixel that took one is ambiguous (both branches allowed).
-/// Its value before a Select is that Select's index among the evaluation's undecided ones (the
-/// rasteriser resets it to 0 before each evaluation), which ForcedBranches keys on.
-inline thread_local long t_undecided_selects = 0;
-
-/// Undecided selects ForcedBranches can force in one evaluation: 2^this branch combinations at
-/// most. The lecture's shaders meet at most two per fragment (the spot cone, the specular gate).
+/// Undecided selects SelectLog can force in one evaluation: 2^this branch combinations at most.
+/// The lecture's shaders meet at most two per fragment (the spot cone, the specular gate).
 inline constexpr int kMaxForcedSelects = 4;
 
 /// Which branch the first `count` undecided Selects of an evaluation take: bit i of `choices`
-/// set, the i-th (in order of appearance, counted by t_undecided_selects) takes `if_true`, else
+/// set, the i-th (in order of appearance, as SelectLog counts them) takes `if_true`, else
 /// `if_false`. The ones after them take the hull of both. Count 0: every one takes the hull.
 struct BranchChoices {
   std::uint32_t choices = 0;
   int count = 0;  // <= kMaxForcedSelects
 };
 
-namespace internal {
-/// The choices in force on this thread (see ForcedBranches); none by default.
-inline thread_local BranchChoices t_forced_branches{};
-}  // namespace internal
-
-/// Forces the undecided Selects of the evaluations on this thread while it lives (the rasteriser
-/// evaluates an ambiguous pixel once per branch combination, ShadeBand). Reset
-/// t_undecided_selects to 0 before each evaluation it is to key on.
-class ForcedBranches {
+/// One evaluation's undecided Selects: the branches the first of them take (BranchChoices) and
+/// how many the evaluation met, in order of appearance. The rasteriser evaluates an ambiguous
+/// pixel once per branch combination (FragmentStage::BandWithBranches): it owns one log per
+/// evaluation and hands it to the model (ShaderModel::FragmentBand), whose formula passes it to
+/// each Select it makes. Explicit state: a Select without a log forces nothing and counts nothing.
+class SelectLog {
  public:
-  explicit ForcedBranches(BranchChoices choices) : saved_(internal::t_forced_branches) {
-    internal::t_forced_branches = choices;
-  }
-  ~ForcedBranches() { internal::t_forced_branches = saved_; }
-  ForcedBranches(const ForcedBranches&) = delete;
-  ForcedBranches& operator=(const ForcedBranches&) = delete;
+  SelectLog() = default;
+  /// A log whose first `forced.count` undecided Selects take the branches `forced` says.
+  explicit SelectLog(BranchChoices forced) : forced_(forced) {}
+
+  /// Undecided Selects met so far.
+  int met() const { return met_; }
 
  private:
-  BranchChoices saved_;
+  friend Interval Select(Decision condition, const Interval& if_true, const Interval& if_false,
+                         SelectLog* log);
+
+  BranchChoices forced_{};
+  int met_ = 0;
 };
 
-/// `if_true` or `if_false` as `condition` says; when it says either, the hull of both, or the
-/// branch ForcedBranches forces (the caller then unions the combinations' bands).
+/// `if_true` or `if_false` as `condition` says; when it says either, the hull of both, marked
+/// undecided (Interval::undecided): the caller then knows the band allows both branches.
 inline Interval Select(Decision condition, const Interval& if_true, const Interval& if_false) {
   switch (condition) {
     case Decision::kTrue:
@@ -919,11 +987,26 @@ inline Interval Select(Decision condition, const Interval& if_true, const Interv
     case Decision::kEither:
       break;
   }
-  const long index = t_undecided_selects++;
-  const BranchChoices& forced = internal::t_forced_branches;
-  if (index < forced.count) return ((forced.choices >> index) & 1u) != 0 ? if_true : if_false;
-  return Hull(if_true, if_false);
+  return internal::IntervalAccess::Undecided(Hull(if_true, if_false));
 }
+
+/// Select, its undecided ones counted in `log` (if not null), and the branch `log` forces taken
+/// instead of the hull, marked undecided too (the caller then unions the combinations' bands).
+inline Interval Select(Decision condition, const Interval& if_true, const Interval& if_false,
+                       SelectLog* log) {
+  if (condition != Decision::kEither || log == nullptr) {
+    return Select(condition, if_true, if_false);
+  }
+  const int index = log->met_++;
+  if (index >= log->forced_.count) return Select(condition, if_true, if_false);
+  const bool take_true = ((log->forced_.choices >> index) & 1u) != 0;
+  return internal::IntervalAccess::Undecided(take_true ? if_true : if_false);
+}
+
+/// `x` without its undecided flag: a value entering an evaluation as its input (the vertex
+/// stage's varyings in the fragment stage), whose undecided comparisons are not that
+/// evaluation's.
+inline Interval WithoutUndecided(const Interval& x) { return internal::IntervalAccess::Decided(x); }
 
 /// Whether the GPU's float output `value` is one the band admits (NaN only where it may be NaN).
 inline bool Contains(const Interval& band, float value) {

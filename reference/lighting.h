@@ -34,6 +34,13 @@ inline double Select(bool condition, double if_true, double if_false) {
   return condition ? if_true : if_false;
 }
 
+/// Select for a scalar whose comparisons decide (double, or another type whose Select takes a
+/// bool): nothing to force or count, so `log` is not used. The interval overload takes it.
+template <typename T>
+T Select(bool condition, const T& if_true, const T& if_false, SelectLog* /*log*/) {
+  return Select(condition, if_true, if_false);
+}
+
 // ---- Uniforms and attributes as intervals -------------------------------------------------------
 // The GPU receives uniforms and vertex attributes as floats, exactly: each becomes an
 // Interval::Exact point (a double that is not a float is enclosed by the floats either side).
@@ -218,10 +225,11 @@ T PhongSpecular(const glm::vec<3, T>& reflected, const glm::vec<3, T>& to_eye, c
 /// The point shaders' "no specular where there is no diffuse": 0 where diffuse == 0, else
 /// `specular`. The caller computes `specular` whatever the diffuse (the shader only where it is
 /// not 0); only the selected one counts: an interval decided equal to 0 gives exactly 0, the
-/// specular's band (an undefined pow(0, 0) included) does not enter it.
+/// specular's band (an undefined pow(0, 0) included) does not enter it. `log`: the evaluation's
+/// (SelectLog), if its undecided selects are to be counted and forced.
 template <typename T>
-T GateSpecular(const T& diffuse, const T& specular) {
-  return Select(Equal(diffuse, T(0)), T(0), specular);
+T GateSpecular(const T& diffuse, const T& specular, SelectLog* log = nullptr) {
+  return Select(Equal(diffuse, T(0)), T(0), specular, log);
 }
 
 /// Distance attenuation 1 / (constant + linear·d + quadratic·d·d), `distance` d to the light.
@@ -237,14 +245,15 @@ T DistanceAttenuation(const T& constant, const T& linear, const T& quadratic, co
 /// The lit branch runs only where spot_cos >= cos_cutoff, so its pow sees max(spot_cos, cutoff):
 /// the same value in double, and for an interval the part of spot_cos the branch can see (an
 /// undecided edge must not make the pixel undefined through a pow of values that branch never
-/// gets).
+/// gets). `log` as for GateSpecular.
 template <typename T>
-T SpotAttenuation(const T& attenuation, const T& spot_cos, const T& cos_cutoff, const T& exponent) {
+T SpotAttenuation(const T& attenuation, const T& spot_cos, const T& cos_cutoff, const T& exponent,
+                  SelectLog* log = nullptr) {
   using std::max;
   using std::pow;
   CountEvaluation(Effect::kSpotCone);
   return Select(Less(spot_cos, cos_cutoff), T(0),
-                attenuation * pow(max(spot_cos, cos_cutoff), exponent));
+                attenuation * pow(max(spot_cos, cos_cutoff), exponent), log);
 }
 
 /// GLSL smoothstep: t = clamp((x - edge0) / (edge1 - edge0), 0, 1), then t·t·(3 - 2·t);

@@ -62,7 +62,7 @@ glm::vec<4, T> ShadeLocalLight(const PointLightMaterial<T>& material, const Poin
                                const std::optional<SpotCone<T>>& cone, bool renormalize_normal,
                                EffectSet effects, const LightingVariant& variant,
                                const glm::vec<4, T>& color, const glm::vec<3, T>& interpolated,
-                               const glm::vec<4, T>& position) {
+                               const glm::vec<4, T>& position, SelectLog* log) {
   LightVectors<T> vectors = PointLightVectors(light, glm::vec<3, T>(position), effects);
   if (variant.no_attenuation) vectors.attenuation = T(1);
   if (variant.reversed_light) {
@@ -77,13 +77,14 @@ glm::vec<4, T> ShadeLocalLight(const PointLightMaterial<T>& material, const Poin
   if (cone && effects.Has(Effect::kSpotCone) && effects.Has(Effect::kDiffuse)) {
     const T spot_cos = DotWithUnit(-cone->direction, vectors.to_light, vectors.direction);
     vectors.attenuation =
-        SpotAttenuation(vectors.attenuation, spot_cos, cone->cos_cutoff, cone->exponent);
+        SpotAttenuation(vectors.attenuation, spot_cos, cone->cos_cutoff, cone->exponent, log);
   }
   const glm::vec<3, T> normal = renormalize_normal ? Normalize(interpolated) : interpolated;
   // The cone's factor rides on the attenuation: multiplied in with the cone even where the
   // distance attenuation itself is absent (then the factor alone).
   return ShadePointLight(material, vectors, color, normal,
-                         cone ? EffectSet(effects).Add(Effect::kAttenuation) : effects, variant);
+                         cone ? EffectSet(effects).Add(Effect::kAttenuation) : effects, variant,
+                         log);
 }
 
 /// point.vert / spot.vert for `in`: writes the colour, the normalised eye-space normal and the
@@ -103,14 +104,14 @@ void LocalLightVertex(const LocalLightUniforms<T>& uniforms, const LightingVaria
 template <typename T>
 glm::vec<4, T> LocalLightFragment(const LocalLightUniforms<T>& uniforms, bool renormalize_normal,
                                   EffectSet effects, const LightingVariant& variant,
-                                  const T* varyings) {
+                                  const T* varyings, SelectLog* log = nullptr) {
   const glm::vec<4, T> color(varyings[0], varyings[1], varyings[2], varyings[3]);
   const glm::vec<3, T> normal(varyings[kNormalVarying], varyings[kNormalVarying + 1],
                               varyings[kNormalVarying + 2]);
   const glm::vec<4, T> position(varyings[kPositionVarying], varyings[kPositionVarying + 1],
                                 varyings[kPositionVarying + 2], varyings[kPositionVarying + 3]);
   return ShadeLocalLight(uniforms.material, uniforms.light, uniforms.cone, renormalize_normal,
-                         effects, variant, color, normal, position);
+                         effects, variant, color, normal, position, log);
 }
 
 class LocalLightModel final : public ShaderModel {
@@ -143,8 +144,8 @@ class LocalLightModel final : public ShaderModel {
     LocalLightVertex(bands_, variant_, in, varyings_out);
   }
 
-  IntervalVec4 FragmentBand(const Interval* varyings) const override {
-    return LocalLightFragment(bands_, renormalize_normal_, effects_, variant_, varyings);
+  IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* log) const override {
+    return LocalLightFragment(bands_, renormalize_normal_, effects_, variant_, varyings, log);
   }
 
  private:

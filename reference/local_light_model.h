@@ -82,12 +82,12 @@ LightVectors<T> PointLightVectors(const PointLight<T>& light, const glm::vec<3, 
 /// attenuated, saturated at 1; the normal is used as given, alpha passes through. Only the terms
 /// of `effects` are evaluated (an absent attenuation is not multiplied in); `variant` alters the
 /// ambient, diffuse and specular terms (Phong's R·V takes the eye direction the half vector
-/// implies, L mirrored about H).
+/// implies, L mirrored about H); `log` counts and forces the specular gate (GateSpecular).
 template <typename T>
 glm::vec<4, T> ShadePointLight(const PointLightMaterial<T>& material, const LightVectors<T>& light,
                                const glm::vec<4, T>& color, const glm::vec<3, T>& normal,
                                EffectSet effects = EffectSet::All(),
-                               const LightingVariant& variant = {}) {
+                               const LightingVariant& variant = {}, SelectLog* log = nullptr) {
   const bool attenuated = effects.Has(Effect::kAttenuation);
   glm::vec<3, T> scattered(T(0));
   bool started = false;
@@ -115,7 +115,7 @@ glm::vec<4, T> ShadePointLight(const PointLightMaterial<T>& material, const Ligh
                                     light.half_vector, to_eye, material.shininess)
             : VariantSpecular(variant, normal, light.direction, light.half_vector, to_eye,
                               material.shininess);
-    const T specular = GateSpecular(diffuse, shaded * material.strength);
+    const T specular = GateSpecular(diffuse, shaded * material.strength, log);
     const glm::vec<3, T> reflected = material.light_color * specular;
     rgb = rgb + (attenuated ? reflected * light.attenuation : reflected);
   }

@@ -46,8 +46,15 @@ class ShaderModel {
   virtual void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const = 0;
 
   /// The fragment stage in intervals on interpolated varying bands: the band of each channel.
-  /// Undecided comparisons go through Select (counted in t_undecided_selects).
-  virtual IntervalVec4 FragmentBand(const Interval* varyings) const = 0;
+  /// Undecided comparisons go through Select, which marks the band undecided
+  /// (Interval::undecided) and, given the evaluation's `log` (null: none), counts them there and
+  /// takes the branches it forces.
+  virtual IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* log) const = 0;
+
+  /// FragmentBand without a SelectLog: every undecided comparison takes the hull of its branches.
+  IntervalVec4 FragmentBand(const Interval* varyings) const {
+    return FragmentBand(varyings, nullptr);
+  }
 };
 
 /// Named switches that make a model follow the intended lighting instead of the shader's literal

@@ -70,7 +70,7 @@ class PhongModel final : public ShaderModel {
     PhongVertex(bands_, in, varyings_out);
   }
 
-  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+  IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* /*log*/) const override {
     return PhongFragment(bands_.material, varyings);
   }
 

@@ -74,7 +74,7 @@ void PointVertexVertex(const PointVertexUniforms<T>& uniforms, const Vertex& in,
 /// too, within the interpolation error).
 template <typename T>
 glm::vec<4, T> PointVertexFragment(const PointLightMaterial<T>& material, EffectSet effects,
-                                   const T* varyings) {
+                                   const T* varyings, SelectLog* log = nullptr) {
   const glm::vec<4, T> color(varyings[0], varyings[1], varyings[2], varyings[3]);
   const LightVectors<T> light{
       .direction = Vec3At(varyings, kLightDirectionVarying),
@@ -82,7 +82,7 @@ glm::vec<4, T> PointVertexFragment(const PointLightMaterial<T>& material, Effect
       .attenuation = varyings[kAttenuationVarying],
   };
   return ShadePointLight(material, light, color, Vec3At(varyings, kNormalVarying),
-                         EffectSet(effects).Add(Effect::kAttenuation));
+                         EffectSet(effects).Add(Effect::kAttenuation), {}, log);
 }
 
 class PointVertexModel final : public ShaderModel {
@@ -107,8 +107,8 @@ class PointVertexModel final : public ShaderModel {
     PointVertexVertex(bands_, in, varyings_out);
   }
 
-  IntervalVec4 FragmentBand(const Interval* varyings) const override {
-    return PointVertexFragment(bands_.material, bands_.effects, varyings);
+  IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* log) const override {
+    return PointVertexFragment(bands_.material, bands_.effects, varyings, log);
   }
 
  private:

@@ -42,7 +42,7 @@ class VertexColourModel final : public ShaderModel {
     VertexColourVertex(in, varyings_out);
   }
 
-  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+  IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* /*log*/) const override {
     return VertexColourFragment(varyings);
   }
 

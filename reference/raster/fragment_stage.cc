@@ -37,7 +37,8 @@ const std::vector<Interval>& FragmentStage::ShadeBoxes() {
         fragment_bands_[k] = Interval::Bounds(raw_lo_[k], raw_hi_[k]);
         break;
       case BoxKind::kFlat:
-        fragment_bands_[k] = vertex_bands_[triangle_.provoking * count + k];
+        // The vertex stage's undecided comparisons are not the pixel's (docs/numerics.md).
+        fragment_bands_[k] = WithoutUndecided(vertex_bands_[triangle_.provoking * count + k]);
         break;
       case BoxKind::kUndefined:
         fragment_bands_[k] = Interval::Undefined();
@@ -87,14 +88,13 @@ PixelBand FragmentStage::BandWithBranches(const Interval* boxes,
   return out;
 }
 
-PixelBand FragmentStage::BandOf(const Interval* boxes) const {
-  t_undecided_selects = 0;
-  const IntervalVec4 band = model_.FragmentBand(boxes);
+PixelBand FragmentStage::BandOf(const Interval* boxes, SelectLog* log) const {
+  const IntervalVec4 band = model_.FragmentBand(boxes, log);
   PixelBand out;
-  out.ambiguous = t_undecided_selects != 0;
   for (int c = 0; c < 4; ++c) {
     out.lo[static_cast<std::size_t>(c)] = static_cast<float>(band[c].lo());
     out.hi[static_cast<std::size_t>(c)] = static_cast<float>(band[c].hi());
+    out.ambiguous = out.ambiguous || band[c].undecided();
     out.undefined = out.undefined || band[c].undefined();
     out.may_be_nan = out.may_be_nan || band[c].may_be_nan();
   }
@@ -315,14 +315,9 @@ bool FragmentStage::ForceBranches(const Interval* boxes, BranchChoices forced,
   if (forced.count == kMaxForcedSelects) return false;
   for (const std::uint32_t branch : {1u, 0u}) {
     const BranchChoices next{forced.choices | (branch << forced.count), forced.count + 1};
-    PixelBand band;
-    long met = 0;
-    {
-      const ForcedBranches scope(next);
-      band = BandOf(boxes);
-      met = t_undecided_selects;
-    }
-    if (met > next.count) {
+    SelectLog log(next);
+    const PixelBand band = BandOf(boxes, &log);
+    if (log.met() > next.count) {
       if (!ForceBranches(boxes, next, out)) return false;
     } else {
       out.push_back(BranchBand{next, band});

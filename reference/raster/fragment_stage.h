@@ -81,14 +81,15 @@ class FragmentStage {
 
   /// The fragment stage's band over the varying boxes `boxes`, with its flags. Where it is
   /// ambiguous, the stage is evaluated again per combination of branches of its undecided selects
-  /// (ForcedBranches, depth first in order of appearance, if_true first), their bands go to
+  /// (SelectLog, depth first in order of appearance, if_true first), their bands go to
   /// `branches` (cleared first) and the result is their hull with their flags, the GPU's colour
   /// to lie in one of them. More than kMaxForcedSelects undecided selects on some path: the hull
   /// of both branches at each, PixelBand::hulled, `branches` empty. Anything else: BandOf.
   PixelBand BandWithBranches(const Interval* boxes, std::vector<BranchBand>& branches) const;
 
-  /// The fragment stage's band over the varying boxes `boxes`, with its flags.
-  PixelBand BandOf(const Interval* boxes) const;
+  /// The fragment stage's band over the varying boxes `boxes`, with its flags (ambiguous: some
+  /// channel is undecided); its undecided selects counted and forced by `log`, if not null.
+  PixelBand BandOf(const Interval* boxes, SelectLog* log = nullptr) const;
 
  private:
   const ShaderModel& model_;

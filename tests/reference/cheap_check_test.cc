@@ -30,7 +30,7 @@ class GradientModel final : public ShaderModel {
     out[0] = Interval::Exact(in.color.r);
     out[1] = Interval::Exact(in.color.g);
   }
-  IntervalVec4 FragmentBand(const Interval* v) const override {
+  IntervalVec4 FragmentBand(const Interval* v, SelectLog* /*log*/) const override {
     return {v[0], v[1], v[0] * v[1], Interval(1)};
   }
 

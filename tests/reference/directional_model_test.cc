@@ -223,10 +223,9 @@ TEST(DirectionalModelTest, GatedSpecularKeepsAnUndefinedPowOutOfADecidedBand) {
   uniforms["Ambient"] = Value::Vec3({0.25, 0.25, 0.25});
   uniforms["Shininess"] = Value::Float(0.0);
   uniforms["Strength"] = Value::Float(1.0);
-  const long undecided = t_undecided_selects;
   const IntervalVec4 band =
       ShadeBand(uniforms, Facing(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)), {{"gate_specular", "true"}});
-  EXPECT_EQ(t_undecided_selects, undecided);
+  EXPECT_FALSE(testing::AnyUndecided(band));
   EXPECT_FALSE(band.r.undefined());
   EXPECT_EQ(band.r.lo(), 0.125);
   EXPECT_EQ(band.r.hi(), 0.125);

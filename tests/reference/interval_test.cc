@@ -786,6 +786,78 @@ TEST(IntervalDecisionTest, SelectOfEitherIsTheUnionOfBothBranches) {
   EXPECT_TRUE(Select(Decision::kEither, Interval(0), Interval::Undefined()).undefined());
 }
 
+TEST(IntervalDecisionTest, SelectOfEitherIsMarkedUndecided) {
+  EXPECT_TRUE(Select(Decision::kEither, Interval(1), Of(2, 3)).undecided());
+  EXPECT_FALSE(Select(Decision::kTrue, Interval(1), Of(2, 3)).undecided());
+  EXPECT_FALSE(Interval(1).undecided());
+}
+
+TEST(IntervalDecisionTest, TheUndecidedFlagPassesThroughEveryOperationAndBoundsNothing) {
+  const Interval either = Select(Decision::kEither, Of(0.5, 0.75), Of(1, 2));
+  const Interval plain = Of(0.5, 2);
+  const Interval results[] = {-either,
+                              either + Interval(1),
+                              Interval(2) * either,
+                              Interval(1) / either,
+                              Min(either, Interval(0)),
+                              Max(Interval(3), either),
+                              Abs(either),
+                              Square(either),
+                              Sqrt(either),
+                              InverseSqrt(either),
+                              Exp(either),
+                              Log2(either),
+                              Pow(Interval(2), either),
+                              Clamp(Interval(0), either, Interval(5)),
+                              Smoothstep(Interval(0), Interval(4), either),
+                              Hull(Interval(9), either),
+                              Intersect(plain, either),
+                              SumInAnyOrder(Interval(1), Interval(2), either),
+                              Dot(IntervalVec3(either, Interval(0), Interval(0)),
+                                  IntervalVec3(Interval(1), Interval(0), Interval(0))),
+                              Normalize(IntervalVec3(either, Of(1, 2), Interval(1))).y,
+                              Select(Decision::kTrue, either, Interval(0))};
+  for (std::size_t i = 0; i < std::size(results); ++i) EXPECT_TRUE(results[i].undecided()) << i;
+  // The ends are those of the same operation on an unmarked operand.
+  const Interval sum = either + Interval(1);
+  const Interval plain_sum = Of(0.5, 2) + Interval(1);
+  EXPECT_EQ(sum.lo(), plain_sum.lo());
+  EXPECT_EQ(sum.hi(), plain_sum.hi());
+  EXPECT_FALSE(sum.undefined());
+  EXPECT_FALSE(sum.may_be_nan());
+}
+
+TEST(IntervalDecisionTest, WithoutUndecidedDropsOnlyTheUndecidedFlag) {
+  const Interval either = Select(Decision::kEither, Interval(0), Interval::Undefined());
+  const Interval input = WithoutUndecided(either);
+  EXPECT_FALSE(input.undecided());
+  EXPECT_TRUE(input.undefined());
+  EXPECT_TRUE(input.may_be_nan());
+}
+
+TEST(IntervalDecisionTest, SelectLogCountsTheUndecidedSelectsInOrderAndForcesTheFirst) {
+  // Choices 0b01, count 1: the first undecided select takes if_true, the second the hull.
+  SelectLog log(BranchChoices{.choices = 1u, .count = 1});
+  EXPECT_EQ(Select(Decision::kTrue, Interval(1), Interval(2), &log).lo(), 1.0);  // decided
+  EXPECT_EQ(log.met(), 0);
+  const Interval forced = Select(Decision::kEither, Interval(1), Interval(2), &log);
+  EXPECT_EQ(forced.lo(), 1.0);
+  EXPECT_EQ(forced.hi(), 1.0);
+  EXPECT_TRUE(forced.undecided());
+  const Interval hull = Select(Decision::kEither, Interval(1), Interval(2), &log);
+  EXPECT_EQ(hull.lo(), 1.0);
+  EXPECT_EQ(hull.hi(), 2.0);
+  EXPECT_TRUE(hull.undecided());
+  EXPECT_EQ(log.met(), 2);
+}
+
+TEST(IntervalDecisionTest, AForcedFalseChoiceTakesTheOtherBranch) {
+  SelectLog log(BranchChoices{.choices = 0u, .count = 1});
+  const Interval forced = Select(Decision::kEither, Interval(1), Interval(2), &log);
+  EXPECT_EQ(forced.lo(), 2.0);
+  EXPECT_EQ(forced.hi(), 2.0);
+}
+
 // ---- lighting.h's templates on intervals ------------------------------------------------------
 
 IntervalVec3 Exactly(const glm::vec3& v) {

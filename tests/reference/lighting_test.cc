@@ -200,9 +200,10 @@ TEST(LightingTest, SumOfFourInAnyOrderHoldsEveryOrder) {
 
 TEST(LightingTest, GateSpecularOfADecidedZeroDiffuseIsExactlyZero) {
   // The pow(0, 0) of a back-facing half vector is undefined, but not taken.
-  const long undecided = t_undecided_selects;
-  const Interval gated = GateSpecular(Interval(0), Interval::Undefined());
-  EXPECT_EQ(t_undecided_selects, undecided);
+  SelectLog log;
+  const Interval gated = GateSpecular(Interval(0), Interval::Undefined(), &log);
+  EXPECT_EQ(log.met(), 0);
+  EXPECT_FALSE(gated.undecided());
   EXPECT_FALSE(gated.undefined());
   EXPECT_EQ(gated.lo(), 0.0);
   EXPECT_EQ(gated.hi(), 0.0);
@@ -216,9 +217,10 @@ TEST(LightingTest, GateSpecularOfAPositiveDiffuseIsTheSpecular) {
 }
 
 TEST(LightingTest, GateSpecularOfADiffuseThatMayBeZeroTakesBothBranches) {
-  const long undecided = t_undecided_selects;
-  const Interval gated = GateSpecular(Interval::Bounds(0.0, 0x1p-20), Interval(0.5));
-  EXPECT_EQ(t_undecided_selects, undecided + 1);
+  SelectLog log;
+  const Interval gated = GateSpecular(Interval::Bounds(0.0, 0x1p-20), Interval(0.5), &log);
+  EXPECT_EQ(log.met(), 1);
+  EXPECT_TRUE(gated.undecided());
   EXPECT_EQ(gated.lo(), 0.0);
   EXPECT_EQ(gated.hi(), 0.5);
 }
@@ -234,10 +236,11 @@ TEST(LightingTest, SpotAttenuationOfADecidedOutsideIgnoresAnUndefinedPow) {
 
 TEST(LightingTest, SpotAttenuationAtTheCutoffTakesBothBranches) {
   // spot_cos within a few ULPs of the cutoff 1: inside (about 1) and outside (0) are both allowed.
-  const long undecided = t_undecided_selects;
+  SelectLog log;
   const Interval edge = SpotAttenuation(Interval(1), Interval::Bounds(1 - 0x1p-23, 1 + 0x1p-22),
-                                        Interval(1), Interval(1));
-  EXPECT_EQ(t_undecided_selects, undecided + 1);
+                                        Interval(1), Interval(1), &log);
+  EXPECT_EQ(log.met(), 1);
+  EXPECT_TRUE(edge.undecided());
   EXPECT_EQ(edge.lo(), 0.0);
   EXPECT_GE(edge.hi(), 1.0);
 }

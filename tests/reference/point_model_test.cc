@@ -189,9 +189,8 @@ TEST(PointModelTest, GateAtADiffuseOfExactlyZeroIsDecidedAndLeavesExactlyTheAmbi
   uniforms["Ambient"] = Value::Vec3({0.25, 0.25, 0.25});
   uniforms["Shininess"] = Value::Float(0.0);
   uniforms["Strength"] = Value::Float(1.0);
-  const long undecided = t_undecided_selects;
   const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(1.0f)));
-  EXPECT_EQ(t_undecided_selects, undecided);
+  EXPECT_FALSE(testing::AnyUndecided(band));
   for (glm::length_t i = 0; i < 3; ++i) {
     EXPECT_FALSE(band[i].undefined()) << i;
     EXPECT_EQ(band[i].lo(), 0.25) << i;
@@ -208,9 +207,8 @@ TEST(PointModelTest, GateAtALightInTheSurfacesPlaneIsUndecided) {
   ValueMap uniforms = BaseUniforms();
   uniforms["LightPosition"] = Value::Vec3({2.0, 0.0, 0.0});
   uniforms["Strength"] = Value::Float(1.0);
-  const long undecided = t_undecided_selects;
   const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
-  EXPECT_GT(t_undecided_selects, undecided);
+  EXPECT_TRUE(testing::AnyUndecided(band));
   EXPECT_EQ(band.r.lo(), 0.0);
   EXPECT_GT(band.r.hi(), 0.7);
 }

@@ -169,9 +169,8 @@ TEST(PointVertexModelTest, GateAtAnInterpolatedDiffuseOfExactlyZeroIsDecided) {
   ASSERT_TRUE(model);
   std::vector<double> varyings = FragmentVaryings({0, 0, 1}, {1, 0, 0}, {0, 0.6, 0.8}, 1.0);
   varyings[0] = varyings[1] = varyings[2] = 0.0;
-  const long undecided = t_undecided_selects;
   const IntervalVec4 band = kBands.FragmentBand(**model, varyings.data());
-  EXPECT_EQ(t_undecided_selects, undecided);
+  EXPECT_FALSE(testing::AnyUndecided(band));
   EXPECT_EQ(band.r.lo(), 0.0);
   EXPECT_EQ(band.r.hi(), 0.0);
 }

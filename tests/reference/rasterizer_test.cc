@@ -35,7 +35,7 @@ class TestModel final : public ShaderModel {
   void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
     for (int i = 0; i < 3; ++i) varyings_out[i] = Interval::Exact(in.color[i]);
   }
-  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+  IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* /*log*/) const override {
     return {varyings[0], varyings[1], varyings[2], Interval(1)};
   }
 
@@ -737,10 +737,10 @@ class StepModel final : public ShaderModel {
   void VertexBand(const shadecheck::Vertex&, Interval* varyings_out) const override {
     varyings_out[0] = Interval::Exact(0.5);
   }
-  IntervalVec4 FragmentBand(const Interval* varyings) const override {
+  IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* log) const override {
     IntervalVec4 out{Interval(0), Interval(0), Interval(0), Interval(1)};
     for (int c = 0; c < selects_; ++c) {
-      out[c % 3] = Select(Less(varyings[0], Interval(0.5)), Interval(0), Interval(1));
+      out[c % 3] = Select(Less(varyings[0], Interval(0.5)), Interval(0), Interval(1), log);
     }
     return out;
   }

@@ -121,9 +121,8 @@ TEST(SpotModelTest, BandInsideTheConeIsAFewUlpsWide) {
   ValueMap uniforms = BaseUniforms();
   uniforms["ConeDirection"] = Value::Vec3({0.0, -0.6, -0.8});
   uniforms["SpotExponent"] = Value::Float(2.0);
-  const long undecided = t_undecided_selects;
   const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(1.0f)));
-  EXPECT_EQ(t_undecided_selects, undecided);
+  EXPECT_FALSE(testing::AnyUndecided(band));
   EXPECT_TRUE(Holds(band.r, 0.64));
   EXPECT_GT(band.r.Width(), 0.0);
   EXPECT_LE(UlpsOf(band.r, 0.64), kBandUlps);
@@ -134,9 +133,8 @@ TEST(SpotModelTest, ConeEdgeAtTheCutoffGivesABandSpanningBothBranches) {
   // may compute it a few ULPs either side: inside (1) and outside (0) are both allowed.
   ValueMap uniforms = BaseUniforms();
   uniforms["SpotCosCutoff"] = Value::Float(1.0);
-  const long undecided = t_undecided_selects;
   const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(1.0f)));
-  EXPECT_GT(t_undecided_selects, undecided);
+  EXPECT_TRUE(testing::AnyUndecided(band));
   EXPECT_FALSE(band.r.undefined());
   EXPECT_LE(band.r.lo(), 0.0);
   EXPECT_GE(band.r.hi(), 1.0);
@@ -150,9 +148,8 @@ TEST(SpotModelTest, OutsideTheConeTheBandIsExactlyTheAmbient) {
   uniforms["SpotCosCutoff"] = Value::Float(0.9);
   uniforms["Ambient"] = Value::Vec3({0.25, 0.25, 0.25});
   uniforms["Strength"] = Value::Float(1.0);
-  const long undecided = t_undecided_selects;
   const IntervalVec4 band = ShadeBand(uniforms, Facing(glm::vec4(1.0f)));
-  EXPECT_EQ(t_undecided_selects, undecided);
+  EXPECT_FALSE(testing::AnyUndecided(band));
   EXPECT_EQ(band.r.lo(), 0.25);
   EXPECT_EQ(band.r.hi(), 0.25);
 }

@@ -16,6 +16,12 @@ inline bool Holds(const Interval& band, double value) {
   return band.undefined() || (band.lo() <= value && value <= band.hi());
 }
 
+/// Whether some channel of `band` is undecided (Interval::undecided): it allows both branches of
+/// some comparison.
+inline bool AnyUndecided(const IntervalVec4& band) {
+  return band.r.undecided() || band.g.undecided() || band.b.undecided() || band.a.undecided();
+}
+
 /// `band`'s width in float ULPs of `value`; with `near_zero_against_one`, of 1 where `value` is
 /// below the float normal range (0, or a value a float flushes to 0: its own ULP is a denormal's,
 /// and a colour channel's scale is 1: fog's 1 - exp(-0) is 0 give or take exp's ULPs of 1).
@@ -49,9 +55,8 @@ struct BandCheck {
     std::vector<Interval> bands(model.varyings().size());
     for (std::size_t i = 0; i < bands.size(); ++i) bands[i] = Interval::Exact(varyings[i]);
     const glm::dvec4 color = model.Fragment(varyings);
-    const long undecided = t_undecided_selects;
     const IntervalVec4 band = model.FragmentBand(bands.data());
-    ExpectHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
+    ExpectHold(&band[0], &color[0], 4, AnyUndecided(band));
     return band;
   }
 
@@ -66,9 +71,10 @@ struct BandCheck {
     model.VertexBand(vertex, bands.data());
     ExpectHold(bands.data(), varyings.data(), count, false);
     const glm::dvec4 color = model.Fragment(varyings.data());
-    const long undecided = t_undecided_selects;
+    // The fragment stage's undecided comparisons only: the vertex stage's are not its own.
+    for (Interval& varying : bands) varying = WithoutUndecided(varying);
     const IntervalVec4 band = model.FragmentBand(bands.data());
-    ExpectHold(&band[0], &color[0], 4, t_undecided_selects != undecided);
+    ExpectHold(&band[0], &color[0], 4, AnyUndecided(band));
     return color;
   }
 };
