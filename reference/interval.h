@@ -742,6 +742,12 @@ inline bool SameBits(const Interval& a, const Interval& b) {
 
 /// The last vectors ComputeLengthRatio ran on, on this thread, with their results: a fragment
 /// asks for the same v in Normalize and in each DotWithUnit of its unit vector.
+/// It stays a thread_local, unlike the undecided selects (SelectLog): it is a memo, so no caller
+/// reads it and no result depends on it (LengthRatioOf gives what ComputeLengthRatio does).
+/// Without it the interval band costs about 3% more (reference_bench, measured in issue 15:
+/// the interval draws' sum +3.1%, the lit models +2.5% to +5.5%), and explicit state would
+/// thread a cache through every Normalize and DotWithUnit of the lighting templates, which the
+/// double evaluation shares.
 struct LengthRatioCache {
   /// Entries kept: a point light's fragment alternates between its light and half vectors.
   static constexpr int kEntries = 2;
@@ -752,7 +758,7 @@ struct LengthRatioCache {
 inline thread_local LengthRatioCache t_length_ratio_cache{};
 
 /// ComputeLengthRatio(v), the cached result when v is bit for bit one of the last vectors (the
-/// function depends on v's ends and flags alone, so the result is the same).
+/// function depends on v's ends and value flags alone, so the result is the same).
 inline LengthRatio LengthRatioOf(const IntervalVec3& v) {
   LengthRatioCache& cache = t_length_ratio_cache;
   for (int i = 0; i < LengthRatioCache::kEntries; ++i) {

@@ -23,20 +23,55 @@ namespace {
 using raster::CheapCheckQueue;
 using raster::Covers;
 using raster::FragmentStage;
+using raster::InsideEdges;
 using raster::kAllSamples;
 using raster::kCentreBit;
 using raster::kNoTriangle;
 using raster::kPixelCentre;
 using raster::kSampleCount;
+using raster::kSamples;
 using raster::PixelRange;
 using raster::Reach;
-using raster::SampleMask;
 using raster::SetUpTriangle;
 using raster::Triangle;
 using raster::WindowVertex;
 
 /// The largest GL_DEPTH_COMPONENT24 value: a window depth d is stored as round(d * kDepthMax).
 constexpr double kDepthMax = 16777215.0;
+
+// The sample masks, the draw loops' per-pixel coverage test, live here with internal linkage so
+// that the compiler inlines them into the loops (from a header it did not, a measurable cost).
+
+/// The mask of the samples of the pixel centred at (centre_x, centre_y) that `triangle` covers.
+std::uint8_t SampleMaskOfEachSample(const Triangle& triangle, double centre_x, double centre_y,
+                                    std::array<double, 3>& barycentric) {
+  std::uint8_t mask = 0;
+  for (int s = 0; s < kSampleCount; ++s) {
+    const double x = centre_x + kSamples[s].dx;
+    const double y = centre_y + kSamples[s].dy;
+    // Without a depth to clip, the edges decide alone (Covers would say the same).
+    if (triangle.z_inside ? InsideEdges(triangle, x, y) : Covers(triangle, x, y, barycentric)) {
+      mask = static_cast<std::uint8_t>(mask | (1 << s));
+    }
+  }
+  return mask;
+}
+
+/// SampleMaskOfEachSample, decided at the centre where every edge is farther from it than a sample
+/// can reach (Triangle::sample_reach): then every sample's computed edge value has the centre's
+/// sign, strictly.
+inline std::uint8_t SampleMask(const Triangle& triangle, double centre_x, double centre_y,
+                               std::array<double, 3>& barycentric) {
+  if (triangle.z_inside) {
+    const double e0 = triangle.edge[0](centre_x, centre_y);
+    const double e1 = triangle.edge[1](centre_x, centre_y);
+    const double e2 = triangle.edge[2](centre_x, centre_y);
+    const std::array<double, 3>& reach = triangle.sample_reach;
+    if (e0 < -reach[0] || e1 < -reach[1] || e2 < -reach[2]) return 0;
+    if (e0 > reach[0] && e1 > reach[1] && e2 > reach[2]) return kAllSamples;
+  }
+  return SampleMaskOfEachSample(triangle, centre_x, centre_y, barycentric);
+}
 
 /// The triangle number `index` in messages.
 std::string TriangleName(std::size_t index) { return "triangle " + std::to_string(index); }

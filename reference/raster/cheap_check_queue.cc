@@ -9,6 +9,43 @@
 
 namespace shadecheck::reference::raster {
 
+// The helpers used only in this file are defined `inline`, as they were when the class
+// body held them: the compiler then weighs inlining them into their callers as it did
+// before (without it the cheap check cost a few percent more).
+
+namespace {
+
+// The double evaluation's own error, relative: far below a float's 2^-24 (the corner values
+// approximate the exact values the band contains).
+constexpr double kDoubleSlack = 0x1p-30;
+
+// The smallest float above finite `g` (-0 counts as +0; above the largest float, +inf).
+inline double FloatAfter(float g) {
+  const auto bits = std::bit_cast<std::int32_t>(g + 0.0f);
+  return std::bit_cast<float>(bits >= 0 ? bits + 1 : bits - 1);
+}
+
+// Whether every channel of the GPU's colour `gpu` lies in the floats the band must hold given
+// that it holds the exact values approximated by [low, high] (each to kDoubleSlack): the band's
+// ends are floats, so below the exact low end it reaches at least the float under it.
+inline bool WithinHull(const float* gpu, const glm::dvec4& low, const glm::dvec4& high) {
+  const double* lows = glm::value_ptr(low);  // glm's [] is a switch
+  const double* highs = glm::value_ptr(high);
+  for (int c = 0; c < 4; ++c) {
+    const float g = gpu[c];
+    const double l = lows[c];
+    const double h = highs[c];
+    if (!std::isfinite(g) || !std::isfinite(l) || !std::isfinite(h)) return false;
+    const double slack = kDoubleSlack * std::max(std::abs(l), std::abs(h));
+    // g >= FloatDown(x) exactly when the float after g exceeds x (no float lies between g and
+    // it), and g <= FloatUp(y) when the float before g is below y.
+    if (!(FloatAfter(g) > l + slack && -FloatAfter(-g) < h - slack)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 void CheapCheckQueue::Flush() {
   if (jobs_.empty()) return;
   if (image_.bands.empty()) {
@@ -28,7 +65,7 @@ void CheapCheckQueue::Flush() {
 // The run's pixels: values first; a pixel of a triangle whose whole band decides everything
 // (TriangleDecided) is cleared from its value if it can be, without its boxes; the other pixels
 // get their boxes, and those in such triangles go to the corners, the rest to Settle.
-void CheapCheckQueue::FlushChecked() {
+inline void CheapCheckQueue::FlushChecked() {
   const std::size_t count = fragments_.varying_count();
   const std::size_t n = jobs_.size();
   box_lo_.resize(n * count);
@@ -75,7 +112,7 @@ void CheapCheckQueue::FlushChecked() {
 // cleared and the others get their bands; if not, each half is settled alike down to kMinRun
 // jobs (a straddled decision, such as the spot cone's edge, is usually a pixel or two of the
 // run), and below that every job gets its band.
-void CheapCheckQueue::Settle(std::size_t first, std::size_t last, std::size_t count) {
+inline void CheapCheckQueue::Settle(std::size_t first, std::size_t last, std::size_t count) {
   joined_lo_.assign(count, INFINITY);
   joined_hi_.assign(count, -INFINITY);
   for (std::size_t p = first; p < last; ++p) {
@@ -112,7 +149,7 @@ void CheapCheckQueue::Settle(std::size_t first, std::size_t last, std::size_t co
 }
 
 // Job j's band as the GPU's colour, marked cleared.
-void CheapCheckQueue::MarkCleared(std::size_t j) {
+inline void CheapCheckQueue::MarkCleared(std::size_t j) {
   const std::size_t pixel = jobs_[j].pixel;
   const float* gpu = actual_ + pixel * 4;
   PixelBand band;
@@ -122,13 +159,13 @@ void CheapCheckQueue::MarkCleared(std::size_t j) {
 }
 
 // Job j's full band.
-void CheapCheckQueue::ComputeBand(std::size_t j) {
+inline void CheapCheckQueue::ComputeBand(std::size_t j) {
   fragments_.Shade(jobs_[j].triangle, jobs_[j].pixel);
   StoreBand(jobs_[j].pixel);
 }
 
 // The band of `pixel`, just shaded, into the image, its branch bands (if any) beside it.
-void CheapCheckQueue::StoreBand(std::size_t pixel) {
+inline void CheapCheckQueue::StoreBand(std::size_t pixel) {
   PixelBand band = fragments_.ShadeBand(branches_);
   if (!branches_.empty()) {
     image_.branch_bands.push_back(branches_);
@@ -138,7 +175,7 @@ void CheapCheckQueue::StoreBand(std::size_t pixel) {
 }
 
 // Whether `pixel` is shaded at all (DrawState::band_grid).
-bool CheapCheckQueue::OnGrid(std::size_t pixel) const {
+inline bool CheapCheckQueue::OnGrid(std::size_t pixel) const {
   if (grid_ <= 1) return true;
   const auto width = static_cast<std::size_t>(image_.width);
   const auto step = static_cast<std::size_t>(grid_);
@@ -147,7 +184,7 @@ bool CheapCheckQueue::OnGrid(std::size_t pixel) const {
 
 // Pixels whose full band is always computed, for the band statistics (every band_sample-th
 // pixel in x and y).
-bool CheapCheckQueue::Sampled(std::size_t pixel) const {
+inline bool CheapCheckQueue::Sampled(std::size_t pixel) const {
   if (sample_ <= 1) return sample_ == 1;
   const auto width = static_cast<std::size_t>(image_.width);
   return (pixel % width) % static_cast<std::size_t>(sample_) == 0 &&
@@ -156,7 +193,7 @@ bool CheapCheckQueue::Sampled(std::size_t pixel) const {
 
 // For each varying, which end of its box raises the colour (the sum of R, G and B) at job j,
 // against its value: +1 the upper end, -1 the lower, 0 neither.
-void CheapCheckQueue::Directions(std::size_t j, std::size_t count) {
+inline void CheapCheckQueue::Directions(std::size_t j, std::size_t count) {
   direction_.assign(count, 0);
   const double* centre = centres_.data() + j * count;
   const double* lo = box_lo_.data() + j * count;
@@ -179,36 +216,11 @@ void CheapCheckQueue::Directions(std::size_t j, std::size_t count) {
   }
 }
 
-// Whether every channel of the GPU's colour `gpu` lies in the floats the band must hold given
-// that it holds the exact values approximated by [low, high] (each to kDoubleSlack): the band's
-// ends are floats, so below the exact low end it reaches at least the float under it.
-bool CheapCheckQueue::WithinHull(const float* gpu, const glm::dvec4& low, const glm::dvec4& high) {
-  const double* lows = glm::value_ptr(low);  // glm's [] is a switch
-  const double* highs = glm::value_ptr(high);
-  for (int c = 0; c < 4; ++c) {
-    const float g = gpu[c];
-    const double l = lows[c];
-    const double h = highs[c];
-    if (!std::isfinite(g) || !std::isfinite(l) || !std::isfinite(h)) return false;
-    const double slack = kDoubleSlack * std::max(std::abs(l), std::abs(h));
-    // g >= FloatDown(x) exactly when the float after g exceeds x (no float lies between g and
-    // it), and g <= FloatUp(y) when the float before g is below y.
-    if (!(FloatAfter(g) > l + slack && -FloatAfter(-g) < h - slack)) return false;
-  }
-  return true;
-}
-
-// The smallest float above finite `g` (-0 counts as +0; above the largest float, +inf).
-double CheapCheckQueue::FloatAfter(float g) {
-  const auto bits = std::bit_cast<std::int32_t>(g + 0.0f);
-  return std::bit_cast<float>(bits >= 0 ? bits + 1 : bits - 1);
-}
-
 // Whether the GPU's colour at job j (with its boxes set) lies in the floats around its value and
 // two corner values of its boxes; if so, marks it cleared. The corners' directions are kept
 // from pixel to pixel (the colour's slopes change slowly across a draw), and found afresh at a
 // pixel whose corners do not clear it.
-bool CheapCheckQueue::CornersClear(std::size_t j, std::size_t count) {
+inline bool CheapCheckQueue::CornersClear(std::size_t j, std::size_t count) {
   const std::size_t pixel = jobs_[j].pixel;
   const float* gpu = actual_ + pixel * 4;
   const glm::dvec4 value = image_.rgba[pixel];
@@ -223,7 +235,7 @@ bool CheapCheckQueue::CornersClear(std::size_t j, std::size_t count) {
   return inside;
 }
 
-void CheapCheckQueue::FindDirections(std::size_t j, std::size_t count) {
+inline void CheapCheckQueue::FindDirections(std::size_t j, std::size_t count) {
   Directions(j, count);
   directions_ready_ = true;
   directions_found_ = true;
@@ -231,8 +243,8 @@ void CheapCheckQueue::FindDirections(std::size_t j, std::size_t count) {
 
 // Whether the GPU's colour `gpu` at job j, of value `value`, lies in the floats around the value
 // and the corners of its boxes that direction_ gives, the one toward the GPU's colour first.
-bool CheapCheckQueue::CornersHold(std::size_t j, std::size_t count, const float* gpu,
-                                  const glm::dvec4& value) {
+inline bool CheapCheckQueue::CornersHold(std::size_t j, std::size_t count, const float* gpu,
+                                         const glm::dvec4& value) {
   const double* lo = box_lo_.data() + j * count;
   const double* hi = box_hi_.data() + j * count;
   high_.resize(count);

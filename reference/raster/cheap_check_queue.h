@@ -55,9 +55,6 @@ class CheapCheckQueue {
   static constexpr std::size_t kRun = 32;
   // The fewest jobs Settle splits further.
   static constexpr std::size_t kMinRun = 4;
-  // The double evaluation's own error, relative: far below a float's 2^-24 (the corner values
-  // approximate the exact values the band contains).
-  static constexpr double kDoubleSlack = 0x1p-30;
 
   struct Job {
     std::size_t pixel;
@@ -73,8 +70,6 @@ class CheapCheckQueue {
   bool OnGrid(std::size_t pixel) const;
   bool Sampled(std::size_t pixel) const;
   void Directions(std::size_t j, std::size_t count);
-  static bool WithinHull(const float* gpu, const glm::dvec4& low, const glm::dvec4& high);
-  static double FloatAfter(float g);
   bool CornersClear(std::size_t j, std::size_t count);
   void FindDirections(std::size_t j, std::size_t count);
   bool CornersHold(std::size_t j, std::size_t count, const float* gpu, const glm::dvec4& value);

@@ -6,22 +6,9 @@
 
 namespace shadecheck::reference::raster {
 
-glm::dvec4 FragmentStage::Shade(std::size_t t, std::size_t pixel) {
-  if (t != set_up_) {
-    SetUpTriangle(window_, mesh_.indices[3 * t], mesh_.indices[3 * t + 1], mesh_.indices[3 * t + 2],
-                  provoking_first_, triangle_);
-    set_up_ = t;
-  }
-  const double centre_x = static_cast<double>(pixel % width_) + kPixelCentre;
-  const double centre_y = static_cast<double>(pixel / width_) + kPixelCentre;
-  Covers(triangle_, centre_x, centre_y, barycentric_, centre_edges_);
-  centre_x_ = centre_x;
-  centre_y_ = centre_y;
-  perspective_ = PerspectiveWeights(triangle_, barycentric_);
-  Interpolate(triangle_, barycentric_, perspective_, modes_, vertex_varyings_,
-              fragment_varyings_.data());
-  return model_.Fragment(fragment_varyings_.data());
-}
+// The helpers used only in this file are defined `inline`, as they were when the class
+// body held them: the compiler then weighs inlining them into their callers as it did
+// before (without it the cheap check cost a few percent more).
 
 PixelBand FragmentStage::ShadeBand(std::vector<BranchBand>& branches) {
   return BandWithBranches(ShadeBoxes().data(), branches);
@@ -103,7 +90,7 @@ PixelBand FragmentStage::BandOf(const Interval* boxes, SelectLog* log) const {
 
 // Per varying of triangle `t` (set up into `triangle`): its screen gradient |da/dx| + |da/dy|
 // times the perspective's stretch, into `gradient`.
-void FragmentStage::TriangleGradients(const Triangle& triangle, double* gradient) const {
+inline void FragmentStage::TriangleGradients(const Triangle& triangle, double* gradient) const {
   std::array<const WindowVertex*, 3> p;
   for (int i = 0; i < 3; ++i) p[i] = &window_[triangle.vertex[i]];
   const double det =
@@ -127,7 +114,7 @@ void FragmentStage::TriangleGradients(const Triangle& triangle, double* gradient
 }
 
 // The largest magnitude of varying `k` in the bands of `triangle`'s vertices.
-double FragmentStage::LargestVertexValue(const Triangle& triangle, std::size_t k) const {
+inline double FragmentStage::LargestVertexValue(const Triangle& triangle, std::size_t k) const {
   const std::size_t count = modes_.size();
   double largest = 0.0;
   for (int i = 0; i < 3; ++i) {
@@ -140,7 +127,7 @@ double FragmentStage::LargestVertexValue(const Triangle& triangle, std::size_t k
 // Per varying, the largest gradient and vertex value over the draw's triangles (computed once
 // per draw): a bound for any triangle that llvmpipe's snapping may let shade a pixel of the
 // current one.
-void FragmentStage::SetUpDrawMaxima() {
+inline void FragmentStage::SetUpDrawMaxima() {
   const std::size_t count = modes_.size();
   draw_gradient_.assign(count, 0.0);
   draw_largest_.assign(count, 0.0);
@@ -169,7 +156,7 @@ void FragmentStage::SetUpDrawMaxima() {
 // so by at most the sum of their gradients times the distance). Kept in widening_cache_, a
 // direct-mapped cache of kWideningCacheSlots triangles: the pixel loop returns to the
 // triangles of the row below every row.
-void FragmentStage::SetUpWidening() {
+inline void FragmentStage::SetUpWidening() {
   if (!draw_maxima_ready_) SetUpDrawMaxima();
   const std::size_t count = modes_.size();
   for (int i = 0; i < 3; ++i) {
@@ -221,7 +208,7 @@ void FragmentStage::SetUpWidening() {
 
 // Every drawn triangle's edges with the triangle, sorted by EdgeKey (once per draw, at the
 // first pixel near an edge).
-void FragmentStage::SetUpEdgeTriangles() {
+inline void FragmentStage::SetUpEdgeTriangles() {
   Triangle triangle;
   edge_triangles_.reserve(mesh_.indices.size());
   for (std::size_t t = 0; t < mesh_.indices.size() / 3; ++t) {
@@ -238,13 +225,14 @@ void FragmentStage::SetUpEdgeTriangles() {
 }
 
 // The key of the mesh edge between vertices `a` and `b`, either way round.
-std::uint64_t FragmentStage::EdgeKey(std::uint32_t a, std::uint32_t b) {
+inline std::uint64_t FragmentStage::EdgeKey(std::uint32_t a, std::uint32_t b) {
   if (a > b) std::swap(a, b);
   return (static_cast<std::uint64_t>(a) << 32) | b;
 }
 
 // The distance from (x, y) to the line through window vertices `a` and `b`, in pixels.
-double FragmentStage::LineDistance(std::uint32_t a, std::uint32_t b, double x, double y) const {
+inline double FragmentStage::LineDistance(std::uint32_t a, std::uint32_t b, double x,
+                                          double y) const {
   const WindowVertex& p = window_[a];
   const WindowVertex& q = window_[b];
   const double dx = q.x - p.x;
@@ -254,8 +242,8 @@ double FragmentStage::LineDistance(std::uint32_t a, std::uint32_t b, double x, d
 
 // Whether the disc of radius `radius` around (x, y) meets triangle `t`'s edge lines other than
 // the one between `a` and `b`, or holds one of its vertices.
-bool FragmentStage::DiscMeetsOtherEdges(std::size_t t, std::uint32_t a, std::uint32_t b, double x,
-                                        double y, double radius) const {
+inline bool FragmentStage::DiscMeetsOtherEdges(std::size_t t, std::uint32_t a, std::uint32_t b,
+                                               double x, double y, double radius) const {
   const std::uint32_t* v = &mesh_.indices[3 * t];
   for (int i = 0; i < 3; ++i) {
     const std::uint32_t u = v[i];
@@ -275,7 +263,7 @@ bool FragmentStage::DiscMeetsOtherEdges(std::size_t t, std::uint32_t a, std::uin
 // triangle and the one across that edge, only that one can, and its plane agrees with ours on
 // the edge's line: the distance to it. Otherwise any triangle within reach_max may: reach_max.
 // `edges` holds the edge functions' values at (x, y), as Covers computes them.
-double FragmentStage::SnapDistance(double x, double y, const std::array<double, 3>& edges) {
+inline double FragmentStage::SnapDistance(double x, double y, const std::array<double, 3>& edges) {
   const double reach_max = kDiagonal * snap_step_ * (1 + 0x1p-40);
   int near = 0;
   int near_edge = 0;
@@ -310,8 +298,8 @@ double FragmentStage::SnapDistance(double x, double y, const std::array<double, 
 // is a combination (into `out`), one that does is branched again. False when a path needs more
 // than kMaxForcedSelects. An evaluation forcing a prefix of choices meets at least as many
 // undecided selects as it forces: up to the last forced one it computes what its parent did.
-bool FragmentStage::ForceBranches(const Interval* boxes, BranchChoices forced,
-                                  std::vector<BranchBand>& out) const {
+inline bool FragmentStage::ForceBranches(const Interval* boxes, BranchChoices forced,
+                                         std::vector<BranchBand>& out) const {
   if (forced.count == kMaxForcedSelects) return false;
   for (const std::uint32_t branch : {1u, 0u}) {
     const BranchChoices next{forced.choices | (branch << forced.count), forced.count + 1};
@@ -327,7 +315,7 @@ bool FragmentStage::ForceBranches(const Interval* boxes, BranchChoices forced,
 }
 
 // Whether the band over `boxes` decides every comparison and holds nothing undefined or NaN.
-bool FragmentStage::BandDecides(const std::vector<Interval>& boxes) const {
+inline bool FragmentStage::BandDecides(const std::vector<Interval>& boxes) const {
   const PixelBand band = BandOf(boxes.data());
   return !band.ambiguous && !band.undefined && !band.may_be_nan;
 }
@@ -337,7 +325,7 @@ bool FragmentStage::BandDecides(const std::vector<Interval>& boxes) const {
 // vertices' (to within the double rounding of the weights and sums, far below 2^-44 of the
 // largest magnitude), and the slack is at most the near-edge one at the greatest snap
 // distance. False if some box is not ordinary or not finite.
-bool FragmentStage::TriangleBoxes() {
+inline bool FragmentStage::TriangleBoxes() {
   PrepareBands();
   if (!planes_ordinary_) return false;
   const std::size_t count = modes_.size();
@@ -360,7 +348,7 @@ bool FragmentStage::TriangleBoxes() {
   return true;
 }
 
-void FragmentStage::PrepareBands() {
+inline void FragmentStage::PrepareBands() {
   if (band_set_up_ != set_up_) {
     SetUpWidening();
     band_set_up_ = set_up_;
@@ -371,7 +359,7 @@ void FragmentStage::PrepareBands() {
 // bands, widened as SetUpWidening says, into lo and hi and kind_ (BoxKind; for kFlat lo and hi
 // are the vertex band's ends). True if every box is kBounds or a kFlat one that is finite and
 // cannot be NaN.
-bool FragmentStage::InterpolateBands(double* lo_out, double* hi_out) {
+inline bool FragmentStage::InterpolateBands(double* lo_out, double* hi_out) {
   bool ordinary = planes_ordinary_;
   const std::size_t count = modes_.size();
   const double snap_distance = SnapDistance(centre_x_, centre_y_, centre_edges_);
@@ -406,7 +394,7 @@ bool FragmentStage::InterpolateBands(double* lo_out, double* hi_out) {
 
 // Per varying of the current triangle, its vertex bands' ends and what InterpolateBands makes
 // of them, into planes_ (set up with the widening, cached with it).
-void FragmentStage::SetUpPlanes() {
+inline void FragmentStage::SetUpPlanes() {
   const std::size_t count = modes_.size();
   planes_ordinary_ = true;
   for (std::size_t k = 0; k < count; ++k) {

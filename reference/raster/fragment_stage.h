@@ -47,7 +47,22 @@ class FragmentStage {
         gradient_(modes_.size()) {}
 
   /// The colour triangle `t` shades at the centre of `pixel`, which it covers.
-  glm::dvec4 Shade(std::size_t t, std::size_t pixel);
+  glm::dvec4 Shade(std::size_t t, std::size_t pixel) {
+    if (t != set_up_) {
+      SetUpTriangle(window_, mesh_.indices[3 * t], mesh_.indices[3 * t + 1],
+                    mesh_.indices[3 * t + 2], provoking_first_, triangle_);
+      set_up_ = t;
+    }
+    const double centre_x = static_cast<double>(pixel % width_) + kPixelCentre;
+    const double centre_y = static_cast<double>(pixel / width_) + kPixelCentre;
+    Covers(triangle_, centre_x, centre_y, barycentric_, centre_edges_);
+    centre_x_ = centre_x;
+    centre_y_ = centre_y;
+    perspective_ = PerspectiveWeights(triangle_, barycentric_);
+    Interpolate(triangle_, barycentric_, perspective_, modes_, vertex_varyings_,
+                fragment_varyings_.data());
+    return model_.Fragment(fragment_varyings_.data());
+  }
 
   /// Scalar varying components per fragment.
   std::size_t varying_count() const { return modes_.size(); }

@@ -180,35 +180,4 @@ struct PixelRange {
 /// The pixels whose samples may fall inside `triangle`, clamped to the image.
 PixelRange Reach(const Triangle& triangle, int width, int height);
 
-/// The mask of the samples of the pixel centred at (centre_x, centre_y) that `triangle` covers.
-inline std::uint8_t SampleMaskOfEachSample(const Triangle& triangle, double centre_x,
-                                           double centre_y, std::array<double, 3>& barycentric) {
-  std::uint8_t mask = 0;
-  for (int s = 0; s < kSampleCount; ++s) {
-    const double x = centre_x + kSamples[s].dx;
-    const double y = centre_y + kSamples[s].dy;
-    // Without a depth to clip, the edges decide alone (Covers would say the same).
-    if (triangle.z_inside ? InsideEdges(triangle, x, y) : Covers(triangle, x, y, barycentric)) {
-      mask = static_cast<std::uint8_t>(mask | (1 << s));
-    }
-  }
-  return mask;
-}
-
-/// SampleMaskOfEachSample, decided at the centre where every edge is farther from it than a sample
-/// can reach (Triangle::sample_reach): then every sample's computed edge value has the centre's
-/// sign, strictly.
-inline std::uint8_t SampleMask(const Triangle& triangle, double centre_x, double centre_y,
-                               std::array<double, 3>& barycentric) {
-  if (triangle.z_inside) {
-    const double e0 = triangle.edge[0](centre_x, centre_y);
-    const double e1 = triangle.edge[1](centre_x, centre_y);
-    const double e2 = triangle.edge[2](centre_x, centre_y);
-    const std::array<double, 3>& reach = triangle.sample_reach;
-    if (e0 < -reach[0] || e1 < -reach[1] || e2 < -reach[2]) return 0;
-    if (e0 > reach[0] && e1 > reach[1] && e2 > reach[2]) return kAllSamples;
-  }
-  return SampleMaskOfEachSample(triangle, centre_x, centre_y, barycentric);
-}
-
 }  // namespace shadecheck::reference::raster
