@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <string>
 
-#include "harness/report/report_writer.h"
+#include "harness/report/report_json.h"  // StatusCounts
 #include "harness/results/case_result.h"
 
 namespace shadecheck {

@@ -103,10 +103,4 @@ std::optional<std::string> FirstMissingResult(const SessionPlan& plan, const Fin
   return std::nullopt;
 }
 
-std::size_t FinishedCount(const SessionPlan& plan, const Finished& finished) {
-  std::size_t count = 0;
-  for (std::size_t i : plan.selected) count += finished[i].has_value();
-  return count;
-}
-
 }  // namespace shadecheck

@@ -75,13 +75,10 @@ Result<JournalWriter> OpenSessionJournal(const std::filesystem::path& report_dir
                                          const Finished& finished);
 
 /// The report of the plan's slice: its finished cases in run order, the environment, the shard.
-/// Items without a result are left out (FinishedCount, FirstMissingResult).
+/// Items without a result are left out (FirstMissingResult).
 Report AssembleReport(const SessionPlan& plan, Finished& finished, const Environment& environment);
 
 /// The first item of the plan's slice without a result, as StemName gives it.
 std::optional<std::string> FirstMissingResult(const SessionPlan& plan, const Finished& finished);
-
-/// Of the plan's slice, how many have a result.
-std::size_t FinishedCount(const SessionPlan& plan, const Finished& finished);
 
 }  // namespace shadecheck

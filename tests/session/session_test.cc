@@ -138,7 +138,6 @@ TEST(AssembleReportTest, TheSlicesResultsInRunOrderWithTheShard) {
   Finished finished(plan.items.size());
   finished[4] = Journaled("bob", "spot/cone", CaseStatus::kFail);
   finished[0] = Journaled("alice", "ambient/basic", CaseStatus::kPass);
-  EXPECT_EQ(FinishedCount(plan, finished), 2u);
   EXPECT_EQ(FirstMissingResult(plan, finished), "alice/fog/far");
   const Report report = AssembleReport(plan, finished, SampleReport().environment);
   ASSERT_EQ(report.cases.size(), 2u);
