@@ -352,7 +352,7 @@ int RunGradeCommand(const GradeArgs& args) {
     return kExitBadInput;
   }
   if (write_error) {
-    std::cerr << "error: " << *write_error << "\n";
+    std::cerr << "error: " << *write_error << "\n" << KeptAfterWriteErrorLine() << "\n";
     return kExitBadInput;
   }
 
@@ -374,7 +374,7 @@ int RunGradeCommand(const GradeArgs& args) {
     for (const std::string& note : notes[submission]) std::cout << "  note: " << note << "\n";
   }
   if (auto written = WriteGradeReportFiles(report, report_dir); !written) {
-    std::cerr << "error: " << written.error().message << "\n";
+    std::cerr << "error: " << written.error().message << "\n" << KeptAfterWriteErrorLine() << "\n";
     return kExitBadInput;
   }
   std::cout << TotalsLine(counts);

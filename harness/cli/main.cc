@@ -1,4 +1,5 @@
 // The shadecheck command line. The only place that prints or chooses an exit code.
+#include <csignal>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -53,6 +54,9 @@ int PrintVersions() {
 }  // namespace shadecheck
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported like a full disk,
+  // instead of killing the process with the case results not yet written.
+  std::signal(SIGXFSZ, SIG_IGN);
   shadecheck::UseHugePages(argv);
   shadecheck::KeepFreedMemory();
   CLI::App app{"shadecheck: verifies GLSL lighting shaders pixel by pixel against a C++ reference"};

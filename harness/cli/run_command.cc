@@ -228,7 +228,7 @@ int RunRunCommand(const RunArgs& args) {
   RunResult run =
       runner.Run(torun, [&](CaseResult& result) { record(result, torun_items[next++]); });
   if (failure) {
-    std::cerr << "error: " << *failure << "\n";
+    std::cerr << "error: " << *failure << "\n" << KeptAfterWriteErrorLine() << "\n";
     return kExitBadInput;
   }
 
@@ -246,7 +246,7 @@ int RunRunCommand(const RunArgs& args) {
   if (args.profile) report.profile = ProfileJson(run);
   const auto write_start = std::chrono::steady_clock::now();
   if (auto written = WriteReportFiles(report, report_dir); !written) {
-    std::cerr << "error: " << written.error().message << "\n";
+    std::cerr << "error: " << written.error().message << "\n" << KeptAfterWriteErrorLine() << "\n";
     return kExitBadInput;
   }
   if (args.profile) {

@@ -72,20 +72,16 @@ Result<void> WriteGradeReportFiles(const Report& report, const fs::path& dir) {
   fs::create_directories(dir / kImagesFolder, error);
   if (error) return Fail(dir.string() + ": cannot create folder: " + error.message());
   const std::vector<std::pair<std::string, Score>> scores = ScoresOf(report);
-  if (auto written = WriteFileAtomically(dir / kHtmlReportFile, HtmlReport(report)); !written) {
-    return written;
-  }
-  if (auto written = WriteFileAtomically(dir / kJunitFile, JunitXml(report)); !written) {
-    return written;
-  }
-  if (auto written = WriteFileAtomically(dir / kGradebookFile, GradebookCsv(scores)); !written) {
-    return written;
-  }
   nlohmann::ordered_json json = ReportJson(report);
   json["grades"] = GradesJson(scores);
-  const std::string text =
-      json.dump(kJsonIndent, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-  return WriteFileAtomically(dir / kReportFile, text);
+  // All or nothing, report.json last: a full disk leaves the previous set whole.
+  const FileContents files[] = {
+      {dir / kHtmlReportFile, HtmlReport(report)},
+      {dir / kJunitFile, JunitXml(report)},
+      {dir / kGradebookFile, GradebookCsv(scores)},
+      {dir / kReportFile,
+       json.dump(kJsonIndent, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"}};
+  return WriteFileSetAtomically(files);
 }
 
 }  // namespace shadecheck

@@ -53,16 +53,14 @@ Result<void> WriteReportFiles(const Report& report, const fs::path& dir) {
   if (auto created = CreateFolder(dir / kImagesFolder); !created) {
     return created;
   }
-  if (auto written = WriteFileAtomically(dir / kHtmlReportFile, HtmlReport(report)); !written) {
-    return written;
-  }
-  if (auto written = WriteFileAtomically(dir / kJunitFile, JunitXml(report)); !written) {
-    return written;
-  }
-  const std::string text =
+  const std::string json =
       ReportJson(report).dump(kJsonIndent, ' ', false, nlohmann::json::error_handler_t::replace) +
       "\n";
-  return WriteFileAtomically(dir / kReportFile, text);
+  // All or nothing, report.json last: a full disk leaves the previous set whole.
+  const FileContents files[] = {{dir / kHtmlReportFile, HtmlReport(report)},
+                                {dir / kJunitFile, JunitXml(report)},
+                                {dir / kReportFile, json}};
+  return WriteFileSetAtomically(files);
 }
 
 Result<void> WriteReport(const RunResult& run, const fs::path& dir) {

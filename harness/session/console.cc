@@ -79,4 +79,9 @@ std::string InterruptedLine(std::size_t done, std::size_t total) {
          " cases; continue with the same command and --resume";
 }
 
+std::string KeptAfterWriteErrorLine() {
+  return "the report folder keeps its previous report files, and the finished cases are in its "
+         "journal: make room and continue with the same command and --resume";
+}
+
 }  // namespace shadecheck

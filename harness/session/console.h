@@ -40,4 +40,8 @@ std::string ResumingLine(std::size_t resumed, std::size_t total);
 /// `interrupted after N of M cases; continue with the same command and --resume`.
 std::string InterruptedLine(std::size_t done, std::size_t total);
 
+/// What a session says after a file of its report folder could not be written (a full disk): the
+/// previous report files are whole and the finished cases are in the journal, for --resume.
+std::string KeptAfterWriteErrorLine();
+
 }  // namespace shadecheck

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -137,6 +138,63 @@ TEST(RunCommand, ASecondRunIntoTheSameReportFolderIsRefused) {
       Shadecheck(scratch, "run --filter 'ambient/basic' --report-dir " + Quote(report.string()))
           .exit_code,
       0);
+}
+
+// The report folder's files that are not being written, by name.
+std::set<std::string> Temporaries(const fs::path& report) {
+  std::set<std::string> names;
+  for (const fs::path& folder : {report, report / "images"}) {
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      if (entry.path().extension() == ".tmp") names.insert(entry.path().filename().string());
+    }
+  }
+  return names;
+}
+
+// A disk that fills while the last files are written: the file-size limit of a child (prlimit,
+// where mounting a small tmpfs needs privileges) lets the journal and the images through but not
+// report.json, measured from the same run without a limit.
+TEST(RunCommand, AReportThatDoesNotFitLeavesThePreviousReportAndTheJournalResumes) {
+  const TempFolder scratch;
+  const fs::path whole = scratch.root() / "whole";
+  const fs::path report = scratch.root() / "r";
+  const std::string cases = std::string(" --filter '") + kInterruptedCases + "' --report-dir ";
+  ASSERT_EQ(Shadecheck(scratch, "run --all-images" + cases + Quote(whole.string())).exit_code, 0);
+  ASSERT_EQ(Shadecheck(scratch, "run --filter 'ambient/*' --report-dir " + Quote(report.string()))
+                .exit_code,
+            0);
+  std::map<std::string, std::string> previous;
+  for (const char* name : {"report.json", "junit.xml", "report.html"}) {
+    previous[name] = Slurp(report / name);
+  }
+
+  const std::uintmax_t journal = fs::file_size(whole / "journal.jsonl");
+  const std::uintmax_t json = fs::file_size(whole / "report.json");
+  const std::uintmax_t limit = (journal + json) / 2;
+  for (const auto& entry : fs::recursive_directory_iterator(whole)) {
+    if (!entry.is_regular_file() || entry.path().filename() == "report.json") continue;
+    ASSERT_LT(entry.file_size(), limit) << entry.path() << ": the limit would stop it first";
+  }
+  ASSERT_GT(json, limit);
+
+  const Outcome full = testing::RunShadecheck(
+      scratch.root(), "run --all-images" + cases + Quote(report.string()),
+      "prlimit --fsize=" + std::to_string(limit));
+  EXPECT_EQ(full.exit_code, 2) << full.out;
+  EXPECT_THAT(full.err, HasSubstr("error: " + (report / "report.json").string() +
+                                  ": cannot write: File too large\n"));
+  EXPECT_THAT(full.err, HasSubstr("the report folder keeps its previous report files, and the "
+                                  "finished cases are in its journal"));
+  for (const auto& [name, bytes] : previous) {
+    EXPECT_TRUE(Slurp(report / name) == bytes) << name << " is not the previous run's any more";
+  }
+  EXPECT_EQ(Temporaries(report), std::set<std::string>());
+
+  const Outcome resumed =
+      Shadecheck(scratch, "run --resume --all-images" + cases + Quote(report.string()));
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_THAT(resumed.out, Not(HasSubstr("PASS ")));  // every case came from the journal
+  testing::ExpectSameReportFolders(whole, report);
 }
 
 TEST(RunCommand, ResumeOfAFinishedRunRunsNothing) {

@@ -353,7 +353,9 @@ TEST_F(ReportFolderTest, WritesReportJson) {
   const std::string text = ReadText(dir_ / "report.json");
   EXPECT_EQ(nlohmann::ordered_json::parse(text), ReportJson(run));
   EXPECT_EQ(text.back(), '\n');
-  EXPECT_FALSE(fs::exists(dir_ / "report.json.tmp"));
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
+  }
 }
 
 TEST_F(ReportFolderTest, WritesThreeImagesForFailingCase) {
