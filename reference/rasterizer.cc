@@ -325,11 +325,13 @@ Result<VertexStageOutput> RunVertexStage(const ShaderModel& model, const Mesh& m
   for (std::size_t t = 0; t < triangle_count; ++t) {
     for (int k = 0; k < 3; ++k) {
       const WindowVertex& vertex = out.window[mesh.indices[3 * t + k]];
-      if (!(vertex.w > 0)) {
+      // A w that is no number (inf - inf, 0 * inf) says nothing about the camera plane.
+      if (std::isfinite(vertex.w) && !(vertex.w > 0)) {
         return Fail(TriangleName(t) +
                     " crosses the camera plane (w <= 0); the reference does not clip it");
       }
-      if (!std::isfinite(vertex.x) || !std::isfinite(vertex.y) || !std::isfinite(vertex.z_ndc)) {
+      if (!std::isfinite(vertex.w) || !std::isfinite(vertex.x) || !std::isfinite(vertex.y) ||
+          !std::isfinite(vertex.z_ndc)) {
         return Fail(TriangleName(t) + " has a vertex with a non-finite clip position");
       }
     }

@@ -140,10 +140,9 @@ Result<std::map<std::string, ShaderBinding, std::less<>>> LoadBindings(
   if (!std::filesystem::is_directory(dir, ec)) return Fail(dir.string() + ": no such folder");
   std::vector<std::filesystem::path> files;
   for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    std::error_code type_ec;
-    if (it->path().extension() == ".toml" && it->is_regular_file(type_ec)) {
-      files.push_back(it->path());
-    }
+    auto toml = IsTomlFile(*it);
+    if (!toml) return std::unexpected(toml.error());
+    if (*toml) files.push_back(it->path());
   }
   if (ec) return Fail(dir.string() + ": cannot list folder: " + ec.message());
   std::sort(files.begin(), files.end());

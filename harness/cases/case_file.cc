@@ -88,14 +88,14 @@ Result<void> ReadImage(const Section& s, Scene* scene) {
 
 Result<void> ReadCamera(const Section& s, Camera* c) {
   SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "projection", kProjections, &c->projection));
-  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "eye", kAnyNumber, &c->eye));
-  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "target", kAnyNumber, &c->target));
-  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "up", kAnyNumber, &c->up));
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "eye", kAnyLength, &c->eye));
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "target", kAnyLength, &c->target));
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "up", kAnyLength, &c->up));
   SHADECHECK_RETURN_IF_ERROR(ReadNumber(
       s, "fov_y", {.lo = 0.0, .hi = 180.0, .lo_open = true, .hi_open = true}, &c->fov_y_degrees));
-  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "half_height", kPositive, &c->half_height));
-  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "near", kAnyNumber, &c->near));
-  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "far", kAnyNumber, &c->far));
+  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "half_height", kPositiveLength, &c->half_height));
+  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "near", kAnyLength, &c->near));
+  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "far", kAnyLength, &c->far));
   if (c->projection == Projection::kPerspective && !(c->near > 0.0)) {
     return Fail(
         At(s.PosOf({"near", "projection"}),
@@ -118,13 +118,13 @@ Result<void> ReadCamera(const Section& s, Camera* c) {
 }
 
 Result<void> ReadModel(const Section& s, Transform* t) {
-  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "translate", kAnyNumber, &t->translate));
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "translate", kAnyLength, &t->translate));
   SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "rotate", kAnyNumber, &t->rotate_degrees));
-  return ReadVector<3>(s, "scale", kNonZero, &t->scale);
+  return ReadVector<3>(s, "scale", kNonZeroLength, &t->scale);
 }
 
 Result<void> ReadQuad(const Section& s, Quad* q) {
-  SHADECHECK_RETURN_IF_ERROR(ReadVector<2>(s, "size", kPositive, &q->size));
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<2>(s, "size", kPositiveLength, &q->size));
   if (const std::optional<Field> f = s.Get("tessellation")) {
     auto a = ToArray(*f, 2, "integers");
     if (!a) return std::unexpected(a.error());
@@ -145,7 +145,7 @@ Result<void> ReadQuad(const Section& s, Quad* q) {
 
 // A direction of 3 numbers, not all zero, normalised.
 Result<glm::dvec3> ToDirection(const Field& f) {
-  auto d = ToVector<3>(f, kAnyNumber);
+  auto d = ToVector<3>(f, kAnyLength);
   if (!d) return std::unexpected(d.error());
   if (*d == glm::dvec3(0.0)) return Fail(At(f.pos, f.name + " must not be zero"));
   return glm::normalize(*d);
@@ -174,7 +174,7 @@ Result<void> ReadLight(const Section& s, Light* light) {
     light->direction = DirectionFromAngles(el, az);
   }
   SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "color", kNonNegative, &light->color));
-  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "position", kAnyNumber, &light->position));
+  SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "position", kAnyLength, &light->position));
   // Any coefficients: the defect cases need a negative linear term or all three zero.
   SHADECHECK_RETURN_IF_ERROR(ReadVector<3>(s, "attenuation", kAnyNumber, &light->attenuation));
   if (const std::optional<Field> cone = s.Get("cone_direction")) {
@@ -203,6 +203,14 @@ Result<void> ReadRaster(const Section& s, Scene* scene) {
 
 // A uniform override: integer -> int, float -> float, flat arrays -> vecN / mat3 / mat4 and
 // arrays of 3 or 4 columns -> mat3 / mat4.
+// A number a uniform is set to: a 32-bit float on the GPU.
+Result<double> ToFloat(const Field& f) {
+  auto x = ToNumber(f);
+  if (!x) return x;
+  SHADECHECK_RETURN_IF_ERROR(CheckBounds(f, *x, kAnyNumber));
+  return x;
+}
+
 Result<Value> ToUniformValue(const Field& f) {
   if (const auto* i = f.node->as_integer()) {
     if (i->get() < std::numeric_limits<std::int32_t>::min() ||
@@ -212,7 +220,7 @@ Result<Value> ToUniformValue(const Field& f) {
     return Value::Int(static_cast<int>(i->get()));
   }
   if (f.node->is_floating_point()) {
-    auto x = ToNumber(f);
+    auto x = ToFloat(f);
     if (!x) return std::unexpected(x.error());
     return Value::Float(*x);
   }
@@ -233,7 +241,7 @@ Result<Value> ToUniformValue(const Field& f) {
       const toml::array* col = column.node->as_array();
       if (col == nullptr || col->size() != n) return Fail(At(column.pos, shape));
       for (std::size_t r = 0; r < n; ++r) {
-        auto x = ToNumber(Element(column, r));
+        auto x = ToFloat(Element(column, r));
         if (!x) return std::unexpected(x.error());
         out.v[c * n + r] = *x;
       }
@@ -263,7 +271,7 @@ Result<Value> ToUniformValue(const Field& f) {
                                 std::to_string(a->size())));
   }
   for (std::size_t i = 0; i < a->size(); ++i) {
-    auto x = ToNumber(Element(f, i));
+    auto x = ToFloat(Element(f, i));
     if (!x) return std::unexpected(x.error());
     out.v[i] = *x;
   }
@@ -757,14 +765,13 @@ Result<std::vector<CaseSpec>> LoadCases(
   std::vector<std::filesystem::path> files;
   for (std::filesystem::recursive_directory_iterator it(dir, ec), end; !ec && it != end;
        it.increment(ec)) {
-    std::error_code type_ec;
     // The rubric beside the cases (`shadecheck grade`, docs/grading.md) is not a case file.
     if (it->path() == dir / kRubricFile) continue;
     // The expectations file sits beside the cases but is not one (harness/cases/expectations.h).
     if (it->path() == dir / kExpectationsFileName) continue;
-    if (it->path().extension() == ".toml" && it->is_regular_file(type_ec)) {
-      files.push_back(it->path());
-    }
+    auto toml = IsTomlFile(*it);
+    if (!toml) return std::unexpected(toml.error());
+    if (*toml) files.push_back(it->path());
   }
   if (ec) return Fail(dir.string() + ": cannot list folder: " + ec.message());
   std::sort(files.begin(), files.end());

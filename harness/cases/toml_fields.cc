@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <optional>
+#include <string_view>
 #include <sstream>
 #include <system_error>
 #include <tuple>
@@ -23,6 +25,78 @@ std::string ToChars(double x, std::chars_format format, int digits) {
   return std::string(buffer, r.ptr);
 }
 
+// toml++ makes one nested table per part of a dotted key (`a.b.c = 1`, `[a.b.c]`) recursively,
+// and overflows its stack on a few thousand parts; its nested arrays and inline tables are limited
+// already (TOML_MAX_NESTED_VALUES). No shadecheck file needs more than a handful.
+constexpr int kMaxKeyParts = 64;
+
+bool IsBareKeyChar(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-' || c == '+';
+}
+
+// Where in `text` a dotted key has more than kMaxKeyParts parts, found by a scan of the tokens
+// outside strings and comments: a run of bare words and strings joined by dots. Values read the
+// same way (a float is two parts), which stays far from the limit.
+std::optional<SourcePos> TooDeepKey(const std::string& path, std::string_view text) {
+  int line = 1;
+  std::size_t line_start = 0;
+  int parts = 0;           // parts of the dotted run so far
+  bool after_dot = false;  // the run's last token is a dot
+  const auto part = [&](std::size_t at) -> std::optional<SourcePos> {
+    parts = after_dot ? parts + 1 : 1;
+    after_dot = false;
+    if (parts <= kMaxKeyParts) return std::nullopt;
+    return SourcePos{path, line, static_cast<int>(at - line_start) + 1};
+  };
+  for (std::size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      line_start = ++i;
+      parts = 0;
+      after_dot = false;
+    } else if (c == ' ' || c == '\t' || c == '\r') {
+      ++i;
+    } else if (c == '#') {
+      i = std::min(text.find('\n', i), text.size());
+    } else if (c == '"' || c == '\'') {
+      if (auto deep = part(i)) return deep;
+      const std::string_view triple = c == '"' ? R"(""")" : "'''";
+      const bool multi_line = text.substr(i, 3) == triple;
+      std::size_t j = i + (multi_line ? 3 : 1);
+      while (j < text.size()) {
+        if (c == '"' && text[j] == '\\') {
+          j += 2;
+        } else if (multi_line ? text.substr(j, 3) == triple : text[j] == c) {
+          j += multi_line ? 3 : 1;
+          break;
+        } else if (text[j] == '\n' && !multi_line) {
+          break;  // an unterminated string: the parser says so
+        } else {
+          if (text[j] == '\n') {
+            ++line;
+            line_start = j + 1;
+          }
+          ++j;
+        }
+      }
+      i = std::min(j, text.size());
+    } else if (IsBareKeyChar(c)) {
+      if (auto deep = part(i)) return deep;
+      while (i < text.size() && IsBareKeyChar(text[i])) ++i;
+    } else if (c == '.' && parts > 0 && !after_dot) {
+      after_dot = true;
+      ++i;
+    } else {
+      parts = 0;
+      after_dot = false;
+      ++i;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Result<toml::table> ParseTomlFile(const std::filesystem::path& file) {
@@ -32,11 +106,32 @@ Result<toml::table> ParseTomlFile(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) return Fail(path + ": cannot read file");
+  if (const std::optional<SourcePos> deep = TooDeepKey(path, text.view())) {
+    return Fail(At(*deep, "a dotted key of more than " + std::to_string(kMaxKeyParts) +
+                              " parts (refused before parsing: no file needs so many)"));
+  }
   try {
     return toml::parse(text.str(), std::string_view(path));
   } catch (const toml::parse_error& e) {
     return Fail(At(PosIn(path, e.source()), e.description()));
   }
+}
+
+Result<bool> IsTomlFile(const std::filesystem::directory_entry& entry) {
+  if (entry.path().extension() != ".toml") return false;
+  std::error_code error;
+  const std::filesystem::file_status status = entry.status(error);  // follows links
+  const std::string path = entry.path().string();
+  if (error == std::errc::too_many_symbolic_link_levels) return Fail(path + ": a symbolic link loop");
+  if (status.type() == std::filesystem::file_type::not_found) {
+    return Fail(path + ": a symbolic link to nothing");
+  }
+  if (error) return Fail(path + ": cannot read: " + error.message());
+  if (status.type() == std::filesystem::file_type::directory) return false;
+  if (status.type() != std::filesystem::file_type::regular) {
+    return Fail(path + ": not a regular file");
+  }
+  return true;
 }
 
 SourcePos PosIn(const std::string& path, const toml::source_region& region) {
@@ -189,6 +284,15 @@ Result<bool> ToBool(const Field& f) {
 }
 
 Result<void> CheckBounds(const Field& f, double x, const Bounds& b) {
+  if (!(std::abs(x) <= b.max_magnitude)) {
+    const std::string rule =
+        b.max_magnitude == kMaxLengthMagnitude
+            ? " must be at most " + FormatNumber(b.max_magnitude, 6) +
+                  " in magnitude (a length, whose square must be a finite 32-bit float)"
+            : " must be a finite 32-bit float (at most " + FormatNumber(b.max_magnitude, 6) +
+                  " in magnitude)";
+    return Fail(At(f.pos, f.name + rule + ", got " + FormatNumber(x, 6)));
+  }
   if (b.nonzero && x == 0.0) return Fail(At(f.pos, f.name + " must not be zero"));
   const bool below = b.lo_open ? !(x > b.lo) : !(x >= b.lo);
   const bool above = b.hi_open ? !(x < b.hi) : !(x <= b.hi);

@@ -27,6 +27,11 @@ namespace shadecheck {
 /// Reads and parses `file`; a syntax error reads `path:line:col: ` and toml++'s description.
 Result<toml::table> ParseTomlFile(const std::filesystem::path& file);
 
+/// Whether a folder's entry is a `.toml` file to read: false for other names and for folders, an
+/// error naming the entry when a `.toml` name is no readable regular file (a symbolic link loop, a
+/// link to nothing, a fifo), which would otherwise be left out without a word.
+Result<bool> IsTomlFile(const std::filesystem::directory_entry& entry);
+
 /// The start of `region` in the file `path`.
 SourcePos PosIn(const std::string& path, const toml::source_region& region);
 
@@ -71,6 +76,12 @@ std::string FormatNumber(double x, int digits);
 /// Quotes and joins `options` for messages: `"a", "b" or "c"`.
 std::string QuoteOptions(std::span<const std::string_view> options);
 
+/// The largest magnitude of a number of a scene: every one reaches the GPU as a 32-bit float.
+inline constexpr double kMaxFloatMagnitude = std::numeric_limits<float>::max();
+/// The largest magnitude of a length (a position, a size, a distance, a scale): the shaders square
+/// them (dot, length, the attenuation's d^2), and the square must be a finite float too.
+inline constexpr double kMaxLengthMagnitude = 1e19;  // below sqrt(FLT_MAX) = 1.84e19
+
 /// Allowed values of a number; the message names the constraint.
 struct Bounds {
   double lo = -std::numeric_limits<double>::infinity();
@@ -78,12 +89,17 @@ struct Bounds {
   bool lo_open = false;
   bool hi_open = false;
   bool nonzero = false;
+  double max_magnitude = kMaxFloatMagnitude;  // kMaxLengthMagnitude for a length
 };
 inline constexpr Bounds kAnyNumber{};
 inline constexpr Bounds kPositive{.lo = 0.0, .lo_open = true};
 inline constexpr Bounds kNonNegative{.lo = 0.0};
 inline constexpr Bounds kUnitInterval{.lo = 0.0, .hi = 1.0};
 inline constexpr Bounds kNonZero{.nonzero = true};
+inline constexpr Bounds kAnyLength{.max_magnitude = kMaxLengthMagnitude};
+inline constexpr Bounds kPositiveLength{.lo = 0.0, .lo_open = true,
+                                        .max_magnitude = kMaxLengthMagnitude};
+inline constexpr Bounds kNonZeroLength{.nonzero = true, .max_magnitude = kMaxLengthMagnitude};
 
 /// One value of a case file, or the swept value that replaces it.
 struct Field {

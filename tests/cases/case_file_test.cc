@@ -916,6 +916,62 @@ TEST_F(CaseFileTest, UnknownChoiceIsAnError) {
             ":3:9: quad.color must be \"constant\", \"gradient\" or \"checker\", not \"stripes\"");
 }
 
+// Numbers that load but make no sense are refused where they are written, not at run time: every
+// number reaches the GPU as a 32-bit float, and a length is squared there too.
+TEST_F(CaseFileTest, ALengthWhoseSquareIsNoFloatIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[quad]\nsize = [1e300, 1e300]\n"),
+            ":3:9: quad.size[0] must be at most 1e+19 in magnitude (a length, whose square must "
+            "be a finite 32-bit float), got 1e+300");
+  EXPECT_EQ(
+      ErrorOf("shader = \"directional\"\n[camera]\nprojection = \"orthographic\"\nnear = 1e308\n"),
+      ":4:8: camera.near must be at most 1e+19 in magnitude (a length, whose square must be a "
+      "finite 32-bit float), got 1e+308");
+  EXPECT_EQ(
+      ErrorOf("shader = \"directional\"\n[[light]]\nkind = \"point\"\nposition = [0, -2e19, 1]\n"),
+            ":4:16: light.position[1] must be at most 1e+19 in magnitude (a length, whose "
+            "square must be a finite 32-bit float), got -2e+19");
+}
+
+TEST_F(CaseFileTest, ANumberBeyondTheFloatRangeIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[material]\nshininess = 1e39\n"),
+            ":3:13: material.shininess must be a finite 32-bit float (at most 3.40282e+38 in "
+            "magnitude), got 1e+39");
+  EXPECT_EQ(ErrorOf("shader = \"ambient\"\n[uniforms]\nAmbient = [0.5, 0.5, -1e39, 1]\n"),
+            ":3:22: uniforms.Ambient[2] must be a finite 32-bit float (at most 3.40282e+38 in "
+            "magnitude), got -1e+39");
+}
+
+// A large length that stays within the rule still loads.
+TEST_F(CaseFileTest, ALengthOfTheLimitLoads) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[quad]\nsize = [1e19, 1]\n"), "loaded");
+}
+
+// A case file that cannot be read is named, not left out: before, a symbolic link loop gave
+// "no case matches --filter ''".
+TEST_F(CaseFileTest, ACaseFileThatIsASymbolicLinkLoopIsAnError) {
+  folder_.Write("a.toml", "shader = \"ambient\"\n");
+  std::filesystem::create_symlink("loop.toml", folder_.root() / "loop.toml");
+  const auto cases = LoadCases(folder_.root(), bindings_);
+  ASSERT_FALSE(cases);
+  EXPECT_EQ(cases.error().message, (folder_.root() / "loop.toml").string() +
+                                       ": a symbolic link loop");
+}
+
+TEST_F(CaseFileTest, ACaseFileThatIsALinkToNothingIsAnError) {
+  std::filesystem::create_directories(folder_.root() / "sub");
+  std::filesystem::create_symlink("gone.toml", folder_.root() / "sub" / "b.toml");
+  const auto cases = LoadCases(folder_.root(), bindings_);
+  ASSERT_FALSE(cases);
+  EXPECT_EQ(cases.error().message, (folder_.root() / "sub" / "b.toml").string() +
+                                       ": a symbolic link to nothing");
+}
+
+TEST_F(CaseFileTest, ALinkToACaseFileIsRead) {
+  folder_.Write("real/a.toml", "shader = \"ambient\"\n");
+  std::filesystem::create_symlink("real/a.toml", folder_.root() / "b.toml");
+  EXPECT_EQ(Ids(), (std::vector<std::string>{"ambient/b", "ambient/real/a"}));
+}
+
 TEST_F(CaseFileTest, FarNotBeyondNearIsAnError) {
   EXPECT_EQ(ErrorOf("shader = \"directional\"\n[camera]\nnear = 5\nfar = 2\n"),
             ":4:7: camera.far (2) must be greater than camera.near (5)");

@@ -1,10 +1,14 @@
 #include "harness/cases/toml_fields.h"
 
+#include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "tests/support/temp_folder.h"
 
 namespace shadecheck {
 namespace {
@@ -12,6 +16,52 @@ namespace {
 using ::testing::ElementsAre;
 
 toml::table Parse(std::string_view text) { return toml::parse(text, std::string_view("t.toml")); }
+
+// A key of `parts` parts, each `part`, joined by `dot`.
+std::string DottedKey(int parts, std::string_view part, std::string_view dot = ".") {
+  std::string key(part);
+  for (int i = 1; i < parts; ++i) key.append(dot).append(part);
+  return key;
+}
+
+// toml++ recurses once per dotted part and overflows its stack on tens of thousands (exit 139, no
+// message): such keys are refused before it parses, with the place of the first part too many.
+TEST(ParseTomlFile, RefusesAKeyOfTensOfThousandsOfDottedPartsBeforeParsing) {
+  const TempFolder scratch;
+  const struct {
+    std::string text;
+    int line;
+    int column;  // of the 65th part
+  } files[] = {
+      {"name = \"x\"\n" + DottedKey(40000, "a") + " = 1\n", 2, 1 + 64 * 2},
+      {"[" + DottedKey(40000, "a") + "]\n", 1, 2 + 64 * 2},
+      {"x = { " + DottedKey(40000, "\"q\"", " . ") + " = 1 }\n", 1, 7 + 64 * 6},
+  };
+  for (const auto& file : files) {
+    const std::filesystem::path path = scratch.Write("deep.toml", file.text);
+    const auto parsed = ParseTomlFile(path);
+    ASSERT_FALSE(parsed);
+    EXPECT_EQ(parsed.error().message,
+              path.string() + ":" + std::to_string(file.line) + ":" +
+                  std::to_string(file.column) +
+                  ": a dotted key of more than 64 parts (refused before parsing: no file needs "
+                  "so many)");
+  }
+}
+
+// The limit counts keys, not dots: strings, comments and values with many dots parse as before.
+TEST(ParseTomlFile, DotsInStringsCommentsAndValuesAreNoKeyParts) {
+  const TempFolder scratch;
+  const std::string dots = DottedKey(1000, "a");
+  const std::filesystem::path path = scratch.Write(
+      "dots.toml", "# " + dots + "\n" + DottedKey(64, "k") + " = 1.5\ns = \"" + dots +
+                       "\"\nl = '" + dots + "'\nm = \"\"\"\n" + dots + "\n\"\"\"\nn = '''" + dots +
+                       "'''\nv = [1.5, 2.5, \"" + dots + "\"]\n");
+  const auto parsed = ParseTomlFile(path);
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  EXPECT_EQ((*parsed)["s"].value_or(std::string()), dots);
+  EXPECT_EQ((*parsed)["m"].value_or(std::string()), dots + "\n");
+}
 
 TEST(FormatNumber, ShortestRoundTrip) {
   EXPECT_EQ(FormatNumber(0.1), "0.1");

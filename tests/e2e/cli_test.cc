@@ -135,6 +135,44 @@ TEST(Cli, UnknownKeyInACaseFileExitsTwoAndRunsNothing) {
   EXPECT_FALSE(fs::exists(report));
 }
 
+// Input built to crash the parser (toml++ recursing once per dotted part) or to slip past the
+// loader is refused with its place, as any bad input: never a crash, never silence.
+TEST(Cli, HostileCaseFilesExitTwoWithTheirPlace) {
+  const TempFolder scratch;
+  const fs::path cases = scratch.root() / "cases";
+  std::string deep = "a";
+  for (int i = 1; i < 40000; ++i) deep += ".a";
+  const struct {
+    std::string name;
+    std::string text;  // empty: a symbolic link loop
+    std::string said;
+  } files[] = {
+      {"deep.toml", "shader = \"ambient\"\n" + deep + " = 1\n",
+       ":2:129: a dotted key of more than 64 parts"},
+      {"huge.toml", "shader = \"ambient\"\n[quad]\nsize = [1e300, 1e300]\n",
+       ":3:9: quad.size[0] must be at most 1e+19 in magnitude"},
+      {"far.toml",
+       "shader = \"ambient\"\n[camera]\nprojection = \"orthographic\"\nnear = 1e308\nfar = 1.5e308\n",
+       ":4:8: camera.near must be at most 1e+19 in magnitude"},
+      {"loop.toml", "", ": a symbolic link loop"},
+  };
+  for (const auto& file : files) {
+    fs::remove_all(cases);
+    scratch.Write("cases/good.toml", "shader = \"ambient\"\n");
+    if (file.text.empty()) {
+      fs::create_symlink(file.name, cases / file.name);
+    } else {
+      scratch.Write("cases/" + file.name, file.text);
+    }
+    const std::string report = " --report-dir " + Quote((scratch.root() / "r").string());
+    for (const std::string& command : {"run" + report, std::string("list")}) {
+      const Outcome o = Shadecheck(scratch, command + " --cases " + Quote(cases.string()));
+      EXPECT_EQ(o.exit_code, 2) << command << " " << file.name << ": " << o.err;
+      EXPECT_THAT(o.err, HasSubstr((cases / file.name).string() + file.said)) << command;
+    }
+  }
+}
+
 TEST(Cli, UnknownShaderExitsTwo) {
   const TempFolder scratch;
   scratch.Write("cases/x.toml", "shader = \"phong_typo\"\n");

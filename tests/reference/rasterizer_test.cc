@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -649,6 +650,18 @@ TEST(RasterizerTest, VertexWithZeroWIsAnError) {
   ASSERT_FALSE(drawn);
   EXPECT_EQ(drawn.error().message,
             "triangle 0 crosses the camera plane (w <= 0); the reference does not clip it");
+}
+
+// An orthographic w of inf * 0 is no number: the vertex is not behind the camera, its position is
+// not finite, and the message says that.
+TEST(RasterizerTest, VertexWithAWThatIsNoNumberIsNotSaidToCrossTheCameraPlane) {
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
+  Mesh mesh = Triangles({AtWindow(0, 0), AtWindow(kSize, 0), AtWindow(0, kSize)});
+  mesh.vertices[2].position.w = std::numeric_limits<float>::quiet_NaN();
+  const auto drawn = Draw(model, mesh, image);
+  ASSERT_FALSE(drawn);
+  EXPECT_EQ(drawn.error().message, "triangle 0 has a vertex with a non-finite clip position");
 }
 
 TEST(RasterizerTest, FailedDrawLeavesTheImageUnchanged) {
