@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -195,6 +196,75 @@ TEST(RunCommand, AReportThatDoesNotFitLeavesThePreviousReportAndTheJournalResume
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_THAT(resumed.out, Not(HasSubstr("PASS ")));  // every case came from the journal
   testing::ExpectSameReportFolders(whole, report);
+}
+
+// The same on a real full disk: a tmpfs, mounted in a mount namespace of its own (unshare -m,
+// which needs root; without it the file-size limit above stands in), sized from the same runs
+// measured without a limit so that the journal and the images fit and the final set does not.
+TEST(RunCommand, AFullDiskLeavesThePreviousReportAndTheJournalResumes) {
+  const TempFolder scratch;
+  if (std::system("unshare -m true 2>/dev/null") != 0) {
+    GTEST_SKIP() << "no mount namespace here (unshare -m needs root); the file-size limit test "
+                    "stands in";
+  }
+  const fs::path whole = scratch.root() / "whole";
+  const fs::path before = scratch.root() / "before";
+  const std::string cases = std::string(" --filter '") + kInterruptedCases + "' --report-dir ";
+  ASSERT_EQ(Shadecheck(scratch, "run" + cases + Quote(whole.string())).exit_code, 0);
+  ASSERT_EQ(Shadecheck(scratch, "run --filter 'ambient/*' --report-dir " + Quote(before.string()))
+                .exit_code,
+            0);
+  // tmpfs gives each file whole pages.
+  const auto pages = [](std::uintmax_t bytes) { return (bytes + 4095) / 4096 * 4096; };
+  std::uintmax_t previous_set = 0;
+  for (const char* name : {"report.json", "junit.xml", "report.html"}) {
+    previous_set += pages(fs::file_size(before / name));
+  }
+  std::uintmax_t run = pages(fs::file_size(whole / "journal.jsonl"));
+  for (const auto& image : fs::directory_iterator(whole / "images")) {
+    run += pages(image.file_size());
+  }
+  const std::uintmax_t final_set = pages(fs::file_size(whole / "report.json")) +
+                                   pages(fs::file_size(whole / "junit.xml")) +
+                                   pages(fs::file_size(whole / "report.html"));
+  const std::uintmax_t size = previous_set + run + final_set / 2;
+
+  const fs::path disk = scratch.root() / "disk";
+  const fs::path report = disk / "r";
+  fs::create_directories(disk);
+  const std::string binary = Quote(SHADECHECK_BINARY);
+  const std::string run_b = binary + " run" + cases + Quote(report.string());
+  const std::string script =
+      "set -u\ncd " + Quote(SHADECHECK_SOURCE_DIR) +
+      "\nmount --make-rprivate / && mount -t tmpfs -o size=" + std::to_string(size) +
+      " tmpfs " + Quote(disk.string()) + " || exit 3\n" +
+      "cp -r " + Quote(before.string()) + " " + Quote(report.string()) + " || exit 4\n" + run_b +
+      " >/dev/null 2>" + Quote((scratch.root() / "full.err").string()) + "\necho $? > " +
+      Quote((scratch.root() / "full.rc").string()) + "\ncp -r " + Quote(report.string()) + " " +
+      Quote((scratch.root() / "after").string()) + "\nmount -o remount,size=16m " +
+      Quote(disk.string()) + " || exit 5\n" + binary + " run --resume" + cases +
+      Quote(report.string()) + " >" + Quote((scratch.root() / "resumed.out").string()) + " 2>&1" +
+      "\necho $? > " + Quote((scratch.root() / "resumed.rc").string()) + "\ncp -r " +
+      Quote(report.string()) + " " + Quote((scratch.root() / "resumed").string()) + "\n";
+  scratch.Write("full-disk.sh", script);
+  const std::string command = "env -u GTEST_SHARD_INDEX -u GTEST_TOTAL_SHARDS unshare -m sh " +
+                              Quote((scratch.root() / "full-disk.sh").string());
+  ASSERT_EQ(std::system(command.c_str()), 0) << script;
+
+  const std::string said = Slurp(scratch.root() / "full.err");
+  EXPECT_EQ(Slurp(scratch.root() / "full.rc"), "2\n") << said;
+  EXPECT_THAT(said, HasSubstr(": cannot write: No space left on device\n"));
+  EXPECT_THAT(said, HasSubstr("the report folder keeps its previous report files"));
+  ASSERT_TRUE(said.find("/images/") == std::string::npos)
+      << "the disk filled before the final set: the test proves nothing about it\n"
+      << said;
+  const fs::path after = scratch.root() / "after";
+  for (const char* name : {"report.json", "junit.xml", "report.html"}) {
+    EXPECT_TRUE(Slurp(after / name) == Slurp(before / name)) << name << " is not the previous one";
+  }
+  EXPECT_EQ(Temporaries(after), std::set<std::string>());
+  EXPECT_EQ(Slurp(scratch.root() / "resumed.rc"), "0\n") << Slurp(scratch.root() / "resumed.out");
+  testing::ExpectSameReportFolders(whole, scratch.root() / "resumed");
 }
 
 TEST(RunCommand, ResumeOfAFinishedRunRunsNothing) {
