@@ -14,7 +14,6 @@ verdicts agree, and prints the time per case of each and the ratios. Python 3 st
 """
 
 import argparse
-import fnmatch
 import json
 import os
 import re
@@ -74,13 +73,13 @@ def shader_test(case):
 
 def case_ids(shadecheck, pattern):
     """Ids of the suite's cases matching `pattern` that are expected to pass."""
-    listing = subprocess.run([shadecheck, "list"], check=True, capture_output=True, text=True)
-    ids = []
-    for line in listing.stdout.splitlines():
-        match = re.match(r"\| `(.+?)` \| (pass|xfail)", line)
-        if match and match.group(2) == "pass" and fnmatch.fnmatchcase(match.group(1), pattern):
-            ids.append(match.group(1).replace("\\|", "|"))
-    return ids
+    listing = subprocess.run([shadecheck, "list", "--json", "--filter", pattern], check=False,
+                             capture_output=True, text=True)
+    if listing.returncode != 0 and "no case matches" in listing.stderr:
+        return []  # the caller says so
+    if listing.returncode != 0:
+        sys.exit(listing.stderr.strip())
+    return [case["id"] for case in json.loads(listing.stdout) if case["expect"] == "pass"]
 
 
 def dump(shadecheck, ids, probes):

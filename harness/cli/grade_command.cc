@@ -113,7 +113,7 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
       "grade", "Grade submission folders (shader files by name) in isolated workers");
   grade->add_option("submissions", args.submissions, "Submission folders")->required();
   grade->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
-  grade->add_option("--filter", args.filter, "Only case ids matching this glob (directional/*)");
+  AddSelectionOptions(*grade, args.selection);
   grade->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
   grade->add_option("-j,--jobs", args.jobs, "Workers running at once")->check(CLI::PositiveNumber);
   grade->add_option("--timeout", args.timeout, "Wall-clock seconds per case (default 10)")
@@ -146,7 +146,7 @@ int RunGradeCommand(const GradeArgs& args) {
   }
   Suite suite = std::move(*loaded);
   const std::vector<CaseSpec> all_cases = suite.cases;  // before --filter
-  auto selected_cases = SelectCases(std::move(suite.cases), args.filter);
+  auto selected_cases = SelectCases(std::move(suite.cases), args.selection);
   if (!selected_cases) {
     std::cerr << selected_cases.error().message << "\n";
     return kExitBadInput;
@@ -229,7 +229,7 @@ int RunGradeCommand(const GradeArgs& args) {
   // Results so far by position in the plan: the journal's when resuming, then as cases finish.
   std::optional<Resumed> resumed;
   if (args.resume) {
-    auto read = ResumeSession(report_dir, plan, "submissions, --cases, --filter and --shard");
+    auto read = ResumeSession(report_dir, plan, "submissions, --cases, --filter, --exclude and --shard");
     if (!read) {
       std::cerr << read.error().message << "\n";
       return kExitBadInput;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "harness/session/session.h"
+
 namespace CLI {
 class App;
 }  // namespace CLI
@@ -17,7 +19,7 @@ namespace shadecheck {
 struct GradeArgs {
   std::vector<std::string> submissions;  // folders, as given
   std::string cases;                     // case folder; empty: the project's cases/
-  std::string filter;                    // only case ids matching this glob; empty: all
+  CaseSelection selection;               // --filter, --exclude
   std::string report_dir;                // empty: build/report
   int jobs = 1;                          // workers at once
   double timeout = 0.0;                  // seconds per case; 0: the default

@@ -2,11 +2,14 @@
 
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
+#include "harness/cases/expectations.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/suite_loader.h"
 
@@ -20,12 +23,48 @@ std::string Cell(std::string text) {
   return out;
 }
 
+// What a run expects of `spec`: "pass", "xfail" or "skip" (the expectations file), and why.
+struct Expected {
+  std::string status;
+  std::string reason;
+};
+
+Expected ExpectedOf(const CaseSpec& spec, const Expectations& expectations) {
+  if (auto reason = SkipReason(expectations, spec.id)) return {"skip", *reason};
+  if (spec.expect_xfail) return {"xfail", spec.expect_reason};
+  return {"pass", ""};
+}
+
+// `list --json`: one object per case, for scripts and CTest (keys in this order, stable).
+void PrintJson(const std::vector<CaseSpec>& cases, const Expectations& expectations) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const CaseSpec& spec : cases) {
+    const Expected expected = ExpectedOf(spec, expectations);
+    nlohmann::ordered_json entry;
+    entry["id"] = spec.id;
+    entry["shader"] = spec.shader;
+    entry["file"] = spec.path;
+    entry["expect"] = expected.status;
+    if (!expected.reason.empty()) entry["reason"] = expected.reason;
+    entry["informational"] = spec.informational;
+    entry["description"] = spec.description;
+    out.push_back(std::move(entry));
+  }
+  std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+}
+
 }  // namespace
 
 void AddListCommand(CLI::App& app, ListArgs& args) {
   CLI::App* list = app.add_subcommand(
       "list", "Print the suite's shaders and cases as markdown (docs/suite.md is its output)");
   list->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  AddSelectionOptions(*list, args.selection);
+  auto* ids = list->add_flag("--ids", args.ids, "Print the selected case ids, one per line");
+  list->add_flag("--json", args.json,
+                 "Print the selected cases as JSON: id, shader, file, expect, reason, "
+                 "informational, description")
+      ->excludes(ids);
 }
 
 int RunListCommand(const ListArgs& args) {
@@ -38,8 +77,34 @@ int RunListCommand(const ListArgs& args) {
     std::cerr << defined.error().message << "\n";
     return kExitBadInput;
   }
-  const auto& bindings = suite->bindings;
+  auto expectations = LoadExpectations(CaseFolder(args.cases) / kExpectationsFileName);
+  if (!expectations) {
+    std::cerr << expectations.error().message << "\n";
+    return kExitBadInput;
+  }
+  if (auto checked = CheckExpectations(*expectations, suite->cases); !checked) {
+    std::cerr << checked.error().message << "\n";
+    return kExitBadInput;
+  }
+  ApplyExpectedFailures(*expectations, suite->cases);
+  if (!args.selection.empty()) {  // an empty suite lists as empty; a selection must select
+    auto selected = SelectCases(std::move(suite->cases), args.selection);
+    if (!selected) {
+      std::cerr << selected.error().message << "\n";
+      return kExitBadInput;
+    }
+    suite->cases = std::move(*selected);
+  }
   const std::vector<CaseSpec>* cases = &suite->cases;
+  if (args.ids) {
+    for (const CaseSpec& spec : *cases) std::cout << spec.id << "\n";
+    return kExitPass;
+  }
+  if (args.json) {
+    PrintJson(*cases, *expectations);
+    return kExitPass;
+  }
+  const auto& bindings = suite->bindings;
   std::map<std::string, int> count;
   std::map<std::string, int> xfail;
   for (const CaseSpec& spec : *cases) {

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "harness/session/session.h"
+
 namespace CLI {
 class App;
 }  // namespace CLI
@@ -11,14 +13,17 @@ namespace shadecheck {
 
 /// The options of `shadecheck list`.
 struct ListArgs {
-  std::string cases;  // case folder; empty: the project's cases/
+  std::string cases;        // case folder; empty: the project's cases/
+  CaseSelection selection;  // --filter, --exclude
+  bool ids = false;         // one id per line
+  bool json = false;        // a JSON array, one object per case
 };
 
 /// Adds the `list` subcommand to `app`; parsing fills `args`.
 void AddListCommand(CLI::App& app, ListArgs& args);
 
-/// Prints the shaders and every case (id, expectation, description) as markdown. Exit code 0,
-/// or 2 on bad input.
+/// Prints the shaders and every selected case (id, expectation, description) as markdown, or the
+/// ids alone, or JSON (docs/cases.md#listing-cases). Exit code 0, or 2 on bad input.
 int RunListCommand(const ListArgs& args);
 
 }  // namespace shadecheck

@@ -47,7 +47,7 @@ void AddRunCommand(CLI::App& app, RunArgs& args) {
   run->add_option("--shaders", args.shaders,
                   "Take shader sources from this folder (binding files stay the project's); "
                   "repeat it to fall back to later folders for files the first lacks");
-  run->add_option("--filter", args.filter, "Only case ids matching this glob (directional/*)");
+  AddSelectionOptions(*run, args.selection);
   run->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
   run->add_flag("--all-images", args.all_images,
                 "Write expected, actual and heat-map images of every case, not only failing ones");
@@ -96,7 +96,7 @@ int RunRunCommand(const RunArgs& args) {
   }
   ApplyExpectedFailures(*expectations, suite.cases);
 
-  auto selected = SelectCases(std::move(suite.cases), args.filter);
+  auto selected = SelectCases(std::move(suite.cases), args.selection);
   suite.cases.clear();
   if (!selected) {
     std::cerr << selected.error().message << "\n";
@@ -139,7 +139,7 @@ int RunRunCommand(const RunArgs& args) {
   }
   std::optional<Resumed> resumed;
   if (args.resume) {
-    auto read = ResumeSession(report_dir, plan, "--cases, --filter and --shard");
+    auto read = ResumeSession(report_dir, plan, "--cases, --filter, --exclude and --shard");
     if (!read) {
       std::cerr << read.error().message << "\n";
       return kExitBadInput;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "harness/session/session.h"
+
 namespace CLI {
 class App;
 }  // namespace CLI
@@ -16,7 +18,7 @@ namespace shadecheck {
 struct RunArgs {
   std::string cases;                 // case folder; empty: the project's cases/
   std::vector<std::string> shaders;  // shader folders, first wins
-  std::string filter;                // glob over case ids
+  CaseSelection selection;   // --filter, --exclude
   std::string report_dir;            // empty: build/report
   bool all_images = false;
   bool strict = false;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <thread>
 
+#include <CLI/CLI.hpp>
+
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
 #include "harness/cli/cli_common.h"
@@ -12,6 +14,18 @@
 namespace shadecheck {
 
 namespace fs = std::filesystem;
+
+void AddSelectionOptions(CLI::App& command, CaseSelection& selection) {
+  // One glob per use, so that `--filter a sub1` leaves sub1 to the positionals.
+  command
+      .add_option("--filter", selection.filters,
+                  "Only case ids matching this glob (directional/*); repeat it for any of several")
+      ->allow_extra_args(false);
+  command
+      .add_option("--exclude", selection.excludes,
+                  "Leave out case ids matching this glob; repeatable, applied after --filter")
+      ->allow_extra_args(false);
+}
 
 fs::path CaseFolder(const std::string& cases) {
   return cases.empty() ? (ProjectDir() / "cases").lexically_normal() : fs::path(cases);

@@ -8,8 +8,16 @@
 
 #include "core/result.h"
 #include "harness/runner/runner.h"
+#include "harness/session/session.h"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace shadecheck {
+
+/// Adds --filter and --exclude (each repeatable, one glob per use) to `command`.
+void AddSelectionOptions(CLI::App& command, CaseSelection& selection);
 
 /// The case folder a subcommand reads: `cases`, or the project's cases/ when empty.
 std::filesystem::path CaseFolder(const std::string& cases);

@@ -2,19 +2,52 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <utility>
 
 #include "harness/report/report_writer.h"
 
 namespace shadecheck {
 
-Result<std::vector<CaseSpec>> SelectCases(std::vector<CaseSpec> cases, const std::string& filter) {
-  if (!filter.empty()) {
-    std::erase_if(cases, [&filter](const CaseSpec& spec) {
-      return ::fnmatch(filter.c_str(), spec.id.c_str(), 0) != 0;
-    });
+namespace {
+
+bool AnyMatches(const std::vector<std::string>& globs, const std::string& id) {
+  return std::any_of(globs.begin(), globs.end(), [&id](const std::string& glob) {
+    return !glob.empty() && ::fnmatch(glob.c_str(), id.c_str(), 0) == 0;
+  });
+}
+
+bool AllEmpty(const std::vector<std::string>& globs) {
+  return std::all_of(globs.begin(), globs.end(), [](const std::string& g) { return g.empty(); });
+}
+
+// `--filter 'a' or --filter 'b'`.
+std::string Flags(std::string_view flag, const std::vector<std::string>& globs) {
+  std::string out;
+  for (const std::string& glob : globs) {
+    if (glob.empty()) continue;
+    out += (out.empty() ? "" : " or ") + std::string(flag) + " '" + glob + "'";
   }
-  if (cases.empty()) return Fail("error: no case matches --filter '" + filter + "'");
+  return out;
+}
+
+}  // namespace
+
+bool CaseSelection::empty() const { return AllEmpty(filters) && AllEmpty(excludes); }
+
+Result<std::vector<CaseSpec>> SelectCases(std::vector<CaseSpec> cases,
+                                          const CaseSelection& selection) {
+  if (cases.empty()) return Fail("error: the case folder has no cases");
+  const std::string filters = Flags("--filter", selection.filters);
+  if (!filters.empty()) {
+    std::erase_if(cases, [&](const CaseSpec& spec) { return !AnyMatches(selection.filters, spec.id); });
+    if (cases.empty()) return Fail("error: no case matches " + filters);
+  }
+  std::erase_if(cases, [&](const CaseSpec& spec) { return AnyMatches(selection.excludes, spec.id); });
+  if (cases.empty()) {
+    return Fail("error: " + Flags("--exclude", selection.excludes) + " leaves no case" +
+                (filters.empty() ? "" : " of " + filters));
+  }
   return cases;
 }
 

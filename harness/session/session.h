@@ -21,9 +21,20 @@
 
 namespace shadecheck {
 
-/// The cases whose ids match the glob `filter` (all when it is empty), in order; none left is an
-/// error naming the filter.
-Result<std::vector<CaseSpec>> SelectCases(std::vector<CaseSpec> cases, const std::string& filter);
+/// Which cases a command takes, as ctest's -R/-E and gtest's filter: ids matching any of
+/// `filters` (every id when there is none), less those matching any of `excludes`. Globs are
+/// fnmatch patterns over the whole id; empty ones are ignored.
+struct CaseSelection {
+  std::vector<std::string> filters;   // --filter, repeatable
+  std::vector<std::string> excludes;  // --exclude, repeatable
+
+  /// Whether no glob is given (empty ones aside).
+  bool empty() const;
+};
+
+/// The cases `selection` selects, in order; none left is an error naming the globs.
+Result<std::vector<CaseSpec>> SelectCases(std::vector<CaseSpec> cases,
+                                          const CaseSelection& selection);
 
 /// The cases of one run or grade in order, and the slice of them this process runs.
 struct SessionPlan {

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -221,6 +223,82 @@ TEST(Cli, MissingShaderFolderExitsTwo) {
 
 namespace shadecheck {
 namespace {
+
+// Selection as in ctest and gtest: --filter repeated selects any, --exclude removes; list shows
+// exactly what run then runs.
+TEST(Cli, ListAndRunSelectTheSameCasesWithRepeatedFiltersAndExcludes) {
+  const TempFolder scratch;
+  const std::string selection =
+      "--filter 'ambient/*' --filter 'spot/[bc]*' --exclude '*/gradient*' --exclude 'spot/coarse'";
+  const Outcome ids = Shadecheck(scratch, "list --ids " + selection);
+  ASSERT_EQ(ids.exit_code, 0) << ids.err;
+  std::vector<std::string> listed;
+  std::istringstream lines(ids.out);
+  for (std::string line; std::getline(lines, line);) listed.push_back(line);
+  ASSERT_GT(listed.size(), 3u);
+  bool spot = false;
+  for (const std::string& id : listed) {
+    EXPECT_TRUE(id.starts_with("ambient/") || id.starts_with("spot/b") || id.starts_with("spot/c"))
+        << id;
+    EXPECT_EQ(id.find("/gradient"), std::string::npos) << id;
+    EXPECT_NE(id, "spot/coarse");
+    spot = spot || id.starts_with("spot/");
+  }
+  EXPECT_TRUE(spot) << "the second --filter selected nothing";
+
+  const fs::path report = scratch.root() / "r";
+  const Outcome run =
+      Shadecheck(scratch, "run " + selection + " --report-dir " + Quote(report.string()));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(Slurp(report / "report.json"));
+  std::vector<std::string> ran;
+  for (const auto& reported : json["cases"]) ran.push_back(reported["id"]);
+  EXPECT_EQ(ran, listed);
+}
+
+TEST(Cli, ListJsonDescribesEveryCaseOfTheMarkdownListing) {
+  const TempFolder scratch;
+  const Outcome json = Shadecheck(scratch, "list --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json cases = nlohmann::json::parse(json.out);
+  const Outcome markdown = Shadecheck(scratch, "list");
+  ASSERT_EQ(markdown.exit_code, 0);
+  EXPECT_THAT(markdown.out, HasSubstr("\n" + std::to_string(cases.size()) + " cases.\n"));
+  int xfail = 0;
+  for (const auto& c : cases) {
+    const std::string id = c["id"];
+    EXPECT_EQ(id.substr(0, id.find('/')), c["shader"].get<std::string>());
+    EXPECT_TRUE(fs::exists(kProject / c["file"].get<std::string>())) << c["file"];
+    const std::string expect = c["expect"];
+    ASSERT_TRUE(expect == "pass" || expect == "xfail") << id << ": " << expect;
+    EXPECT_EQ(c.contains("reason"), expect == "xfail") << id;
+    xfail += expect == "xfail";
+    EXPECT_THAT(markdown.out, HasSubstr("| `" + id + "` | " + (expect == "xfail" ? "xfail: " : "pass")));
+  }
+  EXPECT_GT(xfail, 0);
+}
+
+TEST(Cli, ListIdsAndJsonExcludeEachOtherAndAnEmptySelectionExitsTwo) {
+  const TempFolder scratch;
+  EXPECT_EQ(Shadecheck(scratch, "list --ids --json").exit_code, 2);
+  const Outcome none = Shadecheck(scratch, "list --ids --filter 'ambient/*' --exclude 'ambient/*'");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_EQ(none.err, "error: --exclude 'ambient/*' leaves no case of --filter 'ambient/*'\n");
+  EXPECT_EQ(none.out, "");
+}
+
+// A --filter takes one glob, so that grade's submission folders after it stay submissions.
+TEST(Cli, GradeSubmissionsAfterAFilterAreNotTakenAsGlobs) {
+  const TempFolder scratch;
+  const fs::path report = scratch.root() / "r";
+  const Outcome o = Shadecheck(scratch, "grade --report-dir " + Quote(report.string()) +
+                                            " --filter 'ambient/basic' shaders");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  const auto json = nlohmann::json::parse(Slurp(report / "report.json"));
+  ASSERT_EQ(json["cases"].size(), 1u);
+  EXPECT_EQ(json["cases"][0]["id"], "ambient/basic");
+  EXPECT_EQ(json["cases"][0]["submission"], "shaders");
+}
 
 TEST(Cli, SuiteDocIsTheOutputOfList) {
   // docs/suite.md is generated: regenerate it with `build/shadecheck list > docs/suite.md`.

@@ -147,19 +147,61 @@ TEST(AssembleReportTest, TheSlicesResultsInRunOrderWithTheShard) {
   EXPECT_EQ(report.environment, SampleReport().environment);
 }
 
+std::vector<std::string> IdsOf(const Result<std::vector<CaseSpec>>& cases) {
+  std::vector<std::string> ids;
+  if (!cases) {
+    ADD_FAILURE() << cases.error().message;
+    return ids;
+  }
+  for (const CaseSpec& spec : *cases) ids.push_back(spec.id);
+  return ids;
+}
+
+std::vector<CaseSpec> CasesWithIds(std::initializer_list<const char*> ids) {
+  std::vector<CaseSpec> cases;
+  for (const char* id : ids) cases.emplace_back().id = id;
+  return cases;
+}
+
 TEST(SelectCasesTest, FiltersByGlobAndRefusesAnEmptySelection) {
-  std::vector<CaseSpec> cases(3);
-  cases[0].id = "spot/cone";
-  cases[1].id = "ambient/basic";
-  cases[2].id = "spot/rim";
-  const auto spot = SelectCases(cases, "spot/*");
-  ASSERT_TRUE(spot) << spot.error().message;
-  ASSERT_EQ(spot->size(), 2u);
-  EXPECT_EQ((*spot)[1].id, "spot/rim");
-  EXPECT_EQ(SelectCases(cases, "")->size(), 3u);
-  const auto none = SelectCases(cases, "fog/*");
+  const std::vector<CaseSpec> cases = CasesWithIds({"spot/cone", "ambient/basic", "spot/rim"});
+  EXPECT_EQ(IdsOf(SelectCases(cases, {{"spot/*"}, {}})),
+            (std::vector<std::string>{"spot/cone", "spot/rim"}));
+  EXPECT_EQ(IdsOf(SelectCases(cases, {{""}, {}})).size(), 3u);
+  EXPECT_EQ(IdsOf(SelectCases(cases, {})).size(), 3u);
+  const auto none = SelectCases(cases, {{"fog/*"}, {}});
   ASSERT_FALSE(none);
   EXPECT_EQ(none.error().message, "error: no case matches --filter 'fog/*'");
+}
+
+// As ctest -R/-E and gtest's filter: any --filter selects, every --exclude removes, in the suite's
+// order whatever the order of the globs.
+TEST(SelectCasesTest, RepeatedFiltersSelectAnyAndExcludesRemove) {
+  const std::vector<CaseSpec> cases =
+      CasesWithIds({"ambient/basic", "fog/far", "spot/cone", "spot/cone[x=1]", "spot/rim"});
+  EXPECT_EQ(IdsOf(SelectCases(cases, {{"spot/*", "ambient/*"}, {}})),
+            (std::vector<std::string>{"ambient/basic", "spot/cone", "spot/cone[x=1]", "spot/rim"}));
+  EXPECT_EQ(IdsOf(SelectCases(cases, {{"spot/*", "ambient/*"}, {"*\\[*", "*/rim"}})),
+            (std::vector<std::string>{"ambient/basic", "spot/cone"}));
+  EXPECT_EQ(IdsOf(SelectCases(cases, {{}, {"spot/*"}})),
+            (std::vector<std::string>{"ambient/basic", "fog/far"}));
+}
+
+TEST(SelectCasesTest, AnEmptySelectionNamesTheGlobsThatEmptiedIt) {
+  const std::vector<CaseSpec> cases = CasesWithIds({"ambient/basic", "spot/cone"});
+  const auto unmatched = SelectCases(cases, {{"fog/*", "phong/*"}, {"spot/*"}});
+  ASSERT_FALSE(unmatched);
+  EXPECT_EQ(unmatched.error().message,
+            "error: no case matches --filter 'fog/*' or --filter 'phong/*'");
+  const auto excluded = SelectCases(cases, {{"spot/*"}, {"*/cone"}});
+  ASSERT_FALSE(excluded);
+  EXPECT_EQ(excluded.error().message, "error: --exclude '*/cone' leaves no case of --filter 'spot/*'");
+  const auto all = SelectCases(cases, {{}, {"ambient/*", "spot/*"}});
+  ASSERT_FALSE(all);
+  EXPECT_EQ(all.error().message, "error: --exclude 'ambient/*' or --exclude 'spot/*' leaves no case");
+  const auto empty = SelectCases({}, {});
+  ASSERT_FALSE(empty);
+  EXPECT_EQ(empty.error().message, "error: the case folder has no cases");
 }
 
 }  // namespace
