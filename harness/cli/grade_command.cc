@@ -43,7 +43,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kBarWidth = 30;  // characters of the terminal progress bar
 constexpr int kScoreDigits = 6;  // significant digits of a score line, as in the gradebook
 
 std::string ScoreLine(const std::string& submission, const Score& score) {
@@ -306,11 +305,13 @@ int RunGradeCommand(const GradeArgs& args) {
   std::size_t done = resumed ? resumed->count : 0;
   if (done > 0) std::cout << ResumingLine(done, total) << "\n";
 
-  const bool terminal = ::isatty(STDOUT_FILENO) != 0;
+  const bool terminal = StdoutIsTerminal();
   StatusCounts counts;
   for (const std::optional<ReportCase>& reported : finished) {
     if (reported) counts.Add(reported->result.status);
   }
+  // On a terminal the bar alone while workers run, each failure after it; else a line per case.
+  ProgressConsole progress(std::cout, terminal, total, done, counts);
   GradeCallbacks callbacks;
   callbacks.on_environment = [&](const Environment& worker) {
     if (EnvironmentDifference(environment, worker)) other_environment = worker;
@@ -331,16 +332,10 @@ int RunGradeCommand(const GradeArgs& args) {
     finished[i] = std::move(reported);
     ++done;
     counts.Add(result.status);
-    if (terminal) {
-      const std::size_t filled = total == 0 ? kBarWidth : done * kBarWidth / total;
-      std::cout << "\r[" << std::string(filled, '#') << std::string(kBarWidth - filled, '.') << "] "
-                << done << "/" << total << "  " << TotalsLine(counts) << "\x1b[K" << std::flush;
-    } else {
-      std::cout << CaseLine(result, CaseLineStyle::kGrade) << std::endl;
-    }
+    progress.Finished(result.status, terminal ? "" : CaseLine(result, CaseLineStyle::kGrade));
   };
   const GradeRun run = Grade(std::move(plans), config, callbacks);
-  if (terminal) std::cout << "\n";
+  progress.Close();
   if (run.interrupted) {
     std::cerr << InterruptedLine(done, total) << "\n";
     return kExitInterrupted;
@@ -363,6 +358,13 @@ int RunGradeCommand(const GradeArgs& args) {
   }
   Report report = AssembleReport(plan, finished, environment);
   report.graded = true;
+  if (terminal) {  // what the bar left out: each failure and its feedback
+    for (const ReportCase& reported : report.cases) {
+      if (Unexpected(reported.result.status)) {
+        std::cout << CaseLine(reported.result, CaseLineStyle::kGrade) << "\n";
+      }
+    }
+  }
   // Each submission's notes once (a changed initialiser is noted by every case it affects).
   std::map<std::string, std::set<std::string>> notes;
   for (const ReportCase& reported : report.cases) {
@@ -377,10 +379,13 @@ int RunGradeCommand(const GradeArgs& args) {
     std::cerr << "error: " << written.error().message << "\n" << KeptAfterWriteErrorLine() << "\n";
     return kExitBadInput;
   }
+  // Piped, the failures scrolled by among the passes: recap them (on a terminal they are above).
+  if (!terminal) std::cout << RecapLines(report.cases, CaseLineStyle::kGrade);
   std::cout << TotalsLine(counts);
   if (*shard) std::cout << " (shard " << ShardName(**shard) << ")";
   std::cout << "\n";
   std::cout << "report: " << (report_dir / kReportFile).string() << "\n";
+  std::cout << "html report: " << (report_dir / kHtmlReportFile).string() << "\n";
   std::cout << "gradebook: " << (report_dir / kGradebookFile).string() << "\n";
   return ExitCodeOf(counts);
 }

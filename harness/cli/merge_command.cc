@@ -105,7 +105,11 @@ int RunMergeCommand(const MergeArgs& args) {
   }
   const StatusCounts counts = CountStatuses(*merged);
   std::cout << "merged " << reports.size() << " reports: " << TotalsLine(counts);
-  std::cout << "\nreport: " << (report_dir / kReportFile).string() << "\n";
+  std::cout << "\n"
+            << RecapLines(merged->cases,
+                          merged->graded ? CaseLineStyle::kGrade : CaseLineStyle::kRun);
+  std::cout << "report: " << (report_dir / kReportFile).string() << "\n";
+  std::cout << "html report: " << (report_dir / kHtmlReportFile).string() << "\n";
   if (merged->graded) {
     std::cout << "gradebook: " << (report_dir / kGradebookFile).string() << "\n";
   }

@@ -180,6 +180,12 @@ int RunRunCommand(const RunArgs& args) {
   if (resumed && resumed->count > 0) {
     std::cout << ResumingLine(resumed->count, plan.selected.size()) << "\n";
   }
+  StatusCounts resumed_counts;
+  for (const std::optional<ReportCase>& reported : finished) {
+    if (reported) resumed_counts.Add(reported->result.status);
+  }
+  ProgressConsole progress(std::cout, StdoutIsTerminal(), plan.selected.size(),
+                           resumed ? resumed->count : 0, resumed_counts);
 
   const Compiler compiler;
   Runner runner(compiler, **renderer);
@@ -199,7 +205,7 @@ int RunRunCommand(const RunArgs& args) {
       failure = images.error().message;
       return;
     }
-    std::cout << CaseLine(result, CaseLineStyle::kRun) << std::endl;
+    progress.Finished(result.status, CaseLine(result, CaseLineStyle::kRun));
     // The pixels are in the files now; the runner keeps the rest (the profile reads its times).
     result.expected = std::vector<float>();  // not `= {}`, which keeps the capacity
     result.actual = std::vector<float>();
@@ -227,6 +233,7 @@ int RunRunCommand(const RunArgs& args) {
   std::size_t next = 0;
   RunResult run =
       runner.Run(torun, [&](CaseResult& result) { record(result, torun_items[next++]); });
+  progress.Close();
   if (failure) {
     std::cerr << "error: " << *failure << "\n" << KeptAfterWriteErrorLine() << "\n";
     return kExitBadInput;
@@ -255,9 +262,10 @@ int RunRunCommand(const RunArgs& args) {
   }
 
   const StatusCounts counts = CountStatuses(report);
-  std::cout << TotalsLine(counts);
+  std::cout << RecapLines(report.cases, CaseLineStyle::kRun) << TotalsLine(counts);
   if (report.shard) std::cout << " (shard " << ShardName(**shard) << ")";
-  std::cout << "\nreport: " << (report_dir / kReportFile).string() << "\n";
+  std::cout << "\nreport: " << (report_dir / kReportFile).string() << "\n"
+            << "html report: " << (report_dir / kHtmlReportFile).string() << "\n";
   return ExitCodeOf(counts);
 }
 

@@ -1,8 +1,12 @@
 #include "harness/session/console.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <utility>
 
 #include "harness/grade/formulas.h"
@@ -12,6 +16,8 @@ namespace {
 
 constexpr std::size_t kRunTagWidth = 5;    // "PASS ", "FAIL ", "XFAIL"; longer tags stay whole
 constexpr std::size_t kGradeTagWidth = 7;  // "PASS   ", "TIMEOUT", "MISSING"
+constexpr std::size_t kBarWidth = 30;      // characters of the progress bar
+constexpr const char* kEraseLine = "\r\x1b[K";  // to the line's start, then clear it
 
 // The status in capitals, padded to `width`.
 std::string Tag(CaseStatus status, std::size_t width) {
@@ -61,6 +67,91 @@ std::string TotalsLine(const StatusCounts& counts) {
     if (count > 0) line += ", " + std::to_string(count) + name;
   }
   return line;
+}
+
+bool Unexpected(CaseStatus status) {
+  switch (status) {
+    case CaseStatus::kFail:
+    case CaseStatus::kDisagree:
+    case CaseStatus::kError:
+    case CaseStatus::kTimeout:
+    case CaseStatus::kCrash:
+    case CaseStatus::kMissing:
+      return true;
+    case CaseStatus::kPass:
+    case CaseStatus::kXfail:
+    case CaseStatus::kSkip:
+      return false;
+  }
+  return true;
+}
+
+std::string RecapLines(const std::vector<ReportCase>& cases, CaseLineStyle style) {
+  std::string lines;
+  for (const ReportCase& reported : cases) {
+    if (!Unexpected(reported.result.status)) continue;
+    std::string line = CaseLine(reported.result, style);
+    const std::size_t first_line_end = line.find('\n');
+    if (first_line_end != std::string::npos) {
+      // The message's first line after the metrics: one line per case.
+      const std::size_t message = line.find_first_not_of(' ', first_line_end + 1);
+      const std::size_t message_end = line.find('\n', message);
+      line = line.substr(0, first_line_end) + "  " + line.substr(message, message_end - message);
+    }
+    lines += "  " + line + "\n";
+  }
+  if (lines.empty()) return lines;
+  return "The following cases did not pass:\n" + lines;
+}
+
+std::string ProgressLine(std::size_t done, std::size_t total, const StatusCounts& counts,
+                         std::chrono::steady_clock::duration elapsed) {
+  const std::size_t filled = total == 0 ? kBarWidth : std::min(done, total) * kBarWidth / total;
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(elapsed).count();
+  char clock[32];
+  std::snprintf(clock, sizeof clock, "%lld:%02lld", static_cast<long long>(seconds / 60),
+                static_cast<long long>(seconds % 60));
+  return "[" + std::string(filled, '#') + std::string(kBarWidth - filled, '.') + "] " +
+         std::to_string(done) + "/" + std::to_string(total) + "  " + TotalsLine(counts) + "  " +
+         clock;
+}
+
+bool StdoutIsTerminal() {
+  const char* term = std::getenv("TERM");
+  return ::isatty(STDOUT_FILENO) != 0 && !(term != nullptr && std::strcmp(term, "dumb") == 0);
+}
+
+ProgressConsole::ProgressConsole(std::ostream& out, bool terminal, std::size_t total,
+                                 std::size_t done, StatusCounts counts)
+    : out_(out), terminal_(terminal), total_(total), done_(done), counts_(counts) {
+  if (terminal_) Draw();
+}
+
+void ProgressConsole::Finished(CaseStatus status, const std::string& line) {
+  ++done_;
+  counts_.Add(status);
+  if (!line.empty()) {
+    if (drawn_) out_ << kEraseLine;
+    out_ << line << "\n";
+    drawn_ = false;
+  }
+  if (terminal_) {
+    Draw();
+  } else {
+    out_.flush();
+  }
+}
+
+void ProgressConsole::Close() {
+  if (drawn_) out_ << kEraseLine << std::flush;
+  drawn_ = false;
+}
+
+void ProgressConsole::Draw() {
+  out_ << kEraseLine
+       << ProgressLine(done_, total_, counts_, std::chrono::steady_clock::now() - start_)
+       << std::flush;
+  drawn_ = true;
 }
 
 int ExitCodeOf(const StatusCounts& counts) {

@@ -2,8 +2,11 @@
 // line per case, the totals line, and the lines of an interrupted or resumed session.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
+#include <ostream>
 #include <string>
+#include <vector>
 
 #include "harness/report/report_json.h"  // StatusCounts
 #include "harness/results/case_result.h"
@@ -33,6 +36,47 @@ std::string TotalsLine(const StatusCounts& counts);
 
 /// kExitPass when every case passed, xfailed or was skipped, else kExitFail.
 int ExitCodeOf(const StatusCounts& counts);
+
+/// Whether `status` makes a session exit kExitFail: fail, disagree, error, timeout, crash, missing.
+bool Unexpected(CaseStatus status);
+
+/// The recap a session ends with, as ctest's "The following tests FAILED": a heading and one line
+/// per case whose status is Unexpected (`  FAIL   directional/backlit  max 0.12  over 31`, the
+/// submission first in grade's style), in run order; empty when there is none.
+std::string RecapLines(const std::vector<ReportCase>& cases, CaseLineStyle style);
+
+/// `[#########.....................] 104/317  103 passed, 1 failed  0:07`: the progress of a
+/// session on a terminal, the elapsed time in minutes and seconds.
+std::string ProgressLine(std::size_t done, std::size_t total, const StatusCounts& counts,
+                         std::chrono::steady_clock::duration elapsed);
+
+/// Whether standard output is a terminal a progress line may be redrawn on (not a pipe, a file
+/// or TERM=dumb).
+bool StdoutIsTerminal();
+
+/// Prints a session's case lines to `out` and, on a terminal, one progress line below them,
+/// redrawn in place as cases finish; on a pipe or file only the case lines, so logs stay clean.
+class ProgressConsole {
+ public:
+  /// `done` cases of `total` are finished already (resumed), with `counts`.
+  ProgressConsole(std::ostream& out, bool terminal, std::size_t total, std::size_t done,
+                  StatusCounts counts);
+  /// Counts a finished case and prints `line` (when not empty) above the progress line.
+  void Finished(CaseStatus status, const std::string& line);
+  /// Erases the progress line; call before printing the session's last lines.
+  void Close();
+
+ private:
+  void Draw();
+
+  std::ostream& out_;
+  bool terminal_;
+  std::size_t total_;
+  std::size_t done_;
+  StatusCounts counts_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  bool drawn_ = false;
+};
 
 /// `resuming: N of M cases from the journal`.
 std::string ResumingLine(std::size_t resumed, std::size_t total);

@@ -80,6 +80,67 @@ TEST(Cli, PassingRunPrintsOneLinePerCaseAndExitsZero) {
   EXPECT_THAT(json["environment"]["gl_version"].get<std::string>(), HasSubstr("Mesa"));
 }
 
+// Piped (as in CI logs) a run prints its case lines, the recap of what did not pass, the totals
+// and where the reports are: no progress line, no terminal control characters.
+TEST(Cli, APipedRunEndsWithTheRecapAndTheReportsWithoutAProgressLine) {
+  const TempFolder scratch;
+  std::string frag = Slurp(kProject / "shaders" / "directional.frag");
+  const std::string clamped = "max(0.0, dot(Normal, LightDirection))";
+  frag.replace(frag.find(clamped), clamped.size(), "dot(Normal, LightDirection)");
+  scratch.Write("unclamped/directional.frag", frag);
+  const fs::path report = scratch.root() / "report";
+  const Outcome o =
+      Shadecheck(scratch, "run --filter 'directional/backlit' --filter 'ambient/basic' --shaders " +
+                              Quote((scratch.root() / "unclamped").string()) +
+                              " --shaders shaders --report-dir " + Quote(report.string()));
+  ASSERT_EQ(o.exit_code, 1) << o.out << o.err;
+  EXPECT_EQ(o.out.find('\r'), std::string::npos);
+  EXPECT_EQ(o.out.find('\x1b'), std::string::npos);
+  const std::size_t recap =
+      o.out.find("The following cases did not pass:\n  FAIL  directional/backlit  max ");
+  ASSERT_NE(recap, std::string::npos) << o.out;
+  EXPECT_EQ(o.out.find("ambient/basic", recap), std::string::npos) << "a pass in the recap";
+  EXPECT_THAT(o.out.substr(recap),
+              HasSubstr("\n1 passed, 1 failed\nreport: " + (report / "report.json").string() +
+                        "\nhtml report: " + (report / "report.html").string() + "\n"));
+}
+
+// On a terminal (a pseudo-terminal from script(1)) the progress line is drawn and erased in
+// place, and the case lines stay.
+TEST(Cli, OnATerminalARunDrawsItsProgressLineInPlace) {
+  const TempFolder scratch;
+  const fs::path report = scratch.root() / "report";
+  const Outcome o = testing::RunShadecheckOnATerminal(
+      "run --filter 'ambient/basic*' --report-dir " + Quote(report.string()));
+  ASSERT_EQ(o.exit_code, 0) << o.out;
+  const std::string& out = o.out;
+  EXPECT_THAT(out,
+              HasSubstr("\r\x1b[K[..............................] 0/1  0 passed, 0 failed  0:0"));
+  EXPECT_THAT(out, HasSubstr("\r\x1b[KPASS  ambient/basic  max "));
+  EXPECT_THAT(out, HasSubstr("\r\x1b[K[##############################] 1/1  1 passed, 0 failed  "));
+  EXPECT_THAT(out, HasSubstr("\r\x1b[K1 passed, 0 failed"));
+}
+
+// On a terminal grade shows a bar while its workers run, then each failure with its feedback.
+TEST(Cli, OnATerminalGradeShowsEachFailureAndItsFeedbackAfterTheBar) {
+  const TempFolder scratch;
+  std::string frag = Slurp(kProject / "shaders" / "directional.frag");
+  const std::string clamped = "max(0.0, dot(Normal, LightDirection))";
+  frag.replace(frag.find(clamped), clamped.size(), "dot(Normal, LightDirection)");
+  const fs::path submission = scratch.Write("unclamped/directional.frag", frag).parent_path();
+  const Outcome o = testing::RunShadecheckOnATerminal(
+      "grade " + Quote(submission.string()) + " --filter 'directional/back*' --report-dir " +
+      Quote((scratch.root() / "r").string()));
+  EXPECT_EQ(o.exit_code, 1) << o.out;
+  const std::size_t bar = o.out.find("] 2/2  1 passed, 1 failed  ");
+  ASSERT_NE(bar, std::string::npos) << o.out;
+  const std::string after = o.out.substr(bar);
+  EXPECT_THAT(after,
+              HasSubstr("\r\x1b[KFAIL    " + submission.string() + "  directional/backlit  max "));
+  EXPECT_THAT(after, HasSubstr("\n        closest: the reference without max(0, N·L)"));
+  EXPECT_EQ(after.find("PASS"), std::string::npos) << "only the failures after the bar";
+}
+
 TEST(Cli, FailingShaderExitsOneAndWritesImages) {
   const TempFolder scratch;
   for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {

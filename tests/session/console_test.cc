@@ -1,7 +1,10 @@
 #include "harness/session/console.h"
 
+#include <chrono>
+#include <sstream>
 #include <string>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "harness/grade/formulas.h"
@@ -66,6 +69,74 @@ TEST(CaseLineTest, GradeLinesNameTheSubmissionAndHideAPassingCasesMessage) {
   result.matched = kFixedFormula;  // passed by a corrected formula: say which
   EXPECT_EQ(CaseLine(result, CaseLineStyle::kGrade),
             "PASS    alice  spot/cone\n        grade's timeout");
+}
+
+TEST(UnexpectedTest, TheStatusesThatMakeASessionFail) {
+  for (CaseStatus status : {CaseStatus::kPass, CaseStatus::kXfail, CaseStatus::kSkip}) {
+    EXPECT_FALSE(Unexpected(status)) << StatusName(status);
+  }
+  for (CaseStatus status : {CaseStatus::kFail, CaseStatus::kDisagree, CaseStatus::kError,
+                            CaseStatus::kTimeout, CaseStatus::kCrash, CaseStatus::kMissing}) {
+    EXPECT_TRUE(Unexpected(status)) << StatusName(status);
+    StatusCounts counts;
+    counts.Add(status);
+    EXPECT_EQ(ExitCodeOf(counts), kExitFail) << "the recap and the exit code disagree";
+  }
+}
+
+// As ctest's "The following tests FAILED": the cases that made the run fail, one line each, the
+// message's first line after the metrics.
+TEST(RecapLinesTest, OneLinePerUnexpectedCaseInRunOrder) {
+  Report report = testing::SampleReport();
+  report.cases[3].result.message += "\nsecond line";
+  EXPECT_EQ(RecapLines(report.cases, CaseLineStyle::kRun),
+            "The following cases did not pass:\n"
+            "  FAIL  directional/backlit  max 0.25  over 3  ambiguous 1  undefined 0\n"
+            "  ERROR spot/cone  shaders/spot.frag:3:7: 'x' : undeclared identifier\n");
+  report.cases[1].result.submission = "alice";
+  EXPECT_THAT(RecapLines(report.cases, CaseLineStyle::kGrade),
+              ::testing::HasSubstr("\n  FAIL    alice  directional/backlit  max 0.25  over 3\n"));
+  report.cases.erase(report.cases.begin() + 1);
+  report.cases.erase(report.cases.begin() + 2);
+  EXPECT_EQ(RecapLines(report.cases, CaseLineStyle::kRun), "");
+}
+
+TEST(ProgressLineTest, BarCountsTotalsAndMinutesAndSeconds) {
+  StatusCounts counts;
+  counts.Add(CaseStatus::kPass, 103);
+  counts.Add(CaseStatus::kFail);
+  EXPECT_EQ(ProgressLine(104, 317, counts, std::chrono::seconds(67)),
+            "[#########.....................] 104/317  103 passed, 1 failed  1:07");
+  EXPECT_EQ(ProgressLine(0, 0, {}, std::chrono::milliseconds(999)),
+            "[##############################] 0/0  0 passed, 0 failed  0:00");
+}
+
+// Piped or written to a file, the output is the case lines and nothing else.
+TEST(ProgressConsoleTest, OffATerminalOnlyTheCaseLines) {
+  std::ostringstream out;
+  ProgressConsole progress(out, false, 3, 0, {});
+  progress.Finished(CaseStatus::kPass, "PASS  a");
+  progress.Finished(CaseStatus::kFail, "");
+  progress.Finished(CaseStatus::kFail, "FAIL  c");
+  progress.Close();
+  EXPECT_EQ(out.str(), "PASS  a\nFAIL  c\n");
+}
+
+// On a terminal each case line replaces the progress line, which is drawn again below it, and
+// Close leaves the line empty for what follows.
+TEST(ProgressConsoleTest, OnATerminalTheProgressLineStaysBelowTheCaseLines) {
+  std::ostringstream out;
+  StatusCounts resumed;
+  resumed.Add(CaseStatus::kPass);
+  ProgressConsole progress(out, true, 3, 1, resumed);
+  progress.Finished(CaseStatus::kFail, "FAIL  b");
+  progress.Finished(CaseStatus::kPass, "");
+  progress.Close();
+  const std::string erase = "\r\x1b[K";
+  const std::string bar1 = "[##########....................] 1/3  1 passed, 0 failed  0:00";
+  const std::string bar2 = "[####################..........] 2/3  1 passed, 1 failed  0:00";
+  const std::string bar3 = "[##############################] 3/3  2 passed, 1 failed  0:00";
+  EXPECT_EQ(out.str(), erase + bar1 + erase + "FAIL  b\n" + erase + bar2 + erase + bar3 + erase);
 }
 
 TEST(ConsoleLinesTest, ResumingAndInterrupted) {

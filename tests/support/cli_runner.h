@@ -51,4 +51,23 @@ inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std
   return outcome;
 }
 
+/// Runs `shadecheck ARGS` in the project root on a pseudo-terminal (script(1)), as a user at a
+/// terminal does; stdout and stderr both come back in `out`.
+inline Outcome RunShadecheckOnATerminal(const std::string& args) {
+  const std::string run = Quote(SHADECHECK_BINARY) + " " + args;
+  const std::string command = "cd " + Quote(SHADECHECK_SOURCE_DIR) +
+                              " && env -u GTEST_SHARD_INDEX -u GTEST_TOTAL_SHARDS TERM=xterm "
+                              "script -qec " +
+                              Quote(run) + " /dev/null";
+  Outcome outcome;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return outcome;
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+    outcome.out.append(buffer, n);
+  const int status = pclose(pipe);
+  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return outcome;
+}
+
 }  // namespace shadecheck::testing
