@@ -122,7 +122,9 @@ Result<bool> IsTomlFile(const std::filesystem::directory_entry& entry) {
   std::error_code error;
   const std::filesystem::file_status status = entry.status(error);  // follows links
   const std::string path = entry.path().string();
-  if (error == std::errc::too_many_symbolic_link_levels) return Fail(path + ": a symbolic link loop");
+  if (error == std::errc::too_many_symbolic_link_levels) {
+    return Fail(path + ": a symbolic link loop");
+  }
   if (status.type() == std::filesystem::file_type::not_found) {
     return Fail(path + ": a symbolic link to nothing");
   }

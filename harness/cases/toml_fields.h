@@ -97,8 +97,8 @@ inline constexpr Bounds kNonNegative{.lo = 0.0};
 inline constexpr Bounds kUnitInterval{.lo = 0.0, .hi = 1.0};
 inline constexpr Bounds kNonZero{.nonzero = true};
 inline constexpr Bounds kAnyLength{.max_magnitude = kMaxLengthMagnitude};
-inline constexpr Bounds kPositiveLength{.lo = 0.0, .lo_open = true,
-                                        .max_magnitude = kMaxLengthMagnitude};
+inline constexpr Bounds kPositiveLength{
+    .lo = 0.0, .lo_open = true, .max_magnitude = kMaxLengthMagnitude};
 inline constexpr Bounds kNonZeroLength{.nonzero = true, .max_magnitude = kMaxLengthMagnitude};
 
 /// One value of a case file, or the swept value that replaces it.

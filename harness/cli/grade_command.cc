@@ -228,7 +228,8 @@ int RunGradeCommand(const GradeArgs& args) {
   // Results so far by position in the plan: the journal's when resuming, then as cases finish.
   std::optional<Resumed> resumed;
   if (args.resume) {
-    auto read = ResumeSession(report_dir, plan, "submissions, --cases, --filter, --exclude and --shard");
+    auto read =
+        ResumeSession(report_dir, plan, "submissions, --cases, --filter, --exclude and --shard");
     if (!read) {
       std::cerr << read.error().message << "\n";
       return kExitBadInput;

@@ -18,7 +18,7 @@ namespace shadecheck {
 struct RunArgs {
   std::string cases;                 // case folder; empty: the project's cases/
   std::vector<std::string> shaders;  // shader folders, first wins
-  CaseSelection selection;   // --filter, --exclude
+  CaseSelection selection;           // --filter, --exclude
   std::string report_dir;            // empty: build/report
   bool all_images = false;
   bool strict = false;

@@ -40,8 +40,7 @@ struct Written {
 Result<Written> WriteTemporary(const fs::path& file, std::string_view bytes) {
   std::string name = file.string();
   name.append(kTemporaryPattern).append(kTemporarySuffix);
-  const int fd =
-      ::mkostemps(name.data(), static_cast<int>(kTemporarySuffix.size()), O_CLOEXEC);
+  const int fd = ::mkostemps(name.data(), static_cast<int>(kTemporarySuffix.size()), O_CLOEXEC);
   if (fd < 0) return Fail(SystemError(file, "cannot create a temporary file beside it", errno));
   const fs::path temporary = name;
   const auto fail = [&](std::string_view what, int error_number) -> Result<Written> {
@@ -106,10 +105,10 @@ Result<void> WriteFileSetAtomically(std::span<const FileContents> files) {
   for (std::size_t i = 0; i < written.size(); ++i) {
     if (::rename(written[i].temporary.c_str(), written[i].file.c_str()) != 0) {
       const int error_number = errno;
-      RemoveTemporaries(std::vector<Written>(written.begin() + static_cast<std::ptrdiff_t>(i),
-                                             written.end()));
-      return Fail(SystemError(written[i].file, "cannot rename the temporary file to it",
-                              error_number));
+      RemoveTemporaries(
+          std::vector<Written>(written.begin() + static_cast<std::ptrdiff_t>(i), written.end()));
+      return Fail(
+          SystemError(written[i].file, "cannot rename the temporary file to it", error_number));
     }
   }
   return {};

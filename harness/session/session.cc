@@ -40,10 +40,12 @@ Result<std::vector<CaseSpec>> SelectCases(std::vector<CaseSpec> cases,
   if (cases.empty()) return Fail("error: the case folder has no cases");
   const std::string filters = Flags("--filter", selection.filters);
   if (!filters.empty()) {
-    std::erase_if(cases, [&](const CaseSpec& spec) { return !AnyMatches(selection.filters, spec.id); });
+    std::erase_if(cases,
+                  [&](const CaseSpec& spec) { return !AnyMatches(selection.filters, spec.id); });
     if (cases.empty()) return Fail("error: no case matches " + filters);
   }
-  std::erase_if(cases, [&](const CaseSpec& spec) { return AnyMatches(selection.excludes, spec.id); });
+  std::erase_if(cases,
+                [&](const CaseSpec& spec) { return AnyMatches(selection.excludes, spec.id); });
   if (cases.empty()) {
     return Fail("error: " + Flags("--exclude", selection.excludes) + " leaves no case" +
                 (filters.empty() ? "" : " of " + filters));

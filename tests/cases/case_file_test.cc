@@ -928,8 +928,8 @@ TEST_F(CaseFileTest, ALengthWhoseSquareIsNoFloatIsAnError) {
       "finite 32-bit float), got 1e+308");
   EXPECT_EQ(
       ErrorOf("shader = \"directional\"\n[[light]]\nkind = \"point\"\nposition = [0, -2e19, 1]\n"),
-            ":4:16: light.position[1] must be at most 1e+19 in magnitude (a length, whose "
-            "square must be a finite 32-bit float), got -2e+19");
+      ":4:16: light.position[1] must be at most 1e+19 in magnitude (a length, whose "
+      "square must be a finite 32-bit float), got -2e+19");
 }
 
 TEST_F(CaseFileTest, ANumberBeyondTheFloatRangeIsAnError) {
@@ -953,8 +953,8 @@ TEST_F(CaseFileTest, ACaseFileThatIsASymbolicLinkLoopIsAnError) {
   std::filesystem::create_symlink("loop.toml", folder_.root() / "loop.toml");
   const auto cases = LoadCases(folder_.root(), bindings_);
   ASSERT_FALSE(cases);
-  EXPECT_EQ(cases.error().message, (folder_.root() / "loop.toml").string() +
-                                       ": a symbolic link loop");
+  EXPECT_EQ(cases.error().message,
+            (folder_.root() / "loop.toml").string() + ": a symbolic link loop");
 }
 
 TEST_F(CaseFileTest, ACaseFileThatIsALinkToNothingIsAnError) {
@@ -962,8 +962,8 @@ TEST_F(CaseFileTest, ACaseFileThatIsALinkToNothingIsAnError) {
   std::filesystem::create_symlink("gone.toml", folder_.root() / "sub" / "b.toml");
   const auto cases = LoadCases(folder_.root(), bindings_);
   ASSERT_FALSE(cases);
-  EXPECT_EQ(cases.error().message, (folder_.root() / "sub" / "b.toml").string() +
-                                       ": a symbolic link to nothing");
+  EXPECT_EQ(cases.error().message,
+            (folder_.root() / "sub" / "b.toml").string() + ": a symbolic link to nothing");
 }
 
 TEST_F(CaseFileTest, ALinkToACaseFileIsRead) {

@@ -42,8 +42,7 @@ TEST(ParseTomlFile, RefusesAKeyOfTensOfThousandsOfDottedPartsBeforeParsing) {
     const auto parsed = ParseTomlFile(path);
     ASSERT_FALSE(parsed);
     EXPECT_EQ(parsed.error().message,
-              path.string() + ":" + std::to_string(file.line) + ":" +
-                  std::to_string(file.column) +
+              path.string() + ":" + std::to_string(file.line) + ":" + std::to_string(file.column) +
                   ": a dotted key of more than 64 parts (refused before parsing: no file needs "
                   "so many)");
   }
@@ -54,8 +53,8 @@ TEST(ParseTomlFile, DotsInStringsCommentsAndValuesAreNoKeyParts) {
   const TempFolder scratch;
   const std::string dots = DottedKey(1000, "a");
   const std::filesystem::path path = scratch.Write(
-      "dots.toml", "# " + dots + "\n" + DottedKey(64, "k") + " = 1.5\ns = \"" + dots +
-                       "\"\nl = '" + dots + "'\nm = \"\"\"\n" + dots + "\n\"\"\"\nn = '''" + dots +
+      "dots.toml", "# " + dots + "\n" + DottedKey(64, "k") + " = 1.5\ns = \"" + dots + "\"\nl = '" +
+                       dots + "'\nm = \"\"\"\n" + dots + "\n\"\"\"\nn = '''" + dots +
                        "'''\nv = [1.5, 2.5, \"" + dots + "\"]\n");
   const auto parsed = ParseTomlFile(path);
   ASSERT_TRUE(parsed) << parsed.error().message;

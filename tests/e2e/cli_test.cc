@@ -215,7 +215,8 @@ TEST(Cli, HostileCaseFilesExitTwoWithTheirPlace) {
       {"huge.toml", "shader = \"ambient\"\n[quad]\nsize = [1e300, 1e300]\n",
        ":3:9: quad.size[0] must be at most 1e+19 in magnitude"},
       {"far.toml",
-       "shader = \"ambient\"\n[camera]\nprojection = \"orthographic\"\nnear = 1e308\nfar = 1.5e308\n",
+       "shader = \"ambient\"\n[camera]\nprojection = \"orthographic\"\nnear = 1e308\nfar = "
+       "1.5e308\n",
        ":4:8: camera.near must be at most 1e+19 in magnitude"},
       {"loop.toml", "", ": a symbolic link loop"},
   };
@@ -334,7 +335,8 @@ TEST(Cli, ListJsonDescribesEveryCaseOfTheMarkdownListing) {
     ASSERT_TRUE(expect == "pass" || expect == "xfail") << id << ": " << expect;
     EXPECT_EQ(c.contains("reason"), expect == "xfail") << id;
     xfail += expect == "xfail";
-    EXPECT_THAT(markdown.out, HasSubstr("| `" + id + "` | " + (expect == "xfail" ? "xfail: " : "pass")));
+    EXPECT_THAT(markdown.out,
+                HasSubstr("| `" + id + "` | " + (expect == "xfail" ? "xfail: " : "pass")));
   }
   EXPECT_GT(xfail, 0);
 }

@@ -178,9 +178,9 @@ TEST(RunCommand, AReportThatDoesNotFitLeavesThePreviousReportAndTheJournalResume
   }
   ASSERT_GT(json, limit);
 
-  const Outcome full = testing::RunShadecheck(
-      scratch.root(), "run --all-images" + cases + Quote(report.string()),
-      "prlimit --fsize=" + std::to_string(limit));
+  const Outcome full =
+      testing::RunShadecheck(scratch.root(), "run --all-images" + cases + Quote(report.string()),
+                             "prlimit --fsize=" + std::to_string(limit));
   EXPECT_EQ(full.exit_code, 2) << full.out;
   EXPECT_THAT(full.err, HasSubstr("error: " + (report / "report.json").string() +
                                   ": cannot write: File too large\n"));
@@ -236,10 +236,10 @@ TEST(RunCommand, AFullDiskLeavesThePreviousReportAndTheJournalResumes) {
   const std::string run_b = binary + " run" + cases + Quote(report.string());
   const std::string script =
       "set -u\ncd " + Quote(SHADECHECK_SOURCE_DIR) +
-      "\nmount --make-rprivate / && mount -t tmpfs -o size=" + std::to_string(size) +
-      " tmpfs " + Quote(disk.string()) + " || exit 3\n" +
-      "cp -r " + Quote(before.string()) + " " + Quote(report.string()) + " || exit 4\n" + run_b +
-      " >/dev/null 2>" + Quote((scratch.root() / "full.err").string()) + "\necho $? > " +
+      "\nmount --make-rprivate / && mount -t tmpfs -o size=" + std::to_string(size) + " tmpfs " +
+      Quote(disk.string()) + " || exit 3\n" + "cp -r " + Quote(before.string()) + " " +
+      Quote(report.string()) + " || exit 4\n" + run_b + " >/dev/null 2>" +
+      Quote((scratch.root() / "full.err").string()) + "\necho $? > " +
       Quote((scratch.root() / "full.rc").string()) + "\ncp -r " + Quote(report.string()) + " " +
       Quote((scratch.root() / "after").string()) + "\nmount -o remount,size=16m " +
       Quote(disk.string()) + " || exit 5\n" + binary + " run --resume" + cases +

@@ -195,10 +195,12 @@ TEST(SelectCasesTest, AnEmptySelectionNamesTheGlobsThatEmptiedIt) {
             "error: no case matches --filter 'fog/*' or --filter 'phong/*'");
   const auto excluded = SelectCases(cases, {{"spot/*"}, {"*/cone"}});
   ASSERT_FALSE(excluded);
-  EXPECT_EQ(excluded.error().message, "error: --exclude '*/cone' leaves no case of --filter 'spot/*'");
+  EXPECT_EQ(excluded.error().message,
+            "error: --exclude '*/cone' leaves no case of --filter 'spot/*'");
   const auto all = SelectCases(cases, {{}, {"ambient/*", "spot/*"}});
   ASSERT_FALSE(all);
-  EXPECT_EQ(all.error().message, "error: --exclude 'ambient/*' or --exclude 'spot/*' leaves no case");
+  EXPECT_EQ(all.error().message,
+            "error: --exclude 'ambient/*' or --exclude 'spot/*' leaves no case");
   const auto empty = SelectCases({}, {});
   ASSERT_FALSE(empty);
   EXPECT_EQ(empty.error().message, "error: the case folder has no cases");
