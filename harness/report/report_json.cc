@@ -174,16 +174,10 @@ nlohmann::ordered_json ReportJson(const Report& report) {
 
   const StatusCounts counts = CountStatuses(report);
   nlohmann::ordered_json summary;
-  summary["passed"] = counts.passed;
-  summary["failed"] = counts.failed;
-  summary["xfail"] = counts.xfail;
-  summary["disagree"] = counts.disagree;
-  summary["errors"] = counts.errors;
-  summary["skipped"] = counts.skipped;
-  // grade's statuses, only in reports that have them (a run's report keeps its keys).
-  if (counts.timeouts > 0) summary["timeouts"] = counts.timeouts;
-  if (counts.crashes > 0) summary["crashes"] = counts.crashes;
-  if (counts.missing > 0) summary["missing"] = counts.missing;
+  for (const StatusCountField& field : kStatusCountFields) {
+    // grade's statuses, only in reports that have them (a run's report keeps its keys).
+    if (!field.grade_only || counts.*field.count > 0) summary[field.name] = counts.*field.count;
+  }
   summary["total"] = report.cases.size();
   json["summary"] = std::move(summary);
 
@@ -197,34 +191,8 @@ nlohmann::ordered_json ReportJson(const Report& report) {
 }
 
 void StatusCounts::Add(CaseStatus status, std::int64_t n) {
-  switch (status) {
-    case CaseStatus::kSkip:
-      skipped += n;
-      break;
-    case CaseStatus::kPass:
-      passed += n;
-      break;
-    case CaseStatus::kXfail:
-      xfail += n;
-      break;
-    case CaseStatus::kFail:
-      failed += n;
-      break;
-    case CaseStatus::kError:
-      errors += n;
-      break;
-    case CaseStatus::kDisagree:
-      disagree += n;
-      break;
-    case CaseStatus::kTimeout:
-      timeouts += n;
-      break;
-    case CaseStatus::kCrash:
-      crashes += n;
-      break;
-    case CaseStatus::kMissing:
-      missing += n;
-      break;
+  for (const StatusCountField& field : kStatusCountFields) {
+    if (field.status == status) this->*field.count += n;
   }
 }
 

@@ -178,10 +178,8 @@ Environment EnvironmentOrThrow(const Json& json) {
 }  // namespace
 
 std::optional<CaseStatus> StatusFromName(std::string_view name) {
-  for (CaseStatus s : {CaseStatus::kSkip, CaseStatus::kPass, CaseStatus::kXfail, CaseStatus::kFail,
-                       CaseStatus::kError, CaseStatus::kTimeout, CaseStatus::kCrash,
-                       CaseStatus::kMissing, CaseStatus::kDisagree}) {
-    if (StatusName(s) == name) return s;
+  for (const StatusCountField& field : kStatusCountFields) {
+    if (StatusName(field.status) == name) return field.status;
   }
   return std::nullopt;
 }

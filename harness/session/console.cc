@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
-#include <utility>
 
 #include "harness/grade/formulas.h"
 
@@ -50,15 +49,12 @@ std::string CaseLine(const CaseResult& result, CaseLineStyle style) {
 }
 
 std::string TotalsLine(const StatusCounts& counts) {
-  std::string line =
-      std::to_string(counts.passed) + " passed, " + std::to_string(counts.failed) + " failed";
-  const std::pair<std::int64_t, const char*> kOthers[] = {
-      {counts.xfail, " xfail"},     {counts.disagree, " disagree"}, {counts.errors, " errors"},
-      {counts.skipped, " skipped"}, {counts.timeouts, " timeouts"}, {counts.crashes, " crashes"},
-      {counts.missing, " missing"},
-  };
-  for (const auto& [count, name] : kOthers) {
-    if (count > 0) line += ", " + std::to_string(count) + name;
+  std::string line;
+  for (const StatusCountField& field : kStatusCountFields) {
+    const std::int64_t count = counts.*field.count;
+    const bool always = field.status == CaseStatus::kPass || field.status == CaseStatus::kFail;
+    if (count == 0 && !always) continue;
+    line += (line.empty() ? "" : ", ") + std::to_string(count) + " " + std::string(field.name);
   }
   return line;
 }
