@@ -34,6 +34,8 @@ target_compile_definitions(e2e_tests PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:sh
 add_dependencies(e2e_tests shadecheck)
 # The mutation check runs end to end too.
 target_link_libraries(e2e_tests PRIVATE shadecheck_mutate)
+# The HTML report test writes a report of every status itself.
+target_link_libraries(e2e_tests PRIVATE shadecheck_report)
 
 # bench/piglit/compare.py's converter, run on one case (skipped without piglit's shader_runner).
 find_package(Python3 COMPONENTS Interpreter)

@@ -78,6 +78,10 @@ inline std::filesystem::path ExecutableDir() {
 inline constexpr const char* kRendererHelp =
     "GL back end: osmesa (default) or egl (Mesa's llvmpipe without OSMesa, docs/renderers.md)";
 
+/// Help text of the --inline-images flag of every subcommand that writes a report folder.
+inline constexpr const char* kInlineImagesHelp =
+    "Embed the images in report.html (data: URIs), making it one self-contained file";
+
 /// The values --renderer accepts.
 inline std::vector<std::string> RendererNames() {
   return {std::begin(kRendererNames), std::end(kRendererNames)};

@@ -115,6 +115,7 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
   grade->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
   grade->add_option("--filter", args.filter, "Only case ids matching this glob (directional/*)");
   grade->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
+  grade->add_flag("--inline-images", args.inline_images, kInlineImagesHelp);
   grade->add_option("-j,--jobs", args.jobs, "Workers running at once")->check(CLI::PositiveNumber);
   grade->add_option("--timeout", args.timeout, "Wall-clock seconds per case (default 10)")
       ->check(TimeoutSeconds());
@@ -373,7 +374,9 @@ int RunGradeCommand(const GradeArgs& args) {
     std::cout << ScoreLine(submission, score) << "\n";
     for (const std::string& note : notes[submission]) std::cout << "  note: " << note << "\n";
   }
-  if (auto written = WriteGradeReportFiles(report, report_dir); !written) {
+  if (auto written =
+          WriteGradeReportFiles(report, report_dir, {.inline_images = args.inline_images});
+      !written) {
     std::cerr << "error: " << written.error().message << "\n";
     return kExitBadInput;
   }

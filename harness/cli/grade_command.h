@@ -19,6 +19,7 @@ struct GradeArgs {
   std::string cases;                     // case folder; empty: the project's cases/
   std::string filter;                    // only case ids matching this glob; empty: all
   std::string report_dir;                // empty: build/report
+  bool inline_images = false;            // report.html embeds its images
   int jobs = 1;                          // workers at once
   double timeout = 0.0;                  // seconds per case; 0: the default
   bool no_feedback = false;              // skip the lighting-variant feedback on failures

@@ -49,6 +49,7 @@ void AddMergeCommand(CLI::App& app, MergeArgs& args) {
       "merge", "Combine shard reports into one report folder (every format regenerated)");
   merge->add_option("reports", args.reports, "report.json files, or report folders")->required();
   merge->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
+  merge->add_flag("--inline-images", args.inline_images, kInlineImagesHelp);
   merge->add_option("--baseline", args.baseline,
                     "Compare the merged report with an earlier report.json");
 }
@@ -97,8 +98,9 @@ int RunMergeCommand(const MergeArgs& args) {
     PrintRegression(*merged->regression, std::cout);
   }
   // Grade shards get their scores and gradebook back, computed from the merged cases' points.
-  const Result<void> written = merged->graded ? WriteGradeReportFiles(*merged, report_dir)
-                                              : WriteReportFiles(*merged, report_dir);
+  const ReportFileOptions options{.inline_images = args.inline_images};
+  const Result<void> written = merged->graded ? WriteGradeReportFiles(*merged, report_dir, options)
+                                              : WriteReportFiles(*merged, report_dir, options);
   if (!written) {
     std::cerr << "error: " << written.error().message << "\n";
     return kExitBadInput;

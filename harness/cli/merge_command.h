@@ -14,6 +14,7 @@ namespace shadecheck {
 struct MergeArgs {
   std::vector<std::string> reports;  // report.json files or the folders holding them
   std::string report_dir;            // empty: build/report
+  bool inline_images = false;        // report.html embeds its images
   std::string baseline;              // an earlier report.json to compare the merged one with
 };
 

@@ -49,6 +49,7 @@ void AddRunCommand(CLI::App& app, RunArgs& args) {
                   "repeat it to fall back to later folders for files the first lacks");
   run->add_option("--filter", args.filter, "Only case ids matching this glob (directional/*)");
   run->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
+  run->add_flag("--inline-images", args.inline_images, kInlineImagesHelp);
   run->add_flag("--all-images", args.all_images,
                 "Write expected, actual and heat-map images of every case, not only failing ones");
   run->add_flag("--strict", args.strict,
@@ -245,7 +246,8 @@ int RunRunCommand(const RunArgs& args) {
   run.profiled = args.profile;
   if (args.profile) report.profile = ProfileJson(run);
   const auto write_start = std::chrono::steady_clock::now();
-  if (auto written = WriteReportFiles(report, report_dir); !written) {
+  if (auto written = WriteReportFiles(report, report_dir, {.inline_images = args.inline_images});
+      !written) {
     std::cerr << "error: " << written.error().message << "\n";
     return kExitBadInput;
   }

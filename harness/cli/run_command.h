@@ -18,6 +18,7 @@ struct RunArgs {
   std::vector<std::string> shaders;  // shader folders, first wins
   std::string filter;                // glob over case ids
   std::string report_dir;            // empty: build/report
+  bool inline_images = false;        // report.html embeds its images
   bool all_images = false;
   bool strict = false;
   bool resume = false;               // continue the journal in report_dir

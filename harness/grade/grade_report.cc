@@ -5,7 +5,6 @@
 #include <map>
 #include <system_error>
 
-#include "harness/report/html_writer.h"
 #include "harness/report/junit_writer.h"
 #include "harness/report/report_writer.h"
 
@@ -67,12 +66,15 @@ std::vector<std::pair<std::string, Score>> ScoresOf(const Report& report) {
   return scores;
 }
 
-Result<void> WriteGradeReportFiles(const Report& report, const fs::path& dir) {
+Result<void> WriteGradeReportFiles(const Report& report, const fs::path& dir,
+                                   const ReportFileOptions& options) {
   std::error_code error;
   fs::create_directories(dir / kImagesFolder, error);
   if (error) return Fail(dir.string() + ": cannot create folder: " + error.message());
   const std::vector<std::pair<std::string, Score>> scores = ScoresOf(report);
-  if (auto written = WriteFileAtomically(dir / kHtmlReportFile, HtmlReport(report)); !written) {
+  auto html = HtmlReportFor(report, dir, options);
+  if (!html) return std::unexpected(html.error());
+  if (auto written = WriteFileAtomically(dir / kHtmlReportFile, *html); !written) {
     return written;
   }
   if (auto written = WriteFileAtomically(dir / kJunitFile, JunitXml(report)); !written) {

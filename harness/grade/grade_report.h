@@ -12,6 +12,7 @@
 #include "core/result.h"
 #include "harness/grade/rubric.h"
 #include "harness/report/report.h"
+#include "harness/report/report_writer.h"  // ReportFileOptions
 
 namespace shadecheck {
 
@@ -37,6 +38,7 @@ std::vector<std::pair<std::string, Score>> ScoresOf(const Report& report);
 /// Writes report.html, junit.xml, gradebook.csv and last report.json with `grades` (ScoresOf) of
 /// `report` into `dir` (created if missing), each through a temporary name and a rename. The
 /// images are expected to be there already (written as the cases finished).
-Result<void> WriteGradeReportFiles(const Report& report, const std::filesystem::path& dir);
+Result<void> WriteGradeReportFiles(const Report& report, const std::filesystem::path& dir,
+                                   const ReportFileOptions& options = {});
 
 }  // namespace shadecheck

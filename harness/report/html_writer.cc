@@ -1,11 +1,13 @@
 #include "harness/report/html_writer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 #include <string_view>
 #include <vector>
 
+#include "harness/report/base64.h"
 #include "harness/report/markup.h"
 #include "harness/report/report_writer.h"
 
@@ -13,18 +15,21 @@ namespace shadecheck {
 namespace {
 
 constexpr int kThumbnailPixels = 192;  // images are drawn this wide, scaled without smoothing
+constexpr std::string_view kPngDataUri = "data:image/png;base64,";
 
 constexpr std::string_view kStyle = R"(
 body { font-family: sans-serif; margin: 1.5em; color: #222; }
 table { border-collapse: collapse; margin: 0.5em 0 1.5em; }
 th, td { border: 1px solid #ccc; padding: 0.2em 0.6em; text-align: left; }
 td.number { text-align: right; font-variant-numeric: tabular-nums; }
-tr.status-pass td.status { color: #176f2c; }
-tr.status-fail td.status, tr.status-error td.status { color: #b00020; font-weight: bold; }
-tr.status-xfail td.status, tr.status-skip td.status { color: #8a6d00; }
+.good, tr.good td.status { color: #176f2c; }
+.bad, tr.bad td.status { color: #b00020; font-weight: bold; }
+.expected, tr.expected td.status { color: #8a6d00; }
+.summary .zero { color: #777; font-weight: normal; }
 .detail { border-top: 1px solid #ccc; padding-top: 0.5em; margin-top: 1em; }
 figure { display: inline-block; margin: 0 1em 0.5em 0; }
-figure img { image-rendering: pixelated; border: 1px solid #888; }
+figure img { image-rendering: pixelated; border: 1px solid #888;
+  background: repeating-conic-gradient(#c8c8c8 0 25%, #f4f4f4 0 50%) 0 0 / 16px 16px; }
 figcaption { font-size: 90%; text-align: center; }
 .message { white-space: pre-wrap; font-family: monospace; }
 )";
@@ -44,19 +49,66 @@ std::string_view ChannelLetter(int channel) {
   return channel >= 0 && channel < 4 ? kNames[channel] : "-";
 }
 
+// The colour class of `status`: good (pass), expected (xfail, skip: what the case files ask
+// for) or bad (what makes the run fail).
+std::string_view Tone(CaseStatus status) {
+  switch (status) {
+    case CaseStatus::kPass:
+      return "good";
+    case CaseStatus::kXfail:
+    case CaseStatus::kSkip:
+      return "expected";
+    case CaseStatus::kFail:
+    case CaseStatus::kDisagree:
+    case CaseStatus::kError:
+    case CaseStatus::kTimeout:
+    case CaseStatus::kCrash:
+    case CaseStatus::kMissing:
+      return "bad";
+  }
+  return "bad";
+}
+
 // The anchor of a case's details: unique within the page.
 std::string Anchor(std::size_t index) { return "case-" + std::to_string(index); }
 
+// Every case but a pass or a skip gets a section with its message, images and metrics.
 bool HasDetails(const ReportCase& reported) {
   const CaseStatus status = reported.result.status;
-  return status == CaseStatus::kFail || status == CaseStatus::kXfail ||
-         status == CaseStatus::kError;
+  return status != CaseStatus::kPass && status != CaseStatus::kSkip;
+}
+
+// How the page shows images: by their relative path, or inline from `inline_images`.
+struct ImageSource {
+  const ImageBytes* inline_images = nullptr;
+
+  std::string Of(const std::string& path) const {
+    if (inline_images == nullptr) return Esc(path);
+    const auto found = inline_images->find(path);
+    if (found == inline_images->end()) return Esc(path);
+    return std::string(kPngDataUri) + Base64(found->second);
+  }
+};
+
+std::string Summary(const StatusCounts& counts) {
+  std::string html = "<p class=\"summary\">";
+  std::string_view separator;
+  for (const StatusCountField& field : kStatusCountFields) {
+    const std::int64_t count = counts.*field.count;
+    html += std::string(separator) + "<span class=\"count status-" +
+            std::string(StatusName(field.status)) + " " + std::string(Tone(field.status)) +
+            (count == 0 ? " zero" : "") + "\">" + std::to_string(count) + " " +
+            std::string(field.name) + "</span>";
+    separator = ", ";
+  }
+  return html + "</p>\n";
 }
 
 std::string Row(const ReportCase& reported, std::size_t index) {
   const CaseResult& r = reported.result;
   const std::string status(StatusName(r.status));
-  std::string row = "<tr class=\"case status-" + status + "\" data-case=\"" + Esc(r.id) + "\">";
+  std::string row = "<tr class=\"case status-" + status + " " + std::string(Tone(r.status)) +
+                    "\" data-case=\"" + Esc(r.id) + "\">";
   row += HasDetails(reported) ? "<td><a href=\"#" + Anchor(index) + "\">" + Esc(r.id) + "</a></td>"
                               : Cell(r.id);
   // Under grade, which accepted formula a pass matched (docs/grading.md#accepted-formulas).
@@ -74,22 +126,23 @@ std::string Row(const ReportCase& reported, std::size_t index) {
   return row + "</tr>\n";
 }
 
-std::string Figure(std::string_view path, std::string_view caption) {
+std::string Figure(const std::string& path, std::string_view caption, const ImageSource& source) {
   if (path.empty()) return "";
-  return "<figure><img src=\"" + Esc(path) + "\" alt=\"" + Esc(caption) + "\" width=\"" +
+  return "<figure><img src=\"" + source.Of(path) + "\" alt=\"" + Esc(caption) + "\" width=\"" +
          std::to_string(kThumbnailPixels) + "\"><figcaption>" + Esc(caption) +
          "</figcaption></figure>";
 }
 
-std::string Details(const ReportCase& reported, std::size_t index) {
+std::string Details(const ReportCase& reported, std::size_t index, const ImageSource& source) {
   const CaseResult& r = reported.result;
   std::string html = "<div class=\"detail\" id=\"" + Anchor(index) + "\" data-case=\"" + Esc(r.id) +
                      "\">\n<h3>" + Esc(r.id) + " — " + std::string(StatusName(r.status)) +
                      "</h3>\n";
   html += "<p>" + Esc(r.path) + (r.description.empty() ? "" : ": " + Esc(r.description)) + "</p>\n";
   if (!r.message.empty()) html += "<p class=\"message\">" + Esc(r.message) + "</p>\n";
-  html += Figure(reported.images.expected, "expected") + Figure(reported.images.actual, "actual") +
-          Figure(reported.images.heatmap, "heat-map") + "\n";
+  html += Figure(reported.images.expected, "expected", source) +
+          Figure(reported.images.actual, "actual", source) +
+          Figure(reported.images.heatmap, "heat-map", source) + "\n";
   if (r.comparison) {
     const CompareResult& c = *r.comparison;
     html += "<table class=\"metrics\">\n";
@@ -138,22 +191,20 @@ std::string RegressionSection(const Regression& regression) {
   return html + "</table>\n";
 }
 
-}  // namespace
-
-std::string HtmlReport(const Report& report) {
-  const StatusCounts counts = CountStatuses(report);
+std::string Page(const Report& report, const ImageSource& source) {
   std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<title>shadecheck report</title>\n<style>" +
       std::string(kStyle) + "</style>\n</head>\n<body>\n<h1>shadecheck report</h1>\n";
-  html += "<p class=\"summary\">" + std::to_string(counts.passed) + " passed, " +
-          std::to_string(counts.failed) + " failed, " + std::to_string(counts.xfail) + " xfail, " +
-          std::to_string(counts.errors) + " errors, " + std::to_string(counts.skipped) +
-          " skipped</p>\n";
+  html += Summary(CountStatuses(report));
+  // The version strings name their component themselves ("glslang 12.0.0").
   const Environment& env = report.environment;
-  html += "<p>" + Esc(env.backend) + ": " + Esc(env.renderer) + ", " + Esc(env.gl_version) +
-          "; glslang " + Esc(env.glslang_version) + "; SPIRV-Tools " +
-          Esc(env.spirv_tools_version) + "</p>\n";
+  html += "<p>" + Esc(env.backend) + ": " + Esc(env.renderer) + ", " + Esc(env.gl_version) + "; " +
+          Esc(env.glslang_version) + "; " + Esc(env.spirv_tools_version) + "</p>\n";
+  html += source.inline_images != nullptr
+              ? "<p class=\"images\">Self-contained: the images are embedded in this page.</p>\n"
+              : "<p class=\"images\">The images are files in images/ beside this page "
+                "(<code>--inline-images</code> embeds them).</p>\n";
   if (report.shard) {
     html += "<p>Shard " + std::to_string(report.shard->index) + " of " +
             std::to_string(report.shard->total) + " (counting from 0).</p>\n";
@@ -168,10 +219,15 @@ std::string HtmlReport(const Report& report) {
     it->second.push_back(i);
   }
   for (const std::string& submission : submissions) {
+    std::vector<std::size_t>& cases = by_submission[submission];
+    // The cases that did not pass first, each group in the run's order.
+    std::stable_partition(cases.begin(), cases.end(), [&report](std::size_t i) {
+      return report.cases[i].result.status != CaseStatus::kPass;
+    });
     html += "<section class=\"submission\" data-submission=\"" + Esc(submission) + "\">\n<h2>" +
             (submission.empty() ? std::string("Cases") : Esc(submission)) + "</h2>\n";
     std::set<std::string> notes;  // once each, though every case of the shader carries them
-    for (std::size_t i : by_submission[submission]) {
+    for (std::size_t i : cases) {
       notes.insert(report.cases[i].result.notes.begin(), report.cases[i].result.notes.end());
     }
     for (const std::string& note : notes) html += "<p class=\"note\">note: " + Esc(note) + "</p>\n";
@@ -179,14 +235,22 @@ std::string HtmlReport(const Report& report) {
         "<table class=\"cases\">\n<tr><th>case</th><th>status</th><th>max error</th>"
         "<th>pixels outside</th><th>compared</th><th>fraction outside</th>"
         "<th>worst margin</th></tr>\n";
-    for (std::size_t i : by_submission[submission]) html += Row(report.cases[i], i);
+    for (std::size_t i : cases) html += Row(report.cases[i], i);
     html += "</table>\n";
-    for (std::size_t i : by_submission[submission]) {
-      if (HasDetails(report.cases[i])) html += Details(report.cases[i], i);
+    for (std::size_t i : cases) {
+      if (HasDetails(report.cases[i])) html += Details(report.cases[i], i, source);
     }
     html += "</section>\n";
   }
   return html + "</body>\n</html>\n";
+}
+
+}  // namespace
+
+std::string HtmlReport(const Report& report) { return Page(report, ImageSource{}); }
+
+std::string InlineHtmlReport(const Report& report, const ImageBytes& images) {
+  return Page(report, ImageSource{&images});
 }
 
 }  // namespace shadecheck

@@ -1,7 +1,9 @@
 #include "harness/report/report_writer.h"
 
 #include <cstddef>
+#include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,14 +48,35 @@ ReportCase ToReportCase(CaseResult result, CaseImages images) {
   return ReportCase{std::move(result), std::move(images), std::nullopt};
 }
 
-Result<void> WriteReportFiles(const Report& report, const fs::path& dir) {
+Result<std::string> HtmlReportFor(const Report& report, const fs::path& dir,
+                                  const ReportFileOptions& options) {
+  if (!options.inline_images) return HtmlReport(report);
+  ImageBytes images;
+  for (const ReportCase& reported : report.cases) {
+    for (const std::string* path :
+         {&reported.images.expected, &reported.images.actual, &reported.images.heatmap}) {
+      if (path->empty() || images.contains(*path)) continue;
+      std::ifstream in(dir / *path, std::ios::binary);
+      if (!in) return Fail((dir / *path).string() + ": cannot read the image to embed");
+      std::ostringstream bytes;
+      bytes << in.rdbuf();
+      images.emplace(*path, bytes.str());
+    }
+  }
+  return InlineHtmlReport(report, images);
+}
+
+Result<void> WriteReportFiles(const Report& report, const fs::path& dir,
+                              const ReportFileOptions& options) {
   if (auto created = CreateFolder(dir); !created) {
     return created;
   }
   if (auto created = CreateFolder(dir / kImagesFolder); !created) {
     return created;
   }
-  if (auto written = WriteFileAtomically(dir / kHtmlReportFile, HtmlReport(report)); !written) {
+  auto html = HtmlReportFor(report, dir, options);
+  if (!html) return std::unexpected(html.error());
+  if (auto written = WriteFileAtomically(dir / kHtmlReportFile, *html); !written) {
     return written;
   }
   if (auto written = WriteFileAtomically(dir / kJunitFile, JunitXml(report)); !written) {

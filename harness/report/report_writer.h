@@ -24,9 +24,20 @@ nlohmann::ordered_json ReportJson(const RunResult& run);
 /// `result` without its pixel data, with `images`.
 ReportCase ToReportCase(CaseResult result, CaseImages images);
 
+/// How the report files are written.
+struct ReportFileOptions {
+  bool inline_images = false;  // report.html embeds the PNGs (data: URIs): one self-contained file
+};
+
+/// report.html of `report` for the folder `dir`: HtmlReport, or with `options.inline_images`
+/// InlineHtmlReport of the PNGs the cases name, read from `dir` (an error if one cannot be read).
+Result<std::string> HtmlReportFor(const Report& report, const std::filesystem::path& dir,
+                                  const ReportFileOptions& options);
+
 /// Writes report.html, junit.xml and last report.json of `report` into `dir` (created if missing),
 /// each atomically. The images are expected to be there already.
-Result<void> WriteReportFiles(const Report& report, const std::filesystem::path& dir);
+Result<void> WriteReportFiles(const Report& report, const std::filesystem::path& dir,
+                              const ReportFileOptions& options = {});
 
 /// Writes the failing cases' images, then WriteReportFiles, into `dir` (created if missing).
 /// Images go first and report.json last, through a temporary file and a rename, so a report.json

@@ -80,16 +80,32 @@ inline ReportCase SampleCase(const std::string& id, CaseStatus status) {
   return reported;
 }
 
-/// One case per status, in run order.
+/// Five cases, one each of pass, fail, xfail, error and skip, in run order.
 inline Report SampleReport() {
   Report report;
-  report.environment = Environment{"osmesa", "spirv", "llvmpipe (LLVM 15.0.6, 256 bits)",
-                                   "4.5 (Core Profile) Mesa 22.3.6", "11:11.13.0", "v2022.4"};
+  report.environment = Environment{"osmesa",
+                                   "spirv",
+                                   "llvmpipe (LLVM 15.0.6, 256 bits)",
+                                   "4.5 (Core Profile) Mesa 22.3.6",
+                                   "glslang 12.0.0",
+                                   "SPIRV-Tools v2023.1"};
   report.cases = {SampleCase("ambient/basic", CaseStatus::kPass),
                   SampleCase("directional/backlit", CaseStatus::kFail),
                   SampleCase("defects/flat", CaseStatus::kXfail),
                   SampleCase("spot/cone", CaseStatus::kError),
                   SampleCase("fog/far", CaseStatus::kSkip)};
+  return report;
+}
+
+/// SampleReport with one more case of each status grade and `--frontend both` add: disagree,
+/// timeout, crash and missing (a case of every status), the passing case first.
+inline Report EveryStatusReport() {
+  Report report = SampleReport();
+  for (const CaseStatus status :
+       {CaseStatus::kDisagree, CaseStatus::kTimeout, CaseStatus::kCrash, CaseStatus::kMissing}) {
+    const std::string id = "status/" + std::string(StatusName(status));
+    report.cases.push_back(SampleCase(id, status));
+  }
   return report;
 }
 
