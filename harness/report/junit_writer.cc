@@ -12,6 +12,9 @@ namespace shadecheck {
 namespace {
 
 constexpr std::string_view kRunSuiteName = "shadecheck";  // the testsuite of a `run`
+// Every <testcase>'s time in seconds: reports hold no timings, so that identical runs give
+// identical files; strict schemas ask for the attribute (docs/report.md#junitxml).
+constexpr std::string_view kCaseTime = "0";
 
 std::string XmlAttribute(std::string_view name, std::string_view value) {
   return " " + std::string(name) + "=\"" + EscapeMarkup(value) + "\"";
@@ -57,7 +60,7 @@ std::string FailureDetails(const ReportCase& reported) {
 std::string TestCase(const ReportCase& reported) {
   const CaseResult& result = reported.result;
   std::string xml = "    <testcase" + XmlAttribute("name", result.id) +
-                    XmlAttribute("classname", result.shader) + XmlAttribute("file", result.path);
+                    XmlAttribute("classname", result.shader) + XmlAttribute("time", kCaseTime);
   switch (result.status) {
     case CaseStatus::kPass:
       return xml + "/>\n";
@@ -97,11 +100,14 @@ struct Counts {
               status == CaseStatus::kCrash || status == CaseStatus::kMissing;
     skipped += status == CaseStatus::kSkip || status == CaseStatus::kXfail;
   }
-  std::string Attributes() const {
+  // <testsuites> takes no `skipped` (the JUnit schemas give it only to <testsuite>).
+  std::string SuitesAttributes() const {
     return XmlAttribute("tests", std::to_string(tests)) +
            XmlAttribute("failures", std::to_string(failures)) +
-           XmlAttribute("errors", std::to_string(errors)) +
-           XmlAttribute("skipped", std::to_string(skipped));
+           XmlAttribute("errors", std::to_string(errors));
+  }
+  std::string SuiteAttributes() const {
+    return SuitesAttributes() + XmlAttribute("skipped", std::to_string(skipped));
   }
 };
 
@@ -119,14 +125,14 @@ std::string JunitXml(const Report& report) {
     total.Add(reported.result.status);
   }
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites" +
-                    XmlAttribute("name", kRunSuiteName) + total.Attributes() + ">\n";
+                    XmlAttribute("name", kRunSuiteName) + total.SuitesAttributes() + ">\n";
   const Environment& env = report.environment;
   for (const std::string& submission : submissions) {
     Counts counts;
     for (const ReportCase* reported : by_submission[submission])
       counts.Add(reported->result.status);
     xml += "  <testsuite" + XmlAttribute("name", submission.empty() ? kRunSuiteName : submission) +
-           counts.Attributes() + ">\n    <properties>\n";
+           counts.SuiteAttributes() + ">\n    <properties>\n";
     for (const auto& [name, value] :
          {std::pair{"backend", &env.backend}, std::pair{"frontend", &env.frontend},
           std::pair{"renderer", &env.renderer}, std::pair{"gl_version", &env.gl_version},

@@ -17,16 +17,36 @@ TEST(JunitXmlTest, OneSuiteWithCountsForRun) {
   const std::string xml = JunitXml(SampleReport());
   EXPECT_THAT(xml, HasSubstr("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"));
   EXPECT_THAT(xml, HasSubstr("<testsuites name=\"shadecheck\" tests=\"5\" failures=\"1\" "
+                             "errors=\"1\">"));
+  EXPECT_THAT(xml, HasSubstr("<testsuite name=\"shadecheck\" tests=\"5\" failures=\"1\" "
                              "errors=\"1\" skipped=\"2\">"));
-  EXPECT_THAT(xml, HasSubstr("<testsuite name=\"shadecheck\" tests=\"5\""));
   EXPECT_THAT(xml, HasSubstr("<property name=\"gl_version\" value=\"4.5 (Core Profile) Mesa "
                              "22.3.6\"/>"));
 }
 
 TEST(JunitXmlTest, PassIsAnEmptyTestcase) {
   EXPECT_THAT(JunitXml(SampleReport()),
-              HasSubstr("<testcase name=\"ambient/basic\" classname=\"ambient\" "
-                        "file=\"cases/ambient/basic.toml\"/>"));
+              HasSubstr("<testcase name=\"ambient/basic\" classname=\"ambient\" time=\"0\"/>"));
+}
+
+TEST(JunitXmlTest, EveryTestcaseHasATimeOfZero) {
+  const std::string xml = JunitXml(testing::EveryStatusReport());
+  std::size_t testcases = 0;
+  for (std::size_t at = xml.find("<testcase "); at != std::string::npos;
+       at = xml.find("<testcase ", at + 1)) {
+    ++testcases;
+    const std::string tag = xml.substr(at, xml.find('>', at) - at);
+    EXPECT_THAT(tag, HasSubstr(" time=\"0\"")) << tag;
+  }
+  EXPECT_EQ(testcases, testing::EveryStatusReport().cases.size());
+}
+
+TEST(JunitXmlTest, TestsuitesHasNoSkippedAttribute) {
+  const std::string xml = JunitXml(testing::EveryStatusReport());
+  const std::string suites =
+      xml.substr(xml.find("<testsuites"), xml.find('>', xml.find("<testsuites")));
+  EXPECT_THAT(suites, Not(HasSubstr("skipped=")));
+  EXPECT_THAT(xml, Not(HasSubstr(" file=")));
 }
 
 TEST(JunitXmlTest, FailHasFailureWithSummaryAndWorstPixel) {
