@@ -114,6 +114,7 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
   grade->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
   AddSelectionOptions(*grade, args.selection);
   grade->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
+  grade->add_flag("--inline-images", args.inline_images, kInlineImagesHelp);
   grade->add_option("-j,--jobs", args.jobs, "Workers running at once")->check(CLI::PositiveNumber);
   grade->add_option("--timeout", args.timeout, "Wall-clock seconds per case (default 10)")
       ->check(TimeoutSeconds());
@@ -376,7 +377,9 @@ int RunGradeCommand(const GradeArgs& args) {
     std::cout << ScoreLine(submission, score) << "\n";
     for (const std::string& note : notes[submission]) std::cout << "  note: " << note << "\n";
   }
-  if (auto written = WriteGradeReportFiles(report, report_dir); !written) {
+  if (auto written =
+          WriteGradeReportFiles(report, report_dir, {.inline_images = args.inline_images});
+      !written) {
     std::cerr << "error: " << written.error().message << "\n" << KeptAfterWriteErrorLine() << "\n";
     return kExitBadInput;
   }

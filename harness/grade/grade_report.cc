@@ -5,7 +5,6 @@
 #include <map>
 #include <system_error>
 
-#include "harness/report/html_writer.h"
 #include "harness/report/junit_writer.h"
 #include "harness/report/report_writer.h"
 
@@ -67,16 +66,19 @@ std::vector<std::pair<std::string, Score>> ScoresOf(const Report& report) {
   return scores;
 }
 
-Result<void> WriteGradeReportFiles(const Report& report, const fs::path& dir) {
+Result<void> WriteGradeReportFiles(const Report& report, const fs::path& dir,
+                                   const ReportFileOptions& options) {
   std::error_code error;
   fs::create_directories(dir / kImagesFolder, error);
   if (error) return Fail(dir.string() + ": cannot create folder: " + error.message());
   const std::vector<std::pair<std::string, Score>> scores = ScoresOf(report);
+  auto html = HtmlReportFor(report, dir, options);
+  if (!html) return std::unexpected(html.error());
   nlohmann::ordered_json json = ReportJson(report);
   json["grades"] = GradesJson(scores);
   // All or nothing, report.json last: a full disk leaves the previous set whole.
   const FileContents files[] = {
-      {dir / kHtmlReportFile, HtmlReport(report)},
+      {dir / kHtmlReportFile, *std::move(html)},
       {dir / kJunitFile, JunitXml(report)},
       {dir / kGradebookFile, GradebookCsv(scores)},
       {dir / kReportFile,
