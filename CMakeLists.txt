@@ -13,7 +13,8 @@ option(SHADECHECK_BUILD_TESTS "Build the GoogleTest suites" ON)
 
 include(cmake/shadecheck_warnings.cmake)
 
-# Every dependency is a Debian 12 package; scripts/deps installs them.
+# Every dependency is a Debian 12 package; scripts/setup installs them (scripts/run and
+# scripts/test source it).
 find_package(PkgConfig REQUIRED)
 # glslang's CMake package names Threads::Threads without finding it.
 find_package(Threads REQUIRED)
@@ -30,6 +31,13 @@ pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL IMPORTED_TARGET egl)
 if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
   message(FATAL_ERROR "shadecheck needs OSMesa or EGL: install libosmesa6-dev or libegl-dev")
+endif()
+# Optional: gnuplot draws `shadecheck tradeoff`'s plot, found on PATH when the command runs;
+# without it the command still writes its tables, and the tests that draw a plot are skipped.
+find_package(Gnuplot)
+if(NOT GNUPLOT_FOUND)
+  message(STATUS "gnuplot not found: `shadecheck tradeoff` writes its tables but no plot, and "
+                 "the tests that draw one are skipped (apt-get install gnuplot-nox)")
 endif()
 find_path(SHADECHECK_GLCOREARB_DIR GL/glcorearb.h)
 if(NOT SHADECHECK_GLCOREARB_DIR)

@@ -41,16 +41,20 @@ shadecheck_module(shadecheck_runner runner)
 target_link_libraries(shadecheck_runner PUBLIC shadecheck_cases shadecheck_compile
                                                shadecheck_render shadecheck_results)
 
+# CSV as RFC 4180 writes it: the gradebook and the tradeoff's tables.
+shadecheck_module(shadecheck_csv csv)
+
 shadecheck_module(shadecheck_mutate mutate)
 target_link_libraries(shadecheck_mutate PUBLIC shadecheck_runner)
 
-# Accuracy against time (`shadecheck tradeoff`); draws its plot with gnuplot.
-find_package(Gnuplot REQUIRED)
+# Accuracy against time (`shadecheck tradeoff`). It draws its plot with the gnuplot on PATH at
+# run time and writes its tables without it, so gnuplot is optional here; the tests that draw a
+# plot are skipped without it (tests/CMakeLists.txt).
 shadecheck_module(shadecheck_tradeoff tradeoff)
-target_link_libraries(shadecheck_tradeoff PUBLIC shadecheck_mutate)
-target_compile_definitions(shadecheck_tradeoff PRIVATE SHADECHECK_GNUPLOT="${GNUPLOT_EXECUTABLE}")
+target_link_libraries(shadecheck_tradeoff PUBLIC shadecheck_mutate PRIVATE shadecheck_csv)
 shadecheck_module(shadecheck_grade grade)
-target_link_libraries(shadecheck_grade PUBLIC shadecheck_runner shadecheck_report)
+target_link_libraries(shadecheck_grade PUBLIC shadecheck_runner shadecheck_report
+                                        PRIVATE shadecheck_csv)
 
 # What `run` and `grade` share around their cases: plan, resume, journal, report, console lines.
 shadecheck_module(shadecheck_session session)

@@ -25,6 +25,7 @@ shadecheck_test(report shadecheck_report)
 shadecheck_test(runner shadecheck_runner)
 shadecheck_test(e2e shadecheck_runner)
 shadecheck_test(mutate shadecheck_mutate)
+shadecheck_test(csv shadecheck_csv)
 shadecheck_test(tradeoff shadecheck_tradeoff)
 shadecheck_test(grade shadecheck_grade)
 shadecheck_test(session shadecheck_session)
@@ -32,8 +33,13 @@ shadecheck_test(session shadecheck_session)
 # The CLI tests run the real binary.
 target_compile_definitions(e2e_tests PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")
 add_dependencies(e2e_tests shadecheck)
-# The mutation check runs end to end too.
-target_link_libraries(e2e_tests PRIVATE shadecheck_mutate)
+# The mutation check and the tradeoff run end to end too.
+target_link_libraries(e2e_tests PRIVATE shadecheck_mutate shadecheck_tradeoff)
+# Tests that draw a plot skip themselves when CMake found no gnuplot (or none is on PATH).
+if(GNUPLOT_FOUND)
+  target_compile_definitions(e2e_tests PRIVATE SHADECHECK_HAVE_GNUPLOT=1)
+  target_compile_definitions(tradeoff_tests PRIVATE SHADECHECK_HAVE_GNUPLOT=1)
+endif()
 
 # bench/piglit/compare.py's converter, run on one case (skipped without piglit's shader_runner).
 find_package(Python3 COMPONENTS Interpreter)

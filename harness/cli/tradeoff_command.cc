@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "harness/render/renderer.h"
 #include "harness/tradeoff/harness_cost.h"
 #include "harness/tradeoff/outputs.h"
+#include "harness/tradeoff/plot.h"
 #include "harness/tradeoff/sweep.h"
 
 namespace shadecheck {
@@ -26,6 +28,17 @@ namespace fs = std::filesystem;
 // --quick measures the harness's cost on the smallest shader only (six mutants), in seconds;
 // otherwise every shader with cases is measured (about a minute per variant).
 const std::vector<std::string> kQuickCostShaders = {"flat"};
+// At least 3 rounds so that one disturbed round cannot move a median, and at least 2 renders
+// each so that a point has 6 samples or more; the upper limits keep a typo from running for days.
+constexpr int kMinRounds = 3;
+constexpr int kMaxRounds = 100;
+constexpr int kMinRepetitions = 2;
+constexpr int kMaxRepetitions = 1000;
+
+void WarnNoGnuplot(const std::string& what) {
+  std::cerr << "warning: gnuplot not found on PATH: " << what << "; install it with `"
+            << tradeoff::kGnuplotInstall << "`\n";
+}
 
 fs::path DefaultOut() {
   std::error_code error;
@@ -37,6 +50,7 @@ std::string Command(const TradeoffArgs& args) {
   std::string command = "build/shadecheck tradeoff";
   if (args.quick) command += " --quick";
   if (args.threads != 1) command += " --threads " + std::to_string(args.threads);
+  if (args.rounds != TradeoffArgs{}.rounds) command += " --rounds " + std::to_string(args.rounds);
   if (args.repetitions != TradeoffArgs{}.repetitions)
     command += " --repetitions " + std::to_string(args.repetitions);
   if (!args.harness_cost) command += " --no-harness-cost";
@@ -57,9 +71,14 @@ void AddTradeoffCommand(CLI::App& app, TradeoffArgs& args) {
   tradeoff->add_option("--threads", args.threads, "LP_NUM_THREADS for llvmpipe (default 1)")
       ->check(CLI::Range(0, 64));
   tradeoff
+      ->add_option("--rounds", args.rounds,
+                   "Passes over the whole grid, each timing every point (default 5)")
+      ->check(CLI::Range(kMinRounds, kMaxRounds));
+  tradeoff
       ->add_option("--repetitions", args.repetitions,
-                   "Timed renders per point, at least 5 (default 9)")
-      ->check(CLI::Range(5, 1000));
+                   "Timed renders per point in each round (default 2); a time is the median of "
+                   "all rounds' renders")
+      ->check(CLI::Range(kMinRepetitions, kMaxRepetitions));
   tradeoff->add_flag("!--no-harness-cost", args.harness_cost,
                      "Skip measuring the harness's own accuracy (the mutation check)");
 }
@@ -79,11 +98,15 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
   }
   const Compiler compiler;
 
+  const std::optional<fs::path> gnuplot = tradeoff::FindGnuplot();
+  if (!gnuplot) WarnNoGnuplot("the tables will be written without the plot");
+
   tradeoff::SweepOptions options;
   options.points = tradeoff::DefaultSweepPoints(args.quick);
+  options.rounds = args.rounds;
   options.repetitions = args.repetitions;
-  std::cout << "LP_NUM_THREADS=" << args.threads << ", median of " << args.repetitions
-            << " renders per point\n";
+  std::cout << "LP_NUM_THREADS=" << args.threads << ", median of " << args.rounds * args.repetitions
+            << " renders per point (" << args.rounds << " rounds of " << args.repetitions << ")\n";
   // The shading models as intended: the corrected variants where the lecture's have a defect
   // (docs/lecture-defects.md), the lecture's elsewhere.
   const fs::path shaders = ProjectDir() / "shaders";
@@ -92,15 +115,15 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
     std::cerr << corrected.error().message << "\n";
     return kExitBadInput;
   }
-  auto rows = tradeoff::RunSweep(
+  auto sweep = tradeoff::RunSweep(
       *corrected, options, compiler, **renderer, [](const tradeoff::SweepRow& row) {
         std::printf("%-12s %5d² %3dx%-3d  %8.3f ms  rmse %.3g  max %.3g\n", row.shader.c_str(),
                     row.size, row.tessellation, row.tessellation, row.render_seconds * 1000.0,
                     row.error.rmse, row.error.max_abs);
         std::fflush(stdout);
       });
-  if (!rows) {
-    std::cerr << "error: " << rows.error().message << "\n";
+  if (!sweep) {
+    std::cerr << "error: " << sweep.error().message << "\n";
     return kExitBadInput;
   }
 
@@ -123,13 +146,26 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
   }
 
   const fs::path out = args.out.empty() ? DefaultOut() : fs::path(args.out);
-  tradeoff::RunNotes notes{Command(args), args.threads, args.repetitions,
-                           (*renderer)->gl_renderer(), (*renderer)->gl_version()};
-  if (auto ok = tradeoff::WriteOutputs(out, *rows, options.shaders, costs, notes); !ok) {
-    std::cerr << "error: " << ok.error().message << "\n";
+  tradeoff::RunNotes notes{Command(args),
+                           args.threads,
+                           args.rounds,
+                           args.repetitions,
+                           (*renderer)->gl_renderer(),
+                           (*renderer)->gl_version()};
+  const auto plot = tradeoff::WriteOutputs(out, *sweep, options.shaders, costs, notes, gnuplot);
+  if (!plot) {
+    std::cerr << "error: " << plot.error().message << "\n";
     return kExitBadInput;
   }
   std::cout << "wrote " << (out / "index.md").string() << "\n";
+  // The measurements are complete without the plot, and tradeoff.gp draws it later: a warning,
+  // not a failure (docs/tradeoff.md).
+  if (*plot == tradeoff::Plot::kNoGnuplot) {
+    WarnNoGnuplot(
+        "wrote the tables, tradeoff.dat and tradeoff.gp but no plot; draw it later with "
+        "`gnuplot tradeoff.gp` in " +
+        out.string());
+  }
   return kExitPass;
 }
 

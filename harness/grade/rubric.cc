@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "harness/cases/toml_fields.h"
+#include "harness/csv/csv_writer.h"
 #include "harness/grade/formulas.h"
 
 namespace shadecheck {
@@ -25,16 +26,6 @@ constexpr std::array kColumns = {CaseStatus::kPass,   CaseStatus::kXfail,   Case
 
 bool Matches(const std::string& glob, const std::string& id) {
   return ::fnmatch(glob.c_str(), id.c_str(), 0) == 0;
-}
-
-std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) {
-    if (c == '"') quoted += '"';
-    quoted += c;
-  }
-  return quoted + "\"";
 }
 
 }  // namespace
@@ -187,19 +178,19 @@ Score ScoreOf(const std::map<std::string, double>& points, const std::vector<Cas
 }
 
 std::string GradebookCsv(const std::vector<std::pair<std::string, Score>>& scores) {
-  std::string csv = "submission,score,possible";
-  for (const CaseStatus status : kColumns) csv += "," + std::string(StatusName(status));
-  csv += "\r\n";
+  std::vector<std::string> header = {"submission", "score", "possible"};
+  for (const CaseStatus status : kColumns) header.emplace_back(StatusName(status));
+  std::string out = csv::Record(header);
   for (const auto& [submission, score] : scores) {
-    csv += CsvField(submission) + "," + FormatNumber(score.earned, kScoreDigits) + "," +
-           FormatNumber(score.possible, kScoreDigits);
+    std::vector<std::string> row = {submission, FormatNumber(score.earned, kScoreDigits),
+                                    FormatNumber(score.possible, kScoreDigits)};
     for (const CaseStatus status : kColumns) {
       const auto found = score.counts.find(status);
-      csv += "," + std::to_string(found == score.counts.end() ? 0 : found->second);
+      row.push_back(std::to_string(found == score.counts.end() ? 0 : found->second));
     }
-    csv += "\r\n";
+    out += csv::Record(row);
   }
-  return csv;
+  return out;
 }
 
 }  // namespace shadecheck

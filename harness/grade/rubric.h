@@ -75,7 +75,7 @@ Score ScoreOf(const std::map<std::string, double>& points, const std::vector<Cas
 
 /// The gradebook: a header, then one row per submission in order: submission, score, possible,
 /// and the count of each status (pass, xfail, fail, error, timeout, crash, missing). RFC 4180
-/// quoting; numbers with at most 6 significant digits.
+/// (harness/csv/csv_writer.h); numbers with at most 6 significant digits.
 std::string GradebookCsv(const std::vector<std::pair<std::string, Score>>& scores);
 
 }  // namespace shadecheck

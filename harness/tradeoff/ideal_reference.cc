@@ -74,6 +74,11 @@ class ErrorAccumulator {
 
 }  // namespace
 
+std::string_view FormulaName(const Lighting& lighting) {
+  return std::holds_alternative<PointLighting>(lighting) ? "point-light formula"
+                                                         : "SuperBible formula";
+}
+
 glm::dvec4 Shade(const Lighting& lighting, const glm::dvec3& position, const glm::dvec3& normal) {
   if (const auto* point = std::get_if<PointLighting>(&lighting)) {
     return ShadePoint(*point, position, normal);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -41,6 +42,9 @@ struct SuperBibleLighting {
 
 /// One of the lighting formulas the tradeoff's shading models approximate.
 using Lighting = std::variant<PointLighting, SuperBibleLighting>;
+
+/// The formula's name for tables and the plot: "point-light formula" or "SuperBible formula".
+std::string_view FormulaName(const Lighting& lighting);
 
 /// The formula at eye-space `position` with unit eye-space `normal`, RGBA.
 glm::dvec4 Shade(const Lighting& lighting, const glm::dvec3& position, const glm::dvec3& normal);

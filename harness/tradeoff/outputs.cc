@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
-#include <sys/wait.h>
+
+#include "harness/csv/csv_writer.h"
+#include "harness/tradeoff/plot.h"
 
 namespace shadecheck::tradeoff {
 namespace {
@@ -15,26 +15,13 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kMillisecondsPerSecond = 1000.0;
-// Plot size in pixels: wide enough for five legend entries beside the lines.
-constexpr int kPlotWidth = 900;
-constexpr int kPlotHeight = 600;
-// The size the plot shows when measured: the one docs/tradeoff.md draws its conclusions at.
-constexpr int kPreferredPlotSize = 256;
+// The size the conclusions are drawn at when measured: the one docs/tradeoff.md quotes.
+constexpr int kPreferredConclusionSize = 256;
 
 std::string Format(const char* format, double value) {
   char text[64];
   std::snprintf(text, sizeof text, format, value);
   return text;
-}
-
-std::string Csv(const std::string& text) {
-  return text.find(',') == std::string::npos ? text : "\"" + text + "\"";
-}
-
-std::string Quoted(const std::string& text) {
-  std::string out = "'";
-  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 Result<void> WriteText(const fs::path& path, const std::string& text) {
@@ -45,24 +32,18 @@ Result<void> WriteText(const fs::path& path, const std::string& text) {
   return {};
 }
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 std::string SweepCsv(const std::vector<SweepRow>& rows) {
-  std::string out =
-      "shader,size,tessellation,triangles,render_ms,max_abs,rmse,psnr_db,fraction_over\n";
+  std::string out = csv::Record(std::vector<std::string>{"shader", "size", "tessellation",
+                                                         "triangles", "render_ms", "max_abs",
+                                                         "rmse", "psnr_db", "fraction_over"});
   for (const SweepRow& r : rows) {
-    out += r.shader + "," + std::to_string(r.size) + "," + std::to_string(r.tessellation) + "," +
-           std::to_string(r.triangles) + "," +
-           Format("%.4g", r.render_seconds * kMillisecondsPerSecond) + "," +
-           Format("%.6g", r.error.max_abs) + "," + Format("%.6g", r.error.rmse) + "," +
-           Format("%.4g", r.error.psnr) + "," + Format("%.6g", r.error.fraction_over) + "\n";
+    out += csv::Record(std::vector<std::string>{
+        r.shader, std::to_string(r.size), std::to_string(r.tessellation),
+        std::to_string(r.triangles), Format("%.4g", r.render_seconds * kMillisecondsPerSecond),
+        Format("%.6g", r.error.max_abs), Format("%.6g", r.error.rmse), Format("%.4g", r.error.psnr),
+        Format("%.6g", r.error.fraction_over)});
   }
   return out;
 }
@@ -84,7 +65,7 @@ std::string SweepTable(const std::vector<SweepRow>& rows) {
 }
 
 std::string Conclusions(const std::vector<SweepRow>& rows) {
-  const int size = PlotSize(rows);
+  const int size = ConclusionSize(rows);
   const auto find = [&rows, size](std::string_view shader, int tessellation) -> const SweepRow* {
     for (const SweepRow& r : rows) {
       if (r.shader == shader && r.size == size && r.tessellation == tessellation) return &r;
@@ -133,13 +114,32 @@ std::string Conclusions(const std::vector<SweepRow>& rows) {
   return out;
 }
 
+std::string IdealCsv(const std::vector<IdealRow>& ideals) {
+  std::string out = csv::Record(std::vector<std::string>{"formula", "size", "ray_cast_ms"});
+  for (const IdealRow& i : ideals) {
+    out += csv::Record(std::vector<std::string>{
+        i.formula, std::to_string(i.size), Format("%.4g", i.seconds * kMillisecondsPerSecond)});
+  }
+  return out;
+}
+
+std::string IdealTable(const std::vector<IdealRow>& ideals) {
+  std::string out = "| ideal reference | size | ray-cast ms |\n|---|---:|---:|\n";
+  for (const IdealRow& i : ideals) {
+    out += "| " + i.formula + " | " + std::to_string(i.size) + "² | " +
+           Format("%.3g", i.seconds * kMillisecondsPerSecond) + " |\n";
+  }
+  return out;
+}
+
 std::string CostCsv(const std::vector<VariantCost>& costs) {
-  std::string out = "variant,suite_s,mutate_s,cases,cases_wrong,scored,missed\n";
+  std::string out = csv::Record(std::vector<std::string>{"variant", "suite_s", "mutate_s", "cases",
+                                                         "cases_wrong", "scored", "missed"});
   for (const VariantCost& c : costs) {
-    out += Csv(c.variant) + "," + Format("%.4g", c.suite_seconds) + "," +
-           Format("%.4g", c.mutate_seconds) + "," + std::to_string(c.cases) + "," +
-           std::to_string(c.cases_wrong) + "," + std::to_string(c.scored) + "," +
-           std::to_string(c.missed) + "\n";
+    out += csv::Record(std::vector<std::string>{
+        c.variant, Format("%.4g", c.suite_seconds), Format("%.4g", c.mutate_seconds),
+        std::to_string(c.cases), std::to_string(c.cases_wrong), std::to_string(c.scored),
+        std::to_string(c.missed)});
   }
   return out;
 }
@@ -172,10 +172,10 @@ std::string CostTable(const std::vector<VariantCost>& costs) {
   return out;
 }
 
-int PlotSize(const std::vector<SweepRow>& rows) {
+int ConclusionSize(const std::vector<SweepRow>& rows) {
   std::map<int, std::set<int>> tessellations;
   for (const SweepRow& r : rows) tessellations[r.size].insert(r.tessellation);
-  if (tessellations.contains(kPreferredPlotSize)) return kPreferredPlotSize;
+  if (tessellations.contains(kPreferredConclusionSize)) return kPreferredConclusionSize;
   int best = 0;
   std::size_t most = 0;
   for (const auto& [size, set] : tessellations) {
@@ -187,84 +187,59 @@ int PlotSize(const std::vector<SweepRow>& rows) {
   return best;
 }
 
-std::string PlotData(const std::vector<SweepRow>& rows, const std::vector<std::string>& shaders) {
-  const int size = PlotSize(rows);
-  std::string out;
-  for (const std::string& shader : shaders) {
-    out += "# " + shader + " at " + std::to_string(size) + "x" + std::to_string(size) +
-           ": render_ms rmse tessellation\n";
-    for (const SweepRow& r : rows) {
-      if (r.shader != shader || r.size != size) continue;
-      out += Format("%.6g", r.render_seconds * kMillisecondsPerSecond) + " " +
-             Format("%.6g", r.error.rmse) + " " + std::to_string(r.tessellation) + "\n";
-    }
-    out += "\n\n";
-  }
-  return out;
-}
-
-std::string PlotScript(const std::string& data_file, const std::vector<std::string>& shaders,
-                       int size, const std::string& png_file, const std::string& svg_file) {
-  std::string plot = "plot ";
-  for (std::size_t i = 0; i < shaders.size(); ++i) {
-    if (i > 0) plot += ", \\\n     ";
-    plot += "'" + data_file + "' index " + std::to_string(i) +
-            " using 1:2 with linespoints lw 2 pt 7 title '" + shaders[i] + "'";
-  }
-  const std::string size_text = std::to_string(kPlotWidth) + "," + std::to_string(kPlotHeight);
-  std::string script = "# Generated by shadecheck tradeoff; draws " + data_file + ".\n";
-  script += "set title 'RMSE against the ideal vs median render time at " + std::to_string(size) +
-            "x" + std::to_string(size) + ": one point per tessellation, coarsest on the left'\n";
-  script += "set xlabel 'median render time (ms)'\nset ylabel 'RMSE against the ideal'\n";
-  script += "set logscale xy\nset grid\nset key outside right\n";
-  script += "set terminal pngcairo noenhanced size " + size_text + "\nset output '" + png_file +
-            "'\n" + plot + "\n";
-  script +=
-      "set terminal svg noenhanced size " + size_text + "\nset output '" + svg_file + "'\nreplot\n";
-  script += "unset output\n";
-  return script;
-}
-
-Result<void> WriteOutputs(const fs::path& dir, const std::vector<SweepRow>& rows,
+Result<Plot> WriteOutputs(const fs::path& dir, const SweepResult& sweep,
                           const std::vector<std::string>& shaders,
-                          const std::vector<VariantCost>& costs, const RunNotes& notes) {
+                          const std::vector<VariantCost>& costs, const RunNotes& notes,
+                          const std::optional<fs::path>& gnuplot) {
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) return Fail(dir.string() + ": cannot create: " + error.message());
-  const int size = PlotSize(rows);
+  const std::vector<SweepRow>& rows = sweep.rows;
   const std::string sweep_table = SweepTable(rows);
   const std::string cost_table = CostTable(costs);
   for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
            {"tradeoff.csv", SweepCsv(rows)},
            {"tradeoff.md", sweep_table},
+           {"ideal.csv", IdealCsv(sweep.ideals)},
            {"harness_cost.csv", CostCsv(costs)},
            {"tradeoff.dat", PlotData(rows, shaders)},
-           {"tradeoff.gp",
-            PlotScript("tradeoff.dat", shaders, size, "tradeoff.png", "tradeoff.svg")}}) {
-    if (auto ok = WriteText(dir / name, text); !ok) return ok;
+           {"tradeoff.gp", PlotScript("tradeoff.dat", rows, shaders, sweep.ideals, "tradeoff.png",
+                                      "tradeoff.svg")}}) {
+    if (auto ok = WriteText(dir / name, text); !ok) return std::unexpected(ok.error());
   }
-  const std::string command = "cd " + Quoted(dir.string()) + " && " + Quoted(SHADECHECK_GNUPLOT) +
-                              " tradeoff.gp > gnuplot.log 2>&1";
-  const int status = std::system(command.c_str());
-  if (status != 0) {
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : status;
-    return Fail((dir / "tradeoff.gp").string() + ": gnuplot failed (exit " + std::to_string(code) +
-                "): " + ReadText(dir / "gnuplot.log"));
+  const Plot plot = gnuplot ? Plot::kDrawn : Plot::kNoGnuplot;
+  if (gnuplot) {
+    if (auto drawn = RunGnuplot(*gnuplot, dir, "tradeoff.gp"); !drawn) {
+      return std::unexpected(drawn.error());
+    }
+  } else {
+    for (const char* stale : {"tradeoff.png", "tradeoff.svg"}) fs::remove(dir / stale, error);
   }
-  fs::remove(dir / "gnuplot.log", error);  // kept only to explain a failure
   std::string index = "# Accuracy against time\n\n";
   index += "Regenerate with `" + notes.command + "`. Times are medians of " +
+           std::to_string(notes.rounds * notes.repetitions) + " renders per point (" +
+           std::to_string(notes.rounds) + " rounds over the whole grid, " +
            std::to_string(notes.repetitions) +
-           " renders with LP_NUM_THREADS=" + std::to_string(notes.threads) + " on " +
-           notes.gl_renderer + ", " + notes.gl_version +
+           " timed renders per point in each, after one "
+           "untimed) with LP_NUM_THREADS=" +
+           std::to_string(notes.threads) + " on " + notes.gl_renderer + ", " + notes.gl_version +
            ", from one run; compare them as ratios.\n\n";
+  if (plot == Plot::kDrawn) {
+    index += "![RMSE against render time](tradeoff.png)\n\n([SVG](tradeoff.svg), data: ";
+  } else {
+    index += "No plot: gnuplot was not found. Install it (`" + std::string(kGnuplotInstall) +
+             "`) and run `gnuplot tradeoff.gp` in this folder to draw tradeoff.png and "
+             "tradeoff.svg from tradeoff.dat.\n\n(Data: ";
+  }
   index +=
-      "![RMSE against render time](tradeoff.png)\n\n([SVG](tradeoff.svg), data: "
-      "[tradeoff.csv](tradeoff.csv), [harness_cost.csv](harness_cost.csv))\n\n";
+      "[tradeoff.csv](tradeoff.csv), [ideal.csv](ideal.csv), "
+      "[harness_cost.csv](harness_cost.csv))\n\n";
   index += "## Conclusions\n\n" + Conclusions(rows) + "\n";
   index += "## Shading models against the ideal\n\n" + sweep_table;
+  index += "\n## What the ideal reference costs\n\n" + IdealTable(sweep.ideals);
   if (!costs.empty()) index += "\n## What the harness's accuracy costs\n\n" + cost_table;
-  return WriteText(dir / "index.md", index);
+  if (auto ok = WriteText(dir / "index.md", index); !ok) return std::unexpected(ok.error());
+  return plot;
 }
 
 }  // namespace shadecheck::tradeoff

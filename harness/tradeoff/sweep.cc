@@ -170,11 +170,20 @@ std::vector<SweepPoint> DefaultSweepPoints(bool quick) {
   return points;
 }
 
-Result<std::vector<SweepRow>> RunSweep(const Suite& suite, const SweepOptions& options,
-                                       const Compiler& compiler, Renderer& renderer,
-                                       const std::function<void(const SweepRow&)>& on_row) {
-  std::vector<SweepRow> rows;
-  for (const std::string& shader : options.shaders) {
+Result<SweepResult> RunSweep(const Suite& suite, const SweepOptions& options,
+                             const Compiler& compiler, Renderer& renderer,
+                             const std::function<void(const SweepRow&)>& on_row) {
+  // Every shading model compiled and loaded once, for all rounds.
+  struct Program {
+    const ShaderBinding* binding = nullptr;
+    CompiledProgram compiled;
+  };
+  std::vector<Program> programs;
+  std::vector<ProgramHandle> handles;
+  const auto unload = [&renderer, &handles] {
+    for (const ProgramHandle handle : handles) renderer.UnloadProgram(handle);
+  };
+  for (const std::string& shader : options.shaders) {  // nothing is loaded yet
     const auto binding = suite.bindings.find(shader);
     if (binding == suite.bindings.end()) {
       return Fail("tradeoff: unknown shader '" + shader + "'");
@@ -183,61 +192,98 @@ Result<std::vector<SweepRow>> RunSweep(const Suite& suite, const SweepOptions& o
     if (!vertex) return std::unexpected(vertex.error());
     const auto fragment = ReadStage(FindSource(suite, binding->second.fragment_file).string());
     if (!fragment) return std::unexpected(fragment.error());
-    const auto compiled = compiler.Compile(*vertex, *fragment);
+    auto compiled = compiler.Compile(*vertex, *fragment);
     if (!compiled) return std::unexpected(compiled.error());
-    const auto handle = renderer.LoadProgram(*compiled);
-    if (!handle) return std::unexpected(handle.error());
-
-    std::map<int, IdealImage> ideals;  // by size: the lighting does not depend on tessellation
-    for (const SweepPoint& point : options.points) {
-      const auto draw =
-          PrepareDraw(binding->second, compiled->interface, point.size, point.tessellation);
-      if (!draw) {
-        renderer.UnloadProgram(*handle);
-        return std::unexpected(draw.error());
-      }
-      if (!ideals.contains(point.size)) {
-        auto ideal = RenderIdeal(draw->spec.scene, draw->lighting);
-        if (!ideal) {
-          renderer.UnloadProgram(*handle);
-          return std::unexpected(ideal.error());
-        }
-        ideals.emplace(point.size, std::move(*ideal));
-      }
-      FrameSetup frame;
-      frame.width = point.size;
-      frame.height = point.size;
-      frame.clear_color = draw->spec.scene.clear_color;
-      const std::vector<DrawCall> calls = DrawCallsOf(draw->reference, draw->attributes);
-      auto image = renderer.Render(*handle, frame, calls);  // also warms the caches up
-      if (!image) {
-        renderer.UnloadProgram(*handle);
-        return std::unexpected(image.error());
-      }
-      std::vector<double> seconds;
-      for (int r = 0; r < std::max(1, options.repetitions); ++r) {
-        const auto start = std::chrono::steady_clock::now();
-        const auto again = renderer.Render(*handle, frame, calls);
-        seconds.push_back(
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-        if (!again) {
-          renderer.UnloadProgram(*handle);
-          return std::unexpected(again.error());
-        }
-      }
-      SweepRow row;
-      row.shader = shader;
-      row.size = point.size;
-      row.tessellation = point.tessellation;
-      row.triangles = static_cast<std::int64_t>(draw->reference.meshes.front().indices.size() / 3);
-      row.render_seconds = Median(seconds);
-      row.error = ErrorAgainstIdeal(ideals.at(point.size), std::span<const float>(*image));
-      rows.push_back(row);
-      if (on_row) on_row(row);
-    }
-    renderer.UnloadProgram(*handle);
+    programs.push_back({&binding->second, std::move(*compiled)});
   }
-  return rows;
+  for (const Program& program : programs) {
+    const auto handle = renderer.LoadProgram(program.compiled);
+    if (!handle) {
+      unload();
+      return std::unexpected(handle.error());
+    }
+    handles.push_back(*handle);
+  }
+
+  const std::size_t points = options.points.size();
+  const int rounds = std::max(1, options.rounds);
+  const int repetitions = std::max(1, options.repetitions);
+  SweepResult result;
+  result.rows.resize(programs.size() * points);
+  std::vector<std::vector<double>> seconds(result.rows.size());
+  std::vector<std::string> formulas;  // in order of first use
+  std::map<std::pair<std::string, int>, std::vector<double>> ideal_seconds;  // (formula, size)
+  for (int round = 0; round < rounds; ++round) {
+    for (std::size_t s = 0; s < programs.size(); ++s) {
+      const ShaderBinding& binding = *programs[s].binding;
+      std::map<int, IdealImage> ideals;  // by size: the lighting does not depend on tessellation
+      for (std::size_t p = 0; p < points; ++p) {
+        const SweepPoint& point = options.points[p];
+        const auto draw =
+            PrepareDraw(binding, programs[s].compiled.interface, point.size, point.tessellation);
+        if (!draw) {
+          unload();
+          return std::unexpected(draw.error());
+        }
+        if (!ideals.contains(point.size)) {
+          const auto start = std::chrono::steady_clock::now();
+          auto ideal = RenderIdeal(draw->spec.scene, draw->lighting);
+          const double elapsed =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          if (!ideal) {
+            unload();
+            return std::unexpected(ideal.error());
+          }
+          const std::string formula(FormulaName(draw->lighting));
+          if (std::find(formulas.begin(), formulas.end(), formula) == formulas.end()) {
+            formulas.push_back(formula);
+          }
+          ideal_seconds[{formula, point.size}].push_back(elapsed);
+          ideals.emplace(point.size, std::move(*ideal));
+        }
+        FrameSetup frame;
+        frame.width = point.size;
+        frame.height = point.size;
+        frame.clear_color = draw->spec.scene.clear_color;
+        const std::vector<DrawCall> calls = DrawCallsOf(draw->reference, draw->attributes);
+        auto image = renderer.Render(handles[s], frame, calls);  // also warms the caches up
+        if (!image) {
+          unload();
+          return std::unexpected(image.error());
+        }
+        SweepRow& row = result.rows[s * points + p];
+        if (round == 0) {
+          row.shader = binding.name;
+          row.size = point.size;
+          row.tessellation = point.tessellation;
+          row.triangles =
+              static_cast<std::int64_t>(draw->reference.meshes.front().indices.size() / 3);
+          row.error = ErrorAgainstIdeal(ideals.at(point.size), std::span<const float>(*image));
+        }
+        for (int r = 0; r < repetitions; ++r) {
+          const auto start = std::chrono::steady_clock::now();
+          const auto again = renderer.Render(handles[s], frame, calls);
+          seconds[s * points + p].push_back(
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+          if (!again) {
+            unload();
+            return std::unexpected(again.error());
+          }
+        }
+        if (round == rounds - 1) {
+          row.render_seconds = Median(seconds[s * points + p]);
+          if (on_row) on_row(row);
+        }
+      }
+    }
+  }
+  unload();
+  for (const std::string& formula : formulas) {
+    for (const auto& [key, samples] : ideal_seconds) {
+      if (key.first == formula) result.ideals.push_back({formula, key.second, Median(samples)});
+    }
+  }
+  return result;
 }
 
 }  // namespace shadecheck::tradeoff

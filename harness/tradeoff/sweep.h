@@ -1,11 +1,15 @@
 // Accuracy against time: the same curved cap under a near point light, drawn by each shading
 // model at each tessellation and image size, timed on the GPU and compared with the ideal.
 //
-// Per shading model (a shader of the suite):
-//   1. Compile it and load it into the renderer once.
-//   2. Per image size, ray-cast the ideal image of its lighting formula (ideal_reference.h).
-//   3. Per (size, tessellation): build the mesh and uniforms, render once for the image, then
-//      `repetitions` more times for the median time; compare the image with the ideal.
+//   1. Compile every shading model (a shader of the suite) and load it into the renderer once.
+//   2. Pass over the whole grid `rounds` times; in each round, per shading model:
+//      a. per image size, ray-cast the ideal image of its lighting formula (ideal_reference.h),
+//         timed;
+//      b. per (size, tessellation): build the mesh and uniforms, render once untimed (the first
+//         round keeps this image and compares it with the ideal), then `repetitions` times timed.
+//   3. Each time is the median of its rounds x repetitions samples. The rounds spread a point's
+//      samples over the whole run, so a burst of load from other jobs lands in one round's
+//      samples, not in all of them, and the medians keep their order.
 #pragma once
 
 #include <cstdint>
@@ -72,7 +76,8 @@ struct SweepPoint {
 struct SweepOptions {
   std::vector<std::string> shaders = kShadingModels;
   std::vector<SweepPoint> points;
-  int repetitions = 5;  // timed renders per point; the median is kept
+  int rounds = 5;       // passes over the whole grid
+  int repetitions = 2;  // timed renders per point per round; the median of all rounds' is kept
 };
 
 /// The sweep's grid: every tessellation 1, 2, 4, ... 256 at every size 128², 256², 512², 1024²
@@ -85,14 +90,28 @@ struct SweepRow {
   int size = 0;
   int tessellation = 0;
   std::int64_t triangles = 0;
-  double render_seconds = 0.0;  // median over the repetitions
+  double render_seconds = 0.0;  // median over the rounds' repetitions
   ErrorStats error;             // the GPU's image against the ideal
 };
 
-/// Runs the sweep, calling `on_row` after each measurement; fails on the first shader that does
-/// not compile, load or render.
-Result<std::vector<SweepRow>> RunSweep(const Suite& suite, const SweepOptions& options,
-                                       const Compiler& compiler, Renderer& renderer,
-                                       const std::function<void(const SweepRow&)>& on_row = {});
+/// What the ideal costs: ray-casting one lighting formula's ideal image at one size.
+struct IdealRow {
+  std::string formula;  // FormulaName
+  int size = 0;
+  double seconds = 0.0;  // median over the rounds and the shaders of that formula
+};
+
+/// The sweep's measurements: rows in shader, then point order; ideals by formula (in order of
+/// first use), then size.
+struct SweepResult {
+  std::vector<SweepRow> rows;
+  std::vector<IdealRow> ideals;
+};
+
+/// Runs the sweep, calling `on_row` as each row is final (in the last round); fails on the first
+/// shader that does not compile, load or render.
+Result<SweepResult> RunSweep(const Suite& suite, const SweepOptions& options,
+                             const Compiler& compiler, Renderer& renderer,
+                             const std::function<void(const SweepRow&)>& on_row = {});
 
 }  // namespace shadecheck::tradeoff

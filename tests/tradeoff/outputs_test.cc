@@ -1,15 +1,30 @@
 #include "harness/tradeoff/outputs.h"
 
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/support/temp_folder.h"
+
 namespace shadecheck::tradeoff {
 namespace {
 
+namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
+
+std::string Slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 SweepRow Row(const std::string& shader, int size, int tessellation, double rmse) {
   SweepRow row;
@@ -25,39 +40,58 @@ SweepRow Row(const std::string& shader, int size, int tessellation, double rmse)
   return row;
 }
 
-TEST(Outputs, CsvHasAHeaderAndOneLinePerRow) {
+TEST(Outputs, CsvHasAHeaderAndOneRecordPerRow) {
   EXPECT_EQ(SweepCsv({Row("phong", 128, 4, 0.01)}),
-            "shader,size,tessellation,triangles,render_ms,max_abs,rmse,psnr_db,fraction_over\n"
-            "phong,128,4,32,1.5,0.02,0.01,40,0.25\n");
+            "shader,size,tessellation,triangles,render_ms,max_abs,rmse,psnr_db,fraction_over\r\n"
+            "phong,128,4,32,1.5,0.02,0.01,40,0.25\r\n");
 }
 
-TEST(Outputs, PlotShowsTheSizeWithTheMostTessellations) {
-  EXPECT_EQ(
-      PlotSize({Row("phong", 128, 1, 0.1), Row("phong", 512, 1, 0.1), Row("phong", 512, 2, 0.1)}),
-      512);
-  EXPECT_EQ(
-      PlotSize({Row("phong", 128, 1, 0.1), Row("phong", 128, 2, 0.1), Row("phong", 256, 1, 0.1)}),
-      256);
+TEST(Outputs, CostCsvQuotesCommasAndDoublesQuotes) {
+  const VariantCost cost{"float, \"every\" pixel", 2.0, 10.0, 4, 0, {}, 8, 1, {}};
+  EXPECT_EQ(CostCsv({cost}),
+            "variant,suite_s,mutate_s,cases,cases_wrong,scored,missed\r\n"
+            "\"float, \"\"every\"\" pixel\",2,10,4,0,8,1\r\n");
 }
 
-TEST(Outputs, PlotDataHasOneBlockPerShaderInOrder) {
-  const std::string data =
-      PlotData({Row("point", 256, 1, 0.1), Row("phong", 256, 1, 0.2), Row("phong", 512, 1, 0.3)},
-               {"phong", "point"});
-  EXPECT_EQ(data,
-            "# phong at 256x256: render_ms rmse tessellation\n1.5 0.2 1\n\n\n"
-            "# point at 256x256: render_ms rmse tessellation\n1.5 0.1 1\n\n\n");
+TEST(Outputs, ConclusionsAreAtTheSizeWithTheMostTessellations) {
+  EXPECT_EQ(ConclusionSize(
+                {Row("phong", 128, 1, 0.1), Row("phong", 512, 1, 0.1), Row("phong", 512, 2, 0.1)}),
+            512);
+  EXPECT_EQ(ConclusionSize(
+                {Row("phong", 128, 1, 0.1), Row("phong", 128, 2, 0.1), Row("phong", 256, 1, 0.1)}),
+            256);
 }
 
-TEST(Outputs, ScriptDrawsLogAxesAndOneLinePerShader) {
-  const std::string script = PlotScript("d.dat", {"flat", "phong"}, 256, "p.png", "p.svg");
-  EXPECT_THAT(script, HasSubstr("set logscale xy\n"));
-  EXPECT_THAT(script,
-              HasSubstr("'d.dat' index 0 using 1:2 with linespoints lw 2 pt 7 title 'flat'"));
-  EXPECT_THAT(script,
-              HasSubstr("'d.dat' index 1 using 1:2 with linespoints lw 2 pt 7 title 'phong'"));
-  EXPECT_THAT(script, HasSubstr("set output 'p.png'"));
-  EXPECT_THAT(script, HasSubstr("set terminal svg"));
+TEST(Outputs, IdealCsvGivesEachFormulasRayCastTime) {
+  EXPECT_EQ(IdealCsv({{"point-light formula", 128, 0.0025}, {"SuperBible formula", 128, 0.002}}),
+            "formula,size,ray_cast_ms\r\npoint-light formula,128,2.5\r\n"
+            "SuperBible formula,128,2\r\n");
+}
+
+TEST(Outputs, WithoutGnuplotTheTablesAreWrittenAndAStalePlotRemoved) {
+  const TempFolder folder;
+  const fs::path dir = folder.root() / "out";
+  fs::create_directories(dir);
+  std::ofstream(dir / "tradeoff.png") << "an older run's plot";
+  SweepResult sweep;
+  sweep.rows = {Row("phong", 128, 1, 0.04), Row("phong", 128, 4, 0.004)};
+  sweep.ideals = {{"SuperBible formula", 128, 0.002}};
+  const RunNotes notes{"build/shadecheck tradeoff --quick", 1, 5, 2, "llvmpipe", "4.5"};
+  const auto plot = WriteOutputs(dir, sweep, {"phong"}, {}, notes, std::nullopt);
+  ASSERT_TRUE(plot) << plot.error().message;
+  EXPECT_EQ(*plot, Plot::kNoGnuplot);
+  for (const char* name : {"tradeoff.csv", "tradeoff.md", "ideal.csv", "harness_cost.csv",
+                           "tradeoff.dat", "tradeoff.gp", "index.md"}) {
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(dir / "tradeoff.png"));
+  const std::string index = Slurp(dir / "index.md");
+  EXPECT_THAT(index, HasSubstr("No plot: gnuplot was not found. Install it (`apt-get install "
+                               "gnuplot-nox`) and run `gnuplot tradeoff.gp` in this folder"));
+  EXPECT_THAT(index, HasSubstr("Times are medians of 10 renders per point (5 rounds over the "
+                               "whole grid, 2 timed renders per point in each, after one "
+                               "untimed)"));
+  EXPECT_THAT(index, Not(HasSubstr("![")));
 }
 
 TEST(Outputs, ConclusionsNameTheCoarsestMeshThatMatchesPhong) {
