@@ -171,8 +171,8 @@ std::string PlotScript(const std::string& data_file, const std::vector<SweepRow>
   script += "set encoding utf8\n";
   script += "set xlabel 'median render time (ms)'\nset ylabel 'RMSE against the ideal'\n";
   script += "set logscale xy\nset format x '%g'\nset format y '10^{%L}'\n";
-  script += "set ytics 10\nset mytics 10\nset grid xtics ytics\n";
-  script += "set key outside right top font ',9'\n";
+  script += "set ytics 10\nset mytics 10\nset mxtics 10\nset grid xtics ytics\n";
+  script += "set key outside right top font ',9' width -10\n";  // cairo overestimates its width
   std::vector<double> rmse;
   for (const SweepRow& r : rows) rmse.push_back(r.error.rmse);
   const auto [y_low, y_high] = Decades(rmse);  // the same decades in every panel

@@ -208,69 +208,84 @@ Result<SweepResult> RunSweep(const Suite& suite, const SweepOptions& options,
   const std::size_t points = options.points.size();
   const int rounds = std::max(1, options.rounds);
   const int repetitions = std::max(1, options.repetitions);
+  const auto render = [&renderer, &handles](std::size_t s, const ModelDraw& draw, int size) {
+    FrameSetup frame;
+    frame.width = size;
+    frame.height = size;
+    frame.clear_color = draw.spec.scene.clear_color;
+    return renderer.Render(handles[s], frame, DrawCallsOf(draw.reference, draw.attributes));
+  };
+  const auto since = [](std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+
+  // 1. The errors: every point drawn once and compared with the ideal of its size.
   SweepResult result;
-  result.rows.resize(programs.size() * points);
+  std::vector<int> sizes;  // in order of first use
+  for (std::size_t s = 0; s < programs.size(); ++s) {
+    const ShaderBinding& binding = *programs[s].binding;
+    std::map<int, IdealImage> ideals;  // by size: the lighting does not depend on tessellation
+    for (const SweepPoint& point : options.points) {
+      const auto draw =
+          PrepareDraw(binding, programs[s].compiled.interface, point.size, point.tessellation);
+      if (!draw) {
+        unload();
+        return std::unexpected(draw.error());
+      }
+      if (!ideals.contains(point.size)) {
+        auto ideal = RenderIdeal(draw->spec.scene, draw->lighting);
+        if (!ideal) {
+          unload();
+          return std::unexpected(ideal.error());
+        }
+        ideals.emplace(point.size, std::move(*ideal));
+      }
+      if (std::find(sizes.begin(), sizes.end(), point.size) == sizes.end()) {
+        sizes.push_back(point.size);
+      }
+      const auto image = render(s, *draw, point.size);
+      if (!image) {
+        unload();
+        return std::unexpected(image.error());
+      }
+      SweepRow row;
+      row.shader = binding.name;
+      row.size = point.size;
+      row.tessellation = point.tessellation;
+      row.triangles = static_cast<std::int64_t>(draw->reference.meshes.front().indices.size() / 3);
+      row.error = ErrorAgainstIdeal(ideals.at(point.size), std::span<const float>(*image));
+      result.rows.push_back(row);
+    }
+  }
+
+  // 2. The render times: rounds over the whole grid, with no ray-casting between the renders
+  // (it would leave the caches cold for the point after it).
   std::vector<std::vector<double>> seconds(result.rows.size());
-  std::vector<std::string> formulas;  // in order of first use
-  std::map<std::pair<std::string, int>, std::vector<double>> ideal_seconds;  // (formula, size)
   for (int round = 0; round < rounds; ++round) {
     for (std::size_t s = 0; s < programs.size(); ++s) {
-      const ShaderBinding& binding = *programs[s].binding;
-      std::map<int, IdealImage> ideals;  // by size: the lighting does not depend on tessellation
       for (std::size_t p = 0; p < points; ++p) {
         const SweepPoint& point = options.points[p];
-        const auto draw =
-            PrepareDraw(binding, programs[s].compiled.interface, point.size, point.tessellation);
+        const auto draw = PrepareDraw(*programs[s].binding, programs[s].compiled.interface,
+                                      point.size, point.tessellation);
         if (!draw) {
           unload();
           return std::unexpected(draw.error());
         }
-        if (!ideals.contains(point.size)) {
-          const auto start = std::chrono::steady_clock::now();
-          auto ideal = RenderIdeal(draw->spec.scene, draw->lighting);
-          const double elapsed =
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          if (!ideal) {
-            unload();
-            return std::unexpected(ideal.error());
-          }
-          const std::string formula(FormulaName(draw->lighting));
-          if (std::find(formulas.begin(), formulas.end(), formula) == formulas.end()) {
-            formulas.push_back(formula);
-          }
-          ideal_seconds[{formula, point.size}].push_back(elapsed);
-          ideals.emplace(point.size, std::move(*ideal));
-        }
-        FrameSetup frame;
-        frame.width = point.size;
-        frame.height = point.size;
-        frame.clear_color = draw->spec.scene.clear_color;
-        const std::vector<DrawCall> calls = DrawCallsOf(draw->reference, draw->attributes);
-        auto image = renderer.Render(handles[s], frame, calls);  // also warms the caches up
-        if (!image) {
+        if (auto warm = render(s, *draw, point.size); !warm) {  // also warms the caches up
           unload();
-          return std::unexpected(image.error());
-        }
-        SweepRow& row = result.rows[s * points + p];
-        if (round == 0) {
-          row.shader = binding.name;
-          row.size = point.size;
-          row.tessellation = point.tessellation;
-          row.triangles =
-              static_cast<std::int64_t>(draw->reference.meshes.front().indices.size() / 3);
-          row.error = ErrorAgainstIdeal(ideals.at(point.size), std::span<const float>(*image));
+          return std::unexpected(warm.error());
         }
         for (int r = 0; r < repetitions; ++r) {
           const auto start = std::chrono::steady_clock::now();
-          const auto again = renderer.Render(handles[s], frame, calls);
-          seconds[s * points + p].push_back(
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+          const auto again = render(s, *draw, point.size);
+          seconds[s * points + p].push_back(since(start));
           if (!again) {
             unload();
             return std::unexpected(again.error());
           }
         }
         if (round == rounds - 1) {
+          SweepRow& row = result.rows[s * points + p];
           row.render_seconds = Median(seconds[s * points + p]);
           if (on_row) on_row(row);
         }
@@ -278,6 +293,27 @@ Result<SweepResult> RunSweep(const Suite& suite, const SweepOptions& options,
     }
   }
   unload();
+
+  // 3. The ideals' times: as many rounds, each ray-casting every model's ideal at every size.
+  std::vector<std::string> formulas;                                         // by first use
+  std::map<std::pair<std::string, int>, std::vector<double>> ideal_seconds;  // (formula, size)
+  for (int round = 0; round < rounds; ++round) {
+    for (const Program& program : programs) {
+      for (const int size : sizes) {
+        const auto draw = PrepareDraw(*program.binding, program.compiled.interface, size, 1);
+        if (!draw) return std::unexpected(draw.error());
+        const auto start = std::chrono::steady_clock::now();
+        const auto ideal = RenderIdeal(draw->spec.scene, draw->lighting);
+        const double elapsed = since(start);
+        if (!ideal) return std::unexpected(ideal.error());
+        const std::string formula(FormulaName(draw->lighting));
+        if (std::find(formulas.begin(), formulas.end(), formula) == formulas.end()) {
+          formulas.push_back(formula);
+        }
+        ideal_seconds[{formula, size}].push_back(elapsed);
+      }
+    }
+  }
   for (const std::string& formula : formulas) {
     for (const auto& [key, samples] : ideal_seconds) {
       if (key.first == formula) result.ideals.push_back({formula, key.second, Median(samples)});

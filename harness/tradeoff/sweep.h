@@ -2,14 +2,16 @@
 // model at each tessellation and image size, timed on the GPU and compared with the ideal.
 //
 //   1. Compile every shading model (a shader of the suite) and load it into the renderer once.
-//   2. Pass over the whole grid `rounds` times; in each round, per shading model:
-//      a. per image size, ray-cast the ideal image of its lighting formula (ideal_reference.h),
-//         timed;
-//      b. per (size, tessellation): build the mesh and uniforms, render once untimed (the first
-//         round keeps this image and compares it with the ideal), then `repetitions` times timed.
-//   3. Each time is the median of its rounds x repetitions samples. The rounds spread a point's
-//      samples over the whole run, so a burst of load from other jobs lands in one round's
-//      samples, not in all of them, and the medians keep their order.
+//   2. The errors: per model, per image size, ray-cast the ideal image of its lighting formula
+//      (ideal_reference.h); per (size, tessellation), build the mesh and uniforms, render once
+//      and compare the image with the ideal.
+//   3. The render times: `rounds` passes over the whole grid; in each, per point, one untimed
+//      render, then `repetitions` timed. Each time is the median of its rounds x repetitions
+//      samples. The rounds spread a point's samples over the whole run, so a burst of load from
+//      other jobs lands in one round's samples, not in all of them.
+//   4. The ideals' times: as many rounds, each ray-casting every model's ideal at every size.
+//      They come last: a ray-cast between the renders left the caches cold for the point after
+//      it, which then looked slower than the next finer mesh.
 #pragma once
 
 #include <cstdint>
