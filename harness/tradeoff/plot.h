@@ -1,5 +1,5 @@
-// The tradeoff's plot: RMSE against median render time, one panel per image size, one line per
-// shading model, each point labelled with its tessellation and each ideal reference's ray-cast
+// The tradeoff's plot: RMSE against median CPU time per render, one panel per image size, a line
+// per shading model, each point labelled with its tessellation and each ideal reference's ray-cast
 // time marked; drawn by gnuplot (found at run time) as PNG and SVG.
 #pragma once
 

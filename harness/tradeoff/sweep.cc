@@ -1,7 +1,7 @@
 #include "harness/tradeoff/sweep.h"
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <map>
 
 #include "harness/scene/mesh_builder.h"
@@ -24,6 +24,20 @@ constexpr glm::dvec3 kAttenuation{1.0, 0.0, 0.2};
 constexpr int kMaxTessellation = 256;
 constexpr int kMinSize = 128;
 constexpr int kMaxSize = 1024;
+
+// Untimed renders before a point's timed ones: the first renders after the previous point (often
+// a 256x256 mesh) run with cold caches.
+constexpr int kWarmUpRenders = 3;
+
+// The CPU time of the whole process (every llvmpipe thread), in seconds. Unlike the wall clock it
+// does not count the time the process waits for a core while other jobs run: on a loaded 2-core
+// machine, wall-clock medians of 10 renders still put finer meshes before coarser ones at 14 of
+// 180 points, CPU-time medians at 1 (0.03 ms apart, at 128²).
+double CpuSeconds() {
+  timespec now{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 bool IsSuperBible(std::string_view shader) { return shader == "gouraud" || shader == "phong"; }
 
@@ -215,9 +229,6 @@ Result<SweepResult> RunSweep(const Suite& suite, const SweepOptions& options,
     frame.clear_color = draw.spec.scene.clear_color;
     return renderer.Render(handles[s], frame, DrawCallsOf(draw.reference, draw.attributes));
   };
-  const auto since = [](std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
 
   // 1. The errors: every point drawn once and compared with the ideal of its size.
   SweepResult result;
@@ -271,14 +282,16 @@ Result<SweepResult> RunSweep(const Suite& suite, const SweepOptions& options,
           unload();
           return std::unexpected(draw.error());
         }
-        if (auto warm = render(s, *draw, point.size); !warm) {  // also warms the caches up
-          unload();
-          return std::unexpected(warm.error());
+        for (int w = 0; w < kWarmUpRenders; ++w) {
+          if (auto warm = render(s, *draw, point.size); !warm) {
+            unload();
+            return std::unexpected(warm.error());
+          }
         }
         for (int r = 0; r < repetitions; ++r) {
-          const auto start = std::chrono::steady_clock::now();
+          const double start = CpuSeconds();
           const auto again = render(s, *draw, point.size);
-          seconds[s * points + p].push_back(since(start));
+          seconds[s * points + p].push_back(CpuSeconds() - start);
           if (!again) {
             unload();
             return std::unexpected(again.error());
@@ -302,9 +315,9 @@ Result<SweepResult> RunSweep(const Suite& suite, const SweepOptions& options,
       for (const int size : sizes) {
         const auto draw = PrepareDraw(*program.binding, program.compiled.interface, size, 1);
         if (!draw) return std::unexpected(draw.error());
-        const auto start = std::chrono::steady_clock::now();
+        const double start = CpuSeconds();
         const auto ideal = RenderIdeal(draw->spec.scene, draw->lighting);
-        const double elapsed = since(start);
+        const double elapsed = CpuSeconds() - start;
         if (!ideal) return std::unexpected(ideal.error());
         const std::string formula(FormulaName(draw->lighting));
         if (std::find(formulas.begin(), formulas.end(), formula) == formulas.end()) {

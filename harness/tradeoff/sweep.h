@@ -5,11 +5,14 @@
 //   2. The errors: per model, per image size, ray-cast the ideal image of its lighting formula
 //      (ideal_reference.h); per (size, tessellation), build the mesh and uniforms, render once
 //      and compare the image with the ideal.
-//   3. The render times: `rounds` passes over the whole grid; in each, per point, one untimed
-//      render, then `repetitions` timed. Each time is the median of its rounds x repetitions
-//      samples. The rounds spread a point's samples over the whole run, so a burst of load from
-//      other jobs lands in one round's samples, not in all of them.
-//   4. The ideals' times: as many rounds, each ray-casting every model's ideal at every size.
+//   3. The render times: `rounds` passes over the whole grid; in each, per point, a few untimed
+//      renders, then `repetitions` timed, each by the process's CPU time (every llvmpipe thread;
+//      the time spent waiting for a core while other jobs run is not counted). Each time is the
+//      median of its rounds x repetitions samples. The rounds spread a point's samples over the
+//      whole run, so a burst of load from other jobs lands in one round's samples, not in all of
+//      them.
+//   4. The ideals' times (CPU time too): as many rounds, each ray-casting every model's ideal at
+//      every size.
 //      They come last: a ray-cast between the renders left the caches cold for the point after
 //      it, which then looked slower than the next finer mesh.
 #pragma once
@@ -92,7 +95,7 @@ struct SweepRow {
   int size = 0;
   int tessellation = 0;
   std::int64_t triangles = 0;
-  double render_seconds = 0.0;  // median over the rounds' repetitions
+  double render_seconds = 0.0;  // CPU time, median over the rounds' repetitions
   ErrorStats error;             // the GPU's image against the ideal
 };
 
@@ -100,7 +103,7 @@ struct SweepRow {
 struct IdealRow {
   std::string formula;  // FormulaName
   int size = 0;
-  double seconds = 0.0;  // median over the rounds and the shaders of that formula
+  double seconds = 0.0;  // CPU time, median over the rounds and the shaders of that formula
 };
 
 /// The sweep's measurements: rows in shader, then point order; ideals by formula (in order of
