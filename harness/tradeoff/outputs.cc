@@ -216,14 +216,16 @@ Result<Plot> WriteOutputs(const fs::path& dir, const SweepResult& sweep,
     for (const char* stale : {"tradeoff.png", "tradeoff.svg"}) fs::remove(dir / stale, error);
   }
   std::string index = "# Accuracy against time\n\n";
-  index += "Regenerate with `" + notes.command + "`. Times are medians of " +
-           std::to_string(notes.rounds * notes.repetitions) + " renders per point (" +
+  index += "Regenerate with `" + notes.command +
+           "`. Times are the CPU time of one render, the "
+           "median of " +
+           std::to_string(notes.rounds * notes.repetitions) + " per point (" +
            std::to_string(notes.rounds) + " rounds over the whole grid, " +
-           std::to_string(notes.repetitions) +
-           " timed renders per point in each, after one "
-           "untimed) with LP_NUM_THREADS=" +
-           std::to_string(notes.threads) + " on " + notes.gl_renderer + ", " + notes.gl_version +
-           ", from one run; compare them as ratios.\n\n";
+           std::to_string(notes.repetitions) + " timed renders per point in each after " +
+           std::to_string(kWarmUpRenders) +
+           " untimed), with LP_NUM_THREADS=" + std::to_string(notes.threads) + " on " +
+           notes.gl_renderer + ", " + notes.gl_version +
+           ", from one run; compare them as ratios (docs/tradeoff.md).\n\n";
   if (plot == Plot::kDrawn) {
     index += "![RMSE against render time](tradeoff.png)\n\n([SVG](tradeoff.svg), data: ";
   } else {

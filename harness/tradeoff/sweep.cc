@@ -25,10 +25,6 @@ constexpr int kMaxTessellation = 256;
 constexpr int kMinSize = 128;
 constexpr int kMaxSize = 1024;
 
-// Untimed renders before a point's timed ones: the first renders after the previous point (often
-// a 256x256 mesh) run with cold caches.
-constexpr int kWarmUpRenders = 3;
-
 // The CPU time of the whole process (every llvmpipe thread), in seconds. Unlike the wall clock it
 // does not count the time the process waits for a core while other jobs run: on a loaded 2-core
 // machine, wall-clock medians of 10 renders still put finer meshes before coarser ones at 14 of

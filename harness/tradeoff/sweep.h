@@ -77,6 +77,10 @@ struct SweepPoint {
   int tessellation = 0;  // cells per side
 };
 
+/// Untimed renders before a point's timed ones in each round: the first renders after the
+/// previous point (often a 256x256 mesh) run with cold caches.
+inline constexpr int kWarmUpRenders = 3;
+
 /// What to sweep.
 struct SweepOptions {
   std::vector<std::string> shaders = kShadingModels;

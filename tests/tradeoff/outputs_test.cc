@@ -88,9 +88,9 @@ TEST(Outputs, WithoutGnuplotTheTablesAreWrittenAndAStalePlotRemoved) {
   const std::string index = Slurp(dir / "index.md");
   EXPECT_THAT(index, HasSubstr("No plot: gnuplot was not found. Install it (`apt-get install "
                                "gnuplot-nox`) and run `gnuplot tradeoff.gp` in this folder"));
-  EXPECT_THAT(index, HasSubstr("Times are medians of 10 renders per point (5 rounds over the "
-                               "whole grid, 2 timed renders per point in each, after one "
-                               "untimed)"));
+  EXPECT_THAT(index, HasSubstr("Times are the CPU time of one render, the median of 10 per "
+                               "point (5 rounds over the whole grid, 2 timed renders per point "
+                               "in each after 3 untimed)"));
   EXPECT_THAT(index, Not(HasSubstr("![")));
 }
 
