@@ -28,7 +28,7 @@ constexpr int kMaxSize = 1024;
 // The CPU time of the whole process (every llvmpipe thread), in seconds. Unlike the wall clock it
 // does not count the time the process waits for a core while other jobs run: on a loaded 2-core
 // machine, wall-clock medians of 10 renders still put finer meshes before coarser ones at 14 of
-// 180 points, CPU-time medians at 1 (0.03 ms apart, at 128²).
+// 180 points, CPU-time medians at 1 or 2 (by 0.03 ms or less, at 128²).
 double CpuSeconds() {
   timespec now{};
   ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
