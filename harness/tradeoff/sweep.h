@@ -13,8 +13,8 @@
 //      them.
 //   4. The ideals' times (CPU time too): as many rounds, each ray-casting every model's ideal at
 //      every size.
-//      They come last: a ray-cast between the renders left the caches cold for the point after
-//      it, which then looked slower than the next finer mesh.
+//      They come last, so that no ray-cast (a large CPU job of its own) runs between two points'
+//      renders.
 #pragma once
 
 #include <cstdint>
