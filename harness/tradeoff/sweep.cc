@@ -1,7 +1,7 @@
 #include "harness/tradeoff/sweep.h"
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <map>
 
 #include "harness/scene/mesh_builder.h"
@@ -24,6 +24,16 @@ constexpr glm::dvec3 kAttenuation{1.0, 0.0, 0.2};
 constexpr int kMaxTessellation = 256;
 constexpr int kMinSize = 128;
 constexpr int kMaxSize = 1024;
+
+// The CPU time of the whole process (every llvmpipe thread), in seconds. Unlike the wall clock it
+// does not count the time the process waits for a core while other jobs run: on a loaded 2-core
+// machine, wall-clock medians of 10 renders still put finer meshes before coarser ones at 14 of
+// 180 points, CPU-time medians at 1 or 2 (by 0.03 ms or less, at 128²).
+double CpuSeconds() {
+  timespec now{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 bool IsSuperBible(std::string_view shader) { return shader == "gouraud" || shader == "phong"; }
 
@@ -170,11 +180,20 @@ std::vector<SweepPoint> DefaultSweepPoints(bool quick) {
   return points;
 }
 
-Result<std::vector<SweepRow>> RunSweep(const Suite& suite, const SweepOptions& options,
-                                       const Compiler& compiler, Renderer& renderer,
-                                       const std::function<void(const SweepRow&)>& on_row) {
-  std::vector<SweepRow> rows;
-  for (const std::string& shader : options.shaders) {
+Result<SweepResult> RunSweep(const Suite& suite, const SweepOptions& options,
+                             const Compiler& compiler, Renderer& renderer,
+                             const std::function<void(const SweepRow&)>& on_row) {
+  // Every shading model compiled and loaded once, for all rounds.
+  struct Program {
+    const ShaderBinding* binding = nullptr;
+    CompiledProgram compiled;
+  };
+  std::vector<Program> programs;
+  std::vector<ProgramHandle> handles;
+  const auto unload = [&renderer, &handles] {
+    for (const ProgramHandle handle : handles) renderer.UnloadProgram(handle);
+  };
+  for (const std::string& shader : options.shaders) {  // nothing is loaded yet
     const auto binding = suite.bindings.find(shader);
     if (binding == suite.bindings.end()) {
       return Fail("tradeoff: unknown shader '" + shader + "'");
@@ -183,61 +202,133 @@ Result<std::vector<SweepRow>> RunSweep(const Suite& suite, const SweepOptions& o
     if (!vertex) return std::unexpected(vertex.error());
     const auto fragment = ReadStage(FindSource(suite, binding->second.fragment_file).string());
     if (!fragment) return std::unexpected(fragment.error());
-    const auto compiled = compiler.Compile(*vertex, *fragment);
+    auto compiled = compiler.Compile(*vertex, *fragment);
     if (!compiled) return std::unexpected(compiled.error());
-    const auto handle = renderer.LoadProgram(*compiled);
-    if (!handle) return std::unexpected(handle.error());
+    programs.push_back({&binding->second, std::move(*compiled)});
+  }
+  for (const Program& program : programs) {
+    const auto handle = renderer.LoadProgram(program.compiled);
+    if (!handle) {
+      unload();
+      return std::unexpected(handle.error());
+    }
+    handles.push_back(*handle);
+  }
 
+  const std::size_t points = options.points.size();
+  const int rounds = std::max(1, options.rounds);
+  const int repetitions = std::max(1, options.repetitions);
+  const auto render = [&renderer, &handles](std::size_t s, const ModelDraw& draw, int size) {
+    FrameSetup frame;
+    frame.width = size;
+    frame.height = size;
+    frame.clear_color = draw.spec.scene.clear_color;
+    return renderer.Render(handles[s], frame, DrawCallsOf(draw.reference, draw.attributes));
+  };
+
+  // 1. The errors: every point drawn once and compared with the ideal of its size.
+  SweepResult result;
+  std::vector<int> sizes;  // in order of first use
+  for (std::size_t s = 0; s < programs.size(); ++s) {
+    const ShaderBinding& binding = *programs[s].binding;
     std::map<int, IdealImage> ideals;  // by size: the lighting does not depend on tessellation
     for (const SweepPoint& point : options.points) {
       const auto draw =
-          PrepareDraw(binding->second, compiled->interface, point.size, point.tessellation);
+          PrepareDraw(binding, programs[s].compiled.interface, point.size, point.tessellation);
       if (!draw) {
-        renderer.UnloadProgram(*handle);
+        unload();
         return std::unexpected(draw.error());
       }
       if (!ideals.contains(point.size)) {
         auto ideal = RenderIdeal(draw->spec.scene, draw->lighting);
         if (!ideal) {
-          renderer.UnloadProgram(*handle);
+          unload();
           return std::unexpected(ideal.error());
         }
         ideals.emplace(point.size, std::move(*ideal));
       }
-      FrameSetup frame;
-      frame.width = point.size;
-      frame.height = point.size;
-      frame.clear_color = draw->spec.scene.clear_color;
-      const std::vector<DrawCall> calls = DrawCallsOf(draw->reference, draw->attributes);
-      auto image = renderer.Render(*handle, frame, calls);  // also warms the caches up
+      if (std::find(sizes.begin(), sizes.end(), point.size) == sizes.end()) {
+        sizes.push_back(point.size);
+      }
+      const auto image = render(s, *draw, point.size);
       if (!image) {
-        renderer.UnloadProgram(*handle);
+        unload();
         return std::unexpected(image.error());
       }
-      std::vector<double> seconds;
-      for (int r = 0; r < std::max(1, options.repetitions); ++r) {
-        const auto start = std::chrono::steady_clock::now();
-        const auto again = renderer.Render(*handle, frame, calls);
-        seconds.push_back(
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-        if (!again) {
-          renderer.UnloadProgram(*handle);
-          return std::unexpected(again.error());
-        }
-      }
       SweepRow row;
-      row.shader = shader;
+      row.shader = binding.name;
       row.size = point.size;
       row.tessellation = point.tessellation;
       row.triangles = static_cast<std::int64_t>(draw->reference.meshes.front().indices.size() / 3);
-      row.render_seconds = Median(seconds);
       row.error = ErrorAgainstIdeal(ideals.at(point.size), std::span<const float>(*image));
-      rows.push_back(row);
-      if (on_row) on_row(row);
+      result.rows.push_back(row);
     }
-    renderer.UnloadProgram(*handle);
   }
-  return rows;
+
+  // 2. The render times: rounds over the whole grid, with no ray-casting between the renders
+  // (it would leave the caches cold for the point after it).
+  std::vector<std::vector<double>> seconds(result.rows.size());
+  for (int round = 0; round < rounds; ++round) {
+    for (std::size_t s = 0; s < programs.size(); ++s) {
+      for (std::size_t p = 0; p < points; ++p) {
+        const SweepPoint& point = options.points[p];
+        const auto draw = PrepareDraw(*programs[s].binding, programs[s].compiled.interface,
+                                      point.size, point.tessellation);
+        if (!draw) {
+          unload();
+          return std::unexpected(draw.error());
+        }
+        for (int w = 0; w < kWarmUpRenders; ++w) {
+          if (auto warm = render(s, *draw, point.size); !warm) {
+            unload();
+            return std::unexpected(warm.error());
+          }
+        }
+        for (int r = 0; r < repetitions; ++r) {
+          const double start = CpuSeconds();
+          const auto again = render(s, *draw, point.size);
+          seconds[s * points + p].push_back(CpuSeconds() - start);
+          if (!again) {
+            unload();
+            return std::unexpected(again.error());
+          }
+        }
+        if (round == rounds - 1) {
+          SweepRow& row = result.rows[s * points + p];
+          row.render_seconds = Median(seconds[s * points + p]);
+          if (on_row) on_row(row);
+        }
+      }
+    }
+  }
+  unload();
+
+  // 3. The ideals' times: as many rounds, each ray-casting every model's ideal at every size.
+  std::vector<std::string> formulas;                                         // by first use
+  std::map<std::pair<std::string, int>, std::vector<double>> ideal_seconds;  // (formula, size)
+  for (int round = 0; round < rounds; ++round) {
+    for (const Program& program : programs) {
+      for (const int size : sizes) {
+        const auto draw = PrepareDraw(*program.binding, program.compiled.interface, size, 1);
+        if (!draw) return std::unexpected(draw.error());
+        const double start = CpuSeconds();
+        const auto ideal = RenderIdeal(draw->spec.scene, draw->lighting);
+        const double elapsed = CpuSeconds() - start;
+        if (!ideal) return std::unexpected(ideal.error());
+        const std::string formula(FormulaName(draw->lighting));
+        if (std::find(formulas.begin(), formulas.end(), formula) == formulas.end()) {
+          formulas.push_back(formula);
+        }
+        ideal_seconds[{formula, size}].push_back(elapsed);
+      }
+    }
+  }
+  for (const std::string& formula : formulas) {
+    for (const auto& [key, samples] : ideal_seconds) {
+      if (key.first == formula) result.ideals.push_back({formula, key.second, Median(samples)});
+    }
+  }
+  return result;
 }
 
 }  // namespace shadecheck::tradeoff
