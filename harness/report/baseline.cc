@@ -7,7 +7,8 @@
 namespace shadecheck {
 namespace {
 
-bool Unexpected(CaseStatus status) {
+// What a baseline compares as a failure (docs/regression.md): narrower than Unexpected().
+bool FailedOrErred(CaseStatus status) {
   return status == CaseStatus::kFail || status == CaseStatus::kError;
 }
 
@@ -49,8 +50,8 @@ Regression CompareWithBaseline(const Report& baseline, const Report& current,
       change.before = before->status;
       change.before_error = MaxError(*before);
     }
-    const bool was_unexpected = before != nullptr && Unexpected(before->status);
-    if (Unexpected(now.status) && !was_unexpected) {
+    const bool was_unexpected = before != nullptr && FailedOrErred(before->status);
+    if (FailedOrErred(now.status) && !was_unexpected) {
       change.kind = ChangeKind::kNewFailure;
     } else if (before == nullptr) {
       continue;  // a new case that passes, xfails or is skipped: nothing to act on

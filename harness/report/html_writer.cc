@@ -52,21 +52,8 @@ std::string_view ChannelLetter(int channel) {
 // The colour class of `status`: good (pass), expected (xfail, skip: what the case files ask
 // for) or bad (what makes the run fail).
 std::string_view Tone(CaseStatus status) {
-  switch (status) {
-    case CaseStatus::kPass:
-      return "good";
-    case CaseStatus::kXfail:
-    case CaseStatus::kSkip:
-      return "expected";
-    case CaseStatus::kFail:
-    case CaseStatus::kDisagree:
-    case CaseStatus::kError:
-    case CaseStatus::kTimeout:
-    case CaseStatus::kCrash:
-    case CaseStatus::kMissing:
-      return "bad";
-  }
-  return "bad";
+  if (Unexpected(status)) return "bad";
+  return status == CaseStatus::kPass ? "good" : "expected";
 }
 
 // The anchor of a case's details: unique within the page.

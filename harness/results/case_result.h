@@ -51,6 +51,25 @@ constexpr std::string_view StatusName(CaseStatus status) {
   return "?";
 }
 
+/// Whether `status` makes a session fail (exit 1, coloured bad in report.html): fail, disagree,
+/// error, timeout, crash, missing. Pass, xfail and skip are what the case files ask for.
+constexpr bool Unexpected(CaseStatus status) {
+  switch (status) {
+    case CaseStatus::kPass:
+    case CaseStatus::kXfail:
+    case CaseStatus::kSkip:
+      return false;
+    case CaseStatus::kFail:
+    case CaseStatus::kDisagree:
+    case CaseStatus::kError:
+    case CaseStatus::kTimeout:
+    case CaseStatus::kCrash:
+    case CaseStatus::kMissing:
+      return true;
+  }
+  return true;
+}
+
 /// Time spent in each stage (steady_clock), for one case or summed over a run.
 struct StageTimes {
   using Duration = std::chrono::nanoseconds;

@@ -65,23 +65,6 @@ std::string TotalsLine(const StatusCounts& counts) {
   return line;
 }
 
-bool Unexpected(CaseStatus status) {
-  switch (status) {
-    case CaseStatus::kFail:
-    case CaseStatus::kDisagree:
-    case CaseStatus::kError:
-    case CaseStatus::kTimeout:
-    case CaseStatus::kCrash:
-    case CaseStatus::kMissing:
-      return true;
-    case CaseStatus::kPass:
-    case CaseStatus::kXfail:
-    case CaseStatus::kSkip:
-      return false;
-  }
-  return true;
-}
-
 std::string RecapLines(const std::vector<ReportCase>& cases, CaseLineStyle style) {
   std::string lines;
   for (const ReportCase& reported : cases) {

@@ -37,9 +37,6 @@ std::string TotalsLine(const StatusCounts& counts);
 /// kExitPass when every case passed, xfailed or was skipped, else kExitFail.
 int ExitCodeOf(const StatusCounts& counts);
 
-/// Whether `status` makes a session exit kExitFail: fail, disagree, error, timeout, crash, missing.
-bool Unexpected(CaseStatus status);
-
 /// The recap a session ends with, as ctest's "The following tests FAILED": a heading and one line
 /// per case whose status is Unexpected (`  FAIL   directional/backlit  max 0.12  over 31`, the
 /// submission first in grade's style), in run order; empty when there is none.
