@@ -20,11 +20,13 @@ void AddSelectionOptions(CLI::App& command, CaseSelection& selection) {
   command
       .add_option("--filter", selection.filters,
                   "Only case ids matching this glob (directional/*); repeat it for any of several")
-      ->allow_extra_args(false);
+      ->allow_extra_args(false)
+      ->type_name("GLOB");
   command
       .add_option("--exclude", selection.excludes,
                   "Leave out case ids matching this glob; repeatable, applied after --filter")
-      ->allow_extra_args(false);
+      ->allow_extra_args(false)
+      ->type_name("GLOB");
 }
 
 fs::path CaseFolder(const std::string& cases) {
