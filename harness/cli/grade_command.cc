@@ -125,7 +125,8 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
                   "journal and grade the rest");
   grade->add_option("--shard", args.shard,
                     "Grade slice I of N of the (submission, case) pairs (I/N, from 0), or N with "
-                    "the index from GTEST_SHARD_INDEX or JOB_COMPLETION_INDEX (docs/scaling.md)");
+                    "the index from GTEST_SHARD_INDEX, JOB_COMPLETION_INDEX or "
+                    "SLURM_ARRAY_TASK_ID (docs/scaling.md)");
 
   CLI::App* worker = app.add_subcommand("grade-worker", "");
   worker->group("");  // hidden: started by grade

@@ -75,8 +75,8 @@ void AddRunCommand(CLI::App& app, RunArgs& args) {
                   "on it")
       ->check(CLI::Range(1, 256));
   run->add_option("--shard", args.shard,
-                  "Run slice I of N (I/N, from 0), or N with the index from GTEST_SHARD_INDEX or "
-                  "JOB_COMPLETION_INDEX (docs/scaling.md)");
+                  "Run slice I of N (I/N, from 0), or N with the index from GTEST_SHARD_INDEX, "
+                  "JOB_COMPLETION_INDEX or SLURM_ARRAY_TASK_ID (docs/scaling.md)");
 }
 
 int RunRunCommand(const RunArgs& args) {

@@ -26,6 +26,35 @@ Result<int> ParseVariable(const std::string& name, const std::string& value) {
               std::to_string(kMaxShards));
 }
 
+// A Slurm job array's task as a shard index: its SLURM_ARRAY_TASK_ID counted from the array's
+// first task (SLURM_ARRAY_TASK_MIN) in its steps (SLURM_ARRAY_TASK_STEP), so that `--array=1-3`
+// and `--array=0-10:5` give 0, 1, 2 as `--array=0-2` does. nullopt when no array task is set.
+Result<std::optional<int>> SlurmArrayIndex(const EnvLookup& env) {
+  const std::optional<std::string> id = env("SLURM_ARRAY_TASK_ID");
+  if (!id) return std::optional<int>();
+  auto task = ParseVariable("SLURM_ARRAY_TASK_ID", *id);
+  if (!task) return std::unexpected(task.error());
+  int first = 0;
+  if (const auto min = env("SLURM_ARRAY_TASK_MIN")) {
+    auto n = ParseVariable("SLURM_ARRAY_TASK_MIN", *min);
+    if (!n) return std::unexpected(n.error());
+    first = *n;
+  }
+  int step = 1;
+  if (const auto text = env("SLURM_ARRAY_TASK_STEP")) {
+    auto n = ParseVariable("SLURM_ARRAY_TASK_STEP", *text);
+    if (!n) return std::unexpected(n.error());
+    if (*n < 1) return Fail("error: SLURM_ARRAY_TASK_STEP='" + *text + "': must be 1 or more");
+    step = *n;
+  }
+  if (*task < first || (*task - first) % step != 0) {
+    return Fail("error: SLURM_ARRAY_TASK_ID=" + *id + " is not a task of the array from " +
+                std::to_string(first) + " in steps of " + std::to_string(step) +
+                " (SLURM_ARRAY_TASK_MIN, SLURM_ARRAY_TASK_STEP)");
+  }
+  return std::optional<int>((*task - first) / step);
+}
+
 }  // namespace
 
 std::vector<std::size_t> ShardIndices(const std::vector<CaseKey>& items, Shard shard) {
@@ -72,7 +101,7 @@ Result<std::optional<Shard>> ResolveShard(const std::optional<std::string>& flag
     parsed = *p;
     if (parsed->index) return Shard{*parsed->index, parsed->total};
   }
-  // The index: GoogleTest's, else Kubernetes'.
+  // The index: GoogleTest's, else Kubernetes', else a Slurm array task's.
   std::optional<int> index;
   std::string index_name;
   for (const char* name : {"GTEST_SHARD_INDEX", "JOB_COMPLETION_INDEX"}) {
@@ -84,13 +113,22 @@ Result<std::optional<Shard>> ResolveShard(const std::optional<std::string>& flag
       break;
     }
   }
-  // The total: the flag's, else GoogleTest's, else ours.
+  if (!index) {
+    auto slurm = SlurmArrayIndex(env);
+    if (!slurm) return std::unexpected(slurm.error());
+    if (*slurm) {
+      index = **slurm;
+      index_name = "SLURM_ARRAY_TASK_ID";
+    }
+  }
+  // The total: the flag's, else GoogleTest's, else ours, else the Slurm array's task count.
   std::optional<int> total;
   std::string total_name = "--shard";
   if (parsed) {
     total = parsed->total;
   } else {
-    for (const char* name : {"GTEST_TOTAL_SHARDS", "SHADECHECK_TOTAL_SHARDS"}) {
+    for (const char* name :
+         {"GTEST_TOTAL_SHARDS", "SHADECHECK_TOTAL_SHARDS", "SLURM_ARRAY_TASK_COUNT"}) {
       if (auto value = env(name)) {
         auto n = ParseVariable(name, *value);
         if (!n) return std::unexpected(n.error());
@@ -106,12 +144,12 @@ Result<std::optional<Shard>> ResolveShard(const std::optional<std::string>& flag
   if (!index) {
     return Fail("error: " + total_name +
                 " gives the number of shards but no shard index is set (--shard I/N, "
-                "GTEST_SHARD_INDEX or JOB_COMPLETION_INDEX)");
+                "GTEST_SHARD_INDEX, JOB_COMPLETION_INDEX or SLURM_ARRAY_TASK_ID)");
   }
   if (!total) {
     return Fail("error: " + index_name +
-                " is set but not the number of shards (--shard N, GTEST_TOTAL_SHARDS or "
-                "SHADECHECK_TOTAL_SHARDS)");
+                " is set but not the number of shards (--shard N, GTEST_TOTAL_SHARDS, "
+                "SHADECHECK_TOTAL_SHARDS or SLURM_ARRAY_TASK_COUNT)");
   }
   if (*index >= *total) {
     return Fail("error: shard index " + std::to_string(*index) + " (" + index_name +

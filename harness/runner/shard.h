@@ -40,8 +40,10 @@ using EnvLookup = std::function<std::optional<std::string>(const std::string& na
 std::optional<std::string> ProcessEnv(const std::string& name);
 
 /// The shard to run, by the precedence in docs/scaling.md: `--shard I/N` alone; else the index
-/// from GTEST_SHARD_INDEX, else JOB_COMPLETION_INDEX, and the total from `--shard N`, else
-/// GTEST_TOTAL_SHARDS, else SHADECHECK_TOTAL_SHARDS; nullopt when nothing asks for sharding.
+/// from GTEST_SHARD_INDEX, else JOB_COMPLETION_INDEX, else SLURM_ARRAY_TASK_ID (counted from
+/// SLURM_ARRAY_TASK_MIN in SLURM_ARRAY_TASK_STEP steps), and the total from `--shard N`, else
+/// GTEST_TOTAL_SHARDS, else SHADECHECK_TOTAL_SHARDS, else SLURM_ARRAY_TASK_COUNT; nullopt when
+/// nothing asks for sharding.
 Result<std::optional<Shard>> ResolveShard(const std::optional<std::string>& flag,
                                           const EnvLookup& env);
 

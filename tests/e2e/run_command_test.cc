@@ -247,7 +247,7 @@ TEST(RunCommand, AFullDiskLeavesThePreviousReportAndTheJournalResumes) {
       "\necho $? > " + Quote((scratch.root() / "resumed.rc").string()) + "\ncp -r " +
       Quote(report.string()) + " " + Quote((scratch.root() / "resumed").string()) + "\n";
   scratch.Write("full-disk.sh", script);
-  const std::string command = "env -u GTEST_SHARD_INDEX -u GTEST_TOTAL_SHARDS unshare -m sh " +
+  const std::string command = std::string(testing::kWithoutShardVariables) + "unshare -m sh " +
                               Quote((scratch.root() / "full-disk.sh").string());
   ASSERT_EQ(std::system(command.c_str()), 0) << script;
 
@@ -305,10 +305,11 @@ TEST(RunCommand, ThreeShardProcessesMergeIntoTheSingleRunsReport) {
   const TempFolder scratch;
   const fs::path whole = scratch.root() / "whole";
   ASSERT_EQ(Shadecheck(scratch, "run --report-dir " + Quote(whole.string())).exit_code, 0);
-  // The three ways of naming a shard, each in its own process, all at once.
+  // Three ways of naming a shard, each in its own process, all at once: a Slurm array task
+  // (`--array=5-7`), GoogleTest's variables, Kubernetes' index with `--shard N`.
   const fs::path s0 = scratch.root() / "s0", s1 = scratch.root() / "s1", s2 = scratch.root() / "s2";
-  Process p0({"run", "--shard", "0/3", "--report-dir", s0.string()}, scratch.root() / "o0",
-             scratch.root() / "e0");
+  Process p0({"run", "--report-dir", s0.string()}, scratch.root() / "o0", scratch.root() / "e0",
+             {"SLURM_ARRAY_TASK_ID=5", "SLURM_ARRAY_TASK_MIN=5", "SLURM_ARRAY_TASK_COUNT=3"});
   Process p1({"run", "--report-dir", s1.string()}, scratch.root() / "o1", scratch.root() / "e1",
              {"GTEST_SHARD_INDEX=1", "GTEST_TOTAL_SHARDS=3"});
   Process p2({"run", "--shard", "3", "--report-dir", s2.string()}, scratch.root() / "o2",
@@ -316,6 +317,9 @@ TEST(RunCommand, ThreeShardProcessesMergeIntoTheSingleRunsReport) {
   EXPECT_EQ(p0.Wait(), 0) << Slurp(scratch.root() / "e0");
   EXPECT_EQ(p1.Wait(), 0) << Slurp(scratch.root() / "e1");
   EXPECT_EQ(p2.Wait(), 0) << Slurp(scratch.root() / "e2");
+  const auto shard0 = nlohmann::json::parse(Slurp(s0 / "report.json"));
+  EXPECT_EQ(shard0["shard"]["index"], 0);
+  EXPECT_EQ(shard0["shard"]["total"], 3);
   const auto shard1 = nlohmann::json::parse(Slurp(s1 / "report.json"));
   EXPECT_EQ(shard1["shard"]["index"], 1);
   EXPECT_EQ(shard1["shard"]["total"], 3);

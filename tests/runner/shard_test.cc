@@ -78,12 +78,58 @@ TEST(ResolveShardTest, GoogleTestIndexBeforeKubernetes) {
   EXPECT_EQ(**shard, (Shard{1, 3}));
 }
 
+// `sbatch --array=0-2`: each task's id is its shard, the array's task count the total.
+TEST(ResolveShardTest, SlurmArrayTaskAndCount) {
+  const auto shard = ResolveShard(
+      std::nullopt, Env({{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_COUNT", "3"}}));
+  ASSERT_TRUE(shard) << shard.error().message;
+  EXPECT_EQ(*shard, (Shard{2, 3}));
+}
+
+// `--array=1-3` and `--array=10-20:5` name their tasks 0, 1, 2 as `--array=0-2` does.
+TEST(ResolveShardTest, SlurmArrayTasksCountFromTheFirstInSteps) {
+  const auto from_one = ResolveShard(std::nullopt, Env({{"SLURM_ARRAY_TASK_ID", "1"},
+                                                        {"SLURM_ARRAY_TASK_MIN", "1"},
+                                                        {"SLURM_ARRAY_TASK_COUNT", "3"}}));
+  ASSERT_TRUE(from_one) << from_one.error().message;
+  EXPECT_EQ(*from_one, (Shard{0, 3}));
+  const auto stepped = ResolveShard(std::nullopt, Env({{"SLURM_ARRAY_TASK_ID", "20"},
+                                                       {"SLURM_ARRAY_TASK_MIN", "10"},
+                                                       {"SLURM_ARRAY_TASK_STEP", "5"},
+                                                       {"SLURM_ARRAY_TASK_COUNT", "3"}}));
+  ASSERT_TRUE(stepped) << stepped.error().message;
+  EXPECT_EQ(*stepped, (Shard{2, 3}));
+  const auto between = ResolveShard(std::nullopt, Env({{"SLURM_ARRAY_TASK_ID", "12"},
+                                                       {"SLURM_ARRAY_TASK_MIN", "10"},
+                                                       {"SLURM_ARRAY_TASK_STEP", "5"},
+                                                       {"SLURM_ARRAY_TASK_COUNT", "3"}}));
+  ASSERT_FALSE(between);
+  EXPECT_EQ(between.error().message,
+            "error: SLURM_ARRAY_TASK_ID=12 is not a task of the array from 10 in steps of 5 "
+            "(SLURM_ARRAY_TASK_MIN, SLURM_ARRAY_TASK_STEP)");
+}
+
+// The same precedence as the other variables: the flag's total, then GoogleTest's and ours before
+// Slurm's; GoogleTest's and Kubernetes' index before Slurm's.
+TEST(ResolveShardTest, SlurmComesAfterTheOtherVariables) {
+  const std::map<std::string, std::string> slurm = {{"SLURM_ARRAY_TASK_ID", "1"},
+                                                    {"SLURM_ARRAY_TASK_COUNT", "3"}};
+  EXPECT_EQ(*ResolveShard("5", Env(slurm)), (Shard{1, 5}));
+  auto with_gtest = slurm;
+  with_gtest.insert({{"GTEST_SHARD_INDEX", "0"}, {"GTEST_TOTAL_SHARDS", "2"}});
+  EXPECT_EQ(*ResolveShard(std::nullopt, Env(with_gtest)), (Shard{0, 2}));
+  auto with_total = slurm;
+  with_total.insert({"SHADECHECK_TOTAL_SHARDS", "4"});
+  EXPECT_EQ(*ResolveShard(std::nullopt, Env(with_total)), (Shard{1, 4}));
+  EXPECT_EQ(*ResolveShard("2/7", Env(slurm)), (Shard{2, 7}));
+}
+
 TEST(ResolveShardTest, IndexWithoutTotalIsError) {
   const auto shard = ResolveShard(std::nullopt, Env({{"JOB_COMPLETION_INDEX", "2"}}));
   ASSERT_FALSE(shard);
   EXPECT_EQ(shard.error().message,
             "error: JOB_COMPLETION_INDEX is set but not the number of shards (--shard N, "
-            "GTEST_TOTAL_SHARDS or SHADECHECK_TOTAL_SHARDS)");
+            "GTEST_TOTAL_SHARDS, SHADECHECK_TOTAL_SHARDS or SLURM_ARRAY_TASK_COUNT)");
 }
 
 TEST(ResolveShardTest, TotalWithoutIndexIsError) {
@@ -91,7 +137,7 @@ TEST(ResolveShardTest, TotalWithoutIndexIsError) {
   ASSERT_FALSE(shard);
   EXPECT_EQ(shard.error().message,
             "error: --shard gives the number of shards but no shard index is set (--shard I/N, "
-            "GTEST_SHARD_INDEX or JOB_COMPLETION_INDEX)");
+            "GTEST_SHARD_INDEX, JOB_COMPLETION_INDEX or SLURM_ARRAY_TASK_ID)");
 }
 
 TEST(ResolveShardTest, IndexNotBelowTotalIsError) {

@@ -26,6 +26,13 @@ inline std::string Slurp(const std::filesystem::path& file) {
   return text.str();
 }
 
+/// `env` without the variables that choose a shard, so that the test's own environment (ctest
+/// sharded by GoogleTest, a Slurm array task) does not slice the run under test.
+inline constexpr const char* kWithoutShardVariables =
+    "env -u GTEST_SHARD_INDEX -u GTEST_TOTAL_SHARDS -u JOB_COMPLETION_INDEX "
+    "-u SHADECHECK_TOTAL_SHARDS -u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_COUNT "
+    "-u SLURM_ARRAY_TASK_MIN -u SLURM_ARRAY_TASK_STEP ";
+
 /// `s` in single quotes for the shell.
 inline std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
@@ -33,10 +40,8 @@ inline std::string Quote(const std::string& s) { return "'" + s + "'"; }
 inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std::string& args,
                              const std::string& env = "") {
   const std::filesystem::path err = scratch_dir / "stderr.txt";
-  // Sharding variables of the test's own environment must not slice the run under test.
   const std::string command = "cd " + Quote(SHADECHECK_SOURCE_DIR) +
-                              " && env -u GTEST_SHARD_INDEX -u GTEST_TOTAL_SHARDS "
-                              "-u JOB_COMPLETION_INDEX -u SHADECHECK_TOTAL_SHARDS " +
+                              " && " + std::string(kWithoutShardVariables) +
                               env + " " + Quote(SHADECHECK_BINARY) + " " + args + " 2>" +
                               Quote(err.string());
   Outcome outcome;
@@ -56,8 +61,7 @@ inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std
 inline Outcome RunShadecheckOnATerminal(const std::string& args) {
   const std::string run = Quote(SHADECHECK_BINARY) + " " + args;
   const std::string command = "cd " + Quote(SHADECHECK_SOURCE_DIR) +
-                              " && env -u GTEST_SHARD_INDEX -u GTEST_TOTAL_SHARDS TERM=xterm "
-                              "script -qec " +
+                              " && " + std::string(kWithoutShardVariables) + "TERM=xterm script -qec " +
                               Quote(run) + " /dev/null";
   Outcome outcome;
   FILE* pipe = popen(command.c_str(), "r");

@@ -31,8 +31,10 @@ class Process {
     if (out_fd < 0 || err_fd < 0) ::_exit(127);
     ::dup2(out_fd, STDOUT_FILENO);
     ::dup2(err_fd, STDERR_FILENO);
-    for (const char* name : {"GTEST_SHARD_INDEX", "GTEST_TOTAL_SHARDS", "JOB_COMPLETION_INDEX",
-                             "SHADECHECK_TOTAL_SHARDS"}) {
+    for (const char* name :
+         {"GTEST_SHARD_INDEX", "GTEST_TOTAL_SHARDS", "JOB_COMPLETION_INDEX",
+          "SHADECHECK_TOTAL_SHARDS", "SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT",
+          "SLURM_ARRAY_TASK_MIN", "SLURM_ARRAY_TASK_STEP"}) {
       ::unsetenv(name);
     }
     for (const std::string& assignment : env) {
