@@ -39,6 +39,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(reference)
 add_subdirectory(harness)
+include(cmake/shadecheck_package.cmake)
 
 option(SHADECHECK_BUILD_BENCH "Build the benchmarks" ON)
 if(SHADECHECK_BUILD_BENCH)

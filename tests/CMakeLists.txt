@@ -45,3 +45,12 @@ if(Python3_Interpreter_FOUND)
                    ${PROJECT_BINARY_DIR})
   set_tests_properties(bench_piglit_compare PROPERTIES SKIP_RETURN_CODE 77 LABELS bench)
 endif()
+
+# The .deb: cpack -G DEB from this build folder, its Depends and files, and its binary run from an
+# unpacked root (cmake/shadecheck_package.cmake); needs dpkg-deb and dpkg-shlibdeps (dpkg-dev).
+find_program(SHADECHECK_DPKG_SHLIBDEPS dpkg-shlibdeps)
+if(SHADECHECK_DPKG_SHLIBDEPS)
+  add_test(NAME package_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh
+                                    ${PROJECT_BINARY_DIR})
+  set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 600)
+endif()

@@ -67,11 +67,35 @@ inline void CatchInterrupts() {
   std::signal(SIGTERM, OnInterrupt);
 }
 
-/// The folder holding the shadecheck executable (build/), where the default report folder lives.
+/// The folder holding the shadecheck executable (build/, or PREFIX/bin when installed).
 inline std::filesystem::path ExecutableDir() {
   std::error_code error;
   const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe", error);
   return error ? std::filesystem::current_path() : self.parent_path();
+}
+
+/// Where an installed shadecheck keeps the lecture suite, relative to ExecutableDir()
+/// (`cmake --install` puts it there: PREFIX/bin/shadecheck, PREFIX/share/shadecheck/).
+inline constexpr const char* kInstalledDataDir = "../share/shadecheck";
+
+/// The report folder when no --report-dir is given, relative to the working directory
+/// (docs/report.md).
+inline constexpr const char* kDefaultReportDir = "shadecheck-report";
+
+/// Help text of every subcommand's --report-dir option.
+inline constexpr const char* kReportDirHelp = "Report folder (default: ./shadecheck-report)";
+
+/// ExecutableDir()/kInstalledDataDir when it holds both shaders/ and cases/ (an installed
+/// shadecheck), else empty.
+inline std::filesystem::path InstalledDataDir() {
+  std::error_code error;
+  const std::filesystem::path data =
+      std::filesystem::weakly_canonical(ExecutableDir() / kInstalledDataDir, error);
+  if (error || !std::filesystem::is_directory(data / "shaders", error) ||
+      !std::filesystem::is_directory(data / "cases", error)) {
+    return {};
+  }
+  return data;
 }
 
 /// Help text of every subcommand's --renderer option.
@@ -87,10 +111,17 @@ inline std::vector<std::string> RendererNames() {
   return {std::begin(kRendererNames), std::end(kRendererNames)};
 }
 
-/// The project folder, relative to the working directory where that is shorter, so messages
-/// read `cases/x.toml:3:1: ...` when run from the project root.
+/// The folder of the lecture suite (shaders/ with their binding files, cases/ with the rubric):
+/// InstalledDataDir(), else the source tree the binary was built from (running from build/).
+/// The source tree is given relative to the working directory, so messages read
+/// `cases/x.toml:3:1: ...` when run from the project root; an installed suite too, unless it
+/// lies outside the working directory (then /usr/share/shadecheck/cases/x.toml, not ../../usr).
 inline std::filesystem::path ProjectDir() {
   std::error_code error;
+  if (const std::filesystem::path installed = InstalledDataDir(); !installed.empty()) {
+    const std::filesystem::path relative = std::filesystem::proximate(installed, error);
+    return error || relative.empty() || *relative.begin() == ".." ? installed : relative;
+  }
   const std::filesystem::path relative = std::filesystem::proximate(SHADECHECK_SOURCE_DIR, error);
   return error ? std::filesystem::path(SHADECHECK_SOURCE_DIR) : relative;
 }

@@ -113,7 +113,7 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
   grade->add_option("submissions", args.submissions, "Submission folders")->required();
   grade->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
   AddSelectionOptions(*grade, args.selection);
-  grade->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
+  grade->add_option("--report-dir", args.report_dir, kReportDirHelp);
   grade->add_flag("--inline-images", args.inline_images, kInlineImagesHelp);
   grade->add_option("-j,--jobs", args.jobs, "Workers running at once")->check(CLI::PositiveNumber);
   grade->add_option("--timeout", args.timeout, "Wall-clock seconds per case (default 10)")
@@ -200,7 +200,7 @@ int RunGradeCommand(const GradeArgs& args) {
     return kExitBadInput;
   }
   const fs::path report_dir =
-      args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
+      args.report_dir.empty() ? fs::path(kDefaultReportDir) : fs::path(args.report_dir);
   // One writer per report folder, from before the journal is read to the last report file.
   auto folder_lock = FolderLock::Acquire(report_dir);
   if (!folder_lock) {

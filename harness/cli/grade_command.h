@@ -20,7 +20,7 @@ struct GradeArgs {
   std::vector<std::string> submissions;  // folders, as given
   std::string cases;                     // case folder; empty: the project's cases/
   CaseSelection selection;               // --filter, --exclude
-  std::string report_dir;                // empty: build/report
+  std::string report_dir;                // empty: ./shadecheck-report
   bool inline_images = false;            // report.html embeds its images
   int jobs = 1;                          // workers at once
   double timeout = 0.0;                  // seconds per case; 0: the default

@@ -48,7 +48,7 @@ void AddMergeCommand(CLI::App& app, MergeArgs& args) {
   CLI::App* merge = app.add_subcommand(
       "merge", "Combine shard reports into one report folder (every format regenerated)");
   merge->add_option("reports", args.reports, "report.json files, or report folders")->required();
-  merge->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
+  merge->add_option("--report-dir", args.report_dir, kReportDirHelp);
   merge->add_flag("--inline-images", args.inline_images, kInlineImagesHelp);
   merge->add_option("--baseline", args.baseline,
                     "Compare the merged report with an earlier report.json");
@@ -70,7 +70,7 @@ int RunMergeCommand(const MergeArgs& args) {
     return kExitBadInput;
   }
   const fs::path report_dir =
-      args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
+      args.report_dir.empty() ? fs::path(kDefaultReportDir) : fs::path(args.report_dir);
   auto folder_lock = FolderLock::Acquire(report_dir);  // one writer per report folder
   if (!folder_lock) {
     std::cerr << folder_lock.error().message << "\n";

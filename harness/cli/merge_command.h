@@ -13,7 +13,7 @@ namespace shadecheck {
 /// The options of `shadecheck merge`.
 struct MergeArgs {
   std::vector<std::string> reports;  // report.json files or the folders holding them
-  std::string report_dir;            // empty: build/report
+  std::string report_dir;            // empty: ./shadecheck-report
   bool inline_images = false;        // report.html embeds its images
   std::string baseline;              // an earlier report.json to compare the merged one with
 };

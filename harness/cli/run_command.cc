@@ -48,7 +48,7 @@ void AddRunCommand(CLI::App& app, RunArgs& args) {
                   "Take shader sources from this folder (binding files stay the project's); "
                   "repeat it to fall back to later folders for files the first lacks");
   AddSelectionOptions(*run, args.selection);
-  run->add_option("--report-dir", args.report_dir, "Report folder (default: build/report)");
+  run->add_option("--report-dir", args.report_dir, kReportDirHelp);
   run->add_flag("--inline-images", args.inline_images, kInlineImagesHelp);
   run->add_flag("--all-images", args.all_images,
                 "Write expected, actual and heat-map images of every case, not only failing ones");
@@ -131,7 +131,7 @@ int RunRunCommand(const RunArgs& args) {
   }
 
   const fs::path report_dir =
-      args.report_dir.empty() ? ExecutableDir() / "report" : fs::path(args.report_dir);
+      args.report_dir.empty() ? fs::path(kDefaultReportDir) : fs::path(args.report_dir);
   // One writer per report folder, from before the journal is read to the last report file.
   auto folder_lock = FolderLock::Acquire(report_dir);
   if (!folder_lock) {

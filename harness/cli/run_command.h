@@ -19,7 +19,7 @@ struct RunArgs {
   std::string cases;                 // case folder; empty: the project's cases/
   std::vector<std::string> shaders;  // shader folders, first wins
   CaseSelection selection;           // --filter, --exclude
-  std::string report_dir;            // empty: build/report
+  std::string report_dir;            // empty: ./shadecheck-report
   bool inline_images = false;        // report.html embeds its images
   bool all_images = false;
   bool strict = false;

@@ -23,15 +23,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The output folder when no --out is given, in the working directory as the report folder is.
+constexpr const char* kDefaultOut = "shadecheck-tradeoff";
+
 // --quick measures the harness's cost on the smallest shader only (six mutants), in seconds;
 // otherwise every shader with cases is measured (about a minute per variant).
 const std::vector<std::string> kQuickCostShaders = {"flat"};
-
-fs::path DefaultOut() {
-  std::error_code error;
-  const fs::path self = fs::canonical("/proc/self/exe", error);
-  return (error ? fs::current_path() : self.parent_path()) / "tradeoff";
-}
 
 std::string Command(const TradeoffArgs& args) {
   std::string command = "build/shadecheck tradeoff";
@@ -51,7 +48,7 @@ void AddTradeoffCommand(CLI::App& app, TradeoffArgs& args) {
       "tradeoff",
       "Accuracy against time: shading models against the ideal image, and the harness's own "
       "accuracy against the mutants it misses");
-  tradeoff->add_option("--out", args.out, "Output folder (default: build/tradeoff)");
+  tradeoff->add_option("--out", args.out, "Output folder (default: ./shadecheck-tradeoff)");
   tradeoff->add_flag("--quick", args.quick,
                      "Three points at 128x128 and one shader's mutation check (seconds)");
   tradeoff->add_option("--threads", args.threads, "LP_NUM_THREADS for llvmpipe (default 1)")
@@ -122,7 +119,7 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
     costs = std::move(*measured);
   }
 
-  const fs::path out = args.out.empty() ? DefaultOut() : fs::path(args.out);
+  const fs::path out = fs::path(args.out.empty() ? kDefaultOut : args.out);
   tradeoff::RunNotes notes{Command(args), args.threads, args.repetitions,
                            (*renderer)->gl_renderer(), (*renderer)->gl_version()};
   if (auto ok = tradeoff::WriteOutputs(out, *rows, options.shaders, costs, notes); !ok) {

@@ -13,7 +13,7 @@ namespace shadecheck {
 
 /// The options of `shadecheck tradeoff`.
 struct TradeoffArgs {
-  std::string out;           // output folder; empty: build/tradeoff
+  std::string out;           // output folder; empty: ./shadecheck-tradeoff
   bool quick = false;        // a few points and one shader's mutation check (the e2e test)
   int threads = 1;           // LP_NUM_THREADS for every render
   int repetitions = 9;       // timed renders per point (median kept)

@@ -1,0 +1,27 @@
+# `cmake --install build --prefix P` and `cpack -G DEB` (docs/install in README.md).
+# The binary looks for its data in ../share/shadecheck beside itself (harness/cli/cli_common.h,
+# kInstalledDataDir), so the destinations are fixed rather than taken from GNUInstallDirs.
+install(TARGETS shadecheck RUNTIME DESTINATION bin)
+# The lecture suite, and everything the commands read at run time: binding files and the
+# corrected variants (shaders/fixed/, read by tradeoff), cases with expectations and rubric.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/cases
+        DESTINATION share/shadecheck)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION share/doc/shadecheck)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION share/doc/shadecheck)
+
+set(CPACK_PACKAGE_NAME shadecheck)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "Checks GLSL lighting shaders pixel by pixel against a reference inside GLSL's precision bands")
+set(CPACK_PACKAGE_CONTACT "shadecheck maintainers")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # shadecheck_VERSION_ARCH.deb
+set(CPACK_DEBIAN_PACKAGE_SECTION devel)
+# What the binary links (libpng, libstdc++, glibc; glslang and SPIRV-Tools are static in Debian 12),
+# found by dpkg-shlibdeps; OSMesa is opened at run time (dlopen), so it is named here.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6")
+# --renderer egl (Mesa's llvmpipe through EGL, also opened at run time) and tradeoff's plot.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl1, libegl-mesa0, libgl1-mesa-dri, gnuplot-nox | gnuplot")
+include(CPack)

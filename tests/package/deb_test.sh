@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# The Debian package (cmake/shadecheck_package.cmake): `cpack -G DEB` from the build folder, its
+# Depends and file list, and its binary, unpacked into a temporary root, running the suite from
+# there in a working folder outside the source tree.
+# Usage: deb_test.sh BUILD_DIR
+set -euo pipefail
+
+build=$(cd "$1" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+
+cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/cpack" > "$work/cpack.log" 2>&1 ||
+  { cat "$work/cpack.log" >&2; fail "cpack -G DEB failed"; }
+debs=("$work"/cpack/shadecheck_*.deb)
+[ -f "${debs[0]}" ] || fail "cpack wrote no shadecheck_*.deb: $(ls "$work/cpack")"
+deb=${debs[0]}
+echo "package: $(basename "$deb")"
+
+# Depends: what the binary links (dpkg-shlibdeps) and what it opens at run time (OSMesa).
+info=$(dpkg-deb -I "$deb")
+depends=$(sed -n 's/^ Depends: //p' <<< "$info")
+echo "Depends: $depends"
+for package in libosmesa6 libpng16-16 libstdc++6 libc6; do
+  grep -Eq "(^|, )$package( |,|$)" <<< "$depends" || fail "Depends lacks $package"
+done
+
+# The file list: the binary, the lecture suite with its binding files and rubric, the docs.
+list=$(dpkg-deb -c "$deb" | awk '{print $NF}')
+for file in ./usr/bin/shadecheck ./usr/share/shadecheck/shaders/ambient.vert \
+  ./usr/share/shadecheck/shaders/ambient.frag ./usr/share/shadecheck/shaders/ambient.toml \
+  ./usr/share/shadecheck/shaders/fixed/ ./usr/share/shadecheck/cases/ambient/basic.toml \
+  ./usr/share/shadecheck/cases/rubric.toml ./usr/share/doc/shadecheck/README.md \
+  ./usr/share/doc/shadecheck/report.md; do
+  grep -Fxq "$file" <<< "$list" || fail "the package lacks $file"
+done
+[ "$(grep -c '^\./usr/share/shadecheck/shaders/[a-z_]*\.vert$' <<< "$list")" -ge 10 ] ||
+  fail "the package has fewer than ten lecture vertex shaders"
+
+# Unpacked, with one case that only the unpacked suite has: a run that finds it read
+# ROOT/usr/share/shadecheck, not the source tree the binary was built from.
+root=$work/root
+dpkg-deb -x "$deb" "$root"
+data=$root/usr/share/shadecheck
+cp "$data/cases/ambient/basic.toml" "$data/cases/ambient/only_installed.toml"
+mkdir "$work/cwd"
+cd "$work/cwd"
+status=0
+"$root/usr/bin/shadecheck" run --filter 'ambient/*' > run.log 2>&1 || status=$?
+[ "$status" -eq 0 ] || { cat run.log >&2; fail "the unpacked shadecheck run exited $status"; }
+report=shadecheck-report/report.json
+[ -s "$report" ] || fail "no $report in the working folder (the default report folder)"
+for id in ambient/basic ambient/only_installed; do
+  grep -q "\"$id\"" "$report" || fail "$report lacks case $id"
+done
+grep -q "PASS ambient/only_installed" run.log || fail "run.log lacks PASS ambient/only_installed"
+echo "the unpacked shadecheck ran $(grep -c '^PASS ' run.log) ambient cases from $root"
