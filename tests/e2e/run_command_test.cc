@@ -519,5 +519,15 @@ TEST(RunCommand, ShaderLinkLeadingOutOfTheShaderFolderIsError) {
                         fs::canonical(kProject / "shaders" / "directional.frag").string() + ")"));
 }
 
+TEST(RunCommand, ReportDefaultsToShadecheckReportInTheWorkingFolder) {
+  const TempFolder scratch;
+  const Outcome o =
+      testing::RunShadecheckIn(scratch.root(), scratch.root(), "run --filter 'ambient/basic'");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("\nreport: shadecheck-report/report.json\n"));
+  EXPECT_THAT(Slurp(scratch.root() / "shadecheck-report" / "report.json"),
+              HasSubstr("\"ambient/basic\""));
+}
+
 }  // namespace
 }  // namespace shadecheck

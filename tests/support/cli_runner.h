@@ -29,12 +29,13 @@ inline std::string Slurp(const std::filesystem::path& file) {
 /// `s` in single quotes for the shell.
 inline std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
-/// Runs `ENV shadecheck ARGS` in the project root; stderr goes through `scratch_dir`.
-inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std::string& args,
-                             const std::string& env = "") {
+/// Runs `ENV shadecheck ARGS` in `working_dir`; stderr goes through `scratch_dir`.
+inline Outcome RunShadecheckIn(const std::filesystem::path& working_dir,
+                               const std::filesystem::path& scratch_dir, const std::string& args,
+                               const std::string& env = "") {
   const std::filesystem::path err = scratch_dir / "stderr.txt";
   // Sharding variables of the test's own environment must not slice the run under test.
-  const std::string command = "cd " + Quote(SHADECHECK_SOURCE_DIR) +
+  const std::string command = "cd " + Quote(working_dir.string()) +
                               " && env -u GTEST_SHARD_INDEX -u GTEST_TOTAL_SHARDS "
                               "-u JOB_COMPLETION_INDEX -u SHADECHECK_TOTAL_SHARDS " +
                               env + " " + Quote(SHADECHECK_BINARY) + " " + args + " 2>" +
@@ -49,6 +50,12 @@ inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std
   outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   outcome.err = Slurp(err);
   return outcome;
+}
+
+/// Runs `ENV shadecheck ARGS` in the project root; stderr goes through `scratch_dir`.
+inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std::string& args,
+                             const std::string& env = "") {
+  return RunShadecheckIn(SHADECHECK_SOURCE_DIR, scratch_dir, args, env);
 }
 
 /// Runs `shadecheck ARGS` in the project root on a pseudo-terminal (script(1)), as a user at a
