@@ -9,6 +9,10 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/cases
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION share/doc/shadecheck)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION share/doc/shadecheck)
 
+# Installing needs only the shadecheck binary: cpack (and `make install`) then package what is
+# built instead of building every test and benchmark first (the package test runs from ctest).
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+
 set(CPACK_PACKAGE_NAME shadecheck)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
@@ -18,8 +22,9 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # shadecheck_VERSION_ARCH.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION devel)
-# What the binary links (libpng, libstdc++, glibc; glslang and SPIRV-Tools are static in Debian 12),
-# found by dpkg-shlibdeps; OSMesa is opened at run time (dlopen), so it is named here.
+# What the binary links, found by dpkg-shlibdeps: toml++, libpng, zlib, libstdc++, glibc (glslang
+# and SPIRV-Tools are static libraries in Debian 12). OSMesa is opened at run time (dlopen), so
+# dpkg-shlibdeps cannot see it: it is named here.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6")
 # --renderer egl (Mesa's llvmpipe through EGL, also opened at run time) and tradeoff's plot.

@@ -51,6 +51,6 @@ endif()
 find_program(SHADECHECK_DPKG_SHLIBDEPS dpkg-shlibdeps)
 if(SHADECHECK_DPKG_SHLIBDEPS)
   add_test(NAME package_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh
-                                    ${PROJECT_BINARY_DIR})
+                                    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 600)
 endif()

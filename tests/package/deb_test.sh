@@ -2,10 +2,11 @@
 # The Debian package (cmake/shadecheck_package.cmake): `cpack -G DEB` from the build folder, its
 # Depends and file list, and its binary, unpacked into a temporary root, running the suite from
 # there in a working folder outside the source tree.
-# Usage: deb_test.sh BUILD_DIR
+# Usage: deb_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 
 build=$(cd "$1" && pwd)
+source_dir=$(cd "$2" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -25,8 +26,9 @@ echo "package: $(basename "$deb")"
 info=$(dpkg-deb -I "$deb")
 depends=$(sed -n 's/^ Depends: //p' <<< "$info")
 echo "Depends: $depends"
-for package in libosmesa6 libpng16-16 libstdc++6 libc6; do
-  grep -Eq "(^|, )$package( |,|$)" <<< "$depends" || fail "Depends lacks $package"
+names=$(sed -e 's/ ([^)]*)//g' -e 's/, /\n/g' <<< "$depends")  # one package name a line
+for package in libosmesa6 libpng16-16 libtomlplusplus3 libstdc++6 libc6; do
+  grep -Fxq "$package" <<< "$names" || fail "Depends lacks $package"
 done
 
 # The file list: the binary, the lecture suite with its binding files and rubric, the docs.
@@ -42,20 +44,32 @@ done
   fail "the package has fewer than ten lecture vertex shaders"
 
 # Unpacked, with one case that only the unpacked suite has: a run that finds it read
-# ROOT/usr/share/shadecheck, not the source tree the binary was built from.
+# ROOT/usr/share/shadecheck, not the source tree the binary was built from. Where a mount
+# namespace can be made, an empty tmpfs hides the source tree from the run as well.
 root=$work/root
 dpkg-deb -x "$deb" "$root"
 data=$root/usr/share/shadecheck
 cp "$data/cases/ambient/basic.toml" "$data/cases/ambient/only_installed.toml"
-mkdir "$work/cwd"
+mkdir "$work/cwd" "$work/probe"
+hide=()
+if unshare --user --map-root-user --mount mount -t tmpfs none "$work/probe" 2> /dev/null; then
+  hide=(unshare --user --map-root-user --mount sh -c 'mount -t tmpfs none "$0" && exec "$@"'
+    "$source_dir")
+  echo "the source tree is hidden from the run (an empty tmpfs over it)"
+else
+  echo "no mount namespace here: the source tree stays reachable; only_installed shows the data's origin"
+fi
 cd "$work/cwd"
 status=0
-"$root/usr/bin/shadecheck" run --filter 'ambient/*' > run.log 2>&1 || status=$?
+"${hide[@]}" "$root/usr/bin/shadecheck" run --filter 'ambient/*' > run.log 2>&1 || status=$?
 [ "$status" -eq 0 ] || { cat run.log >&2; fail "the unpacked shadecheck run exited $status"; }
 report=shadecheck-report/report.json
 [ -s "$report" ] || fail "no $report in the working folder (the default report folder)"
 for id in ambient/basic ambient/only_installed; do
   grep -q "\"$id\"" "$report" || fail "$report lacks case $id"
 done
-grep -q "PASS ambient/only_installed" run.log || fail "run.log lacks PASS ambient/only_installed"
+real_data=$(cd "$data" && pwd -P)
+grep -Fq "\"path\": \"$real_data/cases/ambient/only_installed.toml\"" "$report" ||
+  fail "$report does not name the case file under $real_data"
+grep -Eq "^PASS +ambient/only_installed " run.log || fail "run.log lacks PASS ambient/only_installed"
 echo "the unpacked shadecheck ran $(grep -c '^PASS ' run.log) ambient cases from $root"
