@@ -25,6 +25,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The output folder when no --out is given, in the working directory as the report folder is.
+constexpr const char* kDefaultOut = "shadecheck-tradeoff";
+
 // --quick measures the harness's cost on the smallest shader only (six mutants), in seconds;
 // otherwise every shader with cases is measured (about a minute per variant).
 const std::vector<std::string> kQuickCostShaders = {"flat"};
@@ -38,12 +41,6 @@ constexpr int kMaxRepetitions = 1000;
 void WarnNoGnuplot(const std::string& what) {
   std::cerr << "warning: gnuplot not found on PATH: " << what << "; install it with `"
             << tradeoff::kGnuplotInstall << "`\n";
-}
-
-fs::path DefaultOut() {
-  std::error_code error;
-  const fs::path self = fs::canonical("/proc/self/exe", error);
-  return (error ? fs::current_path() : self.parent_path()) / "tradeoff";
 }
 
 std::string Command(const TradeoffArgs& args) {
@@ -65,7 +62,7 @@ void AddTradeoffCommand(CLI::App& app, TradeoffArgs& args) {
       "tradeoff",
       "Accuracy against time: shading models against the ideal image, and the harness's own "
       "accuracy against the mutants it misses");
-  tradeoff->add_option("--out", args.out, "Output folder (default: build/tradeoff)");
+  tradeoff->add_option("--out", args.out, "Output folder (default: ./shadecheck-tradeoff)");
   tradeoff->add_flag("--quick", args.quick,
                      "Three points at 128x128 and one shader's mutation check (seconds)");
   tradeoff->add_option("--threads", args.threads, "LP_NUM_THREADS for llvmpipe (default 1)")
@@ -145,7 +142,7 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
     costs = std::move(*measured);
   }
 
-  const fs::path out = args.out.empty() ? DefaultOut() : fs::path(args.out);
+  const fs::path out = fs::path(args.out.empty() ? kDefaultOut : args.out);
   tradeoff::RunNotes notes{Command(args),
                            args.threads,
                            args.rounds,

@@ -36,12 +36,13 @@ inline constexpr const char* kWithoutShardVariables =
 /// `s` in single quotes for the shell.
 inline std::string Quote(const std::string& s) { return "'" + s + "'"; }
 
-/// Runs `ENV shadecheck ARGS` in the project root; stderr goes through `scratch_dir`.
-inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std::string& args,
-                             const std::string& env = "") {
+/// Runs `ENV shadecheck ARGS` in `working_dir`; stderr goes through `scratch_dir`.
+inline Outcome RunShadecheckIn(const std::filesystem::path& working_dir,
+                               const std::filesystem::path& scratch_dir, const std::string& args,
+                               const std::string& env = "") {
   const std::filesystem::path err = scratch_dir / "stderr.txt";
-  const std::string command = "cd " + Quote(SHADECHECK_SOURCE_DIR) +
-                              " && " + std::string(kWithoutShardVariables) +
+  const std::string command = "cd " + Quote(working_dir.string()) + " && " +
+                              std::string(kWithoutShardVariables) +
                               env + " " + Quote(SHADECHECK_BINARY) + " " + args + " 2>" +
                               Quote(err.string());
   Outcome outcome;
@@ -54,6 +55,12 @@ inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std
   outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   outcome.err = Slurp(err);
   return outcome;
+}
+
+/// Runs `ENV shadecheck ARGS` in the project root; stderr goes through `scratch_dir`.
+inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std::string& args,
+                             const std::string& env = "") {
+  return RunShadecheckIn(SHADECHECK_SOURCE_DIR, scratch_dir, args, env);
 }
 
 /// Runs `shadecheck ARGS` in the project root on a pseudo-terminal (script(1)), as a user at a
