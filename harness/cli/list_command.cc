@@ -43,7 +43,7 @@ void PrintJson(const std::vector<CaseSpec>& cases, const Expectations& expectati
     nlohmann::ordered_json entry;
     entry["id"] = spec.id;
     entry["shader"] = spec.shader;
-    entry["file"] = spec.path;
+    entry["path"] = spec.path;
     entry["expect"] = expected.status;
     if (!expected.reason.empty()) entry["reason"] = expected.reason;
     entry["informational"] = spec.informational;
@@ -62,7 +62,7 @@ void AddListCommand(CLI::App& app, ListArgs& args) {
   AddSelectionOptions(*list, args.selection);
   auto* ids = list->add_flag("--ids", args.ids, "Print the selected case ids, one per line");
   list->add_flag("--json", args.json,
-                 "Print the selected cases as JSON: id, shader, file, expect, reason, "
+                 "Print the selected cases as JSON: id, shader, path, expect, reason, "
                  "informational, description")
       ->excludes(ids);
 }

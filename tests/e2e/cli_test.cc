@@ -330,7 +330,7 @@ TEST(Cli, ListJsonDescribesEveryCaseOfTheMarkdownListing) {
   for (const auto& c : cases) {
     const std::string id = c["id"];
     EXPECT_EQ(id.substr(0, id.find('/')), c["shader"].get<std::string>());
-    EXPECT_TRUE(fs::exists(kProject / c["file"].get<std::string>())) << c["file"];
+    EXPECT_TRUE(fs::exists(kProject / c["path"].get<std::string>())) << c["path"];
     const std::string expect = c["expect"];
     ASSERT_TRUE(expect == "pass" || expect == "xfail") << id << ": " << expect;
     EXPECT_EQ(c.contains("reason"), expect == "xfail") << id;
