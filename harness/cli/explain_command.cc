@@ -17,8 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kChannelNames[] = {"r", "g", "b", "a"};
-
 std::string Number(double x) {
   char text[40];
   std::snprintf(text, sizeof text, "%.9g", x);
@@ -162,7 +160,7 @@ int RunExplainCommand(const ExplainArgs& args) {
       verdict = ok ? "inside, margin " + Number(margin) : "OUTSIDE by " + Number(-margin);
       inside = inside && ok;
     }
-    std::printf("  %-6s %-18s %-33s %-14s %s\n", kChannelNames[c],
+    std::printf("  %-6s %-18s %-33s %-14s %s\n", std::string(ChannelName(static_cast<int>(c))).c_str(),
                 Number(e.expected[static_cast<int>(c)]).c_str(), band.c_str(),
                 Number(actual).c_str(), verdict.c_str());
   }
@@ -186,7 +184,7 @@ int RunExplainCommand(const ExplainArgs& args) {
         const double actual = e.actual[c];
         const double lo = branch.band.lo[c];
         const double hi = branch.band.hi[c];
-        std::cout << " " << kChannelNames[c] << " " << BandText(lo, hi);
+        std::cout << " " << ChannelName(static_cast<int>(c)) << " " << BandText(lo, hi);
         holds =
             holds && (std::isnan(actual) ? branch.band.may_be_nan : lo <= actual && actual <= hi);
       }

@@ -16,7 +16,6 @@
 namespace shadecheck {
 namespace {
 
-constexpr int kChannels = 4;  // RGBA
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr float kExcludedError = std::numeric_limits<float>::quiet_NaN();
 

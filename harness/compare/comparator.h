@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "reference/image.h"
@@ -12,6 +13,15 @@ namespace shadecheck {
 /// harnesses; `run` judges by each pixel's band): 2^-13, 32x float's unit roundoff at 1.0 and
 /// 1/32 of an 8-bit step, room for the few ULPs each op of a lighting formula may lose.
 inline constexpr double kAbsTolerance = 1.0 / 8192.0;
+
+/// Channels per pixel of every image compared and written: R, G, B, A.
+inline constexpr int kChannels = 4;
+
+/// A channel's name in reports and on the console, "r", "g", "b", "a"; "-" for another index.
+constexpr std::string_view ChannelName(int channel) {
+  constexpr std::string_view kNames[kChannels] = {"r", "g", "b", "a"};
+  return channel >= 0 && channel < kChannels ? kNames[channel] : "-";
+}
 
 /// What to accept.
 struct CompareConfig {

@@ -44,11 +44,6 @@ std::string Cell(std::string_view text, bool number = false) {
   return std::string(number ? "<td class=\"number\">" : "<td>") + Esc(text) + "</td>";
 }
 
-std::string_view ChannelLetter(int channel) {
-  constexpr std::string_view kNames[] = {"r", "g", "b", "a"};
-  return channel >= 0 && channel < 4 ? kNames[channel] : "-";
-}
-
 // The colour class of `status`: good (pass), expected (xfail, skip: what the case files ask
 // for) or bad (what makes the run fail).
 std::string_view Tone(CaseStatus status) {
@@ -136,13 +131,13 @@ std::string Details(const ReportCase& reported, std::size_t index, const ImageSo
     html += "<tr><th>max error</th><td>" + Esc(Number(c.max_abs_error)) + "</td></tr>\n";
     if (c.max_x >= 0) {
       html += "<tr><th>at pixel</th><td>(" + std::to_string(c.max_x) + ", " +
-              std::to_string(c.max_y) + ") " + std::string(ChannelLetter(c.max_channel)) +
+              std::to_string(c.max_y) + ") " + std::string(ChannelName(c.max_channel)) +
               "</td></tr>\n";
     }
     const WorstPixel& w = c.worst;
     if (w.x >= 0) {
       html += "<tr><th>worst pixel</th><td>(" + std::to_string(w.x) + ", " + std::to_string(w.y) +
-              ") " + std::string(ChannelLetter(w.channel)) + "</td></tr>\n";
+              ") " + std::string(ChannelName(w.channel)) + "</td></tr>\n";
       html += "<tr><th>actual</th><td>" + Esc(Number(w.actual, 9)) + "</td></tr>\n";
       html += "<tr><th>expected</th><td>" + Esc(Number(w.expected, 9)) + "</td></tr>\n";
       html += "<tr><th>band</th><td>[" + Esc(Number(w.lo, 9)) + ", " + Esc(Number(w.hi, 9)) +

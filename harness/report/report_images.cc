@@ -15,7 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kChannels = 4;        // RGBA
 constexpr double kMaxByte = 255.0;  // 8-bit PNG channels
 
 // Heat-map ramp (docs/report.md): log-scaled from tolerance / 16 (black) through the tolerance

@@ -8,13 +8,6 @@
 namespace shadecheck {
 namespace {
 
-constexpr int kChannels = 4;  // RGBA
-
-std::string_view ChannelName(int channel) {
-  constexpr std::string_view kNames[kChannels] = {"r", "g", "b", "a"};
-  return kNames[channel];
-}
-
 nlohmann::ordered_json FiniteOrNull(double value) {
   if (std::isfinite(value)) {
     return value;

@@ -52,10 +52,9 @@ double Number(const Json& value, const std::string& key, double null_value = kIn
 
 int ChannelIndex(const Json& value, const std::string& key) {
   if (value.is_null()) return -1;
-  static constexpr std::string_view kNames[] = {"r", "g", "b", "a"};
   if (value.is_string()) {
-    for (int c = 0; c < 4; ++c) {
-      if (value.get<std::string>() == kNames[c]) return c;
+    for (int c = 0; c < kChannels; ++c) {
+      if (value.get<std::string>() == ChannelName(c)) return c;
     }
   }
   throw FieldError{"'" + key + "' is not \"r\", \"g\", \"b\", \"a\" or null"};
