@@ -363,6 +363,32 @@ TEST(Cli, GradeSubmissionsAfterAFilterAreNotTakenAsGlobs) {
   EXPECT_EQ(json["cases"][0]["submission"], "shaders");
 }
 
+// Every whole case file docs/cases.md shows (a toml block opening with `# cases/PATH.toml`) loads
+// as it is written there, so that a user who copies one gets a case, not an error.
+TEST(Cli, TheCaseFilesOfTheCaseDocLoad) {
+  const TempFolder scratch;
+  const std::string doc = Slurp(kProject / "docs" / "cases.md");
+  int loaded = 0;
+  for (std::size_t at = doc.find("```toml\n# cases/"); at != std::string::npos;
+       at = doc.find("```toml\n# cases/", at + 1)) {
+    const std::size_t begin = at + std::string("```toml\n").size();
+    const std::size_t end = doc.find("```", begin);
+    const std::string text = doc.substr(begin, end - begin);
+    const std::string path = text.substr(2, text.find(".toml") + 5 - 2);  // after "# "
+    const fs::path cases = scratch.root() / ("doc" + std::to_string(loaded));
+    scratch.Write(fs::relative(cases / path.substr(std::string("cases/").size()), scratch.root())
+                      .string(),
+                  text);
+    const Outcome o = Shadecheck(scratch, "list --ids --cases " + Quote(cases.string()));
+    EXPECT_EQ(o.exit_code, 0) << path << ":\n" << o.err;
+    const std::string id = path.substr(std::string("cases/").size(),
+                                       path.size() - std::string("cases/").size() - 5);
+    EXPECT_THAT(o.out, HasSubstr(id)) << path;
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 3) << "the doc's case files were not found: the test proves nothing";
+}
+
 TEST(Cli, SuiteDocIsTheOutputOfList) {
   // docs/suite.md is generated: regenerate it with `build/shadecheck list > docs/suite.md`.
   const TempFolder scratch;
