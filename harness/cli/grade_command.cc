@@ -305,16 +305,13 @@ int RunGradeCommand(const GradeArgs& args) {
   std::optional<Environment> other_environment;  // a worker's, unlike the preflight's
   std::optional<std::string> write_error;        // the first failure to write the report folder
   const std::size_t total = plan.selected.size();
-  std::size_t done = resumed ? resumed->count : 0;
-  if (done > 0) std::cout << ResumingLine(done, total) << "\n";
+  const std::size_t resumed_count = resumed ? resumed->count : 0;
+  if (resumed_count > 0) std::cout << ResumingLine(resumed_count, total) << "\n";
 
   const bool terminal = StdoutIsTerminal();
-  StatusCounts counts;
-  for (const std::optional<ReportCase>& reported : finished) {
-    if (reported) counts.Add(reported->result.status);
-  }
   // On a terminal the bar alone while workers run, each failure after it; else a line per case.
-  ProgressConsole progress(std::cout, terminal, total, done, counts);
+  // It counts the finished cases and their statuses for the last lines too.
+  ProgressConsole progress(std::cout, terminal, total, resumed_count, CountFinished(finished));
   GradeCallbacks callbacks;
   callbacks.on_environment = [&](const Environment& worker) {
     if (EnvironmentDifference(environment, worker)) other_environment = worker;
@@ -333,14 +330,12 @@ int RunGradeCommand(const GradeArgs& args) {
       }
     }
     finished[i] = std::move(reported);
-    ++done;
-    counts.Add(result.status);
     progress.Finished(result.status, terminal ? "" : CaseLine(result, CaseLineStyle::kGrade));
   };
   const GradeRun run = Grade(std::move(plans), config, callbacks);
   progress.Close();
   if (run.interrupted) {
-    std::cerr << InterruptedLine(done, total) << "\n";
+    std::cerr << InterruptedLine(progress.done(), total) << "\n";
     return kExitInterrupted;
   }
   if (other_environment) {
@@ -386,6 +381,7 @@ int RunGradeCommand(const GradeArgs& args) {
   }
   // Piped, the failures scrolled by among the passes: recap them (on a terminal they are above).
   if (!terminal) std::cout << RecapLines(report.cases, CaseLineStyle::kGrade);
+  const StatusCounts& counts = progress.counts();
   std::cout << TotalsLine(counts);
   if (*shard) std::cout << " (shard " << ShardName(**shard) << ")";
   std::cout << "\n";

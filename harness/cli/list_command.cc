@@ -77,16 +77,11 @@ int RunListCommand(const ListArgs& args) {
     std::cerr << defined.error().message << "\n";
     return kExitBadInput;
   }
-  auto expectations = LoadExpectations(CaseFolder(args.cases) / kExpectationsFileName);
+  auto expectations = ApplyCaseFolderExpectations(args.cases, suite->cases);
   if (!expectations) {
     std::cerr << expectations.error().message << "\n";
     return kExitBadInput;
   }
-  if (auto checked = CheckExpectations(*expectations, suite->cases); !checked) {
-    std::cerr << checked.error().message << "\n";
-    return kExitBadInput;
-  }
-  ApplyExpectedFailures(*expectations, suite->cases);
   if (!args.selection.empty()) {  // an empty suite lists as empty; a selection must select
     auto selected = SelectCases(std::move(suite->cases), args.selection);
     if (!selected) {

@@ -86,16 +86,11 @@ int RunRunCommand(const RunArgs& args) {
     return kExitBadInput;
   }
   Suite suite = std::move(*loaded);
-  auto expectations = LoadExpectations(CaseFolder(args.cases) / kExpectationsFileName);
+  auto expectations = ApplyCaseFolderExpectations(args.cases, suite.cases);
   if (!expectations) {
     std::cerr << expectations.error().message << "\n";
     return kExitBadInput;
   }
-  if (auto checked = CheckExpectations(*expectations, suite.cases); !checked) {
-    std::cerr << checked.error().message << "\n";
-    return kExitBadInput;
-  }
-  ApplyExpectedFailures(*expectations, suite.cases);
 
   auto selected = SelectCases(std::move(suite.cases), args.selection);
   suite.cases.clear();
@@ -181,12 +176,8 @@ int RunRunCommand(const RunArgs& args) {
   if (resumed && resumed->count > 0) {
     std::cout << ResumingLine(resumed->count, plan.selected.size()) << "\n";
   }
-  StatusCounts resumed_counts;
-  for (const std::optional<ReportCase>& reported : finished) {
-    if (reported) resumed_counts.Add(reported->result.status);
-  }
   ProgressConsole progress(std::cout, StdoutIsTerminal(), plan.selected.size(),
-                           resumed ? resumed->count : 0, resumed_counts);
+                           resumed ? resumed->count : 0, CountFinished(finished));
 
   const Compiler compiler;
   Runner runner(compiler, **renderer);

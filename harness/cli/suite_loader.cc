@@ -56,6 +56,15 @@ Result<Suite> LoadSuite(const std::string& cases, const std::vector<std::string>
   return suite;
 }
 
+Result<Expectations> ApplyCaseFolderExpectations(const std::string& cases,
+                                                 std::vector<CaseSpec>& specs) {
+  auto expectations = LoadExpectations(CaseFolder(cases) / kExpectationsFileName);
+  if (!expectations) return expectations;
+  SHADECHECK_RETURN_IF_ERROR(CheckExpectations(*expectations, specs));
+  ApplyExpectedFailures(*expectations, specs);
+  return expectations;
+}
+
 Result<void> CheckCasesDefinedAtLoad(const Suite& suite, const std::vector<CaseSpec>& cases) {
   const Compiler compiler;
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -67,8 +67,22 @@ Result<Written> WriteTemporary(const fs::path& file, std::string_view bytes) {
   return Written{temporary, file};
 }
 
-void RemoveTemporaries(const std::vector<Written>& written) {
+void RemoveTemporaries(std::span<const Written> written) {
   for (const Written& each : written) ::unlink(each.temporary.c_str());
+}
+
+// Renames each of `written` over its target, in order; a rename needs no space. If one fails, the
+// temporaries not renamed yet are removed.
+Result<void> RenameAll(std::span<const Written> written) {
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    if (::rename(written[i].temporary.c_str(), written[i].file.c_str()) != 0) {
+      const int error_number = errno;
+      RemoveTemporaries(written.subspan(i));
+      return Fail(
+          SystemError(written[i].file, "cannot rename the temporary file to it", error_number));
+    }
+  }
+  return {};
 }
 
 }  // namespace
@@ -87,8 +101,9 @@ Result<void> CreateFolder(const fs::path& dir) {
 }
 
 Result<void> WriteFileAtomically(const fs::path& file, std::string_view bytes) {
-  const FileContents one{file, std::string(bytes)};
-  return WriteFileSetAtomically(std::span(&one, 1));
+  auto temporary = WriteTemporary(file, bytes);
+  if (!temporary) return std::unexpected(temporary.error());
+  return RenameAll(std::span(&*temporary, 1));
 }
 
 Result<void> WriteFileSetAtomically(std::span<const FileContents> files) {
@@ -101,17 +116,7 @@ Result<void> WriteFileSetAtomically(std::span<const FileContents> files) {
     }
     written.push_back(std::move(*temporary));
   }
-  // Every byte is on disk now; a rename needs no space.
-  for (std::size_t i = 0; i < written.size(); ++i) {
-    if (::rename(written[i].temporary.c_str(), written[i].file.c_str()) != 0) {
-      const int error_number = errno;
-      RemoveTemporaries(
-          std::vector<Written>(written.begin() + static_cast<std::ptrdiff_t>(i), written.end()));
-      return Fail(
-          SystemError(written[i].file, "cannot rename the temporary file to it", error_number));
-    }
-  }
-  return {};
+  return RenameAll(written);  // every byte is on disk now
 }
 
 void RemoveStaleTemporaries(const fs::path& dir) {

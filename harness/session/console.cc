@@ -27,9 +27,8 @@ std::string Tag(CaseStatus status, std::size_t width) {
   return tag;
 }
 
-}  // namespace
-
-std::string CaseLine(const CaseResult& result, CaseLineStyle style) {
+// A case line's first line: the tag, the submission in grade's style, the id and the metrics.
+std::string CaseHead(const CaseResult& result, CaseLineStyle style) {
   const bool run = style == CaseLineStyle::kRun;
   std::string line = Tag(result.status, run ? kRunTagWidth : kGradeTagWidth) + " ";
   if (!run) line += result.submission + "  ";
@@ -46,6 +45,14 @@ std::string CaseLine(const CaseResult& result, CaseLineStyle style) {
       line += metrics;
     }
   }
+  return line;
+}
+
+}  // namespace
+
+std::string CaseLine(const CaseResult& result, CaseLineStyle style) {
+  const bool run = style == CaseLineStyle::kRun;
+  std::string line = CaseHead(result, style);
   const bool show_message =
       run || result.status != CaseStatus::kPass || result.matched == kFixedFormula;
   if (!result.message.empty() && show_message) {
@@ -68,16 +75,12 @@ std::string TotalsLine(const StatusCounts& counts) {
 std::string RecapLines(const std::vector<ReportCase>& cases, CaseLineStyle style) {
   std::string lines;
   for (const ReportCase& reported : cases) {
-    if (!Unexpected(reported.result.status)) continue;
-    std::string line = CaseLine(reported.result, style);
-    const std::size_t first_line_end = line.find('\n');
-    if (first_line_end != std::string::npos) {
-      // The message's first line after the metrics: one line per case.
-      const std::size_t message = line.find_first_not_of(' ', first_line_end + 1);
-      const std::size_t message_end = line.find('\n', message);
-      line = line.substr(0, first_line_end) + "  " + line.substr(message, message_end - message);
-    }
-    lines += "  " + line + "\n";
+    const CaseResult& result = reported.result;
+    if (!Unexpected(result.status)) continue;
+    lines += "  " + CaseHead(result, style);
+    // The message's first line after the metrics: one line per case.
+    if (!result.message.empty()) lines += "  " + result.message.substr(0, result.message.find('\n'));
+    lines += "\n";
   }
   if (lines.empty()) return lines;
   return "The following cases did not pass:\n" + lines;

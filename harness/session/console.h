@@ -63,6 +63,10 @@ class ProgressConsole {
   /// Erases the progress line; call before printing the session's last lines.
   void Close();
 
+  /// The cases finished so far, resumed ones included, and their statuses.
+  std::size_t done() const { return done_; }
+  const StatusCounts& counts() const { return counts_; }
+
  private:
   void Draw();
 

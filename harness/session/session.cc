@@ -53,6 +53,14 @@ Result<std::vector<CaseSpec>> SelectCases(std::vector<CaseSpec> cases,
   return cases;
 }
 
+StatusCounts CountFinished(const Finished& finished) {
+  StatusCounts counts;
+  for (const std::optional<ReportCase>& reported : finished) {
+    if (reported) counts.Add(reported->result.status);
+  }
+  return counts;
+}
+
 std::optional<std::size_t> SessionPlan::Find(const CaseKey& key) const {
   const auto found = index_of_.find(key);
   if (found == index_of_.end()) return std::nullopt;

@@ -16,6 +16,7 @@
 #include "harness/cases/case_file.h"
 #include "harness/report/journal.h"
 #include "harness/report/report.h"
+#include "harness/report/report_json.h"  // StatusCounts
 #include "harness/results/case_result.h"
 #include "harness/runner/shard.h"
 
@@ -59,6 +60,9 @@ SessionPlan PlanSession(std::vector<CaseKey> items, std::optional<Shard> shard);
 
 /// Results by position in the plan's items: the journal's when resuming, then as cases finish.
 using Finished = std::vector<std::optional<ReportCase>>;
+
+/// The statuses of the finished cases (a resumed session's journal).
+StatusCounts CountFinished(const Finished& finished);
 
 /// What a resumed session starts from.
 struct Resumed {

@@ -47,6 +47,16 @@ constexpr SuperBibleCase kCases[] = {
 class SuperBibleModelTest : public ::testing::TestWithParam<SuperBibleCase> {
  protected:
   ValueMap BaseUniforms() const { return testing::SuperBibleUniforms(GetParam().ambient); }
+  // The specular example: L = (0,0.6,0.8), no diffuse albedo, specular albedo (1, 0.5, 0.25) to
+  // the power 2.
+  ValueMap SpecularExample() const {
+    ValueMap uniforms = BaseUniforms();
+    uniforms["light_pos"] = Value::Vec3({0.0, 1.2, -0.4});
+    uniforms["diffuse_albedo"] = Value::Vec3({0.0, 0.0, 0.0});
+    uniforms["specular_albedo"] = Value::Vec3({1.0, 0.5, 0.25});
+    uniforms["specular_power"] = Value::Float(2.0);
+    return uniforms;
+  }
   Result<std::unique_ptr<ShaderModel>> Make(const ValueMap& uniforms,
                                             const ModelOptions& options = {}) const {
     return GetParam().make(uniforms, options);
@@ -83,11 +93,7 @@ TEST_P(SuperBibleModelTest, SpecularIsTheReflectedCosineToThePowerTimesTheAlbedo
   // L = (0,0.6,0.8) as above: R = reflect(-L, N) = (0,-0.6,-0.8) + 2 · 0.8 · (0,0,1)
   // = (0,-0.6,0.8); V = (0,0,1): R·V = 0.8, to the power 2 is 0.64;
   // 0.64 · (1, 0.5, 0.25) = (0.64, 0.32, 0.16), no diffuse albedo.
-  ValueMap uniforms = BaseUniforms();
-  uniforms["light_pos"] = Value::Vec3({0.0, 1.2, -0.4});
-  uniforms["diffuse_albedo"] = Value::Vec3({0.0, 0.0, 0.0});
-  uniforms["specular_albedo"] = Value::Vec3({1.0, 0.5, 0.25});
-  uniforms["specular_power"] = Value::Float(2.0);
+  const ValueMap uniforms = SpecularExample();
   const glm::dvec4 color = Shade(uniforms, InFront());
   EXPECT_NEAR(color.r, 0.64, kSuperBibleTolerance);
   EXPECT_NEAR(color.g, 0.32, kSuperBibleTolerance);
@@ -97,11 +103,7 @@ TEST_P(SuperBibleModelTest, SpecularIsTheReflectedCosineToThePowerTimesTheAlbedo
 TEST_P(SuperBibleModelTest, BandOfALitVertexOrPixelIsAFewUlpsWide) {
   // The specular example: R·V = 0.8 squared, times the albedo 1: r = 0.64, from the vertex stage
   // (gouraud) or per fragment (phong).
-  ValueMap uniforms = BaseUniforms();
-  uniforms["light_pos"] = Value::Vec3({0.0, 1.2, -0.4});
-  uniforms["diffuse_albedo"] = Value::Vec3({0.0, 0.0, 0.0});
-  uniforms["specular_albedo"] = Value::Vec3({1.0, 0.5, 0.25});
-  uniforms["specular_power"] = Value::Float(2.0);
+  const ValueMap uniforms = SpecularExample();
   const IntervalVec4 band = ShadeBand(uniforms, InFront());
   EXPECT_TRUE(Holds(band.r, 0.64));
   EXPECT_GT(band.r.Width(), 0.0);
