@@ -48,6 +48,7 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
   ShaderBinding binding;
   binding.name = file.stem().string();
   binding.path = path;
+  binding.folder = file.parent_path();
 
   for (std::string_view key : {std::string_view("vertex"), std::string_view("fragment")}) {
     auto stage = RequiredString(path, *root, key, RequiredStringWording::kBinding);

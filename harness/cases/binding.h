@@ -18,6 +18,7 @@ inline constexpr std::string_view kInitializer = "initializer";
 struct ShaderBinding {
   std::string name;           // shader name, the file's stem ("directional")
   std::string path;           // the binding file, as given
+  std::filesystem::path folder;  // the folder it is in: its suite's shaders, sources by default
   std::string vertex_file;    // stage sources, relative to the shaders folder
   std::string fragment_file;
   std::string model;          // reference model name (reference::ModelNames())

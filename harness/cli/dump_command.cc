@@ -54,9 +54,9 @@ Result<Json> DumpCase(const Suite& suite, const CaseSpec& spec, const Compiler& 
   out["id"] = spec.id;
   out["shader"] = spec.shader;
   const ShaderBinding& binding = suite.bindings.at(spec.shader);
-  auto vertex = ReadStage(FindSource(suite, binding.vertex_file).string());
+  auto vertex = ReadStage(FindSource(suite, binding, binding.vertex_file).string());
   if (!vertex) return std::unexpected(vertex.error());
-  auto fragment = ReadStage(FindSource(suite, binding.fragment_file).string());
+  auto fragment = ReadStage(FindSource(suite, binding, binding.fragment_file).string());
   if (!fragment) return std::unexpected(fragment.error());
   out["vertex_source"] = vertex->text;
   out["fragment_source"] = fragment->text;
@@ -139,12 +139,12 @@ void AddDumpCommand(CLI::App& app, DumpArgs& args) {
   CLI::App* dump = app.add_subcommand("dump", "");  // hidden: bench/piglit/README.md
   dump->group("");
   dump->add_option("case_ids", args.case_ids, "Case ids")->required();
-  dump->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  AddSuiteOptions(*dump, args.suite);
   dump->add_option("--probes", args.probes, "Probe pixels per case")->check(CLI::Range(1, 4096));
 }
 
 int RunDumpCommand(const DumpArgs& args) {
-  auto suite = LoadSuite(args.cases, {});
+  auto suite = LoadSuite(WithSuiteVariable(args.suite), {});
   if (!suite) {
     std::cerr << suite.error().message << "\n";
     return kExitBadInput;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "harness/cases/suite.h"
+
 namespace CLI {
 class App;
 }  // namespace CLI
@@ -14,7 +16,7 @@ namespace shadecheck {
 /// The options of `shadecheck dump`.
 struct DumpArgs {
   std::vector<std::string> case_ids;  // as reports print them
-  std::string cases;                  // case folder; empty: the project's cases/
+  SuiteChoice suite;                  // --suite, --cases (harness/cases/suite.h)
   int probes = 16;                    // probe pixels per case, on a grid
 };
 

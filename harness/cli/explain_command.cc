@@ -72,11 +72,11 @@ void AddExplainCommand(CLI::App& app, ExplainArgs& args) {
       "explain", "Show the reference's values and bands at one pixel beside the shader's output");
   explain->add_option("case", args.case_id, "Case id, as reports print it")->required();
   explain->add_option("--pixel", args.pixel, "X,Y with row 0 at the bottom")->required();
-  explain->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  AddSuiteOptions(*explain, args.suite);
   explain->add_option("--renderer", args.renderer, kRendererHelp)
       ->check(CLI::IsMember(RendererNames()));
   explain->add_option("--shaders", args.shaders,
-                      "Shader source folder(s), first wins (default: the project's shaders/)");
+                      "Shader source folder(s), first wins (default: the suite's shaders/)");
 }
 
 int RunExplainCommand(const ExplainArgs& args) {
@@ -87,7 +87,7 @@ int RunExplainCommand(const ExplainArgs& args) {
     std::cerr << "error: --pixel takes X,Y (two integers), not '" << args.pixel << "'\n";
     return kExitBadInput;
   }
-  auto loaded = LoadSuite(args.cases, args.shaders);
+  auto loaded = LoadSuite(WithSuiteVariable(args.suite), args.shaders);
   if (!loaded) {
     std::cerr << loaded.error().message << "\n";
     return kExitBadInput;

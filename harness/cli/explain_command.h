@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "harness/cases/suite.h"
+
 namespace CLI {
 class App;
 }  // namespace CLI
@@ -16,7 +18,7 @@ struct ExplainArgs {
   std::string case_id;               // as reports print it
   std::string pixel;                 // "X,Y", row 0 at the bottom
   std::string renderer = "osmesa";  // a name CreateRenderer knows
-  std::string cases;                 // case folder; empty: the project's cases/
+  SuiteChoice suite;                // --suite, --cases (harness/cases/suite.h)
   std::vector<std::string> shaders;  // shader folders, first wins; empty: the project's shaders/
 };
 

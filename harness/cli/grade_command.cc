@@ -111,7 +111,7 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
   CLI::App* grade = app.add_subcommand(
       "grade", "Grade submission folders (shader files by name) in isolated workers");
   grade->add_option("submissions", args.submissions, "Submission folders")->required();
-  grade->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  AddSuiteOptions(*grade, args.suite);
   AddSelectionOptions(*grade, args.selection);
   grade->add_option("--report-dir", args.report_dir, kReportDirHelp);
   grade->add_flag("--inline-images", args.inline_images, kInlineImagesHelp);
@@ -131,7 +131,8 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
   CLI::App* worker = app.add_subcommand("grade-worker", "");
   worker->group("");  // hidden: started by grade
   worker->add_option("--submission", worker_args.submission)->required();
-  worker->add_option("--cases", worker_args.cases);
+  worker->add_option("--suite", worker_args.suite.suites)->allow_extra_args(false);
+  worker->add_option("--cases", worker_args.suite.cases);
   worker->add_option("--cpu-seconds", worker_args.cpu_seconds);
   worker->add_flag("--no-feedback", worker_args.no_feedback);
   worker->add_option("--initializers", worker_args.initializers);
@@ -140,7 +141,8 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
 }
 
 int RunGradeCommand(const GradeArgs& args) {
-  auto loaded = LoadSuite(args.cases, {});
+  const SuiteChoice choice = WithSuiteVariable(args.suite);
+  auto loaded = LoadSuite(choice, {});
   if (!loaded) {
     std::cerr << loaded.error().message << "\n";
     return kExitBadInput;
@@ -161,25 +163,12 @@ int RunGradeCommand(const GradeArgs& args) {
     return kExitBadInput;
   }
 
-  const fs::path rubric_file = CaseFolder(args.cases) / kRubricFile;
-  Rubric rubric;
-  if (fs::exists(rubric_file)) {
-    // Globs are checked against every case, so that --filter does not make a rubric invalid.
-    std::vector<std::string> all_ids;
-    for (const CaseSpec& spec : all_cases) all_ids.push_back(spec.id);
-    std::vector<std::string> shaders;
-    for (const auto& [name, binding] : suite.bindings) shaders.push_back(name);
-    auto read = LoadRubric(rubric_file, all_ids, shaders);
-    if (!read) {
-      std::cerr << read.error().message << "\n";
-      return kExitBadInput;
-    }
-    rubric = std::move(*read);
-  } else {
-    rubric = OnePointEach(ids);
+  auto grading = SuiteGradingOf(suite, suite.cases);
+  if (!grading) {
+    std::cerr << grading.error().message << "\n";
+    return kExitBadInput;
   }
-  const std::map<std::string, double> points =
-      CasePoints(rubric, ids, InformationalIds(suite.cases));
+  const std::map<std::string, double>& points = grading->points;
   const auto points_of = [&points](const std::string& id) -> std::optional<double> {
     const auto found = points.find(id);
     if (found == points.end()) return std::nullopt;
@@ -251,17 +240,15 @@ int RunGradeCommand(const GradeArgs& args) {
 
   GradeConfig config;
   config.worker_binary = fs::canonical("/proc/self/exe").string();
-  config.cases = args.cases;
+  config.suite = choice;
   config.jobs = args.jobs;
   if (args.timeout > 0.0) config.timeout_seconds = args.timeout;
   // llvmpipe's threads share the cores with the other workers: one each once -j fills them.
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   config.llvmpipe_threads = std::max(1, cores / std::max(1, args.jobs));
   config.feedback = !args.no_feedback;
-  config.initializers_graded = rubric.initializers_graded;
-  for (const auto& [name, binding] : suite.bindings) {
-    config.formulas[name] = AcceptedFormulas(rubric, name);
-  }
+  config.initializers_graded = grading->initializers_graded;
+  config.formulas = grading->formulas;
   CatchInterrupts();  // the workers are stopped, finished cases are in the journal
   const auto stop = [] { return g_interrupted != 0; };
 
@@ -273,7 +260,8 @@ int RunGradeCommand(const GradeArgs& args) {
                  "machine with\n";
     return kExitBadInput;
   }
-  const std::string lecture = (ProjectDir() / "shaders").lexically_normal().string();
+  // The suite's own shaders of the check case (the lecture's, unless --suite says otherwise).
+  const std::string lecture = suite.bindings.at(check->shader).folder.string();
   const auto machine = RunPreflight(*check, lecture, config, stop);
   if (!machine) {
     if (machine.error().message == kPreflightStopped) {
@@ -393,13 +381,14 @@ int RunGradeCommand(const GradeArgs& args) {
 
 int RunGradeWorkerCommand(const GradeWorkerArgs& args) {
   ReportFatalSignalsAfterFailedAllocations();
-  const fs::path project_shaders = (ProjectDir() / "shaders").lexically_normal();
-  auto loaded = LoadSuite(args.cases, {args.submission, project_shaders.string()});
+  // The submission's files, and the suite's own for the stages it does not include.
+  auto loaded = LoadSuite(args.suite, {args.submission});
   if (!loaded) {
     std::cerr << loaded.error().message << "\n";
     return kExitBadInput;
   }
   Suite suite = std::move(*loaded);
+  suite.falls_back_to_binding_folder = true;
   std::map<std::string, const CaseSpec*> by_id;
   for (const CaseSpec& spec : suite.cases) by_id[spec.id] = &spec;
   std::vector<CaseSpec> cases;
@@ -415,7 +404,6 @@ int RunGradeWorkerCommand(const GradeWorkerArgs& args) {
   WorkerOptions options;
   options.cpu_seconds = args.cpu_seconds;
   options.feedback = !args.no_feedback;
-  options.lecture_sources = project_shaders;
   options.initializers_graded = args.initializers == "graded";
   for (const std::string& accept : args.accept) {  // SHADER=FORMULA,FORMULA
     const std::size_t equals = accept.find('=');

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/cases/suite.h"
 #include "harness/session/session.h"
 
 namespace CLI {
@@ -18,7 +19,7 @@ namespace shadecheck {
 /// The options of `shadecheck grade`.
 struct GradeArgs {
   std::vector<std::string> submissions;  // folders, as given
-  std::string cases;                     // case folder; empty: the project's cases/
+  SuiteChoice suite;                     // --suite, --cases (harness/cases/suite.h)
   CaseSelection selection;               // --filter, --exclude
   std::string report_dir;                // empty: ./shadecheck-report
   bool inline_images = false;            // report.html embeds its images
@@ -32,7 +33,7 @@ struct GradeArgs {
 /// The options of `shadecheck grade-worker` (started by grade, not by people).
 struct GradeWorkerArgs {
   std::string submission;
-  std::string cases;
+  SuiteChoice suite;  // as grade resolved it: SHADECHECK_SUITE is not read again
   double cpu_seconds = 0.0;
   bool no_feedback = false;
   std::string initializers;           // "graded", or empty: ignored

@@ -58,7 +58,7 @@ void PrintJson(const std::vector<CaseSpec>& cases, const Expectations& expectati
 void AddListCommand(CLI::App& app, ListArgs& args) {
   CLI::App* list = app.add_subcommand(
       "list", "Print the suite's shaders and cases as markdown (docs/suite.md is its output)");
-  list->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  AddSuiteOptions(*list, args.suite);
   AddSelectionOptions(*list, args.selection);
   auto* ids = list->add_flag("--ids", args.ids, "Print the selected case ids, one per line");
   list->add_flag("--json", args.json,
@@ -68,7 +68,7 @@ void AddListCommand(CLI::App& app, ListArgs& args) {
 }
 
 int RunListCommand(const ListArgs& args) {
-  auto suite = LoadSuite(args.cases, {});
+  auto suite = LoadSuite(WithSuiteVariable(args.suite), {});
   if (!suite) {
     std::cerr << suite.error().message << "\n";
     return kExitBadInput;
@@ -77,11 +77,7 @@ int RunListCommand(const ListArgs& args) {
     std::cerr << defined.error().message << "\n";
     return kExitBadInput;
   }
-  auto expectations = ApplyCaseFolderExpectations(args.cases, suite->cases);
-  if (!expectations) {
-    std::cerr << expectations.error().message << "\n";
-    return kExitBadInput;
-  }
+  const Expectations& expectations = suite->expectations;
   if (!args.selection.empty()) {  // an empty suite lists as empty; a selection must select
     auto selected = SelectCases(std::move(suite->cases), args.selection);
     if (!selected) {
@@ -96,7 +92,7 @@ int RunListCommand(const ListArgs& args) {
     return kExitPass;
   }
   if (args.json) {
-    PrintJson(*cases, *expectations);
+    PrintJson(*cases, expectations);
     return kExitPass;
   }
   const auto& bindings = suite->bindings;

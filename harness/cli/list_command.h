@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "harness/cases/suite.h"
 #include "harness/session/session.h"
 
 namespace CLI {
@@ -13,7 +14,7 @@ namespace shadecheck {
 
 /// The options of `shadecheck list`.
 struct ListArgs {
-  std::string cases;        // case folder; empty: the project's cases/
+  SuiteChoice suite;        // --suite, --cases (harness/cases/suite.h)
   CaseSelection selection;  // --filter, --exclude
   bool ids = false;         // one id per line
   bool json = false;        // a JSON array, one object per case

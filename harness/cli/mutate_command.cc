@@ -49,7 +49,7 @@ void AddMutateCommand(CLI::App& app, MutateArgs& args) {
   CLI::App* mutate = app.add_subcommand(
       "mutate", "Mutation check: run each shader's cases on mutants of it and score the kills");
   mutate->add_option("--shader", args.shader, "Only this shader (default: every one with cases)");
-  mutate->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  AddSuiteOptions(*mutate, args.suite);
   mutate->add_option("--renderer", args.renderer, kRendererHelp)
       ->check(CLI::IsMember(RendererNames()));
   mutate
@@ -64,30 +64,34 @@ void AddMutateCommand(CLI::App& app, MutateArgs& args) {
 }
 
 int RunMutateCommand(const MutateArgs& args) {
-  auto loaded = LoadSuite(args.cases, {});
+  auto loaded = LoadSuite(WithSuiteVariable(args.suite), {});
   if (!loaded) {
     std::cerr << loaded.error().message << "\n";
     return kExitBadInput;
   }
   Suite suite = std::move(*loaded);
-  const fs::path case_dir = CaseFolder(args.cases);
+  std::string case_dir;  // the case folders, for messages
+  for (const SuitePart& part : suite.parts) {
+    case_dir += (case_dir.empty() ? "" : " or ") + part.cases.string();
+  }
 
   std::vector<std::string> shaders = ShadersWithCases(suite);
   if (!args.shader.empty()) {
     if (!suite.bindings.contains(args.shader)) {
-      std::cerr << "error: unknown shader '" << args.shader << "' (no "
-                << (suite.shader_sources / (args.shader + ".toml")).string() << ")\n";
+      std::string known;
+      for (const auto& [name, binding] : suite.bindings)
+        known += (known.empty() ? "" : ", ") + name;
+      std::cerr << "error: unknown shader '" << args.shader << "' (known: " << known << ")\n";
       return kExitBadInput;
     }
     if (std::find(shaders.begin(), shaders.end(), args.shader) == shaders.end()) {
-      std::cerr << "error: shader '" << args.shader << "' has no cases under " << case_dir.string()
-                << "\n";
+      std::cerr << "error: shader '" << args.shader << "' has no cases under " << case_dir << "\n";
       return kExitBadInput;
     }
     shaders = {args.shader};
   }
   if (shaders.empty()) {
-    std::cerr << "error: no cases under " << case_dir.string() << "\n";
+    std::cerr << "error: no cases under " << case_dir << "\n";
     return kExitBadInput;
   }
 

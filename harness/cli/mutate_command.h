@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "harness/cases/suite.h"
+
 namespace CLI {
 class App;
 }  // namespace CLI
@@ -13,7 +15,7 @@ namespace shadecheck {
 struct MutateArgs {
   std::string shader;      // empty: every shader that has cases
   std::string renderer = "osmesa";  // a name CreateRenderer knows
-  std::string cases;       // case folder; empty: the project's cases/
+  SuiteChoice suite;                // --suite, --cases (harness/cases/suite.h)
   double min_score = 0.0;  // 0..1: exit 1 if a shader scores below it; 0 never fails
 };
 

@@ -43,9 +43,9 @@ std::vector<Frontend> Frontends(const std::string& frontend) {
 
 void AddRunCommand(CLI::App& app, RunArgs& args) {
   CLI::App* run = app.add_subcommand("run", "Run the case suite and write the report");
-  run->add_option("--cases", args.cases, "Case folder (default: the project's cases/)");
+  AddSuiteOptions(*run, args.suite);
   run->add_option("--shaders", args.shaders,
-                  "Take shader sources from this folder (binding files stay the project's); "
+                  "Take shader sources from this folder (binding files stay the suite's); "
                   "repeat it to fall back to later folders for files the first lacks");
   AddSelectionOptions(*run, args.selection);
   run->add_option("--report-dir", args.report_dir, kReportDirHelp);
@@ -80,17 +80,13 @@ void AddRunCommand(CLI::App& app, RunArgs& args) {
 }
 
 int RunRunCommand(const RunArgs& args) {
-  auto loaded = LoadSuite(args.cases, args.shaders);
+  auto loaded = LoadSuite(WithSuiteVariable(args.suite), args.shaders);
   if (!loaded) {
     std::cerr << loaded.error().message << "\n";
     return kExitBadInput;
   }
   Suite suite = std::move(*loaded);
-  auto expectations = ApplyCaseFolderExpectations(args.cases, suite.cases);
-  if (!expectations) {
-    std::cerr << expectations.error().message << "\n";
-    return kExitBadInput;
-  }
+  const Expectations& expectations = suite.expectations;
 
   auto selected = SelectCases(std::move(suite.cases), args.selection);
   suite.cases.clear();
@@ -214,7 +210,7 @@ int RunRunCommand(const RunArgs& args) {
   for (std::size_t i : plan.selected) {
     const CaseSpec& spec = cases[i];
     if (finished[i]) continue;
-    if (auto reason = SkipReason(*expectations, spec.id)) {
+    if (auto reason = SkipReason(expectations, spec.id)) {
       CaseResult result = CaseResultFor(spec, CaseStatus::kSkip, *reason);
       record(result, i);
       continue;

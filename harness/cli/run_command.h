@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/cases/suite.h"
 #include "harness/session/session.h"
 
 namespace CLI {
@@ -16,7 +17,7 @@ namespace shadecheck {
 
 /// The options of `shadecheck run`.
 struct RunArgs {
-  std::string cases;                 // case folder; empty: the project's cases/
+  SuiteChoice suite;                 // --suite, --cases (harness/cases/suite.h)
   std::vector<std::string> shaders;  // shader folders, first wins
   CaseSelection selection;           // --filter, --exclude
   std::string report_dir;            // empty: ./shadecheck-report

@@ -1,5 +1,5 @@
-// Loading what every subcommand starts from: the project's binding files, a case folder and the
-// shader source folders.
+// Loading what every subcommand starts from: the suite folders (the lecture's, or --suite ones)
+// with their binding files and cases, and the shader source folders.
 #pragma once
 
 #include <filesystem>
@@ -8,6 +8,7 @@
 
 #include "core/result.h"
 #include "harness/cases/expectations.h"
+#include "harness/cases/suite.h"
 #include "harness/runner/runner.h"
 #include "harness/session/session.h"
 
@@ -17,21 +18,26 @@ class App;
 
 namespace shadecheck {
 
+/// The environment variable naming suite folders (':' between them) when no --suite is given.
+inline constexpr const char* kSuiteVariable = "SHADECHECK_SUITE";
+
 /// Adds --filter and --exclude (each repeatable, one glob per use) to `command`.
 void AddSelectionOptions(CLI::App& command, CaseSelection& selection);
 
-/// The case folder a subcommand reads: `cases`, or the project's cases/ when empty.
-std::filesystem::path CaseFolder(const std::string& cases);
+/// Adds --suite (repeatable, one folder per use) and --cases to `command`.
+void AddSuiteOptions(CLI::App& command, SuiteChoice& choice);
 
-/// The project's bindings (binding files stay the project's), every case under CaseFolder(cases),
-/// unfiltered, and the shader folders: the first of `shaders` (the project's shaders/ when empty),
-/// falling back to the others in order. An error's message is what the CLI prints as it is.
-Result<Suite> LoadSuite(const std::string& cases, const std::vector<std::string>& shaders);
+/// `choice` with its suites taken from kSuiteVariable when it names none (empty entries aside).
+SuiteChoice WithSuiteVariable(SuiteChoice choice);
 
-/// The expectations file of CaseFolder(cases) (none: no expectations), checked against `specs`,
-/// with its expected failures applied to them: what run and list expect of each case.
-Result<Expectations> ApplyCaseFolderExpectations(const std::string& cases,
-                                                 std::vector<CaseSpec>& specs);
+/// Loads the suite `choice` names (docs/using.md#a-suite-of-ones-own): each suite folder's
+/// binding files (shaders/*.toml) and cases (cases/, or choice.cases for the one suite), the
+/// lecture suite when it names none. A suite whose case ids or shader names another suite also
+/// has keeps its folder's name in front of them ("NAME/"), and so do the patterns of its
+/// expectations file, which is loaded, checked against its cases and its expected failures
+/// applied. `shaders`: the folders stage sources are read from, the first that has a file (none:
+/// each binding's own folder). An error's message is what the CLI prints as it is.
+Result<Suite> LoadSuite(const SuiteChoice& choice, const std::vector<std::string>& shaders);
 
 /// CheckCasesDefined (harness/runner/definedness.h) on `cases` of `suite`, with a compiler of its
 /// own and a thread per core: the check `grade`, `run` and `list` make when they load a suite.

@@ -83,7 +83,7 @@ void AddTradeoffCommand(CLI::App& app, TradeoffArgs& args) {
 int RunTradeoffCommand(const TradeoffArgs& args) {
   // llvmpipe reads its thread count when the context is created: fix it before.
   setenv("LP_NUM_THREADS", std::to_string(args.threads).c_str(), 1);
-  auto loaded = LoadSuite("", {});
+  auto loaded = LoadSuite({}, {});
   if (!loaded) {
     std::cerr << loaded.error().message << "\n";
     return kExitBadInput;
@@ -107,7 +107,7 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
   // The shading models as intended: the corrected variants where the lecture's have a defect
   // (docs/lecture-defects.md), the lecture's elsewhere.
   const fs::path shaders = ProjectDir() / "shaders";
-  auto corrected = LoadSuite("", {(shaders / "fixed").string(), shaders.string()});
+  auto corrected = LoadSuite({}, {(shaders / "fixed").string(), shaders.string()});
   if (!corrected) {
     std::cerr << corrected.error().message << "\n";
     return kExitBadInput;

@@ -518,7 +518,8 @@ std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::str
   std::vector<std::string> command = {config.worker_binary, "grade-worker",
                                       "--submission=" + submission,
                                       "--cpu-seconds=" + FormatNumber(cpu)};
-  if (!config.cases.empty()) command.push_back("--cases=" + config.cases);
+  for (const std::string& folder : config.suite.suites) command.push_back("--suite=" + folder);
+  if (!config.suite.cases.empty()) command.push_back("--cases=" + config.suite.cases);
   if (!config.feedback) command.push_back("--no-feedback");
   if (config.initializers_graded) command.push_back("--initializers=graded");
   for (const auto& [shader, formulas] : config.formulas) {

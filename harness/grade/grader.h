@@ -49,7 +49,7 @@ std::string SubmissionIdentity(const std::string& submission);
 /// How the workers are started and limited.
 struct GradeConfig {
   std::string worker_binary;  // the shadecheck executable
-  std::string cases;          // the --cases folder the workers load (empty: the project's)
+  SuiteChoice suite;          // the suite the workers load, as grade resolved it
   int jobs = 1;               // workers running at once
   double timeout_seconds = kDefaultCaseTimeoutSeconds;
   double cpu_seconds = 0.0;  // CPU time per case (RLIMIT_CPU); 0: timeout_seconds * threads

@@ -193,4 +193,46 @@ std::string GradebookCsv(const std::vector<std::pair<std::string, Score>>& score
   return out;
 }
 
+Result<SuiteGrading> SuiteGradingOf(const Suite& suite, const std::vector<CaseSpec>& selected) {
+  SuiteGrading grading;
+  const SuitePart* initializers_from = nullptr;
+  for (const SuitePart& part : suite.parts) {
+    const std::set<std::string, std::less<>> own(part.ids.begin(), part.ids.end());
+    std::vector<CaseSpec> cases;  // the part's selected cases, by their own ids
+    for (const CaseSpec& spec : selected) {
+      if (!spec.id.starts_with(part.prefix)) continue;
+      CaseSpec local = spec;
+      local.id = spec.id.substr(part.prefix.size());
+      if (own.contains(local.id)) cases.push_back(std::move(local));
+    }
+    std::vector<std::string> ids;
+    for (const CaseSpec& spec : cases) ids.push_back(spec.id);
+    const std::filesystem::path file = part.cases / kRubricFile;
+    Rubric rubric;
+    std::error_code error;
+    if (std::filesystem::exists(file, error)) {
+      auto read = LoadRubric(file, part.ids, part.shader_names);
+      if (!read) return std::unexpected(read.error());
+      rubric = *std::move(read);
+      if (initializers_from != nullptr &&
+          rubric.initializers_graded != grading.initializers_graded) {
+        return Fail("error: " + file.string() + " and " +
+                    (initializers_from->cases / kRubricFile).string() +
+                    " disagree on `initializers`: one grade run takes one rule");
+      }
+      initializers_from = &part;
+      grading.initializers_graded = rubric.initializers_graded;
+    } else {
+      rubric = OnePointEach(ids);
+    }
+    for (const auto& [id, points] : CasePoints(rubric, ids, InformationalIds(cases))) {
+      grading.points[part.prefix + id] = points;
+    }
+    for (const std::string& shader : part.shader_names) {
+      grading.formulas[part.prefix + shader] = AcceptedFormulas(rubric, shader);
+    }
+  }
+  return grading;
+}
+
 }  // namespace shadecheck

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "harness/cases/binding.h"
+#include "harness/cases/suite.h"
 #include "core/result.h"
 #include "harness/results/case_result.h"
 
@@ -62,6 +63,21 @@ std::map<std::string, double> CasePoints(const Rubric& rubric,
 std::map<std::string, double> CasePoints(const Rubric& rubric,
                                          const std::vector<std::string>& case_ids,
                                          const std::set<std::string, std::less<>>& informational);
+
+/// What the rubrics of a run's suite give it.
+struct SuiteGrading {
+  std::map<std::string, double> points;  // CasePoints of every selected case, by id
+  // The formulas each shader accepts (AcceptedFormulas), by shader name.
+  std::map<std::string, std::vector<std::string>, std::less<>> formulas;
+  bool initializers_graded = false;  // the rubrics' `initializers` (they must agree)
+};
+
+/// Each of `suite`'s parts graded by its own rubric (PART/cases/rubric.toml, else one point per
+/// case), its globs checked against all the part's cases and shaders (before --filter, so a
+/// filter does not make a rubric invalid) and read relative to the part's prefix, its points
+/// shared among the part's cases in `selected` only. Fails on a bad rubric, or on two rubrics
+/// disagreeing on `initializers`.
+Result<SuiteGrading> SuiteGradingOf(const Suite& suite, const std::vector<CaseSpec>& selected);
 
 /// A submission's score and its cases per status.
 struct Score {

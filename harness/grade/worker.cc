@@ -55,7 +55,7 @@ std::string LocateInSubmission(const Suite& suite, const CaseSpec& spec,
   const auto binding = suite.bindings.find(spec.shader);
   if (binding == suite.bindings.end()) return message;
   for (const std::string& file : {binding->second.vertex_file, binding->second.fragment_file}) {
-    const std::filesystem::path path = suite.shader_sources / file;
+    const std::filesystem::path path = PrimarySourceFolder(suite, binding->second) / file;
     if (const int line = UniformDeclarationLine({path.string(), TextOf(path)}, match[1].str())) {
       return path.string() + ":" + std::to_string(line) + ": error: " + message;
     }
@@ -67,12 +67,12 @@ std::string LocateInSubmission(const Suite& suite, const CaseSpec& spec,
 // that the submission's program lacks or types differently, per shader.
 class InterfaceCheck {
  public:
-  InterfaceCheck(const Compiler& compiler, const Suite& suite, std::filesystem::path lecture)
-      : compiler_(compiler), suite_(suite), lecture_(std::move(lecture)) {}
+  InterfaceCheck(const Compiler& compiler, const Suite& suite, bool enabled)
+      : compiler_(compiler), suite_(suite), enabled_(enabled) {}
 
   /// What is wrong with the submission's interface of `spec`'s shader, if anything.
   std::optional<std::string> Check(const CaseSpec& spec) {
-    if (lecture_.empty()) return std::nullopt;
+    if (!enabled_) return std::nullopt;
     const auto found = checked_.find(spec.shader);
     if (found != checked_.end()) return found->second;
     std::optional<std::string>& verdict = checked_[spec.shader];
@@ -89,13 +89,13 @@ class InterfaceCheck {
       if (!compiled) return std::nullopt;
       return compiled->interface;
     };
-    const auto lecture = program(lecture_ / b.vertex_file, lecture_ / b.fragment_file);
+    const auto lecture = program(b.folder / b.vertex_file, b.folder / b.fragment_file);
     const auto submitted =
-        program(FindSource(suite_, b.vertex_file), FindSource(suite_, b.fragment_file));
+        program(FindSource(suite_, b, b.vertex_file), FindSource(suite_, b, b.fragment_file));
     if (!lecture || !submitted) return verdict;
     std::string files;
     for (const std::string& file : {b.vertex_file, b.fragment_file}) {
-      const std::filesystem::path path = suite_.shader_sources / file;
+      const std::filesystem::path path = PrimarySourceFolder(suite_, b) / file;
       if (!HasSourceEntry(path)) continue;
       files += (files.empty() ? "" : " + ") + path.string();
     }
@@ -121,7 +121,7 @@ class InterfaceCheck {
   // unused, which the compiler drops, is the submission's choice).
   bool Declares(const ShaderBinding& b, const std::string& name) const {
     for (const std::string& file : {b.vertex_file, b.fragment_file}) {
-      const std::filesystem::path path = FindSource(suite_, file);
+      const std::filesystem::path path = FindSource(suite_, b, file);
       if (UniformDeclarationLine({path.string(), TextOf(path)}, name) > 0) return true;
     }
     return false;
@@ -129,7 +129,7 @@ class InterfaceCheck {
 
   const Compiler& compiler_;
   const Suite& suite_;
-  std::filesystem::path lecture_;
+  bool enabled_;
   std::map<std::string, std::optional<std::string>, std::less<>> checked_;
 };
 
@@ -188,7 +188,7 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
                                 Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
   if (auto sent = WriteMessage(out_fd, HelloMessage(environment)); !sent) return sent;
 
-  InterfaceCheck interface(compiler, suite, options.lecture_sources);
+  InterfaceCheck interface(compiler, suite, options.interface_check);
   runner.set_initializers_graded(options.initializers_graded);
   Suite one = suite;
   one.cases.clear();  // each case runs alone in it

@@ -16,7 +16,7 @@ namespace shadecheck {
 struct WorkerOptions {
   double cpu_seconds = 0.0;               // CPU time each case may use (RLIMIT_CPU), 0 for no limit
   bool feedback = true;                   // describe failures with the closest lighting variant
-  std::filesystem::path lecture_sources;  // the lecture's shaders, for the interface check
+  bool interface_check = true;  // compare failing programs' uniforms with the suite's own shaders'
   // The formulas each shader's cases may match (harness/grade/formulas.h), by shader name; a
   // shader not listed accepts both.
   std::map<std::string, std::vector<std::string>, std::less<>> formulas;
@@ -27,9 +27,9 @@ struct WorkerOptions {
 /// hello and then one result per case to `out_fd`. Before each case it raises the process's
 /// CPU-time limit to what it has used plus options.cpu_seconds, so a shader that loops forever
 /// ends the process with SIGXCPU. A failing case whose program lacks a uniform the lecture's
-/// program of the shader has (options.lecture_sources) and its sources do not declare, or that
-/// it types differently, is an error naming it. Fails if the renderer cannot start or the pipe
-/// breaks.
+/// program of the shader has (its binding's own folder, options.interface_check) and its sources do
+/// not declare, or that it types differently, is an error naming it. Fails if the renderer cannot
+/// start or the pipe breaks.
 Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int out_fd);
 
 }  // namespace shadecheck

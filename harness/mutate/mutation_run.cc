@@ -86,9 +86,9 @@ struct Stages {
 };
 
 Result<Stages> ReadStages(const Suite& suite, const ShaderBinding& binding) {
-  auto vertex = ReadStage((suite.shader_sources / binding.vertex_file).string());
+  auto vertex = ReadStage(FindSource(suite, binding, binding.vertex_file).string());
   if (!vertex) return std::unexpected(vertex.error());
-  auto fragment = ReadStage((suite.shader_sources / binding.fragment_file).string());
+  auto fragment = ReadStage(FindSource(suite, binding, binding.fragment_file).string());
   if (!fragment) return std::unexpected(fragment.error());
   return Stages{std::move(*vertex), std::move(*fragment)};
 }
@@ -158,7 +158,8 @@ Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,
   std::vector<Suite> single_cases;
   Suite scratch_suite = original;
   scratch_suite.cases.clear();
-  scratch_suite.shader_sources = *root;
+  scratch_suite.source_folders = {*root};
+  scratch_suite.falls_back_to_binding_folder = false;
   for (const CaseSpec& spec : original.cases) {
     single_cases.push_back(scratch_suite);
     single_cases.back().cases.push_back(spec);

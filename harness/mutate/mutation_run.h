@@ -76,8 +76,8 @@ using MutantCallback = std::function<void(const MutantOutcome&)>;
 /// The shaders the cases of `suite` use, sorted by name.
 std::vector<std::string> ShadersWithCases(const Suite& suite);
 
-/// Runs `suite`'s cases of `shader` on each of `mutants` (made from the stage sources in
-/// suite.shader_sources). Fails if the shader is unknown, has no cases, its sources cannot be
+/// Runs `suite`'s cases of `shader` on each of `mutants` (made from the stage sources FindSource
+/// gives). Fails if the shader is unknown, has no cases, its sources cannot be
 /// read or scratch files written, or the original does not pass its own cases. Every Runner
 /// looks with `precision`.
 Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,

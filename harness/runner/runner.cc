@@ -183,21 +183,6 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
   return out;
 }
 
-std::filesystem::path FindSource(const Suite& suite, const std::string& file) {
-  for (const std::filesystem::path& folder : suite.fallback_sources) {
-    if (!HasSourceEntry(suite.shader_sources / file) && HasSourceEntry(folder / file)) {
-      return folder / file;
-    }
-  }
-  return suite.shader_sources / file;
-}
-
-bool HasSourceEntry(const std::filesystem::path& path) {
-  std::error_code error;
-  return std::filesystem::symlink_status(path, error).type() !=
-         std::filesystem::file_type::not_found;
-}
-
 const Runner::OwnShader& Runner::OwnShaderFor(const Suite& suite, const ShaderBinding& binding,
                                               const Program& program) {
   const auto [slot, inserted] = own_shaders_.try_emplace(binding.path);
@@ -206,7 +191,7 @@ const Runner::OwnShader& Runner::OwnShaderFor(const Suite& suite, const ShaderBi
   const std::filesystem::path folder = std::filesystem::path(binding.path).parent_path();
   const auto own_file = [&](const std::string& file) { return (folder / file).lexically_normal(); };
   const auto is_own = [&](const std::string& file) {
-    return own_file(file) == FindSource(suite, file).lexically_normal();
+    return own_file(file) == FindSource(suite, binding, file).lexically_normal();
   };
   if (program.compiled && is_own(binding.vertex_file) && is_own(binding.fragment_file)) {
     own.initializers = InitializersOf(program.compiled->interface);
@@ -252,6 +237,16 @@ std::string FrontendsName(const std::vector<Frontend>& frontends) {
   return name;
 }
 
+namespace {
+
+// A program's key among the compiled ones: the files its two stages are read from.
+std::string ProgramKey(const Suite& suite, const ShaderBinding& binding) {
+  return FindSource(suite, binding, binding.vertex_file).string() + '\n' +
+         FindSource(suite, binding, binding.fragment_file).string();
+}
+
+}  // namespace
+
 Runner::Runner(const Compiler& compiler, Renderer& renderer)
     : compiler_(compiler), renderer_(renderer) {}
 
@@ -264,11 +259,11 @@ Runner::~Runner() {
 }
 
 const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBinding& binding) {
-  auto& slot = programs_[(suite.shader_sources / binding.name).string()];
+  auto& slot = programs_[ProgramKey(suite, binding)];
   if (slot) return *slot;
   slot = std::make_unique<Program>();
-  const auto vertex = ReadStage(FindSource(suite, binding.vertex_file).string());
-  const auto fragment = ReadStage(FindSource(suite, binding.fragment_file).string());
+  const auto vertex = ReadStage(FindSource(suite, binding, binding.vertex_file).string());
+  const auto fragment = ReadStage(FindSource(suite, binding, binding.fragment_file).string());
   if (!vertex) {
     slot->compiled = std::unexpected(vertex.error());
   } else if (!fragment) {
@@ -323,7 +318,7 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
     return fail(spec.path + ": unknown shader '" + spec.shader + "'");
   }
   const ShaderBinding& binding = binding_it->second;
-  const bool compiled_before = programs_.contains((suite.shader_sources / binding.name).string());
+  const bool compiled_before = programs_.contains(ProgramKey(suite, binding));
   const auto compile_start = Clock::now();
   const Program& program = ProgramFor(suite, binding);
   if (!compiled_before) p.times.compile = Clock::now() - compile_start;

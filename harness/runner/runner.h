@@ -51,14 +51,6 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
                                          const ValueMap& quantities,
                                          const ValueMap* expected_initializers = nullptr);
 
-/// Where `file` is read from: the suite's shader folder, else the first fallback that has it
-/// (HasSourceEntry: a folder's dangling link or FIFO is its file, which ReadStage then refuses).
-std::filesystem::path FindSource(const Suite& suite, const std::string& file);
-
-/// Whether `path` names a file of any kind, a dangling or looping symbolic link included, or
-/// cannot be looked at: never a reason to take another folder's file instead. Never throws.
-bool HasSourceEntry(const std::filesystem::path& path);
-
 /// One pixel of one case, seen by the reference and the GPU (`shadecheck explain`).
 struct PixelExplanation {
   CaseResult result;  // the case's verdict as `run` gives it
@@ -178,7 +170,7 @@ class Runner {
   bool exhaustive_bands_ = false;
   std::function<bool()> cancelled_;
   bool initializers_graded_ = false;
-  std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by source folder/name
+  std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by stage files
   std::map<std::string, OwnShader, std::less<>> own_shaders_;              // by binding file
 };
 

@@ -198,9 +198,11 @@ Result<SweepResult> RunSweep(const Suite& suite, const SweepOptions& options,
     if (binding == suite.bindings.end()) {
       return Fail("tradeoff: unknown shader '" + shader + "'");
     }
-    const auto vertex = ReadStage(FindSource(suite, binding->second.vertex_file).string());
+    const auto vertex =
+        ReadStage(FindSource(suite, binding->second, binding->second.vertex_file).string());
     if (!vertex) return std::unexpected(vertex.error());
-    const auto fragment = ReadStage(FindSource(suite, binding->second.fragment_file).string());
+    const auto fragment =
+        ReadStage(FindSource(suite, binding->second, binding->second.fragment_file).string());
     if (!fragment) return std::unexpected(fragment.error());
     auto compiled = compiler.Compile(*vertex, *fragment);
     if (!compiled) return std::unexpected(compiled.error());

@@ -35,7 +35,11 @@ RunResult RunDefect(Renderer& renderer, const fs::path& file, const fs::path& so
   EXPECT_TRUE(bindings) << bindings.error().message;
   auto cases = LoadCaseFile(kProject / "cases" / file, kProject / "cases", *bindings);
   EXPECT_TRUE(cases) << cases.error().message;
-  Suite suite{*bindings, sources, std::move(fallbacks), *cases};
+  fallbacks.insert(fallbacks.begin(), sources);
+  Suite suite;
+  suite.bindings = *bindings;
+  suite.cases = *cases;
+  suite.source_folders = std::move(fallbacks);
   Runner runner(testing::TheCompiler(), renderer);
   return runner.Run(suite, nullptr);
 }

@@ -130,7 +130,7 @@ strength = 0
   ASSERT_EQ(cases->size(), 1u);
   Suite suite;
   suite.bindings = std::move(*bindings);
-  suite.shader_sources = project / "shaders";
+  suite.source_folders = {project / "shaders"};
   suite.cases = std::move(*cases);
   const std::string id = suite.cases.front().id;
   ExpectProbesFromRunsBands(scratch, suite, id, (scratch.root() / "cases").string());

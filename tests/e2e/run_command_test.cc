@@ -247,7 +247,7 @@ TEST(RunCommand, AFullDiskLeavesThePreviousReportAndTheJournalResumes) {
       "\necho $? > " + Quote((scratch.root() / "resumed.rc").string()) + "\ncp -r " +
       Quote(report.string()) + " " + Quote((scratch.root() / "resumed").string()) + "\n";
   scratch.Write("full-disk.sh", script);
-  const std::string command = std::string(testing::kWithoutShardVariables) + "unshare -m sh " +
+  const std::string command = std::string(testing::kWithoutRunVariables) + "unshare -m sh " +
                               Quote((scratch.root() / "full-disk.sh").string());
   ASSERT_EQ(std::system(command.c_str()), 0) << script;
 

@@ -35,7 +35,10 @@ RunResult RunCaseFile(Renderer& renderer, const fs::path& file, const fs::path& 
   EXPECT_TRUE(bindings) << bindings.error().message;
   auto cases = LoadCaseFile(kProject / "cases" / file, kProject / "cases", *bindings);
   EXPECT_TRUE(cases) << cases.error().message;
-  Suite suite{*bindings, sources, {}, *cases};
+  Suite suite;
+  suite.bindings = *bindings;
+  suite.cases = *cases;
+  suite.source_folders = {sources};
   Runner runner(TheCompiler(), renderer);
   return runner.Run(suite, nullptr);
 }

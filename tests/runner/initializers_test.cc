@@ -46,7 +46,10 @@ CaseResult RunDefaultMaterial(const fs::path& sources, bool graded) {
   auto cases = LoadCaseFile(kProject / "cases" / "phong" / "default_material.toml",
                             kProject / "cases", *bindings);
   EXPECT_TRUE(cases) << cases.error().message;
-  Suite suite{*bindings, sources, {kProject / "shaders"}, *cases};
+  Suite suite;
+  suite.bindings = *bindings;
+  suite.cases = *cases;
+  suite.source_folders = {sources, kProject / "shaders"};
   Runner runner(testing::TheCompiler(), testing::TheRenderer());
   runner.set_initializers_graded(graded);
   RunResult run = runner.Run(suite, nullptr);

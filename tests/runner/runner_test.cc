@@ -59,7 +59,10 @@ RunResult RunAmbient(Renderer& renderer, std::vector<Frontend> frontends) {
   auto cases =
       LoadCaseFile(kProject / "cases" / "ambient" / "basic.toml", kProject / "cases", *bindings);
   EXPECT_TRUE(cases) << cases.error().message;
-  Suite suite{*bindings, kProject / "shaders", {}, *cases};
+  Suite suite;
+  suite.bindings = *bindings;
+  suite.cases = *cases;
+  suite.source_folders = {kProject / "shaders"};
   Runner runner(testing::TheCompiler(), renderer);
   runner.set_frontends(std::move(frontends));
   return runner.Run(suite, nullptr);

@@ -27,7 +27,9 @@ const fs::path kProject = SHADECHECK_SOURCE_DIR;
 Suite TestSuite() {
   auto bindings = LoadBindings(kProject / "shaders");
   EXPECT_TRUE(bindings) << bindings.error().message;
-  Suite suite{*bindings, kProject / "shaders", {}, {}};
+  Suite suite;
+  suite.bindings = *bindings;
+  suite.source_folders = {kProject / "shaders"};
   for (const char* file :
        {"directional/elevation.toml", "defects/directional_ungated_specular.toml",
         "depth/intersecting.toml", "ambient/levels.toml"}) {

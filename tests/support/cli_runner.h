@@ -26,12 +26,13 @@ inline std::string Slurp(const std::filesystem::path& file) {
   return text.str();
 }
 
-/// `env` without the variables that choose a shard, so that the test's own environment (ctest
-/// sharded by GoogleTest, a Slurm array task) does not slice the run under test.
-inline constexpr const char* kWithoutShardVariables =
+/// `env` without the variables that choose a shard or a suite, so that the test's own environment
+/// (ctest sharded by GoogleTest, a Slurm array task, a user's SHADECHECK_SUITE) does not change
+/// the run under test.
+inline constexpr const char* kWithoutRunVariables =
     "env -u GTEST_SHARD_INDEX -u GTEST_TOTAL_SHARDS -u JOB_COMPLETION_INDEX "
     "-u SHADECHECK_TOTAL_SHARDS -u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_COUNT "
-    "-u SLURM_ARRAY_TASK_MIN -u SLURM_ARRAY_TASK_STEP ";
+    "-u SLURM_ARRAY_TASK_MIN -u SLURM_ARRAY_TASK_STEP -u SHADECHECK_SUITE ";
 
 /// `s` in single quotes for the shell.
 inline std::string Quote(const std::string& s) { return "'" + s + "'"; }
@@ -42,9 +43,8 @@ inline Outcome RunShadecheckIn(const std::filesystem::path& working_dir,
                                const std::string& env = "") {
   const std::filesystem::path err = scratch_dir / "stderr.txt";
   const std::string command = "cd " + Quote(working_dir.string()) + " && " +
-                              std::string(kWithoutShardVariables) +
-                              env + " " + Quote(SHADECHECK_BINARY) + " " + args + " 2>" +
-                              Quote(err.string());
+                              std::string(kWithoutRunVariables) + env + " " +
+                              Quote(SHADECHECK_BINARY) + " " + args + " 2>" + Quote(err.string());
   Outcome outcome;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return outcome;
@@ -67,8 +67,8 @@ inline Outcome RunShadecheck(const std::filesystem::path& scratch_dir, const std
 /// terminal does; stdout and stderr both come back in `out`.
 inline Outcome RunShadecheckOnATerminal(const std::string& args) {
   const std::string run = Quote(SHADECHECK_BINARY) + " " + args;
-  const std::string command = "cd " + Quote(SHADECHECK_SOURCE_DIR) +
-                              " && " + std::string(kWithoutShardVariables) + "TERM=xterm script -qec " +
+  const std::string command = "cd " + Quote(SHADECHECK_SOURCE_DIR) + " && " +
+                              std::string(kWithoutRunVariables) + "TERM=xterm script -qec " +
                               Quote(run) + " /dev/null";
   Outcome outcome;
   FILE* pipe = popen(command.c_str(), "r");

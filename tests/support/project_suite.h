@@ -22,7 +22,7 @@ inline Suite ProjectSuite(const std::filesystem::path& sources =
   EXPECT_TRUE(cases) << cases.error().message;
   Suite suite;
   suite.bindings = std::move(*bindings);
-  suite.shader_sources = sources;
+  suite.source_folders = {sources};
   if (cases) suite.cases = std::move(*cases);
   return suite;
 }
