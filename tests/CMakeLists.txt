@@ -60,3 +60,10 @@ if(SHADECHECK_DPKG_SHLIBDEPS)
                                     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 600)
 endif()
+
+# docs/scaling.md's Slurm array job on a real one-node Slurm (munged, slurmctld, slurmd started by
+# the test on private ports and folders), merged and compared with one run. Skipped where Slurm
+# cannot run: not root, no slurm-wlm or munge installed, or daemons that do not start.
+add_test(NAME slurm_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh
+                                  $<TARGET_FILE:shadecheck>)
+set_tests_properties(slurm_array PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77)
