@@ -32,7 +32,8 @@ shadecheck=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 unset GTEST_SHARD_INDEX GTEST_TOTAL_SHARDS JOB_COMPLETION_INDEX SHADECHECK_TOTAL_SHARDS
 unset SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_MIN SLURM_ARRAY_TASK_STEP SLURM_ARRAY_TASK_COUNT
 
-[ "$(id -u)" -eq 0 ] || skip "not root: slurmd runs jobs as their user only when it runs as root"
+[ "$(id -u)" -eq 0 ] ||
+  skip "not root: the test starts its own slurmd, which needs root to start jobs"
 PATH=$PATH:/usr/sbin:/sbin
 for tool in munged slurmctld slurmd sbatch squeue scontrol python3; do
   command -v "$tool" > /dev/null ||
@@ -106,7 +107,8 @@ free_port() {
   done
 }
 
-# MUNGE: its own key, socket, PID, seed and log files.
+# MUNGE: its own key, socket, PID, seed and log files. --force: the socket's folder is private
+# (every client here is root), which munged would otherwise refuse.
 mkdir -m 700 "$work/munge" "$work/log" "$work/state" "$work/spool"
 dd if=/dev/urandom of="$work/munge/munge.key" bs=1024 count=1 status=none
 chmod 400 "$work/munge/munge.key"
@@ -192,7 +194,7 @@ done
     "$work/log/slurmctld.log" "$work/log/slurmd.out" "$work/log/slurmd.log"
 echo "Slurm up: node $node ($cpus CPUs), slurmctld port $ctld_port, slurmd port $slurmd_port"
 
-# docs/scaling.md's array job, with a small selection of cases.
+# docs/scaling.md's array job, with a small selection of cases, naming its task in its output.
 mkdir "$work/submit"
 cd "$work/submit"
 run=$(printf '%q ' "$shadecheck" run --shard "$tasks" "${filters[@]}")
@@ -204,14 +206,14 @@ cat > shard.sbatch << EOF
 #SBATCH --time=00:10:00
 #SBATCH --output=slurm-%A_%a.out
 cd "\$SLURM_SUBMIT_DIR"
-echo "array task \$SLURM_ARRAY_TASK_ID of job \$SLURM_ARRAY_JOB_ID (\$SLURM_ARRAY_TASK_COUNT tasks) on \$SLURMD_NODENAME"
+echo "array task \$SLURM_ARRAY_TASK_ID of job \$SLURM_ARRAY_JOB_ID on \$SLURMD_NODENAME"
 ${run}--report-dir "shards/\$SLURM_ARRAY_TASK_ID"
 echo "shadecheck exited \$?"
 exit 0
 EOF
 started_at=$SECONDS
 jobid=$(sbatch --parsable shard.sbatch) || fail "sbatch refused the array job"
-jobid=${jobid%%;*}
+jobid=${jobid%%;*}  # --parsable prints ID or ID;CLUSTER
 echo "submitted array job $jobid"
 finished=''
 for _ in $(seq "$job_timeout"); do
@@ -223,48 +225,56 @@ for _ in $(seq "$job_timeout"); do
 done
 [ -n "$finished" ] || fail "array job $jobid not finished after ${job_timeout}s: ${queued-}"
 echo "array job $jobid finished in $((SECONDS - started_at))s"
-
-# Each task completed under Slurm, as task I of the array, and wrote shard I of 3.
 records=$(scontrol show job "$jobid" -o) || fail "scontrol knows no job $jobid"
+
+# The same cases as one run, outside Slurm.
 single_status=0
 "$shadecheck" run "${filters[@]}" --report-dir "$work/whole" > "$work/whole.log" 2>&1 ||
   single_status=$?
-[ "$single_status" -le 1 ] || { cat "$work/whole.log" >&2; fail "the single run exited $single_status"; }
-whole_cases=$(python3 -c 'import json, sys; print(len(json.load(open(sys.argv[1]))["cases"]))' \
-  "$work/whole/report.json")
+[ "$single_status" -le 1 ] || {
+  cat "$work/whole.log" >&2
+  fail "the single run exited $single_status"
+}
+case_count() {
+  python3 -c 'import json, sys; print(len(json.load(open(sys.argv[1]))["cases"]))' "$1"
+}
+whole_cases=$(case_count "$work/whole/report.json")
+
+# Task I completed under Slurm, said so in its output, and wrote shard I of the run's cases.
 shard_cases=0
+shards=()
 for ((i = 0; i < tasks; i++)); do
   record=$(grep -E "(^| )ArrayTaskId=$i( |$)" <<< "$records") ||
     fail "scontrol show job $jobid has no array task $i: $records"
   grep -Eq '(^| )JobState=COMPLETED( |$)' <<< "$record" ||
     fail "array task $i did not complete: $record"
   grep -Eq '(^| )ExitCode=0:0( |$)' <<< "$record" || fail "array task $i failed: $record"
-  out=$work/submit/slurm-${jobid}_$i.out
-  [ -f "$out" ] || fail "array task $i wrote no $(basename "$out")"
-  grep -Fxq "array task $i of job $jobid ($tasks tasks) on $node" "$out" ||
-    fail "$(basename "$out") does not come from array task $i: $(cat "$out")"
+  out=slurm-${jobid}_$i.out
+  [ -f "$out" ] || fail "array task $i wrote no $out"
+  grep -Fxq "array task $i of job $jobid on $node" "$out" ||
+    fail "$out does not come from array task $i: $(cat "$out")"
   grep -Fxq "shadecheck exited $single_status" "$out" ||
-    fail "array task $i's shadecheck did not exit $single_status as the single run did: $(cat "$out")"
-  report=$work/submit/shards/$i/report.json
-  [ -s "$report" ] || fail "array task $i wrote no shards/$i/report.json: $(cat "$out")"
-  shard=$(python3 -c 'import json, sys; r = json.load(open(sys.argv[1])); s = r["shard"]
-print(s["index"], s["total"], s["run_cases"], len(r["cases"]))' "$report") ||
-    fail "shards/$i/report.json has no shard"
-  read -r index total of_run cases <<< "$shard"
-  [ "$index $total" = "$i $tasks" ] ||
-    fail "shards/$i/report.json is shard $index of $total, not $i of $tasks"
+    fail "task $i's shadecheck did not exit $single_status as the single run: $(cat "$out")"
+  report=shards/$i/report.json
+  [ -s "$report" ] || fail "array task $i wrote no $report: $(cat "$out")"
+  shard=$(python3 -c 'import json, sys; s = json.load(open(sys.argv[1]))["shard"]
+print(s["index"], s["total"], s["run_cases"])' "$report") || fail "$report has no shard"
+  read -r index total of_run <<< "$shard"
+  [ "$index $total" = "$i $tasks" ] || fail "$report is shard $index of $total, not $i of $tasks"
   [ "$of_run" -eq "$whole_cases" ] ||
-    fail "shard $i counts $of_run cases in the run, the single run has $whole_cases"
+    fail "$report counts $of_run cases in the run, the single run has $whole_cases"
+  cases=$(case_count "$report")
   [ "$cases" -ge 1 ] || fail "shard $i ran no case"
   shard_cases=$((shard_cases + cases))
+  shards+=("shards/$i")
   echo "array task $i: COMPLETED, shard $index/$total, $cases of $of_run cases"
 done
 [ "$shard_cases" -eq "$whole_cases" ] ||
   fail "the shards ran $shard_cases cases together, the single run $whole_cases"
 
-# Merged, the shards are the single run.
+# Merged, the shards are the single run: the same files, each byte for byte.
 merge_status=0
-"$shadecheck" merge shards/0 shards/1 shards/2 --report-dir "$work/merged" > "$work/merge.log" 2>&1 ||
+"$shadecheck" merge "${shards[@]}" --report-dir "$work/merged" > "$work/merge.log" 2>&1 ||
   merge_status=$?
 [ "$merge_status" -eq "$single_status" ] || {
   cat "$work/merge.log" >&2
@@ -277,4 +287,5 @@ images=$(find "$work/whole" -name '*.png' | wc -l)
 [ "$images" -ge 1 ] || fail "the single run wrote no image"
 diff -r --exclude=journal.jsonl "$work/whole" "$work/merged" ||
   fail "the merged report differs from the single run's"
-echo "merged shards of $tasks array tasks = the single run: $whole_cases cases, $images images, byte for byte"
+echo "the merged shards of $tasks array tasks equal the single run, byte for byte:" \
+  "$whole_cases cases, $images images"
