@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/cli_runner.h"
+#include "tests/support/suite_folder.h"
 #include "tests/support/temp_folder.h"
 
 namespace shadecheck {
@@ -22,34 +23,14 @@ namespace fs = std::filesystem;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using testing::Outcome;
+using testing::Replaced;
 using testing::Slurp;
 
 const fs::path kProject = SHADECHECK_SOURCE_DIR;
 
-// `text` with every `from` replaced by `to`.
-std::string Replaced(std::string text, const std::string& from, const std::string& to) {
-  for (std::size_t at = 0; (at = text.find(from, at)) != std::string::npos; at += to.size()) {
-    text.replace(at, from.size(), to);
-  }
-  return text;
-}
-
-// A suite folder `name` under `scratch`: the lecture's directional shader renamed `sun` (its
-// stages and binding file), with two of the lecture's directional cases as its own.
+// A suite folder of the lecture's directional shader renamed `sun`, with two cases.
 fs::path SunSuite(const TempFolder& scratch, const std::string& name) {
-  const fs::path root = scratch.root() / name;
-  for (const char* stage : {"vert", "frag"}) {
-    scratch.Write(name + "/shaders/sun." + stage,
-                  Slurp(kProject / "shaders" / (std::string("directional.") + stage)));
-  }
-  scratch.Write(name + "/shaders/sun.toml",
-                Replaced(Slurp(kProject / "shaders/directional.toml"), "\"directional.", "\"sun."));
-  for (const char* id : {"head_on", "backlit"}) {
-    scratch.Write(name + "/cases/sun/" + id + ".toml",
-                  Replaced(Slurp(kProject / "cases/directional" / (std::string(id) + ".toml")),
-                           "shader = \"directional\"", "shader = \"sun\""));
-  }
-  return root;
+  return testing::DirectionalSuite(scratch, name, "sun");
 }
 
 Outcome Shadecheck(const TempFolder& scratch, const std::string& args,
@@ -123,20 +104,7 @@ TEST(Suites, IdsThatWouldCollideKeepTheirSuitesNameAndTheOthersDoNot) {
   SunSuite(scratch, "alpha");
   const fs::path beta = SunSuite(scratch, "beta");
   // A third suite whose ids and shader are its own: its ids stay as they are.
-  SunSuite(scratch, "gamma");
-  fs::rename(scratch.root() / "gamma/cases/sun", scratch.root() / "gamma/cases/moon");
-  for (const char* id : {"head_on", "backlit"}) {
-    const fs::path file = scratch.root() / "gamma/cases/moon" / (std::string(id) + ".toml");
-    const std::string text = Replaced(Slurp(file), "shader = \"sun\"", "shader = \"moon\"");
-    std::ofstream(file) << text;
-  }
-  for (const char* stage : {"vert", "frag"}) {
-    fs::rename(scratch.root() / "gamma/shaders" / (std::string("sun.") + stage),
-               scratch.root() / "gamma/shaders" / (std::string("moon.") + stage));
-  }
-  scratch.Write("gamma/shaders/moon.toml",
-                Replaced(Slurp(scratch.root() / "gamma/shaders/sun.toml"), "\"sun.", "\"moon."));
-  fs::remove(scratch.root() / "gamma/shaders/sun.toml");
+  testing::DirectionalSuite(scratch, "gamma", "moon");
   // beta's shader is wrong: only beta's cases may fail, so sources are read per suite.
   scratch.Write("beta/shaders/sun.frag",
                 Replaced(Slurp(beta / "shaders/sun.frag"), "max(0.0, dot(Normal, LightDirection))",
@@ -205,6 +173,27 @@ TEST(Suites, GradeScoresASuiteByItsOwnRubricAndFillsInTheStagesASubmissionLacks)
   EXPECT_EQ(report["grades"][0]["possible"], 6);
   EXPECT_THAT(CasesOf(scratch.root() / "out"),
               ElementsAre("sun/backlit sun fail", "sun/head_on sun pass"));
+}
+
+TEST(Suites, EachSuitesRubricScoresItsOwnCasesOnly) {
+  const TempFolder scratch;
+  const fs::path alpha = SunSuite(scratch, "alpha");
+  SunSuite(scratch, "beta");
+  // alpha's glob would match beta's cases too if rubrics were read over the combined ids.
+  scratch.Write("alpha/cases/rubric.toml", "[points]\n\"*\" = 6\n");
+  scratch.Write("sub/sun.frag",
+                Replaced(Slurp(alpha / "shaders/sun.frag"), "max(0.0, dot(Normal, LightDirection))",
+                         "dot(Normal, LightDirection)"));
+  const Outcome graded =
+      Shadecheck(scratch, "grade sub --suite alpha --suite beta --report-dir out");
+  EXPECT_EQ(graded.exit_code, 1) << graded.out << graded.err;
+  const nlohmann::json report = nlohmann::json::parse(Slurp(scratch.root() / "out/report.json"));
+  ASSERT_EQ(report["grades"].size(), 1u);
+  EXPECT_EQ(report["grades"][0]["possible"], 8);  // alpha's 6, beta's one point per case
+  EXPECT_EQ(report["grades"][0]["score"], 4);     // head_on of each: 3 + 1
+  EXPECT_THAT(CasesOf(scratch.root() / "out"),
+              ElementsAre("alpha/sun/backlit alpha/sun fail", "alpha/sun/head_on alpha/sun pass",
+                          "beta/sun/backlit beta/sun fail", "beta/sun/head_on beta/sun pass"));
 }
 
 }  // namespace

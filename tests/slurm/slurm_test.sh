@@ -31,6 +31,7 @@ shadecheck=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 # The shard must come from Slurm alone: no variable of the caller may name one.
 unset GTEST_SHARD_INDEX GTEST_TOTAL_SHARDS JOB_COMPLETION_INDEX SHADECHECK_TOTAL_SHARDS
 unset SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_MIN SLURM_ARRAY_TASK_STEP SLURM_ARRAY_TASK_COUNT
+unset SHADECHECK_SUITE  # the lecture suite
 
 [ "$(id -u)" -eq 0 ] ||
   skip "not root: the test starts its own slurmd, which needs root to start jobs"

@@ -1,0 +1,48 @@
+// Suite folders of one's own (--suite, docs/using.md) made for a test from the lecture's files.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "tests/support/cli_runner.h"
+#include "tests/support/temp_folder.h"
+
+namespace shadecheck::testing {
+
+/// `text` with every `from` replaced by `to`.
+inline std::string Replaced(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = 0; (at = text.find(from, at)) != std::string::npos; at += to.size()) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+/// A suite folder `name` under `scratch`: the lecture's directional shader renamed `shader` (its
+/// stages and binding file), with the lecture's directional cases `head_on` and `backlit` as its
+/// own. Returns the folder.
+inline std::filesystem::path DirectionalSuite(const TempFolder& scratch, const std::string& name,
+                                              const std::string& shader = "sun") {
+  const std::filesystem::path project = SHADECHECK_SOURCE_DIR;
+  for (const char* stage : {"vert", "frag"}) {
+    scratch.Write(name + "/shaders/" + shader + "." + stage,
+                  Slurp(project / "shaders" / (std::string("directional.") + stage)));
+  }
+  scratch.Write(name + "/shaders/" + shader + ".toml",
+                Replaced(Slurp(project / "shaders/directional.toml"), "\"directional.",
+                         "\"" + shader + "."));
+  for (const char* id : {"head_on", "backlit"}) {
+    scratch.Write(name + "/cases/" + shader + "/" + id + ".toml",
+                  Replaced(Slurp(project / "cases/directional" / (std::string(id) + ".toml")),
+                           "shader = \"directional\"", "shader = \"" + shader + "\""));
+  }
+  return scratch.root() / name;
+}
+
+/// The lecture's directional fragment stage with its diffuse clamp dropped: backlit pixels differ.
+inline std::string UnclampedDirectionalFragment() {
+  const std::filesystem::path project = SHADECHECK_SOURCE_DIR;
+  return Replaced(Slurp(project / "shaders/directional.frag"),
+                  "max(0.0, dot(Normal, LightDirection))", "dot(Normal, LightDirection)");
+}
+
+}  // namespace shadecheck::testing
