@@ -6,8 +6,33 @@ install(TARGETS shadecheck RUNTIME DESTINATION bin)
 # corrected variants (shaders/fixed/, read by tradeoff), cases with expectations and rubric.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/cases
         DESTINATION share/shadecheck)
+# Example suites of one's own (examples/*/, docs/using.md), for --suite and shadecheck_add_tests.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples DESTINATION share/shadecheck)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION share/doc/shadecheck)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION share/doc/shadecheck)
+
+# The CMake package: find_package(shadecheck CONFIG) gives shadecheck::shadecheck and
+# shadecheck_add_tests() (cmake/shadecheckConfig.cmake.in, docs/using.md). PREFIX/lib/cmake/NAME
+# is one of the places find_package searches under each prefix; the config finds the binary and
+# the data relative to itself, so a moved prefix works too.
+include(CMakePackageConfigHelpers)
+set(SHADECHECK_INSTALL_BINDIR bin)
+set(SHADECHECK_INSTALL_DATADIR share/shadecheck)
+set(SHADECHECK_INSTALL_CMAKEDIR lib/cmake/shadecheck)
+configure_package_config_file(
+  ${PROJECT_SOURCE_DIR}/cmake/shadecheckConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/shadecheckConfig.cmake
+  INSTALL_DESTINATION ${SHADECHECK_INSTALL_CMAKEDIR}
+  PATH_VARS SHADECHECK_INSTALL_BINDIR SHADECHECK_INSTALL_DATADIR)
+# Only an executable: any architecture's project may use it (no CMAKE_SIZEOF_VOID_P check).
+write_basic_package_version_file(
+  ${PROJECT_BINARY_DIR}/shadecheckConfigVersion.cmake COMPATIBILITY SameMinorVersion
+  ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/shadecheckConfig.cmake
+              ${PROJECT_BINARY_DIR}/shadecheckConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/shadecheckAddTests.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/shadecheckDiscoverTests.cmake
+        DESTINATION ${SHADECHECK_INSTALL_CMAKEDIR})
 
 # Installing needs only the shadecheck binary: cpack (and `make install`) then package what is
 # built instead of building every test and benchmark first (the package test runs from ctest).
