@@ -60,3 +60,11 @@ if(SHADECHECK_DPKG_SHLIBDEPS)
                                     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 600)
 endif()
+
+# The CMake package (find_package(shadecheck), shadecheck_add_tests) used by a project outside the
+# tree: installed into a temporary prefix, which is moved, and tests/package/consumer built and
+# its ctest run against it (one test per case of the installed examples suite).
+add_test(NAME package_cmake_consumer
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/cmake_consumer_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(package_cmake_consumer PROPERTIES LABELS package TIMEOUT 600)

@@ -31,13 +31,21 @@ for package in libosmesa6 libpng16-16 libtomlplusplus3 libstdc++6 libc6; do
   grep -Fxq "$package" <<< "$names" || fail "Depends lacks $package"
 done
 
-# The file list: the binary, the lecture suite with its binding files and rubric, the docs.
+# The file list: the binary, the lecture suite with its binding files and rubric, the docs, the
+# example suite and the CMake package (find_package(shadecheck), docs/using.md).
 list=$(dpkg-deb -c "$deb" | awk '{print $NF}')
 for file in ./usr/bin/shadecheck ./usr/share/shadecheck/shaders/ambient.vert \
   ./usr/share/shadecheck/shaders/ambient.frag ./usr/share/shadecheck/shaders/ambient.toml \
   ./usr/share/shadecheck/shaders/fixed/ ./usr/share/shadecheck/cases/ambient/basic.toml \
   ./usr/share/shadecheck/cases/rubric.toml ./usr/share/doc/shadecheck/README.md \
-  ./usr/share/doc/shadecheck/report.md; do
+  ./usr/share/doc/shadecheck/report.md ./usr/share/doc/shadecheck/using.md \
+  ./usr/share/shadecheck/examples/shading-basics/README.md \
+  ./usr/share/shadecheck/examples/shading-basics/shaders/glossy.toml \
+  ./usr/share/shadecheck/examples/shading-basics/cases/sun/head_on.toml \
+  ./usr/lib/cmake/shadecheck/shadecheckConfig.cmake \
+  ./usr/lib/cmake/shadecheck/shadecheckConfigVersion.cmake \
+  ./usr/lib/cmake/shadecheck/shadecheckAddTests.cmake \
+  ./usr/lib/cmake/shadecheck/shadecheckDiscoverTests.cmake; do
   grep -Fxq "$file" <<< "$list" || fail "the package lacks $file"
 done
 [ "$(grep -c '^\./usr/share/shadecheck/shaders/[a-z_]*\.vert$' <<< "$list")" -ge 10 ] ||
