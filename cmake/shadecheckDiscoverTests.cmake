@@ -17,8 +17,8 @@ include("${SHADECHECK_ARGS_FILE}")
 
 _shadecheck_list_cases()
 if(NOT _shadecheck_result STREQUAL "0")
-  message(FATAL_ERROR "shadecheck list found no usable cases in ${_shadecheck_suite} "
-                      "(${_shadecheck_result}):\n${_shadecheck_error}")
+  message(FATAL_ERROR "`shadecheck list` of the suite ${_shadecheck_suite} failed "
+                      "(exit ${_shadecheck_result}):\n${_shadecheck_error}")
 endif()
 string(JSON count ERROR_VARIABLE json_error LENGTH "${_shadecheck_json}")
 if(json_error)
