@@ -81,3 +81,15 @@ grep -Fq "\"path\": \"$real_data/cases/ambient/only_installed.toml\"" "$report" 
   fail "$report does not name the case file under $real_data"
 grep -Eq "^PASS +ambient/only_installed " run.log || fail "run.log lacks PASS ambient/only_installed"
 echo "the unpacked shadecheck ran $(grep -c '^PASS ' run.log) ambient cases from $root"
+
+# The CMake package of the unpacked root: found under ROOT/usr, it names the unpacked binary,
+# which lists the unpacked example suite (tests/package/cmake_consumer_test.sh runs the cases).
+cmake -S "$source_dir/tests/package/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$root/usr" \
+  > "$work/consumer.log" 2>&1 && cmake --build "$work/consumer" >> "$work/consumer.log" 2>&1 ||
+  { cat "$work/consumer.log" >&2; fail "the consumer project does not build against $root/usr"; }
+consumer_tests=$(ctest --test-dir "$work/consumer" -N | sed -n 's/^ *Test *#[0-9]*: //p')
+grep -q '^suite:sun/head_on$' <<< "$consumer_tests" ||
+  fail "the consumer built against the unpacked root has no test suite:sun/head_on: $consumer_tests"
+grep -Fq "$root/usr/bin/shadecheck" "$work/consumer/shadecheck_tests_1_tests.cmake" ||
+  fail "the consumer's tests do not run $root/usr/bin/shadecheck"
+echo "the unpacked CMake package gave $(wc -l <<< "$consumer_tests") tests"
