@@ -39,7 +39,8 @@ if cmake -S "$consumer_src" -B "$work/bad" -DCMAKE_PREFIX_PATH="$prefix" \
   -DCONSUMER_SUITE="$missing" > "$work/bad.log" 2>&1; then
   fail "configuring with a missing SUITE folder succeeded"
 fi
-grep -Fq "SUITE folder $missing does not exist" "$work/bad.log" ||
+# (CMake wraps a message's lines at spaces.)
+tr -s ' \n' '  ' < "$work/bad.log" | grep -Fq "SUITE folder $missing does not exist" ||
   { cat "$work/bad.log" >&2; fail "the configure error does not name $missing"; }
 
 # The consumer: the suite as shipped, and again with the wrong glossy.frag in front.
@@ -86,7 +87,7 @@ for shader in sun glossy; do
   labelled=$(test_names -L "^$shader\$")
   [ -n "$labelled" ] || fail "ctest -L $shader selects nothing"
   want=$(while read -r name; do
-    [ "$(shader_of "${name#*:}")" = "$shader" ] && echo "$name"
+    if [ "$(shader_of "${name#*:}")" = "$shader" ]; then echo "$name"; fi
   done <<< "$names" | sort)
   [ "$labelled" = "$want" ] || fail "ctest -L $shader selects $labelled, not $want"
 done
@@ -98,7 +99,7 @@ ctest -j2 --output-on-failure > "$work/ctest.log" 2>&1 || status=$?
 [ "$status" -ne 0 ] || { cat "$work/ctest.log" >&2; fail "ctest passed with the wrong glossy.frag"; }
 failed=$(sed -n 's/^[[:space:]]*[0-9]* - \(.*\) (Failed)$/\1/p' "$work/ctest.log" | sort)
 want_failed=$(while read -r name; do
-  [[ $name == mine:* ]] && [ "$(shader_of "${name#mine:}")" = glossy ] && echo "$name"
+  if [[ $name == mine:* ]] && [ "$(shader_of "${name#mine:}")" = glossy ]; then echo "$name"; fi
 done <<< "$names" | sort)
 [ -n "$want_failed" ] || fail "the suite has no glossy case"
 [ "$failed" = "$want_failed" ] ||
