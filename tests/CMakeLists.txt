@@ -68,3 +68,10 @@ add_test(NAME package_cmake_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/cmake_consumer_test.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(package_cmake_consumer PROPERTIES LABELS package TIMEOUT 600)
+
+# docs/scaling.md's Slurm array job on a real one-node Slurm (munged, slurmctld, slurmd started by
+# the test on private ports and folders), merged and compared with one run. Skipped where Slurm
+# cannot run: not root, no slurm-wlm or munge installed, or daemons that do not start.
+add_test(NAME slurm_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh
+                                  $<TARGET_FILE:shadecheck>)
+set_tests_properties(slurm_array PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77)
