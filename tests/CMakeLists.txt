@@ -61,6 +61,14 @@ if(SHADECHECK_DPKG_SHLIBDEPS)
   set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 600)
 endif()
 
+# The CMake package (find_package(shadecheck), shadecheck_add_tests) used by a project outside the
+# tree: installed into a temporary prefix, which is moved, and tests/package/consumer built and
+# its ctest run against it (one test per case of the installed examples suite).
+add_test(NAME package_cmake_consumer
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/cmake_consumer_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(package_cmake_consumer PROPERTIES LABELS package TIMEOUT 600)
+
 # docs/scaling.md's Slurm array job on a real one-node Slurm (munged, slurmctld, slurmd started by
 # the test on private ports and folders), merged and compared with one run. Skipped where Slurm
 # cannot run: not root, no slurm-wlm or munge installed, or daemons that do not start.
