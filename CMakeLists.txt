@@ -26,6 +26,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)  # golden images (harness/golden)
 # The GL back ends: OSMesa (Mesa before 25.1) and EGL; each is built when its package is there.
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL IMPORTED_TARGET egl)

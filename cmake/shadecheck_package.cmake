@@ -47,8 +47,8 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # shadecheck_VERSION_ARCH.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION devel)
-# What the binary links, found by dpkg-shlibdeps: toml++, libpng, zlib, libstdc++, glibc (glslang
-# and SPIRV-Tools are static libraries in Debian 12). OSMesa is opened at run time (dlopen), so
+# What the binary links, found by dpkg-shlibdeps: toml++, libpng, OpenEXR, zlib, libstdc++, glibc
+# (glslang and SPIRV-Tools are static libraries in Debian 12). OSMesa is opened at run time (dlopen), so
 # dpkg-shlibdeps cannot see it: it is named here.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6")

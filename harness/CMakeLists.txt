@@ -37,9 +37,14 @@ shadecheck_module(shadecheck_report report)
 target_link_libraries(shadecheck_report PUBLIC shadecheck_results nlohmann_json::nlohmann_json
                                         PRIVATE PNG::PNG)
 
+# Golden images of shaders no formula describes: OpenEXR, float RGBA (docs/cases.md).
+shadecheck_module(shadecheck_golden golden)
+target_link_libraries(shadecheck_golden PUBLIC shadecheck_cases PRIVATE OpenEXR::OpenEXR)
+
 shadecheck_module(shadecheck_runner runner)
 target_link_libraries(shadecheck_runner PUBLIC shadecheck_cases shadecheck_compile
-                                               shadecheck_render shadecheck_results)
+                                               shadecheck_render shadecheck_results
+                                        PRIVATE shadecheck_golden)
 
 # CSV as RFC 4180 writes it: the gradebook and the tradeoff's tables.
 shadecheck_module(shadecheck_csv csv)

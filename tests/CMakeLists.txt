@@ -29,6 +29,7 @@ shadecheck_test(csv shadecheck_csv)
 shadecheck_test(tradeoff shadecheck_tradeoff)
 shadecheck_test(grade shadecheck_grade)
 shadecheck_test(session shadecheck_session)
+shadecheck_test(golden shadecheck_golden OpenEXR::OpenEXR)
 
 # The CLI tests run the real binary.
 target_compile_definitions(e2e_tests PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")

@@ -59,14 +59,17 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
     (key == "vertex" ? binding.vertex_file : binding.fragment_file) = stage->first;
   }
 
-  auto model = RequiredString(path, *root, "model", RequiredStringWording::kBinding);
-  if (!model) return std::unexpected(model.error());
-  const std::vector<std::string_view> models = reference::ModelNames();
-  if (std::find(models.begin(), models.end(), model->first) == models.end()) {
-    return Fail(At(model->second,
-                   "unknown model '" + model->first + "' (known: " + JoinNames(models) + ")"));
+  // No model: a shader no formula describes, whose cases are golden (docs/cases.md).
+  if (root->contains("model")) {
+    auto model = RequiredString(path, *root, "model", RequiredStringWording::kBinding);
+    if (!model) return std::unexpected(model.error());
+    const std::vector<std::string_view> models = reference::ModelNames();
+    if (std::find(models.begin(), models.end(), model->first) == models.end()) {
+      return Fail(At(model->second,
+                     "unknown model '" + model->first + "' (known: " + JoinNames(models) + ")"));
+    }
+    binding.model = model->first;
   }
-  binding.model = model->first;
 
   auto attributes = OptionalTable(path, *root, "attributes");
   if (!attributes) return std::unexpected(attributes.error());

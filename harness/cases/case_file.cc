@@ -28,7 +28,7 @@ constexpr double kMinUpSine = 1e-9;     // |view x up| / |up| below this counts 
 constexpr std::string_view kTopKeys[] = {"shader", "description", "ambient",   "image",  "camera",
                                          "model",  "quad",        "object",    "light",  "material",
                                          "depth",  "raster",      "reference", "expect", "uniforms",
-                                         "sweep",  "fog",         "points"};
+                                         "sweep",  "fog",         "points",    "golden"};
 constexpr std::string_view kImageKeys[] = {"width", "height", "clear_color"};
 constexpr std::string_view kCameraKeys[] = {"projection", "eye",         "target", "up",
                                             "fov_y",      "half_height", "near",   "far"};
@@ -43,6 +43,7 @@ constexpr std::string_view kMaterialKeys[] = {"shininess", "strength"};
 constexpr std::string_view kDepthKeys[] = {"test", "clear"};
 constexpr std::string_view kRasterKeys[] = {"provoking_vertex"};
 constexpr std::string_view kExpectKeys[] = {"status", "reason", "pixels"};
+constexpr std::string_view kGoldenKeys[] = {"abs", "rel", "rmse", "share_over"};
 
 // The sweepable tables of a case file and their keys; [uniforms] takes its keys from the
 // binding, [[object]] holds [model] and [quad] per object, [reference] and [expect] are per file.
@@ -50,10 +51,10 @@ struct SectionSchema {
   std::string_view name;
   std::span<const std::string_view> keys;
 };
-constexpr SectionSchema kSections[] = {{"image", kImageKeys}, {"camera", kCameraKeys},
-                                       {"model", kModelKeys}, {"quad", kQuadKeys},
-                                       {"light", kLightKeys}, {"material", kMaterialKeys},
-                                       {"depth", kDepthKeys}, {"raster", kRasterKeys}};
+constexpr SectionSchema kSections[] = {
+    {"image", kImageKeys}, {"camera", kCameraKeys}, {"model", kModelKeys},
+    {"quad", kQuadKeys},   {"light", kLightKeys},   {"material", kMaterialKeys},
+    {"depth", kDepthKeys}, {"raster", kRasterKeys}, {"golden", kGoldenKeys}};
 // The tables of one [[object]], each like its top-level namesake.
 constexpr SectionSchema kObjectSections[] = {{"model", kModelKeys}, {"quad", kQuadKeys}};
 
@@ -71,7 +72,11 @@ constexpr Choice<LightSpace> kLightSpaces[] = {
     {"world", LightSpace::kWorld}, {"object", LightSpace::kObject}, {"eye", LightSpace::kEye}};
 constexpr Choice<ProvokingVertex> kProvokingVertices[] = {{"last", ProvokingVertex::kLast},
                                                           {"first", ProvokingVertex::kFirst}};
-constexpr Choice<bool> kExpectStatuses[] = {{"pass", false}, {"xfail", true}};
+// What [expect] status a case has: judged by its formula, expected to fail, or golden.
+enum class ExpectStatus { kPass, kXfail, kGolden };
+constexpr Choice<ExpectStatus> kExpectStatuses[] = {{"pass", ExpectStatus::kPass},
+                                                    {"xfail", ExpectStatus::kXfail},
+                                                    {"golden", ExpectStatus::kGolden}};
 constexpr Choice<PixelExpectation> kPixelExpectations[] = {
     {"any", PixelExpectation::kAny},
     {"defined", PixelExpectation::kDefined},
@@ -195,6 +200,27 @@ Result<void> ReadMaterial(const Section& s, Material* m) {
 Result<void> ReadDepth(const Section& s, Scene* scene) {
   SHADECHECK_RETURN_IF_ERROR(ReadBool(s, "test", &scene->depth_test));
   return ReadNumber(s, "clear", kUnitInterval, &scene->clear_depth);
+}
+
+// [golden]: a golden case's tolerance; only golden cases have one.
+Result<void> ReadGolden(const Section& s, CaseSpec* spec) {
+  GoldenTolerance& t = spec->golden_tolerance;
+  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "abs", kNonNegative, &t.abs));
+  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "rel", kNonNegative, &t.rel));
+  double rmse = -1.0;
+  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "rmse", kNonNegative, &rmse));
+  if (rmse >= 0.0) t.rmse = rmse;
+  SHADECHECK_RETURN_IF_ERROR(ReadNumber(s, "share_over", kUnitInterval, &t.share_over));
+  if (!spec->golden) {
+    for (std::string_view key : kGoldenKeys) {
+      if (const std::optional<Field> f = s.Get(key)) {
+        return Fail(
+            At(f->pos, "golden." + std::string(key) +
+                           " needs expect.status = \"golden\" (docs/cases.md#golden-images)"));
+      }
+    }
+  }
+  return {};
 }
 
 Result<void> ReadRaster(const Section& s, Scene* scene) {
@@ -349,6 +375,7 @@ Result<void> ReadCase(const CaseInput& in, const Overrides& overrides, CaseSpec*
   SHADECHECK_RETURN_IF_ERROR(ReadMaterial(SectionOf(in, "material", overrides), &scene.material));
   SHADECHECK_RETURN_IF_ERROR(ReadDepth(SectionOf(in, "depth", overrides), &scene));
   SHADECHECK_RETURN_IF_ERROR(ReadRaster(SectionOf(in, "raster", overrides), &scene));
+  SHADECHECK_RETURN_IF_ERROR(ReadGolden(SectionOf(in, "golden", overrides), out));
 
   if (in.lights == nullptr) {
     Light light;
@@ -548,7 +575,10 @@ Result<void> ReadReference(const std::string& path, const toml::table& table, Ca
 
 // [expect]: whether the case is expected to fail, and why.
 Result<void> ReadExpect(const Section& s, CaseSpec* spec) {
-  SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "status", kExpectStatuses, &spec->expect_xfail));
+  ExpectStatus status = ExpectStatus::kPass;
+  SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "status", kExpectStatuses, &status));
+  spec->expect_xfail = status == ExpectStatus::kXfail;
+  spec->golden = status == ExpectStatus::kGolden;
   SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "pixels", kPixelExpectations, &spec->expect_pixels));
   const std::optional<Field> reason = s.Get("reason");
   if (!spec->expect_xfail) {
@@ -716,6 +746,11 @@ Result<std::vector<CaseSpec>> LoadCaseFile(
               *expect != nullptr ? PosIn(in.path, (*expect)->source()) : FileStart(in.path),
               nullptr),
       &spec));
+  if (in.binding->model.empty() && !spec.golden) {
+    return Fail(At(spec.where, "shader '" + spec.shader +
+                                   "' has no model in its binding file: its cases must be golden "
+                                   "([expect] status = \"golden\", docs/cases.md#golden-images)"));
+  }
 
   auto name = CaseName(file, root, spec.shader, in.path);
   if (!name) return std::unexpected(name.error());
@@ -747,6 +782,14 @@ Result<std::vector<CaseSpec>> LoadCaseFile(
     cases.push_back(std::move(expanded));
   }
   return cases;
+}
+
+std::filesystem::path GoldenImagePath(const CaseSpec& spec) {
+  std::filesystem::path file = spec.path;
+  std::string name = file.stem().string();
+  const std::size_t bracket = spec.id.find('[');
+  if (bracket != std::string::npos) name += spec.id.substr(bracket);
+  return file.parent_path() / (name + ".golden.exr");
 }
 
 std::set<std::string, std::less<>> InformationalIds(const std::vector<CaseSpec>& cases) {

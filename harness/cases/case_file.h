@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -32,6 +33,17 @@ enum class PixelExpectation {
   kUndefined,  // some pixel undefined, flagged
 };
 
+/// How far a golden case's output may stray from its recorded image ([golden], docs/cases.md):
+/// a pixel is over when a channel differs by more than abs + rel * |golden|; the case passes when
+/// at most share_over of its pixels are over and, if given, the RMSE over every channel of every
+/// pixel is at most rmse. All zero: the same image, bit for bit but for the sign of zero.
+struct GoldenTolerance {
+  double abs = 0.0;
+  double rel = 0.0;
+  std::optional<double> rmse;
+  double share_over = 0.0;
+};
+
 /// One runnable case: a sweep expands one file into several.
 struct CaseSpec {
   std::string id;           // "directional/backlit" or "directional/backlit[material.shininess=8]"
@@ -51,7 +63,14 @@ struct CaseSpec {
   // pixel (harness/runner/definedness.h).
   bool informational = false;
   SourcePos informational_where;  // its `points` key
+  // [expect] status = "golden": judged against the image `run --record` stored, not a formula.
+  bool golden = false;
+  GoldenTolerance golden_tolerance;
 };
+
+/// Where a golden case's image is stored: beside its case file, named after the file and, for a
+/// sweep, its parameters: `head_on.golden.exr`, `sweep[material.shininess=8].golden.exr`.
+std::filesystem::path GoldenImagePath(const CaseSpec& spec);
 
 /// The [reference] option the runner consumes itself ("first" or "last", validated on load): the
 /// provoking-vertex convention the reference assumes, which may differ from [raster]'s.

@@ -50,6 +50,7 @@ std::string Unsupported(const CaseSpec& spec) {
 
 Result<Json> DumpCase(const Suite& suite, const CaseSpec& spec, const Compiler& compiler,
                       int probes) {
+  if (spec.golden) return Fail("error: " + spec.id + " is a golden case: it has no reference");
   Json out;
   out["id"] = spec.id;
   out["shader"] = spec.shader;

@@ -52,6 +52,9 @@ void AddRunCommand(CLI::App& app, RunArgs& args) {
   run->add_flag("--inline-images", args.inline_images, kInlineImagesHelp);
   run->add_flag("--all-images", args.all_images,
                 "Write expected, actual and heat-map images of every case, not only failing ones");
+  run->add_flag("--record", args.record,
+                "Store each golden case's image (beside its case file) before judging it: "
+                "docs/cases.md#golden-images");
   run->add_flag("--strict", args.strict,
                 "Fail pixels whose value GLSL leaves undefined (pow(0, 0), normalize(0), ...)");
   run->add_option("--renderer", args.renderer, kRendererHelp)
@@ -179,6 +182,7 @@ int RunRunCommand(const RunArgs& args) {
   Runner runner(compiler, **renderer);
   runner.set_keep_images(args.all_images);
   runner.set_strict(args.strict);
+  runner.set_record_golden(args.record);
   runner.set_frontends(frontends);
   runner.set_threads(threads);
   runner.set_exhaustive_bands(args.all_bands);

@@ -24,6 +24,7 @@ struct RunArgs {
   bool inline_images = false;        // report.html embeds its images
   bool all_images = false;
   bool strict = false;
+  bool record = false;               // store golden cases' images (docs/cases.md#golden-images)
   bool resume = false;               // continue the journal in report_dir
   std::string baseline;              // an earlier report.json to compare with
   std::optional<std::string> shard;  // "I/N" or "N" (index from the environment)

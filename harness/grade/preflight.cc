@@ -15,7 +15,8 @@ std::int64_t Cost(const CaseSpec& spec) {
 const CaseSpec* Cheapest(const std::vector<CaseSpec>& cases) {
   const CaseSpec* best = nullptr;
   for (const CaseSpec& spec : cases) {
-    if (spec.expect_xfail || spec.scene.objects.empty()) continue;
+    // A golden case checks the image recorded on some machine, not this machine's GL.
+    if (spec.expect_xfail || spec.golden || spec.scene.objects.empty()) continue;
     if (best == nullptr || Cost(spec) < Cost(*best)) best = &spec;
   }
   return best;

@@ -151,7 +151,8 @@ struct Judged {
 Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
                        const WorkerOptions& options) {
   std::vector<CaseFormula> formulas;
-  if (const auto binding = one.bindings.find(spec.shader); binding != one.bindings.end()) {
+  if (const auto binding = one.bindings.find(spec.shader);
+      binding != one.bindings.end() && !spec.golden) {  // a golden case has no formula
     formulas = FormulasFor(spec, binding->second, AcceptedFor(options, spec.shader));
   }
   if (formulas.empty()) formulas.push_back({std::string(kLectureFormula), {}, spec});
@@ -209,7 +210,7 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
         result.actual.clear();
       }
     }
-    if (options.feedback && result.status == CaseStatus::kFail) {
+    if (options.feedback && result.status == CaseStatus::kFail && !spec.golden) {
       if (auto described = DescribeFailure(runner, one, spec, result)) {
         result.message = result.message.empty() ? *described : result.message + "; " + *described;
       }

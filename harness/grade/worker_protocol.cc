@@ -135,6 +135,7 @@ json ResultMessage(const CaseResult& r) {
       {"matched", r.matched},
       {"corrections", r.corrections},
       {"notes", r.notes},
+      {"golden", r.golden},
       {"depth_ties", r.depth_ties},
       {"size", {r.width, r.height}},
       {"expected", Floats(r.expected)},
@@ -172,6 +173,7 @@ Result<CaseResult> ParseResult(const json& message) {
     r.matched = j.at("matched");
     r.corrections = j.at("corrections").get<std::vector<std::string>>();
     r.notes = j.at("notes").get<std::vector<std::string>>();
+    r.golden = j.at("golden");
     r.depth_ties = j.at("depth_ties");
     r.width = j.at("size").at(0);
     r.height = j.at("size").at(1);

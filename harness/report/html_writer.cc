@@ -96,7 +96,10 @@ std::string Row(const ReportCase& reported, std::size_t index) {
   // Under grade, which accepted formula a pass matched (docs/grading.md#accepted-formulas).
   const std::string matched =
       r.matched.empty() ? "" : " <span class=\"matched\">(" + Esc(r.matched) + ")</span>";
-  row += "<td class=\"status\">" + status + matched + "</td>";
+  // A golden case says "same as before", not "correct" (docs/cases.md#golden-images).
+  const std::string golden =
+      r.golden ? " <span class=\"golden\" title=\"" + Esc(r.message) + "\">(golden)</span>" : "";
+  row += "<td class=\"status\">" + status + matched + golden + "</td>";
   if (r.comparison) {
     const CompareResult& c = *r.comparison;
     row += Cell(Number(c.max_abs_error, 3), true) + Cell(std::to_string(c.over_tolerance), true) +

@@ -62,7 +62,11 @@ std::string TestCase(const ReportCase& reported) {
   std::string xml = "    <testcase" + XmlAttribute("name", result.id) +
                     XmlAttribute("classname", result.shader) + XmlAttribute("time", kCaseTime);
   switch (result.status) {
-    case CaseStatus::kPass:
+    case CaseStatus::kPass:  // a golden pass says what it is: "same as before", not "correct"
+      if (result.golden) {
+        return xml + ">\n      <system-out>" + EscapeMarkup(result.message) +
+               "</system-out>\n    </testcase>\n";
+      }
       return xml + "/>\n";
     case CaseStatus::kSkip:
       return xml + ">\n      <skipped" + XmlAttribute("message", result.message) +

@@ -131,6 +131,7 @@ nlohmann::ordered_json CaseJson(const ReportCase& reported) {
   if (!result.corrections.empty()) json["corrections"] = result.corrections;
   if (!result.notes.empty()) json["notes"] = result.notes;
   if (result.retried) json["retried"] = true;
+  if (result.golden) json["golden"] = true;
   if (!result.comparison.has_value() && result.status != CaseStatus::kPass &&
       result.status != CaseStatus::kFail && result.status != CaseStatus::kXfail) {
     json["message"] = result.message;

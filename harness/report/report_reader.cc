@@ -149,6 +149,12 @@ ReportCase CaseFromJsonOrThrow(const Json& json) {
     }
     r.retried = json.at("retried").get<bool>();
   }
+  if (json.contains("golden")) {
+    if (!json.at("golden").is_boolean()) {
+      throw FieldError{"case '" + r.id + "': golden is not true or false"};
+    }
+    r.golden = json.at("golden").get<bool>();
+  }
   if (json.contains("points")) {
     const Json& points = json.at("points");
     if (!points.is_number()) throw FieldError{"case '" + r.id + "': points is not a number"};

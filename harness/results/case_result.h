@@ -112,6 +112,9 @@ struct CaseResult {
                         // count and first positions of the disagreeing pixels; else empty
   bool retried =
       false;  // grade: run again in a fresh worker after a signal the grader did not send
+  // Judged against its recorded golden image (docs/cases.md#golden-images): "same as before",
+  // not "correct".
+  bool golden = false;
   std::optional<CompareResult> comparison;  // present for kPass, kXfail, kFail and kDisagree
   // Grade: the accepted formula the output lies in ("lecture", "fixed"; docs/grading.md), with
   // the corrections the fixed one makes ("renormalize_normal"); empty when none or under run.

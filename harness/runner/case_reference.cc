@@ -39,7 +39,10 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
     out.state.provoking_first = value == "first";
   }
   Result<reference::EffectSet> effects = Fail("no effects");
-  if (build.effects) {
+  if (spec.golden) {  // no formula: the recorded image is the reference, the scene draws alone
+    effects = reference::EffectSet{};
+    if (spec.scene.depth_test) effects->Add(reference::Effect::kDepthTest);
+  } else if (build.effects) {
     effects = reference::ImplementedEffects(binding.model);
     if (!effects) return std::unexpected(effects.error());
     *effects = (*effects & *build.effects) - reference::EffectSet{reference::Effect::kDepthTest};
@@ -65,9 +68,11 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
     for (const auto& [name, value] : quantities) {
       uniforms->reference["scene." + name] = value.RoundedToFloat();
     }
-    auto model = reference::MakeModel(binding.model, uniforms->reference, options, model_effects);
-    if (!model) return Fail(LocateModelError(spec, binding, model.error().message));
-    out.models.push_back(std::move(*model));
+    if (!spec.golden) {
+      auto model = reference::MakeModel(binding.model, uniforms->reference, options, model_effects);
+      if (!model) return Fail(LocateModelError(spec, binding, model.error().message));
+      out.models.push_back(std::move(*model));
+    }
     out.meshes.push_back(BuildMesh(object.quad));
     out.reference_uniforms.push_back(std::move(uniforms->reference));
     out.program_uniforms.push_back(std::move(uniforms->program));

@@ -28,7 +28,7 @@ struct CaseReference {
   reference::DrawState state;        // bands on; depth test and provoking vertex as the case says
   std::vector<std::string> effects;  // the case's effect names, for the report
   std::vector<Mesh> meshes;          // one per object
-  std::vector<std::unique_ptr<reference::ShaderModel>> models;  // one per object
+  std::vector<std::unique_ptr<reference::ShaderModel>> models;  // one per object; none if golden
   std::vector<ValueMap> reference_uniforms;  // one per object: what the model read (explain)
   std::vector<ValueMap> program_uniforms;    // one per object: what the GPU is given
   // Uniforms kept at their initialisers that the program initialises otherwise than

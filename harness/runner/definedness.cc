@@ -33,7 +33,8 @@ SourcePos Culprit(const ShaderBinding& binding, const ShaderInterface& interface
 std::optional<std::string> CheckCase(const ShaderBinding& binding,
                                      const Result<CompiledProgram>& program, const CaseSpec& spec) {
   // A case whose reference cannot be built is the run's to report (an error of that case).
-  if (spec.informational || !program) return std::nullopt;
+  // A golden case's band is its recorded image's: defined wherever it is.
+  if (spec.informational || spec.golden || !program) return std::nullopt;
   auto built = BuildCaseReference(binding, program->interface, spec);
   if (!built) return std::nullopt;
   auto defined = CaseIsDefined(*built, spec);
@@ -90,7 +91,8 @@ Result<void> CheckCasesDefined(const Suite& suite, const Compiler& compiler,
   std::map<std::string, Result<CompiledProgram>, std::less<>> programs;
   for (const CaseSpec& spec : cases) {
     const auto binding = suite.bindings.find(spec.shader);
-    if (spec.informational || programs.contains(spec.shader) || binding == suite.bindings.end()) {
+    if (spec.informational || spec.golden || programs.contains(spec.shader) ||
+        binding == suite.bindings.end()) {
       continue;
     }
     const std::filesystem::path own = std::filesystem::path(binding->second.path).parent_path();

@@ -1,6 +1,7 @@
 #include "harness/runner/runner.h"
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
@@ -8,6 +9,8 @@
 
 #include "harness/compare/precision.h"
 #include "harness/compare/verdict_diff.h"
+#include "harness/cases/toml_fields.h"
+#include "harness/golden/golden_image.h"
 #include "harness/runner/case_reference.h"
 #include "harness/runner/definedness.h"
 #include "reference/rasterizer.h"
@@ -239,6 +242,23 @@ std::string FrontendsName(const std::vector<Frontend>& frontends) {
 
 namespace {
 
+// A golden case's verdict from its comparison: at most share_over of its pixels over, its RMSE
+// within the case's, if it gives one; `message` says how far it strays either way.
+bool GoldenVerdict(const CaseSpec& spec, const CompareResult& comparison, double rmse,
+                   std::string& message) {
+  const GoldenTolerance& tolerance = spec.golden_tolerance;
+  const auto allowed = static_cast<std::int64_t>(
+      std::floor(tolerance.share_over * static_cast<double>(comparison.compared)));
+  const bool within_rmse = !tolerance.rmse || rmse <= *tolerance.rmse;
+  const bool passed = comparison.over_tolerance <= allowed && within_rmse;
+  message = "golden image " + GoldenImagePath(spec).string() + " (same as before, not checked " +
+            "against a formula): " + std::to_string(comparison.over_tolerance) + " of " +
+            std::to_string(comparison.compared) + " pixels over (at most " +
+            std::to_string(allowed) + "), RMSE " + FormatNumber(rmse) +
+            (tolerance.rmse ? " (at most " + FormatNumber(*tolerance.rmse) + ")" : "");
+  return passed;
+}
+
 // A program's key among the compiled ones: the files its two stages are read from.
 std::string ProgramKey(const Suite& suite, const ShaderBinding& binding) {
   return FindSource(suite, binding, binding.vertex_file).string() + '\n' +
@@ -296,6 +316,8 @@ struct Runner::PreparedCase {
   // The images compared (CompareImages), on the reference's thread once both images exist.
   std::optional<CompareResult> comparison;
   std::optional<CompareResult> other_comparison;  // with `other`
+  double golden_rmse = 0.0;                       // a golden case's RMSE against its image
+  bool golden_recorded = false;                   // its image was recorded by this run
   StageTimes times;
 };
 
@@ -372,6 +394,12 @@ bool Runner::ChecksCheaply() const {
 
 void Runner::ComputeReference(PreparedCase& p) const {
   const auto start = Clock::now();
+  if (p.spec->golden) {
+    p.expected = GoldenExpected(p);
+    p.times.reference += Clock::now() - start;
+    CompareImages(p);
+    return;
+  }
   reference::DrawState state = p.case_reference.state;
   if (ChecksCheaply() && p.actual) state.actual = &*p.actual;
   p.expected = [&]() -> Result<reference::ReferenceImage> {
@@ -383,6 +411,21 @@ void Runner::ComputeReference(PreparedCase& p) const {
   }();
   p.times.reference += Clock::now() - start;
   CompareImages(p);
+}
+
+Result<reference::ReferenceImage> Runner::GoldenExpected(PreparedCase& p) const {
+  const CaseSpec& spec = *p.spec;
+  const std::filesystem::path path = GoldenImagePath(spec);
+  if (record_golden_) {
+    if (!p.actual) return std::unexpected(p.actual.error());
+    SHADECHECK_RETURN_IF_ERROR(
+        WriteGoldenImage(path, GoldenImage{spec.scene.width, spec.scene.height, *p.actual}));
+    p.golden_recorded = true;
+  }
+  auto golden = ReadGoldenImage(path);
+  if (!golden) return Fail(At(spec.where, golden.error().message));
+  if (p.actual) p.golden_rmse = GoldenRmse(*golden, *p.actual);
+  return GoldenReference(spec, *golden);
 }
 
 void Runner::CompareImages(PreparedCase& p) const {
@@ -446,7 +489,13 @@ CaseResult Runner::Finish(PreparedCase& p) {
     return result;
   }
   bool passed = result.comparison->passed;
-  if (passed) {
+  if (spec.golden) {
+    result.golden = true;
+    passed = GoldenVerdict(spec, *result.comparison, p.golden_rmse, result.message);
+    if (p.golden_recorded) {
+      result.notes.push_back("recorded its golden image " + GoldenImagePath(spec).string());
+    }
+  } else if (passed) {
     if (auto unmet = UnmetPixelExpectation(spec.expect_pixels, *result.comparison)) {
       passed = false;
       result.message = *unmet;
@@ -465,7 +514,7 @@ CaseResult Runner::Finish(PreparedCase& p) {
     result.status = CaseStatus::kDisagree;
     result.message = DisagreementMessage(frontends_, *disagreement);
   }
-  result.notes = std::move(p.notes);
+  result.notes.insert(result.notes.end(), p.notes.begin(), p.notes.end());
   const std::vector<ChangedInitializer>& changed = p.case_reference.changed_initializers;
   if (initializers_graded_ && !changed.empty() &&
       (result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail)) {
@@ -492,6 +541,10 @@ CaseResult Runner::Finish(PreparedCase& p) {
 }
 
 Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spec, int x, int y) {
+  if (spec.golden) {
+    return Fail("error: " + spec.id + " is a golden case: no formula to explain; its report's " +
+                "images show where the output differs from " + GoldenImagePath(spec).string());
+  }
   if (x < 0 || y < 0 || x >= spec.scene.width || y >= spec.scene.height) {
     return Fail("pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside case " +
                 spec.id + "'s " + std::to_string(spec.scene.width) + " x " +

@@ -112,6 +112,10 @@ class Runner {
   /// tests the binding's shader's value, and CaseResult::notes says what differs.
   void set_initializers_graded(bool graded) { initializers_graded_ = graded; }
 
+  /// Store each golden case's rendered image as its golden image before judging it against it
+  /// (`run --record`, docs/cases.md#golden-images).
+  void set_record_golden(bool record) { record_golden_ = record; }
+
   /// Make pixels whose value GLSL leaves undefined fail (`run --strict`, a lint for graders).
   void set_strict(bool strict) { compare_config_.strict = strict; }
 
@@ -156,6 +160,8 @@ class Runner {
   std::unique_ptr<PreparedCase> Prepare(const Suite& suite, const CaseSpec& spec);
   void ComputeReference(PreparedCase& prepared) const;  // then CompareImages, if rendered
   void CompareImages(PreparedCase& prepared) const;
+  // A golden case's reference: its recorded image (recorded first with set_record_golden).
+  Result<reference::ReferenceImage> GoldenExpected(PreparedCase& prepared) const;
   bool ChecksCheaply() const;
   void Render(PreparedCase& prepared);
   CaseResult Finish(PreparedCase& prepared);
@@ -168,6 +174,7 @@ class Runner {
   HarnessPrecision precision_;
   int threads_ = 1;
   bool exhaustive_bands_ = false;
+  bool record_golden_ = false;
   std::function<bool()> cancelled_;
   bool initializers_graded_ = false;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by stage files

@@ -1176,7 +1176,7 @@ TEST_F(CaseFileTest, ReasonWithoutXfailIsAnError) {
 
 TEST_F(CaseFileTest, UnknownExpectStatusIsAnError) {
   EXPECT_EQ(ErrorOf("shader = \"directional\"\n[expect]\nstatus = \"fail\"\n"),
-            ":3:10: expect.status must be \"pass\" or \"xfail\", not \"fail\"");
+            ":3:10: expect.status must be \"pass\", \"xfail\" or \"golden\", not \"fail\"");
 }
 
 TEST_F(CaseFileTest, UnknownKeyInExpectIsAnError) {

@@ -15,6 +15,7 @@
 
 #include "tests/support/broken_shaders.h"
 #include "tests/support/cli_runner.h"
+#include "tests/support/suite_folder.h"
 #include "tests/support/temp_folder.h"
 
 namespace shadecheck {
@@ -145,6 +146,17 @@ TEST_F(ReportSchemas, GradeShardsAndTheirMergeMatch) {
             1);
   EXPECT_EQ(Statuses("graded"), (std::set<std::string>{"pass", "fail", "missing"}));
   for (const char* dir : {"g0", "g1", "graded"}) ExpectValidReports(Folder(dir));
+}
+
+TEST_F(ReportSchemas, GoldenReportsMatch) {
+  const fs::path suite = testing::GoldenSuite(scratch_, "golden-suite");
+  const std::string with_suite = " --suite " + Quote(suite.string());
+  ASSERT_EQ(Shadecheck("run --record" + with_suite + ReportDir("recorded")).exit_code, 0);
+  scratch_.Write("golden-suite/shaders/toon.frag", testing::UnclampedDirectionalFragment());
+  ASSERT_EQ(Shadecheck("run" + with_suite + ReportDir("changed")).exit_code, 1);
+  EXPECT_EQ(Statuses("recorded"), std::set<std::string>{"pass"});
+  EXPECT_EQ(Statuses("changed"), (std::set<std::string>{"pass", "fail"}));
+  for (const char* dir : {"recorded", "changed"}) ExpectValidReports(Folder(dir));
 }
 
 TEST_F(ReportSchemas, JsonSchemaRejectsABrokenReport) {

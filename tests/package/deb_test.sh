@@ -27,7 +27,7 @@ info=$(dpkg-deb -I "$deb")
 depends=$(sed -n 's/^ Depends: //p' <<< "$info")
 echo "Depends: $depends"
 names=$(sed -e 's/ ([^)]*)//g' -e 's/, /\n/g' <<< "$depends")  # one package name a line
-for package in libosmesa6 libpng16-16 libtomlplusplus3 libstdc++6 libc6; do
+for package in libosmesa6 libpng16-16 libtomlplusplus3 libopenexr-3-1-30 libstdc++6 libc6; do
   grep -Fxq "$package" <<< "$names" || fail "Depends lacks $package"
 done
 

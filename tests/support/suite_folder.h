@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "tests/support/cli_runner.h"
@@ -36,6 +37,21 @@ inline std::filesystem::path DirectionalSuite(const TempFolder& scratch, const s
                            "shader = \"directional\"", "shader = \"" + shader + "\""));
   }
   return scratch.root() / name;
+}
+
+/// DirectionalSuite with its shader `toon` given no model (a shader no formula describes) and
+/// its two cases golden (docs/cases.md#golden-images), nothing recorded yet.
+inline std::filesystem::path GoldenSuite(const TempFolder& scratch, const std::string& name) {
+  const std::filesystem::path root = DirectionalSuite(scratch, name, "toon");
+  const std::filesystem::path binding = root / "shaders/toon.toml";
+  const std::string without_model = Replaced(Slurp(binding), "model = \"directional\"\n", "");
+  std::ofstream(binding) << without_model;
+  for (const char* id : {"head_on", "backlit"}) {
+    const std::filesystem::path file = root / "cases/toon" / (std::string(id) + ".toml");
+    const std::string text = Slurp(file) + "\n[expect]\nstatus = \"golden\"\n";
+    std::ofstream(file) << text;
+  }
+  return root;
 }
 
 /// The lecture's directional fragment stage with its diffuse clamp dropped: backlit pixels differ.
