@@ -17,6 +17,11 @@ std::filesystem::path PrimarySourceFolder(const Suite& suite, const ShaderBindin
   return suite.source_folders.empty() ? binding.folder : suite.source_folders.front();
 }
 
+std::string_view OwnShadersOwner(const Suite& suite) {
+  const bool lecture = suite.parts.size() == 1 && suite.parts.front().name.empty();
+  return lecture || suite.parts.empty() ? "the lecture's" : "the suite's";
+}
+
 bool HasSourceEntry(const std::filesystem::path& path) {
   std::error_code error;
   return std::filesystem::symlink_status(path, error).type() !=

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "harness/cases/binding.h"
@@ -56,6 +57,10 @@ std::filesystem::path FindSource(const Suite& suite, const ShaderBinding& bindin
 /// The folder whose files are the ones under test for `binding`: suite.source_folders' first
 /// (a submission), or the binding's own folder.
 std::filesystem::path PrimarySourceFolder(const Suite& suite, const ShaderBinding& binding);
+
+/// How messages name the owner of the shaders the binding files come with: "the lecture's" for
+/// the lecture suite (also with --cases), "the suite's" for suite folders of one's own.
+std::string_view OwnShadersOwner(const Suite& suite);
 
 /// Whether `path` names a directory entry of any kind, even a dangling link.
 bool HasSourceEntry(const std::filesystem::path& path);

@@ -256,8 +256,8 @@ int RunGradeCommand(const GradeArgs& args) {
   // If that fails the fault is the machine's, and nobody is charged (docs/grading.md).
   const CaseSpec* check = PreflightCase(suite.cases, all_cases);
   if (check == nullptr) {
-    std::cerr << "error: no case the lecture's shaders are expected to pass, to check this "
-                 "machine with\n";
+    std::cerr << "error: no case " << OwnShadersOwner(suite)
+              << " shaders are expected to pass, to check this machine with\n";
     return kExitBadInput;
   }
   // The suite's own shaders of the check case (the lecture's, unless --suite says otherwise).
@@ -275,8 +275,8 @@ int RunGradeCommand(const GradeArgs& args) {
   if (const std::string warning = RendererWarning(environment); !warning.empty()) {
     std::cerr << warning << "\n";
   }
-  std::cout << "checked: the lecture's shaders pass " << check->id << " on " << environment.renderer
-            << " (" << environment.gl_version << ")\n";
+  std::cout << "checked: " << OwnShadersOwner(suite) << " shaders pass " << check->id << " on "
+            << environment.renderer << " (" << environment.gl_version << ")\n";
   if (resumed) {
     if (auto same = CheckResumedEnvironment(*resumed, environment, report_dir, "grade"); !same) {
       std::cerr << same.error().message << "\n";

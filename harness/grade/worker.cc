@@ -103,13 +103,14 @@ class InterfaceCheck {
       const UniformInfo* actual = submitted->FindUniform(expected.name);
       if (actual == nullptr && !Declares(b, expected.name)) {
         verdict = files + ": error: no uniform '" + expected.name + "' (" + expected.type_name +
-                  "), which the lecture's " + b.name +
-                  " shader has: declare it as the lecture does";
+                  "), which " + std::string(OwnShadersOwner(suite_)) + " " + b.name +
+                  " shader has: declare it as that shader does";
         break;
       }
       if (actual != nullptr && actual->type_name != expected.type_name) {
         verdict = files + ": error: uniform '" + expected.name + "' is a " + actual->type_name +
-                  ", the lecture's " + b.name + " shader has a " + expected.type_name;
+                  ", " + std::string(OwnShadersOwner(suite_)) + " " + b.name + " shader has a " +
+                  expected.type_name;
         break;
       }
     }
@@ -167,7 +168,8 @@ Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
       if (formula.name == kFixedFormula) {
         std::string made;
         for (const std::string& c : result.corrections) made += (made.empty() ? "" : ", ") + c;
-        result.message = "matches the lecture's formula corrected (" + made + ")";
+        result.message =
+            "matches " + std::string(OwnShadersOwner(one)) + " formula corrected (" + made + ")";
       }
       return {std::move(result), std::move(formula.spec)};
     }

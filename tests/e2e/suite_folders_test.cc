@@ -166,7 +166,7 @@ TEST(Suites, GradeScoresASuiteByItsOwnRubricAndFillsInTheStagesASubmissionLacks)
                          "dot(Normal, LightDirection)"));
   const Outcome graded = Shadecheck(scratch, "grade sub --suite course --report-dir out");
   EXPECT_EQ(graded.exit_code, 1) << graded.out << graded.err;
-  EXPECT_THAT(graded.out, HasSubstr("checked: the lecture's shaders pass sun/"));
+  EXPECT_THAT(graded.out, HasSubstr("checked: the suite's shaders pass sun/"));
   const nlohmann::json report = nlohmann::json::parse(Slurp(scratch.root() / "out/report.json"));
   ASSERT_EQ(report["grades"].size(), 1u);
   EXPECT_EQ(report["grades"][0]["score"], 3);
