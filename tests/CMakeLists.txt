@@ -51,6 +51,14 @@ if(Python3_Interpreter_FOUND)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench/piglit/compare_test.py
                    ${PROJECT_BINARY_DIR})
   set_tests_properties(bench_piglit_compare PROPERTIES SKIP_RETURN_CODE 77 LABELS bench)
+  # Grade's feedback over the set of students' mistakes (tests/mistakes/mistakes.toml): it passes
+  # when the cases catch every mistake, and prints the share the feedback names (issue 20's
+  # figure; a benchmark's figure, not asserted).
+  add_test(NAME feedback_figure
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/bench/feedback-figure)
+  set_tests_properties(feedback_figure PROPERTIES
+                       ENVIRONMENT "SHADECHECK_BINARY=$<TARGET_FILE:shadecheck>"
+                       LABELS bench TIMEOUT 1200)
 endif()
 
 # The .deb: cpack -G DEB from this build folder, its Depends and files, and its binary run from an
