@@ -1,6 +1,7 @@
 #include "harness/golden/golden_image.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -45,6 +46,7 @@ Result<void> WriteGoldenImage(const fs::path& path, const GoldenImage& image) {
   std::string temporary = path.string() + ".XXXXXX.tmp";
   const int fd = ::mkostemps(temporary.data(), 4, O_CLOEXEC);
   if (fd < 0) return Fail(path.string() + ": cannot write the golden image: " + strerror(errno));
+  ::fchmod(fd, 0644);  // mkostemps makes it 0600; the image is data to share, as the case file
   ::close(fd);
   try {
     Imf::Header header(image.width, image.height);

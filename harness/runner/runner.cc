@@ -254,7 +254,7 @@ bool GoldenVerdict(const CaseSpec& spec, const CompareResult& comparison, double
   message = "golden image " + GoldenImagePath(spec).string() + " (same as before, not checked " +
             "against a formula): " + std::to_string(comparison.over_tolerance) + " of " +
             std::to_string(comparison.compared) + " pixels over (at most " +
-            std::to_string(allowed) + "), RMSE " + FormatNumber(rmse) +
+            std::to_string(allowed) + "), RMSE " + FormatNumber(rmse, 3) +
             (tolerance.rmse ? " (at most " + FormatNumber(*tolerance.rmse) + ")" : "");
   return passed;
 }

@@ -177,5 +177,20 @@ TEST(Golden, ASweepRecordsOneImagePerCase) {
       1);
 }
 
+TEST(Golden, TheExampleSuitesImagesReproduceAndItsEditFailsThem) {
+  const TempFolder scratch;
+  const fs::path toon = fs::path(SHADECHECK_SOURCE_DIR) / "examples/golden-toon";
+  const std::string suite = " --suite " + testing::Quote(toon.string());
+  const Outcome as_recorded = Shadecheck(scratch, "run" + suite + " --report-dir out");
+  EXPECT_EQ(as_recorded.exit_code, 0) << as_recorded.out << as_recorded.err;
+  EXPECT_THAT(as_recorded.out, HasSubstr("\n3 passed, 0 failed\n"));
+  const Outcome edited =
+      Shadecheck(scratch, "run" + suite + " --shaders " +
+                              testing::Quote((toon / "edited").string()) + " --shaders " +
+                              testing::Quote((toon / "shaders").string()) + " --report-dir out");
+  EXPECT_EQ(edited.exit_code, 1) << edited.out << edited.err;
+  EXPECT_THAT(edited.out, HasSubstr("\n0 passed, 3 failed\n"));
+}
+
 }  // namespace
 }  // namespace shadecheck

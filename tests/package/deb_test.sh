@@ -42,6 +42,7 @@ for file in ./usr/bin/shadecheck ./usr/share/shadecheck/shaders/ambient.vert \
   ./usr/share/shadecheck/examples/shading-basics/README.md \
   ./usr/share/shadecheck/examples/shading-basics/shaders/glossy.toml \
   ./usr/share/shadecheck/examples/shading-basics/cases/sun/head_on.toml \
+  ./usr/share/shadecheck/examples/golden-toon/cases/toon/cap.golden.exr \
   ./usr/lib/cmake/shadecheck/shadecheckConfig.cmake \
   ./usr/lib/cmake/shadecheck/shadecheckConfigVersion.cmake \
   ./usr/lib/cmake/shadecheck/shadecheckAddTests.cmake \
@@ -81,6 +82,18 @@ grep -Fq "\"path\": \"$real_data/cases/ambient/only_installed.toml\"" "$report" 
   fail "$report does not name the case file under $real_data"
 grep -Eq "^PASS +ambient/only_installed " run.log || fail "run.log lacks PASS ambient/only_installed"
 echo "the unpacked shadecheck ran $(grep -c '^PASS ' run.log) ambient cases from $root"
+
+# The installed golden example: its recorded images reproduce, and its edited shader fails them.
+toon=$data/examples/golden-toon
+"$root/usr/bin/shadecheck" run --suite "$toon" --report-dir golden > golden.log 2>&1 ||
+  { cat golden.log >&2; fail "the installed golden-toon suite does not pass"; }
+grep -q '"golden": true' golden/report.json || fail "golden/report.json marks no case golden"
+status=0
+"$root/usr/bin/shadecheck" run --suite "$toon" --shaders "$toon/edited" --shaders "$toon/shaders" \
+  --report-dir edited > edited.log 2>&1 || status=$?
+[ "$status" -eq 1 ] && grep -q '^0 passed, 3 failed' edited.log ||
+  { cat edited.log >&2; fail "golden-toon's edited shader does not fail its 3 cases (exit $status)"; }
+echo "the installed golden-toon suite passes, and fails its 3 cases with the edited shader"
 
 # The CMake package of the unpacked root: found under ROOT/usr, it names the unpacked binary,
 # which lists the unpacked example suite (tests/package/cmake_consumer_test.sh runs the cases).
