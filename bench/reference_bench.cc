@@ -12,7 +12,12 @@
 //   BM_Reference_Double/MODEL    reference::Draw with DrawState::bands = false
 //   BM_Reference_Interval/MODEL  reference::Draw with DrawState::bands = true (the double value
 //                                plus the band: the interval cost comes on top of the double)
-// both over the whole image, with time per image pixel as the counter `time/px`; and the
+//   BM_Reference_Checked/MODEL   reference::Draw with bands and DrawState::actual, the path `run`
+//                                takes (the cheap check clears most pixels without their band),
+//                                against a stand-in GPU image: the double value as a float moved
+//                                by -2 to +2 float ULPs per channel (a fixed pattern; the
+//                                counter `cleared` is the share of pixels the check cleared)
+// all over the whole image, with time per image pixel as the counter `time/px`; and the
 // effect ladder BM_Reference_{Double,Interval}/effects/N_STEP, the same scene simulating more
 // effects step by step (ambient, + diffuse, + specular, + attenuation, + spot cone; fog alone and
 // without fog on the fog model). After the
@@ -177,6 +182,57 @@ void BM_Reference(benchmark::State& state, const ModelSetup* setup, bool bands,
   state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
 }
 
+/// The stand-in GPU image of BM_Reference_Checked: `setup` drawn in double, each channel of each
+/// pixel as a float moved by ((pixel + 3 * channel) % 5) - 2 float ULPs (the clear colour too;
+/// the check treats every pixel alike).
+Result<std::vector<float>> StandInImage(const ModelSetup& setup) {
+  reference::ReferenceImage image = ClearedFor(setup.scene);
+  if (auto drawn = reference::Draw(*setup.model, setup.mesh, image, StateFor(setup.scene, false));
+      !drawn) {
+    return std::unexpected(drawn.error());
+  }
+  std::vector<float> out(image.rgba.size() * 4);
+  for (std::size_t pixel = 0; pixel < image.rgba.size(); ++pixel) {
+    for (std::size_t c = 0; c < 4; ++c) {
+      float f = static_cast<float>(image.rgba[pixel][static_cast<glm::length_t>(c)]);
+      const int steps = static_cast<int>((pixel + 3 * c) % 5) - 2;
+      for (int i = 0; i < std::abs(steps); ++i) {
+        f = std::nextafter(f, steps > 0 ? INFINITY : -INFINITY);
+      }
+      out[pixel * 4 + c] = f;
+    }
+  }
+  return out;
+}
+
+/// BM_Reference with the cheap check: bands on, `actual` the stand-in GPU image; the counter
+/// `cleared` is the share of shaded pixels the check cleared.
+void BM_Checked(benchmark::State& state, const ModelSetup* setup, const std::vector<float>* actual,
+                reference::ReferenceImage* image) {
+  reference::DrawState draw = StateFor(setup->scene, true);
+  draw.actual = actual;
+  if (image->rgba.empty()) {
+    *image = ClearedFor(setup->scene);
+    if (auto drawn = reference::Draw(*setup->model, setup->mesh, *image, draw); !drawn) {
+      state.SkipWithError(drawn.error().message.c_str());
+      return;
+    }
+  }
+  for (auto _ : state) {
+    auto drawn = reference::Draw(*setup->model, setup->mesh, *image, draw);
+    benchmark::DoNotOptimize(drawn);
+    benchmark::ClobberMemory();
+  }
+  std::size_t cleared = 0;
+  for (const reference::PixelBand& band : image->bands) cleared += band.cleared ? 1 : 0;
+  const double pixels = static_cast<double>(state.iterations()) * kImagePixels;
+  state.counters["time/px"] =
+      benchmark::Counter(pixels, static_cast<benchmark::Counter::Flags>(
+                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert));
+  state.counters["cleared"] = static_cast<double>(cleared) / kImagePixels;
+  state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
+}
+
 /// The console output, plus each benchmark's median real time in ms: the "median" aggregate of
 /// the repetitions, or (without aggregates) the median of the runs reported.
 class MedianCollector : public benchmark::ConsoleReporter {
@@ -289,6 +345,9 @@ std::string DoubleName(std::string_view model) {
 std::string IntervalName(std::string_view model) {
   return "BM_Reference_Interval/" + std::string(model);
 }
+std::string CheckedName(std::string_view model) {
+  return "BM_Reference_Checked/" + std::string(model);
+}
 
 void PrintTable(std::span<const ModelSetup> setups, const MedianCollector& times) {
   std::size_t repetitions = 0;
@@ -306,7 +365,8 @@ void PrintTable(std::span<const ModelSetup> setups, const MedianCollector& times
               std::thread::hardware_concurrency());
   std::printf(
       "Times: wall clock per whole-image Draw, median of %zu repetitions; interval = "
-      "Draw with bands (double value + band).\n",
+      "Draw with bands (double value + band); checked = Draw with bands and the cheap check "
+      "against a stand-in GPU image (BM_Reference_Checked).\n",
       repetitions);
   std::printf(
       "Band width: hi - lo over covered pixels' 4 channels, undefined pixels skipped; ULPs "
@@ -314,9 +374,10 @@ void PrintTable(std::span<const ModelSetup> setups, const MedianCollector& times
   std::printf(
       "arith: the median and p99 in ULPs without the varyings' interpolation and position "
       "error (DrawState::exact_interpolation), the arithmetic's share alone.\n\n");
-  std::printf("%-12s %10s %12s %7s %12s %12s %10s %10s %10s %10s %8s %6s %6s %6s\n", "model",
-              "double ms", "interval ms", "ratio", "band median", "band p99", "ulp median",
-              "ulp p99", "arith med", "arith p99", "covered", "undef", "ambig", "unbnd");
+  std::printf("%-12s %10s %12s %7s %11s %12s %12s %10s %10s %10s %10s %8s %6s %6s %6s\n", "model",
+              "double ms", "interval ms", "ratio", "checked ms", "band median", "band p99",
+              "ulp median", "ulp p99", "arith med", "arith p99", "covered", "undef", "ambig",
+              "unbnd");
   for (const ModelSetup& setup : setups) {
     const auto double_ms = times.Median(DoubleName(setup.name));
     const auto interval_ms = times.Median(IntervalName(setup.name));
@@ -327,17 +388,21 @@ void PrintTable(std::span<const ModelSetup> setups, const MedianCollector& times
                   (stats ? arithmetic : stats).error().message.c_str());
       continue;
     }
+    const auto checked_ms = times.Median(CheckedName(setup.name));
     char double_text[32] = "-", interval_text[32] = "-", ratio_text[32] = "-";
+    char checked_text[32] = "-";
+    if (checked_ms) std::snprintf(checked_text, sizeof checked_text, "%.2f", checked_ms->first);
     if (double_ms) std::snprintf(double_text, sizeof double_text, "%.2f", double_ms->first);
     if (interval_ms) std::snprintf(interval_text, sizeof interval_text, "%.2f", interval_ms->first);
     if (double_ms && interval_ms) {
       std::snprintf(ratio_text, sizeof ratio_text, "%.1f", interval_ms->first / double_ms->first);
     }
     std::printf(
-        "%-12s %10s %12s %7s %12.3g %12.3g %10.3g %10.3g %10.3g %10.3g %8zu %6zu %6zu %6zu\n",
-        setup.name.c_str(), double_text, interval_text, ratio_text, stats->median, stats->p99,
-        stats->median_ulps, stats->p99_ulps, arithmetic->median_ulps, arithmetic->p99_ulps,
-        stats->covered, stats->undefined, stats->ambiguous, stats->unbounded);
+        "%-12s %10s %12s %7s %11s %12.3g %12.3g %10.3g %10.3g %10.3g %10.3g %8zu %6zu %6zu "
+        "%6zu\n",
+        setup.name.c_str(), double_text, interval_text, ratio_text, checked_text, stats->median,
+        stats->p99, stats->median_ulps, stats->p99_ulps, arithmetic->median_ulps,
+        arithmetic->p99_ulps, stats->covered, stats->undefined, stats->ambiguous, stats->unbounded);
   }
   std::printf(
       "\n(covered: pixels of %d fully covered; undef: undefined pixels skipped; ambig: "
@@ -421,8 +486,18 @@ int main(int argc, char** argv) {
     }
     setups.push_back(std::move(*setup));
   }
+  // The stand-in GPU images of the models (not of the effect steps).
+  std::vector<std::vector<float>> actual;
+  for (std::size_t i = 0; i < model_count; ++i) {
+    auto image = StandInImage(setups[i]);
+    if (!image) {
+      std::fprintf(stderr, "reference_bench: %s\n", image.error().message.c_str());
+      return 1;
+    }
+    actual.push_back(std::move(*image));
+  }
   // One image per benchmark, kept across its repetitions.
-  std::vector<shadecheck::reference::ReferenceImage> images(2 * setups.size());
+  std::vector<shadecheck::reference::ReferenceImage> images(2 * setups.size() + model_count);
   for (std::size_t i = 0; i < setups.size(); ++i) {
     benchmark::RegisterBenchmark(DoubleName(setups[i].name).c_str(), BM_Reference, &setups[i],
                                  false, &images[2 * i])
@@ -430,6 +505,11 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(IntervalName(setups[i].name).c_str(), BM_Reference, &setups[i],
                                  true, &images[2 * i + 1])
         ->Unit(benchmark::kMillisecond);
+    if (i < model_count) {
+      benchmark::RegisterBenchmark(CheckedName(setups[i].name).c_str(), BM_Checked, &setups[i],
+                                   &actual[i], &images[2 * setups.size() + i])
+          ->Unit(benchmark::kMillisecond);
+    }
   }
 
   MedianCollector reporter;

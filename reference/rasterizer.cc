@@ -22,6 +22,7 @@ namespace {
 
 using raster::CheapCheckQueue;
 using raster::Covers;
+using raster::Edge;
 using raster::FragmentStage;
 using raster::InsideEdges;
 using raster::kAllSamples;
@@ -72,6 +73,41 @@ inline std::uint8_t SampleMask(const Triangle& triangle, double centre_x, double
   }
   return SampleMaskOfEachSample(triangle, centre_x, centre_y, barycentric);
 }
+
+/// Narrows [x_first, x_last] to the pixels of the row centred at `centre_y` that some sample of
+/// may lie inside every edge of `triangle`: the others' SampleMask is 0 for certain, so skipping
+/// them changes nothing. Per edge the real crossing of the row, widened by the samples' reach
+/// (kEdgeUncertaintyPixels across, times the slope along) and a whole pixel for the roundings of
+/// the crossing and of the edge function (2^-40 of a pixel here, given the bounds tested); an
+/// edge beyond those bounds (nearly horizontal, or far from the image) narrows nothing.
+inline void NarrowToRow(const Triangle& triangle, double centre_y, int& x_first, int& x_last) {
+  constexpr double kCoordinateBound = 0x1p24;  // pixels, |origin| and |crossing|
+  constexpr double kSlopeBound = 0x1p16;       // |dx / dy|
+  double low = x_first;
+  double high = x_last;
+  for (const Edge& edge : triangle.edge) {
+    if (edge.dy == 0) continue;
+    const double slope = edge.dx / edge.dy;
+    const double crossing = edge.origin_x + slope * (centre_y - edge.origin_y);
+    if (!(std::abs(slope) < kSlopeBound && std::abs(crossing) < kCoordinateBound &&
+          std::abs(edge.origin_x) < kCoordinateBound &&
+          std::abs(edge.origin_y) < kCoordinateBound)) {
+      continue;
+    }
+    const double spread = (1 + std::abs(slope)) * kEdgeUncertaintyPixels + 1;
+    // The edge function is -sign·dy·(x - crossing): inside below the crossing when sign·dy > 0.
+    if (edge.sign * edge.dy > 0) {
+      high = std::min(high, std::floor(crossing + spread - kPixelCentre));
+    } else {
+      low = std::max(low, std::ceil(crossing - spread - kPixelCentre));
+    }
+  }
+  x_first = static_cast<int>(low);
+  x_last = static_cast<int>(high);
+}
+
+/// The first multiple of `step` (>= 1) at or after `first` (>= 0).
+inline int OnStep(int first, int step) { return (first + step - 1) / step * step; }
 
 /// The triangle number `index` in messages.
 std::string TriangleName(std::size_t index) { return "triangle " + std::to_string(index); }
@@ -164,8 +200,8 @@ class FlatValues {
 /// draw's triangles together cover all its samples, kUncertain where they cover some, or where
 /// its samples fall in triangles whose flat varyings differ.
 void DrawOverwriting(const Mesh& mesh, const std::vector<WindowVertex>& window,
-                     bool provoking_first, const FlatValues& flat, CheapCheckQueue& cheap_check,
-                     ReferenceImage& image) {
+                     bool provoking_first, const FlatValues& flat, int step,
+                     CheapCheckQueue& cheap_check, ReferenceImage& image) {
   const int width = image.width;
   const int height = image.height;
   const std::size_t pixels = static_cast<std::size_t>(width) * height;
@@ -183,9 +219,12 @@ void DrawOverwriting(const Mesh& mesh, const std::vector<WindowVertex>& window,
       continue;
     }
     const PixelRange range = Reach(triangle, width, height);
-    for (int y = range.y_first; y <= range.y_last; ++y) {
+    for (int y = OnStep(range.y_first, step); y <= range.y_last; y += step) {
       const double centre_y = y + kPixelCentre;
-      for (int x = range.x_first; x <= range.x_last; ++x) {
+      int x_first = range.x_first;
+      int x_last = range.x_last;
+      NarrowToRow(triangle, centre_y, x_first, x_last);
+      for (int x = OnStep(x_first, step); x <= x_last; x += step) {
         const std::uint8_t mask = SampleMask(triangle, x + kPixelCentre, centre_y, barycentric);
         const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
         samples_covered[pixel] = static_cast<std::uint8_t>(samples_covered[pixel] | mask);
@@ -200,20 +239,24 @@ void DrawOverwriting(const Mesh& mesh, const std::vector<WindowVertex>& window,
   }
 
   // Fragment stage, once per pixel whose centre is covered, with the winning triangle.
-  for (std::size_t pixel = 0; pixel < pixels; ++pixel) {
-    const std::uint8_t mask = samples_covered[pixel];
-    if (mask == 0) continue;
-    const std::size_t t = centre_triangle[pixel];
-    if (t != kNoTriangle) cheap_check.Add(pixel, t);
-    const bool jump = flat.any() && flat_jump[pixel];
-    image.coverage[pixel] =
-        mask == kAllSamples && !jump ? Coverage::kCovered : Coverage::kUncertain;
+  for (int y = 0; y < height; y += step) {
+    for (int x = 0; x < width; x += step) {
+      const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
+      const std::uint8_t mask = samples_covered[pixel];
+      if (mask == 0) continue;
+      const std::size_t t = centre_triangle[pixel];
+      if (t != kNoTriangle) cheap_check.Add(x, y, t);
+      const bool jump = flat.any() && flat_jump[pixel];
+      image.coverage[pixel] =
+          mask == kAllSamples && !jump ? Coverage::kCovered : Coverage::kUncertain;
+    }
   }
 }
 
 /// A draw with the depth test (GL_LESS, depth writes on), as the comment above PixelWorlds says.
 void DrawDepthTested(const Mesh& mesh, const std::vector<WindowVertex>& window,
-                     bool provoking_first, CheapCheckQueue& cheap_check, ReferenceImage& image) {
+                     bool provoking_first, int step, CheapCheckQueue& cheap_check,
+                     ReferenceImage& image) {
   const int width = image.width;
   const int height = image.height;
   const std::size_t pixels = static_cast<std::size_t>(width) * height;
@@ -232,9 +275,12 @@ void DrawDepthTested(const Mesh& mesh, const std::vector<WindowVertex>& window,
     const double error = triangle.depth_error;
     const float slope = static_cast<float>(triangle.depth_slope);
     const PixelRange range = Reach(triangle, width, height);
-    for (int y = range.y_first; y <= range.y_last; ++y) {
+    for (int y = OnStep(range.y_first, step); y <= range.y_last; y += step) {
       const double centre_y = y + kPixelCentre;
-      for (int x = range.x_first; x <= range.x_last; ++x) {
+      int x_first = range.x_first;
+      int x_last = range.x_last;
+      NarrowToRow(triangle, centre_y, x_first, x_last);
+      for (int x = OnStep(x_first, step); x <= x_last; x += step) {
         const double centre_x = x + kPixelCentre;
         const std::uint8_t mask = SampleMask(triangle, centre_x, centre_y, barycentric);
         if (mask == 0) continue;
@@ -278,19 +324,22 @@ void DrawDepthTested(const Mesh& mesh, const std::vector<WindowVertex>& window,
   }
 
   // Each pixel's outcome; the fragment stage runs once per pixel whose centre world this draw won.
-  for (std::size_t pixel = 0; pixel < pixels; ++pixel) {
-    if (!touched[pixel]) continue;
-    const PixelWorlds& p = worlds[pixel];
-    if (p.changed == 0) continue;
-    const std::size_t t = centre_triangle[pixel];
-    if (t != kNoTriangle) cheap_check.Add(pixel, t);
-    image.depth[pixel] = p.depth;
-    DepthBounds& bounds = image.depth_bounds[pixel];
-    bounds.low = *std::min_element(p.low.begin(), p.low.end());
-    bounds.high = *std::max_element(p.high.begin(), p.high.end());
-    const bool certain = p.tied == 0 && p.changed == kAllSamples && ContinuesOneSurface(p);
-    image.coverage[pixel] = certain ? Coverage::kCovered : Coverage::kUncertain;
-    if (p.tied != 0) ++image.depth_ties;
+  for (int y = 0; y < height; y += step) {
+    for (int x = 0; x < width; x += step) {
+      const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
+      if (!touched[pixel]) continue;
+      const PixelWorlds& p = worlds[pixel];
+      if (p.changed == 0) continue;
+      const std::size_t t = centre_triangle[pixel];
+      if (t != kNoTriangle) cheap_check.Add(x, y, t);
+      image.depth[pixel] = p.depth;
+      DepthBounds& bounds = image.depth_bounds[pixel];
+      bounds.low = *std::min_element(p.low.begin(), p.low.end());
+      bounds.high = *std::max_element(p.high.begin(), p.high.end());
+      const bool certain = p.tied == 0 && p.changed == kAllSamples && ContinuesOneSurface(p);
+      image.coverage[pixel] = certain ? Coverage::kCovered : Coverage::kUncertain;
+      if (p.tied != 0) ++image.depth_ties;
+    }
   }
 }
 
@@ -384,13 +433,15 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
   const std::vector<Interpolation>& modes = model.varyings();
   if (state.bands) {
     if (image.bands.empty()) {
-      // What earlier draws and the clear left is exact: the clear colour is a float.
-      image.bands.resize(image_pixels);
+      // What earlier draws and the clear left is exact: the clear colour is a float. Built in
+      // one pass (resize would zero the few MB first).
+      image.bands.reserve(image_pixels);
       for (std::size_t i = 0; i < image_pixels; ++i) {
+        PixelBand& band = image.bands.emplace_back();
         for (int c = 0; c < 4; ++c) {
           const auto value = static_cast<float>(image.rgba[i][c]);
-          image.bands[i].lo[static_cast<std::size_t>(c)] = value;
-          image.bands[i].hi[static_cast<std::size_t>(c)] = value;
+          band.lo[static_cast<std::size_t>(c)] = value;
+          band.hi[static_cast<std::size_t>(c)] = value;
         }
       }
     }
@@ -399,11 +450,13 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
                           state.provoking_first, image.width, image.height,
                           state.exact_interpolation);
   CheapCheckQueue cheap_check(fragments, image, state);
+  // DrawState::band_grid: the pixels off the grid are not drawn at all.
+  const int step = state.bands && state.actual == nullptr && state.band_grid > 1 ? state.band_grid : 1;
   if (state.depth_test) {
-    DrawDepthTested(mesh, stage->window, state.provoking_first, cheap_check, image);
+    DrawDepthTested(mesh, stage->window, state.provoking_first, step, cheap_check, image);
   } else {
     const FlatValues flat(mesh, modes, stage->varyings, state.provoking_first);
-    DrawOverwriting(mesh, stage->window, state.provoking_first, flat, cheap_check, image);
+    DrawOverwriting(mesh, stage->window, state.provoking_first, flat, step, cheap_check, image);
   }
   cheap_check.Flush();
   image.band_sample = state.actual != nullptr ? cheap_check.sample() : 0;
@@ -430,10 +483,9 @@ Result<std::optional<PixelTrace>> TracePixel(const ShaderModel& model, const Mes
   if (!covering) return std::optional<PixelTrace>();
   FragmentStage fragments(model, mesh, stage->window, stage->varyings, stage->bands,
                           state.provoking_first, width, height);
-  const std::size_t pixel = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + x;
   PixelTrace trace;
   trace.triangle = *covering;
-  trace.value = fragments.Shade(*covering, pixel);
+  trace.value = fragments.Shade(*covering, x, y);
   trace.band = fragments.ShadeBand(trace.branches);
   trace.barycentric = fragments.barycentric();
   trace.varyings = fragments.varyings();

@@ -60,8 +60,8 @@ struct DrawState {
   const std::vector<float>* actual = nullptr;
   int band_sample = 0;  // with `actual`: ReferenceImage::band_sample; 0: BandSampleFor the image
   // With bands and without `actual`, > 1: only pixels whose x and y are multiples of this are
-  // shaded (colour and band); the others keep what the image held. For questions a sample of
-  // bands answers (harness/runner/definedness.h); not an image to judge a GPU by.
+  // drawn (coverage, depth, colour and band); the others keep what the image held. For questions
+  // a sample of bands answers (harness/runner/definedness.h); not an image to judge a GPU by.
   int band_grid = 0;
   // Diagnostics only (reference_bench's share of the band widths): varying bands without
   // llvmpipe's interpolation error and without the vertices' position error, so the band is the

@@ -49,11 +49,13 @@ inline bool WithinHull(const float* gpu, const glm::dvec4& low, const glm::dvec4
 void CheapCheckQueue::Flush() {
   if (jobs_.empty()) return;
   if (image_.bands.empty()) {
-    for (const Job& job : jobs_) image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.pixel);
+    for (const Job& job : jobs_) {
+      image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.x, job.y);
+    }
   } else if (actual_ == nullptr) {
     for (const Job& job : jobs_) {
-      if (!OnGrid(job.pixel)) continue;
-      image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.pixel);
+      if (!OnGrid(job)) continue;
+      image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.x, job.y);
       StoreBand(job.pixel);
     }
   } else {
@@ -74,11 +76,23 @@ inline void CheapCheckQueue::FlushChecked() {
   pending_.clear();
   directions_ready_ = false;
   bool ordinary = true;  // every box of the pending jobs bounded, defined and free of NaN
+  locations_.resize(n);
+  std::size_t located = 0;  // jobs before it are located (in their triangle, the current one)
   for (std::size_t j = 0; j < n; ++j) {
-    const std::size_t pixel = jobs_[j].pixel;
-    const glm::dvec4 value = fragments_.Shade(jobs_[j].triangle, pixel);
+    const Job& job = jobs_[j];
+    if (j == located) {
+      // The jobs of job j's triangle from j on, located first (their divisions overlap).
+      do {
+        fragments_.LocateInto(job.triangle, jobs_[located].x, jobs_[located].y,
+                              locations_[located]);
+        ++located;
+      } while (located < n && jobs_[located].triangle == job.triangle);
+    }
+    const std::size_t pixel = job.pixel;
+    fragments_.Use(locations_[j]);
+    const glm::dvec4 value = fragments_.ShadeLocated();
     image_.rgba[pixel] = value;
-    const bool sampled = Sampled(pixel);
+    const bool sampled = Sampled(job);
     const bool in_decided = !sampled && fragments_.TriangleDecided();
     if (in_decided && WithinHull(actual_ + pixel * 4, value, value)) {
       MarkCleared(j);
@@ -158,9 +172,9 @@ inline void CheapCheckQueue::MarkCleared(std::size_t j) {
   image_.bands[pixel] = band;
 }
 
-// Job j's full band.
+// Job j's full band (its value is in the image already).
 inline void CheapCheckQueue::ComputeBand(std::size_t j) {
-  fragments_.Shade(jobs_[j].triangle, jobs_[j].pixel);
+  fragments_.Locate(jobs_[j].triangle, jobs_[j].x, jobs_[j].y);
   StoreBand(jobs_[j].pixel);
 }
 
@@ -174,21 +188,16 @@ inline void CheapCheckQueue::StoreBand(std::size_t pixel) {
   image_.bands[pixel] = band;
 }
 
-// Whether `pixel` is shaded at all (DrawState::band_grid).
-inline bool CheapCheckQueue::OnGrid(std::size_t pixel) const {
-  if (grid_ <= 1) return true;
-  const auto width = static_cast<std::size_t>(image_.width);
-  const auto step = static_cast<std::size_t>(grid_);
-  return (pixel % width) % step == 0 && (pixel / width) % step == 0;
+// Whether job's pixel is shaded at all (DrawState::band_grid).
+inline bool CheapCheckQueue::OnGrid(const Job& job) const {
+  return grid_ <= 1 || (job.x % grid_ == 0 && job.y % grid_ == 0);
 }
 
 // Pixels whose full band is always computed, for the band statistics (every band_sample-th
 // pixel in x and y).
-inline bool CheapCheckQueue::Sampled(std::size_t pixel) const {
+inline bool CheapCheckQueue::Sampled(const Job& job) const {
   if (sample_ <= 1) return sample_ == 1;
-  const auto width = static_cast<std::size_t>(image_.width);
-  return (pixel % width) % static_cast<std::size_t>(sample_) == 0 &&
-         (pixel / width) % static_cast<std::size_t>(sample_) == 0;
+  return job.x % sample_ == 0 && job.y % sample_ == 0;
 }
 
 // For each varying, which end of its box raises the colour (the sum of R, G and B) at job j,

@@ -40,9 +40,11 @@ class CheapCheckQueue {
   /// ReferenceImage::band_sample of the draw.
   int sample() const { return sample_; }
 
-  /// Queues `pixel`, shaded by triangle `t`.
-  void Add(std::size_t pixel, std::size_t t) {
-    jobs_.push_back({pixel, t});
+  /// Queues pixel (x, y), shaded by triangle `t`.
+  void Add(int x, int y, std::size_t t) {
+    jobs_.push_back({static_cast<std::size_t>(y) * static_cast<std::size_t>(image_.width) +
+                         static_cast<std::size_t>(x),
+                     t, x, y});
     if (jobs_.size() == kRun) Flush();
   }
 
@@ -57,8 +59,10 @@ class CheapCheckQueue {
   static constexpr std::size_t kMinRun = 4;
 
   struct Job {
-    std::size_t pixel;
+    std::size_t pixel;  // y * width + x
     std::size_t triangle;
+    int x;
+    int y;
   };
 
   // The helpers below are described where cheap_check_queue.cc defines them.
@@ -67,8 +71,8 @@ class CheapCheckQueue {
   void MarkCleared(std::size_t j);
   void ComputeBand(std::size_t j);
   void StoreBand(std::size_t pixel);
-  bool OnGrid(std::size_t pixel) const;
-  bool Sampled(std::size_t pixel) const;
+  bool OnGrid(const Job& job) const;
+  bool Sampled(const Job& job) const;
   void Directions(std::size_t j, std::size_t count);
   bool CornersClear(std::size_t j, std::size_t count);
   void FindDirections(std::size_t j, std::size_t count);
@@ -80,6 +84,7 @@ class CheapCheckQueue {
   int sample_;
   int grid_;  // DrawState::band_grid
   std::vector<Job> jobs_;
+  std::vector<FragmentStage::Location> locations_;  // per job, FlushChecked's
   std::vector<double> box_lo_, box_hi_;        // the unrounded boxes, kRun x varyings
   std::vector<double> centres_;                // the interpolated varyings, kRun x varyings
   std::vector<double> joined_lo_, joined_hi_;  // the run's boxes joined

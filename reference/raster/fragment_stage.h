@@ -36,7 +36,6 @@ class FragmentStage {
         vertex_bands_(vertex_bands),
         provoking_first_(provoking_first),
         exact_interpolation_(exact_interpolation),
-        width_(static_cast<std::size_t>(width)),
         position_error_(kWindowPositionUlps * 0x1p-24 * std::max(width, height)),
         snap_step_(kSnapPixels + position_error_),
         fragment_varyings_(modes_.size()),
@@ -46,19 +45,56 @@ class FragmentStage {
         kind_(modes_.size()),
         gradient_(modes_.size()) {}
 
-  /// The colour triangle `t` shades at the centre of `pixel`, which it covers.
-  glm::dvec4 Shade(std::size_t t, std::size_t pixel) {
+  /// The colour triangle `t` shades at the centre of pixel (x, y), which it covers.
+  glm::dvec4 Shade(std::size_t t, int x, int y) {
+    Locate(t, x, y);
+    return ShadeLocated();
+  }
+
+  /// Shade without the value: the triangle, barycentrics and weights of pixel (x, y) that
+  /// ShadeBand, ShadeBoxes and ShadeRawBoxes read (varyings() is left as it was).
+  void Locate(std::size_t t, int x, int y) {
+    Location location;
+    LocateInto(t, x, y, location);
+    Use(location);
+  }
+
+  /// Where a pixel centre lies in the current triangle: what Locate keeps of it.
+  struct Location {
+    std::array<double, 3> barycentric;
+    std::array<double, 3> perspective;  // PerspectiveWeights of barycentric
+    std::array<double, 3> edges;        // the edge functions there
+    double centre_x;
+    double centre_y;
+  };
+
+  /// Sets triangle `t` up (if it is not the current one) and puts where the centre of pixel
+  /// (x, y), which it covers, lies in it into `out`. Locating several pixels of one triangle
+  /// first and shading them after (Use, ShadeLocated) lets their divisions overlap.
+  void LocateInto(std::size_t t, int x, int y, Location& out) {
     if (t != set_up_) {
       SetUpTriangle(window_, mesh_.indices[3 * t], mesh_.indices[3 * t + 1],
                     mesh_.indices[3 * t + 2], provoking_first_, triangle_);
       set_up_ = t;
     }
-    const double centre_x = static_cast<double>(pixel % width_) + kPixelCentre;
-    const double centre_y = static_cast<double>(pixel / width_) + kPixelCentre;
-    Covers(triangle_, centre_x, centre_y, barycentric_, centre_edges_);
-    centre_x_ = centre_x;
-    centre_y_ = centre_y;
-    perspective_ = PerspectiveWeights(triangle_, barycentric_);
+    out.centre_x = static_cast<double>(x) + kPixelCentre;
+    out.centre_y = static_cast<double>(y) + kPixelCentre;
+    Covers(triangle_, out.centre_x, out.centre_y, out.barycentric, out.edges);
+    out.perspective = PerspectiveWeights(triangle_, out.barycentric);
+  }
+
+  /// Makes `location`, which LocateInto found in the current triangle, the current pixel, as
+  /// Locate would.
+  void Use(const Location& location) {
+    barycentric_ = location.barycentric;
+    perspective_ = location.perspective;
+    centre_edges_ = location.edges;
+    centre_x_ = location.centre_x;
+    centre_y_ = location.centre_y;
+  }
+
+  /// The colour at the current pixel (of the last Locate or Use).
+  glm::dvec4 ShadeLocated() {
     Interpolate(triangle_, barycentric_, perspective_, modes_, vertex_varyings_,
                 fragment_varyings_.data());
     return model_.Fragment(fragment_varyings_.data());
@@ -74,11 +110,11 @@ class FragmentStage {
   /// The interpolated varying bands of the last ShadeBand().
   const std::vector<Interval>& varying_bands() const { return fragment_bands_; }
 
-  /// The band of the pixel Shade(t, pixel) just shaded (same triangle, same barycentrics); at an
+  /// The band of the pixel Shade(t, x, y) just shaded (same triangle, same barycentrics); at an
   /// ambiguous pixel its branch combinations' bands go to `branches` (BandWithBranches).
   PixelBand ShadeBand(std::vector<BranchBand>& branches);
 
-  /// The varying bands of the pixel Shade(t, pixel) just shaded (its inputs' boxes).
+  /// The varying bands of the pixel Shade(t, x, y) just shaded (its inputs' boxes).
   const std::vector<Interval>& ShadeBoxes();
 
   /// The boxes of ShadeBoxes before their ends are rounded outward to floats (so inside them),
@@ -167,7 +203,6 @@ class FragmentStage {
   const std::vector<Interval>& vertex_bands_;
   bool provoking_first_;
   bool exact_interpolation_;  // DrawState::exact_interpolation
-  std::size_t width_;
   double position_error_;  // pixels
   double snap_step_;  // pixels: how far a vertex llvmpipe rasterises may lie from ours, per axis
   std::vector<double> fragment_varyings_;
