@@ -233,6 +233,10 @@ constexpr double FloatDownGeneral(double s, double e = 0) {
   return StepFloatDown(f, (back > s) | ((back == s) & (e < 0)));
 }
 
+// FloatDown, FloatUp, TwoSum, Flushed, RoundedOutward and SumOfBounded are always inlined: GCC
+// kept SumOfBounded and RoundedOutward out of line, a call per interval sum; inlined, the
+// interval draws of bench/reference_bench take 4 to 7% less time (issue 19).
+
 /// Bit patterns of |s| for which FloatDown takes its fast path: [2^-125, largest float).
 inline constexpr std::uint64_t kFloatDownFastLow = std::bit_cast<std::uint64_t>(0x1p-125);
 /// See kFloatDownFastLow (exclusive).
@@ -248,7 +252,7 @@ inline constexpr int kDoubleOnlyMantissaBits = 29;
 /// |e|); below 0 the result is one float below t (-2^29 on the bits of a positive t, +2^29 on a
 /// negative one's), never leaving the normal range. Every other s takes FloatDownGeneral; both
 /// give the same float.
-constexpr double FloatDown(double s, double e = 0) {
+[[gnu::always_inline]] constexpr double FloatDown(double s, double e = 0) {
   const auto bits = std::bit_cast<std::uint64_t>(s);
   const std::uint64_t magnitude = bits & ~(std::uint64_t{1} << 63);
   if (magnitude - kFloatDownFastLow < kFloatDownFastHigh - kFloatDownFastLow) [[likely]] {
@@ -264,14 +268,16 @@ constexpr double FloatDown(double s, double e = 0) {
 }
 
 /// The smallest float >= s + e, as FloatDown.
-constexpr double FloatUp(double s, double e = 0) { return -FloatDown(-s, -e); }
+[[gnu::always_inline]] constexpr double FloatUp(double s, double e = 0) {
+  return -FloatDown(-s, -e);
+}
 
 /// a + b = s + e exactly (Knuth's TwoSum).
 struct ExactSum {
   double s;
   double e;
 };
-constexpr ExactSum TwoSum(double a, double b) {
+[[gnu::always_inline]] constexpr ExactSum TwoSum(double a, double b) {
   const double s = a + b;
   const double b_part = s - a;
   return {s, (a - (s - b_part)) + (b - b_part)};
@@ -286,7 +292,7 @@ inline double FloatUlp(double magnitude) {
 }
 
 /// [low, high] with 0 added when it reaches into the float denormal range.
-constexpr Interval Flushed(double low, double high) {
+[[gnu::always_inline]] constexpr Interval Flushed(double low, double high) {
   if (low < kMinNormalFloat && high > -kMinNormalFloat) {
     low = std::min(low, 0.0);
     high = std::max(high, 0.0);
@@ -295,7 +301,7 @@ constexpr Interval Flushed(double low, double high) {
 }
 
 /// A correctly rounded result whose exact range is [low.s + low.e, high.s + high.e].
-constexpr Interval RoundedOutward(ExactSum low, ExactSum high) {
+[[gnu::always_inline]] constexpr Interval RoundedOutward(ExactSum low, ExactSum high) {
   return Flushed(FloatDown(low.s, low.e), FloatUp(high.s, high.e));
 }
 
@@ -324,7 +330,7 @@ inline Interval WithError(double low, double high, double ulps, double absolute 
 }
 
 /// a + b for operands that are not flagged and cannot meet as inf - inf.
-constexpr Interval SumOfBounded(const Interval& a, const Interval& b) {
+[[gnu::always_inline]] constexpr Interval SumOfBounded(const Interval& a, const Interval& b) {
   return RoundedOutward(TwoSum(a.lo(), b.lo()), TwoSum(a.hi(), b.hi()));
 }
 

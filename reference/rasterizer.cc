@@ -433,15 +433,13 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
   const std::vector<Interpolation>& modes = model.varyings();
   if (state.bands) {
     if (image.bands.empty()) {
-      // What earlier draws and the clear left is exact: the clear colour is a float. Built in
-      // one pass (resize would zero the few MB first).
-      image.bands.reserve(image_pixels);
+      // What earlier draws and the clear left is exact: the clear colour is a float.
+      image.bands.resize(image_pixels);
       for (std::size_t i = 0; i < image_pixels; ++i) {
-        PixelBand& band = image.bands.emplace_back();
         for (int c = 0; c < 4; ++c) {
           const auto value = static_cast<float>(image.rgba[i][c]);
-          band.lo[static_cast<std::size_t>(c)] = value;
-          band.hi[static_cast<std::size_t>(c)] = value;
+          image.bands[i].lo[static_cast<std::size_t>(c)] = value;
+          image.bands[i].hi[static_cast<std::size_t>(c)] = value;
         }
       }
     }
@@ -451,7 +449,8 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
                           state.exact_interpolation);
   CheapCheckQueue cheap_check(fragments, image, state);
   // DrawState::band_grid: the pixels off the grid are not drawn at all.
-  const int step = state.bands && state.actual == nullptr && state.band_grid > 1 ? state.band_grid : 1;
+  const int step =
+      state.bands && state.actual == nullptr && state.band_grid > 1 ? state.band_grid : 1;
   if (state.depth_test) {
     DrawDepthTested(mesh, stage->window, state.provoking_first, step, cheap_check, image);
   } else {
