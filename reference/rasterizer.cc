@@ -74,26 +74,46 @@ inline std::uint8_t SampleMask(const Triangle& triangle, double centre_x, double
   return SampleMaskOfEachSample(triangle, centre_x, centre_y, barycentric);
 }
 
+/// Per edge of a triangle, what NarrowToRow needs of it: dx / dy, and whether it narrows at all.
+struct RowSlopes {
+  std::array<double, 3> slope;
+  std::array<bool, 3> narrows;
+};
+
+/// |origin| and |crossing| bounds (pixels) within which NarrowToRow trusts an edge.
+constexpr double kNarrowCoordinateBound = 0x1p24;
+/// |dx / dy| bound within which NarrowToRow trusts an edge.
+constexpr double kNarrowSlopeBound = 0x1p16;
+
+/// The RowSlopes of `triangle` (once per triangle).
+inline RowSlopes SlopesOf(const Triangle& triangle) {
+  RowSlopes out{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Edge& edge = triangle.edge[i];
+    out.slope[i] = edge.dy == 0 ? 0.0 : edge.dx / edge.dy;
+    out.narrows[i] = edge.dy != 0 && std::abs(out.slope[i]) < kNarrowSlopeBound &&
+                     std::abs(edge.origin_x) < kNarrowCoordinateBound &&
+                     std::abs(edge.origin_y) < kNarrowCoordinateBound;
+  }
+  return out;
+}
+
 /// Narrows [x_first, x_last] to the pixels of the row centred at `centre_y` that some sample of
 /// may lie inside every edge of `triangle`: the others' SampleMask is 0 for certain, so skipping
 /// them changes nothing. Per edge the real crossing of the row, widened by the samples' reach
 /// (kEdgeUncertaintyPixels across, times the slope along) and a whole pixel for the roundings of
 /// the crossing and of the edge function (2^-40 of a pixel here, given the bounds tested); an
 /// edge beyond those bounds (nearly horizontal, or far from the image) narrows nothing.
-inline void NarrowToRow(const Triangle& triangle, double centre_y, int& x_first, int& x_last) {
-  constexpr double kCoordinateBound = 0x1p24;  // pixels, |origin| and |crossing|
-  constexpr double kSlopeBound = 0x1p16;       // |dx / dy|
+inline void NarrowToRow(const Triangle& triangle, const RowSlopes& slopes, double centre_y,
+                        int& x_first, int& x_last) {
   double low = x_first;
   double high = x_last;
-  for (const Edge& edge : triangle.edge) {
-    if (edge.dy == 0) continue;
-    const double slope = edge.dx / edge.dy;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!slopes.narrows[i]) continue;
+    const Edge& edge = triangle.edge[i];
+    const double slope = slopes.slope[i];
     const double crossing = edge.origin_x + slope * (centre_y - edge.origin_y);
-    if (!(std::abs(slope) < kSlopeBound && std::abs(crossing) < kCoordinateBound &&
-          std::abs(edge.origin_x) < kCoordinateBound &&
-          std::abs(edge.origin_y) < kCoordinateBound)) {
-      continue;
-    }
+    if (!(std::abs(crossing) < kNarrowCoordinateBound)) continue;
     const double spread = (1 + std::abs(slope)) * kEdgeUncertaintyPixels + 1;
     // The edge function is -sign·dy·(x - crossing): inside below the crossing when sign·dy > 0.
     if (edge.sign * edge.dy > 0) {
@@ -219,11 +239,12 @@ void DrawOverwriting(const Mesh& mesh, const std::vector<WindowVertex>& window,
       continue;
     }
     const PixelRange range = Reach(triangle, width, height);
+    const RowSlopes slopes = SlopesOf(triangle);
     for (int y = OnStep(range.y_first, step); y <= range.y_last; y += step) {
       const double centre_y = y + kPixelCentre;
       int x_first = range.x_first;
       int x_last = range.x_last;
-      NarrowToRow(triangle, centre_y, x_first, x_last);
+      NarrowToRow(triangle, slopes, centre_y, x_first, x_last);
       for (int x = OnStep(x_first, step); x <= x_last; x += step) {
         const std::uint8_t mask = SampleMask(triangle, x + kPixelCentre, centre_y, barycentric);
         const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
@@ -275,11 +296,12 @@ void DrawDepthTested(const Mesh& mesh, const std::vector<WindowVertex>& window,
     const double error = triangle.depth_error;
     const float slope = static_cast<float>(triangle.depth_slope);
     const PixelRange range = Reach(triangle, width, height);
+    const RowSlopes slopes = SlopesOf(triangle);
     for (int y = OnStep(range.y_first, step); y <= range.y_last; y += step) {
       const double centre_y = y + kPixelCentre;
       int x_first = range.x_first;
       int x_last = range.x_last;
-      NarrowToRow(triangle, centre_y, x_first, x_last);
+      NarrowToRow(triangle, slopes, centre_y, x_first, x_last);
       for (int x = OnStep(x_first, step); x <= x_last; x += step) {
         const double centre_x = x + kPixelCentre;
         const std::uint8_t mask = SampleMask(triangle, centre_x, centre_y, barycentric);

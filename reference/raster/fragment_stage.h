@@ -54,9 +54,15 @@ class FragmentStage {
   /// Shade without the value: the triangle, barycentrics and weights of pixel (x, y) that
   /// ShadeBand, ShadeBoxes and ShadeRawBoxes read (varyings() is left as it was).
   void Locate(std::size_t t, int x, int y) {
-    Location location;
-    LocateInto(t, x, y, location);
-    Use(location);
+    if (t != set_up_) {
+      SetUpTriangle(window_, mesh_.indices[3 * t], mesh_.indices[3 * t + 1],
+                    mesh_.indices[3 * t + 2], provoking_first_, triangle_);
+      set_up_ = t;
+    }
+    centre_x_ = static_cast<double>(x) + kPixelCentre;
+    centre_y_ = static_cast<double>(y) + kPixelCentre;
+    Covers(triangle_, centre_x_, centre_y_, barycentric_, centre_edges_);
+    perspective_ = PerspectiveWeights(triangle_, barycentric_);
   }
 
   /// Where a pixel centre lies in the current triangle: what Locate keeps of it.
