@@ -389,6 +389,7 @@ int RunGradeWorkerCommand(const GradeWorkerArgs& args) {
   }
   Suite suite = std::move(*loaded);
   suite.falls_back_to_binding_folder = true;
+  const std::vector<CaseSpec> all_cases = suite.cases;
   std::map<std::string, const CaseSpec*> by_id;
   for (const CaseSpec& spec : suite.cases) by_id[spec.id] = &spec;
   std::vector<CaseSpec> cases;
@@ -405,6 +406,7 @@ int RunGradeWorkerCommand(const GradeWorkerArgs& args) {
   options.cpu_seconds = args.cpu_seconds;
   options.feedback = !args.no_feedback;
   options.initializers_graded = args.initializers == "graded";
+  options.all_cases = all_cases;
   for (const std::string& accept : args.accept) {  // SHADER=FORMULA,FORMULA
     const std::size_t equals = accept.find('=');
     if (equals == std::string::npos) {

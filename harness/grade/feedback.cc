@@ -1,6 +1,9 @@
 #include "harness/grade/feedback.h"
 
+#include <algorithm>
 #include <array>
+#include <utility>
+#include <vector>
 #include <cmath>
 
 #include "reference/lighting_variant.h"
@@ -41,11 +44,12 @@ double MatchedFraction(const CompareResult& c) {
 }
 
 std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, const CaseSpec& spec,
-                                           const CaseResult& result) {
+                                           const CaseResult& result, const VariantCheck& check) {
   if (!result.comparison) return std::nullopt;
   const double base = MatchedFraction(*result.comparison);
-  const FeedbackVariant* best = nullptr;
-  double best_fraction = base;
+  // Each variant that beats the reference by kMinImprovement, best first (ties: in kVariants'
+  // order, which stable_sort keeps).
+  std::vector<std::pair<const FeedbackVariant*, double>> better;
   Suite altered = suite;
   for (const FeedbackVariant& variant : kVariants) {
     CaseSpec variant_spec = spec;
@@ -57,17 +61,28 @@ std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, c
     // A model without the option rejects it: the term does not exist in this shader.
     if (run.cases.empty() || !run.cases[0].comparison) continue;
     const double fraction = MatchedFraction(*run.cases[0].comparison);
-    if (fraction > best_fraction + (best == nullptr ? kMinImprovement : 0.0)) {
-      best = &variant;
-      best_fraction = fraction;
+    if (fraction > base + kMinImprovement) better.emplace_back(&variant, fraction);
+  }
+  std::stable_sort(better.begin(), better.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::optional<std::string> refuted;  // the best variant's first case it does not explain
+  for (const auto& [variant, fraction] : better) {
+    const std::optional<std::string> counter = check(*variant);
+    if (!counter) {
+      return "closest: the reference " + std::string(variant->description) + " matches " +
+             Percent(fraction) + " of pixels (the reference itself: " + Percent(base) + ")";
+    }
+    if (!refuted) {
+      refuted = "the reference " + std::string(variant->description) + " matches " +
+                Percent(fraction) + " of this case's pixels but not case " + *counter;
     }
   }
-  if (best == nullptr) {
+  if (refuted) {
     return Percent(base) + " of pixels match the reference; no single altered term (" +
-           std::to_string(kVariants.size()) + " tried) matches better";
+           std::to_string(kVariants.size()) + " tried) explains every case (" + *refuted + ")";
   }
-  return "closest: the reference " + std::string(best->description) + " matches " +
-         Percent(best_fraction) + " of pixels (the reference itself: " + Percent(base) + ")";
+  return Percent(base) + " of pixels match the reference; no single altered term (" +
+         std::to_string(kVariants.size()) + " tried) matches better";
 }
 
 }  // namespace shadecheck

@@ -2,6 +2,7 @@
 // term altered at a time (reference/lighting_variant.h), naming the variant that matches best.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -25,11 +26,18 @@ std::span<const FeedbackVariant> FeedbackVariants();
 /// The share of compared pixels inside their band, 0 when nothing was compared.
 double MatchedFraction(const CompareResult& comparison);
 
+/// Whether the shader's output lies in `variant`'s band on every case of the shader: nullopt if
+/// so, else the id of a case where it does not. A variant named for one case must explain them
+/// all, so that one the case's scene cannot tell apart from the mistake (a reversed light vector
+/// and a reversed cone in a symmetric scene) is not claimed.
+using VariantCheck = std::function<std::optional<std::string>(const FeedbackVariant& variant)>;
+
 /// For `result`, a failing run of `spec` (alone in `suite`, which `runner` ran it from): reruns it
-/// against each variant the case's model knows and describes the best match, e.g. "closest:
-/// the reference without attenuation matches 98% of pixels (the reference itself: 40%)".
+/// against each variant the case's model knows and describes the best match that `check` accepts,
+/// e.g. "closest: the reference without attenuation matches 98% of pixels (the reference itself:
+/// 40%)"; when the best one matches this case but `check` finds a case it does not, says so.
 /// nullopt when `result` has no comparison.
 std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, const CaseSpec& spec,
-                                           const CaseResult& result);
+                                           const CaseResult& result, const VariantCheck& check);
 
 }  // namespace shadecheck

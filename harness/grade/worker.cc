@@ -181,6 +181,51 @@ Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
 
 }  // namespace
 
+// Whether a feedback variant explains the submission's shader on every case of it (the
+// submission's output inside the variant's band under one of the case's accepted formulas),
+// asked once per shader and variant.
+class VariantChecks {
+ public:
+  VariantChecks(Runner& runner, const Suite& suite, const WorkerOptions& options)
+      : runner_(runner), suite_(suite), options_(options) {}
+
+  std::optional<std::string> Check(const std::string& shader, const FeedbackVariant& variant) {
+    const auto key = std::make_pair(shader, std::string(variant.option));
+    if (const auto found = checked_.find(key); found != checked_.end()) return found->second;
+    std::optional<std::string>& verdict = checked_[key];
+    const auto binding = suite_.bindings.find(shader);
+    if (binding == suite_.bindings.end()) return verdict;
+    Suite one = suite_;
+    for (const CaseSpec& spec : options_.all_cases) {
+      if (spec.shader != shader || spec.informational || spec.golden) continue;
+      bool explained = false;
+      for (CaseFormula& formula :
+           FormulasFor(spec, binding->second, AcceptedFor(options_, shader))) {
+        formula.spec.expect_xfail = false;
+        formula.spec.expect_pixels = PixelExpectation::kAny;
+        formula.spec.reference_options[std::string(variant.option)] = "true";
+        one.cases = {formula.spec};
+        const RunResult run = runner_.Run(one, nullptr);
+        if (!run.cases.empty() && run.cases[0].status == CaseStatus::kPass) {
+          explained = true;
+          break;
+        }
+      }
+      if (!explained) {
+        verdict = spec.id;
+        break;
+      }
+    }
+    return verdict;
+  }
+
+ private:
+  Runner& runner_;
+  const Suite& suite_;
+  const WorkerOptions& options_;
+  std::map<std::pair<std::string, std::string>, std::optional<std::string>> checked_;
+};
+
 Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int out_fd) {
   auto renderer = CreateOsMesaRenderer();
   if (!renderer) return std::unexpected(renderer.error());
@@ -192,6 +237,7 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
   if (auto sent = WriteMessage(out_fd, HelloMessage(environment)); !sent) return sent;
 
   InterfaceCheck interface(compiler, suite, options.interface_check);
+  VariantChecks variant_checks(runner, suite, options);
   runner.set_initializers_graded(options.initializers_graded);
   Suite one = suite;
   one.cases.clear();  // each case runs alone in it
@@ -213,7 +259,10 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
       }
     }
     if (options.feedback && result.status == CaseStatus::kFail && !spec.golden) {
-      if (auto described = DescribeFailure(runner, one, spec, result)) {
+      const auto check = [&](const FeedbackVariant& variant) {
+        return variant_checks.Check(spec.shader, variant);
+      };
+      if (auto described = DescribeFailure(runner, one, spec, result, check)) {
         result.message = result.message.empty() ? *described : result.message + "; " + *described;
       }
     }

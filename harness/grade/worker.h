@@ -21,6 +21,9 @@ struct WorkerOptions {
   // shader not listed accepts both.
   std::map<std::string, std::vector<std::string>, std::less<>> formulas;
   bool initializers_graded = false;  // a changed initialiser fails the case
+  // Every case of the suite, whatever the worker runs (--filter, a shard, a resume): a variant
+  // the feedback names must explain the submission's output on each case of its shader.
+  std::vector<CaseSpec> all_cases;
 };
 
 /// Runs `suite`'s cases in order on one renderer and compiler (programs compiled once), writing a

@@ -30,6 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::ExpectSameReportFolders;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::Outcome;
 using testing::Process;
 using testing::Quote;
@@ -1002,6 +1003,32 @@ TEST(Grade, SigintStopsTheWorkersKeepsTheJournalAndSaysHowToResume) {
   EXPECT_EQ(resumed.exit_code, 1) << resumed.err;
   EXPECT_EQ(nlohmann::json::parse(Slurp(report / "report.json"))["summary"]["total"],
             kSmallClassPairs);
+}
+
+// A reversed spot cutoff looks like a reversed light vector in the symmetric scene of most spot
+// cases: the feedback must not claim the light vector, which another spot case refutes.
+TEST(Grade, FeedbackClaimsNoAlterationAnotherCaseOfTheShaderRefutes) {
+  const TempFolder scratch;
+  std::string frag = Slurp(kProject / "shaders" / "spot.frag");
+  const std::string cutoff = "if (spotCos < SpotCosCutoff)";
+  ASSERT_NE(frag.find(cutoff), std::string::npos);
+  frag.replace(frag.find(cutoff), cutoff.size(), "if (spotCos > SpotCosCutoff)");
+  const fs::path reversed = Submission(scratch, "reversed_cutoff", {{"spot.frag", frag}});
+  const Graded g = Grade(scratch, {reversed}, "--filter 'spot/*'");
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  int refuted = 0;
+  for (const nlohmann::json& c : g.report["cases"]) {
+    if (c["status"] != "fail") continue;
+    const std::string message = c.value("message", "");
+    EXPECT_THAT(message, Not(HasSubstr("closest: the reference with the light vector reversed")))
+        << c["id"];
+    if (message.find("explains every case (the reference with the light vector reversed "
+                     "matches 100% of this case's pixels but not case spot/") !=
+        std::string::npos) {
+      ++refuted;
+    }
+  }
+  EXPECT_GT(refuted, 0) << g.report.dump(1);
 }
 
 }  // namespace
