@@ -158,23 +158,31 @@ reference::DrawState StateFor(const Scene& scene, bool bands, bool exact_interpo
           .exact_interpolation = exact_interpolation};
 }
 
-/// One Draw of the whole image per iteration, into an image kept across repetitions (drawn once
-/// before timing, so its pages and band storage exist; a redraw overwrites the same pixels).
-void BM_Reference(benchmark::State& state, const ModelSetup* setup, bool bands,
-                  reference::ReferenceImage* image) {
-  const reference::DrawState draw = StateFor(setup->scene, bands);
+/// Draws `setup` with `draw` once per iteration into `image`, which is kept across repetitions
+/// (drawn once before timing, so its pages and band storage exist; a redraw overwrites the same
+/// pixels). False, the benchmark skipped with the error, if the first draw fails.
+bool TimeDraws(benchmark::State& state, const ModelSetup& setup, const reference::DrawState& draw,
+               reference::ReferenceImage* image) {
   if (image->rgba.empty()) {
-    *image = ClearedFor(setup->scene);
-    if (auto drawn = reference::Draw(*setup->model, setup->mesh, *image, draw); !drawn) {
+    *image = ClearedFor(setup.scene);
+    if (auto drawn = reference::Draw(*setup.model, setup.mesh, *image, draw); !drawn) {
       state.SkipWithError(drawn.error().message.c_str());
-      return;
+      return false;
     }
   }
   for (auto _ : state) {
-    auto drawn = reference::Draw(*setup->model, setup->mesh, *image, draw);
+    auto drawn = reference::Draw(*setup.model, setup.mesh, *image, draw);
     benchmark::DoNotOptimize(drawn);
     benchmark::ClobberMemory();
   }
+  return true;
+}
+
+/// One Draw of the whole image per iteration (TimeDraws).
+void BM_Reference(benchmark::State& state, const ModelSetup* setup, bool bands,
+                  reference::ReferenceImage* image) {
+  const reference::DrawState draw = StateFor(setup->scene, bands);
+  if (!TimeDraws(state, *setup, draw, image)) return;
   const double pixels = static_cast<double>(state.iterations()) * kImagePixels;
   state.counters["time/px"] =
       benchmark::Counter(pixels, static_cast<benchmark::Counter::Flags>(
@@ -211,18 +219,7 @@ void BM_Checked(benchmark::State& state, const ModelSetup* setup, const std::vec
                 reference::ReferenceImage* image) {
   reference::DrawState draw = StateFor(setup->scene, true);
   draw.actual = actual;
-  if (image->rgba.empty()) {
-    *image = ClearedFor(setup->scene);
-    if (auto drawn = reference::Draw(*setup->model, setup->mesh, *image, draw); !drawn) {
-      state.SkipWithError(drawn.error().message.c_str());
-      return;
-    }
-  }
-  for (auto _ : state) {
-    auto drawn = reference::Draw(*setup->model, setup->mesh, *image, draw);
-    benchmark::DoNotOptimize(drawn);
-    benchmark::ClobberMemory();
-  }
+  if (!TimeDraws(state, *setup, draw, image)) return;
   std::size_t cleared = 0;
   for (const reference::PixelBand& band : image->bands) cleared += band.cleared ? 1 : 0;
   const double pixels = static_cast<double>(state.iterations()) * kImagePixels;
