@@ -77,12 +77,9 @@ std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, c
                 Percent(fraction) + " of this case's pixels but not case " + *counter;
     }
   }
-  if (refuted) {
-    return Percent(base) + " of pixels match the reference; no single altered term (" +
-           std::to_string(kVariants.size()) + " tried) explains every case (" + *refuted + ")";
-  }
   return Percent(base) + " of pixels match the reference; no single altered term (" +
-         std::to_string(kVariants.size()) + " tried) matches better";
+         std::to_string(kVariants.size()) + " tried) " +
+         (refuted ? "explains every case (" + *refuted + ")" : std::string("matches better"));
 }
 
 }  // namespace shadecheck

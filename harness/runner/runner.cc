@@ -278,9 +278,11 @@ Runner::~Runner() {
   }
 }
 
-const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBinding& binding) {
+const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBinding& binding,
+                                          bool* compiled) {
   auto& slot = programs_[ProgramKey(suite, binding)];
   if (slot) return *slot;
+  *compiled = true;
   slot = std::make_unique<Program>();
   const auto vertex = ReadStage(FindSource(suite, binding, binding.vertex_file).string());
   const auto fragment = ReadStage(FindSource(suite, binding, binding.fragment_file).string());
@@ -340,10 +342,10 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
     return fail(spec.path + ": unknown shader '" + spec.shader + "'");
   }
   const ShaderBinding& binding = binding_it->second;
-  const bool compiled_before = programs_.contains(ProgramKey(suite, binding));
+  bool compiled = false;
   const auto compile_start = Clock::now();
-  const Program& program = ProgramFor(suite, binding);
-  if (!compiled_before) p.times.compile = Clock::now() - compile_start;
+  const Program& program = ProgramFor(suite, binding, &compiled);
+  if (compiled) p.times.compile = Clock::now() - compile_start;
   for (const auto& handle : program.handles) {
     if (!handle) return fail(handle.error().message);
   }

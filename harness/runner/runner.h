@@ -151,7 +151,8 @@ class Runner {
     StageSource fragment;
   };
 
-  const Program& ProgramFor(const Suite& suite, const ShaderBinding& binding);
+  // The program of `binding`'s stage files, compiled on first use (then `*compiled` is set).
+  const Program& ProgramFor(const Suite& suite, const ShaderBinding& binding, bool* compiled);
   const OwnShader& OwnShaderFor(const Suite& suite, const ShaderBinding& binding,
                                 const Program& program);
   // The stages of one case, in order: Prepare on the GL thread (compiles on first use), the

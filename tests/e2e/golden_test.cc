@@ -87,14 +87,12 @@ TEST(Golden, ARecordedImageIsWhatLaterRunsAreJudgedAgainst) {
 
 TEST(Golden, TheCasesToleranceDecides) {
   const TempFolder scratch;
-  ToonSuite(scratch);
+  const fs::path root = ToonSuite(scratch);
   ASSERT_EQ(Shadecheck(scratch, "run --suite course --record --report-dir out").exit_code, 0);
   // Every channel a little darker: over an exact image, within abs = 0.02.
-  const std::string darker =
-      Replaced(testing::UnclampedDirectionalFragment(), "dot(Normal, LightDirection)",
-               "max(0.0, dot(Normal, LightDirection))");
-  scratch.Write("course/shaders/toon.frag", Replaced(darker, "FragColor = vec4(rgb, Color.a);",
-                                                     "FragColor = vec4(rgb * 0.99, Color.a);"));
+  scratch.Write("course/shaders/toon.frag",
+                Replaced(Slurp(root / "shaders/toon.frag"), "FragColor = vec4(rgb, Color.a);",
+                         "FragColor = vec4(rgb * 0.99, Color.a);"));
   EXPECT_EQ(Shadecheck(scratch, "run --suite course --report-dir out").exit_code, 1);
   for (const char* id : {"head_on", "backlit"}) {
     const fs::path file = scratch.root() / "course/cases/toon" / (std::string(id) + ".toml");

@@ -23,7 +23,6 @@ namespace fs = std::filesystem;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using testing::Outcome;
-using testing::Replaced;
 using testing::Slurp;
 
 const fs::path kProject = SHADECHECK_SOURCE_DIR;
@@ -89,8 +88,7 @@ TEST(Suites, ASuitesOwnShaderIsWhatItsCasesTest) {
   const fs::path root = SunSuite(scratch, "course");
   // The diffuse term without its clamp: the backlit case sees it, head_on does not.
   const std::string frag = Slurp(root / "shaders/sun.frag");
-  const std::string broken =
-      Replaced(frag, "max(0.0, dot(Normal, LightDirection))", "dot(Normal, LightDirection)");
+  const std::string broken = testing::UnclampedDirectionalFragment();
   ASSERT_NE(broken, frag);
   scratch.Write("course/shaders/sun.frag", broken);
   const Outcome run = Shadecheck(scratch, "run --suite course --report-dir out");
@@ -102,13 +100,11 @@ TEST(Suites, ASuitesOwnShaderIsWhatItsCasesTest) {
 TEST(Suites, IdsThatWouldCollideKeepTheirSuitesNameAndTheOthersDoNot) {
   const TempFolder scratch;
   SunSuite(scratch, "alpha");
-  const fs::path beta = SunSuite(scratch, "beta");
+  SunSuite(scratch, "beta");
   // A third suite whose ids and shader are its own: its ids stay as they are.
   testing::DirectionalSuite(scratch, "gamma", "moon");
   // beta's shader is wrong: only beta's cases may fail, so sources are read per suite.
-  scratch.Write("beta/shaders/sun.frag",
-                Replaced(Slurp(beta / "shaders/sun.frag"), "max(0.0, dot(Normal, LightDirection))",
-                         "dot(Normal, LightDirection)"));
+  scratch.Write("beta/shaders/sun.frag", testing::UnclampedDirectionalFragment());
   // alpha skips its backlit case: the skip follows alpha's ids, not beta's.
   scratch.Write("alpha/cases/expectations.toml",
                 "[[skip]]\ncase = \"sun/backlit\"\nreason = \"shown elsewhere\"\n");
@@ -158,12 +154,10 @@ TEST(Suites, BadSuitesAreRefusedWithTheFolderNamed) {
 
 TEST(Suites, GradeScoresASuiteByItsOwnRubricAndFillsInTheStagesASubmissionLacks) {
   const TempFolder scratch;
-  const fs::path root = SunSuite(scratch, "course");
+  SunSuite(scratch, "course");
   scratch.Write("course/cases/rubric.toml", "[points]\n\"sun/*\" = 6\n");
   // A submission of the fragment stage only, with the clamp dropped: backlit fails.
-  scratch.Write("sub/sun.frag",
-                Replaced(Slurp(root / "shaders/sun.frag"), "max(0.0, dot(Normal, LightDirection))",
-                         "dot(Normal, LightDirection)"));
+  scratch.Write("sub/sun.frag", testing::UnclampedDirectionalFragment());
   const Outcome graded = Shadecheck(scratch, "grade sub --suite course --report-dir out");
   EXPECT_EQ(graded.exit_code, 1) << graded.out << graded.err;
   EXPECT_THAT(graded.out, HasSubstr("checked: the suite's shaders pass sun/"));
@@ -177,13 +171,11 @@ TEST(Suites, GradeScoresASuiteByItsOwnRubricAndFillsInTheStagesASubmissionLacks)
 
 TEST(Suites, EachSuitesRubricScoresItsOwnCasesOnly) {
   const TempFolder scratch;
-  const fs::path alpha = SunSuite(scratch, "alpha");
+  SunSuite(scratch, "alpha");
   SunSuite(scratch, "beta");
   // alpha's glob would match beta's cases too if rubrics were read over the combined ids.
   scratch.Write("alpha/cases/rubric.toml", "[points]\n\"*\" = 6\n");
-  scratch.Write("sub/sun.frag",
-                Replaced(Slurp(alpha / "shaders/sun.frag"), "max(0.0, dot(Normal, LightDirection))",
-                         "dot(Normal, LightDirection)"));
+  scratch.Write("sub/sun.frag", testing::UnclampedDirectionalFragment());
   const Outcome graded =
       Shadecheck(scratch, "grade sub --suite alpha --suite beta --report-dir out");
   EXPECT_EQ(graded.exit_code, 1) << graded.out << graded.err;
