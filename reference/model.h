@@ -12,6 +12,7 @@
 #include "core/mesh.h"
 #include "core/result.h"
 #include "core/value.h"
+#include "reference/composition.h"
 #include "reference/effects.h"
 #include "reference/interval.h"
 
@@ -19,9 +20,6 @@ namespace shadecheck::reference {
 
 /// An RGBA band.
 using IntervalVec4 = glm::vec<4, Interval>;
-
-/// How a varying component is interpolated across a triangle (GLSL qualifiers).
-enum class Interpolation { kSmooth, kFlat, kNoPerspective };
 
 /// One shader's lighting formula, written independently of its GLSL text.
 /// The rasteriser calls Vertex() once per mesh vertex and Fragment() once per covered pixel.
@@ -65,16 +63,26 @@ using ModelOptions = std::map<std::string, std::string, std::less<>>;
 /// effect names); reserved: case files cannot set it.
 inline constexpr std::string_view kEffectsOption = "effects";
 
-/// Builds the model `name` from the uniform values the GPU receives (already rounded to float)
-/// and the scene's quantities (under "scene.NAME", e.g. "scene.model_view"), simulating the
-/// terms of `effects` only (those the model implements; see ImplementedEffects).
-/// Fails naming the uniform when one the formula needs is missing or has the wrong type, and
-/// naming the option when `options` holds one the model does not know or a bad value.
+/// Builds `composition`'s model (reference/composed_model.h) from the uniform values the GPU
+/// receives and the scene's quantities, simulating the terms of `effects` only (those the
+/// composition has; see ComposedEffects): fails for effects it lacks or must simulate
+/// (RequiredComposedEffects), as MakeModel(name, ...) does.
+Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
+                                               const ValueMap& uniforms,
+                                               const ModelOptions& options = {},
+                                               EffectSet effects = EffectSet::All());
+
+/// Builds the lecture model `name` (LectureComposition) from the uniform values the GPU receives
+/// (already rounded to float) and the scene's quantities (under "scene.NAME", e.g.
+/// "scene.model_view"), simulating the terms of `effects` only (those the model implements; see
+/// ImplementedEffects). Fails naming the uniform when one the formula needs is missing or has the
+/// wrong type, and naming the option when `options` holds one the model does not know or a bad
+/// value.
 Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms,
                                                const ModelOptions& options = {},
                                                EffectSet effects = EffectSet::All());
 
-/// The effects model `name`'s formula implements; fails for an unknown model.
+/// The effects lecture model `name`'s formula implements; fails for an unknown model.
 Result<EffectSet> ImplementedEffects(std::string_view name);
 
 /// The effects of ImplementedEffects(name) that no render set-up can switch off (the SuperBible
@@ -82,7 +90,7 @@ Result<EffectSet> ImplementedEffects(std::string_view name);
 /// whatever the scene declares.
 Result<EffectSet> RequiredEffects(std::string_view name);
 
-/// Names MakeModel accepts, sorted.
+/// The lecture models' names MakeModel accepts, sorted.
 std::vector<std::string_view> ModelNames();
 
 }  // namespace shadecheck::reference

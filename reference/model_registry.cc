@@ -1,66 +1,15 @@
-// MakeModel and ModelNames: the models by name.
-#include <algorithm>
-#include <array>
+// MakeModel and the lecture models by name: every model is a composition (reference/composition.h).
 #include <string>
 
-#include "reference/ambient_model.h"
-#include "reference/directional_model.h"
-#include "reference/flat_model.h"
-#include "reference/fog_model.h"
-#include "reference/gouraud_model.h"
+#include "reference/composed_model.h"
 #include "reference/model.h"
-#include "reference/phong_model.h"
-#include "reference/point_model.h"
-#include "reference/point_vertex_model.h"
-#include "reference/smooth_model.h"
-#include "reference/spot_model.h"
 
 namespace shadecheck::reference {
 namespace {
 
-/// One model MakeModel can build.
-struct ModelEntry {
-  std::string_view name;
-  Result<std::unique_ptr<ShaderModel>> (*make)(const ValueMap& uniforms,
-                                               const ModelOptions& options);
-  EffectSet implemented;  // the effects its formula has
-  EffectSet required;     // those no set-up can switch off: simulated whether declared or not
-};
-
-using enum Effect;
-
-/// Every model, sorted by name.
-constexpr std::array kModels = {
-    ModelEntry{kAmbientModelName, &MakeAmbientModel, EffectSet{kAmbient, kSaturation, kSmooth},
-               EffectSet{kAmbient, kSaturation, kSmooth}},
-    ModelEntry{kDirectionalModelName, &MakeDirectionalModel,
-               EffectSet{kAmbient, kDiffuse, kSpecular, kSaturation, kSmooth},
-               EffectSet{kSaturation, kSmooth}},
-    ModelEntry{kFlatModelName, &MakeFlatModel, EffectSet{kFlat}, EffectSet{kFlat}},
-    ModelEntry{kFogModelName, &MakeFogModel, EffectSet{kFog, kSmooth}, EffectSet{kSmooth}},
-    ModelEntry{kGouraudModelName, &MakeGouraudModel,
-               EffectSet{kAmbient, kDiffuse, kSpecular, kSmooth},
-               EffectSet{kAmbient, kDiffuse, kSpecular, kSmooth}},
-    ModelEntry{kPhongModelName, &MakePhongModel, EffectSet{kAmbient, kDiffuse, kSpecular, kSmooth},
-               EffectSet{kAmbient, kDiffuse, kSpecular, kSmooth}},
-    ModelEntry{kPointModelName, &MakePointModel,
-               EffectSet{kAmbient, kDiffuse, kSpecular, kAttenuation, kSaturation, kSmooth},
-               EffectSet{kSaturation, kSmooth}},
-    ModelEntry{kPointVertexModelName, &MakePointVertexModel,
-               EffectSet{kAmbient, kDiffuse, kSpecular, kAttenuation, kSaturation, kSmooth},
-               EffectSet{kSaturation, kSmooth}},
-    ModelEntry{kSmoothModelName, &MakeSmoothModel, EffectSet{kSmooth}, EffectSet{kSmooth}},
-    ModelEntry{
-        kSpotModelName, &MakeSpotModel,
-        EffectSet{kAmbient, kDiffuse, kSpecular, kAttenuation, kSpotCone, kSaturation, kSmooth},
-        EffectSet{kSpotCone, kSaturation, kSmooth}},
-};
-
-/// The registry's entry of `name`, or the error naming the known ones.
-Result<const ModelEntry*> FindModel(std::string_view name) {
-  for (const ModelEntry& entry : kModels) {
-    if (entry.name == name) return &entry;
-  }
+/// The lecture composition `name`, or the error naming the known ones.
+Result<Composition> FindLectureModel(std::string_view name) {
+  if (std::optional<Composition> found = LectureComposition(name)) return *std::move(found);
   std::string known;
   for (const std::string_view model : ModelNames()) {
     if (!known.empty()) known += ", ";
@@ -71,24 +20,23 @@ Result<const ModelEntry*> FindModel(std::string_view name) {
 
 }  // namespace
 
-Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms,
+Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
+                                               const ValueMap& uniforms,
                                                const ModelOptions& options, EffectSet effects) {
-  auto entry = FindModel(name);
-  if (!entry) return std::unexpected(entry.error());
   if (options.contains(kEffectsOption)) {
     return Fail("reference model option '" + std::string(kEffectsOption) + "' is reserved");
   }
-  const EffectSet implemented = (*entry)->implemented;
+  const EffectSet implemented = ComposedEffects(composition);
   if (effects == EffectSet::All()) effects = implemented;
   if (const EffectSet extra = effects - implemented; !extra.empty()) {
-    return Fail("reference model '" + std::string(name) + "' does not implement " +
+    return Fail("reference model '" + composition.name + "' does not implement " +
                 extra.Describe());
   }
-  if (const EffectSet missing = (*entry)->required - effects; !missing.empty()) {
-    return Fail("reference model '" + std::string(name) + "' always simulates " +
+  if (const EffectSet missing = RequiredComposedEffects(composition) - effects; !missing.empty()) {
+    return Fail("reference model '" + composition.name + "' always simulates " +
                 missing.Describe());
   }
-  if (effects == implemented) return (*entry)->make(uniforms, options);
+  if (effects == implemented) return MakeComposedModel(composition, uniforms, options);
   ModelOptions with_effects = options;
   std::string names;
   for (const std::string_view effect : effects.Names()) {
@@ -96,26 +44,28 @@ Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const Valu
     names += effect;
   }
   with_effects.emplace(std::string(kEffectsOption), names);
-  return (*entry)->make(uniforms, with_effects);
+  return MakeComposedModel(composition, uniforms, with_effects);
+}
+
+Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms,
+                                               const ModelOptions& options, EffectSet effects) {
+  auto composition = FindLectureModel(name);
+  if (!composition) return std::unexpected(composition.error());
+  return MakeModel(*composition, uniforms, options, effects);
 }
 
 Result<EffectSet> ImplementedEffects(std::string_view name) {
-  auto entry = FindModel(name);
-  if (!entry) return std::unexpected(entry.error());
-  return (*entry)->implemented;
+  auto composition = FindLectureModel(name);
+  if (!composition) return std::unexpected(composition.error());
+  return ComposedEffects(*composition);
 }
 
 Result<EffectSet> RequiredEffects(std::string_view name) {
-  auto entry = FindModel(name);
-  if (!entry) return std::unexpected(entry.error());
-  return (*entry)->required;
+  auto composition = FindLectureModel(name);
+  if (!composition) return std::unexpected(composition.error());
+  return RequiredComposedEffects(*composition);
 }
 
-std::vector<std::string_view> ModelNames() {
-  std::vector<std::string_view> names;
-  for (const ModelEntry& entry : kModels) names.push_back(entry.name);
-  std::ranges::sort(names);
-  return names;
-}
+std::vector<std::string_view> ModelNames() { return LectureCompositionNames(); }
 
 }  // namespace shadecheck::reference

@@ -7,9 +7,10 @@
 #include <utility>
 #include <vector>
 
+#include "harness/cases/model_table.h"
 #include "harness/cases/toml_fields.h"
 #include "harness/scene/quantities.h"
-#include "reference/model.h"
+#include "reference/composition.h"
 
 namespace shadecheck {
 namespace {
@@ -59,18 +60,6 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
     (key == "vertex" ? binding.vertex_file : binding.fragment_file) = stage->first;
   }
 
-  // No model: a shader no formula describes, whose cases are golden (docs/cases.md).
-  if (root->contains("model")) {
-    auto model = RequiredString(path, *root, "model", RequiredStringWording::kBinding);
-    if (!model) return std::unexpected(model.error());
-    const std::vector<std::string_view> models = reference::ModelNames();
-    if (std::find(models.begin(), models.end(), model->first) == models.end()) {
-      return Fail(At(model->second,
-                     "unknown model '" + model->first + "' (known: " + JoinNames(models) + ")"));
-    }
-    binding.model = model->first;
-  }
-
   auto attributes = OptionalTable(path, *root, "attributes");
   if (!attributes) return std::unexpected(attributes.error());
   if (*attributes == nullptr) return Fail(At(SourcePos{path, 1, 1}, "missing table [attributes]"));
@@ -114,6 +103,22 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
       }
       binding.uniforms.emplace(uniform, s->get());
       binding.uniform_pos.emplace(uniform, PosIn(path, key->source()));
+    }
+  }
+
+  // No model: a shader no formula describes, whose cases are golden (docs/cases.md).
+  if (const toml::node* model = root->get("model"); model != nullptr && model->is_table()) {
+    auto composition = ReadModelTable(path, *model->as_table(), binding.name, binding.uniforms);
+    if (!composition) return std::unexpected(composition.error());
+    binding.model = *std::move(composition);
+  } else if (model != nullptr) {
+    auto name = RequiredString(path, *root, "model", RequiredStringWording::kBinding);
+    if (!name) return std::unexpected(name.error());
+    binding.model = reference::LectureComposition(name->first);
+    if (!binding.model) {
+      return Fail(At(name->second, "unknown model '" + name->first + "' (known: " +
+                                       JoinNames(reference::LectureCompositionNames()) +
+                                       "; or a [model] table, docs/models.md)"));
     }
   }
 

@@ -3,11 +3,13 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "core/mesh.h"
 #include "core/result.h"
+#include "reference/composition.h"
 
 namespace shadecheck {
 
@@ -21,8 +23,9 @@ struct ShaderBinding {
   std::filesystem::path folder;  // the folder it is in: its suite's shaders, sources by default
   std::string vertex_file;    // stage sources, relative to the shaders folder
   std::string fragment_file;
-  std::string model;  // reference model name (reference::ModelNames()); empty: none,
-                      // the shader's cases are golden
+  // The lighting formula: a [model] table's composition, or a lecture model's by name
+  // (`model = "directional"`); none: the shader's cases are golden.
+  std::optional<reference::Composition> model;
   std::map<std::string, Attribute, std::less<>> attributes;  // vertex input -> mesh attribute
   std::map<std::string, std::string, std::less<>> uniforms;  // uniform -> quantity or kInitializer
   std::map<std::string, SourcePos, std::less<>> uniform_pos;  // where each uniform was bound

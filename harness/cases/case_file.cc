@@ -746,7 +746,7 @@ Result<std::vector<CaseSpec>> LoadCaseFile(
               *expect != nullptr ? PosIn(in.path, (*expect)->source()) : FileStart(in.path),
               nullptr),
       &spec));
-  if (in.binding->model.empty() && !spec.golden) {
+  if (!in.binding->model && !spec.golden) {
     return Fail(At(spec.where, "shader '" + spec.shader +
                                    "' has no model in its binding file: its cases must be golden "
                                    "([expect] status = \"golden\", docs/cases.md#golden-images)"));

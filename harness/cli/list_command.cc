@@ -113,8 +113,8 @@ int RunListCommand(const ListArgs& args) {
                "|---|---|---|---|---|---|\n";
   for (const auto& [name, binding] : bindings) {
     std::cout << "| " << name << " | `" << binding.vertex_file << "` | `" << binding.fragment_file
-              << "` | " << binding.model << " | " << count[name] << " | " << xfail[name]
-              << " |\n";
+              << "` | " << (binding.model ? binding.model->name : std::string("golden")) << " | "
+              << count[name] << " | " << xfail[name] << " |\n";
   }
   std::cout << "\n## Cases\n\n"
                "Ids as in reports; `xfail` cases show a defect of the lecture's own code "

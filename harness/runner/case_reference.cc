@@ -43,8 +43,8 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
     effects = reference::EffectSet{};
     if (spec.scene.depth_test) effects->Add(reference::Effect::kDepthTest);
   } else if (build.effects) {
-    effects = reference::ImplementedEffects(binding.model);
-    if (!effects) return std::unexpected(effects.error());
+    if (!binding.model) return Fail(binding.path + ": the shader has no model");
+    effects = reference::ComposedEffects(*binding.model);
     *effects = (*effects & *build.effects) - reference::EffectSet{reference::Effect::kDepthTest};
     if (spec.scene.depth_test) effects->Add(reference::Effect::kDepthTest);
   } else {
@@ -69,7 +69,8 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
       uniforms->reference["scene." + name] = value.RoundedToFloat();
     }
     if (!spec.golden) {
-      auto model = reference::MakeModel(binding.model, uniforms->reference, options, model_effects);
+      auto model =
+          reference::MakeModel(*binding.model, uniforms->reference, options, model_effects);
       if (!model) return Fail(LocateModelError(spec, binding, model.error().message));
       out.models.push_back(std::move(*model));
     }

@@ -4,7 +4,7 @@
 #include <string>
 #include <utility>
 
-#include "reference/model.h"
+#include "reference/composition.h"
 
 namespace shadecheck {
 namespace {
@@ -73,23 +73,22 @@ EffectSet DeclaredEffects(const CaseSpec& spec, const ShaderBinding& binding) {
 }
 
 Result<EffectSet> CaseEffects(const CaseSpec& spec, const ShaderBinding& binding) {
-  auto implemented = reference::ImplementedEffects(binding.model);
-  if (!implemented) return std::unexpected(implemented.error());
-  auto required = reference::RequiredEffects(binding.model);
-  if (!required) return std::unexpected(required.error());
+  if (!binding.model) return Fail(spec.path + ": shader '" + spec.shader + "' has no model");
+  const EffectSet implemented = reference::ComposedEffects(*binding.model);
+  const EffectSet required = reference::RequiredComposedEffects(*binding.model);
   const EffectSet declared = DeclaredEffects(spec, binding);
   // The defaults every scene has (an ambient light; a white directional light where the file has
   // no [[light]]) light the shaders that implement them and are no declaration the others must
   // honour.
   const EffectSet explicit_effects =
       Declared(spec, binding, /*with_default_light=*/false) - EffectSet{Effect::kAmbient};
-  const EffectSet unsupported = (explicit_effects & kLightingEffects) - *implemented;
+  const EffectSet unsupported = (explicit_effects & kLightingEffects) - implemented;
   if (!unsupported.empty()) {
     return Fail(spec.path + ": the scene declares " + unsupported.Describe() + ", which shader '" +
-                spec.shader + "' does not implement (it implements " + implemented->Describe() +
+                spec.shader + "' does not implement (it implements " + implemented.Describe() +
                 ")");
   }
-  EffectSet simulated = (declared & *implemented) | *required;
+  EffectSet simulated = (declared & implemented) | required;
   if (spec.scene.depth_test) simulated.Add(Effect::kDepthTest);
   return simulated;
 }

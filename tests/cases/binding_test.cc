@@ -83,7 +83,8 @@ TEST(LoadBinding, ReadsTheRealAmbientBinding) {
   EXPECT_EQ(binding->path, file.string());
   EXPECT_EQ(binding->vertex_file, "ambient.vert");
   EXPECT_EQ(binding->fragment_file, "ambient.frag");
-  EXPECT_EQ(binding->model, "ambient");
+  ASSERT_TRUE(binding->model);
+  EXPECT_EQ(binding->model->name, "ambient");
   EXPECT_THAT(binding->attributes,
               UnorderedElementsAre(Pair("VertexPosition", Attribute::kPosition),
                                    Pair("VertexColor", Attribute::kColor)));
@@ -94,7 +95,8 @@ TEST(LoadBinding, ReadsTheRealAmbientBinding) {
 TEST(LoadBinding, ReadsTheRealDirectionalBinding) {
   auto binding = LoadBinding(kShadersDir / "directional.toml");
   ASSERT_TRUE(binding) << binding.error().message;
-  EXPECT_EQ(binding->model, "directional");
+  ASSERT_TRUE(binding->model);
+  EXPECT_EQ(binding->model->name, "directional");
   EXPECT_EQ(binding->attributes.at("VertexNormal"), Attribute::kNormal);
   EXPECT_EQ(binding->uniforms.size(), 8u);
   EXPECT_EQ(binding->uniforms.at("NormalMatrix"), "normal_matrix");
@@ -193,7 +195,8 @@ model = "toon"
 [attributes]
 P = "position"
 )"),
-            ":3:9: unknown model 'toon' (known: " + KnownModels() + ")");
+            ":3:9: unknown model 'toon' (known: " + KnownModels() +
+                "; or a [model] table, docs/models.md)");
 }
 
 TEST_F(BindingTest, MissingStageKeyIsAnError) {

@@ -25,11 +25,11 @@ using Bindings = std::map<std::string, ShaderBinding, std::less<>>;
 Bindings TestBindings() {
   ShaderBinding ambient;
   ambient.name = "ambient";
-  ambient.model = "ambient";
+  ambient.model = reference::LectureComposition("ambient");
   ambient.uniforms = {{"MVPMatrix", "mvp"}, {"Ambient", "ambient"}};
   ShaderBinding directional;
   directional.name = "directional";
-  directional.model = "directional";
+  directional.model = reference::LectureComposition("directional");
   directional.uniforms = {{"MVPMatrix", "mvp"},
                           {"NormalMatrix", "normal_matrix"},
                           {"LightDirection", "light.direction_eye"},

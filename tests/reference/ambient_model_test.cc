@@ -1,4 +1,3 @@
-#include "reference/ambient_model.h"
 
 #include <cmath>
 #include <cstddef>
@@ -8,6 +7,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "tests/support/lecture_models.h"
 #include "tests/support/band_check.h"
 
 namespace shadecheck::reference {

@@ -1,4 +1,3 @@
-#include "reference/fog_model.h"
 
 #include <cmath>
 #include <cstddef>
@@ -8,6 +7,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "tests/support/lecture_models.h"
 #include "tests/support/band_check.h"
 
 namespace shadecheck::reference {
@@ -158,12 +158,12 @@ TEST(FogModelTest, AllVaryingsAreSmooth) {
             std::vector<Interpolation>(kFogVaryingCount, Interpolation::kSmooth));
 }
 
-// Scene quantities of a camera 1/64 in front of a point lowered to world height -5: model
-// translates by (0,-5,0), view by (0,5,-1/64), model-view by (0,0,-1/64).
+// The uniforms M and MV (shaders/fixed/fog.vert's) of a camera 1/64 in front of a point lowered to
+// world height -5: model translates by (0,-5,0), view by (0,5,-1/64), model-view by (0,0,-1/64).
 ValueMap EyeSpaceUniforms() {
   ValueMap uniforms = BaseUniforms();
-  uniforms["scene.model"] = Value::Mat4(Translation({0.0, -5.0, 0.0}));
-  uniforms["scene.model_view"] = Value::Mat4(Translation({0.0, 0.0, -kNearDepth}));
+  uniforms["M"] = Value::Mat4(Translation({0.0, -5.0, 0.0}));
+  uniforms["MV"] = Value::Mat4(Translation({0.0, 0.0, -kNearDepth}));
   return uniforms;
 }
 
@@ -188,14 +188,14 @@ TEST(FogModelTest, ClipSpaceIgnoresTheSceneTransforms) {
   EXPECT_EQ(Shade(EyeSpaceUniforms(), At({0.0f, 0.0f, 0.0f})), glm::dvec4(kColor));
 }
 
-TEST(FogModelTest, EyeSpaceOptionNeedsTheSceneTransforms) {
+TEST(FogModelTest, EyeSpaceOptionNeedsTheModelViewAndModelUniforms) {
   const auto model = MakeFogModel(BaseUniforms(), {{"fog_space", "eye"}});
   ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message, "reference model 'fog' needs uniform 'scene.model' (mat4)");
+  EXPECT_EQ(model.error().message, "reference model 'fog' needs uniform 'MV' (mat4)");
 }
 
 TEST(FogModelTest, ClipSpaceNeedsNoSceneQuantity) {
-  // BaseUniforms has no scene.model or scene.model_view.
+  // BaseUniforms has no M or MV.
   const auto model = MakeFogModel(BaseUniforms(), {{"fog_space", "clip"}});
   EXPECT_TRUE(model) << model.error().message;
 }

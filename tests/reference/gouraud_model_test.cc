@@ -1,6 +1,5 @@
 // What only the gouraud model does: lighting per vertex, with an ambient term. What it shares with
 // phong is in superbible_model_test.cc.
-#include "reference/gouraud_model.h"
 
 #include <memory>
 #include <vector>
@@ -8,6 +7,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "tests/support/lecture_models.h"
 #include "tests/support/superbible_examples.h"
 
 namespace shadecheck::reference {

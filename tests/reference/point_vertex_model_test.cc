@@ -1,4 +1,3 @@
-#include "reference/point_vertex_model.h"
 
 #include <cmath>
 #include <cstddef>
@@ -8,6 +7,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "tests/support/lecture_models.h"
 #include "tests/support/band_check.h"
 
 namespace shadecheck::reference {
@@ -191,33 +191,33 @@ TEST(PointVertexModelTest, LightVectorIsFromTheObjectSpacePosition) {
   ValueMap uniforms = BaseUniforms();
   uniforms["ConstantAttenuation"] = Value::Float(0.0);
   uniforms["LinearAttenuation"] = Value::Float(1.0);
-  uniforms["scene.model_view"] = Value::Mat4(Translation({0.0, 0.0, -1.0}));
+  uniforms["MVMatrix"] = Value::Mat4(Translation({0.0, 0.0, -1.0}));
   const std::vector<double> varyings =
       VaryingsOf(uniforms, Facing(glm::vec4(1.0f), glm::vec3(0.0f, 0.0f, 1.0f)));
   EXPECT_EQ(varyings[kAttenuationVarying], 1.0);
 }
 
 TEST(PointVertexModelTest, EyePositionOptionTakesTheLightVectorFromTheEyeSpacePosition) {
-  // scene.model_view moves (0,0,1) to the eye-space origin, 2 from the light: attenuation 1/2.
+  // MVMatrix moves (0,0,1) to the eye-space origin, 2 from the light: attenuation 1/2.
   ValueMap uniforms = BaseUniforms();
   uniforms["ConstantAttenuation"] = Value::Float(0.0);
   uniforms["LinearAttenuation"] = Value::Float(1.0);
-  uniforms["scene.model_view"] = Value::Mat4(Translation({0.0, 0.0, -1.0}));
+  uniforms["MVMatrix"] = Value::Mat4(Translation({0.0, 0.0, -1.0}));
   const std::vector<double> varyings =
       VaryingsOf(uniforms, Facing(glm::vec4(1.0f), glm::vec3(0.0f, 0.0f, 1.0f)),
                  {{"light_vector_from", "eye_position"}});
   EXPECT_EQ(varyings[kAttenuationVarying], 0.5);
 }
 
-TEST(PointVertexModelTest, EyePositionOptionNeedsTheSceneModelView) {
+TEST(PointVertexModelTest, EyePositionOptionNeedsTheModelViewUniform) {
   const auto model = MakePointVertexModel(BaseUniforms(), {{"light_vector_from", "eye_position"}});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
-            "reference model 'point_vertex' needs uniform 'scene.model_view' (mat4)");
+            "reference model 'point_vertex' needs uniform 'MVMatrix' (mat4)");
 }
 
 TEST(PointVertexModelTest, ObjectPositionNeedsNoSceneQuantity) {
-  // BaseUniforms has no scene.model_view.
+  // BaseUniforms has no MVMatrix.
   const auto model =
       MakePointVertexModel(BaseUniforms(), {{"light_vector_from", "object_position"}});
   EXPECT_TRUE(model) << model.error().message;
@@ -259,11 +259,13 @@ TEST(PointVertexModelTest, BadOptionValueIsAnErrorListingTheChoices) {
 }
 
 TEST(PointVertexModelTest, UnknownOptionIsAnErrorListingTheOptions) {
-  const auto model = MakePointVertexModel(BaseUniforms(), {{"renormalize_normal", "true"}});
+  const auto model = MakePointVertexModel(BaseUniforms(), {{"gate_specular", "true"}});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
-            "reference model 'point_vertex' has no option 'renormalize_normal' (options: "
-            "light_vector_from)");
+            "reference model 'point_vertex' has no option 'gate_specular' (options: "
+            "light_vector_from, renormalize_normal, variant_no_ambient, variant_no_attenuation, "
+            "variant_no_specular, variant_phong_specular, variant_reversed_light, "
+            "variant_unclamped_diffuse, variant_unnormalized_normal)");
 }
 
 }  // namespace

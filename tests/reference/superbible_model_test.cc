@@ -1,9 +1,7 @@
-// What the two SuperBible models share (reference/superbible_model.h): Phong's reflection model
-// with albedos, the normal transform and its option, the vertex position and the uniforms' errors.
-// One suite run on each of gouraud (lit per vertex) and phong (lit per fragment); what only one
-// of them does is in gouraud_model_test.cc and phong_model_test.cc.
-#include "reference/superbible_model.h"
-
+// What the two SuperBible models share (the compositions of reference/composition.h): Phong's
+// reflection model with albedos, the normal transform and its option, the vertex position and the
+// uniforms' errors. One suite run on each of gouraud (lit per vertex) and phong (lit per fragment);
+// what only one of them does is in gouraud_model_test.cc and phong_model_test.cc.
 #include <memory>
 #include <string>
 #include <string_view>
@@ -12,8 +10,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
-#include "reference/gouraud_model.h"
-#include "reference/phong_model.h"
+#include "tests/support/lecture_models.h"
 #include "tests/support/superbible_examples.h"
 
 namespace shadecheck::reference {
@@ -35,13 +32,18 @@ struct SuperBibleCase {
   std::string_view required_type;  // its type, as the error names it
   std::string_view bad_choice;     // a value normal_transform does not take
   std::string_view unknown;        // an option the model does not have
+  std::string_view options;        // those it has: its parts' corrections and altered terms
 };
 
 constexpr SuperBibleCase kCases[] = {
-    {"gouraud", MakeGouraudModel, kGouraudVaryingCount, true, "specular_power", "float", "foo",
-     "x"},
+    {"gouraud", MakeGouraudModel, kGouraudVaryingCount, true, "specular_power", "float", "foo", "x",
+     "gate_specular, normal_transform, variant_no_ambient, variant_no_specular, "
+     "variant_reversed_light, variant_unclamped_diffuse, variant_unnormalized_normal"},
+    // The normal is normalised per fragment already: no renormalize_normal.
     {"phong", MakePhongModel, kPhongVaryingCount, false, "light_pos", "vec3", "normal_matrix",
-     "renormalize_normal"},
+     "renormalize_normal",
+     "gate_specular, normal_transform, variant_no_specular, variant_reversed_light, "
+     "variant_unclamped_diffuse"},
 };
 
 class SuperBibleModelTest : public ::testing::TestWithParam<SuperBibleCase> {
@@ -205,7 +207,7 @@ TEST_P(SuperBibleModelTest, UnknownOptionIsAnErrorListingTheOptions) {
   const auto model = Make(BaseUniforms(), {{unknown, "true"}});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message, "reference model '" + name() + "' has no option '" + unknown +
-                                       "' (options: normal_transform)");
+                                       "' (options: " + std::string(GetParam().options) + ")");
 }
 
 // The test name's suffix: the model's name.

@@ -1,6 +1,5 @@
 // The vertex-colour models, flat and smooth: one suite run on each (they differ only in how the
 // colour varyings are interpolated, and in their names).
-#include "reference/vertex_colour_model.h"
 
 #include <memory>
 #include <string>
@@ -10,8 +9,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
-#include "reference/flat_model.h"
-#include "reference/smooth_model.h"
+#include "tests/support/lecture_models.h"
 
 namespace shadecheck::reference {
 namespace {

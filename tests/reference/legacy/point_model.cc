@@ -1,10 +1,10 @@
-#include "reference/point_model.h"
+#include "tests/reference/legacy/point_model.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 
 Result<std::unique_ptr<ShaderModel>> MakePointModel(const ValueMap& uniforms,
                                                     const ModelOptions& options) {
   return MakeLocalLightModel(kPointModelName, /*spot=*/false, uniforms, options);
 }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

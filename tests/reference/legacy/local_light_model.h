@@ -16,7 +16,9 @@
 #include "reference/model.h"
 #include "reference/uniform_reader.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
+
+using reference::AsInterval;  // lighting.h's, beside the legacy structs' own
 
 /// The point-light body's light colours and material.
 template <typename T>
@@ -161,4 +163,4 @@ Result<std::unique_ptr<ShaderModel>> MakeLocalLightModel(std::string_view name, 
                                                          const ValueMap& uniforms,
                                                          const ModelOptions& options);
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

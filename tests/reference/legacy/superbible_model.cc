@@ -1,6 +1,6 @@
-#include "reference/superbible_model.h"
+#include "tests/reference/legacy/superbible_model.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 
 AlbedoMaterial<double> ReadAlbedoMaterial(UniformReader& in) {
   return {
@@ -17,4 +17,4 @@ glm::dmat3 ReadNormalTransform(UniformReader& in, const glm::dmat4& model_view) 
   return glm::dmat3(model_view);
 }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

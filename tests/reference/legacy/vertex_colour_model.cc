@@ -1,11 +1,11 @@
-#include "reference/vertex_colour_model.h"
+#include "tests/reference/legacy/vertex_colour_model.h"
 
 #include <string>
 #include <vector>
 
 #include "reference/uniform_reader.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 namespace {
 
 /// flat.vert / smooth.vert for `in`: writes the colour.
@@ -64,4 +64,4 @@ Result<std::unique_ptr<ShaderModel>> MakeVertexColourModel(std::string_view name
   return std::make_unique<VertexColourModel>(name, interpolation, mvp);
 }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

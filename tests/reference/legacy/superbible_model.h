@@ -10,7 +10,9 @@
 #include "reference/lighting.h"
 #include "reference/uniform_reader.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
+
+using reference::AsInterval;  // lighting.h's, beside the legacy structs' own
 
 /// The examples' material, uniforms the shaders initialise.
 template <typename T>
@@ -110,4 +112,4 @@ AlbedoMaterial<double> ReadAlbedoMaterial(UniformReader& in);
 /// scene.normal_matrix (mat3).
 glm::dmat3 ReadNormalTransform(UniformReader& in, const glm::dmat4& model_view);
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

@@ -7,7 +7,7 @@
 #include "core/value.h"
 #include "reference/model.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 
 /// The name MakeModel knows the ambient model by.
 inline constexpr std::string_view kAmbientModelName = "ambient";
@@ -19,4 +19,4 @@ inline constexpr int kAmbientVaryingCount = 4;
 Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uniforms,
                                                       const ModelOptions& options = {});
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

@@ -1,12 +1,14 @@
-#include "reference/gouraud_model.h"
+#include "tests/reference/legacy/gouraud_model.h"
 
 #include <vector>
 
 #include "reference/lighting.h"
-#include "reference/superbible_model.h"
+#include "tests/reference/legacy/superbible_model.h"
 #include "reference/uniform_reader.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
+
+using reference::AsInterval;  // lighting.h's, beside the legacy structs' own
 namespace {
 
 /// gouraud.vert's lighting: ambient + diffuse + specular from the unnormalised eye-space vectors.
@@ -97,4 +99,4 @@ Result<std::unique_ptr<ShaderModel>> MakeGouraudModel(const ValueMap& uniforms,
   });
 }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

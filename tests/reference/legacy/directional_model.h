@@ -8,7 +8,7 @@
 #include "core/value.h"
 #include "reference/model.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 
 /// The name MakeModel knows the directional model by.
 inline constexpr std::string_view kDirectionalModelName = "directional";
@@ -23,4 +23,4 @@ inline constexpr int kDirectionalVaryingCount = 7;
 Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& uniforms,
                                                           const ModelOptions& options = {});
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

@@ -9,7 +9,7 @@
 #include "core/value.h"
 #include "reference/model.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 
 /// The name MakeModel knows the point_vertex model by.
 inline constexpr std::string_view kPointVertexModelName = "point_vertex";
@@ -27,4 +27,4 @@ inline constexpr int kPointVertexVaryingCount = 14;
 Result<std::unique_ptr<ShaderModel>> MakePointVertexModel(const ValueMap& uniforms,
                                                           const ModelOptions& options = {});
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

@@ -7,9 +7,9 @@
 #include "core/result.h"
 #include "core/value.h"
 #include "reference/model.h"
-#include "reference/vertex_colour_model.h"
+#include "tests/reference/legacy/vertex_colour_model.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 
 /// The name MakeModel knows the flat model by.
 inline constexpr std::string_view kFlatModelName = "flat";
@@ -21,4 +21,4 @@ inline constexpr int kFlatVaryingCount = kVertexColourVaryingCount;
 Result<std::unique_ptr<ShaderModel>> MakeFlatModel(const ValueMap& uniforms,
                                                    const ModelOptions& options = {});
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

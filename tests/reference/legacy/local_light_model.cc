@@ -1,10 +1,10 @@
-#include "reference/local_light_model.h"
+#include "tests/reference/legacy/local_light_model.h"
 
 #include <optional>
 #include <string>
 #include <vector>
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 namespace {
 
 // The AsInterval overloads of lighting.h and the shared headers, beside this file's own.
@@ -221,4 +221,4 @@ Result<std::unique_ptr<ShaderModel>> MakeLocalLightModel(std::string_view name, 
                                            renormalize_normal, effects, variant);
 }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

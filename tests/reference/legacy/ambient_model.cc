@@ -1,11 +1,11 @@
-#include "reference/ambient_model.h"
+#include "tests/reference/legacy/ambient_model.h"
 
 #include <vector>
 
 #include "reference/lighting.h"
 #include "reference/uniform_reader.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 namespace {
 
 /// ambient.frag's body: the surface colour (all four channels) times the ambient light, saturated.
@@ -72,4 +72,4 @@ Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uniforms,
   return std::make_unique<AmbientModel>(mvp, ambient);
 }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

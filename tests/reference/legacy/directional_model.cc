@@ -1,4 +1,4 @@
-#include "reference/directional_model.h"
+#include "tests/reference/legacy/directional_model.h"
 
 #include <vector>
 
@@ -6,7 +6,7 @@
 #include "reference/lighting_variant.h"
 #include "reference/uniform_reader.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 namespace {
 
 // The AsInterval overloads of lighting.h and the shared headers, beside this file's own.
@@ -183,4 +183,4 @@ Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& unifor
   return std::make_unique<DirectionalModel>(mvp, normal_matrix, light, switches);
 }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

@@ -9,7 +9,7 @@
 #include "core/value.h"
 #include "reference/model.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 
 /// The name MakeModel knows the phong model by.
 inline constexpr std::string_view kPhongModelName = "phong";
@@ -24,4 +24,4 @@ inline constexpr int kPhongVaryingCount = 9;
 Result<std::unique_ptr<ShaderModel>> MakePhongModel(const ValueMap& uniforms,
                                                     const ModelOptions& options = {});
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

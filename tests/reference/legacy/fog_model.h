@@ -9,7 +9,7 @@
 #include "core/value.h"
 #include "reference/model.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 
 /// The name MakeModel knows the fog model by.
 inline constexpr std::string_view kFogModelName = "fog";
@@ -26,4 +26,4 @@ inline constexpr int kFogVaryingCount = 8;
 Result<std::unique_ptr<ShaderModel>> MakeFogModel(const ValueMap& uniforms,
                                                   const ModelOptions& options = {});
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

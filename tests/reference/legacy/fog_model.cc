@@ -1,4 +1,4 @@
-#include "reference/fog_model.h"
+#include "tests/reference/legacy/fog_model.h"
 
 #include <optional>
 #include <vector>
@@ -6,7 +6,7 @@
 #include "reference/lighting.h"
 #include "reference/uniform_reader.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 namespace {
 
 // The AsInterval overloads of lighting.h and the shared headers, beside this file's own.
@@ -145,4 +145,4 @@ Result<std::unique_ptr<ShaderModel>> MakeFogModel(const ValueMap& uniforms,
   });
 }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

@@ -9,7 +9,7 @@
 #include "core/value.h"
 #include "reference/model.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 
 /// Varyings of a vertex-colour model: the vertex colour's r, g, b, a.
 inline constexpr int kVertexColourVaryingCount = 4;
@@ -21,4 +21,4 @@ Result<std::unique_ptr<ShaderModel>> MakeVertexColourModel(std::string_view name
                                                            const ValueMap& uniforms,
                                                            const ModelOptions& options);
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

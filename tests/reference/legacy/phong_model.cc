@@ -1,12 +1,14 @@
-#include "reference/phong_model.h"
+#include "tests/reference/legacy/phong_model.h"
 
 #include <vector>
 
 #include "reference/lighting.h"
-#include "reference/superbible_model.h"
+#include "tests/reference/legacy/superbible_model.h"
 #include "reference/uniform_reader.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
+
+using reference::AsInterval;  // lighting.h's, beside the legacy structs' own
 namespace {
 
 /// Offsets in the varyings: N at 0, then L, then V.
@@ -101,4 +103,4 @@ Result<std::unique_ptr<ShaderModel>> MakePhongModel(const ValueMap& uniforms,
   });
 }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

@@ -7,10 +7,10 @@
 
 #include "core/result.h"
 #include "core/value.h"
-#include "reference/local_light_model.h"
+#include "tests/reference/legacy/local_light_model.h"
 #include "reference/model.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 
 /// The name MakeModel knows the spot model by.
 inline constexpr std::string_view kSpotModelName = "spot";
@@ -26,4 +26,4 @@ inline constexpr int kSpotVaryingCount = kLocalLightVaryingCount;
 Result<std::unique_ptr<ShaderModel>> MakeSpotModel(const ValueMap& uniforms,
                                                    const ModelOptions& options = {});
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

@@ -1,12 +1,12 @@
-#include "reference/flat_model.h"
+#include "tests/reference/legacy/flat_model.h"
 
-#include "reference/vertex_colour_model.h"
+#include "tests/reference/legacy/vertex_colour_model.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 
 Result<std::unique_ptr<ShaderModel>> MakeFlatModel(const ValueMap& uniforms,
                                                    const ModelOptions& options) {
   return MakeVertexColourModel(kFlatModelName, Interpolation::kFlat, uniforms, options);
 }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

@@ -9,7 +9,7 @@
 #include "core/value.h"
 #include "reference/model.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 
 /// The name MakeModel knows the gouraud model by.
 inline constexpr std::string_view kGouraudModelName = "gouraud";
@@ -24,4 +24,4 @@ inline constexpr int kGouraudVaryingCount = 3;
 Result<std::unique_ptr<ShaderModel>> MakeGouraudModel(const ValueMap& uniforms,
                                                       const ModelOptions& options = {});
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

@@ -1,12 +1,12 @@
-#include "reference/point_vertex_model.h"
+#include "tests/reference/legacy/point_vertex_model.h"
 
 #include <optional>
 #include <vector>
 
-#include "reference/local_light_model.h"
+#include "tests/reference/legacy/local_light_model.h"
 #include "reference/uniform_reader.h"
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 namespace {
 
 // The AsInterval overloads of lighting.h and the shared headers, beside this file's own.
@@ -143,4 +143,4 @@ Result<std::unique_ptr<ShaderModel>> MakePointVertexModel(const ValueMap& unifor
                                                  });
 }
 
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy

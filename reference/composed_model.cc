@@ -1,0 +1,663 @@
+// The evaluator of every composition (reference/composition.h): one vertex and one fragment stage,
+// templated over double and Interval, whose parts switch the terms of reference/lighting.h in the
+// shaders' order of operations. The lecture's shaders take exactly the operations their former
+// per-shader models took (tests/reference/composition_identity_test.cc proves it bit for bit).
+#include "reference/composed_model.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reference/lighting.h"
+#include "reference/lighting_variant.h"
+#include "reference/uniform_reader.h"
+
+namespace shadecheck::reference {
+namespace {
+
+using enum Effect;
+
+/// A composition's uniforms as T (absent parts read as zero).
+template <typename T>
+struct ComposedUniforms {
+  glm::mat<4, 4, T> model_view{};
+  glm::mat<4, 4, T> fog_model{};
+  glm::mat<3, 3, T> normal_matrix{};
+  glm::vec<3, T> light_direction{};
+  glm::vec<3, T> light_position{};
+  glm::vec<3, T> light_color{};
+  glm::vec<3, T> eye_direction{};
+  glm::vec<3, T> half_vector{};
+  glm::vec<4, T> ambient{};  // a vec3 ambient in x, y, z
+  glm::vec<3, T> diffuse_albedo{};
+  glm::vec<3, T> specular_albedo{};
+  T shininess{};
+  T strength{};
+  T constant_attenuation{};
+  T linear_attenuation{};
+  T quadratic_attenuation{};
+  glm::vec<3, T> cone_direction{};
+  T cos_cutoff{};
+  T spot_exponent{};
+  T cos_outer{};
+  T cos_inner{};
+  int fog_enable = 1;  // an int uniform, compared exactly
+  glm::vec<4, T> fog_color{};
+  glm::mat<4, 4, T> clip{};  // gl_Position's transform (the fog's clip coordinate)
+};
+
+/// The uniforms as interval points.
+ComposedUniforms<Interval> AsInterval(const ComposedUniforms<double>& u) {
+  using reference::AsInterval;
+  return {
+      .model_view = AsInterval(u.model_view),
+      .fog_model = AsInterval(u.fog_model),
+      .normal_matrix = AsInterval(u.normal_matrix),
+      .light_direction = AsInterval(u.light_direction),
+      .light_position = AsInterval(u.light_position),
+      .light_color = AsInterval(u.light_color),
+      .eye_direction = AsInterval(u.eye_direction),
+      .half_vector = AsInterval(u.half_vector),
+      .ambient = AsInterval(u.ambient),
+      .diffuse_albedo = AsInterval(u.diffuse_albedo),
+      .specular_albedo = AsInterval(u.specular_albedo),
+      .shininess = AsInterval(u.shininess),
+      .strength = AsInterval(u.strength),
+      .constant_attenuation = AsInterval(u.constant_attenuation),
+      .linear_attenuation = AsInterval(u.linear_attenuation),
+      .quadratic_attenuation = AsInterval(u.quadratic_attenuation),
+      .cone_direction = AsInterval(u.cone_direction),
+      .cos_cutoff = AsInterval(u.cos_cutoff),
+      .spot_exponent = AsInterval(u.spot_exponent),
+      .cos_outer = AsInterval(u.cos_outer),
+      .cos_inner = AsInterval(u.cos_inner),
+      .fog_enable = u.fog_enable,
+      .fog_color = AsInterval(u.fog_color),
+      .clip = AsInterval(u.clip),
+  };
+}
+
+/// Whether a part reads model_view (the eye-space position, or mat3 of it for the normal).
+bool ReadsModelView(const Composition& c) {
+  const bool lit = c.diffuse != DiffuseForm::kNone || c.specular != SpecularForm::kNone;
+  return c.mvp.empty() || (c.fog && c.fog_space == FogSpace::kEye) ||
+         (lit && ((c.light == LightKind::kPoint && c.surface == Surface::kEye) ||
+                  c.eye == EyeVector::kView || c.normal_transform != NormalMatrix::kUniform));
+}
+
+/// Where each varying sits (-1: absent), in the order the former per-shader models wrote them.
+struct VaryingLayout {
+  int color = -1;         // 4: the colour attribute
+  int lit = -1;           // 3: the lit colour of vertex-stage lighting
+  int normal = -1;        // 3: the transformed normal
+  int position = -1;      // 4: the eye-space position, for vectors taken per fragment
+  int direction = -1;     // 3: the unit light vector of a vertex stage that normalises it
+  int half_vector = -1;   // 3: its half vector
+  int attenuation = -1;   // 1: its attenuation
+  int to_light = -1;      // 3: light_position - P, normalised per fragment
+  int to_eye = -1;        // 3: -P, normalised per fragment
+  int fog_position = -1;  // 4: the fog's coordinate
+  int count = 0;
+
+  explicit VaryingLayout(const Composition& c) {
+    const bool lit_term = c.diffuse != DiffuseForm::kNone || c.specular != SpecularForm::kNone;
+    const bool point = c.light == LightKind::kPoint;
+    const bool per_fragment = c.lighting == Stage::kFragment && lit_term;
+    const bool view = c.eye == EyeVector::kView;
+    if (c.color_attribute) color = Take(4);
+    if (c.lighting == Stage::kVertex && (lit_term || c.ambient_source != AmbientSource::kNone)) {
+      lit = Take(3);
+    }
+    if (per_fragment) normal = Take(3);
+    if (per_fragment && c.subtract_in == Stage::kFragment && (point || view)) position = Take(4);
+    if (per_fragment && point && c.normalize_in == Stage::kVertex) {
+      direction = Take(3);
+      half_vector = Take(3);
+      attenuation = Take(1);
+    }
+    if (per_fragment && c.subtract_in == Stage::kVertex && c.normalize_in == Stage::kFragment) {
+      if (point) to_light = Take(3);
+      if (view) to_eye = Take(3);
+    }
+    if (c.fog) fog_position = Take(4);
+  }
+
+ private:
+  int Take(int n) {
+    const int at = count;
+    count += n;
+    return at;
+  }
+};
+
+/// The three components at `varyings[offset]`.
+template <typename T>
+glm::vec<3, T> Vec3At(const T* varyings, int offset) {
+  return {varyings[offset], varyings[offset + 1], varyings[offset + 2]};
+}
+
+/// The four components at `varyings[offset]`.
+template <typename T>
+glm::vec<4, T> Vec4At(const T* varyings, int offset) {
+  return {varyings[offset], varyings[offset + 1], varyings[offset + 2], varyings[offset + 3]};
+}
+
+/// Writes `v` to `varyings[offset]`.
+template <glm::length_t L, typename T>
+void Put(T* varyings, int offset, const glm::vec<L, T>& v) {
+  for (glm::length_t i = 0; i < L; ++i) varyings[offset + i] = v[i];
+}
+
+/// The light and eye as the lighting stage sees them.
+template <typename T>
+struct Vectors {
+  glm::vec<3, T> direction{};    // toward the light
+  glm::vec<3, T> half_vector{};  // unit
+  T attenuation = T(1);
+  glm::vec<3, T> to_eye{};  // toward the eye, unit (Phong's R·V)
+  // With normalized_here, direction = Normalize(to_light), half_vector = Normalize(half_source)
+  // and to_eye = Normalize(eye_source), computed in this stage (DotWithUnit may use the
+  // correlation); without, the sources are unused.
+  bool normalized_here = false;
+  glm::vec<3, T> to_light{};
+  glm::vec<3, T> half_source{};
+  glm::vec<3, T> eye_source{};
+};
+
+/// Evaluates one composition; T is double or Interval.
+template <typename T>
+class Evaluator {
+ public:
+  Evaluator(const Composition& c, const ComposedUniforms<T>& u, const VaryingLayout& layout,
+            EffectSet effects)
+      : c_(c),
+        u_(u),
+        layout_(layout),
+        effects_(effects),
+        passes_color_(c.ambient_source == AmbientSource::kNone && !Lit()),
+        needs_eye_position_(ReadsModelView(c)) {}
+
+  /// The vertex stage: writes the varyings, returns the eye-space position (meaningful when
+  /// model_view is given).
+  glm::vec<4, T> Vertex(const shadecheck::Vertex& in, T* out) const {
+    const glm::vec<4, T> position(in.position);
+    glm::vec<4, T> eye_position(T(0));
+    if (needs_eye_position_) eye_position = MatVec(u_.model_view, position);
+    if (layout_.color >= 0) {
+      for (int i = 0; i < 4; ++i) out[layout_.color + i] = T(in.color[i]);
+    }
+    const bool lit_term = Lit();
+    glm::vec<3, T> normal(T(0));
+    if (lit_term) {
+      const glm::vec<3, T> transformed = MatVec(u_.normal_matrix, glm::vec<3, T>(in.normal));
+      normal =
+          c_.normalize_normal == NormalizeAt::kVertex || c_.normalize_normal == NormalizeAt::kBoth
+              ? Normalize(transformed)
+              : transformed;
+    }
+    if (layout_.normal >= 0) Put(out, layout_.normal, normal);
+    if (layout_.position >= 0) Put(out, layout_.position, eye_position);
+    const glm::vec<3, T> surface =
+        c_.surface == Surface::kEye ? glm::vec<3, T>(eye_position) : glm::vec<3, T>(position);
+    if (layout_.direction >= 0) {
+      const Vectors<T> v = NormalizedVectors(ToLight(surface), glm::vec<3, T>(T(0)));
+      Put(out, layout_.direction, v.direction);
+      Put(out, layout_.half_vector, v.half_vector);
+      out[layout_.attenuation] = v.attenuation;
+    }
+    if (layout_.to_light >= 0) Put(out, layout_.to_light, ToLight(surface));
+    if (layout_.to_eye >= 0) Put(out, layout_.to_eye, -glm::vec<3, T>(eye_position));
+    if (layout_.lit >= 0) {
+      glm::vec<4, T> color(T(1));
+      if (layout_.color >= 0) {
+        color = glm::vec<4, T>(T(in.color[0]), T(in.color[1]), T(in.color[2]), T(in.color[3]));
+      }
+      Vectors<T> v;
+      if (c_.light == LightKind::kPoint) {
+        v = NormalizedVectors(ToLight(surface), -glm::vec<3, T>(eye_position));
+      } else if (c_.light == LightKind::kDirectional) {
+        v = DirectionalVectors(-glm::vec<3, T>(eye_position));
+      }
+      Put(out, layout_.lit, Shade(color, normal, v, nullptr));
+    }
+    if (layout_.fog_position >= 0) {
+      const glm::vec<4, T> fog_position =
+          c_.fog_space == FogSpace::kEye
+              ? glm::vec<4, T>(glm::vec<3, T>(eye_position), MatVec(u_.fog_model, position).y)
+              : ClipPosition(in);
+      Put(out, layout_.fog_position, fog_position);
+    }
+    return eye_position;
+  }
+
+  /// The fragment stage on interpolated varyings.
+  glm::vec<4, T> Fragment(const T* in, SelectLog* log) const {
+    glm::vec<4, T> color(T(1));
+    if (layout_.color >= 0) color = Vec4At(in, layout_.color);
+    glm::vec<4, T> out;
+    if (c_.alpha == Alpha::kTimesAmbient) {
+      out = Saturated(Modulate(color, AmbientTerm(u_.ambient)));
+    } else {
+      glm::vec<3, T> rgb(T(0));
+      if (passes_color_) {
+        rgb = glm::vec<3, T>(color);
+      } else if (layout_.lit >= 0) {
+        rgb = Vec3At(in, layout_.lit);
+      } else if (c_.lighting == Stage::kFragment) {
+        glm::vec<3, T> normal(T(0));
+        Vectors<T> v;
+        if (Lit()) {
+          normal = Vec3At(in, layout_.normal);
+          if (c_.normalize_normal == NormalizeAt::kFragment ||
+              c_.normalize_normal == NormalizeAt::kBoth) {
+            normal = Normalize(normal);
+          }
+          v = FragmentVectors(in);
+        }
+        rgb = Shade(color, normal, v, log);
+      }
+      out = glm::vec<4, T>(rgb, c_.alpha == Alpha::kColor ? color.w : T(1));
+    }
+    if (c_.fog) out = Fogged(out, Vec4At(in, layout_.fog_position));
+    return out;
+  }
+
+ private:
+  bool Lit() const {
+    return c_.diffuse != DiffuseForm::kNone || c_.specular != SpecularForm::kNone;
+  }
+
+  /// gl_Position in T (the fog's clip coordinate).
+  glm::vec<4, T> ClipPosition(const shadecheck::Vertex& in) const {
+    return MatVec(u_.clip, glm::vec<4, T>(in.position));
+  }
+
+  /// light_position - surface, or its reverse.
+  glm::vec<3, T> ToLight(const glm::vec<3, T>& surface) const {
+    return c_.light_reversed ? surface - u_.light_position : u_.light_position - surface;
+  }
+
+  /// The eye vector before normalisation: the uniform, or `view` (-P).
+  glm::vec<3, T> EyeSource(const glm::vec<3, T>& view) const {
+    return c_.eye == EyeVector::kView ? view : u_.eye_direction;
+  }
+
+  /// A point light's vectors normalised in this stage from `to_light` (and `view`, -P): the
+  /// distance's attenuation, the half vector normalize(L + E), the unit view vector. Without
+  /// the diffuse effect nothing is computed, without the specular no half vector, without the
+  /// attenuation none.
+  Vectors<T> NormalizedVectors(const glm::vec<3, T>& to_light, const glm::vec<3, T>& view) const {
+    Vectors<T> v;
+    if (!effects_.Has(kDiffuse)) return v;
+    const T distance = Length(to_light);
+    v.direction = DivideByOwnLength(to_light, distance);
+    v.normalized_here = true;
+    v.to_light = to_light;
+    if (c_.attenuated() && effects_.Has(kAttenuation)) {
+      v.attenuation = DistanceAttenuation(u_.constant_attenuation, u_.linear_attenuation,
+                                          u_.quadratic_attenuation, distance);
+    }
+    EyeAndHalf(v, view);
+    return v;
+  }
+
+  /// A directional light's vectors: the uniform direction (reversed or not) and the eye and
+  /// half vectors from `view`.
+  Vectors<T> DirectionalVectors(const glm::vec<3, T>& view) const {
+    Vectors<T> v;
+    v.direction = c_.light_reversed ? -u_.light_direction : u_.light_direction;
+    EyeAndHalf(v, view);
+    return v;
+  }
+
+  /// Sets v's eye vector (Phong) and half vector (Blinn) after its light direction.
+  void EyeAndHalf(Vectors<T>& v, const glm::vec<3, T>& view) const {
+    if (!effects_.Has(kSpecular) || c_.specular == SpecularForm::kNone) return;
+    glm::vec<3, T> to_eye(T(0));
+    if (c_.eye == EyeVector::kView) {
+      v.eye_source = view;
+      to_eye = Normalize(view);
+    } else if (c_.eye == EyeVector::kUniform) {
+      to_eye = u_.eye_direction;
+    }
+    if (!c_.half_vector.empty()) {
+      v.half_vector = u_.half_vector;
+    } else if (c_.specular == SpecularForm::kBlinn) {
+      v.half_source = v.direction + (c_.eye == EyeVector::kView ? to_eye : u_.eye_direction);
+      v.half_vector = Normalize(v.half_source);
+    }
+    if (c_.specular == SpecularForm::kPhong) {
+      if (c_.eye == EyeVector::kMirroredHalf ||
+          (c_.eye == EyeVector::kNone && !c_.half_vector.empty())) {
+        // The eye direction the half vector implies: L mirrored about H.
+        to_eye = v.half_vector * (T(2) * Dot(v.half_vector, v.direction)) - v.direction;
+      }
+      v.to_eye = to_eye;
+    }
+  }
+
+  /// The lighting stage's vectors in the fragment stage.
+  Vectors<T> FragmentVectors(const T* in) const {
+    if (c_.light == LightKind::kDirectional) {
+      return DirectionalVectors(layout_.position >= 0
+                                    ? -glm::vec<3, T>(Vec4At(in, layout_.position))
+                                : layout_.to_eye >= 0 ? Vec3At(in, layout_.to_eye)
+                                                      : glm::vec<3, T>(T(0)));
+    }
+    if (layout_.direction >= 0) {  // normalised per vertex, interpolated
+      Vectors<T> v;
+      v.direction = Vec3At(in, layout_.direction);
+      v.half_vector = Vec3At(in, layout_.half_vector);
+      v.attenuation = in[layout_.attenuation];
+      return v;
+    }
+    if (layout_.to_light >= 0) {  // subtracted per vertex, normalised here
+      return NormalizedVectors(Vec3At(in, layout_.to_light), layout_.to_eye >= 0
+                                                                 ? Vec3At(in, layout_.to_eye)
+                                                                 : glm::vec<3, T>(T(0)));
+    }
+    const glm::vec<4, T> position = Vec4At(in, layout_.position);
+    const glm::vec<3, T> surface(position);
+    return NormalizedVectors(ToLight(surface), -surface);
+  }
+
+  /// The diffuse factor.
+  T Diffuse(const glm::vec<3, T>& normal, const Vectors<T>& v) const {
+    using std::abs;
+    switch (c_.diffuse) {
+      case DiffuseForm::kLambert:
+        return v.normalized_here ? LambertDiffuseOfUnit(normal, v.to_light, v.direction)
+                                 : LambertDiffuse(normal, v.direction);
+      case DiffuseForm::kUnclamped:
+        return v.normalized_here ? DotWithUnit(normal, v.to_light, v.direction)
+                                 : Dot(normal, v.direction);
+      case DiffuseForm::kAbs:
+        CountEvaluation(kDiffuse);
+        return abs(v.normalized_here ? DotWithUnit(normal, v.to_light, v.direction)
+                                     : Dot(normal, v.direction));
+      case DiffuseForm::kNone:
+        break;
+    }
+    return T(0);
+  }
+
+  /// The specular factor, before strength and gate.
+  T Specular(const glm::vec<3, T>& normal, const Vectors<T>& v) const {
+    if (c_.specular == SpecularForm::kPhong) {
+      const glm::vec<3, T> reflected = Reflect(-v.direction, normal);
+      return v.normalized_here && c_.eye == EyeVector::kView
+                 ? PhongSpecularOfUnit(reflected, v.eye_source, v.to_eye, u_.shininess)
+                 : PhongSpecular(reflected, v.to_eye, u_.shininess);
+    }
+    return v.normalized_here && c_.half_vector.empty()
+               ? BlinnPhongSpecularOfUnit(normal, v.half_source, v.half_vector, u_.shininess)
+               : BlinnPhongSpecular(normal, v.half_vector, u_.shininess);
+  }
+
+  /// The spot cone's factor on the attenuation.
+  T Cone(const Vectors<T>& v, SelectLog* log) const {
+    const glm::vec<3, T> axis = -u_.cone_direction;
+    const T spot_cos =
+        v.normalized_here ? DotWithUnit(axis, v.to_light, v.direction) : Dot(axis, v.direction);
+    if (c_.cone == ConeEdge::kSmoothstep) {
+      CountEvaluation(kSpotCone);
+      return v.attenuation * Smoothstep(u_.cos_outer, u_.cos_inner, spot_cos);
+    }
+    return SpotAttenuation(v.attenuation, spot_cos, u_.cos_cutoff, u_.spot_exponent, log);
+  }
+
+  /// The lit colour: [colour ×] (ambient + diffuse) + specular, saturated as the parts say.
+  glm::vec<3, T> Shade(const glm::vec<4, T>& color, const glm::vec<3, T>& normal, Vectors<T> v,
+                       SelectLog* log) const {
+    if (c_.cone != ConeEdge::kNone && effects_.Has(kSpotCone) && effects_.Has(kDiffuse)) {
+      v.attenuation = Cone(v, log);
+    }
+    // Multiplied in where it was computed, where it arrives as a varying, and under a cone.
+    const bool attenuated =
+        (c_.attenuated() && (effects_.Has(kAttenuation) || layout_.attenuation >= 0)) ||
+        c_.cone != ConeEdge::kNone;
+    glm::vec<3, T> scattered(T(0));
+    bool started = false;
+    if (c_.ambient_source != AmbientSource::kNone && effects_.Has(kAmbient)) {
+      AddTerm(scattered, started, AmbientTerm(glm::vec<3, T>(u_.ambient)));
+    }
+    T diffuse = T(0);
+    if (c_.diffuse != DiffuseForm::kNone && effects_.Has(kDiffuse)) {
+      diffuse = Diffuse(normal, v);
+      glm::vec<3, T> lit =
+          c_.light_color.empty() ? diffuse * u_.diffuse_albedo : u_.light_color * diffuse;
+      if (!c_.light_color.empty() && !c_.diffuse_albedo.empty()) lit = lit * u_.diffuse_albedo;
+      AddTerm(scattered, started, attenuated ? lit * v.attenuation : lit);
+    }
+    glm::vec<3, T> rgb = scattered;
+    if (c_.color_attribute) {
+      rgb = Modulate(glm::vec<3, T>(color), scattered);
+      started = true;
+    }
+    if (c_.specular != SpecularForm::kNone && effects_.Has(kSpecular)) {
+      T factor = Specular(normal, v);
+      const bool has_strength = !c_.strength.empty();
+      if (has_strength && c_.strength_on == StrengthOn::kFactor) factor = factor * u_.strength;
+      if (c_.gate_specular) factor = GateSpecular(diffuse, factor, log);
+      glm::vec<3, T> reflected =
+          c_.light_color.empty() ? factor * u_.specular_albedo : u_.light_color * factor;
+      if (!c_.light_color.empty() && !c_.specular_albedo.empty()) {
+        reflected = reflected * u_.specular_albedo;
+      }
+      if (has_strength && c_.strength_on == StrengthOn::kReflected) {
+        reflected = reflected * u_.strength;
+      }
+      AddTerm(rgb, started, attenuated ? reflected * v.attenuation : reflected);
+    }
+    return c_.saturate && effects_.Has(kSaturation) ? Saturate(rgb) : rgb;
+  }
+
+  /// Saturate over all four channels, as the saturation effect says.
+  glm::vec<4, T> Saturated(const glm::vec<4, T>& rgba) const {
+    return c_.saturate && effects_.Has(kSaturation) ? Saturate(rgba) : rgba;
+  }
+
+  /// fog.frag's blend where the enable uniform is 1 (and the fog simulated); `fog_position` as
+  /// the vertex stage wrote it.
+  glm::vec<4, T> Fogged(const glm::vec<4, T>& color, const glm::vec<4, T>& fog_position) const {
+    using std::abs;
+    if (!effects_.Has(kFog) || u_.fog_enable != 1) return color;
+    const bool eye = c_.fog_space == FogSpace::kEye;
+    const T distance = eye ? Length(glm::vec<3, T>(fog_position)) : abs(fog_position.z);
+    const T height = eye ? fog_position.w : fog_position.y;
+    return Fog(color, u_.fog_color, distance, height);
+  }
+
+  const Composition& c_;
+  const ComposedUniforms<T>& u_;
+  const VaryingLayout& layout_;
+  EffectSet effects_;
+  bool passes_color_;        // no term at all: the colour attribute is the output
+  bool needs_eye_position_;  // some part reads model_view * position
+};
+
+class ComposedModel final : public ShaderModel {
+ public:
+  ComposedModel(Composition composition, const glm::dmat4& mvp, const glm::dmat4& projection,
+                const ComposedUniforms<double>& uniforms, EffectSet effects)
+      : composition_(std::move(composition)),
+        mvp_(mvp),
+        projection_(projection),
+        uniforms_(uniforms),
+        bands_(AsInterval(uniforms)),
+        layout_(composition_),
+        effects_(effects),
+        varyings_(static_cast<std::size_t>(layout_.count), composition_.interpolation),
+        values_(composition_, uniforms_, layout_, effects_),
+        band_values_(composition_, bands_, layout_, effects_) {}
+
+  std::string_view name() const override { return composition_.name; }
+
+  const std::vector<Interpolation>& varyings() const override { return varyings_; }
+
+  glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
+    const glm::dvec4 eye = values_.Vertex(in, varyings_out);
+    if (composition_.mvp.empty()) return projection_ * eye;
+    return mvp_ * glm::dvec4(in.position);
+  }
+
+  glm::dvec4 Fragment(const double* varyings) const override {
+    return values_.Fragment(varyings, nullptr);
+  }
+
+  void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
+    band_values_.Vertex(in, varyings_out);
+  }
+
+  IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* log) const override {
+    return band_values_.Fragment(varyings, log);
+  }
+
+ private:
+  Composition composition_;
+  glm::dmat4 mvp_;
+  glm::dmat4 projection_;
+  ComposedUniforms<double> uniforms_;
+  ComposedUniforms<Interval> bands_;  // the same uniforms as interval points
+  VaryingLayout layout_;
+  EffectSet effects_;  // the terms simulated
+  std::vector<Interpolation> varyings_;
+  Evaluator<double> values_;  // on the members above
+  Evaluator<Interval> band_values_;
+};
+
+/// Reads the uniforms the composition names.
+ComposedUniforms<double> ReadUniforms(const Composition& c, UniformReader& in) {
+  ComposedUniforms<double> u;
+  const bool lit = c.diffuse != DiffuseForm::kNone || c.specular != SpecularForm::kNone;
+  if (ReadsModelView(c)) u.model_view = in.Mat4(c.model_view);
+  if (lit) {
+    switch (c.normal_transform) {
+      case NormalMatrix::kUniform:
+        u.normal_matrix = in.Mat3(c.normal_matrix);
+        break;
+      case NormalMatrix::kModelView:
+        u.normal_matrix = glm::dmat3(u.model_view);
+        break;
+      case NormalMatrix::kInverseTranspose:
+        u.normal_matrix = in.Mat3("scene.normal_matrix");
+        break;
+    }
+  }
+  if (c.light == LightKind::kDirectional) u.light_direction = in.Vec3(c.light_direction);
+  if (c.light == LightKind::kPoint) u.light_position = in.Vec3(c.light_position);
+  if (!c.light_color.empty()) u.light_color = in.Vec3(c.light_color);
+  if (c.eye == EyeVector::kUniform) u.eye_direction = in.Vec3(c.eye_direction);
+  if (!c.half_vector.empty()) u.half_vector = in.Vec3(c.half_vector);
+  if (c.ambient_source != AmbientSource::kNone) {
+    u.ambient =
+        c.alpha == Alpha::kTimesAmbient ? in.Vec4(c.ambient) : glm::dvec4(in.Vec3(c.ambient), 0.0);
+  }
+  if (!c.diffuse_albedo.empty()) u.diffuse_albedo = in.Vec3(c.diffuse_albedo);
+  if (c.specular != SpecularForm::kNone) {
+    u.shininess = in.Float(c.shininess);
+    if (!c.strength.empty()) u.strength = in.Float(c.strength);
+    if (!c.specular_albedo.empty()) u.specular_albedo = in.Vec3(c.specular_albedo);
+  }
+  if (c.attenuated()) {
+    u.constant_attenuation = in.Float(c.constant_attenuation);
+    u.linear_attenuation = in.Float(c.linear_attenuation);
+    u.quadratic_attenuation = in.Float(c.quadratic_attenuation);
+  }
+  if (c.cone != ConeEdge::kNone) {
+    u.cone_direction = in.Vec3(c.cone_direction);
+    if (c.cone == ConeEdge::kCutoff) {
+      u.cos_cutoff = in.Float(c.cos_cutoff);
+      u.spot_exponent = in.Float(c.spot_exponent);
+    } else {
+      u.cos_outer = in.Float(c.cos_outer);
+      u.cos_inner = in.Float(c.cos_inner);
+    }
+  }
+  if (c.fog) {
+    if (!c.fog_enable.empty()) u.fog_enable = in.Int(c.fog_enable);
+    u.fog_color = in.Vec4(c.fog_color);
+    if (c.fog_space == FogSpace::kEye) u.fog_model = in.Mat4(c.fog_model);
+  }
+  return u;
+}
+
+}  // namespace
+
+void ApplyModelOptions(Composition& c, UniformReader& in) {
+  const bool lit = c.diffuse != DiffuseForm::kNone || c.specular != SpecularForm::kNone;
+  // The corrections of the lecture's defects (docs/lecture-defects.md).
+  if (lit && c.lighting == Stage::kFragment &&
+      (c.normalize_normal == NormalizeAt::kVertex || c.normalize_normal == NormalizeAt::kNone) &&
+      in.Flag("renormalize_normal")) {
+    if (c.normalize_normal == NormalizeAt::kVertex) c.normalize_normal = NormalizeAt::kBoth;
+    if (c.normalize_normal == NormalizeAt::kNone) c.normalize_normal = NormalizeAt::kFragment;
+  }
+  if (c.specular != SpecularForm::kNone && c.diffuse != DiffuseForm::kNone && !c.gate_specular &&
+      in.Flag("gate_specular")) {
+    c.gate_specular = true;
+  }
+  if (c.fog && in.Choice("fog_space", {"clip", "eye"}) == 1) c.fog_space = FogSpace::kEye;
+  if (lit && c.normal_transform != NormalMatrix::kUniform &&
+      in.Choice("normal_transform", {"model_view", "inverse_transpose"}) == 1) {
+    c.normal_transform = NormalMatrix::kInverseTranspose;
+  }
+  if (c.light == LightKind::kPoint && c.surface == Surface::kObject &&
+      in.Choice("light_vector_from", {"object_position", "eye_position"}) == 1) {
+    c.surface = Surface::kEye;
+  }
+  // One altered term each (grade's feedback, lighting_variant.h).
+  if (c.ambient_source != AmbientSource::kNone && lit && in.Flag(kNoAmbientVariant)) {
+    c.ambient_source = AmbientSource::kNone;
+  }
+  if (c.specular != SpecularForm::kNone && in.Flag(kNoSpecularVariant)) {
+    c.specular = SpecularForm::kNone;
+    c.gate_specular = false;
+  }
+  if (c.diffuse == DiffuseForm::kLambert && in.Flag(kUnclampedDiffuseVariant)) {
+    c.diffuse = DiffuseForm::kUnclamped;
+  }
+  if (c.specular == SpecularForm::kBlinn && in.Flag(kPhongSpecularVariant)) {
+    c.specular = SpecularForm::kPhong;
+    if (c.eye == EyeVector::kNone) c.eye = EyeVector::kMirroredHalf;
+  }
+  if (c.attenuated() && in.Flag(kNoAttenuationVariant)) {
+    c.constant_attenuation.clear();
+    c.linear_attenuation.clear();
+    c.quadratic_attenuation.clear();
+  }
+  if (c.light != LightKind::kNone && in.Flag(kReversedLightVariant)) {
+    c.light_reversed = !c.light_reversed;
+  }
+  if (lit &&
+      (c.normalize_normal == NormalizeAt::kVertex || c.normalize_normal == NormalizeAt::kBoth) &&
+      in.Flag(kUnnormalizedNormalVariant)) {
+    c.normalize_normal =
+        c.normalize_normal == NormalizeAt::kBoth ? NormalizeAt::kFragment : NormalizeAt::kNone;
+  }
+}
+
+Result<std::unique_ptr<ShaderModel>> MakeComposedModel(const Composition& composition,
+                                                       const ValueMap& uniforms,
+                                                       const ModelOptions& options) {
+  UniformReader in(composition.name, uniforms, options);
+  Composition c = composition;
+  ApplyModelOptions(c, in);
+  const EffectSet effects = in.Effects();
+  glm::dmat4 mvp(1.0);
+  glm::dmat4 projection(1.0);
+  if (!c.mvp.empty()) {
+    mvp = in.Mat4(c.mvp);
+  } else {
+    projection = in.Mat4(c.projection);
+  }
+  ComposedUniforms<double> u = ReadUniforms(c, in);
+  u.clip = c.mvp.empty() ? projection * u.model_view : mvp;
+  if (in.error()) return std::unexpected(*in.error());
+  if (const std::optional<PartError> bad = CheckComposition(c)) {
+    return Fail("reference model '" + c.name + "': " + bad->part + ": " + bad->message);
+  }
+  return std::make_unique<ComposedModel>(std::move(c), mvp, projection, u, effects);
+}
+
+}  // namespace shadecheck::reference
