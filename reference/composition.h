@@ -90,6 +90,13 @@ enum class FogSpace : std::uint8_t {
   kEye,   // length of the eye-space position, and the world height
 };
 
+/// fog.frag's blend of the colour and the fog's.
+enum class FogBlend : std::uint8_t {
+  kLecture,         // c·extinction + fog_color·(1 - inscattering)
+  kSwapped,         // c·inscattering + fog_color·(1 - extinction)
+  kNoInscattering,  // c·extinction
+};
+
 /// The written alpha.
 enum class Alpha : std::uint8_t {
   kOne,           // 1
@@ -125,12 +132,15 @@ struct Composition {
   std::string light_position;   // vec3, eye space (point)
   std::string light_color;      // vec3; empty: the albedos alone colour the light
   bool light_reversed = false;  // the light vector points away from the light
+  bool light_unnormalized = false;  // a point light's vector is used as subtracted
   Surface surface = Surface::kEye;
   Stage subtract_in = Stage::kFragment;   // where light_position - P is computed
   Stage normalize_in = Stage::kFragment;  // where it is normalised (and the attenuation taken)
   EyeVector eye = EyeVector::kNone;
   std::string eye_direction;  // vec3, for EyeVector::kUniform
   std::string half_vector;    // vec3 uniform; empty: normalize(L + eye), where L is normalised
+  bool half_unnormalized = false;  // the computed half vector is L + eye, not normalised
+  bool eye_reversed = false;       // the eye vector points away from the eye
 
   // The terms.
   AmbientSource ambient_source = AmbientSource::kNone;
@@ -139,6 +149,7 @@ struct Composition {
   std::string diffuse_albedo;  // vec3, multiplies the diffuse term
   SpecularForm specular = SpecularForm::kNone;
   std::string shininess;  // float
+  double shininess_factor = 1.0;  // the exponent is shininess times this (a mistake's 0.5 or 2)
   std::string strength;   // float; empty: none
   StrengthOn strength_on = StrengthOn::kReflected;
   std::string specular_albedo;       // vec3, multiplies the specular term
@@ -146,12 +157,16 @@ struct Composition {
   std::string constant_attenuation;  // floats; all three empty: no distance attenuation
   std::string linear_attenuation;
   std::string quadratic_attenuation;
+  bool linear_squared = false;  // the linear term written linear·d·d (a mistake)
   ConeEdge cone = ConeEdge::kNone;
   std::string cone_direction;  // vec3, the axis from the light outward
   std::string cos_cutoff;      // floats: kCutoff's
   std::string spot_exponent;
   std::string cos_outer;  // floats: kSmoothstep's
   std::string cos_inner;
+  bool cone_reversed = false;       // kCutoff's comparison reversed: lit outside the cone
+  bool cone_axis_reversed = false;  // spot_cos from +cone_direction
+  bool cone_exponent = true;        // kCutoff's spot_cos^exponent (false: the factor 1)
 
   // Fog, applied last.
   bool fog = false;
@@ -159,6 +174,7 @@ struct Composition {
   std::string fog_color;   // vec4
   FogSpace fog_space = FogSpace::kClip;
   std::string fog_model;  // mat4, the world transform FogSpace::kEye takes the height from
+  FogBlend fog_blend = FogBlend::kLecture;
 
   bool operator==(const Composition&) const = default;
 

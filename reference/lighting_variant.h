@@ -19,6 +19,27 @@ inline constexpr std::string_view kPhongSpecularVariant = "variant_phong_specula
 inline constexpr std::string_view kNoAttenuationVariant = "variant_no_attenuation";
 inline constexpr std::string_view kReversedLightVariant = "variant_reversed_light";
 inline constexpr std::string_view kUnnormalizedNormalVariant = "variant_unnormalized_normal";
+inline constexpr std::string_view kNoSaturationVariant = "variant_no_saturation";
+inline constexpr std::string_view kAlphaOneVariant = "variant_alpha_one";
+inline constexpr std::string_view kNoStrengthVariant = "variant_no_strength";
+inline constexpr std::string_view kUngatedSpecularVariant = "variant_ungated_specular";
+inline constexpr std::string_view kBlinnSpecularVariant = "variant_blinn_specular";
+inline constexpr std::string_view kSwappedAlbedosVariant = "variant_swapped_albedos";
+inline constexpr std::string_view kUnnormalizedLightVariant = "variant_unnormalized_light";
+inline constexpr std::string_view kUnnormalizedHalfVariant = "variant_unnormalized_half";
+inline constexpr std::string_view kReversedViewVariant = "variant_reversed_view";
+inline constexpr std::string_view kReversedConeComparisonVariant =
+    "variant_reversed_cone_comparison";
+inline constexpr std::string_view kReversedConeAxisVariant = "variant_reversed_cone_axis";
+inline constexpr std::string_view kNoSpotExponentVariant = "variant_no_spot_exponent";
+inline constexpr std::string_view kSwappedFogVariant = "variant_swapped_fog";
+inline constexpr std::string_view kNoInscatteringVariant = "variant_no_inscattering";
+inline constexpr std::string_view kSmoothColourVariant = "variant_smooth_colour";
+inline constexpr std::string_view kFlatColourVariant = "variant_flat_colour";
+inline constexpr std::string_view kHalvedExponentVariant = "variant_halved_exponent";
+inline constexpr std::string_view kDoubledExponentVariant = "variant_doubled_exponent";
+inline constexpr std::string_view kSquaredLinearAttenuationVariant =
+    "variant_squared_linear_attenuation";
 
 /// The altered terms.
 struct LightingVariant {

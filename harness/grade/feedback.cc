@@ -13,9 +13,10 @@ namespace {
 
 constexpr double kPercent = 100.0;
 
-/// A variant is named only when it matches more pixels than the reference by this share, so
-/// that a term the case barely exercises is not blamed.
-constexpr double kMinImprovement = 0.05;
+/// A variant is a candidate only when its band holds the output at this share, at least, of the
+/// pixels where the reference's does not: it explains (nearly) every wrong pixel, not merely more
+/// of them (the one-in-a-hundred allowance is for pixels on an undecided edge of a term).
+constexpr double kMinExplainedShare = 0.99;
 
 constexpr std::array kVariants = {
     FeedbackVariant{reference::kNoSpecularVariant, "without the specular term"},
@@ -25,6 +26,38 @@ constexpr std::array kVariants = {
     FeedbackVariant{reference::kNoAttenuationVariant, "without attenuation"},
     FeedbackVariant{reference::kReversedLightVariant, "with the light vector reversed"},
     FeedbackVariant{reference::kUnnormalizedNormalVariant, "with the normal left unnormalised"},
+    FeedbackVariant{reference::kUnnormalizedLightVariant,
+                    "with the light vector left unnormalised"},
+    FeedbackVariant{reference::kUnnormalizedHalfVariant, "with the half vector left unnormalised"},
+    FeedbackVariant{reference::kReversedViewVariant, "with the view vector reversed"},
+    FeedbackVariant{reference::kBlinnSpecularVariant,
+                    "with N·H instead of R·V (Blinn-Phong specular)"},
+    FeedbackVariant{
+        reference::kUngatedSpecularVariant,
+        "with specular where the diffuse term is 0 (its `if (diffuse == 0.0)` dropped)"},
+    FeedbackVariant{reference::kNoStrengthVariant, "without the Strength factor on the specular"},
+    FeedbackVariant{reference::kSwappedAlbedosVariant,
+                    "with diffuse_albedo and specular_albedo swapped"},
+    FeedbackVariant{reference::kNoSaturationVariant, "without min(…, 1.0) (no saturation)"},
+    FeedbackVariant{reference::kAlphaOneVariant, "with alpha 1.0 instead of the colour's"},
+    FeedbackVariant{reference::kReversedConeComparisonVariant,
+                    "with spotCos > SpotCosCutoff instead of < (lit outside the cone)"},
+    FeedbackVariant{reference::kReversedConeAxisVariant,
+                    "with the cone reversed (dot(lightDirection, ConeDirection))"},
+    FeedbackVariant{reference::kNoSpotExponentVariant,
+                    "without pow(spotCos, SpotExponent) (no fall-off in the cone)"},
+    FeedbackVariant{reference::kSwappedFogVariant,
+                    "with extinction and in-scattering swapped in the fog's blend"},
+    FeedbackVariant{reference::kNoInscatteringVariant,
+                    "without the fog colour's in-scattering term"},
+    FeedbackVariant{reference::kSmoothColourVariant,
+                    "with the colour interpolated smoothly instead of flat"},
+    FeedbackVariant{reference::kFlatColourVariant, "with the colour flat instead of interpolated"},
+    FeedbackVariant{reference::kHalvedExponentVariant, "with half the specular exponent"},
+    FeedbackVariant{reference::kDoubledExponentVariant, "with twice the specular exponent"},
+    FeedbackVariant{
+        reference::kSquaredLinearAttenuationVariant,
+        "with LinearAttenuation * lightDistance * lightDistance (the linear term squared)"},
     // The lecture-defect options (docs/lecture-defects.md): a corrected shader matches these.
     FeedbackVariant{"renormalize_normal", "with the interpolated normal renormalised"},
     FeedbackVariant{"gate_specular", "with no specular where the diffuse term is 0"},
@@ -47,10 +80,11 @@ std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, c
                                            const CaseResult& result, const VariantCheck& check) {
   if (!result.comparison) return std::nullopt;
   const double base = MatchedFraction(*result.comparison);
-  // Each variant that beats the reference by kMinImprovement, best first (ties: in kVariants'
-  // order, which stable_sort keeps).
+  // Each variant that explains kMinExplainedShare of the wrong pixels, best first (ties: in
+  // kVariants' order, which stable_sort keeps).
   std::vector<std::pair<const FeedbackVariant*, double>> better;
   Suite altered = suite;
+  int tried = 0;  // the variants the shader's formula has the part for
   for (const FeedbackVariant& variant : kVariants) {
     CaseSpec variant_spec = spec;
     variant_spec.expect_xfail = false;
@@ -60,8 +94,14 @@ std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, c
     const RunResult run = runner.Run(altered, nullptr);
     // A model without the option rejects it: the term does not exist in this shader.
     if (run.cases.empty() || !run.cases[0].comparison) continue;
-    const double fraction = MatchedFraction(*run.cases[0].comparison);
-    if (fraction > base + kMinImprovement) better.emplace_back(&variant, fraction);
+    ++tried;
+    const CompareResult& altered_comparison = *run.cases[0].comparison;
+    const double fraction = MatchedFraction(altered_comparison);
+    const double wrong = static_cast<double>(result.comparison->over_tolerance);
+    const double still_wrong = static_cast<double>(altered_comparison.over_tolerance);
+    if (fraction > base && wrong > 0 && still_wrong <= (1.0 - kMinExplainedShare) * wrong) {
+      better.emplace_back(&variant, fraction);
+    }
   }
   std::stable_sort(better.begin(), better.end(),
                    [](const auto& a, const auto& b) { return a.second > b.second; });
@@ -78,8 +118,9 @@ std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, c
     }
   }
   return Percent(base) + " of pixels match the reference; no single altered term (" +
-         std::to_string(kVariants.size()) + " tried) " +
-         (refuted ? "explains every case (" + *refuted + ")" : std::string("matches better"));
+         std::to_string(tried) + " tried) " +
+         (refuted ? "explains every case (" + *refuted + ")"
+                  : std::string("explains the wrong pixels"));
 }
 
 }  // namespace shadecheck

@@ -338,7 +338,7 @@ TEST(Grade, UniformOfWrongTypeIsErrorAtTheSubmissionsDeclaration) {
   EXPECT_EQ(StatusOf(g, typed, "directional/backlit"), "error");
   EXPECT_THAT(MessageOf(g, typed, "directional/backlit"),
               HasSubstr((typed / "directional.frag").string() +
-                        ":13: error: shaders/directional.toml:18:1: uniform 'Shininess' (int)"));
+                        ":13: error: shaders/directional.toml:17:1: uniform 'Shininess' (int)"));
 }
 
 TEST(Grade, RequiredUniformMissingIsErrorNamingIt) {

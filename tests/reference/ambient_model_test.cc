@@ -129,11 +129,13 @@ TEST(AmbientModelTest, AmbientOfTheWrongTypeIsAnErrorNamingIt) {
   EXPECT_EQ(model.error().message, "reference model 'ambient' needs uniform 'Ambient' (vec4)");
 }
 
-TEST(AmbientModelTest, AnyOptionIsAnError) {
+TEST(AmbientModelTest, AnOptionOfAPartItLacksIsAnErrorListingItsOptions) {
   const auto model = MakeAmbientModel(Uniforms(glm::dvec4(1.0)), {{"gate_specular", "true"}});
   ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "reference model 'ambient' has no option 'gate_specular' (options: none)");
+  EXPECT_EQ(
+      model.error().message,
+      "reference model 'ambient' has no option 'gate_specular' (options: variant_flat_colour, "
+      "variant_no_saturation)");
 }
 
 }  // namespace

@@ -234,11 +234,13 @@ TEST(DirectionalModelTest, GatedSpecularKeepsAnUndefinedPowOutOfADecidedBand) {
 TEST(DirectionalModelTest, UnknownOptionIsAnErrorListingTheOptions) {
   const auto model = MakeDirectionalModel(BaseUniforms(), {{"normal_transform", "model_view"}});
   ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "reference model 'directional' has no option 'normal_transform' (options: "
-            "gate_specular, renormalize_normal, variant_no_ambient, variant_no_specular, "
-            "variant_phong_specular, variant_reversed_light, variant_unclamped_diffuse, "
-            "variant_unnormalized_normal)");
+  EXPECT_EQ(
+      model.error().message,
+      "reference model 'directional' has no option 'normal_transform' (options: gate_specular, "
+      "renormalize_normal, variant_alpha_one, variant_doubled_exponent, "
+      "variant_halved_exponent, variant_no_ambient, variant_no_saturation, "
+      "variant_no_specular, variant_no_strength, variant_phong_specular, "
+      "variant_reversed_light, variant_unclamped_diffuse, variant_unnormalized_normal)");
 }
 
 TEST(DirectionalModelTest, OptionValueOtherThanFalseOrTrueIsAnError) {

@@ -234,8 +234,10 @@ TEST(FogModelTest, BadOptionValueIsAnErrorListingTheChoices) {
 TEST(FogModelTest, UnknownOptionIsAnErrorListingTheOptions) {
   const auto model = MakeFogModel(BaseUniforms(), {{"fog_distance", "eye"}});
   ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "reference model 'fog' has no option 'fog_distance' (options: fog_space)");
+  EXPECT_EQ(
+      model.error().message,
+      "reference model 'fog' has no option 'fog_distance' (options: fog_space, "
+      "variant_alpha_one, variant_flat_colour, variant_no_inscattering, variant_swapped_fog)");
 }
 
 }  // namespace

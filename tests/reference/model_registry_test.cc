@@ -42,8 +42,10 @@ TEST(ModelRegistryTest, MakeModelPassesOnTheOptions) {
   };
   const auto model = MakeModel("ambient", uniforms, {{"renormalize_normal", "true"}});
   ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "reference model 'ambient' has no option 'renormalize_normal' (options: none)");
+  EXPECT_EQ(
+      model.error().message,
+      "reference model 'ambient' has no option 'renormalize_normal' (options: variant_flat_colour, "
+      "variant_no_saturation)");
 }
 
 TEST(ModelRegistryTest, EveryNamedModelIsBuiltUnderItsName) {

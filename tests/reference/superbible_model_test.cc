@@ -37,13 +37,16 @@ struct SuperBibleCase {
 
 constexpr SuperBibleCase kCases[] = {
     {"gouraud", MakeGouraudModel, kGouraudVaryingCount, true, "specular_power", "float", "foo", "x",
-     "gate_specular, normal_transform, variant_no_ambient, variant_no_specular, "
-     "variant_reversed_light, variant_unclamped_diffuse, variant_unnormalized_normal"},
+     "gate_specular, normal_transform, variant_blinn_specular, variant_doubled_exponent, "
+     "variant_halved_exponent, variant_no_ambient, variant_no_specular, variant_reversed_light, "
+     "variant_reversed_view, variant_swapped_albedos, variant_unclamped_diffuse, "
+     "variant_unnormalized_light, variant_unnormalized_normal"},
     // The normal is normalised per fragment already: no renormalize_normal.
     {"phong", MakePhongModel, kPhongVaryingCount, false, "light_pos", "vec3", "normal_matrix",
      "renormalize_normal",
-     "gate_specular, normal_transform, variant_no_specular, variant_reversed_light, "
-     "variant_unclamped_diffuse"},
+     "gate_specular, normal_transform, variant_blinn_specular, variant_doubled_exponent, "
+     "variant_halved_exponent, variant_no_specular, variant_reversed_light, variant_reversed_view, "
+     "variant_swapped_albedos, variant_unclamped_diffuse, variant_unnormalized_light"},
 };
 
 class SuperBibleModelTest : public ::testing::TestWithParam<SuperBibleCase> {

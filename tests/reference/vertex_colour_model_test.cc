@@ -101,11 +101,15 @@ TEST_P(VertexColourModelTest, MissingMvpIsAnErrorNamingIt) {
             "reference model '" + name() + "' needs uniform 'MVPMatrix' (mat4)");
 }
 
-TEST_P(VertexColourModelTest, AnyOptionIsAnError) {
+TEST_P(VertexColourModelTest, AnOptionOfAPartItLacksIsAnErrorListingItsOptions) {
+  // Its only parts are the colour, its alpha and its interpolation: the altered ones are offered.
   const auto model = Make(Uniforms(), {{"renormalize_normal", "true"}});
   ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "reference model '" + name() + "' has no option 'renormalize_normal' (options: none)");
+  const std::string swapped = name() == "flat" ? "variant_smooth_colour" : "variant_flat_colour";
+  EXPECT_EQ(model.error().message, "reference model '" + name() +
+                                       "' has no option 'renormalize_normal' (options: "
+                                       "variant_alpha_one, " +
+                                       swapped + ")");
 }
 
 // The test name's suffix: the model's name.

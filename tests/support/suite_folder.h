@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "tests/support/cli_runner.h"
@@ -39,12 +40,29 @@ inline std::filesystem::path DirectionalSuite(const TempFolder& scratch, const s
   return scratch.root() / name;
 }
 
+/// Binding file `text` without its [model] table and sub-tables (up to the next other table or
+/// the comment of one).
+inline std::string WithoutModel(const std::string& text) {
+  std::istringstream in(text);
+  std::string out;
+  bool in_model = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.starts_with("[model]")) in_model = true;
+    if (in_model &&
+        ((line.starts_with("[") && !line.starts_with("[model")) || line.starts_with("# "))) {
+      in_model = false;
+    }
+    if (!in_model) out += line + "\n";
+  }
+  return out;
+}
+
 /// DirectionalSuite with its shader `toon` given no model (a shader no formula describes) and
 /// its two cases golden (docs/cases.md#golden-images), nothing recorded yet.
 inline std::filesystem::path GoldenSuite(const TempFolder& scratch, const std::string& name) {
   const std::filesystem::path root = DirectionalSuite(scratch, name, "toon");
   const std::filesystem::path binding = root / "shaders/toon.toml";
-  const std::string without_model = Replaced(Slurp(binding), "model = \"directional\"\n", "");
+  const std::string without_model = WithoutModel(Slurp(binding));
   std::ofstream(binding) << without_model;
   for (const char* id : {"head_on", "backlit"}) {
     const std::filesystem::path file = root / "cases/toon" / (std::string(id) + ".toml");
