@@ -9,6 +9,7 @@
 #include <string>
 
 #include "harness/grade/feedback.h"
+#include "harness/runner/definedness.h"
 #include "harness/grade/formulas.h"
 #include "harness/grade/worker_protocol.h"
 
@@ -206,7 +207,12 @@ class VariantChecks {
         formula.spec.reference_options[std::string(variant.option)] = "true";
         one.cases = {formula.spec};
         const RunResult run = runner_.Run(one, nullptr);
-        if (!run.cases.empty() && run.cases[0].status == CaseStatus::kPass) {
+        // A case where the altered formula leaves every pixel undefined (GLSL's pow of a
+        // negative spotCos, say) says nothing against it.
+        if (!run.cases.empty() &&
+            (run.cases[0].status == CaseStatus::kPass ||
+             (run.cases[0].status == CaseStatus::kError &&
+              run.cases[0].message.find(kNoDefinedPixel) != std::string::npos))) {
           explained = true;
           break;
         }
