@@ -182,6 +182,11 @@ Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
 
 }  // namespace
 
+/// The rendered images a worker keeps for the feedback's reruns: the cases of a shader (about 50,
+/// most 64 x 64 to 128 x 128 RGBA floats, 64 to 256 KB each) many times over, well within a
+/// worker's memory.
+constexpr std::size_t kFeedbackRenderCacheBytes = std::size_t{64} << 20;
+
 // Whether a feedback variant explains the submission's shader on every case of it (the
 // submission's output inside the variant's band under one of the case's accepted formulas),
 // asked once per shader and variant.
@@ -237,6 +242,9 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
   if (!renderer) return std::unexpected(renderer.error());
   const Compiler compiler;
   Runner runner(compiler, **renderer);
+  // The feedback reruns failing cases, and its checks every case of their shader, once per
+  // altered term: each draws the submission's image once.
+  if (options.feedback) runner.set_render_cache(kFeedbackRenderCacheBytes);
   const Environment environment{(*renderer)->name(),        FrontendsName({Frontend::kSpirv}),
                                 (*renderer)->gl_renderer(), (*renderer)->gl_version(),
                                 Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};

@@ -441,6 +441,14 @@ void Runner::CompareImages(PreparedCase& p) const {
 }
 
 void Runner::Render(PreparedCase& p) {
+  const RenderKey key{p.program, p.spec->id};
+  if (render_cache_bytes_ > 0) {
+    if (const auto cached = render_cache_.find(key); cached != render_cache_.end()) {
+      p.actual = cached->second.actual;
+      if (cached->second.other) p.other = *cached->second.other;
+      return;  // no time spent rendering
+    }
+  }
   const auto start = Clock::now();
   p.actual = renderer_.Render(*p.program->handles.front(), p.frame, p.draws);
   StageTimes::Duration readback = renderer_.last_render_times().readback;
@@ -451,6 +459,24 @@ void Runner::Render(PreparedCase& p) {
   const StageTimes::Duration total = Clock::now() - start;
   p.times.readback = std::min(readback, total);
   p.times.render = total - p.times.readback;
+  // Only images that rendered, and only both when there are two front ends.
+  if (render_cache_bytes_ == 0 || !p.actual || (p.other && !*p.other)) return;
+  RenderedImages images{.actual = *p.actual, .other = std::nullopt};
+  if (p.other) images.other = **p.other;
+  const std::size_t bytes =
+      (images.actual.size() + (images.other ? images.other->size() : 0)) * sizeof(float);
+  if (bytes > render_cache_bytes_) return;
+  while (render_cache_used_ + bytes > render_cache_bytes_ && !render_cache_order_.empty()) {
+    const auto oldest = render_cache_.find(render_cache_order_.front());
+    render_cache_used_ -=
+        (oldest->second.actual.size() + (oldest->second.other ? oldest->second.other->size() : 0)) *
+        sizeof(float);
+    render_cache_.erase(oldest);
+    render_cache_order_.pop_front();
+  }
+  render_cache_.emplace(key, std::move(images));
+  render_cache_order_.push_back(key);
+  render_cache_used_ += bytes;
 }
 
 CaseResult Runner::Finish(PreparedCase& p) {

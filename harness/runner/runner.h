@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "harness/cases/binding.h"
@@ -131,6 +134,13 @@ class Runner {
   /// the verdicts and pixel counts are the same, the band statistics come from a sample.
   void set_exhaustive_bands(bool exhaustive) { exhaustive_bands_ = exhaustive; }
 
+  /// Keep each case's rendered images, by program and case id, for runs of the same case again
+  /// with other reference options (grade's feedback and its checks): a case's draw depends on
+  /// its scene, uniforms and program, never on its [reference] options, so a rerun takes the
+  /// images instead of drawing again. At most `bytes` of images are kept, the oldest dropped
+  /// first; 0 (the default): none.
+  void set_render_cache(std::size_t bytes) { render_cache_bytes_ = bytes; }
+
   /// Asked before each case is rendered; once it returns true, Run returns the cases finished so
   /// far (an interrupted `run`).
   void set_cancel(std::function<bool()> cancelled) { cancelled_ = std::move(cancelled); }
@@ -180,6 +190,16 @@ class Runner {
   bool initializers_graded_ = false;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by stage files
   std::map<std::string, OwnShader, std::less<>> own_shaders_;              // by binding file
+  // set_render_cache's images, by program and case id, and their order of arrival.
+  struct RenderedImages {
+    std::vector<float> actual;
+    std::optional<std::vector<float>> other;
+  };
+  using RenderKey = std::pair<const Program*, std::string>;
+  std::size_t render_cache_bytes_ = 0;
+  std::size_t render_cache_used_ = 0;
+  std::map<RenderKey, RenderedImages> render_cache_;
+  std::deque<RenderKey> render_cache_order_;
 };
 
 }  // namespace shadecheck

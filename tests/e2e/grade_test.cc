@@ -1006,8 +1006,9 @@ TEST(Grade, SigintStopsTheWorkersKeepsTheJournalAndSaysHowToResume) {
 }
 
 // A reversed spot cutoff looks like a reversed light vector in the symmetric scene of most spot
-// cases: the feedback must not claim the light vector, which another spot case refutes.
-TEST(Grade, FeedbackClaimsNoAlterationAnotherCaseOfTheShaderRefutes) {
+// cases: the feedback names the comparison, never the light vector, which another spot case
+// refutes.
+TEST(Grade, FeedbackNamesTheReversedCutoffNotTheLightVectorItLooksLike) {
   const TempFolder scratch;
   std::string frag = Slurp(kProject / "shaders" / "spot.frag");
   const std::string cutoff = "if (spotCos < SpotCosCutoff)";
@@ -1016,14 +1017,40 @@ TEST(Grade, FeedbackClaimsNoAlterationAnotherCaseOfTheShaderRefutes) {
   const fs::path reversed = Submission(scratch, "reversed_cutoff", {{"spot.frag", frag}});
   const Graded g = Grade(scratch, {reversed}, "--filter 'spot/*'");
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
-  int refuted = 0;
+  int named = 0;
   for (const nlohmann::json& c : g.report["cases"]) {
     if (c["status"] != "fail") continue;
     const std::string message = c.value("message", "");
     EXPECT_THAT(message, Not(HasSubstr("closest: the reference with the light vector reversed")))
         << c["id"];
+    if (message.find("closest: the reference with spotCos > SpotCosCutoff instead of <") !=
+        std::string::npos) {
+      ++named;
+    }
+  }
+  EXPECT_GT(named, 0) << g.report.dump(1);
+}
+
+// A point shader that reverses the light vector in its diffuse term only: the reversed light
+// vector (of both terms) matches every pixel of the cases whose highlight it does not move, but
+// not the others; the feedback claims nothing and names the case that refutes it.
+TEST(Grade, FeedbackClaimsNoAlterationAnotherCaseOfTheShaderRefutes) {
+  const TempFolder scratch;
+  std::string frag = Slurp(kProject / "shaders" / "point.frag");
+  const std::string diffuse = "float diffuse = max(0.0, dot(Normal, lightDirection));";
+  ASSERT_NE(frag.find(diffuse), std::string::npos);
+  frag.replace(frag.find(diffuse), diffuse.size(),
+               "float diffuse = max(0.0, dot(Normal, -lightDirection));");
+  const fs::path reversed = Submission(scratch, "reversed_diffuse", {{"point.frag", frag}});
+  const Graded g = Grade(scratch, {reversed}, "--filter 'point/*'");
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  int refuted = 0;
+  for (const nlohmann::json& c : g.report["cases"]) {
+    if (c["status"] != "fail") continue;
+    const std::string message = c.value("message", "");
+    EXPECT_THAT(message, Not(HasSubstr("closest:"))) << c["id"];
     if (message.find("explains every case (the reference with the light vector reversed "
-                     "matches 100% of this case's pixels but not case spot/") !=
+                     "matches 100% of this case's pixels but not case point/") !=
         std::string::npos) {
       ++refuted;
     }
