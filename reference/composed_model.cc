@@ -44,6 +44,9 @@ struct ComposedUniforms {
   T cos_inner{};
   int fog_enable = 1;  // an int uniform, compared exactly
   glm::vec<4, T> fog_color{};
+  T fog_start{};
+  T fog_end{};
+  T fog_density{};
   glm::mat<4, 4, T> clip{};  // gl_Position's transform (the fog's clip coordinate)
 };
 
@@ -74,6 +77,9 @@ ComposedUniforms<Interval> AsInterval(const ComposedUniforms<double>& u) {
       .cos_inner = AsInterval(u.cos_inner),
       .fog_enable = u.fog_enable,
       .fog_color = AsInterval(u.fog_color),
+      .fog_start = AsInterval(u.fog_start),
+      .fog_end = AsInterval(u.fog_end),
+      .fog_density = AsInterval(u.fog_density),
       .clip = AsInterval(u.clip),
   };
 }
@@ -486,6 +492,16 @@ class Evaluator {
     if (!effects_.Has(kFog) || u_.fog_enable != 1) return color;
     const bool eye = c_.fog_space == FogSpace::kEye;
     const T distance = eye ? Length(glm::vec<3, T>(fog_position)) : abs(fog_position.z);
+    switch (c_.fog_kind) {
+      case FogKind::kLinear:
+        return ClassicFog(color, u_.fog_color, LinearFogFactor(u_.fog_start, u_.fog_end, distance));
+      case FogKind::kExp:
+        return ClassicFog(color, u_.fog_color, ExpFogFactor(u_.fog_density, distance));
+      case FogKind::kExp2:
+        return ClassicFog(color, u_.fog_color, Exp2FogFactor(u_.fog_density, distance));
+      case FogKind::kLecture:
+        break;
+    }
     const T height = eye ? fog_position.w : fog_position.y;
     return Fog(color, u_.fog_color, distance, height, c_.fog_blend);
   }
@@ -600,7 +616,16 @@ ComposedUniforms<double> ReadUniforms(const Composition& c, UniformReader& in) {
   if (c.fog) {
     if (!c.fog_enable.empty()) u.fog_enable = in.Int(c.fog_enable);
     u.fog_color = in.Vec4(c.fog_color);
-    if (c.fog_space == FogSpace::kEye) u.fog_model = in.Mat4(c.fog_model);
+    if (c.fog_space == FogSpace::kEye && c.fog_kind == FogKind::kLecture) {
+      u.fog_model = in.Mat4(c.fog_model);
+    }
+    if (c.fog_kind == FogKind::kLinear) {
+      u.fog_start = in.Float(c.fog_start);
+      u.fog_end = in.Float(c.fog_end);
+    }
+    if (c.fog_kind == FogKind::kExp || c.fog_kind == FogKind::kExp2) {
+      u.fog_density = in.Float(c.fog_density);
+    }
   }
   return u;
 }
@@ -686,7 +711,7 @@ void ApplyModelOptions(Composition& c, UniformReader& in) {
     if (in.Flag(kNoSpotExponentVariant)) c.cone_exponent = false;
   }
   if (c.cone != ConeEdge::kNone && in.Flag(kReversedConeAxisVariant)) c.cone_axis_reversed = true;
-  if (c.fog) {
+  if (c.fog && c.fog_kind == FogKind::kLecture) {
     if (in.Flag(kSwappedFogVariant)) c.fog_blend = FogBlend::kSwapped;
     if (in.Flag(kNoInscatteringVariant)) c.fog_blend = FogBlend::kNoInscattering;
   }

@@ -264,8 +264,18 @@ std::optional<PartError> CheckComposition(const Composition& c) {
     return PartError{"alpha", "alpha = \"color\" needs the colour attribute"};
   }
   if (c.fog && c.fog_color.empty()) return PartError{"fog.color", "the fog needs its colour"};
-  if (c.fog && c.fog_space == FogSpace::kEye && (c.model_view.empty() || c.fog_model.empty())) {
-    return PartError{"fog.space", "eye-space fog needs model_view and fog.model"};
+  if (c.fog && c.fog_space == FogSpace::kEye &&
+      (c.model_view.empty() || (c.fog_kind == FogKind::kLecture && c.fog_model.empty()))) {
+    return PartError{"fog.space", c.fog_kind == FogKind::kLecture
+                                      ? "eye-space fog needs model_view and fog.model"
+                                      : "eye-space fog needs model_view"};
+  }
+  if (c.fog && c.fog_kind == FogKind::kLinear && (c.fog_start.empty() || c.fog_end.empty())) {
+    return PartError{"fog.kind", "linear fog needs start and end"};
+  }
+  if (c.fog && (c.fog_kind == FogKind::kExp || c.fog_kind == FogKind::kExp2) &&
+      c.fog_density.empty()) {
+    return PartError{"fog.kind", "exponential fog needs density"};
   }
   return std::nullopt;
 }

@@ -90,6 +90,14 @@ enum class FogSpace : std::uint8_t {
   kEye,   // length of the eye-space position, and the world height
 };
 
+/// The fog's formula.
+enum class FogKind : std::uint8_t {
+  kLecture,  // fog.frag's: exponential extinction and in-scattering by height (FogBlend)
+  kLinear,   // mix(fog_color, c, clamp((end - z) / (end - start), 0, 1)), rgb
+  kExp,      // mix(fog_color, c, exp(-density·z)), rgb
+  kExp2,     // mix(fog_color, c, exp(-(density·z)²)), rgb
+};
+
 /// fog.frag's blend of the colour and the fog's.
 enum class FogBlend : std::uint8_t {
   kLecture,         // c·extinction + fog_color·(1 - inscattering)
@@ -175,6 +183,10 @@ struct Composition {
   FogSpace fog_space = FogSpace::kClip;
   std::string fog_model;  // mat4, the world transform FogSpace::kEye takes the height from
   FogBlend fog_blend = FogBlend::kLecture;
+  FogKind fog_kind = FogKind::kLecture;
+  std::string fog_start;  // floats: kLinear's distances
+  std::string fog_end;
+  std::string fog_density;  // float: kExp's and kExp2's
 
   bool operator==(const Composition&) const = default;
 

@@ -297,6 +297,41 @@ glm::vec<4, T> Fog(const glm::vec<4, T>& color, const glm::vec<4, T>& fog_color,
   return out;
 }
 
+/// The classic fog factors (the fraction of the surface's colour kept, 1 at the eye): linear
+/// clamp((end - z) / (end - start), 0, 1), undefined for end == start; exponential exp(-d·z);
+/// squared exponential exp(-(d·z)²).
+template <typename T>
+T LinearFogFactor(const T& start, const T& end, const T& distance) {
+  using std::max;
+  using std::min;
+  return min(max((end - distance) / (end - start), T(0)), T(1));
+}
+
+template <typename T>
+T ExpFogFactor(const T& density, const T& distance) {
+  using std::exp;
+  return exp(-(density * distance));
+}
+
+template <typename T>
+T Exp2FogFactor(const T& density, const T& distance) {
+  using std::exp;
+  const T scaled = density * distance;
+  return exp(-(scaled * scaled));
+}
+
+/// mix(fog_color, color, factor) on r, g, b (GLSL's x·(1 - a) + y·a); alpha passes through.
+template <typename T>
+glm::vec<4, T> ClassicFog(const glm::vec<4, T>& color, const glm::vec<4, T>& fog_color,
+                          const T& factor) {
+  CountEvaluation(Effect::kFog);
+  glm::vec<4, T> out = color;
+  for (glm::length_t i = 0; i < 3; ++i) {
+    out[i] = fog_color[i] * (T(1) - factor) + color[i] * factor;
+  }
+  return out;
+}
+
 /// `ambient`, counted as the ambient term's evaluation.
 template <typename V>
 const V& AmbientTerm(const V& ambient) {

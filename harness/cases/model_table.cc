@@ -26,7 +26,8 @@ constexpr std::string_view kSpecularKeys[] = {"form",   "shininess", "strength",
 constexpr std::string_view kAttenuationKeys[] = {"constant", "linear", "quadratic"};
 constexpr std::string_view kConeKeys[] = {"direction", "cos_cutoff", "exponent", "cos_outer",
                                           "cos_inner"};
-constexpr std::string_view kFogKeys[] = {"enable", "color", "space", "model"};
+constexpr std::string_view kFogKeys[] = {"kind",  "enable", "color", "space",
+                                         "model", "start",  "end",   "density"};
 
 constexpr Choice<Stage> kStages[] = {{"fragment", Stage::kFragment}, {"vertex", Stage::kVertex}};
 constexpr Choice<bool> kColors[] = {{"none", false}, {"attribute", true}};
@@ -52,6 +53,10 @@ constexpr Choice<SpecularForm> kSpecularForms[] = {{"blinn", SpecularForm::kBlin
 constexpr Choice<StrengthOn> kStrengthOn[] = {{"reflected", StrengthOn::kReflected},
                                               {"factor", StrengthOn::kFactor}};
 constexpr Choice<FogSpace> kFogSpaces[] = {{"clip", FogSpace::kClip}, {"eye", FogSpace::kEye}};
+constexpr Choice<FogKind> kFogKinds[] = {{"lecture", FogKind::kLecture},
+                                         {"linear", FogKind::kLinear},
+                                         {"exp", FogKind::kExp},
+                                         {"exp2", FogKind::kExp2}};
 
 /// The normal matrix written as the upper-left of the model-view matrix.
 constexpr std::string_view kModelViewNormal = "mat3(model_view)";
@@ -197,6 +202,10 @@ class ModelReader {
       SHADECHECK_RETURN_IF_ERROR(Uniform(s, "color", &c.fog_color));
       SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "space", kFogSpaces, &c.fog_space));
       SHADECHECK_RETURN_IF_ERROR(Uniform(s, "model", &c.fog_model));
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "kind", kFogKinds, &c.fog_kind));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "start", &c.fog_start));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "end", &c.fog_end));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "density", &c.fog_density));
     }
 
     if (const std::optional<PartError> bad = CheckComposition(c)) {

@@ -67,6 +67,12 @@ std::string Percent(double fraction) {
   return std::to_string(static_cast<int>(std::floor(fraction * kPercent))) + "%";
 }
 
+/// The feedback naming `variant`, which matches `fraction` of the pixels, the reference `base`.
+std::string Named(const FeedbackVariant& variant, double fraction, double base) {
+  return "closest: the reference " + std::string(variant.description) + " matches " +
+         Percent(fraction) + " of pixels (the reference itself: " + Percent(base) + ")";
+}
+
 }  // namespace
 
 std::span<const FeedbackVariant> FeedbackVariants() { return kVariants; }
@@ -101,6 +107,9 @@ std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, c
     const double still_wrong = static_cast<double>(altered_comparison.over_tolerance);
     if (fraction > base && wrong > 0 && still_wrong <= (1.0 - kMinExplainedShare) * wrong) {
       better.emplace_back(&variant, fraction);
+      // No later variant can match more than every pixel, and ties go to the earlier one: the
+      // first that matches all and explains every case is the full search's answer.
+      if (still_wrong == 0 && !check(variant)) return Named(variant, fraction, base);
     }
   }
   std::stable_sort(better.begin(), better.end(),
@@ -108,10 +117,7 @@ std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, c
   std::optional<std::string> refuted;  // the best variant's first case it does not explain
   for (const auto& [variant, fraction] : better) {
     const std::optional<std::string> counter = check(*variant);
-    if (!counter) {
-      return "closest: the reference " + std::string(variant->description) + " matches " +
-             Percent(fraction) + " of pixels (the reference itself: " + Percent(base) + ")";
-    }
+    if (!counter) return Named(*variant, fraction, base);
     if (!refuted) {
       refuted = "the reference " + std::string(variant->description) + " matches " +
                 Percent(fraction) + " of this case's pixels but not case " + *counter;

@@ -151,5 +151,16 @@ TEST_F(ModelTableTest, ACombinationTheTermsCannotExpressIsRefusedNamingThePart) 
             "(cos_outer, cos_inner), not both");
 }
 
+TEST_F(ModelTableTest, AClassicFogNeedsItsDistances) {
+  const std::string fog =
+      "[model]\nmvp = \"mv_matrix\"\n[model.fog]\nkind = \"linear\"\ncolor = \"diffuse_albedo\"\n"
+      "start = \"specular_power\"\n";
+  EXPECT_EQ(ErrorOf(fog), ":16:8: model.fog.kind: linear fog needs start and end");
+  auto binding = Load(fog + "end = \"specular_power\"\n");
+  ASSERT_TRUE(binding) << binding.error().message;
+  EXPECT_EQ(binding->model->fog_kind, reference::FogKind::kLinear);
+  EXPECT_EQ(binding->model->fog_end, "specular_power");
+}
+
 }  // namespace
 }  // namespace shadecheck

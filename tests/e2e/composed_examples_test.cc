@@ -1,6 +1,7 @@
 // The example suites whose formulas are [model] compositions (examples/phong-ambient,
-// examples/blinn-phong, examples/smooth-spot; docs/models.md), run by the real binary: each
-// passes with its shader, and its wrong shader fails exactly the cases that can see the mistake.
+// examples/blinn-phong, examples/smooth-spot, examples/linear-fog; docs/models.md), run by the real
+// binary: each passes with its shader, and its wrong shader fails exactly the cases that can see
+// the mistake.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -79,7 +80,11 @@ INSTANTIATE_TEST_SUITE_P(
         // Inside the inner cone the hard edge and the smoothstep agree: inside passes both.
         Example{"smooth-spot",
                 {"smooth_spot/across", "smooth_spot/edge", "smooth_spot/inside"},
-                {"smooth_spot/across", "smooth_spot/edge"}}),
+                {"smooth_spot/across", "smooth_spot/edge"}},
+        // Between FogStart and FogEnd the clamp changes nothing: mid passes both.
+        Example{"linear-fog",
+                {"linear_fog/across", "linear_fog/mid", "linear_fog/near"},
+                {"linear_fog/across", "linear_fog/near"}}),
     [](const ::testing::TestParamInfo<Example>& test) {
       std::string name = test.param.folder;
       for (char& c : name) {

@@ -311,5 +311,31 @@ TEST(LightingTest, LaterTermsEvaluateInAnotherScalarType) {
   EXPECT_NEAR(fogged.x.v, 0.9032458298423338, kTolerance);
 }
 
+TEST(LightingTest, LinearFogKeepsTheColourBeforeStartAndFadesToNothingAtEnd) {
+  EXPECT_EQ(LinearFogFactor(2.0, 4.0, 1.0), 1.0);  // clamped nearer than start
+  EXPECT_EQ(LinearFogFactor(2.0, 4.0, 3.0), 0.5);
+  EXPECT_EQ(LinearFogFactor(2.0, 4.0, 5.0), 0.0);  // clamped beyond end
+}
+
+TEST(LightingTest, ExponentialFogsDecayWithTheDistanceAndItsSquare) {
+  EXPECT_DOUBLE_EQ(ExpFogFactor(0.5, 2.0), std::exp(-1.0));
+  EXPECT_DOUBLE_EQ(Exp2FogFactor(0.5, 4.0), std::exp(-4.0));
+}
+
+TEST(LightingTest, ClassicFogMixesTheRgbTowardTheFogColourAndKeepsAlpha) {
+  const glm::dvec4 fogged =
+      ClassicFog(glm::dvec4(1.0, 0.0, 0.5, 0.25), glm::dvec4(0.0, 1.0, 0.5, 1.0), 0.75);
+  EXPECT_EQ(fogged, glm::dvec4(0.75, 0.25, 0.5, 0.25));
+}
+
+TEST(LightingTest, FogBandsHoldTheirValues) {
+  const Interval factor = LinearFogFactor(Interval(2.0), Interval(4.0), Interval(3.0));
+  EXPECT_LE(factor.lo(), 0.5);
+  EXPECT_GE(factor.hi(), 0.5);
+  const Interval e = Exp2FogFactor(Interval(0.5), Interval(4.0));
+  EXPECT_LE(e.lo(), std::exp(-4.0));
+  EXPECT_GE(e.hi(), std::exp(-4.0));
+}
+
 }  // namespace
 }  // namespace shadecheck::reference
