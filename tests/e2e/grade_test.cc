@@ -65,11 +65,18 @@ std::string DirectionalWith(const std::string& body) {
   return Replace(Lecture("directional.frag"), kFragColor, body);
 }
 
+// A loop that does not end within any timeout. llvmpipe stops a shader's loops after 65535
+// iterations per invocation (measured: two billion iterations, nested or eight loops in a row,
+// draw a 64 x 64 case in 0.8 s), so each iteration does 32 sines: about 25 s a case.
 std::string EndlessLoop() {
+  std::string body;
+  for (int k = 0; k < 32; ++k)
+    body += " s = sin(s * " + std::to_string(1.0 + k / 64.0) + " + float(i));";
   return DirectionalWith(
       "    float s = 0.0;\n"
-      "    for (int i = 0; i < int(Strength * 1000.0) + 2000000000; i++) s = s * 0.5 + "
-      "sin(s + float(i));\n"
+      "    for (int i = 0; i < int(Strength * 1000.0) + 2000000000; i++) {" +
+      body +
+      " }\n"
       "    FragColor = vec4(rgb + s, Color.a);");
 }
 

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "reference/lighting.h"
-#include "reference/lighting_variant.h"
+#include "tests/reference/legacy/legacy_variant.h"
 #include "reference/uniform_reader.h"
 
 namespace shadecheck::reference::legacy {

@@ -12,7 +12,7 @@
 #include "core/value.h"
 #include "reference/interval.h"
 #include "reference/lighting.h"
-#include "reference/lighting_variant.h"
+#include "tests/reference/legacy/legacy_variant.h"
 #include "reference/model.h"
 #include "reference/uniform_reader.h"
 

@@ -1,10 +1,10 @@
-#include "reference/lighting_variant.h"
+#include "tests/reference/legacy/legacy_variant.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-namespace shadecheck::reference {
+namespace shadecheck::reference::legacy {
 namespace {
 
 const glm::dvec3 kNormal(0.0, 0.0, 1.0);
@@ -37,4 +37,4 @@ TEST(LightingVariantTest, PhongSpecularUsesTheReflectedLight) {
 }
 
 }  // namespace
-}  // namespace shadecheck::reference
+}  // namespace shadecheck::reference::legacy
