@@ -68,9 +68,10 @@ std::string Percent(double fraction) {
 }
 
 /// The feedback naming `variant`, which matches `fraction` of the pixels, the reference `base`.
-std::string Named(const FeedbackVariant& variant, double fraction, double base) {
-  return "closest: the reference " + std::string(variant.description) + " matches " +
-         Percent(fraction) + " of pixels (the reference itself: " + Percent(base) + ")";
+Feedback Named(const FeedbackVariant& variant, double fraction, double base) {
+  return {"closest: the reference " + std::string(variant.description) + " matches " +
+              Percent(fraction) + " of pixels (the reference itself: " + Percent(base) + ")",
+          std::string(variant.option)};
 }
 
 }  // namespace
@@ -82,8 +83,8 @@ double MatchedFraction(const CompareResult& c) {
   return static_cast<double>(c.compared - c.over_tolerance) / static_cast<double>(c.compared);
 }
 
-std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, const CaseSpec& spec,
-                                           const CaseResult& result, const VariantCheck& check) {
+std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, const CaseSpec& spec,
+                                        const CaseResult& result, const VariantCheck& check) {
   if (!result.comparison) return std::nullopt;
   const double base = MatchedFraction(*result.comparison);
   // Each variant that explains kMinExplainedShare of the wrong pixels, best first (ties: in
@@ -123,10 +124,11 @@ std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, c
                 Percent(fraction) + " of this case's pixels but not case " + *counter;
     }
   }
-  return Percent(base) + " of pixels match the reference; no single altered term (" +
-         std::to_string(tried) + " tried) " +
-         (refuted ? "explains every case (" + *refuted + ")"
-                  : std::string("explains the wrong pixels"));
+  return Feedback{Percent(base) + " of pixels match the reference; no single altered term (" +
+                      std::to_string(tried) + " tried) " +
+                      (refuted ? "explains every case (" + *refuted + ")"
+                               : std::string("explains the wrong pixels")),
+                  ""};
 }
 
 }  // namespace shadecheck

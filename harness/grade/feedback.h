@@ -32,12 +32,19 @@ double MatchedFraction(const CompareResult& comparison);
 /// and a reversed cone in a symmetric scene) is not claimed.
 using VariantCheck = std::function<std::optional<std::string>(const FeedbackVariant& variant)>;
 
+/// What the feedback says about a failing case: its sentence, and the option of the alteration
+/// it names (empty when it names none).
+struct Feedback {
+  std::string sentence;
+  std::string alteration;
+};
+
 /// For `result`, a failing run of `spec` (alone in `suite`, which `runner` ran it from): reruns it
 /// against each variant the case's model knows and describes the best match that `check` accepts,
 /// e.g. "closest: the reference without attenuation matches 98% of pixels (the reference itself:
-/// 40%)"; when the best one matches this case but `check` finds a case it does not, says so.
-/// nullopt when `result` has no comparison.
-std::optional<std::string> DescribeFailure(Runner& runner, const Suite& suite, const CaseSpec& spec,
-                                           const CaseResult& result, const VariantCheck& check);
+/// 40%)", naming its option; when the best one matches this case but `check` finds a case it
+/// does not, says so and names none. nullopt when `result` has no comparison.
+std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, const CaseSpec& spec,
+                                        const CaseResult& result, const VariantCheck& check);
 
 }  // namespace shadecheck

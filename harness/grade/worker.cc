@@ -277,7 +277,10 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
         return variant_checks.Check(spec.shader, variant);
       };
       if (auto described = DescribeFailure(runner, one, spec, result, check)) {
-        result.message = result.message.empty() ? *described : result.message + "; " + *described;
+        result.message = result.message.empty() ? described->sentence
+                                                : result.message + "; " + described->sentence;
+        result.feedback = described->sentence;
+        result.feedback_alteration = described->alteration;
       }
     }
     if (auto sent = WriteMessage(out_fd, ResultMessage(result)); !sent) return sent;

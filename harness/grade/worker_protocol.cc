@@ -136,6 +136,8 @@ json ResultMessage(const CaseResult& r) {
       {"corrections", r.corrections},
       {"notes", r.notes},
       {"golden", r.golden},
+      {"feedback", r.feedback},
+      {"feedback_alteration", r.feedback_alteration},
       {"depth_ties", r.depth_ties},
       {"size", {r.width, r.height}},
       {"expected", Floats(r.expected)},
@@ -174,6 +176,8 @@ Result<CaseResult> ParseResult(const json& message) {
     r.corrections = j.at("corrections").get<std::vector<std::string>>();
     r.notes = j.at("notes").get<std::vector<std::string>>();
     r.golden = j.at("golden");
+    r.feedback = j.at("feedback");
+    r.feedback_alteration = j.at("feedback_alteration");
     r.depth_ties = j.at("depth_ties");
     r.width = j.at("size").at(0);
     r.height = j.at("size").at(1);

@@ -132,6 +132,12 @@ nlohmann::ordered_json CaseJson(const ReportCase& reported) {
   if (!result.notes.empty()) json["notes"] = result.notes;
   if (result.retried) json["retried"] = true;
   if (result.golden) json["golden"] = true;
+  if (!result.feedback.empty()) {
+    json["feedback"] = {{"sentence", result.feedback}};
+    if (!result.feedback_alteration.empty()) {
+      json["feedback"]["alteration"] = result.feedback_alteration;
+    }
+  }
   if (!result.comparison.has_value() && result.status != CaseStatus::kPass &&
       result.status != CaseStatus::kFail && result.status != CaseStatus::kXfail) {
     json["message"] = result.message;

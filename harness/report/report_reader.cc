@@ -149,6 +149,15 @@ ReportCase CaseFromJsonOrThrow(const Json& json) {
     }
     r.retried = json.at("retried").get<bool>();
   }
+  if (json.contains("feedback")) {
+    const Json& feedback = json.at("feedback");
+    if (!feedback.is_object() || !feedback.contains("sentence") ||
+        !feedback.at("sentence").is_string()) {
+      throw FieldError{"case '" + r.id + "': feedback has no sentence"};
+    }
+    r.feedback = feedback.at("sentence").get<std::string>();
+    r.feedback_alteration = OptionalString(feedback, "alteration");
+  }
   if (json.contains("golden")) {
     if (!json.at("golden").is_boolean()) {
       throw FieldError{"case '" + r.id + "': golden is not true or false"};

@@ -120,6 +120,11 @@ struct CaseResult {
   // the corrections the fixed one makes ("renormalize_normal"); empty when none or under run.
   std::string matched;
   std::vector<std::string> corrections;
+  // Grade's feedback on a failing case (docs/grading.md#feedback), also the end of `message`:
+  // the sentence, and the model option of the alteration it names ("variant_no_attenuation");
+  // no alteration when it names none. Empty sentence: no feedback.
+  std::string feedback;
+  std::string feedback_alteration;
   // What the shader's author should know that the verdict does not judge, e.g. "alice/phong.frag:
   // 23: uniform 'diffuse_albedo' is initialised to ..., the lecture's ..."; each one line.
   std::vector<std::string> notes;

@@ -1033,6 +1033,10 @@ TEST(Grade, FeedbackNamesTheReversedCutoffNotTheLightVectorItLooksLike) {
     if (message.find("closest: the reference with spotCos > SpotCosCutoff instead of <") !=
         std::string::npos) {
       ++named;
+      // report.json gives the sentence and the alteration's option apart.
+      ASSERT_TRUE(c.contains("feedback")) << c["id"];
+      EXPECT_EQ(c["feedback"]["alteration"], "variant_reversed_cone_comparison");
+      EXPECT_TRUE(message.ends_with(c["feedback"]["sentence"].get<std::string>())) << c["id"];
     }
   }
   EXPECT_GT(named, 0) << g.report.dump(1);
@@ -1056,6 +1060,8 @@ TEST(Grade, FeedbackClaimsNoAlterationAnotherCaseOfTheShaderRefutes) {
     if (c["status"] != "fail") continue;
     const std::string message = c.value("message", "");
     EXPECT_THAT(message, Not(HasSubstr("closest:"))) << c["id"];
+    ASSERT_TRUE(c.contains("feedback")) << c["id"];
+    EXPECT_FALSE(c["feedback"].contains("alteration")) << c["id"];
     if (message.find("explains every case (the reference with the light vector reversed "
                      "matches 100% of this case's pixels but not case point/") !=
         std::string::npos) {
