@@ -182,7 +182,12 @@ class Evaluator {
         layout_(layout),
         effects_(effects),
         passes_color_(c.ambient_source == AmbientSource::kNone && !Lit()),
-        needs_eye_position_(ReadsModelView(c)) {}
+        needs_eye_position_(ReadsModelView(c)),
+        has_light_color_(!c.light_color.empty()),
+        has_diffuse_albedo_(!c.diffuse_albedo.empty()),
+        has_specular_albedo_(!c.specular_albedo.empty()),
+        has_strength_(!c.strength.empty()),
+        has_half_vector_(!c.half_vector.empty()) {}
 
   /// The vertex stage: writes the varyings, returns the eye-space position (meaningful when
   /// model_view is given).
@@ -252,15 +257,14 @@ class Evaluator {
         rgb = Vec3At(in, layout_.lit);
       } else if (c_.lighting == Stage::kFragment) {
         glm::vec<3, T> normal(T(0));
-        Vectors<T> v;
         if (Lit()) {
           normal = Vec3At(in, layout_.normal);
           if (c_.normalize_normal == NormalizeAt::kFragment ||
               c_.normalize_normal == NormalizeAt::kBoth) {
             normal = Normalize(normal);
           }
-          v = FragmentVectors(in);
         }
+        const Vectors<T> v = Lit() ? FragmentVectors(in) : Vectors<T>{};
         rgb = Shade(color, normal, v, log);
       }
       out = glm::vec<4, T>(rgb, c_.alpha == Alpha::kColor ? color.w : T(1));
@@ -335,15 +339,14 @@ class Evaluator {
     } else if (c_.eye == EyeVector::kUniform) {
       to_eye = c_.eye_reversed ? -u_.eye_direction : u_.eye_direction;
     }
-    if (!c_.half_vector.empty()) {
+    if (has_half_vector_) {
       v.half_vector = u_.half_vector;
     } else if (c_.specular == SpecularForm::kBlinn) {
       v.half_source = v.direction + to_eye;
       v.half_vector = c_.half_unnormalized ? v.half_source : Normalize(v.half_source);
     }
     if (c_.specular == SpecularForm::kPhong) {
-      if (c_.eye == EyeVector::kMirroredHalf ||
-          (c_.eye == EyeVector::kNone && !c_.half_vector.empty())) {
+      if (c_.eye == EyeVector::kMirroredHalf || (c_.eye == EyeVector::kNone && has_half_vector_)) {
         // The eye direction the half vector implies: L mirrored about H.
         to_eye = v.half_vector * (T(2) * Dot(v.half_vector, v.direction)) - v.direction;
       }
@@ -404,7 +407,7 @@ class Evaluator {
                  ? PhongSpecularOfUnit(reflected, v.eye_source, v.to_eye, u_.shininess)
                  : PhongSpecular(reflected, v.to_eye, u_.shininess);
     }
-    return v.normalized_here && c_.half_vector.empty() && !c_.half_unnormalized
+    return v.normalized_here && !has_half_vector_ && !c_.half_unnormalized
                ? BlinnPhongSpecularOfUnit(normal, v.half_source, v.half_vector, u_.shininess)
                : BlinnPhongSpecular(normal, v.half_vector, u_.shininess);
   }
@@ -435,10 +438,11 @@ class Evaluator {
   }
 
   /// The lit colour: [colour ×] (ambient + diffuse) + specular, saturated as the parts say.
-  glm::vec<3, T> Shade(const glm::vec<4, T>& color, const glm::vec<3, T>& normal, Vectors<T> v,
-                       SelectLog* log) const {
+  glm::vec<3, T> Shade(const glm::vec<4, T>& color, const glm::vec<3, T>& normal,
+                       const Vectors<T>& v, SelectLog* log) const {
+    T attenuation = v.attenuation;
     if (c_.cone != ConeEdge::kNone && effects_.Has(kSpotCone) && effects_.Has(kDiffuse)) {
-      v.attenuation = Cone(v, log);
+      attenuation = Cone(v, log);
     }
     // Multiplied in where it was computed, where it arrives as a varying, and under a cone.
     const bool attenuated =
@@ -453,9 +457,9 @@ class Evaluator {
     if (c_.diffuse != DiffuseForm::kNone && effects_.Has(kDiffuse)) {
       diffuse = Diffuse(normal, v);
       glm::vec<3, T> lit =
-          c_.light_color.empty() ? diffuse * u_.diffuse_albedo : u_.light_color * diffuse;
-      if (!c_.light_color.empty() && !c_.diffuse_albedo.empty()) lit = lit * u_.diffuse_albedo;
-      AddTerm(scattered, started, attenuated ? lit * v.attenuation : lit);
+          has_light_color_ ? u_.light_color * diffuse : diffuse * u_.diffuse_albedo;
+      if (has_light_color_ && has_diffuse_albedo_) lit = lit * u_.diffuse_albedo;
+      AddTerm(scattered, started, attenuated ? lit * attenuation : lit);
     }
     glm::vec<3, T> rgb = scattered;
     if (c_.color_attribute) {
@@ -464,18 +468,15 @@ class Evaluator {
     }
     if (c_.specular != SpecularForm::kNone && effects_.Has(kSpecular)) {
       T factor = Specular(normal, v);
-      const bool has_strength = !c_.strength.empty();
-      if (has_strength && c_.strength_on == StrengthOn::kFactor) factor = factor * u_.strength;
+      if (has_strength_ && c_.strength_on == StrengthOn::kFactor) factor = factor * u_.strength;
       if (c_.gate_specular) factor = GateSpecular(diffuse, factor, log);
       glm::vec<3, T> reflected =
-          c_.light_color.empty() ? factor * u_.specular_albedo : u_.light_color * factor;
-      if (!c_.light_color.empty() && !c_.specular_albedo.empty()) {
-        reflected = reflected * u_.specular_albedo;
-      }
-      if (has_strength && c_.strength_on == StrengthOn::kReflected) {
+          has_light_color_ ? u_.light_color * factor : factor * u_.specular_albedo;
+      if (has_light_color_ && has_specular_albedo_) reflected = reflected * u_.specular_albedo;
+      if (has_strength_ && c_.strength_on == StrengthOn::kReflected) {
         reflected = reflected * u_.strength;
       }
-      AddTerm(rgb, started, attenuated ? reflected * v.attenuation : reflected);
+      AddTerm(rgb, started, attenuated ? reflected * attenuation : reflected);
     }
     return c_.saturate && effects_.Has(kSaturation) ? Saturate(rgb) : rgb;
   }
@@ -512,6 +513,12 @@ class Evaluator {
   EffectSet effects_;
   bool passes_color_;        // no term at all: the colour attribute is the output
   bool needs_eye_position_;  // some part reads model_view * position
+  // Which of the parts' uniforms are given (the strings not looked at per pixel).
+  bool has_light_color_;
+  bool has_diffuse_albedo_;
+  bool has_specular_albedo_;
+  bool has_strength_;
+  bool has_half_vector_;
 };
 
 class ComposedModel final : public ShaderModel {
