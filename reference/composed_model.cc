@@ -86,7 +86,7 @@ ComposedUniforms<Interval> AsInterval(const ComposedUniforms<double>& u) {
 
 /// Whether a part reads model_view (the eye-space position, or mat3 of it for the normal).
 bool ReadsModelView(const Composition& c) {
-  const bool lit = c.diffuse != DiffuseForm::kNone || c.specular != SpecularForm::kNone;
+  const bool lit = c.lit();
   return c.mvp.empty() || (c.fog && c.fog_space == FogSpace::kEye) ||
          (lit && ((c.light == LightKind::kPoint && c.surface == Surface::kEye) ||
                   c.eye == EyeVector::kView || c.normal_transform != NormalMatrix::kUniform));
@@ -107,7 +107,7 @@ struct VaryingLayout {
   int count = 0;
 
   explicit VaryingLayout(const Composition& c) {
-    const bool lit_term = c.diffuse != DiffuseForm::kNone || c.specular != SpecularForm::kNone;
+    const bool lit_term = c.lit();
     const bool point = c.light == LightKind::kPoint;
     const bool per_fragment = c.lighting == Stage::kFragment && lit_term;
     const bool view = c.eye == EyeVector::kView;
@@ -181,13 +181,16 @@ class Evaluator {
         u_(u),
         layout_(layout),
         effects_(effects),
-        passes_color_(c.ambient_source == AmbientSource::kNone && !Lit()),
+        passes_color_(c.ambient_source == AmbientSource::kNone && !c.lit()),
         needs_eye_position_(ReadsModelView(c)),
         has_light_color_(!c.light_color.empty()),
         has_diffuse_albedo_(!c.diffuse_albedo.empty()),
         has_specular_albedo_(!c.specular_albedo.empty()),
         has_strength_(!c.strength.empty()),
-        has_half_vector_(!c.half_vector.empty()) {}
+        has_half_vector_(!c.half_vector.empty()),
+        // Multiplied in where it was computed, where it arrives as a varying, and under a cone.
+        attenuated_((c.attenuated() && (effects.Has(kAttenuation) || layout.attenuation >= 0)) ||
+                    c.cone != ConeEdge::kNone) {}
 
   /// The vertex stage: writes the varyings, returns the eye-space position (meaningful when
   /// model_view is given).
@@ -198,7 +201,7 @@ class Evaluator {
     if (layout_.color >= 0) {
       for (int i = 0; i < 4; ++i) out[layout_.color + i] = T(in.color[i]);
     }
-    const bool lit_term = Lit();
+    const bool lit_term = c_.lit();
     glm::vec<3, T> normal(T(0));
     if (lit_term) {
       const glm::vec<3, T> transformed = MatVec(u_.normal_matrix, glm::vec<3, T>(in.normal));
@@ -257,14 +260,14 @@ class Evaluator {
         rgb = Vec3At(in, layout_.lit);
       } else if (c_.lighting == Stage::kFragment) {
         glm::vec<3, T> normal(T(0));
-        if (Lit()) {
+        if (c_.lit()) {
           normal = Vec3At(in, layout_.normal);
           if (c_.normalize_normal == NormalizeAt::kFragment ||
               c_.normalize_normal == NormalizeAt::kBoth) {
             normal = Normalize(normal);
           }
         }
-        const Vectors<T> v = Lit() ? FragmentVectors(in) : Vectors<T>{};
+        const Vectors<T> v = c_.lit() ? FragmentVectors(in) : Vectors<T>{};
         rgb = Shade(color, normal, v, log);
       }
       out = glm::vec<4, T>(rgb, c_.alpha == Alpha::kColor ? color.w : T(1));
@@ -274,10 +277,6 @@ class Evaluator {
   }
 
  private:
-  bool Lit() const {
-    return c_.diffuse != DiffuseForm::kNone || c_.specular != SpecularForm::kNone;
-  }
-
   /// gl_Position in T (the fog's clip coordinate).
   glm::vec<4, T> ClipPosition(const shadecheck::Vertex& in) const {
     return MatVec(u_.clip, glm::vec<4, T>(in.position));
@@ -444,10 +443,6 @@ class Evaluator {
     if (c_.cone != ConeEdge::kNone && effects_.Has(kSpotCone) && effects_.Has(kDiffuse)) {
       attenuation = Cone(v, log);
     }
-    // Multiplied in where it was computed, where it arrives as a varying, and under a cone.
-    const bool attenuated =
-        (c_.attenuated() && (effects_.Has(kAttenuation) || layout_.attenuation >= 0)) ||
-        c_.cone != ConeEdge::kNone;
     glm::vec<3, T> scattered(T(0));
     bool started = false;
     if (c_.ambient_source != AmbientSource::kNone && effects_.Has(kAmbient)) {
@@ -459,7 +454,7 @@ class Evaluator {
       glm::vec<3, T> lit =
           has_light_color_ ? u_.light_color * diffuse : diffuse * u_.diffuse_albedo;
       if (has_light_color_ && has_diffuse_albedo_) lit = lit * u_.diffuse_albedo;
-      AddTerm(scattered, started, attenuated ? lit * attenuation : lit);
+      AddTerm(scattered, started, attenuated_ ? lit * attenuation : lit);
     }
     glm::vec<3, T> rgb = scattered;
     if (c_.color_attribute) {
@@ -476,7 +471,7 @@ class Evaluator {
       if (has_strength_ && c_.strength_on == StrengthOn::kReflected) {
         reflected = reflected * u_.strength;
       }
-      AddTerm(rgb, started, attenuated ? reflected * attenuation : reflected);
+      AddTerm(rgb, started, attenuated_ ? reflected * attenuation : reflected);
     }
     return c_.saturate && effects_.Has(kSaturation) ? Saturate(rgb) : rgb;
   }
@@ -519,6 +514,7 @@ class Evaluator {
   bool has_specular_albedo_;
   bool has_strength_;
   bool has_half_vector_;
+  bool attenuated_;  // the terms are multiplied by the attenuation
 };
 
 class ComposedModel final : public ShaderModel {
@@ -574,7 +570,7 @@ class ComposedModel final : public ShaderModel {
 /// Reads the uniforms the composition names.
 ComposedUniforms<double> ReadUniforms(const Composition& c, UniformReader& in) {
   ComposedUniforms<double> u;
-  const bool lit = c.diffuse != DiffuseForm::kNone || c.specular != SpecularForm::kNone;
+  const bool lit = c.lit();
   if (ReadsModelView(c)) u.model_view = in.Mat4(c.model_view);
   if (lit) {
     switch (c.normal_transform) {
@@ -640,7 +636,7 @@ ComposedUniforms<double> ReadUniforms(const Composition& c, UniformReader& in) {
 }  // namespace
 
 void ApplyModelOptions(Composition& c, UniformReader& in) {
-  const bool lit = c.diffuse != DiffuseForm::kNone || c.specular != SpecularForm::kNone;
+  const bool lit = c.lit();
   // The corrections of the lecture's defects (docs/lecture-defects.md).
   if (lit && c.lighting == Stage::kFragment &&
       (c.normalize_normal == NormalizeAt::kVertex || c.normalize_normal == NormalizeAt::kNone) &&

@@ -148,24 +148,20 @@ std::array<Composition, 10> LectureCompositions() {
           Spot()};
 }
 
-bool Lit(const Composition& c) {
-  return c.diffuse != DiffuseForm::kNone || c.specular != SpecularForm::kNone;
-}
-
 }  // namespace
 
 std::optional<PartError> CheckComposition(const Composition& c) {
   if (c.mvp.empty() && (c.projection.empty() || c.model_view.empty())) {
     return PartError{"mvp", "gl_Position needs either mvp or both projection and model_view"};
   }
-  if (Lit(c) && c.light == LightKind::kNone) {
+  if (c.lit() && c.light == LightKind::kNone) {
     return PartError{c.diffuse != DiffuseForm::kNone ? "diffuse" : "specular",
                      "a diffuse or specular term needs a light"};
   }
-  if (c.light != LightKind::kNone && !Lit(c)) {
+  if (c.light != LightKind::kNone && !c.lit()) {
     return PartError{"light", "a light needs a diffuse or specular term to light with"};
   }
-  if (Lit(c) && c.light_color.empty() && c.diffuse != DiffuseForm::kNone &&
+  if (c.lit() && c.light_color.empty() && c.diffuse != DiffuseForm::kNone &&
       c.diffuse_albedo.empty()) {
     return PartError{"diffuse", "the diffuse term needs the light's colour or an albedo"};
   }
@@ -178,7 +174,7 @@ std::optional<PartError> CheckComposition(const Composition& c) {
       return PartError{"specular.gate", "gating by the diffuse term needs a diffuse term"};
     }
   }
-  if (Lit(c) && c.normal_transform == NormalMatrix::kUniform && c.normal_matrix.empty()) {
+  if (c.lit() && c.normal_transform == NormalMatrix::kUniform && c.normal_matrix.empty()) {
     return PartError{"normal.matrix", "lighting needs the normal's transform"};
   }
   if (c.normal_transform != NormalMatrix::kUniform && c.model_view.empty()) {
@@ -255,7 +251,7 @@ std::optional<PartError> CheckComposition(const Composition& c) {
     return PartError{"ambient", "the ambient term needs its uniform"};
   }
   if (c.alpha == Alpha::kTimesAmbient &&
-      (c.ambient_source == AmbientSource::kNone || !c.color_attribute || Lit(c))) {
+      (c.ambient_source == AmbientSource::kNone || !c.color_attribute || c.lit())) {
     return PartError{"alpha",
                      "alpha = \"color_times_ambient\" needs the colour attribute and an ambient "
                      "term alone"};

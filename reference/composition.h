@@ -192,6 +192,9 @@ struct Composition {
 
   /// Whether the formula has a distance attenuation.
   bool attenuated() const { return !constant_attenuation.empty(); }
+
+  /// Whether a light shades it: a diffuse or a specular term.
+  bool lit() const { return diffuse != DiffuseForm::kNone || specular != SpecularForm::kNone; }
 };
 
 /// A part's complaint: the part's key in docs/models.md's vocabulary ("specular.strength_on"),

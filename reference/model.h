@@ -74,21 +74,13 @@ Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
 
 /// Builds the lecture model `name` (LectureComposition) from the uniform values the GPU receives
 /// (already rounded to float) and the scene's quantities (under "scene.NAME", e.g.
-/// "scene.model_view"), simulating the terms of `effects` only (those the model implements; see
-/// ImplementedEffects). Fails naming the uniform when one the formula needs is missing or has the
+/// "scene.model_view"), simulating the terms of `effects` only (those the composition has; see
+/// ComposedEffects). Fails naming the uniform when one the formula needs is missing or has the
 /// wrong type, and naming the option when `options` holds one the model does not know or a bad
 /// value.
 Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms,
                                                const ModelOptions& options = {},
                                                EffectSet effects = EffectSet::All());
-
-/// The effects lecture model `name`'s formula implements; fails for an unknown model.
-Result<EffectSet> ImplementedEffects(std::string_view name);
-
-/// The effects of ImplementedEffects(name) that no render set-up can switch off (the SuperBible
-/// shaders light from their own albedos, a spot shader always applies its cone): simulated
-/// whatever the scene declares.
-Result<EffectSet> RequiredEffects(std::string_view name);
 
 /// The lecture models' names MakeModel accepts, sorted.
 std::vector<std::string_view> ModelNames();

@@ -54,18 +54,6 @@ Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const Valu
   return MakeModel(*composition, uniforms, options, effects);
 }
 
-Result<EffectSet> ImplementedEffects(std::string_view name) {
-  auto composition = FindLectureModel(name);
-  if (!composition) return std::unexpected(composition.error());
-  return ComposedEffects(*composition);
-}
-
-Result<EffectSet> RequiredEffects(std::string_view name) {
-  auto composition = FindLectureModel(name);
-  if (!composition) return std::unexpected(composition.error());
-  return RequiredComposedEffects(*composition);
-}
-
 std::vector<std::string_view> ModelNames() { return LectureCompositionNames(); }
 
 }  // namespace shadecheck::reference
