@@ -216,11 +216,28 @@ class FlatValues {
   std::vector<std::size_t> flat_;
 };
 
+/// DrawState::pixel_mask: whether a pixel is drawn.
+class PixelMask {
+ public:
+  explicit PixelMask(const std::vector<std::uint8_t>* mask) : mask_(mask) {}
+  bool Has(std::size_t pixel) const { return mask_ == nullptr || (*mask_)[pixel] != 0; }
+  // Every pixel off the mask excluded from the comparison.
+  void ExcludeOthers(ReferenceImage& image) const {
+    if (mask_ == nullptr) return;
+    for (std::size_t i = 0; i < image.coverage.size(); ++i) {
+      if ((*mask_)[i] == 0) image.coverage[i] = Coverage::kUncertain;
+    }
+  }
+
+ private:
+  const std::vector<std::uint8_t>* mask_;
+};
+
 /// A draw without the depth test: later triangles overwrite; a pixel is kCovered where the
 /// draw's triangles together cover all its samples, kUncertain where they cover some, or where
 /// its samples fall in triangles whose flat varyings differ.
 void DrawOverwriting(const Mesh& mesh, const std::vector<WindowVertex>& window,
-                     bool provoking_first, const FlatValues& flat, int step,
+                     bool provoking_first, const FlatValues& flat, int step, const PixelMask& only,
                      CheapCheckQueue& cheap_check, ReferenceImage& image) {
   const int width = image.width;
   const int height = image.height;
@@ -246,8 +263,9 @@ void DrawOverwriting(const Mesh& mesh, const std::vector<WindowVertex>& window,
       int x_last = range.x_last;
       NarrowToRow(triangle, slopes, centre_y, x_first, x_last);
       for (int x = OnStep(x_first, step); x <= x_last; x += step) {
-        const std::uint8_t mask = SampleMask(triangle, x + kPixelCentre, centre_y, barycentric);
         const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
+        if (!only.Has(pixel)) continue;
+        const std::uint8_t mask = SampleMask(triangle, x + kPixelCentre, centre_y, barycentric);
         samples_covered[pixel] = static_cast<std::uint8_t>(samples_covered[pixel] | mask);
         if (mask & kCentreBit) centre_triangle[pixel] = t;
         if (flat.any() && mask != 0) {
@@ -276,8 +294,8 @@ void DrawOverwriting(const Mesh& mesh, const std::vector<WindowVertex>& window,
 
 /// A draw with the depth test (GL_LESS, depth writes on), as the comment above PixelWorlds says.
 void DrawDepthTested(const Mesh& mesh, const std::vector<WindowVertex>& window,
-                     bool provoking_first, int step, CheapCheckQueue& cheap_check,
-                     ReferenceImage& image) {
+                     bool provoking_first, int step, const PixelMask& only,
+                     CheapCheckQueue& cheap_check, ReferenceImage& image) {
   const int width = image.width;
   const int height = image.height;
   const std::size_t pixels = static_cast<std::size_t>(width) * height;
@@ -303,10 +321,11 @@ void DrawDepthTested(const Mesh& mesh, const std::vector<WindowVertex>& window,
       int x_last = range.x_last;
       NarrowToRow(triangle, slopes, centre_y, x_first, x_last);
       for (int x = OnStep(x_first, step); x <= x_last; x += step) {
+        const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
+        if (!only.Has(pixel)) continue;
         const double centre_x = x + kPixelCentre;
         const std::uint8_t mask = SampleMask(triangle, centre_x, centre_y, barycentric);
         if (mask == 0) continue;
-        const std::size_t pixel = static_cast<std::size_t>(y) * width + x;
         PixelWorlds& p = worlds[pixel];
         if (!touched[pixel]) {
           touched[pixel] = 1;
@@ -439,6 +458,10 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
                   std::to_string(image.depth_bounds.size()) + " depth bounds");
     }
   }
+  if (state.pixel_mask != nullptr && state.pixel_mask->size() != image_pixels) {
+    return Fail("the pixel mask holds " + std::to_string(state.pixel_mask->size()) +
+                " pixels, the image " + std::to_string(image_pixels));
+  }
   if (mesh.indices.size() % 3 != 0) {
     return Fail("the mesh has " + std::to_string(mesh.indices.size()) +
                 " indices, not a multiple of 3");
@@ -473,13 +496,16 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
   // DrawState::band_grid: the pixels off the grid are not drawn at all.
   const int step =
       state.bands && state.actual == nullptr && state.band_grid > 1 ? state.band_grid : 1;
+  const PixelMask only(state.pixel_mask);
   if (state.depth_test) {
-    DrawDepthTested(mesh, stage->window, state.provoking_first, step, cheap_check, image);
+    DrawDepthTested(mesh, stage->window, state.provoking_first, step, only, cheap_check, image);
   } else {
     const FlatValues flat(mesh, modes, stage->varyings, state.provoking_first);
-    DrawOverwriting(mesh, stage->window, state.provoking_first, flat, step, cheap_check, image);
+    DrawOverwriting(mesh, stage->window, state.provoking_first, flat, step, only, cheap_check,
+                    image);
   }
   cheap_check.Flush();
+  only.ExcludeOthers(image);
   image.band_sample = state.actual != nullptr ? cheap_check.sample() : 0;
   return {};
 }

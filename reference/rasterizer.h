@@ -63,6 +63,11 @@ struct DrawState {
   // drawn (coverage, depth, colour and band); the others keep what the image held. For questions
   // a sample of bands answers (harness/runner/definedness.h); not an image to judge a GPU by.
   int band_grid = 0;
+  // Non-null: width * height flags; only the pixels flagged non-zero are drawn (coverage, depth,
+  // colour and band), and every other pixel becomes kUncertain, excluded from the comparison.
+  // For questions a few pixels answer (grade's feedback: does an altered formula hold the output
+  // there?); not an image to judge a GPU by. Must outlive the draw.
+  const std::vector<std::uint8_t>* pixel_mask = nullptr;
   // Diagnostics only (reference_bench's share of the band widths): varying bands without
   // llvmpipe's interpolation error and without the vertices' position error, so the band is the
   // vertex and fragment stages' arithmetic alone. Not a band to judge a GPU by.

@@ -23,6 +23,7 @@
 #include "harness/cases/case_file.h"
 #include "harness/cases/toml_fields.h"
 #include "harness/cli/cli_common.h"
+#include "harness/cli/run_profile.h"
 #include "harness/cli/suite_loader.h"
 #include "harness/grade/formulas.h"
 #include "harness/grade/grade_report.h"
@@ -120,6 +121,9 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
       ->check(TimeoutSeconds());
   grade->add_flag("--no-feedback", args.no_feedback,
                   "Do not try lighting variants on failing cases");
+  grade->add_flag("--profile", args.profile,
+                  "Print the workers' time per stage (feedback included), their start-up, CPU "
+                  "time and peak memory");
   grade->add_flag("--resume", args.resume,
                   "Continue an interrupted grade run: keep the cases in the report folder's "
                   "journal and grade the rest");
@@ -305,7 +309,9 @@ int RunGradeCommand(const GradeArgs& args) {
     if (EnvironmentDifference(environment, worker)) other_environment = worker;
   };
   callbacks.stop = stop;
+  GradeProfile profile;  // --profile: the cases graded in this run
   callbacks.on_case = [&](const SubmissionPlan&, const CaseResult& result) {
+    profile.Add(result);
     const std::size_t i = *plan.Find(KeyOf(result));
     // Images go to the report folder now, so that the grader holds none (docs/grading.md).
     auto images = WriteCaseImages(result, plan.stems[i], report_dir);
@@ -320,7 +326,11 @@ int RunGradeCommand(const GradeArgs& args) {
     finished[i] = std::move(reported);
     progress.Finished(result.status, terminal ? "" : CaseLine(result, CaseLineStyle::kGrade));
   };
+  const auto grade_start = std::chrono::steady_clock::now();
   const GradeRun run = Grade(std::move(plans), config, callbacks);
+  profile.wall = std::chrono::steady_clock::now() - grade_start;
+  profile.workers = run.workers_started;
+  profile.worker_startup = run.worker_startup;
   progress.Close();
   if (run.interrupted) {
     std::cerr << InterruptedLine(progress.done(), total) << "\n";
@@ -367,6 +377,7 @@ int RunGradeCommand(const GradeArgs& args) {
     std::cerr << "error: " << written.error().message << "\n" << KeptAfterWriteErrorLine() << "\n";
     return kExitBadInput;
   }
+  if (args.profile) std::cout << GradeProfileTable(profile, config.jobs);
   // Piped, the failures scrolled by among the passes: recap them (on a terminal they are above).
   if (!terminal) std::cout << RecapLines(report.cases, CaseLineStyle::kGrade);
   const StatusCounts& counts = progress.counts();

@@ -26,6 +26,7 @@ struct GradeArgs {
   int jobs = 1;                          // workers at once
   double timeout = 0.0;                  // seconds per case; 0: the default
   bool no_feedback = false;              // skip the lighting-variant feedback on failures
+  bool profile = false;                  // print where the workers' time went
   bool resume = false;                   // keep the journal's cases, grade the rest
   std::optional<std::string> shard;      // `--shard` as given (docs/scaling.md)
 };

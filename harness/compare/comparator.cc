@@ -220,7 +220,8 @@ class BandJudge {
 
 CompareResult Compare(const reference::ReferenceImage& expected, const std::vector<float>& actual,
                       const CompareConfig& config) {
-  if (!SizesMatch(expected, actual)) {
+  if (!SizesMatch(expected, actual) ||
+      (config.pixel_mask != nullptr && config.pixel_mask->size() != PixelCount(expected))) {
     return SizeMismatch(expected, config);
   }
   CompareResult result;
@@ -241,7 +242,8 @@ CompareResult Compare(const reference::ReferenceImage& expected, const std::vect
       const float* pixel = actual.data() + i * kChannels;
       const double* wanted = glm::value_ptr(expected.rgba[i]);  // glm's [] is a switch
       const bool actual_finite = AllFinite(pixel);
-      if (expected.coverage[i] == reference::Coverage::kUncertain && actual_finite) {
+      if ((expected.coverage[i] == reference::Coverage::kUncertain && actual_finite) ||
+          (config.pixel_mask != nullptr && (*config.pixel_mask)[i] == 0)) {
         ++result.excluded;
         result.error_map[i] = kExcludedError;
         continue;

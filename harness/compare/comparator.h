@@ -27,6 +27,9 @@ constexpr std::string_view ChannelName(int channel) {
 struct CompareConfig {
   double abs_tolerance = kAbsTolerance;  // only for images without bands
   bool strict = false;  // with bands: pixels whose value GLSL leaves undefined fail (a lint)
+  // Non-null: width * height flags; only the pixels flagged non-zero are compared, the others
+  // excluded whatever their colour (reference::DrawState::pixel_mask's runs).
+  const std::vector<std::uint8_t>* pixel_mask = nullptr;
 };
 
 /// The pixel closest to (or furthest beyond) the edge of its band.

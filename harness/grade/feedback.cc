@@ -67,12 +67,133 @@ std::string Percent(double fraction) {
   return std::to_string(static_cast<int>(std::floor(fraction * kPercent))) + "%";
 }
 
-/// The feedback naming `variant`, which matches `fraction` of the pixels, the reference `base`.
-Feedback Named(const FeedbackVariant& variant, double fraction, double base) {
+/// The pixels a failing case's reruns look at: some of its wrong pixels and some of its right
+/// ones, each spread evenly over the scan order.
+struct Checked {
+  std::vector<std::size_t> wrong;
+  std::vector<std::size_t> right;
+  std::int64_t wrong_total = 0;  // in the case
+  std::int64_t right_total = 0;
+  std::vector<std::uint8_t> mask;  // the image's pixels, `wrong` and `right` set
+};
+
+/// Up to kCheckedPixelsOfEach of `pixels`, evenly spread.
+std::vector<std::size_t> Spread(const std::vector<std::size_t>& pixels) {
+  const std::size_t n = pixels.size();
+  const auto most = static_cast<std::size_t>(kCheckedPixelsOfEach);
+  if (n <= most) return pixels;
+  std::vector<std::size_t> out;
+  out.reserve(most);
+  for (std::size_t i = 0; i < most; ++i) out.push_back(pixels[i * n / most]);
+  return out;
+}
+
+Checked CheckedPixels(const CompareResult& comparison) {
+  std::vector<std::size_t> wrong;
+  std::vector<std::size_t> right;
+  const std::vector<float>& error = comparison.error_map;
+  for (std::size_t i = 0; i < error.size(); ++i) {
+    if (std::isnan(error[i])) continue;  // excluded
+    (error[i] > 0.0f ? wrong : right).push_back(i);
+  }
+  Checked out;
+  out.wrong_total = static_cast<std::int64_t>(wrong.size());
+  out.right_total = static_cast<std::int64_t>(right.size());
+  out.wrong = Spread(wrong);
+  out.right = Spread(right);
+  out.mask.assign(error.size(), 0);
+  for (const std::size_t i : out.wrong) out.mask[i] = 1;
+  for (const std::size_t i : out.right) out.mask[i] = 1;
+  return out;
+}
+
+/// How an altered formula fares on the checked pixels.
+struct Fit {
+  std::int64_t unexplained = 0;  // wrong pixels still outside the altered band
+  std::int64_t broken = 0;       // right pixels now outside it
+  double matched = 0.0;          // estimated share of the case's compared pixels inside it
+
+  bool Perfect() const { return unexplained == 0 && broken == 0; }
+};
+
+/// The case rerun on `checked`'s pixels with `variant`'s alteration; nullopt when the case's
+/// formula has no part to alter so.
+std::optional<Fit> RunAltered(Runner& runner, Suite& altered, const CaseSpec& spec,
+                              const FeedbackVariant& variant, const Checked& checked) {
+  CaseSpec variant_spec = spec;
+  variant_spec.expect_xfail = false;
+  variant_spec.expect_pixels = PixelExpectation::kAny;
+  variant_spec.reference_options[std::string(variant.option)] = "true";
+  altered.cases = {variant_spec};
+  runner.set_pixel_mask(checked.mask);
+  const RunResult run = runner.Run(altered, nullptr);
+  // A model without the option rejects it: the term does not exist in this shader.
+  if (run.cases.empty() || !run.cases[0].comparison) return std::nullopt;
+  const std::vector<float>& error = run.cases[0].comparison->error_map;
+  if (error.size() != checked.mask.size()) return std::nullopt;
+  Fit fit;
+  for (const std::size_t i : checked.wrong) fit.unexplained += error[i] > 0.0f ? 1 : 0;
+  for (const std::size_t i : checked.right) fit.broken += error[i] > 0.0f ? 1 : 0;
+  // Each sample's share stands for its kind's share of the case.
+  const auto share = [](std::int64_t of, std::size_t n) {
+    return n == 0 ? 0.0 : static_cast<double>(of) / static_cast<double>(n);
+  };
+  const double total = static_cast<double>(checked.wrong_total + checked.right_total);
+  const double outside =
+      share(fit.unexplained, checked.wrong.size()) * static_cast<double>(checked.wrong_total) +
+      share(fit.broken, checked.right.size()) * static_cast<double>(checked.right_total);
+  fit.matched = total > 0.0 ? 1.0 - outside / total : 0.0;
+  return fit;
+}
+
+/// Whether `fit` explains (nearly) every wrong pixel: the case's pixels it leaves or puts outside,
+/// estimated from the checked ones, are at most 1 - kMinExplainedShare of its wrong pixels; and
+/// more of the case is matched than by the reference.
+bool Explains(const Fit& fit, const Checked& checked, double base) {
+  if (checked.wrong.empty()) return false;
+  const auto estimate = [](std::int64_t of, std::size_t n, std::int64_t total) {
+    return n == 0 ? 0.0
+                  : static_cast<double>(of) / static_cast<double>(n) * static_cast<double>(total);
+  };
+  const double still_wrong = estimate(fit.unexplained, checked.wrong.size(), checked.wrong_total) +
+                             estimate(fit.broken, checked.right.size(), checked.right_total);
+  return fit.matched > base &&
+         still_wrong <= (1.0 - kMinExplainedShare) * static_cast<double>(checked.wrong_total);
+}
+
+/// "(512 checked, 256 of them wrong; the reference itself: 40% of the case's)".
+std::string CheckedNote(const Checked& checked, double base) {
+  return "(" + std::to_string(checked.wrong.size() + checked.right.size()) + " checked, " +
+         std::to_string(checked.wrong.size()) +
+         " of them wrong; the reference itself: " + Percent(base) + " of the case's)";
+}
+
+/// The feedback naming `variant`, which matches `fit.matched` of the checked pixels.
+Feedback Named(const FeedbackVariant& variant, const Fit& fit, const Checked& checked,
+               double base) {
   return {"closest: the reference " + std::string(variant.description) + " matches " +
-              Percent(fraction) + " of pixels (the reference itself: " + Percent(base) + ")",
+              Percent(fit.matched) + " of pixels " + CheckedNote(checked, base),
           std::string(variant.option)};
 }
+
+const FeedbackVariant* VariantOf(std::string_view option) {
+  for (const FeedbackVariant& variant : kVariants) {
+    if (variant.option == option) return &variant;
+  }
+  return nullptr;
+}
+
+/// Clears the runner's pixel mask when it goes, so that the next case is judged whole.
+class MaskReset {
+ public:
+  explicit MaskReset(Runner& runner) : runner_(runner) {}
+  ~MaskReset() { runner_.set_pixel_mask({}); }
+  MaskReset(const MaskReset&) = delete;
+  MaskReset& operator=(const MaskReset&) = delete;
+
+ private:
+  Runner& runner_;
+};
 
 }  // namespace
 
@@ -83,47 +204,91 @@ double MatchedFraction(const CompareResult& c) {
   return static_cast<double>(c.compared - c.over_tolerance) / static_cast<double>(c.compared);
 }
 
+std::vector<std::uint8_t> StratifiedMask(int width, int height, int stratum) {
+  std::vector<std::uint8_t> mask(
+      static_cast<std::size_t>(std::max(width, 0)) * static_cast<std::size_t>(std::max(height, 0)),
+      0);
+  if (stratum <= 1) {
+    std::fill(mask.begin(), mask.end(), 1);
+    return mask;
+  }
+  for (int by = 0; by < height; by += stratum) {
+    for (int bx = 0; bx < width; bx += stratum) {
+      // A fixed scramble of the block's position picks its pixel.
+      const auto hash = static_cast<std::uint32_t>(bx / stratum) * 73856093u ^
+                        static_cast<std::uint32_t>(by / stratum) * 19349663u;
+      const int x =
+          std::min(bx + static_cast<int>(hash % static_cast<std::uint32_t>(stratum)), width - 1);
+      const int y = std::min(by + static_cast<int>((hash / static_cast<std::uint32_t>(stratum)) %
+                                                   static_cast<std::uint32_t>(stratum)),
+                             height - 1);
+      mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(x)] = 1;
+    }
+  }
+  return mask;
+}
+
 std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, const CaseSpec& spec,
-                                        const CaseResult& result, const VariantCheck& check) {
+                                        const CaseResult& result, const VariantCheck& check,
+                                        FeedbackMemory& memory) {
   if (!result.comparison) return std::nullopt;
+  const MaskReset reset(runner);
   const double base = MatchedFraction(*result.comparison);
+  const Checked checked = CheckedPixels(*result.comparison);
+  Suite altered = suite;
+  if (const auto known = memory.find(spec.shader); known != memory.end()) {
+    const ShaderFeedback& shader = known->second;
+    if (shader.named.empty()) {
+      return Feedback{Percent(base) + " of pixels match the reference; no single altered term (" +
+                          std::to_string(shader.tried) + " tried) explains every case (as case " +
+                          shader.found_on + " showed)",
+                      ""};
+    }
+    // Explains every case of the shader (check): it holds here unless the check's pixels
+    // missed where this case differs; then search afresh.
+    if (const FeedbackVariant* variant = VariantOf(shader.named)) {
+      const std::optional<Fit> fit = RunAltered(runner, altered, spec, *variant, checked);
+      if (fit && Explains(*fit, checked, base)) return Named(*variant, *fit, checked, base);
+    }
+  }
   // Each variant that explains kMinExplainedShare of the wrong pixels, best first (ties: in
   // kVariants' order, which stable_sort keeps).
-  std::vector<std::pair<const FeedbackVariant*, double>> better;
-  Suite altered = suite;
+  std::vector<std::pair<const FeedbackVariant*, Fit>> better;
   int tried = 0;  // the variants the shader's formula has the part for
+  const auto conclude = [&](const FeedbackVariant* named) {
+    memory[spec.shader] = {named != nullptr ? std::string(named->option) : std::string(), spec.id,
+                           tried};
+  };
   for (const FeedbackVariant& variant : kVariants) {
-    CaseSpec variant_spec = spec;
-    variant_spec.expect_xfail = false;
-    variant_spec.expect_pixels = PixelExpectation::kAny;
-    variant_spec.reference_options[std::string(variant.option)] = "true";
-    altered.cases = {variant_spec};
-    const RunResult run = runner.Run(altered, nullptr);
-    // A model without the option rejects it: the term does not exist in this shader.
-    if (run.cases.empty() || !run.cases[0].comparison) continue;
+    const std::optional<Fit> fit = RunAltered(runner, altered, spec, variant, checked);
+    if (!fit) continue;
     ++tried;
-    const CompareResult& altered_comparison = *run.cases[0].comparison;
-    const double fraction = MatchedFraction(altered_comparison);
-    const double wrong = static_cast<double>(result.comparison->over_tolerance);
-    const double still_wrong = static_cast<double>(altered_comparison.over_tolerance);
-    if (fraction > base && wrong > 0 && still_wrong <= (1.0 - kMinExplainedShare) * wrong) {
-      better.emplace_back(&variant, fraction);
-      // No later variant can match more than every pixel, and ties go to the earlier one: the
-      // first that matches all and explains every case is the full search's answer.
-      if (still_wrong == 0 && !check(variant)) return Named(variant, fraction, base);
+    if (!Explains(*fit, checked, base)) continue;
+    better.emplace_back(&variant, *fit);
+    // No later variant can match more than every pixel, and ties go to the earlier one: the
+    // first that matches all and explains every case is the full search's answer.
+    if (fit->Perfect() && !check(variant)) {
+      conclude(&variant);
+      return Named(variant, *fit, checked, base);
     }
   }
-  std::stable_sort(better.begin(), better.end(),
-                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::stable_sort(better.begin(), better.end(), [](const auto& a, const auto& b) {
+    return a.second.matched > b.second.matched;
+  });
   std::optional<std::string> refuted;  // the best variant's first case it does not explain
-  for (const auto& [variant, fraction] : better) {
+  for (const auto& [variant, fit] : better) {
     const std::optional<std::string> counter = check(*variant);
-    if (!counter) return Named(*variant, fraction, base);
+    if (!counter) {
+      conclude(variant);
+      return Named(*variant, fit, checked, base);
+    }
     if (!refuted) {
       refuted = "the reference " + std::string(variant->description) + " matches " +
-                Percent(fraction) + " of this case's pixels but not case " + *counter;
+                Percent(fit.matched) + " of this case's pixels checked but not case " + *counter;
     }
   }
+  if (!checked.wrong.empty()) conclude(nullptr);  // else its failure is not its pixels'
   return Feedback{Percent(base) + " of pixels match the reference; no single altered term (" +
                       std::to_string(tried) + " tried) " +
                       (refuted ? "explains every case (" + *refuted + ")"

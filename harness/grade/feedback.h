@@ -2,11 +2,14 @@
 // term altered at a time (reference/lighting_variant.h), naming the variant that matches best.
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "harness/cases/case_file.h"
 #include "harness/results/case_result.h"
@@ -39,12 +42,38 @@ struct Feedback {
   std::string alteration;
 };
 
+/// What the feedback concluded on a shader's first failing case, which its later failing cases
+/// take up instead of searching again: a variant that explains every case of the shader
+/// explains each of them, and where none did on the first, none can on a later one.
+struct ShaderFeedback {
+  std::string named;     // the option of the alteration named; empty: none explains every case
+  std::string found_on;  // the case whose search concluded
+  int tried = 0;         // the alterations the shader's formula has the part for
+};
+
+/// The conclusions so far, by shader (one grade worker's, one submission's).
+using FeedbackMemory = std::map<std::string, ShaderFeedback, std::less<>>;
+
+/// Wrong pixels (outside the reference's band) and right ones a rerun checks, each at most, spread
+/// evenly over the case's scan order: a variant is judged on these, never on the whole image.
+inline constexpr int kCheckedPixelsOfEach = 256;
+
 /// For `result`, a failing run of `spec` (alone in `suite`, which `runner` ran it from): reruns it
-/// against each variant the case's model knows and describes the best match that `check` accepts,
-/// e.g. "closest: the reference without attenuation matches 98% of pixels (the reference itself:
-/// 40%)", naming its option; when the best one matches this case but `check` finds a case it
-/// does not, says so and names none. nullopt when `result` has no comparison.
+/// against each variant the case's model knows, on up to kCheckedPixelsOfEach of its wrong and of
+/// its right pixels, and describes the best match that `check` accepts, e.g. "closest: the
+/// reference without attenuation matches 100% of pixels checked (512, 256 of them wrong; the
+/// reference itself: 40% of the case's)", naming its option; when the best one matches this
+/// case but `check` finds a case it does not, says so and names none. A shader `memory`
+/// concluded on already is not searched again: its alteration is checked on this case's pixels
+/// alone (and searched for afresh if it does not hold there). nullopt when `result` has no
+/// comparison. The runner's pixel mask is cleared on return.
 std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, const CaseSpec& spec,
-                                        const CaseResult& result, const VariantCheck& check);
+                                        const CaseResult& result, const VariantCheck& check,
+                                        FeedbackMemory& memory);
+
+/// width x height flags with one pixel set in each `stratum` x `stratum` block, at a position a
+/// fixed scramble of the block's varies (at the suite's sizes every row and every column of the
+/// image holds one): the pixels a check of a whole case looks at. Every pixel for stratum <= 1.
+std::vector<std::uint8_t> StratifiedMask(int width, int height, int stratum);
 
 }  // namespace shadecheck

@@ -92,6 +92,7 @@ struct Worker {
   bool timed_out = false;  // killed by the grader
   std::optional<std::string> protocol_error;
   Clock::time_point deadline;
+  Clock::time_point spawned;  // when it was started, for GradeRun::worker_startup
 };
 
 void CloseFd(int& fd) {
@@ -164,6 +165,7 @@ class Scheduler {
     worker.plan = plan;
     worker.pending = std::move(pending);
     worker.deadline = After(kStartupSeconds + config_.timeout_seconds);
+    worker.spawned = Clock::now();
     const SubmissionPlan& submission = run_.submissions[plan];
     std::vector<std::string> ids;
     for (std::size_t index : worker.pending) ids.push_back(submission.results[index].id);
@@ -264,6 +266,8 @@ class Scheduler {
           if (callbacks_.on_environment) callbacks_.on_environment(run_.environment);
         }
         worker.started = true;
+        run_.worker_startup += Clock::now() - worker.spawned;
+        ++run_.workers_started;
         worker.deadline = After(config_.timeout_seconds);
         continue;
       }

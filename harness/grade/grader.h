@@ -4,6 +4,7 @@
 // kCrash and the submission's remaining cases go on in a fresh worker.
 #pragma once
 
+#include <chrono>
 #include <csignal>
 #include <cstddef>
 #include <cstdint>
@@ -71,6 +72,9 @@ struct GradeRun {
   Environment environment;                  // from the first worker that started; empty if none ran
   std::vector<SubmissionPlan> submissions;  // in the order given, every result final, no pixels
   bool interrupted = false;  // GradeCallbacks::stop said so: the results not reported are not final
+  int workers_started = 0;   // workers that said hello
+  // Their start-up summed: from the fork to the hello (exec, loading libraries, the GL context).
+  std::chrono::nanoseconds worker_startup{0};
 };
 
 /// What Grade reports as it goes, both called from Grade's thread.

@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -159,10 +160,13 @@ Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
   }
   if (formulas.empty()) formulas.push_back({std::string(kLectureFormula), {}, spec});
   std::optional<Judged> first;
+  StageTimes times;  // of every formula tried
   for (CaseFormula& formula : formulas) {
     one.cases = {formula.spec};
     RunResult run = runner.Run(one, nullptr);
     CaseResult& result = run.cases.at(0);
+    times += result.times;
+    result.times = times;
     if (result.status == CaseStatus::kPass) {
       result.matched = formula.name;
       result.corrections = std::move(formula.corrections);
@@ -177,6 +181,7 @@ Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
     if (!first) first = Judged{std::move(result), formula.spec};
     if (first->result.status != CaseStatus::kFail) break;  // an error no formula mends
   }
+  first->result.times = times;
   return std::move(*first);
 }
 
@@ -187,9 +192,13 @@ Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
 /// worker's memory.
 constexpr std::size_t kFeedbackRenderCacheBytes = std::size_t{64} << 20;
 
+/// A check of a whole case looks at one pixel in each block of this many pixels square: 1 in 16,
+/// a 16th of a case's work at most.
+constexpr int kCheckStratum = 4;
+
 // Whether a feedback variant explains the submission's shader on every case of it (the
-// submission's output inside the variant's band under one of the case's accepted formulas),
-// asked once per shader and variant.
+// submission's output inside the variant's band under one of the case's accepted formulas, at
+// the pixels of StratifiedMask(kCheckStratum)), asked once per shader and variant.
 class VariantChecks {
  public:
   VariantChecks(Runner& runner, const Suite& suite, const WorkerOptions& options)
@@ -211,7 +220,10 @@ class VariantChecks {
         formula.spec.expect_pixels = PixelExpectation::kAny;
         formula.spec.reference_options[std::string(variant.option)] = "true";
         one.cases = {formula.spec};
+        runner_.set_pixel_mask(
+            StratifiedMask(formula.spec.scene.width, formula.spec.scene.height, kCheckStratum));
         const RunResult run = runner_.Run(one, nullptr);
+        runner_.set_pixel_mask({});
         // A case where the altered formula leaves every pixel undefined (GLSL's pow of a
         // negative spotCos, say) says nothing against it.
         if (!run.cases.empty() &&
@@ -252,6 +264,7 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
 
   InterfaceCheck interface(compiler, suite, options.interface_check);
   VariantChecks variant_checks(runner, suite, options);
+  FeedbackMemory feedback_memory;
   runner.set_initializers_graded(options.initializers_graded);
   Suite one = suite;
   one.cases.clear();  // each case runs alone in it
@@ -273,15 +286,17 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
       }
     }
     if (options.feedback && result.status == CaseStatus::kFail && !spec.golden) {
+      const auto feedback_start = std::chrono::steady_clock::now();
       const auto check = [&](const FeedbackVariant& variant) {
         return variant_checks.Check(spec.shader, variant);
       };
-      if (auto described = DescribeFailure(runner, one, spec, result, check)) {
+      if (auto described = DescribeFailure(runner, one, spec, result, check, feedback_memory)) {
         result.message = result.message.empty() ? described->sentence
                                                 : result.message + "; " + described->sentence;
         result.feedback = described->sentence;
         result.feedback_alteration = described->alteration;
       }
+      result.times.feedback = std::chrono::steady_clock::now() - feedback_start;
     }
     if (auto sent = WriteMessage(out_fd, ResultMessage(result)); !sent) return sent;
   }

@@ -139,6 +139,10 @@ json ResultMessage(const CaseResult& r) {
       {"feedback", r.feedback},
       {"feedback_alteration", r.feedback_alteration},
       {"depth_ties", r.depth_ties},
+      {"times",
+       {r.times.compile.count(), r.times.setup.count(), r.times.render.count(),
+        r.times.readback.count(), r.times.reference.count(), r.times.compare.count(),
+        r.times.report.count(), r.times.feedback.count()}},
       {"size", {r.width, r.height}},
       {"expected", Floats(r.expected)},
       {"actual", Floats(r.actual)},
@@ -179,6 +183,16 @@ Result<CaseResult> ParseResult(const json& message) {
     r.feedback = j.at("feedback");
     r.feedback_alteration = j.at("feedback_alteration");
     r.depth_ties = j.at("depth_ties");
+    const json& times = j.at("times");
+    const auto ns = [&](int i) { return StageTimes::Duration(times.at(i).get<std::int64_t>()); };
+    r.times = {.compile = ns(0),
+               .setup = ns(1),
+               .render = ns(2),
+               .readback = ns(3),
+               .reference = ns(4),
+               .compare = ns(5),
+               .report = ns(6),
+               .feedback = ns(7)};
     r.width = j.at("size").at(0);
     r.height = j.at("size").at(1);
     r.expected = FloatsOf(j.at("expected"));

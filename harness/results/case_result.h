@@ -80,10 +80,11 @@ struct StageTimes {
   Duration reference{0};  // reference::Draw: vertex stage, rasterisation, values and bands
   Duration compare{0};    // Compare and the case's verdict
   Duration report{0};     // keeping images and the per-case callback (progress output)
+  Duration feedback{0};   // grade: a failing case's reruns with altered formulas; 0 under run
 
-  /// The sum of the seven stages.
+  /// The sum of the eight stages.
   Duration Sum() const {
-    return compile + setup + render + readback + reference + compare + report;
+    return compile + setup + render + readback + reference + compare + report + feedback;
   }
   StageTimes& operator+=(const StageTimes& other) {
     compile += other.compile;
@@ -93,6 +94,7 @@ struct StageTimes {
     reference += other.reference;
     compare += other.compare;
     report += other.report;
+    feedback += other.feedback;
     return *this;
   }
 };

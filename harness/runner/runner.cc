@@ -404,6 +404,7 @@ void Runner::ComputeReference(PreparedCase& p) const {
   }
   reference::DrawState state = p.case_reference.state;
   if (ChecksCheaply() && p.actual) state.actual = &*p.actual;
+  if (!pixel_mask_.empty()) state.pixel_mask = &pixel_mask_;
   p.expected = [&]() -> Result<reference::ReferenceImage> {
     auto expected = DrawCaseReference(p.case_reference, *p.spec, state);
     if (!expected) return expected;
@@ -435,6 +436,7 @@ void Runner::CompareImages(PreparedCase& p) const {
   const auto start = Clock::now();
   CompareConfig config = compare_config_;
   if (precision_.unorm8) config.abs_tolerance += 1.0 / kUnorm8Max;  // either rounding
+  if (!pixel_mask_.empty()) config.pixel_mask = &pixel_mask_;
   p.comparison = Compare(*p.expected, *p.actual, config);
   if (p.other) p.other_comparison = Compare(*p.expected, **p.other, config);
   p.times.compare += Clock::now() - start;
@@ -557,7 +559,7 @@ CaseResult Runner::Finish(PreparedCase& p) {
   }
   const auto report_start = Clock::now();
   p.times.compare += report_start - compare_start;
-  if (result.status != CaseStatus::kPass || keep_images_) {
+  if ((result.status != CaseStatus::kPass || keep_images_) && pixel_mask_.empty()) {
     result.width = spec.scene.width;
     result.height = spec.scene.height;
     result.expected = ToFloats(expected.rgba);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <filesystem>
 #include <functional>
@@ -141,6 +142,11 @@ class Runner {
   /// first; 0 (the default): none.
   void set_render_cache(std::size_t bytes) { render_cache_bytes_ = bytes; }
 
+  /// Draw and judge only the pixels flagged non-zero in `mask` (scene width * height of each case
+  /// run; a case of another size errs), the others excluded from the comparison as near an edge
+  /// are (reference::DrawState::pixel_mask); empty (the default): every pixel. For questions a
+  /// few pixels answer (grade's feedback); a run's images are then not kept.
+  void set_pixel_mask(std::vector<std::uint8_t> mask) { pixel_mask_ = std::move(mask); }
   /// Asked before each case is rendered; once it returns true, Run returns the cases finished so
   /// far (an interrupted `run`).
   void set_cancel(std::function<bool()> cancelled) { cancelled_ = std::move(cancelled); }
@@ -180,6 +186,7 @@ class Runner {
   const Compiler& compiler_;
   Renderer& renderer_;
   bool keep_images_ = false;
+  std::vector<std::uint8_t> pixel_mask_;  // set_pixel_mask; empty: every pixel
   std::vector<Frontend> frontends_{Frontend::kSpirv};
   CompareConfig compare_config_;
   HarnessPrecision precision_;

@@ -1,6 +1,7 @@
 #include "harness/compare/comparator.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -142,6 +143,32 @@ TEST(CompareTest, UncertainPixelsExcluded) {
   EXPECT_EQ(result.max_abs_error, 0.0);
   EXPECT_TRUE(std::isnan(result.error_map[1]));
   EXPECT_EQ(result.error_map[0], 0.0f);
+}
+
+// A pixel mask (grade's feedback reruns) excludes every pixel off it, a NaN or a wrong colour
+// included, and judges those on it as ever.
+TEST(CompareTest, APixelMaskExcludesEveryPixelOffItWhateverItHolds) {
+  const ReferenceImage expected = Uniform(4, 1, kGrey, Coverage::kCovered);
+  std::vector<float> actual = Pixels(expected);
+  Channel(actual, expected, 0, 0, 0) = std::numeric_limits<float>::quiet_NaN();
+  Channel(actual, expected, 1, 0, 1) = 0.0f;
+  Channel(actual, expected, 3, 0, 2) = 0.0f;
+  const std::vector<std::uint8_t> mask = {0, 0, 1, 1};
+  CompareConfig config = Config();
+  config.pixel_mask = &mask;
+  const CompareResult result = Compare(expected, actual, config);
+  EXPECT_FALSE(result.passed);
+  EXPECT_EQ(result.compared, 2);
+  EXPECT_EQ(result.excluded, 2);
+  EXPECT_EQ(result.over_tolerance, 1);  // (3, 0)
+  EXPECT_EQ(result.non_finite, 0);
+  EXPECT_TRUE(std::isnan(result.error_map[0]));
+  EXPECT_TRUE(std::isnan(result.error_map[1]));
+  EXPECT_EQ(result.max_x, 3);
+  // A mask of another size is a size mismatch: everything fails.
+  const std::vector<std::uint8_t> short_mask = {1, 1, 1};
+  config.pixel_mask = &short_mask;
+  EXPECT_EQ(Compare(expected, actual, config).over_tolerance, 4);
 }
 
 TEST(CompareTest, EmptyPixelsCompareAgainstClearColour) {

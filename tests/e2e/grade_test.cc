@@ -10,6 +10,7 @@
 #include <fstream>
 #include <thread>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <random>
 #include <string>
@@ -1063,12 +1064,52 @@ TEST(Grade, FeedbackClaimsNoAlterationAnotherCaseOfTheShaderRefutes) {
     ASSERT_TRUE(c.contains("feedback")) << c["id"];
     EXPECT_FALSE(c["feedback"].contains("alteration")) << c["id"];
     if (message.find("explains every case (the reference with the light vector reversed "
-                     "matches 100% of this case's pixels but not case point/") !=
+                     "matches 100% of this case's pixels checked but not case point/") !=
         std::string::npos) {
       ++refuted;
     }
   }
   EXPECT_GT(refuted, 0) << g.report.dump(1);
+}
+
+// `grade --profile` says where the workers' time went: the stage table with the feedback's row,
+// whose rows add up to its sum, the feedback's share over exactly the failing cases that got it,
+// and the workers started.
+TEST(Grade, ProfileSaysWhereTheWorkersTimeWentFeedbackIncluded) {
+  const TempFolder scratch;
+  std::string frag = Slurp(kProject / "shaders" / "directional.frag");
+  const std::string clamp = "float diffuse = max(0.0, dot(Normal, LightDirection));";
+  ASSERT_NE(frag.find(clamp), std::string::npos);
+  frag.replace(frag.find(clamp), clamp.size(), "float diffuse = dot(Normal, LightDirection);");
+  const fs::path unclamped = Submission(scratch, "unclamped", {{"directional.frag", frag}});
+  const fs::path lecture = Submission(
+      scratch, "lecture", {{"directional.frag", Slurp(kProject / "shaders" / "directional.frag")}});
+  const Graded g = Grade(scratch, {unclamped, lecture}, "--filter 'directional/*' -j 2 --profile");
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  int with_feedback = 0;
+  for (const nlohmann::json& c : g.report["cases"]) {
+    if (c["status"] == "fail" && c.contains("feedback")) ++with_feedback;
+  }
+  ASSERT_GT(with_feedback, 0) << g.report.dump(1);
+  const std::string& out = g.outcome.out;
+  double rows = 0.0;
+  for (const std::string stage :
+       {"compile", "setup", "render", "readback", "reference", "compare", "report", "feedback"}) {
+    std::smatch row;
+    ASSERT_TRUE(std::regex_search(out, row, std::regex("\n" + stage + " +([0-9.]+) ")))
+        << stage << "\n"
+        << out;
+    rows += std::stod(row[1]);
+    if (stage == "feedback" || stage == "reference") {
+      EXPECT_GT(std::stod(row[1]), 0.0) << out;
+    }
+  }
+  std::smatch sum;
+  ASSERT_TRUE(std::regex_search(out, sum, std::regex("\nsum +([0-9.]+) ")));
+  EXPECT_NEAR(rows, std::stod(sum[1]), 0.8) << out;  // each row rounded to 0.1 ms
+  EXPECT_THAT(out, HasSubstr("\nfeedback: " + std::to_string(with_feedback) + " failing cases, "));
+  EXPECT_THAT(out, HasSubstr("\nworkers: 2 started, "));
+  EXPECT_THAT(out, ::testing::ContainsRegex("largest worker's peak resident memory [0-9.]+ MB"));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -29,6 +30,16 @@ CaseResult Failing() {
   comparison.worst.x = 0;
   comparison.worst.margin = -0.5;
   result.comparison = comparison;
+  // Each stage a different count of nanoseconds, so that a swap shows.
+  using std::chrono::nanoseconds;
+  result.times = {.compile = nanoseconds(1),
+                  .setup = nanoseconds(2),
+                  .render = nanoseconds(3),
+                  .readback = nanoseconds(4),
+                  .reference = nanoseconds(5),
+                  .compare = nanoseconds(6),
+                  .report = nanoseconds(7),
+                  .feedback = nanoseconds(8'000'000'000'123)};
   return result;
 }
 
@@ -61,6 +72,16 @@ TEST(WorkerProtocol, ResultRoundTripsThroughAPipe) {
   ASSERT_TRUE(result->comparison);
   EXPECT_TRUE(std::isinf(result->comparison->max_abs_error));
   EXPECT_EQ(result->comparison->worst.margin, -0.5);
+  const StageTimes sent = Failing().times;
+  const StageTimes& got = result->times;
+  EXPECT_EQ(got.compile, sent.compile);
+  EXPECT_EQ(got.setup, sent.setup);
+  EXPECT_EQ(got.render, sent.render);
+  EXPECT_EQ(got.readback, sent.readback);
+  EXPECT_EQ(got.reference, sent.reference);
+  EXPECT_EQ(got.compare, sent.compare);
+  EXPECT_EQ(got.report, sent.report);
+  EXPECT_EQ(got.feedback, sent.feedback);
   auto none = reader.Next();
   ASSERT_TRUE(none);
   EXPECT_FALSE(*none);

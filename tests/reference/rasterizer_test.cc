@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -380,6 +381,60 @@ TEST(RasterizerTest, ProvokingVertexFirstWhenAsked) {
   ASSERT_TRUE(Draw(model, ReversedTriangle(), image,
                    DrawState{/*depth_test=*/false, /*provoking_first=*/true}));
   EXPECT_EQ(image.rgba[At(3, 1)].b, 0.75);
+}
+
+// A pixel mask: the pixels on it are drawn exactly as without it (colour, band, coverage, depth),
+// the fragment stage runs for them alone, and every other pixel is excluded, covered or not.
+TEST(RasterizerTest, APixelMaskDrawsItsPixelsAsTheWholeDrawAndExcludesTheRest) {
+  // Half the window: the triangle (0,0), (8,0), (0,8) in three colours, over a depth quad.
+  const Mesh triangle = Triangles({AtWindow(0, 0, 1, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f), -0.5),
+                                   AtWindow(kSize, 0, 1, glm::vec4(0.0f, 1.0f, 0.0f, 1.0f), -0.5),
+                                   AtWindow(0, kSize, 1, glm::vec4(0.0f, 0.0f, 1.0f, 1.0f), -0.5)});
+  std::vector<std::uint8_t> mask(kSize * kSize, 0);
+  for (const std::size_t pixel : {At(0, 0), At(3, 1), At(6, 0), At(2, 4), At(7, 7), At(5, 5)}) {
+    mask[pixel] = 1;
+  }
+  for (const bool depth_test : {false, true}) {
+    SCOPED_TRACE(depth_test ? "depth-tested" : "overwriting");
+    TestModel whole_model;
+    TestModel masked_model;
+    ReferenceImage whole =
+        ClearedImage(kSize, kSize, kClearColor, depth_test ? std::optional(1.0) : std::nullopt);
+    ReferenceImage masked = whole;
+    DrawState state{.depth_test = depth_test, .bands = true};
+    ASSERT_TRUE(Draw(whole_model, triangle, whole, state));
+    state.pixel_mask = &mask;
+    ASSERT_TRUE(Draw(masked_model, triangle, masked, state));
+    int covered_on_mask = 0;
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+      if (mask[i] == 0) {
+        EXPECT_EQ(masked.coverage[i], Coverage::kUncertain) << i;
+        continue;
+      }
+      EXPECT_EQ(masked.coverage[i], whole.coverage[i]) << i;
+      EXPECT_EQ(masked.rgba[i], whole.rgba[i]) << i;
+      EXPECT_EQ(masked.bands[i].lo, whole.bands[i].lo) << i;
+      EXPECT_EQ(masked.bands[i].hi, whole.bands[i].hi) << i;
+      if (depth_test) {
+        EXPECT_EQ(masked.depth[i], whole.depth[i]) << i;
+      }
+      if (whole.coverage[i] != Coverage::kEmpty) ++covered_on_mask;
+    }
+    // (7, 7) and (5, 5) lie beyond the hypotenuse; the other four are inside it.
+    EXPECT_EQ(covered_on_mask, 4);
+    EXPECT_EQ(masked_model.fragment_calls, 4);
+    EXPECT_GT(whole_model.fragment_calls, 20);
+  }
+}
+
+TEST(RasterizerTest, APixelMaskOfAnotherSizeFails) {
+  TestModel model;
+  ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
+  const std::vector<std::uint8_t> mask(kSize * kSize - 1, 1);
+  const Result<void> drawn =
+      Draw(model, FullQuad(glm::vec4(0.0f)), image, DrawState{.bands = true, .pixel_mask = &mask});
+  ASSERT_FALSE(drawn);
+  EXPECT_EQ(drawn.error().message, "the pixel mask holds 63 pixels, the image 64");
 }
 
 TEST(RasterizerTest, FragmentsOutsideTheDepthRangeAreDiscarded) {
