@@ -7,6 +7,7 @@
 #include <optional>
 #include <utility>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "reference/lighting.h"
@@ -451,6 +452,10 @@ class Evaluator {
     T diffuse = T(0);
     if (c_.diffuse != DiffuseForm::kNone && effects_.Has(kDiffuse)) {
       diffuse = Diffuse(normal, v);
+      if constexpr (std::is_same_v<T, double>) {
+        if (diffuse <= 0.0) MarkRegion(kFacingAway);
+        if (c_.cone != ConeEdge::kNone && attenuation == 0.0) MarkRegion(kOutsideCone);
+      }
       glm::vec<3, T> lit =
           has_light_color_ ? u_.light_color * diffuse : diffuse * u_.diffuse_albedo;
       if (has_light_color_ && has_diffuse_albedo_) lit = lit * u_.diffuse_albedo;
@@ -465,6 +470,9 @@ class Evaluator {
       T factor = Specular(normal, v);
       if (has_strength_ && c_.strength_on == StrengthOn::kFactor) factor = factor * u_.strength;
       if (c_.gate_specular) factor = GateSpecular(diffuse, factor, log);
+      if constexpr (std::is_same_v<T, double>) {
+        if (factor >= kHighlightFactor) MarkRegion(kInHighlight);
+      }
       glm::vec<3, T> reflected =
           has_light_color_ ? u_.light_color * factor : factor * u_.specular_albedo;
       if (has_light_color_ && has_specular_albedo_) reflected = reflected * u_.specular_albedo;
@@ -473,12 +481,26 @@ class Evaluator {
       }
       AddTerm(rgb, started, attenuated_ ? reflected * attenuation : reflected);
     }
-    return c_.saturate && effects_.Has(kSaturation) ? Saturate(rgb) : rgb;
+    if (!c_.saturate || !effects_.Has(kSaturation)) return rgb;
+    MarkSaturated(rgb);
+    return Saturate(rgb);
+  }
+
+  /// Marks kSaturated where min(…, 1.0) clamps a channel of `x` (in double).
+  template <glm::length_t L>
+  static void MarkSaturated(const glm::vec<L, T>& x) {
+    if constexpr (std::is_same_v<T, double>) {
+      for (glm::length_t i = 0; i < L; ++i) {
+        if (x[i] > 1.0) MarkRegion(kSaturated);
+      }
+    }
   }
 
   /// Saturate over all four channels, as the saturation effect says.
   glm::vec<4, T> Saturated(const glm::vec<4, T>& rgba) const {
-    return c_.saturate && effects_.Has(kSaturation) ? Saturate(rgba) : rgba;
+    if (!c_.saturate || !effects_.Has(kSaturation)) return rgba;
+    MarkSaturated(rgba);
+    return Saturate(rgba);
   }
 
   /// fog.frag's blend where the enable uniform is 1 (and the fog simulated); `fog_position` as

@@ -1,6 +1,7 @@
 // The reference's view of a shader: its vertex and fragment stages as C++ in double, no GL.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -20,6 +21,30 @@ namespace shadecheck::reference {
 
 /// An RGBA band.
 using IntervalVec4 = glm::vec<4, Interval>;
+
+/// Where a fragment lies among the terms of its formula, as bits: grade's feedback describes the
+/// pixels a shader gets wrong by them ("only where N·L <= 0").
+enum Region : std::uint8_t {
+  kFacingAway = 1,     // the diffuse factor is 0 or less: N·L <= 0
+  kInHighlight = 2,    // the specular factor (after its gate) is kHighlightFactor or more
+  kOutsideCone = 4,    // the spot cone gives 0
+  kSaturated = 8,      // min(…, 1.0) clamps some channel
+  kShadedRegion = 16,  // the fragment stage ran here (every pixel Regions() describes)
+};
+
+/// Where "the highlight" begins: a specular factor of one 8-bit step, what a white light's
+/// highlight must reach to be seen at all (Blinn-Phong's factor is above 0 almost everywhere).
+inline constexpr double kHighlightFactor = 1.0 / 255.0;
+
+/// The regions of the fragment evaluated on this thread, while non-null (ShaderModel::Regions).
+inline thread_local std::uint8_t* t_fragment_regions = nullptr;
+
+/// Marks `region` for the fragment being evaluated, if regions are being gathered.
+inline void MarkRegion(Region region) {
+  if (t_fragment_regions != nullptr) {
+    *t_fragment_regions = static_cast<std::uint8_t>(*t_fragment_regions | region);
+  }
+}
 
 /// One shader's lighting formula, written independently of its GLSL text.
 /// The rasteriser calls Vertex() once per mesh vertex and Fragment() once per covered pixel.
@@ -48,6 +73,16 @@ class ShaderModel {
   /// (Interval::undecided) and, given the evaluation's `log` (null: none), counts them there and
   /// takes the branches it forces.
   virtual IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* log) const = 0;
+
+  /// The Region bits of the fragment stage's double evaluation on `varyings`: Fragment() run
+  /// with t_fragment_regions set (a model whose terms mark none gives 0).
+  std::uint8_t Regions(const double* varyings) const {
+    std::uint8_t regions = kShadedRegion;
+    t_fragment_regions = &regions;
+    Fragment(varyings);
+    t_fragment_regions = nullptr;
+    return regions;
+  }
 
   /// FragmentBand without a SelectLog: every undecided comparison takes the hull of its branches.
   IntervalVec4 FragmentBand(const Interval* varyings) const {

@@ -489,6 +489,7 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
       }
     }
   }
+  if (state.regions && image.regions.empty()) image.regions.assign(image_pixels, 0);
   FragmentStage fragments(model, mesh, stage->window, stage->varyings, stage->bands,
                           state.provoking_first, image.width, image.height,
                           state.exact_interpolation);

@@ -68,6 +68,9 @@ struct DrawState {
   // For questions a few pixels answer (grade's feedback: does an altered formula hold the output
   // there?); not an image to judge a GPU by. Must outlive the draw.
   const std::vector<std::uint8_t>* pixel_mask = nullptr;
+  // Also record each shaded pixel's Region bits (ReferenceImage::regions), at the cost of a second
+  // double evaluation there: for describing where a shader's output is wrong.
+  bool regions = false;
   // Diagnostics only (reference_bench's share of the band widths): varying bands without
   // llvmpipe's interpolation error and without the vertices' position error, so the band is the
   // vertex and fragment stages' arithmetic alone. Not a band to judge a GPU by.

@@ -134,6 +134,7 @@ class BandJudge {
       if (margin < 0) {
         inside = false;
         excess = std::max(excess, -margin);
+        ++result_.outside_by_channel[ch];
       }
       const double width = static_cast<double>(band.hi[ch]) - band.lo[ch];
       if (measured && std::isfinite(width)) {

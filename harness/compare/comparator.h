@@ -1,6 +1,7 @@
 // Pixel-by-pixel comparison of a rendered float image against the reference image.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -73,6 +74,9 @@ struct CompareResult {
   double band_median_ulps = 0.0;  // the same in float ULPs of the reference value
   double band_p99_ulps = 0.0;
   WorstPixel worst;  // the smallest margin among defined pixels whose band was computed
+  // With bands: per channel, the compared pixels outside their band in it (an ambiguous pixel
+  // judged by the branch it fits best). Not in report.json: grade's feedback reads it.
+  std::array<std::int64_t, kChannels> outside_by_channel{};
 };
 
 /// Compares `actual` (width * height * 4 floats, RGBA, row 0 at the bottom) with `expected`.

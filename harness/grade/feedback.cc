@@ -183,11 +183,101 @@ const FeedbackVariant* VariantOf(std::string_view option) {
   return nullptr;
 }
 
+/// A region describes the wrong pixels when (nearly) all of them lie in it, or (nearly) none, and
+/// the right ones do not follow: this share of the wrong ones at least (at most its complement),
+/// and at most kRegionOfRight of the right ones (at least its complement).
+constexpr double kRegionOfWrong = 0.99;
+constexpr double kRegionOfRight = 0.9;
+
+/// How the feedback names a region and its complement, in the lecture's terms.
+struct RegionName {
+  reference::Region region;
+  std::string_view inside;
+  std::string_view outside;
+};
+
+constexpr std::array kRegionNames = {
+    RegionName{reference::kFacingAway, "where N·L <= 0 (the side facing away from the light)",
+               "where N·L > 0 (the lit side)"},
+    RegionName{reference::kInHighlight, "inside the specular highlight",
+               "outside the specular highlight"},
+    RegionName{reference::kOutsideCone, "outside the spot cone", "inside the spot cone"},
+    RegionName{reference::kSaturated, "where the colour saturates (min(…, 1.0) clamps it)",
+               "where no channel saturates"},
+};
+
+/// Where the wrong pixels lie, when that says more than "everywhere": "; wrong only in alpha" or
+/// "; wrong only where N·L <= 0 (...)", from the channels `comparison` finds outside and the
+/// Region bits of the checked pixels (one rerun of the case on them: of the regions that hold
+/// the wrong ones, the one holding the fewest right ones); empty when neither tells.
+std::string WhereItDiffers(Runner& runner, Suite& altered, const CaseSpec& spec,
+                           const Checked& checked, const CompareResult& comparison) {
+  std::vector<std::string> found;
+  std::string channels;
+  int wrong_channels = 0;
+  for (int c = 0; c < kChannels; ++c) {
+    if (comparison.outside_by_channel[static_cast<std::size_t>(c)] == 0) continue;
+    channels += (channels.empty() ? "" : ", ") + std::string(ChannelName(c));
+    ++wrong_channels;
+  }
+  const bool rgb_only = wrong_channels == 3 && comparison.outside_by_channel[3] == 0;
+  if (wrong_channels > 0 && wrong_channels < kChannels && !rgb_only) {
+    found.push_back(channels == "a" ? "in alpha" : "in " + channels);
+  }
+  if (!checked.wrong.empty()) {
+    CaseSpec plain = spec;
+    plain.expect_xfail = false;
+    plain.expect_pixels = PixelExpectation::kAny;
+    altered.cases = {plain};
+    runner.set_pixel_mask(checked.mask);
+    runner.set_regions(true);
+    const RunResult run = runner.Run(altered, nullptr);
+    runner.set_regions(false);
+    if (!run.cases.empty() && run.cases[0].regions.size() == checked.mask.size()) {
+      const std::vector<std::uint8_t>& regions = run.cases[0].regions;
+      // Over the shaded pixels (the background lies in no term's region).
+      const auto share = [&](const std::vector<std::size_t>& pixels, reference::Region region) {
+        std::size_t in = 0;
+        std::size_t shaded = 0;
+        for (const std::size_t i : pixels) {
+          if ((regions[i] & reference::kShadedRegion) == 0) continue;
+          ++shaded;
+          in += (regions[i] & region) != 0 ? 1 : 0;
+        }
+        return shaded == 0 ? -1.0 : static_cast<double>(in) / static_cast<double>(shaded);
+      };
+      // The region that holds the wrong pixels and the fewest right ones says most.
+      std::string_view best;
+      double best_right = 1.0;
+      for (const RegionName& name : kRegionNames) {
+        const double wrong = share(checked.wrong, name.region);
+        const double right = share(checked.right, name.region);
+        if (wrong < 0.0 || right < 0.0) break;  // no shaded pixel of one kind to tell by
+        if (wrong >= kRegionOfWrong && right <= kRegionOfRight && right < best_right) {
+          best = name.inside;
+          best_right = right;
+        } else if (wrong <= 1.0 - kRegionOfWrong && right >= 1.0 - kRegionOfRight &&
+                   1.0 - right < best_right) {
+          best = name.outside;
+          best_right = 1.0 - right;
+        }
+      }
+      if (!best.empty()) found.emplace_back(best);
+    }
+  }
+  std::string out;
+  for (const std::string& where : found) out += (out.empty() ? "" : " and ") + where;
+  return out.empty() ? "" : "; the output is wrong only " + out;
+}
+
 /// Clears the runner's pixel mask when it goes, so that the next case is judged whole.
 class MaskReset {
  public:
   explicit MaskReset(Runner& runner) : runner_(runner) {}
-  ~MaskReset() { runner_.set_pixel_mask({}); }
+  ~MaskReset() {
+    runner_.set_pixel_mask({});
+    runner_.set_regions(false);
+  }
   MaskReset(const MaskReset&) = delete;
   MaskReset& operator=(const MaskReset&) = delete;
 
@@ -202,6 +292,33 @@ std::span<const FeedbackVariant> FeedbackVariants() { return kVariants; }
 double MatchedFraction(const CompareResult& c) {
   if (c.compared <= 0) return 0.0;
   return static_cast<double>(c.compared - c.over_tolerance) / static_cast<double>(c.compared);
+}
+
+std::string FeedbackSummary(std::string_view shader,
+                            const std::vector<const CaseResult*>& failing) {
+  constexpr std::string_view kWhere = "; the output is wrong only ";
+  std::map<std::string, int> said;
+  std::vector<std::string> order;  // first seen first, for ties
+  for (const CaseResult* result : failing) {
+    if (result->feedback.empty()) continue;
+    std::string finding;
+    if (const FeedbackVariant* variant = VariantOf(result->feedback_alteration)) {
+      finding = "the reference " + std::string(variant->description);
+    } else {
+      finding = "no single altered term explains it";
+      if (const auto where = result->feedback.find(kWhere); where != std::string::npos) {
+        finding += ", wrong only " + result->feedback.substr(where + kWhere.size());
+      }
+    }
+    if (said[finding]++ == 0) order.push_back(finding);
+  }
+  if (order.empty()) return "";
+  const std::string* best = &order.front();
+  for (const std::string& finding : order) {
+    if (said[finding] > said[*best]) best = &finding;
+  }
+  return std::string(shader) + ": " + *best + " (" + std::to_string(said[*best]) + " of " +
+         std::to_string(failing.size()) + " failing cases)";
 }
 
 std::vector<std::uint8_t> StratifiedMask(int width, int height, int stratum) {
@@ -241,8 +358,10 @@ std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, cons
     const ShaderFeedback& shader = known->second;
     if (shader.named.empty()) {
       return Feedback{Percent(base) + " of pixels match the reference; no single altered term (" +
-                          std::to_string(shader.tried) + " tried) explains every case (as case " +
-                          shader.found_on + " showed)",
+                          std::to_string(shader.tried) +
+                          " tried) explains the shader's output (case " + shader.found_on +
+                          " showed it)" +
+                          WhereItDiffers(runner, altered, spec, checked, *result.comparison),
                       ""};
     }
     // Explains every case of the shader (check): it holds here unless the check's pixels
@@ -292,7 +411,8 @@ std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, cons
   return Feedback{Percent(base) + " of pixels match the reference; no single altered term (" +
                       std::to_string(tried) + " tried) " +
                       (refuted ? "explains every case (" + *refuted + ")"
-                               : std::string("explains the wrong pixels")),
+                               : std::string("explains the wrong pixels")) +
+                      WhereItDiffers(runner, altered, spec, checked, *result.comparison),
                   ""};
 }
 

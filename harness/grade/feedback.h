@@ -71,6 +71,12 @@ std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, cons
                                         const CaseResult& result, const VariantCheck& check,
                                         FeedbackMemory& memory);
 
+/// What the gradebook says of one shader's failing cases `failing` (their feedback): the most
+/// common of their alterations or of their "no single altered term" findings, with how many say
+/// it, e.g. "directional: the reference without max(0, N·L) on the diffuse term (14 of 14
+/// failing cases)"; empty when none has feedback.
+std::string FeedbackSummary(std::string_view shader, const std::vector<const CaseResult*>& failing);
+
 /// width x height flags with one pixel set in each `stratum` x `stratum` block, at a position a
 /// fixed scramble of the block's varies (at the suite's sizes every row and every column of the
 /// image holds one): the pixels a check of a whole case looks at. Every pixel for stratum <= 1.

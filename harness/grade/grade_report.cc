@@ -5,6 +5,7 @@
 #include <map>
 #include <system_error>
 
+#include "harness/grade/feedback.h"
 #include "harness/report/junit_writer.h"
 #include "harness/report/report_writer.h"
 
@@ -34,6 +35,7 @@ nlohmann::ordered_json GradesJson(const std::vector<std::pair<std::string, Score
       counts[std::string(StatusName(status))] = found == score.counts.end() ? 0 : found->second;
     }
     entry["counts"] = std::move(counts);
+    if (!score.feedback.empty()) entry["feedback"] = score.feedback;
     grades.push_back(std::move(entry));
   }
   return grades;
@@ -47,12 +49,16 @@ double RoundScore(double points) {
 std::vector<std::pair<std::string, Score>> ScoresOf(const Report& report) {
   std::vector<std::pair<std::string, Score>> scores;
   std::map<std::string, std::size_t> position;
+  // Per submission, per shader: its failing cases, for the feedback's summary.
+  std::map<std::string, std::map<std::string, std::vector<const CaseResult*>>> failing;
   for (const ReportCase& reported : report.cases) {
     const CaseResult& result = reported.result;
     const auto [it, inserted] = position.try_emplace(result.submission, scores.size());
     if (inserted) scores.emplace_back(result.submission, Score{});
     Score& score = scores[it->second].second;
     ++score.counts[result.status];
+    if (result.status == CaseStatus::kFail)
+      failing[result.submission][result.shader].push_back(&result);
     if (!reported.points) continue;
     score.possible += *reported.points;
     if (result.status == CaseStatus::kPass || result.status == CaseStatus::kXfail) {
@@ -62,6 +68,11 @@ std::vector<std::pair<std::string, Score>> ScoresOf(const Report& report) {
   for (auto& [submission, score] : scores) {
     score.earned = RoundScore(score.earned);
     score.possible = RoundScore(score.possible);
+    for (const auto& [shader, results] : failing[submission]) {
+      if (std::string summary = FeedbackSummary(shader, results); !summary.empty()) {
+        score.feedback.push_back(std::move(summary));
+      }
+    }
   }
   return scores;
 }

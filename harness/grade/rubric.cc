@@ -180,6 +180,7 @@ Score ScoreOf(const std::map<std::string, double>& points, const std::vector<Cas
 std::string GradebookCsv(const std::vector<std::pair<std::string, Score>>& scores) {
   std::vector<std::string> header = {"submission", "score", "possible"};
   for (const CaseStatus status : kColumns) header.emplace_back(StatusName(status));
+  header.emplace_back("feedback");
   std::string out = csv::Record(header);
   for (const auto& [submission, score] : scores) {
     std::vector<std::string> row = {submission, FormatNumber(score.earned, kScoreDigits),
@@ -188,6 +189,11 @@ std::string GradebookCsv(const std::vector<std::pair<std::string, Score>>& score
       const auto found = score.counts.find(status);
       row.push_back(std::to_string(found == score.counts.end() ? 0 : found->second));
     }
+    std::string feedback;
+    for (const std::string& shader : score.feedback) {
+      feedback += (feedback.empty() ? "" : " | ") + shader;
+    }
+    row.push_back(std::move(feedback));
     out += csv::Record(row);
   }
   return out;

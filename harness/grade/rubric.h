@@ -84,13 +84,16 @@ struct Score {
   double earned = 0.0;    // points of its pass cases
   double possible = 0.0;  // points of all its cases
   std::map<CaseStatus, int> counts;
+  // Per shader with failing cases given feedback, in shader order: FeedbackSummary (grade).
+  std::vector<std::string> feedback;
 };
 
 /// The score of one submission's `results` under `points` (CasePoints).
 Score ScoreOf(const std::map<std::string, double>& points, const std::vector<CaseResult>& results);
 
 /// The gradebook: a header, then one row per submission in order: submission, score, possible,
-/// and the count of each status (pass, xfail, fail, error, timeout, crash, missing). RFC 4180
+/// the count of each status (pass, xfail, fail, error, timeout, crash, missing), and its
+/// feedback (Score::feedback joined by " | "; empty when none). RFC 4180
 /// (harness/csv/csv_writer.h); numbers with at most 6 significant digits.
 std::string GradebookCsv(const std::vector<std::pair<std::string, Score>>& scores);
 

@@ -32,6 +32,7 @@ figure img { image-rendering: pixelated; border: 1px solid #888;
   background: repeating-conic-gradient(#c8c8c8 0 25%, #f4f4f4 0 50%) 0 0 / 16px 16px; }
 figcaption { font-size: 90%; text-align: center; }
 .message { white-space: pre-wrap; font-family: monospace; }
+.feedback { white-space: pre-wrap; }
 )";
 
 std::string Esc(std::string_view text) { return EscapeMarkup(text); }
@@ -124,7 +125,21 @@ std::string Details(const ReportCase& reported, std::size_t index, const ImageSo
                      "\">\n<h3>" + Esc(r.id) + " — " + std::string(StatusName(r.status)) +
                      "</h3>\n";
   html += "<p>" + Esc(r.path) + (r.description.empty() ? "" : ": " + Esc(r.description)) + "</p>\n";
-  if (!r.message.empty()) html += "<p class=\"message\">" + Esc(r.message) + "</p>\n";
+  // grade's feedback ends the message (CaseResult::feedback): the verdict's part, then the
+  // feedback apart, with the alteration it names.
+  std::string verdict = r.message;
+  if (!r.feedback.empty() && verdict.ends_with(r.feedback)) {
+    verdict.resize(verdict.size() - r.feedback.size());
+    if (verdict.ends_with("; ")) verdict.resize(verdict.size() - 2);
+  }
+  if (!verdict.empty()) html += "<p class=\"message\">" + Esc(verdict) + "</p>\n";
+  if (!r.feedback.empty()) {
+    html += "<p class=\"feedback\"><b>feedback:</b> " + Esc(r.feedback);
+    if (!r.feedback_alteration.empty()) {
+      html += " <code class=\"alteration\">" + Esc(r.feedback_alteration) + "</code>";
+    }
+    html += "</p>\n";
+  }
   html += Figure(reported.images.expected, "expected", source) +
           Figure(reported.images.actual, "actual", source) +
           Figure(reported.images.heatmap, "heat-map", source) + "\n";

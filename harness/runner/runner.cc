@@ -405,6 +405,7 @@ void Runner::ComputeReference(PreparedCase& p) const {
   reference::DrawState state = p.case_reference.state;
   if (ChecksCheaply() && p.actual) state.actual = &*p.actual;
   if (!pixel_mask_.empty()) state.pixel_mask = &pixel_mask_;
+  state.regions = regions_;
   p.expected = [&]() -> Result<reference::ReferenceImage> {
     auto expected = DrawCaseReference(p.case_reference, *p.spec, state);
     if (!expected) return expected;
@@ -503,6 +504,7 @@ CaseResult Runner::Finish(PreparedCase& p) {
   result.effects = std::move(p.case_reference.effects);
   result.comparison = std::move(p.comparison);
   result.depth_ties = expected.depth_ties;
+  result.regions = expected.regions;
   std::optional<VerdictDiff> disagreement;
   if (p.other) {
     VerdictDiff diff = CompareVerdicts(*result.comparison, *p.other_comparison, spec.scene.width);

@@ -147,6 +147,9 @@ class Runner {
   /// are (reference::DrawState::pixel_mask); empty (the default): every pixel. For questions a
   /// few pixels answer (grade's feedback); a run's images are then not kept.
   void set_pixel_mask(std::vector<std::uint8_t> mask) { pixel_mask_ = std::move(mask); }
+  /// Give each result the reference's Region bits per pixel (CaseResult::regions), which costs a
+  /// second evaluation of the formula at each shaded pixel (grade's feedback, on a pixel mask).
+  void set_regions(bool regions) { regions_ = regions; }
   /// Asked before each case is rendered; once it returns true, Run returns the cases finished so
   /// far (an interrupted `run`).
   void set_cancel(std::function<bool()> cancelled) { cancelled_ = std::move(cancelled); }
@@ -187,6 +190,7 @@ class Runner {
   Renderer& renderer_;
   bool keep_images_ = false;
   std::vector<std::uint8_t> pixel_mask_;  // set_pixel_mask; empty: every pixel
+  bool regions_ = false;
   std::vector<Frontend> frontends_{Frontend::kSpirv};
   CompareConfig compare_config_;
   HarnessPrecision precision_;

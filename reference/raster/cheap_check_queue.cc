@@ -51,11 +51,13 @@ void CheapCheckQueue::Flush() {
   if (image_.bands.empty()) {
     for (const Job& job : jobs_) {
       image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.x, job.y);
+      StoreRegions(job.pixel);
     }
   } else if (actual_ == nullptr) {
     for (const Job& job : jobs_) {
       if (!OnGrid(job)) continue;
       image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.x, job.y);
+      StoreRegions(job.pixel);
       StoreBand(job.pixel);
     }
   } else {
@@ -92,6 +94,7 @@ inline void CheapCheckQueue::FlushChecked() {
     fragments_.Use(locations_[j]);
     const glm::dvec4 value = fragments_.ShadeLocated();
     image_.rgba[pixel] = value;
+    StoreRegions(pixel);
     const bool sampled = Sampled(job);
     const bool in_decided = !sampled && fragments_.TriangleDecided();
     if (in_decided && WithinHull(actual_ + pixel * 4, value, value)) {
@@ -186,6 +189,11 @@ inline void CheapCheckQueue::StoreBand(std::size_t pixel) {
     band.branches = static_cast<std::uint32_t>(image_.branch_bands.size());
   }
   image_.bands[pixel] = band;
+}
+
+// The Region bits of `pixel`, just shaded, when the draw records them.
+inline void CheapCheckQueue::StoreRegions(std::size_t pixel) {
+  if (!image_.regions.empty()) image_.regions[pixel] = fragments_.RegionsOfShaded();
 }
 
 // Whether job's pixel is shaded at all (DrawState::band_grid).

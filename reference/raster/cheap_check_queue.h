@@ -72,6 +72,7 @@ class CheapCheckQueue {
   void ComputeBand(std::size_t j);
   void StoreBand(std::size_t pixel);
   bool OnGrid(const Job& job) const;
+  void StoreRegions(std::size_t pixel);
   bool Sampled(const Job& job) const;
   void Directions(std::size_t j, std::size_t count);
   bool CornersClear(std::size_t j, std::size_t count);

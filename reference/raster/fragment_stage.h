@@ -106,6 +106,9 @@ class FragmentStage {
     return model_.Fragment(fragment_varyings_.data());
   }
 
+  /// The Region bits of the pixel just shaded (ShaderModel::Regions on its varyings).
+  std::uint8_t RegionsOfShaded() const { return model_.Regions(fragment_varyings_.data()); }
+
   /// Scalar varying components per fragment.
   std::size_t varying_count() const { return modes_.size(); }
 

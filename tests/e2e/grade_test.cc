@@ -213,7 +213,7 @@ TEST(Grade, LectureCopyPassesAndExitsZero) {
   EXPECT_EQ(g.outcome.exit_code, 0) << g.outcome.err;
   EXPECT_EQ(StatusOf(g, good, "directional/backlit"), "pass");
   EXPECT_THAT(g.outcome.out, HasSubstr("\n2 passed, 0 failed\n"));
-  EXPECT_THAT(g.gradebook, HasSubstr(good.string() + ",10,10,2,0,0,0,0,0,0\r\n"));
+  EXPECT_THAT(g.gradebook, HasSubstr(good.string() + ",10,10,2,0,0,0,0,0,0,\r\n"));
   EXPECT_EQ(g.report["grades"][0]["score"], 10);
 }
 
@@ -382,7 +382,7 @@ TEST(Grade, MissingFolderIsReportedAndTheRestIsGraded) {
               HasSubstr("error: " + nowhere.string() + ": no such submission folder"));
   EXPECT_EQ(StatusOf(g, nowhere, "directional/backlit"), "missing");
   EXPECT_EQ(StatusOf(g, good, "directional/backlit"), "pass");
-  EXPECT_THAT(g.gradebook, HasSubstr(nowhere.string() + ",0,10,0,0,0,0,0,0,2\r\n"));
+  EXPECT_THAT(g.gradebook, HasSubstr(nowhere.string() + ",0,10,0,0,0,0,0,0,2,\r\n"));
 }
 
 TEST(Grade, BadRubricIsAnErrorAtItsLine) {
@@ -417,7 +417,7 @@ TEST(Grade, ScoresAreRoundedWhereSharesSumToBinaryNoise) {
   EXPECT_EQ(g.report["grades"][0]["possible"].get<double>(), 0.3);
   EXPECT_THAT(Slurp(scratch.root() / "report" / "report.json"),
               HasSubstr("\"score\": 0.3,\n      \"possible\": 0.3,"));
-  EXPECT_THAT(g.gradebook, HasSubstr(good.string() + ",0.3,0.3,3,0,0,0,0,0,0\r\n"));
+  EXPECT_THAT(g.gradebook, HasSubstr(good.string() + ",0.3,0.3,3,0,0,0,0,0,0,\r\n"));
   EXPECT_THAT(g.outcome.out, HasSubstr("score " + good.string() + ": 0.3 / 0.3  ("));
 }
 
@@ -515,8 +515,11 @@ TEST(Grade, ClassOfThirtyGetsEveryStatusScoreAndGradebookRow) {
       EXPECT_EQ(StatusOf(g, s, kIds[i]), statuses[i]) << s << " " << kIds[i];
     }
   };
-  const auto expect_row = [&](const fs::path& s, const std::string& row) {
-    EXPECT_THAT(g.gradebook, HasSubstr("\n" + s.string() + "," + row + "\r\n")) << s;
+  // The row's counts and its feedback column (empty where nothing failed).
+  const auto expect_row = [&](const fs::path& s, const std::string& row,
+                              const std::string& feedback = "") {
+    EXPECT_THAT(g.gradebook, HasSubstr("\n" + s.string() + "," + row + "," + feedback + "\r\n"))
+        << s;
   };
   for (const fs::path& s : lecture) {
     expect_statuses(s, {"pass", "pass", "pass"});
@@ -534,14 +537,16 @@ TEST(Grade, ClassOfThirtyGetsEveryStatusScoreAndGradebookRow) {
   expect_statuses(reversed, {"fail", "fail", "pass"});
   EXPECT_THAT(MessageOf(g, reversed, "directional/head_on"),
               HasSubstr("the reference with the light vector reversed matches"));
-  expect_row(reversed, "4,10,1,0,2,0,0,0,0");
+  expect_row(reversed, "4,10,1,0,2,0,0,0,0",
+             "directional: the reference with the light vector reversed (2 of 2 failing cases)");
   expect_statuses(no_specular, {"fail", "fail", "pass"});
   EXPECT_THAT(MessageOf(g, no_specular, "directional/head_on"),
               HasSubstr("the reference without the specular term matches"));
   expect_statuses(no_attenuation, {"pass", "pass", "fail"});
   EXPECT_THAT(MessageOf(g, no_attenuation, "point/near"),
               HasSubstr("the reference without attenuation matches"));
-  expect_row(no_attenuation, "6,10,2,0,1,0,0,0,0");
+  expect_row(no_attenuation, "6,10,2,0,1,0,0,0,0",
+             "point: the reference without attenuation (1 of 1 failing cases)");
   expect_statuses(only_directional, {"pass", "pass", "missing"});
   expect_row(only_directional, "6,10,2,0,0,0,0,0,1");
   expect_statuses(only_point, {"missing", "missing", "pass"});
@@ -1110,6 +1115,60 @@ TEST(Grade, ProfileSaysWhereTheWorkersTimeWentFeedbackIncluded) {
   EXPECT_THAT(out, HasSubstr("\nfeedback: " + std::to_string(with_feedback) + " failing cases, "));
   EXPECT_THAT(out, HasSubstr("\nworkers: 2 started, "));
   EXPECT_THAT(out, ::testing::ContainsRegex("largest worker's peak resident memory [0-9.]+ MB"));
+}
+
+// Where no alteration explains the output, the feedback says where it is wrong, from the
+// formula's terms: a diffuse term that goes on falling below the horizon (max(0.1·N·L, N·L),
+// which no alteration writes) is wrong only where N·L <= 0; a halved alpha only in alpha. The
+// gradebook's feedback column says the same.
+TEST(Grade, FeedbackSaysWhereTheOutputIsWrongWhenNothingExplainsIt) {
+  const TempFolder scratch;
+  const std::string lecture = Slurp(kProject / "shaders" / "directional.frag");
+  const auto edited = [&](const std::string& from, const std::string& to) {
+    std::string frag = lecture;
+    EXPECT_NE(frag.find(from), std::string::npos) << from;
+    return frag.replace(frag.find(from), from.size(), to);
+  };
+  const fs::path leaky =
+      Submission(scratch, "leaky",
+                 {{"directional.frag",
+                   edited("float diffuse = max(0.0, dot(Normal, LightDirection));",
+                          "float diffuse = max(0.1 * dot(Normal, LightDirection), dot(Normal, "
+                          "LightDirection));")}});
+  const fs::path half_alpha = Submission(
+      scratch, "half_alpha",
+      {{"directional.frag",
+        edited("FragColor = vec4(rgb, Color.a);", "FragColor = vec4(rgb, Color.a * 0.5);")}});
+  const Graded g = Grade(scratch, {leaky, half_alpha}, "--filter 'directional/*' -j 2");
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  std::map<std::string, int> said;
+  for (const nlohmann::json& c : g.report["cases"]) {
+    if (c["status"] != "fail") continue;
+    ASSERT_TRUE(c.contains("feedback")) << c["id"];
+    EXPECT_FALSE(c["feedback"].contains("alteration")) << c["id"] << c["feedback"];
+    const std::string sentence = c["feedback"]["sentence"];
+    const std::string who = fs::path(c["submission"].get<std::string>()).filename().string();
+    if (sentence.ends_with("; the output is wrong only where N·L <= 0 (the side facing away "
+                           "from the light)")) {
+      ++said[who + " facing away"];
+    } else if (sentence.ends_with("; the output is wrong only in alpha")) {
+      ++said[who + " alpha"];
+    } else {
+      ++said[who + " other"];
+    }
+  }
+  EXPECT_GT(said["leaky facing away"], said["leaky other"]) << g.report.dump(1);
+  EXPECT_EQ(said["leaky alpha"], 0);
+  EXPECT_GT(said["half_alpha alpha"], 0);
+  EXPECT_EQ(said["half_alpha other"] + said["half_alpha facing away"], 0) << g.report.dump(1);
+  EXPECT_THAT(
+      g.gradebook,
+      HasSubstr(",\"directional: no single altered term explains it, wrong only in alpha (" +
+                std::to_string(said["half_alpha alpha"]) + " of " +
+                std::to_string(said["half_alpha alpha"]) + " failing cases)\"\r\n"));
+  EXPECT_THAT(g.gradebook,
+              HasSubstr(",\"directional: no single altered term explains it, wrong "
+                        "only where N·L <= 0 (the side facing away from the light) ("));
 }
 
 }  // namespace

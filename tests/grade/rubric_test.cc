@@ -144,9 +144,16 @@ TEST(Rubric, GradebookQuotesSubmissionsAndCountsEveryStatus) {
   score.possible = 10;
   score.counts[CaseStatus::kPass] = 2;
   score.counts[CaseStatus::kCrash] = 1;
-  EXPECT_EQ(GradebookCsv({{"a, \"b\"", score}}),
-            "submission,score,possible,pass,xfail,fail,error,timeout,crash,missing\r\n"
-            "\"a, \"\"b\"\"\",2.5,10,2,0,0,0,0,1,0\r\n");
+  Score feedback = score;
+  feedback.feedback = {"point: the reference without attenuation (3 of 4 failing cases)",
+                       "spot: no single altered term explains it, wrong only in alpha (1 of 1 "
+                       "failing cases)"};
+  EXPECT_EQ(GradebookCsv({{"a, \"b\"", score}, {"c", feedback}}),
+            "submission,score,possible,pass,xfail,fail,error,timeout,crash,missing,feedback\r\n"
+            "\"a, \"\"b\"\"\",2.5,10,2,0,0,0,0,1,0,\r\n"
+            "c,2.5,10,2,0,0,0,0,1,0,\"point: the reference without attenuation (3 of 4 failing "
+            "cases) | spot: no single altered term explains it, wrong only in alpha (1 of 1 "
+            "failing cases)\"\r\n");
 }
 
 }  // namespace
