@@ -168,11 +168,22 @@ std::string CheckedNote(const Checked& checked, double base) {
          " of them wrong; the reference itself: " + Percent(base) + " of the case's)";
 }
 
-/// The feedback naming `variant`, which matches `fit.matched` of the checked pixels.
-Feedback Named(const FeedbackVariant& variant, const Fit& fit, const Checked& checked,
-               double base) {
+const FeedbackVariant* VariantOf(std::string_view option);
+
+/// The feedback naming `variant`, which matches `fit.matched` of the checked pixels, and the
+/// options `alike` of the alterations no case of the shader tells from it.
+Feedback Named(const FeedbackVariant& variant, const Fit& fit, const Checked& checked, double base,
+               const std::vector<std::string>& alike = {}) {
+  std::string also;
+  for (const std::string& option : alike) {
+    if (const FeedbackVariant* other = VariantOf(option)) {
+      also += (also.empty() ? "; so does the reference " : ", and the reference ") +
+              std::string(other->description);
+    }
+  }
+  if (!also.empty()) also += " (no case of the shader tells them apart)";
   return {"closest: the reference " + std::string(variant.description) + " matches " +
-              Percent(fit.matched) + " of pixels " + CheckedNote(checked, base),
+              Percent(fit.matched) + " of pixels " + CheckedNote(checked, base) + also,
           std::string(variant.option)};
 }
 
@@ -368,7 +379,9 @@ std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, cons
     // missed where this case differs; then search afresh.
     if (const FeedbackVariant* variant = VariantOf(shader.named)) {
       const std::optional<Fit> fit = RunAltered(runner, altered, spec, *variant, checked);
-      if (fit && Explains(*fit, checked, base)) return Named(*variant, *fit, checked, base);
+      if (fit && Explains(*fit, checked, base)) {
+        return Named(*variant, *fit, checked, base, shader.alike);
+      }
     }
   }
   // Each variant that explains kMinExplainedShare of the wrong pixels, best first (ties: in
@@ -376,21 +389,33 @@ std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, cons
   std::vector<std::pair<const FeedbackVariant*, Fit>> better;
   int tried = 0;  // the variants the shader's formula has the part for
   const auto conclude = [&](const FeedbackVariant* named) {
-    memory[spec.shader] = {named != nullptr ? std::string(named->option) : std::string(), spec.id,
-                           tried};
+    memory[spec.shader] = {
+        named != nullptr ? std::string(named->option) : std::string(), spec.id, tried, {}};
   };
+  // No variant can match more than every pixel, and ties go to the earlier one: the first that
+  // matches all and explains every case is named, with any later one that does too (the cases
+  // cannot tell them apart: a reversed light vector and a reversed cone in symmetric scenes).
+  const FeedbackVariant* perfect = nullptr;
+  Fit perfect_fit;
+  std::vector<std::string> alike;
   for (const FeedbackVariant& variant : kVariants) {
     const std::optional<Fit> fit = RunAltered(runner, altered, spec, variant, checked);
     if (!fit) continue;
     ++tried;
     if (!Explains(*fit, checked, base)) continue;
     better.emplace_back(&variant, *fit);
-    // No later variant can match more than every pixel, and ties go to the earlier one: the
-    // first that matches all and explains every case is the full search's answer.
-    if (fit->Perfect() && !check(variant)) {
-      conclude(&variant);
-      return Named(variant, *fit, checked, base);
+    if (!fit->Perfect() || check(variant)) continue;
+    if (perfect == nullptr) {
+      perfect = &variant;
+      perfect_fit = *fit;
+    } else {
+      alike.emplace_back(variant.option);
     }
+  }
+  if (perfect != nullptr) {
+    conclude(perfect);
+    memory[spec.shader].alike = alike;
+    return Named(*perfect, perfect_fit, checked, base, alike);
   }
   std::stable_sort(better.begin(), better.end(), [](const auto& a, const auto& b) {
     return a.second.matched > b.second.matched;

@@ -49,6 +49,9 @@ struct ShaderFeedback {
   std::string named;     // the option of the alteration named; empty: none explains every case
   std::string found_on;  // the case whose search concluded
   int tried = 0;         // the alterations the shader's formula has the part for
+  // The options of other alterations that explain every case as well as `named`: the shader's
+  // cases cannot tell them apart, and the feedback names them too.
+  std::vector<std::string> alike;
 };
 
 /// The conclusions so far, by shader (one grade worker's, one submission's).
@@ -62,7 +65,9 @@ inline constexpr int kCheckedPixelsOfEach = 256;
 /// against each variant the case's model knows, on up to kCheckedPixelsOfEach of its wrong and of
 /// its right pixels, and describes the best match that `check` accepts, e.g. "closest: the
 /// reference without attenuation matches 100% of pixels checked (512, 256 of them wrong; the
-/// reference itself: 40% of the case's)", naming its option; when the best one matches this
+/// reference itself: 40% of the case's)", naming its option (and any other alteration that matches
+/// every pixel and explains every case as well, which the cases cannot tell apart from it); when
+/// the best one matches this
 /// case but `check` finds a case it does not, says so and names none. A shader `memory`
 /// concluded on already is not searched again: its alteration is checked on this case's pixels
 /// alone (and searched for afresh if it does not hold there). nullopt when `result` has no
