@@ -56,6 +56,19 @@ double Seconds(const timeval& time) {
   return static_cast<double>(time.tv_sec) + static_cast<double>(time.tv_usec) * 1e-6;
 }
 
+/// getrusage(`who`)'s CPU time and peak resident memory as a line: "<cpu> 3.30 s (user 3.14, sys
+/// 0.16; <whose>); <memory> 165.4 MB".
+std::string UsageLine(int who, const char* cpu, const char* whose, const char* memory) {
+  rusage usage{};
+  getrusage(who, &usage);
+  char line[300];
+  std::snprintf(line, sizeof line, "%s %.2f s (user %.2f, sys %.2f; %s); %s %.1f MB\n", cpu,
+                Seconds(usage.ru_utime) + Seconds(usage.ru_stime), Seconds(usage.ru_utime),
+                Seconds(usage.ru_stime), whose, memory,
+                static_cast<double>(usage.ru_maxrss) / kKibPerMib);
+  return line;
+}
+
 }  // namespace
 
 int DefaultRunThreads() {
@@ -104,14 +117,8 @@ std::string ProfileTable(const RunResult& run, std::chrono::nanoseconds report_w
       cleared, compared,
       compared > 0 ? 100.0 * static_cast<double>(cleared) / static_cast<double>(compared) : 0.0);
   out += line;
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  std::snprintf(line, sizeof line,
-                "process CPU time %.2f s (user %.2f, sys %.2f; every thread, llvmpipe's too); "
-                "peak resident memory %.1f MB\n",
-                Seconds(usage.ru_utime) + Seconds(usage.ru_stime), Seconds(usage.ru_utime),
-                Seconds(usage.ru_stime), static_cast<double>(usage.ru_maxrss) / kKibPerMib);
-  out += line;
+  out += UsageLine(RUSAGE_SELF, "process CPU time", "every thread, llvmpipe's too",
+                   "peak resident memory");
   return out;
 }
 
@@ -150,14 +157,8 @@ std::string GradeProfileTable(const GradeProfile& profile, int jobs) {
   std::snprintf(line, sizeof line, "wall %.1f ms for %lld cases (%.3f ms per case), -j %d\n", wall,
                 static_cast<long long>(profile.cases), wall / cases, jobs);
   out += line;
-  rusage usage{};
-  getrusage(RUSAGE_CHILDREN, &usage);
-  std::snprintf(line, sizeof line,
-                "workers' CPU time %.2f s (user %.2f, sys %.2f; llvmpipe's threads too); the "
-                "largest worker's peak resident memory %.1f MB\n",
-                Seconds(usage.ru_utime) + Seconds(usage.ru_stime), Seconds(usage.ru_utime),
-                Seconds(usage.ru_stime), static_cast<double>(usage.ru_maxrss) / kKibPerMib);
-  out += line;
+  out += UsageLine(RUSAGE_CHILDREN, "workers' CPU time", "llvmpipe's threads too",
+                   "the largest worker's peak resident memory");
   return out;
 }
 
