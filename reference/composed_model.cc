@@ -490,6 +490,7 @@ class Evaluator {
   template <glm::length_t L>
   static void MarkSaturated(const glm::vec<L, T>& x) {
     if constexpr (std::is_same_v<T, double>) {
+      if (t_fragment_regions == nullptr) return;  // not gathering: nothing to look at per pixel
       for (glm::length_t i = 0; i < L; ++i) {
         if (x[i] > 1.0) MarkRegion(kSaturated);
       }

@@ -75,7 +75,7 @@ class ShaderModel {
   virtual IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* log) const = 0;
 
   /// The Region bits of the fragment stage's double evaluation on `varyings`: Fragment() run
-  /// with t_fragment_regions set (a model whose terms mark none gives 0).
+  /// with t_fragment_regions set (a model whose terms mark none gives kShadedRegion alone).
   std::uint8_t Regions(const double* varyings) const {
     std::uint8_t regions = kShadedRegion;
     t_fragment_regions = &regions;

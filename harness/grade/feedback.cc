@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
-#include <cmath>
 
 #include "reference/lighting_variant.h"
 
@@ -63,6 +66,9 @@ constexpr std::array kVariants = {
     FeedbackVariant{"gate_specular", "with no specular where the diffuse term is 0"},
 };
 
+/// How WhereItDiffers's finding starts in a sentence (FeedbackSummary reads it back from there).
+constexpr std::string_view kWrongOnly = "; the output is wrong only ";
+
 std::string Percent(double fraction) {
   return std::to_string(static_cast<int>(std::floor(fraction * kPercent))) + "%";
 }
@@ -111,7 +117,8 @@ Checked CheckedPixels(const CompareResult& comparison) {
 struct Fit {
   std::int64_t unexplained = 0;  // wrong pixels still outside the altered band
   std::int64_t broken = 0;       // right pixels now outside it
-  double matched = 0.0;          // estimated share of the case's compared pixels inside it
+  double still_wrong = 0.0;      // the case's pixels outside it, estimated from those
+  double matched = 0.0;          // the estimated share of the case's compared pixels inside it
 
   bool Perfect() const { return unexplained == 0 && broken == 0; }
 };
@@ -135,30 +142,23 @@ std::optional<Fit> RunAltered(Runner& runner, Suite& altered, const CaseSpec& sp
   for (const std::size_t i : checked.wrong) fit.unexplained += error[i] > 0.0f ? 1 : 0;
   for (const std::size_t i : checked.right) fit.broken += error[i] > 0.0f ? 1 : 0;
   // Each sample's share stands for its kind's share of the case.
-  const auto share = [](std::int64_t of, std::size_t n) {
-    return n == 0 ? 0.0 : static_cast<double>(of) / static_cast<double>(n);
-  };
-  const double total = static_cast<double>(checked.wrong_total + checked.right_total);
-  const double outside =
-      share(fit.unexplained, checked.wrong.size()) * static_cast<double>(checked.wrong_total) +
-      share(fit.broken, checked.right.size()) * static_cast<double>(checked.right_total);
-  fit.matched = total > 0.0 ? 1.0 - outside / total : 0.0;
-  return fit;
-}
-
-/// Whether `fit` explains (nearly) every wrong pixel: the case's pixels it leaves or puts outside,
-/// estimated from the checked ones, are at most 1 - kMinExplainedShare of its wrong pixels; and
-/// more of the case is matched than by the reference.
-bool Explains(const Fit& fit, const Checked& checked, double base) {
-  if (checked.wrong.empty()) return false;
   const auto estimate = [](std::int64_t of, std::size_t n, std::int64_t total) {
     return n == 0 ? 0.0
                   : static_cast<double>(of) / static_cast<double>(n) * static_cast<double>(total);
   };
-  const double still_wrong = estimate(fit.unexplained, checked.wrong.size(), checked.wrong_total) +
-                             estimate(fit.broken, checked.right.size(), checked.right_total);
-  return fit.matched > base &&
-         still_wrong <= (1.0 - kMinExplainedShare) * static_cast<double>(checked.wrong_total);
+  fit.still_wrong = estimate(fit.unexplained, checked.wrong.size(), checked.wrong_total) +
+                    estimate(fit.broken, checked.right.size(), checked.right_total);
+  const double total = static_cast<double>(checked.wrong_total + checked.right_total);
+  fit.matched = total > 0.0 ? 1.0 - fit.still_wrong / total : 0.0;
+  return fit;
+}
+
+/// Whether `fit` explains (nearly) every wrong pixel: the case's pixels it leaves or puts outside
+/// are at most 1 - kMinExplainedShare of its wrong pixels; and more of the case is matched than
+/// by the reference.
+bool Explains(const Fit& fit, const Checked& checked, double base) {
+  return !checked.wrong.empty() && fit.matched > base &&
+         fit.still_wrong <= (1.0 - kMinExplainedShare) * static_cast<double>(checked.wrong_total);
 }
 
 /// "(512 checked, 256 of them wrong; the reference itself: 40% of the case's)".
@@ -168,7 +168,12 @@ std::string CheckedNote(const Checked& checked, double base) {
          " of them wrong; the reference itself: " + Percent(base) + " of the case's)";
 }
 
-const FeedbackVariant* VariantOf(std::string_view option);
+const FeedbackVariant* VariantOf(std::string_view option) {
+  for (const FeedbackVariant& variant : kVariants) {
+    if (variant.option == option) return &variant;
+  }
+  return nullptr;
+}
 
 /// The feedback naming `variant`, which matches `fit.matched` of the checked pixels, and the
 /// options `alike` of the alterations no case of the shader tells from it.
@@ -185,13 +190,6 @@ Feedback Named(const FeedbackVariant& variant, const Fit& fit, const Checked& ch
   return {"closest: the reference " + std::string(variant.description) + " matches " +
               Percent(fit.matched) + " of pixels " + CheckedNote(checked, base) + also,
           std::string(variant.option)};
-}
-
-const FeedbackVariant* VariantOf(std::string_view option) {
-  for (const FeedbackVariant& variant : kVariants) {
-    if (variant.option == option) return &variant;
-  }
-  return nullptr;
 }
 
 /// A region describes the wrong pixels when (nearly) all of them lie in it, or (nearly) none, and
@@ -278,10 +276,10 @@ std::string WhereItDiffers(Runner& runner, Suite& altered, const CaseSpec& spec,
   }
   std::string out;
   for (const std::string& where : found) out += (out.empty() ? "" : " and ") + where;
-  return out.empty() ? "" : "; the output is wrong only " + out;
+  return out.empty() ? "" : std::string(kWrongOnly) + out;
 }
 
-/// Clears the runner's pixel mask when it goes, so that the next case is judged whole.
+/// Clears the runner's pixel mask and regions when it goes, so that the next case is judged whole.
 class MaskReset {
  public:
   explicit MaskReset(Runner& runner) : runner_(runner) {}
@@ -307,7 +305,6 @@ double MatchedFraction(const CompareResult& c) {
 
 std::string FeedbackSummary(std::string_view shader,
                             const std::vector<const CaseResult*>& failing) {
-  constexpr std::string_view kWhere = "; the output is wrong only ";
   std::map<std::string, int> said;
   std::vector<std::string> order;  // first seen first, for ties
   for (const CaseResult* result : failing) {
@@ -317,8 +314,8 @@ std::string FeedbackSummary(std::string_view shader,
       finding = "the reference " + std::string(variant->description);
     } else {
       finding = "no single altered term explains it";
-      if (const auto where = result->feedback.find(kWhere); where != std::string::npos) {
-        finding += ", wrong only " + result->feedback.substr(where + kWhere.size());
+      if (const auto where = result->feedback.find(kWrongOnly); where != std::string::npos) {
+        finding += ", wrong only " + result->feedback.substr(where + kWrongOnly.size());
       }
     }
     if (said[finding]++ == 0) order.push_back(finding);
@@ -388,9 +385,9 @@ std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, cons
   // kVariants' order, which stable_sort keeps).
   std::vector<std::pair<const FeedbackVariant*, Fit>> better;
   int tried = 0;  // the variants the shader's formula has the part for
-  const auto conclude = [&](const FeedbackVariant* named) {
-    memory[spec.shader] = {
-        named != nullptr ? std::string(named->option) : std::string(), spec.id, tried, {}};
+  const auto conclude = [&](const FeedbackVariant* named, std::vector<std::string> alike = {}) {
+    memory[spec.shader] = {named != nullptr ? std::string(named->option) : std::string(), spec.id,
+                           tried, std::move(alike)};
   };
   // No variant can match more than every pixel, and ties go to the earlier one: the first that
   // matches all and explains every case is named, with any later one that does too (the cases
@@ -413,8 +410,7 @@ std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, cons
     }
   }
   if (perfect != nullptr) {
-    conclude(perfect);
-    memory[spec.shader].alike = alike;
+    conclude(perfect, alike);
     return Named(*perfect, perfect_fit, checked, base, alike);
   }
   std::stable_sort(better.begin(), better.end(), [](const auto& a, const auto& b) {

@@ -1023,10 +1023,8 @@ TEST(Grade, SigintStopsTheWorkersKeepsTheJournalAndSaysHowToResume) {
 // refutes.
 TEST(Grade, FeedbackNamesTheReversedCutoffNotTheLightVectorItLooksLike) {
   const TempFolder scratch;
-  std::string frag = Slurp(kProject / "shaders" / "spot.frag");
-  const std::string cutoff = "if (spotCos < SpotCosCutoff)";
-  ASSERT_NE(frag.find(cutoff), std::string::npos);
-  frag.replace(frag.find(cutoff), cutoff.size(), "if (spotCos > SpotCosCutoff)");
+  const std::string frag =
+      Replace(Lecture("spot.frag"), "if (spotCos < SpotCosCutoff)", "if (spotCos > SpotCosCutoff)");
   const fs::path reversed = Submission(scratch, "reversed_cutoff", {{"spot.frag", frag}});
   const Graded g = Grade(scratch, {reversed}, "--filter 'spot/*'");
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
@@ -1053,11 +1051,9 @@ TEST(Grade, FeedbackNamesTheReversedCutoffNotTheLightVectorItLooksLike) {
 // not the others; the feedback claims nothing and names the case that refutes it.
 TEST(Grade, FeedbackClaimsNoAlterationAnotherCaseOfTheShaderRefutes) {
   const TempFolder scratch;
-  std::string frag = Slurp(kProject / "shaders" / "point.frag");
-  const std::string diffuse = "float diffuse = max(0.0, dot(Normal, lightDirection));";
-  ASSERT_NE(frag.find(diffuse), std::string::npos);
-  frag.replace(frag.find(diffuse), diffuse.size(),
-               "float diffuse = max(0.0, dot(Normal, -lightDirection));");
+  const std::string frag =
+      Replace(Lecture("point.frag"), "float diffuse = max(0.0, dot(Normal, lightDirection));",
+              "float diffuse = max(0.0, dot(Normal, -lightDirection));");
   const fs::path reversed = Submission(scratch, "reversed_diffuse", {{"point.frag", frag}});
   const Graded g = Grade(scratch, {reversed}, "--filter 'point/*'");
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
@@ -1082,13 +1078,12 @@ TEST(Grade, FeedbackClaimsNoAlterationAnotherCaseOfTheShaderRefutes) {
 // and the workers started.
 TEST(Grade, ProfileSaysWhereTheWorkersTimeWentFeedbackIncluded) {
   const TempFolder scratch;
-  std::string frag = Slurp(kProject / "shaders" / "directional.frag");
-  const std::string clamp = "float diffuse = max(0.0, dot(Normal, LightDirection));";
-  ASSERT_NE(frag.find(clamp), std::string::npos);
-  frag.replace(frag.find(clamp), clamp.size(), "float diffuse = dot(Normal, LightDirection);");
+  const std::string frag =
+      Replace(Lecture("directional.frag"), "float diffuse = max(0.0, dot(Normal, LightDirection));",
+              "float diffuse = dot(Normal, LightDirection);");
   const fs::path unclamped = Submission(scratch, "unclamped", {{"directional.frag", frag}});
-  const fs::path lecture = Submission(
-      scratch, "lecture", {{"directional.frag", Slurp(kProject / "shaders" / "directional.frag")}});
+  const fs::path lecture =
+      Submission(scratch, "lecture", {{"directional.frag", Lecture("directional.frag")}});
   const Graded g = Grade(scratch, {unclamped, lecture}, "--filter 'directional/*' -j 2 --profile");
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
   int with_feedback = 0;
@@ -1123,11 +1118,8 @@ TEST(Grade, ProfileSaysWhereTheWorkersTimeWentFeedbackIncluded) {
 // gradebook's feedback column says the same.
 TEST(Grade, FeedbackSaysWhereTheOutputIsWrongWhenNothingExplainsIt) {
   const TempFolder scratch;
-  const std::string lecture = Slurp(kProject / "shaders" / "directional.frag");
-  const auto edited = [&](const std::string& from, const std::string& to) {
-    std::string frag = lecture;
-    EXPECT_NE(frag.find(from), std::string::npos) << from;
-    return frag.replace(frag.find(from), from.size(), to);
+  const auto edited = [](const std::string& from, const std::string& to) {
+    return Replace(Lecture("directional.frag"), from, to);
   };
   const fs::path leaky =
       Submission(scratch, "leaky",
