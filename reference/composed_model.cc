@@ -4,12 +4,15 @@
 // per-shader models took (tests/reference/composition_identity_test.cc proves it bit for bit).
 #include "reference/composed_model.h"
 
+#include <algorithm>
+#include <cstddef>
 #include <optional>
 #include <utility>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "reference/lanes.h"
 #include "reference/lighting.h"
 #include "reference/lighting_variant.h"
 #include "reference/uniform_reader.h"
@@ -51,38 +54,49 @@ struct ComposedUniforms {
   glm::mat<4, 4, T> clip{};  // gl_Position's transform (the fog's clip coordinate)
 };
 
+/// The uniforms in another scalar type, each converted by `convert` (a double, a glm vector or a
+/// matrix in; the same shape in T out).
+template <typename T, typename Convert>
+ComposedUniforms<T> Converted(const ComposedUniforms<double>& u, Convert convert) {
+  return {
+      .model_view = convert(u.model_view),
+      .fog_model = convert(u.fog_model),
+      .normal_matrix = convert(u.normal_matrix),
+      .light_direction = convert(u.light_direction),
+      .light_position = convert(u.light_position),
+      .light_color = convert(u.light_color),
+      .eye_direction = convert(u.eye_direction),
+      .half_vector = convert(u.half_vector),
+      .ambient = convert(u.ambient),
+      .diffuse_albedo = convert(u.diffuse_albedo),
+      .specular_albedo = convert(u.specular_albedo),
+      .shininess = convert(u.shininess),
+      .strength = convert(u.strength),
+      .constant_attenuation = convert(u.constant_attenuation),
+      .linear_attenuation = convert(u.linear_attenuation),
+      .quadratic_attenuation = convert(u.quadratic_attenuation),
+      .cone_direction = convert(u.cone_direction),
+      .cos_cutoff = convert(u.cos_cutoff),
+      .spot_exponent = convert(u.spot_exponent),
+      .cos_outer = convert(u.cos_outer),
+      .cos_inner = convert(u.cos_inner),
+      .fog_enable = u.fog_enable,
+      .fog_color = convert(u.fog_color),
+      .fog_start = convert(u.fog_start),
+      .fog_end = convert(u.fog_end),
+      .fog_density = convert(u.fog_density),
+      .clip = convert(u.clip),
+  };
+}
+
 /// The uniforms as interval points.
 ComposedUniforms<Interval> AsInterval(const ComposedUniforms<double>& u) {
-  using reference::AsInterval;
-  return {
-      .model_view = AsInterval(u.model_view),
-      .fog_model = AsInterval(u.fog_model),
-      .normal_matrix = AsInterval(u.normal_matrix),
-      .light_direction = AsInterval(u.light_direction),
-      .light_position = AsInterval(u.light_position),
-      .light_color = AsInterval(u.light_color),
-      .eye_direction = AsInterval(u.eye_direction),
-      .half_vector = AsInterval(u.half_vector),
-      .ambient = AsInterval(u.ambient),
-      .diffuse_albedo = AsInterval(u.diffuse_albedo),
-      .specular_albedo = AsInterval(u.specular_albedo),
-      .shininess = AsInterval(u.shininess),
-      .strength = AsInterval(u.strength),
-      .constant_attenuation = AsInterval(u.constant_attenuation),
-      .linear_attenuation = AsInterval(u.linear_attenuation),
-      .quadratic_attenuation = AsInterval(u.quadratic_attenuation),
-      .cone_direction = AsInterval(u.cone_direction),
-      .cos_cutoff = AsInterval(u.cos_cutoff),
-      .spot_exponent = AsInterval(u.spot_exponent),
-      .cos_outer = AsInterval(u.cos_outer),
-      .cos_inner = AsInterval(u.cos_inner),
-      .fog_enable = u.fog_enable,
-      .fog_color = AsInterval(u.fog_color),
-      .fog_start = AsInterval(u.fog_start),
-      .fog_end = AsInterval(u.fog_end),
-      .fog_density = AsInterval(u.fog_density),
-      .clip = AsInterval(u.clip),
-  };
+  return Converted<Interval>(u, [](const auto& x) { return reference::AsInterval(x); });
+}
+
+/// The uniforms in every lane.
+ComposedUniforms<Lanes> AsLanes(const ComposedUniforms<double>& u) {
+  return Converted<Lanes>(u, [](const auto& x) { return reference::AsLanes(x); });
 }
 
 /// Whether a part reads model_view (the eye-space position, or mat3 of it for the normal).
@@ -172,7 +186,7 @@ struct Vectors {
   glm::vec<3, T> eye_source{};
 };
 
-/// Evaluates one composition; T is double or Interval.
+/// Evaluates one composition; T is double, Interval or Lanes (the double value of kLanes pixels).
 template <typename T>
 class Evaluator {
  public:
@@ -540,6 +554,35 @@ class Evaluator {
   bool attenuated_;  // the terms are multiplied by the attenuation
 };
 
+/// The most varyings FragmentLanesKernel takes (the parts write at most 31).
+constexpr std::size_t kMaxLaneVaryings = 64;
+
+/// The fragment stage of `values` on `count` pixels (pixel i's varyings at
+/// `varyings + i * stride`, `varying_count` each) into `out`, kLanes at a time; a last, partial
+/// pass repeats its last pixel in the lanes beyond it. Everything the evaluation calls is inlined
+/// (flatten) into this one function, which GCC compiles twice, for the baseline and for AVX2
+/// (target_clones), and calls the clone the machine runs at load time: the lanes' operations are
+/// then single 256-bit instructions where AVX2 is there, and the binary still runs where not.
+__attribute__((flatten, target_clones("avx2", "default"))) void FragmentLanesKernel(
+    const Evaluator<Lanes>& values, std::size_t varying_count, const double* varyings,
+    std::size_t stride, std::size_t count, glm::dvec4* out) {
+  Lanes in[kMaxLaneVaryings];
+  for (std::size_t first = 0; first < count; first += kLanes) {
+    const std::size_t last = std::min(count, first + kLanes) - 1;
+    for (std::size_t k = 0; k < varying_count; ++k) {
+      double lanes[kLanes];
+      for (std::size_t lane = 0; lane < kLanes; ++lane) {
+        lanes[lane] = varyings[std::min(first + lane, last) * stride + k];
+      }
+      in[k] = Lanes::Load(lanes);
+    }
+    const glm::vec<4, Lanes> colour = values.Fragment(in, nullptr);
+    for (std::size_t lane = 0; first + lane <= last; ++lane) {
+      out[first + lane] = {colour.x[lane], colour.y[lane], colour.z[lane], colour.w[lane]};
+    }
+  }
+}
+
 class ComposedModel final : public ShaderModel {
  public:
   ComposedModel(Composition composition, const glm::dmat4& mvp, const glm::dmat4& projection,
@@ -549,11 +592,13 @@ class ComposedModel final : public ShaderModel {
         projection_(projection),
         uniforms_(uniforms),
         bands_(AsInterval(uniforms)),
+        lanes_(AsLanes(uniforms)),
         layout_(composition_),
         effects_(effects),
         varyings_(static_cast<std::size_t>(layout_.count), composition_.interpolation),
         values_(composition_, uniforms_, layout_, effects_),
-        band_values_(composition_, bands_, layout_, effects_) {}
+        band_values_(composition_, bands_, layout_, effects_),
+        lane_values_(composition_, lanes_, layout_, effects_) {}
 
   std::string_view name() const override { return composition_.name; }
 
@@ -567,6 +612,15 @@ class ComposedModel final : public ShaderModel {
 
   glm::dvec4 Fragment(const double* varyings) const override {
     return values_.Fragment(varyings, nullptr);
+  }
+
+  void FragmentLanes(const double* varyings, std::size_t stride, std::size_t count,
+                     glm::dvec4* out) const override {
+    if (varyings_.size() > kMaxLaneVaryings) {
+      ShaderModel::FragmentLanes(varyings, stride, count, out);
+      return;
+    }
+    FragmentLanesKernel(lane_values_, varyings_.size(), varyings, stride, count, out);
   }
 
   void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
@@ -583,11 +637,13 @@ class ComposedModel final : public ShaderModel {
   glm::dmat4 projection_;
   ComposedUniforms<double> uniforms_;
   ComposedUniforms<Interval> bands_;  // the same uniforms as interval points
+  ComposedUniforms<Lanes> lanes_;     // and in every lane
   VaryingLayout layout_;
   EffectSet effects_;  // the terms simulated
   std::vector<Interpolation> varyings_;
   Evaluator<double> values_;  // on the members above
   Evaluator<Interval> band_values_;
+  Evaluator<Lanes> lane_values_;
 };
 
 /// Reads the uniforms the composition names.

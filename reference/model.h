@@ -1,6 +1,7 @@
 // The reference's view of a shader: its vertex and fragment stages as C++ in double, no GL.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -63,6 +64,15 @@ class ShaderModel {
 
   /// The fragment stage on interpolated varyings; returns the RGBA written to the colour buffer.
   virtual glm::dvec4 Fragment(const double* varyings) const = 0;
+
+  /// Fragment() of `count` pixels, pixel i's varyings at `varyings + i * stride`, into `out[i]`:
+  /// the same doubles, bit for bit, whatever the model computes at once. This one calls
+  /// Fragment() per pixel; the composed models evaluate reference/lanes.h's kLanes pixels per
+  /// pass. Regions are not marked (Regions() is per pixel).
+  virtual void FragmentLanes(const double* varyings, std::size_t stride, std::size_t count,
+                             glm::dvec4* out) const {
+    for (std::size_t i = 0; i < count; ++i) out[i] = Fragment(varyings + i * stride);
+  }
 
   /// The vertex stage in intervals: the same formula, with each varying bounding every value a
   /// conforming GPU may compute (GLSL 4.60 section 4.7.1) from the same float inputs.

@@ -51,13 +51,13 @@ void CheapCheckQueue::Flush() {
   if (image_.bands.empty()) {
     for (const Job& job : jobs_) {
       image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.x, job.y);
-      StoreRegions(job.pixel);
+      StoreRegions(job.pixel, fragments_.varyings().data());
     }
   } else if (actual_ == nullptr) {
     for (const Job& job : jobs_) {
       if (!OnGrid(job)) continue;
       image_.rgba[job.pixel] = fragments_.Shade(job.triangle, job.x, job.y);
-      StoreRegions(job.pixel);
+      StoreRegions(job.pixel, fragments_.varyings().data());
       StoreBand(job.pixel);
     }
   } else {
@@ -66,56 +66,63 @@ void CheapCheckQueue::Flush() {
   jobs_.clear();
 }
 
-// The run's pixels: values first; a pixel of a triangle whose whole band decides everything
-// (TriangleDecided) is cleared from its value if it can be, without its boxes; the other pixels
-// get their boxes, and those in such triangles go to the corners, the rest to Settle.
+// The run's pixels: values first, all at once (FragmentStage::ValuesAt); a pixel of a triangle
+// whose whole band decides everything (TriangleDecided) is cleared from its value if it can be,
+// without its boxes; the other pixels get their boxes, and those in such triangles go to the
+// corners, the rest to Settle.
 inline void CheapCheckQueue::FlushChecked() {
   const std::size_t count = fragments_.varying_count();
   const std::size_t n = jobs_.size();
   box_lo_.resize(n * count);
   box_hi_.resize(n * count);
   centres_.resize(n * count);
+  values_.resize(n);
   pending_.clear();
+  corner_jobs_.clear();
   directions_ready_ = false;
   bool ordinary = true;  // every box of the pending jobs bounded, defined and free of NaN
   locations_.resize(n);
-  std::size_t located = 0;  // jobs before it are located (in their triangle, the current one)
-  for (std::size_t j = 0; j < n; ++j) {
-    const Job& job = jobs_[j];
-    if (j == located) {
-      // The jobs of job j's triangle from j on, located first (their divisions overlap).
-      do {
-        fragments_.LocateInto(job.triangle, jobs_[located].x, jobs_[located].y,
-                              locations_[located]);
-        ++located;
-      } while (located < n && jobs_[located].triangle == job.triangle);
+  // A triangle's jobs located first (their divisions overlap), interpolated, and their values
+  // computed at once, then each one judged.
+  for (std::size_t first = 0; first < n;) {
+    const std::size_t triangle = jobs_[first].triangle;
+    std::size_t last = first;
+    do {
+      fragments_.LocateInto(triangle, jobs_[last].x, jobs_[last].y, locations_[last]);
+      fragments_.InterpolateAt(locations_[last], centres_.data() + last * count);
+      ++last;
+    } while (last < n && jobs_[last].triangle == triangle);
+    fragments_.ValuesAt(centres_.data() + first * count, last - first, values_.data() + first);
+    const bool decided = fragments_.TriangleDecided();
+    for (std::size_t j = first; j < last; ++j) {
+      const Job& job = jobs_[j];
+      const std::size_t pixel = job.pixel;
+      const glm::dvec4& value = values_[j];
+      image_.rgba[pixel] = value;
+      StoreRegions(pixel, centres_.data() + j * count);
+      const bool sampled = Sampled(job);
+      const bool in_decided = !sampled && decided;
+      if (in_decided && WithinHull(actual_ + pixel * 4, value, value)) {
+        MarkCleared(j);
+        continue;
+      }
+      fragments_.Use(locations_[j]);
+      if (sampled) {
+        StoreBand(pixel);
+        continue;
+      }
+      const bool boxes_ordinary =
+          fragments_.ShadeRawBoxes(box_lo_.data() + j * count, box_hi_.data() + j * count);
+      if (in_decided) {
+        corner_jobs_.push_back(j);
+        continue;
+      }
+      ordinary = ordinary && boxes_ordinary;
+      pending_.push_back(j);
     }
-    const std::size_t pixel = job.pixel;
-    fragments_.Use(locations_[j]);
-    const glm::dvec4 value = fragments_.ShadeLocated();
-    image_.rgba[pixel] = value;
-    StoreRegions(pixel);
-    const bool sampled = Sampled(job);
-    const bool in_decided = !sampled && fragments_.TriangleDecided();
-    if (in_decided && WithinHull(actual_ + pixel * 4, value, value)) {
-      MarkCleared(j);
-      continue;
-    }
-    if (sampled) {
-      StoreBand(pixel);
-      continue;
-    }
-    const bool boxes_ordinary =
-        fragments_.ShadeRawBoxes(box_lo_.data() + j * count, box_hi_.data() + j * count);
-    std::copy(fragments_.varyings().begin(), fragments_.varyings().end(),
-              centres_.begin() + static_cast<std::ptrdiff_t>(j * count));
-    if (in_decided) {
-      if (!CornersClear(j, count)) ComputeBand(j);
-      continue;
-    }
-    ordinary = ordinary && boxes_ordinary;
-    pending_.push_back(j);
+    first = last;
   }
+  ClearCorners(count);
   if (pending_.empty()) return;
   if (ordinary) {
     Settle(0, pending_.size(), count);
@@ -191,9 +198,9 @@ inline void CheapCheckQueue::StoreBand(std::size_t pixel) {
   image_.bands[pixel] = band;
 }
 
-// The Region bits of `pixel`, just shaded, when the draw records them.
-inline void CheapCheckQueue::StoreRegions(std::size_t pixel) {
-  if (!image_.regions.empty()) image_.regions[pixel] = fragments_.RegionsOfShaded();
+// The Region bits of `pixel`, shaded at `varyings`, when the draw records them.
+inline void CheapCheckQueue::StoreRegions(std::size_t pixel, const double* varyings) {
+  if (!image_.regions.empty()) image_.regions[pixel] = fragments_.RegionsAt(varyings);
 }
 
 // Whether job's pixel is shaded at all (DrawState::band_grid).
@@ -256,6 +263,85 @@ inline void CheapCheckQueue::FindDirections(std::size_t j, std::size_t count) {
   Directions(j, count);
   directions_ready_ = true;
   directions_found_ = true;
+}
+
+// CornersClear for each of corner_jobs_, in order, the corners of several jobs computed at once
+// (FragmentStage::ValuesAt): each job's first corner with the directions the jobs before it
+// leave, and the second where the first does not clear it. A job whose corners fail with
+// directions kept from an earlier run finds them afresh (CornersClear), which the jobs after it
+// then use: their corners are computed again. Jobs not cleared get their bands.
+inline void CheapCheckQueue::ClearCorners(std::size_t count) {
+  std::size_t next = 0;
+  while (next < corner_jobs_.size()) {
+    if (!directions_found_) FindDirections(corner_jobs_[next], count);
+    const bool fresh = directions_ready_;  // else kept from an earlier run
+    const std::size_t batch = corner_jobs_.size() - next;
+    const std::size_t* jobs = corner_jobs_.data() + next;
+    // Each job's first corner: toward the GPU's colour.
+    corner_points_.resize(batch * count);
+    toward_.resize(batch);
+    for (std::size_t b = 0; b < batch; ++b) {
+      const std::size_t pixel = jobs_[jobs[b]].pixel;
+      const float* gpu = actual_ + pixel * 4;
+      const glm::dvec4& value = image_.rgba[pixel];
+      toward_[b] = !((gpu[0] - value.r) + (gpu[1] - value.g) + (gpu[2] - value.b) < 0);
+      CornerPoint(jobs[b], count, toward_[b], corner_points_.data() + b * count);
+    }
+    firsts_.resize(batch);
+    fragments_.ValuesAt(corner_points_.data(), batch, firsts_.data());
+    // The second corners of the jobs the first does not clear.
+    seconds_of_.clear();
+    for (std::size_t b = 0; b < batch; ++b) {
+      const std::size_t pixel = jobs_[jobs[b]].pixel;
+      const glm::dvec4& value = image_.rgba[pixel];
+      if (WithinHull(actual_ + pixel * 4, glm::min(value, firsts_[b]),
+                     glm::max(value, firsts_[b]))) {
+        continue;
+      }
+      CornerPoint(jobs[b], count, !toward_[b], corner_points_.data() + seconds_of_.size() * count);
+      seconds_of_.push_back(b);
+    }
+    seconds_.resize(seconds_of_.size());
+    fragments_.ValuesAt(corner_points_.data(), seconds_of_.size(), seconds_.data());
+    std::size_t second = 0;
+    for (std::size_t b = 0; b < batch; ++b) {
+      const std::size_t j = jobs[b];
+      ++next;
+      if (second < seconds_of_.size() && seconds_of_[second] == b) {
+        const std::size_t pixel = jobs_[j].pixel;
+        const glm::dvec4& value = image_.rgba[pixel];
+        const glm::dvec4& first = firsts_[b];
+        const glm::dvec4& other = seconds_[second++];
+        if (!WithinHull(actual_ + pixel * 4, glm::min(glm::min(value, first), other),
+                        glm::max(glm::max(value, first), other))) {
+          if (fresh) {
+            ComputeBand(j);
+            continue;
+          }
+          // Stale directions: found afresh at this job, and the later jobs' corners with them.
+          FindDirections(j, count);
+          if (!CornersHold(j, count, actual_ + pixel * 4, value)) {
+            ComputeBand(j);
+          } else {
+            MarkCleared(j);
+          }
+          break;
+        }
+      }
+      MarkCleared(j);
+    }
+  }
+}
+
+// Job j's corner toward the higher colour along direction_ (`high`), or the lower, into `out`.
+inline void CheapCheckQueue::CornerPoint(std::size_t j, std::size_t count, bool high,
+                                         double* out) const {
+  const double* lo = box_lo_.data() + j * count;
+  const double* hi = box_hi_.data() + j * count;
+  for (std::size_t k = 0; k < count; ++k) {
+    const bool up = direction_[k] >= 0;
+    out[k] = up == high ? hi[k] : lo[k];
+  }
 }
 
 // Whether the GPU's colour `gpu` at job j, of value `value`, lies in the floats around the value

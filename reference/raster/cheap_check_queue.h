@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -72,10 +73,12 @@ class CheapCheckQueue {
   void ComputeBand(std::size_t j);
   void StoreBand(std::size_t pixel);
   bool OnGrid(const Job& job) const;
-  void StoreRegions(std::size_t pixel);
+  void StoreRegions(std::size_t pixel, const double* varyings);
   bool Sampled(const Job& job) const;
   void Directions(std::size_t j, std::size_t count);
   bool CornersClear(std::size_t j, std::size_t count);
+  void ClearCorners(std::size_t count);
+  void CornerPoint(std::size_t j, std::size_t count, bool high, double* out) const;
   void FindDirections(std::size_t j, std::size_t count);
   bool CornersHold(std::size_t j, std::size_t count, const float* gpu, const glm::dvec4& value);
 
@@ -88,6 +91,7 @@ class CheapCheckQueue {
   std::vector<FragmentStage::Location> locations_;  // per job, FlushChecked's
   std::vector<double> box_lo_, box_hi_;        // the unrounded boxes, kRun x varyings
   std::vector<double> centres_;                // the interpolated varyings, kRun x varyings
+  std::vector<glm::dvec4> values_;             // the values there, per job
   std::vector<double> joined_lo_, joined_hi_;  // the run's boxes joined
   std::vector<std::size_t> pending_;           // the jobs Settle takes
   std::vector<Interval> joined_;               // and rounded
@@ -95,6 +99,11 @@ class CheapCheckQueue {
   bool directions_ready_ = false;  // direction_ was found in the current run
   bool directions_found_ = false;  // direction_ was found in this draw
   std::vector<double> corner_, high_, low_;
+  std::vector<std::size_t> corner_jobs_;  // jobs in decided triangles for ClearCorners, in order
+  std::vector<double> corner_points_;     // ClearCorners' corners, per job in the batch
+  std::vector<std::uint8_t> toward_;      // per job in the batch: its first corner is the high one
+  std::vector<glm::dvec4> firsts_, seconds_;  // the values there
+  std::vector<std::size_t> seconds_of_;       // the jobs in the batch given a second corner
   std::vector<BranchBand> branches_;  // StoreBand's, reused
 };
 

@@ -99,6 +99,13 @@ class FragmentStage {
     centre_y_ = location.centre_y;
   }
 
+  /// The varyings interpolated at `location`, found in the current triangle, into `out`
+  /// (varying_count() values; varyings() is left as it was).
+  void InterpolateAt(const Location& location, double* out) const {
+    Interpolate(triangle_, location.barycentric, location.perspective, modes_, vertex_varyings_,
+                out);
+  }
+
   /// The colour at the current pixel (of the last Locate or Use).
   glm::dvec4 ShadeLocated() {
     Interpolate(triangle_, barycentric_, perspective_, modes_, vertex_varyings_,
@@ -106,8 +113,14 @@ class FragmentStage {
     return model_.Fragment(fragment_varyings_.data());
   }
 
-  /// The Region bits of the pixel just shaded (ShaderModel::Regions on its varyings).
-  std::uint8_t RegionsOfShaded() const { return model_.Regions(fragment_varyings_.data()); }
+  /// The Region bits at interpolated varyings `varyings`.
+  std::uint8_t RegionsAt(const double* varyings) const { return model_.Regions(varyings); }
+
+  /// ValueAt of `count` points, point i at `varyings + i * varying_count()`, into `out`
+  /// (ShaderModel::FragmentLanes: the same doubles, several pixels per pass).
+  void ValuesAt(const double* varyings, std::size_t count, glm::dvec4* out) const {
+    model_.FragmentLanes(varyings, modes_.size(), count, out);
+  }
 
   /// Scalar varying components per fragment.
   std::size_t varying_count() const { return modes_.size(); }
