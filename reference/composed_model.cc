@@ -566,15 +566,17 @@ constexpr std::size_t kMaxLaneVaryings = 64;
 __attribute__((flatten, target_clones("avx2", "default"))) void FragmentLanesKernel(
     const Evaluator<Lanes>& values, std::size_t varying_count, const double* varyings,
     std::size_t stride, std::size_t count, glm::dvec4* out) {
+  static_assert(kLanes == 4);
   Lanes in[kMaxLaneVaryings];
   for (std::size_t first = 0; first < count; first += kLanes) {
     const std::size_t last = std::min(count, first + kLanes) - 1;
+    const double* pixel[kLanes];
+    for (std::size_t lane = 0; lane < kLanes; ++lane) {
+      pixel[lane] = varyings + std::min(first + lane, last) * stride;
+    }
+    // Built in registers: four scalar stores read back as one vector would stall each load.
     for (std::size_t k = 0; k < varying_count; ++k) {
-      double lanes[kLanes];
-      for (std::size_t lane = 0; lane < kLanes; ++lane) {
-        lanes[lane] = varyings[std::min(first + lane, last) * stride + k];
-      }
-      in[k] = Lanes::Load(lanes);
+      in[k] = Lanes(LaneDoubles{pixel[0][k], pixel[1][k], pixel[2][k], pixel[3][k]});
     }
     const glm::vec<4, Lanes> colour = values.Fragment(in, nullptr);
     for (std::size_t lane = 0; first + lane <= last; ++lane) {

@@ -40,11 +40,6 @@ class Lanes {
   Lanes(double x) : v_{x, x, x, x} {}  // NOLINT(google-explicit-constructor)
   explicit Lanes(LaneDoubles v) : v_(v) {}
 
-  /// The lanes of `values[0..kLanes)`.
-  static Lanes Load(const double* values) {
-    return Lanes(LaneDoubles{values[0], values[1], values[2], values[3]});
-  }
-
   double operator[](std::size_t lane) const { return v_[lane]; }
   const LaneDoubles& v() const { return v_; }
 
@@ -93,8 +88,13 @@ Lanes EachLane(const Lanes& a, F f) {
   return Lanes(LaneDoubles{f(a[0]), f(a[1]), f(a[2]), f(a[3])});
 }
 
+/// sqrt per lane: SSE2's sqrtpd on each half, correctly rounded as std::sqrt is (IEEE), without
+/// a call per lane (a call spills every vector register the evaluation holds).
 inline Lanes sqrt(const Lanes& a) {
-  return EachLane(a, [](double x) { return std::sqrt(x); });
+  using Half = double __attribute__((vector_size(2 * sizeof(double))));
+  const Half low = __builtin_ia32_sqrtpd(Half{a[0], a[1]});
+  const Half high = __builtin_ia32_sqrtpd(Half{a[2], a[3]});
+  return Lanes(LaneDoubles{low[0], low[1], high[0], high[1]});
 }
 
 inline Lanes exp(const Lanes& a) {

@@ -77,21 +77,25 @@ inline void CheapCheckQueue::FlushChecked() {
   box_hi_.resize(n * count);
   centres_.resize(n * count);
   values_.resize(n);
+  xs_.resize(n);
+  ys_.resize(n);
   pending_.clear();
   corner_jobs_.clear();
   directions_ready_ = false;
   bool ordinary = true;  // every box of the pending jobs bounded, defined and free of NaN
   locations_.resize(n);
-  // A triangle's jobs located first (their divisions overlap), interpolated, and their values
-  // computed at once, then each one judged.
+  // A triangle's jobs located and interpolated, and their values computed, several at once,
+  // then each one judged.
   for (std::size_t first = 0; first < n;) {
     const std::size_t triangle = jobs_[first].triangle;
     std::size_t last = first;
     do {
-      fragments_.LocateInto(triangle, jobs_[last].x, jobs_[last].y, locations_[last]);
-      fragments_.InterpolateAt(locations_[last], centres_.data() + last * count);
+      xs_[last - first] = jobs_[last].x;
+      ys_[last - first] = jobs_[last].y;
       ++last;
     } while (last < n && jobs_[last].triangle == triangle);
+    fragments_.LocateAll(triangle, xs_.data(), ys_.data(), last - first, locations_.data() + first,
+                         centres_.data() + first * count);
     fragments_.ValuesAt(centres_.data() + first * count, last - first, values_.data() + first);
     const bool decided = fragments_.TriangleDecided();
     for (std::size_t j = first; j < last; ++j) {

@@ -92,6 +92,7 @@ class CheapCheckQueue {
   std::vector<double> box_lo_, box_hi_;        // the unrounded boxes, kRun x varyings
   std::vector<double> centres_;                // the interpolated varyings, kRun x varyings
   std::vector<glm::dvec4> values_;             // the values there, per job
+  std::vector<int> xs_, ys_;                   // a triangle's jobs' pixels, for LocateAll
   std::vector<double> joined_lo_, joined_hi_;  // the run's boxes joined
   std::vector<std::size_t> pending_;           // the jobs Settle takes
   std::vector<Interval> joined_;               // and rounded

@@ -4,11 +4,95 @@
 #include <cmath>
 #include <limits>
 
+#include "reference/lanes.h"
+
 namespace shadecheck::reference::raster {
 
 // The helpers used only in this file are defined `inline`, as they were when the class
 // body held them: the compiler then weighs inlining them into their callers as it did
 // before (without it the cheap check cost a few percent more).
+
+namespace {
+
+// FragmentStage::LocateAll's arithmetic, Covers, PerspectiveWeights and Interpolate in lanes
+// (the same operations in the same order; every pixel is known to be covered, so no edge is
+// tested). Flattened and cloned for AVX2 as FragmentLanesKernel is (reference/composed_model.cc).
+__attribute__((flatten, target_clones("avx2", "default"))) void LocateKernel(
+    const Triangle& triangle, const std::vector<Interpolation>& modes,
+    const double* vertex_varyings, const int* xs, const int* ys, std::size_t n,
+    FragmentStage::Location* out, double* varyings) {
+  static_assert(kLanes == 4);
+  const std::size_t count = modes.size();
+  const double* at[3];
+  for (int i = 0; i < 3; ++i) at[i] = vertex_varyings + triangle.vertex[i] * count;
+  const double* provoking = vertex_varyings + triangle.provoking * count;
+  for (std::size_t first = 0; first < n; first += kLanes) {
+    const std::size_t lanes = std::min(kLanes, n - first);
+    std::size_t pixel[kLanes];
+    for (std::size_t lane = 0; lane < kLanes; ++lane)
+      pixel[lane] = first + std::min(lane, lanes - 1);
+    const Lanes x(LaneDoubles{static_cast<double>(xs[pixel[0]]), static_cast<double>(xs[pixel[1]]),
+                              static_cast<double>(xs[pixel[2]]),
+                              static_cast<double>(xs[pixel[3]])});
+    const Lanes y(LaneDoubles{static_cast<double>(ys[pixel[0]]), static_cast<double>(ys[pixel[1]]),
+                              static_cast<double>(ys[pixel[2]]),
+                              static_cast<double>(ys[pixel[3]])});
+    const Lanes centre_x = x + Lanes(kPixelCentre);
+    const Lanes centre_y = y + Lanes(kPixelCentre);
+    Lanes e[3], barycentric[3], perspective[3];
+    for (int i = 0; i < 3; ++i) {
+      const Edge& edge = triangle.edge[i];
+      e[i] = Lanes(edge.sign) * (Lanes(edge.dx) * (centre_y - Lanes(edge.origin_y)) -
+                                 Lanes(edge.dy) * (centre_x - Lanes(edge.origin_x)));
+    }
+    const Lanes sum = e[0] + e[1] + e[2];
+    for (int i = 0; i < 3; ++i) barycentric[i] = e[i] / sum;
+    for (int i = 0; i < 3; ++i) perspective[i] = barycentric[i] * Lanes(triangle.inverse_w[i]);
+    const Lanes perspective_sum = perspective[0] + perspective[1] + perspective[2];
+    for (int i = 0; i < 3; ++i) perspective[i] = perspective[i] / perspective_sum;
+    for (std::size_t lane = 0; lane < lanes; ++lane) {
+      FragmentStage::Location& location = out[first + lane];
+      for (std::size_t i = 0; i < 3; ++i) {
+        location.barycentric[i] = barycentric[i][lane];
+        location.perspective[i] = perspective[i][lane];
+        location.edges[i] = e[i][lane];
+      }
+      location.centre_x = centre_x[lane];
+      location.centre_y = centre_y[lane];
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+      Lanes value;
+      switch (modes[k]) {
+        case Interpolation::kSmooth:
+          value = perspective[0] * Lanes(at[0][k]) + perspective[1] * Lanes(at[1][k]) +
+                  perspective[2] * Lanes(at[2][k]);
+          break;
+        case Interpolation::kNoPerspective:
+          value = barycentric[0] * Lanes(at[0][k]) + barycentric[1] * Lanes(at[1][k]) +
+                  barycentric[2] * Lanes(at[2][k]);
+          break;
+        case Interpolation::kFlat:
+          value = Lanes(provoking[k]);
+          break;
+      }
+      for (std::size_t lane = 0; lane < lanes; ++lane) {
+        varyings[(first + lane) * count + k] = value[lane];
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void FragmentStage::LocateAll(std::size_t t, const int* x, const int* y, std::size_t n,
+                              Location* out, double* varyings) {
+  if (t != set_up_) {
+    SetUpTriangle(window_, mesh_.indices[3 * t], mesh_.indices[3 * t + 1], mesh_.indices[3 * t + 2],
+                  provoking_first_, triangle_);
+    set_up_ = t;
+  }
+  LocateKernel(triangle_, modes_, vertex_varyings_.data(), x, y, n, out, varyings);
+}
 
 PixelBand FragmentStage::ShadeBand(std::vector<BranchBand>& branches) {
   return BandWithBranches(ShadeBoxes().data(), branches);

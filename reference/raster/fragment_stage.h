@@ -74,20 +74,12 @@ class FragmentStage {
     double centre_y;
   };
 
-  /// Sets triangle `t` up (if it is not the current one) and puts where the centre of pixel
-  /// (x, y), which it covers, lies in it into `out`. Locating several pixels of one triangle
-  /// first and shading them after (Use, ShadeLocated) lets their divisions overlap.
-  void LocateInto(std::size_t t, int x, int y, Location& out) {
-    if (t != set_up_) {
-      SetUpTriangle(window_, mesh_.indices[3 * t], mesh_.indices[3 * t + 1],
-                    mesh_.indices[3 * t + 2], provoking_first_, triangle_);
-      set_up_ = t;
-    }
-    out.centre_x = static_cast<double>(x) + kPixelCentre;
-    out.centre_y = static_cast<double>(y) + kPixelCentre;
-    Covers(triangle_, out.centre_x, out.centre_y, out.barycentric, out.edges);
-    out.perspective = PerspectiveWeights(triangle_, out.barycentric);
-  }
+  /// Sets triangle `t` up (if it is not the current one) and puts where the centres of the `n`
+  /// pixels (x[i], y[i]) it covers lie in it into `out[i]` (what Locate finds, for Use), and
+  /// their interpolated varyings into `varyings + i * varying_count()`: Locate's and
+  /// ShadeLocated's doubles, reference/lanes.h's kLanes pixels per pass.
+  void LocateAll(std::size_t t, const int* x, const int* y, std::size_t n, Location* out,
+                 double* varyings);
 
   /// Makes `location`, which LocateInto found in the current triangle, the current pixel, as
   /// Locate would.
@@ -97,13 +89,6 @@ class FragmentStage {
     centre_edges_ = location.edges;
     centre_x_ = location.centre_x;
     centre_y_ = location.centre_y;
-  }
-
-  /// The varyings interpolated at `location`, found in the current triangle, into `out`
-  /// (varying_count() values; varyings() is left as it was).
-  void InterpolateAt(const Location& location, double* out) const {
-    Interpolate(triangle_, location.barycentric, location.perspective, modes_, vertex_varyings_,
-                out);
   }
 
   /// The colour at the current pixel (of the last Locate or Use).
