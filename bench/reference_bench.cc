@@ -17,6 +17,9 @@
 //                                against a stand-in GPU image: the double value as a float moved
 //                                by -2 to +2 float ULPs per channel (a fixed pattern; the
 //                                counter `cleared` is the share of pixels the check cleared)
+//   BM_Reference_CheckedPerPixel/MODEL  the same with the model's fragment values (value and
+//                                corners) one pixel at a time, as before reference/lanes.h: the
+//                                old path against the new
 // all over the whole image, with time per image pixel as the counter `time/px`; and the
 // effect ladder BM_Reference_{Double,Interval}/effects/N_STEP, the same scene simulating more
 // effects step by step (ambient, + diffuse, + specular, + attenuation, + spot cone; fog alone and
@@ -158,20 +161,48 @@ reference::DrawState StateFor(const Scene& scene, bool bands, bool exact_interpo
           .exact_interpolation = exact_interpolation};
 }
 
-/// Draws `setup` with `draw` once per iteration into `image`, which is kept across repetitions
-/// (drawn once before timing, so its pages and band storage exist; a redraw overwrites the same
-/// pixels). False, the benchmark skipped with the error, if the first draw fails.
+/// `model` with its fragment stage evaluated one pixel at a time: ShaderModel's own
+/// FragmentLanes, a loop over Fragment, instead of the composed model's lanes (what every pixel
+/// cost before them; BM_Reference_CheckedPerPixel).
+class OnePixelAtATime final : public reference::ShaderModel {
+ public:
+  explicit OnePixelAtATime(const reference::ShaderModel& model) : model_(model) {}
+  std::string_view name() const override { return model_.name(); }
+  const std::vector<reference::Interpolation>& varyings() const override {
+    return model_.varyings();
+  }
+  glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
+    return model_.Vertex(in, varyings_out);
+  }
+  glm::dvec4 Fragment(const double* varyings) const override { return model_.Fragment(varyings); }
+  void VertexBand(const shadecheck::Vertex& in, reference::Interval* varyings_out) const override {
+    model_.VertexBand(in, varyings_out);
+  }
+  reference::IntervalVec4 FragmentBand(const reference::Interval* varyings,
+                                       reference::SelectLog* log) const override {
+    return model_.FragmentBand(varyings, log);
+  }
+
+ private:
+  const reference::ShaderModel& model_;
+};
+
+/// Draws `setup` (with `model` instead of its own, if given) with `draw` once per iteration into
+/// `image`, which is kept across repetitions (drawn once before timing, so its pages and band
+/// storage exist; a redraw overwrites the same pixels). False, the benchmark skipped with the
+/// error, if the first draw fails.
 bool TimeDraws(benchmark::State& state, const ModelSetup& setup, const reference::DrawState& draw,
-               reference::ReferenceImage* image) {
+               reference::ReferenceImage* image, const reference::ShaderModel* model = nullptr) {
+  const reference::ShaderModel& drawn_model = model != nullptr ? *model : *setup.model;
   if (image->rgba.empty()) {
     *image = ClearedFor(setup.scene);
-    if (auto drawn = reference::Draw(*setup.model, setup.mesh, *image, draw); !drawn) {
+    if (auto drawn = reference::Draw(drawn_model, setup.mesh, *image, draw); !drawn) {
       state.SkipWithError(drawn.error().message.c_str());
       return false;
     }
   }
   for (auto _ : state) {
-    auto drawn = reference::Draw(*setup.model, setup.mesh, *image, draw);
+    auto drawn = reference::Draw(drawn_model, setup.mesh, *image, draw);
     benchmark::DoNotOptimize(drawn);
     benchmark::ClobberMemory();
   }
@@ -214,12 +245,14 @@ Result<std::vector<float>> StandInImage(const ModelSetup& setup) {
 }
 
 /// BM_Reference with the cheap check: bands on, `actual` the stand-in GPU image; the counter
-/// `cleared` is the share of shaded pixels the check cleared.
+/// `cleared` is the share of shaded pixels the check cleared. With `per_pixel`, the fragment
+/// values one pixel at a time (OnePixelAtATime).
 void BM_Checked(benchmark::State& state, const ModelSetup* setup, const std::vector<float>* actual,
-                reference::ReferenceImage* image) {
+                reference::ReferenceImage* image, bool per_pixel) {
   reference::DrawState draw = StateFor(setup->scene, true);
   draw.actual = actual;
-  if (!TimeDraws(state, *setup, draw, image)) return;
+  const OnePixelAtATime one_at_a_time(*setup->model);
+  if (!TimeDraws(state, *setup, draw, image, per_pixel ? &one_at_a_time : nullptr)) return;
   std::size_t cleared = 0;
   for (const reference::PixelBand& band : image->bands) cleared += band.cleared ? 1 : 0;
   const double pixels = static_cast<double>(state.iterations()) * kImagePixels;
@@ -345,6 +378,9 @@ std::string IntervalName(std::string_view model) {
 std::string CheckedName(std::string_view model) {
   return "BM_Reference_Checked/" + std::string(model);
 }
+std::string PerPixelName(std::string_view model) {
+  return "BM_Reference_CheckedPerPixel/" + std::string(model);
+}
 
 void PrintTable(std::span<const ModelSetup> setups, const MedianCollector& times) {
   std::size_t repetitions = 0;
@@ -363,7 +399,9 @@ void PrintTable(std::span<const ModelSetup> setups, const MedianCollector& times
   std::printf(
       "Times: wall clock per whole-image Draw, median of %zu repetitions; interval = "
       "Draw with bands (double value + band); checked = Draw with bands and the cheap check "
-      "against a stand-in GPU image (BM_Reference_Checked).\n",
+      "against a stand-in GPU image (BM_Reference_Checked); per-pixel = the same with the "
+      "fragment values one pixel at a time (BM_Reference_CheckedPerPixel), lanes = per-pixel / "
+      "checked.\n",
       repetitions);
   std::printf(
       "Band width: hi - lo over covered pixels' 4 channels, undefined pixels skipped; ULPs "
@@ -371,10 +409,10 @@ void PrintTable(std::span<const ModelSetup> setups, const MedianCollector& times
   std::printf(
       "arith: the median and p99 in ULPs without the varyings' interpolation and position "
       "error (DrawState::exact_interpolation), the arithmetic's share alone.\n\n");
-  std::printf("%-12s %10s %12s %7s %11s %12s %12s %10s %10s %10s %10s %8s %6s %6s %6s\n", "model",
-              "double ms", "interval ms", "ratio", "checked ms", "band median", "band p99",
-              "ulp median", "ulp p99", "arith med", "arith p99", "covered", "undef", "ambig",
-              "unbnd");
+  std::printf("%-12s %10s %12s %7s %11s %12s %8s %12s %12s %10s %10s %10s %10s %8s %6s %6s %6s\n",
+              "model", "double ms", "interval ms", "ratio", "checked ms", "per-pixel ms", "lanes",
+              "band median", "band p99", "ulp median", "ulp p99", "arith med", "arith p99",
+              "covered", "undef", "ambig", "unbnd");
   for (const ModelSetup& setup : setups) {
     const auto double_ms = times.Median(DoubleName(setup.name));
     const auto interval_ms = times.Median(IntervalName(setup.name));
@@ -386,20 +424,29 @@ void PrintTable(std::span<const ModelSetup> setups, const MedianCollector& times
       continue;
     }
     const auto checked_ms = times.Median(CheckedName(setup.name));
+    const auto per_pixel_ms = times.Median(PerPixelName(setup.name));
     char double_text[32] = "-", interval_text[32] = "-", ratio_text[32] = "-";
-    char checked_text[32] = "-";
+    char checked_text[32] = "-", per_pixel_text[32] = "-", lanes_text[32] = "-";
     if (checked_ms) std::snprintf(checked_text, sizeof checked_text, "%.2f", checked_ms->first);
+    if (per_pixel_ms) {
+      std::snprintf(per_pixel_text, sizeof per_pixel_text, "%.2f", per_pixel_ms->first);
+    }
+    if (checked_ms && per_pixel_ms) {
+      std::snprintf(lanes_text, sizeof lanes_text, "%.2fx",
+                    per_pixel_ms->first / checked_ms->first);
+    }
     if (double_ms) std::snprintf(double_text, sizeof double_text, "%.2f", double_ms->first);
     if (interval_ms) std::snprintf(interval_text, sizeof interval_text, "%.2f", interval_ms->first);
     if (double_ms && interval_ms) {
       std::snprintf(ratio_text, sizeof ratio_text, "%.1f", interval_ms->first / double_ms->first);
     }
     std::printf(
-        "%-12s %10s %12s %7s %11s %12.3g %12.3g %10.3g %10.3g %10.3g %10.3g %8zu %6zu %6zu "
-        "%6zu\n",
-        setup.name.c_str(), double_text, interval_text, ratio_text, checked_text, stats->median,
-        stats->p99, stats->median_ulps, stats->p99_ulps, arithmetic->median_ulps,
-        arithmetic->p99_ulps, stats->covered, stats->undefined, stats->ambiguous, stats->unbounded);
+        "%-12s %10s %12s %7s %11s %12s %8s %12.3g %12.3g %10.3g %10.3g %10.3g %10.3g %8zu %6zu "
+        "%6zu %6zu\n",
+        setup.name.c_str(), double_text, interval_text, ratio_text, checked_text, per_pixel_text,
+        lanes_text, stats->median, stats->p99, stats->median_ulps, stats->p99_ulps,
+        arithmetic->median_ulps, arithmetic->p99_ulps, stats->covered, stats->undefined,
+        stats->ambiguous, stats->unbounded);
   }
   std::printf(
       "\n(covered: pixels of %d fully covered; undef: undefined pixels skipped; ambig: "
@@ -494,7 +541,7 @@ int main(int argc, char** argv) {
     actual.push_back(std::move(*image));
   }
   // One image per benchmark, kept across its repetitions.
-  std::vector<shadecheck::reference::ReferenceImage> images(2 * setups.size() + model_count);
+  std::vector<shadecheck::reference::ReferenceImage> images(2 * setups.size() + 2 * model_count);
   for (std::size_t i = 0; i < setups.size(); ++i) {
     benchmark::RegisterBenchmark(DoubleName(setups[i].name).c_str(), BM_Reference, &setups[i],
                                  false, &images[2 * i])
@@ -504,7 +551,10 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond);
     if (i < model_count) {
       benchmark::RegisterBenchmark(CheckedName(setups[i].name).c_str(), BM_Checked, &setups[i],
-                                   &actual[i], &images[2 * setups.size() + i])
+                                   &actual[i], &images[2 * setups.size() + i], false)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(PerPixelName(setups[i].name).c_str(), BM_Checked, &setups[i],
+                                   &actual[i], &images[2 * setups.size() + model_count + i], true)
           ->Unit(benchmark::kMillisecond);
     }
   }
