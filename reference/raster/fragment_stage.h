@@ -81,7 +81,7 @@ class FragmentStage {
   void LocateAll(std::size_t t, const int* x, const int* y, std::size_t n, Location* out,
                  double* varyings);
 
-  /// Makes `location`, which LocateInto found in the current triangle, the current pixel, as
+  /// Makes `location`, which LocateAll found in the current triangle, the current pixel, as
   /// Locate would.
   void Use(const Location& location) {
     barycentric_ = location.barycentric;
