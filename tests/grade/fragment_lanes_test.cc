@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -14,7 +13,6 @@
 #include <gtest/gtest.h>
 
 #include "harness/cases/case_file.h"
-#include "harness/compile/stage_file.h"
 #include "harness/grade/feedback.h"
 #include "harness/runner/case_reference.h"
 #include "reference/lanes.h"
@@ -114,23 +112,14 @@ TEST(FragmentLanes, EveryCaseAndVariantGivesFragmentsDoublesBitForBit) {
   ASSERT_TRUE(bindings) << bindings.error().message;
   auto cases = LoadCases(kProject / "cases", *bindings);
   ASSERT_TRUE(cases) << cases.error().message;
-  std::map<std::string, CompiledProgram> programs;
   std::mt19937 random(2026);
   int models = 0, variants = 0;
   for (const CaseSpec& spec : *cases) {
     if (spec.golden) continue;
     SCOPED_TRACE(spec.id);
     const ShaderBinding& binding = bindings->at(spec.shader);
-    auto program = programs.find(spec.shader);
-    if (program == programs.end()) {
-      auto vertex = ReadStage((binding.folder / binding.vertex_file).string());
-      ASSERT_TRUE(vertex) << vertex.error().message;
-      auto fragment = ReadStage((binding.folder / binding.fragment_file).string());
-      ASSERT_TRUE(fragment) << fragment.error().message;
-      auto compiled = testing::TheCompiler().Compile(*vertex, *fragment);
-      ASSERT_TRUE(compiled) << compiled.error().message;
-      program = programs.emplace(spec.shader, *std::move(compiled)).first;
-    }
+    auto program = testing::BindingProgram(binding);
+    ASSERT_TRUE(program) << program.error().message;
     std::vector<std::string> options = {""};
     for (const FeedbackVariant& variant : FeedbackVariants()) {
       options.emplace_back(variant.option);
@@ -138,7 +127,7 @@ TEST(FragmentLanes, EveryCaseAndVariantGivesFragmentsDoublesBitForBit) {
     for (const std::string& option : options) {
       CaseSpec altered = spec;
       if (!option.empty()) altered.reference_options[option] = "true";
-      auto built = BuildCaseReference(binding, program->second.interface, altered);
+      auto built = BuildCaseReference(binding, (*program)->interface, altered);
       if (!built) {
         // A variant the composition has no part for; the case itself must build.
         ASSERT_FALSE(option.empty()) << built.error().message;

@@ -5,13 +5,11 @@
 // these as input, so every verdict is the same too.
 #include <cstring>
 #include <filesystem>
-#include <map>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "harness/cases/case_file.h"
-#include "harness/compile/stage_file.h"
 #include "harness/runner/case_reference.h"
 #include "reference/composition.h"
 #include "reference/rasterizer.h"
@@ -80,24 +78,15 @@ TEST(CompositionIdentity, EveryLectureCaseDrawsTheSameBitsAsTheRetiredCppModels)
   ASSERT_TRUE(cases) << cases.error().message;
   ASSERT_GE(cases->size(), 300U);
 
-  std::map<std::string, CompiledProgram> programs;
   int compared = 0;
   for (const CaseSpec& spec : *cases) {
     SCOPED_TRACE(spec.id);
     if (spec.golden) continue;
     const ShaderBinding& binding = bindings->at(spec.shader);
     ASSERT_TRUE(binding.model);
-    auto program = programs.find(spec.shader);
-    if (program == programs.end()) {
-      auto vertex = ReadStage((binding.folder / binding.vertex_file).string());
-      ASSERT_TRUE(vertex) << vertex.error().message;
-      auto fragment = ReadStage((binding.folder / binding.fragment_file).string());
-      ASSERT_TRUE(fragment) << fragment.error().message;
-      auto compiled = testing::TheCompiler().Compile(*vertex, *fragment);
-      ASSERT_TRUE(compiled) << compiled.error().message;
-      program = programs.emplace(spec.shader, *std::move(compiled)).first;
-    }
-    auto composed = BuildCaseReference(binding, program->second.interface, spec);
+    auto program = testing::BindingProgram(binding);
+    ASSERT_TRUE(program) << program.error().message;
+    auto composed = BuildCaseReference(binding, (*program)->interface, spec);
     ASSERT_TRUE(composed) << composed.error().message;
     // The C++ model of the same name on the same uniforms, options and effects.
     reference::ModelOptions options;

@@ -12,7 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include "harness/cases/binding.h"
 #include "harness/compile/compiler.h"
+#include "harness/compile/stage_file.h"
 #include "harness/render/renderer.h"
 
 namespace shadecheck::testing {
@@ -21,6 +23,20 @@ namespace shadecheck::testing {
 inline const Compiler& TheCompiler() {
   static const Compiler compiler;
   return compiler;
+}
+
+/// `binding`'s own stages (its vertex and fragment files) compiled by TheCompiler, once per
+/// binding file in the binary; fails with the read or compile error.
+inline Result<const CompiledProgram*> BindingProgram(const ShaderBinding& binding) {
+  static auto* programs = new std::map<std::string, CompiledProgram, std::less<>>();
+  if (auto found = programs->find(binding.path); found != programs->end()) return &found->second;
+  auto vertex = ReadStage((binding.folder / binding.vertex_file).string());
+  if (!vertex) return std::unexpected(vertex.error());
+  auto fragment = ReadStage((binding.folder / binding.fragment_file).string());
+  if (!fragment) return std::unexpected(fragment.error());
+  auto compiled = TheCompiler().Compile(*vertex, *fragment);
+  if (!compiled) return std::unexpected(compiled.error());
+  return &programs->emplace(binding.path, *std::move(compiled)).first->second;
 }
 
 /// The binary's renderer called `name`, or nullptr with the reason in `why` if it cannot be
