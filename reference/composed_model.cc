@@ -94,9 +94,19 @@ ComposedUniforms<Interval> AsInterval(const ComposedUniforms<double>& u) {
   return Converted<Interval>(u, [](const auto& x) { return reference::AsInterval(x); });
 }
 
+/// A uniform's value (a double, a vector or a matrix) in every lane.
+template <typename V>
+auto InEveryLane(const V& value) {
+  if constexpr (std::is_same_v<V, double>) {
+    return Lanes(value);
+  } else {
+    return EachComponent<Lanes>(value, [](double x) { return Lanes(x); });
+  }
+}
+
 /// The uniforms in every lane.
 ComposedUniforms<Lanes> AsLanes(const ComposedUniforms<double>& u) {
-  return Converted<Lanes>(u, [](const auto& x) { return reference::AsLanes(x); });
+  return Converted<Lanes>(u, [](const auto& x) { return InEveryLane(x); });
 }
 
 /// Whether a part reads model_view (the eye-space position, or mat3 of it for the normal).

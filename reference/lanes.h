@@ -15,8 +15,6 @@
 #include <cstddef>
 #include <cstdint>
 
-#include <glm/glm.hpp>
-
 #include "reference/interval.h"
 
 namespace shadecheck::reference {
@@ -105,23 +103,5 @@ inline Lanes pow(const Lanes& base, const Lanes& exponent) {
   return Lanes(LaneDoubles{std::pow(base[0], exponent[0]), std::pow(base[1], exponent[1]),
                            std::pow(base[2], exponent[2]), std::pow(base[3], exponent[3])});
 }
-
-/// `v` in every lane.
-template <glm::length_t L>
-glm::vec<L, Lanes> AsLanes(const glm::vec<L, double>& v) {
-  glm::vec<L, Lanes> out;
-  for (glm::length_t i = 0; i < L; ++i) out[i] = Lanes(v[i]);
-  return out;
-}
-
-/// `m` in every lane.
-template <glm::length_t C, glm::length_t R>
-glm::mat<C, R, Lanes> AsLanes(const glm::mat<C, R, double>& m) {
-  glm::mat<C, R, Lanes> out;
-  for (glm::length_t i = 0; i < C; ++i) out[i] = AsLanes(m[i]);
-  return out;
-}
-
-inline Lanes AsLanes(double value) { return Lanes(value); }
 
 }  // namespace shadecheck::reference

@@ -46,23 +46,35 @@ T Select(bool condition, const T& if_true, const T& if_false, SelectLog* /*log*/
 // The GPU receives uniforms and vertex attributes as floats, exactly: each becomes an
 // Interval::Exact point (a double that is not a float is enclosed by the floats either side).
 
+/// `v` in the scalar type T, `convert` (double to T) applied to each component.
+template <typename T, glm::length_t L, typename U, typename Convert>
+glm::vec<L, T> EachComponent(const glm::vec<L, U>& v, Convert convert) {
+  glm::vec<L, T> out;
+  for (glm::length_t i = 0; i < L; ++i) out[i] = convert(static_cast<double>(v[i]));
+  return out;
+}
+
+/// `m` in the scalar type T, `convert` applied to each element.
+template <typename T, glm::length_t C, glm::length_t R, typename Convert>
+glm::mat<C, R, T> EachComponent(const glm::mat<C, R, double>& m, Convert convert) {
+  glm::mat<C, R, T> out;
+  for (glm::length_t i = 0; i < C; ++i) out[i] = EachComponent<T>(m[i], convert);
+  return out;
+}
+
 /// `value` as an interval point.
 inline Interval AsInterval(double value) { return Interval::Exact(value); }
 
 /// `v` per component as interval points.
 template <glm::length_t L, typename U>
 glm::vec<L, Interval> AsInterval(const glm::vec<L, U>& v) {
-  glm::vec<L, Interval> out;
-  for (glm::length_t i = 0; i < L; ++i) out[i] = Interval::Exact(static_cast<double>(v[i]));
-  return out;
+  return EachComponent<Interval>(v, [](double x) { return Interval::Exact(x); });
 }
 
 /// `m` per element as interval points.
 template <glm::length_t C, glm::length_t R>
 glm::mat<C, R, Interval> AsInterval(const glm::mat<C, R, double>& m) {
-  glm::mat<C, R, Interval> out;
-  for (glm::length_t i = 0; i < C; ++i) out[i] = AsInterval(m[i]);
-  return out;
+  return EachComponent<Interval>(m, [](double x) { return Interval::Exact(x); });
 }
 
 // ---- Matrix times vector ------------------------------------------------------------------------
