@@ -573,9 +573,10 @@ constexpr std::size_t kMaxLaneVaryings = 64;
 /// (flatten) into this one function, which GCC compiles twice, for the baseline and for AVX2
 /// (target_clones), and calls the clone the machine runs at load time: the lanes' operations are
 /// then single 256-bit instructions where AVX2 is there, and the binary still runs where not.
-__attribute__((flatten, target_clones("avx2", "default"))) void FragmentLanesKernel(
-    const Evaluator<Lanes>& values, std::size_t varying_count, const double* varyings,
-    std::size_t stride, std::size_t count, glm::dvec4* out) {
+SHADECHECK_LANES_KERNEL void FragmentLanesKernel(const Evaluator<Lanes>& values,
+                                                 std::size_t varying_count, const double* varyings,
+                                                 std::size_t stride, std::size_t count,
+                                                 glm::dvec4* out) {
   static_assert(kLanes == 4);
   Lanes in[kMaxLaneVaryings];
   for (std::size_t first = 0; first < count; first += kLanes) {

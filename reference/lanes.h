@@ -1,14 +1,14 @@
 // Four doubles evaluated at once: the scalar type the composed evaluator takes to shade four
 // pixels in one pass (ShaderModel::FragmentLanes). Every operation gives each lane exactly the
-// double the scalar evaluation gives (a NaN as a NaN: IEEE leaves its sign and payload open,
-// and where both operands are NaN the compiler's operand order picks which comes out): +, -, *, /
-// and the comparisons are IEEE per lane, min and max keep std::min's and std::max's choice (NaN
-// included), and sqrt, pow and exp call the same libm functions lane by lane (glibc's pow and exp
-// are not correctly rounded; a vector approximation would change the value's last bits, which the
-// reports print). The vector is GCC's own vector type, so one source compiles for any x86-64 level:
-// 2 x 128-bit operations on the baseline, one 256-bit operation where the caller is compiled for
-// AVX2 (FragmentLanes' kernel is cloned for it, reference/composed_model.cc). No multiply-add is
-// ever fused: the project is not compiled with -mfma, and GCC fuses nothing it was not asked to.
+// double the scalar evaluation gives (a NaN as a NaN: IEEE leaves its sign and payload open, and
+// where both operands are NaN the compiler's operand order picks which comes out): +, -, *, /,
+// sqrt and the comparisons are IEEE operations per lane, min and max keep std::min's and
+// std::max's choice (NaN and signed zeros included), and pow and exp call glibc lane by lane
+// (they are not correctly rounded: a vector approximation would change the value's last bits,
+// which the reports print). The vector is GCC's own vector type, so one source compiles for any
+// x86-64 level: 2 x 128-bit operations on the baseline, one 256-bit operation where the caller is
+// compiled for AVX2 (the kernels are cloned for it: SHADECHECK_LANES_KERNEL). No multiply-add is
+// fused: reference/ is compiled with -ffp-contract=off.
 #pragma once
 
 #include <cmath>
@@ -21,6 +21,15 @@ namespace shadecheck::reference {
 
 /// Pixels a Lanes value holds.
 inline constexpr std::size_t kLanes = 4;
+
+/// The attributes of a function that evaluates lanes: everything it calls inlined into it
+/// (flatten), and on x86-64 cloned for AVX2 beside the baseline, the loader choosing the clone
+/// the machine runs (target_clones). Elsewhere GCC's vectors take the target's own registers.
+#if defined(__x86_64__)
+#define SHADECHECK_LANES_KERNEL __attribute__((flatten, target_clones("avx2", "default")))
+#else
+#define SHADECHECK_LANES_KERNEL __attribute__((flatten))
+#endif
 
 using LaneDoubles = double __attribute__((vector_size(kLanes * sizeof(double))));
 using LaneBits = std::int64_t __attribute__((vector_size(kLanes * sizeof(double))));
@@ -89,10 +98,14 @@ Lanes EachLane(const Lanes& a, F f) {
 /// sqrt per lane: SSE2's sqrtpd on each half, correctly rounded as std::sqrt is (IEEE), without
 /// a call per lane (a call spills every vector register the evaluation holds).
 inline Lanes sqrt(const Lanes& a) {
+#if defined(__SSE2__)
   using Half = double __attribute__((vector_size(2 * sizeof(double))));
   const Half low = __builtin_ia32_sqrtpd(Half{a[0], a[1]});
   const Half high = __builtin_ia32_sqrtpd(Half{a[2], a[3]});
   return Lanes(LaneDoubles{low[0], low[1], high[0], high[1]});
+#else
+  return EachLane(a, [](double x) { return std::sqrt(x); });
+#endif
 }
 
 inline Lanes exp(const Lanes& a) {

@@ -17,10 +17,11 @@ namespace {
 // FragmentStage::LocateAll's arithmetic, Covers, PerspectiveWeights and Interpolate in lanes
 // (the same operations in the same order; every pixel is known to be covered, so no edge is
 // tested). Flattened and cloned for AVX2 as FragmentLanesKernel is (reference/composed_model.cc).
-__attribute__((flatten, target_clones("avx2", "default"))) void LocateKernel(
-    const Triangle& triangle, const std::vector<Interpolation>& modes,
-    const double* vertex_varyings, const int* xs, const int* ys, std::size_t n,
-    FragmentStage::Location* out, double* varyings) {
+SHADECHECK_LANES_KERNEL void LocateKernel(const Triangle& triangle,
+                                          const std::vector<Interpolation>& modes,
+                                          const double* vertex_varyings, const int* xs,
+                                          const int* ys, std::size_t n,
+                                          FragmentStage::Location* out, double* varyings) {
   static_assert(kLanes == 4);
   const std::size_t count = modes.size();
   const double* at[3];
