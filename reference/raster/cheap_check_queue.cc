@@ -44,6 +44,12 @@ inline bool WithinHull(const float* gpu, const glm::dvec4& low, const glm::dvec4
   return true;
 }
 
+// Whether a pixel's corners are tried the higher one first: where the GPU's colour (the sum of
+// R, G and B) is not below the value's (Directions ranks the corners by that sum).
+inline bool HighCornerFirst(const float* gpu, const glm::dvec4& value) {
+  return !((gpu[0] - value.r) + (gpu[1] - value.g) + (gpu[2] - value.b) < 0);
+}
+
 }  // namespace
 
 void CheapCheckQueue::Flush() {
@@ -66,10 +72,11 @@ void CheapCheckQueue::Flush() {
   jobs_.clear();
 }
 
-// The run's pixels: values first, all at once (FragmentStage::ValuesAt); a pixel of a triangle
-// whose whole band decides everything (TriangleDecided) is cleared from its value if it can be,
-// without its boxes; the other pixels get their boxes, and those in such triangles go to the
-// corners, the rest to Settle.
+// The run's pixels, a triangle's at a time: located, interpolated and valued several at once
+// (FragmentStage::LocateAll, ValuesAt); a pixel of a triangle whose whole band decides
+// everything (TriangleDecided) is cleared from its value if it can be, without its boxes; the
+// other pixels get their boxes, and those in such triangles go to the corners (ClearCorners,
+// after the whole run), the rest to Settle.
 inline void CheapCheckQueue::FlushChecked() {
   const std::size_t count = fragments_.varying_count();
   const std::size_t n = jobs_.size();
@@ -286,9 +293,7 @@ inline void CheapCheckQueue::ClearCorners(std::size_t count) {
     toward_.resize(batch);
     for (std::size_t b = 0; b < batch; ++b) {
       const std::size_t pixel = jobs_[jobs[b]].pixel;
-      const float* gpu = actual_ + pixel * 4;
-      const glm::dvec4& value = image_.rgba[pixel];
-      toward_[b] = !((gpu[0] - value.r) + (gpu[1] - value.g) + (gpu[2] - value.b) < 0);
+      toward_[b] = HighCornerFirst(actual_ + pixel * 4, image_.rgba[pixel]);
       CornerPoint(jobs[b], count, toward_[b], corner_points_.data() + b * count);
     }
     firsts_.resize(batch);
@@ -352,17 +357,12 @@ inline void CheapCheckQueue::CornerPoint(std::size_t j, std::size_t count, bool 
 // and the corners of its boxes that direction_ gives, the one toward the GPU's colour first.
 inline bool CheapCheckQueue::CornersHold(std::size_t j, std::size_t count, const float* gpu,
                                          const glm::dvec4& value) {
-  const double* lo = box_lo_.data() + j * count;
-  const double* hi = box_hi_.data() + j * count;
   high_.resize(count);
   low_.resize(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    const bool up = direction_[k] >= 0;
-    high_[k] = up ? hi[k] : lo[k];
-    low_[k] = up ? lo[k] : hi[k];
-  }
+  CornerPoint(j, count, true, high_.data());
+  CornerPoint(j, count, false, low_.data());
   // Often the corner toward the GPU's colour alone holds every channel.
-  const bool below = (gpu[0] - value.r) + (gpu[1] - value.g) + (gpu[2] - value.b) < 0;
+  const bool below = !HighCornerFirst(gpu, value);
   const glm::dvec4 first = fragments_.ValueAt(below ? low_.data() : high_.data());
   if (WithinHull(gpu, glm::min(value, first), glm::max(value, first))) return true;
   const glm::dvec4 second = fragments_.ValueAt(below ? high_.data() : low_.data());

@@ -14,9 +14,10 @@ namespace shadecheck::reference::raster {
 
 namespace {
 
-// FragmentStage::LocateAll's arithmetic, Covers, PerspectiveWeights and Interpolate in lanes
-// (the same operations in the same order; every pixel is known to be covered, so no edge is
-// tested). Flattened and cloned for AVX2 as FragmentLanesKernel is (reference/composed_model.cc).
+// FragmentStage::LocateAll's arithmetic in lanes: Covers' edge functions and barycentrics,
+// PerspectiveWeights and Interpolate, the same templates as Locate's (every pixel is known to be
+// covered, so no edge is tested). Flattened and cloned for AVX2 as FragmentLanesKernel is
+// (reference/composed_model.cc).
 SHADECHECK_LANES_KERNEL void LocateKernel(const Triangle& triangle,
                                           const std::vector<Interpolation>& modes,
                                           const double* vertex_varyings, const int* xs,
@@ -29,28 +30,19 @@ SHADECHECK_LANES_KERNEL void LocateKernel(const Triangle& triangle,
   const double* provoking = vertex_varyings + triangle.provoking * count;
   for (std::size_t first = 0; first < n; first += kLanes) {
     const std::size_t lanes = std::min(kLanes, n - first);
-    std::size_t pixel[kLanes];
-    for (std::size_t lane = 0; lane < kLanes; ++lane)
-      pixel[lane] = first + std::min(lane, lanes - 1);
-    const Lanes x(LaneDoubles{static_cast<double>(xs[pixel[0]]), static_cast<double>(xs[pixel[1]]),
-                              static_cast<double>(xs[pixel[2]]),
-                              static_cast<double>(xs[pixel[3]])});
-    const Lanes y(LaneDoubles{static_cast<double>(ys[pixel[0]]), static_cast<double>(ys[pixel[1]]),
-                              static_cast<double>(ys[pixel[2]]),
-                              static_cast<double>(ys[pixel[3]])});
-    const Lanes centre_x = x + Lanes(kPixelCentre);
-    const Lanes centre_y = y + Lanes(kPixelCentre);
-    Lanes e[3], barycentric[3], perspective[3];
-    for (int i = 0; i < 3; ++i) {
-      const Edge& edge = triangle.edge[i];
-      e[i] = Lanes(edge.sign) * (Lanes(edge.dx) * (centre_y - Lanes(edge.origin_y)) -
-                                 Lanes(edge.dy) * (centre_x - Lanes(edge.origin_x)));
+    double x[kLanes], y[kLanes];
+    for (std::size_t lane = 0; lane < kLanes; ++lane) {
+      const std::size_t pixel = first + std::min(lane, lanes - 1);
+      x[lane] = static_cast<double>(xs[pixel]) + kPixelCentre;
+      y[lane] = static_cast<double>(ys[pixel]) + kPixelCentre;
     }
-    const Lanes sum = e[0] + e[1] + e[2];
-    for (int i = 0; i < 3; ++i) barycentric[i] = e[i] / sum;
-    for (int i = 0; i < 3; ++i) perspective[i] = barycentric[i] * Lanes(triangle.inverse_w[i]);
-    const Lanes perspective_sum = perspective[0] + perspective[1] + perspective[2];
-    for (int i = 0; i < 3; ++i) perspective[i] = perspective[i] / perspective_sum;
+    const Lanes centre_x(LaneDoubles{x[0], x[1], x[2], x[3]});
+    const Lanes centre_y(LaneDoubles{y[0], y[1], y[2], y[3]});
+    const std::array<Lanes, 3> e = {triangle.edge[0](centre_x, centre_y),
+                                    triangle.edge[1](centre_x, centre_y),
+                                    triangle.edge[2](centre_x, centre_y)};
+    const std::array<Lanes, 3> barycentric = BarycentricOf(e);
+    const std::array<Lanes, 3> perspective = PerspectiveWeights(triangle, barycentric);
     for (std::size_t lane = 0; lane < lanes; ++lane) {
       FragmentStage::Location& location = out[first + lane];
       for (std::size_t i = 0; i < 3; ++i) {
@@ -58,24 +50,12 @@ SHADECHECK_LANES_KERNEL void LocateKernel(const Triangle& triangle,
         location.perspective[i] = perspective[i][lane];
         location.edges[i] = e[i][lane];
       }
-      location.centre_x = centre_x[lane];
-      location.centre_y = centre_y[lane];
+      location.centre_x = x[lane];
+      location.centre_y = y[lane];
     }
     for (std::size_t k = 0; k < count; ++k) {
-      Lanes value;
-      switch (modes[k]) {
-        case Interpolation::kSmooth:
-          value = perspective[0] * Lanes(at[0][k]) + perspective[1] * Lanes(at[1][k]) +
-                  perspective[2] * Lanes(at[2][k]);
-          break;
-        case Interpolation::kNoPerspective:
-          value = barycentric[0] * Lanes(at[0][k]) + barycentric[1] * Lanes(at[1][k]) +
-                  barycentric[2] * Lanes(at[2][k]);
-          break;
-        case Interpolation::kFlat:
-          value = Lanes(provoking[k]);
-          break;
-      }
+      const Lanes value = Interpolated(modes[k], barycentric, perspective,
+                                       {at[0][k], at[1][k], at[2][k]}, provoking[k]);
       for (std::size_t lane = 0; lane < lanes; ++lane) {
         varyings[(first + lane) * count + k] = value[lane];
       }

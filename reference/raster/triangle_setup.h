@@ -66,8 +66,10 @@ struct Edge {
   bool inclusive;  // a top or left edge: a sample exactly on it is inside
   double norm1;    // |dx| + |dy|: how fast the edge function can change per pixel of x or y
 
-  double operator()(double x, double y) const {
-    return sign * (dx * (y - origin_y) - dy * (x - origin_x));
+  /// The edge function at (x, y); T is double, or reference/lanes.h's Lanes for several points.
+  template <typename T>
+  T operator()(const T& x, const T& y) const {
+    return T(sign) * (T(dx) * (y - T(origin_y)) - T(dy) * (x - T(origin_x)));
   }
 };
 
@@ -106,6 +108,14 @@ struct Triangle {
 bool SetUpTriangle(const std::vector<WindowVertex>& window, std::uint32_t i0, std::uint32_t i1,
                    std::uint32_t i2, bool provoking_first, Triangle& out);
 
+/// The screen-space barycentric coordinates of a point whose edge-function values are `e`; T as
+/// for Edge.
+template <typename T>
+std::array<T, 3> BarycentricOf(const std::array<T, 3>& e) {
+  const T sum = e[0] + e[1] + e[2];
+  return {e[0] / sum, e[1] / sum, e[2] / sum};
+}
+
 /// Whether the triangle covers window point (x, y) (inside all edges and the depth range); if
 /// so, `barycentric` holds its screen-space barycentric coordinates.
 inline bool Covers(const Triangle& triangle, double x, double y, std::array<double, 3>& barycentric,
@@ -114,8 +124,7 @@ inline bool Covers(const Triangle& triangle, double x, double y, std::array<doub
     e[i] = triangle.edge[i](x, y);
     if (!InsideOf(triangle.edge[i], e[i])) return false;
   }
-  const double sum = e[0] + e[1] + e[2];
-  for (int i = 0; i < 3; ++i) barycentric[i] = e[i] / sum;
+  barycentric = BarycentricOf(e);
   // Clip z in [-w, w] is z_ndc in [-1, 1], and z_ndc is linear in screen space.
   const double z = barycentric[0] * triangle.z_ndc[0] + barycentric[1] * triangle.z_ndc[1] +
                    barycentric[2] * triangle.z_ndc[2];
@@ -137,14 +146,30 @@ inline bool InsideEdges(const Triangle& triangle, double x, double y) {
   return true;
 }
 
-/// The perspective-correct weights of the vertices at screen-space `barycentric`.
-inline std::array<double, 3> PerspectiveWeights(const Triangle& triangle,
-                                                const std::array<double, 3>& barycentric) {
-  std::array<double, 3> perspective;
-  for (int i = 0; i < 3; ++i) perspective[i] = barycentric[i] * triangle.inverse_w[i];
-  const double perspective_sum = perspective[0] + perspective[1] + perspective[2];
-  for (int i = 0; i < 3; ++i) perspective[i] /= perspective_sum;
+/// The perspective-correct weights of the vertices at screen-space `barycentric`; T as for Edge.
+template <typename T>
+std::array<T, 3> PerspectiveWeights(const Triangle& triangle, const std::array<T, 3>& barycentric) {
+  std::array<T, 3> perspective;
+  for (int i = 0; i < 3; ++i) perspective[i] = barycentric[i] * T(triangle.inverse_w[i]);
+  const T perspective_sum = perspective[0] + perspective[1] + perspective[2];
+  for (int i = 0; i < 3; ++i) perspective[i] = perspective[i] / perspective_sum;
   return perspective;
+}
+
+/// One varying interpolated as `mode` says from its values at the triangle's vertices (`a`, in
+/// vertex order) and at its provoking vertex (`flat`); T as for Edge.
+template <typename T>
+T Interpolated(Interpolation mode, const std::array<T, 3>& barycentric,
+               const std::array<T, 3>& perspective, const std::array<double, 3>& a, double flat) {
+  switch (mode) {
+    case Interpolation::kSmooth:
+      return perspective[0] * T(a[0]) + perspective[1] * T(a[1]) + perspective[2] * T(a[2]);
+    case Interpolation::kNoPerspective:
+      return barycentric[0] * T(a[0]) + barycentric[1] * T(a[1]) + barycentric[2] * T(a[2]);
+    case Interpolation::kFlat:
+      break;
+  }
+  return T(flat);
 }
 
 /// Interpolates the varyings at screen-space `barycentric` (perspective-correct weights
@@ -158,17 +183,8 @@ inline void Interpolate(const Triangle& triangle, const std::array<double, 3>& b
   for (int i = 0; i < 3; ++i) at[i] = vertex_varyings.data() + triangle.vertex[i] * count;
   const double* provoking = vertex_varyings.data() + triangle.provoking * count;
   for (std::size_t k = 0; k < count; ++k) {
-    switch (modes[k]) {
-      case Interpolation::kSmooth:
-        out[k] = perspective[0] * at[0][k] + perspective[1] * at[1][k] + perspective[2] * at[2][k];
-        break;
-      case Interpolation::kNoPerspective:
-        out[k] = barycentric[0] * at[0][k] + barycentric[1] * at[1][k] + barycentric[2] * at[2][k];
-        break;
-      case Interpolation::kFlat:
-        out[k] = provoking[k];
-        break;
-    }
+    out[k] = Interpolated(modes[k], barycentric, perspective, {at[0][k], at[1][k], at[2][k]},
+                          provoking[k]);
   }
 }
 
