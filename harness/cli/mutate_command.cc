@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,41 @@ std::string MutantLine(const MutantOutcome& outcome) {
          m.description;
 }
 
+// `mutate --per-case` for one shader: its cases' kills, a line each; the exit code.
+int PrintKillsPerCase(const Suite& suite, const std::string& shader, const Compiler& compiler,
+                      Renderer& renderer) {
+  auto mutants = ShaderMutants(suite, shader);
+  if (!mutants) {
+    std::cerr << "error: " << mutants.error().message << "\n";
+    return kExitBadInput;
+  }
+  const auto kills = KillsPerCase(suite, shader, *mutants, compiler, renderer);
+  if (!kills) {
+    std::cerr << "error: " << kills.error().message << "\n";
+    return kExitBadInput;
+  }
+  std::set<std::string> informational;
+  for (const CaseSpec& spec : suite.cases) {
+    if (spec.informational) informational.insert(spec.id);
+  }
+  int exit_code = kExitPass;
+  std::cout << shader << ": mutants each case fails, of " << mutants->size() << "\n";
+  for (const CaseKills& k : *kills) {
+    char count[16];
+    std::snprintf(count, sizeof count, "%5d", k.killed);
+    std::string line = std::string("  ") + count + "  " + k.id;
+    if (informational.contains(k.id)) {
+      line += "  (informational: points = 0)";
+    } else if (k.killed == 0) {
+      line += "  tests nothing: no mutant fails it";
+      exit_code = kExitFail;
+    }
+    std::cout << line << "\n";
+  }
+  std::cout << std::flush;
+  return exit_code;
+}
+
 }  // namespace
 
 void AddMutateCommand(CLI::App& app, MutateArgs& args) {
@@ -56,6 +92,9 @@ void AddMutateCommand(CLI::App& app, MutateArgs& args) {
       ->add_option("--min-score", args.min_score,
                    "Exit 1 if a shader's score (0..1, killed / scored) is below this")
       ->check(CLI::Range(0.0, 1.0));
+  mutate->add_flag("--per-case", args.per_case,
+                   "Run every case on every mutant and print how many mutants each case fails; "
+                   "exit 1 if a case with points fails none");
   std::string operators = "Operators:";
   for (const auto& op : MutationOperators()) {
     operators += "\n  " + std::string(op->name()) + ": " + std::string(op->summary());
@@ -103,6 +142,10 @@ int RunMutateCommand(const MutateArgs& args) {
   const Compiler compiler;
   int exit_code = kExitPass;
   for (const std::string& shader : shaders) {
+    if (args.per_case) {
+      exit_code = std::max(exit_code, PrintKillsPerCase(suite, shader, compiler, **renderer));
+      continue;
+    }
     const auto result = MutateShader(suite, shader, compiler, **renderer);
     if (!result) {
       std::cerr << "error: " << result.error().message << "\n";

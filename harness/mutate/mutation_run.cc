@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <set>
 #include <system_error>
 
@@ -114,91 +115,147 @@ std::vector<std::string> ShadersWithCases(const Suite& suite) {
   return {shaders.begin(), shaders.end()};
 }
 
+namespace {
+
+// What RunMutants and KillsPerCase share: the original's baseline on the shader's cases and a
+// scratch copy of its stages that each mutant overwrites.
+class MutantBench {
+ public:
+  MutantBench(const Suite& suite, const Compiler& compiler, Renderer& renderer,
+              const HarnessPrecision& precision)
+      : suite_(suite), compiler_(compiler), renderer_(renderer), precision_(precision) {}
+
+  // Steps 1 and 2: the baseline, which every case must pass (or fail as its file expects), and
+  // the scratch copy.
+  Result<void> Prepare(std::string_view shader) {
+    const auto binding_it = suite_.bindings.find(shader);
+    if (binding_it == suite_.bindings.end()) {
+      return Fail("unknown shader '" + std::string(shader) + "'");
+    }
+    binding_ = &binding_it->second;
+    shader_ = std::string(shader);
+    Suite original = suite_;
+    original.cases.clear();
+    for (const CaseSpec& spec : suite_.cases) {
+      if (spec.shader != shader) continue;
+      original.cases.push_back(spec);
+      if (spec.expect_xfail) {
+        // A lecture defect's case, judged as grade judges the lecture's formula: without the
+        // [reference] options that switch it to the intended lighting, expected to pass, so
+        // that a mutant is caught by its output and not only by fixing the defect.
+        original.cases.back().reference_options.clear();
+        original.cases.back().expect_xfail = false;
+      }
+    }
+    if (original.cases.empty()) {
+      return Fail("shader '" + std::string(shader) + "' has no cases");
+    }
+    Runner baseline_runner(compiler_, renderer_);
+    baseline_runner.set_keep_images(true);
+    baseline_runner.set_precision(precision_);
+    baseline_ = baseline_runner.Run(original, nullptr);
+    for (const CaseResult& result : baseline_.cases) {
+      if (result.status != CaseStatus::kPass && result.status != CaseStatus::kXfail) {
+        return Fail(std::string(shader) + ": the original shader does not pass case " + result.id +
+                    " (" + FirstLine(Why(result)) +
+                    "); the mutation check needs cases the shader passes");
+      }
+    }
+    auto stages = ReadStages(suite_, *binding_);
+    if (!stages) return std::unexpected(stages.error());
+    stages_ = std::move(*stages);
+    auto root = scratch_.root();
+    if (!root) return std::unexpected(root.error());
+    vertex_path_ = *root / binding_->vertex_file;
+    fragment_path_ = *root / binding_->fragment_file;
+    // One suite per case, so that a mutant can stop at its first killing case.
+    Suite scratch_suite = original;
+    scratch_suite.cases.clear();
+    scratch_suite.source_folders = {*root};
+    scratch_suite.falls_back_to_binding_folder = false;
+    for (const CaseSpec& spec : original.cases) {
+      single_cases_.push_back(scratch_suite);
+      single_cases_.back().cases.push_back(spec);
+    }
+    return {};
+  }
+
+  std::size_t cases() const { return single_cases_.size(); }
+  const CaseResult& Baseline(std::size_t i) const { return baseline_.cases[i]; }
+
+  // Steps 2 and 3 for `mutant`: its stage written beside the other; false (and the compiler's
+  // first line in `stillborn`) when the compiler rejects it.
+  Result<bool> Load(const Mutant& mutant, std::string& stillborn) {
+    const std::string& expected_file =
+        mutant.stage == Stage::kVertex ? binding_->vertex_file : binding_->fragment_file;
+    if (mutant.file != expected_file) {
+      return Fail("a mutant of " + mutant.file + " is not of shader '" + shader_ + "', whose " +
+                  std::string(StageName(mutant.stage)) + " stage is " + expected_file);
+    }
+    StageSource vertex{vertex_path_.string(), stages_.vertex.text};
+    StageSource fragment{fragment_path_.string(), stages_.fragment.text};
+    (mutant.stage == Stage::kVertex ? vertex : fragment).text = mutant.text;
+    if (auto ok = WriteFile(vertex_path_, vertex.text); !ok) return std::unexpected(ok.error());
+    if (auto ok = WriteFile(fragment_path_, fragment.text); !ok) {
+      return std::unexpected(ok.error());
+    }
+    if (auto compiled = compiler_.Compile(vertex, fragment); !compiled) {
+      stillborn = FirstLine(compiled.error().message);
+      return false;
+    }
+    runner_ = std::make_unique<Runner>(compiler_, renderer_);
+    runner_->set_keep_images(true);
+    runner_->set_precision(precision_);
+    return true;
+  }
+
+  // The loaded mutant on case `i`.
+  CaseResult Run(std::size_t i) {
+    return std::move(runner_->Run(single_cases_[i], nullptr).cases.front());
+  }
+
+ private:
+  const Suite& suite_;
+  const Compiler& compiler_;
+  Renderer& renderer_;
+  const HarnessPrecision& precision_;
+  const ShaderBinding* binding_ = nullptr;
+  std::string shader_;
+  RunResult baseline_;
+  Stages stages_;
+  ScratchFolder scratch_;
+  fs::path vertex_path_;
+  fs::path fragment_path_;
+  std::vector<Suite> single_cases_;
+  std::unique_ptr<Runner> runner_;  // a fresh one per mutant
+};
+
+}  // namespace
+
 Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,
                                   std::span<const Mutant> mutants, const Compiler& compiler,
                                   Renderer& renderer, const MutantCallback& on_mutant,
                                   const HarnessPrecision& precision) {
-  const auto binding_it = suite.bindings.find(shader);
-  if (binding_it == suite.bindings.end()) {
-    return Fail("unknown shader '" + std::string(shader) + "'");
-  }
-  const ShaderBinding& binding = binding_it->second;
-
-  // 1. The baseline: the original on the shader's cases, every image kept.
-  Suite original = suite;
-  original.cases.clear();
-  for (const CaseSpec& spec : suite.cases) {
-    if (spec.shader == shader) original.cases.push_back(spec);
-  }
-  if (original.cases.empty()) {
-    return Fail("shader '" + std::string(shader) + "' has no cases");
-  }
-  Runner baseline_runner(compiler, renderer);
-  baseline_runner.set_keep_images(true);
-  baseline_runner.set_precision(precision);
-  const RunResult baseline = baseline_runner.Run(original, nullptr);
-  for (const CaseResult& result : baseline.cases) {
-    if (result.status != CaseStatus::kPass && result.status != CaseStatus::kXfail) {
-      return Fail(std::string(shader) + ": the original shader does not pass case " + result.id +
-                  " (" + FirstLine(Why(result)) +
-                  "); the mutation check needs cases the shader passes");
-    }
-  }
-
-  // 2. A scratch copy of both stages; each mutant overwrites its own.
-  auto stages = ReadStages(suite, binding);
-  if (!stages) return std::unexpected(stages.error());
-  const ScratchFolder scratch;
-  auto root = scratch.root();
-  if (!root) return std::unexpected(root.error());
-  const fs::path vertex_path = *root / binding.vertex_file;
-  const fs::path fragment_path = *root / binding.fragment_file;
-
-  // One suite per case, so that a mutant stops at its first killing case.
-  std::vector<Suite> single_cases;
-  Suite scratch_suite = original;
-  scratch_suite.cases.clear();
-  scratch_suite.source_folders = {*root};
-  scratch_suite.falls_back_to_binding_folder = false;
-  for (const CaseSpec& spec : original.cases) {
-    single_cases.push_back(scratch_suite);
-    single_cases.back().cases.push_back(spec);
-  }
-
+  MutantBench bench(suite, compiler, renderer, precision);
+  if (auto ok = bench.Prepare(shader); !ok) return std::unexpected(ok.error());
   MutationResult out;
   out.shader = std::string(shader);
-  out.cases = static_cast<int>(original.cases.size());
+  out.cases = static_cast<int>(bench.cases());
   for (const Mutant& mutant : mutants) {
-    const std::string& expected_file =
-        mutant.stage == Stage::kVertex ? binding.vertex_file : binding.fragment_file;
-    if (mutant.file != expected_file) {
-      return Fail("a mutant of " + mutant.file + " is not of shader '" + std::string(shader) +
-                  "', whose " + std::string(StageName(mutant.stage)) + " stage is " +
-                  expected_file);
-    }
-    StageSource vertex{vertex_path.string(), stages->vertex.text};
-    StageSource fragment{fragment_path.string(), stages->fragment.text};
-    (mutant.stage == Stage::kVertex ? vertex : fragment).text = mutant.text;
-    if (auto ok = WriteFile(vertex_path, vertex.text); !ok) return std::unexpected(ok.error());
-    if (auto ok = WriteFile(fragment_path, fragment.text); !ok) return std::unexpected(ok.error());
-
     MutantOutcome outcome;
     outcome.mutant = mutant;
+    auto compiles = bench.Load(mutant, outcome.detail);
+    if (!compiles) return std::unexpected(compiles.error());
     // 3. Stillborn: the compiler rejects it, so no case could ever run it.
-    if (auto compiled = compiler.Compile(vertex, fragment); !compiled) {
+    if (!*compiles) {
       outcome.status = MutantStatus::kStillborn;
-      outcome.detail = FirstLine(compiled.error().message);
     } else {
       // 4. and 5. Killed at the first case whose status differs; else compare the images.
-      Runner runner(compiler, renderer);
-      runner.set_keep_images(true);
-      runner.set_precision(precision);
       bool identical = true;
       outcome.status = MutantStatus::kEquivalent;
-      for (size_t i = 0; i < single_cases.size(); ++i) {
-        const RunResult run = runner.Run(single_cases[i], nullptr);
-        const CaseResult& result = run.cases.front();
-        const CaseResult& before = baseline.cases[i];
+      for (std::size_t i = 0; i < bench.cases(); ++i) {
+        const CaseResult result = bench.Run(i);
+        const CaseResult& before = bench.Baseline(i);
         if (result.status != before.status) {
           outcome.status = MutantStatus::kKilled;
           outcome.case_id = result.id;
@@ -217,10 +274,34 @@ Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,
   return out;
 }
 
-Result<MutationResult> MutateShader(const Suite& suite, std::string_view shader,
-                                    const Compiler& compiler, Renderer& renderer,
-                                    const MutantCallback& on_mutant,
-                                    const HarnessPrecision& precision) {
+Result<std::vector<CaseKills>> KillsPerCase(const Suite& suite, std::string_view shader,
+                                            std::span<const Mutant> mutants,
+                                            const Compiler& compiler, Renderer& renderer,
+                                            int enough, const HarnessPrecision& precision) {
+  MutantBench bench(suite, compiler, renderer, precision);
+  if (auto ok = bench.Prepare(shader); !ok) return std::unexpected(ok.error());
+  std::vector<CaseKills> kills(bench.cases());
+  for (std::size_t i = 0; i < bench.cases(); ++i) kills[i].id = bench.Baseline(i).id;
+  for (const Mutant& mutant : mutants) {
+    const bool wanted = std::any_of(kills.begin(), kills.end(),
+                                    [&](const CaseKills& k) { return k.killed < enough; });
+    if (!wanted) break;
+    std::string stillborn;
+    auto compiles = bench.Load(mutant, stillborn);
+    if (!compiles) return std::unexpected(compiles.error());
+    if (!*compiles) continue;
+    for (std::size_t i = 0; i < bench.cases(); ++i) {
+      if (kills[i].killed >= enough) continue;
+      if (bench.Run(i).status == bench.Baseline(i).status) continue;
+      ++kills[i].killed;
+      if (kills[i].first_killer.empty())
+        kills[i].first_killer = mutant.op + ": " + mutant.description;
+    }
+  }
+  return kills;
+}
+
+Result<std::vector<Mutant>> ShaderMutants(const Suite& suite, std::string_view shader) {
   const auto binding = suite.bindings.find(shader);
   if (binding == suite.bindings.end()) {
     return Fail("unknown shader '" + std::string(shader) + "'");
@@ -234,6 +315,15 @@ Result<MutationResult> MutateShader(const Suite& suite, std::string_view shader,
   if (!fragment_mutants) return std::unexpected(fragment_mutants.error());
   mutants->insert(mutants->end(), std::make_move_iterator(fragment_mutants->begin()),
                   std::make_move_iterator(fragment_mutants->end()));
+  return mutants;
+}
+
+Result<MutationResult> MutateShader(const Suite& suite, std::string_view shader,
+                                    const Compiler& compiler, Renderer& renderer,
+                                    const MutantCallback& on_mutant,
+                                    const HarnessPrecision& precision) {
+  auto mutants = ShaderMutants(suite, shader);
+  if (!mutants) return std::unexpected(mutants.error());
   return RunMutants(suite, shader, *mutants, compiler, renderer, on_mutant, precision);
 }
 

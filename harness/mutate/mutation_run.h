@@ -2,7 +2,8 @@
 //
 // For one shader:
 //   1. Run the original on the shader's cases, keeping every image: the baseline. Each case must
-//      pass (or fail as its file expects); otherwise nothing can be measured.
+//      pass; otherwise nothing can be measured. A lecture defect's case (`xfail`) is judged by
+//      the lecture's formula, as grade judges it: without its [reference] options.
 //   2. Per mutant, write the mutated stage next to a copy of the other in a scratch folder.
 //   3. Compile it; if the compiler rejects it, it is stillborn (no case can run it).
 //   4. Run the cases on a fresh Runner, stopping at the first whose status differs from the
@@ -13,6 +14,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -84,6 +86,27 @@ Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,
                                   std::span<const Mutant> mutants, const Compiler& compiler,
                                   Renderer& renderer, const MutantCallback& on_mutant = nullptr,
                                   const HarnessPrecision& precision = {});
+
+/// How many mutants one case fails (its status differs from the original's).
+struct CaseKills {
+  std::string id;
+  int killed = 0;            // counted up to KillsPerCase's `enough`
+  std::string first_killer;  // "constant-output: line 25: main's body → ...", the first one
+};
+
+/// Runs each of `mutants` on every case of `shader` (as RunMutants, without stopping at a kill)
+/// and counts, per case in suite order, the mutants it fails; a case is left alone once it has
+/// failed `enough` of them. A case with points that fails none tests nothing
+/// (docs/grading.md, guarantee 3). Fails as RunMutants does.
+Result<std::vector<CaseKills>> KillsPerCase(const Suite& suite, std::string_view shader,
+                                            std::span<const Mutant> mutants,
+                                            const Compiler& compiler, Renderer& renderer,
+                                            int enough = std::numeric_limits<int>::max(),
+                                            const HarnessPrecision& precision = {});
+
+/// Every mutant of `shader`'s two stages (vertex first; see MutateStage), from the sources
+/// FindSource gives.
+Result<std::vector<Mutant>> ShaderMutants(const Suite& suite, std::string_view shader);
 
 /// Every mutant of `shader`'s two stages (vertex first; see MutateStage), run by RunMutants.
 Result<MutationResult> MutateShader(const Suite& suite, std::string_view shader,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -425,6 +426,87 @@ class SwapComponent final : public MutationOperator {
   }
 };
 
+// The colours a case with points must not accept (docs/grading.md, guarantee 3): GLSL source of
+// each, written to the stage's colour output in place of everything main computes.
+constexpr std::string_view kConstantColours[] = {
+    "vec4(0.0, 0.0, 0.0, 1.0)",  // black
+    "vec4(1.0)",                 // white
+    "vec4(0.5)",                 // grey, its alpha 0.5 too
+};
+
+class ConstantOutput final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "constant-output"; }
+  std::string_view summary() const override {
+    return "main's body -> the colour output = black | white | grey | the vertex colour "
+           "(fragment stages)";
+  }
+  bool AppliesTo(Stage stage) const override { return stage == Stage::kFragment; }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    std::string_view output;  // the first global `out vec4`
+    std::string_view colour;  // the first global `in vec4` named like a colour
+    int main_name = -1;       // the token `main` of main's definition
+    int open = -1;            // its body's braces
+    int close = -1;
+    int depth = 0;
+    const int count = static_cast<int>(s.tokens.size());
+    for (int i = 0; i < count && close < 0; ++i) {
+      const Token& token = s.tokens[i];
+      if (token.text == "{") ++depth;
+      if (token.text == "}") {
+        --depth;
+        if (depth == 0 && open >= 0) close = i;
+      }
+      if (depth != 0 || token.kind != TokenKind::kIdentifier || i + 2 >= count) continue;
+      const Token& type = s.tokens[i + 1];
+      const Token& name = s.tokens[i + 2];
+      const bool vec4_named = type.text == "vec4" && name.kind == TokenKind::kIdentifier;
+      if (token.text == "out" && vec4_named && output.empty()) output = name.text;
+      if (token.text == "in" && vec4_named && colour.empty() && LikeColour(name.text)) {
+        colour = name.text;
+      }
+      if (token.text == "void" && type.text == "main" && name.text == "(") {
+        for (int j = i + 3; j < count; ++j) {
+          if (s.tokens[j].text == "{") {
+            open = j;
+            main_name = i + 1;
+            depth = 1;
+            i = j;
+            break;
+          }
+          if (s.tokens[j].text == ";") break;  // a prototype, not the definition
+        }
+      }
+    }
+    if (output.empty() || close < 0) return;
+    std::vector<std::string_view> values(std::begin(kConstantColours), std::end(kConstantColours));
+    if (!colour.empty()) values.push_back(colour);
+    const int body = s.tokens[open].end();
+    const std::string as_written = Collapse(s.text.substr(body, s.tokens[close].offset - body));
+    for (const std::string_view value : values) {
+      const std::string write = std::string(output) + " = " + std::string(value) + ";";
+      if (write == as_written) continue;  // the stage writes just that already (smooth's)
+      Edit edit;
+      edit.offset = body;
+      edit.length = s.tokens[close].offset - body;
+      edit.replacement = "\n    " + write + "\n";
+      edit.site = s.tokens[main_name].offset;
+      edit.before = "main's body";
+      edit.after = write;
+      edits.push_back(std::move(edit));
+    }
+  }
+
+ private:
+  // "Color", "vertex_colour", "fragColor": an input that carries the vertex colour.
+  static bool LikeColour(std::string_view name) {
+    std::string lower(name);
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return lower.find("color") != std::string::npos || lower.find("colour") != std::string::npos;
+  }
+};
+
 }  // namespace
 
 const std::vector<std::unique_ptr<MutationOperator>>& MutationOperators() {
@@ -439,6 +521,7 @@ const std::vector<std::unique_ptr<MutationOperator>>& MutationOperators() {
     all.push_back(std::make_unique<RemoveNormalize>());
     all.push_back(std::make_unique<RemoveClamp>());
     all.push_back(std::make_unique<SwapComponent>());
+    all.push_back(std::make_unique<ConstantOutput>());
     return all;
   }();
   return operators;
@@ -472,6 +555,7 @@ Result<std::vector<Mutant>> MutateStage(Stage stage, std::string_view file, std:
         std::find(operators.begin(), operators.end(), all[i]->name()) == operators.end()) {
       continue;
     }
+    if (!all[i]->AppliesTo(stage)) continue;
     std::vector<Edit> edits;
     all[i]->Generate(*syntax, edits);
     for (Edit& edit : edits) candidates.push_back({std::move(edit), i});

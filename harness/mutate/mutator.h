@@ -64,6 +64,8 @@ class MutationOperator {
   virtual std::string_view summary() const = 0;
   /// Appends one edit per site in `syntax`, in source order.
   virtual void Generate(const StageSyntax& syntax, std::vector<Edit>& edits) const = 0;
+  /// Whether it rewrites a stage of this kind (most operators rewrite any).
+  virtual bool AppliesTo(Stage) const { return true; }
 };
 
 /// Every operator, in the order their mutants are listed at one site.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -217,6 +218,29 @@ TEST_P(ShaderMutation, CasesKillNearlyEveryMutant) {
       << result->Count(MutantStatus::kEquivalent) << " equivalent, "
       << result->Count(MutantStatus::kStillborn) << " stillborn of " << result->outcomes.size()
       << "; survivors:" << survivors;
+}
+
+// Every case with points fails some wrong shader: a constant colour, the vertex colour or one of
+// the shader's own mutants (docs/grading.md, guarantee 3); `mutate --per-case` counts them all.
+// The constant colours go first, and a case is left alone at its first failure.
+TEST_P(ShaderMutation, EveryCaseWithPointsFailsSomeWrongShader) {
+  const Suite suite = ProjectSuite();
+  auto mutants = ShaderMutants(suite, GetParam());
+  ASSERT_TRUE(mutants) << mutants.error().message;
+  std::stable_partition(mutants->begin(), mutants->end(),
+                        [](const Mutant& m) { return m.op == "constant-output"; });
+  const auto kills = KillsPerCase(suite, GetParam(), *mutants, TheCompiler(), TheRenderer(), 1);
+  ASSERT_TRUE(kills) << kills.error().message;
+  std::set<std::string> informational;
+  for (const CaseSpec& spec : suite.cases) {
+    if (spec.informational) informational.insert(spec.id);
+  }
+  EXPECT_FALSE(kills->empty());
+  for (const CaseKills& k : *kills) {
+    if (informational.contains(k.id)) continue;
+    EXPECT_GE(k.killed, 1) << k.id << " tests nothing: no wrong shader of " << mutants->size()
+                           << " fails it";
+  }
 }
 
 std::vector<std::string> ShadersWithProjectCases() {

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "harness/mutate/mutator.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/temp_folder.h"
 
@@ -252,6 +253,52 @@ TEST(SubmissionSet, RubricGradingInitialisersFailsAChangedOneNamingTheUniform) {
   }
   EXPECT_GT(failed, 0);
   EXPECT_LT(ScoreOf(graded, changed), 10.0);
+}
+
+}  // namespace
+}  // namespace shadecheck
+
+namespace shadecheck {
+namespace {
+
+// docs/grading.md's guarantee 3, attacked with the wrong shaders every case with points must
+// fail: each lecture fragment stage with main's body replaced by one write of black, white, grey
+// or its interpolated vertex colour (the mutator's constant-output operator), one submission per
+// colour. Not one case may pass, so each scores 0.
+TEST(SubmissionSet, AConstantColourOrTheVertexColourScoresNothing) {
+  const TempFolder scratch;
+  std::map<std::string, fs::path> submissions;  // what main writes -> the submission writing it
+  for (const auto& entry : fs::directory_iterator(kProject / "shaders")) {
+    if (entry.path().extension() != ".frag") continue;
+    const std::string file = entry.path().filename().string();
+    const std::vector<std::string> only{"constant-output"};
+    auto mutants = MutateStage(Stage::kFragment, file, Slurp(entry.path()), only);
+    ASSERT_TRUE(mutants) << mutants.error().message;
+    EXPECT_GE(mutants->size(), 3u) << file << ": black, white and grey at least";
+    for (const Mutant& mutant : *mutants) {
+      const std::string written = mutant.description.substr(mutant.description.rfind(" = ") + 3);
+      const auto [slot, added] = submissions.try_emplace(
+          written, scratch.root() / ("writes-" + std::to_string(submissions.size())));
+      fs::create_directories(slot->second);
+      std::ofstream(slot->second / file) << mutant.text;
+    }
+  }
+  ASSERT_EQ(submissions.size(), 4u) << "black, white, grey and the vertex colour";
+  std::vector<fs::path> folders;
+  for (const auto& [written, folder] : submissions) folders.push_back(folder);
+  const Graded graded = Grade(scratch, folders, "--no-feedback");
+  ASSERT_TRUE(graded.report.contains("grades")) << graded.outcome.err;
+  for (const auto& [written, folder] : submissions) {
+    SCOPED_TRACE("main writes " + written);
+    const std::vector<nlohmann::json> cases = CasesOf(graded, folder);
+    EXPECT_GE(cases.size(), 100u);
+    for (const nlohmann::json& c : cases) {
+      // A shader it has no file of, or a case in no score (informational: points = 0).
+      if (c["status"] == "missing" || !c.contains("points")) continue;
+      EXPECT_EQ(c["status"], "fail") << c["id"] << ": " << c.value("message", "");
+    }
+    EXPECT_DOUBLE_EQ(ScoreOf(graded, folder), 0.0);
+  }
 }
 
 }  // namespace

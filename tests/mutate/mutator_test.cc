@@ -42,9 +42,10 @@ std::string ReadShader(const std::string& name) {
 }
 
 TEST(Mutator, OperatorsAreListedInGenerationOrder) {
-  EXPECT_THAT(OperatorNames(), ElementsAre("swap-operator", "reverse-comparison", "flip-sign",
-                                           "drop-term", "swap-arguments", "nudge-constant",
-                                           "remove-normalize", "remove-clamp", "swap-component"));
+  EXPECT_THAT(OperatorNames(),
+              ElementsAre("swap-operator", "reverse-comparison", "flip-sign", "drop-term",
+                          "swap-arguments", "nudge-constant", "remove-normalize", "remove-clamp",
+                          "swap-component", "constant-output"));
 }
 
 TEST(SwapOperator, SwapsAdditiveAndMultiplicativeOperators) {
@@ -162,6 +163,33 @@ TEST(SwapComponent, ReversesSwizzlesAndMovesSingleComponents) {
                           Body("x = c.rgb + p.x + p.x + v.xx + s.color;")));
 }
 
+TEST(ConstantOutput, WritesEachColourInPlaceOfMainsBody) {
+  const std::string head =
+      "layout (location = 0) out vec4 FragColor;\nflat in vec4 VertexColor;\n"
+      "vec4 Lit(vec4 c) { return c * 0.5; }\nvoid main(void) {";
+  EXPECT_THAT(Texts("constant-output", head + " FragColor = Lit(VertexColor); }"),
+              ElementsAre(head + "\n    FragColor = vec4(0.0, 0.0, 0.0, 1.0);\n}",
+                          head + "\n    FragColor = vec4(1.0);\n}",
+                          head + "\n    FragColor = vec4(0.5);\n}",
+                          head + "\n    FragColor = VertexColor;\n}"));
+}
+
+TEST(ConstantOutput, NoVertexColourWhereMainWritesJustThat) {
+  const std::string text =
+      "in vec4 Color;\nout vec4 FragColor;\nvoid main() {\n  FragColor = Color;\n}";
+  EXPECT_EQ(Texts("constant-output", text).size(), 3u);  // black, white and grey only
+}
+
+TEST(ConstantOutput, LeavesVertexStagesAndStagesWithoutAColourOutputAlone) {
+  const std::vector<std::string> only{"constant-output"};
+  const std::string vertex =
+      "in vec4 p;\nout vec4 Color;\nvoid main() { Color = p; gl_Position = p; }";
+  auto mutants = MutateStage(Stage::kVertex, "t.vert", vertex, only);
+  ASSERT_TRUE(mutants) << mutants.error().message;
+  EXPECT_THAT(*mutants, IsEmpty());
+  EXPECT_THAT(Texts("constant-output", "out vec3 c;\nvoid main() { c = vec3(1.0); }"), IsEmpty());
+}
+
 TEST(Mutator, LeavesCommentsDirectivesAndDeclarationsAlone) {
   const std::string text = R"(#version 330 core
 #define SCALE(a) (a * 2.0 + 1.0)
@@ -174,7 +202,11 @@ void main() {
   vec3 v = n; // -n
 }
 )";
-  auto mutants = MutateStage(Stage::kFragment, "t.frag", text);
+  std::vector<std::string> rewriting_expressions;  // every operator but constant-output's body
+  for (const std::string_view name : OperatorNames()) {
+    if (name != "constant-output") rewriting_expressions.emplace_back(name);
+  }
+  auto mutants = MutateStage(Stage::kFragment, "t.frag", text, rewriting_expressions);
   ASSERT_TRUE(mutants) << mutants.error().message;
   ASSERT_EQ(mutants->size(), 1u);
   EXPECT_EQ((*mutants)[0].op, "flip-sign");
@@ -235,7 +267,7 @@ TEST(Mutator, DirectionalShaderGivesTheSameMutantsEveryTime) {
   auto first = MutateStage(Stage::kFragment, "directional.frag", text);
   auto second = MutateStage(Stage::kFragment, "directional.frag", text);
   ASSERT_TRUE(first && second);
-  ASSERT_EQ(first->size(), 49u);
+  ASSERT_EQ(first->size(), 53u);  // 4 of them constant-output's
   ASSERT_EQ(second->size(), first->size());
   for (size_t i = 0; i < first->size(); ++i) {
     EXPECT_EQ((*first)[i].text, (*second)[i].text) << i;
