@@ -415,8 +415,8 @@ class Scheduler {
       message = "the worker could not be started";
     }
 
-    if (!worker.started && verdict == CaseStatus::kCrash) {
-      // Nothing of the submission ran: a fresh worker would fail the same way.
+    if (!worker.started) {
+      // Nothing of the submission ran: a fresh worker would fail, or hang, the same way.
       for (std::size_t i = worker.next; i < worker.pending.size(); ++i) {
         Finalize(worker.plan, worker.pending[i], verdict, message);
       }
@@ -425,13 +425,14 @@ class Scheduler {
     const std::string shader = plan.results[in_flight].shader;
     const std::string id = plan.results[in_flight].id;
     Finalize(worker.plan, in_flight, verdict, message);
+    // A timeout is the case's own: a program may be slow on one scene only, so the rest run in
+    // a fresh worker, each under its own limits. A crash of the toolchain comes from the program,
+    // which every case of the shader shares.
     std::vector<std::size_t> rest;
     for (std::size_t i = worker.next + 1; i < worker.pending.size(); ++i) {
       const std::size_t index = worker.pending[i];
-      if (plan.results[index].shader == shader) {
-        Finalize(worker.plan, index, verdict,
-                 "not run: " + id + " of the same shader " +
-                     (verdict == CaseStatus::kTimeout ? "timed out" : "crashed"));
+      if (verdict == CaseStatus::kCrash && plan.results[index].shader == shader) {
+        Finalize(worker.plan, index, verdict, "not run: " + id + " of the same shader crashed");
       } else {
         rest.push_back(index);
       }

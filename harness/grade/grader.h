@@ -101,9 +101,11 @@ std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::str
 /// Runs every plan's to_run cases in workers, config.jobs at a time, calling `callbacks.on_case`
 /// as each result becomes final, kMissing ones included. A case that outlives its
 /// timeout is kTimeout and its worker killed; a worker that dies makes its case kCrash naming the
-/// signal (SIGXCPU: kTimeout). Either way the submission's later cases of the same shader get the
-/// same status without running (a program that hangs or crashes the toolchain once does so again,
-/// and each would cost a timeout or a restart); its other cases go on in a fresh worker. A
+/// signal (SIGXCPU: kTimeout). A timeout charges that case alone: the submission's later cases
+/// run in a fresh worker, each under its own limits. After a crash its later cases of the same
+/// shader are kCrash without running (the toolchain crashes on the program, which they share);
+/// its other cases go on in a fresh worker. A worker that ends before its hello has run nothing of
+/// the submission: every case it was given gets its status. A
 /// worker killed by a signal the grader did not send (kOutsideSignals: the OOM killer's SIGKILL,
 /// an operator's) is no fault of the submission: its case in flight and the rest run again in a
 /// fresh worker, once; the case is marked `retried` and its message says so. Never fails:

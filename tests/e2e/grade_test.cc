@@ -66,20 +66,21 @@ std::string DirectionalWith(const std::string& body) {
   return Replace(Lecture("directional.frag"), kFragColor, body);
 }
 
-// A loop that does not end within any timeout. llvmpipe stops a shader's loops after 65535
-// iterations per invocation (measured: two billion iterations, nested or eight loops in a row,
-// draw a 64 x 64 case in 0.8 s), so each iteration does 32 sines: about 25 s a case.
-std::string EndlessLoop() {
+// A loop that does not end within any timeout, entered where `condition` holds (a GLSL bool
+// expression). llvmpipe stops a shader's loops after 65535 iterations per invocation (measured:
+// two billion iterations, nested or eight loops in a row, draw a 64 x 64 case in 0.8 s), so each
+// iteration does 32 sines: about 25 s a case.
+std::string EndlessLoopWhere(const std::string& condition) {
   std::string body;
   for (int k = 0; k < 32; ++k)
     body += " s = sin(s * " + std::to_string(1.0 + k / 64.0) + " + float(i));";
-  return DirectionalWith(
-      "    float s = 0.0;\n"
-      "    for (int i = 0; i < int(Strength * 1000.0) + 2000000000; i++) {" +
-      body +
-      " }\n"
-      "    FragColor = vec4(rgb + s, Color.a);");
+  const std::string loop =
+      "for (int i = 0; i < int(Strength * 1000.0) + 2000000000; i++) {" + body + " }";
+  return DirectionalWith("    float s = 0.0;\n    if (" + condition + ") { " + loop +
+                         " }\n    FragColor = vec4(rgb + s, Color.a);");
 }
+
+std::string EndlessLoop() { return EndlessLoopWhere("true"); }
 
 std::string StackBreaker() {
   std::string sum = "Strength";
@@ -242,9 +243,26 @@ TEST(Grade, EndlessLoopTimesOutAndTheRunGoesOn) {
   EXPECT_EQ(StatusOf(g, loop, "directional/back_facing"), "timeout");
   EXPECT_THAT(MessageOf(g, loop, "directional/back_facing"),
               HasSubstr("did not finish within 5 s"));
+  // Run in a fresh worker, it times out on its own account.
   EXPECT_EQ(StatusOf(g, loop, "directional/backlit"), "timeout");
+  EXPECT_THAT(MessageOf(g, loop, "directional/backlit"), HasSubstr("did not finish within 5 s"));
   EXPECT_EQ(StatusOf(g, good, "directional/back_facing"), "pass");
   EXPECT_EQ(StatusOf(g, good, "directional/backlit"), "pass");
+}
+
+// A shader that loops only in back_facing's scene (shininess 1; backlit's is 4), as one slow on
+// a single large case would: that case alone is charged, and the shader's next case passes.
+TEST(Grade, ASceneTheShaderIsSlowOnTimesOutAloneAndItsOtherCasesPass) {
+  const TempFolder scratch;
+  const fs::path slow =
+      Submission(scratch, "slow", {{"directional.frag", EndlessLoopWhere("Shininess < 2.0")}});
+  const Graded g = GradeDirectional(scratch, {slow}, "--timeout " + std::string(kShortTimeout));
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  EXPECT_EQ(StatusOf(g, slow, "directional/back_facing"), "timeout");
+  EXPECT_THAT(MessageOf(g, slow, "directional/back_facing"),
+              HasSubstr("did not finish within 5 s"));
+  EXPECT_EQ(StatusOf(g, slow, "directional/backlit"), "pass");
+  EXPECT_THAT(g.gradebook, HasSubstr(slow.string() + ",5,10,1,0,0,0,1,0,0,\r\n"));
 }
 
 TEST(Grade, ToolchainCrashIsCrashNamingTheSignal) {

@@ -7,12 +7,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -299,6 +301,103 @@ TEST(Grader, SegfaultIsNotRetried) {
   EXPECT_EQ(run.submissions[0].results[2].status, CaseStatus::kCrash);
   EXPECT_FALSE(run.submissions[0].results[2].retried);
   EXPECT_EQ(ReadAll(count), "x\n");  // one worker started, not two
+}
+
+/// A stand-in worker's timeout: it either answers at once or never.
+constexpr double kStandInTimeoutSeconds = 0.5;
+
+// A file holding a worker's hello and, for each of `passed`, a passing result, as the real
+// worker writes them; its path.
+std::string MessagesFile(const TempFolder& folder, const std::string& name,
+                         const std::vector<std::string>& passed) {
+  const auto path = folder.root() / name;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (passed.empty()) {
+    EXPECT_TRUE(WriteMessage(fd, HelloMessage(Environment{"osmesa", "spirv", "llvmpipe", "4.5",
+                                                          "glslang", "spirv-tools"})));
+  }
+  for (const std::string& id : passed) {
+    CaseResult result;
+    result.id = id;
+    result.shader = id.substr(0, id.find('/'));
+    result.status = CaseStatus::kPass;
+    EXPECT_TRUE(WriteMessage(fd, ResultMessage(result)));
+  }
+  ::close(fd);
+  return path.string();
+}
+
+// A stand-in worker that says hello and then, for each case it is given in order, runs
+// `on_case_a` for directional/a and passes every other case.
+std::string WorkerStuckOnOneCase(const TempFolder& folder, const std::string& on_case_a) {
+  std::string script = "cat '" + MessagesFile(folder, "hello.bin", {}) + "' >&3\nfor arg; do\n";
+  script += "  case \"$arg\" in\n    directional/a) " + on_case_a + " ;;\n";
+  for (const std::string id : {"directional/b", "point/a", "point/b"}) {
+    std::string file = id + ".bin";
+    std::replace(file.begin(), file.end(), '/', '_');
+    script += "    " + id + ") cat '" + MessagesFile(folder, file, {id}) + "' >&3 ;;\n";
+  }
+  return Script(folder, script + "  esac\ndone");
+}
+
+// The statuses of `run`'s one submission's results, in order.
+std::vector<CaseStatus> StatusesOf(const GradeRun& run) {
+  std::vector<CaseStatus> statuses;
+  for (const CaseResult& result : run.submissions[0].results) statuses.push_back(result.status);
+  return statuses;
+}
+
+// A program slow on one scene only times out on that case; the submission's other cases, of the
+// same shader too, run in a fresh worker and pass.
+TEST(Grader, WallClockTimeoutChargesOnlyTheCaseThatRanOutOfTime) {
+  const TempFolder folder;
+  folder.Write("sub/directional.frag", "");
+  folder.Write("sub/point.frag", "");
+  const fs::path starts = folder.root() / "starts";
+  GradeConfig config;
+  config.timeout_seconds = kStandInTimeoutSeconds;
+  config.worker_binary =
+      WorkerStuckOnOneCase(folder, "echo x >> '" + starts.string() + "'; exec sleep 60");
+  const GradeRun run =
+      Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
+  EXPECT_THAT(StatusesOf(run), ElementsAre(CaseStatus::kTimeout, CaseStatus::kPass,
+                                           CaseStatus::kPass, CaseStatus::kPass));
+  EXPECT_EQ(run.submissions[0].results[0].message,
+            "did not finish within 0.5 s (wall clock); the worker was killed");
+  EXPECT_EQ(run.workers_started, 2);
+  EXPECT_EQ(ReadAll(starts), "x\n");  // the stuck case was not run again
+}
+
+// The CPU-time limit (SIGXCPU) is a timeout too, and charges its case alone.
+TEST(Grader, CpuLimitChargesOnlyTheCaseThatRanOutOfTime) {
+  const TempFolder folder;
+  folder.Write("sub/directional.frag", "");
+  folder.Write("sub/point.frag", "");
+  GradeConfig config;
+  config.timeout_seconds = kStandInTimeoutSeconds;
+  config.worker_binary = WorkerStuckOnOneCase(folder, "kill -XCPU $$");
+  const GradeRun run =
+      Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
+  EXPECT_THAT(StatusesOf(run), ElementsAre(CaseStatus::kTimeout, CaseStatus::kPass,
+                                           CaseStatus::kPass, CaseStatus::kPass));
+  EXPECT_EQ(run.submissions[0].results[0].message,
+            "used more than its CPU-time limit of 0.5 s; the worker was stopped (SIGXCPU)");
+}
+
+// A crash, unlike a timeout, is the program's: the shader's later cases are not run, the other
+// shader's are.
+TEST(Grader, CrashChargesTheShadersLaterCasesWithoutRunningThem) {
+  const TempFolder folder;
+  folder.Write("sub/directional.frag", "");
+  folder.Write("sub/point.frag", "");
+  GradeConfig config;
+  config.worker_binary = WorkerStuckOnOneCase(folder, "kill -SEGV $$");
+  const GradeRun run =
+      Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
+  EXPECT_THAT(StatusesOf(run), ElementsAre(CaseStatus::kCrash, CaseStatus::kCrash,
+                                           CaseStatus::kPass, CaseStatus::kPass));
+  EXPECT_EQ(run.submissions[0].results[1].message,
+            "not run: directional/a of the same shader crashed");
 }
 
 volatile std::sig_atomic_t g_alarm = 0;
