@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -27,7 +28,35 @@ std::string Tag(CaseStatus status, std::size_t width) {
   return tag;
 }
 
-// A case line's first line: the tag, the submission in grade's style, the id and the metrics.
+// The worst violation of a comparison with pixels outside their band: how far outside, its
+// channel and pixel ("  outside by 0.12 in r at (31, 7)"; "  non-finite in r at (31, 7)" for a
+// NaN or infinite output); without bands, how far the largest error is over the tolerance. Empty
+// when no pixel outside is located (a size mismatch; only undefined pixels failing, strict).
+std::string WorstViolation(const CompareResult& c) {
+  int x = c.worst.x;
+  int y = c.worst.y;
+  int channel = c.worst.channel;
+  double outside = -c.worst.margin;
+  if (!c.used_bands) {
+    x = c.max_x;
+    y = c.max_y;
+    channel = c.max_channel;
+    outside = c.max_abs_error - c.abs_tolerance;
+  }
+  if (x < 0 || y < 0 || !(outside > 0.0)) return "";
+  const std::string name(ChannelName(channel));
+  char text[160];
+  if (std::isfinite(outside)) {
+    std::snprintf(text, sizeof text, "  outside by %.3g in %s at (%d, %d)", outside, name.c_str(),
+                  x, y);
+  } else {
+    std::snprintf(text, sizeof text, "  non-finite in %s at (%d, %d)", name.c_str(), x, y);
+  }
+  return text;
+}
+
+// A case line's first line: the tag, the submission in grade's style, the id and the metrics:
+// the worst violation of a case with pixels outside their band, and their count.
 std::string CaseHead(const CaseResult& result, CaseLineStyle style) {
   const bool run = style == CaseLineStyle::kRun;
   std::string line = Tag(result.status, run ? kRunTagWidth : kGradeTagWidth) + " ";
@@ -35,9 +64,9 @@ std::string CaseHead(const CaseResult& result, CaseLineStyle style) {
   line += result.id;
   if (result.comparison) {
     const CompareResult& c = *result.comparison;
+    if (c.over_tolerance > 0) line += WorstViolation(c);
     char metrics[160];
-    std::snprintf(metrics, sizeof metrics, "  max %.3g  over %lld", c.max_abs_error,
-                  static_cast<long long>(c.over_tolerance));
+    std::snprintf(metrics, sizeof metrics, "  over %lld", static_cast<long long>(c.over_tolerance));
     line += metrics;
     if (run && (c.ambiguous > 0 || c.undefined > 0)) {
       std::snprintf(metrics, sizeof metrics, "  ambiguous %lld  undefined %lld",

@@ -27,7 +27,9 @@ inline constexpr int kExitInterrupted = 130;
 /// passed by a corrected formula only).
 enum class CaseLineStyle { kRun, kGrade };
 
-/// `PASS  directional/basic  max 1.2e-07  over 0`, and the message on the next line.
+/// `PASS  directional/basic  over 0`, `FAIL  directional/backlit  outside by 0.12 in r at (31, 7)
+/// over 2816` (the pixel furthest outside its band, by how much and in which channel, then the
+/// count of pixels outside), and the message on the next line.
 std::string CaseLine(const CaseResult& result, CaseLineStyle style);
 
 /// `N passed, N failed`, then the other statuses there are (`, N xfail`, `, N disagree`,
@@ -38,7 +40,8 @@ std::string TotalsLine(const StatusCounts& counts);
 int ExitCodeOf(const StatusCounts& counts);
 
 /// The recap a session ends with, as ctest's "The following tests FAILED": a heading and one line
-/// per case whose status is Unexpected (`  FAIL   directional/backlit  max 0.12  over 31`, the
+/// per case whose status is Unexpected (`  FAIL  directional/backlit  outside by 0.12 in r at
+/// (31, 7)  over 31`, the
 /// submission first in grade's style), in run order; empty when there is none.
 std::string RecapLines(const std::vector<ReportCase>& cases, CaseLineStyle style);
 

@@ -71,7 +71,7 @@ TEST(Cli, PassingRunPrintsOneLinePerCaseAndExitsZero) {
   const Outcome o =
       Shadecheck(scratch, "run --filter 'ambient/basic' --report-dir " + Quote(report.string()));
   EXPECT_EQ(o.exit_code, 0) << o.err;
-  EXPECT_THAT(o.out, HasSubstr("PASS  ambient/basic  max "));
+  EXPECT_THAT(o.out, HasSubstr("PASS  ambient/basic  over 0"));
   EXPECT_THAT(o.out, HasSubstr("\n1 passed, 0 failed\n"));
   const auto json = nlohmann::json::parse(Slurp(report / "report.json"));
   ASSERT_EQ(json["cases"].size(), 1u);
@@ -97,7 +97,7 @@ TEST(Cli, APipedRunEndsWithTheRecapAndTheReportsWithoutAProgressLine) {
   EXPECT_EQ(o.out.find('\r'), std::string::npos);
   EXPECT_EQ(o.out.find('\x1b'), std::string::npos);
   const std::size_t recap =
-      o.out.find("The following cases did not pass:\n  FAIL  directional/backlit  max ");
+      o.out.find("The following cases did not pass:\n  FAIL  directional/backlit  outside by ");
   ASSERT_NE(recap, std::string::npos) << o.out;
   EXPECT_EQ(o.out.find("ambient/basic", recap), std::string::npos) << "a pass in the recap";
   EXPECT_THAT(o.out.substr(recap),
@@ -116,7 +116,7 @@ TEST(Cli, OnATerminalARunDrawsItsProgressLineInPlace) {
   const std::string& out = o.out;
   EXPECT_THAT(out,
               HasSubstr("\r\x1b[K[..............................] 0/1  0 passed, 0 failed  0:0"));
-  EXPECT_THAT(out, HasSubstr("\r\x1b[KPASS  ambient/basic  max "));
+  EXPECT_THAT(out, HasSubstr("\r\x1b[KPASS  ambient/basic  over 0"));
   EXPECT_THAT(out, HasSubstr("\r\x1b[K[##############################] 1/1  1 passed, 0 failed  "));
   EXPECT_THAT(out, HasSubstr("\r\x1b[K1 passed, 0 failed"));
 }
@@ -135,8 +135,8 @@ TEST(Cli, OnATerminalGradeShowsEachFailureAndItsFeedbackAfterTheBar) {
   const std::size_t bar = o.out.find("] 2/2  1 passed, 1 failed  ");
   ASSERT_NE(bar, std::string::npos) << o.out;
   const std::string after = o.out.substr(bar);
-  EXPECT_THAT(after,
-              HasSubstr("\r\x1b[KFAIL    " + submission.string() + "  directional/backlit  max "));
+  EXPECT_THAT(after, HasSubstr("\r\x1b[KFAIL    " + submission.string() +
+                               "  directional/backlit  outside by "));
   EXPECT_THAT(after, HasSubstr("\n        closest: the reference without max(0, N·L)"));
   EXPECT_EQ(after.find("PASS"), std::string::npos) << "only the failures after the bar";
 }
@@ -156,7 +156,7 @@ TEST(Cli, FailingShaderExitsOneAndWritesImages) {
                                             Quote(scratch.root().string()) + " --report-dir " +
                                             Quote(report.string()));
   EXPECT_EQ(o.exit_code, 1) << o.err;
-  EXPECT_THAT(o.out, HasSubstr("FAIL  directional/backlit  max "));
+  EXPECT_THAT(o.out, HasSubstr("FAIL  directional/backlit  outside by "));
   EXPECT_THAT(o.out, HasSubstr("\n0 passed, 1 failed\n"));
   const auto json = nlohmann::json::parse(Slurp(report / "report.json"));
   EXPECT_EQ(json["cases"][0]["status"], "fail");

@@ -446,7 +446,7 @@ TEST(RunCommand, ExpectedFailureOfABrokenShaderIsXfail) {
                                             Quote(cases.string()) + " --report-dir " +
                                             Quote((scratch.root() / "r").string()));
   EXPECT_EQ(o.exit_code, 0) << o.err;
-  EXPECT_THAT(o.out, HasSubstr("XFAIL directional/backlit  max "));
+  EXPECT_THAT(o.out, HasSubstr("XFAIL directional/backlit  outside by "));
   EXPECT_THAT(o.out, HasSubstr("\n      diffuse unclamped\n"));
 }
 

@@ -1,6 +1,7 @@
 #include "harness/session/console.h"
 
 #include <chrono>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -46,17 +47,51 @@ TEST(ExitCodeOfTest, OnlyPassXfailAndSkipExitZero) {
 
 TEST(CaseLineTest, RunLinesGiveTheIdMetricsAndEveryMessage) {
   ReportCase reported = SampleCase("defects/flat", CaseStatus::kXfail);
-  reported.result.comparison->max_abs_error = 0.25;
   reported.result.comparison->over_tolerance = 12;
   reported.result.comparison->ambiguous = 0;
   reported.result.comparison->undefined = 0;
   EXPECT_EQ(CaseLine(reported.result, CaseLineStyle::kRun),
-            "XFAIL defects/flat  max 0.25  over 12\n      the lecture's defect");
+            "XFAIL defects/flat  outside by 0.25 in g at (1, 7)  over 12\n"
+            "      the lecture's defect");
+  reported.result.comparison = testing::SamplePassingComparison();
   reported.result.comparison->ambiguous = 3;
   reported.result.status = CaseStatus::kPass;
   EXPECT_EQ(CaseLine(reported.result, CaseLineStyle::kRun),
-            "PASS  defects/flat  max 0.25  over 12  ambiguous 3  undefined 0\n"
+            "PASS  defects/flat  over 0  ambiguous 3  undefined 0\n"
             "      the lecture's defect");
+}
+
+// A failing line gives how far the worst pixel lies outside its band, not the largest difference
+// from the reference value, which a wide band may hold: a denormal output 1.65e-27 against a band
+// of [0, 3e-40] fails by that, while some pixel inside its band differs by 2.2e-16.
+TEST(CaseLineTest, FailingLineGivesTheWorstViolationNotTheLargestDifference) {
+  CaseResult result = SampleCase("defects/denormal_inputs", CaseStatus::kFail).result;
+  result.submission = "alice";
+  CompareResult& c = *result.comparison;
+  c.max_abs_error = 2.22e-16;
+  c.over_tolerance = 31;
+  c.worst = WorstPixel{3, 4, 0, 0.0, 0.0, 3e-40, 1.65e-27, -1.65e-27};
+  EXPECT_EQ(CaseLine(result, CaseLineStyle::kGrade),
+            "FAIL    alice  defects/denormal_inputs  outside by 1.65e-27 in r at (3, 4)  over 31");
+  c.worst.actual = std::numeric_limits<double>::quiet_NaN();
+  c.worst.margin = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(CaseLine(result, CaseLineStyle::kGrade),
+            "FAIL    alice  defects/denormal_inputs  non-finite in r at (3, 4)  over 31");
+  c.used_bands = false;  // judged by a tolerance: how far the largest error is over it
+  c.max_abs_error = 0.5;
+  c.abs_tolerance = 0.125;
+  EXPECT_EQ(CaseLine(result, CaseLineStyle::kGrade),
+            "FAIL    alice  defects/denormal_inputs  outside by 0.375 in g at (2, 5)  over 31");
+}
+
+// A pass line says no pixel is outside and nothing more: an infinite output a band admits (an
+// unbounded band) makes the largest difference inf, which says nothing against the case.
+TEST(CaseLineTest, PassingLineHasNoFigureButTheCountOutside) {
+  CaseResult result = SampleCase("fog/far", CaseStatus::kPass).result;
+  result.comparison->max_abs_error = std::numeric_limits<double>::infinity();
+  result.comparison->worst = WorstPixel{};
+  result.comparison->ambiguous = 0;
+  EXPECT_EQ(CaseLine(result, CaseLineStyle::kRun), "PASS  fog/far  over 0");
 }
 
 TEST(CaseLineTest, GradeLinesNameTheSubmissionAndHideAPassingCasesMessage) {
@@ -91,11 +126,14 @@ TEST(RecapLinesTest, OneLinePerUnexpectedCaseInRunOrder) {
   report.cases[3].result.message += "\nsecond line";
   EXPECT_EQ(RecapLines(report.cases, CaseLineStyle::kRun),
             "The following cases did not pass:\n"
-            "  FAIL  directional/backlit  max 0.25  over 3  ambiguous 1  undefined 0\n"
+            "  FAIL  directional/backlit  outside by 0.25 in g at (1, 7)  over 3  ambiguous 1  "
+            "undefined 0\n"
             "  ERROR spot/cone  shaders/spot.frag:3:7: 'x' : undeclared identifier\n");
   report.cases[1].result.submission = "alice";
-  EXPECT_THAT(RecapLines(report.cases, CaseLineStyle::kGrade),
-              ::testing::HasSubstr("\n  FAIL    alice  directional/backlit  max 0.25  over 3\n"));
+  EXPECT_THAT(
+      RecapLines(report.cases, CaseLineStyle::kGrade),
+      ::testing::HasSubstr("\n  FAIL    alice  directional/backlit  outside by 0.25 in g at "
+                           "(1, 7)  over 3\n"));
   report.cases.erase(report.cases.begin() + 1);
   report.cases.erase(report.cases.begin() + 2);
   EXPECT_EQ(RecapLines(report.cases, CaseLineStyle::kRun), "");
