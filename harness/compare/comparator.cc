@@ -36,6 +36,8 @@ CompareResult SizeMismatch(const reference::ReferenceImage& expected, const Comp
   result.passed = false;
   result.compared = static_cast<std::int64_t>(pixels);
   result.over_tolerance = result.compared;
+  result.covered = result.compared;
+  result.covered_over_tolerance = result.compared;
   result.fraction_over = 1.0;
   result.max_abs_error = kInfinity;
   result.rmse = kInfinity;
@@ -250,6 +252,8 @@ CompareResult Compare(const reference::ReferenceImage& expected, const std::vect
         continue;
       }
       ++result.compared;
+      const bool covered = expected.coverage[i] != reference::Coverage::kEmpty;
+      const std::int64_t over_before = result.over_tolerance;
       double pixel_error = 0.0;  // max over channels
       bool errors_finite = true;
       // The usual pixel, every error finite: the same as the loop below, without its branches.
@@ -294,11 +298,15 @@ CompareResult Compare(const reference::ReferenceImage& expected, const std::vect
       }
       if (bands) {
         bands->Judge(i, x, y, pixel, wanted);
-        continue;
+      } else {
+        if (!actual_finite) ++result.non_finite;
+        if (!errors_finite || pixel_error > config.abs_tolerance) ++result.over_tolerance;
+        result.error_map[i] = static_cast<float>(pixel_error);
       }
-      if (!actual_finite) ++result.non_finite;
-      if (!errors_finite || pixel_error > config.abs_tolerance) ++result.over_tolerance;
-      result.error_map[i] = static_cast<float>(pixel_error);
+      if (covered) {
+        ++result.covered;
+        result.covered_over_tolerance += result.over_tolerance - over_before;
+      }
     }
   }
 

@@ -46,13 +46,18 @@ struct WorstPixel {
 };
 
 /// Result of comparing one image; pixel coordinates have row 0 at the bottom.
-/// Invariants: compared + excluded = width * height, non_finite <= over_tolerance <= compared.
+/// Invariants: compared + excluded = width * height, non_finite <= over_tolerance <= compared,
+/// covered_over_tolerance <= covered <= compared, covered_over_tolerance <= over_tolerance.
 struct CompareResult {
   bool passed = false;              // over_tolerance == 0 (and the sizes matched)
   std::int64_t compared = 0;        // pixels compared (not excluded)
   std::int64_t excluded = 0;        // pixels within rasterisation uncertainty of an edge
   std::int64_t over_tolerance = 0;  // compared pixels with some channel over tolerance
   std::int64_t non_finite = 0;      // pixels with a NaN or Inf channel (always failures)
+  // Compared pixels some triangle covers (not kEmpty: the background is the clear colour's),
+  // and those of them over tolerance. Not in report.json: grade's feedback reads them.
+  std::int64_t covered = 0;
+  std::int64_t covered_over_tolerance = 0;
   double fraction_over = 0.0;       // over_tolerance / compared, 0 if nothing was compared
   double max_abs_error = 0.0;       // over compared pixels and channels; +inf if non-finite
   int max_x = -1;                   // pixel of max_abs_error; -1 if none above 0 or size mismatch
@@ -87,7 +92,8 @@ struct CompareResult {
 /// non_finite and over_tolerance, and is left out of rmse so that rmse stays finite. The first
 /// pixel in scan order (rows from the bottom, left to right) with the largest error is max_x/y.
 /// A size mismatch (actual.size() != width * height * 4, or `expected` inconsistent) fails: every
-/// pixel compared and over tolerance, fraction_over 1, max_abs_error and rmse +inf, error_map +inf.
+/// pixel compared, covered and over tolerance, fraction_over 1, max_abs_error and rmse +inf,
+/// error_map +inf.
 CompareResult Compare(const reference::ReferenceImage& expected, const std::vector<float>& actual,
                       const CompareConfig& config = {});
 

@@ -80,6 +80,8 @@ struct Checked {
   std::vector<std::size_t> right;
   std::int64_t wrong_total = 0;  // in the case
   std::int64_t right_total = 0;
+  std::int64_t covered = 0;           // the case's compared pixels a triangle covers
+  std::int64_t background_wrong = 0;  // the others that are wrong, whatever term is altered
   std::vector<std::uint8_t> mask;  // the image's pixels, `wrong` and `right` set
 };
 
@@ -105,6 +107,8 @@ Checked CheckedPixels(const CompareResult& comparison) {
   Checked out;
   out.wrong_total = static_cast<std::int64_t>(wrong.size());
   out.right_total = static_cast<std::int64_t>(right.size());
+  out.covered = comparison.covered;
+  out.background_wrong = comparison.over_tolerance - comparison.covered_over_tolerance;
   out.wrong = Spread(wrong);
   out.right = Spread(right);
   out.mask.assign(error.size(), 0);
@@ -118,7 +122,7 @@ struct Fit {
   std::int64_t unexplained = 0;  // wrong pixels still outside the altered band
   std::int64_t broken = 0;       // right pixels now outside it
   double still_wrong = 0.0;      // the case's pixels outside it, estimated from those
-  double matched = 0.0;          // the estimated share of the case's compared pixels inside it
+  double matched = 0.0;          // the estimated share of the case's covered pixels inside it
 
   bool Perfect() const { return unexplained == 0 && broken == 0; }
 };
@@ -148,8 +152,12 @@ std::optional<Fit> RunAltered(Runner& runner, Suite& altered, const CaseSpec& sp
   };
   fit.still_wrong = estimate(fit.unexplained, checked.wrong.size(), checked.wrong_total) +
                     estimate(fit.broken, checked.right.size(), checked.right_total);
-  const double total = static_cast<double>(checked.wrong_total + checked.right_total);
-  fit.matched = total > 0.0 ? 1.0 - fit.still_wrong / total : 0.0;
+  // An altered term changes no background pixel (no fragment is shaded there): those still
+  // wrong are the background's wrong ones and the rest are covered.
+  const double covered = static_cast<double>(checked.covered);
+  const double covered_wrong =
+      std::clamp(fit.still_wrong - static_cast<double>(checked.background_wrong), 0.0, covered);
+  fit.matched = covered > 0.0 ? 1.0 - covered_wrong / covered : 0.0;
   return fit;
 }
 
@@ -188,7 +196,7 @@ Feedback Named(const FeedbackVariant& variant, const Fit& fit, const Checked& ch
   }
   if (!also.empty()) also += " (no case of the shader tells them apart)";
   return {"closest: the reference " + std::string(variant.description) + " matches " +
-              Percent(fit.matched) + " of pixels " + CheckedNote(checked, base) + also,
+              Percent(fit.matched) + " of covered pixels " + CheckedNote(checked, base) + also,
           std::string(variant.option)};
 }
 
@@ -299,8 +307,8 @@ class MaskReset {
 std::span<const FeedbackVariant> FeedbackVariants() { return kVariants; }
 
 double MatchedFraction(const CompareResult& c) {
-  if (c.compared <= 0) return 0.0;
-  return static_cast<double>(c.compared - c.over_tolerance) / static_cast<double>(c.compared);
+  if (c.covered <= 0) return 0.0;
+  return static_cast<double>(c.covered - c.covered_over_tolerance) / static_cast<double>(c.covered);
 }
 
 std::string FeedbackSummary(std::string_view shader,
@@ -365,12 +373,12 @@ std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, cons
   if (const auto known = memory.find(spec.shader); known != memory.end()) {
     const ShaderFeedback& shader = known->second;
     if (shader.named.empty()) {
-      return Feedback{Percent(base) + " of pixels match the reference; no single altered term (" +
-                          std::to_string(shader.tried) +
-                          " tried) explains the shader's output (case " + shader.found_on +
-                          " showed it)" +
-                          WhereItDiffers(runner, altered, spec, checked, *result.comparison),
-                      ""};
+      return Feedback{
+          Percent(base) + " of covered pixels match the reference; no single altered term (" +
+              std::to_string(shader.tried) + " tried) explains the shader's output (case " +
+              shader.found_on + " showed it)" +
+              WhereItDiffers(runner, altered, spec, checked, *result.comparison),
+          ""};
     }
     // Explains every case of the shader (check): it holds here unless the check's pixels
     // missed where this case differs; then search afresh.
@@ -425,11 +433,13 @@ std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, cons
     }
     if (!refuted) {
       refuted = "the reference " + std::string(variant->description) + " matches " +
-                Percent(fit.matched) + " of this case's pixels checked but not case " + *counter;
+                Percent(fit.matched) + " of this case's covered pixels checked but not case " +
+                *counter;
     }
   }
   if (!checked.wrong.empty()) conclude(nullptr);  // else its failure is not its pixels'
-  return Feedback{Percent(base) + " of pixels match the reference; no single altered term (" +
+  return Feedback{Percent(base) +
+                      " of covered pixels match the reference; no single altered term (" +
                       std::to_string(tried) + " tried) " +
                       (refuted ? "explains every case (" + *refuted + ")"
                                : std::string("explains the wrong pixels")) +

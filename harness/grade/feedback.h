@@ -26,7 +26,8 @@ struct FeedbackVariant {
 /// The variants, in the order they are tried (the first of equally good ones is named).
 std::span<const FeedbackVariant> FeedbackVariants();
 
-/// The share of compared pixels inside their band, 0 when nothing was compared.
+/// The share of covered pixels (compared, not the background) inside their band, 0 when none was
+/// compared.
 double MatchedFraction(const CompareResult& comparison);
 
 /// Whether the shader's output lies in `variant`'s band on every case of the shader: nullopt if
@@ -64,8 +65,9 @@ inline constexpr int kCheckedPixelsOfEach = 256;
 /// For `result`, a failing run of `spec` (alone in `suite`, which `runner` ran it from): reruns it
 /// against each variant the case's model knows, on up to kCheckedPixelsOfEach of its wrong and of
 /// its right pixels, and describes the best match that `check` accepts, e.g. "closest: the
-/// reference without attenuation matches 100% of pixels checked (512, 256 of them wrong; the
-/// reference itself: 40% of the case's)", naming its option (and any other alteration that matches
+/// reference without attenuation matches 100% of covered pixels (512 checked, 256 of them wrong;
+/// the reference itself: 40% of the case's)", the shares estimated over the case's covered
+/// pixels (MatchedFraction), naming its option (and any other alteration that matches
 /// every pixel and explains every case as well, which the cases cannot tell apart from it); when
 /// the best one matches this
 /// case but `check` finds a case it does not, says so and names none. A shader `memory`

@@ -47,6 +47,9 @@ float& Channel(std::vector<float>& rgba, const ReferenceImage& image, int x, int
 
 CompareConfig Config() { return CompareConfig{.abs_tolerance = kTolerance}; }
 
+// `image` with a band of +-half_width around each pixel's colour.
+ReferenceImage WithBands(ReferenceImage image, float half_width);
+
 TEST(CompareTest, ExactMatch) {
   const ReferenceImage expected = Uniform(3, 2, kGrey, Coverage::kCovered);
   const CompareResult result = Compare(expected, Pixels(expected), Config());
@@ -181,6 +184,26 @@ TEST(CompareTest, EmptyPixelsCompareAgainstClearColour) {
   EXPECT_EQ(result.over_tolerance, 1);
   EXPECT_EQ(result.max_x, 1);
   EXPECT_EQ(result.max_y, 0);
+}
+
+// The covered pixels, and those of them wrong, are counted apart from the background: a share of
+// right pixels over the covered ones does not count the cleared background as matched.
+TEST(CompareTest, CoveredPixelsAreCountedApartFromTheBackground) {
+  ReferenceImage expected = Uniform(3, 2, kClearColor, Coverage::kEmpty);
+  expected.coverage[0] = Coverage::kCovered;
+  expected.coverage[1] = Coverage::kCovered;
+  expected.coverage[2] = Coverage::kUncertain;  // excluded: neither covered nor background
+  std::vector<float> actual = Pixels(expected);
+  Channel(actual, expected, 0, 0, 0) = 0.5f;  // a covered pixel wrong
+  Channel(actual, expected, 1, 1, 2) = 0.5f;  // a background pixel wrong
+  const CompareResult result = Compare(expected, actual, Config());
+  EXPECT_EQ(result.compared, 5);
+  EXPECT_EQ(result.over_tolerance, 2);
+  EXPECT_EQ(result.covered, 2);
+  EXPECT_EQ(result.covered_over_tolerance, 1);
+  const CompareResult banded = Compare(WithBands(expected, 0.001f), actual);
+  EXPECT_EQ(banded.covered, 2);
+  EXPECT_EQ(banded.covered_over_tolerance, 1);
 }
 
 TEST(CompareTest, SizeMismatchFails) {

@@ -1083,7 +1083,7 @@ TEST(Grade, FeedbackClaimsNoAlterationAnotherCaseOfTheShaderRefutes) {
     ASSERT_TRUE(c.contains("feedback")) << c["id"];
     EXPECT_FALSE(c["feedback"].contains("alteration")) << c["id"];
     if (message.find("explains every case (the reference with the light vector reversed "
-                     "matches 100% of this case's pixels checked but not case point/") !=
+                     "matches 100% of this case's covered pixels checked but not case point/") !=
         std::string::npos) {
       ++refuted;
     }
@@ -1179,6 +1179,24 @@ TEST(Grade, FeedbackSaysWhereTheOutputIsWrongWhenNothingExplainsIt) {
   EXPECT_THAT(g.gradebook,
               HasSubstr(",\"directional: no single altered term explains it, wrong "
                         "only where N·L <= 0 (the side facing away from the light) ("));
+}
+
+// The feedback's share of matching pixels is over the pixels the quad covers: a halved alpha,
+// wrong on every one of them, matches none, whatever the cleared background around the quad
+// (right wherever the shader draws nothing) makes of the share of all pixels.
+TEST(Grade, FeedbackCountsTheCoveredPixelsNotTheBackground) {
+  const TempFolder scratch;
+  const fs::path half_alpha = Submission(
+      scratch, "half_alpha",
+      {{"directional.frag", DirectionalWith("    FragColor = vec4(rgb, Color.a * 0.5);")}});
+  const Graded g = Grade(scratch, {half_alpha}, "--filter 'directional/backlit'");
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  const nlohmann::json c = CaseOf(g, half_alpha, "directional/backlit");
+  ASSERT_TRUE(c.contains("feedback")) << c;
+  EXPECT_LT(c["metrics"]["over_tolerance"], c["metrics"]["compared"]) << "no background";
+  EXPECT_EQ(c["feedback"]["sentence"],
+            "0% of covered pixels match the reference; no single altered term (13 tried) "
+            "explains the wrong pixels; the output is wrong only in alpha");
 }
 
 }  // namespace

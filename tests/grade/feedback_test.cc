@@ -47,5 +47,22 @@ TEST(StratifiedMask, OnePixelInEachBlockAndEveryRowAndColumnChecked) {
   EXPECT_EQ(StratifiedMask(3, 2, 1), std::vector<std::uint8_t>(6, 1));
 }
 
+// The share the feedback's sentences give is over the covered pixels: a shader wrong on every
+// pixel the quad covers matches none, however much cleared background lies around the quad.
+TEST(MatchedFraction, CountsTheCoveredPixelsNotTheBackground) {
+  CompareResult comparison;
+  comparison.compared = 100;
+  comparison.over_tolerance = 72;
+  comparison.covered = 72;
+  comparison.covered_over_tolerance = 72;
+  EXPECT_EQ(MatchedFraction(comparison), 0.0);
+  comparison.over_tolerance = 19;  // a background pixel among them
+  comparison.covered_over_tolerance = 18;
+  EXPECT_EQ(MatchedFraction(comparison), 0.75);
+  comparison.covered = 0;  // nothing covered was compared
+  comparison.covered_over_tolerance = 0;
+  EXPECT_EQ(MatchedFraction(comparison), 0.0);
+}
+
 }  // namespace
 }  // namespace shadecheck

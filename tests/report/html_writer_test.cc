@@ -140,13 +140,13 @@ TEST(HtmlReportTest, FeedbackApartFromTheMessageWithItsAlteration) {
   Report report = SampleReport();
   report.cases = {SampleCase("point/basic", CaseStatus::kFail)};
   CaseResult& r = report.cases[0].result;
-  r.feedback = "closest: the reference without attenuation matches 100% of pixels";
+  r.feedback = "closest: the reference without attenuation matches 100% of covered pixels";
   r.feedback_alteration = "variant_no_attenuation";
   r.message = "3 pixels outside; " + r.feedback;
   const std::string html = HtmlReport(report);
   EXPECT_THAT(html, HasSubstr("<p class=\"message\">3 pixels outside</p>"));
   EXPECT_THAT(html, HasSubstr("<p class=\"feedback\"><b>feedback:</b> closest: the reference "
-                              "without attenuation matches 100% of pixels <code "
+                              "without attenuation matches 100% of covered pixels <code "
                               "class=\"alteration\">variant_no_attenuation</code></p>"));
   // A message that is the feedback alone leaves no empty message behind.
   r.message = r.feedback;
