@@ -66,20 +66,21 @@ std::string DirectionalWith(const std::string& body) {
   return Replace(Lecture("directional.frag"), kFragColor, body);
 }
 
-// A loop that does not end within any timeout. llvmpipe stops a shader's loops after 65535
-// iterations per invocation (measured: two billion iterations, nested or eight loops in a row,
-// draw a 64 x 64 case in 0.8 s), so each iteration does 32 sines: about 25 s a case.
-std::string EndlessLoop() {
+// A loop that does not end within any timeout, entered where `condition` holds (a GLSL bool
+// expression). llvmpipe stops a shader's loops after 65535 iterations per invocation (measured:
+// two billion iterations, nested or eight loops in a row, draw a 64 x 64 case in 0.8 s), so each
+// iteration does 32 sines: about 25 s a case.
+std::string EndlessLoopWhere(const std::string& condition) {
   std::string body;
   for (int k = 0; k < 32; ++k)
     body += " s = sin(s * " + std::to_string(1.0 + k / 64.0) + " + float(i));";
-  return DirectionalWith(
-      "    float s = 0.0;\n"
-      "    for (int i = 0; i < int(Strength * 1000.0) + 2000000000; i++) {" +
-      body +
-      " }\n"
-      "    FragColor = vec4(rgb + s, Color.a);");
+  const std::string loop =
+      "for (int i = 0; i < int(Strength * 1000.0) + 2000000000; i++) {" + body + " }";
+  return DirectionalWith("    float s = 0.0;\n    if (" + condition + ") { " + loop +
+                         " }\n    FragColor = vec4(rgb + s, Color.a);");
 }
+
+std::string EndlessLoop() { return EndlessLoopWhere("true"); }
 
 std::string StackBreaker() {
   std::string sum = "Strength";
@@ -242,9 +243,26 @@ TEST(Grade, EndlessLoopTimesOutAndTheRunGoesOn) {
   EXPECT_EQ(StatusOf(g, loop, "directional/back_facing"), "timeout");
   EXPECT_THAT(MessageOf(g, loop, "directional/back_facing"),
               HasSubstr("did not finish within 5 s"));
+  // Run in a fresh worker, it times out on its own account.
   EXPECT_EQ(StatusOf(g, loop, "directional/backlit"), "timeout");
+  EXPECT_THAT(MessageOf(g, loop, "directional/backlit"), HasSubstr("did not finish within 5 s"));
   EXPECT_EQ(StatusOf(g, good, "directional/back_facing"), "pass");
   EXPECT_EQ(StatusOf(g, good, "directional/backlit"), "pass");
+}
+
+// A shader that loops only in back_facing's scene (shininess 1; backlit's is 4), as one slow on
+// a single large case would: that case alone is charged, and the shader's next case passes.
+TEST(Grade, ASceneTheShaderIsSlowOnTimesOutAloneAndItsOtherCasesPass) {
+  const TempFolder scratch;
+  const fs::path slow =
+      Submission(scratch, "slow", {{"directional.frag", EndlessLoopWhere("Shininess < 2.0")}});
+  const Graded g = GradeDirectional(scratch, {slow}, "--timeout " + std::string(kShortTimeout));
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  EXPECT_EQ(StatusOf(g, slow, "directional/back_facing"), "timeout");
+  EXPECT_THAT(MessageOf(g, slow, "directional/back_facing"),
+              HasSubstr("did not finish within 5 s"));
+  EXPECT_EQ(StatusOf(g, slow, "directional/backlit"), "pass");
+  EXPECT_THAT(g.gradebook, HasSubstr(slow.string() + ",5,10,1,0,0,0,1,0,0,\r\n"));
 }
 
 TEST(Grade, ToolchainCrashIsCrashNamingTheSignal) {
@@ -1065,7 +1083,7 @@ TEST(Grade, FeedbackClaimsNoAlterationAnotherCaseOfTheShaderRefutes) {
     ASSERT_TRUE(c.contains("feedback")) << c["id"];
     EXPECT_FALSE(c["feedback"].contains("alteration")) << c["id"];
     if (message.find("explains every case (the reference with the light vector reversed "
-                     "matches 100% of this case's pixels checked but not case point/") !=
+                     "matches 100% of this case's covered pixels checked but not case point/") !=
         std::string::npos) {
       ++refuted;
     }
@@ -1161,6 +1179,24 @@ TEST(Grade, FeedbackSaysWhereTheOutputIsWrongWhenNothingExplainsIt) {
   EXPECT_THAT(g.gradebook,
               HasSubstr(",\"directional: no single altered term explains it, wrong "
                         "only where N·L <= 0 (the side facing away from the light) ("));
+}
+
+// The feedback's share of matching pixels is over the pixels the quad covers: a halved alpha,
+// wrong on every one of them, matches none, whatever the cleared background around the quad
+// (right wherever the shader draws nothing) makes of the share of all pixels.
+TEST(Grade, FeedbackCountsTheCoveredPixelsNotTheBackground) {
+  const TempFolder scratch;
+  const fs::path half_alpha = Submission(
+      scratch, "half_alpha",
+      {{"directional.frag", DirectionalWith("    FragColor = vec4(rgb, Color.a * 0.5);")}});
+  const Graded g = Grade(scratch, {half_alpha}, "--filter 'directional/backlit'");
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  const nlohmann::json c = CaseOf(g, half_alpha, "directional/backlit");
+  ASSERT_TRUE(c.contains("feedback")) << c;
+  EXPECT_LT(c["metrics"]["over_tolerance"], c["metrics"]["compared"]) << "no background";
+  EXPECT_EQ(c["feedback"]["sentence"],
+            "0% of covered pixels match the reference; no single altered term (13 tried) "
+            "explains the wrong pixels; the output is wrong only in alpha");
 }
 
 }  // namespace
