@@ -431,7 +431,7 @@ class SwapComponent final : public MutationOperator {
 constexpr std::string_view kConstantColours[] = {
     "vec4(0.0, 0.0, 0.0, 1.0)",  // black
     "vec4(1.0)",                 // white
-    "vec4(0.5)",                 // grey, its alpha 0.5 too
+    "vec4(0.5, 0.5, 0.5, 1.0)",  // grey
 };
 
 class ConstantOutput final : public MutationOperator {

@@ -170,7 +170,7 @@ TEST(ConstantOutput, WritesEachColourInPlaceOfMainsBody) {
   EXPECT_THAT(Texts("constant-output", head + " FragColor = Lit(VertexColor); }"),
               ElementsAre(head + "\n    FragColor = vec4(0.0, 0.0, 0.0, 1.0);\n}",
                           head + "\n    FragColor = vec4(1.0);\n}",
-                          head + "\n    FragColor = vec4(0.5);\n}",
+                          head + "\n    FragColor = vec4(0.5, 0.5, 0.5, 1.0);\n}",
                           head + "\n    FragColor = VertexColor;\n}"));
 }
 
