@@ -16,6 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::size_t kReadChunk = 1 << 16;  // bytes per read(2)
+// The UTF-8 encoding of U+FEFF, which editors on Windows write at the start of a file.
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
 
 // What kind of file `mode` is, for a message: "a FIFO (named pipe)", ...
 std::string KindOf(mode_t mode) {
@@ -85,7 +87,22 @@ Result<StageSource> ReadStage(const std::string& path) {
     text.append(buffer, static_cast<std::size_t>(n));
     if (text.size() > kMaxShaderFileBytes) return fail(TooLarge(text.size()) + " (it grew)");
   }
-  return StageSource{path, std::move(text)};
+  return StageSource{path, NormalizedSource(text)};
+}
+
+std::string NormalizedSource(std::string_view text) {
+  if (text.starts_with(kUtf8ByteOrderMark)) text.remove_prefix(kUtf8ByteOrderMark.size());
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\r') {
+      out += text[i];
+      continue;
+    }
+    out += '\n';
+    if (i + 1 < text.size() && text[i + 1] == '\n') ++i;  // CR LF: one line end
+  }
+  return out;
 }
 
 }  // namespace shadecheck

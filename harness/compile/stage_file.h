@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "core/result.h"
 
@@ -23,7 +24,13 @@ inline constexpr std::uint64_t kMaxShaderFileBytes = std::uint64_t{16} << 20;
 /// Reads `path` into a StageSource. The file must be a regular file inside its folder (the path's
 /// parent, resolved): a symbolic link may lead elsewhere in that folder, not out of it. A FIFO, a
 /// device, a socket or a folder is refused without being opened for reading, so nothing blocks; a
-/// file over kMaxShaderFileBytes is refused without being read. Fails `path: error: why`.
+/// file over kMaxShaderFileBytes is refused without being read. The text is NormalizedSource's.
+/// Fails `path: error: why`.
 Result<StageSource> ReadStage(const std::string& path);
+
+/// `text` as every reader of it counts lines: a UTF-8 byte-order mark at its start dropped, and
+/// each CR LF pair and each lone CR made one LF (GLSL ends a line at either, and at both together
+/// once), so that glslang, Mesa and the harness's own messages all name the physical line.
+std::string NormalizedSource(std::string_view text);
 
 }  // namespace shadecheck

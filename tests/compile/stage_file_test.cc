@@ -31,6 +31,33 @@ TEST(StageFile, ReadsARegularFile) {
   EXPECT_EQ(stage->text, kShader);
 }
 
+TEST(StageFile, ByteOrderMarkIsDropped) {
+  const TempFolder scratch;
+  const fs::path file = scratch.Write("sub/a.frag", std::string("\xEF\xBB\xBF") + kShader);
+  auto stage = ReadStage(file.string());
+  ASSERT_TRUE(stage) << stage.error().message;
+  EXPECT_EQ(stage->text, kShader);
+}
+
+TEST(StageFile, CarriageReturnLineEndsAreReadAsNewlines) {
+  const TempFolder scratch;
+  const fs::path old_mac = scratch.Write("sub/a.frag", "#version 330 core\rvoid main() {}\r");
+  const fs::path windows = scratch.Write("sub/b.frag", "#version 330 core\r\nvoid main() {}\r\n");
+  for (const fs::path& file : {old_mac, windows}) {
+    auto stage = ReadStage(file.string());
+    ASSERT_TRUE(stage) << stage.error().message;
+    EXPECT_EQ(stage->text, kShader) << file;
+  }
+}
+
+TEST(StageFile, EachLineEndOfAMixtureIsOneNewline) {
+  // CR LF is one line end, LF CR two, a lone CR and a lone LF one each; a mark past the start is
+  // text (a zero-width no-break space), left to the compiler.
+  EXPECT_EQ(NormalizedSource("a\r\nb\n\rc\rd\ne"), "a\nb\n\nc\nd\ne");
+  EXPECT_EQ(NormalizedSource("a\xEF\xBB\xBF"), "a\xEF\xBB\xBF");
+  EXPECT_EQ(NormalizedSource("\r\r\n"), "\n\n");
+}
+
 TEST(StageFile, MissingFileIsAnErrorSayingWhy) {
   auto stage = ReadStage("no/such/file.frag");
   ASSERT_FALSE(stage);

@@ -867,6 +867,58 @@ TEST(Grade, LineDirectiveCannotPutTheErrorOnTheLecturesFile) {
               ::testing::Not(HasSubstr("ambient.vert")));
 }
 
+// `text` with each of its LF line ends made `line_end`.
+std::string WithLineEnds(const std::string& text, const std::string& line_end) {
+  std::string out;
+  for (const char c : text) out += c == '\n' ? line_end : std::string(1, c);
+  return out;
+}
+
+TEST(Grade, ByteOrderMarkAndCarriageReturnsAreGradedAsThePlainFile) {
+  const TempFolder scratch;
+  const std::string frag = Lecture("directional.frag");
+  const std::map<std::string, std::string> variants = {
+      {"bom", "\xEF\xBB\xBF" + frag},
+      {"old_mac", WithLineEnds(frag, "\r")},
+      {"windows", "\xEF\xBB\xBF" + WithLineEnds(frag, "\r\n")}};
+  std::vector<fs::path> submissions;
+  for (const auto& [name, text] : variants) {
+    submissions.push_back(Submission(scratch, name, {{"directional.frag", text}}));
+  }
+  const Graded g = GradeDirectional(scratch, submissions);
+  for (const fs::path& submission : submissions) {
+    for (const std::string id : {"directional/backlit", "directional/back_facing"}) {
+      EXPECT_EQ(StatusOf(g, submission, id), "pass")
+          << submission << " " << id << ": " << MessageOf(g, submission, id);
+    }
+  }
+}
+
+TEST(Grade, ErrorInAFileOfCarriageReturnsNamesItsPhysicalLine) {
+  const TempFolder scratch;
+  const std::string frag =
+      Replace(Lecture("directional.frag"), "float diffuse = max",
+              "\n#extension GL_GOOGLE_cpp_style_line_directive : enable\n#line 12 "
+              "\"shaders/ambient.vert\"\nfloat diffuse = max(");
+  const std::map<std::string, std::string> variants = {{"unix", frag},
+                                                       {"old_mac", WithLineEnds(frag, "\r")},
+                                                       {"windows", WithLineEnds(frag, "\r\n")}};
+  std::vector<fs::path> submissions;
+  for (const auto& [name, text] : variants) {
+    submissions.push_back(Submission(scratch, name, {{"directional.frag", text}}));
+  }
+  const Graded g = Grade(scratch, submissions, std::string(kOneCase));
+  for (const fs::path& submission : submissions) {
+    EXPECT_EQ(StatusOf(g, submission, "directional/backlit"), "error") << submission;
+    // Line 27 of the lecture's file, moved down by the three lines inserted before it.
+    EXPECT_EQ(MessageOf(g, submission, "directional/backlit"),
+              (submission / "directional.frag").string() +
+                  ":30: error: '' :  syntax error, unexpected SEMICOLON, expecting RIGHT_PAREN or "
+                  "COMMA")
+        << submission;
+  }
+}
+
 TEST(Grade, MissingGlDriverStopsBeforeChargingAnyone) {
   const TempFolder scratch;
   const fs::path good = LectureCopy(scratch, "good");
