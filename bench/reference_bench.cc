@@ -143,7 +143,7 @@ Result<ModelSetup> MakeSetup(const Compiler& compiler, std::string_view shader,
   spec.path = binding->path;
   spec.scene = setup.scene;
   auto built = BuildCaseReference(*binding, program->interface, spec,
-                                  {.expected_initializers = nullptr, .effects = effects});
+                                  {.own_shader = nullptr, .effects = effects});
   if (!built) return std::unexpected(built.error());
   setup.model = std::move(built->models.front());
   setup.mesh = std::move(built->meshes.front());

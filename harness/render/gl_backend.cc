@@ -77,6 +77,7 @@ namespace shadecheck {
   X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                 \
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                 \
   X(PFNGLUSEPROGRAMPROC, UseProgram)                             \
+  X(PFNGLVERTEXATTRIB4FVPROC, VertexAttrib4fv)                   \
   X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)           \
   X(PFNGLVIEWPORTPROC, Viewport)
 
@@ -610,6 +611,7 @@ class GlBackend {
                    mesh.indices.data(), GL_DYNAMIC_DRAW);
     for (GLuint location = 0; location < kMaxAttributes; ++location) {
       gl_.DisableVertexAttribArray(location);
+      gl_.VertexAttrib4fv(location, kCurrentAttribute.data());  // an input no binding feeds
     }
     for (const AttributeBinding& binding : attributes) {
       const auto location = static_cast<GLuint>(binding.location);

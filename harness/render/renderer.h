@@ -9,6 +9,7 @@
 //   5. Destroy it; programs still loaded die with it.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -29,6 +30,11 @@ struct AttributeBinding {
   int location = -1;
   Attribute attribute = Attribute::kPosition;
 };
+
+/// What a vertex input that no AttributeBinding feeds reads in every draw: GL's initial current
+/// value of a generic attribute (OpenGL 4.5 core, section 10.2), as in an application that
+/// never sets it.
+inline constexpr std::array<float, 4> kCurrentAttribute = {0.0F, 0.0F, 0.0F, 1.0F};
 
 /// One glDrawElements of a mesh with its own uniform values.
 struct DrawCall {

@@ -60,8 +60,7 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
   out.meshes.reserve(scene.objects.size());
   for (const Object& object : scene.objects) {
     const ValueMap quantities = ComputeQuantities(scene, object);
-    auto uniforms =
-        ResolveUniforms(binding, interface, spec, quantities, build.expected_initializers);
+    auto uniforms = ResolveUniforms(binding, interface, spec, quantities, build.own_shader);
     if (!uniforms) return std::unexpected(uniforms.error());
     if (out.meshes.empty()) out.changed_initializers = std::move(uniforms->changed_initializers);
     // The reference may also read the scene itself (the defect options need it).
@@ -82,11 +81,13 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
 }
 
 Result<std::vector<AttributeBinding>> BindAttributes(const ShaderBinding& binding,
-                                                     const ShaderInterface& interface) {
+                                                     const ShaderInterface& interface,
+                                                     const OwnShader* own_shader) {
   std::vector<AttributeBinding> attributes;
   for (const InputInfo& input : interface.inputs) {
     const auto attribute = binding.attributes.find(input.name);
     if (attribute == binding.attributes.end()) {
+      if (own_shader != nullptr && !own_shader->inputs.contains(input.name)) continue;
       return Fail(binding.path + ": vertex input '" + input.name +
                   "' has no entry in [attributes]");
     }

@@ -32,15 +32,16 @@ struct CaseReference {
   std::vector<ValueMap> reference_uniforms;  // one per object: what the model read (explain)
   std::vector<ValueMap> program_uniforms;    // one per object: what the GPU is given
   // Uniforms kept at their initialisers that the program initialises otherwise than
-  // `expected_initializers` (ResolvedUniforms::changed_initializers; the same for every object).
+  // the own shader (ResolvedUniforms::changed_initializers; the same for every object).
   std::vector<ChangedInitializer> changed_initializers;
 };
 
 /// How BuildCaseReference departs from `run`'s draw of a case; the defaults are `run`'s.
 struct CaseReferenceOptions {
-  // The initialisers uniforms bound to kInitializer take (ResolveUniforms); nullptr: those of
-  // the interface drawn, which is right for a caller that compiles the binding's own shader.
-  const ValueMap* expected_initializers = nullptr;
+  // The binding's own shader, which gives uniforms bound to kInitializer their values and
+  // tells what the program adds beyond it (ResolveUniforms); nullptr: the interface drawn is
+  // its, which is right for a caller that compiles the binding's own shader.
+  const OwnShader* own_shader = nullptr;
   // The effects to simulate instead of CaseEffects' (the tradeoff and the benchmarks weigh
   // whole formulas on scenes no case file declares): those of them the binding's model
   // implements; the depth test still as the scene says.
@@ -54,10 +55,14 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
                                          const ShaderInterface& interface, const CaseSpec& spec,
                                          const CaseReferenceOptions& options = {});
 
-/// The mesh attribute `binding` gives each vertex input of `interface`, in the interface's order
-/// (one per input); fails naming the first input the binding's [attributes] leave out.
+/// The mesh attribute `binding` gives each vertex input of `interface`, in the interface's order.
+/// An input the program adds beyond `own_shader` (nullptr: `interface` is the own shader's) and
+/// [attributes] leaves out is fed no array: it reads GL's current attribute value, (0, 0, 0, 1)
+/// (the renderer's kCurrentAttribute). Fails naming the first of the own shader's inputs that
+/// [attributes] leaves out.
 Result<std::vector<AttributeBinding>> BindAttributes(const ShaderBinding& binding,
-                                                     const ShaderInterface& interface);
+                                                     const ShaderInterface& interface,
+                                                     const OwnShader* own_shader = nullptr);
 
 /// The GPU's draw of each object of `case_reference`, in order, with its program uniforms and
 /// `attributes`. The draws point into its meshes: it must outlive them and not move.

@@ -112,12 +112,28 @@ ValueMap InitializersOf(const ShaderInterface& interface) {
   return out;
 }
 
+OwnShader OwnShader::Of(const CompiledProgram& compiled) {
+  OwnShader own;
+  own.initializers = InitializersOf(compiled.interface);
+  for (const UniformInfo& u : compiled.interface.uniforms) own.uniforms.insert(u.name);
+  for (const InputInfo& in : compiled.interface.inputs) own.inputs.insert(in.name);
+  own.vertex = compiled.vertex_source;
+  own.fragment = compiled.fragment_source;
+  return own;
+}
+
+bool OwnShader::HasUniform(std::string_view name) const {
+  if (uniforms.contains(name)) return true;
+  const std::string_view declared = name.substr(0, name.find('['));
+  return UniformDeclarationLine(vertex, declared) > 0 ||
+         UniformDeclarationLine(fragment, declared) > 0;
+}
+
 Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
                                          const ShaderInterface& interface, const CaseSpec& spec,
-                                         const ValueMap& quantities,
-                                         const ValueMap* expected_initializers) {
-  const ValueMap own = expected_initializers == nullptr ? InitializersOf(interface) : ValueMap{};
-  const ValueMap& initializers = expected_initializers == nullptr ? own : *expected_initializers;
+                                         const ValueMap& quantities, const OwnShader* own_shader) {
+  const ValueMap own = own_shader == nullptr ? InitializersOf(interface) : ValueMap{};
+  const ValueMap& initializers = own_shader == nullptr ? own : own_shader->initializers;
   ResolvedUniforms out;
   // What the binding file gives, whether or not the program kept the uniform alive: a
   // submission that drops a lecture uniform is still judged with the lecture's value.
@@ -145,12 +161,20 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
   }
 
   for (const UniformInfo& u : interface.uniforms) {
+    const auto override_value = spec.overrides.find(u.name);
+    const auto bound = binding.uniforms.find(u.name);
+    // A uniform the program adds beyond its binding's own shader that nothing sets keeps GL's
+    // value, as in any application that does not set it. A block member has none: its buffer is
+    // the application's.
+    if (own_shader != nullptr && override_value == spec.overrides.end() &&
+        bound == binding.uniforms.end() && !u.initializer && u.block < 0 &&
+        !own_shader->HasUniform(u.name)) {
+      continue;
+    }
     if (!u.type) {
       return Fail(binding.path + ": shader uniform " + Describe(u) +
                   " has a type shadecheck cannot set");
     }
-    const auto override_value = spec.overrides.find(u.name);
-    const auto bound = binding.uniforms.find(u.name);
     Value value;
     if (override_value != spec.overrides.end()) {
       const auto coerced = Coerce(override_value->second.value, *u.type);
@@ -186,10 +210,10 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
   return out;
 }
 
-const Runner::OwnShader& Runner::OwnShaderFor(const Suite& suite, const ShaderBinding& binding,
+const Result<OwnShader>& Runner::OwnShaderFor(const Suite& suite, const ShaderBinding& binding,
                                               const Program& program) {
-  const auto [slot, inserted] = own_shaders_.try_emplace(binding.path);
-  OwnShader& own = slot->second;
+  const auto [slot, inserted] = own_shaders_.try_emplace(binding.path, Fail("not compiled"));
+  Result<OwnShader>& own = slot->second;
   if (!inserted) return own;
   const std::filesystem::path folder = std::filesystem::path(binding.path).parent_path();
   const auto own_file = [&](const std::string& file) { return (folder / file).lexically_normal(); };
@@ -197,28 +221,24 @@ const Runner::OwnShader& Runner::OwnShaderFor(const Suite& suite, const ShaderBi
     return own_file(file) == FindSource(suite, binding, file).lexically_normal();
   };
   if (program.compiled && is_own(binding.vertex_file) && is_own(binding.fragment_file)) {
-    own.initializers = InitializersOf(program.compiled->interface);
-    own.vertex = program.compiled->vertex_source;
-    own.fragment = program.compiled->fragment_source;
+    own = OwnShader::Of(*program.compiled);
     return own;
   }
   auto vertex = ReadStage(own_file(binding.vertex_file).string());
   auto fragment = ReadStage(own_file(binding.fragment_file).string());
   if (!vertex || !fragment) {
-    own.initializers = std::unexpected(vertex ? fragment.error() : vertex.error());
+    own = std::unexpected(vertex ? fragment.error() : vertex.error());
     return own;
   }
   auto compiled = compiler_.Compile(*vertex, *fragment);
   if (!compiled) {
-    own.initializers = Fail(binding.path +
-                            ": its own shader, which gives the initialisers the "
-                            "cases test, does not compile: " +
-                            compiled.error().message);
+    own = Fail(binding.path +
+               ": its own shader, which gives the initialisers the "
+               "cases test, does not compile: " +
+               compiled.error().message);
     return own;
   }
-  own.initializers = InitializersOf(compiled->interface);
-  own.vertex = std::move(*vertex);
-  own.fragment = std::move(*fragment);
+  own = OwnShader::Of(*compiled);
   return own;
 }
 
@@ -352,21 +372,28 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
   p.program = &program;
   const ShaderInterface& interface = program.compiled->interface;
 
-  const auto attributes = BindAttributes(binding, interface);
-  if (!attributes) return fail(attributes.error().message);
-
   const auto setup_start = Clock::now();
-  // Uniforms kept at their initialisers take the binding's own shader's (the lecture's) values.
+  // The binding's own shader (the lecture's) gives the values of uniforms kept at their
+  // initialisers, and tells what the program adds beyond it (which keeps GL's values): needed
+  // only where the program has a uniform or an input the binding does not name.
   const OwnShader* own = nullptr;
-  if (std::any_of(binding.uniforms.begin(), binding.uniforms.end(),
-                  [](const auto& bound) { return bound.second == kInitializer; })) {
-    own = &OwnShaderFor(suite, binding, program);
-    if (!own->initializers) return fail(own->initializers.error().message);
+  const bool keeps_initializers =
+      std::any_of(binding.uniforms.begin(), binding.uniforms.end(),
+                  [](const auto& bound) { return bound.second == kInitializer; });
+  const bool names_all =
+      std::all_of(interface.uniforms.begin(), interface.uniforms.end(),
+                  [&](const UniformInfo& u) { return binding.uniforms.contains(u.name); }) &&
+      std::all_of(interface.inputs.begin(), interface.inputs.end(),
+                  [&](const InputInfo& in) { return binding.attributes.contains(in.name); });
+  if (keeps_initializers || !names_all) {
+    const Result<OwnShader>& own_shader = OwnShaderFor(suite, binding, program);
+    if (!own_shader && keeps_initializers) return fail(own_shader.error().message);
+    if (own_shader) own = &*own_shader;  // else the program is judged as if it were its own
   }
+  const auto attributes = BindAttributes(binding, interface, own);
+  if (!attributes) return fail(attributes.error().message);
   auto built =
-      BuildCaseReference(binding, interface, spec,
-                         {.expected_initializers = own != nullptr ? &*own->initializers : nullptr,
-                          .effects = std::nullopt});
+      BuildCaseReference(binding, interface, spec, {.own_shader = own, .effects = std::nullopt});
   if (!built) return fail(built.error().message);
   p.case_reference = std::move(*built);
   p.case_reference.state.bands = precision_.bands;

@@ -12,7 +12,9 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -45,15 +47,34 @@ struct ResolvedUniforms {
 /// The initialisers of `interface`'s uniforms (`uniform vec3 x = vec3(1.0);`), by name.
 ValueMap InitializersOf(const ShaderInterface& interface);
 
+/// The binding's own shader (the files beside its binding file: the lecture's), as a program
+/// under test is judged against it: the initialisers the cases test, and what it has, so that a
+/// uniform or input a program adds beyond it is told from one its binding forgot.
+struct OwnShader {
+  ValueMap initializers;                        // by uniform name, rounded to float
+  std::set<std::string, std::less<>> uniforms;  // reflected names
+  std::set<std::string, std::less<>> inputs;    // reflected vertex input names
+  StageSource vertex;                           // its sources name where it declares them
+  StageSource fragment;
+
+  /// Its parts of `compiled`, a program of its own files.
+  static OwnShader Of(const CompiledProgram& compiled);
+  /// Whether it has uniform `name`: reflected, or declared in its sources (one it leaves unused,
+  /// which the compiler drops); an array's reflected `name[0]` is declared as `name`.
+  bool HasUniform(std::string_view name) const;
+};
+
 /// Resolves every uniform of `interface` for one object of `spec`'s scene: the case's override,
-/// else the binding's quantity; a uniform bound to kInitializer takes `expected_initializers`'
-/// value (the binding's own shader's, so that a submission's initialiser changes nothing tested;
-/// nullptr: `interface` is that shader's); any other uniform, its initialiser in `interface`.
-/// Fails naming the uniform when none applies or the types differ.
+/// else the binding's quantity; a uniform bound to kInitializer takes `own_shader`'s initialiser
+/// (so that a submission's initialiser changes nothing tested; nullptr: `interface` is the own
+/// shader's); any other uniform, its initialiser in `interface`. A default-block uniform that
+/// none of these sets and `own_shader` lacks is left out of both maps: the GPU keeps GL's value
+/// for it (its initialiser, else 0) and the reference never reads it. Fails naming the uniform
+/// when none applies to one of the own shader's, or the types differ.
 Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
                                          const ShaderInterface& interface, const CaseSpec& spec,
                                          const ValueMap& quantities,
-                                         const ValueMap* expected_initializers = nullptr);
+                                         const OwnShader* own_shader = nullptr);
 
 /// One pixel of one case, seen by the reference and the GPU (`shadecheck explain`).
 struct PixelExplanation {
@@ -162,18 +183,11 @@ class Runner {
 
   struct PreparedCase;
 
-  // The binding's own shader (the files beside its binding file: the lecture's), compiled for
-  // its initialisers; its sources name where it declares them.
-  struct OwnShader {
-    Result<ValueMap> initializers = Fail("not compiled");
-    StageSource vertex;
-    StageSource fragment;
-  };
-
   // The program of `binding`'s stage files, compiled on first use (then `*compiled` is set).
   const Program& ProgramFor(const Suite& suite, const ShaderBinding& binding, bool* compiled);
-  const OwnShader& OwnShaderFor(const Suite& suite, const ShaderBinding& binding,
-                                const Program& program);
+  // `binding`'s own shader: `program` if that is of its own files, else compiled on first use.
+  const Result<OwnShader>& OwnShaderFor(const Suite& suite, const ShaderBinding& binding,
+                                        const Program& program);
   // The stages of one case, in order: Prepare on the GL thread (compiles on first use), the
   // reference (ComputeReference) on any thread, Render on the GL thread, Finish on any thread.
   // Run renders first, so the reference's thread also compares the images.
@@ -200,7 +214,7 @@ class Runner {
   std::function<bool()> cancelled_;
   bool initializers_graded_ = false;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by stage files
-  std::map<std::string, OwnShader, std::less<>> own_shaders_;              // by binding file
+  std::map<std::string, Result<OwnShader>, std::less<>> own_shaders_;      // by binding file
   // set_render_cache's images, by program and case id, and their order of arrival.
   struct RenderedImages {
     std::vector<float> actual;

@@ -134,9 +134,8 @@ Result<ModelDraw> PrepareDraw(const ShaderBinding& binding, const ShaderInterfac
   ModelDraw draw;
   draw.spec = TradeoffCase(binding, size, tessellation);
   // Every term of each formula: the shading models are compared whole.
-  auto built = BuildCaseReference(
-      binding, interface, draw.spec,
-      {.expected_initializers = nullptr, .effects = reference::EffectSet::All()});
+  auto built = BuildCaseReference(binding, interface, draw.spec,
+                                  {.own_shader = nullptr, .effects = reference::EffectSet::All()});
   if (!built) return std::unexpected(built.error());
   draw.reference = std::move(*built);
   auto attributes = BindAttributes(binding, interface);

@@ -919,6 +919,53 @@ TEST(Grade, ErrorInAFileOfCarriageReturnsNamesItsPhysicalLine) {
   }
 }
 
+// Uniforms and a vertex input the lecture's directional shader does not have, which the binding
+// does not set and whose GL defaults (0; the current attribute (0, 0, 0, 1)) leave the output the
+// lecture's.
+TEST(Grade, UniformsAndInputsBeyondTheLecturesKeepGlsDefaults) {
+  const TempFolder scratch;
+  std::string frag = Replace(Lecture("directional.frag"), "out vec4 FragColor;",
+                             "out vec4 FragColor;\n"
+                             "uniform int Mode;\n"
+                             "uniform vec3 Tint;\n"
+                             "uniform vec3 Unused;\n"
+                             "uniform mat4 Bones[4];");
+  frag = Replace(frag, kFragColor,
+                 "    if (Mode != 0) rgb = vec3(1.0, 0.0, 1.0);\n"
+                 "    rgb += Tint + (Bones[1] * vec4(1.0)).xyz;\n" +
+                     kFragColor);
+  std::string vert = Replace(Lecture("directional.vert"), "in vec4 VertexPosition;",
+                             "in vec4 VertexPosition;\nin vec4 VertexTangent;");
+  vert = Replace(vert, "gl_Position = MVPMatrix * VertexPosition;",
+                 "gl_Position = MVPMatrix * (VertexPosition + VertexTangent - vec4(0.0, 0.0, 0.0, "
+                 "1.0));");
+  const fs::path uniforms = Submission(scratch, "uniforms", {{"directional.frag", frag}});
+  const fs::path input = Submission(scratch, "input", {{"directional.vert", vert}});
+  const Graded g = GradeDirectional(scratch, {uniforms, input});
+  for (const fs::path& submission : {uniforms, input}) {
+    for (const std::string id : {"directional/backlit", "directional/back_facing"}) {
+      EXPECT_EQ(StatusOf(g, submission, id), "pass")
+          << submission << " " << id << ": " << MessageOf(g, submission, id);
+    }
+  }
+}
+
+// A uniform of the lecture's that the binding sets, retyped: the binding's value does not fit,
+// and the error names the submission's declaration first.
+TEST(Grade, LecturesUniformRetypedIsStillAnErrorAtItsDeclaration) {
+  const TempFolder scratch;
+  std::string frag =
+      Replace(Lecture("directional.frag"), "uniform vec3 Ambient;", "uniform vec4 Ambient;");
+  frag = Replace(frag, "vec3 scatteredLight = Ambient +", "vec3 scatteredLight = Ambient.rgb +");
+  const fs::path typed = Submission(scratch, "typed", {{"directional.frag", frag}});
+  const Graded g = Grade(scratch, {typed}, std::string(kOneCase));
+  EXPECT_EQ(StatusOf(g, typed, "directional/backlit"), "error");
+  EXPECT_EQ(MessageOf(g, typed, "directional/backlit"),
+            (typed / "directional.frag").string() +
+                ":5: error: shaders/directional.toml:15:1: uniform 'Ambient' (vec4) is bound to "
+                "'ambient.rgb', which is a vec3");
+}
+
 TEST(Grade, MissingGlDriverStopsBeforeChargingAnyone) {
   const TempFolder scratch;
   const fs::path good = LectureCopy(scratch, "good");

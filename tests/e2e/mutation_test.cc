@@ -22,6 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::StartsWith;
 
 using testing::TheCompiler;
@@ -129,15 +130,28 @@ TEST(Mutation, AMutantThatDoesNotCompileIsStillborn) {
 }
 
 TEST(Mutation, AMutantThatCompilesButErrsAtRunTimeIsKilled) {
-  // The program links, but the binding gives the new uniform no value: every case errs.
+  // The program links, but the binding's value for the retyped uniform does not fit: every case
+  // errs.
+  Mutant mutant = EditedDirectional("uniform vec3 Ambient;", "uniform vec4 Ambient;");
+  const std::string use = "Ambient + LightColor";
+  mutant.text.replace(mutant.text.find(use), use.size(), "Ambient.rgb + LightColor");
+  const MutantOutcome retyped = RunOne(mutant);
+  EXPECT_EQ(retyped.status, MutantStatus::kKilled);
+  EXPECT_THAT(retyped.detail, StartsWith("error: "));
+  EXPECT_THAT(retyped.detail, HasSubstr("uniform 'Ambient' (vec4) is bound to 'ambient.rgb', "
+                                        "which is a vec3"));
+}
+
+TEST(Mutation, AMutantWithAUniformTheBindingLacksIsJudgedWithGlsZero) {
+  // A uniform the lecture's shader lacks is 0, as GL leaves it: here the specular term vanishes,
+  // so the mutant is killed by its image, not by an error.
   Mutant mutant =
       EditedDirectional("uniform float Strength;", "uniform float Strength;\nuniform float Extra;");
   const std::string use = "* specular * Strength;";
   mutant.text.replace(mutant.text.find(use), use.size(), "* specular * Strength * Extra;");
   const MutantOutcome with_uniform = RunOne(mutant);
   EXPECT_EQ(with_uniform.status, MutantStatus::kKilled);
-  EXPECT_THAT(with_uniform.detail, StartsWith("error: "));
-  EXPECT_THAT(with_uniform.detail, HasSubstr("uniform 'Extra' (float) has no value"));
+  EXPECT_THAT(with_uniform.detail, Not(StartsWith("error: ")));
 }
 
 TEST(Mutation, AnOriginalThatFailsItsCasesIsAnError) {

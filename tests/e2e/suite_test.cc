@@ -29,9 +29,11 @@ std::string ReadFile(const fs::path& file) {
   return text.str();
 }
 
-// The project's cases of `file` (relative to cases/), run on shader sources from `sources`.
-RunResult RunCaseFile(Renderer& renderer, const fs::path& file, const fs::path& sources) {
-  auto bindings = LoadBindings(kProject / "shaders");
+// The project's cases of `file` (relative to cases/), run on shader sources from `sources` with
+// the binding files of `bindings_folder`.
+RunResult RunCaseFile(Renderer& renderer, const fs::path& file, const fs::path& sources,
+                      const fs::path& bindings_folder = kProject / "shaders") {
+  auto bindings = LoadBindings(bindings_folder);
   EXPECT_TRUE(bindings) << bindings.error().message;
   auto cases = LoadCaseFile(kProject / "cases" / file, kProject / "cases", *bindings);
   EXPECT_TRUE(cases) << cases.error().message;
@@ -165,15 +167,35 @@ TEST_P(WrongShader, SyntaxErrorIsAnErrorWithItsLine) {
   EXPECT_FALSE(run.cases[0].comparison);
 }
 
-TEST_P(WrongShader, MissingUniformValueIsAnErrorNamingIt) {
+TEST_P(WrongShader, UnboundUniformOfTheBindingsOwnShaderIsAnErrorNamingIt) {
+  // The edited copy is the binding's own shader (its binding file beside it): a suite author's
+  // error, not a submission's addition.
+  const TempFolder folder;
+  CopyShadersWithEdit(folder, "directional.frag", "uniform float Strength;",
+                      "uniform float Strength;\nuniform float Extra;");
+  CopyShadersWithEdit(folder, "directional.frag", "* Strength;", "* Strength * Extra;");
+  const RunResult run =
+      RunCaseFile(renderer(), "directional/head_on.toml", folder.root(), folder.root());
+  ASSERT_EQ(run.cases.size(), 1u);
+  EXPECT_EQ(run.cases[0].status, CaseStatus::kError);
+  EXPECT_EQ(run.cases[0].message,
+            (folder.root() / "directional.toml").string() +
+                ": uniform 'Extra' (float) has no value: bind it in [uniforms], set it in the "
+                "case's [uniforms], or give it an initialiser in the shader");
+}
+
+TEST_P(WrongShader, UniformBeyondTheBindingsOwnShaderIsZeroAsInGl) {
+  // The same uniform in a shader run against the project's binding: GL's default, 0, makes the
+  // specular term vanish, and the highlight case fails on its pixels instead of erring.
   const TempFolder folder;
   CopyShadersWithEdit(folder, "directional.frag", "uniform float Strength;",
                       "uniform float Strength;\nuniform float Extra;");
   CopyShadersWithEdit(folder, "directional.frag", "* Strength;", "* Strength * Extra;");
   const RunResult run = RunCaseFile(renderer(), "directional/head_on.toml", folder.root());
   ASSERT_EQ(run.cases.size(), 1u);
-  EXPECT_EQ(run.cases[0].status, CaseStatus::kError);
-  EXPECT_THAT(run.cases[0].message, HasSubstr("uniform 'Extra' (float) has no value"));
+  EXPECT_EQ(run.cases[0].status, CaseStatus::kFail) << run.cases[0].message;
+  ASSERT_TRUE(run.cases[0].comparison);
+  EXPECT_GT(run.cases[0].comparison->over_tolerance, 0);
 }
 
 }  // namespace

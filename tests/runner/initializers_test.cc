@@ -106,7 +106,10 @@ TEST(Initializers, ResolveGivesTheExpectedValueToTheProgramAndRecordsTheChange) 
   ShaderInterface interface;
   interface.uniforms = {albedo};
   const ValueMap expected = {{"albedo", Value::Vec3({0.7, 0.7, 0.7}).RoundedToFloat()}};
-  auto resolved = ResolveUniforms(binding, interface, CaseSpec{}, {}, &expected);
+  OwnShader own;
+  own.initializers = expected;
+  own.uniforms = {"albedo"};
+  auto resolved = ResolveUniforms(binding, interface, CaseSpec{}, {}, &own);
   ASSERT_TRUE(resolved) << resolved.error().message;
   EXPECT_EQ(resolved->program.at("albedo"), expected.at("albedo"));
   EXPECT_EQ(resolved->reference.at("albedo"), expected.at("albedo"));
@@ -120,7 +123,10 @@ TEST(Initializers, DroppedUniformStillGivesTheReferenceTheExpectedValue) {
   binding.uniforms = {{"albedo", std::string(kInitializer)}};
   binding.uniform_pos = {{"albedo", SourcePos{"s.toml", 3, 1}}};
   const ValueMap expected = {{"albedo", Value::Vec3({0.7, 0.7, 0.7}).RoundedToFloat()}};
-  auto resolved = ResolveUniforms(binding, ShaderInterface{}, CaseSpec{}, {}, &expected);
+  OwnShader own;
+  own.initializers = expected;
+  own.uniforms = {"albedo"};
+  auto resolved = ResolveUniforms(binding, ShaderInterface{}, CaseSpec{}, {}, &own);
   ASSERT_TRUE(resolved) << resolved.error().message;
   EXPECT_FALSE(resolved->program.contains("albedo"));
   EXPECT_EQ(resolved->reference.at("albedo"), expected.at("albedo"));
@@ -131,7 +137,7 @@ TEST(Initializers, InitialiserTheBindingsShaderLacksIsAnErrorAtTheBinding) {
   binding.name = "s";
   binding.uniforms = {{"albedo", std::string(kInitializer)}};
   binding.uniform_pos = {{"albedo", SourcePos{"s.toml", 3, 1}}};
-  const ValueMap none;
+  const OwnShader none;
   auto resolved = ResolveUniforms(binding, ShaderInterface{}, CaseSpec{}, {}, &none);
   ASSERT_FALSE(resolved);
   EXPECT_EQ(resolved.error().message,
