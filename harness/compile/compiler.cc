@@ -4,6 +4,7 @@
 #include <bit>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include <glslang/MachineIndependent/iomapper.h>
@@ -324,6 +325,69 @@ std::string Compiler::SpirvToolsVersion() { return spvSoftwareVersionDetailsStri
 
 Result<CompiledProgram> Compiler::Compile(const StageSource& vertex,
                                           const StageSource& fragment) const {
+  auto through_spirv = CompileThroughSpirv(vertex, fragment);
+  if (through_spirv) return through_spirv;
+  auto plain = CompileAsPlainGlsl(vertex, fragment);
+  if (!plain) return through_spirv;  // glslang's SPIR-V messages are the ones to show
+  plain->spirv_refusal = through_spirv.error().message;
+  return plain;
+}
+
+Result<CompiledProgram> Compiler::CompileAsPlainGlsl(const StageSource& vertex,
+                                                     const StageSource& fragment) const {
+  glslang::TShader vs(EShLangVertex);
+  glslang::TShader fs(EShLangFragment);
+  const StageSource* sources[] = {&vertex, &fragment};
+  glslang::TShader* shaders[] = {&vs, &fs};
+  const std::string texts[] = {WithoutLineDirectives(vertex.text),
+                               WithoutLineDirectives(fragment.text)};
+  for (int i = 0; i < 2; ++i) {
+    const char* text = texts[i].c_str();
+    const int length = static_cast<int>(texts[i].size());
+    const char* name = sources[i]->path.c_str();
+    glslang::TShader& shader = *shaders[i];
+    shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
+    shader.setEnvInput(glslang::EShSourceGlsl, i == 0 ? EShLangVertex : EShLangFragment,
+                       glslang::EShClientNone, 0);
+    if (!shader.parse(GetDefaultResources(), kDefaultGlslVersion, false, EShMsgDefault)) {
+      return Fail(FormatLog(shader.getInfoLog(), sources[i]->path));
+    }
+  }
+  glslang::TProgram program;
+  program.addShader(&vs);
+  program.addShader(&fs);
+  if (!program.link(EShMsgDefault) || !program.buildReflection(EShReflectionDefault)) {
+    return Fail(FormatLog(program.getInfoLog(), vertex.path + " + " + fragment.path));
+  }
+  CompiledProgram out;
+  out.interface = Reflect(program, {});
+  // Mesa's GLSL front end takes the locations and bindings given to it (AttachGlsl): the
+  // lowest ones the shaders leave free.
+  std::set<int> locations;
+  for (const InputInfo& in : out.interface.inputs) locations.insert(in.location);
+  int next = 0;
+  for (InputInfo& in : out.interface.inputs) {
+    if (in.location >= 0) continue;
+    while (locations.contains(next)) ++next;
+    in.location = next++;
+  }
+  std::sort(out.interface.inputs.begin(), out.interface.inputs.end(),
+            [](const InputInfo& a, const InputInfo& b) { return a.location < b.location; });
+  std::set<int> bindings;
+  for (const UniformBlockInfo& block : out.interface.blocks) bindings.insert(block.binding);
+  next = 0;
+  for (UniformBlockInfo& block : out.interface.blocks) {
+    if (block.binding >= 0) continue;
+    while (bindings.contains(next)) ++next;
+    block.binding = next++;
+  }
+  out.vertex_source = {vertex.path, texts[0]};
+  out.fragment_source = {fragment.path, texts[1]};
+  return out;
+}
+
+Result<CompiledProgram> Compiler::CompileThroughSpirv(const StageSource& vertex,
+                                                      const StageSource& fragment) const {
   glslang::TShader vs(EShLangVertex);
   glslang::TShader fs(EShLangFragment);
   const StageSource* sources[] = {&vertex, &fragment};

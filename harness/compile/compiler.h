@@ -19,6 +19,10 @@ struct CompiledProgram {
   ShaderInterface interface;
   StageSource vertex_source;  // what it was compiled from (the GLSL front end compiles it again)
   StageSource fragment_source;
+  // Why glslang's SPIR-V path refuses a source that parses and links as plain GLSL (a `uniform
+  // bool`, `#version 150`): then there is no SPIR-V, the interface is reflected from the GLSL,
+  // and the program loads through Mesa's GLSL front end only. Empty: SPIR-V as above.
+  std::string spirv_refusal;
 };
 
 /// glslang's process-wide state lives as long as one of these; create one per process.
@@ -31,13 +35,22 @@ class Compiler {
 
   /// Parses both stages for OpenGL (SPIR-V 1.0), links them in one program, assigns locations
   /// and bindings across the program, emits and validates SPIR-V, and reflects the interface.
-  /// Errors read `PATH:LINE: error: glslang's message`, one line per diagnostic.
+  /// Where that fails but both stages parse and link as plain GLSL, the program has no SPIR-V
+  /// and says why (CompiledProgram::spirv_refusal); its vertex inputs and blocks get the lowest
+  /// free locations and bindings, and no initialiser is read. Errors (the SPIR-V path's) read
+  /// `PATH:LINE: error: glslang's message`, one line per diagnostic.
   Result<CompiledProgram> Compile(const StageSource& vertex, const StageSource& fragment) const;
 
   /// "glslang 12.0.0".
   static std::string GlslangVersion();
   /// SPIRV-Tools' version string.
   static std::string SpirvToolsVersion();
+
+ private:
+  Result<CompiledProgram> CompileThroughSpirv(const StageSource& vertex,
+                                              const StageSource& fragment) const;
+  Result<CompiledProgram> CompileAsPlainGlsl(const StageSource& vertex,
+                                             const StageSource& fragment) const;
 };
 
 /// The 1-based line of `source` that declares uniform `name` (`uniform vec3 name ...`), the first

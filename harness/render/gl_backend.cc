@@ -215,6 +215,7 @@ class GlBackend {
   }
 
   Result<ProgramHandle> LoadProgram(const CompiledProgram& compiled, Frontend frontend) {
+    if (!compiled.spirv_refusal.empty()) frontend = Frontend::kGlsl;  // it has no SPIR-V
     const GLuint program = gl_.CreateProgram();
     LoadedProgram loaded{program, &compiled.interface, {}, {}, {}};
     auto attached = frontend == Frontend::kSpirv ? AttachSpirv(program, compiled)

@@ -87,8 +87,9 @@ class Renderer {
   virtual std::string gl_version() const = 0;
 
   /// Loads both stages through `frontend` and links them: kSpirv from the SPIR-V, kGlsl from the
-  /// sources (compile errors read `path:line:col: error: Mesa's message`); either way uniforms
-  /// and inputs are those reflected in `program`, which must outlive the handle (UnloadProgram).
+  /// sources (compile errors read `path:line:col: error: Mesa's message`); a program without
+  /// SPIR-V (CompiledProgram::spirv_refusal) through kGlsl whatever `frontend` says. Either way
+  /// uniforms and inputs are those reflected in `program`, which must outlive the handle.
   virtual Result<ProgramHandle> LoadProgram(const CompiledProgram& program, Frontend frontend) = 0;
   /// LoadProgram through SPIR-V.
   Result<ProgramHandle> LoadProgram(const CompiledProgram& program) {

@@ -102,6 +102,21 @@ std::string InitializerNote(const ChangedInitializer& changed, const CompiledPro
          GlslSpelling(changed.expected) + ": the cases test the latter";
 }
 
+// "alice/directional.frag:3: glslang's SPIR-V path refuses this ('#version' : ...), so the
+// case runs through Mesa's GLSL front end (as with --frontend glsl)", from the first line of
+// CompiledProgram::spirv_refusal.
+std::string GlslFrontEndNote(std::string_view refusal) {
+  const std::string_view first = refusal.substr(0, refusal.find('\n'));
+  constexpr std::string_view kError = ": error: ";
+  const std::size_t at = first.find(kError);
+  const std::string_view where = at == std::string_view::npos ? "" : first.substr(0, at);
+  const std::string_view what =
+      at == std::string_view::npos ? first : first.substr(at + kError.size());
+  return std::string(where) + (where.empty() ? "" : ": ") + "glslang's SPIR-V path refuses this (" +
+         std::string(what) +
+         "), so the case runs through Mesa's GLSL front end (as with --frontend glsl)";
+}
+
 }  // namespace
 
 ValueMap InitializersOf(const ShaderInterface& interface) {
@@ -371,6 +386,9 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
   }
   p.program = &program;
   const ShaderInterface& interface = program.compiled->interface;
+  if (!program.compiled->spirv_refusal.empty()) {
+    p.notes.push_back(GlslFrontEndNote(program.compiled->spirv_refusal));
+  }
 
   const auto setup_start = Clock::now();
   // The binding's own shader (the lecture's) gives the values of uniforms kept at their

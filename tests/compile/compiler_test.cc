@@ -125,6 +125,50 @@ void main() { color = vec4(light_pos * specular_power, 1.0); }
   EXPECT_EQ(program->interface.FindUniform("specular_power")->initializer->v[0], 128.0);
 }
 
+TEST(Compiler, SourceTheSpirvPathRefusesHasNoSpirvAndSaysWhy) {
+  const StageSource fs{"b.frag", R"(#version 330 core
+uniform bool invert;
+out vec4 color;
+void main() { color = invert ? vec4(1.0) : vec4(0.0); }
+)"};
+  auto program = TheCompiler().Compile({"ok.vert", kPassThroughVertex}, fs);
+  ASSERT_TRUE(program) << program.error().message;
+  EXPECT_TRUE(program->vertex_spirv.empty());
+  EXPECT_TRUE(program->fragment_spirv.empty());
+  EXPECT_THAT(program->spirv_refusal,
+              ::testing::StartsWith("b.frag: error: SPIR-V validation (OpenGL 4.5) failed: "));
+  const UniformInfo* invert = program->interface.FindUniform("invert");
+  ASSERT_NE(invert, nullptr);
+  EXPECT_FALSE(invert->type.has_value());  // a type shadecheck cannot set
+}
+
+TEST(Compiler, PlainGlslProgramsInputsGetTheLowestFreeLocations) {
+  const StageSource vs{"old.vert", R"(#version 150 core
+in vec4 VertexPosition;
+in vec4 VertexColor;
+out vec4 Color;
+void main() { Color = VertexColor; gl_Position = VertexPosition; }
+)"};
+  const StageSource fs{"old.frag", R"(#version 150 core
+in vec4 Color;
+out vec4 FragColor;
+void main() { FragColor = Color; }
+)"};
+  auto program = TheCompiler().Compile(vs, fs);
+  ASSERT_TRUE(program) << program.error().message;
+  EXPECT_THAT(program->spirv_refusal, HasSubstr("require version 330"));
+  std::set<int> locations;
+  for (const InputInfo& in : program->interface.inputs) locations.insert(in.location);
+  EXPECT_EQ(locations, (std::set<int>{0, 1}));
+}
+
+TEST(Compiler, SpirvProgramRefusesNothing) {
+  auto program = CompileShaderFiles("directional");
+  ASSERT_TRUE(program) << program.error().message;
+  EXPECT_EQ(program->spirv_refusal, "");
+  EXPECT_FALSE(program->fragment_spirv.empty());
+}
+
 TEST(Compiler, SyntaxErrorNamesFileAndLine) {
   const StageSource fs{"shaders/broken.frag", "#version 330 core\nout vec4 FragColor;\n"
                                               "void main() {\n  FragColor = vec4(1.0)\n}\n"};

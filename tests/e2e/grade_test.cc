@@ -966,6 +966,54 @@ TEST(Grade, LecturesUniformRetypedIsStillAnErrorAtItsDeclaration) {
                 "'ambient.rgb', which is a vec3");
 }
 
+// Sources GL accepts in a 4.5 core context that glslang's SPIR-V path refuses: each case runs
+// through Mesa's GLSL front end, and its notes say so and why.
+TEST(Grade, SourceTheSpirvPathRefusesRunsThroughMesasGlslFrontEndSayingSo) {
+  const TempFolder scratch;
+  const std::string version_150 =
+      Replace(Lecture("directional.frag"), "#version 330 core", "#version 150 core");
+  std::string with_bool = Replace(Lecture("directional.frag"), "out vec4 FragColor;",
+                                  "out vec4 FragColor;\nuniform bool Invert;");
+  with_bool =
+      Replace(with_bool, kFragColor, "    if (Invert) rgb = vec3(1.0) - rgb;\n" + kFragColor);
+  const fs::path old = Submission(scratch, "old", {{"directional.frag", version_150}});
+  const fs::path flag = Submission(scratch, "flag", {{"directional.frag", with_bool}});
+  const Graded g = Grade(scratch, {old, flag}, std::string(kOneCase));
+  const std::string tail =
+      "), so the case runs through Mesa's GLSL front end (as with --frontend glsl)";
+  const std::map<fs::path, std::string> why = {
+      {old, "#version: Desktop shaders for OpenGL SPIR-V require version 330 or higher"},
+      {flag,
+       "SPIR-V validation (OpenGL 4.5) failed: word 64: If OpTypeBool is stored in "
+       "conjunction with OpVariable, it can only be used with non-externally visible "
+       "shader Storage Classes: Workgroup, CrossWorkgroup, Private, Function, Input, "
+       "Output, RayPayloadKHR, IncomingRayPayloadKHR, HitAttributeKHR, CallableDataKHR, "
+       "or IncomingCallableDataKHR"}};
+  for (const auto& [submission, refusal] : why) {
+    EXPECT_EQ(StatusOf(g, submission, "directional/backlit"), "pass")
+        << MessageOf(g, submission, "directional/backlit");
+    const nlohmann::json c = CaseOf(g, submission, "directional/backlit");
+    ASSERT_FALSE(c.is_null());
+    EXPECT_EQ(c.value("notes", nlohmann::json::array()),
+              nlohmann::json::array({(submission / "directional.frag").string() +
+                                     ": glslang's SPIR-V path refuses this (" + refusal + tail}));
+  }
+}
+
+// What neither front end takes is glslang's error, as before the GLSL front end was tried.
+TEST(Grade, SourceNeitherPathTakesIsGlslangsError) {
+  const TempFolder scratch;
+  const std::string frag = Replace(Lecture("directional.frag"), "#version 330 core\n",
+                                   "#version 150 core\nuniform bool Invert = 3;\n");
+  const fs::path bad = Submission(scratch, "bad", {{"directional.frag", frag}});
+  const Graded g = Grade(scratch, {bad}, std::string(kOneCase));
+  EXPECT_EQ(StatusOf(g, bad, "directional/backlit"), "error");
+  EXPECT_THAT(MessageOf(g, bad, "directional/backlit"),
+              ::testing::StartsWith((bad / "directional.frag").string() +
+                                    ": error: #version: "
+                                    "Desktop shaders for OpenGL SPIR-V require version 330"));
+}
+
 TEST(Grade, MissingGlDriverStopsBeforeChargingAnyone) {
   const TempFolder scratch;
   const fs::path good = LectureCopy(scratch, "good");
