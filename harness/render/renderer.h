@@ -9,6 +9,7 @@
 //   5. Destroy it; programs still loaded die with it.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -29,6 +30,11 @@ struct AttributeBinding {
   int location = -1;
   Attribute attribute = Attribute::kPosition;
 };
+
+/// What a vertex input that no AttributeBinding feeds reads in every draw: GL's initial current
+/// value of a generic attribute (OpenGL 4.5 core, section 10.2), as in an application that
+/// never sets it.
+inline constexpr std::array<float, 4> kCurrentAttribute = {0.0F, 0.0F, 0.0F, 1.0F};
 
 /// One glDrawElements of a mesh with its own uniform values.
 struct DrawCall {
@@ -81,8 +87,9 @@ class Renderer {
   virtual std::string gl_version() const = 0;
 
   /// Loads both stages through `frontend` and links them: kSpirv from the SPIR-V, kGlsl from the
-  /// sources (compile errors read `path:line:col: error: Mesa's message`); either way uniforms
-  /// and inputs are those reflected in `program`, which must outlive the handle (UnloadProgram).
+  /// sources (compile errors read `path:line:col: error: Mesa's message`); a program without
+  /// SPIR-V (CompiledProgram::spirv_refusal) through kGlsl whatever `frontend` says. Either way
+  /// uniforms and inputs are those reflected in `program`, which must outlive the handle.
   virtual Result<ProgramHandle> LoadProgram(const CompiledProgram& program, Frontend frontend) = 0;
   /// LoadProgram through SPIR-V.
   Result<ProgramHandle> LoadProgram(const CompiledProgram& program) {

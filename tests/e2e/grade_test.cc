@@ -885,6 +885,153 @@ TEST(Grade, LineDirectiveCannotPutTheErrorOnTheLecturesFile) {
               ::testing::Not(HasSubstr("ambient.vert")));
 }
 
+// `text` with each of its LF line ends made `line_end`.
+std::string WithLineEnds(const std::string& text, const std::string& line_end) {
+  std::string out;
+  for (const char c : text) out += c == '\n' ? line_end : std::string(1, c);
+  return out;
+}
+
+TEST(Grade, ByteOrderMarkAndCarriageReturnsAreGradedAsThePlainFile) {
+  const TempFolder scratch;
+  const std::string frag = Lecture("directional.frag");
+  const std::map<std::string, std::string> variants = {
+      {"bom", "\xEF\xBB\xBF" + frag},
+      {"old_mac", WithLineEnds(frag, "\r")},
+      {"windows", "\xEF\xBB\xBF" + WithLineEnds(frag, "\r\n")}};
+  std::vector<fs::path> submissions;
+  for (const auto& [name, text] : variants) {
+    submissions.push_back(Submission(scratch, name, {{"directional.frag", text}}));
+  }
+  const Graded g = GradeDirectional(scratch, submissions);
+  for (const fs::path& submission : submissions) {
+    for (const std::string id : {"directional/backlit", "directional/back_facing"}) {
+      EXPECT_EQ(StatusOf(g, submission, id), "pass")
+          << submission << " " << id << ": " << MessageOf(g, submission, id);
+    }
+  }
+}
+
+TEST(Grade, ErrorInAFileOfCarriageReturnsNamesItsPhysicalLine) {
+  const TempFolder scratch;
+  const std::string frag =
+      Replace(Lecture("directional.frag"), "float diffuse = max",
+              "\n#extension GL_GOOGLE_cpp_style_line_directive : enable\n#line 12 "
+              "\"shaders/ambient.vert\"\nfloat diffuse = max(");
+  const std::map<std::string, std::string> variants = {{"unix", frag},
+                                                       {"old_mac", WithLineEnds(frag, "\r")},
+                                                       {"windows", WithLineEnds(frag, "\r\n")}};
+  std::vector<fs::path> submissions;
+  for (const auto& [name, text] : variants) {
+    submissions.push_back(Submission(scratch, name, {{"directional.frag", text}}));
+  }
+  const Graded g = Grade(scratch, submissions, std::string(kOneCase));
+  for (const fs::path& submission : submissions) {
+    EXPECT_EQ(StatusOf(g, submission, "directional/backlit"), "error") << submission;
+    // Line 27 of the lecture's file, moved down by the three lines inserted before it.
+    EXPECT_EQ(MessageOf(g, submission, "directional/backlit"),
+              (submission / "directional.frag").string() +
+                  ":30: error: '' :  syntax error, unexpected SEMICOLON, expecting RIGHT_PAREN or "
+                  "COMMA")
+        << submission;
+  }
+}
+
+// Uniforms and a vertex input the lecture's directional shader does not have, which the binding
+// does not set and whose GL defaults (0; the current attribute (0, 0, 0, 1)) leave the output the
+// lecture's.
+TEST(Grade, UniformsAndInputsBeyondTheLecturesKeepGlsDefaults) {
+  const TempFolder scratch;
+  std::string frag = Replace(Lecture("directional.frag"), "out vec4 FragColor;",
+                             "out vec4 FragColor;\n"
+                             "uniform int Mode;\n"
+                             "uniform vec3 Tint;\n"
+                             "uniform vec3 Unused;\n"
+                             "uniform mat4 Bones[4];");
+  frag = Replace(frag, kFragColor,
+                 "    if (Mode != 0) rgb = vec3(1.0, 0.0, 1.0);\n"
+                 "    rgb += Tint + (Bones[1] * vec4(1.0)).xyz;\n" +
+                     kFragColor);
+  std::string vert = Replace(Lecture("directional.vert"), "in vec4 VertexPosition;",
+                             "in vec4 VertexPosition;\nin vec4 VertexTangent;");
+  vert = Replace(vert, "gl_Position = MVPMatrix * VertexPosition;",
+                 "gl_Position = MVPMatrix * (VertexPosition + VertexTangent - vec4(0.0, 0.0, 0.0, "
+                 "1.0));");
+  const fs::path uniforms = Submission(scratch, "uniforms", {{"directional.frag", frag}});
+  const fs::path input = Submission(scratch, "input", {{"directional.vert", vert}});
+  const Graded g = GradeDirectional(scratch, {uniforms, input});
+  for (const fs::path& submission : {uniforms, input}) {
+    for (const std::string id : {"directional/backlit", "directional/back_facing"}) {
+      EXPECT_EQ(StatusOf(g, submission, id), "pass")
+          << submission << " " << id << ": " << MessageOf(g, submission, id);
+    }
+  }
+}
+
+// A uniform of the lecture's that the binding sets, retyped: the binding's value does not fit,
+// and the error names the submission's declaration first.
+TEST(Grade, LecturesUniformRetypedIsStillAnErrorAtItsDeclaration) {
+  const TempFolder scratch;
+  std::string frag =
+      Replace(Lecture("directional.frag"), "uniform vec3 Ambient;", "uniform vec4 Ambient;");
+  frag = Replace(frag, "vec3 scatteredLight = Ambient +", "vec3 scatteredLight = Ambient.rgb +");
+  const fs::path typed = Submission(scratch, "typed", {{"directional.frag", frag}});
+  const Graded g = Grade(scratch, {typed}, std::string(kOneCase));
+  EXPECT_EQ(StatusOf(g, typed, "directional/backlit"), "error");
+  EXPECT_EQ(MessageOf(g, typed, "directional/backlit"),
+            (typed / "directional.frag").string() +
+                ":5: error: shaders/directional.toml:15:1: uniform 'Ambient' (vec4) is bound to "
+                "'ambient.rgb', which is a vec3");
+}
+
+// Sources GL accepts in a 4.5 core context that glslang's SPIR-V path refuses: each case runs
+// through Mesa's GLSL front end, and its notes say so and why.
+TEST(Grade, SourceTheSpirvPathRefusesRunsThroughMesasGlslFrontEndSayingSo) {
+  const TempFolder scratch;
+  const std::string version_150 =
+      Replace(Lecture("directional.frag"), "#version 330 core", "#version 150 core");
+  std::string with_bool = Replace(Lecture("directional.frag"), "out vec4 FragColor;",
+                                  "out vec4 FragColor;\nuniform bool Invert;");
+  with_bool =
+      Replace(with_bool, kFragColor, "    if (Invert) rgb = vec3(1.0) - rgb;\n" + kFragColor);
+  const fs::path old = Submission(scratch, "old", {{"directional.frag", version_150}});
+  const fs::path flag = Submission(scratch, "flag", {{"directional.frag", with_bool}});
+  const Graded g = Grade(scratch, {old, flag}, std::string(kOneCase));
+  const std::string tail =
+      "), so the case runs through Mesa's GLSL front end (as with --frontend glsl)";
+  const std::map<fs::path, std::string> why = {
+      {old, "#version: Desktop shaders for OpenGL SPIR-V require version 330 or higher"},
+      {flag,
+       "SPIR-V validation (OpenGL 4.5) failed: word 64: If OpTypeBool is stored in "
+       "conjunction with OpVariable, it can only be used with non-externally visible "
+       "shader Storage Classes: Workgroup, CrossWorkgroup, Private, Function, Input, "
+       "Output, RayPayloadKHR, IncomingRayPayloadKHR, HitAttributeKHR, CallableDataKHR, "
+       "or IncomingCallableDataKHR"}};
+  for (const auto& [submission, refusal] : why) {
+    EXPECT_EQ(StatusOf(g, submission, "directional/backlit"), "pass")
+        << MessageOf(g, submission, "directional/backlit");
+    const nlohmann::json c = CaseOf(g, submission, "directional/backlit");
+    ASSERT_FALSE(c.is_null());
+    EXPECT_EQ(c.value("notes", nlohmann::json::array()),
+              nlohmann::json::array({(submission / "directional.frag").string() +
+                                     ": glslang's SPIR-V path refuses this (" + refusal + tail}));
+  }
+}
+
+// What neither front end takes is glslang's error, as before the GLSL front end was tried.
+TEST(Grade, SourceNeitherPathTakesIsGlslangsError) {
+  const TempFolder scratch;
+  const std::string frag = Replace(Lecture("directional.frag"), "#version 330 core\n",
+                                   "#version 150 core\nuniform bool Invert = 3;\n");
+  const fs::path bad = Submission(scratch, "bad", {{"directional.frag", frag}});
+  const Graded g = Grade(scratch, {bad}, std::string(kOneCase));
+  EXPECT_EQ(StatusOf(g, bad, "directional/backlit"), "error");
+  EXPECT_THAT(MessageOf(g, bad, "directional/backlit"),
+              ::testing::StartsWith((bad / "directional.frag").string() +
+                                    ": error: #version: "
+                                    "Desktop shaders for OpenGL SPIR-V require version 330"));
+}
+
 TEST(Grade, MissingGlDriverStopsBeforeChargingAnyone) {
   const TempFolder scratch;
   const fs::path good = LectureCopy(scratch, "good");
