@@ -730,11 +730,17 @@ ComposedUniforms<double> ReadUniforms(const Composition& c, UniformReader& in) {
 void ApplyModelOptions(Composition& c, UniformReader& in) {
   const bool lit = c.lit();
   // The corrections of the lecture's defects (docs/lecture-defects.md).
+  // Defect 3 has two right fixes: normalise again after interpolation ("true"), or normalise
+  // in the fragment stage only, the vertex stage passing the transformed normal as it is
+  // ("fragment_only", as many tutorials teach it).
   if (lit && c.lighting == Stage::kFragment &&
-      (c.normalize_normal == NormalizeAt::kVertex || c.normalize_normal == NormalizeAt::kNone) &&
-      in.Flag("renormalize_normal")) {
-    if (c.normalize_normal == NormalizeAt::kVertex) c.normalize_normal = NormalizeAt::kBoth;
-    if (c.normalize_normal == NormalizeAt::kNone) c.normalize_normal = NormalizeAt::kFragment;
+      (c.normalize_normal == NormalizeAt::kVertex || c.normalize_normal == NormalizeAt::kNone)) {
+    const int renormalize = in.Choice("renormalize_normal", {"false", "true", "fragment_only"});
+    if (renormalize == 1 && c.normalize_normal == NormalizeAt::kVertex) {
+      c.normalize_normal = NormalizeAt::kBoth;
+    } else if (renormalize != 0) {
+      c.normalize_normal = NormalizeAt::kFragment;
+    }
   }
   if (c.specular != SpecularForm::kNone && c.diffuse != DiffuseForm::kNone && !c.gate_specular &&
       in.Flag("gate_specular")) {

@@ -129,15 +129,29 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
       const toml::node& node = *(*corrections)->get(key->str());
       const SourcePos pos = PosIn(path, node.source());
       const std::string name = "corrections." + std::string(key->str());
-      const auto* s = node.as_string();
-      if (s == nullptr) {
-        return Fail(At(pos, name +
-                                " must be the option's value in the corrected formula (a "
-                                "string), not " +
-                                std::string(Describe(node))));
+      // One value, or an array of alternatives (each fix on its own).
+      std::vector<const toml::node*> values{&node};
+      if (const toml::array* alternatives = node.as_array()) {
+        if (alternatives->empty()) return Fail(At(pos, name + " must not be empty"));
+        values.clear();
+        for (const toml::node& value : *alternatives) values.push_back(&value);
       }
-      if (s->get().empty()) return Fail(At(pos, name + " must not be empty"));
-      binding.corrections.emplace(std::string(key->str()), s->get());
+      std::vector<std::string>& kept = binding.corrections[std::string(key->str())];
+      for (const toml::node* value : values) {
+        const SourcePos at = PosIn(path, value->source());
+        const auto* s = value->as_string();
+        if (s == nullptr) {
+          return Fail(At(at, name +
+                                 " must be the option's value in the corrected formula (a "
+                                 "string, or an array of them), not " +
+                                 std::string(Describe(*value))));
+        }
+        if (s->get().empty()) return Fail(At(at, name + " must not be empty"));
+        if (std::find(kept.begin(), kept.end(), s->get()) != kept.end()) {
+          return Fail(At(at, name + " gives \"" + s->get() + "\" twice"));
+        }
+        kept.push_back(s->get());
+      }
     }
   }
   return binding;

@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 #include <string_view>
 
 #include "core/mesh.h"
@@ -30,8 +31,9 @@ struct ShaderBinding {
   std::map<std::string, std::string, std::less<>> uniforms;  // uniform -> quantity or kInitializer
   std::map<std::string, SourcePos, std::less<>> uniform_pos;  // where each uniform was bound
   // The corrections of the lecture's defects in this shader (docs/lecture-defects.md): reference
-  // option -> its value in the corrected formula. `grade` accepts any combination of them.
-  std::map<std::string, std::string, std::less<>> corrections;
+  // option -> its values in the corrected formulas, each an alternative fix (renormalize_normal:
+  // "true", "fragment_only"). `grade` accepts any combination of them, one value per option.
+  std::map<std::string, std::vector<std::string>, std::less<>> corrections;
 };
 
 /// Parses one binding file; unknown keys, attributes and quantities are errors with line:col.

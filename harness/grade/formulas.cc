@@ -29,7 +29,7 @@ std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& 
     lecture.reference_options.clear();
     lecture.reference_option_pos.clear();
   }
-  for (const auto& [option, value] : binding.corrections) lecture.reference_options.erase(option);
+  for (const auto& [option, values] : binding.corrections) lecture.reference_options.erase(option);
 
   std::vector<CaseFormula> formulas;
   const auto add = [&formulas](std::string_view name, std::vector<std::string> corrections,
@@ -42,9 +42,10 @@ std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& 
   if (Accepts(accepted, kLectureFormula)) add(kLectureFormula, {}, lecture);
   if (!Accepts(accepted, kFixedFormula)) return formulas;
 
-  // Every non-empty combination of the corrections, fewest first, then in binding order.
-  const std::vector<std::pair<std::string, std::string>> corrections(binding.corrections.begin(),
-                                                                     binding.corrections.end());
+  // Every non-empty combination of the corrections, fewest first, then in binding order; an
+  // option with alternative values takes each in turn (the first fix before the others).
+  const std::vector<std::pair<std::string, std::vector<std::string>>> corrections(
+      binding.corrections.begin(), binding.corrections.end());
   const std::size_t n = corrections.size();
   std::vector<std::size_t> subsets;
   for (std::size_t mask = 1; mask < (std::size_t{1} << n); ++mask) subsets.push_back(mask);
@@ -52,14 +53,25 @@ std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& 
     return std::popcount(a) < std::popcount(b);
   });
   for (const std::size_t mask : subsets) {
-    CaseSpec fixed = lecture;
-    std::vector<std::string> names;
+    std::vector<std::size_t> chosen;
     for (std::size_t i = 0; i < n; ++i) {
-      if ((mask >> i & 1U) == 0) continue;
-      fixed.reference_options[corrections[i].first] = corrections[i].second;
-      names.push_back(corrections[i].first);
+      if ((mask >> i & 1U) != 0) chosen.push_back(i);
     }
-    add(kFixedFormula, std::move(names), std::move(fixed));
+    // pick[k]: which alternative of corrections[chosen[k]], counted like an odometer.
+    std::vector<std::size_t> pick(chosen.size(), 0);
+    while (true) {
+      CaseSpec fixed = lecture;
+      std::vector<std::string> names;
+      for (std::size_t k = 0; k < chosen.size(); ++k) {
+        const auto& [option, values] = corrections[chosen[k]];
+        fixed.reference_options[option] = values[pick[k]];
+        names.push_back(pick[k] == 0 ? option : option + "=" + values[pick[k]]);
+      }
+      add(kFixedFormula, std::move(names), std::move(fixed));
+      std::size_t k = chosen.size();
+      while (k > 0 && ++pick[k - 1] == corrections[chosen[k - 1]].second.size()) pick[--k] = 0;
+      if (k == 0) break;
+    }
   }
   if (spec.expect_xfail) {
     CaseSpec as_written = spec;

@@ -27,7 +27,9 @@ std::vector<std::string> DefaultFormulas();
 /// One formula a case is judged by.
 struct CaseFormula {
   std::string name;                      // kLectureFormula or kFixedFormula
-  std::vector<std::string> corrections;  // the binding's corrections it makes, in order
+  // The binding's corrections it makes, in order: "option", or "option=value" for an option's
+  // alternative fix after its first ("renormalize_normal=fragment_only").
+  std::vector<std::string> corrections;
   CaseSpec spec;  // the case with this formula's [reference] options, expected to pass
 };
 
@@ -36,7 +38,7 @@ struct CaseFormula {
 /// corrections; for an expected failure (a lecture-defect case, whose [reference] options switch
 /// the reference to the intended lighting) it is the case without its [reference] options, no
 /// longer expected to fail. The fixed ones add each non-empty combination of the binding's
-/// corrections, fewest first; an expected failure's own options are among them. A shader without
+/// corrections, fewest first, an option of several values taking each in turn; an expected failure's own options are among them. A shader without
 /// corrections accepting only "fixed" is judged by the lecture's (it has no defect to fix).
 std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& binding,
                                      std::span<const std::string> accepted);

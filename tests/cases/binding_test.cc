@@ -15,6 +15,7 @@ namespace shadecheck {
 namespace {
 
 using ::testing::Contains;
+using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::Key;
 using ::testing::Pair;
@@ -107,21 +108,43 @@ TEST(LoadBinding, ReadsTheRealDirectionalBinding) {
 TEST(LoadBinding, RealDirectionalBindingCorrectsDefectsThreeAndFour) {
   auto binding = LoadBinding(kShadersDir / "directional.toml");
   ASSERT_TRUE(binding) << binding.error().message;
-  EXPECT_THAT(binding->corrections, UnorderedElementsAre(Pair("renormalize_normal", "true"),
-                                                         Pair("gate_specular", "true")));
+  EXPECT_THAT(binding->corrections,
+              UnorderedElementsAre(Pair("renormalize_normal", ElementsAre("true", "fragment_only")),
+                                   Pair("gate_specular", ElementsAre("true"))));
 }
 
 TEST_F(BindingTest, ReadsCorrectionsAsOptionAndValue) {
   auto binding =
       LoadBinding(Write(std::string(kValid) + "[corrections]\nrenormalize_normal = \"true\"\n"));
   ASSERT_TRUE(binding) << binding.error().message;
-  EXPECT_THAT(binding->corrections, UnorderedElementsAre(Pair("renormalize_normal", "true")));
+  EXPECT_THAT(binding->corrections,
+              UnorderedElementsAre(Pair("renormalize_normal", ElementsAre("true"))));
+}
+
+TEST_F(BindingTest, ReadsAnArrayOfCorrectionsAsAlternativeFixes) {
+  auto binding = LoadBinding(Write(
+      std::string(kValid) + "[corrections]\nrenormalize_normal = [\"true\", \"fragment_only\"]\n"));
+  ASSERT_TRUE(binding) << binding.error().message;
+  EXPECT_THAT(
+      binding->corrections,
+      UnorderedElementsAre(Pair("renormalize_normal", ElementsAre("true", "fragment_only"))));
+}
+
+TEST_F(BindingTest, CorrectionGivingAValueTwiceIsAnErrorAtTheSecond) {
+  EXPECT_EQ(
+      ErrorOf(std::string(kValid) + "[corrections]\nrenormalize_normal = [\"true\", \"true\"]\n"),
+      ":11:31: corrections.renormalize_normal gives \"true\" twice");
+}
+
+TEST_F(BindingTest, EmptyArrayOfCorrectionsIsAnError) {
+  EXPECT_EQ(ErrorOf(std::string(kValid) + "[corrections]\nrenormalize_normal = []\n"),
+            ":11:22: corrections.renormalize_normal must not be empty");
 }
 
 TEST_F(BindingTest, CorrectionThatIsNoStringIsAnErrorAtIt) {
   EXPECT_EQ(ErrorOf(std::string(kValid) + "[corrections]\nrenormalize_normal = true\n"),
             ":11:22: corrections.renormalize_normal must be the option's value in the corrected "
-            "formula (a string), not a boolean");
+            "formula (a string, or an array of them), not a boolean");
 }
 
 TEST_F(BindingTest, RecordsWhereEachUniformIsBound) {

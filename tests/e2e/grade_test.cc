@@ -670,14 +670,14 @@ TEST(Grade, BadShardIsBadInput) {
             "error: --shard '2/2': the index must be below the total (shards count from 0)\n");
 }
 
-// The journal lines (header included) to wait for before killing the grade run: past the 102
-// missing cases journaled at its start, and about halfway through the 153 that run.
+// The journal lines (header included) to wait for before killing the grade run: past the 104
+// missing cases journaled at its start, and about halfway through the 156 that run.
 constexpr int kLinesBeforeKill = 180;
 // How long a run may take to reach them before the test gives up (a hang, not a timing check).
 constexpr auto kGiveUpAfter = std::chrono::seconds(120);
-// Every directional case: 51 per submission, 255 pairs for the small class.
+// Every directional case: 52 per submission (docs/suite.md), 260 pairs for the small class.
 constexpr std::string_view kResumeFilter = "directional/*";
-constexpr int kSmallClassPairs = 255;
+constexpr int kSmallClassPairs = 260;
 
 int CountLines(const fs::path& file) {
   const std::string text = Slurp(file);

@@ -14,7 +14,7 @@ const std::vector<std::string> kBoth = {"lecture", "fixed"};
 ShaderBinding Directional() {
   ShaderBinding binding;
   binding.name = "directional";
-  binding.corrections = {{"gate_specular", "true"}, {"renormalize_normal", "true"}};
+  binding.corrections = {{"gate_specular", {"true"}}, {"renormalize_normal", {"true"}}};
   return binding;
 }
 
@@ -60,6 +60,22 @@ TEST(Formulas, DefectCaseUnderTheLecturesFormulaDropsItsOptionsAndIsExpectedToPa
   EXPECT_THAT(Names(formulas),
               ElementsAre("lecture", "fixed gate_specular", "fixed renormalize_normal",
                           "fixed gate_specular renormalize_normal"));
+}
+
+TEST(Formulas, AnOptionOfAlternativeFixesTakesEachInTurnInEveryCombination) {
+  ShaderBinding binding = Directional();
+  binding.corrections["renormalize_normal"] = {"true", "fragment_only"};
+  CaseSpec spec;
+  spec.shader = "directional";
+  const auto formulas = FormulasFor(spec, binding, kBoth);
+  EXPECT_THAT(Names(formulas),
+              ElementsAre("lecture", "fixed gate_specular", "fixed renormalize_normal",
+                          "fixed renormalize_normal=fragment_only",
+                          "fixed gate_specular renormalize_normal",
+                          "fixed gate_specular renormalize_normal=fragment_only"));
+  EXPECT_THAT(
+      formulas[5].spec.reference_options,
+      ElementsAre(Pair("gate_specular", "true"), Pair("renormalize_normal", "fragment_only")));
 }
 
 TEST(Formulas, OnlyFixedAcceptedLeavesTheLecturesOut) {

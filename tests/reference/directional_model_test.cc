@@ -261,6 +261,21 @@ TEST(DirectionalModelTest, VaryingsAreColourThenNormal) {
   EXPECT_EQ(varyings, (std::vector<double>{0.25, 0.5, 0.75, 1.0, 0.0, 0.0, 1.0}));
 }
 
+TEST(DirectionalModelTest, FragmentOnlyRenormalisationPassesTheTransformedNormalUnnormalised) {
+  // Defect 3's other fix: NormalMatrix 2·I leaves the vertex stage's normal (0,0,2) as it is, and
+  // the fragment stage normalises it: diffuse 1 from (0,0,2), and from the varying (0,0,0.8).
+  ValueMap uniforms = BaseUniforms();
+  uniforms["NormalMatrix"] = Value::Mat3(glm::dmat3(2.0));
+  const auto model = MakeDirectionalModel(uniforms, {{"renormalize_normal", "fragment_only"}});
+  ASSERT_TRUE(model) << model.error().message;
+  std::vector<double> varyings(kDirectionalVaryingCount);
+  (*model)->Vertex(Facing(glm::vec4(0.25f, 0.5f, 0.75f, 1.0f)), varyings.data());
+  EXPECT_EQ(varyings, (std::vector<double>{0.25, 0.5, 0.75, 1.0, 0.0, 0.0, 2.0}));
+  const double interpolated[kDirectionalVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.8};
+  EXPECT_EQ((*model)->Fragment(interpolated).r, 1.0);
+  kBands.FragmentBand(**model, interpolated);
+}
+
 TEST(DirectionalModelTest, AllVaryingsAreSmooth) {
   const auto model = MakeDirectionalModel(BaseUniforms());
   ASSERT_TRUE(model);

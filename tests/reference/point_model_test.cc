@@ -274,12 +274,12 @@ TEST(PointModelTest, UnknownOptionIsAnErrorListingTheOptions) {
       "variant_unnormalized_normal)");
 }
 
-TEST(PointModelTest, OptionValueOtherThanFalseOrTrueIsAnError) {
+TEST(PointModelTest, OptionValueOtherThanItsChoicesIsAnError) {
   const auto model = MakePointModel(BaseUniforms(), {{"renormalize_normal", "1"}});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
-            "option 'renormalize_normal' of reference model 'point' takes \"false\" or \"true\", "
-            "not \"1\"");
+            "option 'renormalize_normal' of reference model 'point' takes \"false\", \"true\" or "
+            "\"fragment_only\", not \"1\"");
 }
 
 }  // namespace
