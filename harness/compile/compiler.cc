@@ -297,6 +297,43 @@ ShaderInterface Reflect(const glslang::TProgram& program,
   return interface;
 }
 
+// The two ways glslang takes a program: to SPIR-V for OpenGL 4.5, or as plain GLSL for Mesa's
+// own front end (a source the SPIR-V path refuses, docs/renderers.md).
+enum class GlslangPath { kSpirv, kPlainGlsl };
+
+// Parses `texts` (the sources without #line, so that messages locate the real line) into `vs`
+// and `fs` for `path`; the first failing stage's log, each line naming its file.
+Result<void> ParseStages(const StageSource& vertex, const StageSource& fragment,
+                         const std::string (&texts)[2], GlslangPath path, glslang::TShader& vs,
+                         glslang::TShader& fs) {
+  const StageSource* sources[] = {&vertex, &fragment};
+  glslang::TShader* shaders[] = {&vs, &fs};
+  for (int i = 0; i < 2; ++i) {
+    const char* text = texts[i].c_str();
+    const int length = static_cast<int>(texts[i].size());
+    const char* name = sources[i]->path.c_str();
+    glslang::TShader& shader = *shaders[i];
+    const EShLanguage stage = i == 0 ? EShLangVertex : EShLangFragment;
+    shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
+    EShMessages messages = EShMsgDefault;
+    if (path == GlslangPath::kSpirv) {
+      shader.setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientOpenGL,
+                         kOpenGlClientInputVersion);
+      shader.setEnvClient(glslang::EShClientOpenGL, glslang::EShTargetOpenGL_450);
+      shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+      shader.setAutoMapLocations(true);
+      shader.setAutoMapBindings(true);
+      messages = Messages();
+    } else {
+      shader.setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientNone, 0);
+    }
+    if (!shader.parse(GetDefaultResources(), kDefaultGlslVersion, false, messages)) {
+      return Fail(FormatLog(shader.getInfoLog(), sources[i]->path));
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 const UniformInfo* ShaderInterface::FindUniform(std::string_view name) const {
@@ -337,21 +374,11 @@ Result<CompiledProgram> Compiler::CompileAsPlainGlsl(const StageSource& vertex,
                                                      const StageSource& fragment) const {
   glslang::TShader vs(EShLangVertex);
   glslang::TShader fs(EShLangFragment);
-  const StageSource* sources[] = {&vertex, &fragment};
-  glslang::TShader* shaders[] = {&vs, &fs};
   const std::string texts[] = {WithoutLineDirectives(vertex.text),
                                WithoutLineDirectives(fragment.text)};
-  for (int i = 0; i < 2; ++i) {
-    const char* text = texts[i].c_str();
-    const int length = static_cast<int>(texts[i].size());
-    const char* name = sources[i]->path.c_str();
-    glslang::TShader& shader = *shaders[i];
-    shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
-    shader.setEnvInput(glslang::EShSourceGlsl, i == 0 ? EShLangVertex : EShLangFragment,
-                       glslang::EShClientNone, 0);
-    if (!shader.parse(GetDefaultResources(), kDefaultGlslVersion, false, EShMsgDefault)) {
-      return Fail(FormatLog(shader.getInfoLog(), sources[i]->path));
-    }
+  if (auto parsed = ParseStages(vertex, fragment, texts, GlslangPath::kPlainGlsl, vs, fs);
+      !parsed) {
+    return std::unexpected(parsed.error());
   }
   glslang::TProgram program;
   program.addShader(&vs);
@@ -390,27 +417,11 @@ Result<CompiledProgram> Compiler::CompileThroughSpirv(const StageSource& vertex,
                                                       const StageSource& fragment) const {
   glslang::TShader vs(EShLangVertex);
   glslang::TShader fs(EShLangFragment);
-  const StageSource* sources[] = {&vertex, &fragment};
-  glslang::TShader* shaders[] = {&vs, &fs};
   // What glslang parses: the sources without #line, so that its messages locate the real line.
   const std::string texts[] = {WithoutLineDirectives(vertex.text),
                                WithoutLineDirectives(fragment.text)};
-  for (int i = 0; i < 2; ++i) {
-    const char* text = texts[i].c_str();
-    const int length = static_cast<int>(texts[i].size());
-    const char* name = sources[i]->path.c_str();
-    glslang::TShader& shader = *shaders[i];
-    const EShLanguage stage = i == 0 ? EShLangVertex : EShLangFragment;
-    shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
-    shader.setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientOpenGL,
-                       kOpenGlClientInputVersion);
-    shader.setEnvClient(glslang::EShClientOpenGL, glslang::EShTargetOpenGL_450);
-    shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
-    shader.setAutoMapLocations(true);
-    shader.setAutoMapBindings(true);
-    if (!shader.parse(GetDefaultResources(), kDefaultGlslVersion, false, Messages())) {
-      return Fail(FormatLog(shader.getInfoLog(), sources[i]->path));
-    }
+  if (auto parsed = ParseStages(vertex, fragment, texts, GlslangPath::kSpirv, vs, fs); !parsed) {
+    return std::unexpected(parsed.error());
   }
 
   // Link both stages in one program, then map locations with the program-wide GLSL mapper:
