@@ -294,8 +294,6 @@ Result<std::vector<CaseKills>> KillsPerCase(const Suite& suite, std::string_view
       if (kills[i].killed >= enough) continue;
       if (bench.Run(i).status == bench.Baseline(i).status) continue;
       ++kills[i].killed;
-      if (kills[i].first_killer.empty())
-        kills[i].first_killer = mutant.op + ": " + mutant.description;
     }
   }
   return kills;

@@ -90,8 +90,7 @@ Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,
 /// How many mutants one case fails (its status differs from the original's).
 struct CaseKills {
   std::string id;
-  int killed = 0;            // counted up to KillsPerCase's `enough`
-  std::string first_killer;  // "constant-output: line 25: main's body → ...", the first one
+  int killed = 0;  // counted up to KillsPerCase's `enough`
 };
 
 /// Runs each of `mutants` on every case of `shader` (as RunMutants, without stopping at a kill)

@@ -376,13 +376,13 @@ TEST(Cli, TheCaseFilesOfTheCaseDocLoad) {
     const std::string text = doc.substr(begin, end - begin);
     const std::string path = text.substr(2, text.find(".toml") + 5 - 2);  // after "# "
     const fs::path cases = scratch.root() / ("doc" + std::to_string(loaded));
-    scratch.Write(fs::relative(cases / path.substr(std::string("cases/").size()), scratch.root())
-                      .string(),
-                  text);
+    scratch.Write(
+        fs::relative(cases / path.substr(std::string("cases/").size()), scratch.root()).string(),
+        text);
     const Outcome o = Shadecheck(scratch, "list --ids --cases " + Quote(cases.string()));
     EXPECT_EQ(o.exit_code, 0) << path << ":\n" << o.err;
-    const std::string id = path.substr(std::string("cases/").size(),
-                                       path.size() - std::string("cases/").size() - 5);
+    const std::string id =
+        path.substr(std::string("cases/").size(), path.size() - std::string("cases/").size() - 5);
     EXPECT_THAT(o.out, HasSubstr(id)) << path;
     ++loaded;
   }
@@ -405,6 +405,15 @@ TEST(Cli, MutatePrintsTheScoreAndTheEquivalents) {
   EXPECT_THAT(o.out, HasSubstr("ambient: "));
   EXPECT_THAT(o.out, HasSubstr(" killed, "));
   EXPECT_THAT(o.out, HasSubstr(": score "));
+}
+
+TEST(Cli, MutatePerCasePrintsHowManyMutantsEachCaseFails) {
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(scratch, "mutate --shader ambient --per-case");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, ::testing::StartsWith("ambient: mutants each case fails, of "));
+  EXPECT_THAT(o.out, ::testing::ContainsRegex("\n +[1-9][0-9]*  ambient/basic\n"));
+  EXPECT_THAT(o.out, ::testing::Not(HasSubstr("tests nothing")));
 }
 
 TEST(Cli, MutateUnknownShaderExitsTwo) {

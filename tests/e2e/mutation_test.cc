@@ -257,6 +257,36 @@ TEST_P(ShaderMutation, EveryCaseWithPointsFailsSomeWrongShader) {
   }
 }
 
+TEST(KillsPerCase, WithoutMutantsEveryCaseFailsNone) {
+  const Suite suite = ProjectSuite();
+  const auto kills = KillsPerCase(suite, "ambient", {}, TheCompiler(), TheRenderer());
+  ASSERT_TRUE(kills) << kills.error().message;
+  ASSERT_FALSE(kills->empty());
+  EXPECT_EQ(kills->front().id, "ambient/basic");
+  for (const CaseKills& k : *kills) EXPECT_EQ(k.killed, 0) << k.id;
+}
+
+TEST(KillsPerCase, CountsEveryMutantACaseFailsUpToEnough) {
+  const Suite suite = ProjectSuite();
+  const std::vector<std::string> only{"constant-output"};
+  auto mutants = MutateStage(Stage::kFragment, "directional.frag",
+                             ReadFile(kProject / "shaders" / "directional.frag"), only);
+  ASSERT_TRUE(mutants) << mutants.error().message;
+  ASSERT_EQ(mutants->size(), 4u);
+  const auto all = KillsPerCase(suite, "directional", *mutants, TheCompiler(), TheRenderer());
+  const auto one = KillsPerCase(suite, "directional", *mutants, TheCompiler(), TheRenderer(), 1);
+  ASSERT_TRUE(all && one);
+  ASSERT_EQ(all->size(), one->size());
+  for (std::size_t i = 0; i < all->size(); ++i) {
+    EXPECT_LE((*all)[i].killed, 4) << (*all)[i].id;
+    EXPECT_EQ((*one)[i].killed, std::min((*all)[i].killed, 1)) << (*all)[i].id;
+  }
+  const auto head_on = std::find_if(
+      all->begin(), all->end(), [](const CaseKills& k) { return k.id == "directional/head_on"; });
+  ASSERT_NE(head_on, all->end());
+  EXPECT_EQ(head_on->killed, 4);  // black, white, grey and the vertex colour all fail it
+}
+
 std::vector<std::string> ShadersWithProjectCases() {
   auto bindings = LoadBindings(kProject / "shaders");
   if (!bindings) return {};
