@@ -73,7 +73,16 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:shadecheck> --root ${PROJECT_SOURCE_DIR})
   add_test(NAME DocsCheckerCatchesBrokenLinks
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs_selftest.py)
-  set_tests_properties(DocsLinksFilesAndFlags DocsCheckerCatchesBrokenLinks PROPERTIES LABELS docs)
+  # The docs' shell blocks run as shown, or say why not (tests/docs/doctest.py, README.md's
+  # "Shell blocks in the docs"); and the doc test reports drifted output and unmarked blocks.
+  add_test(NAME DocsShellBlocksRunAsShown
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/doctest.py
+                   $<TARGET_FILE:shadecheck> --root ${PROJECT_SOURCE_DIR})
+  add_test(NAME DocsDoctestCatchesDrift
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/doctest_selftest.py)
+  set_tests_properties(DocsLinksFilesAndFlags DocsCheckerCatchesBrokenLinks
+                       DocsShellBlocksRunAsShown DocsDoctestCatchesDrift PROPERTIES LABELS docs)
+  set_tests_properties(DocsShellBlocksRunAsShown PROPERTIES TIMEOUT 300)
 endif()
 
 # The .deb: cpack -G DEB from this build folder, its Depends and files, and its binary run from an

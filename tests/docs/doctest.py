@@ -11,7 +11,7 @@ A run sh block is one script; an untagged or text block right after it (only bla
 between) is what it prints. A '$ ' block is a session: each '$ ' line a command (with its '> '
 continuation lines), the lines below it what that command prints. In shown output a line '...'
 stands for any number of lines, and a last line '[N]' is the exit status N (not shown: 0). Both
-sides are compared after normalising the scratch folder's path and timings.
+sides are compared after normalising the scratch folder's path and durations.
 
 Usage: doctest.py SHADECHECK_BINARY [--root DIR] [--only FILE[:LINE]] [--actual]
   DIR: the repository, default this file's; it is copied, never written.
@@ -39,8 +39,9 @@ STATUS = re.compile(r"^\[(\d+)\]$")
 ELLIPSIS = "..."
 # Seconds a block may take before it counts as hung (a block the docs run should take a few).
 BLOCK_TIMEOUT = 120
-# Folders of the repository not copied into the scratch copy: build output and version control.
-NOT_COPIED = (".git", "build")
+# Top-level folders not copied into the scratch copy: version control, and build output
+# (build, build-release, ...).
+NOT_COPIED = re.compile(r"^(?:\.git|build.*)$")
 # Variables that would change what a command runs (a shard, a suite), unset for every block.
 RUN_VARIABLES = ("SHADECHECK_SUITE", "SHADECHECK_TOTAL_SHARDS", "SLURM_ARRAY_TASK_ID",
                  "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN", "SLURM_ARRAY_TASK_STEP",
@@ -157,10 +158,20 @@ def steps_of(block):
     return [Step(where, "\n".join(script), shown) for where, script, shown in steps]
 
 
+def matched_lines(segment, actual, start):
+    """How many of segment's lines the actual lines from start repeat, in a row."""
+    count = 0
+    while count < len(segment) and start + count < len(actual) \
+            and actual[start + count] == segment[count][1]:
+        count += 1
+    return count
+
+
 def first_difference(shown, actual):
     """None if the shown lines (with '...' lines) match the actual ones, else (where, expected,
-    got): the first shown line that cannot be matched, and the actual line in its place."""
-    while shown and not shown[-1][1].strip() and shown[-1][1] != ELLIPSIS:
+    got): the first shown line that cannot be matched and the actual line in its place (expected
+    None: the output goes on with got; got None: the output ended)."""
+    while shown and not shown[-1][1].strip():
         shown = shown[:-1]
     while actual and not actual[-1]:
         actual = actual[:-1]
@@ -172,43 +183,33 @@ def first_difference(shown, actual):
         else:
             current.append((where, normalise_line(text)))
     segments.append(current)
-    # segments[0] is anchored at the start, segments[-1] at the end, the rest float in order.
+    # The first segment starts the output, the last ends it, those between float in order.
     at = 0
     for n, segment in enumerate(segments):
-        anchored_start, anchored_end = n == 0, n == len(segments) - 1
-        if anchored_end:
-            starts = [len(actual) - len(segment)]
-            if anchored_start:
-                starts = [0]
-        elif anchored_start:
+        first, last = n == 0, n == len(segments) - 1
+        if not segment:
+            continue
+        if first:
             starts = [0]
         else:
-            starts = range(at, len(actual) - len(segment) + 1)
-        best = None  # (lines matched, start)
+            starts = list(range(at, len(actual) - len(segment) + 1)) or [at]
+            if last and len(actual) - len(segment) >= at:
+                end = len(actual) - len(segment)
+                starts = [end] + [s for s in starts if s != end]
+        best = None  # (lines matched, start) of the closest miss
         for start in starts:
-            if start < at:
-                continue
-            matched = 0
-            while matched < len(segment) and start + matched < len(actual) \
-                    and actual[start + matched] == segment[matched][1]:
-                matched += 1
-            if matched == len(segment) and (not anchored_end or start + matched == len(actual)):
-                best = None
-                at = start + matched
+            count = matched_lines(segment, actual, start)
+            if count == len(segment) and (not last or start + count == len(actual)):
+                at = start + count
                 break
-            if best is None or matched > best[0]:
-                best = (matched, start)
+            if best is None or count > best[0]:
+                best = (count, start)
         else:
-            if best is None:  # no start at all: the output is shorter than the segment
-                best = (0, at)
-            matched, start = best
-            if matched < len(segment):
-                where, expected = segment[matched]
-                got = actual[start + matched] if start + matched < len(actual) else None
-                return where, expected, got
-            extra = actual[start + matched] if start + matched < len(actual) else None
-            where = segment[-1][0] if segment else "end"
-            return where, None, extra
+            count, start = best
+            if count == len(segment):  # all shown, then more
+                return segment[-1][0], None, actual[start + count]
+            got = actual[start + count] if start + count < len(actual) else None
+            return segment[count][0], segment[count][1], got
     return None
 
 
@@ -246,10 +247,9 @@ class Runner:
         """A fresh copy of the project for doc's blocks, the binary as its build/shadecheck and
         as an installed shadecheck whose suite is the copy (share/shadecheck)."""
         repo = os.path.join(self.scratch_top, re.sub(r"\W", "_", doc))
-        shutil.copytree(self.root, repo, symlinks=True,
-                        ignore=lambda folder, names: [n for n in names if folder == self.root
-                                                      and (n in NOT_COPIED or
-                                                           n.startswith("build"))])
+        top = os.path.normpath(self.root)
+        shutil.copytree(self.root, repo, symlinks=True, ignore=lambda folder, names: [
+            n for n in names if os.path.normpath(folder) == top and NOT_COPIED.match(n)])
         os.makedirs(os.path.join(repo, "build"))
         self.link_binary(os.path.join(repo, "build"))
         os.makedirs(os.path.join(repo, "share"))
@@ -268,6 +268,7 @@ class Runner:
         for step in steps:
             # Each command in a subshell, stopping at its first failure as a reader would.
             script += ["(set -e", step.script, ")", "printf '\\n%s %%d\\n' $?" % SEPARATOR]
+        started = time.monotonic()
         try:
             done = subprocess.run(["bash", "-c", "\n".join(script)], cwd=repo,
                                   env=self.environment(repo), stdout=subprocess.PIPE,
@@ -276,6 +277,8 @@ class Runner:
             self.problems.append((block.where(), "did not finish in %d s" % BLOCK_TIMEOUT))
             return
         out = done.stdout.decode("utf-8", "replace")
+        if self.show_actual:
+            print("%s: %.1f s" % (block.where(), time.monotonic() - started))
         parts = re.split(r"\n?\n%s (\d+)\n" % SEPARATOR, out)
         outputs = parts[0:-1:2]
         statuses = [int(s) for s in parts[1::2]]
