@@ -23,6 +23,7 @@ import argparse
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -269,14 +270,18 @@ class Runner:
             # Each command in a subshell, stopping at its first failure as a reader would.
             script += ["(set -e", step.script, ")", "printf '\\n%s %%d\\n' $?" % SEPARATOR]
         started = time.monotonic()
+        # In a session of its own, so that a block that hangs is ended with all it started.
+        shell = subprocess.Popen(["bash", "-c", "\n".join(script)], cwd=repo,
+                                 env=self.environment(repo), stdout=subprocess.PIPE,
+                                 stdin=subprocess.DEVNULL, start_new_session=True)
         try:
-            done = subprocess.run(["bash", "-c", "\n".join(script)], cwd=repo,
-                                  env=self.environment(repo), stdout=subprocess.PIPE,
-                                  stdin=subprocess.DEVNULL, timeout=BLOCK_TIMEOUT, check=False)
+            out, _ = shell.communicate(timeout=BLOCK_TIMEOUT)
         except subprocess.TimeoutExpired:
+            os.killpg(shell.pid, signal.SIGKILL)
+            shell.communicate()
             self.problems.append((block.where(), "did not finish in %d s" % BLOCK_TIMEOUT))
             return
-        out = done.stdout.decode("utf-8", "replace")
+        out = out.decode("utf-8", "replace")
         if self.show_actual:
             print("%s: %.1f s" % (block.where(), time.monotonic() - started))
         parts = re.split(r"\n?\n%s (\d+)\n" % SEPARATOR, out)
@@ -284,7 +289,7 @@ class Runner:
         statuses = [int(s) for s in parts[1::2]]
         if len(statuses) != len(steps):
             self.problems.append((block.where(), "the shell stopped early (exit %d):\n%s"
-                                  % (done.returncode, out)))
+                                  % (shell.returncode, out)))
             return
         for step, output, status in zip(steps, outputs, statuses):
             actual = normalise(output, repo)
