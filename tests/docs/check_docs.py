@@ -19,6 +19,8 @@ import subprocess
 import sys
 from collections import Counter
 
+from docs_common import docs_of
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 # A backticked path is checked when it starts with one of these folders (build/ is output, not
@@ -393,12 +395,6 @@ class Checker:
         self.check_links(doc)
         self.check_files(doc)
         self.check_flags(doc)
-
-
-def docs_of(root):
-    names = ["README.md"] + sorted("docs/" + n for n in os.listdir(os.path.join(root, "docs"))
-                                   if n.endswith(".md"))
-    return [n for n in names if os.path.isfile(os.path.join(root, n))]
 
 
 def main(argv):

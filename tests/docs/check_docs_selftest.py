@@ -7,17 +7,19 @@ Exit 0 on success, 1 on failure."""
 
 import os
 import shutil
-import stat
 import subprocess
 import sys
 import tempfile
 import textwrap
+
+from docs_common import write
 
 CHECKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "check_docs.py")
 
 # A shadecheck with two subcommands, its --help as CLI11 prints it.
 FAKE_BINARY = '''\
 import sys
+
 HELP = {
     (): """Usage: shadecheck [OPTIONS] [SUBCOMMAND]
 
@@ -134,15 +136,6 @@ def mended(text):
                          ("run --all", "run")):
         text = text.replace(wrong, right)
     return text
-
-
-def write(root, path, text, executable=False):
-    path = os.path.join(root, path)
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w", encoding="utf-8") as f:
-        f.write(text)
-    if executable:
-        os.chmod(path, os.stat(path).st_mode | stat.S_IXUSR)
 
 
 def check(root, binary):

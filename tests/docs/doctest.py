@@ -29,6 +29,8 @@ import sys
 import tempfile
 import time
 
+from docs_common import docs_of
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 SHELL_TAGS = ("sh", "bash", "shell", "console")
@@ -338,12 +340,6 @@ class Runner:
             if repo is None:
                 repo = self.scratch(doc)  # the doc's blocks share it, in order
             self.run(block, repo)
-
-
-def docs_of(root):
-    names = ["README.md"] + sorted("docs/" + n for n in os.listdir(os.path.join(root, "docs"))
-                                   if n.endswith(".md"))
-    return [n for n in names if os.path.isfile(os.path.join(root, n))]
 
 
 def main(argv):

@@ -9,11 +9,12 @@ Exit 0 on success, 1 on failure."""
 
 import os
 import shutil
-import stat
 import subprocess
 import sys
 import tempfile
 import textwrap
+
+from docs_common import write
 
 DOCTEST = os.path.join(os.path.dirname(os.path.abspath(__file__)), "doctest.py")
 
@@ -110,15 +111,6 @@ def mended(text):
                          ("skip ()", "skip (installs)")):
         text = text.replace(wrong, right)
     return text
-
-
-def write(root, path, text, executable=False):
-    path = os.path.join(root, path)
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w", encoding="utf-8") as f:
-        f.write(text)
-    if executable:
-        os.chmod(path, os.stat(path).st_mode | stat.S_IXUSR)
 
 
 def doctest(root, binary):
