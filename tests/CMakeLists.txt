@@ -74,14 +74,24 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME DocsCheckerCatchesBrokenLinks
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs_selftest.py)
   # The docs' shell blocks run as shown, or say why not (tests/docs/doctest.py, README.md's
-  # "Shell blocks in the docs"); and the doc test reports drifted output and unmarked blocks.
+  # "Shell blocks and figures in the docs"); and the doc test reports drifted output and unmarked blocks.
   add_test(NAME DocsShellBlocksRunAsShown
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/doctest.py
                    $<TARGET_FILE:shadecheck> --root ${PROJECT_SOURCE_DIR})
   add_test(NAME DocsDoctestCatchesDrift
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/doctest_selftest.py)
+  # Every figure the docs mark is what its command gives now, and every committed defect image
+  # is redrawn the same (scripts/docs-figures --check); and the check reports a drifted figure.
+  add_test(NAME DocsFiguresMatchTheCode
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/docs-figures --check
+                   --build ${CMAKE_BINARY_DIR} --root ${PROJECT_SOURCE_DIR})
+  add_test(NAME DocsFiguresCatchDrift
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_figures_selftest.py
+                   ${CMAKE_BINARY_DIR})
   set_tests_properties(DocsLinksFilesAndFlags DocsCheckerCatchesBrokenLinks
-                       DocsShellBlocksRunAsShown DocsDoctestCatchesDrift PROPERTIES LABELS docs)
+                       DocsShellBlocksRunAsShown DocsDoctestCatchesDrift DocsFiguresMatchTheCode
+                       DocsFiguresCatchDrift PROPERTIES LABELS docs)
+  set_tests_properties(DocsFiguresMatchTheCode PROPERTIES TIMEOUT 300)
   set_tests_properties(DocsShellBlocksRunAsShown PROPERTIES TIMEOUT 300)
 endif()
 
