@@ -66,8 +66,9 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(feedback_figure PROPERTIES
                        ENVIRONMENT "SHADECHECK_BINARY=$<TARGET_FILE:shadecheck>"
                        LABELS bench TIMEOUT 1200)
-  # The docs' links and anchors resolve, the files they name exist and the flags they give are in
-  # the binary's --help (tests/docs/check_docs.py); and the checker reports each kind of problem.
+  # The docs' links and anchors resolve, the files they name exist, the flags they give are in
+  # the binary's --help and their TOML keys in the parsers' key lists (tests/docs/check_docs.py);
+  # and the checker reports each kind of problem.
   add_test(NAME DocsLinksFilesAndFlags
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py
                    $<TARGET_FILE:shadecheck> --root ${PROJECT_SOURCE_DIR})

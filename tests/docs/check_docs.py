@@ -6,7 +6,10 @@
 - a project path named in backticks (under a top-level folder, a top-level file, or a NAME.md in
   prose or backticks) that does not exist;
 - a flag of `shadecheck SUBCOMMAND ...` (in a shell block, an inline code span, or an option table)
-  that `shadecheck SUBCOMMAND --help` does not list.
+  that `shadecheck SUBCOMMAND --help` does not list;
+- a key of a TOML block (```toml), or of a code span `[table] key` or `key = ...`, that no parser
+  of its table takes: the keys are read from the parsers' own key lists (KEY_LISTS below) in this
+  repository's sources, so a key renamed or removed in the code is caught in the docs.
 
 Usage: check_docs.py SHADECHECK_BINARY [--root DIR]  (DIR: the repository, default this file's)
 Prints each problem as FILE:LINE: what is wrong; exit 0 without problems, 1 with, 2 on bad usage.
@@ -32,6 +35,36 @@ TOP_FILES = ("README.md", "CMakeLists.txt", "CMakePresets.json", ".clang-format"
 COMMAND_ENDS = (";", "&&", "||", "|", "#")
 # Option tables: a table whose first header cell is one of these lists one command's flags.
 OPTION_HEADERS = ("option", "options", "flag", "flags")
+
+# The parsers' key lists, by the TOML table whose keys they are ("" the top level of a file); each
+# list is a C++ array of string literals or of constants, `NAME[] = {...}` or `NAME = {...}`, in
+# the file named. A table has the keys of every list of it (a case file's [model] and a binding's
+# are both [model]). Tables whose keys are names of one's own (uniforms, case ids, options) are
+# FREE_TABLES; a [sweep]'s keys are dotted paths of other tables' keys.
+CASE, BINDING, MODEL = ("harness/cases/case_file.cc", "harness/cases/binding.cc",
+                        "harness/cases/model_table.cc")
+KEY_LISTS = {
+    "": [(CASE, "kTopKeys"), (BINDING, "kBindingKeys"), ("harness/grade/rubric.cc", "kAllowed"),
+         ("harness/cases/expectations.cc", "kTopKeys")],
+    "image": [(CASE, "kImageKeys")], "camera": [(CASE, "kCameraKeys")],
+    "model": [(CASE, "kModelKeys"), (MODEL, "kModelKeys")], "object.model": [(CASE, "kModelKeys")],
+    "quad": [(CASE, "kQuadKeys")], "object.quad": [(CASE, "kQuadKeys")],
+    "object": [(CASE, "kObjectKeys")], "light": [(CASE, "kLightKeys")],
+    "material": [(CASE, "kMaterialKeys")], "depth": [(CASE, "kDepthKeys")],
+    "raster": [(CASE, "kRasterKeys")], "expect": [(CASE, "kExpectKeys")],
+    "golden": [(CASE, "kGoldenKeys")], "fail": [("harness/cases/expectations.cc", "kEntryKeys")],
+    "skip": [("harness/cases/expectations.cc", "kEntryKeys")],
+    "model.normal": [(MODEL, "kNormalKeys")], "model.light": [(MODEL, "kLightKeys")],
+    "model.ambient": [(MODEL, "kAmbientKeys")], "model.diffuse": [(MODEL, "kDiffuseKeys")],
+    "model.specular": [(MODEL, "kSpecularKeys")],
+    "model.attenuation": [(MODEL, "kAttenuationKeys")], "model.cone": [(MODEL, "kConeKeys")],
+    "model.fog": [(MODEL, "kFogKeys")],
+}
+FREE_TABLES = ("uniforms", "attributes", "reference", "corrections", "points", "formulas")
+TOML_HEADER = re.compile(r"^\s*\[\[?\s*([\w.]+)\s*\]\]?\s*(?:#.*)?$")
+TOML_KEY = re.compile(r'^\s*("[^"]*"|[\w-]+(?:\.[\w-]+)*)\s*=')
+# In prose: `[table] key` or `key = value` (a key, not a comparison such as `a == b`).
+SPAN_TABLE_KEY = re.compile(r"^\[([\w.]+)\] ([a-z_]+)$")
 
 FENCE = re.compile(r"^ {0,3}(`{3,}|~{3,})")
 HEADING = re.compile(r"^ {0,3}(#{1,6})[ \t]+(.*?)(?:[ \t]+#+)?[ \t]*$")
@@ -160,6 +193,24 @@ class Help:
         return self.cache[sub][0]
 
 
+def cxx_string_list(source, name):
+    """The strings of the C++ array `name` in `source`: its string literals, and each constant
+    it lists, read from `constexpr std::string_view CONSTANT = "..."` in the same file."""
+    with open(source, encoding="utf-8") as f:
+        text = f.read()
+    found = re.search(r"\b%s(?:\[\])?\s*=\s*\{(.*?)\};" % re.escape(name), text, re.S)
+    if not found:
+        sys.exit("check_docs.py: %s has no key list %s (KEY_LISTS names it)" % (source, name))
+    strings = set(re.findall(r'"([^"]*)"', found.group(1)))
+    for constant in re.findall(r"\b(k[A-Z]\w*)\b", re.sub(r'"[^"]*"', "", found.group(1))):
+        value = re.search(r"\b%s\s*=\s*\"([^\"]*)\"" % constant, text)
+        if not value:
+            sys.exit("check_docs.py: %s: %s lists %s, not a string constant there"
+                     % (source, name, constant))
+        strings.add(value.group(1))
+    return strings
+
+
 def command_tokens(rest):
     """The words of a command line after its program, up to its end (an operator, a comment,
     an unmatched quote); a quoted word and a <placeholder> are one non-flag word."""
@@ -201,6 +252,7 @@ class Checker:
         self.help = help_
         self.problems = []
         self.anchor_cache = {}
+        self.key_cache = {}
         self.files_by_name = {}  # a file's name -> its paths, sorted
         for folder, dirs, files in os.walk(root):
             dirs[:] = sorted(d for d in dirs if not d.startswith(".") and
@@ -395,6 +447,59 @@ class Checker:
         self.check_links(doc)
         self.check_files(doc)
         self.check_flags(doc)
+        self.check_keys(doc)
+
+    # TOML keys.
+
+    def keys_of(self, table):
+        """The keys the parsers take in `table`, or None for a table of names of one's own."""
+        table = re.sub(r"^object\.(model|quad)$", r"object.\1", table)
+        if table.split(".")[0] in FREE_TABLES:
+            return None
+        if table not in self.key_cache:
+            keys = set()
+            for source, name in KEY_LISTS.get(table, []):
+                keys |= cxx_string_list(os.path.join(ROOT, source), name)
+            self.key_cache[table] = keys
+        return self.key_cache[table]
+
+    def check_key(self, doc, line, table, key):
+        key = key.strip('"')
+        if table == "sweep":  # a dotted path: TABLE.KEY, or a top-level key
+            table, _, key = key.rpartition(".")
+            table = re.sub(r"\[\d+\]", "", table)
+        keys = self.keys_of(table)
+        if keys is not None and key not in keys:
+            where = "[%s]" % table if table else "the top level"
+            self.report(doc, line, "TOML key '%s' of %s: no parser of it takes that key (%s)"
+                        % (key, where, ", ".join(sorted(keys)) or "no keys"))
+
+    def check_keys(self, doc):
+        table, fence = None, None
+        for number, line in enumerate(doc.lines, 1):
+            match = FENCE.match(line)
+            if match and fence is None:
+                fence = match.group(1)
+                table = "" if line.strip()[len(fence):].strip() == "toml" else None
+                continue
+            if match and fence is not None and match.group(1)[0] == fence[0]:
+                fence, table = None, None
+                continue
+            if fence is None or table is None:
+                continue
+            header = TOML_HEADER.match(line)
+            if header:
+                table = header.group(1)
+                head, _, last = table.rpartition(".")  # [model.light]: the key light of [model]
+                self.check_key(doc, number, head, last)
+                continue
+            key = TOML_KEY.match(line)
+            if key:
+                self.check_key(doc, number, table, key.group(1))
+        for number, span in doc.spans():
+            match = SPAN_TABLE_KEY.match(span)
+            if match:
+                self.check_key(doc, number, match.group(1), match.group(2))
 
 
 def main(argv):

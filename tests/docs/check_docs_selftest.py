@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """check_docs.py fails on broken docs: in a folder of crafted docs, with a stand-in shadecheck
 whose --help CLI11 prints, it reports each kind of problem at its file and line, exactly, and
-nothing the docs write correctly; the same docs mended pass.
+nothing the docs write correctly; the same docs mended pass. Its TOML keys are checked against
+this repository's parsers, as the docs' are.
 
 Exit 0 on success, 1 on failure."""
 
@@ -97,6 +98,23 @@ grade x --filter y --bogus`.
 | `--no-feedback` | off | no such flag |
 
     $ shadecheck run --all
+
+```toml
+shader = "directional"
+colour = [1, 0, 0, 1]
+[camera]
+fovy = 40
+[model.speculr]
+[model.light]
+kind = "point"
+[uniforms]
+Anything = 1.0
+[sweep]
+"light.azimut" = [0, 90]
+"material.shininess" = [8]
+```
+
+Its `[expect] pixel` and `[expect] pixels`.
 '''
 
 # What the checker must print for those docs: by file, line, then message.
@@ -115,6 +133,11 @@ docs/guide.md:19: code span: 'shadecheck grade --bogus' is not an option of 'sha
 docs/guide.md:19: code span: 'shadecheck run --strict' is not an option of 'shadecheck run --help'
 docs/guide.md:26: option table: 'shadecheck grade --no-feedback' is not an option of 'shadecheck grade --help'
 docs/guide.md:28: shell block: 'shadecheck run --all' is not an option of 'shadecheck run --help'
+docs/guide.md:32: TOML key 'colour' of the top level: no parser of it takes that key (ambient, attributes, camera, corrections, depth, description, expect, fail, fog, formulas, fragment, golden, image, initializers, light, material, model, object, points, quad, raster, reference, shader, skip, sweep, uniforms, vertex)
+docs/guide.md:34: TOML key 'fovy' of [camera]: no parser of it takes that key (eye, far, fov_y, half_height, near, projection, target, up)
+docs/guide.md:35: TOML key 'speculr' of [model]: no parser of it takes that key (alpha, ambient, attenuation, color, cone, diffuse, fog, interpolation, light, lighting, model_view, mvp, normal, projection, rotate, saturate, scale, specular, translate)
+docs/guide.md:41: TOML key 'azimut' of [light]: no parser of it takes that key (attenuation, azimuth, color, cone_direction, cutoff, direction, elevation, exponent, kind, position, space)
+docs/guide.md:45: TOML key 'pixel' of [expect]: no parser of it takes that key (pixels, reason, status)
 '''
 
 
@@ -133,7 +156,12 @@ def mended(text):
                          ("run --strict", "run --ids"),
                          (" --bogus", ""),
                          ("`--no-feedback`", "`--jobs N`"),
-                         ("run --all", "run")):
+                         ("run --all", "run"),
+                         ("colour =", "ambient ="),
+                         ("fovy", "fov_y"),
+                         ("speculr", "specular"),
+                         ("azimut\"", "azimuth\""),
+                         ("`[expect] pixel`", "`[expect] status`")):
         text = text.replace(wrong, right)
     return text
 
