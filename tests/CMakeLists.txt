@@ -38,6 +38,9 @@ shadecheck_test(grade shadecheck_grade)
 shadecheck_test(session shadecheck_session)
 shadecheck_test(golden shadecheck_golden OpenEXR::OpenEXR)
 
+# Fuzz targets, one per reader of untrusted files, replaying their corpus (tests/fuzz/).
+add_subdirectory(fuzz)
+
 # The CLI tests run the real binary.
 target_compile_definitions(e2e_tests PRIVATE SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")
 add_dependencies(e2e_tests shadecheck)
