@@ -1,0 +1,296 @@
+#include "harness/grade/platform_results.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/cases/toml_fields.h"  // FormatNumber
+#include "harness/grade/grade_report.h"
+#include "harness/report/atomic_file.h"
+#include "harness/report/base64.h"
+
+namespace shadecheck {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr std::array<std::pair<Platform, std::string_view>, 3> kPlatforms = {{
+    {Platform::kGradescope, "gradescope"},
+    {Platform::kPrairieLearn, "prairielearn"},
+    {Platform::kClassroom, "classroom"},
+}};
+constexpr std::array<std::pair<Visibility, std::string_view>, 4> kVisibilities = {{
+    {Visibility::kVisible, "visible"},
+    {Visibility::kHidden, "hidden"},
+    {Visibility::kAfterDueDate, "after_due_date"},
+    {Visibility::kAfterPublished, "after_published"},
+}};
+// PrairieLearn's format_errors listed at most: the first few say what is wrong; a hundred
+// copies of one compile error would say nothing more.
+constexpr std::size_t kMaxFormatErrors = 10;
+// Room kept under kPrairieLearnMaxBytes for what the images' entries add besides their data.
+constexpr std::size_t kImageEntryBytes = 200;
+// What a case that is not visible is called on a platform that cannot hide it.
+constexpr std::string_view kHiddenName = "hidden case";
+
+/// One case as every platform shows it.
+struct CaseView {
+  const ReportCase* report_case = nullptr;
+  double points = 0.0;
+  bool passed = false;
+  Visibility visibility = Visibility::kVisible;
+  std::string text;  // what happened, in a line or a few: status, message, notes
+};
+
+std::string CaseText(const CaseResult& result) {
+  std::string text(result.status == CaseStatus::kPass ? "passed" : StatusName(result.status));
+  if (!result.message.empty()) text += ": " + result.message;
+  for (const std::string& note : result.notes) text += "\nnote: " + note;
+  return text;
+}
+
+std::vector<CaseView> ViewsOf(const Report& report, const PlatformOptions& options) {
+  std::vector<CaseView> views;
+  for (const ReportCase& report_case : report.cases) {
+    CaseView view;
+    view.report_case = &report_case;
+    view.points = RoundScore(report_case.points.value_or(0.0));
+    view.passed = report_case.result.status == CaseStatus::kPass;
+    if (options.visibility) view.visibility = options.visibility(report_case.result.id);
+    view.text = CaseText(report_case.result);
+    views.push_back(std::move(view));
+  }
+  return views;
+}
+
+/// Earned and possible points: the gradebook's (ScoresOf) for the report's one submission.
+Score ScoreOfReport(const Report& report) {
+  const auto scores = ScoresOf(report);
+  return scores.empty() ? Score{} : scores.front().second;
+}
+
+std::string Summary(const Score& score) {
+  std::string text =
+      "Score " + FormatNumber(score.earned) + " / " + FormatNumber(score.possible) + " (";
+  bool first = true;
+  for (const auto& [status, count] : score.counts) {
+    text += std::string(first ? "" : ", ") + std::to_string(count) + " " +
+            std::string(status == CaseStatus::kPass ? "passed" : StatusName(status));
+    first = false;
+  }
+  text += ")";
+  for (const std::string& line : score.feedback) text += "\n" + line;
+  return text;
+}
+
+/// No case reached a verdict: every one is missing (no shader file) or an error (nothing
+/// compiled, a file refused). PrairieLearn then uses no attempt.
+bool Ungradable(const Report& report) {
+  return std::all_of(report.cases.begin(), report.cases.end(), [](const ReportCase& c) {
+    return c.result.status == CaseStatus::kMissing || c.result.status == CaseStatus::kError;
+  });
+}
+
+Json GradescopeJson(const Report& report, const PlatformOptions& options) {
+  const Score score = ScoreOfReport(report);
+  Json tests = Json::array();
+  for (const CaseView& view : ViewsOf(report, options)) {
+    const CaseResult& result = view.report_case->result;
+    tests.push_back({{"name", result.id},
+                     {"score", view.passed ? view.points : 0.0},
+                     {"max_score", view.points},
+                     {"status", view.passed ? "passed" : "failed"},
+                     {"output", view.text},
+                     {"tags", Json::array({result.shader})},
+                     {"visibility", VisibilityName(view.visibility)}});
+  }
+  return {{"score", score.earned},
+          {"execution_time", std::lround(std::max(0.0, options.execution_seconds))},
+          {"output", Summary(score)},
+          {"stdout_visibility", "hidden"},
+          {"tests", std::move(tests)}};
+}
+
+std::string ReadImage(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return in ? std::string(std::istreambuf_iterator<char>(in), {}) : std::string();
+}
+
+Json PrairieLearnJson(const Report& report, const PlatformOptions& options) {
+  const Score score = ScoreOfReport(report);
+  if (!report.cases.empty() && Ungradable(report)) {
+    std::vector<std::string> errors;
+    for (const ReportCase& c : report.cases) {
+      const std::string& message = c.result.message;
+      if (errors.size() < kMaxFormatErrors &&
+          std::find(errors.begin(), errors.end(), message) == errors.end()) {
+        errors.push_back(message);
+      }
+    }
+    return {{"gradable", false},
+            {"score", 0.0},
+            {"message", "Nothing could be graded: no case of any shader ran to a verdict."},
+            {"format_errors", errors}};
+  }
+  Json tests = Json::array();
+  std::vector<std::pair<std::size_t, const CaseView*>> with_images;  // index in tests
+  const std::vector<CaseView> views = ViewsOf(report, options);
+  for (const CaseView& view : views) {
+    const CaseResult& result = view.report_case->result;
+    const bool shown = view.visibility == Visibility::kVisible;
+    tests.push_back({{"name", shown ? result.id : std::string(kHiddenName)},
+                     {"description", shown ? result.description : std::string()},
+                     {"points", view.passed ? view.points : 0.0},
+                     {"max_points", view.points},
+                     {"message", shown ? view.text : std::string()}});
+    if (shown && !view.passed && view.report_case->images.any()) {
+      with_images.emplace_back(tests.size() - 1, &view);
+    }
+  }
+  Json results = {{"gradable", true},
+                  {"score", score.possible > 0 ? score.earned / score.possible : 0.0},
+                  {"message", Summary(score)},
+                  {"tests", std::move(tests)}};
+  // The failing cases' images, in case order, while the file stays under PrairieLearn's limit.
+  std::size_t size = results.dump().size();
+  int left_out = 0;
+  for (const auto& [index, view] : with_images) {
+    const CaseImages& images = view->report_case->images;
+    Json entries = Json::array();
+    for (const auto& [label, name] : {std::pair{"actual", &images.actual},
+                                      std::pair{"heat map", &images.heatmap}}) {
+      if (name->empty()) continue;
+      const std::string png = ReadImage(options.report_dir / *name);
+      if (png.empty()) continue;
+      const std::string url = "data:image/png;base64," + Base64(png);
+      if (size + url.size() + kImageEntryBytes > kPrairieLearnMaxBytes) {
+        ++left_out;
+        continue;
+      }
+      size += url.size() + kImageEntryBytes;
+      entries.push_back({{"label", label}, {"url", url}});
+    }
+    if (!entries.empty()) results["tests"][index]["images"] = std::move(entries);
+  }
+  if (left_out > 0) {
+    results["message"] = results["message"].get<std::string>() + "\n(" +
+                         std::to_string(left_out) +
+                         " images left out to keep the results under 1 MB)";
+  }
+  return results;
+}
+
+std::string_view ClassroomStatus(CaseStatus status) {
+  switch (status) {
+    case CaseStatus::kPass:
+      return "pass";
+    case CaseStatus::kFail:
+    case CaseStatus::kXfail:
+    case CaseStatus::kDisagree:
+    case CaseStatus::kSkip:
+      return "fail";
+    case CaseStatus::kError:
+    case CaseStatus::kTimeout:
+    case CaseStatus::kCrash:
+    case CaseStatus::kMissing:
+      return "error";
+  }
+  return "error";
+}
+
+Json ClassroomJson(const Report& report, const PlatformOptions& options) {
+  const Score score = ScoreOfReport(report);
+  Json tests = Json::array();
+  bool all_passed = true;
+  for (const CaseView& view : ViewsOf(report, options)) {
+    const CaseResult& result = view.report_case->result;
+    const bool shown = view.visibility == Visibility::kVisible;
+    all_passed = all_passed && view.passed;
+    tests.push_back({{"name", shown ? result.id : std::string(kHiddenName)},
+                     {"status", ClassroomStatus(result.status)},
+                     {"score", view.passed ? view.points : 0.0},
+                     {"message", shown ? view.text : std::string()}});
+  }
+  return {{"version", 1},
+          {"status", report.cases.empty() || Ungradable(report) ? "error"
+                     : all_passed                                ? "pass"
+                                                                 : "fail"},
+          {"max_score", score.possible},
+          {"tests", std::move(tests)}};
+}
+
+}  // namespace
+
+std::string_view PlatformName(Platform platform) {
+  for (const auto& [value, name] : kPlatforms) {
+    if (value == platform) return name;
+  }
+  return "?";
+}
+
+std::optional<Platform> ParsePlatform(std::string_view name) {
+  for (const auto& [value, spelling] : kPlatforms) {
+    if (spelling == name) return value;
+  }
+  return std::nullopt;
+}
+
+std::string_view VisibilityName(Visibility visibility) {
+  for (const auto& [value, name] : kVisibilities) {
+    if (value == visibility) return name;
+  }
+  return "visible";
+}
+
+std::optional<Visibility> ParseVisibility(std::string_view name) {
+  for (const auto& [value, spelling] : kVisibilities) {
+    if (spelling == name) return value;
+  }
+  return std::nullopt;
+}
+
+std::string PlatformResultsJson(Platform platform, const Report& report,
+                                const PlatformOptions& options) {
+  switch (platform) {
+    case Platform::kGradescope:
+      return GradescopeJson(report, options).dump(2);
+    case Platform::kPrairieLearn:
+      return PrairieLearnJson(report, options).dump();  // compact: the 1 MB limit
+    case Platform::kClassroom:
+      return ClassroomJson(report, options).dump(2);
+  }
+  return "{}";
+}
+
+std::string PlatformFailureJson(Platform platform, std::string_view why) {
+  const std::string message(why);
+  switch (platform) {
+    case Platform::kGradescope:
+      return Json({{"score", 0.0}, {"output", message}, {"stdout_visibility", "hidden"},
+                   {"tests", Json::array()}})
+          .dump(2);
+    case Platform::kPrairieLearn:
+      return Json({{"gradable", false}, {"score", 0.0}, {"message", message},
+                   {"format_errors", Json::array({message})}})
+          .dump();
+    case Platform::kClassroom:
+      return Json({{"version", 1}, {"status", "error"}, {"max_score", 0.0},
+                   {"tests", Json::array()}, {"message", message}})
+          .dump(2);
+  }
+  return "{}";
+}
+
+Result<void> WritePlatformFile(const std::filesystem::path& file, std::string_view json) {
+  return WriteFileAtomically(file, json.back() == '\n' ? std::string(json)
+                                                       : std::string(json) + "\n");
+}
+
+}  // namespace shadecheck

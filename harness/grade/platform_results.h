@@ -1,0 +1,59 @@
+// The results file a grading platform reads (Gradescope, PrairieLearn, GitHub Classroom) for one
+// submission, made from the same report and scores as the gradebook (docs/platforms.md).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "core/result.h"
+#include "harness/report/report.h"
+
+namespace shadecheck {
+
+/// A platform whose results file `grade --platform` writes.
+enum class Platform { kGradescope, kPrairieLearn, kClassroom };
+
+/// "gradescope", "prairielearn", "classroom": the spelling of `--platform`.
+std::string_view PlatformName(Platform platform);
+
+/// The platform spelt `name`, or nullopt.
+std::optional<Platform> ParsePlatform(std::string_view name);
+
+/// When a student sees a case: Gradescope's four visibilities (its "Autograder Specifications").
+/// PrairieLearn and GitHub Classroom show every test at once: there a case that is not kVisible
+/// is given without its name, message and images (its points still count).
+enum class Visibility { kVisible, kHidden, kAfterDueDate, kAfterPublished };
+
+/// "visible", "hidden", "after_due_date", "after_published".
+std::string_view VisibilityName(Visibility visibility);
+
+/// The visibility spelt `name`, or nullopt.
+std::optional<Visibility> ParseVisibility(std::string_view name);
+
+/// Largest PrairieLearn results file: its external grader refuses larger ones (docs/platforms.md).
+inline constexpr std::size_t kPrairieLearnMaxBytes = 1'000'000;
+
+/// What a results file is made with besides the report.
+struct PlatformOptions {
+  std::function<Visibility(std::string_view case_id)> visibility;  // unset: every case visible
+  double execution_seconds = 0.0;  // the grade's wall time (Gradescope's execution_time)
+  // The report folder, where the failing cases' images are (PrairieLearn shows them inline).
+  std::filesystem::path report_dir;
+};
+
+/// The results file of `platform` for the one submission of `report` (a grade report), as JSON
+/// text: one test per case, with the case's points and the same score as the gradebook.
+std::string PlatformResultsJson(Platform platform, const Report& report,
+                                const PlatformOptions& options);
+
+/// The results file of `platform` when nothing could be graded: a score of 0 (PrairieLearn:
+/// `gradable` false) and `why` as the message students see.
+std::string PlatformFailureJson(Platform platform, std::string_view why);
+
+/// Writes `json` to `file` through a temporary beside it (WriteFileAtomically).
+Result<void> WritePlatformFile(const std::filesystem::path& file, std::string_view json);
+
+}  // namespace shadecheck

@@ -1,0 +1,172 @@
+#include "harness/grade/platform_results.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/temp_folder.h"
+
+namespace shadecheck {
+namespace {
+
+using Json = nlohmann::json;
+
+ReportCase Case(const std::string& id, CaseStatus status, double points,
+                const std::string& message = "") {
+  ReportCase reported;
+  reported.result.id = id;
+  reported.result.submission = "alice";
+  reported.result.shader = id.substr(0, id.find('/'));
+  reported.result.description = "the case " + id;
+  reported.result.status = status;
+  reported.result.message = message;
+  reported.points = points;
+  return reported;
+}
+
+// alice: one case passed (2 points), one failed with feedback (3), one hidden and failed (5).
+Report AliceReport() {
+  Report report;
+  report.graded = true;
+  report.cases.push_back(Case("phong/basic", CaseStatus::kPass, 2));
+  report.cases.push_back(Case("phong/sharp", CaseStatus::kFail, 3,
+                              "outside by 0.5 in r at (3, 4)  over 12; closest: twice the exponent"));
+  report.cases.push_back(Case("phong/secret", CaseStatus::kFail, 5, "outside by 0.1"));
+  return report;
+}
+
+PlatformOptions SecretHidden() {
+  PlatformOptions options;
+  options.visibility = [](std::string_view id) {
+    return id == "phong/secret" ? Visibility::kAfterDueDate : Visibility::kVisible;
+  };
+  options.execution_seconds = 3.6;
+  return options;
+}
+
+TEST(PlatformResults, GradescopeHasTheGradebookScoreAndOneTestPerCase) {
+  const Json json = Json::parse(PlatformResultsJson(Platform::kGradescope, AliceReport(),
+                                                    SecretHidden()));
+  EXPECT_EQ(json["score"], 2.0);
+  EXPECT_EQ(json["execution_time"], 4);
+  EXPECT_EQ(json["stdout_visibility"], "hidden");
+  ASSERT_EQ(json["tests"].size(), 3u);
+  EXPECT_EQ(json["tests"][0]["name"], "phong/basic");
+  EXPECT_EQ(json["tests"][0]["status"], "passed");
+  EXPECT_EQ(json["tests"][0]["score"], 2.0);
+  EXPECT_EQ(json["tests"][1]["status"], "failed");
+  EXPECT_EQ(json["tests"][1]["score"], 0.0);
+  EXPECT_EQ(json["tests"][1]["max_score"], 3.0);
+  EXPECT_EQ(json["tests"][1]["output"],
+            "fail: outside by 0.5 in r at (3, 4)  over 12; closest: twice the exponent");
+  EXPECT_EQ(json["tests"][1]["tags"], Json::array({"phong"}));
+  EXPECT_EQ(json["tests"][2]["visibility"], "after_due_date");
+  EXPECT_EQ(json["output"], "Score 2 / 10 (1 passed, 2 fail)");
+}
+
+TEST(PlatformResults, PrairieLearnScoreIsTheShareAndHiddenCasesKeepOnlyTheirPoints) {
+  const Json json = Json::parse(PlatformResultsJson(Platform::kPrairieLearn, AliceReport(),
+                                                    SecretHidden()));
+  EXPECT_EQ(json["gradable"], true);
+  EXPECT_DOUBLE_EQ(json["score"].get<double>(), 0.2);
+  ASSERT_EQ(json["tests"].size(), 3u);
+  EXPECT_EQ(json["tests"][1]["max_points"], 3.0);
+  EXPECT_EQ(json["tests"][1]["description"], "the case phong/sharp");
+  EXPECT_EQ(json["tests"][2]["name"], "hidden case");
+  EXPECT_EQ(json["tests"][2]["message"], "");
+  EXPECT_EQ(json["tests"][2]["max_points"], 5.0);
+}
+
+TEST(PlatformResults, PrairieLearnCallsASubmissionWhereNothingRanUngradable) {
+  Report report;
+  report.cases.push_back(Case("phong/basic", CaseStatus::kError, 2,
+                              "alice/phong.frag:3: error: syntax error"));
+  report.cases.push_back(Case("flat/basic", CaseStatus::kMissing, 2, "no flat.frag"));
+  const Json json = Json::parse(PlatformResultsJson(Platform::kPrairieLearn, report, {}));
+  EXPECT_EQ(json["gradable"], false);
+  EXPECT_EQ(json["score"], 0.0);
+  EXPECT_EQ(json["format_errors"],
+            Json::array({"alice/phong.frag:3: error: syntax error", "no flat.frag"}));
+}
+
+TEST(PlatformResults, PrairieLearnImagesStopAtItsSizeLimit) {
+  TempFolder folder;
+  std::filesystem::create_directories(folder.root() / "images");
+  // 300 KB images: two cases' actual and heat map would be 1.6 MB in base64.
+  const std::string png(300'000, 'x');
+  Report report;
+  for (const std::string id : {"phong/a", "phong/b"}) {
+    ReportCase failing = Case(id, CaseStatus::kFail, 1, "outside");
+    for (const std::string kind : {"actual", "heatmap"}) {
+      const std::string name = "images/" + id.substr(6) + "." + kind + ".png";
+      std::ofstream(folder.root() / name, std::ios::binary) << png;
+      (kind == "actual" ? failing.images.actual : failing.images.heatmap) = name;
+    }
+    report.cases.push_back(failing);
+  }
+  PlatformOptions options;
+  options.report_dir = folder.root();
+  const std::string text = PlatformResultsJson(Platform::kPrairieLearn, report, options);
+  EXPECT_LE(text.size(), kPrairieLearnMaxBytes);
+  const Json json = Json::parse(text);
+  ASSERT_EQ(json["tests"][0]["images"].size(), 2u);
+  EXPECT_EQ(json["tests"][0]["images"][0]["label"], "actual");
+  EXPECT_EQ(json["tests"][0]["images"][0]["url"].get<std::string>().rfind(
+                "data:image/png;base64,", 0),
+            0u);
+  EXPECT_FALSE(json["tests"][1].contains("images"));
+  EXPECT_NE(json["message"].get<std::string>().find("2 images left out"), std::string::npos);
+}
+
+TEST(PlatformResults, ClassroomStatusesAndMaxScore) {
+  Report report = AliceReport();
+  report.cases.push_back(Case("flat/basic", CaseStatus::kTimeout, 1, "timed out"));
+  const Json json = Json::parse(PlatformResultsJson(Platform::kClassroom, report, {}));
+  EXPECT_EQ(json["version"], 1);
+  EXPECT_EQ(json["status"], "fail");
+  EXPECT_EQ(json["max_score"], 11.0);
+  ASSERT_EQ(json["tests"].size(), 4u);
+  EXPECT_EQ(json["tests"][0]["status"], "pass");
+  EXPECT_EQ(json["tests"][1]["status"], "fail");
+  EXPECT_EQ(json["tests"][3]["status"], "error");
+}
+
+TEST(PlatformResults, AReportWithoutPointsHasAFiniteScoreEverywhere) {
+  Report report;
+  report.cases.push_back(Case("phong/basic", CaseStatus::kPass, 0));
+  for (const Platform platform :
+       {Platform::kGradescope, Platform::kPrairieLearn, Platform::kClassroom}) {
+    const std::string text = PlatformResultsJson(platform, report, {});
+    EXPECT_EQ(text.find("null"), std::string::npos) << text;
+    EXPECT_EQ(text.find("nan"), std::string::npos) << text;
+    EXPECT_TRUE(Json::accept(text)) << text;
+  }
+}
+
+TEST(PlatformResults, AFailureFileIsValidAndScoresNothing) {
+  const Json gradescope =
+      Json::parse(PlatformFailureJson(Platform::kGradescope, "no shader \"x\"\nat all"));
+  EXPECT_EQ(gradescope["score"], 0.0);
+  EXPECT_EQ(gradescope["output"], "no shader \"x\"\nat all");
+  const Json prairielearn = Json::parse(PlatformFailureJson(Platform::kPrairieLearn, "why"));
+  EXPECT_EQ(prairielearn["gradable"], false);
+  const Json classroom = Json::parse(PlatformFailureJson(Platform::kClassroom, "why"));
+  EXPECT_EQ(classroom["status"], "error");
+}
+
+TEST(PlatformResults, NamesRoundTrip) {
+  for (const Platform platform :
+       {Platform::kGradescope, Platform::kPrairieLearn, Platform::kClassroom}) {
+    EXPECT_EQ(ParsePlatform(PlatformName(platform)), platform);
+  }
+  EXPECT_EQ(ParsePlatform("moodle"), std::nullopt);
+  EXPECT_EQ(ParseVisibility("after_published"), Visibility::kAfterPublished);
+  EXPECT_EQ(ParseVisibility("later"), std::nullopt);
+}
+
+}  // namespace
+}  // namespace shadecheck
