@@ -26,12 +26,6 @@ constexpr std::array<std::pair<Platform, std::string_view>, 3> kPlatforms = {{
     {Platform::kPrairieLearn, "prairielearn"},
     {Platform::kClassroom, "classroom"},
 }};
-constexpr std::array<std::pair<Visibility, std::string_view>, 4> kVisibilities = {{
-    {Visibility::kVisible, "visible"},
-    {Visibility::kHidden, "hidden"},
-    {Visibility::kAfterDueDate, "after_due_date"},
-    {Visibility::kAfterPublished, "after_published"},
-}};
 // PrairieLearn's format_errors listed at most: the first few say what is wrong; a hundred
 // copies of one compile error would say nothing more.
 constexpr std::size_t kMaxFormatErrors = 10;
@@ -237,20 +231,6 @@ std::string_view PlatformName(Platform platform) {
 
 std::optional<Platform> ParsePlatform(std::string_view name) {
   for (const auto& [value, spelling] : kPlatforms) {
-    if (spelling == name) return value;
-  }
-  return std::nullopt;
-}
-
-std::string_view VisibilityName(Visibility visibility) {
-  for (const auto& [value, name] : kVisibilities) {
-    if (value == visibility) return name;
-  }
-  return "visible";
-}
-
-std::optional<Visibility> ParseVisibility(std::string_view name) {
-  for (const auto& [value, spelling] : kVisibilities) {
     if (spelling == name) return value;
   }
   return std::nullopt;

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "core/result.h"
+#include "harness/grade/rubric.h"  // Visibility
 #include "harness/report/report.h"
 
 namespace shadecheck {
@@ -21,17 +22,6 @@ std::string_view PlatformName(Platform platform);
 
 /// The platform spelt `name`, or nullopt.
 std::optional<Platform> ParsePlatform(std::string_view name);
-
-/// When a student sees a case: Gradescope's four visibilities (its "Autograder Specifications").
-/// PrairieLearn and GitHub Classroom show every test at once: there a case that is not kVisible
-/// is given without its name, message and images (its points still count).
-enum class Visibility { kVisible, kHidden, kAfterDueDate, kAfterPublished };
-
-/// "visible", "hidden", "after_due_date", "after_published".
-std::string_view VisibilityName(Visibility visibility);
-
-/// The visibility spelt `name`, or nullopt.
-std::optional<Visibility> ParseVisibility(std::string_view name);
 
 /// Largest PrairieLearn results file: its external grader refuses larger ones (docs/platforms.md).
 inline constexpr std::size_t kPrairieLearnMaxBytes = 1'000'000;

@@ -16,6 +16,13 @@ namespace {
 constexpr std::string_view kPointsTable = "points";
 constexpr std::string_view kFormulasTable = "formulas";
 constexpr std::string_view kInitializersKey = "initializers";
+constexpr std::string_view kVisibilityTable = "visibility";
+constexpr std::array<std::pair<Visibility, std::string_view>, 4> kVisibilities = {{
+    {Visibility::kVisible, "visible"},
+    {Visibility::kHidden, "hidden"},
+    {Visibility::kAfterDueDate, "after_due_date"},
+    {Visibility::kAfterPublished, "after_published"},
+}};
 constexpr std::array<std::string_view, 2> kInitializerPolicies = {"ignored", "graded"};
 constexpr int kScoreDigits = 6;  // gradebook numbers: enough for any rubric a person writes
 
@@ -36,8 +43,8 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
   auto parsed = ParseTomlFile(file);
   if (!parsed) return std::unexpected(parsed.error());
   const std::string path = file.string();
-  constexpr std::array<std::string_view, 3> kAllowed = {kPointsTable, kFormulasTable,
-                                                        kInitializersKey};
+  constexpr std::array<std::string_view, 4> kAllowed = {kPointsTable, kFormulasTable,
+                                                        kInitializersKey, kVisibilityTable};
   if (auto checked = CheckKeys(path, *parsed, kAllowed, ""); !checked) {
     return std::unexpected(checked.error());
   }
@@ -80,6 +87,33 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
     rubric.initializers_graded = policy->get() == "graded";
   }
 
+  if (const toml::node* node = parsed->get(kVisibilityTable)) {
+    const toml::table* table = node->as_table();
+    std::array<std::string_view, kVisibilities.size()> names;
+    for (std::size_t i = 0; i < names.size(); ++i) names[i] = kVisibilities[i].second;
+    if (table == nullptr) {
+      return Fail(At(PosIn(path, node->source()),
+                     "'visibility' must be a table of \"glob\" = " + QuoteOptions(names)));
+    }
+    for (const toml::key* key : KeysInFileOrder(*table)) {
+      const toml::node& value = *table->get(key->str());
+      VisibilityRule rule{std::string(key->str()), Visibility::kVisible,
+                          PosIn(path, key->source())};
+      const auto* name = value.as_string();
+      const auto visibility = name ? ParseVisibility(name->get()) : std::nullopt;
+      if (!visibility) {
+        return Fail(At(PosIn(path, value.source()),
+                       "visibility of '" + rule.glob + "' must be " + QuoteOptions(names)));
+      }
+      rule.visibility = *visibility;
+      if (std::none_of(case_ids.begin(), case_ids.end(),
+                       [&](const std::string& id) { return Matches(rule.glob, id); })) {
+        return Fail(At(rule.where, "'" + rule.glob + "' matches no case"));
+      }
+      rubric.visibility.push_back(std::move(rule));
+    }
+  }
+
   if (const toml::node* node = parsed->get(kFormulasTable)) {
     const toml::table* formulas = node->as_table();
     if (formulas == nullptr) {
@@ -117,6 +151,31 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
     }
   }
   return rubric;
+}
+
+std::string_view VisibilityName(Visibility visibility) {
+  for (const auto& [value, name] : kVisibilities) {
+    if (value == visibility) return name;
+  }
+  return "visible";
+}
+
+std::optional<Visibility> ParseVisibility(std::string_view name) {
+  for (const auto& [value, spelling] : kVisibilities) {
+    if (spelling == name) return value;
+  }
+  return std::nullopt;
+}
+
+Visibility VisibilityOf(const Rubric& rubric, std::string_view id) {
+  const std::string name(id);
+  for (const VisibilityRule& rule : rubric.visibility) {
+    if (rule.glob == name) return rule.visibility;
+  }
+  for (const VisibilityRule& rule : rubric.visibility) {
+    if (Matches(rule.glob, name)) return rule.visibility;
+  }
+  return Visibility::kVisible;
 }
 
 std::vector<std::string> AcceptedFormulas(const Rubric& rubric, std::string_view shader) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -23,6 +24,25 @@ struct RubricEntry {
   SourcePos where;  // the key in the rubric file
 };
 
+/// When a student sees a case, as the rubric's [visibility] says: Gradescope's four visibilities
+/// (its "Autograder Specifications"). PrairieLearn and GitHub Classroom show every test at once:
+/// there a case that is not kVisible is given without its name, message and images, its points
+/// still counting (docs/platforms.md).
+enum class Visibility { kVisible, kHidden, kAfterDueDate, kAfterPublished };
+
+/// "visible", "hidden", "after_due_date", "after_published".
+std::string_view VisibilityName(Visibility visibility);
+
+/// The visibility spelt `name`, or nullopt.
+std::optional<Visibility> ParseVisibility(std::string_view name);
+
+/// One `"glob" = "hidden"` line of the rubric's [visibility].
+struct VisibilityRule {
+  std::string glob;  // fnmatch(3) pattern over case ids
+  Visibility visibility = Visibility::kVisible;
+  SourcePos where;
+};
+
 /// One `"shader glob" = ["lecture", "fixed"]` line of the rubric's [formulas].
 struct FormulaRule {
   std::string glob;                   // fnmatch(3) pattern over shader names
@@ -34,16 +54,22 @@ struct FormulaRule {
 struct Rubric {
   std::vector<RubricEntry> entries;   // in file order
   std::vector<FormulaRule> formulas;  // in file order; none: every shader accepts both
+  std::vector<VisibilityRule> visibility;  // in file order; none: every case visible
   bool initializers_graded = false;   // `initializers = "graded"`; default "ignored"
 };
 
 /// Reads `file`: a [points] table of glob = positive number, an optional [formulas] table of
-/// shader glob = formula names, an optional `initializers = "ignored" | "graded"`. Fails with
-/// `path:line:col: ...` on a syntax error, an unknown key or table, a value that is not a positive
-/// number, a glob matching none of `case_ids` (or of `shaders`), or an unknown formula.
+/// shader glob = formula names, an optional [visibility] table of glob = visibility name, an
+/// optional `initializers = "ignored" | "graded"`. Fails with `path:line:col: ...` on a syntax
+/// error, an unknown key or table, a value that is not a positive number, a glob matching none of
+/// `case_ids` (or of `shaders`), an unknown formula or visibility.
 Result<Rubric> LoadRubric(const std::filesystem::path& file,
                           const std::vector<std::string>& case_ids,
                           const std::vector<std::string>& shaders = {});
+
+/// What students see of case `id` under `rubric`: the [visibility] key equal to it, else the first
+/// glob in file order matching it, else kVisible.
+Visibility VisibilityOf(const Rubric& rubric, std::string_view id);
 
 /// The formulas `rubric` accepts for `shader`: the [formulas] key equal to its name, else the
 /// first glob in file order matching it, else both ("lecture" and "fixed").

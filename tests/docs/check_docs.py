@@ -60,7 +60,8 @@ KEY_LISTS = {
     "model.attenuation": [(MODEL, "kAttenuationKeys")], "model.cone": [(MODEL, "kConeKeys")],
     "model.fog": [(MODEL, "kFogKeys")],
 }
-FREE_TABLES = ("uniforms", "attributes", "reference", "corrections", "points", "formulas")
+FREE_TABLES = ("uniforms", "attributes", "reference", "corrections", "points", "formulas",
+               "visibility")
 TOML_HEADER = re.compile(r"^\s*\[\[?\s*([\w.]+)\s*\]\]?\s*(?:#.*)?$")
 TOML_KEY = re.compile(r'^\s*("[^"]*"|[\w-]+(?:\.[\w-]+)*)\s*=')
 # In prose: `[table] key` or `key = value` (a key, not a comparison such as `a == b`).

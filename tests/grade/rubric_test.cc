@@ -156,5 +156,32 @@ TEST(Rubric, GradebookQuotesSubmissionsAndCountsEveryStatus) {
             "failing cases)\"\r\n");
 }
 
+TEST(Rubric, VisibilityIsTheExactIdsThenTheFirstMatchingGlob) {
+  const TempFolder folder;
+  auto rubric = Load(folder,
+                     "[points]\n\"*\" = 3\n[visibility]\n\"directional/*\" = \"after_due_date\"\n"
+                     "\"*\" = \"hidden\"\n\"directional/b\" = \"visible\"\n");
+  ASSERT_TRUE(rubric) << rubric.error().message;
+  EXPECT_EQ(VisibilityOf(*rubric, "directional/a"), Visibility::kAfterDueDate);
+  EXPECT_EQ(VisibilityOf(*rubric, "directional/b"), Visibility::kVisible);
+  EXPECT_EQ(VisibilityOf(*rubric, "point/a"), Visibility::kHidden);
+  const auto none = Load(folder, "[points]\n\"*\" = 3\n");
+  ASSERT_TRUE(none) << none.error().message;
+  EXPECT_EQ(VisibilityOf(*none, "point/a"), Visibility::kVisible);
+}
+
+TEST(Rubric, AnUnknownVisibilityOrAGlobMatchingNoCaseIsAnErrorAtItsLine) {
+  const TempFolder folder;
+  const std::string file = (folder.root() / "rubric.toml").string();
+  auto later = Load(folder, "[points]\n\"*\" = 3\n[visibility]\n\"point/a\" = \"later\"\n");
+  ASSERT_FALSE(later);
+  EXPECT_EQ(later.error().message,
+            file + ":4:13: visibility of 'point/a' must be \"visible\", \"hidden\", "
+                   "\"after_due_date\" or \"after_published\"");
+  auto spot = Load(folder, "[points]\n\"*\" = 3\n[visibility]\n\"spot/*\" = \"hidden\"\n");
+  ASSERT_FALSE(spot);
+  EXPECT_EQ(spot.error().message, file + ":4:1: 'spot/*' matches no case");
+}
+
 }  // namespace
 }  // namespace shadecheck
