@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -14,6 +15,8 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <sstream>
+#include <streambuf>
 #include <string>
 #include <thread>
 #include <vector>
@@ -28,6 +31,7 @@
 #include "harness/grade/formulas.h"
 #include "harness/grade/grade_report.h"
 #include "harness/grade/grader.h"
+#include "harness/grade/platform_results.h"
 #include "harness/grade/preflight.h"
 #include "harness/grade/rubric.h"
 #include "harness/grade/worker.h"
@@ -106,6 +110,48 @@ CLI::Validator TimeoutSeconds() {
       "SECONDS");
 }
 
+// The most of stderr kept for a platform's failure file: the error lines that stopped the grade
+// are its last few; a failure file is read by a person.
+constexpr std::size_t kCapturedErrorBytes = 16 * 1024;
+
+/// Copies what is written to a stream to where it went before and keeps the last
+/// kCapturedErrorBytes of it, for as long as it lives.
+class StreamCopy : public std::streambuf {
+ public:
+  explicit StreamCopy(std::ostream& stream) : stream_(stream), original_(stream.rdbuf(this)) {}
+  ~StreamCopy() override { stream_.rdbuf(original_); }
+  StreamCopy(const StreamCopy&) = delete;
+  StreamCopy& operator=(const StreamCopy&) = delete;
+  const std::string& text() const { return text_; }
+
+ protected:
+  int overflow(int c) override {
+    if (c == traits_type::eof()) return traits_type::not_eof(c);
+    const char ch = static_cast<char>(c);
+    return xsputn(&ch, 1) == 1 ? c : traits_type::eof();
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    text_.append(s, static_cast<std::size_t>(n));
+    if (text_.size() > kCapturedErrorBytes) text_.erase(0, text_.size() - kCapturedErrorBytes);
+    return original_->sputn(s, n);
+  }
+  int sync() override { return original_->pubsync(); }
+
+ private:
+  std::ostream& stream_;
+  std::streambuf* original_;
+  std::string text_;
+};
+
+/// What a graded run hands to the platform's results file.
+struct Graded {
+  std::optional<Report> report;  // set once the report files are written
+  std::map<std::string, Visibility> visibility;
+  fs::path report_dir;
+};
+
+int GradeSubmissions(const GradeArgs& args, Graded* graded);
+
 }  // namespace
 
 void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_args) {
@@ -132,6 +178,17 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
                     "the index from GTEST_SHARD_INDEX, JOB_COMPLETION_INDEX or "
                     "SLURM_ARRAY_TASK_ID (docs/scaling.md)");
 
+  CLI::Option* platform =
+      grade->add_option("--platform", args.platform,
+                        "Also write this platform's results file for the one submission: "
+                        "gradescope, prairielearn or classroom (docs/platforms.md)")
+          ->check(CLI::IsMember({"gradescope", "prairielearn", "classroom"}));
+  grade->add_option("--platform-file", args.platform_file,
+                    "Where the platform's results file goes (Gradescope: "
+                    "/autograder/results/results.json, PrairieLearn: /grade/results/results.json)")
+      ->needs(platform);
+  platform->needs(grade->get_option("--platform-file"));
+
   CLI::App* worker = app.add_subcommand("grade-worker", "");
   worker->group("");  // hidden: started by grade
   worker->add_option("--submission", worker_args.submission)->required();
@@ -145,6 +202,48 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
 }
 
 int RunGradeCommand(const GradeArgs& args) {
+  if (args.platform.empty()) return GradeSubmissions(args, nullptr);
+  const Platform platform = *ParsePlatform(args.platform);
+  const auto start = std::chrono::steady_clock::now();
+  Graded graded;
+  int code = kExitBadInput;
+  std::string errors;
+  {
+    const StreamCopy copy(std::cerr);
+    if (args.submissions.size() == 1) {
+      code = GradeSubmissions(args, &graded);
+    } else {
+      std::cerr << "error: --platform grades one submission, not " << args.submissions.size()
+                << " (a platform runs one job per submission)\n";
+    }
+    errors = copy.text();
+  }
+  std::string json;
+  if (graded.report) {
+    PlatformOptions options;
+    options.visibility = [&graded](std::string_view id) {
+      const auto found = graded.visibility.find(std::string(id));
+      return found == graded.visibility.end() ? Visibility::kVisible : found->second;
+    };
+    options.execution_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    options.report_dir = graded.report_dir;
+    json = PlatformResultsJson(platform, *graded.report, options);
+  } else {
+    json = PlatformFailureJson(platform, "The grader stopped before grading (exit " +
+                                             std::to_string(code) + "):\n" + errors);
+  }
+  if (auto written = WritePlatformFile(args.platform_file, json); !written) {
+    std::cerr << "error: " << written.error().message << "\n";
+    return kExitBadInput;
+  }
+  std::cout << PlatformName(platform) << " results: " << args.platform_file << "\n";
+  return code;
+}
+
+namespace {
+
+int GradeSubmissions(const GradeArgs& args, Graded* graded) {
   const SuiteChoice choice = WithSuiteVariable(args.suite);
   auto loaded = LoadSuite(choice, {});
   if (!loaded) {
@@ -377,6 +476,11 @@ int RunGradeCommand(const GradeArgs& args) {
     std::cerr << "error: " << written.error().message << "\n" << KeptAfterWriteErrorLine() << "\n";
     return kExitBadInput;
   }
+  if (graded != nullptr) {
+    graded->visibility = grading->visibility;
+    graded->report_dir = report_dir;
+    graded->report = report;
+  }
   if (args.profile) std::cout << GradeProfileTable(profile, config.jobs);
   // Piped, the failures scrolled by among the passes: recap them (on a terminal they are above).
   if (!terminal) std::cout << RecapLines(report.cases, CaseLineStyle::kGrade);
@@ -389,6 +493,8 @@ int RunGradeCommand(const GradeArgs& args) {
   std::cout << "gradebook: " << (report_dir / kGradebookFile).string() << "\n";
   return ExitCodeOf(counts);
 }
+
+}  // namespace
 
 int RunGradeWorkerCommand(const GradeWorkerArgs& args) {
   ReportFatalSignalsAfterFailedAllocations();

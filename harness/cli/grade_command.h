@@ -29,6 +29,8 @@ struct GradeArgs {
   bool profile = false;                  // print where the workers' time went
   bool resume = false;                   // keep the journal's cases, grade the rest
   std::optional<std::string> shard;      // `--shard` as given (docs/scaling.md)
+  std::string platform;                  // --platform: gradescope, prairielearn, classroom
+  std::string platform_file;             // --platform-file: where its results file goes
 };
 
 /// The options of `shadecheck grade-worker` (started by grade, not by people).
@@ -48,7 +50,9 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
 /// Grades; prints progress (a bar on a terminal, else one line per case), a score line per
 /// submission and `N passed, N failed, ...`. Exit code: 0 when every case of every submission
 /// is pass or xfail, 1 otherwise, 2 on bad input (case files, rubric, options) or an unwritable
-/// report folder.
+/// report folder. With --platform, also writes that platform's results file for the one
+/// submission (docs/platforms.md), always: when grading stops early, a file scoring 0 that gives
+/// the error students would otherwise not see.
 int RunGradeCommand(const GradeArgs& args);
 
 /// The worker: runs the cases, talking to the grader over file descriptor 3. Exit code 0, or

@@ -269,6 +269,9 @@ std::string PlatformFailureJson(Platform platform, std::string_view why) {
 }
 
 Result<void> WritePlatformFile(const std::filesystem::path& file, std::string_view json) {
+  if (file.has_parent_path()) {
+    if (auto made = CreateFolder(file.parent_path()); !made) return made;
+  }
   return WriteFileAtomically(file, json.back() == '\n' ? std::string(json)
                                                        : std::string(json) + "\n");
 }

@@ -43,7 +43,7 @@ std::string PlatformResultsJson(Platform platform, const Report& report,
 /// `gradable` false) and `why` as the message students see.
 std::string PlatformFailureJson(Platform platform, std::string_view why);
 
-/// Writes `json` to `file` through a temporary beside it (WriteFileAtomically).
+/// Writes `json` to `file` through a temporary beside it (WriteFileAtomically), making its folder.
 Result<void> WritePlatformFile(const std::filesystem::path& file, std::string_view json);
 
 }  // namespace shadecheck

@@ -296,6 +296,9 @@ Result<SuiteGrading> SuiteGradingOf(const Suite& suite, const std::vector<CaseSp
     for (const std::string& shader : part.shader_names) {
       grading.formulas[part.prefix + shader] = AcceptedFormulas(rubric, shader);
     }
+    for (const std::string& id : ids) {
+      grading.visibility[part.prefix + id] = VisibilityOf(rubric, id);
+    }
   }
   return grading;
 }

@@ -96,6 +96,7 @@ struct SuiteGrading {
   // The formulas each shader accepts (AcceptedFormulas), by shader name.
   std::map<std::string, std::vector<std::string>, std::less<>> formulas;
   bool initializers_graded = false;  // the rubrics' `initializers` (they must agree)
+  std::map<std::string, Visibility> visibility;  // VisibilityOf every selected case, by id
 };
 
 /// Each of `suite`'s parts graded by its own rubric (PART/cases/rubric.toml, else one point per

@@ -363,6 +363,51 @@ TEST(Cli, GradeSubmissionsAfterAFilterAreNotTakenAsGlobs) {
   EXPECT_EQ(json["cases"][0]["submission"], "shaders");
 }
 
+// grade --platform writes the platform's results file with the gradebook's score, one test per
+// case, and the rubric's visibility.
+TEST(Cli, GradePlatformFileHasTheGradebookScore) {
+  const TempFolder scratch;
+  const fs::path report = scratch.root() / "r";
+  const fs::path results = scratch.root() / "results" / "results.json";
+  const Outcome o = Shadecheck(scratch, "grade --report-dir " + Quote(report.string()) +
+                                            " --filter 'ambient/*' --platform gradescope "
+                                            "--platform-file " + Quote(results.string()) +
+                                            " shaders");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  const auto json = nlohmann::json::parse(Slurp(results));
+  const auto grades = nlohmann::json::parse(Slurp(report / "report.json"))["grades"];
+  EXPECT_EQ(json["score"], grades[0]["score"]);
+  const auto cases = nlohmann::json::parse(Slurp(report / "report.json"))["cases"];
+  ASSERT_EQ(json["tests"].size(), cases.size());
+  EXPECT_EQ(json["tests"][0]["name"], cases[0]["id"]);
+  EXPECT_EQ(json["tests"][0]["status"], "passed");
+  EXPECT_EQ(json["tests"][0]["visibility"], "visible");
+}
+
+// A grade that stops before grading (here: two submissions for one platform job, then a case
+// folder that does not load) still leaves a valid results file scoring 0 with the error in it.
+TEST(Cli, GradePlatformFileIsWrittenWhenGradingStops) {
+  const TempFolder scratch;
+  const fs::path results = scratch.root() / "results.json";
+  const Outcome two = Shadecheck(scratch, "grade --platform prairielearn --platform-file " +
+                                              Quote(results.string()) + " shaders shaders/fixed");
+  EXPECT_EQ(two.exit_code, 2) << two.err;
+  auto json = nlohmann::json::parse(Slurp(results));
+  EXPECT_EQ(json["gradable"], false);
+  EXPECT_EQ(json["score"], 0.0);
+  EXPECT_THAT(json["message"].get<std::string>(),
+              HasSubstr("--platform grades one submission, not 2"));
+  scratch.Write("bad/x.toml", "shader = \"nosuch\"\n");
+  const Outcome bad = Shadecheck(scratch, "grade --platform gradescope --platform-file " +
+                                              Quote(results.string()) + " --cases " +
+                                              Quote((scratch.root() / "bad").string()) +
+                                              " shaders");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  json = nlohmann::json::parse(Slurp(results));
+  EXPECT_EQ(json["score"], 0.0);
+  EXPECT_THAT(json["output"].get<std::string>(), HasSubstr("x.toml:1:10: unknown shader"));
+}
+
 // Every whole case file docs/cases.md shows (a toml block opening with `# cases/PATH.toml`) loads
 // as it is written there, so that a user who copies one gets a case, not an error.
 TEST(Cli, TheCaseFilesOfTheCaseDocLoad) {
