@@ -160,6 +160,25 @@ struct Choice {
   E value;
 };
 
+/// The name `value` has among `choices`, or `fallback` if none has it.
+template <typename E, std::size_t M>
+constexpr std::string_view ChoiceName(const Choice<E> (&choices)[M], E value,
+                                      std::string_view fallback = "?") {
+  for (const Choice<E>& choice : choices) {
+    if (choice.value == value) return choice.name;
+  }
+  return fallback;
+}
+
+/// The value named `name` among `choices`, or nullopt.
+template <typename E, std::size_t M>
+constexpr std::optional<E> ChoiceValue(const Choice<E> (&choices)[M], std::string_view name) {
+  for (const Choice<E>& choice : choices) {
+    if (choice.name == name) return choice.value;
+  }
+  return std::nullopt;
+}
+
 /// The element `i` of `field`, an array.
 Field Element(const Field& field, std::size_t i);
 

@@ -182,7 +182,7 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
       grade->add_option("--platform", args.platform,
                         "Also write this platform's results file for the one submission: "
                         "gradescope, prairielearn or classroom (docs/platforms.md)")
-          ->check(CLI::IsMember({"gradescope", "prairielearn", "classroom"}));
+          ->check(CLI::IsMember(PlatformNames()));
   grade->add_option("--platform-file", args.platform_file,
                     "Where the platform's results file goes (Gradescope: "
                     "/autograder/results/results.json, PrairieLearn: /grade/results/results.json)")

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/cases/toml_fields.h"  // FormatNumber
+#include "harness/cases/toml_fields.h"  // Choice, FormatNumber
 #include "harness/grade/grade_report.h"
 #include "harness/report/atomic_file.h"
 #include "harness/report/base64.h"
@@ -21,11 +21,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr std::array<std::pair<Platform, std::string_view>, 3> kPlatforms = {{
-    {Platform::kGradescope, "gradescope"},
-    {Platform::kPrairieLearn, "prairielearn"},
-    {Platform::kClassroom, "classroom"},
-}};
+constexpr Choice<Platform> kPlatforms[] = {{"gradescope", Platform::kGradescope},
+                                           {"prairielearn", Platform::kPrairieLearn},
+                                           {"classroom", Platform::kClassroom}};
 // PrairieLearn's format_errors listed at most: the first few say what is wrong; a hundred
 // copies of one compile error would say nothing more.
 constexpr std::size_t kMaxFormatErrors = 10;
@@ -222,18 +220,16 @@ Json ClassroomJson(const Report& report, const PlatformOptions& options) {
 
 }  // namespace
 
-std::string_view PlatformName(Platform platform) {
-  for (const auto& [value, name] : kPlatforms) {
-    if (value == platform) return name;
-  }
-  return "?";
-}
+std::string_view PlatformName(Platform platform) { return ChoiceName(kPlatforms, platform); }
 
 std::optional<Platform> ParsePlatform(std::string_view name) {
-  for (const auto& [value, spelling] : kPlatforms) {
-    if (spelling == name) return value;
-  }
-  return std::nullopt;
+  return ChoiceValue(kPlatforms, name);
+}
+
+std::vector<std::string> PlatformNames() {
+  std::vector<std::string> names;
+  for (const Choice<Platform>& choice : kPlatforms) names.emplace_back(choice.name);
+  return names;
 }
 
 std::string PlatformResultsJson(Platform platform, const Report& report,

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/result.h"
 #include "harness/grade/rubric.h"  // Visibility
@@ -22,6 +23,9 @@ std::string_view PlatformName(Platform platform);
 
 /// The platform spelt `name`, or nullopt.
 std::optional<Platform> ParsePlatform(std::string_view name);
+
+/// Every platform's name, in the order of Platform.
+std::vector<std::string> PlatformNames();
 
 /// Largest PrairieLearn results file: its external grader refuses larger ones (docs/platforms.md).
 inline constexpr std::size_t kPrairieLearnMaxBytes = 1'000'000;

@@ -17,12 +17,10 @@ constexpr std::string_view kPointsTable = "points";
 constexpr std::string_view kFormulasTable = "formulas";
 constexpr std::string_view kInitializersKey = "initializers";
 constexpr std::string_view kVisibilityTable = "visibility";
-constexpr std::array<std::pair<Visibility, std::string_view>, 4> kVisibilities = {{
-    {Visibility::kVisible, "visible"},
-    {Visibility::kHidden, "hidden"},
-    {Visibility::kAfterDueDate, "after_due_date"},
-    {Visibility::kAfterPublished, "after_published"},
-}};
+constexpr Choice<Visibility> kVisibilities[] = {{"visible", Visibility::kVisible},
+                                                {"hidden", Visibility::kHidden},
+                                                {"after_due_date", Visibility::kAfterDueDate},
+                                                {"after_published", Visibility::kAfterPublished}};
 constexpr std::array<std::string_view, 2> kInitializerPolicies = {"ignored", "graded"};
 constexpr int kScoreDigits = 6;  // gradebook numbers: enough for any rubric a person writes
 
@@ -89,8 +87,8 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
 
   if (const toml::node* node = parsed->get(kVisibilityTable)) {
     const toml::table* table = node->as_table();
-    std::array<std::string_view, kVisibilities.size()> names;
-    for (std::size_t i = 0; i < names.size(); ++i) names[i] = kVisibilities[i].second;
+    std::array<std::string_view, std::size(kVisibilities)> names;
+    for (std::size_t i = 0; i < names.size(); ++i) names[i] = kVisibilities[i].name;
     if (table == nullptr) {
       return Fail(At(PosIn(path, node->source()),
                      "'visibility' must be a table of \"glob\" = " + QuoteOptions(names)));
@@ -154,17 +152,11 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
 }
 
 std::string_view VisibilityName(Visibility visibility) {
-  for (const auto& [value, name] : kVisibilities) {
-    if (value == visibility) return name;
-  }
-  return "visible";
+  return ChoiceName(kVisibilities, visibility);
 }
 
 std::optional<Visibility> ParseVisibility(std::string_view name) {
-  for (const auto& [value, spelling] : kVisibilities) {
-    if (spelling == name) return value;
-  }
-  return std::nullopt;
+  return ChoiceValue(kVisibilities, name);
 }
 
 Visibility VisibilityOf(const Rubric& rubric, std::string_view id) {
