@@ -35,7 +35,8 @@ constexpr std::string_view kHiddenName = "hidden case";
 /// One case as every platform shows it.
 struct CaseView {
   const ReportCase* report_case = nullptr;
-  double points = 0.0;
+  double points = 0.0;  // its share of the possible points (Shares)
+  double earned = 0.0;  // its share of the earned points: `points` when passed, else 0
   bool passed = false;
   Visibility visibility = Visibility::kVisible;
   std::string text;  // what happened, in a line or a few: status, message, notes
@@ -48,24 +49,68 @@ std::string CaseText(const CaseResult& result) {
   return text;
 }
 
-std::vector<CaseView> ViewsOf(const Report& report, const PlatformOptions& options) {
-  std::vector<CaseView> views;
-  for (const ReportCase& report_case : report.cases) {
-    CaseView view;
-    view.report_case = &report_case;
-    view.points = RoundScore(report_case.points.value_or(0.0));
-    view.passed = report_case.result.status == CaseStatus::kPass;
-    if (options.visibility) view.visibility = options.visibility(report_case.result.id);
-    view.text = CaseText(report_case.result);
-    views.push_back(std::move(view));
+/// The sum of `values` from first to last, as a platform adds its tests' scores.
+double LeftToRightSum(const std::vector<double>& values) {
+  double sum = 0.0;
+  for (const double value : values) sum += value;
+  return sum;
+}
+
+/// Each of `exact` (a case's points, in case order) as a share of `total`: the differences of the
+/// rounded running sums, so each is rounded like a score and they add up, first to last in
+/// doubles, to `total` exactly, as the platforms add them (not 9.999999999999996 for 10).
+std::vector<double> Shares(const std::vector<double>& exact, double total) {
+  std::vector<double> shares(exact.size(), 0.0);
+  double running = 0.0;
+  double rounded_before = 0.0;
+  std::optional<std::size_t> last;  // the last case with points, which takes what is left
+  for (std::size_t i = 0; i < exact.size(); ++i) {
+    running += exact[i];
+    const double rounded = RoundScore(running);
+    shares[i] = RoundScore(rounded - rounded_before);
+    rounded_before = rounded;
+    if (exact[i] > 0.0) last = i;
   }
-  return views;
+  if (!last) return shares;
+  // A few steps suffice: each moves the last share by what the sum misses.
+  for (int step = 0; step < 4; ++step) {
+    const double missing = total - LeftToRightSum(shares);
+    if (missing == 0.0) break;
+    shares[*last] += missing;
+  }
+  return shares;
 }
 
 /// Earned and possible points: the gradebook's (ScoresOf) for the report's one submission.
 Score ScoreOfReport(const Report& report) {
   const auto scores = ScoresOf(report);
   return scores.empty() ? Score{} : scores.front().second;
+}
+
+std::vector<CaseView> ViewsOf(const Report& report, const PlatformOptions& options) {
+  std::vector<double> possible;
+  std::vector<double> earned;
+  for (const ReportCase& report_case : report.cases) {
+    const double points = report_case.points.value_or(0.0);
+    possible.push_back(points);
+    earned.push_back(report_case.result.status == CaseStatus::kPass ? points : 0.0);
+  }
+  const Score score = ScoreOfReport(report);
+  const std::vector<double> possible_shares = Shares(possible, score.possible);
+  const std::vector<double> earned_shares = Shares(earned, score.earned);
+  std::vector<CaseView> views;
+  for (std::size_t i = 0; i < report.cases.size(); ++i) {
+    const ReportCase& report_case = report.cases[i];
+    CaseView view;
+    view.report_case = &report_case;
+    view.passed = report_case.result.status == CaseStatus::kPass;
+    view.points = possible_shares[i];
+    view.earned = view.passed ? earned_shares[i] : 0.0;
+    if (options.visibility) view.visibility = options.visibility(report_case.result.id);
+    view.text = CaseText(report_case.result);
+    views.push_back(std::move(view));
+  }
+  return views;
 }
 
 std::string Summary(const Score& score) {
@@ -96,7 +141,7 @@ Json GradescopeJson(const Report& report, const PlatformOptions& options) {
   for (const CaseView& view : ViewsOf(report, options)) {
     const CaseResult& result = view.report_case->result;
     tests.push_back({{"name", result.id},
-                     {"score", view.passed ? view.points : 0.0},
+                     {"score", view.earned},
                      {"max_score", view.points},
                      {"status", view.passed ? "passed" : "failed"},
                      {"output", view.text},
@@ -139,7 +184,7 @@ Json PrairieLearnJson(const Report& report, const PlatformOptions& options) {
     const bool shown = view.visibility == Visibility::kVisible;
     tests.push_back({{"name", shown ? result.id : std::string(kHiddenName)},
                      {"description", shown ? result.description : std::string()},
-                     {"points", view.passed ? view.points : 0.0},
+                     {"points", view.earned},
                      {"max_points", view.points},
                      {"message", shown ? view.text : std::string()}});
     if (shown && !view.passed && view.report_case->images.any()) {
@@ -207,8 +252,9 @@ Json ClassroomJson(const Report& report, const PlatformOptions& options) {
     all_passed = all_passed && view.passed;
     tests.push_back({{"name", shown ? result.id : std::string(kHiddenName)},
                      {"status", ClassroomStatus(result.status)},
-                     {"score", view.passed ? view.points : 0.0},
-                     {"message", shown ? view.text : std::string()}});
+                     {"score", view.earned},
+                     {"message", shown ? view.text : std::string()},
+                     {"line_no", 0}});  // the reporter prints a line; a case has none
   }
   return {{"version", 1},
           {"status", report.cases.empty() || Ungradable(report) ? "error"

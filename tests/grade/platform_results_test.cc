@@ -68,6 +68,30 @@ TEST(PlatformResults, GradescopeHasTheGradebookScoreAndOneTestPerCase) {
   EXPECT_EQ(json["output"], "Score 2 / 10 (1 passed, 2 fail)");
 }
 
+TEST(PlatformResults, TestScoresAddUpToTheScoreExactlyAsThePlatformsAddThem) {
+  // 27 cases sharing 10 points, 0.37037... each: rounded alone they sum to 9.99999.
+  Report report;
+  for (int i = 0; i < 27; ++i) {
+    report.cases.push_back(Case("phong/c" + std::to_string(i),
+                                i % 5 == 4 ? CaseStatus::kFail : CaseStatus::kPass, 10.0 / 27));
+  }
+  const Json gradescope = Json::parse(PlatformResultsJson(Platform::kGradescope, report, {}));
+  const Json classroom = Json::parse(PlatformResultsJson(Platform::kClassroom, report, {}));
+  double earned = 0.0;
+  double possible = 0.0;
+  double classroom_earned = 0.0;
+  for (std::size_t i = 0; i < 27; ++i) {
+    earned += gradescope["tests"][i]["score"].get<double>();
+    possible += gradescope["tests"][i]["max_score"].get<double>();
+    classroom_earned += classroom["tests"][i]["score"].get<double>();
+  }
+  EXPECT_EQ(earned, gradescope["score"].get<double>());
+  EXPECT_EQ(gradescope["score"].get<double>(), 8.148148);  // 22 of 27 passed
+  EXPECT_EQ(possible, 10.0);
+  EXPECT_EQ(classroom_earned, 8.148148);
+  EXPECT_EQ(classroom["max_score"], 10.0);
+}
+
 TEST(PlatformResults, PrairieLearnScoreIsTheShareAndHiddenCasesKeepOnlyTheirPoints) {
   const Json json = Json::parse(PlatformResultsJson(Platform::kPrairieLearn, AliceReport(),
                                                     SecretHidden()));
