@@ -192,10 +192,10 @@ def classroom_problems(doc, encoded_length, runner):
         out.append(f"the reporter's total {total!r} is above max_score {max_score}")
     if not math.isfinite(total):
         out.append("the reporter's total is not a finite number")
-    shown = repr(total)
-    if "." in shown and len(shown.split(".")[1].rstrip("0")) > 6:
-        out.append(f"the reporter would print 'Points {shown}/{max_score}': the tests' scores do not"
-                   " add up exactly in floating point; round them so they do")
+    shown = js_number(total)
+    if "." in shown and len(shown.split(".")[1]) > 6:
+        out.append(f"the reporter would print 'Points {shown}/{js_number(max_score)}': the tests'"
+                   " scores do not add up exactly in floating point; round them so they do")
     statuses = [t.get("status") for t in tests if isinstance(t, dict)]
     if doc.get("status") == "pass" and any(s != "pass" for s in statuses):
         out.append("status pass, but not every test passed")
@@ -209,6 +209,15 @@ def classroom_problems(doc, encoded_length, runner):
                    f" {runner.upper()}_RESULTS it passes Linux's {ENV_STRING_MAX}-byte limit on one"
                    " variable, and the reporter step cannot start")
     return out
+
+
+def js_number(value):
+    """A number as JavaScript's String() prints it (the reporter's `${totalPoints}`), for the
+    values scores take: the shortest round trip, without Python's '.0'."""
+    if not is_number(value):
+        return str(value)
+    text = repr(float(value))
+    return text[:-2] if text.endswith(".0") else text
 
 
 def problems(platform, path, runner="shadecheck"):
