@@ -96,6 +96,18 @@ if(Python3_Interpreter_FOUND)
                        DocsShellBlocksRunAsShown DocsDoctestCatchesDrift DocsFiguresMatchTheCode
                        DocsFiguresCatchDrift PROPERTIES LABELS docs)
   set_tests_properties(DocsFiguresMatchTheCode PROPERTIES TIMEOUT 300)
+  # The platforms' results files against schemas written from their published rules, and the
+  # ready set-ups of platforms/ run end to end under their platform's paths and limits
+  # (tests/platforms/README.md); and the checker names each broken rule.
+  add_test(NAME PlatformSetupsWriteValidResults
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/platforms/platform_setups_test.sh
+                   $<TARGET_FILE:shadecheck>)
+  add_test(NAME PlatformResultsCheckerCatchesBrokenRules
+           COMMAND Python3::Interpreter
+                   ${CMAKE_CURRENT_SOURCE_DIR}/platforms/check_results_selftest.py)
+  set_tests_properties(PlatformSetupsWriteValidResults PlatformResultsCheckerCatchesBrokenRules
+                       PROPERTIES LABELS platforms)
+  set_tests_properties(PlatformSetupsWriteValidResults PROPERTIES TIMEOUT 900)
   set_tests_properties(DocsShellBlocksRunAsShown PROPERTIES TIMEOUT 300)
 endif()
 
