@@ -12,42 +12,42 @@ set grid xtics ytics
 set key outside right top font ',9' width -10
 set yrange [1e-07:1]
 $ideal0 << EOD
-4.10959 1e-07
-4.10959 1
+3.85591 1e-07
+3.85591 1
 EOD
 $ideal1 << EOD
-16.4729 1e-07
-16.4729 1
+15.555 1e-07
+15.555 1
 EOD
 $ideal2 << EOD
-65.8509 1e-07
-65.8509 1
+63.7936 1e-07
+63.7936 1
 EOD
 $ideal3 << EOD
-264.382 1e-07
-264.382 1
+251.963 1e-07
+251.963 1
 EOD
 $ideal4 << EOD
-3.93164 1e-07
-3.93164 1
+3.69024 1e-07
+3.69024 1
 EOD
 $ideal5 << EOD
-15.6227 1e-07
-15.6227 1
+15.0857 1e-07
+15.0857 1
 EOD
 $ideal6 << EOD
-62.321 1e-07
-62.321 1
+59.6766 1e-07
+59.6766 1
 EOD
 $ideal7 << EOD
-248.641 1e-07
-248.641 1
+238.47 1e-07
+238.47 1
 EOD
 set terminal pngcairo enhanced size 1800,1040
 set output 'tradeoff.png'
 set multiplot layout 2,2 title "RMSE against the ideal vs median CPU time per render\n{/*0.8 Each point is labelled with its tessellation N (N×N quads).}\n{/*0.8 Dashed: each ideal reference (RMSE 0) at its ray-cast time.}"
 set title '128×128 pixels'
-set xrange [0.0522306:28.7604]
+set xrange [0.0493313:24.7576]
 plot 'tradeoff.dat' index 0 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 title 'flat' noenhanced, \
      'tradeoff.dat' index 0 using 1:2:(sprintf('%d', $3)) with labels tc lt 1 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 1 using 1:2 with linespoints lt 2 lw 2 pt 7 ps 0.8 title 'gouraud' noenhanced, \
@@ -58,10 +58,10 @@ plot 'tradeoff.dat' index 0 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 tit
      'tradeoff.dat' index 3 using 1:2:(sprintf('%d', $3)) with labels tc lt 4 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 4 using 1:2 with linespoints lt 5 lw 2 pt 7 ps 0.8 title 'phong' noenhanced, \
      'tradeoff.dat' index 4 using 1:2:(sprintf('%d', $3)) with labels tc lt 5 offset char 0.4,0.6 font ',8' notitle, \
-     $ideal0 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 4.11 ms', \
-     $ideal4 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 3.93 ms'
+     $ideal0 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 3.86 ms', \
+     $ideal4 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 3.69 ms'
 set title '256×256 pixels'
-set xrange [0.153392:34.3038]
+set xrange [0.159923:29.8496]
 plot 'tradeoff.dat' index 5 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 title 'flat' noenhanced, \
      'tradeoff.dat' index 5 using 1:2:(sprintf('%d', $3)) with labels tc lt 1 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 6 using 1:2 with linespoints lt 2 lw 2 pt 7 ps 0.8 title 'gouraud' noenhanced, \
@@ -72,10 +72,10 @@ plot 'tradeoff.dat' index 5 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 tit
      'tradeoff.dat' index 8 using 1:2:(sprintf('%d', $3)) with labels tc lt 4 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 9 using 1:2 with linespoints lt 5 lw 2 pt 7 ps 0.8 title 'phong' noenhanced, \
      'tradeoff.dat' index 9 using 1:2:(sprintf('%d', $3)) with labels tc lt 5 offset char 0.4,0.6 font ',8' notitle, \
-     $ideal1 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 16.5 ms', \
-     $ideal5 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 15.6 ms'
+     $ideal1 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 15.6 ms', \
+     $ideal5 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 15.1 ms'
 set title '512×512 pixels'
-set xrange [0.471347:105.361]
+set xrange [0.439064:102.07]
 plot 'tradeoff.dat' index 10 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 title 'flat' noenhanced, \
      'tradeoff.dat' index 10 using 1:2:(sprintf('%d', $3)) with labels tc lt 1 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 11 using 1:2 with linespoints lt 2 lw 2 pt 7 ps 0.8 title 'gouraud' noenhanced, \
@@ -86,10 +86,10 @@ plot 'tradeoff.dat' index 10 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 ti
      'tradeoff.dat' index 13 using 1:2:(sprintf('%d', $3)) with labels tc lt 4 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 14 using 1:2 with linespoints lt 5 lw 2 pt 7 ps 0.8 title 'phong' noenhanced, \
      'tradeoff.dat' index 14 using 1:2:(sprintf('%d', $3)) with labels tc lt 5 offset char 0.4,0.6 font ',8' notitle, \
-     $ideal2 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 65.9 ms', \
-     $ideal6 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 62.3 ms'
+     $ideal2 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 63.8 ms', \
+     $ideal6 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 59.7 ms'
 set title '1024×1024 pixels'
-set xrange [2.13446:423.011]
+set xrange [1.80732:403.142]
 plot 'tradeoff.dat' index 15 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 title 'flat' noenhanced, \
      'tradeoff.dat' index 15 using 1:2:(sprintf('%d', $3)) with labels tc lt 1 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 16 using 1:2 with linespoints lt 2 lw 2 pt 7 ps 0.8 title 'gouraud' noenhanced, \
@@ -100,14 +100,14 @@ plot 'tradeoff.dat' index 15 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 ti
      'tradeoff.dat' index 18 using 1:2:(sprintf('%d', $3)) with labels tc lt 4 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 19 using 1:2 with linespoints lt 5 lw 2 pt 7 ps 0.8 title 'phong' noenhanced, \
      'tradeoff.dat' index 19 using 1:2:(sprintf('%d', $3)) with labels tc lt 5 offset char 0.4,0.6 font ',8' notitle, \
-     $ideal3 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 264 ms', \
-     $ideal7 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 249 ms'
+     $ideal3 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 252 ms', \
+     $ideal7 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 238 ms'
 unset multiplot
 set terminal svg enhanced size 1800,1040
 set output 'tradeoff.svg'
 set multiplot layout 2,2 title "RMSE against the ideal vs median CPU time per render\n{/*0.8 Each point is labelled with its tessellation N (N×N quads).}\n{/*0.8 Dashed: each ideal reference (RMSE 0) at its ray-cast time.}"
 set title '128×128 pixels'
-set xrange [0.0522306:28.7604]
+set xrange [0.0493313:24.7576]
 plot 'tradeoff.dat' index 0 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 title 'flat' noenhanced, \
      'tradeoff.dat' index 0 using 1:2:(sprintf('%d', $3)) with labels tc lt 1 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 1 using 1:2 with linespoints lt 2 lw 2 pt 7 ps 0.8 title 'gouraud' noenhanced, \
@@ -118,10 +118,10 @@ plot 'tradeoff.dat' index 0 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 tit
      'tradeoff.dat' index 3 using 1:2:(sprintf('%d', $3)) with labels tc lt 4 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 4 using 1:2 with linespoints lt 5 lw 2 pt 7 ps 0.8 title 'phong' noenhanced, \
      'tradeoff.dat' index 4 using 1:2:(sprintf('%d', $3)) with labels tc lt 5 offset char 0.4,0.6 font ',8' notitle, \
-     $ideal0 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 4.11 ms', \
-     $ideal4 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 3.93 ms'
+     $ideal0 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 3.86 ms', \
+     $ideal4 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 3.69 ms'
 set title '256×256 pixels'
-set xrange [0.153392:34.3038]
+set xrange [0.159923:29.8496]
 plot 'tradeoff.dat' index 5 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 title 'flat' noenhanced, \
      'tradeoff.dat' index 5 using 1:2:(sprintf('%d', $3)) with labels tc lt 1 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 6 using 1:2 with linespoints lt 2 lw 2 pt 7 ps 0.8 title 'gouraud' noenhanced, \
@@ -132,10 +132,10 @@ plot 'tradeoff.dat' index 5 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 tit
      'tradeoff.dat' index 8 using 1:2:(sprintf('%d', $3)) with labels tc lt 4 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 9 using 1:2 with linespoints lt 5 lw 2 pt 7 ps 0.8 title 'phong' noenhanced, \
      'tradeoff.dat' index 9 using 1:2:(sprintf('%d', $3)) with labels tc lt 5 offset char 0.4,0.6 font ',8' notitle, \
-     $ideal1 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 16.5 ms', \
-     $ideal5 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 15.6 ms'
+     $ideal1 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 15.6 ms', \
+     $ideal5 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 15.1 ms'
 set title '512×512 pixels'
-set xrange [0.471347:105.361]
+set xrange [0.439064:102.07]
 plot 'tradeoff.dat' index 10 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 title 'flat' noenhanced, \
      'tradeoff.dat' index 10 using 1:2:(sprintf('%d', $3)) with labels tc lt 1 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 11 using 1:2 with linespoints lt 2 lw 2 pt 7 ps 0.8 title 'gouraud' noenhanced, \
@@ -146,10 +146,10 @@ plot 'tradeoff.dat' index 10 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 ti
      'tradeoff.dat' index 13 using 1:2:(sprintf('%d', $3)) with labels tc lt 4 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 14 using 1:2 with linespoints lt 5 lw 2 pt 7 ps 0.8 title 'phong' noenhanced, \
      'tradeoff.dat' index 14 using 1:2:(sprintf('%d', $3)) with labels tc lt 5 offset char 0.4,0.6 font ',8' notitle, \
-     $ideal2 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 65.9 ms', \
-     $ideal6 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 62.3 ms'
+     $ideal2 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 63.8 ms', \
+     $ideal6 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 59.7 ms'
 set title '1024×1024 pixels'
-set xrange [2.13446:423.011]
+set xrange [1.80732:403.142]
 plot 'tradeoff.dat' index 15 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 title 'flat' noenhanced, \
      'tradeoff.dat' index 15 using 1:2:(sprintf('%d', $3)) with labels tc lt 1 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 16 using 1:2 with linespoints lt 2 lw 2 pt 7 ps 0.8 title 'gouraud' noenhanced, \
@@ -160,7 +160,7 @@ plot 'tradeoff.dat' index 15 using 1:2 with linespoints lt 1 lw 2 pt 7 ps 0.8 ti
      'tradeoff.dat' index 18 using 1:2:(sprintf('%d', $3)) with labels tc lt 4 offset char 0.4,0.6 font ',8' notitle, \
      'tradeoff.dat' index 19 using 1:2 with linespoints lt 5 lw 2 pt 7 ps 0.8 title 'phong' noenhanced, \
      'tradeoff.dat' index 19 using 1:2:(sprintf('%d', $3)) with labels tc lt 5 offset char 0.4,0.6 font ',8' notitle, \
-     $ideal3 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 264 ms', \
-     $ideal7 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 249 ms'
+     $ideal3 using 1:2 with lines dashtype 2 lw 1.5 lc rgb '#404040' title 'ideal, point-light formula: 252 ms', \
+     $ideal7 using 1:2 with lines dashtype 3 lw 1.5 lc rgb '#404040' title 'ideal, SuperBible formula: 238 ms'
 unset multiplot
 unset output
