@@ -1,14 +1,19 @@
 # One library per pipeline stage; the runner sequences them, the CLI owns stdout and exit codes.
+# Reading untrusted files and replacing files whole: every reader and writer of a file goes here.
+shadecheck_module(shadecheck_io io)
+target_link_libraries(shadecheck_io PUBLIC shadecheck_core)
+
 shadecheck_module(shadecheck_scene scene)
 target_link_libraries(shadecheck_scene PUBLIC shadecheck_core)
 
 shadecheck_module(shadecheck_cases cases)
 target_link_libraries(shadecheck_cases PUBLIC shadecheck_scene shadecheck_reference
-                                              tomlplusplus::tomlplusplus)
+                                              tomlplusplus::tomlplusplus
+                                       PRIVATE shadecheck_io)
 
 shadecheck_module(shadecheck_compile compile)
 target_link_libraries(shadecheck_compile PUBLIC shadecheck_core
-                      PRIVATE glslang::glslang glslang::SPIRV
+                      PRIVATE shadecheck_io glslang::glslang glslang::SPIRV
                               glslang::glslang-default-resource-limits SPIRV-Tools-static)
 
 shadecheck_module(shadecheck_render render)
@@ -34,12 +39,14 @@ shadecheck_module(shadecheck_results results)
 target_link_libraries(shadecheck_results PUBLIC shadecheck_compare)
 
 shadecheck_module(shadecheck_report report)
-target_link_libraries(shadecheck_report PUBLIC shadecheck_results nlohmann_json::nlohmann_json
+target_link_libraries(shadecheck_report PUBLIC shadecheck_results shadecheck_io
+                                               nlohmann_json::nlohmann_json
                                         PRIVATE PNG::PNG)
 
 # Golden images of shaders no formula describes: OpenEXR, float RGBA (docs/cases.md).
 shadecheck_module(shadecheck_golden golden)
-target_link_libraries(shadecheck_golden PUBLIC shadecheck_cases PRIVATE OpenEXR::OpenEXR)
+target_link_libraries(shadecheck_golden PUBLIC shadecheck_cases
+                                        PRIVATE shadecheck_io OpenEXR::OpenEXR)
 
 shadecheck_module(shadecheck_runner runner)
 target_link_libraries(shadecheck_runner PUBLIC shadecheck_cases shadecheck_compile
@@ -56,7 +63,7 @@ target_link_libraries(shadecheck_mutate PUBLIC shadecheck_runner)
 # run time and writes its tables without it, so gnuplot is optional here; the tests that draw a
 # plot are skipped without it (tests/CMakeLists.txt).
 shadecheck_module(shadecheck_tradeoff tradeoff)
-target_link_libraries(shadecheck_tradeoff PUBLIC shadecheck_mutate PRIVATE shadecheck_csv)
+target_link_libraries(shadecheck_tradeoff PUBLIC shadecheck_mutate PRIVATE shadecheck_csv shadecheck_io)
 shadecheck_module(shadecheck_grade grade)
 target_link_libraries(shadecheck_grade PUBLIC shadecheck_runner shadecheck_report
                                         PRIVATE shadecheck_csv)
@@ -75,4 +82,5 @@ target_link_libraries(shadecheck PRIVATE shadecheck_mutate shadecheck_tradeoff s
 set_target_properties(shadecheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(shadecheck PRIVATE
                            SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SHADECHECK_BUILD_DIR="${PROJECT_BINARY_DIR}"
                            SHADECHECK_VERSION="${PROJECT_VERSION}")

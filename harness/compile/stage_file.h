@@ -21,11 +21,9 @@ struct StageSource {
 /// in glslang's preprocessor before the case's timeout could help.
 inline constexpr std::uint64_t kMaxShaderFileBytes = std::uint64_t{16} << 20;
 
-/// Reads `path` into a StageSource. The file must be a regular file inside its folder (the path's
-/// parent, resolved): a symbolic link may lead elsewhere in that folder, not out of it. A FIFO, a
-/// device, a socket or a folder is refused without being opened for reading, so nothing blocks; a
-/// file over kMaxShaderFileBytes is refused without being read. The text is NormalizedSource's.
-/// Fails `path: error: why`.
+/// Reads `path` into a StageSource as ReadFile reads a file (harness/io/file_reader.h): a regular
+/// file inside its folder, never blocking, at most kMaxShaderFileBytes. The text is
+/// NormalizedSource's. Fails `path: error: why`.
 Result<StageSource> ReadStage(const std::string& path);
 
 /// `text` as every reader of it counts lines: a UTF-8 byte-order mark at its start dropped, and

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/result.h"
-#include "harness/report/atomic_file.h"
+#include "harness/io/atomic_file.h"
 #include "harness/report/report.h"
 #include "harness/report/report_images.h"
 #include "harness/report/report_json.h"

@@ -122,6 +122,7 @@ Result<JournalWriter> OpenSessionJournal(const std::filesystem::path& report_dir
                                          const Environment& environment, const SessionPlan& plan,
                                          const Finished& finished) {
   RemoveStaleTemporaries(report_dir);
+  RemoveStaleTemporaries(report_dir / kImagesFolder);
   JournalContents kept{environment, {}};
   for (std::size_t i : plan.selected) {
     if (finished[i]) kept.cases.push_back(*finished[i]);

@@ -110,7 +110,7 @@ TEST(StageFile, FifoIsRefusedWithoutBlocking) {
   auto stage = ReadStage(fifo.string());  // opening it to read would wait for a writer forever
   ASSERT_FALSE(stage);
   EXPECT_EQ(stage.error().message,
-            fifo.string() + ": error: the shader file is a FIFO (named pipe)");
+            fifo.string() + ": error: the shader file is a FIFO (named pipe), not a regular file");
 }
 
 TEST(StageFile, DeviceIsRefused) {
@@ -123,7 +123,8 @@ TEST(StageFile, DeviceIsRefused) {
   auto stage = ReadStage(device.string());
   ASSERT_FALSE(stage);
   EXPECT_EQ(stage.error().message,
-            device.string() + ": error: the shader file is a character device");
+            device.string() + ": error: the shader file is a character device, not a regular "
+                                "file");
 }
 
 TEST(StageFile, FolderIsRefused) {
@@ -132,7 +133,7 @@ TEST(StageFile, FolderIsRefused) {
   fs::create_directories(folder);
   auto stage = ReadStage(folder.string());
   ASSERT_FALSE(stage);
-  EXPECT_EQ(stage.error().message, folder.string() + ": error: the shader file is a folder");
+  EXPECT_EQ(stage.error().message, folder.string() + ": error: the shader file is a folder, not a regular file");
 }
 
 TEST(StageFile, UnreadableFileIsAnErrorSayingWhy) {
@@ -153,8 +154,8 @@ TEST(StageFile, HugeFileIsRefusedUnread) {
   auto stage = ReadStage(file.string());
   ASSERT_FALSE(stage);
   EXPECT_EQ(stage.error().message, file.string() +
-                                       ": error: the shader file has 104857600 bytes, more than "
-                                       "the 16777216 a shader file may have");
+                                       ": error: the shader file is 104857600 bytes, over the "
+                                       "limit of 16777216");
 }
 
 TEST(StageFile, FileOfExactlyTheLimitIsRead) {

@@ -844,7 +844,7 @@ TEST(Grade, FifoShaderIsErrorWithoutWaiting) {
   EXPECT_EQ(StatusOf(g, piped, "directional/backlit"), "error");  // not a timeout
   EXPECT_EQ(
       MessageOf(g, piped, "directional/backlit"),
-      (piped / "directional.frag").string() + ": error: the shader file is a FIFO (named pipe)");
+      (piped / "directional.frag").string() + ": error: the shader file is a FIFO (named pipe), not a regular file");
 }
 
 TEST(Grade, FolderAsShaderFileIsError) {
@@ -854,7 +854,7 @@ TEST(Grade, FolderAsShaderFileIsError) {
   const Graded g = Grade(scratch, {odd}, std::string(kOneCase));
   EXPECT_EQ(StatusOf(g, odd, "directional/backlit"), "error");
   EXPECT_EQ(MessageOf(g, odd, "directional/backlit"),
-            (odd / "directional.frag").string() + ": error: the shader file is a folder");
+            (odd / "directional.frag").string() + ": error: the shader file is a folder, not a regular file");
 }
 
 TEST(Grade, HundredMegabyteShaderIsRefusedUnread) {
@@ -865,8 +865,7 @@ TEST(Grade, HundredMegabyteShaderIsRefusedUnread) {
   EXPECT_EQ(StatusOf(g, huge, "directional/backlit"), "error");
   EXPECT_EQ(MessageOf(g, huge, "directional/backlit"),
             (huge / "directional.frag").string() +
-                ": error: the shader file has 104857600 bytes, more than the 16777216 a shader "
-                "file may have");
+                ": error: the shader file is 104857600 bytes, over the limit of 16777216");
 }
 
 TEST(Grade, LineDirectiveCannotPutTheErrorOnTheLecturesFile) {

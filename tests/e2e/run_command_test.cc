@@ -504,7 +504,7 @@ TEST(RunCommand, ShaderFolderWithAFifoIsErrorNotAHang) {
   EXPECT_EQ(outcome.exit_code, 1);
   EXPECT_THAT(outcome.out,
               HasSubstr("ERROR directional/backlit\n      " + (mine / "directional.frag").string() +
-                        ": error: the shader file is a FIFO (named pipe)\n"));
+                        ": error: the shader file is a FIFO (named pipe), not a regular file\n"));
 }
 
 TEST(RunCommand, ShaderLinkLeadingOutOfTheShaderFolderIsError) {

@@ -1,4 +1,4 @@
-#include "harness/report/atomic_file.h"
+#include "harness/io/atomic_file.h"
 
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -121,6 +121,7 @@ TEST(AtomicFileTest, StaleTemporariesOfAnyNameAreRemoved) {
   scratch.Write("images/x.png.Zz9Yy8.tmp", "image");
   scratch.Write("report.json", "kept");
   RemoveStaleTemporaries(scratch.root());
+  RemoveStaleTemporaries(scratch.root() / "images");
   EXPECT_EQ(FileNames(scratch.root()), (std::set<std::string>{"images", "report.json"}));
   EXPECT_EQ(FileNames(scratch.root() / "images"), std::set<std::string>());
 }

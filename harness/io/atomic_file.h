@@ -1,5 +1,5 @@
-// Writing a report folder's files so that none is ever seen half written: each goes through a
-// temporary file beside it (a name of its own, so two writers never share one), fsync and a
+// Writing the files the tool replaces (reports, golden images, the gradebook) so that none is
+// ever seen half written: each goes through a temporary file beside it (a name of its own, so two writers never share one), fsync and a
 // rename; a set of files is renamed in only once every one of them is written, so a full disk
 // leaves the previous set. The temporaries an interrupted write leaves are removed before the
 // next run writes there.
@@ -29,7 +29,7 @@ struct FileContents {
 /// be written, no file is renamed and the temporaries are removed: the set there before stays.
 Result<void> WriteFileSetAtomically(std::span<const FileContents> files);
 
-/// Removes the `*.tmp` files an interrupted write left in `dir` and `dir`/images.
+/// Removes the `*.tmp` files an interrupted write left directly in `dir`.
 void RemoveStaleTemporaries(const std::filesystem::path& dir);
 
 /// Creates `dir` and its parents if missing; an error `dir: cannot create folder: why`, also when

@@ -1,4 +1,4 @@
-#include "harness/report/atomic_file.h"
+#include "harness/io/atomic_file.h"
 
 #include <fcntl.h>
 #include <stdlib.h>
@@ -13,7 +13,6 @@
 #include <vector>
 #include <system_error>
 
-#include "harness/report/report.h"
 
 namespace shadecheck {
 namespace {
@@ -120,13 +119,11 @@ Result<void> WriteFileSetAtomically(std::span<const FileContents> files) {
 }
 
 void RemoveStaleTemporaries(const fs::path& dir) {
-  for (const fs::path& folder : {dir, dir / kImagesFolder}) {
-    std::error_code error;
-    for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
-      if (it->path().extension() == kTemporarySuffix) {
-        std::error_code ignored;
-        fs::remove(it->path(), ignored);
-      }
+  std::error_code error;
+  for (fs::directory_iterator it(dir, error), end; !error && it != end; it.increment(error)) {
+    if (it->path().extension() == kTemporarySuffix) {
+      std::error_code ignored;
+      fs::remove(it->path(), ignored);
     }
   }
 }
