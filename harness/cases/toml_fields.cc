@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <iterator>
 #include <optional>
 #include <string_view>
-#include <sstream>
 #include <system_error>
 #include <tuple>
+
+#include "harness/io/file_reader.h"
 
 namespace shadecheck {
 namespace {
@@ -29,6 +29,8 @@ std::string ToChars(double x, std::chars_format format, int digits) {
 // and overflows its stack on a few thousand parts; its nested arrays and inline tables are limited
 // already (TOML_MAX_NESTED_VALUES). No shadecheck file needs more than a handful.
 constexpr int kMaxKeyParts = 64;
+
+constexpr FileKind kTomlFile{"the TOML file", kMaxTomlFileBytes};
 
 bool IsBareKeyChar(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
@@ -101,17 +103,14 @@ std::optional<SourcePos> TooDeepKey(const std::string& path, std::string_view te
 
 Result<toml::table> ParseTomlFile(const std::filesystem::path& file) {
   const std::string path = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return Fail(path + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return Fail(path + ": cannot read file");
-  if (const std::optional<SourcePos> deep = TooDeepKey(path, text.view())) {
+  auto text = ReadFile(file, kTomlFile);
+  if (!text) return std::unexpected(text.error());
+  if (const std::optional<SourcePos> deep = TooDeepKey(path, *text)) {
     return Fail(At(*deep, "a dotted key of more than " + std::to_string(kMaxKeyParts) +
                               " parts (refused before parsing: no file needs so many)"));
   }
   try {
-    return toml::parse(text.str(), std::string_view(path));
+    return toml::parse(*text, std::string_view(path));
   } catch (const toml::parse_error& e) {
     return Fail(At(PosIn(path, e.source()), e.description()));
   }

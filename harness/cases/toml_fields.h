@@ -24,7 +24,13 @@
 
 namespace shadecheck {
 
-/// Reads and parses `file`; a syntax error reads `path:line:col: ` and toml++'s description.
+/// Largest TOML file read (a case, binding, expectations or rubric file), in bytes: the project's
+/// largest is 12 KB and a sweep of thousands of values fits, while toml++ makes a node of each
+/// value, so a file of hundreds of MB would take GBs before any check could refuse it.
+inline constexpr std::uint64_t kMaxTomlFileBytes = std::uint64_t{1} << 20;
+
+/// Reads `file` as ReadFile does (harness/io/file_reader.h), at most kMaxTomlFileBytes, and
+/// parses it; a syntax error reads `path:line:col: ` and toml++'s description.
 Result<toml::table> ParseTomlFile(const std::filesystem::path& file);
 
 /// Whether a folder's entry is a `.toml` file to read: false for other names and for folders, an

@@ -2,9 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -28,18 +26,18 @@ fs::path FolderOf(const std::string& given) {
   return fs::is_directory(given, error) ? fs::path(given) : fs::path(given).parent_path();
 }
 
-// Copies `relative` from folder `from` to folder `to` (atomically), unless they are one folder.
-Result<void> CopyImage(const fs::path& from, const fs::path& to, const std::string& relative) {
+// Copies `relative`, an image path of the report `report`, from its folder `from` to folder `to`
+// (atomically), unless they are one folder. The path must lead to a file inside `from`.
+Result<void> CopyImage(const std::string& report, const fs::path& from, const fs::path& to,
+                       const std::string& relative) {
+  auto bytes = ReadReportImage(from, relative);
+  if (!bytes) return Fail(report + ": " + bytes.error().message);
   std::error_code error;
   if (fs::exists(to / relative, error) && fs::equivalent(from / relative, to / relative, error)) {
     return {};
   }
-  std::ifstream in(from / relative, std::ios::binary);
-  if (!in) return Fail((from / relative).string() + ": cannot open the image the report names");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  fs::create_directories((to / relative).parent_path(), error);
-  return WriteFileAtomically(to / relative, bytes.str());
+  SHADECHECK_RETURN_IF_ERROR(CreateFolder((to / relative).parent_path()));
+  return WriteFileAtomically(to / relative, *bytes);
 }
 
 }  // namespace
@@ -81,7 +79,8 @@ int RunMergeCommand(const MergeArgs& args) {
       for (const std::string* image :
            {&reported.images.expected, &reported.images.actual, &reported.images.heatmap}) {
         if (image->empty()) continue;
-        if (auto copied = CopyImage(FolderOf(args.reports[i]), report_dir, *image); !copied) {
+        if (auto copied = CopyImage(args.reports[i], FolderOf(args.reports[i]), report_dir, *image);
+            !copied) {
           std::cerr << "error: " << copied.error().message << "\n";
           return kExitBadInput;
         }

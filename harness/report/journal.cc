@@ -4,8 +4,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
@@ -18,7 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kJournalVersion = 1;  // the header's "journal" value; bumped with the line format
+constexpr int kJournalVersion = 1;
+constexpr FileKind kJournalFileKind{"the journal", kMaxReportFileBytes};  // the header's "journal" value; bumped with the line format
 
 std::string Line(const nlohmann::ordered_json& json) {
   return json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
@@ -35,11 +34,13 @@ std::string HeaderLine(const Environment& environment) {
 
 Result<JournalContents> ReadJournal(const fs::path& dir) {
   const fs::path file = dir / kJournalFile;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return Fail(file.string() + ": no journal to resume from (run without --resume first)");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  std::error_code error;
+  if (!fs::exists(fs::symlink_status(file, error))) {
+    return Fail(file.string() + ": no journal to resume from (run without --resume first)");
+  }
+  auto read = ReadFile(file, kJournalFileKind);
+  if (!read) return std::unexpected(read.error());
+  const std::string& text = *read;
   JournalContents contents;
   std::size_t begin = 0;
   int line = 0;
@@ -48,12 +49,10 @@ Result<JournalContents> ReadJournal(const fs::path& dir) {
     if (end == std::string::npos) break;  // torn last line: the case in flight
     ++line;
     const std::string where = file.string() + ":" + std::to_string(line);
-    nlohmann::json json;
-    try {
-      json = nlohmann::json::parse(text.substr(begin, end - begin));
-    } catch (const nlohmann::json::parse_error& e) {
-      return Fail(where + ": not JSON: " + e.what());
-    }
+    auto parsed = ParseJson(std::string_view(text).substr(begin, end - begin),
+                            SourcePos{file.string(), line, 1});
+    if (!parsed) return std::unexpected(parsed.error());
+    const nlohmann::json& json = *parsed;
     if (line == 1) {
       if (!json.is_object() || !json.contains("journal") || json["journal"] != kJournalVersion) {
         return Fail(where + ": not a shadecheck journal header (version " +
@@ -65,6 +64,7 @@ Result<JournalContents> ReadJournal(const fs::path& dir) {
     } else {
       auto reported = CaseFromJson(json, where);
       if (!reported) return std::unexpected(reported.error());
+      SHADECHECK_RETURN_IF_ERROR(CheckImagePaths(*reported, dir, where));
       contents.cases.push_back(std::move(*reported));
     }
     begin = end + 1;

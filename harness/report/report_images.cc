@@ -8,7 +8,8 @@
 #include <set>
 #include <utility>
 
-#include "harness/report/atomic_file.h"
+#include "harness/io/atomic_file.h"
+#include "harness/io/file_reader.h"
 
 namespace shadecheck {
 namespace {
@@ -16,6 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kMaxByte = 255.0;  // 8-bit PNG channels
+constexpr FileKind kImageFileKind{"the image", kMaxImageFileBytes};
 
 // Heat-map ramp (docs/report.md): log-scaled from tolerance / 16 (black) through the tolerance
 // (blue, then a jump to red) to an error of 1 (white).
@@ -232,6 +234,12 @@ std::string ImageStem(std::string_view case_id) {
     }
   }
   return stem;
+}
+
+Result<std::string> ReadReportImage(const fs::path& dir, const std::string& relative) {
+  auto file = ResolveInside(dir, relative);
+  if (!file) return Fail("image " + file.error().message);
+  return ReadFile(*file, kImageFileKind);
 }
 
 }  // namespace shadecheck

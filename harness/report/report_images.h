@@ -34,6 +34,15 @@ Result<CaseImages> WriteCaseImages(const CaseResult& result, std::string_view st
 Result<void> WritePng(const std::filesystem::path& file, int width, int height,
                       const std::vector<float>& rgba);
 
+/// Largest report image read back (to copy it in `merge`, to embed it with --inline-images), in
+/// bytes: twice the 64 MiB of the largest case's image, 4096 x 4096 RGBA bytes stored uncompressed.
+inline constexpr std::uint64_t kMaxImageFileBytes = std::uint64_t{128} << 20;
+
+/// The PNG `relative` names in the report folder `dir`, as a report or journal names it: inside
+/// `dir` (ResolveInside) and read as ReadFile reads (harness/io/file_reader.h). Fails naming the
+/// path and why; the caller adds the file that named it.
+Result<std::string> ReadReportImage(const std::filesystem::path& dir, const std::string& relative);
+
 /// The opaque heat-map colour (RGBA bytes) of one CompareResult::error_map value compared with
 /// `tolerance`: black -> blue up to the tolerance, red -> yellow -> white above it, log-scaled
 /// from tolerance / 16 to 1; NaN (excluded) is mid grey. docs/report.md shows the ramp.

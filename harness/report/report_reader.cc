@@ -1,9 +1,8 @@
 #include "harness/report/report_reader.h"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "harness/report/report_writer.h"
 
@@ -37,10 +36,27 @@ std::string OptionalString(const Json& object, const char* key) {
   return object.contains(key) ? String(object, key) : std::string();
 }
 
-std::int64_t Integer(const Json& object, const char* key) {
-  const Json& value = Field(object, key);
-  if (!value.is_number_integer()) throw FieldError{"'" + std::string(key) + "' is not an integer"};
+// An integer in [lo, hi]; one beyond them (an unsigned one past int64's range) is an error.
+std::int64_t Integer(const Json& value, const std::string& key, std::int64_t lo, std::int64_t hi) {
+  if (!value.is_number_integer()) throw FieldError{"'" + key + "' is not an integer"};
+  const bool in_range = value.is_number_unsigned()
+                            ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi)
+                            : value.get<std::int64_t>() >= lo && value.get<std::int64_t>() <= hi;
+  if (!in_range) {
+    throw FieldError{"'" + key + "' is " + value.dump() + ", outside " + std::to_string(lo) +
+                     " to " + std::to_string(hi)};
+  }
   return value.get<std::int64_t>();
+}
+
+// A count of a report: a non-negative int64.
+std::int64_t Integer(const Json& object, const char* key) {
+  return Integer(Field(object, key), key, 0, std::numeric_limits<std::int64_t>::max());
+}
+
+// A non-negative integer that the report's types hold as int.
+int SmallInteger(const Json& object, const char* key) {
+  return static_cast<int>(Integer(Field(object, key), key, 0, std::numeric_limits<int>::max()));
 }
 
 // A number; null stands for +inf (or, for `nan_for_null`, an unknown value).
@@ -63,11 +79,12 @@ int ChannelIndex(const Json& value, const std::string& key) {
 // [x, y] or null (-1, -1).
 std::pair<int, int> Pixel(const Json& value, const std::string& key) {
   if (value.is_null()) return {-1, -1};
-  if (!value.is_array() || value.size() != 2 || !value[0].is_number_integer() ||
-      !value[1].is_number_integer()) {
+  if (!value.is_array() || value.size() != 2) {
     throw FieldError{"'" + key + "' is not [x, y] or null"};
   }
-  return {value[0].get<int>(), value[1].get<int>()};
+  constexpr std::int64_t kMaxCoordinate = std::numeric_limits<int>::max();
+  return {static_cast<int>(Integer(value[0], key, 0, kMaxCoordinate)),
+          static_cast<int>(Integer(value[1], key, 0, kMaxCoordinate))};
 }
 
 CompareResult MetricsFromJson(const Json& m) {
@@ -189,7 +206,68 @@ Environment EnvironmentOrThrow(const Json& json) {
                      String(json, "glslang_version"), String(json, "spirv_tools_version")};
 }
 
+// nlohmann's error id for a number beyond a double's range (out_of_range.406).
+constexpr int kNumberOverflow = 406;
+
+// What went wrong in parsing JSON, and where: `end` is the byte after the bad token.
+struct JsonError {
+  int id = 0;
+  std::size_t end = 0;
+  std::string token;
+  std::string what;
+};
+
+// nlohmann's tree builder with its errors kept as values, where its own throws or aborts (a
+// number such as 1e999 throws out_of_range from inside the parser).
+class JsonErrorCatcher : public nlohmann::detail::json_sax_dom_parser<Json> {
+ public:
+  explicit JsonErrorCatcher(Json& json) : json_sax_dom_parser(json, false) {}
+
+  template <typename Exception>
+  bool parse_error(std::size_t end, const std::string& token, const Exception& e) {
+    error = JsonError{e.id, end, token, e.what()};
+    return false;
+  }
+
+  std::optional<JsonError> error;
+};
+
 }  // namespace
+
+Result<nlohmann::json> ParseJson(std::string_view text, const SourcePos& where) {
+  Json json;
+  JsonErrorCatcher catcher(json);
+  Json::sax_parse(text, &catcher);
+  if (!catcher.error) return json;
+  const JsonError& e = *catcher.error;
+  // nlohmann gives the byte after the last one read: a number out of range is blamed where it
+  // starts, any other error at the last byte read, as nlohmann's own message counts it.
+  const std::size_t back = e.id == kNumberOverflow ? e.token.size() : 1;
+  const std::size_t at = std::min(e.end - std::min(e.end, back), text.size());
+  const std::size_t newline = at == 0 ? std::string_view::npos : text.rfind('\n', at - 1);
+  const std::size_t line_begin = newline == std::string_view::npos ? 0 : newline + 1;
+  const auto lines = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  const SourcePos pos{where.path, where.line + static_cast<int>(lines),
+                      (line_begin == 0 ? where.column : 1) + static_cast<int>(at - line_begin)};
+  if (e.id == kNumberOverflow) {
+    return Fail(At(pos, "the number " + e.token + " is beyond the range of a double"));
+  }
+  return Fail(At(pos, "not JSON: " + e.what));
+}
+
+Result<void> CheckImagePaths(const ReportCase& reported, const std::filesystem::path& folder,
+                             const std::string& where) {
+  const std::pair<const char*, const std::string*> images[] = {
+      {"expected", &reported.images.expected},
+      {"actual", &reported.images.actual},
+      {"heatmap", &reported.images.heatmap}};
+  for (const auto& [kind, path] : images) {
+    if (path->empty()) continue;
+    auto inside = ResolveInside(folder, *path);
+    if (!inside) return Fail(where + ": images." + kind + ": " + inside.error().message);
+  }
+  return {};
+}
 
 std::optional<CaseStatus> StatusFromName(std::string_view name) {
   for (const StatusCountField& field : kStatusCountFields) {
@@ -220,17 +298,12 @@ Result<Report> ReadReport(const std::filesystem::path& given) {
   std::error_code error;
   const std::filesystem::path file =
       std::filesystem::is_directory(given, error) ? given / kReportFile : given;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return Fail(file.string() + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  auto text = ReadFile(file, kReportFileKind);
+  if (!text) return std::unexpected(text.error());
   const std::string where = file.string();
-  Json json;
-  try {
-    json = Json::parse(text.str());
-  } catch (const Json::parse_error& e) {
-    return Fail(where + ": not JSON: " + e.what());
-  }
+  auto parsed = ParseJson(*text, SourcePos{where, 1, 1});
+  if (!parsed) return std::unexpected(parsed.error());
+  const Json& json = *parsed;
   Report report;
   try {
     const std::int64_t version = Integer(json, "schema_version");
@@ -243,15 +316,16 @@ Result<Report> ReadReport(const std::filesystem::path& given) {
     report.graded = json.contains("grades");
     if (json.contains("shard")) {
       const Json& shard = json.at("shard");
-      report.shard = ShardInfo{static_cast<int>(Integer(shard, "index")),
-                               static_cast<int>(Integer(shard, "total")),
-                               static_cast<int>(Integer(shard, "run_cases"))};
+      report.shard = ShardInfo{SmallInteger(shard, "index"), SmallInteger(shard, "total"),
+                               SmallInteger(shard, "run_cases")};
     }
     const Json& cases = Field(json, "cases");
     if (!cases.is_array()) throw FieldError{"'cases' is not an array"};
     for (std::size_t i = 0; i < cases.size(); ++i) {
-      auto reported = CaseFromJson(cases[i], where + ": cases[" + std::to_string(i) + "]");
+      const std::string case_where = where + ": cases[" + std::to_string(i) + "]";
+      auto reported = CaseFromJson(cases[i], case_where);
       if (!reported) return std::unexpected(reported.error());
+      SHADECHECK_RETURN_IF_ERROR(CheckImagePaths(*reported, file.parent_path(), case_where));
       report.cases.push_back(std::move(*reported));
     }
   } catch (const FieldError& e) {

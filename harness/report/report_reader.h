@@ -2,15 +2,34 @@
 // the Report that wrote them, so that writing it again gives the same files.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
 #include "core/result.h"
+#include "harness/io/file_reader.h"
 #include "harness/report/report.h"
 
 namespace shadecheck {
+
+/// Largest report.json or journal read, in bytes: a grade of a class (300 submissions of 150
+/// cases) writes about 70 MB, and nlohmann's tree of a file takes several times its size.
+inline constexpr std::uint64_t kMaxReportFileBytes = std::uint64_t{256} << 20;
+
+/// How ReadFile names and bounds a report.json (harness/io/file_reader.h).
+inline constexpr FileKind kReportFileKind{"the report", kMaxReportFileBytes};
+
+/// `text` as JSON; `where` is where the text starts (a journal's line). An error reads
+/// `path:line:col: what is wrong`, a number beyond a double's range among them.
+Result<nlohmann::json> ParseJson(std::string_view text, const SourcePos& where);
+
+/// Fails `where: images.KIND: why` unless each image path of `reported` lies inside `folder`
+/// (ResolveInside): a report or journal names its images relative to its own folder.
+Result<void> CheckImagePaths(const ReportCase& reported, const std::filesystem::path& folder,
+                             const std::string& where);
 
 /// The status spelled `name` in reports ("pass", ...), if it is one.
 std::optional<CaseStatus> StatusFromName(std::string_view name);

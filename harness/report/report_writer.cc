@@ -1,9 +1,7 @@
 #include "harness/report/report_writer.h"
 
 #include <cstddef>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,11 +54,9 @@ Result<std::string> HtmlReportFor(const Report& report, const fs::path& dir,
     for (const std::string* path :
          {&reported.images.expected, &reported.images.actual, &reported.images.heatmap}) {
       if (path->empty() || images.contains(*path)) continue;
-      std::ifstream in(dir / *path, std::ios::binary);
-      if (!in) return Fail((dir / *path).string() + ": cannot read the image to embed");
-      std::ostringstream bytes;
-      bytes << in.rdbuf();
-      images.emplace(*path, bytes.str());
+      auto bytes = ReadReportImage(dir, *path);
+      if (!bytes) return Fail("cannot embed an image: " + bytes.error().message);
+      images.emplace(*path, *std::move(bytes));
     }
   }
   return InlineHtmlReport(report, images);

@@ -1,5 +1,7 @@
 #include "harness/report/journal.h"
 
+#include <sys/stat.h>
+
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -62,6 +64,27 @@ TEST(JournalTest, BadMiddleLineNamesItsLine) {
             (scratch.root() / kJournalFile).string() + ":2: 'id' is not a string");
 }
 
+TEST(JournalTest, ANumberBeyondADoubleNamesItsLineAndColumn) {
+  const TempFolder scratch;
+  const Report report = SampleReport();
+  ASSERT_TRUE(JournalWriter::Create(scratch.root(), {report.environment, {}}));
+  std::ofstream(scratch.root() / kJournalFile, std::ios::app) << "{\"id\": \"a\", \"points\": 1e999}\n";
+  const auto read = ReadJournal(scratch.root());
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().message, (scratch.root() / kJournalFile).string() +
+                                      ":2:23: the number 1e999 is beyond the range of a double");
+}
+
+TEST(JournalTest, AFifoJournalIsRefusedWithoutBlocking) {
+  const TempFolder scratch;
+  const auto fifo = scratch.root() / kJournalFile;
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  const auto read = ReadJournal(scratch.root());
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().message,
+            fifo.string() + ": the journal is a FIFO (named pipe), not a regular file");
+}
+
 TEST(JournalTest, MissingJournalSaysSo) {
   const TempFolder scratch;
   const auto read = ReadJournal(scratch.root());
@@ -74,7 +97,7 @@ TEST(JournalTest, StaleTemporariesAreRemoved) {
   const TempFolder scratch;
   const auto stale = scratch.Write("images/a.png.tmp", "x");
   const auto kept = scratch.Write("images/a.png", "x");
-  RemoveStaleTemporaries(scratch.root());
+  RemoveStaleTemporaries(scratch.root() / "images");
   EXPECT_FALSE(std::filesystem::exists(stale));
   EXPECT_TRUE(std::filesystem::exists(kept));
 }

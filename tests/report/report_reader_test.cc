@@ -1,7 +1,12 @@
 #include "harness/report/report_reader.h"
 
+#include <sys/stat.h>
+
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -13,6 +18,11 @@ namespace shadecheck {
 namespace {
 
 using testing::SampleReport;
+
+std::string Slurp(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 TEST(ReportReaderTest, ReadsBackWhatWasWritten) {
   const TempFolder scratch;
@@ -72,7 +82,55 @@ TEST(ReportReaderTest, NotJsonIsError) {
   const auto file = scratch.Write("report.json", "{oops");
   const auto read = ReadReport(file);
   ASSERT_FALSE(read);
-  EXPECT_EQ(read.error().message.rfind(file.string() + ": not JSON: ", 0), 0u);
+  EXPECT_EQ(read.error().message.rfind(file.string() + ":1:2: not JSON: ", 0), 0u)
+      << read.error().message;
+}
+
+TEST(ReportReaderTest, ANumberBeyondADoubleIsAnErrorAtItsLineAndColumn) {
+  const TempFolder scratch;
+  const auto file = scratch.Write("report.json", "{\n  \"schema_version\": 2,\n  \"x\": -1e999\n}");
+  const auto read = ReadReport(file);
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().message,
+            file.string() + ":3:8: the number -1e999 is beyond the range of a double");
+}
+
+TEST(ReportReaderTest, AnIntegerBeyondItsFieldsRangeIsAnError) {
+  const TempFolder scratch;
+  Report report = SampleReport();
+  report.shard = ShardInfo{1, 3, 14};
+  ASSERT_TRUE(WriteReportFiles(report, scratch.root()));
+  const auto file = scratch.root() / "report.json";
+  auto json = nlohmann::json::parse(Slurp(file));
+  json["shard"]["index"] = 4294967297;  // 2^32 + 1: 1 again, were it cast to int
+  scratch.Write("report.json", json.dump());
+  const auto read = ReadReport(file);
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().message,
+            file.string() + ": 'index' is 4294967297, outside 0 to 2147483647");
+}
+
+TEST(ReportReaderTest, AnImagePathLeadingOutOfTheReportsFolderIsAnError) {
+  const TempFolder scratch;
+  Report report = SampleReport();
+  report.cases[0].images.heatmap = "../elsewhere.png";
+  ASSERT_TRUE(WriteReportFiles(report, scratch.root()));
+  const auto read = ReadReport(scratch.root());
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().message, (scratch.root() / "report.json").string() +
+                                      ": cases[0]: images.heatmap: '../elsewhere.png' leads "
+                                      "outside the folder " +
+                                      scratch.root().string());
+}
+
+TEST(ReportReaderTest, AFifoIsRefusedWithoutBlocking) {
+  const TempFolder scratch;
+  const auto fifo = scratch.root() / "report.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  const auto read = ReadReport(fifo);
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().message,
+            fifo.string() + ": the report is a FIFO (named pipe), not a regular file");
 }
 
 }  // namespace
