@@ -1,14 +1,8 @@
 #include "harness/golden/golden_image.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <stdlib.h>
-#include <unistd.h>
-
 #include <array>
-#include <cerrno>
-#include <cstring>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <string>
 
@@ -17,6 +11,10 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfStdIO.h>
+
+#include "harness/io/atomic_file.h"
+#include "harness/io/file_reader.h"
 
 namespace shadecheck {
 namespace {
@@ -25,6 +23,7 @@ namespace fs = std::filesystem;
 
 constexpr std::array<const char*, 4> kChannelNames = {"R", "G", "B", "A"};
 constexpr int kChannels = 4;
+constexpr FileKind kGoldenFileKind{"the golden image", kMaxGoldenFileBytes};
 
 // The frame buffer of `rgba` (width x height, row 0 at the bottom) as OpenEXR slices: EXR's row
 // 0 is the top, so the slices start at the last row and step backwards.
@@ -40,47 +39,48 @@ Imf::FrameBuffer FrameBufferOf(float* rgba, int width, int height) {
   return frame;
 }
 
+// The message for a golden image of another size than its case draws.
+std::string SizeMismatch(const fs::path& path, std::int64_t width, std::int64_t height,
+                         int case_width, int case_height) {
+  return path.string() + ": the golden image is " + std::to_string(width) + " x " +
+         std::to_string(height) + ", the case draws " + std::to_string(case_width) + " x " +
+         std::to_string(case_height) + ": record it again with `shadecheck run --record`";
+}
+
 }  // namespace
 
 Result<void> WriteGoldenImage(const fs::path& path, const GoldenImage& image) {
-  std::string temporary = path.string() + ".XXXXXX.tmp";
-  const int fd = ::mkostemps(temporary.data(), 4, O_CLOEXEC);
-  if (fd < 0) return Fail(path.string() + ": cannot write the golden image: " + strerror(errno));
-  ::fchmod(fd, 0644);  // mkostemps makes it 0600; the image is data to share, as the case file
-  ::close(fd);
+  // Encoded in memory first, then written and synced by WriteFileAtomically, which checks every
+  // write: OpenEXR's own file writer flushes its last bytes unchecked when it closes, so a full
+  // disk gave a short file, renamed over the previous image.
+  Imf::StdOSStream encoded;
   try {
     Imf::Header header(image.width, image.height);
     for (const char* name : kChannelNames) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
     header.compression() = Imf::ZIP_COMPRESSION;  // lossless
-    Imf::OutputFile file(temporary.c_str(), header);
+    Imf::OutputFile file(encoded, header);
     std::vector<float> pixels = image.rgba;
     file.setFrameBuffer(FrameBufferOf(pixels.data(), image.width, image.height));
     file.writePixels(image.height);
   } catch (const std::exception& e) {
-    fs::remove(temporary);
     return Fail(path.string() + ": cannot write the golden image: " + e.what());
   }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error) {
-    fs::remove(temporary);
-    return Fail(path.string() + ": cannot write the golden image: " + error.message());
-  }
-  return {};
+  return WriteFileAtomically(path, encoded.str());
 }
 
-Result<GoldenImage> ReadGoldenImage(const fs::path& path) {
+Result<GoldenImage> ReadGoldenImage(const fs::path& path, int width, int height) {
   std::error_code error;
-  if (!fs::is_regular_file(path, error)) {
+  if (!fs::exists(fs::symlink_status(path, error))) {
     return Fail(path.string() +
                 ": no golden image; record it with `shadecheck run --record` (docs/cases.md)");
   }
+  auto bytes = ReadFile(path, kGoldenFileKind);
+  if (!bytes) return std::unexpected(bytes.error());
   try {
-    Imf::InputFile file(path.c_str());
+    Imf::StdISStream stream;
+    stream.str(*bytes);
+    Imf::InputFile file(stream);
     const Imath::Box2i window = file.header().dataWindow();
-    GoldenImage image;
-    image.width = window.max.x - window.min.x + 1;
-    image.height = window.max.y - window.min.y + 1;
     for (const char* name : kChannelNames) {
       const Imf::Channel* channel = file.header().channels().findChannel(name);
       if (channel == nullptr || channel->type != Imf::FLOAT) {
@@ -90,8 +90,15 @@ Result<GoldenImage> ReadGoldenImage(const fs::path& path) {
     if (window.min.x != 0 || window.min.y != 0) {
       return Fail(path.string() + ": not a golden image: its data window does not start at 0,0");
     }
-    image.rgba.assign(static_cast<std::size_t>(image.width) * image.height * kChannels, 0.0f);
-    file.setFrameBuffer(FrameBufferOf(image.rgba.data(), image.width, image.height));
+    // The header's size is checked before any pixel is read: it alone decides the allocation.
+    const std::int64_t file_width = std::int64_t{window.max.x} + 1;
+    const std::int64_t file_height = std::int64_t{window.max.y} + 1;
+    if (file_width != width || file_height != height) {
+      return Fail(SizeMismatch(path, file_width, file_height, width, height));
+    }
+    GoldenImage image{width, height, {}};
+    image.rgba.assign(static_cast<std::size_t>(width) * height * kChannels, 0.0f);
+    file.setFrameBuffer(FrameBufferOf(image.rgba.data(), width, height));
     file.readPixels(window.min.y, window.max.y);
     return image;
   } catch (const std::exception& e) {
@@ -103,10 +110,7 @@ Result<reference::ReferenceImage> GoldenReference(const CaseSpec& spec, const Go
   const int width = spec.scene.width;
   const int height = spec.scene.height;
   if (golden.width != width || golden.height != height) {
-    return Fail(GoldenImagePath(spec).string() + ": the golden image is " +
-                std::to_string(golden.width) + " x " + std::to_string(golden.height) +
-                ", the case draws " + std::to_string(width) + " x " + std::to_string(height) +
-                ": record it again with `shadecheck run --record`");
+    return Fail(SizeMismatch(GoldenImagePath(spec), golden.width, golden.height, width, height));
   }
   const GoldenTolerance& tolerance = spec.golden_tolerance;
   reference::ReferenceImage image;

@@ -471,7 +471,7 @@ Result<reference::ReferenceImage> Runner::GoldenExpected(PreparedCase& p) const 
         WriteGoldenImage(path, GoldenImage{spec.scene.width, spec.scene.height, *p.actual}));
     p.golden_recorded = true;
   }
-  auto golden = ReadGoldenImage(path);
+  auto golden = ReadGoldenImage(path, spec.scene.width, spec.scene.height);
   if (!golden) return Fail(At(spec.where, golden.error().message));
   if (p.actual) p.golden_rmse = GoldenRmse(*golden, *p.actual);
   return GoldenReference(spec, *golden);

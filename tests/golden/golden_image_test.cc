@@ -1,6 +1,12 @@
 // Golden images on disk: OpenEXR, float RGBA, every bit kept, top row first.
 #include "harness/golden/golden_image.h"
 
+#include <sched.h>
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -9,8 +15,11 @@
 #include <limits>
 #include <vector>
 
+#include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
 #include <ImfInputFile.h>
+#include <ImfOutputFile.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -40,7 +49,7 @@ TEST(GoldenImage, ARecordedImageReadsBackBitForBit) {
   const std::filesystem::path path = scratch.root() / "case.golden.exr";
   const GoldenImage written = Sample();
   ASSERT_TRUE(WriteGoldenImage(path, written));
-  const auto read = ReadGoldenImage(path);
+  const auto read = ReadGoldenImage(path, 3, 2);
   ASSERT_TRUE(read) << read.error().message;
   EXPECT_EQ(read->width, 3);
   EXPECT_EQ(read->height, 2);
@@ -76,20 +85,110 @@ TEST(GoldenImage, TheFilesFirstRowIsTheImagesTop) {
 
 TEST(GoldenImage, WhatIsNoGoldenImageIsNamed) {
   const TempFolder scratch;
-  const auto missing = ReadGoldenImage(scratch.root() / "none.golden.exr");
+  const auto missing = ReadGoldenImage(scratch.root() / "none.golden.exr", 3, 2);
   ASSERT_FALSE(missing);
   EXPECT_THAT(missing.error().message,
               HasSubstr("none.golden.exr: no golden image; record it with `shadecheck run "
                         "--record`"));
   std::ofstream(scratch.root() / "text.golden.exr") << "not an image";
-  const auto text = ReadGoldenImage(scratch.root() / "text.golden.exr");
+  const auto text = ReadGoldenImage(scratch.root() / "text.golden.exr", 3, 2);
   ASSERT_FALSE(text);
   EXPECT_THAT(text.error().message, HasSubstr("text.golden.exr: not a readable golden image"));
   // A folder where the image should be cannot be written over.
   std::filesystem::create_directories(scratch.root() / "dir.golden.exr/inside");
   const auto written = WriteGoldenImage(scratch.root() / "dir.golden.exr", Sample());
   ASSERT_FALSE(written);
-  EXPECT_THAT(written.error().message, HasSubstr("dir.golden.exr: cannot write the golden image"));
+  EXPECT_THAT(written.error().message,
+              HasSubstr("dir.golden.exr: cannot rename the temporary file to it: Is a directory"));
+}
+
+// An EXR file whose header claims `width` x `height` and which holds no pixel: a few KB.
+void WriteHeaderOnly(const std::filesystem::path& path, int width, int height) {
+  Imf::Header header(width, height);
+  for (const char* name : {"R", "G", "B", "A"}) header.channels().insert(name, Imf::FLOAT);
+  header.compression() = Imf::ZIP_COMPRESSION;
+  Imf::OutputFile file(path.c_str(), header);
+}
+
+TEST(GoldenImage, AHeaderOfAnotherSizeIsRefusedBeforeThePixelsAreRead) {
+  const TempFolder scratch;
+  const std::filesystem::path path = scratch.root() / "case.golden.exr";
+  WriteHeaderOnly(path, 8192, 8192);  // 1 GiB of floats, were it believed
+  ASSERT_LT(std::filesystem::file_size(path), 1u << 20);
+  const auto read = ReadGoldenImage(path, 48, 48);
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().message, path.string() +
+                                      ": the golden image is 8192 x 8192, the case draws 48 x 48: "
+                                      "record it again with `shadecheck run --record`");
+}
+
+TEST(GoldenImage, AFifoIsNamedAsAFifo) {
+  const TempFolder scratch;
+  const std::filesystem::path path = scratch.root() / "case.golden.exr";
+  ASSERT_EQ(::mkfifo(path.c_str(), 0644), 0);
+  const auto read = ReadGoldenImage(path, 3, 2);  // opened to read, it would wait forever
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().message,
+            path.string() + ": the golden image is a FIFO (named pipe), not a regular file");
+}
+
+TEST(GoldenImage, ALinkToADeviceIsRefusedUnread) {
+  const TempFolder scratch;
+  const std::filesystem::path path = scratch.root() / "case.golden.exr";
+  std::filesystem::create_symlink("/dev/zero", path);
+  const auto read = ReadGoldenImage(path, 3, 2);
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().message, path.string() +
+                                      ": the golden image is a symbolic link leading outside its "
+                                      "folder " + scratch.root().string() + " (to /dev/zero)");
+}
+
+// A disk that is full when the image is recorded again: the previous image stays, and the error
+// says the disk is full. A tmpfs in a mount namespace of the child's own (needs root).
+TEST(GoldenImage, ARecordingOnAFullDiskKeepsThePreviousImage) {
+  const TempFolder scratch;
+  const std::filesystem::path disk = scratch.root() / "disk";
+  std::filesystem::create_directories(disk);
+  const std::filesystem::path path = disk / "case.golden.exr";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    if (::unshare(CLONE_NEWNS) != 0 ||
+        ::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0 ||
+        ::mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=1m") != 0) {
+      ::_exit(77);
+    }
+    GoldenImage before = Sample();
+    if (!WriteGoldenImage(path, before)) ::_exit(3);
+    {
+      std::ofstream fill(disk / "fill", std::ios::binary);  // every free page taken
+      const std::string block(1 << 16, 'x');
+      while (fill.write(block.data(), static_cast<std::streamsize>(block.size()))) {
+      }
+    }
+    GoldenImage after = Sample();
+    for (float& v : after.rgba) v += 1.0f;
+    const auto written = WriteGoldenImage(path, after);
+    if (written || written.error().message.find("No space left on device") == std::string::npos) {
+      ::_exit(4);
+    }
+    const auto read = ReadGoldenImage(path, 3, 2);
+    if (!read) ::_exit(5);
+    for (std::size_t i = 0; i < before.rgba.size(); ++i) {
+      if (std::bit_cast<std::uint32_t>(read->rgba[i]) !=
+          std::bit_cast<std::uint32_t>(before.rgba[i])) {
+        ::_exit(6);
+      }
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 77) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  EXPECT_EQ(WEXITSTATUS(status), 0)
+      << "3: the first recording failed, 4: the full disk was not named, 5: the previous image "
+         "is unreadable, 6: it changed";
 }
 
 TEST(GoldenImage, TheBandIsTheToleranceRoundedOutwards) {
