@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <system_error>
 #include <utility>
@@ -9,6 +11,7 @@
 
 #include "harness/cases/model_table.h"
 #include "harness/cases/toml_fields.h"
+#include "harness/io/file_reader.h"
 #include "harness/scene/quantities.h"
 #include "reference/composition.h"
 
@@ -27,13 +30,24 @@ std::string JoinNames(std::span<const std::string_view> names) {
   return out;
 }
 
-// A stage file named by the binding must sit next to it.
+// What a stage file is checked as here; its size is ReadStage's to check when it reads it.
+constexpr FileKind kStageFile{"the shader file", std::numeric_limits<std::uint64_t>::max()};
+
+// A stage file named by the binding must sit next to it (in its folder or below) and be a regular
+// file there: an absolute path, a way out by `..` or a link, and a FIFO are refused at its key.
 Result<void> CheckStageFile(const std::filesystem::path& binding_file, std::string_view key,
                             const std::string& name, const SourcePos& pos) {
+  const std::filesystem::path folder =
+      binding_file.has_parent_path() ? binding_file.parent_path() : std::filesystem::path(".");
+  auto file = ResolveInside(folder, name);
+  if (!file) return Fail(At(pos, std::string(key) + " file " + file.error().message));
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(binding_file.parent_path() / name, ec)) {
+  if (!std::filesystem::exists(std::filesystem::symlink_status(*file, ec))) {
     return Fail(
         At(pos, std::string(key) + " file '" + name + "' does not exist next to the binding file"));
+  }
+  if (auto ok = CheckFile(*file, kStageFile); !ok) {
+    return Fail(At(pos, std::string(key) + " file " + ok.error().message));
   }
   return {};
 }

@@ -1,5 +1,7 @@
 #include "harness/cases/binding.h"
 
+#include <sys/stat.h>
+
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -241,6 +243,44 @@ P = "position"
             ":2:12: fragment file 't.frag' does not exist next to the binding file");
 }
 
+// A binding of the ambient model naming `vertex` and `fragment` as its stage files.
+std::string WithStages(std::string_view vertex, std::string_view fragment) {
+  return "vertex = \"" + std::string(vertex) + "\"\nfragment = \"" + std::string(fragment) +
+         "\"\nmodel = \"ambient\"\n[attributes]\nP = \"position\"\n";
+}
+
+TEST_F(BindingTest, AbsoluteStagePathIsAnErrorAtItsKey) {
+  EXPECT_EQ(ErrorOf(WithStages("/etc/passwd", "s.frag")),
+            ":1:10: vertex file '/etc/passwd' is an absolute path; it must be relative to the "
+            "folder " + folder_.root().string());
+}
+
+TEST_F(BindingTest, StagePathLeadingUpOutOfTheFolderIsAnErrorAtItsKey) {
+  EXPECT_EQ(ErrorOf(WithStages("s.vert", "../../../etc/passwd")),
+            ":2:12: fragment file '../../../etc/passwd' leads outside the folder " +
+                folder_.root().string());
+}
+
+TEST_F(BindingTest, StageThroughALinkedFolderOutOfTheFolderIsAnErrorAtItsKey) {
+  // A folder beside the test's own (a second TempFolder would share its name).
+  const std::filesystem::path elsewhere = folder_.root().string() + "-elsewhere";
+  std::filesystem::create_directories(elsewhere);
+  std::ofstream(elsewhere / "x.frag") << "";
+  std::filesystem::create_directory_symlink(elsewhere, folder_.root() / "out");
+  const std::string error = ErrorOf(WithStages("s.vert", "out/x.frag"));
+  const std::string target = std::filesystem::canonical(elsewhere / "x.frag").string();
+  std::filesystem::remove_all(elsewhere);
+  EXPECT_EQ(error, ":2:12: fragment file 'out/x.frag' leads outside the folder " +
+                       folder_.root().string() + " (to " + target + ")");
+}
+
+TEST_F(BindingTest, FifoStageIsNamedAsAFifo) {
+  ASSERT_EQ(::mkfifo((folder_.root() / "p.frag").c_str(), 0644), 0);
+  EXPECT_EQ(ErrorOf(WithStages("s.vert", "p.frag")),
+            ":2:12: fragment file " + (folder_.root() / "p.frag").string() +
+                ": the shader file is a FIFO (named pipe), not a regular file");
+}
+
 TEST_F(BindingTest, MissingAttributesTableIsAnError) {
   EXPECT_EQ(ErrorOf(R"(vertex = "s.vert"
 fragment = "s.frag"
@@ -269,7 +309,7 @@ TEST_F(BindingTest, UnreadableFileIsAnError) {
   const std::filesystem::path file = folder_.root() / "missing.toml";
   auto binding = LoadBinding(file);
   ASSERT_FALSE(binding);
-  EXPECT_EQ(binding.error().message, file.string() + ": cannot open file");
+  EXPECT_EQ(binding.error().message, file.string() + ": cannot read the TOML file: No such file or directory");
 }
 
 TEST(LoadBindings, FindsTheRealShaders) {
