@@ -13,6 +13,7 @@
 #include <system_error>
 #include <vector>
 
+#include "core/result.h"
 #include "harness/render/renderer.h"
 #include "harness/session/console.h"  // the exit codes
 
@@ -85,19 +86,6 @@ inline constexpr const char* kDefaultReportDir = "shadecheck-report";
 /// Help text of every subcommand's --report-dir option.
 inline constexpr const char* kReportDirHelp = "Report folder (default: ./shadecheck-report)";
 
-/// ExecutableDir()/kInstalledDataDir when it holds both shaders/ and cases/ (an installed
-/// shadecheck), else empty.
-inline std::filesystem::path InstalledDataDir() {
-  std::error_code error;
-  const std::filesystem::path data =
-      std::filesystem::weakly_canonical(ExecutableDir() / kInstalledDataDir, error);
-  if (error || !std::filesystem::is_directory(data / "shaders", error) ||
-      !std::filesystem::is_directory(data / "cases", error)) {
-    return {};
-  }
-  return data;
-}
-
 /// Help text of every subcommand's --renderer option.
 inline constexpr const char* kRendererHelp =
     "GL back end: osmesa (default) or egl (Mesa's llvmpipe without OSMesa, docs/renderers.md)";
@@ -111,19 +99,37 @@ inline std::vector<std::string> RendererNames() {
   return {std::begin(kRendererNames), std::end(kRendererNames)};
 }
 
-/// The folder of the lecture suite (shaders/ with their binding files, cases/ with the rubric):
-/// InstalledDataDir(), else the source tree the binary was built from (running from build/).
-/// The source tree is given relative to the working directory, so messages read
-/// `cases/x.toml:3:1: ...` when run from the project root; an installed suite too, unless it
-/// lies outside the working directory (then /usr/share/shadecheck/cases/x.toml, not ../../usr).
-inline std::filesystem::path ProjectDir() {
+/// Whether this is the binary of the build tree it was built in (build/shadecheck), which reads
+/// the lecture suite from the source tree; any other, installed or copied, reads its own data.
+inline bool IsBuildTreeBinary() {
   std::error_code error;
-  if (const std::filesystem::path installed = InstalledDataDir(); !installed.empty()) {
-    const std::filesystem::path relative = std::filesystem::proximate(installed, error);
-    return error || relative.empty() || *relative.begin() == ".." ? installed : relative;
+  return std::filesystem::equivalent(ExecutableDir(), SHADECHECK_BUILD_DIR, error);
+}
+
+/// The folder of the lecture suite (shaders/ with their binding files, cases/ with the rubric):
+/// the source tree for the build tree's binary, else ExecutableDir()/kInstalledDataDir, which must
+/// hold shaders/ and cases/ (an installed binary never falls back to the tree it was built from).
+/// The folder is given relative to the working directory, so messages read `cases/x.toml:3:1:
+/// ...` when run from the project root; an installed suite too, unless it lies outside the working
+/// directory (then /usr/share/shadecheck/cases/x.toml, not ../../usr).
+inline Result<std::filesystem::path> ProjectDir() {
+  std::error_code error;
+  if (IsBuildTreeBinary()) {
+    const std::filesystem::path relative =
+        std::filesystem::proximate(SHADECHECK_SOURCE_DIR, error);
+    return error ? std::filesystem::path(SHADECHECK_SOURCE_DIR) : relative;
   }
-  const std::filesystem::path relative = std::filesystem::proximate(SHADECHECK_SOURCE_DIR, error);
-  return error ? std::filesystem::path(SHADECHECK_SOURCE_DIR) : relative;
+  const std::filesystem::path data =
+      std::filesystem::weakly_canonical(ExecutableDir() / kInstalledDataDir, error);
+  if (error || !std::filesystem::is_directory(data / "shaders", error) ||
+      !std::filesystem::is_directory(data / "cases", error)) {
+    return Fail("error: " + data.string() +
+                ": no shadecheck data here (the lecture suite's shaders/ and cases/, which an "
+                "installed shadecheck keeps in " + kInstalledDataDir +
+                " beside its binary): reinstall it, or give --suite");
+  }
+  const std::filesystem::path relative = std::filesystem::proximate(data, error);
+  return error || relative.empty() || *relative.begin() == ".." ? data : relative;
 }
 
 }  // namespace shadecheck

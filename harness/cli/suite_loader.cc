@@ -62,9 +62,11 @@ Result<SuitePart> SuiteFolder(const std::string& folder) {
 Result<std::vector<SuitePart>> SuiteParts(const SuiteChoice& choice) {
   std::vector<SuitePart> parts;
   if (choice.suites.empty()) {
+    auto project = ProjectDir();
+    if (!project) return std::unexpected(project.error());
     SuitePart lecture;
-    lecture.shaders = (ProjectDir() / "shaders").lexically_normal();
-    lecture.cases = (ProjectDir() / "cases").lexically_normal();
+    lecture.shaders = (*project / "shaders").lexically_normal();
+    lecture.cases = (*project / "cases").lexically_normal();
     parts.push_back(std::move(lecture));
   }
   std::map<std::string, std::string> given;  // the canonical folder -> as first given

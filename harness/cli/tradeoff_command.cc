@@ -106,7 +106,12 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
             << " renders per point (" << args.rounds << " rounds of " << args.repetitions << ")\n";
   // The shading models as intended: the corrected variants where the lecture's have a defect
   // (docs/lecture-defects.md), the lecture's elsewhere.
-  const fs::path shaders = ProjectDir() / "shaders";
+  auto project = ProjectDir();
+  if (!project) {
+    std::cerr << project.error().message << "\n";
+    return kExitBadInput;
+  }
+  const fs::path shaders = *project / "shaders";
   auto corrected = LoadSuite({}, {(shaders / "fixed").string(), shaders.string()});
   if (!corrected) {
     std::cerr << corrected.error().message << "\n";
