@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <set>
 
 #include "harness/csv/csv_writer.h"
+#include "harness/io/atomic_file.h"
 #include "harness/tradeoff/plot.h"
 
 namespace shadecheck::tradeoff {
@@ -22,14 +22,6 @@ std::string Format(const char* format, double value) {
   char text[64];
   std::snprintf(text, sizeof text, format, value);
   return text;
-}
-
-Result<void> WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) return Fail(path.string() + ": cannot write");
-  return {};
 }
 
 }  // namespace
@@ -205,7 +197,7 @@ Result<Plot> WriteOutputs(const fs::path& dir, const SweepResult& sweep,
            {"tradeoff.dat", PlotData(rows, shaders)},
            {"tradeoff.gp", PlotScript("tradeoff.dat", rows, shaders, sweep.ideals, "tradeoff.png",
                                       "tradeoff.svg")}}) {
-    if (auto ok = WriteText(dir / name, text); !ok) return std::unexpected(ok.error());
+    if (auto ok = WriteFileAtomically(dir / name, text); !ok) return std::unexpected(ok.error());
   }
   const Plot plot = gnuplot ? Plot::kDrawn : Plot::kNoGnuplot;
   if (gnuplot) {
@@ -240,7 +232,7 @@ Result<Plot> WriteOutputs(const fs::path& dir, const SweepResult& sweep,
   index += "## Shading models against the ideal\n\n" + sweep_table;
   index += "\n## What the ideal reference costs\n\n" + IdealTable(sweep.ideals);
   if (!costs.empty()) index += "\n## What the harness's accuracy costs\n\n" + cost_table;
-  if (auto ok = WriteText(dir / "index.md", index); !ok) return std::unexpected(ok.error());
+  if (auto ok = WriteFileAtomically(dir / "index.md", index); !ok) return std::unexpected(ok.error());
   return plot;
 }
 

@@ -7,9 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <cstdint>
 #include <set>
-#include <sstream>
+
+#include "harness/io/file_reader.h"
 
 namespace shadecheck::tradeoff {
 namespace {
@@ -38,11 +39,12 @@ std::string ShellQuoted(const std::string& text) {
   return out + "'";
 }
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+// gnuplot's log of a failed plot: a few lines; more is cut off rather than read.
+constexpr FileKind kGnuplotLog{"gnuplot's log", std::uint64_t{1} << 20};
+
+std::string ReadLog(const fs::path& path) {
+  auto text = ReadFile(path, kGnuplotLog);
+  return text ? *text : text.error().message;
 }
 
 // The decades [10^floor(log10 low), 10^ceil(log10 high)] around the positive `values`.
@@ -212,7 +214,7 @@ Result<void> RunGnuplot(const fs::path& gnuplot, const fs::path& dir, const std:
   if (status != 0) {
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : status;
     return Fail((dir / script).string() + ": gnuplot failed (exit " + std::to_string(code) +
-                "): " + ReadText(dir / "gnuplot.log"));
+                "): " + ReadLog(dir / "gnuplot.log"));
   }
   fs::remove(dir / "gnuplot.log", error);  // kept only to explain a failure
   return {};
