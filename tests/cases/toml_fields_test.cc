@@ -1,5 +1,8 @@
 #include "harness/cases/toml_fields.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -49,6 +52,26 @@ TEST(ParseTomlFile, RefusesAKeyOfTensOfThousandsOfDottedPartsBeforeParsing) {
 }
 
 // The limit counts keys, not dots: strings, comments and values with many dots parse as before.
+TEST(ParseTomlFile, AFifoIsRefusedWithoutBlocking) {
+  const TempFolder scratch;
+  const std::filesystem::path fifo = scratch.root() / "case.toml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  const auto parsed = ParseTomlFile(fifo);  // opened to read, it would wait for a writer forever
+  ASSERT_FALSE(parsed);
+  EXPECT_EQ(parsed.error().message,
+            fifo.string() + ": the TOML file is a FIFO (named pipe), not a regular file");
+}
+
+TEST(ParseTomlFile, AFileOverTheLimitIsRefusedUnread) {
+  const TempFolder scratch;
+  const std::filesystem::path file = scratch.Write("case.toml", "");
+  ASSERT_EQ(::truncate(file.c_str(), static_cast<off_t>(kMaxTomlFileBytes) + 1), 0);  // sparse
+  const auto parsed = ParseTomlFile(file);
+  ASSERT_FALSE(parsed);
+  EXPECT_EQ(parsed.error().message,
+            file.string() + ": the TOML file is 1048577 bytes, over the limit of 1048576");
+}
+
 TEST(ParseTomlFile, DotsInStringsCommentsAndValuesAreNoKeyParts) {
   const TempFolder scratch;
   const std::string dots = DottedKey(1000, "a");
