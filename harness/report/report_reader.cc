@@ -217,8 +217,8 @@ struct JsonError {
   std::string what;
 };
 
-// nlohmann's tree builder with its errors kept as values, where its own throws or aborts (a
-// number such as 1e999 throws out_of_range from inside the parser).
+// nlohmann's tree builder keeping its error as a value instead of throwing it: a number such as
+// 1e999 threw out_of_range, which no reader caught, from inside the parser.
 class JsonErrorCatcher : public nlohmann::detail::json_sax_dom_parser<Json> {
  public:
   explicit JsonErrorCatcher(Json& json) : json_sax_dom_parser(json, false) {}

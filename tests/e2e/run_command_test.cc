@@ -396,7 +396,8 @@ TEST(RunCommand, MissingBaselineIsBadInput) {
   const Outcome o =
       Shadecheck(scratch, "run --baseline " + Quote((scratch.root() / "no.json").string()));
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_EQ(o.err, (scratch.root() / "no.json").string() + ": cannot open file\n");
+  EXPECT_EQ(o.err, (scratch.root() / "no.json").string() +
+                       ": cannot read the report: No such file or directory\n");
 }
 
 // A case folder holding the project's cases of `shader` and `expectations` as expectations.toml.

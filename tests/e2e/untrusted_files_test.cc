@@ -121,15 +121,6 @@ TEST(UntrustedFiles, ABaselineOverTheSizeLimitIsRefusedUnread) {
   EXPECT_EQ(o.err, huge.string() + ": the report is 314572800 bytes, over the limit of 268435456\n");
 }
 
-TEST(UntrustedFiles, AMissingBaselineSaysSo) {
-  const TempFolder scratch;
-  const Outcome o = RunWithBaseline(scratch, scratch.root() / "no.json");
-  EXPECT_EQ(o.exit_code, 2);
-  EXPECT_EQ(o.err,
-            (scratch.root() / "no.json").string() + ": cannot read the report: No such file or "
-                                                     "directory\n");
-}
-
 TEST(UntrustedFiles, AJournalNumberBeyondADoubleIsAnErrorAtItsLineAndColumn) {
   const TempFolder scratch;
   const fs::path report = FinishedRun(scratch, "r");
