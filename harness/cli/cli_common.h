@@ -115,8 +115,7 @@ inline bool IsBuildTreeBinary() {
 inline Result<std::filesystem::path> ProjectDir() {
   std::error_code error;
   if (IsBuildTreeBinary()) {
-    const std::filesystem::path relative =
-        std::filesystem::proximate(SHADECHECK_SOURCE_DIR, error);
+    const std::filesystem::path relative = std::filesystem::proximate(SHADECHECK_SOURCE_DIR, error);
     return error ? std::filesystem::path(SHADECHECK_SOURCE_DIR) : relative;
   }
   const std::filesystem::path data =
@@ -125,8 +124,8 @@ inline Result<std::filesystem::path> ProjectDir() {
       !std::filesystem::is_directory(data / "cases", error)) {
     return Fail("error: " + data.string() +
                 ": no shadecheck data here (the lecture suite's shaders/ and cases/, which an "
-                "installed shadecheck keeps in " + kInstalledDataDir +
-                " beside its binary): reinstall it, or give --suite");
+                "installed shadecheck keeps in " +
+                kInstalledDataDir + " beside its binary): reinstall it, or give --suite");
   }
   const std::filesystem::path relative = std::filesystem::proximate(data, error);
   return error || relative.empty() || *relative.begin() == ".." ? data : relative;

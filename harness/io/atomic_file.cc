@@ -13,13 +13,12 @@
 #include <vector>
 #include <system_error>
 
-
 namespace shadecheck {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::string_view kTemporarySuffix = ".tmp";  // beside its target, renamed over it
+constexpr std::string_view kTemporarySuffix = ".tmp";      // beside its target, renamed over it
 constexpr std::string_view kTemporaryPattern = ".XXXXXX";  // mkstemps makes each name unique
 constexpr mode_t kFileMode = 0644;
 

@@ -1,8 +1,8 @@
 // Writing the files the tool replaces (reports, golden images, the gradebook) so that none is
-// ever seen half written: each goes through a temporary file beside it (a name of its own, so two writers never share one), fsync and a
-// rename; a set of files is renamed in only once every one of them is written, so a full disk
-// leaves the previous set. The temporaries an interrupted write leaves are removed before the
-// next run writes there.
+// ever seen half written: each goes through a temporary file beside it (a name of its own, so two
+// writers never share one), fsync and a rename; a set of files is renamed in only once every one of
+// them is written, so a full disk leaves the previous set. The temporaries an interrupted write
+// leaves are removed before the next run writes there.
 #pragma once
 
 #include <filesystem>

@@ -62,8 +62,9 @@ Result<fs::path> Checked(const fs::path& path, const Refusal& refuse) {
   const fs::path target = fs::canonical(path, error);
   if (error) return refuse.CannotRead(error.value());
   if (!Inside(target, root)) {
-    return refuse(std::string(refuse.kind.noun) + " is a symbolic link leading outside its folder " +
-                  folder.string() + " (to " + target.string() + ")");
+    return refuse(std::string(refuse.kind.noun) +
+                  " is a symbolic link leading outside its folder " + folder.string() + " (to " +
+                  target.string() + ")");
   }
   // The kind is checked before opening: opening a FIFO for reading blocks, a device may act.
   struct stat status {};
@@ -137,8 +138,8 @@ Result<fs::path> ResolveInside(const fs::path& folder, std::string_view relative
     return Fail(quoted + ": cannot resolve it in " + base.string() + ": " + error.message());
   }
   if (!Inside(target, root)) {
-    return Fail(quoted + " leads outside the folder " + base.string() + " (to " +
-                target.string() + ")");
+    return Fail(quoted + " leads outside the folder " + base.string() + " (to " + target.string() +
+                ")");
   }
   return folder / given;
 }

@@ -16,8 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kJournalVersion = 1;
-constexpr FileKind kJournalFileKind{"the journal", kMaxReportFileBytes};  // the header's "journal" value; bumped with the line format
+constexpr int kJournalVersion = 1;  // the header's "journal" value; bumped with the line format
+// A journal holds what report.json does, a line per case: the same limit.
+constexpr FileKind kJournalFileKind{"the journal", kMaxReportFileBytes};
 
 std::string Line(const nlohmann::ordered_json& json) {
   return json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";

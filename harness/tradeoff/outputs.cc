@@ -232,7 +232,8 @@ Result<Plot> WriteOutputs(const fs::path& dir, const SweepResult& sweep,
   index += "## Shading models against the ideal\n\n" + sweep_table;
   index += "\n## What the ideal reference costs\n\n" + IdealTable(sweep.ideals);
   if (!costs.empty()) index += "\n## What the harness's accuracy costs\n\n" + cost_table;
-  if (auto ok = WriteFileAtomically(dir / "index.md", index); !ok) return std::unexpected(ok.error());
+  if (auto ok = WriteFileAtomically(dir / "index.md", index); !ok)
+    return std::unexpected(ok.error());
   return plot;
 }
 

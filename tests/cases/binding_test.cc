@@ -252,7 +252,8 @@ std::string WithStages(std::string_view vertex, std::string_view fragment) {
 TEST_F(BindingTest, AbsoluteStagePathIsAnErrorAtItsKey) {
   EXPECT_EQ(ErrorOf(WithStages("/etc/passwd", "s.frag")),
             ":1:10: vertex file '/etc/passwd' is an absolute path; it must be relative to the "
-            "folder " + folder_.root().string());
+            "folder " +
+                folder_.root().string());
 }
 
 TEST_F(BindingTest, StagePathLeadingUpOutOfTheFolderIsAnErrorAtItsKey) {
@@ -309,7 +310,8 @@ TEST_F(BindingTest, UnreadableFileIsAnError) {
   const std::filesystem::path file = folder_.root() / "missing.toml";
   auto binding = LoadBinding(file);
   ASSERT_FALSE(binding);
-  EXPECT_EQ(binding.error().message, file.string() + ": cannot read the TOML file: No such file or directory");
+  EXPECT_EQ(binding.error().message,
+            file.string() + ": cannot read the TOML file: No such file or directory");
 }
 
 TEST(LoadBindings, FindsTheRealShaders) {

@@ -123,8 +123,9 @@ TEST(StageFile, DeviceIsRefused) {
   auto stage = ReadStage(device.string());
   ASSERT_FALSE(stage);
   EXPECT_EQ(stage.error().message,
-            device.string() + ": error: the shader file is a character device, not a regular "
-                                "file");
+            device.string() +
+                ": error: the shader file is a character device, not a regular "
+                "file");
 }
 
 TEST(StageFile, FolderIsRefused) {
@@ -133,7 +134,8 @@ TEST(StageFile, FolderIsRefused) {
   fs::create_directories(folder);
   auto stage = ReadStage(folder.string());
   ASSERT_FALSE(stage);
-  EXPECT_EQ(stage.error().message, folder.string() + ": error: the shader file is a folder, not a regular file");
+  EXPECT_EQ(stage.error().message,
+            folder.string() + ": error: the shader file is a folder, not a regular file");
 }
 
 TEST(StageFile, UnreadableFileIsAnErrorSayingWhy) {

@@ -842,9 +842,9 @@ TEST(Grade, FifoShaderIsErrorWithoutWaiting) {
   ASSERT_EQ(::mkfifo((piped / "directional.frag").c_str(), 0644), 0);
   const Graded g = Grade(scratch, {piped}, std::string(kOneCase) + " --timeout 5");
   EXPECT_EQ(StatusOf(g, piped, "directional/backlit"), "error");  // not a timeout
-  EXPECT_EQ(
-      MessageOf(g, piped, "directional/backlit"),
-      (piped / "directional.frag").string() + ": error: the shader file is a FIFO (named pipe), not a regular file");
+  EXPECT_EQ(MessageOf(g, piped, "directional/backlit"),
+            (piped / "directional.frag").string() +
+                ": error: the shader file is a FIFO (named pipe), not a regular file");
 }
 
 TEST(Grade, FolderAsShaderFileIsError) {
@@ -854,7 +854,8 @@ TEST(Grade, FolderAsShaderFileIsError) {
   const Graded g = Grade(scratch, {odd}, std::string(kOneCase));
   EXPECT_EQ(StatusOf(g, odd, "directional/backlit"), "error");
   EXPECT_EQ(MessageOf(g, odd, "directional/backlit"),
-            (odd / "directional.frag").string() + ": error: the shader file is a folder, not a regular file");
+            (odd / "directional.frag").string() +
+                ": error: the shader file is a folder, not a regular file");
 }
 
 TEST(Grade, HundredMegabyteShaderIsRefusedUnread) {

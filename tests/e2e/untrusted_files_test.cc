@@ -42,8 +42,7 @@ Outcome Shadecheck(const TempFolder& scratch, const std::string& args, bool boun
 }
 
 // `shadecheck run --baseline FILE` of one case.
-Outcome RunWithBaseline(const TempFolder& scratch, const fs::path& baseline,
-                        bool bounded = false) {
+Outcome RunWithBaseline(const TempFolder& scratch, const fs::path& baseline, bool bounded = false) {
   return Shadecheck(scratch,
                     std::string("run") + kOneCase + " --report-dir " +
                         Quote((scratch.root() / "r").string()) + " --baseline " +
@@ -54,10 +53,10 @@ Outcome RunWithBaseline(const TempFolder& scratch, const fs::path& baseline,
 // A finished run of one case in `scratch`/`name`, whose journal a test then alters.
 fs::path FinishedRun(const TempFolder& scratch, const std::string& name) {
   const fs::path report = scratch.root() / name;
-  EXPECT_EQ(Shadecheck(scratch, std::string("run") + kOneCase + " --report-dir " +
-                                    Quote(report.string()))
-                .exit_code,
-            0);
+  EXPECT_EQ(
+      Shadecheck(scratch, std::string("run") + kOneCase + " --report-dir " + Quote(report.string()))
+          .exit_code,
+      0);
   return report;
 }
 
@@ -81,8 +80,8 @@ void WriteJournal(const fs::path& report, const std::string& line) {
 std::string FailedCaseLineWithImages(const fs::path& report, const nlohmann::json& images) {
   const std::string journal = Slurp(report / "journal.jsonl");
   const std::size_t second = journal.find('\n') + 1;
-  nlohmann::json line = nlohmann::json::parse(journal.substr(second, journal.find('\n', second) -
-                                                                          second));
+  nlohmann::json line =
+      nlohmann::json::parse(journal.substr(second, journal.find('\n', second) - second));
   line["images"] = images;
   line["status"] = "fail";
   return line.dump();
@@ -118,7 +117,8 @@ TEST(UntrustedFiles, ABaselineOverTheSizeLimitIsRefusedUnread) {
   ASSERT_EQ(::truncate(huge.c_str(), kOverTheReportLimit), 0);
   const Outcome o = RunWithBaseline(scratch, huge);
   EXPECT_EQ(o.exit_code, 2) << o.err;
-  EXPECT_EQ(o.err, huge.string() + ": the report is 314572800 bytes, over the limit of 268435456\n");
+  EXPECT_EQ(o.err,
+            huge.string() + ": the report is 314572800 bytes, over the limit of 268435456\n");
 }
 
 TEST(UntrustedFiles, AJournalNumberBeyondADoubleIsAnErrorAtItsLineAndColumn) {
@@ -170,11 +170,11 @@ TEST(UntrustedFiles, AJournalsImagePathOutsideTheReportFolderIsNotEmbedded) {
 // Two shards of one run of two cases, in s0 and s1.
 void TwoShards(const TempFolder& scratch) {
   for (const std::string index : {"0", "1"}) {
-    ASSERT_EQ(Shadecheck(scratch, "run --filter 'directional/b*' --shard " + index +
-                                      "/2 --report-dir " +
-                                      Quote((scratch.root() / ("s" + index)).string()))
-                  .exit_code,
-              0);
+    ASSERT_EQ(
+        Shadecheck(scratch, "run --filter 'directional/b*' --shard " + index + "/2 --report-dir " +
+                                Quote((scratch.root() / ("s" + index)).string()))
+            .exit_code,
+        0);
   }
 }
 

@@ -140,7 +140,8 @@ TEST(GoldenImage, ALinkToADeviceIsRefusedUnread) {
   ASSERT_FALSE(read);
   EXPECT_EQ(read.error().message, path.string() +
                                       ": the golden image is a symbolic link leading outside its "
-                                      "folder " + scratch.root().string() + " (to /dev/zero)");
+                                      "folder " +
+                                      scratch.root().string() + " (to /dev/zero)");
 }
 
 // A disk that is full when the image is recorded again: the previous image stays, and the error

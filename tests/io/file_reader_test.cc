@@ -82,7 +82,8 @@ TEST(CheckFile, RefusesWhatReadFileWouldWithItsMessage) {
   fs::create_directories(folder);
   const auto checked = CheckFile(folder, kSmall);
   ASSERT_FALSE(checked);
-  EXPECT_EQ(checked.error().message, folder.string() + ": the file is a folder, not a regular file");
+  EXPECT_EQ(checked.error().message,
+            folder.string() + ": the file is a folder, not a regular file");
   EXPECT_TRUE(CheckFile(scratch.Write("b.txt", "x"), kSmall));
 }
 

@@ -68,7 +68,8 @@ TEST(JournalTest, ANumberBeyondADoubleNamesItsLineAndColumn) {
   const TempFolder scratch;
   const Report report = SampleReport();
   ASSERT_TRUE(JournalWriter::Create(scratch.root(), {report.environment, {}}));
-  std::ofstream(scratch.root() / kJournalFile, std::ios::app) << "{\"id\": \"a\", \"points\": 1e999}\n";
+  std::ofstream(scratch.root() / kJournalFile, std::ios::app)
+      << "{\"id\": \"a\", \"points\": 1e999}\n";
   const auto read = ReadJournal(scratch.root());
   ASSERT_FALSE(read);
   EXPECT_EQ(read.error().message, (scratch.root() / kJournalFile).string() +
