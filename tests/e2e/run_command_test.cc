@@ -396,7 +396,8 @@ TEST(RunCommand, MissingBaselineIsBadInput) {
   const Outcome o =
       Shadecheck(scratch, "run --baseline " + Quote((scratch.root() / "no.json").string()));
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_EQ(o.err, (scratch.root() / "no.json").string() + ": cannot open file\n");
+  EXPECT_EQ(o.err, (scratch.root() / "no.json").string() +
+                       ": cannot read the report: No such file or directory\n");
 }
 
 // A case folder holding the project's cases of `shader` and `expectations` as expectations.toml.
@@ -504,7 +505,7 @@ TEST(RunCommand, ShaderFolderWithAFifoIsErrorNotAHang) {
   EXPECT_EQ(outcome.exit_code, 1);
   EXPECT_THAT(outcome.out,
               HasSubstr("ERROR directional/backlit\n      " + (mine / "directional.frag").string() +
-                        ": error: the shader file is a FIFO (named pipe)\n"));
+                        ": error: the shader file is a FIFO (named pipe), not a regular file\n"));
 }
 
 TEST(RunCommand, ShaderLinkLeadingOutOfTheShaderFolderIsError) {
