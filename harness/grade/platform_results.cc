@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <utility>
 #include <vector>
@@ -13,8 +11,9 @@
 
 #include "harness/cases/toml_fields.h"  // Choice, FormatNumber
 #include "harness/grade/grade_report.h"
-#include "harness/report/atomic_file.h"
+#include "harness/io/atomic_file.h"
 #include "harness/report/base64.h"
+#include "harness/report/report_images.h"  // ReadReportImage
 
 namespace shadecheck {
 namespace {
@@ -155,11 +154,6 @@ Json GradescopeJson(const Report& report, const PlatformOptions& options) {
           {"tests", std::move(tests)}};
 }
 
-std::string ReadImage(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return in ? std::string(std::istreambuf_iterator<char>(in), {}) : std::string();
-}
-
 Json PrairieLearnJson(const Report& report, const PlatformOptions& options) {
   const Score score = ScoreOfReport(report);
   if (!report.cases.empty() && Ungradable(report)) {
@@ -204,9 +198,10 @@ Json PrairieLearnJson(const Report& report, const PlatformOptions& options) {
     for (const auto& [label, name] : {std::pair{"actual", &images.actual},
                                       std::pair{"heat map", &images.heatmap}}) {
       if (name->empty()) continue;
-      const std::string png = ReadImage(options.report_dir / *name);
-      if (png.empty()) continue;
-      const std::string url = "data:image/png;base64," + Base64(png);
+      // An image that cannot be read is left out: the file must be written whatever happens.
+      const auto png = ReadReportImage(options.report_dir, *name);
+      if (!png || png->empty()) continue;
+      const std::string url = "data:image/png;base64," + Base64(*png);
       if (size + url.size() + kImageEntryBytes > kPrairieLearnMaxBytes) {
         ++left_out;
         continue;

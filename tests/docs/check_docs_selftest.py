@@ -7,6 +7,7 @@ this repository's parsers, as the docs' are.
 Exit 0 on success, 1 on failure."""
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -133,11 +134,11 @@ docs/guide.md:19: code span: 'shadecheck grade --bogus' is not an option of 'sha
 docs/guide.md:19: code span: 'shadecheck run --strict' is not an option of 'shadecheck run --help'
 docs/guide.md:26: option table: 'shadecheck grade --no-feedback' is not an option of 'shadecheck grade --help'
 docs/guide.md:28: shell block: 'shadecheck run --all' is not an option of 'shadecheck run --help'
-docs/guide.md:32: TOML key 'colour' of the top level: no parser of it takes that key (ambient, attributes, camera, corrections, depth, description, expect, fail, fog, formulas, fragment, golden, image, initializers, light, material, model, object, points, quad, raster, reference, shader, skip, sweep, uniforms, vertex)
-docs/guide.md:34: TOML key 'fovy' of [camera]: no parser of it takes that key (eye, far, fov_y, half_height, near, projection, target, up)
-docs/guide.md:35: TOML key 'speculr' of [model]: no parser of it takes that key (alpha, ambient, attenuation, color, cone, diffuse, fog, interpolation, light, lighting, model_view, mvp, normal, projection, rotate, saturate, scale, specular, translate)
-docs/guide.md:41: TOML key 'azimut' of [light]: no parser of it takes that key (attenuation, azimuth, color, cone_direction, cutoff, direction, elevation, exponent, kind, position, space)
-docs/guide.md:45: TOML key 'pixel' of [expect]: no parser of it takes that key (pixels, reason, status)
+docs/guide.md:32: TOML key 'colour' of the top level: no parser of it takes that key (...)
+docs/guide.md:34: TOML key 'fovy' of [camera]: no parser of it takes that key (...)
+docs/guide.md:35: TOML key 'speculr' of [model]: no parser of it takes that key (...)
+docs/guide.md:41: TOML key 'azimut' of [light]: no parser of it takes that key (...)
+docs/guide.md:45: TOML key 'pixel' of [expect]: no parser of it takes that key (...)
 '''
 
 
@@ -166,11 +167,16 @@ def mended(text):
     return text
 
 
+# The keys a TOML-key problem lists come from the parsers' sources and grow with them: compared
+# as "(...)".
+KEY_LIST = re.compile(r"(no parser of it takes that key) \([^)]*\)$", re.M)
+
+
 def check(root, binary):
     run = subprocess.run([sys.executable, CHECKER, binary, "--root", root],
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          universal_newlines=True, check=False)
-    return run.returncode, run.stdout
+    return run.returncode, KEY_LIST.sub(r"\1 (...)", run.stdout)
 
 
 def main():
