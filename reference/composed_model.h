@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <string_view>
 
 #include "core/result.h"
 #include "core/value.h"
@@ -10,6 +11,11 @@
 #include "reference/uniform_reader.h"
 
 namespace shadecheck::reference {
+
+/// The options of the lecture defects' corrections, which ApplyModelOptions takes and a binding's
+/// [corrections] may name.
+inline constexpr std::string_view kCorrectionOptions[] = {
+    "renormalize_normal", "gate_specular", "fog_space", "normal_transform", "light_vector_from"};
 
 /// Applies the model options (ModelOptions) `in` holds to `composition`'s parts: the lecture
 /// defects' corrections (renormalize_normal, gate_specular, fog_space, normal_transform,

@@ -10,6 +10,7 @@
 #include "harness/cases/model_table.h"
 #include "harness/cases/toml_fields.h"
 #include "harness/scene/quantities.h"
+#include "reference/composed_model.h"
 #include "reference/composition.h"
 
 namespace shadecheck {
@@ -125,6 +126,10 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
   auto corrections = OptionalTable(path, *root, "corrections");
   if (!corrections) return std::unexpected(corrections.error());
   if (*corrections != nullptr) {
+    // An unknown option would double the formulas grade tries, each failing on it.
+    SHADECHECK_RETURN_IF_ERROR(
+        CheckKeys(path, **corrections, reference::kCorrectionOptions,
+                  "[corrections] (known: " + JoinNames(reference::kCorrectionOptions) + ")"));
     for (const toml::key* key : KeysInFileOrder(**corrections)) {
       const toml::node& node = *(*corrections)->get(key->str());
       const SourcePos pos = PosIn(path, node.source());

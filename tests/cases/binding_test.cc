@@ -147,6 +147,13 @@ TEST_F(BindingTest, CorrectionThatIsNoStringIsAnErrorAtIt) {
             "formula (a string, or an array of them), not a boolean");
 }
 
+TEST_F(BindingTest, UnknownCorrectionIsAnErrorNamingTheKnownOnes) {
+  EXPECT_EQ(ErrorOf(std::string(kValid) +
+                    "[corrections]\ngate_specular = \"true\"\nfix_all = \"true\"\n"),
+            ":12:1: unknown key 'fix_all' in [corrections] (known: renormalize_normal, "
+            "gate_specular, fog_space, normal_transform, light_vector_from)");
+}
+
 TEST_F(BindingTest, RecordsWhereEachUniformIsBound) {
   auto binding = LoadBinding(Write(kValid));
   ASSERT_TRUE(binding) << binding.error().message;
