@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <string_view>
 
 #include "harness/cases/toml_fields.h"
@@ -50,6 +51,7 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
     return Fail(path + ": no [points] table");
   }
   Rubric rubric;
+  double total = 0.0;
   for (const toml::key* key : KeysInFileOrder(*points)) {
     const toml::node& node = *points->get(key->str());
     const SourcePos where = PosIn(path, key->source());
@@ -62,6 +64,12 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
     if (!(*value > 0.0)) {
       return Fail(At(PosIn(path, node.source()),
                      "points of '" + std::string(key->str()) + "' must be positive"));
+    }
+    total += *value;
+    if (!std::isfinite(*value) || !(total <= kMaxTotalPoints)) {
+      return Fail(At(PosIn(path, node.source()),
+                     "points of '" + std::string(key->str()) + "' make the rubric's total more " +
+                         "than the " + FormatNumber(kMaxTotalPoints) + " a rubric may give"));
     }
     RubricEntry entry{std::string(key->str()), *value, where};
     bool matched = false;

@@ -16,6 +16,10 @@
 
 namespace shadecheck {
 
+/// The most points a rubric may give in all: scores are rounded to 6 decimals (kScoreDecimals),
+/// which a double keeps exactly below 2^53 / 10^6 (about 9e9) points.
+inline constexpr double kMaxTotalPoints = 1e9;
+
 /// One `"glob" = points` line of the rubric.
 struct RubricEntry {
   std::string glob;  // fnmatch(3) pattern over case ids; `*` also matches `/`
