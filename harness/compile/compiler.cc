@@ -21,6 +21,9 @@ namespace {
 
 // The GLSL version glslang assumes for a source without #version (the lecture's all have one).
 constexpr int kDefaultGlslVersion = 330;
+// The prefix GLSL reserves for built-in names.
+constexpr std::string_view kBuiltInPrefix = "gl_";
+
 // Version number glslang takes for client OpenGL input semantics (GL_ARB_gl_spirv).
 constexpr int kOpenGlClientInputVersion = 100;
 
@@ -219,8 +222,8 @@ class InitializerScanner {
   std::map<std::uint32_t, std::uint32_t> initialized_;  // variable -> constant
 };
 
-Result<std::vector<std::uint32_t>> EmitSpirv(const glslang::TProgram& program,
-                                             EShLanguage stage, const std::string& path) {
+Result<std::vector<std::uint32_t>> EmitSpirv(const glslang::TProgram& program, EShLanguage stage,
+                                             const std::string& path) {
   std::vector<std::uint32_t> spirv;
   spv::SpvBuildLogger logger;
   glslang::SpvOptions options;
@@ -270,9 +273,9 @@ ShaderInterface Reflect(const glslang::TProgram& program,
     } else if (u.getType() != nullptr && u.getType()->getQualifier().hasLocation()) {
       info.location = static_cast<int>(u.getType()->getQualifier().layoutLocation);
     }
-    if (const auto it = initializers.find(u.name); it != initializers.end() && info.type &&
-                                                   static_cast<int>(it->second.size()) ==
-                                                       ComponentCount(*info.type)) {
+    if (const auto it = initializers.find(u.name);
+        it != initializers.end() && info.type &&
+        static_cast<int>(it->second.size()) == ComponentCount(*info.type)) {
       Value value{*info.type, {}};
       std::copy(it->second.begin(), it->second.end(), value.v.begin());
       info.initializer = value;
@@ -281,6 +284,11 @@ ShaderInterface Reflect(const glslang::TProgram& program,
   }
   for (int i = 0; i < program.getNumPipeInputs(); ++i) {
     const glslang::TObjectReflection& in = program.getPipeInput(i);
+    // A built-in input (gl_VertexID, gl_InstanceID) is GL's to feed, not an attribute.
+    if (in.name.starts_with(kBuiltInPrefix) ||
+        (in.getType() != nullptr && in.getType()->getQualifier().builtIn != glslang::EbvNone)) {
+      continue;
+    }
     InputInfo info;
     info.name = in.name;
     info.type = TypeFromGl(in.glDefineType);

@@ -76,6 +76,26 @@ TEST(Compiler, ReflectsVertexInputsWithDistinctLocations) {
   EXPECT_EQ(i.FindInput("VertexNormal")->type, ValueType::kVec3);
 }
 
+TEST(Compiler, BuiltInInputsAreNotReflectedAsVertexInputs) {
+  const StageSource vs{"id.vert", R"(#version 330 core
+in vec4 VertexPosition;
+out vec4 Color;
+void main() {
+  Color = vec4(float(gl_VertexID), float(gl_InstanceID), 0.0, 1.0);
+  gl_Position = VertexPosition;
+}
+)"};
+  const StageSource fs{"id.frag", R"(#version 330 core
+in vec4 Color;
+out vec4 FragColor;
+void main() { FragColor = Color; }
+)"};
+  auto program = TheCompiler().Compile(vs, fs);
+  ASSERT_TRUE(program) << program.error().message;
+  ASSERT_EQ(program->interface.inputs.size(), 1u);
+  EXPECT_EQ(program->interface.inputs[0].name, "VertexPosition");
+}
+
 TEST(Compiler, ReflectsStd140BlockOffsets) {
   const StageSource vs{"b.vert", R"(#version 420 core
 layout (location = 0) in vec4 position;
@@ -170,16 +190,18 @@ TEST(Compiler, SpirvProgramRefusesNothing) {
 }
 
 TEST(Compiler, SyntaxErrorNamesFileAndLine) {
-  const StageSource fs{"shaders/broken.frag", "#version 330 core\nout vec4 FragColor;\n"
-                                              "void main() {\n  FragColor = vec4(1.0)\n}\n"};
+  const StageSource fs{"shaders/broken.frag",
+                       "#version 330 core\nout vec4 FragColor;\n"
+                       "void main() {\n  FragColor = vec4(1.0)\n}\n"};
   auto program = TheCompiler().Compile({"ok.vert", kPassThroughVertex}, fs);
   ASSERT_FALSE(program);
   EXPECT_THAT(program.error().message, HasSubstr("shaders/broken.frag:5: error: "));
 }
 
 TEST(Compiler, UndeclaredIdentifierIsReportedWithItsName) {
-  const StageSource fs{"x.frag", "#version 330 core\nout vec4 FragColor;\n"
-                                 "void main() { FragColor = Colour; }\n"};
+  const StageSource fs{"x.frag",
+                       "#version 330 core\nout vec4 FragColor;\n"
+                       "void main() { FragColor = Colour; }\n"};
   auto program = TheCompiler().Compile({"ok.vert", kPassThroughVertex}, fs);
   ASSERT_FALSE(program);
   EXPECT_EQ(program.error().message,
@@ -189,8 +211,9 @@ TEST(Compiler, UndeclaredIdentifierIsReportedWithItsName) {
 }
 
 TEST(Compiler, LinkErrorNamesBothStages) {
-  const StageSource fs{"y.frag", "#version 330 core\nin vec3 Missing;\nout vec4 FragColor;\n"
-                                 "void main() { FragColor = vec4(Missing, 1.0); }\n"};
+  const StageSource fs{"y.frag",
+                       "#version 330 core\nin vec3 Missing;\nout vec4 FragColor;\n"
+                       "void main() { FragColor = vec4(Missing, 1.0); }\n"};
   const StageSource vs{"y.vert", "#version 330 core\nvoid helper() {}\n"};
   auto program = TheCompiler().Compile(vs, fs);
   ASSERT_FALSE(program);
