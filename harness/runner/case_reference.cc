@@ -12,11 +12,19 @@
 namespace shadecheck {
 namespace {
 
-// A model's complaint about an option, located at that option in the case file.
+// A model's complaint about an option, located at that option in the case file; about a uniform
+// of the wrong type, at the binding's [uniforms] line that gives it its quantity and type.
 std::string LocateModelError(const CaseSpec& spec, const ShaderBinding& binding,
                              const std::string& message) {
   for (const auto& [name, where] : spec.reference_option_pos) {
     if (message.find("option '" + name + "'") != std::string::npos) return At(where, message);
+  }
+  for (const auto& [name, where] : binding.uniform_pos) {
+    if (message.find("needs uniform '" + name + "'") == std::string::npos) continue;
+    const std::string& quantity = binding.uniforms.at(name);
+    const QuantityInfo* info = FindQuantity(quantity);
+    return At(where, message + ", which [uniforms] binds to '" + quantity + "'" +
+                         (info == nullptr ? "" : " (" + std::string(TypeName(info->type)) + ")"));
   }
   return binding.path + ": " + message;
 }
