@@ -3,7 +3,9 @@
 #include <png.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstddef>
 #include <set>
 #include <utility>
@@ -124,6 +126,24 @@ Result<void> WriteHeatmap(const fs::path& file, int width, int height,
 
 std::string StemName(std::string_view submission, std::string_view id) {
   return submission.empty() ? std::string(id) : std::string(submission) + "/" + std::string(id);
+}
+
+std::string CaseStemName(std::string_view submission, std::string_view id) {
+  if (submission.empty()) return ImageStem(id);
+  std::string stem;
+  for (const char c : submission) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (std::isalnum(byte) != 0 || c == '.') {
+      stem += c;
+    } else if (c == '/') {
+      stem += '_';
+    } else {
+      char escape[4];
+      std::snprintf(escape, sizeof escape, "-%02x", byte);
+      stem += escape;
+    }
+  }
+  return stem + "--" + ImageStem(id);
 }
 
 std::vector<std::string> UniqueStems(const std::vector<std::string>& names) {

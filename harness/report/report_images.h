@@ -18,6 +18,12 @@ namespace shadecheck {
 /// The name a case's image stem is made from: `id`, or `submission/id` for a submission's case.
 std::string StemName(std::string_view submission, std::string_view id);
 
+/// The name a case's image stem is made from, unique to the (submission, id) pair: ImageStem(id),
+/// or for a submission's case the submission written injectively (each `/` as `_`, each other
+/// byte outside [A-Za-z0-9.] as `-` and two hex digits), `--`, then ImageStem(id). Submissions
+/// whose names differ (`x_y`, `x/y`) never share a stem, in whatever order they are given.
+std::string CaseStemName(std::string_view submission, std::string_view id);
+
 /// ImageStem of each name, in order, a stem already taken getting "-2", "-3", ...; computed over
 /// a whole run before sharding so that every shard names a case's images alike.
 std::vector<std::string> UniqueStems(const std::vector<std::string>& names);

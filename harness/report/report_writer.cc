@@ -22,7 +22,7 @@ constexpr int kJsonIndent = 2;  // report.json is read by people too
 std::vector<std::string> StemNames(const RunResult& run) {
   std::vector<std::string> names;
   for (const CaseResult& result : run.cases)
-    names.push_back(StemName(result.submission, result.id));
+    names.push_back(CaseStemName(result.submission, result.id));
   return names;
 }
 

@@ -75,7 +75,8 @@ std::optional<ShardInfo> SessionPlan::shard_info() const {
 SessionPlan PlanSession(std::vector<CaseKey> items, std::optional<Shard> shard) {
   SessionPlan plan;
   std::vector<std::string> stem_names;
-  for (const CaseKey& item : items) stem_names.push_back(StemName(item.submission, item.case_id));
+  for (const CaseKey& item : items)
+    stem_names.push_back(CaseStemName(item.submission, item.case_id));
   plan.stems = UniqueStems(stem_names);
   plan.items = std::move(items);
   plan.shard = shard;

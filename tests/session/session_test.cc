@@ -58,6 +58,16 @@ TEST(PlanSessionTest, StemsAreUnique) {
   EXPECT_NE(plan.stems[0], plan.stems[1]);
 }
 
+// Submissions `x_y` and `x/y` once both stemmed "x_y_a": the first given kept it, so given in
+// another order (a resumed run) each named the other's images.
+TEST(PlanSessionTest, StemsOfSubmissionsDifferAndDoNotDependOnTheirOrder) {
+  const SessionPlan plan = PlanSession({{"x_y", "a"}, {"x/y", "a"}}, std::nullopt);
+  const SessionPlan reordered = PlanSession({{"x/y", "a"}, {"x_y", "a"}}, std::nullopt);
+  EXPECT_NE(plan.stems[0], plan.stems[1]);
+  EXPECT_EQ(plan.stems[0], reordered.stems[1]);
+  EXPECT_EQ(plan.stems[1], reordered.stems[0]);
+}
+
 class ResumeSessionTest : public ::testing::Test {
  protected:
   void WriteJournal(const std::vector<ReportCase>& cases) {
