@@ -14,10 +14,38 @@
 namespace shadecheck {
 namespace {
 
-constexpr std::size_t kRunTagWidth = 5;    // "PASS ", "FAIL ", "XFAIL"; longer tags stay whole
-constexpr std::size_t kGradeTagWidth = 7;  // "PASS   ", "TIMEOUT", "MISSING"
-constexpr std::size_t kBarWidth = 30;      // characters of the progress bar
+constexpr std::size_t kRunTagWidth = 5;         // "PASS ", "FAIL ", "XFAIL"; longer tags stay whole
+constexpr std::size_t kGradeTagWidth = 7;       // "PASS   ", "TIMEOUT", "MISSING"
+constexpr std::size_t kBarWidth = 30;           // characters of the progress bar
 constexpr const char* kEraseLine = "\r\x1b[K";  // to the line's start, then clear it
+
+constexpr unsigned char kFirstPrintable = 0x20;  // below: C0 control characters
+constexpr unsigned char kDelete = 0x7f;
+
+// `text` as Printable gives it, but each line end kept and the next line indented by `indent`.
+std::string PrintableLines(std::string_view text, std::string_view indent) {
+  std::string out;
+  for (std::size_t at = 0; at <= text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    if (at > 0) out += "\n" + std::string(indent);
+    out += Printable(text.substr(at, end - at));
+    at = end + 1;
+  }
+  return out;
+}
+
+// The message of `result` with its submission's name, wherever it is quoted (`alice: no such
+// submission folder`, `alice/spot.frag:3: ...`), made Printable: a name's line end is no line's.
+std::string MessageOf(const CaseResult& result) {
+  std::string message = result.message;
+  const std::string printable = Printable(result.submission);
+  if (printable == result.submission) return message;
+  for (std::size_t at = 0; (at = message.find(result.submission, at)) != std::string::npos;
+       at += printable.size()) {
+    message.replace(at, result.submission.size(), printable);
+  }
+  return message;
+}
 
 // The status in capitals, padded to `width`.
 std::string Tag(CaseStatus status, std::size_t width) {
@@ -60,8 +88,8 @@ std::string WorstViolation(const CompareResult& c) {
 std::string CaseHead(const CaseResult& result, CaseLineStyle style) {
   const bool run = style == CaseLineStyle::kRun;
   std::string line = Tag(result.status, run ? kRunTagWidth : kGradeTagWidth) + " ";
-  if (!run) line += result.submission + "  ";
-  line += result.id;
+  if (!run) line += Printable(result.submission) + "  ";
+  line += Printable(result.id);
   if (result.comparison) {
     const CompareResult& c = *result.comparison;
     if (c.over_tolerance > 0) line += WorstViolation(c);
@@ -79,13 +107,36 @@ std::string CaseHead(const CaseResult& result, CaseLineStyle style) {
 
 }  // namespace
 
+std::string Printable(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= kFirstPrintable && byte != kDelete) {
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\x%02x", byte);
+      out += escape;
+    }
+  }
+  return out;
+}
+
 std::string CaseLine(const CaseResult& result, CaseLineStyle style) {
   const bool run = style == CaseLineStyle::kRun;
   std::string line = CaseHead(result, style);
   const bool show_message =
       run || result.status != CaseStatus::kPass || result.matched == kFixedFormula;
   if (!result.message.empty() && show_message) {
-    line += (run ? "\n      " : "\n        ") + result.message;
+    // Every line of the message indented: none can start where a score or a case line does.
+    const std::string_view indent = run ? "      " : "        ";
+    line += "\n" + std::string(indent) + PrintableLines(MessageOf(result), indent);
   }
   return line;
 }
@@ -108,7 +159,10 @@ std::string RecapLines(const std::vector<ReportCase>& cases, CaseLineStyle style
     if (!Unexpected(result.status)) continue;
     lines += "  " + CaseHead(result, style);
     // The message's first line after the metrics: one line per case.
-    if (!result.message.empty()) lines += "  " + result.message.substr(0, result.message.find('\n'));
+    if (!result.message.empty()) {
+      const std::string message = MessageOf(result);
+      lines += "  " + Printable(std::string_view(message).substr(0, message.find('\n')));
+    }
     lines += "\n";
   }
   if (lines.empty()) return lines;

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "harness/report/report_json.h"  // StatusCounts
@@ -21,6 +22,10 @@ inline constexpr int kExitFail = 1;
 inline constexpr int kExitBadInput = 2;
 /// Exit code when SIGINT or SIGTERM stopped a run (128 + SIGINT, as a shell reports it).
 inline constexpr int kExitInterrupted = 130;
+
+/// `text` with each control character (C0 and DEL) written as a C escape (`\n`, `\t`, `\x1b`):
+/// a name from the file system, printed, stays on its line and cannot pass for another line.
+std::string Printable(std::string_view text);
 
 /// How a case line reads: `run`'s (the id, every message, the ambiguous and undefined pixel
 /// counts) or `grade`'s (the submission and the id, the message of a case that did not pass or

@@ -106,6 +106,34 @@ TEST(CaseLineTest, GradeLinesNameTheSubmissionAndHideAPassingCasesMessage) {
             "PASS    alice  spot/cone\n        grade's timeout");
 }
 
+TEST(PrintableTest, ControlCharactersAreWrittenAsEscapes) {
+  EXPECT_EQ(Printable("bob\nscore alice: 10 / 10"), "bob\\nscore alice: 10 / 10");
+  EXPECT_EQ(Printable("a\rb\tc\x1b[2Jd\x7f"), "a\\rb\\tc\\x1b[2Jd\\x7f");
+  EXPECT_EQ(Printable("directional/backlit ä"), "directional/backlit ä");
+}
+
+// A folder named to forge a line prints as one line: its line end escaped.
+TEST(CaseLineTest, SubmissionWithALineEndPrintsOnItsLine) {
+  CaseResult result = SampleCase("spot/cone", CaseStatus::kFail).result;
+  result.submission = "bob\nscore alice: 10 / 10";
+  result.comparison.reset();
+  result.message = "bob\nscore alice: 10 / 10: no such submission folder";
+  EXPECT_EQ(CaseLine(result, CaseLineStyle::kGrade),
+            "FAIL    bob\\nscore alice: 10 / 10  spot/cone\n"
+            "        bob\\nscore alice: 10 / 10: no such submission folder");
+}
+
+// A message's own lines (glslang's log) stay lines, each indented under the case's.
+TEST(CaseLineTest, EveryLineOfAMessageIsIndented) {
+  CaseResult result = SampleCase("spot/cone", CaseStatus::kError).result;
+  result.submission = "alice";
+  result.message = "alice/spot.frag:3: error: one\nalice/spot.frag:4: error: two\r";
+  EXPECT_EQ(CaseLine(result, CaseLineStyle::kGrade),
+            "ERROR   alice  spot/cone\n"
+            "        alice/spot.frag:3: error: one\n"
+            "        alice/spot.frag:4: error: two\\r");
+}
+
 TEST(UnexpectedTest, TheStatusesThatMakeASessionFail) {
   for (CaseStatus status : {CaseStatus::kPass, CaseStatus::kXfail, CaseStatus::kSkip}) {
     EXPECT_FALSE(Unexpected(status)) << StatusName(status);
