@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -11,9 +12,13 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <list>
 #include <map>
 #include <optional>
@@ -34,6 +39,11 @@ constexpr double kStartupSeconds = 30.0;
 constexpr std::size_t kStderrTail = 2048;
 constexpr std::size_t kReadChunk = 1 << 16;
 constexpr int kExecFailed = 127;  // the worker's exit code when the binary cannot be started
+/// The shortest wait before a deadline is checked again, when a worker stopped or waiting for a
+/// CPU has not used its case's time: long enough for a starved worker to be seen running.
+constexpr double kRecheckSeconds = 1.0;
+/// cgroup v2's file of the CPU quota and period ("max 100000": none).
+constexpr const char* kCgroupCpuMax = "/sys/fs/cgroup/cpu.max";
 
 std::string Seconds(double s) { return FormatNumber(s, 3) + " s"; }
 
@@ -77,6 +87,37 @@ std::string LastLine(const std::string& text) {
                      end - (begin == std::string::npos ? 0 : begin + 1) + 1);
 }
 
+// What /proc/PID/stat says of a process: its state and the CPU time of all its threads.
+struct ProcessTimes {
+  char state = '?';          // 'R' running, 'S' sleeping, 'T' stopped, ...
+  double cpu_seconds = 0.0;  // user + system
+};
+
+std::optional<ProcessTimes> ReadProcessTimes(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(in, line)) return std::nullopt;
+  const std::size_t name_end = line.rfind(')');  // the command name may hold spaces and ')'
+  if (name_end == std::string::npos) return std::nullopt;
+  std::istringstream fields(line.substr(name_end + 1));
+  ProcessTimes times;
+  std::string skipped;
+  fields >> times.state;
+  for (int field = 4; field <= 13; ++field) fields >> skipped;  // ppid ... cmajflt
+  unsigned long long user = 0;
+  unsigned long long system = 0;
+  if (!(fields >> user >> system)) return std::nullopt;
+  times.cpu_seconds =
+      static_cast<double>(user + system) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+  return times;
+}
+
+// The CPU time `pid` has used so far; 0 when it cannot be read.
+double CpuSecondsOf(pid_t pid) {
+  const std::optional<ProcessTimes> times = pid > 0 ? ReadProcessTimes(pid) : std::nullopt;
+  return times ? times->cpu_seconds : 0.0;
+}
+
 // One running worker process.
 struct Worker {
   std::size_t plan = 0;
@@ -89,8 +130,15 @@ struct Worker {
   std::string stderr_tail;
   bool started = false;  // said hello
   bool messages_closed = false;
-  bool timed_out = false;  // killed by the grader
+  bool timed_out = false;   // killed by the grader
+  bool ran_on_cpu = false;  // timed out having run its time on a CPU (else having waited it)
   std::optional<std::string> protocol_error;
+  // The time it has for its start-up or its case in flight, measured on its CPU time: the wall
+  // clock's deadline is when that time would be up, checked then and moved while it is not.
+  double budget = 0.0;        // seconds
+  double cpu_at_start = 0.0;  // its CPU time when the start-up or the case began
+  double cpu_at_check = 0.0;  // and at the last check of the deadline
+  bool stopped_at_check = false;
   Clock::time_point deadline;
   Clock::time_point spawned;  // when it was started, for GradeRun::worker_startup
 };
@@ -164,7 +212,8 @@ class Scheduler {
     Worker& worker = workers_.emplace_back();
     worker.plan = plan;
     worker.pending = std::move(pending);
-    worker.deadline = After(kStartupSeconds + config_.timeout_seconds);
+    worker.budget = kStartupSeconds + config_.timeout_seconds;
+    worker.deadline = After(worker.budget);
     worker.spawned = Clock::now();
     const SubmissionPlan& submission = run_.submissions[plan];
     std::vector<std::string> ids;
@@ -268,7 +317,7 @@ class Scheduler {
         worker.started = true;
         run_.worker_startup += Clock::now() - worker.spawned;
         ++run_.workers_started;
-        worker.deadline = After(config_.timeout_seconds);
+        StartCase(worker);
         continue;
       }
       auto result = ParseResult(m);
@@ -286,8 +335,37 @@ class Scheduler {
       result->submission = plan.submission;
       plan.results[index] = std::move(*result);
       Emit(worker.plan, index);
-      worker.deadline = After(config_.timeout_seconds);
+      StartCase(worker);
     }
+  }
+
+  // The worker's next case begins now, with the timeout as its time.
+  void StartCase(Worker& worker) const {
+    worker.budget = config_.timeout_seconds;
+    worker.cpu_at_start = worker.cpu_at_check = CpuSecondsOf(worker.pid);
+    worker.stopped_at_check = false;
+    worker.deadline = After(worker.budget);
+  }
+
+  // At its deadline: whether `worker` is out of time, having run its budget on a CPU or, neither
+  // running nor stopped since the last check, having waited it (blocked). A worker stopped
+  // (SIGSTOP) or kept from a CPU by the machine's load gets its deadline moved instead.
+  static bool OutOfTime(Worker& worker) {
+    const std::optional<ProcessTimes> times = ReadProcessTimes(worker.pid);
+    if (!times) return true;  // it cannot be asked: the wall clock decides
+    const double used = times->cpu_seconds - worker.cpu_at_start;
+    if (used >= worker.budget) {
+      worker.ran_on_cpu = true;
+      return true;
+    }
+    const bool stopped = times->state == 'T' || times->state == 't';
+    if (!stopped && !worker.stopped_at_check && times->cpu_seconds <= worker.cpu_at_check) {
+      return true;
+    }
+    worker.cpu_at_check = times->cpu_seconds;
+    worker.stopped_at_check = stopped;
+    worker.deadline = After(std::max(worker.budget - used, kRecheckSeconds));
+    return false;
   }
 
   void Wait() {
@@ -325,7 +403,7 @@ class Scheduler {
       }
       const bool finished = worker.pid < 0 || worker.messages_closed || worker.protocol_error;
       if (!finished && Clock::now() >= worker.deadline) {
-        worker.timed_out = true;
+        worker.timed_out = OutOfTime(worker);
       }
       if (finished || worker.timed_out) {
         End(worker);
@@ -394,7 +472,8 @@ class Scheduler {
     if (worker.timed_out) {
       verdict = CaseStatus::kTimeout;
       message = worker.started ? "did not finish within " + Seconds(config_.timeout_seconds) +
-                                     " (wall clock); the worker was killed"
+                                     (worker.ran_on_cpu ? " of CPU time" : " (wall clock)") +
+                                     "; the worker was killed"
                                : "the worker did not start within " +
                                      Seconds(kStartupSeconds + config_.timeout_seconds);
     } else if (worker.protocol_error) {
@@ -468,6 +547,25 @@ class Scheduler {
 };
 
 }  // namespace
+
+int MachineCpus() {
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  int cpus = ::sched_getaffinity(0, sizeof allowed, &allowed) == 0
+                 ? CPU_COUNT(&allowed)
+                 : static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN));
+  std::ifstream quota_file(kCgroupCpuMax);
+  std::string quota;
+  double period = 0.0;
+  if (quota_file >> quota >> period && quota != "max" && period > 0.0) {
+    char* end = nullptr;
+    const double microseconds = std::strtod(quota.c_str(), &end);
+    if (end != quota.c_str() && microseconds > 0.0) {
+      cpus = std::min(cpus, static_cast<int>(std::ceil(microseconds / period)));
+    }
+  }
+  return std::max(1, cpus);
+}
 
 SubmissionPlan PlanSubmission(const Suite& suite, const std::string& submission) {
   SubmissionPlan plan;

@@ -1,5 +1,5 @@
 // `shadecheck grade`'s scheduler: each submission's cases run in a child worker process (the
-// shadecheck binary re-executed as `grade-worker`), under a wall-clock timeout per case and
+// shadecheck binary re-executed as `grade-worker`), under a timeout per case (on its CPU time) and
 // CPU-time and address-space limits; a case whose worker hangs or dies ends as kTimeout or
 // kCrash and the submission's remaining cases go on in a fresh worker.
 #pragma once
@@ -18,7 +18,8 @@
 
 namespace shadecheck {
 
-/// Wall-clock time one case may take in its worker, by default (`grade --timeout`).
+/// Seconds one case may run in its worker, by default (`grade --timeout`): on a CPU, or waiting
+/// with no CPU time used; time stopped or kept from a CPU by the machine's load is not counted.
 inline constexpr double kDefaultCaseTimeoutSeconds = 10.0;
 /// The longest `grade --timeout`: an hour is far beyond any honest case (milliseconds), and
 /// keeps every deadline within the range of the steady clock.
@@ -26,6 +27,10 @@ inline constexpr double kMaxCaseTimeoutSeconds = 3600.0;
 /// Address space a worker may map (RLIMIT_AS): llvmpipe and LLVM map ~0.5 GiB; room for a large
 /// compile, while a runaway allocation fails long before the machine swaps.
 inline constexpr std::uint64_t kDefaultWorkerAddressSpace = std::uint64_t{4} << 30;
+
+/// How many processes this machine runs at once: the CPUs this process may run on
+/// (sched_getaffinity), fewer under a cgroup CPU quota; at least 1. `grade -j` is capped at it.
+int MachineCpus();
 
 /// One submission's cases: every case of the suite, in its order.
 struct SubmissionPlan {
@@ -99,16 +104,17 @@ std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::str
                                        const std::vector<std::string>& case_ids);
 
 /// Runs every plan's to_run cases in workers, config.jobs at a time, calling `callbacks.on_case`
-/// as each result becomes final, kMissing ones included. A case that outlives its
-/// timeout is kTimeout and its worker killed; a worker that dies makes its case kCrash naming the
-/// signal (SIGXCPU: kTimeout). A timeout charges that case alone: the submission's later cases
-/// run in a fresh worker, each under its own limits. After a crash its later cases of the same
-/// shader are kCrash without running (the toolchain crashes on the program, which they share);
-/// its other cases go on in a fresh worker. A worker that ends before its hello has run nothing of
-/// the submission: every case it was given gets its status. A
-/// worker killed by a signal the grader did not send (kOutsideSignals: the OOM killer's SIGKILL,
-/// an operator's) is no fault of the submission: its case in flight and the rest run again in a
-/// fresh worker, once; the case is marked `retried` and its message says so. Never fails:
+/// as each result becomes final, kMissing ones included. A case whose worker has run its timeout
+/// on a CPU (or, using no CPU time at all, waited that long) is kTimeout and its worker killed;
+/// time a worker spends stopped (SIGSTOP) or waiting for a CPU is the machine's, not counted; a
+/// worker that dies makes its case kCrash naming the signal (SIGXCPU: kTimeout). A timeout charges
+/// that case alone: the submission's later cases run in a fresh worker, each under its own limits.
+/// After a crash its later cases of the same shader are kCrash without running (the toolchain
+/// crashes on the program, which they share); its other cases go on in a fresh worker. A worker
+/// that ends before its hello has run nothing of the submission: every case it was given gets its
+/// status. A worker killed by a signal the grader did not send (kOutsideSignals: the OOM killer's
+/// SIGKILL, an operator's) is no fault of the submission: its case in flight and the rest run again
+/// in a fresh worker, once; the case is marked `retried` and its message says so. Never fails:
 /// whatever goes wrong with a worker is that submission's cases' status.
 GradeRun Grade(std::vector<SubmissionPlan> plans, const GradeConfig& config,
                const GradeCallbacks& callbacks);

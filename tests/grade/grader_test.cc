@@ -3,6 +3,7 @@
 #include "harness/grade/grader.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -366,6 +367,48 @@ TEST(Grader, WallClockTimeoutChargesOnlyTheCaseThatRanOutOfTime) {
             "did not finish within 0.5 s (wall clock); the worker was killed");
   EXPECT_EQ(run.workers_started, 2);
   EXPECT_EQ(ReadAll(starts), "x\n");  // the stuck case was not run again
+}
+
+// A worker stopped from outside (SIGSTOP, by an operator or a scheduler) for longer than the
+// timeout is the machine's delay, not the submission's: its case goes on when it is continued.
+TEST(Grader, WorkerStoppedLongerThanTheTimeoutIsNotChargedATimeout) {
+  const TempFolder folder;
+  folder.Write("sub/directional.frag", "");
+  folder.Write("sub/point.frag", "");
+  GradeConfig config;
+  config.timeout_seconds = kStandInTimeoutSeconds;
+  const std::string passes = MessagesFile(folder, "stopped.bin", {"directional/a"});
+  config.worker_binary = WorkerStuckOnOneCase(
+      folder, "(sleep 2; kill -CONT $$) & kill -STOP $$; cat '" + passes + "' >&3");
+  const GradeRun run =
+      Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
+  EXPECT_THAT(StatusesOf(run), ElementsAre(CaseStatus::kPass, CaseStatus::kPass, CaseStatus::kPass,
+                                           CaseStatus::kPass));
+  EXPECT_EQ(run.workers_started, 1);
+}
+
+// A case that runs on a CPU past its timeout is charged it, and says it ran out of CPU time.
+TEST(Grader, CaseRunningOnACpuPastItsTimeoutIsATimeoutOfCpuTime) {
+  const TempFolder folder;
+  folder.Write("sub/directional.frag", "");
+  folder.Write("sub/point.frag", "");
+  GradeConfig config;
+  config.timeout_seconds = kStandInTimeoutSeconds;
+  config.worker_binary = WorkerStuckOnOneCase(folder, "while :; do :; done");
+  const GradeRun run =
+      Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
+  EXPECT_THAT(StatusesOf(run), ElementsAre(CaseStatus::kTimeout, CaseStatus::kPass,
+                                           CaseStatus::kPass, CaseStatus::kPass));
+  EXPECT_EQ(run.submissions[0].results[0].message,
+            "did not finish within 0.5 s of CPU time; the worker was killed");
+}
+
+TEST(Grader, MachineCpusAreAtLeastOneAndNoMoreThanThisProcessMayRunOn) {
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  ASSERT_EQ(::sched_getaffinity(0, sizeof allowed, &allowed), 0);
+  EXPECT_GE(MachineCpus(), 1);
+  EXPECT_LE(MachineCpus(), CPU_COUNT(&allowed));
 }
 
 // The CPU-time limit (SIGXCPU) is a timeout too, and charges its case alone.
