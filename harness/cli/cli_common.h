@@ -6,9 +6,11 @@
 
 #include <csignal>
 #include <cstdlib>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -67,11 +69,27 @@ inline void CatchInterrupts() {
   std::signal(SIGTERM, OnInterrupt);
 }
 
+/// When the working folder is gone (deleted under the process), the error of the first of `paths`
+/// that is relative and so names nothing, in one line; nullopt when there is none or the folder
+/// is there. Absolute paths need no working folder.
+inline std::optional<std::string> RelativePathWithoutWorkingFolder(
+    const std::vector<std::string>& paths) {
+  char folder[2];  // too small on purpose: ERANGE says the folder is there, ENOENT that it is not
+  if (::getcwd(folder, sizeof folder) != nullptr || errno != ENOENT) return std::nullopt;
+  for (const std::string& path : paths) {
+    if (std::filesystem::path(path).is_absolute()) continue;
+    return "error: the working folder was deleted, so the relative path '" + path +
+           "' names nothing: give absolute paths (--report-dir too), or run from a folder that "
+           "exists";
+  }
+  return std::nullopt;
+}
+
 /// The folder holding the shadecheck executable (build/, or PREFIX/bin when installed).
 inline std::filesystem::path ExecutableDir() {
   std::error_code error;
   const std::filesystem::path self = std::filesystem::canonical("/proc/self/exe", error);
-  return error ? std::filesystem::current_path() : self.parent_path();
+  return error ? std::filesystem::current_path(error) : self.parent_path();
 }
 
 /// Where an installed shadecheck keeps the lecture suite, relative to ExecutableDir()
@@ -116,14 +134,20 @@ inline std::vector<std::string> RendererNames() {
 /// The source tree is given relative to the working directory, so messages read
 /// `cases/x.toml:3:1: ...` when run from the project root; an installed suite too, unless it
 /// lies outside the working directory (then /usr/share/shadecheck/cases/x.toml, not ../../usr).
+/// Without a working folder (deleted under the process) it is given absolute.
 inline std::filesystem::path ProjectDir() {
   std::error_code error;
+  // proximate(path, error) would throw without a working folder: it is asked for here.
+  const std::filesystem::path here = std::filesystem::current_path(error);
   if (const std::filesystem::path installed = InstalledDataDir(); !installed.empty()) {
-    const std::filesystem::path relative = std::filesystem::proximate(installed, error);
+    if (error) return installed;
+    const std::filesystem::path relative = std::filesystem::proximate(installed, here, error);
     return error || relative.empty() || *relative.begin() == ".." ? installed : relative;
   }
-  const std::filesystem::path relative = std::filesystem::proximate(SHADECHECK_SOURCE_DIR, error);
-  return error ? std::filesystem::path(SHADECHECK_SOURCE_DIR) : relative;
+  const std::filesystem::path source = SHADECHECK_SOURCE_DIR;
+  if (error) return source;
+  const std::filesystem::path relative = std::filesystem::proximate(source, here, error);
+  return error ? source : relative;
 }
 
 }  // namespace shadecheck

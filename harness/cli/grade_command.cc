@@ -11,11 +11,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -49,8 +49,8 @@ constexpr int kScoreDigits = 6;  // significant digits of a score line, as in th
 std::string ScoreLine(const std::string& submission, const Score& score) {
   StatusCounts counts;
   for (const auto& [status, count] : score.counts) counts.Add(status, count);
-  return "score " + submission + ": " + FormatNumber(score.earned, kScoreDigits) + " / " +
-         FormatNumber(score.possible, kScoreDigits) + "  (" + TotalsLine(counts) + ")";
+  return "score " + Printable(submission) + ": " + FormatNumber(score.earned, kScoreDigits) +
+         " / " + FormatNumber(score.possible, kScoreDigits) + "  (" + TotalsLine(counts) + ")";
 }
 
 // The worker's last words when it dies of a fault right after an allocation failed (errno is
@@ -106,6 +106,22 @@ CLI::Validator TimeoutSeconds() {
       "SECONDS");
 }
 
+// -j's check: a whole number of workers, 1 or more.
+CLI::Validator JobCount() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const long long jobs = std::strtoll(text.c_str(), &end, 10);
+        if (end == text.c_str() || *end != '\0' || errno == ERANGE || jobs < 1 ||
+            jobs > std::numeric_limits<int>::max()) {
+          return "'" + text + "' is not a number of jobs; give 1 or more";
+        }
+        return "";
+      },
+      "N");
+}
+
 }  // namespace
 
 void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_args) {
@@ -116,7 +132,10 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
   AddSelectionOptions(*grade, args.selection);
   grade->add_option("--report-dir", args.report_dir, kReportDirHelp);
   grade->add_flag("--inline-images", args.inline_images, kInlineImagesHelp);
-  grade->add_option("-j,--jobs", args.jobs, "Workers running at once")->check(CLI::PositiveNumber);
+  grade
+      ->add_option("-j,--jobs", args.jobs,
+                   "Workers running at once, at most as many as the machine runs at once")
+      ->check(JobCount());
   grade->add_option("--timeout", args.timeout, "Wall-clock seconds per case (default 10)")
       ->check(TimeoutSeconds());
   grade->add_flag("--no-feedback", args.no_feedback,
@@ -146,6 +165,13 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
 
 int RunGradeCommand(const GradeArgs& args) {
   const SuiteChoice choice = WithSuiteVariable(args.suite);
+  std::vector<std::string> paths = SuitePaths(choice);
+  paths.insert(paths.end(), args.submissions.begin(), args.submissions.end());
+  paths.push_back(args.report_dir.empty() ? kDefaultReportDir : args.report_dir);
+  if (const auto relative = RelativePathWithoutWorkingFolder(paths)) {
+    std::cerr << Printable(*relative) << "\n";
+    return kExitBadInput;
+  }
   auto loaded = LoadSuite(choice, {});
   if (!loaded) {
     std::cerr << loaded.error().message << "\n";
@@ -183,8 +209,9 @@ int RunGradeCommand(const GradeArgs& args) {
   for (const std::string& submission : args.submissions) {
     const auto [first, inserted] = given.try_emplace(SubmissionIdentity(submission), submission);
     if (!inserted) {
-      std::cerr << "error: " << submission << ": submission given twice"
-                << (first->second == submission ? "" : " (as " + first->second + ")") << "\n";
+      std::cerr << "error: " << Printable(submission) << ": submission given twice"
+                << (first->second == submission ? "" : " (as " + Printable(first->second) + ")")
+                << "\n";
       return kExitBadInput;
     }
   }
@@ -206,7 +233,7 @@ int RunGradeCommand(const GradeArgs& args) {
     plans.push_back(PlanSubmission(suite, submission));
     const SubmissionPlan& plan = plans.back();
     if (!plan.problem.empty()) {
-      std::cerr << "error: " << plan.problem << "; its cases are graded "
+      std::cerr << "error: " << Printable(plan.problem) << "; its cases are graded "
                 << StatusName(plan.results.front().status) << "\n";
     }
   }
@@ -245,11 +272,16 @@ int RunGradeCommand(const GradeArgs& args) {
   GradeConfig config;
   config.worker_binary = fs::canonical("/proc/self/exe").string();
   config.suite = choice;
-  config.jobs = args.jobs;
+  // More workers than the machine runs at once only wait for a CPU, and their cases with them.
+  const int cores = MachineCpus();
+  config.jobs = std::min(args.jobs, cores);
+  if (config.jobs < args.jobs) {
+    std::cerr << "-j " << args.jobs << " capped at " << cores << ": this machine runs " << cores
+              << " at once\n";
+  }
   if (args.timeout > 0.0) config.timeout_seconds = args.timeout;
   // llvmpipe's threads share the cores with the other workers: one each once -j fills them.
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  config.llvmpipe_threads = std::max(1, cores / std::max(1, args.jobs));
+  config.llvmpipe_threads = std::max(1, cores / std::max(1, config.jobs));
   config.feedback = !args.no_feedback;
   config.initializers_graded = grading->initializers_graded;
   config.formulas = grading->formulas;
@@ -369,7 +401,9 @@ int RunGradeCommand(const GradeArgs& args) {
   }
   for (const auto& [submission, score] : ScoresOf(report)) {
     std::cout << ScoreLine(submission, score) << "\n";
-    for (const std::string& note : notes[submission]) std::cout << "  note: " << note << "\n";
+    for (const std::string& note : notes[submission]) {
+      std::cout << "  note: " << Printable(note) << "\n";
+    }
   }
   if (auto written =
           WriteGradeReportFiles(report, report_dir, {.inline_images = args.inline_images});

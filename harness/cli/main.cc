@@ -50,6 +50,27 @@ int PrintVersions() {
   return kExitPass;
 }
 
+// The check every option taking a value gets: an empty value would read as the option not given
+// (`--filter ''` running every case), so it is refused instead.
+CLI::Validator NonEmpty() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        return text.empty() ? "the value is empty; give one, or leave the option out" : "";
+      },
+      "");
+}
+
+// Adds NonEmpty to each option of `app` and its subcommands that takes a value (a number's empty
+// value is refused by it too, before CLI11's "Could not convert").
+void RefuseEmptyValues(CLI::App& app) {
+  for (CLI::Option* option : app.get_options()) {
+    if (option->get_items_expected_max() > 0) option->check(NonEmpty());
+  }
+  for (CLI::App* sub : app.get_subcommands(std::function<bool(CLI::App*)>{})) {
+    RefuseEmptyValues(*sub);
+  }
+}
+
 }  // namespace
 }  // namespace shadecheck
 
@@ -82,6 +103,7 @@ int main(int argc, char** argv) {
   shadecheck::AddGradeCommand(app, grade_args, grade_worker_args);
   shadecheck::DumpArgs dump_args;
   shadecheck::AddDumpCommand(app, dump_args);
+  shadecheck::RefuseEmptyValues(app);
   // A first word that is no subcommand is a misspelt one: say which, not "A subcommand is
   // required".
   if (argc > 1 && argv[1][0] != '-') {

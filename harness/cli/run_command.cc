@@ -83,7 +83,16 @@ void AddRunCommand(CLI::App& app, RunArgs& args) {
 }
 
 int RunRunCommand(const RunArgs& args) {
-  auto loaded = LoadSuite(WithSuiteVariable(args.suite), args.shaders);
+  const SuiteChoice choice = WithSuiteVariable(args.suite);
+  std::vector<std::string> paths = SuitePaths(choice);
+  paths.insert(paths.end(), args.shaders.begin(), args.shaders.end());
+  paths.push_back(args.report_dir.empty() ? kDefaultReportDir : args.report_dir);
+  if (!args.baseline.empty()) paths.push_back(args.baseline);
+  if (const auto relative = RelativePathWithoutWorkingFolder(paths)) {
+    std::cerr << Printable(*relative) << "\n";
+    return kExitBadInput;
+  }
+  auto loaded = LoadSuite(choice, args.shaders);
   if (!loaded) {
     std::cerr << loaded.error().message << "\n";
     return kExitBadInput;

@@ -161,6 +161,12 @@ void AddSuiteOptions(CLI::App& command, SuiteChoice& choice) {
                      "Case folder instead of the suite's cases/ (default: the lecture's cases/)");
 }
 
+std::vector<std::string> SuitePaths(const SuiteChoice& choice) {
+  std::vector<std::string> paths = choice.suites;
+  if (!choice.cases.empty()) paths.push_back(choice.cases);
+  return paths;
+}
+
 SuiteChoice WithSuiteVariable(SuiteChoice choice) {
   if (!choice.suites.empty()) return choice;
   const std::optional<std::string> variable = ProcessEnv(kSuiteVariable);

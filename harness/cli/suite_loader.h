@@ -27,6 +27,9 @@ void AddSelectionOptions(CLI::App& command, CaseSelection& selection);
 /// Adds --suite (repeatable, one folder per use) and --cases to `command`.
 void AddSuiteOptions(CLI::App& command, SuiteChoice& choice);
 
+/// The folders `choice` names (its suites, its --cases), for RelativePathWithoutWorkingFolder.
+std::vector<std::string> SuitePaths(const SuiteChoice& choice);
+
 /// `choice` with its suites taken from kSuiteVariable when it names none (empty entries aside).
 SuiteChoice WithSuiteVariable(SuiteChoice choice);
 

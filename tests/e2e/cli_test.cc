@@ -288,6 +288,25 @@ namespace {
 
 // Selection as in ctest and gtest: --filter repeated selects any, --exclude removes; list shows
 // exactly what run then runs.
+// An empty value is no value: refused in one line, never read as the option left out (an empty
+// --filter once ran every case).
+TEST(Cli, EmptyValueOfAnyTextOptionIsBadInput) {
+  const TempFolder scratch;
+  const std::string one = " --filter ambient/basic";
+  const std::string lecture = Quote((kProject / "shaders").string());
+  for (const std::string& args : std::vector<std::string>{
+           "run --filter ''", "run --exclude ''" + one, "run --cases ''" + one,
+           "run --baseline ''" + one, "run --report-dir ''" + one, "run --shaders ''" + one,
+           "run --suite ''" + one, "list --filter ''", "grade " + lecture + " --filter ''",
+           "grade " + lecture + " --report-dir ''" + one, "grade ''" + one}) {
+    const Outcome o = testing::RunShadecheckIn(scratch.root(), scratch.root(), args);
+    EXPECT_EQ(o.exit_code, 2) << args;
+    EXPECT_THAT(o.err, HasSubstr(": the value is empty; give one, or leave the option out\n"))
+        << args;
+    EXPECT_FALSE(fs::exists(scratch.root() / "shadecheck-report")) << args;
+  }
+}
+
 TEST(Cli, ListAndRunSelectTheSameCasesWithRepeatedFiltersAndExcludes) {
   const TempFolder scratch;
   const std::string selection =

@@ -783,6 +783,64 @@ TEST(Grade, TimeoutThatIsNotAPositiveFiniteNumberIsBadInput) {
   }
 }
 
+// More workers than the machine runs at once would only wait for a CPU, their cases timing out.
+TEST(Grade, JobsBeyondWhatTheMachineRunsAreCappedSayingSo) {
+  const TempFolder scratch;
+  const fs::path good = LectureCopy(scratch, "good");
+  const Graded g = GradeDirectional(scratch, {good}, "-j 100000");
+  EXPECT_EQ(g.outcome.exit_code, 0) << g.outcome.err;
+  EXPECT_THAT(g.outcome.err, ::testing::ContainsRegex(
+                                 "-j 100000 capped at [0-9]+: this machine runs [0-9]+ at once\n"));
+}
+
+TEST(Grade, JobsThatAreNotAPositiveWholeNumberAreBadInputSayingTheRange) {
+  const TempFolder scratch;
+  const fs::path good = LectureCopy(scratch, "good");
+  for (const std::string jobs : {"0", "-3", "1.5", "99999999999"}) {
+    const Graded g = GradeDirectional(scratch, {good}, "-j " + jobs);
+    EXPECT_EQ(g.outcome.exit_code, 2) << jobs;
+    EXPECT_THAT(g.outcome.err,
+                HasSubstr(": '" + jobs + "' is not a number of jobs; give 1 or more\n"));
+    EXPECT_TRUE(g.report.is_null()) << jobs;
+  }
+}
+
+// A folder named to forge another student's score line prints as one line, escaped.
+TEST(Grade, SubmissionNamedLikeAScoreLinePrintsEscapedOnItsOwnLine) {
+  const TempFolder scratch;
+  const fs::path forged = LectureCopy(scratch, "bob\nscore alice: 10 / 10");
+  const Graded g = GradeDirectional(scratch, {forged, scratch.root() / "gone\nscore x: 1 / 1"});
+  std::istringstream lines(g.outcome.out + g.outcome.err);
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_FALSE(line.starts_with("score alice") || line.starts_with("score x")) << line;
+  }
+  EXPECT_THAT(g.outcome.out, HasSubstr("bob\\nscore alice: 10 / 10: 10 / 10"));
+  EXPECT_THAT(g.outcome.err, HasSubstr("gone\\nscore x: 1 / 1: no such submission folder"));
+}
+
+// The working folder deleted under grade: absolute paths are all it needs; a relative one is
+// bad input in one line, never an abort.
+TEST(Grade, DeletedWorkingFolderGradesAbsolutePathsAndRefusesRelativeOnes) {
+  const TempFolder scratch;
+  const fs::path good = LectureCopy(scratch, "good");
+  const fs::path gone = scratch.root() / "gone";
+  const fs::path report = scratch.root() / "report";
+  const std::string in_deleted_folder = "sh -c 'rmdir \"$PWD\" && exec \"$0\" \"$@\"'";
+  fs::create_directories(gone);
+  const Outcome absolute =
+      testing::RunShadecheckIn(gone, scratch.root(),
+                               "grade " + Quote(good.string()) + " --report-dir " +
+                                   Quote(report.string()) + " --filter directional/backlit",
+                               in_deleted_folder);
+  EXPECT_EQ(absolute.exit_code, 0) << absolute.err;
+  EXPECT_TRUE(fs::exists(report / "report.json"));
+  fs::create_directories(gone);
+  const Outcome relative = testing::RunShadecheckIn(
+      gone, scratch.root(), "grade good --filter directional/backlit", in_deleted_folder);
+  EXPECT_EQ(relative.exit_code, 2) << relative.err;
+  EXPECT_THAT(relative.err, ::testing::MatchesRegex("error: [^\n]*working folder[^\n]*\n"));
+}
+
 /// The one case the hostile-file tests grade.
 constexpr std::string_view kOneCase = "--filter directional/backlit";
 
@@ -966,6 +1024,20 @@ TEST(Grade, UniformsAndInputsBeyondTheLecturesKeepGlsDefaults) {
           << submission << " " << id << ": " << MessageOf(g, submission, id);
     }
   }
+}
+
+// Built-in inputs are GL's, not attributes: a shader reading them is graded on its output.
+TEST(Grade, VertexShaderReadingBuiltInInputsIsGradedOnItsOutput) {
+  const TempFolder scratch;
+  const std::string vert =
+      Replace(Lecture("ambient.vert"), "Color = VertexColor;",
+              "Color = VertexColor;\n    if (gl_VertexID < 0 || gl_InstanceID < 0) Color = "
+              "vec4(1.0);");
+  const fs::path builtins = Submission(scratch, "builtins", {{"ambient.vert", vert}});
+  const Graded g = Grade(scratch, {builtins}, "--filter 'ambient/b*'");
+  EXPECT_EQ(g.outcome.exit_code, 0) << g.outcome.err;
+  EXPECT_EQ(StatusOf(g, builtins, "ambient/basic"), "pass")
+      << MessageOf(g, builtins, "ambient/basic");
 }
 
 // A uniform of the lecture's that the binding sets, retyped: the binding's value does not fit,

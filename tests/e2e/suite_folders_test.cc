@@ -152,6 +152,22 @@ TEST(Suites, BadSuitesAreRefusedWithTheFolderNamed) {
   }
 }
 
+// A [model] part reading a uniform that [uniforms] binds to a quantity of another type: the
+// error is at the binding's line that gives the uniform its type.
+TEST(Suites, ModelUniformOfTheWrongTypeIsAnErrorAtItsBindingLine) {
+  const TempFolder scratch;
+  const fs::path suite = SunSuite(scratch, "course");
+  const fs::path binding = suite / "shaders/sun.toml";
+  const std::string text =
+      testing::Replaced(Slurp(binding), "shininess = \"Shininess\"", "shininess = \"LightColor\"");
+  std::ofstream(binding) << text;
+  const Outcome o = Shadecheck(scratch, "run --suite course --report-dir out");
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_THAT(o.out + o.err,
+              HasSubstr("course/shaders/sun.toml:16:1: reference model 'sun' needs uniform "
+                        "'LightColor' (float), which [uniforms] binds to 'light.color' (vec3)"));
+}
+
 TEST(Suites, GradeScoresASuiteByItsOwnRubricAndFillsInTheStagesASubmissionLacks) {
   const TempFolder scratch;
   SunSuite(scratch, "course");
