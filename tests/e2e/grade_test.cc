@@ -1026,18 +1026,23 @@ TEST(Grade, UniformsAndInputsBeyondTheLecturesKeepGlsDefaults) {
   }
 }
 
-// Built-in inputs are GL's, not attributes: a shader reading them is graded on its output.
+// Built-in inputs are GL's, not attributes: a shader reading them is graded on its output, through
+// glslang's SPIR-V path and Mesa's GLSL front end (#version 150) alike.
 TEST(Grade, VertexShaderReadingBuiltInInputsIsGradedOnItsOutput) {
   const TempFolder scratch;
   const std::string vert =
       Replace(Lecture("ambient.vert"), "Color = VertexColor;",
               "Color = VertexColor;\n    if (gl_VertexID < 0 || gl_InstanceID < 0) Color = "
               "vec4(1.0);");
-  const fs::path builtins = Submission(scratch, "builtins", {{"ambient.vert", vert}});
-  const Graded g = Grade(scratch, {builtins}, "--filter 'ambient/b*'");
+  const fs::path spirv = Submission(scratch, "spirv", {{"ambient.vert", vert}});
+  const fs::path glsl = Submission(
+      scratch, "glsl", {{"ambient.vert", Replace(vert, "#version 330 core", "#version 150 core")}});
+  const Graded g = Grade(scratch, {spirv, glsl}, "--filter 'ambient/b*'");
   EXPECT_EQ(g.outcome.exit_code, 0) << g.outcome.err;
-  EXPECT_EQ(StatusOf(g, builtins, "ambient/basic"), "pass")
-      << MessageOf(g, builtins, "ambient/basic");
+  for (const fs::path& submission : {spirv, glsl}) {
+    EXPECT_EQ(StatusOf(g, submission, "ambient/basic"), "pass")
+        << submission << ": " << MessageOf(g, submission, "ambient/basic");
+  }
 }
 
 // A uniform of the lecture's that the binding sets, retyped: the binding's value does not fit,
