@@ -28,6 +28,12 @@ in vec4 VertexPosition;
 void main() { gl_Position = VertexPosition; }
 )";
 
+// A fragment stage writing its colour input, after a #version line.
+constexpr const char* kColorFragmentBody = R"(in vec4 Color;
+out vec4 FragColor;
+void main() { FragColor = Color; }
+)";
+
 TEST(Compiler, LocationsAreUniqueAcrossStages) {
   // Each stage alone would give both of its first uniforms location 0.
   const StageSource vs{"a.vert", R"(#version 330 core
@@ -85,11 +91,7 @@ void main() {
   gl_Position = VertexPosition;
 }
 )"};
-  const StageSource fs{"id.frag", R"(#version 330 core
-in vec4 Color;
-out vec4 FragColor;
-void main() { FragColor = Color; }
-)"};
+  const StageSource fs{"id.frag", std::string("#version 330 core\n") + kColorFragmentBody};
   auto program = TheCompiler().Compile(vs, fs);
   ASSERT_TRUE(program) << program.error().message;
   ASSERT_EQ(program->interface.inputs.size(), 1u);
@@ -169,11 +171,7 @@ in vec4 VertexColor;
 out vec4 Color;
 void main() { Color = VertexColor; gl_Position = VertexPosition; }
 )"};
-  const StageSource fs{"old.frag", R"(#version 150 core
-in vec4 Color;
-out vec4 FragColor;
-void main() { FragColor = Color; }
-)"};
+  const StageSource fs{"old.frag", std::string("#version 150 core\n") + kColorFragmentBody};
   auto program = TheCompiler().Compile(vs, fs);
   ASSERT_TRUE(program) << program.error().message;
   EXPECT_THAT(program->spirv_refusal, HasSubstr("require version 330"));

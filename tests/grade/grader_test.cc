@@ -348,23 +348,33 @@ std::vector<CaseStatus> StatusesOf(const GradeRun& run) {
   return statuses;
 }
 
+// Grades a submission of both shaders with WorkerStuckOnOneCase(folder, on_case_a), each case
+// under kStandInTimeoutSeconds.
+GradeRun GradeStuckOnOneCase(const TempFolder& folder, const std::string& on_case_a) {
+  folder.Write("sub/directional.frag", "");
+  folder.Write("sub/point.frag", "");
+  GradeConfig config;
+  config.timeout_seconds = kStandInTimeoutSeconds;
+  config.worker_binary = WorkerStuckOnOneCase(folder, on_case_a);
+  return Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
+}
+
+// Expects `run`'s first case a timeout with `message` and its other cases passing.
+void ExpectTheFirstCaseAloneTimedOut(const GradeRun& run, const std::string& message) {
+  EXPECT_THAT(StatusesOf(run), ElementsAre(CaseStatus::kTimeout, CaseStatus::kPass,
+                                           CaseStatus::kPass, CaseStatus::kPass));
+  EXPECT_EQ(run.submissions[0].results[0].message, message);
+}
+
 // A program slow on one scene only times out on that case; the submission's other cases, of the
 // same shader too, run in a fresh worker and pass.
 TEST(Grader, WallClockTimeoutChargesOnlyTheCaseThatRanOutOfTime) {
   const TempFolder folder;
-  folder.Write("sub/directional.frag", "");
-  folder.Write("sub/point.frag", "");
   const fs::path starts = folder.root() / "starts";
-  GradeConfig config;
-  config.timeout_seconds = kStandInTimeoutSeconds;
-  config.worker_binary =
-      WorkerStuckOnOneCase(folder, "echo x >> '" + starts.string() + "'; exec sleep 60");
   const GradeRun run =
-      Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
-  EXPECT_THAT(StatusesOf(run), ElementsAre(CaseStatus::kTimeout, CaseStatus::kPass,
-                                           CaseStatus::kPass, CaseStatus::kPass));
-  EXPECT_EQ(run.submissions[0].results[0].message,
-            "did not finish within 0.5 s (wall clock); the worker was killed");
+      GradeStuckOnOneCase(folder, "echo x >> '" + starts.string() + "'; exec sleep 60");
+  ExpectTheFirstCaseAloneTimedOut(
+      run, "did not finish within 0.5 s (wall clock); the worker was killed");
   EXPECT_EQ(run.workers_started, 2);
   EXPECT_EQ(ReadAll(starts), "x\n");  // the stuck case was not run again
 }
@@ -373,15 +383,9 @@ TEST(Grader, WallClockTimeoutChargesOnlyTheCaseThatRanOutOfTime) {
 // timeout is the machine's delay, not the submission's: its case goes on when it is continued.
 TEST(Grader, WorkerStoppedLongerThanTheTimeoutIsNotChargedATimeout) {
   const TempFolder folder;
-  folder.Write("sub/directional.frag", "");
-  folder.Write("sub/point.frag", "");
-  GradeConfig config;
-  config.timeout_seconds = kStandInTimeoutSeconds;
   const std::string passes = MessagesFile(folder, "stopped.bin", {"directional/a"});
-  config.worker_binary = WorkerStuckOnOneCase(
+  const GradeRun run = GradeStuckOnOneCase(
       folder, "(sleep 2; kill -CONT $$) & kill -STOP $$; cat '" + passes + "' >&3");
-  const GradeRun run =
-      Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
   EXPECT_THAT(StatusesOf(run), ElementsAre(CaseStatus::kPass, CaseStatus::kPass, CaseStatus::kPass,
                                            CaseStatus::kPass));
   EXPECT_EQ(run.workers_started, 1);
@@ -390,17 +394,9 @@ TEST(Grader, WorkerStoppedLongerThanTheTimeoutIsNotChargedATimeout) {
 // A case that runs on a CPU past its timeout is charged it, and says it ran out of CPU time.
 TEST(Grader, CaseRunningOnACpuPastItsTimeoutIsATimeoutOfCpuTime) {
   const TempFolder folder;
-  folder.Write("sub/directional.frag", "");
-  folder.Write("sub/point.frag", "");
-  GradeConfig config;
-  config.timeout_seconds = kStandInTimeoutSeconds;
-  config.worker_binary = WorkerStuckOnOneCase(folder, "while :; do :; done");
-  const GradeRun run =
-      Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
-  EXPECT_THAT(StatusesOf(run), ElementsAre(CaseStatus::kTimeout, CaseStatus::kPass,
-                                           CaseStatus::kPass, CaseStatus::kPass));
-  EXPECT_EQ(run.submissions[0].results[0].message,
-            "did not finish within 0.5 s of CPU time; the worker was killed");
+  const GradeRun run = GradeStuckOnOneCase(folder, "while :; do :; done");
+  ExpectTheFirstCaseAloneTimedOut(run,
+                                  "did not finish within 0.5 s of CPU time; the worker was killed");
 }
 
 TEST(Grader, MachineCpusAreAtLeastOneAndNoMoreThanThisProcessMayRunOn) {
@@ -414,29 +410,16 @@ TEST(Grader, MachineCpusAreAtLeastOneAndNoMoreThanThisProcessMayRunOn) {
 // The CPU-time limit (SIGXCPU) is a timeout too, and charges its case alone.
 TEST(Grader, CpuLimitChargesOnlyTheCaseThatRanOutOfTime) {
   const TempFolder folder;
-  folder.Write("sub/directional.frag", "");
-  folder.Write("sub/point.frag", "");
-  GradeConfig config;
-  config.timeout_seconds = kStandInTimeoutSeconds;
-  config.worker_binary = WorkerStuckOnOneCase(folder, "kill -XCPU $$");
-  const GradeRun run =
-      Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
-  EXPECT_THAT(StatusesOf(run), ElementsAre(CaseStatus::kTimeout, CaseStatus::kPass,
-                                           CaseStatus::kPass, CaseStatus::kPass));
-  EXPECT_EQ(run.submissions[0].results[0].message,
-            "used more than its CPU-time limit of 0.5 s; the worker was stopped (SIGXCPU)");
+  const GradeRun run = GradeStuckOnOneCase(folder, "kill -XCPU $$");
+  ExpectTheFirstCaseAloneTimedOut(
+      run, "used more than its CPU-time limit of 0.5 s; the worker was stopped (SIGXCPU)");
 }
 
 // A crash, unlike a timeout, is the program's: the shader's later cases are not run, the other
 // shader's are.
 TEST(Grader, CrashChargesTheShadersLaterCasesWithoutRunningThem) {
   const TempFolder folder;
-  folder.Write("sub/directional.frag", "");
-  folder.Write("sub/point.frag", "");
-  GradeConfig config;
-  config.worker_binary = WorkerStuckOnOneCase(folder, "kill -SEGV $$");
-  const GradeRun run =
-      Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
+  const GradeRun run = GradeStuckOnOneCase(folder, "kill -SEGV $$");
   EXPECT_THAT(StatusesOf(run), ElementsAre(CaseStatus::kCrash, CaseStatus::kCrash,
                                            CaseStatus::kPass, CaseStatus::kPass));
   EXPECT_EQ(run.submissions[0].results[1].message,

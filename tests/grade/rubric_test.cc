@@ -62,25 +62,27 @@ TEST(Rubric, NonPositiveOrTextPointsAreErrors) {
               HasSubstr(":2:13: points of 'point/a' must be a number, not a string"));
 }
 
+// The error of loading `text`, with the rubric file's path left out.
+std::string ErrorOf(const TempFolder& folder, std::string_view text) {
+  auto rubric = Load(folder, text);
+  if (rubric) return "loaded";
+  const std::string path = (folder.root() / "rubric.toml").string();
+  const std::string& message = rubric.error().message;
+  return message.starts_with(path) ? message.substr(path.size()) : message;
+}
+
 TEST(Rubric, InfinitePointsAreAnErrorAtThem) {
   const TempFolder folder;
-  auto rubric = Load(folder, "[points]\n\"point/a\" = inf\n");
-  ASSERT_FALSE(rubric);
-  EXPECT_EQ(rubric.error().message,
-            (folder.root() / "rubric.toml").string() +
-                ":2:13: points of 'point/a' make the rubric's total more than the 1e+09 a rubric "
-                "may give");
+  EXPECT_EQ(ErrorOf(folder, "[points]\n\"point/a\" = inf\n"),
+            ":2:13: points of 'point/a' make the rubric's total more than the 1e+09 a rubric may "
+            "give");
 }
 
 TEST(Rubric, TotalAboveTheCapIsAnErrorAtTheEntryThatPassesIt) {
   const TempFolder folder;
-  auto rubric = Load(folder, "[points]\n\"point/a\" = 6e8\n\"directional/*\" = 6e8\n");
-  ASSERT_FALSE(rubric);
-  EXPECT_EQ(
-      rubric.error().message,
-      (folder.root() / "rubric.toml").string() +
-          ":3:19: points of 'directional/*' make the rubric's total more than the 1e+09 a rubric "
-          "may give");
+  EXPECT_EQ(ErrorOf(folder, "[points]\n\"point/a\" = 6e8\n\"directional/*\" = 6e8\n"),
+            ":3:19: points of 'directional/*' make the rubric's total more than the 1e+09 a "
+            "rubric may give");
 }
 
 TEST(Rubric, ScoreCountsPassOnly) {
