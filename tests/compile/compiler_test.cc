@@ -28,6 +28,12 @@ in vec4 VertexPosition;
 void main() { gl_Position = VertexPosition; }
 )";
 
+// A fragment stage writing its colour input, after a #version line.
+constexpr const char* kColorFragmentBody = R"(in vec4 Color;
+out vec4 FragColor;
+void main() { FragColor = Color; }
+)";
+
 TEST(Compiler, LocationsAreUniqueAcrossStages) {
   // Each stage alone would give both of its first uniforms location 0.
   const StageSource vs{"a.vert", R"(#version 330 core
@@ -74,6 +80,22 @@ TEST(Compiler, ReflectsVertexInputsWithDistinctLocations) {
   EXPECT_EQ(locations.size(), 3u);
   ASSERT_NE(i.FindInput("VertexNormal"), nullptr);
   EXPECT_EQ(i.FindInput("VertexNormal")->type, ValueType::kVec3);
+}
+
+TEST(Compiler, BuiltInInputsAreNotReflectedAsVertexInputs) {
+  const StageSource vs{"id.vert", R"(#version 330 core
+in vec4 VertexPosition;
+out vec4 Color;
+void main() {
+  Color = vec4(float(gl_VertexID), float(gl_InstanceID), 0.0, 1.0);
+  gl_Position = VertexPosition;
+}
+)"};
+  const StageSource fs{"id.frag", std::string("#version 330 core\n") + kColorFragmentBody};
+  auto program = TheCompiler().Compile(vs, fs);
+  ASSERT_TRUE(program) << program.error().message;
+  ASSERT_EQ(program->interface.inputs.size(), 1u);
+  EXPECT_EQ(program->interface.inputs[0].name, "VertexPosition");
 }
 
 TEST(Compiler, ReflectsStd140BlockOffsets) {
@@ -149,11 +171,7 @@ in vec4 VertexColor;
 out vec4 Color;
 void main() { Color = VertexColor; gl_Position = VertexPosition; }
 )"};
-  const StageSource fs{"old.frag", R"(#version 150 core
-in vec4 Color;
-out vec4 FragColor;
-void main() { FragColor = Color; }
-)"};
+  const StageSource fs{"old.frag", std::string("#version 150 core\n") + kColorFragmentBody};
   auto program = TheCompiler().Compile(vs, fs);
   ASSERT_TRUE(program) << program.error().message;
   EXPECT_THAT(program->spirv_refusal, HasSubstr("require version 330"));
@@ -170,16 +188,18 @@ TEST(Compiler, SpirvProgramRefusesNothing) {
 }
 
 TEST(Compiler, SyntaxErrorNamesFileAndLine) {
-  const StageSource fs{"shaders/broken.frag", "#version 330 core\nout vec4 FragColor;\n"
-                                              "void main() {\n  FragColor = vec4(1.0)\n}\n"};
+  const StageSource fs{"shaders/broken.frag",
+                       "#version 330 core\nout vec4 FragColor;\n"
+                       "void main() {\n  FragColor = vec4(1.0)\n}\n"};
   auto program = TheCompiler().Compile({"ok.vert", kPassThroughVertex}, fs);
   ASSERT_FALSE(program);
   EXPECT_THAT(program.error().message, HasSubstr("shaders/broken.frag:5: error: "));
 }
 
 TEST(Compiler, UndeclaredIdentifierIsReportedWithItsName) {
-  const StageSource fs{"x.frag", "#version 330 core\nout vec4 FragColor;\n"
-                                 "void main() { FragColor = Colour; }\n"};
+  const StageSource fs{"x.frag",
+                       "#version 330 core\nout vec4 FragColor;\n"
+                       "void main() { FragColor = Colour; }\n"};
   auto program = TheCompiler().Compile({"ok.vert", kPassThroughVertex}, fs);
   ASSERT_FALSE(program);
   EXPECT_EQ(program.error().message,
@@ -189,8 +209,9 @@ TEST(Compiler, UndeclaredIdentifierIsReportedWithItsName) {
 }
 
 TEST(Compiler, LinkErrorNamesBothStages) {
-  const StageSource fs{"y.frag", "#version 330 core\nin vec3 Missing;\nout vec4 FragColor;\n"
-                                 "void main() { FragColor = vec4(Missing, 1.0); }\n"};
+  const StageSource fs{"y.frag",
+                       "#version 330 core\nin vec3 Missing;\nout vec4 FragColor;\n"
+                       "void main() { FragColor = vec4(Missing, 1.0); }\n"};
   const StageSource vs{"y.vert", "#version 330 core\nvoid helper() {}\n"};
   auto program = TheCompiler().Compile(vs, fs);
   ASSERT_FALSE(program);
