@@ -147,6 +147,7 @@ class StreamCopy : public std::streambuf {
 struct Graded {
   std::optional<Report> report;  // set once the report files are written
   std::map<std::string, Visibility> visibility;
+  std::vector<RubricGroup> groups;
   fs::path report_dir;
 };
 
@@ -247,6 +248,7 @@ int RunGradeCommand(const GradeArgs& args) {
     options.execution_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     options.report_dir = graded.report_dir;
+    options.groups = graded.groups;
     json = PlatformResultsJson(platform, *graded.report, options);
   } else {
     json = PlatformFailureJson(platform, "The grader stopped before grading (exit " +
@@ -512,6 +514,7 @@ int GradeSubmissions(const GradeArgs& args, Graded* graded) {
   }
   if (graded != nullptr) {
     graded->visibility = grading->visibility;
+    graded->groups = grading->groups;
     graded->report_dir = report_dir;
     graded->report = report;
   }

@@ -31,15 +31,37 @@ constexpr std::size_t kImageEntryBytes = 200;
 // What a case that is not visible is called on a platform that cannot hide it.
 constexpr std::string_view kHiddenName = "hidden case";
 
-/// One case as every platform shows it.
-struct CaseView {
-  const ReportCase* report_case = nullptr;
+/// One test as every platform shows it: a case, or a rubric group of cases.
+struct TestView {
+  std::string name;         // the case's id, or the group's glob
+  std::string description;  // the case file's description, or how many of the group passed
+  std::vector<std::string> shaders;  // the shaders of its cases, once each, in case order
   double points = 0.0;  // its share of the possible points (Shares)
-  double earned = 0.0;  // its share of the earned points: `points` when passed, else 0
-  bool passed = false;
-  Visibility visibility = Visibility::kVisible;
-  std::string text;  // what happened, in a line or a few: status, message, notes
+  double earned = 0.0;  // its share of the earned points
+  bool passed = false;  // every case of it passed
+  CaseStatus status = CaseStatus::kPass;  // the worst of its cases' statuses
+  Visibility visibility = Visibility::kVisible;  // the least visible of its cases'
+  std::string text;  // what happened: status, message, notes; a group's failing cases each
+  std::vector<const CaseImages*> images;  // its failing cases' images
 };
+
+// A group's test text lists at most this many failing cases; the report has them all.
+constexpr std::size_t kMaxGroupLines = 20;
+
+/// How much a visibility hides, so that a group takes its most hidden case's.
+int Hiding(Visibility visibility) {
+  switch (visibility) {
+    case Visibility::kVisible:
+      return 0;
+    case Visibility::kAfterDueDate:
+      return 1;
+    case Visibility::kAfterPublished:
+      return 2;
+    case Visibility::kHidden:
+      return 3;
+  }
+  return 3;
+}
 
 std::string CaseText(const CaseResult& result) {
   std::string text(result.status == CaseStatus::kPass ? "passed" : StatusName(result.status));
@@ -86,28 +108,82 @@ Score ScoreOfReport(const Report& report) {
   return scores.empty() ? Score{} : scores.front().second;
 }
 
-std::vector<CaseView> ViewsOf(const Report& report, const PlatformOptions& options) {
+/// The tests of `report`: one per case, or one per group of `options.groups` (each of its cases
+/// that the report holds), their points and earned points as Shares of the score.
+std::vector<TestView> ViewsOf(const Report& report, const PlatformOptions& options) {
+  std::vector<std::vector<const ReportCase*>> members;  // the cases of each test
+  std::vector<TestView> views;
   std::vector<double> possible;
   std::vector<double> earned;
-  for (const ReportCase& report_case : report.cases) {
-    const double points = report_case.points.value_or(0.0);
-    possible.push_back(points);
-    earned.push_back(report_case.result.status == CaseStatus::kPass ? points : 0.0);
+  const auto visibility_of = [&options](const CaseResult& result) {
+    return options.visibility ? options.visibility(result.id) : Visibility::kVisible;
+  };
+  if (options.groups.empty()) {
+    for (const ReportCase& report_case : report.cases) {
+      const CaseResult& result = report_case.result;
+      TestView view;
+      view.name = result.id;
+      view.description = result.description;
+      view.shaders = {result.shader};
+      view.passed = result.status == CaseStatus::kPass;
+      view.status = result.status;
+      view.visibility = visibility_of(result);
+      view.text = CaseText(result);
+      if (!view.passed && report_case.images.any()) view.images = {&report_case.images};
+      const double points = report_case.points.value_or(0.0);
+      possible.push_back(points);
+      earned.push_back(view.passed ? points : 0.0);
+      views.push_back(std::move(view));
+    }
+  } else {
+    for (const RubricGroup& group : options.groups) {
+      TestView view;
+      view.name = group.glob;
+      double points = 0.0;
+      double points_earned = 0.0;
+      int cases = 0;
+      int passed = 0;
+      std::size_t listed = 0;
+      for (const ReportCase& report_case : report.cases) {
+        const CaseResult& result = report_case.result;
+        const auto share = group.shares.find(result.id);
+        if (share == group.shares.end()) continue;
+        ++cases;
+        points += share->second;
+        if (std::find(view.shaders.begin(), view.shaders.end(), result.shader) ==
+            view.shaders.end()) {
+          view.shaders.push_back(result.shader);
+        }
+        view.status = std::max(view.status, result.status);
+        if (Hiding(visibility_of(result)) > Hiding(view.visibility)) {
+          view.visibility = visibility_of(result);
+        }
+        if (result.status == CaseStatus::kPass) {
+          ++passed;
+          points_earned += share->second;
+          continue;
+        }
+        if (report_case.images.any()) view.images.push_back(&report_case.images);
+        if (listed++ < kMaxGroupLines) view.text += "\n" + result.id + ": " + CaseText(result);
+      }
+      view.passed = cases > 0 && passed == cases;
+      view.description = std::to_string(passed) + " of " + std::to_string(cases) +
+                         " cases passed";
+      view.text = view.description + view.text;
+      if (listed > kMaxGroupLines) {
+        view.text += "\n(" + std::to_string(listed - kMaxGroupLines) + " more)";
+      }
+      possible.push_back(points);
+      earned.push_back(points_earned);
+      views.push_back(std::move(view));
+    }
   }
   const Score score = ScoreOfReport(report);
   const std::vector<double> possible_shares = Shares(possible, score.possible);
   const std::vector<double> earned_shares = Shares(earned, score.earned);
-  std::vector<CaseView> views;
-  for (std::size_t i = 0; i < report.cases.size(); ++i) {
-    const ReportCase& report_case = report.cases[i];
-    CaseView view;
-    view.report_case = &report_case;
-    view.passed = report_case.result.status == CaseStatus::kPass;
-    view.points = possible_shares[i];
-    view.earned = view.passed ? earned_shares[i] : 0.0;
-    if (options.visibility) view.visibility = options.visibility(report_case.result.id);
-    view.text = CaseText(report_case.result);
-    views.push_back(std::move(view));
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    views[i].points = possible_shares[i];
+    views[i].earned = earned_shares[i];
   }
   return views;
 }
@@ -137,14 +213,13 @@ bool Ungradable(const Report& report) {
 Json GradescopeJson(const Report& report, const PlatformOptions& options) {
   const Score score = ScoreOfReport(report);
   Json tests = Json::array();
-  for (const CaseView& view : ViewsOf(report, options)) {
-    const CaseResult& result = view.report_case->result;
-    tests.push_back({{"name", result.id},
+  for (const TestView& view : ViewsOf(report, options)) {
+    tests.push_back({{"name", view.name},
                      {"score", view.earned},
                      {"max_score", view.points},
                      {"status", view.passed ? "passed" : "failed"},
                      {"output", view.text},
-                     {"tags", Json::array({result.shader})},
+                     {"tags", view.shaders},
                      {"visibility", VisibilityName(view.visibility)}});
   }
   return {{"score", score.earned},
@@ -171,19 +246,17 @@ Json PrairieLearnJson(const Report& report, const PlatformOptions& options) {
             {"format_errors", errors}};
   }
   Json tests = Json::array();
-  std::vector<std::pair<std::size_t, const CaseView*>> with_images;  // index in tests
-  const std::vector<CaseView> views = ViewsOf(report, options);
-  for (const CaseView& view : views) {
-    const CaseResult& result = view.report_case->result;
+  std::vector<std::pair<std::size_t, const CaseImages*>> with_images;  // index in tests
+  const std::vector<TestView> views = ViewsOf(report, options);
+  for (const TestView& view : views) {
     const bool shown = view.visibility == Visibility::kVisible;
-    tests.push_back({{"name", shown ? result.id : std::string(kHiddenName)},
-                     {"description", shown ? result.description : std::string()},
+    tests.push_back({{"name", shown ? view.name : std::string(kHiddenName)},
+                     {"description", shown ? view.description : std::string()},
                      {"points", view.earned},
                      {"max_points", view.points},
                      {"message", shown ? view.text : std::string()}});
-    if (shown && !view.passed && view.report_case->images.any()) {
-      with_images.emplace_back(tests.size() - 1, &view);
-    }
+    if (!shown) continue;
+    for (const CaseImages* images : view.images) with_images.emplace_back(tests.size() - 1, images);
   }
   Json results = {{"gradable", true},
                   {"score", score.possible > 0 ? score.earned / score.possible : 0.0},
@@ -192,9 +265,10 @@ Json PrairieLearnJson(const Report& report, const PlatformOptions& options) {
   // The failing cases' images, in case order, while the file stays under PrairieLearn's limit.
   std::size_t size = results.dump().size();
   int left_out = 0;
-  for (const auto& [index, view] : with_images) {
-    const CaseImages& images = view->report_case->images;
-    Json entries = Json::array();
+  for (const auto& [index, case_images] : with_images) {
+    const CaseImages& images = *case_images;
+    Json& entries = results["tests"][index]["images"];
+    if (entries.is_null()) entries = Json::array();
     for (const auto& [label, name] : {std::pair{"actual", &images.actual},
                                       std::pair{"heat map", &images.heatmap}}) {
       if (name->empty()) continue;
@@ -209,7 +283,7 @@ Json PrairieLearnJson(const Report& report, const PlatformOptions& options) {
       size += url.size() + kImageEntryBytes;
       entries.push_back({{"label", label}, {"url", url}});
     }
-    if (!entries.empty()) results["tests"][index]["images"] = std::move(entries);
+    if (entries.empty()) results["tests"][index].erase("images");
   }
   if (left_out > 0) {
     results["message"] = results["message"].get<std::string>() + "\n(" +
@@ -241,12 +315,11 @@ Json ClassroomJson(const Report& report, const PlatformOptions& options) {
   const Score score = ScoreOfReport(report);
   Json tests = Json::array();
   bool all_passed = true;
-  for (const CaseView& view : ViewsOf(report, options)) {
-    const CaseResult& result = view.report_case->result;
+  for (const TestView& view : ViewsOf(report, options)) {
     const bool shown = view.visibility == Visibility::kVisible;
     all_passed = all_passed && view.passed;
-    tests.push_back({{"name", shown ? result.id : std::string(kHiddenName)},
-                     {"status", ClassroomStatus(result.status)},
+    tests.push_back({{"name", shown ? view.name : std::string(kHiddenName)},
+                     {"status", ClassroomStatus(view.status)},
                      {"score", view.earned},
                      {"message", shown ? view.text : std::string()},
                      {"line_no", 0}});  // the reporter prints a line; a case has none

@@ -36,10 +36,14 @@ struct PlatformOptions {
   double execution_seconds = 0.0;  // the grade's wall time (Gradescope's execution_time)
   // The report folder, where the failing cases' images are (PrairieLearn shows them inline).
   std::filesystem::path report_dir;
+  // One test per group (the rubrics' `tests = "per_group"`, SuiteGrading::groups); empty: one
+  // test per case.
+  std::vector<RubricGroup> groups;
 };
 
 /// The results file of `platform` for the one submission of `report` (a grade report), as JSON
-/// text: one test per case, with the case's points and the same score as the gradebook.
+/// text: one test per case (or per group of `options.groups`), with its points, and the same
+/// score as the gradebook.
 std::string PlatformResultsJson(Platform platform, const Report& report,
                                 const PlatformOptions& options);
 

@@ -18,6 +18,8 @@ constexpr std::string_view kPointsTable = "points";
 constexpr std::string_view kFormulasTable = "formulas";
 constexpr std::string_view kInitializersKey = "initializers";
 constexpr std::string_view kVisibilityTable = "visibility";
+constexpr std::string_view kTestsKey = "tests";
+constexpr std::array<std::string_view, 2> kTestsChoices = {"per_case", "per_group"};
 constexpr Choice<Visibility> kVisibilities[] = {{"visible", Visibility::kVisible},
                                                 {"hidden", Visibility::kHidden},
                                                 {"after_due_date", Visibility::kAfterDueDate},
@@ -42,8 +44,9 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
   auto parsed = ParseTomlFile(file);
   if (!parsed) return std::unexpected(parsed.error());
   const std::string path = file.string();
-  constexpr std::array<std::string_view, 4> kAllowed = {kPointsTable, kFormulasTable,
-                                                        kInitializersKey, kVisibilityTable};
+  constexpr std::array<std::string_view, 5> kAllowed = {kPointsTable, kFormulasTable,
+                                                        kInitializersKey, kVisibilityTable,
+                                                        kTestsKey};
   if (auto checked = CheckKeys(path, *parsed, kAllowed, ""); !checked) {
     return std::unexpected(checked.error());
   }
@@ -91,6 +94,15 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
                      "initializers must be " + QuoteOptions(kInitializerPolicies)));
     }
     rubric.initializers_graded = policy->get() == "graded";
+  }
+
+  if (const toml::node* node = parsed->get(kTestsKey)) {
+    const auto* choice = node->as_string();
+    if (choice == nullptr || std::find(kTestsChoices.begin(), kTestsChoices.end(),
+                                       choice->get()) == kTestsChoices.end()) {
+      return Fail(At(PosIn(path, node->source()), "tests must be " + QuoteOptions(kTestsChoices)));
+    }
+    rubric.tests_per_group = choice->get() == "per_group";
   }
 
   if (const toml::node* node = parsed->get(kVisibilityTable)) {
@@ -197,17 +209,28 @@ Rubric OnePointEach(const std::vector<std::string>& case_ids) {
   return rubric;
 }
 
-std::map<std::string, double> CasePoints(const Rubric& rubric,
-                                         const std::vector<std::string>& case_ids) {
-  std::map<std::string, double> points;
+std::vector<RubricGroup> GroupPoints(const Rubric& rubric,
+                                     const std::vector<std::string>& case_ids) {
+  std::vector<RubricGroup> groups;
   for (const RubricEntry& entry : rubric.entries) {
     std::vector<const std::string*> matched;
     for (const std::string& id : case_ids) {
       if (Matches(entry.glob, id)) matched.push_back(&id);
     }
+    RubricGroup group{entry.glob, {}};
     for (const std::string* id : matched) {
-      points[*id] += entry.points / static_cast<double>(matched.size());
+      group.shares[*id] += entry.points / static_cast<double>(matched.size());
     }
+    groups.push_back(std::move(group));
+  }
+  return groups;
+}
+
+std::map<std::string, double> CasePoints(const Rubric& rubric,
+                                         const std::vector<std::string>& case_ids) {
+  std::map<std::string, double> points;
+  for (const RubricGroup& group : GroupPoints(rubric, case_ids)) {
+    for (const auto& [id, share] : group.shares) points[id] += share;
   }
   return points;
 }
@@ -260,6 +283,8 @@ std::string GradebookCsv(const std::vector<std::pair<std::string, Score>>& score
 
 Result<SuiteGrading> SuiteGradingOf(const Suite& suite, const std::vector<CaseSpec>& selected) {
   SuiteGrading grading;
+  std::vector<RubricGroup> all_groups;  // every part's, kept when one rubric asks for them
+  bool groups_asked = false;
   const SuitePart* initializers_from = nullptr;
   for (const SuitePart& part : suite.parts) {
     const std::set<std::string, std::less<>> own(part.ids.begin(), part.ids.end());
@@ -299,7 +324,19 @@ Result<SuiteGrading> SuiteGradingOf(const Suite& suite, const std::vector<CaseSp
     for (const std::string& id : ids) {
       grading.visibility[part.prefix + id] = VisibilityOf(rubric, id);
     }
+    const auto informational = InformationalIds(cases);
+    std::vector<std::string> scored;
+    for (const std::string& id : ids) {
+      if (!informational.contains(id)) scored.push_back(id);
+    }
+    for (RubricGroup& group : GroupPoints(rubric, scored)) {
+      RubricGroup prefixed{part.prefix + group.glob, {}};
+      for (const auto& [id, share] : group.shares) prefixed.shares[part.prefix + id] = share;
+      groups_asked = groups_asked || rubric.tests_per_group;
+      all_groups.push_back(std::move(prefixed));
+    }
   }
+  if (groups_asked) grading.groups = std::move(all_groups);
   return grading;
 }
 

@@ -59,6 +59,7 @@ struct Rubric {
   std::vector<RubricEntry> entries;   // in file order
   std::vector<FormulaRule> formulas;  // in file order; none: every shader accepts both
   std::vector<VisibilityRule> visibility;  // in file order; none: every case visible
+  bool tests_per_group = false;  // `tests = "per_group"`: a platform shows one test per entry
   bool initializers_graded = false;   // `initializers = "graded"`; default "ignored"
 };
 
@@ -82,6 +83,17 @@ std::vector<std::string> AcceptedFormulas(const Rubric& rubric, std::string_view
 /// The rubric when the case folder has none: one point per case.
 Rubric OnePointEach(const std::vector<std::string>& case_ids);
 
+/// One [points] entry as a group of cases: its glob, and the share of its points each case it
+/// matches gets, by case id.
+struct RubricGroup {
+  std::string glob;
+  std::map<std::string, double> shares;
+};
+
+/// Each entry of `rubric` in file order with its shares among `case_ids` (CasePoints sums them).
+std::vector<RubricGroup> GroupPoints(const Rubric& rubric,
+                                     const std::vector<std::string>& case_ids);
+
 /// Points per case id: each entry's points shared equally among the cases it matches, summed
 /// over entries; cases no entry matches are absent (they count towards no score).
 std::map<std::string, double> CasePoints(const Rubric& rubric,
@@ -101,6 +113,9 @@ struct SuiteGrading {
   std::map<std::string, std::vector<std::string>, std::less<>> formulas;
   bool initializers_graded = false;  // the rubrics' `initializers` (they must agree)
   std::map<std::string, Visibility> visibility;  // VisibilityOf every selected case, by id
+  // With a rubric's `tests = "per_group"`: every part's entries as groups (their globs with the
+  // part's prefix), for the platforms' one test per group; empty: one test per case.
+  std::vector<RubricGroup> groups;
 };
 
 /// Each of `suite`'s parts graded by its own rubric (PART/cases/rubric.toml, else one point per

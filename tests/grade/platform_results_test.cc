@@ -92,6 +92,29 @@ TEST(PlatformResults, TestScoresAddUpToTheScoreExactlyAsThePlatformsAddThem) {
   EXPECT_EQ(classroom["max_score"], 10.0);
 }
 
+TEST(PlatformResults, PerGroupATestIsARubricEntryPassedWhenAllItsCasesPass) {
+  Report report = AliceReport();  // phong/basic passes (2), phong/sharp (3) and secret (5) fail
+  PlatformOptions options = SecretHidden();
+  options.groups = {{"phong/basic", {{"phong/basic", 2.0}}},
+                    {"phong/s*", {{"phong/sharp", 3.0}, {"phong/secret", 5.0}}}};
+  const Json gradescope = Json::parse(PlatformResultsJson(Platform::kGradescope, report, options));
+  ASSERT_EQ(gradescope["tests"].size(), 2u);
+  EXPECT_EQ(gradescope["tests"][0]["name"], "phong/basic");
+  EXPECT_EQ(gradescope["tests"][0]["status"], "passed");
+  EXPECT_EQ(gradescope["tests"][0]["score"], 2.0);
+  EXPECT_EQ(gradescope["tests"][1]["name"], "phong/s*");
+  EXPECT_EQ(gradescope["tests"][1]["max_score"], 8.0);
+  EXPECT_EQ(gradescope["tests"][1]["score"], 0.0);
+  EXPECT_EQ(gradescope["tests"][1]["visibility"], "after_due_date");  // its most hidden case's
+  EXPECT_EQ(gradescope["tests"][1]["output"],
+            "0 of 2 cases passed\nphong/sharp: fail: outside by 0.5 in r at (3, 4)  over 12; "
+            "closest: twice the exponent\nphong/secret: fail: outside by 0.1");
+  EXPECT_EQ(gradescope["score"], 2.0);
+  const Json classroom = Json::parse(PlatformResultsJson(Platform::kClassroom, report, options));
+  EXPECT_EQ(classroom["tests"][1]["status"], "fail");
+  EXPECT_EQ(classroom["tests"][1]["name"], "hidden case");
+}
+
 TEST(PlatformResults, PrairieLearnScoreIsTheShareAndHiddenCasesKeepOnlyTheirPoints) {
   const Json json = Json::parse(PlatformResultsJson(Platform::kPrairieLearn, AliceReport(),
                                                     SecretHidden()));
