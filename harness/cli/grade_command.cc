@@ -183,8 +183,14 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
       ->add_option("-j,--jobs", args.jobs,
                    "Workers running at once, at most as many as the machine runs at once")
       ->check(JobCount());
-  grade->add_option("--timeout", args.timeout, "Wall-clock seconds per case (default 10)")
-      ->check(TimeoutSeconds());
+  CLI::Option* timeout =
+      grade->add_option("--timeout", args.timeout, "Wall-clock seconds per case (default 10)")
+          ->check(TimeoutSeconds());
+  grade->add_option("--time-budget", args.time_budget,
+                    "Seconds the whole grade must fit in (a platform's job limit): each case's "
+                    "timeout becomes its share, 0.5 to 10 s (docs/platforms.md)")
+      ->check(TimeoutSeconds())
+      ->excludes(timeout);
   grade->add_flag("--no-feedback", args.no_feedback,
                   "Do not try lighting variants on failing cases");
   grade->add_flag("--profile", args.profile,
@@ -381,6 +387,12 @@ int GradeSubmissions(const GradeArgs& args, Graded* graded) {
               << " at once\n";
   }
   if (args.timeout > 0.0) config.timeout_seconds = args.timeout;
+  if (args.time_budget > 0.0) {
+    config.timeout_seconds = BudgetTimeout(args.time_budget, plan.selected.size(), config.jobs);
+    std::cout << "time budget " << FormatNumber(args.time_budget) << " s: "
+              << FormatNumber(config.timeout_seconds, 3) << " s per case (" << plan.selected.size()
+              << " cases, -j " << config.jobs << ")\n";
+  }
   // llvmpipe's threads share the cores with the other workers: one each once -j fills them.
   config.llvmpipe_threads = std::max(1, cores / std::max(1, config.jobs));
   config.feedback = !args.no_feedback;

@@ -25,6 +25,7 @@ struct GradeArgs {
   bool inline_images = false;            // report.html embeds its images
   int jobs = 1;                          // workers at once
   double timeout = 0.0;                  // seconds per case; 0: the default
+  double time_budget = 0.0;              // --time-budget: seconds for the whole grade; 0: none
   bool no_feedback = false;              // skip the lighting-variant feedback on failures
   bool profile = false;                  // print where the workers' time went
   bool resume = false;                   // keep the journal's cases, grade the rest

@@ -548,6 +548,13 @@ class Scheduler {
 
 }  // namespace
 
+double BudgetTimeout(double budget_seconds, std::size_t pairs, int jobs) {
+  if (pairs == 0) return kDefaultCaseTimeoutSeconds;
+  const double share =
+      budget_seconds * std::max(1, jobs) / static_cast<double>(pairs) - kCaseOverheadSeconds;
+  return std::clamp(share, kMinBudgetTimeoutSeconds, kDefaultCaseTimeoutSeconds);
+}
+
 int MachineCpus() {
   cpu_set_t allowed;
   CPU_ZERO(&allowed);

@@ -24,6 +24,18 @@ inline constexpr double kDefaultCaseTimeoutSeconds = 10.0;
 /// The longest `grade --timeout`: an hour is far beyond any honest case (milliseconds), and
 /// keeps every deadline within the range of the steady clock.
 inline constexpr double kMaxCaseTimeoutSeconds = 3600.0;
+/// `grade --time-budget`'s bounds on the timeout it derives: below half a second a slow machine's
+/// correct case would time out; above the default a budget would only wait longer for loops.
+inline constexpr double kMinBudgetTimeoutSeconds = 0.5;
+/// What a case costs beyond its own run (the worker's start-up share, the comparison, the report),
+/// taken off each case's part of a budget.
+inline constexpr double kCaseOverheadSeconds = 0.3;
+
+/// The per-case timeout that fits `pairs` cases on `jobs` workers into `budget_seconds` even if
+/// every case ran to its timeout: budget × jobs / pairs less kCaseOverheadSeconds, kept within
+/// [kMinBudgetTimeoutSeconds, kDefaultCaseTimeoutSeconds] (docs/platforms.md).
+double BudgetTimeout(double budget_seconds, std::size_t pairs, int jobs);
+
 /// Address space a worker may map (RLIMIT_AS): llvmpipe and LLVM map ~0.5 GiB; room for a large
 /// compile, while a runaway allocation fails long before the machine swaps.
 inline constexpr std::uint64_t kDefaultWorkerAddressSpace = std::uint64_t{4} << 30;

@@ -59,17 +59,14 @@ bin=$(command -v "$SHADECHECK") || fail "the shadecheck program is not installed
 [ -d "$SUBMISSION" ] || mkdir -p "$SUBMISSION"
 cd "$work" || fail "cannot enter a temporary folder."
 
-# Per-case timeout: a looping shader pays it on each of its cases, and all of them must end
-# before PrairieLearn kills the job (which leaves no results at all).
-cases=$(timeout 60 "$bin" list --ids "${EXTRA[@]}" 2> "$work/list.err" | wc -l)
-((cases > 0)) || fail "shadecheck cannot list its cases." "$(tail -n 20 "$work/list.err")"
+# grade fits the cases into what is left of the budget (--time-budget: each case's timeout
+# is its share), so even a shader that loops on every case ends before the platform's limit.
 left=$((BUDGET - RESERVE - ($(date +%s) - start)))
-per_case=$(awk -v s="$left" -v n="$cases" -v j="$JOBS" 'BEGIN {
-  t = s * j / n - 0.3; if (t > 10) t = 10; if (t < 0.5) t = 0.5; printf "%.2f", t }')
-echo "grade.sh: $cases cases, --timeout $per_case s each, -j $JOBS"
+((left > 0)) || fail "no time left to grade within the $BUDGET s the job may take."
+echo "grade.sh: --time-budget $left s, -j $JOBS"
 
 timeout -k 5 $((left + RESERVE / 2)) "$bin" grade "$SUBMISSION" --platform prairielearn \
-  --platform-file "$work/results.json" --report-dir "$work/report" --timeout "$per_case" -j "$JOBS" \
+  --platform-file "$work/results.json" --report-dir "$work/report" --time-budget "$left" -j "$JOBS" \
   "${EXTRA[@]}" > "$work/stdout" 2> "$work/stderr"
 status=$?
 cat "$work/stdout" "$work/stderr"

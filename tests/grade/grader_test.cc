@@ -452,5 +452,14 @@ TEST(Grader, StopKillsTheWorkersAndReportsNothingInFlight) {
   EXPECT_EQ(errno, ESRCH);
 }
 
+TEST(Grader, BudgetTimeoutIsEachCasesShareWithinItsBounds) {
+  // 540 s for 320 cases on one worker: 1.6875 s each, less the overhead.
+  EXPECT_DOUBLE_EQ(BudgetTimeout(540, 320, 1), 540.0 / 320 - kCaseOverheadSeconds);
+  EXPECT_DOUBLE_EQ(BudgetTimeout(540, 320, 2), 2 * 540.0 / 320 - kCaseOverheadSeconds);
+  EXPECT_EQ(BudgetTimeout(60, 320, 1), kMinBudgetTimeoutSeconds);     // too little: the floor
+  EXPECT_EQ(BudgetTimeout(3600, 10, 1), kDefaultCaseTimeoutSeconds);  // plenty: the default
+  EXPECT_EQ(BudgetTimeout(100, 0, 1), kDefaultCaseTimeoutSeconds);    // nothing to grade
+}
+
 }  // namespace
 }  // namespace shadecheck
