@@ -48,21 +48,6 @@ struct TestView {
 // A group's test text lists at most this many failing cases; the report has them all.
 constexpr std::size_t kMaxGroupLines = 20;
 
-/// How much a visibility hides, so that a group takes its most hidden case's.
-int Hiding(Visibility visibility) {
-  switch (visibility) {
-    case Visibility::kVisible:
-      return 0;
-    case Visibility::kAfterDueDate:
-      return 1;
-    case Visibility::kAfterPublished:
-      return 2;
-    case Visibility::kHidden:
-      return 3;
-  }
-  return 3;
-}
-
 std::string CaseText(const CaseResult& result) {
   std::string text(result.status == CaseStatus::kPass ? "passed" : StatusName(result.status));
   if (!result.message.empty()) text += ": " + result.message;
@@ -110,7 +95,8 @@ Score ScoreOfReport(const Report& report) {
 
 /// The tests of `report`: one per case, or one per group of `options.groups` (each of its cases
 /// that the report holds), their points and earned points as Shares of the score.
-std::vector<TestView> ViewsOf(const Report& report, const PlatformOptions& options) {
+std::vector<TestView> ViewsOf(const Report& report, const Score& score,
+                              const PlatformOptions& options) {
   std::vector<std::vector<const ReportCase*>> members;  // the cases of each test
   std::vector<TestView> views;
   std::vector<double> possible;
@@ -155,9 +141,7 @@ std::vector<TestView> ViewsOf(const Report& report, const PlatformOptions& optio
           view.shaders.push_back(result.shader);
         }
         view.status = std::max(view.status, result.status);
-        if (Hiding(visibility_of(result)) > Hiding(view.visibility)) {
-          view.visibility = visibility_of(result);
-        }
+        view.visibility = std::max(view.visibility, visibility_of(result));
         if (result.status == CaseStatus::kPass) {
           ++passed;
           points_earned += share->second;
@@ -178,7 +162,6 @@ std::vector<TestView> ViewsOf(const Report& report, const PlatformOptions& optio
       views.push_back(std::move(view));
     }
   }
-  const Score score = ScoreOfReport(report);
   const std::vector<double> possible_shares = Shares(possible, score.possible);
   const std::vector<double> earned_shares = Shares(earned, score.earned);
   for (std::size_t i = 0; i < views.size(); ++i) {
@@ -213,7 +196,7 @@ bool Ungradable(const Report& report) {
 Json GradescopeJson(const Report& report, const PlatformOptions& options) {
   const Score score = ScoreOfReport(report);
   Json tests = Json::array();
-  for (const TestView& view : ViewsOf(report, options)) {
+  for (const TestView& view : ViewsOf(report, score, options)) {
     tests.push_back({{"name", view.name},
                      {"score", view.earned},
                      {"max_score", view.points},
@@ -247,7 +230,7 @@ Json PrairieLearnJson(const Report& report, const PlatformOptions& options) {
   }
   Json tests = Json::array();
   std::vector<std::pair<std::size_t, const CaseImages*>> with_images;  // index in tests
-  const std::vector<TestView> views = ViewsOf(report, options);
+  const std::vector<TestView> views = ViewsOf(report, score, options);
   for (const TestView& view : views) {
     const bool shown = view.visibility == Visibility::kVisible;
     tests.push_back({{"name", shown ? view.name : std::string(kHiddenName)},
@@ -315,7 +298,7 @@ Json ClassroomJson(const Report& report, const PlatformOptions& options) {
   const Score score = ScoreOfReport(report);
   Json tests = Json::array();
   bool all_passed = true;
-  for (const TestView& view : ViewsOf(report, options)) {
+  for (const TestView& view : ViewsOf(report, score, options)) {
     const bool shown = view.visibility == Visibility::kVisible;
     all_passed = all_passed && view.passed;
     tests.push_back({{"name", shown ? view.name : std::string(kHiddenName)},

@@ -32,7 +32,8 @@ struct RubricEntry {
 /// (its "Autograder Specifications"). PrairieLearn and GitHub Classroom show every test at once:
 /// there a case that is not kVisible is given without its name, message and images, its points
 /// still counting (docs/platforms.md).
-enum class Visibility { kVisible, kHidden, kAfterDueDate, kAfterPublished };
+/// Ordered by how much it hides, so that the larger of two is the more hidden.
+enum class Visibility { kVisible, kAfterDueDate, kAfterPublished, kHidden };
 
 /// "visible", "hidden", "after_due_date", "after_published".
 std::string_view VisibilityName(Visibility visibility);
