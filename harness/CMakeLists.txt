@@ -57,7 +57,7 @@ target_link_libraries(shadecheck_runner PUBLIC shadecheck_cases shadecheck_compi
 shadecheck_module(shadecheck_csv csv)
 
 shadecheck_module(shadecheck_mutate mutate)
-target_link_libraries(shadecheck_mutate PUBLIC shadecheck_runner)
+target_link_libraries(shadecheck_mutate PUBLIC shadecheck_runner PRIVATE shadecheck_io)
 
 # Accuracy against time (`shadecheck tradeoff`). It draws its plot with the gnuplot on PATH at
 # run time and writes its tables without it, so gnuplot is optional here; the tests that draw a
@@ -65,8 +65,8 @@ target_link_libraries(shadecheck_mutate PUBLIC shadecheck_runner)
 shadecheck_module(shadecheck_tradeoff tradeoff)
 target_link_libraries(shadecheck_tradeoff PUBLIC shadecheck_mutate PRIVATE shadecheck_csv shadecheck_io)
 shadecheck_module(shadecheck_grade grade)
-target_link_libraries(shadecheck_grade PUBLIC shadecheck_runner shadecheck_report
-                                        PRIVATE shadecheck_csv)
+target_link_libraries(shadecheck_grade PUBLIC shadecheck_runner shadecheck_report shadecheck_mutate
+                                        PRIVATE shadecheck_csv shadecheck_io)
 
 # What `run` and `grade` share around their cases: plan, resume, journal, report, console lines.
 shadecheck_module(shadecheck_session session)

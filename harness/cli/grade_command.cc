@@ -31,6 +31,7 @@
 #include "harness/grade/formulas.h"
 #include "harness/grade/grade_report.h"
 #include "harness/grade/grader.h"
+#include "harness/grade/mutant_images.h"
 #include "harness/grade/platform_results.h"
 #include "harness/grade/preflight.h"
 #include "harness/grade/rubric.h"
@@ -222,6 +223,7 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
   worker->add_option("--cases", worker_args.suite.cases);
   worker->add_option("--cpu-seconds", worker_args.cpu_seconds);
   worker->add_flag("--no-feedback", worker_args.no_feedback);
+  worker->add_option("--feedback-cache", worker_args.feedback_cache);
   worker->add_option("--initializers", worker_args.initializers);
   worker->add_option("--accept", worker_args.accept);
   worker->add_option("case_ids", worker_args.case_ids);
@@ -396,6 +398,7 @@ int GradeSubmissions(const GradeArgs& args, Graded* graded) {
   // llvmpipe's threads share the cores with the other workers: one each once -j fills them.
   config.llvmpipe_threads = std::max(1, cores / std::max(1, config.jobs));
   config.feedback = !args.no_feedback;
+  config.feedback_cache = (report_dir / std::string(kFeedbackCacheFolder)).string();
   config.initializers_graded = grading->initializers_graded;
   config.formulas = grading->formulas;
   CatchInterrupts();  // the workers are stopped, finished cases are in the journal
@@ -571,6 +574,7 @@ int RunGradeWorkerCommand(const GradeWorkerArgs& args) {
   WorkerOptions options;
   options.cpu_seconds = args.cpu_seconds;
   options.feedback = !args.no_feedback;
+  options.feedback_cache = args.feedback_cache;
   options.initializers_graded = args.initializers == "graded";
   options.all_cases = all_cases;
   for (const std::string& accept : args.accept) {  // SHADER=FORMULA,FORMULA

@@ -26,7 +26,7 @@ struct GradeArgs {
   int jobs = 1;                          // workers at once
   double timeout = 0.0;                  // seconds per case; 0: the default
   double time_budget = 0.0;              // --time-budget: seconds for the whole grade; 0: none
-  bool no_feedback = false;              // skip the lighting-variant feedback on failures
+  bool no_feedback = false;              // skip the feedback on failures
   bool profile = false;                  // print where the workers' time went
   bool resume = false;                   // keep the journal's cases, grade the rest
   std::optional<std::string> shard;      // `--shard` as given (docs/scaling.md)
@@ -40,6 +40,7 @@ struct GradeWorkerArgs {
   SuiteChoice suite;  // as grade resolved it: SHADECHECK_SUITE is not read again
   double cpu_seconds = 0.0;
   bool no_feedback = false;
+  std::string feedback_cache;         // the feedback's cache folder, or empty
   std::string initializers;           // "graded", or empty: ignored
   std::vector<std::string> accept;    // SHADER=FORMULA,FORMULA (harness/grade/formulas.h)
   std::vector<std::string> case_ids;  // in the order to run

@@ -2,202 +2,209 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "reference/lighting_variant.h"
+#include <toml++/toml.h>
+
+#include "harness/cases/toml_fields.h"
+#include "reference/model.h"
 
 namespace shadecheck {
 namespace {
 
 constexpr double kPercent = 100.0;
 
-/// A variant is a candidate only when its band holds the output at this share, at least, of the
-/// pixels where the reference's does not: it explains (nearly) every wrong pixel, not merely more
-/// of them (the one-in-a-hundred allowance is for pixels on an undecided edge of a term).
-constexpr double kMinExplainedShare = 0.99;
+/// A failing case is screened on its signature pixels when this many of them, at least, are
+/// wrong; fewer, and its whole image is screened instead (a defect narrower than the signature's
+/// spacing would otherwise pass unseen).
+constexpr int kMinWrongSignaturePixels = 16;
 
-constexpr std::array kVariants = {
-    FeedbackVariant{reference::kNoSpecularVariant, "without the specular term"},
-    FeedbackVariant{reference::kNoAmbientVariant, "without the ambient term"},
-    FeedbackVariant{reference::kUnclampedDiffuseVariant, "without max(0, N·L) on the diffuse term"},
-    FeedbackVariant{reference::kPhongSpecularVariant, "with R·V instead of N·H (Phong specular)"},
-    FeedbackVariant{reference::kNoAttenuationVariant, "without attenuation"},
-    FeedbackVariant{reference::kReversedLightVariant, "with the light vector reversed"},
-    FeedbackVariant{reference::kUnnormalizedNormalVariant, "with the normal left unnormalised"},
-    FeedbackVariant{reference::kUnnormalizedLightVariant,
-                    "with the light vector left unnormalised"},
-    FeedbackVariant{reference::kUnnormalizedHalfVariant, "with the half vector left unnormalised"},
-    FeedbackVariant{reference::kReversedViewVariant, "with the view vector reversed"},
-    FeedbackVariant{reference::kBlinnSpecularVariant,
-                    "with N·H instead of R·V (Blinn-Phong specular)"},
-    FeedbackVariant{
-        reference::kUngatedSpecularVariant,
-        "with specular where the diffuse term is 0 (its `if (diffuse == 0.0)` dropped)"},
-    FeedbackVariant{reference::kNoStrengthVariant, "without the Strength factor on the specular"},
-    FeedbackVariant{reference::kSwappedAlbedosVariant,
-                    "with diffuse_albedo and specular_albedo swapped"},
-    FeedbackVariant{reference::kNoSaturationVariant, "without min(…, 1.0) (no saturation)"},
-    FeedbackVariant{reference::kAlphaOneVariant, "with alpha 1.0 instead of the colour's"},
-    FeedbackVariant{reference::kReversedConeComparisonVariant,
-                    "with spotCos > SpotCosCutoff instead of < (lit outside the cone)"},
-    FeedbackVariant{reference::kReversedConeAxisVariant,
-                    "with the cone reversed (dot(lightDirection, ConeDirection))"},
-    FeedbackVariant{reference::kNoSpotExponentVariant,
-                    "without pow(spotCos, SpotExponent) (no fall-off in the cone)"},
-    FeedbackVariant{reference::kSwappedFogVariant,
-                    "with extinction and in-scattering swapped in the fog's blend"},
-    FeedbackVariant{reference::kNoInscatteringVariant,
-                    "without the fog colour's in-scattering term"},
-    FeedbackVariant{reference::kSmoothColourVariant,
-                    "with the colour interpolated smoothly instead of flat"},
-    FeedbackVariant{reference::kFlatColourVariant, "with the colour flat instead of interpolated"},
-    FeedbackVariant{reference::kHalvedExponentVariant, "with half the specular exponent"},
-    FeedbackVariant{reference::kDoubledExponentVariant, "with twice the specular exponent"},
-    FeedbackVariant{
-        reference::kSquaredLinearAttenuationVariant,
-        "with LinearAttenuation * lightDistance * lightDistance (the linear term squared)"},
-    // The lecture-defect options (docs/lecture-defects.md): a corrected shader matches these.
-    FeedbackVariant{"renormalize_normal", "with the interpolated normal renormalised"},
-    FeedbackVariant{"gate_specular", "with no specular where the diffuse term is 0"},
-};
+/// The nearest edit is named (as nearest, never as the explanation) when it agrees with the
+/// output at this share of the case's wrong pixels, at least.
+constexpr double kNearestShare = 0.5;
 
-/// How WhereItDiffers's finding starts in a sentence (FeedbackSummary reads it back from there).
+/// Wrong pixels and right ones a Region rerun of the reference looks at, each at most, spread
+/// evenly over the case's scan order.
+constexpr std::size_t kRegionPixelsOfEach = 256;
+
+/// How a finding that names no edit says where the output is wrong (FeedbackSummary reads it
+/// back from there).
 constexpr std::string_view kWrongOnly = "; the output is wrong only ";
 
 std::string Percent(double fraction) {
   return std::to_string(static_cast<int>(std::floor(fraction * kPercent))) + "%";
 }
 
-/// The pixels a failing case's reruns look at: some of its wrong pixels and some of its right
-/// ones, each spread evenly over the scan order.
-struct Checked {
-  std::vector<std::size_t> wrong;
-  std::vector<std::size_t> right;
-  std::int64_t wrong_total = 0;  // in the case
-  std::int64_t right_total = 0;
-  std::int64_t covered = 0;           // the case's compared pixels a triangle covers
-  std::int64_t background_wrong = 0;  // the others that are wrong, whatever term is altered
-  std::vector<std::uint8_t> mask;  // the image's pixels, `wrong` and `right` set
-};
-
-/// Up to kCheckedPixelsOfEach of `pixels`, evenly spread.
-std::vector<std::size_t> Spread(const std::vector<std::size_t>& pixels) {
-  const std::size_t n = pixels.size();
-  const auto most = static_cast<std::size_t>(kCheckedPixelsOfEach);
-  if (n <= most) return pixels;
-  std::vector<std::size_t> out;
-  out.reserve(most);
-  for (std::size_t i = 0; i < most; ++i) out.push_back(pixels[i * n / most]);
-  return out;
+bool ChannelsAgree(float a, float b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  if (std::isinf(a) || std::isinf(b)) return a == b;
+  const double x = a;
+  const double y = b;
+  return std::abs(x - y) <= kMatchRelative * std::max(std::abs(x), std::abs(y)) + kMatchAbsolute;
 }
 
-Checked CheckedPixels(const CompareResult& comparison) {
-  std::vector<std::size_t> wrong;
-  std::vector<std::size_t> right;
-  const std::vector<float>& error = comparison.error_map;
-  for (std::size_t i = 0; i < error.size(); ++i) {
-    if (std::isnan(error[i])) continue;  // excluded
-    (error[i] > 0.0f ? wrong : right).push_back(i);
+/// A mutant's edit as its description gives it ("line 27: before → after").
+struct EditText {
+  std::string before;
+  std::string after;
+};
+
+EditText EditOf(const Mutant& mutant) {
+  std::string_view text = mutant.description;
+  if (const auto colon = text.find(": "); text.starts_with("line ") && colon != text.npos) {
+    text.remove_prefix(colon + 2);
   }
-  Checked out;
-  out.wrong_total = static_cast<std::int64_t>(wrong.size());
-  out.right_total = static_cast<std::int64_t>(right.size());
-  out.covered = comparison.covered;
-  out.background_wrong = comparison.over_tolerance - comparison.covered_over_tolerance;
-  out.wrong = Spread(wrong);
-  out.right = Spread(right);
-  out.mask.assign(error.size(), 0);
-  for (const std::size_t i : out.wrong) out.mask[i] = 1;
-  for (const std::size_t i : out.right) out.mask[i] = 1;
-  return out;
+  const std::string_view arrow = " → ";
+  const auto at = text.find(arrow);
+  if (at == text.npos) return {std::string(text), ""};
+  return {std::string(text.substr(0, at)), std::string(text.substr(at + arrow.size()))};
 }
 
-/// How an altered formula fares on the checked pixels.
-struct Fit {
-  std::int64_t unexplained = 0;  // wrong pixels still outside the altered band
-  std::int64_t broken = 0;       // right pixels now outside it
-  double still_wrong = 0.0;      // the case's pixels outside it, estimated from those
-  double matched = 0.0;          // the estimated share of the case's covered pixels inside it
+/// "spot.frag:65:22: before → after", the edit as report.json names it.
+std::string EditName(const Mutant& mutant) {
+  const EditText edit = EditOf(mutant);
+  return mutant.file + ":" + std::to_string(mutant.line) + ":" + std::to_string(mutant.column) +
+         ": " + edit.before + " → " + edit.after;
+}
 
-  bool Perfect() const { return unexplained == 0 && broken == 0; }
-};
-
-/// The case rerun on `checked`'s pixels with `variant`'s alteration; nullopt when the case's
-/// formula has no part to alter so.
-std::optional<Fit> RunAltered(Runner& runner, Suite& altered, const CaseSpec& spec,
-                              const FeedbackVariant& variant, const Checked& checked) {
-  CaseSpec variant_spec = spec;
-  variant_spec.expect_xfail = false;
-  variant_spec.expect_pixels = PixelExpectation::kAny;
-  variant_spec.reference_options[std::string(variant.option)] = "true";
-  altered.cases = {variant_spec};
-  runner.set_pixel_mask(checked.mask);
-  const RunResult run = runner.Run(altered, nullptr);
-  // A model without the option rejects it: the term does not exist in this shader.
-  if (run.cases.empty() || !run.cases[0].comparison) return std::nullopt;
-  const std::vector<float>& error = run.cases[0].comparison->error_map;
-  if (error.size() != checked.mask.size()) return std::nullopt;
-  Fit fit;
-  for (const std::size_t i : checked.wrong) fit.unexplained += error[i] > 0.0f ? 1 : 0;
-  for (const std::size_t i : checked.right) fit.broken += error[i] > 0.0f ? 1 : 0;
-  // Each sample's share stands for its kind's share of the case.
-  const auto estimate = [](std::int64_t of, std::size_t n, std::int64_t total) {
-    return n == 0 ? 0.0
-                  : static_cast<double>(of) / static_cast<double>(n) * static_cast<double>(total);
+/// Each identifier a string of the binding file's [model] table names, with the key naming it:
+/// "SpotExponent" -> "[model.cone] exponent": the part of the composition a uniform feeds.
+std::map<std::string, std::string, std::less<>> ModelParts(const ShaderBinding& binding) {
+  std::map<std::string, std::string, std::less<>> parts;
+  auto table = ParseTomlFile(binding.path);
+  if (!table) return parts;
+  const toml::table* model = (*table)["model"].as_table();
+  if (model == nullptr) return parts;
+  const auto walk = [&](const auto& self, const toml::table& t, const std::string& name) -> void {
+    for (const auto& [key, node] : t) {
+      if (const toml::table* sub = node.as_table()) {
+        self(self, *sub, name + "." + std::string(key.str()));
+      } else if (const auto* text = node.as_string()) {
+        parts.emplace(text->get(), "[" + name + "] " + std::string(key.str()));
+      }
+    }
   };
-  fit.still_wrong = estimate(fit.unexplained, checked.wrong.size(), checked.wrong_total) +
-                    estimate(fit.broken, checked.right.size(), checked.right_total);
-  // An altered term changes no background pixel (no fragment is shaded there): those still
-  // wrong are the background's wrong ones and the rest are covered.
-  const double covered = static_cast<double>(checked.covered);
-  const double covered_wrong =
-      std::clamp(fit.still_wrong - static_cast<double>(checked.background_wrong), 0.0, covered);
-  fit.matched = covered > 0.0 ? 1.0 - covered_wrong / covered : 0.0;
-  return fit;
+  walk(walk, *model, "model");
+  return parts;
 }
 
-/// Whether `fit` explains (nearly) every wrong pixel: the case's pixels it leaves or puts outside
-/// are at most 1 - kMinExplainedShare of its wrong pixels; and more of the case is matched than
-/// by the reference.
-bool Explains(const Fit& fit, const Checked& checked, double base) {
-  return !checked.wrong.empty() && fit.matched > base &&
-         fit.still_wrong <= (1.0 - kMinExplainedShare) * static_cast<double>(checked.wrong_total);
-}
-
-/// "(512 checked, 256 of them wrong; the reference itself: 40% of the case's)".
-std::string CheckedNote(const Checked& checked, double base) {
-  return "(" + std::to_string(checked.wrong.size() + checked.right.size()) + " checked, " +
-         std::to_string(checked.wrong.size()) +
-         " of them wrong; the reference itself: " + Percent(base) + " of the case's)";
-}
-
-const FeedbackVariant* VariantOf(std::string_view option) {
-  for (const FeedbackVariant& variant : kVariants) {
-    if (variant.option == option) return &variant;
-  }
-  return nullptr;
-}
-
-/// The feedback naming `variant`, which matches `fit.matched` of the checked pixels, and the
-/// options `alike` of the alterations no case of the shader tells from it.
-Feedback Named(const FeedbackVariant& variant, const Fit& fit, const Checked& checked, double base,
-               const std::vector<std::string>& alike = {}) {
-  std::string also;
-  for (const std::string& option : alike) {
-    if (const FeedbackVariant* other = VariantOf(option)) {
-      also += (also.empty() ? "; so does the reference " : ", and the reference ") +
-              std::string(other->description);
+/// The identifiers of `text`, in order, each once.
+std::vector<std::string> Identifiers(std::string_view text) {
+  std::vector<std::string> out;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (std::isalpha(c) || c == '_') {
+      std::size_t j = i;
+      while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
+      std::string word(text.substr(i, j - i));
+      if (seen.insert(word).second) out.push_back(std::move(word));
+      i = j;
+    } else if (std::isdigit(c)) {
+      while (i < text.size() && (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '.')) ++i;
+    } else {
+      ++i;
     }
   }
-  if (!also.empty()) also += " (no case of the shader tells them apart)";
-  return {"closest: the reference " + std::string(variant.description) + " matches " +
-              Percent(fit.matched) + " of covered pixels " + CheckedNote(checked, base) + also,
-          std::string(variant.option)};
+  return out;
+}
+
+/// "spot.frag:65: before behaves as after (SpotExponent: [model.cone] exponent)".
+std::string Behaves(const Mutant& mutant, const ShaderBinding& binding) {
+  const EditText edit = EditOf(mutant);
+  std::string parts;
+  const auto model = ModelParts(binding);
+  for (const std::string& word : Identifiers(edit.before)) {
+    if (const auto found = model.find(word); found != model.end()) {
+      parts += (parts.empty() ? " (" : "; ") + word + ": " + found->second;
+    }
+  }
+  if (!parts.empty()) parts += ")";
+  return mutant.file + ":" + std::to_string(mutant.line) + ": " + edit.before + " behaves as " +
+         edit.after + parts;
+}
+
+/// How an image of a mutant agrees with the submission's on a case's pixels.
+struct Agreement {
+  std::int64_t wrong = 0;        // the submission's wrong pixels (outside the band) looked at
+  std::int64_t wrong_agree = 0;  // of those, where the mutant's image agrees
+  std::int64_t right = 0;
+  std::int64_t right_agree = 0;
+  std::array<std::int64_t, kChannels> disagree_by_channel{};
+  std::vector<std::size_t> differing;  // the pixels (of the image) where it does not agree
+  std::vector<std::size_t> agreeing;
+
+  bool All() const { return wrong_agree == wrong && right_agree == right; }
+  double WrongShare() const {
+    return wrong == 0 ? 1.0 : static_cast<double>(wrong_agree) / static_cast<double>(wrong);
+  }
+  double Share() const {
+    const std::int64_t all = wrong + right;
+    return all == 0 ? 1.0 : static_cast<double>(wrong_agree + right_agree) / static_cast<double>(all);
+  }
+};
+
+/// The pixels (indices into the image) of `part`, in the order ImagePixels gives them.
+std::vector<std::size_t> PixelsOf(int width, int height, ImagePart part) {
+  std::vector<std::size_t> out;
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  if (part == ImagePart::kWhole) {
+    out.resize(n);
+    for (std::size_t i = 0; i < n; ++i) out[i] = i;
+    return out;
+  }
+  const std::vector<std::uint8_t> mask = StratifiedMask(width, height, kSignatureStratum);
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    if (mask[i] != 0) out.push_back(i);
+  }
+  return out;
+}
+
+/// `student` and `mutant` (both cut to `pixels`) compared; a pixel is wrong where `error_map`
+/// (the submission's comparison with the reference, whole image) is over 0, and every pixel is
+/// right without one (a golden case, or another case of the shader).
+Agreement Compare(const std::vector<float>& student, const std::vector<float>& mutant,
+                  const std::vector<std::size_t>& pixels, const std::vector<float>* error_map) {
+  Agreement a;
+  for (std::size_t k = 0; k < pixels.size() && (k + 1) * 4 <= student.size() &&
+                          (k + 1) * 4 <= mutant.size();
+       ++k) {
+    const std::size_t i = pixels[k];
+    const bool wrong = error_map != nullptr && i < error_map->size() && (*error_map)[i] > 0.0f;
+    const float* s = &student[k * 4];
+    const float* m = &mutant[k * 4];
+    const bool agree = PixelsAgree(s, m);
+    (wrong ? a.wrong : a.right) += 1;
+    if (agree) {
+      (wrong ? a.wrong_agree : a.right_agree) += 1;
+      a.agreeing.push_back(i);
+    } else {
+      a.differing.push_back(i);
+      for (int c = 0; c < kChannels; ++c) {
+        if (!ChannelsAgree(s[c], m[c])) ++a.disagree_by_channel[static_cast<std::size_t>(c)];
+      }
+    }
+  }
+  return a;
+}
+
+/// Up to kRegionPixelsOfEach of `pixels`, evenly spread.
+std::vector<std::size_t> Spread(const std::vector<std::size_t>& pixels) {
+  const std::size_t n = pixels.size();
+  if (n <= kRegionPixelsOfEach) return pixels;
+  std::vector<std::size_t> out;
+  out.reserve(kRegionPixelsOfEach);
+  for (std::size_t i = 0; i < kRegionPixelsOfEach; ++i) {
+    out.push_back(pixels[i * n / kRegionPixelsOfEach]);
+  }
+  return out;
 }
 
 /// A region describes the wrong pixels when (nearly) all of them lie in it, or (nearly) none, and
@@ -223,70 +230,6 @@ constexpr std::array kRegionNames = {
                "where no channel saturates"},
 };
 
-/// Where the wrong pixels lie, when that says more than "everywhere": "; wrong only in alpha" or
-/// "; wrong only where N·L <= 0 (...)", from the channels `comparison` finds outside and the
-/// Region bits of the checked pixels (one rerun of the case on them: of the regions that hold
-/// the wrong ones, the one holding the fewest right ones); empty when neither tells.
-std::string WhereItDiffers(Runner& runner, Suite& altered, const CaseSpec& spec,
-                           const Checked& checked, const CompareResult& comparison) {
-  std::vector<std::string> found;
-  std::string channels;
-  int wrong_channels = 0;
-  for (int c = 0; c < kChannels; ++c) {
-    if (comparison.outside_by_channel[static_cast<std::size_t>(c)] == 0) continue;
-    channels += (channels.empty() ? "" : ", ") + std::string(ChannelName(c));
-    ++wrong_channels;
-  }
-  const bool rgb_only = wrong_channels == 3 && comparison.outside_by_channel[3] == 0;
-  if (wrong_channels > 0 && wrong_channels < kChannels && !rgb_only) {
-    found.push_back(channels == "a" ? "in alpha" : "in " + channels);
-  }
-  if (!checked.wrong.empty()) {
-    CaseSpec plain = spec;
-    plain.expect_xfail = false;
-    plain.expect_pixels = PixelExpectation::kAny;
-    altered.cases = {plain};
-    runner.set_pixel_mask(checked.mask);
-    runner.set_regions(true);
-    const RunResult run = runner.Run(altered, nullptr);
-    runner.set_regions(false);
-    if (!run.cases.empty() && run.cases[0].regions.size() == checked.mask.size()) {
-      const std::vector<std::uint8_t>& regions = run.cases[0].regions;
-      // Over the shaded pixels (the background lies in no term's region).
-      const auto share = [&](const std::vector<std::size_t>& pixels, reference::Region region) {
-        std::size_t in = 0;
-        std::size_t shaded = 0;
-        for (const std::size_t i : pixels) {
-          if ((regions[i] & reference::kShadedRegion) == 0) continue;
-          ++shaded;
-          in += (regions[i] & region) != 0 ? 1 : 0;
-        }
-        return shaded == 0 ? -1.0 : static_cast<double>(in) / static_cast<double>(shaded);
-      };
-      // The region that holds the wrong pixels and the fewest right ones says most.
-      std::string_view best;
-      double best_right = 1.0;
-      for (const RegionName& name : kRegionNames) {
-        const double wrong = share(checked.wrong, name.region);
-        const double right = share(checked.right, name.region);
-        if (wrong < 0.0 || right < 0.0) break;  // no shaded pixel of one kind to tell by
-        if (wrong >= kRegionOfWrong && right <= kRegionOfRight && right < best_right) {
-          best = name.inside;
-          best_right = right;
-        } else if (wrong <= 1.0 - kRegionOfWrong && right >= 1.0 - kRegionOfRight &&
-                   1.0 - right < best_right) {
-          best = name.outside;
-          best_right = 1.0 - right;
-        }
-      }
-      if (!best.empty()) found.emplace_back(best);
-    }
-  }
-  std::string out;
-  for (const std::string& where : found) out += (out.empty() ? "" : " and ") + where;
-  return out.empty() ? "" : std::string(kWrongOnly) + out;
-}
-
 /// Clears the runner's pixel mask and regions when it goes, so that the next case is judged whole.
 class MaskReset {
  public:
@@ -302,13 +245,303 @@ class MaskReset {
   Runner& runner_;
 };
 
+/// Where the pixels `wrong` lie against the pixels `right`, when that says more than
+/// "everywhere": "in alpha" from `by_channel` (the wrong pixels' count per channel), and "where
+/// N·L <= 0 (...)" from the Region bits of a rerun of the reference on a few of them (of the
+/// regions that hold the wrong ones, the one holding the fewest right ones); empty when neither
+/// tells (a golden case has no formula to tell regions by).
+std::string WhereItDiffers(FeedbackInputs& in, const CaseSpec& spec,
+                           const std::vector<std::size_t>& wrong_pixels,
+                           const std::vector<std::size_t>& right_pixels,
+                           const std::array<std::int64_t, kChannels>& by_channel) {
+  std::vector<std::string> found;
+  std::string channels;
+  int wrong_channels = 0;
+  for (int c = 0; c < kChannels; ++c) {
+    if (by_channel[static_cast<std::size_t>(c)] == 0) continue;
+    channels += (channels.empty() ? "" : ", ") + std::string(ChannelName(c));
+    ++wrong_channels;
+  }
+  const bool rgb_only = wrong_channels == 3 && by_channel[3] == 0;
+  if (wrong_channels > 0 && wrong_channels < kChannels && !rgb_only) {
+    found.push_back(channels == "a" ? "in alpha" : "in " + channels);
+  }
+  const std::vector<std::size_t> wrong = Spread(wrong_pixels);
+  const std::vector<std::size_t> right = Spread(right_pixels);
+  if (!wrong.empty() && !spec.golden) {
+    const std::size_t n = static_cast<std::size_t>(spec.scene.width) *
+                          static_cast<std::size_t>(spec.scene.height);
+    std::vector<std::uint8_t> mask(n, 0);
+    for (const std::size_t i : wrong) mask[i] = 1;
+    for (const std::size_t i : right) mask[i] = 1;
+    Suite one = in.suite;
+    CaseSpec plain = spec;
+    plain.expect_xfail = false;
+    plain.expect_pixels = PixelExpectation::kAny;
+    one.cases = {plain};
+    in.runner.set_pixel_mask(std::move(mask));
+    in.runner.set_regions(true);
+    const RunResult run = in.runner.Run(one, nullptr);
+    in.runner.set_regions(false);
+    in.runner.set_pixel_mask({});
+    if (!run.cases.empty() && run.cases[0].regions.size() == n) {
+      const std::vector<std::uint8_t>& regions = run.cases[0].regions;
+      // Over the shaded pixels (the background lies in no term's region).
+      const auto share = [&](const std::vector<std::size_t>& pixels, reference::Region region) {
+        std::size_t inside = 0;
+        std::size_t shaded = 0;
+        for (const std::size_t i : pixels) {
+          if ((regions[i] & reference::kShadedRegion) == 0) continue;
+          ++shaded;
+          inside += (regions[i] & region) != 0 ? 1 : 0;
+        }
+        return shaded == 0 ? -1.0 : static_cast<double>(inside) / static_cast<double>(shaded);
+      };
+      std::string_view best;
+      double best_right = 1.0;
+      for (const RegionName& name : kRegionNames) {
+        const double w = share(wrong, name.region);
+        const double r = share(right, name.region);
+        if (w < 0.0 || r < 0.0) break;  // no shaded pixel of one kind to tell by
+        if (w >= kRegionOfWrong && r <= kRegionOfRight && r < best_right) {
+          best = name.inside;
+          best_right = r;
+        } else if (w <= 1.0 - kRegionOfWrong && r >= 1.0 - kRegionOfRight &&
+                   1.0 - r < best_right) {
+          best = name.outside;
+          best_right = 1.0 - r;
+        }
+      }
+      if (!best.empty()) found.emplace_back(best);
+    }
+  }
+  std::string out;
+  for (const std::string& where : found) out += (out.empty() ? "" : " and ") + where;
+  return out;
+}
+
+/// The submission's wrong pixels of `result` and its right ones, from its comparison.
+std::pair<std::vector<std::size_t>, std::vector<std::size_t>> WrongAndRight(
+    const CompareResult& comparison) {
+  std::vector<std::size_t> wrong;
+  std::vector<std::size_t> right;
+  for (std::size_t i = 0; i < comparison.error_map.size(); ++i) {
+    const float e = comparison.error_map[i];
+    if (std::isnan(e)) continue;  // excluded
+    (e > 0.0f ? wrong : right).push_back(i);
+  }
+  return {std::move(wrong), std::move(right)};
+}
+
+/// The search of one shader's vocabulary on its first failing case.
+class Search {
+ public:
+  Search(FeedbackInputs& in, const CaseSpec& spec, const CaseResult& result)
+      : in_(in), spec_(spec), result_(result) {
+    for (const CaseSpec& other : in.all_cases) {
+      if (other.shader == spec.shader) cases_.push_back(&other);
+    }
+  }
+
+  /// The submission's image of `spec` cut to `part`; nullopt if it cannot be drawn.
+  std::optional<std::vector<float>> Student(const CaseSpec& spec, ImagePart part) {
+    auto found = student_.find(spec.id);
+    if (found == student_.end()) {
+      std::optional<std::vector<float>> whole;
+      if (spec.id == spec_.id && !result_.actual.empty()) {
+        whole = result_.actual;
+      } else if (auto drawn = in_.runner.Draw(in_.suite, spec)) {
+        whole = std::move(*drawn);
+      }
+      found = student_.emplace(spec.id, std::move(whole)).first;
+    }
+    if (!found->second) return std::nullopt;
+    return ImagePixels(*found->second, spec.scene.width, spec.scene.height, part);
+  }
+
+  /// Whether mutant `index` agrees with the submission at every pixel of every case of the
+  /// shader: nullopt if so, else the first case where it does not (the failing case first,
+  /// every case's signature before any whole image).
+  std::optional<std::string> Refuter(std::size_t index) {
+    std::vector<const CaseSpec*> order = {&spec_};
+    for (const CaseSpec* c : cases_) {
+      if (c->id != spec_.id) order.push_back(c);
+    }
+    // Per case its signature, then its whole image: a mutant that differs is mostly refuted on
+    // the pixels already cached; one drawn for its signature gives its whole image at no cost.
+    for (const CaseSpec* c : order) {
+      for (const ImagePart part : {ImagePart::kSignature, ImagePart::kWhole}) {
+        const auto student = Student(*c, part);
+        auto mutant = in_.mutants.Image(*c, index, part);
+        // A case neither draws says nothing; one only the submission draws refutes.
+        if (!student && (!mutant || !*mutant)) break;
+        if (!student || !mutant || !*mutant) return c->id;
+        const auto pixels = PixelsOf(c->scene.width, c->scene.height, part);
+        if (!Compare(*student, **mutant, pixels, nullptr).All()) return c->id;
+      }
+    }
+    return std::nullopt;
+  }
+
+  int cases() const { return static_cast<int>(cases_.size()); }
+
+ private:
+  FeedbackInputs& in_;
+  const CaseSpec& spec_;
+  const CaseResult& result_;
+  std::vector<const CaseSpec*> cases_;
+  std::map<std::string, std::optional<std::vector<float>>, std::less<>> student_;
+};
+
+std::string Owner(const Suite& suite, const CaseSpec& spec) {
+  return std::string(OwnShadersOwner(suite)) + " " + spec.shader + " shader";
+}
+
+/// The sentence naming `named`, mutants of `spec`'s shader that explain its every case.
+Feedback Named(FeedbackInputs& in, const CaseSpec& spec, std::span<const Mutant> mutants,
+               const std::vector<std::size_t>& named, int cases) {
+  const ShaderBinding& binding = in.suite.bindings.at(spec.shader);
+  Feedback out;
+  out.sentence = "explained: " + Behaves(mutants[named.front()], binding) +
+                 " at every pixel of the shader's " + std::to_string(cases) + " cases";
+  if (named.size() > 1) {
+    out.sentence += "; so does";
+    for (std::size_t k = 1; k < named.size(); ++k) {
+      out.sentence += (k > 1 ? ", and " : " ") + Behaves(mutants[named[k]], binding);
+    }
+    out.sentence += " (no case of the shader tells them apart)";
+  }
+  for (const std::size_t i : named) out.edits.push_back(EditName(mutants[i]));
+  return out;
+}
+
 }  // namespace
 
-std::span<const FeedbackVariant> FeedbackVariants() { return kVariants; }
+bool PixelsAgree(const float* a, const float* b) {
+  for (int c = 0; c < kChannels; ++c) {
+    if (!ChannelsAgree(a[c], b[c])) return false;
+  }
+  return true;
+}
 
-double MatchedFraction(const CompareResult& c) {
-  if (c.covered <= 0) return 0.0;
-  return static_cast<double>(c.covered - c.covered_over_tolerance) / static_cast<double>(c.covered);
+std::optional<Feedback> DescribeFailure(FeedbackInputs& in, const CaseSpec& spec,
+                                        const CaseResult& result, FeedbackMemory& memory) {
+  if (!result.comparison && !spec.golden) return std::nullopt;
+  if (result.actual.empty()) return std::nullopt;
+  const MaskReset reset(in.runner);
+  auto mutants = in.mutants.MutantsOf(spec.shader);
+  if (!mutants) {
+    return Feedback{"no feedback: " + mutants.error().message, {}};
+  }
+  const int width = spec.scene.width;
+  const int height = spec.scene.height;
+  static const std::vector<float> kNoErrors;
+  const std::vector<float>& error_map = result.comparison ? result.comparison->error_map : kNoErrors;
+  const auto [wrong, right] = result.comparison
+                                  ? WrongAndRight(*result.comparison)
+                                  : std::pair<std::vector<std::size_t>, std::vector<std::size_t>>();
+  const auto where_wrong = [&]() {
+    std::array<std::int64_t, kChannels> by_channel{};
+    if (result.comparison) by_channel = result.comparison->outside_by_channel;
+    const std::string where = WhereItDiffers(in, spec, wrong, right, by_channel);
+    return where.empty() ? std::string() : std::string(kWrongOnly) + where;
+  };
+  Search search(in, spec, result);
+  const auto known = memory.find(spec.shader);
+  if (known != memory.end() && !known->second.named.empty()) {
+    return Named(in, spec, *mutants, known->second.named, search.cases());
+  }
+  const auto nearest_sentence = [&](std::size_t index, const ShaderFeedback& found) {
+    const ShaderBinding& binding = in.suite.bindings.at(spec.shader);
+    const auto student = search.Student(spec, ImagePart::kWhole);
+    auto image = in.mutants.Image(spec, index, ImagePart::kWhole);
+    std::string sentence = "no single edit of " + Owner(in.suite, spec) + " (" +
+                           std::to_string(found.tried) + " tried) explains every case";
+    if (!student || !image || !*image) return Feedback{sentence + where_wrong(), {}};
+    const Agreement a =
+        Compare(*student, **image, PixelsOf(width, height, ImagePart::kWhole), &error_map);
+    sentence += "; nearest: " + Behaves((*mutants)[index], binding) + " agrees with " +
+                Percent(a.WrongShare()) + " of this case's wrong pixels and " +
+                Percent(a.right == 0 ? 1.0
+                                     : static_cast<double>(a.right_agree) /
+                                           static_cast<double>(a.right)) +
+                " of its right ones";
+    if (a.All()) {
+      sentence += ", but not every case (case " + found.found_on + " refutes it)";
+    } else {
+      const std::string where =
+          WhereItDiffers(in, spec, a.differing, a.agreeing, a.disagree_by_channel);
+      if (!where.empty()) sentence += "; the rest differs only " + where;
+    }
+    return Feedback{sentence, {}};
+  };
+  if (known != memory.end()) {
+    const ShaderFeedback& found = known->second;
+    if (found.nearest) return nearest_sentence(*found.nearest, found);
+    return Feedback{"no single edit of " + Owner(in.suite, spec) + " (" +
+                        std::to_string(found.tried) + " tried) explains the output (case " +
+                        found.found_on + " showed it)" + where_wrong(),
+                    {}};
+  }
+
+  // Screen every mutant on the failing case: its signature pixels, or the whole image when
+  // too few of the wrong pixels fall among them.
+  ImagePart part = ImagePart::kSignature;
+  {
+    const auto pixels = PixelsOf(width, height, ImagePart::kSignature);
+    std::int64_t wrong_there = 0;
+    for (const std::size_t i : pixels) wrong_there += error_map.size() > i && error_map[i] > 0.0f;
+    if (wrong_there < kMinWrongSignaturePixels) part = ImagePart::kWhole;
+  }
+  const std::vector<std::size_t> pixels = PixelsOf(width, height, part);
+  const auto student = search.Student(spec, part);
+  if (!student) return std::nullopt;
+  ShaderFeedback found;
+  found.found_on = spec.id;
+  std::vector<std::size_t> candidates;
+  std::optional<std::size_t> best;
+  Agreement best_agreement;
+  for (std::size_t i = 0; i < mutants->size(); ++i) {
+    auto image = in.mutants.Image(spec, i, part);
+    if (!image) return Feedback{"no feedback: " + image.error().message, {}};
+    if (!*image) continue;  // does not compile, or errs on the case
+    ++found.tried;
+    const Agreement a = Compare(*student, **image, pixels, &error_map);
+    if (a.All()) candidates.push_back(i);
+    if (!best || a.WrongShare() > best_agreement.WrongShare() ||
+        (a.WrongShare() == best_agreement.WrongShare() && a.Share() > best_agreement.Share())) {
+      best = i;
+      best_agreement = a;
+    }
+  }
+  std::optional<std::string> first_refuter;
+  std::optional<std::size_t> refuted;
+  for (const std::size_t i : candidates) {
+    if (auto refuter = search.Refuter(i)) {
+      if (!refuted) {
+        refuted = i;
+        first_refuter = std::move(refuter);
+      }
+      continue;
+    }
+    found.named.push_back(i);
+  }
+  if (!found.named.empty()) {
+    memory[spec.shader] = found;
+    return Named(in, spec, *mutants, found.named, search.cases());
+  }
+  if (refuted) {
+    found.nearest = refuted;
+    found.found_on = *first_refuter;
+  } else if (best && best_agreement.wrong > 0 && best_agreement.WrongShare() >= kNearestShare) {
+    found.nearest = best;
+  }
+  if (!wrong.empty() || spec.golden) memory[spec.shader] = found;
+  if (found.nearest) return nearest_sentence(*found.nearest, found);
+  return Feedback{"no single edit of " + Owner(in.suite, spec) + " (" +
+                      std::to_string(found.tried) + " tried) explains the wrong pixels" +
+                      where_wrong(),
+                  {}};
 }
 
 std::string FeedbackSummary(std::string_view shader,
@@ -318,10 +551,15 @@ std::string FeedbackSummary(std::string_view shader,
   for (const CaseResult* result : failing) {
     if (result->feedback.empty()) continue;
     std::string finding;
-    if (const FeedbackVariant* variant = VariantOf(result->feedback_alteration)) {
-      finding = "the reference " + std::string(variant->description);
+    if (!result->feedback_edits.empty()) {
+      const std::string& sentence = result->feedback;
+      const std::string_view start = "explained: ";
+      const auto end = sentence.find(" at every pixel of");
+      finding = sentence.starts_with(start) && end != std::string::npos
+                    ? sentence.substr(start.size(), end - start.size())
+                    : result->feedback_edits.front();
     } else {
-      finding = "no single altered term explains it";
+      finding = "no single edit explains it";
       if (const auto where = result->feedback.find(kWrongOnly); where != std::string::npos) {
         finding += ", wrong only " + result->feedback.substr(where + kWrongOnly.size());
       }
@@ -335,116 +573,6 @@ std::string FeedbackSummary(std::string_view shader,
   }
   return std::string(shader) + ": " + *best + " (" + std::to_string(said[*best]) + " of " +
          std::to_string(failing.size()) + " failing cases)";
-}
-
-std::vector<std::uint8_t> StratifiedMask(int width, int height, int stratum) {
-  std::vector<std::uint8_t> mask(
-      static_cast<std::size_t>(std::max(width, 0)) * static_cast<std::size_t>(std::max(height, 0)),
-      0);
-  if (stratum <= 1) {
-    std::fill(mask.begin(), mask.end(), 1);
-    return mask;
-  }
-  for (int by = 0; by < height; by += stratum) {
-    for (int bx = 0; bx < width; bx += stratum) {
-      // A fixed scramble of the block's position picks its pixel.
-      const auto hash = static_cast<std::uint32_t>(bx / stratum) * 73856093u ^
-                        static_cast<std::uint32_t>(by / stratum) * 19349663u;
-      const int x =
-          std::min(bx + static_cast<int>(hash % static_cast<std::uint32_t>(stratum)), width - 1);
-      const int y = std::min(by + static_cast<int>((hash / static_cast<std::uint32_t>(stratum)) %
-                                                   static_cast<std::uint32_t>(stratum)),
-                             height - 1);
-      mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-           static_cast<std::size_t>(x)] = 1;
-    }
-  }
-  return mask;
-}
-
-std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, const CaseSpec& spec,
-                                        const CaseResult& result, const VariantCheck& check,
-                                        FeedbackMemory& memory) {
-  if (!result.comparison) return std::nullopt;
-  const MaskReset reset(runner);
-  const double base = MatchedFraction(*result.comparison);
-  const Checked checked = CheckedPixels(*result.comparison);
-  Suite altered = suite;
-  if (const auto known = memory.find(spec.shader); known != memory.end()) {
-    const ShaderFeedback& shader = known->second;
-    if (shader.named.empty()) {
-      return Feedback{
-          Percent(base) + " of covered pixels match the reference; no single altered term (" +
-              std::to_string(shader.tried) + " tried) explains the shader's output (case " +
-              shader.found_on + " showed it)" +
-              WhereItDiffers(runner, altered, spec, checked, *result.comparison),
-          ""};
-    }
-    // Explains every case of the shader (check): it holds here unless the check's pixels
-    // missed where this case differs; then search afresh.
-    if (const FeedbackVariant* variant = VariantOf(shader.named)) {
-      const std::optional<Fit> fit = RunAltered(runner, altered, spec, *variant, checked);
-      if (fit && Explains(*fit, checked, base)) {
-        return Named(*variant, *fit, checked, base, shader.alike);
-      }
-    }
-  }
-  // Each variant that explains kMinExplainedShare of the wrong pixels, best first (ties: in
-  // kVariants' order, which stable_sort keeps).
-  std::vector<std::pair<const FeedbackVariant*, Fit>> better;
-  int tried = 0;  // the variants the shader's formula has the part for
-  const auto conclude = [&](const FeedbackVariant* named, std::vector<std::string> alike = {}) {
-    memory[spec.shader] = {named != nullptr ? std::string(named->option) : std::string(), spec.id,
-                           tried, std::move(alike)};
-  };
-  // No variant can match more than every pixel, and ties go to the earlier one: the first that
-  // matches all and explains every case is named, with any later one that does too (the cases
-  // cannot tell them apart: a reversed light vector and a reversed cone in symmetric scenes).
-  const FeedbackVariant* perfect = nullptr;
-  Fit perfect_fit;
-  std::vector<std::string> alike;
-  for (const FeedbackVariant& variant : kVariants) {
-    const std::optional<Fit> fit = RunAltered(runner, altered, spec, variant, checked);
-    if (!fit) continue;
-    ++tried;
-    if (!Explains(*fit, checked, base)) continue;
-    better.emplace_back(&variant, *fit);
-    if (!fit->Perfect() || check(variant)) continue;
-    if (perfect == nullptr) {
-      perfect = &variant;
-      perfect_fit = *fit;
-    } else {
-      alike.emplace_back(variant.option);
-    }
-  }
-  if (perfect != nullptr) {
-    conclude(perfect, alike);
-    return Named(*perfect, perfect_fit, checked, base, alike);
-  }
-  std::stable_sort(better.begin(), better.end(), [](const auto& a, const auto& b) {
-    return a.second.matched > b.second.matched;
-  });
-  std::optional<std::string> refuted;  // the best variant's first case it does not explain
-  for (const auto& [variant, fit] : better) {
-    const std::optional<std::string> counter = check(*variant);
-    if (!counter) {
-      conclude(variant);
-      return Named(*variant, fit, checked, base);
-    }
-    if (!refuted) {
-      refuted = "the reference " + std::string(variant->description) + " matches " +
-                Percent(fit.matched) + " of this case's covered pixels checked but not case " +
-                *counter;
-    }
-  }
-  if (!checked.wrong.empty()) conclude(nullptr);  // else its failure is not its pixels'
-  return Feedback{Percent(base) +
-                      " of covered pixels match the reference; no single altered term (" +
-                      std::to_string(tried) + " tried) " +
-                      (refuted ? "explains every case (" + *refuted + ")"
-                               : std::string("explains the wrong pixels")) +
-                      WhereItDiffers(runner, altered, spec, checked, *result.comparison),
-                  ""};
 }
 
 }  // namespace shadecheck

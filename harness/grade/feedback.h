@@ -1,9 +1,10 @@
-// Feedback a student can act on: a failing case evaluated against the reference with one lighting
-// term altered at a time (reference/lighting_variant.h), naming the variant that matches best.
+// Feedback a student can act on: a failing case's output compared, GPU against GPU, with the
+// images of every one-edit mutant of the suite's own shader (harness/grade/mutant_images.h),
+// naming the edit whose image is the student's at every pixel of every case of the shader
+// (docs/grading.md#feedback).
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <map>
 #include <optional>
 #include <span>
@@ -12,81 +13,67 @@
 #include <vector>
 
 #include "harness/cases/case_file.h"
+#include "harness/grade/mutant_images.h"
 #include "harness/results/case_result.h"
 #include "harness/runner/runner.h"
 
 namespace shadecheck {
 
-/// One altered term: the model option switching it and how the feedback names it.
-struct FeedbackVariant {
-  std::string_view option;       // a reference model option, "variant_no_attenuation"
-  std::string_view description;  // completes "the reference ...": "without attenuation"
-};
+/// Two images of one case drawn by one driver agree at a channel when they differ by at most
+/// this share of the larger magnitude, plus kMatchAbsolute: what two orderings of the same float
+/// arithmetic can differ by in a lighting formula (up to 64 roundings of 2^-24 each, amplified up
+/// to 16-fold by a pow; docs/numerics.md#images-of-two-programs), far below any edit's effect.
+inline constexpr double kMatchRelative = 1.0 / (1 << 14);
+/// The part of the bound for values near 0: a few roundings of a sum that cancels.
+inline constexpr double kMatchAbsolute = 1.0 / (1 << 22);
 
-/// The variants, in the order they are tried (the first of equally good ones is named).
-std::span<const FeedbackVariant> FeedbackVariants();
+/// Whether RGBA pixels `a` and `b` agree within kMatchRelative and kMatchAbsolute at every
+/// channel (NaN agrees with NaN alone, an infinity with the same infinity alone).
+bool PixelsAgree(const float* a, const float* b);
 
-/// The share of covered pixels (compared, not the background) inside their band, 0 when none was
-/// compared.
-double MatchedFraction(const CompareResult& comparison);
-
-/// Whether the shader's output lies in `variant`'s band on every case of the shader: nullopt if
-/// so, else the id of a case where it does not. A variant named for one case must explain them
-/// all, so that one the case's scene cannot tell apart from the mistake (a reversed light vector
-/// and a reversed cone in a symmetric scene) is not claimed.
-using VariantCheck = std::function<std::optional<std::string>(const FeedbackVariant& variant)>;
-
-/// What the feedback says about a failing case: its sentence, and the option of the alteration
-/// it names (empty when it names none).
+/// What the feedback says about a failing case: its sentence, and the edits it names, each
+/// "spot.frag:65:22: pow(spotCos, SpotExponent) → pow(spotCos, SpotExponent + 1.0)" (more than
+/// one when no case of the shader tells them apart); no edit when none explains every case.
 struct Feedback {
   std::string sentence;
-  std::string alteration;
+  std::vector<std::string> edits;
 };
 
 /// What the feedback concluded on a shader's first failing case, which its later failing cases
-/// take up instead of searching again: a variant that explains every case of the shader
-/// explains each of them, and where none did on the first, none can on a later one.
+/// take up instead of searching again: the mutants that explain every case of the shader explain
+/// each of them; where none did, none can on a later case either.
 struct ShaderFeedback {
-  std::string named;     // the option of the alteration named; empty: none explains every case
-  std::string found_on;  // the case whose search concluded
-  int tried = 0;         // the alterations the shader's formula has the part for
-  // The options of other alterations that explain every case as well as `named`: the shader's
-  // cases cannot tell them apart, and the feedback names them too.
-  std::vector<std::string> alike;
+  std::vector<std::size_t> named;  // mutants explaining every pixel of every case, in order
+  std::optional<std::size_t> nearest;  // else the one closest on the first failing case
+  std::string found_on;                // the case whose search concluded
+  int tried = 0;                       // the mutants that compile and draw the case
 };
 
 /// The conclusions so far, by shader (one grade worker's, one submission's).
 using FeedbackMemory = std::map<std::string, ShaderFeedback, std::less<>>;
 
-/// Wrong pixels (outside the reference's band) and right ones a rerun checks, each at most, spread
-/// evenly over the case's scan order: a variant is judged on these, never on the whole image.
-inline constexpr int kCheckedPixelsOfEach = 256;
+/// What the feedback works with in one worker.
+struct FeedbackInputs {
+  Runner& runner;          // the submission's: it judged the case and draws its other cases
+  const Suite& suite;      // the submission's suite
+  MutantImages& mutants;   // the vocabulary and its images
+  std::span<const CaseSpec> all_cases;  // every case of the suite, whatever the worker runs
+};
 
-/// For `result`, a failing run of `spec` (alone in `suite`, which `runner` ran it from): reruns it
-/// against each variant the case's model knows, on up to kCheckedPixelsOfEach of its wrong and of
-/// its right pixels, and describes the best match that `check` accepts, e.g. "closest: the
-/// reference without attenuation matches 100% of covered pixels (512 checked, 256 of them wrong;
-/// the reference itself: 40% of the case's)", the shares estimated over the case's covered
-/// pixels (MatchedFraction), naming its option (and any other alteration that matches
-/// every pixel and explains every case as well, which the cases cannot tell apart from it); when
-/// the best one matches this
-/// case but `check` finds a case it does not, says so and names none. A shader `memory`
-/// concluded on already is not searched again: its alteration is checked on this case's pixels
-/// alone (and searched for afresh if it does not hold there). nullopt when `result` has no
-/// comparison. The runner's pixel mask is cleared on return.
-std::optional<Feedback> DescribeFailure(Runner& runner, const Suite& suite, const CaseSpec& spec,
-                                        const CaseResult& result, const VariantCheck& check,
-                                        FeedbackMemory& memory);
+/// For `result`, a failing run of `spec`: the edit of the suite's own shader whose image equals
+/// the submission's (PixelsAgree) at every pixel of every case of the shader, e.g. "explained:
+/// spot.frag:65: pow(spotCos, SpotExponent) behaves as pow(spotCos, SpotExponent + 1.0)
+/// (SpotExponent: [model.cone] exponent) at every pixel of the shader's 70 cases", all of them
+/// that do; when none does, the nearest and how near, or that no single edit explains it, and
+/// where the output is wrong. A shader `memory` concluded on already is not searched again.
+/// nullopt when `result` has no image. The runner's pixel mask is cleared on return.
+std::optional<Feedback> DescribeFailure(FeedbackInputs& inputs, const CaseSpec& spec,
+                                        const CaseResult& result, FeedbackMemory& memory);
 
 /// What the gradebook says of one shader's failing cases `failing` (their feedback): the most
-/// common of their alterations or of their "no single altered term" findings, with how many say
-/// it, e.g. "directional: the reference without max(0, N·L) on the diffuse term (14 of 14
+/// common of their findings, with how many say it, e.g. "directional: directional.frag:27:
+/// max(0.0, dot(Normal, LightDirection)) behaves as dot(Normal, LightDirection) (14 of 14
 /// failing cases)"; empty when none has feedback.
 std::string FeedbackSummary(std::string_view shader, const std::vector<const CaseResult*>& failing);
-
-/// width x height flags with one pixel set in each `stratum` x `stratum` block, at a position a
-/// fixed scramble of the block's varies (at the suite's sizes every row and every column of the
-/// image holds one): the pixels a check of a whole case looks at. Every pixel for stratum <= 1.
-std::vector<std::uint8_t> StratifiedMask(int width, int height, int stratum);
 
 }  // namespace shadecheck

@@ -631,6 +631,9 @@ std::vector<std::string> WorkerCommand(const GradeConfig& config, const std::str
   for (const std::string& folder : config.suite.suites) command.push_back("--suite=" + folder);
   if (!config.suite.cases.empty()) command.push_back("--cases=" + config.suite.cases);
   if (!config.feedback) command.push_back("--no-feedback");
+  if (config.feedback && !config.feedback_cache.empty()) {
+    command.push_back("--feedback-cache=" + config.feedback_cache);
+  }
   if (config.initializers_graded) command.push_back("--initializers=graded");
   for (const auto& [shader, formulas] : config.formulas) {
     std::string joined;

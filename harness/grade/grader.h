@@ -74,6 +74,7 @@ struct GradeConfig {
   std::uint64_t address_space = kDefaultWorkerAddressSpace;  // bytes, RLIMIT_AS
   int llvmpipe_threads = 1;                                  // LP_NUM_THREADS of each worker
   bool feedback = true;  // workers describe failures (harness/grade/feedback.h)
+  std::string feedback_cache;  // the folder the workers share the feedback's images in; or none
   // The formulas each shader's cases may match (harness/grade/formulas.h), by shader name;
   // a shader not listed accepts the lecture's and the fixed ones.
   std::map<std::string, std::vector<std::string>, std::less<>> formulas;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "harness/grade/feedback.h"
+#include "harness/grade/mutant_images.h"
 #include "harness/runner/definedness.h"
 #include "harness/grade/formulas.h"
 #include "harness/grade/worker_protocol.h"
@@ -187,67 +188,10 @@ Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
 
 }  // namespace
 
-/// The rendered images a worker keeps for the feedback's reruns: the cases of a shader (about 50,
-/// most 64 x 64 to 128 x 128 RGBA floats, 64 to 256 KB each) many times over, well within a
-/// worker's memory.
+/// The rendered images a worker keeps for the feedback: the submission's images of a shader's
+/// cases (about 50, most 64 x 64 to 128 x 128 RGBA floats, 64 to 256 KB each), drawn when judged
+/// and asked for again when a mutant is checked against every case.
 constexpr std::size_t kFeedbackRenderCacheBytes = std::size_t{64} << 20;
-
-/// A check of a whole case looks at one pixel in each block of this many pixels square: 1 in 16,
-/// a 16th of a case's work at most.
-constexpr int kCheckStratum = 4;
-
-// Whether a feedback variant explains the submission's shader on every case of it (the
-// submission's output inside the variant's band under one of the case's accepted formulas, at
-// the pixels of StratifiedMask(kCheckStratum)), asked once per shader and variant.
-class VariantChecks {
- public:
-  VariantChecks(Runner& runner, const Suite& suite, const WorkerOptions& options)
-      : runner_(runner), suite_(suite), options_(options) {}
-
-  std::optional<std::string> Check(const std::string& shader, const FeedbackVariant& variant) {
-    const auto key = std::make_pair(shader, std::string(variant.option));
-    if (const auto found = checked_.find(key); found != checked_.end()) return found->second;
-    std::optional<std::string>& verdict = checked_[key];
-    const auto binding = suite_.bindings.find(shader);
-    if (binding == suite_.bindings.end()) return verdict;
-    Suite one = suite_;
-    for (const CaseSpec& spec : options_.all_cases) {
-      if (spec.shader != shader || spec.informational || spec.golden) continue;
-      bool explained = false;
-      for (CaseFormula& formula :
-           FormulasFor(spec, binding->second, AcceptedFor(options_, shader))) {
-        formula.spec.expect_xfail = false;
-        formula.spec.expect_pixels = PixelExpectation::kAny;
-        formula.spec.reference_options[std::string(variant.option)] = "true";
-        one.cases = {formula.spec};
-        runner_.set_pixel_mask(
-            StratifiedMask(formula.spec.scene.width, formula.spec.scene.height, kCheckStratum));
-        const RunResult run = runner_.Run(one, nullptr);
-        runner_.set_pixel_mask({});
-        // A case where the altered formula leaves every pixel undefined (GLSL's pow of a
-        // negative spotCos, say) says nothing against it.
-        if (!run.cases.empty() &&
-            (run.cases[0].status == CaseStatus::kPass ||
-             (run.cases[0].status == CaseStatus::kError &&
-              run.cases[0].message.find(kNoDefinedPixel) != std::string::npos))) {
-          explained = true;
-          break;
-        }
-      }
-      if (!explained) {
-        verdict = spec.id;
-        break;
-      }
-    }
-    return verdict;
-  }
-
- private:
-  Runner& runner_;
-  const Suite& suite_;
-  const WorkerOptions& options_;
-  std::map<std::pair<std::string, std::string>, std::optional<std::string>> checked_;
-};
 
 Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int out_fd) {
   auto renderer = CreateOsMesaRenderer();
@@ -263,7 +207,9 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
   if (auto sent = WriteMessage(out_fd, HelloMessage(environment)); !sent) return sent;
 
   InterfaceCheck interface(compiler, suite, options.interface_check);
-  VariantChecks variant_checks(runner, suite, options);
+  MutantImages mutant_images(compiler, **renderer, suite, options.feedback_cache,
+                             (*renderer)->gl_renderer() + "\n" + (*renderer)->gl_version());
+  FeedbackInputs feedback_inputs{runner, suite, mutant_images, options.all_cases};
   FeedbackMemory feedback_memory;
   runner.set_initializers_graded(options.initializers_graded);
   Suite one = suite;
@@ -285,16 +231,13 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
         result.actual.clear();
       }
     }
-    if (options.feedback && result.status == CaseStatus::kFail && !spec.golden) {
+    if (options.feedback && result.status == CaseStatus::kFail) {
       const auto feedback_start = std::chrono::steady_clock::now();
-      const auto check = [&](const FeedbackVariant& variant) {
-        return variant_checks.Check(spec.shader, variant);
-      };
-      if (auto described = DescribeFailure(runner, one, spec, result, check, feedback_memory)) {
+      if (auto described = DescribeFailure(feedback_inputs, case_spec, result, feedback_memory)) {
         result.message = result.message.empty() ? described->sentence
                                                 : result.message + "; " + described->sentence;
         result.feedback = described->sentence;
-        result.feedback_alteration = described->alteration;
+        result.feedback_edits = std::move(described->edits);
       }
       result.times.feedback = std::chrono::steady_clock::now() - feedback_start;
     }

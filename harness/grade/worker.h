@@ -15,14 +15,17 @@ namespace shadecheck {
 /// How a worker runs its cases.
 struct WorkerOptions {
   double cpu_seconds = 0.0;               // CPU time each case may use (RLIMIT_CPU), 0 for no limit
-  bool feedback = true;                   // describe failures with the closest lighting variant
+  bool feedback = true;  // describe failures by the edit of the own shader that explains them
+  // Where the feedback keeps the images of its mutants for the other workers of the run (the
+  // report folder's feedback-cache/); empty: in memory only.
+  std::filesystem::path feedback_cache;
   bool interface_check = true;  // compare failing programs' uniforms with the suite's own shaders'
   // The formulas each shader's cases may match (harness/grade/formulas.h), by shader name; a
   // shader not listed accepts both.
   std::map<std::string, std::vector<std::string>, std::less<>> formulas;
   bool initializers_graded = false;  // a changed initialiser fails the case
-  // Every case of the suite, whatever the worker runs (--filter, a shard, a resume): a variant
-  // the feedback names must explain the submission's output on each case of its shader.
+  // Every case of the suite, whatever the worker runs (--filter, a shard, a resume): an edit the
+  // feedback names must explain the submission's output on each case of its shader.
   std::vector<CaseSpec> all_cases;
 };
 

@@ -137,7 +137,7 @@ json ResultMessage(const CaseResult& r) {
       {"notes", r.notes},
       {"golden", r.golden},
       {"feedback", r.feedback},
-      {"feedback_alteration", r.feedback_alteration},
+      {"feedback_edits", r.feedback_edits},
       {"depth_ties", r.depth_ties},
       {"times",
        {r.times.compile.count(), r.times.setup.count(), r.times.render.count(),
@@ -181,7 +181,7 @@ Result<CaseResult> ParseResult(const json& message) {
     r.notes = j.at("notes").get<std::vector<std::string>>();
     r.golden = j.at("golden");
     r.feedback = j.at("feedback");
-    r.feedback_alteration = j.at("feedback_alteration");
+    r.feedback_edits = j.at("feedback_edits").get<std::vector<std::string>>();
     r.depth_ties = j.at("depth_ties");
     const json& times = j.at("times");
     const auto ns = [&](int i) { return StageTimes::Duration(times.at(i).get<std::int64_t>()); };

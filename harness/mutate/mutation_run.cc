@@ -1,61 +1,19 @@
 #include "harness/mutate/mutation_run.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <set>
 #include <system_error>
+
+#include "harness/io/scratch_folder.h"
 
 namespace shadecheck {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A fresh folder under the system's temporary folder, removed with the object.
-class ScratchFolder {
- public:
-  ScratchFolder() {
-    static std::atomic<int> counter{0};
-    const fs::path temp = fs::temp_directory_path(error_);
-    if (error_) return;
-    root_ = temp /
-            ("shadecheck-mutate-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(root_, error_);
-    if (!error_) fs::create_directories(root_, error_);
-  }
-  ~ScratchFolder() {
-    std::error_code ignored;
-    if (!root_.empty()) fs::remove_all(root_, ignored);
-  }
-  ScratchFolder(const ScratchFolder&) = delete;
-  ScratchFolder& operator=(const ScratchFolder&) = delete;
-
-  /// Empty when the folder could not be made, else the folder.
-  Result<fs::path> root() const {
-    if (error_) return Fail("cannot make a scratch folder: " + error_.message());
-    return root_;
-  }
-
- private:
-  std::error_code error_;
-  fs::path root_;
-};
-
-Result<void> WriteFile(const fs::path& file, const std::string& text) {
-  std::error_code error;
-  fs::create_directories(file.parent_path(), error);
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (error || !out) return Fail(file.string() + ": cannot write the mutant's source");
-  return {};
-}
 
 bool SameImage(const CaseResult& a, const CaseResult& b) {
   if (a.width != b.width || a.height != b.height || a.actual.size() != b.actual.size()) {
@@ -195,8 +153,8 @@ class MutantBench {
     StageSource vertex{vertex_path_.string(), stages_.vertex.text};
     StageSource fragment{fragment_path_.string(), stages_.fragment.text};
     (mutant.stage == Stage::kVertex ? vertex : fragment).text = mutant.text;
-    if (auto ok = WriteFile(vertex_path_, vertex.text); !ok) return std::unexpected(ok.error());
-    if (auto ok = WriteFile(fragment_path_, fragment.text); !ok) {
+    if (auto ok = WriteScratchFile(vertex_path_, vertex.text, "the mutant's source"); !ok) return std::unexpected(ok.error());
+    if (auto ok = WriteScratchFile(fragment_path_, fragment.text, "the mutant's source"); !ok) {
       return std::unexpected(ok.error());
     }
     if (auto compiled = compiler_.Compile(vertex, fragment); !compiled) {
@@ -223,7 +181,7 @@ class MutantBench {
   std::string shader_;
   RunResult baseline_;
   Stages stages_;
-  ScratchFolder scratch_;
+  ScratchFolder scratch_{"shadecheck-mutate"};
   fs::path vertex_path_;
   fs::path fragment_path_;
   std::vector<Suite> single_cases_;

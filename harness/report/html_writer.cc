@@ -126,7 +126,7 @@ std::string Details(const ReportCase& reported, std::size_t index, const ImageSo
                      "</h3>\n";
   html += "<p>" + Esc(r.path) + (r.description.empty() ? "" : ": " + Esc(r.description)) + "</p>\n";
   // grade's feedback ends the message (CaseResult::feedback): the verdict's part, then the
-  // feedback apart, with the alteration it names.
+  // feedback apart, with the edits it names.
   std::string verdict = r.message;
   if (!r.feedback.empty() && verdict.ends_with(r.feedback)) {
     verdict.resize(verdict.size() - r.feedback.size());
@@ -135,8 +135,8 @@ std::string Details(const ReportCase& reported, std::size_t index, const ImageSo
   if (!verdict.empty()) html += "<p class=\"message\">" + Esc(verdict) + "</p>\n";
   if (!r.feedback.empty()) {
     html += "<p class=\"feedback\"><b>feedback:</b> " + Esc(r.feedback);
-    if (!r.feedback_alteration.empty()) {
-      html += " <code class=\"alteration\">" + Esc(r.feedback_alteration) + "</code>";
+    for (const std::string& edit : r.feedback_edits) {
+      html += " <code class=\"edit\">" + Esc(edit) + "</code>";
     }
     html += "</p>\n";
   }

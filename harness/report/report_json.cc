@@ -134,9 +134,7 @@ nlohmann::ordered_json CaseJson(const ReportCase& reported) {
   if (result.golden) json["golden"] = true;
   if (!result.feedback.empty()) {
     json["feedback"] = {{"sentence", result.feedback}};
-    if (!result.feedback_alteration.empty()) {
-      json["feedback"]["alteration"] = result.feedback_alteration;
-    }
+    if (!result.feedback_edits.empty()) json["feedback"]["edits"] = result.feedback_edits;
   }
   if (!result.comparison.has_value() && result.status != CaseStatus::kPass &&
       result.status != CaseStatus::kFail && result.status != CaseStatus::kXfail) {

@@ -173,7 +173,16 @@ ReportCase CaseFromJsonOrThrow(const Json& json) {
       throw FieldError{"case '" + r.id + "': feedback has no sentence"};
     }
     r.feedback = feedback.at("sentence").get<std::string>();
-    r.feedback_alteration = OptionalString(feedback, "alteration");
+    if (feedback.contains("edits")) {
+      const Json& edits = feedback.at("edits");
+      if (!edits.is_array()) throw FieldError{"case '" + r.id + "': feedback's edits is no list"};
+      for (const Json& edit : edits) {
+        if (!edit.is_string()) {
+          throw FieldError{"case '" + r.id + "': feedback's edits holds a non-string"};
+        }
+        r.feedback_edits.push_back(edit.get<std::string>());
+      }
+    }
   }
   if (json.contains("golden")) {
     if (!json.at("golden").is_boolean()) {

@@ -123,10 +123,11 @@ struct CaseResult {
   std::string matched;
   std::vector<std::string> corrections;
   // Grade's feedback on a failing case (docs/grading.md#feedback), also the end of `message`:
-  // the sentence, and the model option of the alteration it names ("variant_no_attenuation");
-  // no alteration when it names none. Empty sentence: no feedback.
+  // the sentence, and the edits of the suite's own shader it names, each "spot.frag:65:22:
+  // before → after" (harness/grade/feedback.h); none when it names none. Empty sentence: no
+  // feedback.
   std::string feedback;
-  std::string feedback_alteration;
+  std::vector<std::string> feedback_edits;
   // What the shader's author should know that the verdict does not judge, e.g. "alice/phong.frag:
   // 23: uniform 'diffuse_albedo' is initialised to ..., the lecture's ..."; each one line.
   std::vector<std::string> notes;

@@ -6,6 +6,7 @@
 #include <deque>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 
 #include "harness/compare/precision.h"
 #include "harness/compare/verdict_diff.h"
@@ -615,6 +616,61 @@ CaseResult Runner::Finish(PreparedCase& p) {
   p.times.report = Clock::now() - report_start;
   result.times = p.times;
   return result;
+}
+
+Result<std::vector<float>> Runner::Draw(const Suite& suite, const CaseSpec& spec) {
+  const std::unique_ptr<PreparedCase> p = Prepare(suite, spec);
+  if (p->error) return Fail(p->error->message);
+  Render(*p);
+  return std::move(p->actual);
+}
+
+namespace {
+
+template <typename T>
+void AppendBytes(std::string& out, const T& value) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  out.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+}  // namespace
+
+Result<std::string> Runner::DrawInputs(const Suite& suite, const CaseSpec& spec) {
+  const std::unique_ptr<PreparedCase> p = Prepare(suite, spec);
+  if (p->error) return Fail(p->error->message);
+  std::string out;
+  const FrameSetup& f = p->frame;
+  AppendBytes(out, f.width);
+  AppendBytes(out, f.height);
+  AppendBytes(out, f.clear_color);
+  AppendBytes(out, f.depth_test);
+  AppendBytes(out, f.clear_depth);
+  AppendBytes(out, f.provoking_first);
+  AppendBytes(out, f.unorm8);
+  for (const DrawCall& draw : p->draws) {
+    AppendBytes(out, draw.uniforms.size());
+    for (const auto& [name, value] : draw.uniforms) {
+      out += name;
+      out += '\0';
+      AppendBytes(out, value.type);
+      AppendBytes(out, value.v);
+    }
+    AppendBytes(out, draw.attributes.size());
+    for (const AttributeBinding& binding : draw.attributes) {
+      AppendBytes(out, binding.location);
+      AppendBytes(out, binding.attribute);
+    }
+    AppendBytes(out, draw.mesh->vertices.size());
+    for (const Vertex& vertex : draw.mesh->vertices) {
+      AppendBytes(out, vertex.position);
+      AppendBytes(out, vertex.normal);
+      AppendBytes(out, vertex.color);
+    }
+    AppendBytes(out, draw.mesh->indices.size());
+    out.append(reinterpret_cast<const char*>(draw.mesh->indices.data()),
+               draw.mesh->indices.size() * sizeof(std::uint32_t));
+  }
+  return out;
 }
 
 Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spec, int x, int y) {

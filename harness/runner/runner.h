@@ -120,6 +120,17 @@ class Runner {
   /// computed on set_threads() threads while the GL thread renders.
   RunResult Run(const Suite& suite, const std::function<void(CaseResult&)>& on_case);
 
+  /// The image `spec` renders with `suite`'s program, its reference not computed (grade's
+  /// feedback compares two programs' images): width * height * 4 floats, row 0 at the bottom,
+  /// through the render cache. Fails as Run fails such a case before its reference (the program
+  /// does not compile, a uniform is unbound).
+  Result<std::vector<float>> Draw(const Suite& suite, const CaseSpec& spec);
+
+  /// What the GPU is given for `spec` with `suite`'s program, as bytes: the frame, and each
+  /// draw's uniforms, attributes and mesh. One program given the same bytes renders the same
+  /// image on the same driver (a key for images kept across processes).
+  Result<std::string> DrawInputs(const Suite& suite, const CaseSpec& spec);
+
   /// Runs one case and explains pixel (x, y) of it.
   Result<PixelExplanation> Explain(const Suite& suite, const CaseSpec& spec, int x, int y);
 
