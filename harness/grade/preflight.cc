@@ -12,11 +12,10 @@ std::int64_t Cost(const CaseSpec& spec) {
          static_cast<std::int64_t>(spec.scene.objects.size());
 }
 
-const CaseSpec* Cheapest(const std::vector<CaseSpec>& cases) {
+const CaseSpec* Cheapest(const std::vector<CaseSpec>& cases, bool golden) {
   const CaseSpec* best = nullptr;
   for (const CaseSpec& spec : cases) {
-    // A golden case checks the image recorded on some machine, not this machine's GL.
-    if (spec.expect_xfail || spec.golden || spec.scene.objects.empty()) continue;
+    if (spec.expect_xfail || spec.golden != golden || spec.scene.objects.empty()) continue;
     if (best == nullptr || Cost(spec) < Cost(*best)) best = &spec;
   }
   return best;
@@ -26,8 +25,13 @@ const CaseSpec* Cheapest(const std::vector<CaseSpec>& cases) {
 
 const CaseSpec* PreflightCase(const std::vector<CaseSpec>& selection,
                               const std::vector<CaseSpec>& all) {
-  const CaseSpec* chosen = Cheapest(selection);
-  return chosen != nullptr ? chosen : Cheapest(all);
+  // A case with a formula checks this machine's GL against the reference; a golden case only
+  // against an image recorded on some machine, so it serves when the suite has no other.
+  for (const bool golden : {false, true}) {
+    if (const CaseSpec* chosen = Cheapest(selection, golden)) return chosen;
+    if (const CaseSpec* chosen = Cheapest(all, golden)) return chosen;
+  }
+  return nullptr;
 }
 
 Result<Environment> RunPreflight(const CaseSpec& spec, const std::string& lecture,

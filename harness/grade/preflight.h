@@ -16,8 +16,9 @@ namespace shadecheck {
 inline constexpr std::string_view kExpectedRenderer = "llvmpipe";
 
 /// The case the preflight runs: the cheapest (fewest pixels times objects) of `selection` that
-/// draws something and that the lecture's shaders are expected to pass (not xfail); if none is,
-/// the cheapest such case of `all`. Null if neither has one.
+/// draws something, has a formula and that the lecture's shaders are expected to pass (not
+/// xfail); if none is, the cheapest such case of `all`; if neither has one, a golden case so
+/// chosen (a suite of golden cases alone). Null if there is none.
 const CaseSpec* PreflightCase(const std::vector<CaseSpec>& selection,
                               const std::vector<CaseSpec>& all);
 

@@ -1,11 +1,8 @@
 #include "harness/grade/feedback.h"
 
-#include <cstddef>
-#include <cstdint>
-#include <algorithm>
-#include <set>
+#include <cmath>
+#include <limits>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -13,55 +10,61 @@
 namespace shadecheck {
 namespace {
 
-// The whole-case check's pixels: exactly one in each block, blocks cut short by the image's edge
-// included, and at the suite's sizes every row and every column of the image holds one, so that
-// a stripe of wrong pixels one pixel wide is not missed for lying between the checked ones.
-TEST(StratifiedMask, OnePixelInEachBlockAndEveryRowAndColumnChecked) {
-  for (const auto& [width, height] :
-       std::vector<std::pair<int, int>>{{64, 64}, {128, 96}, {256, 256}, {10, 7}}) {
-    SCOPED_TRACE(std::to_string(width) + " x " + std::to_string(height));
-    constexpr int kStratum = 4;
-    const std::vector<std::uint8_t> mask = StratifiedMask(width, height, kStratum);
-    ASSERT_EQ(mask.size(), static_cast<std::size_t>(width * height));
-    std::set<int> rows;
-    std::set<int> columns;
-    for (int by = 0; by < height; by += kStratum) {
-      for (int bx = 0; bx < width; bx += kStratum) {
-        int in_block = 0;
-        for (int y = by; y < std::min(by + kStratum, height); ++y) {
-          for (int x = bx; x < std::min(bx + kStratum, width); ++x) {
-            if (mask[static_cast<std::size_t>(y * width + x)] == 0) continue;
-            ++in_block;
-            rows.insert(y);
-            columns.insert(x);
-          }
-        }
-        EXPECT_EQ(in_block, 1) << "block at " << bx << ", " << by;
-      }
-    }
-    if (width % kStratum == 0 && height % kStratum == 0) {
-      EXPECT_EQ(rows.size(), static_cast<std::size_t>(height));
-      EXPECT_EQ(columns.size(), static_cast<std::size_t>(width));
-    }
-  }
-  EXPECT_EQ(StratifiedMask(3, 2, 1), std::vector<std::uint8_t>(6, 1));
+// Two images agree at a channel within kMatchRelative of the larger magnitude plus
+// kMatchAbsolute, and not beyond; NaN only with NaN, an infinity only with itself.
+TEST(PixelsAgree, WithinTheToleranceOfTwoOrderingsAndNotBeyond) {
+  const auto agree = [](float a, float b) {
+    const float x[4] = {0.5f, 0.5f, 0.5f, a};
+    const float y[4] = {0.5f, 0.5f, 0.5f, b};
+    return PixelsAgree(x, y);
+  };
+  EXPECT_TRUE(agree(0.75f, 0.75f));
+  const double inside = 0.75 * (1.0 + 0.9 * kMatchRelative);
+  const double outside = 0.75 * (1.0 + 1.1 * kMatchRelative) + kMatchAbsolute;
+  EXPECT_TRUE(agree(0.75f, static_cast<float>(inside)));
+  EXPECT_FALSE(agree(0.75f, static_cast<float>(outside)));
+  EXPECT_TRUE(agree(0.0f, static_cast<float>(0.9 * kMatchAbsolute)));
+  EXPECT_FALSE(agree(0.0f, static_cast<float>(2.0 * kMatchAbsolute)));
+  // An edit's smallest effect the vocabulary writes (a constant by 5%) is far outside.
+  EXPECT_FALSE(agree(0.75f, 0.75f * 1.05f));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  EXPECT_TRUE(agree(nan, nan));
+  EXPECT_FALSE(agree(nan, 0.0f));
+  EXPECT_FALSE(agree(0.0f, nan));
+  EXPECT_TRUE(agree(inf, inf));
+  EXPECT_FALSE(agree(inf, -inf));
+  EXPECT_FALSE(agree(inf, std::numeric_limits<float>::max()));
 }
 
-// The share the feedback's sentences give is over the covered pixels: a shader wrong on every
-// pixel the quad covers matches none, however much cleared background lies around the quad.
-TEST(MatchedFraction, CountsTheCoveredPixelsNotTheBackground) {
-  CompareResult comparison;
-  comparison.compared = 100;
-  comparison.over_tolerance = 72;
-  comparison.covered = 72;
-  comparison.covered_over_tolerance = 72;
-  EXPECT_EQ(MatchedFraction(comparison), 0.0);
-  comparison.over_tolerance = 19;  // a background pixel among them
-  comparison.covered_over_tolerance = 18;
-  EXPECT_EQ(MatchedFraction(comparison), 0.75);
-  comparison.covered = 0;  // nothing covered was compared
-  comparison.covered_over_tolerance = 0;
-  EXPECT_EQ(MatchedFraction(comparison), 0.0);
+CaseResult Failing(std::string sentence, std::vector<std::string> edits = {}) {
+  CaseResult r;
+  r.status = CaseStatus::kFail;
+  r.feedback = std::move(sentence);
+  r.feedback_edits = std::move(edits);
+  return r;
+}
+
+// The gradebook's summary is the most common finding over the shader's failing cases: the edit
+// as the sentence names it, or that none explains it and where the output is wrong; the first
+// of equally common ones.
+TEST(FeedbackSummary, TheMostCommonFindingAndHowManySayIt) {
+  const CaseResult named = Failing(
+      "explained: d.frag:27: max(0.0, x) behaves as x at every pixel of the shader's 52 cases",
+      {"d.frag:27:21: max(0.0, x) → x"});
+  const CaseResult alpha = Failing(
+      "no single edit of the lecture's d shader (80 tried) explains the wrong pixels; the "
+      "output is wrong only in alpha");
+  const CaseResult none = Failing("no single edit of the lecture's d shader (80 tried) explains "
+                                  "the output (case d/a showed it)");
+  const CaseResult quiet = Failing("");
+  EXPECT_EQ(FeedbackSummary("d", {&named, &alpha, &named, &quiet}),
+            "d: d.frag:27: max(0.0, x) behaves as x (2 of 4 failing cases)");
+  EXPECT_EQ(FeedbackSummary("d", {&alpha, &none}),
+            "d: no single edit explains it, wrong only in alpha (1 of 2 failing cases)");
+  EXPECT_EQ(FeedbackSummary("d", {&none, &alpha, &alpha}),
+            "d: no single edit explains it, wrong only in alpha (2 of 3 failing cases)");
+  EXPECT_EQ(FeedbackSummary("d", {&quiet}), "");
 }
 
 }  // namespace

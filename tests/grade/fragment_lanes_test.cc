@@ -1,6 +1,6 @@
 // The composed models' fragment stage over several pixels at once (ShaderModel::FragmentLanes,
 // reference/lanes.h) against their one-pixel Fragment(): every lecture case's models, each also
-// with every altered term of the feedback it takes, give the same doubles bit for bit at the
+// with every correction its shader's binding accepts, give the same doubles bit for bit at the
 // case's own vertex varyings, at points across its triangles, and at inputs no draw gives (zero,
 // negative, huge, infinite and NaN varyings), in every lane position.
 #include <cmath>
@@ -13,7 +13,6 @@
 #include <gtest/gtest.h>
 
 #include "harness/cases/case_file.h"
-#include "harness/grade/feedback.h"
 #include "harness/runner/case_reference.h"
 #include "reference/lanes.h"
 #include "tests/support/gl_session.h"
@@ -107,7 +106,7 @@ std::string FirstDifference(const reference::ShaderModel& model,
   return "";
 }
 
-TEST(FragmentLanes, EveryCaseAndVariantGivesFragmentsDoublesBitForBit) {
+TEST(FragmentLanes, EveryCaseAndCorrectionGivesFragmentsDoublesBitForBit) {
   auto bindings = LoadBindings(kProject / "shaders");
   ASSERT_TRUE(bindings) << bindings.error().message;
   auto cases = LoadCases(kProject / "cases", *bindings);
@@ -120,13 +119,14 @@ TEST(FragmentLanes, EveryCaseAndVariantGivesFragmentsDoublesBitForBit) {
     const ShaderBinding& binding = bindings->at(spec.shader);
     auto program = testing::BindingProgram(binding);
     ASSERT_TRUE(program) << program.error().message;
-    std::vector<std::string> options = {""};
-    for (const FeedbackVariant& variant : FeedbackVariants()) {
-      options.emplace_back(variant.option);
+    // The case as written, and with each correction of the shader's binding.
+    std::vector<std::pair<std::string, std::string>> options = {{"", ""}};
+    for (const auto& [correction, values] : binding.corrections) {
+      for (const std::string& value : values) options.emplace_back(correction, value);
     }
-    for (const std::string& option : options) {
+    for (const auto& [option, value] : options) {
       CaseSpec altered = spec;
-      if (!option.empty()) altered.reference_options[option] = "true";
+      if (!option.empty()) altered.reference_options[option] = value;
       auto built = BuildCaseReference(binding, (*program)->interface, altered);
       if (!built) {
         // A variant the composition has no part for; the case itself must build.
@@ -142,7 +142,7 @@ TEST(FragmentLanes, EveryCaseAndVariantGivesFragmentsDoublesBitForBit) {
     }
   }
   EXPECT_GE(models, 300);
-  EXPECT_GE(variants, 1000);
+  EXPECT_GE(variants, 100);
 }
 
 }  // namespace

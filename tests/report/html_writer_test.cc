@@ -135,19 +135,20 @@ TEST(HtmlReportTest, EscapesText) {
   EXPECT_THAT(html, Not(HasSubstr("<script>")));
 }
 
-// grade's feedback shows apart from the verdict's message, naming its alteration.
-TEST(HtmlReportTest, FeedbackApartFromTheMessageWithItsAlteration) {
+// grade's feedback shows apart from the verdict's message, naming its edits.
+TEST(HtmlReportTest, FeedbackApartFromTheMessageWithItsEdits) {
   Report report = SampleReport();
   report.cases = {SampleCase("point/basic", CaseStatus::kFail)};
   CaseResult& r = report.cases[0].result;
-  r.feedback = "closest: the reference without attenuation matches 100% of covered pixels";
-  r.feedback_alteration = "variant_no_attenuation";
+  r.feedback = "explained: point.frag:40: a behaves as b at every pixel of the shader's 9 cases";
+  r.feedback_edits = {"point.frag:40:5: a → b", "point.frag:41:5: <c> → d"};
   r.message = "3 pixels outside; " + r.feedback;
   const std::string html = HtmlReport(report);
   EXPECT_THAT(html, HasSubstr("<p class=\"message\">3 pixels outside</p>"));
-  EXPECT_THAT(html, HasSubstr("<p class=\"feedback\"><b>feedback:</b> closest: the reference "
-                              "without attenuation matches 100% of covered pixels <code "
-                              "class=\"alteration\">variant_no_attenuation</code></p>"));
+  EXPECT_THAT(html, HasSubstr("<p class=\"feedback\"><b>feedback:</b> explained: point.frag:40: a "
+                              "behaves as b at every pixel of the shader's 9 cases <code "
+                              "class=\"edit\">point.frag:40:5: a → b</code> <code "
+                              "class=\"edit\">point.frag:41:5: &lt;c&gt; → d</code></p>"));
   // A message that is the feedback alone leaves no empty message behind.
   r.message = r.feedback;
   EXPECT_THAT(HtmlReport(report), Not(HasSubstr("<p class=\"message\">")));
