@@ -1260,9 +1260,26 @@ TEST(Grade, SigintStopsTheWorkersKeepsTheJournalAndSaysHowToResume) {
             kSmallClassPairs);
 }
 
+// The 1-based line of the first `needle` in the lecture's `file`.
+int LectureLine(const std::string& file, const std::string& needle) {
+  const std::string text = Lecture(file);
+  const std::size_t at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << needle;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+// Whether some edit of report.json case `c`'s feedback lies on `file`:`line`.
+bool NamesLine(const nlohmann::json& c, const std::string& file, int line) {
+  if (!c.contains("feedback") || !c["feedback"].contains("edits")) return false;
+  for (const nlohmann::json& edit : c["feedback"]["edits"]) {
+    if (edit.get<std::string>().starts_with(file + ":" + std::to_string(line) + ":")) return true;
+  }
+  return false;
+}
+
 // A reversed spot cutoff looks like a reversed light vector in the symmetric scene of most spot
-// cases: the feedback names the comparison, never the light vector, which another spot case
-// refutes.
+// cases: the feedback names the comparison's line, never a light vector's edit, which another
+// spot case refutes; report.json gives the sentence and the edits apart.
 TEST(Grade, FeedbackNamesTheReversedCutoffNotTheLightVectorItLooksLike) {
   const TempFolder scratch;
   const std::string frag =
@@ -1270,49 +1287,166 @@ TEST(Grade, FeedbackNamesTheReversedCutoffNotTheLightVectorItLooksLike) {
   const fs::path reversed = Submission(scratch, "reversed_cutoff", {{"spot.frag", frag}});
   const Graded g = Grade(scratch, {reversed}, "--filter 'spot/*'");
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
-  int named = 0;
+  const int line = LectureLine("spot.frag", "if (spotCos < SpotCosCutoff)");
+  int failing = 0;
   for (const nlohmann::json& c : g.report["cases"]) {
     if (c["status"] != "fail") continue;
-    const std::string message = c.value("message", "");
-    EXPECT_THAT(message, Not(HasSubstr("closest: the reference with the light vector reversed")))
-        << c["id"];
-    if (message.find("closest: the reference with spotCos > SpotCosCutoff instead of <") !=
-        std::string::npos) {
-      ++named;
-      // report.json gives the sentence and the alteration's option apart.
-      ASSERT_TRUE(c.contains("feedback")) << c["id"];
-      EXPECT_EQ(c["feedback"]["alteration"], "variant_reversed_cone_comparison");
-      EXPECT_TRUE(message.ends_with(c["feedback"]["sentence"].get<std::string>())) << c["id"];
+    ++failing;
+    ASSERT_TRUE(c.contains("feedback")) << c["id"];
+    EXPECT_TRUE(NamesLine(c, "spot.frag", line)) << c["id"] << c["feedback"];
+    for (const nlohmann::json& edit : c["feedback"]["edits"]) {
+      EXPECT_THAT(edit.get<std::string>(), Not(HasSubstr("lightDirection"))) << c["id"];
     }
+    const std::string sentence = c["feedback"]["sentence"];
+    EXPECT_TRUE(sentence.starts_with("explained: spot.frag:" + std::to_string(line) +
+                                     ": spotCos < SpotCosCutoff behaves as "))
+        << sentence;
+    EXPECT_TRUE(c["message"].get<std::string>().ends_with(sentence)) << c["id"];
   }
-  EXPECT_GT(named, 0) << g.report.dump(1);
+  EXPECT_GT(failing, 0) << g.report.dump(1);
 }
 
-// A point shader that reverses the light vector in its diffuse term only: the reversed light
-// vector (of both terms) matches every pixel of the cases whose highlight it does not move, but
-// not the others; the feedback claims nothing and names the case that refutes it.
-TEST(Grade, FeedbackClaimsNoAlterationAnotherCaseOfTheShaderRefutes) {
+// The sentence names the lecture's file and line, the expression as written and as the output
+// behaves, the part of the composition the uniform in it feeds, and how many cases it explains:
+// all of the shader's, whatever --filter runs.
+TEST(Grade, FeedbackNamesTheLineTheEditAndThePartInTheStudentsTerms) {
   const TempFolder scratch;
   const std::string frag =
-      Replace(Lecture("point.frag"), "float diffuse = max(0.0, dot(Normal, lightDirection));",
-              "float diffuse = max(0.0, dot(Normal, -lightDirection));");
-  const fs::path reversed = Submission(scratch, "reversed_diffuse", {{"point.frag", frag}});
-  const Graded g = Grade(scratch, {reversed}, "--filter 'point/*'");
+      Replace(Lecture("directional.frag"), "float diffuse = max(0.0, dot(Normal, LightDirection));",
+              "float diffuse = dot(LightDirection, Normal);");
+  const fs::path unclamped = Submission(scratch, "unclamped", {{"directional.frag", frag}});
+  const Graded all = Grade(scratch, {unclamped}, "--filter 'directional/*' --no-feedback");
+  int cases = 0;
+  for (const nlohmann::json& c : all.report["cases"]) cases += c["shader"] == "directional";
+  ASSERT_GT(cases, 10);
+  const Graded g = Grade(scratch, {unclamped}, "--filter 'directional/backlit'");
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  const nlohmann::json c = CaseOf(g, unclamped, "directional/backlit");
+  ASSERT_TRUE(c.contains("feedback")) << c;
+  const int line = LectureLine("directional.frag", "float diffuse = max(0.0,");
+  EXPECT_EQ(c["feedback"]["sentence"],
+            "explained: directional.frag:" + std::to_string(line) +
+                ": max(0.0, dot(Normal, LightDirection)) behaves as dot(Normal, LightDirection) "
+                "(LightDirection: [model.light] direction) at every pixel of the shader's " +
+                std::to_string(cases) + " cases");
+  ASSERT_EQ(c["feedback"]["edits"].size(), 1u) << c;
+  EXPECT_THAT(c["feedback"]["edits"][0].get<std::string>(),
+              ::testing::MatchesRegex("directional\\.frag:" + std::to_string(line) +
+                                      ":[0-9]+: max\\(0\\.0, dot\\(Normal, LightDirection\\)\\) → "
+                                      "dot\\(Normal, LightDirection\\)"));
+  EXPECT_THAT(g.gradebook,
+              HasSubstr(",\"directional: directional.frag:" + std::to_string(line) +
+                        ": max(0.0, dot(Normal, LightDirection)) behaves as dot(Normal, "
+                        "LightDirection) (LightDirection: [model.light] direction) (1 of 1 "
+                        "failing cases)\"\r\n"));
+}
+
+// A reversed cutoff and, beyond x = 300, magenta: the reversed comparison explains every pixel of
+// the cases no wider than 300 pixels, but not the wide one; the feedback claims no edit, names
+// the nearest and the case that refutes it.
+TEST(Grade, FeedbackClaimsNoEditAnotherCaseOfTheShaderRefutes) {
+  const TempFolder scratch;
+  std::string frag =
+      Replace(Lecture("spot.frag"), "if (spotCos < SpotCosCutoff)", "if (spotCos > SpotCosCutoff)");
+  frag = Replace(frag, "    FragColor = vec4(rgb, Color.a);",
+                 "    FragColor = vec4(rgb, Color.a);\n"
+                 "    if (gl_FragCoord.x > 300.0) FragColor = vec4(1.0, 0.0, 1.0, 1.0);");
+  const fs::path two = Submission(scratch, "two_mistakes", {{"spot.frag", frag}});
+  const Graded g = Grade(scratch, {two}, "--filter 'spot/*'");
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
   int refuted = 0;
   for (const nlohmann::json& c : g.report["cases"]) {
     if (c["status"] != "fail") continue;
-    const std::string message = c.value("message", "");
-    EXPECT_THAT(message, Not(HasSubstr("closest:"))) << c["id"];
     ASSERT_TRUE(c.contains("feedback")) << c["id"];
-    EXPECT_FALSE(c["feedback"].contains("alteration")) << c["id"];
-    if (message.find("explains every case (the reference with the light vector reversed "
-                     "matches 100% of this case's covered pixels checked but not case point/") !=
-        std::string::npos) {
+    EXPECT_FALSE(c["feedback"].contains("edits")) << c["id"] << c["feedback"];
+    const std::string sentence = c["feedback"]["sentence"];
+    EXPECT_THAT(sentence, Not(HasSubstr("explained:"))) << c["id"];
+    if (sentence.find("; nearest: spot.frag:") != std::string::npos &&
+        sentence.find("but not every case (case spot/wide_no_falloff refutes it)") !=
+            std::string::npos) {
       ++refuted;
     }
   }
   EXPECT_GT(refuted, 0) << g.report.dump(1);
+}
+
+// A suite of one's own gets the same feedback from its own shader's mutants, no vocabulary
+// written for it: the blinn-phong example's wrong shader (the view vector left unnormalised) and
+// the golden-image example's shader with its highlight's factor dropped, whose cases have no
+// formula at all.
+TEST(Grade, FeedbackOfASuiteOfOnesOwnGoldenCasesIncluded) {
+  const TempFolder scratch;
+  const fs::path examples = kProject / "examples";
+  const Graded blinn = Grade(scratch, {examples / "blinn-phong" / "wrong"},
+                             "--suite " + Quote((examples / "blinn-phong").string()));
+  EXPECT_EQ(blinn.outcome.exit_code, 1) << blinn.outcome.err;
+  int named = 0;
+  for (const nlohmann::json& c : blinn.report["cases"]) {
+    if (c["status"] != "fail") continue;
+    EXPECT_EQ(c["feedback"]["sentence"],
+              "explained: blinn.frag:23: normalize(fs_in.V) behaves as fs_in.V at every pixel of "
+              "the shader's 3 cases")
+        << c["id"];
+    ++named;
+  }
+  EXPECT_EQ(named, 3) << blinn.report.dump(1);
+  const std::string toon = Replace(Slurp(examples / "golden-toon" / "shaders" / "toon.frag"),
+                                   "LightColor * highlight * 0.5", "LightColor * highlight");
+  const fs::path brighter = Submission(scratch, "brighter", {{"toon.frag", toon}});
+  const Graded golden = Grade(scratch, {brighter},
+                              "--suite " + Quote((examples / "golden-toon").string()));
+  EXPECT_EQ(golden.outcome.exit_code, 1) << golden.outcome.err;
+  int failing = 0;
+  for (const nlohmann::json& c : golden.report["cases"]) {
+    if (c["status"] != "fail") continue;
+    ++failing;
+    EXPECT_TRUE(NamesLine(c, "toon.frag", 21)) << c["id"] << c["feedback"];
+  }
+  EXPECT_GT(failing, 0) << golden.report.dump(1);
+}
+
+// The feedback is the same whether its cache folder is empty, full from an earlier run, or
+// corrupted file by file (cut short, a byte altered, emptied, or a folder in a file's place),
+// and a run of two workers gives what one gives: report.json byte for byte.
+TEST(Grade, FeedbackIsTheSameWithTheCacheColdWarmOrCorrupt) {
+  const TempFolder scratch;
+  const std::string frag =
+      Replace(Lecture("point.frag"), "float diffuse = max(0.0, dot(Normal, lightDirection));",
+              "float diffuse = max(0.0, dot(Normal, -lightDirection));");
+  const fs::path a = Submission(scratch, "a", {{"point.frag", frag}});
+  const fs::path b = Submission(scratch, "b", {{"point.frag", frag}});
+  const std::string options = "--filter 'point/b*' -j 2";
+  const Graded cold = Grade(scratch, {a, b}, options);
+  EXPECT_EQ(cold.outcome.exit_code, 1) << cold.outcome.err;
+  const fs::path cache = scratch.root() / "report" / "feedback-cache";
+  ASSERT_TRUE(fs::is_directory(cache));
+  const std::string expected = cold.report.dump();
+  EXPECT_THAT(expected, HasSubstr("\"edits\""));
+  EXPECT_EQ(Grade(scratch, {a, b}, options).report.dump(), expected) << "warm";
+  int k = 0;
+  for (const auto& entry : fs::directory_iterator(cache)) {
+    const fs::path file = entry.path();
+    std::string bytes = Slurp(file);
+    switch (k++ % 4) {
+      case 0:
+        bytes.resize(bytes.size() / 2);
+        break;
+      case 1:
+        bytes[bytes.size() - 3] = static_cast<char>(bytes[bytes.size() - 3] ^ 1);
+        break;
+      case 2:
+        bytes.clear();
+        break;
+      default:
+        fs::remove(file);
+        fs::create_directory(file);
+        continue;
+    }
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  }
+  EXPECT_EQ(Grade(scratch, {a, b}, options).report.dump(), expected) << "corrupt";
+  EXPECT_EQ(Grade(scratch, {a, b}, "--filter 'point/b*' -j 1").report.dump(), expected)
+      << "one worker";
 }
 
 // `grade --profile` says where the workers' time went: the stage table with the feedback's row,
@@ -1354,9 +1488,9 @@ TEST(Grade, ProfileSaysWhereTheWorkersTimeWentFeedbackIncluded) {
   EXPECT_THAT(out, ::testing::ContainsRegex("largest worker's peak resident memory [0-9.]+ MB"));
 }
 
-// Where no alteration explains the output, the feedback says where it is wrong, from the
-// formula's terms: a diffuse term that goes on falling below the horizon (max(0.1·N·L, N·L),
-// which no alteration writes) is wrong only where N·L <= 0; a halved alpha only in alpha. The
+// Where no edit explains the output, the feedback says where it is wrong, from the formula's
+// terms: a diffuse term that goes on falling below the horizon (max(0.1·N·L, N·L), which no
+// single edit writes) is wrong only where N·L <= 0; a halved alpha only in alpha. The
 // gradebook's feedback column says the same.
 TEST(Grade, FeedbackSaysWhereTheOutputIsWrongWhenNothingExplainsIt) {
   const TempFolder scratch;
@@ -1379,7 +1513,7 @@ TEST(Grade, FeedbackSaysWhereTheOutputIsWrongWhenNothingExplainsIt) {
   for (const nlohmann::json& c : g.report["cases"]) {
     if (c["status"] != "fail") continue;
     ASSERT_TRUE(c.contains("feedback")) << c["id"];
-    EXPECT_FALSE(c["feedback"].contains("alteration")) << c["id"] << c["feedback"];
+    EXPECT_FALSE(c["feedback"].contains("edits")) << c["id"] << c["feedback"];
     const std::string sentence = c["feedback"]["sentence"];
     const std::string who = fs::path(c["submission"].get<std::string>()).filename().string();
     if (sentence.ends_with("; the output is wrong only where N·L <= 0 (the side facing away "
@@ -1397,18 +1531,17 @@ TEST(Grade, FeedbackSaysWhereTheOutputIsWrongWhenNothingExplainsIt) {
   EXPECT_EQ(said["half_alpha other"] + said["half_alpha facing away"], 0) << g.report.dump(1);
   EXPECT_THAT(
       g.gradebook,
-      HasSubstr(",\"directional: no single altered term explains it, wrong only in alpha (" +
+      HasSubstr(",\"directional: no single edit explains it, wrong only in alpha (" +
                 std::to_string(said["half_alpha alpha"]) + " of " +
                 std::to_string(said["half_alpha alpha"]) + " failing cases)\"\r\n"));
   EXPECT_THAT(g.gradebook,
-              HasSubstr(",\"directional: no single altered term explains it, wrong "
+              HasSubstr(",\"directional: no single edit explains it, wrong "
                         "only where N·L <= 0 (the side facing away from the light) ("));
 }
 
-// The feedback's share of matching pixels is over the pixels the quad covers: a halved alpha,
-// wrong on every one of them, matches none, whatever the cleared background around the quad
-// (right wherever the shader draws nothing) makes of the share of all pixels.
-TEST(Grade, FeedbackCountsTheCoveredPixelsNotTheBackground) {
+// Where no edit explains a case, the sentence says how many edits of the lecture's shader were
+// tried and that none explains the wrong pixels.
+TEST(Grade, FeedbackSaysHowManyEditsWereTriedWhenNoneExplainsIt) {
   const TempFolder scratch;
   const fs::path half_alpha = Submission(
       scratch, "half_alpha",
@@ -1417,10 +1550,10 @@ TEST(Grade, FeedbackCountsTheCoveredPixelsNotTheBackground) {
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
   const nlohmann::json c = CaseOf(g, half_alpha, "directional/backlit");
   ASSERT_TRUE(c.contains("feedback")) << c;
-  EXPECT_LT(c["metrics"]["over_tolerance"], c["metrics"]["compared"]) << "no background";
-  EXPECT_EQ(c["feedback"]["sentence"],
-            "0% of covered pixels match the reference; no single altered term (13 tried) "
-            "explains the wrong pixels; the output is wrong only in alpha");
+  EXPECT_THAT(c["feedback"]["sentence"].get<std::string>(),
+              ::testing::MatchesRegex("no single edit of the lecture's directional shader "
+                                      "\\([0-9]+ tried\\) explains the wrong pixels; the output "
+                                      "is wrong only in alpha"));
 }
 
 }  // namespace
