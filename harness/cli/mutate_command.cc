@@ -47,7 +47,7 @@ std::string MutantLine(const MutantOutcome& outcome) {
 // `mutate --per-case` for one shader: its cases' kills, a line each; the exit code.
 int PrintKillsPerCase(const Suite& suite, const std::string& shader, const Compiler& compiler,
                       Renderer& renderer) {
-  auto mutants = ShaderMutants(suite, shader);
+  auto mutants = ShaderMutants(suite, shader, CheckOperatorNames());
   if (!mutants) {
     std::cerr << "error: " << mutants.error().message << "\n";
     return kExitBadInput;
@@ -95,11 +95,17 @@ void AddMutateCommand(CLI::App& app, MutateArgs& args) {
   mutate->add_flag("--per-case", args.per_case,
                    "Run every case on every mutant and print how many mutants each case fails; "
                    "exit 1 if a case with points fails none");
+  // The check's operators, then the feedback's only under their own heading.
+  const auto check = CheckOperatorNames();
   std::string operators = "Operators:";
+  std::string feedback_only =
+      "\nOperators of students' mistakes, for grade's feedback only (not run by mutate):";
   for (const auto& op : MutationOperators()) {
-    operators += "\n  " + std::string(op->name()) + ": " + std::string(op->summary());
+    const bool checked = std::find(check.begin(), check.end(), op->name()) != check.end();
+    (checked ? operators : feedback_only) +=
+        "\n  " + std::string(op->name()) + ": " + std::string(op->summary());
   }
-  mutate->footer(operators);
+  mutate->footer(operators + feedback_only);
 }
 
 int RunMutateCommand(const MutateArgs& args) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -13,18 +14,48 @@ using TokenKind = StageSyntax::TokenKind;
 using Token = StageSyntax::Token;
 using NodeKind = StageSyntax::NodeKind;
 using Node = StageSyntax::Node;
+using Variable = StageSyntax::Variable;
 
 // The binding strength of binary operator `op` on glsl_parser.h's scale; 0 for any other token.
 int BinaryLevel(std::string_view op) {
   static constexpr std::array<std::pair<std::string_view, int>, 19> kLevels{{
-      {"||", 4},  {"^^", 5}, {"&&", 6}, {"|", 7},   {"^", 8},   {"&", 9},   {"==", 10},
-      {"!=", 10}, {"<", 11}, {">", 11}, {"<=", 11}, {">=", 11}, {"<<", 12}, {">>", 12},
-      {"+", 13},  {"-", 13}, {"*", 14}, {"/", 14},  {"%", 14},
+      {"||", 4},
+      {"^^", 5},
+      {"&&", 6},
+      {"|", 7},
+      {"^", 8},
+      {"&", 9},
+      {"==", 10},
+      {"!=", 10},
+      {"<", 11},
+      {">", 11},
+      {"<=", 11},
+      {">=", 11},
+      {"<<", 12},
+      {">>", 12},
+      {"+", kAdditiveLevel},
+      {"-", kAdditiveLevel},
+      {"*", kMultiplicativeLevel},
+      {"/", kMultiplicativeLevel},
+      {"%", kMultiplicativeLevel},
   }};
   for (const auto& [name, level] : kLevels) {
     if (name == op) return level;
   }
   return 0;
+}
+
+// Qualifiers that say where a variable's value comes from; "const" yields to any other.
+constexpr std::array<std::string_view, 9> kStorageQualifiers{
+    "const", "uniform", "in", "out", "inout", "varying", "attribute", "buffer", "shared"};
+// The other qualifiers a declaration may start with, stepped over.
+constexpr std::array<std::string_view, 16> kOtherQualifiers{
+    "highp",    "mediump",  "lowp",      "precise",      "invariant", "flat",
+    "smooth",   "centroid", "sample",    "patch",        "coherent",  "volatile",
+    "restrict", "readonly", "writeonly", "noperspective"};
+
+bool Contains(std::span<const std::string_view> words, std::string_view word) {
+  return std::find(words.begin(), words.end(), word) != words.end();
 }
 
 bool IsAssignmentOp(std::string_view op) {
@@ -165,19 +196,24 @@ class Parser {
  public:
   explicit Parser(StageSyntax& syntax) : s_(syntax) {}
 
-  // Finds every function definition at file scope and parses its body.
+  // Finds every function definition at file scope and parses its body; lists the variables
+  // global declarations declare.
   Result<void> Parse() {
     int depth = 0;
+    bool start = true;  // at the first token of a global declaration or definition
     for (pos_ = 0; Peek().kind != TokenKind::kEnd;) {
       const Token& token = Peek();
       if (Is(token, "{") && depth == 0 && pos_ > 0 && Is(s_.tokens[pos_ - 1], ")")) {
-        if (auto ok = Block(); !ok) return ok;
+        if (auto ok = FunctionBody(); !ok) return ok;
+        start = true;
         continue;
       }
+      if (start && depth == 0) GlobalDeclaration();
       if (Is(token, "{") || Is(token, "(")) ++depth;
       if (Is(token, "}") || Is(token, ")")) {
         if (--depth < 0) return ErrorAt(token, "unbalanced '" + std::string(token.text) + "'");
       }
+      start = depth == 0 && (Is(token, ";") || Is(token, "}"));
       ++pos_;
     }
     if (depth != 0) return ErrorAt(Peek(), "unbalanced brackets at the end of the file");
@@ -190,6 +226,7 @@ class Parser {
     const size_t at = std::min(pos_ + ahead, s_.tokens.size() - 1);
     return s_.tokens[at];
   }
+  const Token& TokenAt(size_t at) const { return s_.tokens[std::min(at, s_.tokens.size() - 1)]; }
   static bool Is(const Token& token, std::string_view punct) {
     return token.kind == TokenKind::kPunct && token.text == punct;
   }
@@ -237,13 +274,145 @@ class Parser {
     return root;
   }
 
+  // ---------------------------------------------------------------------------------------------
+  // Declarations: the variables in scope, for operators that read them.
+
+  // The index past the bracket that closes the one at `open`.
+  size_t PastClosing(size_t open) const {
+    int depth = 0;
+    size_t at = open;
+    do {
+      const Token& token = TokenAt(at);
+      if (token.kind == TokenKind::kEnd) return at;
+      if (Is(token, "(") || Is(token, "[") || Is(token, "{")) ++depth;
+      if (Is(token, ")") || Is(token, "]") || Is(token, "}")) --depth;
+      ++at;
+    } while (depth > 0);
+    return at;
+  }
+
+  // The first token at or after `at` that is no qualifier (a layout(...) is one); `storage` is
+  // set to the storage qualifier among them.
+  size_t SkipQualifiers(size_t at, std::string_view& storage) const {
+    while (true) {
+      const Token& token = TokenAt(at);
+      if (IsWord(token, "layout") && Is(TokenAt(at + 1), "(")) {
+        at = PastClosing(at + 1);
+      } else if (token.kind == TokenKind::kIdentifier && Contains(kStorageQualifiers, token.text)) {
+        if (storage.empty() || storage == "const") storage = token.text;
+        ++at;
+      } else if (token.kind == TokenKind::kIdentifier && Contains(kOtherQualifiers, token.text)) {
+        ++at;
+      } else {
+        return at;
+      }
+    }
+  }
+
+  // Scopes: a variable declared inside one ends at the scope's last token.
+  void OpenScope() { scopes_.push_back(s_.variables.size()); }
+  void CloseScope(int last) {
+    for (size_t i = scopes_.back(); i < s_.variables.size(); ++i) {
+      if (s_.variables[i].end < 0) s_.variables[i].end = last;
+    }
+    scopes_.pop_back();
+  }
+
+  // A global declaration at the current token: its variables, or a block's members, are listed;
+  // anything else (a function, a struct, a precision statement) is left alone. Reads only.
+  void GlobalDeclaration() {
+    std::string_view storage;
+    const size_t type = SkipQualifiers(pos_, storage);
+    const Token& name = TokenAt(type);
+    if (name.kind != TokenKind::kIdentifier || IsWord(name, "struct") ||
+        IsWord(name, "precision")) {
+      return;
+    }
+    if (!Is(TokenAt(type + 1), "{")) {
+      GlobalDeclarators(type, storage, {}, false);
+      return;
+    }
+    // `Block { members } instance;`: each member a global, or instance.member.
+    const size_t close = PastClosing(type + 1) - 1;
+    const Token& instance = TokenAt(close + 1);
+    const std::string_view instance_name =
+        instance.kind == TokenKind::kIdentifier ? instance.text : std::string_view();
+    const bool array = !instance_name.empty() && Is(TokenAt(close + 2), "[");
+    for (size_t member = type + 2; member < close;) {
+      std::string_view member_storage = storage;
+      GlobalDeclarators(SkipQualifiers(member, member_storage), member_storage, instance_name,
+                        array);
+      while (member < close && !Is(TokenAt(member), ";")) ++member;
+      ++member;
+    }
+  }
+
+  // `type name [size] = initialiser, ...` at file scope: initialisers are stepped over.
+  void GlobalDeclarators(size_t type, std::string_view storage, std::string_view instance,
+                         bool array) {
+    for (size_t at = type + 1; TokenAt(at).kind == TokenKind::kIdentifier;) {
+      const Token& name = TokenAt(at++);
+      if (Is(TokenAt(at), "(")) return;  // a function
+      Variable variable{TokenAt(type).text, name.text, instance, storage, array};
+      if (Is(TokenAt(at), "[")) {
+        variable.array = true;
+        at = PastClosing(at);
+      }
+      if (Is(TokenAt(at), "=")) {
+        while (TokenAt(at).kind != TokenKind::kEnd && !Is(TokenAt(at), ",") &&
+               !Is(TokenAt(at), ";")) {
+          at = Is(TokenAt(at), "(") || Is(TokenAt(at), "[") ? PastClosing(at) : at + 1;
+        }
+      }
+      variable.visible = static_cast<int>(at);
+      variable.end = static_cast<int>(s_.tokens.size()) - 1;
+      s_.variables.push_back(variable);
+      if (!Is(TokenAt(at), ",")) return;
+      ++at;
+    }
+  }
+
+  // A function definition's body, its parameters in scope through it.
+  Result<void> FunctionBody() {
+    size_t open = pos_ - 1;  // the '(' of the ')' before the body
+    for (int depth = 0;; --open) {
+      if (Is(TokenAt(open), ")")) ++depth;
+      if (Is(TokenAt(open), "(") && --depth == 0) break;
+    }
+    OpenScope();
+    for (size_t at = open + 1; at < pos_ - 1; ++at) {
+      std::string_view storage;
+      const size_t type = SkipQualifiers(at, storage);
+      const Token& name = TokenAt(type + 1);
+      if (name.kind == TokenKind::kIdentifier) {
+        s_.variables.push_back(
+            {TokenAt(type).text, name.text, {}, storage, Is(TokenAt(type + 2), "["), Here(), -1});
+      }
+      at = type;
+      while (at < pos_ - 1 && !Is(TokenAt(at), ",")) {
+        at = Is(TokenAt(at), "[") ? PastClosing(at) : at + 1;
+      }
+    }
+    auto body = Block();
+    CloseScope(Here() - 1);
+    return body;
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  // Statements.
+
+  // Where a statement stands: which are listed, and whether dropping one leaves a ';'.
+  enum class Place { kBlock, kAlone, kForInit };
+
   // `{` statements `}`.
   Result<void> Block() {
     if (auto ok = Expect("{", "to open a block"); !ok) return ok;
+    OpenScope();
     while (!At("}")) {
       if (Peek().kind == TokenKind::kEnd) return ErrorAt(Peek(), "unterminated block");
-      if (auto ok = Statement(); !ok) return ok;
+      if (auto ok = Statement(Place::kBlock); !ok) return ok;
     }
+    CloseScope(Here());
     ++pos_;
     return {};
   }
@@ -254,7 +423,7 @@ class Parser {
     return Expect(")", "after the condition");
   }
 
-  Result<void> Statement() {
+  Result<void> Statement(Place place) {
     if (At("{")) return Block();
     if (At(";")) {
       ++pos_;
@@ -263,21 +432,21 @@ class Parser {
     if (AtWord("if")) {
       ++pos_;
       if (auto ok = Condition("if"); !ok) return ok;
-      if (auto ok = Statement(); !ok) return ok;
+      if (auto ok = Statement(Place::kAlone); !ok) return ok;
       if (AtWord("else")) {
         ++pos_;
-        return Statement();
+        return Statement(Place::kAlone);
       }
       return {};
     }
     if (AtWord("while")) {
       ++pos_;
       if (auto ok = Condition("while"); !ok) return ok;
-      return Statement();
+      return Statement(Place::kAlone);
     }
     if (AtWord("do")) {
       ++pos_;
-      if (auto ok = Statement(); !ok) return ok;
+      if (auto ok = Statement(Place::kAlone); !ok) return ok;
       if (!AtWord("while")) return ErrorAt(Peek(), "expected 'while' after a do body");
       ++pos_;
       if (auto ok = Condition("while"); !ok) return ok;
@@ -286,7 +455,8 @@ class Parser {
     if (AtWord("for")) {
       ++pos_;
       if (auto ok = Expect("(", "after 'for'"); !ok) return ok;
-      if (auto ok = SimpleStatement(); !ok) return ok;
+      OpenScope();  // the init's variables are the loop's
+      if (auto ok = SimpleStatement(Place::kForInit); !ok) return ok;
       if (!At(";")) {
         if (auto root = Root(kComma); !root) return std::unexpected(root.error());
       }
@@ -295,7 +465,9 @@ class Parser {
         if (auto root = Root(kComma); !root) return std::unexpected(root.error());
       }
       if (auto ok = Expect(")", "after the loop clauses"); !ok) return ok;
-      return Statement();
+      auto body = Statement(Place::kAlone);
+      CloseScope(Here() - 1);
+      return body;
     }
     if (AtWord("switch")) {
       ++pos_;
@@ -322,38 +494,42 @@ class Parser {
       ++pos_;
       return Expect(";", "after '" + std::string(s_.tokens[pos_ - 1].text) + "'");
     }
-    return SimpleStatement();
+    return SimpleStatement(place);
   }
 
-  // A declaration or an expression, then ';'.
-  Result<void> SimpleStatement() {
-    static constexpr std::array<std::string_view, 7> kQualifiers{
-        "const", "highp", "mediump", "lowp", "precise", "invariant", "flat"};
-    size_t type = pos_;
-    while (std::find(kQualifiers.begin(), kQualifiers.end(), s_.tokens[type].text) !=
-               kQualifiers.end() &&
-           s_.tokens[type].kind == TokenKind::kIdentifier) {
-      ++type;
-    }
-    if (s_.tokens[type].kind == TokenKind::kIdentifier &&
-        s_.tokens[type + 1].kind == TokenKind::kIdentifier) {
+  // A declaration or an expression, then ';'. An expression statement is listed unless it is a
+  // for loop's init.
+  Result<void> SimpleStatement(Place place) {
+    std::string_view storage;
+    const size_t type = SkipQualifiers(pos_, storage);
+    if (TokenAt(type).kind == TokenKind::kIdentifier &&
+        TokenAt(type + 1).kind == TokenKind::kIdentifier) {
       pos_ = type + 1;
-      return Declarators();
+      return Declarators(TokenAt(type).text, storage);
     }
     if (At(";")) {
       ++pos_;
       return {};
     }
-    if (auto root = Root(kComma); !root) return std::unexpected(root.error());
-    return Expect(";", "after the expression");
+    const int first = Here();
+    auto root = Root(kComma);
+    if (!root) return std::unexpected(root.error());
+    if (auto ok = Expect(";", "after the expression"); !ok) return ok;
+    if (place != Place::kForInit) {
+      s_.statements.push_back({*root, first, Here() - 1, place == Place::kAlone});
+    }
+    return {};
   }
 
-  // `name [size] = initialiser, ...;` after the type: names and sizes stay, initialisers parse.
-  Result<void> Declarators() {
+  // `name [size] = initialiser, ...;` after the type: names and sizes stay, initialisers parse;
+  // each name is listed, in scope after its initialiser.
+  Result<void> Declarators(std::string_view type, std::string_view storage) {
     while (true) {
       if (Peek().kind != TokenKind::kIdentifier) return ErrorAt(Peek(), "expected a variable name");
+      Variable variable{type, Peek().text, {}, storage};
       ++pos_;
       while (At("[")) {
+        variable.array = true;
         int depth = 0;
         do {
           if (Peek().kind == TokenKind::kEnd) return ErrorAt(Peek(), "unterminated array size");
@@ -366,6 +542,9 @@ class Parser {
         ++pos_;
         if (auto root = Root(kAssignment); !root) return std::unexpected(root.error());
       }
+      variable.visible = Here();
+      variable.end = -1;  // until its scope closes
+      s_.variables.push_back(variable);
       if (!At(",")) break;
       ++pos_;
     }
@@ -539,9 +718,35 @@ class Parser {
 
   StageSyntax& s_;
   size_t pos_ = 0;
+  std::vector<size_t> scopes_;  // per open scope, the count of variables declared before it
 };
 
 }  // namespace
+
+const StageSyntax::Variable* StageSyntax::Resolve(std::string_view name, int at) const {
+  const Variable* found = nullptr;  // the last declared in scope is the innermost
+  for (const Variable& variable : variables) {
+    if (variable.instance.empty() && variable.name == name && variable.visible <= at &&
+        at <= variable.end) {
+      found = &variable;
+    }
+  }
+  return found;
+}
+
+const StageSyntax::Variable* StageSyntax::VariableOf(const Node& node) const {
+  if (node.kind == NodeKind::kIdentifier) return Resolve(Op(node), node.op);
+  if (node.kind != NodeKind::kMember) return nullptr;
+  const Node& base = nodes[node.children[0]];
+  if (base.kind != NodeKind::kIdentifier || Resolve(Op(base), base.op) != nullptr) return nullptr;
+  for (const Variable& variable : variables) {
+    if (variable.instance == Op(base) && variable.name == Op(node) && variable.visible <= node.op &&
+        node.op <= variable.end) {
+      return &variable;
+    }
+  }
+  return nullptr;
+}
 
 int Level(const Node& node, const StageSyntax& syntax) {
   switch (node.kind) {

@@ -299,17 +299,19 @@ Result<std::vector<CaseKills>> KillsPerCase(const Suite& suite, std::string_view
   return kills;
 }
 
-Result<std::vector<Mutant>> ShaderMutants(const Suite& suite, std::string_view shader) {
+Result<std::vector<Mutant>> ShaderMutants(const Suite& suite, std::string_view shader,
+                                          std::span<const std::string> operators) {
   const auto binding = suite.bindings.find(shader);
   if (binding == suite.bindings.end()) {
     return Fail("unknown shader '" + std::string(shader) + "'");
   }
   auto stages = ReadStages(suite, binding->second);
   if (!stages) return std::unexpected(stages.error());
-  auto mutants = MutateStage(Stage::kVertex, binding->second.vertex_file, stages->vertex.text);
+  auto mutants =
+      MutateStage(Stage::kVertex, binding->second.vertex_file, stages->vertex.text, operators);
   if (!mutants) return std::unexpected(mutants.error());
-  auto fragment_mutants =
-      MutateStage(Stage::kFragment, binding->second.fragment_file, stages->fragment.text);
+  auto fragment_mutants = MutateStage(Stage::kFragment, binding->second.fragment_file,
+                                      stages->fragment.text, operators);
   if (!fragment_mutants) return std::unexpected(fragment_mutants.error());
   mutants->insert(mutants->end(), std::make_move_iterator(fragment_mutants->begin()),
                   std::make_move_iterator(fragment_mutants->end()));
@@ -320,7 +322,7 @@ Result<MutationResult> MutateShader(const Suite& suite, std::string_view shader,
                                     const Compiler& compiler, Renderer& renderer,
                                     const MutantCallback& on_mutant,
                                     const HarnessPrecision& precision) {
-  auto mutants = ShaderMutants(suite, shader);
+  auto mutants = ShaderMutants(suite, shader, CheckOperatorNames());
   if (!mutants) return std::unexpected(mutants.error());
   return RunMutants(suite, shader, *mutants, compiler, renderer, on_mutant, precision);
 }

@@ -103,11 +103,13 @@ Result<std::vector<CaseKills>> KillsPerCase(const Suite& suite, std::string_view
                                             int enough = std::numeric_limits<int>::max(),
                                             const HarnessPrecision& precision = {});
 
-/// Every mutant of `shader`'s two stages (vertex first; see MutateStage), from the sources
-/// FindSource gives.
-Result<std::vector<Mutant>> ShaderMutants(const Suite& suite, std::string_view shader);
+/// Every mutant of `shader`'s two stages (vertex first) by the operators named in `operators`
+/// (as MutateStage takes them), from the sources FindSource gives.
+Result<std::vector<Mutant>> ShaderMutants(const Suite& suite, std::string_view shader,
+                                          std::span<const std::string> operators);
 
-/// Every mutant of `shader`'s two stages (vertex first; see MutateStage), run by RunMutants.
+/// The mutation check's mutants of `shader` (ShaderMutants by CheckOperatorNames()), run by
+/// RunMutants.
 Result<MutationResult> MutateShader(const Suite& suite, std::string_view shader,
                                     const Compiler& compiler, Renderer& renderer,
                                     const MutantCallback& on_mutant = nullptr,

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <set>
 #include <tuple>
 #include <utility>
@@ -75,6 +76,105 @@ const Node& DisplayFor(const StageSyntax& s, const Node& node) {
     return *parent;
   }
   return node;
+}
+
+// Replaces literal `node`'s token by `replacement`, shown with the expression around it.
+Edit ReplaceLiteral(const StageSyntax& s, const Node& node, std::string replacement) {
+  const Token& token = s.OpToken(node);
+  return MakeEdit(s, DisplayFor(s, node), token.offset, static_cast<int>(token.text.size()),
+                  std::move(replacement), token.offset);
+}
+
+// `text` to be written at `offset`: a leading '-' kept apart from a '-' or '+' right before it,
+// which it would fuse with into '--' or '+-'.
+std::string ApartFromSign(const StageSyntax& s, int offset, std::string text) {
+  const char before = offset > 0 ? s.text[offset - 1] : ' ';
+  if (text.starts_with('-') && (before == '-' || before == '+')) return " " + text;
+  return text;
+}
+
+// A float literal's digits and its suffix ("f", "lf" or "").
+std::pair<std::string, std::string_view> SplitSuffix(std::string_view literal) {
+  size_t digits = literal.size();
+  while (digits > 0 && (literal[digits - 1] == 'f' || literal[digits - 1] == 'F' ||
+                        literal[digits - 1] == 'l' || literal[digits - 1] == 'L')) {
+    --digits;
+  }
+  return {std::string(literal.substr(0, digits)), literal.substr(digits)};
+}
+
+// `value` as a GLSL float literal with `suffix`: `digits` significant digits (0: the shortest
+// that round-trips), with a '.' or an exponent.
+std::string FloatLiteral(double value, std::string_view suffix, int digits = 0) {
+  std::array<char, 64> buffer{};
+  char* const first = buffer.data();
+  char* const last = first + buffer.size();
+  const auto [end, error] =
+      digits > 0 ? std::to_chars(first, last, value, std::chars_format::general, digits)
+                 : std::to_chars(first, last, value);
+  std::string out(first, error == std::errc() ? end : first);
+  if (out.find_first_of(".e") == std::string::npos) out += ".0";
+  return out + std::string(suffix);
+}
+
+// A decimal integer literal: its value and its unsigned suffix ("u", "U" or ""); none for a hex
+// literal or one out of range.
+struct IntLiteral {
+  long long value = 0;
+  std::string_view suffix;
+};
+std::optional<IntLiteral> ParseInt(std::string_view literal) {
+  if (literal.starts_with("0x") || literal.starts_with("0X")) return std::nullopt;
+  const bool is_unsigned = literal.ends_with("u") || literal.ends_with("U");
+  const std::string_view digits = literal.substr(0, literal.size() - is_unsigned);
+  IntLiteral parsed{0, literal.substr(digits.size())};
+  if (std::from_chars(digits.data(), digits.data() + digits.size(), parsed.value).ec !=
+      std::errc()) {
+    return std::nullopt;
+  }
+  return parsed;
+}
+
+// The value of a literal node, float or decimal integer; none for a hex one.
+std::optional<double> LiteralValue(const StageSyntax& s, const Node& node) {
+  const Token& token = s.OpToken(node);
+  if (token.kind == TokenKind::kFloat) {
+    return std::strtod(SplitSuffix(token.text).first.c_str(), nullptr);
+  }
+  const auto integer = ParseInt(token.text);
+  if (!integer) return std::nullopt;
+  return static_cast<double>(integer->value);
+}
+
+// Scalar and vector constructors: float(...), vec3(...), ivec2(...).
+bool IsVectorConstructor(std::string_view callee) {
+  static const std::set<std::string_view, std::less<>> kConstructors{
+      "float", "int",   "uint",  "double", "vec2",  "vec3",  "vec4",  "ivec2",
+      "ivec3", "ivec4", "uvec2", "uvec3",  "uvec4", "dvec2", "dvec3", "dvec4"};
+  return kConstructors.contains(callee);
+}
+
+// A literal equal to `value`, or a constructor of such literals: 1.0, 1, vec3(1.0), (0.0).
+bool ConstantEqual(const StageSyntax& s, const Node& node, double value) {
+  switch (node.kind) {
+    case NodeKind::kLiteral:
+      return LiteralValue(s, node) == value;
+    case NodeKind::kParen:
+      return ConstantEqual(s, s.nodes[node.children[0]], value);
+    case NodeKind::kCall:
+      return IsVectorConstructor(s.Callee(node)) && !node.children.empty() &&
+             std::all_of(node.children.begin(), node.children.end(),
+                         [&](int child) { return ConstantEqual(s, s.nodes[child], value); });
+    default:
+      return false;
+  }
+}
+
+// a + b, a - b, a * b, a / b.
+bool IsArithmetic(const StageSyntax& s, const Node& node) {
+  if (node.kind != NodeKind::kBinary) return false;
+  const std::string_view op = s.Op(node);
+  return op == "+" || op == "-" || op == "*" || op == "/";
 }
 
 class SwapOperator final : public MutationOperator {
@@ -151,11 +251,9 @@ class FlipSign final : public MutationOperator {
         continue;
       }
       if (!Flippable(s, node)) continue;
-      // A '-' or '+' right before would fuse with the new '-' into '--' or '+-'... keep apart.
       const int begin = s.Begin(node);
-      const char before = begin > 0 ? s.text[begin - 1] : ' ';
-      const std::string minus = before == '-' || before == '+' ? " -" : "-";
-      edits.push_back(MakeEdit(s, DisplayFor(s, node), begin, 0, minus, begin));
+      edits.push_back(
+          MakeEdit(s, DisplayFor(s, node), begin, 0, ApartFromSign(s, begin, "-"), begin));
     }
   }
 
@@ -282,19 +380,9 @@ class SwapArguments final : public MutationOperator {
 
 // x + max(kNudgeRelative·|x|, kNudgeAbsolute), shortest round-trip spelling, still a float.
 std::string Nudged(std::string_view literal) {
-  size_t digits = literal.size();
-  while (digits > 0 && (literal[digits - 1] == 'f' || literal[digits - 1] == 'F' ||
-                        literal[digits - 1] == 'l' || literal[digits - 1] == 'L')) {
-    --digits;
-  }
-  const std::string number(literal.substr(0, digits));
+  const auto [number, suffix] = SplitSuffix(literal);
   const double value = std::strtod(number.c_str(), nullptr);
-  const double nudged = value + std::max(kNudgeRelative * std::abs(value), kNudgeAbsolute);
-  std::array<char, 64> buffer{};
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), nudged);
-  std::string out(buffer.data(), error == std::errc() ? end : buffer.data());
-  if (out.find_first_of(".e") == std::string::npos) out += ".0";
-  return out + std::string(literal.substr(digits));
+  return FloatLiteral(value + std::max(kNudgeRelative * std::abs(value), kNudgeAbsolute), suffix);
 }
 
 class NudgeConstant final : public MutationOperator {
@@ -310,22 +398,12 @@ class NudgeConstant final : public MutationOperator {
       std::string replacement;
       if (token.kind == TokenKind::kFloat) {
         replacement = Nudged(token.text);
-      } else if (token.text.starts_with("0x") || token.text.starts_with("0X")) {
-        continue;
+      } else if (const auto integer = ParseInt(token.text)) {
+        replacement = std::to_string(integer->value + 1) + std::string(integer->suffix);
       } else {
-        const bool is_unsigned = token.text.ends_with("u") || token.text.ends_with("U");
-        const std::string_view digits = token.text.substr(0, token.text.size() - is_unsigned);
-        long long value = 0;
-        if (std::from_chars(digits.data(), digits.data() + digits.size(), value).ec !=
-            std::errc()) {
-          continue;
-        }
-        replacement = std::to_string(value + 1) +
-                      (is_unsigned ? std::string(1, token.text.back()) : std::string());
+        continue;
       }
-      edits.push_back(MakeEdit(s, DisplayFor(s, node), token.offset,
-                               static_cast<int>(token.text.size()), std::move(replacement),
-                               token.offset));
+      edits.push_back(ReplaceLiteral(s, node, std::move(replacement)));
     }
   }
 };
@@ -372,9 +450,6 @@ class RemoveClamp final : public MutationOperator {
  private:
   // A literal, a negated constant, or a constructor of constants: vec3(1.0), -0.5.
   static bool Constant(const StageSyntax& s, const Node& node) {
-    static const std::set<std::string_view, std::less<>> kConstructors{
-        "float", "int",   "uint",  "double", "vec2",  "vec3",  "vec4",  "ivec2",
-        "ivec3", "ivec4", "uvec2", "uvec3",  "uvec4", "dvec2", "dvec3", "dvec4"};
     switch (node.kind) {
       case NodeKind::kLiteral:
         return true;
@@ -382,7 +457,7 @@ class RemoveClamp final : public MutationOperator {
       case NodeKind::kUnary:
         return Constant(s, s.nodes[node.children[0]]);
       case NodeKind::kCall:
-        if (!kConstructors.contains(s.Callee(node))) return false;
+        if (!IsVectorConstructor(s.Callee(node))) return false;
         return std::all_of(node.children.begin(), node.children.end(),
                            [&](int child) { return Constant(s, s.nodes[child]); });
       default:
@@ -507,25 +582,299 @@ class ConstantOutput final : public MutationOperator {
   }
 };
 
+// ---------------------------------------------------------------------------------------------
+// Operators of students' one-edit mistakes, beyond the mutation check's.
+
+class ReplaceVariable final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "replace-variable"; }
+  std::string_view summary() const override {
+    return "a variable read -> each other variable of its type in scope (a local declared "
+           "before, a parameter, a uniform, an input), in declaration order";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      if (node.lvalue) continue;
+      const Variable* read = s.VariableOf(node);
+      if (read == nullptr || read->array) continue;
+      const Node* parent = s.Parent(node);
+      const Node& display = parent != nullptr ? *parent : node;
+      const int begin = s.Begin(node);
+      for (const Variable& other : s.variables) {
+        if (&other == read || other.type != read->type || other.array || other.storage == "out" ||
+            !Readable(s, other, node.op)) {
+          continue;
+        }
+        std::string spelling(other.name);
+        if (!other.instance.empty()) spelling = std::string(other.instance) + "." + spelling;
+        edits.push_back(MakeEdit(s, display, begin, s.End(node) - begin, spelling, begin));
+      }
+    }
+  }
+
+ private:
+  using Variable = StageSyntax::Variable;
+  // Whether `variable` is in scope at token `at`, its name not hidden by another's.
+  static bool Readable(const StageSyntax& s, const Variable& variable, int at) {
+    if (at < variable.visible || at > variable.end) return false;
+    if (variable.instance.empty()) return s.Resolve(variable.name, at) == &variable;
+    return s.Resolve(variable.instance, at) == nullptr;
+  }
+};
+
+// Significant digits of a changed float literal: clean decimals (1.7, not 1.7000000000000002)
+// and still more than a float holds.
+constexpr int kChangedDigits = 15;
+
+class ChangeConstant final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "change-constant"; }
+  std::string_view summary() const override {
+    return "a float literal x -> x + 1 | x - 1 | 2x | x / 2 (where it differs from x); an integer "
+           "literal n -> n - 1 (n + 1 is nudge-constant's)";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      if (node.kind != NodeKind::kLiteral) continue;
+      const Token& token = s.OpToken(node);
+      std::vector<std::string> values;
+      if (token.kind == TokenKind::kFloat) {
+        const auto [number, suffix] = SplitSuffix(token.text);
+        const double value = std::strtod(number.c_str(), nullptr);
+        for (const double changed : {value + 1.0, value - 1.0, value * 2.0, value * 0.5}) {
+          if (changed != value) values.push_back(FloatLiteral(changed, suffix, kChangedDigits));
+        }
+      } else if (const auto integer = ParseInt(token.text)) {
+        if (integer->value == 0 && !integer->suffix.empty()) continue;  // no unsigned -1
+        values.push_back(std::to_string(integer->value - 1) + std::string(integer->suffix));
+      }
+      for (std::string& value : values) {
+        if (value.starts_with('-')) {
+          value = ApartFromSign(s, token.offset, Fit(value, kUnaryLevel, node.required));
+        }
+        edits.push_back(ReplaceLiteral(s, node, std::move(value)));
+      }
+    }
+  }
+};
+
+class ChangeExponent final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "change-exponent"; }
+  std::string_view summary() const override {
+    return "pow(a, e) -> pow(a, e + 1.0) | pow(a, e - 1.0) | pow(a, e * 2.0) | pow(a, e * 0.5) "
+           "for an exponent other than a literal (a literal is change-constant's)";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    struct Change {
+      std::string_view op;
+      int level;  // the operator's binding strength
+      std::string_view operand;
+    };
+    static constexpr std::array<Change, 4> kChanges{{
+        {"+", kAdditiveLevel, "1.0"},
+        {"-", kAdditiveLevel, "1.0"},
+        {"*", kMultiplicativeLevel, "2.0"},
+        {"*", kMultiplicativeLevel, "0.5"},
+    }};
+    for (const Node& node : s.nodes) {
+      if (s.Callee(node) != "pow" || node.children.size() != 2) continue;
+      const Node& exponent = s.nodes[node.children[1]];
+      if (IsLiteral(s, exponent)) continue;
+      for (const Change& change : kChanges) {
+        edits.push_back(MakeEdit(s, node, s.Begin(exponent), s.End(exponent) - s.Begin(exponent),
+                                 Fit(s.Text(exponent), Level(exponent, s), change.level) + " " +
+                                     std::string(change.op) + " " + std::string(change.operand),
+                                 s.OpToken(node).offset));
+      }
+    }
+  }
+
+ private:
+  // 2.0, -2.0, (2.0).
+  static bool IsLiteral(const StageSyntax& s, const Node& node) {
+    if (node.kind == NodeKind::kLiteral) return true;
+    if (node.kind == NodeKind::kParen || (node.kind == NodeKind::kUnary && s.Op(node) == "-")) {
+      return IsLiteral(s, s.nodes[node.children[0]]);
+    }
+    return false;
+  }
+};
+
+class MaxToAbs final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "max-to-abs"; }
+  std::string_view summary() const override { return "max(0.0, x) | max(x, 0.0) -> abs(x)"; }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      if (s.Callee(node) != "max" || node.children.size() != 2) continue;
+      const bool first = ConstantEqual(s, s.nodes[node.children[0]], 0.0);
+      const bool second = ConstantEqual(s, s.nodes[node.children[1]], 0.0);
+      if (first == second) continue;
+      const Node& kept = s.nodes[node.children[first ? 1 : 0]];
+      edits.push_back(
+          ReplaceNode(s, node, "abs(" + std::string(s.Text(kept)) + ")", s.OpToken(node).offset));
+    }
+  }
+};
+
+class DropComplement final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "drop-complement"; }
+  std::string_view summary() const override {
+    return "1.0 - t -> t for a constant 1.0 (vec3(1.0) too)";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      if (node.kind != NodeKind::kBinary || s.Op(node) != "-") continue;
+      if (!ConstantEqual(s, s.nodes[node.children[0]], 1.0)) continue;
+      const Node& t = s.nodes[node.children[1]];
+      edits.push_back(
+          ReplaceNode(s, node, Fit(s.Text(t), Level(t, s), node.required), s.OpToken(node).offset));
+    }
+  }
+};
+
+class SwapAddMultiply final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "swap-add-multiply"; }
+  std::string_view summary() const override {
+    return "a + b <-> a * b (operands parenthesised as the new operator needs), a += b <-> a *= b";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      const Token& op = s.OpToken(node);
+      if (node.kind == NodeKind::kAssign && (op.text == "+=" || op.text == "*=")) {
+        edits.push_back(MakeEdit(s, node, op.offset, 2, op.text == "+=" ? "*=" : "+=", op.offset));
+        continue;
+      }
+      if (node.kind != NodeKind::kBinary || (op.text != "+" && op.text != "*")) continue;
+      const bool to_product = op.text == "+";
+      const int level = to_product ? kMultiplicativeLevel : kAdditiveLevel;
+      const Node& left = s.nodes[node.children[0]];
+      const Node& right = s.nodes[node.children[1]];
+      const std::string swapped = Fit(s.Text(left), Level(left, s), level) +
+                                  std::string(s.text.substr(s.End(left), op.offset - s.End(left))) +
+                                  (to_product ? "*" : "+") +
+                                  std::string(s.text.substr(op.end(), s.Begin(right) - op.end())) +
+                                  Fit(s.Text(right), Level(right, s), level + 1);
+      edits.push_back(ReplaceNode(s, node, Fit(swapped, level, node.required), op.offset));
+    }
+  }
+};
+
+class MoveParenthesis final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "move-parenthesis"; }
+  std::string_view summary() const override {
+    return "a * b + c -> a * (b + c), a + b * c -> (a + b) * c: a + or - grouped with its nearest "
+           "operands; a * (b + c) -> a * b + c: parentheses that matter removed (+ - * /)";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      if (!IsArithmetic(s, node)) continue;
+      const int site = s.OpToken(node).offset;
+      if (Level(node, s) == kAdditiveLevel) {
+        // The operands right beside the operator, and whether a product binds one of them.
+        bool mixed = false;
+        int left = node.children[0];
+        for (; s.nodes[left].kind == NodeKind::kBinary; left = s.nodes[left].children[1]) {
+          mixed = mixed || Level(s.nodes[left], s) > kAdditiveLevel;
+        }
+        int right = node.children[1];
+        for (; s.nodes[right].kind == NodeKind::kBinary; right = s.nodes[right].children[0]) {
+          mixed = mixed || Level(s.nodes[right], s) > kAdditiveLevel;
+        }
+        if (mixed) {
+          const int begin = s.Begin(s.nodes[left]);
+          const int end = s.End(s.nodes[right]);
+          edits.push_back(MakeEdit(s, node, begin, end - begin,
+                                   "(" + std::string(s.text.substr(begin, end - begin)) + ")",
+                                   site));
+        }
+      }
+      for (const int child : node.children) {
+        const Node& paren = s.nodes[child];
+        if (paren.kind != NodeKind::kParen) continue;
+        const Node& inner = s.nodes[paren.children[0]];
+        if (!IsArithmetic(s, inner) || Level(inner, s) >= paren.required) continue;
+        edits.push_back(MakeEdit(s, node, s.Begin(paren), s.End(paren) - s.Begin(paren),
+                                 std::string(s.Text(inner)), site));
+      }
+    }
+  }
+};
+
+class DropStatement final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "drop-statement"; }
+  std::string_view summary() const override {
+    return "an expression statement (an assignment, a call) removed; as a whole if, else or loop "
+           "body, -> ;";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const StageSyntax::Statement& statement : s.statements) {
+      Edit edit;
+      edit.offset = s.tokens[statement.first].offset;
+      edit.length = s.tokens[statement.last].end() - edit.offset;
+      edit.replacement = statement.alone ? ";" : "";
+      edit.site = edit.offset;
+      edit.before = Collapse(s.text.substr(edit.offset, edit.length));
+      edit.after = "(removed)";
+      edits.push_back(std::move(edit));
+    }
+  }
+};
+
+// Which of the default selections an operator is in.
+enum class Use {
+  kCheck,     // the mutation check's, and the feedback's
+  kFeedback,  // the feedback's only
+};
+
+// Every operator and the names of the check's, built in one place.
+struct Registry {
+  std::vector<std::unique_ptr<MutationOperator>> operators;
+  std::vector<std::string> check;
+};
+
+const Registry& Operators() {
+  static const Registry registry = [] {
+    Registry r;
+    const auto add = [&r](std::unique_ptr<MutationOperator> op, Use use) {
+      if (use == Use::kCheck) r.check.emplace_back(op->name());
+      r.operators.push_back(std::move(op));
+    };
+    add(std::make_unique<SwapOperator>(), Use::kCheck);
+    add(std::make_unique<ReverseComparison>(), Use::kCheck);
+    add(std::make_unique<FlipSign>(), Use::kCheck);
+    add(std::make_unique<DropTerm>(), Use::kCheck);
+    add(std::make_unique<SwapArguments>(), Use::kCheck);
+    add(std::make_unique<NudgeConstant>(), Use::kCheck);
+    add(std::make_unique<RemoveNormalize>(), Use::kCheck);
+    add(std::make_unique<RemoveClamp>(), Use::kCheck);
+    add(std::make_unique<SwapComponent>(), Use::kCheck);
+    add(std::make_unique<ConstantOutput>(), Use::kCheck);
+    add(std::make_unique<ReplaceVariable>(), Use::kFeedback);
+    add(std::make_unique<ChangeConstant>(), Use::kFeedback);
+    add(std::make_unique<ChangeExponent>(), Use::kFeedback);
+    add(std::make_unique<MaxToAbs>(), Use::kFeedback);
+    add(std::make_unique<DropComplement>(), Use::kFeedback);
+    add(std::make_unique<SwapAddMultiply>(), Use::kFeedback);
+    add(std::make_unique<MoveParenthesis>(), Use::kFeedback);
+    add(std::make_unique<DropStatement>(), Use::kFeedback);
+    return r;
+  }();
+  return registry;
+}
+
 }  // namespace
 
 const std::vector<std::unique_ptr<MutationOperator>>& MutationOperators() {
-  static const std::vector<std::unique_ptr<MutationOperator>> operators = [] {
-    std::vector<std::unique_ptr<MutationOperator>> all;
-    all.push_back(std::make_unique<SwapOperator>());
-    all.push_back(std::make_unique<ReverseComparison>());
-    all.push_back(std::make_unique<FlipSign>());
-    all.push_back(std::make_unique<DropTerm>());
-    all.push_back(std::make_unique<SwapArguments>());
-    all.push_back(std::make_unique<NudgeConstant>());
-    all.push_back(std::make_unique<RemoveNormalize>());
-    all.push_back(std::make_unique<RemoveClamp>());
-    all.push_back(std::make_unique<SwapComponent>());
-    all.push_back(std::make_unique<ConstantOutput>());
-    return all;
-  }();
-  return operators;
+  return Operators().operators;
 }
+
+std::span<const std::string> CheckOperatorNames() { return Operators().check; }
 
 std::vector<std::string_view> OperatorNames() {
   std::vector<std::string_view> names;

@@ -5,6 +5,11 @@
 // inputs, blocks, initialisers) and the types and names of local declarations stay as written.
 // Mutants come in a fixed order (stage, then position in the source, then operator), with no
 // randomness: the same sources always give the same mutants.
+//
+// Two selections of operators: the mutation check's (CheckOperatorNames()), whose score says how
+// well a shader's cases catch wrong shaders, and all of them (MutationOperators()), which add the
+// one-edit mistakes students make (a variable, a constant or an exponent changed, a statement
+// dropped...) for the feedback's vocabulary of mistakes.
 #pragma once
 
 #include <memory>
@@ -50,8 +55,8 @@ struct Edit {
   int length = 0;  // bytes replaced
   std::string replacement;
   int site = 0;        // byte offset the mutant is reported at (its line:col)
-  std::string before;  // the expression as written, whitespace collapsed
-  std::string after;   // the same expression mutated, whitespace collapsed
+  std::string before;  // the expression (or statement) as written, whitespace collapsed
+  std::string after;   // the same mutated, whitespace collapsed; "(removed)" for a dropped one
 };
 
 /// A mutation operator; name() is also how it is selected (as SPIRV-Tools names its passes).
@@ -68,14 +73,21 @@ class MutationOperator {
   virtual bool AppliesTo(Stage) const { return true; }
 };
 
-/// Every operator, in the order their mutants are listed at one site.
+/// Every operator, in the order their mutants are listed at one site: the mutation check's,
+/// then those of students' mistakes only the feedback uses.
 const std::vector<std::unique_ptr<MutationOperator>>& MutationOperators();
 
 /// The names of MutationOperators(), in order.
 std::vector<std::string_view> OperatorNames();
 
+/// The names of the mutation check's operators, in MutationOperators()' order: the selection to
+/// pass MutateStage or ShaderMutants for the check's mutants.
+std::span<const std::string> CheckOperatorNames();
+
 /// Every mutant of one stage's `text` (`file` is used in mutants and messages) by the operators
-/// named in `operators` (empty: all), ordered by position, then operator. Fails with
+/// named in `operators` (empty: all of MutationOperators(); CheckOperatorNames(): the check's),
+/// ordered by position, then operator. A mutated text equal to the original or to an earlier
+/// mutant's is left out, so at one site the operator listed first keeps it. Fails with
 /// `file:line:col: what` when the source cannot be tokenised or an expression cannot be parsed,
 /// or naming an unknown operator.
 Result<std::vector<Mutant>> MutateStage(Stage stage, std::string_view file, std::string_view text,

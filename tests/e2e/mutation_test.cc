@@ -239,7 +239,7 @@ TEST_P(ShaderMutation, CasesKillNearlyEveryMutant) {
 // The constant colours go first, and a case is left alone at its first failure.
 TEST_P(ShaderMutation, EveryCaseWithPointsFailsSomeWrongShader) {
   const Suite suite = ProjectSuite();
-  auto mutants = ShaderMutants(suite, GetParam());
+  auto mutants = ShaderMutants(suite, GetParam(), CheckOperatorNames());
   ASSERT_TRUE(mutants) << mutants.error().message;
   std::stable_partition(mutants->begin(), mutants->end(),
                         [](const Mutant& m) { return m.op == "constant-output"; });

@@ -41,11 +41,43 @@ std::string ReadShader(const std::string& name) {
   return text.str();
 }
 
+// The mutants of `text` by every operator whose descriptions contain `part`.
+std::vector<std::string> Describing(Stage stage, const std::string& file, const std::string& text,
+                                    const std::string& part) {
+  auto mutants = MutateStage(stage, file, text);
+  EXPECT_TRUE(mutants) << mutants.error().message;
+  std::vector<std::string> found;
+  if (mutants) {
+    for (const Mutant& m : *mutants) {
+      if (m.description.find(part) != std::string::npos)
+        found.push_back(m.op + " " + m.description);
+    }
+  }
+  return found;
+}
+
 TEST(Mutator, OperatorsAreListedInGenerationOrder) {
   EXPECT_THAT(OperatorNames(),
               ElementsAre("swap-operator", "reverse-comparison", "flip-sign", "drop-term",
                           "swap-arguments", "nudge-constant", "remove-normalize", "remove-clamp",
+                          "swap-component", "constant-output", "replace-variable",
+                          "change-constant", "change-exponent", "max-to-abs", "drop-complement",
+                          "swap-add-multiply", "move-parenthesis", "drop-statement"));
+}
+
+TEST(Mutator, TheChecksOperatorsAreTheFirstTen) {
+  EXPECT_THAT(CheckOperatorNames(),
+              ElementsAre("swap-operator", "reverse-comparison", "flip-sign", "drop-term",
+                          "swap-arguments", "nudge-constant", "remove-normalize", "remove-clamp",
                           "swap-component", "constant-output"));
+}
+
+TEST(Mutator, EveryOperatorHasANameAndAOneLineSummary) {
+  for (const auto& op : MutationOperators()) {
+    EXPECT_FALSE(op->name().empty());
+    EXPECT_FALSE(op->summary().empty()) << op->name();
+    EXPECT_EQ(op->summary().find('\n'), std::string_view::npos) << op->name();
+  }
 }
 
 TEST(SwapOperator, SwapsAdditiveAndMultiplicativeOperators) {
@@ -107,6 +139,13 @@ TEST(DropTerm, DropsFactorsAndDivisors) {
   EXPECT_THAT(Texts("drop-term", Body("x = 1.0 / (a * b);")),
               ElementsAre(Body("x = 1.0;"), Body("x = (a * b);"), Body("x = 1.0 / (a);"),
                           Body("x = 1.0 / (b);")));
+}
+
+TEST(DropTerm, DropsEachFactorOfAProductChain) {
+  // What a drop-factor operator would make: every one-factor drop of a * b * c is here already.
+  EXPECT_THAT(
+      Texts("drop-term", Body("x = a * b * c;")),
+      ElementsAre(Body("x = a * c;"), Body("x = b * c;"), Body("x = a * b;"), Body("x = c;")));
 }
 
 TEST(SwapArguments, SwapsTwoArgumentsSmoothstepEdgesAndClampBounds) {
@@ -190,6 +229,134 @@ TEST(ConstantOutput, LeavesVertexStagesAndStagesWithoutAColourOutputAlone) {
   EXPECT_THAT(Texts("constant-output", "out vec3 c;\nvoid main() { c = vec3(1.0); }"), IsEmpty());
 }
 
+TEST(ReplaceVariable, UsesOnlySameTypeInScope) {
+  // Not b out of its block, a before its declaration, the output o, the vec3 v or the target o.
+  const std::string head = "uniform float k;\nuniform vec3 v;\nin float t;\nout float o;\n";
+  const std::string body = "void main() { float a = k; { float b = t; } o = a; }";
+  EXPECT_THAT(Texts("replace-variable", head + body),
+              ElementsAre(head + "void main() { float a = t; { float b = t; } o = a; }",
+                          head + "void main() { float a = k; { float b = k; } o = a; }",
+                          head + "void main() { float a = k; { float b = a; } o = a; }",
+                          head + "void main() { float a = k; { float b = t; } o = k; }",
+                          head + "void main() { float a = k; { float b = t; } o = t; }"));
+}
+
+TEST(ReplaceVariable, ReadsParametersAndBlockMembers) {
+  const std::string head = "in VS_OUT { vec3 N; vec3 L; } fs_in;\nvec3 f(vec3 p) { return p; }\n";
+  EXPECT_THAT(
+      Texts("replace-variable", head + "void main() { vec3 n = fs_in.N; }"),
+      ElementsAre("in VS_OUT { vec3 N; vec3 L; } fs_in;\nvec3 f(vec3 p) { return fs_in.N; }\n"
+                  "void main() { vec3 n = fs_in.N; }",
+                  "in VS_OUT { vec3 N; vec3 L; } fs_in;\nvec3 f(vec3 p) { return fs_in.L; }\n"
+                  "void main() { vec3 n = fs_in.N; }",
+                  head + "void main() { vec3 n = fs_in.L; }"));
+}
+
+TEST(ReplaceVariable, NamesNoVariableAnInnerOneHides) {
+  // The global x is hidden by the local x: the read of y may become the local only.
+  const std::string text =
+      "uniform float x;\nuniform float y;\nvoid main() { float x = 1.0; o = y; }";
+  EXPECT_THAT(
+      Texts("replace-variable", text),
+      ElementsAre("uniform float x;\nuniform float y;\nvoid main() { float x = 1.0; o = x; }"));
+}
+
+TEST(ChangeConstant, AddsOneSubtractsOneDoublesAndHalvesFloatsAndDecrementsIntegers) {
+  // 0.0 doubled or halved is 0.0: left out; n + 1 is nudge-constant's.
+  EXPECT_THAT(Texts("change-constant", Body("x = 0.5 + 0.0 + 1.5f + 3;")),
+              ElementsAre(Body("x = 1.5 + 0.0 + 1.5f + 3;"), Body("x = -0.5 + 0.0 + 1.5f + 3;"),
+                          Body("x = 1.0 + 0.0 + 1.5f + 3;"), Body("x = 0.25 + 0.0 + 1.5f + 3;"),
+                          Body("x = 0.5 + 1.0 + 1.5f + 3;"), Body("x = 0.5 + -1.0 + 1.5f + 3;"),
+                          Body("x = 0.5 + 0.0 + 2.5f + 3;"), Body("x = 0.5 + 0.0 + 0.5f + 3;"),
+                          Body("x = 0.5 + 0.0 + 3.0f + 3;"), Body("x = 0.5 + 0.0 + 0.75f + 3;"),
+                          Body("x = 0.5 + 0.0 + 1.5f + 2;")));
+}
+
+TEST(ChangeConstant, KeepsANegativeResultApartFromAMinusBeforeIt) {
+  EXPECT_THAT(Texts("change-constant", Body("x = a-0.5;")),
+              ElementsAre(Body("x = a-1.5;"), Body("x = a- -0.5;"), Body("x = a-1.0;"),
+                          Body("x = a-0.25;")));
+}
+
+TEST(ChangeExponent, RewritesPowsSecondArgument) {
+  EXPECT_THAT(Texts("change-exponent", Body("x = pow(s, e);")),
+              ElementsAre(Body("x = pow(s, e + 1.0);"), Body("x = pow(s, e - 1.0);"),
+                          Body("x = pow(s, e * 2.0);"), Body("x = pow(s, e * 0.5);")));
+}
+
+TEST(ChangeExponent, ParenthesisesASumInAProduct) {
+  EXPECT_THAT(Texts("change-exponent", Body("x = pow(s, a + b);")),
+              ElementsAre(Body("x = pow(s, a + b + 1.0);"), Body("x = pow(s, a + b - 1.0);"),
+                          Body("x = pow(s, (a + b) * 2.0);"), Body("x = pow(s, (a + b) * 0.5);")));
+}
+
+TEST(ChangeExponent, LeavesALiteralExponentToChangeConstant) {
+  EXPECT_THAT(Texts("change-exponent", Body("x = pow(s, 2.0) + pow(s, -1.0);")), IsEmpty());
+}
+
+TEST(MaxToAbs, MaxAgainstZeroBecomesAbs) {
+  EXPECT_THAT(Texts("max-to-abs", Body("x = max(0.0, d) + max(v, vec3(0.0)) + max(a, b);")),
+              ElementsAre(Body("x = abs(d) + max(v, vec3(0.0)) + max(a, b);"),
+                          Body("x = max(0.0, d) + abs(v) + max(a, b);")));
+}
+
+TEST(DropComplement, OneMinusTBecomesT) {
+  EXPECT_THAT(Texts("drop-complement",
+                    Body("x = 1.0 - t; y = f * (1.0 - a * b); z = 2.0 - c; w = vec3(1.0) - v;")),
+              ElementsAre(Body("x = t; y = f * (1.0 - a * b); z = 2.0 - c; w = vec3(1.0) - v;"),
+                          Body("x = 1.0 - t; y = f * (a * b); z = 2.0 - c; w = vec3(1.0) - v;"),
+                          Body("x = 1.0 - t; y = f * (1.0 - a * b); z = 2.0 - c; w = v;")));
+}
+
+TEST(SwapAddMultiply, SwapsSumsAndProductsParenthesisingWhereNeeded) {
+  EXPECT_THAT(Texts("swap-add-multiply", Body("x = a - b + c * d;")),
+              ElementsAre(Body("x = (a - b) * (c * d);"), Body("x = a - b + (c + d);")));
+}
+
+TEST(SwapAddMultiply, SwapsCompoundAssignments) {
+  EXPECT_THAT(Texts("swap-add-multiply", Body("x *= a; y += b; z -= c;")),
+              ElementsAre(Body("x += a; y += b; z -= c;"), Body("x *= a; y *= b; z -= c;")));
+}
+
+TEST(MoveParenthesis, GroupsASumWithItsNearestOperands) {
+  EXPECT_THAT(Texts("move-parenthesis", Body("x = a * b + c; y = a + b * c; z = a * b - c * d;")),
+              ElementsAre(Body("x = a * (b + c); y = a + b * c; z = a * b - c * d;"),
+                          Body("x = a * b + c; y = (a + b) * c; z = a * b - c * d;"),
+                          Body("x = a * b + c; y = a + b * c; z = a * (b - c) * d;")));
+}
+
+TEST(MoveParenthesis, RemovesParenthesesThatMatter) {
+  // (a + b) + c's parentheses change nothing: left alone; a + b + c has no product to regroup.
+  EXPECT_THAT(Texts("move-parenthesis", Body("x = k / (a + b); y = (a + b) + c; z = a - (b - c);")),
+              ElementsAre(Body("x = k / a + b; y = (a + b) + c; z = a - (b - c);"),
+                          Body("x = k / (a + b); y = (a + b) + c; z = a - b - c;")));
+}
+
+TEST(DropStatement, RemovesAnAssignment) {
+  // Not a declaration (its uses would not compile), not a return.
+  EXPECT_THAT(
+      Texts("drop-statement", Body("float a = 1.0; x = a; f(x); return;")),
+      ElementsAre(Body("float a = 1.0;  f(x); return;"), Body("float a = 1.0; x = a;  return;")));
+}
+
+TEST(DropStatement, LeavesAnEmptyStatementAsAWholeBranchOrLoopBody) {
+  // A for loop's init and step stay.
+  EXPECT_THAT(Texts("drop-statement",
+                    Body("if (c) x = 1.0; else y = 2.0; for (i = 0; i < 3; ++i) s += i;")),
+              ElementsAre(Body("if (c) ; else y = 2.0; for (i = 0; i < 3; ++i) s += i;"),
+                          Body("if (c) x = 1.0; else ; for (i = 0; i < 3; ++i) s += i;"),
+                          Body("if (c) x = 1.0; else y = 2.0; for (i = 0; i < 3; ++i) ;")));
+}
+
+TEST(DropStatement, DescribesTheStatementRemoved) {
+  const std::vector<std::string> only{"drop-statement"};
+  auto mutants =
+      MutateStage(Stage::kFragment, "t.frag", "void main() {\n  x = a *\n    b;\n}\n", only);
+  ASSERT_TRUE(mutants) << mutants.error().message;
+  ASSERT_EQ(mutants->size(), 1u);
+  EXPECT_EQ((*mutants)[0].description, "line 2: x = a * b; \u2192 (removed)");
+}
+
 TEST(Mutator, LeavesCommentsDirectivesAndDeclarationsAlone) {
   const std::string text = R"(#version 330 core
 #define SCALE(a) (a * 2.0 + 1.0)
@@ -254,7 +421,8 @@ TEST(Mutator, DescriptionOfAMultiLineExpressionIsOneLine) {
 }
 
 TEST(Mutator, OrdersBySiteThenOperator) {
-  auto mutants = MutateStage(Stage::kFragment, "t.frag", Body("x = max(0.0, d);"));
+  auto mutants =
+      MutateStage(Stage::kFragment, "t.frag", Body("x = max(0.0, d);"), CheckOperatorNames());
   ASSERT_TRUE(mutants) << mutants.error().message;
   std::vector<std::string> sites;
   for (const Mutant& m : *mutants) sites.push_back(std::to_string(m.column) + " " + m.op);
@@ -264,8 +432,8 @@ TEST(Mutator, OrdersBySiteThenOperator) {
 
 TEST(Mutator, DirectionalShaderGivesTheSameMutantsEveryTime) {
   const std::string text = ReadShader("directional.frag");
-  auto first = MutateStage(Stage::kFragment, "directional.frag", text);
-  auto second = MutateStage(Stage::kFragment, "directional.frag", text);
+  auto first = MutateStage(Stage::kFragment, "directional.frag", text, CheckOperatorNames());
+  auto second = MutateStage(Stage::kFragment, "directional.frag", text, CheckOperatorNames());
   ASSERT_TRUE(first && second);
   ASSERT_EQ(first->size(), 53u);  // 4 of them constant-output's
   ASSERT_EQ(second->size(), first->size());
@@ -273,7 +441,8 @@ TEST(Mutator, DirectionalShaderGivesTheSameMutantsEveryTime) {
     EXPECT_EQ((*first)[i].text, (*second)[i].text) << i;
     EXPECT_EQ((*first)[i].description, (*second)[i].description) << i;
   }
-  auto vertex = MutateStage(Stage::kVertex, "directional.vert", ReadShader("directional.vert"));
+  auto vertex = MutateStage(Stage::kVertex, "directional.vert", ReadShader("directional.vert"),
+                            CheckOperatorNames());
   ASSERT_TRUE(vertex);
   EXPECT_EQ(vertex->size(), 11u);
 }
@@ -286,17 +455,47 @@ TEST(Mutator, NoMutantRepeatsAnotherOrTheOriginal) {
   for (const Mutant& m : *mutants) EXPECT_TRUE(texts.insert(m.text).second) << m.description;
 }
 
-TEST(Mutator, EveryLectureShaderParses) {
+TEST(Mutator, EveryLectureShaderMutatesUnderEveryOperator) {
   for (const auto& entry : std::filesystem::directory_iterator(
            std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders")) {
     const std::string ext = entry.path().extension().string();
     if (ext != ".vert" && ext != ".frag") continue;
     const std::string name = entry.path().filename().string();
-    auto mutants =
-        MutateStage(ext == ".vert" ? Stage::kVertex : Stage::kFragment, name, ReadShader(name));
-    ASSERT_TRUE(mutants) << mutants.error().message;
-    EXPECT_LE(mutants->size(), 150u) << name;
+    const Stage stage = ext == ".vert" ? Stage::kVertex : Stage::kFragment;
+    auto checked = MutateStage(stage, name, ReadShader(name), CheckOperatorNames());
+    ASSERT_TRUE(checked) << checked.error().message;
+    EXPECT_LE(checked->size(), 150u) << name;  // the check runs every case on each
+    auto all = MutateStage(stage, name, ReadShader(name));
+    ASSERT_TRUE(all) << all.error().message;
+    EXPECT_GT(all->size(), checked->size()) << name;
   }
+}
+
+TEST(Mutator, SpotsExponentIsChanged) {
+  EXPECT_THAT(Describing(Stage::kFragment, "spot.frag", ReadShader("spot.frag"), "pow(spotCos"),
+              ::testing::Contains("change-exponent line 65: pow(spotCos, SpotExponent) \u2192 "
+                                  "pow(spotCos, SpotExponent + 1.0)"));
+}
+
+TEST(Mutator, FogsAssignmentIsDropped) {
+  const std::string text = ReadShader("fog.frag");
+  EXPECT_THAT(Describing(Stage::kFragment, "fog.frag", text, "(removed)"),
+              ElementsAre("drop-statement line 33: FragColor = fog(Color); \u2192 (removed)",
+                          "drop-statement line 37: FragColor = Color; \u2192 (removed)"));
+  const std::vector<std::string> only{"drop-statement"};
+  auto mutants = MutateStage(Stage::kFragment, "fog.frag", text, only);
+  ASSERT_TRUE(mutants) << mutants.error().message;
+  ASSERT_FALSE(mutants->empty());
+  std::string expected = text;
+  expected.replace(expected.find("FragColor = fog(Color);"), 23, ";");
+  EXPECT_EQ(mutants->front().text, expected);
+}
+
+TEST(Mutator, PointLightsNormalisationIsDropped) {
+  EXPECT_THAT(
+      Describing(Stage::kVertex, "point_vertex.vert", ReadShader("point_vertex.vert"), "(removed)"),
+      ::testing::Contains("drop-statement line 47: LightDirection = LightDirection / "
+                          "lightDistance; \u2192 (removed)"));
 }
 
 TEST(Mutator, UnparsableExpressionFailsWithItsPosition) {
