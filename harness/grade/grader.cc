@@ -133,6 +133,9 @@ struct Worker {
   bool timed_out = false;   // killed by the grader
   bool ran_on_cpu = false;  // timed out having run its time on a CPU (else having waited it)
   std::optional<std::string> protocol_error;
+  // Its case in flight judged, its feedback under way: the result kept if the feedback does not
+  // finish.
+  std::optional<CaseResult> judged;
   // The time it has for its start-up or its case in flight, measured on its CPU time: the wall
   // clock's deadline is when that time would be up, checked then and moved while it is not.
   double budget = 0.0;        // seconds
@@ -331,6 +334,12 @@ class Scheduler {
         worker.protocol_error = "worker sent a result for an unexpected case " + result->id;
         return;
       }
+      if (IsJudged(m)) {  // its feedback begins, with time of its own
+        worker.judged = std::move(*result);
+        StartCase(worker, kFeedbackTimeouts * config_.timeout_seconds);
+        continue;
+      }
+      worker.judged.reset();
       const std::size_t index = worker.pending[worker.next++];
       result->submission = plan.submission;
       plan.results[index] = std::move(*result);
@@ -339,9 +348,10 @@ class Scheduler {
     }
   }
 
-  // The worker's next case begins now, with the timeout as its time.
-  void StartCase(Worker& worker) const {
-    worker.budget = config_.timeout_seconds;
+  // The worker's next case (or its feedback) begins now, with `seconds` as its time: by default
+  // the timeout.
+  void StartCase(Worker& worker, double seconds = 0.0) const {
+    worker.budget = seconds > 0.0 ? seconds : config_.timeout_seconds;
     worker.cpu_at_start = worker.cpu_at_check = CpuSecondsOf(worker.pid);
     worker.stopped_at_check = false;
     worker.deadline = After(worker.budget);
@@ -467,6 +477,26 @@ class Scheduler {
 
     const std::string last_line = LastLine(worker.stderr_tail);
     const std::string said = last_line.empty() ? "" : " (it said: " + last_line + ")";
+    if (worker.judged) {
+      // Judged, its feedback cut short: the verdict stands, without feedback; the rest run in a
+      // fresh worker.
+      CaseResult result = std::move(*worker.judged);
+      worker.judged.reset();
+      const std::string why =
+          worker.timed_out
+              ? "it did not finish within " + Seconds(kFeedbackTimeouts * config_.timeout_seconds) +
+                    (worker.ran_on_cpu ? " of CPU time" : " (wall clock)")
+              : "the worker ended while searching" + said;
+      result.message += (result.message.empty() ? "" : "; ") + std::string("no feedback: ") + why;
+      result.submission = plan.submission;
+      run_.submissions[worker.plan].results[in_flight] = std::move(result);
+      Emit(worker.plan, in_flight);
+      std::vector<std::size_t> rest(
+          worker.pending.begin() + static_cast<std::ptrdiff_t>(worker.next) + 1,
+          worker.pending.end());
+      if (!rest.empty()) restart_.push_back({worker.plan, std::move(rest)});
+      return;
+    }
     CaseStatus verdict = CaseStatus::kCrash;
     std::string message;
     if (worker.timed_out) {

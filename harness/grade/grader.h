@@ -36,6 +36,11 @@ inline constexpr double kCaseOverheadSeconds = 0.3;
 /// [kMinBudgetTimeoutSeconds, kDefaultCaseTimeoutSeconds] (docs/platforms.md).
 double BudgetTimeout(double budget_seconds, std::size_t pairs, int jobs);
 
+/// A failing case's feedback may take this many times the case's timeout (or CPU-time limit)
+/// beyond it: its first search of a shader draws every mutant of it (docs/grading.md#feedback).
+/// If it does not finish, the case keeps its verdict without feedback.
+inline constexpr double kFeedbackTimeouts = 3.0;
+
 /// Address space a worker may map (RLIMIT_AS): llvmpipe and LLVM map ~0.5 GiB; room for a large
 /// compile, while a runaway allocation fails long before the machine swaps.
 inline constexpr std::uint64_t kDefaultWorkerAddressSpace = std::uint64_t{4} << 30;

@@ -96,7 +96,8 @@ struct MutantImages::Vocabulary {
   std::unique_ptr<Runner> own_runner;
   std::map<std::string, std::string, std::less<>> case_keys;  // by case id
   std::unique_ptr<ScratchFolder> scratch;
-  // The mutant loaded last, in a runner of its own.
+  // The mutant loaded last, alone in a runner of its own (which keeps the own shader's
+  // initialisers from one mutant to the next).
   std::size_t loaded = static_cast<std::size_t>(-1);
   Suite loaded_suite;
   std::unique_ptr<Runner> loaded_runner;
@@ -256,7 +257,7 @@ Result<std::optional<std::vector<float>>> MutantImages::Image(const CaseSpec& sp
     return v.memo[memo_key] = v.last_drawn->second;
   }
   if (v.loaded != index) {
-    v.loaded_runner.reset();
+    if (v.loaded_runner) v.loaded_runner->DropPrograms();
     auto root = v.scratch->root();
     if (!root) return std::unexpected(root.error());
     const fs::path folder = *root / std::to_string(index);
@@ -270,7 +271,7 @@ Result<std::optional<std::vector<float>>> MutantImages::Image(const CaseSpec& sp
                                                 "the mutant's source"));
     v.loaded_suite = v.own;
     v.loaded_suite.source_folders = {folder};
-    v.loaded_runner = std::make_unique<Runner>(compiler_, renderer_);
+    if (!v.loaded_runner) v.loaded_runner = std::make_unique<Runner>(compiler_, renderer_);
     v.loaded = index;
     ++loaded_;
   }

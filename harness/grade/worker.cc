@@ -13,6 +13,7 @@
 #include "harness/grade/mutant_images.h"
 #include "harness/runner/definedness.h"
 #include "harness/grade/formulas.h"
+#include "harness/grade/grader.h"
 #include "harness/grade/worker_protocol.h"
 
 namespace shadecheck {
@@ -232,6 +233,8 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
       }
     }
     if (options.feedback && result.status == CaseStatus::kFail) {
+      if (auto sent = WriteMessage(out_fd, JudgedMessage(result)); !sent) return sent;
+      LimitCpu(kFeedbackTimeouts * options.cpu_seconds);
       const auto feedback_start = std::chrono::steady_clock::now();
       if (auto described = DescribeFailure(feedback_inputs, case_spec, result, feedback_memory)) {
         result.message = result.message.empty() ? described->sentence

@@ -151,6 +151,14 @@ json ResultMessage(const CaseResult& r) {
   return json{{"result", std::move(result)}};
 }
 
+json JudgedMessage(const CaseResult& result) {
+  json message = ResultMessage(result);
+  message["judged"] = true;
+  return message;
+}
+
+bool IsJudged(const json& message) { return message.contains("judged"); }
+
 Result<Environment> ParseHello(const json& message) {
   try {
     const json& h = message.at("hello");

@@ -41,6 +41,11 @@ class MessageReader {
 nlohmann::json HelloMessage(const Environment& environment);
 /// A finished case.
 nlohmann::json ResultMessage(const CaseResult& result);
+/// A failing case judged, before its feedback: the result the grader keeps if the feedback does
+/// not finish (ParseResult reads it; IsJudged tells it from a finished case).
+nlohmann::json JudgedMessage(const CaseResult& result);
+/// Whether `message` is a JudgedMessage.
+bool IsJudged(const nlohmann::json& message);
 
 /// The environment of a HelloMessage.
 Result<Environment> ParseHello(const nlohmann::json& message);

@@ -306,12 +306,18 @@ std::string ProgramKey(const Suite& suite, const ShaderBinding& binding) {
 Runner::Runner(const Compiler& compiler, Renderer& renderer)
     : compiler_(compiler), renderer_(renderer) {}
 
-Runner::~Runner() {
+Runner::~Runner() { DropPrograms(); }
+
+void Runner::DropPrograms() {
   for (const auto& [key, program] : programs_) {
     for (const auto& handle : program->handles) {
       if (handle) renderer_.UnloadProgram(*handle);
     }
   }
+  programs_.clear();
+  render_cache_.clear();
+  render_cache_order_.clear();
+  render_cache_used_ = 0;
 }
 
 const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBinding& binding,

@@ -131,6 +131,11 @@ class Runner {
   /// image on the same driver (a key for images kept across processes).
   Result<std::string> DrawInputs(const Suite& suite, const CaseSpec& spec);
 
+  /// Unloads and forgets every program compiled so far (and the images kept of them), keeping
+  /// the bindings' own shaders it read: a runner that draws many programs once each (grade's
+  /// feedback, a mutant at a time) holds one at a time.
+  void DropPrograms();
+
   /// Runs one case and explains pixel (x, y) of it.
   Result<PixelExplanation> Explain(const Suite& suite, const CaseSpec& spec, int x, int y);
 

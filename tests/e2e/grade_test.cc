@@ -1539,6 +1539,30 @@ TEST(Grade, FeedbackSaysWhereTheOutputIsWrongWhenNothingExplainsIt) {
                         "only where N·L <= 0 (the side facing away from the light) ("));
 }
 
+// A feedback that does not finish in its time (kFeedbackTimeouts times the timeout, on a CPU)
+// costs the case its feedback, never its verdict: the case keeps its failure, judged before the
+// feedback began, and the submission's next case runs in a fresh worker. The first search of the
+// spot shader draws its hundreds of mutants, far beyond 3 x 0.3 s; judging a case takes a tenth
+// of that.
+TEST(Grade, AFeedbackCutShortKeepsTheVerdictAndTheNextCaseRuns) {
+  const TempFolder scratch;
+  const std::string frag =
+      Replace(Lecture("spot.frag"), "if (spotCos < SpotCosCutoff)", "if (spotCos > SpotCosCutoff)");
+  const fs::path reversed = Submission(scratch, "reversed_cutoff", {{"spot.frag", frag}});
+  const Graded g = Grade(scratch, {reversed}, "--filter 'spot/a*' --filter 'spot/b*' --timeout 0.3");
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  int cut = 0;
+  for (const nlohmann::json& c : g.report["cases"]) {
+    EXPECT_EQ(c["status"], "fail") << c["id"] << c.value("message", "");
+    if (c.value("message", "").ends_with("no feedback: it did not finish within 0.9 s of CPU time")) {
+      ++cut;
+      EXPECT_FALSE(c.contains("feedback")) << c;
+    }
+  }
+  EXPECT_GT(cut, 0) << g.report.dump(1);
+  EXPECT_GE(g.report["cases"].size(), 2u);
+}
+
 // Where no edit explains a case, the sentence says how many edits of the lecture's shader were
 // tried and that none explains the wrong pixels.
 TEST(Grade, FeedbackSaysHowManyEditsWereTriedWhenNoneExplainsIt) {
