@@ -826,6 +826,229 @@ class DropStatement final : public MutationOperator {
   }
 };
 
+// The variable a read of `node` is, if it is one (not written, not the base of a swizzle or a
+// field, which other operators change), else null.
+const StageSyntax::Variable* WholeRead(const StageSyntax& s, const Node& node) {
+  if (node.lvalue) return nullptr;
+  const StageSyntax::Variable* read = s.VariableOf(node);
+  if (read == nullptr || read->array) return nullptr;
+  const Node* parent = s.Parent(node);
+  if (parent != nullptr && parent->kind == NodeKind::kMember && parent->children[0] == &node - s.nodes.data()) {
+    return nullptr;
+  }
+  return read;
+}
+
+// The node of `node` shown with its context: its parent, if any.
+const Node& Around(const StageSyntax& s, const Node& node) {
+  const Node* parent = s.Parent(node);
+  return parent != nullptr ? *parent : node;
+}
+
+class SetAlpha final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "set-alpha"; }
+  std::string_view summary() const override {
+    return "vec4(x, a) -> vec4(x, 1.0) for an alpha a no constant; a vec4 variable v read -> "
+           "vec4(v.rgb, 1.0)";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      if (s.Callee(node) == "vec4" && node.children.size() == 2) {
+        const Node& alpha = s.nodes[node.children[1]];
+        if (alpha.kind == NodeKind::kLiteral) continue;
+        edits.push_back(MakeEdit(s, node, s.Begin(alpha), s.End(alpha) - s.Begin(alpha), "1.0",
+                                 s.Begin(alpha)));
+        continue;
+      }
+      const StageSyntax::Variable* read = WholeRead(s, node);
+      if (read == nullptr || read->type != "vec4") continue;
+      const int begin = s.Begin(node);
+      edits.push_back(MakeEdit(s, Around(s, node), begin, s.End(node) - begin,
+                               "vec4(" + std::string(s.Text(node)) + ".rgb, 1.0)", begin));
+    }
+  }
+};
+
+class SwapOperands final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "swap-operands"; }
+  std::string_view summary() const override {
+    return "m * v -> v * m where an operand is a matrix variable (a row vector for a column one)";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      if (node.kind != NodeKind::kBinary || s.Op(node) != "*") continue;
+      const Node& left = s.nodes[node.children[0]];
+      const Node& right = s.nodes[node.children[1]];
+      const auto matrix = [&](const Node& operand) {
+        const StageSyntax::Variable* v = s.VariableOf(operand);
+        return v != nullptr && v->type.starts_with("mat");
+      };
+      if (!matrix(left) && !matrix(right)) continue;
+      const std::string swapped = Fit(s.Text(right), Level(right, s), kMultiplicativeLevel) +
+                                  " * " +
+                                  Fit(s.Text(left), Level(left, s), kMultiplicativeLevel + 1);
+      edits.push_back(ReplaceNode(s, node, Fit(swapped, kMultiplicativeLevel, node.required),
+                                  s.OpToken(node).offset));
+    }
+  }
+};
+
+class ChangeComponent final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "change-component"; }
+  std::string_view summary() const override {
+    return "one component -> each other of its set (.z -> .x, .y, .w), or -> .xyz";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      if (node.kind != NodeKind::kMember) continue;
+      const Token& field = s.OpToken(node);
+      if (field.text.size() != 1) continue;
+      for (const std::string_view set : {"xyzw", "rgba", "stpq"}) {
+        if (set.find(field.text[0]) == std::string_view::npos) continue;
+        for (const char c : set) {
+          if (c == field.text[0]) continue;
+          edits.push_back(
+              MakeEdit(s, node, field.offset, 1, std::string(1, c), field.offset));
+        }
+        edits.push_back(
+            MakeEdit(s, node, field.offset, 1, std::string(set.substr(0, 3)), field.offset));
+        break;
+      }
+    }
+  }
+};
+
+class Complement final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "complement"; }
+  std::string_view summary() const override {
+    return "a float variable t read as a factor of a product -> (1.0 - t)";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      const StageSyntax::Variable* read = WholeRead(s, node);
+      const Node* parent = s.Parent(node);
+      if (read == nullptr || read->type != "float" || parent == nullptr ||
+          parent->kind != NodeKind::kBinary || s.Op(*parent) != "*") {
+        continue;
+      }
+      const int begin = s.Begin(node);
+      edits.push_back(MakeEdit(s, *parent, begin, s.End(node) - begin,
+                               "(1.0 - " + std::string(s.Text(node)) + ")", begin));
+    }
+  }
+};
+
+class RepeatFactor final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "repeat-factor"; }
+  std::string_view summary() const override {
+    return "a float variable d read as a factor of a product -> d * d (a factor squared)";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      const StageSyntax::Variable* read = WholeRead(s, node);
+      const Node* parent = s.Parent(node);
+      if (read == nullptr || read->type != "float" || parent == nullptr ||
+          parent->kind != NodeKind::kBinary || s.Op(*parent) != "*") {
+        continue;
+      }
+      const int begin = s.Begin(node);
+      const std::string text(s.Text(node));
+      edits.push_back(MakeEdit(s, *parent, begin, s.End(node) - begin, text + " * " + text, begin));
+    }
+  }
+};
+
+class RegroupSum final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "regroup-sum"; }
+  std::string_view summary() const override {
+    return "a + b * c -> (a + b) * c and a * b + c -> a * (b + c), a sum's other side taken "
+           "whole; f(a, ...) * c -> f(a * c, ...) for pow, max and min";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      if (node.kind != NodeKind::kBinary) continue;
+      const std::string_view op = s.Op(node);
+      const Node& left = s.nodes[node.children[0]];
+      const Node& right = s.nodes[node.children[1]];
+      const int site = s.OpToken(node).offset;
+      if (op == "+" || op == "-") {
+        const auto product = [&](const Node& n) {
+          return n.kind == NodeKind::kBinary && (s.Op(n) == "*" || s.Op(n) == "/");
+        };
+        const std::string sum(op);
+        if (product(right)) {
+          const Node& r1 = s.nodes[right.children[0]];
+          const Node& r2 = s.nodes[right.children[1]];
+          const std::string text = "(" + std::string(s.Text(left)) + " " + sum + " " +
+                                   std::string(s.Text(r1)) + ") " + std::string(s.Op(right)) +
+                                   " " + Fit(s.Text(r2), Level(r2, s), kMultiplicativeLevel + 1);
+          edits.push_back(ReplaceNode(s, node, Fit(text, kMultiplicativeLevel, node.required), site));
+        }
+        if (product(left)) {
+          const Node& l1 = s.nodes[left.children[0]];
+          const Node& l2 = s.nodes[left.children[1]];
+          const std::string text = Fit(s.Text(l1), Level(l1, s), kMultiplicativeLevel) + " " +
+                                   std::string(s.Op(left)) + " (" + std::string(s.Text(l2)) +
+                                   " " + sum + " " + std::string(s.Text(right)) + ")";
+          edits.push_back(ReplaceNode(s, node, Fit(text, kMultiplicativeLevel, node.required), site));
+        }
+        continue;
+      }
+      if (op != "*") continue;
+      for (const bool call_left : {true, false}) {
+        const Node& call = call_left ? left : right;
+        const Node& factor = call_left ? right : left;
+        const std::string_view callee = s.Callee(call);
+        if ((callee != "pow" && callee != "max" && callee != "min") || call.children.empty()) {
+          continue;
+        }
+        const Node& first = s.nodes[call.children[0]];
+        const std::string moved =
+            call_left ? Fit(s.Text(first), Level(first, s), kMultiplicativeLevel) + " * " +
+                            Fit(s.Text(factor), Level(factor, s), kMultiplicativeLevel + 1)
+                      : Fit(s.Text(factor), Level(factor, s), kMultiplicativeLevel) + " * " +
+                            Fit(s.Text(first), Level(first, s), kMultiplicativeLevel + 1);
+        std::string text(s.Text(call));
+        const int offset = s.Begin(first) - s.Begin(call);
+        text.replace(static_cast<std::size_t>(offset), s.End(first) - s.Begin(first), moved);
+        edits.push_back(ReplaceNode(s, node, text, site));
+      }
+    }
+  }
+};
+
+class TransformVector final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "transform-vector"; }
+  std::string_view summary() const override {
+    return "a vec4 variable v read -> M * v for each mat4 uniform M (a vector in the wrong space)";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      const StageSyntax::Variable* read = WholeRead(s, node);
+      if (read == nullptr || read->type != "vec4") continue;
+      const Node* parent = s.Parent(node);
+      if (parent != nullptr && parent->kind == NodeKind::kBinary && s.Op(*parent) == "*") {
+        continue;  // already transformed
+      }
+      const int begin = s.Begin(node);
+      for (const StageSyntax::Variable& matrix : s.variables) {
+        if (matrix.type != "mat4" || matrix.storage != "uniform" || matrix.array) continue;
+        edits.push_back(MakeEdit(s, Around(s, node), begin, s.End(node) - begin,
+                                 "(" + std::string(matrix.name) + " * " +
+                                     std::string(s.Text(node)) + ")",
+                                 begin));
+      }
+    }
+  }
+};
+
 // Which of the default selections an operator is in.
 enum class Use {
   kCheck,     // the mutation check's, and the feedback's
@@ -863,6 +1086,13 @@ const Registry& Operators() {
     add(std::make_unique<SwapAddMultiply>(), Use::kFeedback);
     add(std::make_unique<MoveParenthesis>(), Use::kFeedback);
     add(std::make_unique<DropStatement>(), Use::kFeedback);
+    add(std::make_unique<SetAlpha>(), Use::kFeedback);
+    add(std::make_unique<SwapOperands>(), Use::kFeedback);
+    add(std::make_unique<ChangeComponent>(), Use::kFeedback);
+    add(std::make_unique<Complement>(), Use::kFeedback);
+    add(std::make_unique<RepeatFactor>(), Use::kFeedback);
+    add(std::make_unique<RegroupSum>(), Use::kFeedback);
+    add(std::make_unique<TransformVector>(), Use::kFeedback);
     return r;
   }();
   return registry;

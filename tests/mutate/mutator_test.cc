@@ -62,7 +62,9 @@ TEST(Mutator, OperatorsAreListedInGenerationOrder) {
                           "swap-arguments", "nudge-constant", "remove-normalize", "remove-clamp",
                           "swap-component", "constant-output", "replace-variable",
                           "change-constant", "change-exponent", "max-to-abs", "drop-complement",
-                          "swap-add-multiply", "move-parenthesis", "drop-statement"));
+                          "swap-add-multiply", "move-parenthesis", "drop-statement", "set-alpha",
+                          "swap-operands", "change-component", "complement", "repeat-factor",
+                          "regroup-sum", "transform-vector"));
 }
 
 TEST(Mutator, TheChecksOperatorsAreTheFirstTen) {
@@ -306,6 +308,49 @@ TEST(DropComplement, OneMinusTBecomesT) {
               ElementsAre(Body("x = t; y = f * (1.0 - a * b); z = 2.0 - c; w = vec3(1.0) - v;"),
                           Body("x = 1.0 - t; y = f * (a * b); z = 2.0 - c; w = vec3(1.0) - v;"),
                           Body("x = 1.0 - t; y = f * (1.0 - a * b); z = 2.0 - c; w = v;")));
+}
+
+// Declarations the typed operators read, before a function body.
+std::string Typed(const std::string& statement) {
+  return "uniform mat4 M; in vec4 c; out vec4 o; void main() { float t = 1.0; " + statement + " }";
+}
+
+TEST(SetAlpha, AnAlphaOrAWholeColourBecomesOpaque) {
+  EXPECT_THAT(Texts("set-alpha", Typed("o = vec4(c.rgb, c.a) + c;")),
+              ElementsAre(Typed("o = vec4(c.rgb, 1.0) + c;"),
+                          Typed("o = vec4(c.rgb, c.a) + vec4(c.rgb, 1.0);")));
+}
+
+TEST(SwapOperands, AMatrixProductTurnedRound) {
+  EXPECT_THAT(Texts("swap-operands", Typed("o = M * c; t = t * t;")),
+              ElementsAre(Typed("o = c * M; t = t * t;")));
+}
+
+TEST(ChangeComponent, OneComponentToEachOtherOrToThree) {
+  EXPECT_THAT(Texts("change-component", Typed("t = c.z;")),
+              ElementsAre(Typed("t = c.x;"), Typed("t = c.y;"), Typed("t = c.w;"),
+                          Typed("t = c.xyz;")));
+}
+
+TEST(Complement, AFloatFactorBecomesOneMinusIt) {
+  EXPECT_THAT(Texts("complement", Typed("o = c * t + c;")),
+              ElementsAre(Typed("o = c * (1.0 - t) + c;")));
+}
+
+TEST(RepeatFactor, AFloatFactorSquared) {
+  EXPECT_THAT(Texts("repeat-factor", Typed("o = c * t;")), ElementsAre(Typed("o = c * t * t;")));
+}
+
+TEST(RegroupSum, TheOtherSideTakenWholeAndAFactorMovedIntoACall) {
+  EXPECT_THAT(Texts("regroup-sum", Body("x = a * b + c * d;")),
+              ElementsAre(Body("x = (a * b + c) * d;"), Body("x = a * (b + c * d);")));
+  EXPECT_THAT(Texts("regroup-sum", Body("x = pow(s, e) * k;")),
+              ElementsAre(Body("x = pow(s * k, e);")));
+}
+
+TEST(TransformVector, AVectorReadInAnotherSpace) {
+  EXPECT_THAT(Texts("transform-vector", Typed("o = vec4(vec3(c), 1.0); o = M * c;")),
+              ElementsAre(Typed("o = vec4(vec3((M * c)), 1.0); o = M * c;")));
 }
 
 TEST(SwapAddMultiply, SwapsSumsAndProductsParenthesisingWhereNeeded) {
