@@ -23,8 +23,7 @@ namespace fs = std::filesystem;
 /// disagrees with its header, is not taken (it is drawn again and replaced).
 constexpr std::string_view kCacheMagic = "shadecheck-feedback-image 1\n";
 
-/// The largest cache file read: a 1024 x 1024 case's whole image and its header.
-constexpr FileKind kCacheFileKind{"the feedback cache file", std::uint64_t{1024} * 1024 * 16 + 64};
+constexpr FileKind kCacheFileKind{"the feedback cache file", kMaxFeedbackCacheFileBytes};
 
 /// A 128-bit key of `parts`, as 32 hexadecimal digits: two differently salted hashes of them.
 std::string KeyOf(std::initializer_list<std::string_view> parts) {

@@ -28,6 +28,9 @@ class Runner;
 
 /// The folder of the report folder that grade's workers keep the mutants' images in.
 inline constexpr std::string_view kFeedbackCacheFolder = "feedback-cache";
+/// The largest feedback cache file read: a 1024 x 1024 case's whole image and its header. A
+/// larger one, like any file that is not a sound image of its key, is drawn again and replaced.
+inline constexpr std::uint64_t kMaxFeedbackCacheFileBytes = std::uint64_t{1024} * 1024 * 16 + 64;
 
 /// The pixels a signature holds: one in each block of this many pixels square
 /// (StratifiedMask), a 16th of an image; a mutant is screened on them before it is drawn whole.
