@@ -26,10 +26,6 @@ constexpr double kPercent = 100.0;
 /// spacing would otherwise pass unseen).
 constexpr int kMinWrongSignaturePixels = 16;
 
-/// The nearest edit is named (as nearest, never as the explanation) when it agrees with the
-/// output at this share of the case's wrong pixels, at least.
-constexpr double kNearestShare = 0.5;
-
 /// Wrong pixels and right ones a Region rerun of the reference looks at, each at most, spread
 /// evenly over the case's scan order.
 constexpr std::size_t kRegionPixelsOfEach = 256;
@@ -37,10 +33,6 @@ constexpr std::size_t kRegionPixelsOfEach = 256;
 /// How a finding that names no edit says where the output is wrong (FeedbackSummary reads it
 /// back from there).
 constexpr std::string_view kWrongOnly = "; the output is wrong only ";
-
-std::string Percent(double fraction) {
-  return std::to_string(static_cast<int>(std::floor(fraction * kPercent))) + "%";
-}
 
 bool ChannelsAgree(float a, float b) {
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
@@ -131,26 +123,6 @@ std::string Behaves(const Mutant& mutant, const ShaderBinding& binding) {
          edit.after + parts;
 }
 
-/// How an image of a mutant agrees with the submission's on a case's pixels.
-struct Agreement {
-  std::int64_t wrong = 0;        // the submission's wrong pixels (outside the band) looked at
-  std::int64_t wrong_agree = 0;  // of those, where the mutant's image agrees
-  std::int64_t right = 0;
-  std::int64_t right_agree = 0;
-  std::array<std::int64_t, kChannels> disagree_by_channel{};
-  std::vector<std::size_t> differing;  // the pixels (of the image) where it does not agree
-  std::vector<std::size_t> agreeing;
-
-  bool All() const { return wrong_agree == wrong && right_agree == right; }
-  double WrongShare() const {
-    return wrong == 0 ? 1.0 : static_cast<double>(wrong_agree) / static_cast<double>(wrong);
-  }
-  double Share() const {
-    const std::int64_t all = wrong + right;
-    return all == 0 ? 1.0 : static_cast<double>(wrong_agree + right_agree) / static_cast<double>(all);
-  }
-};
-
 /// The pixels (indices into the image) of `part`, in the order ImagePixels gives them.
 std::vector<std::size_t> PixelsOf(int width, int height, ImagePart part) {
   std::vector<std::size_t> out;
@@ -167,32 +139,13 @@ std::vector<std::size_t> PixelsOf(int width, int height, ImagePart part) {
   return out;
 }
 
-/// `student` and `mutant` (both cut to `pixels`) compared; a pixel is wrong where `error_map`
-/// (the submission's comparison with the reference, whole image) is over 0, and every pixel is
-/// right without one (a golden case, or another case of the shader).
-Agreement Compare(const std::vector<float>& student, const std::vector<float>& mutant,
-                  const std::vector<std::size_t>& pixels, const std::vector<float>* error_map) {
-  Agreement a;
-  for (std::size_t k = 0; k < pixels.size() && (k + 1) * 4 <= student.size() &&
-                          (k + 1) * 4 <= mutant.size();
-       ++k) {
-    const std::size_t i = pixels[k];
-    const bool wrong = error_map != nullptr && i < error_map->size() && (*error_map)[i] > 0.0f;
-    const float* s = &student[k * 4];
-    const float* m = &mutant[k * 4];
-    const bool agree = PixelsAgree(s, m);
-    (wrong ? a.wrong : a.right) += 1;
-    if (agree) {
-      (wrong ? a.wrong_agree : a.right_agree) += 1;
-      a.agreeing.push_back(i);
-    } else {
-      a.differing.push_back(i);
-      for (int c = 0; c < kChannels; ++c) {
-        if (!ChannelsAgree(s[c], m[c])) ++a.disagree_by_channel[static_cast<std::size_t>(c)];
-      }
-    }
+/// Whether `student` and `mutant` (images cut alike) agree at every pixel (PixelsAgree).
+bool AgreeEverywhere(const std::vector<float>& student, const std::vector<float>& mutant) {
+  if (student.size() != mutant.size()) return false;
+  for (std::size_t k = 0; k + 4 <= student.size(); k += 4) {
+    if (!PixelsAgree(&student[k], &mutant[k])) return false;
   }
-  return a;
+  return true;
 }
 
 /// Up to kRegionPixelsOfEach of `pixels`, evenly spread.
@@ -376,8 +329,7 @@ class Search {
         // A case neither draws says nothing; one only the submission draws refutes.
         if (!student && (!mutant || !*mutant)) break;
         if (!student || !mutant || !*mutant) return c->id;
-        const auto pixels = PixelsOf(c->scene.width, c->scene.height, part);
-        if (!Compare(*student, **mutant, pixels, nullptr).All()) return c->id;
+        if (!AgreeEverywhere(*student, **mutant)) return c->id;
       }
     }
     return std::nullopt;
@@ -430,118 +382,58 @@ std::optional<Feedback> DescribeFailure(FeedbackInputs& in, const CaseSpec& spec
   if (result.actual.empty()) return std::nullopt;
   const MaskReset reset(in.runner);
   auto mutants = in.mutants.MutantsOf(spec.shader);
-  if (!mutants) {
-    return Feedback{"no feedback: " + mutants.error().message, {}};
-  }
+  if (!mutants) return Feedback{"no feedback: " + mutants.error().message, {}};
   const int width = spec.scene.width;
   const int height = spec.scene.height;
   static const std::vector<float> kNoErrors;
   const std::vector<float>& error_map = result.comparison ? result.comparison->error_map : kNoErrors;
-  const auto [wrong, right] = result.comparison
-                                  ? WrongAndRight(*result.comparison)
-                                  : std::pair<std::vector<std::size_t>, std::vector<std::size_t>>();
-  const auto where_wrong = [&]() {
-    std::array<std::int64_t, kChannels> by_channel{};
-    if (result.comparison) by_channel = result.comparison->outside_by_channel;
-    const std::string where = WhereItDiffers(in, spec, wrong, right, by_channel);
-    return where.empty() ? std::string() : std::string(kWrongOnly) + where;
-  };
   Search search(in, spec, result);
   const auto known = memory.find(spec.shader);
   if (known != memory.end() && !known->second.named.empty()) {
     return Named(in, spec, *mutants, known->second.named, search.cases());
   }
-  const auto nearest_sentence = [&](std::size_t index, const ShaderFeedback& found) {
-    const ShaderBinding& binding = in.suite.bindings.at(spec.shader);
-    const auto student = search.Student(spec, ImagePart::kWhole);
-    auto image = in.mutants.Image(spec, index, ImagePart::kWhole);
-    std::string sentence = "no single edit of " + Owner(in.suite, spec) + " (" +
-                           std::to_string(found.tried) + " tried) explains every case";
-    if (!student || !image || !*image) return Feedback{sentence + where_wrong(), {}};
-    const Agreement a =
-        Compare(*student, **image, PixelsOf(width, height, ImagePart::kWhole), &error_map);
-    sentence += "; nearest: " + Behaves((*mutants)[index], binding) + " agrees with " +
-                Percent(a.WrongShare()) + " of this case's wrong pixels and " +
-                Percent(a.right == 0 ? 1.0
-                                     : static_cast<double>(a.right_agree) /
-                                           static_cast<double>(a.right)) +
-                " of its right ones";
-    if (a.All()) {
-      sentence += ", but not every case (case " + found.found_on + " refutes it)";
-    } else {
-      const std::string where =
-          WhereItDiffers(in, spec, a.differing, a.agreeing, a.disagree_by_channel);
-      if (!where.empty()) sentence += "; the rest differs only " + where;
-    }
-    return Feedback{sentence, {}};
-  };
-  if (known != memory.end()) {
-    const ShaderFeedback& found = known->second;
-    if (found.nearest) return nearest_sentence(*found.nearest, found);
+  // Said alike on every failing case, whichever the worker searched first, so that a shard, a
+  // resumed run or another number of workers gives the same report.
+  const auto unexplained = [&] {
+    const auto [wrong, right] =
+        result.comparison ? WrongAndRight(*result.comparison)
+                          : std::pair<std::vector<std::size_t>, std::vector<std::size_t>>();
+    std::array<std::int64_t, kChannels> by_channel{};
+    if (result.comparison) by_channel = result.comparison->outside_by_channel;
+    const std::string where = WhereItDiffers(in, spec, wrong, right, by_channel);
     return Feedback{"no single edit of " + Owner(in.suite, spec) + " (" +
-                        std::to_string(found.tried) + " tried) explains the output (case " +
-                        found.found_on + " showed it)" + where_wrong(),
+                        std::to_string(mutants->size()) + " tried) explains every case" +
+                        (where.empty() ? std::string() : std::string(kWrongOnly) + where),
                     {}};
-  }
+  };
+  if (known != memory.end()) return unexplained();
 
-  // Screen every mutant on the failing case: its signature pixels, or the whole image when
-  // too few of the wrong pixels fall among them.
+  // Screen every mutant on the failing case: its signature pixels, or the whole image when too
+  // few of the wrong pixels fall among them. A mutant that explains every case agrees here,
+  // whichever failing case this is, so the edits named do not depend on it.
   ImagePart part = ImagePart::kSignature;
   {
-    const auto pixels = PixelsOf(width, height, ImagePart::kSignature);
     std::int64_t wrong_there = 0;
-    for (const std::size_t i : pixels) wrong_there += error_map.size() > i && error_map[i] > 0.0f;
+    for (const std::size_t i : PixelsOf(width, height, ImagePart::kSignature)) {
+      wrong_there += i < error_map.size() && error_map[i] > 0.0f ? 1 : 0;
+    }
     if (wrong_there < kMinWrongSignaturePixels) part = ImagePart::kWhole;
   }
-  const std::vector<std::size_t> pixels = PixelsOf(width, height, part);
   const auto student = search.Student(spec, part);
   if (!student) return std::nullopt;
-  ShaderFeedback found;
-  found.found_on = spec.id;
   std::vector<std::size_t> candidates;
-  std::optional<std::size_t> best;
-  Agreement best_agreement;
   for (std::size_t i = 0; i < mutants->size(); ++i) {
     auto image = in.mutants.Image(spec, i, part);
     if (!image) return Feedback{"no feedback: " + image.error().message, {}};
     if (!*image) continue;  // does not compile, or errs on the case
-    ++found.tried;
-    const Agreement a = Compare(*student, **image, pixels, &error_map);
-    if (a.All()) candidates.push_back(i);
-    if (!best || a.WrongShare() > best_agreement.WrongShare() ||
-        (a.WrongShare() == best_agreement.WrongShare() && a.Share() > best_agreement.Share())) {
-      best = i;
-      best_agreement = a;
-    }
+    if (AgreeEverywhere(*student, **image)) candidates.push_back(i);
   }
-  std::optional<std::string> first_refuter;
-  std::optional<std::size_t> refuted;
+  ShaderFeedback& found = memory[spec.shader];
   for (const std::size_t i : candidates) {
-    if (auto refuter = search.Refuter(i)) {
-      if (!refuted) {
-        refuted = i;
-        first_refuter = std::move(refuter);
-      }
-      continue;
-    }
-    found.named.push_back(i);
+    if (!search.Refuter(i)) found.named.push_back(i);
   }
-  if (!found.named.empty()) {
-    memory[spec.shader] = found;
-    return Named(in, spec, *mutants, found.named, search.cases());
-  }
-  if (refuted) {
-    found.nearest = refuted;
-    found.found_on = *first_refuter;
-  } else if (best && best_agreement.wrong > 0 && best_agreement.WrongShare() >= kNearestShare) {
-    found.nearest = best;
-  }
-  if (!wrong.empty() || spec.golden) memory[spec.shader] = found;
-  if (found.nearest) return nearest_sentence(*found.nearest, found);
-  return Feedback{"no single edit of " + Owner(in.suite, spec) + " (" +
-                      std::to_string(found.tried) + " tried) explains the wrong pixels" +
-                      where_wrong(),
-                  {}};
+  if (!found.named.empty()) return Named(in, spec, *mutants, found.named, search.cases());
+  return unexplained();
 }
 
 std::string FeedbackSummary(std::string_view shader,

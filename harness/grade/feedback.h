@@ -44,9 +44,6 @@ struct Feedback {
 /// each of them; where none did, none can on a later case either.
 struct ShaderFeedback {
   std::vector<std::size_t> named;  // mutants explaining every pixel of every case, in order
-  std::optional<std::size_t> nearest;  // else the one closest on the first failing case
-  std::string found_on;                // the case whose search concluded
-  int tried = 0;                       // the mutants that compile and draw the case
 };
 
 /// The conclusions so far, by shader (one grade worker's, one submission's).
@@ -64,8 +61,9 @@ struct FeedbackInputs {
 /// the submission's (PixelsAgree) at every pixel of every case of the shader, e.g. "explained:
 /// spot.frag:65: pow(spotCos, SpotExponent) behaves as pow(spotCos, SpotExponent + 1.0)
 /// (SpotExponent: [model.cone] exponent) at every pixel of the shader's 70 cases", all of them
-/// that do; when none does, the nearest and how near, or that no single edit explains it, and
-/// where the output is wrong. A shader `memory` concluded on already is not searched again.
+/// that do; when none does, that no single edit explains every case, and where the output is
+/// wrong. Either way the same whichever of the shader's failing cases comes first. A shader
+/// `memory` concluded on already is not searched again.
 /// nullopt when `result` has no image. The runner's pixel mask is cleared on return.
 std::optional<Feedback> DescribeFailure(FeedbackInputs& inputs, const CaseSpec& spec,
                                         const CaseResult& result, FeedbackMemory& memory);

@@ -810,10 +810,13 @@ class DropStatement final : public MutationOperator {
   std::string_view name() const override { return "drop-statement"; }
   std::string_view summary() const override {
     return "an expression statement (an assignment, a call) removed; as a whole if, else or loop "
-           "body, -> ;";
+           "body, -> ; (never the only write of a stage output on its path, which would leave it "
+           "undefined)";
   }
   void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
     for (const StageSyntax::Statement& statement : s.statements) {
+      const std::string_view output = OutputWritten(s, s.nodes[statement.root]);
+      if (!output.empty() && (statement.alone || Writes(s, output) == 1)) continue;
       Edit edit;
       edit.offset = s.tokens[statement.first].offset;
       edit.length = s.tokens[statement.last].end() - edit.offset;
@@ -822,6 +825,54 @@ class DropStatement final : public MutationOperator {
       edit.before = Collapse(s.text.substr(edit.offset, edit.length));
       edit.after = "(removed)";
       edits.push_back(std::move(edit));
+    }
+  }
+
+ private:
+  // The stage output `root` assigns (an `out` variable, a block member of one, or a built-in
+  // such as gl_Position), or "": without its only write on a path the output is undefined, and a
+  // mutant's image would depend on what the driver left in memory.
+  static std::string_view OutputWritten(const StageSyntax& s, const Node& root) {
+    if (root.kind != NodeKind::kAssign) return {};
+    const Node* target = &s.nodes[root.children[0]];
+    while (target->kind == NodeKind::kMember || target->kind == NodeKind::kIndex) {
+      if (s.VariableOf(*target) != nullptr) break;
+      target = &s.nodes[target->children[0]];
+    }
+    if (target->kind == NodeKind::kIdentifier && s.Op(*target).starts_with("gl_")) {
+      return s.Op(*target);
+    }
+    const StageSyntax::Variable* v = s.VariableOf(*target);
+    if (v == nullptr || (v->storage != "out" && v->storage != "inout")) return {};
+    return v->name;
+  }
+  // How many statements assign the output `name`.
+  static int Writes(const StageSyntax& s, std::string_view name) {
+    int writes = 0;
+    for (const StageSyntax::Statement& statement : s.statements) {
+      writes += OutputWritten(s, s.nodes[statement.root]) == name ? 1 : 0;
+    }
+    return writes;
+  }
+};
+
+class DropCall final : public MutationOperator {
+ public:
+  std::string_view name() const override { return "drop-call"; }
+  std::string_view summary() const override {
+    return "f(a, ...) -> a for a function that is no constructor (a helper never applied, exp or "
+           "sqrt left out)";
+  }
+  void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
+    for (const Node& node : s.nodes) {
+      const std::string_view callee = s.Callee(node);
+      if (callee.empty() || node.children.empty() || IsVectorConstructor(callee) ||
+          callee.starts_with("mat")) {
+        continue;
+      }
+      const Node& first = s.nodes[node.children[0]];
+      edits.push_back(ReplaceNode(s, node, Fit(s.Text(first), Level(first, s), node.required),
+                                  s.OpToken(node).offset));
     }
   }
 };
@@ -1093,6 +1144,7 @@ const Registry& Operators() {
     add(std::make_unique<RepeatFactor>(), Use::kFeedback);
     add(std::make_unique<RegroupSum>(), Use::kFeedback);
     add(std::make_unique<TransformVector>(), Use::kFeedback);
+    add(std::make_unique<DropCall>(), Use::kFeedback);
     return r;
   }();
   return registry;

@@ -1,5 +1,6 @@
 #include "harness/mutate/mutator.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -64,7 +65,7 @@ TEST(Mutator, OperatorsAreListedInGenerationOrder) {
                           "change-constant", "change-exponent", "max-to-abs", "drop-complement",
                           "swap-add-multiply", "move-parenthesis", "drop-statement", "set-alpha",
                           "swap-operands", "change-component", "complement", "repeat-factor",
-                          "regroup-sum", "transform-vector"));
+                          "regroup-sum", "transform-vector", "drop-call"));
 }
 
 TEST(Mutator, TheChecksOperatorsAreTheFirstTen) {
@@ -348,6 +349,18 @@ TEST(RegroupSum, TheOtherSideTakenWholeAndAFactorMovedIntoACall) {
               ElementsAre(Body("x = pow(s * k, e);")));
 }
 
+TEST(DropCall, AFunctionLeftOutKeepsItsFirstArgument) {
+  EXPECT_THAT(Texts("drop-call", Typed("o = fog(c) * vec4(exp(t));")),
+              ElementsAre(Typed("o = c * vec4(exp(t));"), Typed("o = fog(c) * vec4(t);")));
+}
+
+TEST(DropStatement, NeverLeavesAStageOutputUndefined) {
+  EXPECT_THAT(Texts("drop-statement", Typed("t = t * 2.0; o = c; gl_Position = c; o = o * t;")),
+              ElementsAre(Typed(" o = c; gl_Position = c; o = o * t;"),
+                          Typed("t = t * 2.0;  gl_Position = c; o = o * t;"),
+                          Typed("t = t * 2.0; o = c; gl_Position = c; ")));
+}
+
 TEST(TransformVector, AVectorReadInAnotherSpace) {
   EXPECT_THAT(Texts("transform-vector", Typed("o = vec4(vec3(c), 1.0); o = M * c;")),
               ElementsAre(Typed("o = vec4(vec3((M * c)), 1.0); o = M * c;")));
@@ -522,18 +535,18 @@ TEST(Mutator, SpotsExponentIsChanged) {
                                   "pow(spotCos, SpotExponent + 1.0)"));
 }
 
-TEST(Mutator, FogsAssignmentIsDropped) {
+// The fog never applied is its call left out; its branches' only writes of FragColor are never
+// dropped (FragColor would be undefined there).
+TEST(Mutator, FogsCallIsLeftOut) {
   const std::string text = ReadShader("fog.frag");
-  EXPECT_THAT(Describing(Stage::kFragment, "fog.frag", text, "(removed)"),
-              ElementsAre("drop-statement line 33: FragColor = fog(Color); \u2192 (removed)",
-                          "drop-statement line 37: FragColor = Color; \u2192 (removed)"));
-  const std::vector<std::string> only{"drop-statement"};
+  EXPECT_THAT(Describing(Stage::kFragment, "fog.frag", text, "(removed)"), IsEmpty());
+  const std::vector<std::string> only{"drop-call"};
   auto mutants = MutateStage(Stage::kFragment, "fog.frag", text, only);
   ASSERT_TRUE(mutants) << mutants.error().message;
-  ASSERT_FALSE(mutants->empty());
   std::string expected = text;
-  expected.replace(expected.find("FragColor = fog(Color);"), 23, ";");
-  EXPECT_EQ(mutants->front().text, expected);
+  expected.replace(expected.find("FragColor = fog(Color);"), 23, "FragColor = Color;");
+  EXPECT_TRUE(std::any_of(mutants->begin(), mutants->end(),
+                          [&](const Mutant& m) { return m.text == expected; }));
 }
 
 TEST(Mutator, PointLightsNormalisationIsDropped) {

@@ -146,7 +146,7 @@ TEST(HtmlReportTest, FeedbackApartFromTheMessageWithItsEdits) {
   const std::string html = HtmlReport(report);
   EXPECT_THAT(html, HasSubstr("<p class=\"message\">3 pixels outside</p>"));
   EXPECT_THAT(html, HasSubstr("<p class=\"feedback\"><b>feedback:</b> explained: point.frag:40: a "
-                              "behaves as b at every pixel of the shader's 9 cases <code "
+                              "behaves as b at every pixel of the shader&#39;s 9 cases <code "
                               "class=\"edit\">point.frag:40:5: a → b</code> <code "
                               "class=\"edit\">point.frag:41:5: &lt;c&gt; → d</code></p>"));
   // A message that is the feedback alone leaves no empty message behind.
