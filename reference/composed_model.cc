@@ -14,7 +14,6 @@
 
 #include "reference/lanes.h"
 #include "reference/lighting.h"
-#include "reference/lighting_variant.h"
 #include "reference/uniform_reader.h"
 
 namespace shadecheck::reference {
@@ -325,20 +324,12 @@ class Evaluator {
     Vectors<T> v;
     if (!effects_.Has(kDiffuse)) return v;
     const T distance = Length(to_light);
-    if (c_.light_unnormalized) {
-      v.direction = to_light;
-    } else {
-      v.direction = DivideByOwnLength(to_light, distance);
-      v.normalized_here = true;
-      v.to_light = to_light;
-    }
+    v.direction = DivideByOwnLength(to_light, distance);
+    v.normalized_here = true;
+    v.to_light = to_light;
     if (c_.attenuated() && effects_.Has(kAttenuation)) {
-      v.attenuation =
-          c_.linear_squared
-              ? T(1) / (u_.constant_attenuation + u_.linear_attenuation * distance * distance +
-                        u_.quadratic_attenuation * distance * distance)
-              : DistanceAttenuation(u_.constant_attenuation, u_.linear_attenuation,
-                                    u_.quadratic_attenuation, distance);
+      v.attenuation = DistanceAttenuation(u_.constant_attenuation, u_.linear_attenuation,
+                                          u_.quadratic_attenuation, distance);
     }
     EyeAndHalf(v, view);
     return v;
@@ -358,16 +349,16 @@ class Evaluator {
     if (!effects_.Has(kSpecular) || c_.specular == SpecularForm::kNone) return;
     glm::vec<3, T> to_eye(T(0));
     if (c_.eye == EyeVector::kView) {
-      v.eye_source = c_.eye_reversed ? -view : view;
-      to_eye = c_.eye_reversed ? -Normalize(view) : Normalize(view);
+      v.eye_source = view;
+      to_eye = Normalize(view);
     } else if (c_.eye == EyeVector::kUniform) {
-      to_eye = c_.eye_reversed ? -u_.eye_direction : u_.eye_direction;
+      to_eye = u_.eye_direction;
     }
     if (has_half_vector_) {
       v.half_vector = u_.half_vector;
     } else if (c_.specular == SpecularForm::kBlinn) {
       v.half_source = v.direction + to_eye;
-      v.half_vector = c_.half_unnormalized ? v.half_source : Normalize(v.half_source);
+      v.half_vector = Normalize(v.half_source);
     }
     if (c_.specular == SpecularForm::kPhong) {
       if (c_.eye == EyeVector::kMirroredHalf || (c_.eye == EyeVector::kNone && has_half_vector_)) {
@@ -431,32 +422,19 @@ class Evaluator {
                  ? PhongSpecularOfUnit(reflected, v.eye_source, v.to_eye, u_.shininess)
                  : PhongSpecular(reflected, v.to_eye, u_.shininess);
     }
-    return v.normalized_here && !has_half_vector_ && !c_.half_unnormalized
+    return v.normalized_here && !has_half_vector_
                ? BlinnPhongSpecularOfUnit(normal, v.half_source, v.half_vector, u_.shininess)
                : BlinnPhongSpecular(normal, v.half_vector, u_.shininess);
   }
 
   /// The spot cone's factor on the attenuation.
   T Cone(const Vectors<T>& v, SelectLog* log) const {
-    using std::min;
-    using std::pow;
-    const glm::vec<3, T> axis = c_.cone_axis_reversed ? u_.cone_direction : -u_.cone_direction;
+    const glm::vec<3, T> axis = -u_.cone_direction;
     const T spot_cos =
         v.normalized_here ? DotWithUnit(axis, v.to_light, v.direction) : Dot(axis, v.direction);
     if (c_.cone == ConeEdge::kSmoothstep) {
       CountEvaluation(kSpotCone);
       return v.attenuation * Smoothstep(u_.cos_outer, u_.cos_inner, spot_cos);
-    }
-    if (c_.cone_reversed) {  // lit where spot_cos <= cos_cutoff, which is all that branch sees
-      CountEvaluation(kSpotCone);
-      const T lit = c_.cone_exponent
-                        ? v.attenuation * pow(min(spot_cos, u_.cos_cutoff), u_.spot_exponent)
-                        : v.attenuation;
-      return Select(Less(u_.cos_cutoff, spot_cos), T(0), lit, log);
-    }
-    if (!c_.cone_exponent) {
-      CountEvaluation(kSpotCone);
-      return Select(Less(spot_cos, u_.cos_cutoff), T(0), v.attenuation, log);
     }
     return SpotAttenuation(v.attenuation, spot_cos, u_.cos_cutoff, u_.spot_exponent, log);
   }
@@ -546,7 +524,7 @@ class Evaluator {
         break;
     }
     const T height = eye ? fog_position.w : fog_position.y;
-    return Fog(color, u_.fog_color, distance, height, c_.fog_blend);
+    return Fog(color, u_.fog_color, distance, height);
   }
 
   const Composition& c_;
@@ -688,8 +666,7 @@ ComposedUniforms<double> ReadUniforms(const Composition& c, UniformReader& in) {
   }
   if (!c.diffuse_albedo.empty()) u.diffuse_albedo = in.Vec3(c.diffuse_albedo);
   if (c.specular != SpecularForm::kNone) {
-    // A float times 0.5 or 2 is exact: the GPU's Shininess * 0.5 is this value too.
-    u.shininess = in.Float(c.shininess) * c.shininess_factor;
+    u.shininess = in.Float(c.shininess);
     if (!c.strength.empty()) u.strength = in.Float(c.strength);
     if (!c.specular_albedo.empty()) u.specular_albedo = in.Vec3(c.specular_albedo);
   }
@@ -727,117 +704,11 @@ ComposedUniforms<double> ReadUniforms(const Composition& c, UniformReader& in) {
 
 }  // namespace
 
-void ApplyModelOptions(Composition& c, UniformReader& in) {
-  const bool lit = c.lit();
-  // The corrections of the lecture's defects (docs/lecture-defects.md).
-  // Defect 3 has two right fixes: normalise again after interpolation ("true"), or normalise
-  // in the fragment stage only, the vertex stage passing the transformed normal as it is
-  // ("fragment_only", as many tutorials teach it).
-  if (lit && c.lighting == Stage::kFragment &&
-      (c.normalize_normal == NormalizeAt::kVertex || c.normalize_normal == NormalizeAt::kNone)) {
-    const int renormalize = in.Choice("renormalize_normal", {"false", "true", "fragment_only"});
-    if (renormalize == 1 && c.normalize_normal == NormalizeAt::kVertex) {
-      c.normalize_normal = NormalizeAt::kBoth;
-    } else if (renormalize != 0) {
-      c.normalize_normal = NormalizeAt::kFragment;
-    }
-  }
-  if (c.specular != SpecularForm::kNone && c.diffuse != DiffuseForm::kNone && !c.gate_specular &&
-      in.Flag("gate_specular")) {
-    c.gate_specular = true;
-  }
-  if (c.fog && in.Choice("fog_space", {"clip", "eye"}) == 1) c.fog_space = FogSpace::kEye;
-  if (lit && c.normal_transform != NormalMatrix::kUniform &&
-      in.Choice("normal_transform", {"model_view", "inverse_transpose"}) == 1) {
-    c.normal_transform = NormalMatrix::kInverseTranspose;
-  }
-  if (c.light == LightKind::kPoint && c.surface == Surface::kObject &&
-      in.Choice("light_vector_from", {"object_position", "eye_position"}) == 1) {
-    c.surface = Surface::kEye;
-  }
-  // One altered term each (grade's feedback, lighting_variant.h).
-  if (c.ambient_source != AmbientSource::kNone && lit && in.Flag(kNoAmbientVariant)) {
-    c.ambient_source = AmbientSource::kNone;
-  }
-  if (c.specular != SpecularForm::kNone && in.Flag(kNoSpecularVariant)) {
-    c.specular = SpecularForm::kNone;
-    c.gate_specular = false;
-  }
-  if (c.diffuse == DiffuseForm::kLambert && in.Flag(kUnclampedDiffuseVariant)) {
-    c.diffuse = DiffuseForm::kUnclamped;
-  }
-  if (c.specular == SpecularForm::kBlinn && in.Flag(kPhongSpecularVariant)) {
-    c.specular = SpecularForm::kPhong;
-    if (c.eye == EyeVector::kNone) c.eye = EyeVector::kMirroredHalf;
-  }
-  if (c.attenuated() && in.Flag(kNoAttenuationVariant)) {
-    c.constant_attenuation.clear();
-    c.linear_attenuation.clear();
-    c.quadratic_attenuation.clear();
-  }
-  if (c.light != LightKind::kNone && in.Flag(kReversedLightVariant)) {
-    c.light_reversed = !c.light_reversed;
-  }
-  if (c.specular != SpecularForm::kNone) {
-    if (in.Flag(kHalvedExponentVariant)) c.shininess_factor = 0.5;
-    if (in.Flag(kDoubledExponentVariant)) c.shininess_factor = 2.0;
-  }
-  if (c.attenuated() && in.Flag(kSquaredLinearAttenuationVariant)) c.linear_squared = true;
-  if (c.saturate && in.Flag(kNoSaturationVariant)) c.saturate = false;
-  if (c.alpha == Alpha::kColor && in.Flag(kAlphaOneVariant)) c.alpha = Alpha::kOne;
-  if (c.specular != SpecularForm::kNone && !c.strength.empty() && in.Flag(kNoStrengthVariant)) {
-    c.strength.clear();
-  }
-  if (c.gate_specular && in.Flag(kUngatedSpecularVariant)) c.gate_specular = false;
-  if (c.specular == SpecularForm::kPhong && c.half_vector.empty() &&
-      c.eye != EyeVector::kMirroredHalf && in.Flag(kBlinnSpecularVariant)) {
-    c.specular = SpecularForm::kBlinn;
-  }
-  if (!c.diffuse_albedo.empty() && !c.specular_albedo.empty() && in.Flag(kSwappedAlbedosVariant)) {
-    std::swap(c.diffuse_albedo, c.specular_albedo);
-  }
-  if (c.light == LightKind::kPoint && in.Flag(kUnnormalizedLightVariant)) {
-    c.light_unnormalized = true;
-  }
-  if (c.specular == SpecularForm::kBlinn && c.half_vector.empty() &&
-      in.Flag(kUnnormalizedHalfVariant)) {
-    c.half_unnormalized = true;
-  }
-  if ((c.eye == EyeVector::kView || c.eye == EyeVector::kUniform) &&
-      c.specular != SpecularForm::kNone && in.Flag(kReversedViewVariant)) {
-    c.eye_reversed = true;
-  }
-  if (c.cone == ConeEdge::kCutoff) {
-    if (in.Flag(kReversedConeComparisonVariant)) c.cone_reversed = true;
-    if (in.Flag(kNoSpotExponentVariant)) c.cone_exponent = false;
-  }
-  if (c.cone != ConeEdge::kNone && in.Flag(kReversedConeAxisVariant)) c.cone_axis_reversed = true;
-  if (c.fog && c.fog_kind == FogKind::kLecture) {
-    if (in.Flag(kSwappedFogVariant)) c.fog_blend = FogBlend::kSwapped;
-    if (in.Flag(kNoInscatteringVariant)) c.fog_blend = FogBlend::kNoInscattering;
-  }
-  if (c.color_attribute && !lit) {
-    if (c.interpolation == Interpolation::kFlat) {
-      if (in.Flag(kSmoothColourVariant)) c.interpolation = Interpolation::kSmooth;
-    } else if (in.Flag(kFlatColourVariant)) {
-      c.interpolation = Interpolation::kFlat;
-    }
-  }
-  if (lit &&
-      (c.normalize_normal == NormalizeAt::kVertex || c.normalize_normal == NormalizeAt::kBoth) &&
-      in.Flag(kUnnormalizedNormalVariant)) {
-    c.normalize_normal =
-        c.normalize_normal == NormalizeAt::kBoth ? NormalizeAt::kFragment : NormalizeAt::kNone;
-  }
-}
-
 Result<std::unique_ptr<ShaderModel>> MakeComposedModel(const Composition& composition,
                                                        const ValueMap& uniforms,
-                                                       const ModelOptions& options) {
-  UniformReader in(composition.name, uniforms, options);
+                                                       EffectSet effects) {
+  UniformReader in(composition.name, uniforms);
   Composition c = composition;
-  ApplyModelOptions(c, in);
-  const EffectSet effects = in.Effects();
   glm::dmat4 mvp(1.0);
   glm::dmat4 projection(1.0);
   if (!c.mvp.empty()) {

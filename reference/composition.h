@@ -92,17 +92,10 @@ enum class FogSpace : std::uint8_t {
 
 /// The fog's formula.
 enum class FogKind : std::uint8_t {
-  kLecture,  // fog.frag's: exponential extinction and in-scattering by height (FogBlend)
+  kLecture,  // fog.frag's: exponential extinction and in-scattering by height
   kLinear,   // mix(fog_color, c, clamp((end - z) / (end - start), 0, 1)), rgb
   kExp,      // mix(fog_color, c, exp(-density·z)), rgb
   kExp2,     // mix(fog_color, c, exp(-(density·z)²)), rgb
-};
-
-/// fog.frag's blend of the colour and the fog's.
-enum class FogBlend : std::uint8_t {
-  kLecture,         // c·extinction + fog_color·(1 - inscattering)
-  kSwapped,         // c·inscattering + fog_color·(1 - extinction)
-  kNoInscattering,  // c·extinction
 };
 
 /// The written alpha.
@@ -140,15 +133,12 @@ struct Composition {
   std::string light_position;   // vec3, eye space (point)
   std::string light_color;      // vec3; empty: the albedos alone colour the light
   bool light_reversed = false;  // the light vector points away from the light
-  bool light_unnormalized = false;  // a point light's vector is used as subtracted
   Surface surface = Surface::kEye;
   Stage subtract_in = Stage::kFragment;   // where light_position - P is computed
   Stage normalize_in = Stage::kFragment;  // where it is normalised (and the attenuation taken)
   EyeVector eye = EyeVector::kNone;
   std::string eye_direction;  // vec3, for EyeVector::kUniform
   std::string half_vector;    // vec3 uniform; empty: normalize(L + eye), where L is normalised
-  bool half_unnormalized = false;  // the computed half vector is L + eye, not normalised
-  bool eye_reversed = false;       // the eye vector points away from the eye
 
   // The terms.
   AmbientSource ambient_source = AmbientSource::kNone;
@@ -157,7 +147,6 @@ struct Composition {
   std::string diffuse_albedo;  // vec3, multiplies the diffuse term
   SpecularForm specular = SpecularForm::kNone;
   std::string shininess;  // float
-  double shininess_factor = 1.0;  // the exponent is shininess times this (a mistake's 0.5 or 2)
   std::string strength;   // float; empty: none
   StrengthOn strength_on = StrengthOn::kReflected;
   std::string specular_albedo;       // vec3, multiplies the specular term
@@ -165,16 +154,12 @@ struct Composition {
   std::string constant_attenuation;  // floats; all three empty: no distance attenuation
   std::string linear_attenuation;
   std::string quadratic_attenuation;
-  bool linear_squared = false;  // the linear term written linear·d·d (a mistake)
   ConeEdge cone = ConeEdge::kNone;
   std::string cone_direction;  // vec3, the axis from the light outward
   std::string cos_cutoff;      // floats: kCutoff's
   std::string spot_exponent;
   std::string cos_outer;  // floats: kSmoothstep's
   std::string cos_inner;
-  bool cone_reversed = false;       // kCutoff's comparison reversed: lit outside the cone
-  bool cone_axis_reversed = false;  // spot_cos from +cone_direction
-  bool cone_exponent = true;        // kCutoff's spot_cos^exponent (false: the factor 1)
 
   // Fog, applied last.
   bool fog = false;
@@ -182,7 +167,6 @@ struct Composition {
   std::string fog_color;   // vec4
   FogSpace fog_space = FogSpace::kClip;
   std::string fog_model;  // mat4, the world transform FogSpace::kEye takes the height from
-  FogBlend fog_blend = FogBlend::kLecture;
   FogKind fog_kind = FogKind::kLecture;
   std::string fog_start;  // floats: kLinear's distances
   std::string fog_end;

@@ -13,7 +13,6 @@
 
 #include <glm/glm.hpp>
 
-#include "reference/composition.h"
 #include "reference/effects.h"
 #include "reference/interval.h"
 
@@ -279,13 +278,12 @@ T Smoothstep(const T& edge0, const T& edge1, const T& x) {
   return t * t * (T(3) - T(2) * t);
 }
 
-/// fog.frag's fog(c), all four channels: c·exp(-z·de) + fog_color·(1 - exp(-z·di)) (or the
-/// `blend` a mistake writes instead) with
+/// fog.frag's fog(c), all four channels: c·exp(-z·de) + fog_color·(1 - exp(-z·di)) with
 /// densities de = 25·smoothstep(0, 6, 1 - y) and di = 45·smoothstep(0, 4, 2 - y), `distance` z
 /// and `height` y (the shader's |ptloc.z| and ptloc.y).
 template <typename T>
 glm::vec<4, T> Fog(const glm::vec<4, T>& color, const glm::vec<4, T>& fog_color, const T& distance,
-                   const T& height, FogBlend blend = FogBlend::kLecture) {
+                   const T& height) {
   using std::exp;
   CountEvaluation(Effect::kFog);
   const T extinction_density = T(25) * Smoothstep(T(0), T(6), T(1) - height);
@@ -294,17 +292,7 @@ glm::vec<4, T> Fog(const glm::vec<4, T>& color, const glm::vec<4, T>& fog_color,
   const T inscattering = exp(-distance * inscattering_density);
   glm::vec<4, T> out = color;
   for (glm::length_t i = 0; i < 4; ++i) {
-    switch (blend) {
-      case FogBlend::kLecture:
-        out[i] = color[i] * extinction + fog_color[i] * (T(1) - inscattering);
-        break;
-      case FogBlend::kSwapped:
-        out[i] = color[i] * inscattering + fog_color[i] * (T(1) - extinction);
-        break;
-      case FogBlend::kNoInscattering:
-        out[i] = color[i] * extinction;
-        break;
-    }
+    out[i] = color[i] * extinction + fog_color[i] * (T(1) - inscattering);
   }
   return out;
 }

@@ -100,31 +100,21 @@ class ShaderModel {
   }
 };
 
-/// Named switches that make a model follow the intended lighting instead of the shader's literal
-/// semantics (for the lecture-defect cases), e.g. {"renormalize_normal", "true"}.
-using ModelOptions = std::map<std::string, std::string, std::less<>>;
-
-/// The option through which MakeModel hands a model its effects (a comma-separated list of
-/// effect names); reserved: case files cannot set it.
-inline constexpr std::string_view kEffectsOption = "effects";
-
-/// Builds `composition`'s model (reference/composed_model.h) from the uniform values the GPU
-/// receives and the scene's quantities, simulating the terms of `effects` only (those the
-/// composition has; see ComposedEffects): fails for effects it lacks or must simulate
-/// (RequiredComposedEffects), as MakeModel(name, ...) does.
+/// Builds `composition`'s model (reference/composed_model.h; a lecture defect's corrections
+/// already made, reference/correction.h) from the uniform values the GPU receives and the scene's
+/// quantities, simulating the terms of `effects` only (those the composition has; see
+/// ComposedEffects): fails for effects it lacks or must simulate (RequiredComposedEffects), as
+/// MakeModel(name, ...) does.
 Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
                                                const ValueMap& uniforms,
-                                               const ModelOptions& options = {},
                                                EffectSet effects = EffectSet::All());
 
 /// Builds the lecture model `name` (LectureComposition) from the uniform values the GPU receives
 /// (already rounded to float) and the scene's quantities (under "scene.NAME", e.g.
 /// "scene.model_view"), simulating the terms of `effects` only (those the composition has; see
 /// ComposedEffects). Fails naming the uniform when one the formula needs is missing or has the
-/// wrong type, and naming the option when `options` holds one the model does not know or a bad
-/// value.
+/// wrong type.
 Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms,
-                                               const ModelOptions& options = {},
                                                EffectSet effects = EffectSet::All());
 
 /// The lecture models' names MakeModel accepts, sorted.

@@ -21,11 +21,7 @@ Result<Composition> FindLectureModel(std::string_view name) {
 }  // namespace
 
 Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
-                                               const ValueMap& uniforms,
-                                               const ModelOptions& options, EffectSet effects) {
-  if (options.contains(kEffectsOption)) {
-    return Fail("reference model option '" + std::string(kEffectsOption) + "' is reserved");
-  }
+                                               const ValueMap& uniforms, EffectSet effects) {
   const EffectSet implemented = ComposedEffects(composition);
   if (effects == EffectSet::All()) effects = implemented;
   if (const EffectSet extra = effects - implemented; !extra.empty()) {
@@ -36,22 +32,16 @@ Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
     return Fail("reference model '" + composition.name + "' always simulates " +
                 missing.Describe());
   }
-  if (effects == implemented) return MakeComposedModel(composition, uniforms, options);
-  ModelOptions with_effects = options;
-  std::string names;
-  for (const std::string_view effect : effects.Names()) {
-    if (!names.empty()) names += ",";
-    names += effect;
-  }
-  with_effects.emplace(std::string(kEffectsOption), names);
-  return MakeComposedModel(composition, uniforms, with_effects);
+  // Every term it has: the vectors a term shares are computed whatever effect asks for them.
+  return MakeComposedModel(composition, uniforms,
+                           effects == implemented ? EffectSet::All() : effects);
 }
 
 Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms,
-                                               const ModelOptions& options, EffectSet effects) {
+                                               EffectSet effects) {
   auto composition = FindLectureModel(name);
   if (!composition) return std::unexpected(composition.error());
-  return MakeModel(*composition, uniforms, options, effects);
+  return MakeModel(*composition, uniforms, effects);
 }
 
 std::vector<std::string_view> ModelNames() { return LectureCompositionNames(); }

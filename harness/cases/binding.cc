@@ -13,7 +13,7 @@
 #include "harness/cases/toml_fields.h"
 #include "harness/io/file_reader.h"
 #include "harness/scene/quantities.h"
-#include "reference/composed_model.h"
+#include "reference/correction.h"
 #include "reference/composition.h"
 
 namespace shadecheck {
@@ -155,7 +155,14 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
         values.clear();
         for (const toml::node& value : *alternatives) values.push_back(&value);
       }
-      std::vector<std::string>& kept = binding.corrections[std::string(key->str())];
+      const std::string option(key->str());
+      const std::optional<std::string> mismatch =
+          binding.model ? reference::CorrectionMismatch(*binding.model, option)
+                        : "shader '" + binding.name + "' has no model to correct";
+      if (mismatch) return Fail(At(PosIn(path, key->source()), *mismatch));
+      std::vector<std::string_view> fixes = reference::CorrectionChoices(option);
+      fixes.erase(fixes.begin());  // the value leaving the part as written corrects nothing
+      std::vector<reference::Correction>& kept = binding.corrections[option];
       for (const toml::node* value : values) {
         const SourcePos at = PosIn(path, value->source());
         const auto* s = value->as_string();
@@ -166,10 +173,16 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
                                  std::string(Describe(*value))));
         }
         if (s->get().empty()) return Fail(At(at, name + " must not be empty"));
-        if (std::find(kept.begin(), kept.end(), s->get()) != kept.end()) {
+        const std::optional<reference::Correction> fix =
+            reference::CorrectionNamed(option, s->get());
+        if (!fix) {
+          return Fail(
+              At(at, name + " must be " + QuoteOptions(fixes) + ", not \"" + s->get() + "\""));
+        }
+        if (std::find(kept.begin(), kept.end(), *fix) != kept.end()) {
           return Fail(At(at, name + " gives \"" + s->get() + "\" twice"));
         }
-        kept.push_back(s->get());
+        kept.push_back(*fix);
       }
     }
   }

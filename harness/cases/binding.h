@@ -11,6 +11,7 @@
 #include "core/mesh.h"
 #include "core/result.h"
 #include "reference/composition.h"
+#include "reference/correction.h"
 
 namespace shadecheck {
 
@@ -30,10 +31,10 @@ struct ShaderBinding {
   std::map<std::string, Attribute, std::less<>> attributes;  // vertex input -> mesh attribute
   std::map<std::string, std::string, std::less<>> uniforms;  // uniform -> quantity or kInitializer
   std::map<std::string, SourcePos, std::less<>> uniform_pos;  // where each uniform was bound
-  // The corrections of the lecture's defects in this shader (docs/lecture-defects.md): reference
-  // option -> its values in the corrected formulas, each an alternative fix (renormalize_normal:
-  // "true", "fragment_only"). `grade` accepts any combination of them, one value per option.
-  std::map<std::string, std::vector<std::string>, std::less<>> corrections;
+  // The corrections of the lecture's defects in this shader (docs/lecture-defects.md), by option:
+  // its alternative fixes in the order written (renormalize_normal: kRenormalizeNormal,
+  // kNormalizeFragmentOnly). `grade` accepts any combination of them, one of each option.
+  std::map<std::string, std::vector<reference::Correction>, std::less<>> corrections;
 };
 
 /// Parses one binding file; unknown keys, attributes and quantities are errors with line:col.

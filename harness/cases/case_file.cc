@@ -544,31 +544,45 @@ Result<std::vector<ObjectInput>> Objects(const std::string& path, const toml::ta
   return objects;
 }
 
-// [reference]: every option's value as a string, and where its key is written.
-Result<void> ReadReference(const std::string& path, const toml::table& table, CaseSpec* spec) {
+// [reference]: the provoking-vertex convention the reference assumes, and the corrections of the
+// lecture's defects the case makes, each offered where the shader's model has the part it edits.
+Result<void> ReadReference(const std::string& path, const toml::table& table,
+                           const ShaderBinding& binding, CaseSpec* spec) {
+  std::vector<std::string_view> keys(std::begin(reference::kCorrectionOptions),
+                                     std::end(reference::kCorrectionOptions));
+  keys.push_back(kProvokingVertexOption);
+  SHADECHECK_RETURN_IF_ERROR(CheckKeys(path, table, keys, "[reference]"));
   ProvokingVertex convention = ProvokingVertex::kLast;
   SHADECHECK_RETURN_IF_ERROR(ReadChoice(Section("reference", &table, FileStart(path), nullptr),
                                         kProvokingVertexOption, kProvokingVertices, &convention));
   for (const toml::key* key : KeysInFileOrder(table)) {
-    const toml::node& node = *table.get(key->str());
-    const Field f{&node, PosIn(path, node.source()), "reference." + std::string(key->str())};
+    const std::string option(key->str());
+    if (option == kProvokingVertexOption) {
+      spec->reference_provoking_vertex = convention;
+      continue;
+    }
+    const toml::node& node = *table.get(option);
+    const Field f{&node, PosIn(path, node.source()), "reference." + option};
     std::string value;
     if (const auto* text = node.as_string()) {
       value = text->get();
     } else if (const auto* b = node.as_boolean()) {
       value = b->get() ? "true" : "false";
-    } else if (const auto* i = node.as_integer()) {
-      value = std::to_string(i->get());
-    } else if (node.is_floating_point()) {
-      auto x = ToNumber(f);
-      if (!x) return std::unexpected(x.error());
-      value = FormatNumber(*x);
     } else {
-      return Fail(At(f.pos, f.name + " must be a string, a boolean or a number, not " +
-                                std::string(Describe(node))));
+      return Fail(
+          At(f.pos, f.name + " must be a string or a boolean, not " + std::string(Describe(node))));
     }
-    spec->reference_options.emplace(key->str(), std::move(value));
-    spec->reference_option_pos.emplace(key->str(), PosIn(path, key->source()));
+    const std::optional<std::string> mismatch =
+        binding.model ? reference::CorrectionMismatch(*binding.model, option)
+                      : "shader '" + binding.name + "' has no model to correct";
+    if (mismatch) return Fail(At(PosIn(path, key->source()), *mismatch));
+    const std::vector<std::string_view> choices = reference::CorrectionChoices(option);
+    if (const std::optional<reference::Correction> c = reference::CorrectionNamed(option, value)) {
+      spec->corrections.Set(*c);
+    } else if (value != choices.front()) {
+      return Fail(
+          At(f.pos, f.name + " must be " + QuoteOptions(choices) + ", not \"" + value + "\""));
+    }
   }
   return {};
 }
@@ -734,7 +748,7 @@ Result<std::vector<CaseSpec>> LoadCaseFile(
   auto reference = OptionalTable(in.path, *doc, "reference");
   if (!reference) return std::unexpected(reference.error());
   if (*reference != nullptr) {
-    SHADECHECK_RETURN_IF_ERROR(ReadReference(in.path, **reference, &spec));
+    SHADECHECK_RETURN_IF_ERROR(ReadReference(in.path, **reference, *in.binding, &spec));
   }
   auto expect = OptionalTable(in.path, *doc, "expect");
   if (!expect) return std::unexpected(expect.error());

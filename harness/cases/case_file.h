@@ -15,7 +15,7 @@
 #include "core/result.h"
 #include "core/value.h"
 #include "harness/scene/scene.h"
-#include "reference/model.h"
+#include "reference/correction.h"
 
 namespace shadecheck {
 
@@ -54,8 +54,9 @@ struct CaseSpec {
   std::map<std::string, UniformOverride, std::less<>> overrides;
   std::vector<std::pair<std::string, std::string>> params;  // sweep parameter -> value as printed
   SourcePos where;  // the file's `shader` key, where errors about the whole case point
-  reference::ModelOptions reference_options;  // [reference]: bools "true"/"false", numbers shortest
-  std::map<std::string, SourcePos, std::less<>> reference_option_pos;  // each option's key
+  reference::CorrectionSet corrections;  // [reference]'s corrections of the lecture's defects
+  // [reference] provoking_vertex: the convention the reference assumes when given ([raster]'s else)
+  std::optional<ProvokingVertex> reference_provoking_vertex;
   bool expect_xfail = false;  // [expect] status = "xfail": the case is known to fail
   std::string expect_reason;  // why, one line; empty unless expect_xfail
   PixelExpectation expect_pixels = PixelExpectation::kAny;  // [expect] pixels
@@ -72,8 +73,9 @@ struct CaseSpec {
 /// sweep, its parameters: `head_on.golden.exr`, `sweep[material.shininess=8].golden.exr`.
 std::filesystem::path GoldenImagePath(const CaseSpec& spec);
 
-/// The [reference] option the runner consumes itself ("first" or "last", validated on load): the
-/// provoking-vertex convention the reference assumes, which may differ from [raster]'s.
+/// The [reference] key of the provoking-vertex convention the reference assumes ("first" or
+/// "last"), which may differ from [raster]'s; its other keys are corrections
+/// (reference/correction.h).
 inline constexpr std::string_view kProvokingVertexOption = "provoking_vertex";
 
 /// Unit world direction towards a light `elevation_degrees` above the quad's plane (z = 0; 90 is

@@ -132,7 +132,7 @@ int RunExplainCommand(const ExplainArgs& args) {
       std::cout << "  " << name << " = " << ValueText(value) << "\n";
     }
     const auto& binding = suite.bindings.at(spec->shader);
-    auto model = reference::MakeModel(*binding.model, e.uniforms, {});
+    auto model = reference::MakeModel(*binding.model, e.uniforms);
     std::cout << "\ninterpolated varyings (value, band):\n";
     for (std::size_t k = 0; k < t.varyings.size(); ++k) {
       const std::string_view mode =

@@ -9,8 +9,6 @@
 #include <utility>
 #include <vector>
 
-#include "reference/lighting_variant.h"
-
 namespace shadecheck {
 namespace {
 
@@ -21,50 +19,8 @@ constexpr double kPercent = 100.0;
 /// of them (the one-in-a-hundred allowance is for pixels on an undecided edge of a term).
 constexpr double kMinExplainedShare = 0.99;
 
-constexpr std::array kVariants = {
-    FeedbackVariant{reference::kNoSpecularVariant, "without the specular term"},
-    FeedbackVariant{reference::kNoAmbientVariant, "without the ambient term"},
-    FeedbackVariant{reference::kUnclampedDiffuseVariant, "without max(0, N·L) on the diffuse term"},
-    FeedbackVariant{reference::kPhongSpecularVariant, "with R·V instead of N·H (Phong specular)"},
-    FeedbackVariant{reference::kNoAttenuationVariant, "without attenuation"},
-    FeedbackVariant{reference::kReversedLightVariant, "with the light vector reversed"},
-    FeedbackVariant{reference::kUnnormalizedNormalVariant, "with the normal left unnormalised"},
-    FeedbackVariant{reference::kUnnormalizedLightVariant,
-                    "with the light vector left unnormalised"},
-    FeedbackVariant{reference::kUnnormalizedHalfVariant, "with the half vector left unnormalised"},
-    FeedbackVariant{reference::kReversedViewVariant, "with the view vector reversed"},
-    FeedbackVariant{reference::kBlinnSpecularVariant,
-                    "with N·H instead of R·V (Blinn-Phong specular)"},
-    FeedbackVariant{
-        reference::kUngatedSpecularVariant,
-        "with specular where the diffuse term is 0 (its `if (diffuse == 0.0)` dropped)"},
-    FeedbackVariant{reference::kNoStrengthVariant, "without the Strength factor on the specular"},
-    FeedbackVariant{reference::kSwappedAlbedosVariant,
-                    "with diffuse_albedo and specular_albedo swapped"},
-    FeedbackVariant{reference::kNoSaturationVariant, "without min(…, 1.0) (no saturation)"},
-    FeedbackVariant{reference::kAlphaOneVariant, "with alpha 1.0 instead of the colour's"},
-    FeedbackVariant{reference::kReversedConeComparisonVariant,
-                    "with spotCos > SpotCosCutoff instead of < (lit outside the cone)"},
-    FeedbackVariant{reference::kReversedConeAxisVariant,
-                    "with the cone reversed (dot(lightDirection, ConeDirection))"},
-    FeedbackVariant{reference::kNoSpotExponentVariant,
-                    "without pow(spotCos, SpotExponent) (no fall-off in the cone)"},
-    FeedbackVariant{reference::kSwappedFogVariant,
-                    "with extinction and in-scattering swapped in the fog's blend"},
-    FeedbackVariant{reference::kNoInscatteringVariant,
-                    "without the fog colour's in-scattering term"},
-    FeedbackVariant{reference::kSmoothColourVariant,
-                    "with the colour interpolated smoothly instead of flat"},
-    FeedbackVariant{reference::kFlatColourVariant, "with the colour flat instead of interpolated"},
-    FeedbackVariant{reference::kHalvedExponentVariant, "with half the specular exponent"},
-    FeedbackVariant{reference::kDoubledExponentVariant, "with twice the specular exponent"},
-    FeedbackVariant{
-        reference::kSquaredLinearAttenuationVariant,
-        "with LinearAttenuation * lightDistance * lightDistance (the linear term squared)"},
-    // The lecture-defect options (docs/lecture-defects.md): a corrected shader matches these.
-    FeedbackVariant{"renormalize_normal", "with the interpolated normal renormalised"},
-    FeedbackVariant{"gate_specular", "with no specular where the diffuse term is 0"},
-};
+// The reference's altered terms are gone (feedback from mutants of the shader replaces them).
+constexpr std::array<FeedbackVariant, 0> kVariants{};
 
 /// How WhereItDiffers's finding starts in a sentence (FeedbackSummary reads it back from there).
 constexpr std::string_view kWrongOnly = "; the output is wrong only ";
@@ -130,11 +86,10 @@ struct Fit {
 /// The case rerun on `checked`'s pixels with `variant`'s alteration; nullopt when the case's
 /// formula has no part to alter so.
 std::optional<Fit> RunAltered(Runner& runner, Suite& altered, const CaseSpec& spec,
-                              const FeedbackVariant& variant, const Checked& checked) {
+                              const FeedbackVariant& /*variant*/, const Checked& checked) {
   CaseSpec variant_spec = spec;
   variant_spec.expect_xfail = false;
   variant_spec.expect_pixels = PixelExpectation::kAny;
-  variant_spec.reference_options[std::string(variant.option)] = "true";
   altered.cases = {variant_spec};
   runner.set_pixel_mask(checked.mask);
   const RunResult run = runner.Run(altered, nullptr);

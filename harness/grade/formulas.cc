@@ -26,16 +26,19 @@ std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& 
   lecture.expect_xfail = false;
   lecture.expect_reason.clear();
   if (spec.expect_xfail) {
-    lecture.reference_options.clear();
-    lecture.reference_option_pos.clear();
+    lecture.corrections = {};
+    lecture.reference_provoking_vertex.reset();
   }
-  for (const auto& [option, values] : binding.corrections) lecture.reference_options.erase(option);
+  for (const auto& [option, fixes] : binding.corrections) lecture.corrections.Clear(option);
 
   std::vector<CaseFormula> formulas;
   const auto add = [&formulas](std::string_view name, std::vector<std::string> corrections,
                                CaseSpec formula_spec) {
     for (const CaseFormula& f : formulas) {
-      if (f.spec.reference_options == formula_spec.reference_options) return;
+      if (f.spec.corrections == formula_spec.corrections &&
+          f.spec.reference_provoking_vertex == formula_spec.reference_provoking_vertex) {
+        return;
+      }
     }
     formulas.push_back({std::string(name), std::move(corrections), std::move(formula_spec)});
   };
@@ -44,7 +47,7 @@ std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& 
 
   // Every non-empty combination of the corrections, fewest first, then in binding order; an
   // option with alternative values takes each in turn (the first fix before the others).
-  const std::vector<std::pair<std::string, std::vector<std::string>>> corrections(
+  const std::vector<std::pair<std::string, std::vector<reference::Correction>>> corrections(
       binding.corrections.begin(), binding.corrections.end());
   const std::size_t n = corrections.size();
   std::vector<std::size_t> subsets;
@@ -63,9 +66,11 @@ std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& 
       CaseSpec fixed = lecture;
       std::vector<std::string> names;
       for (std::size_t k = 0; k < chosen.size(); ++k) {
-        const auto& [option, values] = corrections[chosen[k]];
-        fixed.reference_options[option] = values[pick[k]];
-        names.push_back(pick[k] == 0 ? option : option + "=" + values[pick[k]]);
+        const auto& [option, fixes] = corrections[chosen[k]];
+        fixed.corrections.Set(fixes[pick[k]]);
+        names.push_back(pick[k] == 0 ? option
+                                     : option + "=" +
+                                           std::string(reference::CorrectionValue(fixes[pick[k]])));
       }
       add(kFixedFormula, std::move(names), std::move(fixed));
       std::size_t k = chosen.size();
@@ -78,7 +83,11 @@ std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& 
     as_written.expect_xfail = false;
     as_written.expect_reason.clear();
     std::vector<std::string> names;
-    for (const auto& [option, value] : spec.reference_options) names.push_back(option);
+    for (const reference::Correction c : spec.corrections.Items()) {
+      names.emplace_back(reference::CorrectionOption(c));
+    }
+    if (spec.reference_provoking_vertex) names.emplace_back(kProvokingVertexOption);
+    std::ranges::sort(names);  // by option, as the file's [reference] table is read
     add(kFixedFormula, std::move(names), std::move(as_written));
   }
   // A shader without defects has no fixed variant: its formula is the lecture's.

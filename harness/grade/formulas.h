@@ -30,7 +30,7 @@ struct CaseFormula {
   // The binding's corrections it makes, in order: "option", or "option=value" for an option's
   // alternative fix after its first ("renormalize_normal=fragment_only").
   std::vector<std::string> corrections;
-  CaseSpec spec;  // the case with this formula's [reference] options, expected to pass
+  CaseSpec spec;  // the case with this formula's corrections, expected to pass
 };
 
 /// The formulas `spec` is judged by under `accepted` (names of FormulaNames()), in the order they

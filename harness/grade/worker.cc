@@ -218,7 +218,6 @@ class VariantChecks {
            FormulasFor(spec, binding->second, AcceptedFor(options_, shader))) {
         formula.spec.expect_xfail = false;
         formula.spec.expect_pixels = PixelExpectation::kAny;
-        formula.spec.reference_options[std::string(variant.option)] = "true";
         one.cases = {formula.spec};
         runner_.set_pixel_mask(
             StratifiedMask(formula.spec.scene.width, formula.spec.scene.height, kCheckStratum));

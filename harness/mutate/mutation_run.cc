@@ -141,9 +141,10 @@ class MutantBench {
       original.cases.push_back(spec);
       if (spec.expect_xfail) {
         // A lecture defect's case, judged as grade judges the lecture's formula: without the
-        // [reference] options that switch it to the intended lighting, expected to pass, so
+        // [reference] corrections that switch it to the intended lighting, expected to pass, so
         // that a mutant is caught by its output and not only by fixing the defect.
-        original.cases.back().reference_options.clear();
+        original.cases.back().corrections = {};
+        original.cases.back().reference_provoking_vertex.reset();
         original.cases.back().expect_xfail = false;
       }
     }

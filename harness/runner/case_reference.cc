@@ -8,17 +8,14 @@
 #include "harness/runner/runner.h"
 #include "harness/scene/mesh_builder.h"
 #include "harness/scene/quantities.h"
+#include "reference/correction.h"
 
 namespace shadecheck {
 namespace {
 
-// A model's complaint about an option, located at that option in the case file; about a uniform
-// of the wrong type, at the binding's [uniforms] line that gives it its quantity and type.
-std::string LocateModelError(const CaseSpec& spec, const ShaderBinding& binding,
-                             const std::string& message) {
-  for (const auto& [name, where] : spec.reference_option_pos) {
-    if (message.find("option '" + name + "'") != std::string::npos) return At(where, message);
-  }
+// A model's complaint about a uniform of the wrong type, located at the binding's [uniforms] line
+// that gives it its quantity and type.
+std::string LocateModelError(const ShaderBinding& binding, const std::string& message) {
   for (const auto& [name, where] : binding.uniform_pos) {
     if (message.find("needs uniform '" + name + "'") == std::string::npos) continue;
     const std::string& quantity = binding.uniforms.at(name);
@@ -35,17 +32,9 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
                                          const ShaderInterface& interface, const CaseSpec& spec,
                                          const CaseReferenceOptions& build) {
   CaseReference out;
-  // The case's [reference] options, but the one the rasteriser takes: the provoking vertex.
-  reference::ModelOptions options;
   out.state.bands = true;  // the verdict comes from each pixel's band
-  out.state.provoking_first = spec.scene.provoking_vertex == ProvokingVertex::kFirst;
-  for (const auto& [name, value] : spec.reference_options) {
-    if (name != kProvokingVertexOption) {
-      options[name] = value;
-      continue;
-    }
-    out.state.provoking_first = value == "first";
-  }
+  out.state.provoking_first = spec.reference_provoking_vertex.value_or(
+                                  spec.scene.provoking_vertex) == ProvokingVertex::kFirst;
   Result<reference::EffectSet> effects = Fail("no effects");
   if (spec.golden) {  // no formula: the recorded image is the reference, the scene draws alone
     effects = reference::EffectSet{};
@@ -64,6 +53,16 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
       *effects - reference::EffectSet{reference::Effect::kDepthTest};
   out.state.depth_test = effects->Has(reference::Effect::kDepthTest);
 
+  // The model's formula with the case's corrections made (checked against it on load).
+  std::optional<reference::Composition> formula;
+  if (!spec.golden) {
+    if (!binding.model) return Fail(binding.path + ": the shader has no model");
+    Result<reference::Composition> corrected =
+        reference::Corrected(*binding.model, spec.corrections);
+    if (!corrected) return Fail(At(spec.where, corrected.error().message));
+    formula = *std::move(corrected);
+  }
+
   const Scene& scene = spec.scene;
   out.meshes.reserve(scene.objects.size());
   for (const Object& object : scene.objects) {
@@ -76,9 +75,8 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
       uniforms->reference["scene." + name] = value.RoundedToFloat();
     }
     if (!spec.golden) {
-      auto model =
-          reference::MakeModel(*binding.model, uniforms->reference, options, model_effects);
-      if (!model) return Fail(LocateModelError(spec, binding, model.error().message));
+      auto model = reference::MakeModel(*formula, uniforms->reference, model_effects);
+      if (!model) return Fail(LocateModelError(binding, model.error().message));
       out.models.push_back(std::move(*model));
     }
     out.meshes.push_back(BuildMesh(object.quad));
