@@ -1,7 +1,7 @@
 // The corrections of the lecture's defects (docs/lecture-defects.md): each a typed edit of one
 // part of a composition, switching the reference from a shader's literal semantics to the intended
 // lighting. Files write them as `option = value` (a case's [reference], a binding's [corrections];
-// docs/models.md#options-corrections-and-altered-terms); the harness reads them once, on load.
+// docs/models.md#corrections); the harness reads them once, on load.
 #pragma once
 
 #include <cstdint>

@@ -22,6 +22,10 @@ using ::testing::HasSubstr;
 using ::testing::Key;
 using ::testing::Pair;
 using ::testing::UnorderedElementsAre;
+using reference::Correction;
+
+constexpr Correction kRenormalize = Correction::kRenormalizeNormal;
+constexpr Correction kFragmentOnly = Correction::kNormalizeFragmentOnly;
 
 const std::filesystem::path kShadersDir = std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders";
 
@@ -111,16 +115,16 @@ TEST(LoadBinding, RealDirectionalBindingCorrectsDefectsThreeAndFour) {
   auto binding = LoadBinding(kShadersDir / "directional.toml");
   ASSERT_TRUE(binding) << binding.error().message;
   EXPECT_THAT(binding->corrections,
-              UnorderedElementsAre(Pair("renormalize_normal", ElementsAre("true", "fragment_only")),
-                                   Pair("gate_specular", ElementsAre("true"))));
+              UnorderedElementsAre(Pair("renormalize_normal", ElementsAre(kRenormalize, kFragmentOnly)),
+                                   Pair("gate_specular", ElementsAre(Correction::kGateSpecular))));
 }
 
-TEST_F(BindingTest, ReadsCorrectionsAsOptionAndValue) {
+TEST_F(BindingTest, ReadsCorrectionsByOption) {
   auto binding =
       LoadBinding(Write(std::string(kValid) + "[corrections]\nrenormalize_normal = \"true\"\n"));
   ASSERT_TRUE(binding) << binding.error().message;
   EXPECT_THAT(binding->corrections,
-              UnorderedElementsAre(Pair("renormalize_normal", ElementsAre("true"))));
+              UnorderedElementsAre(Pair("renormalize_normal", ElementsAre(kRenormalize))));
 }
 
 TEST_F(BindingTest, ReadsAnArrayOfCorrectionsAsAlternativeFixes) {
@@ -129,7 +133,7 @@ TEST_F(BindingTest, ReadsAnArrayOfCorrectionsAsAlternativeFixes) {
   ASSERT_TRUE(binding) << binding.error().message;
   EXPECT_THAT(
       binding->corrections,
-      UnorderedElementsAre(Pair("renormalize_normal", ElementsAre("true", "fragment_only"))));
+      UnorderedElementsAre(Pair("renormalize_normal", ElementsAre(kRenormalize, kFragmentOnly))));
 }
 
 TEST_F(BindingTest, CorrectionGivingAValueTwiceIsAnErrorAtTheSecond) {
@@ -147,6 +151,17 @@ TEST_F(BindingTest, CorrectionThatIsNoStringIsAnErrorAtIt) {
   EXPECT_EQ(ErrorOf(std::string(kValid) + "[corrections]\nrenormalize_normal = true\n"),
             ":11:22: corrections.renormalize_normal must be the option's value in the corrected "
             "formula (a string, or an array of them), not a boolean");
+}
+
+TEST_F(BindingTest, CorrectionOtherThanItsFixesIsAnErrorAtIt) {
+  EXPECT_EQ(ErrorOf(std::string(kValid) + "[corrections]\nrenormalize_normal = \"false\"\n"),
+            ":11:22: corrections.renormalize_normal must be \"true\" or \"fragment_only\", not "
+            "\"false\"");
+}
+
+TEST_F(BindingTest, CorrectionOfAPartTheModelLacksIsAnErrorAtItsKey) {
+  EXPECT_EQ(ErrorOf(std::string(kValid) + "[corrections]\nfog_space = \"eye\"\n"),
+            ":11:1: reference model 'directional' has no part fog_space corrects (a fog)");
 }
 
 TEST_F(BindingTest, UnknownCorrectionIsAnErrorNamingTheKnownOnes) {

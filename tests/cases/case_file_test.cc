@@ -137,10 +137,10 @@ TEST_F(CaseFileTest, MinimalFileHasNoDepthTestAndTheLastProvokingVertex) {
   EXPECT_EQ(c.scene.provoking_vertex, ProvokingVertex::kLast);
 }
 
-TEST_F(CaseFileTest, MinimalFileHasNoReferenceOptionsAndExpectsAPass) {
+TEST_F(CaseFileTest, MinimalFileHasNoCorrectionsAndExpectsAPass) {
   const CaseSpec c = LoadOne("shader = \"directional\"\n");
-  EXPECT_THAT(c.reference_options, IsEmpty());
-  EXPECT_THAT(c.reference_option_pos, IsEmpty());
+  EXPECT_TRUE(c.corrections.empty());
+  EXPECT_FALSE(c.reference_provoking_vertex);
   EXPECT_FALSE(c.expect_xfail);
   EXPECT_EQ(c.expect_reason, "");
 }
@@ -517,39 +517,37 @@ TEST_F(CaseFileTest, SpotCutoffMayBeAHalfTurn) {
 
 // --- Reference options and expectations -----------------------------------------------------
 
-TEST_F(CaseFileTest, ReferenceOptionsAreKeptAsStrings) {
+TEST_F(CaseFileTest, ReferenceOptionsAreReadAsTheirCorrections) {
   const CaseSpec c = LoadOne(R"(shader = "directional"
 [reference]
 renormalize_normal = true
-gate_specular = false
-normal_transform = "inverse_transpose"
-count = 3
-scale = 0.5
-whole = 2.0
+gate_specular = "true"
 )");
-  EXPECT_THAT(c.reference_options, ElementsAre(Pair("count", "3"), Pair("gate_specular", "false"),
-                                               Pair("normal_transform", "inverse_transpose"),
-                                               Pair("renormalize_normal", "true"),
-                                               Pair("scale", "0.5"), Pair("whole", "2")));
+  EXPECT_EQ(c.corrections, (reference::CorrectionSet{reference::Correction::kRenormalizeNormal,
+                                                      reference::Correction::kGateSpecular}));
 }
 
-TEST_F(CaseFileTest, ReferenceOptionRecordsWhereItsKeyIs) {
+TEST_F(CaseFileTest, ReferenceOptionLeavingItsPartAsWrittenCorrectsNothing) {
   const CaseSpec c = LoadOne(R"(shader = "directional"
 [reference]
-gate_specular = true
-  renormalize_normal = false
+renormalize_normal = false
+gate_specular = "false"
 )");
-  ASSERT_EQ(c.reference_option_pos.size(), 2u);
-  const SourcePos& pos = c.reference_option_pos.at("renormalize_normal");
-  EXPECT_EQ(pos.path, c.path);
-  EXPECT_EQ(pos.line, 4);
-  EXPECT_EQ(pos.column, 3);
+  EXPECT_TRUE(c.corrections.empty());
+}
+
+TEST_F(CaseFileTest, ReferenceOptionOfAPartTheModelLacksIsAnErrorAtItsKey) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[reference]\n  normal_transform = "
+                    "\"inverse_transpose\"\n"),
+            ":3:3: reference model 'directional' has no part normal_transform corrects "
+            "(normal.matrix = \"mat3(model_view)\")");
 }
 
 TEST_F(CaseFileTest, ReferenceProvokingVertexIsKeptForTheRunner) {
   const CaseSpec c =
       LoadOne("shader = \"directional\"\n[reference]\nprovoking_vertex = \"first\"\n");
-  EXPECT_THAT(c.reference_options, ElementsAre(Pair(std::string(kProvokingVertexOption), "first")));
+  EXPECT_EQ(c.reference_provoking_vertex, ProvokingVertex::kFirst);
+  EXPECT_TRUE(c.corrections.empty());
   EXPECT_EQ(c.scene.provoking_vertex, ProvokingVertex::kLast);  // the GPU's stays [raster]'s
 }
 
@@ -562,7 +560,7 @@ renormalize_normal = true
 )");
   ASSERT_TRUE(cases) << cases.error().message;
   ASSERT_EQ(cases->size(), 2u);
-  EXPECT_EQ(cases->at(1).reference_options.at("renormalize_normal"), "true");
+  EXPECT_TRUE(cases->at(1).corrections.Has(reference::Correction::kRenormalizeNormal));
 }
 
 TEST_F(CaseFileTest, ExpectXfailKeepsTheReason) {
@@ -1125,13 +1123,19 @@ TEST_F(CaseFileTest, NegativeSpotExponentIsAnError) {
 }
 
 TEST_F(CaseFileTest, ReferenceOptionOfAnotherTypeIsAnError) {
-  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[reference]\nfog_space = [\"eye\"]\n"),
-            ":3:13: reference.fog_space must be a string, a boolean or a number, not an array");
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[reference]\ngate_specular = [\"true\"]\n"),
+            ":3:17: reference.gate_specular must be a string or a boolean, not an array");
 }
 
-TEST_F(CaseFileTest, ReferenceOptionThatIsInfiniteIsAnError) {
-  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[reference]\nlimit = inf\n"),
-            ":3:9: reference.limit must be finite, got inf");
+TEST_F(CaseFileTest, ReferenceOptionOtherThanItsValuesIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[reference]\nrenormalize_normal = \"1\"\n"),
+            ":3:22: reference.renormalize_normal must be \"false\", \"true\" or "
+            "\"fragment_only\", not \"1\"");
+}
+
+TEST_F(CaseFileTest, UnknownReferenceOptionIsAnError) {
+  EXPECT_EQ(ErrorOf("shader = \"directional\"\n[reference]\nlimit = 2\n"),
+            ":3:1: unknown key 'limit' in [reference]");
 }
 
 TEST_F(CaseFileTest, ReferenceProvokingVertexOtherThanFirstOrLastIsAnError) {

@@ -7,14 +7,16 @@ namespace shadecheck {
 namespace {
 
 using ::testing::ElementsAre;
-using ::testing::Pair;
+using reference::Correction;
+using reference::CorrectionSet;
 
 const std::vector<std::string> kBoth = {"lecture", "fixed"};
 
 ShaderBinding Directional() {
   ShaderBinding binding;
   binding.name = "directional";
-  binding.corrections = {{"gate_specular", {"true"}}, {"renormalize_normal", {"true"}}};
+  binding.corrections = {{"gate_specular", {Correction::kGateSpecular}},
+                         {"renormalize_normal", {Correction::kRenormalizeNormal}}};
   return binding;
 }
 
@@ -22,7 +24,7 @@ CaseSpec DefectCase() {
   CaseSpec spec;
   spec.id = "directional/defects/directional_ungated_specular";
   spec.shader = "directional";
-  spec.reference_options = {{"gate_specular", "true"}};
+  spec.corrections = {Correction::kGateSpecular};
   spec.expect_xfail = true;
   spec.expect_reason = "lecture defect 4";
   return spec;
@@ -45,16 +47,16 @@ TEST(Formulas, PlainCaseIsTheLecturesThenEveryCombinationOfCorrectionsFewestFirs
   EXPECT_THAT(Names(formulas),
               ElementsAre("lecture", "fixed gate_specular", "fixed renormalize_normal",
                           "fixed gate_specular renormalize_normal"));
-  EXPECT_TRUE(formulas[0].spec.reference_options.empty());
-  EXPECT_THAT(formulas[3].spec.reference_options,
-              ElementsAre(Pair("gate_specular", "true"), Pair("renormalize_normal", "true")));
+  EXPECT_TRUE(formulas[0].spec.corrections.empty());
+  EXPECT_EQ(formulas[3].spec.corrections,
+            (CorrectionSet{Correction::kGateSpecular, Correction::kRenormalizeNormal}));
 }
 
-TEST(Formulas, DefectCaseUnderTheLecturesFormulaDropsItsOptionsAndIsExpectedToPass) {
+TEST(Formulas, DefectCaseUnderTheLecturesFormulaDropsItsCorrectionsAndIsExpectedToPass) {
   const auto formulas = FormulasFor(DefectCase(), Directional(), kBoth);
   ASSERT_FALSE(formulas.empty());
   EXPECT_EQ(formulas[0].name, "lecture");
-  EXPECT_TRUE(formulas[0].spec.reference_options.empty());
+  EXPECT_TRUE(formulas[0].spec.corrections.empty());
   for (const CaseFormula& f : formulas) EXPECT_FALSE(f.spec.expect_xfail) << f.name;
   // The case as written (the gate) is one of the fixed formulas, not repeated.
   EXPECT_THAT(Names(formulas),
@@ -64,7 +66,8 @@ TEST(Formulas, DefectCaseUnderTheLecturesFormulaDropsItsOptionsAndIsExpectedToPa
 
 TEST(Formulas, AnOptionOfAlternativeFixesTakesEachInTurnInEveryCombination) {
   ShaderBinding binding = Directional();
-  binding.corrections["renormalize_normal"] = {"true", "fragment_only"};
+  binding.corrections["renormalize_normal"] = {Correction::kRenormalizeNormal,
+                                               Correction::kNormalizeFragmentOnly};
   CaseSpec spec;
   spec.shader = "directional";
   const auto formulas = FormulasFor(spec, binding, kBoth);
@@ -73,9 +76,8 @@ TEST(Formulas, AnOptionOfAlternativeFixesTakesEachInTurnInEveryCombination) {
                           "fixed renormalize_normal=fragment_only",
                           "fixed gate_specular renormalize_normal",
                           "fixed gate_specular renormalize_normal=fragment_only"));
-  EXPECT_THAT(
-      formulas[5].spec.reference_options,
-      ElementsAre(Pair("gate_specular", "true"), Pair("renormalize_normal", "fragment_only")));
+  EXPECT_EQ(formulas[5].spec.corrections,
+            (CorrectionSet{Correction::kGateSpecular, Correction::kNormalizeFragmentOnly}));
 }
 
 TEST(Formulas, OnlyFixedAcceptedLeavesTheLecturesOut) {
@@ -90,17 +92,17 @@ TEST(Formulas, OnlyLectureAcceptedIsTheLecturesAlone) {
   EXPECT_THAT(Names(formulas), ElementsAre("lecture"));
 }
 
-TEST(Formulas, DefectCaseWhoseOptionIsNoCorrectionKeepsItAsAFixedFormula) {
+TEST(Formulas, DefectCaseWhoseProvokingVertexIsNoCorrectionKeepsItAsAFixedFormula) {
   // flat_first_vertex: the slide's claim (the first vertex's colour), which no shader controls.
   ShaderBinding flat;
   flat.name = "flat";
   CaseSpec spec;
   spec.shader = "flat";
-  spec.reference_options = {{"provoking_vertex", "first"}};
+  spec.reference_provoking_vertex = ProvokingVertex::kFirst;
   spec.expect_xfail = true;
   const auto formulas = FormulasFor(spec, flat, kBoth);
   EXPECT_THAT(Names(formulas), ElementsAre("lecture", "fixed provoking_vertex"));
-  EXPECT_TRUE(formulas[0].spec.reference_options.empty());
+  EXPECT_FALSE(formulas[0].spec.reference_provoking_vertex);
 }
 
 TEST(Formulas, ShaderWithoutDefectsIsJudgedByTheLecturesWhateverIsAccepted) {

@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "harness/cases/case_file.h"
-#include "harness/grade/feedback.h"
+#include "harness/grade/formulas.h"
 #include "harness/runner/case_reference.h"
 #include "reference/lanes.h"
 #include "tests/support/gl_session.h"
@@ -107,42 +107,32 @@ std::string FirstDifference(const reference::ShaderModel& model,
   return "";
 }
 
-TEST(FragmentLanes, EveryCaseAndVariantGivesFragmentsDoublesBitForBit) {
+TEST(FragmentLanes, EveryCaseAndFormulaGivesFragmentsDoublesBitForBit) {
   auto bindings = LoadBindings(kProject / "shaders");
   ASSERT_TRUE(bindings) << bindings.error().message;
   auto cases = LoadCases(kProject / "cases", *bindings);
   ASSERT_TRUE(cases) << cases.error().message;
   std::mt19937 random(2026);
-  int models = 0, variants = 0;
+  int lecture = 0, fixed = 0;
   for (const CaseSpec& spec : *cases) {
     if (spec.golden) continue;
     SCOPED_TRACE(spec.id);
     const ShaderBinding& binding = bindings->at(spec.shader);
     auto program = testing::BindingProgram(binding);
     ASSERT_TRUE(program) << program.error().message;
-    std::vector<std::string> options = {""};
-    for (const FeedbackVariant& variant : FeedbackVariants()) {
-      options.emplace_back(variant.option);
-    }
-    for (const std::string& option : options) {
-      CaseSpec altered = spec;
-      if (!option.empty()) altered.reference_options[option] = "true";
-      auto built = BuildCaseReference(binding, (*program)->interface, altered);
-      if (!built) {
-        // A variant the composition has no part for; the case itself must build.
-        ASSERT_FALSE(option.empty()) << built.error().message;
-        continue;
-      }
+    for (const CaseFormula& formula : FormulasFor(spec, binding, DefaultFormulas())) {
+      auto built = BuildCaseReference(binding, (*program)->interface, formula.spec);
+      ASSERT_TRUE(built) << built.error().message;
       for (std::size_t i = 0; i < built->models.size(); ++i) {
-        SCOPED_TRACE(option);
+        SCOPED_TRACE(formula.name);
         const std::vector<double> points = PointsOf(*built->models[i], built->meshes[i], random);
         EXPECT_EQ(FirstDifference(*built->models[i], points), "");
-        ++(option.empty() ? models : variants);
+        ++(formula.name == kLectureFormula ? lecture : fixed);
       }
     }
   }
-  EXPECT_GE(models, 300);
-  EXPECT_GE(variants, 1000);
+  EXPECT_GE(lecture, 300);
+  EXPECT_GE(fixed, 100);
 }
 
 }  // namespace

@@ -129,13 +129,12 @@ TEST(AmbientModelTest, AmbientOfTheWrongTypeIsAnErrorNamingIt) {
   EXPECT_EQ(model.error().message, "reference model 'ambient' needs uniform 'Ambient' (vec4)");
 }
 
-TEST(AmbientModelTest, AnOptionOfAPartItLacksIsAnErrorListingItsOptions) {
-  const auto model = MakeAmbientModel(Uniforms(glm::dvec4(1.0)), {{"gate_specular", "true"}});
+TEST(AmbientModelTest, ACorrectionOfAPartItLacksIsAnErrorNamingThePart) {
+  const auto model = MakeAmbientModel(Uniforms(glm::dvec4(1.0)), {Correction::kGateSpecular});
   ASSERT_FALSE(model);
-  EXPECT_EQ(
-      model.error().message,
-      "reference model 'ambient' has no option 'gate_specular' (options: variant_flat_colour, "
-      "variant_no_saturation)");
+  EXPECT_EQ(model.error().message,
+            "reference model 'ambient' has no part gate_specular corrects (a specular and a "
+            "diffuse term, ungated)");
 }
 
 }  // namespace

@@ -46,16 +46,16 @@ using testing::UlpsOf;
 
 // The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
 // are checked to hold it (ShadeBoth).
-glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const ModelOptions& options = {}) {
-  const auto model = MakeDirectionalModel(uniforms, options);
+glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const CorrectionSet& corrections = {}) {
+  const auto model = MakeDirectionalModel(uniforms, corrections);
   EXPECT_TRUE(model) << model.error().message;
   return kBands.ShadeBoth(**model, vertex);
 }
 
 // The colour band of `vertex` shaded with its own varying bands.
 IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex,
-                       const ModelOptions& options = {}) {
-  const auto model = MakeDirectionalModel(uniforms, options);
+                       const CorrectionSet& corrections = {}) {
+  const auto model = MakeDirectionalModel(uniforms, corrections);
   EXPECT_TRUE(model) << model.error().message;
   return ShadeBand(**model, vertex);
 }
@@ -158,7 +158,7 @@ TEST(DirectionalModelTest, InterpolatedNormalIsNotRenormalised) {
 
 TEST(DirectionalModelTest, RenormalizeNormalOptionRenormalisesTheInterpolatedNormal) {
   // The varying (0,0,0.8) of the test above renormalised to (0,0,1): diffuse 1.
-  const auto model = MakeDirectionalModel(BaseUniforms(), {{"renormalize_normal", "true"}});
+  const auto model = MakeDirectionalModel(BaseUniforms(), {Correction::kRenormalizeNormal});
   ASSERT_TRUE(model) << model.error().message;
   const double varyings[kDirectionalVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.8};
   EXPECT_EQ((*model)->Fragment(varyings).r, 1.0);
@@ -172,7 +172,7 @@ TEST(DirectionalModelTest, GateSpecularOptionDropsTheSpecularWhereTheDiffuseIsZe
   uniforms["HalfVector"] = Value::Vec3({0.0, 0.6, 0.8});
   uniforms["Strength"] = Value::Float(1.0);
   const glm::dvec4 color =
-      Shade(uniforms, Facing(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)), {{"gate_specular", "true"}});
+      Shade(uniforms, Facing(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)), {Correction::kGateSpecular});
   EXPECT_EQ(color.r, 0.0);
 }
 
@@ -184,7 +184,7 @@ TEST(DirectionalModelTest, GateSpecularOptionKeepsTheSpecularWhereThereIsDiffuse
   uniforms["Shininess"] = Value::Float(2.0);
   uniforms["Strength"] = Value::Float(0.5);
   const glm::dvec4 color =
-      Shade(uniforms, Facing(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)), {{"gate_specular", "true"}});
+      Shade(uniforms, Facing(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)), {Correction::kGateSpecular});
   EXPECT_NEAR(color.r, 0.32, kTolerance);
 }
 
@@ -224,31 +224,19 @@ TEST(DirectionalModelTest, GatedSpecularKeepsAnUndefinedPowOutOfADecidedBand) {
   uniforms["Shininess"] = Value::Float(0.0);
   uniforms["Strength"] = Value::Float(1.0);
   const IntervalVec4 band =
-      ShadeBand(uniforms, Facing(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)), {{"gate_specular", "true"}});
+      ShadeBand(uniforms, Facing(glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)), {Correction::kGateSpecular});
   EXPECT_FALSE(testing::AnyUndecided(band));
   EXPECT_FALSE(band.r.undefined());
   EXPECT_EQ(band.r.lo(), 0.125);
   EXPECT_EQ(band.r.hi(), 0.125);
 }
 
-TEST(DirectionalModelTest, UnknownOptionIsAnErrorListingTheOptions) {
-  const auto model = MakeDirectionalModel(BaseUniforms(), {{"normal_transform", "model_view"}});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(
-      model.error().message,
-      "reference model 'directional' has no option 'normal_transform' (options: gate_specular, "
-      "renormalize_normal, variant_alpha_one, variant_doubled_exponent, "
-      "variant_halved_exponent, variant_no_ambient, variant_no_saturation, "
-      "variant_no_specular, variant_no_strength, variant_phong_specular, "
-      "variant_reversed_light, variant_unclamped_diffuse, variant_unnormalized_normal)");
-}
-
-TEST(DirectionalModelTest, OptionValueOtherThanFalseOrTrueIsAnError) {
-  const auto model = MakeDirectionalModel(BaseUniforms(), {{"gate_specular", "yes"}});
+TEST(DirectionalModelTest, ACorrectionOfAPartItLacksIsAnErrorNamingThePart) {
+  const auto model = MakeDirectionalModel(BaseUniforms(), {Correction::kInverseTransposeNormal});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
-            "option 'gate_specular' of reference model 'directional' takes \"false\" or "
-            "\"true\", not \"yes\"");
+            "reference model 'directional' has no part normal_transform corrects "
+            "(normal.matrix = \"mat3(model_view)\")");
 }
 
 TEST(DirectionalModelTest, VaryingsAreColourThenNormal) {
@@ -266,7 +254,7 @@ TEST(DirectionalModelTest, FragmentOnlyRenormalisationPassesTheTransformedNormal
   // the fragment stage normalises it: diffuse 1 from (0,0,2), and from the varying (0,0,0.8).
   ValueMap uniforms = BaseUniforms();
   uniforms["NormalMatrix"] = Value::Mat3(glm::dmat3(2.0));
-  const auto model = MakeDirectionalModel(uniforms, {{"renormalize_normal", "fragment_only"}});
+  const auto model = MakeDirectionalModel(uniforms, {Correction::kNormalizeFragmentOnly});
   ASSERT_TRUE(model) << model.error().message;
   std::vector<double> varyings(kDirectionalVaryingCount);
   (*model)->Vertex(Facing(glm::vec4(0.25f, 0.5f, 0.75f, 1.0f)), varyings.data());

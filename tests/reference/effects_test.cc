@@ -51,7 +51,7 @@ ValueMap SpotUniforms() {
 // Runs the vertex and fragment stage (value and band) of one vertex through the spot model with
 // `effects`, returning how often each effect's term was evaluated.
 std::array<std::uint64_t, kEffectCount> CountsOf(EffectSet effects) {
-  auto model = MakeModel("spot", SpotUniforms(), {}, effects);
+  auto model = MakeModel("spot", SpotUniforms(), effects);
   EXPECT_TRUE(model) << model.error().message;
   if (!model) return {};
   const Vertex vertex{glm::vec4(0.1f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f),
@@ -106,7 +106,7 @@ TEST(EffectCountTest, SkippedTermsLeaveTheValueAsTheirNeutralSetUpGives) {
   uniforms["LinearAttenuation"] = Value::Float(0.0);
   uniforms["QuadraticAttenuation"] = Value::Float(0.0);
   auto all = MakeModel("spot", uniforms);
-  auto without = MakeModel("spot", uniforms, {},
+  auto without = MakeModel("spot", uniforms,
                            {kAmbient, kDiffuse, kSpecular, kSpotCone, kSaturation, kSmooth});
   ASSERT_TRUE(all && without);
   const Vertex vertex{glm::vec4(0.1f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f),
@@ -121,15 +121,12 @@ TEST(EffectCountTest, SkippedTermsLeaveTheValueAsTheirNeutralSetUpGives) {
 }
 
 TEST(EffectCountTest, MakeModelRejectsEffectsTheModelLacksOrCannotDrop) {
-  const auto fog = MakeModel("spot", SpotUniforms(), {}, {kAmbient, kSpotCone, kFog});
+  const auto fog = MakeModel("spot", SpotUniforms(), EffectSet{kAmbient, kSpotCone, kFog});
   ASSERT_FALSE(fog);
   EXPECT_EQ(fog.error().message, "reference model 'spot' does not implement fog");
-  const auto no_cone = MakeModel("spot", SpotUniforms(), {}, {kAmbient, kSaturation, kSmooth});
+  const auto no_cone = MakeModel("spot", SpotUniforms(), EffectSet{kAmbient, kSaturation, kSmooth});
   ASSERT_FALSE(no_cone);
   EXPECT_EQ(no_cone.error().message, "reference model 'spot' always simulates spot_cone");
-  const auto reserved = MakeModel("spot", SpotUniforms(), {{"effects", "ambient"}});
-  ASSERT_FALSE(reserved);
-  EXPECT_EQ(reserved.error().message, "reference model option 'effects' is reserved");
 }
 
 }  // namespace

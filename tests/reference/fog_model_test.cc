@@ -48,16 +48,16 @@ using testing::UlpsOf;
 
 // The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
 // are checked to hold it (ShadeBoth).
-glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const ModelOptions& options = {}) {
-  const auto model = MakeFogModel(uniforms, options);
+glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const CorrectionSet& corrections = {}) {
+  const auto model = MakeFogModel(uniforms, corrections);
   EXPECT_TRUE(model) << model.error().message;
   return kBands.ShadeBoth(**model, vertex);
 }
 
 // The colour band of `vertex` shaded with its own varying bands.
 IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex,
-                       const ModelOptions& options = {}) {
-  const auto model = MakeFogModel(uniforms, options);
+                       const CorrectionSet& corrections = {}) {
+  const auto model = MakeFogModel(uniforms, corrections);
   EXPECT_TRUE(model) << model.error().message;
   return ShadeBand(**model, vertex);
 }
@@ -168,7 +168,7 @@ ValueMap EyeSpaceUniforms() {
 }
 
 TEST(FogModelTest, EyeSpaceVaryingsAreColourEyePositionThenWorldHeight) {
-  const auto model = MakeFogModel(EyeSpaceUniforms(), {{"fog_space", "eye"}});
+  const auto model = MakeFogModel(EyeSpaceUniforms(), {Correction::kFogSpaceEye});
   ASSERT_TRUE(model) << model.error().message;
   std::vector<double> varyings(kFogVaryingCount);
   (*model)->Vertex(At({0.0f, 0.0f, 0.0f}), varyings.data());
@@ -179,7 +179,7 @@ TEST(FogModelTest, EyeSpaceOptionTakesDistanceFromTheEyeAndHeightFromTheWorld) {
   // ptloc = (0,0,0,1) would give no fog (z = 0); eye distance 1/64 and world height -5 give
   // the full-density fog.
   const glm::dvec4 color =
-      Shade(EyeSpaceUniforms(), At({0.0f, 0.0f, 0.0f}), {{"fog_space", "eye"}});
+      Shade(EyeSpaceUniforms(), At({0.0f, 0.0f, 0.0f}), {Correction::kFogSpaceEye});
   EXPECT_NEAR(color.r, kFullDensityRed, kTolerance);
 }
 
@@ -189,14 +189,14 @@ TEST(FogModelTest, ClipSpaceIgnoresTheSceneTransforms) {
 }
 
 TEST(FogModelTest, EyeSpaceOptionNeedsTheModelViewAndModelUniforms) {
-  const auto model = MakeFogModel(BaseUniforms(), {{"fog_space", "eye"}});
+  const auto model = MakeFogModel(BaseUniforms(), {Correction::kFogSpaceEye});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message, "reference model 'fog' needs uniform 'MV' (mat4)");
 }
 
 TEST(FogModelTest, ClipSpaceNeedsNoSceneQuantity) {
   // BaseUniforms has no M or MV.
-  const auto model = MakeFogModel(BaseUniforms(), {{"fog_space", "clip"}});
+  const auto model = MakeFogModel(BaseUniforms(), {});
   EXPECT_TRUE(model) << model.error().message;
 }
 
@@ -215,20 +215,12 @@ TEST(FogModelTest, EnableFogOfTheWrongTypeIsAnErrorNamingIt) {
   EXPECT_EQ(model.error().message, "reference model 'fog' needs uniform 'enable_fog' (int)");
 }
 
-TEST(FogModelTest, MissingUniformIsAnErrorNamingIt) {
-  ValueMap uniforms = BaseUniforms();
-  uniforms.erase("fog_color");
-  const auto model = MakeFogModel(uniforms);
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message, "reference model 'fog' needs uniform 'fog_color' (vec4)");
-}
-
-TEST(FogModelTest, BadOptionValueIsAnErrorListingTheChoices) {
-  const auto model = MakeFogModel(BaseUniforms(), {{"fog_space", "world"}});
+TEST(FogModelTest, ACorrectionOfAPartItLacksIsAnErrorNamingThePart) {
+  const auto model = MakeFogModel(BaseUniforms(), {Correction::kRenormalizeNormal});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
-            "option 'fog_space' of reference model 'fog' takes \"clip\" or \"eye\", not "
-            "\"world\"");
+            "reference model 'fog' has no part renormalize_normal corrects (lit per fragment, "
+            "the normal not yet normalised there)");
 }
 
 TEST(FogModelTest, UnknownOptionIsAnErrorListingTheOptions) {

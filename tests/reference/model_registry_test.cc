@@ -35,19 +35,6 @@ TEST(ModelRegistryTest, MakeModelPassesOnTheModelsError) {
   EXPECT_EQ(model.error().message, "reference model 'ambient' needs uniform 'MVPMatrix' (mat4)");
 }
 
-TEST(ModelRegistryTest, MakeModelPassesOnTheOptions) {
-  const ValueMap uniforms = {
-      {"MVPMatrix", Value::Mat4(glm::dmat4(1.0))},
-      {"Ambient", Value::Vec4(glm::dvec4(1.0))},
-  };
-  const auto model = MakeModel("ambient", uniforms, {{"renormalize_normal", "true"}});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(
-      model.error().message,
-      "reference model 'ambient' has no option 'renormalize_normal' (options: variant_flat_colour, "
-      "variant_no_saturation)");
-}
-
 TEST(ModelRegistryTest, EveryNamedModelIsBuiltUnderItsName) {
   // Each model's own error names it, so an empty uniform map tells which model was built.
   for (const std::string_view name : ModelNames()) {

@@ -58,16 +58,16 @@ using testing::UlpsOf;
 
 // The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
 // are checked to hold it (ShadeBoth).
-glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const ModelOptions& options = {}) {
-  const auto model = MakePointModel(uniforms, options);
+glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const CorrectionSet& corrections = {}) {
+  const auto model = MakePointModel(uniforms, corrections);
   EXPECT_TRUE(model) << model.error().message;
   return kBands.ShadeBoth(**model, vertex);
 }
 
 // The colour band of `vertex` shaded with its own varying bands.
 IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex,
-                       const ModelOptions& options = {}) {
-  const auto model = MakePointModel(uniforms, options);
+                       const CorrectionSet& corrections = {}) {
+  const auto model = MakePointModel(uniforms, corrections);
   EXPECT_TRUE(model) << model.error().message;
   return ShadeBand(**model, vertex);
 }
@@ -155,7 +155,7 @@ TEST(PointModelTest, InterpolatedNormalIsNotRenormalised) {
 
 TEST(PointModelTest, RenormalizeNormalOptionRenormalisesTheInterpolatedNormal) {
   // The varying (0,0,0.8) of the test above renormalised to (0,0,1): diffuse 1.
-  const auto model = MakePointModel(BaseUniforms(), {{"renormalize_normal", "true"}});
+  const auto model = MakePointModel(BaseUniforms(), {Correction::kRenormalizeNormal});
   ASSERT_TRUE(model) << model.error().message;
   const double varyings[kPointVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0,
                                                0.8, 0.0, 0.0, 0.0, 1.0};
@@ -251,17 +251,16 @@ TEST(PointModelTest, IsNamedPoint) {
   EXPECT_EQ((*model)->name(), "point");
 }
 
-TEST(PointModelTest, MissingUniformIsAnErrorNamingIt) {
-  ValueMap uniforms = BaseUniforms();
-  uniforms.erase("QuadraticAttenuation");
-  const auto model = MakePointModel(uniforms);
+TEST(PointModelTest, GatingItsGatedSpecularIsAnError) {
+  const auto model = MakePointModel(BaseUniforms(), {Correction::kGateSpecular});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
-            "reference model 'point' needs uniform 'QuadraticAttenuation' (float)");
+            "reference model 'point' has no part gate_specular corrects (a specular and a "
+            "diffuse term, ungated)");
 }
 
 TEST(PointModelTest, UnknownOptionIsAnErrorListingTheOptions) {
-  const auto model = MakePointModel(BaseUniforms(), {{"gate_specular", "true"}});
+  const auto model = MakePointModel(BaseUniforms(), {Correction::kGateSpecular});
   ASSERT_FALSE(model);
   EXPECT_EQ(
       model.error().message,
@@ -272,14 +271,6 @@ TEST(PointModelTest, UnknownOptionIsAnErrorListingTheOptions) {
       "variant_reversed_view, variant_squared_linear_attenuation, variant_unclamped_diffuse, "
       "variant_ungated_specular, variant_unnormalized_half, variant_unnormalized_light, "
       "variant_unnormalized_normal)");
-}
-
-TEST(PointModelTest, OptionValueOtherThanItsChoicesIsAnError) {
-  const auto model = MakePointModel(BaseUniforms(), {{"renormalize_normal", "1"}});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "option 'renormalize_normal' of reference model 'point' takes \"false\", \"true\" or "
-            "\"fragment_only\", not \"1\"");
 }
 
 }  // namespace

@@ -57,8 +57,8 @@ using testing::UlpsOf;
 // The varyings the vertex stage writes for `vertex`; the interval stage's bands are checked to
 // hold them.
 std::vector<double> VaryingsOf(const ValueMap& uniforms, const Vertex& vertex,
-                               const ModelOptions& options = {}) {
-  const auto model = MakePointVertexModel(uniforms, options);
+                               const CorrectionSet& corrections = {}) {
+  const auto model = MakePointVertexModel(uniforms, corrections);
   EXPECT_TRUE(model) << model.error().message;
   std::vector<double> varyings(kPointVertexVaryingCount);
   std::vector<Interval> bands(kPointVertexVaryingCount);
@@ -205,12 +205,12 @@ TEST(PointVertexModelTest, EyePositionOptionTakesTheLightVectorFromTheEyeSpacePo
   uniforms["MVMatrix"] = Value::Mat4(Translation({0.0, 0.0, -1.0}));
   const std::vector<double> varyings =
       VaryingsOf(uniforms, Facing(glm::vec4(1.0f), glm::vec3(0.0f, 0.0f, 1.0f)),
-                 {{"light_vector_from", "eye_position"}});
+                 {Correction::kLightVectorFromEye});
   EXPECT_EQ(varyings[kAttenuationVarying], 0.5);
 }
 
 TEST(PointVertexModelTest, EyePositionOptionNeedsTheModelViewUniform) {
-  const auto model = MakePointVertexModel(BaseUniforms(), {{"light_vector_from", "eye_position"}});
+  const auto model = MakePointVertexModel(BaseUniforms(), {Correction::kLightVectorFromEye});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
             "reference model 'point_vertex' needs uniform 'MVMatrix' (mat4)");
@@ -219,7 +219,7 @@ TEST(PointVertexModelTest, EyePositionOptionNeedsTheModelViewUniform) {
 TEST(PointVertexModelTest, ObjectPositionNeedsNoSceneQuantity) {
   // BaseUniforms has no MVMatrix.
   const auto model =
-      MakePointVertexModel(BaseUniforms(), {{"light_vector_from", "object_position"}});
+      MakePointVertexModel(BaseUniforms(), {});
   EXPECT_TRUE(model) << model.error().message;
 }
 
@@ -240,26 +240,16 @@ TEST(PointVertexModelTest, IsNamedPointVertex) {
   EXPECT_EQ((*model)->name(), "point_vertex");
 }
 
-TEST(PointVertexModelTest, MissingUniformIsAnErrorNamingIt) {
-  ValueMap uniforms = BaseUniforms();
-  uniforms.erase("EyeDirection");
-  const auto model = MakePointVertexModel(uniforms);
+TEST(PointVertexModelTest, GatingItsGatedSpecularIsAnError) {
+  const auto model = MakePointVertexModel(BaseUniforms(), {Correction::kGateSpecular});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
-            "reference model 'point_vertex' needs uniform 'EyeDirection' (vec3)");
-}
-
-TEST(PointVertexModelTest, BadOptionValueIsAnErrorListingTheChoices) {
-  const auto model =
-      MakePointVertexModel(BaseUniforms(), {{"light_vector_from", "world_position"}});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "option 'light_vector_from' of reference model 'point_vertex' takes "
-            "\"object_position\" or \"eye_position\", not \"world_position\"");
+            "reference model 'point_vertex' has no part gate_specular corrects (a specular and a "
+            "diffuse term, ungated)");
 }
 
 TEST(PointVertexModelTest, UnknownOptionIsAnErrorListingTheOptions) {
-  const auto model = MakePointVertexModel(BaseUniforms(), {{"gate_specular", "true"}});
+  const auto model = MakePointVertexModel(BaseUniforms(), {Correction::kGateSpecular});
   ASSERT_FALSE(model);
   EXPECT_EQ(
       model.error().message,

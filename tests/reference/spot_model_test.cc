@@ -180,7 +180,7 @@ TEST(SpotModelTest, InterpolatedNormalIsNotRenormalised) {
 
 TEST(SpotModelTest, RenormalizeNormalOptionRenormalisesTheInterpolatedNormal) {
   // The varying (0,0,0.8) of the test above renormalised to (0,0,1): diffuse 1.
-  const auto model = MakeSpotModel(BaseUniforms(), {{"renormalize_normal", "true"}});
+  const auto model = MakeSpotModel(BaseUniforms(), {Correction::kRenormalizeNormal});
   ASSERT_TRUE(model) << model.error().message;
   const double varyings[kSpotVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0,
                                               0.8, 0.0, 0.0, 0.0, 1.0};
@@ -201,12 +201,10 @@ TEST(SpotModelTest, IsNamedSpot) {
   EXPECT_EQ((*model)->name(), "spot");
 }
 
-TEST(SpotModelTest, MissingConeUniformIsAnErrorNamingIt) {
-  ValueMap uniforms = BaseUniforms();
-  uniforms.erase("SpotCosCutoff");
-  const auto model = MakeSpotModel(uniforms);
+TEST(SpotModelTest, ACorrectionOfAPartItLacksIsAnErrorNamingThePart) {
+  const auto model = MakeSpotModel(BaseUniforms(), {Correction::kFogSpaceEye});
   ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message, "reference model 'spot' needs uniform 'SpotCosCutoff' (float)");
+  EXPECT_EQ(model.error().message, "reference model 'spot' has no part fog_space corrects (a fog)");
 }
 
 TEST(SpotModelTest, UnknownOptionIsAnErrorListingTheOptions) {

@@ -30,23 +30,11 @@ struct SuperBibleCase {
   bool ambient;                    // the shader declares a vec3 ambient (SuperBibleUniforms)
   std::string_view required;       // a uniform the model needs
   std::string_view required_type;  // its type, as the error names it
-  std::string_view bad_choice;     // a value normal_transform does not take
-  std::string_view unknown;        // an option the model does not have
-  std::string_view options;        // those it has: its parts' corrections and altered terms
 };
 
 constexpr SuperBibleCase kCases[] = {
-    {"gouraud", MakeGouraudModel, kGouraudVaryingCount, true, "specular_power", "float", "foo", "x",
-     "gate_specular, normal_transform, variant_blinn_specular, variant_doubled_exponent, "
-     "variant_halved_exponent, variant_no_ambient, variant_no_specular, variant_reversed_light, "
-     "variant_reversed_view, variant_swapped_albedos, variant_unclamped_diffuse, "
-     "variant_unnormalized_light, variant_unnormalized_normal"},
-    // The normal is normalised per fragment already: no renormalize_normal.
-    {"phong", MakePhongModel, kPhongVaryingCount, false, "light_pos", "vec3", "normal_matrix",
-     "renormalize_normal",
-     "gate_specular, normal_transform, variant_blinn_specular, variant_doubled_exponent, "
-     "variant_halved_exponent, variant_no_specular, variant_reversed_light, variant_reversed_view, "
-     "variant_swapped_albedos, variant_unclamped_diffuse, variant_unnormalized_light"},
+    {"gouraud", MakeGouraudModel, kGouraudVaryingCount, true, "specular_power", "float"},
+    {"phong", MakePhongModel, kPhongVaryingCount, false, "light_pos", "vec3"},
 };
 
 class SuperBibleModelTest : public ::testing::TestWithParam<SuperBibleCase> {
@@ -63,12 +51,12 @@ class SuperBibleModelTest : public ::testing::TestWithParam<SuperBibleCase> {
     return uniforms;
   }
   Result<std::unique_ptr<ShaderModel>> Make(const ValueMap& uniforms,
-                                            const ModelOptions& options = {}) const {
-    return GetParam().make(uniforms, options);
+                                            const CorrectionSet& corrections = {}) const {
+    return GetParam().make(uniforms, corrections);
   }
   glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex,
-                   const ModelOptions& options = {}) const {
-    return testing::ShadeExample(GetParam().make, uniforms, vertex, options);
+                   const CorrectionSet& corrections = {}) const {
+    return testing::ShadeExample(GetParam().make, uniforms, vertex, corrections);
   }
   IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex) const {
     return testing::ShadeExampleBand(GetParam().make, uniforms, vertex);
@@ -137,13 +125,13 @@ TEST_P(SuperBibleModelTest, InverseTransposeOptionTransformsNormalsByTheNormalMa
   normal_matrix[1][1] = 1.0 / 3.0;
   uniforms["scene.normal_matrix"] = Value::Mat3(normal_matrix);
   EXPECT_NEAR(Shade(uniforms, InFront(glm::vec3(0.0f, 1.0f, 1.0f)),
-                    {{"normal_transform", "inverse_transpose"}})
+                    {Correction::kInverseTransposeNormal})
                   .r,
               0.9486832980505138, kSuperBibleTolerance);
 }
 
 TEST_P(SuperBibleModelTest, InverseTransposeOptionNeedsTheSceneNormalMatrix) {
-  const auto model = Make(BaseUniforms(), {{"normal_transform", "inverse_transpose"}});
+  const auto model = Make(BaseUniforms(), {Correction::kInverseTransposeNormal});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
             "reference model '" + name() + "' needs uniform 'scene.normal_matrix' (mat3)");
@@ -151,7 +139,7 @@ TEST_P(SuperBibleModelTest, InverseTransposeOptionNeedsTheSceneNormalMatrix) {
 
 TEST_P(SuperBibleModelTest, ModelViewNormalTransformNeedsNoSceneQuantity) {
   // BaseUniforms has no scene.normal_matrix.
-  const auto model = Make(BaseUniforms(), {{"normal_transform", "model_view"}});
+  const auto model = Make(BaseUniforms(), {});
   EXPECT_TRUE(model) << model.error().message;
 }
 
@@ -186,23 +174,13 @@ TEST_P(SuperBibleModelTest, IsNamedAfterItsShader) {
   EXPECT_EQ((*model)->name(), GetParam().name);
 }
 
-TEST_P(SuperBibleModelTest, MissingUniformIsAnErrorNamingIt) {
-  ValueMap uniforms = BaseUniforms();
-  uniforms.erase(std::string(GetParam().required));
-  const auto model = Make(uniforms);
+// Gouraud lights per vertex and Phong normalises per fragment: neither has a normal to renormalise.
+TEST_P(SuperBibleModelTest, RenormalizingTheNormalIsAnError) {
+  const auto model = Make(BaseUniforms(), {Correction::kRenormalizeNormal});
   ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message, "reference model '" + name() + "' needs uniform '" +
-                                       std::string(GetParam().required) + "' (" +
-                                       std::string(GetParam().required_type) + ")");
-}
-
-TEST_P(SuperBibleModelTest, BadOptionValueIsAnErrorListingTheChoices) {
-  const std::string bad(GetParam().bad_choice);
-  const auto model = Make(BaseUniforms(), {{"normal_transform", bad}});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message, "option 'normal_transform' of reference model '" + name() +
-                                       "' takes \"model_view\" or \"inverse_transpose\", not \"" +
-                                       bad + "\"");
+  EXPECT_EQ(model.error().message, "reference model '" + name() +
+                                       "' has no part renormalize_normal corrects (lit per "
+                                       "fragment, the normal not yet normalised there)");
 }
 
 TEST_P(SuperBibleModelTest, UnknownOptionIsAnErrorListingTheOptions) {

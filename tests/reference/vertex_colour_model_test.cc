@@ -17,7 +17,7 @@ namespace {
 /// One vertex-colour model under test.
 struct VertexColourCase {
   std::string_view name;  // the name the model must give, and the test's suffix
-  Result<std::unique_ptr<ShaderModel>> (*make)(const ValueMap&, const ModelOptions&);
+  Result<std::unique_ptr<ShaderModel>> (*make)(const ValueMap&, const CorrectionSet&);
   int varying_count;            // the model's k*VaryingCount
   Interpolation interpolation;  // of every varying
 };
@@ -30,8 +30,8 @@ constexpr VertexColourCase kCases[] = {
 class VertexColourModelTest : public ::testing::TestWithParam<VertexColourCase> {
  protected:
   Result<std::unique_ptr<ShaderModel>> Make(const ValueMap& uniforms,
-                                            const ModelOptions& options = {}) const {
-    return GetParam().make(uniforms, options);
+                                            const CorrectionSet& corrections = {}) const {
+    return GetParam().make(uniforms, corrections);
   }
   std::size_t varying_count() const { return static_cast<std::size_t>(GetParam().varying_count); }
   std::string name() const { return std::string(GetParam().name); }
@@ -101,15 +101,13 @@ TEST_P(VertexColourModelTest, MissingMvpIsAnErrorNamingIt) {
             "reference model '" + name() + "' needs uniform 'MVPMatrix' (mat4)");
 }
 
-TEST_P(VertexColourModelTest, AnOptionOfAPartItLacksIsAnErrorListingItsOptions) {
-  // Its only parts are the colour, its alpha and its interpolation: the altered ones are offered.
-  const auto model = Make(Uniforms(), {{"renormalize_normal", "true"}});
+TEST_P(VertexColourModelTest, ACorrectionOfAPartItLacksIsAnErrorNamingThePart) {
+  // Its only parts are the colour, its alpha and its interpolation: no normal to renormalise.
+  const auto model = Make(Uniforms(), {Correction::kRenormalizeNormal});
   ASSERT_FALSE(model);
-  const std::string swapped = name() == "flat" ? "variant_smooth_colour" : "variant_flat_colour";
   EXPECT_EQ(model.error().message, "reference model '" + name() +
-                                       "' has no option 'renormalize_normal' (options: "
-                                       "variant_alpha_one, " +
-                                       swapped + ")");
+                                       "' has no part renormalize_normal corrects (lit per "
+                                       "fragment, the normal not yet normalised there)");
 }
 
 // The test name's suffix: the model's name.

@@ -88,11 +88,9 @@ TEST(CompositionIdentity, EveryLectureCaseDrawsTheSameBitsAsTheRetiredCppModels)
     ASSERT_TRUE(program) << program.error().message;
     auto composed = BuildCaseReference(binding, (*program)->interface, spec);
     ASSERT_TRUE(composed) << composed.error().message;
-    // The C++ model of the same name on the same uniforms, options and effects.
-    reference::ModelOptions options;
-    for (const auto& [name, value] : spec.reference_options) {
-      if (name != kProvokingVertexOption) options[name] = value;
-    }
+    // The C++ model of the same name on the same uniforms, corrections (as its options) and
+    // effects.
+    const reference::legacy::ModelOptions options = reference::legacy::OptionsOf(spec.corrections);
     EffectSet effects;
     for (const std::string& name : composed->effects) {
       if (auto effect = reference::EffectNamed(name);

@@ -1,4 +1,4 @@
-// Runner::set_render_cache: a case run again with other reference options takes the images it
+// Runner::set_render_cache: a case run again with another reference formula takes the images it
 // drew before instead of drawing again, and is judged exactly as a fresh draw judges it.
 #include <filesystem>
 #include <string>
@@ -7,7 +7,7 @@
 
 #include "harness/cases/case_file.h"
 #include "harness/runner/runner.h"
-#include "reference/lighting_variant.h"
+#include "reference/correction.h"
 #include "tests/support/gl_session.h"
 
 namespace shadecheck {
@@ -57,9 +57,9 @@ Suite DirectionalSuite() {
   return suite;
 }
 
-// `suite` with every case's reference altered by `option` (grade's feedback does this).
-Suite Altered(Suite suite, std::string_view option) {
-  for (CaseSpec& spec : suite.cases) spec.reference_options[std::string(option)] = "true";
+// `suite` with every case's reference corrected by `correction` (grade's fixed formulas do this).
+Suite Corrected(Suite suite, reference::Correction correction) {
+  for (CaseSpec& spec : suite.cases) spec.corrections.Set(correction);
   return suite;
 }
 
@@ -73,10 +73,10 @@ void ExpectSameOutcome(const CaseResult& a, const CaseResult& b) {
   EXPECT_EQ(a.comparison->max_abs_error, b.comparison->max_abs_error);
 }
 
-TEST(RenderCache, ARerunWithOtherReferenceOptionsDrawsNothingAndIsJudgedTheSame) {
+TEST(RenderCache, ARerunWithOtherCorrectionsDrawsNothingAndIsJudgedTheSame) {
   const Suite suite = DirectionalSuite();
   ASSERT_EQ(suite.cases.size(), 2U);
-  const Suite altered = Altered(suite, reference::kNoSpecularVariant);
+  const Suite altered = Corrected(suite, reference::Correction::kGateSpecular);
 
   CountingRenderer fresh_renderer(testing::TheRenderer());
   Runner fresh(testing::TheCompiler(), fresh_renderer);

@@ -10,6 +10,7 @@
 #include "core/mesh.h"
 #include "core/result.h"
 #include "core/value.h"
+#include "reference/correction.h"
 #include "reference/model.h"
 #include "tests/support/band_check.h"
 
@@ -17,7 +18,7 @@ namespace shadecheck::reference::testing {
 
 /// A model factory of the MakeGouraudModel / MakePhongModel shape.
 using SuperBibleFactory = Result<std::unique_ptr<ShaderModel>> (*)(const ValueMap&,
-                                                                   const ModelOptions&);
+                                                                   const CorrectionSet&);
 
 /// The examples' tolerance on double results: a few ULP of values near 1; the arithmetic is in
 /// double.
@@ -56,16 +57,16 @@ inline constexpr BandCheck kSuperBibleBands{kSuperBibleBandUlps};
 /// The fragment colour of `vertex` shaded with its own varyings (no interpolation) by the model
 /// `make` builds; the bands are checked to hold it (ShadeBoth).
 inline glm::dvec4 ShadeExample(SuperBibleFactory make, const ValueMap& uniforms,
-                               const Vertex& vertex, const ModelOptions& options = {}) {
-  const auto model = make(uniforms, options);
+                               const Vertex& vertex, const CorrectionSet& corrections = {}) {
+  const auto model = make(uniforms, corrections);
   EXPECT_TRUE(model) << model.error().message;
   return kSuperBibleBands.ShadeBoth(**model, vertex);
 }
 
 /// The colour band of `vertex` shaded with its own varying bands by the model `make` builds.
 inline IntervalVec4 ShadeExampleBand(SuperBibleFactory make, const ValueMap& uniforms,
-                                     const Vertex& vertex, const ModelOptions& options = {}) {
-  const auto model = make(uniforms, options);
+                                     const Vertex& vertex, const CorrectionSet& corrections = {}) {
+  const auto model = make(uniforms, corrections);
   EXPECT_TRUE(model) << model.error().message;
   return ShadeBand(**model, vertex);
 }

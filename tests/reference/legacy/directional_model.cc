@@ -3,8 +3,7 @@
 #include <vector>
 
 #include "reference/lighting.h"
-#include "tests/reference/legacy/legacy_variant.h"
-#include "reference/uniform_reader.h"
+#include "tests/reference/legacy/legacy_options.h"
 
 namespace shadecheck::reference::legacy {
 namespace {
@@ -43,7 +42,6 @@ struct DirectionalSwitches {
   bool renormalize_normal = false;       // renormalise the interpolated normal
   bool gate_specular = false;            // no specular where the diffuse is 0
   EffectSet effects = EffectSet::All();  // the terms simulated
-  LightingVariant variant;               // one term altered (grade's feedback)
 };
 
 /// directional.frag's body, in its order of operations. As the shader writes it (all switches
@@ -56,28 +54,20 @@ glm::vec<4, T> ShadeDirectional(const DirectionalLight<T>& light,
   const glm::vec<3, T> normal =
       switches.renormalize_normal ? Normalize(interpolated) : interpolated;
   const EffectSet& effects = switches.effects;
-  const LightingVariant& variant = switches.variant;
-  const glm::vec<3, T> to_light =
-      variant.reversed_light ? -light.light_direction : light.light_direction;
+  const glm::vec<3, T> to_light = light.light_direction;
   glm::vec<3, T> scattered(T(0));
   bool started = false;
-  if (effects.Has(Effect::kAmbient) && !variant.no_ambient) {
+  if (effects.Has(Effect::kAmbient)) {
     AddTerm(scattered, started, AmbientTerm(light.ambient));
   }
   T diffuse = T(0);
   if (effects.Has(Effect::kDiffuse)) {
-    diffuse = VariantDiffuse(variant, normal, to_light);
+    diffuse = LambertDiffuse(normal, to_light);
     AddTerm(scattered, started, light.light_color * diffuse);
   }
   glm::vec<3, T> rgb = Modulate(glm::vec<3, T>(color), scattered);
-  if (effects.Has(Effect::kSpecular) && !variant.no_specular) {
-    // The eye direction the half vector implies: L mirrored about H (for Phong's R·V).
-    glm::vec<3, T> to_eye(T(0));
-    if (variant.phong_specular) {
-      to_eye = light.half_vector * (T(2) * Dot(light.half_vector, to_light)) - to_light;
-    }
-    T specular =
-        VariantSpecular(variant, normal, to_light, light.half_vector, to_eye, light.shininess);
+  if (effects.Has(Effect::kSpecular)) {
+    T specular = BlinnPhongSpecular(normal, light.half_vector, light.shininess);
     if (switches.gate_specular) specular = GateSpecular(diffuse, specular, log);
     rgb = rgb + light.light_color * specular * light.strength;
   }
@@ -91,8 +81,7 @@ void DirectionalVertex(const glm::mat<3, 3, T>& normal_matrix, const Directional
                        const Vertex& in, T* varyings_out) {
   for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = T(in.color[i]);
   const glm::vec<3, T> transformed = MatVec(normal_matrix, glm::vec<3, T>(in.normal));
-  const glm::vec<3, T> normal =
-      switches.variant.unnormalized_normal ? transformed : Normalize(transformed);
+  const glm::vec<3, T> normal = Normalize(transformed);
   for (int i = 0; i < 3; ++i) varyings_out[kNormalVarying + i] = normal[i];
 }
 
@@ -159,15 +148,6 @@ Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& unifor
       .renormalize_normal = in.Flag("renormalize_normal"),
       .gate_specular = in.Flag("gate_specular"),
       .effects = in.Effects(),
-      .variant =
-          {
-              .no_ambient = in.Flag(kNoAmbientVariant),
-              .no_specular = in.Flag(kNoSpecularVariant),
-              .unclamped_diffuse = in.Flag(kUnclampedDiffuseVariant),
-              .phong_specular = in.Flag(kPhongSpecularVariant),
-              .reversed_light = in.Flag(kReversedLightVariant),
-              .unnormalized_normal = in.Flag(kUnnormalizedNormalVariant),
-          },
   };
   const glm::dmat4 mvp = in.Mat4("MVPMatrix");
   const glm::dmat3 normal_matrix = in.Mat3("NormalMatrix");

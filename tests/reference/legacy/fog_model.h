@@ -8,6 +8,7 @@
 #include "core/result.h"
 #include "core/value.h"
 #include "reference/model.h"
+#include "tests/reference/legacy/legacy_options.h"
 
 namespace shadecheck::reference::legacy {
 

@@ -60,20 +60,9 @@ LocalLightUniforms<Interval> AsInterval(const LocalLightUniforms<double>& unifor
 template <typename T>
 glm::vec<4, T> ShadeLocalLight(const PointLightMaterial<T>& material, const PointLight<T>& light,
                                const std::optional<SpotCone<T>>& cone, bool renormalize_normal,
-                               EffectSet effects, const LightingVariant& variant,
-                               const glm::vec<4, T>& color, const glm::vec<3, T>& interpolated,
+                               EffectSet effects, const glm::vec<4, T>& color, const glm::vec<3, T>& interpolated,
                                const glm::vec<4, T>& position, SelectLog* log) {
   LightVectors<T> vectors = PointLightVectors(light, glm::vec<3, T>(position), effects);
-  if (variant.no_attenuation) vectors.attenuation = T(1);
-  if (variant.reversed_light) {
-    // -(v / length(v)) is (-v) / length(-v): the same floats (negation is exact).
-    vectors.direction = -vectors.direction;
-    vectors.to_light = -vectors.to_light;
-    if (effects.Has(Effect::kSpecular)) {
-      vectors.half_source = vectors.direction + light.eye_direction;
-      vectors.half_vector = Normalize(vectors.half_source);
-    }
-  }
   if (cone && effects.Has(Effect::kSpotCone) && effects.Has(Effect::kDiffuse)) {
     const T spot_cos = DotWithUnit(-cone->direction, vectors.to_light, vectors.direction);
     vectors.attenuation =
@@ -83,18 +72,16 @@ glm::vec<4, T> ShadeLocalLight(const PointLightMaterial<T>& material, const Poin
   // The cone's factor rides on the attenuation: multiplied in with the cone even where the
   // distance attenuation itself is absent (then the factor alone).
   return ShadePointLight(material, vectors, color, normal,
-                         cone ? EffectSet(effects).Add(Effect::kAttenuation) : effects, variant,
-                         log);
+                         cone ? EffectSet(effects).Add(Effect::kAttenuation) : effects, log);
 }
 
 /// point.vert / spot.vert for `in`: writes the colour, the normalised eye-space normal and the
 /// eye-space position.
 template <typename T>
-void LocalLightVertex(const LocalLightUniforms<T>& uniforms, const LightingVariant& variant,
-                      const Vertex& in, T* varyings_out) {
+void LocalLightVertex(const LocalLightUniforms<T>& uniforms, const Vertex& in, T* varyings_out) {
   for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = T(in.color[i]);
   const glm::vec<3, T> transformed = MatVec(uniforms.normal_matrix, glm::vec<3, T>(in.normal));
-  const glm::vec<3, T> normal = variant.unnormalized_normal ? transformed : Normalize(transformed);
+  const glm::vec<3, T> normal = Normalize(transformed);
   for (int i = 0; i < 3; ++i) varyings_out[kNormalVarying + i] = normal[i];
   const glm::vec<4, T> position = MatVec(uniforms.model_view, glm::vec<4, T>(in.position));
   for (int i = 0; i < 4; ++i) varyings_out[kPositionVarying + i] = position[i];
@@ -103,49 +90,48 @@ void LocalLightVertex(const LocalLightUniforms<T>& uniforms, const LightingVaria
 /// point.frag / spot.frag on the interpolated colour, normal and position.
 template <typename T>
 glm::vec<4, T> LocalLightFragment(const LocalLightUniforms<T>& uniforms, bool renormalize_normal,
-                                  EffectSet effects, const LightingVariant& variant,
-                                  const T* varyings, SelectLog* log = nullptr) {
+                                  EffectSet effects, const T* varyings,
+                                  SelectLog* log = nullptr) {
   const glm::vec<4, T> color(varyings[0], varyings[1], varyings[2], varyings[3]);
   const glm::vec<3, T> normal(varyings[kNormalVarying], varyings[kNormalVarying + 1],
                               varyings[kNormalVarying + 2]);
   const glm::vec<4, T> position(varyings[kPositionVarying], varyings[kPositionVarying + 1],
                                 varyings[kPositionVarying + 2], varyings[kPositionVarying + 3]);
   return ShadeLocalLight(uniforms.material, uniforms.light, uniforms.cone, renormalize_normal,
-                         effects, variant, color, normal, position, log);
+                         effects, color, normal, position, log);
 }
 
 class LocalLightModel final : public ShaderModel {
  public:
   LocalLightModel(std::string_view name, const glm::dmat4& mvp,
                   const LocalLightUniforms<double>& uniforms, bool renormalize_normal,
-                  EffectSet effects, const LightingVariant& variant)
+                  EffectSet effects)
       : name_(name),
         mvp_(mvp),
         uniforms_(uniforms),
         bands_(AsInterval(uniforms)),
         renormalize_normal_(renormalize_normal),
-        effects_(effects),
-        variant_(variant) {}
+        effects_(effects) {}
 
   std::string_view name() const override { return name_; }
 
   const std::vector<Interpolation>& varyings() const override { return varyings_; }
 
   glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
-    LocalLightVertex(uniforms_, variant_, in, varyings_out);
+    LocalLightVertex(uniforms_, in, varyings_out);
     return mvp_ * glm::dvec4(in.position);
   }
 
   glm::dvec4 Fragment(const double* varyings) const override {
-    return LocalLightFragment(uniforms_, renormalize_normal_, effects_, variant_, varyings);
+    return LocalLightFragment(uniforms_, renormalize_normal_, effects_, varyings);
   }
 
   void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
-    LocalLightVertex(bands_, variant_, in, varyings_out);
+    LocalLightVertex(bands_, in, varyings_out);
   }
 
   IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* log) const override {
-    return LocalLightFragment(bands_, renormalize_normal_, effects_, variant_, varyings, log);
+    return LocalLightFragment(bands_, renormalize_normal_, effects_, varyings, log);
   }
 
  private:
@@ -155,7 +141,6 @@ class LocalLightModel final : public ShaderModel {
   LocalLightUniforms<Interval> bands_;  // the same uniforms as interval points
   bool renormalize_normal_;
   EffectSet effects_;  // the terms simulated
-  LightingVariant variant_;
   std::vector<Interpolation> varyings_ =
       std::vector<Interpolation>(kLocalLightVaryingCount, Interpolation::kSmooth);
 };
@@ -187,15 +172,6 @@ Result<std::unique_ptr<ShaderModel>> MakeLocalLightModel(std::string_view name, 
   UniformReader in(name, uniforms, options);
   const bool renormalize_normal = in.Flag("renormalize_normal");
   const EffectSet effects = in.Effects();
-  const LightingVariant variant{
-      .no_ambient = in.Flag(kNoAmbientVariant),
-      .no_specular = in.Flag(kNoSpecularVariant),
-      .unclamped_diffuse = in.Flag(kUnclampedDiffuseVariant),
-      .phong_specular = in.Flag(kPhongSpecularVariant),
-      .no_attenuation = in.Flag(kNoAttenuationVariant),
-      .reversed_light = in.Flag(kReversedLightVariant),
-      .unnormalized_normal = in.Flag(kUnnormalizedNormalVariant),
-  };
   const glm::dmat4 mvp = in.Mat4("MVPMatrix");
   const glm::dmat4 model_view = in.Mat4("MVMatrix");
   const glm::dmat3 normal_matrix = in.Mat3("NormalMatrix");
@@ -218,7 +194,7 @@ Result<std::unique_ptr<ShaderModel>> MakeLocalLightModel(std::string_view name, 
                                                .light = light,
                                                .cone = cone,
                                            },
-                                           renormalize_normal, effects, variant);
+                                           renormalize_normal, effects);
 }
 
 }  // namespace shadecheck::reference::legacy

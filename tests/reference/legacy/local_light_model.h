@@ -12,9 +12,8 @@
 #include "core/value.h"
 #include "reference/interval.h"
 #include "reference/lighting.h"
-#include "tests/reference/legacy/legacy_variant.h"
 #include "reference/model.h"
-#include "reference/uniform_reader.h"
+#include "tests/reference/legacy/legacy_options.h"
 
 namespace shadecheck::reference::legacy {
 
@@ -82,41 +81,32 @@ LightVectors<T> PointLightVectors(const PointLight<T>& light, const glm::vec<3, 
 /// The point-light body from its light vectors on, in the shaders' order of operations: Lambert
 /// diffuse, Blinn-Phong specular times Strength but none where the diffuse is 0, both
 /// attenuated, saturated at 1; the normal is used as given, alpha passes through. Only the terms
-/// of `effects` are evaluated (an absent attenuation is not multiplied in); `variant` alters the
-/// ambient, diffuse and specular terms (Phong's R·V takes the eye direction the half vector
-/// implies, L mirrored about H); `log` counts and forces the specular gate (GateSpecular).
+/// of `effects` are evaluated (an absent attenuation is not multiplied in); `log` counts and
+/// forces the specular gate (GateSpecular).
 template <typename T>
 glm::vec<4, T> ShadePointLight(const PointLightMaterial<T>& material, const LightVectors<T>& light,
                                const glm::vec<4, T>& color, const glm::vec<3, T>& normal,
-                               EffectSet effects = EffectSet::All(),
-                               const LightingVariant& variant = {}, SelectLog* log = nullptr) {
+                               EffectSet effects = EffectSet::All(), SelectLog* log = nullptr) {
   const bool attenuated = effects.Has(Effect::kAttenuation);
   glm::vec<3, T> scattered(T(0));
   bool started = false;
-  if (effects.Has(Effect::kAmbient) && !variant.no_ambient) {
+  if (effects.Has(Effect::kAmbient)) {
     AddTerm(scattered, started, AmbientTerm(material.ambient));
   }
   T diffuse = T(0);
   if (effects.Has(Effect::kDiffuse)) {
     diffuse = light.normalized_here
-                  ? VariantDiffuseOfUnit(variant, normal, light.to_light, light.direction)
-                  : VariantDiffuse(variant, normal, light.direction);
+                  ? LambertDiffuseOfUnit(normal, light.to_light, light.direction)
+                  : LambertDiffuse(normal, light.direction);
     const glm::vec<3, T> lit = material.light_color * diffuse;
     AddTerm(scattered, started, attenuated ? lit * light.attenuation : lit);
   }
   glm::vec<3, T> rgb = Modulate(glm::vec<3, T>(color), scattered);
-  if (effects.Has(Effect::kSpecular) && !variant.no_specular) {
-    glm::vec<3, T> to_eye(T(0));
-    if (variant.phong_specular) {
-      to_eye =
-          light.half_vector * (T(2) * Dot(light.half_vector, light.direction)) - light.direction;
-    }
-    const T shaded =
-        light.normalized_here
-            ? VariantSpecularOfUnit(variant, normal, light.direction, light.half_source,
-                                    light.half_vector, to_eye, material.shininess)
-            : VariantSpecular(variant, normal, light.direction, light.half_vector, to_eye,
-                              material.shininess);
+  if (effects.Has(Effect::kSpecular)) {
+    const T shaded = light.normalized_here
+                         ? BlinnPhongSpecularOfUnit(normal, light.half_source, light.half_vector,
+                                                    material.shininess)
+                         : BlinnPhongSpecular(normal, light.half_vector, material.shininess);
     const T specular = GateSpecular(diffuse, shaded * material.strength, log);
     const glm::vec<3, T> reflected = material.light_color * specular;
     rgb = rgb + (attenuated ? reflected * light.attenuation : reflected);

@@ -4,7 +4,7 @@
 
 #include "reference/lighting.h"
 #include "tests/reference/legacy/superbible_model.h"
-#include "reference/uniform_reader.h"
+#include "tests/reference/legacy/legacy_options.h"
 
 namespace shadecheck::reference::legacy {
 

@@ -9,6 +9,7 @@
 #include "core/value.h"
 #include "tests/reference/legacy/local_light_model.h"
 #include "reference/model.h"
+#include "tests/reference/legacy/legacy_options.h"
 
 namespace shadecheck::reference::legacy {
 

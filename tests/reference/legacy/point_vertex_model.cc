@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "tests/reference/legacy/local_light_model.h"
-#include "reference/uniform_reader.h"
+#include "tests/reference/legacy/legacy_options.h"
 
 namespace shadecheck::reference::legacy {
 namespace {
@@ -82,7 +82,7 @@ glm::vec<4, T> PointVertexFragment(const PointLightMaterial<T>& material, Effect
       .attenuation = varyings[kAttenuationVarying],
   };
   return ShadePointLight(material, light, color, Vec3At(varyings, kNormalVarying),
-                         EffectSet(effects).Add(Effect::kAttenuation), {}, log);
+                         EffectSet(effects).Add(Effect::kAttenuation), log);
 }
 
 class PointVertexModel final : public ShaderModel {

@@ -7,6 +7,7 @@
 #include "core/result.h"
 #include "core/value.h"
 #include "reference/model.h"
+#include "tests/reference/legacy/legacy_options.h"
 #include "tests/reference/legacy/vertex_colour_model.h"
 
 namespace shadecheck::reference::legacy {

@@ -8,7 +8,7 @@
 #include "core/mesh.h"
 #include "reference/interval.h"
 #include "reference/lighting.h"
-#include "reference/uniform_reader.h"
+#include "tests/reference/legacy/legacy_options.h"
 
 namespace shadecheck::reference::legacy {
 

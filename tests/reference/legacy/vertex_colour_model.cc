@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "reference/uniform_reader.h"
+#include "tests/reference/legacy/legacy_options.h"
 
 namespace shadecheck::reference::legacy {
 namespace {

@@ -1,0 +1,100 @@
+#include "reference/correction.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace shadecheck::reference {
+namespace {
+
+using ::testing::ElementsAre;
+
+Composition Lecture(std::string_view name) { return *LectureComposition(name); }
+
+TEST(CorrectionTest, EachIsNamedByTheOptionAndValueFilesWrite) {
+  EXPECT_EQ(CorrectionNamed("renormalize_normal", "true"), Correction::kRenormalizeNormal);
+  EXPECT_EQ(CorrectionNamed("renormalize_normal", "fragment_only"),
+            Correction::kNormalizeFragmentOnly);
+  EXPECT_EQ(CorrectionNamed("gate_specular", "true"), Correction::kGateSpecular);
+  EXPECT_EQ(CorrectionNamed("fog_space", "eye"), Correction::kFogSpaceEye);
+  EXPECT_EQ(CorrectionNamed("normal_transform", "inverse_transpose"),
+            Correction::kInverseTransposeNormal);
+  EXPECT_EQ(CorrectionNamed("light_vector_from", "eye_position"),
+            Correction::kLightVectorFromEye);
+  EXPECT_EQ(CorrectionOption(Correction::kNormalizeFragmentOnly), "renormalize_normal");
+  EXPECT_EQ(CorrectionValue(Correction::kNormalizeFragmentOnly), "fragment_only");
+}
+
+TEST(CorrectionTest, TheValueLeavingThePartAsWrittenOrAnotherIsNone) {
+  EXPECT_FALSE(CorrectionNamed("gate_specular", "false"));
+  EXPECT_FALSE(CorrectionNamed("gate_specular", "yes"));
+  EXPECT_FALSE(CorrectionNamed("fix_all", "true"));
+}
+
+TEST(CorrectionTest, ChoicesListTheValueAsWrittenFirst) {
+  EXPECT_THAT(CorrectionChoices("renormalize_normal"),
+              ElementsAre("false", "true", "fragment_only"));
+  EXPECT_THAT(CorrectionChoices("light_vector_from"),
+              ElementsAre("object_position", "eye_position"));
+  EXPECT_TRUE(CorrectionChoices("fix_all").empty());
+}
+
+TEST(CorrectionTest, EveryOptionHasChoicesAndNamesItsCorrections) {
+  for (const std::string_view option : kCorrectionOptions) {
+    const std::vector<std::string_view> choices = CorrectionChoices(option);
+    ASSERT_GE(choices.size(), 2U) << option;
+    for (std::size_t i = 1; i < choices.size(); ++i) {
+      const std::optional<Correction> c = CorrectionNamed(option, choices[i]);
+      ASSERT_TRUE(c) << option << " = " << choices[i];
+      EXPECT_EQ(CorrectionOption(*c), option);
+      EXPECT_EQ(CorrectionValue(*c), choices[i]);
+    }
+  }
+}
+
+TEST(CorrectionTest, RenormalizingANormalNormalisedPerVertexNormalisesItInBothStages) {
+  auto c = Corrected(Lecture("directional"), {Correction::kRenormalizeNormal});
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->normalize_normal, NormalizeAt::kBoth);
+}
+
+TEST(CorrectionTest, NormalizingInTheFragmentStageOnlyLeavesTheVertexStagesNormal) {
+  auto c = Corrected(Lecture("directional"), {Correction::kNormalizeFragmentOnly});
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->normalize_normal, NormalizeAt::kFragment);
+}
+
+TEST(CorrectionTest, EachEditsItsPart) {
+  EXPECT_TRUE(Corrected(Lecture("directional"), {Correction::kGateSpecular})->gate_specular);
+  EXPECT_EQ(Corrected(Lecture("fog"), {Correction::kFogSpaceEye})->fog_space, FogSpace::kEye);
+  EXPECT_EQ(Corrected(Lecture("gouraud"), {Correction::kInverseTransposeNormal})->normal_transform,
+            NormalMatrix::kInverseTranspose);
+  EXPECT_EQ(Corrected(Lecture("point_vertex"), {Correction::kLightVectorFromEye})->surface,
+            Surface::kEye);
+}
+
+TEST(CorrectionTest, NoneLeavesTheCompositionAsWritten) {
+  EXPECT_EQ(*Corrected(Lecture("spot"), {}), Lecture("spot"));
+}
+
+TEST(CorrectionTest, ACorrectionOfAPartTheCompositionLacksFailsNamingIt) {
+  const auto c = Corrected(Lecture("phong"), {Correction::kLightVectorFromEye});
+  ASSERT_FALSE(c);
+  EXPECT_EQ(c.error().message,
+            "reference model 'phong' has no part light_vector_from corrects (a point light with "
+            "light.surface = \"object\")");
+  EXPECT_EQ(CorrectionMismatch(Lecture("point_vertex"), "light_vector_from"), std::nullopt);
+}
+
+TEST(CorrectionSetTest, HoldsOneValueOfEachOption) {
+  CorrectionSet set{Correction::kRenormalizeNormal, Correction::kGateSpecular};
+  set.Set(Correction::kNormalizeFragmentOnly);
+  EXPECT_THAT(set.Items(),
+              ElementsAre(Correction::kNormalizeFragmentOnly, Correction::kGateSpecular));
+  set.Clear("renormalize_normal");
+  EXPECT_EQ(set, CorrectionSet{Correction::kGateSpecular});
+  set.Clear("gate_specular");
+  EXPECT_TRUE(set.empty());
+}
+
+}  // namespace
+}  // namespace shadecheck::reference
