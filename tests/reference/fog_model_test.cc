@@ -223,13 +223,12 @@ TEST(FogModelTest, ACorrectionOfAPartItLacksIsAnErrorNamingThePart) {
             "the normal not yet normalised there)");
 }
 
-TEST(FogModelTest, UnknownOptionIsAnErrorListingTheOptions) {
-  const auto model = MakeFogModel(BaseUniforms(), {{"fog_distance", "eye"}});
+TEST(FogModelTest, MissingUniformIsAnErrorNamingIt) {
+  ValueMap uniforms = BaseUniforms();
+  uniforms.erase("fog_color");
+  const auto model = MakeFogModel(uniforms);
   ASSERT_FALSE(model);
-  EXPECT_EQ(
-      model.error().message,
-      "reference model 'fog' has no option 'fog_distance' (options: fog_space, "
-      "variant_alpha_one, variant_flat_colour, variant_no_inscattering, variant_swapped_fog)");
+  EXPECT_EQ(model.error().message, "reference model 'fog' needs uniform 'fog_color' (vec4)");
 }
 
 }  // namespace

@@ -259,18 +259,13 @@ TEST(PointModelTest, GatingItsGatedSpecularIsAnError) {
             "diffuse term, ungated)");
 }
 
-TEST(PointModelTest, UnknownOptionIsAnErrorListingTheOptions) {
-  const auto model = MakePointModel(BaseUniforms(), {Correction::kGateSpecular});
+TEST(PointModelTest, MissingUniformIsAnErrorNamingIt) {
+  ValueMap uniforms = BaseUniforms();
+  uniforms.erase("QuadraticAttenuation");
+  const auto model = MakePointModel(uniforms);
   ASSERT_FALSE(model);
-  EXPECT_EQ(
-      model.error().message,
-      "reference model 'point' has no option 'gate_specular' (options: renormalize_normal, "
-      "variant_alpha_one, variant_doubled_exponent, variant_halved_exponent, "
-      "variant_no_ambient, variant_no_attenuation, variant_no_saturation, variant_no_specular, "
-      "variant_no_strength, variant_phong_specular, variant_reversed_light, "
-      "variant_reversed_view, variant_squared_linear_attenuation, variant_unclamped_diffuse, "
-      "variant_ungated_specular, variant_unnormalized_half, variant_unnormalized_light, "
-      "variant_unnormalized_normal)");
+  EXPECT_EQ(model.error().message,
+            "reference model 'point' needs uniform 'QuadraticAttenuation' (float)");
 }
 
 }  // namespace

@@ -248,19 +248,13 @@ TEST(PointVertexModelTest, GatingItsGatedSpecularIsAnError) {
             "diffuse term, ungated)");
 }
 
-TEST(PointVertexModelTest, UnknownOptionIsAnErrorListingTheOptions) {
-  const auto model = MakePointVertexModel(BaseUniforms(), {Correction::kGateSpecular});
+TEST(PointVertexModelTest, MissingUniformIsAnErrorNamingIt) {
+  ValueMap uniforms = BaseUniforms();
+  uniforms.erase("EyeDirection");
+  const auto model = MakePointVertexModel(uniforms);
   ASSERT_FALSE(model);
-  EXPECT_EQ(
-      model.error().message,
-      "reference model 'point_vertex' has no option 'gate_specular' (options: light_vector_from, "
-      "renormalize_normal, variant_alpha_one, variant_doubled_exponent, "
-      "variant_halved_exponent, variant_no_ambient, variant_no_attenuation, "
-      "variant_no_saturation, variant_no_specular, variant_no_strength, "
-      "variant_phong_specular, variant_reversed_light, variant_reversed_view, "
-      "variant_squared_linear_attenuation, variant_unclamped_diffuse, "
-      "variant_ungated_specular, variant_unnormalized_half, variant_unnormalized_light, "
-      "variant_unnormalized_normal)");
+  EXPECT_EQ(model.error().message,
+            "reference model 'point_vertex' needs uniform 'EyeDirection' (vec3)");
 }
 
 }  // namespace

@@ -207,19 +207,12 @@ TEST(SpotModelTest, ACorrectionOfAPartItLacksIsAnErrorNamingThePart) {
   EXPECT_EQ(model.error().message, "reference model 'spot' has no part fog_space corrects (a fog)");
 }
 
-TEST(SpotModelTest, UnknownOptionIsAnErrorListingTheOptions) {
-  const auto model = MakeSpotModel(BaseUniforms(), {{"cone", "soft"}});
+TEST(SpotModelTest, MissingConeUniformIsAnErrorNamingIt) {
+  ValueMap uniforms = BaseUniforms();
+  uniforms.erase("SpotCosCutoff");
+  const auto model = MakeSpotModel(uniforms);
   ASSERT_FALSE(model);
-  EXPECT_EQ(
-      model.error().message,
-      "reference model 'spot' has no option 'cone' (options: renormalize_normal, "
-      "variant_alpha_one, variant_doubled_exponent, variant_halved_exponent, "
-      "variant_no_ambient, variant_no_attenuation, variant_no_saturation, variant_no_specular, "
-      "variant_no_spot_exponent, variant_no_strength, variant_phong_specular, "
-      "variant_reversed_cone_axis, variant_reversed_cone_comparison, variant_reversed_light, "
-      "variant_reversed_view, variant_squared_linear_attenuation, variant_unclamped_diffuse, "
-      "variant_ungated_specular, variant_unnormalized_half, variant_unnormalized_light, "
-      "variant_unnormalized_normal)");
+  EXPECT_EQ(model.error().message, "reference model 'spot' needs uniform 'SpotCosCutoff' (float)");
 }
 
 }  // namespace

@@ -183,12 +183,14 @@ TEST_P(SuperBibleModelTest, RenormalizingTheNormalIsAnError) {
                                        "fragment, the normal not yet normalised there)");
 }
 
-TEST_P(SuperBibleModelTest, UnknownOptionIsAnErrorListingTheOptions) {
-  const std::string unknown(GetParam().unknown);
-  const auto model = Make(BaseUniforms(), {{unknown, "true"}});
+TEST_P(SuperBibleModelTest, MissingUniformIsAnErrorNamingIt) {
+  ValueMap uniforms = BaseUniforms();
+  uniforms.erase(std::string(GetParam().required));
+  const auto model = Make(uniforms);
   ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message, "reference model '" + name() + "' has no option '" + unknown +
-                                       "' (options: " + std::string(GetParam().options) + ")");
+  EXPECT_EQ(model.error().message, "reference model '" + name() + "' needs uniform '" +
+                                       std::string(GetParam().required) + "' (" +
+                                       std::string(GetParam().required_type) + ")");
 }
 
 // The test name's suffix: the model's name.

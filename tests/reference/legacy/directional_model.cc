@@ -77,8 +77,7 @@ glm::vec<4, T> ShadeDirectional(const DirectionalLight<T>& light,
 
 /// directional.vert for `in`: writes the colour and the normalised eye-space normal.
 template <typename T>
-void DirectionalVertex(const glm::mat<3, 3, T>& normal_matrix, const DirectionalSwitches& switches,
-                       const Vertex& in, T* varyings_out) {
+void DirectionalVertex(const glm::mat<3, 3, T>& normal_matrix, const Vertex& in, T* varyings_out) {
   for (int i = 0; i < kNormalVarying; ++i) varyings_out[i] = T(in.color[i]);
   const glm::vec<3, T> transformed = MatVec(normal_matrix, glm::vec<3, T>(in.normal));
   const glm::vec<3, T> normal = Normalize(transformed);
@@ -112,7 +111,7 @@ class DirectionalModel final : public ShaderModel {
   const std::vector<Interpolation>& varyings() const override { return varyings_; }
 
   glm::dvec4 Vertex(const shadecheck::Vertex& in, double* varyings_out) const override {
-    DirectionalVertex(normal_matrix_, switches_, in, varyings_out);
+    DirectionalVertex(normal_matrix_, in, varyings_out);
     return mvp_ * glm::dvec4(in.position);
   }
 
@@ -121,7 +120,7 @@ class DirectionalModel final : public ShaderModel {
   }
 
   void VertexBand(const shadecheck::Vertex& in, Interval* varyings_out) const override {
-    DirectionalVertex(normal_matrix_band_, switches_, in, varyings_out);
+    DirectionalVertex(normal_matrix_band_, in, varyings_out);
   }
 
   IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* log) const override {

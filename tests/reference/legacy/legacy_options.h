@@ -15,6 +15,7 @@
 #include "core/value.h"
 #include "reference/correction.h"
 #include "reference/effects.h"
+#include "reference/uniform_reader.h"
 
 namespace shadecheck::reference::legacy {
 
