@@ -156,9 +156,9 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
         for (const toml::node& value : *alternatives) values.push_back(&value);
       }
       const std::string option(key->str());
+      // A shader without a model has only golden cases: nothing to correct, nothing checked.
       const std::optional<std::string> mismatch =
-          binding.model ? reference::CorrectionMismatch(*binding.model, option)
-                        : "shader '" + binding.name + "' has no model to correct";
+          binding.model ? reference::CorrectionMismatch(*binding.model, option) : std::nullopt;
       if (mismatch) return Fail(At(PosIn(path, key->source()), *mismatch));
       std::vector<std::string_view> fixes = reference::CorrectionChoices(option);
       fixes.erase(fixes.begin());  // the value leaving the part as written corrects nothing

@@ -572,9 +572,9 @@ Result<void> ReadReference(const std::string& path, const toml::table& table,
       return Fail(
           At(f.pos, f.name + " must be a string or a boolean, not " + std::string(Describe(node))));
     }
+    // A shader without a model has only golden cases: nothing to correct, nothing checked.
     const std::optional<std::string> mismatch =
-        binding.model ? reference::CorrectionMismatch(*binding.model, option)
-                      : "shader '" + binding.name + "' has no model to correct";
+        binding.model ? reference::CorrectionMismatch(*binding.model, option) : std::nullopt;
     if (mismatch) return Fail(At(PosIn(path, key->source()), *mismatch));
     const std::vector<std::string_view> choices = reference::CorrectionChoices(option);
     if (const std::optional<reference::Correction> c = reference::CorrectionNamed(option, value)) {

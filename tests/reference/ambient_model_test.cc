@@ -129,13 +129,5 @@ TEST(AmbientModelTest, AmbientOfTheWrongTypeIsAnErrorNamingIt) {
   EXPECT_EQ(model.error().message, "reference model 'ambient' needs uniform 'Ambient' (vec4)");
 }
 
-TEST(AmbientModelTest, ACorrectionOfAPartItLacksIsAnErrorNamingThePart) {
-  const auto model = MakeAmbientModel(Uniforms(glm::dvec4(1.0)), {Correction::kGateSpecular});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "reference model 'ambient' has no part gate_specular corrects (a specular and a "
-            "diffuse term, ungated)");
-}
-
 }  // namespace
 }  // namespace shadecheck::reference

@@ -18,8 +18,7 @@ TEST(CorrectionTest, EachIsNamedByTheOptionAndValueFilesWrite) {
   EXPECT_EQ(CorrectionNamed("fog_space", "eye"), Correction::kFogSpaceEye);
   EXPECT_EQ(CorrectionNamed("normal_transform", "inverse_transpose"),
             Correction::kInverseTransposeNormal);
-  EXPECT_EQ(CorrectionNamed("light_vector_from", "eye_position"),
-            Correction::kLightVectorFromEye);
+  EXPECT_EQ(CorrectionNamed("light_vector_from", "eye_position"), Correction::kLightVectorFromEye);
   EXPECT_EQ(CorrectionOption(Correction::kNormalizeFragmentOnly), "renormalize_normal");
   EXPECT_EQ(CorrectionValue(Correction::kNormalizeFragmentOnly), "fragment_only");
 }
@@ -76,12 +75,39 @@ TEST(CorrectionTest, NoneLeavesTheCompositionAsWritten) {
   EXPECT_EQ(*Corrected(Lecture("spot"), {}), Lecture("spot"));
 }
 
+/// A lecture composition and a correction of a part it lacks, with what the part needs.
+struct Mismatch {
+  std::string_view model;
+  Correction correction;
+  std::string_view needs;
+};
+
+constexpr std::string_view kNormalNeeds = "lit per fragment, the normal not yet normalised there";
+constexpr std::string_view kGateNeeds = "a specular and a diffuse term, ungated";
+
+constexpr Mismatch kMismatches[] = {
+    {"ambient", Correction::kGateSpecular, kGateNeeds},
+    {"flat", Correction::kRenormalizeNormal, kNormalNeeds},
+    {"smooth", Correction::kNormalizeFragmentOnly, kNormalNeeds},
+    {"fog", Correction::kRenormalizeNormal, kNormalNeeds},
+    {"gouraud", Correction::kRenormalizeNormal, kNormalNeeds},  // lit per vertex
+    {"phong", Correction::kRenormalizeNormal, kNormalNeeds},    // normalised per fragment
+    {"point", Correction::kGateSpecular, kGateNeeds},           // gated already
+    {"point_vertex", Correction::kGateSpecular, kGateNeeds},
+    {"spot", Correction::kFogSpaceEye, "a fog"},
+    {"directional", Correction::kInverseTransposeNormal, "normal.matrix = \"mat3(model_view)\""},
+    {"phong", Correction::kLightVectorFromEye, "a point light with light.surface = \"object\""},
+};
+
 TEST(CorrectionTest, ACorrectionOfAPartTheCompositionLacksFailsNamingIt) {
-  const auto c = Corrected(Lecture("phong"), {Correction::kLightVectorFromEye});
-  ASSERT_FALSE(c);
-  EXPECT_EQ(c.error().message,
-            "reference model 'phong' has no part light_vector_from corrects (a point light with "
-            "light.surface = \"object\")");
+  for (const Mismatch& m : kMismatches) {
+    SCOPED_TRACE(m.model);
+    const auto c = Corrected(Lecture(m.model), {m.correction});
+    ASSERT_FALSE(c);
+    EXPECT_EQ(c.error().message, "reference model '" + std::string(m.model) + "' has no part " +
+                                     std::string(CorrectionOption(m.correction)) + " corrects (" +
+                                     std::string(m.needs) + ")");
+  }
   EXPECT_EQ(CorrectionMismatch(Lecture("point_vertex"), "light_vector_from"), std::nullopt);
 }
 

@@ -231,14 +231,6 @@ TEST(DirectionalModelTest, GatedSpecularKeepsAnUndefinedPowOutOfADecidedBand) {
   EXPECT_EQ(band.r.hi(), 0.125);
 }
 
-TEST(DirectionalModelTest, ACorrectionOfAPartItLacksIsAnErrorNamingThePart) {
-  const auto model = MakeDirectionalModel(BaseUniforms(), {Correction::kInverseTransposeNormal});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "reference model 'directional' has no part normal_transform corrects "
-            "(normal.matrix = \"mat3(model_view)\")");
-}
-
 TEST(DirectionalModelTest, VaryingsAreColourThenNormal) {
   ValueMap uniforms = BaseUniforms();
   uniforms["NormalMatrix"] = Value::Mat3(glm::dmat3(2.0));

@@ -215,14 +215,6 @@ TEST(FogModelTest, EnableFogOfTheWrongTypeIsAnErrorNamingIt) {
   EXPECT_EQ(model.error().message, "reference model 'fog' needs uniform 'enable_fog' (int)");
 }
 
-TEST(FogModelTest, ACorrectionOfAPartItLacksIsAnErrorNamingThePart) {
-  const auto model = MakeFogModel(BaseUniforms(), {Correction::kRenormalizeNormal});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "reference model 'fog' has no part renormalize_normal corrects (lit per fragment, "
-            "the normal not yet normalised there)");
-}
-
 TEST(FogModelTest, MissingUniformIsAnErrorNamingIt) {
   ValueMap uniforms = BaseUniforms();
   uniforms.erase("fog_color");

@@ -251,14 +251,6 @@ TEST(PointModelTest, IsNamedPoint) {
   EXPECT_EQ((*model)->name(), "point");
 }
 
-TEST(PointModelTest, GatingItsGatedSpecularIsAnError) {
-  const auto model = MakePointModel(BaseUniforms(), {Correction::kGateSpecular});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "reference model 'point' has no part gate_specular corrects (a specular and a "
-            "diffuse term, ungated)");
-}
-
 TEST(PointModelTest, MissingUniformIsAnErrorNamingIt) {
   ValueMap uniforms = BaseUniforms();
   uniforms.erase("QuadraticAttenuation");

@@ -240,14 +240,6 @@ TEST(PointVertexModelTest, IsNamedPointVertex) {
   EXPECT_EQ((*model)->name(), "point_vertex");
 }
 
-TEST(PointVertexModelTest, GatingItsGatedSpecularIsAnError) {
-  const auto model = MakePointVertexModel(BaseUniforms(), {Correction::kGateSpecular});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "reference model 'point_vertex' has no part gate_specular corrects (a specular and a "
-            "diffuse term, ungated)");
-}
-
 TEST(PointVertexModelTest, MissingUniformIsAnErrorNamingIt) {
   ValueMap uniforms = BaseUniforms();
   uniforms.erase("EyeDirection");

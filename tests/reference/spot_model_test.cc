@@ -201,12 +201,6 @@ TEST(SpotModelTest, IsNamedSpot) {
   EXPECT_EQ((*model)->name(), "spot");
 }
 
-TEST(SpotModelTest, ACorrectionOfAPartItLacksIsAnErrorNamingThePart) {
-  const auto model = MakeSpotModel(BaseUniforms(), {Correction::kFogSpaceEye});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message, "reference model 'spot' has no part fog_space corrects (a fog)");
-}
-
 TEST(SpotModelTest, MissingConeUniformIsAnErrorNamingIt) {
   ValueMap uniforms = BaseUniforms();
   uniforms.erase("SpotCosCutoff");

@@ -174,15 +174,6 @@ TEST_P(SuperBibleModelTest, IsNamedAfterItsShader) {
   EXPECT_EQ((*model)->name(), GetParam().name);
 }
 
-// Gouraud lights per vertex and Phong normalises per fragment: neither has a normal to renormalise.
-TEST_P(SuperBibleModelTest, RenormalizingTheNormalIsAnError) {
-  const auto model = Make(BaseUniforms(), {Correction::kRenormalizeNormal});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message, "reference model '" + name() +
-                                       "' has no part renormalize_normal corrects (lit per "
-                                       "fragment, the normal not yet normalised there)");
-}
-
 TEST_P(SuperBibleModelTest, MissingUniformIsAnErrorNamingIt) {
   ValueMap uniforms = BaseUniforms();
   uniforms.erase(std::string(GetParam().required));

@@ -101,15 +101,6 @@ TEST_P(VertexColourModelTest, MissingMvpIsAnErrorNamingIt) {
             "reference model '" + name() + "' needs uniform 'MVPMatrix' (mat4)");
 }
 
-TEST_P(VertexColourModelTest, ACorrectionOfAPartItLacksIsAnErrorNamingThePart) {
-  // Its only parts are the colour, its alpha and its interpolation: no normal to renormalise.
-  const auto model = Make(Uniforms(), {Correction::kRenormalizeNormal});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message, "reference model '" + name() +
-                                       "' has no part renormalize_normal corrects (lit per "
-                                       "fragment, the normal not yet normalised there)");
-}
-
 // The test name's suffix: the model's name.
 std::string CaseName(const ::testing::TestParamInfo<VertexColourCase>& test) {
   return std::string(test.param.name);
