@@ -137,7 +137,8 @@ TEST(Cli, OnATerminalGradeShowsEachFailureAndItsFeedbackAfterTheBar) {
   const std::string after = o.out.substr(bar);
   EXPECT_THAT(after, HasSubstr("\r\x1b[KFAIL    " + submission.string() +
                                "  directional/backlit  outside by "));
-  EXPECT_THAT(after, HasSubstr("\n        closest: the reference without max(0, N·L)"));
+  EXPECT_THAT(after, HasSubstr("\n        explained: directional.frag:27: max(0.0, dot(Normal, "
+                               "LightDirection)) behaves as dot(Normal, LightDirection) "));
   EXPECT_EQ(after.find("PASS"), std::string::npos) << "only the failures after the bar";
 }
 

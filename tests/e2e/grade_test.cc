@@ -551,20 +551,29 @@ TEST(Grade, ClassOfThirtyGetsEveryStatusScoreAndGradebookRow) {
               HasSubstr("matches the lecture's formula corrected (gate_specular"));
   expect_statuses(unclamped, {"fail", "pass", "pass"});
   EXPECT_THAT(MessageOf(g, unclamped, "directional/backlit"),
-              HasSubstr("the reference without max(0, N·L) on the diffuse term matches"));
+              HasSubstr("explained: directional.frag:27: max(0.0, dot(Normal, LightDirection)) "
+                        "behaves as dot(Normal, LightDirection) "));
   expect_statuses(reversed, {"fail", "fail", "pass"});
   EXPECT_THAT(MessageOf(g, reversed, "directional/head_on"),
-              HasSubstr("the reference with the light vector reversed matches"));
+              HasSubstr("explained: directional.frag:27: dot(Normal, LightDirection) behaves as "
+                        "-dot(Normal, LightDirection) "));
   expect_row(reversed, "4,10,1,0,2,0,0,0,0",
-             "directional: the reference with the light vector reversed (2 of 2 failing cases)");
+             "\"directional: directional.frag:27: dot(Normal, LightDirection) behaves as "
+             "-dot(Normal, LightDirection) (LightDirection: [model.light] direction) (2 of 2 "
+             "failing cases)\"");
   expect_statuses(no_specular, {"fail", "fail", "pass"});
   EXPECT_THAT(MessageOf(g, no_specular, "directional/head_on"),
-              HasSubstr("the reference without the specular term matches"));
+              HasSubstr("directional.frag:37: Color.rgb * scatteredLight + reflectedLight behaves "
+                        "as Color.rgb * scatteredLight"));
   expect_statuses(no_attenuation, {"pass", "pass", "fail"});
   EXPECT_THAT(MessageOf(g, no_attenuation, "point/near"),
-              HasSubstr("the reference without attenuation matches"));
+              HasSubstr("explained: point.frag:47: 1.0 / (ConstantAttenuation + "
+                        "LinearAttenuation * lightDistance + QuadraticAttenuation * lightDistance "
+                        "* lightDistance) behaves as 1.0 at every pixel"));
   expect_row(no_attenuation, "6,10,2,0,1,0,0,0,0",
-             "point: the reference without attenuation (1 of 1 failing cases)");
+             "point: point.frag:47: 1.0 / (ConstantAttenuation + LinearAttenuation * "
+             "lightDistance + QuadraticAttenuation * lightDistance * lightDistance) behaves as 1.0 "
+             "(1 of 1 failing cases)");  // no comma: not quoted
   expect_statuses(only_directional, {"pass", "pass", "missing"});
   expect_row(only_directional, "6,10,2,0,0,0,0,0,1");
   expect_statuses(only_point, {"missing", "missing", "pass"});
@@ -1342,8 +1351,8 @@ TEST(Grade, FeedbackNamesTheLineTheEditAndThePartInTheStudentsTerms) {
 }
 
 // A reversed cutoff and, beyond x = 300, magenta: the reversed comparison explains every pixel of
-// the cases no wider than 300 pixels, but not the wide one; the feedback claims no edit, names
-// the nearest and the case that refutes it.
+// the cases no wider than 300 pixels, but not the wide one; the feedback claims no edit, and says
+// so alike on every failing case.
 TEST(Grade, FeedbackClaimsNoEditAnotherCaseOfTheShaderRefutes) {
   const TempFolder scratch;
   std::string frag =
@@ -1354,20 +1363,19 @@ TEST(Grade, FeedbackClaimsNoEditAnotherCaseOfTheShaderRefutes) {
   const fs::path two = Submission(scratch, "two_mistakes", {{"spot.frag", frag}});
   const Graded g = Grade(scratch, {two}, "--filter 'spot/*'");
   EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
-  int refuted = 0;
+  int failing = 0;
   for (const nlohmann::json& c : g.report["cases"]) {
     if (c["status"] != "fail") continue;
+    ++failing;
     ASSERT_TRUE(c.contains("feedback")) << c["id"];
     EXPECT_FALSE(c["feedback"].contains("edits")) << c["id"] << c["feedback"];
-    const std::string sentence = c["feedback"]["sentence"];
-    EXPECT_THAT(sentence, Not(HasSubstr("explained:"))) << c["id"];
-    if (sentence.find("; nearest: spot.frag:") != std::string::npos &&
-        sentence.find("but not every case (case spot/wide_no_falloff refutes it)") !=
-            std::string::npos) {
-      ++refuted;
-    }
+    EXPECT_THAT(c["feedback"]["sentence"].get<std::string>(),
+                ::testing::StartsWith("no single edit of the lecture's spot shader ("))
+        << c["id"];
+    EXPECT_THAT(c["feedback"]["sentence"].get<std::string>(), HasSubstr(" tried) explains every case"))
+        << c["id"];
   }
-  EXPECT_GT(refuted, 0) << g.report.dump(1);
+  EXPECT_GT(failing, 1) << g.report.dump(1);
 }
 
 // A suite of one's own gets the same feedback from its own shader's mutants, no vocabulary
@@ -1385,7 +1393,8 @@ TEST(Grade, FeedbackOfASuiteOfOnesOwnGoldenCasesIncluded) {
     if (c["status"] != "fail") continue;
     EXPECT_EQ(c["feedback"]["sentence"],
               "explained: blinn.frag:23: normalize(fs_in.V) behaves as fs_in.V at every pixel of "
-              "the shader's 3 cases")
+              "the shader's 3 cases; so does blinn.frag:24: L + V behaves as L + fs_in.V (no case "
+              "of the shader tells them apart)")
         << c["id"];
     ++named;
   }
@@ -1564,7 +1573,7 @@ TEST(Grade, AFeedbackCutShortKeepsTheVerdictAndTheNextCaseRuns) {
 }
 
 // Where no edit explains a case, the sentence says how many edits of the lecture's shader were
-// tried and that none explains the wrong pixels.
+// tried and that none explains every case.
 TEST(Grade, FeedbackSaysHowManyEditsWereTriedWhenNoneExplainsIt) {
   const TempFolder scratch;
   const fs::path half_alpha = Submission(
@@ -1576,7 +1585,7 @@ TEST(Grade, FeedbackSaysHowManyEditsWereTriedWhenNoneExplainsIt) {
   ASSERT_TRUE(c.contains("feedback")) << c;
   EXPECT_THAT(c["feedback"]["sentence"].get<std::string>(),
               ::testing::MatchesRegex("no single edit of the lecture's directional shader "
-                                      "\\([0-9]+ tried\\) explains the wrong pixels; the output "
+                                      "\\([0-9]+ tried\\) explains every case; the output "
                                       "is wrong only in alpha"));
 }
 

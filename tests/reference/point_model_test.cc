@@ -58,16 +58,16 @@ using testing::UlpsOf;
 
 // The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
 // are checked to hold it (ShadeBoth).
-glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const ModelOptions& options = {}) {
-  const auto model = MakePointModel(uniforms, options);
+glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const CorrectionSet& corrections = {}) {
+  const auto model = MakePointModel(uniforms, corrections);
   EXPECT_TRUE(model) << model.error().message;
   return kBands.ShadeBoth(**model, vertex);
 }
 
 // The colour band of `vertex` shaded with its own varying bands.
 IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex,
-                       const ModelOptions& options = {}) {
-  const auto model = MakePointModel(uniforms, options);
+                       const CorrectionSet& corrections = {}) {
+  const auto model = MakePointModel(uniforms, corrections);
   EXPECT_TRUE(model) << model.error().message;
   return ShadeBand(**model, vertex);
 }
@@ -155,7 +155,7 @@ TEST(PointModelTest, InterpolatedNormalIsNotRenormalised) {
 
 TEST(PointModelTest, RenormalizeNormalOptionRenormalisesTheInterpolatedNormal) {
   // The varying (0,0,0.8) of the test above renormalised to (0,0,1): diffuse 1.
-  const auto model = MakePointModel(BaseUniforms(), {{"renormalize_normal", "true"}});
+  const auto model = MakePointModel(BaseUniforms(), {Correction::kRenormalizeNormal});
   ASSERT_TRUE(model) << model.error().message;
   const double varyings[kPointVaryingCount] = {1.0, 1.0, 1.0, 1.0, 0.0, 0.0,
                                                0.8, 0.0, 0.0, 0.0, 1.0};
@@ -258,28 +258,6 @@ TEST(PointModelTest, MissingUniformIsAnErrorNamingIt) {
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
             "reference model 'point' needs uniform 'QuadraticAttenuation' (float)");
-}
-
-TEST(PointModelTest, UnknownOptionIsAnErrorListingTheOptions) {
-  const auto model = MakePointModel(BaseUniforms(), {{"gate_specular", "true"}});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(
-      model.error().message,
-      "reference model 'point' has no option 'gate_specular' (options: renormalize_normal, "
-      "variant_alpha_one, variant_doubled_exponent, variant_halved_exponent, "
-      "variant_no_ambient, variant_no_attenuation, variant_no_saturation, variant_no_specular, "
-      "variant_no_strength, variant_phong_specular, variant_reversed_light, "
-      "variant_reversed_view, variant_squared_linear_attenuation, variant_unclamped_diffuse, "
-      "variant_ungated_specular, variant_unnormalized_half, variant_unnormalized_light, "
-      "variant_unnormalized_normal)");
-}
-
-TEST(PointModelTest, OptionValueOtherThanItsChoicesIsAnError) {
-  const auto model = MakePointModel(BaseUniforms(), {{"renormalize_normal", "1"}});
-  ASSERT_FALSE(model);
-  EXPECT_EQ(model.error().message,
-            "option 'renormalize_normal' of reference model 'point' takes \"false\", \"true\" or "
-            "\"fragment_only\", not \"1\"");
 }
 
 }  // namespace

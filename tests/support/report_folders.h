@@ -13,13 +13,15 @@
 namespace shadecheck::testing {
 
 /// The regular files under `dir`, relative to it, the journal left out (it records the order
-/// cases finished in, which differs between runs by design).
+/// cases finished in, which differs between runs by design) and grade's feedback-cache/ (images
+/// kept for later runs, which each shard or resume fills as it goes; the reports are the same
+/// whatever it holds).
 inline std::set<std::string> ReportFiles(const std::filesystem::path& dir) {
   std::set<std::string> names;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
     const std::string name = std::filesystem::relative(entry.path(), dir).string();
-    if (name != "journal.jsonl") names.insert(name);
+    if (name != "journal.jsonl" && !name.starts_with("feedback-cache/")) names.insert(name);
   }
   return names;
 }
