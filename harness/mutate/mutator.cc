@@ -972,6 +972,22 @@ class ChangeComponent final : public MutationOperator {
   }
 };
 
+// One edit per read of a float variable that is a factor of a product, `rewrite` giving its new
+// text from its own.
+template <typename Rewrite>
+void RewriteFloatFactors(const StageSyntax& s, std::vector<Edit>& edits, Rewrite rewrite) {
+  for (const Node& node : s.nodes) {
+    const StageSyntax::Variable* read = WholeRead(s, node);
+    const Node* parent = s.Parent(node);
+    if (read == nullptr || read->type != "float" || parent == nullptr ||
+        parent->kind != NodeKind::kBinary || s.Op(*parent) != "*") {
+      continue;
+    }
+    const int begin = s.Begin(node);
+    edits.push_back(MakeEdit(s, *parent, begin, s.End(node) - begin, rewrite(s.Text(node)), begin));
+  }
+}
+
 class Complement final : public MutationOperator {
  public:
   std::string_view name() const override { return "complement"; }
@@ -979,17 +995,8 @@ class Complement final : public MutationOperator {
     return "a float variable t read as a factor of a product -> (1.0 - t)";
   }
   void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
-    for (const Node& node : s.nodes) {
-      const StageSyntax::Variable* read = WholeRead(s, node);
-      const Node* parent = s.Parent(node);
-      if (read == nullptr || read->type != "float" || parent == nullptr ||
-          parent->kind != NodeKind::kBinary || s.Op(*parent) != "*") {
-        continue;
-      }
-      const int begin = s.Begin(node);
-      edits.push_back(MakeEdit(s, *parent, begin, s.End(node) - begin,
-                               "(1.0 - " + std::string(s.Text(node)) + ")", begin));
-    }
+    RewriteFloatFactors(s, edits,
+                        [](std::string_view t) { return "(1.0 - " + std::string(t) + ")"; });
   }
 };
 
@@ -1000,17 +1007,9 @@ class RepeatFactor final : public MutationOperator {
     return "a float variable d read as a factor of a product -> d * d (a factor squared)";
   }
   void Generate(const StageSyntax& s, std::vector<Edit>& edits) const override {
-    for (const Node& node : s.nodes) {
-      const StageSyntax::Variable* read = WholeRead(s, node);
-      const Node* parent = s.Parent(node);
-      if (read == nullptr || read->type != "float" || parent == nullptr ||
-          parent->kind != NodeKind::kBinary || s.Op(*parent) != "*") {
-        continue;
-      }
-      const int begin = s.Begin(node);
-      const std::string text(s.Text(node));
-      edits.push_back(MakeEdit(s, *parent, begin, s.End(node) - begin, text + " * " + text, begin));
-    }
+    RewriteFloatFactors(s, edits, [](std::string_view d) {
+      return std::string(d) + " * " + std::string(d);
+    });
   }
 };
 
