@@ -681,7 +681,7 @@ Result<std::string> Runner::DrawInputs(const Suite& suite, const CaseSpec& spec)
 
 Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spec, int x, int y) {
   if (spec.golden) {
-    return Fail("error: " + spec.id + " is a golden case: no formula to explain; its report's " +
+    return Fail(spec.id + " is a golden case: no formula to explain; its report's " +
                 "images show where the output differs from " + GoldenImagePath(spec).string());
   }
   if (x < 0 || y < 0 || x >= spec.scene.width || y >= spec.scene.height) {

@@ -151,7 +151,8 @@ TEST(Golden, BadGoldenSetUpsAreErrorsNamingTheirPlace) {
   // explain has no formula to show.
   o = Shadecheck(scratch, "explain toon/backlit --pixel 1,1 --suite course");
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_THAT(o.err, HasSubstr("toon/backlit is a golden case: no formula to explain"));
+  EXPECT_THAT(o.err, ::testing::StartsWith("error: toon/backlit is a golden case: no formula to "
+                                           "explain"));
 }
 
 TEST(Golden, ASweepRecordsOneImagePerCase) {

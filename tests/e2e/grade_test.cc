@@ -1414,6 +1414,34 @@ TEST(Grade, FeedbackOfASuiteOfOnesOwnGoldenCasesIncluded) {
   EXPECT_GT(failing, 0) << golden.report.dump(1);
 }
 
+// Stage files may have any name: the binding's keys say which stage each is. The blinn-phong
+// example with its stages renamed .vs and .fs runs, grades and gets its feedback in those names.
+TEST(Grade, StageFilesOfAnyNameRunGradeAndGetFeedback) {
+  const TempFolder scratch;
+  const fs::path suite = scratch.root() / "course";
+  fs::copy(kProject / "examples" / "blinn-phong", suite, fs::copy_options::recursive);
+  fs::rename(suite / "shaders" / "blinn.vert", suite / "shaders" / "blinn.vs");
+  fs::rename(suite / "shaders" / "blinn.frag", suite / "shaders" / "blinn.fs");
+  const fs::path binding = suite / "shaders" / "blinn.toml";
+  const std::string renamed = Replace(Replace(Slurp(binding), "\"blinn.vert\"", "\"blinn.vs\""),
+                                      "\"blinn.frag\"", "\"blinn.fs\"");
+  std::ofstream(binding, std::ios::trunc) << renamed;
+  const fs::path wrong = Submission(
+      scratch, "wrong",
+      {{"blinn.fs", Replace(Slurp(suite / "shaders" / "blinn.fs"), "normalize(fs_in.V)", "fs_in.V")}});
+  const Graded g = Grade(scratch, {wrong}, "--suite " + Quote(suite.string()));
+  EXPECT_EQ(g.outcome.exit_code, 1) << g.outcome.err;
+  int failing = 0;
+  for (const nlohmann::json& c : g.report["cases"]) {
+    if (c["status"] != "fail") continue;
+    ++failing;
+    EXPECT_THAT(c["feedback"]["sentence"].get<std::string>(),
+                ::testing::StartsWith("explained: blinn.fs:23: normalize(fs_in.V) behaves as fs_in.V"))
+        << c["id"];
+  }
+  EXPECT_EQ(failing, 3) << g.report.dump(1);
+}
+
 // The feedback is the same whether its cache folder is empty, full from an earlier run, or
 // corrupted file by file (cut short, a byte altered, emptied, or a folder in a file's place),
 // and a run of two workers gives what one gives: report.json byte for byte.
