@@ -463,6 +463,22 @@ TEST(Cli, SuiteDocIsTheOutputOfList) {
       << "docs/suite.md is stale: run build/shadecheck list > docs/suite.md";
 }
 
+// A suite of one's own is listed in its own terms: its folders, no word of the lecture's defects
+// or its corrected shaders, and its golden cases marked as such.
+TEST(Cli, ListOfASuiteOfOnesOwnDescribesThatSuiteOnly) {
+  const TempFolder scratch;
+  const std::string suite = (kProject / "examples" / "golden-toon").string();
+  const Outcome o = Shadecheck(scratch, "list --suite " + Quote(suite));
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, HasSubstr("`golden-toon`: shader files and their binding files (`NAME.toml`) "
+                               "under `" + suite + "/shaders`, case files under `" + suite +
+                               "/cases`.\n"));
+  EXPECT_THAT(o.out, HasSubstr("| `toon/cap` | pass (golden: as recorded) | "));
+  EXPECT_THAT(o.out, Not(HasSubstr("lecture")));
+  EXPECT_THAT(o.out, Not(HasSubstr("shaders/fixed")));
+  EXPECT_THAT(o.out, Not(HasSubstr("docs/suite.md")));
+}
+
 TEST(Cli, MutatePrintsTheScoreAndTheEquivalents) {
   const TempFolder scratch;
   const Outcome o = Shadecheck(scratch, "mutate --shader ambient --min-score 0.95");
