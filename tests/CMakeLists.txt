@@ -63,8 +63,8 @@ if(Python3_Interpreter_FOUND)
                    ${PROJECT_BINARY_DIR})
   set_tests_properties(bench_piglit_compare PROPERTIES SKIP_RETURN_CODE 77 LABELS bench)
   # Grade's feedback over the set of students' mistakes (tests/mistakes/mistakes.toml): it passes
-  # when the cases catch every mistake, and prints the share the feedback names (issue 20's
-  # figure; a benchmark's figure, not asserted).
+  # when the cases catch every mistake and the feedback claims no wrong edit, and prints the
+  # share the feedback names (docs/grading.md#feedback's figure, not asserted).
   add_test(NAME feedback_figure
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/bench/feedback-figure)
   set_tests_properties(feedback_figure PROPERTIES
