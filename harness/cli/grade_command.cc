@@ -193,7 +193,7 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
       ->check(TimeoutSeconds())
       ->excludes(timeout);
   grade->add_flag("--no-feedback", args.no_feedback,
-                  "Do not try lighting variants on failing cases");
+                  "Do not look for the edit of the suite's own shader that explains a failing case");
   grade->add_flag("--profile", args.profile,
                   "Print the workers' time per stage (feedback included), their start-up, CPU "
                   "time and peak memory");

@@ -199,8 +199,8 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
   if (!renderer) return std::unexpected(renderer.error());
   const Compiler compiler;
   Runner runner(compiler, **renderer);
-  // The feedback reruns failing cases, and its checks every case of their shader, once per
-  // altered term: each draws the submission's image once.
+  // The feedback compares the submission's image of every case of a failing case's shader with
+  // its mutants': the images drawn when the cases were judged are taken again.
   if (options.feedback) runner.set_render_cache(kFeedbackRenderCacheBytes);
   const Environment environment{(*renderer)->name(),        FrontendsName({Frontend::kSpirv}),
                                 (*renderer)->gl_renderer(), (*renderer)->gl_version(),
