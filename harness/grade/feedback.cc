@@ -313,9 +313,8 @@ class Search {
   }
 
   /// Whether mutant `index` agrees with the submission at every pixel of every case of the
-  /// shader: nullopt if so, else the first case where it does not (the failing case first,
-  /// every case's signature before any whole image).
-  std::optional<std::string> Refuter(std::size_t index) {
+  /// shader (the failing case first, each case's signature before its whole image).
+  bool ExplainsEveryCase(std::size_t index) {
     std::vector<const CaseSpec*> order = {&spec_};
     for (const CaseSpec* c : cases_) {
       if (c->id != spec_.id) order.push_back(c);
@@ -328,11 +327,11 @@ class Search {
         auto mutant = in_.mutants.Image(*c, index, part);
         // A case neither draws says nothing; one only the submission draws refutes.
         if (!student && (!mutant || !*mutant)) break;
-        if (!student || !mutant || !*mutant) return c->id;
-        if (!AgreeEverywhere(*student, **mutant)) return c->id;
+        if (!student || !mutant || !*mutant) return false;
+        if (!AgreeEverywhere(*student, **mutant)) return false;
       }
     }
-    return std::nullopt;
+    return true;
   }
 
   int cases() const { return static_cast<int>(cases_.size()); }
@@ -389,9 +388,7 @@ std::optional<Feedback> DescribeFailure(FeedbackInputs& in, const CaseSpec& spec
   const std::vector<float>& error_map = result.comparison ? result.comparison->error_map : kNoErrors;
   Search search(in, spec, result);
   const auto known = memory.find(spec.shader);
-  if (known != memory.end() && !known->second.named.empty()) {
-    return Named(in, spec, *mutants, known->second.named, search.cases());
-  }
+  if (known != memory.end() && known->second.named) return *known->second.named;
   // Said alike on every failing case, whichever the worker searched first, so that a shard, a
   // resumed run or another number of workers gives the same report.
   const auto unexplained = [&] {
@@ -428,12 +425,14 @@ std::optional<Feedback> DescribeFailure(FeedbackInputs& in, const CaseSpec& spec
     if (!*image) continue;  // does not compile, or errs on the case
     if (AgreeEverywhere(*student, **image)) candidates.push_back(i);
   }
-  ShaderFeedback& found = memory[spec.shader];
+  std::vector<std::size_t> named;
   for (const std::size_t i : candidates) {
-    if (!search.Refuter(i)) found.named.push_back(i);
+    if (search.ExplainsEveryCase(i)) named.push_back(i);
   }
-  if (!found.named.empty()) return Named(in, spec, *mutants, found.named, search.cases());
-  return unexplained();
+  ShaderFeedback& found = memory[spec.shader];
+  if (named.empty()) return unexplained();
+  found.named = Named(in, spec, *mutants, named, search.cases());
+  return *found.named;
 }
 
 std::string FeedbackSummary(std::string_view shader,

@@ -43,7 +43,9 @@ struct Feedback {
 /// take up instead of searching again: the mutants that explain every case of the shader explain
 /// each of them; where none did, none can on a later case either.
 struct ShaderFeedback {
-  std::vector<std::size_t> named;  // mutants explaining every pixel of every case, in order
+  // The feedback naming the mutants that explain every pixel of every case; none: no mutant
+  // does. The same for each of the shader's failing cases.
+  std::optional<Feedback> named;
 };
 
 /// The conclusions so far, by shader (one grade worker's, one submission's).

@@ -237,11 +237,12 @@ Result<std::optional<std::vector<float>>> MutantImages::Image(const CaseSpec& sp
   if (!case_key) return std::unexpected(case_key.error());
   const std::size_t pixels =
       static_cast<std::size_t>(spec.scene.width) * static_cast<std::size_t>(spec.scene.height);
+  const std::vector<std::uint8_t> mask =
+      StratifiedMask(spec.scene.width, spec.scene.height, kSignatureStratum);
   const std::size_t floats =
       part == ImagePart::kWhole
           ? pixels * 4
-          : ImagePixels(std::vector<float>(pixels * 4), spec.scene.width, spec.scene.height, part)
-                .size();
+          : 4 * static_cast<std::size_t>(std::count(mask.begin(), mask.end(), std::uint8_t{1}));
   const fs::path file =
       cache_folder_.empty()
           ? fs::path()
