@@ -10,6 +10,19 @@ shadecheck_module(shadecheck_cases cases)
 target_link_libraries(shadecheck_cases PUBLIC shadecheck_scene shadecheck_reference
                                               tomlplusplus::tomlplusplus
                                        PRIVATE shadecheck_io)
+# The lecture's binding files built in (lecture_formulas.cc): `model = "NAME"` reads their tables.
+file(GLOB lecture_bindings CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${lecture_bindings})
+set(lecture_bindings_inc "constexpr BuiltInBinding kLectureBindings[] = {\n")
+foreach(binding IN LISTS lecture_bindings)
+  get_filename_component(binding_name ${binding} NAME_WE)
+  file(READ ${binding} binding_text)
+  string(APPEND lecture_bindings_inc "    {\"${binding_name}\", R\"toml(${binding_text})toml\"},\n")
+endforeach()
+string(APPEND lecture_bindings_inc "};\n")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/harness/cases/lecture_bindings.inc
+     CONTENT "${lecture_bindings_inc}" @ONLY)
+target_include_directories(shadecheck_cases PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 shadecheck_module(shadecheck_compile compile)
 target_link_libraries(shadecheck_compile PUBLIC shadecheck_core

@@ -33,6 +33,9 @@ struct ComposedUniforms {
   glm::vec<3, T> eye_direction{};
   glm::vec<3, T> half_vector{};
   glm::vec<4, T> ambient{};  // a vec3 ambient in x, y, z
+  T ambient_strength{};
+  glm::vec<3, T> camera{};         // world space's eye position
+  glm::vec<3, T> surface_color{};  // the surface colour uniform
   glm::vec<3, T> diffuse_albedo{};
   glm::vec<3, T> specular_albedo{};
   T shininess{};
@@ -67,6 +70,9 @@ ComposedUniforms<T> Converted(const ComposedUniforms<double>& u, Convert convert
       .eye_direction = convert(u.eye_direction),
       .half_vector = convert(u.half_vector),
       .ambient = convert(u.ambient),
+      .ambient_strength = convert(u.ambient_strength),
+      .camera = convert(u.camera),
+      .surface_color = convert(u.surface_color),
       .diffuse_albedo = convert(u.diffuse_albedo),
       .specular_albedo = convert(u.specular_albedo),
       .shininess = convert(u.shininess),
@@ -111,9 +117,9 @@ ComposedUniforms<Lanes> AsLanes(const ComposedUniforms<double>& u) {
 /// Whether a part reads model_view (the eye-space position, or mat3 of it for the normal).
 bool ReadsModelView(const Composition& c) {
   const bool lit = c.lit();
-  return c.mvp.empty() || (c.fog && c.fog_space == FogSpace::kEye) ||
-         (lit && ((c.light == LightKind::kPoint && c.surface == Surface::kEye) ||
-                  c.eye == EyeVector::kView || c.normal_transform != NormalMatrix::kUniform));
+  return c.mvp.empty() || c.space == Space::kWorld || (c.fog && c.fog->space == FogSpace::kEye) ||
+         (lit && ((c.light.kind == LightKind::kPoint && c.light.surface == Surface::kEye) ||
+                  c.light.eye == EyeVector::kView || c.normal.transform != NormalMatrix::kUniform));
 }
 
 /// Where each varying sits (-1: absent), in the order the former per-shader models wrote them.
@@ -132,21 +138,21 @@ struct VaryingLayout {
 
   explicit VaryingLayout(const Composition& c) {
     const bool lit_term = c.lit();
-    const bool point = c.light == LightKind::kPoint;
+    const bool point = c.light.kind == LightKind::kPoint;
     const bool per_fragment = c.lighting == Stage::kFragment && lit_term;
-    const bool view = c.eye == EyeVector::kView;
+    const bool view = c.light.eye == EyeVector::kView;
     if (c.color_attribute) color = Take(4);
-    if (c.lighting == Stage::kVertex && (lit_term || c.ambient_source != AmbientSource::kNone)) {
+    if (c.lighting == Stage::kVertex && (lit_term || c.ambient.source != AmbientSource::kNone)) {
       lit = Take(3);
     }
     if (per_fragment) normal = Take(3);
-    if (per_fragment && c.subtract_in == Stage::kFragment && (point || view)) position = Take(4);
-    if (per_fragment && point && c.normalize_in == Stage::kVertex) {
+    if (per_fragment && c.light.subtract_in == Stage::kFragment && (point || view)) position = Take(4);
+    if (per_fragment && point && c.light.normalize_in == Stage::kVertex) {
       direction = Take(3);
       half_vector = Take(3);
       attenuation = Take(1);
     }
-    if (per_fragment && c.subtract_in == Stage::kVertex && c.normalize_in == Stage::kFragment) {
+    if (per_fragment && c.light.subtract_in == Stage::kVertex && c.light.normalize_in == Stage::kFragment) {
       if (point) to_light = Take(3);
       if (view) to_eye = Take(3);
     }
@@ -205,16 +211,18 @@ class Evaluator {
         u_(u),
         layout_(layout),
         effects_(effects),
-        passes_color_(c.ambient_source == AmbientSource::kNone && !c.lit()),
+        passes_color_(c.ambient.source == AmbientSource::kNone && !c.lit()),
         needs_eye_position_(ReadsModelView(c)),
-        has_light_color_(!c.light_color.empty()),
-        has_diffuse_albedo_(!c.diffuse_albedo.empty()),
-        has_specular_albedo_(!c.specular_albedo.empty()),
-        has_strength_(!c.strength.empty()),
-        has_half_vector_(!c.half_vector.empty()),
+        has_light_color_(!c.light.color.empty()),
+        has_diffuse_albedo_(!c.diffuse.albedo.empty()),
+        has_specular_albedo_(!c.specular.albedo.empty()),
+        has_strength_(c.specular.strength.given()),
+        has_ambient_strength_(c.ambient.strength.given()),
+        world_(c.space == Space::kWorld),
+        has_half_vector_(!c.specular.half_vector.empty()),
         // Multiplied in where it was computed, where it arrives as a varying, and under a cone.
         attenuated_((c.attenuated() && (effects.Has(kAttenuation) || layout.attenuation >= 0)) ||
-                    c.cone != ConeEdge::kNone) {}
+                    c.cone.edge != ConeEdge::kNone) {}
 
   /// The vertex stage: writes the varyings, returns the eye-space position (meaningful when
   /// model_view is given).
@@ -230,14 +238,14 @@ class Evaluator {
     if (lit_term) {
       const glm::vec<3, T> transformed = MatVec(u_.normal_matrix, glm::vec<3, T>(in.normal));
       normal =
-          c_.normalize_normal == NormalizeAt::kVertex || c_.normalize_normal == NormalizeAt::kBoth
+          c_.normal.normalize == NormalizeAt::kVertex || c_.normal.normalize == NormalizeAt::kBoth
               ? Normalize(transformed)
               : transformed;
     }
     if (layout_.normal >= 0) Put(out, layout_.normal, normal);
     if (layout_.position >= 0) Put(out, layout_.position, eye_position);
     const glm::vec<3, T> surface =
-        c_.surface == Surface::kEye ? glm::vec<3, T>(eye_position) : glm::vec<3, T>(position);
+        c_.light.surface == Surface::kEye ? glm::vec<3, T>(eye_position) : glm::vec<3, T>(position);
     if (layout_.direction >= 0) {
       const Vectors<T> v = NormalizedVectors(ToLight(surface), glm::vec<3, T>(T(0)));
       Put(out, layout_.direction, v.direction);
@@ -245,23 +253,23 @@ class Evaluator {
       out[layout_.attenuation] = v.attenuation;
     }
     if (layout_.to_light >= 0) Put(out, layout_.to_light, ToLight(surface));
-    if (layout_.to_eye >= 0) Put(out, layout_.to_eye, -glm::vec<3, T>(eye_position));
+    if (layout_.to_eye >= 0) Put(out, layout_.to_eye, ToEye(glm::vec<3, T>(eye_position)));
     if (layout_.lit >= 0) {
       glm::vec<4, T> color(T(1));
       if (layout_.color >= 0) {
         color = glm::vec<4, T>(T(in.color[0]), T(in.color[1]), T(in.color[2]), T(in.color[3]));
       }
       Vectors<T> v;
-      if (c_.light == LightKind::kPoint) {
-        v = NormalizedVectors(ToLight(surface), -glm::vec<3, T>(eye_position));
-      } else if (c_.light == LightKind::kDirectional) {
-        v = DirectionalVectors(-glm::vec<3, T>(eye_position));
+      if (c_.light.kind == LightKind::kPoint) {
+        v = NormalizedVectors(ToLight(surface), ToEye(glm::vec<3, T>(eye_position)));
+      } else if (c_.light.kind == LightKind::kDirectional) {
+        v = DirectionalVectors(ToEye(glm::vec<3, T>(eye_position)));
       }
       Put(out, layout_.lit, Shade(color, normal, v, nullptr));
     }
     if (layout_.fog_position >= 0) {
       const glm::vec<4, T> fog_position =
-          c_.fog_space == FogSpace::kEye
+          c_.fog->space == FogSpace::kEye
               ? glm::vec<4, T>(glm::vec<3, T>(eye_position), MatVec(u_.fog_model, position).y)
               : ClipPosition(in);
       Put(out, layout_.fog_position, fog_position);
@@ -279,15 +287,15 @@ class Evaluator {
     } else {
       glm::vec<3, T> rgb(T(0));
       if (passes_color_) {
-        rgb = glm::vec<3, T>(color);
+        rgb = c_.color.empty() ? glm::vec<3, T>(color) : u_.surface_color;
       } else if (layout_.lit >= 0) {
         rgb = Vec3At(in, layout_.lit);
       } else if (c_.lighting == Stage::kFragment) {
         glm::vec<3, T> normal(T(0));
         if (c_.lit()) {
           normal = Vec3At(in, layout_.normal);
-          if (c_.normalize_normal == NormalizeAt::kFragment ||
-              c_.normalize_normal == NormalizeAt::kBoth) {
+          if (c_.normal.normalize == NormalizeAt::kFragment ||
+              c_.normal.normalize == NormalizeAt::kBoth) {
             normal = Normalize(normal);
           }
         }
@@ -306,14 +314,19 @@ class Evaluator {
     return MatVec(u_.clip, glm::vec<4, T>(in.position));
   }
 
+  /// The vector from `position` toward the eye: -P in eye space, camera - P in world space.
+  glm::vec<3, T> ToEye(const glm::vec<3, T>& position) const {
+    return world_ ? u_.camera - position : -position;
+  }
+
   /// light_position - surface, or its reverse.
   glm::vec<3, T> ToLight(const glm::vec<3, T>& surface) const {
-    return c_.light_reversed ? surface - u_.light_position : u_.light_position - surface;
+    return c_.light.reversed ? surface - u_.light_position : u_.light_position - surface;
   }
 
   /// The eye vector before normalisation: the uniform, or `view` (-P).
   glm::vec<3, T> EyeSource(const glm::vec<3, T>& view) const {
-    return c_.eye == EyeVector::kView ? view : u_.eye_direction;
+    return c_.light.eye == EyeVector::kView ? view : u_.eye_direction;
   }
 
   /// A point light's vectors normalised in this stage from `to_light` (and `view`, -P): the
@@ -339,29 +352,29 @@ class Evaluator {
   /// half vectors from `view`.
   Vectors<T> DirectionalVectors(const glm::vec<3, T>& view) const {
     Vectors<T> v;
-    v.direction = c_.light_reversed ? -u_.light_direction : u_.light_direction;
+    v.direction = c_.light.reversed ? -u_.light_direction : u_.light_direction;
     EyeAndHalf(v, view);
     return v;
   }
 
   /// Sets v's eye vector (Phong) and half vector (Blinn) after its light direction.
   void EyeAndHalf(Vectors<T>& v, const glm::vec<3, T>& view) const {
-    if (!effects_.Has(kSpecular) || c_.specular == SpecularForm::kNone) return;
+    if (!effects_.Has(kSpecular) || c_.specular.form == SpecularForm::kNone) return;
     glm::vec<3, T> to_eye(T(0));
-    if (c_.eye == EyeVector::kView) {
+    if (c_.light.eye == EyeVector::kView) {
       v.eye_source = view;
       to_eye = Normalize(view);
-    } else if (c_.eye == EyeVector::kUniform) {
+    } else if (c_.light.eye == EyeVector::kUniform) {
       to_eye = u_.eye_direction;
     }
     if (has_half_vector_) {
       v.half_vector = u_.half_vector;
-    } else if (c_.specular == SpecularForm::kBlinn) {
+    } else if (c_.specular.form == SpecularForm::kBlinn) {
       v.half_source = v.direction + to_eye;
       v.half_vector = Normalize(v.half_source);
     }
-    if (c_.specular == SpecularForm::kPhong) {
-      if (c_.eye == EyeVector::kMirroredHalf || (c_.eye == EyeVector::kNone && has_half_vector_)) {
+    if (c_.specular.form == SpecularForm::kPhong) {
+      if (c_.light.eye == EyeVector::kMirroredHalf || (c_.light.eye == EyeVector::kNone && has_half_vector_)) {
         // The eye direction the half vector implies: L mirrored about H.
         to_eye = v.half_vector * (T(2) * Dot(v.half_vector, v.direction)) - v.direction;
       }
@@ -371,9 +384,9 @@ class Evaluator {
 
   /// The lighting stage's vectors in the fragment stage.
   Vectors<T> FragmentVectors(const T* in) const {
-    if (c_.light == LightKind::kDirectional) {
+    if (c_.light.kind == LightKind::kDirectional) {
       return DirectionalVectors(layout_.position >= 0
-                                    ? -glm::vec<3, T>(Vec4At(in, layout_.position))
+                                    ? ToEye(glm::vec<3, T>(Vec4At(in, layout_.position)))
                                 : layout_.to_eye >= 0 ? Vec3At(in, layout_.to_eye)
                                                       : glm::vec<3, T>(T(0)));
     }
@@ -391,13 +404,13 @@ class Evaluator {
     }
     const glm::vec<4, T> position = Vec4At(in, layout_.position);
     const glm::vec<3, T> surface(position);
-    return NormalizedVectors(ToLight(surface), -surface);
+    return NormalizedVectors(ToLight(surface), ToEye(surface));
   }
 
   /// The diffuse factor.
   T Diffuse(const glm::vec<3, T>& normal, const Vectors<T>& v) const {
     using std::abs;
-    switch (c_.diffuse) {
+    switch (c_.diffuse.form) {
       case DiffuseForm::kLambert:
         return v.normalized_here ? LambertDiffuseOfUnit(normal, v.to_light, v.direction)
                                  : LambertDiffuse(normal, v.direction);
@@ -416,9 +429,9 @@ class Evaluator {
 
   /// The specular factor, before strength and gate.
   T Specular(const glm::vec<3, T>& normal, const Vectors<T>& v) const {
-    if (c_.specular == SpecularForm::kPhong) {
+    if (c_.specular.form == SpecularForm::kPhong) {
       const glm::vec<3, T> reflected = Reflect(-v.direction, normal);
-      return v.normalized_here && c_.eye == EyeVector::kView
+      return v.normalized_here && c_.light.eye == EyeVector::kView
                  ? PhongSpecularOfUnit(reflected, v.eye_source, v.to_eye, u_.shininess)
                  : PhongSpecular(reflected, v.to_eye, u_.shininess);
     }
@@ -432,7 +445,7 @@ class Evaluator {
     const glm::vec<3, T> axis = -u_.cone_direction;
     const T spot_cos =
         v.normalized_here ? DotWithUnit(axis, v.to_light, v.direction) : Dot(axis, v.direction);
-    if (c_.cone == ConeEdge::kSmoothstep) {
+    if (c_.cone.edge == ConeEdge::kSmoothstep) {
       CountEvaluation(kSpotCone);
       return v.attenuation * Smoothstep(u_.cos_outer, u_.cos_inner, spot_cos);
     }
@@ -443,20 +456,24 @@ class Evaluator {
   glm::vec<3, T> Shade(const glm::vec<4, T>& color, const glm::vec<3, T>& normal,
                        const Vectors<T>& v, SelectLog* log) const {
     T attenuation = v.attenuation;
-    if (c_.cone != ConeEdge::kNone && effects_.Has(kSpotCone) && effects_.Has(kDiffuse)) {
+    if (c_.cone.edge != ConeEdge::kNone && effects_.Has(kSpotCone) && effects_.Has(kDiffuse)) {
       attenuation = Cone(v, log);
     }
     glm::vec<3, T> scattered(T(0));
     bool started = false;
-    if (c_.ambient_source != AmbientSource::kNone && effects_.Has(kAmbient)) {
-      AddTerm(scattered, started, AmbientTerm(glm::vec<3, T>(u_.ambient)));
+    if (c_.ambient.source != AmbientSource::kNone && effects_.Has(kAmbient)) {
+      const glm::vec<3, T> source = c_.ambient.source == AmbientSource::kLightColor
+                                        ? u_.light_color
+                                        : glm::vec<3, T>(u_.ambient);
+      AddTerm(scattered, started,
+              AmbientTerm(has_ambient_strength_ ? u_.ambient_strength * source : source));
     }
     T diffuse = T(0);
-    if (c_.diffuse != DiffuseForm::kNone && effects_.Has(kDiffuse)) {
+    if (c_.diffuse.form != DiffuseForm::kNone && effects_.Has(kDiffuse)) {
       diffuse = Diffuse(normal, v);
       if constexpr (std::is_same_v<T, double>) {
         if (diffuse <= 0.0) MarkRegion(kFacingAway);
-        if (c_.cone != ConeEdge::kNone && attenuation == 0.0) MarkRegion(kOutsideCone);
+        if (c_.cone.edge != ConeEdge::kNone && attenuation == 0.0) MarkRegion(kOutsideCone);
       }
       glm::vec<3, T> lit =
           has_light_color_ ? u_.light_color * diffuse : diffuse * u_.diffuse_albedo;
@@ -464,25 +481,28 @@ class Evaluator {
       AddTerm(scattered, started, attenuated_ ? lit * attenuation : lit);
     }
     glm::vec<3, T> rgb = scattered;
-    if (c_.color_attribute) {
-      rgb = Modulate(glm::vec<3, T>(color), scattered);
+    const bool colored = c_.color_attribute || !c_.color.empty();
+    const glm::vec<3, T> surface = c_.color.empty() ? glm::vec<3, T>(color) : u_.surface_color;
+    if (colored && c_.color_on == ColorOn::kScattered) {
+      rgb = Modulate(surface, scattered);
       started = true;
     }
-    if (c_.specular != SpecularForm::kNone && effects_.Has(kSpecular)) {
+    if (c_.specular.form != SpecularForm::kNone && effects_.Has(kSpecular)) {
       T factor = Specular(normal, v);
-      if (has_strength_ && c_.strength_on == StrengthOn::kFactor) factor = factor * u_.strength;
-      if (c_.gate_specular) factor = GateSpecular(diffuse, factor, log);
+      if (has_strength_ && c_.specular.strength_on == StrengthOn::kFactor) factor = factor * u_.strength;
+      if (c_.specular.gate) factor = GateSpecular(diffuse, factor, log);
       if constexpr (std::is_same_v<T, double>) {
         if (factor >= kHighlightFactor) MarkRegion(kInHighlight);
       }
       glm::vec<3, T> reflected =
           has_light_color_ ? u_.light_color * factor : factor * u_.specular_albedo;
       if (has_light_color_ && has_specular_albedo_) reflected = reflected * u_.specular_albedo;
-      if (has_strength_ && c_.strength_on == StrengthOn::kReflected) {
+      if (has_strength_ && c_.specular.strength_on == StrengthOn::kReflected) {
         reflected = reflected * u_.strength;
       }
       AddTerm(rgb, started, attenuated_ ? reflected * attenuation : reflected);
     }
+    if (colored && c_.color_on == ColorOn::kSum) rgb = Modulate(rgb, surface);
     if (!c_.saturate || !effects_.Has(kSaturation)) return rgb;
     MarkSaturated(rgb);
     return Saturate(rgb);
@@ -511,9 +531,9 @@ class Evaluator {
   glm::vec<4, T> Fogged(const glm::vec<4, T>& color, const glm::vec<4, T>& fog_position) const {
     using std::abs;
     if (!effects_.Has(kFog) || u_.fog_enable != 1) return color;
-    const bool eye = c_.fog_space == FogSpace::kEye;
+    const bool eye = c_.fog->space == FogSpace::kEye;
     const T distance = eye ? Length(glm::vec<3, T>(fog_position)) : abs(fog_position.z);
-    switch (c_.fog_kind) {
+    switch (c_.fog->kind) {
       case FogKind::kLinear:
         return ClassicFog(color, u_.fog_color, LinearFogFactor(u_.fog_start, u_.fog_end, distance));
       case FogKind::kExp:
@@ -538,6 +558,8 @@ class Evaluator {
   bool has_diffuse_albedo_;
   bool has_specular_albedo_;
   bool has_strength_;
+  bool has_ambient_strength_;
+  bool world_;  // lit in world space: the eye vector starts at the camera uniform
   bool has_half_vector_;
   bool attenuated_;  // the terms are multiplied by the attenuation
 };
@@ -637,66 +659,75 @@ class ComposedModel final : public ShaderModel {
   Evaluator<Lanes> lane_values_;
 };
 
+/// A float operand: its constant, or its uniform's value.
+double Read(UniformReader& in, const FloatOperand& f) {
+  return f.constant ? *f.constant : in.Float(f.uniform);
+}
+
 /// Reads the uniforms the composition names.
 ComposedUniforms<double> ReadUniforms(const Composition& c, UniformReader& in) {
   ComposedUniforms<double> u;
   const bool lit = c.lit();
-  if (ReadsModelView(c)) u.model_view = in.Mat4(c.model_view);
+  if (ReadsModelView(c)) u.model_view = in.Mat4(c.space == Space::kWorld ? c.model : c.model_view);
   if (lit) {
-    switch (c.normal_transform) {
+    switch (c.normal.transform) {
       case NormalMatrix::kUniform:
-        u.normal_matrix = in.Mat3(c.normal_matrix);
+        u.normal_matrix = in.Mat3(c.normal.matrix);
         break;
       case NormalMatrix::kModelView:
         u.normal_matrix = glm::dmat3(u.model_view);
         break;
       case NormalMatrix::kInverseTranspose:
-        u.normal_matrix = in.Mat3("scene.normal_matrix");
+        u.normal_matrix = in.Mat3(c.space == Space::kWorld ? "scene.normal_matrix_world"
+                                                           : "scene.normal_matrix");
         break;
     }
   }
-  if (c.light == LightKind::kDirectional) u.light_direction = in.Vec3(c.light_direction);
-  if (c.light == LightKind::kPoint) u.light_position = in.Vec3(c.light_position);
-  if (!c.light_color.empty()) u.light_color = in.Vec3(c.light_color);
-  if (c.eye == EyeVector::kUniform) u.eye_direction = in.Vec3(c.eye_direction);
-  if (!c.half_vector.empty()) u.half_vector = in.Vec3(c.half_vector);
-  if (c.ambient_source != AmbientSource::kNone) {
+  if (c.light.kind == LightKind::kDirectional) u.light_direction = in.Vec3(c.light.direction);
+  if (c.light.kind == LightKind::kPoint) u.light_position = in.Vec3(c.light.position);
+  if (!c.light.color.empty()) u.light_color = in.Vec3(c.light.color);
+  if (c.light.eye == EyeVector::kUniform) u.eye_direction = in.Vec3(c.light.eye_direction);
+  if (!c.light.camera.empty()) u.camera = in.Vec3(c.light.camera);
+  if (!c.color.empty()) u.surface_color = in.Vec3(c.color);
+  if (!c.specular.half_vector.empty()) u.half_vector = in.Vec3(c.specular.half_vector);
+  if (c.ambient.strength.given()) u.ambient_strength = Read(in, c.ambient.strength);
+  if (c.ambient.source == AmbientSource::kLight || c.ambient.source == AmbientSource::kMaterial) {
     u.ambient =
-        c.alpha == Alpha::kTimesAmbient ? in.Vec4(c.ambient) : glm::dvec4(in.Vec3(c.ambient), 0.0);
+        c.alpha == Alpha::kTimesAmbient ? in.Vec4(c.ambient.uniform) : glm::dvec4(in.Vec3(c.ambient.uniform), 0.0);
   }
-  if (!c.diffuse_albedo.empty()) u.diffuse_albedo = in.Vec3(c.diffuse_albedo);
-  if (c.specular != SpecularForm::kNone) {
-    u.shininess = in.Float(c.shininess);
-    if (!c.strength.empty()) u.strength = in.Float(c.strength);
-    if (!c.specular_albedo.empty()) u.specular_albedo = in.Vec3(c.specular_albedo);
+  if (!c.diffuse.albedo.empty()) u.diffuse_albedo = in.Vec3(c.diffuse.albedo);
+  if (c.specular.form != SpecularForm::kNone) {
+    u.shininess = Read(in, c.specular.shininess);
+    if (c.specular.strength.given()) u.strength = Read(in, c.specular.strength);
+    if (!c.specular.albedo.empty()) u.specular_albedo = in.Vec3(c.specular.albedo);
   }
   if (c.attenuated()) {
-    u.constant_attenuation = in.Float(c.constant_attenuation);
-    u.linear_attenuation = in.Float(c.linear_attenuation);
-    u.quadratic_attenuation = in.Float(c.quadratic_attenuation);
+    u.constant_attenuation = in.Float(c.attenuation.constant);
+    u.linear_attenuation = in.Float(c.attenuation.linear);
+    u.quadratic_attenuation = in.Float(c.attenuation.quadratic);
   }
-  if (c.cone != ConeEdge::kNone) {
-    u.cone_direction = in.Vec3(c.cone_direction);
-    if (c.cone == ConeEdge::kCutoff) {
-      u.cos_cutoff = in.Float(c.cos_cutoff);
-      u.spot_exponent = in.Float(c.spot_exponent);
+  if (c.cone.edge != ConeEdge::kNone) {
+    u.cone_direction = in.Vec3(c.cone.direction);
+    if (c.cone.edge == ConeEdge::kCutoff) {
+      u.cos_cutoff = in.Float(c.cone.cos_cutoff);
+      u.spot_exponent = in.Float(c.cone.exponent);
     } else {
-      u.cos_outer = in.Float(c.cos_outer);
-      u.cos_inner = in.Float(c.cos_inner);
+      u.cos_outer = in.Float(c.cone.cos_outer);
+      u.cos_inner = in.Float(c.cone.cos_inner);
     }
   }
   if (c.fog) {
-    if (!c.fog_enable.empty()) u.fog_enable = in.Int(c.fog_enable);
-    u.fog_color = in.Vec4(c.fog_color);
-    if (c.fog_space == FogSpace::kEye && c.fog_kind == FogKind::kLecture) {
-      u.fog_model = in.Mat4(c.fog_model);
+    if (!c.fog->enable.empty()) u.fog_enable = in.Int(c.fog->enable);
+    u.fog_color = in.Vec4(c.fog->color);
+    if (c.fog->space == FogSpace::kEye && c.fog->kind == FogKind::kLecture) {
+      u.fog_model = in.Mat4(c.fog->model);
     }
-    if (c.fog_kind == FogKind::kLinear) {
-      u.fog_start = in.Float(c.fog_start);
-      u.fog_end = in.Float(c.fog_end);
+    if (c.fog->kind == FogKind::kLinear) {
+      u.fog_start = in.Float(c.fog->start);
+      u.fog_end = in.Float(c.fog->end);
     }
-    if (c.fog_kind == FogKind::kExp || c.fog_kind == FogKind::kExp2) {
-      u.fog_density = in.Float(c.fog_density);
+    if (c.fog->kind == FogKind::kExp || c.fog->kind == FogKind::kExp2) {
+      u.fog_density = in.Float(c.fog->density);
     }
   }
   return u;
@@ -713,6 +744,8 @@ Result<std::unique_ptr<ShaderModel>> MakeComposedModel(const Composition& compos
   glm::dmat4 projection(1.0);
   if (!c.mvp.empty()) {
     mvp = in.Mat4(c.mvp);
+  } else if (c.space == Space::kWorld) {
+    projection = in.Mat4(c.projection) * in.Mat4(c.view);  // the world position to clip space
   } else {
     projection = in.Mat4(c.projection);
   }

@@ -1,7 +1,7 @@
 // A lighting formula as data: the parts a binding file's [model] table names (docs/models.md),
 // each mapped onto the terms of reference/lighting.h. One evaluator (composed_model.cc) runs
 // every composition, in double for the value and in intervals for the band; the lecture's ten
-// shaders are compositions too (LectureComposition).
+// shaders are compositions too, written as tables in shaders/*.toml.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +21,22 @@ enum class Interpolation { kSmooth, kFlat, kNoPerspective };
 /// A shader stage.
 enum class Stage : std::uint8_t { kVertex, kFragment };
 
+/// The space the formula lights in: the eye's (model_view takes positions there, the eye is at
+/// the origin) or the world's (model does, the camera sits at a uniform position).
+enum class Space : std::uint8_t { kEye, kWorld };
+
+/// A float a part reads: a uniform's name, or a constant the shader writes (`0.5 * spec`), held as
+/// the float the GPU holds. Neither: the part has none.
+struct FloatOperand {
+  std::string uniform;
+  std::optional<double> constant;
+
+  /// Whether the part has this float.
+  bool given() const { return !uniform.empty() || constant.has_value(); }
+
+  bool operator==(const FloatOperand&) const = default;
+};
+
 /// Where the normal is normalised: after the normal transform in the vertex stage, after
 /// interpolation in the fragment stage, both, or nowhere.
 enum class NormalizeAt : std::uint8_t { kNone, kVertex, kFragment, kBoth };
@@ -28,8 +44,8 @@ enum class NormalizeAt : std::uint8_t { kNone, kVertex, kFragment, kBoth };
 /// The normal transform.
 enum class NormalMatrix : std::uint8_t {
   kUniform,           // a mat3 uniform (NormalMatrix)
-  kModelView,         // mat3(model_view) of the model-view uniform
-  kInverseTranspose,  // transpose(inverse(mat3(model_view))): the scene's normal matrix
+  kModelView,         // mat3 of the position transform: mat3(model_view), or mat3(model) in world space
+  kInverseTranspose,  // its transpose(inverse(...)): the scene's normal matrix of that space
 };
 
 /// The light.
@@ -45,7 +61,8 @@ enum class Surface : std::uint8_t {
 enum class EyeVector : std::uint8_t {
   kNone,
   kUniform,       // a vec3 uniform, used as given (EyeDirection)
-  kView,          // -P of the eye-space position, normalised where the light vector is
+  kView,          // -P of the eye-space position (camera - P in world space), normalised where
+                  // the light vector is
   kMirroredHalf,  // the light vector mirrored about a uniform half vector, 2(H·L)H - L
 };
 
@@ -82,6 +99,13 @@ enum class AmbientSource : std::uint8_t {
   kNone,
   kLight,     // a light's uniform the scene sets (switched off by a scene without ambient light)
   kMaterial,  // the shader's own constant (an initialiser): always there
+  kLightColor,  // the light's colour (times the strength): there wherever the light is
+};
+
+/// What the surface colour multiplies.
+enum class ColorOn : std::uint8_t {
+  kScattered,  // the ambient and diffuse terms: Color * (ambient + diffuse) + specular (the lecture's)
+  kSum,        // every term: (ambient + diffuse + specular) * Color (the tutorials')
 };
 
 /// The fog's coordinate.
@@ -105,80 +129,137 @@ enum class Alpha : std::uint8_t {
   kTimesAmbient,  // the surface colour's times the ambient's (a vec4 ambient modulating all four)
 };
 
-/// One lighting formula. Uniform fields hold the shader's uniform names; an empty name is an
-/// absent part. Defaults are the absent parts (an unlit, white-less shader writing alpha 1).
+/// The normal part: the transform and where the normal is normalised.
+struct NormalPart {
+  NormalMatrix transform = NormalMatrix::kUniform;
+  std::string matrix;  // mat3 uniform, for NormalMatrix::kUniform
+  NormalizeAt normalize = NormalizeAt::kVertex;
+
+  bool operator==(const NormalPart&) const = default;
+};
+
+/// The light part: what the light is, where its vector starts and is taken, and the eye vector.
+struct LightPart {
+  LightKind kind = LightKind::kNone;
+  std::string direction;  // vec3 toward the light, eye space (directional)
+  std::string position;   // vec3, eye space (point)
+  std::string color;      // vec3; empty: the albedos alone colour the light
+  bool reversed = false;  // the light vector points away from the light
+  Surface surface = Surface::kEye;
+  Stage subtract_in = Stage::kFragment;   // where position - P is computed
+  Stage normalize_in = Stage::kFragment;  // where it is normalised (and the attenuation taken)
+  EyeVector eye = EyeVector::kNone;
+  std::string eye_direction;  // vec3, for EyeVector::kUniform
+  std::string camera;         // vec3, the camera's world position: kView's origin in world space
+
+  bool operator==(const LightPart&) const = default;
+};
+
+/// The ambient part.
+struct AmbientPart {
+  AmbientSource source = AmbientSource::kNone;
+  std::string uniform;    // vec3 (vec4 with Alpha::kTimesAmbient); none for kLightColor
+  FloatOperand strength;  // multiplies it (`0.1 * lightColor`); none: 1
+
+  bool operator==(const AmbientPart&) const = default;
+};
+
+/// The diffuse part.
+struct DiffusePart {
+  DiffuseForm form = DiffuseForm::kNone;
+  std::string albedo;  // vec3, multiplies the diffuse term
+
+  bool operator==(const DiffusePart&) const = default;
+};
+
+/// The specular part.
+struct SpecularPart {
+  SpecularForm form = SpecularForm::kNone;
+  FloatOperand shininess;
+  FloatOperand strength;  // none: 1
+  StrengthOn strength_on = StrengthOn::kReflected;
+  std::string albedo;       // vec3, multiplies the specular term
+  bool gate = false;        // no specular where the diffuse factor is 0
+  std::string half_vector;  // vec3 uniform; empty: normalize(L + eye), where L is normalised
+
+  bool operator==(const SpecularPart&) const = default;
+};
+
+/// The distance attenuation: three float uniforms, all empty when there is none.
+struct AttenuationPart {
+  std::string constant;
+  std::string linear;
+  std::string quadratic;
+
+  bool operator==(const AttenuationPart&) const = default;
+};
+
+/// The spot cone.
+struct ConePart {
+  ConeEdge edge = ConeEdge::kNone;
+  std::string direction;   // vec3, the axis from the light outward
+  std::string cos_cutoff;  // floats: kCutoff's
+  std::string exponent;
+  std::string cos_outer;  // floats: kSmoothstep's
+  std::string cos_inner;
+
+  bool operator==(const ConePart&) const = default;
+};
+
+/// The fog, applied last.
+struct FogPart {
+  FogKind kind = FogKind::kLecture;
+  std::string enable;  // int uniform; fog where it is 1 (empty: always)
+  std::string color;   // vec4
+  FogSpace space = FogSpace::kClip;
+  std::string model;  // mat4, the world transform FogSpace::kEye takes the height from
+  std::string start;  // floats: kLinear's distances
+  std::string end;
+  std::string density;  // float: kExp's and kExp2's
+
+  bool operator==(const FogPart&) const = default;
+};
+
+/// One lighting formula: the [model] table's top keys and its parts (docs/models.md). Uniform
+/// fields hold the shader's uniform names; an empty name is an absent part. Defaults are the
+/// absent parts (an unlit, white-less shader writing alpha 1).
 struct Composition {
   std::string name;  // the model's name in messages (the shader's, or a lecture model's)
 
-  // Transforms: gl_Position = mvp * position, or projection * (model_view * position).
+  // Transforms: gl_Position = mvp * position, or projection * (model_view * position); in world
+  // space projection * view * (model * position).
+  Space space = Space::kEye;
   std::string mvp;         // mat4
   std::string model_view;  // mat4: the eye-space position P
   std::string projection;  // mat4
+  std::string model;       // mat4, world space: the world position P
+  std::string view;        // mat4, world space
 
   // The surface colour, the stage that lights, and the output.
   bool color_attribute = false;  // the colour attribute modulates the scattered light
+  std::string color;             // vec3 uniform, instead: the surface colour
+  ColorOn color_on = ColorOn::kScattered;
   Interpolation interpolation = Interpolation::kSmooth;
   Stage lighting = Stage::kFragment;  // kVertex: Gouraud, the lit colour is interpolated
   bool saturate = false;              // min(rgb, 1)
   Alpha alpha = Alpha::kOne;
 
-  // The normal.
-  NormalMatrix normal_transform = NormalMatrix::kUniform;
-  std::string normal_matrix;  // mat3, for NormalMatrix::kUniform
-  NormalizeAt normalize_normal = NormalizeAt::kVertex;
-
-  // The light.
-  LightKind light = LightKind::kNone;
-  std::string light_direction;  // vec3 toward the light, eye space (directional)
-  std::string light_position;   // vec3, eye space (point)
-  std::string light_color;      // vec3; empty: the albedos alone colour the light
-  bool light_reversed = false;  // the light vector points away from the light
-  Surface surface = Surface::kEye;
-  Stage subtract_in = Stage::kFragment;   // where light_position - P is computed
-  Stage normalize_in = Stage::kFragment;  // where it is normalised (and the attenuation taken)
-  EyeVector eye = EyeVector::kNone;
-  std::string eye_direction;  // vec3, for EyeVector::kUniform
-  std::string half_vector;    // vec3 uniform; empty: normalize(L + eye), where L is normalised
-
-  // The terms.
-  AmbientSource ambient_source = AmbientSource::kNone;
-  std::string ambient;  // vec3 (vec4 with Alpha::kTimesAmbient)
-  DiffuseForm diffuse = DiffuseForm::kNone;
-  std::string diffuse_albedo;  // vec3, multiplies the diffuse term
-  SpecularForm specular = SpecularForm::kNone;
-  std::string shininess;  // float
-  std::string strength;   // float; empty: none
-  StrengthOn strength_on = StrengthOn::kReflected;
-  std::string specular_albedo;       // vec3, multiplies the specular term
-  bool gate_specular = false;        // no specular where the diffuse factor is 0
-  std::string constant_attenuation;  // floats; all three empty: no distance attenuation
-  std::string linear_attenuation;
-  std::string quadratic_attenuation;
-  ConeEdge cone = ConeEdge::kNone;
-  std::string cone_direction;  // vec3, the axis from the light outward
-  std::string cos_cutoff;      // floats: kCutoff's
-  std::string spot_exponent;
-  std::string cos_outer;  // floats: kSmoothstep's
-  std::string cos_inner;
-
-  // Fog, applied last.
-  bool fog = false;
-  std::string fog_enable;  // int uniform; fog where it is 1 (empty: always)
-  std::string fog_color;   // vec4
-  FogSpace fog_space = FogSpace::kClip;
-  std::string fog_model;  // mat4, the world transform FogSpace::kEye takes the height from
-  FogKind fog_kind = FogKind::kLecture;
-  std::string fog_start;  // floats: kLinear's distances
-  std::string fog_end;
-  std::string fog_density;  // float: kExp's and kExp2's
+  NormalPart normal;
+  LightPart light;
+  AmbientPart ambient;
+  DiffusePart diffuse;
+  SpecularPart specular;
+  AttenuationPart attenuation;
+  ConePart cone;
+  std::optional<FogPart> fog;
 
   bool operator==(const Composition&) const = default;
 
   /// Whether the formula has a distance attenuation.
-  bool attenuated() const { return !constant_attenuation.empty(); }
+  bool attenuated() const { return !attenuation.constant.empty(); }
 
   /// Whether a light shades it: a diffuse or a specular term.
-  bool lit() const { return diffuse != DiffuseForm::kNone || specular != SpecularForm::kNone; }
+  bool lit() const { return diffuse.form != DiffuseForm::kNone || specular.form != SpecularForm::kNone; }
 };
 
 /// A part's complaint: the part's key in docs/models.md's vocabulary ("specular.strength_on"),
@@ -198,12 +279,5 @@ EffectSet ComposedEffects(const Composition& composition);
 /// The effects of ComposedEffects no scene can switch off: saturation and interpolation, a spot
 /// cone, a material's ambient, and a diffuse or specular term no light colour or strength scales.
 EffectSet RequiredComposedEffects(const Composition& composition);
-
-/// The lecture's ten shaders' formulas by name ("directional"), as shaders/NAME.toml's [model]
-/// tables write them; nothing for another name.
-std::optional<Composition> LectureComposition(std::string_view name);
-
-/// The names LectureComposition knows, sorted.
-std::vector<std::string_view> LectureCompositionNames();
 
 }  // namespace shadecheck::reference

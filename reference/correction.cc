@@ -26,20 +26,20 @@ constexpr std::array<OptionInfo, 5> kOptions = {{
     {kCorrectionOptions[0], "false", "lit per fragment, the normal not yet normalised there",
      [](const Composition& c) {
        return c.lit() && c.lighting == Stage::kFragment &&
-              (c.normalize_normal == NormalizeAt::kVertex ||
-               c.normalize_normal == NormalizeAt::kNone);
+              (c.normal.normalize == NormalizeAt::kVertex ||
+               c.normal.normalize == NormalizeAt::kNone);
      }},
     {kCorrectionOptions[1], "false", "a specular and a diffuse term, ungated",
      [](const Composition& c) {
-       return c.specular != SpecularForm::kNone && c.diffuse != DiffuseForm::kNone &&
-              !c.gate_specular;
+       return c.specular.form != SpecularForm::kNone && c.diffuse.form != DiffuseForm::kNone &&
+              !c.specular.gate;
      }},
-    {kCorrectionOptions[2], "clip", "a fog", [](const Composition& c) { return c.fog; }},
+    {kCorrectionOptions[2], "clip", "a fog", [](const Composition& c) { return c.fog.has_value(); }},
     {kCorrectionOptions[3], "model_view", "normal.matrix = \"mat3(model_view)\"",
-     [](const Composition& c) { return c.lit() && c.normal_transform != NormalMatrix::kUniform; }},
+     [](const Composition& c) { return c.lit() && c.normal.transform != NormalMatrix::kUniform; }},
     {kCorrectionOptions[4], "object_position", "a point light with light.surface = \"object\"",
      [](const Composition& c) {
-       return c.light == LightKind::kPoint && c.surface == Surface::kObject;
+       return c.light.kind == LightKind::kPoint && c.light.surface == Surface::kObject;
      }},
 }};
 
@@ -47,15 +47,15 @@ constexpr std::array<OptionInfo, 5> kOptions = {{
 constexpr std::array<CorrectionInfo, 6> kCorrections = {{
     {0, "true",
      [](Composition& c) {
-       c.normalize_normal =
-           c.normalize_normal == NormalizeAt::kVertex ? NormalizeAt::kBoth : NormalizeAt::kFragment;
+       c.normal.normalize =
+           c.normal.normalize == NormalizeAt::kVertex ? NormalizeAt::kBoth : NormalizeAt::kFragment;
      }},
-    {0, "fragment_only", [](Composition& c) { c.normalize_normal = NormalizeAt::kFragment; }},
-    {1, "true", [](Composition& c) { c.gate_specular = true; }},
-    {2, "eye", [](Composition& c) { c.fog_space = FogSpace::kEye; }},
+    {0, "fragment_only", [](Composition& c) { c.normal.normalize = NormalizeAt::kFragment; }},
+    {1, "true", [](Composition& c) { c.specular.gate = true; }},
+    {2, "eye", [](Composition& c) { c.fog->space = FogSpace::kEye; }},
     {3, "inverse_transpose",
-     [](Composition& c) { c.normal_transform = NormalMatrix::kInverseTranspose; }},
-    {4, "eye_position", [](Composition& c) { c.surface = Surface::kEye; }},
+     [](Composition& c) { c.normal.transform = NormalMatrix::kInverseTranspose; }},
+    {4, "eye_position", [](Composition& c) { c.light.surface = Surface::kEye; }},
 }};
 
 const CorrectionInfo& InfoOf(Correction correction) {

@@ -23,7 +23,7 @@ target_link_libraries(shadecheck_legacy_models PUBLIC shadecheck_reference)
 
 shadecheck_test(core shadecheck_core)
 shadecheck_test(io shadecheck_io)
-shadecheck_test(reference shadecheck_reference)
+shadecheck_test(reference shadecheck_reference shadecheck_cases)
 shadecheck_test(scene shadecheck_scene)
 shadecheck_test(cases shadecheck_cases)
 shadecheck_test(compile shadecheck_compile)

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "harness/cases/lecture_formulas.h"
 #include "harness/cases/model_table.h"
 #include "harness/cases/toml_fields.h"
 #include "harness/io/file_reader.h"
@@ -110,8 +111,21 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
       const std::string uniform(key->str());
       const auto* s = node.as_string();
       if (s == nullptr) {
-        return Fail(At(
-            pos, "uniforms." + uniform + " must be a string, not " + std::string(Describe(node))));
+        // A value of the binding's own: every case sets the uniform to it.
+        auto value = ToUniformValue(Field{&node, pos, "uniforms." + uniform});
+        if (!value && !node.is_number() && !node.is_array()) {
+          return Fail(value.error().message +
+                      " (a uniform is bound to a scene quantity's name, \"initializer\" or a value)");
+        }
+        if (!value) return std::unexpected(value.error());
+        binding.uniforms.emplace(uniform, kBindingValue);
+        binding.values.emplace(uniform, *value);
+        binding.uniform_pos.emplace(uniform, PosIn(path, key->source()));
+        continue;
+      }
+      if (s->get() == kBindingValue) {
+        return Fail(At(pos, "uniforms." + uniform + ": \"value\" is no quantity; write the value "
+                            "itself (a number or an array of numbers)"));
       }
       if (s->get() != kInitializer && FindQuantity(s->get()) == nullptr) {
         return Fail(At(pos, "unknown quantity '" + s->get() + "' for uniform '" + uniform + "'"));
@@ -129,10 +143,10 @@ Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
   } else if (model != nullptr) {
     auto name = RequiredString(path, *root, "model", RequiredStringWording::kBinding);
     if (!name) return std::unexpected(name.error());
-    binding.model = reference::LectureComposition(name->first);
+    binding.model = LectureComposition(name->first);
     if (!binding.model) {
       return Fail(At(name->second, "unknown model '" + name->first + "' (known: " +
-                                       JoinNames(reference::LectureCompositionNames()) +
+                                       JoinNames(LectureCompositionNames()) +
                                        "; or a [model] table, docs/models.md)"));
     }
   }

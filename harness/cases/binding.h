@@ -10,6 +10,7 @@
 
 #include "core/mesh.h"
 #include "core/result.h"
+#include "core/value.h"
 #include "reference/composition.h"
 #include "reference/correction.h"
 
@@ -17,6 +18,10 @@ namespace shadecheck {
 
 /// The quantity name that keeps a uniform at the shader's own initialiser value.
 inline constexpr std::string_view kInitializer = "initializer";
+
+/// What [uniforms] records for a uniform given a value in the binding (`objectColor = [1.0, 0.5,
+/// 0.31]`): the value is in ShaderBinding::values.
+inline constexpr std::string_view kBindingValue = "value";
 
 /// The parsed binding file of one shader.
 struct ShaderBinding {
@@ -29,7 +34,9 @@ struct ShaderBinding {
   // (`model = "directional"`); none: the shader's cases are golden.
   std::optional<reference::Composition> model;
   std::map<std::string, Attribute, std::less<>> attributes;  // vertex input -> mesh attribute
-  std::map<std::string, std::string, std::less<>> uniforms;  // uniform -> quantity or kInitializer
+  // uniform -> quantity, kInitializer or kBindingValue
+  std::map<std::string, std::string, std::less<>> uniforms;
+  std::map<std::string, Value, std::less<>> values;  // the uniforms bound to kBindingValue
   std::map<std::string, SourcePos, std::less<>> uniform_pos;  // where each uniform was bound
   // The corrections of the lecture's defects in this shader (docs/lecture-defects.md), by option:
   // its alternative fixes in the order written (renormalize_normal: kRenormalizeNormal,

@@ -11,15 +11,15 @@ namespace {
 
 using namespace reference;
 
-constexpr std::string_view kModelKeys[] = {"mvp",           "projection",  "model_view", "color",
-                                           "interpolation", "lighting",    "saturate",   "alpha",
-                                           "normal",        "light",       "ambient",    "diffuse",
-                                           "specular",      "attenuation", "cone",       "fog"};
+constexpr std::string_view kModelKeys[] = {
+    "space",    "mvp",   "projection", "model_view", "model",    "view",     "color",
+    "color_on", "interpolation",       "lighting",   "saturate", "alpha",    "normal",
+    "light",    "ambient",             "diffuse",    "specular", "attenuation", "cone", "fog"};
 constexpr std::string_view kNormalKeys[] = {"matrix", "normalize"};
 constexpr std::string_view kLightKeys[] = {
     "kind",    "direction",   "position",     "color", "reversed",
-    "surface", "subtract_in", "normalize_in", "eye",   "eye_direction"};
-constexpr std::string_view kAmbientKeys[] = {"light", "material"};
+    "surface", "subtract_in", "normalize_in", "eye",   "eye_direction", "camera"};
+constexpr std::string_view kAmbientKeys[] = {"light", "material", "strength"};
 constexpr std::string_view kDiffuseKeys[] = {"form", "albedo"};
 constexpr std::string_view kSpecularKeys[] = {"form",   "shininess", "strength",   "strength_on",
                                               "albedo", "gate",      "half_vector"};
@@ -29,6 +29,8 @@ constexpr std::string_view kConeKeys[] = {"direction", "cos_cutoff", "exponent",
 constexpr std::string_view kFogKeys[] = {"kind",  "enable", "color", "space",
                                          "model", "start",  "end",   "density"};
 
+constexpr Choice<Space> kSpaces[] = {{"eye", Space::kEye}, {"world", Space::kWorld}};
+constexpr Choice<ColorOn> kColorOn[] = {{"scattered", ColorOn::kScattered}, {"sum", ColorOn::kSum}};
 constexpr Choice<Stage> kStages[] = {{"fragment", Stage::kFragment}, {"vertex", Stage::kVertex}};
 constexpr Choice<bool> kColors[] = {{"none", false}, {"attribute", true}};
 constexpr Choice<Interpolation> kInterpolations[] = {{"smooth", Interpolation::kSmooth},
@@ -58,8 +60,11 @@ constexpr Choice<FogKind> kFogKinds[] = {{"lecture", FogKind::kLecture},
                                          {"exp", FogKind::kExp},
                                          {"exp2", FogKind::kExp2}};
 
-/// The normal matrix written as the upper-left of the model-view matrix.
+/// The normal matrices written as GLSL of the position transform, by space.
 constexpr std::string_view kModelViewNormal = "mat3(model_view)";
+constexpr std::string_view kModelNormal = "mat3(model)";
+constexpr std::string_view kInverseModelViewNormal = "transpose(inverse(mat3(model_view)))";
+constexpr std::string_view kInverseModelNormal = "transpose(inverse(mat3(model)))";
 
 /// Reads a [model] table and its parts, keeping where each key is written.
 class ModelReader {
@@ -73,10 +78,22 @@ class ModelReader {
     c.name = name;
     SHADECHECK_RETURN_IF_ERROR(CheckKeys(path_, model_, kModelKeys, "[model]"));
     const Section top = SectionOf("", &model_);
+    SHADECHECK_RETURN_IF_ERROR(ReadChoice(top, "space", kSpaces, &c.space));
     SHADECHECK_RETURN_IF_ERROR(Uniform(top, "mvp", &c.mvp));
     SHADECHECK_RETURN_IF_ERROR(Uniform(top, "projection", &c.projection));
     SHADECHECK_RETURN_IF_ERROR(Uniform(top, "model_view", &c.model_view));
-    SHADECHECK_RETURN_IF_ERROR(ReadChoice(top, "color", kColors, &c.color_attribute));
+    SHADECHECK_RETURN_IF_ERROR(Uniform(top, "model", &c.model));
+    SHADECHECK_RETURN_IF_ERROR(Uniform(top, "view", &c.view));
+    if (const std::optional<Field> f = top.Get("color")) {
+      auto color = ToString(*f);
+      if (!color) return std::unexpected(color.error());
+      if (*color == "attribute" || *color == "none") {
+        SHADECHECK_RETURN_IF_ERROR(ReadChoice(top, "color", kColors, &c.color_attribute));
+      } else {
+        SHADECHECK_RETURN_IF_ERROR(Uniform(top, "color", &c.color));
+      }
+    }
+    SHADECHECK_RETURN_IF_ERROR(ReadChoice(top, "color_on", kColorOn, &c.color_on));
     SHADECHECK_RETURN_IF_ERROR(ReadChoice(top, "interpolation", kInterpolations, &c.interpolation));
     SHADECHECK_RETURN_IF_ERROR(ReadChoice(top, "lighting", kStages, &c.lighting));
     SHADECHECK_RETURN_IF_ERROR(ReadBool(top, "saturate", &c.saturate));
@@ -93,13 +110,26 @@ class ModelReader {
       if (std::optional<Field> f = s.Get("matrix")) {
         auto matrix = ToString(*f);
         if (!matrix) return std::unexpected(matrix.error());
-        if (*matrix == kModelViewNormal) {
-          c.normal_transform = NormalMatrix::kModelView;
+        const bool world = c.space == Space::kWorld;
+        const std::string_view own = world ? kModelNormal : kModelViewNormal;
+        const std::string_view inverse = world ? kInverseModelNormal : kInverseModelViewNormal;
+        if (*matrix == own) {
+          c.normal.transform = NormalMatrix::kModelView;
+        } else if (*matrix == inverse) {
+          c.normal.transform = NormalMatrix::kInverseTranspose;
+        } else if (*matrix == kModelViewNormal || *matrix == kModelNormal ||
+                   *matrix == kInverseModelViewNormal || *matrix == kInverseModelNormal) {
+          return Fail(At(f->pos, "model.normal.matrix \"" + *matrix + "\" is " +
+                                     (world ? "eye" : "world") + " space's; in " +
+                                     (world ? "world" : "eye") + " space write \"" +
+                                     std::string(own) + "\" or \"" + std::string(inverse) +
+                                     "\" (space = \"" + (world ? "eye" : "world") +
+                                     "\" for the other)"));
         } else {
-          SHADECHECK_RETURN_IF_ERROR(Uniform(s, "matrix", &c.normal_matrix));
+          SHADECHECK_RETURN_IF_ERROR(Uniform(s, "matrix", &c.normal.matrix));
         }
       }
-      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "normalize", kNormalizeAt, &c.normalize_normal));
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "normalize", kNormalizeAt, &c.normal.normalize));
     }
 
     auto light = Part("light", kLightKeys);
@@ -107,69 +137,76 @@ class ModelReader {
     if (*light) {
       const Section& s = **light;
       if (!s.Get("kind")) return Fail(At(s.pos(), "model.light needs kind"));
-      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "kind", kLightKinds, &c.light));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "direction", &c.light_direction));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "position", &c.light_position));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "color", &c.light_color));
-      SHADECHECK_RETURN_IF_ERROR(ReadBool(s, "reversed", &c.light_reversed));
-      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "surface", kSurfaces, &c.surface));
-      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "subtract_in", kStages, &c.subtract_in));
-      c.normalize_in = c.subtract_in;
-      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "normalize_in", kStages, &c.normalize_in));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "eye_direction", &c.eye_direction));
-      if (!c.eye_direction.empty()) c.eye = EyeVector::kUniform;
-      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "eye", kEyes, &c.eye));
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "kind", kLightKinds, &c.light.kind));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "direction", &c.light.direction));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "position", &c.light.position));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "color", &c.light.color));
+      SHADECHECK_RETURN_IF_ERROR(ReadBool(s, "reversed", &c.light.reversed));
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "surface", kSurfaces, &c.light.surface));
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "subtract_in", kStages, &c.light.subtract_in));
+      c.light.normalize_in = c.light.subtract_in;
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "normalize_in", kStages, &c.light.normalize_in));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "eye_direction", &c.light.eye_direction));
+      if (!c.light.eye_direction.empty()) c.light.eye = EyeVector::kUniform;
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "eye", kEyes, &c.light.eye));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "camera", &c.light.camera));
     }
 
     auto ambient = Part("ambient", kAmbientKeys);
     if (!ambient) return std::unexpected(ambient.error());
     if (*ambient) {
       const Section& s = **ambient;
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "light", &c.ambient));
-      if (!c.ambient.empty()) c.ambient_source = AmbientSource::kLight;
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "light", &c.ambient.uniform));
+      if (!c.ambient.uniform.empty()) c.ambient.source = AmbientSource::kLight;
       std::string material;
       SHADECHECK_RETURN_IF_ERROR(Uniform(s, "material", &material));
       if (!material.empty()) {
-        if (!c.ambient.empty()) {
+        if (!c.ambient.uniform.empty()) {
           return Fail(At(s.PosOf({"material"}), "model.ambient is a light's or a material's"));
         }
-        c.ambient = material;
-        c.ambient_source = AmbientSource::kMaterial;
+        c.ambient.uniform = material;
+        c.ambient.source = AmbientSource::kMaterial;
       }
-      if (c.ambient.empty()) return Fail(At(s.pos(), "model.ambient needs light or material"));
+      SHADECHECK_RETURN_IF_ERROR(Float(s, "strength", &c.ambient.strength));
+      if (c.ambient.uniform.empty()) {
+        if (!c.ambient.strength.given()) {
+          return Fail(At(s.pos(), "model.ambient needs light, material or strength"));
+        }
+        c.ambient.source = AmbientSource::kLightColor;  // strength * the light's colour
+      }
     }
 
     auto diffuse = Part("diffuse", kDiffuseKeys);
     if (!diffuse) return std::unexpected(diffuse.error());
     if (*diffuse) {
       const Section& s = **diffuse;
-      c.diffuse = DiffuseForm::kLambert;
-      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "form", kDiffuseForms, &c.diffuse));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "albedo", &c.diffuse_albedo));
+      c.diffuse.form = DiffuseForm::kLambert;
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "form", kDiffuseForms, &c.diffuse.form));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "albedo", &c.diffuse.albedo));
     }
 
     auto specular = Part("specular", kSpecularKeys);
     if (!specular) return std::unexpected(specular.error());
     if (*specular) {
       const Section& s = **specular;
-      c.specular = SpecularForm::kBlinn;
-      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "form", kSpecularForms, &c.specular));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "shininess", &c.shininess));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "strength", &c.strength));
-      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "strength_on", kStrengthOn, &c.strength_on));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "albedo", &c.specular_albedo));
-      SHADECHECK_RETURN_IF_ERROR(ReadBool(s, "gate", &c.gate_specular));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "half_vector", &c.half_vector));
+      c.specular.form = SpecularForm::kBlinn;
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "form", kSpecularForms, &c.specular.form));
+      SHADECHECK_RETURN_IF_ERROR(Float(s, "shininess", &c.specular.shininess));
+      SHADECHECK_RETURN_IF_ERROR(Float(s, "strength", &c.specular.strength));
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "strength_on", kStrengthOn, &c.specular.strength_on));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "albedo", &c.specular.albedo));
+      SHADECHECK_RETURN_IF_ERROR(ReadBool(s, "gate", &c.specular.gate));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "half_vector", &c.specular.half_vector));
     }
 
     auto attenuation = Part("attenuation", kAttenuationKeys);
     if (!attenuation) return std::unexpected(attenuation.error());
     if (*attenuation) {
       const Section& s = **attenuation;
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "constant", &c.constant_attenuation));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "linear", &c.linear_attenuation));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "quadratic", &c.quadratic_attenuation));
-      if (c.constant_attenuation.empty()) {
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "constant", &c.attenuation.constant));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "linear", &c.attenuation.linear));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "quadratic", &c.attenuation.quadratic));
+      if (c.attenuation.constant.empty()) {
         return Fail(At(s.pos(), "model.attenuation needs constant, linear and quadratic"));
       }
     }
@@ -178,34 +215,34 @@ class ModelReader {
     if (!cone) return std::unexpected(cone.error());
     if (*cone) {
       const Section& s = **cone;
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "direction", &c.cone_direction));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "cos_cutoff", &c.cos_cutoff));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "exponent", &c.spot_exponent));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "cos_outer", &c.cos_outer));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "cos_inner", &c.cos_inner));
-      const bool cutoff = !c.cos_cutoff.empty() || !c.spot_exponent.empty();
-      const bool smooth = !c.cos_outer.empty() || !c.cos_inner.empty();
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "direction", &c.cone.direction));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "cos_cutoff", &c.cone.cos_cutoff));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "exponent", &c.cone.exponent));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "cos_outer", &c.cone.cos_outer));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "cos_inner", &c.cone.cos_inner));
+      const bool cutoff = !c.cone.cos_cutoff.empty() || !c.cone.exponent.empty();
+      const bool smooth = !c.cone.cos_outer.empty() || !c.cone.cos_inner.empty();
       if (cutoff && smooth) {
         return Fail(At(s.PosOf({"cos_outer", "cos_inner"}),
                        "model.cone has a cutoff (cos_cutoff, exponent) or a smoothstep edge "
                        "(cos_outer, cos_inner), not both"));
       }
-      c.cone = smooth ? ConeEdge::kSmoothstep : ConeEdge::kCutoff;
+      c.cone.edge = smooth ? ConeEdge::kSmoothstep : ConeEdge::kCutoff;
     }
 
     auto fog = Part("fog", kFogKeys);
     if (!fog) return std::unexpected(fog.error());
     if (*fog) {
       const Section& s = **fog;
-      c.fog = true;
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "enable", &c.fog_enable));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "color", &c.fog_color));
-      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "space", kFogSpaces, &c.fog_space));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "model", &c.fog_model));
-      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "kind", kFogKinds, &c.fog_kind));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "start", &c.fog_start));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "end", &c.fog_end));
-      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "density", &c.fog_density));
+      c.fog.emplace();
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "enable", &c.fog->enable));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "color", &c.fog->color));
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "space", kFogSpaces, &c.fog->space));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "model", &c.fog->model));
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "kind", kFogKinds, &c.fog->kind));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "start", &c.fog->start));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "end", &c.fog->end));
+      SHADECHECK_RETURN_IF_ERROR(Uniform(s, "density", &c.fog->density));
     }
 
     if (const std::optional<PartError> bad = CheckComposition(c)) {
@@ -249,6 +286,20 @@ class ModelReader {
     }
     *out = *name;
     return {};
+  }
+
+  /// `key` of `s` as a float: a uniform's name as Uniform reads it, or a number the shader writes
+  /// (taken as the float the GPU holds).
+  Result<void> Float(const Section& s, std::string_view key, FloatOperand* out) const {
+    const std::optional<Field> f = s.Get(key);
+    if (!f) return {};
+    if (f->node->is_number()) {
+      auto x = ToFloat(*f);
+      if (!x) return std::unexpected(x.error());
+      out->constant = static_cast<double>(static_cast<float>(*x));  // ToFloat: within range
+      return {};
+    }
+    return Uniform(s, key, &out->uniform);
   }
 
   /// Where part `part` ("specular.gate") is written: the key, else its table, else [model].

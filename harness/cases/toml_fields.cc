@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <iterator>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <system_error>
@@ -353,6 +355,80 @@ Result<void> ReadInt(const Section& s, std::string_view key, int lo, int hi, int
   if (!i) return std::unexpected(i.error());
   *out = *i;
   return {};
+}
+
+Result<double> ToFloat(const Field& f) {
+  auto x = ToNumber(f);
+  if (!x) return x;
+  SHADECHECK_RETURN_IF_ERROR(CheckBounds(f, *x, kAnyNumber));
+  return x;
+}
+
+Result<Value> ToUniformValue(const Field& f) {
+  if (const auto* i = f.node->as_integer()) {
+    if (i->get() < std::numeric_limits<std::int32_t>::min() ||
+        i->get() > std::numeric_limits<std::int32_t>::max()) {
+      return Fail(At(f.pos, f.name + " must fit a 32-bit int, got " + std::to_string(i->get())));
+    }
+    return Value::Int(static_cast<int>(i->get()));
+  }
+  if (f.node->is_floating_point()) {
+    auto x = ToFloat(f);
+    if (!x) return std::unexpected(x.error());
+    return Value::Float(*x);
+  }
+  const toml::array* a = f.node->as_array();
+  if (a == nullptr) {
+    return Fail(At(f.pos, f.name + " must be a number or an array of numbers, not " +
+                              std::string(Describe(*f.node))));
+  }
+  Value out;
+  if (!a->empty() && (*a)[0].is_array()) {
+    const std::size_t n = a->size();
+    const std::string shape =
+        f.name + " must have 3 columns of 3 numbers (mat3) or 4 columns of 4 numbers (mat4)";
+    if (n != 3 && n != 4) return Fail(At(f.pos, shape));
+    out.type = n == 3 ? ValueType::kMat3 : ValueType::kMat4;
+    for (std::size_t c = 0; c < n; ++c) {
+      const Field column = Element(f, c);
+      const toml::array* col = column.node->as_array();
+      if (col == nullptr || col->size() != n) return Fail(At(column.pos, shape));
+      for (std::size_t r = 0; r < n; ++r) {
+        auto x = ToFloat(Element(column, r));
+        if (!x) return std::unexpected(x.error());
+        out.v[c * n + r] = *x;
+      }
+    }
+    return out;
+  }
+  switch (a->size()) {
+    case 2:
+      out.type = ValueType::kVec2;
+      break;
+    case 3:
+      out.type = ValueType::kVec3;
+      break;
+    case 4:
+      out.type = ValueType::kVec4;
+      break;
+    case 9:
+      out.type = ValueType::kMat3;
+      break;
+    case 16:
+      out.type = ValueType::kMat4;
+      break;
+    default:
+      return Fail(At(f.pos, f.name +
+                                " must have 2, 3, 4, 9 or 16 numbers (vec2, vec3, vec4, mat3 or "
+                                "mat4), got " +
+                                std::to_string(a->size())));
+  }
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    auto x = ToFloat(Element(f, i));
+    if (!x) return std::unexpected(x.error());
+    out.v[i] = *x;
+  }
+  return out;
 }
 
 }  // namespace shadecheck

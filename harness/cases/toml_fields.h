@@ -21,6 +21,7 @@
 #include <toml++/toml.h>
 
 #include "core/result.h"
+#include "core/value.h"
 
 namespace shadecheck {
 
@@ -202,6 +203,13 @@ Result<bool> ToBool(const Field& f);
 
 /// Fails unless `x`, the value of `f`, is within `b`.
 Result<void> CheckBounds(const Field& f, double x, const Bounds& b);
+
+/// `f` as a float of any finite value.
+Result<double> ToFloat(const Field& f);
+
+/// `f` as a uniform's value: an integer is an int, another number a float, an array of 2, 3, 4,
+/// 9 or 16 numbers a vector or a matrix (or 3 or 4 columns of as many numbers).
+Result<Value> ToUniformValue(const Field& f);
 
 /// `f` as an array of exactly `n` elements; `of` names them in messages ("numbers").
 Result<const toml::array*> ToArray(const Field& f, std::size_t n, std::string_view of);

@@ -164,6 +164,10 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
       out.reference[uniform] = found->second;
       continue;
     }
+    if (quantity == kBindingValue) {
+      out.reference[uniform] = binding.values.at(uniform);
+      continue;
+    }
     const auto found = quantities.find(quantity);
     if (found == quantities.end()) {
       return Fail(At(binding.uniform_pos.at(uniform),
@@ -198,6 +202,14 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
         return Fail(At(override_value->second.where,
                        "uniform " + Describe(u) + " cannot take a " +
                            std::string(TypeName(override_value->second.value.type))));
+      }
+      value = *coerced;
+    } else if (bound != binding.uniforms.end() && bound->second == kBindingValue) {
+      const auto coerced = Coerce(binding.values.at(u.name), *u.type);
+      if (!coerced) {
+        return Fail(At(binding.uniform_pos.at(u.name),
+                       "uniform " + Describe(u) + " cannot take a " +
+                           std::string(TypeName(binding.values.at(u.name).type))));
       }
       value = *coerced;
     } else if (bound != binding.uniforms.end()) {

@@ -25,6 +25,9 @@ const std::vector<QuantityInfo>& QuantityCatalogue() {
         {"view_projection", ValueType::kMat4, "projection * view (world to clip)"},
         {"normal_matrix", ValueType::kMat3,
          "inverse-transpose of the upper 3x3 of view * model (object normals to eye space)"},
+        {"normal_matrix_world", ValueType::kMat3,
+         "inverse-transpose of the upper 3x3 of model (object normals to world space)"},
+        {"camera.position", ValueType::kVec3, "the camera's position in world space (its eye)"},
         {"ambient", ValueType::kVec4, "the scene's ambient light, RGBA"},
         {"ambient.rgb", ValueType::kVec3, "the scene's ambient light, RGB"},
         {"eye_direction", ValueType::kVec3,
@@ -35,6 +38,8 @@ const std::vector<QuantityInfo>& QuantityCatalogue() {
          "unit eye-space direction from the surface towards the first light"},
         {"light.half_vector_eye", ValueType::kVec3,
          "normalize(light.direction_eye + eye_direction)"},
+        {"light.direction_world", ValueType::kVec3,
+         "unit world-space direction from the surface towards the first light"},
         {"light.position_eye", ValueType::kVec3, "the first light's position in eye space"},
         {"light.position_world", ValueType::kVec3, "the first light's position in world space"},
         {"light.position_object", ValueType::kVec3,
@@ -99,6 +104,8 @@ ValueMap ComputeQuantities(const Scene& scene, const Object& object) {
   q["view_projection"] = Value::Mat4(projection * view);
   q["mvp"] = Value::Mat4(projection * model_view);
   q["normal_matrix"] = Value::Mat3(glm::inverseTranspose(glm::dmat3(model_view)));
+  q["normal_matrix_world"] = Value::Mat3(glm::inverseTranspose(glm::dmat3(model)));
+  q["camera.position"] = Value::Vec3(scene.camera.eye);
   q["ambient"] = Value::Vec4(scene.ambient);
   q["ambient.rgb"] = Value::Vec3(glm::dvec3(scene.ambient));
   q["eye_direction"] = Value::Vec3(kEyeDirection);
@@ -122,6 +129,7 @@ ValueMap ComputeQuantities(const Scene& scene, const Object& object) {
     const glm::dvec4 position_eye = to_eye * glm::dvec4(light.position, 1.0);
     q["light.color"] = Value::Vec3(light.color);
     q["light.direction_eye"] = Value::Vec3(to_light);
+    q["light.direction_world"] = Value::Vec3(glm::normalize(glm::dmat3(glm::inverse(view)) * to_light));
     q["light.half_vector_eye"] = Value::Vec3(glm::normalize(to_light + kEyeDirection));
     q["light.position_eye"] = Value::Vec3(glm::dvec3(position_eye));
     q["light.position_world"] = Value::Vec3(glm::dvec3(glm::inverse(view) * position_eye));

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "harness/scene/quantities.h"
+#include "harness/cases/lecture_formulas.h"
 #include "reference/model.h"
 #include "tests/support/temp_folder.h"
 
@@ -29,10 +30,10 @@ constexpr Correction kFragmentOnly = Correction::kNormalizeFragmentOnly;
 
 const std::filesystem::path kShadersDir = std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders";
 
-// reference::ModelNames() as the message lists them, so that new models keep the test passing.
+// LectureCompositionNames() as the message lists them, so that new models keep the test passing.
 std::string KnownModels() {
   std::string known;
-  for (std::string_view name : reference::ModelNames()) {
+  for (std::string_view name : LectureCompositionNames()) {
     known += (known.empty() ? "" : ", ") + std::string(name);
   }
   return known;
@@ -230,9 +231,20 @@ TEST_F(BindingTest, UnknownQuantityIsAnError) {
             ":10:11: unknown quantity 'ambience' for uniform 'Ambient'");
 }
 
-TEST_F(BindingTest, QuantityOfTheWrongTypeIsAnError) {
-  EXPECT_EQ(ErrorOf(std::string(kValid) + "Ambient = 0.2\n"),
-            ":10:11: uniforms.Ambient must be a string, not a float");
+TEST_F(BindingTest, AUniformIsBoundToAQuantityAnInitializerOrAValue) {
+  EXPECT_EQ(ErrorOf(std::string(kValid) + "Ambient = true\n"),
+            ":10:11: uniforms.Ambient must be a number or an array of numbers, not a boolean (a "
+            "uniform is bound to a scene quantity's name, \"initializer\" or a value)");
+  EXPECT_EQ(ErrorOf(std::string(kValid) + "Ambient = [0.2, 0.3]\nTint = [1, 2, 3, 4, 5]\n"),
+            ":11:8: uniforms.Tint must have 2, 3, 4, 9 or 16 numbers (vec2, vec3, vec4, mat3 or "
+            "mat4), got 5");
+}
+
+TEST_F(BindingTest, AUniformMayTakeAValueOfTheBindingsOwn) {
+  auto binding = LoadBinding(Write(std::string(kValid) + "Ambient = 0.2\n"));
+  ASSERT_TRUE(binding) << binding.error().message;
+  EXPECT_EQ(binding->uniforms.at("Ambient"), kBindingValue);
+  EXPECT_EQ(binding->values.at("Ambient"), Value::Float(0.2));
 }
 
 TEST_F(BindingTest, UnknownModelIsAnError) {

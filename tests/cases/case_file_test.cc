@@ -9,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "harness/cases/lecture_formulas.h"
 #include "tests/support/temp_folder.h"
 
 namespace shadecheck {
@@ -25,11 +26,11 @@ using Bindings = std::map<std::string, ShaderBinding, std::less<>>;
 Bindings TestBindings() {
   ShaderBinding ambient;
   ambient.name = "ambient";
-  ambient.model = reference::LectureComposition("ambient");
+  ambient.model = LectureComposition("ambient");
   ambient.uniforms = {{"MVPMatrix", "mvp"}, {"Ambient", "ambient"}};
   ShaderBinding directional;
   directional.name = "directional";
-  directional.model = reference::LectureComposition("directional");
+  directional.model = LectureComposition("directional");
   directional.uniforms = {{"MVPMatrix", "mvp"},
                           {"NormalMatrix", "normal_matrix"},
                           {"LightDirection", "light.direction_eye"},

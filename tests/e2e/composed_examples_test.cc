@@ -1,5 +1,6 @@
 // The example suites whose formulas are [model] compositions (examples/phong-ambient,
-// examples/blinn-phong, examples/smooth-spot, examples/linear-fog; docs/models.md), run by the real
+// examples/blinn-phong, examples/smooth-spot, examples/linear-fog, examples/tutorial-phong;
+// docs/models.md), run by the real
 // binary: each passes with its shader, and its wrong shader fails exactly the cases that can see
 // the mistake.
 #include <filesystem>
@@ -81,6 +82,13 @@ INSTANTIATE_TEST_SUITE_P(
         Example{"smooth-spot",
                 {"smooth_spot/across", "smooth_spot/edge", "smooth_spot/inside"},
                 {"smooth_spot/across", "smooth_spot/edge"}},
+        // The camera taken to sit at the origin (viewDir = normalize(-FragPos)): every case's
+        // camera is elsewhere.
+        Example{"tutorial-phong",
+                {"tutorial_phong/front", "tutorial_phong/grazing", "tutorial_phong/highlight",
+                 "tutorial_phong/moved_camera"},
+                {"tutorial_phong/front", "tutorial_phong/grazing", "tutorial_phong/highlight",
+                 "tutorial_phong/moved_camera"}},
         // Between FogStart and FogEnd the clamp changes nothing: mid passes both.
         Example{"linear-fog",
                 {"linear_fog/across", "linear_fog/mid", "linear_fog/near"},

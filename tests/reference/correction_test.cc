@@ -3,12 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/support/lecture_models.h"
 namespace shadecheck::reference {
 namespace {
 
 using ::testing::ElementsAre;
 
-Composition Lecture(std::string_view name) { return *LectureComposition(name); }
 
 TEST(CorrectionTest, EachIsNamedByTheOptionAndValueFilesWrite) {
   EXPECT_EQ(CorrectionNamed("renormalize_normal", "true"), Correction::kRenormalizeNormal);
@@ -53,21 +53,21 @@ TEST(CorrectionTest, EveryOptionHasChoicesAndNamesItsCorrections) {
 TEST(CorrectionTest, RenormalizingANormalNormalisedPerVertexNormalisesItInBothStages) {
   auto c = Corrected(Lecture("directional"), {Correction::kRenormalizeNormal});
   ASSERT_TRUE(c) << c.error().message;
-  EXPECT_EQ(c->normalize_normal, NormalizeAt::kBoth);
+  EXPECT_EQ(c->normal.normalize, NormalizeAt::kBoth);
 }
 
 TEST(CorrectionTest, NormalizingInTheFragmentStageOnlyLeavesTheVertexStagesNormal) {
   auto c = Corrected(Lecture("directional"), {Correction::kNormalizeFragmentOnly});
   ASSERT_TRUE(c) << c.error().message;
-  EXPECT_EQ(c->normalize_normal, NormalizeAt::kFragment);
+  EXPECT_EQ(c->normal.normalize, NormalizeAt::kFragment);
 }
 
 TEST(CorrectionTest, EachEditsItsPart) {
-  EXPECT_TRUE(Corrected(Lecture("directional"), {Correction::kGateSpecular})->gate_specular);
-  EXPECT_EQ(Corrected(Lecture("fog"), {Correction::kFogSpaceEye})->fog_space, FogSpace::kEye);
-  EXPECT_EQ(Corrected(Lecture("gouraud"), {Correction::kInverseTransposeNormal})->normal_transform,
+  EXPECT_TRUE(Corrected(Lecture("directional"), {Correction::kGateSpecular})->specular.gate);
+  EXPECT_EQ(Corrected(Lecture("fog"), {Correction::kFogSpaceEye})->fog->space, FogSpace::kEye);
+  EXPECT_EQ(Corrected(Lecture("gouraud"), {Correction::kInverseTransposeNormal})->normal.transform,
             NormalMatrix::kInverseTranspose);
-  EXPECT_EQ(Corrected(Lecture("point_vertex"), {Correction::kLightVectorFromEye})->surface,
+  EXPECT_EQ(Corrected(Lecture("point_vertex"), {Correction::kLightVectorFromEye})->light.surface,
             Surface::kEye);
 }
 

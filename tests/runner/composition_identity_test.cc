@@ -126,20 +126,5 @@ TEST(CompositionIdentity, EveryLectureCaseDrawsTheSameBitsAsTheRetiredCppModels)
   EXPECT_GE(compared, 300);
 }
 
-TEST(CompositionIdentity, TheBindingFilesWriteTheLectureCompositions) {
-  auto bindings = LoadBindings(kProject / "shaders");
-  ASSERT_TRUE(bindings) << bindings.error().message;
-  int lecture = 0;
-  for (const std::string_view name : reference::LectureCompositionNames()) {
-    SCOPED_TRACE(name);
-    const auto binding = bindings->find(name);
-    ASSERT_NE(binding, bindings->end());
-    ASSERT_TRUE(binding->second.model);
-    EXPECT_TRUE(*binding->second.model == *reference::LectureComposition(name));
-    ++lecture;
-  }
-  EXPECT_EQ(lecture, 10);
-}
-
 }  // namespace
 }  // namespace shadecheck

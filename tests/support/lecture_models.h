@@ -1,24 +1,60 @@
-// The lecture's ten models as the reference tests build them: MakeModel of the lecture
-// composition of that name (reference/composition.h), and the varyings each lays out.
+// The lecture's ten models as the reference tests build them: MakeModel of the lecture's
+// formula of that name (shaders/NAME.toml's [model] table, harness/cases/lecture_formulas.h),
+// and the varyings each lays out.
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
 #include <optional>
 #include <string_view>
 
 #include "core/result.h"
 #include "core/value.h"
+#include "harness/cases/lecture_formulas.h"
 #include "reference/correction.h"
 #include "reference/model.h"
 
 namespace shadecheck::reference {
 
-/// MakeModel of the lecture composition `name` with `corrections` made (Corrected).
+/// The lecture's formula `name`; a test of a name it lacks fails here.
+inline Composition Lecture(std::string_view name) {
+  std::optional<Composition> composition = shadecheck::LectureComposition(name);
+  if (!composition) {
+    ADD_FAILURE() << "no lecture formula '" << name << "'";
+    return Composition{};
+  }
+  return *std::move(composition);
+}
+
+/// The lecture's formulas' names, sorted.
+inline std::vector<std::string_view> LectureModelNames() {
+  return shadecheck::LectureCompositionNames();
+}
+
+/// MakeModel of the lecture's formula `name`, or the error naming the known ones.
+inline Result<std::unique_ptr<ShaderModel>> LectureModel(std::string_view name,
+                                                         const ValueMap& uniforms,
+                                                         EffectSet effects = EffectSet::All()) {
+  std::optional<Composition> composition = shadecheck::LectureComposition(name);
+  if (!composition) {
+    std::string known;
+    for (const std::string_view model : LectureModelNames()) {
+      known += (known.empty() ? "" : ", ") + std::string(model);
+    }
+    return Fail("unknown reference model '" + std::string(name) + "' (known: " + known + ")");
+  }
+  return MakeModel(*composition, uniforms, effects);
+}
+
+/// LectureModel of `name` with `corrections` made (Corrected).
 inline Result<std::unique_ptr<ShaderModel>> MakeCorrectedModel(std::string_view name,
                                                                const ValueMap& uniforms,
                                                                const CorrectionSet& corrections) {
-  std::optional<Composition> composition = LectureComposition(name);
-  if (!composition) return MakeModel(name, uniforms);  // the error naming the known ones
+  std::optional<Composition> composition = shadecheck::LectureComposition(name);
+  if (!composition) return LectureModel(name, uniforms);  // the error naming the known ones
   Result<Composition> corrected = Corrected(*std::move(composition), corrections);
   if (!corrected) return std::unexpected(corrected.error());
   return MakeModel(*corrected, uniforms);
@@ -27,7 +63,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeCorrectedModel(std::string_view 
 /// Varyings of the ambient model.
 inline constexpr int kAmbientVaryingCount = 4;
 
-/// MakeModel("ambient", ...).
+/// LectureModel("ambient", ...) with corrections.
 inline Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uniforms,
                                                              const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("ambient", uniforms, corrections);
@@ -36,7 +72,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uni
 /// Varyings of the directional model.
 inline constexpr int kDirectionalVaryingCount = 7;
 
-/// MakeModel("directional", ...).
+/// LectureModel("directional", ...) with corrections.
 inline Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& uniforms,
                                                                  const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("directional", uniforms, corrections);
@@ -45,7 +81,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap&
 /// Varyings of the flat model.
 inline constexpr int kFlatVaryingCount = 4;
 
-/// MakeModel("flat", ...).
+/// LectureModel("flat", ...) with corrections.
 inline Result<std::unique_ptr<ShaderModel>> MakeFlatModel(const ValueMap& uniforms,
                                                           const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("flat", uniforms, corrections);
@@ -54,7 +90,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeFlatModel(const ValueMap& unifor
 /// Varyings of the fog model.
 inline constexpr int kFogVaryingCount = 8;
 
-/// MakeModel("fog", ...).
+/// LectureModel("fog", ...) with corrections.
 inline Result<std::unique_ptr<ShaderModel>> MakeFogModel(const ValueMap& uniforms,
                                                          const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("fog", uniforms, corrections);
@@ -63,7 +99,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeFogModel(const ValueMap& uniform
 /// Varyings of the gouraud model.
 inline constexpr int kGouraudVaryingCount = 3;
 
-/// MakeModel("gouraud", ...).
+/// LectureModel("gouraud", ...) with corrections.
 inline Result<std::unique_ptr<ShaderModel>> MakeGouraudModel(const ValueMap& uniforms,
                                                              const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("gouraud", uniforms, corrections);
@@ -72,7 +108,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeGouraudModel(const ValueMap& uni
 /// Varyings of the phong model.
 inline constexpr int kPhongVaryingCount = 9;
 
-/// MakeModel("phong", ...).
+/// LectureModel("phong", ...) with corrections.
 inline Result<std::unique_ptr<ShaderModel>> MakePhongModel(const ValueMap& uniforms,
                                                            const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("phong", uniforms, corrections);
@@ -81,7 +117,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakePhongModel(const ValueMap& unifo
 /// Varyings of the point model.
 inline constexpr int kPointVaryingCount = 11;
 
-/// MakeModel("point", ...).
+/// LectureModel("point", ...) with corrections.
 inline Result<std::unique_ptr<ShaderModel>> MakePointModel(const ValueMap& uniforms,
                                                            const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("point", uniforms, corrections);
@@ -90,7 +126,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakePointModel(const ValueMap& unifo
 /// Varyings of the point_vertex model.
 inline constexpr int kPointVertexVaryingCount = 14;
 
-/// MakeModel("point_vertex", ...).
+/// LectureModel("point_vertex", ...) with corrections.
 inline Result<std::unique_ptr<ShaderModel>> MakePointVertexModel(const ValueMap& uniforms,
                                                                  const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("point_vertex", uniforms, corrections);
@@ -99,7 +135,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakePointVertexModel(const ValueMap&
 /// Varyings of the smooth model.
 inline constexpr int kSmoothVaryingCount = 4;
 
-/// MakeModel("smooth", ...).
+/// LectureModel("smooth", ...) with corrections.
 inline Result<std::unique_ptr<ShaderModel>> MakeSmoothModel(const ValueMap& uniforms,
                                                             const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("smooth", uniforms, corrections);
@@ -108,7 +144,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeSmoothModel(const ValueMap& unif
 /// Varyings of the spot model.
 inline constexpr int kSpotVaryingCount = 11;
 
-/// MakeModel("spot", ...).
+/// LectureModel("spot", ...) with corrections.
 inline Result<std::unique_ptr<ShaderModel>> MakeSpotModel(const ValueMap& uniforms,
                                                           const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("spot", uniforms, corrections);
