@@ -35,7 +35,16 @@ double CpuSeconds() {
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-bool IsSuperBible(std::string_view shader) { return shader == "gouraud" || shader == "phong"; }
+/// Whether the formula lights with the SuperBible's albedos (no light colour): the ideal is then
+/// lit by its uniforms, not by the scene's light.
+bool LitByAlbedos(const reference::Composition& c) { return c.lit() && c.light.color.empty(); }
+
+/// Whether the formula writes the colour attribute unlit, flat: the ideal's colours are then
+/// shaded into the mesh's vertices.
+bool FlatColour(const reference::Composition& c) {
+  return !c.lit() && c.ambient.source == reference::AmbientSource::kNone &&
+         c.interpolation == reference::Interpolation::kFlat;
+}
 
 Result<glm::dvec3> Vec3Of(const ValueMap& values, const std::string& name) {
   const auto found = values.find(name);
@@ -131,6 +140,7 @@ Result<ModelDraw> PrepareDraw(const ShaderBinding& binding, const ShaderInterfac
       kShadingModels.end()) {
     return Fail("tradeoff: shader '" + binding.name + "' is not a shading model it compares");
   }
+  if (!binding.model) return Fail("tradeoff: shader '" + binding.name + "' has no formula");
   ModelDraw draw;
   draw.spec = TradeoffCase(binding, size, tessellation);
   // Every term of each formula: the shading models are compared whole.
@@ -143,15 +153,16 @@ Result<ModelDraw> PrepareDraw(const ShaderBinding& binding, const ShaderInterfac
   draw.attributes = std::move(*attributes);
   const Object& object = draw.spec.scene.objects.front();
   const ValueMap quantities = ComputeQuantities(draw.spec.scene, object);
-  if (IsSuperBible(binding.name)) {
-    auto lighting =
-        SuperBibleFrom(draw.reference.reference_uniforms.front(), binding.name == "gouraud");
+  const reference::Composition& formula = *binding.model;
+  if (LitByAlbedos(formula)) {
+    auto lighting = SuperBibleFrom(draw.reference.reference_uniforms.front(),
+                                   formula.ambient.source != reference::AmbientSource::kNone);
     if (!lighting) return std::unexpected(lighting.error());
     draw.lighting = *lighting;
   } else {
     draw.lighting = PointFrom(quantities, object.quad.color_a);
   }
-  if (binding.name == "flat") {
+  if (FlatColour(formula)) {
     const glm::dmat4 model_view = quantities.at("model_view").AsMat4();
     for (Vertex& vertex : draw.reference.meshes.front().vertices) {
       const SurfacePoint p =
