@@ -103,21 +103,9 @@ class ShaderModel {
 /// Builds `composition`'s model (reference/composed_model.h; a lecture defect's corrections
 /// already made, reference/correction.h) from the uniform values the GPU receives and the scene's
 /// quantities, simulating the terms of `effects` only (those the composition has; see
-/// ComposedEffects): fails for effects it lacks or must simulate (RequiredComposedEffects), as
-/// MakeModel(name, ...) does.
+/// ComposedEffects): fails for effects it lacks or must simulate (RequiredComposedEffects).
 Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
                                                const ValueMap& uniforms,
                                                EffectSet effects = EffectSet::All());
-
-/// Builds the lecture model `name` (LectureComposition) from the uniform values the GPU receives
-/// (already rounded to float) and the scene's quantities (under "scene.NAME", e.g.
-/// "scene.model_view"), simulating the terms of `effects` only (those the composition has; see
-/// ComposedEffects). Fails naming the uniform when one the formula needs is missing or has the
-/// wrong type.
-Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms,
-                                               EffectSet effects = EffectSet::All());
-
-/// The lecture models' names MakeModel accepts, sorted.
-std::vector<std::string_view> ModelNames();
 
 }  // namespace shadecheck::reference

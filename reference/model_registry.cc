@@ -1,24 +1,10 @@
-// MakeModel and the lecture models by name: every model is a composition (reference/composition.h).
+// MakeModel: every model is a composition (reference/composition.h), drawn by its composed model.
 #include <string>
 
 #include "reference/composed_model.h"
 #include "reference/model.h"
 
 namespace shadecheck::reference {
-namespace {
-
-/// The lecture composition `name`, or the error naming the known ones.
-Result<Composition> FindLectureModel(std::string_view name) {
-  if (std::optional<Composition> found = LectureComposition(name)) return *std::move(found);
-  std::string known;
-  for (const std::string_view model : ModelNames()) {
-    if (!known.empty()) known += ", ";
-    known += model;
-  }
-  return Fail("unknown reference model '" + std::string(name) + "' (known: " + known + ")");
-}
-
-}  // namespace
 
 Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
                                                const ValueMap& uniforms, EffectSet effects) {
@@ -36,14 +22,5 @@ Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
   return MakeComposedModel(composition, uniforms,
                            effects == implemented ? EffectSet::All() : effects);
 }
-
-Result<std::unique_ptr<ShaderModel>> MakeModel(std::string_view name, const ValueMap& uniforms,
-                                               EffectSet effects) {
-  auto composition = FindLectureModel(name);
-  if (!composition) return std::unexpected(composition.error());
-  return MakeModel(*composition, uniforms, effects);
-}
-
-std::vector<std::string_view> ModelNames() { return LectureCompositionNames(); }
 
 }  // namespace shadecheck::reference

@@ -11,6 +11,7 @@
 
 #include "harness/scene/quantities.h"
 #include "reference/model.h"
+#include "tests/support/lecture_models.h"
 #include "tests/support/temp_folder.h"
 
 namespace shadecheck {
@@ -29,10 +30,10 @@ constexpr Correction kFragmentOnly = Correction::kNormalizeFragmentOnly;
 
 const std::filesystem::path kShadersDir = std::filesystem::path(SHADECHECK_SOURCE_DIR) / "shaders";
 
-// reference::ModelNames() as the message lists them, so that new models keep the test passing.
+// The lecture models' names as the message lists them, so that new models keep the test passing.
 std::string KnownModels() {
   std::string known;
-  for (std::string_view name : reference::ModelNames()) {
+  for (std::string_view name : reference::LectureModelNames()) {
     known += (known.empty() ? "" : ", ") + std::string(name);
   }
   return known;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "reference/model.h"
+#include "tests/support/lecture_models.h"
 
 namespace shadecheck::reference {
 namespace {
@@ -51,7 +52,7 @@ ValueMap SpotUniforms() {
 // Runs the vertex and fragment stage (value and band) of one vertex through the spot model with
 // `effects`, returning how often each effect's term was evaluated.
 std::array<std::uint64_t, kEffectCount> CountsOf(EffectSet effects) {
-  auto model = MakeModel("spot", SpotUniforms(), effects);
+  auto model = LectureModel("spot", SpotUniforms(), effects);
   EXPECT_TRUE(model) << model.error().message;
   if (!model) return {};
   const Vertex vertex{glm::vec4(0.1f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f),
@@ -105,8 +106,8 @@ TEST(EffectCountTest, SkippedTermsLeaveTheValueAsTheirNeutralSetUpGives) {
   uniforms["ConstantAttenuation"] = Value::Float(1.0);
   uniforms["LinearAttenuation"] = Value::Float(0.0);
   uniforms["QuadraticAttenuation"] = Value::Float(0.0);
-  auto all = MakeModel("spot", uniforms);
-  auto without = MakeModel("spot", uniforms,
+  auto all = LectureModel("spot", uniforms);
+  auto without = LectureModel("spot", uniforms,
                            {kAmbient, kDiffuse, kSpecular, kSpotCone, kSaturation, kSmooth});
   ASSERT_TRUE(all && without);
   const Vertex vertex{glm::vec4(0.1f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f),
@@ -121,10 +122,10 @@ TEST(EffectCountTest, SkippedTermsLeaveTheValueAsTheirNeutralSetUpGives) {
 }
 
 TEST(EffectCountTest, MakeModelRejectsEffectsTheModelLacksOrCannotDrop) {
-  const auto fog = MakeModel("spot", SpotUniforms(), EffectSet{kAmbient, kSpotCone, kFog});
+  const auto fog = LectureModel("spot", SpotUniforms(), EffectSet{kAmbient, kSpotCone, kFog});
   ASSERT_FALSE(fog);
   EXPECT_EQ(fog.error().message, "reference model 'spot' does not implement fog");
-  const auto no_cone = MakeModel("spot", SpotUniforms(), EffectSet{kAmbient, kSaturation, kSmooth});
+  const auto no_cone = LectureModel("spot", SpotUniforms(), EffectSet{kAmbient, kSaturation, kSmooth});
   ASSERT_FALSE(no_cone);
   EXPECT_EQ(no_cone.error().message, "reference model 'spot' always simulates spot_cone");
 }

@@ -9,12 +9,13 @@
 #include <gtest/gtest.h>
 
 #include "reference/model.h"
+#include "tests/support/lecture_models.h"
 
 namespace shadecheck::reference {
 namespace {
 
-TEST(ModelRegistryTest, ModelNamesAreSorted) {
-  EXPECT_EQ(ModelNames(),
+TEST(ModelRegistryTest, LectureModelNamesAreSorted) {
+  EXPECT_EQ(LectureModelNames(),
             (std::vector<std::string_view>{"ambient", "directional", "flat", "fog", "gouraud",
                                            "phong", "point", "point_vertex", "smooth", "spot"}));
 }
@@ -24,21 +25,21 @@ TEST(ModelRegistryTest, MakeModelBuildsTheModelOfThatName) {
       {"MVPMatrix", Value::Mat4(glm::dmat4(1.0))},
       {"Ambient", Value::Vec4(glm::dvec4(1.0))},
   };
-  const auto model = MakeModel("ambient", uniforms);
+  const auto model = LectureModel("ambient", uniforms);
   ASSERT_TRUE(model) << model.error().message;
   EXPECT_EQ((*model)->name(), "ambient");
 }
 
 TEST(ModelRegistryTest, MakeModelPassesOnTheModelsError) {
-  const auto model = MakeModel("ambient", ValueMap{});
+  const auto model = LectureModel("ambient", ValueMap{});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message, "reference model 'ambient' needs uniform 'MVPMatrix' (mat4)");
 }
 
 TEST(ModelRegistryTest, EveryNamedModelIsBuiltUnderItsName) {
   // Each model's own error names it, so an empty uniform map tells which model was built.
-  for (const std::string_view name : ModelNames()) {
-    const auto model = MakeModel(name, ValueMap{});
+  for (const std::string_view name : LectureModelNames()) {
+    const auto model = LectureModel(name, ValueMap{});
     ASSERT_FALSE(model) << name;
     EXPECT_TRUE(model.error().message.starts_with("reference model '" + std::string(name) +
                                                   "' needs uniform "))
@@ -116,8 +117,8 @@ TEST(ModelRegistryTest, BandsHoldTheDoubleValuesOnRandomFloatInputs) {
         glm::vec4(signed_unit(random), signed_unit(random), signed_unit(random), 1.0f),
         glm::vec3(signed_unit(random), signed_unit(random), signed_unit(random)),
         glm::vec4(unit(random), unit(random), unit(random), unit(random))};
-    for (const std::string_view name : ModelNames()) {
-      const auto model = MakeModel(name, RandomUniforms(random, name == "ambient"));
+    for (const std::string_view name : LectureModelNames()) {
+      const auto model = LectureModel(name, RandomUniforms(random, name == "ambient"));
       ASSERT_TRUE(model) << model.error().message;
       const std::size_t count = (*model)->varyings().size();
       std::vector<double> varyings(count);
@@ -137,7 +138,7 @@ TEST(ModelRegistryTest, BandsHoldTheDoubleValuesOnRandomFloatInputs) {
 }
 
 TEST(ModelRegistryTest, UnknownModelIsAnErrorListingTheKnownNames) {
-  const auto model = MakeModel("toon", ValueMap{});
+  const auto model = LectureModel("toon", ValueMap{});
   ASSERT_FALSE(model);
   EXPECT_EQ(model.error().message,
             "unknown reference model 'toon' (known: ambient, directional, flat, fog, gouraud, "

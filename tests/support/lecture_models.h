@@ -4,30 +4,51 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/result.h"
 #include "core/value.h"
 #include "reference/correction.h"
+#include "reference/effects.h"
 #include "reference/model.h"
 
 namespace shadecheck::reference {
 
-/// MakeModel of the lecture composition `name` with `corrections` made (Corrected).
-inline Result<std::unique_ptr<ShaderModel>> MakeCorrectedModel(std::string_view name,
-                                                               const ValueMap& uniforms,
-                                                               const CorrectionSet& corrections) {
+/// The lecture models' names, sorted.
+inline std::vector<std::string_view> LectureModelNames() { return LectureCompositionNames(); }
+
+/// MakeModel of the lecture composition `name` with `corrections` made (Corrected), simulating
+/// the terms of `effects`; fails naming the known models when `name` is none of them.
+inline Result<std::unique_ptr<ShaderModel>> MakeCorrectedModel(
+    std::string_view name, const ValueMap& uniforms, const CorrectionSet& corrections,
+    EffectSet effects = EffectSet::All()) {
   std::optional<Composition> composition = LectureComposition(name);
-  if (!composition) return MakeModel(name, uniforms);  // the error naming the known ones
+  if (!composition) {
+    std::string known;
+    for (const std::string_view model : LectureModelNames()) {
+      if (!known.empty()) known += ", ";
+      known += model;
+    }
+    return Fail("unknown reference model '" + std::string(name) + "' (known: " + known + ")");
+  }
   Result<Composition> corrected = Corrected(*std::move(composition), corrections);
   if (!corrected) return std::unexpected(corrected.error());
-  return MakeModel(*corrected, uniforms);
+  return MakeModel(*corrected, uniforms, effects);
+}
+
+/// The lecture model `name` (LectureModelNames) on `uniforms`, simulating the terms of `effects`.
+inline Result<std::unique_ptr<ShaderModel>> LectureModel(std::string_view name,
+                                                         const ValueMap& uniforms,
+                                                         EffectSet effects = EffectSet::All()) {
+  return MakeCorrectedModel(name, uniforms, {}, effects);
 }
 
 /// Varyings of the ambient model.
 inline constexpr int kAmbientVaryingCount = 4;
 
-/// MakeModel("ambient", ...).
+/// MakeCorrectedModel("ambient", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uniforms,
                                                              const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("ambient", uniforms, corrections);
@@ -36,7 +57,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uni
 /// Varyings of the directional model.
 inline constexpr int kDirectionalVaryingCount = 7;
 
-/// MakeModel("directional", ...).
+/// MakeCorrectedModel("directional", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& uniforms,
                                                                  const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("directional", uniforms, corrections);
@@ -45,7 +66,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap&
 /// Varyings of the flat model.
 inline constexpr int kFlatVaryingCount = 4;
 
-/// MakeModel("flat", ...).
+/// MakeCorrectedModel("flat", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeFlatModel(const ValueMap& uniforms,
                                                           const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("flat", uniforms, corrections);
@@ -54,7 +75,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeFlatModel(const ValueMap& unifor
 /// Varyings of the fog model.
 inline constexpr int kFogVaryingCount = 8;
 
-/// MakeModel("fog", ...).
+/// MakeCorrectedModel("fog", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeFogModel(const ValueMap& uniforms,
                                                          const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("fog", uniforms, corrections);
@@ -63,7 +84,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeFogModel(const ValueMap& uniform
 /// Varyings of the gouraud model.
 inline constexpr int kGouraudVaryingCount = 3;
 
-/// MakeModel("gouraud", ...).
+/// MakeCorrectedModel("gouraud", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeGouraudModel(const ValueMap& uniforms,
                                                              const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("gouraud", uniforms, corrections);
@@ -72,7 +93,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeGouraudModel(const ValueMap& uni
 /// Varyings of the phong model.
 inline constexpr int kPhongVaryingCount = 9;
 
-/// MakeModel("phong", ...).
+/// MakeCorrectedModel("phong", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakePhongModel(const ValueMap& uniforms,
                                                            const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("phong", uniforms, corrections);
@@ -81,7 +102,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakePhongModel(const ValueMap& unifo
 /// Varyings of the point model.
 inline constexpr int kPointVaryingCount = 11;
 
-/// MakeModel("point", ...).
+/// MakeCorrectedModel("point", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakePointModel(const ValueMap& uniforms,
                                                            const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("point", uniforms, corrections);
@@ -90,7 +111,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakePointModel(const ValueMap& unifo
 /// Varyings of the point_vertex model.
 inline constexpr int kPointVertexVaryingCount = 14;
 
-/// MakeModel("point_vertex", ...).
+/// MakeCorrectedModel("point_vertex", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakePointVertexModel(const ValueMap& uniforms,
                                                                  const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("point_vertex", uniforms, corrections);
@@ -99,7 +120,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakePointVertexModel(const ValueMap&
 /// Varyings of the smooth model.
 inline constexpr int kSmoothVaryingCount = 4;
 
-/// MakeModel("smooth", ...).
+/// MakeCorrectedModel("smooth", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeSmoothModel(const ValueMap& uniforms,
                                                             const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("smooth", uniforms, corrections);
@@ -108,7 +129,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeSmoothModel(const ValueMap& unif
 /// Varyings of the spot model.
 inline constexpr int kSpotVaryingCount = 11;
 
-/// MakeModel("spot", ...).
+/// MakeCorrectedModel("spot", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeSpotModel(const ValueMap& uniforms,
                                                           const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("spot", uniforms, corrections);
