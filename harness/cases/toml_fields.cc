@@ -9,6 +9,7 @@
 #include <system_error>
 #include <tuple>
 
+#include "core/file_kind.h"
 #include "harness/io/file_reader.h"
 
 namespace shadecheck {
@@ -130,7 +131,8 @@ Result<bool> IsTomlFile(const std::filesystem::directory_entry& entry) {
   if (error) return Fail(path + ": cannot read: " + error.message());
   if (status.type() == std::filesystem::file_type::directory) return false;
   if (status.type() != std::filesystem::file_type::regular) {
-    return Fail(path + ": not a regular file");
+    return Fail(path + ": " + std::string(kTomlFile.noun) + " is " +
+                std::string(DescribeFileType(status.type())) + ", not a regular file");
   }
   return true;
 }

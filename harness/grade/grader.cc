@@ -24,6 +24,7 @@
 #include <optional>
 #include <set>
 
+#include "core/file_kind.h"
 #include "harness/cases/toml_fields.h"
 #include "harness/grade/worker_protocol.h"
 
@@ -37,7 +38,6 @@ using Clock = std::chrono::steady_clock;
 constexpr double kStartupSeconds = 30.0;
 /// How much of a worker's stderr is kept to explain its death.
 constexpr std::size_t kStderrTail = 2048;
-constexpr std::size_t kReadChunk = 1 << 16;
 constexpr int kExecFailed = 127;  // the worker's exit code when the binary cannot be started
 /// The shortest wait before a deadline is checked again, when a worker stopped or waiting for a
 /// CPU has not used its case's time: long enough for a starved worker to be seen running.
@@ -51,24 +51,6 @@ CaseResult Placeholder(const CaseSpec& spec, const std::string& submission) {
   CaseResult result = CaseResultFor(spec, CaseStatus::kError, "not run");
   result.submission = submission;
   return result;
-}
-
-// "a regular file" for a submission path that is one.
-std::string KindOfFile(fs::file_type type) {
-  switch (type) {
-    case fs::file_type::regular:
-      return "a regular file";
-    case fs::file_type::fifo:
-      return "a FIFO (named pipe)";
-    case fs::file_type::character:
-      return "a character device";
-    case fs::file_type::block:
-      return "a block device";
-    case fs::file_type::socket:
-      return "a socket";
-    default:
-      return "a file of another kind";
-  }
 }
 
 // "SIGSEGV" for SIGSEGV.
@@ -616,7 +598,8 @@ SubmissionPlan PlanSubmission(const Suite& suite, const std::string& submission)
   } else if (error) {
     plan.problem = submission + ": cannot open the submission folder: " + error.message();
   } else if (status.type() != fs::file_type::directory) {
-    plan.problem = submission + ": " + KindOfFile(status.type()) + ", not a submission folder";
+    plan.problem = submission + ": " + std::string(DescribeFileType(status.type())) +
+                   ", not a submission folder";
   } else if (::access(submission.c_str(), R_OK | X_OK) != 0) {
     plan.problem = submission + ": cannot read the submission folder: " + std::strerror(errno);
   }

@@ -9,22 +9,12 @@
 #include <cstring>
 #include <system_error>
 
+#include "core/file_kind.h"
+
 namespace shadecheck {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr std::size_t kReadChunk = 1 << 16;  // bytes per read(2)
-
-// What kind of file `mode` is, for a message: "a FIFO (named pipe)", ...
-std::string KindOf(mode_t mode) {
-  if (S_ISDIR(mode)) return "a folder";
-  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "of an unknown kind";
-}
 
 // Whether `path` is `folder` or lies under it (both canonical).
 bool Inside(const fs::path& path, const fs::path& folder) {
@@ -45,7 +35,8 @@ struct Refusal {
     return (*this)("cannot read " + std::string(kind.noun) + ": " + std::strerror(error_number));
   }
   std::unexpected<Error> NotRegular(mode_t mode) const {
-    return (*this)(std::string(kind.noun) + " is " + KindOf(mode) + ", not a regular file");
+    return (*this)(std::string(kind.noun) + " is " +
+                   std::string(DescribeFileType(FileTypeOfMode(mode))) + ", not a regular file");
   }
   std::unexpected<Error> TooLarge(std::uint64_t size) const {
     return (*this)(std::string(kind.noun) + " is " + std::to_string(size) +

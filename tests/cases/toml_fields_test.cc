@@ -62,6 +62,51 @@ TEST(ParseTomlFile, AFifoIsRefusedWithoutBlocking) {
             fifo.string() + ": the TOML file is a FIFO (named pipe), not a regular file");
 }
 
+// The one entry of `folder`.
+std::filesystem::directory_entry OnlyEntry(const std::filesystem::path& folder) {
+  return *std::filesystem::directory_iterator(folder);
+}
+
+TEST(IsTomlFile, IsARegularFileEndingInToml) {
+  const TempFolder scratch;
+  scratch.Write("case.toml", "");
+  const auto toml = IsTomlFile(OnlyEntry(scratch.root()));
+  ASSERT_TRUE(toml) << toml.error().message;
+  EXPECT_TRUE(*toml);
+}
+
+TEST(IsTomlFile, LeavesOutOtherNamesAndFolders) {
+  const TempFolder names;
+  names.Write("notes.txt", "");
+  const auto text = IsTomlFile(OnlyEntry(names.root()));
+  ASSERT_TRUE(text) << text.error().message;
+  EXPECT_FALSE(*text);
+  const TempFolder folders;
+  std::filesystem::create_directory(folders.root() / "old.toml");
+  const auto folder = IsTomlFile(OnlyEntry(folders.root()));
+  ASSERT_TRUE(folder) << folder.error().message;
+  EXPECT_FALSE(*folder);
+}
+
+TEST(IsTomlFile, AFifoNamedTomlIsAnErrorNamingItsKind) {
+  const TempFolder scratch;
+  const std::filesystem::path fifo = scratch.root() / "case.toml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  const auto toml = IsTomlFile(OnlyEntry(scratch.root()));
+  ASSERT_FALSE(toml);
+  EXPECT_EQ(toml.error().message,
+            fifo.string() + ": the TOML file is a FIFO (named pipe), not a regular file");
+}
+
+TEST(IsTomlFile, ALinkToNothingIsAnError) {
+  const TempFolder scratch;
+  const std::filesystem::path link = scratch.root() / "case.toml";
+  std::filesystem::create_symlink(scratch.root() / "gone.toml", link);
+  const auto toml = IsTomlFile(OnlyEntry(scratch.root()));
+  ASSERT_FALSE(toml);
+  EXPECT_EQ(toml.error().message, link.string() + ": a symbolic link to nothing");
+}
+
 TEST(ParseTomlFile, AFileOverTheLimitIsRefusedUnread) {
   const TempFolder scratch;
   const std::filesystem::path file = scratch.Write("case.toml", "");
