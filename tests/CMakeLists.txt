@@ -1,8 +1,8 @@
-# tests/<module>/ mirrors the sources; one GoogleTest binary per module.
+# tests/<module>/ mirrors the sources, its subfolders too; one GoogleTest binary per module.
 include(GoogleTest)
 
 function(shadecheck_test module)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
   if(NOT sources)
     return()
   endif()
