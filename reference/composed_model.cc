@@ -1,7 +1,6 @@
 // The evaluator of every composition (reference/composition.h): one vertex and one fragment stage,
 // templated over double and Interval, whose parts switch the terms of reference/lighting.h in the
-// shaders' order of operations. The lecture's shaders take exactly the operations their former
-// per-shader models took (tests/reference/composition_identity_test.cc proves it bit for bit).
+// shaders' order of operations.
 #include "reference/composed_model.h"
 
 #include <algorithm>

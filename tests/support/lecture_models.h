@@ -19,20 +19,26 @@ namespace shadecheck::reference {
 /// The lecture models' names, sorted.
 inline std::vector<std::string_view> LectureModelNames() { return LectureCompositionNames(); }
 
+/// The lecture composition `name`; fails naming the known ones when `name` is none of them.
+inline Result<Composition> LectureFormula(std::string_view name) {
+  if (std::optional<Composition> composition = LectureComposition(name)) {
+    return *std::move(composition);
+  }
+  std::string known;
+  for (const std::string_view model : LectureModelNames()) {
+    if (!known.empty()) known += ", ";
+    known += model;
+  }
+  return Fail("unknown reference model '" + std::string(name) + "' (known: " + known + ")");
+}
+
 /// MakeModel of the lecture composition `name` with `corrections` made (Corrected), simulating
-/// the terms of `effects`; fails naming the known models when `name` is none of them.
+/// the terms of `effects`.
 inline Result<std::unique_ptr<ShaderModel>> MakeCorrectedModel(
     std::string_view name, const ValueMap& uniforms, const CorrectionSet& corrections,
     EffectSet effects = EffectSet::All()) {
-  std::optional<Composition> composition = LectureComposition(name);
-  if (!composition) {
-    std::string known;
-    for (const std::string_view model : LectureModelNames()) {
-      if (!known.empty()) known += ", ";
-      known += model;
-    }
-    return Fail("unknown reference model '" + std::string(name) + "' (known: " + known + ")");
-  }
+  Result<Composition> composition = LectureFormula(name);
+  if (!composition) return std::unexpected(composition.error());
   Result<Composition> corrected = Corrected(*std::move(composition), corrections);
   if (!corrected) return std::unexpected(corrected.error());
   return MakeModel(*corrected, uniforms, effects);
