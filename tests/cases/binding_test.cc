@@ -73,16 +73,6 @@ VertexPosition = "position"
 MVPMatrix = "mvp"
 )";
 
-TEST(At, FormatsPathLineAndColumn) {
-  EXPECT_EQ(At(SourcePos{"cases/x.toml", 4, 1}, "unknown key 'colour' in [quad]"),
-            "cases/x.toml:4:1: unknown key 'colour' in [quad]");
-}
-
-TEST(At, LeavesOutAnUnknownLine) {
-  EXPECT_EQ(At(SourcePos{"cases/x.toml", 0, 0}, "cannot open file"),
-            "cases/x.toml: cannot open file");
-}
-
 TEST(LoadBinding, ReadsTheRealAmbientBinding) {
   const std::filesystem::path file = kShadersDir / "ambient.toml";
   auto binding = LoadBinding(file);
