@@ -16,6 +16,43 @@
 #include "tests/support/superbible_examples.h"
 
 namespace shadecheck::reference {
+namespace {
+
+// What several formulas' sections share.
+
+// A translation by `t`.
+glm::dmat4 Translation(const glm::dvec3& t) {
+  glm::dmat4 m(1.0);
+  m[3] = glm::dvec4(t, 1.0);
+  return m;
+}
+
+// A vertex at `position` (w = 1) with normal (0,0,1) and colour `color`.
+Vertex Facing(glm::vec4 color, glm::vec3 position = glm::vec3(0.0f)) {
+  return Vertex{glm::vec4(position, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f), color};
+}
+
+// A lecture model's factory (tests/support/lecture_models.h).
+using ModelFactory = Result<std::unique_ptr<ShaderModel>> (*)(const ValueMap&, const CorrectionSet&);
+
+// The fragment colour of `vertex` shaded by `make`'s model with its own varyings (no
+// interpolation); `bands` are checked to hold it (ShadeBoth).
+glm::dvec4 ShadeWith(ModelFactory make, const testing::BandCheck& bands, const ValueMap& uniforms,
+                     const Vertex& vertex, const CorrectionSet& corrections) {
+  const auto model = make(uniforms, corrections);
+  EXPECT_TRUE(model) << model.error().message;
+  return bands.ShadeBoth(**model, vertex);
+}
+
+// The colour band of `vertex` shaded by `make`'s model with its own varying bands.
+IntervalVec4 BandWith(ModelFactory make, const ValueMap& uniforms, const Vertex& vertex,
+                      const CorrectionSet& corrections) {
+  const auto model = make(uniforms, corrections);
+  EXPECT_TRUE(model) << model.error().message;
+  return testing::ShadeBand(**model, vertex);
+}
+
+}  // namespace
 
 namespace vertex_colour_formula {
 namespace {
@@ -262,11 +299,6 @@ ValueMap BaseUniforms() {
   };
 }
 
-// A vertex at the origin with normal (0,0,1) and colour `color`.
-Vertex Facing(glm::vec4 color) {
-  return Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f), color};
-}
-
 // Widest band, in float ULPs of the value, of a varying or channel of the examples below where no
 // comparison is undecided: measured 60, at 0.32 = 0.8^2 · 0.5 (pow's exp2(y · log2 x) with log2's
 // absolute 2^-21 and exp2's 3.5 + 2|x| ULPs, on an N·H carrying the vertex normalize's 12 ULPs);
@@ -277,20 +309,13 @@ using testing::Holds;
 using testing::ShadeBand;
 using testing::UlpsOf;
 
-// The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
-// are checked to hold it (ShadeBoth).
+// ShadeWith and BandWith of this formula's model.
 glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const CorrectionSet& corrections = {}) {
-  const auto model = MakeDirectionalModel(uniforms, corrections);
-  EXPECT_TRUE(model) << model.error().message;
-  return kBands.ShadeBoth(**model, vertex);
+  return ShadeWith(MakeDirectionalModel, kBands, uniforms, vertex, corrections);
 }
-
-// The colour band of `vertex` shaded with its own varying bands.
 IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex,
                        const CorrectionSet& corrections = {}) {
-  const auto model = MakeDirectionalModel(uniforms, corrections);
-  EXPECT_TRUE(model) << model.error().message;
-  return ShadeBand(**model, vertex);
+  return BandWith(MakeDirectionalModel, uniforms, vertex, corrections);
 }
 
 TEST(ComposedDirectionalTest, DiffuseIsTheCosineBetweenNormalAndLight) {
@@ -561,18 +586,6 @@ ValueMap BaseUniforms() {
   };
 }
 
-// A translation by `t`.
-glm::dmat4 Translation(const glm::dvec3& t) {
-  glm::dmat4 m(1.0);
-  m[3] = glm::dvec4(t, 1.0);
-  return m;
-}
-
-// A vertex at the origin with normal (0,0,1) and colour `color`.
-Vertex Facing(glm::vec4 color) {
-  return Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f), color};
-}
-
 // Widest band, in float ULPs of the value, of a varying or channel of the examples below where no
 // comparison is undecided: measured 224 (ULPs of the binade below 0.125, the double value being
 // just under it), at the specular (N·H)^2 · 0.5 · 1/2 with H = normalize(L + E) of an L already
@@ -583,20 +596,13 @@ using testing::Holds;
 using testing::ShadeBand;
 using testing::UlpsOf;
 
-// The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
-// are checked to hold it (ShadeBoth).
+// ShadeWith and BandWith of this formula's model.
 glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const CorrectionSet& corrections = {}) {
-  const auto model = MakePointModel(uniforms, corrections);
-  EXPECT_TRUE(model) << model.error().message;
-  return kBands.ShadeBoth(**model, vertex);
+  return ShadeWith(MakePointModel, kBands, uniforms, vertex, corrections);
 }
-
-// The colour band of `vertex` shaded with its own varying bands.
 IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex,
                        const CorrectionSet& corrections = {}) {
-  const auto model = MakePointModel(uniforms, corrections);
-  EXPECT_TRUE(model) << model.error().message;
-  return ShadeBand(**model, vertex);
+  return BandWith(MakePointModel, uniforms, vertex, corrections);
 }
 
 TEST(ComposedPointTest, DiffuseIsTheCosineTowardTheLight) {
@@ -811,18 +817,6 @@ ValueMap BaseUniforms() {
       {"Shininess", Value::Float(1.0)},
       {"Strength", Value::Float(0.0)},
   };
-}
-
-// A translation by `t`.
-glm::dmat4 Translation(const glm::dvec3& t) {
-  glm::dmat4 m(1.0);
-  m[3] = glm::dvec4(t, 1.0);
-  return m;
-}
-
-// A vertex at `position` (w = 1) with normal (0,0,1) and colour `color`.
-Vertex Facing(glm::vec4 color, glm::vec3 position = glm::vec3(0.0f)) {
-  return Vertex{glm::vec4(position, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f), color};
 }
 
 // Widest band, in float ULPs of the value, of a varying or channel of the examples below: measured
@@ -1060,11 +1054,6 @@ ValueMap BaseUniforms() {
   };
 }
 
-// A vertex at the origin with normal (0,0,1) and colour `color`.
-Vertex Facing(glm::vec4 color) {
-  return Vertex{glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, 1.0f), color};
-}
-
 // Widest band, in float ULPs of the value, of a varying or channel of the examples below where no
 // comparison is undecided: measured 104, at 0.64 = 0.8^2 (pow of spotCos = L·(-axis) with L
 // divided by its length); exponent 1, 71 (0.8 / 3).
@@ -1074,19 +1063,12 @@ using testing::Holds;
 using testing::ShadeBand;
 using testing::UlpsOf;
 
-// The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
-// are checked to hold it (ShadeBoth).
+// ShadeWith and BandWith of this formula's model.
 glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex) {
-  const auto model = MakeSpotModel(uniforms);
-  EXPECT_TRUE(model) << model.error().message;
-  return kBands.ShadeBoth(**model, vertex);
+  return ShadeWith(MakeSpotModel, kBands, uniforms, vertex, {});
 }
-
-// The colour band of `vertex` shaded with its own varying bands.
 IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex) {
-  const auto model = MakeSpotModel(uniforms);
-  EXPECT_TRUE(model) << model.error().message;
-  return ShadeBand(**model, vertex);
+  return BandWith(MakeSpotModel, uniforms, vertex, {});
 }
 
 TEST(ComposedSpotTest, InsideTheConeTheLightIsScaledBySpotCosToTheExponent) {
@@ -1251,13 +1233,6 @@ ValueMap BaseUniforms() {
   };
 }
 
-// A translation by `t`.
-glm::dmat4 Translation(const glm::dvec3& t) {
-  glm::dmat4 m(1.0);
-  m[3] = glm::dvec4(t, 1.0);
-  return m;
-}
-
 // A vertex of colour kColor at `position` (w = 1).
 Vertex At(glm::vec3 position) { return Vertex{glm::vec4(position, 1.0f), glm::vec3(0.0f), kColor}; }
 
@@ -1270,20 +1245,13 @@ using testing::Holds;
 using testing::ShadeBand;
 using testing::UlpsOf;
 
-// The fragment colour of `vertex` shaded with its own varyings (no interpolation); the bands
-// are checked to hold it (ShadeBoth).
+// ShadeWith and BandWith of this formula's model.
 glm::dvec4 Shade(const ValueMap& uniforms, const Vertex& vertex, const CorrectionSet& corrections = {}) {
-  const auto model = MakeFogModel(uniforms, corrections);
-  EXPECT_TRUE(model) << model.error().message;
-  return kBands.ShadeBoth(**model, vertex);
+  return ShadeWith(MakeFogModel, kBands, uniforms, vertex, corrections);
 }
-
-// The colour band of `vertex` shaded with its own varying bands.
 IntervalVec4 ShadeBand(const ValueMap& uniforms, const Vertex& vertex,
                        const CorrectionSet& corrections = {}) {
-  const auto model = MakeFogModel(uniforms, corrections);
-  EXPECT_TRUE(model) << model.error().message;
-  return ShadeBand(**model, vertex);
+  return BandWith(MakeFogModel, uniforms, vertex, corrections);
 }
 
 // At ptloc (0, -5, ±1/64) both densities are full (de = 25 · smoothstep(0, 6, 6) = 25,
