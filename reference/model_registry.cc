@@ -1,4 +1,4 @@
-// MakeModel: every model is a composition (reference/composition.h).
+// MakeModel: every model is a composition (reference/composition.h), drawn by its composed model.
 #include <string>
 
 #include "reference/composed_model.h"

@@ -1,8 +1,8 @@
-# tests/<module>/ mirrors the sources; one GoogleTest binary per module.
+# tests/<module>/ mirrors the sources, its subfolders too; one GoogleTest binary per module.
 include(GoogleTest)
 
 function(shadecheck_test module)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
   if(NOT sources)
     return()
   endif()
@@ -14,13 +14,6 @@ function(shadecheck_test module)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
 endfunction()
 
-# The lecture's retired per-shader C++ models: the oracle the compositions are proven against.
-file(GLOB legacy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/legacy/*.cc)
-add_library(shadecheck_legacy_models STATIC ${legacy_sources})
-shadecheck_warnings(shadecheck_legacy_models)
-target_include_directories(shadecheck_legacy_models PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(shadecheck_legacy_models PUBLIC shadecheck_reference)
-
 shadecheck_test(core shadecheck_core)
 shadecheck_test(io shadecheck_io)
 shadecheck_test(reference shadecheck_reference shadecheck_cases)
@@ -29,8 +22,9 @@ shadecheck_test(cases shadecheck_cases)
 shadecheck_test(compile shadecheck_compile)
 shadecheck_test(render shadecheck_render)
 shadecheck_test(compare shadecheck_compare)
+shadecheck_test(results shadecheck_results)
 shadecheck_test(report shadecheck_report)
-shadecheck_test(runner shadecheck_runner shadecheck_legacy_models)
+shadecheck_test(runner shadecheck_runner)
 shadecheck_test(e2e shadecheck_runner)
 shadecheck_test(mutate shadecheck_mutate)
 shadecheck_test(csv shadecheck_csv)

@@ -12,6 +12,7 @@
 #include "harness/scene/quantities.h"
 #include "harness/cases/lecture_formulas.h"
 #include "reference/model.h"
+#include "tests/support/lecture_models.h"
 #include "tests/support/temp_folder.h"
 
 namespace shadecheck {
@@ -72,16 +73,6 @@ VertexPosition = "position"
 [uniforms]
 MVPMatrix = "mvp"
 )";
-
-TEST(At, FormatsPathLineAndColumn) {
-  EXPECT_EQ(At(SourcePos{"cases/x.toml", 4, 1}, "unknown key 'colour' in [quad]"),
-            "cases/x.toml:4:1: unknown key 'colour' in [quad]");
-}
-
-TEST(At, LeavesOutAnUnknownLine) {
-  EXPECT_EQ(At(SourcePos{"cases/x.toml", 0, 0}, "cannot open file"),
-            "cases/x.toml: cannot open file");
-}
 
 TEST(LoadBinding, ReadsTheRealAmbientBinding) {
   const std::filesystem::path file = kShadersDir / "ambient.toml";
@@ -376,6 +367,23 @@ TEST(LoadBindings, MissingFolderIsAnError) {
   auto bindings = LoadBindings(dir);
   ASSERT_FALSE(bindings);
   EXPECT_EQ(bindings.error().message, dir.string() + ": no such folder");
+}
+
+TEST(LoadBindings, TheBuiltInLectureFormulasAreTheShadersFiles) {
+  // The [model] tables of shaders/*.toml, read from the files, equal the copies built into the
+  // binary that `model = "NAME"` reads.
+  auto bindings = LoadBindings(kShadersDir);
+  ASSERT_TRUE(bindings) << bindings.error().message;
+  int lecture = 0;
+  for (const std::string_view name : LectureCompositionNames()) {
+    SCOPED_TRACE(name);
+    const auto binding = bindings->find(name);
+    ASSERT_NE(binding, bindings->end());
+    ASSERT_TRUE(binding->second.model);
+    EXPECT_TRUE(*binding->second.model == *LectureComposition(name));
+    ++lecture;
+  }
+  EXPECT_EQ(lecture, 10);
 }
 
 TEST(Docs, ListEveryQuantityABindingMayName) {

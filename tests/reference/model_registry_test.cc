@@ -14,7 +14,7 @@
 namespace shadecheck::reference {
 namespace {
 
-TEST(ModelRegistryTest, ModelNamesAreSorted) {
+TEST(ModelRegistryTest, LectureModelNamesAreSorted) {
   EXPECT_EQ(LectureModelNames(),
             (std::vector<std::string_view>{"ambient", "directional", "flat", "fog", "gouraud",
                                            "phong", "point", "point_vertex", "smooth", "spot"}));

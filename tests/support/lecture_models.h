@@ -4,24 +4,25 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <optional>
-#include <string_view>
 
 #include "core/result.h"
 #include "core/value.h"
 #include "harness/cases/lecture_formulas.h"
 #include "reference/correction.h"
+#include "reference/effects.h"
 #include "reference/model.h"
 
 namespace shadecheck::reference {
 
 /// The lecture's formula `name`; a test of a name it lacks fails here.
 inline Composition Lecture(std::string_view name) {
-  std::optional<Composition> composition = shadecheck::LectureComposition(name);
+  std::optional<Composition> composition = LectureComposition(name);
   if (!composition) {
     ADD_FAILURE() << "no lecture formula '" << name << "'";
     return Composition{};
@@ -29,41 +30,45 @@ inline Composition Lecture(std::string_view name) {
   return *std::move(composition);
 }
 
-/// The lecture's formulas' names, sorted.
-inline std::vector<std::string_view> LectureModelNames() {
-  return shadecheck::LectureCompositionNames();
+/// The lecture models' names, sorted.
+inline std::vector<std::string_view> LectureModelNames() { return LectureCompositionNames(); }
+
+/// The lecture composition `name`; fails naming the known ones when `name` is none of them.
+inline Result<Composition> LectureFormula(std::string_view name) {
+  if (std::optional<Composition> composition = LectureComposition(name)) {
+    return *std::move(composition);
+  }
+  std::string known;
+  for (const std::string_view model : LectureModelNames()) {
+    if (!known.empty()) known += ", ";
+    known += model;
+  }
+  return Fail("unknown reference model '" + std::string(name) + "' (known: " + known + ")");
 }
 
-/// MakeModel of the lecture's formula `name`, or the error naming the known ones.
+/// MakeModel of the lecture composition `name` with `corrections` made (Corrected), simulating
+/// the terms of `effects`.
+inline Result<std::unique_ptr<ShaderModel>> MakeCorrectedModel(
+    std::string_view name, const ValueMap& uniforms, const CorrectionSet& corrections,
+    EffectSet effects = EffectSet::All()) {
+  Result<Composition> composition = LectureFormula(name);
+  if (!composition) return std::unexpected(composition.error());
+  Result<Composition> corrected = Corrected(*std::move(composition), corrections);
+  if (!corrected) return std::unexpected(corrected.error());
+  return MakeModel(*corrected, uniforms, effects);
+}
+
+/// The lecture model `name` (LectureModelNames) on `uniforms`, simulating the terms of `effects`.
 inline Result<std::unique_ptr<ShaderModel>> LectureModel(std::string_view name,
                                                          const ValueMap& uniforms,
                                                          EffectSet effects = EffectSet::All()) {
-  std::optional<Composition> composition = shadecheck::LectureComposition(name);
-  if (!composition) {
-    std::string known;
-    for (const std::string_view model : LectureModelNames()) {
-      known += (known.empty() ? "" : ", ") + std::string(model);
-    }
-    return Fail("unknown reference model '" + std::string(name) + "' (known: " + known + ")");
-  }
-  return MakeModel(*composition, uniforms, effects);
-}
-
-/// LectureModel of `name` with `corrections` made (Corrected).
-inline Result<std::unique_ptr<ShaderModel>> MakeCorrectedModel(std::string_view name,
-                                                               const ValueMap& uniforms,
-                                                               const CorrectionSet& corrections) {
-  std::optional<Composition> composition = shadecheck::LectureComposition(name);
-  if (!composition) return LectureModel(name, uniforms);  // the error naming the known ones
-  Result<Composition> corrected = Corrected(*std::move(composition), corrections);
-  if (!corrected) return std::unexpected(corrected.error());
-  return MakeModel(*corrected, uniforms);
+  return MakeCorrectedModel(name, uniforms, {}, effects);
 }
 
 /// Varyings of the ambient model.
 inline constexpr int kAmbientVaryingCount = 4;
 
-/// LectureModel("ambient", ...) with corrections.
+/// MakeCorrectedModel("ambient", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uniforms,
                                                              const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("ambient", uniforms, corrections);
@@ -72,7 +77,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeAmbientModel(const ValueMap& uni
 /// Varyings of the directional model.
 inline constexpr int kDirectionalVaryingCount = 7;
 
-/// LectureModel("directional", ...) with corrections.
+/// MakeCorrectedModel("directional", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap& uniforms,
                                                                  const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("directional", uniforms, corrections);
@@ -81,7 +86,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeDirectionalModel(const ValueMap&
 /// Varyings of the flat model.
 inline constexpr int kFlatVaryingCount = 4;
 
-/// LectureModel("flat", ...) with corrections.
+/// MakeCorrectedModel("flat", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeFlatModel(const ValueMap& uniforms,
                                                           const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("flat", uniforms, corrections);
@@ -90,7 +95,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeFlatModel(const ValueMap& unifor
 /// Varyings of the fog model.
 inline constexpr int kFogVaryingCount = 8;
 
-/// LectureModel("fog", ...) with corrections.
+/// MakeCorrectedModel("fog", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeFogModel(const ValueMap& uniforms,
                                                          const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("fog", uniforms, corrections);
@@ -99,7 +104,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeFogModel(const ValueMap& uniform
 /// Varyings of the gouraud model.
 inline constexpr int kGouraudVaryingCount = 3;
 
-/// LectureModel("gouraud", ...) with corrections.
+/// MakeCorrectedModel("gouraud", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeGouraudModel(const ValueMap& uniforms,
                                                              const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("gouraud", uniforms, corrections);
@@ -108,7 +113,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeGouraudModel(const ValueMap& uni
 /// Varyings of the phong model.
 inline constexpr int kPhongVaryingCount = 9;
 
-/// LectureModel("phong", ...) with corrections.
+/// MakeCorrectedModel("phong", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakePhongModel(const ValueMap& uniforms,
                                                            const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("phong", uniforms, corrections);
@@ -117,7 +122,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakePhongModel(const ValueMap& unifo
 /// Varyings of the point model.
 inline constexpr int kPointVaryingCount = 11;
 
-/// LectureModel("point", ...) with corrections.
+/// MakeCorrectedModel("point", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakePointModel(const ValueMap& uniforms,
                                                            const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("point", uniforms, corrections);
@@ -126,7 +131,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakePointModel(const ValueMap& unifo
 /// Varyings of the point_vertex model.
 inline constexpr int kPointVertexVaryingCount = 14;
 
-/// LectureModel("point_vertex", ...) with corrections.
+/// MakeCorrectedModel("point_vertex", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakePointVertexModel(const ValueMap& uniforms,
                                                                  const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("point_vertex", uniforms, corrections);
@@ -135,7 +140,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakePointVertexModel(const ValueMap&
 /// Varyings of the smooth model.
 inline constexpr int kSmoothVaryingCount = 4;
 
-/// LectureModel("smooth", ...) with corrections.
+/// MakeCorrectedModel("smooth", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeSmoothModel(const ValueMap& uniforms,
                                                             const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("smooth", uniforms, corrections);
@@ -144,7 +149,7 @@ inline Result<std::unique_ptr<ShaderModel>> MakeSmoothModel(const ValueMap& unif
 /// Varyings of the spot model.
 inline constexpr int kSpotVaryingCount = 11;
 
-/// LectureModel("spot", ...) with corrections.
+/// MakeCorrectedModel("spot", ...).
 inline Result<std::unique_ptr<ShaderModel>> MakeSpotModel(const ValueMap& uniforms,
                                                           const CorrectionSet& corrections = {}) {
   return MakeCorrectedModel("spot", uniforms, corrections);
