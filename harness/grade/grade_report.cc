@@ -16,10 +16,6 @@ namespace fs = std::filesystem;
 
 constexpr int kJsonIndent = 2;  // as report_writer's
 
-constexpr std::array kStatuses = {CaseStatus::kSkip,  CaseStatus::kPass,   CaseStatus::kXfail,
-                                  CaseStatus::kFail,  CaseStatus::kError,  CaseStatus::kTimeout,
-                                  CaseStatus::kCrash, CaseStatus::kMissing};
-
 }  // namespace
 
 nlohmann::ordered_json GradesJson(const std::vector<std::pair<std::string, Score>>& scores) {
@@ -30,7 +26,10 @@ nlohmann::ordered_json GradesJson(const std::vector<std::pair<std::string, Score
     entry["score"] = score.earned;
     entry["possible"] = score.possible;
     nlohmann::ordered_json counts;
-    for (const CaseStatus status : kStatuses) {
+    // In CaseStatus's order, every status a grade gives.
+    for (std::size_t i = 0; i < kStatusCount; ++i) {
+      const auto status = static_cast<CaseStatus>(i);
+      if (RowOf(status).given_by == StatusGivenBy::kRun) continue;
       const auto found = score.counts.find(status);
       counts[std::string(StatusName(status))] = found == score.counts.end() ? 0 : found->second;
     }

@@ -76,12 +76,11 @@ struct ImageSource {
 std::string Summary(const StatusCounts& counts) {
   std::string html = "<p class=\"summary\">";
   std::string_view separator;
-  for (const StatusCountField& field : kStatusCountFields) {
-    const std::int64_t count = counts.*field.count;
-    html += std::string(separator) + "<span class=\"count status-" +
-            std::string(StatusName(field.status)) + " " + std::string(Tone(field.status)) +
-            (count == 0 ? " zero" : "") + "\">" + std::to_string(count) + " " +
-            std::string(field.name) + "</span>";
+  for (const StatusRow& row : kStatuses) {
+    const std::int64_t count = counts.*row.count;
+    html += std::string(separator) + "<span class=\"count status-" + std::string(row.spelling) +
+            " " + std::string(Tone(row.status)) + (count == 0 ? " zero" : "") + "\">" +
+            std::to_string(count) + " " + std::string(row.count_name) + "</span>";
     separator = ", ";
   }
   return html + "</p>\n";

@@ -172,9 +172,11 @@ nlohmann::ordered_json ReportJson(const Report& report) {
 
   const StatusCounts counts = CountStatuses(report);
   nlohmann::ordered_json summary;
-  for (const StatusCountField& field : kStatusCountFields) {
+  for (const StatusRow& row : kStatuses) {
     // grade's statuses, only in reports that have them (a run's report keeps its keys).
-    if (!field.grade_only || counts.*field.count > 0) summary[field.name] = counts.*field.count;
+    if (row.given_by != StatusGivenBy::kGrade || counts.*row.count > 0) {
+      summary[row.count_name] = counts.*row.count;
+    }
   }
   summary["total"] = report.cases.size();
   json["summary"] = std::move(summary);
@@ -186,12 +188,6 @@ nlohmann::ordered_json ReportJson(const Report& report) {
   for (const ReportCase& reported : report.cases) cases.push_back(CaseJson(reported));
   json["cases"] = std::move(cases);
   return json;
-}
-
-void StatusCounts::Add(CaseStatus status, std::int64_t n) {
-  for (const StatusCountField& field : kStatusCountFields) {
-    if (field.status == status) this->*field.count += n;
-  }
 }
 
 StatusCounts CountStatuses(const Report& report) {

@@ -279,8 +279,8 @@ Result<void> CheckImagePaths(const ReportCase& reported, const std::filesystem::
 }
 
 std::optional<CaseStatus> StatusFromName(std::string_view name) {
-  for (const StatusCountField& field : kStatusCountFields) {
-    if (StatusName(field.status) == name) return field.status;
+  for (const StatusRow& row : kStatuses) {
+    if (row.spelling == name) return row.status;
   }
   return std::nullopt;
 }

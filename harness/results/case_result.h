@@ -9,66 +9,10 @@
 #include <vector>
 
 #include "harness/compare/comparator.h"
+#include "harness/results/case_status.h"
 #include "harness/results/environment.h"
 
 namespace shadecheck {
-
-/// Case status; ordered so that std::max of two keeps the worse.
-enum class CaseStatus {
-  kSkip,  // not run: listed under [[skip]] in cases/expectations.toml
-  kPass,
-  kXfail,  // failed, as its case file expects ([expect] status = "xfail")
-  kFail,   // failed, or passed although expected to fail
-  kDisagree,  // `--frontend both`: the two front ends' images get different pixel verdicts
-  kError,
-  kTimeout,  // grade: the case did not finish within its wall-clock or CPU-time limit
-  kCrash,    // grade: the worker running the case died (a signal in Mesa or glslang)
-  kMissing,  // grade: the submission has no file of the case's shader
-};
-
-/// "skip", "pass", "xfail", "fail", "disagree", "error", "timeout", ...: the spelling in reports.
-constexpr std::string_view StatusName(CaseStatus status) {
-  switch (status) {
-    case CaseStatus::kSkip:
-      return "skip";
-    case CaseStatus::kPass:
-      return "pass";
-    case CaseStatus::kXfail:
-      return "xfail";
-    case CaseStatus::kFail:
-      return "fail";
-    case CaseStatus::kDisagree:
-      return "disagree";
-    case CaseStatus::kError:
-      return "error";
-    case CaseStatus::kTimeout:
-      return "timeout";
-    case CaseStatus::kCrash:
-      return "crash";
-    case CaseStatus::kMissing:
-      return "missing";
-  }
-  return "?";
-}
-
-/// Whether `status` makes a session fail (exit 1, coloured bad in report.html): fail, disagree,
-/// error, timeout, crash, missing. Pass, xfail and skip are what the case files ask for.
-constexpr bool Unexpected(CaseStatus status) {
-  switch (status) {
-    case CaseStatus::kPass:
-    case CaseStatus::kXfail:
-    case CaseStatus::kSkip:
-      return false;
-    case CaseStatus::kFail:
-    case CaseStatus::kDisagree:
-    case CaseStatus::kError:
-    case CaseStatus::kTimeout:
-    case CaseStatus::kCrash:
-    case CaseStatus::kMissing:
-      return true;
-  }
-  return true;
-}
 
 /// Time spent in each stage (steady_clock), for one case or summed over a run.
 struct StageTimes {

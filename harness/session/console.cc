@@ -143,11 +143,11 @@ std::string CaseLine(const CaseResult& result, CaseLineStyle style) {
 
 std::string TotalsLine(const StatusCounts& counts) {
   std::string line;
-  for (const StatusCountField& field : kStatusCountFields) {
-    const std::int64_t count = counts.*field.count;
-    const bool always = field.status == CaseStatus::kPass || field.status == CaseStatus::kFail;
+  for (const StatusRow& row : kStatuses) {
+    const std::int64_t count = counts.*row.count;
+    const bool always = row.status == CaseStatus::kPass || row.status == CaseStatus::kFail;
     if (count == 0 && !always) continue;
-    line += (line.empty() ? "" : ", ") + std::to_string(count) + " " + std::string(field.name);
+    line += (line.empty() ? "" : ", ") + std::to_string(count) + " " + std::string(row.count_name);
   }
   return line;
 }

@@ -172,11 +172,11 @@ TEST(ReportHtml, ACaseOfEveryStatusHasItsCountRowAndDetailsInChromium) {
   std::set<std::string> statuses;
   for (const ReportCase& reported : report.cases)
     statuses.insert(std::string(StatusName(reported.result.status)));
-  for (const StatusCountField& field : kStatusCountFields) {
-    const std::string status(StatusName(field.status));
+  for (const StatusRow& row : kStatuses) {
+    const std::string status(row.spelling);
     EXPECT_TRUE(statuses.contains(status)) << "the report lacks a case of " << status;
-    EXPECT_THAT(page.dom, ::testing::HasSubstr(">1 " + std::string(field.name) + "</span>"))
-        << field.name;
+    EXPECT_THAT(page.dom, ::testing::HasSubstr(">1 " + std::string(row.count_name) + "</span>"))
+        << row.count_name;
     EXPECT_THAT(page.dom, ::testing::HasSubstr("<tr class=\"case status-" + status + " "))
         << status;
   }

@@ -32,6 +32,14 @@ TEST(GradeReport, GradesJsonCarriesTheRoundedScore) {
   EXPECT_NE(json.find("\"score\":0.3,\"possible\":0.3,"), std::string::npos) << json;
 }
 
+TEST(GradeReport, GradesJsonCountsEveryStatusAGradeGivesInStatusOrder) {
+  const std::string json = GradesJson(ScoresOf(TenthsReport())).dump();
+  EXPECT_NE(json.find("\"counts\":{\"skip\":0,\"pass\":3,\"xfail\":0,\"fail\":0,\"error\":0,"
+                      "\"timeout\":0,\"crash\":0,\"missing\":0}"),
+            std::string::npos)
+      << json;
+}
+
 TEST(GradeReport, RoundScoreKeepsSixDecimals) {
   EXPECT_EQ(RoundScore(10.0 / 3.0), 3.333333);
   EXPECT_EQ(RoundScore(9.999999999999996), 10.0);

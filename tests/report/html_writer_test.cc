@@ -37,9 +37,9 @@ TEST(HtmlReportTest, SummaryCountsEveryStatus) {
   const std::size_t begin = html.find("<p class=\"summary\">");
   ASSERT_NE(begin, std::string::npos);
   const std::string summary = html.substr(begin, html.find("</p>", begin) - begin);
-  for (const StatusCountField& field : kStatusCountFields) {
-    EXPECT_THAT(summary, HasSubstr("status-" + std::string(StatusName(field.status))));
-    EXPECT_THAT(summary, HasSubstr(">1 " + std::string(field.name) + "</span>")) << field.name;
+  for (const StatusRow& row : kStatuses) {
+    EXPECT_THAT(summary, HasSubstr("status-" + std::string(row.spelling)));
+    EXPECT_THAT(summary, HasSubstr(">1 " + std::string(row.count_name) + "</span>")) << row.count_name;
   }
   EXPECT_THAT(HtmlReport(SampleReport()),
               HasSubstr("<span class=\"count status-crash bad zero\">0 crashes</span>"));
