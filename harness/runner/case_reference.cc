@@ -5,7 +5,6 @@
 #include <utility>
 
 #include "harness/runner/effects.h"
-#include "harness/runner/runner.h"
 #include "harness/scene/mesh_builder.h"
 #include "harness/scene/quantities.h"
 #include "reference/correction.h"

@@ -16,7 +16,7 @@
 #include "core/result.h"
 #include "core/value.h"
 #include "harness/render/renderer.h"
-#include "harness/runner/runner.h"
+#include "harness/runner/uniforms.h"
 #include "reference/effects.h"
 #include "reference/model.h"
 #include "reference/rasterizer.h"

@@ -12,8 +12,8 @@
 #include "harness/cases/case_file.h"
 #include "harness/compile/compiler.h"
 #include "core/result.h"
+#include "harness/cases/suite.h"
 #include "harness/runner/case_reference.h"
-#include "harness/runner/runner.h"
 #include "reference/rasterizer.h"
 
 namespace shadecheck {

@@ -1,6 +1,5 @@
-// Runner logic: uniforms resolved for a program that adds some beyond its binding's own shader;
-// and what needs a renderer's misbehaviour, through a decorator around the real OSMesa renderer
-// that changes what one front end draws, so that a disagreement is known to exist.
+// Runner logic that needs a renderer's misbehaviour, through a decorator around the real OSMesa
+// renderer that changes what one front end draws, so that a disagreement is known to exist.
 #include "harness/runner/runner.h"
 
 #include <gmock/gmock.h>
@@ -67,92 +66,6 @@ RunResult RunAmbient(Renderer& renderer, std::vector<Frontend> frontends) {
   Runner runner(testing::TheCompiler(), renderer);
   runner.set_frontends(std::move(frontends));
   return runner.Run(suite, nullptr);
-}
-
-// A binding "s.toml" that binds nothing, and an interface of default-block uniforms.
-ShaderBinding BindsNothing() {
-  ShaderBinding binding;
-  binding.name = "s";
-  binding.path = "s.toml";
-  return binding;
-}
-
-UniformInfo Uniform(const std::string& name, std::optional<ValueType> type,
-                    const std::string& type_name) {
-  UniformInfo u;
-  u.name = name;
-  u.type = type;
-  u.type_name = type_name;
-  return u;
-}
-
-const std::string kNoValue =
-    " has no value: bind it in [uniforms], set it in the case's [uniforms], or give it an "
-    "initialiser in the shader";
-
-TEST(ResolveUniforms, UniformsBeyondTheOwnShaderAreLeftAtGlsValue) {
-  ShaderInterface interface;
-  interface.uniforms = {Uniform("Bones[0]", std::nullopt, "mat4[4]"),
-                        Uniform("Mode", ValueType::kInt, "int"),
-                        Uniform("Tint", ValueType::kVec3, "vec3")};
-  const OwnShader own;
-  auto resolved = ResolveUniforms(BindsNothing(), interface, CaseSpec{}, {}, &own);
-  ASSERT_TRUE(resolved) << resolved.error().message;
-  EXPECT_TRUE(resolved->program.empty());
-  EXPECT_TRUE(resolved->reference.empty());
-}
-
-TEST(ResolveUniforms, OwnShadersUniformThatNothingSetsIsAnErrorAtTheBinding) {
-  ShaderInterface interface;
-  interface.uniforms = {Uniform("Tint", ValueType::kVec3, "vec3")};
-  OwnShader own;
-  own.uniforms = {"Tint"};
-  auto resolved = ResolveUniforms(BindsNothing(), interface, CaseSpec{}, {}, &own);
-  ASSERT_FALSE(resolved);
-  EXPECT_EQ(resolved.error().message, "s.toml: uniform 'Tint' (vec3)" + kNoValue);
-  // Without an own shader the interface is its own: the same error.
-  auto alone = ResolveUniforms(BindsNothing(), interface, CaseSpec{}, {});
-  ASSERT_FALSE(alone);
-  EXPECT_EQ(alone.error().message, resolved.error().message);
-}
-
-TEST(ResolveUniforms, UniformTheOwnShaderDeclaresButLeavesUnusedIsItsToo) {
-  ShaderInterface interface;
-  interface.uniforms = {Uniform("Bones[0]", std::nullopt, "mat4[4]")};
-  OwnShader own;
-  own.fragment = {"s.frag", "#version 330 core\nuniform vec3 Tint;\nuniform mat4 Bones[4];\n"};
-  auto resolved = ResolveUniforms(BindsNothing(), interface, CaseSpec{}, {}, &own);
-  ASSERT_FALSE(resolved);
-  EXPECT_EQ(resolved.error().message,
-            "s.toml: shader uniform 'Bones[0]' (mat4[4]) has a type shadecheck cannot set");
-  interface.uniforms = {Uniform("Tint", ValueType::kInt, "int")};  // retyped: still its
-  resolved = ResolveUniforms(BindsNothing(), interface, CaseSpec{}, {}, &own);
-  ASSERT_FALSE(resolved);
-  EXPECT_EQ(resolved.error().message, "s.toml: uniform 'Tint' (int)" + kNoValue);
-}
-
-TEST(ResolveUniforms, BlockMemberBeyondTheOwnShaderIsStillAnError) {
-  // GL gives a block no value: its buffer is the application's to bind.
-  ShaderInterface interface;
-  UniformInfo member = Uniform("Extra.tint", ValueType::kVec3, "vec3");
-  member.block = 0;
-  member.offset = 0;
-  interface.uniforms = {member};
-  interface.blocks = {UniformBlockInfo{"Extra", 0, 16}};
-  const OwnShader own;
-  auto resolved = ResolveUniforms(BindsNothing(), interface, CaseSpec{}, {}, &own);
-  ASSERT_FALSE(resolved);
-  EXPECT_EQ(resolved.error().message, "s.toml: uniform 'Extra.tint' (vec3)" + kNoValue);
-}
-
-TEST(ResolveUniforms, InitialisedUniformBeyondTheOwnShaderIsGivenItsInitialiser) {
-  ShaderInterface interface;
-  interface.uniforms = {Uniform("Tint", ValueType::kVec3, "vec3")};
-  interface.uniforms[0].initializer = Value::Vec3({0.25, 0.5, 1.0});
-  const OwnShader own;
-  auto resolved = ResolveUniforms(BindsNothing(), interface, CaseSpec{}, {}, &own);
-  ASSERT_TRUE(resolved) << resolved.error().message;
-  EXPECT_EQ(resolved->program.at("Tint"), Value::Vec3({0.25, 0.5, 1.0}));
 }
 
 TEST(RunnerFrontends, DifferenceOutsideTheBandInOneFrontendIsADisagreement) {
