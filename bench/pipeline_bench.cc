@@ -8,7 +8,7 @@
 // 2-core machine. One scene: the point shader's draw of a curved cap tessellated 16 x 16, in a
 // 256 x 256 image:
 //   BM_Render             Renderer::Render through OSMesa (upload, draw, read back)
-//   BM_Reference/double   reference::Draw, DrawState::bands = false
+//   BM_Reference/double   reference::Draw, CaseDrawOptions::bands = false
 //   BM_Reference/interval reference::Draw with the bands
 //   BM_Ideal              tradeoff::RenderIdeal (a ray cast per pixel)
 //   BM_Compare            Compare of the GPU's image against the banded reference
@@ -81,10 +81,10 @@ void BM_Render(benchmark::State& state) {
 
 void BM_Reference(benchmark::State& state, bool bands) {
   Setup& s = *the_setup;
-  reference::DrawState draw_state = s.draw.reference.state;
-  draw_state.bands = bands;
+  CaseDrawOptions options;
+  options.bands = bands;
   for (auto _ : state) {
-    auto drawn = DrawCaseReference(s.draw.reference, s.draw.spec, draw_state);
+    auto drawn = DrawCaseReference(s.draw.reference, s.draw.spec, options);
     benchmark::DoNotOptimize(drawn);
     benchmark::ClobberMemory();
   }
@@ -131,7 +131,7 @@ std::optional<std::string> Prepare(Setup& s) {
   auto draw = tradeoff::PrepareDraw(s.binding, s.program.interface, kImageSize, kTessellation);
   if (!draw) return draw.error().message;
   s.draw = std::move(*draw);
-  auto banded = DrawCaseReference(s.draw.reference, s.draw.spec, s.draw.reference.state);
+  auto banded = DrawCaseReference(s.draw.reference, s.draw.spec);
   if (!banded) return banded.error().message;
   s.banded = std::move(*banded);
   const std::vector<DrawCall> calls = DrawCallsOf(s.draw.reference, s.draw.attributes);

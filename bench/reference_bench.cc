@@ -26,7 +26,7 @@
 // without fog on the fog model). After the
 // benchmarks a table gives the median times, their ratio, and the band width over the covered
 // pixels' 4 channels (undefined pixels skipped): absolute, and in float ULPs of the double value;
-// and, as "arith", the same ULP widths drawn with DrawState::exact_interpolation (the varyings
+// and, as "arith", the same ULP widths drawn with DrawQuery::exact_interpolation (the varyings
 // without interpolation and position error: what the stages' arithmetic alone contributes).
 
 #include <benchmark/benchmark.h>
@@ -154,11 +154,10 @@ reference::ReferenceImage ClearedFor(const Scene& scene) {
   return reference::ClearedImage(scene.width, scene.height, scene.clear_color);
 }
 
-reference::DrawState StateFor(const Scene& scene, bool bands, bool exact_interpolation = false) {
+reference::DrawState StateFor(const Scene& scene, bool bands) {
   return {.depth_test = false,
           .provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst,
-          .bands = bands,
-          .exact_interpolation = exact_interpolation};
+          .bands = bands};
 }
 
 /// `model` with its fragment stage evaluated one pixel at a time: ShaderModel's own
@@ -332,12 +331,14 @@ struct BandStats {
   double median_ulps = 0, p99_ulps = 0;  // width in float ULPs of the double value
 };
 
-/// With `exact_interpolation`, the bands of DrawState::exact_interpolation: the stages'
+/// With `exact_interpolation`, the bands of DrawQuery::exact_interpolation: the stages'
 /// arithmetic alone, without the interpolation and position error of the varyings.
 Result<BandStats> MeasureBands(const ModelSetup& setup, bool exact_interpolation = false) {
   reference::ReferenceImage image = ClearedFor(setup.scene);
-  if (auto drawn = reference::Draw(*setup.model, setup.mesh, image,
-                                   StateFor(setup.scene, true, exact_interpolation));
+  reference::DrawQuery query;
+  query.exact_interpolation = exact_interpolation;
+  if (auto drawn = reference::Draw(*setup.model, setup.mesh, image, StateFor(setup.scene, true),
+                                   query);
       !drawn) {
     return std::unexpected(drawn.error());
   }
@@ -408,7 +409,7 @@ void PrintTable(std::span<const ModelSetup> setups, const MedianCollector& times
       "are float ULPs of the double value.\n");
   std::printf(
       "arith: the median and p99 in ULPs without the varyings' interpolation and position "
-      "error (DrawState::exact_interpolation), the arithmetic's share alone.\n\n");
+      "error (DrawQuery::exact_interpolation), the arithmetic's share alone.\n\n");
   std::printf("%-12s %10s %12s %7s %11s %12s %8s %12s %12s %10s %10s %10s %10s %8s %6s %6s %6s\n",
               "model", "double ms", "interval ms", "ratio", "checked ms", "per-pixel ms", "lanes",
               "band median", "band p99", "ulp median", "ulp p99", "arith med", "arith p99",

@@ -63,7 +63,7 @@ struct ReferenceImage {
   std::vector<PixelBand> bands;  // width * height with DrawState::bands; else empty
   // Per ambiguous pixel with PixelBand::branches, the bands of its branch combinations.
   std::vector<std::vector<BranchBand>> branch_bands;
-  // With DrawState::regions, width * height Region bits (reference/model.h) of the fragment
+  // With DrawQuery::regions, width * height Region bits (reference/model.h) of the fragment
   // shaded at each pixel (0 where none was); else empty.
   std::vector<std::uint8_t> regions;
   int band_sample = 0;  // with cleared bands: every pixel whose x and y are multiples of this has

@@ -216,7 +216,7 @@ class FlatValues {
   std::vector<std::size_t> flat_;
 };
 
-/// DrawState::pixel_mask: whether a pixel is drawn.
+/// DrawQuery::mask: whether a pixel is drawn.
 class PixelMask {
  public:
   explicit PixelMask(const std::vector<std::uint8_t>* mask) : mask_(mask) {}
@@ -438,7 +438,7 @@ Result<VertexStageOutput> RunVertexStage(const ShaderModel& model, const Mesh& m
 }  // namespace
 
 Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& image,
-                  const DrawState& state) {
+                  const DrawState& state, const DrawQuery& query) {
   const std::size_t image_pixels =
       static_cast<std::size_t>(std::max(image.width, 0)) * std::max(image.height, 0);
   if (image.rgba.size() != image_pixels || image.coverage.size() != image_pixels) {
@@ -458,8 +458,8 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
                   std::to_string(image.depth_bounds.size()) + " depth bounds");
     }
   }
-  if (state.pixel_mask != nullptr && state.pixel_mask->size() != image_pixels) {
-    return Fail("the pixel mask holds " + std::to_string(state.pixel_mask->size()) +
+  if (query.mask != nullptr && query.mask->size() != image_pixels) {
+    return Fail("the pixel mask holds " + std::to_string(query.mask->size()) +
                 " pixels, the image " + std::to_string(image_pixels));
   }
   if (mesh.indices.size() % 3 != 0) {
@@ -489,15 +489,14 @@ Result<void> Draw(const ShaderModel& model, const Mesh& mesh, ReferenceImage& im
       }
     }
   }
-  if (state.regions && image.regions.empty()) image.regions.assign(image_pixels, 0);
+  if (query.regions && image.regions.empty()) image.regions.assign(image_pixels, 0);
   FragmentStage fragments(model, mesh, stage->window, stage->varyings, stage->bands,
                           state.provoking_first, image.width, image.height,
-                          state.exact_interpolation);
-  CheapCheckQueue cheap_check(fragments, image, state);
-  // DrawState::band_grid: the pixels off the grid are not drawn at all.
-  const int step =
-      state.bands && state.actual == nullptr && state.band_grid > 1 ? state.band_grid : 1;
-  const PixelMask only(state.pixel_mask);
+                          query.exact_interpolation);
+  CheapCheckQueue cheap_check(fragments, image, state, query.grid);
+  // DrawQuery::grid: the pixels off the grid are not drawn at all.
+  const int step = state.bands && state.actual == nullptr && query.grid > 1 ? query.grid : 1;
+  const PixelMask only(query.mask);
   if (state.depth_test) {
     DrawDepthTested(mesh, stage->window, state.provoking_first, step, only, cheap_check, image);
   } else {

@@ -74,7 +74,7 @@ Result<Json> DumpCase(const Suite& suite, const CaseSpec& spec, const Compiler& 
   if (!attributes) return std::unexpected(attributes.error());
   auto built = BuildCaseReference(binding, interface, spec);
   if (!built) return std::unexpected(built.error());
-  auto drawn = DrawCaseReference(*built, spec, built->state);
+  auto drawn = DrawCaseReference(*built, spec);
   if (!drawn) return std::unexpected(drawn.error());
   const reference::ReferenceImage& image = *drawn;
   const Scene& scene = spec.scene;

@@ -14,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include "harness/cases/toml_fields.h"
+#include "harness/runner/case_reference.h"
 #include "reference/model.h"
 
 namespace shadecheck {
@@ -183,27 +184,13 @@ constexpr std::array kRegionNames = {
                "where no channel saturates"},
 };
 
-/// Clears the runner's pixel mask and regions when it goes, so that the next case is judged whole.
-class MaskReset {
- public:
-  explicit MaskReset(Runner& runner) : runner_(runner) {}
-  ~MaskReset() {
-    runner_.set_pixel_mask({});
-    runner_.set_regions(false);
-  }
-  MaskReset(const MaskReset&) = delete;
-  MaskReset& operator=(const MaskReset&) = delete;
-
- private:
-  Runner& runner_;
-};
-
 /// Where the pixels `wrong` lie against the pixels `right`, when that says more than
 /// "everywhere": "in alpha" from `by_channel` (the wrong pixels' count per channel), and "where
-/// N·L <= 0 (...)" from the Region bits of a rerun of the reference on a few of them (of the
-/// regions that hold the wrong ones, the one holding the fewest right ones); empty when neither
-/// tells (a golden case has no formula to tell regions by).
+/// N·L <= 0 (...)" from the Region bits of a draw of the reference on a few of them, `actual`
+/// the submission's image (of the regions that hold the wrong ones, the one holding the fewest
+/// right ones); empty when neither tells (a golden case has no formula to tell regions by).
 std::string WhereItDiffers(FeedbackInputs& in, const CaseSpec& spec,
+                           const std::vector<float>& actual,
                            const std::vector<std::size_t>& wrong_pixels,
                            const std::vector<std::size_t>& right_pixels,
                            const std::array<std::int64_t, kChannels>& by_channel) {
@@ -227,18 +214,17 @@ std::string WhereItDiffers(FeedbackInputs& in, const CaseSpec& spec,
     std::vector<std::uint8_t> mask(n, 0);
     for (const std::size_t i : wrong) mask[i] = 1;
     for (const std::size_t i : right) mask[i] = 1;
-    Suite one = in.suite;
-    CaseSpec plain = spec;
-    plain.expect_xfail = false;
-    plain.expect_pixels = PixelExpectation::kAny;
-    one.cases = {plain};
-    in.runner.set_pixel_mask(std::move(mask));
-    in.runner.set_regions(true);
-    const RunResult run = in.runner.Run(one, nullptr);
-    in.runner.set_regions(false);
-    in.runner.set_pixel_mask({});
-    if (!run.cases.empty() && run.cases[0].regions.size() == n) {
-      const std::vector<std::uint8_t>& regions = run.cases[0].regions;
+    CaseDrawOptions asked;
+    asked.actual = &actual;  // as the case was judged: the pixels the cheap check clears
+    asked.query.mask = &mask;
+    asked.query.regions = true;
+    const std::vector<std::uint8_t> regions = [&]() -> std::vector<std::uint8_t> {
+      const auto case_reference = in.runner.Reference(in.suite, spec);
+      if (!case_reference) return {};
+      auto drawn = DrawCaseReference(*case_reference, spec, asked);
+      return drawn ? std::move(drawn->regions) : std::vector<std::uint8_t>{};
+    }();
+    if (regions.size() == n) {
       // Over the shaded pixels (the background lies in no term's region).
       const auto share = [&](const std::vector<std::size_t>& pixels, reference::Region region) {
         std::size_t inside = 0;
@@ -379,7 +365,6 @@ std::optional<Feedback> DescribeFailure(FeedbackInputs& in, const CaseSpec& spec
                                         const CaseResult& result, FeedbackMemory& memory) {
   if (!result.comparison && !spec.golden) return std::nullopt;
   if (result.actual.empty()) return std::nullopt;
-  const MaskReset reset(in.runner);
   auto mutants = in.mutants.MutantsOf(spec.shader);
   if (!mutants) return Feedback{"no feedback: " + mutants.error().message, {}};
   const int width = spec.scene.width;
@@ -397,7 +382,7 @@ std::optional<Feedback> DescribeFailure(FeedbackInputs& in, const CaseSpec& spec
                           : std::pair<std::vector<std::size_t>, std::vector<std::size_t>>();
     std::array<std::int64_t, kChannels> by_channel{};
     if (result.comparison) by_channel = result.comparison->outside_by_channel;
-    const std::string where = WhereItDiffers(in, spec, wrong, right, by_channel);
+    const std::string where = WhereItDiffers(in, spec, result.actual, wrong, right, by_channel);
     return Feedback{"no single edit of " + Owner(in.suite, spec) + " (" +
                         std::to_string(mutants->size()) + " tried) explains every case" +
                         (where.empty() ? std::string() : std::string(kWrongOnly) + where),

@@ -66,7 +66,7 @@ struct FeedbackInputs {
 /// that do; when none does, that no single edit explains every case, and where the output is
 /// wrong. Either way the same whichever of the shader's failing cases comes first. A shader
 /// `memory` concluded on already is not searched again.
-/// nullopt when `result` has no image. The runner's pixel mask is cleared on return.
+/// nullopt when `result` has no image.
 std::optional<Feedback> DescribeFailure(FeedbackInputs& inputs, const CaseSpec& spec,
                                         const CaseResult& result, FeedbackMemory& memory);
 

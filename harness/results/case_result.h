@@ -81,9 +81,6 @@ struct CaseResult {
   int height = 0;
   std::vector<float> expected;  // width * height * 4
   std::vector<float> actual;    // width * height * 4
-  // With Runner::set_regions, the reference's Region bits (reference/model.h) per pixel; else
-  // empty. Not reported: grade's feedback reads it in the worker.
-  std::vector<std::uint8_t> regions;
   StageTimes times;  // where this case's time went
 };
 

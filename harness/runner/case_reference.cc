@@ -31,8 +31,7 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
                                          const ShaderInterface& interface, const CaseSpec& spec,
                                          const CaseReferenceOptions& build) {
   CaseReference out;
-  out.state.bands = true;  // the verdict comes from each pixel's band
-  out.state.provoking_first = spec.reference_provoking_vertex.value_or(
+  out.provoking_first = spec.reference_provoking_vertex.value_or(
                                   spec.scene.provoking_vertex) == ProvokingVertex::kFirst;
   Result<reference::EffectSet> effects = Fail("no effects");
   if (spec.golden) {  // no formula: the recorded image is the reference, the scene draws alone
@@ -50,7 +49,7 @@ Result<CaseReference> BuildCaseReference(const ShaderBinding& binding,
   for (const std::string_view effect : effects->Names()) out.effects.emplace_back(effect);
   const reference::EffectSet model_effects =
       *effects - reference::EffectSet{reference::Effect::kDepthTest};
-  out.state.depth_test = effects->Has(reference::Effect::kDepthTest);
+  out.depth_test = effects->Has(reference::Effect::kDepthTest);
 
   // The model's formula with the case's corrections made (checked against it on load).
   std::optional<reference::Composition> formula;
@@ -111,16 +110,27 @@ std::vector<DrawCall> DrawCallsOf(const CaseReference& case_reference,
   return draws;
 }
 
+reference::DrawState DrawStateOf(const CaseReference& case_reference,
+                                 const CaseDrawOptions& options) {
+  return {.depth_test = case_reference.depth_test,
+          .provoking_first = case_reference.provoking_first,
+          .bands = options.bands,
+          .actual = options.actual,
+          .band_sample = 0};
+}
+
 Result<reference::ReferenceImage> DrawCaseReference(const CaseReference& case_reference,
                                                     const CaseSpec& spec,
-                                                    const reference::DrawState& state) {
+                                                    const CaseDrawOptions& options) {
+  const reference::DrawState state = DrawStateOf(case_reference, options);
   const Scene& scene = spec.scene;
   reference::ReferenceImage image = reference::ClearedImage(
       scene.width, scene.height, scene.clear_color,
       state.depth_test ? std::optional<double>(scene.clear_depth) : std::nullopt);
   for (std::size_t i = 0; i < case_reference.models.size(); ++i) {
     if (auto drawn =
-            reference::Draw(*case_reference.models[i], case_reference.meshes[i], image, state);
+            reference::Draw(*case_reference.models[i], case_reference.meshes[i], image, state,
+                            options.query);
         !drawn) {
       return Fail(spec.path + ": " + drawn.error().message);
     }

@@ -23,9 +23,18 @@
 
 namespace shadecheck {
 
+/// How DrawCaseReference draws a case beyond what the case says (its depth test and provoking
+/// vertex); the defaults are `run`'s.
+struct CaseDrawOptions {
+  bool bands = true;  // each pixel's band, which the verdict comes from; false: the value alone
+  const std::vector<float>* actual = nullptr;  // the GPU's image (reference::DrawState::actual)
+  reference::DrawQuery query;                  // what the draw asks beyond its image
+};
+
 /// The reference's side of one case.
 struct CaseReference {
-  reference::DrawState state;        // bands on; depth test and provoking vertex as the case says
+  bool depth_test = false;           // as the case's effects say
+  bool provoking_first = false;      // the reference's provoking vertex, as the case says
   std::vector<std::string> effects;  // the case's effect names, for the report
   std::vector<Mesh> meshes;          // one per object
   std::vector<std::unique_ptr<reference::ShaderModel>> models;  // one per object; none if golden
@@ -69,10 +78,14 @@ Result<std::vector<AttributeBinding>> BindAttributes(const ShaderBinding& bindin
 std::vector<DrawCall> DrawCallsOf(const CaseReference& case_reference,
                                   const std::vector<AttributeBinding>& attributes);
 
-/// Every object of `reference` drawn in order with `state` into a cleared image of `spec`'s
-/// scene; fails with `spec.path: ` and the rasteriser's message.
+/// The state of a draw of `case_reference` with `options`.
+reference::DrawState DrawStateOf(const CaseReference& case_reference,
+                                 const CaseDrawOptions& options = {});
+
+/// Every object of `case_reference` drawn in order with `options` into a cleared image of
+/// `spec`'s scene; fails with `spec.path: ` and the rasteriser's message.
 Result<reference::ReferenceImage> DrawCaseReference(const CaseReference& case_reference,
                                                     const CaseSpec& spec,
-                                                    const reference::DrawState& state);
+                                                    const CaseDrawOptions& options = {});
 
 }  // namespace shadecheck

@@ -68,14 +68,12 @@ bool HasDefinedPixel(const reference::ReferenceImage& image, int grid) {
 }
 
 Result<bool> CaseIsDefined(const CaseReference& case_reference, const CaseSpec& spec) {
-  reference::DrawState state = case_reference.state;
-  state.bands = true;
-  state.actual = nullptr;
   const int side = std::max(spec.scene.width, spec.scene.height);
   const int grid = std::max(1, side / kDefinednessGridSide);
+  CaseDrawOptions on_grid;  // bands, every one computed
   for (const int step : {grid, 1}) {
-    state.band_grid = step;
-    auto image = DrawCaseReference(case_reference, spec, state);
+    on_grid.query.grid = step;
+    auto image = DrawCaseReference(case_reference, spec, on_grid);
     if (!image) return std::unexpected(image.error());
     if (HasDefinedPixel(*image, step)) return true;
     if (step == 1) break;

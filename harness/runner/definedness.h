@@ -14,7 +14,7 @@
 #include "core/result.h"
 #include "harness/cases/suite.h"
 #include "harness/runner/case_reference.h"
-#include "reference/rasterizer.h"
+#include "reference/image.h"
 
 namespace shadecheck {
 

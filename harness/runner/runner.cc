@@ -301,7 +301,6 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
       BuildCaseReference(binding, interface, spec, {.own_shader = own, .effects = std::nullopt});
   if (!built) return fail(built.error().message);
   p.case_reference = std::move(*built);
-  p.case_reference.state.bands = precision_.bands;
   for (const ChangedInitializer& changed : p.case_reference.changed_initializers) {
     p.notes.push_back(InitializerNote(changed, *program.compiled, own->vertex, own->fragment));
   }
@@ -311,7 +310,7 @@ std::unique_ptr<Runner::PreparedCase> Runner::Prepare(const Suite& suite, const 
   p.frame.width = scene.width;
   p.frame.height = scene.height;
   p.frame.clear_color = scene.clear_color;
-  p.frame.depth_test = p.case_reference.state.depth_test;
+  p.frame.depth_test = p.case_reference.depth_test;
   p.frame.clear_depth = scene.clear_depth;
   p.frame.provoking_first = scene.provoking_vertex == ProvokingVertex::kFirst;
   p.frame.unorm8 = precision_.unorm8;
@@ -334,12 +333,11 @@ void Runner::ComputeReference(PreparedCase& p) const {
     CompareImages(p);
     return;
   }
-  reference::DrawState state = p.case_reference.state;
-  if (ChecksCheaply() && p.actual) state.actual = &*p.actual;
-  if (!pixel_mask_.empty()) state.pixel_mask = &pixel_mask_;
-  state.regions = regions_;
+  CaseDrawOptions options;
+  options.bands = precision_.bands;
+  if (ChecksCheaply() && p.actual) options.actual = &*p.actual;
   p.expected = [&]() -> Result<reference::ReferenceImage> {
-    auto expected = DrawCaseReference(p.case_reference, *p.spec, state);
+    auto expected = DrawCaseReference(p.case_reference, *p.spec, options);
     if (!expected) return expected;
     if (precision_.unorm8) QuantizeToUnorm8(*expected);
     KeepProbes(*expected, precision_.probes);
@@ -369,7 +367,6 @@ void Runner::CompareImages(PreparedCase& p) const {
   const auto start = Clock::now();
   CompareConfig config = compare_config_;
   if (precision_.unorm8) config.abs_tolerance += 1.0 / kUnorm8Max;  // either rounding
-  if (!pixel_mask_.empty()) config.pixel_mask = &pixel_mask_;
   p.comparison = Compare(*p.expected, *p.actual, config);
   if (p.other) p.other_comparison = Compare(*p.expected, **p.other, config);
   p.times.compare += Clock::now() - start;
@@ -436,7 +433,6 @@ CaseResult Runner::Finish(PreparedCase& p) {
   result.effects = std::move(p.case_reference.effects);
   result.comparison = std::move(p.comparison);
   result.depth_ties = expected.depth_ties;
-  result.regions = expected.regions;
   std::optional<VerdictDiff> disagreement;
   if (p.other) {
     VerdictDiff diff = CompareVerdicts(*result.comparison, *p.other_comparison, spec.scene.width);
@@ -493,7 +489,7 @@ CaseResult Runner::Finish(PreparedCase& p) {
   }
   const auto report_start = Clock::now();
   p.times.compare += report_start - compare_start;
-  if ((result.status != CaseStatus::kPass || keep_images_) && pixel_mask_.empty()) {
+  if (result.status != CaseStatus::kPass || keep_images_) {
     result.width = spec.scene.width;
     result.height = spec.scene.height;
     result.expected = ToFloats(expected.rgba);
@@ -502,6 +498,12 @@ CaseResult Runner::Finish(PreparedCase& p) {
   p.times.report = Clock::now() - report_start;
   result.times = p.times;
   return result;
+}
+
+Result<CaseReference> Runner::Reference(const Suite& suite, const CaseSpec& spec) {
+  const std::unique_ptr<PreparedCase> p = Prepare(suite, spec);
+  if (p->error) return Fail(p->error->message);
+  return std::move(p->case_reference);  // the draws that point into it go with `p`
 }
 
 Result<std::vector<float>> Runner::Draw(const Suite& suite, const CaseSpec& spec) {
@@ -578,7 +580,7 @@ Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spe
     for (std::size_t i = 0; i < p->case_reference.models.size(); ++i) {
       const CaseReference& drawn = p->case_reference;
       auto trace = reference::TracePixel(*drawn.models[i], drawn.meshes[i], spec.scene.width,
-                                         spec.scene.height, drawn.state, x, y);
+                                         spec.scene.height, DrawStateOf(drawn), x, y);
       if (trace && *trace) {
         explanation.object = static_cast<int>(i);
         explanation.trace = **trace;

@@ -24,6 +24,7 @@
 #include "harness/compile/compiler.h"
 #include "harness/render/renderer.h"
 #include "harness/results/case_result.h"
+#include "harness/runner/case_reference.h"
 #include "harness/runner/uniforms.h"
 #include "reference/rasterizer.h"
 
@@ -84,6 +85,11 @@ class Runner {
   /// image on the same driver (a key for images kept across processes).
   Result<std::string> DrawInputs(const Suite& suite, const CaseSpec& spec);
 
+  /// The reference's side of `spec` as Run builds it with `suite`'s program (compiled on first
+  /// use), for draws of the reference that Run does not make (DrawCaseReference with a
+  /// reference::DrawQuery). Fails as Run fails such a case before its reference.
+  Result<CaseReference> Reference(const Suite& suite, const CaseSpec& spec);
+
   /// Unloads and forgets every program compiled so far (and the images kept of them), keeping
   /// the bindings' own shaders it read: a runner that draws many programs once each (grade's
   /// feedback, a mutant at a time) holds one at a time.
@@ -132,14 +138,6 @@ class Runner {
   /// first; 0 (the default): none.
   void set_render_cache(std::size_t bytes) { render_cache_bytes_ = bytes; }
 
-  /// Draw and judge only the pixels flagged non-zero in `mask` (scene width * height of each case
-  /// run; a case of another size errs), the others excluded from the comparison as near an edge
-  /// are (reference::DrawState::pixel_mask); empty (the default): every pixel. For questions a
-  /// few pixels answer (grade's feedback); a run's images are then not kept.
-  void set_pixel_mask(std::vector<std::uint8_t> mask) { pixel_mask_ = std::move(mask); }
-  /// Give each result the reference's Region bits per pixel (CaseResult::regions), which costs a
-  /// second evaluation of the formula at each shaded pixel (grade's feedback, on a pixel mask).
-  void set_regions(bool regions) { regions_ = regions; }
   /// Asked before each case is rendered; once it returns true, Run returns the cases finished so
   /// far (an interrupted `run`).
   void set_cancel(std::function<bool()> cancelled) { cancelled_ = std::move(cancelled); }
@@ -172,8 +170,6 @@ class Runner {
   const Compiler& compiler_;
   Renderer& renderer_;
   bool keep_images_ = false;
-  std::vector<std::uint8_t> pixel_mask_;  // set_pixel_mask; empty: every pixel
-  bool regions_ = false;
   std::vector<Frontend> frontends_{Frontend::kSpirv};
   CompareConfig compare_config_;
   HarnessPrecision precision_;

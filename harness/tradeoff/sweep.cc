@@ -163,9 +163,9 @@ Result<ModelDraw> PrepareDraw(const ShaderBinding& binding, const ShaderInterfac
 }
 
 Result<ErrorStats> ReferenceError(const ModelDraw& draw, const IdealImage& ideal) {
-  reference::DrawState state = draw.reference.state;
-  state.bands = false;  // the double value alone
-  auto image = DrawCaseReference(draw.reference, draw.spec, state);
+  CaseDrawOptions value_alone;
+  value_alone.bands = false;
+  auto image = DrawCaseReference(draw.reference, draw.spec, value_alone);
   if (!image) return std::unexpected(image.error());
   return ErrorAgainstIdeal(ideal, std::span<const glm::dvec4>(image->rgba));
 }

@@ -214,7 +214,7 @@ inline void CheapCheckQueue::StoreRegions(std::size_t pixel, const double* varyi
   if (!image_.regions.empty()) image_.regions[pixel] = fragments_.RegionsAt(varyings);
 }
 
-// Whether job's pixel is shaded at all (DrawState::band_grid).
+// Whether job's pixel is shaded at all (DrawQuery::grid).
 inline bool CheapCheckQueue::OnGrid(const Job& job) const {
   return grid_ <= 1 || (job.x % grid_ == 0 && job.y % grid_ == 0);
 }

@@ -9,10 +9,10 @@
 
 #include <glm/glm.hpp>
 
+#include "reference/draw_state.h"
 #include "reference/image.h"
 #include "reference/interval.h"
 #include "reference/raster/fragment_stage.h"
-#include "reference/rasterizer.h"
 
 namespace shadecheck::reference::raster {
 
@@ -27,7 +27,9 @@ namespace shadecheck::reference::raster {
 /// inclusion-isotone), so the cleared pixels' ambiguous and undefined flags are exact too.
 class CheapCheckQueue {
  public:
-  CheapCheckQueue(FragmentStage& fragments, ReferenceImage& image, const DrawState& state)
+  /// `grid`: DrawQuery::grid of the draw.
+  CheapCheckQueue(FragmentStage& fragments, ReferenceImage& image, const DrawState& state,
+                  int grid)
       : fragments_(fragments),
         image_(image),
         actual_(state.actual != nullptr && state.actual->size() == image.rgba.size() * 4 &&
@@ -36,7 +38,7 @@ class CheapCheckQueue {
                     : nullptr),
         sample_(state.band_sample > 0 ? state.band_sample
                                       : BandSampleFor(image.width, image.height)),
-        grid_(state.band_grid) {}
+        grid_(grid) {}
 
   /// ReferenceImage::band_sample of the draw.
   int sample() const { return sample_; }
@@ -86,7 +88,7 @@ class CheapCheckQueue {
   ReferenceImage& image_;
   const float* actual_;  // the GPU's image, or null: every band computed
   int sample_;
-  int grid_;  // DrawState::band_grid
+  int grid_;  // DrawQuery::grid
   std::vector<Job> jobs_;
   std::vector<FragmentStage::Location> locations_;  // per job, FlushChecked's
   std::vector<double> box_lo_, box_hi_;        // the unrounded boxes, kRun x varyings

@@ -209,7 +209,7 @@ class FragmentStage {
   const std::vector<double>& vertex_varyings_;
   const std::vector<Interval>& vertex_bands_;
   bool provoking_first_;
-  bool exact_interpolation_;  // DrawState::exact_interpolation
+  bool exact_interpolation_;  // DrawQuery::exact_interpolation
   double position_error_;  // pixels
   double snap_step_;  // pixels: how far a vertex llvmpipe rasterises may lie from ours, per axis
   std::vector<double> fragment_varyings_;

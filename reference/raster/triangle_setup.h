@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "reference/model.h"
-#include "reference/rasterizer.h"
+#include "reference/raster_tolerances.h"
 
 namespace shadecheck::reference::raster {
 

@@ -335,8 +335,9 @@ TEST(RasterizerTest, ExactInterpolationLeavesTheVaryingsAsTheirVertexBandsGive) 
   // sums' rounding, within the floats either side of it.
   TestModel model;
   ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
-  ASSERT_TRUE(
-      Draw(model, CreasedQuad(), image, DrawState{.bands = true, .exact_interpolation = true}));
+  DrawQuery query;
+  query.exact_interpolation = true;
+  ASSERT_TRUE(Draw(model, CreasedQuad(), image, DrawState{.bands = true}, query));
   const PixelBand& inside = image.bands[At(6, 1)];
   EXPECT_LE(inside.lo[0], image.rgba[At(6, 1)].r);
   EXPECT_GE(inside.hi[0], image.rgba[At(6, 1)].r);
@@ -401,10 +402,11 @@ TEST(RasterizerTest, APixelMaskDrawsItsPixelsAsTheWholeDrawAndExcludesTheRest) {
     ReferenceImage whole =
         ClearedImage(kSize, kSize, kClearColor, depth_test ? std::optional(1.0) : std::nullopt);
     ReferenceImage masked = whole;
-    DrawState state{.depth_test = depth_test, .bands = true};
+    const DrawState state{.depth_test = depth_test, .bands = true};
     ASSERT_TRUE(Draw(whole_model, triangle, whole, state));
-    state.pixel_mask = &mask;
-    ASSERT_TRUE(Draw(masked_model, triangle, masked, state));
+    DrawQuery on_mask;
+    on_mask.mask = &mask;
+    ASSERT_TRUE(Draw(masked_model, triangle, masked, state, on_mask));
     int covered_on_mask = 0;
     for (std::size_t i = 0; i < mask.size(); ++i) {
       if (mask[i] == 0) {
@@ -431,8 +433,10 @@ TEST(RasterizerTest, APixelMaskOfAnotherSizeFails) {
   TestModel model;
   ReferenceImage image = ClearedImage(kSize, kSize, kClearColor);
   const std::vector<std::uint8_t> mask(kSize * kSize - 1, 1);
+  DrawQuery on_mask;
+  on_mask.mask = &mask;
   const Result<void> drawn =
-      Draw(model, FullQuad(glm::vec4(0.0f)), image, DrawState{.bands = true, .pixel_mask = &mask});
+      Draw(model, FullQuad(glm::vec4(0.0f)), image, DrawState{.bands = true}, on_mask);
   ASSERT_FALSE(drawn);
   EXPECT_EQ(drawn.error().message, "the pixel mask holds 63 pixels, the image 64");
 }

@@ -104,7 +104,8 @@ TEST(CompositionIdentity, EveryLectureCaseDrawsTheSameBitsAsTheRetiredCppModels)
     ASSERT_TRUE(required) << required.error().message;
     effects = effects | *required;
     CaseReference legacy;
-    legacy.state = composed->state;
+    legacy.depth_test = composed->depth_test;
+    legacy.provoking_first = composed->provoking_first;
     for (std::size_t i = 0; i < composed->models.size(); ++i) {
       auto model = reference::legacy::MakeLegacyModel(spec.shader, composed->reference_uniforms[i],
                                                       options, effects);
@@ -113,8 +114,8 @@ TEST(CompositionIdentity, EveryLectureCaseDrawsTheSameBitsAsTheRetiredCppModels)
       legacy.models.push_back(*std::move(model));
       legacy.meshes.push_back(composed->meshes[i]);
     }
-    auto expected = DrawCaseReference(legacy, spec, legacy.state);
-    auto actual = DrawCaseReference(*composed, spec, composed->state);
+    auto expected = DrawCaseReference(legacy, spec);
+    auto actual = DrawCaseReference(*composed, spec);
     ASSERT_EQ(expected.has_value(), actual.has_value());
     if (!expected) {
       EXPECT_EQ(expected.error().message, actual.error().message);

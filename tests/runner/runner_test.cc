@@ -1,5 +1,6 @@
-// Runner logic that needs a renderer's misbehaviour, through a decorator around the real OSMesa
-// renderer that changes what one front end draws, so that a disagreement is known to exist.
+// Runner logic: the reference it builds for a case; and what needs a renderer's misbehaviour,
+// through a decorator around the real OSMesa renderer that changes what one front end draws, so
+// that a disagreement is known to exist.
 #include "harness/runner/runner.h"
 
 #include <gmock/gmock.h>
@@ -52,8 +53,8 @@ class PerturbingRenderer final : public Renderer {
   std::vector<ProgramHandle> perturbed_handles_;
 };
 
-// The one case of cases/ambient/basic.toml (a passing lecture case), on `renderer`.
-RunResult RunAmbient(Renderer& renderer, std::vector<Frontend> frontends) {
+// The suite of the one case of cases/ambient/basic.toml (a passing lecture case).
+Suite AmbientSuite() {
   auto bindings = LoadBindings(kProject / "shaders");
   EXPECT_TRUE(bindings) << bindings.error().message;
   auto cases =
@@ -63,9 +64,47 @@ RunResult RunAmbient(Renderer& renderer, std::vector<Frontend> frontends) {
   suite.bindings = *bindings;
   suite.cases = *cases;
   suite.source_folders = {kProject / "shaders"};
+  return suite;
+}
+
+// The one case of cases/ambient/basic.toml, on `renderer`.
+RunResult RunAmbient(Renderer& renderer, std::vector<Frontend> frontends) {
+  const Suite suite = AmbientSuite();
   Runner runner(testing::TheCompiler(), renderer);
   runner.set_frontends(std::move(frontends));
   return runner.Run(suite, nullptr);
+}
+
+TEST(RunnerReference, IsTheReferenceTheRunJudgesBy) {
+  const Suite suite = AmbientSuite();
+  ASSERT_EQ(suite.cases.size(), 1u);
+  const CaseSpec& spec = suite.cases[0];
+  Runner runner(testing::TheCompiler(), testing::TheRenderer());
+  runner.set_keep_images(true);
+  const RunResult run = runner.Run(suite, nullptr);
+  ASSERT_EQ(run.cases.size(), 1u);
+  ASSERT_EQ(run.cases[0].status, CaseStatus::kPass) << run.cases[0].message;
+  auto case_reference = runner.Reference(suite, spec);
+  ASSERT_TRUE(case_reference) << case_reference.error().message;
+  EXPECT_EQ(case_reference->effects, run.cases[0].effects);
+  auto drawn = DrawCaseReference(*case_reference, spec);
+  ASSERT_TRUE(drawn) << drawn.error().message;
+  ASSERT_EQ(drawn->rgba.size() * 4, run.cases[0].expected.size());
+  for (std::size_t i = 0; i < drawn->rgba.size(); ++i) {
+    for (int c = 0; c < 4; ++c) {
+      ASSERT_EQ(static_cast<float>(drawn->rgba[i][c]), run.cases[0].expected[i * 4 + c]) << i;
+    }
+  }
+}
+
+TEST(RunnerReference, FailsAsTheRunFailsAnUnknownShader) {
+  Suite suite = AmbientSuite();
+  CaseSpec spec = suite.cases.at(0);
+  spec.shader = "nonesuch";
+  Runner runner(testing::TheCompiler(), testing::TheRenderer());
+  auto case_reference = runner.Reference(suite, spec);
+  ASSERT_FALSE(case_reference);
+  EXPECT_EQ(case_reference.error().message, spec.path + ": unknown shader 'nonesuch'");
 }
 
 TEST(RunnerFrontends, DifferenceOutsideTheBandInOneFrontendIsADisagreement) {
