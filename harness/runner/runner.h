@@ -24,57 +24,11 @@
 #include "harness/compile/compiler.h"
 #include "harness/render/renderer.h"
 #include "harness/results/case_result.h"
+#include "harness/runner/case_reference.h"
+#include "harness/runner/uniforms.h"
 #include "reference/rasterizer.h"
 
 namespace shadecheck {
-
-/// A uniform the binding keeps at its shader's initialiser (kInitializer) whose initialiser in
-/// the program under test differs from the one in the binding's own shader (the lecture's): the
-/// lecture's value is the one tested, for the GPU and the reference alike.
-struct ChangedInitializer {
-  std::string uniform;
-  Value submitted;  // the program's initialiser, rounded to float
-  Value expected;   // the binding's own shader's, rounded to float
-};
-
-/// The uniform values of one draw: what the GPU is given and what the reference reads.
-struct ResolvedUniforms {
-  ValueMap program;    // uniforms the linked program has, rounded to float
-  ValueMap reference;  // every bound, overridden or initialised uniform, rounded to float
-  std::vector<ChangedInitializer> changed_initializers;  // in uniform-name order
-};
-
-/// The initialisers of `interface`'s uniforms (`uniform vec3 x = vec3(1.0);`), by name.
-ValueMap InitializersOf(const ShaderInterface& interface);
-
-/// The binding's own shader (the files beside its binding file: the lecture's), as a program
-/// under test is judged against it: the initialisers the cases test, and what it has, so that a
-/// uniform or input a program adds beyond it is told from one its binding forgot.
-struct OwnShader {
-  ValueMap initializers;                        // by uniform name, rounded to float
-  std::set<std::string, std::less<>> uniforms;  // reflected names
-  std::set<std::string, std::less<>> inputs;    // reflected vertex input names
-  StageSource vertex;                           // its sources name where it declares them
-  StageSource fragment;
-
-  /// Its parts of `compiled`, a program of its own files.
-  static OwnShader Of(const CompiledProgram& compiled);
-  /// Whether it has uniform `name`: reflected, or declared in its sources (one it leaves unused,
-  /// which the compiler drops); an array's reflected `name[0]` is declared as `name`.
-  bool HasUniform(std::string_view name) const;
-};
-
-/// Resolves every uniform of `interface` for one object of `spec`'s scene: the case's override,
-/// else the binding's quantity; a uniform bound to kInitializer takes `own_shader`'s initialiser
-/// (so that a submission's initialiser changes nothing tested; nullptr: `interface` is the own
-/// shader's); any other uniform, its initialiser in `interface`. A default-block uniform that
-/// none of these sets and `own_shader` lacks is left out of both maps: the GPU keeps GL's value
-/// for it (its initialiser, else 0) and the reference never reads it. Fails naming the uniform
-/// when none applies to one of the own shader's, or the types differ.
-Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
-                                         const ShaderInterface& interface, const CaseSpec& spec,
-                                         const ValueMap& quantities,
-                                         const OwnShader* own_shader = nullptr);
 
 /// One pixel of one case, seen by the reference and the GPU (`shadecheck explain`).
 struct PixelExplanation {
@@ -131,6 +85,11 @@ class Runner {
   /// image on the same driver (a key for images kept across processes).
   Result<std::string> DrawInputs(const Suite& suite, const CaseSpec& spec);
 
+  /// The reference's side of `spec` as Run builds it with `suite`'s program (compiled on first
+  /// use), for draws of the reference that Run does not make (DrawCaseReference with a
+  /// reference::DrawQuery). Fails as Run fails such a case before its reference.
+  Result<CaseReference> Reference(const Suite& suite, const CaseSpec& spec);
+
   /// Unloads and forgets every program compiled so far (and the images kept of them), keeping
   /// the bindings' own shaders it read: a runner that draws many programs once each (grade's
   /// feedback, a mutant at a time) holds one at a time.
@@ -179,14 +138,6 @@ class Runner {
   /// first; 0 (the default): none.
   void set_render_cache(std::size_t bytes) { render_cache_bytes_ = bytes; }
 
-  /// Draw and judge only the pixels flagged non-zero in `mask` (scene width * height of each case
-  /// run; a case of another size errs), the others excluded from the comparison as near an edge
-  /// are (reference::DrawState::pixel_mask); empty (the default): every pixel. For questions a
-  /// few pixels answer (grade's feedback); a run's images are then not kept.
-  void set_pixel_mask(std::vector<std::uint8_t> mask) { pixel_mask_ = std::move(mask); }
-  /// Give each result the reference's Region bits per pixel (CaseResult::regions), which costs a
-  /// second evaluation of the formula at each shaded pixel (grade's feedback, on a pixel mask).
-  void set_regions(bool regions) { regions_ = regions; }
   /// Asked before each case is rendered; once it returns true, Run returns the cases finished so
   /// far (an interrupted `run`).
   void set_cancel(std::function<bool()> cancelled) { cancelled_ = std::move(cancelled); }
@@ -219,8 +170,6 @@ class Runner {
   const Compiler& compiler_;
   Renderer& renderer_;
   bool keep_images_ = false;
-  std::vector<std::uint8_t> pixel_mask_;  // set_pixel_mask; empty: every pixel
-  bool regions_ = false;
   std::vector<Frontend> frontends_{Frontend::kSpirv};
   CompareConfig compare_config_;
   HarnessPrecision precision_;
