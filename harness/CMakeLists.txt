@@ -70,7 +70,7 @@ target_link_libraries(shadecheck_grade PUBLIC shadecheck_runner shadecheck_repor
 
 # What `run` and `grade` share around their cases: plan, resume, journal, report, console lines.
 shadecheck_module(shadecheck_session session)
-target_link_libraries(shadecheck_session PUBLIC shadecheck_runner shadecheck_report shadecheck_grade)
+target_link_libraries(shadecheck_session PUBLIC shadecheck_runner shadecheck_report)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cc)
 add_executable(shadecheck ${cli_sources})

@@ -10,13 +10,9 @@
 
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
+#include "harness/results/case_result.h"  // kLectureFormula, kFixedFormula
 
 namespace shadecheck {
-
-/// The lecture's formula as written (the shaders/ files' semantics).
-inline constexpr std::string_view kLectureFormula = "lecture";
-/// The lecture's formula with any combination of its shader's corrections ([corrections]).
-inline constexpr std::string_view kFixedFormula = "fixed";
 
 /// The formula names a rubric may accept, in the order they are tried.
 std::span<const std::string_view> FormulaNames();

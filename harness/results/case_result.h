@@ -99,6 +99,12 @@ struct StageTimes {
   }
 };
 
+/// The formula grade matched a case's output to (CaseResult::matched; docs/grading.md): the
+/// lecture's as written (the shaders/ files' semantics).
+inline constexpr std::string_view kLectureFormula = "lecture";
+/// The lecture's formula with any combination of its shader's corrections ([corrections]).
+inline constexpr std::string_view kFixedFormula = "fixed";
+
 /// One case's outcome.
 struct CaseResult {
   std::string id;                    // stable case id

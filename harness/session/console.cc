@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "harness/grade/formulas.h"
 
 namespace shadecheck {
 namespace {

@@ -8,7 +8,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "harness/grade/formulas.h"
 #include "tests/support/sample_report.h"
 
 namespace shadecheck {
