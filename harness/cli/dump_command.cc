@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/cli/cli_common.h"
-#include "harness/cli/suite_loader.h"
+#include "harness/cli/suite_options.h"
 #include "harness/runner/case_reference.h"
 #include "reference/rasterizer.h"
 

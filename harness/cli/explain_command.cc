@@ -9,7 +9,7 @@
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
 #include "harness/cli/cli_common.h"
-#include "harness/cli/suite_loader.h"
+#include "harness/cli/suite_options.h"
 #include "harness/runner/runner.h"
 
 namespace shadecheck {

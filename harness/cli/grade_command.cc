@@ -27,7 +27,7 @@
 #include "harness/cases/toml_fields.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/run_profile.h"
-#include "harness/cli/suite_loader.h"
+#include "harness/cli/suite_options.h"
 #include "harness/grade/formulas.h"
 #include "harness/grade/grade_report.h"
 #include "harness/grade/grader.h"

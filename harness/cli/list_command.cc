@@ -11,7 +11,7 @@
 #include "harness/cases/case_file.h"
 #include "harness/cases/expectations.h"
 #include "harness/cli/cli_common.h"
-#include "harness/cli/suite_loader.h"
+#include "harness/cli/suite_options.h"
 
 namespace shadecheck {
 namespace {

@@ -1,7 +1,7 @@
 #include "harness/cli/mutate_command.h"
 
 #include "harness/cli/cli_common.h"
-#include "harness/cli/suite_loader.h"
+#include "harness/cli/suite_options.h"
 
 #include <algorithm>
 #include <cstdio>

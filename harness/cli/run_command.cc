@@ -13,7 +13,7 @@
 #include "harness/cli/baseline_console.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/run_profile.h"
-#include "harness/cli/suite_loader.h"
+#include "harness/cli/suite_options.h"
 #include "harness/compile/compiler.h"
 #include "harness/render/renderer.h"
 #include "harness/report/baseline.h"

@@ -11,7 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "harness/cli/cli_common.h"
-#include "harness/cli/suite_loader.h"
+#include "harness/cli/suite_options.h"
 #include "harness/compile/compiler.h"
 #include "harness/mutate/mutation_run.h"
 #include "harness/render/renderer.h"

@@ -3,9 +3,12 @@
 #include <fnmatch.h>
 
 #include <algorithm>
+#include <thread>
 #include <utility>
 
+#include "harness/compile/compiler.h"
 #include "harness/report/report_writer.h"
+#include "harness/runner/definedness.h"
 
 namespace shadecheck {
 
@@ -51,6 +54,12 @@ Result<std::vector<CaseSpec>> SelectCases(std::vector<CaseSpec> cases,
                 (filters.empty() ? "" : " of " + filters));
   }
   return cases;
+}
+
+Result<void> CheckCasesDefinedAtLoad(const Suite& suite, const std::vector<CaseSpec>& cases) {
+  const Compiler compiler;
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return CheckCasesDefined(suite, compiler, cases, threads);
 }
 
 StatusCounts CountFinished(const Finished& finished) {

@@ -14,6 +14,7 @@
 
 #include "core/result.h"
 #include "harness/cases/case_file.h"
+#include "harness/cases/suite.h"
 #include "harness/report/journal.h"
 #include "harness/report/report.h"
 #include "harness/report/report_json.h"  // StatusCounts
@@ -36,6 +37,11 @@ struct CaseSelection {
 /// The cases `selection` selects, in order; none left is an error naming the globs.
 Result<std::vector<CaseSpec>> SelectCases(std::vector<CaseSpec> cases,
                                           const CaseSelection& selection);
+
+/// CheckCasesDefined (harness/runner/definedness.h) on `cases` of `suite`, with a compiler of its
+/// own and a thread per core: the check a suite's cases pass when `run`, `grade` or `list` loads
+/// it.
+Result<void> CheckCasesDefinedAtLoad(const Suite& suite, const std::vector<CaseSpec>& cases);
 
 /// The cases of one run or grade in order, and the slice of them this process runs.
 struct SessionPlan {

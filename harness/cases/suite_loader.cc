@@ -1,18 +1,10 @@
-#include "harness/cli/suite_loader.h"
+#include "harness/cases/suite_loader.h"
 
-#include <algorithm>
 #include <map>
 #include <set>
-#include <thread>
-
-#include <CLI/CLI.hpp>
 
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
-#include "harness/cli/cli_common.h"
-#include "harness/compile/compiler.h"
-#include "harness/runner/definedness.h"
-#include "harness/runner/shard.h"
 
 namespace shadecheck {
 
@@ -59,10 +51,11 @@ Result<SuitePart> SuiteFolder(const std::string& folder) {
 }
 
 // The parts `choice` names, in order: each suite folder, or the lecture suite.
-Result<std::vector<SuitePart>> SuiteParts(const SuiteChoice& choice) {
+Result<std::vector<SuitePart>> SuiteParts(const SuiteChoice& choice,
+                                          const LectureFolder& lecture_folder) {
   std::vector<SuitePart> parts;
   if (choice.suites.empty()) {
-    auto project = ProjectDir();
+    auto project = lecture_folder();
     if (!project) return std::unexpected(project.error());
     SuitePart lecture;
     lecture.shaders = (*project / "shaders").lexically_normal();
@@ -137,53 +130,9 @@ void PrefixPatterns(const std::string& prefix, std::vector<Expectation>& entries
 
 }  // namespace
 
-void AddSelectionOptions(CLI::App& command, CaseSelection& selection) {
-  // One glob per use, so that `--filter a sub1` leaves sub1 to the positionals.
-  command
-      .add_option("--filter", selection.filters,
-                  "Only case ids matching this glob (directional/*); repeat it for any of several")
-      ->allow_extra_args(false)
-      ->type_name("GLOB");
-  command
-      .add_option("--exclude", selection.excludes,
-                  "Leave out case ids matching this glob; repeatable, applied after --filter")
-      ->allow_extra_args(false)
-      ->type_name("GLOB");
-}
-
-void AddSuiteOptions(CLI::App& command, SuiteChoice& choice) {
-  command
-      .add_option("--suite", choice.suites,
-                  std::string("A suite folder (shaders/, cases/) instead of the lecture's; "
-                              "repeatable, they combine (default: $") +
-                      kSuiteVariable + ", ':' between folders; docs/using.md)")
-      ->allow_extra_args(false)
-      ->type_name("DIR");
-  command.add_option("--cases", choice.cases,
-                     "Case folder instead of the suite's cases/ (default: the lecture's cases/)");
-}
-
-std::vector<std::string> SuitePaths(const SuiteChoice& choice) {
-  std::vector<std::string> paths = choice.suites;
-  if (!choice.cases.empty()) paths.push_back(choice.cases);
-  return paths;
-}
-
-SuiteChoice WithSuiteVariable(SuiteChoice choice) {
-  if (!choice.suites.empty()) return choice;
-  const std::optional<std::string> variable = ProcessEnv(kSuiteVariable);
-  if (!variable) return choice;
-  std::size_t start = 0;
-  while (start <= variable->size()) {
-    const std::size_t end = std::min(variable->find(':', start), variable->size());
-    if (end > start) choice.suites.push_back(variable->substr(start, end - start));
-    start = end + 1;
-  }
-  return choice;
-}
-
-Result<Suite> LoadSuite(const SuiteChoice& choice, const std::vector<std::string>& shaders) {
-  auto parts = SuiteParts(choice);
+Result<Suite> LoadSuite(const SuiteChoice& choice, const std::vector<std::string>& shaders,
+                        const LectureFolder& lecture_folder) {
+  auto parts = SuiteParts(choice, lecture_folder);
   if (!parts) return std::unexpected(parts.error());
   for (const std::string& folder : shaders) {
     std::error_code error;
@@ -243,12 +192,6 @@ Result<Suite> LoadSuite(const SuiteChoice& choice, const std::vector<std::string
   suite.parts = *std::move(parts);
   for (const std::string& folder : shaders) suite.source_folders.emplace_back(folder);
   return suite;
-}
-
-Result<void> CheckCasesDefinedAtLoad(const Suite& suite, const std::vector<CaseSpec>& cases) {
-  const Compiler compiler;
-  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return CheckCasesDefined(suite, compiler, cases, threads);
 }
 
 }  // namespace shadecheck
