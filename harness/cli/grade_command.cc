@@ -26,7 +26,6 @@
 #include "harness/cases/case_file.h"
 #include "harness/cases/toml_fields.h"
 #include "harness/cli/cli_common.h"
-#include "harness/cli/run_profile.h"
 #include "harness/cli/suite_options.h"
 #include "harness/grade/formulas.h"
 #include "harness/grade/grade_report.h"
@@ -42,6 +41,7 @@
 #include "harness/runner/shard.h"
 #include "harness/session/console.h"
 #include "harness/session/folder_lock.h"
+#include "harness/session/run_profile.h"
 #include "harness/session/session.h"
 
 namespace shadecheck {

@@ -12,7 +12,6 @@
 #include "harness/cases/expectations.h"
 #include "harness/cli/baseline_console.h"
 #include "harness/cli/cli_common.h"
-#include "harness/cli/run_profile.h"
 #include "harness/cli/suite_options.h"
 #include "harness/compile/compiler.h"
 #include "harness/render/renderer.h"
@@ -25,6 +24,7 @@
 #include "harness/runner/shard.h"
 #include "harness/session/console.h"
 #include "harness/session/folder_lock.h"
+#include "harness/session/run_profile.h"
 #include "harness/session/session.h"
 
 namespace shadecheck {

@@ -1,4 +1,4 @@
-#include "harness/cli/run_profile.h"
+#include "harness/session/run_profile.h"
 
 #include <sys/resource.h>
 

@@ -1,4 +1,5 @@
-// What `run --profile` and `run --threads` add to `run`: the stage table, and the thread counts.
+// What `--profile` adds to a `run` or `grade` session (the stage tables) and how `run --threads`
+// shares the cores with llvmpipe.
 #pragma once
 
 #include <chrono>
