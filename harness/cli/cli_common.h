@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <iterator>
 #include <optional>
 #include <string>
@@ -48,6 +49,12 @@ inline void UseHugePages(char** argv) {
   if (tunables != nullptr && *tunables != '\0') value = std::string(tunables) + ":" + value;
   if (::setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
   ::execv("/proc/self/exe", argv);
+}
+
+/// Prints `error`'s message, which reads as a line of its own, to stderr; returns kExitBadInput.
+inline int PrintError(const Error& error) {
+  std::cerr << error.message << "\n";
+  return kExitBadInput;
 }
 
 /// Set by the first SIGINT or SIGTERM after CatchInterrupts().

@@ -1,15 +1,10 @@
 #include "harness/cli/grade_command.h"
 
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cerrno>
 #include <cmath>
-#include <csignal>
 #include <cstdlib>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -34,8 +29,6 @@
 #include "harness/grade/platform_results.h"
 #include "harness/grade/preflight.h"
 #include "harness/grade/rubric.h"
-#include "harness/grade/worker.h"
-#include "harness/grade/worker_protocol.h"
 #include "harness/report/journal.h"
 #include "harness/report/report_writer.h"
 #include "harness/runner/shard.h"
@@ -56,43 +49,6 @@ std::string ScoreLine(const std::string& submission, const Score& score) {
   for (const auto& [status, count] : score.counts) counts.Add(status, count);
   return "score " + Printable(submission) + ": " + FormatNumber(score.earned, kScoreDigits) +
          " / " + FormatNumber(score.possible, kScoreDigits) + "  (" + TotalsLine(counts) + ")";
-}
-
-// The worker's last words when it dies of a fault right after an allocation failed (errno is
-// ENOMEM): almost always the address-space limit, which the grader then names in the crash
-// message. Built before any case runs; the handler only write(2)s it.
-char g_out_of_memory[160] = "";
-std::size_t g_out_of_memory_size = 0;
-constexpr std::size_t kAltStackBytes = 64 * 1024;  // room for the handler when the stack overflowed
-alignas(16) char g_alt_stack[kAltStackBytes];
-constexpr double kBytesPerGiB = 1024.0 * 1024.0 * 1024.0;
-
-extern "C" void OnFatalSignal(int signal_number) {
-  if (errno == ENOMEM && g_out_of_memory_size > 0) {
-    [[maybe_unused]] const ssize_t n =
-        ::write(STDERR_FILENO, g_out_of_memory, g_out_of_memory_size);
-  }
-  std::signal(signal_number, SIG_DFL);
-  std::raise(signal_number);
-}
-
-void ReportFatalSignalsAfterFailedAllocations() {
-  rlimit limit{};
-  if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return;
-  const int size = std::snprintf(
-      g_out_of_memory, sizeof g_out_of_memory,
-      "\nerror: out of memory: an allocation failed under the worker's address-space limit of "
-      "%s GiB\n",
-      FormatNumber(static_cast<double>(limit.rlim_cur) / kBytesPerGiB, 3).c_str());
-  if (size <= 0) return;
-  g_out_of_memory_size = std::min(static_cast<std::size_t>(size), sizeof g_out_of_memory - 1);
-  const stack_t alternate{.ss_sp = g_alt_stack, .ss_flags = 0, .ss_size = sizeof g_alt_stack};
-  ::sigaltstack(&alternate, nullptr);
-  struct sigaction action {};
-  action.sa_handler = OnFatalSignal;
-  action.sa_flags = SA_ONSTACK | SA_RESETHAND;
-  sigemptyset(&action.sa_mask);
-  for (const int fatal : {SIGSEGV, SIGBUS, SIGABRT}) ::sigaction(fatal, &action, nullptr);
 }
 
 // --timeout's check: a finite number of seconds above 0 and at most kMaxCaseTimeoutSeconds.
@@ -172,7 +128,7 @@ CLI::Validator JobCount() {
 
 }  // namespace
 
-void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_args) {
+void AddGradeCommand(CLI::App& app, GradeArgs& args) {
   CLI::App* grade = app.add_subcommand(
       "grade", "Grade submission folders (shader files by name) in isolated workers");
   grade->add_option("submissions", args.submissions, "Submission folders")->required();
@@ -215,18 +171,6 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
                     "/autograder/results/results.json, PrairieLearn: /grade/results/results.json)")
       ->needs(platform);
   platform->needs(grade->get_option("--platform-file"));
-
-  CLI::App* worker = app.add_subcommand("grade-worker", "");
-  worker->group("");  // hidden: started by grade
-  worker->add_option("--submission", worker_args.submission)->required();
-  worker->add_option("--suite", worker_args.suite.suites)->allow_extra_args(false);
-  worker->add_option("--cases", worker_args.suite.cases);
-  worker->add_option("--cpu-seconds", worker_args.cpu_seconds);
-  worker->add_flag("--no-feedback", worker_args.no_feedback);
-  worker->add_option("--feedback-cache", worker_args.feedback_cache);
-  worker->add_option("--initializers", worker_args.initializers);
-  worker->add_option("--accept", worker_args.accept);
-  worker->add_option("case_ids", worker_args.case_ids);
 }
 
 int RunGradeCommand(const GradeArgs& args) {
@@ -547,54 +491,4 @@ int GradeSubmissions(const GradeArgs& args, Graded* graded) {
 }
 
 }  // namespace
-
-int RunGradeWorkerCommand(const GradeWorkerArgs& args) {
-  ReportFatalSignalsAfterFailedAllocations();
-  // The submission's files, and the suite's own for the stages it does not include.
-  auto loaded = LoadSuite(args.suite, {args.submission});
-  if (!loaded) {
-    std::cerr << loaded.error().message << "\n";
-    return kExitBadInput;
-  }
-  Suite suite = std::move(*loaded);
-  suite.falls_back_to_binding_folder = true;
-  const std::vector<CaseSpec> all_cases = suite.cases;
-  std::map<std::string, const CaseSpec*> by_id;
-  for (const CaseSpec& spec : suite.cases) by_id[spec.id] = &spec;
-  std::vector<CaseSpec> cases;
-  for (const std::string& id : args.case_ids) {
-    const auto found = by_id.find(id);
-    if (found == by_id.end()) {
-      std::cerr << "error: no case '" << id << "'\n";
-      return kExitBadInput;
-    }
-    cases.push_back(*found->second);
-  }
-  suite.cases = std::move(cases);
-  WorkerOptions options;
-  options.cpu_seconds = args.cpu_seconds;
-  options.feedback = !args.no_feedback;
-  options.feedback_cache = args.feedback_cache;
-  options.initializers_graded = args.initializers == "graded";
-  options.all_cases = all_cases;
-  for (const std::string& accept : args.accept) {  // SHADER=FORMULA,FORMULA
-    const std::size_t equals = accept.find('=');
-    if (equals == std::string::npos) {
-      std::cerr << "error: --accept '" << accept << "' is not SHADER=FORMULA,...\n";
-      return kExitBadInput;
-    }
-    std::vector<std::string>& formulas = options.formulas[accept.substr(0, equals)];
-    for (std::size_t at = equals + 1; at <= accept.size();) {
-      const std::size_t comma = std::min(accept.find(',', at), accept.size());
-      formulas.push_back(accept.substr(at, comma - at));
-      at = comma + 1;
-    }
-  }
-  if (auto served = ServeWorker(suite, options, kWorkerMessageFd); !served) {
-    std::cerr << "error: " << served.error().message << "\n";
-    return kExitBadInput;
-  }
-  return kExitPass;
-}
-
 }  // namespace shadecheck

@@ -1,6 +1,5 @@
 // `shadecheck grade`: grades submission folders in isolated worker processes
-// (harness/grade/grader.h), scores them by the rubric and writes the report folder; and the
-// hidden `grade-worker` subcommand those workers run.
+// (harness/grade/grader.h), scores them by the rubric and writes the report folder.
 #pragma once
 
 #include <optional>
@@ -34,20 +33,8 @@ struct GradeArgs {
   std::string platform_file;             // --platform-file: where its results file goes
 };
 
-/// The options of `shadecheck grade-worker` (started by grade, not by people).
-struct GradeWorkerArgs {
-  std::string submission;
-  SuiteChoice suite;  // as grade resolved it: SHADECHECK_SUITE is not read again
-  double cpu_seconds = 0.0;
-  bool no_feedback = false;
-  std::string feedback_cache;         // the feedback's cache folder, or empty
-  std::string initializers;           // "graded", or empty: ignored
-  std::vector<std::string> accept;    // SHADER=FORMULA,FORMULA (harness/grade/formulas.h)
-  std::vector<std::string> case_ids;  // in the order to run
-};
-
-/// Adds `grade` and the hidden `grade-worker` to `app`; parsing fills the args.
-void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_args);
+/// Adds `grade` to `app`; parsing fills `args`.
+void AddGradeCommand(CLI::App& app, GradeArgs& args);
 
 /// Grades; prints progress (a bar on a terminal, else one line per case), a score line per
 /// submission and `N passed, N failed, ...`. Exit code: 0 when every case of every submission
@@ -56,9 +43,5 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
 /// submission (docs/platforms.md), always: when grading stops early, a file scoring 0 that gives
 /// the error students would otherwise not see.
 int RunGradeCommand(const GradeArgs& args);
-
-/// The worker: runs the cases, talking to the grader over file descriptor 3. Exit code 0, or
-/// 2 with a message on stderr.
-int RunGradeWorkerCommand(const GradeWorkerArgs& args);
 
 }  // namespace shadecheck

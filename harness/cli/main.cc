@@ -14,6 +14,7 @@
 #include "harness/cli/dump_command.h"
 #include "harness/cli/explain_command.h"
 #include "harness/cli/grade_command.h"
+#include "harness/cli/grade_worker_command.h"
 #include "harness/cli/list_command.h"
 #include "harness/cli/merge_command.h"
 #include "harness/cli/mutate_command.h"
@@ -100,7 +101,8 @@ int main(int argc, char** argv) {
   shadecheck::AddExplainCommand(app, explain_args);
   shadecheck::GradeArgs grade_args;
   shadecheck::GradeWorkerArgs grade_worker_args;
-  shadecheck::AddGradeCommand(app, grade_args, grade_worker_args);
+  shadecheck::AddGradeCommand(app, grade_args);
+  shadecheck::AddGradeWorkerCommand(app, grade_worker_args);
   shadecheck::DumpArgs dump_args;
   shadecheck::AddDumpCommand(app, dump_args);
   shadecheck::RefuseEmptyValues(app);
