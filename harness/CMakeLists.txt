@@ -68,7 +68,8 @@ shadecheck_module(shadecheck_grade grade)
 target_link_libraries(shadecheck_grade PUBLIC shadecheck_runner shadecheck_report shadecheck_mutate
                                         PRIVATE shadecheck_csv shadecheck_io)
 
-# What `run` and `grade` share around their cases: plan, resume, journal, report, console lines.
+# What `run`, `grade` and `merge` share around their cases: the Session (lock, plan, resume,
+# journal, report files), console lines.
 shadecheck_module(shadecheck_session session)
 target_link_libraries(shadecheck_session PUBLIC shadecheck_runner shadecheck_report)
 

@@ -19,6 +19,7 @@
 #include "core/result.h"
 #include "harness/render/renderer.h"
 #include "harness/session/console.h"  // the exit codes
+#include "harness/session/session.h"
 
 namespace shadecheck {
 
@@ -55,6 +56,13 @@ inline void UseHugePages(char** argv) {
 inline int PrintError(const Error& error) {
   std::cerr << error.message << "\n";
   return kExitBadInput;
+}
+
+/// Prints why `stop` ended a session to stderr; returns kExitInterrupted when interrupted, else
+/// kExitBadInput.
+inline int PrintStop(const SessionStop& stop) {
+  std::cerr << stop.message << "\n";
+  return stop.interrupted ? kExitInterrupted : kExitBadInput;
 }
 
 /// Set by the first SIGINT or SIGTERM after CatchInterrupts().

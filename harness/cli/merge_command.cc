@@ -13,7 +13,7 @@
 #include "harness/report/merge.h"
 #include "harness/report/report_reader.h"
 #include "harness/report/report_writer.h"
-#include "harness/session/folder_lock.h"
+#include "harness/session/session.h"
 
 namespace shadecheck {
 namespace {
@@ -56,24 +56,15 @@ int RunMergeCommand(const MergeArgs& args) {
   std::vector<Report> reports;
   for (const std::string& given : args.reports) {
     auto read = ReadReport(given);
-    if (!read) {
-      std::cerr << read.error().message << "\n";
-      return kExitBadInput;
-    }
+    if (!read) return PrintError(read.error());
     reports.push_back(std::move(*read));
   }
   auto merged = MergeReports(reports, args.reports);
-  if (!merged) {
-    std::cerr << merged.error().message << "\n";
-    return kExitBadInput;
-  }
-  const fs::path report_dir =
-      args.report_dir.empty() ? fs::path(kDefaultReportDir) : fs::path(args.report_dir);
-  auto folder_lock = FolderLock::Acquire(report_dir);  // one writer per report folder
-  if (!folder_lock) {
-    std::cerr << folder_lock.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!merged) return PrintError(merged.error());
+  auto session = Session::Open(
+      {args.report_dir.empty() ? kDefaultReportDir : args.report_dir, false, "merge", "", nullptr});
+  if (!session) return PrintError(session.error());
+  const fs::path& report_dir = session->report_dir();
   for (std::size_t i = 0; i < reports.size(); ++i) {
     for (const ReportCase& reported : reports[i].cases) {
       for (const std::string* image :
@@ -89,28 +80,23 @@ int RunMergeCommand(const MergeArgs& args) {
   }
   if (!args.baseline.empty()) {
     auto baseline = ReadReport(args.baseline);
-    if (!baseline) {
-      std::cerr << baseline.error().message << "\n";
-      return kExitBadInput;
-    }
+    if (!baseline) return PrintError(baseline.error());
     merged->regression = CompareWithBaseline(*baseline, *merged, args.baseline);
     PrintRegression(*merged->regression, std::cout);
   }
   // Grade shards get their scores and gradebook back, computed from the merged cases' points.
-  const ReportFileOptions options{.inline_images = args.inline_images};
-  const Result<void> written = merged->graded ? WriteGradeReportFiles(*merged, report_dir, options)
-                                              : WriteReportFiles(*merged, report_dir, options);
-  if (!written) {
-    std::cerr << "error: " << written.error().message << "\n";
-    return kExitBadInput;
+  if (auto written =
+          session->Write(*merged, merged->graded ? WriteGradeReportFiles : WriteReportFiles,
+                         {.inline_images = args.inline_images});
+      !written) {
+    return PrintError(written.error());
   }
   const StatusCounts counts = CountStatuses(*merged);
   std::cout << "merged " << reports.size() << " reports: " << TotalsLine(counts);
   std::cout << "\n"
             << RecapLines(merged->cases,
                           merged->graded ? CaseLineStyle::kGrade : CaseLineStyle::kRun);
-  std::cout << "report: " << (report_dir / kReportFile).string() << "\n";
-  std::cout << "html report: " << (report_dir / kHtmlReportFile).string() << "\n";
+  std::cout << ReportFileLines(report_dir);
   if (merged->graded) {
     std::cout << "gradebook: " << (report_dir / kGradebookFile).string() << "\n";
   }

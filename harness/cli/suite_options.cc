@@ -61,4 +61,26 @@ Result<Suite> LoadSuite(const SuiteChoice& choice, const std::vector<std::string
   return LoadSuite(choice, shaders, [] { return ProjectDir(); });
 }
 
+Result<SelectedSuite> LoadSelectedSuite(const SuiteChoice& choice, const CaseSelection& selection,
+                                        const std::vector<std::string>& shaders,
+                                        const std::vector<std::string>& other_paths) {
+  SelectedSuite selected;
+  selected.choice = WithSuiteVariable(choice);
+  std::vector<std::string> paths = SuitePaths(selected.choice);
+  paths.insert(paths.end(), other_paths.begin(), other_paths.end());
+  if (const auto relative = RelativePathWithoutWorkingFolder(paths)) {
+    return Fail(Printable(*relative));
+  }
+  auto loaded = LoadSuite(selected.choice, shaders);
+  if (!loaded) return std::unexpected(loaded.error());
+  selected.suite = std::move(*loaded);
+  selected.all_cases = selected.suite.cases;
+  auto cases = SelectCases(std::move(selected.suite.cases), selection);
+  if (!cases) return std::unexpected(cases.error());
+  selected.suite.cases = std::move(*cases);
+  // No case passes for output the shader does not control (harness/runner/definedness.h).
+  SHADECHECK_RETURN_IF_ERROR(CheckCasesDefinedAtLoad(selected.suite, selected.suite.cases));
+  return selected;
+}
+
 }  // namespace shadecheck

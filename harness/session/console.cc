@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "harness/report/report.h"  // kReportFile, kHtmlReportFile
 
 namespace shadecheck {
 namespace {
@@ -222,6 +223,17 @@ int ExitCodeOf(const StatusCounts& counts) {
   const std::int64_t unexpected = counts.failed + counts.disagree + counts.errors +
                                   counts.timeouts + counts.crashes + counts.missing;
   return unexpected > 0 ? kExitFail : kExitPass;
+}
+
+std::string ReportFileLines(const std::filesystem::path& report_dir) {
+  return "report: " + (report_dir / kReportFile).string() + "\n" +
+         "html report: " + (report_dir / kHtmlReportFile).string() + "\n";
+}
+
+std::string SessionEndLines(const StatusCounts& counts, const std::optional<Shard>& shard,
+                            const std::filesystem::path& report_dir) {
+  return TotalsLine(counts) + (shard ? " (shard " + ShardName(*shard) + ")" : "") + "\n" +
+         ReportFileLines(report_dir);
 }
 
 std::string ResumingLine(std::size_t resumed, std::size_t total) {

@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <cstddef>
+#include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -11,6 +13,7 @@
 
 #include "harness/report/report_json.h"  // StatusCounts
 #include "harness/results/case_result.h"
+#include "harness/runner/shard.h"
 
 namespace shadecheck {
 
@@ -86,6 +89,14 @@ class ProgressConsole {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   bool drawn_ = false;
 };
+
+/// `report: DIR/report.json` and `html report: DIR/report.html`, a line each.
+std::string ReportFileLines(const std::filesystem::path& report_dir);
+
+/// The last lines of a session: TotalsLine of `counts`, with ` (shard I/N)` when sharded, then
+/// ReportFileLines.
+std::string SessionEndLines(const StatusCounts& counts, const std::optional<Shard>& shard,
+                            const std::filesystem::path& report_dir);
 
 /// `resuming: N of M cases from the journal`.
 std::string ResumingLine(std::size_t resumed, std::size_t total);

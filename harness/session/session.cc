@@ -157,4 +157,92 @@ std::optional<std::string> FirstMissingResult(const SessionPlan& plan, const Fin
   return std::nullopt;
 }
 
+Result<Session> Session::Open(SessionOptions options) {
+  auto lock = FolderLock::Acquire(options.report_dir);
+  if (!lock) return std::unexpected(lock.error());
+  return Session(std::move(options), std::move(*lock));
+}
+
+Result<void> Session::Plan(std::vector<CaseKey> items, std::optional<Shard> shard) {
+  plan_ = PlanSession(std::move(items), shard);
+  finished_.assign(plan_.items.size(), std::nullopt);
+  if (!options_.resume) return {};
+  auto resumed = ResumeSession(options_.report_dir, plan_, options_.same_options);
+  if (!resumed) return std::unexpected(resumed.error());
+  finished_ = std::move(resumed->finished);
+  resumed->finished.clear();
+  resumed_ = std::move(*resumed);
+  if (options_.amend) {
+    for (std::optional<ReportCase>& reported : finished_) {
+      if (reported) options_.amend(*reported);
+    }
+  }
+  return {};
+}
+
+Result<void> Session::Start(const Environment& environment, std::ostream& out, bool terminal) {
+  if (resumed_) {
+    SHADECHECK_RETURN_IF_ERROR(
+        CheckResumedEnvironment(*resumed_, environment, options_.report_dir, options_.command));
+  }
+  auto journal = OpenSessionJournal(options_.report_dir, environment, plan_, finished_);
+  if (!journal) return Fail("error: " + journal.error().message);
+  journal_.emplace(std::move(*journal));
+  environment_ = environment;
+  const std::size_t total = plan_.selected.size();
+  const std::size_t resumed = resumed_ ? resumed_->count : 0;
+  if (resumed > 0) out << ResumingLine(resumed, total) << "\n";
+  progress_.emplace(out, terminal, total, resumed, CountFinished(finished_));
+  return {};
+}
+
+void Session::Record(std::size_t i, CaseResult& result, const std::string& line) {
+  auto images = WriteCaseImages(result, plan_.stems[i], options_.report_dir);
+  if (!images && !write_error_) write_error_ = images.error().message;
+  // The pixels are in the files now; the caller keeps the rest (a profile reads its times).
+  result.expected = std::vector<float>();  // not `= {}`, which keeps the capacity
+  result.actual = std::vector<float>();
+  if (result.comparison) result.comparison->error_map = std::vector<float>();
+  ReportCase reported = ToReportCase(result, images ? *images : CaseImages{});
+  if (options_.amend) options_.amend(reported);
+  if (!write_error_ && !rejected_) {
+    if (auto appended = journal_->Append(reported); !appended) {
+      write_error_ = appended.error().message;
+    }
+  }
+  finished_[i] = std::move(reported);
+  progress_->Finished(result.status, line);
+}
+
+void Session::Reject(std::string message) {
+  if (!rejected_) rejected_ = std::move(message);
+}
+
+std::expected<Report, SessionStop> Session::Finish(bool interrupted) {
+  progress_->Close();
+  const std::size_t total = plan_.selected.size();
+  if (interrupted && progress_->done() < total) {
+    return std::unexpected(SessionStop{true, InterruptedLine(progress_->done(), total)});
+  }
+  if (rejected_) return std::unexpected(SessionStop{false, *rejected_});
+  if (write_error_) {
+    return std::unexpected(
+        SessionStop{false, "error: " + *write_error_ + "\n" + KeptAfterWriteErrorLine()});
+  }
+  // Every case of the slice is recorded or resumed; a missing one is a bug, said plainly.
+  if (const auto missing = FirstMissingResult(plan_, finished_)) {
+    return std::unexpected(SessionStop{false, "error: no result for " + *missing});
+  }
+  return AssembleReport(plan_, finished_, environment_);
+}
+
+Result<void> Session::Write(const Report& report, const ReportFilesWriter& write,
+                            const ReportFileOptions& options) const {
+  if (auto written = write(report, options_.report_dir, options); !written) {
+    return Fail("error: " + written.error().message +
+                (journal_ ? "\n" + KeptAfterWriteErrorLine() : ""));
+  }
+  return {};
+}
+
 }  // namespace shadecheck

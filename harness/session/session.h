@@ -1,13 +1,17 @@
-// What `run` and `grade` share around their cases: the plan (every case key in order, image
-// stems, this shard's slice), resuming from the journal, the journal kept as cases finish, and
-// the report assembled at the end. The commands supply what differs: where results come from
-// (the runner in-process, or isolated workers) and what a grade adds (points, scores).
+// What `run`, `grade` and `merge` share around their cases: the report folder's lock, the plan
+// (every case key in order, image stems, this shard's slice), resuming from the journal, the
+// journal kept as cases finish, the report assembled at the end and its files written; the
+// Session runs them in order. The commands supply what differs: where results come from (the
+// runner in-process, or isolated workers) and what a grade adds (points, scores).
 #pragma once
 
 #include <cstddef>
+#include <expected>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,9 +21,12 @@
 #include "harness/cases/suite.h"
 #include "harness/report/journal.h"
 #include "harness/report/report.h"
-#include "harness/report/report_json.h"  // StatusCounts
+#include "harness/report/report_json.h"    // StatusCounts
+#include "harness/report/report_writer.h"  // ReportFileOptions
 #include "harness/results/case_result.h"
 #include "harness/runner/shard.h"
+#include "harness/session/console.h"
+#include "harness/session/folder_lock.h"
 
 namespace shadecheck {
 
@@ -101,5 +108,92 @@ Report AssembleReport(const SessionPlan& plan, Finished& finished, const Environ
 
 /// The first item of the plan's slice without a result, as StemName gives it.
 std::optional<std::string> FirstMissingResult(const SessionPlan& plan, const Finished& finished);
+
+/// What a session's command says of itself and adds to its cases.
+struct SessionOptions {
+  std::filesystem::path report_dir;
+  bool resume = false;            // continue report_dir's journal (--resume)
+  std::string_view command;       // "run", "grade": in "COMMAND again without --resume"
+  std::string_view same_options;  // what a resume repeats: "--cases, --filter and --shard"
+  // What the command adds to each case's report entry, the journal's ones too (grade: points).
+  std::function<void(ReportCase&)> amend;
+};
+
+/// Why a session ended without its report: the lines saying so, for stderr.
+struct SessionStop {
+  bool interrupted = false;  // by SIGINT or SIGTERM, with cases left to do
+  std::string message;       // one line or more, without the last newline
+};
+
+/// Writes a report's files into a folder (WriteReportFiles, or grade's WriteGradeReportFiles).
+using ReportFilesWriter = std::function<Result<void>(const Report&, const std::filesystem::path&,
+                                                     const ReportFileOptions&)>;
+
+/// One session over a report folder, in the order of its steps:
+///   1. Open:   lock the folder, from before its journal is read to the last report file.
+///   2. Plan:   the items in run order and this shard's slice; when resuming, the journal's cases.
+///   3. Start:  the environment checked against the journal's, the journal opened afresh with
+///              the cases kept, the resuming line and the progress console.
+///   4. Record: each case as it finishes: its images, its journal entry, its line.
+///   5. Finish: the report of the slice, unless interrupted or a file could not be written.
+///   6. Write:  the report files.
+/// A session that only writes a report (merge) opens and writes.
+class Session {
+ public:
+  /// Step 1; fails when another process holds the folder.
+  static Result<Session> Open(SessionOptions options);
+
+  /// Step 2: plans `items` for `shard` (PlanSession) and, when resuming, reads the journal
+  /// (ResumeSession), amending its cases.
+  Result<void> Plan(std::vector<CaseKey> items, std::optional<Shard> shard);
+  const SessionPlan& plan() const { return plan_; }
+  /// Whether item `i` of the plan has its result (from the journal, or recorded).
+  bool HasResult(std::size_t i) const { return finished_[i].has_value(); }
+
+  /// Step 3, with the parts the cases run on: the journal's must be the same
+  /// (CheckResumedEnvironment). Case lines and the progress go to `out`, a bar too on a
+  /// `terminal`.
+  Result<void> Start(const Environment& environment, std::ostream& out, bool terminal);
+
+  /// Step 4 for item `i` of the plan: writes `result`'s images into the report folder and empties
+  /// its pixels, keeps its report entry (amended), appends it to the journal and prints `line`
+  /// (none when empty). After a write failure, or once Reject()ed, the journal takes no more
+  /// cases and Finish fails.
+  void Record(std::size_t i, CaseResult& result, const std::string& line);
+  /// The journal takes no more cases and Finish fails with `message`: the cases recorded from now
+  /// on may not be resumed (a worker ran on other parts).
+  void Reject(std::string message);
+  /// Whether a file of the report folder could not be written.
+  bool failed() const { return write_error_.has_value(); }
+  /// After Start: the statuses of the cases finished so far, resumed ones included.
+  const StatusCounts& counts() const { return progress_->counts(); }
+
+  /// Step 5: closes the progress line; then stops when `interrupted` left cases to do, when
+  /// Reject()ed, when a file could not be written (saying the journal keeps the finished cases)
+  /// or when a case has no result; else the report of the slice (AssembleReport).
+  std::expected<Report, SessionStop> Finish(bool interrupted);
+
+  /// Step 6: `write`s `report`'s files into the report folder; an error reads `error: ...`, and
+  /// says that the journal keeps the finished cases when there is one.
+  Result<void> Write(const Report& report, const ReportFilesWriter& write,
+                     const ReportFileOptions& options) const;
+
+  const std::filesystem::path& report_dir() const { return options_.report_dir; }
+
+ private:
+  Session(SessionOptions options, FolderLock lock)
+      : options_(std::move(options)), lock_(std::move(lock)) {}
+
+  SessionOptions options_;
+  FolderLock lock_;
+  SessionPlan plan_;
+  Finished finished_;
+  std::optional<Resumed> resumed_;  // its finished cases moved to finished_
+  Environment environment_;
+  std::optional<JournalWriter> journal_;
+  std::optional<ProgressConsole> progress_;
+  std::optional<std::string> write_error_;  // the first failure to write the report folder
+  std::optional<std::string> rejected_;     // Reject()'s message
+};
 
 }  // namespace shadecheck

@@ -1,6 +1,7 @@
 #include "harness/session/session.h"
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -155,6 +156,140 @@ TEST(AssembleReportTest, TheSlicesResultsInRunOrderWithTheShard) {
   EXPECT_EQ(report.cases[1].result.submission, "bob");
   EXPECT_EQ(report.shard, (ShardInfo{0, 2, 6}));
   EXPECT_EQ(report.environment, SampleReport().environment);
+}
+
+// A session over a scratch folder whose cases get 2 points each, planned over Keys() and
+// started with SampleReport()'s environment; its lines go to out_.
+class SessionTest : public ::testing::Test {
+ protected:
+  Session Started(bool resume = false) {
+    auto session = Session::Open(
+        {folder_.root(), resume, "grade", "--cases", [](ReportCase& r) { r.points = 2.0; }});
+    EXPECT_TRUE(session) << session.error().message;
+    EXPECT_TRUE(session->Plan(Keys(), std::nullopt));
+    const auto started = session->Start(SampleReport().environment, out_, /*terminal=*/false);
+    EXPECT_TRUE(started) << started.error().message;
+    return std::move(*session);
+  }
+  void Record(Session& session, std::size_t i, CaseStatus status = CaseStatus::kPass) {
+    CaseResult result = Journaled(Keys()[i].submission, Keys()[i].case_id, status).result;
+    session.Record(i, result, "line " + std::to_string(i));
+  }
+  TempFolder folder_;
+  std::ostringstream out_;
+};
+
+TEST_F(SessionTest, RecordedCasesAreAmendedJournaledAndReportedInRunOrder) {
+  Session session = Started();
+  for (std::size_t i : {5, 0, 1, 2, 3, 4})
+    Record(session, i, i == 5 ? CaseStatus::kFail : CaseStatus::kPass);
+  EXPECT_TRUE(session.HasResult(5));
+  EXPECT_EQ(session.counts().passed, 5);
+  EXPECT_EQ(out_.str(), "line 5\nline 0\nline 1\nline 2\nline 3\nline 4\n");
+  const auto journal = ReadJournal(folder_.root());
+  ASSERT_TRUE(journal) << journal.error().message;
+  ASSERT_EQ(journal->cases.size(), 6u);
+  EXPECT_EQ(journal->cases[0].result.id, "fog/far");
+  EXPECT_EQ(journal->cases[0].points, 2.0);
+  auto report = session.Finish(/*interrupted=*/false);
+  ASSERT_TRUE(report) << report.error().message;
+  ASSERT_EQ(report->cases.size(), 6u);
+  EXPECT_EQ(report->cases[0].result.id, "ambient/basic");
+  EXPECT_EQ(report->cases[5].result.status, CaseStatus::kFail);
+  EXPECT_EQ(report->cases[5].points, 2.0);
+  EXPECT_EQ(report->environment, SampleReport().environment);
+}
+
+TEST_F(SessionTest, AResumedSessionKeepsTheJournalsCasesAmended) {
+  auto journal = JournalWriter::Create(
+      folder_.root(),
+      {SampleReport().environment, {Journaled("bob", "spot/cone", CaseStatus::kFail)}});
+  ASSERT_TRUE(journal) << journal.error().message;
+  Session session = Started(/*resume=*/true);
+  EXPECT_EQ(out_.str(), "resuming: 1 of 6 cases from the journal\n");
+  EXPECT_TRUE(session.HasResult(4));
+  EXPECT_FALSE(session.HasResult(3));
+  for (std::size_t i : {0, 1, 2, 3, 5}) Record(session, i);
+  auto report = session.Finish(/*interrupted=*/false);
+  ASSERT_TRUE(report) << report.error().message;
+  EXPECT_EQ(report->cases[4].result.status, CaseStatus::kFail);
+  EXPECT_EQ(report->cases[4].points, 2.0);
+}
+
+TEST_F(SessionTest, AnotherEnvironmentThanTheJournalsIsRefusedAtTheStart) {
+  ASSERT_TRUE(JournalWriter::Create(folder_.root(), {SampleReport().environment, {}}));
+  auto session = Session::Open({folder_.root(), true, "run", "--cases", nullptr});
+  ASSERT_TRUE(session) << session.error().message;
+  ASSERT_TRUE(session->Plan(Keys(), std::nullopt));
+  Environment other = SampleReport().environment;
+  other.frontend = "glsl";
+  const auto started = session->Start(other, out_, false);
+  ASSERT_FALSE(started);
+  EXPECT_EQ(started.error().message, (folder_.root() / kJournalFile).string() +
+                                         ": front end 'spirv' in the journal, 'glsl' here; "
+                                         "run again without --resume");
+}
+
+TEST_F(SessionTest, InterruptedWithCasesLeftItStopsSayingHowFarItGot) {
+  Session session = Started();
+  Record(session, 0);
+  const auto report = session.Finish(/*interrupted=*/true);
+  ASSERT_FALSE(report);
+  EXPECT_TRUE(report.error().interrupted);
+  EXPECT_EQ(report.error().message, InterruptedLine(1, 6));
+}
+
+TEST_F(SessionTest, InterruptedAfterTheLastCaseItReports) {
+  Session session = Started();
+  for (std::size_t i = 0; i < Keys().size(); ++i) Record(session, i);
+  EXPECT_TRUE(session.Finish(/*interrupted=*/true));
+}
+
+TEST_F(SessionTest, ARejectedSessionJournalsNoMoreCasesAndFailsWithItsMessage) {
+  Session session = Started();
+  Record(session, 0);
+  session.Reject("error: a worker ran elsewhere");
+  for (std::size_t i = 1; i < Keys().size(); ++i) Record(session, i);
+  const auto journal = ReadJournal(folder_.root());
+  ASSERT_TRUE(journal) << journal.error().message;
+  EXPECT_EQ(journal->cases.size(), 1u);
+  const auto report = session.Finish(/*interrupted=*/false);
+  ASSERT_FALSE(report);
+  EXPECT_FALSE(report.error().interrupted);
+  EXPECT_EQ(report.error().message, "error: a worker ran elsewhere");
+}
+
+TEST_F(SessionTest, ACaseWithoutAResultIsNamed) {
+  Session session = Started();
+  for (std::size_t i : {0, 2, 3, 4, 5}) Record(session, i);
+  const auto report = session.Finish(/*interrupted=*/false);
+  ASSERT_FALSE(report);
+  EXPECT_EQ(report.error().message, "error: no result for alice/spot/cone");
+}
+
+TEST_F(SessionTest, AReportFileThatCannotBeWrittenSaysTheJournalKeepsTheCases) {
+  Session session = Started();
+  const auto refuse = [](const Report&, const std::filesystem::path&, const ReportFileOptions&) {
+    return Result<void>(Fail("report.json: disk full"));
+  };
+  const auto written = session.Write(SampleReport(), refuse, {});
+  ASSERT_FALSE(written);
+  EXPECT_EQ(written.error().message, "error: report.json: disk full\n" + KeptAfterWriteErrorLine());
+}
+
+TEST_F(SessionTest, WithoutAJournalAWriteErrorSaysOnlyWhatFailed) {
+  auto session = Session::Open({folder_.root(), false, "merge", "", nullptr});
+  ASSERT_TRUE(session) << session.error().message;
+  std::filesystem::path written_to;
+  const auto write = [&](const Report&, const std::filesystem::path& dir,
+                         const ReportFileOptions&) {
+    written_to = dir;
+    return Result<void>(Fail("report.json: disk full"));
+  };
+  const auto written = session->Write(SampleReport(), write, {});
+  ASSERT_FALSE(written);
+  EXPECT_EQ(written.error().message, "error: report.json: disk full");
+  EXPECT_EQ(written_to, folder_.root());
 }
 
 std::vector<std::string> IdsOf(const Result<std::vector<CaseSpec>>& cases) {
