@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <iterator>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include "core/result.h"
 #include "harness/render/renderer.h"
 #include "harness/session/console.h"  // the exit codes
+#include "harness/session/session.h"
 
 namespace shadecheck {
 
@@ -48,6 +50,19 @@ inline void UseHugePages(char** argv) {
   if (tunables != nullptr && *tunables != '\0') value = std::string(tunables) + ":" + value;
   if (::setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
   ::execv("/proc/self/exe", argv);
+}
+
+/// Prints `error`'s message, which reads as a line of its own, to stderr; returns kExitBadInput.
+inline int PrintError(const Error& error) {
+  std::cerr << error.message << "\n";
+  return kExitBadInput;
+}
+
+/// Prints why `stop` ended a session to stderr; returns kExitInterrupted when interrupted, else
+/// kExitBadInput.
+inline int PrintStop(const SessionStop& stop) {
+  std::cerr << stop.message << "\n";
+  return stop.interrupted ? kExitInterrupted : kExitBadInput;
 }
 
 /// Set by the first SIGINT or SIGTERM after CatchInterrupts().

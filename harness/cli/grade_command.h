@@ -1,53 +1,10 @@
 // `shadecheck grade`: grades submission folders in isolated worker processes
-// (harness/grade/grader.h), scores them by the rubric and writes the report folder; and the
-// hidden `grade-worker` subcommand those workers run.
+// (harness/grade/grader.h), scores them by the rubric and writes the report folder.
 #pragma once
 
-#include <optional>
-#include <string>
-#include <vector>
-
-#include "harness/cases/suite.h"
-#include "harness/session/session.h"
-
-namespace CLI {
-class App;
-}  // namespace CLI
+#include "harness/cli/grade_options.h"
 
 namespace shadecheck {
-
-/// The options of `shadecheck grade`.
-struct GradeArgs {
-  std::vector<std::string> submissions;  // folders, as given
-  SuiteChoice suite;                     // --suite, --cases (harness/cases/suite.h)
-  CaseSelection selection;               // --filter, --exclude
-  std::string report_dir;                // empty: ./shadecheck-report
-  bool inline_images = false;            // report.html embeds its images
-  int jobs = 1;                          // workers at once
-  double timeout = 0.0;                  // seconds per case; 0: the default
-  double time_budget = 0.0;              // --time-budget: seconds for the whole grade; 0: none
-  bool no_feedback = false;              // skip the feedback on failures
-  bool profile = false;                  // print where the workers' time went
-  bool resume = false;                   // keep the journal's cases, grade the rest
-  std::optional<std::string> shard;      // `--shard` as given (docs/scaling.md)
-  std::string platform;                  // --platform: gradescope, prairielearn, classroom
-  std::string platform_file;             // --platform-file: where its results file goes
-};
-
-/// The options of `shadecheck grade-worker` (started by grade, not by people).
-struct GradeWorkerArgs {
-  std::string submission;
-  SuiteChoice suite;  // as grade resolved it: SHADECHECK_SUITE is not read again
-  double cpu_seconds = 0.0;
-  bool no_feedback = false;
-  std::string feedback_cache;         // the feedback's cache folder, or empty
-  std::string initializers;           // "graded", or empty: ignored
-  std::vector<std::string> accept;    // SHADER=FORMULA,FORMULA (harness/grade/formulas.h)
-  std::vector<std::string> case_ids;  // in the order to run
-};
-
-/// Adds `grade` and the hidden `grade-worker` to `app`; parsing fills the args.
-void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_args);
 
 /// Grades; prints progress (a bar on a terminal, else one line per case), a score line per
 /// submission and `N passed, N failed, ...`. Exit code: 0 when every case of every submission
@@ -56,9 +13,5 @@ void AddGradeCommand(CLI::App& app, GradeArgs& args, GradeWorkerArgs& worker_arg
 /// submission (docs/platforms.md), always: when grading stops early, a file scoring 0 that gives
 /// the error students would otherwise not see.
 int RunGradeCommand(const GradeArgs& args);
-
-/// The worker: runs the cases, talking to the grader over file descriptor 3. Exit code 0, or
-/// 2 with a message on stderr.
-int RunGradeWorkerCommand(const GradeWorkerArgs& args);
 
 }  // namespace shadecheck
