@@ -264,7 +264,7 @@ class Evaluator {
       } else if (c_.light.kind == LightKind::kDirectional) {
         v = DirectionalVectors(ToEye(glm::vec<3, T>(eye_position)));
       }
-      Put(out, layout_.lit, Shade(color, normal, v, nullptr));
+      Put(out, layout_.lit, Shade(color, normal, v, nullptr, nullptr));
     }
     if (layout_.fog_position >= 0) {
       const glm::vec<4, T> fog_position =
@@ -277,12 +277,14 @@ class Evaluator {
   }
 
   /// The fragment stage on interpolated varyings.
-  glm::vec<4, T> Fragment(const T* in, SelectLog* log) const {
+  /// The fragment stage on interpolated varyings; `regions` (null: none) gathers the Region bits
+  /// of the double evaluation.
+  glm::vec<4, T> Fragment(const T* in, SelectLog* log, std::uint8_t* regions = nullptr) const {
     glm::vec<4, T> color(T(1));
     if (layout_.color >= 0) color = Vec4At(in, layout_.color);
     glm::vec<4, T> out;
     if (c_.alpha == Alpha::kTimesAmbient) {
-      out = Saturated(Modulate(color, AmbientTerm(u_.ambient)));
+      out = Saturated(Modulate(color, AmbientTerm(u_.ambient)), regions);
     } else {
       glm::vec<3, T> rgb(T(0));
       if (passes_color_) {
@@ -299,7 +301,7 @@ class Evaluator {
           }
         }
         const Vectors<T> v = c_.lit() ? FragmentVectors(in) : Vectors<T>{};
-        rgb = Shade(color, normal, v, log);
+        rgb = Shade(color, normal, v, log, regions);
       }
       out = glm::vec<4, T>(rgb, c_.alpha == Alpha::kColor ? color.w : T(1));
     }
@@ -453,7 +455,8 @@ class Evaluator {
 
   /// The lit colour: [colour ×] (ambient + diffuse) + specular, saturated as the parts say.
   glm::vec<3, T> Shade(const glm::vec<4, T>& color, const glm::vec<3, T>& normal,
-                       const Vectors<T>& v, SelectLog* log) const {
+                       const Vectors<T>& v, SelectLog* log,
+                       std::uint8_t* regions) const {
     T attenuation = v.attenuation;
     if (c_.cone.edge != ConeEdge::kNone && effects_.Has(kSpotCone) && effects_.Has(kDiffuse)) {
       attenuation = Cone(v, log);
@@ -471,8 +474,8 @@ class Evaluator {
     if (c_.diffuse.form != DiffuseForm::kNone && effects_.Has(kDiffuse)) {
       diffuse = Diffuse(normal, v);
       if constexpr (std::is_same_v<T, double>) {
-        if (diffuse <= 0.0) MarkRegion(kFacingAway);
-        if (c_.cone.edge != ConeEdge::kNone && attenuation == 0.0) MarkRegion(kOutsideCone);
+        if (diffuse <= 0.0) MarkRegion(regions, kFacingAway);
+        if (c_.cone.edge != ConeEdge::kNone && attenuation == 0.0) MarkRegion(regions, kOutsideCone);
       }
       glm::vec<3, T> lit =
           has_light_color_ ? u_.light_color * diffuse : diffuse * u_.diffuse_albedo;
@@ -491,7 +494,7 @@ class Evaluator {
       if (has_strength_ && c_.specular.strength_on == StrengthOn::kFactor) factor = factor * u_.strength;
       if (c_.specular.gate) factor = GateSpecular(diffuse, factor, log);
       if constexpr (std::is_same_v<T, double>) {
-        if (factor >= kHighlightFactor) MarkRegion(kInHighlight);
+        if (factor >= kHighlightFactor) MarkRegion(regions, kInHighlight);
       }
       glm::vec<3, T> reflected =
           has_light_color_ ? u_.light_color * factor : factor * u_.specular_albedo;
@@ -503,25 +506,25 @@ class Evaluator {
     }
     if (colored && c_.color_on == ColorOn::kSum) rgb = Modulate(rgb, surface);
     if (!c_.saturate || !effects_.Has(kSaturation)) return rgb;
-    MarkSaturated(rgb);
+    MarkSaturated(rgb, regions);
     return Saturate(rgb);
   }
 
   /// Marks kSaturated where min(…, 1.0) clamps a channel of `x` (in double).
   template <glm::length_t L>
-  static void MarkSaturated(const glm::vec<L, T>& x) {
+  static void MarkSaturated(const glm::vec<L, T>& x, std::uint8_t* regions) {
     if constexpr (std::is_same_v<T, double>) {
-      if (t_fragment_regions == nullptr) return;  // not gathering: nothing to look at per pixel
+      if (regions == nullptr) return;  // not gathering: nothing to look at per pixel
       for (glm::length_t i = 0; i < L; ++i) {
-        if (x[i] > 1.0) MarkRegion(kSaturated);
+        if (x[i] > 1.0) MarkRegion(regions, kSaturated);
       }
     }
   }
 
   /// Saturate over all four channels, as the saturation effect says.
-  glm::vec<4, T> Saturated(const glm::vec<4, T>& rgba) const {
+  glm::vec<4, T> Saturated(const glm::vec<4, T>& rgba, std::uint8_t* regions) const {
     if (!c_.saturate || !effects_.Has(kSaturation)) return rgba;
-    MarkSaturated(rgba);
+    MarkSaturated(rgba, regions);
     return Saturate(rgba);
   }
 
@@ -624,6 +627,12 @@ class ComposedModel final : public ShaderModel {
 
   glm::dvec4 Fragment(const double* varyings) const override {
     return values_.Fragment(varyings, nullptr);
+  }
+
+  std::uint8_t Regions(const double* varyings) const override {
+    std::uint8_t regions = kShadedRegion;
+    values_.Fragment(varyings, nullptr, &regions);
+    return regions;
   }
 
   void FragmentLanes(const double* varyings, std::size_t stride, std::size_t count,

@@ -37,14 +37,10 @@ enum Region : std::uint8_t {
 /// highlight must reach to be seen at all (Blinn-Phong's factor is above 0 almost everywhere).
 inline constexpr double kHighlightFactor = 1.0 / 255.0;
 
-/// The regions of the fragment evaluated on this thread, while non-null (ShaderModel::Regions).
-inline thread_local std::uint8_t* t_fragment_regions = nullptr;
-
-/// Marks `region` for the fragment being evaluated, if regions are being gathered.
-inline void MarkRegion(Region region) {
-  if (t_fragment_regions != nullptr) {
-    *t_fragment_regions = static_cast<std::uint8_t>(*t_fragment_regions | region);
-  }
+/// Marks `region` in `regions`, the Region bits of the fragment being evaluated, when they are
+/// gathered (non-null).
+inline void MarkRegion(std::uint8_t* regions, Region region) {
+  if (regions != nullptr) *regions = static_cast<std::uint8_t>(*regions | region);
 }
 
 /// One shader's lighting formula, written independently of its GLSL text.
@@ -84,14 +80,11 @@ class ShaderModel {
   /// takes the branches it forces.
   virtual IntervalVec4 FragmentBand(const Interval* varyings, SelectLog* log) const = 0;
 
-  /// The Region bits of the fragment stage's double evaluation on `varyings`: Fragment() run
-  /// with t_fragment_regions set (a model whose terms mark none gives kShadedRegion alone).
-  std::uint8_t Regions(const double* varyings) const {
-    std::uint8_t regions = kShadedRegion;
-    t_fragment_regions = &regions;
-    Fragment(varyings);
-    t_fragment_regions = nullptr;
-    return regions;
+  /// The Region bits of the fragment stage's double evaluation on `varyings` (a model whose
+  /// terms mark none gives kShadedRegion alone).
+  virtual std::uint8_t Regions(const double* varyings) const {
+    static_cast<void>(varyings);
+    return kShadedRegion;
   }
 
   /// FragmentBand without a SelectLog: every undecided comparison takes the hull of its branches.
