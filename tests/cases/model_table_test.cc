@@ -52,6 +52,23 @@ shininess = "specular_power"
 albedo = "specular_albedo"
 )toml";
 
+// `text` with `from` replaced by `to` (which must occur).
+std::string Replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// "loaded", or the error of `binding` without the path of `file` it starts with.
+std::string ErrorWithoutPath(const Result<ShaderBinding>& binding,
+                             const std::filesystem::path& file) {
+  if (binding) return "loaded";
+  const std::string prefix = file.string();
+  const std::string& message = binding.error().message;
+  return message.starts_with(prefix) ? message.substr(prefix.size()) : message;
+}
+
 class ModelTableTest : public ::testing::Test {
  protected:
   ModelTableTest() {
@@ -65,20 +82,12 @@ class ModelTableTest : public ::testing::Test {
   }
 
   std::string ErrorOf(std::string_view model) {
-    auto binding = Load(model);
-    if (binding) return "loaded";
-    const std::string prefix = (folder_.root() / "s.toml").string();
-    const std::string& message = binding.error().message;
-    return message.starts_with(prefix) ? message.substr(prefix.size()) : message;
+    return ErrorWithoutPath(Load(model), folder_.root() / "s.toml");
   }
 
   // kBlinn with `from` replaced by `to` (which must occur).
   static std::string Blinn(const std::string& from, const std::string& to) {
-    std::string text(kBlinn);
-    const std::size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return text;
+    return Replaced(std::string(kBlinn), from, to);
   }
 
   TempFolder folder_;
@@ -220,22 +229,13 @@ class WorldModelTableTest : public ::testing::Test {
 
   // The binding of kWorldHead + kWorld with `from` replaced by `to` (which must occur).
   Result<ShaderBinding> Load(const std::string& from = "", const std::string& to = "") {
-    std::string text = std::string(kWorldHead) + std::string(kWorld);
-    if (!from.empty()) {
-      const std::size_t at = text.find(from);
-      EXPECT_NE(at, std::string::npos) << from;
-      if (at != std::string::npos) text.replace(at, from.size(), to);
-    }
-    return LoadBinding(folder_.Write("s.toml", text));
+    const std::string text = std::string(kWorldHead) + std::string(kWorld);
+    return LoadBinding(folder_.Write("s.toml", from.empty() ? text : Replaced(text, from, to)));
   }
 
   // Load's error without the file's path.
   std::string ErrorOf(const std::string& from, const std::string& to) {
-    auto binding = Load(from, to);
-    if (binding) return "loaded";
-    const std::string prefix = (folder_.root() / "s.toml").string();
-    const std::string& message = binding.error().message;
-    return message.starts_with(prefix) ? message.substr(prefix.size()) : message;
+    return ErrorWithoutPath(Load(from, to), folder_.root() / "s.toml");
   }
 
   TempFolder folder_;
