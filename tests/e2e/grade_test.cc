@@ -569,11 +569,15 @@ TEST(Grade, ClassOfThirtyGetsEveryStatusScoreAndGradebookRow) {
   EXPECT_THAT(MessageOf(g, no_attenuation, "point/near"),
               HasSubstr("explained: point.frag:47: 1.0 / (ConstantAttenuation + "
                         "LinearAttenuation * lightDistance + QuadraticAttenuation * lightDistance "
-                        "* lightDistance) behaves as 1.0 at every pixel"));
+                        "* lightDistance) behaves as 1.0 (ConstantAttenuation: [model.attenuation] "
+                        "constant; LinearAttenuation: [model.attenuation] linear; "
+                        "QuadraticAttenuation: [model.attenuation] quadratic) at every pixel"));
   expect_row(no_attenuation, "6,10,2,0,1,0,0,0,0",
              "point: point.frag:47: 1.0 / (ConstantAttenuation + LinearAttenuation * "
              "lightDistance + QuadraticAttenuation * lightDistance * lightDistance) behaves as 1.0 "
-             "(1 of 1 failing cases)");  // no comma: not quoted
+             "(ConstantAttenuation: [model.attenuation] constant; LinearAttenuation: "
+             "[model.attenuation] linear; QuadraticAttenuation: [model.attenuation] quadratic) (1 "
+             "of 1 failing cases)");  // no comma: not quoted
   expect_statuses(only_directional, {"pass", "pass", "missing"});
   expect_row(only_directional, "6,10,2,0,0,0,0,0,1");
   expect_statuses(only_point, {"missing", "missing", "pass"});
