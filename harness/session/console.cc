@@ -220,9 +220,10 @@ void ProgressConsole::Draw() {
 }
 
 int ExitCodeOf(const StatusCounts& counts) {
-  const std::int64_t unexpected = counts.failed + counts.disagree + counts.errors +
-                                  counts.timeouts + counts.crashes + counts.missing;
-  return unexpected > 0 ? kExitFail : kExitPass;
+  for (const StatusRow& row : kStatuses) {
+    if (row.unexpected && counts.*row.count > 0) return kExitFail;
+  }
+  return kExitPass;
 }
 
 std::string ReportFileLines(const std::filesystem::path& report_dir) {

@@ -11,7 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "harness/report/report_json.h"  // StatusCounts
+#include "harness/report/report.h"
+#include "harness/results/case_status.h"
 #include "harness/results/case_result.h"
 #include "harness/runner/shard.h"
 
