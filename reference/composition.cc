@@ -184,9 +184,12 @@ EffectSet RequiredComposedEffects(const Composition& c) {
   if (c.saturate) required.Add(kSaturation);
   required.Add(c.interpolation == Interpolation::kFlat ? kFlat : kSmooth);
   if (c.cone.edge != ConeEdge::kNone) required.Add(kSpotCone);
-  if (c.ambient.source == AmbientSource::kMaterial || c.ambient.source == AmbientSource::kLightColor ||
+  // A constant, or the whole output: no scene takes it away. The light colour's ambient goes only
+  // with the light, which no effect of the scene's stands for: it is simulated, as 0 without one.
+  if (c.ambient.source == AmbientSource::kMaterial ||
+      c.ambient.source == AmbientSource::kLightColor ||
       (c.ambient.source == AmbientSource::kLight && c.alpha == Alpha::kTimesAmbient)) {
-    required.Add(kAmbient);  // a constant, or the whole output: no scene takes it away
+    required.Add(kAmbient);
   }
   if (c.diffuse.form != DiffuseForm::kNone && c.light.color.empty()) required.Add(kDiffuse);
   if (c.specular.form != SpecularForm::kNone && c.light.color.empty() &&

@@ -97,23 +97,25 @@ Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,
       return Fail(binding.path + ": shader uniform " + Describe(u) +
                   " has a type shadecheck cannot set");
     }
+    // A value written for the uniform (a case's or the binding's), as its type; else an error
+    // at `where`.
+    const auto coerced = [&](const Value& given, const SourcePos& where) -> Result<Value> {
+      std::optional<Value> as_type = Coerce(given, *u.type);
+      if (!as_type) {
+        return Fail(At(where, "uniform " + Describe(u) + " cannot take a " +
+                                  std::string(TypeName(given.type))));
+      }
+      return *as_type;
+    };
     Value value;
     if (override_value != spec.overrides.end()) {
-      const auto coerced = Coerce(override_value->second.value, *u.type);
-      if (!coerced) {
-        return Fail(At(override_value->second.where,
-                       "uniform " + Describe(u) + " cannot take a " +
-                           std::string(TypeName(override_value->second.value.type))));
-      }
-      value = *coerced;
+      auto given = coerced(override_value->second.value, override_value->second.where);
+      if (!given) return std::unexpected(given.error());
+      value = *given;
     } else if (bound != binding.uniforms.end() && bound->second == kBindingValue) {
-      const auto coerced = Coerce(binding.values.at(u.name), *u.type);
-      if (!coerced) {
-        return Fail(At(binding.uniform_pos.at(u.name),
-                       "uniform " + Describe(u) + " cannot take a " +
-                           std::string(TypeName(binding.values.at(u.name).type))));
-      }
-      value = *coerced;
+      auto given = coerced(binding.values.at(u.name), binding.uniform_pos.at(u.name));
+      if (!given) return std::unexpected(given.error());
+      value = *given;
     } else if (bound != binding.uniforms.end()) {
       value = out.reference.at(u.name);
       if (value.type != *u.type) {

@@ -20,16 +20,6 @@
 
 namespace shadecheck::reference {
 
-/// The lecture's formula `name`; a test of a name it lacks fails here.
-inline Composition Lecture(std::string_view name) {
-  std::optional<Composition> composition = LectureComposition(name);
-  if (!composition) {
-    ADD_FAILURE() << "no lecture formula '" << name << "'";
-    return Composition{};
-  }
-  return *std::move(composition);
-}
-
 /// The lecture models' names, sorted.
 inline std::vector<std::string_view> LectureModelNames() { return LectureCompositionNames(); }
 
@@ -44,6 +34,16 @@ inline Result<Composition> LectureFormula(std::string_view name) {
     known += model;
   }
   return Fail("unknown reference model '" + std::string(name) + "' (known: " + known + ")");
+}
+
+/// The lecture's formula `name`; a test of a name it lacks fails here.
+inline Composition Lecture(std::string_view name) {
+  Result<Composition> composition = LectureFormula(name);
+  if (!composition) {
+    ADD_FAILURE() << composition.error().message;
+    return Composition{};
+  }
+  return *std::move(composition);
 }
 
 /// MakeModel of the lecture composition `name` with `corrections` made (Corrected), simulating
