@@ -464,10 +464,13 @@ class Scheduler {
       // fresh worker.
       CaseResult result = std::move(*worker.judged);
       worker.judged.reset();
+      // The kernel's CPU limit (SIGXCPU) is the same limit as the grader's watch, reached first
+      // when the grader looks late.
+      const bool over_cpu = reaped && WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU;
       const std::string why =
-          worker.timed_out
+          worker.timed_out || over_cpu
               ? "it did not finish within " + Seconds(kFeedbackTimeouts * config_.timeout_seconds) +
-                    (worker.ran_on_cpu ? " of CPU time" : " (wall clock)")
+                    (over_cpu || worker.ran_on_cpu ? " of CPU time" : " (wall clock)")
               : "the worker ended while searching" + said;
       result.message += (result.message.empty() ? "" : "; ") + std::string("no feedback: ") + why;
       result.submission = plan.submission;
