@@ -322,6 +322,44 @@ class ModelReader {
 
 }  // namespace
 
+const std::vector<ModelKeyValues>& ModelKeyVocabulary() {
+  static const std::vector<ModelKeyValues> vocabulary = [] {
+    const auto words = [](const auto& choices) {
+      std::vector<std::string_view> out;
+      for (const auto& choice : choices) out.push_back(choice.name);
+      return out;
+    };
+    const std::vector<std::string_view> matrices = {kModelViewNormal, kInverseModelViewNormal,
+                                                    kModelNormal, kInverseModelNormal};
+    return std::vector<ModelKeyValues>{
+        {"", "space", words(kSpaces)},
+        {"", "color_on", words(kColorOn)},
+        {"", "interpolation", words(kInterpolations)},
+        {"", "lighting", words(kStages)},
+        {"", "saturate", {}, true},
+        {"", "alpha", words(kAlphas)},
+        {"normal", "matrix", matrices},
+        {"normal", "normalize", words(kNormalizeAt)},
+        {"light", "kind", words(kLightKinds)},
+        {"light", "reversed", {}, true},
+        {"light", "surface", words(kSurfaces)},
+        {"light", "subtract_in", words(kStages)},
+        {"light", "normalize_in", words(kStages)},
+        {"light", "eye", words(kEyes)},
+        {"ambient", "strength", {}},
+        {"diffuse", "form", words(kDiffuseForms)},
+        {"specular", "form", words(kSpecularForms)},
+        {"specular", "shininess", {}},
+        {"specular", "strength", {}},
+        {"specular", "strength_on", words(kStrengthOn)},
+        {"specular", "gate", {}, true},
+        {"fog", "space", words(kFogSpaces)},
+        {"fog", "kind", words(kFogKinds)},
+    };
+  }();
+  return vocabulary;
+}
+
 Result<Composition> ReadModelTable(const std::string& path, const toml::table& model,
                                    const std::string& name,
                                    const std::map<std::string, std::string, std::less<>>& bound) {

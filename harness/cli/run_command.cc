@@ -14,6 +14,7 @@
 #include "harness/report/baseline.h"
 #include "harness/report/profile_json.h"
 #include "harness/report/report_reader.h"
+#include "harness/runner/binding_doctor.h"
 #include "harness/runner/runner.h"
 #include "harness/runner/shard.h"
 #include "harness/session/run_profile.h"
@@ -76,8 +77,14 @@ int RunRunCommand(const RunArgs& args) {
   runner.set_cancel([&session] { return g_interrupted != 0 || session->failed(); });
   CatchInterrupts();  // the case in flight finishes, then the run stops
 
+  // A case the suite's own shader fails says which key of its binding file would make it pass.
+  BindingDoctor doctor(compiler, **renderer, frontends, args.strict);
   // Each case is recorded once: from the journal, as a skip or from the runner.
-  const auto record = [&session](CaseResult& result, std::size_t i) {
+  const auto record = [&](CaseResult& result, std::size_t i) {
+    if (result.status == CaseStatus::kFail) {
+      const std::string diagnosis = doctor.Explain(suite, cases[i]);
+      if (!diagnosis.empty()) result.message += (result.message.empty() ? "" : "\n") + diagnosis;
+    }
     session->Record(i, result, CaseLine(result, CaseLineStyle::kRun));
   };
   Suite torun = suite;

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/temp_folder.h"  // Slurp
+
 namespace shadecheck::testing {
 
 /// What one run printed and returned.
@@ -17,14 +19,6 @@ struct Outcome {
   std::string out;
   std::string err;
 };
-
-/// The whole of `file`.
-inline std::string Slurp(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 /// `env` without the variables that choose a shard or a suite, so that the test's own environment
 /// (ctest sharded by GoogleTest, a Slurm array task, a user's SHADECHECK_SUITE) does not change

@@ -11,14 +11,6 @@
 
 namespace shadecheck::testing {
 
-/// `text` with every `from` replaced by `to`.
-inline std::string Replaced(std::string text, const std::string& from, const std::string& to) {
-  for (std::size_t at = 0; (at = text.find(from, at)) != std::string::npos; at += to.size()) {
-    text.replace(at, from.size(), to);
-  }
-  return text;
-}
-
 /// A suite folder `name` under `scratch`: the lecture's directional shader renamed `shader` (its
 /// stages and binding file), with the lecture's directional cases `head_on` and `backlit` as its
 /// own. Returns the folder.
