@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cctype>
 #include <map>
 #include <regex>
 #include <set>
@@ -116,10 +117,11 @@ std::string FormatLog(std::string_view log, std::string_view fallback_path) {
   return out;
 }
 
-// Collects `uniform T name = constant;` initialisers from a SPIR-V module.
-class InitializerScanner {
+// Collects the uniforms a SPIR-V module declares, used or not, and their `uniform T name =
+// constant;` initialisers.
+class UniformScanner {
  public:
-  explicit InitializerScanner(const std::vector<std::uint32_t>& spirv) {
+  explicit UniformScanner(const std::vector<std::uint32_t>& spirv) {
     spvtools::Context context(SPV_ENV_OPENGL_4_5);
     spvBinaryParse(context.CContext(), this, spirv.data(), spirv.size(), nullptr, &OnInstruction,
                    nullptr);
@@ -138,9 +140,27 @@ class InitializerScanner {
     return out;
   }
 
+  /// The declared uniforms' names: default-block variables and uniform blocks' members.
+  std::set<std::string> Declared() const {
+    std::set<std::string> out;
+    for (const auto& [variable, pointer] : uniform_variables_) {
+      const auto pointee = pointees_.find(pointer);
+      const std::uint32_t type = pointee != pointees_.end() ? pointee->second : 0;
+      if (const auto members = members_.find(type); members != members_.end()) {
+        out.insert(members->second.begin(), members->second.end());  // a block's members
+      } else if (const auto name = names_.find(variable); name != names_.end()) {
+        out.insert(name->second);
+      }
+    }
+    return out;
+  }
+
  private:
-  // SPIR-V opcodes and storage class used here (SPIR-V 1.0 specification, section 3).
+  // SPIR-V opcodes and storage classes used here (SPIR-V 1.0 specification, section 3).
   static constexpr std::uint16_t kOpName = 5;
+  static constexpr std::uint16_t kOpMemberName = 6;
+  static constexpr std::uint16_t kOpTypePointer = 32;
+  static constexpr std::uint32_t kUniform = 2;
   static constexpr std::uint16_t kOpTypeInt = 21;
   static constexpr std::uint16_t kOpTypeFloat = 22;
   static constexpr std::uint16_t kOpConstantTrue = 41;
@@ -157,7 +177,7 @@ class InitializerScanner {
   };
 
   static spv_result_t OnInstruction(void* user, const spv_parsed_instruction_t* inst) {
-    auto* self = static_cast<InitializerScanner*>(user);
+    auto* self = static_cast<UniformScanner*>(user);
     const std::uint32_t* w = inst->words;
     switch (inst->opcode) {
       case kOpName: {
@@ -165,6 +185,12 @@ class InitializerScanner {
         self->names_[w[1]] = std::string(text);
         break;
       }
+      case kOpMemberName:
+        self->members_[w[1]].push_back(std::string(reinterpret_cast<const char*>(w + 3)));
+        break;
+      case kOpTypePointer:
+        self->pointees_[w[1]] = w[3];
+        break;
       case kOpTypeInt:
         self->int_types_.insert({w[1], w[3] != 0});
         break;
@@ -178,6 +204,7 @@ class InitializerScanner {
             Constant{inst->opcode, w[1], std::vector<std::uint32_t>(w + 3, w + inst->num_words)};
         break;
       case kOpVariable:
+        if (w[3] == kUniformConstant || w[3] == kUniform) self->uniform_variables_[w[2]] = w[1];
         if (inst->num_words > 4 && w[3] == kUniformConstant) self->initialized_[w[2]] = w[4];
         break;
       default:
@@ -220,6 +247,9 @@ class InitializerScanner {
   std::map<std::uint32_t, bool> int_types_;  // id -> signed
   std::map<std::uint32_t, Constant> constants_;
   std::map<std::uint32_t, std::uint32_t> initialized_;  // variable -> constant
+  std::map<std::uint32_t, std::vector<std::string>> members_;  // struct type -> member names
+  std::map<std::uint32_t, std::uint32_t> pointees_;            // pointer type -> pointee type
+  std::map<std::uint32_t, std::uint32_t> uniform_variables_;   // variable -> its pointer type
 };
 
 Result<std::vector<std::uint32_t>> EmitSpirv(const glslang::TProgram& program, EShLanguage stage,
@@ -455,9 +485,12 @@ Result<CompiledProgram> Compiler::CompileThroughSpirv(const StageSource& vertex,
   out.vertex_spirv = std::move(*vs_spirv);
   out.fragment_spirv = std::move(*fs_spirv);
 
-  std::map<std::string, std::vector<double>> initializers =
-      InitializerScanner(out.vertex_spirv).Initializers();
-  initializers.merge(InitializerScanner(out.fragment_spirv).Initializers());
+  const UniformScanner vertex_uniforms(out.vertex_spirv);
+  const UniformScanner fragment_uniforms(out.fragment_spirv);
+  std::map<std::string, std::vector<double>> initializers = vertex_uniforms.Initializers();
+  initializers.merge(fragment_uniforms.Initializers());
+  out.declared_uniforms = vertex_uniforms.Declared();
+  out.declared_uniforms.merge(fragment_uniforms.Declared());
 
   if (!program.buildReflection(EShReflectionDefault)) {
     return Fail(vertex.path + " + " + fragment.path + ": error: reflection failed");
@@ -469,6 +502,11 @@ Result<CompiledProgram> Compiler::CompileThroughSpirv(const StageSource& vertex,
 }
 
 int UniformDeclarationLine(const StageSource& source, std::string_view name) {
+  // Only an identifier is declared; anything else (a binding file's key) is no regex to build.
+  const auto identifier = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+  };
+  if (name.empty() || !std::all_of(name.begin(), name.end(), identifier)) return 0;
   const std::regex declaration("\\buniform\\s+\\w+\\s+" + std::string(name) + "\\b");
   std::istringstream in(source.text);
   std::string line;

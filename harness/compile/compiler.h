@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +20,9 @@ struct CompiledProgram {
   ShaderInterface interface;
   StageSource vertex_source;  // what it was compiled from (the GLSL front end compiles it again)
   StageSource fragment_source;
+  // Every uniform the stages declare, used or not: default-block uniforms and the members of
+  // uniform blocks, read from the SPIR-V (none without SPIR-V).
+  std::set<std::string> declared_uniforms;
   // Why glslang's SPIR-V path refuses a source that parses and links as plain GLSL (a `uniform
   // bool`, `#version 150`): then there is no SPIR-V, the interface is reflected from the GLSL,
   // and the program loads through Mesa's GLSL front end only. Empty: SPIR-V as above.

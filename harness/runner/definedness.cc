@@ -81,18 +81,12 @@ Result<bool> CaseIsDefined(const CaseReference& case_reference, const CaseSpec& 
   return false;
 }
 
-Result<void> CheckCasesDefined(const Suite& suite, const Compiler& compiler,
-                               const std::vector<CaseSpec>& cases, int threads) {
-  // Each shader the cases use, compiled once here (glslang on this thread): the binding's own
-  // files (the lecture's), whatever folder the run takes its shaders from, since whether a case
-  // has a defined pixel is the case's property, not a submission's.
-  std::map<std::string, Result<CompiledProgram>, std::less<>> programs;
+OwnPrograms CompileOwnPrograms(const Suite& suite, const Compiler& compiler,
+                               const std::vector<CaseSpec>& cases) {
+  OwnPrograms programs;
   for (const CaseSpec& spec : cases) {
     const auto binding = suite.bindings.find(spec.shader);
-    if (spec.informational || spec.golden || programs.contains(spec.shader) ||
-        binding == suite.bindings.end()) {
-      continue;
-    }
+    if (programs.contains(spec.shader) || binding == suite.bindings.end()) continue;
     const std::filesystem::path own = std::filesystem::path(binding->second.path).parent_path();
     const auto vertex = ReadStage((own / binding->second.vertex_file).string());
     const auto fragment = ReadStage((own / binding->second.fragment_file).string());
@@ -104,6 +98,16 @@ Result<void> CheckCasesDefined(const Suite& suite, const Compiler& compiler,
       programs.emplace(spec.shader, compiler.Compile(*vertex, *fragment));
     }
   }
+  return programs;
+}
+
+Result<void> CheckCasesDefined(const Suite& suite, const Compiler& compiler,
+                               const std::vector<CaseSpec>& cases, int threads) {
+  return CheckCasesDefined(suite, CompileOwnPrograms(suite, compiler, cases), cases, threads);
+}
+
+Result<void> CheckCasesDefined(const Suite& suite, const OwnPrograms& programs,
+                               const std::vector<CaseSpec>& cases, int threads) {
   std::vector<std::optional<std::string>> errors(cases.size());
   std::atomic<std::size_t> next{0};
   const auto work = [&] {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,17 @@ Result<bool> CaseIsDefined(const CaseReference& case_reference, const CaseSpec& 
 /// case whose shader does not compile or whose reference cannot be built passes here: running it
 /// reports that.
 Result<void> CheckCasesDefined(const Suite& suite, const Compiler& compiler,
+                               const std::vector<CaseSpec>& cases, int threads);
+
+/// The binding's own shader of each shader `cases` use, compiled from its binding's own files
+/// (whatever folder the run takes its shaders from), by shader name: what the load-time checks
+/// read. A shader whose files cannot be read or do not compile has that error.
+using OwnPrograms = std::map<std::string, Result<CompiledProgram>, std::less<>>;
+OwnPrograms CompileOwnPrograms(const Suite& suite, const Compiler& compiler,
+                               const std::vector<CaseSpec>& cases);
+
+/// CheckCasesDefined with the own shaders compiled already (CompileOwnPrograms).
+Result<void> CheckCasesDefined(const Suite& suite, const OwnPrograms& programs,
                                const std::vector<CaseSpec>& cases, int threads);
 
 }  // namespace shadecheck

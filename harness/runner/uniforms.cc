@@ -1,7 +1,12 @@
 #include "harness/runner/uniforms.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <optional>
 #include <string>
+
+#include "harness/compile/compiler.h"
+#include "harness/compile/stage_file.h"
 
 namespace shadecheck {
 namespace {
@@ -35,6 +40,7 @@ OwnShader OwnShader::Of(const CompiledProgram& compiled) {
   own.initializers = InitializersOf(compiled.interface);
   for (const UniformInfo& u : compiled.interface.uniforms) own.uniforms.insert(u.name);
   for (const InputInfo& in : compiled.interface.inputs) own.inputs.insert(in.name);
+  own.declared.insert(compiled.declared_uniforms.begin(), compiled.declared_uniforms.end());
   own.vertex = compiled.vertex_source;
   own.fragment = compiled.fragment_source;
   return own;
@@ -42,9 +48,34 @@ OwnShader OwnShader::Of(const CompiledProgram& compiled) {
 
 bool OwnShader::HasUniform(std::string_view name) const {
   if (uniforms.contains(name)) return true;
-  const std::string_view declared = name.substr(0, name.find('['));
-  return UniformDeclarationLine(vertex, declared) > 0 ||
-         UniformDeclarationLine(fragment, declared) > 0;
+  const std::string_view base = name.substr(0, name.find('['));
+  return declared.contains(base) || UniformDeclarationLine(vertex, base) > 0 ||
+         UniformDeclarationLine(fragment, base) > 0;
+}
+
+Result<void> CheckBoundUniformsDeclared(const ShaderBinding& binding, const OwnShader& own) {
+  std::vector<StageSource> fixed;  // the corrected variants' stages, where there are any
+  for (const std::string* file : {&binding.vertex_file, &binding.fragment_file}) {
+    const std::filesystem::path variant = binding.folder / "fixed" / *file;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(variant, ec)) continue;
+    if (auto stage = ReadStage(variant.string())) fixed.push_back(*std::move(stage));
+  }
+  for (const auto& [uniform, quantity] : binding.uniforms) {
+    if (own.HasUniform(uniform)) continue;
+    const std::string_view declared = std::string_view(uniform).substr(0, uniform.find('['));
+    const bool in_variant = std::any_of(fixed.begin(), fixed.end(), [&](const StageSource& s) {
+      return UniformDeclarationLine(s, declared) > 0;
+    });
+    if (in_variant) continue;
+    const auto pos = binding.uniform_pos.find(uniform);
+    return Fail(At(pos != binding.uniform_pos.end() ? pos->second : SourcePos{binding.path},
+                   "[uniforms] binds '" + uniform + "', which " + binding.vertex_file + " and " +
+                       binding.fragment_file +
+                       " do not declare: bind only the shader's own uniforms (a constant the "
+                       "shader writes goes in [model] as a number, docs/models.md)"));
+  }
+  return {};
 }
 
 Result<ResolvedUniforms> ResolveUniforms(const ShaderBinding& binding,

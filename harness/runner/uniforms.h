@@ -42,6 +42,7 @@ ValueMap InitializersOf(const ShaderInterface& interface);
 struct OwnShader {
   ValueMap initializers;                        // by uniform name, rounded to float
   std::set<std::string, std::less<>> uniforms;  // reflected names
+  std::set<std::string, std::less<>> declared;  // declared, used or not (from the SPIR-V)
   std::set<std::string, std::less<>> inputs;    // reflected vertex input names
   StageSource vertex;                           // its sources name where it declares them
   StageSource fragment;
@@ -49,9 +50,17 @@ struct OwnShader {
   /// Its parts of `compiled`, a program of its own files.
   static OwnShader Of(const CompiledProgram& compiled);
   /// Whether it has uniform `name`: reflected, or declared in its sources (one it leaves unused,
-  /// which the compiler drops); an array's reflected `name[0]` is declared as `name`.
+  /// which the compiler drops: in its SPIR-V, or the GLSL's text); an array's reflected
+  /// `name[0]` is declared as `name`.
   bool HasUniform(std::string_view name) const;
 };
+
+/// Fails at the first uniform `binding`'s [uniforms] binds that its own shader (`own`) does not
+/// have (OwnShader::HasUniform) and no corrected variant of it declares (a stage file of the same
+/// name in the folder `fixed/` beside the binding file: the lecture's, docs/lecture-defects.md):
+/// `path:line:col: [uniforms] binds 'x', which ... do not declare`. Such a binding describes
+/// another shader than its own, and the uniform would be set on no program.
+Result<void> CheckBoundUniformsDeclared(const ShaderBinding& binding, const OwnShader& own);
 
 /// Resolves every uniform of `interface` for one object of `spec`'s scene: the case's override,
 /// else the binding's quantity; a uniform bound to kInitializer takes `own_shader`'s initialiser

@@ -9,6 +9,7 @@
 #include "harness/compile/compiler.h"
 #include "harness/report/report_writer.h"
 #include "harness/runner/definedness.h"
+#include "harness/runner/uniforms.h"
 
 namespace shadecheck {
 
@@ -59,7 +60,13 @@ Result<std::vector<CaseSpec>> SelectCases(std::vector<CaseSpec> cases,
 Result<void> CheckCasesDefinedAtLoad(const Suite& suite, const std::vector<CaseSpec>& cases) {
   const Compiler compiler;
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return CheckCasesDefined(suite, compiler, cases, threads);
+  const OwnPrograms programs = CompileOwnPrograms(suite, compiler, cases);
+  for (const auto& [shader, program] : programs) {
+    if (!program) continue;  // running its cases reports that
+    SHADECHECK_RETURN_IF_ERROR(
+        CheckBoundUniformsDeclared(suite.bindings.at(shader), OwnShader::Of(*program)));
+  }
+  return CheckCasesDefined(suite, programs, cases, threads);
 }
 
 StatusCounts CountFinished(const Finished& finished) {

@@ -45,9 +45,10 @@ struct CaseSelection {
 Result<std::vector<CaseSpec>> SelectCases(std::vector<CaseSpec> cases,
                                           const CaseSelection& selection);
 
-/// CheckCasesDefined (harness/runner/definedness.h) on `cases` of `suite`, with a compiler of its
-/// own and a thread per core: the check a suite's cases pass when `run`, `grade` or `list` loads
-/// it.
+/// The checks a suite passes when `run`, `grade` or `list` loads it, on the own shaders of the
+/// bindings `cases` use, compiled once with a compiler of its own: each binding binds only its
+/// shader's uniforms (CheckBoundUniformsDeclared, harness/runner/uniforms.h), then
+/// CheckCasesDefined (harness/runner/definedness.h) on a thread per core.
 Result<void> CheckCasesDefinedAtLoad(const Suite& suite, const std::vector<CaseSpec>& cases);
 
 /// The cases of one run or grade in order, and the slice of them this process runs.

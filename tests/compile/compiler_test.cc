@@ -130,6 +130,33 @@ void main() { color = vec4(c, 1.0); }
   EXPECT_GE(i.blocks[0].binding, 0);
 }
 
+TEST(Compiler, DeclaredUniformsAreEveryOneTheSourcesWriteUsedOrNot) {
+  const StageSource vs{"d.vert", R"(#version 420 core
+layout (location = 0) in vec4 position;
+layout (std140) uniform constants {
+    mat4 mvp;
+    mat4 view_matrix;
+};
+uniform vec3 a, b;
+uniform highp float c;
+void main() { gl_Position = mvp * position + vec4(a, 0.0); }
+)"};
+  const StageSource fs{"d.frag", R"(#version 420 core
+uniform vec4 tint;
+uniform vec4 unused_tint;
+layout (location = 0) out vec4 color;
+void main() { vec4 local_name = tint; color = local_name; }
+)"};
+  auto program = TheCompiler().Compile(vs, fs);
+  ASSERT_TRUE(program) << program.error().message;
+  // Reflection keeps what is used; the declared ones are all of them, block members included,
+  // and neither locals nor the block's own name.
+  EXPECT_EQ(program->interface.FindUniform("view_matrix"), nullptr);
+  EXPECT_EQ(program->interface.FindUniform("b"), nullptr);
+  EXPECT_EQ(program->declared_uniforms,
+            (std::set<std::string>{"a", "b", "c", "mvp", "tint", "unused_tint", "view_matrix"}));
+}
+
 TEST(Compiler, KeepsUniformInitialisers) {
   const StageSource fs{"c.frag", R"(#version 420 core
 uniform vec3 light_pos = vec3(100.0, 50.0, -2.5);

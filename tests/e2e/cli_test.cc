@@ -238,6 +238,27 @@ TEST(Cli, HostileCaseFilesExitTwoWithTheirPlace) {
   }
 }
 
+TEST(Cli, ABindingOfAUniformTheShaderDoesNotDeclareExitsTwoAtItsLine) {
+  // The stand-in: a constant of the shader bound as a uniform it does not have.
+  const TempFolder scratch;
+  const fs::path example = kProject / "examples" / "tutorial-phong";
+  for (const auto& entry : fs::recursive_directory_iterator(example)) {
+    if (!entry.is_regular_file()) continue;
+    std::string text = Slurp(entry.path());
+    if (entry.path().filename() == "tutorial_phong.toml") {
+      text = testing::Replaced(text, "objectColor = [1.0, 0.5, 0.31]",
+                               "objectColor = [1.0, 0.5, 0.31]\nspecularStrength = \"material.strength\"");
+    }
+    scratch.Write("suite/" + fs::relative(entry.path(), example).string(), text);
+  }
+  const Outcome o = Shadecheck(scratch, "run --suite " + Quote((scratch.root() / "suite").string()));
+  EXPECT_EQ(o.exit_code, 2) << o.out;
+  EXPECT_THAT(o.err, HasSubstr("suite/shaders/tutorial_phong.toml:19:1: [uniforms] binds "
+                               "'specularStrength', which tutorial_phong.vs and tutorial_phong.fs "
+                               "do not declare"));
+  EXPECT_THAT(o.out, Not(HasSubstr("PASS")));
+}
+
 TEST(Cli, UnknownShaderExitsTwo) {
   const TempFolder scratch;
   scratch.Write("cases/x.toml", "shader = \"phong_typo\"\n");

@@ -1,10 +1,14 @@
 // Uniforms resolved for a program that adds some beyond its binding's own shader.
 #include "harness/runner/uniforms.h"
 
+#include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
+
+#include "tests/support/temp_folder.h"
 
 namespace shadecheck {
 namespace {
@@ -93,6 +97,48 @@ TEST(ResolveUniforms, InitialisedUniformBeyondTheOwnShaderIsGivenItsInitialiser)
   auto resolved = ResolveUniforms(BindsNothing(), interface, CaseSpec{}, {}, &own);
   ASSERT_TRUE(resolved) << resolved.error().message;
   EXPECT_EQ(resolved->program.at("Tint"), Value::Vec3({0.25, 0.5, 1.0}));
+}
+
+// A binding of uniforms `names` (bound to "model"), each at line 10 + its index.
+ShaderBinding Binds(const std::filesystem::path& folder, const std::vector<std::string>& names) {
+  ShaderBinding binding = BindsNothing();
+  binding.path = (folder / "s.toml").string();
+  binding.folder = folder;
+  binding.vertex_file = "s.vert";
+  binding.fragment_file = "s.frag";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    binding.uniforms[names[i]] = "model";
+    binding.uniform_pos[names[i]] = SourcePos{binding.path, 10 + static_cast<int>(i), 1};
+  }
+  return binding;
+}
+
+TEST(CheckBoundUniformsDeclared, AUniformTheShaderDoesNotDeclareIsAnErrorAtItsBinding) {
+  const TempFolder scratch;
+  OwnShader own;
+  own.uniforms = {"model"};            // reflected
+  own.declared = {"model", "unused"};  // declared, one left unused
+  EXPECT_TRUE(CheckBoundUniformsDeclared(Binds(scratch.root(), {"model", "unused"}), own));
+
+  const ShaderBinding lying = Binds(scratch.root(), {"model", "shininess"});
+  auto checked = CheckBoundUniformsDeclared(lying, own);
+  ASSERT_FALSE(checked);
+  EXPECT_EQ(checked.error().message,
+            lying.path + ":11:1: [uniforms] binds 'shininess', which s.vert and s.frag do not "
+                         "declare: bind only the shader's own uniforms (a constant the shader "
+                         "writes goes in [model] as a number, docs/models.md)");
+}
+
+TEST(CheckBoundUniformsDeclared, AUniformOnlyTheCorrectedVariantDeclaresIsItsToo) {
+  const TempFolder scratch;
+  OwnShader own;
+  own.declared = {"model"};
+  const ShaderBinding binding = Binds(scratch.root(), {"model", "M"});
+  EXPECT_FALSE(CheckBoundUniformsDeclared(binding, own)) << "no fixed/ variant yet";
+  scratch.Write("fixed/s.vert", "#version 330\nuniform mat4 M;\nvoid main() {}\n");
+  EXPECT_TRUE(CheckBoundUniformsDeclared(binding, own));
+  // A hostile key is no identifier: refused, not taken as a pattern.
+  EXPECT_FALSE(CheckBoundUniformsDeclared(Binds(scratch.root(), {"M|model("}), own));
 }
 
 }  // namespace
