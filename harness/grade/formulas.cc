@@ -8,7 +8,7 @@
 namespace shadecheck {
 namespace {
 
-constexpr std::array<std::string_view, 2> kFormulaNames = {kLectureFormula, kFixedFormula};
+constexpr std::array<std::string_view, 2> kFormulaNames = {kAsWrittenFormula, kFixedFormula};
 
 bool Accepts(std::span<const std::string> accepted, std::string_view name) {
   return std::find(accepted.begin(), accepted.end(), name) != accepted.end();
@@ -42,7 +42,7 @@ std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& 
     }
     formulas.push_back({std::string(name), std::move(corrections), std::move(formula_spec)});
   };
-  if (Accepts(accepted, kLectureFormula)) add(kLectureFormula, {}, lecture);
+  if (Accepts(accepted, kAsWrittenFormula)) add(kAsWrittenFormula, {}, lecture);
   if (!Accepts(accepted, kFixedFormula)) return formulas;
 
   // Every non-empty combination of the corrections, fewest first, then in binding order; an
@@ -91,7 +91,7 @@ std::vector<CaseFormula> FormulasFor(const CaseSpec& spec, const ShaderBinding& 
     add(kFixedFormula, std::move(names), std::move(as_written));
   }
   // A shader without defects has no fixed variant: its formula is the lecture's.
-  if (formulas.empty()) add(kLectureFormula, {}, lecture);
+  if (formulas.empty()) add(kAsWrittenFormula, {}, lecture);
   return formulas;
 }
 

@@ -10,7 +10,7 @@
 
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
-#include "harness/results/case_result.h"  // kLectureFormula, kFixedFormula
+#include "harness/results/case_result.h"  // kAsWrittenFormula, kFixedFormula
 
 namespace shadecheck {
 
@@ -22,7 +22,7 @@ std::vector<std::string> DefaultFormulas();
 
 /// One formula a case is judged by.
 struct CaseFormula {
-  std::string name;                      // kLectureFormula or kFixedFormula
+  std::string name;                      // kAsWrittenFormula or kFixedFormula
   // The binding's corrections it makes, in order: "option", or "option=value" for an option's
   // alternative fix after its first ("renormalize_normal=fragment_only").
   std::vector<std::string> corrections;

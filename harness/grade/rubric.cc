@@ -150,16 +150,21 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
       for (const toml::node& name : *names) {
         const auto* s = name.as_string();
         const auto names_known = FormulaNames();
+        // The older spelling of the formula as written, in rubrics written for schema 2.
+        const std::string formula =
+            s != nullptr && s->get() == kOldAsWrittenFormula ? std::string(kAsWrittenFormula)
+            : s != nullptr                                   ? s->get()
+                                                             : std::string();
         if (s == nullptr ||
-            std::find(names_known.begin(), names_known.end(), s->get()) == names_known.end()) {
+            std::find(names_known.begin(), names_known.end(), formula) == names_known.end()) {
           return Fail(At(PosIn(path, name.source()),
                          what + " must each be " + QuoteOptions(FormulaNames())));
         }
-        if (std::find(rule.formulas.begin(), rule.formulas.end(), s->get()) !=
+        if (std::find(rule.formulas.begin(), rule.formulas.end(), formula) !=
             rule.formulas.end()) {
-          return Fail(At(PosIn(path, name.source()), what + ": \"" + s->get() + "\" twice"));
+          return Fail(At(PosIn(path, name.source()), what + ": \"" + formula + "\" twice"));
         }
-        rule.formulas.push_back(s->get());
+        rule.formulas.push_back(formula);
       }
       if (!shaders.empty() && std::none_of(shaders.begin(), shaders.end(),
                                            [&](const auto& s) { return Matches(rule.glob, s); })) {

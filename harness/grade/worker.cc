@@ -160,7 +160,7 @@ Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
       binding != one.bindings.end() && !spec.golden) {  // a golden case has no formula
     formulas = FormulasFor(spec, binding->second, AcceptedFor(options, spec.shader));
   }
-  if (formulas.empty()) formulas.push_back({std::string(kLectureFormula), {}, spec});
+  if (formulas.empty()) formulas.push_back({std::string(kAsWrittenFormula), {}, spec});
   std::optional<Judged> first;
   StageTimes times;  // of every formula tried
   for (CaseFormula& formula : formulas) {

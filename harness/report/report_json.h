@@ -10,7 +10,7 @@
 namespace shadecheck {
 
 /// Version of the report.json layout; bumped on any incompatible change to docs/report.md.
-inline constexpr int kReportSchemaVersion = 2;
+inline constexpr int kReportSchemaVersion = 3;
 
 /// Counts the cases of `report` by status.
 StatusCounts CountStatuses(const Report& report);

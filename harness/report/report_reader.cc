@@ -158,6 +158,7 @@ ReportCase CaseFromJsonOrThrow(const Json& json) {
   r.status = *parsed;
   r.message = OptionalString(json, "message");
   r.matched = OptionalString(json, "matched");
+  if (r.matched == kOldAsWrittenFormula) r.matched = kAsWrittenFormula;  // schema 2's name
   r.corrections = OptionalStrings(json, "corrections", r.id);
   r.notes = OptionalStrings(json, "notes", r.id);
   if (json.contains("retried")) {

@@ -44,9 +44,11 @@ struct StageTimes {
 };
 
 /// The formula grade matched a case's output to (CaseResult::matched; docs/grading.md): the
-/// lecture's as written (the shaders/ files' semantics).
-inline constexpr std::string_view kLectureFormula = "lecture";
-/// The lecture's formula with any combination of its shader's corrections ([corrections]).
+/// binding's as written (the lecture's, or a suite's own).
+inline constexpr std::string_view kAsWrittenFormula = "as_written";
+/// What rubrics and reports before schema 3 call kAsWrittenFormula; read as it.
+inline constexpr std::string_view kOldAsWrittenFormula = "lecture";
+/// The formula as written with any combination of its shader's corrections ([corrections]).
 inline constexpr std::string_view kFixedFormula = "fixed";
 
 /// One case's outcome.
@@ -68,7 +70,7 @@ struct CaseResult {
   // not "correct".
   bool golden = false;
   std::optional<CompareResult> comparison;  // present for kPass, kXfail, kFail and kDisagree
-  // Grade: the accepted formula the output lies in ("lecture", "fixed"; docs/grading.md), with
+  // Grade: the accepted formula the output lies in ("as_written", "fixed"; docs/grading.md), with
   // the corrections the fixed one makes ("renormalize_normal"); empty when none or under run.
   std::string matched;
   std::vector<std::string> corrections;

@@ -151,7 +151,7 @@ TEST(SubmissionSet, EachSubmissionGetsWhatItsExpectationSays) {
   EXPECT_DOUBLE_EQ(ScoreOf(graded, lecture), 10 * kPointsPerShader);
   for (const nlohmann::json& c : CasesOf(graded, lecture)) {
     EXPECT_EQ(c["status"], "pass") << c["id"] << ": " << c.value("message", "");
-    EXPECT_EQ(c["matched"], "lecture") << c["id"];
+    EXPECT_EQ(c["matched"], "as_written") << c["id"];
   }
 
   for (const auto& [name, node] : expected) {

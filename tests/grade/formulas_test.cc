@@ -10,7 +10,7 @@ using ::testing::ElementsAre;
 using reference::Correction;
 using reference::CorrectionSet;
 
-const std::vector<std::string> kBoth = {"lecture", "fixed"};
+const std::vector<std::string> kBoth = {"as_written", "fixed"};
 
 ShaderBinding Directional() {
   ShaderBinding binding;
@@ -45,7 +45,7 @@ TEST(Formulas, PlainCaseIsTheLecturesThenEveryCombinationOfCorrectionsFewestFirs
   spec.shader = "directional";
   const auto formulas = FormulasFor(spec, Directional(), kBoth);
   EXPECT_THAT(Names(formulas),
-              ElementsAre("lecture", "fixed gate_specular", "fixed renormalize_normal",
+              ElementsAre("as_written", "fixed gate_specular", "fixed renormalize_normal",
                           "fixed gate_specular renormalize_normal"));
   EXPECT_TRUE(formulas[0].spec.corrections.empty());
   EXPECT_EQ(formulas[3].spec.corrections,
@@ -55,12 +55,12 @@ TEST(Formulas, PlainCaseIsTheLecturesThenEveryCombinationOfCorrectionsFewestFirs
 TEST(Formulas, DefectCaseUnderTheLecturesFormulaDropsItsCorrectionsAndIsExpectedToPass) {
   const auto formulas = FormulasFor(DefectCase(), Directional(), kBoth);
   ASSERT_FALSE(formulas.empty());
-  EXPECT_EQ(formulas[0].name, "lecture");
+  EXPECT_EQ(formulas[0].name, "as_written");
   EXPECT_TRUE(formulas[0].spec.corrections.empty());
   for (const CaseFormula& f : formulas) EXPECT_FALSE(f.spec.expect_xfail) << f.name;
   // The case as written (the gate) is one of the fixed formulas, not repeated.
   EXPECT_THAT(Names(formulas),
-              ElementsAre("lecture", "fixed gate_specular", "fixed renormalize_normal",
+              ElementsAre("as_written", "fixed gate_specular", "fixed renormalize_normal",
                           "fixed gate_specular renormalize_normal"));
 }
 
@@ -72,7 +72,7 @@ TEST(Formulas, AnOptionOfAlternativeFixesTakesEachInTurnInEveryCombination) {
   spec.shader = "directional";
   const auto formulas = FormulasFor(spec, binding, kBoth);
   EXPECT_THAT(Names(formulas),
-              ElementsAre("lecture", "fixed gate_specular", "fixed renormalize_normal",
+              ElementsAre("as_written", "fixed gate_specular", "fixed renormalize_normal",
                           "fixed renormalize_normal=fragment_only",
                           "fixed gate_specular renormalize_normal",
                           "fixed gate_specular renormalize_normal=fragment_only"));
@@ -88,8 +88,8 @@ TEST(Formulas, OnlyFixedAcceptedLeavesTheLecturesOut) {
 
 TEST(Formulas, OnlyLectureAcceptedIsTheLecturesAlone) {
   const auto formulas =
-      FormulasFor(DefectCase(), Directional(), std::vector<std::string>{"lecture"});
-  EXPECT_THAT(Names(formulas), ElementsAre("lecture"));
+      FormulasFor(DefectCase(), Directional(), std::vector<std::string>{"as_written"});
+  EXPECT_THAT(Names(formulas), ElementsAre("as_written"));
 }
 
 TEST(Formulas, DefectCaseWhoseProvokingVertexIsNoCorrectionKeepsItAsAFixedFormula) {
@@ -101,7 +101,7 @@ TEST(Formulas, DefectCaseWhoseProvokingVertexIsNoCorrectionKeepsItAsAFixedFormul
   spec.reference_provoking_vertex = ProvokingVertex::kFirst;
   spec.expect_xfail = true;
   const auto formulas = FormulasFor(spec, flat, kBoth);
-  EXPECT_THAT(Names(formulas), ElementsAre("lecture", "fixed provoking_vertex"));
+  EXPECT_THAT(Names(formulas), ElementsAre("as_written", "fixed provoking_vertex"));
   EXPECT_FALSE(formulas[0].spec.reference_provoking_vertex);
 }
 
@@ -110,9 +110,9 @@ TEST(Formulas, ShaderWithoutDefectsIsJudgedByTheLecturesWhateverIsAccepted) {
   ambient.name = "ambient";
   CaseSpec spec;
   spec.shader = "ambient";
-  EXPECT_THAT(Names(FormulasFor(spec, ambient, kBoth)), ElementsAre("lecture"));
+  EXPECT_THAT(Names(FormulasFor(spec, ambient, kBoth)), ElementsAre("as_written"));
   EXPECT_THAT(Names(FormulasFor(spec, ambient, std::vector<std::string>{"fixed"})),
-              ElementsAre("lecture"));
+              ElementsAre("as_written"));
 }
 
 }  // namespace

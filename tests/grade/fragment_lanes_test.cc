@@ -127,7 +127,7 @@ TEST(FragmentLanes, EveryCaseAndFormulaGivesFragmentsDoublesBitForBit) {
         SCOPED_TRACE(formula.name);
         const std::vector<double> points = PointsOf(*built->models[i], built->meshes[i], random);
         EXPECT_EQ(FirstDifference(*built->models[i], points), "");
-        ++(formula.name == kLectureFormula ? lecture : fixed);
+        ++(formula.name == kAsWrittenFormula ? lecture : fixed);
       }
     }
   }

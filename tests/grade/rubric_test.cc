@@ -110,7 +110,7 @@ TEST(Rubric, EveryShaderAcceptsTheLectureAndTheFixedFormulasByDefault) {
   const TempFolder folder;
   auto rubric = LoadWithShaders(folder, "[points]\n\"*\" = 1\n");
   ASSERT_TRUE(rubric) << rubric.error().message;
-  EXPECT_THAT(AcceptedFormulas(*rubric, "spot"), ::testing::ElementsAre("lecture", "fixed"));
+  EXPECT_THAT(AcceptedFormulas(*rubric, "spot"), ::testing::ElementsAre("as_written", "fixed"));
   EXPECT_FALSE(rubric->initializers_graded);
 }
 
@@ -118,20 +118,34 @@ TEST(Rubric, ExactShaderNameBeatsAGlobWrittenBeforeIt) {
   const TempFolder folder;
   auto rubric = LoadWithShaders(folder,
                                 "[points]\n\"*\" = 1\n[formulas]\n\"*\" = [\"fixed\"]\n"
-                                "spot = [\"lecture\"]\n");
+                                "spot = [\"as_written\"]\n");
   ASSERT_TRUE(rubric) << rubric.error().message;
-  EXPECT_THAT(AcceptedFormulas(*rubric, "spot"), ::testing::ElementsAre("lecture"));
+  EXPECT_THAT(AcceptedFormulas(*rubric, "spot"), ::testing::ElementsAre("as_written"));
   EXPECT_THAT(AcceptedFormulas(*rubric, "point"), ::testing::ElementsAre("fixed"));
 }
 
 TEST(Rubric, UnknownFormulaIsAnErrorAtIt) {
   const TempFolder folder;
   auto rubric = LoadWithShaders(
-      folder, "[points]\n\"*\" = 1\n[formulas]\nspot = [\"lecture\", \"corrected\"]\n");
+      folder, "[points]\n\"*\" = 1\n[formulas]\nspot = [\"as_written\", \"corrected\"]\n");
   ASSERT_FALSE(rubric);
   EXPECT_EQ(rubric.error().message, (folder.root() / "rubric.toml").string() +
-                                        ":4:20: formulas of 'spot' must each be \"lecture\" or "
-                                        "\"fixed\"");
+                                        ":4:23: formulas of 'spot' must each be \"as_written\" "
+                                        "or \"fixed\"");
+}
+
+TEST(Rubric, TheFormulaAsWrittenMayStillBeCalledLecture) {
+  // Rubrics written before report schema 3 name it "lecture": the same formula, once.
+  const TempFolder folder;
+  auto rubric = LoadWithShaders(folder, "[points]\n\"*\" = 1\n[formulas]\n"
+                                        "spot = [\"lecture\", \"fixed\"]\n");
+  ASSERT_TRUE(rubric) << rubric.error().message;
+  EXPECT_THAT(AcceptedFormulas(*rubric, "spot"), ::testing::ElementsAre("as_written", "fixed"));
+  auto twice = LoadWithShaders(folder, "[points]\n\"*\" = 1\n[formulas]\n"
+                                       "spot = [\"lecture\", \"as_written\"]\n");
+  ASSERT_FALSE(twice);
+  EXPECT_THAT(twice.error().message, ::testing::HasSubstr(":4:20: formulas of 'spot': "
+                                                          "\"as_written\" twice"));
 }
 
 TEST(Rubric, FormulaGlobMatchingNoShaderIsAnErrorAtItsLine) {

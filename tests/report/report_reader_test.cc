@@ -57,6 +57,21 @@ TEST(ReportReaderTest, ReadsBackPointsAndWhetherItIsAGradeReport) {
   EXPECT_TRUE(graded->graded);
 }
 
+TEST(ReportReaderTest, SchemaTwosLectureFormulaIsReadAsTheFormulaAsWritten) {
+  const TempFolder scratch;
+  const auto file = scratch.Write(
+      "report.json",
+      R"({"schema_version": 2, "environment": {"backend": "", "renderer": "", "gl_version": "",)"
+      R"( "glslang_version": "", "spirv_tools_version": ""}, "cases": [)"
+      R"({"id": "a", "shader": "s", "path": "a.toml", "status": "pass", "matched": "lecture"},)"
+      R"({"id": "b", "shader": "s", "path": "b.toml", "status": "pass", "matched": "fixed"}]})");
+  const auto read = ReadReport(file);
+  ASSERT_TRUE(read) << read.error().message;
+  ASSERT_EQ(read->cases.size(), 2u);
+  EXPECT_EQ(read->cases[0].result.matched, "as_written");
+  EXPECT_EQ(read->cases[1].result.matched, "fixed");
+}
+
 TEST(ReportReaderTest, MissingKeyNamesFileAndCase) {
   const TempFolder scratch;
   const auto file = scratch.Write(
@@ -74,7 +89,7 @@ TEST(ReportReaderTest, UnknownSchemaIsError) {
   const auto read = ReadReport(file);
   ASSERT_FALSE(read);
   EXPECT_EQ(read.error().message,
-            file.string() + ": schema_version 99 is not one this build reads (1 to 2)");
+            file.string() + ": schema_version 99 is not one this build reads (1 to 3)");
 }
 
 TEST(ReportReaderTest, NotJsonIsError) {

@@ -165,7 +165,7 @@ using Rgba = std::array<std::uint8_t, 4>;
 
 TEST(ReportJsonTest, SummaryCountsStatuses) {
   const nlohmann::ordered_json report = ReportJson(SampleRun());
-  EXPECT_EQ(report["schema_version"], 2);
+  EXPECT_EQ(report["schema_version"], 3);
   EXPECT_EQ(report["summary"]["passed"], 1);
   EXPECT_EQ(report["summary"]["failed"], 1);
   EXPECT_EQ(report["summary"]["errors"], 1);
@@ -242,7 +242,7 @@ TEST(ReportJsonTest, KeysInDocumentedOrder) {
   RunResult run = SampleRun();
   run.cases = {PassingCase(), ErrorCase()};
   const std::string expected =
-      R"j({"schema_version":2,)j"
+      R"j({"schema_version":3,)j"
       R"j("environment":{"backend":"osmesa","frontend":"spirv",)j"
       R"j("renderer":"llvmpipe (LLVM 15.0.6, 256 bits)",)j"
       R"j("gl_version":"4.5 (Core Profile) Mesa 22.3.6","glslang_version":"11:11.13.0",)j"
