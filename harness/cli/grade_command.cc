@@ -139,7 +139,7 @@ int GradeSubmissions(const GradeArgs& args, Graded* graded) {
       !written) {
     return PrintError(written.error());
   }
-  if (graded != nullptr) *graded = {*report, grading->visibility, grading->groups, report_dir};
+  if (graded != nullptr) *graded = {*report, grading->views, grading->groups, report_dir};
   if (args.profile) std::cout << GradeProfileTable(profile, config.jobs);
   // Piped, the failures scrolled by among the passes: recap them (on a terminal they are above).
   if (!terminal) std::cout << RecapLines(report->cases, CaseLineStyle::kGrade);

@@ -65,10 +65,7 @@ int GradeForPlatform(const GradeArgs& args, const std::function<int(Graded&)>& g
   std::string json;
   if (graded.report) {
     PlatformOptions options;
-    options.visibility = [&graded](std::string_view id) {
-      const auto found = graded.visibility.find(std::string(id));
-      return found == graded.visibility.end() ? Visibility::kVisible : found->second;
-    };
+    options.views = graded.views;
     options.execution_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     options.report_dir = graded.report_dir;

@@ -11,9 +11,8 @@
 
 #include "harness/cases/toml_fields.h"  // Choice, FormatNumber
 #include "harness/grade/grade_report.h"
+#include "harness/grade/platform_images.h"
 #include "harness/io/atomic_file.h"
-#include "harness/report/base64.h"
-#include "harness/report/report_images.h"  // ReadReportImage
 
 namespace shadecheck {
 namespace {
@@ -26,14 +25,18 @@ constexpr Choice<Platform> kPlatforms[] = {{"gradescope", Platform::kGradescope}
 // PrairieLearn's format_errors listed at most: the first few say what is wrong; a hundred
 // copies of one compile error would say nothing more.
 constexpr std::size_t kMaxFormatErrors = 10;
-// Room kept under kPrairieLearnMaxBytes for what the images' entries add besides their data.
-constexpr std::size_t kImageEntryBytes = 200;
 // What a case that is not visible is called on a platform that cannot hide it.
 constexpr std::string_view kHiddenName = "hidden case";
 
+/// One image of a test: its caption and its file in the report folder.
+struct ImageOfTest {
+  std::string label;
+  std::string file;
+};
+
 /// One test as every platform shows it: a case, or a rubric group of cases.
 struct TestView {
-  std::string name;         // the case's id, or the group's glob
+  std::string name;         // [names]' name, else the case's id or the group's glob
   std::string description;  // the case file's description, or how many of the group passed
   std::vector<std::string> shaders;  // the shaders of its cases, once each, in case order
   double points = 0.0;  // its share of the possible points (Shares)
@@ -42,7 +45,7 @@ struct TestView {
   CaseStatus status = CaseStatus::kPass;  // the worst of its cases' statuses
   Visibility visibility = Visibility::kVisible;  // the least visible of its cases'
   std::string text;  // what happened: status, message, notes; a group's failing cases each
-  std::vector<const CaseImages*> images;  // its failing cases' images
+  std::vector<ImageOfTest> images;  // its failing cases' images that [images] lets students see
 };
 
 // A group's test text lists at most this many failing cases; the report has them all.
@@ -87,6 +90,21 @@ std::vector<double> Shares(const std::vector<double>& exact, double total) {
   return shares;
 }
 
+/// The images `view` lets students see of a failing case with `images`, captioned (after
+/// `prefix`) by kind, in the rubric's order.
+std::vector<ImageOfTest> ShownImages(const CaseImages& images, const StudentView& view,
+                                     const std::string& prefix) {
+  std::vector<ImageOfTest> shown;
+  for (const ImageKind kind : view.images) {
+    const std::string& file = kind == ImageKind::kExpected ? images.expected
+                              : kind == ImageKind::kActual ? images.actual
+                                                           : images.heatmap;
+    const std::string label = kind == ImageKind::kHeatmap ? "heat map" : std::string(ImageKindName(kind));
+    if (!file.empty()) shown.push_back({prefix + label, file});
+  }
+  return shown;
+}
+
 /// Earned and possible points: the gradebook's (ScoresOf) for the report's one submission.
 Score ScoreOfReport(const Report& report) {
   const auto scores = ScoresOf(report);
@@ -101,21 +119,23 @@ std::vector<TestView> ViewsOf(const Report& report, const Score& score,
   std::vector<TestView> views;
   std::vector<double> possible;
   std::vector<double> earned;
-  const auto visibility_of = [&options](const CaseResult& result) {
-    return options.visibility ? options.visibility(result.id) : Visibility::kVisible;
+  const auto view_of = [&options](const CaseResult& result) {
+    const auto found = options.views.find(result.id);
+    return found == options.views.end() ? StudentView{} : found->second;
   };
   if (options.groups.empty()) {
     for (const ReportCase& report_case : report.cases) {
       const CaseResult& result = report_case.result;
+      const StudentView shown = view_of(result);
       TestView view;
-      view.name = result.id;
+      view.name = shown.name.empty() ? result.id : shown.name;
       view.description = result.description;
       view.shaders = {result.shader};
       view.passed = result.status == CaseStatus::kPass;
       view.status = result.status;
-      view.visibility = visibility_of(result);
+      view.visibility = shown.visibility;
       view.text = CaseText(result);
-      if (!view.passed && report_case.images.any()) view.images = {&report_case.images};
+      if (!view.passed) view.images = ShownImages(report_case.images, shown, "");
       const double points = report_case.points.value_or(0.0);
       possible.push_back(points);
       earned.push_back(view.passed ? points : 0.0);
@@ -124,7 +144,7 @@ std::vector<TestView> ViewsOf(const Report& report, const Score& score,
   } else {
     for (const RubricGroup& group : options.groups) {
       TestView view;
-      view.name = group.glob;
+      view.name = group.name.empty() ? group.glob : group.name;
       double points = 0.0;
       double points_earned = 0.0;
       int cases = 0;
@@ -140,15 +160,19 @@ std::vector<TestView> ViewsOf(const Report& report, const Score& score,
             view.shaders.end()) {
           view.shaders.push_back(result.shader);
         }
+        const StudentView shown = view_of(result);
         view.status = std::max(view.status, result.status);
-        view.visibility = std::max(view.visibility, visibility_of(result));
+        view.visibility = std::max(view.visibility, shown.visibility);
         if (result.status == CaseStatus::kPass) {
           ++passed;
           points_earned += share->second;
           continue;
         }
-        if (report_case.images.any()) view.images.push_back(&report_case.images);
-        if (listed++ < kMaxGroupLines) view.text += "\n" + result.id + ": " + CaseText(result);
+        const std::string case_name = shown.name.empty() ? result.id : shown.name;
+        for (ImageOfTest& image : ShownImages(report_case.images, shown, case_name + ": ")) {
+          view.images.push_back(std::move(image));
+        }
+        if (listed++ < kMaxGroupLines) view.text += "\n" + case_name + ": " + CaseText(result);
       }
       view.passed = cases > 0 && passed == cases;
       view.description = std::to_string(passed) + " of " + std::to_string(cases) +
@@ -229,50 +253,24 @@ Json PrairieLearnJson(const Report& report, const PlatformOptions& options) {
             {"format_errors", errors}};
   }
   Json tests = Json::array();
-  std::vector<std::pair<std::size_t, const CaseImages*>> with_images;  // index in tests
-  const std::vector<TestView> views = ViewsOf(report, score, options);
-  for (const TestView& view : views) {
+  std::vector<TestImage> images;
+  for (const TestView& view : ViewsOf(report, score, options)) {
     const bool shown = view.visibility == Visibility::kVisible;
     tests.push_back({{"name", shown ? view.name : std::string(kHiddenName)},
                      {"description", shown ? view.description : std::string()},
                      {"points", view.earned},
                      {"max_points", view.points},
                      {"message", shown ? view.text : std::string()}});
-    if (!shown) continue;
-    for (const CaseImages* images : view.images) with_images.emplace_back(tests.size() - 1, images);
+    if (!shown) continue;  // neither its name nor its images
+    for (const ImageOfTest& image : view.images) {
+      images.push_back({tests.size() - 1, image.label, image.file});
+    }
   }
   Json results = {{"gradable", true},
                   {"score", score.possible > 0 ? score.earned / score.possible : 0.0},
                   {"message", Summary(score)},
                   {"tests", std::move(tests)}};
-  // The failing cases' images, in case order, while the file stays under PrairieLearn's limit.
-  std::size_t size = results.dump().size();
-  int left_out = 0;
-  for (const auto& [index, case_images] : with_images) {
-    const CaseImages& images = *case_images;
-    Json& entries = results["tests"][index]["images"];
-    if (entries.is_null()) entries = Json::array();
-    for (const auto& [label, name] : {std::pair{"actual", &images.actual},
-                                      std::pair{"heat map", &images.heatmap}}) {
-      if (name->empty()) continue;
-      // An image that cannot be read is left out: the file must be written whatever happens.
-      const auto png = ReadReportImage(options.report_dir, *name);
-      if (!png || png->empty()) continue;
-      const std::string url = "data:image/png;base64," + Base64(*png);
-      if (size + url.size() + kImageEntryBytes > kPrairieLearnMaxBytes) {
-        ++left_out;
-        continue;
-      }
-      size += url.size() + kImageEntryBytes;
-      entries.push_back({{"label", label}, {"url", url}});
-    }
-    if (entries.empty()) results["tests"][index].erase("images");
-  }
-  if (left_out > 0) {
-    results["message"] = results["message"].get<std::string>() + "\n(" +
-                         std::to_string(left_out) +
-                         " images left out to keep the results under 1 MB)";
-  }
+  AddImagesWithin(results, images, options.report_dir, kPrairieLearnMaxBytes);
   return results;
 }
 
@@ -333,11 +331,11 @@ std::string PlatformResultsJson(Platform platform, const Report& report,
                                 const PlatformOptions& options) {
   switch (platform) {
     case Platform::kGradescope:
-      return GradescopeJson(report, options).dump(2);
+      return JsonText(GradescopeJson(report, options), 2);
     case Platform::kPrairieLearn:
-      return PrairieLearnJson(report, options).dump();  // compact: the 1 MB limit
+      return JsonText(PrairieLearnJson(report, options));  // compact: the 1 MB limit
     case Platform::kClassroom:
-      return ClassroomJson(report, options).dump(2);
+      return JsonText(ClassroomJson(report, options), 2);
   }
   return "{}";
 }
@@ -346,17 +344,14 @@ std::string PlatformFailureJson(Platform platform, std::string_view why) {
   const std::string message(why);
   switch (platform) {
     case Platform::kGradescope:
-      return Json({{"score", 0.0}, {"output", message}, {"stdout_visibility", "hidden"},
-                   {"tests", Json::array()}})
-          .dump(2);
+      return JsonText(Json({{"score", 0.0}, {"output", message}, {"stdout_visibility", "hidden"},
+                   {"tests", Json::array()}}), 2);
     case Platform::kPrairieLearn:
-      return Json({{"gradable", false}, {"score", 0.0}, {"message", message},
-                   {"format_errors", Json::array({message})}})
-          .dump();
+      return JsonText(Json({{"gradable", false}, {"score", 0.0}, {"message", message},
+                            {"format_errors", Json::array({message})}}));
     case Platform::kClassroom:
-      return Json({{"version", 1}, {"status", "error"}, {"max_score", 0.0},
-                   {"tests", Json::array()}, {"message", message}})
-          .dump(2);
+      return JsonText(Json({{"version", 1}, {"status", "error"}, {"max_score", 0.0},
+                            {"tests", Json::array()}, {"message", message}}), 2);
   }
   return "{}";
 }

@@ -3,14 +3,14 @@
 #pragma once
 
 #include <filesystem>
-#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/result.h"
-#include "harness/grade/rubric.h"  // Visibility
+#include "harness/grade/rubric.h"  // RubricGroup, StudentView
 #include "harness/report/report.h"
 
 namespace shadecheck {
@@ -32,9 +32,11 @@ inline constexpr std::size_t kPrairieLearnMaxBytes = 1'000'000;
 
 /// What a results file is made with besides the report.
 struct PlatformOptions {
-  std::function<Visibility(std::string_view case_id)> visibility;  // unset: every case visible
+  // What students see of each case, by id (SuiteGrading::views); a case absent: StudentView{}.
+  std::map<std::string, StudentView> views;
   double execution_seconds = 0.0;  // the grade's wall time (Gradescope's execution_time)
-  // The report folder, where the failing cases' images are (PrairieLearn shows them inline).
+  // The report folder, where the failing cases' images are (PrairieLearn shows them inline,
+  // AddImagesWithin).
   std::filesystem::path report_dir;
   // One test per group (the rubrics' `tests = "per_group"`, SuiteGrading::groups); empty: one
   // test per case.

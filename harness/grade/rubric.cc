@@ -1,7 +1,5 @@
 #include "harness/grade/rubric.h"
 
-#include <fnmatch.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,13 +15,8 @@ namespace {
 constexpr std::string_view kPointsTable = "points";
 constexpr std::string_view kFormulasTable = "formulas";
 constexpr std::string_view kInitializersKey = "initializers";
-constexpr std::string_view kVisibilityTable = "visibility";
 constexpr std::string_view kTestsKey = "tests";
 constexpr std::array<std::string_view, 2> kTestsChoices = {"per_case", "per_group"};
-constexpr Choice<Visibility> kVisibilities[] = {{"visible", Visibility::kVisible},
-                                                {"hidden", Visibility::kHidden},
-                                                {"after_due_date", Visibility::kAfterDueDate},
-                                                {"after_published", Visibility::kAfterPublished}};
 constexpr std::array<std::string_view, 2> kInitializerPolicies = {"ignored", "graded"};
 constexpr int kScoreDigits = 6;  // gradebook numbers: enough for any rubric a person writes
 
@@ -31,10 +24,6 @@ constexpr int kScoreDigits = 6;  // gradebook numbers: enough for any rubric a p
 constexpr std::array kColumns = {CaseStatus::kPass,   CaseStatus::kXfail,   CaseStatus::kFail,
                                  CaseStatus::kError,  CaseStatus::kTimeout, CaseStatus::kCrash,
                                  CaseStatus::kMissing};
-
-bool Matches(const std::string& glob, const std::string& id) {
-  return ::fnmatch(glob.c_str(), id.c_str(), 0) == 0;
-}
 
 }  // namespace
 
@@ -44,9 +33,9 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
   auto parsed = ParseTomlFile(file);
   if (!parsed) return std::unexpected(parsed.error());
   const std::string path = file.string();
-  constexpr std::array<std::string_view, 5> kAllowed = {kPointsTable, kFormulasTable,
-                                                        kInitializersKey, kVisibilityTable,
-                                                        kTestsKey};
+  constexpr std::array<std::string_view, 7> kAllowed = {
+      kPointsTable,          kFormulasTable,        kInitializersKey,     kTestsKey,
+      kStudentViewTables[0], kStudentViewTables[1], kStudentViewTables[2]};
   if (auto checked = CheckKeys(path, *parsed, kAllowed, ""); !checked) {
     return std::unexpected(checked.error());
   }
@@ -81,7 +70,7 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
     }
     RubricEntry entry{std::string(key->str()), *value, where};
     bool matched = false;
-    for (const std::string& id : case_ids) matched = matched || Matches(entry.glob, id);
+    for (const std::string& id : case_ids) matched = matched || GlobMatches(entry.glob, id);
     if (!matched) return Fail(At(where, "'" + entry.glob + "' matches no case"));
     rubric.entries.push_back(std::move(entry));
   }
@@ -105,100 +94,49 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
     rubric.tests_per_group = choice->get() == "per_group";
   }
 
-  if (const toml::node* node = parsed->get(kVisibilityTable)) {
-    const toml::table* table = node->as_table();
-    std::array<std::string_view, std::size(kVisibilities)> names;
-    for (std::size_t i = 0; i < names.size(); ++i) names[i] = kVisibilities[i].name;
-    if (table == nullptr) {
-      return Fail(At(PosIn(path, node->source()),
-                     "'visibility' must be a table of \"glob\" = " + QuoteOptions(names)));
-    }
-    for (const toml::key* key : KeysInFileOrder(*table)) {
-      const toml::node& value = *table->get(key->str());
-      VisibilityRule rule{std::string(key->str()), Visibility::kVisible,
-                          PosIn(path, key->source())};
-      const auto* name = value.as_string();
-      const auto visibility = name ? ParseVisibility(name->get()) : std::nullopt;
-      if (!visibility) {
-        return Fail(At(PosIn(path, value.source()),
-                       "visibility of '" + rule.glob + "' must be " + QuoteOptions(names)));
-      }
-      rule.visibility = *visibility;
-      if (std::none_of(case_ids.begin(), case_ids.end(),
-                       [&](const std::string& id) { return Matches(rule.glob, id); })) {
-        return Fail(At(rule.where, "'" + rule.glob + "' matches no case"));
-      }
-      rubric.visibility.push_back(std::move(rule));
-    }
-  }
+  std::vector<std::string> points_keys;
+  for (const RubricEntry& entry : rubric.entries) points_keys.push_back(entry.glob);
+  auto view = ReadStudentViewRules(path, *parsed, case_ids, points_keys);
+  if (!view) return std::unexpected(view.error());
+  rubric.view = *std::move(view);
 
-  if (const toml::node* node = parsed->get(kFormulasTable)) {
-    const toml::table* formulas = node->as_table();
-    if (formulas == nullptr) {
-      return Fail(At(PosIn(path, node->source()),
-                     "'formulas' must be a table of \"shader glob\" = [formula names]"));
-    }
-    for (const toml::key* key : KeysInFileOrder(*formulas)) {
-      const toml::node& value = *formulas->get(key->str());
-      FormulaRule rule{std::string(key->str()), {}, PosIn(path, key->source())};
-      const std::string what = "formulas of '" + rule.glob + "'";
-      const toml::array* names = value.as_array();
-      if (names == nullptr || names->empty()) {
-        return Fail(At(PosIn(path, value.source()),
-                       what + " must be a non-empty array of " + QuoteOptions(FormulaNames())));
-      }
-      for (const toml::node& name : *names) {
-        const auto* s = name.as_string();
-        const auto names_known = FormulaNames();
-        if (s == nullptr ||
-            std::find(names_known.begin(), names_known.end(), s->get()) == names_known.end()) {
-          return Fail(At(PosIn(path, name.source()),
-                         what + " must each be " + QuoteOptions(FormulaNames())));
+  const std::span<const std::string_view> known = FormulaNames();
+  auto formulas = ReadGlobTable<std::vector<std::string>>(
+      path, *parsed, kFormulasTable, "\"shader glob\" = [formula names]",
+      [&](const toml::node& value, const std::string& glob) -> Result<std::vector<std::string>> {
+        const std::string what = "formulas of '" + glob + "'";
+        const toml::array* names = value.as_array();
+        if (names == nullptr || names->empty()) {
+          return Fail(At(PosIn(path, value.source()),
+                         what + " must be a non-empty array of " + QuoteOptions(known)));
         }
-        if (std::find(rule.formulas.begin(), rule.formulas.end(), s->get()) !=
-            rule.formulas.end()) {
-          return Fail(At(PosIn(path, name.source()), what + ": \"" + s->get() + "\" twice"));
+        std::vector<std::string> accepted;
+        for (const toml::node& name : *names) {
+          const auto* s = name.as_string();
+          if (s == nullptr || std::find(known.begin(), known.end(), s->get()) == known.end()) {
+            return Fail(At(PosIn(path, name.source()), what + " must each be " + QuoteOptions(known)));
+          }
+          if (std::find(accepted.begin(), accepted.end(), s->get()) != accepted.end()) {
+            return Fail(At(PosIn(path, name.source()), what + ": \"" + s->get() + "\" twice"));
+          }
+          accepted.push_back(s->get());
         }
-        rule.formulas.push_back(s->get());
-      }
-      if (!shaders.empty() && std::none_of(shaders.begin(), shaders.end(),
-                                           [&](const auto& s) { return Matches(rule.glob, s); })) {
-        return Fail(At(rule.where, "'" + rule.glob + "' matches no shader"));
-      }
-      rubric.formulas.push_back(std::move(rule));
-    }
-  }
+        return accepted;
+      },
+      [&](const std::string& glob) {
+        return shaders.empty() || std::any_of(shaders.begin(), shaders.end(), [&](const auto& s) {
+                 return GlobMatches(glob, s);
+               });
+      },
+      "shader");
+  if (!formulas) return std::unexpected(formulas.error());
+  rubric.formulas = *std::move(formulas);
   return rubric;
 }
 
-std::string_view VisibilityName(Visibility visibility) {
-  return ChoiceName(kVisibilities, visibility);
-}
-
-std::optional<Visibility> ParseVisibility(std::string_view name) {
-  return ChoiceValue(kVisibilities, name);
-}
-
-Visibility VisibilityOf(const Rubric& rubric, std::string_view id) {
-  const std::string name(id);
-  for (const VisibilityRule& rule : rubric.visibility) {
-    if (rule.glob == name) return rule.visibility;
-  }
-  for (const VisibilityRule& rule : rubric.visibility) {
-    if (Matches(rule.glob, name)) return rule.visibility;
-  }
-  return Visibility::kVisible;
-}
-
 std::vector<std::string> AcceptedFormulas(const Rubric& rubric, std::string_view shader) {
-  const std::string name(shader);
-  for (const FormulaRule& rule : rubric.formulas) {
-    if (rule.glob == name) return rule.formulas;
-  }
-  for (const FormulaRule& rule : rubric.formulas) {
-    if (Matches(rule.glob, name)) return rule.formulas;
-  }
-  return DefaultFormulas();
+  const FormulaRule* rule = RuleFor(rubric.formulas, shader);
+  return rule != nullptr ? rule->value : DefaultFormulas();
 }
 
 Rubric OnePointEach(const std::vector<std::string>& case_ids) {
@@ -215,9 +153,9 @@ std::vector<RubricGroup> GroupPoints(const Rubric& rubric,
   for (const RubricEntry& entry : rubric.entries) {
     std::vector<const std::string*> matched;
     for (const std::string& id : case_ids) {
-      if (Matches(entry.glob, id)) matched.push_back(&id);
+      if (GlobMatches(entry.glob, id)) matched.push_back(&id);
     }
-    RubricGroup group{entry.glob, {}};
+    RubricGroup group{entry.glob, {}, NameOf(rubric.view, entry.glob)};
     for (const std::string* id : matched) {
       group.shares[*id] += entry.points / static_cast<double>(matched.size());
     }
@@ -321,16 +259,14 @@ Result<SuiteGrading> SuiteGradingOf(const Suite& suite, const std::vector<CaseSp
     for (const std::string& shader : part.shader_names) {
       grading.formulas[part.prefix + shader] = AcceptedFormulas(rubric, shader);
     }
-    for (const std::string& id : ids) {
-      grading.visibility[part.prefix + id] = VisibilityOf(rubric, id);
-    }
+    for (const std::string& id : ids) grading.views[part.prefix + id] = ViewOf(rubric.view, id);
     const auto informational = InformationalIds(cases);
     std::vector<std::string> scored;
     for (const std::string& id : ids) {
       if (!informational.contains(id)) scored.push_back(id);
     }
     for (RubricGroup& group : GroupPoints(rubric, scored)) {
-      RubricGroup prefixed{part.prefix + group.glob, {}};
+      RubricGroup prefixed{part.prefix + group.glob, {}, group.name};
       for (const auto& [id, share] : group.shares) prefixed.shares[part.prefix + id] = share;
       groups_asked = groups_asked || rubric.tests_per_group;
       all_groups.push_back(std::move(prefixed));

@@ -13,6 +13,7 @@
 #include "harness/cases/binding.h"
 #include "harness/cases/suite.h"
 #include "core/result.h"
+#include "harness/grade/student_view.h"
 #include "harness/results/case_result.h"
 
 namespace shadecheck {
@@ -28,54 +29,29 @@ struct RubricEntry {
   SourcePos where;  // the key in the rubric file
 };
 
-/// When a student sees a case, as the rubric's [visibility] says: Gradescope's four visibilities
-/// (its "Autograder Specifications"). PrairieLearn and GitHub Classroom show every test at once:
-/// there a case that is not kVisible is given without its name, message and images, its points
-/// still counting (docs/platforms.md).
-/// Ordered by how much it hides, so that the larger of two is the more hidden.
-enum class Visibility { kVisible, kAfterDueDate, kAfterPublished, kHidden };
+/// One `"shader glob" = ["lecture", "fixed"]` line of the rubric's [formulas]: a glob over shader
+/// names, harness/grade/formulas.h's names in file order.
+using FormulaRule = GlobRule<std::vector<std::string>>;
 
-/// "visible", "hidden", "after_due_date", "after_published".
-std::string_view VisibilityName(Visibility visibility);
-
-/// The visibility spelt `name`, or nullopt.
-std::optional<Visibility> ParseVisibility(std::string_view name);
-
-/// One `"glob" = "hidden"` line of the rubric's [visibility].
-struct VisibilityRule {
-  std::string glob;  // fnmatch(3) pattern over case ids
-  Visibility visibility = Visibility::kVisible;
-  SourcePos where;
-};
-
-/// One `"shader glob" = ["lecture", "fixed"]` line of the rubric's [formulas].
-struct FormulaRule {
-  std::string glob;                   // fnmatch(3) pattern over shader names
-  std::vector<std::string> formulas;  // harness/grade/formulas.h's names, in file order
-  SourcePos where;
-};
-
-/// The rubric: points, the formulas accepted per shader, and whether initialisers count.
+/// The rubric: points, the formulas accepted per shader, what students see, and whether
+/// initialisers count.
 struct Rubric {
   std::vector<RubricEntry> entries;   // in file order
   std::vector<FormulaRule> formulas;  // in file order; none: every shader accepts both
-  std::vector<VisibilityRule> visibility;  // in file order; none: every case visible
+  StudentViewRules view;              // [visibility], [names], [images]
   bool tests_per_group = false;  // `tests = "per_group"`: a platform shows one test per entry
   bool initializers_graded = false;   // `initializers = "graded"`; default "ignored"
 };
 
 /// Reads `file`: a [points] table of glob = positive number, an optional [formulas] table of
-/// shader glob = formula names, an optional [visibility] table of glob = visibility name, an
-/// optional `initializers = "ignored" | "graded"`. Fails with `path:line:col: ...` on a syntax
-/// error, an unknown key or table, a value that is not a positive number, a glob matching none of
-/// `case_ids` (or of `shaders`), an unknown formula or visibility.
+/// shader glob = formula names, the optional tables of what students see (ReadStudentViewRules),
+/// optional `initializers = "ignored" | "graded"` and `tests = "per_case" | "per_group"`. Fails
+/// with `path:line:col: ...` on a syntax error, an unknown key or table, a value that is not a
+/// positive number, a glob matching none of `case_ids` (or of `shaders`), an unknown formula, and
+/// what ReadStudentViewRules refuses.
 Result<Rubric> LoadRubric(const std::filesystem::path& file,
                           const std::vector<std::string>& case_ids,
                           const std::vector<std::string>& shaders = {});
-
-/// What students see of case `id` under `rubric`: the [visibility] key equal to it, else the first
-/// glob in file order matching it, else kVisible.
-Visibility VisibilityOf(const Rubric& rubric, std::string_view id);
 
 /// The formulas `rubric` accepts for `shader`: the [formulas] key equal to its name, else the
 /// first glob in file order matching it, else both ("lecture" and "fixed").
@@ -89,6 +65,7 @@ Rubric OnePointEach(const std::vector<std::string>& case_ids);
 struct RubricGroup {
   std::string glob;
   std::map<std::string, double> shares;
+  std::string name = {};  // its [names] name (NameOf its glob); empty: its glob
 };
 
 /// Each entry of `rubric` in file order with its shares among `case_ids` (CasePoints sums them).
@@ -113,7 +90,7 @@ struct SuiteGrading {
   // The formulas each shader accepts (AcceptedFormulas), by shader name.
   std::map<std::string, std::vector<std::string>, std::less<>> formulas;
   bool initializers_graded = false;  // the rubrics' `initializers` (they must agree)
-  std::map<std::string, Visibility> visibility;  // VisibilityOf every selected case, by id
+  std::map<std::string, StudentView> views;  // ViewOf every selected case, by id
   // With a rubric's `tests = "per_group"`: every part's entries as groups (their globs with the
   // part's prefix), for the platforms' one test per group; empty: one test per case.
   std::vector<RubricGroup> groups;

@@ -1,5 +1,6 @@
 #include "harness/grade/platform_results.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,12 +9,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/noise_png.h"
 #include "tests/support/temp_folder.h"
 
 namespace shadecheck {
 namespace {
 
 using Json = nlohmann::json;
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 ReportCase Case(const std::string& id, CaseStatus status, double points,
                 const std::string& message = "") {
@@ -41,9 +45,7 @@ Report AliceReport() {
 
 PlatformOptions SecretHidden() {
   PlatformOptions options;
-  options.visibility = [](std::string_view id) {
-    return id == "phong/secret" ? Visibility::kAfterDueDate : Visibility::kVisible;
-  };
+  options.views["phong/secret"].visibility = Visibility::kAfterDueDate;
   options.execution_seconds = 3.6;
   return options;
 }
@@ -140,33 +142,137 @@ TEST(PlatformResults, PrairieLearnCallsASubmissionWhereNothingRanUngradable) {
             Json::array({"alice/phong.frag:3: error: syntax error", "no flat.frag"}));
 }
 
-TEST(PlatformResults, PrairieLearnImagesStopAtItsSizeLimit) {
-  TempFolder folder;
-  std::filesystem::create_directories(folder.root() / "images");
-  // 300 KB images: two cases' actual and heat map would be 1.6 MB in base64.
-  const std::string png(300'000, 'x');
-  Report report;
-  for (const std::string id : {"phong/a", "phong/b"}) {
-    ReportCase failing = Case(id, CaseStatus::kFail, 1, "outside");
-    for (const std::string kind : {"actual", "heatmap"}) {
-      const std::string name = "images/" + id.substr(6) + "." + kind + ".png";
-      std::ofstream(folder.root() / name, std::ios::binary) << png;
-      (kind == "actual" ? failing.images.actual : failing.images.heatmap) = name;
+// `report`'s failing cases get an actual image and a heat map of noise, `side` pixels square,
+// under `folder`/images.
+void AddNoiseImages(Report& report, const TempFolder& folder, int side) {
+  std::uint32_t seed = 1;
+  for (ReportCase& c : report.cases) {
+    if (c.result.status == CaseStatus::kPass) continue;
+    const std::string stem = "images/" + c.result.id.substr(c.result.id.find('/') + 1);
+    for (std::string* file : {&c.images.actual, &c.images.heatmap}) {
+      *file = stem + (file == &c.images.actual ? ".actual.png" : ".heatmap.png");
+      WriteNoisePng(folder.root() / *file, side, side, seed++);
     }
-    report.cases.push_back(failing);
+    c.images.expected = stem + ".expected.png";
+    WriteNoisePng(folder.root() / c.images.expected, side, side, seed++);
   }
+}
+
+// Every string of `json`, keys and values, joined: what a student could read in it.
+std::string AllText(const Json& json) {
+  if (json.is_string()) return json.get<std::string>() + "\n";
+  std::string text;
+  if (json.is_object()) {
+    for (const auto& [key, value] : json.items()) text += key + "\n" + AllText(value);
+  } else if (json.is_array()) {
+    for (const Json& value : json) text += AllText(value);
+  }
+  return text;
+}
+
+TEST(PlatformResults, PrairieLearnImagesOverItsLimitAreShrunkAndTheFileStaysValid) {
+  const TempFolder folder;
+  Report report;
+  report.cases.push_back(Case("phong/a", CaseStatus::kFail, 1, "outside"));
+  report.cases.push_back(Case("phong/b", CaseStatus::kFail, 1, "outside"));
+  AddNoiseImages(report, folder, 256);  // 4 shown images of 350 KB in base64: 1.4 MB
   PlatformOptions options;
   options.report_dir = folder.root();
   const std::string text = PlatformResultsJson(Platform::kPrairieLearn, report, options);
   EXPECT_LE(text.size(), kPrairieLearnMaxBytes);
+  EXPECT_GT(text.size(), kPrairieLearnMaxBytes / 4);  // shrunk, not left out
   const Json json = Json::parse(text);
-  ASSERT_EQ(json["tests"][0]["images"].size(), 2u);
-  EXPECT_EQ(json["tests"][0]["images"][0]["label"], "actual");
-  EXPECT_EQ(json["tests"][0]["images"][0]["url"].get<std::string>().rfind(
-                "data:image/png;base64,", 0),
-            0u);
+  for (const std::size_t test : {0u, 1u}) {
+    ASSERT_EQ(json["tests"][test]["images"].size(), 2u);
+    EXPECT_EQ(json["tests"][test]["images"][0]["label"], "actual");
+    EXPECT_EQ(json["tests"][test]["images"][1]["label"], "heat map");
+    EXPECT_THAT(json["tests"][test]["message"].get<std::string>(),
+                HasSubstr("(images shown at 1/2 of their width and height"));
+  }
+  EXPECT_THAT(json["message"].get<std::string>(), HasSubstr("4 images shown at down to 1/2"));
+}
+
+TEST(PlatformResults, AHiddenTestShowsNeitherItsNameNorItsImages) {
+  const TempFolder folder;
+  Report report = AliceReport();
+  AddNoiseImages(report, folder, 8);
+  PlatformOptions options = SecretHidden();
+  options.report_dir = folder.root();
+  options.views["phong/secret"].name = "Secret: the grazing light";
+  options.views["phong/secret"].images = {ImageKind::kExpected, ImageKind::kActual};
+  for (const Platform platform : {Platform::kPrairieLearn, Platform::kClassroom}) {
+    const Json json = Json::parse(PlatformResultsJson(platform, report, options));
+    EXPECT_EQ(json["tests"][2]["name"], "hidden case");
+    const std::string text = AllText(json);
+    EXPECT_THAT(text, Not(HasSubstr("secret"))) << PlatformName(platform);
+    EXPECT_THAT(text, Not(HasSubstr("grazing"))) << PlatformName(platform);
+    EXPECT_FALSE(json["tests"][2].contains("images"));
+  }
+  // Gradescope hides the test itself, until the due date here; it is sent no image at all.
+  const std::string gradescope = PlatformResultsJson(Platform::kGradescope, report, options);
+  const Json json = Json::parse(gradescope);
+  EXPECT_EQ(json["tests"][2]["visibility"], "after_due_date");
+  EXPECT_EQ(json["tests"][2]["name"], "Secret: the grazing light");
+  EXPECT_THAT(gradescope, Not(HasSubstr("data:")));
+}
+
+TEST(PlatformResults, AGroupWithAHiddenCaseIsHiddenWithItsImages) {
+  const TempFolder folder;
+  Report report = AliceReport();
+  AddNoiseImages(report, folder, 8);
+  PlatformOptions options = SecretHidden();
+  options.report_dir = folder.root();
+  options.groups = {{"phong/basic", {{"phong/basic", 2.0}}, "Basic"},
+                    {"phong/s*", {{"phong/sharp", 3.0}, {"phong/secret", 5.0}}, "Sharp and secret"}};
+  const Json json = Json::parse(PlatformResultsJson(Platform::kPrairieLearn, report, options));
+  EXPECT_EQ(json["tests"][0]["name"], "Basic");
+  EXPECT_EQ(json["tests"][1]["name"], "hidden case");
   EXPECT_FALSE(json["tests"][1].contains("images"));
-  EXPECT_NE(json["message"].get<std::string>().find("2 images left out"), std::string::npos);
+  EXPECT_THAT(AllText(json), Not(HasSubstr("phong/s")));
+}
+
+TEST(PlatformResults, RubricNamesNameTheTestsOnEveryPlatformAsWritten) {
+  Report report = AliceReport();
+  PlatformOptions options;
+  const std::string name = "Phong \"sharp\" \\ — Lumière ✓ 光";
+  options.views["phong/sharp"].name = name;
+  for (const Platform platform :
+       {Platform::kGradescope, Platform::kPrairieLearn, Platform::kClassroom}) {
+    const Json json = Json::parse(PlatformResultsJson(platform, report, options));
+    EXPECT_EQ(json["tests"][0]["name"], "phong/basic") << PlatformName(platform);
+    EXPECT_EQ(json["tests"][1]["name"], name) << PlatformName(platform);
+  }
+  // Per group: the group's name, and its failing cases listed by theirs.
+  options.groups = {{"phong/*", {{"phong/basic", 2.0}, {"phong/sharp", 3.0}}, "Phong"}};
+  const Json grouped = Json::parse(PlatformResultsJson(Platform::kGradescope, report, options));
+  EXPECT_EQ(grouped["tests"][0]["name"], "Phong");
+  EXPECT_THAT(grouped["tests"][0]["output"].get<std::string>(), HasSubstr("\n" + name + ": fail"));
+}
+
+TEST(PlatformResults, TheRubricChoosesWhichImagesAPrairieLearnTestShows) {
+  const TempFolder folder;
+  Report report = AliceReport();
+  AddNoiseImages(report, folder, 8);
+  PlatformOptions options;
+  options.report_dir = folder.root();
+  options.views["phong/sharp"].images = {ImageKind::kExpected};
+  options.views["phong/secret"].images = {};
+  const Json json = Json::parse(PlatformResultsJson(Platform::kPrairieLearn, report, options));
+  ASSERT_EQ(json["tests"][1]["images"].size(), 1u);
+  EXPECT_EQ(json["tests"][1]["images"][0]["label"], "expected");
+  EXPECT_FALSE(json["tests"][2].contains("images"));
+}
+
+TEST(PlatformResults, MessagesWithControlCharactersOrBytesThatAreNotUtf8StayValidJson) {
+  Report report;
+  report.cases.push_back(Case("phong/basic", CaseStatus::kError, 2,
+                              "alice/phong.frag:3: error: '\xff\xfe' : unexpected \x01\x1b[0m"));
+  report.cases.push_back(Case("phong/sharp", CaseStatus::kFail, 1, "outside"));
+  for (const Platform platform :
+       {Platform::kGradescope, Platform::kPrairieLearn, Platform::kClassroom}) {
+    const std::string text = PlatformResultsJson(platform, report, {});
+    EXPECT_TRUE(Json::accept(text)) << PlatformName(platform);
+  }
 }
 
 TEST(PlatformResults, ClassroomStatusesAndMaxScore) {

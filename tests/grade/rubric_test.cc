@@ -185,12 +185,12 @@ TEST(Rubric, VisibilityIsTheExactIdsThenTheFirstMatchingGlob) {
                      "[points]\n\"*\" = 3\n[visibility]\n\"directional/*\" = \"after_due_date\"\n"
                      "\"*\" = \"hidden\"\n\"directional/b\" = \"visible\"\n");
   ASSERT_TRUE(rubric) << rubric.error().message;
-  EXPECT_EQ(VisibilityOf(*rubric, "directional/a"), Visibility::kAfterDueDate);
-  EXPECT_EQ(VisibilityOf(*rubric, "directional/b"), Visibility::kVisible);
-  EXPECT_EQ(VisibilityOf(*rubric, "point/a"), Visibility::kHidden);
+  EXPECT_EQ(ViewOf(rubric->view, "directional/a").visibility, Visibility::kAfterDueDate);
+  EXPECT_EQ(ViewOf(rubric->view, "directional/b").visibility, Visibility::kVisible);
+  EXPECT_EQ(ViewOf(rubric->view, "point/a").visibility, Visibility::kHidden);
   const auto none = Load(folder, "[points]\n\"*\" = 3\n");
   ASSERT_TRUE(none) << none.error().message;
-  EXPECT_EQ(VisibilityOf(*none, "point/a"), Visibility::kVisible);
+  EXPECT_EQ(ViewOf(none->view, "point/a").visibility, Visibility::kVisible);
 }
 
 TEST(Rubric, AnUnknownVisibilityOrAGlobMatchingNoCaseIsAnErrorAtItsLine) {
@@ -204,6 +204,22 @@ TEST(Rubric, AnUnknownVisibilityOrAGlobMatchingNoCaseIsAnErrorAtItsLine) {
   auto spot = Load(folder, "[points]\n\"*\" = 3\n[visibility]\n\"spot/*\" = \"hidden\"\n");
   ASSERT_FALSE(spot);
   EXPECT_EQ(spot.error().message, file + ":4:1: 'spot/*' matches no case");
+}
+
+TEST(Rubric, WhatStudentsSeeIsReadWithThePointsAndAMisspeltTableIsAnErrorAtIt) {
+  const TempFolder folder;
+  auto rubric = Load(folder,
+                     "tests = \"per_group\"\n[points]\n\"directional/*\" = 4\n"
+                     "[names]\n\"directional/*\" = \"Directional light\"\n"
+                     "[images]\n\"point/a\" = []\n");
+  ASSERT_TRUE(rubric) << rubric.error().message;
+  EXPECT_EQ(GroupPoints(*rubric, kIds)[0].name, "Directional light");
+  EXPECT_TRUE(ViewOf(rubric->view, "point/a").images.empty());
+  EXPECT_EQ(ErrorOf(folder, "[points]\n\"*\" = 1\n[image]\n\"point/a\" = []\n"),
+            ":3:2: unknown key 'image'");
+  EXPECT_EQ(ErrorOf(folder, "[points]\n\"*\" = 1\n[names]\n\"point/a\" = \"tab\\there\"\n"),
+            ":4:13: name of 'point/a' has the control character U+0009: a name is one line of "
+            "text");
 }
 
 TEST(Rubric, TestsPerGroupGivesEachEntryItsShares) {

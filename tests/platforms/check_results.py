@@ -14,6 +14,7 @@ import binascii
 import json
 import math
 import os
+import re
 import sys
 
 import jsonschema
@@ -30,6 +31,11 @@ PRAIRIELEARN_MAX_BYTES = 1_000_000
 # an execve whose single "NAME=value" string, with its NUL, exceeds MAX_ARG_STRLEN (32 pages).
 ENV_STRING_MAX = 131072
 TOLERANCE = 1e-6
+# What shadecheck calls a test students may not see yet, on the platforms that show every test at
+# once (PrairieLearn, Classroom): such a test gives away nothing but its points.
+HIDDEN_NAME = "hidden case"
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+DATA_URL = re.compile(r"data:[\w.+-]+/[\w.+-]+;base64,")
 
 
 class Bad(Exception):
@@ -114,6 +120,13 @@ def gradescope_problems(doc):
                 out.append(f"{where}: status failed but score {score} (only a pass earns points)")
             if test.get("status") == "passed" and score < max_score - TOLERANCE:
                 out.append(f"{where}: status passed but score {score} of {max_score}")
+    outputs = [("output", doc.get("output"))] + [
+        (f"tests/{i} ({t.get('name', '?')}): output", t.get("output"))
+        for i, t in enumerate(tests) if isinstance(t, dict)]
+    for where, output in outputs:
+        if isinstance(output, str) and DATA_URL.search(output):
+            out.append(f"{where} carries a data: URL: Gradescope's published formats (html is"
+                       " sanitised, md is 'some basic Markdown') do not say one renders")
     score = doc.get("score")
     if is_number(score) and tests and abs(total - score) > TOLERANCE:
         out.append(f"score {score} is not the sum of the tests' scores {total:.6f}"
@@ -144,6 +157,12 @@ def prairielearn_problems(doc, size):
             if p < 0:
                 out.append(f"{where}: points {p} are below 0")
         out += image_problems(test.get("images"), where)
+        if test.get("name") == HIDDEN_NAME:
+            told = [key for key in ("description", "message", "output") if test.get(key)]
+            if test.get("images"):
+                told.append("images")
+            if told:
+                out.append(f"{where}: a hidden test gives away its {', '.join(told)}")
     out += image_problems(doc.get("images"), "images")
     gradable = doc.get("gradable", True)
     score = doc.get("score")
@@ -167,9 +186,12 @@ def image_problems(images, where):
             out.append(f"{where}/images/{i}: url is not a data:image/...;base64, URL")
             continue
         try:
-            base64.b64decode(payload, validate=True)
+            data = base64.b64decode(payload, validate=True)
         except (binascii.Error, ValueError):
             out.append(f"{where}/images/{i}: the data URL's base64 does not decode")
+            continue
+        if head == "data:image/png;base64" and not data.startswith(PNG_SIGNATURE):
+            out.append(f"{where}/images/{i}: the data URL says image/png but holds no PNG")
     return out
 
 
@@ -184,6 +206,8 @@ def classroom_problems(doc, encoded_length, runner):
         score = test.get("score")
         if is_number(score):
             total += score
+        if test.get("name") == HIDDEN_NAME and test.get("message"):
+            out.append(f"tests/{i}: a hidden test gives away its message")
         if "line_no" not in test:
             out.append(f"tests/{i} ({test.get('name', '?')}): no line_no: the reporter prints"
                        " 'name - line undefined' (give 0)")

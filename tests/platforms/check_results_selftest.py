@@ -33,6 +33,7 @@ PRAIRIELEARN = {
         {"name": "point/basic", "description": "point", "points": 0, "max_points": 10,
          "message": "outside by 0.65", "output": "",
          "images": [{"label": "actual", "url": "data:image/png;base64," + PNG}]},
+        {"name": "hidden case", "description": "", "points": 0, "max_points": 0, "message": ""},
     ],
 }
 CLASSROOM = {
@@ -68,6 +69,8 @@ BAD = {
         ("ungradable without why", text({"score": 0}), "needs an output saying why"),
         ("truncated", text(GRADESCOPE)[:-20], "not valid JSON"),
         ("duplicate key", '{"score": 0, "score": 1, "output": "x"}', "given twice"),
+        ("image in output", text(edit(GRADESCOPE, lambda d: d["tests"][1].update(
+            output='<img src="data:image/png;base64,' + PNG + '">', output_format="html"))), "carries a data: URL"),
     ],
     "prairielearn": [
         ("score above 1", text(edit(PRAIRIELEARN, lambda d: d.update(score=50))), "greater than the maximum of 1"),
@@ -81,6 +84,12 @@ BAD = {
         ("format_errors number", text({"gradable": False, "format_errors": 3}), "format_errors"),
         ("ungradable without why", text({"gradable": False, "message": "no"}), "without format_errors"),
         ("infinity", text(PRAIRIELEARN).replace('"score": 0.5', '"score": Infinity'), "Infinity"),
+        ("png that is none", text(edit(PRAIRIELEARN, lambda d: d["tests"][1]["images"][0].update(
+            url="data:image/png;base64," + base64.b64encode(b"GIF89a").decode()))), "holds no PNG"),
+        ("hidden with message", text(edit(PRAIRIELEARN, lambda d: d["tests"][2].update(message="phong/secret: fail"))),
+         "hidden test gives away its message"),
+        ("hidden with image", text(edit(PRAIRIELEARN, lambda d: d["tests"][2].update(
+            images=[{"label": "actual", "url": "data:image/png;base64," + PNG}]))), "gives away its images"),
     ],
     "classroom": [
         ("status passed", text(edit(CLASSROOM, lambda d: d["tests"][0].update(status="passed"))), "'passed' is not one of"),
@@ -95,6 +104,8 @@ BAD = {
         ("no line_no", text(edit(CLASSROOM, lambda d: d["tests"][0].pop("line_no"))), "line undefined"),
         ("too big for env", text(edit(CLASSROOM, lambda d: d["tests"][1].update(message="x" * 100_000))), "limit on one variable"),
         ("bad base64", "result=@@not-base64@@", "neither JSON nor base64"),
+        ("hidden with message", text(edit(CLASSROOM, lambda d: d["tests"][1].update(name="hidden case"))),
+         "hidden test gives away its message"),
     ],
 }
 GOOD = {

@@ -65,7 +65,7 @@ publish() {  # the step output, then the summary (shadecheck's if it wrote one)
         (if any(.tests[]; .status != "pass") then
            "| case | status | points | message |\n| --- | --- | --- | --- |",
            (.tests[] | select(.status != "pass")
-            | "| \(.name) | \(.status) | \(.score) | \((.message // "") | gsub("[|]"; "\\|") | gsub("\n"; " ")) |")
+            | "| \(.name | gsub("[|]"; "\\|")) | \(.status) | \(.score) | \((.message // "") | gsub("[|]"; "\\|") | gsub("\n"; " ")) |")
          else empty end)' "$RESULT" >> "$GITHUB_STEP_SUMMARY"
   else
     printf '## shadecheck\n\nThe result is in the log of the step "shadecheck".\n' >> "$GITHUB_STEP_SUMMARY"
