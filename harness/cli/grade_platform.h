@@ -17,7 +17,7 @@ namespace shadecheck {
 
 /// What a graded run hands to the platform's results file.
 struct Graded {
-  std::optional<Report> report;  // set once the report files are written
+  std::optional<Report> report;              // set once the report files are written
   std::map<std::string, StudentView> views;  // by case id
   std::vector<RubricGroup> groups;
   std::filesystem::path report_dir;

@@ -84,7 +84,8 @@ Json Assemble(const Json& base, const std::vector<TestImage>& images,
                             " of their width and height" + why);
     }
     if (test_left_out[test] > 0) {
-      AppendNote(entry, "(" + std::to_string(test_left_out[test]) + " of its images left out" + why);
+      AppendNote(entry,
+                 "(" + std::to_string(test_left_out[test]) + " of its images left out" + why);
     }
   }
   if (added->shrunk > 0) {
@@ -100,9 +101,8 @@ Json Assemble(const Json& base, const std::vector<TestImage>& images,
 /// `sources` shrunk by `factor` (each at most by its own max_factor), in order, while the URLs'
 /// bytes added to `base_bytes` stay within `max_bytes`; the first that passes it is the last one
 /// made. Returns them, and whether every source fitted.
-std::pair<std::vector<std::optional<Encoded>>, bool> EncodeWithin(const std::vector<Source>& sources,
-                                                                  int factor, std::size_t base_bytes,
-                                                                  std::size_t max_bytes) {
+std::pair<std::vector<std::optional<Encoded>>, bool> EncodeWithin(
+    const std::vector<Source>& sources, int factor, std::size_t base_bytes, std::size_t max_bytes) {
   std::vector<std::optional<Encoded>> encoded;
   std::size_t bytes = base_bytes;
   for (const Source& source : sources) {
@@ -162,7 +162,8 @@ ImagesAdded AddImagesWithin(Json& results, const std::vector<TestImage>& images,
     while (low < high) {
       const std::size_t mid = (low + high + 1) / 2;
       ImagesAdded trial;
-      if (JsonText(Assemble(results, images, encoded, mid, max_bytes, &trial)).size() <= max_bytes) {
+      if (JsonText(Assemble(results, images, encoded, mid, max_bytes, &trial)).size() <=
+          max_bytes) {
         low = mid;
       } else {
         high = mid - 1;

@@ -36,13 +36,13 @@ struct ImageOfTest {
 
 /// One test as every platform shows it: a case, or a rubric group of cases.
 struct TestView {
-  std::string name;         // [names]' name, else the case's id or the group's glob
-  std::string description;  // the case file's description, or how many of the group passed
+  std::string name;                  // [names]' name, else the case's id or the group's glob
+  std::string description;           // the case file's description, or how many of the group passed
   std::vector<std::string> shaders;  // the shaders of its cases, once each, in case order
-  double points = 0.0;  // its share of the possible points (Shares)
-  double earned = 0.0;  // its share of the earned points
-  bool passed = false;  // every case of it passed
-  CaseStatus status = CaseStatus::kPass;  // the worst of its cases' statuses
+  double points = 0.0;               // its share of the possible points (Shares)
+  double earned = 0.0;               // its share of the earned points
+  bool passed = false;               // every case of it passed
+  CaseStatus status = CaseStatus::kPass;         // the worst of its cases' statuses
   Visibility visibility = Visibility::kVisible;  // the least visible of its cases'
   std::string text;  // what happened: status, message, notes; a group's failing cases each
   std::vector<ImageOfTest> images;  // its failing cases' images that [images] lets students see
@@ -99,7 +99,8 @@ std::vector<ImageOfTest> ShownImages(const CaseImages& images, const StudentView
     const std::string& file = kind == ImageKind::kExpected ? images.expected
                               : kind == ImageKind::kActual ? images.actual
                                                            : images.heatmap;
-    const std::string label = kind == ImageKind::kHeatmap ? "heat map" : std::string(ImageKindName(kind));
+    const std::string label =
+        kind == ImageKind::kHeatmap ? "heat map" : std::string(ImageKindName(kind));
     if (!file.empty()) shown.push_back({prefix + label, file});
   }
   return shown;
@@ -175,8 +176,7 @@ std::vector<TestView> ViewsOf(const Report& report, const Score& score,
         if (listed++ < kMaxGroupLines) view.text += "\n" + case_name + ": " + CaseText(result);
       }
       view.passed = cases > 0 && passed == cases;
-      view.description = std::to_string(passed) + " of " + std::to_string(cases) +
-                         " cases passed";
+      view.description = std::to_string(passed) + " of " + std::to_string(cases) + " cases passed";
       view.text = view.description + view.text;
       if (listed > kMaxGroupLines) {
         view.text += "\n(" + std::to_string(listed - kMaxGroupLines) + " more)";
@@ -307,8 +307,8 @@ Json ClassroomJson(const Report& report, const PlatformOptions& options) {
   }
   return {{"version", 1},
           {"status", report.cases.empty() || Ungradable(report) ? "error"
-                     : all_passed                                ? "pass"
-                                                                 : "fail"},
+                     : all_passed                               ? "pass"
+                                                                : "fail"},
           {"max_score", score.possible},
           {"tests", std::move(tests)}};
 }
@@ -344,14 +344,23 @@ std::string PlatformFailureJson(Platform platform, std::string_view why) {
   const std::string message(why);
   switch (platform) {
     case Platform::kGradescope:
-      return JsonText(Json({{"score", 0.0}, {"output", message}, {"stdout_visibility", "hidden"},
-                   {"tests", Json::array()}}), 2);
+      return JsonText(Json({{"score", 0.0},
+                            {"output", message},
+                            {"stdout_visibility", "hidden"},
+                            {"tests", Json::array()}}),
+                      2);
     case Platform::kPrairieLearn:
-      return JsonText(Json({{"gradable", false}, {"score", 0.0}, {"message", message},
+      return JsonText(Json({{"gradable", false},
+                            {"score", 0.0},
+                            {"message", message},
                             {"format_errors", Json::array({message})}}));
     case Platform::kClassroom:
-      return JsonText(Json({{"version", 1}, {"status", "error"}, {"max_score", 0.0},
-                            {"tests", Json::array()}, {"message", message}}), 2);
+      return JsonText(Json({{"version", 1},
+                            {"status", "error"},
+                            {"max_score", 0.0},
+                            {"tests", Json::array()},
+                            {"message", message}}),
+                      2);
   }
   return "{}";
 }
@@ -360,8 +369,8 @@ Result<void> WritePlatformFile(const std::filesystem::path& file, std::string_vi
   if (file.has_parent_path()) {
     if (auto made = CreateFolder(file.parent_path()); !made) return made;
   }
-  return WriteFileAtomically(file, json.back() == '\n' ? std::string(json)
-                                                       : std::string(json) + "\n");
+  return WriteFileAtomically(file,
+                             json.back() == '\n' ? std::string(json) : std::string(json) + "\n");
 }
 
 }  // namespace shadecheck

@@ -17,6 +17,15 @@ constexpr std::string_view kFormulasTable = "formulas";
 constexpr std::string_view kInitializersKey = "initializers";
 constexpr std::string_view kTestsKey = "tests";
 constexpr std::array<std::string_view, 2> kTestsChoices = {"per_case", "per_group"};
+// The rubric's own top-level keys; with the tables of what students see, all it may have.
+constexpr std::array<std::string_view, 4> kOwnKeys = {kPointsTable, kFormulasTable,
+                                                      kInitializersKey, kTestsKey};
+constexpr auto kAllowed = [] {
+  std::array<std::string_view, kOwnKeys.size() + kStudentViewTables.size()> all{};
+  std::copy(kOwnKeys.begin(), kOwnKeys.end(), all.begin());
+  std::copy(kStudentViewTables.begin(), kStudentViewTables.end(), all.begin() + kOwnKeys.size());
+  return all;
+}();
 constexpr std::array<std::string_view, 2> kInitializerPolicies = {"ignored", "graded"};
 constexpr int kScoreDigits = 6;  // gradebook numbers: enough for any rubric a person writes
 
@@ -33,9 +42,6 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
   auto parsed = ParseTomlFile(file);
   if (!parsed) return std::unexpected(parsed.error());
   const std::string path = file.string();
-  constexpr std::array<std::string_view, 7> kAllowed = {
-      kPointsTable,          kFormulasTable,        kInitializersKey,     kTestsKey,
-      kStudentViewTables[0], kStudentViewTables[1], kStudentViewTables[2]};
   if (auto checked = CheckKeys(path, *parsed, kAllowed, ""); !checked) {
     return std::unexpected(checked.error());
   }
@@ -87,8 +93,8 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
 
   if (const toml::node* node = parsed->get(kTestsKey)) {
     const auto* choice = node->as_string();
-    if (choice == nullptr || std::find(kTestsChoices.begin(), kTestsChoices.end(),
-                                       choice->get()) == kTestsChoices.end()) {
+    if (choice == nullptr || std::find(kTestsChoices.begin(), kTestsChoices.end(), choice->get()) ==
+                                 kTestsChoices.end()) {
       return Fail(At(PosIn(path, node->source()), "tests must be " + QuoteOptions(kTestsChoices)));
     }
     rubric.tests_per_group = choice->get() == "per_group";
@@ -114,7 +120,8 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
         for (const toml::node& name : *names) {
           const auto* s = name.as_string();
           if (s == nullptr || std::find(known.begin(), known.end(), s->get()) == known.end()) {
-            return Fail(At(PosIn(path, name.source()), what + " must each be " + QuoteOptions(known)));
+            return Fail(
+                At(PosIn(path, name.source()), what + " must each be " + QuoteOptions(known)));
           }
           if (std::find(accepted.begin(), accepted.end(), s->get()) != accepted.end()) {
             return Fail(At(PosIn(path, name.source()), what + ": \"" + s->get() + "\" twice"));
@@ -124,9 +131,8 @@ Result<Rubric> LoadRubric(const std::filesystem::path& file,
         return accepted;
       },
       [&](const std::string& glob) {
-        return shaders.empty() || std::any_of(shaders.begin(), shaders.end(), [&](const auto& s) {
-                 return GlobMatches(glob, s);
-               });
+        return shaders.empty() || std::any_of(shaders.begin(), shaders.end(),
+                                              [&](const auto& s) { return GlobMatches(glob, s); });
       },
       "shader");
   if (!formulas) return std::unexpected(formulas.error());

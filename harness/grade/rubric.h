@@ -39,7 +39,7 @@ struct Rubric {
   std::vector<RubricEntry> entries;   // in file order
   std::vector<FormulaRule> formulas;  // in file order; none: every shader accepts both
   StudentViewRules view;              // [visibility], [names], [images]
-  bool tests_per_group = false;  // `tests = "per_group"`: a platform shows one test per entry
+  bool tests_per_group = false;       // `tests = "per_group"`: a platform shows one test per entry
   bool initializers_graded = false;   // `initializers = "graded"`; default "ignored"
 };
 
@@ -89,7 +89,7 @@ struct SuiteGrading {
   std::map<std::string, double> points;  // CasePoints of every selected case, by id
   // The formulas each shader accepts (AcceptedFormulas), by shader name.
   std::map<std::string, std::vector<std::string>, std::less<>> formulas;
-  bool initializers_graded = false;  // the rubrics' `initializers` (they must agree)
+  bool initializers_graded = false;          // the rubrics' `initializers` (they must agree)
   std::map<std::string, StudentView> views;  // ViewOf every selected case, by id
   // With a rubric's `tests = "per_group"`: every part's entries as groups (their globs with the
   // part's prefix), for the platforms' one test per group; empty: one test per case.

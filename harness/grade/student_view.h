@@ -55,8 +55,8 @@ struct StudentView {
 
 /// The rubric's three tables of what students see, each in file order.
 struct StudentViewRules {
-  std::vector<GlobRule<Visibility>> visibility;  // none: every case visible
-  std::vector<GlobRule<std::string>> names;      // none: every test named by its id or glob
+  std::vector<GlobRule<Visibility>> visibility;          // none: every case visible
+  std::vector<GlobRule<std::string>> names;              // none: every test named by its id or glob
   std::vector<GlobRule<std::vector<ImageKind>>> images;  // none: kDefaultImages everywhere
 };
 

@@ -44,7 +44,8 @@ OPTION_HEADERS = ("option", "options", "flag", "flags")
 CASE, BINDING, MODEL = ("harness/cases/case_file.cc", "harness/cases/binding.cc",
                         "harness/cases/model_table.cc")
 KEY_LISTS = {
-    "": [(CASE, "kTopKeys"), (BINDING, "kBindingKeys"), ("harness/grade/rubric.cc", "kAllowed"),
+    "": [(CASE, "kTopKeys"), (BINDING, "kBindingKeys"), ("harness/grade/rubric.cc", "kOwnKeys"),
+         ("harness/grade/student_view.h", "kStudentViewTables"),
          ("harness/cases/expectations.cc", "kTopKeys")],
     "image": [(CASE, "kImageKeys")], "camera": [(CASE, "kCameraKeys")],
     "model": [(CASE, "kModelKeys"), (MODEL, "kModelKeys")], "object.model": [(CASE, "kModelKeys")],
@@ -61,7 +62,7 @@ KEY_LISTS = {
     "model.fog": [(MODEL, "kFogKeys")],
 }
 FREE_TABLES = ("uniforms", "attributes", "reference", "corrections", "points", "formulas",
-               "visibility")
+               "visibility", "names", "images")
 TOML_HEADER = re.compile(r"^\s*\[\[?\s*([\w.]+)\s*\]\]?\s*(?:#.*)?$")
 TOML_KEY = re.compile(r'^\s*("[^"]*"|[\w-]+(?:\.[\w-]+)*)\s*=')
 # In prose: `[table] key` or `key = value` (a key, not a comparison such as `a == b`).

@@ -18,8 +18,8 @@ using Json = nlohmann::ordered_json;
 
 // Results of `tests` tests without images, as PrairieLearnJson makes them.
 Json Results(std::size_t tests) {
-  Json results = {{"gradable", true}, {"score", 0.0}, {"message", "Score 0 / 1"},
-                  {"tests", Json::array()}};
+  Json results = {
+      {"gradable", true}, {"score", 0.0}, {"message", "Score 0 / 1"}, {"tests", Json::array()}};
   for (std::size_t i = 0; i < tests; ++i) {
     results["tests"].push_back({{"name", "case " + std::to_string(i)}, {"message", "fail"}});
   }
@@ -134,8 +134,8 @@ TEST(PlatformImages, ImagesAreLeftOutOnlyWhenTheSmallestSizeDoesNotFit) {
                 "fail\n(1 of its images left out to keep the results under 0.03 MB)");
     }
   }
-  EXPECT_NE(results["message"].get<std::string>().find(
-                std::to_string(added.left_out) + " images left out"),
+  EXPECT_NE(results["message"].get<std::string>().find(std::to_string(added.left_out) +
+                                                       " images left out"),
             std::string::npos);
 }
 

@@ -37,8 +37,9 @@ Report AliceReport() {
   Report report;
   report.graded = true;
   report.cases.push_back(Case("phong/basic", CaseStatus::kPass, 2));
-  report.cases.push_back(Case("phong/sharp", CaseStatus::kFail, 3,
-                              "outside by 0.5 in r at (3, 4)  over 12; closest: twice the exponent"));
+  report.cases.push_back(
+      Case("phong/sharp", CaseStatus::kFail, 3,
+           "outside by 0.5 in r at (3, 4)  over 12; closest: twice the exponent"));
   report.cases.push_back(Case("phong/secret", CaseStatus::kFail, 5, "outside by 0.1"));
   return report;
 }
@@ -51,8 +52,8 @@ PlatformOptions SecretHidden() {
 }
 
 TEST(PlatformResults, GradescopeHasTheGradebookScoreAndOneTestPerCase) {
-  const Json json = Json::parse(PlatformResultsJson(Platform::kGradescope, AliceReport(),
-                                                    SecretHidden()));
+  const Json json =
+      Json::parse(PlatformResultsJson(Platform::kGradescope, AliceReport(), SecretHidden()));
   EXPECT_EQ(json["score"], 2.0);
   EXPECT_EQ(json["execution_time"], 4);
   EXPECT_EQ(json["stdout_visibility"], "hidden");
@@ -118,8 +119,8 @@ TEST(PlatformResults, PerGroupATestIsARubricEntryPassedWhenAllItsCasesPass) {
 }
 
 TEST(PlatformResults, PrairieLearnScoreIsTheShareAndHiddenCasesKeepOnlyTheirPoints) {
-  const Json json = Json::parse(PlatformResultsJson(Platform::kPrairieLearn, AliceReport(),
-                                                    SecretHidden()));
+  const Json json =
+      Json::parse(PlatformResultsJson(Platform::kPrairieLearn, AliceReport(), SecretHidden()));
   EXPECT_EQ(json["gradable"], true);
   EXPECT_DOUBLE_EQ(json["score"].get<double>(), 0.2);
   ASSERT_EQ(json["tests"].size(), 3u);
@@ -132,8 +133,8 @@ TEST(PlatformResults, PrairieLearnScoreIsTheShareAndHiddenCasesKeepOnlyTheirPoin
 
 TEST(PlatformResults, PrairieLearnCallsASubmissionWhereNothingRanUngradable) {
   Report report;
-  report.cases.push_back(Case("phong/basic", CaseStatus::kError, 2,
-                              "alice/phong.frag:3: error: syntax error"));
+  report.cases.push_back(
+      Case("phong/basic", CaseStatus::kError, 2, "alice/phong.frag:3: error: syntax error"));
   report.cases.push_back(Case("flat/basic", CaseStatus::kMissing, 2, "no flat.frag"));
   const Json json = Json::parse(PlatformResultsJson(Platform::kPrairieLearn, report, {}));
   EXPECT_EQ(json["gradable"], false);
@@ -156,6 +157,15 @@ void AddNoiseImages(Report& report, const TempFolder& folder, int side) {
     c.images.expected = stem + ".expected.png";
     WriteNoisePng(folder.root() / c.images.expected, side, side, seed++);
   }
+}
+
+// AliceReport with noise images under `folder`, and SecretHidden's options reading them.
+std::pair<Report, PlatformOptions> AliceWithImages(const TempFolder& folder) {
+  Report report = AliceReport();
+  AddNoiseImages(report, folder, 8);
+  PlatformOptions options = SecretHidden();
+  options.report_dir = folder.root();
+  return {std::move(report), std::move(options)};
 }
 
 // Every string of `json`, keys and values, joined: what a student could read in it.
@@ -194,10 +204,7 @@ TEST(PlatformResults, PrairieLearnImagesOverItsLimitAreShrunkAndTheFileStaysVali
 
 TEST(PlatformResults, AHiddenTestShowsNeitherItsNameNorItsImages) {
   const TempFolder folder;
-  Report report = AliceReport();
-  AddNoiseImages(report, folder, 8);
-  PlatformOptions options = SecretHidden();
-  options.report_dir = folder.root();
+  auto [report, options] = AliceWithImages(folder);
   options.views["phong/secret"].name = "Secret: the grazing light";
   options.views["phong/secret"].images = {ImageKind::kExpected, ImageKind::kActual};
   for (const Platform platform : {Platform::kPrairieLearn, Platform::kClassroom}) {
@@ -218,12 +225,10 @@ TEST(PlatformResults, AHiddenTestShowsNeitherItsNameNorItsImages) {
 
 TEST(PlatformResults, AGroupWithAHiddenCaseIsHiddenWithItsImages) {
   const TempFolder folder;
-  Report report = AliceReport();
-  AddNoiseImages(report, folder, 8);
-  PlatformOptions options = SecretHidden();
-  options.report_dir = folder.root();
-  options.groups = {{"phong/basic", {{"phong/basic", 2.0}}, "Basic"},
-                    {"phong/s*", {{"phong/sharp", 3.0}, {"phong/secret", 5.0}}, "Sharp and secret"}};
+  auto [report, options] = AliceWithImages(folder);
+  options.groups = {
+      {"phong/basic", {{"phong/basic", 2.0}}, "Basic"},
+      {"phong/s*", {{"phong/sharp", 3.0}, {"phong/secret", 5.0}}, "Sharp and secret"}};
   const Json json = Json::parse(PlatformResultsJson(Platform::kPrairieLearn, report, options));
   EXPECT_EQ(json["tests"][0]["name"], "Basic");
   EXPECT_EQ(json["tests"][1]["name"], "hidden case");
@@ -251,10 +256,8 @@ TEST(PlatformResults, RubricNamesNameTheTestsOnEveryPlatformAsWritten) {
 
 TEST(PlatformResults, TheRubricChoosesWhichImagesAPrairieLearnTestShows) {
   const TempFolder folder;
-  Report report = AliceReport();
-  AddNoiseImages(report, folder, 8);
-  PlatformOptions options;
-  options.report_dir = folder.root();
+  auto [report, options] = AliceWithImages(folder);
+  options.views.clear();
   options.views["phong/sharp"].images = {ImageKind::kExpected};
   options.views["phong/secret"].images = {};
   const Json json = Json::parse(PlatformResultsJson(Platform::kPrairieLearn, report, options));

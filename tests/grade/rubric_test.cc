@@ -199,8 +199,9 @@ TEST(Rubric, AnUnknownVisibilityOrAGlobMatchingNoCaseIsAnErrorAtItsLine) {
   auto later = Load(folder, "[points]\n\"*\" = 3\n[visibility]\n\"point/a\" = \"later\"\n");
   ASSERT_FALSE(later);
   EXPECT_EQ(later.error().message,
-            file + ":4:13: visibility of 'point/a' must be \"visible\", \"hidden\", "
-                   "\"after_due_date\" or \"after_published\"");
+            file +
+                ":4:13: visibility of 'point/a' must be \"visible\", \"hidden\", "
+                "\"after_due_date\" or \"after_published\"");
   auto spot = Load(folder, "[points]\n\"*\" = 3\n[visibility]\n\"spot/*\" = \"hidden\"\n");
   ASSERT_FALSE(spot);
   EXPECT_EQ(spot.error().message, file + ":4:1: 'spot/*' matches no case");
@@ -224,16 +225,17 @@ TEST(Rubric, WhatStudentsSeeIsReadWithThePointsAndAMisspeltTableIsAnErrorAtIt) {
 
 TEST(Rubric, TestsPerGroupGivesEachEntryItsShares) {
   const TempFolder folder;
-  auto rubric = Load(folder, "tests = \"per_group\"\n[points]\n\"directional/*\" = 4\n\"*/a\" = 2\n");
+  auto rubric =
+      Load(folder, "tests = \"per_group\"\n[points]\n\"directional/*\" = 4\n\"*/a\" = 2\n");
   ASSERT_TRUE(rubric) << rubric.error().message;
   EXPECT_TRUE(rubric->tests_per_group);
   const auto groups = GroupPoints(*rubric, kIds);
   ASSERT_EQ(groups.size(), 2u);
   EXPECT_EQ(groups[0].glob, "directional/*");
-  EXPECT_EQ(groups[0].shares, (std::map<std::string, double>{{"directional/a", 2.0},
-                                                             {"directional/b", 2.0}}));
-  EXPECT_EQ(groups[1].shares, (std::map<std::string, double>{{"directional/a", 1.0},
-                                                             {"point/a", 1.0}}));
+  EXPECT_EQ(groups[0].shares,
+            (std::map<std::string, double>{{"directional/a", 2.0}, {"directional/b", 2.0}}));
+  EXPECT_EQ(groups[1].shares,
+            (std::map<std::string, double>{{"directional/a", 1.0}, {"point/a", 1.0}}));
   auto wrong = Load(folder, "tests = \"per_shader\"\n[points]\n\"*\" = 1\n");
   ASSERT_FALSE(wrong);
   EXPECT_THAT(wrong.error().message,

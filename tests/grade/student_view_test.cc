@@ -54,26 +54,21 @@ TEST(StudentView, NamesAreTheExactIdThenTheFirstMatchingGlob) {
 
 TEST(StudentView, NamesWithQuotesAndUnicodeAreKeptAsWritten) {
   const TempFolder folder;
-  const auto rules =
-      Read(folder, "[names]\n\"point/a\" = 'Phong \"sharp\" \\ — Lumière ✓ 光'\n");
+  const auto rules = Read(folder, "[names]\n\"point/a\" = 'Phong \"sharp\" \\ — Lumière ✓ 光'\n");
   ASSERT_TRUE(rules) << rules.error().message;
   EXPECT_EQ(ViewOf(*rules, "point/a").name, "Phong \"sharp\" \\ — Lumière ✓ 光");
 }
 
 TEST(StudentView, ANameWithAControlCharacterIsAnErrorAtIt) {
   const TempFolder folder;
-  EXPECT_EQ(ErrorOf(folder, "[names]\n\"point/a\" = \"two\\nlines\"\n"),
-            ":2:13: name of 'point/a' has the control character U+000A: a name is one line of "
-            "text");
-  EXPECT_EQ(ErrorOf(folder, "[names]\n\"point/a\" = \"bell\\u0007\"\n"),
-            ":2:13: name of 'point/a' has the control character U+0007: a name is one line of "
-            "text");
-  EXPECT_EQ(ErrorOf(folder, "[names]\n\"point/a\" = \"next\\u0085line\"\n"),
-            ":2:13: name of 'point/a' has the control character U+0085: a name is one line of "
-            "text");
-  EXPECT_EQ(ErrorOf(folder, "[names]\n\"point/a\" = \"a\\u2028b\"\n"),
-            ":2:13: name of 'point/a' has the control character U+2028: a name is one line of "
-            "text");
+  // TOML escapes of a C0 control, a C1 control and a line separator, and the code point named.
+  for (const auto& [escape, code] :
+       {std::pair{"\\n", "U+000A"}, std::pair{"\\u0007", "U+0007"}, std::pair{"\\u0085", "U+0085"},
+        std::pair{"\\u2028", "U+2028"}}) {
+    EXPECT_EQ(ErrorOf(folder, std::string("[names]\n\"point/a\" = \"a") + escape + "b\"\n"),
+              std::string(":2:13: name of 'point/a' has the control character ") + code +
+                  ": a name is one line of text");
+  }
 }
 
 TEST(StudentView, ANameMustBeANonEmptyStringOfAtMostTheLimit) {
