@@ -404,6 +404,41 @@ TEST(Cli, GradePlatformFileHasTheGradebookScore) {
   EXPECT_EQ(json["tests"][0]["visibility"], "visible");
 }
 
+// The rubric's [names], [visibility] and [images] reach the platform's file through grade: a
+// wrong ambient shader fails both cases; the named one shows only its expected image, the hidden
+// one neither its name nor any image.
+TEST(Cli, GradePlatformFileShowsWhatTheRubricLetsStudentsSee) {
+  const TempFolder scratch;
+  for (const std::string name : {"basic", "gradient_alpha"}) {
+    scratch.Write("cases/ambient/" + name + ".toml",
+                  Slurp(kProject / "cases" / "ambient" / (name + ".toml")));
+  }
+  scratch.Write("cases/rubric.toml",
+                "[points]\n\"ambient/*\" = 2\n[visibility]\n\"ambient/gradient_alpha\" = "
+                "\"hidden\"\n[names]\n\"ambient/basic\" = 'Ambient \"basic\" ✓'\n"
+                "[images]\n\"ambient/*\" = [\"expected\"]\n");
+  scratch.Write("sub/ambient.vert", Slurp(kProject / "shaders" / "ambient.vert"));
+  std::string frag = Slurp(kProject / "shaders" / "ambient.frag");
+  frag.insert(frag.rfind('}'), "    FragColor.rgb *= 0.8;\n");
+  scratch.Write("sub/ambient.frag", frag);
+  const fs::path results = scratch.root() / "results.json";
+  const Outcome o = Shadecheck(scratch, "grade --cases " + Quote((scratch.root() / "cases").string()) +
+                                            " --report-dir " + Quote((scratch.root() / "r").string()) +
+                                            " --platform prairielearn --platform-file " +
+                                            Quote(results.string()) + " " +
+                                            Quote((scratch.root() / "sub").string()));
+  EXPECT_EQ(o.exit_code, 1) << o.err;
+  const std::string text = Slurp(results);
+  const auto json = nlohmann::json::parse(text);
+  ASSERT_EQ(json["tests"].size(), 2u) << text.substr(0, 2000);
+  EXPECT_EQ(json["tests"][0]["name"], "Ambient \"basic\" ✓");
+  ASSERT_EQ(json["tests"][0]["images"].size(), 1u);
+  EXPECT_EQ(json["tests"][0]["images"][0]["label"], "expected");
+  EXPECT_EQ(json["tests"][1]["name"], "hidden case");
+  EXPECT_FALSE(json["tests"][1].contains("images"));
+  EXPECT_THAT(text, Not(HasSubstr("gradient_alpha")));
+}
+
 // A grade that stops before grading (here: two submissions for one platform job, then a case
 // folder that does not load) still leaves a valid results file scoring 0 with the error in it.
 TEST(Cli, GradePlatformFileIsWrittenWhenGradingStops) {
