@@ -56,6 +56,13 @@ Result<void> CheckStageFile(const std::filesystem::path& binding_file, std::stri
 
 }  // namespace
 
+std::string_view AttributeName(Attribute attribute) {
+  for (std::size_t i = 0; i < std::size(kAttributes); ++i) {
+    if (kAttributes[i] == attribute) return kAttributeNames[i];
+  }
+  return "?";
+}
+
 Result<ShaderBinding> LoadBinding(const std::filesystem::path& file) {
   const std::string path = file.string();
   auto root = ParseTomlFile(file);

@@ -44,6 +44,9 @@ struct ShaderBinding {
   std::map<std::string, std::vector<reference::Correction>, std::less<>> corrections;
 };
 
+/// The name [attributes] gives `attribute` ("normal").
+std::string_view AttributeName(Attribute attribute);
+
 /// Parses one binding file; unknown keys, attributes and quantities are errors with line:col.
 Result<ShaderBinding> LoadBinding(const std::filesystem::path& file);
 

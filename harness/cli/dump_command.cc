@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "harness/cases/binding.h"
 #include "harness/cli/cli_common.h"
 #include "harness/cli/suite_options.h"
 #include "harness/runner/case_reference.h"
@@ -26,18 +27,6 @@ Json Components(const Value& value) {
   Json out = Json::array();
   for (int i = 0; i < ComponentCount(value.type); ++i) out.push_back(value.v[i]);
   return out;
-}
-
-std::string_view AttributeName(Attribute attribute) {
-  switch (attribute) {
-    case Attribute::kPosition:
-      return "position";
-    case Attribute::kNormal:
-      return "normal";
-    case Attribute::kColor:
-      return "color";
-  }
-  return "?";
 }
 
 // Why a case cannot be written as one shader_test draw, or empty.
