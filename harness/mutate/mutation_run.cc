@@ -9,18 +9,24 @@
 #include <system_error>
 
 #include "harness/io/scratch_folder.h"
+#include "harness/mutate/case_variations.h"
 
 namespace shadecheck {
 namespace {
 
 namespace fs = std::filesystem;
 
+// The cases step 6 varies, at most: a mutant no variation tells apart costs a draw per variation
+// of each, so a shader's many cases (sweeps of one scene, mostly) would make it dear.
+constexpr std::size_t kProbedCases = 8;
+
+bool SamePixels(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
+}
+
 bool SameImage(const CaseResult& a, const CaseResult& b) {
-  if (a.width != b.width || a.height != b.height || a.actual.size() != b.actual.size()) {
-    return false;
-  }
-  return a.actual.empty() ||
-         std::memcmp(a.actual.data(), b.actual.data(), a.actual.size() * sizeof(float)) == 0;
+  return a.width == b.width && a.height == b.height && SamePixels(a.actual, b.actual);
 }
 
 std::string FirstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
@@ -54,6 +60,29 @@ Result<Stages> ReadStages(const Suite& suite, const ShaderBinding& binding) {
 
 }  // namespace
 
+std::string CaseGap::Hint() const {
+  std::string where;    // the inputs every case gives one value: "view is not the identity"
+  std::string changes;  // the others
+  for (const GapInput& input : inputs) {
+    const std::string label = input.source.empty() || input.source == input.name
+                                  ? input.name
+                                  : input.name + " (" + input.source + ")";
+    if (input.in_every_case) {
+      where +=
+          (where.empty() ? "" : " and ") + label + " is not " + HintSpelling(*input.in_every_case);
+    } else {
+      changes += (changes.empty() ? "" : " and ") + label;
+    }
+  }
+  const std::string witness = case_id + " with " + variation;
+  if (!where.empty()) {
+    return "add a case where " + where + " (every case has that): " + witness +
+           " tells this mutant from the shader";
+  }
+  return "add a case like " + witness + ": it changes " + changes +
+         " and tells this mutant from the shader";
+}
+
 int MutationResult::Count(MutantStatus status) const {
   return static_cast<int>(
       std::count_if(outcomes.begin(), outcomes.end(),
@@ -61,8 +90,10 @@ int MutationResult::Count(MutantStatus status) const {
 }
 
 std::optional<double> MutationResult::Score() const {
-  const int scored = static_cast<int>(outcomes.size()) - Count(MutantStatus::kStillborn) -
-                     Count(MutantStatus::kEquivalent);
+  const int scored =
+      static_cast<int>(std::count_if(outcomes.begin(), outcomes.end(), [](const MutantOutcome& o) {
+        return StatusInfo(o.status).scored;
+      }));
   if (scored <= 0) return std::nullopt;
   return static_cast<double>(Count(MutantStatus::kKilled)) / scored;
 }
@@ -173,7 +204,95 @@ class MutantBench {
     return std::move(runner_->Run(single_cases_[i], nullptr).cases.front());
   }
 
+  const Environment& environment() const { return baseline_.environment; }
+
+  // Step 6 for the loaded mutant, bit-identical to the original on every case: the first
+  // variation (cases in order, each case's variations in order) on which the two images differ,
+  // narrowed to the inputs whose change alone makes them differ; none if no variation does.
+  std::optional<CaseGap> Probe() {
+    if (!original_runner_) PrepareProbes();
+    for (ProbeCase& probe : probes_) {
+      if (!probe.original) probe.original = DrawOriginal(probe.variation.spec);
+      if (!*probe.original) continue;  // nothing to compare with
+      if (!Differs(probe.case_index, probe.variation.spec, **probe.original)) continue;
+      return CaseGap{single_cases_[probe.case_index].cases.front().id, probe.variation.what,
+                     Narrowed(probe.case_index, probe.variation)};
+    }
+    return std::nullopt;
+  }
+
  private:
+  // One variation of one case, and the original's image of it once drawn.
+  struct ProbeCase {
+    std::size_t case_index;
+    CaseVariation variation;
+    std::optional<Result<std::vector<float>>> original;
+  };
+
+  // The variations of kProbedCases of the cases, spread evenly over them in suite order from the
+  // first to the last (all of them when there are no more).
+  void PrepareProbes() {
+    const std::size_t n = single_cases_.size();
+    const std::size_t probed = std::min(n, kProbedCases);
+    for (std::size_t j = 0; j < probed; ++j) {
+      const std::size_t i = probed == n ? j : j * (n - 1) / (probed - 1);
+      for (CaseVariation& v : CaseVariations(*binding_, single_cases_[i].cases.front())) {
+        probes_.push_back({i, std::move(v), std::nullopt});
+      }
+    }
+    original_runner_ = std::make_unique<Runner>(compiler_, renderer_);
+    original_runner_->set_precision(precision_);
+  }
+
+  Result<std::vector<float>> DrawOriginal(const CaseSpec& spec) {
+    if (!original_runner_) PrepareProbes();
+    return original_runner_->Draw(suite_, spec);
+  }
+
+  // Whether the loaded mutant draws `spec` (a variation of case `i`) otherwise than `original`;
+  // a draw that fails where the original's did not differs too.
+  bool Differs(std::size_t i, const CaseSpec& spec, const std::vector<float>& original) {
+    const auto drawn = runner_->Draw(single_cases_[i], spec);
+    return !drawn || !SamePixels(*drawn, original);
+  }
+
+  // The inputs of `variation` (of case `i`) whose change alone tells the mutant apart, or all it
+  // changes when none alone does.
+  std::vector<GapInput> Narrowed(std::size_t i, const CaseVariation& variation) {
+    const CaseSpec& base = single_cases_[i].cases.front();
+    std::vector<std::string> uniforms;
+    if (variation.uniforms.size() + variation.inputs.size() > 1) {
+      for (const auto& [uniform, value] : variation.uniforms) {
+        CaseSpec alone = base;
+        alone.overrides[uniform] = UniformOverride{value, base.where};
+        const auto original = DrawOriginal(alone);
+        if (original && Differs(i, alone, *original)) uniforms.push_back(uniform);
+      }
+    }
+    std::vector<GapInput> out;
+    if (uniforms.empty()) {
+      for (const auto& [uniform, value] : variation.uniforms) uniforms.push_back(uniform);
+      for (const std::string& input : variation.inputs) {
+        out.push_back({input, std::string(AttributeName(binding_->attributes.at(input))), {}});
+      }
+    }
+    for (const std::string& uniform : uniforms) {
+      const auto bound = binding_->uniforms.find(uniform);
+      GapInput gap{uniform, bound == binding_->uniforms.end() ? "" : bound->second, {}};
+      gap.in_every_case = CaseUniformValue(*binding_, single_cases_.front().cases.front(), uniform);
+      for (const Suite& single : single_cases_) {
+        if (CaseUniformValue(*binding_, single.cases.front(), uniform) != gap.in_every_case) {
+          gap.in_every_case.reset();
+          break;
+        }
+      }
+      out.push_back(std::move(gap));
+    }
+    std::sort(out.begin(), out.end(),
+              [](const GapInput& a, const GapInput& b) { return a.name < b.name; });
+    return out;
+  }
+
   const Suite& suite_;
   const Compiler& compiler_;
   Renderer& renderer_;
@@ -187,6 +306,8 @@ class MutantBench {
   fs::path fragment_path_;
   std::vector<Suite> single_cases_;
   std::unique_ptr<Runner> runner_;  // a fresh one per mutant
+  std::vector<ProbeCase> probes_;   // step 6's, made on first use, in the order they are tried
+  std::unique_ptr<Runner> original_runner_;  // draws the original on them
 };
 
 }  // namespace
@@ -194,12 +315,13 @@ class MutantBench {
 Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,
                                   std::span<const Mutant> mutants, const Compiler& compiler,
                                   Renderer& renderer, const MutantCallback& on_mutant,
-                                  const HarnessPrecision& precision) {
-  MutantBench bench(suite, compiler, renderer, precision);
+                                  const MutationOptions& options) {
+  MutantBench bench(suite, compiler, renderer, options.precision);
   if (auto ok = bench.Prepare(shader); !ok) return std::unexpected(ok.error());
   MutationResult out;
   out.shader = std::string(shader);
   out.cases = static_cast<int>(bench.cases());
+  out.environment = bench.environment();
   for (const Mutant& mutant : mutants) {
     MutantOutcome outcome;
     outcome.mutant = mutant;
@@ -225,6 +347,11 @@ Result<MutationResult> RunMutants(const Suite& suite, std::string_view shader,
       }
       if (outcome.status != MutantStatus::kKilled && !identical) {
         outcome.status = MutantStatus::kSurvived;
+      }
+      // 6. Equivalent on these cases only, if a variation of one tells it apart.
+      if (outcome.status == MutantStatus::kEquivalent && options.probe_equivalents) {
+        outcome.gap = bench.Probe();
+        if (outcome.gap) outcome.status = MutantStatus::kEquivalentOnTheseCases;
       }
     }
     if (on_mutant) on_mutant(outcome);
@@ -280,10 +407,10 @@ Result<std::vector<Mutant>> ShaderMutants(const Suite& suite, std::string_view s
 Result<MutationResult> MutateShader(const Suite& suite, std::string_view shader,
                                     const Compiler& compiler, Renderer& renderer,
                                     const MutantCallback& on_mutant,
-                                    const HarnessPrecision& precision) {
+                                    const MutationOptions& options) {
   auto mutants = ShaderMutants(suite, shader, CheckOperatorNames());
   if (!mutants) return std::unexpected(mutants.error());
-  return RunMutants(suite, shader, *mutants, compiler, renderer, on_mutant, precision);
+  return RunMutants(suite, shader, *mutants, compiler, renderer, on_mutant, options);
 }
 
 }  // namespace shadecheck

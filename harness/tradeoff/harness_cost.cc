@@ -66,8 +66,11 @@ Result<std::vector<VariantCost>> MeasureHarnessCost(
     const bool yardstick = costs.empty();
     for (const std::string& shader : shaders) {
       const auto start = std::chrono::steady_clock::now();
+      // The kills at this precision; which equivalents are so on these cases only is no
+      // matter of precision, so they are not probed.
       const auto result =
-          MutateShader(checkable, shader, compiler, renderer, nullptr, variant.precision);
+          MutateShader(checkable, shader, compiler, renderer, nullptr,
+                       {.precision = variant.precision, .probe_equivalents = false});
       cost.mutate_seconds += SecondsSince(start);
       if (!result) {
         if (yardstick) return std::unexpected(result.error());

@@ -12,6 +12,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "harness/cases/suite_loader.h"
 #include "harness/mutate/mutation_run.h"
 #include "harness/mutate/mutator.h"
 #include "tests/support/temp_folder.h"
@@ -194,21 +195,130 @@ TEST(Mutation, ScratchFoldersAreRemoved) {
   }
 }
 
+// examples/tutorial-phong on `cases` (its own cases/ when empty).
+Suite TutorialSuite(const std::string& cases = "") {
+  SuiteChoice choice;
+  choice.suites = {(kProject / "examples" / "tutorial-phong").string()};
+  choice.cases = cases;
+  auto suite = LoadSuite(choice, {}, [] { return Result<fs::path>(kProject); });
+  EXPECT_TRUE(suite) << suite.error().message;
+  return suite ? *suite : Suite{};
+}
+
+// The tutorial's cases copied with every camera at the origin looking down -z (view the
+// identity, viewPos 0): tests/mutate/identity_view_cases.
+Suite IdentityViewSuite() {
+  return TutorialSuite((kProject / "tests" / "mutate" / "identity_view_cases").string());
+}
+
+// The tutorial's mutant whose description ends with `change`; fails if not exactly one does.
+Mutant TutorialMutant(const Suite& suite, const std::string& change) {
+  auto mutants = ShaderMutants(suite, "tutorial_phong", CheckOperatorNames());
+  EXPECT_TRUE(mutants) << mutants.error().message;
+  std::vector<Mutant> found;
+  std::string seen;
+  if (mutants) {
+    for (const Mutant& m : *mutants) {
+      if (!m.description.ends_with(change)) continue;
+      found.push_back(m);
+      seen += "\n  " + m.op + " " + std::to_string(m.column) + " " + m.description;
+    }
+  }
+  EXPECT_EQ(found.size(), 1u) << "mutants with '" << change << "':" << seen;
+  return found.empty() ? Mutant{} : found.front();
+}
+
+MutantOutcome RunTutorial(const Suite& suite, const Mutant& mutant,
+                          const MutationOptions& options = {}) {
+  const Mutant mutants[] = {mutant};
+  auto result =
+      RunMutants(suite, "tutorial_phong", mutants, TheCompiler(), TheRenderer(), nullptr, options);
+  EXPECT_TRUE(result) << result.error().message;
+  if (!result || result->outcomes.size() != 1) return {};
+  return result->outcomes.front();
+}
+
+constexpr const char* kDroppedView = "line 18: projection * view \u2192 projection";
+constexpr const char* kIgnoredViewPos = "viewPos - FragPos \u2192 -FragPos";
+
+TEST(EquivalentOnTheseCases, ADroppedViewIsKilledByTheTutorialsOwnCases) {
+  const Suite suite = TutorialSuite();
+  EXPECT_EQ(RunTutorial(suite, TutorialMutant(suite, kDroppedView)).status, MutantStatus::kKilled);
+}
+
+TEST(EquivalentOnTheseCases, ADroppedViewOnIdentityViewsIsEquivalentWithoutTheProbe) {
+  const Suite suite = IdentityViewSuite();
+  const MutantOutcome outcome = RunTutorial(suite, TutorialMutant(suite, kDroppedView),
+                                            {.precision = {}, .probe_equivalents = false});
+  EXPECT_EQ(outcome.status, MutantStatus::kEquivalent);
+  EXPECT_FALSE(outcome.gap);
+}
+
+// What the probe finds of the tutorial's mutant `change` on the identity-view cases; fails unless
+// it is equivalent on these cases only.
+CaseGap IdentityViewGap(const std::string& change) {
+  const Suite suite = IdentityViewSuite();
+  const MutantOutcome outcome = RunTutorial(suite, TutorialMutant(suite, change));
+  EXPECT_EQ(outcome.status, MutantStatus::kEquivalentOnTheseCases) << outcome.detail;
+  return outcome.gap.value_or(CaseGap{});
+}
+
+TEST(EquivalentOnTheseCases, ADroppedViewOnIdentityViewsNamesTheView) {
+  const CaseGap gap = IdentityViewGap(kDroppedView);
+  EXPECT_EQ(gap.case_id, "tutorial_phong/front");
+  EXPECT_EQ(gap.variation, "the camera turned ([camera] target)");
+  ASSERT_EQ(gap.inputs.size(), 1u);
+  EXPECT_EQ(gap.inputs.front().name, "view");
+  EXPECT_EQ(gap.Hint(),
+            "add a case where view is not the identity (every case has that): "
+            "tutorial_phong/front with the camera turned ([camera] target) tells this mutant "
+            "from the shader");
+}
+
+TEST(EquivalentOnTheseCases, AnIgnoredViewPosOnCamerasAtTheOriginNamesViewPosAlone) {
+  // Moving the camera changes view and viewPos; only viewPos's change alone tells them apart.
+  const CaseGap gap = IdentityViewGap(kIgnoredViewPos);
+  EXPECT_EQ(gap.variation, "the camera moved ([camera] eye and target)");
+  ASSERT_EQ(gap.inputs.size(), 1u);
+  EXPECT_EQ(gap.inputs.front().name, "viewPos");
+  EXPECT_EQ(gap.inputs.front().source, "camera.position");
+  EXPECT_THAT(gap.Hint(),
+              StartsWith("add a case where viewPos (camera.position) is not vec3(0.0, 0.0, 0.0)"));
+}
+
+TEST(EquivalentOnTheseCases, ATrulyEquivalentMutantStaysEquivalentAfterTheProbe) {
+  const Suite suite = IdentityViewSuite();
+  const MutantOutcome outcome =
+      RunTutorial(suite, TutorialMutant(suite, "dot(norm, lightDir) \u2192 dot(lightDir, norm)"));
+  EXPECT_EQ(outcome.status, MutantStatus::kEquivalent);
+  EXPECT_FALSE(outcome.gap);
+}
+
 TEST(MutationScore, KilledOverGeneratedLessStillbornAndEquivalent) {
   MutationResult result;
   for (const MutantStatus status :
        {MutantStatus::kKilled, MutantStatus::kKilled, MutantStatus::kKilled,
         MutantStatus::kSurvived, MutantStatus::kEquivalent, MutantStatus::kStillborn}) {
-    result.outcomes.push_back({Mutant{}, status, "", ""});
+    result.outcomes.push_back({Mutant{}, status, "", "", std::nullopt});
   }
   EXPECT_EQ(result.Count(MutantStatus::kKilled), 3);
   ASSERT_TRUE(result.Score());
   EXPECT_DOUBLE_EQ(*result.Score(), 0.75);
 }
 
+TEST(MutationScore, AMutantEquivalentOnTheseCasesOnlyCountsAgainstTheScore) {
+  MutationResult result;
+  for (const MutantStatus status :
+       {MutantStatus::kKilled, MutantStatus::kEquivalentOnTheseCases, MutantStatus::kEquivalent}) {
+    result.outcomes.push_back({Mutant{}, status, "", "", std::nullopt});
+  }
+  ASSERT_TRUE(result.Score());
+  EXPECT_DOUBLE_EQ(*result.Score(), 0.5);
+}
+
 TEST(MutationScore, NoScoredMutantHasNoScore) {
   MutationResult result;
-  result.outcomes.push_back({Mutant{}, MutantStatus::kEquivalent, "", ""});
+  result.outcomes.push_back({Mutant{}, MutantStatus::kEquivalent, "", "", std::nullopt});
   EXPECT_FALSE(result.Score());
 }
 
