@@ -70,7 +70,8 @@ target_link_libraries(shadecheck_runner PUBLIC shadecheck_cases shadecheck_compi
 shadecheck_module(shadecheck_csv csv)
 
 shadecheck_module(shadecheck_mutate mutate)
-target_link_libraries(shadecheck_mutate PUBLIC shadecheck_runner PRIVATE shadecheck_io)
+target_link_libraries(shadecheck_mutate PUBLIC shadecheck_runner nlohmann_json::nlohmann_json
+                                        PRIVATE shadecheck_io shadecheck_report)
 
 # Accuracy against time (`shadecheck tradeoff`). It draws its plot with the gnuplot on PATH at
 # run time and writes its tables without it, so gnuplot is optional here; the tests that draw a

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -16,10 +17,12 @@
 #include "harness/cases/binding.h"
 #include "harness/cases/case_file.h"
 #include "harness/compile/compiler.h"
+#include "harness/mutate/mutation_report.h"
 #include "harness/mutate/mutation_run.h"
 #include "harness/mutate/mutator.h"
 #include "harness/render/renderer.h"
 #include "harness/runner/runner.h"
+#include "harness/session/folder_lock.h"
 
 namespace shadecheck {
 namespace {
@@ -30,29 +33,35 @@ std::string Summary(const MutationResult& result) {
   const auto score = result.Score();
   char percent[32] = "n/a";
   if (score) std::snprintf(percent, sizeof percent, "%.1f%%", *score * 100.0);
-  return result.shader + ": " + std::to_string(result.Count(MutantStatus::kKilled)) + " killed, " +
-         std::to_string(result.Count(MutantStatus::kSurvived)) + " survived, " +
-         std::to_string(result.Count(MutantStatus::kEquivalent)) + " equivalent, " +
-         std::to_string(result.Count(MutantStatus::kStillborn)) + " stillborn of " +
-         std::to_string(result.outcomes.size()) + ": score " + percent;
+  std::string counts;
+  for (const MutantStatusInfo& info : kMutantStatuses) {
+    const int count = result.Count(info.status);
+    if (count == 0 && !info.counted_when_none) continue;
+    counts += (counts.empty() ? "" : ", ") + std::to_string(count) + " " + std::string(info.name);
+  }
+  return result.shader + ": " + counts + " of " + std::to_string(result.outcomes.size()) +
+         ": score " + percent;
 }
 
 std::string MutantLine(const MutantOutcome& outcome) {
   const Mutant& m = outcome.mutant;
-  return "  " + std::string(MutantStatusName(outcome.status)) + "  " + m.file + ":" +
-         std::to_string(m.line) + ":" + std::to_string(m.column) + "  " + m.op + "  " +
-         m.description;
+  std::string line = "  " + std::string(MutantStatusName(outcome.status)) + "  " + m.file + ":" +
+                     std::to_string(m.line) + ":" + std::to_string(m.column) + "  " + m.op + "  " +
+                     m.description;
+  if (outcome.gap) line += "\n    " + outcome.gap->Hint();
+  return line;
 }
 
-// `mutate --per-case` for one shader: its cases' kills, a line each; the exit code.
+// `mutate --per-case` for one shader: its cases' kills, a line each, into `report`; the exit
+// code.
 int PrintKillsPerCase(const Suite& suite, const std::string& shader, const Compiler& compiler,
-                      Renderer& renderer) {
+                      Renderer& renderer, MutationReport& report) {
   auto mutants = ShaderMutants(suite, shader, CheckOperatorNames());
   if (!mutants) {
     std::cerr << "error: " << mutants.error().message << "\n";
     return kExitBadInput;
   }
-  const auto kills = KillsPerCase(suite, shader, *mutants, compiler, renderer);
+  auto kills = KillsPerCase(suite, shader, *mutants, compiler, renderer);
   if (!kills) {
     std::cerr << "error: " << kills.error().message << "\n";
     return kExitBadInput;
@@ -62,6 +71,7 @@ int PrintKillsPerCase(const Suite& suite, const std::string& shader, const Compi
     if (spec.informational) informational.insert(spec.id);
   }
   int exit_code = kExitPass;
+  ShaderKills reported{shader, static_cast<int>(mutants->size()), {}, {}};
   std::cout << shader << ": mutants each case fails, of " << mutants->size() << "\n";
   for (const CaseKills& k : *kills) {
     char count[16];
@@ -74,8 +84,11 @@ int PrintKillsPerCase(const Suite& suite, const std::string& shader, const Compi
       exit_code = kExitFail;
     }
     std::cout << line << "\n";
+    reported.informational.push_back(informational.contains(k.id));
   }
   std::cout << std::flush;
+  reported.cases = std::move(*kills);
+  report.per_case.push_back(std::move(reported));
   return exit_code;
 }
 
@@ -95,6 +108,9 @@ void AddMutateCommand(CLI::App& app, MutateArgs& args) {
   mutate->add_flag("--per-case", args.per_case,
                    "Run every case on every mutant and print how many mutants each case fails; "
                    "exit 1 if a case with points fails none");
+  mutate->add_option("--report-dir", args.report_dir,
+                     "Also write the check's results to mutation.json in this folder "
+                     "(docs/report.md#mutationjson); default: no file");
   // The check's operators, then the feedback's only under their own heading.
   const auto check = CheckOperatorNames();
   std::string operators = "Operators:";
@@ -140,33 +156,54 @@ int RunMutateCommand(const MutateArgs& args) {
     return kExitBadInput;
   }
 
+  // As run's: one writer per folder, locked before anything runs.
+  std::optional<FolderLock> lock;
+  if (!args.report_dir.empty()) {
+    auto acquired = FolderLock::Acquire(args.report_dir);
+    if (!acquired) return PrintError(acquired.error());
+    lock.emplace(std::move(*acquired));
+  }
   auto renderer = CreateRenderer(args.renderer);
   if (!renderer) {
     std::cerr << "error: " << renderer.error().message << "\n";
     return kExitBadInput;
   }
   const Compiler compiler;
+  MutationReport report;
+  report.environment = Environment{(*renderer)->name(),        FrontendsName({Frontend::kSpirv}),
+                                   (*renderer)->gl_renderer(), (*renderer)->gl_version(),
+                                   Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
   int exit_code = kExitPass;
   for (const std::string& shader : shaders) {
     if (args.per_case) {
-      exit_code = std::max(exit_code, PrintKillsPerCase(suite, shader, compiler, **renderer));
+      exit_code =
+          std::max(exit_code, PrintKillsPerCase(suite, shader, compiler, **renderer, report));
       continue;
     }
-    const auto result = MutateShader(suite, shader, compiler, **renderer);
+    auto result = MutateShader(suite, shader, compiler, **renderer);
     if (!result) {
       std::cerr << "error: " << result.error().message << "\n";
       exit_code = std::max(exit_code, kExitBadInput);
       continue;
     }
     std::cout << Summary(*result) << "\n";
-    for (const MutantStatus listed : {MutantStatus::kSurvived, MutantStatus::kEquivalent}) {
+    for (const MutantStatusInfo& listed : kMutantStatuses) {
+      if (!listed.listed) continue;
       for (const MutantOutcome& outcome : result->outcomes) {
-        if (outcome.status == listed) std::cout << MutantLine(outcome) << "\n";
+        if (outcome.status == listed.status) std::cout << MutantLine(outcome) << "\n";
       }
     }
     std::cout << std::flush;
     const auto score = result->Score();
     if (score && *score < args.min_score) exit_code = std::max(exit_code, kExitFail);
+    report.shaders.push_back(std::move(*result));
+  }
+  if (!args.report_dir.empty()) {
+    if (auto written = WriteMutationReport(report, args.report_dir); !written) {
+      std::cerr << "error: " << written.error().message << "\n";
+      return kExitBadInput;
+    }
+    std::cout << "report: " << (fs::path(args.report_dir) / kMutationReportFile).string() << "\n";
   }
   return exit_code;
 }

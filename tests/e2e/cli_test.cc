@@ -497,6 +497,73 @@ TEST(Cli, MutatePerCasePrintsHowManyMutantsEachCaseFails) {
   EXPECT_THAT(o.out, ::testing::Not(HasSubstr("tests nothing")));
 }
 
+// The working folder ShadecheckInWork runs in, empty before it.
+fs::path WorkOf(const TempFolder& scratch) { return scratch.root() / "work"; }
+
+// `shadecheck ARGS` run in WorkOf(scratch), its stderr kept in `scratch`.
+Outcome ShadecheckInWork(const TempFolder& scratch, const std::string& args) {
+  fs::create_directories(WorkOf(scratch));
+  return testing::RunShadecheckIn(WorkOf(scratch), scratch.root(), args);
+}
+
+TEST(Cli, MutateWritesNoFileWithoutAReportDir) {
+  const TempFolder scratch;
+  const Outcome o = ShadecheckInWork(scratch, "mutate --shader ambient");
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_TRUE(fs::is_empty(WorkOf(scratch)));
+  EXPECT_THAT(o.out, Not(HasSubstr("report: ")));
+}
+
+TEST(Cli, MutateReportDirWritesMutationJsonWithWhatItPrinted) {
+  const TempFolder scratch;
+  const Outcome o = ShadecheckInWork(scratch, "mutate --shader ambient --report-dir out/mutation");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, ::testing::EndsWith("\nreport: out/mutation/mutation.json\n"));
+  const auto json =
+      nlohmann::json::parse(Slurp(WorkOf(scratch) / "out" / "mutation" / "mutation.json"));
+  EXPECT_EQ(json["schema_version"], 1);
+  EXPECT_EQ(json["environment"]["backend"], "osmesa");
+  ASSERT_EQ(json["shaders"].size(), 1u);
+  const auto& ambient = json["shaders"][0];
+  EXPECT_EQ(ambient["shader"], "ambient");
+  // The counts are the summary line's, and every mutant is listed.
+  const std::string summary =
+      "ambient: " + std::to_string(ambient["counts"]["killed"].get<int>()) + " killed, " +
+      std::to_string(ambient["counts"]["survived"].get<int>()) + " survived, ";
+  EXPECT_THAT(o.out, ::testing::StartsWith(summary));
+  int counted = 0;
+  for (const auto& [status, count] : ambient["counts"].items()) counted += count.get<int>();
+  EXPECT_EQ(ambient["mutants"].size(), static_cast<std::size_t>(counted));
+  EXPECT_EQ(ambient["mutants"][0]["file"], "ambient.vert");  // the vertex stage's first
+}
+
+TEST(Cli, MutateReportDirThatCannotBeMadeExitsTwoBeforeTheCheckRuns) {
+  const TempFolder scratch;
+  fs::create_directories(WorkOf(scratch));
+  std::ofstream(WorkOf(scratch) / "blocker") << "a file, not a folder";
+  const Outcome o = ShadecheckInWork(scratch, "mutate --shader ambient --report-dir blocker/out");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_THAT(o.err, HasSubstr("blocker/out"));
+  EXPECT_EQ(o.out, "");
+}
+
+TEST(Cli, MutateHintsAtTheCaseAMutantEquivalentOnTheseCasesOnlyNeeds) {
+  // The tutorial's cases with every camera at the origin looking down -z: dropping view changes
+  // no image of theirs.
+  const TempFolder scratch;
+  const Outcome o = Shadecheck(
+      scratch, "mutate --suite " + Quote((kProject / "examples" / "tutorial-phong").string()) +
+                   " --cases " +
+                   Quote((kProject / "tests" / "mutate" / "identity_view_cases").string()));
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_THAT(o.out, ::testing::ContainsRegex(" [1-9][0-9]* equivalent on these cases only, "));
+  EXPECT_THAT(o.out, HasSubstr("\n  equivalent on these cases only  tutorial_phong.vs:18:30  "
+                               "drop-term  line 18: projection * view \u2192 projection\n"
+                               "    add a case where view is not the identity (every case has "
+                               "that): tutorial_phong/front with the camera turned ([camera] "
+                               "target) tells this mutant from the shader\n"));
+}
+
 TEST(Cli, MutateUnknownShaderExitsTwo) {
   const TempFolder scratch;
   EXPECT_EQ(Shadecheck(scratch, "mutate --shader no_such_shader").exit_code, 2);
