@@ -113,6 +113,15 @@ if(SHADECHECK_DPKG_SHLIBDEPS)
   add_test(NAME package_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh
                                     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 600)
+  # The .deb installed by apt in a minimal Debian 12 root (debootstrap, cached under
+  # ~/.cache/shadecheck) grades under chroot, and so does platforms/gradescope's runtime bundle
+  # in a root without the .deb's dependencies. Skipped without root or debootstrap; needs
+  # Debian's registry. The label chroot leaves it out of `ctest -LE chroot`.
+  add_test(NAME package_in_minimal_debian_root
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/debian_root_test.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package_in_minimal_debian_root PROPERTIES LABELS "package;chroot"
+                       TIMEOUT 1800 SKIP_RETURN_CODE 77)
 endif()
 
 # The CMake package (find_package(shadecheck), shadecheck_add_tests) used by a project outside the
