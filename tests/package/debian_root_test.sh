@@ -37,11 +37,15 @@ for tool in chroot unshare flock findmnt; do
 done
 python3 -c 'import jsonschema' 2> /dev/null || fail "check_results.py needs python3-jsonschema"
 
-# Every mount below lives in a mount namespace of this script's own: none is seen outside, and
-# all go when the script ends, however it ends. The EXIT trap unmounts them before anything is
-# deleted all the same.
+# Every mount below lives in a mount namespace of this script's own where one can be made: none
+# is seen outside, and all go when the script ends, however it ends. Inside a chroot none can
+# (unshare cannot make a root that is no mount point private); there the EXIT trap alone unmounts
+# them. It unmounts them before anything is deleted in both cases.
 if [ -z "${SHADECHECK_PRIVATE_MOUNTS:-}" ]; then
-  SHADECHECK_PRIVATE_MOUNTS=1 exec unshare --mount --propagation private bash "$(realpath "$0")" "$@"
+  if unshare --mount --propagation private true 2> /dev/null; then
+    SHADECHECK_PRIVATE_MOUNTS=1 exec unshare --mount --propagation private bash "$(realpath "$0")" "$@"
+  fi
+  echo "no private mount namespace here (unshare -m failed): the EXIT trap unmounts"
 fi
 
 build=$(cd "$1" && pwd)
