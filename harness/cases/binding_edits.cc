@@ -37,9 +37,10 @@ void ModelEdits(const ShaderBinding& binding, const toml::table& model,
       part = node->as_table();
     }
     const toml::node* current = part->get(entry.key);
-    const std::string table = entry.part.empty() ? "[model]" : "[model." + std::string(entry.part) + "]";
-    const SourcePos where = PosIn(binding.path, current != nullptr ? current->source()
-                                                                   : part->source());
+    const std::string table =
+        entry.part.empty() ? "[model]" : "[model." + std::string(entry.part) + "]";
+    const SourcePos where =
+        PosIn(binding.path, current != nullptr ? current->source() : part->source());
     const std::string was = current != nullptr ? TomlText(*current) : "";
 
     const auto attempt = [&](auto value, std::string text) {

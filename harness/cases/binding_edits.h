@@ -1,5 +1,6 @@
-// One-key changes of a binding file's formula: the bindings a search tries when a suite's own shader fails
-// its cases, to find the key that does not describe the shader (harness/runner/binding_doctor.h).
+// One-key changes of a binding file's formula: the bindings a search tries when a suite's own
+// shader fails its cases, to find the key that does not describe the shader
+// (harness/runner/binding_doctor.h).
 #pragma once
 
 #include <span>

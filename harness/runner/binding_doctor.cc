@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <set>
 #include <utility>
 
@@ -12,9 +14,13 @@ namespace {
 
 /// At most this many changes are named in a message.
 constexpr std::size_t kNamedFixes = 3;
+/// At most this many of a shader's numbers are tried for each number key: a shader of thousands
+/// of literals would otherwise cost a draw for each.
+constexpr std::size_t kMaxNumbers = 64;
 
-/// The numeric literals of GLSL `text` as written ("32", "0.5", "1e-3"), each value once, in order
-/// of first appearance. Digits inside names (vec3) and suffixes (1.0f, 2u) are not literals' own.
+/// The numeric literals of GLSL `text` as written ("32", "0.5", "1e-3"), each finite value once,
+/// in order of first appearance, at most kMaxNumbers. Digits inside names (vec3) are none, and a
+/// suffix (1.0f, 2u) is left off.
 void Literals(std::string_view text, std::vector<std::string>* out, std::set<double>* seen) {
   const auto name_char = [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
@@ -41,7 +47,9 @@ void Literals(std::string_view text, std::vector<std::string>* out, std::set<dou
     std::string literal(text.substr(i, end - i));
     i = end;
     if (literal.find("0x") == 0 || std::count(literal.begin(), literal.end(), '.') > 1) continue;
-    if (seen->insert(std::stod(literal)).second) out->push_back(std::move(literal));
+    const double value = std::strtod(literal.c_str(), nullptr);  // no throw: 1e999 is inf
+    if (!std::isfinite(value) || out->size() >= kMaxNumbers) continue;
+    if (seen->insert(value).second) out->push_back(std::move(literal));
   }
 }
 
@@ -86,7 +94,8 @@ std::string BindingDoctor::Explain(const Suite& suite, const CaseSpec& spec) {
   const ShaderBinding& binding = found->second;
 
   ShaderMemory& memory = memory_[spec.shader];
-  if (memory.edits.empty() && memory.error.empty()) {
+  if (!memory.made) {
+    memory.made = true;
     std::vector<std::string> numbers;
     std::set<double> seen;
     for (const std::string* file : {&binding.vertex_file, &binding.fragment_file}) {
@@ -105,6 +114,12 @@ std::string BindingDoctor::Explain(const Suite& suite, const CaseSpec& spec) {
                            binding.vertex_file + ", " + binding.fragment_file +
                            ") fails this case, so its binding file likely does not describe it";
   if (!memory.error.empty()) return head + " (" + memory.error + ")";
+  if (memory.edits.empty()) {
+    return head + " (" + binding.path +
+           " has no one-key change of a [model] table to try: "
+           "it names a formula (model = \"NAME\") or no key of "
+           "its table can change alone)";
+  }
 
   std::vector<BindingEdit> known;
   for (const std::size_t i : memory.fixes) known.push_back(memory.edits[i]);

@@ -37,10 +37,11 @@ class BindingDoctor {
                                           const std::vector<BindingEdit>& edits);
 
   struct ShaderMemory {
-    std::vector<BindingEdit> edits;      // every one-key change, made once
-    std::vector<std::size_t> fixes;      // the ones that made an earlier case pass
-    int searches = 0;                    // full searches made
-    std::string error;                   // why the edits could not be made
+    bool made = false;               // whether `edits` (or `error`) is made
+    std::vector<BindingEdit> edits;  // every one-key change
+    std::vector<std::size_t> fixes;  // the ones that made an earlier case pass
+    int searches = 0;                // full searches made
+    std::string error;               // why the edits could not be made
   };
 
   Runner runner_;

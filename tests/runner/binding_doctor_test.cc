@@ -69,7 +69,8 @@ TEST(BindingDoctor, NamesTheNumberTheShaderWritesWhereTheTableHasAnother) {
   for (const auto& [id, text] : said) {
     EXPECT_THAT(text, HasSubstr("the suite's own shader (tutorial_phong.vs, tutorial_phong.fs) "
                                 "fails this case, so its binding file likely does not describe "
-                                "it: it passes with [model.specular] shininess = 32 (")) << id;
+                                "it: it passes with [model.specular] shininess = 32 ("))
+        << id;
     EXPECT_THAT(text, HasSubstr("shaders/tutorial_phong.toml:47:13, now 16)")) << id;
     EXPECT_THAT(text, Not(HasSubstr("[uniforms]"))) << id;
   }
@@ -77,10 +78,10 @@ TEST(BindingDoctor, NamesTheNumberTheShaderWritesWhereTheTableHasAnother) {
 
 TEST(BindingDoctor, NamesAWordOfTheVocabularyAndAKeyTheTableLeftOut) {
   const TempFolder scratch;
-  const auto form = Diagnoses(Load(TutorialWith(scratch, {{"form = \"phong\"", "form = \"blinn\""}})));
+  const auto form =
+      Diagnoses(Load(TutorialWith(scratch, {{"form = \"phong\"", "form = \"blinn\""}})));
   ASSERT_FALSE(form.empty());
-  EXPECT_THAT(form[0].second,
-              HasSubstr("it passes with [model.specular] form = \"phong\" ("));
+  EXPECT_THAT(form[0].second, HasSubstr("it passes with [model.specular] form = \"phong\" ("));
   EXPECT_THAT(form[0].second, HasSubstr(", now \"blinn\")"));
 
   const TempFolder other;
@@ -110,8 +111,7 @@ TEST(BindingDoctor, SaysNothingOfShadersThatAreNotTheBindingsOwn) {
   // The example's wrong fragment stage, given as --shaders before the suite's own folder: a
   // shader under test, not the suite's own.
   const fs::path folder = TutorialWith(scratch, {});
-  const Suite suite =
-      Load(folder, {(kExample / "wrong").string(), (folder / "shaders").string()});
+  const Suite suite = Load(folder, {(kExample / "wrong").string(), (folder / "shaders").string()});
   const auto said = Diagnoses(suite);
   ASSERT_FALSE(said.empty()) << "the wrong shader fails";
   for (const auto& [id, text] : said) EXPECT_EQ(text, "") << id;
