@@ -27,6 +27,23 @@ std::uint8_t ToByte(double value) {
 
 }  // namespace
 
+Result<std::string> EncodePng(int width, int height, const std::uint8_t* rgba, bool fast) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  image.width = static_cast<png_uint_32>(width);
+  image.height = static_cast<png_uint_32>(height);
+  image.format = PNG_FORMAT_RGBA;
+  if (fast) image.flags = PNG_IMAGE_FLAG_FAST;
+  // Encoded once into a buffer of libpng's bound (asking for the size first encodes twice).
+  std::string encoded(PNG_IMAGE_PNG_SIZE_MAX(image), '\0');
+  png_alloc_size_t size = encoded.size();
+  if (png_image_write_to_memory(&image, encoded.data(), &size, 0, rgba, 0, nullptr) == 0) {
+    return Fail(std::string("cannot encode the PNG: ") + image.message);
+  }
+  encoded.resize(size);
+  return encoded;
+}
+
 Result<ScaledPng> PngSize(std::string_view png) {
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
@@ -79,18 +96,11 @@ Result<ScaledPng> DownscalePng(std::string_view png, int factor) {
       q[3] = ToByte(alpha / count);
     }
   }
-  png_image scaled{};
-  scaled.version = PNG_IMAGE_VERSION;
-  scaled.width = static_cast<png_uint_32>(out_width);
-  scaled.height = static_cast<png_uint_32>(out_height);
-  scaled.format = PNG_FORMAT_RGBA;  // default compression: these copies are made to be small
-  std::string encoded(PNG_IMAGE_PNG_SIZE_MAX(scaled), '\0');
-  png_alloc_size_t size = encoded.size();
-  if (png_image_write_to_memory(&scaled, encoded.data(), &size, 0, out.data(), 0, nullptr) == 0) {
-    return Fail(std::string("cannot encode the PNG: ") + scaled.message);
-  }
-  encoded.resize(size);
-  return ScaledPng{std::move(encoded), static_cast<int>(out_width), static_cast<int>(out_height)};
+  // Default compression: these copies are made to be small.
+  auto encoded = EncodePng(static_cast<int>(out_width), static_cast<int>(out_height), out.data(),
+                           /*fast=*/false);
+  if (!encoded) return std::unexpected(encoded.error());
+  return ScaledPng{*std::move(encoded), static_cast<int>(out_width), static_cast<int>(out_height)};
 }
 
 }  // namespace shadecheck

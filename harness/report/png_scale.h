@@ -2,6 +2,7 @@
 // (docs/platforms.md, "Images").
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -15,6 +16,11 @@ struct ScaledPng {
   int width = 0;   // pixels
   int height = 0;  // pixels
 };
+
+/// 8-bit RGBA pixels, `width` x `height`, top row first, encoded as a PNG file's bytes: fast
+/// (PNG_IMAGE_FLAG_FAST) for images a report writes, else libpng's default compression, smaller.
+/// Fails with libpng's message.
+Result<std::string> EncodePng(int width, int height, const std::uint8_t* rgba, bool fast);
 
 /// The width and height of the PNG `png` from its header, in a ScaledPng without bytes; fails when
 /// it is no PNG.

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "harness/io/atomic_file.h"
+#include "harness/report/png_scale.h"
 #include "harness/io/file_reader.h"
 
 namespace shadecheck {
@@ -76,21 +77,10 @@ std::string ImageFile(std::string_view stem, std::string_view kind) {
 // Encodes 8-bit RGBA rows, top row first, as PNG and writes them to `file`.
 Result<void> WritePngBytes(const fs::path& file, int width, int height,
                            const std::vector<std::uint8_t>& rows) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  image.width = static_cast<png_uint_32>(width);
-  image.height = static_cast<png_uint_32>(height);
-  image.format = PNG_FORMAT_RGBA;
   // Report images favour encoding time over size (a few failing cases' images per run).
-  image.flags = PNG_IMAGE_FLAG_FAST;
-  // Encoded once into a buffer of libpng's bound (asking for the size first encodes twice).
-  std::string encoded(PNG_IMAGE_PNG_SIZE_MAX(image), '\0');
-  png_alloc_size_t size = encoded.size();
-  if (png_image_write_to_memory(&image, encoded.data(), &size, 0, rows.data(), 0, nullptr) == 0) {
-    return Fail(file.string() + ": cannot encode PNG: " + image.message);
-  }
-  encoded.resize(size);
-  return WriteFileAtomically(file, encoded);
+  auto encoded = EncodePng(width, height, rows.data(), /*fast=*/true);
+  if (!encoded) return Fail(file.string() + ": " + encoded.error().message);
+  return WriteFileAtomically(file, *encoded);
 }
 
 Result<void> CheckSize(const fs::path& file, int width, int height, std::size_t values,

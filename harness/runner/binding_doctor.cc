@@ -71,17 +71,17 @@ BindingDoctor::BindingDoctor(const Compiler& compiler, Renderer& renderer,
   runner_.set_strict(strict);
 }
 
-std::vector<const BindingEdit*> BindingDoctor::Passing(const Suite& suite, const CaseSpec& spec,
-                                                       const std::vector<BindingEdit>& edits) {
+std::vector<const BindingEdit*> BindingDoctor::Passing(
+    const Suite& suite, const CaseSpec& spec, const std::vector<const BindingEdit*>& edits) {
   std::vector<const BindingEdit*> passing;
   Suite one;
   one.cases = {spec};
   one.parts = suite.parts;
-  for (const BindingEdit& edit : edits) {
-    one.bindings.insert_or_assign(spec.shader, edit.binding);
+  for (const BindingEdit* edit : edits) {
+    one.bindings.insert_or_assign(spec.shader, edit->binding);
     const RunResult run = runner_.Run(one, nullptr);
     if (run.cases.size() == 1 && run.cases[0].status == CaseStatus::kPass) {
-      passing.push_back(&edit);
+      passing.push_back(edit);
     }
   }
   return passing;
@@ -121,14 +121,16 @@ std::string BindingDoctor::Explain(const Suite& suite, const CaseSpec& spec) {
            "its table can change alone)";
   }
 
-  std::vector<BindingEdit> known;
-  for (const std::size_t i : memory.fixes) known.push_back(memory.edits[i]);
+  std::vector<const BindingEdit*> known;
+  for (const std::size_t i : memory.fixes) known.push_back(&memory.edits[i]);
   std::vector<const BindingEdit*> passing = Passing(suite, spec, known);
   bool searched = false;
   if (passing.empty() && memory.searches < kMaxSearches) {
     ++memory.searches;
     searched = true;
-    passing = Passing(suite, spec, memory.edits);
+    std::vector<const BindingEdit*> all;
+    for (const BindingEdit& edit : memory.edits) all.push_back(&edit);
+    passing = Passing(suite, spec, all);
     for (const BindingEdit* edit : passing) {
       memory.fixes.push_back(static_cast<std::size_t>(edit - memory.edits.data()));
     }

@@ -34,7 +34,7 @@ class BindingDoctor {
  private:
   /// The edits of `edits` under which `spec` passes.
   std::vector<const BindingEdit*> Passing(const Suite& suite, const CaseSpec& spec,
-                                          const std::vector<BindingEdit>& edits);
+                                          const std::vector<const BindingEdit*>& edits);
 
   struct ShaderMemory {
     bool made = false;               // whether `edits` (or `error`) is made
