@@ -1,5 +1,7 @@
 #include "reference/effects.h"
 
+#include <array>
+
 namespace shadecheck::reference {
 namespace {
 

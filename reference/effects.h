@@ -1,9 +1,9 @@
-// The effects a reference can simulate, and a count of how often each one's term is evaluated.
-// A case's scene decides which effects are simulated (harness/runner/effects.h derives the set);
-// a model evaluates the terms of those effects only, not "multiplied by zero": not at all.
+// The effects a reference can simulate. A case's scene decides which effects are simulated
+// (harness/runner/effects.h derives the set); a model evaluates the terms of those effects only,
+// not "multiplied by zero": not at all (the composed evaluator tells each term it evaluates to its
+// observer, reference/composed_evaluator.h).
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -69,14 +69,5 @@ class EffectSet {
   }
   std::uint32_t bits_ = 0;
 };
-
-/// Evaluations of each effect's term on this thread (per vertex or per fragment), counted by
-/// the lighting terms; tests read it to show absent effects cost nothing.
-inline thread_local std::array<std::uint64_t, kEffectCount> t_effect_evaluations{};
-
-/// Counts one evaluation of `effect`'s term.
-inline void CountEvaluation(Effect effect) {
-  ++t_effect_evaluations[static_cast<std::size_t>(effect)];
-}
 
 }  // namespace shadecheck::reference

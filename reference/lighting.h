@@ -177,7 +177,6 @@ T PhongSpecularOfUnit(const glm::vec<3, T>& reflected, const glm::vec<3, T>& sou
                       const glm::vec<3, T>& to_eye, const T& shininess) {
   using std::max;
   using std::pow;
-  CountEvaluation(Effect::kSpecular);
   return pow(max(T(0), DotWithUnit(reflected, source, to_eye)), shininess);
 }
 
@@ -192,7 +191,6 @@ glm::vec<L, T> Modulate(const glm::vec<L, T>& color, const glm::vec<L, T>& light
 /// Lambert's diffuse factor max(0, N·L); `to_light` points from the surface toward the light.
 template <typename T>
 T LambertDiffuse(const glm::vec<3, T>& normal, const glm::vec<3, T>& to_light) {
-  CountEvaluation(Effect::kDiffuse);
   return ClampedCosine(normal, to_light);
 }
 
@@ -201,7 +199,6 @@ template <typename T>
 T LambertDiffuseOfUnit(const glm::vec<3, T>& normal, const glm::vec<3, T>& source,
                        const glm::vec<3, T>& to_light) {
   using std::max;
-  CountEvaluation(Effect::kDiffuse);
   return max(T(0), DotWithUnit(normal, source, to_light));
 }
 
@@ -211,7 +208,6 @@ template <typename T>
 T BlinnPhongSpecular(const glm::vec<3, T>& normal, const glm::vec<3, T>& half_vector,
                      const T& shininess) {
   using std::pow;
-  CountEvaluation(Effect::kSpecular);
   return pow(ClampedCosine(normal, half_vector), shininess);
 }
 
@@ -221,7 +217,6 @@ T BlinnPhongSpecularOfUnit(const glm::vec<3, T>& normal, const glm::vec<3, T>& s
                            const glm::vec<3, T>& half_vector, const T& shininess) {
   using std::max;
   using std::pow;
-  CountEvaluation(Effect::kSpecular);
   return pow(max(T(0), DotWithUnit(normal, source, half_vector)), shininess);
 }
 
@@ -230,7 +225,6 @@ T BlinnPhongSpecularOfUnit(const glm::vec<3, T>& normal, const glm::vec<3, T>& s
 template <typename T>
 T PhongSpecular(const glm::vec<3, T>& reflected, const glm::vec<3, T>& to_eye, const T& shininess) {
   using std::pow;
-  CountEvaluation(Effect::kSpecular);
   return pow(ClampedCosine(reflected, to_eye), shininess);
 }
 
@@ -247,7 +241,6 @@ T GateSpecular(const T& diffuse, const T& specular, SelectLog* log = nullptr) {
 /// Distance attenuation 1 / (constant + linear·d + quadratic·d·d), `distance` d to the light.
 template <typename T>
 T DistanceAttenuation(const T& constant, const T& linear, const T& quadratic, const T& distance) {
-  CountEvaluation(Effect::kAttenuation);
   return T(1) / (constant + linear * distance + quadratic * distance * distance);
 }
 
@@ -263,7 +256,6 @@ T SpotAttenuation(const T& attenuation, const T& spot_cos, const T& cos_cutoff, 
                   SelectLog* log = nullptr) {
   using std::max;
   using std::pow;
-  CountEvaluation(Effect::kSpotCone);
   return Select(Less(spot_cos, cos_cutoff), T(0),
                 attenuation * pow(max(spot_cos, cos_cutoff), exponent), log);
 }
@@ -285,7 +277,6 @@ template <typename T>
 glm::vec<4, T> Fog(const glm::vec<4, T>& color, const glm::vec<4, T>& fog_color, const T& distance,
                    const T& height) {
   using std::exp;
-  CountEvaluation(Effect::kFog);
   const T extinction_density = T(25) * Smoothstep(T(0), T(6), T(1) - height);
   const T inscattering_density = T(45) * Smoothstep(T(0), T(4), T(2) - height);
   const T extinction = exp(-distance * extinction_density);
@@ -324,19 +315,11 @@ T Exp2FogFactor(const T& density, const T& distance) {
 template <typename T>
 glm::vec<4, T> ClassicFog(const glm::vec<4, T>& color, const glm::vec<4, T>& fog_color,
                           const T& factor) {
-  CountEvaluation(Effect::kFog);
   glm::vec<4, T> out = color;
   for (glm::length_t i = 0; i < 3; ++i) {
     out[i] = fog_color[i] * (T(1) - factor) + color[i] * factor;
   }
   return out;
-}
-
-/// `ambient`, counted as the ambient term's evaluation.
-template <typename V>
-const V& AmbientTerm(const V& ambient) {
-  CountEvaluation(Effect::kAmbient);
-  return ambient;
 }
 
 /// Adds `term` to `sum` as the shader does (`sum + term`), or starts the sum with it when
@@ -352,7 +335,6 @@ void AddTerm(V& sum, bool& started, const V& term) {
 template <glm::length_t L, typename T>
 glm::vec<L, T> Saturate(const glm::vec<L, T>& x) {
   using std::min;
-  CountEvaluation(Effect::kSaturation);
   glm::vec<L, T> out = x;
   for (glm::length_t i = 0; i < L; ++i) out[i] = min(x[i], T(1));
   return out;
