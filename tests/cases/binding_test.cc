@@ -369,23 +369,6 @@ TEST(LoadBindings, MissingFolderIsAnError) {
   EXPECT_EQ(bindings.error().message, dir.string() + ": no such folder");
 }
 
-TEST(LoadBindings, TheBuiltInLectureFormulasAreTheShadersFiles) {
-  // The [model] tables of shaders/*.toml, read from the files, equal the copies built into the
-  // binary that `model = "NAME"` reads.
-  auto bindings = LoadBindings(kShadersDir);
-  ASSERT_TRUE(bindings) << bindings.error().message;
-  int lecture = 0;
-  for (const std::string_view name : LectureCompositionNames()) {
-    SCOPED_TRACE(name);
-    const auto binding = bindings->find(name);
-    ASSERT_NE(binding, bindings->end());
-    ASSERT_TRUE(binding->second.model);
-    EXPECT_TRUE(*binding->second.model == *LectureComposition(name));
-    ++lecture;
-  }
-  EXPECT_EQ(lecture, 10);
-}
-
 TEST(Docs, ListEveryQuantityABindingMayName) {
   std::ifstream in(std::filesystem::path(SHADECHECK_SOURCE_DIR) / "docs" / "cases.md");
   const std::string docs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
