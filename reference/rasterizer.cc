@@ -537,6 +537,11 @@ Result<std::optional<PixelTrace>> TracePixel(const ShaderModel& model, const Mes
   trace.barycentric = fragments.barycentric();
   trace.varyings = fragments.varyings();
   trace.varying_bands = fragments.varying_bands();
+  FragmentStage arithmetic(model, mesh, stage->window, stage->varyings, stage->bands,
+                           state.provoking_first, width, height, /*exact_interpolation=*/true);
+  arithmetic.Locate(*covering, x, y);
+  std::vector<BranchBand> arithmetic_branches;
+  trace.arithmetic_band = arithmetic.ShadeBand(arithmetic_branches);
   return std::optional<PixelTrace>(std::move(trace));
 }
 

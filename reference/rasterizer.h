@@ -27,6 +27,9 @@ struct PixelTrace {
   glm::dvec4 value{0.0};                // the fragment stage's output
   PixelBand band;                       // its band (branches: see `branches`)
   std::vector<BranchBand> branches;     // at an ambiguous pixel, its branch combinations' bands
+  // The band with the varyings as their vertex bands give them, without interpolation and
+  // position error (DrawQuery::exact_interpolation): the stages' arithmetic alone, inside `band`.
+  PixelBand arithmetic_band;
 };
 
 /// Draws `mesh` through `model` into `image` (one glDrawElements: later triangles overwrite,

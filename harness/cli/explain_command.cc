@@ -165,6 +165,21 @@ int RunExplainCommand(const ExplainArgs& args) {
                 Number(actual).c_str(), verdict.c_str());
   }
   std::fflush(stdout);
+  if (e.band && e.trace) {
+    // How much of the band the arithmetic makes (docs/numerics.md#cost-and-tightness).
+    const reference::PixelBand& arithmetic = e.trace->arithmetic_band;
+    std::cout << "of which the arithmetic alone (the varyings without interpolation and position "
+                 "error):";
+    if (arithmetic.undefined) {
+      std::cout << " undefined";
+    } else {
+      for (std::size_t c = 0; c < 4; ++c) {
+        std::cout << " " << ChannelName(static_cast<int>(c)) << " "
+                  << BandText(arithmetic.lo[c], arithmetic.hi[c]);
+      }
+    }
+    std::cout << "\n";
+  }
   if (e.band && !e.branches.empty()) {
     // The table shows the hull; the band is the union of the branches' (docs/numerics.md).
     std::cout << "\nthe band is the union of " << e.branches.size()

@@ -639,6 +639,8 @@ TEST(Cli, ExplainShowsTheBandsBesideTheShadersOutput) {
   EXPECT_THAT(o.out, HasSubstr("interpolated varyings (value, band):"));
   EXPECT_THAT(o.out, HasSubstr("  Shininess = float(32)"));
   EXPECT_THAT(o.out, HasSubstr("inside, margin"));
+  EXPECT_THAT(o.out, HasSubstr("\nof which the arithmetic alone (the varyings without "
+                               "interpolation and position error): r ["));
 }
 
 TEST(Cli, ExplainOfAnUndefinedPixelSaysSo) {

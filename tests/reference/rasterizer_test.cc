@@ -344,6 +344,22 @@ TEST(RasterizerTest, ExactInterpolationLeavesTheVaryingsAsTheirVertexBandsGive) 
   EXPECT_LE(inside.hi[0] - inside.lo[0], 2 * 0x1p-24);
 }
 
+TEST(RasterizerTest, TheTraceCarriesTheArithmeticsBandInsideTheBand) {
+  // `explain`'s "of which the arithmetic alone": the draw's exact-interpolation band at the pixel.
+  TestModel model;
+  auto trace = TracePixel(model, CreasedQuad(), kSize, kSize, DrawState{}, 6, 1);
+  ASSERT_TRUE(trace);
+  ASSERT_TRUE(*trace);
+  const PixelTrace& t = **trace;
+  const PixelBand& arithmetic = t.arithmetic_band;
+  EXPECT_LE(arithmetic.lo[0], t.value.r);
+  EXPECT_GE(arithmetic.hi[0], t.value.r);
+  EXPECT_LE(arithmetic.hi[0] - arithmetic.lo[0], 2 * 0x1p-24);
+  EXPECT_GE(arithmetic.lo[0], t.band.lo[0]);
+  EXPECT_LE(arithmetic.hi[0], t.band.hi[0]);
+  EXPECT_GT(t.band.hi[0] - t.band.lo[0], arithmetic.hi[0] - arithmetic.lo[0]);
+}
+
 TEST(RasterizerTest, FlatVaryingTakesTheLastVertexOfTheTriangle) {
   // Clockwise on screen, so the rasteriser reorders it; the provoking vertex is still the third
   // in index order, whose b is 0.75.
