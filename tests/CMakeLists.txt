@@ -91,6 +91,16 @@ if(Python3_Interpreter_FOUND)
                        DocsShellBlocksRunAsShown DocsDoctestCatchesDrift DocsFiguresMatchTheCode
                        DocsFiguresCatchDrift PROPERTIES LABELS docs)
   set_tests_properties(DocsFiguresMatchTheCode PROPERTIES TIMEOUT 300)
+  # No #include points up a floor or across to a library the includer does not link
+  # (tests/architecture/check_includes.py); and the checker reports each kind of such include.
+  add_test(NAME IncludesKeepToTheLibrariesLinks
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.py
+                   --root ${PROJECT_SOURCE_DIR})
+  add_test(NAME IncludeCheckerCatchesEachKind
+           COMMAND Python3::Interpreter
+                   ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes_selftest.py)
+  set_tests_properties(IncludesKeepToTheLibrariesLinks IncludeCheckerCatchesEachKind
+                       PROPERTIES LABELS architecture)
   # The platforms' results files against schemas written from their published rules, and the
   # ready set-ups of platforms/ run end to end under their platform's paths and limits
   # (tests/platforms/README.md); and the checker names each broken rule.
