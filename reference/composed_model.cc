@@ -117,7 +117,7 @@ ComposedUniforms<Lanes> AsLanes(const ComposedUniforms<double>& u) {
 bool ReadsModelView(const Composition& c) {
   const bool lit = c.lit();
   return c.mvp.empty() || c.space == Space::kWorld || (c.fog && c.fog->space == FogSpace::kEye) ||
-         (lit && ((c.light.kind == LightKind::kPoint && c.light.surface == Surface::kEye) ||
+         (lit && ((c.light.kind == LightVector::kPoint && c.light.surface == Surface::kEye) ||
                   c.light.eye == EyeVector::kView || c.normal.transform != NormalMatrix::kUniform));
 }
 
@@ -137,21 +137,21 @@ struct VaryingLayout {
 
   explicit VaryingLayout(const Composition& c) {
     const bool lit_term = c.lit();
-    const bool point = c.light.kind == LightKind::kPoint;
-    const bool per_fragment = c.lighting == Stage::kFragment && lit_term;
+    const bool point = c.light.kind == LightVector::kPoint;
+    const bool per_fragment = c.lighting == EvaluatedPer::kFragment && lit_term;
     const bool view = c.light.eye == EyeVector::kView;
     if (c.color_attribute) color = Take(4);
-    if (c.lighting == Stage::kVertex && (lit_term || c.ambient.source != AmbientSource::kNone)) {
+    if (c.lighting == EvaluatedPer::kVertex && (lit_term || c.ambient.source != AmbientSource::kNone)) {
       lit = Take(3);
     }
     if (per_fragment) normal = Take(3);
-    if (per_fragment && c.light.subtract_in == Stage::kFragment && (point || view)) position = Take(4);
-    if (per_fragment && point && c.light.normalize_in == Stage::kVertex) {
+    if (per_fragment && c.light.subtract_in == EvaluatedPer::kFragment && (point || view)) position = Take(4);
+    if (per_fragment && point && c.light.normalize_in == EvaluatedPer::kVertex) {
       direction = Take(3);
       half_vector = Take(3);
       attenuation = Take(1);
     }
-    if (per_fragment && c.light.subtract_in == Stage::kVertex && c.light.normalize_in == Stage::kFragment) {
+    if (per_fragment && c.light.subtract_in == EvaluatedPer::kVertex && c.light.normalize_in == EvaluatedPer::kFragment) {
       if (point) to_light = Take(3);
       if (view) to_eye = Take(3);
     }
@@ -259,9 +259,9 @@ class Evaluator {
         color = glm::vec<4, T>(T(in.color[0]), T(in.color[1]), T(in.color[2]), T(in.color[3]));
       }
       Vectors<T> v;
-      if (c_.light.kind == LightKind::kPoint) {
+      if (c_.light.kind == LightVector::kPoint) {
         v = NormalizedVectors(ToLight(surface), ToEye(glm::vec<3, T>(eye_position)));
-      } else if (c_.light.kind == LightKind::kDirectional) {
+      } else if (c_.light.kind == LightVector::kDirectional) {
         v = DirectionalVectors(ToEye(glm::vec<3, T>(eye_position)));
       }
       Put(out, layout_.lit, Shade(color, normal, v, nullptr, nullptr));
@@ -291,7 +291,7 @@ class Evaluator {
         rgb = c_.color.empty() ? glm::vec<3, T>(color) : u_.surface_color;
       } else if (layout_.lit >= 0) {
         rgb = Vec3At(in, layout_.lit);
-      } else if (c_.lighting == Stage::kFragment) {
+      } else if (c_.lighting == EvaluatedPer::kFragment) {
         glm::vec<3, T> normal(T(0));
         if (c_.lit()) {
           normal = Vec3At(in, layout_.normal);
@@ -385,7 +385,7 @@ class Evaluator {
 
   /// The lighting stage's vectors in the fragment stage.
   Vectors<T> FragmentVectors(const T* in) const {
-    if (c_.light.kind == LightKind::kDirectional) {
+    if (c_.light.kind == LightVector::kDirectional) {
       return DirectionalVectors(layout_.position >= 0
                                     ? ToEye(glm::vec<3, T>(Vec4At(in, layout_.position)))
                                 : layout_.to_eye >= 0 ? Vec3At(in, layout_.to_eye)
@@ -691,8 +691,8 @@ ComposedUniforms<double> ReadUniforms(const Composition& c, UniformReader& in) {
         break;
     }
   }
-  if (c.light.kind == LightKind::kDirectional) u.light_direction = in.Vec3(c.light.direction);
-  if (c.light.kind == LightKind::kPoint) u.light_position = in.Vec3(c.light.position);
+  if (c.light.kind == LightVector::kDirectional) u.light_direction = in.Vec3(c.light.direction);
+  if (c.light.kind == LightVector::kPoint) u.light_position = in.Vec3(c.light.position);
   if (!c.light.color.empty()) u.light_color = in.Vec3(c.light.color);
   if (c.light.eye == EyeVector::kUniform) u.eye_direction = in.Vec3(c.light.eye_direction);
   if (!c.light.camera.empty()) u.camera = in.Vec3(c.light.camera);

@@ -31,11 +31,11 @@ std::optional<PartError> CheckComposition(const Composition& c) {
       return PartError{"light.camera", "the camera's position is world space's (space = \"world\")"};
     }
   }
-  if (c.lit() && c.light.kind == LightKind::kNone) {
+  if (c.lit() && c.light.kind == LightVector::kNone) {
     return PartError{c.diffuse.form != DiffuseForm::kNone ? "diffuse" : "specular",
                      "a diffuse or specular term needs a light"};
   }
-  if (c.light.kind != LightKind::kNone && !c.lit()) {
+  if (c.light.kind != LightVector::kNone && !c.lit()) {
     return PartError{"light", "a light needs a diffuse or specular term to light with"};
   }
   if (c.lit() && c.light.color.empty() && c.diffuse.form != DiffuseForm::kNone &&
@@ -60,25 +60,28 @@ std::optional<PartError> CheckComposition(const Composition& c) {
       c.space == Space::kEye) {
     return PartError{"normal.matrix", "mat3(model_view) needs model_view"};
   }
-  const bool point = c.light.kind == LightKind::kPoint;
-  if (c.light.kind == LightKind::kDirectional && c.light.direction.empty()) {
+  const bool point = c.light.kind == LightVector::kPoint;
+  if (c.light.kind == LightVector::kDirectional && c.light.direction.empty()) {
     return PartError{"light.direction", "a directional light needs its direction"};
   }
   if (point && c.light.position.empty()) {
     return PartError{"light.position", "a point light needs its position"};
   }
-  if (point && c.light.subtract_in == Stage::kFragment && c.light.normalize_in == Stage::kVertex) {
+  if (point && c.light.subtract_in == EvaluatedPer::kFragment &&
+      c.light.normalize_in == EvaluatedPer::kVertex) {
     return PartError{"light.normalize_in",
                      "the light vector cannot be normalised in the vertex stage when it is "
                      "computed in the fragment stage"};
   }
-  if (c.lighting == Stage::kVertex &&
-      (c.light.subtract_in == Stage::kFragment || c.light.normalize_in == Stage::kFragment) && point) {
+  if (c.lighting == EvaluatedPer::kVertex &&
+      (c.light.subtract_in == EvaluatedPer::kFragment ||
+       c.light.normalize_in == EvaluatedPer::kFragment) &&
+      point) {
     return PartError{"lighting",
                      "lighting in the vertex stage needs the light vector from the vertex stage "
                      "(light.subtract_in and light.normalize_in = \"vertex\")"};
   }
-  if (c.lighting == Stage::kVertex &&
+  if (c.lighting == EvaluatedPer::kVertex &&
       (c.normal.normalize == NormalizeAt::kFragment || c.normal.normalize == NormalizeAt::kBoth)) {
     return PartError{"normal.normalize", "lighting in the vertex stage has no fragment normal"};
   }
@@ -102,12 +105,12 @@ std::optional<PartError> CheckComposition(const Composition& c) {
     return PartError{"specular.form", "Phong's R·V needs an eye vector"};
   }
   if (c.specular.form == SpecularForm::kPhong && c.light.eye == EyeVector::kView &&
-      c.light.normalize_in == Stage::kVertex && c.lighting == Stage::kFragment) {
+      c.light.normalize_in == EvaluatedPer::kVertex && c.lighting == EvaluatedPer::kFragment) {
     return PartError{"specular.form",
                      "Phong's R·V per fragment with light.normalize_in = \"vertex\" would need the "
                      "normalised view vector as a varying, which the terms do not have"};
   }
-  if (c.light.eye == EyeVector::kView && c.light.kind == LightKind::kDirectional &&
+  if (c.light.eye == EyeVector::kView && c.light.kind == LightVector::kDirectional &&
       c.light.subtract_in != c.light.normalize_in) {
     return PartError{"light.eye", "a directional light's view vector is taken in one stage"};
   }

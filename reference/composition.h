@@ -18,8 +18,9 @@ namespace shadecheck::reference {
 /// How a varying component is interpolated across a triangle (GLSL qualifiers).
 enum class Interpolation { kSmooth, kFlat, kNoPerspective };
 
-/// A shader stage.
-enum class Stage : std::uint8_t { kVertex, kFragment };
+/// Where a step of the formula is computed: once per vertex (its result interpolated) or once
+/// per fragment.
+enum class EvaluatedPer : std::uint8_t { kVertex, kFragment };
 
 /// The space the formula lights in: the eye's (model_view takes positions there, the eye is at
 /// the origin) or the world's (model does, the camera sits at a uniform position).
@@ -48,8 +49,9 @@ enum class NormalMatrix : std::uint8_t {
   kInverseTranspose,  // its transpose(inverse(...)): the scene's normal matrix of that space
 };
 
-/// The light.
-enum class LightKind : std::uint8_t { kNone, kDirectional, kPoint };
+/// How the formula finds the light vector: none (an unlit formula), one direction for every
+/// point, or from a light position to the surface point.
+enum class LightVector : std::uint8_t { kNone, kDirectional, kPoint };
 
 /// The surface point a point light's vector starts from.
 enum class Surface : std::uint8_t {
@@ -140,14 +142,14 @@ struct NormalPart {
 
 /// The light part: what the light is, where its vector starts and is taken, and the eye vector.
 struct LightPart {
-  LightKind kind = LightKind::kNone;
+  LightVector kind = LightVector::kNone;
   std::string direction;  // vec3 toward the light, eye space (directional)
   std::string position;   // vec3, eye space (point)
   std::string color;      // vec3; empty: the albedos alone colour the light
   bool reversed = false;  // the light vector points away from the light
   Surface surface = Surface::kEye;
-  Stage subtract_in = Stage::kFragment;   // where position - P is computed
-  Stage normalize_in = Stage::kFragment;  // where it is normalised (and the attenuation taken)
+  EvaluatedPer subtract_in = EvaluatedPer::kFragment;   // where position - P is computed
+  EvaluatedPer normalize_in = EvaluatedPer::kFragment;  // where it is normalised, attenuation taken
   EyeVector eye = EyeVector::kNone;
   std::string eye_direction;  // vec3, for EyeVector::kUniform
   std::string camera;         // vec3, the camera's world position: kView's origin in world space
@@ -240,8 +242,8 @@ struct Composition {
   std::string color;             // vec3 uniform, instead: the surface colour
   ColorOn color_on = ColorOn::kScattered;
   Interpolation interpolation = Interpolation::kSmooth;
-  Stage lighting = Stage::kFragment;  // kVertex: Gouraud, the lit colour is interpolated
-  bool saturate = false;              // min(rgb, 1)
+  EvaluatedPer lighting = EvaluatedPer::kFragment;  // kVertex: Gouraud, the lit colour interpolated
+  bool saturate = false;                            // min(rgb, 1)
   Alpha alpha = Alpha::kOne;
 
   NormalPart normal;

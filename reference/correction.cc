@@ -25,7 +25,7 @@ struct CorrectionInfo {
 constexpr std::array<OptionInfo, 5> kOptions = {{
     {kCorrectionOptions[0], "false", "lit per fragment, the normal not yet normalised there",
      [](const Composition& c) {
-       return c.lit() && c.lighting == Stage::kFragment &&
+       return c.lit() && c.lighting == EvaluatedPer::kFragment &&
               (c.normal.normalize == NormalizeAt::kVertex ||
                c.normal.normalize == NormalizeAt::kNone);
      }},
@@ -39,7 +39,7 @@ constexpr std::array<OptionInfo, 5> kOptions = {{
      [](const Composition& c) { return c.lit() && c.normal.transform != NormalMatrix::kUniform; }},
     {kCorrectionOptions[4], "object_position", "a point light with light.surface = \"object\"",
      [](const Composition& c) {
-       return c.light.kind == LightKind::kPoint && c.light.surface == Surface::kObject;
+       return c.light.kind == LightVector::kPoint && c.light.surface == Surface::kObject;
      }},
 }};
 

@@ -15,7 +15,7 @@
 #include <toml++/toml.h>
 
 #include "harness/cases/expectations.h"
-#include "harness/cases/sweep.h"
+#include "harness/cases/sweep_table.h"
 #include "harness/cases/toml_fields.h"
 
 namespace shadecheck {

@@ -31,7 +31,8 @@ constexpr std::string_view kFogKeys[] = {"kind",  "enable", "color", "space",
 
 constexpr Choice<Space> kSpaces[] = {{"eye", Space::kEye}, {"world", Space::kWorld}};
 constexpr Choice<ColorOn> kColorOn[] = {{"scattered", ColorOn::kScattered}, {"sum", ColorOn::kSum}};
-constexpr Choice<Stage> kStages[] = {{"fragment", Stage::kFragment}, {"vertex", Stage::kVertex}};
+constexpr Choice<EvaluatedPer> kStages[] = {{"fragment", EvaluatedPer::kFragment},
+                                            {"vertex", EvaluatedPer::kVertex}};
 constexpr Choice<bool> kColors[] = {{"none", false}, {"attribute", true}};
 constexpr Choice<Interpolation> kInterpolations[] = {{"smooth", Interpolation::kSmooth},
                                                      {"flat", Interpolation::kFlat}};
@@ -41,8 +42,8 @@ constexpr Choice<NormalizeAt> kNormalizeAt[] = {{"vertex", NormalizeAt::kVertex}
                                                 {"fragment", NormalizeAt::kFragment},
                                                 {"both", NormalizeAt::kBoth},
                                                 {"none", NormalizeAt::kNone}};
-constexpr Choice<LightKind> kLightKinds[] = {{"directional", LightKind::kDirectional},
-                                             {"point", LightKind::kPoint}};
+constexpr Choice<LightVector> kLightVectors[] = {{"directional", LightVector::kDirectional},
+                                                 {"point", LightVector::kPoint}};
 constexpr Choice<Surface> kSurfaces[] = {{"eye", Surface::kEye}, {"object", Surface::kObject}};
 constexpr Choice<EyeVector> kEyes[] = {{"view", EyeVector::kView},
                                        {"uniform", EyeVector::kUniform},
@@ -137,7 +138,7 @@ class ModelReader {
     if (*light) {
       const Section& s = **light;
       if (!s.Get("kind")) return Fail(At(s.pos(), "model.light needs kind"));
-      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "kind", kLightKinds, &c.light.kind));
+      SHADECHECK_RETURN_IF_ERROR(ReadChoice(s, "kind", kLightVectors, &c.light.kind));
       SHADECHECK_RETURN_IF_ERROR(Uniform(s, "direction", &c.light.direction));
       SHADECHECK_RETURN_IF_ERROR(Uniform(s, "position", &c.light.position));
       SHADECHECK_RETURN_IF_ERROR(Uniform(s, "color", &c.light.color));
@@ -340,7 +341,7 @@ const std::vector<ModelKeyValues>& ModelKeyVocabulary() {
         {"", "alpha", words(kAlphas)},
         {"normal", "matrix", matrices},
         {"normal", "normalize", words(kNormalizeAt)},
-        {"light", "kind", words(kLightKinds)},
+        {"light", "kind", words(kLightVectors)},
         {"light", "reversed", {}, true},
         {"light", "surface", words(kSurfaces)},
         {"light", "subtract_in", words(kStages)},

@@ -103,9 +103,9 @@ TEST_F(ModelTableTest, ReadsEveryPartOfBlinnPhong) {
   EXPECT_EQ(c.projection, "proj_matrix");
   EXPECT_EQ(c.normal.transform, reference::NormalMatrix::kModelView);
   EXPECT_EQ(c.normal.normalize, reference::NormalizeAt::kFragment);
-  EXPECT_EQ(c.light.kind, reference::LightKind::kPoint);
-  EXPECT_EQ(c.light.subtract_in, reference::Stage::kVertex);
-  EXPECT_EQ(c.light.normalize_in, reference::Stage::kFragment);
+  EXPECT_EQ(c.light.kind, reference::LightVector::kPoint);
+  EXPECT_EQ(c.light.subtract_in, reference::EvaluatedPer::kVertex);
+  EXPECT_EQ(c.light.normalize_in, reference::EvaluatedPer::kFragment);
   EXPECT_EQ(c.light.eye, reference::EyeVector::kView);
   EXPECT_EQ(c.diffuse.form, reference::DiffuseForm::kLambert);  // the default form
   EXPECT_EQ(c.specular.form, reference::SpecularForm::kBlinn);

@@ -1,4 +1,4 @@
-#include "harness/cases/sweep.h"
+#include "harness/cases/sweep_table.h"
 
 #include <algorithm>
 #include <cmath>
