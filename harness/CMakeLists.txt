@@ -3,6 +3,14 @@
 shadecheck_module(shadecheck_io io)
 target_link_libraries(shadecheck_io PUBLIC shadecheck_core)
 
+# What a shadecheck process sets up about itself and where it finds its files: its memory, its
+# interrupts, its executable's folder and the lecture suite it was built or installed with.
+shadecheck_module(shadecheck_process process)
+target_link_libraries(shadecheck_process PUBLIC shadecheck_core)
+target_compile_definitions(shadecheck_process PRIVATE
+                           SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SHADECHECK_BUILD_DIR="${PROJECT_BINARY_DIR}")
+
 shadecheck_module(shadecheck_scene scene)
 target_link_libraries(shadecheck_scene PUBLIC shadecheck_core)
 
@@ -92,10 +100,7 @@ add_executable(shadecheck ${cli_sources})
 shadecheck_warnings(shadecheck)
 target_link_libraries(shadecheck PRIVATE shadecheck_runner CLI11::CLI11)
 target_link_libraries(shadecheck PRIVATE shadecheck_mutate shadecheck_tradeoff shadecheck_grade
-                                         shadecheck_session)
+                                         shadecheck_session shadecheck_process)
 # The binary lives at build/shadecheck, as the README's commands say.
 set_target_properties(shadecheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_compile_definitions(shadecheck PRIVATE
-                           SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           SHADECHECK_BUILD_DIR="${PROJECT_BINARY_DIR}"
-                           SHADECHECK_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(shadecheck PRIVATE SHADECHECK_VERSION="${PROJECT_VERSION}")

@@ -16,6 +16,7 @@ endfunction()
 
 shadecheck_test(core shadecheck_core)
 shadecheck_test(io shadecheck_io)
+shadecheck_test(process shadecheck_process)
 shadecheck_test(reference shadecheck_reference shadecheck_cases)
 shadecheck_test(scene shadecheck_scene)
 shadecheck_test(cases shadecheck_cases)

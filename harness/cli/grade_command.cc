@@ -15,6 +15,7 @@
 #include "harness/grade/grade_report.h"
 #include "harness/grade/grader.h"
 #include "harness/grade/preflight.h"
+#include "harness/process/interrupts.h"
 #include "harness/runner/shard.h"
 #include "harness/session/run_profile.h"
 #include "harness/session/session.h"
@@ -98,7 +99,7 @@ int GradeSubmissions(const GradeArgs& args, Graded* graded) {
   const GradeConfig config =
       GradeConfigOf(args, loaded->choice, *grading, plan.selected.size(), report_dir);
   CatchInterrupts();  // the workers are stopped, finished cases are in the journal
-  const auto stop = [] { return g_interrupted != 0; };
+  const auto stop = [] { return Interrupted(); };
   const auto machine = CheckMachine(*loaded, config, stop);
   if (!machine) return machine.error();
   const Environment& environment = *machine;

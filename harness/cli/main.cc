@@ -10,7 +10,6 @@
 #include <CLI/CLI.hpp>
 
 #include "harness/cli/cli_common.h"
-#include "harness/compile/compiler.h"
 #include "harness/cli/dump_command.h"
 #include "harness/cli/explain_command.h"
 #include "harness/cli/grade_command.h"
@@ -20,6 +19,8 @@
 #include "harness/cli/mutate_command.h"
 #include "harness/cli/run_command.h"
 #include "harness/cli/tradeoff_command.h"
+#include "harness/compile/compiler.h"
+#include "harness/process/memory.h"
 
 namespace shadecheck {
 namespace {

@@ -10,6 +10,7 @@
 #include "harness/cli/cli_common.h"
 #include "harness/cli/suite_options.h"
 #include "harness/compile/compiler.h"
+#include "harness/process/interrupts.h"
 #include "harness/render/renderer.h"
 #include "harness/report/baseline.h"
 #include "harness/report/profile_json.h"
@@ -74,7 +75,7 @@ int RunRunCommand(const RunArgs& args) {
   runner.set_frontends(frontends);
   runner.set_threads(threads);
   runner.set_exhaustive_bands(args.all_bands);
-  runner.set_cancel([&session] { return g_interrupted != 0 || session->failed(); });
+  runner.set_cancel([&session] { return Interrupted() || session->failed(); });
   CatchInterrupts();  // the case in flight finishes, then the run stops
 
   // A case the suite's own shader fails says which key of its binding file would make it pass.
@@ -102,7 +103,7 @@ int RunRunCommand(const RunArgs& args) {
   std::size_t next = 0;
   RunResult run =
       runner.Run(torun, [&](CaseResult& result) { record(result, torun_items[next++]); });
-  auto report = session->Finish(g_interrupted != 0);
+  auto report = session->Finish(Interrupted());
   if (!report) return PrintStop(report.error());
 
   if (baseline) {

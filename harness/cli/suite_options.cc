@@ -8,6 +8,7 @@
 
 #include "harness/cases/suite_loader.h"
 #include "harness/cli/cli_common.h"
+#include "harness/process/folders.h"
 #include "harness/runner/shard.h"  // ProcessEnv
 
 namespace shadecheck {

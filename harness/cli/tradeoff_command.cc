@@ -14,6 +14,7 @@
 #include "harness/cli/suite_options.h"
 #include "harness/compile/compiler.h"
 #include "harness/mutate/mutation_run.h"
+#include "harness/process/folders.h"
 #include "harness/render/renderer.h"
 #include "harness/tradeoff/harness_cost.h"
 #include "harness/tradeoff/outputs.h"
