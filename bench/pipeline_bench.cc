@@ -4,9 +4,8 @@
 // Run from the project root after a build:
 //   build/bench/pipeline_bench
 // The defaults are --benchmark_min_time=0.05 --benchmark_repetitions=5 and LP_NUM_THREADS=1
-// (an LP_NUM_THREADS already set wins); --benchmark_* flags override them. About 20 s on a
-// 2-core machine. One scene: the point shader's draw of a curved cap tessellated 16 x 16, in a
-// 256 x 256 image:
+// (an LP_NUM_THREADS already set wins); --benchmark_* flags override them. One scene: the point
+// shader's draw of a curved cap tessellated 16 x 16, in a 256 x 256 image:
 //   BM_Render             Renderer::Render through OSMesa (upload, draw, read back)
 //   BM_Reference/double   reference::Draw, CaseDrawOptions::bands = false
 //   BM_Reference/interval reference::Draw with the bands

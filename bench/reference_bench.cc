@@ -3,8 +3,8 @@
 // Run from the project root after a Release build:
 //   build/bench/reference_bench
 // The defaults are --benchmark_min_time=0.05 --benchmark_repetitions=5 (times are medians of the
-// 5 repetitions); --benchmark_* flags given on the command line override them. About 30 s on a
-// 2-core machine. Everything runs single-threaded, on the main thread.
+// 5 repetitions); --benchmark_* flags given on the command line override them. Everything runs
+// single-threaded, on the main thread.
 //
 // Per model (spot, directional, phong, fog), on one 512 x 512 scene built here (a perspective
 // camera on a rotated quad tessellated 64 x 64 with cap normals of amplitude 0.5, under a spot

@@ -1,7 +1,7 @@
 // A lighting formula as data: the parts a binding file's [model] table names (docs/models.md),
 // each mapped onto the terms of reference/lighting.h. One evaluator (composed_model.cc) runs
-// every composition, in double for the value and in intervals for the band; the lecture's ten
-// shaders are compositions too, written as tables in shaders/*.toml.
+// every composition, in double for the value and in intervals for the band; the lecture's shaders
+// are compositions too, written as tables in shaders/*.toml.
 #pragma once
 
 #include <cstdint>

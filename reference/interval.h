@@ -58,10 +58,10 @@ inline constexpr double kDivisorMax = 0x1p126;
 inline constexpr double kExp2Ulps = 3.0;
 /// exp2(x): (3 + 2|x|) ULP, the part per unit of |x|.
 inline constexpr double kExp2UlpsPerUnit = 2.0;
-/// exp2(x): an allowance beyond GLSL's bound, measured, not a GLSL rule. llvmpipe reduces the
+/// exp2(x): an allowance beyond GLSL's bound for llvmpipe, not a GLSL rule. llvmpipe reduces the
 /// argument as f = x - floor(x) in float; for x in (-0.2, 0) rounding f (in [0.8, 1)) costs up to
-/// 0.35 ULP of the result on top of its polynomial's 3.03: measured 3.39 ULP at x = -0.066 where
-/// GLSL allows 3.13 (and exp, through exp2, 3.39 at x = -0.0505).
+/// 0.35 ULP of the result on top of its polynomial's error, which then exceeds GLSL's bound
+/// (docs/numerics.md gives the values it returns there).
 inline constexpr double kExp2ArgumentReductionUlps = 0.5;
 /// |x| counted in exp2's error at most: beyond 150 the float result is 0 or inf anyway, and the
 /// literal bound's growth on a denormal result has no meaning (llvmpipe clamps x to [-127, 129]).
@@ -233,9 +233,9 @@ constexpr double FloatDownGeneral(double s, double e = 0) {
   return StepFloatDown(f, (back > s) | ((back == s) & (e < 0)));
 }
 
-// FloatDown, FloatUp, TwoSum, Flushed, RoundedOutward and SumOfBounded are always inlined: GCC
-// kept SumOfBounded and RoundedOutward out of line, a call per interval sum; inlined, the
-// interval draws of bench/reference_bench take 4 to 7% less time (issue 19).
+// FloatDown, FloatUp, TwoSum, Flushed, RoundedOutward and SumOfBounded are always inlined, so
+// that an interval sum costs no call whatever GCC's inlining heuristics decide (their effect on
+// bench/reference_bench: docs/performance.md, "In an earlier session").
 
 /// Bit patterns of |s| for which FloatDown takes its fast path: [2^-125, largest float).
 inline constexpr std::uint64_t kFloatDownFastLow = std::bit_cast<std::uint64_t>(0x1p-125);
@@ -514,9 +514,9 @@ inline Interval Exp2(const Interval& x) {
 }
 
 /// GLSL exp, modelled as exp2(x * log2(e)) with exp2's bound, as llvmpipe computes it (a float
-/// product by either float neighbour of log2(e)); exp's literal (3 + 2|x|) ULP would flake:
-/// llvmpipe was measured 3.39 ULP off at x = -0.0505, where it allows 3.10. The band contains the
-/// literal one, as |x * log2(e)| > |x|.
+/// product by either float neighbour of log2(e)); exp's literal (3 + 2|x|) ULP would flake, as
+/// llvmpipe's exp exceeds it where its exp2 does (kExp2ArgumentReductionUlps). The band contains
+/// the literal one, as |x * log2(e)| > |x|.
 inline Interval Exp(const Interval& x) { return Exp2(x * kLog2E); }
 
 /// GLSL log2: 3 ULP outside [0.5, 2], absolute 2^-21 inside; undefined where x may be <= 0.
@@ -750,8 +750,7 @@ inline bool SameBits(const Interval& a, const Interval& b) {
 /// asks for the same v in Normalize and in each DotWithUnit of its unit vector.
 /// It stays a thread_local, unlike the undecided selects (SelectLog): it is a memo, so no caller
 /// reads it and no result depends on it (LengthRatioOf gives what ComputeLengthRatio does).
-/// Without it the interval band costs about 3% more (reference_bench, measured in issue 15:
-/// the interval draws' sum +3.1%, the lit models +2.5% to +5.5%), and explicit state would
+/// Without it each of those calls would compute the ratio again, and explicit state would
 /// thread a cache through every Normalize and DotWithUnit of the lighting templates, which the
 /// double evaluation shares.
 struct LengthRatioCache {

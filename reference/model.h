@@ -23,8 +23,8 @@ namespace shadecheck::reference {
 /// An RGBA band.
 using IntervalVec4 = glm::vec<4, Interval>;
 
-/// Where a fragment lies among the terms of its formula, as bits: grade's feedback describes the
-/// pixels a shader gets wrong by them ("only where N·L <= 0").
+/// Where a fragment lies among the terms of its formula, as bits: enough to describe a set of
+/// pixels in the formula's terms ("only where N·L <= 0").
 enum Region : std::uint8_t {
   kFacingAway = 1,     // the diffuse factor is 0 or less: N·L <= 0
   kInHighlight = 2,    // the specular factor (after its gate) is kHighlightFactor or more

@@ -32,8 +32,9 @@ inline constexpr double kDepthUncertainty = kDepthStep + kFragmentDepthError;
 inline constexpr double kDepthSlopeErrorPixels = 1.0 / 1024.0;
 
 /// Relative error of a varying llvmpipe interpolates, as a multiple of 2^-24 of the largest
-/// magnitude among the triangle's vertex values (docs/numerics.md, measured; GLSL sets no bound).
-inline constexpr double kAffineInterpolationError = 2.0;       // measured <= 1.9
-inline constexpr double kPerspectiveInterpolationError = 4.0;  // measured <= 3.9
+/// magnitude among the triangle's vertex values: above the largest error llvmpipe showed
+/// (docs/numerics.md gives it; GLSL sets no bound).
+inline constexpr double kAffineInterpolationError = 2.0;
+inline constexpr double kPerspectiveInterpolationError = 4.0;
 
 }  // namespace shadecheck::reference

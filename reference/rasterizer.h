@@ -18,7 +18,7 @@
 
 namespace shadecheck::reference {
 
-/// What the reference computes at one pixel centre (for `shadecheck explain`).
+/// What the reference computes at one pixel centre, from the covering triangle to the band.
 struct PixelTrace {
   std::size_t triangle = 0;             // index of the covering triangle in the mesh
   std::array<double, 3> barycentric{};  // screen-space, of the triangle's vertices

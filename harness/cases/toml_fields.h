@@ -25,8 +25,8 @@
 
 namespace shadecheck {
 
-/// Largest TOML file read (a case, binding, expectations or rubric file), in bytes: the project's
-/// largest is 12 KB and a sweep of thousands of values fits, while toml++ makes a node of each
+/// Largest TOML file read (a case, binding, expectations or rubric file), in bytes: far above any
+/// hand-written file, and a sweep of thousands of values fits, while toml++ makes a node of each
 /// value, so a file of hundreds of MB would take GBs before any check could refuse it.
 inline constexpr std::uint64_t kMaxTomlFileBytes = std::uint64_t{1} << 20;
 

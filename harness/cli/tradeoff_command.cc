@@ -29,8 +29,8 @@ namespace fs = std::filesystem;
 // The output folder when no --out is given, in the working directory as the report folder is.
 constexpr const char* kDefaultOut = "shadecheck-tradeoff";
 
-// --quick measures the harness's cost on the smallest shader only (six mutants), in seconds;
-// otherwise every shader with cases is measured (about a minute per variant).
+// The shaders --quick measures the harness's cost on: the smallest alone; without --quick every
+// shader with cases is measured (docs/tradeoff.md gives the times of both).
 const std::vector<std::string> kQuickCostShaders = {"flat"};
 // At least 3 rounds so that one disturbed round cannot move a median, and at least 2 renders
 // each so that a point has 6 samples or more; the upper limits keep a typo from running for days.

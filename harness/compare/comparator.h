@@ -10,8 +10,8 @@
 
 namespace shadecheck {
 
-/// Accepted |actual - expected| per channel for images without bands (the tradeoff's coarser
-/// harnesses; `run` judges by each pixel's band): 2^-13, 32x float's unit roundoff at 1.0 and
+/// Accepted |actual - expected| per channel for images without bands (an image with bands is
+/// judged by each pixel's band instead): 2^-13, 32x float's unit roundoff at 1.0 and
 /// 1/32 of an 8-bit step, room for the few ULPs each op of a lighting formula may lose.
 inline constexpr double kAbsTolerance = 1.0 / 8192.0;
 
@@ -55,7 +55,7 @@ struct CompareResult {
   std::int64_t over_tolerance = 0;  // compared pixels with some channel over tolerance
   std::int64_t non_finite = 0;      // pixels with a NaN or Inf channel (always failures)
   // Compared pixels some triangle covers (not kEmpty: the background is the clear colour's),
-  // and those of them over tolerance. Not in report.json: grade's feedback reads them.
+  // and those of them over tolerance. Not written to report.json.
   std::int64_t covered = 0;
   std::int64_t covered_over_tolerance = 0;
   double fraction_over = 0.0;       // over_tolerance / compared, 0 if nothing was compared
@@ -80,7 +80,7 @@ struct CompareResult {
   double band_p99_ulps = 0.0;
   WorstPixel worst;  // the smallest margin among defined pixels whose band was computed
   // With bands: per channel, the compared pixels outside their band in it (an ambiguous pixel
-  // judged by the branch it fits best). Not in report.json: grade's feedback reads it.
+  // judged by the branch it fits best). Not written to report.json.
   std::array<std::int64_t, kChannels> outside_by_channel{};
 };
 

@@ -16,9 +16,9 @@ struct StageSource {
   std::string text;
 };
 
-/// Largest shader file read, in bytes: the lecture's are under 3 KB and a 10 MB one is graded
-/// like any other (tests/e2e/grade_test.cc), while 100 MB would cost seconds to read and minutes
-/// in glslang's preprocessor before the case's timeout could help.
+/// Largest shader file read, in bytes: far above any hand-written shader (a 10 MB one is graded
+/// like any other, tests/e2e/grade_test.cc), while a file of hundreds of MB would keep the reading
+/// and glslang's preprocessor busy before the case's timeout could help.
 inline constexpr std::uint64_t kMaxShaderFileBytes = std::uint64_t{16} << 20;
 
 /// Reads `path` into a StageSource as ReadFile reads a file (harness/io/file_reader.h): a regular

@@ -1,6 +1,5 @@
-// CSV as RFC 4180 writes it, for every table the harness writes (the gradebook, the tradeoff's
-// measurements): fields joined by commas, records ended by CRLF, a field quoted when a reader
-// could otherwise misread it.
+// CSV as RFC 4180 writes it: fields joined by commas, records ended by CRLF, a field quoted when a
+// reader could otherwise misread it.
 #pragma once
 
 #include <span>

@@ -1,7 +1,7 @@
 // Turning a case into a draw: for the reference a model and a mesh per object of its scene and
-// the draw state, for the GPU the uniforms, attributes and draw calls of the same objects. Every
-// caller that draws a case (the runner, explain, the definedness check, dump, the tradeoff and
-// the benchmarks) assembles it here, so that they all draw what `run` judges by.
+// the draw state, for the GPU the uniforms, attributes and draw calls of the same objects. This is
+// the one assembly of a case's draw: with the default options it is the draw `run` judges the case
+// by, whoever asks for it.
 #pragma once
 
 #include <memory>
@@ -38,7 +38,7 @@ struct CaseReference {
   std::vector<std::string> effects;  // the case's effect names, for the report
   std::vector<Mesh> meshes;          // one per object
   std::vector<std::unique_ptr<reference::ShaderModel>> models;  // one per object; none if golden
-  std::vector<ValueMap> reference_uniforms;  // one per object: what the model read (explain)
+  std::vector<ValueMap> reference_uniforms;  // one per object: the values the model read
   std::vector<ValueMap> program_uniforms;    // one per object: what the GPU is given
   // Uniforms kept at their initialisers that the program initialises otherwise than
   // the own shader (ResolvedUniforms::changed_initializers; the same for every object).
@@ -49,11 +49,11 @@ struct CaseReference {
 struct CaseReferenceOptions {
   // The binding's own shader, which gives uniforms bound to kInitializer their values and
   // tells what the program adds beyond it (ResolveUniforms); nullptr: the interface drawn is
-  // its, which is right for a caller that compiles the binding's own shader.
+  // its, which is right when the program drawn is the binding's own shader.
   const OwnShader* own_shader = nullptr;
-  // The effects to simulate instead of CaseEffects' (the tradeoff and the benchmarks weigh
-  // whole formulas on scenes no case file declares): those of them the binding's model
-  // implements; the depth test still as the scene says.
+  // The effects to simulate instead of CaseEffects', for weighing whole formulas on scenes no
+  // case file declares: those of them the binding's model implements; the depth test still as
+  // the scene says.
   std::optional<reference::EffectSet> effects;
 };
 

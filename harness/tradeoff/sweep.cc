@@ -26,9 +26,8 @@ constexpr int kMinSize = 128;
 constexpr int kMaxSize = 1024;
 
 // The CPU time of the whole process (every llvmpipe thread), in seconds. Unlike the wall clock it
-// does not count the time the process waits for a core while other jobs run: on a loaded 2-core
-// machine, wall-clock medians of 10 renders still put finer meshes before coarser ones at 14 of
-// 180 points, CPU-time medians at 1 or 2 (by 0.03 ms or less, at 128²).
+// does not count the time the process waits for a core while other jobs run, so a loaded machine
+// does not reorder the points (docs/tradeoff.md says by how much the wall clock would).
 double CpuSeconds() {
   timespec now{};
   ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
