@@ -15,10 +15,15 @@
 namespace shadecheck {
 
 /// Prints `error`'s message, which reads as a line of its own, to stderr; returns kExitBadInput.
+/// The one way a subcommand reports a bad input.
 inline int PrintError(const Error& error) {
   std::cerr << error.message << "\n";
   return kExitBadInput;
 }
+
+/// `error` as a line of its own: "error: " and its message, for the errors whose messages start
+/// with no place or label of their own (the renderer's, a mutation check's).
+inline Error Labelled(const Error& error) { return Error{"error: " + error.message}; }
 
 /// Prints why `stop` ended a session to stderr; returns kExitInterrupted when interrupted, else
 /// kExitBadInput.

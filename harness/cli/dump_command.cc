@@ -135,23 +135,14 @@ void AddDumpCommand(CLI::App& app, DumpArgs& args) {
 
 int RunDumpCommand(const DumpArgs& args) {
   auto suite = LoadSuite(WithSuiteVariable(args.suite), {});
-  if (!suite) {
-    std::cerr << suite.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!suite) return PrintError(suite.error());
   const Compiler compiler;
   for (const std::string& id : args.case_ids) {
     const auto found = std::find_if(suite->cases.begin(), suite->cases.end(),
                                     [&id](const CaseSpec& spec) { return spec.id == id; });
-    if (found == suite->cases.end()) {
-      std::cerr << "error: no case '" << id << "'\n";
-      return kExitBadInput;
-    }
+    if (found == suite->cases.end()) return PrintError(Error{"error: no case '" + id + "'"});
     auto dumped = DumpCase(*suite, *found, compiler, args.probes);
-    if (!dumped) {
-      std::cerr << dumped.error().message << "\n";
-      return kExitBadInput;
-    }
+    if (!dumped) return PrintError(dumped.error());
     std::cout << dumped->dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   }
   return kExitPass;

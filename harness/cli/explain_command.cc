@@ -84,36 +84,25 @@ int RunExplainCommand(const ExplainArgs& args) {
   char comma = 0;
   std::istringstream pixel(args.pixel);
   if (!(pixel >> x >> comma >> y) || comma != ',' || !pixel.eof()) {
-    std::cerr << "error: --pixel takes X,Y (two integers), not '" << args.pixel << "'\n";
-    return kExitBadInput;
+    return PrintError(Error{"error: --pixel takes X,Y (two integers), not '" + args.pixel + "'"});
   }
   auto loaded = LoadSuite(WithSuiteVariable(args.suite), args.shaders);
-  if (!loaded) {
-    std::cerr << loaded.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!loaded) return PrintError(loaded.error());
   Suite suite = std::move(*loaded);
   const CaseSpec* spec = nullptr;
   for (const CaseSpec& c : suite.cases) {
     if (c.id == args.case_id) spec = &c;
   }
   if (spec == nullptr) {
-    std::cerr << "error: no case has the id '" << args.case_id << "'\n";
-    return kExitBadInput;
+    return PrintError(Error{"error: no case has the id '" + args.case_id + "'"});
   }
 
   auto renderer = CreateRenderer(args.renderer);
-  if (!renderer) {
-    std::cerr << "error: " << renderer.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!renderer) return PrintError(Labelled(renderer.error()));
   const Compiler compiler;
   Runner runner(compiler, **renderer);
   auto explained = runner.Explain(suite, *spec, x, y);
-  if (!explained) {
-    std::cerr << "error: " << explained.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!explained) return PrintError(Labelled(explained.error()));
   const PixelExplanation& e = *explained;
   std::cout << "case " << spec->id << " (" << spec->path << "), pixel (" << x << ", " << y
             << "), row 0 at the bottom\n"

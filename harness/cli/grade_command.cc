@@ -31,16 +31,16 @@ std::expected<Environment, int> CheckMachine(const SelectedSuite& loaded, const 
   const Suite& suite = loaded.suite;
   const CaseSpec* check = PreflightCase(suite.cases, loaded.all_cases);
   if (check == nullptr) {
-    std::cerr << "error: no case " << OwnShadersOwner(suite)
-              << " shaders are expected to pass, to check this machine with\n";
-    return std::unexpected(kExitBadInput);
+    return std::unexpected(
+        PrintError(Error{"error: no case " + std::string(OwnShadersOwner(suite)) +
+                         " shaders are expected to pass, to check this machine with"}));
   }
   // The suite's own shaders of the check case (the lecture's, unless --suite says otherwise).
   const std::string own = suite.bindings.at(check->shader).folder.string();
   auto machine = RunPreflight(*check, own, config, stop);
   if (!machine && machine.error().message == kPreflightStopped) {
-    std::cerr << "interrupted before any case was graded; nothing was written\n";
-    return std::unexpected(kExitInterrupted);
+    return std::unexpected(
+        PrintStop({true, "interrupted before any case was graded; nothing was written"}));
   }
   if (!machine) return std::unexpected(PrintError(machine.error()));
   if (const std::string warning = RendererWarning(*machine); !warning.empty()) {

@@ -57,8 +57,9 @@ int GradeForPlatform(const GradeArgs& args, const std::function<int(Graded&)>& g
     if (args.submissions.size() == 1) {
       code = grade(graded);
     } else {
-      std::cerr << "error: --platform grades one submission, not " << args.submissions.size()
-                << " (a platform runs one job per submission)\n";
+      code = PrintError(Error{"error: --platform grades one submission, not " +
+                              std::to_string(args.submissions.size()) +
+                              " (a platform runs one job per submission)"});
     }
     errors = copy.text();
   }
@@ -76,8 +77,7 @@ int GradeForPlatform(const GradeArgs& args, const std::function<int(Graded&)>& g
                                              std::to_string(code) + "):\n" + errors);
   }
   if (auto written = WritePlatformFile(args.platform_file, json); !written) {
-    std::cerr << "error: " << written.error().message << "\n";
-    return kExitBadInput;
+    return PrintError(Labelled(written.error()));
   }
   std::cout << PlatformName(platform) << " results: " << args.platform_file << "\n";
   return code;

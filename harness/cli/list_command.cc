@@ -69,21 +69,14 @@ void AddListCommand(CLI::App& app, ListArgs& args) {
 
 int RunListCommand(const ListArgs& args) {
   auto suite = LoadSuite(WithSuiteVariable(args.suite), {});
-  if (!suite) {
-    std::cerr << suite.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!suite) return PrintError(suite.error());
   if (auto defined = CheckCasesDefinedAtLoad(*suite, suite->cases); !defined) {
-    std::cerr << defined.error().message << "\n";
-    return kExitBadInput;
+    return PrintError(defined.error());
   }
   const Expectations& expectations = suite->expectations;
   if (!args.selection.empty()) {  // an empty suite lists as empty; a selection must select
     auto selected = SelectCases(std::move(suite->cases), args.selection);
-    if (!selected) {
-      std::cerr << selected.error().message << "\n";
-      return kExitBadInput;
-    }
+    if (!selected) return PrintError(selected.error());
     suite->cases = std::move(*selected);
   }
   const std::vector<CaseSpec>* cases = &suite->cases;

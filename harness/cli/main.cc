@@ -118,9 +118,9 @@ int main(int argc, char** argv) {
       if (!sub->get_group().empty()) names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      std::cerr << "error: unknown subcommand '" << argv[1] << "' (the subcommands: " << names
-                << ")\n";
-      return shadecheck::kExitBadInput;
+      return shadecheck::PrintError(shadecheck::Error{"error: unknown subcommand '" +
+                                                      std::string(argv[1]) +
+                                                      "' (the subcommands: " + names + ")"});
     }
   }
   try {

@@ -72,8 +72,7 @@ int RunMergeCommand(const MergeArgs& args) {
         if (image->empty()) continue;
         if (auto copied = CopyImage(args.reports[i], FolderOf(args.reports[i]), report_dir, *image);
             !copied) {
-          std::cerr << "error: " << copied.error().message << "\n";
-          return kExitBadInput;
+          return PrintError(Labelled(copied.error()));
         }
       }
     }

@@ -57,15 +57,9 @@ std::string MutantLine(const MutantOutcome& outcome) {
 int PrintKillsPerCase(const Suite& suite, const std::string& shader, const Compiler& compiler,
                       Renderer& renderer, MutationReport& report) {
   auto mutants = ShaderMutants(suite, shader, CheckOperatorNames());
-  if (!mutants) {
-    std::cerr << "error: " << mutants.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!mutants) return PrintError(Labelled(mutants.error()));
   auto kills = KillsPerCase(suite, shader, *mutants, compiler, renderer);
-  if (!kills) {
-    std::cerr << "error: " << kills.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!kills) return PrintError(Labelled(kills.error()));
   std::set<std::string> informational;
   for (const CaseSpec& spec : suite.cases) {
     if (spec.informational) informational.insert(spec.id);
@@ -126,10 +120,7 @@ void AddMutateCommand(CLI::App& app, MutateArgs& args) {
 
 int RunMutateCommand(const MutateArgs& args) {
   auto loaded = LoadSuite(WithSuiteVariable(args.suite), {});
-  if (!loaded) {
-    std::cerr << loaded.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!loaded) return PrintError(loaded.error());
   Suite suite = std::move(*loaded);
   std::string case_dir;  // the case folders, for messages
   for (const SuitePart& part : suite.parts) {
@@ -142,19 +133,16 @@ int RunMutateCommand(const MutateArgs& args) {
       std::string known;
       for (const auto& [name, binding] : suite.bindings)
         known += (known.empty() ? "" : ", ") + name;
-      std::cerr << "error: unknown shader '" << args.shader << "' (known: " << known << ")\n";
-      return kExitBadInput;
+      return PrintError(
+          Error{"error: unknown shader '" + args.shader + "' (known: " + known + ")"});
     }
     if (std::find(shaders.begin(), shaders.end(), args.shader) == shaders.end()) {
-      std::cerr << "error: shader '" << args.shader << "' has no cases under " << case_dir << "\n";
-      return kExitBadInput;
+      return PrintError(
+          Error{"error: shader '" + args.shader + "' has no cases under " + case_dir});
     }
     shaders = {args.shader};
   }
-  if (shaders.empty()) {
-    std::cerr << "error: no cases under " << case_dir << "\n";
-    return kExitBadInput;
-  }
+  if (shaders.empty()) return PrintError(Error{"error: no cases under " + case_dir});
 
   // As run's: one writer per folder, locked before anything runs.
   std::optional<FolderLock> lock;
@@ -164,10 +152,7 @@ int RunMutateCommand(const MutateArgs& args) {
     lock.emplace(std::move(*acquired));
   }
   auto renderer = CreateRenderer(args.renderer);
-  if (!renderer) {
-    std::cerr << "error: " << renderer.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!renderer) return PrintError(Labelled(renderer.error()));
   const Compiler compiler;
   MutationReport report;
   report.environment = Environment{(*renderer)->name(),        FrontendsName({Frontend::kSpirv}),
@@ -181,9 +166,8 @@ int RunMutateCommand(const MutateArgs& args) {
       continue;
     }
     auto result = MutateShader(suite, shader, compiler, **renderer);
-    if (!result) {
-      std::cerr << "error: " << result.error().message << "\n";
-      exit_code = std::max(exit_code, kExitBadInput);
+    if (!result) {  // the other shaders are still checked
+      exit_code = std::max(exit_code, PrintError(Labelled(result.error())));
       continue;
     }
     std::cout << Summary(*result) << "\n";
@@ -200,8 +184,7 @@ int RunMutateCommand(const MutateArgs& args) {
   }
   if (!args.report_dir.empty()) {
     if (auto written = WriteMutationReport(report, args.report_dir); !written) {
-      std::cerr << "error: " << written.error().message << "\n";
-      return kExitBadInput;
+      return PrintError(Labelled(written.error()));
     }
     std::cout << "report: " << (fs::path(args.report_dir) / kMutationReportFile).string() << "\n";
   }

@@ -55,10 +55,10 @@ int RunRunCommand(const RunArgs& args) {
   const std::string llvmpipe_threads = ChooseLlvmpipeThreads(threads);  // before the context
   // A driver that crashes while its context is made would take the run with it: try it apart.
   if (auto probed = ProbeRenderer(args.renderer); !probed) {
-    return PrintError(Error{"error: " + probed.error().message});
+    return PrintError(Labelled(probed.error()));
   }
   auto renderer = CreateRenderer(args.renderer);
-  if (!renderer) return PrintError(Error{"error: " + renderer.error().message});
+  if (!renderer) return PrintError(Labelled(renderer.error()));
   const std::vector<Frontend> frontends = Frontends(args.frontend);
   const Environment environment{(*renderer)->name(),        FrontendsName(frontends),
                                 (*renderer)->gl_renderer(), (*renderer)->gl_version(),

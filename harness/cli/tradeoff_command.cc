@@ -85,15 +85,9 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
   // llvmpipe reads its thread count when the context is created: fix it before.
   setenv("LP_NUM_THREADS", std::to_string(args.threads).c_str(), 1);
   auto loaded = LoadSuite({}, {});
-  if (!loaded) {
-    std::cerr << loaded.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!loaded) return PrintError(loaded.error());
   auto renderer = CreateOsMesaRenderer();
-  if (!renderer) {
-    std::cerr << "error: " << renderer.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!renderer) return PrintError(Labelled(renderer.error()));
   const Compiler compiler;
 
   const std::optional<fs::path> gnuplot = tradeoff::FindGnuplot();
@@ -108,16 +102,10 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
   // The shading models as intended: the corrected variants where the lecture's have a defect
   // (docs/lecture-defects.md), the lecture's elsewhere.
   auto project = ProjectDir();
-  if (!project) {
-    std::cerr << project.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!project) return PrintError(project.error());
   const fs::path shaders = *project / "shaders";
   auto corrected = LoadSuite({}, {(shaders / "fixed").string(), shaders.string()});
-  if (!corrected) {
-    std::cerr << corrected.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!corrected) return PrintError(corrected.error());
   auto sweep = tradeoff::RunSweep(
       *corrected, options, compiler, **renderer, [](const tradeoff::SweepRow& row) {
         std::printf("%-12s %5d² %3dx%-3d  %8.3f ms  rmse %.3g  max %.3g\n", row.shader.c_str(),
@@ -125,10 +113,7 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
                     row.error.rmse, row.error.max_abs);
         std::fflush(stdout);
       });
-  if (!sweep) {
-    std::cerr << "error: " << sweep.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!sweep) return PrintError(Labelled(sweep.error()));
 
   std::vector<tradeoff::VariantCost> costs;
   if (args.harness_cost) {
@@ -141,10 +126,7 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
                       cost.suite_seconds, cost.mutate_seconds, cost.missed, cost.scored);
           std::fflush(stdout);
         });
-    if (!measured) {
-      std::cerr << "error: " << measured.error().message << "\n";
-      return kExitBadInput;
-    }
+    if (!measured) return PrintError(Labelled(measured.error()));
     costs = std::move(*measured);
   }
 
@@ -156,10 +138,7 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
                            (*renderer)->gl_renderer(),
                            (*renderer)->gl_version()};
   const auto plot = tradeoff::WriteOutputs(out, *sweep, options.shaders, costs, notes, gnuplot);
-  if (!plot) {
-    std::cerr << "error: " << plot.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!plot) return PrintError(Labelled(plot.error()));
   std::cout << "wrote " << (out / "index.md").string() << "\n";
   // The measurements are complete without the plot, and tradeoff.gp draws it later: a warning,
   // not a failure (docs/tradeoff.md).
