@@ -1,5 +1,5 @@
-// Coarser ways of looking at an image, for measuring what the harness's own accuracy buys
-// (`shadecheck tradeoff`): an 8-bit framebuffer and a handful of probe pixels.
+// Coarser ways of looking at an image than the banded comparison: an 8-bit framebuffer and a
+// handful of probe pixels.
 #pragma once
 
 #include "reference/image.h"

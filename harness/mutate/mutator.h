@@ -9,7 +9,7 @@
 // Two selections of operators: the mutation check's (CheckOperatorNames()), whose score says how
 // well a shader's cases catch wrong shaders, and all of them (MutationOperators()), which add the
 // one-edit mistakes students make (a variable, a constant or an exponent changed, a statement
-// dropped...) for the feedback's vocabulary of mistakes.
+// dropped...), which the check does not run.
 #pragma once
 
 #include <memory>
@@ -74,7 +74,7 @@ class MutationOperator {
 };
 
 /// Every operator, in the order their mutants are listed at one site: the mutation check's,
-/// then those of students' mistakes only the feedback uses.
+/// then those of students' mistakes, which are not the check's.
 const std::vector<std::unique_ptr<MutationOperator>>& MutationOperators();
 
 /// The names of MutationOperators(), in order.

@@ -36,7 +36,7 @@ Result<ShardFlag> ParseShardFlag(const std::string& text);
 /// The environment a shard is chosen from: returns a variable's value, or nullopt when unset.
 using EnvLookup = std::function<std::optional<std::string>(const std::string& name)>;
 
-/// The process's own environment (getenv), as `run` and `grade` look shards up in it.
+/// The process's own environment (getenv): an EnvLookup for ResolveShard.
 std::optional<std::string> ProcessEnv(const std::string& name);
 
 /// The shard to run, by the precedence in docs/scaling.md: `--shard I/N` alone; else the index
