@@ -126,7 +126,7 @@ inline ComposedUniforms<Lanes> AsLanes(const ComposedUniforms<double>& u) {
 inline bool ReadsModelView(const Composition& c) {
   const bool lit = c.lit();
   return c.mvp.empty() || c.space == Space::kWorld || (c.fog && c.fog->space == FogSpace::kEye) ||
-         (lit && ((c.light.kind == LightKind::kPoint && c.light.surface == Surface::kEye) ||
+         (lit && ((c.light.kind == LightVector::kPoint && c.light.surface == Surface::kEye) ||
                   c.light.eye == EyeVector::kView || c.normal.transform != NormalMatrix::kUniform));
 }
 
@@ -146,21 +146,24 @@ struct VaryingLayout {
 
   explicit VaryingLayout(const Composition& c) {
     const bool lit_term = c.lit();
-    const bool point = c.light.kind == LightKind::kPoint;
-    const bool per_fragment = c.lighting == Stage::kFragment && lit_term;
+    const bool point = c.light.kind == LightVector::kPoint;
+    const bool per_fragment = c.lighting == EvaluatedPer::kFragment && lit_term;
     const bool view = c.light.eye == EyeVector::kView;
     if (c.color_attribute) color = Take(4);
-    if (c.lighting == Stage::kVertex && (lit_term || c.ambient.source != AmbientSource::kNone)) {
+    if (c.lighting == EvaluatedPer::kVertex &&
+        (lit_term || c.ambient.source != AmbientSource::kNone)) {
       lit = Take(3);
     }
     if (per_fragment) normal = Take(3);
-    if (per_fragment && c.light.subtract_in == Stage::kFragment && (point || view)) position = Take(4);
-    if (per_fragment && point && c.light.normalize_in == Stage::kVertex) {
+    if (per_fragment && c.light.subtract_in == EvaluatedPer::kFragment && (point || view))
+      position = Take(4);
+    if (per_fragment && point && c.light.normalize_in == EvaluatedPer::kVertex) {
       direction = Take(3);
       half_vector = Take(3);
       attenuation = Take(1);
     }
-    if (per_fragment && c.light.subtract_in == Stage::kVertex && c.light.normalize_in == Stage::kFragment) {
+    if (per_fragment && c.light.subtract_in == EvaluatedPer::kVertex &&
+        c.light.normalize_in == EvaluatedPer::kFragment) {
       if (point) to_light = Take(3);
       if (view) to_eye = Take(3);
     }
@@ -271,9 +274,9 @@ class Evaluator {
         color = glm::vec<4, T>(T(in.color[0]), T(in.color[1]), T(in.color[2]), T(in.color[3]));
       }
       Vectors<T> v;
-      if (c_.light.kind == LightKind::kPoint) {
+      if (c_.light.kind == LightVector::kPoint) {
         v = NormalizedVectors(ToLight(surface), ToEye(glm::vec<3, T>(eye_position)));
-      } else if (c_.light.kind == LightKind::kDirectional) {
+      } else if (c_.light.kind == LightVector::kDirectional) {
         v = DirectionalVectors(ToEye(glm::vec<3, T>(eye_position)));
       }
       Put(out, layout_.lit, Shade(color, normal, v, nullptr, nullptr));
@@ -304,7 +307,7 @@ class Evaluator {
         rgb = c_.color.empty() ? glm::vec<3, T>(color) : u_.surface_color;
       } else if (layout_.lit >= 0) {
         rgb = Vec3At(in, layout_.lit);
-      } else if (c_.lighting == Stage::kFragment) {
+      } else if (c_.lighting == EvaluatedPer::kFragment) {
         glm::vec<3, T> normal(T(0));
         if (c_.lit()) {
           normal = Vec3At(in, layout_.normal);
@@ -389,7 +392,8 @@ class Evaluator {
       v.half_vector = Normalize(v.half_source);
     }
     if (c_.specular.form == SpecularForm::kPhong) {
-      if (c_.light.eye == EyeVector::kMirroredHalf || (c_.light.eye == EyeVector::kNone && has_half_vector_)) {
+      if (c_.light.eye == EyeVector::kMirroredHalf ||
+          (c_.light.eye == EyeVector::kNone && has_half_vector_)) {
         // The eye direction the half vector implies: L mirrored about H.
         to_eye = v.half_vector * (T(2) * Dot(v.half_vector, v.direction)) - v.direction;
       }
@@ -399,7 +403,7 @@ class Evaluator {
 
   /// The lighting stage's vectors in the fragment stage.
   Vectors<T> FragmentVectors(const T* in) const {
-    if (c_.light.kind == LightKind::kDirectional) {
+    if (c_.light.kind == LightVector::kDirectional) {
       return DirectionalVectors(layout_.position >= 0
                                     ? ToEye(glm::vec<3, T>(Vec4At(in, layout_.position)))
                                 : layout_.to_eye >= 0 ? Vec3At(in, layout_.to_eye)
@@ -467,8 +471,7 @@ class Evaluator {
 
   /// The lit colour: [colour ×] (ambient + diffuse) + specular, saturated as the parts say.
   glm::vec<3, T> Shade(const glm::vec<4, T>& color, const glm::vec<3, T>& normal,
-                       const Vectors<T>& v, SelectLog* log,
-                       std::uint8_t* regions) const {
+                       const Vectors<T>& v, SelectLog* log, std::uint8_t* regions) const {
     T attenuation = v.attenuation;
     if (c_.cone.edge != ConeEdge::kNone && effects_.Has(kSpotCone) && effects_.Has(kDiffuse)) {
       observer_.Note(kSpotCone);
@@ -489,7 +492,8 @@ class Evaluator {
       diffuse = Diffuse(normal, v);
       if constexpr (std::is_same_v<T, double>) {
         if (diffuse <= 0.0) MarkRegion(regions, kFacingAway);
-        if (c_.cone.edge != ConeEdge::kNone && attenuation == 0.0) MarkRegion(regions, kOutsideCone);
+        if (c_.cone.edge != ConeEdge::kNone && attenuation == 0.0)
+          MarkRegion(regions, kOutsideCone);
       }
       glm::vec<3, T> lit =
           has_light_color_ ? u_.light_color * diffuse : diffuse * u_.diffuse_albedo;
@@ -506,7 +510,8 @@ class Evaluator {
     if (c_.specular.form != SpecularForm::kNone && effects_.Has(kSpecular)) {
       observer_.Note(kSpecular);
       T factor = Specular(normal, v);
-      if (has_strength_ && c_.specular.strength_on == StrengthOn::kFactor) factor = factor * u_.strength;
+      if (has_strength_ && c_.specular.strength_on == StrengthOn::kFactor)
+        factor = factor * u_.strength;
       if (c_.specular.gate) factor = GateSpecular(diffuse, factor, log);
       if constexpr (std::is_same_v<T, double>) {
         if (factor >= kHighlightFactor) MarkRegion(regions, kInHighlight);

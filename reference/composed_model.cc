@@ -143,13 +143,13 @@ ComposedUniforms<double> ReadUniforms(const Composition& c, UniformReader& in) {
         u.normal_matrix = glm::dmat3(u.model_view);
         break;
       case NormalMatrix::kInverseTranspose:
-        u.normal_matrix = in.Mat3(c.space == Space::kWorld ? "scene.normal_matrix_world"
-                                                           : "scene.normal_matrix");
+        u.normal_matrix =
+            in.Mat3(c.space == Space::kWorld ? "scene.normal_matrix_world" : "scene.normal_matrix");
         break;
     }
   }
-  if (c.light.kind == LightKind::kDirectional) u.light_direction = in.Vec3(c.light.direction);
-  if (c.light.kind == LightKind::kPoint) u.light_position = in.Vec3(c.light.position);
+  if (c.light.kind == LightVector::kDirectional) u.light_direction = in.Vec3(c.light.direction);
+  if (c.light.kind == LightVector::kPoint) u.light_position = in.Vec3(c.light.position);
   if (!c.light.color.empty()) u.light_color = in.Vec3(c.light.color);
   if (c.light.eye == EyeVector::kUniform) u.eye_direction = in.Vec3(c.light.eye_direction);
   if (!c.light.camera.empty()) u.camera = in.Vec3(c.light.camera);
@@ -157,8 +157,8 @@ ComposedUniforms<double> ReadUniforms(const Composition& c, UniformReader& in) {
   if (!c.specular.half_vector.empty()) u.half_vector = in.Vec3(c.specular.half_vector);
   if (c.ambient.strength.given()) u.ambient_strength = Read(in, c.ambient.strength);
   if (c.ambient.source == AmbientSource::kLight || c.ambient.source == AmbientSource::kMaterial) {
-    u.ambient =
-        c.alpha == Alpha::kTimesAmbient ? in.Vec4(c.ambient.uniform) : glm::dvec4(in.Vec3(c.ambient.uniform), 0.0);
+    u.ambient = c.alpha == Alpha::kTimesAmbient ? in.Vec4(c.ambient.uniform)
+                                                : glm::dvec4(in.Vec3(c.ambient.uniform), 0.0);
   }
   if (!c.diffuse.albedo.empty()) u.diffuse_albedo = in.Vec3(c.diffuse.albedo);
   if (c.specular.form != SpecularForm::kNone) {
@@ -200,19 +200,22 @@ ComposedUniforms<double> ReadUniforms(const Composition& c, UniformReader& in) {
 
 }  // namespace
 
-Result<ComposedInputs> ReadComposedInputs(const Composition& composition, const ValueMap& uniforms) {
+Result<ComposedInputs> ReadComposedInputs(const Composition& composition,
+                                          const ValueMap& uniforms) {
   UniformReader in(composition.name, uniforms);
   ComposedInputs inputs{.composition = composition, .uniforms = {}};
   const Composition& c = inputs.composition;
   if (!c.mvp.empty()) {
     inputs.mvp = in.Mat4(c.mvp);
   } else if (c.space == Space::kWorld) {
-    inputs.projection = in.Mat4(c.projection) * in.Mat4(c.view);  // the world position to clip space
+    inputs.projection =
+        in.Mat4(c.projection) * in.Mat4(c.view);  // the world position to clip space
   } else {
     inputs.projection = in.Mat4(c.projection);
   }
   inputs.uniforms = ReadUniforms(c, in);
-  inputs.uniforms.clip = c.mvp.empty() ? inputs.projection * inputs.uniforms.model_view : inputs.mvp;
+  inputs.uniforms.clip =
+      c.mvp.empty() ? inputs.projection * inputs.uniforms.model_view : inputs.mvp;
   if (in.error()) return std::unexpected(*in.error());
   if (const std::optional<PartError> bad = CheckComposition(c)) {
     return Fail("reference model '" + c.name + "': " + bad->part + ": " + bad->message);

@@ -15,6 +15,7 @@
 #include "harness/grade/grade_report.h"
 #include "harness/grade/grader.h"
 #include "harness/grade/preflight.h"
+#include "harness/process/interrupts.h"
 #include "harness/runner/shard.h"
 #include "harness/session/run_profile.h"
 #include "harness/session/session.h"
@@ -30,16 +31,16 @@ std::expected<Environment, int> CheckMachine(const SelectedSuite& loaded, const 
   const Suite& suite = loaded.suite;
   const CaseSpec* check = PreflightCase(suite.cases, loaded.all_cases);
   if (check == nullptr) {
-    std::cerr << "error: no case " << OwnShadersOwner(suite)
-              << " shaders are expected to pass, to check this machine with\n";
-    return std::unexpected(kExitBadInput);
+    return std::unexpected(
+        PrintError(Error{"error: no case " + std::string(OwnShadersOwner(suite)) +
+                         " shaders are expected to pass, to check this machine with"}));
   }
   // The suite's own shaders of the check case (the lecture's, unless --suite says otherwise).
   const std::string own = suite.bindings.at(check->shader).folder.string();
   auto machine = RunPreflight(*check, own, config, stop);
   if (!machine && machine.error().message == kPreflightStopped) {
-    std::cerr << "interrupted before any case was graded; nothing was written\n";
-    return std::unexpected(kExitInterrupted);
+    return std::unexpected(
+        PrintStop({true, "interrupted before any case was graded; nothing was written"}));
   }
   if (!machine) return std::unexpected(PrintError(machine.error()));
   if (const std::string warning = RendererWarning(*machine); !warning.empty()) {
@@ -98,7 +99,7 @@ int GradeSubmissions(const GradeArgs& args, Graded* graded) {
   const GradeConfig config =
       GradeConfigOf(args, loaded->choice, *grading, plan.selected.size(), report_dir);
   CatchInterrupts();  // the workers are stopped, finished cases are in the journal
-  const auto stop = [] { return g_interrupted != 0; };
+  const auto stop = [] { return Interrupted(); };
   const auto machine = CheckMachine(*loaded, config, stop);
   if (!machine) return machine.error();
   const Environment& environment = *machine;

@@ -10,7 +10,6 @@
 #include <CLI/CLI.hpp>
 
 #include "harness/cli/cli_common.h"
-#include "harness/compile/compiler.h"
 #include "harness/cli/dump_command.h"
 #include "harness/cli/explain_command.h"
 #include "harness/cli/grade_command.h"
@@ -20,6 +19,8 @@
 #include "harness/cli/mutate_command.h"
 #include "harness/cli/run_command.h"
 #include "harness/cli/tradeoff_command.h"
+#include "harness/compile/compiler.h"
+#include "harness/process/memory.h"
 
 namespace shadecheck {
 namespace {
@@ -117,9 +118,9 @@ int main(int argc, char** argv) {
       if (!sub->get_group().empty()) names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      std::cerr << "error: unknown subcommand '" << argv[1] << "' (the subcommands: " << names
-                << ")\n";
-      return shadecheck::kExitBadInput;
+      return shadecheck::PrintError(shadecheck::Error{"error: unknown subcommand '" +
+                                                      std::string(argv[1]) +
+                                                      "' (the subcommands: " + names + ")"});
     }
   }
   try {

@@ -14,6 +14,7 @@
 #include "harness/cli/suite_options.h"
 #include "harness/compile/compiler.h"
 #include "harness/mutate/mutation_run.h"
+#include "harness/process/folders.h"
 #include "harness/render/renderer.h"
 #include "harness/tradeoff/harness_cost.h"
 #include "harness/tradeoff/outputs.h"
@@ -28,8 +29,8 @@ namespace fs = std::filesystem;
 // The output folder when no --out is given, in the working directory as the report folder is.
 constexpr const char* kDefaultOut = "shadecheck-tradeoff";
 
-// --quick measures the harness's cost on the smallest shader only (six mutants), in seconds;
-// otherwise every shader with cases is measured (about a minute per variant).
+// The shaders --quick measures the harness's cost on: the smallest alone; without --quick every
+// shader with cases is measured (docs/tradeoff.md gives the times of both).
 const std::vector<std::string> kQuickCostShaders = {"flat"};
 // At least 3 rounds so that one disturbed round cannot move a median, and at least 2 renders
 // each so that a point has 6 samples or more; the upper limits keep a typo from running for days.
@@ -84,15 +85,9 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
   // llvmpipe reads its thread count when the context is created: fix it before.
   setenv("LP_NUM_THREADS", std::to_string(args.threads).c_str(), 1);
   auto loaded = LoadSuite({}, {});
-  if (!loaded) {
-    std::cerr << loaded.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!loaded) return PrintError(loaded.error());
   auto renderer = CreateOsMesaRenderer();
-  if (!renderer) {
-    std::cerr << "error: " << renderer.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!renderer) return PrintError(Labelled(renderer.error()));
   const Compiler compiler;
 
   const std::optional<fs::path> gnuplot = tradeoff::FindGnuplot();
@@ -107,16 +102,10 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
   // The shading models as intended: the corrected variants where the lecture's have a defect
   // (docs/lecture-defects.md), the lecture's elsewhere.
   auto project = ProjectDir();
-  if (!project) {
-    std::cerr << project.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!project) return PrintError(project.error());
   const fs::path shaders = *project / "shaders";
   auto corrected = LoadSuite({}, {(shaders / "fixed").string(), shaders.string()});
-  if (!corrected) {
-    std::cerr << corrected.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!corrected) return PrintError(corrected.error());
   auto sweep = tradeoff::RunSweep(
       *corrected, options, compiler, **renderer, [](const tradeoff::SweepRow& row) {
         std::printf("%-12s %5d² %3dx%-3d  %8.3f ms  rmse %.3g  max %.3g\n", row.shader.c_str(),
@@ -124,10 +113,7 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
                     row.error.rmse, row.error.max_abs);
         std::fflush(stdout);
       });
-  if (!sweep) {
-    std::cerr << "error: " << sweep.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!sweep) return PrintError(Labelled(sweep.error()));
 
   std::vector<tradeoff::VariantCost> costs;
   if (args.harness_cost) {
@@ -140,10 +126,7 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
                       cost.suite_seconds, cost.mutate_seconds, cost.missed, cost.scored);
           std::fflush(stdout);
         });
-    if (!measured) {
-      std::cerr << "error: " << measured.error().message << "\n";
-      return kExitBadInput;
-    }
+    if (!measured) return PrintError(Labelled(measured.error()));
     costs = std::move(*measured);
   }
 
@@ -155,10 +138,7 @@ int RunTradeoffCommand(const TradeoffArgs& args) {
                            (*renderer)->gl_renderer(),
                            (*renderer)->gl_version()};
   const auto plot = tradeoff::WriteOutputs(out, *sweep, options.shaders, costs, notes, gnuplot);
-  if (!plot) {
-    std::cerr << "error: " << plot.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!plot) return PrintError(Labelled(plot.error()));
   std::cout << "wrote " << (out / "index.md").string() << "\n";
   // The measurements are complete without the plot, and tradeoff.gp draws it later: a warning,
   // not a failure (docs/tradeoff.md).
