@@ -335,10 +335,10 @@ std::string Owner(const Suite& suite, const CaseSpec& spec) {
 }
 
 /// The sentence naming `named`, mutants of `spec`'s shader that explain its every case.
-Feedback Named(FeedbackInputs& in, const CaseSpec& spec, std::span<const Mutant> mutants,
-               const std::vector<std::size_t>& named, int cases) {
+CaseFeedback Named(FeedbackInputs& in, const CaseSpec& spec, std::span<const Mutant> mutants,
+                   const std::vector<std::size_t>& named, int cases) {
   const ShaderBinding& binding = in.suite.bindings.at(spec.shader);
-  Feedback out;
+  CaseFeedback out;
   out.sentence = "explained: " + Behaves(mutants[named.front()], binding) +
                  " at every pixel of the shader's " + std::to_string(cases) + " cases";
   if (named.size() > 1) {
@@ -361,12 +361,12 @@ bool PixelsAgree(const float* a, const float* b) {
   return true;
 }
 
-std::optional<Feedback> DescribeFailure(FeedbackInputs& in, const CaseSpec& spec,
-                                        const CaseResult& result, FeedbackMemory& memory) {
+std::optional<CaseFeedback> DescribeFailure(FeedbackInputs& in, const CaseSpec& spec,
+                                            const CaseResult& result, FeedbackMemory& memory) {
   if (!result.comparison && !spec.golden) return std::nullopt;
   if (result.actual.empty()) return std::nullopt;
   auto mutants = in.mutants.MutantsOf(spec.shader);
-  if (!mutants) return Feedback{"no feedback: " + mutants.error().message, {}};
+  if (!mutants) return CaseFeedback{"no feedback: " + mutants.error().message, {}};
   const int width = spec.scene.width;
   const int height = spec.scene.height;
   static const std::vector<float> kNoErrors;
@@ -383,10 +383,10 @@ std::optional<Feedback> DescribeFailure(FeedbackInputs& in, const CaseSpec& spec
     std::array<std::int64_t, kChannels> by_channel{};
     if (result.comparison) by_channel = result.comparison->outside_by_channel;
     const std::string where = WhereItDiffers(in, spec, result.actual, wrong, right, by_channel);
-    return Feedback{"no single edit of " + Owner(in.suite, spec) + " (" +
-                        std::to_string(mutants->size()) + " tried) explains every case" +
-                        (where.empty() ? std::string() : std::string(kWrongOnly) + where),
-                    {}};
+    return CaseFeedback{"no single edit of " + Owner(in.suite, spec) + " (" +
+                            std::to_string(mutants->size()) + " tried) explains every case" +
+                            (where.empty() ? std::string() : std::string(kWrongOnly) + where),
+                        {}};
   };
   if (known != memory.end()) return unexplained();
 
@@ -406,7 +406,7 @@ std::optional<Feedback> DescribeFailure(FeedbackInputs& in, const CaseSpec& spec
   std::vector<std::size_t> candidates;
   for (std::size_t i = 0; i < mutants->size(); ++i) {
     auto image = in.mutants.Image(spec, i, part);
-    if (!image) return Feedback{"no feedback: " + image.error().message, {}};
+    if (!image) return CaseFeedback{"no feedback: " + image.error().message, {}};
     if (!*image) continue;  // does not compile, or errs on the case
     if (AgreeEverywhere(*student, **image)) candidates.push_back(i);
   }
@@ -425,19 +425,20 @@ std::string FeedbackSummary(std::string_view shader,
   std::map<std::string, int> said;
   std::vector<std::string> order;  // first seen first, for ties
   for (const CaseResult* result : failing) {
-    if (result->feedback.empty()) continue;
+    const CaseFeedback& feedback = result->grade.feedback;
+    if (feedback.sentence.empty()) continue;
     std::string finding;
-    if (!result->feedback_edits.empty()) {
-      const std::string& sentence = result->feedback;
+    if (!feedback.edits.empty()) {
+      const std::string& sentence = feedback.sentence;
       const std::string_view start = "explained: ";
       const auto end = sentence.find(" at every pixel of");
       finding = sentence.starts_with(start) && end != std::string::npos
                     ? sentence.substr(start.size(), end - start.size())
-                    : result->feedback_edits.front();
+                    : feedback.edits.front();
     } else {
       finding = "no single edit explains it";
-      if (const auto where = result->feedback.find(kWrongOnly); where != std::string::npos) {
-        finding += ", wrong only " + result->feedback.substr(where + kWrongOnly.size());
+      if (const auto where = feedback.sentence.find(kWrongOnly); where != std::string::npos) {
+        finding += ", wrong only " + feedback.sentence.substr(where + kWrongOnly.size());
       }
     }
     if (said[finding]++ == 0) order.push_back(finding);

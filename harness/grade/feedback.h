@@ -31,21 +31,13 @@ inline constexpr double kMatchAbsolute = 1.0 / (1 << 22);
 /// channel (NaN agrees with NaN alone, an infinity with the same infinity alone).
 bool PixelsAgree(const float* a, const float* b);
 
-/// What the feedback says about a failing case: its sentence, and the edits it names, each
-/// "spot.frag:65:22: pow(spotCos, SpotExponent) → pow(spotCos, SpotExponent + 1.0)" (more than
-/// one when no case of the shader tells them apart); no edit when none explains every case.
-struct Feedback {
-  std::string sentence;
-  std::vector<std::string> edits;
-};
-
 /// What the feedback concluded on a shader's first failing case, which its later failing cases
 /// take up instead of searching again: the mutants that explain every case of the shader explain
 /// each of them; where none did, none can on a later case either.
 struct ShaderFeedback {
   // The feedback naming the mutants that explain every pixel of every case; none: no mutant
   // does. The same for each of the shader's failing cases.
-  std::optional<Feedback> named;
+  std::optional<CaseFeedback> named;
 };
 
 /// The conclusions so far, by shader (one grade worker's, one submission's).
@@ -67,8 +59,8 @@ struct FeedbackInputs {
 /// wrong. Either way the same whichever of the shader's failing cases comes first. A shader
 /// `memory` concluded on already is not searched again.
 /// nullopt when `result` has no image.
-std::optional<Feedback> DescribeFailure(FeedbackInputs& inputs, const CaseSpec& spec,
-                                        const CaseResult& result, FeedbackMemory& memory);
+std::optional<CaseFeedback> DescribeFailure(FeedbackInputs& inputs, const CaseSpec& spec,
+                                            const CaseResult& result, FeedbackMemory& memory);
 
 /// What the gradebook says of one shader's failing cases `failing` (their feedback): the most
 /// common of their findings, with how many say it, e.g. "directional: directional.frag:27:

@@ -172,10 +172,8 @@ class Scheduler {
   void Emit(std::size_t plan, std::size_t index) {
     CaseResult& result = run_.submissions[plan].results[index];
     if (const auto retried = retried_.find({plan, index}); retried != retried_.end()) {
-      result.retried = true;
-      const std::string note = "retried in a fresh worker: the first one was killed by " +
-                               SignalName(retried->second) + ", which the grader did not send";
-      result.message = result.message.empty() ? note : result.message + "; " + note;
+      result.grade.retried = true;
+      result.grade.retry_signal = SignalName(retried->second);
     }
     if (callbacks_.on_case) callbacks_.on_case(run_.submissions[plan], result);
     result.width = 0;
@@ -472,7 +470,7 @@ class Scheduler {
               ? "it did not finish within " + Seconds(kFeedbackTimeouts * config_.timeout_seconds) +
                     (over_cpu || worker.ran_on_cpu ? " of CPU time" : " (wall clock)")
               : "the worker ended while searching" + said;
-      result.message += (result.message.empty() ? "" : "; ") + std::string("no feedback: ") + why;
+      result.grade.no_feedback = why;
       result.submission = plan.submission;
       run_.submissions[worker.plan].results[in_flight] = std::move(result);
       Emit(worker.plan, in_flight);

@@ -53,7 +53,7 @@ constexpr std::size_t kMaxGroupLines = 20;
 
 std::string CaseText(const CaseResult& result) {
   std::string text(result.status == CaseStatus::kPass ? "passed" : StatusName(result.status));
-  if (!result.message.empty()) text += ": " + result.message;
+  if (const std::string message = ReportedMessage(result); !message.empty()) text += ": " + message;
   for (const std::string& note : result.notes) text += "\nnote: " + note;
   return text;
 }
@@ -241,7 +241,7 @@ Json PrairieLearnJson(const Report& report, const PlatformOptions& options) {
   if (!report.cases.empty() && Ungradable(report)) {
     std::vector<std::string> errors;
     for (const ReportCase& c : report.cases) {
-      const std::string& message = c.result.message;
+      const std::string message = ReportedMessage(c.result);
       if (errors.size() < kMaxFormatErrors &&
           std::find(errors.begin(), errors.end(), message) == errors.end()) {
         errors.push_back(message);

@@ -53,7 +53,9 @@ Result<Environment> RunPreflight(const CaseSpec& spec, const std::string& lectur
   if (!result) return Fail("error: the grader's check of this machine reported nothing");
   if (result->status != CaseStatus::kPass) {
     std::string what(StatusName(result->status));
-    if (!result->message.empty()) what += ": " + result->message;
+    if (const std::string message = ReportedMessage(*result); !message.empty()) {
+      what += ": " + message;
+    }
     return Fail("error: this machine cannot grade: the lecture's own shaders (" + lecture +
                 ") do not pass " + spec.id + " in a worker (" + what +
                 "); nobody was graded or charged");

@@ -170,11 +170,13 @@ Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
     times += result.times;
     result.times = times;
     if (result.status == CaseStatus::kPass) {
-      result.matched = formula.name;
-      result.corrections = std::move(formula.corrections);
+      result.grade.matched = formula.name;
+      result.grade.corrections = std::move(formula.corrections);
       if (formula.name == kFixedFormula) {
         std::string made;
-        for (const std::string& c : result.corrections) made += (made.empty() ? "" : ", ") + c;
+        for (const std::string& c : result.grade.corrections) {
+          made += (made.empty() ? "" : ", ") + c;
+        }
         result.message =
             "matches " + std::string(OwnShadersOwner(one)) + " formula corrected (" + made + ")";
       }
@@ -237,10 +239,8 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
       LimitCpu(kFeedbackTimeouts * options.cpu_seconds);
       const auto feedback_start = std::chrono::steady_clock::now();
       if (auto described = DescribeFailure(feedback_inputs, case_spec, result, feedback_memory)) {
-        result.message = result.message.empty() ? described->sentence
-                                                : result.message + "; " + described->sentence;
-        result.feedback = described->sentence;
-        result.feedback_edits = std::move(described->edits);
+        result.grade.feedback = {.sentence = std::move(described->sentence),
+                                 .edits = std::move(described->edits)};
       }
       result.times.feedback = std::chrono::steady_clock::now() - feedback_start;
     }

@@ -132,12 +132,12 @@ json ResultMessage(const CaseResult& r) {
       {"effects", r.effects},
       {"status", static_cast<int>(r.status)},
       {"message", r.message},
-      {"matched", r.matched},
-      {"corrections", r.corrections},
+      {"matched", r.grade.matched},
+      {"corrections", r.grade.corrections},
       {"notes", r.notes},
       {"golden", r.golden},
-      {"feedback", r.feedback},
-      {"feedback_edits", r.feedback_edits},
+      {"feedback", r.grade.feedback.sentence},
+      {"feedback_edits", r.grade.feedback.edits},
       {"depth_ties", r.depth_ties},
       {"times",
        {r.times.compile.count(), r.times.setup.count(), r.times.render.count(),
@@ -184,12 +184,12 @@ Result<CaseResult> ParseResult(const json& message) {
     }
     r.status = static_cast<CaseStatus>(status);
     r.message = j.at("message");
-    r.matched = j.at("matched");
-    r.corrections = j.at("corrections").get<std::vector<std::string>>();
+    r.grade.matched = j.at("matched");
+    r.grade.corrections = j.at("corrections").get<std::vector<std::string>>();
     r.notes = j.at("notes").get<std::vector<std::string>>();
     r.golden = j.at("golden");
-    r.feedback = j.at("feedback");
-    r.feedback_edits = j.at("feedback_edits").get<std::vector<std::string>>();
+    r.grade.feedback.sentence = j.at("feedback");
+    r.grade.feedback.edits = j.at("feedback_edits").get<std::vector<std::string>>();
     r.depth_ties = j.at("depth_ties");
     const json& times = j.at("times");
     const auto ns = [&](int i) { return StageTimes::Duration(times.at(i).get<std::int64_t>()); };

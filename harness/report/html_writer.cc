@@ -95,10 +95,12 @@ std::string Row(const ReportCase& reported, std::size_t index) {
                               : Cell(r.id);
   // Under grade, which accepted formula a pass matched (docs/grading.md#accepted-formulas).
   const std::string matched =
-      r.matched.empty() ? "" : " <span class=\"matched\">(" + Esc(r.matched) + ")</span>";
+      r.grade.matched.empty() ? ""
+                              : " <span class=\"matched\">(" + Esc(r.grade.matched) + ")</span>";
   // A golden case says "same as before", not "correct" (docs/cases.md#golden-images).
   const std::string golden =
-      r.golden ? " <span class=\"golden\" title=\"" + Esc(r.message) + "\">(golden)</span>" : "";
+      r.golden ? " <span class=\"golden\" title=\"" + Esc(ReportedMessage(r)) + "\">(golden)</span>"
+               : "";
   row += "<td class=\"status\">" + status + matched + golden + "</td>";
   if (r.comparison) {
     const CompareResult& c = *r.comparison;
@@ -106,7 +108,7 @@ std::string Row(const ReportCase& reported, std::size_t index) {
            Cell(std::to_string(c.compared), true) + Cell(Number(c.fraction_over, 3), true) +
            Cell(c.worst.x >= 0 ? Number(c.worst.margin, 3) : "", true);
   } else {
-    row += "<td colspan=\"5\">" + Esc(r.message) + "</td>";
+    row += "<td colspan=\"5\">" + Esc(ReportedMessage(r)) + "</td>";
   }
   return row + "</tr>\n";
 }
@@ -124,17 +126,18 @@ std::string Details(const ReportCase& reported, std::size_t index, const ImageSo
                      "\">\n<h3>" + Esc(r.id) + " — " + std::string(StatusName(r.status)) +
                      "</h3>\n";
   html += "<p>" + Esc(r.path) + (r.description.empty() ? "" : ": " + Esc(r.description)) + "</p>\n";
-  // grade's feedback ends the message (CaseResult::feedback): the verdict's part, then the
-  // feedback apart, with the edits it names.
-  std::string verdict = r.message;
-  if (!r.feedback.empty() && verdict.ends_with(r.feedback)) {
-    verdict.resize(verdict.size() - r.feedback.size());
+  // The reported message without grade's feedback when that ends it, then the feedback apart,
+  // with the edits it names.
+  const CaseFeedback& feedback = r.grade.feedback;
+  std::string verdict = ReportedMessage(r);
+  if (!feedback.sentence.empty() && verdict.ends_with(feedback.sentence)) {
+    verdict.resize(verdict.size() - feedback.sentence.size());
     if (verdict.ends_with("; ")) verdict.resize(verdict.size() - 2);
   }
   if (!verdict.empty()) html += "<p class=\"message\">" + Esc(verdict) + "</p>\n";
-  if (!r.feedback.empty()) {
-    html += "<p class=\"feedback\"><b>feedback:</b> " + Esc(r.feedback);
-    for (const std::string& edit : r.feedback_edits) {
+  if (!feedback.sentence.empty()) {
+    html += "<p class=\"feedback\"><b>feedback:</b> " + Esc(feedback.sentence);
+    for (const std::string& edit : feedback.edits) {
       html += " <code class=\"edit\">" + Esc(edit) + "</code>";
     }
     html += "</p>\n";

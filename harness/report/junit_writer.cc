@@ -32,7 +32,8 @@ std::string FailureSummary(const CaseResult& result) {
       summary += " at (" + std::to_string(c.max_x) + ", " + std::to_string(c.max_y) + ")";
     }
   }
-  if (!result.message.empty()) summary += summary.empty() ? result.message : "; " + result.message;
+  const std::string message = ReportedMessage(result);
+  if (!message.empty()) summary += summary.empty() ? message : "; " + message;
   return summary;
 }
 
@@ -61,20 +62,19 @@ std::string TestCase(const ReportCase& reported) {
   const CaseResult& result = reported.result;
   std::string xml = "    <testcase" + XmlAttribute("name", result.id) +
                     XmlAttribute("classname", result.shader) + XmlAttribute("time", kCaseTime);
+  const std::string message = ReportedMessage(result);
   switch (result.status) {
     case CaseStatus::kPass:  // a golden pass says what it is: "same as before", not "correct"
       if (result.golden) {
-        return xml + ">\n      <system-out>" + EscapeMarkup(result.message) +
+        return xml + ">\n      <system-out>" + EscapeMarkup(message) +
                "</system-out>\n    </testcase>\n";
       }
       return xml + "/>\n";
     case CaseStatus::kSkip:
-      return xml + ">\n      <skipped" + XmlAttribute("message", result.message) +
-             "/>\n    </testcase>\n";
+      return xml + ">\n      <skipped" + XmlAttribute("message", message) + "/>\n    </testcase>\n";
     case CaseStatus::kXfail:
       return xml + ">\n      <skipped" + XmlAttribute("type", "xfail") +
-             XmlAttribute("message", "expected failure: " + result.message) +
-             "/>\n    </testcase>\n";
+             XmlAttribute("message", "expected failure: " + message) + "/>\n    </testcase>\n";
     case CaseStatus::kFail:
     case CaseStatus::kDisagree:  // the two compile paths' verdicts differ: a failure to look at
       return xml + ">\n      <failure" + XmlAttribute("type", "fail") +
@@ -85,7 +85,7 @@ std::string TestCase(const ReportCase& reported) {
     case CaseStatus::kCrash:
     case CaseStatus::kMissing:
       return xml + ">\n      <error" + XmlAttribute("type", StatusName(result.status)) +
-             XmlAttribute("message", result.message) + ">" + EscapeMarkup(result.message) +
+             XmlAttribute("message", message) + ">" + EscapeMarkup(message) +
              "</error>\n    </testcase>\n";
   }
   return xml + "/>\n";

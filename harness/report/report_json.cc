@@ -127,21 +127,23 @@ nlohmann::ordered_json CaseJson(const ReportCase& reported) {
   if (!result.effects.empty()) json["effects"] = result.effects;
   json["status"] = StatusName(result.status);
   if (reported.points) json["points"] = *reported.points;
-  if (!result.matched.empty()) json["matched"] = result.matched;
-  if (!result.corrections.empty()) json["corrections"] = result.corrections;
+  const GradeOutcome& grade = result.grade;
+  if (!grade.matched.empty()) json["matched"] = grade.matched;
+  if (!grade.corrections.empty()) json["corrections"] = grade.corrections;
   if (!result.notes.empty()) json["notes"] = result.notes;
-  if (result.retried) json["retried"] = true;
+  if (grade.retried) json["retried"] = true;
   if (result.golden) json["golden"] = true;
-  if (!result.feedback.empty()) {
-    json["feedback"] = {{"sentence", result.feedback}};
-    if (!result.feedback_edits.empty()) json["feedback"]["edits"] = result.feedback_edits;
+  if (!grade.feedback.sentence.empty()) {
+    json["feedback"] = {{"sentence", grade.feedback.sentence}};
+    if (!grade.feedback.edits.empty()) json["feedback"]["edits"] = grade.feedback.edits;
   }
+  const std::string message = ReportedMessage(result);
   if (!result.comparison.has_value() && result.status != CaseStatus::kPass &&
       result.status != CaseStatus::kFail && result.status != CaseStatus::kXfail) {
-    json["message"] = result.message;
+    json["message"] = message;
     return json;
   }
-  if (!result.message.empty()) json["message"] = result.message;
+  if (!message.empty()) json["message"] = message;
   if (result.comparison.has_value()) {
     json["metrics"] = MetricsJson(*result.comparison);
     json["metrics"]["depth_ties"] = result.depth_ties;

@@ -156,16 +156,16 @@ ReportCase CaseFromJsonOrThrow(const Json& json) {
   const auto parsed = StatusFromName(status);
   if (!parsed) throw FieldError{"case '" + r.id + "': unknown status '" + status + "'"};
   r.status = *parsed;
-  r.message = OptionalString(json, "message");
-  r.matched = OptionalString(json, "matched");
-  if (r.matched == kOldAsWrittenFormula) r.matched = kAsWrittenFormula;  // schema 2's name
-  r.corrections = OptionalStrings(json, "corrections", r.id);
+  GradeOutcome& grade = r.grade;
+  grade.matched = OptionalString(json, "matched");
+  if (grade.matched == kOldAsWrittenFormula) grade.matched = kAsWrittenFormula;  // schema 2's name
+  grade.corrections = OptionalStrings(json, "corrections", r.id);
   r.notes = OptionalStrings(json, "notes", r.id);
   if (json.contains("retried")) {
     if (!json.at("retried").is_boolean()) {
       throw FieldError{"case '" + r.id + "': retried is not true or false"};
     }
-    r.retried = json.at("retried").get<bool>();
+    grade.retried = json.at("retried").get<bool>();
   }
   if (json.contains("feedback")) {
     const Json& feedback = json.at("feedback");
@@ -173,7 +173,7 @@ ReportCase CaseFromJsonOrThrow(const Json& json) {
         !feedback.at("sentence").is_string()) {
       throw FieldError{"case '" + r.id + "': feedback has no sentence"};
     }
-    r.feedback = feedback.at("sentence").get<std::string>();
+    grade.feedback.sentence = feedback.at("sentence").get<std::string>();
     if (feedback.contains("edits")) {
       const Json& edits = feedback.at("edits");
       if (!edits.is_array()) throw FieldError{"case '" + r.id + "': feedback's edits is no list"};
@@ -181,10 +181,12 @@ ReportCase CaseFromJsonOrThrow(const Json& json) {
         if (!edit.is_string()) {
           throw FieldError{"case '" + r.id + "': feedback's edits holds a non-string"};
         }
-        r.feedback_edits.push_back(edit.get<std::string>());
+        grade.feedback.edits.push_back(edit.get<std::string>());
       }
     }
   }
+  // The message as written ends with grade's parts (docs/report.md): read apart.
+  ReadReportedMessage(OptionalString(json, "message"), r);
   if (json.contains("golden")) {
     if (!json.at("golden").is_boolean()) {
       throw FieldError{"case '" + r.id + "': golden is not true or false"};

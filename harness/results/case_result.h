@@ -11,6 +11,7 @@
 #include "harness/compare/comparator.h"
 #include "harness/results/case_status.h"
 #include "harness/results/environment.h"
+#include "harness/results/grade_outcome.h"
 
 namespace shadecheck {
 
@@ -43,43 +44,25 @@ struct StageTimes {
   }
 };
 
-/// The formula grade matched a case's output to (CaseResult::matched; docs/grading.md): the
-/// binding's as written (the lecture's, or a suite's own).
-inline constexpr std::string_view kAsWrittenFormula = "as_written";
-/// What rubrics and reports before schema 3 call kAsWrittenFormula; read as it.
-inline constexpr std::string_view kOldAsWrittenFormula = "lecture";
-/// The formula as written with any combination of its shader's corrections ([corrections]).
-inline constexpr std::string_view kFixedFormula = "fixed";
-
 /// One case's outcome.
 struct CaseResult {
-  std::string id;                    // stable case id
-  std::string submission;  // the submission folder as given on the command line; empty for run
-  std::string shader;                // shader name
-  std::string path;                  // case file
-  std::string description;           // the case file's description
+  std::string id;           // stable case id
+  std::string submission;   // the submission folder as given on the command line; empty for run
+  std::string shader;       // shader name
+  std::string path;         // case file
+  std::string description;  // the case file's description
   std::vector<std::string> effects;  // the effects simulated, reference and set-up alike
   CaseStatus status = CaseStatus::kError;
-  std::string message;  // kError: `path:line:col: what is wrong`; kXfail, kSkip: the reason;
-                        // kFail of an xfail case: why its pass is unexpected; grade's kFail: the
-                        // feedback; kTimeout, kCrash, kMissing: what happened; kDisagree: the
-                        // count and first positions of the disagreeing pixels; else empty
-  bool retried =
-      false;  // grade: run again in a fresh worker after a signal the grader did not send
+  // Why the case has its status, and nothing else (a report adds grade's parts: ReportedMessage):
+  // kError: `path:line:col: what is wrong`; kXfail, kSkip: the reason; kFail of an xfail case: why
+  // its pass is unexpected; kTimeout, kCrash, kMissing: what happened; kDisagree: the count and
+  // first positions of the disagreeing pixels; a golden case: how far it strays from its image; a
+  // pass by a corrected formula: which; else empty.
+  std::string message;
   // Judged against its recorded golden image (docs/cases.md#golden-images): "same as before",
   // not "correct".
   bool golden = false;
   std::optional<CompareResult> comparison;  // present for kPass, kXfail, kFail and kDisagree
-  // Grade: the accepted formula the output lies in ("as_written", "fixed"; docs/grading.md), with
-  // the corrections the fixed one makes ("renormalize_normal"); empty when none or under run.
-  std::string matched;
-  std::vector<std::string> corrections;
-  // Grade's feedback on a failing case (docs/grading.md#feedback), also the end of `message`:
-  // the sentence, and the edits of the suite's own shader it names, each "spot.frag:65:22:
-  // before → after" (harness/grade/feedback.h); none when it names none. Empty sentence: no
-  // feedback.
-  std::string feedback;
-  std::vector<std::string> feedback_edits;
   // What the shader's author should know that the verdict does not judge, e.g. "alice/phong.frag:
   // 23: uniform 'diffuse_albedo' is initialised to ..., the lecture's ..."; each one line.
   std::vector<std::string> notes;
@@ -89,8 +72,18 @@ struct CaseResult {
   int height = 0;
   std::vector<float> expected;  // width * height * 4
   std::vector<float> actual;    // width * height * 4
-  StageTimes times;  // where this case's time went
+  StageTimes times;             // where this case's time went
+  GradeOutcome grade;           // what grade adds; empty under every other command
 };
+
+/// The message a report gives `result`: its `message`, then grade's feedback sentence or why
+/// there is none, then that it was retried, joined by "; " (docs/report.md's `message`).
+std::string ReportedMessage(const CaseResult& result);
+
+/// Sets `result`'s message and the grade parts ReportedMessage adds from `reported`, a report's
+/// message, given its submission, status, and `grade`'s feedback sentence and `retried` as the
+/// report has them: then ReportedMessage(result) == reported.
+void ReadReportedMessage(std::string_view reported, CaseResult& result);
 
 /// The key a case is known by across plans, journals, shards, merges and baselines: one case of
 /// one submission (`submission` empty outside `grade`).

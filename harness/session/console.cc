@@ -37,7 +37,7 @@ std::string PrintableLines(std::string_view text, std::string_view indent) {
 // The message of `result` with its submission's name, wherever it is quoted (`alice: no such
 // submission folder`, `alice/spot.frag:3: ...`), made Printable: a name's line end is no line's.
 std::string MessageOf(const CaseResult& result) {
-  std::string message = result.message;
+  std::string message = ReportedMessage(result);
   const std::string printable = Printable(result.submission);
   if (printable == result.submission) return message;
   for (std::size_t at = 0; (at = message.find(result.submission, at)) != std::string::npos;
@@ -132,11 +132,11 @@ std::string CaseLine(const CaseResult& result, CaseLineStyle style) {
   const bool run = style == CaseLineStyle::kRun;
   std::string line = CaseHead(result, style);
   const bool show_message =
-      run || result.status != CaseStatus::kPass || result.matched == kFixedFormula;
-  if (!result.message.empty() && show_message) {
+      run || result.status != CaseStatus::kPass || result.grade.matched == kFixedFormula;
+  if (const std::string message = MessageOf(result); !message.empty() && show_message) {
     // Every line of the message indented: none can start where a score or a case line does.
     const std::string_view indent = run ? "      " : "        ";
-    line += "\n" + std::string(indent) + PrintableLines(MessageOf(result), indent);
+    line += "\n" + std::string(indent) + PrintableLines(message, indent);
   }
   return line;
 }
@@ -159,8 +159,7 @@ std::string RecapLines(const std::vector<ReportCase>& cases, CaseLineStyle style
     if (!Unexpected(result.status)) continue;
     lines += "  " + CaseHead(result, style);
     // The message's first line after the metrics: one line per case.
-    if (!result.message.empty()) {
-      const std::string message = MessageOf(result);
+    if (const std::string message = MessageOf(result); !message.empty()) {
       lines += "  " + Printable(std::string_view(message).substr(0, message.find('\n')));
     }
     lines += "\n";

@@ -40,8 +40,7 @@ TEST(PixelsAgree, WithinTheToleranceOfTwoOrderingsAndNotBeyond) {
 CaseResult Failing(std::string sentence, std::vector<std::string> edits = {}) {
   CaseResult r;
   r.status = CaseStatus::kFail;
-  r.feedback = std::move(sentence);
-  r.feedback_edits = std::move(edits);
+  r.grade.feedback = {.sentence = std::move(sentence), .edits = std::move(edits)};
   return r;
 }
 

@@ -268,8 +268,9 @@ TEST(Grader, WorkerKilledFromOutsideIsRetriedOnceAndSaysSo) {
   const GradeRun run = Grade({std::move(plan)}, config, {});
   const CaseResult& result = run.submissions[0].results[0];
   EXPECT_EQ(result.status, CaseStatus::kFail);
-  EXPECT_TRUE(result.retried);
-  EXPECT_EQ(result.message,
+  EXPECT_TRUE(result.grade.retried);
+  EXPECT_EQ(result.grade.retry_signal, "SIGKILL");
+  EXPECT_EQ(ReportedMessage(result),
             "retried in a fresh worker: the first one was killed by SIGKILL, which the grader "
             "did not send");
 }
@@ -283,11 +284,12 @@ TEST(Grader, WorkerKilledFromOutsideTwiceIsCrashSayingItWasRetried) {
       Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
   const CaseResult& in_flight = run.submissions[0].results[2];
   EXPECT_EQ(in_flight.status, CaseStatus::kCrash);
-  EXPECT_TRUE(in_flight.retried);
-  EXPECT_EQ(in_flight.message,
+  EXPECT_TRUE(in_flight.grade.retried);
+  EXPECT_EQ(in_flight.message, "the worker died of SIGKILL running this case");
+  EXPECT_EQ(ReportedMessage(in_flight),
             "the worker died of SIGKILL running this case; retried in a fresh worker: the first "
             "one was killed by SIGKILL, which the grader did not send");
-  EXPECT_FALSE(run.submissions[0].results[3].retried);
+  EXPECT_FALSE(run.submissions[0].results[3].grade.retried);
   EXPECT_EQ(run.submissions[0].results[3].status, CaseStatus::kCrash);
 }
 
@@ -300,7 +302,7 @@ TEST(Grader, SegfaultIsNotRetried) {
   const GradeRun run =
       Grade({PlanSubmission(TwoShaders(), (folder.root() / "sub").string())}, config, {});
   EXPECT_EQ(run.submissions[0].results[2].status, CaseStatus::kCrash);
-  EXPECT_FALSE(run.submissions[0].results[2].retried);
+  EXPECT_FALSE(run.submissions[0].results[2].grade.retried);
   EXPECT_EQ(ReadAll(count), "x\n");  // one worker started, not two
 }
 

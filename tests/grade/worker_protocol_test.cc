@@ -18,6 +18,9 @@ CaseResult Failing() {
   result.path = "cases/directional/backlit.toml";
   result.status = CaseStatus::kFail;
   result.message = "closest: ...";
+  result.grade.matched = "fixed";
+  result.grade.corrections = {"renormalize_normal"};
+  result.grade.feedback = {.sentence = "explained: a", .edits = {"point.frag:1:2: a → b"}};
   result.width = 1;
   result.height = 1;
   result.expected = {0.25f, 0.5f, 0.75f, 1.0f};
@@ -68,6 +71,11 @@ TEST(WorkerProtocol, ResultRoundTripsThroughAPipe) {
   EXPECT_EQ(result->id, "directional/backlit");
   EXPECT_EQ(result->status, CaseStatus::kFail);
   EXPECT_EQ(result->expected, Failing().expected);
+  EXPECT_EQ(result->message, "closest: ...");
+  EXPECT_EQ(result->grade.matched, "fixed");
+  EXPECT_EQ(result->grade.corrections, Failing().grade.corrections);
+  EXPECT_EQ(result->grade.feedback.sentence, "explained: a");
+  EXPECT_EQ(result->grade.feedback.edits, Failing().grade.feedback.edits);
   EXPECT_TRUE(std::isnan(result->actual[0]));
   ASSERT_TRUE(result->comparison);
   EXPECT_TRUE(std::isinf(result->comparison->max_abs_error));

@@ -140,17 +140,18 @@ TEST(HtmlReportTest, FeedbackApartFromTheMessageWithItsEdits) {
   Report report = SampleReport();
   report.cases = {SampleCase("point/basic", CaseStatus::kFail)};
   CaseResult& r = report.cases[0].result;
-  r.feedback = "explained: point.frag:40: a behaves as b at every pixel of the shader's 9 cases";
-  r.feedback_edits = {"point.frag:40:5: a → b", "point.frag:41:5: <c> → d"};
-  r.message = "3 pixels outside; " + r.feedback;
+  r.grade.feedback = {
+      .sentence = "explained: point.frag:40: a behaves as b at every pixel of the shader's 9 cases",
+      .edits = {"point.frag:40:5: a → b", "point.frag:41:5: <c> → d"}};
+  r.message = "3 pixels outside";
   const std::string html = HtmlReport(report);
   EXPECT_THAT(html, HasSubstr("<p class=\"message\">3 pixels outside</p>"));
   EXPECT_THAT(html, HasSubstr("<p class=\"feedback\"><b>feedback:</b> explained: point.frag:40: a "
                               "behaves as b at every pixel of the shader&#39;s 9 cases <code "
                               "class=\"edit\">point.frag:40:5: a → b</code> <code "
                               "class=\"edit\">point.frag:41:5: &lt;c&gt; → d</code></p>"));
-  // A message that is the feedback alone leaves no empty message behind.
-  r.message = r.feedback;
+  // Feedback without a message leaves no empty message behind.
+  r.message.clear();
   EXPECT_THAT(HtmlReport(report), Not(HasSubstr("<p class=\"message\">")));
 }
 

@@ -68,8 +68,8 @@ TEST(ReportReaderTest, SchemaTwosLectureFormulaIsReadAsTheFormulaAsWritten) {
   const auto read = ReadReport(file);
   ASSERT_TRUE(read) << read.error().message;
   ASSERT_EQ(read->cases.size(), 2u);
-  EXPECT_EQ(read->cases[0].result.matched, "as_written");
-  EXPECT_EQ(read->cases[1].result.matched, "fixed");
+  EXPECT_EQ(read->cases[0].result.grade.matched, "as_written");
+  EXPECT_EQ(read->cases[1].result.grade.matched, "fixed");
 }
 
 TEST(ReportReaderTest, MissingKeyNamesFileAndCase) {

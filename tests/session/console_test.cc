@@ -100,7 +100,7 @@ TEST(CaseLineTest, GradeLinesNameTheSubmissionAndHideAPassingCasesMessage) {
             "TIMEOUT alice  spot/cone\n        grade's timeout");
   result.status = CaseStatus::kPass;
   EXPECT_EQ(CaseLine(result, CaseLineStyle::kGrade), "PASS    alice  spot/cone");
-  result.matched = kFixedFormula;  // passed by a corrected formula: say which
+  result.grade.matched = kFixedFormula;  // passed by a corrected formula: say which
   EXPECT_EQ(CaseLine(result, CaseLineStyle::kGrade),
             "PASS    alice  spot/cone\n        grade's timeout");
 }
