@@ -168,9 +168,9 @@ Result<std::string> MutantImages::CaseKey(Vocabulary& v, const CaseSpec& spec) {
   if (const auto found = v.case_keys.find(spec.id); found != v.case_keys.end()) {
     return found->second;
   }
-  auto inputs = v.own_runner->DrawInputs(v.own, spec);
-  if (!inputs) return std::unexpected(inputs.error());
-  return v.case_keys[spec.id] = KeyOf({*inputs});
+  const auto draws = v.own_runner->Draws(v.own, spec);
+  if (!draws) return std::unexpected(draws.error());
+  return v.case_keys[spec.id] = KeyOf({DrawInputBytes(draws->frame, draws->draws)});
 }
 
 std::optional<std::optional<std::vector<float>>> MutantImages::ReadCached(

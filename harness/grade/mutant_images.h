@@ -79,7 +79,7 @@ class MutantImages {
  private:
   struct Vocabulary;
   Result<Vocabulary*> VocabularyOf(std::string_view shader);
-  // The bytes that decide the image of the own shader's program on `spec` (Runner::DrawInputs).
+  // The key of what decides the image of the own shader's program on `spec` (DrawInputBytes).
   Result<std::string> CaseKey(Vocabulary& vocabulary, const CaseSpec& spec);
   std::optional<std::optional<std::vector<float>>> ReadCached(const std::filesystem::path& file,
                                                               std::size_t floats) const;

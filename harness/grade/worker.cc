@@ -11,6 +11,7 @@
 
 #include "harness/grade/feedback.h"
 #include "harness/grade/mutant_images.h"
+#include "harness/grade/render_cache.h"
 #include "harness/runner/definedness.h"
 #include "harness/grade/formulas.h"
 #include "harness/grade/grader.h"
@@ -200,10 +201,10 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
   auto renderer = CreateOsMesaRenderer();
   if (!renderer) return std::unexpected(renderer.error());
   const Compiler compiler;
-  Runner runner(compiler, **renderer);
   // The feedback compares the submission's image of every case of a failing case's shader with
-  // its mutants': the images drawn when the cases were judged are taken again.
-  if (options.feedback) runner.set_render_cache(kFeedbackRenderCacheBytes);
+  // its mutants': with it, the images drawn when the cases were judged are taken again.
+  CachingRenderer drawn_once(**renderer, options.feedback ? kFeedbackRenderCacheBytes : 0);
+  Runner runner(compiler, drawn_once);
   const Environment environment{(*renderer)->name(),        FrontendsName({Frontend::kSpirv}),
                                 (*renderer)->gl_renderer(), (*renderer)->gl_version(),
                                 Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};

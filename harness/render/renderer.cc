@@ -7,10 +7,56 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <cstdint>
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 namespace shadecheck {
+namespace {
+
+template <typename T>
+void AppendBytes(std::string& out, const T& value) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  out.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+}  // namespace
+
+std::string DrawInputBytes(const FrameSetup& frame, const std::vector<DrawCall>& draws) {
+  std::string out;
+  AppendBytes(out, frame.width);
+  AppendBytes(out, frame.height);
+  AppendBytes(out, frame.clear_color);
+  AppendBytes(out, frame.depth_test);
+  AppendBytes(out, frame.clear_depth);
+  AppendBytes(out, frame.provoking_first);
+  AppendBytes(out, frame.unorm8);
+  for (const DrawCall& draw : draws) {
+    AppendBytes(out, draw.uniforms.size());
+    for (const auto& [name, value] : draw.uniforms) {
+      out += name;
+      out += '\0';
+      AppendBytes(out, value.type);
+      AppendBytes(out, value.v);
+    }
+    AppendBytes(out, draw.attributes.size());
+    for (const AttributeBinding& binding : draw.attributes) {
+      AppendBytes(out, binding.location);
+      AppendBytes(out, binding.attribute);
+    }
+    AppendBytes(out, draw.mesh->vertices.size());
+    for (const Vertex& vertex : draw.mesh->vertices) {
+      AppendBytes(out, vertex.position);
+      AppendBytes(out, vertex.normal);
+      AppendBytes(out, vertex.color);
+    }
+    AppendBytes(out, draw.mesh->indices.size());
+    out.append(reinterpret_cast<const char*>(draw.mesh->indices.data()),
+               draw.mesh->indices.size() * sizeof(std::uint32_t));
+  }
+  return out;
+}
 
 Result<std::unique_ptr<Renderer>> CreateRenderer(std::string_view name) {
   if (name == "osmesa") return CreateOsMesaRenderer();

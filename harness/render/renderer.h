@@ -71,6 +71,11 @@ struct RenderTimes {
   std::chrono::nanoseconds readback{0};  // glReadPixels after glFinish
 };
 
+/// What decides the image Render() draws of a program besides the program: `frame` and each of
+/// `draws`' uniforms, attributes and mesh, as bytes. One program given the same bytes renders
+/// the same image on the same driver (a key for images kept, in a process or across them).
+std::string DrawInputBytes(const FrameSetup& frame, const std::vector<DrawCall>& draws);
+
 /// Identifies a program loaded into a renderer.
 using ProgramHandle = int;
 

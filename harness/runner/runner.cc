@@ -6,7 +6,6 @@
 #include <deque>
 #include <mutex>
 #include <thread>
-#include <type_traits>
 
 #include "harness/compare/precision.h"
 #include "harness/compare/verdict_diff.h"
@@ -195,9 +194,6 @@ void Runner::DropPrograms() {
     }
   }
   programs_.clear();
-  render_cache_.clear();
-  render_cache_order_.clear();
-  render_cache_used_ = 0;
 }
 
 const Runner::Program& Runner::ProgramFor(const Suite& suite, const ShaderBinding& binding,
@@ -373,14 +369,6 @@ void Runner::CompareImages(PreparedCase& p) const {
 }
 
 void Runner::Render(PreparedCase& p) {
-  const RenderKey key{p.program, p.spec->id};
-  if (render_cache_bytes_ > 0) {
-    if (const auto cached = render_cache_.find(key); cached != render_cache_.end()) {
-      p.actual = cached->second.actual;
-      if (cached->second.other) p.other = *cached->second.other;
-      return;  // no time spent rendering
-    }
-  }
   const auto start = Clock::now();
   p.actual = renderer_.Render(*p.program->handles.front(), p.frame, p.draws);
   StageTimes::Duration readback = renderer_.last_render_times().readback;
@@ -391,24 +379,6 @@ void Runner::Render(PreparedCase& p) {
   const StageTimes::Duration total = Clock::now() - start;
   p.times.readback = std::min(readback, total);
   p.times.render = total - p.times.readback;
-  // Only images that rendered, and only both when there are two front ends.
-  if (render_cache_bytes_ == 0 || !p.actual || (p.other && !*p.other)) return;
-  RenderedImages images{.actual = *p.actual, .other = std::nullopt};
-  if (p.other) images.other = **p.other;
-  const std::size_t bytes =
-      (images.actual.size() + (images.other ? images.other->size() : 0)) * sizeof(float);
-  if (bytes > render_cache_bytes_) return;
-  while (render_cache_used_ + bytes > render_cache_bytes_ && !render_cache_order_.empty()) {
-    const auto oldest = render_cache_.find(render_cache_order_.front());
-    render_cache_used_ -=
-        (oldest->second.actual.size() + (oldest->second.other ? oldest->second.other->size() : 0)) *
-        sizeof(float);
-    render_cache_.erase(oldest);
-    render_cache_order_.pop_front();
-  }
-  render_cache_.emplace(key, std::move(images));
-  render_cache_order_.push_back(key);
-  render_cache_used_ += bytes;
 }
 
 CaseResult Runner::Finish(PreparedCase& p) {
@@ -513,52 +483,11 @@ Result<std::vector<float>> Runner::Draw(const Suite& suite, const CaseSpec& spec
   return std::move(p->actual);
 }
 
-namespace {
-
-template <typename T>
-void AppendBytes(std::string& out, const T& value) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  out.append(reinterpret_cast<const char*>(&value), sizeof value);
-}
-
-}  // namespace
-
-Result<std::string> Runner::DrawInputs(const Suite& suite, const CaseSpec& spec) {
+Result<CaseDraws> Runner::Draws(const Suite& suite, const CaseSpec& spec) {
   const std::unique_ptr<PreparedCase> p = Prepare(suite, spec);
   if (p->error) return Fail(p->error->message);
-  std::string out;
-  const FrameSetup& f = p->frame;
-  AppendBytes(out, f.width);
-  AppendBytes(out, f.height);
-  AppendBytes(out, f.clear_color);
-  AppendBytes(out, f.depth_test);
-  AppendBytes(out, f.clear_depth);
-  AppendBytes(out, f.provoking_first);
-  AppendBytes(out, f.unorm8);
-  for (const DrawCall& draw : p->draws) {
-    AppendBytes(out, draw.uniforms.size());
-    for (const auto& [name, value] : draw.uniforms) {
-      out += name;
-      out += '\0';
-      AppendBytes(out, value.type);
-      AppendBytes(out, value.v);
-    }
-    AppendBytes(out, draw.attributes.size());
-    for (const AttributeBinding& binding : draw.attributes) {
-      AppendBytes(out, binding.location);
-      AppendBytes(out, binding.attribute);
-    }
-    AppendBytes(out, draw.mesh->vertices.size());
-    for (const Vertex& vertex : draw.mesh->vertices) {
-      AppendBytes(out, vertex.position);
-      AppendBytes(out, vertex.normal);
-      AppendBytes(out, vertex.color);
-    }
-    AppendBytes(out, draw.mesh->indices.size());
-    out.append(reinterpret_cast<const char*>(draw.mesh->indices.data()),
-               draw.mesh->indices.size() * sizeof(std::uint32_t));
-  }
-  return out;
+  return CaseDraws{
+      .reference = std::move(p->case_reference), .frame = p->frame, .draws = std::move(p->draws)};
 }
 
 Result<PixelExplanation> Runner::Explain(const Suite& suite, const CaseSpec& spec, int x, int y) {

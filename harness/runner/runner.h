@@ -6,7 +6,6 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -53,6 +52,13 @@ struct HarnessPrecision {
   bool bands = true;    // interval bands; false: the double value within kAbsTolerance
 };
 
+/// What Run gives the GPU for one case: the frame and its draws, with the meshes they point into.
+struct CaseDraws {
+  CaseReference reference;  // owns the meshes; a move keeps the draws' pointers valid
+  FrameSetup frame;
+  std::vector<DrawCall> draws;  // one per object, in order
+};
+
 /// A result for `spec` carrying its identity (id, shader, path, description), `status` and
 /// `message`, and nothing judged yet: every status that needs no comparison starts from it.
 CaseResult CaseResultFor(const CaseSpec& spec, CaseStatus status, std::string message = {});
@@ -74,25 +80,23 @@ class Runner {
   /// computed on set_threads() threads while the GL thread renders.
   RunResult Run(const Suite& suite, const std::function<void(CaseResult&)>& on_case);
 
-  /// The image `spec` renders with `suite`'s program, its reference not computed (grade's
-  /// feedback compares two programs' images): width * height * 4 floats, row 0 at the bottom,
-  /// through the render cache. Fails as Run fails such a case before its reference (the program
-  /// does not compile, a uniform is unbound).
+  /// The image `spec` renders with `suite`'s program (compiled on first use), the first front
+  /// end's, its reference not computed, for comparing two programs' images: width * height * 4
+  /// floats, row 0 at the bottom. Fails as Run fails such a case before its reference (the
+  /// program does not compile, a uniform is unbound).
   Result<std::vector<float>> Draw(const Suite& suite, const CaseSpec& spec);
 
-  /// What the GPU is given for `spec` with `suite`'s program, as bytes: the frame, and each
-  /// draw's uniforms, attributes and mesh. One program given the same bytes renders the same
-  /// image on the same driver (a key for images kept across processes).
-  Result<std::string> DrawInputs(const Suite& suite, const CaseSpec& spec);
+  /// What Run gives the GPU for `spec` with `suite`'s program (compiled on first use), nothing
+  /// drawn. Fails as Run fails such a case before its reference.
+  Result<CaseDraws> Draws(const Suite& suite, const CaseSpec& spec);
 
   /// The reference's side of `spec` as Run builds it with `suite`'s program (compiled on first
   /// use), for draws of the reference that Run does not make (DrawCaseReference with a
   /// reference::DrawQuery). Fails as Run fails such a case before its reference.
   Result<CaseReference> Reference(const Suite& suite, const CaseSpec& spec);
 
-  /// Unloads and forgets every program compiled so far (and the images kept of them), keeping
-  /// the bindings' own shaders it read: a runner that draws many programs once each (grade's
-  /// feedback, a mutant at a time) holds one at a time.
+  /// Unloads and forgets every program compiled so far, keeping the bindings' own shaders it
+  /// read: a runner that draws many programs a few cases each holds one at a time.
   void DropPrograms();
 
   /// Runs one case and explains pixel (x, y) of it.
@@ -130,13 +134,6 @@ class Runner {
   /// cheap check proves inside its band is not given its band (reference::DrawState::actual):
   /// the verdicts and pixel counts are the same, the band statistics come from a sample.
   void set_exhaustive_bands(bool exhaustive) { exhaustive_bands_ = exhaustive; }
-
-  /// Keep each case's rendered images, by program and case id, for runs of the same case again
-  /// with other reference options (grade's feedback and its checks): a case's draw depends on
-  /// its scene, uniforms and program, never on its [reference] options, so a rerun takes the
-  /// images instead of drawing again. At most `bytes` of images are kept, the oldest dropped
-  /// first; 0 (the default): none.
-  void set_render_cache(std::size_t bytes) { render_cache_bytes_ = bytes; }
 
   /// Asked before each case is rendered; once it returns true, Run returns the cases finished so
   /// far (an interrupted `run`).
@@ -180,16 +177,6 @@ class Runner {
   bool initializers_graded_ = false;
   std::map<std::string, std::unique_ptr<Program>, std::less<>> programs_;  // by stage files
   std::map<std::string, Result<OwnShader>, std::less<>> own_shaders_;      // by binding file
-  // set_render_cache's images, by program and case id, and their order of arrival.
-  struct RenderedImages {
-    std::vector<float> actual;
-    std::optional<std::vector<float>> other;
-  };
-  using RenderKey = std::pair<const Program*, std::string>;
-  std::size_t render_cache_bytes_ = 0;
-  std::size_t render_cache_used_ = 0;
-  std::map<RenderKey, RenderedImages> render_cache_;
-  std::deque<RenderKey> render_cache_order_;
 };
 
 }  // namespace shadecheck

@@ -1,5 +1,7 @@
-// Runner::set_render_cache: a case run again with another reference formula takes the images it
-// drew before instead of drawing again, and is judged exactly as a fresh draw judges it.
+// CachingRenderer: a case run again with another reference formula takes the image drawn before
+// instead of drawing again, and is judged exactly as a fresh draw judges it.
+#include "harness/grade/render_cache.h"
+
 #include <filesystem>
 #include <string>
 
@@ -16,6 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kProject = SHADECHECK_SOURCE_DIR;
+
+// Room for every image these tests draw.
+constexpr std::size_t kRoomy = std::size_t{16} << 20;
 
 // The real renderer, counting its draws.
 class CountingRenderer final : public Renderer {
@@ -73,7 +78,7 @@ void ExpectSameOutcome(const CaseResult& a, const CaseResult& b) {
   EXPECT_EQ(a.comparison->max_abs_error, b.comparison->max_abs_error);
 }
 
-TEST(RenderCache, ARerunWithOtherCorrectionsDrawsNothingAndIsJudgedTheSame) {
+TEST(CachingRenderer, ARerunWithOtherCorrectionsDrawsNothingAndIsJudgedTheSame) {
   const Suite suite = DirectionalSuite();
   ASSERT_EQ(suite.cases.size(), 2U);
   const Suite altered = Corrected(suite, reference::Correction::kGateSpecular);
@@ -83,37 +88,71 @@ TEST(RenderCache, ARerunWithOtherCorrectionsDrawsNothingAndIsJudgedTheSame) {
   const RunResult expected = fresh.Run(altered, nullptr);
   EXPECT_EQ(fresh_renderer.renders, 2);
 
-  CountingRenderer renderer(testing::TheRenderer());
-  Runner cached(testing::TheCompiler(), renderer);
-  cached.set_render_cache(std::size_t{1} << 20);
-  cached.Run(suite, nullptr);
-  EXPECT_EQ(renderer.renders, 2);
-  const RunResult rerun = cached.Run(altered, nullptr);
-  EXPECT_EQ(renderer.renders, 2);  // both images from the cache
+  CountingRenderer counting(testing::TheRenderer());
+  CachingRenderer cached(counting, kRoomy);
+  Runner runner(testing::TheCompiler(), cached);
+  runner.Run(suite, nullptr);
+  EXPECT_EQ(counting.renders, 2);
+  const RunResult rerun = runner.Run(altered, nullptr);
+  EXPECT_EQ(counting.renders, 2);  // both images kept
   ASSERT_EQ(rerun.cases.size(), 2U);
   for (std::size_t i = 0; i < 2; ++i) {
     SCOPED_TRACE(rerun.cases[i].id);
     ExpectSameOutcome(rerun.cases[i], expected.cases[i]);
-    EXPECT_EQ(rerun.cases[i].times.render.count(), 0);
+    EXPECT_EQ(rerun.cases[i].times.readback.count(), 0);  // no draw's times
   }
 }
 
-TEST(RenderCache, IsOffByDefaultAndKeepsNoMoreThanItsBytes) {
-  const Suite suite = DirectionalSuite();
-  CountingRenderer renderer(testing::TheRenderer());
-  Runner uncached(testing::TheCompiler(), renderer);
-  uncached.Run(suite, nullptr);
-  uncached.Run(suite, nullptr);
-  EXPECT_EQ(renderer.renders, 4);
+TEST(CachingRenderer, OtherInputsAreDrawnAgain) {
+  Suite suite = DirectionalSuite();
+  CountingRenderer counting(testing::TheRenderer());
+  CachingRenderer cached(counting, kRoomy);
+  Runner runner(testing::TheCompiler(), cached);
+  runner.Run(suite, nullptr);
+  suite.cases[0].scene.clear_color = glm::dvec4(0.25, 0.0, 0.0, 1.0);
+  runner.Run(suite, nullptr);
+  EXPECT_EQ(counting.renders, 3);  // head_on drawn again, backlit kept
+}
 
-  // Room for one 64 x 64 RGBA float image (64 KB), not two: the second case drops the first.
-  CountingRenderer small_renderer(testing::TheRenderer());
-  Runner small(testing::TheCompiler(), small_renderer);
-  small.set_render_cache(64 * 64 * 4 * sizeof(float));
-  small.Run(suite, nullptr);
-  EXPECT_EQ(small_renderer.renders, 2);
-  small.Run(suite, nullptr);  // head_on was dropped for backlit: drawn again, dropping backlit
-  EXPECT_EQ(small_renderer.renders, 4);
+TEST(CachingRenderer, KeepsNothingWithoutBytesAndNoMoreThanItsBytes) {
+  const Suite suite = DirectionalSuite();
+  CountingRenderer counting(testing::TheRenderer());
+  CachingRenderer uncached(counting, 0);
+  Runner runner(testing::TheCompiler(), uncached);
+  runner.Run(suite, nullptr);
+  runner.Run(suite, nullptr);
+  EXPECT_EQ(counting.renders, 4);
+  EXPECT_EQ(uncached.kept_bytes(), 0U);
+
+  std::size_t both = 0;  // the bytes of both cases' images and keys
+  {
+    CachingRenderer roomy(testing::TheRenderer(), kRoomy);
+    Runner measuring(testing::TheCompiler(), roomy);
+    measuring.Run(suite, nullptr);
+    both = roomy.kept_bytes();
+  }
+  // Room for either case's image, not both: the second case drops the first.
+  CountingRenderer small_counting(testing::TheRenderer());
+  CachingRenderer small(small_counting, both - 1);
+  Runner small_runner(testing::TheCompiler(), small);
+  small_runner.Run(suite, nullptr);
+  EXPECT_EQ(small_counting.renders, 2);
+  EXPECT_LE(small.kept_bytes(), both - 1);
+  small_runner.Run(suite, nullptr);  // head_on was dropped for backlit: drawn again, dropping it
+  EXPECT_EQ(small_counting.renders, 4);
+}
+
+TEST(CachingRenderer, UnloadingAProgramForgetsItsImages) {
+  const Suite suite = DirectionalSuite();
+  CountingRenderer counting(testing::TheRenderer());
+  CachingRenderer cached(counting, kRoomy);
+  Runner runner(testing::TheCompiler(), cached);
+  runner.Run(suite, nullptr);
+  EXPECT_GT(cached.kept_bytes(), 0U);
+  runner.DropPrograms();
+  EXPECT_EQ(cached.kept_bytes(), 0U);
+  runner.Run(suite, nullptr);
+  EXPECT_EQ(counting.renders, 4);
 }
 
 }  // namespace
