@@ -11,6 +11,7 @@
 
 #include "harness/grade/feedback.h"
 #include "harness/grade/mutant_images.h"
+#include "harness/grade/render_cache.h"
 #include "harness/runner/definedness.h"
 #include "harness/grade/formulas.h"
 #include "harness/grade/grader.h"
@@ -170,11 +171,13 @@ Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
     times += result.times;
     result.times = times;
     if (result.status == CaseStatus::kPass) {
-      result.matched = formula.name;
-      result.corrections = std::move(formula.corrections);
+      result.grade.matched = formula.name;
+      result.grade.corrections = std::move(formula.corrections);
       if (formula.name == kFixedFormula) {
         std::string made;
-        for (const std::string& c : result.corrections) made += (made.empty() ? "" : ", ") + c;
+        for (const std::string& c : result.grade.corrections) {
+          made += (made.empty() ? "" : ", ") + c;
+        }
         result.message =
             "matches " + std::string(OwnShadersOwner(one)) + " formula corrected (" + made + ")";
       }
@@ -198,10 +201,10 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
   auto renderer = CreateOsMesaRenderer();
   if (!renderer) return std::unexpected(renderer.error());
   const Compiler compiler;
-  Runner runner(compiler, **renderer);
   // The feedback compares the submission's image of every case of a failing case's shader with
-  // its mutants': the images drawn when the cases were judged are taken again.
-  if (options.feedback) runner.set_render_cache(kFeedbackRenderCacheBytes);
+  // its mutants': with it, the images drawn when the cases were judged are taken again.
+  CachingRenderer drawn_once(**renderer, options.feedback ? kFeedbackRenderCacheBytes : 0);
+  Runner runner(compiler, drawn_once);
   const Environment environment{(*renderer)->name(),        FrontendsName({Frontend::kSpirv}),
                                 (*renderer)->gl_renderer(), (*renderer)->gl_version(),
                                 Compiler::GlslangVersion(), Compiler::SpirvToolsVersion()};
@@ -237,10 +240,8 @@ Result<void> ServeWorker(const Suite& suite, const WorkerOptions& options, int o
       LimitCpu(kFeedbackTimeouts * options.cpu_seconds);
       const auto feedback_start = std::chrono::steady_clock::now();
       if (auto described = DescribeFailure(feedback_inputs, case_spec, result, feedback_memory)) {
-        result.message = result.message.empty() ? described->sentence
-                                                : result.message + "; " + described->sentence;
-        result.feedback = described->sentence;
-        result.feedback_edits = std::move(described->edits);
+        result.grade.feedback = {.sentence = std::move(described->sentence),
+                                 .edits = std::move(described->edits)};
       }
       result.times.feedback = std::chrono::steady_clock::now() - feedback_start;
     }
