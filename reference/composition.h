@@ -1,5 +1,5 @@
 // A lighting formula as data: the parts a binding file's [model] table names (docs/models.md),
-// each mapped onto the terms of reference/lighting.h. One evaluator (composed_model.cc) runs
+// each mapped onto the terms of reference/lighting.h. One evaluator (composed_evaluator.h) runs
 // every composition, in double for the value and in intervals for the band; the lecture's shaders
 // are compositions too, written as tables in shaders/*.toml.
 #pragma once
