@@ -27,7 +27,7 @@ struct DrawState {
 struct DrawQuery {
   // With bands and without DrawState::actual, > 1: only pixels whose x and y are multiples of
   // this are drawn (coverage, depth, colour and band); the others keep what the image held. For
-  // questions a sample of bands answers (harness/runner/definedness.h).
+  // questions a sample of bands answers (such as whether a case has a defined pixel at all).
   int grid = 0;
   // Non-null: width * height flags; only the pixels flagged non-zero are drawn (coverage, depth,
   // colour and band), and every other pixel becomes kUncertain, excluded from the comparison.

@@ -193,7 +193,7 @@ Judged JudgeByFormulas(Runner& runner, Suite& one, const CaseSpec& spec,
 }  // namespace
 
 /// The rendered images a worker keeps for the feedback: the submission's images of a shader's
-/// cases (about 50, most 64 x 64 to 128 x 128 RGBA floats, 64 to 256 KB each), drawn when judged
+/// cases (each width x height RGBA floats), drawn when judged
 /// and asked for again when a mutant is checked against every case.
 constexpr std::size_t kFeedbackRenderCacheBytes = std::size_t{64} << 20;
 

@@ -15,8 +15,9 @@
 
 namespace shadecheck {
 
-/// Largest report.json or journal read, in bytes: a grade of a class (300 submissions of 150
-/// cases) writes about 70 MB, and nlohmann's tree of a file takes several times its size.
+/// Largest report.json or journal read, in bytes: above what a class's grade writes
+/// (docs/using.md's limits), and low enough that nlohmann's tree of a file, several times its size,
+/// fits in memory.
 inline constexpr std::uint64_t kMaxReportFileBytes = std::uint64_t{256} << 20;
 
 /// How ReadFile names and bounds a report.json (harness/io/file_reader.h).

@@ -546,8 +546,8 @@ RunResult Runner::Run(const Suite& suite, const std::function<void(CaseResult&)>
   const std::size_t count = suite.cases.size();
   // Cases are prepared this far ahead of the one being rendered, so that the other threads have
   // references to compute, also while this thread waits for a new program's first draw (llvmpipe
-  // generates its code then: tens of ms without a shader cache, several cases' references). It
-  // bounds the images alive at once (a few MB each at 256 x 256).
+  // generates its code then, which without a shader cache takes longer than several cases'
+  // references). It bounds the images alive at once.
   const std::size_t lookahead = 6 * static_cast<std::size_t>(threads_);
 
   std::vector<std::unique_ptr<PreparedCase>> slots(count);

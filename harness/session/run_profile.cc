@@ -13,9 +13,9 @@
 namespace shadecheck {
 namespace {
 
-// LP_NUM_THREADS when the run's reference threads already occupy every core: a 256 x 256 draw is
-// a fraction of a millisecond, so llvmpipe's rasteriser threads would only add hand-offs
-// (docs/performance.md measures 0, 1 and 2).
+// LP_NUM_THREADS when the run's reference threads already occupy every core: the cases' draws are
+// small, so llvmpipe's rasteriser threads would only add hand-offs (docs/performance.md measures
+// 0, 1 and 2).
 constexpr int kLlvmpipeThreadsWhenBusy = 0;
 
 // KiB per MiB, for getrusage's ru_maxrss (KiB on Linux).

@@ -10,8 +10,8 @@
 namespace shadecheck::reference::raster {
 
 // The helpers used only in this file are defined `inline`, as they were when the class
-// body held them: the compiler then weighs inlining them into their callers as it did
-// before (without it the cheap check cost a few percent more).
+// body held them, so that the compiler weighs inlining them into their callers as it did
+// then (the cheap check's cost depends on it: docs/performance.md measures it).
 
 namespace {
 
