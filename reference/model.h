@@ -103,4 +103,10 @@ Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
                                                const ValueMap& uniforms,
                                                EffectSet effects = EffectSet::All());
 
+/// The effects MakeModel hands `composition`'s evaluator for `effects`: EffectSet::All() when they
+/// are every term the composition has (the vectors a term shares are then computed whatever
+/// effect asks for them), else `effects`. Fails as MakeModel does for effects it lacks or must
+/// simulate.
+Result<EffectSet> EvaluatedEffects(const Composition& composition, EffectSet effects);
+
 }  // namespace shadecheck::reference

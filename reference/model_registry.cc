@@ -6,8 +6,7 @@
 
 namespace shadecheck::reference {
 
-Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
-                                               const ValueMap& uniforms, EffectSet effects) {
+Result<EffectSet> EvaluatedEffects(const Composition& composition, EffectSet effects) {
   const EffectSet implemented = ComposedEffects(composition);
   if (effects == EffectSet::All()) effects = implemented;
   if (const EffectSet extra = effects - implemented; !extra.empty()) {
@@ -19,8 +18,14 @@ Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
                 missing.Describe());
   }
   // Every term it has: the vectors a term shares are computed whatever effect asks for them.
-  return MakeComposedModel(composition, uniforms,
-                           effects == implemented ? EffectSet::All() : effects);
+  return effects == implemented ? EffectSet::All() : effects;
+}
+
+Result<std::unique_ptr<ShaderModel>> MakeModel(const Composition& composition,
+                                               const ValueMap& uniforms, EffectSet effects) {
+  const Result<EffectSet> evaluated = EvaluatedEffects(composition, effects);
+  if (!evaluated) return std::unexpected(evaluated.error());
+  return MakeComposedModel(composition, uniforms, *evaluated);
 }
 
 }  // namespace shadecheck::reference

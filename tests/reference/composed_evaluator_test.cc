@@ -50,16 +50,14 @@ struct TermCounter {
 // formula with `effects`, as MakeModel gives them to its evaluator, returning how often each
 // effect's term was evaluated.
 Counts CountsOf(EffectSet effects) {
-  // The effects must be ones MakeModel accepts for the formula.
-  const auto model = LectureModel("spot", SpotUniforms(), effects);
-  EXPECT_TRUE(model) << model.error().message;
-  if (!model) return {};
   const Result<ComposedInputs> inputs = ReadComposedInputs(Lecture("spot"), SpotUniforms());
   EXPECT_TRUE(inputs) << inputs.error().message;
   if (!inputs) return {};
   const Composition& c = inputs->composition;
-  if (effects == EffectSet::All()) effects = ComposedEffects(c);
-  if (effects == ComposedEffects(c)) effects = EffectSet::All();  // as MakeModel passes them
+  const Result<EffectSet> evaluated = EvaluatedEffects(c, effects);
+  EXPECT_TRUE(evaluated) << evaluated.error().message;
+  if (!evaluated) return {};
+  effects = *evaluated;
   const VaryingLayout layout(c);
   const ComposedUniforms<Interval> bands_in = AsInterval(inputs->uniforms);
   Counts counts{};

@@ -30,6 +30,17 @@ TEST(ModelRegistryTest, MakeModelBuildsTheModelOfThatName) {
   EXPECT_EQ((*model)->name(), "ambient");
 }
 
+TEST(ModelRegistryTest, EvaluatedEffectsAreAllWhenEveryTermIsAskedFor) {
+  const Composition spot = Lecture("spot");
+  EXPECT_EQ(*EvaluatedEffects(spot, EffectSet::All()), EffectSet::All());
+  EXPECT_EQ(*EvaluatedEffects(spot, ComposedEffects(spot)), EffectSet::All());
+  const EffectSet fewer = ComposedEffects(spot) - EffectSet{Effect::kSpecular};
+  EXPECT_EQ(*EvaluatedEffects(spot, fewer), fewer);
+  const Result<EffectSet> fog = EvaluatedEffects(spot, fewer | EffectSet{Effect::kFog});
+  ASSERT_FALSE(fog);
+  EXPECT_EQ(fog.error().message, "reference model 'spot' does not implement fog");
+}
+
 TEST(ModelRegistryTest, MakeModelPassesOnTheModelsError) {
   const auto model = LectureModel("ambient", ValueMap{});
   ASSERT_FALSE(model);
